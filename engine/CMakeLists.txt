@@ -1,0 +1,63 @@
+# One library, versor::engine, built from modules that depend one way:
+#   math <- geometry <- scene      (no Vulkan)
+#   gpu                            (Vulkan objects, knows no scene)
+#   render                         (passes: uses scene and gpu)
+# Each module is a folder; its public headers live in include/versor/<module>/.
+
+set(VERSOR_MATH_SOURCES
+    math/quaternion.cpp
+    math/spatial.cpp
+    math/dual_quaternion.cpp
+    math/tangent_frame.cpp
+    math/perspective.cpp)
+
+set(VERSOR_GEOMETRY_SOURCES
+    geometry/mesh.cpp
+    geometry/procedural_mesh.cpp)
+
+set(VERSOR_SCENE_SOURCES
+    scene/camera.cpp
+    scene/scene.cpp
+    scene/default_scene.cpp)
+
+set(VERSOR_GPU_SOURCES
+    gpu/vk_check.cpp
+    gpu/context.cpp
+    gpu/validation.cpp
+    gpu/memory.cpp
+    gpu/buffer.cpp
+    gpu/image.cpp
+    gpu/commands.cpp
+    gpu/shader.cpp
+    gpu/image_file.cpp
+    gpu/pipeline.cpp
+    gpu/readback.cpp)
+
+set(VERSOR_RENDER_SOURCES
+    render/gpu_mesh.cpp
+    render/gpu_scene.cpp
+    render/forward_pass.cpp
+    render/offscreen_renderer.cpp)
+
+# The math, geometry and scene modules are their own target so that the rule "no Vulkan below
+# gpu" is enforced by the linker, not by convention.
+add_library(versor_core STATIC ${VERSOR_MATH_SOURCES} ${VERSOR_GEOMETRY_SOURCES}
+                               ${VERSOR_SCENE_SOURCES})
+target_include_directories(versor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(versor_core PUBLIC glm::glm)
+versor_set_warnings(versor_core)
+
+add_library(versor_engine STATIC ${VERSOR_GPU_SOURCES} ${VERSOR_RENDER_SOURCES})
+add_library(versor::engine ALIAS versor_engine)
+target_include_directories(versor_engine
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+         # shared/*.h: the GPU struct layouts that C++ and GLSL both include.
+         ${CMAKE_SOURCE_DIR}/shaders
+  PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(versor_engine PUBLIC versor_core Vulkan::Vulkan PRIVATE ${STB_LIBRARY})
+# Where the build put the SPIR-V; the engine also looks beside the executable and in
+# VERSOR_SHADER_DIR (gpu/shader.cpp), so nothing depends on the current directory.
+target_compile_definitions(versor_engine PRIVATE
+  VERSOR_SHADER_BUILD_DIR="${VERSOR_SHADER_OUTPUT_DIR}")
+add_dependencies(versor_engine versor_shaders)
+versor_set_warnings(versor_engine)

@@ -1,0 +1,77 @@
+#include "versor/gpu/buffer.h"
+
+#include <cassert>
+#include <cstring>
+#include <utility>
+
+#include "versor/gpu/commands.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/vk_check.h"
+
+namespace versor::gpu {
+
+Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory,
+               std::string name)
+    : context_(&context), size_(size), name_(std::move(name)) {
+  assert(size > 0);
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VK_CHECK(vkCreateBuffer(context.device(), &info, nullptr, &buffer_), "creating buffer " + name_);
+  try {
+    VkMemoryRequirements requirements;
+    vkGetBufferMemoryRequirements(context.device(), buffer_, &requirements);
+    allocation_ = context.allocator().allocate(requirements, memory, "buffer " + name_);
+    VK_CHECK(vkBindBufferMemory(context.device(), buffer_, allocation_.memory, 0),
+             "binding memory to buffer " + name_);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+Buffer::~Buffer() { release(); }
+
+Buffer::Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+
+Buffer& Buffer::operator=(Buffer&& other) noexcept {
+  if (this != &other) {
+    release();
+    context_ = std::exchange(other.context_, nullptr);
+    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
+    size_ = std::exchange(other.size_, 0);
+    allocation_ = std::exchange(other.allocation_, Allocation{});
+    name_ = std::move(other.name_);
+  }
+  return *this;
+}
+
+void Buffer::release() {
+  if (!context_) return;
+  if (buffer_) vkDestroyBuffer(context_->device(), buffer_, nullptr);
+  context_->allocator().free(allocation_);
+  buffer_ = VK_NULL_HANDLE;
+  context_ = nullptr;
+}
+
+Buffer create_buffer_with_data(Context& context, std::span<const std::byte> bytes,
+                               VkBufferUsageFlags usage, const std::string& name) {
+  assert(!bytes.empty());
+  Buffer buffer(context, bytes.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                MemoryUsage::device_local, name);
+  if (buffer.mapped()) {
+    std::memcpy(buffer.mapped(), bytes.data(), bytes.size());
+    return buffer;
+  }
+  Buffer staging(context, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::upload,
+                 name + " (staging)");
+  std::memcpy(staging.mapped(), bytes.data(), bytes.size());
+  submit_and_wait(context, "uploading " + name, [&](VkCommandBuffer cmd) {
+    const VkBufferCopy region{0, 0, bytes.size()};
+    vkCmdCopyBuffer(cmd, staging.handle(), buffer.handle(), 1, &region);
+  });
+  return buffer;
+}
+
+}  // namespace versor::gpu

@@ -1,0 +1,85 @@
+#include "versor/gpu/memory.h"
+
+#include <algorithm>
+
+#include "versor/error.h"
+#include "versor/gpu/vk_check.h"
+
+namespace versor::gpu {
+
+namespace {
+
+struct TypeChoice {
+  VkMemoryPropertyFlags required;
+  VkMemoryPropertyFlags preferred;
+};
+
+TypeChoice choice_for(MemoryUsage usage) {
+  const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  switch (usage) {
+    case MemoryUsage::device_local: return {VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0};
+    case MemoryUsage::upload: return {host, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT};
+    case MemoryUsage::readback: return {host, VK_MEMORY_PROPERTY_HOST_CACHED_BIT};
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
+MemoryAllocator::MemoryAllocator(VkDevice device, const VkPhysicalDeviceMemoryProperties& properties,
+                                 uint32_t max_allocations)
+    : device_(device), properties_(properties), max_allocations_(max_allocations) {}
+
+Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, MemoryUsage usage,
+                                     const std::string& what) {
+  const TypeChoice choice = choice_for(usage);
+  int best = -1;
+  for (uint32_t i = 0; i < properties_.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags flags = properties_.memoryTypes[i].propertyFlags;
+    if ((requirements.memoryTypeBits & (1u << i)) == 0) continue;
+    if ((flags & choice.required) != choice.required) continue;
+    if (best < 0 || ((flags & choice.preferred) == choice.preferred &&
+                     (properties_.memoryTypes[best].propertyFlags & choice.preferred) != choice.preferred)) {
+      best = static_cast<int>(i);
+    }
+  }
+  if (best < 0) throw Error("no suitable memory type for " + what);
+  if (stats_.live_allocations + 1 > max_allocations_) {
+    throw Error("too many device memory allocations (device limit " +
+                std::to_string(max_allocations_) + ") while allocating " + what);
+  }
+
+  Allocation allocation;
+  allocation.size = requirements.size;
+  allocation.type_index = static_cast<uint32_t>(best);
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  info.allocationSize = requirements.size;
+  info.memoryTypeIndex = allocation.type_index;
+  VK_CHECK(vkAllocateMemory(device_, &info, nullptr, &allocation.memory),
+           "allocating " + std::to_string(requirements.size) + " bytes for " + what);
+  const VkMemoryPropertyFlags flags = properties_.memoryTypes[best].propertyFlags;
+  const VkMemoryPropertyFlags mappable =
+      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  if ((flags & mappable) == mappable) {
+    const VkResult result = vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped);
+    if (result != VK_SUCCESS) {
+      vkFreeMemory(device_, allocation.memory, nullptr);
+      throw_vk_error(result, "vkMapMemory", "mapping memory for " + what, __FILE__, __LINE__);
+    }
+  }
+  ++stats_.live_allocations;
+  stats_.live_bytes += allocation.size;
+  stats_.peak_allocations = std::max(stats_.peak_allocations, stats_.live_allocations);
+  stats_.peak_bytes = std::max(stats_.peak_bytes, stats_.live_bytes);
+  return allocation;
+}
+
+void MemoryAllocator::free(Allocation& allocation) {
+  if (!allocation.memory) return;
+  vkFreeMemory(device_, allocation.memory, nullptr);  // also unmaps
+  --stats_.live_allocations;
+  stats_.live_bytes -= allocation.size;
+  allocation = Allocation{};
+}
+
+}  // namespace versor::gpu

@@ -1,0 +1,136 @@
+#include "versor/gpu/pipeline.h"
+
+#include "versor/gpu/context.h"
+#include "versor/gpu/shader.h"
+#include "versor/gpu/vk_check.h"
+
+namespace versor::gpu {
+
+PipelineLayout::PipelineLayout(Context& context, std::initializer_list<DescriptorBinding> bindings,
+                               uint32_t push_constant_size, VkShaderStageFlags push_constant_stages)
+    : device_(context.device()) {
+  std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
+  for (const DescriptorBinding& b : bindings) {
+    vk_bindings.push_back({b.binding, b.type, 1, b.stages, nullptr});
+  }
+  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  set_info.bindingCount = static_cast<uint32_t>(vk_bindings.size());
+  set_info.pBindings = vk_bindings.data();
+  VK_CHECK(vkCreateDescriptorSetLayout(device_, &set_info, nullptr, &set_layout_),
+           "creating a descriptor set layout");
+
+  const VkPushConstantRange range{push_constant_stages, 0, push_constant_size};
+  VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  info.setLayoutCount = 1;
+  info.pSetLayouts = &set_layout_;
+  info.pushConstantRangeCount = push_constant_size > 0 ? 1 : 0;
+  info.pPushConstantRanges = &range;
+  const VkResult result = vkCreatePipelineLayout(device_, &info, nullptr, &layout_);
+  if (result != VK_SUCCESS) {
+    vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+    throw_vk_error(result, "vkCreatePipelineLayout", "creating a pipeline layout", __FILE__, __LINE__);
+  }
+}
+
+PipelineLayout::~PipelineLayout() {
+  vkDestroyPipelineLayout(device_, layout_, nullptr);
+  vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+}
+
+Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const ShaderModule& compute,
+                   const std::string& name)
+    : device_(context.device()) {
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.stage.module = compute.handle();
+  info.stage.pName = "main";
+  info.layout = layout.handle();
+  VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
+           "creating the compute pipeline " + name);
+}
+
+Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc)
+    : device_(context.device()) {
+  VkPipelineShaderStageCreateInfo stages[2] = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = desc.vertex->handle();
+  stages[0].pName = "main";
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = desc.fragment->handle();
+  stages[1].pName = "main";
+
+  // Vertices are pulled from storage buffers in the vertex shader: no vertex input state.
+  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = desc.cull_mode;
+  raster.frontFace = desc.front_face;
+  raster.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = desc.samples;
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = desc.depth_format != VK_FORMAT_UNDEFINED;
+  depth.depthWriteEnable = depth.depthTestEnable;
+  depth.depthCompareOp = desc.depth_compare;
+  VkPipelineColorBlendAttachmentState blend_attachment{};
+  blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = 1;
+  blend.pAttachments = &blend_attachment;
+  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 2;
+  dynamic.pDynamicStates = dynamic_states;
+
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &desc.color_format;
+  rendering.depthAttachmentFormat = desc.depth_format;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &vertex_input;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &blend;
+  info.pDynamicState = &dynamic;
+  info.layout = layout.handle();
+  VK_CHECK(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
+           "creating the graphics pipeline " + desc.name);
+}
+
+Pipeline::~Pipeline() { vkDestroyPipeline(device_, pipeline_, nullptr); }
+
+DescriptorPush& DescriptorPush::buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                                       VkDeviceSize offset, VkDeviceSize range) {
+  buffers_.push_back({buffer, offset, range});
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = type;
+  writes_.push_back(write);
+  return *this;
+}
+
+void DescriptorPush::push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
+                          const PipelineLayout& layout) {
+  for (size_t i = 0; i < writes_.size(); ++i) writes_[i].pBufferInfo = &buffers_[i];
+  context.cmd_push_descriptor_set(cmd, bind_point, layout.handle(), 0,
+                                  static_cast<uint32_t>(writes_.size()), writes_.data());
+}
+
+}  // namespace versor::gpu

@@ -1,0 +1,36 @@
+#include "versor/gpu/readback.h"
+
+#include <cassert>
+#include <cstring>
+
+#include "versor/gpu/context.h"
+
+namespace versor::gpu {
+
+Buffer create_readback_buffer(Context& context, const Image& image) {
+  const VkExtent2D e = image.desc().extent;
+  return Buffer(context, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                MemoryUsage::readback, image.desc().name + " readback");
+}
+
+void record_readback(VkCommandBuffer cmd, const Image& image, const Buffer& destination) {
+  const VkExtent2D e = image.desc().extent;
+  assert(destination.size() >= VkDeviceSize(e.width) * e.height * 4);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {e.width, e.height, 1};
+  vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, destination.handle(),
+                         1, &region);
+}
+
+RgbaImage rgba_image_from_readback(const Buffer& readback, VkExtent2D extent) {
+  assert(readback.mapped());
+  RgbaImage image;
+  image.width = extent.width;
+  image.height = extent.height;
+  image.pixels.resize(size_t(extent.width) * extent.height * 4);
+  std::memcpy(image.pixels.data(), readback.mapped(), image.pixels.size());
+  return image;
+}
+
+}  // namespace versor::gpu

@@ -1,0 +1,88 @@
+// The Vulkan instance, the chosen physical device, the logical device and its one queue.
+//
+// Versor needs Vulkan 1.3 with dynamicRendering, synchronization2 and maintenance4,
+// VK_KHR_push_descriptor,
+// and a queue family that does graphics and compute. Device choice:
+//   * ContextOptions::device, or else the environment variable VERSOR_DEVICE:
+//       "lavapipe" / "llvmpipe" / "cpu"  the CPU driver (Mesa lavapipe);
+//       "gpu"                            the best non-CPU device;
+//       a number                         that index in vkEnumeratePhysicalDevices order;
+//       any other text                   the first device whose name contains it;
+//   * otherwise the best device: discrete, then integrated, then virtual, then CPU.
+// A request that matches no usable device throws versor::Error listing what is available.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "versor/gpu/memory.h"
+#include "versor/gpu/validation.h"
+
+namespace versor::gpu {
+
+struct ContextOptions {
+  std::string device;  // empty: VERSOR_DEVICE, then the best device
+  // Khronos validation layer and the debug messenger. Also switched on by VERSOR_VALIDATION=1.
+  bool validation = false;
+  // Synchronization validation on top of the standard checks (only when validation is on).
+  // Also switched on by VERSOR_VALIDATION=sync.
+  bool synchronization_validation = false;
+  std::vector<std::string> instance_extensions;  // e.g. what GLFW needs for a window surface
+  std::vector<std::string> device_extensions;    // e.g. VK_KHR_swapchain
+};
+
+// Resolved from ContextOptions and the environment (VERSOR_VALIDATION).
+struct ValidationSettings {
+  bool enabled = false;
+  bool synchronization = false;
+};
+ValidationSettings validation_settings(const ContextOptions& options);
+
+class Context {
+ public:
+  // Throws versor::Error when no instance or device can be created, naming the reason.
+  explicit Context(const ContextOptions& options = {});
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical_device() const { return physical_device_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queue_family() const { return queue_family_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_properties_; }
+  std::string device_name() const { return properties_.deviceName; }
+  // "llvmpipe (LLVM 15.0.6, 256 bits), CPU, Vulkan 1.3.230"
+  std::string device_description() const;
+
+  bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
+  // Messages from the validation layer since creation (empty log when validation is off).
+  ValidationLog& validation_log() { return *validation_log_; }
+  const ValidationLog& validation_log() const { return *validation_log_; }
+
+  // Where buffers and images get their memory.
+  MemoryAllocator& allocator() { return *allocator_; }
+
+  PFN_vkCmdPushDescriptorSetKHR cmd_push_descriptor_set = nullptr;
+
+ private:
+  void release();
+
+  std::unique_ptr<ValidationLog> validation_log_ = std::make_unique<ValidationLog>();
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queue_family_ = 0;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_properties_{};
+  std::unique_ptr<MemoryAllocator> allocator_;
+};
+
+}  // namespace versor::gpu

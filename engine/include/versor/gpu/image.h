@@ -1,0 +1,52 @@
+// A 2D VkImage with its memory and one view covering it. Move-only.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+
+#include "versor/gpu/memory.h"
+
+namespace versor::gpu {
+
+class Context;
+
+struct ImageDesc {
+  VkExtent2D extent{0, 0};
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkImageUsageFlags usage = 0;
+  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  std::string name;
+};
+
+class Image {
+ public:
+  Image() = default;
+  // Throws versor::Error naming desc.name when the device cannot create such an image (format,
+  // usage, sample count or size not supported) or allocation fails.
+  Image(Context& context, const ImageDesc& desc);
+  ~Image();
+  Image(Image&& other) noexcept;
+  Image& operator=(Image&& other) noexcept;
+  Image(const Image&) = delete;
+  Image& operator=(const Image&) = delete;
+
+  VkImage handle() const { return image_; }
+  VkImageView view() const { return view_; }
+  const ImageDesc& desc() const { return desc_; }
+
+ private:
+  void release();
+
+  Context* context_ = nullptr;
+  VkImage image_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+  Allocation allocation_;
+  ImageDesc desc_;
+};
+
+// Name of a format for messages, e.g. "VK_FORMAT_R8G8B8A8_SRGB" (common formats only).
+std::string format_name(VkFormat format);
+
+}  // namespace versor::gpu

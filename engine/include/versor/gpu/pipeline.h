@@ -1,0 +1,81 @@
+// Pipeline layouts with one push-descriptor set, and compute and graphics pipelines
+// (dynamic rendering: no render pass objects).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace versor::gpu {
+
+class Context;
+class ShaderModule;
+
+struct DescriptorBinding {
+  uint32_t binding;
+  VkDescriptorType type;
+  VkShaderStageFlags stages;
+};
+
+class PipelineLayout {
+ public:
+  // Set 0 is a push-descriptor set with `bindings`; one push-constant range of
+  // `push_constant_size` bytes (0: none) visible to `push_constant_stages`.
+  PipelineLayout(Context& context, std::initializer_list<DescriptorBinding> bindings,
+                 uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
+  ~PipelineLayout();
+  PipelineLayout(const PipelineLayout&) = delete;
+  PipelineLayout& operator=(const PipelineLayout&) = delete;
+
+  VkPipelineLayout handle() const { return layout_; }
+
+ private:
+  VkDevice device_;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+};
+
+struct GraphicsPipelineDesc {
+  const ShaderModule* vertex = nullptr;
+  const ShaderModule* fragment = nullptr;
+  VkFormat color_format = VK_FORMAT_UNDEFINED;
+  VkFormat depth_format = VK_FORMAT_UNDEFINED;
+  VkCullModeFlags cull_mode = VK_CULL_MODE_BACK_BIT;
+  VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;  // reverse-Z
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  std::string name;
+};
+
+class Pipeline {
+ public:
+  Pipeline(Context& context, const PipelineLayout& layout, const ShaderModule& compute,
+           const std::string& name);
+  Pipeline(Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc);
+  ~Pipeline();
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  VkPipeline handle() const { return pipeline_; }
+
+ private:
+  VkDevice device_;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+// Collects descriptor writes and pushes them with vkCmdPushDescriptorSetKHR.
+class DescriptorPush {
+ public:
+  DescriptorPush& buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                         VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
+  void push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
+            const PipelineLayout& layout);
+
+ private:
+  std::vector<VkDescriptorBufferInfo> buffers_;
+  std::vector<VkWriteDescriptorSet> writes_;
+};
+
+}  // namespace versor::gpu

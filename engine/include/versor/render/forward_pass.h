@@ -1,0 +1,31 @@
+// The forward Phong pass over a GpuScene (shaders/forward.*.glsl).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "versor/gpu/pipeline.h"
+#include "versor/gpu/shader.h"
+#include "versor/render/gpu_scene.h"
+
+namespace versor::render {
+
+class ForwardPass {
+ public:
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+  // Throws versor::Error when a shader is missing or the pipeline cannot be created.
+  ForwardPass(gpu::Context& context, VkFormat color_format);
+
+  // Records every draw of `scene`. Precondition: dynamic rendering has begun on a colour target of
+  // the pass's format and a kDepthFormat depth target cleared to 0 (reverse-Z).
+  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const;
+
+ private:
+  gpu::Context& context_;
+  gpu::ShaderModule vertex_;
+  gpu::ShaderModule fragment_;
+  gpu::PipelineLayout layout_;
+  gpu::Pipeline pipeline_;
+};
+
+}  // namespace versor::render

@@ -1,0 +1,24 @@
+// A Mesh in device storage buffers, in the chapter's layout (section 2.7.2): position.xyz with the
+// handedness in w (16 bytes) and the frame quaternion (16 bytes), plus the UV (8 bytes).
+#pragma once
+
+#include <cstdint>
+
+#include "versor/geometry/mesh.h"
+#include "versor/gpu/buffer.h"
+
+namespace versor::render {
+
+struct GpuMesh {
+  gpu::Buffer positions;  // vec4: position xyz, handedness w
+  gpu::Buffer frames;     // vec4: quaternion (x, y, z, w)
+  gpu::Buffer uvs;        // vec2
+  gpu::Buffer indices;    // uint32 triangle list
+  uint32_t index_count = 0;
+  uint32_t vertex_count = 0;
+};
+
+// Uploads a mesh; validates it first (throws versor::Error naming the mesh when invalid).
+GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh);
+
+}  // namespace versor::render

@@ -1,0 +1,46 @@
+// Renders a scene into an offscreen image and reads it back: the headless path of versor-view and
+// of the golden-image tests.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "versor/gpu/buffer.h"
+#include "versor/gpu/image.h"
+#include "versor/gpu/image_file.h"
+#include "versor/render/forward_pass.h"
+#include "versor/render/gpu_scene.h"
+
+namespace versor::render {
+
+struct FrameTiming {
+  double cpu_ms = 0.0;  // record, submit and wait, as seen by the CPU
+  double gpu_ms = 0.0;  // between timestamps around the pass (0 when the queue has no timestamps)
+};
+
+class OffscreenRenderer {
+ public:
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+
+  // Throws versor::Error when the device cannot make targets of this size.
+  OffscreenRenderer(gpu::Context& context, VkExtent2D extent);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  VkExtent2D extent() const { return extent_; }
+
+  // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
+  // sRGB-encoded. Fills `timing` when given.
+  gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr);
+
+ private:
+  gpu::Context& context_;
+  VkExtent2D extent_;
+  gpu::Image color_;
+  gpu::Image depth_;
+  gpu::Buffer readback_;
+  ForwardPass forward_;
+  VkQueryPool timestamps_ = VK_NULL_HANDLE;
+};
+
+}  // namespace versor::render

@@ -1,0 +1,86 @@
+#include "versor/math/tangent_frame.h"
+
+#include <cmath>
+#include <string>
+
+#include "versor/error.h"
+
+namespace versor {
+
+namespace {
+
+bool finite(const vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+vec3 checked_unit(const vec3& v, const char* what) {
+  if (!finite(v)) throw Error(std::string("tangent frame: ") + what + " is not finite");
+  const float length = glm::length(v);
+  if (!(length > 0.0f)) throw Error(std::string("tangent frame: ") + what + " has zero length");
+  return v / length;
+}
+
+// Steps 3 to 5 of Algorithm 2.1 for an orthonormal (t, n) and a known handedness.
+TangentFrame frame_from_rows(const vec3& t, const vec3& n, float h) {
+  const vec3 row0 = h * t;                   // step 3: Row(0, M) *= H
+  const vec3 row1 = glm::cross(n, row0);     // right-handed: row0 x row1 == row2
+  // glm::mat3 takes columns; the matrix with rows (row0, row1, n) is the transpose of these columns.
+  const glm::mat3 m = glm::transpose(glm::mat3(row0, row1, n));
+  return TangentFrame{glm::normalize(glm::quat_cast(m)), h};  // step 4: Q = Quaternion(M)
+}
+
+vec3 orthogonal_tangent(const vec3& tangent, const vec3& n) {
+  const vec3 t = checked_unit(tangent, "tangent");
+  const vec3 t_perp = t - n * glm::dot(n, t);
+  const float length = glm::length(t_perp);
+  if (length < 1e-6f) throw Error("tangent frame: tangent is parallel to the normal");
+  return t_perp / length;
+}
+
+}  // namespace
+
+vec3 TangentFrame::to_tangent(const vec3& v) const {
+  return rotate(rotation, v) * vec3(handedness, 1.0f, 1.0f);  // step 6 of Algorithm 2.1
+}
+
+vec3 TangentFrame::from_tangent(const vec3& c) const {
+  return rotate(glm::conjugate(rotation), c * vec3(handedness, 1.0f, 1.0f));
+}
+
+vec3 TangentFrame::tangent() const { return from_tangent(vec3(1, 0, 0)); }
+vec3 TangentFrame::bitangent() const { return from_tangent(vec3(0, 1, 0)); }
+vec3 TangentFrame::normal() const { return from_tangent(vec3(0, 0, 1)); }
+
+TangentFrame tangent_frame_from_basis(const vec3& tangent, const vec3& bitangent,
+                                      const vec3& normal) {
+  const vec3 n = checked_unit(normal, "normal");
+  const vec3 t = orthogonal_tangent(tangent, n);
+  const vec3 b = checked_unit(bitangent, "bitangent");
+  // Equation 2.1 on the vectors as given (unit length, so the threshold is an angle measure).
+  const float det = glm::dot(glm::cross(checked_unit(tangent, "tangent"), b), n);
+  if (std::abs(det) < 1e-6f) {
+    throw Error("tangent frame: bitangent lies in the tangent-normal plane, handedness undefined");
+  }
+  return frame_from_rows(t, n, det > 0.0f ? 1.0f : -1.0f);
+}
+
+TangentFrame tangent_frame_from_normal_tangent(const vec3& normal, const vec3& tangent, float w) {
+  if (!std::isfinite(w) || w == 0.0f) {
+    throw Error("tangent frame: handedness w must be +1 or -1, got " + std::to_string(w));
+  }
+  const vec3 n = checked_unit(normal, "normal");
+  return frame_from_rows(orthogonal_tangent(tangent, n), n, w > 0.0f ? 1.0f : -1.0f);
+}
+
+TangentFrame tangent_frame_from_normal(const vec3& normal) {
+  const vec3 n = checked_unit(normal, "normal");
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float b = n.x * n.y * a;
+  const vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  return frame_from_rows(glm::normalize(t), n, 1.0f);
+}
+
+TangentBasis basis_from_tangent_frame(const TangentFrame& frame) {
+  return TangentBasis{frame.tangent(), frame.bitangent(), frame.normal()};
+}
+
+}  // namespace versor

@@ -1,0 +1,67 @@
+#include "versor/render/forward_pass.h"
+
+#include "versor/gpu/context.h"
+
+namespace versor::render {
+
+namespace {
+
+constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
+constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+
+gpu::GraphicsPipelineDesc pipeline_desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
+                                        VkFormat color_format) {
+  gpu::GraphicsPipelineDesc desc;
+  desc.vertex = &vertex;
+  desc.fragment = &fragment;
+  desc.color_format = color_format;
+  desc.depth_format = ForwardPass::kDepthFormat;
+  desc.cull_mode = VK_CULL_MODE_BACK_BIT;
+  // project_perspective() flips y for Vulkan's clip space, which keeps counter-clockwise
+  // triangles counter-clockwise on screen.
+  desc.front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  desc.depth_compare = VK_COMPARE_OP_GREATER;  // reverse-Z
+  desc.name = "forward";
+  return desc;
+}
+
+}  // namespace
+
+ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
+    : context_(context),
+      vertex_(context, "forward.vert"),
+      fragment_(context, "forward.frag"),
+      layout_(context,
+              {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_UVS, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_NODES, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_MATERIALS, kStorage, kFragment},
+               {VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex | kFragment}},
+              sizeof(shader::GpuDrawConstants), kVertex | kFragment),
+      pipeline_(context, layout_, pipeline_desc(vertex_, fragment_, color_format)) {}
+
+void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  for (const GpuDraw& draw : scene.draws()) {
+    const GpuMesh& mesh = scene.meshes()[draw.mesh];
+    gpu::DescriptorPush()
+        .buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage, mesh.positions.handle())
+        .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage, mesh.frames.handle())
+        .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
+        .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
+        .buffer(VERSOR_FORWARD_BINDING_MATERIALS, kStorage, scene.materials().handle())
+        .buffer(VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.frame().handle())
+        .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+    vkCmdPushConstants(cmd, layout_.handle(), kVertex | kFragment, 0, sizeof(draw.constants), &draw.constants);
+    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
+  }
+}
+
+}  // namespace versor::render

@@ -1,0 +1,30 @@
+#include "versor/render/gpu_mesh.h"
+
+#include <vector>
+
+namespace versor::render {
+
+GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
+  validate(mesh);
+  std::vector<vec4> positions(mesh.vertex_count());
+  std::vector<vec4> frames(mesh.vertex_count());
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    positions[v] = vec4(mesh.positions[v], mesh.frames[v].handedness);
+    frames[v] = to_vec4(mesh.frames[v].rotation);
+  }
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  GpuMesh gpu_mesh;
+  gpu_mesh.positions = gpu::create_buffer_with_data(context, std::span<const vec4>(positions), storage,
+                                                    mesh.name + " positions");
+  gpu_mesh.frames = gpu::create_buffer_with_data(context, std::span<const vec4>(frames), storage,
+                                                 mesh.name + " frames");
+  gpu_mesh.uvs = gpu::create_buffer_with_data(context, std::span<const vec2>(mesh.uvs), storage,
+                                              mesh.name + " uvs");
+  gpu_mesh.indices = gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
+                                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");
+  gpu_mesh.index_count = static_cast<uint32_t>(mesh.indices.size());
+  gpu_mesh.vertex_count = static_cast<uint32_t>(mesh.vertex_count());
+  return gpu_mesh;
+}
+
+}  // namespace versor::render

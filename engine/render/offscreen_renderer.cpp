@@ -1,0 +1,116 @@
+#include "versor/render/offscreen_renderer.h"
+
+#include <chrono>
+#include <vector>
+
+#include "versor/gpu/commands.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/readback.h"
+#include "versor/gpu/vk_check.h"
+
+namespace versor::render {
+
+namespace {
+
+gpu::ImageDesc color_desc(VkExtent2D extent) {
+  return gpu::ImageDesc{extent, OffscreenRenderer::kColorFormat,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                        VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT, "offscreen colour"};
+}
+
+gpu::ImageDesc depth_desc(VkExtent2D extent) {
+  return gpu::ImageDesc{extent, ForwardPass::kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                        VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT, "offscreen depth"};
+}
+
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
+    : context_(context),
+      extent_(extent),
+      color_(context, color_desc(extent)),
+      depth_(context, depth_desc(extent)),
+      readback_(gpu::create_readback_buffer(context, color_)),
+      forward_(context, kColorFormat) {
+  uint32_t family_count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(family_count);
+  vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count, families.data());
+  if (families[context.queue_family()].timestampValidBits == 0) return;  // no GPU timing here
+  VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  info.queryCount = 2;
+  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &timestamps_), "creating a timestamp query pool");
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  if (timestamps_) vkDestroyQueryPool(context_.device(), timestamps_, nullptr);
+}
+
+gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing) {
+  gpu_scene.update_frame(scene, float(extent_.width) / float(extent_.height));
+  const auto start = std::chrono::steady_clock::now();
+  gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
+    if (timestamps_) {
+      vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
+      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+    }
+    gpu::transition_image(cmd, {color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                                VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    gpu::transition_image(cmd, {depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                                VK_ACCESS_2_NONE,
+                                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                                    VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = color_.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{0.16f, 0.19f, 0.24f, 1.0f}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {0.0f, 0};  // reverse-Z: 0 is infinitely far
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, extent_};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    forward_.record(cmd, gpu_scene, extent_);
+    vkCmdEndRendering(cmd);
+
+    gpu::transition_image(cmd, {color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                VK_ACCESS_2_TRANSFER_READ_BIT});
+    gpu::record_readback(cmd, color_, readback_);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 1);
+  });
+  const auto end = std::chrono::steady_clock::now();
+  if (timing) {
+    timing->cpu_ms = std::chrono::duration<double, std::milli>(end - start).count();
+    uint64_t ticks[2] = {0, 0};
+    const VkResult result = timestamps_ ? vkGetQueryPoolResults(context_.device(), timestamps_, 0, 2, sizeof(ticks),
+                                                                ticks, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT)
+                                        : VK_NOT_READY;
+    timing->gpu_ms = result == VK_SUCCESS
+                         ? double(ticks[1] - ticks[0]) * context_.properties().limits.timestampPeriod * 1e-6
+                         : 0.0;
+  }
+  return gpu::rgba_image_from_readback(readback_, extent_);
+}
+
+}  // namespace versor::render

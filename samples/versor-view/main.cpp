@@ -1,0 +1,128 @@
+// versor-view: renders a scene through the quaternion pipeline. This build renders headless:
+// one frame offscreen, written to a PNG.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "versor/error.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/image_file.h"
+#include "versor/render/gpu_scene.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/scene/default_scene.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: versor-view [options]
+
+Renders a scene with Versor's quaternion pipeline (no matrices: spatials for transforms, one
+quaternion plus a handedness bit per vertex for the tangent frame) and writes it to a PNG.
+
+options:
+  --scene NAME     built-in scene to render (default: default; the only one so far)
+  --headless       render offscreen (what this build always does)
+  --out FILE.png   where to write the image (default: versor.png)
+  --size WxH       image size in pixels (default: 1280x720)
+  --device NAME    lavapipe | gpu | an index | part of a device name
+                   (default: $VERSOR_DEVICE, else the best device)
+  --validation     enable the Khronos validation layer; any message makes the exit status 3
+  --help           show this text
+
+exit status: 0 ok, 1 bad arguments, 2 rendering failed, 3 validation reported problems
+)";
+
+struct Options {
+  std::string scene = "default";
+  std::filesystem::path out = "versor.png";
+  uint32_t width = 1280, height = 720;
+  std::string device;
+  bool validation = false;
+};
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::fprintf(stderr, "versor-view: %s\n(see versor-view --help)\n", message.c_str());
+  std::exit(1);
+}
+
+bool parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
+  unsigned w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return false;
+  if (w == 0 || h == 0 || w > 16384 || h > 16384) return false;
+  width = w;
+  height = h;
+  return true;
+}
+
+Options parse(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (arg == "--scene") {
+      options.scene = value();
+    } else if (arg == "--headless") {
+      // Always headless in this build.
+    } else if (arg == "--out") {
+      options.out = value();
+    } else if (arg == "--size") {
+      const std::string size = value();
+      if (!parse_size(size, options.width, options.height)) {
+        usage_error("--size wants WxH with both between 1 and 16384, got '" + size + "'");
+      }
+    } else if (arg == "--device") {
+      options.device = value();
+    } else if (arg == "--validation") {
+      options.validation = true;
+    } else {
+      usage_error("unknown argument '" + arg + "'");
+    }
+  }
+  if (options.scene != "default") usage_error("unknown scene '" + options.scene + "' (built-in scenes: default)");
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = parse(argc, argv);
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    versor::gpu::ContextOptions context_options;
+    context_options.device = options.device;
+    context_options.validation = options.validation;
+    versor::gpu::Context context(context_options);
+
+    const versor::Scene scene = versor::make_default_scene();
+    versor::render::GpuScene gpu_scene(context, scene);
+    versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
+    versor::render::FrameTiming timing;
+    const versor::gpu::RgbaImage image = renderer.render(gpu_scene, scene, &timing);
+    versor::gpu::write_png(options.out, image);
+    const double total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
+    std::printf("scene: %s, %ux%u\n", scene.name.c_str(), options.width, options.height);
+    std::printf("device: %s\n", context.device_description().c_str());
+    std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n", timing.gpu_ms,
+                timing.cpu_ms, total_ms);
+    if (context.validation_enabled()) {
+      const size_t messages = context.validation_log().count();
+      std::printf("validation: %zu message(s)\n", messages);
+      if (messages > 0) return 3;
+    }
+    return 0;
+  } catch (const versor::Error& e) {
+    std::fprintf(stderr, "versor-view: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,6 @@
+# Every shader of the engine and the tests; each is compiled to build/shaders/<name>.spv and
+# validated with spirv-val (cmake/VersorShaders.cmake).
+versor_compile_shaders(versor_shaders
+  forward.vert.glsl
+  forward.frag.glsl
+  quat_parity.comp.glsl)

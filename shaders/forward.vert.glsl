@@ -1,0 +1,42 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+// Forward pass, vertex stage. Vertices are pulled from storage buffers; the node and the camera
+// are spatials; the projection is computed here (no matrix anywhere). The light and view vectors
+// are brought into tangent space by the vertex quaternion and handedness: the chapter's direct
+// Phong path (section 2.5.2), so the fragment stage needs no frame at all.
+
+#include "quat.glsl"
+#include "shared/forward.h"
+
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_POSITIONS) readonly buffer Positions {
+  vec4 positions[];
+};
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer Frames {
+  vec4 frames[];
+};
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes {
+  GpuSpatial nodes[];
+};
+layout(std140, set = 0, binding = VERSOR_FORWARD_BINDING_FRAME) uniform FrameBlock { GpuFrame frame; };
+layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
+
+layout(location = 0) out vec2 out_uv;
+layout(location = 1) out vec3 out_light_tangent;  // towards the light, tangent space
+layout(location = 2) out vec3 out_view_tangent;   // towards the eye, tangent space, unnormalized
+
+void main() {
+  vec4 position_handedness = positions[gl_VertexIndex];
+  GpuSpatial node = nodes[draw.node_index];
+  vec3 world = trans_for(position_handedness.xyz, node);
+  vec3 camera_space = trans_inv(world, frame.camera.camera_to_world);
+  gl_Position = project_perspective(camera_space, frame.camera.projection);
+
+  vec4 world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
+  float handedness = position_handedness.w;
+  vec3 eye = frame.camera.camera_to_world.position_scale.xyz;
+  out_light_tangent = qtangent_from_object(world_to_tangent, handedness, frame.light.direction_to_light.xyz);
+  out_view_tangent = qtangent_from_object(world_to_tangent, handedness, eye - world);
+  out_uv = uvs[gl_VertexIndex];
+}

@@ -1,0 +1,95 @@
+// Quaternion maths for every Versor shader: the one GPU counterpart of engine/math (chapter
+// section 2.7.4, quat_v.glsl). Quaternions are vec4 (x, y, z, w) with w the scalar part.
+// tests/gpu/quat_parity_test.cpp checks each function here against the C++ core.
+#ifndef VERSOR_QUAT_GLSL
+#define VERSOR_QUAT_GLSL
+
+#include "shared/spatial.h"
+
+// Hamilton product a * b: rotating by (a * b) is rotating by b, then by a.
+vec4 qmul(vec4 a, vec4 b) {
+  return vec4(a.w * b.xyz + b.w * a.xyz + cross(a.xyz, b.xyz), a.w * b.w - dot(a.xyz, b.xyz));
+}
+
+vec4 qconj(vec4 q) { return vec4(-q.xyz, q.w); }
+
+// Inverse of any non-zero quaternion; equals qconj for unit ones.
+vec4 qinv(vec4 q) { return qconj(q) / dot(q, q); }
+
+// Rotation of v by the unit quaternion q (chapter section 2.4.4).
+vec3 qrot(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
+
+// Rotation by the inverse of the unit quaternion q.
+vec3 qrot_inv(vec4 q, vec3 v) { return qrot(qconj(q), v); }
+
+// Spatial forward transform (trans_for in the chapter, section 2.7.4): scale, rotate, translate.
+vec3 trans_for(vec3 v, GpuSpatial s) {
+  return qrot(s.rotation, v * s.position_scale.w) + s.position_scale.xyz;
+}
+
+// Spatial inverse transform (trans_inv in the chapter): undoes trans_for.
+vec3 trans_inv(vec3 v, GpuSpatial s) {
+  return qrot_inv(s.rotation, v - s.position_scale.xyz) / s.position_scale.w;
+}
+
+// The spatial that applies inner, then outer (as versor::combine).
+GpuSpatial spatial_combine(GpuSpatial outer, GpuSpatial inner) {
+  GpuSpatial result;
+  result.rotation = normalize(qmul(outer.rotation, inner.rotation));
+  result.position_scale = vec4(trans_for(inner.position_scale.xyz, outer),
+                               outer.position_scale.w * inner.position_scale.w);
+  return result;
+}
+
+// The rigid part of a spatial as a unit dual quaternion; the scale is not represented.
+GpuDualQuat dq_from_spatial(GpuSpatial s) {
+  GpuDualQuat dq;
+  dq.real = s.rotation;
+  dq.dual = 0.5 * qmul(vec4(s.position_scale.xyz, 0.0), s.rotation);
+  return dq;
+}
+
+// Translation of a unit dual quaternion: the vector part of 2 * dual * conj(real).
+vec3 dq_translation(GpuDualQuat dq) {
+  return 2.0 * (dq.real.w * dq.dual.xyz - dq.dual.w * dq.real.xyz + cross(dq.real.xyz, dq.dual.xyz));
+}
+
+vec3 dq_apply(GpuDualQuat dq, vec3 p) { return qrot(dq.real, p) + dq_translation(dq); }
+
+// Accumulates weight * dq into sum with the antipodality fix: a term whose real part lies in the
+// other 4D hemisphere from pivot (the first real part) is negated, since q and -q are one rotation.
+void dq_accumulate(inout GpuDualQuat sum, vec4 pivot, GpuDualQuat dq, float weight) {
+  float w = dot(pivot, dq.real) < 0.0 ? -weight : weight;
+  sum.real += w * dq.real;
+  sum.dual += w * dq.dual;
+}
+
+// Normalizes an accumulated blend (dual-quaternion linear blending, Kavan et al.).
+GpuDualQuat dq_normalize(GpuDualQuat sum) {
+  float inv_length = 1.0 / length(sum.real);
+  sum.real *= inv_length;
+  sum.dual *= inv_length;
+  return sum;
+}
+
+// Algorithm 2.1, step 6: an object-space vector in the tangent space (q, h), where q is the
+// vertex quaternion and h its handedness (position.w): rotate, then negate x for a left-handed
+// frame.
+vec3 qtangent_from_object(vec4 q, float h, vec3 v) { return qrot(q, v) * vec3(h, 1.0, 1.0); }
+
+// The inverse: a tangent-space vector (a normal-map texel) in object space.
+vec3 qtangent_to_object(vec4 q, float h, vec3 t) { return qrot_inv(q, t * vec3(h, 1.0, 1.0)); }
+
+// The vertex quaternion that takes world-space vectors straight into tangent space, for a node
+// whose spatial rotation is node_rotation: world -> object is qconj(node_rotation), then q.
+vec4 qtangent_world(vec4 q, vec4 node_rotation) { return qmul(q, qconj(node_rotation)); }
+
+// Manual perspective projection (Table 2.1: "manual only") of a camera-space point, camera
+// looking down -z with +y up. Vulkan clip space: y points down, depth in [0, 1]. Reverse-Z with
+// an infinite far plane: depth = near / -z, 1 at the near plane, tending to 0 far away, which
+// spreads float depth precision evenly. projection as GpuCamera.projection.
+vec4 project_perspective(vec3 v, vec4 projection) {
+  return vec4(v.x * projection.x, -v.y * projection.y, projection.z, -v.z);
+}
+
+#endif

@@ -1,0 +1,41 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+#include "quat.glsl"
+#include "shared/quat_parity.h"
+
+layout(local_size_x = VERSOR_PARITY_WORKGROUP_SIZE) in;
+
+layout(std430, set = 0, binding = VERSOR_PARITY_BINDING_INPUTS) readonly buffer Inputs {
+  ParityInput inputs[];
+};
+layout(std430, set = 0, binding = VERSOR_PARITY_BINDING_OUTPUTS) writeonly buffer Outputs {
+  ParityOutput outputs[];
+};
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= inputs.length()) return;
+  ParityInput c = inputs[i];
+  ParityOutput o;
+  o.qmul_ab = qmul(c.quat_a, c.quat_b);
+  o.qinv_a = qinv(c.quat_a);
+  o.qrot_a = vec4(qrot(c.quat_a, c.vector.xyz), 0.0);
+  o.trans_for_a = vec4(trans_for(c.vector.xyz, c.spatial_a), 0.0);
+  o.trans_inv_a = vec4(trans_inv(c.vector.xyz, c.spatial_a), 0.0);
+  o.combine_ab = spatial_combine(c.spatial_a, c.spatial_b);
+  GpuDualQuat dq_a = dq_from_spatial(c.spatial_a);
+  GpuDualQuat dq_b = dq_from_spatial(c.spatial_b);
+  o.dq_apply_a = vec4(dq_apply(dq_a, c.vector.xyz * c.spatial_a.position_scale.w), 0.0);
+  GpuDualQuat sum;
+  sum.real = vec4(0.0);
+  sum.dual = vec4(0.0);
+  dq_accumulate(sum, dq_a.real, dq_a, c.weights.x);
+  dq_accumulate(sum, dq_a.real, dq_b, c.weights.y);
+  o.dq_blend_ab = vec4(dq_apply(dq_normalize(sum), c.vector.xyz), 0.0);
+  float h = c.vector.w;
+  o.to_tangent = vec4(qtangent_from_object(c.quat_a, h, c.vector.xyz), 0.0);
+  o.from_tangent = vec4(qtangent_to_object(c.quat_a, h, c.vector.xyz), 0.0);
+  o.projected = project_perspective(c.vector.xyz, c.projection);
+  outputs[i] = o;
+}

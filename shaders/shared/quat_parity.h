@@ -1,0 +1,51 @@
+// One case of the quat.glsl parity test (tests/gpu/quat_parity_test.cpp): the compute shader
+// quat_parity.comp.glsl runs every quat.glsl function on the inputs and the test compares the
+// outputs with engine/math.
+#ifndef VERSOR_SHARED_QUAT_PARITY_H
+#define VERSOR_SHARED_QUAT_PARITY_H
+
+#include "prelude.h"
+#include "spatial.h"
+
+#define VERSOR_PARITY_BINDING_INPUTS 0
+#define VERSOR_PARITY_BINDING_OUTPUTS 1
+#define VERSOR_PARITY_WORKGROUP_SIZE 64
+
+VERSOR_SHARED_BEGIN
+
+struct ParityInput {
+  vec4 quat_a;  // unit
+  vec4 quat_b;  // unit, either hemisphere relative to quat_a
+  vec4 vector;  // xyz: a vector / point, w: handedness (+1 / -1)
+  GpuSpatial spatial_a;
+  GpuSpatial spatial_b;
+  vec4 weights;     // x, y: blend weights of spatial_a and spatial_b
+  vec4 projection;  // as GpuCamera.projection
+};
+
+struct ParityOutput {
+  vec4 qmul_ab;
+  vec4 qinv_a;
+  vec4 qrot_a;         // xyz: qrot(quat_a, vector)
+  vec4 trans_for_a;    // xyz
+  vec4 trans_inv_a;    // xyz
+  GpuSpatial combine_ab;
+  vec4 dq_apply_a;     // xyz: dual_quat(spatial_a) applied to vector * scale_a
+  vec4 dq_blend_ab;    // xyz: blend of dual_quat(a), dual_quat(b) applied to vector
+  vec4 to_tangent;     // xyz: vector in the tangent space (quat_a, handedness)
+  vec4 from_tangent;   // xyz: vector from that tangent space back to object space
+  vec4 projected;      // clip-space position of vector seen as a camera-space point
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 144);
+VERSOR_CHECK_OFFSET(versor::shader::ParityInput, spatial_a, 48);
+VERSOR_CHECK_OFFSET(versor::shader::ParityInput, weights, 112);
+VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 192);
+VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, combine_ab, 80);
+VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, projected, 176);
+#endif
+
+#endif

@@ -1,0 +1,63 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every test that touches Vulkan runs on this device with validation on (tests/support/gpu_test.h
+# enables the layer itself; VERSOR_VALIDATION covers the programs the tests start).
+set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync")
+
+function(versor_add_gtest target)
+  add_executable(${target} ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${target} PRIVATE versor::engine versor_image_metric GTest::gtest GTest::gtest_main)
+  versor_set_warnings(${target})
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
+endfunction()
+
+versor_add_gtest(versor_cpu_tests
+  math/quaternion_test.cpp
+  math/spatial_test.cpp
+  math/dual_quaternion_test.cpp
+  math/tangent_frame_test.cpp
+  math/perspective_test.cpp
+  geometry/procedural_mesh_test.cpp
+  geometry/mesh_test.cpp
+  tools/image_metric_test.cpp)
+
+versor_add_gtest(versor_gpu_tests
+  gpu/context_test.cpp
+  gpu/validation_test.cpp
+  gpu/quat_parity_test.cpp
+  render/offscreen_renderer_test.cpp)
+
+# Golden images: render with the programs users run, compare with versor-diff.
+set(VERSOR_GOLDEN_OUTPUT ${CMAKE_BINARY_DIR}/test-output/golden)
+function(versor_add_golden name)
+  add_test(NAME golden.${name}
+           COMMAND ${CMAKE_COMMAND}
+                   -DVIEW=$<TARGET_FILE:versor-view> -DDIFF=$<TARGET_FILE:versor-diff>
+                   -DNAME=${name} -DGOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden
+                   -DOUTPUT_DIR=${VERSOR_GOLDEN_OUTPUT} "-DVIEW_ARGS=${ARGN}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.cmake)
+  set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
+endfunction()
+versor_add_golden(default_scene --scene default --size 320x240)
+
+# The programs answer --help and reject bad input with a clear message and exit status.
+add_test(NAME cli.view_help COMMAND versor-view --help)
+set_tests_properties(cli.view_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-view")
+add_test(NAME cli.diff_help COMMAND versor-diff --help)
+set_tests_properties(cli.diff_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-diff")
+add_test(NAME cli.view_bad_size COMMAND versor-view --size 0x10)
+set_tests_properties(cli.view_bad_size PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.view_bad_size_message COMMAND versor-view --size 0x10)
+set_tests_properties(cli.view_bad_size_message PROPERTIES PASS_REGULAR_EXPRESSION "--size wants WxH")
+add_test(NAME cli.view_unknown_device COMMAND versor-view --device no-such-device --out unused.png)
+set_tests_properties(cli.view_unknown_device PROPERTIES
+  ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "no usable Vulkan device matches 'no-such-device'.*llvmpipe")
+add_test(NAME cli.view_unwritable_output COMMAND versor-view --size 64x64 --out /proc/versor-test.png)
+set_tests_properties(cli.view_unwritable_output PROPERTIES
+  ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "cannot write PNG /proc/versor-test.png")
+add_test(NAME cli.diff_missing_file COMMAND versor-diff /nonexistent/a.png /nonexistent/b.png)
+set_tests_properties(cli.diff_missing_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "cannot read image /nonexistent/a.png: no such file")

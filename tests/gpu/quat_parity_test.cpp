@@ -1,0 +1,134 @@
+// quat.glsl against engine/math: every function of the shader include runs in a compute shader
+// on random inputs, and each result is compared with the C++ core computing the same thing.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+#include "gpu_test.h"
+#include "random_math.h"
+#include "shared/quat_parity.h"
+#include "versor/gpu/buffer.h"
+#include "versor/gpu/commands.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/pipeline.h"
+#include "versor/gpu/shader.h"
+#include "versor/math/dual_quaternion.h"
+#include "versor/math/perspective.h"
+#include "versor/math/tangent_frame.h"
+#include "versor/render/gpu_scene.h"
+
+namespace versor {
+namespace {
+
+using shader::ParityInput;
+using shader::ParityOutput;
+using QuatParityTest = test::GpuTest;
+
+constexpr uint32_t kCases = 131072;
+
+// Both sides compute in IEEE float32, but the GPU compiler may reorder, fuse (FMA) and use its own
+// sqrt and division, so results differ by a few ulp per operation. The error is measured relative
+// to (1 + |expected|) because positions reach ~50. The bound, 4e-6 (about 34 ulp at 1.0), leaves
+// room over the worst measured case: the dual-quaternion blend, 2.5e-6, whose dual part is divided
+// by the blended real part's length after about 40 dependent operations; every other function
+// stays below 7e-7. A real mistake (a sign, a swapped product order) gives errors of order 1.
+constexpr float kRelativeTolerance = 4e-6f;
+
+ParityInput make_input(test::RandomMath& random, Perspective& perspective) {
+  ParityInput in{};
+  in.quat_a = to_vec4(random.rotation());
+  in.quat_b = to_vec4(random.rotation());
+  in.vector = vec4(random.vector(10.0f), random.sign());
+  const Spatial a = random.spatial();
+  Spatial b = random.spatial();
+  // The blend's hemisphere test must not sit on a knife edge where float noise picks the side.
+  while (std::abs(glm::dot(a.rotation, b.rotation)) < 1e-3f) b.rotation = random.rotation();
+  in.spatial_a = render::to_gpu(a);
+  in.spatial_b = render::to_gpu(b);
+  const float w = random.uniform(0.05f, 0.95f);
+  in.weights = vec4(w, 1.0f - w, 0.0f, 0.0f);
+  perspective = Perspective{random.uniform(0.3f, 2.0f), random.uniform(0.5f, 2.0f), random.uniform(0.01f, 1.0f)};
+  in.projection = perspective.shader_parameters();
+  return in;
+}
+
+Spatial from_gpu(const shader::GpuSpatial& s) {
+  return Spatial{from_vec4(s.rotation), vec3(s.position_scale), s.position_scale.w};
+}
+
+TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
+  test::RandomMath random(2024);
+  std::vector<ParityInput> inputs(kCases);
+  std::vector<Perspective> perspectives(kCases);
+  for (uint32_t i = 0; i < kCases; ++i) inputs[i] = make_input(random, perspectives[i]);
+
+  gpu::Context& ctx = context();
+  gpu::Buffer input_buffer = gpu::create_buffer_with_data(ctx, std::span<const ParityInput>(inputs),
+                                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "parity inputs");
+  gpu::Buffer output_buffer(ctx, sizeof(ParityOutput) * kCases, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                            gpu::MemoryUsage::readback, "parity outputs");
+  gpu::ShaderModule shader(ctx, "quat_parity.comp");
+  gpu::PipelineLayout layout(ctx,
+                             {{VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                              {VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
+                             0, 0);
+  gpu::Pipeline pipeline(ctx, layout, shader, "quat parity");
+  gpu::submit_and_wait(ctx, "the quat.glsl parity dispatch", [&](VkCommandBuffer cmd) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
+    gpu::DescriptorPush()
+        .buffer(VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, input_buffer.handle())
+        .buffer(VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, output_buffer.handle())
+        .push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout);
+    vkCmdDispatch(cmd, kCases / VERSOR_PARITY_WORKGROUP_SIZE, 1, 1);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  const auto* outputs = static_cast<const ParityOutput*>(output_buffer.mapped());
+
+  std::map<std::string, float> worst;
+  std::map<std::string, uint32_t> worst_case;
+  const auto check = [&](const char* name, uint32_t i, const vec4& gpu, const vec4& cpu) {
+    const float error = glm::length(gpu - cpu) / (1.0f + glm::length(cpu));
+    if (!(error <= worst[name])) {  // also catches NaN
+      worst[name] = std::isnan(error) ? INFINITY : error;
+      worst_case[name] = i;
+    }
+  };
+  for (uint32_t i = 0; i < kCases; ++i) {
+    const ParityInput& in = inputs[i];
+    const ParityOutput& out = outputs[i];
+    const quat a = from_vec4(in.quat_a), b = from_vec4(in.quat_b);
+    const vec3 v(in.vector);
+    const Spatial sa = from_gpu(in.spatial_a), sb = from_gpu(in.spatial_b);
+    check("qmul", i, out.qmul_ab, to_vec4(a * b));
+    check("qinv", i, out.qinv_a, to_vec4(glm::inverse(a)));
+    check("qrot", i, out.qrot_a, vec4(rotate(a, v), 0));
+    check("trans_for", i, out.trans_for_a, vec4(sa.apply_point(v), 0));
+    check("trans_inv", i, out.trans_inv_a, vec4(sa.apply_inverse_point(v), 0));
+    const Spatial combined = combine(sa, sb);
+    check("spatial_combine.rotation", i, out.combine_ab.rotation, to_vec4(combined.rotation));
+    check("spatial_combine.position_scale", i, out.combine_ab.position_scale,
+          vec4(combined.position, combined.scale));
+    const DualQuat dqa = dual_quat_from_spatial(sa), dqb = dual_quat_from_spatial(sb);
+    check("dq_apply", i, out.dq_apply_a, vec4(apply(dqa, v * sa.scale), 0));
+    const std::array transforms{dqa, dqb};
+    const std::array weights{in.weights.x, in.weights.y};
+    check("dq_blend", i, out.dq_blend_ab, vec4(apply(blend(transforms, weights), v), 0));
+    const TangentFrame frame{a, in.vector.w};
+    check("qtangent_from_object", i, out.to_tangent, vec4(frame.to_tangent(v), 0));
+    check("qtangent_to_object", i, out.from_tangent, vec4(frame.from_tangent(v), 0));
+    check("project_perspective", i, out.projected, perspectives[i].project(v));
+  }
+  std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n", kCases);
+  for (const auto& [name, error] : worst) {
+    std::printf("  %-32s max %.3g (case %u)\n", name.c_str(), error, worst_case[name]);
+    EXPECT_LE(error, kRelativeTolerance) << name << ", case " << worst_case[name];
+  }
+  EXPECT_EQ(worst.size(), 12u);
+}
+
+}  // namespace
+}  // namespace versor

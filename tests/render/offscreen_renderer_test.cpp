@@ -1,0 +1,138 @@
+// The forward pass checked against oracles that need no golden image: an analytic Phong value,
+// and the mirror symmetry of a mirrored-UV sphere (which only holds when the handedness bit is
+// applied).
+#include "versor/render/offscreen_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gpu_test.h"
+#include "image_metric.h"
+#include "versor/error.h"
+#include "versor/geometry/procedural_mesh.h"
+#include "versor/scene/default_scene.h"
+
+namespace versor::render {
+namespace {
+
+using OffscreenRendererTest = test::GpuTest;
+
+uint8_t srgb_byte(float linear) {
+  const float c = glm::clamp(linear, 0.0f, 1.0f);
+  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<uint8_t>(std::lround(s * 255.0f));
+}
+
+Scene single_sphere(bool mirrored_uv, NormalPattern pattern) {
+  Scene scene;
+  scene.name = "single sphere";
+  scene.meshes.push_back(uv_sphere(1.0f, 128, 64, mirrored_uv));
+  Material m;
+  m.name = "test";
+  m.base_color = vec3(0.6f, 0.5f, 0.4f);
+  m.specular = 0.5f;
+  m.shininess = 20.0f;
+  m.pattern = pattern;
+  m.pattern_cells = 6.0f;
+  scene.materials.push_back(m);
+  scene.nodes.push_back(Node{"sphere", 0, 0, Spatial{}});
+  scene.camera.fov_y = glm::radians(40.0f);
+  scene.ambient = vec3(0.05f);
+  return scene;
+}
+
+gpu::RgbaImage mirrored_left_right(const gpu::RgbaImage& image) {
+  gpu::RgbaImage out = image;
+  for (uint32_t y = 0; y < image.height; ++y) {
+    for (uint32_t x = 0; x < image.width; ++x) {
+      std::copy_n(image.pixel(image.width - 1 - x, y), 4, out.pixel(x, y));
+    }
+  }
+  return out;
+}
+
+TEST_F(OffscreenRendererTest, CentrePixelMatchesAnalyticPhong) {
+  Scene scene = single_sphere(false, NormalPattern::none);
+  scene.camera.camera_to_world = look_at(vec3(0, 0, 4), vec3(0));
+  scene.light.direction_to_light = glm::normalize(vec3(0.3f, 0.4f, 1.0f));
+  scene.light.color = vec3(0.9f);
+  GpuScene gpu_scene(context(), scene);
+  OffscreenRenderer renderer(context(), {129, 129});
+  const gpu::RgbaImage image = renderer.render(gpu_scene, scene);
+
+  // At the image centre the camera sees (0, 0, 1): N = V = +z, so N.L = L.z and R.V = L.z.
+  const Material& m = scene.materials[0];
+  const float n_dot_l = scene.light.direction_to_light.z;
+  const vec3 expected = m.base_color * (scene.ambient + n_dot_l * scene.light.color) +
+                        m.specular * std::pow(n_dot_l, m.shininess) * scene.light.color;
+  const uint8_t* centre = image.pixel(64, 64);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(centre[c], srgb_byte(expected[c]), 2) << "channel " << c;
+  }
+  // A corner shows the clear colour, not the sphere.
+  EXPECT_LT(std::abs(int(image.pixel(0, 0)[0]) - int(srgb_byte(0.16f))), 2);
+}
+
+// The mirrored-UV sphere seen along +x, lit by a light in the mirror plane (z = 0): geometry, UVs
+// and normal map are symmetric, so the picture must be left-right symmetric. It is only when the
+// handedness bit flips the tangent on the mirrored half (Algorithm 2.1, step 6).
+struct SymmetryResult {
+  image_metric::Comparison comparison;
+  gpu::RgbaImage image;
+};
+
+SymmetryResult render_symmetry(gpu::Context& context, bool force_right_handed) {
+  Scene scene = single_sphere(true, NormalPattern::bumps);
+  if (force_right_handed) {
+    for (TangentFrame& f : scene.meshes[0].frames) f.handedness = 1.0f;
+  }
+  scene.camera.camera_to_world = look_at(vec3(4, 0, 0), vec3(0));
+  scene.light.direction_to_light = glm::normalize(vec3(0.5f, 0.8f, 0.0f));
+  GpuScene gpu_scene(context, scene);
+  OffscreenRenderer renderer(context, {256, 256});
+  gpu::RgbaImage image = renderer.render(gpu_scene, scene);
+  const image_metric::Tolerance tolerance{8, 0.002};
+  return {image_metric::compare(image, mirrored_left_right(image), tolerance), std::move(image)};
+}
+
+TEST_F(OffscreenRendererTest, MirroredUvSphereRendersSymmetric) {
+  const SymmetryResult result = render_symmetry(context(), false);
+  std::printf("mirror symmetry with handedness: %s\n", result.comparison.summary({8, 0.002}).c_str());
+  EXPECT_TRUE(result.comparison.passed) << result.comparison.summary({8, 0.002});
+}
+
+TEST_F(OffscreenRendererTest, IgnoringHandednessBreaksTheSymmetry) {
+  // The negative control of the test above: same scene, handedness forced to +1.
+  const SymmetryResult result = render_symmetry(context(), true);
+  std::printf("mirror symmetry without handedness: %s\n", result.comparison.summary({8, 0.002}).c_str());
+  EXPECT_FALSE(result.comparison.passed);
+  EXPECT_GT(result.comparison.failing_fraction, 0.02);
+}
+
+TEST_F(OffscreenRendererTest, DefaultSceneRendersAtSeveralSizes) {
+  const Scene scene = make_default_scene();
+  GpuScene gpu_scene(context(), scene);
+  for (VkExtent2D size : {VkExtent2D{64, 48}, VkExtent2D{333, 17}}) {
+    OffscreenRenderer renderer(context(), size);
+    FrameTiming timing;
+    const gpu::RgbaImage image = renderer.render(gpu_scene, scene, &timing);
+    EXPECT_EQ(image.width, size.width);
+    EXPECT_EQ(image.height, size.height);
+    EXPECT_GT(timing.cpu_ms, 0.0);
+  }
+}
+
+TEST_F(OffscreenRendererTest, BadSceneIsRefusedBeforeUpload) {
+  Scene scene = single_sphere(false, NormalPattern::none);
+  scene.nodes[0].material = 7;
+  try {
+    GpuScene gpu_scene(context(), scene);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "scene 'single sphere', node 'sphere': material 7 does not exist");
+  }
+}
+
+}  // namespace
+}  // namespace versor::render

@@ -1,0 +1,8 @@
+add_library(versor_image_metric STATIC image_metric/image_metric.cpp)
+target_include_directories(versor_image_metric PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/image_metric)
+target_link_libraries(versor_image_metric PUBLIC versor::engine)
+versor_set_warnings(versor_image_metric)
+
+add_executable(versor-diff versor-diff/main.cpp)
+target_link_libraries(versor-diff PRIVATE versor_image_metric)
+versor_set_warnings(versor-diff)

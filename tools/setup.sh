@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Sets Versor up on Debian 12 and runs one job:
+#   tools/setup.sh render   install what is missing, build, render the default scene to versor.png
+#   tools/setup.sh test     install what is missing, build, run the whole test suite
+# Run as root (or with sudo available) on a fresh machine; later runs skip what is done.
+set -euo pipefail
+
+job=${1:-render}
+case "$job" in
+  render | test) ;;
+  -h | --help)
+    sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'
+    exit 0
+    ;;
+  *)
+    echo "setup.sh: unknown job '$job' (render or test)" >&2
+    exit 1
+    ;;
+esac
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+# Everything the build, the tests and the tools use, all from Debian 12 (see third_party_notes.md).
+packages=(
+  cmake ninja-build g++ pkg-config
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
+  glslang-tools glslang-dev spirv-tools
+  libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libgtest-dev libbenchmark-dev
+  xvfb xauth
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== installing ${#missing[@]} missing package(s): ${missing[*]}"
+  sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null; then
+      sudo=(sudo)
+    else
+      echo "setup.sh: these packages are missing and installing them needs root: ${missing[*]}" >&2
+      exit 1
+    fi
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -q
+  "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "== all ${#packages[@]} packages are installed"
+fi
+
+echo "== configuring and building (preset default: Release with tests, binaries in build/bin)"
+cmake --preset default
+cmake --build --preset default -j "$(nproc)"
+
+case "$job" in
+  render)
+    echo "== rendering the built-in default scene"
+    ./build/bin/versor-view
+    ;;
+  test)
+    echo "== running the test suite on lavapipe with the validation layer on"
+    start=$(date +%s)
+    ctest --preset default
+    echo "== test suite took $(($(date +%s) - start)) s"
+    ;;
+esac
