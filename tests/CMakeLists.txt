@@ -26,6 +26,7 @@ versor_add_gtest(versor_cpu_tests
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp
   gpu/validation_test.cpp
+  gpu/shader_test.cpp
   gpu/quat_parity_test.cpp
   render/offscreen_renderer_test.cpp)
 

@@ -8,7 +8,9 @@
 namespace versor {
 
 namespace {
-bool finite(float x) { return std::isfinite(x); }
+bool finite(float x) {
+  return std::isfinite(x);
+}
 }  // namespace
 
 void validate(const Mesh& mesh) {
@@ -16,11 +18,13 @@ void validate(const Mesh& mesh) {
   const size_t n = mesh.positions.size();
   if (mesh.frames.size() != n || mesh.uvs.size() != n) {
     throw Error(where + "attribute counts differ (" + std::to_string(n) + " positions, " +
-                std::to_string(mesh.frames.size()) + " frames, " + std::to_string(mesh.uvs.size()) + " UVs)");
+                std::to_string(mesh.frames.size()) + " frames, " + std::to_string(mesh.uvs.size()) +
+                " UVs)");
   }
   if (mesh.indices.empty()) throw Error(where + "has no triangles");
   if (mesh.indices.size() % 3 != 0) {
-    throw Error(where + "index count " + std::to_string(mesh.indices.size()) + " is not a multiple of 3");
+    throw Error(where + "index count " + std::to_string(mesh.indices.size()) +
+                " is not a multiple of 3");
   }
   for (size_t i = 0; i < mesh.indices.size(); ++i) {
     if (mesh.indices[i] >= n) {
@@ -44,7 +48,8 @@ void validate(const Mesh& mesh) {
                   std::to_string(length));
     }
     if (f.handedness != 1.0f && f.handedness != -1.0f) {
-      throw Error(where + "vertex " + std::to_string(v) + " has handedness " + std::to_string(f.handedness));
+      throw Error(where + "vertex " + std::to_string(v) + " has handedness " +
+                  std::to_string(f.handedness));
     }
   }
 }

@@ -30,7 +30,8 @@ Derivatives differentiate(const ParametricSurface& surface, vec2 st) {
 
 }  // namespace
 
-Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t rows, std::string name) {
+Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t rows,
+                std::string name) {
   assert(columns >= 1 && rows >= 1);
   Mesh mesh;
   mesh.name = std::move(name);
@@ -79,7 +80,8 @@ Mesh uv_sphere(float radius, uint32_t segments, uint32_t rings, bool mirrored_uv
     const auto direction = [=](vec2 st) {
       const float phi = phi_start + st.x * kPi;
       const float theta = st.y * kPi;
-      return vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+      return vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+                  std::sin(theta) * std::sin(phi));
     };
     s.position = [=](vec2 st) { return radius * direction(st); };
     s.normal = direction;
@@ -96,8 +98,8 @@ Mesh uv_sphere(float radius, uint32_t segments, uint32_t rings, bool mirrored_uv
   return mesh;
 }
 
-Mesh torus(float major_radius, float minor_radius, uint32_t segments, uint32_t sides, float u_repeat,
-           float v_repeat) {
+Mesh torus(float major_radius, float minor_radius, uint32_t segments, uint32_t sides,
+           float u_repeat, float v_repeat) {
   ParametricSurface s;
   const auto frame = [](vec2 st, vec3& ring, vec3& normal) {
     const float a = 2.0f * kPi * st.x, b = 2.0f * kPi * st.y;

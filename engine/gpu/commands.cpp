@@ -26,14 +26,16 @@ void submit_and_wait(Context& context, const std::string& what,
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
   pool_info.queueFamilyIndex = context.queue_family();
-  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool), "creating a command pool for " + what);
+  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool),
+           "creating a command pool for " + what);
 
   VkCommandBufferAllocateInfo alloc_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc_info.commandPool = pool;
   alloc_info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc_info.commandBufferCount = 1;
   VkCommandBuffer cmd = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateCommandBuffers(device, &alloc_info, &cmd), "allocating a command buffer for " + what);
+  VK_CHECK(vkAllocateCommandBuffers(device, &alloc_info, &cmd),
+           "allocating a command buffer for " + what);
 
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -56,7 +58,8 @@ void submit_and_wait(Context& context, const std::string& what,
     // The GPU still owns the command buffer: wait it out before the pool is destroyed.
     vkDeviceWaitIdle(device);
     throw Error("the GPU did not finish " + what + " within " +
-                std::to_string(std::chrono::duration_cast<std::chrono::seconds>(timeout).count()) + " s");
+                std::to_string(std::chrono::duration_cast<std::chrono::seconds>(timeout).count()) +
+                " s");
   }
   VK_CHECK(wait, "waiting for " + what);
 }

@@ -22,21 +22,31 @@ std::string lower(std::string s) {
 
 const char* device_type_name(VkPhysicalDeviceType type) {
   switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
-    default: return "other";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return "CPU";
+    default:
+      return "other";
   }
 }
 
 int type_rank(VkPhysicalDeviceType type) {
   switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
-    default: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return 1;
+    default:
+      return 0;
   }
 }
 
@@ -45,8 +55,9 @@ bool has_layer(const char* name) {
   vkEnumerateInstanceLayerProperties(&count, nullptr);
   std::vector<VkLayerProperties> layers(count);
   vkEnumerateInstanceLayerProperties(&count, layers.data());
-  return std::any_of(layers.begin(), layers.end(),
-                     [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+  return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+    return std::strcmp(l.layerName, name) == 0;
+  });
 }
 
 struct Candidate {
@@ -60,12 +71,13 @@ Candidate inspect(VkPhysicalDevice device, const std::vector<std::string>& exten
   Candidate c{device, {}, std::nullopt, {}};
   vkGetPhysicalDeviceProperties(device, &c.properties);
   if (c.properties.apiVersion < VK_API_VERSION_1_3) {
-    c.unusable_reason = "supports only Vulkan " + std::to_string(VK_API_VERSION_MAJOR(c.properties.apiVersion)) +
-                        "." + std::to_string(VK_API_VERSION_MINOR(c.properties.apiVersion)) +
-                        ", Versor needs 1.3";
+    c.unusable_reason =
+        "supports only Vulkan " + std::to_string(VK_API_VERSION_MAJOR(c.properties.apiVersion)) +
+        "." + std::to_string(VK_API_VERSION_MINOR(c.properties.apiVersion)) + ", Versor needs 1.3";
     return c;
   }
-  VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan13Features features13{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
   vkGetPhysicalDeviceFeatures2(device, &features);
   if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4) {
@@ -77,9 +89,8 @@ Candidate inspect(VkPhysicalDevice device, const std::vector<std::string>& exten
   std::vector<VkExtensionProperties> available(count);
   vkEnumerateDeviceExtensionProperties(device, nullptr, &count, available.data());
   for (const std::string& wanted : extensions) {
-    const bool found = std::any_of(available.begin(), available.end(), [&](const auto& e) {
-      return wanted == e.extensionName;
-    });
+    const bool found = std::any_of(available.begin(), available.end(),
+                                   [&](const auto& e) { return wanted == e.extensionName; });
     if (!found) {
       c.unusable_reason = "lacks the extension " + wanted;
       return c;
@@ -199,7 +210,8 @@ Context::Context(const ContextOptions& options) {
     uint32_t count = 0;
     VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, nullptr), "listing Vulkan devices");
     std::vector<VkPhysicalDevice> devices(count);
-    VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()), "listing Vulkan devices");
+    VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()),
+             "listing Vulkan devices");
 
     std::vector<std::string> device_extensions = options.device_extensions;
     device_extensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
@@ -220,7 +232,8 @@ Context::Context(const ContextOptions& options) {
           chosen = &c;
           break;
         }
-      } else if (!chosen || type_rank(c.properties.deviceType) > type_rank(chosen->properties.deviceType)) {
+      } else if (!chosen ||
+                 type_rank(c.properties.deviceType) > type_rank(chosen->properties.deviceType)) {
         chosen = &c;
       }
     }
@@ -241,11 +254,13 @@ Context::Context(const ContextOptions& options) {
     queue_info.queueCount = 1;
     queue_info.pQueuePriorities = &priority;
 
-    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan13Features features13{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
     features13.maintenance4 = VK_TRUE;  // SPIR-V 1.6 compute shaders declare LocalSizeId
-    VkPhysicalDeviceFeatures2 device_features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+    VkPhysicalDeviceFeatures2 device_features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
+                                              &features13};
 
     const std::vector<const char*> device_extension_names = c_strings(device_extensions);
     VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &device_features};
@@ -260,14 +275,17 @@ Context::Context(const ContextOptions& options) {
                                                    properties_.limits.maxMemoryAllocationCount);
     cmd_push_descriptor_set = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
         vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
-    if (!cmd_push_descriptor_set) throw Error("vkCmdPushDescriptorSetKHR is missing on " + device_name());
+    if (!cmd_push_descriptor_set)
+      throw Error("vkCmdPushDescriptorSetKHR is missing on " + device_name());
   } catch (...) {
     release();  // the destructor does not run for a constructor that throws
     throw;
   }
 }
 
-Context::~Context() { release(); }
+Context::~Context() {
+  release();
+}
 
 void Context::release() {
   allocator_.reset();

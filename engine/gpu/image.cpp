@@ -10,35 +10,46 @@ namespace versor::gpu {
 
 std::string format_name(VkFormat format) {
   switch (format) {
-    case VK_FORMAT_R8G8B8A8_UNORM: return "VK_FORMAT_R8G8B8A8_UNORM";
-    case VK_FORMAT_R8G8B8A8_SRGB: return "VK_FORMAT_R8G8B8A8_SRGB";
-    case VK_FORMAT_B8G8R8A8_SRGB: return "VK_FORMAT_B8G8R8A8_SRGB";
-    case VK_FORMAT_B8G8R8A8_UNORM: return "VK_FORMAT_B8G8R8A8_UNORM";
-    case VK_FORMAT_D32_SFLOAT: return "VK_FORMAT_D32_SFLOAT";
-    case VK_FORMAT_R16G16B16A16_SFLOAT: return "VK_FORMAT_R16G16B16A16_SFLOAT";
-    case VK_FORMAT_R32G32B32A32_SFLOAT: return "VK_FORMAT_R32G32B32A32_SFLOAT";
-    case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return "VK_FORMAT_A2B10G10R10_UNORM_PACK32";
-    case VK_FORMAT_R32_UINT: return "VK_FORMAT_R32_UINT";
-    default: return "VkFormat(" + std::to_string(static_cast<int>(format)) + ")";
+    case VK_FORMAT_R8G8B8A8_UNORM:
+      return "VK_FORMAT_R8G8B8A8_UNORM";
+    case VK_FORMAT_R8G8B8A8_SRGB:
+      return "VK_FORMAT_R8G8B8A8_SRGB";
+    case VK_FORMAT_B8G8R8A8_SRGB:
+      return "VK_FORMAT_B8G8R8A8_SRGB";
+    case VK_FORMAT_B8G8R8A8_UNORM:
+      return "VK_FORMAT_B8G8R8A8_UNORM";
+    case VK_FORMAT_D32_SFLOAT:
+      return "VK_FORMAT_D32_SFLOAT";
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+      return "VK_FORMAT_R16G16B16A16_SFLOAT";
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      return "VK_FORMAT_R32G32B32A32_SFLOAT";
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+      return "VK_FORMAT_A2B10G10R10_UNORM_PACK32";
+    case VK_FORMAT_R32_UINT:
+      return "VK_FORMAT_R32_UINT";
+    default:
+      return "VkFormat(" + std::to_string(static_cast<int>(format)) + ")";
   }
 }
 
 Image::Image(Context& context, const ImageDesc& desc) : context_(&context), desc_(desc) {
   const std::string what = "image " + desc.name + " (" + std::to_string(desc.extent.width) + "x" +
-                           std::to_string(desc.extent.height) + " " + format_name(desc.format) + ")";
+                           std::to_string(desc.extent.height) + " " + format_name(desc.format) +
+                           ")";
   VkImageFormatProperties limits{};
   const VkResult supported = vkGetPhysicalDeviceImageFormatProperties(
-      context.physical_device(), desc.format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL, desc.usage, 0,
-      &limits);
+      context.physical_device(), desc.format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL, desc.usage,
+      0, &limits);
   if (supported == VK_ERROR_FORMAT_NOT_SUPPORTED || (limits.sampleCounts & desc.samples) == 0) {
     throw Error(context.device_name() + " cannot create " + what + " with the usage Versor needs");
   }
   VK_CHECK(supported, "checking support for " + what);
-  if (desc.extent.width == 0 || desc.extent.height == 0 || desc.extent.width > limits.maxExtent.width ||
-      desc.extent.height > limits.maxExtent.height) {
+  if (desc.extent.width == 0 || desc.extent.height == 0 ||
+      desc.extent.width > limits.maxExtent.width || desc.extent.height > limits.maxExtent.height) {
     throw Error("cannot create " + what + ": size must be between 1x1 and " +
-                std::to_string(limits.maxExtent.width) + "x" + std::to_string(limits.maxExtent.height) +
-                " on " + context.device_name());
+                std::to_string(limits.maxExtent.width) + "x" +
+                std::to_string(limits.maxExtent.height) + " on " + context.device_name());
   }
 
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -64,16 +75,21 @@ Image::Image(Context& context, const ImageDesc& desc) : context_(&context), desc
     view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
     view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
-    VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &view_), "creating a view of " + what);
+    VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &view_),
+             "creating a view of " + what);
   } catch (...) {
     release();
     throw;
   }
 }
 
-Image::~Image() { release(); }
+Image::~Image() {
+  release();
+}
 
-Image::Image(Image&& other) noexcept { *this = std::move(other); }
+Image::Image(Image&& other) noexcept {
+  *this = std::move(other);
+}
 
 Image& Image::operator=(Image&& other) noexcept {
   if (this != &other) {

@@ -15,18 +15,23 @@ struct TypeChoice {
 };
 
 TypeChoice choice_for(MemoryUsage usage) {
-  const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  const VkMemoryPropertyFlags host =
+      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   switch (usage) {
-    case MemoryUsage::device_local: return {VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0};
-    case MemoryUsage::upload: return {host, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT};
-    case MemoryUsage::readback: return {host, VK_MEMORY_PROPERTY_HOST_CACHED_BIT};
+    case MemoryUsage::device_local:
+      return {VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0};
+    case MemoryUsage::upload:
+      return {host, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT};
+    case MemoryUsage::readback:
+      return {host, VK_MEMORY_PROPERTY_HOST_CACHED_BIT};
   }
   return {0, 0};
 }
 
 }  // namespace
 
-MemoryAllocator::MemoryAllocator(VkDevice device, const VkPhysicalDeviceMemoryProperties& properties,
+MemoryAllocator::MemoryAllocator(VkDevice device,
+                                 const VkPhysicalDeviceMemoryProperties& properties,
                                  uint32_t max_allocations)
     : device_(device), properties_(properties), max_allocations_(max_allocations) {}
 
@@ -38,8 +43,9 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
     const VkMemoryPropertyFlags flags = properties_.memoryTypes[i].propertyFlags;
     if ((requirements.memoryTypeBits & (1u << i)) == 0) continue;
     if ((flags & choice.required) != choice.required) continue;
-    if (best < 0 || ((flags & choice.preferred) == choice.preferred &&
-                     (properties_.memoryTypes[best].propertyFlags & choice.preferred) != choice.preferred)) {
+    if (best < 0 ||
+        ((flags & choice.preferred) == choice.preferred &&
+         (properties_.memoryTypes[best].propertyFlags & choice.preferred) != choice.preferred)) {
       best = static_cast<int>(i);
     }
   }
@@ -61,7 +67,8 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
   const VkMemoryPropertyFlags mappable =
       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   if ((flags & mappable) == mappable) {
-    const VkResult result = vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped);
+    const VkResult result =
+        vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped);
     if (result != VK_SUCCESS) {
       vkFreeMemory(device_, allocation.memory, nullptr);
       throw_vk_error(result, "vkMapMemory", "mapping memory for " + what, __FILE__, __LINE__);

@@ -29,7 +29,8 @@ PipelineLayout::PipelineLayout(Context& context, std::initializer_list<Descripto
   const VkResult result = vkCreatePipelineLayout(device_, &info, nullptr, &layout_);
   if (result != VK_SUCCESS) {
     vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
-    throw_vk_error(result, "vkCreatePipelineLayout", "creating a pipeline layout", __FILE__, __LINE__);
+    throw_vk_error(result, "vkCreatePipelineLayout", "creating a pipeline layout", __FILE__,
+                   __LINE__);
   }
 }
 
@@ -64,27 +65,33 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   stages[1].pName = "main";
 
   // Vertices are pulled from storage buffers in the vertex shader: no vertex input state.
-  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  VkPipelineVertexInputStateCreateInfo vertex_input{
+      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineInputAssemblyStateCreateInfo assembly{
+      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  VkPipelineRasterizationStateCreateInfo raster{
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
   raster.cullMode = desc.cull_mode;
   raster.frontFace = desc.front_face;
   raster.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  VkPipelineMultisampleStateCreateInfo multisample{
+      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = desc.samples;
-  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  VkPipelineDepthStencilStateCreateInfo depth{
+      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = desc.depth_format != VK_FORMAT_UNDEFINED;
   depth.depthWriteEnable = depth.depthTestEnable;
   depth.depthCompareOp = desc.depth_compare;
   VkPipelineColorBlendAttachmentState blend_attachment{};
   blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  VkPipelineColorBlendStateCreateInfo blend{
+      VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = 1;
   blend.pAttachments = &blend_attachment;
   const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
@@ -113,7 +120,9 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
            "creating the graphics pipeline " + desc.name);
 }
 
-Pipeline::~Pipeline() { vkDestroyPipeline(device_, pipeline_, nullptr); }
+Pipeline::~Pipeline() {
+  vkDestroyPipeline(device_, pipeline_, nullptr);
+}
 
 DescriptorPush& DescriptorPush::buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
                                        VkDeviceSize offset, VkDeviceSize range) {

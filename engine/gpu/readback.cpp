@@ -19,8 +19,8 @@ void record_readback(VkCommandBuffer cmd, const Image& image, const Buffer& dest
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {e.width, e.height, 1};
-  vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, destination.handle(),
-                         1, &region);
+  vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         destination.handle(), 1, &region);
 }
 
 RgbaImage rgba_image_from_readback(const Buffer& readback, VkExtent2D extent) {

@@ -41,7 +41,8 @@ ShaderModule::ShaderModule(Context& context, const std::string& name) : device_(
   if (!in) throw Error("cannot open shader " + file.string());
   const auto size = static_cast<size_t>(in.tellg());
   if (size == 0 || size % 4 != 0) {
-    throw Error("shader " + file.string() + " is not SPIR-V (size " + std::to_string(size) + " bytes)");
+    throw Error("shader " + file.string() + " is not SPIR-V (size " + std::to_string(size) +
+                " bytes)");
   }
   std::vector<uint32_t> code(size / 4);
   in.seekg(0);
@@ -50,7 +51,8 @@ ShaderModule::ShaderModule(Context& context, const std::string& name) : device_(
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   info.codeSize = size;
   info.pCode = code.data();
-  VK_CHECK(vkCreateShaderModule(device_, &info, nullptr, &module_), "loading shader " + file.string());
+  VK_CHECK(vkCreateShaderModule(device_, &info, nullptr, &module_),
+           "loading shader " + file.string());
 }
 
 ShaderModule::~ShaderModule() {

@@ -39,9 +39,10 @@ void ValidationLog::set_echo(bool echo) {
   echo_ = echo;
 }
 
-VKAPI_ATTR VkBool32 VKAPI_CALL validation_callback(
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT /*types*/,
-    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user_data) {
+VKAPI_ATTR VkBool32 VKAPI_CALL validation_callback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                   VkDebugUtilsMessageTypeFlagsEXT /*types*/,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* user_data) {
   static_cast<ValidationLog*>(user_data)->record(severity, data ? data->pMessage : nullptr);
   return VK_FALSE;  // never abort the call: the caller decides what a message means
 }

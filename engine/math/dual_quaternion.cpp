@@ -27,9 +27,13 @@ Spatial spatial_from_dual_quat(const DualQuat& dq, float scale) {
   return s;
 }
 
-vec3 apply(const DualQuat& dq, const vec3& p) { return rotate(dq.real, p) + translation_of(dq); }
+vec3 apply(const DualQuat& dq, const vec3& p) {
+  return rotate(dq.real, p) + translation_of(dq);
+}
 
-vec3 apply_direction(const DualQuat& dq, const vec3& d) { return rotate(dq.real, d); }
+vec3 apply_direction(const DualQuat& dq, const vec3& d) {
+  return rotate(dq.real, d);
+}
 
 DualQuat blend(std::span<const DualQuat> transforms, std::span<const float> weights) {
   assert(!transforms.empty() && transforms.size() == weights.size());

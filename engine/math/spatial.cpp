@@ -6,11 +6,17 @@
 
 namespace versor {
 
-vec3 Spatial::apply_point(const vec3& p) const { return rotate(rotation, p * scale) + position; }
+vec3 Spatial::apply_point(const vec3& p) const {
+  return rotate(rotation, p * scale) + position;
+}
 
-vec3 Spatial::apply_vector(const vec3& v) const { return rotate(rotation, v * scale); }
+vec3 Spatial::apply_vector(const vec3& v) const {
+  return rotate(rotation, v * scale);
+}
 
-vec3 Spatial::apply_direction(const vec3& d) const { return rotate(rotation, d); }
+vec3 Spatial::apply_direction(const vec3& d) const {
+  return rotate(rotation, d);
+}
 
 vec3 Spatial::apply_inverse_point(const vec3& p) const {
   return rotate(glm::conjugate(rotation), p - position) / scale;

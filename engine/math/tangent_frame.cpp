@@ -9,7 +9,9 @@ namespace versor {
 
 namespace {
 
-bool finite(const vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 vec3 checked_unit(const vec3& v, const char* what) {
   if (!finite(v)) throw Error(std::string("tangent frame: ") + what + " is not finite");
@@ -20,9 +22,10 @@ vec3 checked_unit(const vec3& v, const char* what) {
 
 // Steps 3 to 5 of Algorithm 2.1 for an orthonormal (t, n) and a known handedness.
 TangentFrame frame_from_rows(const vec3& t, const vec3& n, float h) {
-  const vec3 row0 = h * t;                   // step 3: Row(0, M) *= H
-  const vec3 row1 = glm::cross(n, row0);     // right-handed: row0 x row1 == row2
-  // glm::mat3 takes columns; the matrix with rows (row0, row1, n) is the transpose of these columns.
+  const vec3 row0 = h * t;                // step 3: Row(0, M) *= H
+  const vec3 row1 = glm::cross(n, row0);  // right-handed: row0 x row1 == row2
+  // glm::mat3 takes columns; the matrix with rows (row0, row1, n) is the transpose of these
+  // columns.
   const glm::mat3 m = glm::transpose(glm::mat3(row0, row1, n));
   return TangentFrame{glm::normalize(glm::quat_cast(m)), h};  // step 4: Q = Quaternion(M)
 }
@@ -45,9 +48,15 @@ vec3 TangentFrame::from_tangent(const vec3& c) const {
   return rotate(glm::conjugate(rotation), c * vec3(handedness, 1.0f, 1.0f));
 }
 
-vec3 TangentFrame::tangent() const { return from_tangent(vec3(1, 0, 0)); }
-vec3 TangentFrame::bitangent() const { return from_tangent(vec3(0, 1, 0)); }
-vec3 TangentFrame::normal() const { return from_tangent(vec3(0, 0, 1)); }
+vec3 TangentFrame::tangent() const {
+  return from_tangent(vec3(1, 0, 0));
+}
+vec3 TangentFrame::bitangent() const {
+  return from_tangent(vec3(0, 1, 0));
+}
+vec3 TangentFrame::normal() const {
+  return from_tangent(vec3(0, 0, 1));
+}
 
 TangentFrame tangent_frame_from_basis(const vec3& tangent, const vec3& bitangent,
                                       const vec3& normal) {

@@ -10,8 +10,8 @@ constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
 constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
-gpu::GraphicsPipelineDesc pipeline_desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
-                                        VkFormat color_format) {
+gpu::GraphicsPipelineDesc pipeline_desc(const gpu::ShaderModule& vertex,
+                                        const gpu::ShaderModule& fragment, VkFormat color_format) {
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = &vertex;
   desc.fragment = &fragment;
@@ -32,14 +32,15 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
     : context_(context),
       vertex_(context, "forward.vert"),
       fragment_(context, "forward.frag"),
-      layout_(context,
-              {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
-               {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
-               {VERSOR_FORWARD_BINDING_UVS, kStorage, kVertex},
-               {VERSOR_FORWARD_BINDING_NODES, kStorage, kVertex},
-               {VERSOR_FORWARD_BINDING_MATERIALS, kStorage, kFragment},
-               {VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex | kFragment}},
-              sizeof(shader::GpuDrawConstants), kVertex | kFragment),
+      layout_(
+          context,
+          {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
+           {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
+           {VERSOR_FORWARD_BINDING_UVS, kStorage, kVertex},
+           {VERSOR_FORWARD_BINDING_NODES, kStorage, kVertex},
+           {VERSOR_FORWARD_BINDING_MATERIALS, kStorage, kFragment},
+           {VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex | kFragment}},
+          sizeof(shader::GpuDrawConstants), kVertex | kFragment),
       pipeline_(context, layout_, pipeline_desc(vertex_, fragment_, color_format)) {}
 
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
@@ -56,9 +57,11 @@ void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
         .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
         .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
         .buffer(VERSOR_FORWARD_BINDING_MATERIALS, kStorage, scene.materials().handle())
-        .buffer(VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.frame().handle())
+        .buffer(VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                scene.frame().handle())
         .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-    vkCmdPushConstants(cmd, layout_.handle(), kVertex | kFragment, 0, sizeof(draw.constants), &draw.constants);
+    vkCmdPushConstants(cmd, layout_.handle(), kVertex | kFragment, 0, sizeof(draw.constants),
+                       &draw.constants);
     vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
   }

@@ -14,14 +14,15 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
   }
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   GpuMesh gpu_mesh;
-  gpu_mesh.positions = gpu::create_buffer_with_data(context, std::span<const vec4>(positions), storage,
-                                                    mesh.name + " positions");
+  gpu_mesh.positions = gpu::create_buffer_with_data(context, std::span<const vec4>(positions),
+                                                    storage, mesh.name + " positions");
   gpu_mesh.frames = gpu::create_buffer_with_data(context, std::span<const vec4>(frames), storage,
                                                  mesh.name + " frames");
   gpu_mesh.uvs = gpu::create_buffer_with_data(context, std::span<const vec2>(mesh.uvs), storage,
                                               mesh.name + " uvs");
-  gpu_mesh.indices = gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
-                                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");
+  gpu_mesh.indices =
+      gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
+                                   VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");
   gpu_mesh.index_count = static_cast<uint32_t>(mesh.indices.size());
   gpu_mesh.vertex_count = static_cast<uint32_t>(mesh.vertex_count());
   return gpu_mesh;

@@ -11,8 +11,10 @@ shader::GpuSpatial to_gpu(const Spatial& s) {
 }
 
 shader::GpuMaterial to_gpu(const Material& m) {
-  const float pattern = m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
-  return shader::GpuMaterial{vec4(m.base_color, 1.0f), vec4(m.specular, m.shininess, m.normal_strength, 0.0f),
+  const float pattern =
+      m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
+  return shader::GpuMaterial{vec4(m.base_color, 1.0f),
+                             vec4(m.specular, m.shininess, m.normal_strength, 0.0f),
                              vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f)};
 }
 
@@ -30,10 +32,10 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   std::vector<shader::GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes), storage,
-                                        scene.name + " nodes");
-  materials_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuMaterial>(materials), storage,
-                                            scene.name + " materials");
+  nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes),
+                                        storage, scene.name + " nodes");
+  materials_ = gpu::create_buffer_with_data(
+      context, std::span<const shader::GpuMaterial>(materials), storage, scene.name + " materials");
   frame_ = gpu::Buffer(context, sizeof(shader::GpuFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                        gpu::MemoryUsage::upload, scene.name + " frame");
 }

@@ -13,14 +13,21 @@ namespace versor::render {
 namespace {
 
 gpu::ImageDesc color_desc(VkExtent2D extent) {
-  return gpu::ImageDesc{extent, OffscreenRenderer::kColorFormat,
+  return gpu::ImageDesc{extent,
+                        OffscreenRenderer::kColorFormat,
                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                        VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT, "offscreen colour"};
+                        VK_IMAGE_ASPECT_COLOR_BIT,
+                        VK_SAMPLE_COUNT_1_BIT,
+                        "offscreen colour"};
 }
 
 gpu::ImageDesc depth_desc(VkExtent2D extent) {
-  return gpu::ImageDesc{extent, ForwardPass::kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT, "offscreen depth"};
+  return gpu::ImageDesc{extent,
+                        ForwardPass::kDepthFormat,
+                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                        VK_IMAGE_ASPECT_DEPTH_BIT,
+                        VK_SAMPLE_COUNT_1_BIT,
+                        "offscreen depth"};
 }
 
 }  // namespace
@@ -35,19 +42,22 @@ OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
   uint32_t family_count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count, nullptr);
   std::vector<VkQueueFamilyProperties> families(family_count);
-  vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count, families.data());
+  vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count,
+                                           families.data());
   if (families[context.queue_family()].timestampValidBits == 0) return;  // no GPU timing here
   VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = 2;
-  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &timestamps_), "creating a timestamp query pool");
+  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &timestamps_),
+           "creating a timestamp query pool");
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
   if (timestamps_) vkDestroyQueryPool(context_.device(), timestamps_, nullptr);
 }
 
-gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing) {
+gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
+                                         FrameTiming* timing) {
   gpu_scene.update_frame(scene, float(extent_.width) / float(extent_.height));
   const auto start = std::chrono::steady_clock::now();
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
@@ -55,17 +65,18 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
       vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
       vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
     }
-    gpu::transition_image(cmd, {color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
-                                VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-    gpu::transition_image(cmd, {depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
-                                VK_ACCESS_2_NONE,
-                                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
-                                    VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+    gpu::transition_image(
+        cmd,
+        {color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    gpu::transition_image(
+        cmd,
+        {depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+         VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
 
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = color_.view();
@@ -89,26 +100,28 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     forward_.record(cmd, gpu_scene, extent_);
     vkCmdEndRendering(cmd);
 
-    gpu::transition_image(cmd, {color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                VK_ACCESS_2_TRANSFER_READ_BIT});
+    gpu::transition_image(
+        cmd, {color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+              VK_ACCESS_2_TRANSFER_READ_BIT});
     gpu::record_readback(cmd, color_, readback_);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 1);
+    if (timestamps_)
+      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 1);
   });
   const auto end = std::chrono::steady_clock::now();
   if (timing) {
     timing->cpu_ms = std::chrono::duration<double, std::milli>(end - start).count();
     uint64_t ticks[2] = {0, 0};
-    const VkResult result = timestamps_ ? vkGetQueryPoolResults(context_.device(), timestamps_, 0, 2, sizeof(ticks),
-                                                                ticks, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT)
-                                        : VK_NOT_READY;
-    timing->gpu_ms = result == VK_SUCCESS
-                         ? double(ticks[1] - ticks[0]) * context_.properties().limits.timestampPeriod * 1e-6
-                         : 0.0;
+    const VkResult result =
+        timestamps_ ? vkGetQueryPoolResults(context_.device(), timestamps_, 0, 2, sizeof(ticks),
+                                            ticks, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT)
+                    : VK_NOT_READY;
+    timing->gpu_ms = result == VK_SUCCESS ? double(ticks[1] - ticks[0]) *
+                                                context_.properties().limits.timestampPeriod * 1e-6
+                                          : 0.0;
   }
   return gpu::rgba_image_from_readback(readback_, extent_);
 }

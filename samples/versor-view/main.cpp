@@ -49,7 +49,8 @@ struct Options {
 bool parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
   unsigned w = 0, h = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return false;
+  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    return false;
   if (w == 0 || h == 0 || w > 16384 || h > 16384) return false;
   width = w;
   height = h;
@@ -86,7 +87,8 @@ Options parse(int argc, char** argv) {
       usage_error("unknown argument '" + arg + "'");
     }
   }
-  if (options.scene != "default") usage_error("unknown scene '" + options.scene + "' (built-in scenes: default)");
+  if (options.scene != "default")
+    usage_error("unknown scene '" + options.scene + "' (built-in scenes: default)");
   return options;
 }
 
@@ -113,8 +115,8 @@ int main(int argc, char** argv) {
     std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
     std::printf("scene: %s, %ux%u\n", scene.name.c_str(), options.width, options.height);
     std::printf("device: %s\n", context.device_description().c_str());
-    std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n", timing.gpu_ms,
-                timing.cpu_ms, total_ms);
+    std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
+                timing.gpu_ms, timing.cpu_ms, total_ms);
     if (context.validation_enabled()) {
       const size_t messages = context.validation_log().count();
       std::printf("validation: %zu message(s)\n", messages);

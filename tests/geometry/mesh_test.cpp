@@ -25,11 +25,13 @@ TEST(Mesh, ValidateNamesTheMeshAndTheProblem) {
 
   Mesh bad_index = good;
   bad_index.indices[4] = 99;
-  EXPECT_EQ(validation_error(bad_index), "mesh 'ground': index 4 is 99, out of range for 4 vertices");
+  EXPECT_EQ(validation_error(bad_index),
+            "mesh 'ground': index 4 is 99, out of range for 4 vertices");
 
   Mesh nan_position = good;
   nan_position.positions[2].y = NAN;
-  EXPECT_EQ(validation_error(nan_position), "mesh 'ground': vertex 2 has a position that is not finite");
+  EXPECT_EQ(validation_error(nan_position),
+            "mesh 'ground': vertex 2 has a position that is not finite");
 
   Mesh short_uvs = good;
   short_uvs.uvs.pop_back();

@@ -51,10 +51,13 @@ TEST(ProceduralMesh, TangentPointsWhereUGrowsAndBitangentWhereVGrows) {
 }
 
 TEST(ProceduralMesh, TrianglesWindCounterClockwiseAroundTheNormal) {
-  for (const Mesh& mesh : {uv_sphere(1.0f, 24, 12, true), torus(1.0f, 0.3f, 24, 12), ground_plane(2.0f, 1.0f)}) {
+  for (const Mesh& mesh :
+       {uv_sphere(1.0f, 24, 12, true), torus(1.0f, 0.3f, 24, 12), ground_plane(2.0f, 1.0f)}) {
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-      const uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];
-      const vec3 face = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+      const uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1],
+                     c = mesh.indices[3 * t + 2];
+      const vec3 face =
+          glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
       EXPECT_GT(glm::dot(face, mesh.frames[a].normal()), 0.0f) << mesh.name << " triangle " << t;
     }
   }

@@ -17,7 +17,8 @@ using ContextTest = test::GpuTest;
 
 TEST_F(ContextTest, RunsOnLavapipeWithValidation) {
   EXPECT_TRUE(context().validation_enabled());
-  EXPECT_EQ(context().properties().deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU) << context().device_description();
+  EXPECT_EQ(context().properties().deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU)
+      << context().device_description();
   EXPECT_NE(context().device_name().find("llvmpipe"), std::string::npos);
   EXPECT_GE(context().properties().apiVersion, VK_API_VERSION_1_3);
 }
@@ -30,7 +31,8 @@ TEST_F(ContextTest, UnknownDeviceRequestListsTheDevices) {
     FAIL() << "expected an error";
   } catch (const Error& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("no usable Vulkan device matches 'no-such-gpu'"), std::string::npos) << message;
+    EXPECT_NE(message.find("no usable Vulkan device matches 'no-such-gpu'"), std::string::npos)
+        << message;
     EXPECT_NE(message.find("llvmpipe"), std::string::npos) << message;
   }
 }

@@ -50,7 +50,8 @@ ParityInput make_input(test::RandomMath& random, Perspective& perspective) {
   in.spatial_b = render::to_gpu(b);
   const float w = random.uniform(0.05f, 0.95f);
   in.weights = vec4(w, 1.0f - w, 0.0f, 0.0f);
-  perspective = Perspective{random.uniform(0.3f, 2.0f), random.uniform(0.5f, 2.0f), random.uniform(0.01f, 1.0f)};
+  perspective = Perspective{random.uniform(0.3f, 2.0f), random.uniform(0.5f, 2.0f),
+                            random.uniform(0.01f, 1.0f)};
   in.projection = perspective.shader_parameters();
   return in;
 }
@@ -66,25 +67,31 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
   for (uint32_t i = 0; i < kCases; ++i) inputs[i] = make_input(random, perspectives[i]);
 
   gpu::Context& ctx = context();
-  gpu::Buffer input_buffer = gpu::create_buffer_with_data(ctx, std::span<const ParityInput>(inputs),
-                                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "parity inputs");
+  gpu::Buffer input_buffer =
+      gpu::create_buffer_with_data(ctx, std::span<const ParityInput>(inputs),
+                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "parity inputs");
   gpu::Buffer output_buffer(ctx, sizeof(ParityOutput) * kCases, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                             gpu::MemoryUsage::readback, "parity outputs");
   gpu::ShaderModule shader(ctx, "quat_parity.comp");
   gpu::PipelineLayout layout(ctx,
-                             {{VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                              {VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
+                             {{VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                               VK_SHADER_STAGE_COMPUTE_BIT},
+                              {VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                               VK_SHADER_STAGE_COMPUTE_BIT}},
                              0, 0);
   gpu::Pipeline pipeline(ctx, layout, shader, "quat parity");
   gpu::submit_and_wait(ctx, "the quat.glsl parity dispatch", [&](VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
     gpu::DescriptorPush()
-        .buffer(VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, input_buffer.handle())
-        .buffer(VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, output_buffer.handle())
+        .buffer(VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                input_buffer.handle())
+        .buffer(VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                output_buffer.handle())
         .push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout);
     vkCmdDispatch(cmd, kCases / VERSOR_PARITY_WORKGROUP_SIZE, 1, 1);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                        VK_ACCESS_2_HOST_READ_BIT);
   });
   const auto* outputs = static_cast<const ParityOutput*>(output_buffer.mapped());
 
@@ -122,7 +129,8 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     check("qtangent_to_object", i, out.from_tangent, vec4(frame.from_tangent(v), 0));
     check("project_perspective", i, out.projected, perspectives[i].project(v));
   }
-  std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n", kCases);
+  std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n",
+              kCases);
   for (const auto& [name, error] : worst) {
     std::printf("  %-32s max %.3g (case %u)\n", name.c_str(), error, worst_case[name]);
     EXPECT_LE(error, kRelativeTolerance) << name << ", case " << worst_case[name];

@@ -9,7 +9,9 @@
 namespace versor {
 namespace {
 
-vec3 ndc(const vec4& clip) { return vec3(clip) / clip.w; }
+vec3 ndc(const vec4& clip) {
+  return vec3(clip) / clip.w;
+}
 
 TEST(Perspective, ReverseZMapsNearToOneAndFarTowardZero) {
   const Perspective p{glm::radians(60.0f), 16.0f / 9.0f, 0.1f};
@@ -40,7 +42,8 @@ TEST(Perspective, MatchesAGlmReverseZInfiniteMatrixWithYFlipped) {
   glm::mat4 flip_y(1.0f);
   flip_y[1][1] = -1.0f;
   m = flip_y * reverse * m;
-  for (const vec3 v : {vec3(0.3f, -0.2f, -1.0f), vec3(-2.0f, 1.0f, -5.0f), vec3(0.0f, 0.0f, -0.5f)}) {
+  for (const vec3 v :
+       {vec3(0.3f, -0.2f, -1.0f), vec3(-2.0f, 1.0f, -5.0f), vec3(0.0f, 0.0f, -0.5f)}) {
     const vec3 expected = ndc(m * vec4(v, 1.0f));
     const vec3 actual = ndc(p.project(v));
     EXPECT_LT(glm::length(expected - actual), 1e-5f);

@@ -112,7 +112,8 @@ TEST(Quaternion, ShortestArcTakesFromToTo) {
 }
 
 TEST(Quaternion, ShortestArcHandlesOppositeAndEqualVectors) {
-  for (const vec3 v : {vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, -1), glm::normalize(vec3(1, 2, 3))}) {
+  for (const vec3 v :
+       {vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, -1), glm::normalize(vec3(1, 2, 3))}) {
     EXPECT_LT(glm::length(rotate(shortest_arc(v, -v), v) + v), 1e-5f);
     EXPECT_LT(glm::length(rotate(shortest_arc(v, v), v) - v), 1e-6f);
   }

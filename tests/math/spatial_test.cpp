@@ -7,7 +7,9 @@
 namespace versor {
 namespace {
 
-vec3 transform_point(const glm::mat4& m, const vec3& p) { return vec3(m * vec4(p, 1.0f)); }
+vec3 transform_point(const glm::mat4& m, const vec3& p) {
+  return vec3(m * vec4(p, 1.0f));
+}
 
 // The matrix built independently by GLM from the same rotation, translation and scale.
 glm::mat4 reference_matrix(const Spatial& s) {
@@ -34,7 +36,8 @@ TEST(Spatial, CombineMatchesMatrixProduct) {
     const glm::mat4 product = reference_matrix(outer) * reference_matrix(inner);
     const vec3 p = random.vector(10.0f);
     const vec3 expected = transform_point(product, p);
-    EXPECT_LT(glm::length(combined.apply_point(p) - expected), 1e-4f * (1.0f + glm::length(expected)));
+    EXPECT_LT(glm::length(combined.apply_point(p) - expected),
+              1e-4f * (1.0f + glm::length(expected)));
     EXPECT_NEAR(combined.scale, outer.scale * inner.scale, 1e-5f);
     EXPECT_NEAR(glm::length(combined.rotation), 1.0f, 1e-6f);
   }
@@ -59,8 +62,9 @@ TEST(Spatial, InverseUndoesApplyAndMatchesMatrixInverse) {
     const vec3 p = random.vector(10.0f);
     EXPECT_LT(glm::length(inv.apply_point(s.apply_point(p)) - p), 1e-4f);
     EXPECT_LT(glm::length(s.apply_inverse_point(s.apply_point(p)) - p), 1e-4f);
-    EXPECT_LT(glm::length(inv.apply_point(p) - transform_point(glm::inverse(reference_matrix(s)), p)),
-              1e-4f);
+    EXPECT_LT(
+        glm::length(inv.apply_point(p) - transform_point(glm::inverse(reference_matrix(s)), p)),
+        1e-4f);
     const Spatial identity = combine(s, inv);
     EXPECT_LT(glm::length(identity.position), 1e-4f);
     EXPECT_NEAR(identity.scale, 1.0f, 1e-5f);

@@ -21,15 +21,17 @@ TangentBasis random_basis(test::RandomMath& random, float h) {
 }
 
 void expect_near(const vec3& actual, const vec3& expected, float tolerance) {
-  EXPECT_LT(glm::length(actual - expected), tolerance) << "actual (" << actual.x << ", "
-                                                        << actual.y << ", " << actual.z << ")";
+  EXPECT_LT(glm::length(actual - expected), tolerance)
+      << "actual (" << actual.x << ", " << actual.y << ", " << actual.z << ")";
 }
 
 TEST(TangentFrame, HandednessIsTheDeterminant) {
   // Equation 2.1 on the two handed versions of the standard basis.
   EXPECT_EQ(tangent_frame_from_basis(vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1)).handedness, 1.0f);
-  EXPECT_EQ(tangent_frame_from_basis(vec3(1, 0, 0), vec3(0, -1, 0), vec3(0, 0, 1)).handedness, -1.0f);
-  EXPECT_EQ(tangent_frame_from_basis(vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1)).handedness, -1.0f);
+  EXPECT_EQ(tangent_frame_from_basis(vec3(1, 0, 0), vec3(0, -1, 0), vec3(0, 0, 1)).handedness,
+            -1.0f);
+  EXPECT_EQ(tangent_frame_from_basis(vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1)).handedness,
+            -1.0f);
 }
 
 TEST(TangentFrame, RoundTripsRandomBasesOfBothHandednesses) {
@@ -38,7 +40,8 @@ TEST(TangentFrame, RoundTripsRandomBasesOfBothHandednesses) {
   for (int i = 0; i < 10000; ++i) {
     const float h = random.sign();
     const TangentBasis basis = random_basis(random, h);
-    const TangentFrame frame = tangent_frame_from_basis(basis.tangent, basis.bitangent, basis.normal);
+    const TangentFrame frame =
+        tangent_frame_from_basis(basis.tangent, basis.bitangent, basis.normal);
     ASSERT_EQ(frame.handedness, h);
     EXPECT_NEAR(glm::length(frame.rotation), 1.0f, 1e-6f);
     const TangentBasis back = basis_from_tangent_frame(frame);
@@ -55,7 +58,8 @@ TEST(TangentFrame, ToTangentIsDotProductsWithTheBasis) {
   test::RandomMath random(31);
   for (int i = 0; i < 2000; ++i) {
     const TangentBasis basis = random_basis(random, random.sign());
-    const TangentFrame frame = tangent_frame_from_basis(basis.tangent, basis.bitangent, basis.normal);
+    const TangentFrame frame =
+        tangent_frame_from_basis(basis.tangent, basis.bitangent, basis.normal);
     const vec3 v = random.vector(4.0f);
     const vec3 expected(glm::dot(basis.tangent, v), glm::dot(basis.bitangent, v),
                         glm::dot(basis.normal, v));
@@ -116,14 +120,21 @@ TEST(TangentFrame, DegenerateInputThrowsWithTheProblemNamed) {
     return "no error";
   };
   const vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
-  EXPECT_NE(message_of([&] { tangent_frame_from_basis(x, y, vec3(0.0f)); }).find("normal has zero length"),
+  EXPECT_NE(message_of([&] {
+              tangent_frame_from_basis(x, y, vec3(0.0f));
+            }).find("normal has zero length"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { tangent_frame_from_basis(vec3(NAN, 0, 0), y, z); }).find("tangent is not finite"),
+  EXPECT_NE(message_of([&] {
+              tangent_frame_from_basis(vec3(NAN, 0, 0), y, z);
+            }).find("tangent is not finite"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { tangent_frame_from_basis(z, y, z); }).find("parallel"), std::string::npos);
+  EXPECT_NE(message_of([&] { tangent_frame_from_basis(z, y, z); }).find("parallel"),
+            std::string::npos);
   EXPECT_NE(message_of([&] { tangent_frame_from_basis(x, x, z); }).find("handedness undefined"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { tangent_frame_from_basis(x, vec3(0.0f), z); }).find("bitangent has zero length"),
+  EXPECT_NE(message_of([&] {
+              tangent_frame_from_basis(x, vec3(0.0f), z);
+            }).find("bitangent has zero length"),
             std::string::npos);
   EXPECT_THROW(tangent_frame_from_normal_tangent(z, x, 0.0f), Error);
   EXPECT_THROW(tangent_frame_from_normal_tangent(z, x, NAN), Error);

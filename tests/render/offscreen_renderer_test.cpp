@@ -98,14 +98,16 @@ SymmetryResult render_symmetry(gpu::Context& context, bool force_right_handed) {
 
 TEST_F(OffscreenRendererTest, MirroredUvSphereRendersSymmetric) {
   const SymmetryResult result = render_symmetry(context(), false);
-  std::printf("mirror symmetry with handedness: %s\n", result.comparison.summary({8, 0.002}).c_str());
+  std::printf("mirror symmetry with handedness: %s\n",
+              result.comparison.summary({8, 0.002}).c_str());
   EXPECT_TRUE(result.comparison.passed) << result.comparison.summary({8, 0.002});
 }
 
 TEST_F(OffscreenRendererTest, IgnoringHandednessBreaksTheSymmetry) {
   // The negative control of the test above: same scene, handedness forced to +1.
   const SymmetryResult result = render_symmetry(context(), true);
-  std::printf("mirror symmetry without handedness: %s\n", result.comparison.summary({8, 0.002}).c_str());
+  std::printf("mirror symmetry without handedness: %s\n",
+              result.comparison.summary({8, 0.002}).c_str());
   EXPECT_FALSE(result.comparison.passed);
   EXPECT_GT(result.comparison.failing_fraction, 0.02);
 }

@@ -12,7 +12,9 @@ class RandomMath {
  public:
   explicit RandomMath(uint32_t seed) : engine_(seed) {}
 
-  float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(engine_); }
+  float uniform(float lo, float hi) {
+    return std::uniform_real_distribution<float>(lo, hi)(engine_);
+  }
 
   vec3 vector(float extent) {
     return vec3(uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent));

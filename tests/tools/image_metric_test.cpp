@@ -62,7 +62,7 @@ TEST(ImageMetric, DiffImageMarksFailingPixelsRed) {
   EXPECT_EQ(d.pixel(1, 2)[1], 0);
   EXPECT_EQ(d.pixel(3, 3)[0], 200);  // within tolerance: yellow
   EXPECT_EQ(d.pixel(3, 3)[1], 200);
-  EXPECT_EQ(d.pixel(0, 0)[0], 25);   // equal: dimmed
+  EXPECT_EQ(d.pixel(0, 0)[0], 25);  // equal: dimmed
 }
 
 }  // namespace

@@ -10,7 +10,8 @@ namespace {
 
 uint32_t pixel_difference(const uint8_t* a, const uint8_t* b) {
   uint32_t d = 0;
-  for (int c = 0; c < 4; ++c) d = std::max<uint32_t>(d, static_cast<uint32_t>(std::abs(int(a[c]) - int(b[c]))));
+  for (int c = 0; c < 4; ++c)
+    d = std::max<uint32_t>(d, static_cast<uint32_t>(std::abs(int(a[c]) - int(b[c]))));
   return d;
 }
 
@@ -22,16 +23,18 @@ std::string Comparison::summary(const Tolerance& tolerance) const {
     std::snprintf(text, sizeof(text), "FAIL the images differ in size");
     return text;
   }
-  std::snprintf(text, sizeof(text),
-                "%s max %u/255, mean %.3f/255, %llu of %llu pixels (%.3f%%) over %u/255 (limit %.3f%%)",
-                passed ? "PASS" : "FAIL", max_difference, mean_difference,
-                static_cast<unsigned long long>(failing_pixels),
-                static_cast<unsigned long long>(uint64_t(width) * height), failing_fraction * 100.0,
-                tolerance.channel_tolerance, tolerance.max_failing_fraction * 100.0);
+  std::snprintf(
+      text, sizeof(text),
+      "%s max %u/255, mean %.3f/255, %llu of %llu pixels (%.3f%%) over %u/255 (limit %.3f%%)",
+      passed ? "PASS" : "FAIL", max_difference, mean_difference,
+      static_cast<unsigned long long>(failing_pixels),
+      static_cast<unsigned long long>(uint64_t(width) * height), failing_fraction * 100.0,
+      tolerance.channel_tolerance, tolerance.max_failing_fraction * 100.0);
   return text;
 }
 
-Comparison compare(const gpu::RgbaImage& expected, const gpu::RgbaImage& actual, const Tolerance& tolerance) {
+Comparison compare(const gpu::RgbaImage& expected, const gpu::RgbaImage& actual,
+                   const Tolerance& tolerance) {
   Comparison result;
   result.width = actual.width;
   result.height = actual.height;
@@ -72,7 +75,9 @@ gpu::RgbaImage difference_image(const gpu::RgbaImage& expected, const gpu::RgbaI
       const uint8_t* e = expected.pixel(x, y);
       const uint32_t d = pixel_difference(e, actual.pixel(x, y));
       const auto dim = [](uint8_t v) { return static_cast<uint8_t>(v / 4); };
-      const auto bright = [](uint32_t v) { return static_cast<uint8_t>(std::min<uint32_t>(255, 128 + v * 4)); };
+      const auto bright = [](uint32_t v) {
+        return static_cast<uint8_t>(std::min<uint32_t>(255, 128 + v * 4));
+      };
       if (d == 0) {
         o[0] = dim(e[0]), o[1] = dim(e[1]), o[2] = dim(e[2]);
       } else if (d <= tolerance.channel_tolerance) {

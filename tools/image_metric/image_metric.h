@@ -16,24 +16,26 @@
 namespace versor::image_metric {
 
 struct Tolerance {
-  uint32_t channel_tolerance = 5;     // 0..255
+  uint32_t channel_tolerance = 5;  // 0..255
   double max_failing_fraction = 0.001;
 };
 
 struct Comparison {
   bool same_size = false;
   uint32_t width = 0, height = 0;
-  uint32_t max_difference = 0;      // 0..255
-  double mean_difference = 0.0;     // mean over all channels, 0..255
+  uint32_t max_difference = 0;   // 0..255
+  double mean_difference = 0.0;  // mean over all channels, 0..255
   uint64_t failing_pixels = 0;
   double failing_fraction = 0.0;
   bool passed = false;
 
-  // One line: "PASS max 3/255, mean 0.012/255, 0 of 76800 pixels (0.000%) over 5/255 (limit 0.100%)".
+  // One line: "PASS max 3/255, mean 0.012/255, 0 of 76800 pixels (0.000%) over 5/255 (limit
+  // 0.100%)".
   std::string summary(const Tolerance& tolerance) const;
 };
 
-Comparison compare(const gpu::RgbaImage& expected, const gpu::RgbaImage& actual, const Tolerance& tolerance);
+Comparison compare(const gpu::RgbaImage& expected, const gpu::RgbaImage& actual,
+                   const Tolerance& tolerance);
 
 // A picture of the differences: the expected image dimmed to a quarter, pixels that differ within
 // tolerance in yellow and failing pixels in red, brighter for larger differences. For images of

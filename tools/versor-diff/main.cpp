@@ -35,8 +35,8 @@ double parse_number(const std::string& option, const std::string& text, double l
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !(value >= lo && value <= hi)) {
-    usage_error(option + " wants a number between " + std::to_string(lo) + " and " + std::to_string(hi) +
-                ", got '" + text + "'");
+    usage_error(option + " wants a number between " + std::to_string(lo) + " and " +
+                std::to_string(hi) + ", got '" + text + "'");
   }
   return value;
 }
@@ -77,13 +77,14 @@ int main(int argc, char** argv) {
     const versor::gpu::RgbaImage actual = versor::gpu::read_png(actual_path);
     const auto comparison = versor::image_metric::compare(expected, actual, tolerance);
     if (!comparison.same_size) {
-      std::printf("FAIL %s is %ux%u but %s is %ux%u\n", expected_path.c_str(), expected.width, expected.height,
-                  actual_path.c_str(), actual.width, actual.height);
+      std::printf("FAIL %s is %ux%u but %s is %ux%u\n", expected_path.c_str(), expected.width,
+                  expected.height, actual_path.c_str(), actual.width, actual.height);
     } else {
       std::printf("%s\n", comparison.summary(tolerance).c_str());
     }
     if (!diff_path.empty()) {
-      versor::gpu::write_png(diff_path, versor::image_metric::difference_image(expected, actual, tolerance));
+      versor::gpu::write_png(diff_path,
+                             versor::image_metric::difference_image(expected, actual, tolerance));
     }
     return comparison.passed ? 0 : 1;
   } catch (const versor::Error& e) {

@@ -24,7 +24,8 @@ struct ParametricSurface {
 // counter-clockwise around the normal; triangles of zero area (at poles) are dropped.
 // Preconditions: columns, rows >= 1. Throws versor::Error when the surface has no tangent frame
 // somewhere (its derivatives or UV mapping are degenerate).
-Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t rows, std::string name);
+Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t rows,
+                std::string name);
 
 // Unit sphere scaled by radius, y up. With mirrored_uv the u coordinate runs 0 -> 1 over the
 // +z half and back 1 -> 0 over the -z half (a texture mirrored across the x-y plane, as artists
@@ -32,8 +33,8 @@ Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t row
 Mesh uv_sphere(float radius, uint32_t segments, uint32_t rings, bool mirrored_uv);
 
 // Torus around the y axis; u runs around the ring `u_repeat` times, v around the tube.
-Mesh torus(float major_radius, float minor_radius, uint32_t segments, uint32_t sides, float u_repeat = 6.0f,
-           float v_repeat = 2.0f);
+Mesh torus(float major_radius, float minor_radius, uint32_t segments, uint32_t sides,
+           float u_repeat = 6.0f, float v_repeat = 2.0f);
 
 // Square in the x-z plane facing +y, centred on the origin, with UVs repeating `uv_repeat` times.
 Mesh ground_plane(float size, float uv_repeat);

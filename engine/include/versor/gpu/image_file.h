@@ -13,7 +13,9 @@ struct RgbaImage {
   std::vector<uint8_t> pixels;  // row-major, top row first, 4 bytes per pixel
 
   uint8_t* pixel(uint32_t x, uint32_t y) { return &pixels[(size_t(y) * width + x) * 4]; }
-  const uint8_t* pixel(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 4]; }
+  const uint8_t* pixel(uint32_t x, uint32_t y) const {
+    return &pixels[(size_t(y) * width + x) * 4];
+  }
 };
 
 // Writes a PNG (the bytes as they are: an sRGB-encoded image stays sRGB). Creates missing parent

@@ -2,7 +2,8 @@
 //
 // Search order, first hit wins, so nothing depends on the current directory:
 //   1. $VERSOR_SHADER_DIR
-//   2. <directory of the executable>/../shaders              (the build tree: build/bin -> build/shaders)
+//   2. <directory of the executable>/../shaders              (the build tree: build/bin ->
+//   build/shaders)
 //   3. <directory of the executable>/../share/versor/shaders (an installed tree)
 //   4. the build tree's shader directory, fixed at compile time
 #pragma once

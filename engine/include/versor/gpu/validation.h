@@ -33,8 +33,9 @@ class ValidationLog {
 };
 
 // The callback to install in VkDebugUtilsMessengerCreateInfoEXT; user data is a ValidationLog*.
-VKAPI_ATTR VkBool32 VKAPI_CALL validation_callback(
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
-    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user_data);
+VKAPI_ATTR VkBool32 VKAPI_CALL validation_callback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                   VkDebugUtilsMessageTypeFlagsEXT types,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* user_data);
 
 }  // namespace versor::gpu

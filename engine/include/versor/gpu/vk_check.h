@@ -19,10 +19,10 @@ std::string vk_result_name(VkResult result);
 }  // namespace versor::gpu
 
 // `doing` says what the call was for, e.g. "creating the offscreen colour image".
-#define VK_CHECK(call, doing)                                                         \
-  do {                                                                                \
-    const VkResult versor_vk_result_ = (call);                                        \
-    if (versor_vk_result_ != VK_SUCCESS) {                                            \
+#define VK_CHECK(call, doing)                                                               \
+  do {                                                                                      \
+    const VkResult versor_vk_result_ = (call);                                              \
+    if (versor_vk_result_ != VK_SUCCESS) {                                                  \
       ::versor::gpu::throw_vk_error(versor_vk_result_, #call, (doing), __FILE__, __LINE__); \
-    }                                                                                 \
+    }                                                                                       \
   } while (false)

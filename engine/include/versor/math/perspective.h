@@ -8,8 +8,8 @@
 namespace versor {
 
 struct Perspective {
-  float fov_y = 0.8f;  // vertical field of view, radians, in (0, pi)
-  float aspect = 1.0f;  // width / height, > 0
+  float fov_y = 0.8f;        // vertical field of view, radians, in (0, pi)
+  float aspect = 1.0f;       // width / height, > 0
   float near_plane = 0.05f;  // > 0
 
   // The four numbers project_perspective() takes (GpuCamera.projection).

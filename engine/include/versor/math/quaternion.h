@@ -21,8 +21,12 @@ using glm::vec3;
 using glm::vec4;
 
 // (x, y, z, w) with w the scalar part, as GLSL expects.
-inline vec4 to_vec4(const quat& q) { return vec4(q.x, q.y, q.z, q.w); }
-inline quat from_vec4(const vec4& v) { return quat(v.w, v.x, v.y, v.z); }
+inline vec4 to_vec4(const quat& q) {
+  return vec4(q.x, q.y, q.z, q.w);
+}
+inline quat from_vec4(const vec4& v) {
+  return quat(v.w, v.x, v.y, v.z);
+}
 
 // Rotates v by the unit quaternion q. Same formula as qrot() in shaders/quat.glsl.
 vec3 rotate(const quat& q, const vec3& v);

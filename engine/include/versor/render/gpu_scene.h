@@ -4,10 +4,10 @@
 
 #include <vector>
 
+#include "shared/forward.h"
 #include "versor/gpu/buffer.h"
 #include "versor/render/gpu_mesh.h"
 #include "versor/scene/scene.h"
-#include "shared/forward.h"
 
 namespace versor::render {
 
