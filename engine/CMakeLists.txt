@@ -13,7 +13,9 @@ set(VERSOR_MATH_SOURCES
 
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
-    geometry/procedural_mesh.cpp)
+    geometry/procedural_mesh.cpp
+    geometry/mesh_topology.cpp
+    geometry/hemisphere.cpp)
 
 set(VERSOR_SCENE_SOURCES
     scene/camera.cpp

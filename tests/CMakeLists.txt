@@ -21,6 +21,7 @@ versor_add_gtest(versor_cpu_tests
   math/perspective_test.cpp
   geometry/procedural_mesh_test.cpp
   geometry/mesh_test.cpp
+  geometry/hemisphere_test.cpp
   tools/image_metric_test.cpp)
 
 versor_add_gtest(versor_gpu_tests

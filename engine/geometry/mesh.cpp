@@ -1,16 +1,68 @@
 #include "versor/geometry/mesh.h"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 #include "versor/error.h"
 
 namespace versor {
 
 namespace {
-bool finite(float x) {
-  return std::isfinite(x);
+
+bool finite(float x) { return std::isfinite(x); }
+
+template <class T>
+void copy_back(std::vector<T>& values, uint32_t v) {
+  if (!values.empty()) values.push_back(values[v]);
 }
+
+template <class T>
+void insert_all(std::vector<T>& to, const std::vector<T>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
+// Skin influences of both ends, half weight each, merged per joint. With two sets (eight
+// influences) the merged list is split back into the largest four and the next four.
+void merge_influences(Mesh& mesh, uint32_t a, uint32_t b) {
+  std::vector<std::pair<uint16_t, float>> merged;
+  const auto add = [&](const u16vec4& joints, const vec4& weights) {
+    for (int i = 0; i < 4; ++i) {
+      if (weights[i] <= 0.0f) continue;
+      auto it = std::find_if(merged.begin(), merged.end(), [&](auto& p) { return p.first == joints[i]; });
+      if (it == merged.end()) {
+        merged.push_back({joints[i], 0.5f * weights[i]});
+      } else {
+        it->second += 0.5f * weights[i];
+      }
+    }
+  };
+  const bool two_sets = !mesh.joints1.empty();
+  for (uint32_t v : {a, b}) {
+    add(mesh.joints[v], mesh.weights[v]);
+    if (two_sets) add(mesh.joints1[v], mesh.weights1[v]);
+  }
+  std::stable_sort(merged.begin(), merged.end(), [](auto& x, auto& y) { return x.second > y.second; });
+  const size_t keep = two_sets ? 8 : 4;
+  if (merged.size() > keep) merged.resize(keep);
+  float total = 0.0f;
+  for (auto& p : merged) total += p.second;
+  u16vec4 joints[2] = {u16vec4(0), u16vec4(0)};
+  vec4 weights[2] = {vec4(0.0f), vec4(0.0f)};
+  for (size_t i = 0; i < merged.size(); ++i) {
+    joints[i / 4][int(i % 4)] = merged[i].first;
+    weights[i / 4][int(i % 4)] = total > 0.0f ? merged[i].second / total : 0.0f;
+  }
+  mesh.joints.push_back(joints[0]);
+  mesh.weights.push_back(weights[0]);
+  if (two_sets) {
+    mesh.joints1.push_back(joints[1]);
+    mesh.weights1.push_back(weights[1]);
+  }
+}
+
 }  // namespace
 
 void validate(const Mesh& mesh) {
@@ -21,6 +73,19 @@ void validate(const Mesh& mesh) {
                 std::to_string(mesh.frames.size()) + " frames, " + std::to_string(mesh.uvs.size()) +
                 " UVs)");
   }
+  const auto optional_count = [&](size_t count, const char* what) {
+    if (count != 0 && count != n) {
+      throw Error(where + "has " + std::to_string(count) + " " + what + " for " + std::to_string(n) +
+                  " vertices");
+    }
+  };
+  optional_count(mesh.uvs1.size(), "TEXCOORD_1 values");
+  optional_count(mesh.joints.size(), "JOINTS_0 values");
+  optional_count(mesh.joints1.size(), "JOINTS_1 values");
+  if (mesh.weights.size() != mesh.joints.size() || mesh.weights1.size() != mesh.joints1.size()) {
+    throw Error(where + "joint and weight counts differ");
+  }
+  if (!mesh.joints1.empty() && mesh.joints.empty()) throw Error(where + "has JOINTS_1 without JOINTS_0");
   if (mesh.indices.empty()) throw Error(where + "has no triangles");
   if (mesh.indices.size() % 3 != 0) {
     throw Error(where + "index count " + std::to_string(mesh.indices.size()) +
@@ -41,6 +106,16 @@ void validate(const Mesh& mesh) {
     }
     if (!finite(uv.x) || !finite(uv.y)) {
       throw Error(where + "vertex " + std::to_string(v) + " has a UV that is not finite");
+    }
+    if (!mesh.uvs1.empty() && !(finite(mesh.uvs1[v].x) && finite(mesh.uvs1[v].y))) {
+      throw Error(where + "vertex " + std::to_string(v) + " has a TEXCOORD_1 that is not finite");
+    }
+    for (const auto* weights : {&mesh.weights, &mesh.weights1}) {
+      if (weights->empty()) continue;
+      const vec4& w = (*weights)[v];
+      if (!(finite(w.x) && finite(w.y) && finite(w.z) && finite(w.w))) {
+        throw Error(where + "vertex " + std::to_string(v) + " has a skin weight that is not finite");
+      }
     }
     const float length = glm::length(f.rotation);
     if (!(std::abs(length - 1.0f) < 1e-3f)) {
@@ -65,11 +140,50 @@ Bounds bounds(const Mesh& mesh) {
 }
 
 void append(Mesh& mesh, const Mesh& part) {
+  assert(mesh.uvs1.empty() == part.uvs1.empty() && mesh.joints.empty() == part.joints.empty() &&
+         mesh.joints1.empty() == part.joints1.empty());
   const auto offset = static_cast<uint32_t>(mesh.positions.size());
-  mesh.positions.insert(mesh.positions.end(), part.positions.begin(), part.positions.end());
-  mesh.frames.insert(mesh.frames.end(), part.frames.begin(), part.frames.end());
-  mesh.uvs.insert(mesh.uvs.end(), part.uvs.begin(), part.uvs.end());
+  insert_all(mesh.positions, part.positions);
+  insert_all(mesh.frames, part.frames);
+  insert_all(mesh.uvs, part.uvs);
+  insert_all(mesh.uvs1, part.uvs1);
+  insert_all(mesh.joints, part.joints);
+  insert_all(mesh.weights, part.weights);
+  insert_all(mesh.joints1, part.joints1);
+  insert_all(mesh.weights1, part.weights1);
   for (uint32_t index : part.indices) mesh.indices.push_back(index + offset);
+}
+
+uint32_t append_vertex_copy(Mesh& mesh, uint32_t v) {
+  const auto index = static_cast<uint32_t>(mesh.positions.size());
+  copy_back(mesh.positions, v);
+  copy_back(mesh.frames, v);
+  copy_back(mesh.uvs, v);
+  copy_back(mesh.uvs1, v);
+  copy_back(mesh.joints, v);
+  copy_back(mesh.weights, v);
+  copy_back(mesh.joints1, v);
+  copy_back(mesh.weights1, v);
+  return index;
+}
+
+uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
+  const auto index = static_cast<uint32_t>(mesh.positions.size());
+  // (p_a + p_b) is exactly commutative in IEEE arithmetic: every triangle sharing the edge gets
+  // bit-identical midpoints, whichever end it lists first.
+  mesh.positions.push_back((mesh.positions[a] + mesh.positions[b]) * 0.5f);
+  const quat sum = mesh.frames[a].rotation + mesh.frames[b].rotation;
+  const float length = glm::length(sum);
+  mesh.frames.push_back(
+      TangentFrame{length > 1e-6f ? sum / length : mesh.frames[a].rotation, mesh.frames[a].handedness});
+  mesh.uvs.push_back((mesh.uvs[a] + mesh.uvs[b]) * 0.5f);
+  if (!mesh.uvs1.empty()) mesh.uvs1.push_back((mesh.uvs1[a] + mesh.uvs1[b]) * 0.5f);
+  if (!mesh.joints.empty()) merge_influences(mesh, a, b);
+  return index;
+}
+
+void flip_winding(Mesh& mesh) {
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
 }
 
 }  // namespace versor

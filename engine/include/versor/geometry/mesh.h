@@ -1,25 +1,35 @@
 // A triangle mesh in the quaternion layout the chapter describes (section 2.5.2): per vertex a
-// position, a tangent frame (quaternion + handedness) and a texture coordinate; no normal or
-// tangent vectors.
+// position, a tangent frame (quaternion + handedness) and texture coordinates; no normal or
+// tangent vectors. Skin influences are optional.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <glm/gtc/type_precision.hpp>
+
 #include "versor/math/tangent_frame.h"
 
 namespace versor {
+
+using glm::u16vec4;
 
 struct Mesh {
   std::string name;
   std::vector<vec3> positions;
   std::vector<TangentFrame> frames;
-  std::vector<vec2> uvs;
+  std::vector<vec2> uvs;        // TEXCOORD_0; zeros when the source has none
+  std::vector<vec2> uvs1;       // TEXCOORD_1; empty when absent
+  std::vector<u16vec4> joints;  // JOINTS_0; empty when the mesh is not skinned
+  std::vector<vec4> weights;    // WEIGHTS_0; as joints
+  std::vector<u16vec4> joints1;  // JOINTS_1 / WEIGHTS_1: a second set of four influences
+  std::vector<vec4> weights1;
   std::vector<uint32_t> indices;  // triangle list, counter-clockwise seen from the normal side
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
+  bool skinned() const { return !joints.empty(); }
 };
 
 struct Bounds {
@@ -28,14 +38,27 @@ struct Bounds {
 };
 
 // Throws versor::Error naming the mesh and the first problem found: attribute arrays of different
-// lengths, no triangles, an index count not a multiple of 3, an index out of range, a position or
-// UV that is not finite, a frame quaternion that is not unit length or a handedness not +-1.
+// lengths, no triangles, an index count not a multiple of 3, an index out of range, a position,
+// UV or weight that is not finite, a frame quaternion that is not unit length or a handedness
+// not +-1.
 void validate(const Mesh& mesh);
 
 // Axis-aligned bounds of the positions. Precondition: the mesh has vertices.
 Bounds bounds(const Mesh& mesh);
 
-// Appends `part` to `mesh`, offsetting its indices.
+// Appends `part` to `mesh`, offsetting its indices. Both must have the same optional attributes.
 void append(Mesh& mesh, const Mesh& part);
+
+// Appends a copy of vertex v (every attribute) and returns its index.
+uint32_t append_vertex_copy(Mesh& mesh, uint32_t v);
+
+// Appends the vertex half-way between a and b and returns its index: position and UVs averaged,
+// frame quaternion normalize(q_a + q_b) (the plain sum, which lies in the 4D hemisphere of both
+// whenever q_a != -q_b; see hemisphere.h), handedness of a, skin influences of both ends merged
+// with half weight each, the four largest kept per set and renormalized.
+uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b);
+
+// Reverses the winding of every triangle (for mirrored instances).
+void flip_winding(Mesh& mesh);
 
 }  // namespace versor

@@ -1,0 +1,263 @@
+#include "versor/geometry/hemisphere.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+
+#include "versor/error.h"
+#include "versor/geometry/mesh_topology.h"
+
+namespace versor {
+
+namespace {
+
+float pair_dot(const Mesh& mesh, uint32_t a, uint32_t b) {
+  return glm::dot(mesh.frames[a].rotation, mesh.frames[b].rotation);
+}
+
+uint64_t pair_key(uint32_t a, uint32_t b) {
+  if (a > b) std::swap(a, b);
+  return (uint64_t(a) << 32) | b;
+}
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  bool unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a == b) return false;
+    parent[a] = b;
+    return true;
+  }
+};
+
+// Signs (+1 / -1) per vertex that leave as few triangles as possible with two or more negative
+// pairs (step 1 of hemisphere.h).
+std::vector<float> choose_signs(const Mesh& mesh) {
+  const size_t n = mesh.vertex_count();
+  struct Edge {
+    uint32_t a, b;
+    float dot;
+  };
+  std::vector<Edge> edges;
+  {
+    std::unordered_map<uint64_t, bool> seen;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = mesh.indices[3 * t + k], b = mesh.indices[3 * t + (k + 1) % 3];
+        if (a != b && seen.emplace(pair_key(a, b), true).second) edges.push_back({a, b, pair_dot(mesh, a, b)});
+      }
+    }
+  }
+  std::stable_sort(edges.begin(), edges.end(),
+                   [](const Edge& x, const Edge& y) { return std::abs(x.dot) > std::abs(y.dot); });
+  // Maximum spanning forest, then signs along it from each component's first vertex.
+  UnionFind forest(n);
+  std::vector<std::vector<std::pair<uint32_t, float>>> tree(n);
+  for (const Edge& e : edges) {
+    if (forest.unite(e.a, e.b)) {
+      const float s = e.dot < 0.0f ? -1.0f : 1.0f;
+      tree[e.a].push_back({e.b, s});
+      tree[e.b].push_back({e.a, s});
+    }
+  }
+  std::vector<float> sign(n, 0.0f);
+  std::vector<uint32_t> stack;
+  for (uint32_t root = 0; root < n; ++root) {
+    if (sign[root] != 0.0f) continue;
+    sign[root] = mesh.frames[root].rotation.w < 0.0f ? -1.0f : 1.0f;
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const uint32_t v = stack.back();
+      stack.pop_back();
+      for (const auto& [w, s] : tree[v]) {
+        if (sign[w] == 0.0f) {
+          sign[w] = sign[v] * s;
+          stack.push_back(w);
+        }
+      }
+    }
+  }
+
+  // Greedy improvement: flip a vertex when fewer of its triangles then need a clone.
+  std::vector<std::vector<uint32_t>> triangles_of(n);
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    for (int k = 0; k < 3; ++k) triangles_of[mesh.indices[3 * t + k]].push_back(static_cast<uint32_t>(t));
+  }
+  const auto negatives = [&](size_t t) {
+    const uint32_t* i = &mesh.indices[3 * t];
+    int count = 0;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = i[k], b = i[(k + 1) % 3];
+      count += sign[a] * sign[b] * pair_dot(mesh, a, b) < 0.0f;
+    }
+    return count;
+  };
+  for (int pass = 0; pass < 16; ++pass) {
+    size_t flips = 0;
+    for (uint32_t v = 0; v < n; ++v) {
+      int before = 0, after = 0;
+      for (uint32_t t : triangles_of[v]) before += negatives(t) >= 2;
+      sign[v] = -sign[v];
+      for (uint32_t t : triangles_of[v]) after += negatives(t) >= 2;
+      if (after < before) {
+        ++flips;
+      } else {
+        sign[v] = -sign[v];
+      }
+    }
+    if (flips == 0) break;
+  }
+  return sign;
+}
+
+}  // namespace
+
+int negative_pairs(const Mesh& mesh, size_t t) {
+  const uint32_t* i = &mesh.indices[3 * t];
+  return int(pair_dot(mesh, i[0], i[1]) < 0.0f) + int(pair_dot(mesh, i[1], i[2]) < 0.0f) +
+         int(pair_dot(mesh, i[2], i[0]) < 0.0f);
+}
+
+size_t count_inconsistent_triangles(const Mesh& mesh) {
+  size_t count = 0;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) count += negative_pairs(mesh, t) > 0;
+  return count;
+}
+
+HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& options) {
+  HemisphereStats stats;
+  stats.vertices_before = mesh.vertex_count();
+  stats.faces_before = mesh.triangle_count();
+
+  // Step 1: signs.
+  const std::vector<float> sign =
+      options.choose_signs ? choose_signs(mesh) : std::vector<float>(mesh.vertex_count(), 0.0f);
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const float s = sign[v] != 0.0f ? sign[v] : (mesh.frames[v].rotation.w < 0.0f ? -1.0f : 1.0f);
+    mesh.frames[v].rotation *= s;
+  }
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const int n = negative_pairs(mesh, t);
+    ++stats.triangles_by_negative_pairs[n];
+    stats.odd_triangles += n % 2;
+    const uint32_t* i = &mesh.indices[3 * t];
+    const float h = mesh.frames[i[0]].handedness;
+    stats.mixed_handedness_triangles += mesh.frames[i[1]].handedness != h || mesh.frames[i[2]].handedness != h;
+  }
+
+  // Step 2: clone the common vertex of two negative pairs (N == 2), or any vertex (N == 3).
+  std::unordered_map<uint32_t, uint32_t> clone_of;
+  const auto negated_clone = [&](uint32_t v) {
+    auto [it, inserted] = clone_of.try_emplace(v, 0u);
+    if (inserted) {
+      it->second = append_vertex_copy(mesh, v);
+      mesh.frames[it->second].rotation = -mesh.frames[it->second].rotation;
+    }
+    return it->second;
+  };
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    uint32_t* i = &mesh.indices[3 * t];
+    const int n = negative_pairs(mesh, t);
+    if (n == 3) {
+      i[0] = negated_clone(i[0]);
+    } else if (n == 2) {
+      for (int k = 0; k < 3; ++k) {
+        // Vertex k is common to the pairs (k, k+1) and (k+2, k) when both are negative.
+        if (pair_dot(mesh, i[k], i[(k + 1) % 3]) < 0.0f && pair_dot(mesh, i[(k + 2) % 3], i[k]) < 0.0f) {
+          i[k] = negated_clone(i[k]);
+          break;
+        }
+      }
+    }
+  }
+  stats.cloned_vertices = clone_of.size();
+
+  // Step 3: split the negative edge of each odd triangle, and the same edge in every triangle
+  // sharing it. Edges are keyed by welded position so that seams are split on both sides.
+  std::vector<uint32_t> weld = weld_by_position(mesh);
+  std::unordered_map<uint64_t, std::vector<uint32_t>> triangles_on_edge;
+  const auto edge_of = [&](uint32_t a, uint32_t b) { return pair_key(weld[a], weld[b]); };
+  const auto attach = [&](uint32_t t) {
+    const uint32_t* i = &mesh.indices[3 * t];
+    for (int k = 0; k < 3; ++k) triangles_on_edge[edge_of(i[k], i[(k + 1) % 3])].push_back(t);
+  };
+  const auto detach = [&](uint32_t t) {
+    const uint32_t* i = &mesh.indices[3 * t];
+    for (int k = 0; k < 3; ++k) {
+      auto& list = triangles_on_edge[edge_of(i[k], i[(k + 1) % 3])];
+      list.erase(std::find(list.begin(), list.end(), t));
+    }
+  };
+  for (uint32_t t = 0; t < mesh.triangle_count(); ++t) attach(t);
+
+  std::unordered_map<uint64_t, uint32_t> midpoint_of;  // by vertex pair
+  std::unordered_map<uint64_t, uint32_t> welded_midpoint;  // by welded edge
+  std::vector<uint32_t> work;
+  for (uint32_t t = 0; t < mesh.triangle_count(); ++t) {
+    if (negative_pairs(mesh, t) == 1) work.push_back(t);
+  }
+  const size_t split_limit = 4 * stats.faces_before + 16;
+  while (!work.empty()) {
+    const uint32_t t = work.back();
+    work.pop_back();
+    if (negative_pairs(mesh, t) != 1) continue;  // already fixed as a neighbour
+    if (stats.edge_splits++ > split_limit) {
+      throw Error("mesh '" + mesh.name + "': hemisphere preprocessing did not converge");
+    }
+    const uint32_t* i = &mesh.indices[3 * t];
+    int k = 0;
+    while (pair_dot(mesh, i[k], i[(k + 1) % 3]) >= 0.0f) ++k;
+    const uint64_t edge = edge_of(i[k], i[(k + 1) % 3]);
+    const std::vector<uint32_t> sharing = triangles_on_edge[edge];
+    for (const uint32_t s : sharing) {
+      detach(s);
+      uint32_t* j = &mesh.indices[3 * s];
+      int e = 0;
+      while (edge_of(j[e], j[(e + 1) % 3]) != edge) ++e;
+      const uint32_t x = j[e], y = j[(e + 1) % 3], z = j[(e + 2) % 3];
+      auto [it, inserted] = midpoint_of.try_emplace(pair_key(x, y), 0u);
+      if (inserted) {
+        it->second = append_midpoint(mesh, x, y);
+        const quat sum = mesh.frames[x].rotation + mesh.frames[y].rotation;
+        if (glm::length(sum) <= 1e-6f) {
+          // q_x == -q_y: take the direction of the third vertex made orthogonal to q_x.
+          const quat qx = mesh.frames[x].rotation;
+          const quat qz = mesh.frames[z].rotation;
+          const quat orthogonal = qz - glm::dot(qz, qx) * qx;
+          if (glm::length(orthogonal) <= 1e-6f) {
+            throw Error("mesh '" + mesh.name + "': opposite quaternions on an edge with no way around");
+          }
+          mesh.frames[it->second].rotation = glm::normalize(orthogonal);
+        }
+        const auto w = welded_midpoint.try_emplace(edge, static_cast<uint32_t>(weld.size())).first->second;
+        weld.push_back(w);
+      }
+      const uint32_t m = it->second;
+      j[0] = x, j[1] = m, j[2] = z;
+      mesh.indices.insert(mesh.indices.end(), {m, y, z});
+      const auto child = static_cast<uint32_t>(mesh.triangle_count() - 1);
+      attach(s);
+      attach(child);
+      for (uint32_t c : {s, child}) {
+        if (negative_pairs(mesh, c) == 1) work.push_back(c);
+      }
+    }
+  }
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    if (negative_pairs(mesh, t) != 0) {
+      throw Error("mesh '" + mesh.name + "': triangle " + std::to_string(t) +
+                  " still has a negative pair after hemisphere preprocessing");
+    }
+  }
+  stats.vertices_after = mesh.vertex_count();
+  stats.faces_after = mesh.triangle_count();
+  return stats;
+}
+
+}  // namespace versor
