@@ -15,7 +15,10 @@ set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
     geometry/procedural_mesh.cpp
     geometry/mesh_topology.cpp
-    geometry/hemisphere.cpp)
+    geometry/hemisphere.cpp
+    geometry/tangent_generation.cpp
+    geometry/vertex_streams.cpp
+    geometry/vertex_encoding.cpp)
 
 set(VERSOR_SCENE_SOURCES
     scene/camera.cpp

@@ -22,6 +22,7 @@ versor_add_gtest(versor_cpu_tests
   geometry/procedural_mesh_test.cpp
   geometry/mesh_test.cpp
   geometry/hemisphere_test.cpp
+  geometry/tangent_generation_test.cpp
   tools/image_metric_test.cpp)
 
 versor_add_gtest(versor_gpu_tests

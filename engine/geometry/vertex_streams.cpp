@@ -1,0 +1,166 @@
+#include "versor/geometry/vertex_streams.h"
+
+#include <cmath>
+
+#include "versor/error.h"
+#include "versor/geometry/tangent_generation.h"
+
+namespace versor {
+
+namespace {
+
+template <class T>
+void remap(std::vector<T>& values, const std::vector<uint32_t>& source) {
+  if (values.empty()) return;
+  std::vector<T> out;
+  out.reserve(source.size());
+  for (uint32_t s : source) out.push_back(values[s]);
+  values = std::move(out);
+}
+
+void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
+  remap(s.positions, source);
+  remap(s.normals, source);
+  remap(s.tangents, source);
+  remap(s.uvs, source);
+  remap(s.uvs1, source);
+  remap(s.joints, source);
+  remap(s.joints1, source);
+  remap(s.weights, source);
+  remap(s.weights1, source);
+}
+
+bool finite(const vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+float angle_degrees(const vec3& a, const vec3& b) {
+  return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+}
+
+void check_sizes(const VertexStreams& s) {
+  const size_t n = s.positions.size();
+  const auto check = [&](size_t count, const char* what) {
+    if (count != 0 && count != n) {
+      throw Error(s.name + ": " + what + " has " + std::to_string(count) + " values for " + std::to_string(n) +
+                  " positions");
+    }
+  };
+  check(s.normals.size(), "NORMAL");
+  check(s.tangents.size(), "TANGENT");
+  check(s.uvs.size(), "TEXCOORD_0");
+  check(s.uvs1.size(), "TEXCOORD_1");
+  check(s.joints.size(), "JOINTS_0");
+  check(s.weights.size(), "WEIGHTS_0");
+  check(s.joints1.size(), "JOINTS_1");
+  check(s.weights1.size(), "WEIGHTS_1");
+  if (s.joints.size() != s.weights.size() || s.joints1.size() != s.weights1.size()) {
+    throw Error(s.name + ": JOINTS and WEIGHTS come in pairs");
+  }
+  if (n == 0) throw Error(s.name + ": no vertices");
+  if (s.indices.empty() || s.indices.size() % 3 != 0) {
+    throw Error(s.name + ": " + std::to_string(s.indices.size()) + " indices do not make whole triangles");
+  }
+  for (size_t i = 0; i < s.indices.size(); ++i) {
+    if (s.indices[i] >= n) {
+      throw Error(s.name + ": index " + std::to_string(i) + " is " + std::to_string(s.indices[i]) +
+                  ", out of range for " + std::to_string(n) + " vertices");
+    }
+  }
+  for (size_t v = 0; v < n; ++v) {
+    if (!finite(s.positions[v])) throw Error(s.name + ": POSITION " + std::to_string(v) + " is not finite");
+  }
+}
+
+}  // namespace
+
+const char* frame_source_name(FrameSource source) {
+  switch (source) {
+    case FrameSource::supplied_tangents: return "supplied tangents";
+    case FrameSource::generated_tangents: return "generated tangents";
+    case FrameSource::normal_only: return "normal only";
+  }
+  return "?";
+}
+
+Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
+  check_sizes(input);
+  VertexStreams s = input;
+  FrameReport report;
+  if (s.normals.empty()) {
+    // glTF: without NORMAL, flat normals, and any TANGENT is ignored.
+    const FlatNormals flat = flat_normals(s.positions, s.indices);
+    remap_all(s, flat.source_vertex);
+    s.normals = flat.normals;
+    s.indices = flat.indices;
+    s.tangents.clear();
+    report.flat_normals = true;
+  }
+  for (size_t v = 0; v < s.normals.size(); ++v) {
+    const float length = glm::length(s.normals[v]);
+    if (!finite(s.normals[v]) || !(length > 0.0f)) {
+      throw Error(s.name + ": NORMAL " + std::to_string(v) + (finite(s.normals[v]) ? " has zero length" : " is not finite"));
+    }
+    s.normals[v] /= length;
+  }
+  const std::vector<vec2>& tangent_uvs = s.tangent_uv_set == 1 ? s.uvs1 : s.uvs;
+
+  std::vector<TangentFrame> frames;
+  if (!s.tangents.empty()) {
+    report.source = FrameSource::supplied_tangents;
+    for (size_t v = 0; v < s.positions.size(); ++v) {
+      const vec4 t = s.tangents[v];
+      if (!std::isfinite(t.w) || t.w == 0.0f) {
+        throw Error(s.name + ": TANGENT " + std::to_string(v) + " has handedness w = " + std::to_string(t.w) +
+                    ", not +1 or -1");
+      }
+      TangentFrame frame;
+      try {
+        frame = tangent_frame_from_normal_tangent(s.normals[v], vec3(t), t.w);
+        report.max_tangent_error_degrees =
+            std::max(report.max_tangent_error_degrees, angle_degrees(frame.tangent(), glm::normalize(vec3(t))));
+      } catch (const Error&) {
+        // A zero, non-finite or normal-parallel tangent: keep the normal, make up the tangent.
+        frame = tangent_frame_from_normal(s.normals[v]);
+        frame.handedness = t.w > 0.0f ? 1.0f : -1.0f;
+        ++report.degenerate_tangents;
+      }
+      report.max_normal_error_degrees =
+          std::max(report.max_normal_error_degrees, angle_degrees(frame.normal(), s.normals[v]));
+      frames.push_back(frame);
+    }
+  } else if (!tangent_uvs.empty()) {
+    report.source = FrameSource::generated_tangents;
+    const std::vector<vec2> uvs = tangent_uvs;
+    const GeneratedTangents generated = generate_tangents(s.positions, s.normals, uvs, s.indices);
+    std::vector<uint8_t> seen(s.positions.size(), 0);
+    for (uint32_t source : generated.source_vertex) report.handedness_splits += seen[source]++ > 0;
+    remap_all(s, generated.source_vertex);
+    s.indices = generated.indices;
+    report.degenerate_tangents = generated.degenerate_vertices;
+    for (size_t v = 0; v < s.positions.size(); ++v) {
+      const vec4 t = generated.tangents[v];
+      frames.push_back(tangent_frame_from_normal_tangent(s.normals[v], vec3(t), t.w));
+      report.max_normal_error_degrees =
+          std::max(report.max_normal_error_degrees, angle_degrees(frames.back().normal(), s.normals[v]));
+    }
+  } else {
+    report.source = FrameSource::normal_only;
+    for (const vec3& n : s.normals) frames.push_back(tangent_frame_from_normal(n));
+  }
+
+  Mesh mesh;
+  mesh.name = s.name;
+  mesh.positions = std::move(s.positions);
+  mesh.frames = std::move(frames);
+  mesh.uvs = s.uvs.empty() ? std::vector<vec2>(mesh.positions.size(), vec2(0.0f)) : std::move(s.uvs);
+  mesh.uvs1 = std::move(s.uvs1);
+  mesh.joints = std::move(s.joints);
+  mesh.weights = std::move(s.weights);
+  mesh.joints1 = std::move(s.joints1);
+  mesh.weights1 = std::move(s.weights1);
+  mesh.indices = std::move(s.indices);
+  validate(mesh);
+  if (report_out) *report_out = report;
+  return mesh;
+}
+
+}  // namespace versor

@@ -1,0 +1,49 @@
+// Turning the vertex attributes a file provides (positions, optional normals, tangents, UVs and
+// skin influences) into a Mesh in the quaternion layout, choosing how each frame is made:
+//   NORMAL + TANGENT        tangent_frame_from_normal_tangent (Algorithm 2.1, TANGENT.w = H);
+//   NORMAL + UVs            tangents generated with MikkTSpace semantics (tangent_generation.h);
+//   NORMAL only             tangent_frame_from_normal: any tangent, so Phong lighting still works
+//                           (the case the chapter calls impossible);
+//   no NORMAL               flat normals (one vertex per corner), then as above.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "versor/geometry/mesh.h"
+
+namespace versor {
+
+struct VertexStreams {
+  std::string name;  // for messages: "file.gltf: mesh 'Helmet' primitive 2"
+  std::vector<vec3> positions;
+  std::vector<vec3> normals;    // empty when absent
+  std::vector<vec4> tangents;   // empty when absent; w = handedness
+  std::vector<vec2> uvs;        // TEXCOORD_0, empty when absent
+  std::vector<vec2> uvs1;       // TEXCOORD_1, empty when absent
+  std::vector<u16vec4> joints, joints1;
+  std::vector<vec4> weights, weights1;
+  std::vector<uint32_t> indices;  // triangle list
+  int tangent_uv_set = 0;         // the UV set the normal map uses, which generated tangents follow
+};
+
+enum class FrameSource { supplied_tangents, generated_tangents, normal_only };
+
+struct FrameReport {
+  FrameSource source = FrameSource::supplied_tangents;
+  bool flat_normals = false;
+  size_t degenerate_tangents = 0;      // supplied or generated tangents unusable: normal-only frame
+  size_t handedness_splits = 0;        // vertices added because corners disagree on orientation
+  float max_normal_error_degrees = 0;  // frame normal vs the NORMAL given
+  float max_tangent_error_degrees = 0; // frame tangent vs the TANGENT given (orthogonalization)
+};
+
+// Builds the mesh. Throws versor::Error naming streams.name and the problem for bad data: sizes
+// that do not match the positions, indices out of range or not a multiple of 3, non-finite values,
+// a NORMAL of zero length, a TANGENT.w that is not +-1.
+Mesh build_mesh(const VertexStreams& streams, FrameReport* report = nullptr);
+
+const char* frame_source_name(FrameSource source);
+
+}  // namespace versor
