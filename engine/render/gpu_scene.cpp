@@ -20,14 +20,14 @@ shader::GpuMaterial to_gpu(const Material& m) {
 
 GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   validate(scene);
-  if (scene.nodes.empty()) throw Error("scene '" + scene.name + "' has nothing to draw");
+  if (scene.instances.empty()) throw Error("scene '" + scene.name + "' has nothing to draw");
   for (const Mesh& mesh : scene.meshes) meshes_.push_back(upload_mesh(context, mesh));
 
   std::vector<shader::GpuSpatial> nodes;
-  for (uint32_t i = 0; i < scene.nodes.size(); ++i) {
-    const Node& node = scene.nodes[i];
-    nodes.push_back(to_gpu(node.node_to_world));
-    draws_.push_back(GpuDraw{node.mesh, shader::GpuDrawConstants{i, node.material, 0, 0}});
+  for (uint32_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& instance = scene.instances[i];
+    nodes.push_back(to_gpu(instance.node_to_world));
+    draws_.push_back(GpuDraw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0}});
   }
   std::vector<shader::GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(to_gpu(m));

@@ -11,12 +11,22 @@ Scene make_default_scene() {
   scene.meshes.push_back(torus(0.9f, 0.32f, 96, 48));
   scene.meshes.push_back(ground_plane(8.0f, 4.0f));
 
-  Material sphere{"sphere bumps", vec3(0.75f, 0.32f, 0.18f), 0.6f, 48.0f,
-                  1.0f,           NormalPattern::bumps,      6.0f, 0.0f};
-  Material ring{"torus bumps", vec3(0.20f, 0.45f, 0.80f), 0.7f, 64.0f,
-                1.0f,          NormalPattern::bumps,      4.0f, 0.0f};
-  Material ground{"ground", vec3(0.55f, 0.55f, 0.50f), 0.15f, 16.0f,
-                  0.6f,     NormalPattern::bumps,      4.0f,  0.35f};
+  const auto bumpy = [](const char* name, vec3 color, float specular, float shininess, float strength,
+                        float cells, float checker) {
+    Material m;
+    m.name = name;
+    m.base_color = color;
+    m.specular = specular;
+    m.shininess = shininess;
+    m.normal_strength = strength;
+    m.pattern = NormalPattern::bumps;
+    m.pattern_cells = cells;
+    m.checker_contrast = checker;
+    return m;
+  };
+  const Material sphere = bumpy("sphere bumps", vec3(0.75f, 0.32f, 0.18f), 0.6f, 48.0f, 1.0f, 6.0f, 0.0f);
+  const Material ring = bumpy("torus bumps", vec3(0.20f, 0.45f, 0.80f), 0.7f, 64.0f, 1.0f, 4.0f, 0.0f);
+  const Material ground = bumpy("ground", vec3(0.55f, 0.55f, 0.50f), 0.15f, 16.0f, 0.6f, 4.0f, 0.35f);
   scene.materials = {sphere, ring, ground};
 
   // The sphere is turned so that the seam where its UVs mirror faces the camera: the left half
@@ -26,7 +36,7 @@ Scene make_default_scene() {
   const Spatial torus_at{glm::angleAxis(glm::radians(60.0f), vec3(1, 0, 0)) *
                              glm::angleAxis(glm::radians(20.0f), vec3(0, 1, 0)),
                          vec3(1.35f, 1.05f, 0.2f), 1.0f};
-  scene.nodes = {
+  scene.instances = {
       {"sphere", 0, 0, sphere_at}, {"torus", 1, 1, torus_at}, {"ground", 2, 2, Spatial{}}};
 
   scene.camera.camera_to_world = look_at(vec3(0.0f, 2.6f, 5.2f), vec3(0.0f, 0.8f, 0.0f));

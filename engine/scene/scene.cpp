@@ -14,15 +14,29 @@ void validate(const Scene& scene) {
       throw Error("scene '" + scene.name + "': " + e.what());
     }
   }
-  for (const Node& node : scene.nodes) {
-    const std::string where = "scene '" + scene.name + "', node '" + node.name + "': ";
-    if (node.mesh >= scene.meshes.size()) {
-      throw Error(where + "mesh " + std::to_string(node.mesh) + " does not exist");
+  for (const Texture& texture : scene.textures) {
+    if (texture.image >= scene.images.size() ||
+        (texture.sampler >= 0 && size_t(texture.sampler) >= scene.samplers.size())) {
+      throw Error("scene '" + scene.name + "': a texture refers to a missing image or sampler");
     }
-    if (node.material >= scene.materials.size()) {
-      throw Error(where + "material " + std::to_string(node.material) + " does not exist");
+  }
+  for (const Material& material : scene.materials) {
+    for (const TextureRef& ref : {material.base_color_texture, material.normal_texture}) {
+      if (ref.texture >= 0 && size_t(ref.texture) >= scene.textures.size()) {
+        throw Error("scene '" + scene.name + "', material '" + material.name + "': texture " +
+                    std::to_string(ref.texture) + " does not exist");
+      }
     }
-    const Spatial& s = node.node_to_world;
+  }
+  for (const Instance& instance : scene.instances) {
+    const std::string where = "scene '" + scene.name + "', instance '" + instance.name + "': ";
+    if (instance.mesh >= scene.meshes.size()) {
+      throw Error(where + "mesh " + std::to_string(instance.mesh) + " does not exist");
+    }
+    if (instance.material >= scene.materials.size()) {
+      throw Error(where + "material " + std::to_string(instance.material) + " does not exist");
+    }
+    const Spatial& s = instance.node_to_world;
     if (!(s.scale > 0.0f) || !std::isfinite(s.scale)) {
       throw Error(where + "scale " + std::to_string(s.scale) + " is not positive and finite");
     }

@@ -36,7 +36,7 @@ Scene single_sphere(bool mirrored_uv, NormalPattern pattern) {
   m.pattern = pattern;
   m.pattern_cells = 6.0f;
   scene.materials.push_back(m);
-  scene.nodes.push_back(Node{"sphere", 0, 0, Spatial{}});
+  scene.instances.push_back(Instance{"sphere", 0, 0, Spatial{}});
   scene.camera.fov_y = glm::radians(40.0f);
   scene.ambient = vec3(0.05f);
   return scene;
@@ -127,12 +127,12 @@ TEST_F(OffscreenRendererTest, DefaultSceneRendersAtSeveralSizes) {
 
 TEST_F(OffscreenRendererTest, BadSceneIsRefusedBeforeUpload) {
   Scene scene = single_sphere(false, NormalPattern::none);
-  scene.nodes[0].material = 7;
+  scene.instances[0].material = 7;
   try {
     GpuScene gpu_scene(context(), scene);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "scene 'single sphere', node 'sphere': material 7 does not exist");
+    EXPECT_STREQ(e.what(), "scene 'single sphere', instance 'sphere': material 7 does not exist");
   }
 }
 

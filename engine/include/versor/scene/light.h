@@ -1,5 +1,7 @@
-// Lights of the forward pass.
+// Lights: the default directional rig and the punctual lights of KHR_lights_punctual.
 #pragma once
+
+#include <string>
 
 #include "versor/math/quaternion.h"
 
@@ -7,7 +9,23 @@ namespace versor {
 
 struct DirectionalLight {
   vec3 direction_to_light = glm::normalize(vec3(0.5f, 1.0f, 0.3f));  // world space, unit
-  vec3 color{1.0f};                                                  // linear RGB
+  vec3 color{1.0f};                                                   // linear RGB
+};
+
+enum class LightType { directional, point, spot };
+
+// A light as KHR_lights_punctual defines it, placed in the world by its node: it shines down the
+// node's -z axis.
+struct PunctualLight {
+  std::string name;
+  LightType type = LightType::point;
+  vec3 color{1.0f};
+  float intensity = 1.0f;  // candela (point, spot) or lux (directional)
+  float range = 0.0f;      // 0: infinite
+  float inner_cone = 0.0f, outer_cone = 0.7853982f;  // radians, spot only
+  int32_t node = -1;
+  vec3 position{0.0f};                // world
+  vec3 direction{0.0f, 0.0f, -1.0f};  // world, unit, the way the light shines
 };
 
 }  // namespace versor
