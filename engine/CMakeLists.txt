@@ -23,7 +23,9 @@ set(VERSOR_GEOMETRY_SOURCES
 set(VERSOR_SCENE_SOURCES
     scene/camera.cpp
     scene/scene.cpp
-    scene/default_scene.cpp)
+    scene/default_scene.cpp
+    scene/gltf_accessors.cpp
+    scene/gltf_import.cpp)
 
 set(VERSOR_GPU_SOURCES
     gpu/vk_check.cpp
@@ -49,7 +51,8 @@ set(VERSOR_RENDER_SOURCES
 add_library(versor_core STATIC ${VERSOR_MATH_SOURCES} ${VERSOR_GEOMETRY_SOURCES}
                                ${VERSOR_SCENE_SOURCES})
 target_include_directories(versor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(versor_core PUBLIC glm::glm)
+target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF ${STB_LIBRARY})
 versor_set_warnings(versor_core)
 
 add_library(versor_engine STATIC ${VERSOR_GPU_SOURCES} ${VERSOR_RENDER_SOURCES})

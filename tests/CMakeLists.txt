@@ -5,8 +5,11 @@ include(GoogleTest)
 # enables the layer itself; VERSOR_VALIDATION covers the programs the tests start).
 set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync")
 
+set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
+
 function(versor_add_gtest target)
   add_executable(${target} ${ARGN})
+  target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}")
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE versor::engine versor_image_metric GTest::gtest GTest::gtest_main)
   versor_set_warnings(${target})
@@ -23,7 +26,8 @@ versor_add_gtest(versor_cpu_tests
   geometry/mesh_test.cpp
   geometry/hemisphere_test.cpp
   geometry/tangent_generation_test.cpp
-  tools/image_metric_test.cpp)
+  tools/image_metric_test.cpp
+  scene/gltf_import_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp

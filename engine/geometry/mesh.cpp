@@ -187,3 +187,22 @@ void flip_winding(Mesh& mesh) {
 }
 
 }  // namespace versor
+
+namespace versor {
+
+Mesh mirrored_x(const Mesh& mesh) {
+  Mesh result = mesh;
+  result.name = mesh.name + " (mirrored)";
+  for (vec3& p : result.positions) p.x = -p.x;
+  for (TangentFrame& f : result.frames) {
+    // With F = diag(-1, 1, 1) the mirrored frame's matrix is F M F = Rx M Rx (Rx: half turn about
+    // x), so its quaternion is q conjugated by that half turn: (w, x, -y, -z). It is a 4D
+    // isometry: dot products between frames, hence the hemisphere property, are unchanged.
+    f.rotation = quat(f.rotation.w, f.rotation.x, -f.rotation.y, -f.rotation.z);
+    f.handedness = -f.handedness;
+  }
+  flip_winding(result);
+  return result;
+}
+
+}  // namespace versor

@@ -81,11 +81,16 @@ TangentFrame tangent_frame_from_normal_tangent(const vec3& normal, const vec3& t
 
 TangentFrame tangent_frame_from_normal(const vec3& normal) {
   const vec3 n = checked_unit(normal, "normal");
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  const vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-  return frame_from_rows(glm::normalize(t), n, 1.0f);
+  // Frisvad's construction (2012), in double precision: continuous everywhere except at n = -z,
+  // where the tangent turns twice around the normal. A double turn is a full turn of the
+  // quaternion, so the field has no sign flip around it and the hemisphere preprocessing can
+  // give a smooth surface consistent signs without a cut. (Duff et al.'s branchless variant would
+  // add a jump along the whole z = 0 great circle.)
+  if (n.z < -0.9999999f) return frame_from_rows(vec3(0, -1, 0), n, 1.0f);
+  const double a = 1.0 / (1.0 + double(n.z));
+  const double b = -double(n.x) * double(n.y) * a;
+  const glm::dvec3 t(1.0 - double(n.x) * double(n.x) * a, b, -double(n.x));
+  return frame_from_rows(glm::normalize(vec3(t)), n, 1.0f);
 }
 
 TangentBasis basis_from_tangent_frame(const TangentFrame& frame) {

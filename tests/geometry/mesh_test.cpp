@@ -64,3 +64,30 @@ TEST(Mesh, BoundsAndAppend) {
 
 }  // namespace
 }  // namespace versor
+
+namespace versor {
+namespace {
+
+TEST(Mesh, MirroredFramesAreTheReflectedBases) {
+  const Mesh sphere = uv_sphere(1.0f, 16, 8, true);
+  const Mesh mirrored = mirrored_x(sphere);
+  const vec3 f(-1.0f, 1.0f, 1.0f);
+  for (size_t v = 0; v < sphere.vertex_count(); ++v) {
+    const TangentFrame& a = sphere.frames[v];
+    const TangentFrame& b = mirrored.frames[v];
+    EXPECT_EQ(b.handedness, -a.handedness);
+    EXPECT_LT(glm::length(b.normal() - f * a.normal()), 1e-5f);
+    EXPECT_LT(glm::length(b.tangent() - f * a.tangent()), 1e-5f);
+    EXPECT_LT(glm::length(b.bitangent() - f * a.bitangent()), 1e-5f);
+  }
+  // Winding follows the reflected normals.
+  for (size_t t = 0; t < mirrored.triangle_count(); ++t) {
+    const uint32_t* i = &mirrored.indices[3 * t];
+    const vec3 face = glm::cross(mirrored.positions[i[1]] - mirrored.positions[i[0]],
+                                 mirrored.positions[i[2]] - mirrored.positions[i[0]]);
+    EXPECT_GT(glm::dot(face, mirrored.frames[i[0]].normal()), 0.0f) << "triangle " << t;
+  }
+}
+
+}  // namespace
+}  // namespace versor

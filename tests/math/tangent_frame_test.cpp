@@ -110,6 +110,18 @@ TEST(TangentFrame, FromNormalAloneIsOrthonormalAndContinuous) {
   expect_near(tangent_frame_from_normal(vec3(0, 0, -1)).normal(), vec3(0, 0, -1), 1e-6f);
 }
 
+TEST(TangentFrame, FromNormalAloneChangesLittleBetweenNearbyNormals) {
+  test::RandomMath random(34);
+  for (int i = 0; i < 2000; ++i) {
+    const vec3 n = random.unit_vector();
+    if (n.z < -0.99f) continue;  // the singular point -z
+    const vec3 m = glm::normalize(n + 1e-3f * random.unit_vector());
+    const float angle = rotation_angle_between(tangent_frame_from_normal(n).rotation,
+                                               tangent_frame_from_normal(m).rotation);
+    EXPECT_LT(angle, 0.02f) << "normal (" << n.x << ", " << n.y << ", " << n.z << ")";
+  }
+}
+
 TEST(TangentFrame, DegenerateInputThrowsWithTheProblemNamed) {
   const auto message_of = [](auto&& call) -> std::string {
     try {

@@ -62,3 +62,13 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b);
 void flip_winding(Mesh& mesh);
 
 }  // namespace versor
+
+namespace versor {
+
+// The mesh reflected in its own x axis, for instances whose transform mirrors: positions and
+// frames reflected (each frame keeps its quaternion's sign relations, so a hemisphere-consistent
+// mesh stays consistent, and its handedness flips) and the winding reversed so that front faces
+// stay front faces.
+Mesh mirrored_x(const Mesh& mesh);
+
+}  // namespace versor

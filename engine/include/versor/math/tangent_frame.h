@@ -47,8 +47,9 @@ TangentFrame tangent_frame_from_basis(const vec3& tangent, const vec3& bitangent
 // used, and w == 0 or NaN throws).
 TangentFrame tangent_frame_from_normal_tangent(const vec3& normal, const vec3& tangent, float w);
 
-// A right-handed frame whose normal is n and whose tangent is a fixed continuous function of n
-// (Duff et al. 2017, "Building an Orthonormal Basis, Revisited"); for surfaces without UVs.
+// A right-handed frame whose normal is n (Frisvad 2012): continuous in n everywhere except at
+// n = -z, around which the tangent turns twice, so a smooth surface gets a smooth frame field
+// with no quaternion sign flip to cut. For surfaces without UVs.
 // Throws versor::Error when n is not finite or has zero length.
 TangentFrame tangent_frame_from_normal(const vec3& normal);
 

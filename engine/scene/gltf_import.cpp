@@ -1,0 +1,512 @@
+#include "versor/scene/gltf_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <stb_image.h>
+#include <tiny_gltf.h>
+
+#include "gltf_accessors.h"
+#include "versor/error.h"
+
+namespace versor {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- loading, with every file access confined to the asset's folder ----
+
+struct Confinement {
+  fs::path root;     // canonical folder of the asset
+  std::string refused;  // first URI refused, for the message
+};
+
+bool inside(const fs::path& root, const std::string& file) {
+  std::error_code error;
+  const fs::path canonical = fs::weakly_canonical(fs::path(file), error);
+  if (error) return false;
+  const auto mismatch = std::mismatch(root.begin(), root.end(), canonical.begin(), canonical.end());
+  return mismatch.first == root.end();
+}
+
+bool file_exists(const std::string& file, void* user) {
+  auto* c = static_cast<Confinement*>(user);
+  if (!inside(c->root, file)) return false;
+  std::error_code error;
+  return fs::is_regular_file(file, error);
+}
+
+std::string expand_path(const std::string& path, void*) { return path; }
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
+  auto* c = static_cast<Confinement*>(user);
+  if (!inside(c->root, file)) {
+    if (c->refused.empty()) c->refused = file;
+    if (err) *err += "refusing to read " + file + ": it is outside the asset's folder " + c->root.string() + "\n";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, file, nullptr);
+}
+
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "writing is not allowed while importing\n";
+  return false;
+}
+
+bool decode_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                  const unsigned char* bytes, int size, void* user) {
+  if (!*static_cast<bool*>(user)) return true;  // names only
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
+  if (!pixels) {
+    if (err) {
+      *err += "cannot decode image " + std::to_string(index) + " ('" + image->uri + "'): " +
+              (stbi_failure_reason() ? stbi_failure_reason() : "unknown format") + "\n";
+    }
+    return false;
+  }
+  image->width = width;
+  image->height = height;
+  image->component = 4;
+  image->bits = 8;
+  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->image.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
+  stbi_image_free(pixels);
+  return true;
+}
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+tinygltf::Model load(const fs::path& file, bool decode_images, std::vector<std::string>& warnings) {
+  std::error_code error;
+  if (!fs::exists(file, error)) throw Error(file.string() + ": no such file");
+  if (!fs::is_regular_file(file, error)) throw Error(file.string() + ": not a regular file");
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension != ".gltf" && extension != ".glb") {
+    throw Error(file.string() + ": not a glTF file (expected .gltf or .glb)");
+  }
+  Confinement confinement{fs::weakly_canonical(fs::absolute(file)).parent_path(), {}};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file, write_whole_file, &confinement});
+  loader.SetImageLoader(decode_image, &decode_images);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool ok = extension == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
+                                      : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
+  if (!warn.empty()) warnings.push_back(trim(warn));
+  if (!confinement.refused.empty()) {
+    throw Error(file.string() + ": refusing a URI outside the asset's folder: " + confinement.refused);
+  }
+  if (!ok) throw Error(file.string() + ": " + (err.empty() ? "cannot be parsed as glTF 2.0" : trim(err)));
+  return model;
+}
+
+// ---- transforms ----
+
+bool finite(const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(m[c][r])) return false;
+    }
+  }
+  return true;
+}
+
+glm::dmat4 local_matrix(const tinygltf::Node& node, const std::string& where) {
+  if (!node.matrix.empty()) {
+    if (node.matrix.size() != 16) throw Error(where + ": matrix must have 16 numbers");
+    glm::dmat4 m;
+    for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = node.matrix[i];
+    if (!finite(m)) throw Error(where + ": matrix is not finite");
+    return m;
+  }
+  glm::dvec3 t(0.0), s(1.0);
+  glm::dquat r(1.0, 0.0, 0.0, 0.0);
+  if (!node.translation.empty()) {
+    if (node.translation.size() != 3) throw Error(where + ": translation must have 3 numbers");
+    t = glm::dvec3(node.translation[0], node.translation[1], node.translation[2]);
+  }
+  if (!node.rotation.empty()) {
+    if (node.rotation.size() != 4) throw Error(where + ": rotation must have 4 numbers");
+    r = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+    const double length = glm::length(r);
+    if (!std::isfinite(length) || length < 1e-6) throw Error(where + ": rotation is not a unit quaternion");
+    r /= length;
+  }
+  if (!node.scale.empty()) {
+    if (node.scale.size() != 3) throw Error(where + ": scale must have 3 numbers");
+    s = glm::dvec3(node.scale[0], node.scale[1], node.scale[2]);
+  }
+  const glm::dmat4 m = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+  if (!finite(m)) throw Error(where + ": translation, rotation or scale is not finite");
+  return m;
+}
+
+struct Decomposed {
+  Spatial spatial;
+  bool mirrored = false;
+  float scale_deviation = 0.0f;
+  float shear = 0.0f;
+  bool singular = false;
+};
+
+// The nearest spatial to an affine matrix (see gltf_import.h), with the mirror split off in x.
+Decomposed decompose(const glm::dmat4& m) {
+  Decomposed d;
+  glm::dmat3 a(m);
+  const double det = glm::determinant(a);
+  if (!(std::abs(det) > 1e-30)) {
+    d.singular = true;
+    return d;
+  }
+  if (det < 0.0) {
+    d.mirrored = true;
+    a[0] = -a[0];  // m * diag(-1, 1, 1): the reflection moves into the mesh
+  }
+  glm::dvec3 axis_scale(glm::length(a[0]), glm::length(a[1]), glm::length(a[2]));
+  const double uniform = std::cbrt(axis_scale.x * axis_scale.y * axis_scale.z);
+  for (int i = 0; i < 3; ++i) d.scale_deviation = std::max(d.scale_deviation, float(std::abs(axis_scale[i] / uniform - 1.0)));
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      d.shear = std::max(d.shear, float(std::abs(glm::dot(a[i] / axis_scale[i], a[j] / axis_scale[j]))));
+    }
+  }
+  // Polar decomposition by Newton iteration: R <- (R + R^-T) / 2 converges to the rotation
+  // nearest to a (in Frobenius norm), shear and all.
+  glm::dmat3 r = a / uniform;
+  for (int i = 0; i < 20; ++i) r = 0.5 * (r + glm::transpose(glm::inverse(r)));
+  d.spatial.rotation = glm::normalize(quat(glm::quat_cast(r)));
+  d.spatial.position = vec3(m[3]);
+  d.spatial.scale = float(uniform);
+  return d;
+}
+
+// ---- materials and textures ----
+
+Wrap wrap_of(int mode) {
+  switch (mode) {
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::clamp_to_edge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::mirrored_repeat;
+    default: return Wrap::repeat;
+  }
+}
+
+// glTF's metallic-roughness model mapped onto Phong: shininess 2 / roughness^4 - 2 (the
+// Blinn-Phong exponent with the same highlight width as a GGX lobe of that roughness), clamped
+// to [2, 256]; specular strength 0.04 for dielectrics rising to 0.5 for metals, scaled down by
+// roughness. A texture of roughness or metalness is not read.
+Material material_from_gltf(const tinygltf::Material& m, size_t index) {
+  Material out;
+  out.name = m.name.empty() ? "material " + std::to_string(index) : m.name;
+  const auto& pbr = m.pbrMetallicRoughness;
+  if (pbr.baseColorFactor.size() == 4) {
+    out.base_color = vec3(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2]));
+    out.opacity = float(pbr.baseColorFactor[3]);
+  }
+  out.base_color_texture = TextureRef{pbr.baseColorTexture.index, uint32_t(std::max(0, pbr.baseColorTexture.texCoord))};
+  out.normal_texture = TextureRef{m.normalTexture.index, uint32_t(std::max(0, m.normalTexture.texCoord))};
+  out.normal_scale = float(m.normalTexture.scale);
+  const float roughness = glm::clamp(float(pbr.roughnessFactor), 0.05f, 1.0f);
+  const float metallic = glm::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
+  out.shininess = glm::clamp(2.0f / std::pow(roughness, 4.0f) - 2.0f, 2.0f, 256.0f);
+  out.specular = glm::mix(0.04f, 0.5f, metallic) * (1.0f - 0.7f * roughness) + 0.1f * (1.0f - roughness);
+  out.double_sided = m.doubleSided;
+  return out;
+}
+
+// ---- primitives ----
+
+std::vector<uint32_t> triangle_list(const tinygltf::Model& model, const tinygltf::Primitive& p, size_t vertex_count,
+                                    const std::string& where) {
+  std::vector<uint32_t> order;
+  if (p.indices >= 0) {
+    order = gltf::read_indices(model, p.indices, where + " indices");
+  } else {
+    order.resize(vertex_count);
+    for (size_t i = 0; i < vertex_count; ++i) order[i] = uint32_t(i);
+  }
+  const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+  std::vector<uint32_t> list;
+  switch (mode) {
+    case TINYGLTF_MODE_TRIANGLES:
+      list = std::move(order);
+      break;
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+      for (size_t i = 2; i < order.size(); ++i) {
+        const bool odd = (i % 2) == 1;  // every other triangle is wound the other way
+        list.insert(list.end(), {order[i - 2], odd ? order[i] : order[i - 1], odd ? order[i - 1] : order[i]});
+      }
+      break;
+    case TINYGLTF_MODE_TRIANGLE_FAN:
+      for (size_t i = 2; i < order.size(); ++i) list.insert(list.end(), {order[0], order[i - 1], order[i]});
+      break;
+    default: {
+      static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
+      throw Error(where + ": mode " + (mode >= 0 && mode < 4 ? names[mode] : std::to_string(mode)) +
+                  " is not supported; Versor draws triangles only");
+    }
+  }
+  if (list.size() % 3 != 0) {
+    throw Error(where + ": " + std::to_string(list.size()) + " indices do not make whole triangles");
+  }
+  return list;
+}
+
+int attribute(const tinygltf::Primitive& p, const char* name) {
+  const auto it = p.attributes.find(name);
+  return it == p.attributes.end() ? -1 : it->second;
+}
+
+VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primitive& p, const std::string& where,
+                           int tangent_uv_set) {
+  VertexStreams s;
+  s.name = where;
+  const int position = attribute(p, "POSITION");
+  if (position < 0) throw Error(where + " has no POSITION");
+  s.positions = gltf::read_vec3(model, position, where + " POSITION");
+  if (int a = attribute(p, "NORMAL"); a >= 0) s.normals = gltf::read_vec3(model, a, where + " NORMAL");
+  if (int a = attribute(p, "TANGENT"); a >= 0) s.tangents = gltf::read_vec4(model, a, where + " TANGENT");
+  if (int a = attribute(p, "TEXCOORD_0"); a >= 0) s.uvs = gltf::read_uv(model, a, where + " TEXCOORD_0");
+  if (int a = attribute(p, "TEXCOORD_1"); a >= 0) s.uvs1 = gltf::read_uv(model, a, where + " TEXCOORD_1");
+  if (int a = attribute(p, "JOINTS_0"); a >= 0) s.joints = gltf::read_joints(model, a, where + " JOINTS_0");
+  if (int a = attribute(p, "WEIGHTS_0"); a >= 0) s.weights = gltf::read_weights(model, a, where + " WEIGHTS_0");
+  if (int a = attribute(p, "JOINTS_1"); a >= 0) s.joints1 = gltf::read_joints(model, a, where + " JOINTS_1");
+  if (int a = attribute(p, "WEIGHTS_1"); a >= 0) s.weights1 = gltf::read_weights(model, a, where + " WEIGHTS_1");
+  if (s.joints.empty() != s.weights.empty()) throw Error(where + ": JOINTS_0 and WEIGHTS_0 must come together");
+  s.indices = triangle_list(model, p, s.positions.size(), where);
+  s.tangent_uv_set = tangent_uv_set;
+  if (tangent_uv_set == 1 && s.uvs1.empty()) s.tangent_uv_set = 0;
+  return s;
+}
+
+}  // namespace
+
+Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportReport* report_out) {
+  ImportReport report;
+  const std::string where_file = file.string();
+  tinygltf::Model model = load(file, options.decode_images, report.warnings);
+
+  static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+  for (const std::string& required : model.extensionsRequired) {
+    if (!supported.count(required)) {
+      throw Error(where_file + ": requires the extension " + required + ", which Versor does not support");
+    }
+  }
+
+  Scene scene;
+  scene.name = file.stem().string();
+
+  // Images, samplers, textures, materials.
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    const tinygltf::Image& image = model.images[i];
+    ImageData data;
+    data.name = !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri
+                : !image.name.empty()                                ? image.name
+                                                                     : "image " + std::to_string(i);
+    if (options.decode_images) {
+      if (image.image.empty()) throw Error(where_file + ": image " + std::to_string(i) + " ('" + data.name + "') has no pixels");
+      data.width = uint32_t(image.width);
+      data.height = uint32_t(image.height);
+      data.rgba = image.image;
+    }
+    scene.images.push_back(std::move(data));
+  }
+  for (const tinygltf::Sampler& s : model.samplers) {
+    Sampler out;
+    out.mag = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? Filter::nearest : Filter::linear;
+    out.min = (s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST || s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
+               s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR)
+                  ? Filter::nearest
+                  : Filter::linear;
+    out.mipmaps = s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST && s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR;
+    out.wrap_u = wrap_of(s.wrapS);
+    out.wrap_v = wrap_of(s.wrapT);
+    scene.samplers.push_back(out);
+  }
+  for (size_t i = 0; i < model.textures.size(); ++i) {
+    const tinygltf::Texture& t = model.textures[i];
+    if (t.source < 0 || size_t(t.source) >= scene.images.size()) {
+      throw Error(where_file + ": texture " + std::to_string(i) + " has no usable image source");
+    }
+    if (t.sampler >= 0 && size_t(t.sampler) >= scene.samplers.size()) {
+      throw Error(where_file + ": texture " + std::to_string(i) + " refers to missing sampler " + std::to_string(t.sampler));
+    }
+    scene.textures.push_back(Texture{uint32_t(t.source), t.sampler});
+  }
+  for (size_t i = 0; i < model.materials.size(); ++i) scene.materials.push_back(material_from_gltf(model.materials[i], i));
+  const auto default_material = [&]() {
+    for (size_t i = 0; i < scene.materials.size(); ++i) {
+      if (scene.materials[i].name == "default (glTF)") return uint32_t(i);
+    }
+    Material m;
+    m.name = "default (glTF)";
+    m.base_color = vec3(1.0f);
+    m.specular = 0.1f;
+    m.shininess = 8.0f;
+    scene.materials.push_back(m);
+    return uint32_t(scene.materials.size() - 1);
+  };
+
+  // Meshes: one Scene mesh per primitive.
+  size_t total_primitives = 0, done_primitives = 0;
+  for (const tinygltf::Mesh& m : model.meshes) total_primitives += m.primitives.size();
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> mesh_draws(model.meshes.size());  // (mesh, material)
+  for (size_t mi = 0; mi < model.meshes.size(); ++mi) {
+    const tinygltf::Mesh& m = model.meshes[mi];
+    for (size_t pi = 0; pi < m.primitives.size(); ++pi) {
+      const tinygltf::Primitive& p = m.primitives[pi];
+      const std::string where = where_file + ": mesh '" + (m.name.empty() ? std::to_string(mi) : m.name) +
+                                "' primitive " + std::to_string(pi);
+      if (p.material >= 0 && size_t(p.material) >= model.materials.size()) {
+        throw Error(where + " refers to material " + std::to_string(p.material) + ", which does not exist");
+      }
+      if (!p.targets.empty()) report.warnings.push_back(where + ": morph targets are ignored");
+      const int uv_set = p.material >= 0 ? std::max(0, model.materials[p.material].normalTexture.texCoord) : 0;
+      PrimitiveReport primitive;
+      primitive.name = where.substr(where_file.size() + 2);
+      VertexStreams streams = read_streams(model, p, where, uv_set);
+      primitive.vertices_in = streams.positions.size();
+      primitive.faces_in = streams.indices.size() / 3;
+      Mesh mesh = build_mesh(streams, &primitive.frames);
+      if (options.hemisphere) primitive.hemisphere = make_hemisphere_consistent(mesh, {options.choose_signs});
+      scene.meshes.push_back(std::move(mesh));
+      const uint32_t material = p.material >= 0 ? uint32_t(p.material) : default_material();
+      mesh_draws[mi].push_back({uint32_t(scene.meshes.size() - 1), material});
+      report.primitives.push_back(std::move(primitive));
+      if (options.progress) options.progress(++done_primitives, total_primitives);
+    }
+  }
+
+  // The node hierarchy: world matrices in double precision from the scene's roots, then the
+  // nearest spatials.
+  const size_t node_count = model.nodes.size();
+  std::vector<int> parent(node_count, -1);
+  for (size_t n = 0; n < node_count; ++n) {
+    for (int child : model.nodes[n].children) {
+      if (child < 0 || size_t(child) >= node_count) {
+        throw Error(where_file + ": node " + std::to_string(n) + " has child " + std::to_string(child) + ", which does not exist");
+      }
+      if (parent[child] >= 0 || size_t(child) == n) {
+        throw Error(where_file + ": node " + std::to_string(child) + " has more than one parent (the hierarchy must be a tree)");
+      }
+      parent[child] = int(n);
+    }
+  }
+  std::vector<int> roots;
+  if (!model.scenes.empty()) {
+    const int which = model.defaultScene >= 0 ? model.defaultScene : 0;
+    if (size_t(which) >= model.scenes.size()) throw Error(where_file + ": default scene " + std::to_string(which) + " does not exist");
+    for (int root : model.scenes[which].nodes) {
+      if (root < 0 || size_t(root) >= node_count) throw Error(where_file + ": scene root " + std::to_string(root) + " does not exist");
+      if (parent[root] >= 0) throw Error(where_file + ": scene root " + std::to_string(root) + " is also a child");
+      roots.push_back(root);
+    }
+  } else {
+    for (size_t n = 0; n < node_count; ++n) {
+      if (parent[n] < 0) roots.push_back(int(n));
+    }
+  }
+
+  std::map<uint32_t, uint32_t> mirrored_mesh;  // mesh -> its mirrored copy
+  std::vector<int> scene_node(node_count, -1);
+  std::vector<glm::dmat4> world(node_count);
+  std::vector<int> stack;
+  std::vector<uint8_t> visited(node_count, 0);
+  for (int root : roots) stack.push_back(root);
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    if (visited[n]++) throw Error(where_file + ": node " + std::to_string(n) + " is reached twice (a cycle)");
+    const tinygltf::Node& node = model.nodes[n];
+    const std::string where = where_file + ": node '" + (node.name.empty() ? std::to_string(n) : node.name) + "'";
+    world[n] = (parent[n] >= 0 ? world[parent[n]] : glm::dmat4(1.0)) * local_matrix(node, where);
+    const Decomposed d = decompose(world[n]);
+    if (d.singular) throw Error(where + ": its transform is singular (a scale of zero)");
+    Node out;
+    out.name = node.name.empty() ? "node " + std::to_string(n) : node.name;
+    out.parent = parent[n] >= 0 ? scene_node[parent[n]] : -1;
+    out.world = d.spatial;
+    out.mirrored = d.mirrored;
+    out.local = out.parent >= 0 ? combine(inverse(scene.nodes[out.parent].world), out.world) : out.world;
+    report.mirrored_nodes += d.mirrored;
+    if (d.scale_deviation > 1e-4f || d.shear > 1e-4f) {
+      if (options.unrepresentable == UnrepresentableTransform::refuse) {
+        throw Error(where + ": its transform has non-uniform scale or shear that a spatial cannot hold (axis scales differ by " +
+                    std::to_string(d.scale_deviation * 100.0f) + "%, shear cosine " + std::to_string(d.shear) +
+                    "); import with approximation to use the nearest spatial");
+      }
+      report.transforms.push_back(TransformIssue{out.name, d.scale_deviation, d.shear, true});
+    }
+    const int index = int(scene.nodes.size());
+    scene_node[n] = index;
+    if (node.mesh >= 0) {
+      if (size_t(node.mesh) >= model.meshes.size()) throw Error(where + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+      for (auto [mesh, material] : mesh_draws[node.mesh]) {
+        uint32_t drawn = mesh;
+        if (d.mirrored) {
+          auto [it, inserted] = mirrored_mesh.try_emplace(mesh, 0u);
+          if (inserted) {
+            scene.meshes.push_back(mirrored_x(scene.meshes[mesh]));
+            it->second = uint32_t(scene.meshes.size() - 1);
+          }
+          drawn = it->second;
+        }
+        scene.instances.push_back(Instance{out.name, drawn, material, out.world, index});
+      }
+    }
+    if (node.camera >= 0) {
+      if (size_t(node.camera) >= model.cameras.size()) throw Error(where + " refers to camera " + std::to_string(node.camera) + ", which does not exist");
+      const tinygltf::Camera& c = model.cameras[node.camera];
+      SceneCamera camera;
+      camera.name = c.name.empty() ? "camera " + std::to_string(node.camera) : c.name;
+      camera.node = index;
+      camera.camera.camera_to_world = Spatial{out.world.rotation, out.world.position, 1.0f};
+      if (c.type == "perspective") {
+        camera.camera.fov_y = glm::clamp(float(c.perspective.yfov), 0.01f, 3.1f);
+        camera.camera.near_plane = std::max(float(c.perspective.znear), 1e-4f);
+        camera.aspect_ratio = float(c.perspective.aspectRatio);
+      } else {
+        camera.orthographic = true;
+        report.warnings.push_back(where + ": orthographic camera '" + camera.name + "' is drawn with a perspective projection");
+      }
+      out.camera = int32_t(scene.cameras.size());
+      scene.cameras.push_back(camera);
+    }
+    if (const auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end() && ext->second.Has("light")) {
+      const int light = ext->second.Get("light").GetNumberAsInt();
+      if (light < 0 || size_t(light) >= model.lights.size()) throw Error(where + " refers to light " + std::to_string(light) + ", which does not exist");
+      const tinygltf::Light& l = model.lights[light];
+      PunctualLight out_light;
+      out_light.name = l.name.empty() ? "light " + std::to_string(light) : l.name;
+      out_light.type = l.type == "directional" ? LightType::directional : l.type == "spot" ? LightType::spot : LightType::point;
+      if (l.type != "directional" && l.type != "spot" && l.type != "point") {
+        throw Error(where + ": light type '" + l.type + "' is not one of directional, point, spot");
+      }
+      if (l.color.size() == 3) out_light.color = vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
+      out_light.intensity = float(l.intensity);
+      out_light.range = float(l.range);
+      out_light.inner_cone = float(l.spot.innerConeAngle);
+      out_light.outer_cone = float(l.spot.outerConeAngle);
+      out_light.node = index;
+      out_light.position = out.world.position;
+      out_light.direction = out.world.apply_direction(vec3(0, 0, -1));
+      out.light = int32_t(scene.lights.size());
+      scene.lights.push_back(out_light);
+    }
+    scene.nodes.push_back(out);
+    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
+  }
+  if (scene.instances.empty()) report.warnings.push_back(where_file + ": the scene draws no meshes");
+  validate(scene);
+  if (report_out) *report_out = std::move(report);
+  return scene;
+}
+
+}  // namespace versor
