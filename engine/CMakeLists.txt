@@ -25,7 +25,9 @@ set(VERSOR_SCENE_SOURCES
     scene/scene.cpp
     scene/default_scene.cpp
     scene/gltf_accessors.cpp
-    scene/gltf_import.cpp)
+    scene/gltf_import.cpp
+    scene/image_data.cpp
+    scene/vsr_format.cpp)
 
 set(VERSOR_GPU_SOURCES
     gpu/vk_check.cpp

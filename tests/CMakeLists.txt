@@ -27,7 +27,8 @@ versor_add_gtest(versor_cpu_tests
   geometry/hemisphere_test.cpp
   geometry/tangent_generation_test.cpp
   tools/image_metric_test.cpp
-  scene/gltf_import_test.cpp)
+  scene/gltf_import_test.cpp
+  scene/vsr_format_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp

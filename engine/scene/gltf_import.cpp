@@ -58,7 +58,11 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
 
 bool decode_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                   const unsigned char* bytes, int size, void* user) {
-  if (!*static_cast<bool*>(user)) return true;  // names only
+  if (!*static_cast<bool*>(user)) {
+    image->image.assign(bytes, bytes + size);  // kept encoded; width 0 marks it
+    image->width = 0;
+    return true;
+  }
   int width = 0, height = 0, channels = 0;
   stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
   if (!pixels) {
@@ -310,11 +314,15 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     data.name = !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri
                 : !image.name.empty()                                ? image.name
                                                                      : "image " + std::to_string(i);
+    if (image.image.empty()) {
+      throw Error(where_file + ": image " + std::to_string(i) + " ('" + data.name + "') has no data");
+    }
     if (options.decode_images) {
-      if (image.image.empty()) throw Error(where_file + ": image " + std::to_string(i) + " ('" + data.name + "') has no pixels");
       data.width = uint32_t(image.width);
       data.height = uint32_t(image.height);
       data.rgba = image.image;
+    } else {
+      data.encoded = image.image;
     }
     scene.images.push_back(std::move(data));
   }

@@ -47,12 +47,16 @@ struct Sampler {
   Wrap wrap_v = Wrap::repeat;
 };
 
-// Decoded 8-bit RGBA pixels; empty when the importer was asked not to decode images.
+// An image as the file stores it (PNG or JPEG bytes) and, once decoded, as 8-bit RGBA pixels.
 struct ImageData {
   std::string name;  // the URI or "image N"
+  std::vector<uint8_t> encoded;  // the file's bytes; empty when only pixels are known
   uint32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;
+  std::vector<uint8_t> rgba;     // empty until decoded
 };
+
+// Decodes image.encoded into image.rgba. Throws versor::Error naming the image on failure.
+void decode(ImageData& image);
 
 struct Texture {
   uint32_t image = 0;

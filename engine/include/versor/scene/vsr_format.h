@@ -1,0 +1,37 @@
+// .vsr: Versor's native scene file. Everything the renderer needs, already processed (quaternion
+// frames, hemisphere-consistent meshes, mirrored copies, spatials), so loading is reading.
+//
+// Layout, little-endian:
+//   bytes 0-7    magic "VERSOR\r\n" (the line break catches text-mode transfer damage)
+//   bytes 8-11   format version (kVsrVersion)
+//   bytes 12-15  reserved, 0
+//   bytes 16-23  payload size in bytes
+//   bytes 24-31  FNV-1a 64-bit hash of the payload
+//   bytes 32-    payload: the scene, field by field (see vsr_format.cpp): strings and arrays are
+//                a 64-bit count followed by the elements; vertex frames are stored as the GPU
+//                reads them, position.xyz + handedness and quaternion x, y, z, w, as float4s.
+// Images are kept as their encoded PNG/JPEG bytes.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include "versor/scene/scene.h"
+
+namespace versor {
+
+inline constexpr uint32_t kVsrVersion = 1;
+
+std::vector<uint8_t> encode_vsr(const Scene& scene);
+// Throws versor::Error when the bytes are not a valid .vsr of this version: wrong magic, other
+// version, checksum mismatch, truncation, counts that do not fit, or a scene that fails
+// validate(). `name` prefixes the messages (normally the file's path).
+Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name);
+
+// File forms of the above; errors name the file.
+void save_vsr(const std::filesystem::path& file, const Scene& scene);
+Scene load_vsr(const std::filesystem::path& file);
+
+}  // namespace versor

@@ -1,0 +1,401 @@
+#include "versor/scene/vsr_format.h"
+
+#include <cstring>
+#include <fstream>
+#include <type_traits>
+
+#include "versor/error.h"
+
+namespace versor {
+
+namespace {
+
+constexpr char kMagic[8] = {'V', 'E', 'R', 'S', 'O', 'R', '\r', '\n'};
+constexpr size_t kHeaderSize = 32;
+
+uint64_t fnv1a(std::span<const uint8_t> bytes) {
+  uint64_t h = 14695981039346656037ull;
+  for (uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+  return h;
+}
+
+class Writer {
+ public:
+  std::vector<uint8_t> bytes;
+
+  template <class T>
+  void pod(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* p = reinterpret_cast<const uint8_t*>(&value);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  void u32(uint32_t v) { pod(v); }
+  void i32(int32_t v) { pod(v); }
+  void f32(float v) { pod(v); }
+  void str(const std::string& s) {
+    pod(uint64_t(s.size()));
+    bytes.insert(bytes.end(), s.begin(), s.end());
+  }
+  template <class T>
+  void array(const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    pod(uint64_t(values.size()));
+    const auto* p = reinterpret_cast<const uint8_t*>(values.data());
+    bytes.insert(bytes.end(), p, p + values.size() * sizeof(T));
+  }
+  void spatial(const Spatial& s) {
+    pod(to_vec4(s.rotation));
+    pod(vec4(s.position, s.scale));
+  }
+};
+
+class Reader {
+ public:
+  Reader(std::span<const uint8_t> bytes, const std::string& name) : bytes_(bytes), name_(name) {}
+
+  template <class T>
+  T pod(const char* what) {
+    T value;
+    need(sizeof(T), what);
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  uint32_t u32(const char* what) { return pod<uint32_t>(what); }
+  int32_t i32(const char* what) { return pod<int32_t>(what); }
+  float f32(const char* what) { return pod<float>(what); }
+  std::string str(const char* what) {
+    const uint64_t n = count(1, what);
+    std::string s(reinterpret_cast<const char*>(bytes_.data() + at_), n);
+    at_ += n;
+    return s;
+  }
+  template <class T>
+  std::vector<T> array(const char* what) {
+    const uint64_t n = count(sizeof(T), what);
+    std::vector<T> values(n);
+    if (n) std::memcpy(values.data(), bytes_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+    return values;
+  }
+  Spatial spatial(const char* what) {
+    const vec4 r = pod<vec4>(what), p = pod<vec4>(what);
+    return Spatial{from_vec4(r), vec3(p), p.w};
+  }
+  // A count of elements of `size` bytes that must fit in what is left.
+  uint64_t count(size_t size, const char* what) {
+    const uint64_t n = pod<uint64_t>(what);
+    if (size > 0 && n > (bytes_.size() - at_) / size) {
+      throw Error(name_ + ": " + what + " claims " + std::to_string(n) + " elements, more than the file holds");
+    }
+    return n;
+  }
+  bool done() const { return at_ == bytes_.size(); }
+
+ private:
+  void need(size_t n, const char* what) {
+    if (bytes_.size() - at_ < n) {
+      throw Error(name_ + ": truncated at byte " + std::to_string(kHeaderSize + at_) + " while reading " + what);
+    }
+  }
+  std::span<const uint8_t> bytes_;
+  size_t at_ = 0;
+  const std::string& name_;
+};
+
+void write_mesh(Writer& w, const Mesh& m) {
+  w.str(m.name);
+  std::vector<vec4> positions(m.vertex_count()), frames(m.vertex_count());
+  for (size_t v = 0; v < m.vertex_count(); ++v) {
+    positions[v] = vec4(m.positions[v], m.frames[v].handedness);
+    frames[v] = to_vec4(m.frames[v].rotation);
+  }
+  w.array(positions);
+  w.array(frames);
+  w.array(m.uvs);
+  w.array(m.uvs1);
+  w.array(m.joints);
+  w.array(m.weights);
+  w.array(m.joints1);
+  w.array(m.weights1);
+  w.array(m.indices);
+}
+
+Mesh read_mesh(Reader& r) {
+  Mesh m;
+  m.name = r.str("mesh name");
+  const auto positions = r.array<vec4>("mesh positions");
+  const auto frames = r.array<vec4>("mesh frames");
+  if (frames.size() != positions.size()) throw Error("mesh '" + m.name + "': frame and position counts differ");
+  for (size_t v = 0; v < positions.size(); ++v) {
+    m.positions.push_back(vec3(positions[v]));
+    m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
+  }
+  m.uvs = r.array<vec2>("mesh uvs");
+  m.uvs1 = r.array<vec2>("mesh uvs1");
+  m.joints = r.array<u16vec4>("mesh joints");
+  m.weights = r.array<vec4>("mesh weights");
+  m.joints1 = r.array<u16vec4>("mesh joints1");
+  m.weights1 = r.array<vec4>("mesh weights1");
+  m.indices = r.array<uint32_t>("mesh indices");
+  return m;
+}
+
+void write_camera(Writer& w, const Camera& c) {
+  w.spatial(c.camera_to_world);
+  w.f32(c.fov_y);
+  w.f32(c.near_plane);
+}
+
+Camera read_camera(Reader& r) {
+  Camera c;
+  c.camera_to_world = r.spatial("camera");
+  c.fov_y = r.f32("camera fov");
+  c.near_plane = r.f32("camera near plane");
+  return c;
+}
+
+}  // namespace
+
+std::vector<uint8_t> encode_vsr(const Scene& scene) {
+  Writer w;
+  w.bytes.resize(kHeaderSize);  // filled in at the end, once the payload's size and hash are known
+  w.str(scene.name);
+  w.pod(uint64_t(scene.meshes.size()));
+  for (const Mesh& m : scene.meshes) write_mesh(w, m);
+  w.pod(uint64_t(scene.materials.size()));
+  for (const Material& m : scene.materials) {
+    w.str(m.name);
+    w.pod(vec4(m.base_color, m.opacity));
+    w.i32(m.base_color_texture.texture);
+    w.u32(m.base_color_texture.uv_set);
+    w.i32(m.normal_texture.texture);
+    w.u32(m.normal_texture.uv_set);
+    w.f32(m.normal_scale);
+    w.f32(m.specular);
+    w.f32(m.shininess);
+    w.f32(m.normal_strength);
+    w.u32(uint32_t(m.pattern));
+    w.f32(m.pattern_cells);
+    w.f32(m.checker_contrast);
+    w.u32(m.double_sided ? 1 : 0);
+  }
+  w.pod(uint64_t(scene.textures.size()));
+  for (const Texture& t : scene.textures) {
+    w.u32(t.image);
+    w.i32(t.sampler);
+  }
+  w.pod(uint64_t(scene.samplers.size()));
+  for (const Sampler& s : scene.samplers) {
+    w.u32(uint32_t(s.mag));
+    w.u32(uint32_t(s.min));
+    w.u32(s.mipmaps ? 1 : 0);
+    w.u32(uint32_t(s.wrap_u));
+    w.u32(uint32_t(s.wrap_v));
+  }
+  w.pod(uint64_t(scene.images.size()));
+  for (const ImageData& i : scene.images) {
+    w.str(i.name);
+    w.array(i.encoded);
+  }
+  w.pod(uint64_t(scene.nodes.size()));
+  for (const Node& n : scene.nodes) {
+    w.str(n.name);
+    w.i32(n.parent);
+    w.spatial(n.local);
+    w.spatial(n.world);
+    w.u32(n.mirrored ? 1 : 0);
+    w.i32(n.camera);
+    w.i32(n.light);
+  }
+  w.pod(uint64_t(scene.instances.size()));
+  for (const Instance& i : scene.instances) {
+    w.str(i.name);
+    w.u32(i.mesh);
+    w.u32(i.material);
+    w.spatial(i.node_to_world);
+    w.i32(i.node);
+  }
+  w.pod(uint64_t(scene.cameras.size()));
+  for (const SceneCamera& c : scene.cameras) {
+    w.str(c.name);
+    w.i32(c.node);
+    write_camera(w, c.camera);
+    w.f32(c.aspect_ratio);
+    w.u32(c.orthographic ? 1 : 0);
+  }
+  w.pod(uint64_t(scene.lights.size()));
+  for (const PunctualLight& l : scene.lights) {
+    w.str(l.name);
+    w.u32(uint32_t(l.type));
+    w.pod(l.color);
+    w.f32(l.intensity);
+    w.f32(l.range);
+    w.f32(l.inner_cone);
+    w.f32(l.outer_cone);
+    w.i32(l.node);
+    w.pod(l.position);
+    w.pod(l.direction);
+  }
+  write_camera(w, scene.camera);
+  w.pod(scene.light.direction_to_light);
+  w.pod(scene.light.color);
+  w.pod(scene.ambient);
+
+  std::vector<uint8_t> file = std::move(w.bytes);
+  const std::span<const uint8_t> payload = std::span<const uint8_t>(file).subspan(kHeaderSize);
+  const uint32_t version = kVsrVersion, reserved = 0;
+  const uint64_t size = payload.size(), hash = fnv1a(payload);
+  std::memcpy(file.data(), kMagic, 8);
+  std::memcpy(file.data() + 8, &version, 4);
+  std::memcpy(file.data() + 12, &reserved, 4);
+  std::memcpy(file.data() + 16, &size, 8);
+  std::memcpy(file.data() + 24, &hash, 8);
+  return file;
+}
+
+Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
+  if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, 8) != 0) {
+    throw Error(name + ": not a Versor scene file (.vsr)");
+  }
+  uint32_t version;
+  uint64_t size, hash;
+  std::memcpy(&version, bytes.data() + 8, 4);
+  std::memcpy(&size, bytes.data() + 16, 8);
+  std::memcpy(&hash, bytes.data() + 24, 8);
+  if (version != kVsrVersion) {
+    throw Error(name + ": .vsr version " + std::to_string(version) + ", this build reads version " +
+                std::to_string(kVsrVersion) + " (convert the source file again)");
+  }
+  const std::span<const uint8_t> payload = bytes.subspan(kHeaderSize);
+  if (payload.size() != size) {
+    throw Error(name + ": truncated or padded: the header promises " + std::to_string(size) + " bytes of payload, the file has " +
+                std::to_string(payload.size()));
+  }
+  if (fnv1a(payload) != hash) throw Error(name + ": checksum mismatch, the file is damaged");
+
+  Reader r(payload, name);
+  Scene scene;
+  scene.name = r.str("scene name");
+  for (uint64_t n = r.count(8, "meshes"); n > 0; --n) scene.meshes.push_back(read_mesh(r));
+  for (uint64_t n = r.count(8, "materials"); n > 0; --n) {
+    Material m;
+    m.name = r.str("material name");
+    const vec4 color = r.pod<vec4>("material colour");
+    m.base_color = vec3(color);
+    m.opacity = color.w;
+    m.base_color_texture.texture = r.i32("material");
+    m.base_color_texture.uv_set = r.u32("material");
+    m.normal_texture.texture = r.i32("material");
+    m.normal_texture.uv_set = r.u32("material");
+    m.normal_scale = r.f32("material");
+    m.specular = r.f32("material");
+    m.shininess = r.f32("material");
+    m.normal_strength = r.f32("material");
+    const uint32_t pattern = r.u32("material");
+    if (pattern > uint32_t(NormalPattern::bumps)) throw Error(name + ": material '" + m.name + "' has an unknown pattern");
+    m.pattern = NormalPattern(pattern);
+    m.pattern_cells = r.f32("material");
+    m.checker_contrast = r.f32("material");
+    m.double_sided = r.u32("material") != 0;
+    scene.materials.push_back(m);
+  }
+  for (uint64_t n = r.count(8, "textures"); n > 0; --n) {
+    Texture t;
+    t.image = r.u32("texture");
+    t.sampler = r.i32("texture");
+    scene.textures.push_back(t);
+  }
+  for (uint64_t n = r.count(20, "samplers"); n > 0; --n) {
+    Sampler s;
+    const uint32_t mag = r.u32("sampler"), min = r.u32("sampler"), mipmaps = r.u32("sampler");
+    const uint32_t wrap_u = r.u32("sampler"), wrap_v = r.u32("sampler");
+    if (mag > 1 || min > 1 || wrap_u > 2 || wrap_v > 2) throw Error(name + ": a sampler has unknown modes");
+    s.mag = Filter(mag), s.min = Filter(min), s.mipmaps = mipmaps != 0, s.wrap_u = Wrap(wrap_u), s.wrap_v = Wrap(wrap_v);
+    scene.samplers.push_back(s);
+  }
+  for (uint64_t n = r.count(16, "images"); n > 0; --n) {
+    ImageData image;
+    image.name = r.str("image name");
+    image.encoded = r.array<uint8_t>("image data");
+    scene.images.push_back(std::move(image));
+  }
+  for (uint64_t n = r.count(8, "nodes"); n > 0; --n) {
+    Node node;
+    node.name = r.str("node name");
+    node.parent = r.i32("node");
+    node.local = r.spatial("node");
+    node.world = r.spatial("node");
+    node.mirrored = r.u32("node") != 0;
+    node.camera = r.i32("node");
+    node.light = r.i32("node");
+    if (node.parent >= int32_t(scene.nodes.size()) || node.parent < -1) throw Error(name + ": node '" + node.name + "' has a bad parent");
+    scene.nodes.push_back(node);
+  }
+  for (uint64_t n = r.count(8, "instances"); n > 0; --n) {
+    Instance i;
+    i.name = r.str("instance name");
+    i.mesh = r.u32("instance");
+    i.material = r.u32("instance");
+    i.node_to_world = r.spatial("instance");
+    i.node = r.i32("instance");
+    scene.instances.push_back(i);
+  }
+  for (uint64_t n = r.count(8, "cameras"); n > 0; --n) {
+    SceneCamera c;
+    c.name = r.str("camera name");
+    c.node = r.i32("camera");
+    c.camera = read_camera(r);
+    c.aspect_ratio = r.f32("camera");
+    c.orthographic = r.u32("camera") != 0;
+    scene.cameras.push_back(c);
+  }
+  for (uint64_t n = r.count(8, "lights"); n > 0; --n) {
+    PunctualLight l;
+    l.name = r.str("light name");
+    const uint32_t type = r.u32("light");
+    if (type > uint32_t(LightType::spot)) throw Error(name + ": light '" + l.name + "' has an unknown type");
+    l.type = LightType(type);
+    l.color = r.pod<vec3>("light");
+    l.intensity = r.f32("light");
+    l.range = r.f32("light");
+    l.inner_cone = r.f32("light");
+    l.outer_cone = r.f32("light");
+    l.node = r.i32("light");
+    l.position = r.pod<vec3>("light");
+    l.direction = r.pod<vec3>("light");
+    scene.lights.push_back(l);
+  }
+  scene.camera = read_camera(r);
+  scene.light.direction_to_light = r.pod<vec3>("default light");
+  scene.light.color = r.pod<vec3>("default light");
+  scene.ambient = r.pod<vec3>("ambient");
+  if (!r.done()) throw Error(name + ": unexpected bytes after the scene");
+  try {
+    validate(scene);
+  } catch (const Error& e) {
+    throw Error(name + ": " + e.what());
+  }
+  return scene;
+}
+
+void save_vsr(const std::filesystem::path& file, const Scene& scene) {
+  const std::vector<uint8_t> bytes = encode_vsr(scene);
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error("cannot write " + file.string());
+  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  if (!out) throw Error("cannot write " + file.string() + " (disk full?)");
+}
+
+Scene load_vsr(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) throw Error(file.string() + ": " + (std::filesystem::exists(file) ? "cannot be read" : "no such file"));
+  const auto size = static_cast<size_t>(in.tellg());
+  std::vector<uint8_t> bytes(size);
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size));
+  if (!in) throw Error(file.string() + ": cannot be read");
+  return decode_vsr(bytes, file.string());
+}
+
+}  // namespace versor

@@ -1,0 +1,127 @@
+#include "versor/scene/vsr_format.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "assets.h"
+#include "versor/error.h"
+#include "versor/geometry/hemisphere.h"
+#include "versor/scene/default_scene.h"
+#include "versor/scene/gltf_import.h"
+
+namespace versor {
+namespace {
+
+void expect_same_meshes(const Scene& a, const Scene& b) {
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  for (size_t m = 0; m < a.meshes.size(); ++m) {
+    const Mesh &x = a.meshes[m], &y = b.meshes[m];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.positions, y.positions);
+    EXPECT_EQ(x.uvs, y.uvs);
+    EXPECT_EQ(x.uvs1, y.uvs1);
+    EXPECT_EQ(x.joints, y.joints);
+    EXPECT_EQ(x.weights, y.weights);
+    EXPECT_EQ(x.indices, y.indices);
+    ASSERT_EQ(x.frames.size(), y.frames.size());
+    for (size_t v = 0; v < x.frames.size(); ++v) {
+      EXPECT_EQ(x.frames[v].rotation, y.frames[v].rotation);  // bit for bit: signs matter
+      EXPECT_EQ(x.frames[v].handedness, y.frames[v].handedness);
+    }
+  }
+}
+
+std::string decode_error(std::vector<uint8_t> bytes) {
+  try {
+    decode_vsr(bytes, "test.vsr");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(VsrFormat, DefaultSceneRoundTrips) {
+  const Scene scene = make_default_scene();
+  const Scene back = decode_vsr(encode_vsr(scene), "default.vsr");
+  expect_same_meshes(scene, back);
+  ASSERT_EQ(back.instances.size(), scene.instances.size());
+  EXPECT_EQ(back.instances[1].node_to_world.rotation, scene.instances[1].node_to_world.rotation);
+  EXPECT_EQ(back.materials[2].checker_contrast, scene.materials[2].checker_contrast);
+  EXPECT_EQ(back.camera.camera_to_world.position, scene.camera.camera_to_world.position);
+  EXPECT_EQ(encode_vsr(back), encode_vsr(scene));  // and the encoding is deterministic
+}
+
+TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
+  const auto models = test::asset_models();
+  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  for (const auto& file : models) {
+    ImportOptions options;
+    options.decode_images = false;
+    const Scene scene = import_gltf(file, options);
+    const Scene back = decode_vsr(encode_vsr(scene), file.string());
+    expect_same_meshes(scene, back);
+    for (const Mesh& mesh : back.meshes) EXPECT_EQ(count_inconsistent_triangles(mesh), 0u) << file << " " << mesh.name;
+    EXPECT_EQ(back.instances.size(), scene.instances.size()) << file;
+    EXPECT_EQ(back.nodes.size(), scene.nodes.size()) << file;
+    EXPECT_EQ(back.images.size(), scene.images.size()) << file;
+    for (size_t i = 0; i < back.images.size(); ++i) EXPECT_EQ(back.images[i].encoded, scene.images[i].encoded);
+  }
+}
+
+TEST(VsrFormat, DamageIsDetectedAndNamed) {
+  const std::vector<uint8_t> good = encode_vsr(make_default_scene());
+  EXPECT_EQ(decode_error({}), "test.vsr: not a Versor scene file (.vsr)");
+  std::vector<uint8_t> bad_magic = good;
+  bad_magic[6] = '\n';
+  EXPECT_EQ(decode_error(bad_magic), "test.vsr: not a Versor scene file (.vsr)");
+  std::vector<uint8_t> other_version = good;
+  other_version[8] = 9;
+  EXPECT_EQ(decode_error(other_version), "test.vsr: .vsr version 9, this build reads version 1 (convert the source file again)");
+  std::vector<uint8_t> truncated(good.begin(), good.end() - 100);
+  EXPECT_NE(decode_error(truncated).find("truncated or padded"), std::string::npos);
+  // Every flipped bit in the payload is caught by the checksum.
+  for (size_t at = 32; at < good.size(); at += good.size() / 97) {
+    std::vector<uint8_t> flipped = good;
+    flipped[at] ^= 0x10;
+    EXPECT_EQ(decode_error(flipped), "test.vsr: checksum mismatch, the file is damaged") << "byte " << at;
+  }
+}
+
+// A payload cut short or altered but with a matching header, as a hostile file would be: the
+// reader's own bounds and validity checks must catch every one without crashing.
+std::vector<uint8_t> rewrapped(std::vector<uint8_t> file, size_t payload_size) {
+  file.resize(32 + payload_size);
+  uint64_t hash = 14695981039346656037ull;
+  for (size_t i = 32; i < file.size(); ++i) hash = (hash ^ file[i]) * 1099511628211ull;
+  std::memcpy(file.data() + 16, &payload_size, 8);
+  std::memcpy(file.data() + 24, &hash, 8);
+  return file;
+}
+
+TEST(VsrFormat, ConsistentButTruncatedPayloadsAreRefusedCleanly) {
+  const std::vector<uint8_t> good = encode_vsr(make_default_scene());
+  const size_t payload = good.size() - 32;
+  for (size_t cut = 0; cut < payload; cut += 1 + payload / 211) {
+    const std::string message = decode_error(rewrapped(good, cut));
+    EXPECT_EQ(message.rfind("test.vsr: ", 0), 0u) << message;
+    EXPECT_NE(message, "accepted") << "cut at " << cut;
+  }
+  // A count far larger than the file: refused before any allocation.
+  std::vector<uint8_t> huge = good;
+  const uint64_t lots = uint64_t(1) << 60;
+  std::memcpy(huge.data() + 32, &lots, 8);  // the scene name's length
+  EXPECT_NE(decode_error(rewrapped(huge, payload)).find("more than the file holds"), std::string::npos);
+}
+
+TEST(VsrFormat, LoadNamesAMissingFile) {
+  try {
+    load_vsr("/nonexistent/scene.vsr");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/scene.vsr: no such file");
+  }
+}
+
+}  // namespace
+}  // namespace versor
