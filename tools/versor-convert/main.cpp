@@ -1,0 +1,164 @@
+// versor-convert: glTF 2.0 in, Versor's processed .vsr scene out, with the statistics of the
+// asset pipeline (tangent frames, hemisphere preprocessing, encodings).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "versor/error.h"
+#include "versor/geometry/vertex_encoding.h"
+#include "versor/scene/gltf_import.h"
+#include "versor/scene/vsr_format.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: versor-convert IN.gltf|IN.glb -o OUT.vsr [options]
+
+Reads a glTF 2.0 file, turns every vertex's normal and tangent into one quaternion plus a
+handedness bit (generating tangents with MikkTSpace rules where the file has none, and flat
+normals where it has no normals), runs the hemisphere preprocessing so that quaternions can be
+interpolated across every triangle, and writes the scene as a .vsr file that versor-view loads
+without further processing.
+
+options:
+  -o, --output FILE.vsr      where to write the scene (required unless --stats-json is given)
+  --stats-json FILE.json     write per-primitive statistics: vertices and faces before and after,
+                             triangles by number of negative quaternion pairs, odd triangles,
+                             clones and edge splits, frame source and errors, encoding errors
+  --no-sign-choice           take every quaternion with w >= 0 instead of choosing signs over
+                             the mesh (plain Algorithm 2.2; for comparison)
+  --no-hemisphere            skip the hemisphere preprocessing (the output is then unsafe for
+                             the deferred pipeline)
+  --refuse-unrepresentable   fail on a node with non-uniform scale or shear instead of using
+                             the nearest spatial (uniform scale = geometric mean of the axes)
+  --quiet                    no progress display
+  --help                     show this text
+
+exit status: 0 converted, 1 bad arguments, 2 the input could not be converted
+)";
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::fprintf(stderr, "versor-convert: %s\n(see versor-convert --help)\n", message.c_str());
+  std::exit(1);
+}
+
+void show_progress(size_t done, size_t total) {
+  constexpr int width = 30;
+  const int filled = total ? int(width * done / total) : width;
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu primitives", filled, "##############################", width - filled, "",
+               done, total);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string input, output, stats_path;
+  versor::ImportOptions options;
+  options.decode_images = false;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (arg == "-o" || arg == "--output") {
+      output = value();
+    } else if (arg == "--stats-json") {
+      stats_path = value();
+    } else if (arg == "--no-sign-choice") {
+      options.choose_signs = false;
+    } else if (arg == "--no-hemisphere") {
+      options.hemisphere = false;
+    } else if (arg == "--refuse-unrepresentable") {
+      options.unrepresentable = versor::UnrepresentableTransform::refuse;
+    } else if (arg == "--quiet") {
+      quiet = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      usage_error("unknown option '" + arg + "'");
+    } else if (input.empty()) {
+      input = arg;
+    } else {
+      usage_error("more than one input: '" + arg + "'");
+    }
+  }
+  if (input.empty()) usage_error("needs an input .gltf or .glb file");
+  if (output.empty() && stats_path.empty()) usage_error("needs -o OUT.vsr (or --stats-json)");
+  if (!quiet && isatty(STDERR_FILENO)) options.progress = show_progress;
+
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    versor::ImportReport report;
+    const versor::Scene scene = versor::import_gltf(input, options, &report);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const std::string& warning : report.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    for (const auto& t : report.transforms) {
+      std::fprintf(stderr, "warning: node '%s' has non-uniform scale or shear (axis scales differ by %.2f%%, shear %.4f); using the nearest spatial\n",
+                   t.node.c_str(), 100.0 * double(t.scale_deviation), double(t.shear));
+    }
+    if (!output.empty()) versor::save_vsr(output, scene);
+
+    size_t vertices_in = 0, vertices_out = 0, faces_in = 0, faces_out = 0, odd = 0;
+    nlohmann::json primitives = nlohmann::json::array();
+    for (size_t i = 0; i < report.primitives.size(); ++i) {
+      const versor::PrimitiveReport& p = report.primitives[i];
+      const versor::Mesh& mesh = scene.meshes[i];
+      const auto encoding = versor::measure_encoding_error(mesh.frames, versor::FrameEncoding::snorm16);
+      const auto& h = p.hemisphere;
+      vertices_in += p.vertices_in, faces_in += p.faces_in, odd += h.odd_triangles;
+      vertices_out += mesh.vertex_count(), faces_out += mesh.triangle_count();
+      primitives.push_back({{"name", p.name},
+                            {"vertices_in", p.vertices_in},
+                            {"faces_in", p.faces_in},
+                            {"vertices_after_frames", h.vertices_before},
+                            {"vertices_out", mesh.vertex_count()},
+                            {"faces_out", mesh.triangle_count()},
+                            {"triangles_by_negative_pairs", h.triangles_by_negative_pairs},
+                            {"odd_triangles", h.odd_triangles},
+                            {"cloned_vertices", h.cloned_vertices},
+                            {"edge_splits", h.edge_splits},
+                            {"mixed_handedness_triangles", h.mixed_handedness_triangles},
+                            {"frame_source", versor::frame_source_name(p.frames.source)},
+                            {"flat_normals", p.frames.flat_normals},
+                            {"degenerate_tangents", p.frames.degenerate_tangents},
+                            {"handedness_splits", p.frames.handedness_splits},
+                            {"max_normal_error_degrees", p.frames.max_normal_error_degrees},
+                            {"max_tangent_error_degrees", p.frames.max_tangent_error_degrees},
+                            {"snorm16_max_normal_error_degrees", encoding.max_normal_degrees},
+                            {"snorm16_max_tangent_error_degrees", encoding.max_tangent_degrees}});
+    }
+    std::printf("%s: %zu primitives, %zu -> %zu vertices (%+.2f%%), %zu -> %zu faces (%+.3f%%), %zu odd triangles, %.0f triangles/s\n",
+                input.c_str(), report.primitives.size(), vertices_in, vertices_out,
+                100.0 * (double(vertices_out) / double(vertices_in) - 1.0), faces_in, faces_out,
+                100.0 * (double(faces_out) / double(faces_in) - 1.0), odd, double(faces_in) / seconds);
+    if (!output.empty()) std::printf("wrote %s\n", output.c_str());
+    if (!stats_path.empty()) {
+      const nlohmann::json stats = {{"input", input},
+                                    {"sign_choice", options.choose_signs},
+                                    {"hemisphere", options.hemisphere},
+                                    {"seconds", seconds},
+                                    {"frame_bytes_per_vertex",
+                                     {{"float32", versor::frame_bytes_per_vertex(versor::FrameEncoding::float32)},
+                                      {"snorm16", versor::frame_bytes_per_vertex(versor::FrameEncoding::snorm16)}}},
+                                    {"mirrored_nodes", report.mirrored_nodes},
+                                    {"primitives", primitives}};
+      std::ofstream out(stats_path);
+      out << stats.dump(2) << "\n";
+      if (!out) throw versor::Error("cannot write " + stats_path);
+    }
+    return 0;
+  } catch (const versor::Error& e) {
+    std::fprintf(stderr, "versor-convert: %s\n", e.what());
+    return 2;
+  }
+}
