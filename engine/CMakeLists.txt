@@ -26,6 +26,7 @@ set(VERSOR_SCENE_SOURCES
     scene/default_scene.cpp
     scene/gltf_accessors.cpp
     scene/gltf_import.cpp
+    scene/gltf_structure.cpp
     scene/image_data.cpp
     scene/vsr_format.cpp)
 
@@ -54,7 +55,7 @@ add_library(versor_core STATIC ${VERSOR_MATH_SOURCES} ${VERSOR_GEOMETRY_SOURCES}
                                ${VERSOR_SCENE_SOURCES})
 target_include_directories(versor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF ${STB_LIBRARY})
+target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY})
 versor_set_warnings(versor_core)
 
 add_library(versor_engine STATIC ${VERSOR_GPU_SOURCES} ${VERSOR_RENDER_SOURCES})

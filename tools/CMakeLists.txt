@@ -7,7 +7,6 @@ add_executable(versor-diff versor-diff/main.cpp)
 target_link_libraries(versor-diff PRIVATE versor_image_metric)
 versor_set_warnings(versor-diff)
 
-find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(versor-convert versor-convert/main.cpp)
 target_link_libraries(versor-convert PRIVATE versor_core nlohmann_json::nlohmann_json)
 versor_set_warnings(versor-convert)

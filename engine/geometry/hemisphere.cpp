@@ -16,6 +16,8 @@ float pair_dot(const Mesh& mesh, uint32_t a, uint32_t b) {
   return glm::dot(mesh.frames[a].rotation, mesh.frames[b].rotation);
 }
 
+bool negative(float dot) { return dot < -kHemisphereTolerance; }
+
 uint64_t pair_key(uint32_t a, uint32_t b) {
   if (a > b) std::swap(a, b);
   return (uint64_t(a) << 32) | b;
@@ -94,7 +96,7 @@ std::vector<float> choose_signs(const Mesh& mesh) {
     int count = 0;
     for (int k = 0; k < 3; ++k) {
       const uint32_t a = i[k], b = i[(k + 1) % 3];
-      count += sign[a] * sign[b] * pair_dot(mesh, a, b) < 0.0f;
+      count += negative(sign[a] * sign[b] * pair_dot(mesh, a, b));
     }
     return count;
   };
@@ -120,8 +122,8 @@ std::vector<float> choose_signs(const Mesh& mesh) {
 
 int negative_pairs(const Mesh& mesh, size_t t) {
   const uint32_t* i = &mesh.indices[3 * t];
-  return int(pair_dot(mesh, i[0], i[1]) < 0.0f) + int(pair_dot(mesh, i[1], i[2]) < 0.0f) +
-         int(pair_dot(mesh, i[2], i[0]) < 0.0f);
+  return int(negative(pair_dot(mesh, i[0], i[1]))) + int(negative(pair_dot(mesh, i[1], i[2]))) +
+         int(negative(pair_dot(mesh, i[2], i[0])));
 }
 
 size_t count_inconsistent_triangles(const Mesh& mesh) {
@@ -134,6 +136,24 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
   HemisphereStats stats;
   stats.vertices_before = mesh.vertex_count();
   stats.faces_before = mesh.triangle_count();
+
+  // Triangles with two corners at one point cover no pixels; they would also list one geometric
+  // edge twice, which the edge splitting below must not see.
+  {
+    const std::vector<uint32_t> weld = weld_by_position(mesh);
+    std::vector<uint32_t> kept;
+    kept.reserve(mesh.indices.size());
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+      const uint32_t* i = &mesh.indices[3 * t];
+      if (weld[i[0]] == weld[i[1]] || weld[i[1]] == weld[i[2]] || weld[i[2]] == weld[i[0]]) {
+        ++stats.removed_degenerate_triangles;
+      } else {
+        kept.insert(kept.end(), i, i + 3);
+      }
+    }
+    mesh.indices = std::move(kept);
+    if (mesh.indices.empty()) throw Error("mesh '" + mesh.name + "': every triangle is degenerate");
+  }
 
   // Step 1: signs.
   const std::vector<float> sign =
@@ -169,7 +189,7 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
     } else if (n == 2) {
       for (int k = 0; k < 3; ++k) {
         // Vertex k is common to the pairs (k, k+1) and (k+2, k) when both are negative.
-        if (pair_dot(mesh, i[k], i[(k + 1) % 3]) < 0.0f && pair_dot(mesh, i[(k + 2) % 3], i[k]) < 0.0f) {
+        if (negative(pair_dot(mesh, i[k], i[(k + 1) % 3])) && negative(pair_dot(mesh, i[(k + 2) % 3], i[k]))) {
           i[k] = negated_clone(i[k]);
           break;
         }
@@ -202,7 +222,9 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
   for (uint32_t t = 0; t < mesh.triangle_count(); ++t) {
     if (negative_pairs(mesh, t) == 1) work.push_back(t);
   }
-  const size_t split_limit = 4 * stats.faces_before + 16;
+  // Each split fixes at least one odd triangle, so more splits than odd triangles means the
+  // arithmetic went wrong; stop with an error instead of subdividing forever.
+  const size_t split_limit = 2 * stats.odd_triangles + 16;
   while (!work.empty()) {
     const uint32_t t = work.back();
     work.pop_back();
@@ -212,7 +234,7 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
     }
     const uint32_t* i = &mesh.indices[3 * t];
     int k = 0;
-    while (pair_dot(mesh, i[k], i[(k + 1) % 3]) >= 0.0f) ++k;
+    while (!negative(pair_dot(mesh, i[k], i[(k + 1) % 3]))) ++k;
     const uint64_t edge = edge_of(i[k], i[(k + 1) % 3]);
     const std::vector<uint32_t> sharing = triangles_on_edge[edge];
     for (const uint32_t s : sharing) {

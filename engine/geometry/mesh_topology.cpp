@@ -50,9 +50,11 @@ std::vector<uint32_t> weld_by_position(const Mesh& mesh) {
 std::vector<WeldedEdge> boundary_edges(const Mesh& mesh, const std::vector<uint32_t>& weld) {
   std::map<std::pair<uint32_t, uint32_t>, int> uses;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const uint32_t* i = &mesh.indices[3 * t];
+    // A triangle with two corners at one point covers nothing and cannot open or close a gap.
+    if (weld[i[0]] == weld[i[1]] || weld[i[1]] == weld[i[2]] || weld[i[2]] == weld[i[0]]) continue;
     for (int k = 0; k < 3; ++k) {
-      uint32_t a = weld[mesh.indices[3 * t + k]], b = weld[mesh.indices[3 * t + (k + 1) % 3]];
-      if (a == b) continue;
+      uint32_t a = weld[i[k]], b = weld[i[(k + 1) % 3]];
       if (a > b) std::swap(a, b);
       ++uses[{a, b}];
     }

@@ -9,6 +9,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_accessors.h"
+#include "gltf_structure.h"
 #include "versor/error.h"
 
 namespace versor {
@@ -96,6 +97,7 @@ tinygltf::Model load(const fs::path& file, bool decode_images, std::vector<std::
   if (extension != ".gltf" && extension != ".glb") {
     throw Error(file.string() + ": not a glTF file (expected .gltf or .glb)");
   }
+  gltf::check_structure(file);
   Confinement confinement{fs::weakly_canonical(fs::absolute(file)).parent_path(), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file, write_whole_file, &confinement});

@@ -37,7 +37,7 @@ void expect_consistent_and_crack_free(const Mesh& before, const Mesh& after, con
   validate(after);
   EXPECT_EQ(count_inconsistent_triangles(after), 0u);
   EXPECT_TRUE(same_boundary(before, after));
-  EXPECT_LE(stats.faces_after - stats.faces_before, 2 * stats.odd_triangles);
+  EXPECT_LE(stats.added_faces(), 2 * stats.odd_triangles);
   EXPECT_EQ(stats.vertices_after, after.vertex_count());
   EXPECT_EQ(stats.faces_after, after.triangle_count());
 }

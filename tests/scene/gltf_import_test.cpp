@@ -37,7 +37,7 @@ TEST_P(AssetModel, ImportsWithConsistentFramesAndNoCracks) {
     EXPECT_EQ(count_inconsistent_triangles(chosen), 0u) << original.name;
     EXPECT_EQ(count_inconsistent_triangles(canonical), 0u) << original.name;
     EXPECT_TRUE(same_boundary(original, chosen)) << original.name;
-    EXPECT_LE(with.faces_after - with.faces_before, 2 * with.odd_triangles) << original.name;
+    EXPECT_LE(with.added_faces(), 2 * with.odd_triangles) << original.name;
     v_before += with.vertices_before, v_after += with.vertices_after, v_after_plain += without.vertices_after;
     f_before += with.faces_before, f_after += with.faces_after, f_after_plain += without.faces_after;
     odd += with.odd_triangles;

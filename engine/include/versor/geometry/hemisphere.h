@@ -19,6 +19,8 @@
 //     position, across UV seams too) is split at the same point, each with a midpoint made from its
 //     own two vertices, so no T-junction or crack appears. Each split fixes at least one odd
 //     triangle and adds one face per triangle on the edge: at most twice the odd count in all.
+// Before step 1, triangles with two corners at one position are removed: they cover no pixels,
+// and an edge listed twice by one triangle cannot be split consistently.
 #pragma once
 
 #include <array>
@@ -27,6 +29,11 @@
 #include "versor/geometry/mesh.h"
 
 namespace versor {
+
+// A pair counts as negative when its dot product is below -kHemisphereTolerance. Frames whose
+// quaternions are this close to orthogonal are a half turn apart, where either sign interpolates
+// equally well; without the margin, float rounding of such pairs would keep re-splitting an edge.
+inline constexpr float kHemisphereTolerance = 1e-6f;
 
 struct HemisphereOptions {
   bool choose_signs = true;  // false: every quaternion with w >= 0, as plain Algorithm 2.2
@@ -39,6 +46,10 @@ struct HemisphereStats {
   size_t odd_triangles = 0;    // N == 1 or 3: the floor of the faces that must be added
   size_t cloned_vertices = 0;  // step 2
   size_t edge_splits = 0;      // step 3, geometric edges
+  size_t removed_degenerate_triangles = 0;  // two corners at one point: no area (see below)
+
+  // Faces the edge splits added (faces_after minus the faces kept).
+  size_t added_faces() const { return faces_after - (faces_before - removed_degenerate_triangles); }
   size_t mixed_handedness_triangles = 0;  // vertices of both handednesses (reported, not changed)
 };
 
@@ -47,8 +58,8 @@ struct HemisphereStats {
 // (only possible for quaternions that are exactly opposite across an edge).
 HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& options = {});
 
-// Number of triangles whose quaternions have a negative pairwise dot product (0 after the
-// preprocessing).
+// Number of triangles whose quaternions have a negative pairwise dot product (below
+// -kHemisphereTolerance); 0 after the preprocessing.
 size_t count_inconsistent_triangles(const Mesh& mesh);
 
 // Negative pairs of triangle t, 0..3.

@@ -18,7 +18,8 @@ struct WeldedEdge {
   bool operator==(const WeldedEdge&) const = default;
 };
 
-// Edges used by exactly one triangle of the welded mesh.
+// Edges used by exactly one triangle of the welded mesh; triangles with two corners at one
+// point (which cover nothing) are left out.
 std::vector<WeldedEdge> boundary_edges(const Mesh& mesh, const std::vector<uint32_t>& weld);
 
 // True when every boundary edge of `after` lies on a boundary edge of `before` (as a segment, to

@@ -1,0 +1,270 @@
+#include "gltf_structure.h"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "versor/error.h"
+
+namespace versor::gltf {
+
+namespace {
+
+using json = nlohmann::json;
+
+class Checker {
+ public:
+  explicit Checker(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
+    throw Error(file_ + ": " + pointer + " " + problem);
+  }
+
+  static const char* kind(const json& j) {
+    switch (j.type()) {
+      case json::value_t::object: return "an object";
+      case json::value_t::array: return "an array";
+      case json::value_t::string: return "a string";
+      case json::value_t::boolean: return "a boolean";
+      case json::value_t::null: return "null";
+      default: return j.is_number() ? "a number" : "something else";
+    }
+  }
+
+  void object(const json& j, const std::string& p) const {
+    if (!j.is_object()) fail(p, std::string("is ") + kind(j) + ", expected an object");
+  }
+  void array(const json& j, const std::string& p) const {
+    if (!j.is_array()) fail(p, std::string("is ") + kind(j) + ", expected an array");
+  }
+  void index(const json& j, const std::string& p) const {
+    if (!j.is_number_integer() || j.get<int64_t>() < 0) fail(p, "must be a non-negative integer");
+  }
+  void number(const json& j, const std::string& p) const {
+    if (!j.is_number()) fail(p, std::string("is ") + kind(j) + ", expected a number");
+  }
+  void string(const json& j, const std::string& p) const {
+    if (!j.is_string()) fail(p, std::string("is ") + kind(j) + ", expected a string");
+  }
+  void numbers(const json& j, const std::string& p, size_t count) const {
+    array(j, p);
+    if (j.size() != count) fail(p, "must have " + std::to_string(count) + " numbers");
+    for (size_t i = 0; i < j.size(); ++i) number(j[i], p + "/" + std::to_string(i));
+  }
+
+  // Checks the members every glTF object may have, then each listed member if present.
+  template <class Each>
+  void members(const json& j, const std::string& p, Each&& each) const {
+    object(j, p);
+    if (j.contains("name")) string(j["name"], p + "/name");
+    if (j.contains("extensions")) object(j["extensions"], p + "/extensions");
+    for (auto it = j.begin(); it != j.end(); ++it) each(it.key(), it.value(), p + "/" + it.key());
+  }
+
+  void texture_info(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "index" || key == "texCoord") index(v, q);
+      if (key == "scale" || key == "strength") number(v, q);
+    });
+    if (!j.contains("index")) fail(p, "has no index");
+    if (j.contains("extensions")) {
+      for (auto it = j["extensions"].begin(); it != j["extensions"].end(); ++it) {
+        object(it.value(), p + "/extensions/" + it.key());
+      }
+    }
+  }
+
+  void list(const json& root, const char* name, void (Checker::*each)(const json&, const std::string&) const) const {
+    if (!root.contains(name)) return;
+    const std::string p = std::string("/") + name;
+    array(root[name], p);
+    for (size_t i = 0; i < root[name].size(); ++i) (this->*each)(root[name][i], p + "/" + std::to_string(i));
+  }
+
+  void check_mesh(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key != "primitives") return;
+      array(v, q);
+      if (v.empty()) fail(q, "is empty; a mesh needs at least one primitive");
+      for (size_t i = 0; i < v.size(); ++i) {
+        const std::string r = q + "/" + std::to_string(i);
+        members(v[i], r, [&](const std::string& k, const json& w, const std::string& s) {
+          if (k == "indices" || k == "material" || k == "mode") index(w, s);
+          if (k == "attributes") {
+            object(w, s);
+            for (auto a = w.begin(); a != w.end(); ++a) index(a.value(), s + "/" + a.key());
+          }
+          if (k == "targets") array(w, s);
+        });
+        if (!v[i].contains("attributes")) fail(r, "has no attributes");
+      }
+    });
+    if (!j.contains("primitives")) fail(p, "has no primitives");
+  }
+
+  void check_material(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "pbrMetallicRoughness") {
+        members(v, q, [&](const std::string& k, const json& w, const std::string& s) {
+          if (k == "baseColorFactor") numbers(w, s, 4);
+          if (k == "metallicFactor" || k == "roughnessFactor") number(w, s);
+          if (k == "baseColorTexture" || k == "metallicRoughnessTexture") texture_info(w, s);
+        });
+      }
+      if (key == "normalTexture" || key == "occlusionTexture" || key == "emissiveTexture") texture_info(v, q);
+      if (key == "emissiveFactor") numbers(v, q, 3);
+      if (key == "alphaCutoff") number(v, q);
+      if (key == "alphaMode") string(v, q);
+      if (key == "doubleSided" && !v.is_boolean()) fail(q, "must be true or false");
+    });
+  }
+
+  void check_node(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "mesh" || key == "camera" || key == "skin") index(v, q);
+      if (key == "children") {
+        array(v, q);
+        for (size_t i = 0; i < v.size(); ++i) index(v[i], q + "/" + std::to_string(i));
+      }
+      if (key == "matrix") numbers(v, q, 16);
+      if (key == "translation" || key == "scale") numbers(v, q, 3);
+      if (key == "rotation") numbers(v, q, 4);
+    });
+  }
+
+  void check_accessor(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "bufferView" || key == "byteOffset" || key == "componentType" || key == "count") index(v, q);
+      if (key == "type") string(v, q);
+      if (key == "sparse") object(v, q);
+    });
+    if (!j.contains("count") || !j.contains("componentType") || !j.contains("type")) {
+      fail(p, "needs count, componentType and type");
+    }
+  }
+
+  void check_buffer_view(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "buffer" || key == "byteOffset" || key == "byteLength" || key == "byteStride" || key == "target") index(v, q);
+    });
+    if (!j.contains("buffer") || !j.contains("byteLength")) fail(p, "needs buffer and byteLength");
+  }
+
+  void check_buffer(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "byteLength") index(v, q);
+      if (key == "uri") string(v, q);
+    });
+  }
+
+  void check_texture(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "source" || key == "sampler") index(v, q);
+    });
+  }
+
+  void check_image(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "uri" || key == "mimeType") string(v, q);
+      if (key == "bufferView") index(v, q);
+    });
+  }
+
+  void check_sampler(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "magFilter" || key == "minFilter" || key == "wrapS" || key == "wrapT") index(v, q);
+    });
+  }
+
+  void check_scene(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key != "nodes") return;
+      array(v, q);
+      for (size_t i = 0; i < v.size(); ++i) index(v[i], q + "/" + std::to_string(i));
+    });
+  }
+
+  void check_camera(const json& j, const std::string& p) const {
+    members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
+      if (key == "type") string(v, q);
+      if (key == "perspective" || key == "orthographic") object(v, q);
+    });
+  }
+
+  void check_other(const json& j, const std::string& p) const { object(j, p); }
+
+  void check(const json& root) const {
+    object(root, "the top level");
+    if (!root.contains("asset")) fail("/asset", "is missing (required by glTF 2.0)");
+    object(root["asset"], "/asset");
+    if (!root["asset"].contains("version") || !root["asset"]["version"].is_string()) fail("/asset/version", "must be a string");
+    const std::string version = root["asset"]["version"];
+    if (version.rfind("2.", 0) != 0) fail("/asset/version", "is " + version + "; Versor reads glTF 2.x");
+    if (root.contains("scene")) index(root["scene"], "/scene");
+    for (const char* name : {"extensionsUsed", "extensionsRequired"}) {
+      if (!root.contains(name)) continue;
+      array(root[name], std::string("/") + name);
+      for (size_t i = 0; i < root[name].size(); ++i) string(root[name][i], std::string("/") + name + "/" + std::to_string(i));
+    }
+    if (root.contains("extensions")) object(root["extensions"], "/extensions");
+    list(root, "meshes", &Checker::check_mesh);
+    list(root, "materials", &Checker::check_material);
+    list(root, "nodes", &Checker::check_node);
+    list(root, "accessors", &Checker::check_accessor);
+    list(root, "bufferViews", &Checker::check_buffer_view);
+    list(root, "buffers", &Checker::check_buffer);
+    list(root, "textures", &Checker::check_texture);
+    list(root, "images", &Checker::check_image);
+    list(root, "samplers", &Checker::check_sampler);
+    list(root, "scenes", &Checker::check_scene);
+    list(root, "cameras", &Checker::check_camera);
+    list(root, "skins", &Checker::check_other);
+    list(root, "animations", &Checker::check_other);
+  }
+
+ private:
+  std::string file_;
+};
+
+uint32_t le32(const std::vector<char>& bytes, size_t at) {
+  uint32_t v;
+  std::memcpy(&v, bytes.data() + at, 4);
+  return v;
+}
+
+}  // namespace
+
+void check_structure(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(name + ": cannot be read");
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
+    if (bytes.size() < 20) throw Error(name + ": truncated GLB header");
+    if (le32(bytes, 4) != 2) throw Error(name + ": GLB version " + std::to_string(le32(bytes, 4)) + ", expected 2");
+    if (le32(bytes, 8) != bytes.size()) {
+      throw Error(name + ": GLB header says " + std::to_string(le32(bytes, 8)) + " bytes, the file has " +
+                  std::to_string(bytes.size()) + " (truncated or padded)");
+    }
+    const uint32_t length = le32(bytes, 12);
+    if (std::memcmp(bytes.data() + 16, "JSON", 4) != 0) throw Error(name + ": the first GLB chunk is not JSON");
+    if (uint64_t(length) + 20 > bytes.size()) throw Error(name + ": the GLB JSON chunk runs past the end of the file");
+    text.assign(bytes.data() + 20, length);
+  } else {
+    text.assign(bytes.begin(), bytes.end());
+  }
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(name + ": not valid JSON (" + e.what() + ")");
+  }
+  Checker(name).check(root);
+}
+
+}  // namespace versor::gltf
