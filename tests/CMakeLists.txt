@@ -28,7 +28,8 @@ versor_add_gtest(versor_cpu_tests
   geometry/tangent_generation_test.cpp
   tools/image_metric_test.cpp
   scene/gltf_import_test.cpp
-  scene/vsr_format_test.cpp)
+  scene/vsr_format_test.cpp
+  scene/gltf_bad_input_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 #include <stb_image.h>
 #include <tiny_gltf.h>
@@ -35,7 +34,10 @@ bool inside(const fs::path& root, const std::string& file) {
 
 bool file_exists(const std::string& file, void* user) {
   auto* c = static_cast<Confinement*>(user);
-  if (!inside(c->root, file)) return false;
+  if (!inside(c->root, file)) {
+    if (c->refused.empty()) c->refused = file;
+    return false;
+  }
   std::error_code error;
   return fs::is_regular_file(file, error);
 }
@@ -299,12 +301,6 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   const std::string where_file = file.string();
   tinygltf::Model model = load(file, options.decode_images, report.warnings);
 
-  static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
-  for (const std::string& required : model.extensionsRequired) {
-    if (!supported.count(required)) {
-      throw Error(where_file + ": requires the extension " + required + ", which Versor does not support");
-    }
-  }
 
   Scene scene;
   scene.name = file.stem().string();
@@ -407,6 +403,15 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         throw Error(where_file + ": node " + std::to_string(child) + " has more than one parent (the hierarchy must be a tree)");
       }
       parent[child] = int(n);
+    }
+  }
+  // A cycle (a node its own ancestor) shows as a parent chain that never ends.
+  for (size_t n = 0; n < node_count; ++n) {
+    size_t steps = 0;
+    for (int at = parent[n]; at >= 0; at = parent[at]) {
+      if (++steps > node_count || size_t(at) == n) {
+        throw Error(where_file + ": node " + std::to_string(n) + " is its own ancestor (the hierarchy has a cycle)");
+      }
     }
   }
   std::vector<int> roots;

@@ -1,5 +1,6 @@
 #include "gltf_structure.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -209,6 +210,16 @@ class Checker {
       if (!root.contains(name)) continue;
       array(root[name], std::string("/") + name);
       for (size_t i = 0; i < root[name].size(); ++i) string(root[name][i], std::string("/") + name + "/" + std::to_string(i));
+    }
+    // glTF: a client must refuse a file whose required extensions it does not implement.
+    static const char* const supported[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+    if (root.contains("extensionsRequired")) {
+      for (const json& required : root["extensionsRequired"]) {
+        const std::string extension = required;
+        if (std::find(std::begin(supported), std::end(supported), extension) == std::end(supported)) {
+          throw Error(file_ + ": requires the extension " + extension + ", which Versor does not support");
+        }
+      }
     }
     if (root.contains("extensions")) object(root["extensions"], "/extensions");
     list(root, "meshes", &Checker::check_mesh);
