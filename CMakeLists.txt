@@ -13,9 +13,18 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(VERSOR_BUILD_TESTS "Build the test suite" ON)
 option(VERSOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VERSOR_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 if(VERSOR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(VERSOR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VERSOR_FUZZ needs clang (use the `fuzz` preset)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -40,6 +49,9 @@ add_subdirectory(samples)
 if(VERSOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VERSOR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # `cmake --build build --target format` keeps the tree formatted with the repository's .clang-format.

@@ -70,3 +70,8 @@ set_tests_properties(cli.view_unwritable_output PROPERTIES
 add_test(NAME cli.diff_missing_file COMMAND versor-diff /nonexistent/a.png /nonexistent/b.png)
 set_tests_properties(cli.diff_missing_file PROPERTIES
   PASS_REGULAR_EXPRESSION "cannot read image /nonexistent/a.png: no such file")
+
+# The importer and .vsr fuzzers, built with clang in build-fuzz/ and run for a bounded time.
+add_test(NAME fuzz.bounded COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh 30
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(fuzz.bounded PROPERTIES TIMEOUT 900 RUN_SERIAL FALSE)

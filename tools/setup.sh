@@ -29,6 +29,8 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libbenchmark-dev
   xvfb xauth
+  clang libclang-rt-14-dev  # the libFuzzer targets
+  assimp-testmodels         # malformed glTF files for the bad-input tests
 )
 
 missing=()
