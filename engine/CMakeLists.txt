@@ -26,6 +26,8 @@ set(VERSOR_SCENE_SOURCES
     scene/default_scene.cpp
     scene/gltf_accessors.cpp
     scene/gltf_import.cpp
+    scene/gltf_loader.cpp
+    scene/gltf_export.cpp
     scene/gltf_structure.cpp
     scene/image_data.cpp
     scene/vsr_format.cpp)

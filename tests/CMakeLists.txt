@@ -9,7 +9,8 @@ set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 
 function(versor_add_gtest target)
   add_executable(${target} ${ARGN})
-  target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}")
+  target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}"
+                                               VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scene/data")
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE versor::engine versor_image_metric GTest::gtest GTest::gtest_main)
   versor_set_warnings(${target})
@@ -29,7 +30,8 @@ versor_add_gtest(versor_cpu_tests
   tools/image_metric_test.cpp
   scene/gltf_import_test.cpp
   scene/vsr_format_test.cpp
-  scene/gltf_bad_input_test.cpp)
+  scene/gltf_bad_input_test.cpp
+  scene/gltf_features_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp
@@ -75,3 +77,21 @@ set_tests_properties(cli.diff_missing_file PROPERTIES
 add_test(NAME fuzz.bounded COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh 30
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(fuzz.bounded PROPERTIES TIMEOUT 900 RUN_SERIAL FALSE)
+
+# The processed glTF that versor-convert writes passes the Khronos glTF validator.
+add_test(NAME gltf_export.khronos_validator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/gltf_export_validation.sh $<TARGET_FILE:versor-convert>
+                 ${CMAKE_BINARY_DIR}/test-output/gltf-export)
+
+# versor-convert's command line.
+add_test(NAME cli.convert_help COMMAND versor-convert --help)
+set_tests_properties(cli.convert_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-convert.*--stats-json")
+add_test(NAME cli.convert_no_output COMMAND versor-convert ${VERSOR_DEFAULT_ASSETS}/Box/Box.glb)
+set_tests_properties(cli.convert_no_output PROPERTIES PASS_REGULAR_EXPRESSION "needs an output")
+add_test(NAME cli.convert_missing_input COMMAND versor-convert /nonexistent/in.gltf -o ${CMAKE_BINARY_DIR}/unused.vsr)
+set_tests_properties(cli.convert_missing_input PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/in.gltf: no such file")
+add_test(NAME cli.convert_refuse_unrepresentable
+         COMMAND versor-convert ${CMAKE_CURRENT_SOURCE_DIR}/scene/data/transforms_cameras_lights.gltf
+                 --refuse-unrepresentable -o ${CMAKE_BINARY_DIR}/unused.vsr)
+set_tests_properties(cli.convert_refuse_unrepresentable PROPERTIES
+  PASS_REGULAR_EXPRESSION "node 'stretched': its transform has non-uniform scale")

@@ -32,6 +32,9 @@ packages=(
   clang libclang-rt-14-dev  # the libFuzzer targets
   assimp-testmodels         # malformed glTF files for the bad-input tests
 )
+# Node.js runs the Khronos glTF validator in the tests; a machine may have it from elsewhere.
+command -v node > /dev/null || packages+=(nodejs)
+command -v npm > /dev/null || packages+=(npm)
 
 missing=()
 for package in "${packages[@]}"; do
@@ -56,6 +59,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "== all ${#packages[@]} packages are installed"
+fi
+
+if [ ! -d tools/gltf-validator/node_modules/gltf-validator ]; then
+  echo "== installing the Khronos glTF validator (npm, pinned in tools/gltf-validator/package-lock.json)"
+  npm ci --prefix tools/gltf-validator --no-audit --no-fund --loglevel=error
 fi
 
 echo "== configuring and building (preset default: Release with tests, binaries in build/bin)"

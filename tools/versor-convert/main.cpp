@@ -12,6 +12,7 @@
 
 #include "versor/error.h"
 #include "versor/geometry/vertex_encoding.h"
+#include "versor/scene/gltf_export.h"
 #include "versor/scene/gltf_import.h"
 #include "versor/scene/vsr_format.h"
 
@@ -26,7 +27,11 @@ interpolated across every triangle, and writes the scene as a .vsr file that ver
 without further processing.
 
 options:
-  -o, --output FILE.vsr      where to write the scene (required unless --stats-json is given)
+  -o, --output FILE.vsr      where to write the scene
+  --gltf-out FILE.gltf       also write the processed meshes as standard glTF 2.0: NORMAL,
+                             TANGENT (w = handedness) regenerated from the quaternions, the
+                             quaternion itself as the attribute _QTANGENT (VEC4 FLOAT, x y z w),
+                             buffers and images as files beside it
   --stats-json FILE.json     write per-primitive statistics: vertices and faces before and after,
                              triangles by number of negative quaternion pairs, odd triangles,
                              clones and edge splits, frame source and errors, encoding errors
@@ -59,7 +64,7 @@ void show_progress(size_t done, size_t total) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string input, output, stats_path;
+  std::string input, output, stats_path, gltf_output;
   versor::ImportOptions options;
   options.decode_images = false;
   bool quiet = false;
@@ -74,6 +79,8 @@ int main(int argc, char** argv) {
       return 0;
     } else if (arg == "-o" || arg == "--output") {
       output = value();
+    } else if (arg == "--gltf-out") {
+      gltf_output = value();
     } else if (arg == "--stats-json") {
       stats_path = value();
     } else if (arg == "--no-sign-choice") {
@@ -93,7 +100,9 @@ int main(int argc, char** argv) {
     }
   }
   if (input.empty()) usage_error("needs an input .gltf or .glb file");
-  if (output.empty() && stats_path.empty()) usage_error("needs -o OUT.vsr (or --stats-json)");
+  if (output.empty() && stats_path.empty() && gltf_output.empty()) {
+    usage_error("needs an output: -o OUT.vsr, --gltf-out OUT.gltf or --stats-json FILE.json");
+  }
   if (!quiet && isatty(STDERR_FILENO)) options.progress = show_progress;
 
   try {
@@ -107,6 +116,7 @@ int main(int argc, char** argv) {
                    t.node.c_str(), 100.0 * double(t.scale_deviation), double(t.shear));
     }
     if (!output.empty()) versor::save_vsr(output, scene);
+    if (!gltf_output.empty()) versor::export_processed_gltf(input, scene, report.primitives.size(), gltf_output);
 
     size_t vertices_in = 0, vertices_out = 0, faces_in = 0, faces_out = 0, odd = 0;
     nlohmann::json primitives = nlohmann::json::array();
@@ -142,6 +152,7 @@ int main(int argc, char** argv) {
                 100.0 * (double(vertices_out) / double(vertices_in) - 1.0), faces_in, faces_out,
                 100.0 * (double(faces_out) / double(faces_in) - 1.0), odd, double(faces_in) / seconds);
     if (!output.empty()) std::printf("wrote %s\n", output.c_str());
+    if (!gltf_output.empty()) std::printf("wrote %s\n", gltf_output.c_str());
     if (!stats_path.empty()) {
       const nlohmann::json stats = {{"input", input},
                                     {"sign_choice", options.choose_signs},

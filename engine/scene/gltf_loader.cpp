@@ -1,0 +1,118 @@
+#include "gltf_loader.h"
+
+#include <algorithm>
+
+#include <stb_image.h>
+
+#include "gltf_structure.h"
+#include "versor/error.h"
+
+namespace versor::gltf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- loading, with every file access confined to the asset's folder ----
+
+struct Confinement {
+  fs::path root;     // canonical folder of the asset
+  std::string refused;  // first URI refused, for the message
+};
+
+bool inside(const fs::path& root, const std::string& file) {
+  std::error_code error;
+  const fs::path canonical = fs::weakly_canonical(fs::path(file), error);
+  if (error) return false;
+  const auto mismatch = std::mismatch(root.begin(), root.end(), canonical.begin(), canonical.end());
+  return mismatch.first == root.end();
+}
+
+bool file_exists(const std::string& file, void* user) {
+  auto* c = static_cast<Confinement*>(user);
+  if (!inside(c->root, file)) {
+    if (c->refused.empty()) c->refused = file;
+    return false;
+  }
+  std::error_code error;
+  return fs::is_regular_file(file, error);
+}
+
+std::string expand_path(const std::string& path, void*) { return path; }
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
+  auto* c = static_cast<Confinement*>(user);
+  if (!inside(c->root, file)) {
+    if (c->refused.empty()) c->refused = file;
+    if (err) *err += "refusing to read " + file + ": it is outside the asset's folder " + c->root.string() + "\n";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, file, nullptr);
+}
+
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "writing is not allowed while importing\n";
+  return false;
+}
+
+bool decode_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                  const unsigned char* bytes, int size, void* user) {
+  if (!*static_cast<bool*>(user)) {
+    image->image.assign(bytes, bytes + size);  // kept encoded; width 0 marks it
+    image->width = 0;
+    return true;
+  }
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
+  if (!pixels) {
+    if (err) {
+      *err += "cannot decode image " + std::to_string(index) + " ('" + image->uri + "'): " +
+              (stbi_failure_reason() ? stbi_failure_reason() : "unknown format") + "\n";
+    }
+    return false;
+  }
+  image->width = width;
+  image->height = height;
+  image->component = 4;
+  image->bits = 8;
+  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->image.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
+  stbi_image_free(pixels);
+  return true;
+}
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+tinygltf::Model load_model(const fs::path& file, bool decode_images, std::vector<std::string>& warnings) {
+  std::error_code error;
+  if (!fs::exists(file, error)) throw Error(file.string() + ": no such file");
+  if (!fs::is_regular_file(file, error)) throw Error(file.string() + ": not a regular file");
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension != ".gltf" && extension != ".glb") {
+    throw Error(file.string() + ": not a glTF file (expected .gltf or .glb)");
+  }
+  gltf::check_structure(file);
+  Confinement confinement{fs::weakly_canonical(fs::absolute(file)).parent_path(), {}};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file, write_whole_file, &confinement});
+  loader.SetImageLoader(decode_image, &decode_images);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool ok = extension == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
+                                      : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
+  if (!warn.empty()) warnings.push_back(trim(warn));
+  if (!confinement.refused.empty()) {
+    throw Error(file.string() + ": refusing a URI outside the asset's folder: " + confinement.refused);
+  }
+  if (!ok) throw Error(file.string() + ": " + (err.empty() ? "cannot be parsed as glTF 2.0" : trim(err)));
+  return model;
+}
+
+
+}  // namespace versor::gltf

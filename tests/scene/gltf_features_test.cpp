@@ -1,0 +1,117 @@
+// Import of transforms a spatial cannot hold, mirroring, cameras and KHR_lights_punctual, on a
+// small hand-written file (tests/scene/data/transforms_cameras_lights.gltf), and the processed
+// glTF export read back.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "versor/error.h"
+#include "versor/scene/gltf_export.h"
+#include "versor/scene/gltf_import.h"
+
+namespace versor {
+namespace {
+
+const std::filesystem::path kFile = std::filesystem::path(VERSOR_TEST_DATA) / "transforms_cameras_lights.gltf";
+
+const Instance& instance_named(const Scene& scene, const std::string& name) {
+  for (const Instance& i : scene.instances) {
+    if (i.name == name) return i;
+  }
+  throw Error("no instance " + name);
+}
+
+TEST(GltfFeatures, NonUniformScaleIsReportedAndApproximatedByTheGeometricMean) {
+  ImportReport report;
+  const Scene scene = import_gltf(kFile, {}, &report);
+  ASSERT_EQ(report.transforms.size(), 1u);
+  const TransformIssue& issue = report.transforms[0];
+  EXPECT_EQ(issue.node, "stretched");
+  // Scale (1, 2, 1): uniform cbrt(2); the worst axis is off by 2 / cbrt(2) - 1.
+  EXPECT_NEAR(issue.scale_deviation, 2.0f / std::cbrt(2.0f) - 1.0f, 1e-5f);
+  EXPECT_NEAR(issue.shear, 0.0f, 1e-6f);
+  EXPECT_NEAR(instance_named(scene, "stretched").node_to_world.scale, std::cbrt(2.0f), 1e-5f);
+}
+
+TEST(GltfFeatures, RefusingUnrepresentableTransformsNamesTheNode) {
+  ImportOptions options;
+  options.unrepresentable = UnrepresentableTransform::refuse;
+  try {
+    import_gltf(kFile, options);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("node 'stretched': its transform has non-uniform scale"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(GltfFeatures, MirroredNodeDrawsAMirroredCopyWithFlippedHandednessAndWinding) {
+  ImportReport report;
+  const Scene scene = import_gltf(kFile, {}, &report);
+  EXPECT_EQ(report.mirrored_nodes, 1u);
+  const Instance& plain = instance_named(scene, "plain");
+  const Instance& mirrored = instance_named(scene, "mirrored");
+  ASSERT_NE(plain.mesh, mirrored.mesh);
+  const Mesh& a = scene.meshes[plain.mesh];
+  const Mesh& b = scene.meshes[mirrored.mesh];
+  EXPECT_EQ(mirrored.node_to_world.scale, 1.0f);
+  for (size_t v = 0; v < a.vertex_count(); ++v) {
+    EXPECT_EQ(b.frames[v].handedness, -a.frames[v].handedness);
+    // World position of a mirrored vertex: the file's matrix scale(-1, 1, 1) then translate.
+    const vec3 expected = vec3(-a.positions[v].x - 2.0f, a.positions[v].y, a.positions[v].z - 5.0f);
+    EXPECT_LT(glm::length(mirrored.node_to_world.apply_point(b.positions[v]) - expected), 1e-5f);
+    // The normal still faces +z in the world (a reflection in x leaves it).
+    EXPECT_LT(glm::length(mirrored.node_to_world.apply_direction(b.frames[v].normal()) - vec3(0, 0, 1)), 1e-5f);
+  }
+  EXPECT_EQ(b.indices[1], a.indices[2]);  // winding reversed
+}
+
+TEST(GltfFeatures, CamerasAndLightsArePlacedByTheirNodes) {
+  const Scene scene = import_gltf(kFile);
+  ASSERT_EQ(scene.cameras.size(), 1u);
+  EXPECT_EQ(scene.cameras[0].name, "lens");
+  EXPECT_NEAR(scene.cameras[0].camera.fov_y, 0.7f, 1e-6f);
+  EXPECT_NEAR(scene.cameras[0].aspect_ratio, 1.5f, 1e-6f);
+  EXPECT_EQ(scene.cameras[0].camera.camera_to_world.position, vec3(0, 0, 3));
+  ASSERT_EQ(scene.lights.size(), 3u);
+  const PunctualLight& sun = scene.lights[0];
+  EXPECT_EQ(sun.type, LightType::directional);
+  EXPECT_EQ(sun.color, vec3(1.0f, 0.9f, 0.8f));
+  // Rotated -90 degrees about x, the node's -z axis points down.
+  EXPECT_LT(glm::length(sun.direction - vec3(0, -1, 0)), 1e-5f);
+  EXPECT_EQ(scene.lights[1].type, LightType::point);
+  EXPECT_EQ(scene.lights[1].position, vec3(1, 2, 3));
+  EXPECT_EQ(scene.lights[1].range, 10.0f);
+  const PunctualLight& torch = scene.lights[2];
+  EXPECT_EQ(torch.type, LightType::spot);
+  EXPECT_NEAR(torch.outer_cone, 0.5f, 1e-6f);
+  // Child of a node turned 90 degrees about y at (0, 1, 0): its (0, 0, 1) lands at (1, 1, 0) and
+  // its -z axis points to -x.
+  EXPECT_LT(glm::length(torch.position - vec3(1, 1, 0)), 1e-5f);
+  EXPECT_LT(glm::length(torch.direction - vec3(-1, 0, 0)), 1e-5f);
+}
+
+TEST(GltfFeatures, ExportedGltfReadsBackWithTheSameFrames) {
+  ImportReport report;
+  const Scene scene = import_gltf(kFile, {}, &report);
+  const auto out = std::filesystem::temp_directory_path() / "versor-export-test" / "out.gltf";
+  export_processed_gltf(kFile, scene, report.primitives.size(), out);
+  ImportOptions plain;
+  plain.hemisphere = false;
+  ImportReport back_report;
+  const Scene back = import_gltf(out, plain, &back_report);
+  EXPECT_EQ(back_report.primitives[0].frames.source, FrameSource::supplied_tangents);
+  const Mesh& a = scene.meshes[0];
+  const Mesh& b = back.meshes[0];
+  ASSERT_EQ(a.vertex_count(), b.vertex_count());
+  for (size_t v = 0; v < a.vertex_count(); ++v) {
+    EXPECT_EQ(a.positions[v], b.positions[v]);
+    EXPECT_EQ(a.frames[v].handedness, b.frames[v].handedness);
+    EXPECT_LT(glm::length(a.frames[v].normal() - b.frames[v].normal()), 1e-6f);
+    EXPECT_LT(glm::length(a.frames[v].tangent() - b.frames[v].tangent()), 1e-6f);
+  }
+  std::filesystem::remove_all(out.parent_path());
+}
+
+}  // namespace
+}  // namespace versor
