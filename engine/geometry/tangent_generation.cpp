@@ -102,7 +102,9 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions, const st
       ++result.degenerate_vertices;
     }
     result.source_vertex.push_back(g.source);
-    result.tangents.push_back(vec4(tangent, g.orientation_preserving ? 1.0f : -1.0f));
+    // glTF: v runs down the image while a normal map's +y points up it, so the bitangent is
+    // -dP/dv and the sign is the opposite of the UV-area orientation.
+    result.tangents.push_back(vec4(tangent, g.orientation_preserving ? -1.0f : 1.0f));
   }
   return result;
 }

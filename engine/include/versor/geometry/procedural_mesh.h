@@ -3,7 +3,9 @@
 // Each is a tessellated parametric surface: the tangent is dP/du and the bitangent dP/dv (the
 // directions in which the texture coordinates grow, as for a normal map), the normal is the
 // surface's own, and the frame comes from tangent_frame_from_basis (Algorithm 2.1), so that a
-// surface whose UVs are mirrored gets handedness -1.
+// surface whose UVs are mirrored gets handedness -1. Note the bitangent is +dP/dv, matching the
+// procedural patterns of shaders/normal_pattern.glsl (+y along +v); glTF's is -dP/dv, because its
+// v runs down the image (see tangent_generation.h).
 #pragma once
 
 #include <cstdint>

@@ -7,7 +7,9 @@
 // angle between the adjacent edges projected into that plane); corners are pooled per vertex
 // (welded by position, normal and UV, as MikkTSpace does) and per orientation, so a vertex whose
 // triangles map the texture with both orientations becomes two vertices. The bitangent sign
-// (TANGENT.w) is +1 for orientation-preserving triangles. What this does not reproduce of
+// (TANGENT.w) follows glTF: texture coordinates have v pointing down the image and normal maps
+// have +y pointing up it, so the bitangent is -dP/dv and w is -1 where the UV area is positive
+// (exporters get the same by running MikkTSpace on (u, 1 - v)). What this does not reproduce of
 // MikkTSpace: its splitting of a vertex's corners into groups that are not edge-connected.
 #pragma once
 
