@@ -11,7 +11,10 @@
 
 #include "assets.h"
 #include "versor/error.h"
+#include "versor/geometry/hemisphere.h"
+#include "versor/geometry/mesh_topology.h"
 #include "versor/scene/gltf_import.h"
+#include "versor/scene/vsr_format.h"
 
 namespace versor {
 namespace {
@@ -71,7 +74,7 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
   }
 }
 
-TEST(GltfBadInput, AssimpGoodModelsImport) {
+TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
   if (!fs::is_directory(assimp_models())) GTEST_SKIP() << "assimp-testmodels is not installed";
   for (const char* good : {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
                            "BoxTextured-glTF-Embedded/BoxTextured.gltf", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
@@ -79,7 +82,33 @@ TEST(GltfBadInput, AssimpGoodModelsImport) {
                            "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf",
                            "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf",
                            "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf"}) {
-    EXPECT_EQ(import_error(assimp_models() / good), "accepted") << good;
+    const fs::path file = assimp_models() / good;
+    ASSERT_EQ(import_error(file), "accepted") << good;
+    // The same checks as for the shared models: hemisphere property, no new boundary edges,
+    // and a .vsr round trip that keeps every frame bit for bit.
+    ImportOptions plain;
+    plain.hemisphere = false;
+    plain.decode_images = false;
+    const Scene raw = import_gltf(file, plain);
+    for (const Mesh& mesh : raw.meshes) {
+      Mesh processed = mesh;
+      const HemisphereStats stats = make_hemisphere_consistent(processed);
+      EXPECT_EQ(count_inconsistent_triangles(processed), 0u) << good << " " << mesh.name;
+      EXPECT_TRUE(same_boundary(mesh, processed)) << good << " " << mesh.name;
+      EXPECT_LE(stats.added_faces(), 2 * stats.odd_triangles) << good << " " << mesh.name;
+    }
+    ImportOptions processed_options;
+    processed_options.decode_images = false;
+    const Scene scene = import_gltf(file, processed_options);
+    const Scene back = decode_vsr(encode_vsr(scene), file.string());
+    ASSERT_EQ(back.meshes.size(), scene.meshes.size()) << good;
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+      ASSERT_EQ(back.meshes[m].frames.size(), scene.meshes[m].frames.size());
+      for (size_t v = 0; v < scene.meshes[m].frames.size(); ++v) {
+        EXPECT_EQ(back.meshes[m].frames[v].rotation, scene.meshes[m].frames[v].rotation);
+      }
+      EXPECT_EQ(back.meshes[m].indices, scene.meshes[m].indices);
+    }
   }
 }
 
