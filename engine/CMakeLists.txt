@@ -43,7 +43,8 @@ set(VERSOR_GPU_SOURCES
     gpu/shader.cpp
     gpu/image_file.cpp
     gpu/pipeline.cpp
-    gpu/readback.cpp)
+    gpu/readback.cpp
+    gpu/texture.cpp)
 
 set(VERSOR_RENDER_SOURCES
     render/gpu_mesh.cpp

@@ -16,15 +16,17 @@ layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer
   vec4 frames[];
 };
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes {
   GpuSpatial nodes[];
 };
 layout(std140, set = 0, binding = VERSOR_FORWARD_BINDING_FRAME) uniform FrameBlock { GpuFrame frame; };
 layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 
-layout(location = 0) out vec2 out_uv;
-layout(location = 1) out vec3 out_light_tangent;  // towards the light, tangent space
-layout(location = 2) out vec3 out_view_tangent;   // towards the eye, tangent space, unnormalized
+layout(location = 0) out vec4 out_uv;             // xy: TEXCOORD_0, zw: TEXCOORD_1
+layout(location = 1) out vec3 out_view_tangent;   // towards the eye, tangent space, unnormalized
+layout(location = 2) out vec3 out_world;          // for distance and cone falloff
+layout(location = 3) out vec3 out_light_tangent[VERSOR_FORWARD_MAX_LIGHTS];  // towards each light
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -36,7 +38,13 @@ void main() {
   vec4 world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
   float handedness = position_handedness.w;
   vec3 eye = frame.camera.camera_to_world.position_scale.xyz;
-  out_light_tangent = qtangent_from_object(world_to_tangent, handedness, frame.light.direction_to_light.xyz);
   out_view_tangent = qtangent_from_object(world_to_tangent, handedness, eye - world);
-  out_uv = uvs[gl_VertexIndex];
+  for (int i = 0; i < VERSOR_FORWARD_MAX_LIGHTS; ++i) {
+    GpuLight light = frame.lights[i];
+    vec3 to_light = int(light.position_type.w) == VERSOR_LIGHT_DIRECTIONAL ? -light.direction_range.xyz
+                                                                          : light.position_type.xyz - world;
+    out_light_tangent[i] = qtangent_from_object(world_to_tangent, handedness, to_light);
+  }
+  out_world = world;
+  out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
 }

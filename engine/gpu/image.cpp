@@ -56,7 +56,7 @@ Image::Image(Context& context, const ImageDesc& desc) : context_(&context), desc
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = desc.format;
   info.extent = {desc.extent.width, desc.extent.height, 1};
-  info.mipLevels = 1;
+  info.mipLevels = desc.mip_levels;
   info.arrayLayers = 1;
   info.samples = desc.samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -74,7 +74,7 @@ Image::Image(Context& context, const ImageDesc& desc) : context_(&context), desc
     view_info.image = image_;
     view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
-    view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
     VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &view_),
              "creating a view of " + what);
   } catch (...) {

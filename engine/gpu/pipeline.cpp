@@ -132,12 +132,31 @@ DescriptorPush& DescriptorPush::buffer(uint32_t binding, VkDescriptorType type, 
   write.descriptorCount = 1;
   write.descriptorType = type;
   writes_.push_back(write);
+  info_index_.push_back(int(buffers_.size() - 1));
+  return *this;
+}
+
+DescriptorPush& DescriptorPush::image(uint32_t binding, VkImageView view, VkSampler sampler) {
+  images_.push_back({sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes_.push_back(write);
+  info_index_.push_back(-1 - int(images_.size() - 1));
   return *this;
 }
 
 void DescriptorPush::push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
                           const PipelineLayout& layout) {
-  for (size_t i = 0; i < writes_.size(); ++i) writes_[i].pBufferInfo = &buffers_[i];
+  // The infos are pointed at only now, when the vectors have stopped growing.
+  for (size_t i = 0; i < writes_.size(); ++i) {
+    if (info_index_[i] >= 0) {
+      writes_[i].pBufferInfo = &buffers_[size_t(info_index_[i])];
+    } else {
+      writes_[i].pImageInfo = &images_[size_t(-1 - info_index_[i])];
+    }
+  }
   context.cmd_push_descriptor_set(cmd, bind_point, layout.handle(), 0,
                                   static_cast<uint32_t>(writes_.size()), writes_.data());
 }

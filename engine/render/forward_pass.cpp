@@ -10,19 +10,19 @@ constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
 constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
-gpu::GraphicsPipelineDesc pipeline_desc(const gpu::ShaderModule& vertex,
-                                        const gpu::ShaderModule& fragment, VkFormat color_format) {
+gpu::GraphicsPipelineDesc pipeline_desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
+                                        VkFormat color_format, bool double_sided) {
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = &vertex;
   desc.fragment = &fragment;
   desc.color_format = color_format;
   desc.depth_format = ForwardPass::kDepthFormat;
-  desc.cull_mode = VK_CULL_MODE_BACK_BIT;
+  desc.cull_mode = double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
   // project_perspective() flips y for Vulkan's clip space, which keeps counter-clockwise
   // triangles counter-clockwise on screen.
   desc.front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   desc.depth_compare = VK_COMPARE_OP_GREATER;  // reverse-Z
-  desc.name = "forward";
+  desc.name = double_sided ? "forward (double-sided)" : "forward";
   return desc;
 }
 
@@ -32,33 +32,44 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
     : context_(context),
       vertex_(context, "forward.vert"),
       fragment_(context, "forward.frag"),
-      layout_(
-          context,
-          {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
-           {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
-           {VERSOR_FORWARD_BINDING_UVS, kStorage, kVertex},
-           {VERSOR_FORWARD_BINDING_NODES, kStorage, kVertex},
-           {VERSOR_FORWARD_BINDING_MATERIALS, kStorage, kFragment},
-           {VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex | kFragment}},
-          sizeof(shader::GpuDrawConstants), kVertex | kFragment),
-      pipeline_(context, layout_, pipeline_desc(vertex_, fragment_, color_format)) {}
+      layout_(context,
+              {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_UVS, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_NODES, kStorage, kVertex},
+               {VERSOR_FORWARD_BINDING_MATERIALS, kStorage, kFragment},
+               {VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex | kFragment},
+               {VERSOR_FORWARD_BINDING_BASE_COLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+               {VERSOR_FORWARD_BINDING_NORMAL_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+               {VERSOR_FORWARD_BINDING_UVS1, kStorage, kVertex}},
+              sizeof(shader::GpuDrawConstants), kVertex | kFragment),
+      culled_(context, layout_, pipeline_desc(vertex_, fragment_, color_format, false)),
+      double_sided_(context, layout_, pipeline_desc(vertex_, fragment_, color_format, true)) {}
 
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
+  VkPipeline bound = VK_NULL_HANDLE;
   for (const GpuDraw& draw : scene.draws()) {
+    const VkPipeline pipeline = draw.double_sided ? double_sided_.handle() : culled_.handle();
+    if (pipeline != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      bound = pipeline;
+    }
     const GpuMesh& mesh = scene.meshes()[draw.mesh];
+    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
     gpu::DescriptorPush()
         .buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage, mesh.positions.handle())
         .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage, mesh.frames.handle())
         .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
         .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
         .buffer(VERSOR_FORWARD_BINDING_MATERIALS, kStorage, scene.materials().handle())
-        .buffer(VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                scene.frame().handle())
+        .buffer(VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.frame().handle())
+        .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
+        .image(VERSOR_FORWARD_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
+        .image(VERSOR_FORWARD_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler)
         .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
     vkCmdPushConstants(cmd, layout_.handle(), kVertex | kFragment, 0, sizeof(draw.constants),
                        &draw.constants);

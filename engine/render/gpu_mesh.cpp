@@ -20,6 +20,8 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
                                                  mesh.name + " frames");
   gpu_mesh.uvs = gpu::create_buffer_with_data(context, std::span<const vec2>(mesh.uvs), storage,
                                               mesh.name + " uvs");
+  gpu_mesh.uvs1 = gpu::create_buffer_with_data(context, std::span<const vec2>(mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1),
+                                               storage, mesh.name + " uvs1");
   gpu_mesh.indices =
       gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");

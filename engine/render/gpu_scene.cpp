@@ -1,21 +1,56 @@
 #include "versor/render/gpu_scene.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "versor/error.h"
 
 namespace versor::render {
 
+namespace {
+
+VkSamplerAddressMode address_mode(Wrap wrap) {
+  switch (wrap) {
+    case Wrap::clamp_to_edge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case Wrap::mirrored_repeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    default: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  }
+}
+
+gpu::SamplerDesc sampler_desc(const Sampler& s) {
+  gpu::SamplerDesc d;
+  d.mag = s.mag == Filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+  d.min = s.min == Filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+  d.mipmaps = s.mipmaps;
+  d.wrap_u = address_mode(s.wrap_u);
+  d.wrap_v = address_mode(s.wrap_v);
+  return d;
+}
+
+}  // namespace
+
 shader::GpuSpatial to_gpu(const Spatial& s) {
   return shader::GpuSpatial{to_vec4(s.rotation), vec4(s.position, s.scale)};
 }
 
 shader::GpuMaterial to_gpu(const Material& m) {
-  const float pattern =
-      m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
-  return shader::GpuMaterial{vec4(m.base_color, 1.0f),
-                             vec4(m.specular, m.shininess, m.normal_strength, 0.0f),
-                             vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f)};
+  const float pattern = m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
+  int flags = 0;
+  if (m.base_color_texture.texture >= 0) flags |= VERSOR_MATERIAL_BASE_COLOR_TEXTURE;
+  if (m.normal_texture.texture >= 0) flags |= VERSOR_MATERIAL_NORMAL_TEXTURE;
+  return shader::GpuMaterial{vec4(m.base_color, m.opacity), vec4(m.specular, m.shininess, m.normal_strength, 0.0f),
+                             vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f),
+                             vec4(float(m.base_color_texture.uv_set), float(m.normal_texture.uv_set), m.normal_scale,
+                                  float(flags))};
+}
+
+shader::GpuLight to_gpu(const PunctualLight& l) {
+  const float type = l.type == LightType::directional ? float(VERSOR_LIGHT_DIRECTIONAL)
+                     : l.type == LightType::spot      ? float(VERSOR_LIGHT_SPOT)
+                                                      : float(VERSOR_LIGHT_POINT);
+  return shader::GpuLight{vec4(l.position, type), vec4(glm::normalize(l.direction), l.range),
+                          vec4(l.color * l.intensity, 0.0f),
+                          vec4(std::cos(l.inner_cone), std::cos(l.outer_cone), 0.0f, 0.0f)};
 }
 
 GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
@@ -23,19 +58,51 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   if (scene.instances.empty()) throw Error("scene '" + scene.name + "' has nothing to draw");
   for (const Mesh& mesh : scene.meshes) meshes_.push_back(upload_mesh(context, mesh));
 
+  // Textures: one image per (texture, colour space) that a material uses.
+  for (const Sampler& s : scene.samplers) samplers_.emplace_back(context, sampler_desc(s));
+  samplers_.emplace_back(context, sampler_desc(Sampler{}));
+  const VkSampler default_sampler = samplers_.back().handle();
+  const uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
+  images_.push_back(gpu::upload_texture(context, {1, 1, white, true, false, "default white"}));
+  images_.push_back(gpu::upload_texture(context, {1, 1, flat, false, false, "default flat normal"}));
+  std::vector<ImageData> decoded(scene.images.size());
+  std::map<std::pair<int32_t, bool>, size_t> uploaded;
+  const auto view_of = [&](int32_t texture, bool srgb, size_t fallback) -> std::pair<VkImageView, VkSampler> {
+    if (texture < 0) return {images_[fallback].view(), default_sampler};
+    const Texture& t = scene.textures[size_t(texture)];
+    auto [it, inserted] = uploaded.try_emplace({texture, srgb}, 0);
+    if (inserted) {
+      ImageData& image = decoded[t.image];
+      if (image.rgba.empty()) {
+        image = scene.images[t.image];
+        if (image.rgba.empty()) decode(image);
+      }
+      images_.push_back(gpu::upload_texture(
+          context, {image.width, image.height, image.rgba.data(), srgb, true, scene.name + " " + image.name}));
+      it->second = images_.size() - 1;
+    }
+    return {images_[it->second].view(), t.sampler >= 0 ? samplers_[size_t(t.sampler)].handle() : default_sampler};
+  };
+  for (const Material& m : scene.materials) {
+    const auto base = view_of(m.base_color_texture.texture, true, 0);
+    const auto normal = view_of(m.normal_texture.texture, false, 1);
+    material_textures_.push_back(GpuMaterialTextures{base.first, base.second, normal.first, normal.second});
+  }
+
   std::vector<shader::GpuSpatial> nodes;
   for (uint32_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& instance = scene.instances[i];
     nodes.push_back(to_gpu(instance.node_to_world));
-    draws_.push_back(GpuDraw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0}});
+    draws_.push_back(GpuDraw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0},
+                             scene.materials[instance.material].double_sided});
   }
   std::vector<shader::GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes),
-                                        storage, scene.name + " nodes");
-  materials_ = gpu::create_buffer_with_data(
-      context, std::span<const shader::GpuMaterial>(materials), storage, scene.name + " materials");
+  nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes), storage,
+                                        scene.name + " nodes");
+  materials_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuMaterial>(materials), storage,
+                                            scene.name + " materials");
   frame_ = gpu::Buffer(context, sizeof(shader::GpuFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                        gpu::MemoryUsage::upload, scene.name + " frame");
 }
@@ -44,9 +111,22 @@ void GpuScene::update_frame(const Scene& scene, float aspect) {
   shader::GpuFrame frame{};
   frame.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);
   frame.camera.projection = scene.camera.perspective(aspect).shader_parameters();
-  frame.light.direction_to_light = vec4(glm::normalize(scene.light.direction_to_light), 0.0f);
-  frame.light.color = vec4(scene.light.color, 0.0f);
+  uint32_t count = 0;
+  if (scene.lights.empty()) {
+    PunctualLight rig;
+    rig.type = LightType::directional;
+    rig.direction = -glm::normalize(scene.light.direction_to_light);
+    rig.color = scene.light.color;
+    frame.lights[count++] = to_gpu(rig);
+  } else {
+    for (const PunctualLight& light : scene.lights) {
+      if (count == VERSOR_FORWARD_MAX_LIGHTS) break;
+      frame.lights[count++] = to_gpu(light);
+    }
+  }
+  lights_left_out_ = scene.lights.size() > count ? scene.lights.size() - count : 0;
   frame.ambient = vec4(scene.ambient, 0.0f);
+  frame.counts = glm::uvec4(count, 0, 0, 0);
   std::memcpy(frame_.mapped(), &frame, sizeof(frame));
 }
 

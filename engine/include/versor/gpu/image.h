@@ -18,6 +18,7 @@ struct ImageDesc {
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   std::string name;
+  uint32_t mip_levels = 1;  // the view covers all of them
 };
 
 class Image {

@@ -70,12 +70,16 @@ class DescriptorPush {
  public:
   DescriptorPush& buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
                          VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
+  // A combined image sampler in SHADER_READ_ONLY_OPTIMAL layout.
+  DescriptorPush& image(uint32_t binding, VkImageView view, VkSampler sampler);
   void push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
             const PipelineLayout& layout);
 
  private:
   std::vector<VkDescriptorBufferInfo> buffers_;
+  std::vector<VkDescriptorImageInfo> images_;
   std::vector<VkWriteDescriptorSet> writes_;
+  std::vector<int> info_index_;  // per write: index into buffers_ (>= 0) or -1 - index into images_
 };
 
 }  // namespace versor::gpu

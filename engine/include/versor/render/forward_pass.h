@@ -25,7 +25,8 @@ class ForwardPass {
   gpu::ShaderModule vertex_;
   gpu::ShaderModule fragment_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  gpu::Pipeline culled_;        // back faces culled
+  gpu::Pipeline double_sided_;  // glTF doubleSided materials
 };
 
 }  // namespace versor::render

@@ -12,7 +12,8 @@ namespace versor::render {
 struct GpuMesh {
   gpu::Buffer positions;  // vec4: position xyz, handedness w
   gpu::Buffer frames;     // vec4: quaternion (x, y, z, w)
-  gpu::Buffer uvs;        // vec2
+  gpu::Buffer uvs;        // vec2: TEXCOORD_0
+  gpu::Buffer uvs1;       // vec2: TEXCOORD_1, or TEXCOORD_0 again when the mesh has one set
   gpu::Buffer indices;    // uint32 triangle list
   uint32_t index_count = 0;
   uint32_t vertex_count = 0;

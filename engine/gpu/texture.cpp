@@ -1,0 +1,128 @@
+#include "versor/gpu/texture.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <utility>
+
+#include "versor/error.h"
+#include "versor/gpu/buffer.h"
+#include "versor/gpu/commands.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/vk_check.h"
+
+namespace versor::gpu {
+
+Image upload_texture(Context& context, const TextureUpload& upload) {
+  if (upload.width == 0 || upload.height == 0 || !upload.rgba) throw Error("texture " + upload.name + " has no pixels");
+  const VkFormat format = upload.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+  VkFormatProperties properties;
+  vkGetPhysicalDeviceFormatProperties(context.physical_device(), format, &properties);
+  const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                    VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  const bool can_blit = (properties.optimalTilingFeatures & blit) == blit;
+  const uint32_t levels =
+      upload.mipmaps && can_blit ? uint32_t(std::bit_width(std::max(upload.width, upload.height))) : 1u;
+
+  ImageDesc desc;
+  desc.extent = {upload.width, upload.height};
+  desc.format = format;
+  desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  desc.name = upload.name;
+  desc.mip_levels = levels;
+  Image image(context, desc);
+
+  const VkDeviceSize bytes = VkDeviceSize(upload.width) * upload.height * 4;
+  Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::upload, upload.name + " staging");
+  std::memcpy(staging.mapped(), upload.rgba, bytes);
+
+  submit_and_wait(context, "uploading texture " + upload.name, [&](VkCommandBuffer cmd) {
+    transition_image(cmd, {image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                           VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {upload.width, upload.height, 1};
+    vkCmdCopyBufferToImage(cmd, staging.handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+
+    // Each level from the one above: that level becomes a transfer source, the next is written.
+    int32_t w = int32_t(upload.width), h = int32_t(upload.height);
+    for (uint32_t level = 1; level < levels; ++level) {
+      VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+      barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+      barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+      barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+      barrier.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+      barrier.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+      barrier.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+      barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      barrier.image = image.handle();
+      barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 1, 0, 1};
+      VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+      dependency.imageMemoryBarrierCount = 1;
+      dependency.pImageMemoryBarriers = &barrier;
+      vkCmdPipelineBarrier2(cmd, &dependency);
+      const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+      VkImageBlit blit_region{};
+      blit_region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
+      blit_region.srcOffsets[1] = {w, h, 1};
+      blit_region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+      blit_region.dstOffsets[1] = {nw, nh, 1};
+      vkCmdBlitImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.handle(),
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit_region, VK_FILTER_LINEAR);
+      w = nw, h = nh;
+    }
+    // All levels to shader reads: the last written one from TRANSFER_DST, the others from SRC.
+    VkImageMemoryBarrier2 barriers[2] = {{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2},
+                                         {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2}};
+    uint32_t count = 0;
+    if (levels > 1) {
+      VkImageMemoryBarrier2& b = barriers[count++];
+      b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+      b.srcAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+      b.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+      b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+      b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+      b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+      b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      b.image = image.handle();
+      b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels - 1, 0, 1};
+    }
+    VkImageMemoryBarrier2& last = barriers[count++];
+    last.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    last.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    last.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    last.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+    last.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    last.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    last.srcQueueFamilyIndex = last.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    last.image = image.handle();
+    last.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, levels - 1, 1, 0, 1};
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = count;
+    dependency.pImageMemoryBarriers = barriers;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+  });
+  return image;
+}
+
+Sampler::Sampler(Context& context, const SamplerDesc& desc) : device_(context.device()) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = desc.mag;
+  info.minFilter = desc.min;
+  info.mipmapMode = desc.mip;
+  info.addressModeU = desc.wrap_u;
+  info.addressModeV = desc.wrap_v;
+  info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  info.maxLod = desc.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
+  VK_CHECK(vkCreateSampler(device_, &info, nullptr, &sampler_), "creating a texture sampler");
+}
+
+Sampler::~Sampler() {
+  if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
+}
+
+Sampler::Sampler(Sampler&& other) noexcept
+    : device_(other.device_), sampler_(std::exchange(other.sampler_, VK_NULL_HANDLE)) {}
+
+}  // namespace versor::gpu

@@ -1,0 +1,54 @@
+// Sampled 2D textures: upload of 8-bit RGBA pixels with a full mip chain made on the GPU, and
+// samplers.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+
+#include "versor/gpu/image.h"
+
+namespace versor::gpu {
+
+class Context;
+
+struct TextureUpload {
+  uint32_t width = 0, height = 0;
+  const uint8_t* rgba = nullptr;  // width * height * 4 bytes, top row first
+  bool srgb = true;               // colour data (sampled with sRGB decoding) or linear (normal maps)
+  bool mipmaps = true;
+  std::string name;
+};
+
+// Creates, fills and mip-maps the texture; it is left in SHADER_READ_ONLY_OPTIMAL. Mips are made
+// by linear blits when the format supports them, otherwise the texture gets one level. Throws
+// versor::Error naming the texture when the device cannot create it.
+Image upload_texture(Context& context, const TextureUpload& upload);
+
+struct SamplerDesc {
+  VkFilter mag = VK_FILTER_LINEAR;
+  VkFilter min = VK_FILTER_LINEAR;
+  VkSamplerMipmapMode mip = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  bool mipmaps = true;
+  VkSamplerAddressMode wrap_u = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  VkSamplerAddressMode wrap_v = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+};
+
+class Sampler {
+ public:
+  Sampler(Context& context, const SamplerDesc& desc);
+  ~Sampler();
+  Sampler(Sampler&& other) noexcept;
+  Sampler(const Sampler&) = delete;
+  Sampler& operator=(const Sampler&) = delete;
+  Sampler& operator=(Sampler&&) = delete;
+
+  VkSampler handle() const { return sampler_; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;
+};
+
+}  // namespace versor::gpu
