@@ -30,7 +30,9 @@ set(VERSOR_SCENE_SOURCES
     scene/gltf_export.cpp
     scene/gltf_structure.cpp
     scene/image_data.cpp
-    scene/vsr_format.cpp)
+    scene/vsr_format.cpp
+    scene/framing.cpp
+    scene/scene_file.cpp)
 
 set(VERSOR_GPU_SOURCES
     gpu/vk_check.cpp

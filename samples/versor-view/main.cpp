@@ -12,16 +12,21 @@
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
+#include "versor/scene/framing.h"
+#include "versor/scene/scene_file.h"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: versor-view [options]
+constexpr const char* kUsage = R"(usage: versor-view [SCENE.gltf|SCENE.glb|SCENE.vsr|--scene NAME] [options]
 
 Renders a scene with Versor's quaternion pipeline (no matrices: spatials for transforms, one
 quaternion plus a handedness bit per vertex for the tangent frame) and writes it to a PNG.
+A glTF file is converted on the fly (as versor-convert does); a .vsr file is read as it is.
 
 options:
-  --scene NAME     built-in scene to render (default: default; the only one so far)
+  --scene NAME     built-in scene to render instead of a file (default: default)
+  --camera N       view through the file's camera N (default: its first camera, if it has one;
+                   otherwise the camera frames the whole scene)
   --headless       render offscreen (what this build always does)
   --out FILE.png   where to write the image (default: versor.png)
   --size WxH       image size in pixels (default: 1280x720)
@@ -35,6 +40,8 @@ exit status: 0 ok, 1 bad arguments, 2 rendering failed, 3 validation reported pr
 
 struct Options {
   std::string scene = "default";
+  std::filesystem::path file;
+  int camera = -1;
   std::filesystem::path out = "versor.png";
   uint32_t width = 1280, height = 720;
   std::string device;
@@ -70,6 +77,12 @@ Options parse(int argc, char** argv) {
       std::exit(0);
     } else if (arg == "--scene") {
       options.scene = value();
+    } else if (arg == "--camera") {
+      const std::string text = value();
+      char* end = nullptr;
+      const long n = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || n < 0 || n > 1000000) usage_error("--camera wants a camera number, got '" + text + "'");
+      options.camera = int(n);
     } else if (arg == "--headless") {
       // Always headless in this build.
     } else if (arg == "--out") {
@@ -83,6 +96,8 @@ Options parse(int argc, char** argv) {
       options.device = value();
     } else if (arg == "--validation") {
       options.validation = true;
+    } else if (!arg.empty() && arg[0] != '-' && options.file.empty()) {
+      options.file = arg;
     } else {
       usage_error("unknown argument '" + arg + "'");
     }
@@ -103,7 +118,24 @@ int main(int argc, char** argv) {
     context_options.validation = options.validation;
     versor::gpu::Context context(context_options);
 
-    const versor::Scene scene = versor::make_default_scene();
+    versor::Scene scene;
+    if (options.file.empty()) {
+      scene = versor::make_default_scene();
+    } else {
+      versor::ImportOptions import_options;
+      import_options.decode_images = false;  // decoded once, on upload
+      versor::ImportReport report;
+      scene = versor::load_scene_file(options.file, import_options, &report);
+      for (const std::string& warning : report.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+      if (scene.instances.empty()) throw versor::Error(options.file.string() + ": the scene draws nothing");
+    }
+    if (options.camera >= 0) {
+      versor::use_scene_camera(scene, size_t(options.camera));
+    } else if (!scene.cameras.empty()) {
+      versor::use_scene_camera(scene, 0);
+    } else if (!options.file.empty()) {
+      versor::frame_scene(scene);
+    }
     versor::render::GpuScene gpu_scene(context, scene);
     versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
     versor::render::FrameTiming timing;

@@ -1,0 +1,43 @@
+#include "versor/scene/framing.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "versor/error.h"
+
+namespace versor {
+
+Bounds world_bounds(const Scene& scene) {
+  assert(!scene.instances.empty());
+  Bounds result{vec3(INFINITY), vec3(-INFINITY)};
+  for (const Instance& instance : scene.instances) {
+    const Bounds b = bounds(scene.meshes[instance.mesh]);
+    for (int corner = 0; corner < 8; ++corner) {
+      const vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y, (corner & 4) ? b.max.z : b.min.z);
+      const vec3 w = instance.node_to_world.apply_point(p);
+      result.min = glm::min(result.min, w);
+      result.max = glm::max(result.max, w);
+    }
+  }
+  return result;
+}
+
+void frame_scene(Scene& scene) {
+  const Bounds b = world_bounds(scene);
+  const vec3 centre = 0.5f * (b.min + b.max);
+  const float radius = std::max(0.5f * glm::length(b.max - b.min), 1e-4f);
+  const float distance = radius / std::sin(0.5f * scene.camera.fov_y) * 1.05f;
+  const vec3 direction = glm::normalize(vec3(0.0f, 0.35f, 1.0f));
+  scene.camera.camera_to_world = look_at(centre + direction * distance, centre);
+  scene.camera.near_plane = std::max(distance - radius, distance * 1e-3f) * 0.5f;
+}
+
+void use_scene_camera(Scene& scene, size_t index) {
+  if (index >= scene.cameras.size()) {
+    throw Error("scene '" + scene.name + "' has " + std::to_string(scene.cameras.size()) + " camera(s); there is no camera " +
+                std::to_string(index));
+  }
+  scene.camera = scene.cameras[index].camera;
+}
+
+}  // namespace versor
