@@ -52,6 +52,7 @@ set(VERSOR_RENDER_SOURCES
     render/gpu_mesh.cpp
     render/gpu_scene.cpp
     render/forward_pass.cpp
+    render/forward_tbn_pass.cpp
     render/offscreen_renderer.cpp)
 
 # The math, geometry and scene modules are their own target so that the rule "no Vulkan below

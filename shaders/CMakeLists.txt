@@ -3,4 +3,6 @@
 versor_compile_shaders(versor_shaders
   forward.vert.glsl
   forward.frag.glsl
+  forward_tbn.vert.glsl
+  forward_tbn.frag.glsl
   quat_parity.comp.glsl)

@@ -25,6 +25,15 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
   gpu_mesh.indices =
       gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");
+  std::vector<vec4> normals(mesh.vertex_count()), tangents(mesh.vertex_count());
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const TangentBasis basis = basis_from_tangent_frame(mesh.frames[v]);
+    normals[v] = vec4(basis.normal, 0.0f);
+    tangents[v] = vec4(basis.tangent, mesh.frames[v].handedness);
+  }
+  gpu_mesh.normals = gpu::create_buffer_with_data(context, std::span<const vec4>(normals), storage, mesh.name + " normals");
+  gpu_mesh.tangents =
+      gpu::create_buffer_with_data(context, std::span<const vec4>(tangents), storage, mesh.name + " tangents");
   gpu_mesh.index_count = static_cast<uint32_t>(mesh.indices.size());
   gpu_mesh.vertex_count = static_cast<uint32_t>(mesh.vertex_count());
   return gpu_mesh;

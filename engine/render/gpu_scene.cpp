@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "versor/error.h"
 
 namespace versor::render {
@@ -25,6 +27,25 @@ gpu::SamplerDesc sampler_desc(const Sampler& s) {
   d.wrap_u = address_mode(s.wrap_u);
   d.wrap_v = address_mode(s.wrap_v);
   return d;
+}
+
+// The reference pipeline's matrices, built with GLM from the spatial's parts as a conventional
+// engine would from a node's TRS (glm::mat4_cast, not the quaternion code of engine/math).
+glm::mat4 model_matrix(const Spatial& s) {
+  return glm::translate(glm::mat4(1.0f), s.position) * glm::mat4_cast(s.rotation) *
+         glm::scale(glm::mat4(1.0f), vec3(s.scale));
+}
+
+// Reverse-Z, infinite far plane, Vulkan clip space (y down): the same projection as the
+// quaternion path's project_perspective(), written as the usual matrix.
+glm::mat4 projection_matrix(float fov_y, float aspect, float near_plane) {
+  const float f = 1.0f / std::tan(0.5f * fov_y);
+  glm::mat4 m(0.0f);
+  m[0][0] = f / aspect;
+  m[1][1] = -f;
+  m[2][3] = -1.0f;
+  m[3][2] = near_plane;
+  return m;
 }
 
 }  // namespace
@@ -96,6 +117,15 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
     draws_.push_back(GpuDraw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0},
                              scene.materials[instance.material].double_sided});
   }
+  std::vector<shader::GpuNodeMatrices> matrices;
+  for (const Instance& instance : scene.instances) {
+    const glm::mat4 model = model_matrix(instance.node_to_world);
+    matrices.push_back(shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))});
+  }
+  node_matrices_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuNodeMatrices>(matrices),
+                                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, scene.name + " node matrices");
+  tbn_frame_ = gpu::Buffer(context, sizeof(shader::GpuTbnFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                           gpu::MemoryUsage::upload, scene.name + " reference frame");
   std::vector<shader::GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
@@ -128,6 +158,15 @@ void GpuScene::update_frame(const Scene& scene, float aspect) {
   frame.ambient = vec4(scene.ambient, 0.0f);
   frame.counts = glm::uvec4(count, 0, 0, 0);
   std::memcpy(frame_.mapped(), &frame, sizeof(frame));
+
+  shader::GpuTbnFrame tbn{};
+  const glm::mat4 view = glm::inverse(model_matrix(scene.camera.camera_to_world));
+  tbn.view_projection = projection_matrix(scene.camera.fov_y, aspect, scene.camera.near_plane) * view;
+  tbn.eye = vec4(scene.camera.camera_to_world.position, 1.0f);
+  std::memcpy(tbn.lights, frame.lights, sizeof(tbn.lights));
+  tbn.ambient = frame.ambient;
+  tbn.counts = frame.counts;
+  std::memcpy(tbn_frame_.mapped(), &tbn, sizeof(tbn));
 }
 
 }  // namespace versor::render

@@ -38,7 +38,8 @@ OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
       color_(context, color_desc(extent)),
       depth_(context, depth_desc(extent)),
       readback_(gpu::create_readback_buffer(context, color_)),
-      forward_(context, kColorFormat) {
+      forward_(context, kColorFormat),
+      reference_(context, kColorFormat, ForwardPass::kDepthFormat) {
   uint32_t family_count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count, nullptr);
   std::vector<VkQueueFamilyProperties> families(family_count);
@@ -56,8 +57,8 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (timestamps_) vkDestroyQueryPool(context_.device(), timestamps_, nullptr);
 }
 
-gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
-                                         FrameTiming* timing) {
+gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing,
+                                         FrameKind kind) {
   gpu_scene.update_frame(scene, float(extent_.width) / float(extent_.height));
   const auto start = std::chrono::steady_clock::now();
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
@@ -97,7 +98,11 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     rendering.pColorAttachments = &color;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
-    forward_.record(cmd, gpu_scene, extent_);
+    if (kind == FrameKind::quat) {
+      forward_.record(cmd, gpu_scene, extent_);
+    } else {
+      reference_.record(cmd, gpu_scene, extent_);
+    }
     vkCmdEndRendering(cmd);
 
     gpu::transition_image(

@@ -30,6 +30,9 @@ options:
   --headless       render offscreen (what this build always does)
   --out FILE.png   where to write the image (default: versor.png)
   --size WxH       image size in pixels (default: 1280x720)
+  --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
+                   NORMAL/TANGENT attributes and matrices, for comparison
+  --pipeline NAME  forward (the only pipeline so far)
   --device NAME    lavapipe | gpu | an index | part of a device name
                    (default: $VERSOR_DEVICE, else the best device)
   --validation     enable the Khronos validation layer; any message makes the exit status 3
@@ -42,6 +45,7 @@ struct Options {
   std::string scene = "default";
   std::filesystem::path file;
   int camera = -1;
+  versor::render::FrameKind frame = versor::render::FrameKind::quat;
   std::filesystem::path out = "versor.png";
   uint32_t width = 1280, height = 720;
   std::string device;
@@ -77,6 +81,18 @@ Options parse(int argc, char** argv) {
       std::exit(0);
     } else if (arg == "--scene") {
       options.scene = value();
+    } else if (arg == "--frame") {
+      const std::string kind = value();
+      if (kind == "quat") {
+        options.frame = versor::render::FrameKind::quat;
+      } else if (kind == "tbn") {
+        options.frame = versor::render::FrameKind::tbn;
+      } else {
+        usage_error("--frame wants quat or tbn, got '" + kind + "'");
+      }
+    } else if (arg == "--pipeline") {
+      const std::string pipeline = value();
+      if (pipeline != "forward") usage_error("--pipeline: only 'forward' exists so far, got '" + pipeline + "'");
     } else if (arg == "--camera") {
       const std::string text = value();
       char* end = nullptr;
@@ -139,13 +155,14 @@ int main(int argc, char** argv) {
     versor::render::GpuScene gpu_scene(context, scene);
     versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
     versor::render::FrameTiming timing;
-    const versor::gpu::RgbaImage image = renderer.render(gpu_scene, scene, &timing);
+    const versor::gpu::RgbaImage image = renderer.render(gpu_scene, scene, &timing, options.frame);
     versor::gpu::write_png(options.out, image);
     const double total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
-    std::printf("scene: %s, %ux%u\n", scene.name.c_str(), options.width, options.height);
+    std::printf("scene: %s, %ux%u, %s frames\n", scene.name.c_str(), options.width, options.height,
+                options.frame == versor::render::FrameKind::quat ? "quaternion" : "TBN reference");
     std::printf("device: %s\n", context.device_description().c_str());
     std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
                 timing.gpu_ms, timing.cpu_ms, total_ms);

@@ -17,6 +17,7 @@
   using vec2 = glm::vec2;      \
   using vec4 = glm::vec4;      \
   using uvec4 = glm::uvec4;    \
+  using mat4 = glm::mat4;      \
   using uint = std::uint32_t;
 #define VERSOR_SHARED_END }
 #define VERSOR_CHECK_LAYOUT(type, size) static_assert(sizeof(type) == (size), #type " size")

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shared/forward.h"
+#include "shared/forward_tbn.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/texture.h"
 #include "versor/render/gpu_mesh.h"
@@ -46,6 +47,9 @@ class GpuScene {
   const gpu::Buffer& nodes() const { return nodes_; }
   const gpu::Buffer& materials() const { return materials_; }
   const gpu::Buffer& frame() const { return frame_; }
+  // The reference pipeline's node matrices and frame data (made with GLM, see forward_tbn.h).
+  const gpu::Buffer& node_matrices() const { return node_matrices_; }
+  const gpu::Buffer& tbn_frame() const { return tbn_frame_; }
   // Lights beyond what the forward pass takes, left out of the last update_frame.
   size_t lights_left_out() const { return lights_left_out_; }
 
@@ -58,6 +62,8 @@ class GpuScene {
   gpu::Buffer nodes_;
   gpu::Buffer materials_;
   gpu::Buffer frame_;
+  gpu::Buffer node_matrices_;
+  gpu::Buffer tbn_frame_;
   size_t lights_left_out_ = 0;
 };
 

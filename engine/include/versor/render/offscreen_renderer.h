@@ -8,9 +8,14 @@
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
 #include "versor/render/forward_pass.h"
+#include "versor/render/forward_tbn_pass.h"
 #include "versor/render/gpu_scene.h"
 
 namespace versor::render {
+
+// Which tangent-frame pipeline draws: the quaternion one, or the NORMAL/TANGENT + matrices
+// reference.
+enum class FrameKind { quat, tbn };
 
 struct FrameTiming {
   double cpu_ms = 0.0;  // record, submit and wait, as seen by the CPU
@@ -31,7 +36,8 @@ class OffscreenRenderer {
 
   // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
   // sRGB-encoded. Fills `timing` when given.
-  gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr);
+  gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr,
+                        FrameKind kind = FrameKind::quat);
 
  private:
   gpu::Context& context_;
@@ -40,6 +46,7 @@ class OffscreenRenderer {
   gpu::Image depth_;
   gpu::Buffer readback_;
   ForwardPass forward_;
+  ForwardTbnPass reference_;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;
 };
 

@@ -1,0 +1,52 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+// Reference pipeline, fragment stage: the TBN matrix rebuilt from the interpolated normal and
+// tangent (section 2.5.1's "more costly" construction), the normal map brought to world space,
+// and the same Phong model as the quaternion path, lit in world space.
+
+#include "lighting.glsl"
+#include "normal_pattern.glsl"
+#include "shared/forward_tbn.h"
+
+layout(std430, set = 0, binding = VERSOR_TBN_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
+layout(std140, set = 0, binding = VERSOR_TBN_BINDING_FRAME) uniform FrameBlock { GpuTbnFrame frame; };
+layout(set = 0, binding = VERSOR_TBN_BINDING_BASE_COLOR) uniform sampler2D base_color_map;
+layout(set = 0, binding = VERSOR_TBN_BINDING_NORMAL_MAP) uniform sampler2D normal_map;
+layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
+
+layout(location = 0) in vec4 in_uv;
+layout(location = 1) in vec3 in_world;
+layout(location = 2) in vec3 in_normal;
+layout(location = 3) in vec4 in_tangent;
+
+layout(location = 0) out vec4 out_color;
+
+vec2 uv_set(float which) { return which > 0.5 ? in_uv.zw : in_uv.xy; }
+
+void main() {
+  GpuMaterial material = materials[draw.material_index];
+  int flags = int(material.textures.w);
+  vec3 n_tangent = pattern_normal(material, in_uv.xy);
+  if ((flags & VERSOR_MATERIAL_NORMAL_TEXTURE) != 0) {
+    vec3 texel = texture(normal_map, uv_set(material.textures.y)).xyz * 2.0 - 1.0;
+    n_tangent = normalize(texel * vec3(material.textures.z, material.textures.z, 1.0));
+  }
+  vec3 normal = normalize(in_normal);
+  vec3 tangent = normalize(in_tangent.xyz - normal * dot(normal, in_tangent.xyz));
+  vec3 bitangent = cross(normal, tangent) * in_tangent.w;
+  vec3 n = normalize(mat3(tangent, bitangent, normal) * n_tangent);
+  if (!gl_FrontFacing) n = -n;
+
+  vec3 base = material.base_color.rgb * pattern_checker(material, in_uv.xy);
+  if ((flags & VERSOR_MATERIAL_BASE_COLOR_TEXTURE) != 0) base *= texture(base_color_map, uv_set(material.textures.x)).rgb;
+  vec3 v = normalize(frame.eye.xyz - in_world);
+  vec3 color = base * frame.ambient.rgb;
+  for (uint i = 0; i < frame.counts.x; ++i) {
+    GpuLight light = frame.lights[i];
+    int type = int(light.position_type.w);
+    vec3 l = normalize(type == VERSOR_LIGHT_DIRECTIONAL ? -light.direction_range.xyz : light.position_type.xyz - in_world);
+    color += phong(base, material.shading.x, material.shading.y, n, l, v, light.color.rgb * light_attenuation(light, in_world));
+  }
+  out_color = vec4(color, 1.0);
+}
