@@ -39,7 +39,8 @@ versor_add_gtest(versor_gpu_tests
   gpu/validation_test.cpp
   gpu/shader_test.cpp
   gpu/quat_parity_test.cpp
-  render/offscreen_renderer_test.cpp)
+  render/offscreen_renderer_test.cpp
+  render/frame_agreement_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.
 set(VERSOR_GOLDEN_OUTPUT ${CMAKE_BINARY_DIR}/test-output/golden)
