@@ -54,6 +54,27 @@ function(versor_add_golden name)
   set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
 endfunction()
 versor_add_golden(default_scene --scene default --size 320x240)
+versor_add_golden(default_scene_tbn --scene default --size 320x240 --frame tbn)
+
+# Every shared model through both frames, small. A model missing from VERSOR_ASSETS fails its test.
+if(DEFINED ENV{VERSOR_ASSETS})
+  set(VERSOR_GOLDEN_ASSETS $ENV{VERSOR_ASSETS})
+else()
+  set(VERSOR_GOLDEN_ASSETS ${VERSOR_DEFAULT_ASSETS})
+endif()
+set(VERSOR_GOLDEN_MODELS
+  Avocado/Avocado.gltf Box/Box.glb BoxTextured/BoxTextured.glb CesiumMan/CesiumMan.glb Duck/Duck.glb
+  FlightHelmet/FlightHelmet.gltf Fox/Fox.glb MultiUVTest/MultiUVTest.glb NegativeScaleTest/NegativeScaleTest.glb
+  NormalTangentMirrorTest/NormalTangentMirrorTest.glb NormalTangentTest/NormalTangentTest.glb
+  OrientationTest/OrientationTest.glb RiggedFigure/RiggedFigure.glb RiggedSimple/RiggedSimple.glb
+  SimpleMeshes/SimpleMeshes.gltf SimpleSkin/SimpleSkin.gltf Suzanne/Suzanne.gltf
+  TextureCoordinateTest/TextureCoordinateTest.glb WaterBottle/WaterBottle.gltf)
+foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
+  get_filename_component(stem ${model} NAME_WE)
+  foreach(frame quat tbn)
+    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --frame ${frame})
+  endforeach()
+endforeach()
 
 # The programs answer --help and reject bad input with a clear message and exit status.
 add_test(NAME cli.view_help COMMAND versor-view --help)
