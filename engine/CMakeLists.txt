@@ -46,13 +46,15 @@ set(VERSOR_GPU_SOURCES
     gpu/image_file.cpp
     gpu/pipeline.cpp
     gpu/readback.cpp
-    gpu/texture.cpp)
+    gpu/texture.cpp
+    gpu/swapchain.cpp)
 
 set(VERSOR_RENDER_SOURCES
     render/gpu_mesh.cpp
     render/gpu_scene.cpp
     render/forward_pass.cpp
     render/forward_tbn_pass.cpp
+    render/scene_passes.cpp
     render/offscreen_renderer.cpp)
 
 # The math, geometry and scene modules are their own target so that the rule "no Vulkan below

@@ -7,15 +7,10 @@
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
-#include "versor/render/forward_pass.h"
-#include "versor/render/forward_tbn_pass.h"
+#include "versor/render/scene_passes.h"
 #include "versor/render/gpu_scene.h"
 
 namespace versor::render {
-
-// Which tangent-frame pipeline draws: the quaternion one, or the NORMAL/TANGENT + matrices
-// reference.
-enum class FrameKind { quat, tbn };
 
 struct FrameTiming {
   double cpu_ms = 0.0;  // record, submit and wait, as seen by the CPU
@@ -45,8 +40,7 @@ class OffscreenRenderer {
   gpu::Image color_;
   gpu::Image depth_;
   gpu::Buffer readback_;
-  ForwardPass forward_;
-  ForwardTbnPass reference_;
+  ScenePasses passes_;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;
 };
 

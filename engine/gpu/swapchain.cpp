@@ -1,0 +1,120 @@
+#include "versor/gpu/swapchain.h"
+
+#include <algorithm>
+
+#include "versor/error.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/vk_check.h"
+
+namespace versor::gpu {
+
+Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuffer)
+    : context_(context), surface_(surface) {
+  VkBool32 supported = VK_FALSE;
+  vkGetPhysicalDeviceSurfaceSupportKHR(context.physical_device(), context.queue_family(), surface, &supported);
+  if (!supported) {
+    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
+    throw Error(context.device_name() + " cannot present to this window from its graphics queue");
+  }
+  uint32_t count = 0;
+  vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device(), surface, &count, nullptr);
+  std::vector<VkSurfaceFormatKHR> formats(count);
+  vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device(), surface, &count, formats.data());
+  // An sRGB format, so that the passes write linear colour as they do offscreen.
+  const auto srgb = std::find_if(formats.begin(), formats.end(), [](const VkSurfaceFormatKHR& f) {
+    return (f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) &&
+           f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
+  });
+  if (srgb == formats.end()) {
+    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
+    throw Error("the window surface offers no 8-bit sRGB format");
+  }
+  format_ = srgb->format;
+  color_space_ = srgb->colorSpace;
+  create(framebuffer);
+}
+
+Swapchain::~Swapchain() {
+  vkDeviceWaitIdle(context_.device());
+  destroy_swapchain();
+  vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
+}
+
+void Swapchain::create(VkExtent2D framebuffer) {
+  VkSurfaceCapabilitiesKHR caps;
+  VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physical_device(), surface_, &caps),
+           "querying the window surface");
+  extent_ = caps.currentExtent.width != 0xFFFFFFFFu
+                ? caps.currentExtent
+                : VkExtent2D{std::clamp(framebuffer.width, caps.minImageExtent.width, caps.maxImageExtent.width),
+                             std::clamp(framebuffer.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
+  uint32_t image_count = std::max(caps.minImageCount + 1, 2u);
+  if (caps.maxImageCount > 0) image_count = std::min(image_count, caps.maxImageCount);
+
+  VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+  info.surface = surface_;
+  info.minImageCount = image_count;
+  info.imageFormat = format_;
+  info.imageColorSpace = color_space_;
+  info.imageExtent = extent_;
+  info.imageArrayLayers = 1;
+  info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.preTransform = caps.currentTransform;
+  info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+  info.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always available; paces the viewer to the display
+  info.clipped = VK_TRUE;
+  VK_CHECK(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &swapchain_), "creating the swapchain");
+
+  uint32_t count = 0;
+  vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, nullptr);
+  images_.resize(count);
+  vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, images_.data());
+  for (VkImage image : images_) {
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = image;
+    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.format = format_;
+    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView handle = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(context_.device(), &view, nullptr, &handle), "creating a swapchain image view");
+    views_.push_back(handle);
+  }
+}
+
+void Swapchain::destroy_swapchain() {
+  for (VkImageView v : views_) vkDestroyImageView(context_.device(), v, nullptr);
+  views_.clear();
+  images_.clear();
+  if (swapchain_) vkDestroySwapchainKHR(context_.device(), swapchain_, nullptr);
+  swapchain_ = VK_NULL_HANDLE;
+}
+
+void Swapchain::recreate(VkExtent2D framebuffer) {
+  vkDeviceWaitIdle(context_.device());
+  destroy_swapchain();
+  create(framebuffer);
+}
+
+bool Swapchain::acquire(VkSemaphore acquired, uint32_t& image_index) {
+  const VkResult result =
+      vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, acquired, VK_NULL_HANDLE, &image_index);
+  if (result == VK_ERROR_OUT_OF_DATE_KHR) return false;
+  if (result != VK_SUBOPTIMAL_KHR) VK_CHECK(result, "acquiring a swapchain image");
+  return true;
+}
+
+bool Swapchain::present(VkSemaphore rendered, uint32_t image_index) {
+  VkPresentInfoKHR info{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  info.waitSemaphoreCount = 1;
+  info.pWaitSemaphores = &rendered;
+  info.swapchainCount = 1;
+  info.pSwapchains = &swapchain_;
+  info.pImageIndices = &image_index;
+  const VkResult result = vkQueuePresentKHR(context_.queue(), &info);
+  if (result == VK_ERROR_OUT_OF_DATE_KHR || result == VK_SUBOPTIMAL_KHR) return false;
+  VK_CHECK(result, "presenting a swapchain image");
+  return true;
+}
+
+}  // namespace versor::gpu

@@ -1,0 +1,53 @@
+// A swapchain on a window surface, recreated when the window changes size.
+//
+// Acquire and present report an out-of-date or suboptimal swapchain by returning false instead of
+// throwing (those are expected when a window is resized); the caller then calls recreate() with
+// the new framebuffer size. A zero-sized framebuffer (a minimised window) must not be passed: wait
+// until the window has a size again.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <vector>
+
+namespace versor::gpu {
+
+class Context;
+
+class Swapchain {
+ public:
+  // Takes ownership of `surface` (destroyed with the swapchain). Throws versor::Error when the
+  // device cannot present to the surface or creation fails.
+  Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuffer);
+  ~Swapchain();
+  Swapchain(const Swapchain&) = delete;
+  Swapchain& operator=(const Swapchain&) = delete;
+
+  void recreate(VkExtent2D framebuffer);
+
+  // Acquires the next image, signalling `acquired`. False: out of date, recreate and try again.
+  bool acquire(VkSemaphore acquired, uint32_t& image_index);
+  // Presents image_index after `rendered` is signalled. False: out of date or suboptimal.
+  bool present(VkSemaphore rendered, uint32_t image_index);
+
+  VkFormat format() const { return format_; }
+  VkExtent2D extent() const { return extent_; }
+  VkImage image(uint32_t i) const { return images_[i]; }
+  VkImageView view(uint32_t i) const { return views_[i]; }
+  uint32_t image_count() const { return uint32_t(images_.size()); }
+
+ private:
+  void create(VkExtent2D framebuffer);
+  void destroy_swapchain();
+
+  Context& context_;
+  VkSurfaceKHR surface_;
+  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  VkFormat format_ = VK_FORMAT_UNDEFINED;
+  VkColorSpaceKHR color_space_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
+  VkExtent2D extent_{0, 0};
+  std::vector<VkImage> images_;
+  std::vector<VkImageView> views_;
+};
+
+}  // namespace versor::gpu
