@@ -118,3 +118,7 @@ add_test(NAME cli.convert_refuse_unrepresentable
                  --refuse-unrepresentable -o ${CMAKE_BINARY_DIR}/unused.vsr)
 set_tests_properties(cli.convert_refuse_unrepresentable PROPERTIES
   PASS_REGULAR_EXPRESSION "node 'stretched': its transform has non-uniform scale")
+
+# The interactive viewer in a window under Xvfb: start, frames, resize, minimise, quit.
+add_test(NAME view.window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh $<TARGET_FILE:versor-view>)
+set_tests_properties(view.window_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)

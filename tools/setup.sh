@@ -73,7 +73,7 @@ cmake --build --preset default -j "$(nproc)"
 case "$job" in
   render)
     echo "== rendering the built-in default scene"
-    ./build/bin/versor-view
+    ./build/bin/versor-view --headless
     ;;
   test)
     echo "== running the test suite on lavapipe with the validation layer on"

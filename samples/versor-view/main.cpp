@@ -1,5 +1,5 @@
-// versor-view: renders a scene through the quaternion pipeline. This build renders headless:
-// one frame offscreen, written to a PNG.
+// versor-view: renders a scene through the quaternion pipeline, in a window (window_viewer.h) or
+// headless: one frame offscreen, written to a PNG.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,20 +14,27 @@
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/scene_file.h"
+#include "window_viewer.h"
 
 namespace {
 
 constexpr const char* kUsage = R"(usage: versor-view [SCENE.gltf|SCENE.glb|SCENE.vsr|--scene NAME] [options]
 
 Renders a scene with Versor's quaternion pipeline (no matrices: spatials for transforms, one
-quaternion plus a handedness bit per vertex for the tangent frame) and writes it to a PNG.
-A glTF file is converted on the fly (as versor-convert does); a .vsr file is read as it is.
+quaternion plus a handedness bit per vertex for the tangent frame) in a window, or headless to a
+PNG. A glTF file is converted on the fly (as versor-convert does); a .vsr file is read as it is.
+Without a display, or with --headless or --out, it renders headless.
+
+In the window: left drag orbits, right or middle drag pans, the wheel zooms, T switches between
+the quaternion and the reference (TBN) frames, R resets the view, Esc or Q quits; the title bar
+shows the frame time.
 
 options:
   --scene NAME     built-in scene to render instead of a file (default: default)
   --camera N       view through the file's camera N (default: its first camera, if it has one;
                    otherwise the camera frames the whole scene)
-  --headless       render offscreen (what this build always does)
+  --headless       render one frame offscreen to --out (default without a display)
+  --window         open a window (fails without a display)
   --out FILE.png   where to write the image (default: versor.png)
   --size WxH       image size in pixels (default: 1280x720)
   --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
@@ -50,6 +57,10 @@ struct Options {
   uint32_t width = 1280, height = 720;
   std::string device;
   bool validation = false;
+  bool headless = false;
+  bool window = false;
+  bool out_given = false;
+  bool exercise = false;  // window test script (resize, minimise, quit)
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -100,9 +111,14 @@ Options parse(int argc, char** argv) {
       if (text.empty() || *end != '\0' || n < 0 || n > 1000000) usage_error("--camera wants a camera number, got '" + text + "'");
       options.camera = int(n);
     } else if (arg == "--headless") {
-      // Always headless in this build.
+      options.headless = true;
+    } else if (arg == "--window") {
+      options.window = true;
+    } else if (arg == "--exercise-window") {
+      options.window = options.exercise = true;
     } else if (arg == "--out") {
       options.out = value();
+      options.out_given = true;
     } else if (arg == "--size") {
       const std::string size = value();
       if (!parse_size(size, options.width, options.height)) {
@@ -129,11 +145,6 @@ int main(int argc, char** argv) {
   const Options options = parse(argc, argv);
   try {
     const auto start = std::chrono::steady_clock::now();
-    versor::gpu::ContextOptions context_options;
-    context_options.device = options.device;
-    context_options.validation = options.validation;
-    versor::gpu::Context context(context_options);
-
     versor::Scene scene;
     if (options.file.empty()) {
       scene = versor::make_default_scene();
@@ -152,6 +163,27 @@ int main(int argc, char** argv) {
     } else if (!options.file.empty()) {
       versor::frame_scene(scene);
     }
+    bool headless = options.headless || (options.out_given && !options.window);
+    if (!headless && !window_available()) {
+      if (options.window) throw versor::Error("no display to open a window on (DISPLAY is not set or unusable)");
+      std::printf("no display: rendering headless to %s\n", options.out.string().c_str());
+      headless = true;
+    }
+    if (!headless) {
+      WindowOptions window;
+      window.device = options.device;
+      window.validation = options.validation;
+      window.frame = options.frame;
+      window.width = options.width;
+      window.height = options.height;
+      window.exercise = options.exercise;
+      return run_window(std::move(scene), window);
+    }
+
+    versor::gpu::ContextOptions context_options;
+    context_options.device = options.device;
+    context_options.validation = options.validation;
+    versor::gpu::Context context(context_options);
     versor::render::GpuScene gpu_scene(context, scene);
     versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
     versor::render::FrameTiming timing;

@@ -1,0 +1,287 @@
+#include "window_viewer.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "versor/error.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/image.h"
+#include "versor/gpu/swapchain.h"
+#include "versor/gpu/vk_check.h"
+#include "versor/render/gpu_scene.h"
+#include "versor/scene/framing.h"
+
+namespace {
+
+using versor::vec3;
+
+// Orbit camera around a target: yaw about +y, pitch above the horizon, a distance.
+struct Orbit {
+  vec3 target{0.0f};
+  float distance = 5.0f, yaw = 0.0f, pitch = 0.3f;
+
+  static Orbit from(const versor::Scene& scene) {
+    Orbit o;
+    const versor::Bounds b = versor::world_bounds(scene);
+    o.target = 0.5f * (b.min + b.max);
+    const vec3 offset = scene.camera.camera_to_world.position - o.target;
+    o.distance = std::max(glm::length(offset), 1e-3f);
+    o.yaw = std::atan2(offset.x, offset.z);
+    o.pitch = std::asin(glm::clamp(offset.y / o.distance, -1.0f, 1.0f));
+    return o;
+  }
+  vec3 eye() const {
+    return target + distance * vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  }
+};
+
+struct Input {
+  Orbit orbit, home;
+  bool dragging_orbit = false, dragging_pan = false;
+  double last_x = 0, last_y = 0;
+  bool resized = false;
+  bool toggle_frame = false;
+};
+
+void on_mouse_button(GLFWwindow* window, int button, int action, int) {
+  auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
+  const bool down = action == GLFW_PRESS;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) in->dragging_orbit = down;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) in->dragging_pan = down;
+  glfwGetCursorPos(window, &in->last_x, &in->last_y);
+}
+
+void on_cursor(GLFWwindow* window, double x, double y) {
+  auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
+  const float dx = float(x - in->last_x), dy = float(y - in->last_y);
+  in->last_x = x, in->last_y = y;
+  Orbit& o = in->orbit;
+  if (in->dragging_orbit) {
+    o.yaw -= dx * 0.01f;
+    o.pitch = glm::clamp(o.pitch + dy * 0.01f, -1.5f, 1.5f);
+  } else if (in->dragging_pan) {
+    const vec3 forward = glm::normalize(o.target - o.eye());
+    const vec3 right = glm::normalize(glm::cross(forward, vec3(0, 1, 0)));
+    const vec3 up = glm::cross(right, forward);
+    o.target += (-dx * right + dy * up) * (o.distance * 0.0015f);
+  }
+}
+
+void on_scroll(GLFWwindow* window, double, double y) {
+  auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
+  in->orbit.distance *= std::pow(0.9f, float(y));
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+  if (action != GLFW_PRESS) return;
+  auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
+  if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  if (key == GLFW_KEY_T) in->toggle_frame = true;
+  if (key == GLFW_KEY_R) in->orbit = in->home;
+  if (key == GLFW_KEY_D) std::fprintf(stderr, "versor-view: the deferred pipeline is not available in this build\n");
+}
+
+void on_framebuffer_size(GLFWwindow* window, int, int) {
+  static_cast<Input*>(glfwGetWindowUserPointer(window))->resized = true;
+}
+
+struct GlfwSession {
+  GlfwSession() {
+    if (!glfwInit()) throw versor::Error("cannot initialize GLFW (no display?)");
+  }
+  ~GlfwSession() { glfwTerminate(); }
+};
+
+VkExtent2D framebuffer_size(GLFWwindow* window) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window, &w, &h);
+  return VkExtent2D{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
+}
+
+versor::gpu::Image make_depth(versor::gpu::Context& context, VkExtent2D extent) {
+  return versor::gpu::Image(context, versor::gpu::ImageDesc{extent, versor::render::ScenePasses::kDepthFormat,
+                                                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                                            VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT,
+                                                            "window depth"});
+}
+
+}  // namespace
+
+bool window_available() {
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return false;
+  if (!glfwInit()) return false;
+  const bool vulkan = glfwVulkanSupported() == GLFW_TRUE;
+  glfwTerminate();
+  return vulkan;
+}
+
+int run_window(versor::Scene scene, const WindowOptions& options) {
+  GlfwSession glfw;
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  GLFWwindow* window = glfwCreateWindow(int(options.width), int(options.height), "Versor", nullptr, nullptr);
+  if (!window) throw versor::Error("cannot open a window");
+  struct WindowCloser {
+    GLFWwindow* w;
+    ~WindowCloser() { glfwDestroyWindow(w); }
+  } closer{window};
+
+  uint32_t extension_count = 0;
+  const char** extensions = glfwGetRequiredInstanceExtensions(&extension_count);
+  versor::gpu::ContextOptions context_options;
+  context_options.device = options.device;
+  context_options.validation = options.validation;
+  for (uint32_t i = 0; i < extension_count; ++i) context_options.instance_extensions.push_back(extensions[i]);
+  context_options.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  versor::gpu::Context context(context_options);
+
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  VK_CHECK(glfwCreateWindowSurface(context.instance(), window, nullptr, &surface), "creating the window surface");
+  auto swapchain = std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
+  versor::render::GpuScene gpu_scene(context, scene);
+  versor::render::ScenePasses passes(context, swapchain->format());
+  versor::gpu::Image depth = make_depth(context, swapchain->extent());
+
+  VkDevice device = context.device();
+  VkCommandPool pool;
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pool_info.queueFamilyIndex = context.queue_family();
+  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool), "creating the window's command pool");
+  VkCommandBuffer cmd;
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = pool;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd), "allocating the window's command buffer");
+  VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VkSemaphore acquired;
+  VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &acquired), "creating a semaphore");
+  // One "rendered" semaphore per swapchain image: present may still wait on the previous one.
+  std::vector<VkSemaphore> rendered(swapchain->image_count());
+  for (VkSemaphore& s : rendered) VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  VkFence frame_done;
+  VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &frame_done), "creating a fence");
+
+  Input input;
+  input.orbit = input.home = Orbit::from(scene);
+  glfwSetWindowUserPointer(window, &input);
+  glfwSetMouseButtonCallback(window, on_mouse_button);
+  glfwSetCursorPosCallback(window, on_cursor);
+  glfwSetScrollCallback(window, on_scroll);
+  glfwSetKeyCallback(window, on_key);
+  glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
+
+  versor::render::FrameKind kind = options.frame;
+  const auto recreate = [&]() {
+    VkExtent2D size = framebuffer_size(window);
+    while (size.width == 0 || size.height == 0) {  // minimised: wait for a size again
+      glfwWaitEvents();
+      if (glfwWindowShouldClose(window)) return;
+      size = framebuffer_size(window);
+    }
+    swapchain->recreate(size);
+    depth = make_depth(context, swapchain->extent());
+    if (rendered.size() != swapchain->image_count()) {
+      for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
+      rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);
+      for (VkSemaphore& s : rendered) VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
+    }
+    std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
+  };
+
+  uint64_t frame_count = 0;
+  double frame_ms = 0.0;
+  auto title_time = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    if (options.exercise) {
+      // The test script: resize after 10 frames, minimise and restore after 20, quit after 30.
+      if (frame_count == 10) glfwSetWindowSize(window, 400, 300);
+      if (frame_count == 20) {
+        glfwIconifyWindow(window);
+        glfwPollEvents();
+        glfwRestoreWindow(window);
+      }
+      if (frame_count == 30) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
+    if (input.toggle_frame) {
+      kind = kind == versor::render::FrameKind::quat ? versor::render::FrameKind::tbn : versor::render::FrameKind::quat;
+      input.toggle_frame = false;
+    }
+    if (input.resized) {
+      input.resized = false;
+      VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX), "waiting for the last frame");
+      recreate();
+      if (glfwWindowShouldClose(window)) break;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX), "waiting for the last frame");
+    uint32_t image = 0;
+    if (!swapchain->acquire(acquired, image)) {
+      recreate();
+      continue;
+    }
+    VK_CHECK(vkResetFences(device, 1, &frame_done), "resetting the frame fence");
+    scene.camera.camera_to_world = versor::look_at(input.orbit.eye(), input.orbit.target);
+    scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
+    const VkExtent2D extent = swapchain->extent();
+    gpu_scene.update_frame(scene, float(extent.width) / float(extent.height));
+
+    VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "beginning a frame");
+    passes.record(cmd, gpu_scene,
+                  versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
+                                               VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(), depth.view(), extent},
+                  kind);
+    VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
+    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    wait.semaphore = acquired;
+    wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signal.semaphore = rendered[image];
+    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmd_info.commandBuffer = cmd;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.waitSemaphoreInfoCount = 1;
+    submit.pWaitSemaphoreInfos = &wait;
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmd_info;
+    submit.signalSemaphoreInfoCount = 1;
+    submit.pSignalSemaphoreInfos = &signal;
+    VK_CHECK(vkQueueSubmit2(context.queue(), 1, &submit, frame_done), "submitting a frame");
+    if (!swapchain->present(rendered[image], image)) input.resized = true;
+    ++frame_count;
+
+    frame_ms = 0.9 * frame_ms + 0.1 * std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (std::chrono::steady_clock::now() - title_time > std::chrono::milliseconds(500)) {
+      char title[256];
+      std::snprintf(title, sizeof(title), "Versor - %s - %s frames - %.1f ms", scene.name.c_str(),
+                    kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference", frame_ms);
+      glfwSetWindowTitle(window, title);
+      title_time = std::chrono::steady_clock::now();
+    }
+  }
+  vkDeviceWaitIdle(device);
+  vkDestroyFence(device, frame_done, nullptr);
+  for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
+  vkDestroySemaphore(device, acquired, nullptr);
+  vkDestroyCommandPool(device, pool, nullptr);
+  std::printf("rendered %llu frames in a window on %s\n", static_cast<unsigned long long>(frame_count),
+              context.device_description().c_str());
+  if (context.validation_enabled()) {
+    const size_t messages = context.validation_log().count();
+    std::printf("validation: %zu message(s)\n", messages);
+    if (messages > 0) return 3;
+  }
+  return 0;
+}

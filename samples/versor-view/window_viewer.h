@@ -1,0 +1,25 @@
+// The interactive viewer: a GLFW window with an orbit camera (left drag orbits, right or middle
+// drag pans, the wheel zooms), T to switch quaternion / reference frames, R to reset the view,
+// Esc or Q to quit, and the frame time in the title bar. Resizing and minimising are handled.
+#pragma once
+
+#include <string>
+
+#include "versor/render/scene_passes.h"
+#include "versor/scene/scene.h"
+
+struct WindowOptions {
+  std::string device;
+  bool validation = false;
+  versor::render::FrameKind frame = versor::render::FrameKind::quat;
+  uint32_t width = 1280, height = 720;
+  // For tests: render a fixed script (frames, a resize, a minimise and restore) and quit.
+  bool exercise = false;
+};
+
+// True when a window can be opened (GLFW initializes and finds a display).
+bool window_available();
+
+// Runs until the window is closed. Returns the process exit status (3 when validation reported
+// problems). Throws versor::Error for failures.
+int run_window(versor::Scene scene, const WindowOptions& options);

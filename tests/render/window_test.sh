@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The viewer in a real window under Xvfb: it starts, renders frames, follows a resize to 400x300,
+# survives a minimise and restore, quits, and the validation layer (with synchronization checks)
+# stays silent.   window_test.sh VERSOR_VIEW
+set -euo pipefail
+view=$1
+out=$(xvfb-run -a -s "-screen 0 1280x1024x24" env VERSOR_VALIDATION=sync "$view" --exercise-window --size 640x480 2>&1)
+status=$?
+echo "$out"
+[ "$status" -eq 0 ] || { echo "versor-view exited with $status"; exit 1; }
+grep -q "swapchain 400x300" <<< "$out" || { echo "the resize to 400x300 was not followed"; exit 1; }
+grep -q "rendered 3[0-9] frames in a window" <<< "$out" || { echo "fewer frames than the script renders"; exit 1; }
+grep -q "validation: 0 message(s)" <<< "$out" || { echo "validation reported problems"; exit 1; }
