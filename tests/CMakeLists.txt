@@ -122,3 +122,9 @@ set_tests_properties(cli.convert_refuse_unrepresentable PROPERTIES
 # The interactive viewer in a window under Xvfb: start, frames, resize, minimise, quit.
 add_test(NAME view.window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh $<TARGET_FILE:versor-view>)
 set_tests_properties(view.window_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)
+add_test(NAME cli.bench_help COMMAND versor-bench --help)
+set_tests_properties(cli.bench_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-bench")
+# A short run of the frame benchmark, so that it keeps working (the numbers are not checked).
+add_test(NAME bench.frames_short COMMAND versor-bench frames --size 160x120 --frames 2)
+set_tests_properties(bench.frames_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "\\| FlightHelmet \\|")

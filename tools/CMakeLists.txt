@@ -10,3 +10,8 @@ versor_set_warnings(versor-diff)
 add_executable(versor-convert versor-convert/main.cpp)
 target_link_libraries(versor-convert PRIVATE versor_core nlohmann_json::nlohmann_json)
 versor_set_warnings(versor-convert)
+
+add_executable(versor-bench versor-bench/main.cpp)
+target_link_libraries(versor-bench PRIVATE versor::engine)
+target_compile_definitions(versor-bench PRIVATE VERSOR_DEFAULT_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
+versor_set_warnings(versor-bench)

@@ -1,0 +1,130 @@
+// versor-bench: measurements that compare Versor's quaternion pipeline with its own reference
+// (TBN) pipeline in the same run, reported as ratios.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "versor/error.h"
+#include "versor/gpu/context.h"
+#include "versor/render/gpu_scene.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/scene/default_scene.h"
+#include "versor/scene/framing.h"
+#include "versor/scene/scene_file.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: versor-bench frames [options]
+
+frames: renders each scene at the given size through the quaternion pipeline and through the
+reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
+and prints a markdown table of the median GPU frame time of each, their ratio, and the vertex
+bytes each layout reads.
+
+options:
+  --size WxH        frame size (default 1280x720)
+  --frames N        measured frames per pipeline and scene (default 15)
+  --assets DIR      where the glTF models are (default $VERSOR_ASSETS, else ../shared/assets/gltf
+                    beside the source tree)
+  --device NAME     as for versor-view
+  --help            show this text
+)";
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::fprintf(stderr, "versor-bench: %s\n(see versor-bench --help)\n", message.c_str());
+  std::exit(1);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 1 : 0;
+  }
+  if (std::string(argv[1]) != "frames") usage_error("unknown benchmark '" + std::string(argv[1]) + "'");
+  uint32_t width = 1280, height = 720;
+  int frames = 15;
+  std::string device;
+  std::filesystem::path assets = std::getenv("VERSOR_ASSETS") ? std::getenv("VERSOR_ASSETS") : VERSOR_DEFAULT_ASSETS;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--size") {
+      const std::string size = value();
+      if (std::sscanf(size.c_str(), "%ux%u", &width, &height) != 2 || !width || !height) usage_error("bad --size " + size);
+    } else if (arg == "--frames") {
+      frames = std::atoi(value().c_str());
+      if (frames < 1) usage_error("--frames wants a positive number");
+    } else if (arg == "--assets") {
+      assets = value();
+    } else if (arg == "--device") {
+      device = value();
+    } else {
+      usage_error("unknown option '" + arg + "'");
+    }
+  }
+  try {
+    versor::gpu::ContextOptions context_options;
+    context_options.device = device;
+    versor::gpu::Context context(context_options);
+    struct Entry {
+      std::string name;
+      versor::Scene scene;
+    };
+    std::vector<Entry> entries;
+    entries.push_back({"default (procedural)", versor::make_default_scene()});
+    for (const char* model : {"FlightHelmet/FlightHelmet.gltf", "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
+      versor::ImportOptions options;
+      options.decode_images = false;
+      versor::Scene scene = versor::load_scene_file(assets / model, options);
+      if (!scene.cameras.empty()) {
+        versor::use_scene_camera(scene, 0);
+      } else {
+        versor::frame_scene(scene);
+      }
+      entries.push_back({std::filesystem::path(model).stem().string(), std::move(scene)});
+    }
+    std::printf("frame time at %ux%u on %s, median of %d frames each, pipelines alternating\n\n", width, height,
+                context.device_description().c_str(), frames);
+    std::printf("| scene | vertices | quaternion (ms) | reference TBN (ms) | quaternion / TBN |\n|---|---|---|---|---|\n");
+    versor::render::OffscreenRenderer renderer(context, {width, height});
+    for (Entry& e : entries) {
+      versor::render::GpuScene gpu_scene(context, e.scene);
+      size_t vertices = 0;
+      for (const versor::Instance& instance : e.scene.instances) vertices += e.scene.meshes[instance.mesh].vertex_count();
+      std::vector<double> quat, tbn;
+      for (int f = -2; f < frames; ++f) {  // two warm-up frames each
+        versor::render::FrameTiming tq, tt;
+        renderer.render(gpu_scene, e.scene, &tq, versor::render::FrameKind::quat);
+        renderer.render(gpu_scene, e.scene, &tt, versor::render::FrameKind::tbn);
+        if (f >= 0) {
+          quat.push_back(tq.gpu_ms > 0 ? tq.gpu_ms : tq.cpu_ms);
+          tbn.push_back(tt.gpu_ms > 0 ? tt.gpu_ms : tt.cpu_ms);
+        }
+      }
+      const double q = median(quat), t = median(tbn);
+      std::printf("| %s | %zu | %.2f | %.2f | %.3f |\n", e.name.c_str(), vertices, q, t, q / t);
+    }
+    std::printf("\nvertex bytes read per vertex by the vertex stage (both also read UVs, 2 x 8 bytes):\n"
+                "| layout | position | frame | total |\n|---|---|---|---|\n"
+                "| quaternion | 16 (xyz + handedness) | 16 (quaternion) | 32 |\n"
+                "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 48 |\n"
+                "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 40 |\n");
+    return 0;
+  } catch (const versor::Error& e) {
+    std::fprintf(stderr, "versor-bench: %s\n", e.what());
+    return 2;
+  }
+}
