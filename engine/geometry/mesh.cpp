@@ -82,6 +82,8 @@ void validate(const Mesh& mesh) {
   optional_count(mesh.uvs1.size(), "TEXCOORD_1 values");
   optional_count(mesh.joints.size(), "JOINTS_0 values");
   optional_count(mesh.joints1.size(), "JOINTS_1 values");
+  optional_count(mesh.reference_normals.size(), "reference normals");
+  optional_count(mesh.reference_tangents.size(), "reference tangents");
   if (mesh.weights.size() != mesh.joints.size() || mesh.weights1.size() != mesh.joints1.size()) {
     throw Error(where + "joint and weight counts differ");
   }
@@ -151,6 +153,8 @@ void append(Mesh& mesh, const Mesh& part) {
   insert_all(mesh.weights, part.weights);
   insert_all(mesh.joints1, part.joints1);
   insert_all(mesh.weights1, part.weights1);
+  insert_all(mesh.reference_normals, part.reference_normals);
+  insert_all(mesh.reference_tangents, part.reference_tangents);
   for (uint32_t index : part.indices) mesh.indices.push_back(index + offset);
 }
 
@@ -164,6 +168,8 @@ uint32_t append_vertex_copy(Mesh& mesh, uint32_t v) {
   copy_back(mesh.weights, v);
   copy_back(mesh.joints1, v);
   copy_back(mesh.weights1, v);
+  copy_back(mesh.reference_normals, v);
+  copy_back(mesh.reference_tangents, v);
   return index;
 }
 
@@ -179,6 +185,14 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
   mesh.uvs.push_back((mesh.uvs[a] + mesh.uvs[b]) * 0.5f);
   if (!mesh.uvs1.empty()) mesh.uvs1.push_back((mesh.uvs1[a] + mesh.uvs1[b]) * 0.5f);
   if (!mesh.joints.empty()) merge_influences(mesh, a, b);
+  if (!mesh.reference_normals.empty()) {
+    mesh.reference_normals.push_back(glm::normalize(mesh.reference_normals[a] + mesh.reference_normals[b]));
+  }
+  if (!mesh.reference_tangents.empty()) {
+    const vec3 t = vec3(mesh.reference_tangents[a]) + vec3(mesh.reference_tangents[b]);
+    mesh.reference_tangents.push_back(vec4(glm::length(t) > 0.0f ? glm::normalize(t) : vec3(mesh.reference_tangents[a]),
+                                           mesh.reference_tangents[a].w));
+  }
   return index;
 }
 
@@ -201,6 +215,10 @@ Mesh mirrored_x(const Mesh& mesh) {
     f.rotation = quat(f.rotation.w, f.rotation.x, -f.rotation.y, -f.rotation.z);
     f.handedness = -f.handedness;
   }
+  // The reference frame reflects the same way: N and T reflected, and w flips (glTF's
+  // B = cross(N, T) * w, and a reflection reverses a cross product).
+  for (vec3& n : result.reference_normals) n.x = -n.x;
+  for (vec4& t : result.reference_tangents) t = vec4(-t.x, t.y, t.z, -t.w);
   flip_winding(result);
   return result;
 }

@@ -49,6 +49,12 @@ Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t row
       const vec3 dp_dv = (d.dp_dt * d.duv_ds.x - d.dp_ds * d.duv_dt.x) / det;
       mesh.positions.push_back(surface.position(st));
       mesh.frames.push_back(tangent_frame_from_basis(dp_du, dp_dv, surface.normal(st)));
+      // The reference frame, analytic and free of quaternions: N, T = dP/du made perpendicular,
+      // and the sign that makes cross(N, T) * w point along dP/dv.
+      const vec3 n = glm::normalize(surface.normal(st));
+      const vec3 t = glm::normalize(dp_du - n * glm::dot(n, dp_du));
+      mesh.reference_normals.push_back(n);
+      mesh.reference_tangents.push_back(vec4(t, glm::dot(glm::cross(n, t), dp_dv) >= 0.0f ? 1.0f : -1.0f));
       mesh.uvs.push_back(surface.uv(st));
     }
   }

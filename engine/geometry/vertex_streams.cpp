@@ -104,7 +104,9 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   const std::vector<vec2>& tangent_uvs = s.tangent_uv_set == 1 ? s.uvs1 : s.uvs;
 
   std::vector<TangentFrame> frames;
+  std::vector<vec4> reference_tangents;
   if (!s.tangents.empty()) {
+    reference_tangents = s.tangents;
     report.source = FrameSource::supplied_tangents;
     for (size_t v = 0; v < s.positions.size(); ++v) {
       const vec4 t = s.tangents[v];
@@ -136,6 +138,7 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
     remap_all(s, generated.source_vertex);
     s.indices = generated.indices;
     report.degenerate_tangents = generated.degenerate_vertices;
+    reference_tangents = generated.tangents;
     for (size_t v = 0; v < s.positions.size(); ++v) {
       const vec4 t = generated.tangents[v];
       frames.push_back(tangent_frame_from_normal_tangent(s.normals[v], vec3(t), t.w));
@@ -144,7 +147,12 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
     }
   } else {
     report.source = FrameSource::normal_only;
-    for (const vec3& n : s.normals) frames.push_back(tangent_frame_from_normal(n));
+    for (const vec3& n : s.normals) {
+      frames.push_back(tangent_frame_from_normal(n));
+      // Any tangent will do without a normal map; this one is perpendicular to the normal.
+      const vec3 axis = std::abs(n.x) < 0.9f ? vec3(1, 0, 0) : vec3(0, 1, 0);
+      reference_tangents.push_back(vec4(glm::normalize(axis - n * glm::dot(n, axis)), 1.0f));
+    }
   }
 
   Mesh mesh;
@@ -157,6 +165,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   mesh.weights = std::move(s.weights);
   mesh.joints1 = std::move(s.joints1);
   mesh.weights1 = std::move(s.weights1);
+  mesh.reference_normals = s.normals;
+  mesh.reference_tangents = std::move(reference_tangents);
   mesh.indices = std::move(s.indices);
   validate(mesh);
   if (report_out) *report_out = report;

@@ -118,6 +118,8 @@ void write_mesh(Writer& w, const Mesh& m) {
   w.array(m.weights);
   w.array(m.joints1);
   w.array(m.weights1);
+  w.array(m.reference_normals);
+  w.array(m.reference_tangents);
   w.array(m.indices);
 }
 
@@ -137,6 +139,8 @@ Mesh read_mesh(Reader& r) {
   m.weights = r.array<vec4>("mesh weights");
   m.joints1 = r.array<u16vec4>("mesh joints1");
   m.weights1 = r.array<vec4>("mesh weights1");
+  m.reference_normals = r.array<vec3>("mesh reference normals");
+  m.reference_tangents = r.array<vec4>("mesh reference tangents");
   m.indices = r.array<uint32_t>("mesh indices");
   return m;
 }

@@ -24,6 +24,8 @@ void expect_same_meshes(const Scene& a, const Scene& b) {
     EXPECT_EQ(x.joints, y.joints);
     EXPECT_EQ(x.weights, y.weights);
     EXPECT_EQ(x.indices, y.indices);
+    EXPECT_EQ(x.reference_normals, y.reference_normals);
+    EXPECT_EQ(x.reference_tangents, y.reference_tangents);
     ASSERT_EQ(x.frames.size(), y.frames.size());
     for (size_t v = 0; v < x.frames.size(); ++v) {
       EXPECT_EQ(x.frames[v].rotation, y.frames[v].rotation);  // bit for bit: signs matter
@@ -77,7 +79,7 @@ TEST(VsrFormat, DamageIsDetectedAndNamed) {
   EXPECT_EQ(decode_error(bad_magic), "test.vsr: not a Versor scene file (.vsr)");
   std::vector<uint8_t> other_version = good;
   other_version[8] = 9;
-  EXPECT_EQ(decode_error(other_version), "test.vsr: .vsr version 9, this build reads version 1 (convert the source file again)");
+  EXPECT_EQ(decode_error(other_version), "test.vsr: .vsr version 9, this build reads version 2 (convert the source file again)");
   std::vector<uint8_t> truncated(good.begin(), good.end() - 100);
   EXPECT_NE(decode_error(truncated).find("truncated or padded"), std::string::npos);
   // Every flipped bit in the payload is caught by the checksum.

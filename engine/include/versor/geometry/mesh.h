@@ -25,6 +25,11 @@ struct Mesh {
   std::vector<vec4> weights;    // WEIGHTS_0; as joints
   std::vector<u16vec4> joints1;  // JOINTS_1 / WEIGHTS_1: a second set of four influences
   std::vector<vec4> weights1;
+  // The frame as the source gave it, for the reference (TBN) pipeline only, which must not depend
+  // on the quaternions: NORMAL and TANGENT (w = handedness) as read, generated or made flat.
+  // Empty when unknown (the reference pipeline then derives them from the frames).
+  std::vector<vec3> reference_normals;
+  std::vector<vec4> reference_tangents;
   std::vector<uint32_t> indices;  // triangle list, counter-clockwise seen from the normal side
 
   size_t vertex_count() const { return positions.size(); }
