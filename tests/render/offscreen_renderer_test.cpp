@@ -74,6 +74,37 @@ TEST_F(OffscreenRendererTest, CentrePixelMatchesAnalyticPhong) {
   EXPECT_LT(std::abs(int(image.pixel(0, 0)[0]) - int(srgb_byte(0.16f))), 2);
 }
 
+TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines) {
+  // A point light 2 units in front of the sphere's nearest point: N.L = 1, R.V = 1 at the image
+  // centre, and glTF's inverse-square falloff gives intensity / 4 there.
+  Scene scene = single_sphere(false, NormalPattern::none);
+  scene.camera.camera_to_world = look_at(vec3(0, 0, 4), vec3(0));
+  PunctualLight point;
+  point.type = LightType::point;
+  point.position = vec3(0, 0, 3);
+  point.intensity = 2.0f;
+  point.color = vec3(1.0f, 0.8f, 0.6f);
+  scene.lights = {point};
+  const Material& m = scene.materials[0];
+  const vec3 radiance = point.color * point.intensity / 4.0f;
+  const vec3 expected = m.base_color * (scene.ambient + radiance) + m.specular * radiance;
+  GpuScene gpu_scene(context(), scene);
+  OffscreenRenderer renderer(context(), {129, 129});
+  for (FrameKind kind : {FrameKind::quat, FrameKind::tbn}) {
+    const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(expected[c]), 2) << "channel " << c;
+  }
+  // A spot light at the same place pointing away leaves only the ambient term.
+  PunctualLight spot = point;
+  spot.type = LightType::spot;
+  spot.direction = vec3(0, 0, 1);
+  spot.outer_cone = 0.5f;
+  scene.lights = {spot};
+  GpuScene spot_scene(context(), scene);
+  const gpu::RgbaImage dark = renderer.render(spot_scene, scene);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(dark.pixel(64, 64)[c], srgb_byte(m.base_color[c] * scene.ambient[c]), 2);
+}
+
 // The mirrored-UV sphere seen along +x, lit by a light in the mirror plane (z = 0): geometry, UVs
 // and normal map are symmetric, so the picture must be left-right symmetric. It is only when the
 // handedness bit flips the tangent on the mirrored half (Algorithm 2.1, step 6).
