@@ -2,10 +2,20 @@
 # The viewer in a real window under Xvfb: it starts, renders frames, follows a resize to 400x300,
 # survives a minimise and restore, quits, and the validation layer (with synchronization checks)
 # stays silent.   window_test.sh VERSOR_VIEW
-set -euo pipefail
+set -uo pipefail
 view=$1
-out=$(xvfb-run -a -s "-screen 0 1280x1024x24" env VERSOR_VALIDATION=sync "$view" --exercise-window --size 640x480 2>&1)
+run() {
+  xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp" env VERSOR_VALIDATION=sync "$view" --exercise-window --size 640x480 2>&1
+}
+out=$(run)
 status=$?
+if [ "$status" -ne 0 ] && grep -q "Xvfb failed to start\|cannot open display\|no display" <<< "$out"; then
+  echo "$out"
+  echo "Xvfb did not start (display numbers taken by a parallel run?); trying once more"
+  sleep 2
+  out=$(run)
+  status=$?
+fi
 echo "$out"
 [ "$status" -eq 0 ] || { echo "versor-view exited with $status"; exit 1; }
 grep -q "swapchain 400x300" <<< "$out" || { echo "the resize to 400x300 was not followed"; exit 1; }
