@@ -1,8 +1,10 @@
 # Every shader of the engine and the tests; each is compiled to build/shaders/<name>.spv and
-# validated with spirv-val (cmake/VersorShaders.cmake).
+# validated with spirv-val (cmake/VersorShaders.cmake). The forward pass also exists with one
+# light slot (forward_1light.*.spv): fewer interpolated vectors when the scene has one light.
 versor_compile_shaders(versor_shaders
   forward.vert.glsl
   forward.frag.glsl
   forward_tbn.vert.glsl
   forward_tbn.frag.glsl
-  quat_parity.comp.glsl)
+  quat_parity.comp.glsl
+  VARIANT 1light VERSOR_FORWARD_LIGHT_SLOTS=1 forward.vert.glsl forward.frag.glsl)

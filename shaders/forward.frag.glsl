@@ -19,7 +19,7 @@ layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 layout(location = 0) in vec4 in_uv;
 layout(location = 1) in vec3 in_view_tangent;
 layout(location = 2) in vec3 in_world;
-layout(location = 3) in vec3 in_light_tangent[VERSOR_FORWARD_MAX_LIGHTS];
+layout(location = 3) in vec3 in_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];
 
 layout(location = 0) out vec4 out_color;  // linear; the sRGB target encodes it
 
@@ -42,7 +42,7 @@ void main() {
   }
   vec3 v = normalize(in_view_tangent);
   vec3 color = base * frame.ambient.rgb;
-  for (uint i = 0; i < frame.counts.x; ++i) {
+  for (uint i = 0; i < min(frame.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS)); ++i) {
     GpuLight light = frame.lights[i];
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world);
     color += phong(base, material.shading.x, material.shading.y, n, normalize(in_light_tangent[i]), v, radiance);

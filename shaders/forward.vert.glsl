@@ -26,7 +26,7 @@ layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 layout(location = 0) out vec4 out_uv;             // xy: TEXCOORD_0, zw: TEXCOORD_1
 layout(location = 1) out vec3 out_view_tangent;   // towards the eye, tangent space, unnormalized
 layout(location = 2) out vec3 out_world;          // for distance and cone falloff
-layout(location = 3) out vec3 out_light_tangent[VERSOR_FORWARD_MAX_LIGHTS];  // towards each light
+layout(location = 3) out vec3 out_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];  // towards each light
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -39,7 +39,7 @@ void main() {
   float handedness = position_handedness.w;
   vec3 eye = frame.camera.camera_to_world.position_scale.xyz;
   out_view_tangent = qtangent_from_object(world_to_tangent, handedness, eye - world);
-  for (int i = 0; i < VERSOR_FORWARD_MAX_LIGHTS; ++i) {
+  for (int i = 0; i < VERSOR_FORWARD_LIGHT_SLOTS; ++i) {
     GpuLight light = frame.lights[i];
     vec3 to_light = int(light.position_type.w) == VERSOR_LIGHT_DIRECTIONAL ? -light.direction_range.xyz
                                                                           : light.position_type.xyz - world;

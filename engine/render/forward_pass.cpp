@@ -32,6 +32,8 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
     : context_(context),
       vertex_(context, "forward.vert"),
       fragment_(context, "forward.frag"),
+      vertex_1light_(context, "forward_1light.vert"),
+      fragment_1light_(context, "forward_1light.frag"),
       layout_(context,
               {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
                {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
@@ -44,7 +46,9 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
                {VERSOR_FORWARD_BINDING_UVS1, kStorage, kVertex}},
               sizeof(shader::GpuDrawConstants), kVertex | kFragment),
       culled_(context, layout_, pipeline_desc(vertex_, fragment_, color_format, false)),
-      double_sided_(context, layout_, pipeline_desc(vertex_, fragment_, color_format, true)) {}
+      double_sided_(context, layout_, pipeline_desc(vertex_, fragment_, color_format, true)),
+      culled_1light_(context, layout_, pipeline_desc(vertex_1light_, fragment_1light_, color_format, false)),
+      double_sided_1light_(context, layout_, pipeline_desc(vertex_1light_, fragment_1light_, color_format, true)) {}
 
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
@@ -53,7 +57,9 @@ void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   VkPipeline bound = VK_NULL_HANDLE;
   for (const GpuDraw& draw : scene.draws()) {
-    const VkPipeline pipeline = draw.double_sided ? double_sided_.handle() : culled_.handle();
+    const bool one_light = scene.light_count() <= 1;
+    const VkPipeline pipeline = one_light ? (draw.double_sided ? double_sided_1light_.handle() : culled_1light_.handle())
+                                          : (draw.double_sided ? double_sided_.handle() : culled_.handle());
     if (pipeline != bound) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
       bound = pipeline;

@@ -155,6 +155,7 @@ void GpuScene::update_frame(const Scene& scene, float aspect) {
     }
   }
   lights_left_out_ = scene.lights.size() > count ? scene.lights.size() - count : 0;
+  light_count_ = count;
   frame.ambient = vec4(scene.ambient, 0.0f);
   frame.counts = glm::uvec4(count, 0, 0, 0);
   std::memcpy(frame_.mapped(), &frame, sizeof(frame));

@@ -20,6 +20,11 @@
 // The forward pass lights each fragment with at most this many lights (the deferred pass takes
 // many); each costs the vertex stage one tangent-space vector.
 #define VERSOR_FORWARD_MAX_LIGHTS 4
+// Tangent-space light vectors a forward shader build interpolates: all of them, or 1 in the
+// forward_1light variant, chosen per frame by the scene's light count (fewer interpolants).
+#ifndef VERSOR_FORWARD_LIGHT_SLOTS
+#define VERSOR_FORWARD_LIGHT_SLOTS VERSOR_FORWARD_MAX_LIGHTS
+#endif
 
 // GpuMaterial.pattern.x values.
 #define VERSOR_PATTERN_NONE 0

@@ -84,7 +84,21 @@ int main(int argc, char** argv) {
       versor::Scene scene;
     };
     std::vector<Entry> entries;
-    entries.push_back({"default (procedural)", versor::make_default_scene()});
+    entries.push_back({"default (procedural), 1 light", versor::make_default_scene()});
+    {
+      // The same scene lit by four lights: the forward pass then interpolates four tangent-space
+      // light vectors per fragment instead of one.
+      versor::Scene lit = versor::make_default_scene();
+      const versor::vec3 places[4] = {{-3, 4, 3}, {3, 4, 3}, {0, 3, -3}, {0, 6, 0}};
+      for (const versor::vec3& p : places) {
+        versor::PunctualLight light;
+        light.type = versor::LightType::point;
+        light.position = p;
+        light.intensity = 12.0f;
+        lit.lights.push_back(light);
+      }
+      entries.push_back({"default (procedural), 4 lights", std::move(lit)});
+    }
     for (const char* model : {"FlightHelmet/FlightHelmet.gltf", "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
       versor::ImportOptions options;
       options.decode_images = false;
@@ -99,6 +113,7 @@ int main(int argc, char** argv) {
     std::printf("frame time at %ux%u on %s, median of %d frames each, pipelines alternating\n\n", width, height,
                 context.device_description().c_str(), frames);
     std::printf("| scene | vertices | quaternion (ms) | reference TBN (ms) | quaternion / TBN |\n|---|---|---|---|---|\n");
+    // FlightHelmet and the mirror test are lit by the default rig (1 light).
     versor::render::OffscreenRenderer renderer(context, {width, height});
     for (Entry& e : entries) {
       versor::render::GpuScene gpu_scene(context, e.scene);

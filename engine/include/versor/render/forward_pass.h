@@ -22,11 +22,13 @@ class ForwardPass {
 
  private:
   gpu::Context& context_;
-  gpu::ShaderModule vertex_;
-  gpu::ShaderModule fragment_;
+  gpu::ShaderModule vertex_, fragment_;                // all light slots
+  gpu::ShaderModule vertex_1light_, fragment_1light_;  // one light slot
   gpu::PipelineLayout layout_;
   gpu::Pipeline culled_;        // back faces culled
   gpu::Pipeline double_sided_;  // glTF doubleSided materials
+  gpu::Pipeline culled_1light_;
+  gpu::Pipeline double_sided_1light_;
 };
 
 }  // namespace versor::render

@@ -52,6 +52,8 @@ class GpuScene {
   const gpu::Buffer& tbn_frame() const { return tbn_frame_; }
   // Lights beyond what the forward pass takes, left out of the last update_frame.
   size_t lights_left_out() const { return lights_left_out_; }
+  // Lights the last update_frame wrote (1 to VERSOR_FORWARD_MAX_LIGHTS).
+  uint32_t light_count() const { return light_count_; }
 
  private:
   std::vector<GpuMesh> meshes_;
@@ -65,6 +67,7 @@ class GpuScene {
   gpu::Buffer node_matrices_;
   gpu::Buffer tbn_frame_;
   size_t lights_left_out_ = 0;
+  uint32_t light_count_ = 0;
 };
 
 // GPU forms of the scene types, shared with tests.
