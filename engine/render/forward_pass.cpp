@@ -1,6 +1,7 @@
 #include "versor/render/forward_pass.h"
 
 #include "versor/gpu/context.h"
+#include "versor/render/draw_loop.h"
 
 namespace versor::render {
 
@@ -51,37 +52,22 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
       double_sided_1light_(context, layout_, pipeline_desc(vertex_1light_, fragment_1light_, color_format, true)) {}
 
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
-  VkPipeline bound = VK_NULL_HANDLE;
-  for (const GpuDraw& draw : scene.draws()) {
-    const bool one_light = scene.light_count() <= 1;
-    const VkPipeline pipeline = one_light ? (draw.double_sided ? double_sided_1light_.handle() : culled_1light_.handle())
-                                          : (draw.double_sided ? double_sided_.handle() : culled_.handle());
-    if (pipeline != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      bound = pipeline;
-    }
-    const GpuMesh& mesh = scene.meshes()[draw.mesh];
-    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
-    gpu::DescriptorPush()
-        .buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage, mesh.positions.handle())
-        .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage, mesh.frames.handle())
-        .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
-        .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
-        .buffer(VERSOR_FORWARD_BINDING_MATERIALS, kStorage, scene.materials().handle())
-        .buffer(VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.frame().handle())
-        .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
-        .image(VERSOR_FORWARD_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
-        .image(VERSOR_FORWARD_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler)
-        .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-    vkCmdPushConstants(cmd, layout_.handle(), kVertex | kFragment, 0, sizeof(draw.constants),
-                       &draw.constants);
-    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
-  }
+  const bool one_light = scene.light_count() <= 1;
+  record_draws(context_, cmd, scene, extent, layout_, (one_light ? culled_1light_ : culled_).handle(),
+               (one_light ? double_sided_1light_ : double_sided_).handle(),
+               [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
+                 gpu::DescriptorPush push;
+                 push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage, mesh.positions.handle())
+                     .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage, mesh.frames.handle())
+                     .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
+                     .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
+                     .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
+                     .buffer(VERSOR_FORWARD_BINDING_MATERIALS, kStorage, scene.materials().handle())
+                     .buffer(VERSOR_FORWARD_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.frame().handle())
+                     .image(VERSOR_FORWARD_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
+                     .image(VERSOR_FORWARD_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler);
+                 return push;
+               });
 }
 
 }  // namespace versor::render

@@ -2,6 +2,7 @@
 
 #include "shared/forward_tbn.h"
 #include "versor/gpu/context.h"
+#include "versor/render/draw_loop.h"
 
 namespace versor::render {
 
@@ -48,35 +49,21 @@ ForwardTbnPass::ForwardTbnPass(gpu::Context& context, VkFormat color_format, VkF
       double_sided_(context, layout_, desc_for(vertex_, fragment_, color_format, depth_format, true)) {}
 
 void ForwardTbnPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
-  VkPipeline bound = VK_NULL_HANDLE;
-  for (const GpuDraw& draw : scene.draws()) {
-    const VkPipeline pipeline = draw.double_sided ? double_sided_.handle() : culled_.handle();
-    if (pipeline != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      bound = pipeline;
-    }
-    const GpuMesh& mesh = scene.meshes()[draw.mesh];
-    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
-    gpu::DescriptorPush()
-        .buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage, mesh.positions.handle())
-        .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage, mesh.normals.handle())
-        .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage, mesh.tangents.handle())
-        .buffer(VERSOR_TBN_BINDING_UVS, kStorage, mesh.uvs.handle())
-        .buffer(VERSOR_TBN_BINDING_UVS1, kStorage, mesh.uvs1.handle())
-        .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())
-        .buffer(VERSOR_TBN_BINDING_MATERIALS, kStorage, scene.materials().handle())
-        .buffer(VERSOR_TBN_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.tbn_frame().handle())
-        .image(VERSOR_TBN_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
-        .image(VERSOR_TBN_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler)
-        .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-    vkCmdPushConstants(cmd, layout_.handle(), kVertex | kFragment, 0, sizeof(draw.constants), &draw.constants);
-    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
-  }
+  record_draws(context_, cmd, scene, extent, layout_, culled_.handle(), double_sided_.handle(),
+               [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
+                 gpu::DescriptorPush push;
+                 push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage, mesh.positions.handle())
+                     .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage, mesh.normals.handle())
+                     .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage, mesh.tangents.handle())
+                     .buffer(VERSOR_TBN_BINDING_UVS, kStorage, mesh.uvs.handle())
+                     .buffer(VERSOR_TBN_BINDING_UVS1, kStorage, mesh.uvs1.handle())
+                     .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())
+                     .buffer(VERSOR_TBN_BINDING_MATERIALS, kStorage, scene.materials().handle())
+                     .buffer(VERSOR_TBN_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.tbn_frame().handle())
+                     .image(VERSOR_TBN_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
+                     .image(VERSOR_TBN_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler);
+                 return push;
+               });
 }
 
 }  // namespace versor::render

@@ -27,9 +27,12 @@ struct ImageTransition {
   VkAccessFlags2 src_access = VK_ACCESS_2_NONE;
   VkPipelineStageFlags2 dst_stage = VK_PIPELINE_STAGE_2_NONE;
   VkAccessFlags2 dst_access = VK_ACCESS_2_NONE;
+  uint32_t base_mip = 0;
+  uint32_t mip_count = VK_REMAINING_MIP_LEVELS;
 };
 
-// One image layout transition with its execution and memory dependency (all mips and layers).
+// One image layout transition with its execution and memory dependency (the given mips, all
+// layers).
 void transition_image(VkCommandBuffer cmd, const ImageTransition& transition);
 
 // A global memory barrier, e.g. compute writes before vertex-shader reads.

@@ -1,0 +1,37 @@
+// The loop both forward passes share: viewport and scissor, then per draw the pipeline (culled
+// or double-sided), the pass's descriptors, the draw constants and the indexed draw.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "versor/gpu/pipeline.h"
+#include "versor/render/gpu_scene.h"
+
+namespace versor::render {
+
+// `describe(draw, mesh, textures)` returns the gpu::DescriptorPush of one draw.
+template <class Describe>
+void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
+                  const gpu::PipelineLayout& layout, VkPipeline culled, VkPipeline double_sided, Describe&& describe) {
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  VkPipeline bound = VK_NULL_HANDLE;
+  for (const GpuDraw& draw : scene.draws()) {
+    const VkPipeline pipeline = draw.double_sided ? double_sided : culled;
+    if (pipeline != bound) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      bound = pipeline;
+    }
+    const GpuMesh& mesh = scene.meshes()[draw.mesh];
+    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
+    describe(draw, mesh, textures).push(context, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
+    vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(draw.constants), &draw.constants);
+    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
+  }
+}
+
+}  // namespace versor::render
