@@ -9,7 +9,8 @@ set(VERSOR_MATH_SOURCES
     math/spatial.cpp
     math/dual_quaternion.cpp
     math/tangent_frame.cpp
-    math/perspective.cpp)
+    math/perspective.cpp
+    math/quaternion_packing.cpp)
 
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp

@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
+#include "gbuffer_packing.glsl"
 #include "quat.glsl"
 #include "shared/quat_parity.h"
 
@@ -37,5 +38,9 @@ void main() {
   o.to_tangent = vec4(qtangent_from_object(c.quat_a, h, c.vector.xyz), 0.0);
   o.from_tangent = vec4(qtangent_to_object(c.quat_a, h, c.vector.xyz), 0.0);
   o.projected = project_perspective(c.vector.xyz, c.projection);
+  uint bits = pack_frame_32(c.quat_a, h);
+  float unpacked_handedness;
+  o.packed_frame = uvec4(bits, 0u, 0u, 0u);
+  o.unpacked_frame = unpack_frame_32(bits, unpacked_handedness);
   outputs[i] = o;
 }

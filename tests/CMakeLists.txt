@@ -23,6 +23,7 @@ versor_add_gtest(versor_cpu_tests
   math/dual_quaternion_test.cpp
   math/tangent_frame_test.cpp
   math/perspective_test.cpp
+  math/quaternion_packing_test.cpp
   geometry/procedural_mesh_test.cpp
   geometry/mesh_test.cpp
   geometry/hemisphere_test.cpp

@@ -35,6 +35,8 @@ struct ParityOutput {
   vec4 to_tangent;     // xyz: vector in the tangent space (quat_a, handedness)
   vec4 from_tangent;   // xyz: vector from that tangent space back to object space
   vec4 projected;      // clip-space position of vector seen as a camera-space point
+  uvec4 packed_frame;  // x: pack_frame_32(quat_a, handedness)
+  vec4 unpacked_frame; // unpack_frame_32 of x: the quaternion (handedness checked through x)
 };
 
 VERSOR_SHARED_END
@@ -43,7 +45,8 @@ VERSOR_SHARED_END
 VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 144);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, spatial_a, 48);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, weights, 112);
-VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 192);
+VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 224);
+VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, packed_frame, 192);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, combine_ab, 80);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, projected, 176);
 #endif

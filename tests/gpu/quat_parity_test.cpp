@@ -17,6 +17,7 @@
 #include "versor/gpu/shader.h"
 #include "versor/math/dual_quaternion.h"
 #include "versor/math/perspective.h"
+#include "versor/math/quaternion_packing.h"
 #include "versor/math/tangent_frame.h"
 #include "versor/render/gpu_scene.h"
 
@@ -95,6 +96,7 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
   });
   const auto* outputs = static_cast<const ParityOutput*>(output_buffer.mapped());
 
+  size_t packed_mismatches = 0;
   std::map<std::string, float> worst;
   std::map<std::string, uint32_t> worst_case;
   const auto check = [&](const char* name, uint32_t i, const vec4& gpu, const vec4& cpu) {
@@ -128,14 +130,21 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     check("qtangent_from_object", i, out.to_tangent, vec4(frame.to_tangent(v), 0));
     check("qtangent_to_object", i, out.from_tangent, vec4(frame.from_tangent(v), 0));
     check("project_perspective", i, out.projected, perspectives[i].project(v));
+    const uint32_t bits = pack_frame_32(frame);
+    packed_mismatches += out.packed_frame.x != bits;
+    check("unpack_frame_32", i, out.unpacked_frame, to_vec4(unpack_frame_32(out.packed_frame.x).rotation));
   }
+  // The packing quantizes: a component that lands within float rounding of a step boundary may
+  // round the other way on the GPU. That must stay rare; the unpacked frames are compared above.
+  std::printf("pack_frame_32: %zu of %u cases differ in some bit from the C++ packing\n", packed_mismatches, kCases);
+  EXPECT_LT(packed_mismatches, kCases / 1000);
   std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n",
               kCases);
   for (const auto& [name, error] : worst) {
     std::printf("  %-32s max %.3g (case %u)\n", name.c_str(), error, worst_case[name]);
     EXPECT_LE(error, kRelativeTolerance) << name << ", case " << worst_case[name];
   }
-  EXPECT_EQ(worst.size(), 12u);
+  EXPECT_EQ(worst.size(), 13u);
 }
 
 }  // namespace
