@@ -1,3 +1,3 @@
 add_executable(versor-view versor-view/main.cpp versor-view/window_viewer.cpp)
-target_link_libraries(versor-view PRIVATE versor::engine glfw)
+target_link_libraries(versor-view PRIVATE versor::engine versor_cli glfw)
 versor_set_warnings(versor-view)

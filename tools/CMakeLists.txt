@@ -1,17 +1,21 @@
+# Command-line conventions shared by the programs (header only).
+add_library(versor_cli INTERFACE)
+target_include_directories(versor_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+
 add_library(versor_image_metric STATIC image_metric/image_metric.cpp)
 target_include_directories(versor_image_metric PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/image_metric)
 target_link_libraries(versor_image_metric PUBLIC versor::engine)
 versor_set_warnings(versor_image_metric)
 
 add_executable(versor-diff versor-diff/main.cpp)
-target_link_libraries(versor-diff PRIVATE versor_image_metric)
+target_link_libraries(versor-diff PRIVATE versor_image_metric versor_cli)
 versor_set_warnings(versor-diff)
 
 add_executable(versor-convert versor-convert/main.cpp)
-target_link_libraries(versor-convert PRIVATE versor_core nlohmann_json::nlohmann_json)
+target_link_libraries(versor-convert PRIVATE versor_core versor_cli nlohmann_json::nlohmann_json)
 versor_set_warnings(versor-convert)
 
 add_executable(versor-bench versor-bench/main.cpp)
-target_link_libraries(versor-bench PRIVATE versor::engine)
+target_link_libraries(versor-bench PRIVATE versor::engine versor_cli)
 target_compile_definitions(versor-bench PRIVATE VERSOR_DEFAULT_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 versor_set_warnings(versor-bench)

@@ -16,7 +16,9 @@ float pair_dot(const Mesh& mesh, uint32_t a, uint32_t b) {
   return glm::dot(mesh.frames[a].rotation, mesh.frames[b].rotation);
 }
 
-bool negative(float dot) { return dot < -kHemisphereTolerance; }
+bool negative(float dot) {
+  return dot < -kHemisphereTolerance;
+}
 
 uint64_t pair_key(uint32_t a, uint32_t b) {
   if (a > b) std::swap(a, b);
@@ -52,7 +54,8 @@ std::vector<float> choose_signs(const Mesh& mesh) {
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
       for (int k = 0; k < 3; ++k) {
         const uint32_t a = mesh.indices[3 * t + k], b = mesh.indices[3 * t + (k + 1) % 3];
-        if (a != b && seen.emplace(pair_key(a, b), true).second) edges.push_back({a, b, pair_dot(mesh, a, b)});
+        if (a != b && seen.emplace(pair_key(a, b), true).second)
+          edges.push_back({a, b, pair_dot(mesh, a, b)});
       }
     }
   }
@@ -89,7 +92,8 @@ std::vector<float> choose_signs(const Mesh& mesh) {
   // Greedy improvement: flip a vertex when fewer of its triangles then need a clone.
   std::vector<std::vector<uint32_t>> triangles_of(n);
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-    for (int k = 0; k < 3; ++k) triangles_of[mesh.indices[3 * t + k]].push_back(static_cast<uint32_t>(t));
+    for (int k = 0; k < 3; ++k)
+      triangles_of[mesh.indices[3 * t + k]].push_back(static_cast<uint32_t>(t));
   }
   const auto negatives = [&](size_t t) {
     const uint32_t* i = &mesh.indices[3 * t];
@@ -168,7 +172,8 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
     stats.odd_triangles += n % 2;
     const uint32_t* i = &mesh.indices[3 * t];
     const float h = mesh.frames[i[0]].handedness;
-    stats.mixed_handedness_triangles += mesh.frames[i[1]].handedness != h || mesh.frames[i[2]].handedness != h;
+    stats.mixed_handedness_triangles +=
+        mesh.frames[i[1]].handedness != h || mesh.frames[i[2]].handedness != h;
   }
 
   // Step 2: clone the common vertex of two negative pairs (N == 2), or any vertex (N == 3).
@@ -189,7 +194,8 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
     } else if (n == 2) {
       for (int k = 0; k < 3; ++k) {
         // Vertex k is common to the pairs (k, k+1) and (k+2, k) when both are negative.
-        if (negative(pair_dot(mesh, i[k], i[(k + 1) % 3])) && negative(pair_dot(mesh, i[(k + 2) % 3], i[k]))) {
+        if (negative(pair_dot(mesh, i[k], i[(k + 1) % 3])) &&
+            negative(pair_dot(mesh, i[(k + 2) % 3], i[k]))) {
           i[k] = negated_clone(i[k]);
           break;
         }
@@ -216,7 +222,7 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
   };
   for (uint32_t t = 0; t < mesh.triangle_count(); ++t) attach(t);
 
-  std::unordered_map<uint64_t, uint32_t> midpoint_of;  // by vertex pair
+  std::unordered_map<uint64_t, uint32_t> midpoint_of;      // by vertex pair
   std::unordered_map<uint64_t, uint32_t> welded_midpoint;  // by welded edge
   std::vector<uint32_t> work;
   for (uint32_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -253,11 +259,13 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
           const quat qz = mesh.frames[z].rotation;
           const quat orthogonal = qz - glm::dot(qz, qx) * qx;
           if (glm::length(orthogonal) <= 1e-6f) {
-            throw Error("mesh '" + mesh.name + "': opposite quaternions on an edge with no way around");
+            throw Error("mesh '" + mesh.name +
+                        "': opposite quaternions on an edge with no way around");
           }
           mesh.frames[it->second].rotation = glm::normalize(orthogonal);
         }
-        const auto w = welded_midpoint.try_emplace(edge, static_cast<uint32_t>(weld.size())).first->second;
+        const auto w =
+            welded_midpoint.try_emplace(edge, static_cast<uint32_t>(weld.size())).first->second;
         weld.push_back(w);
       }
       const uint32_t m = it->second;

@@ -12,7 +12,9 @@ namespace versor {
 
 namespace {
 
-bool finite(float x) { return std::isfinite(x); }
+bool finite(float x) {
+  return std::isfinite(x);
+}
 
 template <class T>
 void copy_back(std::vector<T>& values, uint32_t v) {
@@ -31,7 +33,8 @@ void merge_influences(Mesh& mesh, uint32_t a, uint32_t b) {
   const auto add = [&](const u16vec4& joints, const vec4& weights) {
     for (int i = 0; i < 4; ++i) {
       if (weights[i] <= 0.0f) continue;
-      auto it = std::find_if(merged.begin(), merged.end(), [&](auto& p) { return p.first == joints[i]; });
+      auto it =
+          std::find_if(merged.begin(), merged.end(), [&](auto& p) { return p.first == joints[i]; });
       if (it == merged.end()) {
         merged.push_back({joints[i], 0.5f * weights[i]});
       } else {
@@ -44,7 +47,8 @@ void merge_influences(Mesh& mesh, uint32_t a, uint32_t b) {
     add(mesh.joints[v], mesh.weights[v]);
     if (two_sets) add(mesh.joints1[v], mesh.weights1[v]);
   }
-  std::stable_sort(merged.begin(), merged.end(), [](auto& x, auto& y) { return x.second > y.second; });
+  std::stable_sort(merged.begin(), merged.end(),
+                   [](auto& x, auto& y) { return x.second > y.second; });
   const size_t keep = two_sets ? 8 : 4;
   if (merged.size() > keep) merged.resize(keep);
   float total = 0.0f;
@@ -75,8 +79,8 @@ void validate(const Mesh& mesh) {
   }
   const auto optional_count = [&](size_t count, const char* what) {
     if (count != 0 && count != n) {
-      throw Error(where + "has " + std::to_string(count) + " " + what + " for " + std::to_string(n) +
-                  " vertices");
+      throw Error(where + "has " + std::to_string(count) + " " + what + " for " +
+                  std::to_string(n) + " vertices");
     }
   };
   optional_count(mesh.uvs1.size(), "TEXCOORD_1 values");
@@ -87,7 +91,8 @@ void validate(const Mesh& mesh) {
   if (mesh.weights.size() != mesh.joints.size() || mesh.weights1.size() != mesh.joints1.size()) {
     throw Error(where + "joint and weight counts differ");
   }
-  if (!mesh.joints1.empty() && mesh.joints.empty()) throw Error(where + "has JOINTS_1 without JOINTS_0");
+  if (!mesh.joints1.empty() && mesh.joints.empty())
+    throw Error(where + "has JOINTS_1 without JOINTS_0");
   if (mesh.indices.empty()) throw Error(where + "has no triangles");
   if (mesh.indices.size() % 3 != 0) {
     throw Error(where + "index count " + std::to_string(mesh.indices.size()) +
@@ -116,7 +121,8 @@ void validate(const Mesh& mesh) {
       if (weights->empty()) continue;
       const vec4& w = (*weights)[v];
       if (!(finite(w.x) && finite(w.y) && finite(w.z) && finite(w.w))) {
-        throw Error(where + "vertex " + std::to_string(v) + " has a skin weight that is not finite");
+        throw Error(where + "vertex " + std::to_string(v) +
+                    " has a skin weight that is not finite");
       }
     }
     const float length = glm::length(f.rotation);
@@ -180,24 +186,27 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
   mesh.positions.push_back((mesh.positions[a] + mesh.positions[b]) * 0.5f);
   const quat sum = mesh.frames[a].rotation + mesh.frames[b].rotation;
   const float length = glm::length(sum);
-  mesh.frames.push_back(
-      TangentFrame{length > 1e-6f ? sum / length : mesh.frames[a].rotation, mesh.frames[a].handedness});
+  mesh.frames.push_back(TangentFrame{length > 1e-6f ? sum / length : mesh.frames[a].rotation,
+                                     mesh.frames[a].handedness});
   mesh.uvs.push_back((mesh.uvs[a] + mesh.uvs[b]) * 0.5f);
   if (!mesh.uvs1.empty()) mesh.uvs1.push_back((mesh.uvs1[a] + mesh.uvs1[b]) * 0.5f);
   if (!mesh.joints.empty()) merge_influences(mesh, a, b);
   if (!mesh.reference_normals.empty()) {
-    mesh.reference_normals.push_back(glm::normalize(mesh.reference_normals[a] + mesh.reference_normals[b]));
+    mesh.reference_normals.push_back(
+        glm::normalize(mesh.reference_normals[a] + mesh.reference_normals[b]));
   }
   if (!mesh.reference_tangents.empty()) {
     const vec3 t = vec3(mesh.reference_tangents[a]) + vec3(mesh.reference_tangents[b]);
-    mesh.reference_tangents.push_back(vec4(glm::length(t) > 0.0f ? glm::normalize(t) : vec3(mesh.reference_tangents[a]),
-                                           mesh.reference_tangents[a].w));
+    mesh.reference_tangents.push_back(
+        vec4(glm::length(t) > 0.0f ? glm::normalize(t) : vec3(mesh.reference_tangents[a]),
+             mesh.reference_tangents[a].w));
   }
   return index;
 }
 
 void flip_winding(Mesh& mesh) {
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
 }
 
 }  // namespace versor

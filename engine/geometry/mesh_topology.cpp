@@ -11,7 +11,9 @@ namespace {
 
 struct PositionKey {
   uint32_t bits[3];
-  bool operator==(const PositionKey& o) const { return std::memcmp(bits, o.bits, sizeof(bits)) == 0; }
+  bool operator==(const PositionKey& o) const {
+    return std::memcmp(bits, o.bits, sizeof(bits)) == 0;
+  }
 };
 
 struct PositionKeyHash {
@@ -42,7 +44,8 @@ std::vector<uint32_t> weld_by_position(const Mesh& mesh) {
   std::unordered_map<PositionKey, uint32_t, PositionKeyHash> ids;
   std::vector<uint32_t> weld(mesh.vertex_count());
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    weld[v] = ids.try_emplace(key_of(mesh.positions[v]), static_cast<uint32_t>(ids.size())).first->second;
+    weld[v] =
+        ids.try_emplace(key_of(mesh.positions[v]), static_cast<uint32_t>(ids.size())).first->second;
   }
   return weld;
 }
@@ -82,17 +85,20 @@ bool same_boundary(const Mesh& before, const Mesh& after) {
   const Bounds b = bounds(before);
   const float tolerance = 1e-5f * std::max(glm::length(b.max - b.min), 1e-6f);
   double length_before = 0.0, length_after = 0.0;
-  for (const WeldedEdge& e : edges_before) length_before += glm::length(p_before[e.a] - p_before[e.b]);
+  for (const WeldedEdge& e : edges_before)
+    length_before += glm::length(p_before[e.a] - p_before[e.b]);
   for (const WeldedEdge& e : edges_after) {
     const vec3 a = p_after[e.a], c = p_after[e.b];
     length_after += glm::length(a - c);
-    const bool on_input_boundary = std::any_of(edges_before.begin(), edges_before.end(), [&](const WeldedEdge& o) {
-      return distance_to_segment(a, p_before[o.a], p_before[o.b]) <= tolerance &&
-             distance_to_segment(c, p_before[o.a], p_before[o.b]) <= tolerance;
-    });
+    const bool on_input_boundary =
+        std::any_of(edges_before.begin(), edges_before.end(), [&](const WeldedEdge& o) {
+          return distance_to_segment(a, p_before[o.a], p_before[o.b]) <= tolerance &&
+                 distance_to_segment(c, p_before[o.a], p_before[o.b]) <= tolerance;
+        });
     if (!on_input_boundary) return false;
   }
-  return std::abs(length_before - length_after) <= double(tolerance) * double(std::max<size_t>(1, edges_after.size()));
+  return std::abs(length_before - length_after) <=
+         double(tolerance) * double(std::max<size_t>(1, edges_after.size()));
 }
 
 }  // namespace versor

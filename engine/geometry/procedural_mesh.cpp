@@ -54,7 +54,8 @@ Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t row
       const vec3 n = glm::normalize(surface.normal(st));
       const vec3 t = glm::normalize(dp_du - n * glm::dot(n, dp_du));
       mesh.reference_normals.push_back(n);
-      mesh.reference_tangents.push_back(vec4(t, glm::dot(glm::cross(n, t), dp_dv) >= 0.0f ? 1.0f : -1.0f));
+      mesh.reference_tangents.push_back(
+          vec4(t, glm::dot(glm::cross(n, t), dp_dv) >= 0.0f ? 1.0f : -1.0f));
       mesh.uvs.push_back(surface.uv(st));
     }
   }

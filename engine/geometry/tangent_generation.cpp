@@ -16,7 +16,8 @@ struct CornerKey {
   float values[8];
   bool orientation_preserving;
   bool operator==(const CornerKey& o) const {
-    return std::memcmp(values, o.values, sizeof(values)) == 0 && orientation_preserving == o.orientation_preserving;
+    return std::memcmp(values, o.values, sizeof(values)) == 0 &&
+           orientation_preserving == o.orientation_preserving;
   }
 };
 
@@ -30,7 +31,9 @@ struct CornerKeyHash {
   }
 };
 
-vec3 project_to_plane(const vec3& v, const vec3& n) { return v - n * glm::dot(n, v); }
+vec3 project_to_plane(const vec3& v, const vec3& n) {
+  return v - n * glm::dot(n, v);
+}
 
 vec3 safe_normalize(const vec3& v) {
   const float length = glm::length(v);
@@ -39,8 +42,9 @@ vec3 safe_normalize(const vec3& v) {
 
 }  // namespace
 
-GeneratedTangents generate_tangents(const std::vector<vec3>& positions, const std::vector<vec3>& normals,
-                                    const std::vector<vec2>& uvs, const std::vector<uint32_t>& indices) {
+GeneratedTangents generate_tangents(const std::vector<vec3>& positions,
+                                    const std::vector<vec3>& normals, const std::vector<vec2>& uvs,
+                                    const std::vector<uint32_t>& indices) {
   struct Group {
     uint32_t source;
     vec3 sum{0.0f};
@@ -63,7 +67,8 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions, const st
       if (degenerate != (pass == 1)) continue;
       const bool preserving = signed_area > 0.0f;
       // dP/du up to the factor 1 / signed_area; its sign makes the direction that of growing u.
-      const vec3 face_tangent = safe_normalize((t31.y * d1 - t21.y * d2) * (preserving ? 1.0f : -1.0f));
+      const vec3 face_tangent =
+          safe_normalize((t31.y * d1 - t21.y * d2) * (preserving ? 1.0f : -1.0f));
       for (int k = 0; k < 3; ++k) {
         const uint32_t v = i[k];
         const vec3 n = normals[v];
@@ -83,8 +88,10 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions, const st
         result.indices[t + k] = it->second;
         if (degenerate) continue;
         // Corner angle between the edges projected into the tangent plane of n.
-        const vec3 e1 = safe_normalize(project_to_plane(positions[i[(k + 1) % 3]] - positions[v], n));
-        const vec3 e2 = safe_normalize(project_to_plane(positions[i[(k + 2) % 3]] - positions[v], n));
+        const vec3 e1 =
+            safe_normalize(project_to_plane(positions[i[(k + 1) % 3]] - positions[v], n));
+        const vec3 e2 =
+            safe_normalize(project_to_plane(positions[i[(k + 2) % 3]] - positions[v], n));
         const float angle = std::acos(glm::clamp(glm::dot(e1, e2), -1.0f, 1.0f));
         groups[it->second].sum += angle * safe_normalize(project_to_plane(face_tangent, n));
       }
@@ -112,7 +119,8 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions, const st
 FlatNormals flat_normals(const std::vector<vec3>& positions, const std::vector<uint32_t>& indices) {
   FlatNormals result;
   for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const vec3 a = positions[indices[t]], b = positions[indices[t + 1]], c = positions[indices[t + 2]];
+    const vec3 a = positions[indices[t]], b = positions[indices[t + 1]],
+               c = positions[indices[t + 2]];
     vec3 n = glm::cross(b - a, c - a);
     const float length = glm::length(n);
     if (length > 0.0f && std::isfinite(length)) {

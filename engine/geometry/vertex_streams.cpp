@@ -30,7 +30,9 @@ void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
   remap(s.weights1, source);
 }
 
-bool finite(const vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 float angle_degrees(const vec3& a, const vec3& b) {
   return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
@@ -40,8 +42,8 @@ void check_sizes(const VertexStreams& s) {
   const size_t n = s.positions.size();
   const auto check = [&](size_t count, const char* what) {
     if (count != 0 && count != n) {
-      throw Error(s.name + ": " + what + " has " + std::to_string(count) + " values for " + std::to_string(n) +
-                  " positions");
+      throw Error(s.name + ": " + what + " has " + std::to_string(count) + " values for " +
+                  std::to_string(n) + " positions");
     }
   };
   check(s.normals.size(), "NORMAL");
@@ -57,7 +59,8 @@ void check_sizes(const VertexStreams& s) {
   }
   if (n == 0) throw Error(s.name + ": no vertices");
   if (s.indices.empty() || s.indices.size() % 3 != 0) {
-    throw Error(s.name + ": " + std::to_string(s.indices.size()) + " indices do not make whole triangles");
+    throw Error(s.name + ": " + std::to_string(s.indices.size()) +
+                " indices do not make whole triangles");
   }
   for (size_t i = 0; i < s.indices.size(); ++i) {
     if (s.indices[i] >= n) {
@@ -66,7 +69,8 @@ void check_sizes(const VertexStreams& s) {
     }
   }
   for (size_t v = 0; v < n; ++v) {
-    if (!finite(s.positions[v])) throw Error(s.name + ": POSITION " + std::to_string(v) + " is not finite");
+    if (!finite(s.positions[v]))
+      throw Error(s.name + ": POSITION " + std::to_string(v) + " is not finite");
   }
 }
 
@@ -74,9 +78,12 @@ void check_sizes(const VertexStreams& s) {
 
 const char* frame_source_name(FrameSource source) {
   switch (source) {
-    case FrameSource::supplied_tangents: return "supplied tangents";
-    case FrameSource::generated_tangents: return "generated tangents";
-    case FrameSource::normal_only: return "normal only";
+    case FrameSource::supplied_tangents:
+      return "supplied tangents";
+    case FrameSource::generated_tangents:
+      return "generated tangents";
+    case FrameSource::normal_only:
+      return "normal only";
   }
   return "?";
 }
@@ -97,7 +104,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   for (size_t v = 0; v < s.normals.size(); ++v) {
     const float length = glm::length(s.normals[v]);
     if (!finite(s.normals[v]) || !(length > 0.0f)) {
-      throw Error(s.name + ": NORMAL " + std::to_string(v) + (finite(s.normals[v]) ? " has zero length" : " is not finite"));
+      throw Error(s.name + ": NORMAL " + std::to_string(v) +
+                  (finite(s.normals[v]) ? " has zero length" : " is not finite"));
     }
     s.normals[v] /= length;
   }
@@ -111,14 +119,15 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
     for (size_t v = 0; v < s.positions.size(); ++v) {
       const vec4 t = s.tangents[v];
       if (!std::isfinite(t.w) || t.w == 0.0f) {
-        throw Error(s.name + ": TANGENT " + std::to_string(v) + " has handedness w = " + std::to_string(t.w) +
-                    ", not +1 or -1");
+        throw Error(s.name + ": TANGENT " + std::to_string(v) +
+                    " has handedness w = " + std::to_string(t.w) + ", not +1 or -1");
       }
       TangentFrame frame;
       try {
         frame = tangent_frame_from_normal_tangent(s.normals[v], vec3(t), t.w);
         report.max_tangent_error_degrees =
-            std::max(report.max_tangent_error_degrees, angle_degrees(frame.tangent(), glm::normalize(vec3(t))));
+            std::max(report.max_tangent_error_degrees,
+                     angle_degrees(frame.tangent(), glm::normalize(vec3(t))));
       } catch (const Error&) {
         // A zero, non-finite or normal-parallel tangent: keep the normal, make up the tangent.
         frame = tangent_frame_from_normal(s.normals[v]);
@@ -142,8 +151,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
     for (size_t v = 0; v < s.positions.size(); ++v) {
       const vec4 t = generated.tangents[v];
       frames.push_back(tangent_frame_from_normal_tangent(s.normals[v], vec3(t), t.w));
-      report.max_normal_error_degrees =
-          std::max(report.max_normal_error_degrees, angle_degrees(frames.back().normal(), s.normals[v]));
+      report.max_normal_error_degrees = std::max(
+          report.max_normal_error_degrees, angle_degrees(frames.back().normal(), s.normals[v]));
     }
   } else {
     report.source = FrameSource::normal_only;
@@ -159,7 +168,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   mesh.name = s.name;
   mesh.positions = std::move(s.positions);
   mesh.frames = std::move(frames);
-  mesh.uvs = s.uvs.empty() ? std::vector<vec2>(mesh.positions.size(), vec2(0.0f)) : std::move(s.uvs);
+  mesh.uvs =
+      s.uvs.empty() ? std::vector<vec2>(mesh.positions.size(), vec2(0.0f)) : std::move(s.uvs);
   mesh.uvs1 = std::move(s.uvs1);
   mesh.joints = std::move(s.joints);
   mesh.weights = std::move(s.weights);

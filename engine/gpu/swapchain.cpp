@@ -11,7 +11,8 @@ namespace versor::gpu {
 Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuffer)
     : context_(context), surface_(surface) {
   VkBool32 supported = VK_FALSE;
-  vkGetPhysicalDeviceSurfaceSupportKHR(context.physical_device(), context.queue_family(), surface, &supported);
+  vkGetPhysicalDeviceSurfaceSupportKHR(context.physical_device(), context.queue_family(), surface,
+                                       &supported);
   if (!supported) {
     vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
     throw Error(context.device_name() + " cannot present to this window from its graphics queue");
@@ -46,8 +47,10 @@ void Swapchain::create(VkExtent2D framebuffer) {
            "querying the window surface");
   extent_ = caps.currentExtent.width != 0xFFFFFFFFu
                 ? caps.currentExtent
-                : VkExtent2D{std::clamp(framebuffer.width, caps.minImageExtent.width, caps.maxImageExtent.width),
-                             std::clamp(framebuffer.height, caps.minImageExtent.height, caps.maxImageExtent.height)};
+                : VkExtent2D{std::clamp(framebuffer.width, caps.minImageExtent.width,
+                                        caps.maxImageExtent.width),
+                             std::clamp(framebuffer.height, caps.minImageExtent.height,
+                                        caps.maxImageExtent.height)};
   uint32_t image_count = std::max(caps.minImageCount + 1, 2u);
   if (caps.maxImageCount > 0) image_count = std::min(image_count, caps.maxImageCount);
 
@@ -64,7 +67,8 @@ void Swapchain::create(VkExtent2D framebuffer) {
   info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
   info.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always available; paces the viewer to the display
   info.clipped = VK_TRUE;
-  VK_CHECK(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &swapchain_), "creating the swapchain");
+  VK_CHECK(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &swapchain_),
+           "creating the swapchain");
 
   uint32_t count = 0;
   vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, nullptr);
@@ -77,7 +81,8 @@ void Swapchain::create(VkExtent2D framebuffer) {
     view.format = format_;
     view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     VkImageView handle = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateImageView(context_.device(), &view, nullptr, &handle), "creating a swapchain image view");
+    VK_CHECK(vkCreateImageView(context_.device(), &view, nullptr, &handle),
+             "creating a swapchain image view");
     views_.push_back(handle);
   }
 }
@@ -97,8 +102,8 @@ void Swapchain::recreate(VkExtent2D framebuffer) {
 }
 
 bool Swapchain::acquire(VkSemaphore acquired, uint32_t& image_index) {
-  const VkResult result =
-      vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, acquired, VK_NULL_HANDLE, &image_index);
+  const VkResult result = vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, acquired,
+                                                VK_NULL_HANDLE, &image_index);
   if (result == VK_ERROR_OUT_OF_DATE_KHR) return false;
   if (result != VK_SUBOPTIMAL_KHR) VK_CHECK(result, "acquiring a swapchain image");
   return true;

@@ -20,8 +20,9 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
                                                  mesh.name + " frames");
   gpu_mesh.uvs = gpu::create_buffer_with_data(context, std::span<const vec2>(mesh.uvs), storage,
                                               mesh.name + " uvs");
-  gpu_mesh.uvs1 = gpu::create_buffer_with_data(context, std::span<const vec2>(mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1),
-                                               storage, mesh.name + " uvs1");
+  gpu_mesh.uvs1 = gpu::create_buffer_with_data(
+      context, std::span<const vec2>(mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1), storage,
+      mesh.name + " uvs1");
   gpu_mesh.indices =
       gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");
@@ -39,9 +40,10 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
       tangents[v] = vec4(basis.tangent, mesh.frames[v].handedness);
     }
   }
-  gpu_mesh.normals = gpu::create_buffer_with_data(context, std::span<const vec4>(normals), storage, mesh.name + " normals");
-  gpu_mesh.tangents =
-      gpu::create_buffer_with_data(context, std::span<const vec4>(tangents), storage, mesh.name + " tangents");
+  gpu_mesh.normals = gpu::create_buffer_with_data(context, std::span<const vec4>(normals), storage,
+                                                  mesh.name + " normals");
+  gpu_mesh.tangents = gpu::create_buffer_with_data(context, std::span<const vec4>(tangents),
+                                                   storage, mesh.name + " tangents");
   gpu_mesh.index_count = static_cast<uint32_t>(mesh.indices.size());
   gpu_mesh.vertex_count = static_cast<uint32_t>(mesh.vertex_count());
   return gpu_mesh;

@@ -13,9 +13,12 @@ namespace {
 
 VkSamplerAddressMode address_mode(Wrap wrap) {
   switch (wrap) {
-    case Wrap::clamp_to_edge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    case Wrap::mirrored_repeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
-    default: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    case Wrap::clamp_to_edge:
+      return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case Wrap::mirrored_repeat:
+      return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    default:
+      return VK_SAMPLER_ADDRESS_MODE_REPEAT;
   }
 }
 
@@ -55,14 +58,16 @@ shader::GpuSpatial to_gpu(const Spatial& s) {
 }
 
 shader::GpuMaterial to_gpu(const Material& m) {
-  const float pattern = m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
+  const float pattern =
+      m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
   int flags = 0;
   if (m.base_color_texture.texture >= 0) flags |= VERSOR_MATERIAL_BASE_COLOR_TEXTURE;
   if (m.normal_texture.texture >= 0) flags |= VERSOR_MATERIAL_NORMAL_TEXTURE;
-  return shader::GpuMaterial{vec4(m.base_color, m.opacity), vec4(m.specular, m.shininess, m.normal_strength, 0.0f),
+  return shader::GpuMaterial{vec4(m.base_color, m.opacity),
+                             vec4(m.specular, m.shininess, m.normal_strength, 0.0f),
                              vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f),
-                             vec4(float(m.base_color_texture.uv_set), float(m.normal_texture.uv_set), m.normal_scale,
-                                  float(flags))};
+                             vec4(float(m.base_color_texture.uv_set),
+                                  float(m.normal_texture.uv_set), m.normal_scale, float(flags))};
 }
 
 shader::GpuLight to_gpu(const PunctualLight& l) {
@@ -85,10 +90,12 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   const VkSampler default_sampler = samplers_.back().handle();
   const uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
   images_.push_back(gpu::upload_texture(context, {1, 1, white, true, false, "default white"}));
-  images_.push_back(gpu::upload_texture(context, {1, 1, flat, false, false, "default flat normal"}));
+  images_.push_back(
+      gpu::upload_texture(context, {1, 1, flat, false, false, "default flat normal"}));
   std::vector<ImageData> decoded(scene.images.size());
   std::map<std::pair<int32_t, bool>, size_t> uploaded;
-  const auto view_of = [&](int32_t texture, bool srgb, size_t fallback) -> std::pair<VkImageView, VkSampler> {
+  const auto view_of = [&](int32_t texture, bool srgb,
+                           size_t fallback) -> std::pair<VkImageView, VkSampler> {
     if (texture < 0) return {images_[fallback].view(), default_sampler};
     const Texture& t = scene.textures[size_t(texture)];
     auto [it, inserted] = uploaded.try_emplace({texture, srgb}, 0);
@@ -98,16 +105,18 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
         image = scene.images[t.image];
         if (image.rgba.empty()) decode(image);
       }
-      images_.push_back(gpu::upload_texture(
-          context, {image.width, image.height, image.rgba.data(), srgb, true, scene.name + " " + image.name}));
+      images_.push_back(gpu::upload_texture(context, {image.width, image.height, image.rgba.data(),
+                                                      srgb, true, scene.name + " " + image.name}));
       it->second = images_.size() - 1;
     }
-    return {images_[it->second].view(), t.sampler >= 0 ? samplers_[size_t(t.sampler)].handle() : default_sampler};
+    return {images_[it->second].view(),
+            t.sampler >= 0 ? samplers_[size_t(t.sampler)].handle() : default_sampler};
   };
   for (const Material& m : scene.materials) {
     const auto base = view_of(m.base_color_texture.texture, true, 0);
     const auto normal = view_of(m.normal_texture.texture, false, 1);
-    material_textures_.push_back(GpuMaterialTextures{base.first, base.second, normal.first, normal.second});
+    material_textures_.push_back(
+        GpuMaterialTextures{base.first, base.second, normal.first, normal.second});
   }
 
   std::vector<shader::GpuSpatial> nodes;
@@ -120,19 +129,21 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   std::vector<shader::GpuNodeMatrices> matrices;
   for (const Instance& instance : scene.instances) {
     const glm::mat4 model = model_matrix(instance.node_to_world);
-    matrices.push_back(shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))});
+    matrices.push_back(
+        shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))});
   }
-  node_matrices_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuNodeMatrices>(matrices),
-                                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, scene.name + " node matrices");
+  node_matrices_ = gpu::create_buffer_with_data(
+      context, std::span<const shader::GpuNodeMatrices>(matrices),
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, scene.name + " node matrices");
   tbn_frame_ = gpu::Buffer(context, sizeof(shader::GpuTbnFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                            gpu::MemoryUsage::upload, scene.name + " reference frame");
   std::vector<shader::GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes), storage,
-                                        scene.name + " nodes");
-  materials_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuMaterial>(materials), storage,
-                                            scene.name + " materials");
+  nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes),
+                                        storage, scene.name + " nodes");
+  materials_ = gpu::create_buffer_with_data(
+      context, std::span<const shader::GpuMaterial>(materials), storage, scene.name + " materials");
   frame_ = gpu::Buffer(context, sizeof(shader::GpuFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                        gpu::MemoryUsage::upload, scene.name + " frame");
 }
@@ -162,7 +173,8 @@ void GpuScene::update_frame(const Scene& scene, float aspect) {
 
   shader::GpuTbnFrame tbn{};
   const glm::mat4 view = glm::inverse(model_matrix(scene.camera.camera_to_world));
-  tbn.view_projection = projection_matrix(scene.camera.fov_y, aspect, scene.camera.near_plane) * view;
+  tbn.view_projection =
+      projection_matrix(scene.camera.fov_y, aspect, scene.camera.near_plane) * view;
   tbn.eye = vec4(scene.camera.camera_to_world.position, 1.0f);
   std::memcpy(tbn.lights, frame.lights, sizeof(tbn.lights));
   tbn.ambient = frame.ambient;

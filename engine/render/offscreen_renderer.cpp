@@ -56,8 +56,8 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (timestamps_) vkDestroyQueryPool(context_.device(), timestamps_, nullptr);
 }
 
-gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing,
-                                         FrameKind kind) {
+gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
+                                         FrameTiming* timing, FrameKind kind) {
   gpu_scene.update_frame(scene, float(extent_.width) / float(extent_.height));
   const auto start = std::chrono::steady_clock::now();
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
@@ -65,10 +65,11 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
       vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
       vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
     }
-    passes_.record(cmd, gpu_scene,
-                   FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, depth_.handle(),
-                                depth_.view(), extent_},
-                   kind);
+    passes_.record(
+        cmd, gpu_scene,
+        FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     depth_.handle(), depth_.view(), extent_},
+        kind);
     gpu::record_readback(cmd, color_, readback_);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);

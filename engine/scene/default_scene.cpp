@@ -11,8 +11,8 @@ Scene make_default_scene() {
   scene.meshes.push_back(torus(0.9f, 0.32f, 96, 48));
   scene.meshes.push_back(ground_plane(8.0f, 4.0f));
 
-  const auto bumpy = [](const char* name, vec3 color, float specular, float shininess, float strength,
-                        float cells, float checker) {
+  const auto bumpy = [](const char* name, vec3 color, float specular, float shininess,
+                        float strength, float cells, float checker) {
     Material m;
     m.name = name;
     m.base_color = color;
@@ -24,9 +24,12 @@ Scene make_default_scene() {
     m.checker_contrast = checker;
     return m;
   };
-  const Material sphere = bumpy("sphere bumps", vec3(0.75f, 0.32f, 0.18f), 0.6f, 48.0f, 1.0f, 6.0f, 0.0f);
-  const Material ring = bumpy("torus bumps", vec3(0.20f, 0.45f, 0.80f), 0.7f, 64.0f, 1.0f, 4.0f, 0.0f);
-  const Material ground = bumpy("ground", vec3(0.55f, 0.55f, 0.50f), 0.15f, 16.0f, 0.6f, 4.0f, 0.35f);
+  const Material sphere =
+      bumpy("sphere bumps", vec3(0.75f, 0.32f, 0.18f), 0.6f, 48.0f, 1.0f, 6.0f, 0.0f);
+  const Material ring =
+      bumpy("torus bumps", vec3(0.20f, 0.45f, 0.80f), 0.7f, 64.0f, 1.0f, 4.0f, 0.0f);
+  const Material ground =
+      bumpy("ground", vec3(0.55f, 0.55f, 0.50f), 0.15f, 16.0f, 0.6f, 4.0f, 0.35f);
   scene.materials = {sphere, ring, ground};
 
   // The sphere is turned so that the seam where its UVs mirror faces the camera: the left half

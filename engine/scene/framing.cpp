@@ -13,7 +13,8 @@ Bounds world_bounds(const Scene& scene) {
   for (const Instance& instance : scene.instances) {
     const Bounds b = bounds(scene.meshes[instance.mesh]);
     for (int corner = 0; corner < 8; ++corner) {
-      const vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y, (corner & 4) ? b.max.z : b.min.z);
+      const vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
+                   (corner & 4) ? b.max.z : b.min.z);
       const vec3 w = instance.node_to_world.apply_point(p);
       result.min = glm::min(result.min, w);
       result.max = glm::max(result.max, w);
@@ -34,8 +35,8 @@ void frame_scene(Scene& scene) {
 
 void use_scene_camera(Scene& scene, size_t index) {
   if (index >= scene.cameras.size()) {
-    throw Error("scene '" + scene.name + "' has " + std::to_string(scene.cameras.size()) + " camera(s); there is no camera " +
-                std::to_string(index));
+    throw Error("scene '" + scene.name + "' has " + std::to_string(scene.cameras.size()) +
+                " camera(s); there is no camera " + std::to_string(index));
   }
   scene.camera = scene.cameras[index].camera;
 }

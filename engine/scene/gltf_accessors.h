@@ -21,12 +21,16 @@ std::vector<vec2> read_uv(const tinygltf::Model& model, int accessor, const std:
 // FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (as WEIGHTS_n allows).
 std::vector<vec4> read_weights(const tinygltf::Model& model, int accessor, const std::string& what);
 // UNSIGNED_BYTE or UNSIGNED_SHORT.
-std::vector<u16vec4> read_joints(const tinygltf::Model& model, int accessor, const std::string& what);
+std::vector<u16vec4> read_joints(const tinygltf::Model& model, int accessor,
+                                 const std::string& what);
 // SCALAR UNSIGNED_BYTE / UNSIGNED_SHORT / UNSIGNED_INT.
-std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor, const std::string& what);
+std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor,
+                                   const std::string& what);
 // MAT4 FLOAT (inverse bind matrices).
-std::vector<glm::mat4> read_mat4(const tinygltf::Model& model, int accessor, const std::string& what);
+std::vector<glm::mat4> read_mat4(const tinygltf::Model& model, int accessor,
+                                 const std::string& what);
 // SCALAR FLOAT (animation times).
-std::vector<float> read_scalars(const tinygltf::Model& model, int accessor, const std::string& what);
+std::vector<float> read_scalars(const tinygltf::Model& model, int accessor,
+                                const std::string& what);
 
 }  // namespace versor::gltf

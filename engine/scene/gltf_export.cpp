@@ -18,7 +18,8 @@ class AccessorWriter {
   AccessorWriter(tinygltf::Model& model, int buffer) : model_(model), buffer_(buffer) {}
 
   template <class T>
-  int add(const std::vector<T>& values, int type, int component_type, int target, bool normalized = false) {
+  int add(const std::vector<T>& values, int type, int component_type, int target,
+          bool normalized = false) {
     std::vector<unsigned char>& data = model_.buffers[buffer_].data;
     while (data.size() % 4 != 0) data.push_back(0);
     tinygltf::BufferView view;
@@ -53,7 +54,8 @@ std::string extension_for(const tinygltf::Image& image) {
 
 }  // namespace
 
-void export_processed_gltf(const fs::path& input, const Scene& scene, size_t primitive_count, const fs::path& output) {
+void export_processed_gltf(const fs::path& input, const Scene& scene, size_t primitive_count,
+                           const fs::path& output) {
   std::vector<std::string> warnings;
   tinygltf::Model model = gltf::load_model(input, /*decode_images=*/false, warnings);
   const fs::path dir = output.has_parent_path() ? output.parent_path() : fs::path(".");
@@ -61,7 +63,8 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
   std::error_code error;
   fs::create_directories(dir, error);
 
-  for (size_t i = 0; i < model.buffers.size(); ++i) model.buffers[i].uri = stem + "_buffer" + std::to_string(i) + ".bin";
+  for (size_t i = 0; i < model.buffers.size(); ++i)
+    model.buffers[i].uri = stem + "_buffer" + std::to_string(i) + ".bin";
   model.buffers.push_back(tinygltf::Buffer());
   const int processed = int(model.buffers.size() - 1);
   model.buffers[processed].uri = stem + "_processed.bin";
@@ -72,7 +75,8 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
     gltf_mesh.weights.clear();
     for (tinygltf::Primitive& p : gltf_mesh.primitives) {
       if (k >= primitive_count || k >= scene.meshes.size()) {
-        throw Error(output.string() + ": the scene has fewer processed primitives than " + input.string());
+        throw Error(output.string() + ": the scene has fewer processed primitives than " +
+                    input.string());
       }
       const Mesh& mesh = scene.meshes[k++];
       const auto had = [&](const char* name) { return p.attributes.count(name) > 0; };
@@ -84,25 +88,48 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
         quaternions.push_back(to_vec4(f.rotation));
       }
       std::map<std::string, int> attributes;
-      attributes["POSITION"] = writer.add(positions, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+      attributes["POSITION"] =
+          writer.add(positions, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                     TINYGLTF_TARGET_ARRAY_BUFFER);
       const Bounds b = bounds(mesh);
       model.accessors[attributes["POSITION"]].minValues = {b.min.x, b.min.y, b.min.z};
       model.accessors[attributes["POSITION"]].maxValues = {b.max.x, b.max.y, b.max.z};
-      attributes["NORMAL"] = writer.add(normals, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
-      attributes["TANGENT"] = writer.add(tangents, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
-      attributes["_QTANGENT"] = writer.add(quaternions, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
-      if (had("TEXCOORD_0")) attributes["TEXCOORD_0"] = writer.add(mesh.uvs, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
-      if (had("TEXCOORD_1") && !mesh.uvs1.empty()) attributes["TEXCOORD_1"] = writer.add(mesh.uvs1, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+      attributes["NORMAL"] = writer.add(normals, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                        TINYGLTF_TARGET_ARRAY_BUFFER);
+      attributes["TANGENT"] =
+          writer.add(tangents, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                     TINYGLTF_TARGET_ARRAY_BUFFER);
+      attributes["_QTANGENT"] =
+          writer.add(quaternions, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                     TINYGLTF_TARGET_ARRAY_BUFFER);
+      if (had("TEXCOORD_0"))
+        attributes["TEXCOORD_0"] =
+            writer.add(mesh.uvs, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
+      if (had("TEXCOORD_1") && !mesh.uvs1.empty())
+        attributes["TEXCOORD_1"] =
+            writer.add(mesh.uvs1, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
       if (!mesh.joints.empty()) {
-        attributes["JOINTS_0"] = writer.add(mesh.joints, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TARGET_ARRAY_BUFFER);
-        attributes["WEIGHTS_0"] = writer.add(mesh.weights, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+        attributes["JOINTS_0"] =
+            writer.add(mesh.joints, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
+        attributes["WEIGHTS_0"] =
+            writer.add(mesh.weights, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
       }
       if (!mesh.joints1.empty()) {
-        attributes["JOINTS_1"] = writer.add(mesh.joints1, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TARGET_ARRAY_BUFFER);
-        attributes["WEIGHTS_1"] = writer.add(mesh.weights1, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+        attributes["JOINTS_1"] =
+            writer.add(mesh.joints1, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
+        attributes["WEIGHTS_1"] =
+            writer.add(mesh.weights1, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
       }
       p.attributes = attributes;
-      p.indices = writer.add(mesh.indices, TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+      p.indices =
+          writer.add(mesh.indices, TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                     TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
       p.mode = TINYGLTF_MODE_TRIANGLES;
       p.targets.clear();
     }
@@ -118,7 +145,8 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
     }
     const std::string name = stem + "_image" + std::to_string(i) + extension_for(image);
     std::ofstream out(dir / name, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(image.image.data()), std::streamsize(image.image.size()));
+    out.write(reinterpret_cast<const char*>(image.image.data()),
+              std::streamsize(image.image.size()));
     if (!out) throw Error("cannot write " + (dir / name).string());
     image.uri = name;
     image.image.clear();
@@ -126,7 +154,8 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
   model.asset.generator = "versor-convert (quaternion frames, hemisphere preprocessing)";
 
   tinygltf::TinyGLTF writer_context;
-  if (!writer_context.WriteGltfSceneToFile(&model, output.string(), /*embedImages=*/false, /*embedBuffers=*/false,
+  if (!writer_context.WriteGltfSceneToFile(&model, output.string(), /*embedImages=*/false,
+                                           /*embedBuffers=*/false,
                                            /*prettyPrint=*/true, /*writeBinary=*/false)) {
     throw Error("cannot write " + output.string());
   }

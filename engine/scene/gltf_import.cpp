@@ -45,14 +45,16 @@ glm::dmat4 local_matrix(const tinygltf::Node& node, const std::string& where) {
     if (node.rotation.size() != 4) throw Error(where + ": rotation must have 4 numbers");
     r = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
     const double length = glm::length(r);
-    if (!std::isfinite(length) || length < 1e-6) throw Error(where + ": rotation is not a unit quaternion");
+    if (!std::isfinite(length) || length < 1e-6)
+      throw Error(where + ": rotation is not a unit quaternion");
     r /= length;
   }
   if (!node.scale.empty()) {
     if (node.scale.size() != 3) throw Error(where + ": scale must have 3 numbers");
     s = glm::dvec3(node.scale[0], node.scale[1], node.scale[2]);
   }
-  const glm::dmat4 m = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+  const glm::dmat4 m =
+      glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
   if (!finite(m)) throw Error(where + ": translation, rotation or scale is not finite");
   return m;
 }
@@ -80,10 +82,12 @@ Decomposed decompose(const glm::dmat4& m) {
   }
   glm::dvec3 axis_scale(glm::length(a[0]), glm::length(a[1]), glm::length(a[2]));
   const double uniform = std::cbrt(axis_scale.x * axis_scale.y * axis_scale.z);
-  for (int i = 0; i < 3; ++i) d.scale_deviation = std::max(d.scale_deviation, float(std::abs(axis_scale[i] / uniform - 1.0)));
+  for (int i = 0; i < 3; ++i)
+    d.scale_deviation = std::max(d.scale_deviation, float(std::abs(axis_scale[i] / uniform - 1.0)));
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
-      d.shear = std::max(d.shear, float(std::abs(glm::dot(a[i] / axis_scale[i], a[j] / axis_scale[j]))));
+      d.shear =
+          std::max(d.shear, float(std::abs(glm::dot(a[i] / axis_scale[i], a[j] / axis_scale[j]))));
     }
   }
   // Polar decomposition by Newton iteration: R <- (R + R^-T) / 2 converges to the rotation
@@ -100,9 +104,12 @@ Decomposed decompose(const glm::dmat4& m) {
 
 Wrap wrap_of(int mode) {
   switch (mode) {
-    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::clamp_to_edge;
-    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::mirrored_repeat;
-    default: return Wrap::repeat;
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+      return Wrap::clamp_to_edge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+      return Wrap::mirrored_repeat;
+    default:
+      return Wrap::repeat;
   }
 }
 
@@ -115,24 +122,28 @@ Material material_from_gltf(const tinygltf::Material& m, size_t index) {
   out.name = m.name.empty() ? "material " + std::to_string(index) : m.name;
   const auto& pbr = m.pbrMetallicRoughness;
   if (pbr.baseColorFactor.size() == 4) {
-    out.base_color = vec3(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2]));
+    out.base_color = vec3(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]),
+                          float(pbr.baseColorFactor[2]));
     out.opacity = float(pbr.baseColorFactor[3]);
   }
-  out.base_color_texture = TextureRef{pbr.baseColorTexture.index, uint32_t(std::max(0, pbr.baseColorTexture.texCoord))};
-  out.normal_texture = TextureRef{m.normalTexture.index, uint32_t(std::max(0, m.normalTexture.texCoord))};
+  out.base_color_texture =
+      TextureRef{pbr.baseColorTexture.index, uint32_t(std::max(0, pbr.baseColorTexture.texCoord))};
+  out.normal_texture =
+      TextureRef{m.normalTexture.index, uint32_t(std::max(0, m.normalTexture.texCoord))};
   out.normal_scale = float(m.normalTexture.scale);
   const float roughness = glm::clamp(float(pbr.roughnessFactor), 0.05f, 1.0f);
   const float metallic = glm::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
   out.shininess = glm::clamp(2.0f / std::pow(roughness, 4.0f) - 2.0f, 2.0f, 256.0f);
-  out.specular = glm::mix(0.04f, 0.5f, metallic) * (1.0f - 0.7f * roughness) + 0.1f * (1.0f - roughness);
+  out.specular =
+      glm::mix(0.04f, 0.5f, metallic) * (1.0f - 0.7f * roughness) + 0.1f * (1.0f - roughness);
   out.double_sided = m.doubleSided;
   return out;
 }
 
 // ---- primitives ----
 
-std::vector<uint32_t> triangle_list(const tinygltf::Model& model, const tinygltf::Primitive& p, size_t vertex_count,
-                                    const std::string& where) {
+std::vector<uint32_t> triangle_list(const tinygltf::Model& model, const tinygltf::Primitive& p,
+                                    size_t vertex_count, const std::string& where) {
   std::vector<uint32_t> order;
   if (p.indices >= 0) {
     order = gltf::read_indices(model, p.indices, where + " indices");
@@ -149,11 +160,13 @@ std::vector<uint32_t> triangle_list(const tinygltf::Model& model, const tinygltf
     case TINYGLTF_MODE_TRIANGLE_STRIP:
       for (size_t i = 2; i < order.size(); ++i) {
         const bool odd = (i % 2) == 1;  // every other triangle is wound the other way
-        list.insert(list.end(), {order[i - 2], odd ? order[i] : order[i - 1], odd ? order[i - 1] : order[i]});
+        list.insert(list.end(),
+                    {order[i - 2], odd ? order[i] : order[i - 1], odd ? order[i - 1] : order[i]});
       }
       break;
     case TINYGLTF_MODE_TRIANGLE_FAN:
-      for (size_t i = 2; i < order.size(); ++i) list.insert(list.end(), {order[0], order[i - 1], order[i]});
+      for (size_t i = 2; i < order.size(); ++i)
+        list.insert(list.end(), {order[0], order[i - 1], order[i]});
       break;
     default: {
       static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
@@ -162,7 +175,8 @@ std::vector<uint32_t> triangle_list(const tinygltf::Model& model, const tinygltf
     }
   }
   if (list.size() % 3 != 0) {
-    throw Error(where + ": " + std::to_string(list.size()) + " indices do not make whole triangles");
+    throw Error(where + ": " + std::to_string(list.size()) +
+                " indices do not make whole triangles");
   }
   return list;
 }
@@ -172,22 +186,31 @@ int attribute(const tinygltf::Primitive& p, const char* name) {
   return it == p.attributes.end() ? -1 : it->second;
 }
 
-VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primitive& p, const std::string& where,
-                           int tangent_uv_set) {
+VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primitive& p,
+                           const std::string& where, int tangent_uv_set) {
   VertexStreams s;
   s.name = where;
   const int position = attribute(p, "POSITION");
   if (position < 0) throw Error(where + " has no POSITION");
   s.positions = gltf::read_vec3(model, position, where + " POSITION");
-  if (int a = attribute(p, "NORMAL"); a >= 0) s.normals = gltf::read_vec3(model, a, where + " NORMAL");
-  if (int a = attribute(p, "TANGENT"); a >= 0) s.tangents = gltf::read_vec4(model, a, where + " TANGENT");
-  if (int a = attribute(p, "TEXCOORD_0"); a >= 0) s.uvs = gltf::read_uv(model, a, where + " TEXCOORD_0");
-  if (int a = attribute(p, "TEXCOORD_1"); a >= 0) s.uvs1 = gltf::read_uv(model, a, where + " TEXCOORD_1");
-  if (int a = attribute(p, "JOINTS_0"); a >= 0) s.joints = gltf::read_joints(model, a, where + " JOINTS_0");
-  if (int a = attribute(p, "WEIGHTS_0"); a >= 0) s.weights = gltf::read_weights(model, a, where + " WEIGHTS_0");
-  if (int a = attribute(p, "JOINTS_1"); a >= 0) s.joints1 = gltf::read_joints(model, a, where + " JOINTS_1");
-  if (int a = attribute(p, "WEIGHTS_1"); a >= 0) s.weights1 = gltf::read_weights(model, a, where + " WEIGHTS_1");
-  if (s.joints.empty() != s.weights.empty()) throw Error(where + ": JOINTS_0 and WEIGHTS_0 must come together");
+  if (int a = attribute(p, "NORMAL"); a >= 0)
+    s.normals = gltf::read_vec3(model, a, where + " NORMAL");
+  if (int a = attribute(p, "TANGENT"); a >= 0)
+    s.tangents = gltf::read_vec4(model, a, where + " TANGENT");
+  if (int a = attribute(p, "TEXCOORD_0"); a >= 0)
+    s.uvs = gltf::read_uv(model, a, where + " TEXCOORD_0");
+  if (int a = attribute(p, "TEXCOORD_1"); a >= 0)
+    s.uvs1 = gltf::read_uv(model, a, where + " TEXCOORD_1");
+  if (int a = attribute(p, "JOINTS_0"); a >= 0)
+    s.joints = gltf::read_joints(model, a, where + " JOINTS_0");
+  if (int a = attribute(p, "WEIGHTS_0"); a >= 0)
+    s.weights = gltf::read_weights(model, a, where + " WEIGHTS_0");
+  if (int a = attribute(p, "JOINTS_1"); a >= 0)
+    s.joints1 = gltf::read_joints(model, a, where + " JOINTS_1");
+  if (int a = attribute(p, "WEIGHTS_1"); a >= 0)
+    s.weights1 = gltf::read_weights(model, a, where + " WEIGHTS_1");
+  if (s.joints.empty() != s.weights.empty())
+    throw Error(where + ": JOINTS_0 and WEIGHTS_0 must come together");
   s.indices = triangle_list(model, p, s.positions.size(), where);
   s.tangent_uv_set = tangent_uv_set;
   if (tangent_uv_set == 1 && s.uvs1.empty()) s.tangent_uv_set = 0;
@@ -201,7 +224,6 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   const std::string where_file = file.string();
   tinygltf::Model model = gltf::load_model(file, options.decode_images, report.warnings);
 
-
   Scene scene;
   scene.name = file.stem().string();
 
@@ -210,10 +232,11 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     const tinygltf::Image& image = model.images[i];
     ImageData data;
     data.name = !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri
-                : !image.name.empty()                                ? image.name
-                                                                     : "image " + std::to_string(i);
+                : !image.name.empty()                                  ? image.name
+                                      : "image " + std::to_string(i);
     if (image.image.empty()) {
-      throw Error(where_file + ": image " + std::to_string(i) + " ('" + data.name + "') has no data");
+      throw Error(where_file + ": image " + std::to_string(i) + " ('" + data.name +
+                  "') has no data");
     }
     if (options.decode_images) {
       data.width = uint32_t(image.width);
@@ -227,11 +250,13 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   for (const tinygltf::Sampler& s : model.samplers) {
     Sampler out;
     out.mag = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? Filter::nearest : Filter::linear;
-    out.min = (s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST || s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
+    out.min = (s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ||
+               s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
                s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR)
                   ? Filter::nearest
                   : Filter::linear;
-    out.mipmaps = s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST && s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR;
+    out.mipmaps = s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST &&
+                  s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR;
     out.wrap_u = wrap_of(s.wrapS);
     out.wrap_v = wrap_of(s.wrapT);
     scene.samplers.push_back(out);
@@ -242,11 +267,13 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       throw Error(where_file + ": texture " + std::to_string(i) + " has no usable image source");
     }
     if (t.sampler >= 0 && size_t(t.sampler) >= scene.samplers.size()) {
-      throw Error(where_file + ": texture " + std::to_string(i) + " refers to missing sampler " + std::to_string(t.sampler));
+      throw Error(where_file + ": texture " + std::to_string(i) + " refers to missing sampler " +
+                  std::to_string(t.sampler));
     }
     scene.textures.push_back(Texture{uint32_t(t.source), t.sampler});
   }
-  for (size_t i = 0; i < model.materials.size(); ++i) scene.materials.push_back(material_from_gltf(model.materials[i], i));
+  for (size_t i = 0; i < model.materials.size(); ++i)
+    scene.materials.push_back(material_from_gltf(model.materials[i], i));
   const auto default_material = [&]() {
     for (size_t i = 0; i < scene.materials.size(); ++i) {
       if (scene.materials[i].name == "default (glTF)") return uint32_t(i);
@@ -263,25 +290,30 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   // Meshes: one Scene mesh per primitive.
   size_t total_primitives = 0, done_primitives = 0;
   for (const tinygltf::Mesh& m : model.meshes) total_primitives += m.primitives.size();
-  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> mesh_draws(model.meshes.size());  // (mesh, material)
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> mesh_draws(
+      model.meshes.size());  // (mesh, material)
   for (size_t mi = 0; mi < model.meshes.size(); ++mi) {
     const tinygltf::Mesh& m = model.meshes[mi];
     for (size_t pi = 0; pi < m.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = m.primitives[pi];
-      const std::string where = where_file + ": mesh '" + (m.name.empty() ? std::to_string(mi) : m.name) +
-                                "' primitive " + std::to_string(pi);
+      const std::string where = where_file + ": mesh '" +
+                                (m.name.empty() ? std::to_string(mi) : m.name) + "' primitive " +
+                                std::to_string(pi);
       if (p.material >= 0 && size_t(p.material) >= model.materials.size()) {
-        throw Error(where + " refers to material " + std::to_string(p.material) + ", which does not exist");
+        throw Error(where + " refers to material " + std::to_string(p.material) +
+                    ", which does not exist");
       }
       if (!p.targets.empty()) report.warnings.push_back(where + ": morph targets are ignored");
-      const int uv_set = p.material >= 0 ? std::max(0, model.materials[p.material].normalTexture.texCoord) : 0;
+      const int uv_set =
+          p.material >= 0 ? std::max(0, model.materials[p.material].normalTexture.texCoord) : 0;
       PrimitiveReport primitive;
       primitive.name = where.substr(where_file.size() + 2);
       VertexStreams streams = read_streams(model, p, where, uv_set);
       primitive.vertices_in = streams.positions.size();
       primitive.faces_in = streams.indices.size() / 3;
       Mesh mesh = build_mesh(streams, &primitive.frames);
-      if (options.hemisphere) primitive.hemisphere = make_hemisphere_consistent(mesh, {options.choose_signs});
+      if (options.hemisphere)
+        primitive.hemisphere = make_hemisphere_consistent(mesh, {options.choose_signs});
       scene.meshes.push_back(std::move(mesh));
       const uint32_t material = p.material >= 0 ? uint32_t(p.material) : default_material();
       mesh_draws[mi].push_back({uint32_t(scene.meshes.size() - 1), material});
@@ -297,10 +329,12 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   for (size_t n = 0; n < node_count; ++n) {
     for (int child : model.nodes[n].children) {
       if (child < 0 || size_t(child) >= node_count) {
-        throw Error(where_file + ": node " + std::to_string(n) + " has child " + std::to_string(child) + ", which does not exist");
+        throw Error(where_file + ": node " + std::to_string(n) + " has child " +
+                    std::to_string(child) + ", which does not exist");
       }
       if (parent[child] >= 0 || size_t(child) == n) {
-        throw Error(where_file + ": node " + std::to_string(child) + " has more than one parent (the hierarchy must be a tree)");
+        throw Error(where_file + ": node " + std::to_string(child) +
+                    " has more than one parent (the hierarchy must be a tree)");
       }
       parent[child] = int(n);
     }
@@ -310,17 +344,21 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     size_t steps = 0;
     for (int at = parent[n]; at >= 0; at = parent[at]) {
       if (++steps > node_count || size_t(at) == n) {
-        throw Error(where_file + ": node " + std::to_string(n) + " is its own ancestor (the hierarchy has a cycle)");
+        throw Error(where_file + ": node " + std::to_string(n) +
+                    " is its own ancestor (the hierarchy has a cycle)");
       }
     }
   }
   std::vector<int> roots;
   if (!model.scenes.empty()) {
     const int which = model.defaultScene >= 0 ? model.defaultScene : 0;
-    if (size_t(which) >= model.scenes.size()) throw Error(where_file + ": default scene " + std::to_string(which) + " does not exist");
+    if (size_t(which) >= model.scenes.size())
+      throw Error(where_file + ": default scene " + std::to_string(which) + " does not exist");
     for (int root : model.scenes[which].nodes) {
-      if (root < 0 || size_t(root) >= node_count) throw Error(where_file + ": scene root " + std::to_string(root) + " does not exist");
-      if (parent[root] >= 0) throw Error(where_file + ": scene root " + std::to_string(root) + " is also a child");
+      if (root < 0 || size_t(root) >= node_count)
+        throw Error(where_file + ": scene root " + std::to_string(root) + " does not exist");
+      if (parent[root] >= 0)
+        throw Error(where_file + ": scene root " + std::to_string(root) + " is also a child");
       roots.push_back(root);
     }
   } else {
@@ -339,9 +377,11 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   while (!stack.empty()) {
     const int n = stack.back();
     stack.pop_back();
-    if (visited[n]++) throw Error(where_file + ": node " + std::to_string(n) + " is reached twice (a cycle)");
+    if (visited[n]++)
+      throw Error(where_file + ": node " + std::to_string(n) + " is reached twice (a cycle)");
     const tinygltf::Node& node = model.nodes[n];
-    const std::string where = where_file + ": node '" + (node.name.empty() ? std::to_string(n) : node.name) + "'";
+    const std::string where =
+        where_file + ": node '" + (node.name.empty() ? std::to_string(n) : node.name) + "'";
     world[n] = (parent[n] >= 0 ? world[parent[n]] : glm::dmat4(1.0)) * local_matrix(node, where);
     const Decomposed d = decompose(world[n]);
     if (d.singular) throw Error(where + ": its transform is singular (a scale of zero)");
@@ -350,12 +390,16 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     out.parent = parent[n] >= 0 ? scene_node[parent[n]] : -1;
     out.world = d.spatial;
     out.mirrored = d.mirrored;
-    out.local = out.parent >= 0 ? combine(inverse(scene.nodes[out.parent].world), out.world) : out.world;
+    out.local =
+        out.parent >= 0 ? combine(inverse(scene.nodes[out.parent].world), out.world) : out.world;
     report.mirrored_nodes += d.mirrored;
     if (d.scale_deviation > 1e-4f || d.shear > 1e-4f) {
       if (options.unrepresentable == UnrepresentableTransform::refuse) {
-        throw Error(where + ": its transform has non-uniform scale or shear that a spatial cannot hold (axis scales differ by " +
-                    std::to_string(d.scale_deviation * 100.0f) + "%, shear cosine " + std::to_string(d.shear) +
+        throw Error(where +
+                    ": its transform has non-uniform scale or shear that a spatial cannot hold "
+                    "(axis scales differ by " +
+                    std::to_string(d.scale_deviation * 100.0f) + "%, shear cosine " +
+                    std::to_string(d.shear) +
                     "); import with approximation to use the nearest spatial");
       }
       report.transforms.push_back(TransformIssue{out.name, d.scale_deviation, d.shear, true});
@@ -363,7 +407,9 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     const int index = int(scene.nodes.size());
     scene_node[n] = index;
     if (node.mesh >= 0) {
-      if (size_t(node.mesh) >= model.meshes.size()) throw Error(where + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+      if (size_t(node.mesh) >= model.meshes.size())
+        throw Error(where + " refers to mesh " + std::to_string(node.mesh) +
+                    ", which does not exist");
       for (auto [mesh, material] : mesh_draws[node.mesh]) {
         uint32_t drawn = mesh;
         if (d.mirrored) {
@@ -378,7 +424,9 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       }
     }
     if (node.camera >= 0) {
-      if (size_t(node.camera) >= model.cameras.size()) throw Error(where + " refers to camera " + std::to_string(node.camera) + ", which does not exist");
+      if (size_t(node.camera) >= model.cameras.size())
+        throw Error(where + " refers to camera " + std::to_string(node.camera) +
+                    ", which does not exist");
       const tinygltf::Camera& c = model.cameras[node.camera];
       SceneCamera camera;
       camera.name = c.name.empty() ? "camera " + std::to_string(node.camera) : c.name;
@@ -390,22 +438,28 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         camera.aspect_ratio = float(c.perspective.aspectRatio);
       } else {
         camera.orthographic = true;
-        report.warnings.push_back(where + ": orthographic camera '" + camera.name + "' is drawn with a perspective projection");
+        report.warnings.push_back(where + ": orthographic camera '" + camera.name +
+                                  "' is drawn with a perspective projection");
       }
       out.camera = int32_t(scene.cameras.size());
       scene.cameras.push_back(camera);
     }
-    if (const auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end() && ext->second.Has("light")) {
+    if (const auto ext = node.extensions.find("KHR_lights_punctual");
+        ext != node.extensions.end() && ext->second.Has("light")) {
       const int light = ext->second.Get("light").GetNumberAsInt();
-      if (light < 0 || size_t(light) >= model.lights.size()) throw Error(where + " refers to light " + std::to_string(light) + ", which does not exist");
+      if (light < 0 || size_t(light) >= model.lights.size())
+        throw Error(where + " refers to light " + std::to_string(light) + ", which does not exist");
       const tinygltf::Light& l = model.lights[light];
       PunctualLight out_light;
       out_light.name = l.name.empty() ? "light " + std::to_string(light) : l.name;
-      out_light.type = l.type == "directional" ? LightType::directional : l.type == "spot" ? LightType::spot : LightType::point;
+      out_light.type = l.type == "directional" ? LightType::directional
+                       : l.type == "spot"      ? LightType::spot
+                                               : LightType::point;
       if (l.type != "directional" && l.type != "spot" && l.type != "point") {
         throw Error(where + ": light type '" + l.type + "' is not one of directional, point, spot");
       }
-      if (l.color.size() == 3) out_light.color = vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
+      if (l.color.size() == 3)
+        out_light.color = vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
       out_light.intensity = float(l.intensity);
       out_light.range = float(l.range);
       out_light.inner_cone = float(l.spot.innerConeAngle);
@@ -419,7 +473,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     scene.nodes.push_back(out);
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
   }
-  if (scene.instances.empty()) report.warnings.push_back(where_file + ": the scene draws no meshes");
+  if (scene.instances.empty())
+    report.warnings.push_back(where_file + ": the scene draws no meshes");
   validate(scene);
   if (report_out) *report_out = std::move(report);
   return scene;

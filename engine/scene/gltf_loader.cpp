@@ -16,7 +16,7 @@ namespace {
 // ---- loading, with every file access confined to the asset's folder ----
 
 struct Confinement {
-  fs::path root;     // canonical folder of the asset
+  fs::path root;        // canonical folder of the asset
   std::string refused;  // first URI refused, for the message
 };
 
@@ -38,19 +38,25 @@ bool file_exists(const std::string& file, void* user) {
   return fs::is_regular_file(file, error);
 }
 
-std::string expand_path(const std::string& path, void*) { return path; }
+std::string expand_path(const std::string& path, void*) {
+  return path;
+}
 
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& file,
+                     void* user) {
   auto* c = static_cast<Confinement*>(user);
   if (!inside(c->root, file)) {
     if (c->refused.empty()) c->refused = file;
-    if (err) *err += "refusing to read " + file + ": it is outside the asset's folder " + c->root.string() + "\n";
+    if (err)
+      *err += "refusing to read " + file + ": it is outside the asset's folder " +
+              c->root.string() + "\n";
     return false;
   }
   return tinygltf::ReadWholeFile(out, err, file, nullptr);
 }
 
-bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                      void*) {
   if (err) *err += "writing is not allowed while importing\n";
   return false;
 }
@@ -66,8 +72,8 @@ bool decode_image(tinygltf::Image* image, const int index, std::string* err, std
   stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
   if (!pixels) {
     if (err) {
-      *err += "cannot decode image " + std::to_string(index) + " ('" + image->uri + "'): " +
-              (stbi_failure_reason() ? stbi_failure_reason() : "unknown format") + "\n";
+      *err += "cannot decode image " + std::to_string(index) + " ('" + image->uri +
+              "'): " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown format") + "\n";
     }
     return false;
   }
@@ -88,7 +94,8 @@ std::string trim(std::string s) {
 
 }  // namespace
 
-tinygltf::Model load_model(const fs::path& file, bool decode_images, std::vector<std::string>& warnings) {
+tinygltf::Model load_model(const fs::path& file, bool decode_images,
+                           std::vector<std::string>& warnings) {
   std::error_code error;
   if (!fs::exists(file, error)) throw Error(file.string() + ": no such file");
   if (!fs::is_regular_file(file, error)) throw Error(file.string() + ": not a regular file");
@@ -100,19 +107,22 @@ tinygltf::Model load_model(const fs::path& file, bool decode_images, std::vector
   gltf::check_structure(file);
   Confinement confinement{fs::weakly_canonical(fs::absolute(file)).parent_path(), {}};
   tinygltf::TinyGLTF loader;
-  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file, write_whole_file, &confinement});
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file,
+                                              write_whole_file, &confinement});
   loader.SetImageLoader(decode_image, &decode_images);
   tinygltf::Model model;
   std::string err, warn;
-  const bool ok = extension == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
-                                      : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
+  const bool ok = extension == ".glb"
+                      ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
+                      : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
   if (!warn.empty()) warnings.push_back(trim(warn));
   if (!confinement.refused.empty()) {
-    throw Error(file.string() + ": refusing a URI outside the asset's folder: " + confinement.refused);
+    throw Error(file.string() +
+                ": refusing a URI outside the asset's folder: " + confinement.refused);
   }
-  if (!ok) throw Error(file.string() + ": " + (err.empty() ? "cannot be parsed as glTF 2.0" : trim(err)));
+  if (!ok)
+    throw Error(file.string() + ": " + (err.empty() ? "cannot be parsed as glTF 2.0" : trim(err)));
   return model;
 }
-
 
 }  // namespace versor::gltf

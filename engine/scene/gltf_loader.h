@@ -13,6 +13,7 @@ namespace versor::gltf {
 
 // Throws versor::Error starting with the file's path. Warnings from the parser are appended.
 // With decode_images false, each tinygltf::Image holds the file's encoded bytes and width 0.
-tinygltf::Model load_model(const std::filesystem::path& file, bool decode_images, std::vector<std::string>& warnings);
+tinygltf::Model load_model(const std::filesystem::path& file, bool decode_images,
+                           std::vector<std::string>& warnings);
 
 }  // namespace versor::gltf

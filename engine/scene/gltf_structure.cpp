@@ -27,12 +27,18 @@ class Checker {
 
   static const char* kind(const json& j) {
     switch (j.type()) {
-      case json::value_t::object: return "an object";
-      case json::value_t::array: return "an array";
-      case json::value_t::string: return "a string";
-      case json::value_t::boolean: return "a boolean";
-      case json::value_t::null: return "null";
-      default: return j.is_number() ? "a number" : "something else";
+      case json::value_t::object:
+        return "an object";
+      case json::value_t::array:
+        return "an array";
+      case json::value_t::string:
+        return "a string";
+      case json::value_t::boolean:
+        return "a boolean";
+      case json::value_t::null:
+        return "null";
+      default:
+        return j.is_number() ? "a number" : "something else";
     }
   }
 
@@ -79,11 +85,13 @@ class Checker {
     }
   }
 
-  void list(const json& root, const char* name, void (Checker::*each)(const json&, const std::string&) const) const {
+  void list(const json& root, const char* name,
+            void (Checker::*each)(const json&, const std::string&) const) const {
     if (!root.contains(name)) return;
     const std::string p = std::string("/") + name;
     array(root[name], p);
-    for (size_t i = 0; i < root[name].size(); ++i) (this->*each)(root[name][i], p + "/" + std::to_string(i));
+    for (size_t i = 0; i < root[name].size(); ++i)
+      (this->*each)(root[name][i], p + "/" + std::to_string(i));
   }
 
   void check_mesh(const json& j, const std::string& p) const {
@@ -116,7 +124,8 @@ class Checker {
           if (k == "baseColorTexture" || k == "metallicRoughnessTexture") texture_info(w, s);
         });
       }
-      if (key == "normalTexture" || key == "occlusionTexture" || key == "emissiveTexture") texture_info(v, q);
+      if (key == "normalTexture" || key == "occlusionTexture" || key == "emissiveTexture")
+        texture_info(v, q);
       if (key == "emissiveFactor") numbers(v, q, 3);
       if (key == "alphaCutoff") number(v, q);
       if (key == "alphaMode") string(v, q);
@@ -139,7 +148,8 @@ class Checker {
 
   void check_accessor(const json& j, const std::string& p) const {
     members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
-      if (key == "bufferView" || key == "byteOffset" || key == "componentType" || key == "count") index(v, q);
+      if (key == "bufferView" || key == "byteOffset" || key == "componentType" || key == "count")
+        index(v, q);
       if (key == "type") string(v, q);
       if (key == "sparse") object(v, q);
     });
@@ -150,7 +160,9 @@ class Checker {
 
   void check_buffer_view(const json& j, const std::string& p) const {
     members(j, p, [&](const std::string& key, const json& v, const std::string& q) {
-      if (key == "buffer" || key == "byteOffset" || key == "byteLength" || key == "byteStride" || key == "target") index(v, q);
+      if (key == "buffer" || key == "byteOffset" || key == "byteLength" || key == "byteStride" ||
+          key == "target")
+        index(v, q);
     });
     if (!j.contains("buffer") || !j.contains("byteLength")) fail(p, "needs buffer and byteLength");
   }
@@ -202,22 +214,28 @@ class Checker {
     object(root, "the top level");
     if (!root.contains("asset")) fail("/asset", "is missing (required by glTF 2.0)");
     object(root["asset"], "/asset");
-    if (!root["asset"].contains("version") || !root["asset"]["version"].is_string()) fail("/asset/version", "must be a string");
+    if (!root["asset"].contains("version") || !root["asset"]["version"].is_string())
+      fail("/asset/version", "must be a string");
     const std::string version = root["asset"]["version"];
-    if (version.rfind("2.", 0) != 0) fail("/asset/version", "is " + version + "; Versor reads glTF 2.x");
+    if (version.rfind("2.", 0) != 0)
+      fail("/asset/version", "is " + version + "; Versor reads glTF 2.x");
     if (root.contains("scene")) index(root["scene"], "/scene");
     for (const char* name : {"extensionsUsed", "extensionsRequired"}) {
       if (!root.contains(name)) continue;
       array(root[name], std::string("/") + name);
-      for (size_t i = 0; i < root[name].size(); ++i) string(root[name][i], std::string("/") + name + "/" + std::to_string(i));
+      for (size_t i = 0; i < root[name].size(); ++i)
+        string(root[name][i], std::string("/") + name + "/" + std::to_string(i));
     }
     // glTF: a client must refuse a file whose required extensions it does not implement.
-    static const char* const supported[] = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+    static const char* const supported[] = {"KHR_lights_punctual",
+                                            "KHR_materials_emissive_strength"};
     if (root.contains("extensionsRequired")) {
       for (const json& required : root["extensionsRequired"]) {
         const std::string extension = required;
-        if (std::find(std::begin(supported), std::end(supported), extension) == std::end(supported)) {
-          throw Error(file_ + ": requires the extension " + extension + ", which Versor does not support");
+        if (std::find(std::begin(supported), std::end(supported), extension) ==
+            std::end(supported)) {
+          throw Error(file_ + ": requires the extension " + extension +
+                      ", which Versor does not support");
         }
       }
     }
@@ -253,18 +271,23 @@ void check_structure(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(name + ": cannot be read");
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
   std::string text;
   if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
     if (bytes.size() < 20) throw Error(name + ": truncated GLB header");
-    if (le32(bytes, 4) != 2) throw Error(name + ": GLB version " + std::to_string(le32(bytes, 4)) + ", expected 2");
+    if (le32(bytes, 4) != 2)
+      throw Error(name + ": GLB version " + std::to_string(le32(bytes, 4)) + ", expected 2");
     if (le32(bytes, 8) != bytes.size()) {
-      throw Error(name + ": GLB header says " + std::to_string(le32(bytes, 8)) + " bytes, the file has " +
-                  std::to_string(bytes.size()) + " (truncated or padded)");
+      throw Error(name + ": GLB header says " + std::to_string(le32(bytes, 8)) +
+                  " bytes, the file has " + std::to_string(bytes.size()) +
+                  " (truncated or padded)");
     }
     const uint32_t length = le32(bytes, 12);
-    if (std::memcmp(bytes.data() + 16, "JSON", 4) != 0) throw Error(name + ": the first GLB chunk is not JSON");
-    if (uint64_t(length) + 20 > bytes.size()) throw Error(name + ": the GLB JSON chunk runs past the end of the file");
+    if (std::memcmp(bytes.data() + 16, "JSON", 4) != 0)
+      throw Error(name + ": the first GLB chunk is not JSON");
+    if (uint64_t(length) + 20 > bytes.size())
+      throw Error(name + ": the GLB JSON chunk runs past the end of the file");
     text.assign(bytes.data() + 20, length);
   } else {
     text.assign(bytes.begin(), bytes.end());

@@ -6,9 +6,11 @@
 namespace versor {
 
 void decode(ImageData& image) {
-  if (image.encoded.empty()) throw Error("image '" + image.name + "' has no encoded data to decode");
+  if (image.encoded.empty())
+    throw Error("image '" + image.name + "' has no encoded data to decode");
   int width = 0, height = 0, channels = 0;
-  stbi_uc* pixels = stbi_load_from_memory(image.encoded.data(), int(image.encoded.size()), &width, &height, &channels, 4);
+  stbi_uc* pixels = stbi_load_from_memory(image.encoded.data(), int(image.encoded.size()), &width,
+                                          &height, &channels, 4);
   if (!pixels) {
     throw Error("image '" + image.name + "' cannot be decoded: " +
                 (stbi_failure_reason() ? stbi_failure_reason() : "unknown format"));

@@ -7,12 +7,14 @@
 
 namespace versor {
 
-Scene load_scene_file(const std::filesystem::path& file, const ImportOptions& options, ImportReport* report) {
+Scene load_scene_file(const std::filesystem::path& file, const ImportOptions& options,
+                      ImportReport* report) {
   std::string extension = file.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   if (extension == ".gltf" || extension == ".glb") return import_gltf(file, options, report);
   if (extension == ".vsr") return load_vsr(file);
-  throw Error(file.string() + ": unknown scene file type '" + extension + "' (Versor reads .gltf, .glb and .vsr)");
+  throw Error(file.string() + ": unknown scene file type '" + extension +
+              "' (Versor reads .gltf, .glb and .vsr)");
 }
 
 }  // namespace versor

@@ -86,7 +86,8 @@ class Reader {
   uint64_t count(size_t size, const char* what) {
     const uint64_t n = pod<uint64_t>(what);
     if (size > 0 && n > (bytes_.size() - at_) / size) {
-      throw Error(name_ + ": " + what + " claims " + std::to_string(n) + " elements, more than the file holds");
+      throw Error(name_ + ": " + what + " claims " + std::to_string(n) +
+                  " elements, more than the file holds");
     }
     return n;
   }
@@ -95,7 +96,8 @@ class Reader {
  private:
   void need(size_t n, const char* what) {
     if (bytes_.size() - at_ < n) {
-      throw Error(name_ + ": truncated at byte " + std::to_string(kHeaderSize + at_) + " while reading " + what);
+      throw Error(name_ + ": truncated at byte " + std::to_string(kHeaderSize + at_) +
+                  " while reading " + what);
     }
   }
   std::span<const uint8_t> bytes_;
@@ -128,7 +130,8 @@ Mesh read_mesh(Reader& r) {
   m.name = r.str("mesh name");
   const auto positions = r.array<vec4>("mesh positions");
   const auto frames = r.array<vec4>("mesh frames");
-  if (frames.size() != positions.size()) throw Error("mesh '" + m.name + "': frame and position counts differ");
+  if (frames.size() != positions.size())
+    throw Error("mesh '" + m.name + "': frame and position counts differ");
   for (size_t v = 0; v < positions.size(); ++v) {
     m.positions.push_back(vec3(positions[v]));
     m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
@@ -273,8 +276,8 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
   }
   const std::span<const uint8_t> payload = bytes.subspan(kHeaderSize);
   if (payload.size() != size) {
-    throw Error(name + ": truncated or padded: the header promises " + std::to_string(size) + " bytes of payload, the file has " +
-                std::to_string(payload.size()));
+    throw Error(name + ": truncated or padded: the header promises " + std::to_string(size) +
+                " bytes of payload, the file has " + std::to_string(payload.size()));
   }
   if (fnv1a(payload) != hash) throw Error(name + ": checksum mismatch, the file is damaged");
 
@@ -297,7 +300,8 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     m.shininess = r.f32("material");
     m.normal_strength = r.f32("material");
     const uint32_t pattern = r.u32("material");
-    if (pattern > uint32_t(NormalPattern::bumps)) throw Error(name + ": material '" + m.name + "' has an unknown pattern");
+    if (pattern > uint32_t(NormalPattern::bumps))
+      throw Error(name + ": material '" + m.name + "' has an unknown pattern");
     m.pattern = NormalPattern(pattern);
     m.pattern_cells = r.f32("material");
     m.checker_contrast = r.f32("material");
@@ -314,8 +318,10 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     Sampler s;
     const uint32_t mag = r.u32("sampler"), min = r.u32("sampler"), mipmaps = r.u32("sampler");
     const uint32_t wrap_u = r.u32("sampler"), wrap_v = r.u32("sampler");
-    if (mag > 1 || min > 1 || wrap_u > 2 || wrap_v > 2) throw Error(name + ": a sampler has unknown modes");
-    s.mag = Filter(mag), s.min = Filter(min), s.mipmaps = mipmaps != 0, s.wrap_u = Wrap(wrap_u), s.wrap_v = Wrap(wrap_v);
+    if (mag > 1 || min > 1 || wrap_u > 2 || wrap_v > 2)
+      throw Error(name + ": a sampler has unknown modes");
+    s.mag = Filter(mag), s.min = Filter(min), s.mipmaps = mipmaps != 0, s.wrap_u = Wrap(wrap_u),
+    s.wrap_v = Wrap(wrap_v);
     scene.samplers.push_back(s);
   }
   for (uint64_t n = r.count(16, "images"); n > 0; --n) {
@@ -333,7 +339,8 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     node.mirrored = r.u32("node") != 0;
     node.camera = r.i32("node");
     node.light = r.i32("node");
-    if (node.parent >= int32_t(scene.nodes.size()) || node.parent < -1) throw Error(name + ": node '" + node.name + "' has a bad parent");
+    if (node.parent >= int32_t(scene.nodes.size()) || node.parent < -1)
+      throw Error(name + ": node '" + node.name + "' has a bad parent");
     scene.nodes.push_back(node);
   }
   for (uint64_t n = r.count(8, "instances"); n > 0; --n) {
@@ -358,7 +365,8 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     PunctualLight l;
     l.name = r.str("light name");
     const uint32_t type = r.u32("light");
-    if (type > uint32_t(LightType::spot)) throw Error(name + ": light '" + l.name + "' has an unknown type");
+    if (type > uint32_t(LightType::spot))
+      throw Error(name + ": light '" + l.name + "' has an unknown type");
     l.type = LightType(type);
     l.color = r.pod<vec3>("light");
     l.intensity = r.f32("light");
@@ -393,7 +401,9 @@ void save_vsr(const std::filesystem::path& file, const Scene& scene) {
 
 Scene load_vsr(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) throw Error(file.string() + ": " + (std::filesystem::exists(file) ? "cannot be read" : "no such file"));
+  if (!in)
+    throw Error(file.string() + ": " +
+                (std::filesystem::exists(file) ? "cannot be read" : "no such file"));
   const auto size = static_cast<size_t>(in.tellg());
   std::vector<uint8_t> bytes(size);
   in.seekg(0);

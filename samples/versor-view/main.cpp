@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "command_line.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/image_file.h"
@@ -18,7 +19,8 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: versor-view [SCENE.gltf|SCENE.glb|SCENE.vsr|--scene NAME] [options]
+constexpr const char* kUsage =
+    R"(usage: versor-view [SCENE.gltf|SCENE.glb|SCENE.vsr|--scene NAME] [options]
 
 Renders a scene with Versor's quaternion pipeline (no matrices: spatials for transforms, one
 quaternion plus a handedness bit per vertex for the tangent frame) in a window, or headless to a
@@ -64,8 +66,7 @@ struct Options {
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
-  std::fprintf(stderr, "versor-view: %s\n(see versor-view --help)\n", message.c_str());
-  std::exit(1);
+  versor::cli::usage_error("versor-view", message, 1);
 }
 
 bool parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
@@ -83,10 +84,7 @@ Options parse(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(arg + " needs a value");
-      return argv[++i];
-    };
+    const auto value = [&] { return versor::cli::option_value(argc, argv, i, "versor-view", 1); };
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       std::exit(0);
@@ -103,12 +101,14 @@ Options parse(int argc, char** argv) {
       }
     } else if (arg == "--pipeline") {
       const std::string pipeline = value();
-      if (pipeline != "forward") usage_error("--pipeline: only 'forward' exists so far, got '" + pipeline + "'");
+      if (pipeline != "forward")
+        usage_error("--pipeline: only 'forward' exists so far, got '" + pipeline + "'");
     } else if (arg == "--camera") {
       const std::string text = value();
       char* end = nullptr;
       const long n = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end != '\0' || n < 0 || n > 1000000) usage_error("--camera wants a camera number, got '" + text + "'");
+      if (text.empty() || *end != '\0' || n < 0 || n > 1000000)
+        usage_error("--camera wants a camera number, got '" + text + "'");
       options.camera = int(n);
     } else if (arg == "--headless") {
       options.headless = true;
@@ -153,8 +153,10 @@ int main(int argc, char** argv) {
       import_options.decode_images = false;  // decoded once, on upload
       versor::ImportReport report;
       scene = versor::load_scene_file(options.file, import_options, &report);
-      for (const std::string& warning : report.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-      if (scene.instances.empty()) throw versor::Error(options.file.string() + ": the scene draws nothing");
+      for (const std::string& warning : report.warnings)
+        std::fprintf(stderr, "warning: %s\n", warning.c_str());
+      if (scene.instances.empty())
+        throw versor::Error(options.file.string() + ": the scene draws nothing");
     }
     if (options.camera >= 0) {
       versor::use_scene_camera(scene, size_t(options.camera));
@@ -165,7 +167,8 @@ int main(int argc, char** argv) {
     }
     bool headless = options.headless || (options.out_given && !options.window);
     if (!headless && !window_available()) {
-      if (options.window) throw versor::Error("no display to open a window on (DISPLAY is not set or unusable)");
+      if (options.window)
+        throw versor::Error("no display to open a window on (DISPLAY is not set or unusable)");
       std::printf("no display: rendering headless to %s\n", options.out.string().c_str());
       headless = true;
     }

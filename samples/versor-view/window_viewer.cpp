@@ -36,7 +36,8 @@ struct Orbit {
     return o;
   }
   vec3 eye() const {
-    return target + distance * vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    return target + distance * vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                                    std::cos(pitch) * std::cos(yaw));
   }
 };
 
@@ -52,7 +53,8 @@ void on_mouse_button(GLFWwindow* window, int button, int action, int) {
   auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
   const bool down = action == GLFW_PRESS;
   if (button == GLFW_MOUSE_BUTTON_LEFT) in->dragging_orbit = down;
-  if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) in->dragging_pan = down;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE)
+    in->dragging_pan = down;
   glfwGetCursorPos(window, &in->last_x, &in->last_y);
 }
 
@@ -83,7 +85,8 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (key == GLFW_KEY_T) in->toggle_frame = true;
   if (key == GLFW_KEY_R) in->orbit = in->home;
-  if (key == GLFW_KEY_D) std::fprintf(stderr, "versor-view: the deferred pipeline is not available in this build\n");
+  if (key == GLFW_KEY_D)
+    std::fprintf(stderr, "versor-view: the deferred pipeline is not available in this build\n");
 }
 
 void on_framebuffer_size(GLFWwindow* window, int, int) {
@@ -104,10 +107,11 @@ VkExtent2D framebuffer_size(GLFWwindow* window) {
 }
 
 versor::gpu::Image make_depth(versor::gpu::Context& context, VkExtent2D extent) {
-  return versor::gpu::Image(context, versor::gpu::ImageDesc{extent, versor::render::ScenePasses::kDepthFormat,
-                                                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                                            VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT,
-                                                            "window depth"});
+  return versor::gpu::Image(
+      context,
+      versor::gpu::ImageDesc{extent, versor::render::ScenePasses::kDepthFormat,
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                             VK_SAMPLE_COUNT_1_BIT, "window depth"});
 }
 
 }  // namespace
@@ -123,7 +127,8 @@ bool window_available() {
 int run_window(versor::Scene scene, const WindowOptions& options) {
   GlfwSession glfw;
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-  GLFWwindow* window = glfwCreateWindow(int(options.width), int(options.height), "Versor", nullptr, nullptr);
+  GLFWwindow* window =
+      glfwCreateWindow(int(options.width), int(options.height), "Versor", nullptr, nullptr);
   if (!window) throw versor::Error("cannot open a window");
   struct WindowCloser {
     GLFWwindow* w;
@@ -135,13 +140,16 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   versor::gpu::ContextOptions context_options;
   context_options.device = options.device;
   context_options.validation = options.validation;
-  for (uint32_t i = 0; i < extension_count; ++i) context_options.instance_extensions.push_back(extensions[i]);
+  for (uint32_t i = 0; i < extension_count; ++i)
+    context_options.instance_extensions.push_back(extensions[i]);
   context_options.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   versor::gpu::Context context(context_options);
 
   VkSurfaceKHR surface = VK_NULL_HANDLE;
-  VK_CHECK(glfwCreateWindowSurface(context.instance(), window, nullptr, &surface), "creating the window surface");
-  auto swapchain = std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
+  VK_CHECK(glfwCreateWindowSurface(context.instance(), window, nullptr, &surface),
+           "creating the window surface");
+  auto swapchain =
+      std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
   versor::render::GpuScene gpu_scene(context, scene);
   versor::render::ScenePasses passes(context, swapchain->format());
   versor::gpu::Image depth = make_depth(context, swapchain->extent());
@@ -151,19 +159,22 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool_info.queueFamilyIndex = context.queue_family();
-  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool), "creating the window's command pool");
+  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool),
+           "creating the window's command pool");
   VkCommandBuffer cmd;
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = pool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd), "allocating the window's command buffer");
+  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd),
+           "allocating the window's command buffer");
   VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   VkSemaphore acquired;
   VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &acquired), "creating a semaphore");
   // One "rendered" semaphore per swapchain image: present may still wait on the previous one.
   std::vector<VkSemaphore> rendered(swapchain->image_count());
-  for (VkSemaphore& s : rendered) VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
+  for (VkSemaphore& s : rendered)
+    VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
   VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
   VkFence frame_done;
@@ -191,7 +202,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     if (rendered.size() != swapchain->image_count()) {
       for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
       rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);
-      for (VkSemaphore& s : rendered) VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
+      for (VkSemaphore& s : rendered)
+        VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
     }
     std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
   };
@@ -212,17 +224,20 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       if (frame_count == 30) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     if (input.toggle_frame) {
-      kind = kind == versor::render::FrameKind::quat ? versor::render::FrameKind::tbn : versor::render::FrameKind::quat;
+      kind = kind == versor::render::FrameKind::quat ? versor::render::FrameKind::tbn
+                                                     : versor::render::FrameKind::quat;
       input.toggle_frame = false;
     }
     if (input.resized) {
       input.resized = false;
-      VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX), "waiting for the last frame");
+      VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
+               "waiting for the last frame");
       recreate();
       if (glfwWindowShouldClose(window)) break;
     }
     const auto start = std::chrono::steady_clock::now();
-    VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX), "waiting for the last frame");
+    VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
+             "waiting for the last frame");
     uint32_t image = 0;
     if (!swapchain->acquire(acquired, image)) {
       recreate();
@@ -240,7 +255,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "beginning a frame");
     passes.record(cmd, gpu_scene,
                   versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
-                                               VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(), depth.view(), extent},
+                                               VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
+                                               depth.view(), extent},
                   kind);
     VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
@@ -262,11 +278,14 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     if (!swapchain->present(rendered[image], image)) input.resized = true;
     ++frame_count;
 
-    frame_ms = 0.9 * frame_ms + 0.1 * std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    frame_ms = 0.9 * frame_ms + 0.1 * std::chrono::duration<double, std::milli>(
+                                          std::chrono::steady_clock::now() - start)
+                                          .count();
     if (std::chrono::steady_clock::now() - title_time > std::chrono::milliseconds(500)) {
       char title[256];
       std::snprintf(title, sizeof(title), "Versor - %s - %s frames - %.1f ms", scene.name.c_str(),
-                    kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference", frame_ms);
+                    kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference",
+                    frame_ms);
       glfwSetWindowTitle(window, title);
       title_time = std::chrono::steady_clock::now();
     }
@@ -276,8 +295,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
   vkDestroySemaphore(device, acquired, nullptr);
   vkDestroyCommandPool(device, pool, nullptr);
-  std::printf("rendered %llu frames in a window on %s\n", static_cast<unsigned long long>(frame_count),
-              context.device_description().c_str());
+  std::printf("rendered %llu frames in a window on %s\n",
+              static_cast<unsigned long long>(frame_count), context.device_description().c_str());
   if (context.validation_enabled()) {
     const size_t messages = context.validation_log().count();
     std::printf("validation: %zu message(s)\n", messages);

@@ -33,7 +33,8 @@ Mesh grid(uint32_t n, FrameAt frame_at) {
   return mesh;
 }
 
-void expect_consistent_and_crack_free(const Mesh& before, const Mesh& after, const HemisphereStats& stats) {
+void expect_consistent_and_crack_free(const Mesh& before, const Mesh& after,
+                                      const HemisphereStats& stats) {
   validate(after);
   EXPECT_EQ(count_inconsistent_triangles(after), 0u);
   EXPECT_TRUE(same_boundary(before, after));
@@ -81,7 +82,8 @@ TEST(Hemisphere, VortexNeedsASplitAndGetsOne) {
     mesh.uvs.push_back(vec2(std::cos(a), std::sin(a)));
     mesh.frames.push_back(TangentFrame{glm::angleAxis(a, vec3(0, 0, 1)), 1.0f});
   }
-  for (uint32_t k = 0; k < ring; ++k) mesh.indices.insert(mesh.indices.end(), {0u, 1 + k, 1 + (k + 1) % ring});
+  for (uint32_t k = 0; k < ring; ++k)
+    mesh.indices.insert(mesh.indices.end(), {0u, 1 + k, 1 + (k + 1) % ring});
   const Mesh before = mesh;
   const HemisphereStats stats = make_hemisphere_consistent(mesh);
   EXPECT_EQ(stats.odd_triangles % 2, 1u);
@@ -118,7 +120,9 @@ TEST(Hemisphere, SplitsReachAcrossUvSeams) {
   const vec3 p[4] = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 1, 0)};
   // Frames turn about the normal; quaternion 4D angles 0, 105 and 210 degrees. The pair (1, 2),
   // the seam edge, has the smallest |dot|, so the sign choice leaves the odd parity there.
-  const auto turn = [](float degrees_4d) { return glm::angleAxis(glm::radians(2.0f * degrees_4d), vec3(0, 0, 1)); };
+  const auto turn = [](float degrees_4d) {
+    return glm::angleAxis(glm::radians(2.0f * degrees_4d), vec3(0, 0, 1));
+  };
   const vec3 positions[6] = {p[0], p[1], p[2], p[1], p[3], p[2]};
   const quat frames[6] = {turn(0), turn(105), turn(210), turn(105), turn(105), turn(210)};
   for (int v = 0; v < 6; ++v) {
@@ -138,14 +142,16 @@ TEST(Hemisphere, SplitsReachAcrossUvSeams) {
 TEST(Hemisphere, MidpointMergesSkinInfluencesFromBothEnds) {
   Mesh mesh = grid(1, [](vec2) { return TangentFrame{}; });
   mesh.joints = {u16vec4(1, 2, 0, 0), u16vec4(2, 3, 4, 5), u16vec4(0), u16vec4(0)};
-  mesh.weights = {vec4(0.5f, 0.5f, 0, 0), vec4(0.4f, 0.3f, 0.2f, 0.1f), vec4(1, 0, 0, 0), vec4(1, 0, 0, 0)};
+  mesh.weights = {vec4(0.5f, 0.5f, 0, 0), vec4(0.4f, 0.3f, 0.2f, 0.1f), vec4(1, 0, 0, 0),
+                  vec4(1, 0, 0, 0)};
   const uint32_t m = append_midpoint(mesh, 0, 1);
-  // Merged: joint 2 -> 0.25 + 0.2, joint 1 -> 0.25, joint 3 -> 0.15, joint 4 -> 0.1, joint 5 -> 0.05;
-  // the four largest kept and renormalized by their sum 0.95.
+  // Merged: joint 2 -> 0.25 + 0.2, joint 1 -> 0.25, joint 3 -> 0.15, joint 4 -> 0.1, joint 5 ->
+  // 0.05; the four largest kept and renormalized by their sum 0.95.
   EXPECT_EQ(mesh.joints[m], u16vec4(2, 1, 3, 4));
   const vec4 expected = vec4(0.45f, 0.25f, 0.15f, 0.10f) / 0.95f;
   EXPECT_LT(glm::length(mesh.weights[m] - expected), 1e-6f);
-  EXPECT_NEAR(mesh.weights[m].x + mesh.weights[m].y + mesh.weights[m].z + mesh.weights[m].w, 1.0f, 1e-6f);
+  EXPECT_NEAR(mesh.weights[m].x + mesh.weights[m].y + mesh.weights[m].z + mesh.weights[m].w, 1.0f,
+              1e-6f);
   EXPECT_EQ(mesh.positions[m], vec3(0.5f, 0.0f, 0.0f));
 }
 

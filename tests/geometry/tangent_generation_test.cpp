@@ -44,7 +44,8 @@ TEST(TangentGeneration, MatchesAnalyticTangentsAndHandednessOnAMirroredSphere) {
     // The analytic frame at this point: find the source vertex with the same position and UV.
     for (size_t s = 0; s < sphere.vertex_count(); ++s) {
       if (sphere.positions[s] == p && sphere.uvs[s] == generated.uvs[v]) {
-        worst = std::max(worst, angle_degrees(generated.frames[v].tangent(), sphere.frames[s].tangent()));
+        worst = std::max(worst,
+                         angle_degrees(generated.frames[v].tangent(), sphere.frames[s].tangent()));
         // The procedural frame has B = +dP/dv; glTF's has B = -dP/dv (v runs down the image).
         EXPECT_EQ(generated.frames[v].handedness, -sphere.frames[s].handedness) << "vertex " << v;
         ++compared;
@@ -67,7 +68,8 @@ TEST(TangentGeneration, OppositeOrientationsSplitAVertex) {
   EXPECT_EQ(t.tangents.size(), 6u);  // vertices 0 and 2 appear with both orientations
   // glTF signs: a counter-clockwise UV triangle has w = -1 (bitangent -dP/dv, up the image).
   EXPECT_EQ(t.tangents[t.indices[0]], vec4(1, 0, 0, -1));
-  EXPECT_EQ(t.tangents[t.indices[5]], vec4(-1, 0, 0, 1));  // u grows towards -x on the mirrored side
+  EXPECT_EQ(t.tangents[t.indices[5]],
+            vec4(-1, 0, 0, 1));  // u grows towards -x on the mirrored side
 }
 
 TEST(FlatNormals, OneVertexPerCornerWithTheFaceNormal) {

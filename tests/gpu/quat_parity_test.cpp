@@ -132,11 +132,13 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     check("project_perspective", i, out.projected, perspectives[i].project(v));
     const uint32_t bits = pack_frame_32(frame);
     packed_mismatches += out.packed_frame.x != bits;
-    check("unpack_frame_32", i, out.unpacked_frame, to_vec4(unpack_frame_32(out.packed_frame.x).rotation));
+    check("unpack_frame_32", i, out.unpacked_frame,
+          to_vec4(unpack_frame_32(out.packed_frame.x).rotation));
   }
   // The packing quantizes: a component that lands within float rounding of a step boundary may
   // round the other way on the GPU. That must stay rare; the unpacked frames are compared above.
-  std::printf("pack_frame_32: %zu of %u cases differ in some bit from the C++ packing\n", packed_mismatches, kCases);
+  std::printf("pack_frame_32: %zu of %u cases differ in some bit from the C++ packing\n",
+              packed_mismatches, kCases);
   EXPECT_LT(packed_mismatches, kCases / 1000);
   std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n",
               kCases);

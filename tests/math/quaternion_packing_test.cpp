@@ -22,11 +22,13 @@ TEST(QuaternionPacking, RoundTripErrorOfRandomFramesIsMeasuredAndSmall) {
     ASSERT_EQ(back.handedness, frame.handedness);
     worst_normal = std::max(worst_normal, angle_degrees(back.normal(), frame.normal()));
     worst_tangent = std::max(worst_tangent, angle_degrees(back.tangent(), frame.tangent()));
-    worst_rotation = std::max(worst_rotation, glm::degrees(rotation_angle_between(back.rotation, frame.rotation)));
+    worst_rotation = std::max(worst_rotation,
+                              glm::degrees(rotation_angle_between(back.rotation, frame.rotation)));
   }
-  std::printf("32-bit frame (smallest three 10:10:9 + index + handedness): max normal %.3f, tangent %.3f, "
-              "rotation %.3f degrees\n",
-              double(worst_normal), double(worst_tangent), double(worst_rotation));
+  std::printf(
+      "32-bit frame (smallest three 10:10:9 + index + handedness): max normal %.3f, tangent %.3f, "
+      "rotation %.3f degrees\n",
+      double(worst_normal), double(worst_tangent), double(worst_rotation));
   // Half a quantization step of the 9-bit component is sqrt(2) / 1022 in quaternion units; the
   // rebuilt largest component can double the error, and the rotation angle is twice the 4D
   // angle: up to about 0.32 degrees, which is what 200,000 random frames reach (0.319).
@@ -44,7 +46,8 @@ TEST(QuaternionPacking, SignOfTheQuaternionDoesNotMatter) {
 }
 
 TEST(QuaternionPacking, ExactFramesSurvive) {
-  for (const quat q : {quat(1, 0, 0, 0), quat(0, 1, 0, 0), quat(0, 0, 0, 1), glm::angleAxis(1.0f, vec3(0, 1, 0))}) {
+  for (const quat q : {quat(1, 0, 0, 0), quat(0, 1, 0, 0), quat(0, 0, 0, 1),
+                       glm::angleAxis(1.0f, vec3(0, 1, 0))}) {
     const TangentFrame back = unpack_frame_32(pack_frame_32(TangentFrame{q, -1.0f}));
     EXPECT_LT(rotation_angle_between(back.rotation, q), 0.006f);
     EXPECT_EQ(back.handedness, -1.0f);

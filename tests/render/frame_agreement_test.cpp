@@ -36,7 +36,8 @@ Scene load(const std::filesystem::path& file) {
   return scene;
 }
 
-image_metric::Comparison compare_frames(gpu::Context& context, const Scene& quat_scene, const Scene& tbn_scene) {
+image_metric::Comparison compare_frames(gpu::Context& context, const Scene& quat_scene,
+                                        const Scene& tbn_scene) {
   OffscreenRenderer renderer(context, {320, 240});
   GpuScene quat_gpu(context, quat_scene);
   GpuScene tbn_gpu(context, tbn_scene);
@@ -58,7 +59,8 @@ TEST_F(FrameAgreementTest, EverySharedModelAgrees) {
   for (const auto& file : models) {
     const Scene scene = load(file);
     const auto c = compare_frames(context(), scene, scene);
-    std::printf("%-28s quat vs tbn: %s\n", file.filename().string().c_str(), c.summary(kAgreement).c_str());
+    std::printf("%-28s quat vs tbn: %s\n", file.filename().string().c_str(),
+                c.summary(kAgreement).c_str());
     EXPECT_TRUE(c.passed) << file << ": " << c.summary(kAgreement);
   }
 }
@@ -73,8 +75,8 @@ TEST_F(FrameAgreementTest, IgnoringHandednessFailsOnTheMirrorTest) {
   }
   const auto good = compare_frames(context(), scene, scene);
   const auto bad = compare_frames(context(), flipped, scene);
-  std::printf("mirror test with the handedness bit: %s\nwithout it: %s\n", good.summary(kAgreement).c_str(),
-              bad.summary(kAgreement).c_str());
+  std::printf("mirror test with the handedness bit: %s\nwithout it: %s\n",
+              good.summary(kAgreement).c_str(), bad.summary(kAgreement).c_str());
   EXPECT_TRUE(good.passed);
   EXPECT_FALSE(bad.passed);
   EXPECT_GT(bad.failing_fraction, 10 * kAgreement.max_failing_fraction);

@@ -92,7 +92,8 @@ TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines
   OffscreenRenderer renderer(context(), {129, 129});
   for (FrameKind kind : {FrameKind::quat, FrameKind::tbn}) {
     const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(expected[c]), 2) << "channel " << c;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(expected[c]), 2) << "channel " << c;
   }
   // A spot light at the same place pointing away leaves only the ambient term.
   PunctualLight spot = point;
@@ -102,7 +103,8 @@ TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines
   scene.lights = {spot};
   GpuScene spot_scene(context(), scene);
   const gpu::RgbaImage dark = renderer.render(spot_scene, scene);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(dark.pixel(64, 64)[c], srgb_byte(m.base_color[c] * scene.ambient[c]), 2);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(dark.pixel(64, 64)[c], srgb_byte(m.base_color[c] * scene.ambient[c]), 2);
 }
 
 // The mirrored-UV sphere seen along +x, lit by a light in the mirror plane (z = 0): geometry, UVs

@@ -45,26 +45,36 @@ struct BadFile {
 TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
   if (!fs::is_directory(assimp_models())) GTEST_SKIP() << "assimp-testmodels is not installed";
   const BadFile files[] = {
-      {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", "mesh 'Mesh' primitive 0: NORMAL 0 has zero length"},
-      {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "requires the extension KHR_technique_webgl"},
+      {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb",
+       "mesh 'Mesh' primitive 0: NORMAL 0 has zero length"},
+      {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf",
+       "requires the extension KHR_technique_webgl"},
       {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "POSITION: element 0 is not finite"},
       {"IncorrectVertexArrays/Cube.gltf", "35 indices do not make whole triangles"},
-      {"IndexOutOfRange/AllIndicesOutOfRange.gltf", "index 0 is 65535, out of range for 24 vertices"},
+      {"IndexOutOfRange/AllIndicesOutOfRange.gltf",
+       "index 0 is 65535, out of range for 24 vertices"},
       {"IndexOutOfRange/IndexOutOfRange.gltf", "out of range for 24 vertices"},
       {"MissingBin/BoxTextured.gltf", "BoxTextured0.bin"},
-      {"RecursiveNodes/RecursiveNodes.gltf", "node 0 is its own ancestor (the hierarchy has a cycle)"},
+      {"RecursiveNodes/RecursiveNodes.gltf",
+       "node 0 is its own ancestor (the hierarchy has a cycle)"},
       {"SchemaFailures/sceneWrongType.gltf", "/scene must be a non-negative integer"},
       {"draco/2CylinderEngine.gltf", "requires the extension KHR_draco_mesh_compression"},
       {"wrongTypes/badArray.gltf", "/meshes/0/primitives is an object, expected an array"},
       {"wrongTypes/badExtension.gltf", "KHR_texture_transform is a string, expected an object"},
-      {"wrongTypes/badNumber.gltf", "/materials/0/normalTexture/scale is a string, expected a number"},
-      {"wrongTypes/badObject.gltf", "/materials/0/pbrMetallicRoughness is an array, expected an object"},
+      {"wrongTypes/badNumber.gltf",
+       "/materials/0/normalTexture/scale is a string, expected a number"},
+      {"wrongTypes/badObject.gltf",
+       "/materials/0/pbrMetallicRoughness is an array, expected an object"},
       {"wrongTypes/badString.gltf", "/scenes/0/name is a number, expected a string"},
       {"wrongTypes/badUint.gltf", "baseColorTexture/index must be a non-negative integer"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "mode POINTS is not supported"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", "mode LINES is not supported"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf", "mode LINE_LOOP is not supported"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf", "mode LINE_STRIP is not supported"},
+      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf",
+       "mode POINTS is not supported"},
+      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf",
+       "mode LINES is not supported"},
+      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf",
+       "mode LINE_LOOP is not supported"},
+      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf",
+       "mode LINE_STRIP is not supported"},
   };
   for (const BadFile& bad : files) {
     const fs::path file = assimp_models() / bad.path;
@@ -76,12 +86,14 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
 
 TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
   if (!fs::is_directory(assimp_models())) GTEST_SKIP() << "assimp-testmodels is not installed";
-  for (const char* good : {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
-                           "BoxTextured-glTF-Embedded/BoxTextured.gltf", "2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
-                           "simple_skin/simple_skin.gltf", "cameras/Cameras.gltf",
-                           "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf",
-                           "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf",
-                           "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf"}) {
+  for (const char* good :
+       {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
+        "BoxTextured-glTF-Embedded/BoxTextured.gltf",
+        "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "simple_skin/simple_skin.gltf",
+        "cameras/Cameras.gltf",
+        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf",
+        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf",
+        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf"}) {
     const fs::path file = assimp_models() / good;
     ASSERT_EQ(import_error(file), "accepted") << good;
     // The same checks as for the shared models: hemisphere property, no new boundary edges,
@@ -146,7 +158,8 @@ TEST(GltfBadInput, TruncatedAndBitFlippedGlbFilesNeverCrash) {
         bad.resize(size_t(std::uniform_int_distribution<size_t>(0, good.size() - 1)(random)));
       } else {
         for (int flips = 0; flips < 1 + trial; ++flips) {
-          bad[std::uniform_int_distribution<size_t>(0, bad.size() - 1)(random)] ^= char(1 << (flips % 8));
+          bad[std::uniform_int_distribution<size_t>(0, bad.size() - 1)(random)] ^=
+              char(1 << (flips % 8));
         }
       }
       const fs::path file = scratch.dir / ("damaged-" + std::to_string(trial) + ".glb");
@@ -161,22 +174,26 @@ TEST(GltfBadInput, TruncatedAndBitFlippedGlbFilesNeverCrash) {
     }
   }
   EXPECT_GT(refused, glbs.size() * 6);  // every truncation at least
-  std::printf("damaged .glb copies: %zu refused with a message, %zu still valid\n", refused, accepted);
+  std::printf("damaged .glb copies: %zu refused with a message, %zu still valid\n", refused,
+              accepted);
 }
 
 TEST(GltfBadInput, UrisOutsideTheAssetFolderAreRefused) {
   Scratch scratch;
   fs::create_directories(scratch.dir / "asset");
   write(scratch.dir / "secret.bin", std::vector<char>(36, 0));
-  for (const std::string& uri : std::vector<std::string>{"../secret.bin", (scratch.dir / "secret.bin").string()}) {
-    const std::string gltf = R"({"asset":{"version":"2.0"},"buffers":[{"uri":")" + uri + R"(","byteLength":36}],
+  for (const std::string& uri :
+       std::vector<std::string>{"../secret.bin", (scratch.dir / "secret.bin").string()}) {
+    const std::string gltf =
+        R"({"asset":{"version":"2.0"},"buffers":[{"uri":")" + uri + R"(","byteLength":36}],
       "bufferViews":[{"buffer":0,"byteLength":36}],
       "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],
       "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
     const fs::path file = scratch.dir / "asset" / "escape.gltf";
     write(file, std::vector<char>(gltf.begin(), gltf.end()));
     const std::string message = import_error(file);
-    EXPECT_NE(message.find("refusing a URI outside the asset's folder"), std::string::npos) << uri << ": " << message;
+    EXPECT_NE(message.find("refusing a URI outside the asset's folder"), std::string::npos)
+        << uri << ": " << message;
   }
 }
 

@@ -12,7 +12,8 @@
 namespace versor {
 namespace {
 
-const std::filesystem::path kFile = std::filesystem::path(VERSOR_TEST_DATA) / "transforms_cameras_lights.gltf";
+const std::filesystem::path kFile =
+    std::filesystem::path(VERSOR_TEST_DATA) / "transforms_cameras_lights.gltf";
 
 const Instance& instance_named(const Scene& scene, const std::string& name) {
   for (const Instance& i : scene.instances) {
@@ -40,7 +41,8 @@ TEST(GltfFeatures, RefusingUnrepresentableTransformsNamesTheNode) {
     import_gltf(kFile, options);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("node 'stretched': its transform has non-uniform scale"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("node 'stretched': its transform has non-uniform scale"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -61,7 +63,9 @@ TEST(GltfFeatures, MirroredNodeDrawsAMirroredCopyWithFlippedHandednessAndWinding
     const vec3 expected = vec3(-a.positions[v].x - 2.0f, a.positions[v].y, a.positions[v].z - 5.0f);
     EXPECT_LT(glm::length(mirrored.node_to_world.apply_point(b.positions[v]) - expected), 1e-5f);
     // The normal still faces +z in the world (a reflection in x leaves it).
-    EXPECT_LT(glm::length(mirrored.node_to_world.apply_direction(b.frames[v].normal()) - vec3(0, 0, 1)), 1e-5f);
+    EXPECT_LT(
+        glm::length(mirrored.node_to_world.apply_direction(b.frames[v].normal()) - vec3(0, 0, 1)),
+        1e-5f);
   }
   EXPECT_EQ(b.indices[1], a.indices[2]);  // winding reversed
 }

@@ -25,7 +25,8 @@ TEST_P(AssetModel, ImportsWithConsistentFramesAndNoCracks) {
   ImportReport report;
   const Scene scene = import_gltf(file, plain, &report);
   ASSERT_FALSE(scene.meshes.empty());
-  size_t v_before = 0, v_after = 0, v_after_plain = 0, f_before = 0, f_after = 0, f_after_plain = 0, odd = 0;
+  size_t v_before = 0, v_after = 0, v_after_plain = 0, f_before = 0, f_after = 0, f_after_plain = 0,
+         odd = 0;
   size_t negative_plain = 0;
   float normal_error = 0.0f, tangent_error = 0.0f;
   const auto start = std::chrono::steady_clock::now();
@@ -38,21 +39,28 @@ TEST_P(AssetModel, ImportsWithConsistentFramesAndNoCracks) {
     EXPECT_EQ(count_inconsistent_triangles(canonical), 0u) << original.name;
     EXPECT_TRUE(same_boundary(original, chosen)) << original.name;
     EXPECT_LE(with.added_faces(), 2 * with.odd_triangles) << original.name;
-    v_before += with.vertices_before, v_after += with.vertices_after, v_after_plain += without.vertices_after;
-    f_before += with.faces_before, f_after += with.faces_after, f_after_plain += without.faces_after;
+    v_before += with.vertices_before, v_after += with.vertices_after,
+        v_after_plain += without.vertices_after;
+    f_before += with.faces_before, f_after += with.faces_after,
+        f_after_plain += without.faces_after;
     odd += with.odd_triangles;
     negative_plain += without.faces_before - without.triangles_by_negative_pairs[0];
     normal_error = std::max(normal_error, report.primitives[i].frames.max_normal_error_degrees);
     tangent_error = std::max(tangent_error, report.primitives[i].frames.max_tangent_error_degrees);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto percent = [](size_t after, size_t before) { return 100.0 * (double(after) / double(before) - 1.0); };
-  std::printf("%-28s verts %6zu -> %6zu (%+.2f%%; w>=0: %+.2f%%)  faces %6zu -> %6zu (%+.3f%%; w>=0: %+.3f%%)  "
-              "odd %4zu  w>=0 negative %5.1f%%  frame err N %.4f T %.2f deg  %.0f tri/s\n",
-              file.filename().string().c_str(), v_before, v_after, percent(v_after, v_before),
-              percent(v_after_plain, v_before), f_before, f_after, percent(f_after, f_before),
-              percent(f_after_plain, f_before), odd, 100.0 * double(negative_plain) / double(f_before),
-              double(normal_error), double(tangent_error), double(f_before) / seconds);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto percent = [](size_t after, size_t before) {
+    return 100.0 * (double(after) / double(before) - 1.0);
+  };
+  std::printf(
+      "%-28s verts %6zu -> %6zu (%+.2f%%; w>=0: %+.2f%%)  faces %6zu -> %6zu (%+.3f%%; w>=0: "
+      "%+.3f%%)  "
+      "odd %4zu  w>=0 negative %5.1f%%  frame err N %.4f T %.2f deg  %.0f tri/s\n",
+      file.filename().string().c_str(), v_before, v_after, percent(v_after, v_before),
+      percent(v_after_plain, v_before), f_before, f_after, percent(f_after, f_before),
+      percent(f_after_plain, f_before), odd, 100.0 * double(negative_plain) / double(f_before),
+      double(normal_error), double(tangent_error), double(f_before) / seconds);
   // The frame keeps the file's normal exactly (up to float rounding).
   EXPECT_LT(normal_error, 1e-3f) << file;
 }
@@ -65,11 +73,13 @@ std::string model_name(const ::testing::TestParamInfo<std::filesystem::path>& in
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedAssets, AssetModel, ::testing::ValuesIn(test::asset_models()), model_name);
+INSTANTIATE_TEST_SUITE_P(SharedAssets, AssetModel, ::testing::ValuesIn(test::asset_models()),
+                         model_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(AssetModel);
 
 TEST(GltfImport, AssetsArePresent) {
-  if (test::asset_models().empty()) GTEST_SKIP() << "no models under " << test::assets_dir() << " (set VERSOR_ASSETS)";
+  if (test::asset_models().empty())
+    GTEST_SKIP() << "no models under " << test::assets_dir() << " (set VERSOR_ASSETS)";
   EXPECT_GE(test::asset_models().size(), 19u);
 }
 

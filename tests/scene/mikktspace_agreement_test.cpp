@@ -35,14 +35,17 @@ TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
       // on four of six faces, of TEXCOORD_1 on none), so it is compared on that set.
       bool second_set = file.filename() == "MultiUVTest.glb";
       for (const Instance& instance : scene.instances) {
-        if (instance.mesh == p && scene.materials[instance.material].normal_texture.uv_set == 1) second_set = true;
+        if (instance.mesh == p && scene.materials[instance.material].normal_texture.uv_set == 1)
+          second_set = true;
       }
       const std::vector<vec2>& uvs = second_set && !mesh.uvs1.empty() ? mesh.uvs1 : mesh.uvs;
-      const GeneratedTangents generated = generate_tangents(mesh.positions, normals, uvs, mesh.indices);
+      const GeneratedTangents generated =
+          generate_tangents(mesh.positions, normals, uvs, mesh.indices);
       for (size_t v = 0; v < generated.tangents.size(); ++v) {
         const TangentFrame& supplied = mesh.frames[generated.source_vertex[v]];
         const vec3 t = vec3(generated.tangents[v]);
-        angles.push_back(glm::degrees(std::acos(glm::clamp(glm::dot(t, supplied.tangent()), -1.0f, 1.0f))));
+        angles.push_back(
+            glm::degrees(std::acos(glm::clamp(glm::dot(t, supplied.tangent()), -1.0f, 1.0f))));
         same_handedness += generated.tangents[v].w == supplied.handedness;
       }
     }
@@ -52,14 +55,16 @@ TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
     const float median = angles[angles.size() / 2];
     const float p95 = angles[angles.size() * 95 / 100];
     const double agreement = double(same_handedness) / double(angles.size());
-    std::printf("%-28s %6zu vertices: tangent angle median %.3f, 95th percentile %.2f, max %.1f degrees; "
-                "handedness agrees on %.2f%%\n",
-                file.filename().string().c_str(), angles.size(), double(median), double(p95), double(angles.back()),
-                100.0 * agreement);
+    std::printf(
+        "%-28s %6zu vertices: tangent angle median %.3f, 95th percentile %.2f, max %.1f degrees; "
+        "handedness agrees on %.2f%%\n",
+        file.filename().string().c_str(), angles.size(), double(median), double(p95),
+        double(angles.back()), 100.0 * agreement);
     EXPECT_LT(median, 1.0f) << file;
     if (file.filename() == "Suzanne.gltf") {
-      // Suzanne's file stores TANGENT.w with the opposite sign on every vertex (its tangents agree):
-      // it follows the v-up convention, not glTF's. What matters is that we differ consistently.
+      // Suzanne's file stores TANGENT.w with the opposite sign on every vertex (its tangents
+      // agree): it follows the v-up convention, not glTF's. What matters is that we differ
+      // consistently.
       EXPECT_LT(agreement, 0.01) << file;
     } else {
       EXPECT_GT(agreement, 0.97) << file;

@@ -63,11 +63,13 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
     const Scene scene = import_gltf(file, options);
     const Scene back = decode_vsr(encode_vsr(scene), file.string());
     expect_same_meshes(scene, back);
-    for (const Mesh& mesh : back.meshes) EXPECT_EQ(count_inconsistent_triangles(mesh), 0u) << file << " " << mesh.name;
+    for (const Mesh& mesh : back.meshes)
+      EXPECT_EQ(count_inconsistent_triangles(mesh), 0u) << file << " " << mesh.name;
     EXPECT_EQ(back.instances.size(), scene.instances.size()) << file;
     EXPECT_EQ(back.nodes.size(), scene.nodes.size()) << file;
     EXPECT_EQ(back.images.size(), scene.images.size()) << file;
-    for (size_t i = 0; i < back.images.size(); ++i) EXPECT_EQ(back.images[i].encoded, scene.images[i].encoded);
+    for (size_t i = 0; i < back.images.size(); ++i)
+      EXPECT_EQ(back.images[i].encoded, scene.images[i].encoded);
   }
 }
 
@@ -79,14 +81,16 @@ TEST(VsrFormat, DamageIsDetectedAndNamed) {
   EXPECT_EQ(decode_error(bad_magic), "test.vsr: not a Versor scene file (.vsr)");
   std::vector<uint8_t> other_version = good;
   other_version[8] = 9;
-  EXPECT_EQ(decode_error(other_version), "test.vsr: .vsr version 9, this build reads version 2 (convert the source file again)");
+  EXPECT_EQ(decode_error(other_version),
+            "test.vsr: .vsr version 9, this build reads version 2 (convert the source file again)");
   std::vector<uint8_t> truncated(good.begin(), good.end() - 100);
   EXPECT_NE(decode_error(truncated).find("truncated or padded"), std::string::npos);
   // Every flipped bit in the payload is caught by the checksum.
   for (size_t at = 32; at < good.size(); at += good.size() / 97) {
     std::vector<uint8_t> flipped = good;
     flipped[at] ^= 0x10;
-    EXPECT_EQ(decode_error(flipped), "test.vsr: checksum mismatch, the file is damaged") << "byte " << at;
+    EXPECT_EQ(decode_error(flipped), "test.vsr: checksum mismatch, the file is damaged")
+        << "byte " << at;
   }
 }
 
@@ -113,7 +117,8 @@ TEST(VsrFormat, ConsistentButTruncatedPayloadsAreRefusedCleanly) {
   std::vector<uint8_t> huge = good;
   const uint64_t lots = uint64_t(1) << 60;
   std::memcpy(huge.data() + 32, &lots, 8);  // the scene name's length
-  EXPECT_NE(decode_error(rewrapped(huge, payload)).find("more than the file holds"), std::string::npos);
+  EXPECT_NE(decode_error(rewrapped(huge, payload)).find("more than the file holds"),
+            std::string::npos);
 }
 
 TEST(VsrFormat, LoadNamesAMissingFile) {

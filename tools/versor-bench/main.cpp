@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
 #include "versor/render/gpu_scene.h"
@@ -34,8 +35,7 @@ options:
 )";
 
 [[noreturn]] void usage_error(const std::string& message) {
-  std::fprintf(stderr, "versor-bench: %s\n(see versor-bench --help)\n", message.c_str());
-  std::exit(1);
+  versor::cli::usage_error("versor-bench", message, 1);
 }
 
 double median(std::vector<double> v) {
@@ -50,20 +50,20 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 1 : 0;
   }
-  if (std::string(argv[1]) != "frames") usage_error("unknown benchmark '" + std::string(argv[1]) + "'");
+  if (std::string(argv[1]) != "frames")
+    usage_error("unknown benchmark '" + std::string(argv[1]) + "'");
   uint32_t width = 1280, height = 720;
   int frames = 15;
   std::string device;
-  std::filesystem::path assets = std::getenv("VERSOR_ASSETS") ? std::getenv("VERSOR_ASSETS") : VERSOR_DEFAULT_ASSETS;
+  std::filesystem::path assets =
+      std::getenv("VERSOR_ASSETS") ? std::getenv("VERSOR_ASSETS") : VERSOR_DEFAULT_ASSETS;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(arg + " needs a value");
-      return argv[++i];
-    };
+    const auto value = [&] { return versor::cli::option_value(argc, argv, i, "versor-bench", 1); };
     if (arg == "--size") {
       const std::string size = value();
-      if (std::sscanf(size.c_str(), "%ux%u", &width, &height) != 2 || !width || !height) usage_error("bad --size " + size);
+      if (std::sscanf(size.c_str(), "%ux%u", &width, &height) != 2 || !width || !height)
+        usage_error("bad --size " + size);
     } else if (arg == "--frames") {
       frames = std::atoi(value().c_str());
       if (frames < 1) usage_error("--frames wants a positive number");
@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
       }
       entries.push_back({"default (procedural), 4 lights", std::move(lit)});
     }
-    for (const char* model : {"FlightHelmet/FlightHelmet.gltf", "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
+    for (const char* model : {"FlightHelmet/FlightHelmet.gltf",
+                              "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
       versor::ImportOptions options;
       options.decode_images = false;
       versor::Scene scene = versor::load_scene_file(assets / model, options);
@@ -110,15 +111,18 @@ int main(int argc, char** argv) {
       }
       entries.push_back({std::filesystem::path(model).stem().string(), std::move(scene)});
     }
-    std::printf("frame time at %ux%u on %s, median of %d frames each, pipelines alternating\n\n", width, height,
-                context.device_description().c_str(), frames);
-    std::printf("| scene | vertices | quaternion (ms) | reference TBN (ms) | quaternion / TBN |\n|---|---|---|---|---|\n");
+    std::printf("frame time at %ux%u on %s, median of %d frames each, pipelines alternating\n\n",
+                width, height, context.device_description().c_str(), frames);
+    std::printf(
+        "| scene | vertices | quaternion (ms) | reference TBN (ms) | quaternion / TBN "
+        "|\n|---|---|---|---|---|\n");
     // FlightHelmet and the mirror test are lit by the default rig (1 light).
     versor::render::OffscreenRenderer renderer(context, {width, height});
     for (Entry& e : entries) {
       versor::render::GpuScene gpu_scene(context, e.scene);
       size_t vertices = 0;
-      for (const versor::Instance& instance : e.scene.instances) vertices += e.scene.meshes[instance.mesh].vertex_count();
+      for (const versor::Instance& instance : e.scene.instances)
+        vertices += e.scene.meshes[instance.mesh].vertex_count();
       std::vector<double> quat, tbn;
       for (int f = -2; f < frames; ++f) {  // two warm-up frames each
         versor::render::FrameTiming tq, tt;
@@ -132,11 +136,12 @@ int main(int argc, char** argv) {
       const double q = median(quat), t = median(tbn);
       std::printf("| %s | %zu | %.2f | %.2f | %.3f |\n", e.name.c_str(), vertices, q, t, q / t);
     }
-    std::printf("\nvertex bytes read per vertex by the vertex stage (both also read UVs, 2 x 8 bytes):\n"
-                "| layout | position | frame | total |\n|---|---|---|---|\n"
-                "| quaternion | 16 (xyz + handedness) | 16 (quaternion) | 32 |\n"
-                "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 48 |\n"
-                "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 40 |\n");
+    std::printf(
+        "\nvertex bytes read per vertex by the vertex stage (both also read UVs, 2 x 8 bytes):\n"
+        "| layout | position | frame | total |\n|---|---|---|---|\n"
+        "| quaternion | 16 (xyz + handedness) | 16 (quaternion) | 32 |\n"
+        "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 48 |\n"
+        "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 40 |\n");
     return 0;
   } catch (const versor::Error& e) {
     std::fprintf(stderr, "versor-bench: %s\n", e.what());

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_line.h"
 #include "versor/error.h"
 #include "versor/geometry/vertex_encoding.h"
 #include "versor/scene/gltf_export.h"
@@ -48,15 +49,14 @@ exit status: 0 converted, 1 bad arguments, 2 the input could not be converted
 )";
 
 [[noreturn]] void usage_error(const std::string& message) {
-  std::fprintf(stderr, "versor-convert: %s\n(see versor-convert --help)\n", message.c_str());
-  std::exit(1);
+  versor::cli::usage_error("versor-convert", message, 1);
 }
 
 void show_progress(size_t done, size_t total) {
   constexpr int width = 30;
   const int filled = total ? int(width * done / total) : width;
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu primitives", filled, "##############################", width - filled, "",
-               done, total);
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu primitives", filled, "##############################",
+               width - filled, "", done, total);
   if (done == total) std::fputc('\n', stderr);
   std::fflush(stderr);
 }
@@ -70,9 +70,8 @@ int main(int argc, char** argv) {
   bool quiet = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(arg + " needs a value");
-      return argv[++i];
+    const auto value = [&] {
+      return versor::cli::option_value(argc, argv, i, "versor-convert", 1);
     };
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
@@ -109,21 +108,27 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     versor::ImportReport report;
     const versor::Scene scene = versor::import_gltf(input, options, &report);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const std::string& warning : report.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const std::string& warning : report.warnings)
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
     for (const auto& t : report.transforms) {
-      std::fprintf(stderr, "warning: node '%s' has non-uniform scale or shear (axis scales differ by %.2f%%, shear %.4f); using the nearest spatial\n",
+      std::fprintf(stderr,
+                   "warning: node '%s' has non-uniform scale or shear (axis scales differ by "
+                   "%.2f%%, shear %.4f); using the nearest spatial\n",
                    t.node.c_str(), 100.0 * double(t.scale_deviation), double(t.shear));
     }
     if (!output.empty()) versor::save_vsr(output, scene);
-    if (!gltf_output.empty()) versor::export_processed_gltf(input, scene, report.primitives.size(), gltf_output);
+    if (!gltf_output.empty())
+      versor::export_processed_gltf(input, scene, report.primitives.size(), gltf_output);
 
     size_t vertices_in = 0, vertices_out = 0, faces_in = 0, faces_out = 0, odd = 0;
     nlohmann::json primitives = nlohmann::json::array();
     for (size_t i = 0; i < report.primitives.size(); ++i) {
       const versor::PrimitiveReport& p = report.primitives[i];
       const versor::Mesh& mesh = scene.meshes[i];
-      const auto encoding = versor::measure_encoding_error(mesh.frames, versor::FrameEncoding::snorm16);
+      const auto encoding =
+          versor::measure_encoding_error(mesh.frames, versor::FrameEncoding::snorm16);
       const auto& h = p.hemisphere;
       vertices_in += p.vertices_in, faces_in += p.faces_in, odd += h.odd_triangles;
       vertices_out += mesh.vertex_count(), faces_out += mesh.triangle_count();
@@ -147,22 +152,25 @@ int main(int argc, char** argv) {
                             {"snorm16_max_normal_error_degrees", encoding.max_normal_degrees},
                             {"snorm16_max_tangent_error_degrees", encoding.max_tangent_degrees}});
     }
-    std::printf("%s: %zu primitives, %zu -> %zu vertices (%+.2f%%), %zu -> %zu faces (%+.3f%%), %zu odd triangles, %.0f triangles/s\n",
-                input.c_str(), report.primitives.size(), vertices_in, vertices_out,
-                100.0 * (double(vertices_out) / double(vertices_in) - 1.0), faces_in, faces_out,
-                100.0 * (double(faces_out) / double(faces_in) - 1.0), odd, double(faces_in) / seconds);
+    std::printf(
+        "%s: %zu primitives, %zu -> %zu vertices (%+.2f%%), %zu -> %zu faces (%+.3f%%), %zu odd "
+        "triangles, %.0f triangles/s\n",
+        input.c_str(), report.primitives.size(), vertices_in, vertices_out,
+        100.0 * (double(vertices_out) / double(vertices_in) - 1.0), faces_in, faces_out,
+        100.0 * (double(faces_out) / double(faces_in) - 1.0), odd, double(faces_in) / seconds);
     if (!output.empty()) std::printf("wrote %s\n", output.c_str());
     if (!gltf_output.empty()) std::printf("wrote %s\n", gltf_output.c_str());
     if (!stats_path.empty()) {
-      const nlohmann::json stats = {{"input", input},
-                                    {"sign_choice", options.choose_signs},
-                                    {"hemisphere", options.hemisphere},
-                                    {"seconds", seconds},
-                                    {"frame_bytes_per_vertex",
-                                     {{"float32", versor::frame_bytes_per_vertex(versor::FrameEncoding::float32)},
-                                      {"snorm16", versor::frame_bytes_per_vertex(versor::FrameEncoding::snorm16)}}},
-                                    {"mirrored_nodes", report.mirrored_nodes},
-                                    {"primitives", primitives}};
+      const nlohmann::json stats = {
+          {"input", input},
+          {"sign_choice", options.choose_signs},
+          {"hemisphere", options.hemisphere},
+          {"seconds", seconds},
+          {"frame_bytes_per_vertex",
+           {{"float32", versor::frame_bytes_per_vertex(versor::FrameEncoding::float32)},
+            {"snorm16", versor::frame_bytes_per_vertex(versor::FrameEncoding::snorm16)}}},
+          {"mirrored_nodes", report.mirrored_nodes},
+          {"primitives", primitives}};
       std::ofstream out(stats_path);
       out << stats.dump(2) << "\n";
       if (!out) throw versor::Error("cannot write " + stats_path);

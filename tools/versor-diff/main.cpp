@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "command_line.h"
 #include "image_metric.h"
 #include "versor/error.h"
 #include "versor/gpu/image_file.h"
@@ -27,8 +28,7 @@ exit status: 0 the images match, 1 they do not, 2 an image could not be read or 
 )";
 
 [[noreturn]] void usage_error(const std::string& message) {
-  std::fprintf(stderr, "versor-diff: %s\n(see versor-diff --help)\n", message.c_str());
-  std::exit(3);
+  versor::cli::usage_error("versor-diff", message, 3);
 }
 
 double parse_number(const std::string& option, const std::string& text, double lo, double hi) {
@@ -48,10 +48,7 @@ int main(int argc, char** argv) {
   versor::image_metric::Tolerance tolerance;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(arg + " needs a value");
-      return argv[++i];
-    };
+    const auto value = [&] { return versor::cli::option_value(argc, argv, i, "versor-diff", 3); };
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -19,10 +19,10 @@ struct Mesh {
   std::string name;
   std::vector<vec3> positions;
   std::vector<TangentFrame> frames;
-  std::vector<vec2> uvs;        // TEXCOORD_0; zeros when the source has none
-  std::vector<vec2> uvs1;       // TEXCOORD_1; empty when absent
-  std::vector<u16vec4> joints;  // JOINTS_0; empty when the mesh is not skinned
-  std::vector<vec4> weights;    // WEIGHTS_0; as joints
+  std::vector<vec2> uvs;         // TEXCOORD_0; zeros when the source has none
+  std::vector<vec2> uvs1;        // TEXCOORD_1; empty when absent
+  std::vector<u16vec4> joints;   // JOINTS_0; empty when the mesh is not skinned
+  std::vector<vec4> weights;     // WEIGHTS_0; as joints
   std::vector<u16vec4> joints1;  // JOINTS_1 / WEIGHTS_1: a second set of four influences
   std::vector<vec4> weights1;
   // The frame as the source gave it, for the reference (TBN) pipeline only, which must not depend

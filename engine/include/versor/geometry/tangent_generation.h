@@ -29,14 +29,15 @@ struct GeneratedTangents {
 
 // Preconditions: equal sizes of positions, normals (unit) and uvs; indices a triangle list
 // within range.
-GeneratedTangents generate_tangents(const std::vector<vec3>& positions, const std::vector<vec3>& normals,
-                                    const std::vector<vec2>& uvs, const std::vector<uint32_t>& indices);
+GeneratedTangents generate_tangents(const std::vector<vec3>& positions,
+                                    const std::vector<vec3>& normals, const std::vector<vec2>& uvs,
+                                    const std::vector<uint32_t>& indices);
 
 struct FlatNormals {
   std::vector<uint32_t> source_vertex;  // per output vertex (one per triangle corner)
   std::vector<vec3> normals;
-  std::vector<uint32_t> indices;        // 0, 1, 2, ... over the output vertices
-  size_t degenerate_triangles = 0;      // zero area: normal +z
+  std::vector<uint32_t> indices;    // 0, 1, 2, ... over the output vertices
+  size_t degenerate_triangles = 0;  // zero area: normal +z
 };
 
 // One vertex per triangle corner with the face normal, counter-clockwise winding as glTF defines.

@@ -36,6 +36,7 @@ struct EncodingError {
 };
 
 // The error of round-tripping every frame of `frames` through `encoding`.
-EncodingError measure_encoding_error(const std::vector<TangentFrame>& frames, FrameEncoding encoding);
+EncodingError measure_encoding_error(const std::vector<TangentFrame>& frames,
+                                     FrameEncoding encoding);
 
 }  // namespace versor

@@ -18,10 +18,10 @@ namespace versor {
 struct VertexStreams {
   std::string name;  // for messages: "file.gltf: mesh 'Helmet' primitive 2"
   std::vector<vec3> positions;
-  std::vector<vec3> normals;    // empty when absent
-  std::vector<vec4> tangents;   // empty when absent; w = handedness
-  std::vector<vec2> uvs;        // TEXCOORD_0, empty when absent
-  std::vector<vec2> uvs1;       // TEXCOORD_1, empty when absent
+  std::vector<vec3> normals;   // empty when absent
+  std::vector<vec4> tangents;  // empty when absent; w = handedness
+  std::vector<vec2> uvs;       // TEXCOORD_0, empty when absent
+  std::vector<vec2> uvs1;      // TEXCOORD_1, empty when absent
   std::vector<u16vec4> joints, joints1;
   std::vector<vec4> weights, weights1;
   std::vector<uint32_t> indices;  // triangle list
@@ -36,7 +36,7 @@ struct FrameReport {
   size_t degenerate_tangents = 0;      // supplied or generated tangents unusable: normal-only frame
   size_t handedness_splits = 0;        // vertices added because corners disagree on orientation
   float max_normal_error_degrees = 0;  // frame normal vs the NORMAL given
-  float max_tangent_error_degrees = 0; // frame tangent vs the TANGENT given (orthogonalization)
+  float max_tangent_error_degrees = 0;  // frame tangent vs the TANGENT given (orthogonalization)
 };
 
 // Builds the mesh. Throws versor::Error naming streams.name and the problem for bad data: sizes

@@ -16,7 +16,7 @@ class Context;
 struct TextureUpload {
   uint32_t width = 0, height = 0;
   const uint8_t* rgba = nullptr;  // width * height * 4 bytes, top row first
-  bool srgb = true;               // colour data (sampled with sRGB decoding) or linear (normal maps)
+  bool srgb = true;  // colour data (sampled with sRGB decoding) or linear (normal maps)
   bool mipmaps = true;
   std::string name;
 };

@@ -11,8 +11,9 @@ namespace versor::render {
 
 // `describe(draw, mesh, textures)` returns the gpu::DescriptorPush of one draw.
 template <class Describe>
-void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-                  const gpu::PipelineLayout& layout, VkPipeline culled, VkPipeline double_sided, Describe&& describe) {
+void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& scene,
+                  VkExtent2D extent, const gpu::PipelineLayout& layout, VkPipeline culled,
+                  VkPipeline double_sided, Describe&& describe) {
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);

@@ -16,8 +16,8 @@ struct GpuMesh {
   gpu::Buffer uvs1;       // vec2: TEXCOORD_1, or TEXCOORD_0 again when the mesh has one set
   gpu::Buffer indices;    // uint32 triangle list
   // For the reference pipeline only: the same frames as NORMAL and TANGENT vectors.
-  gpu::Buffer normals;    // vec4: normal xyz
-  gpu::Buffer tangents;   // vec4: tangent xyz, w = handedness
+  gpu::Buffer normals;   // vec4: normal xyz
+  gpu::Buffer tangents;  // vec4: tangent xyz, w = handedness
   uint32_t index_count = 0;
   uint32_t vertex_count = 0;
 };

@@ -7,8 +7,8 @@
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
-#include "versor/render/scene_passes.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/scene_passes.h"
 
 namespace versor::render {
 

@@ -32,7 +32,8 @@ class ScenePasses {
 
   // Records the frame. The colour target's previous contents are discarded; it ends in
   // targets.color_final_layout, its writes made available to the transfer and present stages.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets, FrameKind kind) const;
+  void record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
+              FrameKind kind) const;
 
  private:
   ForwardPass forward_;

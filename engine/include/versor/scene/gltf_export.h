@@ -18,7 +18,7 @@ namespace versor {
 // `scene` is the import of `input`; its first `primitive_count` meshes are the processed
 // primitives in file order (ImportReport::primitives.size()). Throws versor::Error naming the
 // file on failure.
-void export_processed_gltf(const std::filesystem::path& input, const Scene& scene, size_t primitive_count,
-                           const std::filesystem::path& output);
+void export_processed_gltf(const std::filesystem::path& input, const Scene& scene,
+                           size_t primitive_count, const std::filesystem::path& output);
 
 }  // namespace versor

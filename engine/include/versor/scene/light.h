@@ -9,7 +9,7 @@ namespace versor {
 
 struct DirectionalLight {
   vec3 direction_to_light = glm::normalize(vec3(0.5f, 1.0f, 0.3f));  // world space, unit
-  vec3 color{1.0f};                                                   // linear RGB
+  vec3 color{1.0f};                                                  // linear RGB
 };
 
 enum class LightType { directional, point, spot };
@@ -20,8 +20,8 @@ struct PunctualLight {
   std::string name;
   LightType type = LightType::point;
   vec3 color{1.0f};
-  float intensity = 1.0f;  // candela (point, spot) or lux (directional)
-  float range = 0.0f;      // 0: infinite
+  float intensity = 1.0f;                            // candela (point, spot) or lux (directional)
+  float range = 0.0f;                                // 0: infinite
   float inner_cone = 0.0f, outer_cone = 0.7853982f;  // radians, spot only
   int32_t node = -1;
   vec3 position{0.0f};                // world

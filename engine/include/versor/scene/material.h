@@ -22,17 +22,18 @@ struct TextureRef {
 
 struct Material {
   std::string name;
-  vec3 base_color{0.8f};  // linear RGB (glTF baseColorFactor.rgb)
-  float opacity = 1.0f;   // glTF baseColorFactor.a
+  vec3 base_color{0.8f};          // linear RGB (glTF baseColorFactor.rgb)
+  float opacity = 1.0f;           // glTF baseColorFactor.a
   TextureRef base_color_texture;  // sRGB
   TextureRef normal_texture;      // tangent-space, glTF conventions (+y up in UV space)
   float normal_scale = 1.0f;      // glTF normalTexture.scale
   float specular = 0.5f;
-  float shininess = 32.0f;        // Phong exponent
-  float normal_strength = 1.0f;   // scales the procedural pattern's tangential components
+  float shininess = 32.0f;       // Phong exponent
+  float normal_strength = 1.0f;  // scales the procedural pattern's tangential components
   NormalPattern pattern = NormalPattern::none;
   float pattern_cells = 8.0f;
-  float checker_contrast = 0.0f;  // 0: plain colour; up to 1: a UV checkerboard darkens alternate cells
+  float checker_contrast =
+      0.0f;  // 0: plain colour; up to 1: a UV checkerboard darkens alternate cells
   bool double_sided = false;
 };
 
@@ -49,10 +50,10 @@ struct Sampler {
 
 // An image as the file stores it (PNG or JPEG bytes) and, once decoded, as 8-bit RGBA pixels.
 struct ImageData {
-  std::string name;  // the URI or "image N"
+  std::string name;              // the URI or "image N"
   std::vector<uint8_t> encoded;  // the file's bytes; empty when only pixels are known
   uint32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;     // empty until decoded
+  std::vector<uint8_t> rgba;  // empty until decoded
 };
 
 // Decodes image.encoded into image.rgba. Throws versor::Error naming the image on failure.

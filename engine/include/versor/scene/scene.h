@@ -21,11 +21,11 @@ namespace versor {
 struct Node {
   std::string name;
   int32_t parent = -1;
-  Spatial local;            // relative to the parent
-  Spatial world;            // node to world
-  bool mirrored = false;    // the world transform reflects (mirror applied in mesh space, on x)
-  int32_t camera = -1;      // index into Scene::cameras
-  int32_t light = -1;       // index into Scene::lights
+  Spatial local;          // relative to the parent
+  Spatial world;          // node to world
+  bool mirrored = false;  // the world transform reflects (mirror applied in mesh space, on x)
+  int32_t camera = -1;    // index into Scene::cameras
+  int32_t light = -1;     // index into Scene::lights
 };
 
 // One mesh drawn with one material at one place.
@@ -34,16 +34,16 @@ struct Instance {
   uint32_t mesh = 0;      // index into Scene::meshes
   uint32_t material = 0;  // index into Scene::materials
   Spatial node_to_world;
-  int32_t node = -1;      // the hierarchy node it belongs to, if any
+  int32_t node = -1;  // the hierarchy node it belongs to, if any
 };
 
 // A camera defined by the scene file, attached to a node.
 struct SceneCamera {
   std::string name;
   int32_t node = -1;
-  Camera camera;                // its world placement and projection
-  float aspect_ratio = 0.0f;    // 0: use the target's
-  bool orthographic = false;    // not rendered as such: recorded so the viewer can say so
+  Camera camera;              // its world placement and projection
+  float aspect_ratio = 0.0f;  // 0: use the target's
+  bool orthographic = false;  // not rendered as such: recorded so the viewer can say so
 };
 
 struct Scene {
@@ -57,7 +57,7 @@ struct Scene {
   std::vector<Instance> instances;
   std::vector<SceneCamera> cameras;
   std::vector<PunctualLight> lights;
-  Camera camera;  // the view camera
+  Camera camera;           // the view camera
   DirectionalLight light;  // the default rig, used when the scene has no lights of its own
   vec3 ambient{0.06f};
 };
