@@ -74,6 +74,12 @@ Buffer create_buffer_with_data(Context& context, std::span<const std::byte> byte
   submit_and_wait(context, "uploading " + name, [&](VkCommandBuffer cmd) {
     const VkBufferCopy region{0, 0, bytes.size()};
     vkCmdCopyBuffer(cmd, staging.handle(), buffer.handle(), 1, &region);
+    // The fence wait makes the copy available to the host only; later submissions that read the
+    // buffer as vertex, index, uniform or storage data need it visible to their stages.
+    memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
+                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT);
   });
   return buffer;
 }

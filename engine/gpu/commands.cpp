@@ -55,8 +55,10 @@ void submit_and_wait(Context& context, const std::string& what,
   const auto timeout_ns = static_cast<uint64_t>(std::chrono::nanoseconds(timeout).count());
   const VkResult wait = vkWaitForFences(device, 1, &fence, VK_TRUE, timeout_ns);
   if (wait == VK_TIMEOUT) {
-    // The GPU still owns the command buffer: wait it out before the pool is destroyed.
-    vkDeviceWaitIdle(device);
+    // The GPU still owns the command buffer, and waiting for a hung GPU would never end: the
+    // pool and fence are left alive (a deliberate leak) and the error is reported.
+    pool = VK_NULL_HANDLE;
+    fence = VK_NULL_HANDLE;
     throw Error("the GPU did not finish " + what + " within " +
                 std::to_string(std::chrono::duration_cast<std::chrono::seconds>(timeout).count()) +
                 " s");

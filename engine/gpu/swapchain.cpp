@@ -32,7 +32,13 @@ Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuf
   }
   format_ = srgb->format;
   color_space_ = srgb->colorSpace;
-  create(framebuffer);
+  try {
+    if (!create(framebuffer)) throw Error("the window has no size to create a swapchain for");
+  } catch (...) {
+    destroy_swapchain();  // the destructor does not run for a constructor that throws
+    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
+    throw;
+  }
 }
 
 Swapchain::~Swapchain() {
@@ -41,7 +47,7 @@ Swapchain::~Swapchain() {
   vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
 }
 
-void Swapchain::create(VkExtent2D framebuffer) {
+bool Swapchain::create(VkExtent2D framebuffer) {
   VkSurfaceCapabilitiesKHR caps;
   VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physical_device(), surface_, &caps),
            "querying the window surface");
@@ -51,6 +57,7 @@ void Swapchain::create(VkExtent2D framebuffer) {
                                         caps.maxImageExtent.width),
                              std::clamp(framebuffer.height, caps.minImageExtent.height,
                                         caps.maxImageExtent.height)};
+  if (extent_.width == 0 || extent_.height == 0) return false;  // minimised: no swapchain until it has a size
   uint32_t image_count = std::max(caps.minImageCount + 1, 2u);
   if (caps.maxImageCount > 0) image_count = std::min(image_count, caps.maxImageCount);
 
@@ -65,6 +72,13 @@ void Swapchain::create(VkExtent2D framebuffer) {
   info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.preTransform = caps.currentTransform;
   info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+  for (VkCompositeAlphaFlagBitsKHR mode : {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
+                                           VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR}) {
+    if (caps.supportedCompositeAlpha & mode) {
+      info.compositeAlpha = mode;
+      break;
+    }
+  }
   info.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always available; paces the viewer to the display
   info.clipped = VK_TRUE;
   VK_CHECK(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &swapchain_),
@@ -85,6 +99,7 @@ void Swapchain::create(VkExtent2D framebuffer) {
              "creating a swapchain image view");
     views_.push_back(handle);
   }
+  return true;
 }
 
 void Swapchain::destroy_swapchain() {
@@ -95,10 +110,10 @@ void Swapchain::destroy_swapchain() {
   swapchain_ = VK_NULL_HANDLE;
 }
 
-void Swapchain::recreate(VkExtent2D framebuffer) {
+bool Swapchain::recreate(VkExtent2D framebuffer) {
   vkDeviceWaitIdle(context_.device());
   destroy_swapchain();
-  create(framebuffer);
+  return create(framebuffer);
 }
 
 bool Swapchain::acquire(VkSemaphore acquired, uint32_t& image_index) {

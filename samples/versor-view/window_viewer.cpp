@@ -76,7 +76,8 @@ void on_cursor(GLFWwindow* window, double x, double y) {
 
 void on_scroll(GLFWwindow* window, double, double y) {
   auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
-  in->orbit.distance *= std::pow(0.9f, float(y));
+  // Clamped: an eye on the target has no view direction.
+  in->orbit.distance = glm::clamp(in->orbit.distance * std::pow(0.9f, float(y)), 1e-3f, 1e6f);
 }
 
 void on_key(GLFWwindow* window, int key, int, int action, int) {
@@ -155,30 +156,48 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   versor::gpu::Image depth = make_depth(context, swapchain->extent());
 
   VkDevice device = context.device();
-  VkCommandPool pool;
+  // The per-frame objects, destroyed (after waiting for the GPU) before the scene, passes and
+  // targets they refer to, on every way out of this function including exceptions.
+  struct FrameObjects {
+    VkDevice device;
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkSemaphore acquired = VK_NULL_HANDLE;
+    std::vector<VkSemaphore> rendered;  // one per swapchain image: present may still wait on one
+    VkFence frame_done = VK_NULL_HANDLE;
+    ~FrameObjects() {
+      vkDeviceWaitIdle(device);
+      if (frame_done) vkDestroyFence(device, frame_done, nullptr);
+      for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
+      if (acquired) vkDestroySemaphore(device, acquired, nullptr);
+      if (pool) vkDestroyCommandPool(device, pool, nullptr);
+    }
+  } objects{device};
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool_info.queueFamilyIndex = context.queue_family();
-  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool),
-           "creating the window's command pool");
+  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &objects.pool), "creating the window's command pool");
   VkCommandBuffer cmd;
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = pool;
+  alloc.commandPool = objects.pool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd),
-           "allocating the window's command buffer");
+  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd), "allocating the window's command buffer");
   VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  VkSemaphore acquired;
-  VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &acquired), "creating a semaphore");
-  // One "rendered" semaphore per swapchain image: present may still wait on the previous one.
-  std::vector<VkSemaphore> rendered(swapchain->image_count());
-  for (VkSemaphore& s : rendered)
-    VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
+  VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &objects.acquired), "creating a semaphore");
+  const auto make_rendered_semaphores = [&]() {
+    for (VkSemaphore s : objects.rendered) vkDestroySemaphore(device, s, nullptr);
+    objects.rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);
+    for (VkSemaphore& s : objects.rendered) {
+      VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
+    }
+  };
+  make_rendered_semaphores();
   VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  VkFence frame_done;
-  VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &frame_done), "creating a fence");
+  VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &objects.frame_done), "creating a fence");
+  VkSemaphore acquired = objects.acquired;
+  VkFence frame_done = objects.frame_done;
+  std::vector<VkSemaphore>& rendered = objects.rendered;
 
   Input input;
   input.orbit = input.home = Orbit::from(scene);
@@ -191,20 +210,16 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
 
   versor::render::FrameKind kind = options.frame;
   const auto recreate = [&]() {
-    VkExtent2D size = framebuffer_size(window);
-    while (size.width == 0 || size.height == 0) {  // minimised: wait for a size again
+    // Minimised (no size, for GLFW or for the surface): wait for events until there is one.
+    for (;;) {
+      const VkExtent2D size = framebuffer_size(window);
+      if (size.width != 0 && size.height != 0 && swapchain->recreate(size)) break;
       glfwWaitEvents();
       if (glfwWindowShouldClose(window)) return;
-      size = framebuffer_size(window);
     }
-    swapchain->recreate(size);
     depth = make_depth(context, swapchain->extent());
-    if (rendered.size() != swapchain->image_count()) {
-      for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
-      rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);
-      for (VkSemaphore& s : rendered)
-        VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
-    }
+    // New semaphores with the new swapchain: an old present may still be waiting on the old ones.
+    make_rendered_semaphores();
     std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
   };
 
@@ -291,10 +306,6 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     }
   }
   vkDeviceWaitIdle(device);
-  vkDestroyFence(device, frame_done, nullptr);
-  for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
-  vkDestroySemaphore(device, acquired, nullptr);
-  vkDestroyCommandPool(device, pool, nullptr);
   std::printf("rendered %llu frames in a window on %s\n",
               static_cast<unsigned long long>(frame_count), context.device_description().c_str());
   if (context.validation_enabled()) {

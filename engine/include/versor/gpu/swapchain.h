@@ -23,7 +23,9 @@ class Swapchain {
   Swapchain(const Swapchain&) = delete;
   Swapchain& operator=(const Swapchain&) = delete;
 
-  void recreate(VkExtent2D framebuffer);
+  // False when the surface has no size now (a minimised window): there is no swapchain until a
+  // later recreate() succeeds.
+  bool recreate(VkExtent2D framebuffer);
 
   // Acquires the next image, signalling `acquired`. False: out of date, recreate and try again.
   bool acquire(VkSemaphore acquired, uint32_t& image_index);
@@ -37,7 +39,7 @@ class Swapchain {
   uint32_t image_count() const { return uint32_t(images_.size()); }
 
  private:
-  void create(VkExtent2D framebuffer);
+  bool create(VkExtent2D framebuffer);
   void destroy_swapchain();
 
   Context& context_;
