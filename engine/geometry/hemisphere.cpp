@@ -178,15 +178,18 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
 
   // Step 2: clone the common vertex of two negative pairs (N == 2), or any vertex (N == 3).
   std::unordered_map<uint32_t, uint32_t> clone_of;
+  std::unordered_map<uint32_t, uint32_t> original_of;  // clone -> the vertex it copies
   const auto negated_clone = [&](uint32_t v) {
     auto [it, inserted] = clone_of.try_emplace(v, 0u);
     if (inserted) {
       it->second = append_vertex_copy(mesh, v);
+      original_of[it->second] = v;
       mesh.frames[it->second].rotation = -mesh.frames[it->second].rotation;
     }
     return it->second;
   };
-  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+  // Leaves triangle t with at most one negative pair (N == 2 -> 0, N == 3 -> 1).
+  const auto clone_away = [&](size_t t) {
     uint32_t* i = &mesh.indices[3 * t];
     const int n = negative_pairs(mesh, t);
     if (n == 3) {
@@ -201,8 +204,8 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
         }
       }
     }
-  }
-  stats.cloned_vertices = clone_of.size();
+  };
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) clone_away(t);
 
   // Step 3: split the negative edge of each odd triangle, and the same edge in every triangle
   // sharing it. Edges are keyed by welded position so that seams are split on both sides.
@@ -275,6 +278,16 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
       attach(s);
       attach(child);
       for (uint32_t c : {s, child}) {
+        // A neighbour whose own negative pair lies elsewhere can leave a child with two negative
+        // pairs (its midpoint differs from ours across a seam or a clone): clone those away too.
+        if (negative_pairs(mesh, c) >= 2) {
+          detach(c);
+          clone_away(c);
+          while (weld.size() < mesh.vertex_count()) {
+            weld.push_back(weld[original_of.at(static_cast<uint32_t>(weld.size()))]);  // a clone sits where its original does
+          }
+          attach(c);
+        }
         if (negative_pairs(mesh, c) == 1) work.push_back(c);
       }
     }
@@ -285,6 +298,7 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
                   " still has a negative pair after hemisphere preprocessing");
     }
   }
+  stats.cloned_vertices = clone_of.size();
   stats.vertices_after = mesh.vertex_count();
   stats.faces_after = mesh.triangle_count();
   return stats;

@@ -164,3 +164,47 @@ TEST(Hemisphere, ProceduralSphereNeedsNothing) {
 
 }  // namespace
 }  // namespace versor
+
+namespace versor {
+namespace {
+
+TEST(Hemisphere, NeighbourWithItsOwnNegativePairIsFixedWhenSplitToo) {
+  // Found in review: splitting an odd triangle's edge also splits the neighbour, and when the
+  // neighbour's own negative pair is elsewhere one of its children can end up with two.
+  Mesh mesh;
+  mesh.name = "review case";
+  mesh.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, -1, 0)};
+  mesh.uvs = std::vector<vec2>(4, vec2(0.0f));
+  mesh.frames = {TangentFrame{glm::normalize(quat(.9171f, .1484f, .0322f, .3686f)), 1.0f},
+                 TangentFrame{glm::normalize(quat(.0944f, -.2728f, -.9546f, -.0731f)), 1.0f},
+                 TangentFrame{glm::normalize(quat(.0909f, -.2503f, .9179f, -.2941f)), 1.0f},
+                 TangentFrame{glm::normalize(quat(.4271f, -.8885f, -.1226f, -.1146f)), 1.0f}};
+  mesh.indices = {0, 1, 2, 1, 0, 3};
+  for (bool choose : {false, true}) {
+    Mesh m = mesh;
+    const HemisphereStats stats = make_hemisphere_consistent(m, {.choose_signs = choose});
+    EXPECT_EQ(count_inconsistent_triangles(m), 0u);
+    EXPECT_TRUE(same_boundary(mesh, m));
+    EXPECT_LE(stats.added_faces(), 2 * stats.odd_triangles);
+  }
+}
+
+TEST(Hemisphere, RandomDoubleSidedSheetsAlwaysFinish) {
+  // Many small random-frame sheets, each triangle also present wound the other way: the case the
+  // review found failing 18 times in 300 before the fix above.
+  test::RandomMath random(43);
+  for (int trial = 0; trial < 300; ++trial) {
+    Mesh mesh = grid(6, [&](vec2) { return TangentFrame{random.rotation(), 1.0f}; });
+    const size_t n = mesh.indices.size();
+    for (size_t t = 0; t < n; t += 3) {
+      mesh.indices.insert(mesh.indices.end(), {mesh.indices[t], mesh.indices[t + 2], mesh.indices[t + 1]});
+    }
+    const Mesh before = mesh;
+    ASSERT_NO_THROW(make_hemisphere_consistent(mesh)) << "trial " << trial;
+    EXPECT_EQ(count_inconsistent_triangles(mesh), 0u) << "trial " << trial;
+    EXPECT_TRUE(same_boundary(before, mesh)) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace versor
