@@ -91,14 +91,25 @@ Elements read(const tinygltf::Model& model, int index, const std::string& what, 
     throw Error(where + " has integer components that are not normalized");
   }
   if (a.sparse.isSparse) throw Error(where + " is sparse, which Versor does not support");
+  if (a.normalized && (!allow_normalized_ints || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+    throw Error(where + " is marked normalized, which glTF does not allow here");
+  }
   Elements out;
   out.count = a.count;
   out.components = component_count(a.type);
   const size_t element_size = size_t(component_size(a.componentType)) * out.components;
-  if (a.count > (size_t(1) << 31))
+  if (a.bufferView < 0) {
+    // glTF: an accessor without a buffer view is all zeros. With no data to bound the count, a
+    // file could ask for any amount of memory: refuse what no real mesh needs.
+    if (a.count > (size_t(1) << 24)) {
+      throw Error(where + " claims " + std::to_string(a.count) + " elements without any data");
+    }
+    out.values.assign(a.count * size_t(out.components), 0.0);
+    return out;
+  }
+  if (a.count > (size_t(1) << 31)) {  // keeps the byte arithmetic below far from overflow
     throw Error(where + " claims " + std::to_string(a.count) + " elements");
-  out.values.assign(a.count * size_t(out.components), 0.0);
-  if (a.bufferView < 0) return out;  // glTF: an accessor without a buffer view is all zeros
+  }
   if (size_t(a.bufferView) >= model.bufferViews.size()) {
     throw Error(where + " refers to buffer view " + std::to_string(a.bufferView) +
                 ", which does not exist");
@@ -125,6 +136,7 @@ Elements read(const tinygltf::Model& model, int index, const std::string& what, 
                   " elements run past the end of buffer view " + std::to_string(a.bufferView));
     }
   }
+  out.values.assign(a.count * size_t(out.components), 0.0);  // bounded by the checks above
   const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
   for (size_t e = 0; e < a.count; ++e) {
     const unsigned char* p = base + e * stride;

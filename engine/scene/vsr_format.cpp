@@ -400,11 +400,13 @@ void save_vsr(const std::filesystem::path& file, const Scene& scene) {
 }
 
 Scene load_vsr(const std::filesystem::path& file) {
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) throw Error(file.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(file, error)) throw Error(file.string() + ": not a regular file");
   std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in)
-    throw Error(file.string() + ": " +
-                (std::filesystem::exists(file) ? "cannot be read" : "no such file"));
-  const auto size = static_cast<size_t>(in.tellg());
+  const std::streamoff end = in ? std::streamoff(in.tellg()) : -1;
+  if (end < 0) throw Error(file.string() + ": cannot be read");
+  const auto size = static_cast<size_t>(end);
   std::vector<uint8_t> bytes(size);
   in.seekg(0);
   in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size));
