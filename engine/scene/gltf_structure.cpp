@@ -210,6 +210,33 @@ class Checker {
 
   void check_other(const json& j, const std::string& p) const { object(j, p); }
 
+  // Every buffer view inside the declared length of its buffer, and every image's buffer view
+  // real: tinygltf hands image bytes to the decoder without checking either.
+  void check_views_fit(const json& root) const {
+    const json empty = json::array();
+    const json& buffers = root.contains("buffers") ? root["buffers"] : empty;
+    const json& views = root.contains("bufferViews") ? root["bufferViews"] : empty;
+    for (size_t i = 0; i < views.size(); ++i) {
+      const std::string p = "/bufferViews/" + std::to_string(i);
+      const auto buffer = views[i]["buffer"].get<uint64_t>();
+      if (buffer >= buffers.size()) fail(p + "/buffer", "refers to a buffer that does not exist");
+      const uint64_t offset = views[i].value("byteOffset", uint64_t(0));
+      const uint64_t length = views[i]["byteLength"].get<uint64_t>();
+      const uint64_t buffer_length = buffers[buffer].value("byteLength", uint64_t(0));
+      if (offset > buffer_length || length > buffer_length - offset) {
+        fail(p, "runs past the end of buffer " + std::to_string(buffer) + " (" + std::to_string(offset) + " + " +
+                    std::to_string(length) + " > " + std::to_string(buffer_length) + " bytes)");
+      }
+    }
+    if (!root.contains("images")) return;
+    for (size_t i = 0; i < root["images"].size(); ++i) {
+      const json& image = root["images"][i];
+      if (image.contains("bufferView") && image["bufferView"].get<uint64_t>() >= views.size()) {
+        fail("/images/" + std::to_string(i) + "/bufferView", "refers to a buffer view that does not exist");
+      }
+    }
+  }
+
   void check(const json& root) const {
     object(root, "the top level");
     if (!root.contains("asset")) fail("/asset", "is missing (required by glTF 2.0)");
@@ -251,6 +278,7 @@ class Checker {
     list(root, "samplers", &Checker::check_sampler);
     list(root, "scenes", &Checker::check_scene);
     list(root, "cameras", &Checker::check_camera);
+    check_views_fit(root);
     list(root, "skins", &Checker::check_other);
     list(root, "animations", &Checker::check_other);
   }

@@ -197,5 +197,30 @@ TEST(GltfBadInput, UrisOutsideTheAssetFolderAreRefused) {
   }
 }
 
+TEST(GltfBadInput, ImageBufferViewsPastTheirBufferAreRefused) {
+  // Found in review: tinygltf hands an image's buffer-view bytes to the decoder unchecked.
+  Scratch scratch;
+  for (const char* declared : {"4", "200000"}) {
+    const std::string gltf = std::string(R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":)") + declared +
+                             R"(,"uri":"data:application/octet-stream;base64,YWJjZA=="}],
+      "bufferViews":[{"buffer":0,"byteLength":200000}],"images":[{"bufferView":0,"mimeType":"image/png"}],
+      "textures":[{"source":0}],"scenes":[{"nodes":[]}]})";
+    const fs::path file = scratch.dir / "image-view.gltf";
+    write(file, std::vector<char>(gltf.begin(), gltf.end()));
+    const std::string message = import_error(file);
+    EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+  }
+}
+
+TEST(GltfBadInput, ZeroFilledAccessorsCannotAskForUnboundedMemory) {
+  Scratch scratch;
+  const std::string gltf = R"({"asset":{"version":"2.0"},
+    "accessors":[{"componentType":5126,"count":2147483648,"type":"VEC3"}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
+  const fs::path file = scratch.dir / "huge.gltf";
+  write(file, std::vector<char>(gltf.begin(), gltf.end()));
+  EXPECT_NE(import_error(file).find("claims 2147483648 elements without any data"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace versor
