@@ -50,7 +50,7 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
       {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf",
        "requires the extension KHR_technique_webgl"},
       {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "POSITION: element 0 is not finite"},
-      {"IncorrectVertexArrays/Cube.gltf", "35 indices do not make whole triangles"},
+      {"IncorrectVertexArrays/Cube.gltf", "/bufferViews/2 runs past the end of buffer 0 (504 + 432 > 514 bytes)"},
       {"IndexOutOfRange/AllIndicesOutOfRange.gltf",
        "index 0 is 65535, out of range for 24 vertices"},
       {"IndexOutOfRange/IndexOutOfRange.gltf", "out of range for 24 vertices"},
