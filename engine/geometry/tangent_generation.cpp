@@ -52,6 +52,14 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions,
   };
   std::vector<Group> groups;
   std::unordered_map<CornerKey, uint32_t, CornerKeyHash> group_of;
+  // Corners pool their tangents per group, but each output vertex is one input vertex with one
+  // orientation: vertices that agree on position, normal and UV keep their other attributes.
+  struct Output {
+    uint32_t source;
+    uint32_t group;
+  };
+  std::vector<Output> outputs;
+  std::unordered_map<uint64_t, uint32_t> output_of;  // (input vertex, orientation) -> output
   GeneratedTangents result;
   result.indices.resize(indices.size());
 
@@ -85,7 +93,10 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions,
         }
         auto [it, inserted] = group_of.try_emplace(key, static_cast<uint32_t>(groups.size()));
         if (inserted) groups.push_back(Group{v, vec3(0.0f), key.orientation_preserving});
-        result.indices[t + k] = it->second;
+        const uint64_t output_key = (uint64_t(v) << 1) | (key.orientation_preserving ? 1u : 0u);
+        auto [out, added] = output_of.try_emplace(output_key, static_cast<uint32_t>(outputs.size()));
+        if (added) outputs.push_back(Output{v, it->second});
+        result.indices[t + k] = out->second;
         if (degenerate) continue;
         // Corner angle between the edges projected into the tangent plane of n.
         const vec3 e1 =
@@ -98,20 +109,27 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions,
     }
   }
 
-  result.source_vertex.reserve(groups.size());
-  result.tangents.reserve(groups.size());
-  for (const Group& g : groups) {
-    const vec3 n = normals[g.source];
-    vec3 tangent = safe_normalize(project_to_plane(g.sum, n));
-    if (glm::length(tangent) < 0.5f) {
+  std::vector<vec3> group_tangent(groups.size());
+  std::vector<bool> group_degenerate(groups.size(), false);
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const vec3 n = normals[groups[g].source];
+    group_tangent[g] = safe_normalize(project_to_plane(groups[g].sum, n));
+    group_degenerate[g] = glm::length(group_tangent[g]) < 0.5f;
+  }
+  result.source_vertex.reserve(outputs.size());
+  result.tangents.reserve(outputs.size());
+  for (const Output& o : outputs) {
+    const vec3 n = normals[o.source];
+    vec3 tangent = safe_normalize(project_to_plane(group_tangent[o.group], n));
+    if (group_degenerate[o.group] || glm::length(tangent) < 0.5f) {
       // No UV gradient reached this vertex (degenerate UVs): any tangent keeps lighting working.
       tangent = tangent_frame_from_normal(n).tangent();
       ++result.degenerate_vertices;
     }
-    result.source_vertex.push_back(g.source);
+    result.source_vertex.push_back(o.source);
     // glTF: v runs down the image while a normal map's +y points up it, so the bitangent is
     // -dP/dv and the sign is the opposite of the UV-area orientation.
-    result.tangents.push_back(vec4(tangent, g.orientation_preserving ? -1.0f : 1.0f));
+    result.tangents.push_back(vec4(tangent, groups[o.group].orientation_preserving ? -1.0f : 1.0f));
   }
   return result;
 }

@@ -167,3 +167,27 @@ TEST(VertexEncoding, Snorm16ErrorIsSmallAndKeepsTheSign) {
 
 }  // namespace
 }  // namespace versor
+
+namespace versor {
+namespace {
+
+TEST(TangentGeneration, VerticesSharingPositionNormalAndUvKeepTheirOtherAttributes) {
+  // Found in review: two vertices equal in position, normal and TEXCOORD_0 but not TEXCOORD_1
+  // (a lightmap seam) must stay two vertices.
+  VertexStreams s;
+  s.name = "lightmap seam";
+  s.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 1, 0)};
+  s.normals = std::vector<vec3>(6, vec3(0, 0, 1));
+  s.uvs = {vec2(0, 0), vec2(1, 0), vec2(0, 1), vec2(1, 0), vec2(0, 1), vec2(1, 1)};
+  s.uvs1 = {vec2(0.2f, 0.1f), vec2(0.3f, 0.1f), vec2(0.2f, 0.2f), vec2(0.7f, 0.7f), vec2(0.8f, 0.7f), vec2(0.8f, 0.8f)};
+  s.indices = {0, 1, 2, 3, 5, 4};
+  const Mesh mesh = build_mesh(s);
+  ASSERT_EQ(mesh.vertex_count(), 6u);
+  EXPECT_EQ(mesh.uvs1[mesh.indices[3]], vec2(0.7f, 0.7f));
+  EXPECT_EQ(mesh.uvs1[mesh.indices[5]], vec2(0.8f, 0.7f));
+  // Their tangents are still pooled: the shared corners get one tangent.
+  EXPECT_EQ(mesh.frames[mesh.indices[1]].tangent(), mesh.frames[mesh.indices[3]].tangent());
+}
+
+}  // namespace
+}  // namespace versor

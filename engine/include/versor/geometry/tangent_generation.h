@@ -6,7 +6,8 @@
 // tangent is projected into the plane of the vertex normal and weighted by the corner angle (the
 // angle between the adjacent edges projected into that plane); corners are pooled per vertex
 // (welded by position, normal and UV, as MikkTSpace does) and per orientation, so a vertex whose
-// triangles map the texture with both orientations becomes two vertices. The bitangent sign
+// triangles map the texture with both orientations becomes two vertices. Vertices that share a
+// pool keep their own other attributes (a second UV set, skin influences). The bitangent sign
 // (TANGENT.w) follows glTF: texture coordinates have v pointing down the image and normal maps
 // have +y pointing up it, so the bitangent is -dP/dv and w is -1 where the UV area is positive
 // (exporters get the same by running MikkTSpace on (u, 1 - v)). What this does not reproduce of
