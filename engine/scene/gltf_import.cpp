@@ -272,8 +272,14 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     }
     scene.textures.push_back(Texture{uint32_t(t.source), t.sampler});
   }
-  for (size_t i = 0; i < model.materials.size(); ++i)
-    scene.materials.push_back(material_from_gltf(model.materials[i], i));
+  for (size_t i = 0; i < model.materials.size(); ++i) {
+    const tinygltf::Material& m = model.materials[i];
+    if (m.pbrMetallicRoughness.baseColorTexture.texCoord > 1 || m.normalTexture.texCoord > 1) {
+      throw Error(where_file + ": material " + std::to_string(i) +
+                  " samples TEXCOORD_2 or later; Versor reads TEXCOORD_0 and TEXCOORD_1");
+    }
+    scene.materials.push_back(material_from_gltf(m, i));
+  }
   const auto default_material = [&]() {
     for (size_t i = 0; i < scene.materials.size(); ++i) {
       if (scene.materials[i].name == "default (glTF)") return uint32_t(i);
@@ -308,6 +314,10 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
           p.material >= 0 ? std::max(0, model.materials[p.material].normalTexture.texCoord) : 0;
       PrimitiveReport primitive;
       primitive.name = where.substr(where_file.size() + 2);
+      if (uv_set > 1) {
+        throw Error(where + ": its normal texture uses TEXCOORD_" + std::to_string(uv_set) +
+                    "; Versor reads TEXCOORD_0 and TEXCOORD_1");
+      }
       VertexStreams streams = read_streams(model, p, where, uv_set);
       primitive.vertices_in = streams.positions.size();
       primitive.faces_in = streams.indices.size() / 3;
@@ -446,7 +456,9 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     }
     if (const auto ext = node.extensions.find("KHR_lights_punctual");
         ext != node.extensions.end() && ext->second.Has("light")) {
-      const int light = ext->second.Get("light").GetNumberAsInt();
+      const tinygltf::Value& light_value = ext->second.Get("light");
+      if (!light_value.IsInt()) throw Error(where + ": KHR_lights_punctual.light must be an integer");
+      const int light = light_value.GetNumberAsInt();
       if (light < 0 || size_t(light) >= model.lights.size())
         throw Error(where + " refers to light " + std::to_string(light) + ", which does not exist");
       const tinygltf::Light& l = model.lights[light];
