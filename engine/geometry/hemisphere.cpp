@@ -284,7 +284,8 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
           detach(c);
           clone_away(c);
           while (weld.size() < mesh.vertex_count()) {
-            weld.push_back(weld[original_of.at(static_cast<uint32_t>(weld.size()))]);  // a clone sits where its original does
+            weld.push_back(weld[original_of.at(
+                static_cast<uint32_t>(weld.size()))]);  // a clone sits where its original does
           }
           attach(c);
         }

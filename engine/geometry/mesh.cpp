@@ -119,14 +119,17 @@ void validate(const Mesh& mesh) {
     }
     if (!mesh.reference_normals.empty()) {
       const vec3& normal = mesh.reference_normals[v];
-      if (!(finite(normal.x) && finite(normal.y) && finite(normal.z)) || !(glm::length(normal) > 0.0f)) {
-        throw Error(where + "vertex " + std::to_string(v) + " has a reference normal that is not a finite direction");
+      if (!(finite(normal.x) && finite(normal.y) && finite(normal.z)) ||
+          !(glm::length(normal) > 0.0f)) {
+        throw Error(where + "vertex " + std::to_string(v) +
+                    " has a reference normal that is not a finite direction");
       }
     }
     if (!mesh.reference_tangents.empty()) {
       const vec4& t = mesh.reference_tangents[v];
       if (!(finite(t.x) && finite(t.y) && finite(t.z) && finite(t.w))) {
-        throw Error(where + "vertex " + std::to_string(v) + " has a reference tangent that is not finite");
+        throw Error(where + "vertex " + std::to_string(v) +
+                    " has a reference tangent that is not finite");
       }
     }
     for (const auto* weights : {&mesh.weights, &mesh.weights1}) {
@@ -205,7 +208,8 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
   if (!mesh.joints.empty()) merge_influences(mesh, a, b);
   if (!mesh.reference_normals.empty()) {
     const vec3 n = mesh.reference_normals[a] + mesh.reference_normals[b];
-    mesh.reference_normals.push_back(glm::length(n) > 1e-6f ? glm::normalize(n) : mesh.reference_normals[a]);
+    mesh.reference_normals.push_back(glm::length(n) > 1e-6f ? glm::normalize(n)
+                                                            : mesh.reference_normals[a]);
   }
   if (!mesh.reference_tangents.empty()) {
     const vec3 t = vec3(mesh.reference_tangents[a]) + vec3(mesh.reference_tangents[b]);

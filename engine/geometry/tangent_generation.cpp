@@ -94,7 +94,8 @@ GeneratedTangents generate_tangents(const std::vector<vec3>& positions,
         auto [it, inserted] = group_of.try_emplace(key, static_cast<uint32_t>(groups.size()));
         if (inserted) groups.push_back(Group{v, vec3(0.0f), key.orientation_preserving});
         const uint64_t output_key = (uint64_t(v) << 1) | (key.orientation_preserving ? 1u : 0u);
-        auto [out, added] = output_of.try_emplace(output_key, static_cast<uint32_t>(outputs.size()));
+        auto [out, added] =
+            output_of.try_emplace(output_key, static_cast<uint32_t>(outputs.size()));
         if (added) outputs.push_back(Output{v, it->second});
         result.indices[t + k] = out->second;
         if (degenerate) continue;

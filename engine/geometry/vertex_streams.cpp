@@ -132,7 +132,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
         // A zero, non-finite or normal-parallel tangent: keep the normal, make up the tangent.
         frame = tangent_frame_from_normal(s.normals[v]);
         frame.handedness = t.w > 0.0f ? 1.0f : -1.0f;
-        reference_tangents[v] = vec4(frame.tangent(), frame.handedness);  // the reference gets the same made-up tangent
+        reference_tangents[v] =
+            vec4(frame.tangent(), frame.handedness);  // the reference gets the same made-up tangent
         ++report.degenerate_tangents;
       }
       report.max_normal_error_degrees =

@@ -57,7 +57,8 @@ bool Swapchain::create(VkExtent2D framebuffer) {
                                         caps.maxImageExtent.width),
                              std::clamp(framebuffer.height, caps.minImageExtent.height,
                                         caps.maxImageExtent.height)};
-  if (extent_.width == 0 || extent_.height == 0) return false;  // minimised: no swapchain until it has a size
+  if (extent_.width == 0 || extent_.height == 0)
+    return false;  // minimised: no swapchain until it has a size
   uint32_t image_count = std::max(caps.minImageCount + 1, 2u);
   if (caps.maxImageCount > 0) image_count = std::min(image_count, caps.maxImageCount);
 
@@ -72,8 +73,9 @@ bool Swapchain::create(VkExtent2D framebuffer) {
   info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.preTransform = caps.currentTransform;
   info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-  for (VkCompositeAlphaFlagBitsKHR mode : {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
-                                           VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR}) {
+  for (VkCompositeAlphaFlagBitsKHR mode :
+       {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
+        VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR}) {
     if (caps.supportedCompositeAlpha & mode) {
       info.compositeAlpha = mode;
       break;

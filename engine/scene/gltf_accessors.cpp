@@ -91,7 +91,8 @@ Elements read(const tinygltf::Model& model, int index, const std::string& what, 
     throw Error(where + " has integer components that are not normalized");
   }
   if (a.sparse.isSparse) throw Error(where + " is sparse, which Versor does not support");
-  if (a.normalized && (!allow_normalized_ints || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+  if (a.normalized &&
+      (!allow_normalized_ints || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
     throw Error(where + " is marked normalized, which glTF does not allow here");
   }
   Elements out;

@@ -457,7 +457,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     if (const auto ext = node.extensions.find("KHR_lights_punctual");
         ext != node.extensions.end() && ext->second.Has("light")) {
       const tinygltf::Value& light_value = ext->second.Get("light");
-      if (!light_value.IsInt()) throw Error(where + ": KHR_lights_punctual.light must be an integer");
+      if (!light_value.IsInt())
+        throw Error(where + ": KHR_lights_punctual.light must be an integer");
       const int light = light_value.GetNumberAsInt();
       if (light < 0 || size_t(light) >= model.lights.size())
         throw Error(where + " refers to light " + std::to_string(light) + ", which does not exist");

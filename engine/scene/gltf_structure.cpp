@@ -224,15 +224,17 @@ class Checker {
       const uint64_t length = views[i]["byteLength"].get<uint64_t>();
       const uint64_t buffer_length = buffers[buffer].value("byteLength", uint64_t(0));
       if (offset > buffer_length || length > buffer_length - offset) {
-        fail(p, "runs past the end of buffer " + std::to_string(buffer) + " (" + std::to_string(offset) + " + " +
-                    std::to_string(length) + " > " + std::to_string(buffer_length) + " bytes)");
+        fail(p, "runs past the end of buffer " + std::to_string(buffer) + " (" +
+                    std::to_string(offset) + " + " + std::to_string(length) + " > " +
+                    std::to_string(buffer_length) + " bytes)");
       }
     }
     if (!root.contains("images")) return;
     for (size_t i = 0; i < root["images"].size(); ++i) {
       const json& image = root["images"][i];
       if (image.contains("bufferView") && image["bufferView"].get<uint64_t>() >= views.size()) {
-        fail("/images/" + std::to_string(i) + "/bufferView", "refers to a buffer view that does not exist");
+        fail("/images/" + std::to_string(i) + "/bufferView",
+             "refers to a buffer view that does not exist");
       }
     }
   }

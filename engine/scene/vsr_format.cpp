@@ -402,7 +402,8 @@ void save_vsr(const std::filesystem::path& file, const Scene& scene) {
 Scene load_vsr(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::exists(file, error)) throw Error(file.string() + ": no such file");
-  if (!std::filesystem::is_regular_file(file, error)) throw Error(file.string() + ": not a regular file");
+  if (!std::filesystem::is_regular_file(file, error))
+    throw Error(file.string() + ": not a regular file");
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   const std::streamoff end = in ? std::streamoff(in.tellg()) : -1;
   if (end < 0) throw Error(file.string() + ": cannot be read");

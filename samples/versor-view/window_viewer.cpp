@@ -175,15 +175,18 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool_info.queueFamilyIndex = context.queue_family();
-  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &objects.pool), "creating the window's command pool");
+  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &objects.pool),
+           "creating the window's command pool");
   VkCommandBuffer cmd;
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = objects.pool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd), "allocating the window's command buffer");
+  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd),
+           "allocating the window's command buffer");
   VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &objects.acquired), "creating a semaphore");
+  VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &objects.acquired),
+           "creating a semaphore");
   const auto make_rendered_semaphores = [&]() {
     for (VkSemaphore s : objects.rendered) vkDestroySemaphore(device, s, nullptr);
     objects.rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);

@@ -197,7 +197,8 @@ TEST(Hemisphere, RandomDoubleSidedSheetsAlwaysFinish) {
     Mesh mesh = grid(6, [&](vec2) { return TangentFrame{random.rotation(), 1.0f}; });
     const size_t n = mesh.indices.size();
     for (size_t t = 0; t < n; t += 3) {
-      mesh.indices.insert(mesh.indices.end(), {mesh.indices[t], mesh.indices[t + 2], mesh.indices[t + 1]});
+      mesh.indices.insert(mesh.indices.end(),
+                          {mesh.indices[t], mesh.indices[t + 2], mesh.indices[t + 1]});
     }
     const Mesh before = mesh;
     ASSERT_NO_THROW(make_hemisphere_consistent(mesh)) << "trial " << trial;

@@ -176,10 +176,12 @@ TEST(TangentGeneration, VerticesSharingPositionNormalAndUvKeepTheirOtherAttribut
   // (a lightmap seam) must stay two vertices.
   VertexStreams s;
   s.name = "lightmap seam";
-  s.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 1, 0)};
+  s.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0),
+                 vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 1, 0)};
   s.normals = std::vector<vec3>(6, vec3(0, 0, 1));
   s.uvs = {vec2(0, 0), vec2(1, 0), vec2(0, 1), vec2(1, 0), vec2(0, 1), vec2(1, 1)};
-  s.uvs1 = {vec2(0.2f, 0.1f), vec2(0.3f, 0.1f), vec2(0.2f, 0.2f), vec2(0.7f, 0.7f), vec2(0.8f, 0.7f), vec2(0.8f, 0.8f)};
+  s.uvs1 = {vec2(0.2f, 0.1f), vec2(0.3f, 0.1f), vec2(0.2f, 0.2f),
+            vec2(0.7f, 0.7f), vec2(0.8f, 0.7f), vec2(0.8f, 0.8f)};
   s.indices = {0, 1, 2, 3, 5, 4};
   const Mesh mesh = build_mesh(s);
   ASSERT_EQ(mesh.vertex_count(), 6u);

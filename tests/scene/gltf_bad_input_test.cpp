@@ -50,7 +50,8 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
       {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf",
        "requires the extension KHR_technique_webgl"},
       {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "POSITION: element 0 is not finite"},
-      {"IncorrectVertexArrays/Cube.gltf", "/bufferViews/2 runs past the end of buffer 0 (504 + 432 > 514 bytes)"},
+      {"IncorrectVertexArrays/Cube.gltf",
+       "/bufferViews/2 runs past the end of buffer 0 (504 + 432 > 514 bytes)"},
       {"IndexOutOfRange/AllIndicesOutOfRange.gltf",
        "index 0 is 65535, out of range for 24 vertices"},
       {"IndexOutOfRange/IndexOutOfRange.gltf", "out of range for 24 vertices"},
@@ -201,8 +202,9 @@ TEST(GltfBadInput, ImageBufferViewsPastTheirBufferAreRefused) {
   // Found in review: tinygltf hands an image's buffer-view bytes to the decoder unchecked.
   Scratch scratch;
   for (const char* declared : {"4", "200000"}) {
-    const std::string gltf = std::string(R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":)") + declared +
-                             R"(,"uri":"data:application/octet-stream;base64,YWJjZA=="}],
+    const std::string gltf =
+        std::string(R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":)") + declared +
+        R"(,"uri":"data:application/octet-stream;base64,YWJjZA=="}],
       "bufferViews":[{"buffer":0,"byteLength":200000}],"images":[{"bufferView":0,"mimeType":"image/png"}],
       "textures":[{"source":0}],"scenes":[{"nodes":[]}]})";
     const fs::path file = scratch.dir / "image-view.gltf";
@@ -219,7 +221,8 @@ TEST(GltfBadInput, ZeroFilledAccessorsCannotAskForUnboundedMemory) {
     "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
   const fs::path file = scratch.dir / "huge.gltf";
   write(file, std::vector<char>(gltf.begin(), gltf.end()));
-  EXPECT_NE(import_error(file).find("claims 2147483648 elements without any data"), std::string::npos);
+  EXPECT_NE(import_error(file).find("claims 2147483648 elements without any data"),
+            std::string::npos);
 }
 
 }  // namespace
