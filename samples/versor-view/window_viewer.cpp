@@ -119,10 +119,15 @@ versor::gpu::Image make_depth(versor::gpu::Context& context, VkExtent2D extent) 
 
 bool window_available() {
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return false;
+  glfwSetErrorCallback([](int code, const char* description) {
+    std::fprintf(stderr, "GLFW error %d: %s\n", code, description ? description : "");
+  });
+  // Left initialized when it works: run_window's glfwInit() is then a no-op, and a terminate
+  // followed by a second initialization (which failed now and then under load) is avoided.
   if (!glfwInit()) return false;
-  const bool vulkan = glfwVulkanSupported() == GLFW_TRUE;
+  if (glfwVulkanSupported() == GLFW_TRUE) return true;
   glfwTerminate();
-  return vulkan;
+  return false;
 }
 
 int run_window(versor::Scene scene, const WindowOptions& options) {
