@@ -6,7 +6,7 @@
 // and the same Phong model as the quaternion path, lit in world space.
 
 #include "lighting.glsl"
-#include "normal_pattern.glsl"
+#include "material_sampling.glsl"
 #include "shared/forward_tbn.h"
 
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
@@ -22,24 +22,16 @@ layout(location = 3) in vec4 in_tangent;
 
 layout(location = 0) out vec4 out_color;
 
-vec2 uv_set(float which) { return which > 0.5 ? in_uv.zw : in_uv.xy; }
-
 void main() {
   GpuMaterial material = materials[draw.material_index];
-  int flags = int(material.textures.w);
-  vec3 n_tangent = pattern_normal(material, in_uv.xy);
-  if ((flags & VERSOR_MATERIAL_NORMAL_TEXTURE) != 0) {
-    vec3 texel = texture(normal_map, uv_set(material.textures.y)).xyz * 2.0 - 1.0;
-    n_tangent = normalize(texel * vec3(material.textures.z, material.textures.z, 1.0));
-  }
+  vec3 n_tangent = material_tangent_normal(material, in_uv, normal_map);
   vec3 normal = normalize(in_normal);
   vec3 tangent = normalize(in_tangent.xyz - normal * dot(normal, in_tangent.xyz));
   vec3 bitangent = cross(normal, tangent) * in_tangent.w;
   vec3 n = normalize(mat3(tangent, bitangent, normal) * n_tangent);
   if (!gl_FrontFacing) n = -n;
 
-  vec3 base = material.base_color.rgb * pattern_checker(material, in_uv.xy);
-  if ((flags & VERSOR_MATERIAL_BASE_COLOR_TEXTURE) != 0) base *= texture(base_color_map, uv_set(material.textures.x)).rgb;
+  vec3 base = material_base_color(material, in_uv, base_color_map);
   vec3 v = normalize(frame.eye.xyz - in_world);
   vec3 color = base * frame.ambient.rgb;
   for (uint i = 0; i < frame.counts.x; ++i) {
