@@ -325,7 +325,7 @@ void check_structure(const std::filesystem::path& file) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers out of range
     throw Error(name + ": not valid JSON (" + e.what() + ")");
   }
   Checker(name).check(root);

@@ -214,6 +214,17 @@ TEST(GltfBadInput, ImageBufferViewsPastTheirBufferAreRefused) {
   }
 }
 
+TEST(GltfBadInput, NumbersTooLargeForJsonAreRefused) {
+  // Found by the importer fuzzer: nlohmann-json throws out_of_range, not parse_error, for a
+  // number like this, and it escaped as an uncaught exception.
+  Scratch scratch;
+  const std::string gltf = R"({"asset":{"version":"2.0"},"scene":1e99999})";
+  const fs::path file = scratch.dir / "huge-number.gltf";
+  write(file, std::vector<char>(gltf.begin(), gltf.end()));
+  const std::string message = import_error(file);
+  EXPECT_EQ(message.rfind(file.string() + ": not valid JSON", 0), 0u) << message;
+}
+
 TEST(GltfBadInput, ZeroFilledAccessorsCannotAskForUnboundedMemory) {
   Scratch scratch;
   const std::string gltf = R"({"asset":{"version":"2.0"},
