@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <string>
 
@@ -209,6 +210,10 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const versor::Error& e) {
     std::fprintf(stderr, "versor-view: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
+    std::fprintf(stderr, "versor-view: unexpected error: %s\n", e.what());
     return 2;
   }
 }

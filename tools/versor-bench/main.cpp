@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -145,6 +146,10 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const versor::Error& e) {
     std::fprintf(stderr, "versor-bench: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
+    std::fprintf(stderr, "versor-bench: unexpected error: %s\n", e.what());
     return 2;
   }
 }

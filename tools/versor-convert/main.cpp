@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <string>
 
@@ -178,6 +179,10 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const versor::Error& e) {
     std::fprintf(stderr, "versor-convert: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
+    std::fprintf(stderr, "versor-convert: unexpected error: %s\n", e.what());
     return 2;
   }
 }

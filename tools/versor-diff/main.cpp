@@ -1,6 +1,7 @@
 // versor-diff: compares two images with Versor's tolerant golden-image metric.
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 
 #include "command_line.h"
@@ -86,6 +87,10 @@ int main(int argc, char** argv) {
     return comparison.passed ? 0 : 1;
   } catch (const versor::Error& e) {
     std::fprintf(stderr, "versor-diff: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
+    std::fprintf(stderr, "versor-diff: unexpected error: %s\n", e.what());
     return 2;
   }
 }
