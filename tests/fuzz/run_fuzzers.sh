@@ -3,9 +3,12 @@
 # time on a seed corpus of real files. Fails when a fuzzer finds a crash, a leak, a sanitizer
 # report or a timeout; the reproducer is left in build-fuzz/findings/.
 #   tests/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET]
+# The suite runs it with a fixed seed (VERSOR_FUZZ_SEED, default 1) so that CI explores the same
+# inputs first each time; VERSOR_FUZZ_SEED=0 lets libFuzzer pick a new seed, for longer hunts.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 seconds=${1:-30}
+seed=${VERSOR_FUZZ_SEED:-1}
 cd "$root"
 cmake --preset fuzz > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
 cmake --build --preset fuzz --target fuzz_gltf_import fuzz_vsr_load >> build-fuzz.log 2>&1 || { tail -50 build-fuzz.log; exit 1; }
@@ -30,7 +33,7 @@ for target in fuzz_gltf_import:gltf fuzz_vsr_load:vsr; do
   name=${target%%:*}
   corpus=$work/${target##*:}
   echo "== $name for ${seconds}s on $(ls "$corpus" | wc -l) seeds"
-  build-fuzz/bin/$name "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  build-fuzz/bin/$name "$corpus" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
     -artifact_prefix=build-fuzz/findings/$name- -print_final_stats=1 2>&1 | grep -E 'stat::number_of_executed_units|ERROR|SUMMARY|Done' || true
   if ls build-fuzz/findings/$name-* > /dev/null 2>&1; then
     echo "$name found a problem: $(ls build-fuzz/findings/$name-*)"
