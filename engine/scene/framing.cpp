@@ -33,6 +33,14 @@ void frame_scene(Scene& scene) {
   scene.camera.near_plane = std::max(distance - radius, distance * 1e-3f) * 0.5f;
 }
 
+void use_default_view(Scene& scene) {
+  if (!scene.cameras.empty()) {
+    use_scene_camera(scene, 0);
+  } else {
+    frame_scene(scene);
+  }
+}
+
 void use_scene_camera(Scene& scene, size_t index) {
   if (index >= scene.cameras.size()) {
     throw Error("scene '" + scene.name + "' has " + std::to_string(scene.cameras.size()) +

@@ -161,10 +161,8 @@ int main(int argc, char** argv) {
     }
     if (options.camera >= 0) {
       versor::use_scene_camera(scene, size_t(options.camera));
-    } else if (!scene.cameras.empty()) {
-      versor::use_scene_camera(scene, 0);
     } else if (!options.file.empty()) {
-      versor::frame_scene(scene);
+      versor::use_default_view(scene);
     }
     bool headless = options.headless || (options.out_given && !options.window);
     if (!headless && !window_available()) {

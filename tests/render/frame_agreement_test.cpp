@@ -28,11 +28,7 @@ Scene load(const std::filesystem::path& file) {
   ImportOptions options;
   options.decode_images = false;
   Scene scene = import_gltf(file, options);
-  if (!scene.cameras.empty()) {
-    use_scene_camera(scene, 0);
-  } else {
-    frame_scene(scene);
-  }
+  use_default_view(scene);
   return scene;
 }
 

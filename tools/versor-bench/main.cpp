@@ -105,11 +105,7 @@ int main(int argc, char** argv) {
       versor::ImportOptions options;
       options.decode_images = false;
       versor::Scene scene = versor::load_scene_file(assets / model, options);
-      if (!scene.cameras.empty()) {
-        versor::use_scene_camera(scene, 0);
-      } else {
-        versor::frame_scene(scene);
-      }
+      versor::use_default_view(scene);
       entries.push_back({std::filesystem::path(model).stem().string(), std::move(scene)});
     }
     std::printf("frame time at %ux%u on %s, median of %d frames each, pipelines alternating\n\n",

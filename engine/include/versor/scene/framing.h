@@ -16,6 +16,9 @@ Bounds world_bounds(const Scene& scene);
 // to the scene's size.
 void frame_scene(Scene& scene);
 
+// The default view of a loaded scene: its first camera when it has one, otherwise frame_scene.
+void use_default_view(Scene& scene);
+
 // Makes scene.cameras[index] the view camera. Throws versor::Error naming the scene and the
 // number of cameras when there is no such camera.
 void use_scene_camera(Scene& scene, size_t index);
