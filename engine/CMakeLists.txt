@@ -53,7 +53,11 @@ set(VERSOR_GPU_SOURCES
 set(VERSOR_RENDER_SOURCES
     render/gpu_mesh.cpp
     render/gpu_scene.cpp
+    render/draw_bindings.cpp
     render/forward_pass.cpp
+    render/gbuffer.cpp
+    render/gbuffer_pass.cpp
+    render/deferred_lighting_pass.cpp
     render/forward_tbn_pass.cpp
     render/scene_passes.cpp
     render/offscreen_renderer.cpp)

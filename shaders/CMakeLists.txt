@@ -7,4 +7,9 @@ versor_compile_shaders(versor_shaders
   forward_tbn.vert.glsl
   forward_tbn.frag.glsl
   quat_parity.comp.glsl
+  gbuffer.vert.glsl
+  gbuffer.frag.glsl
+  gbuffer_tbn.frag.glsl
+  deferred_lighting.comp.glsl
+  deferred_lighting_tbn.comp.glsl
   VARIANT 1light VERSOR_FORWARD_LIGHT_SLOTS=1 forward.vert.glsl forward.frag.glsl)

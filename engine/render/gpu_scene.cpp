@@ -1,5 +1,6 @@
 #include "versor/render/gpu_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -52,6 +53,20 @@ glm::mat4 projection_matrix(float fov_y, float aspect, float near_plane) {
 }
 
 }  // namespace
+
+PunctualLight default_light(const Scene& scene) {
+  PunctualLight rig;
+  rig.type = LightType::directional;
+  rig.direction = -glm::normalize(scene.light.direction_to_light);
+  rig.color = scene.light.color;
+  return rig;
+}
+
+vec4 light_sphere(const PunctualLight& light, const Spatial& camera_to_world) {
+  if (light.type == LightType::directional || !(light.range > 0.0f)) return vec4(0.0f, 0.0f, 0.0f, -1.0f);
+  return vec4(camera_to_world.apply_inverse_point(light.position),
+              light.range / camera_to_world.scale);
+}
 
 shader::GpuSpatial to_gpu(const Spatial& s) {
   return shader::GpuSpatial{to_vec4(s.rotation), vec4(s.position, s.scale)};
@@ -137,8 +152,18 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, scene.name + " node matrices");
   tbn_frame_ = gpu::Buffer(context, sizeof(shader::GpuTbnFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                            gpu::MemoryUsage::upload, scene.name + " reference frame");
+  // Shading slots: the G-buffer names a material's (specular, exponent) pair in 8 bits.
+  std::map<std::pair<float, float>, uint32_t> slots;
+  std::vector<vec4> slot_terms;
   std::vector<shader::GpuMaterial> materials;
-  for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
+  for (const Material& m : scene.materials) {
+    auto [it, inserted] = slots.try_emplace({m.specular, m.shininess}, uint32_t(slots.size()));
+    if (inserted) slot_terms.emplace_back(m.specular, m.shininess, 0.0f, 0.0f);
+    materials.push_back(to_gpu(m));
+    materials.back().shading.w = float(std::min<uint32_t>(it->second, VERSOR_MAX_SHADING_SLOTS - 1));
+  }
+  shading_pair_count_ = slot_terms.size();
+  name_ = scene.name;
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes),
                                         storage, scene.name + " nodes");
@@ -146,26 +171,30 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
       context, std::span<const shader::GpuMaterial>(materials), storage, scene.name + " materials");
   frame_ = gpu::Buffer(context, sizeof(shader::GpuFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                        gpu::MemoryUsage::upload, scene.name + " frame");
+  shading_slots_ = gpu::create_buffer_with_data(context, std::span<const vec4>(slot_terms), storage,
+                                                scene.name + " shading slots");
+  lights_ = gpu::Buffer(context, sizeof(shader::GpuLight) * VERSOR_MAX_LIGHTS, storage,
+                        gpu::MemoryUsage::upload, scene.name + " lights");
+  light_spheres_ = gpu::Buffer(context, sizeof(vec4) * VERSOR_MAX_LIGHTS, storage,
+                               gpu::MemoryUsage::upload, scene.name + " light spheres");
+  deferred_frame_ =
+      gpu::Buffer(context, sizeof(shader::GpuDeferredFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                  gpu::MemoryUsage::upload, scene.name + " deferred frame");
 }
 
-void GpuScene::update_frame(const Scene& scene, float aspect) {
+void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
+  const float aspect = float(extent.width) / float(extent.height);
   shader::GpuFrame frame{};
   frame.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);
   frame.camera.projection = scene.camera.perspective(aspect).shader_parameters();
+  const std::vector<PunctualLight> rig{default_light(scene)};
+  const std::vector<PunctualLight>& all_lights = scene.lights.empty() ? rig : scene.lights;
   uint32_t count = 0;
-  if (scene.lights.empty()) {
-    PunctualLight rig;
-    rig.type = LightType::directional;
-    rig.direction = -glm::normalize(scene.light.direction_to_light);
-    rig.color = scene.light.color;
-    frame.lights[count++] = to_gpu(rig);
-  } else {
-    for (const PunctualLight& light : scene.lights) {
-      if (count == VERSOR_FORWARD_MAX_LIGHTS) break;
-      frame.lights[count++] = to_gpu(light);
-    }
+  for (const PunctualLight& light : all_lights) {
+    if (count == VERSOR_FORWARD_MAX_LIGHTS) break;
+    frame.lights[count++] = to_gpu(light);
   }
-  lights_left_out_ = scene.lights.size() > count ? scene.lights.size() - count : 0;
+  lights_left_out_ = all_lights.size() - count;
   light_count_ = count;
   frame.ambient = vec4(scene.ambient, 0.0f);
   frame.counts = glm::uvec4(count, 0, 0, 0);
@@ -180,6 +209,23 @@ void GpuScene::update_frame(const Scene& scene, float aspect) {
   tbn.ambient = frame.ambient;
   tbn.counts = frame.counts;
   std::memcpy(tbn_frame_.mapped(), &tbn, sizeof(tbn));
+
+  deferred_light_count_ = uint32_t(std::min<size_t>(all_lights.size(), VERSOR_MAX_LIGHTS));
+  deferred_lights_left_out_ = all_lights.size() - deferred_light_count_;
+  auto* gpu_lights = static_cast<shader::GpuLight*>(lights_.mapped());
+  auto* spheres = static_cast<vec4*>(light_spheres_.mapped());
+  for (uint32_t i = 0; i < deferred_light_count_; ++i) {
+    gpu_lights[i] = to_gpu(all_lights[i]);
+    spheres[i] = light_sphere(all_lights[i], scene.camera.camera_to_world);
+  }
+  shader::GpuDeferredFrame deferred{};
+  deferred.camera = frame.camera;
+  deferred.inverse_view_projection = glm::inverse(tbn.view_projection);
+  deferred.eye = tbn.eye;
+  deferred.ambient = frame.ambient;
+  deferred.background = vec4(kBackground, 1.0f);
+  deferred.counts = glm::uvec4(deferred_light_count_, extent.width, extent.height, 0);
+  std::memcpy(deferred_frame_.mapped(), &deferred, sizeof(deferred));
 }
 
 }  // namespace versor::render

@@ -15,7 +15,8 @@ namespace {
 gpu::ImageDesc color_desc(VkExtent2D extent) {
   return gpu::ImageDesc{extent,
                         OffscreenRenderer::kColorFormat,
-                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                            GBuffer::kColorUsage,
                         VK_IMAGE_ASPECT_COLOR_BIT,
                         VK_SAMPLE_COUNT_1_BIT,
                         "offscreen colour"};
@@ -24,7 +25,7 @@ gpu::ImageDesc color_desc(VkExtent2D extent) {
 gpu::ImageDesc depth_desc(VkExtent2D extent) {
   return gpu::ImageDesc{extent,
                         ForwardPass::kDepthFormat,
-                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                        GBuffer::kDepthUsage,
                         VK_IMAGE_ASPECT_DEPTH_BIT,
                         VK_SAMPLE_COUNT_1_BIT,
                         "offscreen depth"};
@@ -37,6 +38,7 @@ OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
       extent_(extent),
       color_(context, color_desc(extent)),
       depth_(context, depth_desc(extent)),
+      gbuffer_(context, extent),
       readback_(gpu::create_readback_buffer(context, color_)),
       passes_(context, kColorFormat) {
   uint32_t family_count = 0;
@@ -57,8 +59,8 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
-                                         FrameTiming* timing, FrameKind kind) {
-  gpu_scene.update_frame(scene, float(extent_.width) / float(extent_.height));
+                                         FrameTiming* timing, FrameKind kind, LightingPath path) {
+  gpu_scene.update_frame(scene, extent_);
   const auto start = std::chrono::steady_clock::now();
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
     if (timestamps_) {
@@ -68,8 +70,8 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     passes_.record(
         cmd, gpu_scene,
         FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                     depth_.handle(), depth_.view(), extent_},
-        kind);
+                     depth_.handle(), depth_.view(), extent_, &gbuffer_},
+        kind, path);
     gpu::record_readback(cmd, color_, readback_);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);

@@ -1,63 +1,176 @@
 #include "versor/render/scene_passes.h"
 
+#include <string>
+
+#include "versor/error.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
 
-ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
-    : forward_(context, color_format), reference_(context, color_format, kDepthFormat) {}
+namespace {
 
-void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                         FrameKind kind) const {
-  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
-                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-  // The depth target is reused frame after frame: wait for the previous frame's depth tests.
-  gpu::transition_image(
-      cmd,
-      {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-       VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+constexpr VkPipelineStageFlags2 kDepthStages =
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
+// The depth target is reused frame after frame: wait for the previous frame's depth tests and,
+// on the deferred path, its lighting pass's reads.
+void begin_depth(VkCommandBuffer cmd, VkImage depth) {
+  gpu::transition_image(cmd, {depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kDepthStages | kCompute,
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kDepthStages,
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+}
+
+VkRenderingAttachmentInfo depth_attachment(VkImageView view, bool keep) {
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = keep ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {0.0f, 0};  // reverse-Z: 0 is infinitely far
+  return depth;
+}
+
+VkRenderingAttachmentInfo color_attachment(VkImageView view, VkClearColorValue clear) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = t.color;
+  color.imageView = view;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {{0.16f, 0.19f, 0.24f, 1.0f}};
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = t.depth;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {0.0f, 0};  // reverse-Z: 0 is infinitely far
+  color.clearValue.color = clear;
+  return color;
+}
+
+void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent,
+                     const std::vector<VkRenderingAttachmentInfo>& colors,
+                     const VkRenderingAttachmentInfo& depth) {
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, t.extent};
+  rendering.renderArea = {{0, 0}, extent};
   rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
+  rendering.colorAttachmentCount = uint32_t(colors.size());
+  rendering.pColorAttachments = colors.data();
   rendering.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &rendering);
+}
+
+// The colour target's last transition: to its final layout, visible to a copy or to presentation.
+void finish_color(VkCommandBuffer cmd, const FrameTargets& t, VkImageLayout from,
+                  VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
+  const bool present = t.color_final_layout == VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, from, t.color_final_layout,
+                              stage, access,
+                              present ? VK_PIPELINE_STAGE_2_NONE : VK_PIPELINE_STAGE_2_COPY_BIT,
+                              present ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_READ_BIT});
+}
+
+std::string extent_text(VkExtent2D e) {
+  return std::to_string(e.width) + "x" + std::to_string(e.height);
+}
+
+}  // namespace
+
+ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
+    : forward_(context, color_format),
+      reference_(context, color_format, kDepthFormat),
+      gbuffer_(context),
+      lighting_(context) {}
+
+void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
+                         FrameKind kind, LightingPath path) const {
+  if (path == LightingPath::forward) return record_forward(cmd, scene, t, kind);
+  if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
+  if (t.gbuffer->extent().width != t.extent.width ||
+      t.gbuffer->extent().height != t.extent.height) {
+    throw Error("the G-buffer is " + extent_text(t.gbuffer->extent()) + " but the target is " +
+                extent_text(t.extent));
+  }
+  if (scene.shading_pair_count() > VERSOR_MAX_SHADING_SLOTS) {
+    throw Error("scene '" + scene.name() + "' has " + std::to_string(scene.shading_pair_count()) +
+                " distinct (specular, shininess) pairs; the deferred G-buffer names at most " +
+                std::to_string(VERSOR_MAX_SHADING_SLOTS));
+  }
+  record_deferred(cmd, scene, t, kind);
+}
+
+void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene,
+                                 const FrameTargets& t, FrameKind kind) const {
+  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
+                              VK_ACCESS_2_NONE, kColorOutput,
+                              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+  begin_depth(cmd, t.depth_image);
+  begin_rendering(cmd, t.extent,
+                  {color_attachment(t.color, {{kBackground.r, kBackground.g, kBackground.b, 1.0f}})},
+                  depth_attachment(t.depth, false));
   if (kind == FrameKind::quat) {
     forward_.record(cmd, scene, t.extent);
   } else {
     reference_.record(cmd, scene, t.extent);
   }
   vkCmdEndRendering(cmd);
+  finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+}
 
-  const bool present = t.color_final_layout == VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-  gpu::transition_image(
-      cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-            t.color_final_layout, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-            present ? VK_PIPELINE_STAGE_2_NONE : VK_PIPELINE_STAGE_2_COPY_BIT,
-            present ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_READ_BIT});
+void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene,
+                                  const FrameTargets& t, FrameKind kind) const {
+  const GBuffer& g = *t.gbuffer;
+  const std::vector<const gpu::Image*> targets = g.targets(kind);
+  // G-buffer targets: the previous frame's lighting pass read them.
+  std::vector<VkRenderingAttachmentInfo> colors;
+  for (const gpu::Image* target : targets) {
+    gpu::transition_image(cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                kCompute, VK_ACCESS_2_NONE, kColorOutput,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    colors.push_back(color_attachment(target->view(), {}));
+  }
+  begin_depth(cmd, t.depth_image);
+  begin_rendering(cmd, t.extent, colors, depth_attachment(t.depth, true));
+  gbuffer_.record(cmd, scene, t.extent, kind);
+  vkCmdEndRendering(cmd);
+
+  // G-buffer and depth to the lighting pass; the lit image from the previous frame's blit.
+  for (const gpu::Image* target : targets) {
+    gpu::transition_image(cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorOutput,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kCompute,
+                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+  }
+  gpu::transition_image(cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kCompute,
+                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+  gpu::transition_image(cmd, {g.lit().handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                              VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                              VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE, kCompute,
+                              VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+  lighting_.record(cmd, scene, g, t.depth, kind);
+
+  // The lit image onto the colour target: the blit converts to the target's format (sRGB).
+  gpu::transition_image(cmd, {g.lit().handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                              VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                              kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+  // Chained to a swapchain acquire semaphore waited on at COLOR_ATTACHMENT_OUTPUT.
+  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kColorOutput,
+                              VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                              VK_ACCESS_2_TRANSFER_WRITE_BIT});
+  VkImageBlit region{};
+  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.dstSubresource = region.srcSubresource;
+  region.srcOffsets[1] = {int32_t(t.extent.width), int32_t(t.extent.height), 1};
+  region.dstOffsets[1] = region.srcOffsets[1];
+  vkCmdBlitImage(cmd, g.lit().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.color_image,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+  finish_color(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+               VK_ACCESS_2_TRANSFER_WRITE_BIT);
 }
 
 }  // namespace versor::render

@@ -29,8 +29,8 @@ PNG. A glTF file is converted on the fly (as versor-convert does); a .vsr file i
 Without a display, or with --headless or --out, it renders headless.
 
 In the window: left drag orbits, right or middle drag pans, the wheel zooms, T switches between
-the quaternion and the reference (TBN) frames, R resets the view, Esc or Q quits; the title bar
-shows the frame time.
+the quaternion and the reference (TBN) frames, D between the forward and the deferred pipeline,
+R resets the view, Esc or Q quits; the title bar shows the pipeline and the frame time.
 
 options:
   --scene NAME     built-in scene to render instead of a file (default: default)
@@ -42,7 +42,9 @@ options:
   --size WxH       image size in pixels (default: 1280x720)
   --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
                    NORMAL/TANGENT attributes and matrices, for comparison
-  --pipeline NAME  forward (the only pipeline so far)
+  --pipeline NAME  forward (default): lights shaded while drawing, at most 4 lights;
+                   deferred: a G-buffer (one 32-bit orientation target) and tiled lighting,
+                   up to 512 lights
   --device NAME    lavapipe | gpu | an index | part of a device name
                    (default: $VERSOR_DEVICE, else the best device)
   --validation     enable the Khronos validation layer; any message makes the exit status 3
@@ -56,6 +58,7 @@ struct Options {
   std::filesystem::path file;
   int camera = -1;
   versor::render::FrameKind frame = versor::render::FrameKind::quat;
+  versor::render::LightingPath path = versor::render::LightingPath::forward;
   std::filesystem::path out = "versor.png";
   uint32_t width = 1280, height = 720;
   std::string device;
@@ -102,8 +105,13 @@ Options parse(int argc, char** argv) {
       }
     } else if (arg == "--pipeline") {
       const std::string pipeline = value();
-      if (pipeline != "forward")
-        usage_error("--pipeline: only 'forward' exists so far, got '" + pipeline + "'");
+      if (pipeline == "forward") {
+        options.path = versor::render::LightingPath::forward;
+      } else if (pipeline == "deferred") {
+        options.path = versor::render::LightingPath::deferred;
+      } else {
+        usage_error("--pipeline wants forward or deferred, got '" + pipeline + "'");
+      }
     } else if (arg == "--camera") {
       const std::string text = value();
       char* end = nullptr;
@@ -176,6 +184,7 @@ int main(int argc, char** argv) {
       window.device = options.device;
       window.validation = options.validation;
       window.frame = options.frame;
+      window.path = options.path;
       window.width = options.width;
       window.height = options.height;
       window.exercise = options.exercise;
@@ -189,14 +198,24 @@ int main(int argc, char** argv) {
     versor::render::GpuScene gpu_scene(context, scene);
     versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
     versor::render::FrameTiming timing;
-    const versor::gpu::RgbaImage image = renderer.render(gpu_scene, scene, &timing, options.frame);
+    const versor::gpu::RgbaImage image = renderer.render(gpu_scene, scene, &timing, options.frame, options.path);
     versor::gpu::write_png(options.out, image);
     const double total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
-    std::printf("scene: %s, %ux%u, %s frames\n", scene.name.c_str(), options.width, options.height,
+    std::printf("scene: %s, %ux%u, %s, %s frames\n", scene.name.c_str(), options.width,
+                options.height, versor::render::to_string(options.path).c_str(),
                 options.frame == versor::render::FrameKind::quat ? "quaternion" : "TBN reference");
+    const size_t left_out = options.path == versor::render::LightingPath::forward
+                                ? gpu_scene.lights_left_out()
+                                : gpu_scene.deferred_lights_left_out();
+    if (left_out > 0)
+      std::fprintf(stderr, "warning: %zu light(s) left out: the %s pipeline takes %d\n", left_out,
+                   versor::render::to_string(options.path).c_str(),
+                   options.path == versor::render::LightingPath::forward
+                       ? VERSOR_FORWARD_MAX_LIGHTS
+                       : VERSOR_MAX_LIGHTS);
     std::printf("device: %s\n", context.device_description().c_str());
     std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
                 timing.gpu_ms, timing.cpu_ms, total_ms);

@@ -47,6 +47,7 @@ struct Input {
   double last_x = 0, last_y = 0;
   bool resized = false;
   bool toggle_frame = false;
+  bool toggle_path = false;
 };
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
@@ -86,8 +87,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (key == GLFW_KEY_T) in->toggle_frame = true;
   if (key == GLFW_KEY_R) in->orbit = in->home;
-  if (key == GLFW_KEY_D)
-    std::fprintf(stderr, "versor-view: the deferred pipeline is not available in this build\n");
+  if (key == GLFW_KEY_D) in->toggle_path = true;
 }
 
 void on_framebuffer_size(GLFWwindow* window, int, int) {
@@ -111,7 +111,7 @@ versor::gpu::Image make_depth(versor::gpu::Context& context, VkExtent2D extent) 
   return versor::gpu::Image(
       context,
       versor::gpu::ImageDesc{extent, versor::render::ScenePasses::kDepthFormat,
-                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                             versor::render::GBuffer::kDepthUsage, VK_IMAGE_ASPECT_DEPTH_BIT,
                              VK_SAMPLE_COUNT_1_BIT, "window depth"});
 }
 
@@ -159,6 +159,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   versor::render::GpuScene gpu_scene(context, scene);
   versor::render::ScenePasses passes(context, swapchain->format());
   versor::gpu::Image depth = make_depth(context, swapchain->extent());
+  auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
 
   VkDevice device = context.device();
   // The per-frame objects, destroyed (after waiting for the GPU) before the scene, passes and
@@ -217,6 +218,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
 
   versor::render::FrameKind kind = options.frame;
+  versor::render::LightingPath path = options.path;
+  if (path == versor::render::LightingPath::deferred && !swapchain->transfer_dst())
+    throw versor::Error("the window surface takes no transfer writes, which the deferred pipeline needs");
   const auto recreate = [&]() {
     // Minimised (no size, for GLFW or for the surface): wait for events until there is one.
     for (;;) {
@@ -226,6 +230,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       if (glfwWindowShouldClose(window)) return;
     }
     depth = make_depth(context, swapchain->extent());
+    gbuffer.reset();  // the old one's memory first
+    gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
     // New semaphores with the new swapchain: an old present may still be waiting on the old ones.
     make_rendered_semaphores();
     std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
@@ -237,7 +243,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   while (!glfwWindowShouldClose(window)) {
     glfwPollEvents();
     if (options.exercise) {
-      // The test script: resize after 10 frames, minimise and restore after 20, quit after 30.
+      // The test script: deferred from frame 5, resize after 10, minimise and restore after 20,
+      // forward again after 25, quit after 30.
+      if (frame_count == 5 || frame_count == 25) input.toggle_path = true;
       if (frame_count == 10) glfwSetWindowSize(window, 400, 300);
       if (frame_count == 20) {
         glfwIconifyWindow(window);
@@ -250,6 +258,18 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       kind = kind == versor::render::FrameKind::quat ? versor::render::FrameKind::tbn
                                                      : versor::render::FrameKind::quat;
       input.toggle_frame = false;
+    }
+    if (input.toggle_path) {
+      input.toggle_path = false;
+      if (path == versor::render::LightingPath::forward && !swapchain->transfer_dst()) {
+        std::fprintf(stderr, "versor-view: this window surface takes no transfer writes, which the "
+                             "deferred pipeline needs\n");
+      } else {
+        path = path == versor::render::LightingPath::forward
+                   ? versor::render::LightingPath::deferred
+                   : versor::render::LightingPath::forward;
+        std::printf("pipeline: %s\n", versor::render::to_string(path).c_str());
+      }
     }
     if (input.resized) {
       input.resized = false;
@@ -270,7 +290,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     scene.camera.camera_to_world = versor::look_at(input.orbit.eye(), input.orbit.target);
     scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
     const VkExtent2D extent = swapchain->extent();
-    gpu_scene.update_frame(scene, float(extent.width) / float(extent.height));
+    gpu_scene.update_frame(scene, extent);
 
     VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -279,8 +299,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     passes.record(cmd, gpu_scene,
                   versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
                                                VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
-                                               depth.view(), extent},
-                  kind);
+                                               depth.view(), extent, gbuffer.get()},
+                  kind, path);
     VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     wait.semaphore = acquired;
@@ -306,7 +326,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
                                           .count();
     if (std::chrono::steady_clock::now() - title_time > std::chrono::milliseconds(500)) {
       char title[256];
-      std::snprintf(title, sizeof(title), "Versor - %s - %s frames - %.1f ms", scene.name.c_str(),
+      std::snprintf(title, sizeof(title), "Versor - %s - %s, %s frames - %.1f ms",
+                    scene.name.c_str(), versor::render::to_string(path).c_str(),
                     kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference",
                     frame_ms);
       glfwSetWindowTitle(window, title);

@@ -1,5 +1,6 @@
 // The interactive viewer: a GLFW window with an orbit camera (left drag orbits, right or middle
-// drag pans, the wheel zooms), T to switch quaternion / reference frames, R to reset the view,
+// drag pans, the wheel zooms), T to switch quaternion / reference frames, D to switch forward /
+// deferred lighting, R to reset the view,
 // Esc or Q to quit, and the frame time in the title bar. Resizing and minimising are handled.
 #pragma once
 
@@ -12,8 +13,10 @@ struct WindowOptions {
   std::string device;
   bool validation = false;
   versor::render::FrameKind frame = versor::render::FrameKind::quat;
+  versor::render::LightingPath path = versor::render::LightingPath::forward;
   uint32_t width = 1280, height = 720;
-  // For tests: render a fixed script (frames, a resize, a minimise and restore) and quit.
+  // For tests: render a fixed script (frames, a switch to deferred and back, a resize, a
+  // minimise and restore) and quit.
   bool exercise = false;
 };
 

@@ -40,7 +40,7 @@ class PipelineLayout {
 struct GraphicsPipelineDesc {
   const ShaderModule* vertex = nullptr;
   const ShaderModule* fragment = nullptr;
-  VkFormat color_format = VK_FORMAT_UNDEFINED;
+  std::vector<VkFormat> color_formats;  // one per colour attachment, in location order
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCullModeFlags cull_mode = VK_CULL_MODE_BACK_BIT;
   VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
@@ -72,6 +72,8 @@ class DescriptorPush {
                          VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
   // A combined image sampler in SHADER_READ_ONLY_OPTIMAL layout.
   DescriptorPush& image(uint32_t binding, VkImageView view, VkSampler sampler);
+  // A storage image in GENERAL layout.
+  DescriptorPush& storage_image(uint32_t binding, VkImageView view);
   void push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
             const PipelineLayout& layout);
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "shared/deferred.h"
 #include "shared/forward.h"
 #include "shared/forward_tbn.h"
 #include "versor/gpu/buffer.h"
@@ -14,6 +15,9 @@
 #include "versor/scene/scene.h"
 
 namespace versor::render {
+
+// Linear colour of the pixels no surface covers, in every pass.
+inline const vec3 kBackground{0.16f, 0.19f, 0.24f};
 
 struct GpuDraw {
   uint32_t mesh;
@@ -36,10 +40,10 @@ class GpuScene {
   // versor::Error naming the scene and the problem.
   GpuScene(gpu::Context& context, const Scene& scene);
 
-  // Writes the camera and lighting for a target of the given aspect ratio (width / height).
-  // The scene's punctual lights are used when it has any (the first VERSOR_FORWARD_MAX_LIGHTS),
-  // otherwise its default directional light.
-  void update_frame(const Scene& scene, float aspect);
+  // Writes the camera and lighting for a target of `extent`. The scene's punctual lights are used
+  // when it has any, otherwise its default directional light: the first VERSOR_FORWARD_MAX_LIGHTS
+  // for the forward passes, the first VERSOR_MAX_LIGHTS for the deferred ones.
+  void update_frame(const Scene& scene, VkExtent2D extent);
 
   const std::vector<GpuMesh>& meshes() const { return meshes_; }
   const std::vector<GpuDraw>& draws() const { return draws_; }
@@ -55,6 +59,20 @@ class GpuScene {
   // Lights the last update_frame wrote (1 to VERSOR_FORWARD_MAX_LIGHTS).
   uint32_t light_count() const { return light_count_; }
 
+  // The deferred passes' lights (GpuLight[]), their camera-space spheres of influence (vec4[]),
+  // the shading slots the G-buffer names (vec4[]) and the per-frame uniform.
+  const gpu::Buffer& lights() const { return lights_; }
+  const gpu::Buffer& light_spheres() const { return light_spheres_; }
+  const gpu::Buffer& shading_slots() const { return shading_slots_; }
+  const gpu::Buffer& deferred_frame() const { return deferred_frame_; }
+  // Lights the last update_frame wrote for the deferred passes, and those beyond VERSOR_MAX_LIGHTS.
+  uint32_t deferred_light_count() const { return deferred_light_count_; }
+  size_t deferred_lights_left_out() const { return deferred_lights_left_out_; }
+  // Distinct (specular strength, Phong exponent) pairs of the scene's materials; the deferred
+  // passes refuse scenes with more than VERSOR_MAX_SHADING_SLOTS.
+  size_t shading_pair_count() const { return shading_pair_count_; }
+  const std::string& name() const { return name_; }
+
  private:
   std::vector<GpuMesh> meshes_;
   std::vector<GpuDraw> draws_;
@@ -68,7 +86,22 @@ class GpuScene {
   gpu::Buffer tbn_frame_;
   size_t lights_left_out_ = 0;
   uint32_t light_count_ = 0;
+  gpu::Buffer lights_;
+  gpu::Buffer light_spheres_;
+  gpu::Buffer shading_slots_;
+  gpu::Buffer deferred_frame_;
+  uint32_t deferred_light_count_ = 0;
+  size_t deferred_lights_left_out_ = 0;
+  size_t shading_pair_count_ = 0;
+  std::string name_;
 };
+
+// The light the scene uses when it has no punctual light: its default directional light.
+PunctualLight default_light(const Scene& scene);
+
+// The sphere of influence of a light in camera space (xyz centre, w radius), for tiled culling;
+// w < 0 for lights that reach everywhere (directional lights, lights without a range).
+vec4 light_sphere(const PunctualLight& light, const Spatial& camera_to_world);
 
 // GPU forms of the scene types, shared with tests.
 shader::GpuSpatial to_gpu(const Spatial& spatial);

@@ -7,6 +7,7 @@
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
+#include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/scene_passes.h"
 
@@ -32,13 +33,15 @@ class OffscreenRenderer {
   // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
   // sRGB-encoded. Fills `timing` when given.
   gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr,
-                        FrameKind kind = FrameKind::quat);
+                        FrameKind kind = FrameKind::quat,
+                        LightingPath path = LightingPath::forward);
 
  private:
   gpu::Context& context_;
   VkExtent2D extent_;
   gpu::Image color_;
   gpu::Image depth_;
+  GBuffer gbuffer_;
   gpu::Buffer readback_;
   ScenePasses passes_;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;

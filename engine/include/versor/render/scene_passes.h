@@ -1,19 +1,19 @@
 // Recording one frame of a scene into a colour target and a depth target: the clear, the chosen
-// pipeline (quaternion or reference) and the layout transitions around it. Used by the offscreen
-// renderer and by windows alike.
+// pipeline (quaternion or reference; forward or deferred) and the layout transitions and barriers
+// around it. Used by the offscreen renderer and by windows alike.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
+#include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
+#include "versor/render/frame_kind.h"
+#include "versor/render/gbuffer.h"
+#include "versor/render/gbuffer_pass.h"
 #include "versor/render/gpu_scene.h"
 
 namespace versor::render {
-
-// Which tangent-frame pipeline draws: the quaternion one, or the NORMAL/TANGENT + matrices
-// reference.
-enum class FrameKind { quat, tbn };
 
 struct FrameTargets {
   VkImage color_image;
@@ -22,6 +22,9 @@ struct FrameTargets {
   VkImage depth_image;
   VkImageView depth;
   VkExtent2D extent;
+  // The deferred path's targets, of the same extent; the colour target then needs
+  // GBuffer::kColorUsage and the depth target GBuffer::kDepthUsage. Null: forward only.
+  const GBuffer* gbuffer = nullptr;
 };
 
 class ScenePasses {
@@ -32,12 +35,22 @@ class ScenePasses {
 
   // Records the frame. The colour target's previous contents are discarded; it ends in
   // targets.color_final_layout, its writes made available to the transfer and present stages.
+  // A semaphore that guards the colour target must be waited on at COLOR_ATTACHMENT_OUTPUT.
+  // Throws versor::Error (before recording anything) when the deferred path is asked for without
+  // a G-buffer of the right size, or for a scene it cannot hold.
   void record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-              FrameKind kind) const;
+              FrameKind kind, LightingPath path = LightingPath::forward) const;
 
  private:
+  void record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
+                      FrameKind kind) const;
+  void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
+                       FrameKind kind) const;
+
   ForwardPass forward_;
   ForwardTbnPass reference_;
+  GBufferPass gbuffer_;
+  DeferredLightingPass lighting_;
 };
 
 }  // namespace versor::render

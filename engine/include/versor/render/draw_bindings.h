@@ -1,0 +1,32 @@
+// The descriptor layouts of the two vertex paths, each shared by the passes that draw meshes with
+// it: the quaternion path (forward and G-buffer passes, shared/forward.h) and the reference
+// NORMAL/TANGENT + matrices path (forward_tbn and G-buffer TBN passes, shared/forward_tbn.h).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "versor/gpu/pipeline.h"
+#include "versor/render/gpu_scene.h"
+
+namespace versor::render {
+
+// The pipeline layout (one push-descriptor set, GpuDrawConstants as push constants).
+gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context);
+gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context);
+
+// The descriptors of one draw of `mesh` with its material's textures.
+gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuMesh& mesh,
+                                          const GpuMaterialTextures& textures);
+gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuMesh& mesh,
+                                         const GpuMaterialTextures& textures);
+
+// A graphics pipeline description for drawing scene meshes: reverse-Z depth test, counter-
+// clockwise front faces (project_perspective() flips y, which keeps them counter-clockwise on
+// screen), back faces culled unless double-sided.
+gpu::GraphicsPipelineDesc mesh_pipeline_desc(const gpu::ShaderModule& vertex,
+                                             const gpu::ShaderModule& fragment,
+                                             std::vector<VkFormat> color_formats,
+                                             VkFormat depth_format, bool double_sided,
+                                             const std::string& name);
+
+}  // namespace versor::render

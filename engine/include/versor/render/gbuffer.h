@@ -1,0 +1,54 @@
+// The deferred pipeline's targets for one frame size: the G-buffer both variants write (the
+// quaternion one: one 32-bit orientation target; the reference one: a normal and a tangent target)
+// with the shared material target, and the lit image the lighting pass writes. Depth comes from
+// the frame's depth target, which must have been made with kDepthUsage.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <vector>
+
+#include "versor/gpu/image.h"
+#include "versor/render/frame_kind.h"
+
+namespace versor::render {
+
+class GBuffer {
+ public:
+  static constexpr VkFormat kOrientationFormat = VK_FORMAT_R32_UINT;  // pack_frame_32
+  static constexpr VkFormat kMaterialFormat = VK_FORMAT_R8G8B8A8_SRGB;
+  static constexpr VkFormat kTbnVectorFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;
+  static constexpr VkFormat kLitFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  // What a frame's depth target needs for the deferred path (the lighting pass samples it).
+  static constexpr VkImageUsageFlags kDepthUsage =
+      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  // What a frame's colour target needs for the deferred path (the lit image is blitted to it).
+  static constexpr VkImageUsageFlags kColorUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+
+  // Throws versor::Error when the device cannot make these targets.
+  GBuffer(gpu::Context& context, VkExtent2D extent);
+
+  VkExtent2D extent() const { return extent_; }
+  const gpu::Image& orientation() const { return orientation_; }
+  const gpu::Image& material() const { return material_; }
+  const gpu::Image& tbn_normal() const { return tbn_normal_; }
+  const gpu::Image& tbn_tangent() const { return tbn_tangent_; }
+  const gpu::Image& lit() const { return lit_; }
+
+  // The colour targets the G-buffer pass of `kind` writes, in fragment-output order.
+  std::vector<const gpu::Image*> targets(FrameKind kind) const;
+  static std::vector<VkFormat> target_formats(FrameKind kind);
+
+  // Bytes per pixel of the G-buffer of `kind`, depth included: what the lighting pass reads.
+  static uint32_t bytes_per_pixel(FrameKind kind);
+
+ private:
+  VkExtent2D extent_;
+  gpu::Image orientation_;
+  gpu::Image material_;
+  gpu::Image tbn_normal_;
+  gpu::Image tbn_tangent_;
+  gpu::Image lit_;
+};
+
+}  // namespace versor::render

@@ -1,0 +1,38 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+// G-buffer pass, vertex stage: the same vertex pulling and spatials as the forward pass, but the
+// tangent frame itself travels to the fragment stage, as the world-to-tangent quaternion. Linear
+// interpolation of quaternions is only right when a triangle's three lie in one 4D hemisphere,
+// which the hemisphere preprocessing (Algorithm 2.2) guarantees.
+
+#include "quat.glsl"
+#include "shared/forward.h"
+
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_POSITIONS) readonly buffer Positions {
+  vec4 positions[];
+};
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer Frames {
+  vec4 frames[];
+};
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes {
+  GpuSpatial nodes[];
+};
+layout(std140, set = 0, binding = VERSOR_FORWARD_BINDING_FRAME) uniform FrameBlock { GpuFrame frame; };
+layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
+
+layout(location = 0) out vec4 out_uv;                 // xy: TEXCOORD_0, zw: TEXCOORD_1
+layout(location = 1) out vec4 out_world_to_tangent;   // interpolated, normalized per fragment
+layout(location = 2) out float out_handedness;
+
+void main() {
+  vec4 position_handedness = positions[gl_VertexIndex];
+  GpuSpatial node = nodes[draw.node_index];
+  vec3 world = trans_for(position_handedness.xyz, node);
+  gl_Position = project_perspective(trans_inv(world, frame.camera.camera_to_world), frame.camera.projection);
+  out_world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
+  out_handedness = position_handedness.w;
+  out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
+}
