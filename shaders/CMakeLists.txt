@@ -10,6 +10,7 @@ versor_compile_shaders(versor_shaders
   gbuffer.vert.glsl
   gbuffer.frag.glsl
   gbuffer_tbn.frag.glsl
+  deferred_tiles.comp.glsl
   deferred_lighting.comp.glsl
   deferred_lighting_tbn.comp.glsl
   VARIANT 1light VERSOR_FORWARD_LIGHT_SLOTS=1 forward.vert.glsl forward.frag.glsl)

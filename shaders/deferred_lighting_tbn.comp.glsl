@@ -4,18 +4,17 @@
 // Deferred lighting, reference variant: the position from the depth through the inverse
 // view-projection matrix, the normal from the 10:10:10 normal target. No quaternion code.
 
-#include "deferred_tiles.glsl"
+#include "deferred_shading.glsl"
 
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_SURFACE) uniform sampler2D normal_target;
 
 void main() {
   ivec2 pixel;
   float depth;
-  if (!begin_tile_pixel(pixel, depth)) return;
-  vec2 ndc = (vec2(pixel) + 0.5) / vec2(frame.counts.yz) * 2.0 - 1.0;
-  vec4 world = frame.inverse_view_projection * vec4(ndc, depth, 1.0);
+  if (!begin_pixel(pixel, depth)) return;
+  vec4 world = frame.inverse_view_projection * vec4(pixel_ndc(pixel), depth, 1.0);
   vec3 n = normalize(texelFetch(normal_target, pixel, 0).xyz * 2.0 - 1.0);
   uint slot;
   vec3 base = gbuffer_base_color(pixel, slot);
-  imageStore(lit, pixel, vec4(shade_with_tile_lights(base, slot, n, world.xyz / world.w), 1.0));
+  imageStore(lit, pixel, vec4(shade_with_tile_lights(pixel, base, slot, n, world.xyz / world.w), 1.0));
 }

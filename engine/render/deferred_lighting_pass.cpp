@@ -1,6 +1,11 @@
 #include "versor/render/deferred_lighting_pass.h"
 
+#include <string>
+
 #include "shared/deferred.h"
+#include "versor/error.h"
+#include "versor/gpu/commands.h"
+#include "versor/gpu/context.h"
 
 namespace versor::render {
 
@@ -21,22 +26,37 @@ gpu::SamplerDesc texel_sampler_desc() {
   return desc;
 }
 
+// The lights are one uniform buffer: the device must allow one that large.
+gpu::Context& check_limits(gpu::Context& context) {
+  const uint32_t needed = uint32_t(sizeof(shader::GpuLight)) * VERSOR_MAX_LIGHTS;
+  const uint32_t limit = context.properties().limits.maxUniformBufferRange;
+  if (limit < needed) {
+    throw Error("the deferred pipeline keeps " + std::to_string(VERSOR_MAX_LIGHTS) +
+                " lights in a uniform buffer of " + std::to_string(needed) + " bytes, but " +
+                context.device_name() + " allows " + std::to_string(limit));
+  }
+  return context;
+}
+
 }  // namespace
 
 DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
-    : context_(context),
+    : context_(check_limits(context)),
+      cull_shader_(context, "deferred_tiles.comp"),
       quat_shader_(context, "deferred_lighting.comp"),
       tbn_shader_(context, "deferred_lighting_tbn.comp"),
       layout_(context,
               {{VERSOR_DEFERRED_BINDING_DEPTH, kSampled, kCompute},
                {VERSOR_DEFERRED_BINDING_SURFACE, kSampled, kCompute},
                {VERSOR_DEFERRED_BINDING_MATERIAL, kSampled, kCompute},
-               {VERSOR_DEFERRED_BINDING_LIGHTS, kStorage, kCompute},
+               {VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
                {VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, kCompute},
                {VERSOR_DEFERRED_BINDING_SHADING, kStorage, kCompute},
                {VERSOR_DEFERRED_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
-               {VERSOR_DEFERRED_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute}},
+               {VERSOR_DEFERRED_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
+               {VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, kCompute}},
               0, 0),
+      cull_(context, layout_, cull_shader_, "deferred tile culling"),
       quat_(context, layout_, quat_shader_, "deferred lighting"),
       tbn_(context, layout_, tbn_shader_, "deferred lighting reference"),
       texel_sampler_(context, texel_sampler_desc()) {}
@@ -50,18 +70,28 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   push.image(VERSOR_DEFERRED_BINDING_DEPTH, depth, sampler)
       .image(VERSOR_DEFERRED_BINDING_SURFACE, surface, sampler)
       .image(VERSOR_DEFERRED_BINDING_MATERIAL, gbuffer.material().view(), sampler)
-      .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, kStorage, scene.lights().handle())
+      .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.lights().handle())
       .buffer(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, scene.light_spheres().handle())
       .buffer(VERSOR_DEFERRED_BINDING_SHADING, kStorage, scene.shading_slots().handle())
       .buffer(VERSOR_DEFERRED_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
               scene.deferred_frame().handle())
-      .storage_image(VERSOR_DEFERRED_BINDING_OUTPUT, gbuffer.lit().view());
+      .storage_image(VERSOR_DEFERRED_BINDING_OUTPUT, gbuffer.lit().view())
+      .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, gbuffer.tile_lights().handle());
+  const auto groups = [](uint32_t n) { return (n + 7) / 8; };  // both shaders: 8 x 8 invocations
+  // The previous frame's lighting read the lists this culling overwrites.
+  gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.handle());
+  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+  const VkExtent2D tiles = gbuffer.tile_count();
+  vkCmdDispatch(cmd, groups(tiles.width), groups(tiles.height), 1);
+  gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
                     (kind == FrameKind::quat ? quat_ : tbn_).handle());
-  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
   const VkExtent2D extent = gbuffer.extent();
-  vkCmdDispatch(cmd, (extent.width + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE,
-                (extent.height + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE, 1);
+  vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
 }
 
 }  // namespace versor::render

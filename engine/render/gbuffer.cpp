@@ -1,5 +1,6 @@
 #include "versor/render/gbuffer.h"
 
+#include "shared/deferred.h"
 #include "versor/render/forward_pass.h"
 
 namespace versor::render {
@@ -24,7 +25,17 @@ GBuffer::GBuffer(gpu::Context& context, VkExtent2D extent)
       tbn_normal_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN normal")),
       tbn_tangent_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN tangent")),
       lit_(target(context, extent, kLitFormat,
-                  VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "deferred lit")) {}
+                  VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "deferred lit")),
+      tile_lights_(context,
+                   VkDeviceSize(tile_count().width) * tile_count().height *
+                       VERSOR_TILE_LIST_STRIDE * sizeof(uint32_t),
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryUsage::device_local,
+                   "deferred tile light lists") {}
+
+VkExtent2D GBuffer::tile_count() const {
+  return {(extent_.width + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE,
+          (extent_.height + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE};
+}
 
 std::vector<const gpu::Image*> GBuffer::targets(FrameKind kind) const {
   if (kind == FrameKind::quat) return {&orientation_, &material_};

@@ -173,7 +173,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
                        gpu::MemoryUsage::upload, scene.name + " frame");
   shading_slots_ = gpu::create_buffer_with_data(context, std::span<const vec4>(slot_terms), storage,
                                                 scene.name + " shading slots");
-  lights_ = gpu::Buffer(context, sizeof(shader::GpuLight) * VERSOR_MAX_LIGHTS, storage,
+  lights_ = gpu::Buffer(context, sizeof(shader::GpuLight) * VERSOR_MAX_LIGHTS,
+                        storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                         gpu::MemoryUsage::upload, scene.name + " lights");
   light_spheres_ = gpu::Buffer(context, sizeof(vec4) * VERSOR_MAX_LIGHTS, storage,
                                gpu::MemoryUsage::upload, scene.name + " light spheres");

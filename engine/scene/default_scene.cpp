@@ -1,5 +1,9 @@
 #include "versor/scene/default_scene.h"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 #include "versor/geometry/procedural_mesh.h"
 
 namespace versor {
@@ -48,6 +52,39 @@ Scene make_default_scene() {
   scene.light.direction_to_light = glm::normalize(vec3(-0.6f, 0.9f, 0.7f));
   scene.light.color = vec3(1.0f, 0.97f, 0.92f);
   scene.ambient = vec3(0.07f, 0.08f, 0.10f);
+  return scene;
+}
+
+Scene make_light_grid_scene(uint32_t light_count) {
+  Scene scene = make_default_scene();
+  scene.name = "lights" + std::to_string(light_count);
+  PunctualLight sun;
+  sun.type = LightType::directional;
+  sun.direction = -scene.light.direction_to_light;
+  sun.intensity = 0.25f;
+  scene.lights.push_back(sun);
+  const uint32_t side = uint32_t(std::ceil(std::sqrt(float(std::max(light_count, 1u)))));
+  for (uint32_t i = 0; i < light_count; ++i) {
+    const float u = (float(i % side) + 0.5f) / float(side), v = (float(i / side) + 0.5f) / float(side);
+    // A fixed hash jitters the grid and picks the hue, so that the scene is the same every run.
+    const uint32_t h = (i + 1u) * 2654435761u;
+    const float jitter = float(h >> 24) / 255.0f - 0.5f;
+    PunctualLight light;
+    light.name = "light " + std::to_string(i);
+    light.type = i % 4 == 3 ? LightType::spot : LightType::point;
+    light.position = vec3((u - 0.5f) * 7.6f + 0.6f * jitter / float(side) * 4.0f,
+                          0.25f + 0.8f * float((h >> 8) & 255u) / 255.0f,
+                          (v - 0.5f) * 7.6f - 0.6f * jitter / float(side) * 4.0f);
+    light.direction = glm::normalize(vec3(0.3f * jitter, -1.0f, 0.2f));
+    light.outer_cone = 0.7f;
+    light.inner_cone = 0.45f;
+    const float hue = float((h >> 16) & 255u) / 255.0f * 6.2831853f;
+    light.color = vec3(0.55f) + 0.45f * vec3(std::cos(hue), std::cos(hue - 2.0944f),
+                                             std::cos(hue + 2.0944f));
+    light.intensity = 0.3f;
+    light.range = 1.0f;
+    scene.lights.push_back(light);
+  }
   return scene;
 }
 

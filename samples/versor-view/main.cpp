@@ -33,7 +33,8 @@ the quaternion and the reference (TBN) frames, D between the forward and the def
 R resets the view, Esc or Q quits; the title bar shows the pipeline and the frame time.
 
 options:
-  --scene NAME     built-in scene to render instead of a file (default: default)
+  --scene NAME     built-in scene to render instead of a file: default (the default), or
+                   lightsN, the default scene with N small coloured lights (N up to 511)
   --camera N       view through the file's camera N (default: its first camera, if it has one;
                    otherwise the camera frames the whole scene)
   --headless       render one frame offscreen to --out (default without a display)
@@ -71,6 +72,15 @@ struct Options {
 
 [[noreturn]] void usage_error(const std::string& message) {
   versor::cli::usage_error("versor-view", message, 1);
+}
+
+// N for the built-in scene name "lightsN" (1 to VERSOR_MAX_LIGHTS - 1), else 0.
+uint32_t light_grid_count(const std::string& name) {
+  if (name.rfind("lights", 0) != 0 || name.size() == 6 || name.size() > 9) return 0;
+  for (size_t i = 6; i < name.size(); ++i)
+    if (name[i] < '0' || name[i] > '9') return 0;
+  const unsigned long n = std::stoul(name.substr(6));
+  return n >= 1 && n < VERSOR_MAX_LIGHTS ? uint32_t(n) : 0;
 }
 
 bool parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
@@ -143,8 +153,8 @@ Options parse(int argc, char** argv) {
       usage_error("unknown argument '" + arg + "'");
     }
   }
-  if (options.scene != "default")
-    usage_error("unknown scene '" + options.scene + "' (built-in scenes: default)");
+  if (options.scene != "default" && light_grid_count(options.scene) == 0)
+    usage_error("unknown scene '" + options.scene + "' (built-in scenes: default, lightsN)");
   return options;
 }
 
@@ -156,7 +166,8 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     versor::Scene scene;
     if (options.file.empty()) {
-      scene = versor::make_default_scene();
+      const uint32_t lights = light_grid_count(options.scene);
+      scene = lights > 0 ? versor::make_light_grid_scene(lights) : versor::make_default_scene();
     } else {
       versor::ImportOptions import_options;
       import_options.decode_images = false;  // decoded once, on upload

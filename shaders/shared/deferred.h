@@ -1,5 +1,6 @@
 // Bindings and structs of the deferred pipeline: the G-buffer passes (gbuffer.*.glsl, which reuse
-// the forward passes' vertex bindings) and the tiled lighting passes (deferred_lighting*.comp.glsl),
+// the forward passes' vertex bindings), the tile culling pass (deferred_tiles.comp.glsl) and the
+// lighting passes (deferred_lighting*.comp.glsl),
 // with the host code in engine/render/gbuffer*.cpp and deferred_lighting_pass.cpp.
 #ifndef VERSOR_SHARED_DEFERRED_H
 #define VERSOR_SHARED_DEFERRED_H
@@ -9,10 +10,13 @@
 #include "prelude.h"
 
 // Lights a scene brings to the deferred lighting pass; every tile's list has room for all of them,
-// so no light is ever dropped from a tile.
+// so no light is ever dropped from a tile. 512 GpuLights are 32 KiB, within the 64 KiB that Vulkan
+// devices commonly allow a uniform buffer (checked at start-up).
 #define VERSOR_MAX_LIGHTS 512
-// The lighting pass works on square tiles of this many pixels a side, one workgroup per tile.
+// Lights are culled per square tile of this many pixels a side.
 #define VERSOR_TILE_SIZE 16
+// Each tile's light list: a count, then up to VERSOR_MAX_LIGHTS light indices.
+#define VERSOR_TILE_LIST_STRIDE (VERSOR_MAX_LIGHTS + 1)
 // Distinct (specular strength, Phong exponent) pairs the G-buffer can name: its material target
 // stores the pair's slot in 8 bits.
 #define VERSOR_MAX_SHADING_SLOTS 256
@@ -24,15 +28,16 @@
 #define VERSOR_GBUFFER_TBN_MATERIAL 1
 #define VERSOR_GBUFFER_TBN_TANGENT 2  // A2B10G10R10_UNORM: world tangent * 0.5 + 0.5, a: handedness > 0
 
-// Lighting pass bindings (compute).
+// Tile culling and lighting pass bindings (compute; each uses the ones it needs).
 #define VERSOR_DEFERRED_BINDING_DEPTH 0        // sampler2D: the G-buffer pass's depth (reverse-Z)
 #define VERSOR_DEFERRED_BINDING_SURFACE 1      // usampler2D orientation, or sampler2D TBN normal
 #define VERSOR_DEFERRED_BINDING_MATERIAL 2     // sampler2D: base colour and shading slot
-#define VERSOR_DEFERRED_BINDING_LIGHTS 3       // GpuLight[]
+#define VERSOR_DEFERRED_BINDING_LIGHTS 3       // uniform GpuLight[VERSOR_MAX_LIGHTS] (uniform: read fastest)
 #define VERSOR_DEFERRED_BINDING_LIGHT_SPHERES 4  // vec4[]: camera-space centre, radius (< 0: everywhere)
 #define VERSOR_DEFERRED_BINDING_SHADING 5      // vec4[]: x specular strength, y Phong exponent
 #define VERSOR_DEFERRED_BINDING_FRAME 6        // GpuDeferredFrame (uniform)
 #define VERSOR_DEFERRED_BINDING_OUTPUT 7       // image2D rgba16f: lit colour, linear
+#define VERSOR_DEFERRED_BINDING_TILE_LIGHTS 8  // uint[]: per tile, VERSOR_TILE_LIST_STRIDE entries
 
 VERSOR_SHARED_BEGIN
 

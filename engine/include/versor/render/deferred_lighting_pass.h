@@ -1,6 +1,7 @@
-// The deferred pipeline's lighting pass: one compute dispatch over VERSOR_TILE_SIZE tiles that
-// culls the scene's lights per tile and shades each pixel from the G-buffer with the same Phong
-// model as the forward passes (shaders/deferred_tiles.glsl, deferred_lighting*.comp.glsl).
+// The deferred pipeline's lighting: a compute dispatch that culls the scene's lights per
+// VERSOR_TILE_SIZE tile (shaders/deferred_tiles.comp.glsl), then one that shades each pixel from
+// the G-buffer with its tile's lights and the forward passes' Phong model
+// (deferred_lighting*.comp.glsl).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -26,9 +27,9 @@ class DeferredLightingPass {
 
  private:
   gpu::Context& context_;
-  gpu::ShaderModule quat_shader_, tbn_shader_;
+  gpu::ShaderModule cull_shader_, quat_shader_, tbn_shader_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline quat_, tbn_;
+  gpu::Pipeline cull_, quat_, tbn_;
   gpu::Sampler texel_sampler_;  // nearest, for texelFetch
 };
 

@@ -1,13 +1,15 @@
 // The deferred pipeline's targets for one frame size: the G-buffer both variants write (the
 // quaternion one: one 32-bit orientation target; the reference one: a normal and a tangent target)
 // with the shared material target, and the lit image the lighting pass writes. Depth comes from
-// the frame's depth target, which must have been made with kDepthUsage.
+// the frame's depth target, which must have been made with kDepthUsage. Also the per-tile light
+// lists the culling pass writes for this size.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <vector>
 
+#include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
 #include "versor/render/frame_kind.h"
 
@@ -34,6 +36,8 @@ class GBuffer {
   const gpu::Image& tbn_normal() const { return tbn_normal_; }
   const gpu::Image& tbn_tangent() const { return tbn_tangent_; }
   const gpu::Image& lit() const { return lit_; }
+  const gpu::Buffer& tile_lights() const { return tile_lights_; }
+  VkExtent2D tile_count() const;
 
   // The colour targets the G-buffer pass of `kind` writes, in fragment-output order.
   std::vector<const gpu::Image*> targets(FrameKind kind) const;
@@ -49,6 +53,7 @@ class GBuffer {
   gpu::Image tbn_normal_;
   gpu::Image tbn_tangent_;
   gpu::Image lit_;
+  gpu::Buffer tile_lights_;
 };
 
 }  // namespace versor::render

@@ -1,0 +1,68 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+// Tiled light culling, one invocation per VERSOR_TILE_SIZE square tile: the tile's depth range
+// and its four side planes bound a box in camera space, and every light whose sphere of influence
+// (the glTF range) reaches that box goes into the tile's list. Lights without a range, and
+// directional lights, reach every tile; a tile with nothing drawn gets none. Works in camera space
+// from the projection's four numbers, so both lighting variants use it. (One invocation per tile
+// rather than a workgroup sharing the work: workgroup barriers are costly on CPU drivers.)
+
+#include "shared/deferred.h"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_LIGHT_SPHERES) readonly buffer LightSpheres { vec4 light_spheres[]; };
+layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_TILE_LIGHTS) writeonly buffer TileLights { uint tile_lights[]; };
+layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_FRAME) uniform FrameBlock { GpuDeferredFrame frame; };
+layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth_map;
+
+// Does the sphere (camera-space centre, radius) reach the plane through the eye with normal n
+// (not normalized), on the side n points to?
+bool sphere_reaches(vec4 sphere, vec3 n) { return dot(n, sphere.xyz) >= -sphere.w * length(n); }
+
+void main() {
+  uvec2 extent = frame.counts.yz;
+  uvec2 tiles = (extent + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE;
+  uvec2 tile = gl_GlobalInvocationID.xy;
+  if (any(greaterThanEqual(tile, tiles))) return;
+  uint list = (tile.y * tiles.x + tile.x) * VERSOR_TILE_LIST_STRIDE;
+
+  uvec2 first = tile * VERSOR_TILE_SIZE;
+  uvec2 last = min(first + VERSOR_TILE_SIZE, extent);
+  float depth_min = 1.0, depth_max = 0.0;
+  for (uint y = first.y; y < last.y; ++y) {
+    for (uint x = first.x; x < last.x; ++x) {
+      float depth = texelFetch(depth_map, ivec2(x, y), 0).r;
+      if (depth > 0.0) {  // 0: nothing drawn (reverse-Z far)
+        depth_min = min(depth_min, depth);
+        depth_max = max(depth_max, depth);
+      }
+    }
+  }
+  uint count = 0u;
+  if (depth_max > 0.0) {
+    vec4 projection = frame.camera.projection;
+    // Reverse-Z: the distance along -z is near / depth.
+    float distance_min = projection.z / depth_max;
+    float distance_max = projection.z / depth_min;
+    vec2 ndc_min = vec2(first) / vec2(extent) * 2.0 - 1.0;
+    vec2 ndc_max = vec2(first + VERSOR_TILE_SIZE) / vec2(extent) * 2.0 - 1.0;
+    // Inside the tile: ndc.x = x * px / -z within [ndc_min.x, ndc_max.x] and ndc.y = y * py / z
+    // within [ndc_min.y, ndc_max.y] (Vulkan's y points down): four planes through the eye.
+    vec3 left = vec3(projection.x, 0.0, ndc_min.x), right = vec3(-projection.x, 0.0, -ndc_max.x);
+    vec3 top = vec3(0.0, -projection.y, ndc_min.y), bottom = vec3(0.0, projection.y, -ndc_max.y);
+    for (uint i = 0u; i < frame.counts.x; ++i) {
+      vec4 sphere = light_spheres[i];
+      bool reaches = sphere.w < 0.0;
+      if (!reaches) {
+        float distance = -sphere.z;
+        reaches = distance + sphere.w >= distance_min && distance - sphere.w <= distance_max &&
+                  sphere_reaches(sphere, left) && sphere_reaches(sphere, right) &&
+                  sphere_reaches(sphere, top) && sphere_reaches(sphere, bottom);
+      }
+      if (reaches) tile_lights[list + 1u + count++] = i;
+    }
+  }
+  tile_lights[list] = count;
+}
