@@ -56,8 +56,11 @@ function(versor_add_golden name)
 endfunction()
 versor_add_golden(default_scene --scene default --size 320x240)
 versor_add_golden(default_scene_tbn --scene default --size 320x240 --frame tbn)
+versor_add_golden(default_scene_deferred --scene default --size 320x240 --pipeline deferred)
+versor_add_golden(default_scene_deferred_tbn --scene default --size 320x240 --pipeline deferred --frame tbn)
+versor_add_golden(lights64_deferred --scene lights64 --size 320x240 --pipeline deferred)
 
-# Every shared model through both frames, small. A model missing from VERSOR_ASSETS fails its test.
+# Every shared model through both frames, and deferred, small. A model missing from VERSOR_ASSETS fails its test.
 if(DEFINED ENV{VERSOR_ASSETS})
   set(VERSOR_GOLDEN_ASSETS $ENV{VERSOR_ASSETS})
 else()
@@ -75,6 +78,7 @@ foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
   foreach(frame quat tbn)
     versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --frame ${frame})
   endforeach()
+  versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --pipeline deferred)
 endforeach()
 
 # The programs answer --help and reject bad input with a clear message and exit status.
