@@ -1,13 +1,15 @@
 # Every shader of the engine and the tests; each is compiled to build/shaders/<name>.spv and
 # validated with spirv-val (cmake/VersorShaders.cmake). The forward pass also exists with one
-# light slot (forward_1light.*.spv): fewer interpolated vectors when the scene has one light.
+# light slot (forward_1light.*.spv): fewer interpolated vectors when the scene has one light; and
+# as forward_many.frag for more lights than VERSOR_FORWARD_MAX_LIGHTS.
 versor_compile_shaders(versor_shaders
   forward.vert.glsl
   forward.frag.glsl
   forward_tbn.vert.glsl
   forward_tbn.frag.glsl
   quat_parity.comp.glsl
-  gbuffer.vert.glsl
+  surface_frame.vert.glsl
+  forward_many.frag.glsl
   gbuffer.frag.glsl
   gbuffer_tbn.frag.glsl
   deferred_tiles.comp.glsl

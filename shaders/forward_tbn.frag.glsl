@@ -13,6 +13,7 @@ layout(std430, set = 0, binding = VERSOR_TBN_BINDING_MATERIALS) readonly buffer 
 layout(std140, set = 0, binding = VERSOR_TBN_BINDING_FRAME) uniform FrameBlock { GpuTbnFrame frame; };
 layout(set = 0, binding = VERSOR_TBN_BINDING_BASE_COLOR) uniform sampler2D base_color_map;
 layout(set = 0, binding = VERSOR_TBN_BINDING_NORMAL_MAP) uniform sampler2D normal_map;
+layout(std140, set = 0, binding = VERSOR_TBN_BINDING_LIGHTS) uniform Lights { GpuLight lights[VERSOR_MAX_LIGHTS]; };
 layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 
 layout(location = 0) in vec4 in_uv;
@@ -35,7 +36,7 @@ void main() {
   vec3 v = normalize(frame.eye.xyz - in_world);
   vec3 color = base * frame.ambient.rgb;
   for (uint i = 0; i < frame.counts.x; ++i) {
-    GpuLight light = frame.lights[i];
+    GpuLight light = lights[i];
     int type = int(light.position_type.w);
     vec3 l = normalize(type == VERSOR_LIGHT_DIRECTIONAL ? -light.direction_range.xyz : light.position_type.xyz - in_world);
     color += phong(base, material.shading.x, material.shading.y, n, l, v, light.color.rgb * light_attenuation(light, in_world));

@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-// G-buffer pass, fragment stage: the interpolated frame is normalized and turned by the smallest
+// G-buffer pass, fragment stage (vertex stage: surface_frame.vert.glsl): the interpolated frame is normalized and turned by the smallest
 // rotation that takes its normal onto the normal-map normal; that quaternion, the whole surface
 // orientation, goes into one 32-bit target with the handedness in its top bit.
 

@@ -1,11 +1,7 @@
 #include "versor/render/deferred_lighting_pass.h"
 
-#include <string>
-
 #include "shared/deferred.h"
-#include "versor/error.h"
 #include "versor/gpu/commands.h"
-#include "versor/gpu/context.h"
 
 namespace versor::render {
 
@@ -26,22 +22,10 @@ gpu::SamplerDesc texel_sampler_desc() {
   return desc;
 }
 
-// The lights are one uniform buffer: the device must allow one that large.
-gpu::Context& check_limits(gpu::Context& context) {
-  const uint32_t needed = uint32_t(sizeof(shader::GpuLight)) * VERSOR_MAX_LIGHTS;
-  const uint32_t limit = context.properties().limits.maxUniformBufferRange;
-  if (limit < needed) {
-    throw Error("the deferred pipeline keeps " + std::to_string(VERSOR_MAX_LIGHTS) +
-                " lights in a uniform buffer of " + std::to_string(needed) + " bytes, but " +
-                context.device_name() + " allows " + std::to_string(limit));
-  }
-  return context;
-}
-
 }  // namespace
 
 DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
-    : context_(check_limits(context)),
+    : context_(context),
       cull_shader_(context, "deferred_tiles.comp"),
       quat_shader_(context, "deferred_lighting.comp"),
       tbn_shader_(context, "deferred_lighting_tbn.comp"),

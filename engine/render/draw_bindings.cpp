@@ -25,7 +25,8 @@ gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context) {
                               {VERSOR_FORWARD_BINDING_MATERIALS, kStorage, kFragment},
                               {VERSOR_FORWARD_BINDING_FRAME, kUniform, kVertex | kFragment},
                               {VERSOR_FORWARD_BINDING_BASE_COLOR, kSampled, kFragment},
-                              {VERSOR_FORWARD_BINDING_NORMAL_MAP, kSampled, kFragment}},
+                              {VERSOR_FORWARD_BINDING_NORMAL_MAP, kSampled, kFragment},
+                              {VERSOR_FORWARD_BINDING_LIGHTS, kUniform, kFragment}},
                              sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
@@ -40,7 +41,8 @@ gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
                               {VERSOR_TBN_BINDING_MATERIALS, kStorage, kFragment},
                               {VERSOR_TBN_BINDING_FRAME, kUniform, kVertex | kFragment},
                               {VERSOR_TBN_BINDING_BASE_COLOR, kSampled, kFragment},
-                              {VERSOR_TBN_BINDING_NORMAL_MAP, kSampled, kFragment}},
+                              {VERSOR_TBN_BINDING_NORMAL_MAP, kSampled, kFragment},
+                              {VERSOR_TBN_BINDING_LIGHTS, kUniform, kFragment}},
                              sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
@@ -55,7 +57,8 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuMesh& 
       .buffer(VERSOR_FORWARD_BINDING_MATERIALS, kStorage, scene.materials().handle())
       .buffer(VERSOR_FORWARD_BINDING_FRAME, kUniform, scene.frame().handle())
       .image(VERSOR_FORWARD_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
-      .image(VERSOR_FORWARD_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler);
+      .image(VERSOR_FORWARD_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler)
+      .buffer(VERSOR_FORWARD_BINDING_LIGHTS, kUniform, scene.lights().handle());
   return push;
 }
 
@@ -71,7 +74,8 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuMesh& m
       .buffer(VERSOR_TBN_BINDING_MATERIALS, kStorage, scene.materials().handle())
       .buffer(VERSOR_TBN_BINDING_FRAME, kUniform, scene.tbn_frame().handle())
       .image(VERSOR_TBN_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
-      .image(VERSOR_TBN_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler);
+      .image(VERSOR_TBN_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler)
+      .buffer(VERSOR_TBN_BINDING_LIGHTS, kUniform, scene.lights().handle());
   return push;
 }
 

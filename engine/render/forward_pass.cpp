@@ -12,6 +12,8 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
       fragment_(context, "forward.frag"),
       vertex_1light_(context, "forward_1light.vert"),
       fragment_1light_(context, "forward_1light.frag"),
+      vertex_many_(context, "surface_frame.vert"),
+      fragment_many_(context, "forward_many.frag"),
       layout_(make_quat_draw_layout(context)),
       culled_(context, layout_,
               mesh_pipeline_desc(vertex_, fragment_, {color_format}, kDepthFormat, false, "forward")),
@@ -23,13 +25,21 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
                                         kDepthFormat, false, "forward, one light")),
       double_sided_1light_(context, layout_,
                            mesh_pipeline_desc(vertex_1light_, fragment_1light_, {color_format},
-                                              kDepthFormat, true, "forward, one light")) {}
+                                              kDepthFormat, true, "forward, one light")),
+      culled_many_(context, layout_,
+                   mesh_pipeline_desc(vertex_many_, fragment_many_, {color_format}, kDepthFormat,
+                                      false, "forward, many lights")),
+      double_sided_many_(context, layout_,
+                         mesh_pipeline_desc(vertex_many_, fragment_many_, {color_format},
+                                            kDepthFormat, true, "forward, many lights")) {}
 
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
-  const bool one_light = scene.light_count() <= 1;
-  record_draws(context_, cmd, scene, extent, layout_,
-               (one_light ? culled_1light_ : culled_).handle(),
-               (one_light ? double_sided_1light_ : double_sided_).handle(),
+  const uint32_t lights = scene.light_count();
+  const bool one = lights <= 1, many = lights > VERSOR_FORWARD_MAX_LIGHTS;
+  const gpu::Pipeline& culled = one ? culled_1light_ : many ? culled_many_ : culled_;
+  const gpu::Pipeline& double_sided =
+      one ? double_sided_1light_ : many ? double_sided_many_ : double_sided_;
+  record_draws(context_, cmd, scene, extent, layout_, culled.handle(), double_sided.handle(),
                [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
                  return quat_draw_descriptors(scene, mesh, textures);
                });

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "versor/error.h"
+#include "versor/gpu/context.h"
 
 namespace versor::render {
 
@@ -173,6 +174,13 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
                        gpu::MemoryUsage::upload, scene.name + " frame");
   shading_slots_ = gpu::create_buffer_with_data(context, std::span<const vec4>(slot_terms), storage,
                                                 scene.name + " shading slots");
+  // The light list is one uniform buffer: the device must allow one that large.
+  const uint32_t list_bytes = uint32_t(sizeof(shader::GpuLight)) * VERSOR_MAX_LIGHTS;
+  if (context.properties().limits.maxUniformBufferRange < list_bytes) {
+    throw Error("the light list is a uniform buffer of " + std::to_string(list_bytes) +
+                " bytes, but " + context.device_name() + " allows " +
+                std::to_string(context.properties().limits.maxUniformBufferRange));
+  }
   lights_ = gpu::Buffer(context, sizeof(shader::GpuLight) * VERSOR_MAX_LIGHTS,
                         storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                         gpu::MemoryUsage::upload, scene.name + " lights");
@@ -190,15 +198,18 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
   frame.camera.projection = scene.camera.perspective(aspect).shader_parameters();
   const std::vector<PunctualLight> rig{default_light(scene)};
   const std::vector<PunctualLight>& all_lights = scene.lights.empty() ? rig : scene.lights;
-  uint32_t count = 0;
-  for (const PunctualLight& light : all_lights) {
-    if (count == VERSOR_FORWARD_MAX_LIGHTS) break;
-    frame.lights[count++] = to_gpu(light);
+  light_count_ = uint32_t(std::min<size_t>(all_lights.size(), VERSOR_MAX_LIGHTS));
+  lights_left_out_ = all_lights.size() - light_count_;
+  const uint32_t per_vertex = std::min<uint32_t>(light_count_, VERSOR_FORWARD_MAX_LIGHTS);
+  auto* gpu_lights = static_cast<shader::GpuLight*>(lights_.mapped());
+  auto* spheres = static_cast<vec4*>(light_spheres_.mapped());
+  for (uint32_t i = 0; i < light_count_; ++i) {
+    gpu_lights[i] = to_gpu(all_lights[i]);
+    spheres[i] = light_sphere(all_lights[i], scene.camera.camera_to_world);
+    if (i < per_vertex) frame.lights[i] = gpu_lights[i];
   }
-  lights_left_out_ = all_lights.size() - count;
-  light_count_ = count;
   frame.ambient = vec4(scene.ambient, 0.0f);
-  frame.counts = glm::uvec4(count, 0, 0, 0);
+  frame.counts = glm::uvec4(per_vertex, light_count_, 0, 0);
   std::memcpy(frame_.mapped(), &frame, sizeof(frame));
 
   shader::GpuTbnFrame tbn{};
@@ -206,26 +217,17 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
   tbn.view_projection =
       projection_matrix(scene.camera.fov_y, aspect, scene.camera.near_plane) * view;
   tbn.eye = vec4(scene.camera.camera_to_world.position, 1.0f);
-  std::memcpy(tbn.lights, frame.lights, sizeof(tbn.lights));
   tbn.ambient = frame.ambient;
-  tbn.counts = frame.counts;
+  tbn.counts = glm::uvec4(light_count_, 0, 0, 0);
   std::memcpy(tbn_frame_.mapped(), &tbn, sizeof(tbn));
 
-  deferred_light_count_ = uint32_t(std::min<size_t>(all_lights.size(), VERSOR_MAX_LIGHTS));
-  deferred_lights_left_out_ = all_lights.size() - deferred_light_count_;
-  auto* gpu_lights = static_cast<shader::GpuLight*>(lights_.mapped());
-  auto* spheres = static_cast<vec4*>(light_spheres_.mapped());
-  for (uint32_t i = 0; i < deferred_light_count_; ++i) {
-    gpu_lights[i] = to_gpu(all_lights[i]);
-    spheres[i] = light_sphere(all_lights[i], scene.camera.camera_to_world);
-  }
   shader::GpuDeferredFrame deferred{};
   deferred.camera = frame.camera;
   deferred.inverse_view_projection = glm::inverse(tbn.view_projection);
   deferred.eye = tbn.eye;
   deferred.ambient = frame.ambient;
   deferred.background = vec4(kBackground, 1.0f);
-  deferred.counts = glm::uvec4(deferred_light_count_, extent.width, extent.height, 0);
+  deferred.counts = glm::uvec4(light_count_, extent.width, extent.height, 0);
   std::memcpy(deferred_frame_.mapped(), &deferred, sizeof(deferred));
 }
 

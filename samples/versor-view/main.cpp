@@ -43,9 +43,9 @@ options:
   --size WxH       image size in pixels (default: 1280x720)
   --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
                    NORMAL/TANGENT attributes and matrices, for comparison
-  --pipeline NAME  forward (default): lights shaded while drawing, at most 4 lights;
-                   deferred: a G-buffer (one 32-bit orientation target) and tiled lighting,
-                   up to 512 lights
+  --pipeline NAME  forward (default): lights shaded while drawing;
+                   deferred: a G-buffer (one 32-bit orientation target) and tiled lighting
+                   (both take up to 512 lights)
   --device NAME    lavapipe | gpu | an index | part of a device name
                    (default: $VERSOR_DEVICE, else the best device)
   --validation     enable the Khronos validation layer; any message makes the exit status 3
@@ -218,15 +218,9 @@ int main(int argc, char** argv) {
     std::printf("scene: %s, %ux%u, %s, %s frames\n", scene.name.c_str(), options.width,
                 options.height, versor::render::to_string(options.path).c_str(),
                 options.frame == versor::render::FrameKind::quat ? "quaternion" : "TBN reference");
-    const size_t left_out = options.path == versor::render::LightingPath::forward
-                                ? gpu_scene.lights_left_out()
-                                : gpu_scene.deferred_lights_left_out();
-    if (left_out > 0)
-      std::fprintf(stderr, "warning: %zu light(s) left out: the %s pipeline takes %d\n", left_out,
-                   versor::render::to_string(options.path).c_str(),
-                   options.path == versor::render::LightingPath::forward
-                       ? VERSOR_FORWARD_MAX_LIGHTS
-                       : VERSOR_MAX_LIGHTS);
+    if (gpu_scene.lights_left_out() > 0)
+      std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
+                   gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);
     std::printf("device: %s\n", context.device_description().c_str());
     std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
                 timing.gpu_ms, timing.cpu_ms, total_ms);

@@ -9,13 +9,10 @@
 #include "forward.h"
 #include "prelude.h"
 
-// Lights a scene brings to the deferred lighting pass; every tile's list has room for all of them,
-// so no light is ever dropped from a tile. 512 GpuLights are 32 KiB, within the 64 KiB that Vulkan
-// devices commonly allow a uniform buffer (checked at start-up).
-#define VERSOR_MAX_LIGHTS 512
 // Lights are culled per square tile of this many pixels a side.
 #define VERSOR_TILE_SIZE 16
-// Each tile's light list: a count, then up to VERSOR_MAX_LIGHTS light indices.
+// Each tile's light list: a count, then up to VERSOR_MAX_LIGHTS light indices (room for all of
+// them, so no light is ever dropped from a tile).
 #define VERSOR_TILE_LIST_STRIDE (VERSOR_MAX_LIGHTS + 1)
 // Distinct (specular strength, Phong exponent) pairs the G-buffer can name: its material target
 // stores the pair's slot in 8 bits.

@@ -16,9 +16,16 @@
 #define VERSOR_FORWARD_BINDING_BASE_COLOR 6  // sampler2D, sRGB
 #define VERSOR_FORWARD_BINDING_NORMAL_MAP 7  // sampler2D, linear
 #define VERSOR_FORWARD_BINDING_UVS1 8       // vec2[]: TEXCOORD_1 (TEXCOORD_0 again when absent)
+#define VERSOR_FORWARD_BINDING_LIGHTS 9     // uniform GpuLight[VERSOR_MAX_LIGHTS] (many-lights variant)
 
-// The forward pass lights each fragment with at most this many lights (the deferred pass takes
-// many); each costs the vertex stage one tangent-space vector.
+// Lights a scene brings to the passes that loop over a light list (the forward pass's many-lights
+// variant, the reference forward pass, the deferred lighting). 512 GpuLights are 32 KiB, within
+// the 64 KiB that Vulkan devices commonly allow a uniform buffer (checked at start-up).
+#define VERSOR_MAX_LIGHTS 512
+
+// Up to this many lights, the forward pass brings each light's vector into tangent space per vertex
+// (one interpolated vector per light); with more, its many-lights variant interpolates the frame
+// quaternion instead and loops over the light list per fragment.
 #define VERSOR_FORWARD_MAX_LIGHTS 4
 // Tangent-space light vectors a forward shader build interpolates: all of them, or 1 in the
 // forward_1light variant, chosen per frame by the scene's light count (fewer interpolants).
@@ -59,7 +66,7 @@ struct GpuFrame {
   GpuCamera camera;
   GpuLight lights[VERSOR_FORWARD_MAX_LIGHTS];
   vec4 ambient;     // linear RGB
-  uvec4 counts;     // x: number of lights in use
+  uvec4 counts;     // x: lights in `lights` (up to VERSOR_FORWARD_MAX_LIGHTS), y: in the light list
 };
 
 struct GpuDrawConstants {

@@ -18,6 +18,7 @@
 #define VERSOR_TBN_BINDING_FRAME 7      // GpuTbnFrame (uniform)
 #define VERSOR_TBN_BINDING_BASE_COLOR 8
 #define VERSOR_TBN_BINDING_NORMAL_MAP 9
+#define VERSOR_TBN_BINDING_LIGHTS 10    // uniform GpuLight[VERSOR_MAX_LIGHTS]
 
 VERSOR_SHARED_BEGIN
 
@@ -29,17 +30,16 @@ struct GpuNodeMatrices {
 struct GpuTbnFrame {
   mat4 view_projection;
   vec4 eye;  // world position of the camera
-  GpuLight lights[VERSOR_FORWARD_MAX_LIGHTS];
   vec4 ambient;
-  uvec4 counts;  // x: lights in use
+  uvec4 counts;  // x: lights in the light list
 };
 
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
 VERSOR_CHECK_LAYOUT(versor::shader::GpuNodeMatrices, 128);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuTbnFrame, 64 + 16 + 4 * 64 + 32);
-VERSOR_CHECK_OFFSET(versor::shader::GpuTbnFrame, lights, 80);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuTbnFrame, 64 + 16 + 32);
+VERSOR_CHECK_OFFSET(versor::shader::GpuTbnFrame, counts, 96);
 #endif
 
 #endif

@@ -1,4 +1,6 @@
-// The forward Phong pass over a GpuScene (shaders/forward.*.glsl).
+// The forward Phong pass over a GpuScene (shaders/forward.*.glsl): light vectors brought into
+// tangent space per vertex for up to VERSOR_FORWARD_MAX_LIGHTS lights (a one-light build for one),
+// the interpolated frame and the whole light list per fragment for more (forward_many.frag.glsl).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -24,11 +26,14 @@ class ForwardPass {
   gpu::Context& context_;
   gpu::ShaderModule vertex_, fragment_;                // all light slots
   gpu::ShaderModule vertex_1light_, fragment_1light_;  // one light slot
+  gpu::ShaderModule vertex_many_, fragment_many_;      // the light list, per fragment
   gpu::PipelineLayout layout_;
   gpu::Pipeline culled_;        // back faces culled
   gpu::Pipeline double_sided_;  // glTF doubleSided materials
   gpu::Pipeline culled_1light_;
   gpu::Pipeline double_sided_1light_;
+  gpu::Pipeline culled_many_;
+  gpu::Pipeline double_sided_many_;
 };
 
 }  // namespace versor::render

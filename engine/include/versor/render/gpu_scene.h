@@ -41,8 +41,8 @@ class GpuScene {
   GpuScene(gpu::Context& context, const Scene& scene);
 
   // Writes the camera and lighting for a target of `extent`. The scene's punctual lights are used
-  // when it has any, otherwise its default directional light: the first VERSOR_FORWARD_MAX_LIGHTS
-  // for the forward passes, the first VERSOR_MAX_LIGHTS for the deferred ones.
+  // when it has any, otherwise its default directional light; the first VERSOR_MAX_LIGHTS go into
+  // the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the frame uniform.
   void update_frame(const Scene& scene, VkExtent2D extent);
 
   const std::vector<GpuMesh>& meshes() const { return meshes_; }
@@ -54,20 +54,18 @@ class GpuScene {
   // The reference pipeline's node matrices and frame data (made with GLM, see forward_tbn.h).
   const gpu::Buffer& node_matrices() const { return node_matrices_; }
   const gpu::Buffer& tbn_frame() const { return tbn_frame_; }
-  // Lights beyond what the forward pass takes, left out of the last update_frame.
-  size_t lights_left_out() const { return lights_left_out_; }
-  // Lights the last update_frame wrote (1 to VERSOR_FORWARD_MAX_LIGHTS).
+  // Lights in the light list after the last update_frame (1 to VERSOR_MAX_LIGHTS), and the
+  // scene's lights beyond VERSOR_MAX_LIGHTS, left out.
   uint32_t light_count() const { return light_count_; }
+  size_t lights_left_out() const { return lights_left_out_; }
 
-  // The deferred passes' lights (GpuLight[]), their camera-space spheres of influence (vec4[]),
-  // the shading slots the G-buffer names (vec4[]) and the per-frame uniform.
+  // The light list (uniform GpuLight[VERSOR_MAX_LIGHTS]); for the deferred passes also the lights'
+  // camera-space spheres of influence (vec4[]), the shading slots the G-buffer names (vec4[]) and
+  // the per-frame uniform.
   const gpu::Buffer& lights() const { return lights_; }
   const gpu::Buffer& light_spheres() const { return light_spheres_; }
   const gpu::Buffer& shading_slots() const { return shading_slots_; }
   const gpu::Buffer& deferred_frame() const { return deferred_frame_; }
-  // Lights the last update_frame wrote for the deferred passes, and those beyond VERSOR_MAX_LIGHTS.
-  uint32_t deferred_light_count() const { return deferred_light_count_; }
-  size_t deferred_lights_left_out() const { return deferred_lights_left_out_; }
   // Distinct (specular strength, Phong exponent) pairs of the scene's materials; the deferred
   // passes refuse scenes with more than VERSOR_MAX_SHADING_SLOTS.
   size_t shading_pair_count() const { return shading_pair_count_; }
@@ -90,8 +88,6 @@ class GpuScene {
   gpu::Buffer light_spheres_;
   gpu::Buffer shading_slots_;
   gpu::Buffer deferred_frame_;
-  uint32_t deferred_light_count_ = 0;
-  size_t deferred_lights_left_out_ = 0;
   size_t shading_pair_count_ = 0;
   std::string name_;
 };

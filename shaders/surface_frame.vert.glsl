@@ -1,8 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-// G-buffer pass, vertex stage: the same vertex pulling and spatials as the forward pass, but the
-// tangent frame itself travels to the fragment stage, as the world-to-tangent quaternion. Linear
+// Vertex stage of the G-buffer pass and of the forward pass's many-lights variant: the same vertex
+// pulling and spatials as forward.vert.glsl, but the tangent frame itself travels to the fragment
+// stage, as the world-to-tangent quaternion, with the world position. Linear
 // interpolation of quaternions is only right when a triangle's three lie in one 4D hemisphere,
 // which the hemisphere preprocessing (Algorithm 2.2) guarantees.
 
@@ -26,6 +27,7 @@ layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 layout(location = 0) out vec4 out_uv;                 // xy: TEXCOORD_0, zw: TEXCOORD_1
 layout(location = 1) out vec4 out_world_to_tangent;   // interpolated, normalized per fragment
 layout(location = 2) out float out_handedness;
+layout(location = 3) out vec3 out_world;
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -34,5 +36,6 @@ void main() {
   gl_Position = project_perspective(trans_inv(world, frame.camera.camera_to_world), frame.camera.projection);
   out_world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
   out_handedness = position_handedness.w;
+  out_world = world;
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
 }
