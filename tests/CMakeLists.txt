@@ -10,6 +10,7 @@ set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 function(versor_add_gtest target)
   add_executable(${target} ${ARGN})
   target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}"
+                             VERSOR_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
                                                VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scene/data")
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE versor::engine versor_image_metric GTest::gtest GTest::gtest_main)
@@ -41,7 +42,8 @@ versor_add_gtest(versor_gpu_tests
   gpu/shader_test.cpp
   gpu/quat_parity_test.cpp
   render/offscreen_renderer_test.cpp
-  render/frame_agreement_test.cpp)
+  render/frame_agreement_test.cpp
+  render/deferred_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.
 set(VERSOR_GOLDEN_OUTPUT ${CMAKE_BINARY_DIR}/test-output/golden)

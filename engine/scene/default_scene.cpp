@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "versor/geometry/hemisphere.h"
 #include "versor/geometry/procedural_mesh.h"
 
 namespace versor {
@@ -14,6 +15,9 @@ Scene make_default_scene() {
   scene.meshes.push_back(uv_sphere(1.0f, 96, 48, /*mirrored_uv=*/true));
   scene.meshes.push_back(torus(0.9f, 0.32f, 96, 48));
   scene.meshes.push_back(ground_plane(8.0f, 4.0f));
+  // Like every imported mesh: a frame quaternion's sign is free (q and -q are one frame), and the
+  // passes that interpolate quaternions need each triangle's three in one 4D hemisphere.
+  for (Mesh& mesh : scene.meshes) make_hemisphere_consistent(mesh);
 
   const auto bumpy = [](const char* name, vec3 color, float specular, float shininess,
                         float strength, float cells, float checker) {

@@ -46,6 +46,10 @@ options:
   --pipeline NAME  forward (default): lights shaded while drawing;
                    deferred: a G-buffer (one 32-bit orientation target) and tiled lighting
                    (both take up to 512 lights)
+  --no-hemisphere  skip the hemisphere preprocessing of a glTF file's meshes, to see what it is
+                   for: interpolated quaternions (deferred, and forward with more than 4
+                   lights) then go wrong across triangles whose frames are in opposite 4D
+                   hemispheres
   --device NAME    lavapipe | gpu | an index | part of a device name
                    (default: $VERSOR_DEVICE, else the best device)
   --validation     enable the Khronos validation layer; any message makes the exit status 3
@@ -68,6 +72,7 @@ struct Options {
   bool window = false;
   bool out_given = false;
   bool exercise = false;  // window test script (resize, minimise, quit)
+  bool hemisphere = true;  // run the hemisphere preprocessing on a glTF file's meshes
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -122,6 +127,8 @@ Options parse(int argc, char** argv) {
       } else {
         usage_error("--pipeline wants forward or deferred, got '" + pipeline + "'");
       }
+    } else if (arg == "--no-hemisphere") {
+      options.hemisphere = false;
     } else if (arg == "--camera") {
       const std::string text = value();
       char* end = nullptr;
@@ -171,6 +178,7 @@ int main(int argc, char** argv) {
     } else {
       versor::ImportOptions import_options;
       import_options.decode_images = false;  // decoded once, on upload
+      import_options.hemisphere = options.hemisphere;
       versor::ImportReport report;
       scene = versor::load_scene_file(options.file, import_options, &report);
       for (const std::string& warning : report.warnings)
