@@ -58,6 +58,8 @@ set(VERSOR_RENDER_SOURCES
     render/gbuffer.cpp
     render/gbuffer_pass.cpp
     render/deferred_lighting_pass.cpp
+    render/surface_bake.cpp
+    render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp
     render/scene_passes.cpp
     render/offscreen_renderer.cpp)

@@ -10,6 +10,10 @@ versor_compile_shaders(versor_shaders
   quat_parity.comp.glsl
   surface_frame.vert.glsl
   forward_many.frag.glsl
+  surface_bake.vert.glsl
+  surface_bake.frag.glsl
+  surface_frames.vert.glsl
+  surface_frames.frag.glsl
   gbuffer.frag.glsl
   gbuffer_tbn.frag.glsl
   deferred_tiles.comp.glsl

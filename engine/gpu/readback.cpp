@@ -7,15 +7,14 @@
 
 namespace versor::gpu {
 
-Buffer create_readback_buffer(Context& context, const Image& image) {
+Buffer create_readback_buffer(Context& context, const Image& image, uint32_t bytes_per_pixel) {
   const VkExtent2D e = image.desc().extent;
-  return Buffer(context, VkDeviceSize(e.width) * e.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  return Buffer(context, VkDeviceSize(e.width) * e.height * bytes_per_pixel, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                 MemoryUsage::readback, image.desc().name + " readback");
 }
 
 void record_readback(VkCommandBuffer cmd, const Image& image, const Buffer& destination) {
   const VkExtent2D e = image.desc().extent;
-  assert(destination.size() >= VkDeviceSize(e.width) * e.height * 4);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {e.width, e.height, 1};
@@ -31,6 +30,14 @@ RgbaImage rgba_image_from_readback(const Buffer& readback, VkExtent2D extent) {
   image.pixels.resize(size_t(extent.width) * extent.height * 4);
   std::memcpy(image.pixels.data(), readback.mapped(), image.pixels.size());
   return image;
+}
+
+std::vector<glm::vec4> vec4_pixels_from_readback(const Buffer& readback, VkExtent2D extent) {
+  assert(readback.mapped());
+  std::vector<glm::vec4> pixels(size_t(extent.width) * extent.height);
+  assert(readback.size() >= pixels.size() * sizeof(glm::vec4));
+  std::memcpy(pixels.data(), readback.mapped(), pixels.size() * sizeof(glm::vec4));
+  return pixels;
 }
 
 }  // namespace versor::gpu

@@ -5,6 +5,8 @@
 
 namespace versor::render {
 
+static_assert(sizeof(shader::GpuDrawConstants) == 16);
+
 namespace {
 
 constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
@@ -15,7 +17,7 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 }  // namespace
 
-gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context) {
+gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
   return gpu::PipelineLayout(context,
                              {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
                               {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
@@ -27,7 +29,7 @@ gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context) {
                               {VERSOR_FORWARD_BINDING_BASE_COLOR, kSampled, kFragment},
                               {VERSOR_FORWARD_BINDING_NORMAL_MAP, kSampled, kFragment},
                               {VERSOR_FORWARD_BINDING_LIGHTS, kUniform, kFragment}},
-                             sizeof(shader::GpuDrawConstants), kVertex | kFragment);
+                             push_constant_size, kVertex | kFragment);
 }
 
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {

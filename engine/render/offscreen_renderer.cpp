@@ -59,7 +59,8 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
-                                         FrameTiming* timing, FrameKind kind, LightingPath path) {
+                                         FrameTiming* timing, FrameKind kind, LightingPath path,
+                                         const Overlay& overlay) {
   gpu_scene.update_frame(scene, extent_);
   const auto start = std::chrono::steady_clock::now();
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
@@ -71,7 +72,7 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
         cmd, gpu_scene,
         FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      depth_.handle(), depth_.view(), extent_, &gbuffer_},
-        kind, path);
+        kind, path, overlay);
     gpu::record_readback(cmd, color_, readback_);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);

@@ -79,8 +79,8 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
       lighting_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                         FrameKind kind, LightingPath path) const {
-  if (path == LightingPath::forward) return record_forward(cmd, scene, t, kind);
+                         FrameKind kind, LightingPath path, const Overlay& overlay) const {
+  if (path == LightingPath::forward) return record_forward(cmd, scene, t, kind, overlay);
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
   if (t.gbuffer->extent().width != t.extent.width ||
       t.gbuffer->extent().height != t.extent.height) {
@@ -92,11 +92,12 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
                 " distinct (specular, shininess) pairs; the deferred G-buffer names at most " +
                 std::to_string(VERSOR_MAX_SHADING_SLOTS));
   }
-  record_deferred(cmd, scene, t, kind);
+  record_deferred(cmd, scene, t, kind, overlay);
 }
 
 void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene,
-                                 const FrameTargets& t, FrameKind kind) const {
+                                 const FrameTargets& t, FrameKind kind,
+                                 const Overlay& overlay) const {
   gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                               VK_ACCESS_2_NONE, kColorOutput,
@@ -110,13 +111,15 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene,
   } else {
     reference_.record(cmd, scene, t.extent);
   }
+  if (overlay) overlay(cmd, t.extent);
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
 void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene,
-                                  const FrameTargets& t, FrameKind kind) const {
+                                  const FrameTargets& t, FrameKind kind,
+                                  const Overlay& overlay) const {
   const GBuffer& g = *t.gbuffer;
   const std::vector<const gpu::Image*> targets = g.targets(kind);
   // G-buffer targets: the previous frame's lighting pass read them.
@@ -169,8 +172,33 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene,
   region.dstOffsets[1] = region.srcOffsets[1];
   vkCmdBlitImage(cmd, g.lit().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.color_image,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
-  finish_color(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
-               VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  if (!overlay) {
+    finish_color(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    return;
+  }
+  // The overlay draws onto the lit picture, depth-tested against the G-buffer pass's depth.
+  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
+                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                              VK_ACCESS_2_TRANSFER_WRITE_BIT, kColorOutput,
+                              VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
+                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+  gpu::transition_image(cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kCompute, VK_ACCESS_2_NONE,
+                              kDepthStages,
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+  VkRenderingAttachmentInfo color = color_attachment(t.color, {});
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  VkRenderingAttachmentInfo depth = depth_attachment(t.depth, false);
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  begin_rendering(cmd, t.extent, {color}, depth);
+  overlay(cmd, t.extent);
+  vkCmdEndRendering(cmd);
+  finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
 }  // namespace versor::render

@@ -34,7 +34,7 @@ class OffscreenRenderer {
   // sRGB-encoded. Fills `timing` when given.
   gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr,
                         FrameKind kind = FrameKind::quat,
-                        LightingPath path = LightingPath::forward);
+                        LightingPath path = LightingPath::forward, const Overlay& overlay = {});
 
  private:
   gpu::Context& context_;

@@ -5,6 +5,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <functional>
+
 #include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
@@ -27,6 +29,11 @@ struct FrameTargets {
   const GBuffer* gbuffer = nullptr;
 };
 
+// Extra draws recorded into the frame after the scene, depth-tested against it (for example
+// SurfaceFramesPass, or an application's own geometry): called inside dynamic rendering on the
+// colour target and the scene's depth target (ScenePasses::kDepthFormat, reverse-Z).
+using Overlay = std::function<void(VkCommandBuffer cmd, VkExtent2D extent)>;
+
 class ScenePasses {
  public:
   static constexpr VkFormat kDepthFormat = ForwardPass::kDepthFormat;
@@ -39,13 +46,14 @@ class ScenePasses {
   // Throws versor::Error (before recording anything) when the deferred path is asked for without
   // a G-buffer of the right size, or for a scene it cannot hold.
   void record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-              FrameKind kind, LightingPath path = LightingPath::forward) const;
+              FrameKind kind, LightingPath path = LightingPath::forward,
+              const Overlay& overlay = {}) const;
 
  private:
   void record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                      FrameKind kind) const;
+                      FrameKind kind, const Overlay& overlay) const;
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                       FrameKind kind) const;
+                       FrameKind kind, const Overlay& overlay) const;
 
   ForwardPass forward_;
   ForwardTbnPass reference_;

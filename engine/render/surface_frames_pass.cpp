@@ -1,0 +1,76 @@
+#include "versor/render/surface_frames_pass.h"
+
+#include <algorithm>
+
+#include "shared/surface_bake.h"
+#include "versor/render/forward_pass.h"
+
+namespace versor::render {
+
+namespace {
+
+constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
+constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+
+gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
+                               VkFormat color_format) {
+  gpu::GraphicsPipelineDesc d;
+  d.vertex = &vertex;
+  d.fragment = &fragment;
+  d.color_formats = {color_format};
+  d.depth_format = ForwardPass::kDepthFormat;
+  d.cull_mode = VK_CULL_MODE_NONE;
+  d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
+  d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+  d.name = "surface frames";
+  return d;
+}
+
+gpu::SamplerDesc texel_sampler_desc() {
+  gpu::SamplerDesc d;
+  d.mag = d.min = VK_FILTER_NEAREST;
+  d.mip = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  d.mipmaps = false;
+  d.wrap_u = d.wrap_v = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  return d;
+}
+
+}  // namespace
+
+SurfaceFramesPass::SurfaceFramesPass(gpu::Context& context, VkFormat color_format)
+    : context_(context),
+      vertex_(context, "surface_frames.vert"),
+      fragment_(context, "surface_frames.frag"),
+      layout_(context,
+              {{VERSOR_SURFACE_FRAMES_BINDING_POSITION, kSampled, kVertex},
+               {VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, kSampled, kVertex},
+               {VERSOR_SURFACE_FRAMES_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex}},
+              sizeof(shader::GpuSurfaceFramesConstants), kVertex),
+      pipeline_(context, layout_, desc(vertex_, fragment_, color_format)),
+      texel_sampler_(context, texel_sampler_desc()) {}
+
+void SurfaceFramesPass::record(VkCommandBuffer cmd, const GpuScene& scene,
+                               const BakedSurface& baked, uint32_t texel_step, float length,
+                               VkExtent2D extent) const {
+  texel_step = std::max(texel_step, 1u);
+  const uint32_t columns = baked.extent.width / texel_step, rows = baked.extent.height / texel_step;
+  if (columns == 0 || rows == 0) return;
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  gpu::DescriptorPush push;
+  push.image(VERSOR_SURFACE_FRAMES_BINDING_POSITION, baked.position.view(), texel_sampler_.handle())
+      .image(VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, baked.orientation.view(),
+             texel_sampler_.handle())
+      .buffer(VERSOR_SURFACE_FRAMES_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+              scene.frame().handle());
+  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+  const shader::GpuSurfaceFramesConstants constants{glm::uvec4(texel_step, columns, rows, 0),
+                                                    vec4(length, 0.0f, 0.0f, 0.0f)};
+  vkCmdPushConstants(cmd, layout_.handle(), kVertex, 0, sizeof(constants), &constants);
+  vkCmdDraw(cmd, 6, columns * rows, 0, 0);
+}
+
+}  // namespace versor::render

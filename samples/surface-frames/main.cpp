@@ -1,0 +1,172 @@
+// versor-surface-frames: the surface-baking sample. Bakes one instance of a scene into UV-space
+// textures of world position (with handedness) and orientation quaternion, then renders the scene
+// with the tangent frame of every few texels drawn on the surface from those two textures alone.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+#include "command_line.h"
+#include "versor/error.h"
+#include "versor/gpu/context.h"
+#include "versor/gpu/image_file.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/render/surface_bake.h"
+#include "versor/render/surface_frames_pass.h"
+#include "versor/scene/default_scene.h"
+#include "versor/scene/framing.h"
+#include "versor/scene/scene_file.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    R"(usage: versor-surface-frames [SCENE.gltf|SCENE.glb|SCENE.vsr] [options]
+
+Bakes one instance of the scene (default: the built-in scene's torus) into two float textures
+covering its UV range: world position with the handedness, and the world-to-tangent quaternion. Then renders the scene headless with, at every few texels, the
+tangent frame drawn from those textures alone: tangent red, bitangent green, normal blue.
+Where UVs overlap (mirrored or repeated islands, as on the built-in sphere's two halves) the
+textures hold the triangle drawn last, so frames appear on one of the overlapping parts only.
+
+options:
+  --instance N     instance to bake (default: 1, the torus, for the built-in scene; else 0)
+  --bake-size N    bake textures of N x N texels (default: 256)
+  --step N         a frame every N texels (default: 16)
+  --length L       length of each stick in world units (default: 0.12; for a file: 4% of its size)
+  --out FILE.png   where to write the image (default: surface-frames.png)
+  --size WxH       image size (default: 1280x720)
+  --pipeline NAME  forward (default) or deferred
+  --device NAME    as for versor-view
+  --validation     enable the Khronos validation layer; any message makes the exit status 3
+  --help           show this text
+
+exit status: 0 ok, 1 bad arguments, 2 failed, 3 validation reported problems
+)";
+
+[[noreturn]] void usage_error(const std::string& message) {
+  versor::cli::usage_error("versor-surface-frames", message, 1);
+}
+
+uint32_t positive(const std::string& text, const char* option) {
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || n < 1 || n > 16384)
+    usage_error(std::string(option) + " wants a number from 1 to 16384, got '" + text + "'");
+  return uint32_t(n);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::filesystem::path file, out = "surface-frames.png";
+  uint32_t instance = UINT32_MAX, bake_size = 256, step = 16, width = 1280, height = 720;
+  float length = 0.0f;
+  std::string device;
+  bool validation = false;
+  versor::render::LightingPath path = versor::render::LightingPath::forward;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&] {
+      return versor::cli::option_value(argc, argv, i, "versor-surface-frames", 1);
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (arg == "--instance") {
+      const std::string text = value();
+      instance = text == "0" ? 0 : positive(text, "--instance");
+    } else if (arg == "--bake-size") {
+      bake_size = positive(value(), "--bake-size");
+    } else if (arg == "--step") {
+      step = positive(value(), "--step");
+    } else if (arg == "--length") {
+      length = std::strtof(value().c_str(), nullptr);
+      if (!(length > 0.0f)) usage_error("--length wants a positive number");
+    } else if (arg == "--out") {
+      out = value();
+    } else if (arg == "--size") {
+      const std::string size = value();
+      if (std::sscanf(size.c_str(), "%ux%u", &width, &height) != 2 || width == 0 || height == 0 ||
+          width > 16384 || height > 16384)
+        usage_error("--size wants WxH with both between 1 and 16384, got '" + size + "'");
+    } else if (arg == "--pipeline") {
+      const std::string name = value();
+      if (name == "forward") {
+        path = versor::render::LightingPath::forward;
+      } else if (name == "deferred") {
+        path = versor::render::LightingPath::deferred;
+      } else {
+        usage_error("--pipeline wants forward or deferred, got '" + name + "'");
+      }
+    } else if (arg == "--device") {
+      device = value();
+    } else if (arg == "--validation") {
+      validation = true;
+    } else if (!arg.empty() && arg[0] != '-' && file.empty()) {
+      file = arg;
+    } else {
+      usage_error("unknown argument '" + arg + "'");
+    }
+  }
+  try {
+    versor::Scene scene;
+    if (file.empty()) {
+      scene = versor::make_default_scene();
+      if (length == 0.0f) length = 0.12f;
+      if (instance == UINT32_MAX) instance = 1;
+    } else {
+      versor::ImportOptions options;
+      options.decode_images = false;
+      scene = versor::load_scene_file(file, options);
+      versor::use_default_view(scene);
+      if (length == 0.0f) {
+        const versor::Bounds bounds = versor::world_bounds(scene);
+        length = 0.04f * glm::length(bounds.max - bounds.min);
+      }
+    }
+    if (instance == UINT32_MAX) instance = 0;
+    versor::gpu::ContextOptions context_options;
+    context_options.device = device;
+    context_options.validation = validation;
+    versor::gpu::Context context(context_options);
+    versor::render::GpuScene gpu_scene(context, scene);
+    if (instance >= scene.instances.size())
+      throw versor::Error("the scene has " + std::to_string(scene.instances.size()) +
+                          " instances; there is no instance " + std::to_string(instance));
+    const auto start = std::chrono::steady_clock::now();
+    const versor::render::SurfaceBaker baker(context);
+    const versor::Mesh& mesh = scene.meshes[scene.instances[instance].mesh];
+    const versor::render::BakedSurface baked = baker.bake(
+        gpu_scene, instance, {bake_size, bake_size}, versor::render::uv_bounds(mesh));
+    const double bake_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    versor::render::OffscreenRenderer renderer(context, {width, height});
+    const versor::render::SurfaceFramesPass frames(context,
+                                                   versor::render::OffscreenRenderer::kColorFormat);
+    const versor::gpu::RgbaImage image = renderer.render(
+        gpu_scene, scene, nullptr, versor::render::FrameKind::quat, path,
+        [&](VkCommandBuffer cmd, VkExtent2D extent) {
+          frames.record(cmd, gpu_scene, baked, step, length, extent);
+        });
+    versor::gpu::write_png(out, image);
+    std::printf("baked instance %u of %s into %ux%u texels in %.0f ms (with set-up)\n", instance,
+                scene.name.c_str(), bake_size, bake_size, bake_ms);
+    std::printf("wrote %s: a frame every %u texels, %.3g units long\n",
+                std::filesystem::absolute(out).string().c_str(), step, double(length));
+    if (context.validation_enabled()) {
+      const size_t messages = context.validation_log().count();
+      std::printf("validation: %zu message(s)\n", messages);
+      if (messages > 0) return 3;
+    }
+    return 0;
+  } catch (const versor::Error& e) {
+    std::fprintf(stderr, "versor-surface-frames: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "versor-surface-frames: unexpected error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,19 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+// Surface bake, fragment stage: the interpolated quaternion only needs a normalize, since the
+// mesh went through the hemisphere preprocessing.
+
+#include "shared/surface_bake.h"
+
+layout(location = 0) in vec3 in_world;
+layout(location = 1) in vec4 in_world_to_tangent;
+layout(location = 2) in float in_handedness;
+
+layout(location = VERSOR_BAKE_POSITION) out vec4 out_position;
+layout(location = VERSOR_BAKE_ORIENTATION) out vec4 out_orientation;
+
+void main() {
+  out_position = vec4(in_world, in_handedness >= 0.0 ? 1.0 : -1.0);
+  out_orientation = normalize(in_world_to_tangent);
+}
