@@ -43,16 +43,24 @@ versor_add_gtest(versor_gpu_tests
   gpu/quat_parity_test.cpp
   render/offscreen_renderer_test.cpp
   render/frame_agreement_test.cpp
-  render/deferred_test.cpp)
+  render/deferred_test.cpp
+  render/surface_bake_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.
 set(VERSOR_GOLDEN_OUTPUT ${CMAKE_BINARY_DIR}/test-output/golden)
+# versor_add_golden(NAME [PROGRAM target] args...): the program defaults to versor-view.
 function(versor_add_golden name)
+  set(program versor-view)
+  set(args ${ARGN})
+  if(ARGC GREATER 2 AND ARGV1 STREQUAL "PROGRAM")
+    set(program ${ARGV2})
+    list(REMOVE_AT args 0 1)
+  endif()
   add_test(NAME golden.${name}
            COMMAND ${CMAKE_COMMAND}
-                   -DVIEW=$<TARGET_FILE:versor-view> -DDIFF=$<TARGET_FILE:versor-diff>
+                   -DVIEW=$<TARGET_FILE:${program}> -DDIFF=$<TARGET_FILE:versor-diff>
                    -DNAME=${name} -DGOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden
-                   -DOUTPUT_DIR=${VERSOR_GOLDEN_OUTPUT} "-DVIEW_ARGS=${ARGN}"
+                   -DOUTPUT_DIR=${VERSOR_GOLDEN_OUTPUT} "-DVIEW_ARGS=${args}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.cmake)
   set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
 endfunction()
@@ -61,6 +69,11 @@ versor_add_golden(default_scene_tbn --scene default --size 320x240 --frame tbn)
 versor_add_golden(default_scene_deferred --scene default --size 320x240 --pipeline deferred)
 versor_add_golden(default_scene_deferred_tbn --scene default --size 320x240 --pipeline deferred --frame tbn)
 versor_add_golden(lights64_deferred --scene lights64 --size 320x240 --pipeline deferred)
+versor_add_golden(lights64_forward --scene lights64 --size 320x240)
+# The surface-baking sample: frames drawn from the torus' bake, forward and deferred.
+versor_add_golden(surface_frames PROGRAM versor-surface-frames --size 320x240 --step 16 --bake-size 128)
+versor_add_golden(surface_frames_deferred PROGRAM versor-surface-frames --size 320x240 --step 16
+                  --bake-size 128 --pipeline deferred)
 
 # Every shared model through both frames, and deferred, small. A model missing from VERSOR_ASSETS fails its test.
 if(DEFINED ENV{VERSOR_ASSETS})

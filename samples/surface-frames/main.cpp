@@ -41,6 +41,7 @@ options:
   --pipeline NAME  forward (default) or deferred
   --device NAME    as for versor-view
   --validation     enable the Khronos validation layer; any message makes the exit status 3
+  --headless       accepted for symmetry with versor-view (this sample always renders headless)
   --help           show this text
 
 exit status: 0 ok, 1 bad arguments, 2 failed, 3 validation reported problems
@@ -105,6 +106,8 @@ int main(int argc, char** argv) {
       device = value();
     } else if (arg == "--validation") {
       validation = true;
+    } else if (arg == "--headless") {
+      // Always headless; accepted so that scripts can call it as they call versor-view.
     } else if (!arg.empty() && arg[0] != '-' && file.empty()) {
       file = arg;
     } else {
