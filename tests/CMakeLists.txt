@@ -148,3 +148,14 @@ set_tests_properties(cli.bench_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: v
 add_test(NAME bench.frames_short COMMAND versor-bench frames --size 160x120 --frames 2)
 set_tests_properties(bench.frames_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "\\| FlightHelmet \\|")
+add_test(NAME bench.lights_short COMMAND versor-bench lights --size 160x120 --frames 1 --lights 1,8)
+set_tests_properties(bench.lights_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 12")
+# The surface-baking sample answers --help and refuses an instance that does not exist.
+add_test(NAME cli.surface_frames_help COMMAND versor-surface-frames --help)
+set_tests_properties(cli.surface_frames_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-surface-frames")
+add_test(NAME cli.surface_frames_bad_instance COMMAND versor-surface-frames --instance 9 --out ${CMAKE_BINARY_DIR}/test-output/never.png)
+set_tests_properties(cli.surface_frames_bad_instance PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "there is no instance 9")
+add_test(NAME cli.view_bad_pipeline COMMAND versor-view --pipeline tiled)
+set_tests_properties(cli.view_bad_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "--pipeline wants forward or deferred")

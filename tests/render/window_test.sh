@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The viewer in a real window under Xvfb: it starts, renders frames, follows a resize to 400x300,
-# survives a minimise and restore, quits, and the validation layer (with synchronization checks)
+# The viewer in a real window under Xvfb: it starts, renders frames, switches to the deferred
+# pipeline, follows a resize to 400x300 (new G-buffer), survives a minimise and restore, switches
+# back to forward, quits, and the validation layer (with synchronization checks)
 # stays silent.   window_test.sh VERSOR_VIEW
 set -uo pipefail
 view=$1
@@ -19,5 +20,7 @@ fi
 echo "$out"
 [ "$status" -eq 0 ] || { echo "versor-view exited with $status"; exit 1; }
 grep -q "swapchain 400x300" <<< "$out" || { echo "the resize to 400x300 was not followed"; exit 1; }
+grep -q "pipeline: deferred" <<< "$out" || { echo "the switch to deferred did not happen"; exit 1; }
+grep -q "pipeline: forward" <<< "$out" || { echo "the switch back to forward did not happen"; exit 1; }
 grep -q "rendered 3[0-9] frames in a window" <<< "$out" || { echo "fewer frames than the script renders"; exit 1; }
 grep -q "validation: 0 message(s)" <<< "$out" || { echo "validation reported problems"; exit 1; }
