@@ -9,8 +9,9 @@ namespace versor::gpu {
 
 Buffer create_readback_buffer(Context& context, const Image& image, uint32_t bytes_per_pixel) {
   const VkExtent2D e = image.desc().extent;
-  return Buffer(context, VkDeviceSize(e.width) * e.height * bytes_per_pixel, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                MemoryUsage::readback, image.desc().name + " readback");
+  return Buffer(context, VkDeviceSize(e.width) * e.height * bytes_per_pixel,
+                VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::readback,
+                image.desc().name + " readback");
 }
 
 void record_readback(VkCommandBuffer cmd, const Image& image, const Buffer& destination) {

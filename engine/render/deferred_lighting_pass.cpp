@@ -54,7 +54,8 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   push.image(VERSOR_DEFERRED_BINDING_DEPTH, depth, sampler)
       .image(VERSOR_DEFERRED_BINDING_SURFACE, surface, sampler)
       .image(VERSOR_DEFERRED_BINDING_MATERIAL, gbuffer.material().view(), sampler)
-      .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.lights().handle())
+      .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+              scene.lights().handle())
       .buffer(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, scene.light_spheres().handle())
       .buffer(VERSOR_DEFERRED_BINDING_SHADING, kStorage, scene.shading_slots().handle())
       .buffer(VERSOR_DEFERRED_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,

@@ -15,11 +15,12 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
       vertex_many_(context, "surface_frame.vert"),
       fragment_many_(context, "forward_many.frag"),
       layout_(make_quat_draw_layout(context)),
-      culled_(context, layout_,
-              mesh_pipeline_desc(vertex_, fragment_, {color_format}, kDepthFormat, false, "forward")),
-      double_sided_(context, layout_,
-                    mesh_pipeline_desc(vertex_, fragment_, {color_format}, kDepthFormat, true,
-                                       "forward")),
+      culled_(
+          context, layout_,
+          mesh_pipeline_desc(vertex_, fragment_, {color_format}, kDepthFormat, false, "forward")),
+      double_sided_(
+          context, layout_,
+          mesh_pipeline_desc(vertex_, fragment_, {color_format}, kDepthFormat, true, "forward")),
       culled_1light_(context, layout_,
                      mesh_pipeline_desc(vertex_1light_, fragment_1light_, {color_format},
                                         kDepthFormat, false, "forward, one light")),
@@ -37,8 +38,9 @@ void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
   const uint32_t lights = scene.light_count();
   const bool one = lights <= 1, many = lights > VERSOR_FORWARD_MAX_LIGHTS;
   const gpu::Pipeline& culled = one ? culled_1light_ : many ? culled_many_ : culled_;
-  const gpu::Pipeline& double_sided =
-      one ? double_sided_1light_ : many ? double_sided_many_ : double_sided_;
+  const gpu::Pipeline& double_sided = one    ? double_sided_1light_
+                                      : many ? double_sided_many_
+                                             : double_sided_;
   record_draws(context_, cmd, scene, extent, layout_, culled.handle(), double_sided.handle(),
                [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
                  return quat_draw_descriptors(scene, mesh, textures);

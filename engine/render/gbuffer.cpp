@@ -20,7 +20,8 @@ gpu::Image target(gpu::Context& context, VkExtent2D extent, VkFormat format,
 
 GBuffer::GBuffer(gpu::Context& context, VkExtent2D extent)
     : extent_(extent),
-      orientation_(target(context, extent, kOrientationFormat, kTargetUsage, "G-buffer orientation")),
+      orientation_(
+          target(context, extent, kOrientationFormat, kTargetUsage, "G-buffer orientation")),
       material_(target(context, extent, kMaterialFormat, kTargetUsage, "G-buffer material")),
       tbn_normal_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN normal")),
       tbn_tangent_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN tangent")),

@@ -64,7 +64,8 @@ PunctualLight default_light(const Scene& scene) {
 }
 
 vec4 light_sphere(const PunctualLight& light, const Spatial& camera_to_world) {
-  if (light.type == LightType::directional || !(light.range > 0.0f)) return vec4(0.0f, 0.0f, 0.0f, -1.0f);
+  if (light.type == LightType::directional || !(light.range > 0.0f))
+    return vec4(0.0f, 0.0f, 0.0f, -1.0f);
   return vec4(camera_to_world.apply_inverse_point(light.position),
               light.range / camera_to_world.scale);
 }
@@ -161,7 +162,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
     auto [it, inserted] = slots.try_emplace({m.specular, m.shininess}, uint32_t(slots.size()));
     if (inserted) slot_terms.emplace_back(m.specular, m.shininess, 0.0f, 0.0f);
     materials.push_back(to_gpu(m));
-    materials.back().shading.w = float(std::min<uint32_t>(it->second, VERSOR_MAX_SHADING_SLOTS - 1));
+    materials.back().shading.w =
+        float(std::min<uint32_t>(it->second, VERSOR_MAX_SHADING_SLOTS - 1));
   }
   shading_pair_count_ = slot_terms.size();
   name_ = scene.name;
@@ -182,8 +184,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
                 std::to_string(context.properties().limits.maxUniformBufferRange));
   }
   lights_ = gpu::Buffer(context, sizeof(shader::GpuLight) * VERSOR_MAX_LIGHTS,
-                        storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                        gpu::MemoryUsage::upload, scene.name + " lights");
+                        storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUsage::upload,
+                        scene.name + " lights");
   light_spheres_ = gpu::Buffer(context, sizeof(vec4) * VERSOR_MAX_LIGHTS, storage,
                                gpu::MemoryUsage::upload, scene.name + " light spheres");
   deferred_frame_ =

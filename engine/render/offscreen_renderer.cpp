@@ -13,13 +13,13 @@ namespace versor::render {
 namespace {
 
 gpu::ImageDesc color_desc(VkExtent2D extent) {
-  return gpu::ImageDesc{extent,
-                        OffscreenRenderer::kColorFormat,
-                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                            GBuffer::kColorUsage,
-                        VK_IMAGE_ASPECT_COLOR_BIT,
-                        VK_SAMPLE_COUNT_1_BIT,
-                        "offscreen colour"};
+  return gpu::ImageDesc{
+      extent,
+      OffscreenRenderer::kColorFormat,
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | GBuffer::kColorUsage,
+      VK_IMAGE_ASPECT_COLOR_BIT,
+      VK_SAMPLE_COUNT_1_BIT,
+      "offscreen colour"};
 }
 
 gpu::ImageDesc depth_desc(VkExtent2D extent) {

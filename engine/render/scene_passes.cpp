@@ -60,10 +60,10 @@ void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent,
 void finish_color(VkCommandBuffer cmd, const FrameTargets& t, VkImageLayout from,
                   VkPipelineStageFlags2 stage, VkAccessFlags2 access) {
   const bool present = t.color_final_layout == VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, from, t.color_final_layout,
-                              stage, access,
-                              present ? VK_PIPELINE_STAGE_2_NONE : VK_PIPELINE_STAGE_2_COPY_BIT,
-                              present ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_READ_BIT});
+  gpu::transition_image(
+      cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, from, t.color_final_layout, stage, access,
+            present ? VK_PIPELINE_STAGE_2_NONE : VK_PIPELINE_STAGE_2_COPY_BIT,
+            present ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_READ_BIT});
 }
 
 std::string extent_text(VkExtent2D e) {
@@ -95,17 +95,17 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   record_deferred(cmd, scene, t, kind, overlay);
 }
 
-void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene,
-                                 const FrameTargets& t, FrameKind kind,
-                                 const Overlay& overlay) const {
-  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
-                              VK_ACCESS_2_NONE, kColorOutput,
-                              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
+                                 FrameKind kind, const Overlay& overlay) const {
+  gpu::transition_image(
+      cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE, kColorOutput,
+            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
   begin_depth(cmd, t.depth_image);
-  begin_rendering(cmd, t.extent,
-                  {color_attachment(t.color, {{kBackground.r, kBackground.g, kBackground.b, 1.0f}})},
-                  depth_attachment(t.depth, false));
+  begin_rendering(
+      cmd, t.extent,
+      {color_attachment(t.color, {{kBackground.r, kBackground.g, kBackground.b, 1.0f}})},
+      depth_attachment(t.depth, false));
   if (kind == FrameKind::quat) {
     forward_.record(cmd, scene, t.extent);
   } else {
@@ -117,18 +117,17 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
-void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene,
-                                  const FrameTargets& t, FrameKind kind,
-                                  const Overlay& overlay) const {
+void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
+                                  FrameKind kind, const Overlay& overlay) const {
   const GBuffer& g = *t.gbuffer;
   const std::vector<const gpu::Image*> targets = g.targets(kind);
   // G-buffer targets: the previous frame's lighting pass read them.
   std::vector<VkRenderingAttachmentInfo> colors;
   for (const gpu::Image* target : targets) {
-    gpu::transition_image(cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                kCompute, VK_ACCESS_2_NONE, kColorOutput,
-                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    gpu::transition_image(
+        cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kCompute, VK_ACCESS_2_NONE, kColorOutput,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
     colors.push_back(color_attachment(target->view(), {}));
   }
   begin_depth(cmd, t.depth_image);
@@ -138,33 +137,32 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene,
 
   // G-buffer and depth to the lighting pass; the lit image from the previous frame's blit.
   for (const gpu::Image* target : targets) {
-    gpu::transition_image(cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorOutput,
-                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kCompute,
-                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    gpu::transition_image(
+        cmd,
+        {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorOutput,
+         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kCompute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
   }
-  gpu::transition_image(cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT,
-                              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
-                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kCompute,
-                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-  gpu::transition_image(cmd, {g.lit().handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                              VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                              VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE, kCompute,
-                              VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+  gpu::transition_image(
+      cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kCompute,
+            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+  gpu::transition_image(
+      cmd, {g.lit().handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+            VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE, kCompute,
+            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
   lighting_.record(cmd, scene, g, t.depth, kind);
 
   // The lit image onto the colour target: the blit converts to the target's format (sRGB).
-  gpu::transition_image(cmd, {g.lit().handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                              VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                              kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                              VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+  gpu::transition_image(
+      cmd, {g.lit().handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+            VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+            VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
   // Chained to a swapchain acquire semaphore waited on at COLOR_ATTACHMENT_OUTPUT.
   gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kColorOutput,
-                              VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                              VK_ACCESS_2_TRANSFER_WRITE_BIT});
+                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE,
+                              VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
   VkImageBlit region{};
   region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.dstSubresource = region.srcSubresource;
@@ -178,18 +176,16 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene,
     return;
   }
   // The overlay draws onto the lit picture, depth-tested against the G-buffer pass's depth.
-  gpu::transition_image(cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
-                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                              VK_ACCESS_2_TRANSFER_WRITE_BIT, kColorOutput,
-                              VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
-                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-  gpu::transition_image(cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT,
-                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kCompute, VK_ACCESS_2_NONE,
-                              kDepthStages,
-                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+  gpu::transition_image(
+      cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+            VK_ACCESS_2_TRANSFER_WRITE_BIT, kColorOutput,
+            VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+  gpu::transition_image(
+      cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+            VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kCompute, VK_ACCESS_2_NONE, kDepthStages,
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
   VkRenderingAttachmentInfo color = color_attachment(t.color, {});
   color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
   VkRenderingAttachmentInfo depth = depth_attachment(t.depth, false);

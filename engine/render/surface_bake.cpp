@@ -13,11 +13,11 @@ namespace versor::render {
 namespace {
 
 gpu::Image bake_target(gpu::Context& context, VkExtent2D extent, const char* name) {
-  return gpu::Image(context, gpu::ImageDesc{extent, SurfaceBaker::kFormat,
-                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                                VK_IMAGE_USAGE_SAMPLED_BIT |
-                                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                            VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT, name});
+  return gpu::Image(
+      context, gpu::ImageDesc{extent, SurfaceBaker::kFormat,
+                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                              VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT, name});
 }
 
 gpu::GraphicsPipelineDesc bake_desc(const gpu::ShaderModule& vertex,
@@ -64,52 +64,53 @@ BakedSurface SurfaceBaker::bake(const GpuScene& scene, uint32_t instance, VkExte
                      bake_target(context_, extent, "baked orientation"), extent, uv};
   const GpuDraw& draw = scene.draws()[instance];
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
-  gpu::submit_and_wait(context_, "baking instance " + std::to_string(instance) + " of scene '" +
-                                     scene.name() + "'",
-                       [&](VkCommandBuffer cmd) {
-    std::vector<VkRenderingAttachmentInfo> colors;
-    for (const gpu::Image* target : {&baked.position, &baked.orientation}) {
-      gpu::transition_image(cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                  VK_IMAGE_LAYOUT_UNDEFINED,
-                                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
-                                  VK_ACCESS_2_NONE, kColorOutput,
-                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-      VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-      color.imageView = target->view();
-      color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-      color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;  // zero: no surface
-      color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-      colors.push_back(color);
-    }
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = uint32_t(colors.size());
-    rendering.pColorAttachments = colors.data();
-    vkCmdBeginRendering(cmd, &rendering);
-    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-    quat_draw_descriptors(scene, mesh, scene.material_textures()[draw.constants.material_index])
-        .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-    const shader::GpuBakeConstants constants{draw.constants, vec4(uv.min, uv.max)};
-    vkCmdPushConstants(cmd, layout_.handle(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                       0, sizeof(constants), &constants);
-    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
-    vkCmdEndRendering(cmd);
-    for (const gpu::Image* target : {&baked.position, &baked.orientation}) {
-      gpu::transition_image(cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorOutput,
-                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                                  VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT |
-                                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-    }
-  });
+  gpu::submit_and_wait(
+      context_, "baking instance " + std::to_string(instance) + " of scene '" + scene.name() + "'",
+      [&](VkCommandBuffer cmd) {
+        std::vector<VkRenderingAttachmentInfo> colors;
+        for (const gpu::Image* target : {&baked.position, &baked.orientation}) {
+          gpu::transition_image(
+              cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE,
+                    kColorOutput, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+          VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+          color.imageView = target->view();
+          color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+          color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;  // zero: no surface
+          color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+          colors.push_back(color);
+        }
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, extent};
+        rendering.layerCount = 1;
+        rendering.colorAttachmentCount = uint32_t(colors.size());
+        rendering.pColorAttachments = colors.data();
+        vkCmdBeginRendering(cmd, &rendering);
+        const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
+                                  0.0f, 1.0f};
+        const VkRect2D scissor{{0, 0}, extent};
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+        quat_draw_descriptors(scene, mesh, scene.material_textures()[draw.constants.material_index])
+            .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+        const shader::GpuBakeConstants constants{draw.constants, vec4(uv.min, uv.max)};
+        vkCmdPushConstants(cmd, layout_.handle(),
+                           VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(constants), &constants);
+        vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
+        vkCmdEndRendering(cmd);
+        for (const gpu::Image* target : {&baked.position, &baked.orientation}) {
+          gpu::transition_image(
+              cmd,
+              {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+               kColorOutput, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+               VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        }
+      });
   return baked;
 }
 
@@ -118,24 +119,21 @@ BakedTexels SurfaceBaker::read_back(const BakedSurface& baked) const {
   const gpu::Buffer orientation = gpu::create_readback_buffer(context_, baked.orientation, 16);
   gpu::submit_and_wait(context_, "reading back a surface bake", [&](VkCommandBuffer cmd) {
     for (const gpu::Image* image : {&baked.position, &baked.orientation}) {
-      gpu::transition_image(cmd, {image->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT |
-                                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                  VK_ACCESS_2_TRANSFER_READ_BIT});
+      gpu::transition_image(
+          cmd, {image->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
     }
     gpu::record_readback(cmd, baked.position, position);
     gpu::record_readback(cmd, baked.orientation, orientation);
     for (const gpu::Image* image : {&baked.position, &baked.orientation}) {
-      gpu::transition_image(cmd, {image->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
-                                  VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT |
-                                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+      gpu::transition_image(
+          cmd,
+          {image->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+           VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     }
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);

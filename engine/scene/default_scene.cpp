@@ -69,7 +69,8 @@ Scene make_light_grid_scene(uint32_t light_count) {
   scene.lights.push_back(sun);
   const uint32_t side = uint32_t(std::ceil(std::sqrt(float(std::max(light_count, 1u)))));
   for (uint32_t i = 0; i < light_count; ++i) {
-    const float u = (float(i % side) + 0.5f) / float(side), v = (float(i / side) + 0.5f) / float(side);
+    const float u = (float(i % side) + 0.5f) / float(side),
+                v = (float(i / side) + 0.5f) / float(side);
     // A fixed hash jitters the grid and picks the hue, so that the scene is the same every run.
     const uint32_t h = (i + 1u) * 2654435761u;
     const float jitter = float(h >> 24) / 255.0f - 0.5f;
@@ -83,8 +84,8 @@ Scene make_light_grid_scene(uint32_t light_count) {
     light.outer_cone = 0.7f;
     light.inner_cone = 0.45f;
     const float hue = float((h >> 16) & 255u) / 255.0f * 6.2831853f;
-    light.color = vec3(0.55f) + 0.45f * vec3(std::cos(hue), std::cos(hue - 2.0944f),
-                                             std::cos(hue + 2.0944f));
+    light.color =
+        vec3(0.55f) + 0.45f * vec3(std::cos(hue), std::cos(hue - 2.0944f), std::cos(hue + 2.0944f));
     light.intensity = 0.3f;
     light.range = 1.0f;
     scene.lights.push_back(light);

@@ -142,18 +142,18 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const versor::render::SurfaceBaker baker(context);
     const versor::Mesh& mesh = scene.meshes[scene.instances[instance].mesh];
-    const versor::render::BakedSurface baked = baker.bake(
-        gpu_scene, instance, {bake_size, bake_size}, versor::render::uv_bounds(mesh));
+    const versor::render::BakedSurface baked =
+        baker.bake(gpu_scene, instance, {bake_size, bake_size}, versor::render::uv_bounds(mesh));
     const double bake_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     versor::render::OffscreenRenderer renderer(context, {width, height});
     const versor::render::SurfaceFramesPass frames(context,
                                                    versor::render::OffscreenRenderer::kColorFormat);
-    const versor::gpu::RgbaImage image = renderer.render(
-        gpu_scene, scene, nullptr, versor::render::FrameKind::quat, path,
-        [&](VkCommandBuffer cmd, VkExtent2D extent) {
-          frames.record(cmd, gpu_scene, baked, step, length, extent);
-        });
+    const versor::gpu::RgbaImage image =
+        renderer.render(gpu_scene, scene, nullptr, versor::render::FrameKind::quat, path,
+                        [&](VkCommandBuffer cmd, VkExtent2D extent) {
+                          frames.record(cmd, gpu_scene, baked, step, length, extent);
+                        });
     versor::gpu::write_png(out, image);
     std::printf("baked instance %u of %s into %ux%u texels in %.0f ms (with set-up)\n", instance,
                 scene.name.c_str(), bake_size, bake_size, bake_ms);

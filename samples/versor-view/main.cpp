@@ -71,7 +71,7 @@ struct Options {
   bool headless = false;
   bool window = false;
   bool out_given = false;
-  bool exercise = false;  // window test script (resize, minimise, quit)
+  bool exercise = false;   // window test script (resize, minimise, quit)
   bool hemisphere = true;  // run the hemisphere preprocessing on a glTF file's meshes
 };
 
@@ -217,7 +217,8 @@ int main(int argc, char** argv) {
     versor::render::GpuScene gpu_scene(context, scene);
     versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
     versor::render::FrameTiming timing;
-    const versor::gpu::RgbaImage image = renderer.render(gpu_scene, scene, &timing, options.frame, options.path);
+    const versor::gpu::RgbaImage image =
+        renderer.render(gpu_scene, scene, &timing, options.frame, options.path);
     versor::gpu::write_png(options.out, image);
     const double total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

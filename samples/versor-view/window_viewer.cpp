@@ -220,7 +220,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   versor::render::FrameKind kind = options.frame;
   versor::render::LightingPath path = options.path;
   if (path == versor::render::LightingPath::deferred && !swapchain->transfer_dst())
-    throw versor::Error("the window surface takes no transfer writes, which the deferred pipeline needs");
+    throw versor::Error(
+        "the window surface takes no transfer writes, which the deferred pipeline needs");
   const auto recreate = [&]() {
     // Minimised (no size, for GLFW or for the surface): wait for events until there is one.
     for (;;) {
@@ -262,8 +263,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     if (input.toggle_path) {
       input.toggle_path = false;
       if (path == versor::render::LightingPath::forward && !swapchain->transfer_dst()) {
-        std::fprintf(stderr, "versor-view: this window surface takes no transfer writes, which the "
-                             "deferred pipeline needs\n");
+        std::fprintf(stderr,
+                     "versor-view: this window surface takes no transfer writes, which the "
+                     "deferred pipeline needs\n");
       } else {
         path = path == versor::render::LightingPath::forward
                    ? versor::render::LightingPath::deferred

@@ -155,7 +155,8 @@ Scene keep_triangles(Scene scene, bool marked) {
     std::vector<uint32_t> kept;
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
       if ((negative_pairs(mesh, t) > 0) != marked) continue;
-      kept.insert(kept.end(), mesh.indices.begin() + long(3 * t), mesh.indices.begin() + long(3 * t + 3));
+      kept.insert(kept.end(), mesh.indices.begin() + long(3 * t),
+                  mesh.indices.begin() + long(3 * t + 3));
     }
     mesh.indices = std::move(kept);
   }
@@ -190,8 +191,8 @@ TEST_F(DeferredTest, InterpolatedQuaternionsNeedTheHemispherePreprocessing) {
 
   const auto without = compare(context(), scene, kForwardQuat, scrambled, kDeferredQuat, {320, 240},
                                "hemisphere_without");
-  const auto with = compare(context(), scene, kForwardQuat, fixed, kDeferredQuat, {320, 240},
-                            "hemisphere_with");
+  const auto with =
+      compare(context(), scene, kForwardQuat, fixed, kDeferredQuat, {320, 240}, "hemisphere_with");
   std::printf("deferred without the preprocessing: %s\ndeferred with it: %s\n",
               without.summary(kAgreement).c_str(), with.summary(kAgreement).c_str());
   EXPECT_FALSE(without.passed);
@@ -221,7 +222,8 @@ TEST_F(DeferredTest, ARealModelNeedsThePreprocessingToo) {
   std::printf("CesiumMan marked triangles: %zu as imported, %zu preprocessed\n",
               marked_triangles(raw), marked_triangles(processed));
   const auto without = compare(context(), raw, kForwardQuat, raw, kDeferredQuat, {400, 300});
-  const auto with = compare(context(), processed, kForwardQuat, processed, kDeferredQuat, {400, 300});
+  const auto with =
+      compare(context(), processed, kForwardQuat, processed, kDeferredQuat, {400, 300});
   std::printf("CesiumMan deferred without: %s\n          with: %s\n",
               without.summary(kAgreement).c_str(), with.summary(kAgreement).c_str());
   EXPECT_FALSE(without.passed);

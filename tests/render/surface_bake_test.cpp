@@ -40,7 +40,8 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
   constexpr float margin = 1e-3f;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const uint32_t* c = &mesh.indices[3 * t];
-    const vec2 a = to_texel(mesh.uvs[c[0]]), b = to_texel(mesh.uvs[c[1]]), d = to_texel(mesh.uvs[c[2]]);
+    const vec2 a = to_texel(mesh.uvs[c[0]]), b = to_texel(mesh.uvs[c[1]]),
+               d = to_texel(mesh.uvs[c[2]]);
     const float area = (b.x - a.x) * (d.y - a.y) - (d.x - a.x) * (b.y - a.y);
     if (std::abs(area) < 1e-9f) continue;
     const vec2 lo = glm::max(glm::floor(glm::min(a, glm::min(b, d))), vec2(0.0f));
@@ -102,10 +103,11 @@ void bake_and_check(gpu::Context& context, const Scene& scene, uint32_t instance
   const UvRect uv = uv_bounds(mesh);
   const BakedSurface baked = baker.bake(gpu_scene, instance, {192, 160}, uv);
   const BakeCheck c = check_bake(mesh, inst.node_to_world, baker.read_back(baked), uv);
-  std::printf("%s: %zu texels checked, %zu uncovered, max position error %.2e, max rotation "
-              "error %.4f deg, %zu wrong handedness\n",
-              name.c_str(), c.checked, c.uncovered, double(c.max_position_error),
-              double(c.max_angle_deg), c.wrong_handedness);
+  std::printf(
+      "%s: %zu texels checked, %zu uncovered, max position error %.2e, max rotation "
+      "error %.4f deg, %zu wrong handedness\n",
+      name.c_str(), c.checked, c.uncovered, double(c.max_position_error), double(c.max_angle_deg),
+      c.wrong_handedness);
   EXPECT_GT(c.checked, 192u * 160u / 10) << name;
   EXPECT_EQ(c.uncovered, 0u) << name;
   // float32 interpolation on both sides; positions are a few units from the origin.

@@ -57,11 +57,12 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
   using versor::render::FrameKind;
   using versor::render::LightingPath;
   versor::render::OffscreenRenderer renderer(context, size);
-  std::printf("many-lights scene at %ux%u on %s, median GPU time of %d frames each\n\n",
-              size.width, size.height, context.device_description().c_str(), frames);
-  std::printf("| lights | forward (ms) | deferred (ms) | deferred TBN (ms) | deferred / forward | "
-              "deferred / deferred TBN | forward / forward at 1 light | deferred / forward at 1 "
-              "light |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf("many-lights scene at %ux%u on %s, median GPU time of %d frames each\n\n", size.width,
+              size.height, context.device_description().c_str(), frames);
+  std::printf(
+      "| lights | forward (ms) | deferred (ms) | deferred TBN (ms) | deferred / forward | "
+      "deferred / deferred TBN | forward / forward at 1 light | deferred / forward at 1 "
+      "light |\n|---|---|---|---|---|---|---|---|\n");
   double baseline = 0.0;
   for (uint32_t count : light_counts) {
     versor::Scene scene = versor::make_light_grid_scene(count);
@@ -87,10 +88,11 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
                 tbn, def / fwd, def / tbn, fwd / baseline, def / baseline);
   }
   std::printf("\n(each scene also has one dim directional light, counted above)\n");
-  std::printf("\nG-buffer bytes per pixel, depth included: quaternion %u (depth 4, orientation 4, "
-              "material 4), TBN %u (depth 4, normal 4, tangent 4, material 4)\n",
-              versor::render::GBuffer::bytes_per_pixel(FrameKind::quat),
-              versor::render::GBuffer::bytes_per_pixel(FrameKind::tbn));
+  std::printf(
+      "\nG-buffer bytes per pixel, depth included: quaternion %u (depth 4, orientation 4, "
+      "material 4), TBN %u (depth 4, normal 4, tangent 4, material 4)\n",
+      versor::render::GBuffer::bytes_per_pixel(FrameKind::quat),
+      versor::render::GBuffer::bytes_per_pixel(FrameKind::tbn));
   return 0;
 }
 

@@ -12,8 +12,7 @@ namespace versor::render {
 
 // The pipeline layout (one push-descriptor set, push constants of `push_constant_size` bytes,
 // GpuDrawConstants first).
-gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context,
-                                          uint32_t push_constant_size = 16);
+gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size = 16);
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context);
 
 // The descriptors of one draw of `mesh` with its material's textures.

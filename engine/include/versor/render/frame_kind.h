@@ -9,7 +9,9 @@ namespace versor::render {
 enum class FrameKind { quat, tbn };
 enum class LightingPath { forward, deferred };
 
-inline std::string to_string(FrameKind kind) { return kind == FrameKind::quat ? "quat" : "tbn"; }
+inline std::string to_string(FrameKind kind) {
+  return kind == FrameKind::quat ? "quat" : "tbn";
+}
 inline std::string to_string(LightingPath path) {
   return path == LightingPath::forward ? "forward" : "deferred";
 }
