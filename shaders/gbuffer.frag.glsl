@@ -30,19 +30,7 @@ void main() {
   float handedness = in_handedness >= 0.0 ? 1.0 : -1.0;
   vec3 n = material_tangent_normal(material, in_uv, normal_map);
   if (!gl_FrontFacing) n = -n;  // double-sided materials: the back face's normal is reversed
-  // The surface normal in the frame's rotated (right-handed) basis: qtangent_to_object() undoes
-  // the x negation of a left-handed frame first.
-  vec3 m = n * vec3(handedness, 1.0, 1.0);
-  if (m.z < 0.0) {
-    // A half turn about the tangent first keeps the shortest arc below away from its singular
-    // case (m opposite to +z); it leaves the frame's handedness alone.
-    world_to_tangent = qmul(vec4(1.0, 0.0, 0.0, 0.0), world_to_tangent);
-    m = vec3(m.x, -m.y, -m.z);
-  }
-  // The shortest arc from +z to m, s; the perturbed frame is conj(s) * frame, whose normal
-  // qrot_inv(frame', +z) is the normal-map normal in world space.
-  vec4 arc = normalize(vec4(-m.y, m.x, 0.0, 1.0 + m.z));
-  out_orientation = pack_frame_32(qmul(qconj(arc), world_to_tangent), handedness);
+  out_orientation = pack_frame_32(qtangent_with_normal(world_to_tangent, handedness, n), handedness);
   out_material = vec4(material_base_color(material, in_uv, base_color_map),
                       material.shading.w / 255.0);
 }

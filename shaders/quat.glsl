@@ -80,6 +80,20 @@ vec3 qtangent_from_object(vec4 q, float h, vec3 v) { return qrot(q, v) * vec3(h,
 // The inverse: a tangent-space vector (a normal-map texel) in object space.
 vec3 qtangent_to_object(vec4 q, float h, vec3 t) { return qrot_inv(q, t * vec3(h, 1.0, 1.0)); }
 
+// The frame (q, h) turned by the smallest rotation that takes its normal onto the unit
+// tangent-space normal n (a normal-map texel): the surface orientation with the normal map
+// applied. A half turn about the tangent comes first when n points below the surface, so that the
+// shortest arc is never the singular half turn. C++ twin: versor::with_normal (tangent_frame.h).
+vec4 qtangent_with_normal(vec4 q, float h, vec3 n) {
+  vec3 m = n * vec3(h, 1.0, 1.0);  // in the frame's rotated, right-handed basis
+  if (m.z < 0.0) {
+    q = qmul(vec4(1.0, 0.0, 0.0, 0.0), q);
+    m = vec3(m.x, -m.y, -m.z);
+  }
+  vec4 arc = normalize(vec4(-m.y, m.x, 0.0, 1.0 + m.z));  // shortest arc from +z to m
+  return qmul(qconj(arc), q);
+}
+
 // The vertex quaternion that takes world-space vectors straight into tangent space, for a node
 // whose spatial rotation is node_rotation: world -> object is qconj(node_rotation), then q.
 vec4 qtangent_world(vec4 q, vec4 node_rotation) { return qmul(q, qconj(node_rotation)); }

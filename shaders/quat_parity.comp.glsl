@@ -42,5 +42,6 @@ void main() {
   float unpacked_handedness;
   o.packed_frame = uvec4(bits, 0u, 0u, 0u);
   o.unpacked_frame = unpack_frame_32(bits, unpacked_handedness);
+  o.with_normal = qtangent_with_normal(c.quat_a, h, normalize(c.vector.xyz));
   outputs[i] = o;
 }

@@ -97,4 +97,18 @@ TangentBasis basis_from_tangent_frame(const TangentFrame& frame) {
   return TangentBasis{frame.tangent(), frame.bitangent(), frame.normal()};
 }
 
+TangentFrame with_normal(const TangentFrame& frame, const vec3& tangent_normal) {
+  // The normal in the frame's rotated (right-handed) basis: from_tangent() negates x first for a
+  // left-handed frame.
+  vec3 m = tangent_normal * vec3(frame.handedness, 1.0f, 1.0f);
+  quat q = frame.rotation;
+  if (m.z < 0.0f) {
+    q = quat(0.0f, 1.0f, 0.0f, 0.0f) * q;  // half turn about the tangent (x)
+    m = vec3(m.x, -m.y, -m.z);
+  }
+  // Shortest arc s from +z to m; the turned frame is conj(s) * q.
+  const quat arc = glm::normalize(quat(1.0f + m.z, -m.y, m.x, 0.0f));
+  return TangentFrame{glm::conjugate(arc) * q, frame.handedness};
+}
+
 }  // namespace versor

@@ -37,6 +37,7 @@ struct ParityOutput {
   vec4 projected;      // clip-space position of vector seen as a camera-space point
   uvec4 packed_frame;  // x: pack_frame_32(quat_a, handedness)
   vec4 unpacked_frame; // unpack_frame_32 of x: the quaternion (handedness checked through x)
+  vec4 with_normal;    // qtangent_with_normal(quat_a, handedness, normalize(vector))
 };
 
 VERSOR_SHARED_END
@@ -45,7 +46,7 @@ VERSOR_SHARED_END
 VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 144);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, spatial_a, 48);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, weights, 112);
-VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 224);
+VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 240);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, packed_frame, 192);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, combine_ab, 80);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, projected, 176);

@@ -130,6 +130,8 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     check("qtangent_from_object", i, out.to_tangent, vec4(frame.to_tangent(v), 0));
     check("qtangent_to_object", i, out.from_tangent, vec4(frame.from_tangent(v), 0));
     check("project_perspective", i, out.projected, perspectives[i].project(v));
+    check("qtangent_with_normal", i, out.with_normal,
+          to_vec4(with_normal(frame, glm::normalize(v)).rotation));
     const uint32_t bits = pack_frame_32(frame);
     packed_mismatches += out.packed_frame.x != bits;
     check("unpack_frame_32", i, out.unpacked_frame,
@@ -146,7 +148,7 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     std::printf("  %-32s max %.3g (case %u)\n", name.c_str(), error, worst_case[name]);
     EXPECT_LE(error, kRelativeTolerance) << name << ", case " << worst_case[name];
   }
-  EXPECT_EQ(worst.size(), 13u);
+  EXPECT_EQ(worst.size(), 14u);  // every function checked
 }
 
 }  // namespace

@@ -154,5 +154,29 @@ TEST(TangentFrame, DegenerateInputThrowsWithTheProblemNamed) {
   EXPECT_THROW(tangent_frame_from_normal(vec3(INFINITY, 0, 0)), Error);
 }
 
+// The analytic oracle: the turned frame's normal is the given tangent-space normal taken to object
+// space by the original frame; the handedness stays; the frame stays orthonormal.
+TEST(TangentFrameWithNormal, TurnsTheNormalOntoTheNormalMapNormal) {
+  test::RandomMath random(11);
+  float worst = 0.0f;
+  for (int i = 0; i < 20000; ++i) {
+    const TangentFrame frame{random.rotation(), i % 2 ? 1.0f : -1.0f};
+    vec3 n = random.unit_vector();
+    if (i % 3 != 0) n.z = std::abs(n.z);  // mostly above the surface, as normal maps are
+    const TangentFrame turned = with_normal(frame, n);
+    EXPECT_EQ(turned.handedness, frame.handedness);
+    const vec3 expected = frame.from_tangent(n);
+    worst = std::max(worst, glm::length(turned.normal() - expected));
+    EXPECT_NEAR(glm::length(turned.rotation), 1.0f, 1e-5f);
+  }
+  EXPECT_LT(worst, 2e-6f);
+}
+
+TEST(TangentFrameWithNormal, AFlatTexelLeavesTheFrameAlone) {
+  const TangentFrame frame{glm::normalize(quat(0.8f, 0.1f, -0.5f, 0.3f)), -1.0f};
+  const TangentFrame turned = with_normal(frame, vec3(0, 0, 1));
+  EXPECT_LT(rotation_angle_between(turned.rotation, frame.rotation), 1e-6f);
+}
+
 }  // namespace
 }  // namespace versor

@@ -53,6 +53,14 @@ TangentFrame tangent_frame_from_normal_tangent(const vec3& normal, const vec3& t
 // Throws versor::Error when n is not finite or has zero length.
 TangentFrame tangent_frame_from_normal(const vec3& normal);
 
+// The frame turned by the smallest rotation that takes its normal onto `tangent_normal`, a unit
+// vector in the frame's tangent space (a normal-map texel): the surface orientation with the
+// normal map applied, as the G-buffer stores it. The handedness is kept; when tangent_normal
+// points below the surface (z < 0, as for the back face of a double-sided material) a half turn
+// about the tangent comes first, so that the shortest arc is never the singular half turn.
+// quat.glsl's qtangent_with_normal is the GPU twin.
+TangentFrame with_normal(const TangentFrame& frame, const vec3& tangent_normal);
+
 // The orthonormal basis (T, B, N) a frame represents; inverse of tangent_frame_from_basis on
 // orthonormal input.
 TangentBasis basis_from_tangent_frame(const TangentFrame& frame);
