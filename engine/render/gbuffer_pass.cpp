@@ -20,7 +20,7 @@ gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::Shade
 
 GBufferPass::GBufferPass(gpu::Context& context)
     : context_(context),
-      quat_vertex_(context, "gbuffer.vert"),
+      quat_vertex_(context, "surface_frame.vert"),
       quat_fragment_(context, "gbuffer.frag"),
       tbn_vertex_(context, "forward_tbn.vert"),
       tbn_fragment_(context, "gbuffer_tbn.frag"),
