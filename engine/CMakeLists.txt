@@ -14,6 +14,7 @@ set(VERSOR_MATH_SOURCES
 
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
+    geometry/skinning.cpp
     geometry/procedural_mesh.cpp
     geometry/mesh_topology.cpp
     geometry/hemisphere.cpp
@@ -24,6 +25,8 @@ set(VERSOR_GEOMETRY_SOURCES
 set(VERSOR_SCENE_SOURCES
     scene/camera.cpp
     scene/scene.cpp
+    scene/animation.cpp
+    scene/gltf_animation.cpp
     scene/default_scene.cpp
     scene/gltf_accessors.cpp
     scene/gltf_import.cpp

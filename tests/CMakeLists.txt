@@ -34,7 +34,8 @@ versor_add_gtest(versor_cpu_tests
   scene/vsr_format_test.cpp
   scene/gltf_bad_input_test.cpp
   scene/gltf_features_test.cpp
-  scene/mikktspace_agreement_test.cpp)
+  scene/mikktspace_agreement_test.cpp
+  scene/animation_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp

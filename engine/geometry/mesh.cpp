@@ -248,4 +248,11 @@ Mesh mirrored_x(const Mesh& mesh) {
   return result;
 }
 
+ReferenceVectors reference_vectors(const Mesh& mesh, size_t v) {
+  if (!mesh.reference_normals.empty() && !mesh.reference_tangents.empty())
+    return ReferenceVectors{mesh.reference_normals[v], mesh.reference_tangents[v]};
+  const TangentBasis basis = basis_from_tangent_frame(mesh.frames[v]);
+  return ReferenceVectors{basis.normal, vec4(basis.tangent, mesh.frames[v].handedness)};
+}
+
 }  // namespace versor

@@ -29,16 +29,10 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
   // The reference pipeline reads the source's own NORMAL and TANGENT when the mesh kept them, so
   // that it shares nothing with the quaternion path; otherwise (older .vsr files) the frames'.
   std::vector<vec4> normals(mesh.vertex_count()), tangents(mesh.vertex_count());
-  const bool have_reference = !mesh.reference_normals.empty() && !mesh.reference_tangents.empty();
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    if (have_reference) {
-      normals[v] = vec4(mesh.reference_normals[v], 0.0f);
-      tangents[v] = mesh.reference_tangents[v];
-    } else {
-      const TangentBasis basis = basis_from_tangent_frame(mesh.frames[v]);
-      normals[v] = vec4(basis.normal, 0.0f);
-      tangents[v] = vec4(basis.tangent, mesh.frames[v].handedness);
-    }
+    const ReferenceVectors r = reference_vectors(mesh, v);
+    normals[v] = vec4(r.normal, 0.0f);
+    tangents[v] = r.tangent;
   }
   gpu_mesh.normals = gpu::create_buffer_with_data(context, std::span<const vec4>(normals), storage,
                                                   mesh.name + " normals");

@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_accessors.h"
+#include "gltf_animation.h"
 #include "gltf_loader.h"
 #include "versor/error.h"
 
@@ -98,6 +99,76 @@ Decomposed decompose(const glm::dmat4& m) {
   d.spatial.position = vec3(m[3]);
   d.spatial.scale = float(uniform);
   return d;
+}
+
+// A node's local transform as translation, rotation and per-axis scale, what animation channels
+// replace: the node's own TRS, or its matrix decomposed (glTF does not animate matrix nodes).
+NodeTransform rest_transform(const tinygltf::Node& node, const std::string& where) {
+  NodeTransform rest;
+  if (!node.matrix.empty()) {
+    const glm::dmat4 m = local_matrix(node, where);
+    const Decomposed d = decompose(m);
+    rest.translation = vec3(m[3]);
+    rest.rotation = d.spatial.rotation;
+    rest.scale = vec3(float(glm::length(glm::dvec3(m[0]))), float(glm::length(glm::dvec3(m[1]))),
+                      float(glm::length(glm::dvec3(m[2]))));
+    return rest;
+  }
+  if (node.translation.size() == 3)
+    rest.translation = vec3(float(node.translation[0]), float(node.translation[1]),
+                            float(node.translation[2]));
+  if (node.rotation.size() == 4)
+    rest.rotation = glm::normalize(quat(float(node.rotation[3]), float(node.rotation[0]),
+                                        float(node.rotation[1]), float(node.rotation[2])));
+  if (node.scale.size() == 3)
+    rest.scale = vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2]));
+  return rest;
+}
+
+// The skins: joints as scene nodes, inverse bind matrices as spatials (what a spatial cannot hold
+// is reported like a node's transform, or refused).
+std::vector<Skin> import_skins(const tinygltf::Model& model, const std::vector<int>& scene_node,
+                               const ImportOptions& options, ImportReport& report,
+                               const std::string& where_file) {
+  std::vector<Skin> skins;
+  for (size_t i = 0; i < model.skins.size(); ++i) {
+    const tinygltf::Skin& s = model.skins[i];
+    Skin skin;
+    skin.name = s.name.empty() ? "skin " + std::to_string(i) : s.name;
+    const std::string where = where_file + ": skin '" + skin.name + "'";
+    if (s.joints.empty()) throw Error(where + " has no joints");
+    for (int joint : s.joints) {
+      if (joint < 0 || size_t(joint) >= scene_node.size())
+        throw Error(where + ": joint " + std::to_string(joint) + " is not a node of the file");
+      if (scene_node[size_t(joint)] < 0)
+        throw Error(where + ": joint node " + std::to_string(joint) + " is not in the scene");
+      skin.joints.push_back(scene_node[size_t(joint)]);
+    }
+    std::vector<glm::mat4> inverse_bind(s.joints.size(), glm::mat4(1.0f));
+    if (s.inverseBindMatrices >= 0) {
+      inverse_bind = gltf::read_mat4(model, s.inverseBindMatrices, where + " inverse bind matrices");
+      if (inverse_bind.size() < s.joints.size()) {
+        throw Error(where + ": " + std::to_string(inverse_bind.size()) +
+                    " inverse bind matrices for " + std::to_string(s.joints.size()) + " joints");
+      }
+    }
+    for (size_t j = 0; j < s.joints.size(); ++j) {
+      const Decomposed d = decompose(glm::dmat4(inverse_bind[j]));
+      const std::string joint_where = where + ", joint " + std::to_string(j);
+      if (d.singular) throw Error(joint_where + ": the inverse bind matrix is singular");
+      if (d.mirrored || d.scale_deviation > 1e-4f || d.shear > 1e-4f) {
+        if (options.unrepresentable == UnrepresentableTransform::refuse) {
+          throw Error(joint_where + ": the inverse bind matrix mirrors or has non-uniform scale " +
+                      "or shear, which a spatial cannot hold");
+        }
+        report.transforms.push_back(
+            TransformIssue{skin.name + " joint " + std::to_string(j), d.scale_deviation, d.shear, true});
+      }
+      skin.inverse_bind.push_back(d.spatial);
+    }
+    skins.push_back(std::move(skin));
+  }
+  return skins;
 }
 
 // ---- materials and textures ----
@@ -402,6 +473,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     out.mirrored = d.mirrored;
     out.local =
         out.parent >= 0 ? combine(inverse(scene.nodes[out.parent].world), out.world) : out.world;
+    out.rest = rest_transform(node, where);
+    out.pose = out.rest;
     report.mirrored_nodes += d.mirrored;
     if (d.scale_deviation > 1e-4f || d.shear > 1e-4f) {
       if (options.unrepresentable == UnrepresentableTransform::refuse) {
@@ -420,7 +493,22 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       if (size_t(node.mesh) >= model.meshes.size())
         throw Error(where + " refers to mesh " + std::to_string(node.mesh) +
                     ", which does not exist");
+      const bool skin_valid = node.skin >= 0 && size_t(node.skin) < model.skins.size();
+      if (node.skin >= 0 && !skin_valid)
+        throw Error(where + " refers to skin " + std::to_string(node.skin) + ", which does not exist");
       for (auto [mesh, material] : mesh_draws[node.mesh]) {
+        if (skin_valid && scene.meshes[mesh].skinned()) {
+          // glTF: a skinned mesh is placed by its joints alone; the node's transform is ignored.
+          Instance skinned{out.name, mesh, material, Spatial{}, index};
+          skinned.skin = node.skin;
+          scene.instances.push_back(skinned);
+          continue;
+        }
+        if (skin_valid) {
+          report.warnings.push_back(where + ": has a skin but mesh primitive '" +
+                                    scene.meshes[mesh].name +
+                                    "' has no JOINTS_0/WEIGHTS_0; drawn unskinned");
+        }
         uint32_t drawn = mesh;
         if (d.mirrored) {
           auto [it, inserted] = mirrored_mesh.try_emplace(mesh, 0u);
@@ -486,6 +574,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     scene.nodes.push_back(out);
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
   }
+  scene.skins = import_skins(model, scene_node, options, report, where_file);
+  scene.animations = gltf::import_animations(model, scene_node, where_file, report.warnings);
   if (scene.instances.empty())
     report.warnings.push_back(where_file + ": the scene draws no meshes");
   validate(scene);

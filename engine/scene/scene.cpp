@@ -1,5 +1,6 @@
 #include "versor/scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "versor/error.h"
@@ -43,7 +44,47 @@ void validate(const Scene& scene) {
     if (!(std::abs(glm::length(s.rotation) - 1.0f) < 1e-3f)) {
       throw Error(where + "rotation is not a unit quaternion");
     }
+    if (instance.skin >= 0) {
+      if (size_t(instance.skin) >= scene.skins.size())
+        throw Error(where + "skin " + std::to_string(instance.skin) + " does not exist");
+      const Mesh& mesh = scene.meshes[instance.mesh];
+      if (!mesh.skinned()) throw Error(where + "has a skin but its mesh has no JOINTS_0/WEIGHTS_0");
+      const size_t joints = scene.skins[size_t(instance.skin)].joints.size();
+      for (const auto* set : {&mesh.joints, &mesh.joints1}) {
+        for (size_t v = 0; v < set->size(); ++v) {
+          const u16vec4 j = (*set)[v];
+          if (std::max({j.x, j.y, j.z, j.w}) >= joints) {
+            throw Error(where + "vertex " + std::to_string(v) + " names joint " +
+                        std::to_string(std::max({j.x, j.y, j.z, j.w})) + " but skin '" +
+                        scene.skins[size_t(instance.skin)].name + "' has " +
+                        std::to_string(joints) + " joints");
+          }
+        }
+      }
+    }
   }
+  for (const Skin& skin : scene.skins) {
+    const std::string where = "scene '" + scene.name + "', skin '" + skin.name + "': ";
+    if (skin.inverse_bind.size() != skin.joints.size())
+      throw Error(where + "needs one inverse bind transform per joint");
+    for (int32_t joint : skin.joints) {
+      if (joint < 0 || size_t(joint) >= scene.nodes.size())
+        throw Error(where + "joint node " + std::to_string(joint) + " does not exist");
+    }
+  }
+  for (size_t i = 0; i < scene.animations.size(); ++i) {
+    validate_animation(scene.animations[i], scene.nodes.size(),
+                       "scene '" + scene.name + "', animation '" + scene.animations[i].name + "'");
+  }
+}
+
+std::vector<Spatial> bone_spatials(const Scene& scene, const Skin& skin) {
+  std::vector<Spatial> bones;
+  bones.reserve(skin.joints.size());
+  for (size_t j = 0; j < skin.joints.size(); ++j) {
+    bones.push_back(combine(scene.nodes[size_t(skin.joints[j])].world, skin.inverse_bind[j]));
+  }
+  return bones;
 }
 
 }  // namespace versor

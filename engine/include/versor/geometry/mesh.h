@@ -37,6 +37,14 @@ struct Mesh {
   bool skinned() const { return !joints.empty(); }
 };
 
+// The NORMAL and TANGENT (w: handedness) of vertex v as the reference pipeline reads them: the
+// source's own when the mesh kept them, otherwise those of the vertex's frame.
+struct ReferenceVectors {
+  vec3 normal;
+  vec4 tangent;
+};
+ReferenceVectors reference_vectors(const Mesh& mesh, size_t v);
+
 struct Bounds {
   vec3 min{0.0f};
   vec3 max{0.0f};

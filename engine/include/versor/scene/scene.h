@@ -9,11 +9,20 @@
 
 #include "versor/geometry/mesh.h"
 #include "versor/math/spatial.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/camera.h"
 #include "versor/scene/light.h"
 #include "versor/scene/material.h"
 
 namespace versor {
+
+// A node's local transform as glTF gives it, translation, rotation and per-axis scale: what
+// animation channels replace component by component.
+struct NodeTransform {
+  vec3 translation{0.0f};
+  quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+  vec3 scale{1.0f};
+};
 
 // A node of the scene hierarchy (a glTF node). Its transform is a spatial; a mirrored node
 // (negative determinant) keeps a proper spatial and draws mirrored copies of its meshes, whose
@@ -26,6 +35,16 @@ struct Node {
   bool mirrored = false;  // the world transform reflects (mirror applied in mesh space, on x)
   int32_t camera = -1;    // index into Scene::cameras
   int32_t light = -1;     // index into Scene::lights
+  NodeTransform rest;     // the file's local transform (animations start from it)
+  NodeTransform pose;     // the last pose_scene's local transform, for animated nodes
+};
+
+// A glTF skin: the joints (nodes) whose world spatials, each combined with its inverse bind
+// spatial, move the vertices that name them (JOINTS_n / WEIGHTS_n).
+struct Skin {
+  std::string name;
+  std::vector<int32_t> joints;        // indices into Scene::nodes
+  std::vector<Spatial> inverse_bind;  // one per joint: bind-pose world to joint space
 };
 
 // One mesh drawn with one material at one place.
@@ -33,8 +52,9 @@ struct Instance {
   std::string name;
   uint32_t mesh = 0;      // index into Scene::meshes
   uint32_t material = 0;  // index into Scene::materials
-  Spatial node_to_world;
+  Spatial node_to_world;  // identity for skinned instances: their joints place them (glTF)
   int32_t node = -1;  // the hierarchy node it belongs to, if any
+  int32_t skin = -1;  // index into Scene::skins when the mesh is skinned and drawn skinned
 };
 
 // A camera defined by the scene file, attached to a node.
@@ -57,13 +77,20 @@ struct Scene {
   std::vector<Instance> instances;
   std::vector<SceneCamera> cameras;
   std::vector<PunctualLight> lights;
+  std::vector<Skin> skins;
+  std::vector<Animation> animations;
   Camera camera;           // the view camera
   DirectionalLight light;  // the default rig, used when the scene has no lights of its own
   vec3 ambient{0.06f};
 };
 
+// The bone spatials of `skin` in the scene's current pose: joint world combined with inverse bind,
+// bind-pose world to posed world. Precondition: a validated scene.
+std::vector<Spatial> bone_spatials(const Scene& scene, const Skin& skin);
+
 // Throws versor::Error naming the scene and the problem: an instance referring to a missing mesh
-// or material, a spatial with non-positive or non-finite scale or a non-unit rotation, a texture
+// or material, a skin referring to a missing node or a skinned mesh naming a joint its skin does
+// not have, an animation that does not validate (validate_animation), a spatial with non-positive or non-finite scale or a non-unit rotation, a texture
 // referring to a missing image or sampler, or an invalid mesh (see validate(const Mesh&)).
 void validate(const Scene& scene);
 

@@ -1,0 +1,145 @@
+#include "versor/scene/animation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "versor/error.h"
+#include "versor/scene/scene.h"
+
+namespace versor {
+
+namespace {
+
+vec4 lerp(const vec4& a, const vec4& b, float u) { return a + (b - a) * u; }
+
+// glTF's spherical linear interpolation: along the shorter arc (keys normalized first: files store
+// them to a few digits).
+vec4 slerp_keys(const vec4& a, const vec4& b, float u) {
+  return to_vec4(slerp(glm::normalize(from_vec4(a)), glm::normalize(from_vec4(b)), u));
+}
+
+}  // namespace
+
+vec4 sample(const AnimationChannel& c, float time) {
+  const size_t keys = c.times.size();
+  const bool cubic = c.interpolation == Interpolation::cubic_spline;
+  const auto value = [&](size_t k) { return c.values[cubic ? 3 * k + 1 : k]; };
+  if (keys == 1 || time <= c.times.front()) return value(0);
+  if (time >= c.times.back()) return value(keys - 1);
+  // The key interval holding `time`: times[k] <= time < times[k + 1].
+  const size_t k = size_t(std::upper_bound(c.times.begin(), c.times.end(), time) - c.times.begin()) - 1;
+  const float t0 = c.times[k], t1 = c.times[k + 1], dt = t1 - t0;
+  const float u = dt > 0.0f ? (time - t0) / dt : 0.0f;
+  const bool rotation = c.path == AnimationPath::rotation;
+  switch (c.interpolation) {
+    case Interpolation::step:
+      return value(k);
+    case Interpolation::linear:
+      return rotation ? slerp_keys(value(k), value(k + 1), u) : lerp(value(k), value(k + 1), u);
+    case Interpolation::cubic_spline: {
+      // Hermite spline with the out-tangent of key k and the in-tangent of key k + 1, scaled by
+      // the interval (glTF 2.0, Appendix C).
+      const float u2 = u * u, u3 = u2 * u;
+      const vec4 out_tangent = c.values[3 * k + 2], in_tangent = c.values[3 * (k + 1)];
+      const vec4 v = (2 * u3 - 3 * u2 + 1) * value(k) + dt * (u3 - 2 * u2 + u) * out_tangent +
+                     (-2 * u3 + 3 * u2) * value(k + 1) + dt * (u3 - u2) * in_tangent;
+      return rotation ? glm::normalize(v) : v;
+    }
+  }
+  return value(k);
+}
+
+void validate_animation(const Animation& a, size_t node_count, const std::string& where) {
+  for (size_t i = 0; i < a.channels.size(); ++i) {
+    const AnimationChannel& c = a.channels[i];
+    const std::string at = where + ", channel " + std::to_string(i);
+    if (c.node < 0 || size_t(c.node) >= node_count)
+      throw Error(at + ": node " + std::to_string(c.node) + " does not exist");
+    if (c.times.empty()) throw Error(at + ": no keys");
+    for (size_t k = 0; k < c.times.size(); ++k) {
+      if (!std::isfinite(c.times[k])) throw Error(at + ": key time " + std::to_string(k) + " is not finite");
+      if (k > 0 && c.times[k] < c.times[k - 1])
+        throw Error(at + ": key times decrease at key " + std::to_string(k));
+    }
+    const size_t per_key = c.interpolation == Interpolation::cubic_spline ? 3 : 1;
+    if (c.values.size() != per_key * c.times.size()) {
+      throw Error(at + ": " + std::to_string(c.values.size()) + " values for " +
+                  std::to_string(c.times.size()) + " keys (" + std::to_string(per_key) +
+                  " per key expected)");
+    }
+    for (const vec4& v : c.values) {
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || !std::isfinite(v.w))
+        throw Error(at + ": a value is not finite");
+    }
+    if (c.path == AnimationPath::rotation && c.interpolation != Interpolation::cubic_spline) {
+      for (const vec4& v : c.values) {
+        if (!(glm::length(v) > 1e-6f)) throw Error(at + ": a rotation key is zero");
+      }
+    }
+  }
+}
+
+void pose_scene(Scene& scene, size_t index, float time, bool loop) {
+  if (index >= scene.animations.size()) {
+    throw Error("scene '" + scene.name + "' has " + std::to_string(scene.animations.size()) +
+                " animation(s); there is no animation " + std::to_string(index));
+  }
+  const Animation& a = scene.animations[index];
+  const float duration = a.duration();
+  float t = time;
+  if (loop && duration > 0.0f) {
+    t = std::fmod(time, duration);
+    if (t < 0.0f) t += duration;
+  }
+  t = a.start + std::clamp(t, 0.0f, duration);
+  // Start every animated node from its rest transform, then replace the animated components.
+  std::vector<uint8_t> animated(scene.nodes.size(), 0);
+  for (const AnimationChannel& c : a.channels) {
+    Node& node = scene.nodes[size_t(c.node)];
+    if (!animated[size_t(c.node)]++) node.pose = node.rest;
+    const vec4 v = sample(c, t);
+    switch (c.path) {
+      case AnimationPath::translation:
+        node.pose.translation = vec3(v);
+        break;
+      case AnimationPath::rotation:
+        node.pose.rotation = glm::normalize(from_vec4(v));
+        break;
+      case AnimationPath::scale:
+        node.pose.scale = vec3(v);
+        break;
+    }
+  }
+  for (size_t n = 0; n < scene.nodes.size(); ++n) {
+    if (!animated[n]) continue;
+    Node& node = scene.nodes[n];
+    const vec3 s = glm::abs(node.pose.scale);
+    const float uniform = std::cbrt(std::max(s.x * s.y * s.z, 1e-30f));
+    node.local = Spatial{node.pose.rotation, node.pose.translation, uniform};
+  }
+  update_world(scene);
+}
+
+void update_world(Scene& scene) {
+  for (Node& node : scene.nodes) {
+    node.world = node.parent >= 0 ? combine(scene.nodes[size_t(node.parent)].world, node.local)
+                                  : node.local;
+  }
+  for (Instance& instance : scene.instances) {
+    if (instance.node >= 0 && instance.skin < 0)
+      instance.node_to_world = scene.nodes[size_t(instance.node)].world;
+  }
+  for (PunctualLight& light : scene.lights) {
+    if (light.node < 0) continue;
+    const Spatial& w = scene.nodes[size_t(light.node)].world;
+    light.position = w.position;
+    light.direction = w.apply_direction(vec3(0, 0, -1));
+  }
+  for (SceneCamera& camera : scene.cameras) {
+    if (camera.node < 0) continue;
+    const Spatial& w = scene.nodes[size_t(camera.node)].world;
+    camera.camera.camera_to_world = Spatial{w.rotation, w.position, 1.0f};
+  }
+}
+
+}  // namespace versor
