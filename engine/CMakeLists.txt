@@ -61,6 +61,7 @@ set(VERSOR_RENDER_SOURCES
     render/gbuffer.cpp
     render/gbuffer_pass.cpp
     render/deferred_lighting_pass.cpp
+    render/skinning_pass.cpp
     render/surface_bake.cpp
     render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp

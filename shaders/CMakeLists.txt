@@ -10,6 +10,8 @@ versor_compile_shaders(versor_shaders
   quat_parity.comp.glsl
   surface_frame.vert.glsl
   forward_many.frag.glsl
+  skinning_dq.comp.glsl
+  skinning_lbs.comp.glsl
   surface_bake.vert.glsl
   surface_bake.frag.glsl
   surface_frames.vert.glsl

@@ -48,11 +48,16 @@ gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
                              sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
-gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuMesh& mesh,
+gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                           const GpuMaterialTextures& textures) {
+  const GpuMesh& mesh = scene.meshes()[draw.mesh];
+  const GpuSkinnedInstance* skinned =
+      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage, mesh.positions.handle())
-      .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage, mesh.frames.handle())
+  push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage,
+              (skinned ? skinned->positions : mesh.positions).handle())
+      .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage,
+              (skinned ? skinned->frames : mesh.frames).handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
@@ -64,12 +69,18 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuMesh& 
   return push;
 }
 
-gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuMesh& mesh,
+gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                          const GpuMaterialTextures& textures) {
+  const GpuMesh& mesh = scene.meshes()[draw.mesh];
+  const GpuSkinnedInstance* skinned =
+      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage, mesh.positions.handle())
-      .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage, mesh.normals.handle())
-      .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage, mesh.tangents.handle())
+  push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage,
+              (skinned ? skinned->lbs_positions : mesh.positions).handle())
+      .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage,
+              (skinned ? skinned->lbs_normals : mesh.normals).handle())
+      .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage,
+              (skinned ? skinned->lbs_tangents : mesh.tangents).handle())
       .buffer(VERSOR_TBN_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_TBN_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())

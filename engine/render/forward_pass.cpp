@@ -42,8 +42,8 @@ void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
                                       : many ? double_sided_many_
                                              : double_sided_;
   record_draws(context_, cmd, scene, extent, layout_, culled.handle(), double_sided.handle(),
-               [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
-                 return quat_draw_descriptors(scene, mesh, textures);
+               [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+                 return quat_draw_descriptors(scene, draw, textures);
                });
 }
 

@@ -20,8 +20,8 @@ ForwardTbnPass::ForwardTbnPass(gpu::Context& context, VkFormat color_format, VkF
 
 void ForwardTbnPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
   record_draws(context_, cmd, scene, extent, layout_, culled_.handle(), double_sided_.handle(),
-               [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
-                 return tbn_draw_descriptors(scene, mesh, textures);
+               [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+                 return tbn_draw_descriptors(scene, draw, textures);
                });
 }
 

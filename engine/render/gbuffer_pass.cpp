@@ -39,14 +39,14 @@ void GBufferPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
   if (kind == FrameKind::quat) {
     record_draws(context_, cmd, scene, extent, quat_layout_, quat_culled_.handle(),
                  quat_double_sided_.handle(),
-                 [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
-                   return quat_draw_descriptors(scene, mesh, textures);
+                 [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+                   return quat_draw_descriptors(scene, draw, textures);
                  });
   } else {
     record_draws(context_, cmd, scene, extent, tbn_layout_, tbn_culled_.handle(),
                  tbn_double_sided_.handle(),
-                 [&](const GpuDraw&, const GpuMesh& mesh, const GpuMaterialTextures& textures) {
-                   return tbn_draw_descriptors(scene, mesh, textures);
+                 [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+                   return tbn_draw_descriptors(scene, draw, textures);
                  });
   }
 }

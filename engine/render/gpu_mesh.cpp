@@ -38,6 +38,22 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
                                                   mesh.name + " normals");
   gpu_mesh.tangents = gpu::create_buffer_with_data(context, std::span<const vec4>(tangents),
                                                    storage, mesh.name + " tangents");
+  if (mesh.skinned()) {
+    std::vector<glm::uvec4> joints(2 * mesh.vertex_count(), glm::uvec4(0));
+    std::vector<vec4> weights(2 * mesh.vertex_count(), vec4(0.0f));
+    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+      joints[2 * v] = glm::uvec4(mesh.joints[v]);
+      weights[2 * v] = mesh.weights[v];
+      if (!mesh.joints1.empty()) {
+        joints[2 * v + 1] = glm::uvec4(mesh.joints1[v]);
+        weights[2 * v + 1] = mesh.weights1[v];
+      }
+    }
+    gpu_mesh.joints = gpu::create_buffer_with_data(context, std::span<const glm::uvec4>(joints),
+                                                   storage, mesh.name + " joints");
+    gpu_mesh.weights = gpu::create_buffer_with_data(context, std::span<const vec4>(weights),
+                                                    storage, mesh.name + " weights");
+  }
   gpu_mesh.index_count = static_cast<uint32_t>(mesh.indices.size());
   gpu_mesh.vertex_count = static_cast<uint32_t>(mesh.vertex_count());
   return gpu_mesh;

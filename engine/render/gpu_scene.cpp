@@ -136,22 +136,41 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
         GpuMaterialTextures{base.first, base.second, normal.first, normal.second});
   }
 
-  std::vector<shader::GpuSpatial> nodes;
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   for (uint32_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& instance = scene.instances[i];
-    nodes.push_back(to_gpu(instance.node_to_world));
-    draws_.push_back(GpuDraw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0},
-                             scene.materials[instance.material].double_sided});
+    GpuDraw draw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0},
+                 scene.materials[instance.material].double_sided};
+    if (instance.skin >= 0) {
+      // Skinned vertices are in world space: the draw's node spatial is the identity.
+      const uint32_t n = meshes_[instance.mesh].vertex_count;
+      const auto out = [&](const char* what) {
+        return gpu::Buffer(context, VkDeviceSize(n) * sizeof(vec4), storage,
+                           gpu::MemoryUsage::device_local,
+                           scene.name + " " + instance.name + " skinned " + what);
+      };
+      draw.skinned = int32_t(skinned_.size());
+      skinned_.push_back(GpuSkinnedInstance{instance.mesh, uint32_t(instance.skin),
+                                            out("positions"), out("frames"), out("lbs positions"),
+                                            out("lbs normals"), out("lbs tangents")});
+    }
+    draws_.push_back(draw);
   }
-  std::vector<shader::GpuNodeMatrices> matrices;
-  for (const Instance& instance : scene.instances) {
-    const glm::mat4 model = model_matrix(instance.node_to_world);
-    matrices.push_back(
-        shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))});
+  for (const Skin& skin : scene.skins) {
+    const uint32_t count = uint32_t(skin.joints.size());
+    skin_bones_.push_back(GpuSkinBones{
+        gpu::Buffer(context, VkDeviceSize(count) * sizeof(shader::GpuSpatial), storage,
+                    gpu::MemoryUsage::upload, scene.name + " " + skin.name + " bone spatials"),
+        gpu::Buffer(context, VkDeviceSize(count) * sizeof(glm::mat4), storage,
+                    gpu::MemoryUsage::upload, scene.name + " " + skin.name + " bone matrices"),
+        count});
   }
-  node_matrices_ = gpu::create_buffer_with_data(
-      context, std::span<const shader::GpuNodeMatrices>(matrices),
-      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, scene.name + " node matrices");
+  // Per-frame: the instances' spatials and matrices follow the scene's pose (update_frame).
+  const VkDeviceSize instance_count = std::max<size_t>(scene.instances.size(), 1);
+  nodes_ = gpu::Buffer(context, instance_count * sizeof(shader::GpuSpatial), storage,
+                       gpu::MemoryUsage::upload, scene.name + " nodes");
+  node_matrices_ = gpu::Buffer(context, instance_count * sizeof(shader::GpuNodeMatrices), storage,
+                               gpu::MemoryUsage::upload, scene.name + " node matrices");
   tbn_frame_ = gpu::Buffer(context, sizeof(shader::GpuTbnFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                            gpu::MemoryUsage::upload, scene.name + " reference frame");
   // Shading slots: the G-buffer names a material's (specular, exponent) pair in 8 bits.
@@ -167,9 +186,6 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   }
   shading_pair_count_ = slot_terms.size();
   name_ = scene.name;
-  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  nodes_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuSpatial>(nodes),
-                                        storage, scene.name + " nodes");
   materials_ = gpu::create_buffer_with_data(
       context, std::span<const shader::GpuMaterial>(materials), storage, scene.name + " materials");
   frame_ = gpu::Buffer(context, sizeof(shader::GpuFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -194,6 +210,23 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
 }
 
 void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
+  auto* nodes = static_cast<shader::GpuSpatial*>(nodes_.mapped());
+  auto* matrices = static_cast<shader::GpuNodeMatrices*>(node_matrices_.mapped());
+  for (size_t i = 0; i < draws_.size(); ++i) {
+    const Spatial& s = scene.instances[i].node_to_world;
+    nodes[i] = to_gpu(s);
+    const glm::mat4 model = model_matrix(s);
+    matrices[i] = shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+  }
+  for (size_t k = 0; k < skin_bones_.size(); ++k) {
+    const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[k]);
+    auto* spatials = static_cast<shader::GpuSpatial*>(skin_bones_[k].spatials.mapped());
+    auto* bone_matrices = static_cast<glm::mat4*>(skin_bones_[k].matrices.mapped());
+    for (size_t j = 0; j < bones.size(); ++j) {
+      spatials[j] = to_gpu(bones[j]);
+      bone_matrices[j] = model_matrix(bones[j]);  // the reference pipeline's matrices, made by GLM
+    }
+  }
   const float aspect = float(extent.width) / float(extent.height);
   shader::GpuFrame frame{};
   frame.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);

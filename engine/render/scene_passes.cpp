@@ -73,14 +73,18 @@ std::string extent_text(VkExtent2D e) {
 }  // namespace
 
 ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
-    : forward_(context, color_format),
+    : skinning_(context),
+      forward_(context, color_format),
       reference_(context, color_format, kDepthFormat),
       gbuffer_(context),
       lighting_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
                          FrameKind kind, LightingPath path, const Overlay& overlay) const {
-  if (path == LightingPath::forward) return record_forward(cmd, scene, t, kind, overlay);
+  if (path == LightingPath::forward) {
+    skinning_.record(cmd, scene, kind);
+    return record_forward(cmd, scene, t, kind, overlay);
+  }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
   if (t.gbuffer->extent().width != t.extent.width ||
       t.gbuffer->extent().height != t.extent.height) {
@@ -92,6 +96,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
                 " distinct (specular, shininess) pairs; the deferred G-buffer names at most " +
                 std::to_string(VERSOR_MAX_SHADING_SLOTS));
   }
+  skinning_.record(cmd, scene, kind);
   record_deferred(cmd, scene, t, kind, overlay);
 }
 

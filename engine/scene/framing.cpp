@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "versor/error.h"
+#include "versor/geometry/skinning.h"
 
 namespace versor {
 
@@ -11,6 +12,16 @@ Bounds world_bounds(const Scene& scene) {
   assert(!scene.instances.empty());
   Bounds result{vec3(INFINITY), vec3(-INFINITY)};
   for (const Instance& instance : scene.instances) {
+    if (instance.skin >= 0) {
+      // A skinned mesh is where its joints put it, in world space: skin it on the CPU.
+      const Mesh& mesh = scene.meshes[instance.mesh];
+      const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[size_t(instance.skin)]);
+      for (const vec3& p : skin_dual_quaternion(mesh, bones).positions) {
+        result.min = glm::min(result.min, p);
+        result.max = glm::max(result.max, p);
+      }
+      continue;
+    }
     const Bounds b = bounds(scene.meshes[instance.mesh]);
     for (int corner = 0; corner < 8; ++corner) {
       const vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,

@@ -1,6 +1,7 @@
 // versor-view: renders a scene through the quaternion pipeline, in a window (window_viewer.h) or
 // headless: one frame offscreen, written to a PNG.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -13,6 +14,7 @@
 #include "versor/gpu/image_file.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/scene_file.h"
@@ -46,6 +48,11 @@ options:
   --pipeline NAME  forward (default): lights shaded while drawing;
                    deferred: a G-buffer (one 32-bit orientation target) and tiled lighting
                    (both take up to 512 lights)
+  --animation N    the animation to show (default: 0, the first, when the file has any); in the
+                   window it plays, looping (Space pauses, Left/Right step, N the next one)
+  --time T         seconds into the animation for a headless frame, and where the window's
+                   playback starts (default: 0)
+  --no-animation   the rest pose, no animation
   --no-hemisphere  skip the hemisphere preprocessing of a glTF file's meshes, to see what it is
                    for: interpolated quaternions (deferred, and forward with more than 4
                    lights) then go wrong across triangles whose frames are in opposite 4D
@@ -73,6 +80,8 @@ struct Options {
   bool out_given = false;
   bool exercise = false;   // window test script (resize, minimise, quit)
   bool hemisphere = true;  // run the hemisphere preprocessing on a glTF file's meshes
+  int animation = 0;       // the animation to pose or play; -1: none (the rest pose)
+  float time = 0.0f;       // seconds into it
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -127,6 +136,22 @@ Options parse(int argc, char** argv) {
       } else {
         usage_error("--pipeline wants forward or deferred, got '" + pipeline + "'");
       }
+    } else if (arg == "--animation") {
+      const std::string text = value();
+      char* end = nullptr;
+      const long n = std::strtol(text.c_str(), &end, 10);
+      if (end == text.c_str() || *end != '\0' || n < 0 || n > 100000)
+        usage_error("--animation wants an animation number, got '" + text + "'");
+      options.animation = int(n);
+    } else if (arg == "--no-animation") {
+      options.animation = -1;
+    } else if (arg == "--time") {
+      const std::string text = value();
+      char* end = nullptr;
+      const float t = std::strtof(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !std::isfinite(t))
+        usage_error("--time wants seconds, got '" + text + "'");
+      options.time = t;
     } else if (arg == "--no-hemisphere") {
       options.hemisphere = false;
     } else if (arg == "--camera") {
@@ -186,6 +211,17 @@ int main(int argc, char** argv) {
       if (scene.instances.empty())
         throw versor::Error(options.file.string() + ": the scene draws nothing");
     }
+    int animation = -1;
+    if (options.animation >= 0 && !scene.animations.empty()) {
+      if (size_t(options.animation) >= scene.animations.size()) {
+        throw versor::Error(options.file.string() + " has " +
+                            std::to_string(scene.animations.size()) +
+                            " animation(s); there is no animation " +
+                            std::to_string(options.animation));
+      }
+      animation = options.animation;
+      versor::pose_scene(scene, size_t(animation), options.time);
+    }
     if (options.camera >= 0) {
       versor::use_scene_camera(scene, size_t(options.camera));
     } else if (!options.file.empty()) {
@@ -204,6 +240,8 @@ int main(int argc, char** argv) {
       window.validation = options.validation;
       window.frame = options.frame;
       window.path = options.path;
+      window.animation = animation;
+      window.time = options.time;
       window.width = options.width;
       window.height = options.height;
       window.exercise = options.exercise;
@@ -230,6 +268,10 @@ int main(int argc, char** argv) {
     if (gpu_scene.lights_left_out() > 0)
       std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
                    gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);
+    if (animation >= 0)
+      std::printf("animation: '%s' at %.3f s of %.3f s\n",
+                  scene.animations[size_t(animation)].name.c_str(), double(options.time),
+                  double(scene.animations[size_t(animation)].duration()));
     std::printf("device: %s\n", context.device_description().c_str());
     std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
                 timing.gpu_ms, timing.cpu_ms, total_ms);

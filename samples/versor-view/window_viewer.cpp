@@ -14,6 +14,7 @@
 #include "versor/gpu/swapchain.h"
 #include "versor/gpu/vk_check.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/framing.h"
 
 namespace {
@@ -48,6 +49,9 @@ struct Input {
   bool resized = false;
   bool toggle_frame = false;
   bool toggle_path = false;
+  bool paused = false;
+  int step = 0;          // frames to step the paused animation by (+ / -)
+  bool next_animation = false;
 };
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
@@ -82,12 +86,17 @@ void on_scroll(GLFWwindow* window, double, double y) {
 }
 
 void on_key(GLFWwindow* window, int key, int, int action, int) {
-  if (action != GLFW_PRESS) return;
+  const bool stepping = key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT;
+  if (action != GLFW_PRESS && !(action == GLFW_REPEAT && stepping)) return;
   auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
   if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (key == GLFW_KEY_T) in->toggle_frame = true;
   if (key == GLFW_KEY_R) in->orbit = in->home;
   if (key == GLFW_KEY_D) in->toggle_path = true;
+  if (key == GLFW_KEY_SPACE) in->paused = !in->paused;
+  if (key == GLFW_KEY_RIGHT) ++in->step;
+  if (key == GLFW_KEY_LEFT) --in->step;
+  if (key == GLFW_KEY_N) in->next_animation = true;
 }
 
 void on_framebuffer_size(GLFWwindow* window, int, int) {
@@ -238,6 +247,11 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
   };
 
+  // Animation playback: real time, looping; paused, Left/Right step by 1/30 s.
+  int animation = options.animation;
+  double animation_time = options.time;
+  auto last_frame = std::chrono::steady_clock::now();
+
   uint64_t frame_count = 0;
   double frame_ms = 0.0;
   auto title_time = std::chrono::steady_clock::now();
@@ -289,6 +303,25 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       continue;
     }
     VK_CHECK(vkResetFences(device, 1, &frame_done), "resetting the frame fence");
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - last_frame).count();
+    last_frame = now;
+    if (input.next_animation) {
+      input.next_animation = false;
+      if (!scene.animations.empty()) {
+        animation = (animation + 1) % int(scene.animations.size());
+        animation_time = 0.0;
+        std::printf("animation %d: '%s'\n", animation,
+                    scene.animations[size_t(animation)].name.c_str());
+      }
+    }
+    if (animation >= 0) {
+      if (!input.paused && !options.exercise) animation_time += elapsed;
+      if (options.exercise) animation_time += 1.0 / 30.0;  // the test script: a fixed step
+      animation_time += input.step / 30.0;
+      input.step = 0;
+      versor::pose_scene(scene, size_t(animation), float(animation_time));
+    }
     scene.camera.camera_to_world = versor::look_at(input.orbit.eye(), input.orbit.target);
     scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
     const VkExtent2D extent = swapchain->extent();
@@ -328,10 +361,17 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
                                           .count();
     if (std::chrono::steady_clock::now() - title_time > std::chrono::milliseconds(500)) {
       char title[256];
-      std::snprintf(title, sizeof(title), "Versor - %s - %s, %s frames - %.1f ms",
+      char playing[128] = "";
+      if (animation >= 0) {
+        const versor::Animation& a = scene.animations[size_t(animation)];
+        std::snprintf(playing, sizeof(playing), " - '%s' %.2f / %.2f s%s", a.name.c_str(),
+                      a.duration() > 0.0f ? std::fmod(animation_time, double(a.duration())) : 0.0,
+                      double(a.duration()), input.paused ? " (paused)" : "");
+      }
+      std::snprintf(title, sizeof(title), "Versor - %s - %s, %s frames - %.1f ms%s",
                     scene.name.c_str(), versor::render::to_string(path).c_str(),
                     kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference",
-                    frame_ms);
+                    frame_ms, playing);
       glfwSetWindowTitle(window, title);
       title_time = std::chrono::steady_clock::now();
     }

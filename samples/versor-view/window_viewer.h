@@ -1,6 +1,7 @@
 // The interactive viewer: a GLFW window with an orbit camera (left drag orbits, right or middle
 // drag pans, the wheel zooms), T to switch quaternion / reference frames, D to switch forward /
-// deferred lighting, R to reset the view,
+// deferred lighting, Space to pause the animation, Left/Right to step it, N for the next one, R to
+// reset the view,
 // Esc or Q to quit, and the frame time in the title bar. Resizing and minimising are handled.
 #pragma once
 
@@ -14,6 +15,8 @@ struct WindowOptions {
   bool validation = false;
   versor::render::FrameKind frame = versor::render::FrameKind::quat;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
+  int animation = -1;  // the animation to play (looping), -1: none
+  float time = 0.0f;   // where playback starts, seconds
   uint32_t width = 1280, height = 720;
   // For tests: render a fixed script (frames, a switch to deferred and back, a resize, a
   // minimise and restore) and quit.

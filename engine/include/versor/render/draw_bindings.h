@@ -15,10 +15,12 @@ namespace versor::render {
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size = 16);
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context);
 
-// The descriptors of one draw of `mesh` with its material's textures.
-gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuMesh& mesh,
+// The descriptors of one draw with its material's textures: the mesh's bind-pose vertices, or a
+// skinned instance's skinning-pass outputs (dual quaternion for the quaternion path, linear blend
+// for the reference path).
+gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                           const GpuMaterialTextures& textures);
-gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuMesh& mesh,
+gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                          const GpuMaterialTextures& textures);
 
 // A graphics pipeline description for drawing scene meshes: reverse-Z depth test, counter-

@@ -18,6 +18,10 @@ struct GpuMesh {
   // For the reference pipeline only: the same frames as NORMAL and TANGENT vectors.
   gpu::Buffer normals;   // vec4: normal xyz
   gpu::Buffer tangents;  // vec4: tangent xyz, w = handedness
+  // Skinned meshes only (empty otherwise): two uvec4 of joints and two vec4 of weights per
+  // vertex, JOINTS_0/WEIGHTS_0 then JOINTS_1/WEIGHTS_1 (zero weights when the mesh has one set).
+  gpu::Buffer joints;
+  gpu::Buffer weights;
   uint32_t index_count = 0;
   uint32_t vertex_count = 0;
 };

@@ -23,6 +23,27 @@ struct GpuDraw {
   uint32_t mesh;
   shader::GpuDrawConstants constants;
   bool double_sided;
+  int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
+};
+
+// A skinned instance's per-frame vertices, written by the skinning pass and read by the draws in
+// place of the mesh's bind-pose buffers: the dual-quaternion outputs for the quaternion pipeline,
+// the linear-blend ones for the reference pipeline. Bones: the skin's, this frame.
+struct GpuSkinnedInstance {
+  uint32_t mesh;
+  uint32_t skin;
+  gpu::Buffer positions;      // vec4: world position, w handedness (dual quaternion)
+  gpu::Buffer frames;         // vec4: world-to-tangent quaternion (dual quaternion)
+  gpu::Buffer lbs_positions;  // vec4 (linear blend)
+  gpu::Buffer lbs_normals;    // vec4
+  gpu::Buffer lbs_tangents;   // vec4, w handedness
+};
+
+// One skin's bones for this frame: spatials (dual-quaternion pass) and matrices (linear blend).
+struct GpuSkinBones {
+  gpu::Buffer spatials;  // GpuSpatial[joints]
+  gpu::Buffer matrices;  // mat4[joints], made with GLM from the same spatials
+  uint32_t count = 0;
 };
 
 // The textures a material samples, with their samplers; defaults (white, flat normal) where the
@@ -40,13 +61,16 @@ class GpuScene {
   // versor::Error naming the scene and the problem.
   GpuScene(gpu::Context& context, const Scene& scene);
 
-  // Writes the camera and lighting for a target of `extent`. The scene's punctual lights are used
+  // Writes the node spatials and matrices, the skins' bones (from the scene's current pose, see
+  // pose_scene), the camera and the lighting for a target of `extent`. The scene's punctual lights are used
   // when it has any, otherwise its default directional light; the first VERSOR_MAX_LIGHTS go into
   // the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the frame uniform.
   void update_frame(const Scene& scene, VkExtent2D extent);
 
   const std::vector<GpuMesh>& meshes() const { return meshes_; }
   const std::vector<GpuDraw>& draws() const { return draws_; }
+  const std::vector<GpuSkinnedInstance>& skinned() const { return skinned_; }
+  const std::vector<GpuSkinBones>& skin_bones() const { return skin_bones_; }
   const std::vector<GpuMaterialTextures>& material_textures() const { return material_textures_; }
   const gpu::Buffer& nodes() const { return nodes_; }
   const gpu::Buffer& materials() const { return materials_; }
@@ -74,6 +98,8 @@ class GpuScene {
  private:
   std::vector<GpuMesh> meshes_;
   std::vector<GpuDraw> draws_;
+  std::vector<GpuSkinnedInstance> skinned_;
+  std::vector<GpuSkinBones> skin_bones_;
   std::vector<gpu::Image> images_;
   std::vector<gpu::Sampler> samplers_;  // the scene's, then the default one
   std::vector<GpuMaterialTextures> material_textures_;

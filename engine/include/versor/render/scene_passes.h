@@ -14,6 +14,7 @@
 #include "versor/render/gbuffer.h"
 #include "versor/render/gbuffer_pass.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/skinning_pass.h"
 
 namespace versor::render {
 
@@ -40,7 +41,8 @@ class ScenePasses {
 
   ScenePasses(gpu::Context& context, VkFormat color_format);
 
-  // Records the frame. The colour target's previous contents are discarded; it ends in
+  // Records the frame: skinning (when the scene has skinned instances), then the passes. The
+  // colour target's previous contents are discarded; it ends in
   // targets.color_final_layout, its writes made available to the transfer and present stages.
   // A semaphore that guards the colour target must be waited on at COLOR_ATTACHMENT_OUTPUT.
   // Throws versor::Error (before recording anything) when the deferred path is asked for without
@@ -55,6 +57,7 @@ class ScenePasses {
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
                        FrameKind kind, const Overlay& overlay) const;
 
+  SkinningPass skinning_;
   ForwardPass forward_;
   ForwardTbnPass reference_;
   GBufferPass gbuffer_;

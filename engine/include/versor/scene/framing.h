@@ -7,7 +7,8 @@
 
 namespace versor {
 
-// World-space bounds of every instance (each mesh's box corners through its spatial).
+// World-space bounds of every instance (each mesh's box corners through its spatial; a skinned
+// mesh skinned on the CPU in the scene's current pose).
 // Precondition: the scene has instances.
 Bounds world_bounds(const Scene& scene);
 

@@ -1,0 +1,69 @@
+#include "versor/render/skinning_pass.h"
+
+#include "shared/skinning.h"
+#include "versor/gpu/commands.h"
+
+namespace versor::render {
+
+namespace {
+
+constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkPipelineStageFlags2 kReaders =
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+
+}  // namespace
+
+SkinningPass::SkinningPass(gpu::Context& context)
+    : context_(context),
+      dq_shader_(context, "skinning_dq.comp"),
+      lbs_shader_(context, "skinning_lbs.comp"),
+      layout_(context,
+              {{VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_JOINTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_WEIGHTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_BONES, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, kCompute}},
+              sizeof(shader::GpuSkinConstants), kCompute),
+      dq_(context, layout_, dq_shader_, "dual-quaternion skinning"),
+      lbs_(context, layout_, lbs_shader_, "linear blend skinning") {}
+
+void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, FrameKind kind) const {
+  if (scene.skinned().empty()) return;
+  // The previous frame's draws (and bakes) read the buffers this pass overwrites.
+  gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_NONE);
+  const bool dq = kind == FrameKind::quat;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (dq ? dq_ : lbs_).handle());
+  for (const GpuSkinnedInstance& s : scene.skinned()) {
+    const GpuMesh& mesh = scene.meshes()[s.mesh];
+    const GpuSkinBones& bones = scene.skin_bones()[s.skin];
+    gpu::DescriptorPush push;
+    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage, mesh.positions.handle())
+        .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage,
+                (dq ? mesh.frames : mesh.normals).handle())
+        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage, mesh.tangents.handle())
+        .buffer(VERSOR_SKIN_BINDING_JOINTS, kStorage, mesh.joints.handle())
+        .buffer(VERSOR_SKIN_BINDING_WEIGHTS, kStorage, mesh.weights.handle())
+        .buffer(VERSOR_SKIN_BINDING_BONES, kStorage,
+                (dq ? bones.spatials : bones.matrices).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage,
+                (dq ? s.positions : s.lbs_positions).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, (dq ? s.frames : s.lbs_normals).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, s.lbs_tangents.handle());
+    push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+    const shader::GpuSkinConstants constants{mesh.vertex_count, 0, 0, 0};
+    vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
+    vkCmdDispatch(cmd, (mesh.vertex_count + VERSOR_SKIN_WORKGROUP_SIZE - 1) / VERSOR_SKIN_WORKGROUP_SIZE,
+                  1, 1);
+  }
+  gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
+}  // namespace versor::render

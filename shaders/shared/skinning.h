@@ -1,0 +1,37 @@
+// Bindings and constants of the compute skinning passes (skinning_dq.comp.glsl for the quaternion
+// pipeline, skinning_lbs.comp.glsl for the reference one) and their host code
+// (engine/render/skinning_pass.cpp, gpu_scene.cpp). One dispatch per skinned instance; the outputs
+// replace the bind-pose vertex buffers in that instance's draws.
+#ifndef VERSOR_SHARED_SKINNING_H
+#define VERSOR_SHARED_SKINNING_H
+
+#include "prelude.h"
+
+#define VERSOR_SKIN_WORKGROUP_SIZE 64
+
+#define VERSOR_SKIN_BINDING_BIND_POSITIONS 0  // vec4[]: bind-pose position, w handedness
+#define VERSOR_SKIN_BINDING_BIND_FRAMES 1     // vec4[]: bind-pose quaternion (DQ) / NORMAL (LBS)
+#define VERSOR_SKIN_BINDING_BIND_TANGENTS 2   // vec4[]: bind-pose TANGENT (LBS only)
+#define VERSOR_SKIN_BINDING_JOINTS 3          // uvec4[2 per vertex]: JOINTS_0, JOINTS_1 (0 when absent)
+#define VERSOR_SKIN_BINDING_WEIGHTS 4         // vec4[2 per vertex]: WEIGHTS_0, WEIGHTS_1 (0 when absent)
+#define VERSOR_SKIN_BINDING_BONES 5           // GpuSpatial[] (DQ) / mat4[] (LBS): bind-pose world to posed world
+#define VERSOR_SKIN_BINDING_OUT_POSITIONS 6   // vec4[]: skinned world position, w handedness
+#define VERSOR_SKIN_BINDING_OUT_FRAMES 7      // vec4[]: world-to-tangent quaternion (DQ) / NORMAL (LBS)
+#define VERSOR_SKIN_BINDING_OUT_TANGENTS 8    // vec4[]: TANGENT, w handedness (LBS only)
+
+VERSOR_SHARED_BEGIN
+
+struct GpuSkinConstants {
+  uint vertex_count;
+  uint reserved0;
+  uint reserved1;
+  uint reserved2;
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuSkinConstants, 16);
+#endif
+
+#endif

@@ -1,0 +1,57 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+// Dual-quaternion skinning (the chapter's section 2.6, in a compute pass instead of transform
+// feedback): up to eight influences per vertex, the bones' rigid parts blended as dual quaternions
+// with the antipodality fix, their uniform scales blended beside them and applied to the bind-pose
+// position first. The frame quaternion turns with the blended rotation; the handedness stays.
+// CPU twin: versor::skin_dual_quaternion (engine/geometry/skinning.cpp).
+
+#include "quat.glsl"
+#include "shared/skinning.h"
+
+layout(local_size_x = VERSOR_SKIN_WORKGROUP_SIZE) in;
+
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BIND_POSITIONS) readonly buffer BindPositions { vec4 bind_positions[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BIND_FRAMES) readonly buffer BindFrames { vec4 bind_frames[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_JOINTS) readonly buffer Joints { uvec4 joints[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_WEIGHTS) readonly buffer Weights { vec4 weights[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BONES) readonly buffer Bones { GpuSpatial bones[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_POSITIONS) writeonly buffer OutPositions { vec4 out_positions[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_FRAMES) writeonly buffer OutFrames { vec4 out_frames[]; };
+layout(push_constant) uniform Constants { GpuSkinConstants constants; };
+
+void main() {
+  uint v = gl_GlobalInvocationID.x;
+  if (v >= constants.vertex_count) return;
+  vec4 position = bind_positions[v];
+  vec4 frame = bind_frames[v];
+  GpuDualQuat sum;
+  sum.real = vec4(0.0);
+  sum.dual = vec4(0.0);
+  vec4 pivot = vec4(0.0);
+  float scale = 0.0, total = 0.0;
+  bool first = true;
+  for (uint set = 0u; set < 2u; ++set) {
+    uvec4 j = joints[2u * v + set];
+    vec4 w = weights[2u * v + set];
+    for (int k = 0; k < 4; ++k) {
+      if (!(w[k] > 0.0)) continue;
+      GpuSpatial bone = bones[j[k]];
+      GpuDualQuat dq = dq_from_spatial(bone);
+      if (first) pivot = dq.real;
+      first = false;
+      dq_accumulate(sum, pivot, dq, w[k]);
+      scale += w[k] * bone.position_scale.w;
+      total += w[k];
+    }
+  }
+  if (!(total > 0.0)) {  // no influence: the bind pose
+    out_positions[v] = position;
+    out_frames[v] = frame;
+    return;
+  }
+  GpuDualQuat blended = dq_normalize(sum);
+  out_positions[v] = vec4(dq_apply(blended, position.xyz * (scale / total)), position.w);
+  out_frames[v] = normalize(qmul(frame, qconj(blended.real)));
+}
