@@ -39,6 +39,13 @@ void main() {
       if (!(w[k] > 0.0)) continue;
       GpuSpatial bone = bones[j[k]];
       GpuDualQuat dq = dq_from_spatial(bone);
+      // A bone moves from the bind pose, so its rotation is taken on the identity's side (w >= 0):
+      // then neighbouring vertices blend to quaternions of one sign and their skinned frames stay
+      // in one 4D hemisphere, as the G-buffer's interpolation needs.
+      if (dq.real.w < 0.0) {
+        dq.real = -dq.real;
+        dq.dual = -dq.dual;
+      }
       if (first) pivot = dq.real;
       first = false;
       dq_accumulate(sum, pivot, dq, w[k]);

@@ -76,7 +76,8 @@ versor_add_golden(surface_frames PROGRAM versor-surface-frames --size 320x240 --
 versor_add_golden(surface_frames_deferred PROGRAM versor-surface-frames --size 320x240 --step 16
                   --bake-size 128 --pipeline deferred)
 
-# Every shared model through both frames, and deferred, small. A model missing from VERSOR_ASSETS fails its test.
+# Every shared model through both frames, and deferred, small; animated ones posed 0.75 s into their
+# first animation (skinned ones skinned by the compute pass). A model missing from VERSOR_ASSETS fails its test.
 if(DEFINED ENV{VERSOR_ASSETS})
   set(VERSOR_GOLDEN_ASSETS $ENV{VERSOR_ASSETS})
 else()
@@ -92,9 +93,11 @@ set(VERSOR_GOLDEN_MODELS
 foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
   get_filename_component(stem ${model} NAME_WE)
   foreach(frame quat tbn)
-    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --frame ${frame})
+    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --frame ${frame}
+                      --time 0.75)
   endforeach()
-  versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --pipeline deferred)
+  versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --pipeline deferred
+                    --time 0.75)
 endforeach()
 
 # The programs answer --help and reject bad input with a clear message and exit status.

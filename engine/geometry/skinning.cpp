@@ -37,7 +37,13 @@ Influences influences(const Mesh& mesh, size_t v) {
 DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> bones) {
   assert(mesh.skinned());
   std::vector<DualQuat> bone_dqs;
-  for (const Spatial& b : bones) bone_dqs.push_back(dual_quat_from_spatial(b));
+  for (const Spatial& b : bones) {
+    // On the identity's side (w >= 0), as the GPU pass takes them: neighbouring vertices then blend
+    // to quaternions of one sign and their frames stay in one 4D hemisphere.
+    DualQuat dq = dual_quat_from_spatial(b);
+    if (dq.real.w < 0.0f) dq = DualQuat{-dq.real, -dq.dual};
+    bone_dqs.push_back(dq);
+  }
   DualQuatSkinned out;
   out.positions.resize(mesh.vertex_count());
   out.frames.resize(mesh.vertex_count());

@@ -207,9 +207,10 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   deferred_frame_ =
       gpu::Buffer(context, sizeof(shader::GpuDeferredFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                   gpu::MemoryUsage::upload, scene.name + " deferred frame");
+  write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
 }
 
-void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
+void GpuScene::write_pose(const Scene& scene) {
   auto* nodes = static_cast<shader::GpuSpatial*>(nodes_.mapped());
   auto* matrices = static_cast<shader::GpuNodeMatrices*>(node_matrices_.mapped());
   for (size_t i = 0; i < draws_.size(); ++i) {
@@ -227,6 +228,10 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
       bone_matrices[j] = model_matrix(bones[j]);  // the reference pipeline's matrices, made by GLM
     }
   }
+}
+
+void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
+  write_pose(scene);
   const float aspect = float(extent.width) / float(extent.height);
   shader::GpuFrame frame{};
   frame.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);

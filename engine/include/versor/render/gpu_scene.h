@@ -96,6 +96,9 @@ class GpuScene {
   const std::string& name() const { return name_; }
 
  private:
+  // The instances' spatials and matrices and the skins' bones from the scene's current pose.
+  void write_pose(const Scene& scene);
+
   std::vector<GpuMesh> meshes_;
   std::vector<GpuDraw> draws_;
   std::vector<GpuSkinnedInstance> skinned_;
