@@ -145,7 +145,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
       // Skinned vertices are in world space: the draw's node spatial is the identity.
       const uint32_t n = meshes_[instance.mesh].vertex_count;
       const auto out = [&](const char* what) {
-        return gpu::Buffer(context, VkDeviceSize(n) * sizeof(vec4), storage,
+        return gpu::Buffer(context, VkDeviceSize(n) * sizeof(vec4),
+                           storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,  // for tests and tools
                            gpu::MemoryUsage::device_local,
                            scene.name + " " + instance.name + " skinned " + what);
       };

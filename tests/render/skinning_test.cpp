@@ -1,0 +1,223 @@
+// Compute skinning against the CPU reference (engine/geometry/skinning.cpp) on every skinned model
+// of ../shared/assets/gltf and assimp's simple_skin.gltf, at several times of each animation: the
+// dual-quaternion pass (positions, frames, handedness) and the linear-blend pass (positions,
+// normals, tangents). Run with synchronization validation on, like every GPU test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "assets.h"
+#include "gpu_test.h"
+#include "versor/geometry/skinning.h"
+#include "versor/math/tangent_frame.h"
+#include "versor/gpu/commands.h"
+#include "versor/render/gpu_scene.h"
+#include "versor/render/skinning_pass.h"
+#include "versor/scene/animation.h"
+#include "versor/scene/gltf_import.h"
+
+namespace versor::render {
+namespace {
+
+using SkinningTest = test::GpuTest;
+
+std::vector<vec4> read_vec4s(gpu::Context& context, const gpu::Buffer& buffer, size_t count) {
+  gpu::Buffer readback(context, count * sizeof(vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       gpu::MemoryUsage::readback, "skinning readback");
+  gpu::submit_and_wait(context, "reading back skinned vertices", [&](VkCommandBuffer cmd) {
+    const VkBufferCopy region{0, 0, count * sizeof(vec4)};
+    vkCmdCopyBuffer(cmd, buffer.handle(), readback.handle(), 1, &region);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  std::vector<vec4> out(count);
+  std::memcpy(out.data(), readback.mapped(), count * sizeof(vec4));
+  return out;
+}
+
+float angle_deg(const vec3& a, const vec3& b) {
+  return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+}
+
+struct Worst {
+  float position = 0.0f;  // relative to the model's size
+  float frame_deg = 0.0f;
+  float normal_deg = 0.0f;
+  size_t vertices = 0;
+};
+
+// Positions agree within 2e-5 of the model's size (float32 on both sides, different operation
+// order), directions within 0.01 degrees.
+constexpr float kPositionTolerance = 2e-5f;
+constexpr float kAngleTolerance = 0.01f;
+
+Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) {
+  Worst worst;
+  GpuScene gpu_scene(context, scene);
+  SkinningPass pass(context);
+  for (size_t a = 0; a < std::max<size_t>(scene.animations.size(), 1); ++a) {
+    for (float t : {0.0f, 0.3f, 0.75f, 1.6f}) {
+      if (!scene.animations.empty()) pose_scene(scene, a, t);
+      gpu_scene.update_frame(scene, {64, 64});
+      gpu::submit_and_wait(context, "skinning " + name, [&](VkCommandBuffer cmd) {
+        pass.record(cmd, gpu_scene, FrameKind::quat);
+        pass.record(cmd, gpu_scene, FrameKind::tbn);
+      });
+      for (const GpuSkinnedInstance& s : gpu_scene.skinned()) {
+        const Mesh& mesh = scene.meshes[s.mesh];
+        const size_t n = mesh.vertex_count();
+        const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[s.skin]);
+        std::vector<glm::mat4> matrices;
+        for (const Spatial& b : bones) matrices.push_back(to_mat4(b));
+        const DualQuatSkinned dq = skin_dual_quaternion(mesh, bones);
+        const LinearSkinned lbs = skin_linear(mesh, matrices);
+        Bounds box{dq.positions[0], dq.positions[0]};
+        for (const vec3& p : dq.positions) box = {glm::min(box.min, p), glm::max(box.max, p)};
+        const float size = std::max(glm::length(box.max - box.min), 1e-6f);
+        const auto positions = read_vec4s(context, s.positions, n);
+        const auto frames = read_vec4s(context, s.frames, n);
+        const auto lbs_positions = read_vec4s(context, s.lbs_positions, n);
+        const auto lbs_normals = read_vec4s(context, s.lbs_normals, n);
+        const auto lbs_tangents = read_vec4s(context, s.lbs_tangents, n);
+        for (size_t v = 0; v < n; ++v) {
+          worst.position = std::max({worst.position,
+                                     glm::length(vec3(positions[v]) - dq.positions[v]) / size,
+                                     glm::length(vec3(lbs_positions[v]) - lbs.positions[v]) / size});
+          EXPECT_EQ(positions[v].w, mesh.frames[v].handedness) << name << " vertex " << v;
+          const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
+          worst.frame_deg = std::max({worst.frame_deg,
+                                      angle_deg(gpu_frame.normal(), dq.frames[v].normal()),
+                                      angle_deg(gpu_frame.tangent(), dq.frames[v].tangent())});
+          worst.normal_deg = std::max({worst.normal_deg, angle_deg(vec3(lbs_normals[v]), lbs.normals[v]),
+                                       angle_deg(vec3(lbs_tangents[v]), vec3(lbs.tangents[v]))});
+          EXPECT_EQ(lbs_tangents[v].w, lbs.tangents[v].w) << name << " vertex " << v;
+        }
+        worst.vertices += n;
+      }
+    }
+  }
+  return worst;
+}
+
+void expect_agreement(gpu::Context& context, Scene scene, const std::string& name) {
+  ASSERT_FALSE(scene.skins.empty()) << name;
+  const Worst w = check_scene(context, scene, name);
+  std::printf("%-20s %zu skinned vertices checked: position %.2e of the size, frame %.2e deg, "
+              "LBS normal/tangent %.2e deg\n",
+              name.c_str(), w.vertices, double(w.position), double(w.frame_deg),
+              double(w.normal_deg));
+  EXPECT_LT(w.position, kPositionTolerance) << name;
+  EXPECT_LT(w.frame_deg, kAngleTolerance) << name;
+  EXPECT_LT(w.normal_deg, kAngleTolerance) << name;
+}
+
+Scene load(const std::filesystem::path& file) {
+  ImportOptions options;
+  options.decode_images = false;
+  return import_gltf(file, options);
+}
+
+TEST_F(SkinningTest, GpuMatchesCpuOnEverySkinnedSharedModel) {
+  const auto models = test::asset_models();
+  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  size_t skinned = 0;
+  for (const auto& file : models) {
+    Scene scene = load(file);
+    if (scene.skins.empty()) continue;
+    ++skinned;
+    expect_agreement(context(), std::move(scene), file.filename().string());
+  }
+  EXPECT_GE(skinned, 5u);
+}
+
+TEST_F(SkinningTest, GpuMatchesCpuOnAssimpsSimpleSkin) {
+  const std::filesystem::path file = "/usr/share/assimp/models/glTF2/simple_skin/simple_skin.gltf";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file << " (assimp-testmodels)";
+  expect_agreement(context(), load(file), "simple_skin.gltf");
+}
+
+// The candy-wrapper test: a tube along x bound to two bones, the far bone twisted about the tube's
+// axis. Linear blending averages the two rotations' matrices, which shrinks the tube where the
+// weights are even (at 180 degrees to a point); dual quaternions blend the rotations themselves and
+// keep the cross-section. Measured on the GPU passes' output: the mean distance from the axis of
+// the ring halfway along.
+Scene twisted_tube(float twist_degrees) {
+  constexpr int rings = 41, sides = 24;
+  constexpr float length = 2.0f, radius = 0.25f;
+  Mesh tube;
+  tube.name = "tube";
+  for (int r = 0; r < rings; ++r) {
+    const float x = length * float(r) / float(rings - 1);
+    // Bone 1's weight rises smoothly from 0 to 1 over the middle half of the tube.
+    const float u = glm::clamp((x - 0.5f) / 1.0f, 0.0f, 1.0f);
+    const float w1 = u * u * (3.0f - 2.0f * u);
+    for (int k = 0; k < sides; ++k) {
+      const float a = 6.2831853f * float(k) / float(sides);
+      const vec3 normal(0.0f, std::cos(a), std::sin(a));
+      tube.positions.push_back(vec3(x, 0.0f, 0.0f) + radius * normal);
+      tube.frames.push_back(tangent_frame_from_normal(normal));
+      tube.uvs.push_back(vec2(x / length, float(k) / float(sides)));
+      tube.joints.push_back(u16vec4(0, 1, 0, 0));
+      tube.weights.push_back(vec4(1.0f - w1, w1, 0.0f, 0.0f));
+    }
+  }
+  for (int r = 0; r + 1 < rings; ++r) {
+    for (int k = 0; k < sides; ++k) {
+      const uint32_t a = uint32_t(r * sides + k), b = uint32_t(r * sides + (k + 1) % sides);
+      const uint32_t c = a + sides, d = b + sides;
+      tube.indices.insert(tube.indices.end(), {a, c, b, b, c, d});
+    }
+  }
+  Scene scene;
+  scene.name = "twisted tube";
+  scene.meshes.push_back(tube);
+  scene.materials.push_back(Material{});
+  Node root, tip;
+  root.name = "root";
+  tip.name = "tip";
+  tip.parent = 0;
+  tip.local = Spatial{glm::angleAxis(glm::radians(twist_degrees), vec3(1, 0, 0)), vec3(0), 1.0f};
+  scene.nodes = {root, tip};
+  update_world(scene);
+  scene.skins.push_back(Skin{"tube skin", {0, 1}, {Spatial{}, Spatial{}}});
+  Instance instance{"tube", 0, 0, Spatial{}, 0};
+  instance.skin = 0;
+  scene.instances.push_back(instance);
+  return scene;
+}
+
+TEST_F(SkinningTest, DualQuaternionsKeepTheVolumeWhereLinearBlendingCollapses) {
+  std::printf("twist | mid-tube radius, dual quaternion | linear blend | (rest radius 0.25)\n");
+  for (float twist : {0.0f, 90.0f, 150.0f, 179.0f}) {
+    const Scene scene = twisted_tube(twist);
+    GpuScene gpu_scene(context(), scene);
+    SkinningPass pass(context());
+    gpu::submit_and_wait(context(), "skinning the tube", [&](VkCommandBuffer cmd) {
+      pass.record(cmd, gpu_scene, FrameKind::quat);
+      pass.record(cmd, gpu_scene, FrameKind::tbn);
+    });
+    const GpuSkinnedInstance& s = gpu_scene.skinned()[0];
+    const size_t n = scene.meshes[0].vertex_count();
+    const auto dq = read_vec4s(context(), s.positions, n);
+    const auto lbs = read_vec4s(context(), s.lbs_positions, n);
+    const auto mid_ring_radius = [&](const std::vector<vec4>& p) {
+      float sum = 0.0f;
+      for (size_t k = 0; k < 24; ++k) {
+        const vec4 q = p[20 * 24 + k];  // ring 20 of 41: x = 1, both weights 0.5
+        sum += std::sqrt(q.y * q.y + q.z * q.z);
+      }
+      return sum / 24.0f;
+    };
+    const float r_dq = mid_ring_radius(dq), r_lbs = mid_ring_radius(lbs);
+    std::printf("%5.0f | %.4f | %.4f\n", double(twist), double(r_dq), double(r_lbs));
+    EXPECT_NEAR(r_dq, 0.25f, 1e-4f) << twist;  // dual quaternions: the radius kept
+    // Linear blending: the halfway average of two rotations by +-t/2 shrinks the radius by cos(t/2).
+    EXPECT_NEAR(r_lbs, 0.25f * std::cos(glm::radians(twist) / 2.0f), 1e-3f) << twist;
+    if (twist >= 150.0f) EXPECT_LT(r_lbs, 0.3f * r_dq) << twist;
+  }
+}
+
+}  // namespace
+}  // namespace versor::render
