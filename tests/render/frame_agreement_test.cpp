@@ -9,6 +9,7 @@
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "versor/render/offscreen_renderer.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"
@@ -58,6 +59,44 @@ TEST_F(FrameAgreementTest, EverySharedModelAgrees) {
     std::printf("%-28s quat vs tbn: %s\n", file.filename().string().c_str(),
                 c.summary(kAgreement).c_str());
     EXPECT_TRUE(c.passed) << file << ": " << c.summary(kAgreement);
+  }
+}
+
+// Skinned and animated: the quaternion pipeline (dual-quaternion skinning) against the reference
+// (linear blend skinning with matrices) at several times of every animation, and the deferred
+// pipeline against the forward one. Dual quaternions and linear blending give different shapes
+// where a vertex blends joints that turn far apart (CesiumMan's and SimpleSkin's bends: the
+// candy-wrapper effect, measured in skinning_test.cpp), so quat vs tbn is checked on the models
+// whose skins keep blended joints close (Fox, RiggedFigure, RiggedSimple); deferred vs forward on
+// every skinned model.
+TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
+  for (const char* model : {"Fox/Fox.glb", "RiggedFigure/RiggedFigure.glb",
+                            "RiggedSimple/RiggedSimple.glb", "CesiumMan/CesiumMan.glb",
+                            "SimpleSkin/SimpleSkin.gltf"}) {
+    const auto file = test::assets_dir() / model;
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    Scene scene = load(file);
+    const bool blends_close = std::string(model).find("CesiumMan") == std::string::npos &&
+                              std::string(model).find("SimpleSkin") == std::string::npos;
+    for (size_t a = 0; a < scene.animations.size(); ++a) {
+      for (float t : {0.4f, 1.1f}) {
+        pose_scene(scene, a, t);
+        use_default_view(scene);
+        OffscreenRenderer renderer(context(), {320, 240});
+        GpuScene gpu(context(), scene);
+        const auto forward = renderer.render(gpu, scene, nullptr, FrameKind::quat);
+        const auto reference = renderer.render(gpu, scene, nullptr, FrameKind::tbn);
+        const auto deferred =
+            renderer.render(gpu, scene, nullptr, FrameKind::quat, LightingPath::deferred);
+        const auto tbn = image_metric::compare(reference, forward, kAgreement);
+        const auto def = image_metric::compare(forward, deferred, kAgreement);
+        std::printf("%-14s animation %zu at %.1f s: quat vs tbn %s\n%42s deferred vs forward %s\n",
+                    file.stem().string().c_str(), a, double(t), tbn.summary(kAgreement).c_str(),
+                    "", def.summary(kAgreement).c_str());
+        if (blends_close) EXPECT_TRUE(tbn.passed) << model << " " << a << " " << t;
+        EXPECT_TRUE(def.passed) << model << " " << a << " " << t;
+      }
+    }
   }
 }
 
