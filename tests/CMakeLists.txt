@@ -72,6 +72,11 @@ versor_add_golden(default_scene_deferred --scene default --size 320x240 --pipeli
 versor_add_golden(default_scene_deferred_tbn --scene default --size 320x240 --pipeline deferred --frame tbn)
 versor_add_golden(lights64_deferred --scene lights64 --size 320x240 --pipeline deferred)
 versor_add_golden(lights64_forward --scene lights64 --size 320x240)
+# The twisting tube at the height of its twist: dual quaternions keep its girth, linear blending
+# (the reference pipeline) pinches it.
+versor_add_golden(tube_quat --scene tube --size 320x240 --time 2.0)
+versor_add_golden(tube_tbn --scene tube --size 320x240 --time 2.0 --frame tbn)
+versor_add_golden(tube_deferred --scene tube --size 320x240 --time 2.0 --pipeline deferred)
 # The surface-baking sample: frames drawn from the torus' bake, forward and deferred.
 versor_add_golden(surface_frames PROGRAM versor-surface-frames --size 320x240 --step 16 --bake-size 128)
 versor_add_golden(surface_frames_deferred PROGRAM versor-surface-frames --size 320x240 --step 16
@@ -147,6 +152,9 @@ set_tests_properties(cli.convert_refuse_unrepresentable PROPERTIES
 # The interactive viewer in a window under Xvfb: start, frames, resize, minimise, quit.
 add_test(NAME view.window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh $<TARGET_FILE:versor-view>)
 set_tests_properties(view.window_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)
+add_test(NAME view.window_animation_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
+         $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb)
+set_tests_properties(view.window_animation_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)
 add_test(NAME cli.bench_help COMMAND versor-bench --help)
 set_tests_properties(cli.bench_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-bench")
 # A short run of the frame benchmark, so that it keeps working (the numbers are not checked).

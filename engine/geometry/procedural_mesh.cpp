@@ -1,5 +1,6 @@
 #include "versor/geometry/procedural_mesh.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -125,6 +126,42 @@ Mesh torus(float major_radius, float minor_radius, uint32_t segments, uint32_t s
   };
   s.uv = [=](vec2 st) { return vec2(st.x * u_repeat, st.y * v_repeat); };
   Mesh mesh = tessellate(s, segments, sides, "torus");
+  return mesh;
+}
+
+Mesh skinned_tube(float length, float radius, uint32_t rings, uint32_t sides, uint32_t bones) {
+  ParametricSurface s;
+  s.position = [=](vec2 st) {
+    const float a = 2.0f * kPi * st.y;
+    return vec3(st.x * length, radius * std::cos(a), radius * std::sin(a));
+  };
+  s.normal = [](vec2 st) {
+    const float a = 2.0f * kPi * st.y;
+    return vec3(0.0f, std::cos(a), std::sin(a));
+  };
+  s.uv = [](vec2 st) { return st; };
+  Mesh mesh = tessellate(s, rings, sides, "skinned tube");
+  const float spacing = length / float(bones);
+  mesh.joints.resize(mesh.vertex_count());
+  mesh.weights.resize(mesh.vertex_count());
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const float x = mesh.positions[v].x;
+    const int nearest = int(std::clamp(x / spacing - 0.5f, 0.0f, float(bones - 1)));
+    u16vec4 joints(0);
+    vec4 weights(0.0f);
+    int k = 0;
+    for (int b = nearest - 1; b <= nearest + 2 && k < 4; ++b) {
+      if (b < 0 || b >= int(bones)) continue;
+      const float w = 1.0f - std::abs(x - spacing * (float(b) + 0.5f)) / (2.0f * spacing);
+      if (w <= 0.0f) continue;
+      joints[k] = uint16_t(b);
+      weights[k] = w;
+      ++k;
+    }
+    const float sum = weights.x + weights.y + weights.z + weights.w;
+    mesh.joints[v] = joints;
+    mesh.weights[v] = sum > 0.0f ? weights / sum : vec4(1, 0, 0, 0);
+  }
   return mesh;
 }
 

@@ -218,7 +218,8 @@ void GpuScene::write_pose(const Scene& scene) {
     const Spatial& s = scene.instances[i].node_to_world;
     nodes[i] = to_gpu(s);
     const glm::mat4 model = model_matrix(s);
-    matrices[i] = shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+    matrices[i] =
+        shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
   }
   for (size_t k = 0; k < skin_bones_.size(); ++k) {
     const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[k]);

@@ -58,7 +58,8 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, FrameKind 
     push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
     const shader::GpuSkinConstants constants{mesh.vertex_count, 0, 0, 0};
     vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
-    vkCmdDispatch(cmd, (mesh.vertex_count + VERSOR_SKIN_WORKGROUP_SIZE - 1) / VERSOR_SKIN_WORKGROUP_SIZE,
+    vkCmdDispatch(cmd,
+                  (mesh.vertex_count + VERSOR_SKIN_WORKGROUP_SIZE - 1) / VERSOR_SKIN_WORKGROUP_SIZE,
                   1, 1);
   }
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

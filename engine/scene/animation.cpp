@@ -10,7 +10,9 @@ namespace versor {
 
 namespace {
 
-vec4 lerp(const vec4& a, const vec4& b, float u) { return a + (b - a) * u; }
+vec4 lerp(const vec4& a, const vec4& b, float u) {
+  return a + (b - a) * u;
+}
 
 // glTF's spherical linear interpolation: along the shorter arc (keys normalized first: files store
 // them to a few digits).
@@ -27,7 +29,8 @@ vec4 sample(const AnimationChannel& c, float time) {
   if (keys == 1 || time <= c.times.front()) return value(0);
   if (time >= c.times.back()) return value(keys - 1);
   // The key interval holding `time`: times[k] <= time < times[k + 1].
-  const size_t k = size_t(std::upper_bound(c.times.begin(), c.times.end(), time) - c.times.begin()) - 1;
+  const size_t k =
+      size_t(std::upper_bound(c.times.begin(), c.times.end(), time) - c.times.begin()) - 1;
   const float t0 = c.times[k], t1 = c.times[k + 1], dt = t1 - t0;
   const float u = dt > 0.0f ? (time - t0) / dt : 0.0f;
   const bool rotation = c.path == AnimationPath::rotation;
@@ -57,7 +60,8 @@ void validate_animation(const Animation& a, size_t node_count, const std::string
       throw Error(at + ": node " + std::to_string(c.node) + " does not exist");
     if (c.times.empty()) throw Error(at + ": no keys");
     for (size_t k = 0; k < c.times.size(); ++k) {
-      if (!std::isfinite(c.times[k])) throw Error(at + ": key time " + std::to_string(k) + " is not finite");
+      if (!std::isfinite(c.times[k]))
+        throw Error(at + ": key time " + std::to_string(k) + " is not finite");
       if (k > 0 && c.times[k] < c.times[k - 1])
         throw Error(at + ": key times decrease at key " + std::to_string(k));
     }
@@ -122,8 +126,8 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
 
 void update_world(Scene& scene) {
   for (Node& node : scene.nodes) {
-    node.world = node.parent >= 0 ? combine(scene.nodes[size_t(node.parent)].world, node.local)
-                                  : node.local;
+    node.world =
+        node.parent >= 0 ? combine(scene.nodes[size_t(node.parent)].world, node.local) : node.local;
   }
   for (Instance& instance : scene.instances) {
     if (instance.node >= 0 && instance.skin < 0)

@@ -6,6 +6,7 @@
 
 #include "versor/geometry/hemisphere.h"
 #include "versor/geometry/procedural_mesh.h"
+#include "versor/scene/animation.h"
 
 namespace versor {
 
@@ -90,6 +91,69 @@ Scene make_light_grid_scene(uint32_t light_count) {
     light.range = 1.0f;
     scene.lights.push_back(light);
   }
+  return scene;
+}
+
+Scene make_skinned_tube_scene(uint32_t rings, uint32_t sides, uint32_t bones) {
+  Scene scene;
+  scene.name = "tube";
+  constexpr float length = 2.0f, radius = 0.25f;
+  Mesh tube = skinned_tube(length, radius, rings, sides, bones);
+  make_hemisphere_consistent(tube);
+  scene.meshes.push_back(std::move(tube));
+  Material m;
+  m.name = "tube";
+  m.base_color = vec3(0.85f, 0.55f, 0.25f);
+  m.pattern = NormalPattern::bumps;
+  m.pattern_cells = 8.0f;
+  m.checker_contrast = 0.4f;
+  m.specular = 0.4f;
+  m.shininess = 32.0f;
+  scene.materials.push_back(m);
+  const float spacing = length / float(bones);
+  Skin skin;
+  skin.name = "chain";
+  Animation twist;
+  twist.name = "twist";
+  twist.end = 4.0f;
+  for (uint32_t b = 0; b < bones; ++b) {
+    Node joint;
+    joint.name = "joint " + std::to_string(b);
+    joint.parent = int32_t(b) - 1;
+    joint.rest.translation = vec3(b == 0 ? 0.5f * spacing : spacing, 0.0f, 0.0f);
+    joint.local = Spatial{quat(1, 0, 0, 0), joint.rest.translation, 1.0f};
+    scene.nodes.push_back(joint);
+    skin.joints.push_back(int32_t(b));
+    skin.inverse_bind.push_back(
+        Spatial{quat(1, 0, 0, 0), vec3(-spacing * (float(b) + 0.5f), 0, 0), 1.0f});
+    if (b == 0) continue;
+    // Each joint adds its share of the twist (about x) and a slight bend (about z).
+    AnimationChannel c;
+    c.node = int32_t(b);
+    c.path = AnimationPath::rotation;
+    c.interpolation = Interpolation::linear;
+    for (int k = 0; k <= 8; ++k) {
+      const float t = 0.5f * float(k), phase = std::sin(3.14159265f * t / 4.0f);
+      const float twist_angle = glm::radians(150.0f) * phase / float(bones - 1);
+      const float bend = glm::radians(25.0f) * phase / float(bones - 1);
+      c.times.push_back(t);
+      c.values.push_back(to_vec4(glm::angleAxis(bend, vec3(0, 0, 1)) *
+                                 glm::angleAxis(twist_angle, vec3(1, 0, 0))));
+    }
+    twist.channels.push_back(std::move(c));
+  }
+  scene.skins.push_back(std::move(skin));
+  scene.animations.push_back(std::move(twist));
+  Instance instance{"tube", 0, 0, Spatial{}, 0};
+  instance.skin = 0;
+  scene.instances.push_back(instance);
+  update_world(scene);
+  scene.camera.camera_to_world = look_at(vec3(1.0f, 0.9f, 3.2f), vec3(1.0f, 0.0f, 0.0f));
+  scene.camera.fov_y = glm::radians(40.0f);
+  scene.camera.near_plane = 0.05f;
+  scene.light.direction_to_light = glm::normalize(vec3(-0.4f, 0.8f, 0.6f));
+  scene.light.color = vec3(1.0f);
+  scene.ambient = vec3(0.08f);
   return scene;
 }
 

@@ -115,8 +115,8 @@ NodeTransform rest_transform(const tinygltf::Node& node, const std::string& wher
     return rest;
   }
   if (node.translation.size() == 3)
-    rest.translation = vec3(float(node.translation[0]), float(node.translation[1]),
-                            float(node.translation[2]));
+    rest.translation =
+        vec3(float(node.translation[0]), float(node.translation[1]), float(node.translation[2]));
   if (node.rotation.size() == 4)
     rest.rotation = glm::normalize(quat(float(node.rotation[3]), float(node.rotation[0]),
                                         float(node.rotation[1]), float(node.rotation[2])));
@@ -146,7 +146,8 @@ std::vector<Skin> import_skins(const tinygltf::Model& model, const std::vector<i
     }
     std::vector<glm::mat4> inverse_bind(s.joints.size(), glm::mat4(1.0f));
     if (s.inverseBindMatrices >= 0) {
-      inverse_bind = gltf::read_mat4(model, s.inverseBindMatrices, where + " inverse bind matrices");
+      inverse_bind =
+          gltf::read_mat4(model, s.inverseBindMatrices, where + " inverse bind matrices");
       if (inverse_bind.size() < s.joints.size()) {
         throw Error(where + ": " + std::to_string(inverse_bind.size()) +
                     " inverse bind matrices for " + std::to_string(s.joints.size()) + " joints");
@@ -161,8 +162,8 @@ std::vector<Skin> import_skins(const tinygltf::Model& model, const std::vector<i
           throw Error(joint_where + ": the inverse bind matrix mirrors or has non-uniform scale " +
                       "or shear, which a spatial cannot hold");
         }
-        report.transforms.push_back(
-            TransformIssue{skin.name + " joint " + std::to_string(j), d.scale_deviation, d.shear, true});
+        report.transforms.push_back(TransformIssue{skin.name + " joint " + std::to_string(j),
+                                                   d.scale_deviation, d.shear, true});
       }
       skin.inverse_bind.push_back(d.spatial);
     }
@@ -495,7 +496,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
                     ", which does not exist");
       const bool skin_valid = node.skin >= 0 && size_t(node.skin) < model.skins.size();
       if (node.skin >= 0 && !skin_valid)
-        throw Error(where + " refers to skin " + std::to_string(node.skin) + ", which does not exist");
+        throw Error(where + " refers to skin " + std::to_string(node.skin) +
+                    ", which does not exist");
       for (auto [mesh, material] : mesh_draws[node.mesh]) {
         if (skin_valid && scene.meshes[mesh].skinned()) {
           // glTF: a skinned mesh is placed by its joints alone; the node's transform is ignored.

@@ -36,7 +36,8 @@ R resets the view, Esc or Q quits; the title bar shows the pipeline and the fram
 
 options:
   --scene NAME     built-in scene to render instead of a file: default (the default), or
-                   lightsN, the default scene with N small coloured lights (N up to 511)
+                   lightsN, the default scene with N small coloured lights (N up to 511), or
+                   tube, a skinned tube that twists (T: dual quaternions vs linear blending)
   --camera N       view through the file's camera N (default: its first camera, if it has one;
                    otherwise the camera frames the whole scene)
   --headless       render one frame offscreen to --out (default without a display)
@@ -185,8 +186,8 @@ Options parse(int argc, char** argv) {
       usage_error("unknown argument '" + arg + "'");
     }
   }
-  if (options.scene != "default" && light_grid_count(options.scene) == 0)
-    usage_error("unknown scene '" + options.scene + "' (built-in scenes: default, lightsN)");
+  if (options.scene != "default" && options.scene != "tube" && light_grid_count(options.scene) == 0)
+    usage_error("unknown scene '" + options.scene + "' (built-in scenes: default, lightsN, tube)");
   return options;
 }
 
@@ -199,7 +200,9 @@ int main(int argc, char** argv) {
     versor::Scene scene;
     if (options.file.empty()) {
       const uint32_t lights = light_grid_count(options.scene);
-      scene = lights > 0 ? versor::make_light_grid_scene(lights) : versor::make_default_scene();
+      scene = lights > 0                ? versor::make_light_grid_scene(lights)
+              : options.scene == "tube" ? versor::make_skinned_tube_scene(64, 32, 3)
+                                        : versor::make_default_scene();
     } else {
       versor::ImportOptions import_options;
       import_options.decode_images = false;  // decoded once, on upload
@@ -214,10 +217,9 @@ int main(int argc, char** argv) {
     int animation = -1;
     if (options.animation >= 0 && !scene.animations.empty()) {
       if (size_t(options.animation) >= scene.animations.size()) {
-        throw versor::Error(options.file.string() + " has " +
-                            std::to_string(scene.animations.size()) +
-                            " animation(s); there is no animation " +
-                            std::to_string(options.animation));
+        throw versor::Error(
+            options.file.string() + " has " + std::to_string(scene.animations.size()) +
+            " animation(s); there is no animation " + std::to_string(options.animation));
       }
       animation = options.animation;
       versor::pose_scene(scene, size_t(animation), options.time);

@@ -50,7 +50,7 @@ struct Input {
   bool toggle_frame = false;
   bool toggle_path = false;
   bool paused = false;
-  int step = 0;          // frames to step the paused animation by (+ / -)
+  int step = 0;  // frames to step the paused animation by (+ / -)
   bool next_animation = false;
 };
 
@@ -377,6 +377,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     }
   }
   vkDeviceWaitIdle(device);
+  if (animation >= 0)
+    std::printf("played animation '%s' to %.2f s\n",
+                scene.animations[size_t(animation)].name.c_str(), animation_time);
   std::printf("rendered %llu frames in a window on %s\n",
               static_cast<unsigned long long>(frame_count), context.device_description().c_str());
   if (context.validation_enabled()) {

@@ -70,9 +70,9 @@ TEST_F(FrameAgreementTest, EverySharedModelAgrees) {
 // whose skins keep blended joints close (Fox, RiggedFigure, RiggedSimple); deferred vs forward on
 // every skinned model.
 TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
-  for (const char* model : {"Fox/Fox.glb", "RiggedFigure/RiggedFigure.glb",
-                            "RiggedSimple/RiggedSimple.glb", "CesiumMan/CesiumMan.glb",
-                            "SimpleSkin/SimpleSkin.gltf"}) {
+  for (const char* model :
+       {"Fox/Fox.glb", "RiggedFigure/RiggedFigure.glb", "RiggedSimple/RiggedSimple.glb",
+        "CesiumMan/CesiumMan.glb", "SimpleSkin/SimpleSkin.gltf"}) {
     const auto file = test::assets_dir() / model;
     ASSERT_TRUE(std::filesystem::exists(file)) << file;
     Scene scene = load(file);
@@ -91,8 +91,8 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
         const auto tbn = image_metric::compare(reference, forward, kAgreement);
         const auto def = image_metric::compare(forward, deferred, kAgreement);
         std::printf("%-14s animation %zu at %.1f s: quat vs tbn %s\n%42s deferred vs forward %s\n",
-                    file.stem().string().c_str(), a, double(t), tbn.summary(kAgreement).c_str(),
-                    "", def.summary(kAgreement).c_str());
+                    file.stem().string().c_str(), a, double(t), tbn.summary(kAgreement).c_str(), "",
+                    def.summary(kAgreement).c_str());
         if (blends_close) EXPECT_TRUE(tbn.passed) << model << " " << a << " " << t;
         EXPECT_TRUE(def.passed) << model << " " << a << " " << t;
       }

@@ -11,8 +11,8 @@
 #include "assets.h"
 #include "gpu_test.h"
 #include "versor/geometry/skinning.h"
-#include "versor/math/tangent_frame.h"
 #include "versor/gpu/commands.h"
+#include "versor/math/tangent_frame.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/skinning_pass.h"
 #include "versor/scene/animation.h"
@@ -82,16 +82,17 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
         const auto lbs_normals = read_vec4s(context, s.lbs_normals, n);
         const auto lbs_tangents = read_vec4s(context, s.lbs_tangents, n);
         for (size_t v = 0; v < n; ++v) {
-          worst.position = std::max({worst.position,
-                                     glm::length(vec3(positions[v]) - dq.positions[v]) / size,
-                                     glm::length(vec3(lbs_positions[v]) - lbs.positions[v]) / size});
+          worst.position =
+              std::max({worst.position, glm::length(vec3(positions[v]) - dq.positions[v]) / size,
+                        glm::length(vec3(lbs_positions[v]) - lbs.positions[v]) / size});
           EXPECT_EQ(positions[v].w, mesh.frames[v].handedness) << name << " vertex " << v;
           const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
-          worst.frame_deg = std::max({worst.frame_deg,
-                                      angle_deg(gpu_frame.normal(), dq.frames[v].normal()),
-                                      angle_deg(gpu_frame.tangent(), dq.frames[v].tangent())});
-          worst.normal_deg = std::max({worst.normal_deg, angle_deg(vec3(lbs_normals[v]), lbs.normals[v]),
-                                       angle_deg(vec3(lbs_tangents[v]), vec3(lbs.tangents[v]))});
+          worst.frame_deg =
+              std::max({worst.frame_deg, angle_deg(gpu_frame.normal(), dq.frames[v].normal()),
+                        angle_deg(gpu_frame.tangent(), dq.frames[v].tangent())});
+          worst.normal_deg =
+              std::max({worst.normal_deg, angle_deg(vec3(lbs_normals[v]), lbs.normals[v]),
+                        angle_deg(vec3(lbs_tangents[v]), vec3(lbs.tangents[v]))});
           EXPECT_EQ(lbs_tangents[v].w, lbs.tangents[v].w) << name << " vertex " << v;
         }
         worst.vertices += n;
@@ -104,10 +105,10 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
 void expect_agreement(gpu::Context& context, Scene scene, const std::string& name) {
   ASSERT_FALSE(scene.skins.empty()) << name;
   const Worst w = check_scene(context, scene, name);
-  std::printf("%-20s %zu skinned vertices checked: position %.2e of the size, frame %.2e deg, "
-              "LBS normal/tangent %.2e deg\n",
-              name.c_str(), w.vertices, double(w.position), double(w.frame_deg),
-              double(w.normal_deg));
+  std::printf(
+      "%-20s %zu skinned vertices checked: position %.2e of the size, frame %.2e deg, "
+      "LBS normal/tangent %.2e deg\n",
+      name.c_str(), w.vertices, double(w.position), double(w.frame_deg), double(w.normal_deg));
   EXPECT_LT(w.position, kPositionTolerance) << name;
   EXPECT_LT(w.frame_deg, kAngleTolerance) << name;
   EXPECT_LT(w.normal_deg, kAngleTolerance) << name;
@@ -213,7 +214,8 @@ TEST_F(SkinningTest, DualQuaternionsKeepTheVolumeWhereLinearBlendingCollapses) {
     const float r_dq = mid_ring_radius(dq), r_lbs = mid_ring_radius(lbs);
     std::printf("%5.0f | %.4f | %.4f\n", double(twist), double(r_dq), double(r_lbs));
     EXPECT_NEAR(r_dq, 0.25f, 1e-4f) << twist;  // dual quaternions: the radius kept
-    // Linear blending: the halfway average of two rotations by +-t/2 shrinks the radius by cos(t/2).
+    // Linear blending: the halfway average of two rotations by +-t/2 shrinks the radius by
+    // cos(t/2).
     EXPECT_NEAR(r_lbs, 0.25f * std::cos(glm::radians(twist) / 2.0f), 1e-3f) << twist;
     if (twist >= 150.0f) EXPECT_LT(r_lbs, 0.3f * r_dq) << twist;
   }

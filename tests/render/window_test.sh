@@ -2,11 +2,13 @@
 # The viewer in a real window under Xvfb: it starts, renders frames, switches to the deferred
 # pipeline, follows a resize to 400x300 (new G-buffer), survives a minimise and restore, switches
 # back to forward, quits, and the validation layer (with synchronization checks)
-# stays silent.   window_test.sh VERSOR_VIEW
+# stays silent. With a MODEL (an animated skinned glTF file), it also plays the model's first
+# animation with compute skinning every frame.   window_test.sh VERSOR_VIEW [MODEL]
 set -uo pipefail
 view=$1
+model=${2:-}
 run() {
-  xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp" env VERSOR_VALIDATION=sync "$view" --exercise-window --size 640x480 2>&1
+  xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp" env VERSOR_VALIDATION=sync "$view" $model --exercise-window --size 640x480 2>&1
 }
 out=$(run)
 status=$?
@@ -24,3 +26,6 @@ grep -q "pipeline: deferred" <<< "$out" || { echo "the switch to deferred did no
 grep -q "pipeline: forward" <<< "$out" || { echo "the switch back to forward did not happen"; exit 1; }
 grep -q "rendered 3[0-9] frames in a window" <<< "$out" || { echo "fewer frames than the script renders"; exit 1; }
 grep -q "validation: 0 message(s)" <<< "$out" || { echo "validation reported problems"; exit 1; }
+if [ -n "$model" ]; then
+  grep -q "played animation .* to 1\.0[0-9] s" <<< "$out" || { echo "the animation did not play"; exit 1; }
+fi

@@ -88,9 +88,9 @@ Scene two_node_scene() {
   scene.nodes = {parent, child};
   Animation spin;
   spin.name = "spin";
-  spin.channels.push_back(channel(AnimationPath::rotation, Interpolation::linear, {0, 2},
-                                  {to_vec4(quat(1, 0, 0, 0)),
-                                   to_vec4(glm::angleAxis(glm::radians(120.0f), vec3(0, 0, 1)))}));
+  spin.channels.push_back(channel(
+      AnimationPath::rotation, Interpolation::linear, {0, 2},
+      {to_vec4(quat(1, 0, 0, 0)), to_vec4(glm::angleAxis(glm::radians(120.0f), vec3(0, 0, 1)))}));
   spin.end = 2.0f;
   scene.animations.push_back(spin);
   return scene;

@@ -38,6 +38,13 @@ Mesh uv_sphere(float radius, uint32_t segments, uint32_t rings, bool mirrored_uv
 Mesh torus(float major_radius, float minor_radius, uint32_t segments, uint32_t sides,
            float u_repeat = 6.0f, float v_repeat = 2.0f);
 
+// A tube of `radius` along +x from 0 to `length`, open at both ends, skinned to a chain of `bones`
+// joints spread evenly along it: joint b sits at x = length * (b + 0.5) / bones, and each vertex
+// takes the (up to four) nearest joints with weights falling linearly to zero at two joint
+// spacings, normalized. For skinning tests and benchmarks. Preconditions: rings, sides >= 1,
+// bones >= 1.
+Mesh skinned_tube(float length, float radius, uint32_t rings, uint32_t sides, uint32_t bones);
+
 // Square in the x-z plane facing +y, centred on the origin, with UVs repeating `uv_repeat` times.
 Mesh ground_plane(float size, float uv_repeat);
 

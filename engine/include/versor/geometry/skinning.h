@@ -16,9 +16,10 @@ namespace versor {
 
 // Dual-quaternion skinning: the bones' rigid parts, each taken with w >= 0 (bones move from the
 // bind pose; this keeps the skinned frames of neighbouring vertices in one 4D hemisphere), blended
-// as dual quaternions with the antipodality fix (versor::blend), their uniform scales blended linearly and applied to the
-// bind-pose position first. frames[v] takes world vectors into the skinned tangent space (the
-// bind frame times the inverse blended rotation); the handedness is the bind pose's.
+// as dual quaternions with the antipodality fix (versor::blend), their uniform scales blended
+// linearly and applied to the bind-pose position first. frames[v] takes world vectors into the
+// skinned tangent space (the bind frame times the inverse blended rotation); the handedness is the
+// bind pose's.
 struct DualQuatSkinned {
   std::vector<vec3> positions;
   std::vector<TangentFrame> frames;

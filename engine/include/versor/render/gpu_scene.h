@@ -62,9 +62,9 @@ class GpuScene {
   GpuScene(gpu::Context& context, const Scene& scene);
 
   // Writes the node spatials and matrices, the skins' bones (from the scene's current pose, see
-  // pose_scene), the camera and the lighting for a target of `extent`. The scene's punctual lights are used
-  // when it has any, otherwise its default directional light; the first VERSOR_MAX_LIGHTS go into
-  // the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the frame uniform.
+  // pose_scene), the camera and the lighting for a target of `extent`. The scene's punctual lights
+  // are used when it has any, otherwise its default directional light; the first VERSOR_MAX_LIGHTS
+  // go into the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the frame uniform.
   void update_frame(const Scene& scene, VkExtent2D extent);
 
   const std::vector<GpuMesh>& meshes() const { return meshes_; }

@@ -1,7 +1,8 @@
 // Compute skinning (in place of the chapter's transform feedback): one dispatch per skinned
-// instance of a GpuScene, dual quaternions for the quaternion pipeline (shaders/skinning_dq.comp.glsl)
-// or linear blend with matrices for the reference pipeline (skinning_lbs.comp.glsl), writing the
-// GpuSkinnedInstance buffers the draws read. ScenePasses records it at the start of each frame.
+// instance of a GpuScene, dual quaternions for the quaternion pipeline
+// (shaders/skinning_dq.comp.glsl) or linear blend with matrices for the reference pipeline
+// (skinning_lbs.comp.glsl), writing the GpuSkinnedInstance buffers the draws read. ScenePasses
+// records it at the start of each frame.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -14,4 +14,13 @@ Scene make_default_scene();
 // light: the many-lights scene of the deferred pipeline's tests and benchmark.
 Scene make_light_grid_scene(uint32_t light_count);
 
+// A skinned tube (skinned_tube: 2 units long) on a chain of `bones` joints, with one looping
+// 4-second animation, "twist": the joints twist about the tube's axis, together 0 -> 150 -> 0
+// degrees (beyond 180 degrees between two bones that share vertices, dual-quaternion blending
+// flips to the other way round), while the chain bends a little. Through the quaternion pipeline
+// (dual quaternions) the tube keeps its girth; through the reference pipeline (linear blending) it
+// pinches where the twist is steep: the candy-wrapper effect. Lit by the default rig from the
+// front.
+Scene make_skinned_tube_scene(uint32_t rings, uint32_t sides, uint32_t bones);
+
 }  // namespace versor

@@ -53,8 +53,8 @@ struct Instance {
   uint32_t mesh = 0;      // index into Scene::meshes
   uint32_t material = 0;  // index into Scene::materials
   Spatial node_to_world;  // identity for skinned instances: their joints place them (glTF)
-  int32_t node = -1;  // the hierarchy node it belongs to, if any
-  int32_t skin = -1;  // index into Scene::skins when the mesh is skinned and drawn skinned
+  int32_t node = -1;      // the hierarchy node it belongs to, if any
+  int32_t skin = -1;      // index into Scene::skins when the mesh is skinned and drawn skinned
 };
 
 // A camera defined by the scene file, attached to a node.
@@ -90,8 +90,9 @@ std::vector<Spatial> bone_spatials(const Scene& scene, const Skin& skin);
 
 // Throws versor::Error naming the scene and the problem: an instance referring to a missing mesh
 // or material, a skin referring to a missing node or a skinned mesh naming a joint its skin does
-// not have, an animation that does not validate (validate_animation), a spatial with non-positive or non-finite scale or a non-unit rotation, a texture
-// referring to a missing image or sampler, or an invalid mesh (see validate(const Mesh&)).
+// not have, an animation that does not validate (validate_animation), a spatial with non-positive
+// or non-finite scale or a non-unit rotation, a texture referring to a missing image or sampler, or
+// an invalid mesh (see validate(const Mesh&)).
 void validate(const Scene& scene);
 
 }  // namespace versor
