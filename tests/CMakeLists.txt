@@ -161,6 +161,9 @@ set_tests_properties(cli.bench_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: v
 add_test(NAME bench.frames_short COMMAND versor-bench frames --size 160x120 --frames 2)
 set_tests_properties(bench.frames_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "\\| FlightHelmet \\|")
+add_test(NAME bench.skinning_short COMMAND versor-bench skinning --frames 1)
+set_tests_properties(bench.skinning_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "\\| spatial [^|]*\\| 32 \\| 2048 \\| \\+50% \\|")
 add_test(NAME bench.lights_short COMMAND versor-bench lights --size 160x120 --frames 1 --lights 1,8)
 set_tests_properties(bench.lights_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 12")

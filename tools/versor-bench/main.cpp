@@ -1,6 +1,7 @@
 // versor-bench: measurements that compare Versor's quaternion pipeline with its own reference
 // (TBN) pipeline in the same run, reported as ratios.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -10,17 +11,22 @@
 
 #include "command_line.h"
 #include "versor/error.h"
+#include "versor/geometry/skinning.h"
+#include "versor/gpu/commands.h"
 #include "versor/gpu/context.h"
+#include "versor/gpu/vk_check.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
+#include "versor/render/skinning_pass.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/scene_file.h"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: versor-bench frames|lights [options]
+constexpr const char* kUsage = R"(usage: versor-bench frames|lights|skinning [options]
 
 frames: renders each scene at the given size through the quaternion pipeline and through the
 reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
@@ -96,6 +102,124 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
   return 0;
 }
 
+// GPU time of one recording, by timestamps (0 when the queue has none).
+class GpuTimer {
+ public:
+  explicit GpuTimer(versor::gpu::Context& context) : context_(context) {
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = 2;
+    VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool_), "creating a query pool");
+  }
+  ~GpuTimer() { vkDestroyQueryPool(context_.device(), pool_, nullptr); }
+  GpuTimer(const GpuTimer&) = delete;
+  GpuTimer& operator=(const GpuTimer&) = delete;
+
+  template <class Record>
+  double measure_ms(const char* what, Record&& record) {
+    versor::gpu::submit_and_wait(context_, what, [&](VkCommandBuffer cmd) {
+      vkCmdResetQueryPool(cmd, pool_, 0, 2);
+      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool_, 0);
+      record(cmd);
+      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_, 1);
+    });
+    uint64_t ticks[2] = {0, 0};
+    if (vkGetQueryPoolResults(context_.device(), pool_, 0, 2, sizeof(ticks), ticks,
+                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+      return 0.0;
+    return double(ticks[1] - ticks[0]) * context_.properties().limits.timestampPeriod * 1e-6;
+  }
+
+ private:
+  versor::gpu::Context& context_;
+  VkQueryPool pool_ = VK_NULL_HANDLE;
+};
+
+// Dual-quaternion vs linear-blend compute skinning vs the CPU reference, in one run.
+int run_skinning(versor::gpu::Context& context, int frames, const std::filesystem::path& assets) {
+  using versor::render::FrameKind;
+  struct Entry {
+    std::string name;
+    versor::Scene scene;
+  };
+  std::vector<Entry> entries;
+  {
+    versor::Scene tube = versor::make_skinned_tube_scene(1023, 64, 32);
+    versor::pose_scene(tube, 0, 1.5f);
+    entries.push_back({"tube, 32 bones", std::move(tube)});
+  }
+  {
+    versor::ImportOptions options;
+    options.decode_images = false;
+    versor::Scene man = versor::load_scene_file(assets / "CesiumMan/CesiumMan.glb", options);
+    versor::pose_scene(man, 0, 0.5f);
+    entries.push_back({"CesiumMan, 19 bones", std::move(man)});
+  }
+  std::printf("skinning on %s, median of %d runs each, alternating\n\n",
+              context.device_description().c_str(), frames);
+  std::printf(
+      "| mesh | vertices | GPU dual quaternion (ms) | GPU linear blend (ms) | CPU dual "
+      "quaternion (ms) | CPU linear blend (ms) | GPU DQ / GPU LBS | GPU DQ vs CPU DQ "
+      "(speed-up) | GPU DQ vertices/s |\n|---|---|---|---|---|---|---|---|---|\n");
+  versor::render::SkinningPass pass(context);
+  GpuTimer timer(context);
+  for (Entry& e : entries) {
+    versor::render::GpuScene gpu_scene(context, e.scene);
+    gpu_scene.update_frame(e.scene, {64, 64});
+    size_t vertices = 0;
+    for (const auto& s : gpu_scene.skinned()) vertices += e.scene.meshes[s.mesh].vertex_count();
+    std::vector<double> gpu_dq, gpu_lbs, cpu_dq, cpu_lbs;
+    for (int f = -2; f < frames; ++f) {
+      const double dq = timer.measure_ms(
+          "benchmarking dual-quaternion skinning",
+          [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, FrameKind::quat); });
+      const double lbs = timer.measure_ms(
+          "benchmarking linear blend skinning",
+          [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, FrameKind::tbn); });
+      double c_dq = 0.0, c_lbs = 0.0;
+      for (const auto& s : gpu_scene.skinned()) {
+        const versor::Mesh& mesh = e.scene.meshes[s.mesh];
+        const std::vector<versor::Spatial> bones =
+            versor::bone_spatials(e.scene, e.scene.skins[s.skin]);
+        std::vector<glm::mat4> matrices;
+        for (const versor::Spatial& b : bones) matrices.push_back(versor::to_mat4(b));
+        auto t0 = std::chrono::steady_clock::now();
+        const auto a = versor::skin_dual_quaternion(mesh, bones);
+        auto t1 = std::chrono::steady_clock::now();
+        const auto b = versor::skin_linear(mesh, matrices);
+        auto t2 = std::chrono::steady_clock::now();
+        c_dq += std::chrono::duration<double, std::milli>(t1 - t0).count();
+        c_lbs += std::chrono::duration<double, std::milli>(t2 - t1).count();
+        if (a.positions.empty() || b.positions.empty()) return 2;  // keeps the work observable
+      }
+      if (f < 0) continue;
+      gpu_dq.push_back(dq);
+      gpu_lbs.push_back(lbs);
+      cpu_dq.push_back(c_dq);
+      cpu_lbs.push_back(c_lbs);
+    }
+    const double gd = median(gpu_dq), gl = median(gpu_lbs), cd = median(cpu_dq),
+                 cl = median(cpu_lbs);
+    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.3g |\n", e.name.c_str(),
+                vertices, gd, gl, cd, cl, gd / gl, cd / gd, double(vertices) / (gd * 1e-3));
+  }
+  const size_t spatial = sizeof(versor::shader::GpuSpatial),
+               dual_quat = sizeof(versor::shader::GpuDualQuat) + 4, affine = 12 * sizeof(float),
+               matrix = 16 * sizeof(float);
+  std::printf(
+      "\nbytes per bone, and bones in 64 KiB of uniform storage:\n"
+      "| representation | bytes | bones in 64 KiB | against a 3x4 matrix |\n|---|---|---|---|\n");
+  const auto row = [&](const char* name, size_t bytes) {
+    std::printf("| %s | %zu | %zu | %+.0f%% |\n", name, bytes, size_t(65536) / bytes,
+                (double(65536 / bytes) / double(65536 / affine) - 1.0) * 100.0);
+  };
+  row("spatial (quaternion + position + scale, what Versor uploads)", spatial);
+  row("dual quaternion + scale", dual_quat);
+  row("3x4 affine matrix", affine);
+  row("4x4 matrix (what the reference pipeline uploads)", matrix);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,7 +228,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 1 : 0;
   }
   const std::string benchmark = argv[1];
-  if (benchmark != "frames" && benchmark != "lights")
+  if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   uint32_t width = 1280, height = 720;
@@ -146,6 +270,7 @@ int main(int argc, char** argv) {
     context_options.device = device;
     versor::gpu::Context context(context_options);
     if (benchmark == "lights") return run_lights(context, {width, height}, frames, light_counts);
+    if (benchmark == "skinning") return run_skinning(context, frames, assets);
     struct Entry {
       std::string name;
       versor::Scene scene;
