@@ -580,7 +580,11 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   scene.animations = gltf::import_animations(model, scene_node, where_file, report.warnings);
   if (scene.instances.empty())
     report.warnings.push_back(where_file + ": the scene draws no meshes");
-  validate(scene);
+  try {
+    validate(scene);
+  } catch (const Error& e) {
+    throw Error(where_file + ": " + e.what());  // e.g. a vertex naming a joint its skin lacks
+  }
   if (report_out) *report_out = std::move(report);
   return scene;
 }

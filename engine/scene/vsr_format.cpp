@@ -214,6 +214,9 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.u32(n.mirrored ? 1 : 0);
     w.i32(n.camera);
     w.i32(n.light);
+    w.pod(n.rest.translation);
+    w.pod(to_vec4(n.rest.rotation));
+    w.pod(n.rest.scale);
   }
   w.pod(uint64_t(scene.instances.size()));
   for (const Instance& i : scene.instances) {
@@ -222,6 +225,7 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.u32(i.material);
     w.spatial(i.node_to_world);
     w.i32(i.node);
+    w.i32(i.skin);
   }
   w.pod(uint64_t(scene.cameras.size()));
   for (const SceneCamera& c : scene.cameras) {
@@ -243,6 +247,27 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.i32(l.node);
     w.pod(l.position);
     w.pod(l.direction);
+  }
+  w.pod(uint64_t(scene.skins.size()));
+  for (const Skin& skin : scene.skins) {
+    w.str(skin.name);
+    w.array(skin.joints);
+    w.pod(uint64_t(skin.inverse_bind.size()));
+    for (const Spatial& s : skin.inverse_bind) w.spatial(s);
+  }
+  w.pod(uint64_t(scene.animations.size()));
+  for (const Animation& a : scene.animations) {
+    w.str(a.name);
+    w.f32(a.start);
+    w.f32(a.end);
+    w.pod(uint64_t(a.channels.size()));
+    for (const AnimationChannel& c : a.channels) {
+      w.i32(c.node);
+      w.u32(uint32_t(c.path));
+      w.u32(uint32_t(c.interpolation));
+      w.array(c.times);
+      w.array(c.values);
+    }
   }
   write_camera(w, scene.camera);
   w.pod(scene.light.direction_to_light);
@@ -339,6 +364,10 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     node.mirrored = r.u32("node") != 0;
     node.camera = r.i32("node");
     node.light = r.i32("node");
+    node.rest.translation = r.pod<vec3>("node");
+    node.rest.rotation = from_vec4(r.pod<vec4>("node"));
+    node.rest.scale = r.pod<vec3>("node");
+    node.pose = node.rest;
     if (node.parent >= int32_t(scene.nodes.size()) || node.parent < -1)
       throw Error(name + ": node '" + node.name + "' has a bad parent");
     scene.nodes.push_back(node);
@@ -350,6 +379,7 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     i.material = r.u32("instance");
     i.node_to_world = r.spatial("instance");
     i.node = r.i32("instance");
+    i.skin = r.i32("instance");
     scene.instances.push_back(i);
   }
   for (uint64_t n = r.count(8, "cameras"); n > 0; --n) {
@@ -377,6 +407,34 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     l.position = r.pod<vec3>("light");
     l.direction = r.pod<vec3>("light");
     scene.lights.push_back(l);
+  }
+  for (uint64_t n = r.count(8, "skins"); n > 0; --n) {
+    Skin skin;
+    skin.name = r.str("skin name");
+    skin.joints = r.array<int32_t>("skin joints");
+    for (uint64_t j = r.count(32, "inverse bind spatials"); j > 0; --j)
+      skin.inverse_bind.push_back(r.spatial("skin"));
+    scene.skins.push_back(std::move(skin));
+  }
+  for (uint64_t n = r.count(8, "animations"); n > 0; --n) {
+    Animation a;
+    a.name = r.str("animation name");
+    a.start = r.f32("animation");
+    a.end = r.f32("animation");
+    for (uint64_t c = r.count(8, "animation channels"); c > 0; --c) {
+      AnimationChannel channel;
+      channel.node = r.i32("animation channel");
+      const uint32_t path = r.u32("animation channel"), interpolation = r.u32("animation channel");
+      if (path > uint32_t(AnimationPath::scale) ||
+          interpolation > uint32_t(Interpolation::cubic_spline))
+        throw Error(name + ": animation '" + a.name + "' has a channel of unknown kind");
+      channel.path = AnimationPath(path);
+      channel.interpolation = Interpolation(interpolation);
+      channel.times = r.array<float>("animation key times");
+      channel.values = r.array<vec4>("animation key values");
+      a.channels.push_back(std::move(channel));
+    }
+    scene.animations.push_back(std::move(a));
   }
   scene.camera = read_camera(r);
   scene.light.direction_to_light = r.pod<vec3>("default light");

@@ -7,6 +7,7 @@
 #include "assets.h"
 #include "versor/error.h"
 #include "versor/geometry/hemisphere.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
 
@@ -70,6 +71,25 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
     EXPECT_EQ(back.images.size(), scene.images.size()) << file;
     for (size_t i = 0; i < back.images.size(); ++i)
       EXPECT_EQ(back.images[i].encoded, scene.images[i].encoded);
+    // Skins and animations survive: the same pose gives the same bones.
+    ASSERT_EQ(back.skins.size(), scene.skins.size()) << file;
+    ASSERT_EQ(back.animations.size(), scene.animations.size()) << file;
+    if (!scene.animations.empty()) {
+      Scene posed = scene, posed_back = back;
+      pose_scene(posed, 0, 0.6f);
+      pose_scene(posed_back, 0, 0.6f);
+      for (size_t k = 0; k < posed.skins.size(); ++k) {
+        const auto a = bone_spatials(posed, posed.skins[k]);
+        const auto b = bone_spatials(posed_back, posed_back.skins[k]);
+        ASSERT_EQ(a.size(), b.size());
+        for (size_t j = 0; j < a.size(); ++j) {
+          EXPECT_EQ(a[j].position, b[j].position) << file;
+          EXPECT_EQ(a[j].rotation, b[j].rotation) << file;
+        }
+      }
+      for (size_t n = 0; n < posed.nodes.size(); ++n)
+        EXPECT_EQ(posed.nodes[n].world.position, posed_back.nodes[n].world.position) << file;
+    }
   }
 }
 
@@ -82,7 +102,7 @@ TEST(VsrFormat, DamageIsDetectedAndNamed) {
   std::vector<uint8_t> other_version = good;
   other_version[8] = 9;
   EXPECT_EQ(decode_error(other_version),
-            "test.vsr: .vsr version 9, this build reads version 2 (convert the source file again)");
+            "test.vsr: .vsr version 9, this build reads version 3 (convert the source file again)");
   std::vector<uint8_t> truncated(good.begin(), good.end() - 100);
   EXPECT_NE(decode_error(truncated).find("truncated or padded"), std::string::npos);
   // Every flipped bit in the payload is caught by the checksum.

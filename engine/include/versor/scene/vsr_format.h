@@ -22,7 +22,7 @@
 
 namespace versor {
 
-inline constexpr uint32_t kVsrVersion = 2;  // 2: reference NORMAL/TANGENT per vertex
+inline constexpr uint32_t kVsrVersion = 3;  // 2: reference NORMAL/TANGENT; 3: skins, animations
 
 std::vector<uint8_t> encode_vsr(const Scene& scene);
 // Throws versor::Error when the bytes are not a valid .vsr of this version: wrong magic, other
