@@ -32,7 +32,8 @@ Without a display, or with --headless or --out, it renders headless.
 
 In the window: left drag orbits, right or middle drag pans, the wheel zooms, T switches between
 the quaternion and the reference (TBN) frames, D between the forward and the deferred pipeline,
-R resets the view, Esc or Q quits; the title bar shows the pipeline and the frame time.
+Space pauses the animation, Left/Right step it, N plays the next one, R resets the view, Esc or Q
+quits; the title bar shows the pipeline, the frame time and the animation.
 
 options:
   --scene NAME     built-in scene to render instead of a file: default (the default), or
