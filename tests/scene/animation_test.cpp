@@ -107,6 +107,25 @@ TEST(PoseScene, CombinesTheHierarchyAsSpatials) {
   EXPECT_NEAR(glm::degrees(glm::angle(child.rotation)), 60.0f, 1e-3f);
 }
 
+TEST(PoseScene, MovesUnskinnedInstancesLightsAndCamerasWithTheirNodes) {
+  Scene scene = two_node_scene();
+  scene.instances.push_back(Instance{"on the child", 0, 0, Spatial{}, 1});
+  PunctualLight light;
+  light.node = 1;
+  scene.lights.push_back(light);
+  SceneCamera camera;
+  camera.node = 1;
+  scene.cameras.push_back(camera);
+  pose_scene(scene, 0, 1.0f);
+  const Spatial& child = scene.nodes[1].world;
+  EXPECT_EQ(scene.instances[0].node_to_world.position, child.position);
+  EXPECT_EQ(scene.instances[0].node_to_world.rotation, child.rotation);
+  EXPECT_EQ(scene.lights[0].position, child.position);
+  EXPECT_NEAR(glm::length(scene.lights[0].direction - child.apply_direction(vec3(0, 0, -1))), 0.0f,
+              1e-6f);
+  EXPECT_EQ(scene.cameras[0].camera.camera_to_world.position, child.position);
+}
+
 TEST(PoseScene, LoopsOverTheDurationOrClamps) {
   Scene looped = two_node_scene(), clamped = two_node_scene();
   pose_scene(looped, 0, 2.5f, true);    // = 0.5 s
