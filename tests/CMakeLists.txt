@@ -46,7 +46,8 @@ versor_add_gtest(versor_gpu_tests
   render/frame_agreement_test.cpp
   render/deferred_test.cpp
   render/surface_bake_test.cpp
-  render/skinning_test.cpp)
+  render/skinning_test.cpp
+  render/embedding_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.
 set(VERSOR_GOLDEN_OUTPUT ${CMAKE_BINARY_DIR}/test-output/golden)

@@ -283,11 +283,51 @@ Context::Context(const ContextOptions& options) {
   }
 }
 
+Context::Context(const ExternalDevice& external) : external_(true) {
+  if (!external.instance || !external.physical_device || !external.device || !external.queue)
+    throw Error("adopting an application's device: every handle (instance, physical device, "
+                "device, queue) must be set");
+  const Candidate c = inspect(external.physical_device, {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME});
+  if (!c.unusable_reason.empty())
+    throw Error(std::string("the application's device ") + c.properties.deviceName + " " +
+                c.unusable_reason);
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(external.physical_device, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(external.physical_device, &count, families.data());
+  const VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+  if (external.queue_family >= count || (families[external.queue_family].queueFlags & needed) != needed)
+    throw Error("the application's queue family " + std::to_string(external.queue_family) +
+                " does not do graphics and compute");
+  instance_ = external.instance;
+  physical_device_ = external.physical_device;
+  device_ = external.device;
+  queue_ = external.queue;
+  queue_family_ = external.queue_family;
+  properties_ = c.properties;
+  vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
+  allocator_ = std::make_unique<MemoryAllocator>(device_, memory_properties_,
+                                                 properties_.limits.maxMemoryAllocationCount);
+  cmd_push_descriptor_set = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+      vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+  if (!cmd_push_descriptor_set) {
+    allocator_.reset();
+    throw Error("vkCmdPushDescriptorSetKHR is missing: the application's device was created "
+                "without VK_KHR_push_descriptor");
+  }
+}
+
 Context::~Context() {
   release();
 }
 
 void Context::release() {
+  if (external_) {
+    // The application's objects: wait for Versor's work, destroy nothing of theirs.
+    if (queue_) vkQueueWaitIdle(queue_);
+    allocator_.reset();
+    return;
+  }
   allocator_.reset();
   if (device_) {
     vkDeviceWaitIdle(device_);

@@ -34,6 +34,17 @@ struct ContextOptions {
   std::vector<std::string> device_extensions;    // e.g. VK_KHR_swapchain
 };
 
+// An application's own Vulkan objects, for embedding Versor in a program that already has them.
+// Versor records and submits on `queue`, allocates its own memory on `device`, and destroys none
+// of these.
+struct ExternalDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_device = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queue_family = 0;
+};
+
 // Resolved from ContextOptions and the environment (VERSOR_VALIDATION).
 struct ValidationSettings {
   bool enabled = false;
@@ -45,6 +56,16 @@ class Context {
  public:
   // Throws versor::Error when no instance or device can be created, naming the reason.
   explicit Context(const ContextOptions& options = {});
+
+  // Adopts an application's device. Preconditions (Versor cannot ask a device what was enabled):
+  // the device was created with Vulkan 1.3's dynamicRendering, synchronization2 and maintenance4
+  // features and the VK_KHR_push_descriptor extension enabled, and `queue` belongs to
+  // `queue_family`. Checked: every handle is set, the physical device supports all of that, and
+  // the family does graphics and compute; otherwise throws versor::Error naming what is missing.
+  // Validation is the application's business (its instance's layers). On destruction Versor
+  // waits for `queue` to be idle and destroys only what it created.
+  explicit Context(const ExternalDevice& external);
+
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -61,6 +82,8 @@ class Context {
   std::string device_description() const;
 
   bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
+  // True for a Context that adopted an application's device.
+  bool external() const { return external_; }
   // Messages from the validation layer since creation (empty log when validation is off).
   ValidationLog& validation_log() { return *validation_log_; }
   const ValidationLog& validation_log() const { return *validation_log_; }
@@ -83,6 +106,7 @@ class Context {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::unique_ptr<MemoryAllocator> allocator_;
+  bool external_ = false;
 };
 
 }  // namespace versor::gpu
