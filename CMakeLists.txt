@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
-project(Versor VERSION 0.1.0 LANGUAGES CXX)
+# Semantic version: the API in engine/include/versor/ is 0.x, free to change between minor versions.
+project(Versor VERSION 0.6.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,6 +45,7 @@ include(cmake/VersorShaders.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+include(cmake/VersorInstall.cmake)
 add_subdirectory(tools)
 add_subdirectory(samples)
 

@@ -72,7 +72,12 @@ set(VERSOR_RENDER_SOURCES
 # gpu" is enforced by the linker, not by convention.
 add_library(versor_core STATIC ${VERSOR_MATH_SOURCES} ${VERSOR_GEOMETRY_SOURCES}
                                ${VERSOR_SCENE_SOURCES})
-target_include_directories(versor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/versor/version.h @ONLY)
+target_include_directories(versor_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>  # versor/version.h
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY})
 versor_set_warnings(versor_core)
@@ -80,14 +85,19 @@ versor_set_warnings(versor_core)
 add_library(versor_engine STATIC ${VERSOR_GPU_SOURCES} ${VERSOR_RENDER_SOURCES})
 add_library(versor::engine ALIAS versor_engine)
 target_include_directories(versor_engine
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
          # shared/*.h: the GPU struct layouts that C++ and GLSL both include.
-         ${CMAKE_SOURCE_DIR}/shaders
+         $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/shaders>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/versor-shaders>
   PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(versor_engine PUBLIC versor_core Vulkan::Vulkan PRIVATE ${STB_LIBRARY})
 # Where the build put the SPIR-V; the engine also looks beside the executable and in
 # VERSOR_SHADER_DIR (gpu/shader.cpp), so nothing depends on the current directory.
 target_compile_definitions(versor_engine PRIVATE
-  VERSOR_SHADER_BUILD_DIR="${VERSOR_SHADER_OUTPUT_DIR}")
+  VERSOR_SHADER_BUILD_DIR="${VERSOR_SHADER_OUTPUT_DIR}"
+  VERSOR_SHADER_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/versor/shaders")
+set_target_properties(versor_core PROPERTIES EXPORT_NAME core)
+set_target_properties(versor_engine PROPERTIES EXPORT_NAME engine)
 add_dependencies(versor_engine versor_shaders)
 versor_set_warnings(versor_engine)

@@ -176,3 +176,11 @@ set_tests_properties(cli.surface_frames_bad_instance PROPERTIES ENVIRONMENT "${V
   PASS_REGULAR_EXPRESSION "there is no instance 9")
 add_test(NAME cli.view_bad_pipeline COMMAND versor-view --pipeline tiled)
 set_tests_properties(cli.view_bad_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "--pipeline wants forward or deferred")
+
+# The installed package: an out-of-tree program finds it with find_package(Versor), links
+# Versor::engine and renders a frame headless; the pkg-config file is checked too.
+add_test(NAME install.out_of_tree_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR} $<TARGET_FILE:versor-diff>)
+set_tests_properties(install.out_of_tree_consumer PROPERTIES
+  ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" TIMEOUT 600 PASS_REGULAR_EXPRESSION "installed package OK")

@@ -285,8 +285,9 @@ Context::Context(const ContextOptions& options) {
 
 Context::Context(const ExternalDevice& external) : external_(true) {
   if (!external.instance || !external.physical_device || !external.device || !external.queue)
-    throw Error("adopting an application's device: every handle (instance, physical device, "
-                "device, queue) must be set");
+    throw Error(
+        "adopting an application's device: every handle (instance, physical device, "
+        "device, queue) must be set");
   const Candidate c = inspect(external.physical_device, {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME});
   if (!c.unusable_reason.empty())
     throw Error(std::string("the application's device ") + c.properties.deviceName + " " +
@@ -296,7 +297,8 @@ Context::Context(const ExternalDevice& external) : external_(true) {
   std::vector<VkQueueFamilyProperties> families(count);
   vkGetPhysicalDeviceQueueFamilyProperties(external.physical_device, &count, families.data());
   const VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-  if (external.queue_family >= count || (families[external.queue_family].queueFlags & needed) != needed)
+  if (external.queue_family >= count ||
+      (families[external.queue_family].queueFlags & needed) != needed)
     throw Error("the application's queue family " + std::to_string(external.queue_family) +
                 " does not do graphics and compute");
   instance_ = external.instance;
@@ -312,8 +314,9 @@ Context::Context(const ExternalDevice& external) : external_(true) {
       vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
   if (!cmd_push_descriptor_set) {
     allocator_.reset();
-    throw Error("vkCmdPushDescriptorSetKHR is missing: the application's device was created "
-                "without VK_KHR_push_descriptor");
+    throw Error(
+        "vkCmdPushDescriptorSetKHR is missing: the application's device was created "
+        "without VK_KHR_push_descriptor");
   }
 }
 

@@ -11,15 +11,31 @@ namespace versor::gpu {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::vector<fs::path>& added_directories() {
+  static std::vector<fs::path> directories;
+  return directories;
+}
+
+}  // namespace
+
+void add_shader_directory(const fs::path& directory) {
+  added_directories().push_back(directory);
+}
+
 std::vector<fs::path> shader_search_path() {
   std::vector<fs::path> path;
   if (const char* env = std::getenv("VERSOR_SHADER_DIR")) path.emplace_back(env);
+  const auto& added = added_directories();
+  path.insert(path.end(), added.rbegin(), added.rend());
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
   if (!error) {
     path.push_back(exe.parent_path().parent_path() / "shaders");
     path.push_back(exe.parent_path().parent_path() / "share" / "versor" / "shaders");
   }
+  path.emplace_back(VERSOR_SHADER_INSTALL_DIR);  // where `cmake --install` put them
   path.emplace_back(VERSOR_SHADER_BUILD_DIR);
   return path;
 }
