@@ -66,7 +66,8 @@ set(VERSOR_RENDER_SOURCES
     render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp
     render/scene_passes.cpp
-    render/offscreen_renderer.cpp)
+    render/offscreen_renderer.cpp
+    render/renderer.cpp)
 
 # The math, geometry and scene modules are their own target so that the rule "no Vulkan below
 # gpu" is enforced by the linker, not by convention.

@@ -11,6 +11,7 @@ function(versor_add_gtest target)
   add_executable(${target} ${ARGN})
   target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}"
                              VERSOR_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+                             VERSOR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scene/data")
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE versor::engine versor_image_metric GTest::gtest GTest::gtest_main)
@@ -47,7 +48,8 @@ versor_add_gtest(versor_gpu_tests
   render/deferred_test.cpp
   render/surface_bake_test.cpp
   render/skinning_test.cpp
-  render/embedding_test.cpp)
+  render/embedding_test.cpp
+  render/renderer_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.
 set(VERSOR_GOLDEN_OUTPUT ${CMAKE_BINARY_DIR}/test-output/golden)

@@ -1,0 +1,131 @@
+// Versor's embedding API: one object that holds a device context, a scene (as data and on the
+// GPU) and the passes, and renders the scene headless to pixels or into the application's own
+// images. The lower-level pieces it is built from (gpu::Context, render::GpuScene,
+// render::ScenePasses, ...) stay public for programs that want more control.
+//
+// Error policy, the same everywhere in Versor: a function that cannot do what it is asked throws
+// versor::Error (versor/error.h) whose message names the file or object and the problem (a
+// missing file, a malformed glTF, an unsupported device, an index out of range). Versor throws
+// nothing else on bad input and never logs-and-continues into a wrong picture. Preconditions
+// stated below are the caller's to keep (checked by asserts in debug builds where cheap).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "versor/gpu/context.h"
+#include "versor/gpu/image.h"
+#include "versor/gpu/image_file.h"
+#include "versor/render/frame_kind.h"
+#include "versor/render/gbuffer.h"
+#include "versor/render/gpu_scene.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/render/scene_passes.h"
+#include "versor/scene/scene.h"
+#include "versor/version.h"
+
+namespace versor {
+
+struct RendererOptions {
+  // Only for a Renderer that makes its own device: as gpu::ContextOptions.
+  std::string device;       // "lavapipe", "gpu", an index or part of a name; empty: VERSOR_DEVICE
+  bool validation = false;  // the Khronos validation layer (also VERSOR_VALIDATION=1)
+  // How frames are drawn (both switchable at any time).
+  render::FrameKind frame = render::FrameKind::quat;              // or the TBN reference pipeline
+  render::LightingPath lighting = render::LightingPath::forward;  // or deferred
+};
+
+// The application's image a frame is recorded into (see Renderer::record).
+struct TargetImage {
+  VkImage image = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;  // a 2D colour view of mip 0, layer 0
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkExtent2D extent{0, 0};
+  // The layout the image is left in, e.g. PRESENT_SRC_KHR for a swapchain image or
+  // SHADER_READ_ONLY_OPTIMAL / TRANSFER_SRC_OPTIMAL for an image the application uses next.
+  VkImageLayout final_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+};
+
+class Renderer {
+ public:
+  // On its own Vulkan instance and device. Throws versor::Error when no device can do what Versor
+  // needs (Vulkan 1.3 with dynamic rendering, synchronization2, maintenance4, push descriptors).
+  explicit Renderer(const RendererOptions& options = {});
+  // On the application's device (see gpu::ExternalDevice for what it must have enabled). Versor
+  // records and submits on the given queue and destroys none of the application's objects.
+  explicit Renderer(const gpu::ExternalDevice& device, const RendererOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Replaces the scene with a glTF (.gltf, .glb) or .vsr file's, viewed through its first camera
+  // or framed from its bounds, posed at the start of its first animation if it has one. Waits for
+  // the GPU to finish with the old scene. Throws versor::Error naming the file and the problem.
+  void load_scene(const std::filesystem::path& file);
+  // Replaces the scene with `scene` (validated: throws versor::Error naming the problem).
+  void set_scene(Scene scene);
+
+  // The scene as data. Moving things needs nothing more: change a node's local spatial
+  // (Scene::nodes[i].local, then update_world(scene())), an instance's node_to_world, the camera
+  // (scene().camera.camera_to_world) or a light (scene().lights), and the next frame shows it.
+  // Adding or removing meshes, materials, textures or instances changes GPU data: call
+  // scene_changed() afterwards (it re-uploads, after waiting for the GPU).
+  Scene& scene() { return scene_; }
+  const Scene& scene() const { return scene_; }
+  void scene_changed();
+
+  // Adds a node (for a light, a camera or instances to hang on it) and returns its index; world
+  // spatials are brought up to date. Throws versor::Error for a parent out of range.
+  int32_t add_node(const std::string& name, const Spatial& local, int32_t parent = -1);
+  // Adds a punctual light attached to `node` (-1: placed by light.position / direction in world
+  // space) and returns its index. Takes effect at the next frame; no re-upload.
+  size_t add_light(PunctualLight light, int32_t node = -1);
+
+  // Poses the scene `time` seconds into animation `index`, looping (see pose_scene). Throws
+  // versor::Error when there is no such animation.
+  void pose(size_t animation, float time);
+
+  RendererOptions& options() { return options_; }
+
+  // Renders a frame into Versor's own offscreen target of `size` and returns its pixels (sRGB).
+  // Waits for the GPU. Throws versor::Error when the device cannot make targets of that size.
+  gpu::RgbaImage render_image(VkExtent2D size);
+
+  // Records a frame into the application's image, with Versor's own depth and G-buffer targets
+  // for that size (made on first use and kept; a size change remakes them: call it only when the
+  // GPU no longer uses the previous frame's, e.g. after the frame's fence). Preconditions: `cmd`
+  // is recording on the queue family of context(); the image was made with COLOR_ATTACHMENT and,
+  // for the deferred path, TRANSFER_DST usage; its previous contents are discarded.
+  // Synchronization: the recording waits for nothing before COLOR_ATTACHMENT_OUTPUT, so wait on a
+  // swapchain acquire semaphore (or order your own earlier use of the image) at that stage; the
+  // image's writes are made available to COPY (TRANSFER_SRC_OPTIMAL) or presentation
+  // (PRESENT_SRC_KHR) by the final barrier; for other final layouts add your own barrier after.
+  // Per-frame data (camera, lights, bones) is written by the CPU when this is called: do not
+  // record a second frame while the GPU may still run the first (wait for its fence).
+  void record(VkCommandBuffer cmd, const TargetImage& target);
+
+  gpu::Context& context() { return *context_; }
+
+ private:
+  struct SizedTargets {
+    gpu::Image depth;
+    std::unique_ptr<render::GBuffer> gbuffer;
+  };
+  render::ScenePasses& passes_for(VkFormat format);
+  SizedTargets& targets_for(VkExtent2D extent);
+
+  RendererOptions options_;
+  std::unique_ptr<gpu::Context> context_;
+  Scene scene_;
+  std::unique_ptr<render::GpuScene> gpu_scene_;
+  std::map<VkFormat, std::unique_ptr<render::ScenePasses>> passes_;
+  std::unique_ptr<SizedTargets> targets_;
+  VkExtent2D targets_extent_{0, 0};
+  std::unique_ptr<render::OffscreenRenderer> offscreen_;
+};
+
+}  // namespace versor

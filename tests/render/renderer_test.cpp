@@ -1,0 +1,115 @@
+// The embedding API (versor/renderer.h): standalone and on an application's device, headless
+// pixels and recording into the application's own image, loading files, adding lights and nodes,
+// posing animations, and its errors.
+#include <gtest/gtest.h>
+
+#include "assets.h"
+#include "gpu_test.h"
+#include "image_metric.h"
+#include "versor/error.h"
+#include "versor/gpu/commands.h"
+#include "versor/gpu/readback.h"
+#include "versor/renderer.h"
+
+namespace versor {
+namespace {
+
+// The renderers here adopt the suite's device (with validation and synchronization checks on).
+class RendererTest : public test::GpuTest {
+ protected:
+  static gpu::ExternalDevice device() {
+    gpu::Context& c = context();
+    return gpu::ExternalDevice{c.instance(), c.physical_device(), c.device(), c.queue(),
+                               c.queue_family()};
+  }
+};
+
+constexpr image_metric::Tolerance kSame{0, 0.0};
+
+TEST_F(RendererTest, RendersTheBuiltInSceneAsTheGoldenShowsIt) {
+  Renderer renderer(device());
+  const gpu::RgbaImage image = renderer.render_image({320, 240});
+  const gpu::RgbaImage golden =
+      gpu::read_png(std::filesystem::path(VERSOR_SOURCE_DIR) / "tests/golden/default_scene.png");
+  const auto c = image_metric::compare(golden, image, image_metric::Tolerance{});
+  EXPECT_TRUE(c.passed) << c.summary(image_metric::Tolerance{});
+}
+
+TEST_F(RendererTest, RecordsIntoTheApplicationsImageWhatItRendersHeadless) {
+  for (render::LightingPath path :
+       {render::LightingPath::forward, render::LightingPath::deferred}) {
+    RendererOptions options;
+    options.lighting = path;
+    Renderer renderer(device(), options);
+    const gpu::RgbaImage headless = renderer.render_image({200, 150});
+    // The application's image, its own format and usage.
+    gpu::Image image(context(), gpu::ImageDesc{{200, 150},
+                                               VK_FORMAT_R8G8B8A8_SRGB,
+                                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                                   VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                               VK_IMAGE_ASPECT_COLOR_BIT,
+                                               VK_SAMPLE_COUNT_1_BIT,
+                                               "application image"});
+    const gpu::Buffer readback = gpu::create_readback_buffer(context(), image);
+    gpu::submit_and_wait(
+        context(), "recording into the application's image", [&](VkCommandBuffer cmd) {
+          renderer.record(cmd, TargetImage{image.handle(),
+                                           image.view(),
+                                           VK_FORMAT_R8G8B8A8_SRGB,
+                                           {200, 150},
+                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+          gpu::record_readback(cmd, image, readback);
+          gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+        });
+    const auto c =
+        image_metric::compare(headless, gpu::rgba_image_from_readback(readback, {200, 150}), kSame);
+    EXPECT_TRUE(c.passed) << to_string(path) << ": " << c.summary(kSame);
+  }
+}
+
+TEST_F(RendererTest, LightsAndNodesAddedAtRunTimeShowAndMove) {
+  Renderer renderer(device());
+  const gpu::RgbaImage before = renderer.render_image({160, 120});
+  const int32_t lamp =
+      renderer.add_node("lamp", Spatial{quat(1, 0, 0, 0), vec3(1.3f, 1.0f, 1.6f), 1.0f});
+  PunctualLight light;
+  light.name = "red lamp";
+  light.color = vec3(1.0f, 0.1f, 0.1f);
+  light.intensity = 3.0f;
+  renderer.add_light(light, lamp);
+  const gpu::RgbaImage lit = renderer.render_image({160, 120});
+  EXPECT_FALSE(image_metric::compare(before, lit, image_metric::Tolerance{}).passed);
+  renderer.scene().nodes[size_t(lamp)].local.position = vec3(-1.3f, 1.0f, 1.6f);
+  update_world(renderer.scene());
+  EXPECT_EQ(renderer.scene().lights.back().position, vec3(-1.3f, 1.0f, 1.6f));
+  const gpu::RgbaImage moved = renderer.render_image({160, 120});
+  EXPECT_FALSE(image_metric::compare(lit, moved, image_metric::Tolerance{}).passed);
+  EXPECT_THROW(renderer.add_node("orphan", Spatial{}, 99), Error);
+  EXPECT_THROW(renderer.add_light(light, 99), Error);
+}
+
+TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
+  const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  Renderer renderer(device());
+  renderer.load_scene(file);
+  renderer.pose(0, 0.2f);
+  const gpu::RgbaImage a = renderer.render_image({160, 120});
+  renderer.pose(0, 0.9f);
+  const gpu::RgbaImage b = renderer.render_image({160, 120});
+  EXPECT_FALSE(image_metric::compare(a, b, image_metric::Tolerance{}).passed);  // it moved
+  EXPECT_THROW(renderer.pose(5, 0.0f), Error);
+  try {
+    renderer.load_scene("/no/such/model.glb");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/no/such/model.glb"), std::string::npos) << e.what();
+  }
+  // The failed load left the previous scene in place.
+  EXPECT_NO_THROW(renderer.render_image({160, 120}));
+}
+
+}  // namespace
+}  // namespace versor
