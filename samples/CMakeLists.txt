@@ -5,3 +5,12 @@ versor_set_warnings(versor-view)
 add_executable(versor-surface-frames surface-frames/main.cpp)
 target_link_libraries(versor-surface-frames PRIVATE versor::engine versor_cli)
 versor_set_warnings(versor-surface-frames)
+
+# Embedding samples: Versor on an application's own window and device, and composited into an
+# application's own image.
+add_executable(versor-embed-window embed-window/main.cpp)
+target_link_libraries(versor-embed-window PRIVATE versor::engine glfw)
+versor_set_warnings(versor-embed-window)
+add_executable(versor-embed-composite embed-composite/main.cpp)
+target_link_libraries(versor-embed-composite PRIVATE versor::engine)
+versor_set_warnings(versor-embed-composite)

@@ -80,6 +80,8 @@ versor_add_golden(lights64_forward --scene lights64 --size 320x240)
 versor_add_golden(tube_quat --scene tube --size 320x240 --time 2.0)
 versor_add_golden(tube_tbn --scene tube --size 320x240 --time 2.0 --frame tbn)
 versor_add_golden(tube_deferred --scene tube --size 320x240 --time 2.0 --pipeline deferred)
+# The compositing embedding sample: the application's backdrop and panels with Versor's pictures.
+versor_add_golden(embed_composite PROGRAM versor-embed-composite)
 # The surface-baking sample: frames drawn from the torus' bake, forward and deferred.
 versor_add_golden(surface_frames PROGRAM versor-surface-frames --size 320x240 --step 16 --bake-size 128)
 versor_add_golden(surface_frames_deferred PROGRAM versor-surface-frames --size 320x240 --step 16
@@ -155,6 +157,15 @@ set_tests_properties(cli.convert_refuse_unrepresentable PROPERTIES
 # The interactive viewer in a window under Xvfb: start, frames, resize, minimise, quit.
 add_test(NAME view.window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh $<TARGET_FILE:versor-view>)
 set_tests_properties(view.window_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)
+# The minimal embedding sample: the application's own instance, device and window, Versor drawing
+# an animated model into its swapchain; the validation layer through the loader's environment.
+add_test(NAME samples.embed_window_under_xvfb
+         COMMAND xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp"
+                 $<TARGET_FILE:versor-embed-window> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --frames 20)
+set_tests_properties(samples.embed_window_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation"
+  PASS_REGULAR_EXPRESSION "rendered .* in an application's window"
+  FAIL_REGULAR_EXPRESSION "Validation (Error|Warning)|VUID-" TIMEOUT 300)
 add_test(NAME view.window_animation_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
          $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb)
 set_tests_properties(view.window_animation_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)

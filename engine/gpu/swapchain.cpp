@@ -8,13 +8,14 @@
 
 namespace versor::gpu {
 
-Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuffer)
-    : context_(context), surface_(surface) {
+Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuffer,
+                     bool owns_surface)
+    : context_(context), surface_(surface), owns_surface_(owns_surface) {
   VkBool32 supported = VK_FALSE;
   vkGetPhysicalDeviceSurfaceSupportKHR(context.physical_device(), context.queue_family(), surface,
                                        &supported);
   if (!supported) {
-    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
+    if (owns_surface_) vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
     throw Error(context.device_name() + " cannot present to this window from its graphics queue");
   }
   uint32_t count = 0;
@@ -27,7 +28,7 @@ Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuf
            f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
   });
   if (srgb == formats.end()) {
-    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
+    if (owns_surface_) vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
     throw Error("the window surface offers no 8-bit sRGB format");
   }
   format_ = srgb->format;
@@ -36,7 +37,7 @@ Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuf
     if (!create(framebuffer)) throw Error("the window has no size to create a swapchain for");
   } catch (...) {
     destroy_swapchain();  // the destructor does not run for a constructor that throws
-    vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
+    if (owns_surface_) vkDestroySurfaceKHR(context.instance(), surface_, nullptr);
     throw;
   }
 }
@@ -44,7 +45,7 @@ Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuf
 Swapchain::~Swapchain() {
   vkDeviceWaitIdle(context_.device());
   destroy_swapchain();
-  vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
+  if (owns_surface_) vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
 }
 
 bool Swapchain::create(VkExtent2D framebuffer) {

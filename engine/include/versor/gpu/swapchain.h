@@ -18,7 +18,9 @@ class Swapchain {
  public:
   // Takes ownership of `surface` (destroyed with the swapchain). Throws versor::Error when the
   // device cannot present to the surface or creation fails.
-  Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuffer);
+  // With owns_surface false the surface stays the caller's (an embedding application's).
+  Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuffer,
+            bool owns_surface = true);
   ~Swapchain();
   Swapchain(const Swapchain&) = delete;
   Swapchain& operator=(const Swapchain&) = delete;
@@ -46,6 +48,7 @@ class Swapchain {
 
   Context& context_;
   VkSurfaceKHR surface_;
+  bool owns_surface_ = true;
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkColorSpaceKHR color_space_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
