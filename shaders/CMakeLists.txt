@@ -8,6 +8,7 @@ versor_compile_shaders(versor_shaders
   forward_tbn.vert.glsl
   forward_tbn.frag.glsl
   quat_parity.comp.glsl
+  bench_transforms.comp.glsl
   surface_frame.vert.glsl
   forward_many.frag.glsl
   skinning_dq.comp.glsl

@@ -178,6 +178,9 @@ set_tests_properties(bench.frames_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_EN
 add_test(NAME bench.skinning_short COMMAND versor-bench skinning --frames 1)
 set_tests_properties(bench.skinning_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "\\| spatial [^|]*\\| 32 \\| 2048 \\| \\+50% \\|")
+add_test(NAME bench.table_short COMMAND versor-bench table --short)
+set_tests_properties(bench.table_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "\\| bones in 64 KiB of uniform storage \\|[^\n]*\\| 1\\.50 \\|" TIMEOUT 300)
 add_test(NAME bench.lights_short COMMAND versor-bench lights --size 160x120 --frames 1 --lights 1,8)
 set_tests_properties(bench.lights_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 12")

@@ -15,7 +15,9 @@ add_executable(versor-convert versor-convert/main.cpp)
 target_link_libraries(versor-convert PRIVATE versor_core versor_cli nlohmann_json::nlohmann_json)
 versor_set_warnings(versor-convert)
 
-add_executable(versor-bench versor-bench/main.cpp)
-target_link_libraries(versor-bench PRIVATE versor::engine versor_cli)
+find_package(benchmark CONFIG REQUIRED)
+add_executable(versor-bench versor-bench/main.cpp versor-bench/measurements.cpp
+                            versor-bench/table.cpp versor-bench/plot.cpp)
+target_link_libraries(versor-bench PRIVATE versor::engine versor_cli benchmark::benchmark)
 target_compile_definitions(versor-bench PRIVATE VERSOR_DEFAULT_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 versor_set_warnings(versor-bench)

@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "command_line.h"
+#include "measurements.h"
+#include "plot.h"
+#include "table.h"
 #include "versor/error.h"
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
@@ -26,7 +29,7 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: versor-bench frames|lights|skinning [options]
+constexpr const char* kUsage = R"(usage: versor-bench frames|lights|skinning|table [options]
 
 frames: renders each scene at the given size through the quaternion pipeline and through the
 reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
@@ -42,6 +45,8 @@ options:
   --size WxH        frame size (default 1280x720)
   --frames N        measured frames per pipeline and scene (default 15)
   --lights LIST     light counts for `lights`, comma-separated (default 1,64,256)
+  --svg FILE        `lights`: also plot frame time against light count as an SVG
+  --short           `table`: small targets and few repetitions (for CI)
   --assets DIR      where the glTF models are (default $VERSOR_ASSETS, else ../shared/assets/gltf
                     beside the source tree)
   --device NAME     as for versor-view
@@ -52,14 +57,10 @@ options:
   versor::cli::usage_error("versor-bench", message, 1);
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 // Forward vs deferred vs deferred-TBN over light counts, frames alternating between the three.
 int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
-               const std::vector<uint32_t>& light_counts) {
+               const std::vector<uint32_t>& light_counts, const std::filesystem::path& svg) {
   using versor::render::FrameKind;
   using versor::render::LightingPath;
   versor::render::OffscreenRenderer renderer(context, size);
@@ -70,28 +71,28 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
       "deferred / deferred TBN | forward / forward at 1 light | deferred / forward at 1 "
       "light |\n|---|---|---|---|---|---|---|---|\n");
   double baseline = 0.0;
+  std::vector<double> xs;
+  std::vector<versor::bench::PlotSeries> series{{"forward", "#d95f02", {}},
+                                                {"deferred", "#1b9e77", {}},
+                                                {"deferred TBN", "#7570b3", {}}};
   for (uint32_t count : light_counts) {
-    versor::Scene scene = versor::make_light_grid_scene(count);
-    versor::render::GpuScene gpu_scene(context, scene);
-    struct Variant {
-      FrameKind kind;
-      LightingPath path;
-      std::vector<double> ms;
-    } variants[3] = {{FrameKind::quat, LightingPath::forward, {}},
-                     {FrameKind::quat, LightingPath::deferred, {}},
-                     {FrameKind::tbn, LightingPath::deferred, {}}};
-    for (int f = -2; f < frames; ++f) {  // two warm-up frames each
-      for (Variant& v : variants) {
-        versor::render::FrameTiming t;
-        renderer.render(gpu_scene, scene, &t, v.kind, v.path);
-        if (f >= 0) v.ms.push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
-      }
-    }
-    const double fwd = median(variants[0].ms), def = median(variants[1].ms),
-                 tbn = median(variants[2].ms);
-    if (baseline == 0.0) baseline = fwd;
-    std::printf("| %u | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %.2f |\n", count + 1, fwd, def,
-                tbn, def / fwd, def / tbn, fwd / baseline, def / baseline);
+    const versor::bench::LightTimes t = versor::bench::measure_lights(renderer, context, count, frames);
+    if (baseline == 0.0) baseline = t.forward;
+    std::printf("| %u | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %.2f |\n", count + 1, t.forward,
+                t.deferred, t.deferred_tbn, t.deferred / t.forward, t.deferred / t.deferred_tbn,
+                t.forward / baseline, t.deferred / baseline);
+    xs.push_back(double(count + 1));
+    series[0].values.push_back(t.forward);
+    series[1].values.push_back(t.deferred);
+    series[2].values.push_back(t.deferred_tbn);
+  }
+  if (!svg.empty()) {
+    versor::bench::write_svg_plot(svg,
+                                  "frame time against light count, " + std::to_string(size.width) +
+                                      "x" + std::to_string(size.height) + ", " +
+                                      context.device_name(),
+                                  "lights", "ms per frame", xs, series);
+    std::printf("\nplot: %s\n", svg.string().c_str());
   }
   std::printf("\n(each scene also has one dim directional light, counted above)\n");
   std::printf(
@@ -101,39 +102,6 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
       versor::render::GBuffer::bytes_per_pixel(FrameKind::tbn));
   return 0;
 }
-
-// GPU time of one recording, by timestamps (0 when the queue has none).
-class GpuTimer {
- public:
-  explicit GpuTimer(versor::gpu::Context& context) : context_(context) {
-    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = 2;
-    VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool_), "creating a query pool");
-  }
-  ~GpuTimer() { vkDestroyQueryPool(context_.device(), pool_, nullptr); }
-  GpuTimer(const GpuTimer&) = delete;
-  GpuTimer& operator=(const GpuTimer&) = delete;
-
-  template <class Record>
-  double measure_ms(const char* what, Record&& record) {
-    versor::gpu::submit_and_wait(context_, what, [&](VkCommandBuffer cmd) {
-      vkCmdResetQueryPool(cmd, pool_, 0, 2);
-      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool_, 0);
-      record(cmd);
-      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_, 1);
-    });
-    uint64_t ticks[2] = {0, 0};
-    if (vkGetQueryPoolResults(context_.device(), pool_, 0, 2, sizeof(ticks), ticks,
-                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
-      return 0.0;
-    return double(ticks[1] - ticks[0]) * context_.properties().limits.timestampPeriod * 1e-6;
-  }
-
- private:
-  versor::gpu::Context& context_;
-  VkQueryPool pool_ = VK_NULL_HANDLE;
-};
 
 // Dual-quaternion vs linear-blend compute skinning vs the CPU reference, in one run.
 int run_skinning(versor::gpu::Context& context, int frames, const std::filesystem::path& assets) {
@@ -161,47 +129,12 @@ int run_skinning(versor::gpu::Context& context, int frames, const std::filesyste
       "| mesh | vertices | GPU dual quaternion (ms) | GPU linear blend (ms) | CPU dual "
       "quaternion (ms) | CPU linear blend (ms) | GPU DQ / GPU LBS | GPU DQ vs CPU DQ "
       "(speed-up) | GPU DQ vertices/s |\n|---|---|---|---|---|---|---|---|---|\n");
-  versor::render::SkinningPass pass(context);
-  GpuTimer timer(context);
+  versor::bench::GpuTimer timer(context);
   for (Entry& e : entries) {
-    versor::render::GpuScene gpu_scene(context, e.scene);
-    gpu_scene.update_frame(e.scene, {64, 64});
-    size_t vertices = 0;
-    for (const auto& s : gpu_scene.skinned()) vertices += e.scene.meshes[s.mesh].vertex_count();
-    std::vector<double> gpu_dq, gpu_lbs, cpu_dq, cpu_lbs;
-    for (int f = -2; f < frames; ++f) {
-      const double dq = timer.measure_ms(
-          "benchmarking dual-quaternion skinning",
-          [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, FrameKind::quat); });
-      const double lbs = timer.measure_ms(
-          "benchmarking linear blend skinning",
-          [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, FrameKind::tbn); });
-      double c_dq = 0.0, c_lbs = 0.0;
-      for (const auto& s : gpu_scene.skinned()) {
-        const versor::Mesh& mesh = e.scene.meshes[s.mesh];
-        const std::vector<versor::Spatial> bones =
-            versor::bone_spatials(e.scene, e.scene.skins[s.skin]);
-        std::vector<glm::mat4> matrices;
-        for (const versor::Spatial& b : bones) matrices.push_back(versor::to_mat4(b));
-        auto t0 = std::chrono::steady_clock::now();
-        const auto a = versor::skin_dual_quaternion(mesh, bones);
-        auto t1 = std::chrono::steady_clock::now();
-        const auto b = versor::skin_linear(mesh, matrices);
-        auto t2 = std::chrono::steady_clock::now();
-        c_dq += std::chrono::duration<double, std::milli>(t1 - t0).count();
-        c_lbs += std::chrono::duration<double, std::milli>(t2 - t1).count();
-        if (a.positions.empty() || b.positions.empty()) return 2;  // keeps the work observable
-      }
-      if (f < 0) continue;
-      gpu_dq.push_back(dq);
-      gpu_lbs.push_back(lbs);
-      cpu_dq.push_back(c_dq);
-      cpu_lbs.push_back(c_lbs);
-    }
-    const double gd = median(gpu_dq), gl = median(gpu_lbs), cd = median(cpu_dq),
-                 cl = median(cpu_lbs);
+    const versor::bench::SkinTimes t = versor::bench::measure_skinning(context, timer, e.scene, frames);
     std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.3g |\n", e.name.c_str(),
-                vertices, gd, gl, cd, cl, gd / gl, cd / gd, double(vertices) / (gd * 1e-3));
+                t.vertices, t.gpu_dq, t.gpu_lbs, t.cpu_dq, t.cpu_lbs, t.gpu_dq / t.gpu_lbs,
+                t.cpu_dq / t.gpu_dq, double(t.vertices) / (t.gpu_dq * 1e-3));
   }
   const size_t spatial = sizeof(versor::shader::GpuSpatial),
                dual_quat = sizeof(versor::shader::GpuDualQuat) + 4, affine = 12 * sizeof(float),
@@ -228,9 +161,12 @@ int main(int argc, char** argv) {
     return argc < 2 ? 1 : 0;
   }
   const std::string benchmark = argv[1];
-  if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning")
+  if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
+      benchmark != "table")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
+  std::filesystem::path svg;
+  bool short_run = false;
   uint32_t width = 1280, height = 720;
   int frames = 15;
   std::string device;
@@ -246,6 +182,10 @@ int main(int argc, char** argv) {
     } else if (arg == "--frames") {
       frames = std::atoi(value().c_str());
       if (frames < 1) usage_error("--frames wants a positive number");
+    } else if (arg == "--svg") {
+      svg = value();
+    } else if (arg == "--short") {
+      short_run = true;
     } else if (arg == "--lights") {
       light_counts.clear();
       const std::string list = value();
@@ -269,7 +209,9 @@ int main(int argc, char** argv) {
     versor::gpu::ContextOptions context_options;
     context_options.device = device;
     versor::gpu::Context context(context_options);
-    if (benchmark == "lights") return run_lights(context, {width, height}, frames, light_counts);
+    if (benchmark == "lights")
+      return run_lights(context, {width, height}, frames, light_counts, svg);
+    if (benchmark == "table") return versor::bench::run_table(context, short_run);
     if (benchmark == "skinning") return run_skinning(context, frames, assets);
     struct Entry {
       std::string name;
@@ -307,22 +249,12 @@ int main(int argc, char** argv) {
     // FlightHelmet and the mirror test are lit by the default rig (1 light).
     versor::render::OffscreenRenderer renderer(context, {width, height});
     for (Entry& e : entries) {
-      versor::render::GpuScene gpu_scene(context, e.scene);
       size_t vertices = 0;
       for (const versor::Instance& instance : e.scene.instances)
         vertices += e.scene.meshes[instance.mesh].vertex_count();
-      std::vector<double> quat, tbn;
-      for (int f = -2; f < frames; ++f) {  // two warm-up frames each
-        versor::render::FrameTiming tq, tt;
-        renderer.render(gpu_scene, e.scene, &tq, versor::render::FrameKind::quat);
-        renderer.render(gpu_scene, e.scene, &tt, versor::render::FrameKind::tbn);
-        if (f >= 0) {
-          quat.push_back(tq.gpu_ms > 0 ? tq.gpu_ms : tq.cpu_ms);
-          tbn.push_back(tt.gpu_ms > 0 ? tt.gpu_ms : tt.cpu_ms);
-        }
-      }
-      const double q = median(quat), t = median(tbn);
-      std::printf("| %s | %zu | %.2f | %.2f | %.3f |\n", e.name.c_str(), vertices, q, t, q / t);
+      const versor::bench::FrameTimes t = versor::bench::measure_frames(renderer, context, e.scene, frames);
+      std::printf("| %s | %zu | %.2f | %.2f | %.3f |\n", e.name.c_str(), vertices, t.quat, t.tbn,
+                  t.quat / t.tbn);
     }
     std::printf(
         "\nvertex bytes read per vertex by the vertex stage (both also read UVs, 2 x 8 bytes):\n"

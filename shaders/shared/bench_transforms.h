@@ -1,0 +1,35 @@
+// The GPU half of `versor-bench table` (bench_transforms.comp.glsl): the cost of combining and of
+// applying transforms, spatials against 4x4 matrices, timed on the device.
+#ifndef VERSOR_SHARED_BENCH_TRANSFORMS_H
+#define VERSOR_SHARED_BENCH_TRANSFORMS_H
+
+#include "prelude.h"
+#include "spatial.h"
+
+#define VERSOR_BENCH_BINDING_SPATIALS 0  // GpuSpatial[2 per invocation]
+#define VERSOR_BENCH_BINDING_MATRICES 1  // mat4[2 per invocation]
+#define VERSOR_BENCH_BINDING_OUTPUT 2    // vec4[1 per invocation]: keeps the work observable
+#define VERSOR_BENCH_WORKGROUP_SIZE 64
+
+// GpuBenchConstants.mode values.
+#define VERSOR_BENCH_COMBINE_SPATIALS 0
+#define VERSOR_BENCH_COMBINE_MATRICES 1
+#define VERSOR_BENCH_APPLY_SPATIAL 2
+#define VERSOR_BENCH_APPLY_MATRIX 3
+
+VERSOR_SHARED_BEGIN
+
+struct GpuBenchConstants {
+  uint mode;
+  uint iterations;  // dependent operations per invocation
+  uint count;       // invocations
+  uint reserved;
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuBenchConstants, 16);
+#endif
+
+#endif

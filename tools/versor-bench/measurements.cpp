@@ -1,0 +1,133 @@
+#include "measurements.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "versor/geometry/skinning.h"
+#include "versor/gpu/commands.h"
+#include "versor/gpu/vk_check.h"
+#include "versor/render/gpu_scene.h"
+#include "versor/scene/default_scene.h"
+
+namespace versor::bench {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+GpuTimer::GpuTimer(gpu::Context& context) : context_(context) {
+  VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  info.queryCount = 2;
+  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool_), "creating a query pool");
+}
+
+GpuTimer::~GpuTimer() { vkDestroyQueryPool(context_.device(), pool_, nullptr); }
+
+double GpuTimer::measure_ms(const char* what, const std::function<void(VkCommandBuffer)>& record) {
+  gpu::submit_and_wait(context_, what, [&](VkCommandBuffer cmd) {
+    vkCmdResetQueryPool(cmd, pool_, 0, 2);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool_, 0);
+    record(cmd);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_, 1);
+  });
+  uint64_t ticks[2] = {0, 0};
+  if (vkGetQueryPoolResults(context_.device(), pool_, 0, 2, sizeof(ticks), ticks, sizeof(uint64_t),
+                            VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+    return 0.0;
+  return double(ticks[1] - ticks[0]) * context_.properties().limits.timestampPeriod * 1e-6;
+}
+
+namespace {
+
+double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene, const Scene& scene,
+                render::FrameKind kind, render::LightingPath path) {
+  render::FrameTiming t;
+  renderer.render(gpu_scene, scene, &t, kind, path);
+  return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
+}
+
+}  // namespace
+
+FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
+                          const Scene& scene, int frames) {
+  render::GpuScene gpu_scene(context, scene);
+  std::vector<double> quat, tbn;
+  for (int f = -2; f < frames; ++f) {  // two warm-up frames each
+    const double q = frame_ms(renderer, gpu_scene, scene, render::FrameKind::quat,
+                              render::LightingPath::forward);
+    const double t = frame_ms(renderer, gpu_scene, scene, render::FrameKind::tbn,
+                              render::LightingPath::forward);
+    if (f < 0) continue;
+    quat.push_back(q);
+    tbn.push_back(t);
+  }
+  return {median(quat), median(tbn)};
+}
+
+LightTimes measure_lights(render::OffscreenRenderer& renderer, gpu::Context& context,
+                          uint32_t lights, int frames) {
+  const Scene scene = make_light_grid_scene(lights);
+  render::GpuScene gpu_scene(context, scene);
+  std::vector<double> fwd, def, tbn;
+  for (int f = -2; f < frames; ++f) {
+    const double a = frame_ms(renderer, gpu_scene, scene, render::FrameKind::quat,
+                              render::LightingPath::forward);
+    const double b = frame_ms(renderer, gpu_scene, scene, render::FrameKind::quat,
+                              render::LightingPath::deferred);
+    const double c = frame_ms(renderer, gpu_scene, scene, render::FrameKind::tbn,
+                              render::LightingPath::deferred);
+    if (f < 0) continue;
+    fwd.push_back(a);
+    def.push_back(b);
+    tbn.push_back(c);
+  }
+  return {median(fwd), median(def), median(tbn)};
+}
+
+SkinTimes measure_skinning(gpu::Context& context, GpuTimer& timer, const Scene& scene, int frames) {
+  render::SkinningPass pass(context);
+  render::GpuScene gpu_scene(context, scene);
+  gpu_scene.update_frame(scene, {64, 64});
+  SkinTimes out;
+  for (const auto& s : gpu_scene.skinned()) out.vertices += scene.meshes[s.mesh].vertex_count();
+  std::vector<double> gpu_dq, gpu_lbs, cpu_dq, cpu_lbs;
+  size_t keep = 0;  // keeps the CPU work observable (see sink)
+  for (int f = -2; f < frames; ++f) {
+    const double dq = timer.measure_ms("benchmarking dual-quaternion skinning", [&](VkCommandBuffer cmd) {
+      pass.record(cmd, gpu_scene, render::FrameKind::quat);
+    });
+    const double lbs = timer.measure_ms("benchmarking linear blend skinning", [&](VkCommandBuffer cmd) {
+      pass.record(cmd, gpu_scene, render::FrameKind::tbn);
+    });
+    double c_dq = 0.0, c_lbs = 0.0;
+    for (const auto& s : gpu_scene.skinned()) {
+      const Mesh& mesh = scene.meshes[s.mesh];
+      const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[s.skin]);
+      std::vector<glm::mat4> matrices;
+      for (const Spatial& b : bones) matrices.push_back(to_mat4(b));
+      const auto t0 = std::chrono::steady_clock::now();
+      keep += skin_dual_quaternion(mesh, bones).positions.size();
+      const auto t1 = std::chrono::steady_clock::now();
+      keep += skin_linear(mesh, matrices).positions.size();
+      const auto t2 = std::chrono::steady_clock::now();
+      c_dq += std::chrono::duration<double, std::milli>(t1 - t0).count();
+      c_lbs += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    }
+    if (f < 0) continue;
+    gpu_dq.push_back(dq);
+    gpu_lbs.push_back(lbs);
+    cpu_dq.push_back(c_dq);
+    cpu_lbs.push_back(c_lbs);
+  }
+  out.gpu_dq = median(gpu_dq);
+  out.gpu_lbs = median(gpu_lbs);
+  out.cpu_dq = median(cpu_dq);
+  out.cpu_lbs = median(cpu_lbs);
+  static volatile size_t sink;
+  sink = keep;
+  return out;
+}
+
+}  // namespace versor::bench

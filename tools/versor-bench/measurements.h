@@ -1,0 +1,56 @@
+// The measurements versor-bench reports, each taken with the variants alternating in one run so
+// that the ratios compare like with like: frame times (quaternion vs reference, forward vs
+// deferred) and skinning times (dual quaternion vs linear blend, GPU vs CPU).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <vector>
+
+#include "versor/gpu/context.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/render/skinning_pass.h"
+#include "versor/scene/scene.h"
+
+namespace versor::bench {
+
+double median(std::vector<double> values);
+
+// GPU time of one recording, by timestamps (0 when the queue has none).
+class GpuTimer {
+ public:
+  explicit GpuTimer(gpu::Context& context);
+  ~GpuTimer();
+  GpuTimer(const GpuTimer&) = delete;
+  GpuTimer& operator=(const GpuTimer&) = delete;
+  double measure_ms(const char* what, const std::function<void(VkCommandBuffer)>& record);
+
+ private:
+  gpu::Context& context_;
+  VkQueryPool pool_ = VK_NULL_HANDLE;
+};
+
+// Median GPU frame time (CPU time where the queue has no timestamps) of `scene` through the
+// quaternion and the reference forward pipelines, frames alternating, after two warm-up frames.
+struct FrameTimes {
+  double quat = 0.0, tbn = 0.0;
+};
+FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
+                          const Scene& scene, int frames);
+
+// Forward, deferred and deferred-TBN on the many-lights scene with `lights` lights.
+struct LightTimes {
+  double forward = 0.0, deferred = 0.0, deferred_tbn = 0.0;
+};
+LightTimes measure_lights(render::OffscreenRenderer& renderer, gpu::Context& context,
+                          uint32_t lights, int frames);
+
+// Compute skinning (dual quaternion, linear blend) and the CPU reference on every skinned
+// instance of `scene` in its current pose.
+struct SkinTimes {
+  double gpu_dq = 0.0, gpu_lbs = 0.0, cpu_dq = 0.0, cpu_lbs = 0.0;
+  size_t vertices = 0;
+};
+SkinTimes measure_skinning(gpu::Context& context, GpuTimer& timer, const Scene& scene, int frames);
+
+}  // namespace versor::bench
