@@ -14,6 +14,8 @@ gpu::ContextOptions context_options(const RendererOptions& o) {
   gpu::ContextOptions c;
   c.device = o.device;
   c.validation = o.validation;
+  c.instance_extensions = o.instance_extensions;
+  if (o.presentation) c.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   return c;
 }
 

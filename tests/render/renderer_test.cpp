@@ -90,6 +90,18 @@ TEST_F(RendererTest, LightsAndNodesAddedAtRunTimeShowAndMove) {
   EXPECT_THROW(renderer.add_light(light, 99), Error);
 }
 
+TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {
+  RendererOptions options;
+  options.validation = true;
+  options.instance_extensions = {VK_KHR_SURFACE_EXTENSION_NAME};
+  options.presentation = true;  // VK_KHR_swapchain on its device
+  Renderer renderer(options);
+  EXPECT_FALSE(renderer.context().external());
+  const gpu::RgbaImage image = renderer.render_image({64, 48});
+  EXPECT_EQ(image.width, 64u);
+  EXPECT_EQ(renderer.context().validation_log().count(), 0u);
+}
+
 TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
   const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;

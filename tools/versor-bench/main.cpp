@@ -57,7 +57,6 @@ options:
   versor::cli::usage_error("versor-bench", message, 1);
 }
 
-
 // Forward vs deferred vs deferred-TBN over light counts, frames alternating between the three.
 int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
                const std::vector<uint32_t>& light_counts, const std::filesystem::path& svg) {
@@ -72,11 +71,11 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
       "light |\n|---|---|---|---|---|---|---|---|\n");
   double baseline = 0.0;
   std::vector<double> xs;
-  std::vector<versor::bench::PlotSeries> series{{"forward", "#d95f02", {}},
-                                                {"deferred", "#1b9e77", {}},
-                                                {"deferred TBN", "#7570b3", {}}};
+  std::vector<versor::bench::PlotSeries> series{
+      {"forward", "#d95f02", {}}, {"deferred", "#1b9e77", {}}, {"deferred TBN", "#7570b3", {}}};
   for (uint32_t count : light_counts) {
-    const versor::bench::LightTimes t = versor::bench::measure_lights(renderer, context, count, frames);
+    const versor::bench::LightTimes t =
+        versor::bench::measure_lights(renderer, context, count, frames);
     if (baseline == 0.0) baseline = t.forward;
     std::printf("| %u | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %.2f |\n", count + 1, t.forward,
                 t.deferred, t.deferred_tbn, t.deferred / t.forward, t.deferred / t.deferred_tbn,
@@ -131,7 +130,8 @@ int run_skinning(versor::gpu::Context& context, int frames, const std::filesyste
       "(speed-up) | GPU DQ vertices/s |\n|---|---|---|---|---|---|---|---|---|\n");
   versor::bench::GpuTimer timer(context);
   for (Entry& e : entries) {
-    const versor::bench::SkinTimes t = versor::bench::measure_skinning(context, timer, e.scene, frames);
+    const versor::bench::SkinTimes t =
+        versor::bench::measure_skinning(context, timer, e.scene, frames);
     std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.3g |\n", e.name.c_str(),
                 t.vertices, t.gpu_dq, t.gpu_lbs, t.cpu_dq, t.cpu_lbs, t.gpu_dq / t.gpu_lbs,
                 t.cpu_dq / t.gpu_dq, double(t.vertices) / (t.gpu_dq * 1e-3));
@@ -252,7 +252,8 @@ int main(int argc, char** argv) {
       size_t vertices = 0;
       for (const versor::Instance& instance : e.scene.instances)
         vertices += e.scene.meshes[instance.mesh].vertex_count();
-      const versor::bench::FrameTimes t = versor::bench::measure_frames(renderer, context, e.scene, frames);
+      const versor::bench::FrameTimes t =
+          versor::bench::measure_frames(renderer, context, e.scene, frames);
       std::printf("| %s | %zu | %.2f | %.2f | %.3f |\n", e.name.c_str(), vertices, t.quat, t.tbn,
                   t.quat / t.tbn);
     }

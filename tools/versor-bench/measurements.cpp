@@ -23,7 +23,9 @@ GpuTimer::GpuTimer(gpu::Context& context) : context_(context) {
   VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool_), "creating a query pool");
 }
 
-GpuTimer::~GpuTimer() { vkDestroyQueryPool(context_.device(), pool_, nullptr); }
+GpuTimer::~GpuTimer() {
+  vkDestroyQueryPool(context_.device(), pool_, nullptr);
+}
 
 double GpuTimer::measure_ms(const char* what, const std::function<void(VkCommandBuffer)>& record) {
   gpu::submit_and_wait(context_, what, [&](VkCommandBuffer cmd) {
@@ -41,8 +43,8 @@ double GpuTimer::measure_ms(const char* what, const std::function<void(VkCommand
 
 namespace {
 
-double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene, const Scene& scene,
-                render::FrameKind kind, render::LightingPath path) {
+double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
+                const Scene& scene, render::FrameKind kind, render::LightingPath path) {
   render::FrameTiming t;
   renderer.render(gpu_scene, scene, &t, kind, path);
   return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
@@ -57,8 +59,8 @@ FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& con
   for (int f = -2; f < frames; ++f) {  // two warm-up frames each
     const double q = frame_ms(renderer, gpu_scene, scene, render::FrameKind::quat,
                               render::LightingPath::forward);
-    const double t = frame_ms(renderer, gpu_scene, scene, render::FrameKind::tbn,
-                              render::LightingPath::forward);
+    const double t =
+        frame_ms(renderer, gpu_scene, scene, render::FrameKind::tbn, render::LightingPath::forward);
     if (f < 0) continue;
     quat.push_back(q);
     tbn.push_back(t);
@@ -95,12 +97,12 @@ SkinTimes measure_skinning(gpu::Context& context, GpuTimer& timer, const Scene& 
   std::vector<double> gpu_dq, gpu_lbs, cpu_dq, cpu_lbs;
   size_t keep = 0;  // keeps the CPU work observable (see sink)
   for (int f = -2; f < frames; ++f) {
-    const double dq = timer.measure_ms("benchmarking dual-quaternion skinning", [&](VkCommandBuffer cmd) {
-      pass.record(cmd, gpu_scene, render::FrameKind::quat);
-    });
-    const double lbs = timer.measure_ms("benchmarking linear blend skinning", [&](VkCommandBuffer cmd) {
-      pass.record(cmd, gpu_scene, render::FrameKind::tbn);
-    });
+    const double dq = timer.measure_ms(
+        "benchmarking dual-quaternion skinning",
+        [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, render::FrameKind::quat); });
+    const double lbs = timer.measure_ms(
+        "benchmarking linear blend skinning",
+        [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, render::FrameKind::tbn); });
     double c_dq = 0.0, c_lbs = 0.0;
     for (const auto& s : gpu_scene.skinned()) {
       const Mesh& mesh = scene.meshes[s.mesh];

@@ -51,12 +51,13 @@ void write_svg_plot(const std::filesystem::path& file, const std::string& title,
         << "\" text-anchor=\"end\">" << y << "</text>\n";
   }
   svg << "<line x1=\"" << px(0) << "\" y1=\"" << py(0) << "\" x2=\"" << px(x_max) << "\" y2=\""
-      << py(0) << "\" stroke=\"black\"/>\n<line x1=\"" << px(0) << "\" y1=\"" << py(0)
-      << "\" x2=\"" << px(0) << "\" y2=\"" << py(y_max) << "\" stroke=\"black\"/>\n"
+      << py(0) << "\" stroke=\"black\"/>\n<line x1=\"" << px(0) << "\" y1=\"" << py(0) << "\" x2=\""
+      << px(0) << "\" y2=\"" << py(y_max) << "\" stroke=\"black\"/>\n"
       << "<text x=\"" << (px(0) + px(x_max)) / 2 << "\" y=\"" << h - 12
       << "\" text-anchor=\"middle\">" << x_label << "</text>\n"
       << "<text x=\"18\" y=\"" << (py(0) + py(y_max)) / 2 << "\" text-anchor=\"middle\" "
-      << "transform=\"rotate(-90 18 " << (py(0) + py(y_max)) / 2 << ")\">" << y_label << "</text>\n";
+      << "transform=\"rotate(-90 18 " << (py(0) + py(y_max)) / 2 << ")\">" << y_label
+      << "</text>\n";
   for (size_t k = 0; k < series.size(); ++k) {
     const PlotSeries& s = series[k];
     svg << "<polyline fill=\"none\" stroke=\"" << s.color << "\" stroke-width=\"2\" points=\"";

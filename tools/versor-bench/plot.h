@@ -9,7 +9,7 @@ namespace versor::bench {
 
 struct PlotSeries {
   std::string name;
-  std::string color;  // an SVG colour, e.g. "#1b9e77"
+  std::string color;           // an SVG colour, e.g. "#1b9e77"
   std::vector<double> values;  // one per x
 };
 

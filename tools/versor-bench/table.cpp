@@ -178,7 +178,8 @@ std::map<int, double> run_gpu(gpu::Context& context, bool short_run) {
                     spatial_buffer.handle())
             .buffer(VERSOR_BENCH_BINDING_MATRICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                     matrix_buffer.handle())
-            .buffer(VERSOR_BENCH_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, output.handle());
+            .buffer(VERSOR_BENCH_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                    output.handle());
         push.push(context, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout);
         const shader::GpuBenchConstants constants{uint32_t(mode), iterations, count, 0};
         vkCmdPushConstants(cmd, layout.handle(), kCompute, 0, sizeof(constants), &constants);
@@ -199,7 +200,8 @@ double nlerp_error_degrees(float apart) {
   double worst = 0.0;
   for (int i = 0; i <= 1000; ++i) {
     const float t = float(i) / 1000.0f;
-    worst = std::max(worst, double(glm::degrees(rotation_angle_between(nlerp(a, b, t), slerp(a, b, t)))));
+    worst = std::max(worst,
+                     double(glm::degrees(rotation_angle_between(nlerp(a, b, t), slerp(a, b, t)))));
   }
   return worst;
 }
@@ -228,65 +230,80 @@ int run_table(gpu::Context& context, bool short_run) {
 
   const auto ratio = [](double q, double m) { return q / m; };
   std::printf("## Table 2.1, measured%s\n\n", short_run ? " (short run: noisy)" : "");
-  std::printf("on %s; CPU rows by Google Benchmark (one thread), GPU rows by timestamps around a\n"
-              "compute dispatch of dependent chains; frame rows at %ux%u.\n\n",
-              context.device_description().c_str(), size.width, size.height);
-  std::printf("| row | matrix (chapter) | quaternion (chapter) | measured: matrix | measured: "
-              "quaternion | quaternion / matrix |\n|---|---|---|---|---|---|\n");
-  std::printf("| struct Spatial | mat3 rotation_scale; vec3 position | quaternion rotation; vec3 "
-              "position; float scale | 48 bytes (3 x vec4, as a 3x4 affine matrix) | %zu bytes "
-              "(GpuSpatial) | %.2f |\n",
-              sizeof(shader::GpuSpatial), double(sizeof(shader::GpuSpatial)) / 48.0);
+  std::printf(
+      "on %s; CPU rows by Google Benchmark (one thread), GPU rows by timestamps around a\n"
+      "compute dispatch of dependent chains; frame rows at %ux%u.\n\n",
+      context.device_description().c_str(), size.width, size.height);
+  std::printf(
+      "| row | matrix (chapter) | quaternion (chapter) | measured: matrix | measured: "
+      "quaternion | quaternion / matrix |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| struct Spatial | mat3 rotation_scale; vec3 position | quaternion rotation; vec3 "
+      "position; float scale | 48 bytes (3 x vec4, as a 3x4 affine matrix) | %zu bytes "
+      "(GpuSpatial) | %.2f |\n",
+      sizeof(shader::GpuSpatial), double(sizeof(shader::GpuSpatial)) / 48.0);
   std::printf("| vectors to store (four-component) | three | two | 3 | 2 | 0.67 |\n");
-  std::printf("| per-vertex tangent frame | - | - | 32 bytes (NORMAL vec4 + TANGENT vec4; 28 "
-              "packed) | 16 bytes (quaternion; handedness in position.w) | 0.50 |\n");
+  std::printf(
+      "| per-vertex tangent frame | - | - | 32 bytes (NORMAL vec4 + TANGENT vec4; 28 "
+      "packed) | 16 bytes (quaternion; handedness in position.w) | 0.50 |\n");
   std::printf("| understanding difficulty | easy | medium | - | - | - |\n");
-  std::printf("| interpolation flexibility | low | high | lerp of two rotations 90 degrees apart "
-              "shrinks the axes to %.3f (not a rotation) | nlerp within %.2f degrees of slerp for "
-              "keys 90 degrees apart, %.2f for 180; slerp exact | - |\n",
-              matrix_lerp_axis_length(), nlerp_error_degrees(90.0f), nlerp_error_degrees(179.9f));
-  std::printf("| combining transforms cost | high | medium | CPU %.2f ns, GPU %.2f ns (mat4 * "
-              "mat4) | CPU %.2f ns, GPU %.2f ns (combine) | CPU %.2f, GPU %.2f |\n",
-              cpu.at("combine matrices"), gpu_ns.at(VERSOR_BENCH_COMBINE_MATRICES),
-              cpu.at("combine spatials"), gpu_ns.at(VERSOR_BENCH_COMBINE_SPATIALS),
-              ratio(cpu.at("combine spatials"), cpu.at("combine matrices")),
-              ratio(gpu_ns.at(VERSOR_BENCH_COMBINE_SPATIALS), gpu_ns.at(VERSOR_BENCH_COMBINE_MATRICES)));
-  std::printf("| applying transforms cost | low | medium | CPU %.2f ns, GPU %.2f ns (mat4 * "
-              "vec4) | CPU %.2f ns, GPU %.2f ns (trans_for) | CPU %.2f, GPU %.2f |\n",
-              cpu.at("apply matrix"), gpu_ns.at(VERSOR_BENCH_APPLY_MATRIX), cpu.at("apply spatial"),
-              gpu_ns.at(VERSOR_BENCH_APPLY_SPATIAL),
-              ratio(cpu.at("apply spatial"), cpu.at("apply matrix")),
-              ratio(gpu_ns.at(VERSOR_BENCH_APPLY_SPATIAL), gpu_ns.at(VERSOR_BENCH_APPLY_MATRIX)));
-  std::printf("| vector into tangent space (CPU) | - | - | %.2f ns (mat3 * vec3) | %.2f ns "
-              "(rotate, then x * H) | %.2f |\n",
-              cpu.at("tangent TBN"), cpu.at("tangent quaternion"),
-              ratio(cpu.at("tangent quaternion"), cpu.at("tangent TBN")));
-  std::printf("| hardware support | high | medium | built-in mat * vec | quat.glsl from cross "
-              "and dot | - |\n");
-  std::printf("| non-uniform scale support | yes | no | yes | no: reported and approximated "
-              "(or refused) by the importer | - |\n");
-  std::printf("| perspective transform | can be added easily, resulting in mat4 | manual only | "
-              "mat4, 64 bytes | project_perspective, 4 numbers (16 bytes) | 0.25 |\n");
-  std::printf("| bones in 64 KiB of uniform storage | - | - | %d (3x4 matrices) | %d (spatials) "
-              "| %.2f |\n",
-              65536 / 48, 65536 / int(sizeof(shader::GpuSpatial)),
-              double(65536 / sizeof(shader::GpuSpatial)) / double(65536 / 48));
-  std::printf("| forward frame, default scene, 1 light | - | - | %.2f ms (TBN reference) | %.2f ms "
-              "| %.2f |\n",
-              frame.tbn, frame.quat, ratio(frame.quat, frame.tbn));
-  std::printf("| deferred frame, %u lights | - | - | %.2f ms (TBN G-buffer, %u B/pixel) | %.2f ms "
-              "(%u B/pixel) | %.2f |\n",
-              short_run ? 17u : 257u, lights.deferred_tbn,
-              render::GBuffer::bytes_per_pixel(render::FrameKind::tbn), lights.deferred,
-              render::GBuffer::bytes_per_pixel(render::FrameKind::quat),
-              ratio(lights.deferred, lights.deferred_tbn));
-  std::printf("| deferred against forward, %u lights | - | - | forward %.2f ms | deferred %.2f ms "
-              "| %.2f |\n",
-              short_run ? 17u : 257u, lights.forward, lights.deferred,
-              ratio(lights.deferred, lights.forward));
-  std::printf("| compute skinning, %zu vertices, 32 bones | - | - | %.3f ms (linear blend) | %.3f "
-              "ms (dual quaternion) | %.2f |\n",
-              skin.vertices, skin.gpu_lbs, skin.gpu_dq, ratio(skin.gpu_dq, skin.gpu_lbs));
+  std::printf(
+      "| interpolation flexibility | low | high | lerp of two rotations 90 degrees apart "
+      "shrinks the axes to %.3f (not a rotation) | nlerp within %.2f degrees of slerp for "
+      "keys 90 degrees apart, %.2f for 180; slerp exact | - |\n",
+      matrix_lerp_axis_length(), nlerp_error_degrees(90.0f), nlerp_error_degrees(179.9f));
+  std::printf(
+      "| combining transforms cost | high | medium | CPU %.2f ns, GPU %.2f ns (mat4 * "
+      "mat4) | CPU %.2f ns, GPU %.2f ns (combine) | CPU %.2f, GPU %.2f |\n",
+      cpu.at("combine matrices"), gpu_ns.at(VERSOR_BENCH_COMBINE_MATRICES),
+      cpu.at("combine spatials"), gpu_ns.at(VERSOR_BENCH_COMBINE_SPATIALS),
+      ratio(cpu.at("combine spatials"), cpu.at("combine matrices")),
+      ratio(gpu_ns.at(VERSOR_BENCH_COMBINE_SPATIALS), gpu_ns.at(VERSOR_BENCH_COMBINE_MATRICES)));
+  std::printf(
+      "| applying transforms cost | low | medium | CPU %.2f ns, GPU %.2f ns (mat4 * "
+      "vec4) | CPU %.2f ns, GPU %.2f ns (trans_for) | CPU %.2f, GPU %.2f |\n",
+      cpu.at("apply matrix"), gpu_ns.at(VERSOR_BENCH_APPLY_MATRIX), cpu.at("apply spatial"),
+      gpu_ns.at(VERSOR_BENCH_APPLY_SPATIAL), ratio(cpu.at("apply spatial"), cpu.at("apply matrix")),
+      ratio(gpu_ns.at(VERSOR_BENCH_APPLY_SPATIAL), gpu_ns.at(VERSOR_BENCH_APPLY_MATRIX)));
+  std::printf(
+      "| vector into tangent space (CPU) | - | - | %.2f ns (mat3 * vec3) | %.2f ns "
+      "(rotate, then x * H) | %.2f |\n",
+      cpu.at("tangent TBN"), cpu.at("tangent quaternion"),
+      ratio(cpu.at("tangent quaternion"), cpu.at("tangent TBN")));
+  std::printf(
+      "| hardware support | high | medium | built-in mat * vec | quat.glsl from cross "
+      "and dot | - |\n");
+  std::printf(
+      "| non-uniform scale support | yes | no | yes | no: reported and approximated "
+      "(or refused) by the importer | - |\n");
+  std::printf(
+      "| perspective transform | can be added easily, resulting in mat4 | manual only | "
+      "mat4, 64 bytes | project_perspective, 4 numbers (16 bytes) | 0.25 |\n");
+  std::printf(
+      "| bones in 64 KiB of uniform storage | - | - | %d (3x4 matrices) | %d (spatials) "
+      "| %.2f |\n",
+      65536 / 48, 65536 / int(sizeof(shader::GpuSpatial)),
+      double(65536 / sizeof(shader::GpuSpatial)) / double(65536 / 48));
+  std::printf(
+      "| forward frame, default scene, 1 light | - | - | %.2f ms (TBN reference) | %.2f ms "
+      "| %.2f |\n",
+      frame.tbn, frame.quat, ratio(frame.quat, frame.tbn));
+  std::printf(
+      "| deferred frame, %u lights | - | - | %.2f ms (TBN G-buffer, %u B/pixel) | %.2f ms "
+      "(%u B/pixel) | %.2f |\n",
+      short_run ? 17u : 257u, lights.deferred_tbn,
+      render::GBuffer::bytes_per_pixel(render::FrameKind::tbn), lights.deferred,
+      render::GBuffer::bytes_per_pixel(render::FrameKind::quat),
+      ratio(lights.deferred, lights.deferred_tbn));
+  std::printf(
+      "| deferred against forward, %u lights | - | - | forward %.2f ms | deferred %.2f ms "
+      "| %.2f |\n",
+      short_run ? 17u : 257u, lights.forward, lights.deferred,
+      ratio(lights.deferred, lights.forward));
+  std::printf(
+      "| compute skinning, %zu vertices, 32 bones | - | - | %.3f ms (linear blend) | %.3f "
+      "ms (dual quaternion) | %.2f |\n",
+      skin.vertices, skin.gpu_lbs, skin.gpu_dq, ratio(skin.gpu_dq, skin.gpu_lbs));
   return 0;
 }
 

@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "versor/gpu/context.h"
 #include "versor/gpu/image.h"
@@ -34,6 +35,11 @@ struct RendererOptions {
   // Only for a Renderer that makes its own device: as gpu::ContextOptions.
   std::string device;       // "lavapipe", "gpu", an index or part of a name; empty: VERSOR_DEVICE
   bool validation = false;  // the Khronos validation layer (also VERSOR_VALIDATION=1)
+  // For presenting to a window: the instance extensions the window system needs (e.g. from
+  // glfwGetRequiredInstanceExtensions) and VK_KHR_swapchain on the device. Then make a
+  // gpu::Swapchain on renderer.context() with the window's surface and record() into its images.
+  std::vector<std::string> instance_extensions;
+  bool presentation = false;
   // How frames are drawn (both switchable at any time).
   render::FrameKind frame = render::FrameKind::quat;              // or the TBN reference pipeline
   render::LightingPath lighting = render::LightingPath::forward;  // or deferred
