@@ -72,7 +72,8 @@ class Renderer {
   // or framed from its bounds, posed at the start of its first animation if it has one. Waits for
   // the GPU to finish with the old scene. Throws versor::Error naming the file and the problem.
   void load_scene(const std::filesystem::path& file);
-  // Replaces the scene with `scene` (validated: throws versor::Error naming the problem).
+  // Replaces the scene with `scene` (validated and uploaded first: on versor::Error, naming the
+  // problem, the previous scene stays).
   void set_scene(Scene scene);
 
   // The scene as data. Moving things needs nothing more: change a node's local spatial
