@@ -7,6 +7,7 @@
 
 #include "lighting.glsl"
 #include "material_sampling.glsl"
+#include "tbn_frame.glsl"
 #include "shared/forward_tbn.h"
 
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
@@ -26,11 +27,8 @@ layout(location = 0) out vec4 out_color;
 void main() {
   GpuMaterial material = materials[draw.material_index];
   vec3 n_tangent = material_tangent_normal(material, in_uv, normal_map);
-  vec3 normal = normalize(in_normal);
-  vec3 tangent = normalize(in_tangent.xyz - normal * dot(normal, in_tangent.xyz));
-  vec3 bitangent = cross(normal, tangent) * in_tangent.w;
-  vec3 n = normalize(mat3(tangent, bitangent, normal) * n_tangent);
-  if (!gl_FrontFacing) n = -n;
+  vec3 tangent;
+  vec3 n = tbn_mapped_normal(in_normal, in_tangent, n_tangent, tangent);
 
   vec3 base = material_base_color(material, in_uv, base_color_map);
   vec3 v = normalize(frame.eye.xyz - in_world);

@@ -6,6 +6,7 @@
 // handedness, each in a 32-bit 10:10:10:2 target. No quaternion code.
 
 #include "material_sampling.glsl"
+#include "tbn_frame.glsl"
 #include "shared/deferred.h"
 #include "shared/forward_tbn.h"
 
@@ -26,11 +27,8 @@ layout(location = VERSOR_GBUFFER_TBN_TANGENT) out vec4 out_tangent;
 void main() {
   GpuMaterial material = materials[draw.material_index];
   vec3 n_tangent = material_tangent_normal(material, in_uv, normal_map);
-  vec3 normal = normalize(in_normal);
-  vec3 tangent = normalize(in_tangent.xyz - normal * dot(normal, in_tangent.xyz));
-  vec3 bitangent = cross(normal, tangent) * in_tangent.w;
-  vec3 n = normalize(mat3(tangent, bitangent, normal) * n_tangent);
-  if (!gl_FrontFacing) n = -n;
+  vec3 tangent;
+  vec3 n = tbn_mapped_normal(in_normal, in_tangent, n_tangent, tangent);
   vec3 t = tangent - n * dot(n, tangent);  // the tangent kept perpendicular to the mapped normal
   t = dot(t, t) > 1e-12 ? normalize(t) : tangent;
   out_normal = vec4(n * 0.5 + 0.5, 0.0);

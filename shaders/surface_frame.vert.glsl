@@ -8,21 +8,8 @@
 // which the hemisphere preprocessing (Algorithm 2.2) guarantees.
 
 #include "quat.glsl"
-#include "shared/forward.h"
 
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_POSITIONS) readonly buffer Positions {
-  vec4 positions[];
-};
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer Frames {
-  vec4 frames[];
-};
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes {
-  GpuSpatial nodes[];
-};
-layout(std140, set = 0, binding = VERSOR_FORWARD_BINDING_FRAME) uniform FrameBlock { GpuFrame frame; };
-layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
+#include "quat_vertex_inputs.glsl"
 
 layout(location = 0) out vec4 out_uv;                 // xy: TEXCOORD_0, zw: TEXCOORD_1
 layout(location = 1) out vec4 out_world_to_tangent;   // interpolated, normalized per fragment

@@ -13,6 +13,15 @@
 
 namespace versor::gpu {
 
+SamplerDesc texel_sampler_desc() {
+  SamplerDesc d;
+  d.mag = d.min = VK_FILTER_NEAREST;
+  d.mip = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  d.mipmaps = false;
+  d.wrap_u = d.wrap_v = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  return d;
+}
+
 Image upload_texture(Context& context, const TextureUpload& upload) {
   if (upload.width == 0 || upload.height == 0 || !upload.rgba)
     throw Error("texture " + upload.name + " has no pixels");

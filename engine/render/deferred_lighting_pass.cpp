@@ -11,17 +11,6 @@ constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
-gpu::SamplerDesc texel_sampler_desc() {
-  gpu::SamplerDesc desc;
-  desc.mag = VK_FILTER_NEAREST;
-  desc.min = VK_FILTER_NEAREST;
-  desc.mip = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  desc.mipmaps = false;
-  desc.wrap_u = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  desc.wrap_v = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  return desc;
-}
-
 }  // namespace
 
 DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
@@ -43,7 +32,7 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
       cull_(context, layout_, cull_shader_, "deferred tile culling"),
       quat_(context, layout_, quat_shader_, "deferred lighting"),
       tbn_(context, layout_, tbn_shader_, "deferred lighting reference"),
-      texel_sampler_(context, texel_sampler_desc()) {}
+      texel_sampler_(context, gpu::texel_sampler_desc()) {}
 
 void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
                                   const GBuffer& gbuffer, VkImageView depth, FrameKind kind) const {

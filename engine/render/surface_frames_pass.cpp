@@ -26,15 +26,6 @@ gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::Shade
   return d;
 }
 
-gpu::SamplerDesc texel_sampler_desc() {
-  gpu::SamplerDesc d;
-  d.mag = d.min = VK_FILTER_NEAREST;
-  d.mip = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  d.mipmaps = false;
-  d.wrap_u = d.wrap_v = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  return d;
-}
-
 }  // namespace
 
 SurfaceFramesPass::SurfaceFramesPass(gpu::Context& context, VkFormat color_format)
@@ -47,7 +38,7 @@ SurfaceFramesPass::SurfaceFramesPass(gpu::Context& context, VkFormat color_forma
                {VERSOR_SURFACE_FRAMES_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex}},
               sizeof(shader::GpuSurfaceFramesConstants), kVertex),
       pipeline_(context, layout_, desc(vertex_, fragment_, color_format)),
-      texel_sampler_(context, texel_sampler_desc()) {}
+      texel_sampler_(context, gpu::texel_sampler_desc()) {}
 
 void SurfaceFramesPass::record(VkCommandBuffer cmd, const GpuScene& scene,
                                const BakedSurface& baked, uint32_t texel_step, float length,

@@ -35,6 +35,9 @@ struct SamplerDesc {
   VkSamplerAddressMode wrap_v = VK_SAMPLER_ADDRESS_MODE_REPEAT;
 };
 
+// Nearest filtering, no mipmaps, clamped: for reading render targets texel by texel (texelFetch).
+SamplerDesc texel_sampler_desc();
+
 class Sampler {
  public:
   Sampler(Context& context, const SamplerDesc& desc);

@@ -1,0 +1,23 @@
+// The vertex inputs of the quaternion path's draws (shared/forward.h bindings): vertices pulled
+// from storage buffers by gl_VertexIndex, node spatials, the frame uniform and the draw's
+// constants. Included by forward.vert.glsl and surface_frame.vert.glsl.
+#ifndef VERSOR_QUAT_VERTEX_INPUTS_GLSL
+#define VERSOR_QUAT_VERTEX_INPUTS_GLSL
+
+#include "shared/forward.h"
+
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_POSITIONS) readonly buffer Positions {
+  vec4 positions[];  // xyz position, w handedness
+};
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer Frames {
+  vec4 frames[];  // tangent-frame quaternion
+};
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes {
+  GpuSpatial nodes[];
+};
+layout(std140, set = 0, binding = VERSOR_FORWARD_BINDING_FRAME) uniform FrameBlock { GpuFrame frame; };
+layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
+
+#endif
