@@ -101,6 +101,10 @@ Decomposed decompose(const glm::dmat4& m) {
   return d;
 }
 
+// The scale a hidden (zero-scale) node gets: the smallest that keeps a spatial invertible in
+// float, so that its meshes collapse to a point.
+constexpr float kHiddenScale = 1e-12f;
+
 // A node's local transform as translation, rotation and per-axis scale, what animation channels
 // replace: the node's own TRS, or its matrix decomposed (glTF does not animate matrix nodes).
 NodeTransform rest_transform(const tinygltf::Node& node, const std::string& where) {
@@ -454,6 +458,7 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   std::vector<glm::dmat4> world(node_count);
   std::vector<int> stack;
   std::vector<uint8_t> visited(node_count, 0);
+  std::vector<uint8_t> hidden_below(node_count, 0);  // a zero scale here or above
   // Depth first in file order: roots and children are pushed in reverse.
   for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back(*it);
   while (!stack.empty()) {
@@ -466,18 +471,34 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         where_file + ": node '" + (node.name.empty() ? std::to_string(n) : node.name) + "'";
     world[n] = (parent[n] >= 0 ? world[parent[n]] : glm::dmat4(1.0)) * local_matrix(node, where);
     const Decomposed d = decompose(world[n]);
-    if (d.singular) throw Error(where + ": its transform is singular (a scale of zero)");
     Node out;
     out.name = node.name.empty() ? "node " + std::to_string(n) : node.name;
     out.parent = parent[n] >= 0 ? scene_node[parent[n]] : -1;
-    out.world = d.spatial;
-    out.mirrored = d.mirrored;
-    out.local =
-        out.parent >= 0 ? combine(inverse(scene.nodes[out.parent].world), out.world) : out.world;
     out.rest = rest_transform(node, where);
     out.pose = out.rest;
-    report.mirrored_nodes += d.mirrored;
-    if (d.scale_deviation > 1e-4f || d.shear > 1e-4f) {
+    // A zero scale hides a node and everything below it (files do this on purpose, often to
+    // show the node later by animating its scale): it is kept, with the smallest scale a spatial
+    // holds, so that its meshes collapse to a point until an animation scales them up.
+    const bool hidden = d.singular || (parent[n] >= 0 && hidden_below[size_t(parent[n])]);
+    hidden_below[size_t(n)] = hidden;
+    if (hidden) {
+      if (d.singular && !(parent[n] >= 0 && hidden_below[size_t(parent[n])]))
+        report.warnings.push_back(where + ": its transform has a scale of zero, so it and its " +
+                                  "children draw nothing until an animation scales them up");
+      const vec3 s = glm::abs(out.rest.scale);
+      out.local = Spatial{out.rest.rotation, out.rest.translation,
+                          std::max(std::cbrt(s.x * s.y * s.z), kHiddenScale)};
+      out.world =
+          out.parent >= 0 ? combine(scene.nodes[size_t(out.parent)].world, out.local) : out.local;
+      out.world.scale = std::max(out.world.scale, kHiddenScale);
+    } else {
+      out.world = d.spatial;
+      out.mirrored = d.mirrored;
+      out.local =
+          out.parent >= 0 ? combine(inverse(scene.nodes[out.parent].world), out.world) : out.world;
+    }
+    report.mirrored_nodes += out.mirrored;
+    if (!hidden && (d.scale_deviation > 1e-4f || d.shear > 1e-4f)) {
       if (options.unrepresentable == UnrepresentableTransform::refuse) {
         throw Error(where +
                     ": its transform has non-uniform scale or shear that a spatial cannot hold "

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "versor/error.h"
 #include "versor/scene/gltf_export.h"
@@ -45,6 +48,37 @@ TEST(GltfFeatures, RefusingUnrepresentableTransformsNamesTheNode) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A zero scale hides a node and its children: the file imports with a warning naming the node,
+// and the hidden instances are kept (an animation may scale them up) but collapse to a point.
+TEST(GltfFeatures, AZeroScaleHidesTheNodeAndItsChildrenInsteadOfRefusingTheFile) {
+  std::ifstream in(kFile);
+  nlohmann::json gltf = nlohmann::json::parse(in);
+  const size_t hidden = gltf["nodes"].size(), child = hidden + 1;
+  gltf["nodes"].push_back({{"name", "hidden"},
+                           {"mesh", 0},
+                           {"scale", {0, 0, 0}},
+                           {"translation", {0, 3, -5}},
+                           {"children", {child}}});
+  gltf["nodes"].push_back({{"name", "hidden child"}, {"mesh", 0}, {"translation", {1, 0, 0}}});
+  gltf["scenes"][0]["nodes"].push_back(hidden);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "versor_hidden_node_test.gltf";
+  std::ofstream(file) << gltf.dump();
+  ImportReport report;
+  const Scene scene = import_gltf(file, {}, &report);
+  std::filesystem::remove(file);
+  bool warned = false;
+  for (const std::string& w : report.warnings)
+    warned |= w.find("node 'hidden': its transform has a scale of zero") != std::string::npos;
+  EXPECT_TRUE(warned);
+  for (const char* name : {"hidden", "hidden child"}) {
+    const Instance& i = instance_named(scene, name);
+    EXPECT_GT(i.node_to_world.scale, 0.0f) << name;
+    EXPECT_LT(i.node_to_world.scale, 1e-9f) << name;  // collapses to a point
+  }
+  EXPECT_EQ(instance_named(scene, "plain").node_to_world.scale, 1.0f);  // the rest is untouched
 }
 
 TEST(GltfFeatures, MirroredNodeDrawsAMirroredCopyWithFlippedHandednessAndWinding) {
