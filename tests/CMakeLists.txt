@@ -200,3 +200,8 @@ add_test(NAME install.out_of_tree_consumer
                  ${CMAKE_SOURCE_DIR} $<TARGET_FILE:versor-diff>)
 set_tests_properties(install.out_of_tree_consumer PROPERTIES
   ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" TIMEOUT 600 PASS_REGULAR_EXPRESSION "installed package OK")
+# The embedding samples answer --help too.
+add_test(NAME cli.embed_window_help COMMAND versor-embed-window --help)
+set_tests_properties(cli.embed_window_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-embed-window")
+add_test(NAME cli.embed_composite_help COMMAND versor-embed-composite --help)
+set_tests_properties(cli.embed_composite_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-embed-composite")
