@@ -10,6 +10,7 @@
 #include <string>
 
 #include "command_line.h"
+#include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/image_file.h"
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
       usage_error("unknown argument '" + arg + "'");
     }
   }
-  try {
+  return versor::cli::run_reporting_errors("versor-surface-frames", [&]() -> int {
     versor::Scene scene;
     if (file.empty()) {
       scene = versor::make_default_scene();
@@ -159,17 +160,6 @@ int main(int argc, char** argv) {
                 scene.name.c_str(), bake_size, bake_size, bake_ms);
     std::printf("wrote %s: a frame every %u texels, %.3g units long\n",
                 std::filesystem::absolute(out).string().c_str(), step, double(length));
-    if (context.validation_enabled()) {
-      const size_t messages = context.validation_log().count();
-      std::printf("validation: %zu message(s)\n", messages);
-      if (messages > 0) return 3;
-    }
-    return 0;
-  } catch (const versor::Error& e) {
-    std::fprintf(stderr, "versor-surface-frames: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "versor-surface-frames: unexpected error: %s\n", e.what());
-    return 2;
-  }
+    return versor::cli::validation_exit_status(context);
+  });
 }

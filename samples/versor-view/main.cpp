@@ -9,6 +9,7 @@
 #include <string>
 
 #include "command_line.h"
+#include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/image_file.h"
@@ -196,7 +197,7 @@ Options parse(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   const Options options = parse(argc, argv);
-  try {
+  return versor::cli::run_reporting_errors("versor-view", [&]() -> int {
     const auto start = std::chrono::steady_clock::now();
     versor::Scene scene;
     if (options.file.empty()) {
@@ -278,18 +279,6 @@ int main(int argc, char** argv) {
     std::printf("device: %s\n", context.device_description().c_str());
     std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
                 timing.gpu_ms, timing.cpu_ms, total_ms);
-    if (context.validation_enabled()) {
-      const size_t messages = context.validation_log().count();
-      std::printf("validation: %zu message(s)\n", messages);
-      if (messages > 0) return 3;
-    }
-    return 0;
-  } catch (const versor::Error& e) {
-    std::fprintf(stderr, "versor-view: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
-    std::fprintf(stderr, "versor-view: unexpected error: %s\n", e.what());
-    return 2;
-  }
+    return versor::cli::validation_exit_status(context);
+  });
 }

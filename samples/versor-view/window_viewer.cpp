@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/image.h"
@@ -382,10 +383,5 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
                 scene.animations[size_t(animation)].name.c_str(), animation_time);
   std::printf("rendered %llu frames in a window on %s\n",
               static_cast<unsigned long long>(frame_count), context.device_description().c_str());
-  if (context.validation_enabled()) {
-    const size_t messages = context.validation_log().count();
-    std::printf("validation: %zu message(s)\n", messages);
-    if (messages > 0) return 3;
-  }
-  return 0;
+  return versor::cli::validation_exit_status(context);
 }

@@ -1,10 +1,14 @@
 // The small command-line conventions every Versor program shares: a usage error names the program
-// and points at --help, and an option's value is the next argument.
+// and points at --help, an option's value is the next argument, and a failure is a message and
+// exit status 2, never an abort.
 #pragma once
 
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
+
+#include "versor/error.h"
 
 namespace versor::cli {
 
@@ -19,6 +23,21 @@ namespace versor::cli {
 inline std::string option_value(int argc, char** argv, int& i, const char* program, int status) {
   if (i + 1 >= argc) usage_error(program, std::string(argv[i]) + " needs a value", status);
   return argv[++i];
+}
+
+// Runs the program's work and returns its exit status; a versor::Error or any other exception
+// becomes "PROGRAM: message" on stderr and exit status 2.
+template <class Body>
+int run_reporting_errors(const char* program, Body&& body) {
+  try {
+    return body();
+  } catch (const versor::Error& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+  } catch (const std::exception& e) {
+    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
+    std::fprintf(stderr, "%s: unexpected error: %s\n", program, e.what());
+  }
+  return 2;
 }
 
 }  // namespace versor::cli

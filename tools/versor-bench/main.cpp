@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
       usage_error("unknown option '" + arg + "'");
     }
   }
-  try {
+  return versor::cli::run_reporting_errors("versor-bench", [&]() -> int {
     versor::gpu::ContextOptions context_options;
     context_options.device = device;
     versor::gpu::Context context(context_options);
@@ -264,12 +264,5 @@ int main(int argc, char** argv) {
         "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 48 |\n"
         "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 40 |\n");
     return 0;
-  } catch (const versor::Error& e) {
-    std::fprintf(stderr, "versor-bench: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
-    std::fprintf(stderr, "versor-bench: unexpected error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
   }
   if (!quiet && isatty(STDERR_FILENO)) options.progress = show_progress;
 
-  try {
+  return versor::cli::run_reporting_errors("versor-convert", [&]() -> int {
     const auto start = std::chrono::steady_clock::now();
     versor::ImportReport report;
     const versor::Scene scene = versor::import_gltf(input, options, &report);
@@ -177,12 +177,5 @@ int main(int argc, char** argv) {
       if (!out) throw versor::Error("cannot write " + stats_path);
     }
     return 0;
-  } catch (const versor::Error& e) {
-    std::fprintf(stderr, "versor-convert: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
-    std::fprintf(stderr, "versor-convert: unexpected error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     }
   }
   if (actual_path.empty()) usage_error("needs two images");
-  try {
+  return versor::cli::run_reporting_errors("versor-diff", [&]() -> int {
     const versor::gpu::RgbaImage expected = versor::gpu::read_png(expected_path);
     const versor::gpu::RgbaImage actual = versor::gpu::read_png(actual_path);
     const auto comparison = versor::image_metric::compare(expected, actual, tolerance);
@@ -85,12 +85,5 @@ int main(int argc, char** argv) {
                              versor::image_metric::difference_image(expected, actual, tolerance));
     }
     return comparison.passed ? 0 : 1;
-  } catch (const versor::Error& e) {
-    std::fprintf(stderr, "versor-diff: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    // Not an error Versor anticipated (those are versor::Error): still a message, not an abort.
-    std::fprintf(stderr, "versor-diff: unexpected error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

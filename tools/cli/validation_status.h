@@ -1,0 +1,19 @@
+// The programs' report of the validation layer: with validation on, "validation: N message(s)"
+// on stdout and exit status 3 when N > 0 (the status the golden tests and scripts check).
+#pragma once
+
+#include <cstdio>
+
+#include "versor/gpu/context.h"
+
+namespace versor::cli {
+
+// 0 when validation is off or silent, 3 when it reported anything.
+inline int validation_exit_status(const gpu::Context& context) {
+  if (!context.validation_enabled()) return 0;
+  const size_t messages = context.validation_log().count();
+  std::printf("validation: %zu message(s)\n", messages);
+  return messages > 0 ? 3 : 0;
+}
+
+}  // namespace versor::cli
