@@ -25,6 +25,7 @@ set(VERSOR_GEOMETRY_SOURCES
 set(VERSOR_SCENE_SOURCES
     scene/camera.cpp
     scene/scene.cpp
+    scene/scene_validation.cpp
     scene/animation.cpp
     scene/gltf_animation.cpp
     scene/default_scene.cpp
@@ -40,6 +41,7 @@ set(VERSOR_SCENE_SOURCES
 
 set(VERSOR_GPU_SOURCES
     gpu/vk_check.cpp
+    gpu/fault_injection.cpp
     gpu/context.cpp
     gpu/validation.cpp
     gpu/memory.cpp

@@ -36,7 +36,8 @@ versor_add_gtest(versor_cpu_tests
   scene/gltf_bad_input_test.cpp
   scene/gltf_features_test.cpp
   scene/mikktspace_agreement_test.cpp
-  scene/animation_test.cpp)
+  scene/animation_test.cpp
+  scene/animated_mirror_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp
@@ -49,7 +50,8 @@ versor_add_gtest(versor_gpu_tests
   render/surface_bake_test.cpp
   render/skinning_test.cpp
   render/embedding_test.cpp
-  render/renderer_test.cpp)
+  render/renderer_test.cpp
+  render/renderer_guarantee_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.
 set(VERSOR_GOLDEN_OUTPUT ${CMAKE_BINARY_DIR}/test-output/golden)

@@ -50,7 +50,7 @@ void submit_and_wait(Context& context, const std::string& what,
   VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   submit.commandBufferInfoCount = 1;
   submit.pCommandBufferInfos = &cmd_info;
-  VK_CHECK(vkQueueSubmit2(context.queue(), 1, &submit, fence), "submitting " + what);
+  context.submit(submit, fence, what);
 
   const auto timeout_ns = static_cast<uint64_t>(std::chrono::nanoseconds(timeout).count());
   const VkResult wait = vkWaitForFences(device, 1, &fence, VK_TRUE, timeout_ns);

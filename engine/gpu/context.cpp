@@ -1,5 +1,7 @@
 #include "versor/gpu/context.h"
 
+#include "versor/gpu/fault_injection.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -306,6 +308,7 @@ Context::Context(const ExternalDevice& external) : external_(true) {
   device_ = external.device;
   queue_ = external.queue;
   queue_family_ = external.queue_family;
+  if (external.queue_mutex) queue_mutex_ = external.queue_mutex;
   properties_ = c.properties;
   vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
   allocator_ = std::make_unique<MemoryAllocator>(device_, memory_properties_,
@@ -327,7 +330,10 @@ Context::~Context() {
 void Context::release() {
   if (external_) {
     // The application's objects: wait for Versor's work, destroy nothing of theirs.
-    if (queue_) vkQueueWaitIdle(queue_);
+    if (queue_) {
+      std::lock_guard lock(*queue_mutex_);
+      vkQueueWaitIdle(queue_);
+    }
     allocator_.reset();
     return;
   }
@@ -347,6 +353,20 @@ void Context::release() {
     vkDestroyInstance(instance_, nullptr);
     instance_ = VK_NULL_HANDLE;
   }
+}
+
+void Context::submit(const VkSubmitInfo2& submit, VkFence fence, const std::string& what) {
+  VkResult result = take_injected_fault(FaultSite::submission);
+  if (result == VK_SUCCESS) {
+    std::lock_guard lock(*queue_mutex_);
+    result = vkQueueSubmit2(queue_, 1, &submit, fence);
+  }
+  VK_CHECK(result, "submitting " + what);
+}
+
+void Context::wait_idle(const std::string& what) {
+  std::lock_guard lock(*queue_mutex_);
+  VK_CHECK(vkQueueWaitIdle(queue_), "waiting for the GPU to finish " + what);
 }
 
 std::string Context::device_description() const {

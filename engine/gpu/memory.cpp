@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "versor/error.h"
+#include "versor/gpu/fault_injection.h"
 #include "versor/gpu/vk_check.h"
 
 namespace versor::gpu {
@@ -61,8 +62,10 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = allocation.type_index;
-  VK_CHECK(vkAllocateMemory(device_, &info, nullptr, &allocation.memory),
-           "allocating " + std::to_string(requirements.size) + " bytes for " + what);
+  VkResult allocated = take_injected_fault(FaultSite::allocation);
+  if (allocated == VK_SUCCESS)
+    allocated = vkAllocateMemory(device_, &info, nullptr, &allocation.memory);
+  VK_CHECK(allocated, "allocating " + std::to_string(requirements.size) + " bytes for " + what);
   const VkMemoryPropertyFlags flags = properties_.memoryTypes[best].propertyFlags;
   const VkMemoryPropertyFlags mappable =
       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;

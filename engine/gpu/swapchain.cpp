@@ -137,7 +137,11 @@ bool Swapchain::present(VkSemaphore rendered, uint32_t image_index) {
   info.swapchainCount = 1;
   info.pSwapchains = &swapchain_;
   info.pImageIndices = &image_index;
-  const VkResult result = vkQueuePresentKHR(context_.queue(), &info);
+  VkResult result;
+  {
+    std::lock_guard lock(context_.queue_mutex());
+    result = vkQueuePresentKHR(context_.queue(), &info);
+  }
   if (result == VK_ERROR_OUT_OF_DATE_KHR || result == VK_SUBOPTIMAL_KHR) return false;
   VK_CHECK(result, "presenting a swapchain image");
   return true;

@@ -50,8 +50,11 @@ std::string vk_result_name(VkResult result) {
 
 void throw_vk_error(VkResult result, const char* call, const std::string& doing, const char* file,
                     int line) {
-  throw Error("Vulkan error " + vk_result_name(result) + " while " + doing + " (" + call + " at " +
-              std::filesystem::path(file).filename().string() + ":" + std::to_string(line) + ")");
+  const std::string message = "Vulkan error " + vk_result_name(result) + " while " + doing + " (" +
+                              call + " at " + std::filesystem::path(file).filename().string() +
+                              ":" + std::to_string(line) + ")";
+  if (result == VK_ERROR_DEVICE_LOST) throw DeviceLost(message);
+  throw Error(message);
 }
 
 }  // namespace versor::gpu

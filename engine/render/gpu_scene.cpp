@@ -211,7 +211,46 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
 }
 
+void GpuScene::check_shape(const Scene& scene) const {
+  const std::string where = "scene '" + scene.name + "' ";
+  const auto changed = [&](const std::string& what) {
+    throw Error(where + "changed since it was uploaded (" + what +
+                "): after adding or removing meshes, materials, instances or skins, upload it " +
+                "again (Renderer::scene_changed)");
+  };
+  if (scene.instances.size() != draws_.size())
+    changed(std::to_string(scene.instances.size()) + " instances, " +
+            std::to_string(draws_.size()) + " uploaded");
+  if (scene.skins.size() != skin_bones_.size())
+    changed(std::to_string(scene.skins.size()) + " skins, " + std::to_string(skin_bones_.size()) +
+            " uploaded");
+  for (size_t i = 0; i < draws_.size(); ++i) {
+    const Instance& instance = scene.instances[i];
+    const int32_t skinned = draws_[i].skinned;
+    const int32_t skin = skinned >= 0 ? int32_t(skinned_[size_t(skinned)].skin) : -1;
+    if (instance.mesh != draws_[i].mesh ||
+        instance.material != draws_[i].constants.material_index || instance.skin != skin)
+      changed("instance " + std::to_string(i) + " has another mesh, material or skin");
+    const Spatial& s = instance.node_to_world;
+    if (!(s.scale > 0.0f) || !std::isfinite(s.scale))
+      throw Error(where + "instance '" + instance.name + "': scale " + std::to_string(s.scale) +
+                  " is not positive and finite");
+  }
+  for (size_t k = 0; k < skin_bones_.size(); ++k) {
+    const Skin& skin = scene.skins[k];
+    if (skin.joints.size() != skin_bones_[k].count ||
+        skin.inverse_bind.size() != skin.joints.size())
+      changed("skin " + std::to_string(k) + " has another number of joints");
+    for (int32_t joint : skin.joints) {
+      if (joint < 0 || size_t(joint) >= scene.nodes.size())
+        changed("skin " + std::to_string(k) + " names node " + std::to_string(joint) +
+                ", which does not exist");
+    }
+  }
+}
+
 void GpuScene::write_pose(const Scene& scene) {
+  check_shape(scene);
   auto* nodes = static_cast<shader::GpuSpatial*>(nodes_.mapped());
   auto* matrices = static_cast<shader::GpuNodeMatrices*>(node_matrices_.mapped());
   for (size_t i = 0; i < draws_.size(); ++i) {

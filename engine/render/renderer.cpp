@@ -1,6 +1,9 @@
 #include "versor/renderer.h"
 
+#include <cmath>
+
 #include "versor/error.h"
+#include "versor/gpu/vk_check.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
@@ -32,77 +35,132 @@ Renderer::Renderer(const gpu::ExternalDevice& device, const RendererOptions& opt
 }
 
 Renderer::~Renderer() {
-  if (context_ && context_->device()) vkQueueWaitIdle(context_->queue());
+  if (!context_ || !context_->device()) return;
+  std::lock_guard lock(context_->queue_mutex());
+  vkQueueWaitIdle(context_->queue());  // a lost device answers at once
+}
+
+template <class Call>
+auto Renderer::guarded(Call&& call) -> decltype(call()) {
+  if (!lost_.empty()) throw Error(lost_);
+  try {
+    return call();
+  } catch (const gpu::DeviceLost& e) {
+    lost_ = std::string("the Vulkan device was lost (") + e.what() +
+            "); this Renderer cannot draw any more: destroy it and make a new one";
+    throw Error(lost_);
+  }
 }
 
 void Renderer::load_scene(const std::filesystem::path& file) {
-  ImportOptions options;
-  options.decode_images = false;  // decoded once, on upload
-  Scene scene = load_scene_file(file, options);
-  if (scene.instances.empty()) throw Error(file.string() + ": the scene draws nothing");
-  if (!scene.animations.empty()) pose_scene(scene, 0, 0.0f);
-  use_default_view(scene);
-  set_scene(std::move(scene));
+  guarded([&] {
+    ImportOptions options;
+    options.decode_images = false;  // decoded once, on upload
+    Scene scene = load_scene_file(file, options);
+    if (scene.instances.empty()) throw Error(file.string() + ": the scene draws nothing");
+    if (!scene.animations.empty()) pose_scene(scene, 0, 0.0f);
+    use_default_view(scene);
+    replace_scene(std::move(scene));
+  });
 }
 
 void Renderer::set_scene(Scene scene) {
+  guarded([&] { replace_scene(std::move(scene)); });
+}
+
+void Renderer::replace_scene(Scene scene) {
   validate(scene);
-  vkQueueWaitIdle(context_->queue());
-  gpu_scene_.reset();
+  // The new scene goes up while the old one stays: a failure leaves everything as it was.
+  auto uploaded = std::make_unique<render::GpuScene>(*context_, scene);
+  context_->wait_idle("with the previous scene");  // frames in flight may still read it
+  gpu_scene_ = std::move(uploaded);
+  drawn_ = scene;
   scene_ = std::move(scene);
-  gpu_scene_ = std::make_unique<render::GpuScene>(*context_, scene_);
 }
 
 void Renderer::scene_changed() {
-  set_scene(std::move(scene_));
+  guarded([&] {
+    try {
+      replace_scene(scene_);
+    } catch (const Error&) {
+      scene_ = drawn_;  // the edits did not take: back to the scene that is drawn
+      throw;
+    }
+  });
 }
 
 int32_t Renderer::add_node(const std::string& name, const Spatial& local, int32_t parent) {
-  if (parent < -1 || parent >= int32_t(scene_.nodes.size()))
-    throw Error("add_node '" + name + "': parent " + std::to_string(parent) + " does not exist");
-  Node node;
-  node.name = name;
-  node.parent = parent;
-  node.local = local;
-  node.rest = NodeTransform{local.position, local.rotation, vec3(local.scale)};
-  node.pose = node.rest;
-  scene_.nodes.push_back(node);
-  update_world(scene_);
-  return int32_t(scene_.nodes.size() - 1);
+  return guarded([&] {
+    if (parent < -1 || parent >= int32_t(scene_.nodes.size()))
+      throw Error("add_node '" + name + "': parent " + std::to_string(parent) + " does not exist");
+    if (!(local.scale > 0.0f) || !std::isfinite(local.scale) ||
+        !std::isfinite(glm::length(local.position)) ||
+        !(std::abs(glm::length(local.rotation) - 1.0f) < 1e-3f))
+      throw Error("add_node '" + name +
+                  "': the spatial needs a unit rotation, a finite position and a positive scale");
+    Node node;
+    node.name = name;
+    node.parent = parent;
+    node.local = local;
+    node.rest = NodeTransform{local.position, local.rotation, vec3(local.scale)};
+    node.pose = node.rest;
+    node.world = parent >= 0 ? combine(scene_.nodes[size_t(parent)].world, local) : local;
+    node.mirrored = parent >= 0 && scene_.nodes[size_t(parent)].mirrored;
+    scene_.nodes.push_back(node);
+    drawn_.nodes.push_back(node);  // no GPU data changes: the drawn scene has it too
+    return int32_t(scene_.nodes.size() - 1);
+  });
 }
 
 size_t Renderer::add_light(PunctualLight light, int32_t node) {
-  if (node < -1 || node >= int32_t(scene_.nodes.size()))
-    throw Error("add_light '" + light.name + "': node " + std::to_string(node) + " does not exist");
-  light.node = node;
-  scene_.lights.push_back(light);
-  if (node >= 0) update_world(scene_);
-  return scene_.lights.size() - 1;
+  return guarded([&] {
+    if (node < -1 || node >= int32_t(scene_.nodes.size()))
+      throw Error("add_light '" + light.name + "': node " + std::to_string(node) +
+                  " does not exist");
+    light.node = node;
+    if (node >= 0) {
+      const Spatial& w = scene_.nodes[size_t(node)].world;
+      light.position = w.position;
+      light.direction = w.apply_direction(vec3(0, 0, -1));
+    }
+    Scene probe;  // the light checked alone, before the scene changes
+    probe.name = scene_.name;
+    probe.nodes = {};
+    probe.lights = {light};
+    probe.lights.back().node = -1;
+    validate(probe);
+    scene_.lights.push_back(light);
+    drawn_.lights.push_back(light);
+    return scene_.lights.size() - 1;
+  });
 }
 
 void Renderer::pose(size_t animation, float time) {
-  pose_scene(scene_, animation, time);
+  guarded([&] { pose_scene(scene_, animation, time); });
 }
 
 gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
-  if (!offscreen_ || offscreen_->extent().width != size.width ||
-      offscreen_->extent().height != size.height) {
-    offscreen_.reset();
-    offscreen_ = std::make_unique<render::OffscreenRenderer>(*context_, size);
-  }
-  return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.frame, options_.lighting);
+  return guarded([&] {
+    if (!offscreen_ || offscreen_->extent().width != size.width ||
+        offscreen_->extent().height != size.height) {
+      // Made before the old one goes, so that a size the device refuses changes nothing.
+      auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
+      offscreen_ = std::move(fresh);
+    }
+    return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.frame, options_.lighting);
+  });
 }
 
 render::ScenePasses& Renderer::passes_for(VkFormat format) {
-  auto& passes = passes_[format];
-  if (!passes) passes = std::make_unique<render::ScenePasses>(*context_, format);
-  return *passes;
+  auto found = passes_.find(format);
+  if (found != passes_.end()) return *found->second;
+  auto passes = std::make_unique<render::ScenePasses>(*context_, format);
+  return *passes_.emplace(format, std::move(passes)).first->second;
 }
 
 Renderer::SizedTargets& Renderer::targets_for(VkExtent2D extent) {
   if (!targets_ || targets_extent_.width != extent.width ||
       targets_extent_.height != extent.height) {
-    targets_.reset();
     auto t = std::make_unique<SizedTargets>();
     t->depth = gpu::Image(
         *context_,
@@ -116,16 +174,21 @@ Renderer::SizedTargets& Renderer::targets_for(VkExtent2D extent) {
 }
 
 void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
-  if (!target.image || !target.view || target.extent.width == 0 || target.extent.height == 0)
-    throw Error("Renderer::record: the target image, its view and a non-zero size are needed");
-  render::ScenePasses& passes = passes_for(target.format);
-  SizedTargets& sized = targets_for(target.extent);
-  gpu_scene_->update_frame(scene_, target.extent);
-  passes.record(
-      cmd, *gpu_scene_,
-      render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),
-                           sized.depth.view(), target.extent, sized.gbuffer.get()},
-      options_.frame, options_.lighting);
+  guarded([&] {
+    if (!cmd || !target.image || !target.view || target.extent.width == 0 ||
+        target.extent.height == 0)
+      throw Error(
+          "Renderer::record: a command buffer, the target image, its view and a non-zero size "
+          "are needed");
+    render::ScenePasses& passes = passes_for(target.format);
+    SizedTargets& sized = targets_for(target.extent);
+    gpu_scene_->update_frame(scene_, target.extent);
+    passes.record(
+        cmd, *gpu_scene_,
+        render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),
+                             sized.depth.view(), target.extent, sized.gbuffer.get()},
+        options_.frame, options_.lighting);
+  });
 }
 
 }  // namespace versor

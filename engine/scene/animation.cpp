@@ -20,7 +20,43 @@ vec4 slerp_keys(const vec4& a, const vec4& b, float u) {
   return to_vec4(slerp(glm::normalize(from_vec4(a)), glm::normalize(from_vec4(b)), u));
 }
 
+// The reflection F = diag(-1, 1, 1) that a mirrored node moves into its meshes (see mirrored_x)
+// turns a spatial S below it into F S F: rotation (w, x, -y, -z), position (-x, y, z).
+Spatial reflected_x(const Spatial& s) {
+  return Spatial{quat(s.rotation.w, s.rotation.x, -s.rotation.y, -s.rotation.z),
+                 vec3(-s.position.x, s.position.y, s.position.z), s.scale};
+}
+
+// A local transform whose scale may be negative, as a spatial: an odd number of negative axes is
+// a mirror, split off in x as the importer does (the returned spatial is T R diag(s) F); an even
+// number is a half turn about the remaining positive axis. A non-uniform scale becomes its
+// geometric mean (a spatial holds one scale).
+struct SignedLocal {
+  Spatial spatial;
+  bool mirrors = false;
+};
+
+SignedLocal local_from(const NodeTransform& t) {
+  vec3 sign(t.scale.x < 0.0f ? -1.0f : 1.0f, t.scale.y < 0.0f ? -1.0f : 1.0f,
+            t.scale.z < 0.0f ? -1.0f : 1.0f);
+  SignedLocal out;
+  out.mirrors = sign.x * sign.y * sign.z < 0.0f;
+  if (out.mirrors) sign.x = -sign.x;
+  quat half_turn(1.0f, 0.0f, 0.0f, 0.0f);  // diag(sign) as a rotation
+  if (sign.y < 0.0f && sign.z < 0.0f) half_turn = quat(0.0f, 1.0f, 0.0f, 0.0f);
+  if (sign.x < 0.0f && sign.z < 0.0f) half_turn = quat(0.0f, 0.0f, 1.0f, 0.0f);
+  if (sign.x < 0.0f && sign.y < 0.0f) half_turn = quat(0.0f, 0.0f, 0.0f, 1.0f);
+  const vec3 s = glm::abs(t.scale);
+  out.spatial = Spatial{glm::normalize(t.rotation * half_turn), t.translation,
+                        std::cbrt(std::max(s.x * s.y * s.z, 1e-30f))};
+  return out;
+}
+
 }  // namespace
+
+bool mirrors(const NodeTransform& transform) {
+  return transform.scale.x * transform.scale.y * transform.scale.z < 0.0f;
+}
 
 vec4 sample(const AnimationChannel& c, float time) {
   const size_t keys = c.times.size();
@@ -53,6 +89,9 @@ vec4 sample(const AnimationChannel& c, float time) {
 }
 
 void validate_animation(const Animation& a, size_t node_count, const std::string& where) {
+  if (!std::isfinite(a.start) || !std::isfinite(a.end) || a.end < a.start)
+    throw Error(where + ": its time range " + std::to_string(a.start) + " to " +
+                std::to_string(a.end) + " is not valid");
   for (size_t i = 0; i < a.channels.size(); ++i) {
     const AnimationChannel& c = a.channels[i];
     const std::string at = where + ", channel " + std::to_string(i);
@@ -88,7 +127,12 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
     throw Error("scene '" + scene.name + "' has " + std::to_string(scene.animations.size()) +
                 " animation(s); there is no animation " + std::to_string(index));
   }
+  if (!std::isfinite(time))
+    throw Error("scene '" + scene.name + "': cannot pose at time " + std::to_string(time));
   const Animation& a = scene.animations[index];
+  // Checked before anything changes, so that a scene edited since its validation fails whole.
+  validate_animation(a, scene.nodes.size(),
+                     "scene '" + scene.name + "', animation '" + a.name + "'");
   const float duration = a.duration();
   float t = time;
   if (loop && duration > 0.0f) {
@@ -117,14 +161,33 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
   for (size_t n = 0; n < scene.nodes.size(); ++n) {
     if (!animated[n]) continue;
     Node& node = scene.nodes[n];
-    const vec3 s = glm::abs(node.pose.scale);
-    const float uniform = std::cbrt(std::max(s.x * s.y * s.z, 1e-30f));
-    node.local = Spatial{node.pose.rotation, node.pose.translation, uniform};
+    // Under a mirrored parent the mirror sits in the parent's meshes, so the child's local spatial
+    // is the reflected one (as the importer made it); a node's own mirror stays split off in x.
+    const SignedLocal local = local_from(node.pose);
+    const bool parent_mirrored = node.parent >= 0 && scene.nodes[size_t(node.parent)].mirrored;
+    node.local = parent_mirrored ? reflected_x(local.spatial) : local.spatial;
   }
   update_world(scene);
 }
 
 void update_world(Scene& scene) {
+  const auto check = [&](int32_t node, const std::string& what) {
+    if (node < -1 || node >= int32_t(scene.nodes.size()))
+      throw Error("scene '" + scene.name + "': " + what + " names node " + std::to_string(node) +
+                  ", which does not exist");
+  };
+  // Checked first, so that a bad index changes nothing.
+  for (size_t n = 0; n < scene.nodes.size(); ++n) {
+    if (scene.nodes[n].parent >= int32_t(n))  // parents first: that is what makes one pass work
+      throw Error("scene '" + scene.name + "': node " + std::to_string(n) + "'s parent " +
+                  std::to_string(scene.nodes[n].parent) + " does not come before it");
+    check(scene.nodes[n].parent, "node " + std::to_string(n) + "'s parent");
+  }
+  for (const Instance& instance : scene.instances)
+    check(instance.node, "instance '" + instance.name + "'");
+  for (const PunctualLight& light : scene.lights) check(light.node, "light '" + light.name + "'");
+  for (const SceneCamera& camera : scene.cameras)
+    check(camera.node, "camera '" + camera.name + "'");
   for (Node& node : scene.nodes) {
     node.world =
         node.parent >= 0 ? combine(scene.nodes[size_t(node.parent)].world, node.local) : node.local;

@@ -1,5 +1,6 @@
 #include "gltf_accessors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -101,9 +102,16 @@ Elements read(const tinygltf::Model& model, int index, const std::string& what, 
   const size_t element_size = size_t(component_size(a.componentType)) * out.components;
   if (a.bufferView < 0) {
     // glTF: an accessor without a buffer view is all zeros. With no data to bound the count, a
-    // file could ask for any amount of memory: refuse what no real mesh needs.
-    if (a.count > (size_t(1) << 24)) {
-      throw Error(where + " claims " + std::to_string(a.count) + " elements without any data");
+    // file could ask for any amount of memory: it may hold no more than the file's buffers do,
+    // or 1 MiB where they hold less.
+    uint64_t file_bytes = 0;
+    for (const tinygltf::Buffer& b : model.buffers) file_bytes += b.data.size();
+    const uint64_t limit = std::max<uint64_t>(file_bytes, uint64_t(1) << 20);
+    if (a.count > limit / std::max<size_t>(element_size, 1)) {
+      throw Error(where + " claims " + std::to_string(a.count) + " elements (" +
+                  std::to_string(uint64_t(a.count) * element_size) +
+                  " bytes) without any data, more than the file's " + std::to_string(limit) +
+                  "-byte limit");
     }
     out.values.assign(a.count * size_t(out.components), 0.0);
     return out;

@@ -135,6 +135,30 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
     }
   }
 
+  // Morph targets are dropped above, so channels animating their weights go too (glTF forbids
+  // them on meshes without targets), with the samplers only they used.
+  for (auto animation = model.animations.begin(); animation != model.animations.end();) {
+    std::vector<tinygltf::AnimationChannel> channels;
+    std::vector<tinygltf::AnimationSampler> samplers;
+    std::map<int, int> kept;  // old sampler -> new
+    for (tinygltf::AnimationChannel c : animation->channels) {
+      if (c.target_path == "weights" || c.sampler < 0 ||
+          size_t(c.sampler) >= animation->samplers.size())
+        continue;
+      auto [it, inserted] = kept.try_emplace(c.sampler, int(samplers.size()));
+      if (inserted) samplers.push_back(animation->samplers[size_t(c.sampler)]);
+      c.sampler = it->second;
+      channels.push_back(c);
+    }
+    if (channels.empty()) {
+      animation = model.animations.erase(animation);
+      continue;
+    }
+    animation->channels = std::move(channels);
+    animation->samplers = std::move(samplers);
+    ++animation;
+  }
+
   // Images that are files or data URIs are written out under new names; those inside buffer
   // views stay there.
   for (size_t i = 0; i < model.images.size(); ++i) {

@@ -116,6 +116,7 @@ NodeTransform rest_transform(const tinygltf::Node& node, const std::string& wher
     rest.rotation = d.spatial.rotation;
     rest.scale = vec3(float(glm::length(glm::dvec3(m[0]))), float(glm::length(glm::dvec3(m[1]))),
                       float(glm::length(glm::dvec3(m[2]))));
+    if (d.mirrored) rest.scale.x = -rest.scale.x;  // decompose split the mirror off in x
     return rest;
   }
   if (node.translation.size() == 3)
@@ -393,6 +394,24 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       if (uv_set > 1) {
         throw Error(where + ": its normal texture uses TEXCOORD_" + std::to_string(uv_set) +
                     "; Versor reads TEXCOORD_0 and TEXCOORD_1");
+      }
+      if (p.material >= 0) {
+        // The Khronos validator's MESH_PRIMITIVE_TOO_FEW_TEXCOORDS: drawing such a texture with
+        // made-up coordinates would be a wrong picture.
+        const tinygltf::Material& material = model.materials[size_t(p.material)];
+        for (const auto& [name, set] :
+             {std::pair{"base colour", material.pbrMetallicRoughness.baseColorTexture.index >= 0
+                                           ? material.pbrMetallicRoughness.baseColorTexture.texCoord
+                                           : -1},
+              std::pair{"normal", material.normalTexture.index >= 0
+                                      ? material.normalTexture.texCoord
+                                      : -1}}) {
+          const std::string attribute_name = "TEXCOORD_" + std::to_string(set);
+          if (set >= 0 && !p.attributes.count(attribute_name))
+            throw Error(where + ": material " + std::to_string(p.material) + "'s " + name +
+                        " texture samples " + attribute_name +
+                        ", which the primitive does not have");
+        }
       }
       VertexStreams streams = read_streams(model, p, where, uv_set);
       primitive.vertices_in = streams.positions.size();

@@ -353,7 +353,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     submit.pCommandBufferInfos = &cmd_info;
     submit.signalSemaphoreInfoCount = 1;
     submit.pSignalSemaphoreInfos = &signal;
-    VK_CHECK(vkQueueSubmit2(context.queue(), 1, &submit, frame_done), "submitting a frame");
+    context.submit(submit, frame_done, "a frame");
     if (!swapchain->present(rendered[image], image)) input.resized = true;
     ++frame_count;
 

@@ -18,7 +18,10 @@ assets=${VERSOR_ASSETS:-$root/../shared/assets/gltf}
 work=build-fuzz/work
 rm -rf "$work" && mkdir -p "$work/gltf" "$work/vsr" build-fuzz/findings
 # Seeds: the shared .glb models and small self-contained .gltf files; .vsr files converted from them.
-find "$assets" -name '*.glb' -size -400k -exec cp {} "$work/gltf/" \; 2>/dev/null || true
+if [ -d "$assets" ]; then
+  find "$assets" -name '*.glb' -size -400k -exec cp {} "$work/gltf/" \;
+  [ -n "$(ls "$work/gltf")" ] || { echo "no seed models copied from $assets" >&2; exit 1; }
+fi
 for f in /usr/share/assimp/models/glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf; do
   [ -f "$f" ] && cp "$f" "$work/gltf/embedded.gltf"
 done
@@ -33,10 +36,19 @@ for target in fuzz_gltf_import:gltf fuzz_vsr_load:vsr; do
   name=${target%%:*}
   corpus=$work/${target##*:}
   echo "== $name for ${seconds}s on $(ls "$corpus" | wc -l) seeds"
+  status=0
   build-fuzz/bin/$name "$corpus" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-    -artifact_prefix=build-fuzz/findings/$name- -print_final_stats=1 2>&1 | grep -E 'stat::number_of_executed_units|ERROR|SUMMARY|Done' || true
+    -artifact_prefix=build-fuzz/findings/$name- -print_final_stats=1 > "$work/$name.log" 2>&1 || status=$?
+  grep -E 'stat::number_of_executed_units|ERROR|SUMMARY|Done' "$work/$name.log" || true
   if ls build-fuzz/findings/$name-* > /dev/null 2>&1; then
     echo "$name found a problem: $(ls build-fuzz/findings/$name-*)"
+    exit 1
+  fi
+  # A fuzzer that did not start, died without a reproducer or ran nothing is a failure too.
+  units=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$name.log" | tail -1)
+  if [ "$status" -ne 0 ] || [ -z "$units" ] || [ "$units" -eq 0 ]; then
+    echo "$name failed (exit status $status, ${units:-no} inputs run):"
+    tail -20 "$work/$name.log"
     exit 1
   fi
 done

@@ -85,8 +85,8 @@ TEST_F(DeferredTest, AgreesWithForwardOnTheDefaultScene) {
 }
 
 TEST_F(DeferredTest, AgreesWithForwardOnEverySharedModel) {
-  const auto models = test::asset_models();
-  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  const auto models = test::drawable_asset_models();
+  VERSOR_REQUIRE_MODELS(models);
   for (const auto& file : models) expect_agreement(context(), file.filename().string(), load(file));
 }
 
@@ -217,7 +217,7 @@ TEST_F(DeferredTest, TheErrorLiesOnTheMarkedTriangles) {
 // CesiumMan's triangles have corners in opposite hemispheres and the deferred picture fails.
 TEST_F(DeferredTest, ARealModelNeedsThePreprocessingToo) {
   const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  VERSOR_REQUIRE_MODEL(file);
   const Scene raw = load(file, false), processed = load(file, true);
   std::printf("CesiumMan marked triangles: %zu as imported, %zu preprocessed\n",
               marked_triangles(raw), marked_triangles(processed));

@@ -51,8 +51,8 @@ TEST_F(FrameAgreementTest, DefaultSceneAgrees) {
 }
 
 TEST_F(FrameAgreementTest, EverySharedModelAgrees) {
-  const auto models = test::asset_models();
-  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  const auto models = test::drawable_asset_models();
+  VERSOR_REQUIRE_MODELS(models);
   for (const auto& file : models) {
     const Scene scene = load(file);
     const auto c = compare_frames(context(), scene, scene);
@@ -102,7 +102,7 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
 
 TEST_F(FrameAgreementTest, IgnoringHandednessFailsOnTheMirrorTest) {
   const auto file = test::assets_dir() / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  VERSOR_REQUIRE_MODEL(file);
   const Scene scene = load(file);
   Scene flipped = scene;
   for (Mesh& mesh : flipped.meshes) {

@@ -104,7 +104,7 @@ TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {
 
 TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
   const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  VERSOR_REQUIRE_MODEL(file);
   Renderer renderer(device());
   renderer.load_scene(file);
   renderer.pose(0, 0.2f);

@@ -121,8 +121,8 @@ Scene load(const std::filesystem::path& file) {
 }
 
 TEST_F(SkinningTest, GpuMatchesCpuOnEverySkinnedSharedModel) {
-  const auto models = test::asset_models();
-  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  const auto models = test::drawable_asset_models();
+  VERSOR_REQUIRE_MODELS(models);
   size_t skinned = 0;
   for (const auto& file : models) {
     Scene scene = load(file);
@@ -135,7 +135,8 @@ TEST_F(SkinningTest, GpuMatchesCpuOnEverySkinnedSharedModel) {
 
 TEST_F(SkinningTest, GpuMatchesCpuOnAssimpsSimpleSkin) {
   const std::filesystem::path file = "/usr/share/assimp/models/glTF2/simple_skin/simple_skin.gltf";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file << " (assimp-testmodels)";
+  ASSERT_TRUE(std::filesystem::exists(file))
+      << "no " << file << " (assimp-testmodels; tools/setup.sh installs it)";
   expect_agreement(context(), load(file), "simple_skin.gltf");
 }
 

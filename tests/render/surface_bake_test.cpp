@@ -130,7 +130,7 @@ TEST_F(SurfaceBakeTest, MirroredTorusKeepsItsHandedness) {
 
 TEST_F(SurfaceBakeTest, RealModelTexelsMatchTheCpuMesh) {
   const auto file = test::assets_dir() / "Avocado" / "Avocado.gltf";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  VERSOR_REQUIRE_MODEL(file);
   ImportOptions options;
   options.decode_images = false;
   bake_and_check(context(), import_gltf(file, options), 0, "Avocado");

@@ -179,8 +179,8 @@ TEST(SkinValidation, AJointIndexBeyondTheSkinIsRefused) {
 }
 
 TEST(SkinnedAssets, ImportWithSkinsAndAnimationsThatPose) {
-  const auto models = test::asset_models();
-  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  const auto models = test::drawable_asset_models();
+  VERSOR_REQUIRE_MODELS(models);
   size_t skinned_models = 0;
   for (const auto& file : models) {
     ImportOptions options;

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <tuple>
 
 #include "assets.h"
 #include "versor/error.h"
@@ -43,7 +44,8 @@ struct BadFile {
 };
 
 TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
-  if (!fs::is_directory(assimp_models())) GTEST_SKIP() << "assimp-testmodels is not installed";
+  ASSERT_TRUE(fs::is_directory(assimp_models()))
+      << "assimp-testmodels is not installed (tools/setup.sh installs it)";
   const BadFile files[] = {
       {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb",
        "mesh 'Mesh' primitive 0: NORMAL 0 has zero length"},
@@ -58,6 +60,9 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
       {"MissingBin/BoxTextured.gltf", "BoxTextured0.bin"},
       {"RecursiveNodes/RecursiveNodes.gltf",
        "node 0 is its own ancestor (the hierarchy has a cycle)"},
+      {"issue_3269/texcoord_crash.gltf",
+       "mesh 'TopRightMesh' primitive 0: material 4's base colour texture samples TEXCOORD_0, "
+       "which the primitive does not have"},
       {"SchemaFailures/sceneWrongType.gltf", "/scene must be a non-negative integer"},
       {"draco/2CylinderEngine.gltf", "requires the extension KHR_draco_mesh_compression"},
       {"wrongTypes/badArray.gltf", "/meshes/0/primitives is an object, expected an array"},
@@ -86,7 +91,8 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
 }
 
 TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
-  if (!fs::is_directory(assimp_models())) GTEST_SKIP() << "assimp-testmodels is not installed";
+  ASSERT_TRUE(fs::is_directory(assimp_models()))
+      << "assimp-testmodels is not installed (tools/setup.sh installs it)";
   for (const char* good :
        {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
         "BoxTextured-glTF-Embedded/BoxTextured.gltf",
@@ -147,7 +153,7 @@ TEST(GltfBadInput, TruncatedAndBitFlippedGlbFilesNeverCrash) {
   for (const fs::path& model : test::asset_models()) {
     if (model.extension() == ".glb") glbs.push_back(model);
   }
-  if (glbs.empty()) GTEST_SKIP() << "no .glb models under " << test::assets_dir();
+  VERSOR_REQUIRE_MODELS(glbs);
   Scratch scratch;
   std::mt19937 random(7);
   size_t refused = 0, accepted = 0;
@@ -225,15 +231,45 @@ TEST(GltfBadInput, NumbersTooLargeForJsonAreRefused) {
   EXPECT_EQ(message.rfind(file.string() + ": not valid JSON", 0), 0u) << message;
 }
 
-TEST(GltfBadInput, ZeroFilledAccessorsCannotAskForUnboundedMemory) {
+TEST(GltfBadInput, ZeroFilledAccessorsAreBoundedByTheFilesSize) {
+  // An accessor without a buffer view is zeros; 2^24 elements used to be allowed (2 GiB of
+  // doubles for MAT4). Now the file's buffers (or 1 MiB) bound it, and a count within the bound
+  // still loads.
   Scratch scratch;
-  const std::string gltf = R"({"asset":{"version":"2.0"},
-    "accessors":[{"componentType":5126,"count":2147483648,"type":"VEC3"}],
-    "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
-  const fs::path file = scratch.dir / "huge.gltf";
-  write(file, std::vector<char>(gltf.begin(), gltf.end()));
-  EXPECT_NE(import_error(file).find("claims 2147483648 elements without any data"),
-            std::string::npos);
+  for (const auto& [count, type, refused] :
+       {std::tuple{"2147483648", "VEC3", true}, std::tuple{"16777216", "VEC3", true},
+        std::tuple{"87382", "VEC3", true}, std::tuple{"87381", "VEC3", false}}) {
+    const std::string gltf = std::string(R"({"asset":{"version":"2.0"},
+      "accessors":[{"componentType":5126,"count":)") +
+                             count + R"(,"type":")" + type + R"("}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
+    const fs::path file = scratch.dir / "huge.gltf";
+    write(file, std::vector<char>(gltf.begin(), gltf.end()));
+    const std::string message = import_error(file);
+    if (refused) {
+      EXPECT_NE(message.find("claims " + std::string(count) + " elements"), std::string::npos)
+          << message;
+      EXPECT_NE(message.find("without any data, more than the file's 1048576-byte limit"),
+                std::string::npos)
+          << message;
+    } else {
+      // Within the bound: read (all zeros), then refused for what it is, a mesh with no area.
+      EXPECT_EQ(message.find("without any data"), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(GltfBadInput, SharedModelsWithFeaturesStillToComeAreRefusedForThatReason) {
+  size_t checked = 0;
+  for (const fs::path& model : test::asset_models()) {
+    const char* reason = test::expected_refusal(model);
+    if (!reason) continue;
+    const std::string message = import_error(model);
+    EXPECT_EQ(message.rfind(model.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(reason), std::string::npos) << message;
+    ++checked;
+  }
+  if (test::assets_required()) EXPECT_EQ(checked, 2u);
 }
 
 }  // namespace

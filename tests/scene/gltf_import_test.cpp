@@ -73,14 +73,15 @@ std::string model_name(const ::testing::TestParamInfo<std::filesystem::path>& in
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedAssets, AssetModel, ::testing::ValuesIn(test::asset_models()),
-                         model_name);
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(AssetModel);
+// Without the models (a machine with no ../shared) this suite instantiates nothing, which
+// GoogleTest reports as a failure: the suite is meant to run.
+INSTANTIATE_TEST_SUITE_P(SharedAssets, AssetModel,
+                         ::testing::ValuesIn(test::drawable_asset_models()), model_name);
 
 TEST(GltfImport, AssetsArePresent) {
-  if (test::asset_models().empty())
-    GTEST_SKIP() << "no models under " << test::assets_dir() << " (set VERSOR_ASSETS)";
-  EXPECT_GE(test::asset_models().size(), 19u);
+  const auto models = test::asset_models();
+  VERSOR_REQUIRE_MODELS(models);
+  EXPECT_GE(models.size(), 43u);
 }
 
 TEST(GltfImport, MissingFileIsNamed) {

@@ -14,8 +14,8 @@ namespace versor {
 namespace {
 
 TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
-  const auto models = test::asset_models();
-  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  const auto models = test::drawable_asset_models();
+  VERSOR_REQUIRE_MODELS(models);
   size_t models_with_tangents = 0;
   for (const auto& file : models) {
     ImportOptions options;
@@ -61,11 +61,19 @@ TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
         file.filename().string().c_str(), angles.size(), double(median), double(p95),
         double(angles.back()), 100.0 * agreement);
     EXPECT_LT(median, 1.0f) << file;
-    if (file.filename() == "Suzanne.gltf") {
-      // Suzanne's file stores TANGENT.w with the opposite sign on every vertex (its tangents
-      // agree): it follows the v-up convention, not glTF's. What matters is that we differ
-      // consistently.
+    const std::string name = file.filename().string();
+    bool normal_map = false;
+    for (const Material& m : scene.materials) normal_map |= m.normal_texture.texture >= 0;
+    if (name == "Suzanne.gltf" || name == "TwoSidedPlane.gltf" ||
+        name == "AnimatedMorphCube.gltf") {
+      // These files store TANGENT.w with the opposite sign on every vertex (their tangents
+      // agree): their exporters (VKTS, Unity's glTF tools) follow the v-up convention, not
+      // glTF's. What matters is that we differ consistently.
       EXPECT_LT(agreement, 0.01) << file;
+    } else if (!normal_map) {
+      // VertexColorTest: tangents with no normal map to serve, some faces' turned half round;
+      // nothing in the file depends on them, so they are reported, not held to agreement.
+      std::printf("%28s (no normal map: handedness not compared)\n", "");
     } else {
       EXPECT_GT(agreement, 0.97) << file;
     }

@@ -56,8 +56,8 @@ TEST(VsrFormat, DefaultSceneRoundTrips) {
 }
 
 TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
-  const auto models = test::asset_models();
-  if (models.empty()) GTEST_SKIP() << "no models under " << test::assets_dir();
+  const auto models = test::drawable_asset_models();
+  VERSOR_REQUIRE_MODELS(models);
   for (const auto& file : models) {
     ImportOptions options;
     options.decode_images = false;

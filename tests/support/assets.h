@@ -1,6 +1,9 @@
 // Where the third-party test models are: $VERSOR_ASSETS, else ../shared/assets/gltf beside the
-// source tree. Tests that need them skip with a message only when neither exists.
+// source tree. Where that folder exists (CI), a missing model fails the test that needs it;
+// only on a machine without it do such tests skip, with a message.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -13,6 +16,13 @@ namespace versor::test {
 inline std::filesystem::path assets_dir() {
   if (const char* env = std::getenv("VERSOR_ASSETS")) return env;
   return VERSOR_DEFAULT_ASSETS;
+}
+
+// True where the models must be there: VERSOR_ASSETS is set, or the default folder exists.
+inline bool assets_required() {
+  std::error_code error;
+  return std::getenv("VERSOR_ASSETS") != nullptr ||
+         std::filesystem::is_directory(VERSOR_DEFAULT_ASSETS, error);
 }
 
 // Every .gltf and .glb under the assets folder, sorted.
@@ -28,4 +38,40 @@ inline std::vector<std::filesystem::path> asset_models() {
   return models;
 }
 
+// The shared models Versor refuses for now, with the words the refusal must contain: features
+// still to be built (points and lines, sparse accessors). Tests over every model check that these
+// are refused for that reason (gltf_bad_input_test.cpp) and leave them out; any other refusal
+// fails them.
+inline const char* expected_refusal(const std::filesystem::path& model) {
+  const std::string stem = model.stem().string();
+  if (stem == "MeshPrimitiveModes") return "mode POINTS is not supported";
+  if (stem == "SimpleSparseAccessor") return "is sparse, which Versor does not support";
+  return nullptr;
+}
+
+// asset_models() without the expected refusals.
+inline std::vector<std::filesystem::path> drawable_asset_models() {
+  std::vector<std::filesystem::path> models = asset_models();
+  std::erase_if(models, [](const auto& m) { return expected_refusal(m) != nullptr; });
+  return models;
+}
+
 }  // namespace versor::test
+
+// Fails the test where the models are required (see assets_required) and skips it elsewhere.
+#define VERSOR_REQUIRE_MODEL(file)                                                      \
+  do {                                                                                  \
+    if (!std::filesystem::exists(file)) {                                               \
+      if (::versor::test::assets_required()) FAIL() << "missing test model " << (file); \
+      GTEST_SKIP() << "no " << (file) << " (set VERSOR_ASSETS)";                        \
+    }                                                                                   \
+  } while (false)
+#define VERSOR_REQUIRE_MODELS(models)                                      \
+  do {                                                                     \
+    if ((models).empty()) {                                                \
+      if (::versor::test::assets_required())                               \
+        FAIL() << "no test models under " << ::versor::test::assets_dir(); \
+      GTEST_SKIP() << "no models under " << ::versor::test::assets_dir()   \
+                   << " (set VERSOR_ASSETS)";                              \
+    }                                                                      \
+  } while (false)

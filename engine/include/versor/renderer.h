@@ -8,6 +8,24 @@
 // missing file, a malformed glTF, an unsupported device, an index out of range). Versor throws
 // nothing else on bad input and never logs-and-continues into a wrong picture. Preconditions
 // stated below are the caller's to keep (checked by asserts in debug builds where cheap).
+//
+// The strong guarantee: when a Renderer call throws versor::Error, the Renderer draws exactly
+// what it drew before the call, to the byte. That holds for load_scene, set_scene,
+// scene_changed, add_node, add_light, pose, render_image and record, for bad files and bad
+// edits, sizes the device cannot make, and for the device running out of memory (a new scene is
+// uploaded while the old one stays, so a failed upload costs nothing but the attempt; memory for
+// both is needed for the moment of the swap). The one exception is a lost device: then every
+// later call throws the same versor::Error saying so, at once (no hang), and the Renderer is only
+// good for destruction.
+//
+// Threads: a Renderer is used from one thread at a time (it is not internally synchronized);
+// different Renderers may be used from different threads at once, each with its own Context or
+// sharing an application's device. Versor submits its uploads and headless frames on the queue
+// of its Context and waits for that queue to be idle when it replaces a scene; Vulkan lets one
+// thread at a time use a queue, so an application that uses the same queue on other threads
+// while a Versor call runs must give Versor its queue lock (gpu::ExternalDevice::queue_mutex),
+// which Versor holds for each of its queue calls. record() only records: submitting the command
+// buffer is the application's.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -70,36 +88,44 @@ class Renderer {
 
   // Replaces the scene with a glTF (.gltf, .glb) or .vsr file's, viewed through its first camera
   // or framed from its bounds, posed at the start of its first animation if it has one. Waits for
-  // the GPU to finish with the old scene. Throws versor::Error naming the file and the problem.
+  // the GPU to finish with the old scene. Throws versor::Error naming the file and the problem;
+  // the previous scene stays.
   void load_scene(const std::filesystem::path& file);
-  // Replaces the scene with `scene` (validated and uploaded first: on versor::Error, naming the
-  // problem, the previous scene stays).
+  // Replaces the scene with `scene` (validated, see validate(const Scene&), and uploaded first: on
+  // versor::Error, naming the problem, the previous scene stays).
   void set_scene(Scene scene);
 
   // The scene as data. Moving things needs nothing more: change a node's local spatial
   // (Scene::nodes[i].local, then update_world(scene())), an instance's node_to_world, the camera
   // (scene().camera.camera_to_world) or a light (scene().lights), and the next frame shows it.
   // Adding or removing meshes, materials, textures or instances changes GPU data: call
-  // scene_changed() afterwards (it re-uploads, after waiting for the GPU).
+  // scene_changed() afterwards (it validates and re-uploads, after waiting for the GPU); until
+  // then render_image and record refuse a scene whose instances, skins or joints no longer match
+  // what was uploaded. When the changed scene does not validate or upload, scene_changed throws
+  // and scene() is back to the scene last drawn (edits made since then are undone: Versor keeps
+  // a copy of that scene for this).
   Scene& scene() { return scene_; }
   const Scene& scene() const { return scene_; }
   void scene_changed();
 
-  // Adds a node (for a light, a camera or instances to hang on it) and returns its index; world
-  // spatials are brought up to date. Throws versor::Error for a parent out of range.
+  // Adds a node (for a light, a camera or instances to hang on it) and returns its index, with its
+  // world spatial. Throws versor::Error for a parent out of range or a spatial that is not one
+  // (non-unit rotation, non-finite position, scale not positive).
   int32_t add_node(const std::string& name, const Spatial& local, int32_t parent = -1);
   // Adds a punctual light attached to `node` (-1: placed by light.position / direction in world
-  // space) and returns its index. Takes effect at the next frame; no re-upload.
+  // space) and returns its index. Takes effect at the next frame; no re-upload. Throws
+  // versor::Error for a node out of range or a light with numbers that are not finite.
   size_t add_light(PunctualLight light, int32_t node = -1);
 
   // Poses the scene `time` seconds into animation `index`, looping (see pose_scene). Throws
-  // versor::Error when there is no such animation.
+  // versor::Error, changing nothing, when there is no such animation or `time` is not finite.
   void pose(size_t animation, float time);
 
   RendererOptions& options() { return options_; }
 
   // Renders a frame into Versor's own offscreen target of `size` and returns its pixels (sRGB).
-  // Waits for the GPU. Throws versor::Error when the device cannot make targets of that size.
+  // Waits for the GPU. Throws versor::Error when the device cannot make targets of that size
+  // (0 x 0 included), or the scene was changed without scene_changed().
   gpu::RgbaImage render_image(VkExtent2D size);
 
   // Records a frame into the application's image, with Versor's own depth and G-buffer targets
@@ -124,10 +150,16 @@ class Renderer {
   };
   render::ScenePasses& passes_for(VkFormat format);
   SizedTargets& targets_for(VkExtent2D extent);
+  void replace_scene(Scene scene);
+  // Runs a public call: refuses every call once the device is lost, and notes the loss.
+  template <class Call>
+  auto guarded(Call&& call) -> decltype(call());
 
   RendererOptions options_;
   std::unique_ptr<gpu::Context> context_;
   Scene scene_;
+  Scene drawn_;       // the scene the GPU data was made from, for undoing a failed scene_changed
+  std::string lost_;  // the error every call throws once the device is lost
   std::unique_ptr<render::GpuScene> gpu_scene_;
   std::map<VkFormat, std::unique_ptr<render::ScenePasses>> passes_;
   std::unique_ptr<SizedTargets> targets_;

@@ -15,6 +15,7 @@
 #include <vulkan/vulkan.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ struct ExternalDevice {
   VkDevice device = VK_NULL_HANDLE;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queue_family = 0;
+  // Vulkan lets one thread at a time use a queue. Versor submits uploads and frames on `queue`
+  // and waits for it to be idle; an application that uses the queue from other threads at the
+  // same time gives Versor the mutex it guards the queue with, and Versor holds it for each of
+  // its queue calls (never while waiting for a fence). Null: the application does not use the
+  // queue while a Versor call runs.
+  std::mutex* queue_mutex = nullptr;
 };
 
 // Resolved from ContextOptions and the environment (VERSOR_VALIDATION).
@@ -88,6 +95,14 @@ class Context {
   ValidationLog& validation_log() { return *validation_log_; }
   const ValidationLog& validation_log() const { return *validation_log_; }
 
+  // The queue calls Versor makes, each under the queue lock (ExternalDevice::queue_mutex, or the
+  // Context's own), with the fault-injection seam of fault_injection.h. Throw versor::Error
+  // (gpu::DeviceLost for a lost device) naming `what`.
+  void submit(const VkSubmitInfo2& submit, VkFence fence, const std::string& what);
+  void wait_idle(const std::string& what);
+  // The lock Versor holds for each of its queue calls.
+  std::mutex& queue_mutex() { return *queue_mutex_; }
+
   // Where buffers and images get their memory.
   MemoryAllocator& allocator() { return *allocator_; }
 
@@ -107,6 +122,8 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::unique_ptr<MemoryAllocator> allocator_;
   bool external_ = false;
+  std::mutex own_queue_mutex_;
+  std::mutex* queue_mutex_ = &own_queue_mutex_;
 };
 
 }  // namespace versor::gpu

@@ -8,7 +8,16 @@
 
 #include <string>
 
+#include "versor/error.h"
+
 namespace versor::gpu {
+
+// What VK_CHECK throws for VK_ERROR_DEVICE_LOST: nothing recorded on that device will run again,
+// so whoever owns it must stop using it (versor::Renderer does, see renderer.h).
+class DeviceLost : public Error {
+ public:
+  using Error::Error;
+};
 
 // "VK_ERROR_OUT_OF_DEVICE_MEMORY", or "VkResult(-1000...)" for a value this build does not know.
 std::string vk_result_name(VkResult result);

@@ -62,7 +62,9 @@ class GpuScene {
   GpuScene(gpu::Context& context, const Scene& scene);
 
   // Writes the node spatials and matrices, the skins' bones (from the scene's current pose, see
-  // pose_scene), the camera and the lighting for a target of `extent`. The scene's punctual lights
+  // pose_scene), the camera and the lighting for a target of `extent`. Throws versor::Error,
+  // writing nothing, when `scene` no longer has the shape that was uploaded (other instances,
+  // meshes, materials, skins or joints): upload such a scene again. The scene's punctual lights
   // are used when it has any, otherwise its default directional light; the first VERSOR_MAX_LIGHTS
   // go into the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the frame uniform.
   void update_frame(const Scene& scene, VkExtent2D extent);
@@ -98,6 +100,8 @@ class GpuScene {
  private:
   // The instances' spatials and matrices and the skins' bones from the scene's current pose.
   void write_pose(const Scene& scene);
+  // Throws unless `scene` has the instances, skins and joints this GpuScene was made from.
+  void check_shape(const Scene& scene) const;
 
   std::vector<GpuMesh> meshes_;
   std::vector<GpuDraw> draws_;

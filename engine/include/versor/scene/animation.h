@@ -48,12 +48,20 @@ void validate_animation(const Animation& animation, size_t node_count, const std
 // Poses `scene` at `time` seconds into animation `index` (0 = its first key; looped over its
 // duration when `loop`, else clamped): every animated node's local spatial is rebuilt from its
 // rest translation, rotation and scale with the animated components replaced, then update_world.
-// A non-uniform animated scale becomes its geometric mean (a spatial holds one scale).
-// Throws versor::Error when there is no animation `index`.
+// A non-uniform animated scale becomes its geometric mean (a spatial holds one scale). Mirrors
+// survive: a negative scale keeps its reflection (split off in x, as the importer does) and a
+// node under a mirrored parent gets the reflected local spatial. Throws versor::Error, changing
+// nothing, when there is no animation `index`, `time` is not finite or a channel names a node
+// the scene no longer has.
 void pose_scene(Scene& scene, size_t index, float time, bool loop = true);
 
 // Node world spatials from their locals (parents come before children in Scene::nodes), then the
-// instances, lights and cameras attached to nodes.
+// instances, lights and cameras attached to nodes. Throws versor::Error, changing nothing, when a
+// parent does not come before its child or an instance, light or camera names a missing node.
 void update_world(Scene& scene);
+
+struct NodeTransform;
+// True when the transform reflects (an odd number of negative scale axes).
+bool mirrors(const NodeTransform& transform);
 
 }  // namespace versor

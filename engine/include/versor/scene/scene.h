@@ -88,11 +88,16 @@ struct Scene {
 // bind-pose world to posed world. Precondition: a validated scene.
 std::vector<Spatial> bone_spatials(const Scene& scene, const Skin& skin);
 
-// Throws versor::Error naming the scene and the problem: an instance referring to a missing mesh
-// or material, a skin referring to a missing node or a skinned mesh naming a joint its skin does
-// not have, an animation that does not validate (validate_animation), a spatial with non-positive
-// or non-finite scale or a non-unit rotation, a texture referring to a missing image or sampler, or
-// an invalid mesh (see validate(const Mesh&)).
+// The one check of a scene (loaders, set_scene and the GPU upload call it before using the data).
+// Throws versor::Error naming the scene, the object and the problem when any index is out of
+// range (a node's parent, camera or light; an instance's mesh, material, node or skin; a skin's
+// joints; a camera's or light's node; an animation channel's node; a material's textures; a
+// texture's image or sampler), when parents do not come before their children (so no cycles),
+// when a skin has no joints or not one inverse bind spatial per joint, when a skinned vertex names
+// a joint its skin lacks, when a material samples a TEXCOORD_n its mesh does not have, when a
+// spatial has a non-positive or non-finite scale, a non-finite position or a non-unit rotation,
+// when a camera, light, material or image holds a number that is not finite or out of range, when
+// an animation does not validate (validate_animation) or a mesh does not (validate(const Mesh&)).
 void validate(const Scene& scene);
 
 }  // namespace versor
