@@ -71,6 +71,19 @@ function(versor_add_golden name)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.cmake)
   set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
 endfunction()
+# versor_add_run(NAME STATUS REGEX program args...): the program's exit status must be STATUS, its
+# output must match REGEX and hold no validation message (tests/expect_run.cmake).
+function(versor_add_run name status regex)
+  set(command ${ARGN})
+  list(GET command 0 program)
+  list(POP_FRONT command)
+  list(PREPEND command $<TARGET_FILE:${program}>)
+  string(REPLACE ";" "|" command_arg "${command}")  # expect_run.cmake splits it again
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command_arg}" -DSTATUS=${status}
+                                "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
+endfunction()
+
 versor_add_golden(default_scene --scene default --size 320x240)
 versor_add_golden(default_scene_tbn --scene default --size 320x240 --frame tbn)
 versor_add_golden(default_scene_deferred --scene default --size 320x240 --pipeline deferred)
@@ -114,24 +127,15 @@ foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
 endforeach()
 
 # The programs answer --help and reject bad input with a clear message and exit status.
-add_test(NAME cli.view_help COMMAND versor-view --help)
-set_tests_properties(cli.view_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-view")
-add_test(NAME cli.diff_help COMMAND versor-diff --help)
-set_tests_properties(cli.diff_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-diff")
-add_test(NAME cli.view_bad_size COMMAND versor-view --size 0x10)
-set_tests_properties(cli.view_bad_size PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.view_bad_size_message COMMAND versor-view --size 0x10)
-set_tests_properties(cli.view_bad_size_message PROPERTIES PASS_REGULAR_EXPRESSION "--size wants WxH")
-add_test(NAME cli.view_unknown_device COMMAND versor-view --device no-such-device --out unused.png)
-set_tests_properties(cli.view_unknown_device PROPERTIES
-  ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
-  PASS_REGULAR_EXPRESSION "no usable Vulkan device matches 'no-such-device'.*llvmpipe")
-add_test(NAME cli.view_unwritable_output COMMAND versor-view --size 64x64 --out /proc/versor-test.png)
-set_tests_properties(cli.view_unwritable_output PROPERTIES
-  ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "cannot write PNG /proc/versor-test.png")
-add_test(NAME cli.diff_missing_file COMMAND versor-diff /nonexistent/a.png /nonexistent/b.png)
-set_tests_properties(cli.diff_missing_file PROPERTIES
-  PASS_REGULAR_EXPRESSION "cannot read image /nonexistent/a.png: no such file")
+versor_add_run(cli.view_help 0 "usage: versor-view" versor-view --help)
+versor_add_run(cli.diff_help 0 "usage: versor-diff" versor-diff --help)
+versor_add_run(cli.view_bad_size_message 1 "--size wants WxH" versor-view --size 0x10)
+versor_add_run(cli.view_unknown_device 2 "no usable Vulkan device matches 'no-such-device'.*llvmpipe"
+               versor-view --device no-such-device --out unused.png)
+versor_add_run(cli.view_unwritable_output 2 "cannot write PNG /proc/versor-test.png"
+               versor-view --size 64x64 --out /proc/versor-test.png)
+versor_add_run(cli.diff_missing_file 2 "cannot read image /nonexistent/a.png: no such file"
+               versor-diff /nonexistent/a.png /nonexistent/b.png)
 
 # The importer and .vsr fuzzers, built with clang in build-fuzz/ and run for a bounded time.
 add_test(NAME fuzz.bounded COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh 30
@@ -144,17 +148,13 @@ add_test(NAME gltf_export.khronos_validator
                  ${CMAKE_BINARY_DIR}/test-output/gltf-export)
 
 # versor-convert's command line.
-add_test(NAME cli.convert_help COMMAND versor-convert --help)
-set_tests_properties(cli.convert_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-convert.*--stats-json")
-add_test(NAME cli.convert_no_output COMMAND versor-convert ${VERSOR_DEFAULT_ASSETS}/Box/Box.glb)
-set_tests_properties(cli.convert_no_output PROPERTIES PASS_REGULAR_EXPRESSION "needs an output")
-add_test(NAME cli.convert_missing_input COMMAND versor-convert /nonexistent/in.gltf -o ${CMAKE_BINARY_DIR}/unused.vsr)
-set_tests_properties(cli.convert_missing_input PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/in.gltf: no such file")
-add_test(NAME cli.convert_refuse_unrepresentable
-         COMMAND versor-convert ${CMAKE_CURRENT_SOURCE_DIR}/scene/data/transforms_cameras_lights.gltf
-                 --refuse-unrepresentable -o ${CMAKE_BINARY_DIR}/unused.vsr)
-set_tests_properties(cli.convert_refuse_unrepresentable PROPERTIES
-  PASS_REGULAR_EXPRESSION "node 'stretched': its transform has non-uniform scale")
+versor_add_run(cli.convert_help 0 "usage: versor-convert.*--stats-json" versor-convert --help)
+versor_add_run(cli.convert_no_output 1 "needs an output" versor-convert ${VERSOR_DEFAULT_ASSETS}/Box/Box.glb)
+versor_add_run(cli.convert_missing_input 2 "/nonexistent/in.gltf: no such file"
+               versor-convert /nonexistent/in.gltf -o ${CMAKE_BINARY_DIR}/unused.vsr)
+versor_add_run(cli.convert_refuse_unrepresentable 2 "node 'stretched': its transform has non-uniform scale"
+               versor-convert ${CMAKE_CURRENT_SOURCE_DIR}/scene/data/transforms_cameras_lights.gltf
+               --refuse-unrepresentable -o ${CMAKE_BINARY_DIR}/unused.vsr)
 
 # The interactive viewer in a window under Xvfb: start, frames, resize, minimise, quit.
 add_test(NAME view.window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh $<TARGET_FILE:versor-view>)
@@ -171,29 +171,27 @@ set_tests_properties(samples.embed_window_under_xvfb PROPERTIES
 add_test(NAME view.window_animation_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
          $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb)
 set_tests_properties(view.window_animation_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)
-add_test(NAME cli.bench_help COMMAND versor-bench --help)
-set_tests_properties(cli.bench_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-bench")
-# A short run of the frame benchmark, so that it keeps working (the numbers are not checked).
-add_test(NAME bench.frames_short COMMAND versor-bench frames --size 160x120 --frames 2)
-set_tests_properties(bench.frames_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
-  PASS_REGULAR_EXPRESSION "\\| FlightHelmet \\|")
-add_test(NAME bench.skinning_short COMMAND versor-bench skinning --frames 1)
-set_tests_properties(bench.skinning_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
-  PASS_REGULAR_EXPRESSION "\\| spatial [^|]*\\| 32 \\| 2048 \\| \\+50% \\|")
-add_test(NAME bench.table_short COMMAND versor-bench table --short)
-set_tests_properties(bench.table_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
-  PASS_REGULAR_EXPRESSION "\\| bones in 64 KiB of uniform storage \\|[^\n]*\\| 1\\.50 \\|" TIMEOUT 300)
-add_test(NAME bench.lights_short COMMAND versor-bench lights --size 160x120 --frames 1 --lights 1,8)
-set_tests_properties(bench.lights_short PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
-  PASS_REGULAR_EXPRESSION "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 12")
+versor_add_run(cli.bench_help 0 "usage: versor-bench" versor-bench --help)
+# Short runs of the benchmarks, so that they keep working: exit status 0, no validation message,
+# the last row of their table printed (the numbers are not checked).
+versor_add_run(bench.frames_short 0 "\\| NormalTangentMirrorTest \\| [0-9]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|"
+               versor-bench frames --size 160x120 --frames 2)
+versor_add_run(bench.skinning_short 0 "\\| spatial [^|]*\\| 32 \\| 2048 \\| \\+50% \\|"
+               versor-bench skinning --frames 1)
+versor_add_run(bench.table_short 0 "\\| bones in 64 KiB of uniform storage \\|[^\n]*\\| 1\\.50 \\|"
+               versor-bench table --short)
+set_tests_properties(bench.table_short PROPERTIES TIMEOUT 300)
+versor_add_run(bench.lights_short 0 "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 12"
+               versor-bench lights --size 160x120 --frames 1 --lights 1,8)
+# The soak, short: three cycles (the first sets the level the others must come back to).
+versor_add_run(bench.soak_short 0 "live allocations and resident memory came back to their level"
+               versor-bench soak --cycles 3 --frames 1)
+set_tests_properties(bench.soak_short PROPERTIES TIMEOUT 600)
 # The surface-baking sample answers --help and refuses an instance that does not exist.
-add_test(NAME cli.surface_frames_help COMMAND versor-surface-frames --help)
-set_tests_properties(cli.surface_frames_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-surface-frames")
-add_test(NAME cli.surface_frames_bad_instance COMMAND versor-surface-frames --instance 9 --out ${CMAKE_BINARY_DIR}/test-output/never.png)
-set_tests_properties(cli.surface_frames_bad_instance PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
-  PASS_REGULAR_EXPRESSION "there is no instance 9")
-add_test(NAME cli.view_bad_pipeline COMMAND versor-view --pipeline tiled)
-set_tests_properties(cli.view_bad_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "--pipeline wants forward or deferred")
+versor_add_run(cli.surface_frames_help 0 "usage: versor-surface-frames" versor-surface-frames --help)
+versor_add_run(cli.surface_frames_bad_instance 2 "there is no instance 9"
+               versor-surface-frames --instance 9 --out ${CMAKE_BINARY_DIR}/test-output/never.png)
+versor_add_run(cli.view_bad_pipeline 1 "--pipeline wants forward or deferred" versor-view --pipeline tiled)
 
 # The installed package: an out-of-tree program finds it with find_package(Versor), links
 # Versor::engine and renders a frame headless; the pkg-config file is checked too.
@@ -203,7 +201,27 @@ add_test(NAME install.out_of_tree_consumer
 set_tests_properties(install.out_of_tree_consumer PROPERTIES
   ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" TIMEOUT 600 PASS_REGULAR_EXPRESSION "installed package OK")
 # The embedding samples answer --help too.
-add_test(NAME cli.embed_window_help COMMAND versor-embed-window --help)
-set_tests_properties(cli.embed_window_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-embed-window")
-add_test(NAME cli.embed_composite_help COMMAND versor-embed-composite --help)
-set_tests_properties(cli.embed_composite_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: versor-embed-composite")
+versor_add_run(cli.embed_window_help 0 "usage: versor-embed-window" versor-embed-window --help)
+versor_add_run(cli.embed_composite_help 0 "usage: versor-embed-composite" versor-embed-composite --help)
+
+# The full-path mutation campaign (tests/mutation): mutants of real glTF and .vsr files through
+# load, validation, upload, posing and a frame in both pipelines. It runs in the sanitizer build
+# (preset asan), where a memory error stops it; a fixed seed keeps CI's mutants the same each run.
+add_executable(versor-mutation-campaign mutation/mutation_campaign.cpp mutation/mutators.cpp)
+target_include_directories(versor-mutation-campaign PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mutation)
+target_link_libraries(versor-mutation-campaign PRIVATE versor::engine versor_cli nlohmann_json::nlohmann_json)
+versor_set_warnings(versor-mutation-campaign)
+if(VERSOR_SANITIZE)
+  set(VERSOR_MUTATION_SEEDS
+      ${VERSOR_GOLDEN_ASSETS}/Box/Box.glb ${VERSOR_GOLDEN_ASSETS}/BoxTextured/BoxTextured.glb
+      ${VERSOR_GOLDEN_ASSETS}/RiggedSimple/RiggedSimple.glb ${VERSOR_GOLDEN_ASSETS}/BoxAnimated/BoxAnimated.gltf
+      ${VERSOR_GOLDEN_ASSETS}/SimpleSkin/SimpleSkin.gltf ${VERSOR_GOLDEN_ASSETS}/Cameras/Cameras.gltf
+      ${VERSOR_GOLDEN_ASSETS}/NegativeScaleTest/NegativeScaleTest.glb
+      /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf)
+  foreach(kind gltf vsr)
+    add_test(NAME mutation.bounded_${kind}
+             COMMAND versor-mutation-campaign --kind ${kind} --mutants 400 --seed 1
+                     --work ${CMAKE_BINARY_DIR}/test-output/mutants-${kind} ${VERSOR_MUTATION_SEEDS})
+    set_tests_properties(mutation.bounded_${kind} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" TIMEOUT 900)
+  endforeach()
+endif()

@@ -20,11 +20,16 @@ TEST_F(ValidationTest, AnInvalidCallIsRecorded) {
   context().validation_log().set_echo(true);
 
   ASSERT_GE(context().validation_log().count(), 1u);
-  bool named = false;
+  // Every message is the expected one (so that clearing them hides nothing else).
+  size_t named = 0;
   for (const std::string& m : context().validation_log().messages()) {
-    named = named || m.find("VUID-VkBufferCreateInfo-size-00912") != std::string::npos;
+    if (m.find("VUID-VkBufferCreateInfo-size-00912") != std::string::npos)
+      ++named;
+    else
+      ADD_FAILURE() << "unexpected validation message: " << m;
   }
-  EXPECT_TRUE(named) << "the message names the rule that was broken";
+  EXPECT_GE(named, 1u) << "the message names the rule that was broken";
+  EXPECT_EQ(named, context().validation_log().count());
   context().validation_log().clear();  // expected messages: do not fail the test in TearDown
 }
 

@@ -6,6 +6,8 @@
 // interpolated quaternions are right only after the hemisphere preprocessing.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -107,10 +109,36 @@ TEST_F(DeferredTest, AgreesAtSizesThatAreNotWholeTiles) {
   }
 }
 
+// Bytes per texel of the formats a G-buffer may use, written out here from the Vulkan spec's
+// format table, so that the count below follows the formats the G-buffer really makes.
+uint32_t texel_bytes(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+    case VK_FORMAT_D32_SFLOAT:
+      return 4;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R32G32_UINT:
+      return 8;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      return 16;
+    default:
+      ADD_FAILURE() << "a G-buffer format this test does not know: " << format;
+      return 0;
+  }
+}
+
 TEST_F(DeferredTest, GBufferBytesPerPixel) {
-  // Depth + orientation + material against depth + normal + tangent + material.
-  EXPECT_EQ(GBuffer::bytes_per_pixel(FrameKind::quat), 12u);
-  EXPECT_EQ(GBuffer::bytes_per_pixel(FrameKind::tbn), 16u);
+  // Depth + orientation + material against depth + normal + tangent + material: the claim is 12
+  // bytes against 16, and it must hold for the formats the G-buffer is made of.
+  for (auto [kind, claimed] : {std::pair{FrameKind::quat, 12u}, std::pair{FrameKind::tbn, 16u}}) {
+    uint32_t bytes = texel_bytes(ForwardPass::kDepthFormat);
+    for (VkFormat f : GBuffer::target_formats(kind)) bytes += texel_bytes(f);
+    EXPECT_EQ(bytes, claimed) << to_string(kind);
+    EXPECT_EQ(GBuffer::bytes_per_pixel(kind), bytes) << to_string(kind);
+  }
 }
 
 TEST_F(DeferredTest, ATargetWithoutGBufferIsRefusedWithAMessage) {

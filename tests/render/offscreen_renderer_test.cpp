@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "gpu_test.h"
 #include "image_metric.h"
@@ -95,16 +97,33 @@ TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(expected[c]), 2) << "channel " << c;
   }
-  // A spot light at the same place pointing away leaves only the ambient term.
-  PunctualLight spot = point;
-  spot.type = LightType::spot;
-  spot.direction = vec3(0, 0, 1);
-  spot.outer_cone = 0.5f;
-  scene.lights = {spot};
-  GpuScene spot_scene(context(), scene);
-  const gpu::RgbaImage dark = renderer.render(spot_scene, scene);
-  for (int c = 0; c < 3; ++c)
-    EXPECT_NEAR(dark.pixel(64, 64)[c], srgb_byte(m.base_color[c] * scene.ambient[c]), 2);
+  // A spot light at the same place, its axis turned by theta from the centre pixel's direction:
+  // glTF's cone factor smoothstep(cos outer, cos inner, cos theta) at the centre, inside the
+  // inner cone (full), between the cones (partial) and outside (ambient only), in every pipeline.
+  for (float theta : {0.0f, 0.35f, 0.6f}) {
+    PunctualLight spot = point;
+    spot.type = LightType::spot;
+    spot.inner_cone = 0.2f;
+    spot.outer_cone = 0.5f;
+    spot.direction = vec3(std::sin(theta), 0.0f, -std::cos(theta));
+    scene.lights = {spot};
+    const float e0 = std::cos(spot.outer_cone), e1 = std::cos(spot.inner_cone);
+    const float u = std::clamp((std::cos(theta) - e0) / (e1 - e0), 0.0f, 1.0f);
+    const float cone = u * u * (3.0f - 2.0f * u);
+    const vec3 spot_radiance = radiance * cone;
+    const vec3 spot_expected =
+        m.base_color * (scene.ambient + spot_radiance) + m.specular * spot_radiance;
+    GpuScene spot_scene(context(), scene);
+    for (auto [kind, path] : {std::pair{FrameKind::quat, LightingPath::forward},
+                              std::pair{FrameKind::tbn, LightingPath::forward},
+                              std::pair{FrameKind::quat, LightingPath::deferred}}) {
+      const gpu::RgbaImage image = renderer.render(spot_scene, scene, nullptr, kind, path);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(spot_expected[c]), 2)
+            << "theta " << theta << " cone factor " << cone << " channel " << c << " "
+            << to_string(kind) << " " << to_string(path);
+    }
+  }
 }
 
 // The mirrored-UV sphere seen along +x, lit by a light in the mirror plane (z = 0): geometry, UVs

@@ -10,6 +10,10 @@
 #include "versor/gpu/commands.h"
 #include "versor/gpu/readback.h"
 #include "versor/renderer.h"
+#include "versor/scene/animation.h"
+#include "versor/scene/default_scene.h"
+#include "versor/scene/framing.h"
+#include "versor/scene/scene_file.h"
 
 namespace versor {
 namespace {
@@ -69,9 +73,18 @@ TEST_F(RendererTest, RecordsIntoTheApplicationsImageWhatItRendersHeadless) {
   }
 }
 
+// What the Renderer draws after each change, against the lower-level pieces drawing the scene
+// built the same way by hand (the same device draws the same bytes).
+gpu::RgbaImage drawn_by_hand(gpu::Context& context, const Scene& scene, VkExtent2D size) {
+  render::GpuScene gpu_scene(context, scene);
+  render::OffscreenRenderer renderer(context, size);
+  return renderer.render(gpu_scene, scene);
+}
+
 TEST_F(RendererTest, LightsAndNodesAddedAtRunTimeShowAndMove) {
   Renderer renderer(device());
   const gpu::RgbaImage before = renderer.render_image({160, 120});
+  EXPECT_TRUE(before.pixels == drawn_by_hand(context(), make_default_scene(), {160, 120}).pixels);
   const int32_t lamp =
       renderer.add_node("lamp", Spatial{quat(1, 0, 0, 0), vec3(1.3f, 1.0f, 1.6f), 1.0f});
   PunctualLight light;
@@ -79,13 +92,19 @@ TEST_F(RendererTest, LightsAndNodesAddedAtRunTimeShowAndMove) {
   light.color = vec3(1.0f, 0.1f, 0.1f);
   light.intensity = 3.0f;
   renderer.add_light(light, lamp);
+  Scene expected = make_default_scene();
+  light.position = vec3(1.3f, 1.0f, 1.6f);
+  expected.lights = {light};
   const gpu::RgbaImage lit = renderer.render_image({160, 120});
-  EXPECT_FALSE(image_metric::compare(before, lit, image_metric::Tolerance{}).passed);
+  EXPECT_TRUE(lit.pixels == drawn_by_hand(context(), expected, {160, 120}).pixels);
+  EXPECT_FALSE(lit.pixels == before.pixels);
   renderer.scene().nodes[size_t(lamp)].local.position = vec3(-1.3f, 1.0f, 1.6f);
   update_world(renderer.scene());
   EXPECT_EQ(renderer.scene().lights.back().position, vec3(-1.3f, 1.0f, 1.6f));
+  expected.lights[0].position = vec3(-1.3f, 1.0f, 1.6f);
   const gpu::RgbaImage moved = renderer.render_image({160, 120});
-  EXPECT_FALSE(image_metric::compare(lit, moved, image_metric::Tolerance{}).passed);
+  EXPECT_TRUE(moved.pixels == drawn_by_hand(context(), expected, {160, 120}).pixels);
+  EXPECT_FALSE(moved.pixels == lit.pixels);
   EXPECT_THROW(renderer.add_node("orphan", Spatial{}, 99), Error);
   EXPECT_THROW(renderer.add_light(light, 99), Error);
 }
@@ -95,11 +114,19 @@ TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {
   options.validation = true;
   options.instance_extensions = {VK_KHR_SURFACE_EXTENSION_NAME};
   options.presentation = true;  // VK_KHR_swapchain on its device
-  Renderer renderer(options);
-  EXPECT_FALSE(renderer.context().external());
-  const gpu::RgbaImage image = renderer.render_image({64, 48});
-  EXPECT_EQ(image.width, 64u);
-  EXPECT_EQ(renderer.context().validation_log().count(), 0u);
+  std::shared_ptr<gpu::ValidationLog> log;
+  {
+    Renderer renderer(options);
+    log = renderer.context().shared_validation_log();
+    EXPECT_FALSE(renderer.context().external());
+    EXPECT_TRUE(renderer.context().validation_enabled());
+    const gpu::RgbaImage image = renderer.render_image({64, 48});
+    // The built-in scene, as this suite's device draws it.
+    EXPECT_TRUE(image.pixels == drawn_by_hand(context(), make_default_scene(), {64, 48}).pixels);
+  }
+  // Read after destruction, which reports objects left alive.
+  EXPECT_EQ(log->count(), 0u);
+  for (const std::string& m : log->messages()) ADD_FAILURE() << m;
 }
 
 TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
@@ -107,11 +134,18 @@ TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
   VERSOR_REQUIRE_MODEL(file);
   Renderer renderer(device());
   renderer.load_scene(file);
-  renderer.pose(0, 0.2f);
-  const gpu::RgbaImage a = renderer.render_image({160, 120});
-  renderer.pose(0, 0.9f);
-  const gpu::RgbaImage b = renderer.render_image({160, 120});
-  EXPECT_FALSE(image_metric::compare(a, b, image_metric::Tolerance{}).passed);  // it moved
+  // The same file, loaded and posed by hand as load_scene documents it.
+  ImportOptions options;
+  options.decode_images = false;
+  Scene expected = load_scene_file(file, options);
+  pose_scene(expected, 0, 0.0f);
+  use_default_view(expected);
+  for (float t : {0.2f, 0.9f}) {
+    renderer.pose(0, t);
+    pose_scene(expected, 0, t);
+    const gpu::RgbaImage image = renderer.render_image({160, 120});
+    EXPECT_TRUE(image.pixels == drawn_by_hand(context(), expected, {160, 120}).pixels) << t;
+  }
   EXPECT_THROW(renderer.pose(5, 0.0f), Error);
   try {
     renderer.load_scene("/no/such/model.glb");
@@ -120,7 +154,8 @@ TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
     EXPECT_NE(std::string(e.what()).find("/no/such/model.glb"), std::string::npos) << e.what();
   }
   // The failed load left the previous scene in place.
-  EXPECT_NO_THROW(renderer.render_image({160, 120}));
+  EXPECT_TRUE(renderer.render_image({160, 120}).pixels ==
+              drawn_by_hand(context(), expected, {160, 120}).pixels);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "versor/render/skinning_pass.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/gltf_import.h"
+#include "worst.h"
 
 namespace versor::render {
 namespace {
@@ -82,17 +83,17 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
         const auto lbs_normals = read_vec4s(context, s.lbs_normals, n);
         const auto lbs_tangents = read_vec4s(context, s.lbs_tangents, n);
         for (size_t v = 0; v < n; ++v) {
-          worst.position =
-              std::max({worst.position, glm::length(vec3(positions[v]) - dq.positions[v]) / size,
-                        glm::length(vec3(lbs_positions[v]) - lbs.positions[v]) / size});
+          worst.position = test::worst_of(
+              worst.position, {glm::length(vec3(positions[v]) - dq.positions[v]) / size,
+                               glm::length(vec3(lbs_positions[v]) - lbs.positions[v]) / size});
           EXPECT_EQ(positions[v].w, mesh.frames[v].handedness) << name << " vertex " << v;
           const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
-          worst.frame_deg =
-              std::max({worst.frame_deg, angle_deg(gpu_frame.normal(), dq.frames[v].normal()),
-                        angle_deg(gpu_frame.tangent(), dq.frames[v].tangent())});
-          worst.normal_deg =
-              std::max({worst.normal_deg, angle_deg(vec3(lbs_normals[v]), lbs.normals[v]),
-                        angle_deg(vec3(lbs_tangents[v]), vec3(lbs.tangents[v]))});
+          worst.frame_deg = test::worst_of(
+              worst.frame_deg, {angle_deg(gpu_frame.normal(), dq.frames[v].normal()),
+                                angle_deg(gpu_frame.tangent(), dq.frames[v].tangent())});
+          worst.normal_deg = test::worst_of(
+              worst.normal_deg, {angle_deg(vec3(lbs_normals[v]), lbs.normals[v]),
+                                 angle_deg(vec3(lbs_tangents[v]), vec3(lbs.tangents[v]))});
           EXPECT_EQ(lbs_tangents[v].w, lbs.tangents[v].w) << name << " vertex " << v;
         }
         worst.vertices += n;
@@ -105,6 +106,7 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
 void expect_agreement(gpu::Context& context, Scene scene, const std::string& name) {
   ASSERT_FALSE(scene.skins.empty()) << name;
   const Worst w = check_scene(context, scene, name);
+  ASSERT_GT(w.vertices, 0u) << name << ": nothing was skinned on the GPU";
   std::printf(
       "%-20s %zu skinned vertices checked: position %.2e of the size, frame %.2e deg, "
       "LBS normal/tangent %.2e deg\n",

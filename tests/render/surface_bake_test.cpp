@@ -14,6 +14,7 @@
 #include "versor/render/surface_bake.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
+#include "worst.h"
 
 namespace versor::render {
 namespace {
@@ -80,7 +81,7 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
     }
     ++check.checked;
     check.max_position_error =
-        std::max(check.max_position_error, glm::length(vec3(baked_position) - position));
+        test::worst_of(check.max_position_error, {glm::length(vec3(baked_position) - position)});
     // The rotation between the two, 2 atan2(|vector part|, |scalar part|) of baked * conj(q):
     // accurate for tiny angles, where acos of a dot product is not.
     const glm::dvec4 b = glm::normalize(glm::dvec4(texels.orientation[i])), e = glm::dvec4(q);
@@ -88,7 +89,7 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
     const glm::dvec3 vector = e.w * bv - b.w * ev - glm::cross(bv, ev);
     const double scalar = b.w * e.w + glm::dot(bv, ev);
     const double angle = 2.0 * std::atan2(glm::length(vector), std::abs(scalar));
-    check.max_angle_deg = std::max(check.max_angle_deg, float(glm::degrees(angle)));
+    check.max_angle_deg = test::worst_of(check.max_angle_deg, {float(glm::degrees(angle))});
     if (baked_position.w != mesh.frames[c[0]].handedness) ++check.wrong_handedness;
   }
   return check;

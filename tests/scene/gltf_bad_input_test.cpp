@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "assets.h"
+#include "hemisphere_oracle.h"
 #include "versor/error.h"
 #include "versor/geometry/hemisphere.h"
 #include "versor/geometry/mesh_topology.h"
@@ -112,7 +113,8 @@ TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
     for (const Mesh& mesh : raw.meshes) {
       Mesh processed = mesh;
       const HemisphereStats stats = make_hemisphere_consistent(processed);
-      EXPECT_EQ(count_inconsistent_triangles(processed), 0u) << good << " " << mesh.name;
+      EXPECT_EQ(test::triangles_with_negative_corner_pairs(processed), 0u)
+          << good << " " << mesh.name;
       EXPECT_TRUE(same_boundary(mesh, processed)) << good << " " << mesh.name;
       EXPECT_LE(stats.added_faces(), 2 * stats.odd_triangles) << good << " " << mesh.name;
     }

@@ -2,6 +2,7 @@
 // frames reproduce the file's NORMAL/TANGENT, hemisphere property on every triangle, no new
 // boundary edges, at most two added faces per odd triangle.
 #include "versor/scene/gltf_import.h"
+#include "hemisphere_oracle.h"
 
 #include <gtest/gtest.h>
 
@@ -35,8 +36,8 @@ TEST_P(AssetModel, ImportsWithConsistentFramesAndNoCracks) {
     Mesh chosen = original, canonical = original;
     const HemisphereStats with = make_hemisphere_consistent(chosen);
     const HemisphereStats without = make_hemisphere_consistent(canonical, {.choose_signs = false});
-    EXPECT_EQ(count_inconsistent_triangles(chosen), 0u) << original.name;
-    EXPECT_EQ(count_inconsistent_triangles(canonical), 0u) << original.name;
+    EXPECT_EQ(test::triangles_with_negative_corner_pairs(chosen), 0u) << original.name;
+    EXPECT_EQ(test::triangles_with_negative_corner_pairs(canonical), 0u) << original.name;
     EXPECT_TRUE(same_boundary(original, chosen)) << original.name;
     EXPECT_LE(with.added_faces(), 2 * with.odd_triangles) << original.name;
     v_before += with.vertices_before, v_after += with.vertices_after,

@@ -1,4 +1,5 @@
 #include "versor/scene/vsr_format.h"
+#include "hemisphere_oracle.h"
 
 #include <gtest/gtest.h>
 
@@ -65,7 +66,7 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
     const Scene back = decode_vsr(encode_vsr(scene), file.string());
     expect_same_meshes(scene, back);
     for (const Mesh& mesh : back.meshes)
-      EXPECT_EQ(count_inconsistent_triangles(mesh), 0u) << file << " " << mesh.name;
+      EXPECT_EQ(test::triangles_with_negative_corner_pairs(mesh), 0u) << file << " " << mesh.name;
     EXPECT_EQ(back.instances.size(), scene.instances.size()) << file;
     EXPECT_EQ(back.nodes.size(), scene.nodes.size()) << file;
     EXPECT_EQ(back.images.size(), scene.images.size()) << file;

@@ -18,25 +18,33 @@ class GpuTest : public ::testing::Test {
     options.validation = true;
     options.synchronization_validation = true;
     context_ = std::make_unique<gpu::Context>(options);
+    // Messages from creating the instance and device count too.
+    report("validation messages while creating the suite's device");
   }
   static void TearDownTestSuite() {
-    const size_t messages = context_->validation_log().count();
-    context_.reset();  // destruction can report leaks of Vulkan objects too
-    EXPECT_EQ(messages, 0u) << "validation messages while tearing down the suite";
+    const std::shared_ptr<gpu::ValidationLog> log = context_->shared_validation_log();
+    context_.reset();  // destruction reports Vulkan objects left alive, among others
+    EXPECT_EQ(log->count(), 0u) << "validation messages while tearing down the suite";
+    for (const std::string& m : log->messages()) ADD_FAILURE() << m;
   }
-  void SetUp() override { context_->validation_log().clear(); }
+  // Nothing may be pending from before the test (a message between tests is somebody's).
+  void SetUp() override { report("validation messages before the test started"); }
   void TearDown() override { expect_validation_silent(); }
 
-  void expect_validation_silent() {
-    const auto messages = context_->validation_log().messages();
-    EXPECT_EQ(context_->validation_log().count(), 0u) << "validation reported problems";
-    for (const std::string& m : messages) ADD_FAILURE() << m;
-    context_->validation_log().clear();
-  }
+  void expect_validation_silent() { report("validation reported problems"); }
 
   static gpu::Context& context() { return *context_; }
 
  private:
+  // Fails the current test (or suite set-up) with every message logged so far, then clears them
+  // so that each is reported once.
+  static void report(const char* what) {
+    gpu::ValidationLog& log = context_->validation_log();
+    EXPECT_EQ(log.count(), 0u) << what;
+    for (const std::string& m : log.messages()) ADD_FAILURE() << m;
+    log.clear();
+  }
+
   static inline std::unique_ptr<gpu::Context> context_;
 };
 

@@ -12,7 +12,9 @@
 #include "command_line.h"
 #include "measurements.h"
 #include "plot.h"
+#include "soak.h"
 #include "table.h"
+#include "validation_status.h"
 #include "versor/error.h"
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
@@ -29,7 +31,7 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: versor-bench frames|lights|skinning|table [options]
+constexpr const char* kUsage = R"(usage: versor-bench frames|lights|skinning|table|soak [options]
 
 frames: renders each scene at the given size through the quaternion pipeline and through the
 reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
@@ -41,9 +43,16 @@ range) with 1, 64 and 256 lights through the forward pipeline, the deferred pipe
 deferred reference (TBN G-buffer) pipeline, alternating frame by frame, and prints the median GPU
 frame times as ratios against forward with 1 light, and the G-buffer bytes per pixel.
 
+soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
+models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints
+resident memory and Versor's live Vulkan allocations after each cycle; exit status 1 when they do
+not come back to their level after the first cycle.
+
 options:
+  --cycles N        `soak`: cycles (default 10)
   --size WxH        frame size (default 1280x720)
-  --frames N        measured frames per pipeline and scene (default 15)
+  --frames N        measured frames per pipeline and scene (default 15; `soak`: per model, size,
+                    pipeline and frame kind, default 4)
   --lights LIST     light counts for `lights`, comma-separated (default 1,64,256)
   --svg FILE        `lights`: also plot frame time against light count as an SVG
   --short           `table`: small targets and few repetitions (for CI)
@@ -162,13 +171,14 @@ int main(int argc, char** argv) {
   }
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
-      benchmark != "table")
+      benchmark != "table" && benchmark != "soak")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
   bool short_run = false;
   uint32_t width = 1280, height = 720;
-  int frames = 15;
+  int frames = 15, cycles = 10;
+  bool frames_given = false;
   std::string device;
   std::filesystem::path assets =
       std::getenv("VERSOR_ASSETS") ? std::getenv("VERSOR_ASSETS") : VERSOR_DEFAULT_ASSETS;
@@ -181,7 +191,11 @@ int main(int argc, char** argv) {
         usage_error("bad --size " + size);
     } else if (arg == "--frames") {
       frames = std::atoi(value().c_str());
+      frames_given = true;
       if (frames < 1) usage_error("--frames wants a positive number");
+    } else if (arg == "--cycles") {
+      cycles = std::atoi(value().c_str());
+      if (cycles < 2) usage_error("--cycles wants 2 or more (the first sets the level)");
     } else if (arg == "--svg") {
       svg = value();
     } else if (arg == "--short") {
@@ -209,10 +223,17 @@ int main(int argc, char** argv) {
     versor::gpu::ContextOptions context_options;
     context_options.device = device;
     versor::gpu::Context context(context_options);
+    // A benchmark's status, or the validation layer's when it reported anything.
+    const auto finish = [&](int status) {
+      const int validation = versor::cli::validation_exit_status(context);
+      return status != 0 ? status : validation;
+    };
     if (benchmark == "lights")
-      return run_lights(context, {width, height}, frames, light_counts, svg);
-    if (benchmark == "table") return versor::bench::run_table(context, short_run);
-    if (benchmark == "skinning") return run_skinning(context, frames, assets);
+      return finish(run_lights(context, {width, height}, frames, light_counts, svg));
+    if (benchmark == "table") return finish(versor::bench::run_table(context, short_run));
+    if (benchmark == "skinning") return finish(run_skinning(context, frames, assets));
+    if (benchmark == "soak")
+      return finish(versor::bench::run_soak(context, assets, cycles, frames_given ? frames : 4));
     struct Entry {
       std::string name;
       versor::Scene scene;
@@ -263,6 +284,6 @@ int main(int argc, char** argv) {
         "| quaternion | 16 (xyz + handedness) | 16 (quaternion) | 32 |\n"
         "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 48 |\n"
         "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 40 |\n");
-    return 0;
+    return finish(0);
   });
 }

@@ -94,6 +94,9 @@ class Context {
   // Messages from the validation layer since creation (empty log when validation is off).
   ValidationLog& validation_log() { return *validation_log_; }
   const ValidationLog& validation_log() const { return *validation_log_; }
+  // The same log, kept alive past the Context: what the layer reports while the device and
+  // instance are destroyed (objects left alive, for one) can be read after destruction.
+  std::shared_ptr<ValidationLog> shared_validation_log() const { return validation_log_; }
 
   // The queue calls Versor makes, each under the queue lock (ExternalDevice::queue_mutex, or the
   // Context's own), with the fault-injection seam of fault_injection.h. Throw versor::Error
@@ -111,7 +114,7 @@ class Context {
  private:
   void release();
 
-  std::unique_ptr<ValidationLog> validation_log_ = std::make_unique<ValidationLog>();
+  std::shared_ptr<ValidationLog> validation_log_ = std::make_shared<ValidationLog>();
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
