@@ -156,21 +156,39 @@ versor_add_run(cli.convert_refuse_unrepresentable 2 "node 'stretched': its trans
                versor-convert ${CMAKE_CURRENT_SOURCE_DIR}/scene/data/transforms_cameras_lights.gltf
                --refuse-unrepresentable -o ${CMAKE_BINARY_DIR}/unused.vsr)
 
+# In the sanitizer run (tests/sanitizer/run_suite.sh) the validation layer is preloaded so that its
+# leaks can be named; GLFW then finds no Vulkan, so the windowed tests preload the driver only and
+# leave leak checking off (AddressSanitizer and UBSan still watch them; the same code runs headless
+# with leak checking in the GPU tests).
+set(VERSOR_WINDOW_SANITIZER_ENVIRONMENT "")
+if(VERSOR_SANITIZE)
+  file(GLOB VERSOR_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.*.json)
+  if(VERSOR_LAVAPIPE_ICD)
+    list(GET VERSOR_LAVAPIPE_ICD 0 icd)
+    file(READ ${icd} icd_json)
+    string(JSON VERSOR_LAVAPIPE_DRIVER GET ${icd_json} ICD library_path)
+  endif()
+  set(VERSOR_WINDOW_SANITIZER_ENVIRONMENT
+      "LD_PRELOAD=${VERSOR_LAVAPIPE_DRIVER};ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
+endif()
+
 # The interactive viewer in a window under Xvfb: start, frames, resize, minimise, quit.
 add_test(NAME view.window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh $<TARGET_FILE:versor-view>)
-set_tests_properties(view.window_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)
+set_tests_properties(view.window_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 # The minimal embedding sample: the application's own instance, device and window, Versor drawing
 # an animated model into its swapchain; the validation layer through the loader's environment.
 add_test(NAME samples.embed_window_under_xvfb
          COMMAND xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp"
                  $<TARGET_FILE:versor-embed-window> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --frames 20)
 set_tests_properties(samples.embed_window_under_xvfb PROPERTIES
-  ENVIRONMENT "VERSOR_DEVICE=lavapipe;VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation"
-  PASS_REGULAR_EXPRESSION "rendered .* in an application's window"
-  FAIL_REGULAR_EXPRESSION "Validation (Error|Warning)|VUID-" TIMEOUT 300)
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}"
+  PASS_REGULAR_EXPRESSION "rendered 20 frames of .* in an application's window"
+  FAIL_REGULAR_EXPRESSION "Validation [A-Za-z ]*(Error|Warning)|VUID-|SYNC-HAZARD|versor-embed-window:" TIMEOUT 300)
 add_test(NAME view.window_animation_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
          $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb)
-set_tests_properties(view.window_animation_under_xvfb PROPERTIES ENVIRONMENT "VERSOR_DEVICE=lavapipe" TIMEOUT 300)
+set_tests_properties(view.window_animation_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 versor_add_run(cli.bench_help 0 "usage: versor-bench" versor-bench --help)
 # Short runs of the benchmarks, so that they keep working: exit status 0, no validation message,
 # the last row of their table printed (the numbers are not checked).

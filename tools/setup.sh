@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets Versor up on Debian 12 and runs one job:
 #   tools/setup.sh render   install what is missing, build, render the default scene to versor.png
-#   tools/setup.sh test     install what is missing, build, run the whole test suite
+#   tools/setup.sh test     install what is missing, build, run the whole test suite, then
+#                           again built with sanitizers (ASan, LSan, UBSan)
 # Run as root (or with sudo available) on a fresh machine; later runs skip what is done.
 set -euo pipefail
 
@@ -9,7 +10,7 @@ job=${1:-render}
 case "$job" in
   render | test) ;;
   -h | --help)
-    sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
     exit 0
     ;;
   *)
@@ -78,7 +79,20 @@ case "$job" in
   test)
     echo "== running the test suite on lavapipe with the validation layer on"
     start=$(date +%s)
-    ctest --preset default
+    status=0
+    ctest --preset default || status=$?
     echo "== test suite took $(($(date +%s) - start)) s"
+    # The same suite built with AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer,
+    # with the full-path mutation campaign; the tests it leaves out are named in CMakePresets.json
+    # (testPresets/asan) and docs/robustness.md.
+    echo "== building the sanitizer tree (preset asan, build-asan/)"
+    start=$(date +%s)
+    cmake --preset asan > /dev/null
+    cmake --build --preset asan -j "$(nproc)"
+    echo "== sanitizer build took $(($(date +%s) - start)) s; running its suite"
+    start=$(date +%s)
+    tests/sanitizer/run_suite.sh || status=$?
+    echo "== sanitizer suite took $(($(date +%s) - start)) s"
+    exit "$status"
     ;;
 esac

@@ -153,7 +153,7 @@ void validate(const Mesh& mesh) {
 }
 
 Bounds bounds(const Mesh& mesh) {
-  assert(!mesh.positions.empty());
+  if (mesh.positions.empty()) throw Error("mesh '" + mesh.name + "' has no vertices to bound");
   Bounds b{mesh.positions[0], mesh.positions[0]};
   for (const vec3& p : mesh.positions) {
     b.min = glm::min(b.min, p);

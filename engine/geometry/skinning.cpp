@@ -1,4 +1,5 @@
 #include "versor/geometry/skinning.h"
+#include "versor/error.h"
 
 #include <array>
 #include <cassert>
@@ -32,6 +33,12 @@ Influences influences(const Mesh& mesh, size_t v) {
   return in;
 }
 
+// A vertex naming a bone the caller did not pass would be read past the end of the bones.
+[[noreturn]] void throw_bad_joint(const Mesh& mesh, size_t vertex, size_t joint, size_t bones) {
+  throw Error("mesh '" + mesh.name + "': vertex " + std::to_string(vertex) + " names joint " +
+              std::to_string(joint) + " of " + std::to_string(bones) + " bones");
+}
+
 }  // namespace
 
 DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> bones) {
@@ -58,7 +65,8 @@ DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> 
     std::array<float, 8> weights;
     float scale = 0.0f;
     for (int k = 0; k < in.count; ++k) {
-      assert(in.joints[size_t(k)] < bones.size());
+      if (in.joints[size_t(k)] >= bones.size())
+        throw_bad_joint(mesh, v, in.joints[size_t(k)], bones.size());
       dqs[size_t(k)] = bone_dqs[in.joints[size_t(k)]];
       weights[size_t(k)] = in.weights[size_t(k)] / in.sum;
       scale += weights[size_t(k)] * bones[in.joints[size_t(k)]].scale;
@@ -85,7 +93,8 @@ LinearSkinned skin_linear(const Mesh& mesh, std::span<const glm::mat4> bones) {
     if (in.count > 0 && in.sum > 0.0f) {
       m = glm::mat4(0.0f);
       for (int k = 0; k < in.count; ++k) {
-        assert(in.joints[size_t(k)] < bones.size());
+        if (in.joints[size_t(k)] >= bones.size())
+          throw_bad_joint(mesh, v, in.joints[size_t(k)], bones.size());
         m += (in.weights[size_t(k)] / in.sum) * bones[in.joints[size_t(k)]];
       }
     }

@@ -1,4 +1,5 @@
 #include "versor/gpu/buffer.h"
+#include "versor/error.h"
 
 #include <cassert>
 #include <cstring>
@@ -13,7 +14,8 @@ namespace versor::gpu {
 Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory,
                std::string name)
     : context_(&context), size_(size), name_(std::move(name)) {
-  assert(size > 0);
+  if (size == 0)
+    throw Error("buffer " + name_ + " would have no bytes (Vulkan needs at least one)");
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
@@ -61,7 +63,8 @@ void Buffer::release() {
 
 Buffer create_buffer_with_data(Context& context, std::span<const std::byte> bytes,
                                VkBufferUsageFlags usage, const std::string& name) {
-  assert(!bytes.empty());
+  if (bytes.empty())
+    throw Error("buffer " + name + " would have no bytes (Vulkan needs at least one)");
   Buffer buffer(context, bytes.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                 MemoryUsage::device_local, name);
   if (buffer.mapped()) {

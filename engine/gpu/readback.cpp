@@ -1,4 +1,5 @@
 #include "versor/gpu/readback.h"
+#include "versor/error.h"
 
 #include <cassert>
 #include <cstring>
@@ -29,6 +30,9 @@ RgbaImage rgba_image_from_readback(const Buffer& readback, VkExtent2D extent) {
   image.width = extent.width;
   image.height = extent.height;
   image.pixels.resize(size_t(extent.width) * extent.height * 4);
+  if (readback.size() < image.pixels.size())
+    throw Error("readback buffer " + readback.name() + " is smaller than a " +
+                std::to_string(extent.width) + "x" + std::to_string(extent.height) + " image");
   std::memcpy(image.pixels.data(), readback.mapped(), image.pixels.size());
   return image;
 }
@@ -36,7 +40,9 @@ RgbaImage rgba_image_from_readback(const Buffer& readback, VkExtent2D extent) {
 std::vector<glm::vec4> vec4_pixels_from_readback(const Buffer& readback, VkExtent2D extent) {
   assert(readback.mapped());
   std::vector<glm::vec4> pixels(size_t(extent.width) * extent.height);
-  assert(readback.size() >= pixels.size() * sizeof(glm::vec4));
+  if (readback.size() < pixels.size() * sizeof(glm::vec4))
+    throw Error("readback buffer " + readback.name() + " is smaller than a " +
+                std::to_string(extent.width) + "x" + std::to_string(extent.height) + " image");
   std::memcpy(pixels.data(), readback.mapped(), pixels.size() * sizeof(glm::vec4));
   return pixels;
 }

@@ -9,7 +9,7 @@
 namespace versor {
 
 Bounds world_bounds(const Scene& scene) {
-  assert(!scene.instances.empty());
+  if (scene.instances.empty()) throw Error("scene '" + scene.name + "' draws nothing to frame");
   Bounds result{vec3(INFINITY), vec3(-INFINITY)};
   for (const Instance& instance : scene.instances) {
     if (instance.skin >= 0) {

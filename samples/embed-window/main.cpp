@@ -95,7 +95,8 @@ int main(int argc, char** argv) {
       vkCreateSemaphore(device, &semaphore_info, nullptr, &acquired);
       vkCreateSemaphore(device, &semaphore_info, nullptr, &rendered);
       const double start = glfwGetTime();
-      for (long frame = 0; !glfwWindowShouldClose(window) && frame != frames; ++frame) {
+      long frame = 0;
+      for (; !glfwWindowShouldClose(window) && frame != frames; ++frame) {
         glfwPollEvents();
         uint32_t image = 0;
         if (!swapchain.acquire(acquired, image)) break;  // a real application would recreate
@@ -119,7 +120,7 @@ int main(int argc, char** argv) {
         swapchain.present(rendered, image);
         vkQueueWaitIdle(queue);  // one frame in flight: simple, and what record() requires
       }
-      std::printf("rendered %s in an application's window\n", argv[1]);
+      std::printf("rendered %ld frames of %s in an application's window\n", frame, argv[1]);
       vkDestroySemaphore(device, acquired, nullptr);
       vkDestroySemaphore(device, rendered, nullptr);
       vkDestroyCommandPool(device, pool, nullptr);

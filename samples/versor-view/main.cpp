@@ -255,30 +255,40 @@ int main(int argc, char** argv) {
     versor::gpu::ContextOptions context_options;
     context_options.device = options.device;
     context_options.validation = options.validation;
-    versor::gpu::Context context(context_options);
-    versor::render::GpuScene gpu_scene(context, scene);
-    versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
-    versor::render::FrameTiming timing;
-    const versor::gpu::RgbaImage image =
-        renderer.render(gpu_scene, scene, &timing, options.frame, options.path);
-    versor::gpu::write_png(options.out, image);
-    const double total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    // The log outlives the device, so that what the layer says while everything is destroyed
+    // (objects left alive, for one) counts too.
+    std::shared_ptr<versor::gpu::ValidationLog> log;
+    bool validation = false;
+    {
+      versor::gpu::Context context(context_options);
+      log = context.shared_validation_log();
+      validation = context.validation_enabled();
+      versor::render::GpuScene gpu_scene(context, scene);
+      versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
+      versor::render::FrameTiming timing;
+      const versor::gpu::RgbaImage image =
+          renderer.render(gpu_scene, scene, &timing, options.frame, options.path);
+      versor::gpu::write_png(options.out, image);
+      const double total_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
 
-    std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
-    std::printf("scene: %s, %ux%u, %s, %s frames\n", scene.name.c_str(), options.width,
-                options.height, versor::render::to_string(options.path).c_str(),
-                options.frame == versor::render::FrameKind::quat ? "quaternion" : "TBN reference");
-    if (gpu_scene.lights_left_out() > 0)
-      std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
-                   gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);
-    if (animation >= 0)
-      std::printf("animation: '%s' at %.3f s of %.3f s\n",
-                  scene.animations[size_t(animation)].name.c_str(), double(options.time),
-                  double(scene.animations[size_t(animation)].duration()));
-    std::printf("device: %s\n", context.device_description().c_str());
-    std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
-                timing.gpu_ms, timing.cpu_ms, total_ms);
-    return versor::cli::validation_exit_status(context);
+      std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
+      std::printf(
+          "scene: %s, %ux%u, %s, %s frames\n", scene.name.c_str(), options.width, options.height,
+          versor::render::to_string(options.path).c_str(),
+          options.frame == versor::render::FrameKind::quat ? "quaternion" : "TBN reference");
+      if (gpu_scene.lights_left_out() > 0)
+        std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
+                     gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);
+      if (animation >= 0)
+        std::printf("animation: '%s' at %.3f s of %.3f s\n",
+                    scene.animations[size_t(animation)].name.c_str(), double(options.time),
+                    double(scene.animations[size_t(animation)].duration()));
+      std::printf("device: %s\n", context.device_description().c_str());
+      std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
+                  timing.gpu_ms, timing.cpu_ms, total_ms);
+    }
+    return versor::cli::validation_exit_status(*log, validation);
   });
 }

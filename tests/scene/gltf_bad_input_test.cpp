@@ -271,7 +271,9 @@ TEST(GltfBadInput, SharedModelsWithFeaturesStillToComeAreRefusedForThatReason) {
     EXPECT_NE(message.find(reason), std::string::npos) << message;
     ++checked;
   }
-  if (test::assets_required()) EXPECT_EQ(checked, 2u);
+  if (test::assets_required()) {
+    EXPECT_EQ(checked, 2u);
+  }
 }
 
 }  // namespace

@@ -9,11 +9,14 @@
 namespace versor::cli {
 
 // 0 when validation is off or silent, 3 when it reported anything.
-inline int validation_exit_status(const gpu::Context& context) {
-  if (!context.validation_enabled()) return 0;
-  const size_t messages = context.validation_log().count();
+inline int validation_exit_status(const gpu::ValidationLog& log, bool enabled) {
+  if (!enabled) return 0;
+  const size_t messages = log.count();
   std::printf("validation: %zu message(s)\n", messages);
   return messages > 0 ? 3 : 0;
+}
+inline int validation_exit_status(const gpu::Context& context) {
+  return validation_exit_status(context.validation_log(), context.validation_enabled());
 }
 
 }  // namespace versor::cli

@@ -31,6 +31,14 @@ size_t resident_bytes() {
 // by a few MiB from cycle to cycle; a leak of one model's data per cycle is tens of MiB.
 constexpr size_t kResidentSlack = size_t(16) << 20;
 
+// Under AddressSanitizer freed memory waits in a quarantine of hundreds of MiB, so resident
+// memory says nothing about leaks there (LeakSanitizer does): it is reported, not judged.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kJudgeResident = false;
+#else
+constexpr bool kJudgeResident = true;
+#endif
+
 }  // namespace
 
 int run_soak(gpu::Context& context, const std::filesystem::path& assets, int cycles, int frames) {
@@ -108,7 +116,7 @@ int run_soak(gpu::Context& context, const std::filesystem::path& assets, int cyc
       first_allocations = stats.live_allocations;
       first_resident = resident;
     } else if (stats.live_allocations != first_allocations ||
-               resident > first_resident + kResidentSlack) {
+               (kJudgeResident && resident > first_resident + kResidentSlack)) {
       steady = false;
     }
     std::printf("| %d | %zu | %zu | %.1f | %zu | %.1f | %.1f |\n", cycle, drawn, refused,
@@ -120,7 +128,9 @@ int run_soak(gpu::Context& context, const std::filesystem::path& assets, int cyc
   std::filesystem::remove(damaged);
   std::printf("\n%zu frames; after the first cycle live allocations and resident memory %s\n",
               total_frames,
-              steady ? "came back to their level (within 16 MiB)"
+              steady ? (kJudgeResident ? "came back to their level (within 16 MiB)"
+                                       : "came back to their level (resident memory not judged "
+                                         "under AddressSanitizer)")
                      : "did NOT come back to their level (or grew by more than 16 MiB)");
   return steady ? 0 : 1;
 }
