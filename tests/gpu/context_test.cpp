@@ -7,6 +7,7 @@
 #include "gpu_test.h"
 #include "versor/error.h"
 #include "versor/gpu/buffer.h"
+#include "versor/gpu/commands.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/vk_check.h"
 
@@ -41,9 +42,17 @@ TEST_F(ContextTest, DeviceIndexSelectsThatDevice) {
   ContextOptions options;
   options.device = "0";
   options.validation = true;
-  Context by_index(options);
-  EXPECT_FALSE(by_index.device_name().empty());
-  EXPECT_EQ(by_index.validation_log().count(), 0u);
+  std::shared_ptr<ValidationLog> log;
+  {
+    Context by_index(options);
+    log = by_index.shared_validation_log();
+    EXPECT_FALSE(by_index.device_name().empty());
+    EXPECT_TRUE(by_index.validation_enabled());
+    // Some work on it, so that the layer has something to look at.
+    submit_and_wait(by_index, "an empty submission", [](VkCommandBuffer) {});
+  }
+  EXPECT_EQ(log->count(), 0u);  // including what destruction reports
+  for (const std::string& m : log->messages()) ADD_FAILURE() << m;
 }
 
 TEST_F(ContextTest, ErrorsNameTheResultAndTheTask) {

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "assets.h"
+#include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "versor/error.h"
@@ -47,6 +48,8 @@ image_metric::Comparison compare(gpu::Context& context, const Scene& scene_a, Fr
   GpuScene gpu_b(context, scene_b);
   const gpu::RgbaImage image_a = renderer.render(gpu_a, scene_a, nullptr, a.kind, a.path);
   const gpu::RgbaImage image_b = renderer.render(gpu_b, scene_b, nullptr, b.kind, b.path);
+  EXPECT_GT(test::covered_fraction(image_a), test::kMinimumCoverage) << scene_a.name << ": blank";
+  EXPECT_GT(test::covered_fraction(image_b), test::kMinimumCoverage) << scene_b.name << ": blank";
   if (save_as) {
     // For the documentation (docs/images/hemisphere_*.png are copies of these).
     const std::filesystem::path dir = std::filesystem::path(VERSOR_TEST_OUTPUT_DIR) / "deferred";

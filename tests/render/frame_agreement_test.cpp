@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "assets.h"
+#include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "versor/render/offscreen_renderer.h"
@@ -40,6 +41,8 @@ image_metric::Comparison compare_frames(gpu::Context& context, const Scene& quat
   GpuScene tbn_gpu(context, tbn_scene);
   const gpu::RgbaImage quat = renderer.render(quat_gpu, quat_scene, nullptr, FrameKind::quat);
   const gpu::RgbaImage tbn = renderer.render(tbn_gpu, tbn_scene, nullptr, FrameKind::tbn);
+  EXPECT_GT(test::covered_fraction(quat), test::kMinimumCoverage) << quat_scene.name << ": blank";
+  EXPECT_GT(test::covered_fraction(tbn), test::kMinimumCoverage) << tbn_scene.name << ": blank";
   return image_metric::compare(tbn, quat, kAgreement);
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <utility>
 
+#include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "versor/error.h"
@@ -153,6 +154,8 @@ TEST_F(OffscreenRendererTest, MirroredUvSphereRendersSymmetric) {
   std::printf("mirror symmetry with handedness: %s\n",
               result.comparison.summary({8, 0.002}).c_str());
   EXPECT_TRUE(result.comparison.passed) << result.comparison.summary({8, 0.002});
+  // A blank picture is symmetric too: the sphere must be there.
+  EXPECT_GT(test::covered_fraction(result.image), 0.2);
 }
 
 TEST_F(OffscreenRendererTest, IgnoringHandednessBreaksTheSymmetry) {
@@ -174,6 +177,13 @@ TEST_F(OffscreenRendererTest, DefaultSceneRendersAtSeveralSizes) {
     EXPECT_EQ(image.width, size.width);
     EXPECT_EQ(image.height, size.height);
     EXPECT_GT(timing.cpu_ms, 0.0);
+    // The scene drawn at that size: covered, and as the deferred pipeline draws it.
+    EXPECT_GT(test::covered_fraction(image), test::kMinimumCoverage);
+    const gpu::RgbaImage deferred =
+        renderer.render(gpu_scene, scene, nullptr, FrameKind::quat, LightingPath::deferred);
+    const image_metric::Tolerance agreement{5, 0.0025};
+    const auto c = image_metric::compare(image, deferred, agreement);
+    EXPECT_TRUE(c.passed) << size.width << "x" << size.height << ": " << c.summary(agreement);
   }
 }
 

@@ -219,6 +219,15 @@ TEST(GltfBadInput, ImageBufferViewsPastTheirBufferAreRefused) {
     write(file, std::vector<char>(gltf.begin(), gltf.end()));
     const std::string message = import_error(file);
     EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+    std::printf("declared %s bytes: %s\n", declared, message.c_str());
+    // Declared 4: Versor's check of the view against its buffer; declared 200000: the data URI
+    // holds 4 bytes, which tinygltf refuses before any view is read.
+    EXPECT_NE(
+        message.find(std::string(declared) == "4"
+                         ? "/bufferViews/0 runs past the end of buffer 0 (0 + 200000 > 4 bytes)"
+                         : "Failed to decode 'uri'"),
+        std::string::npos)
+        << message;
   }
 }
 
