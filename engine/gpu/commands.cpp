@@ -59,9 +59,10 @@ void submit_and_wait(Context& context, const std::string& what,
     // pool and fence are left alive (a deliberate leak) and the error is reported.
     pool = VK_NULL_HANDLE;
     fence = VK_NULL_HANDLE;
-    throw Error("the GPU did not finish " + what + " within " +
-                std::to_string(std::chrono::duration_cast<std::chrono::seconds>(timeout).count()) +
-                " s");
+    // A GPU that hangs is as good as lost: whoever owns the device must stop using it.
+    throw DeviceLost(
+        "the GPU did not finish " + what + " within " +
+        std::to_string(std::chrono::duration_cast<std::chrono::seconds>(timeout).count()) + " s");
   }
   VK_CHECK(wait, "waiting for " + what);
 }

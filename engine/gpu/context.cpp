@@ -365,8 +365,20 @@ void Context::submit(const VkSubmitInfo2& submit, VkFence fence, const std::stri
 }
 
 void Context::wait_idle(const std::string& what) {
-  std::lock_guard lock(*queue_mutex_);
-  VK_CHECK(vkQueueWaitIdle(queue_), "waiting for the GPU to finish " + what);
+  // A fence after everything submitted so far, waited for without the queue lock: other threads
+  // may go on submitting while the GPU drains.
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device_, &fence_info, nullptr, &fence), "creating a fence for " + what);
+  struct Destroy {
+    VkDevice device;
+    VkFence fence;
+    ~Destroy() { vkDestroyFence(device, fence, nullptr); }
+  } destroy{device_, fence};
+  VkSubmitInfo2 empty{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit(empty, fence, "a wait for the GPU to finish " + what);
+  VK_CHECK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX),
+           "waiting for the GPU to finish " + what);
 }
 
 std::string Context::device_description() const {

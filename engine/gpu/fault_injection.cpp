@@ -36,11 +36,15 @@ VkResult result_named(const std::string& name, FaultSite site) {
               "' (out_of_device_memory, out_of_host_memory or device_lost)");
 }
 
-// VERSOR_INJECT_FAULT=site:N[:result], read at the first allocation or submission.
+// VERSOR_INJECT_FAULT=site:N[:result], read at the first allocation or submission. A malformed
+// value throws at every call until it is mended: a test that asked for a fault must not run
+// without one.
 void read_environment(Faults& f) {
-  f.environment_read = true;
   const char* value = std::getenv("VERSOR_INJECT_FAULT");
-  if (!value || !*value) return;
+  if (!value || !*value) {
+    f.environment_read = true;
+    return;
+  }
   const std::string text = value;
   const size_t colon = text.find(':');
   const std::string site_name = text.substr(0, colon);
@@ -51,10 +55,11 @@ void read_environment(Faults& f) {
   const std::string count = text.substr(colon + 1, second - colon - 1);
   char* end = nullptr;
   const unsigned long long n = std::strtoull(count.c_str(), &end, 10);
-  if (count.empty() || *end || n == 0)
+  if (count.empty() || count[0] < '0' || count[0] > '9' || *end || n == 0)
     throw Error("VERSOR_INJECT_FAULT='" + text + "': N must be a positive whole number");
   f.sites[int(site)] =
       Pending{n, result_named(second == std::string::npos ? "" : text.substr(second + 1), site)};
+  f.environment_read = true;
 }
 
 }  // namespace

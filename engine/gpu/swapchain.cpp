@@ -43,7 +43,12 @@ Swapchain::Swapchain(Context& context, VkSurfaceKHR surface, VkExtent2D framebuf
 }
 
 Swapchain::~Swapchain() {
-  vkDeviceWaitIdle(context_.device());
+  // The queue's work, not the device's: an application's other queues are not Versor's to touch.
+  try {
+    context_.wait_idle("with the swapchain");
+  } catch (const Error&) {
+    // A lost device: nothing will use the images again.
+  }
   destroy_swapchain();
   if (owns_surface_) vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
 }
@@ -117,7 +122,7 @@ void Swapchain::destroy_swapchain() {
 }
 
 bool Swapchain::recreate(VkExtent2D framebuffer) {
-  vkDeviceWaitIdle(context_.device());
+  context_.wait_idle("with the old swapchain");
   destroy_swapchain();
   return create(framebuffer);
 }

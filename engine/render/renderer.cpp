@@ -35,9 +35,12 @@ Renderer::Renderer(const gpu::ExternalDevice& device, const RendererOptions& opt
 }
 
 Renderer::~Renderer() {
-  if (!context_ || !context_->device()) return;
-  std::lock_guard lock(context_->queue_mutex());
-  vkQueueWaitIdle(context_->queue());  // a lost device answers at once
+  if (!context_ || !context_->device() || !lost_.empty()) return;
+  try {
+    context_->wait_idle("before the Renderer goes");
+  } catch (const Error&) {
+    // A device lost now: nothing of Versor's will run again, so nothing needs waiting for.
+  }
 }
 
 template <class Call>
@@ -70,11 +73,13 @@ void Renderer::set_scene(Scene scene) {
 
 void Renderer::replace_scene(Scene scene) {
   validate(scene);
-  // The new scene goes up while the old one stays: a failure leaves everything as it was.
+  // The new scene goes up while the old one stays: a failure leaves everything as it was. The
+  // copy kept for undoing a later failed change is made before anything is swapped too.
   auto uploaded = std::make_unique<render::GpuScene>(*context_, scene);
+  Scene copy = scene;
   context_->wait_idle("with the previous scene");  // frames in flight may still read it
   gpu_scene_ = std::move(uploaded);
-  drawn_ = scene;
+  drawn_ = std::move(copy);
   scene_ = std::move(scene);
 }
 
@@ -83,7 +88,32 @@ void Renderer::scene_changed() {
     try {
       replace_scene(scene_);
     } catch (const Error&) {
-      scene_ = drawn_;  // the edits did not take: back to the scene that is drawn
+      // Back to the scene that is drawn, keeping what changed without needing an upload (the
+      // camera, lights, node and instance placements, a pose), so that the next frame is the
+      // last one drawn. Where those edits are what does not validate, the nodes go back too,
+      // then the lights, then everything.
+      Scene restored;
+      for (int keep = 3; keep >= 0; --keep) {
+        restored = drawn_;
+        if (keep >= 1) {
+          restored.cameras = scene_.cameras;
+          restored.camera = scene_.camera;
+          restored.light = scene_.light;
+          restored.ambient = scene_.ambient;
+          if (restored.instances.size() == scene_.instances.size()) {
+            for (size_t i = 0; i < restored.instances.size(); ++i)
+              restored.instances[i].node_to_world = scene_.instances[i].node_to_world;
+          }
+        }
+        if (keep >= 2) restored.lights = scene_.lights;
+        if (keep >= 3) restored.nodes = scene_.nodes;
+        try {
+          validate(restored);
+          break;
+        } catch (const Error&) {
+        }
+      }
+      scene_ = std::move(restored);
       throw;
     }
   });
@@ -107,7 +137,6 @@ int32_t Renderer::add_node(const std::string& name, const Spatial& local, int32_
     node.world = parent >= 0 ? combine(scene_.nodes[size_t(parent)].world, local) : local;
     node.mirrored = parent >= 0 && scene_.nodes[size_t(parent)].mirrored;
     scene_.nodes.push_back(node);
-    drawn_.nodes.push_back(node);  // no GPU data changes: the drawn scene has it too
     return int32_t(scene_.nodes.size() - 1);
   });
 }
@@ -130,7 +159,6 @@ size_t Renderer::add_light(PunctualLight light, int32_t node) {
     probe.lights.back().node = -1;
     validate(probe);
     scene_.lights.push_back(light);
-    drawn_.lights.push_back(light);
     return scene_.lights.size() - 1;
   });
 }

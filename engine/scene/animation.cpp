@@ -20,43 +20,7 @@ vec4 slerp_keys(const vec4& a, const vec4& b, float u) {
   return to_vec4(slerp(glm::normalize(from_vec4(a)), glm::normalize(from_vec4(b)), u));
 }
 
-// The reflection F = diag(-1, 1, 1) that a mirrored node moves into its meshes (see mirrored_x)
-// turns a spatial S below it into F S F: rotation (w, x, -y, -z), position (-x, y, z).
-Spatial reflected_x(const Spatial& s) {
-  return Spatial{quat(s.rotation.w, s.rotation.x, -s.rotation.y, -s.rotation.z),
-                 vec3(-s.position.x, s.position.y, s.position.z), s.scale};
-}
-
-// A local transform whose scale may be negative, as a spatial: an odd number of negative axes is
-// a mirror, split off in x as the importer does (the returned spatial is T R diag(s) F); an even
-// number is a half turn about the remaining positive axis. A non-uniform scale becomes its
-// geometric mean (a spatial holds one scale).
-struct SignedLocal {
-  Spatial spatial;
-  bool mirrors = false;
-};
-
-SignedLocal local_from(const NodeTransform& t) {
-  vec3 sign(t.scale.x < 0.0f ? -1.0f : 1.0f, t.scale.y < 0.0f ? -1.0f : 1.0f,
-            t.scale.z < 0.0f ? -1.0f : 1.0f);
-  SignedLocal out;
-  out.mirrors = sign.x * sign.y * sign.z < 0.0f;
-  if (out.mirrors) sign.x = -sign.x;
-  quat half_turn(1.0f, 0.0f, 0.0f, 0.0f);  // diag(sign) as a rotation
-  if (sign.y < 0.0f && sign.z < 0.0f) half_turn = quat(0.0f, 1.0f, 0.0f, 0.0f);
-  if (sign.x < 0.0f && sign.z < 0.0f) half_turn = quat(0.0f, 0.0f, 1.0f, 0.0f);
-  if (sign.x < 0.0f && sign.y < 0.0f) half_turn = quat(0.0f, 0.0f, 0.0f, 1.0f);
-  const vec3 s = glm::abs(t.scale);
-  out.spatial = Spatial{glm::normalize(t.rotation * half_turn), t.translation,
-                        std::cbrt(std::max(s.x * s.y * s.z, 1e-30f))};
-  return out;
-}
-
 }  // namespace
-
-bool mirrors(const NodeTransform& transform) {
-  return transform.scale.x * transform.scale.y * transform.scale.z < 0.0f;
-}
 
 vec4 sample(const AnimationChannel& c, float time) {
   const size_t keys = c.times.size();
@@ -130,9 +94,11 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
   if (!std::isfinite(time))
     throw Error("scene '" + scene.name + "': cannot pose at time " + std::to_string(time));
   const Animation& a = scene.animations[index];
-  // Checked before anything changes, so that a scene edited since its validation fails whole.
+  // Everything checked before anything changes, so that a scene edited since its validation
+  // fails whole.
   validate_animation(a, scene.nodes.size(),
                      "scene '" + scene.name + "', animation '" + a.name + "'");
+  check_hierarchy(scene);
   const float duration = a.duration();
   float t = time;
   if (loop && duration > 0.0f) {
@@ -140,43 +106,53 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
     if (t < 0.0f) t += duration;
   }
   t = a.start + std::clamp(t, 0.0f, duration);
-  // Start every animated node from its rest transform, then replace the animated components.
+  // Every animated node starts from its rest transform, with the animated components replaced.
   std::vector<uint8_t> animated(scene.nodes.size(), 0);
+  std::vector<NodeTransform> poses(scene.nodes.size());
   for (const AnimationChannel& c : a.channels) {
-    Node& node = scene.nodes[size_t(c.node)];
-    if (!animated[size_t(c.node)]++) node.pose = node.rest;
+    const size_t n = size_t(c.node);
+    if (!animated[n]++) poses[n] = scene.nodes[n].rest;
     const vec4 v = sample(c, t);
     switch (c.path) {
       case AnimationPath::translation:
-        node.pose.translation = vec3(v);
+        poses[n].translation = vec3(v);
         break;
       case AnimationPath::rotation:
-        node.pose.rotation = glm::normalize(from_vec4(v));
+        poses[n].rotation = glm::normalize(from_vec4(v));
         break;
       case AnimationPath::scale:
-        node.pose.scale = vec3(v);
+        poses[n].scale = vec3(v);
         break;
     }
   }
   for (size_t n = 0; n < scene.nodes.size(); ++n) {
     if (!animated[n]) continue;
     Node& node = scene.nodes[n];
+    const bool parent_mirrored = node.parent >= 0 && scene.nodes[size_t(node.parent)].mirrored;
+    // The node's meshes were mirrored at load for its world parity; between keys an interpolated
+    // scale can cross zero and change it. Then the axis nearest zero takes the sign the meshes
+    // need: the nearest transform that keeps the parity (the node is nearly flat along it).
+    NodeTransform pose = poses[n];
+    if (mirrors(pose) != (node.mirrored != parent_mirrored)) {
+      const vec3 s = glm::abs(pose.scale);
+      const int axis = s.x <= s.y && s.x <= s.z ? 0 : s.y <= s.z ? 1 : 2;
+      pose.scale[axis] = -pose.scale[axis];  // also the sign of a zero
+    }
+    node.pose = poses[n];
     // Under a mirrored parent the mirror sits in the parent's meshes, so the child's local spatial
     // is the reflected one (as the importer made it); a node's own mirror stays split off in x.
-    const SignedLocal local = local_from(node.pose);
-    const bool parent_mirrored = node.parent >= 0 && scene.nodes[size_t(node.parent)].mirrored;
-    node.local = parent_mirrored ? reflected_x(local.spatial) : local.spatial;
+    const Spatial local = spatial_from(pose).spatial;
+    node.local = parent_mirrored ? reflected_x(local) : local;
   }
   update_world(scene);
 }
 
-void update_world(Scene& scene) {
+void check_hierarchy(const Scene& scene) {
   const auto check = [&](int32_t node, const std::string& what) {
     if (node < -1 || node >= int32_t(scene.nodes.size()))
       throw Error("scene '" + scene.name + "': " + what + " names node " + std::to_string(node) +
                   ", which does not exist");
   };
-  // Checked first, so that a bad index changes nothing.
   for (size_t n = 0; n < scene.nodes.size(); ++n) {
     if (scene.nodes[n].parent >= int32_t(n))  // parents first: that is what makes one pass work
       throw Error("scene '" + scene.name + "': node " + std::to_string(n) + "'s parent " +
@@ -188,9 +164,15 @@ void update_world(Scene& scene) {
   for (const PunctualLight& light : scene.lights) check(light.node, "light '" + light.name + "'");
   for (const SceneCamera& camera : scene.cameras)
     check(camera.node, "camera '" + camera.name + "'");
+}
+
+void update_world(Scene& scene) {
+  check_hierarchy(scene);  // first, so that a bad index changes nothing
   for (Node& node : scene.nodes) {
     node.world =
         node.parent >= 0 ? combine(scene.nodes[size_t(node.parent)].world, node.local) : node.local;
+    // Nested vanishing scales (hidden nodes) must not underflow to zero, which no spatial holds.
+    node.world.scale = std::max(node.world.scale, kSmallestScale);
   }
   for (Instance& instance : scene.instances) {
     if (instance.node >= 0 && instance.skin < 0)

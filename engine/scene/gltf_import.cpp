@@ -101,10 +101,6 @@ Decomposed decompose(const glm::dmat4& m) {
   return d;
 }
 
-// The scale a hidden (zero-scale) node gets: the smallest that keeps a spatial invertible in
-// float, so that its meshes collapse to a point.
-constexpr float kHiddenScale = 1e-12f;
-
 // A node's local transform as translation, rotation and per-axis scale, what animation channels
 // replace: the node's own TRS, or its matrix decomposed (glTF does not animate matrix nodes).
 NodeTransform rest_transform(const tinygltf::Node& node, const std::string& where) {
@@ -416,9 +412,17 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       VertexStreams streams = read_streams(model, p, where, uv_set);
       primitive.vertices_in = streams.positions.size();
       primitive.faces_in = streams.indices.size() / 3;
-      Mesh mesh = build_mesh(streams, &primitive.frames);
-      if (options.hemisphere)
-        primitive.hemisphere = make_hemisphere_consistent(mesh, {options.choose_signs});
+      Mesh mesh;
+      try {
+        mesh = build_mesh(streams, &primitive.frames);
+        if (options.hemisphere)
+          primitive.hemisphere = make_hemisphere_consistent(mesh, {options.choose_signs});
+      } catch (const Error& e) {
+        // Geometry errors (a zero-area triangle's normal, say) name the file and primitive too.
+        const std::string message = e.what();
+        if (message.rfind(where_file, 0) == 0) throw;
+        throw Error(where + ": " + message);
+      }
       scene.meshes.push_back(std::move(mesh));
       const uint32_t material = p.material >= 0 ? uint32_t(p.material) : default_material();
       mesh_draws[mi].push_back({uint32_t(scene.meshes.size() - 1), material});
@@ -504,12 +508,15 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       if (d.singular && !(parent[n] >= 0 && hidden_below[size_t(parent[n])]))
         report.warnings.push_back(where + ": its transform has a scale of zero, so it and its " +
                                   "children draw nothing until an animation scales them up");
-      const vec3 s = glm::abs(out.rest.scale);
-      out.local = Spatial{out.rest.rotation, out.rest.translation,
-                          std::max(std::cbrt(s.x * s.y * s.z), kHiddenScale)};
+      // Its mirroring is kept as for any node (animation may show it later): its own negative
+      // axes split off in x, and the reflected local spatial under a mirrored parent.
+      const bool parent_mirrored = out.parent >= 0 && scene.nodes[size_t(out.parent)].mirrored;
+      const SignedSpatial local = spatial_from(out.rest);
+      out.mirrored = parent_mirrored != local.mirrors;
+      out.local = parent_mirrored ? reflected_x(local.spatial) : local.spatial;
       out.world =
           out.parent >= 0 ? combine(scene.nodes[size_t(out.parent)].world, out.local) : out.local;
-      out.world.scale = std::max(out.world.scale, kHiddenScale);
+      out.world.scale = std::max(out.world.scale, kSmallestScale);
     } else {
       out.world = d.spatial;
       out.mirrored = d.mirrored;
@@ -552,7 +559,7 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
                                     "' has no JOINTS_0/WEIGHTS_0; drawn unskinned");
         }
         uint32_t drawn = mesh;
-        if (d.mirrored) {
+        if (out.mirrored) {
           auto [it, inserted] = mirrored_mesh.try_emplace(mesh, 0u);
           if (inserted) {
             scene.meshes.push_back(mirrored_x(scene.meshes[mesh]));

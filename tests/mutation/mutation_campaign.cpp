@@ -34,9 +34,11 @@ void print_usage() {
       "vsr the glTF seeds are converted to .vsr in memory, and the built-in scene is a seed too)\n"
       "and takes every mutant through load, validation, upload, posing and one 32x24 frame in the\n"
       "forward and deferred pipelines with quaternion and TBN frames, on one Renderer with the\n"
-      "validation layer on. Prints how many mutants were refused at load, refused later and drawn.\n"
-      "Exit status 1 when a mutant raised anything but versor::Error, made a validation message or\n"
-      "broke the Renderer (a refusal must leave it drawing); 2 for bad arguments.\n\n"
+      "validation layer on. Prints how many mutants were refused at load, refused later and "
+      "drawn.\n"
+      "Exit status 1 when a mutant raised anything but versor::Error, was refused with a message\n"
+      "that does not name the file, made a validation message or broke the Renderer (a refusal\n"
+      "must leave it drawing); 2 for bad arguments.\n\n"
       "  --mutants N   mutants in all (default 200), taken from the seeds in turn\n"
       "  --seed S      random seed (default 1)\n"
       "  --work DIR    where mutants are written (default: a folder in the temporary directory)\n",
@@ -130,7 +132,8 @@ int run(int argc, char** argv) {
       seed_files.push_back(a);
     }
   }
-  if (kind != "gltf" && kind != "vsr") versor::cli::usage_error(kProgram, "--kind wants gltf or vsr", 2);
+  if (kind != "gltf" && kind != "vsr")
+    versor::cli::usage_error(kProgram, "--kind wants gltf or vsr", 2);
   if (seed_files.empty()) versor::cli::usage_error(kProgram, "no seed files", 2);
 
   std::vector<Seed> seeds;
@@ -145,7 +148,8 @@ int run(int argc, char** argv) {
     }
     seeds.push_back(std::move(s));
   }
-  if (kind == "vsr") seeds.push_back(Seed{"default scene", versor::encode_vsr(versor::make_default_scene())});
+  if (kind == "vsr")
+    seeds.push_back(Seed{"default scene", versor::encode_vsr(versor::make_default_scene())});
   fs::create_directories(work);
 
   versor::RendererOptions options;
@@ -157,7 +161,8 @@ int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const VkExtent2D size{32, 24};
   const auto draw_all = [&] {
-    for (auto path : {versor::render::LightingPath::forward, versor::render::LightingPath::deferred}) {
+    for (auto path :
+         {versor::render::LightingPath::forward, versor::render::LightingPath::deferred}) {
       for (auto frame : {versor::render::FrameKind::quat, versor::render::FrameKind::tbn}) {
         renderer.options().lighting = path;
         renderer.options().frame = frame;
@@ -172,7 +177,9 @@ int run(int argc, char** argv) {
     const versor::mutation::Mutant m =
         kind == "vsr" ? versor::mutation::mutate_vsr(s.bytes, random)
                       : versor::mutation::mutate_gltf(s.bytes, s.binary, files, random);
-    const fs::path file = work / (kind == "vsr" ? "mutant.vsr" : s.binary ? "mutant.glb" : "mutant.gltf");
+    const fs::path file = work / (kind == "vsr" ? "mutant.vsr"
+                                  : s.binary    ? "mutant.glb"
+                                                : "mutant.gltf");
     write(file, m.bytes);
     for (size_t f = 0; f < files.size(); ++f) {
       fs::create_directories((work / s.file_names[f]).parent_path());
@@ -190,6 +197,12 @@ int run(int argc, char** argv) {
     } catch (const versor::Error& e) {
       ++(loaded ? counts.refused_later : counts.refused_at_load);
       ++counts.reasons[reason(e.what(), file.string())];
+      // A refusal of a file must say which file.
+      if (!loaded && std::string(e.what()).find(file.string()) == std::string::npos) {
+        ++counts.findings;
+        std::fprintf(stderr, "finding: %s mutant %zu (%s) refused without naming the file: %s\n",
+                     s.name.c_str(), n, m.description.c_str(), e.what());
+      }
     } catch (const std::exception& e) {
       ++counts.findings;
       std::fprintf(stderr, "finding: %s mutant %zu (%s) raised %s\n", s.name.c_str(), n,
@@ -213,19 +226,21 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "%zu mutants, %.0f s\n", n + 1,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %zu mutants of %zu seed(s) in %.0f s: %zu refused at load, %zu refused later, "
-              "%zu drawn, %zu findings\n",
-              kind.c_str(), counts.mutants, seeds.size(), seconds, counts.refused_at_load,
-              counts.refused_later, counts.drawn, counts.findings);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "%s: %zu mutants of %zu seed(s) in %.0f s: %zu refused at load, %zu refused later, "
+      "%zu drawn, %zu findings\n",
+      kind.c_str(), counts.mutants, seeds.size(), seconds, counts.refused_at_load,
+      counts.refused_later, counts.drawn, counts.findings);
   std::vector<std::pair<size_t, std::string>> top;
   for (const auto& [r, c] : counts.reasons) top.emplace_back(c, r);
   std::sort(top.rbegin(), top.rend());
   for (size_t i = 0; i < std::min<size_t>(top.size(), 12); ++i)
     std::printf("  %6zu  %s\n", top[i].first, top[i].second.c_str());
   fs::remove_all(work);
-  return counts.findings == 0 && counts.drawn + counts.refused_later + counts.refused_at_load ==
-                                     counts.mutants
+  return counts.findings == 0 &&
+                 counts.drawn + counts.refused_later + counts.refused_at_load == counts.mutants
              ? 0
              : 1;
 }

@@ -13,6 +13,7 @@
 #include "versor/error.h"
 #include "versor/gpu/fault_injection.h"
 #include "versor/renderer.h"
+#include "versor/scene/camera.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/vsr_format.h"
 
@@ -101,6 +102,12 @@ TEST_F(RendererGuaranteeTest, FailedLoadsKeepThePreviousScene) {
 TEST_F(RendererGuaranteeTest, AnEditThatDoesNotValidateIsUndone) {
   Renderer renderer(device());
   const size_t meshes = renderer.scene().meshes.size();
+  // Changes that need no upload, made since the scene went up, are what the last frame showed:
+  // a failed scene_changed keeps them.
+  renderer.scene().camera.camera_to_world = look_at(vec3(3.0f, 2.5f, 4.5f), vec3(0.0f));
+  renderer.scene().ambient = vec3(0.2f, 0.1f, 0.05f);
+  renderer.add_light(PunctualLight{"lamp", LightType::point, vec3(1.0f, 0.9f, 0.6f), 6.0f, 0.0f,
+                                   0.0f, 0.7f, -1, vec3(0.0f, 2.5f, 1.5f)});
   expect_unchanged_after(renderer, "mesh 999 does not exist", [&] {
     renderer.scene().instances[0].mesh = 999;
     renderer.scene_changed();

@@ -60,19 +60,22 @@ glm::dquat axis_angle(double degrees, glm::dvec3 axis) {
   return glm::angleAxis(glm::radians(degrees), glm::normalize(axis));
 }
 
-const std::array<FileNode, 6> kNodes = {{
+const std::array<FileNode, 7> kNodes = {{
     {"mirror parent", -1, {{0.5, 0.0, 0.0}, axis_angle(20, {0, 0, 1}), {-1.0, 1.0, 1.0}}, false},
     {"animated child", 0, {{1.0, 0.5, 0.0}, {1, 0, 0, 0}, {1.0, 1.0, 1.0}}, true},
     {"mirror x", -1, {{-2.0, 0.0, 0.0}, {1, 0, 0, 0}, {-1.0, 1.0, 1.0}}, true},
     {"mirror y", -1, {{0.0, 2.0, 0.0}, {1, 0, 0, 0}, {2.0, -2.0, 2.0}}, true},
     {"mirror z", -1, {{0.0, -2.0, 0.0}, {1, 0, 0, 0}, {1.5, 1.5, -1.5}}, true},
     {"child of mirror z", 4, {{0.0, 0.0, 1.5}, axis_angle(30, {1, 1, 0}), {1.0, 1.0, 1.0}}, true},
+    // Hidden at first (scale 0) under the mirrored parent, revealed by its scale animation.
+    {"revealed under mirror", 0, {{-1.0, -0.5, 0.5}, {1, 0, 0, 0}, {0.0, 0.0, 0.0}}, true},
 }};
 
 // Every node but the parents' children gets a rotation channel; two get translations too.
 const double kTimes[3] = {0.0, 1.0, 2.0};
 std::array<glm::dquat, 3> rotation_keys(size_t node) {
-  const glm::dvec3 axes[6] = {{0, 0, 1}, {1, 2, 0}, {0, 1, 1}, {1, 0, 0}, {1, 1, 1}, {0, 1, 0}};
+  const glm::dvec3 axes[7] = {{0, 0, 1}, {1, 2, 0}, {0, 1, 1}, {1, 0, 0},
+                              {1, 1, 1}, {0, 1, 0}, {1, 0, 1}};
   return {axis_angle(10.0 * double(node), axes[node]),
           axis_angle(70.0 + 5.0 * double(node), axes[node]), axis_angle(140.0, axes[node])};
 }
@@ -82,6 +85,13 @@ std::array<glm::dvec3, 3> translation_keys(size_t node) {
 }
 bool animates_translation(size_t node) {
   return node == 1 || node == 4;
+}
+// The revealed node's scale: 0 at the first key, then full size.
+bool animates_scale(size_t node) {
+  return node == 6;
+}
+std::array<glm::dvec3, 3> scale_keys(size_t) {
+  return {glm::dvec3(0.0), glm::dvec3(1.0), glm::dvec3(1.25)};
 }
 
 // A tetrahedron with a vertex per face corner, so that UVs and normals are per face.
@@ -143,6 +153,13 @@ fs::path write_file() {
     samplers.push_back({{"input", times}, {"output", add_view(start, 3, "VEC4")}});
     channels.push_back(
         {{"sampler", samplers.size() - 1}, {"target", {{"node", n}, {"path", "rotation"}}}});
+    if (animates_scale(n)) {
+      start = bytes.size();
+      for (const glm::dvec3& k : scale_keys(n)) append(bytes, glm::vec3(k));
+      samplers.push_back({{"input", times}, {"output", add_view(start, 3, "VEC3")}});
+      channels.push_back(
+          {{"sampler", samplers.size() - 1}, {"target", {{"node", n}, {"path", "scale"}}}});
+    }
     if (!animates_translation(n)) continue;
     start = bytes.size();
     for (const glm::dvec3& t : translation_keys(n)) append(bytes, glm::vec3(t));
@@ -179,6 +196,10 @@ glm::dmat4 world_matrix(size_t node, double time) {
     const auto t = translation_keys(node);
     trs.t = glm::mix(t[k], t[k + 1], u);
   }
+  if (animates_scale(node)) {
+    const auto sk = scale_keys(node);
+    trs.s = glm::mix(sk[k], sk[k + 1], u);
+  }
   const glm::dmat4 local = glm::translate(glm::dmat4(1.0), trs.t) * glm::mat4_cast(trs.r) *
                            glm::scale(glm::dmat4(1.0), trs.s);
   const int parent = kNodes[node].parent;
@@ -189,8 +210,8 @@ TEST(AnimatedMirrors, MirroredNodesKeepTheirMirrorWhenAnimated) {
   const fs::path file = write_file();
   Scene scene = import_gltf(file);
   fs::remove(file);
-  ASSERT_EQ(scene.instances.size(), 5u);
-  size_t mirrored = 0;
+  ASSERT_EQ(scene.instances.size(), 6u);
+  size_t mirrored = 0, hidden = 0;
   for (double time : {0.0, 0.4, 1.0, 1.7}) {
     pose_scene(scene, 0, float(time), /*loop=*/false);
     for (const Instance& instance : scene.instances) {
@@ -198,6 +219,12 @@ TEST(AnimatedMirrors, MirroredNodesKeepTheirMirrorWhenAnimated) {
       size_t file_node = 0;
       while (std::string(kNodes[file_node].name) != node.name) ++file_node;
       const glm::dmat4 world = world_matrix(file_node, time);
+      if (glm::determinant(glm::dmat3(world)) == 0.0) {
+        // Hidden (scale 0): drawn as a point.
+        EXPECT_LT(instance.node_to_world.scale, 1e-9f) << node.name << " at " << time << " s";
+        ++hidden;
+        continue;
+      }
       const bool reflects = glm::determinant(glm::dmat3(world)) < 0.0;
       EXPECT_EQ(node.mirrored, reflects) << node.name;
       mirrored += node.mirrored;
@@ -224,7 +251,10 @@ TEST(AnimatedMirrors, MirroredNodesKeepTheirMirrorWhenAnimated) {
       EXPECT_LT(worst_normal, 0.01f) << node.name << " at " << time << " s";
     }
   }
-  EXPECT_EQ(mirrored, 5u * 4u);  // every instance's world reflects (one mirror on each path)
+  // Every instance's world reflects (one mirror on each path), but the revealed node's while it
+  // is hidden at 0 s.
+  EXPECT_EQ(hidden, 1u);
+  EXPECT_EQ(mirrored, 6u * 4u - 1u);
 }
 
 }  // namespace

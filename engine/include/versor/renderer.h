@@ -102,8 +102,9 @@ class Renderer {
   // scene_changed() afterwards (it validates and re-uploads, after waiting for the GPU); until
   // then render_image and record refuse a scene whose instances, skins or joints no longer match
   // what was uploaded. When the changed scene does not validate or upload, scene_changed throws
-  // and scene() is back to the scene last drawn (edits made since then are undone: Versor keeps
-  // a copy of that scene for this).
+  // and scene() is back to the scene last drawn: the uploaded data as it was (Versor keeps a copy
+  // for this) with the changes that need no upload kept (camera, lights, nodes, instance
+  // placements), unless those are what does not validate (then they go back too).
   Scene& scene() { return scene_; }
   const Scene& scene() const { return scene_; }
   void scene_changed();

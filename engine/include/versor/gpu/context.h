@@ -99,7 +99,8 @@ class Context {
   std::shared_ptr<ValidationLog> shared_validation_log() const { return validation_log_; }
 
   // The queue calls Versor makes, each under the queue lock (ExternalDevice::queue_mutex, or the
-  // Context's own), with the fault-injection seam of fault_injection.h. Throw versor::Error
+  // Context's own), with the fault-injection seam of fault_injection.h. wait_idle waits for all
+  // work submitted so far (a fence after it, waited for without the lock). Throw versor::Error
   // (gpu::DeviceLost for a lost device) naming `what`.
   void submit(const VkSubmitInfo2& submit, VkFence fence, const std::string& what);
   void wait_idle(const std::string& what);

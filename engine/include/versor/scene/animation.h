@@ -52,7 +52,8 @@ void validate_animation(const Animation& animation, size_t node_count, const std
 // survive: a negative scale keeps its reflection (split off in x, as the importer does) and a
 // node under a mirrored parent gets the reflected local spatial. Throws versor::Error, changing
 // nothing, when there is no animation `index`, `time` is not finite or a channel names a node
-// the scene no longer has.
+// the scene no longer has. Between keys an interpolated scale may cross zero and change whether
+// it reflects; the meshes were mirrored at load, so the axis nearest zero keeps the sign they need.
 void pose_scene(Scene& scene, size_t index, float time, bool loop = true);
 
 // Node world spatials from their locals (parents come before children in Scene::nodes), then the
@@ -60,8 +61,8 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop = true);
 // parent does not come before its child or an instance, light or camera names a missing node.
 void update_world(Scene& scene);
 
-struct NodeTransform;
-// True when the transform reflects (an odd number of negative scale axes).
-bool mirrors(const NodeTransform& transform);
+// Throws versor::Error naming the scene and the index when a parent does not come before its
+// child or an instance, light or camera names a missing node (what update_world relies on).
+void check_hierarchy(const Scene& scene);
 
 }  // namespace versor

@@ -24,6 +24,27 @@ struct NodeTransform {
   vec3 scale{1.0f};
 };
 
+// True when the transform reflects (an odd number of negative scale axes).
+bool mirrors(const NodeTransform& transform);
+
+// A transform whose scale may be negative, as a spatial: an odd number of negative axes is a
+// mirror, split off in x as the importer does (the spatial is T R diag(s) F, F = diag(-1, 1, 1)),
+// an even number a half turn about the remaining positive axis. A non-uniform scale becomes its
+// geometric mean (a spatial holds one), a vanishing one kSmallestScale.
+struct SignedSpatial {
+  Spatial spatial;
+  bool mirrors = false;
+};
+SignedSpatial spatial_from(const NodeTransform& transform);
+
+// The smallest scale Versor keeps in a spatial: a zero scale (a hidden node) becomes this, so
+// that spatials stay invertible in float and their meshes collapse to a point.
+inline constexpr float kSmallestScale = 1e-12f;
+
+// F S F for the reflection F = diag(-1, 1, 1) that mirrored nodes move into their meshes: the
+// local spatial of a node under a mirrored parent. Rotation (w, x, -y, -z), position (-x, y, z).
+Spatial reflected_x(const Spatial& spatial);
+
 // A node of the scene hierarchy (a glTF node). Its transform is a spatial; a mirrored node
 // (negative determinant) keeps a proper spatial and draws mirrored copies of its meshes, whose
 // frames have the opposite handedness and whose triangles are wound the other way.
