@@ -37,7 +37,8 @@ versor_add_gtest(versor_cpu_tests
   scene/gltf_features_test.cpp
   scene/mikktspace_agreement_test.cpp
   scene/animation_test.cpp
-  scene/animated_mirror_test.cpp)
+  scene/animated_mirror_test.cpp
+  scene/scene_validation_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp

@@ -61,9 +61,19 @@ void Renderer::load_scene(const std::filesystem::path& file) {
     options.decode_images = false;  // decoded once, on upload
     Scene scene = load_scene_file(file, options);
     if (scene.instances.empty()) throw Error(file.string() + ": the scene draws nothing");
-    if (!scene.animations.empty()) pose_scene(scene, 0, 0.0f);
-    use_default_view(scene);
-    replace_scene(std::move(scene));
+    try {
+      if (!scene.animations.empty()) pose_scene(scene, 0, 0.0f);
+      use_default_view(scene);
+      replace_scene(std::move(scene));
+    } catch (const gpu::DeviceLost&) {
+      throw;
+    } catch (const Error& e) {
+      // Posing, framing and upload errors (an image that does not decode, bounds that cannot
+      // be framed) name the file too.
+      const std::string message = e.what();
+      if (message.find(file.string()) != std::string::npos) throw;
+      throw Error(file.string() + ": " + message);
+    }
   });
 }
 

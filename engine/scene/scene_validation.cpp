@@ -125,9 +125,9 @@ void check_instances(const Scene& scene, const std::string& at) {
       throw Error(where + "node " + std::to_string(instance.node) + " does not exist");
     check_spatial(instance.node_to_world, where);
     check_uv_sets(scene, instance, where);
-    if (instance.skin < 0) continue;
-    if (size_t(instance.skin) >= scene.skins.size())
+    if (!in_range(instance.skin, scene.skins.size()))
       throw Error(where + "skin " + std::to_string(instance.skin) + " does not exist");
+    if (instance.skin < 0) continue;
     const Mesh& mesh = scene.meshes[instance.mesh];
     if (!mesh.skinned()) throw Error(where + "has a skin but its mesh has no JOINTS_0/WEIGHTS_0");
     const Skin& skin = scene.skins[size_t(instance.skin)];

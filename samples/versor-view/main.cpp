@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
                                         : versor::make_default_scene();
     } else {
       versor::ImportOptions import_options;
-      import_options.decode_images = false;  // decoded once, on upload
+      import_options.decode_images = false;  // decoded below, once
       import_options.hemisphere = options.hemisphere;
       versor::ImportReport report;
       scene = versor::load_scene_file(options.file, import_options, &report);
@@ -215,6 +215,15 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "warning: %s\n", warning.c_str());
       if (scene.instances.empty())
         throw versor::Error(options.file.string() + ": the scene draws nothing");
+      // Decoded here rather than on upload, so that an image that does not decode is reported
+      // with the file it is in.
+      for (versor::ImageData& image : scene.images) {
+        try {
+          if (image.rgba.empty()) versor::decode(image);
+        } catch (const versor::Error& e) {
+          throw versor::Error(options.file.string() + ": " + e.what());
+        }
+      }
     }
     int animation = -1;
     if (options.animation >= 0 && !scene.animations.empty()) {
