@@ -92,6 +92,7 @@ class Reader {
     return n;
   }
   bool done() const { return at_ == bytes_.size(); }
+  const std::string& name() const { return name_; }
 
  private:
   void need(size_t n, const char* what) {
@@ -131,7 +132,7 @@ Mesh read_mesh(Reader& r) {
   const auto positions = r.array<vec4>("mesh positions");
   const auto frames = r.array<vec4>("mesh frames");
   if (frames.size() != positions.size())
-    throw Error("mesh '" + m.name + "': frame and position counts differ");
+    throw Error(r.name() + ": mesh '" + m.name + "': frame and position counts differ");
   for (size_t v = 0; v < positions.size(); ++v) {
     m.positions.push_back(vec3(positions[v]));
     m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
