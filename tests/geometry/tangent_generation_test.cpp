@@ -161,8 +161,11 @@ TEST(VertexEncoding, Snorm16ErrorIsSmallAndKeepsTheSign) {
   EXPECT_EQ(measure_encoding_error(frames, FrameEncoding::float32).max_normal_degrees, 0.0f);
   const quat q = glm::normalize(quat(-0.5f, 0.1f, -0.7f, 0.2f));
   EXPECT_LT(glm::length(decode_snorm16(encode_snorm16(q)) - q), 1e-4f);  // sign kept
-  EXPECT_EQ(frame_bytes_per_vertex(FrameEncoding::float32), 32u);
-  EXPECT_EQ(frame_bytes_per_vertex(FrameEncoding::snorm16), 24u);
+  // The byte counts follow the types the encodings store: a position + handedness vec4 and the
+  // frame as a float vec4, or as the four int16 encode_snorm16 returns.
+  EXPECT_EQ(frame_bytes_per_vertex(FrameEncoding::float32), sizeof(vec4) + sizeof(vec4));
+  EXPECT_EQ(frame_bytes_per_vertex(FrameEncoding::snorm16),
+            sizeof(vec4) + sizeof(encode_snorm16(q)));
 }
 
 }  // namespace
