@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "command_line.h"
@@ -135,31 +136,39 @@ int main(int argc, char** argv) {
     versor::gpu::ContextOptions context_options;
     context_options.device = device;
     context_options.validation = validation;
-    versor::gpu::Context context(context_options);
-    versor::render::GpuScene gpu_scene(context, scene);
-    if (instance >= scene.instances.size())
-      throw versor::Error("the scene has " + std::to_string(scene.instances.size()) +
-                          " instances; there is no instance " + std::to_string(instance));
-    const auto start = std::chrono::steady_clock::now();
-    const versor::render::SurfaceBaker baker(context);
-    const versor::Mesh& mesh = scene.meshes[scene.instances[instance].mesh];
-    const versor::render::BakedSurface baked =
-        baker.bake(gpu_scene, instance, {bake_size, bake_size}, versor::render::uv_bounds(mesh));
-    const double bake_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    versor::render::OffscreenRenderer renderer(context, {width, height});
-    const versor::render::SurfaceFramesPass frames(context,
-                                                   versor::render::OffscreenRenderer::kColorFormat);
-    const versor::gpu::RgbaImage image =
-        renderer.render(gpu_scene, scene, nullptr, versor::render::FrameKind::quat, path,
-                        [&](VkCommandBuffer cmd, VkExtent2D extent) {
-                          frames.record(cmd, gpu_scene, baked, step, length, extent);
-                        });
-    versor::gpu::write_png(out, image);
-    std::printf("baked instance %u of %s into %ux%u texels in %.0f ms (with set-up)\n", instance,
-                scene.name.c_str(), bake_size, bake_size, bake_ms);
-    std::printf("wrote %s: a frame every %u texels, %.3g units long\n",
-                std::filesystem::absolute(out).string().c_str(), step, double(length));
-    return versor::cli::validation_exit_status(context);
+    // The log outlives the device, so that what the layer says during destruction counts too.
+    std::shared_ptr<versor::gpu::ValidationLog> log;
+    bool validation_on = false;
+    {
+      versor::gpu::Context context(context_options);
+      log = context.shared_validation_log();
+      validation_on = context.validation_enabled();
+      versor::render::GpuScene gpu_scene(context, scene);
+      if (instance >= scene.instances.size())
+        throw versor::Error("the scene has " + std::to_string(scene.instances.size()) +
+                            " instances; there is no instance " + std::to_string(instance));
+      const auto start = std::chrono::steady_clock::now();
+      const versor::render::SurfaceBaker baker(context);
+      const versor::Mesh& mesh = scene.meshes[scene.instances[instance].mesh];
+      const versor::render::BakedSurface baked =
+          baker.bake(gpu_scene, instance, {bake_size, bake_size}, versor::render::uv_bounds(mesh));
+      const double bake_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      versor::render::OffscreenRenderer renderer(context, {width, height});
+      const versor::render::SurfaceFramesPass frames(
+          context, versor::render::OffscreenRenderer::kColorFormat);
+      const versor::gpu::RgbaImage image =
+          renderer.render(gpu_scene, scene, nullptr, versor::render::FrameKind::quat, path,
+                          [&](VkCommandBuffer cmd, VkExtent2D extent) {
+                            frames.record(cmd, gpu_scene, baked, step, length, extent);
+                          });
+      versor::gpu::write_png(out, image);
+      std::printf("baked instance %u of %s into %ux%u texels in %.0f ms (with set-up)\n", instance,
+                  scene.name.c_str(), bake_size, bake_size, bake_ms);
+      std::printf("wrote %s: a frame every %u texels, %.3g units long\n",
+                  std::filesystem::absolute(out).string().c_str(), step, double(length));
+    }
+    return versor::cli::validation_exit_status(*log, validation_on);
   });
 }

@@ -159,229 +159,236 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   for (uint32_t i = 0; i < extension_count; ++i)
     context_options.instance_extensions.push_back(extensions[i]);
   context_options.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  versor::gpu::Context context(context_options);
+  // The log outlives the device, so that what the layer says during destruction counts too.
+  std::shared_ptr<versor::gpu::ValidationLog> log;
+  bool validation_on = false;
+  {
+    versor::gpu::Context context(context_options);
+    log = context.shared_validation_log();
+    validation_on = context.validation_enabled();
 
-  VkSurfaceKHR surface = VK_NULL_HANDLE;
-  VK_CHECK(glfwCreateWindowSurface(context.instance(), window, nullptr, &surface),
-           "creating the window surface");
-  auto swapchain =
-      std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
-  versor::render::GpuScene gpu_scene(context, scene);
-  versor::render::ScenePasses passes(context, swapchain->format());
-  versor::gpu::Image depth = make_depth(context, swapchain->extent());
-  auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    VK_CHECK(glfwCreateWindowSurface(context.instance(), window, nullptr, &surface),
+             "creating the window surface");
+    auto swapchain =
+        std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
+    versor::render::GpuScene gpu_scene(context, scene);
+    versor::render::ScenePasses passes(context, swapchain->format());
+    versor::gpu::Image depth = make_depth(context, swapchain->extent());
+    auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
 
-  VkDevice device = context.device();
-  // The per-frame objects, destroyed (after waiting for the GPU) before the scene, passes and
-  // targets they refer to, on every way out of this function including exceptions.
-  struct FrameObjects {
-    VkDevice device;
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkSemaphore acquired = VK_NULL_HANDLE;
-    std::vector<VkSemaphore> rendered;  // one per swapchain image: present may still wait on one
-    VkFence frame_done = VK_NULL_HANDLE;
-    ~FrameObjects() {
-      vkDeviceWaitIdle(device);
-      if (frame_done) vkDestroyFence(device, frame_done, nullptr);
-      for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
-      if (acquired) vkDestroySemaphore(device, acquired, nullptr);
-      if (pool) vkDestroyCommandPool(device, pool, nullptr);
-    }
-  } objects{device};
-  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pool_info.queueFamilyIndex = context.queue_family();
-  VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &objects.pool),
-           "creating the window's command pool");
-  VkCommandBuffer cmd;
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = objects.pool;
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd),
-           "allocating the window's command buffer");
-  VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-  VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &objects.acquired),
-           "creating a semaphore");
-  const auto make_rendered_semaphores = [&]() {
-    for (VkSemaphore s : objects.rendered) vkDestroySemaphore(device, s, nullptr);
-    objects.rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);
-    for (VkSemaphore& s : objects.rendered) {
-      VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
-    }
-  };
-  make_rendered_semaphores();
-  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &objects.frame_done), "creating a fence");
-  VkSemaphore acquired = objects.acquired;
-  VkFence frame_done = objects.frame_done;
-  std::vector<VkSemaphore>& rendered = objects.rendered;
-
-  Input input;
-  input.orbit = input.home = Orbit::from(scene);
-  glfwSetWindowUserPointer(window, &input);
-  glfwSetMouseButtonCallback(window, on_mouse_button);
-  glfwSetCursorPosCallback(window, on_cursor);
-  glfwSetScrollCallback(window, on_scroll);
-  glfwSetKeyCallback(window, on_key);
-  glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
-
-  versor::render::FrameKind kind = options.frame;
-  versor::render::LightingPath path = options.path;
-  if (path == versor::render::LightingPath::deferred && !swapchain->transfer_dst())
-    throw versor::Error(
-        "the window surface takes no transfer writes, which the deferred pipeline needs");
-  const auto recreate = [&]() {
-    // Minimised (no size, for GLFW or for the surface): wait for events until there is one.
-    for (;;) {
-      const VkExtent2D size = framebuffer_size(window);
-      if (size.width != 0 && size.height != 0 && swapchain->recreate(size)) break;
-      glfwWaitEvents();
-      if (glfwWindowShouldClose(window)) return;
-    }
-    depth = make_depth(context, swapchain->extent());
-    gbuffer.reset();  // the old one's memory first
-    gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
-    // New semaphores with the new swapchain: an old present may still be waiting on the old ones.
+    VkDevice device = context.device();
+    // The per-frame objects, destroyed (after waiting for the GPU) before the scene, passes and
+    // targets they refer to, on every way out of this function including exceptions.
+    struct FrameObjects {
+      VkDevice device;
+      VkCommandPool pool = VK_NULL_HANDLE;
+      VkSemaphore acquired = VK_NULL_HANDLE;
+      std::vector<VkSemaphore> rendered;  // one per swapchain image: present may still wait on one
+      VkFence frame_done = VK_NULL_HANDLE;
+      ~FrameObjects() {
+        vkDeviceWaitIdle(device);
+        if (frame_done) vkDestroyFence(device, frame_done, nullptr);
+        for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
+        if (acquired) vkDestroySemaphore(device, acquired, nullptr);
+        if (pool) vkDestroyCommandPool(device, pool, nullptr);
+      }
+    } objects{device};
+    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pool_info.queueFamilyIndex = context.queue_family();
+    VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &objects.pool),
+             "creating the window's command pool");
+    VkCommandBuffer cmd;
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = objects.pool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd),
+             "allocating the window's command buffer");
+    VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &objects.acquired),
+             "creating a semaphore");
+    const auto make_rendered_semaphores = [&]() {
+      for (VkSemaphore s : objects.rendered) vkDestroySemaphore(device, s, nullptr);
+      objects.rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);
+      for (VkSemaphore& s : objects.rendered) {
+        VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &s), "creating a semaphore");
+      }
+    };
     make_rendered_semaphores();
-    std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
-  };
+    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+    VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &objects.frame_done), "creating a fence");
+    VkSemaphore acquired = objects.acquired;
+    VkFence frame_done = objects.frame_done;
+    std::vector<VkSemaphore>& rendered = objects.rendered;
 
-  // Animation playback: real time, looping; paused, Left/Right step by 1/30 s.
-  int animation = options.animation;
-  double animation_time = options.time;
-  auto last_frame = std::chrono::steady_clock::now();
+    Input input;
+    input.orbit = input.home = Orbit::from(scene);
+    glfwSetWindowUserPointer(window, &input);
+    glfwSetMouseButtonCallback(window, on_mouse_button);
+    glfwSetCursorPosCallback(window, on_cursor);
+    glfwSetScrollCallback(window, on_scroll);
+    glfwSetKeyCallback(window, on_key);
+    glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
 
-  uint64_t frame_count = 0;
-  double frame_ms = 0.0;
-  auto title_time = std::chrono::steady_clock::now();
-  while (!glfwWindowShouldClose(window)) {
-    glfwPollEvents();
-    if (options.exercise) {
-      // The test script: deferred from frame 5, resize after 10, minimise and restore after 20,
-      // forward again after 25, quit after 30.
-      if (frame_count == 5 || frame_count == 25) input.toggle_path = true;
-      if (frame_count == 10) glfwSetWindowSize(window, 400, 300);
-      if (frame_count == 20) {
-        glfwIconifyWindow(window);
-        glfwPollEvents();
-        glfwRestoreWindow(window);
+    versor::render::FrameKind kind = options.frame;
+    versor::render::LightingPath path = options.path;
+    if (path == versor::render::LightingPath::deferred && !swapchain->transfer_dst())
+      throw versor::Error(
+          "the window surface takes no transfer writes, which the deferred pipeline needs");
+    const auto recreate = [&]() {
+      // Minimised (no size, for GLFW or for the surface): wait for events until there is one.
+      for (;;) {
+        const VkExtent2D size = framebuffer_size(window);
+        if (size.width != 0 && size.height != 0 && swapchain->recreate(size)) break;
+        glfwWaitEvents();
+        if (glfwWindowShouldClose(window)) return;
       }
-      if (frame_count == 30) glfwSetWindowShouldClose(window, GLFW_TRUE);
-    }
-    if (input.toggle_frame) {
-      kind = kind == versor::render::FrameKind::quat ? versor::render::FrameKind::tbn
-                                                     : versor::render::FrameKind::quat;
-      input.toggle_frame = false;
-    }
-    if (input.toggle_path) {
-      input.toggle_path = false;
-      if (path == versor::render::LightingPath::forward && !swapchain->transfer_dst()) {
-        std::fprintf(stderr,
-                     "versor-view: this window surface takes no transfer writes, which the "
-                     "deferred pipeline needs\n");
-      } else {
-        path = path == versor::render::LightingPath::forward
-                   ? versor::render::LightingPath::deferred
-                   : versor::render::LightingPath::forward;
-        std::printf("pipeline: %s\n", versor::render::to_string(path).c_str());
+      depth = make_depth(context, swapchain->extent());
+      gbuffer.reset();  // the old one's memory first
+      gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
+      // New semaphores with the new swapchain: an old present may still be waiting on the old ones.
+      make_rendered_semaphores();
+      std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
+    };
+
+    // Animation playback: real time, looping; paused, Left/Right step by 1/30 s.
+    int animation = options.animation;
+    double animation_time = options.time;
+    auto last_frame = std::chrono::steady_clock::now();
+
+    uint64_t frame_count = 0;
+    double frame_ms = 0.0;
+    auto title_time = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(window)) {
+      glfwPollEvents();
+      if (options.exercise) {
+        // The test script: deferred from frame 5, resize after 10, minimise and restore after 20,
+        // forward again after 25, quit after 30.
+        if (frame_count == 5 || frame_count == 25) input.toggle_path = true;
+        if (frame_count == 10) glfwSetWindowSize(window, 400, 300);
+        if (frame_count == 20) {
+          glfwIconifyWindow(window);
+          glfwPollEvents();
+          glfwRestoreWindow(window);
+        }
+        if (frame_count == 30) glfwSetWindowShouldClose(window, GLFW_TRUE);
       }
-    }
-    if (input.resized) {
-      input.resized = false;
+      if (input.toggle_frame) {
+        kind = kind == versor::render::FrameKind::quat ? versor::render::FrameKind::tbn
+                                                       : versor::render::FrameKind::quat;
+        input.toggle_frame = false;
+      }
+      if (input.toggle_path) {
+        input.toggle_path = false;
+        if (path == versor::render::LightingPath::forward && !swapchain->transfer_dst()) {
+          std::fprintf(stderr,
+                       "versor-view: this window surface takes no transfer writes, which the "
+                       "deferred pipeline needs\n");
+        } else {
+          path = path == versor::render::LightingPath::forward
+                     ? versor::render::LightingPath::deferred
+                     : versor::render::LightingPath::forward;
+          std::printf("pipeline: %s\n", versor::render::to_string(path).c_str());
+        }
+      }
+      if (input.resized) {
+        input.resized = false;
+        VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
+                 "waiting for the last frame");
+        recreate();
+        if (glfwWindowShouldClose(window)) break;
+      }
+      const auto start = std::chrono::steady_clock::now();
       VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
                "waiting for the last frame");
-      recreate();
-      if (glfwWindowShouldClose(window)) break;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
-             "waiting for the last frame");
-    uint32_t image = 0;
-    if (!swapchain->acquire(acquired, image)) {
-      recreate();
-      continue;
-    }
-    VK_CHECK(vkResetFences(device, 1, &frame_done), "resetting the frame fence");
-    const auto now = std::chrono::steady_clock::now();
-    const double elapsed = std::chrono::duration<double>(now - last_frame).count();
-    last_frame = now;
-    if (input.next_animation) {
-      input.next_animation = false;
-      if (!scene.animations.empty()) {
-        animation = (animation + 1) % int(scene.animations.size());
-        animation_time = 0.0;
-        std::printf("animation %d: '%s'\n", animation,
-                    scene.animations[size_t(animation)].name.c_str());
+      uint32_t image = 0;
+      if (!swapchain->acquire(acquired, image)) {
+        recreate();
+        continue;
       }
-    }
-    if (animation >= 0) {
-      if (!input.paused && !options.exercise) animation_time += elapsed;
-      if (options.exercise) animation_time += 1.0 / 30.0;  // the test script: a fixed step
-      animation_time += input.step / 30.0;
-      input.step = 0;
-      versor::pose_scene(scene, size_t(animation), float(animation_time));
-    }
-    scene.camera.camera_to_world = versor::look_at(input.orbit.eye(), input.orbit.target);
-    scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
-    const VkExtent2D extent = swapchain->extent();
-    gpu_scene.update_frame(scene, extent);
-
-    VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "beginning a frame");
-    passes.record(cmd, gpu_scene,
-                  versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
-                                               VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
-                                               depth.view(), extent, gbuffer.get()},
-                  kind, path);
-    VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
-    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    wait.semaphore = acquired;
-    wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    signal.semaphore = rendered[image];
-    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmd_info.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.waitSemaphoreInfoCount = 1;
-    submit.pWaitSemaphoreInfos = &wait;
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmd_info;
-    submit.signalSemaphoreInfoCount = 1;
-    submit.pSignalSemaphoreInfos = &signal;
-    context.submit(submit, frame_done, "a frame");
-    if (!swapchain->present(rendered[image], image)) input.resized = true;
-    ++frame_count;
-
-    frame_ms = 0.9 * frame_ms + 0.1 * std::chrono::duration<double, std::milli>(
-                                          std::chrono::steady_clock::now() - start)
-                                          .count();
-    if (std::chrono::steady_clock::now() - title_time > std::chrono::milliseconds(500)) {
-      char title[256];
-      char playing[128] = "";
+      VK_CHECK(vkResetFences(device, 1, &frame_done), "resetting the frame fence");
+      const auto now = std::chrono::steady_clock::now();
+      const double elapsed = std::chrono::duration<double>(now - last_frame).count();
+      last_frame = now;
+      if (input.next_animation) {
+        input.next_animation = false;
+        if (!scene.animations.empty()) {
+          animation = (animation + 1) % int(scene.animations.size());
+          animation_time = 0.0;
+          std::printf("animation %d: '%s'\n", animation,
+                      scene.animations[size_t(animation)].name.c_str());
+        }
+      }
       if (animation >= 0) {
-        const versor::Animation& a = scene.animations[size_t(animation)];
-        std::snprintf(playing, sizeof(playing), " - '%s' %.2f / %.2f s%s", a.name.c_str(),
-                      a.duration() > 0.0f ? std::fmod(animation_time, double(a.duration())) : 0.0,
-                      double(a.duration()), input.paused ? " (paused)" : "");
+        if (!input.paused && !options.exercise) animation_time += elapsed;
+        if (options.exercise) animation_time += 1.0 / 30.0;  // the test script: a fixed step
+        animation_time += input.step / 30.0;
+        input.step = 0;
+        versor::pose_scene(scene, size_t(animation), float(animation_time));
       }
-      std::snprintf(title, sizeof(title), "Versor - %s - %s, %s frames - %.1f ms%s",
-                    scene.name.c_str(), versor::render::to_string(path).c_str(),
-                    kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference",
-                    frame_ms, playing);
-      glfwSetWindowTitle(window, title);
-      title_time = std::chrono::steady_clock::now();
+      scene.camera.camera_to_world = versor::look_at(input.orbit.eye(), input.orbit.target);
+      scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
+      const VkExtent2D extent = swapchain->extent();
+      gpu_scene.update_frame(scene, extent);
+
+      VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
+      VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+      begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+      VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "beginning a frame");
+      passes.record(cmd, gpu_scene,
+                    versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
+                                                 VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
+                                                 depth.view(), extent, gbuffer.get()},
+                    kind, path);
+      VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
+      VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+      wait.semaphore = acquired;
+      wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+      VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+      signal.semaphore = rendered[image];
+      signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+      VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+      cmd_info.commandBuffer = cmd;
+      VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+      submit.waitSemaphoreInfoCount = 1;
+      submit.pWaitSemaphoreInfos = &wait;
+      submit.commandBufferInfoCount = 1;
+      submit.pCommandBufferInfos = &cmd_info;
+      submit.signalSemaphoreInfoCount = 1;
+      submit.pSignalSemaphoreInfos = &signal;
+      context.submit(submit, frame_done, "a frame");
+      if (!swapchain->present(rendered[image], image)) input.resized = true;
+      ++frame_count;
+
+      frame_ms = 0.9 * frame_ms + 0.1 * std::chrono::duration<double, std::milli>(
+                                            std::chrono::steady_clock::now() - start)
+                                            .count();
+      if (std::chrono::steady_clock::now() - title_time > std::chrono::milliseconds(500)) {
+        char title[256];
+        char playing[128] = "";
+        if (animation >= 0) {
+          const versor::Animation& a = scene.animations[size_t(animation)];
+          std::snprintf(playing, sizeof(playing), " - '%s' %.2f / %.2f s%s", a.name.c_str(),
+                        a.duration() > 0.0f ? std::fmod(animation_time, double(a.duration())) : 0.0,
+                        double(a.duration()), input.paused ? " (paused)" : "");
+        }
+        std::snprintf(title, sizeof(title), "Versor - %s - %s, %s frames - %.1f ms%s",
+                      scene.name.c_str(), versor::render::to_string(path).c_str(),
+                      kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference",
+                      frame_ms, playing);
+        glfwSetWindowTitle(window, title);
+        title_time = std::chrono::steady_clock::now();
+      }
     }
+    vkDeviceWaitIdle(device);
+    if (animation >= 0)
+      std::printf("played animation '%s' to %.2f s\n",
+                  scene.animations[size_t(animation)].name.c_str(), animation_time);
+    std::printf("rendered %llu frames in a window on %s\n",
+                static_cast<unsigned long long>(frame_count), context.device_description().c_str());
   }
-  vkDeviceWaitIdle(device);
-  if (animation >= 0)
-    std::printf("played animation '%s' to %.2f s\n",
-                scene.animations[size_t(animation)].name.c_str(), animation_time);
-  std::printf("rendered %llu frames in a window on %s\n",
-              static_cast<unsigned long long>(frame_count), context.device_description().c_str());
-  return versor::cli::validation_exit_status(context);
+  return versor::cli::validation_exit_status(*log, validation_on);
 }
