@@ -164,7 +164,6 @@ size_t Renderer::add_light(PunctualLight light, int32_t node) {
     }
     Scene probe;  // the light checked alone, before the scene changes
     probe.name = scene_.name;
-    probe.nodes = {};
     probe.lights = {light};
     probe.lights.back().node = -1;
     validate(probe);

@@ -148,22 +148,24 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
 }
 
 void check_hierarchy(const Scene& scene) {
-  const auto check = [&](int32_t node, const std::string& what) {
+  // Runs every frame (pose_scene, update_world): messages are made only for a failure.
+  const auto check = [&](int32_t node, const char* kind, const std::string& name) {
     if (node < -1 || node >= int32_t(scene.nodes.size()))
-      throw Error("scene '" + scene.name + "': " + what + " names node " + std::to_string(node) +
-                  ", which does not exist");
+      throw Error("scene '" + scene.name + "': " + kind + " '" + name + "' names node " +
+                  std::to_string(node) + ", which does not exist");
   };
   for (size_t n = 0; n < scene.nodes.size(); ++n) {
-    if (scene.nodes[n].parent >= int32_t(n))  // parents first: that is what makes one pass work
+    const int32_t parent = scene.nodes[n].parent;
+    if (parent >= int32_t(n))  // parents first: that is what makes one pass work
       throw Error("scene '" + scene.name + "': node " + std::to_string(n) + "'s parent " +
-                  std::to_string(scene.nodes[n].parent) + " does not come before it");
-    check(scene.nodes[n].parent, "node " + std::to_string(n) + "'s parent");
+                  std::to_string(parent) + " does not come before it");
+    if (parent < -1)
+      throw Error("scene '" + scene.name + "': node " + std::to_string(n) +
+                  "'s parent names node " + std::to_string(parent) + ", which does not exist");
   }
-  for (const Instance& instance : scene.instances)
-    check(instance.node, "instance '" + instance.name + "'");
-  for (const PunctualLight& light : scene.lights) check(light.node, "light '" + light.name + "'");
-  for (const SceneCamera& camera : scene.cameras)
-    check(camera.node, "camera '" + camera.name + "'");
+  for (const Instance& instance : scene.instances) check(instance.node, "instance", instance.name);
+  for (const PunctualLight& light : scene.lights) check(light.node, "light", light.name);
+  for (const SceneCamera& camera : scene.cameras) check(camera.node, "camera", camera.name);
 }
 
 void update_world(Scene& scene) {

@@ -136,13 +136,11 @@ int main(int argc, char** argv) {
     versor::gpu::ContextOptions context_options;
     context_options.device = device;
     context_options.validation = validation;
-    // The log outlives the device, so that what the layer says during destruction counts too.
-    std::shared_ptr<versor::gpu::ValidationLog> log;
-    bool validation_on = false;
+    // Read after everything is destroyed, so that what destruction reports counts too.
+    versor::cli::ValidationReport validation_report;
     {
       versor::gpu::Context context(context_options);
-      log = context.shared_validation_log();
-      validation_on = context.validation_enabled();
+      validation_report.watch(context);
       versor::render::GpuScene gpu_scene(context, scene);
       if (instance >= scene.instances.size())
         throw versor::Error("the scene has " + std::to_string(scene.instances.size()) +
@@ -169,6 +167,6 @@ int main(int argc, char** argv) {
       std::printf("wrote %s: a frame every %u texels, %.3g units long\n",
                   std::filesystem::absolute(out).string().c_str(), step, double(length));
     }
-    return versor::cli::validation_exit_status(*log, validation_on);
+    return validation_report.exit_status();
   });
 }

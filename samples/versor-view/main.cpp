@@ -264,14 +264,11 @@ int main(int argc, char** argv) {
     versor::gpu::ContextOptions context_options;
     context_options.device = options.device;
     context_options.validation = options.validation;
-    // The log outlives the device, so that what the layer says while everything is destroyed
-    // (objects left alive, for one) counts too.
-    std::shared_ptr<versor::gpu::ValidationLog> log;
-    bool validation = false;
+    // Read after everything is destroyed, so that what destruction reports counts too.
+    versor::cli::ValidationReport validation_report;
     {
       versor::gpu::Context context(context_options);
-      log = context.shared_validation_log();
-      validation = context.validation_enabled();
+      validation_report.watch(context);
       versor::render::GpuScene gpu_scene(context, scene);
       versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
       versor::render::FrameTiming timing;
@@ -298,6 +295,6 @@ int main(int argc, char** argv) {
       std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
                   timing.gpu_ms, timing.cpu_ms, total_ms);
     }
-    return versor::cli::validation_exit_status(*log, validation);
+    return validation_report.exit_status();
   });
 }

@@ -159,13 +159,11 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
   for (uint32_t i = 0; i < extension_count; ++i)
     context_options.instance_extensions.push_back(extensions[i]);
   context_options.device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  // The log outlives the device, so that what the layer says during destruction counts too.
-  std::shared_ptr<versor::gpu::ValidationLog> log;
-  bool validation_on = false;
+  // Read after everything is destroyed, so that what destruction reports counts too.
+  versor::cli::ValidationReport validation_report;
   {
     versor::gpu::Context context(context_options);
-    log = context.shared_validation_log();
-    validation_on = context.validation_enabled();
+    validation_report.watch(context);
 
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     VK_CHECK(glfwCreateWindowSurface(context.instance(), window, nullptr, &surface),
@@ -390,5 +388,5 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     std::printf("rendered %llu frames in a window on %s\n",
                 static_cast<unsigned long long>(frame_count), context.device_description().c_str());
   }
-  return versor::cli::validation_exit_status(*log, validation_on);
+  return validation_report.exit_status();
 }

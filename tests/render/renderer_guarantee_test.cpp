@@ -24,11 +24,6 @@ namespace fs = std::filesystem;
 
 class RendererGuaranteeTest : public test::GpuTest {
  protected:
-  static gpu::ExternalDevice device() {
-    gpu::Context& c = context();
-    return gpu::ExternalDevice{c.instance(), c.physical_device(), c.device(), c.queue(),
-                               c.queue_family()};
-  }
   void TearDown() override {
     gpu::clear_faults();
     test::GpuTest::TearDown();
@@ -65,7 +60,7 @@ void expect_unchanged_after(Renderer& renderer, const std::string& expected, Fai
 }
 
 TEST_F(RendererGuaranteeTest, FailedLoadsKeepThePreviousScene) {
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   const fs::path model = test::assets_dir() / "Box" / "Box.glb";
   VERSOR_REQUIRE_MODEL(model);
   renderer.load_scene(model);  // not the built-in scene: a loaded one must survive too
@@ -100,7 +95,7 @@ TEST_F(RendererGuaranteeTest, FailedLoadsKeepThePreviousScene) {
 }
 
 TEST_F(RendererGuaranteeTest, AnEditThatDoesNotValidateIsUndone) {
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   const size_t meshes = renderer.scene().meshes.size();
   // Changes that need no upload, made since the scene went up, are what the last frame showed:
   // a failed scene_changed keeps them.
@@ -132,7 +127,7 @@ TEST_F(RendererGuaranteeTest, AnEditThatDoesNotValidateIsUndone) {
 }
 
 TEST_F(RendererGuaranteeTest, BadCallsChangeNothing) {
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   expect_unchanged_after(renderer, "parent 99 does not exist",
                          [&] { renderer.add_node("orphan", Spatial{}, 99); });
   expect_unchanged_after(renderer, "positive scale", [&] {
@@ -163,7 +158,7 @@ TEST_F(RendererGuaranteeTest, BadCallsChangeNothing) {
 }
 
 TEST_F(RendererGuaranteeTest, OutOfMemoryKeepsThePreviousScene) {
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   const fs::path model = test::assets_dir() / "BoxTextured" / "BoxTextured.glb";
   VERSOR_REQUIRE_MODEL(model);
   for (uint64_t nth : {1u, 3u, 8u}) {
@@ -186,7 +181,7 @@ TEST_F(RendererGuaranteeTest, OutOfMemoryKeepsThePreviousScene) {
 }
 
 TEST_F(RendererGuaranteeTest, ALostDeviceRefusesEveryCallAtOnce) {
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   renderer.render_image(kSize);
   gpu::inject_fault(gpu::FaultSite::submission, 1, VK_ERROR_DEVICE_LOST);
   std::string first;
@@ -221,7 +216,7 @@ TEST_F(RendererGuaranteeTest, TwoRenderersOnTwoThreadsDrawWhatEachDrawsAlone) {
   VERSOR_REQUIRE_MODEL(model);
   // Both on the suite's device, sharing its queue: the application's lock guards it.
   std::mutex queue_lock;
-  gpu::ExternalDevice shared = device();
+  gpu::ExternalDevice shared = adopted_device();
   shared.queue_mutex = &queue_lock;
   Renderer a(shared), b(shared);
   b.load_scene(model);

@@ -19,19 +19,12 @@ namespace versor {
 namespace {
 
 // The renderers here adopt the suite's device (with validation and synchronization checks on).
-class RendererTest : public test::GpuTest {
- protected:
-  static gpu::ExternalDevice device() {
-    gpu::Context& c = context();
-    return gpu::ExternalDevice{c.instance(), c.physical_device(), c.device(), c.queue(),
-                               c.queue_family()};
-  }
-};
+using RendererTest = test::GpuTest;
 
 constexpr image_metric::Tolerance kSame{0, 0.0};
 
 TEST_F(RendererTest, RendersTheBuiltInSceneAsTheGoldenShowsIt) {
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   const gpu::RgbaImage image = renderer.render_image({320, 240});
   const gpu::RgbaImage golden =
       gpu::read_png(std::filesystem::path(VERSOR_SOURCE_DIR) / "tests/golden/default_scene.png");
@@ -44,7 +37,7 @@ TEST_F(RendererTest, RecordsIntoTheApplicationsImageWhatItRendersHeadless) {
        {render::LightingPath::forward, render::LightingPath::deferred}) {
     RendererOptions options;
     options.lighting = path;
-    Renderer renderer(device(), options);
+    Renderer renderer(adopted_device(), options);
     const gpu::RgbaImage headless = renderer.render_image({200, 150});
     // The application's image, its own format and usage.
     gpu::Image image(context(), gpu::ImageDesc{{200, 150},
@@ -82,7 +75,7 @@ gpu::RgbaImage drawn_by_hand(gpu::Context& context, const Scene& scene, VkExtent
 }
 
 TEST_F(RendererTest, LightsAndNodesAddedAtRunTimeShowAndMove) {
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   const gpu::RgbaImage before = renderer.render_image({160, 120});
   EXPECT_TRUE(before.pixels == drawn_by_hand(context(), make_default_scene(), {160, 120}).pixels);
   const int32_t lamp =
@@ -132,7 +125,7 @@ TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {
 TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
   const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
   VERSOR_REQUIRE_MODEL(file);
-  Renderer renderer(device());
+  Renderer renderer(adopted_device());
   renderer.load_scene(file);
   // The same file, loaded and posed by hand as load_scene documents it.
   ImportOptions options;

@@ -34,6 +34,11 @@ class GpuTest : public ::testing::Test {
   void expect_validation_silent() { report("validation reported problems"); }
 
   static gpu::Context& context() { return *context_; }
+  // The suite's device as an application would hand it to Versor (gpu::ExternalDevice).
+  static gpu::ExternalDevice adopted_device() {
+    return gpu::ExternalDevice{context_->instance(), context_->physical_device(),
+                               context_->device(), context_->queue(), context_->queue_family()};
+  }
 
  private:
   // Fails the current test (or suite set-up) with every message logged so far, then clears them
