@@ -35,10 +35,11 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
 
 void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
-                                  const GBuffer& gbuffer, VkImageView depth, FrameKind kind) const {
+                                  const GBuffer& gbuffer, VkImageView depth,
+                                  TangentPath kind) const {
   const VkSampler sampler = texel_sampler_.handle();
   const VkImageView surface =
-      kind == FrameKind::quat ? gbuffer.orientation().view() : gbuffer.tbn_normal().view();
+      kind == TangentPath::quat ? gbuffer.orientation().view() : gbuffer.tbn_normal().view();
   gpu::DescriptorPush push;
   push.image(VERSOR_DEFERRED_BINDING_DEPTH, depth, sampler)
       .image(VERSOR_DEFERRED_BINDING_SURFACE, surface, sampler)
@@ -63,7 +64,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                    (kind == FrameKind::quat ? quat_ : tbn_).handle());
+                    (kind == TangentPath::quat ? quat_ : tbn_).handle());
   const VkExtent2D extent = gbuffer.extent();
   vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
 }

@@ -38,17 +38,17 @@ VkExtent2D GBuffer::tile_count() const {
           (extent_.height + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE};
 }
 
-std::vector<const gpu::Image*> GBuffer::targets(FrameKind kind) const {
-  if (kind == FrameKind::quat) return {&orientation_, &material_};
+std::vector<const gpu::Image*> GBuffer::targets(TangentPath kind) const {
+  if (kind == TangentPath::quat) return {&orientation_, &material_};
   return {&tbn_normal_, &material_, &tbn_tangent_};
 }
 
-std::vector<VkFormat> GBuffer::target_formats(FrameKind kind) {
-  if (kind == FrameKind::quat) return {kOrientationFormat, kMaterialFormat};
+std::vector<VkFormat> GBuffer::target_formats(TangentPath kind) {
+  if (kind == TangentPath::quat) return {kOrientationFormat, kMaterialFormat};
   return {kTbnVectorFormat, kMaterialFormat, kTbnVectorFormat};
 }
 
-uint32_t GBuffer::bytes_per_pixel(FrameKind kind) {
+uint32_t GBuffer::bytes_per_pixel(TangentPath kind) {
   constexpr uint32_t depth = 4;  // ForwardPass::kDepthFormat, D32_SFLOAT
   static_assert(ForwardPass::kDepthFormat == VK_FORMAT_D32_SFLOAT);
   return depth + 4 * uint32_t(target_formats(kind).size());  // every target is 32 bits

@@ -10,10 +10,10 @@ namespace versor::render {
 namespace {
 
 gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
-                               FrameKind kind, bool double_sided) {
+                               TangentPath kind, bool double_sided) {
   return mesh_pipeline_desc(vertex, fragment, GBuffer::target_formats(kind),
                             ForwardPass::kDepthFormat, double_sided,
-                            kind == FrameKind::quat ? "G-buffer" : "G-buffer reference");
+                            kind == TangentPath::quat ? "G-buffer" : "G-buffer reference");
 }
 
 }  // namespace
@@ -27,16 +27,16 @@ GBufferPass::GBufferPass(gpu::Context& context)
       quat_layout_(make_quat_draw_layout(context)),
       tbn_layout_(make_tbn_draw_layout(context)),
       quat_culled_(context, quat_layout_,
-                   desc(quat_vertex_, quat_fragment_, FrameKind::quat, false)),
+                   desc(quat_vertex_, quat_fragment_, TangentPath::quat, false)),
       quat_double_sided_(context, quat_layout_,
-                         desc(quat_vertex_, quat_fragment_, FrameKind::quat, true)),
-      tbn_culled_(context, tbn_layout_, desc(tbn_vertex_, tbn_fragment_, FrameKind::tbn, false)),
+                         desc(quat_vertex_, quat_fragment_, TangentPath::quat, true)),
+      tbn_culled_(context, tbn_layout_, desc(tbn_vertex_, tbn_fragment_, TangentPath::tbn, false)),
       tbn_double_sided_(context, tbn_layout_,
-                        desc(tbn_vertex_, tbn_fragment_, FrameKind::tbn, true)) {}
+                        desc(tbn_vertex_, tbn_fragment_, TangentPath::tbn, true)) {}
 
 void GBufferPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-                         FrameKind kind) const {
-  if (kind == FrameKind::quat) {
+                         TangentPath kind) const {
+  if (kind == TangentPath::quat) {
     record_draws(context_, cmd, scene, extent, quat_layout_, quat_culled_.handle(),
                  quat_double_sided_.handle(),
                  [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {

@@ -59,7 +59,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
-                                         FrameTiming* timing, FrameKind kind, LightingPath path,
+                                         FrameTiming* timing, TangentPath kind, LightingPath path,
                                          const Overlay& overlay) {
   gpu_scene.update_frame(scene, extent_);
   const auto start = std::chrono::steady_clock::now();

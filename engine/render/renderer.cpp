@@ -184,7 +184,7 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
       offscreen_ = std::move(fresh);
     }
-    return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.frame, options_.lighting);
+    return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting);
   });
 }
 
@@ -224,7 +224,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
         cmd, *gpu_scene_,
         render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),
                              sized.depth.view(), target.extent, sized.gbuffer.get()},
-        options_.frame, options_.lighting);
+        options_.tangents, options_.lighting);
   });
 }
 

@@ -80,7 +80,7 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
       lighting_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                         FrameKind kind, LightingPath path, const Overlay& overlay) const {
+                         TangentPath kind, LightingPath path, const Overlay& overlay) const {
   if (path == LightingPath::forward) {
     skinning_.record(cmd, scene, kind);
     return record_forward(cmd, scene, t, kind, overlay);
@@ -101,7 +101,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
 }
 
 void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                                 FrameKind kind, const Overlay& overlay) const {
+                                 TangentPath kind, const Overlay& overlay) const {
   gpu::transition_image(
       cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE, kColorOutput,
@@ -111,7 +111,7 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
       cmd, t.extent,
       {color_attachment(t.color, {{kBackground.r, kBackground.g, kBackground.b, 1.0f}})},
       depth_attachment(t.depth, false));
-  if (kind == FrameKind::quat) {
+  if (kind == TangentPath::quat) {
     forward_.record(cmd, scene, t.extent);
   } else {
     reference_.record(cmd, scene, t.extent);
@@ -123,7 +123,7 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
 }
 
 void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                                  FrameKind kind, const Overlay& overlay) const {
+                                  TangentPath kind, const Overlay& overlay) const {
   const GBuffer& g = *t.gbuffer;
   const std::vector<const gpu::Image*> targets = g.targets(kind);
   // G-buffer targets: the previous frame's lighting pass read them.

@@ -32,12 +32,12 @@ SkinningPass::SkinningPass(gpu::Context& context)
       dq_(context, layout_, dq_shader_, "dual-quaternion skinning"),
       lbs_(context, layout_, lbs_shader_, "linear blend skinning") {}
 
-void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, FrameKind kind) const {
+void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const {
   if (scene.skinned().empty()) return;
   // The previous frame's draws (and bakes) read the buffers this pass overwrites.
   gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_NONE);
-  const bool dq = kind == FrameKind::quat;
+  const bool dq = kind == TangentPath::quat;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (dq ? dq_ : lbs_).handle());
   for (const GpuSkinnedInstance& s : scene.skinned()) {
     const GpuMesh& mesh = scene.meshes()[s.mesh];

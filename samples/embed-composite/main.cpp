@@ -97,9 +97,9 @@ int main(int argc, char** argv) {
     const versor::gpu::Image tbn = make_image(context, kView, "reference view");
     const versor::gpu::Buffer pixels = versor::gpu::create_readback_buffer(context, frame);
     versor::gpu::submit_and_wait(context, "compositing", [&](VkCommandBuffer cmd) {
-      for (const auto& [image, kind] : {std::pair{&quat, versor::render::FrameKind::quat},
-                                        std::pair{&tbn, versor::render::FrameKind::tbn}}) {
-        renderer.options().frame = kind;
+      for (const auto& [image, kind] : {std::pair{&quat, versor::render::TangentPath::quat},
+                                        std::pair{&tbn, versor::render::TangentPath::tbn}}) {
+        renderer.options().tangents = kind;
         renderer.record(cmd, versor::TargetImage{image->handle(), image->view(), kFormat, kView,
                                                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
         // record() writes per-frame data when called: submit before recording the next frame

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
       const versor::render::SurfaceFramesPass frames(
           context, versor::render::OffscreenRenderer::kColorFormat);
       const versor::gpu::RgbaImage image =
-          renderer.render(gpu_scene, scene, nullptr, versor::render::FrameKind::quat, path,
+          renderer.render(gpu_scene, scene, nullptr, versor::render::TangentPath::quat, path,
                           [&](VkCommandBuffer cmd, VkExtent2D extent) {
                             frames.record(cmd, gpu_scene, baked, step, length, extent);
                           });

@@ -72,7 +72,7 @@ struct Options {
   std::string scene = "default";
   std::filesystem::path file;
   int camera = -1;
-  versor::render::FrameKind frame = versor::render::FrameKind::quat;
+  versor::render::TangentPath tangents = versor::render::TangentPath::quat;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
   std::filesystem::path out = "versor.png";
   uint32_t width = 1280, height = 720;
@@ -124,9 +124,9 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--frame") {
       const std::string kind = value();
       if (kind == "quat") {
-        options.frame = versor::render::FrameKind::quat;
+        options.tangents = versor::render::TangentPath::quat;
       } else if (kind == "tbn") {
-        options.frame = versor::render::FrameKind::tbn;
+        options.tangents = versor::render::TangentPath::tbn;
       } else {
         usage_error("--frame wants quat or tbn, got '" + kind + "'");
       }
@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
       WindowOptions window;
       window.device = options.device;
       window.validation = options.validation;
-      window.frame = options.frame;
+      window.tangents = options.tangents;
       window.path = options.path;
       window.animation = animation;
       window.time = options.time;
@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
       versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
       versor::render::FrameTiming timing;
       const versor::gpu::RgbaImage image =
-          renderer.render(gpu_scene, scene, &timing, options.frame, options.path);
+          renderer.render(gpu_scene, scene, &timing, options.tangents, options.path);
       versor::gpu::write_png(options.out, image);
       const double total_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -283,7 +283,7 @@ int main(int argc, char** argv) {
       std::printf(
           "scene: %s, %ux%u, %s, %s frames\n", scene.name.c_str(), options.width, options.height,
           versor::render::to_string(options.path).c_str(),
-          options.frame == versor::render::FrameKind::quat ? "quaternion" : "TBN reference");
+          options.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference");
       if (gpu_scene.lights_left_out() > 0)
         std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
                      gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);

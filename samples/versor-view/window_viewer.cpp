@@ -231,7 +231,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     glfwSetKeyCallback(window, on_key);
     glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
 
-    versor::render::FrameKind kind = options.frame;
+    versor::render::TangentPath kind = options.tangents;
     versor::render::LightingPath path = options.path;
     if (path == versor::render::LightingPath::deferred && !swapchain->transfer_dst())
       throw versor::Error(
@@ -275,8 +275,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         if (frame_count == 30) glfwSetWindowShouldClose(window, GLFW_TRUE);
       }
       if (input.toggle_frame) {
-        kind = kind == versor::render::FrameKind::quat ? versor::render::FrameKind::tbn
-                                                       : versor::render::FrameKind::quat;
+        kind = kind == versor::render::TangentPath::quat ? versor::render::TangentPath::tbn
+                                                         : versor::render::TangentPath::quat;
         input.toggle_frame = false;
       }
       if (input.toggle_path) {
@@ -375,7 +375,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         }
         std::snprintf(title, sizeof(title), "Versor - %s - %s, %s frames - %.1f ms%s",
                       scene.name.c_str(), versor::render::to_string(path).c_str(),
-                      kind == versor::render::FrameKind::quat ? "quaternion" : "TBN reference",
+                      kind == versor::render::TangentPath::quat ? "quaternion" : "TBN reference",
                       frame_ms, playing);
         glfwSetWindowTitle(window, title);
         title_time = std::chrono::steady_clock::now();

@@ -13,7 +13,7 @@
 struct WindowOptions {
   std::string device;
   bool validation = false;
-  versor::render::FrameKind frame = versor::render::FrameKind::quat;
+  versor::render::TangentPath tangents = versor::render::TangentPath::quat;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
   int animation = -1;  // the animation to play (looping), -1: none
   float time = 0.0f;   // where playback starts, seconds

@@ -163,9 +163,9 @@ int run(int argc, char** argv) {
   const auto draw_all = [&] {
     for (auto path :
          {versor::render::LightingPath::forward, versor::render::LightingPath::deferred}) {
-      for (auto frame : {versor::render::FrameKind::quat, versor::render::FrameKind::tbn}) {
+      for (auto frame : {versor::render::TangentPath::quat, versor::render::TangentPath::tbn}) {
         renderer.options().lighting = path;
-        renderer.options().frame = frame;
+        renderer.options().tangents = frame;
         renderer.render_image(size);
       }
     }

@@ -36,7 +36,7 @@ using DeferredTest = test::GpuTest;
 constexpr image_metric::Tolerance kAgreement{5, 0.0025};
 
 struct Frame {
-  FrameKind kind;
+  TangentPath kind;
   LightingPath path;
 };
 
@@ -61,10 +61,10 @@ image_metric::Comparison compare(gpu::Context& context, const Scene& scene_a, Fr
   return image_metric::compare(image_a, image_b, kAgreement);
 }
 
-constexpr Frame kForwardQuat{FrameKind::quat, LightingPath::forward};
-constexpr Frame kForwardTbn{FrameKind::tbn, LightingPath::forward};
-constexpr Frame kDeferredQuat{FrameKind::quat, LightingPath::deferred};
-constexpr Frame kDeferredTbn{FrameKind::tbn, LightingPath::deferred};
+constexpr Frame kForwardQuat{TangentPath::quat, LightingPath::forward};
+constexpr Frame kForwardTbn{TangentPath::tbn, LightingPath::forward};
+constexpr Frame kDeferredQuat{TangentPath::quat, LightingPath::deferred};
+constexpr Frame kDeferredTbn{TangentPath::tbn, LightingPath::deferred};
 
 Scene load(const std::filesystem::path& file, bool hemisphere = true) {
   ImportOptions options;
@@ -136,7 +136,8 @@ uint32_t texel_bytes(VkFormat format) {
 TEST_F(DeferredTest, GBufferBytesPerPixel) {
   // Depth + orientation + material against depth + normal + tangent + material: the claim is 12
   // bytes against 16, and it must hold for the formats the G-buffer is made of.
-  for (auto [kind, claimed] : {std::pair{FrameKind::quat, 12u}, std::pair{FrameKind::tbn, 16u}}) {
+  for (auto [kind, claimed] :
+       {std::pair{TangentPath::quat, 12u}, std::pair{TangentPath::tbn, 16u}}) {
     uint32_t bytes = texel_bytes(ForwardPass::kDepthFormat);
     for (VkFormat f : GBuffer::target_formats(kind)) bytes += texel_bytes(f);
     EXPECT_EQ(bytes, claimed) << to_string(kind);
@@ -149,7 +150,7 @@ TEST_F(DeferredTest, ATargetWithoutGBufferIsRefusedWithAMessage) {
   GpuScene gpu_scene(context(), scene);
   ScenePasses passes(context(), OffscreenRenderer::kColorFormat);
   try {
-    passes.record(VK_NULL_HANDLE, gpu_scene, FrameTargets{}, FrameKind::quat,
+    passes.record(VK_NULL_HANDLE, gpu_scene, FrameTargets{}, TangentPath::quat,
                   LightingPath::deferred);
     FAIL() << "no error";
   } catch (const Error& e) {

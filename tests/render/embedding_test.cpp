@@ -18,7 +18,7 @@ gpu::RgbaImage render_default(gpu::Context& context) {
   const Scene scene = make_default_scene();
   GpuScene gpu_scene(context, scene);
   OffscreenRenderer renderer(context, {160, 120});
-  return renderer.render(gpu_scene, scene, nullptr, FrameKind::quat, LightingPath::deferred);
+  return renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, LightingPath::deferred);
 }
 
 TEST_F(EmbeddingTest, AnAdoptingContextRendersAndDestroysNothingOfTheApplications) {

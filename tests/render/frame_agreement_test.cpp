@@ -39,8 +39,8 @@ image_metric::Comparison compare_frames(gpu::Context& context, const Scene& quat
   OffscreenRenderer renderer(context, {320, 240});
   GpuScene quat_gpu(context, quat_scene);
   GpuScene tbn_gpu(context, tbn_scene);
-  const gpu::RgbaImage quat = renderer.render(quat_gpu, quat_scene, nullptr, FrameKind::quat);
-  const gpu::RgbaImage tbn = renderer.render(tbn_gpu, tbn_scene, nullptr, FrameKind::tbn);
+  const gpu::RgbaImage quat = renderer.render(quat_gpu, quat_scene, nullptr, TangentPath::quat);
+  const gpu::RgbaImage tbn = renderer.render(tbn_gpu, tbn_scene, nullptr, TangentPath::tbn);
   EXPECT_GT(test::covered_fraction(quat), test::kMinimumCoverage) << quat_scene.name << ": blank";
   EXPECT_GT(test::covered_fraction(tbn), test::kMinimumCoverage) << tbn_scene.name << ": blank";
   return image_metric::compare(tbn, quat, kAgreement);
@@ -87,10 +87,10 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
         use_default_view(scene);
         OffscreenRenderer renderer(context(), {320, 240});
         GpuScene gpu(context(), scene);
-        const auto forward = renderer.render(gpu, scene, nullptr, FrameKind::quat);
-        const auto reference = renderer.render(gpu, scene, nullptr, FrameKind::tbn);
+        const auto forward = renderer.render(gpu, scene, nullptr, TangentPath::quat);
+        const auto reference = renderer.render(gpu, scene, nullptr, TangentPath::tbn);
         const auto deferred =
-            renderer.render(gpu, scene, nullptr, FrameKind::quat, LightingPath::deferred);
+            renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::deferred);
         const auto tbn = image_metric::compare(reference, forward, kAgreement);
         const auto def = image_metric::compare(forward, deferred, kAgreement);
         std::printf("%-14s animation %zu at %.1f s: quat vs tbn %s\n%42s deferred vs forward %s\n",

@@ -93,7 +93,7 @@ TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines
   const vec3 expected = m.base_color * (scene.ambient + radiance) + m.specular * radiance;
   GpuScene gpu_scene(context(), scene);
   OffscreenRenderer renderer(context(), {129, 129});
-  for (FrameKind kind : {FrameKind::quat, FrameKind::tbn}) {
+  for (TangentPath kind : {TangentPath::quat, TangentPath::tbn}) {
     const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind);
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(expected[c]), 2) << "channel " << c;
@@ -115,9 +115,9 @@ TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines
     const vec3 spot_expected =
         m.base_color * (scene.ambient + spot_radiance) + m.specular * spot_radiance;
     GpuScene spot_scene(context(), scene);
-    for (auto [kind, path] : {std::pair{FrameKind::quat, LightingPath::forward},
-                              std::pair{FrameKind::tbn, LightingPath::forward},
-                              std::pair{FrameKind::quat, LightingPath::deferred}}) {
+    for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
+                              std::pair{TangentPath::tbn, LightingPath::forward},
+                              std::pair{TangentPath::quat, LightingPath::deferred}}) {
       const gpu::RgbaImage image = renderer.render(spot_scene, scene, nullptr, kind, path);
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(spot_expected[c]), 2)
@@ -180,7 +180,7 @@ TEST_F(OffscreenRendererTest, DefaultSceneRendersAtSeveralSizes) {
     // The scene drawn at that size: covered, and as the deferred pipeline draws it.
     EXPECT_GT(test::covered_fraction(image), test::kMinimumCoverage);
     const gpu::RgbaImage deferred =
-        renderer.render(gpu_scene, scene, nullptr, FrameKind::quat, LightingPath::deferred);
+        renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, LightingPath::deferred);
     const image_metric::Tolerance agreement{5, 0.0025};
     const auto c = image_metric::compare(image, deferred, agreement);
     EXPECT_TRUE(c.passed) << size.width << "x" << size.height << ": " << c.summary(agreement);

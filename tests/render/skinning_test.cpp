@@ -63,8 +63,8 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
       if (!scene.animations.empty()) pose_scene(scene, a, t);
       gpu_scene.update_frame(scene, {64, 64});
       gpu::submit_and_wait(context, "skinning " + name, [&](VkCommandBuffer cmd) {
-        pass.record(cmd, gpu_scene, FrameKind::quat);
-        pass.record(cmd, gpu_scene, FrameKind::tbn);
+        pass.record(cmd, gpu_scene, TangentPath::quat);
+        pass.record(cmd, gpu_scene, TangentPath::tbn);
       });
       for (const GpuSkinnedInstance& s : gpu_scene.skinned()) {
         const Mesh& mesh = scene.meshes[s.mesh];
@@ -199,8 +199,8 @@ TEST_F(SkinningTest, DualQuaternionsKeepTheVolumeWhereLinearBlendingCollapses) {
     GpuScene gpu_scene(context(), scene);
     SkinningPass pass(context());
     gpu::submit_and_wait(context(), "skinning the tube", [&](VkCommandBuffer cmd) {
-      pass.record(cmd, gpu_scene, FrameKind::quat);
-      pass.record(cmd, gpu_scene, FrameKind::tbn);
+      pass.record(cmd, gpu_scene, TangentPath::quat);
+      pass.record(cmd, gpu_scene, TangentPath::tbn);
     });
     const GpuSkinnedInstance& s = gpu_scene.skinned()[0];
     const size_t n = scene.meshes[0].vertex_count();

@@ -69,8 +69,8 @@ options:
 // Forward vs deferred vs deferred-TBN over light counts, frames alternating between the three.
 int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
                const std::vector<uint32_t>& light_counts, const std::filesystem::path& svg) {
-  using versor::render::FrameKind;
   using versor::render::LightingPath;
+  using versor::render::TangentPath;
   versor::render::OffscreenRenderer renderer(context, size);
   std::printf("many-lights scene at %ux%u on %s, median GPU time of %d frames each\n\n", size.width,
               size.height, context.device_description().c_str(), frames);
@@ -106,14 +106,14 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
   std::printf(
       "\nG-buffer bytes per pixel, depth included: quaternion %u (depth 4, orientation 4, "
       "material 4), TBN %u (depth 4, normal 4, tangent 4, material 4)\n",
-      versor::render::GBuffer::bytes_per_pixel(FrameKind::quat),
-      versor::render::GBuffer::bytes_per_pixel(FrameKind::tbn));
+      versor::render::GBuffer::bytes_per_pixel(TangentPath::quat),
+      versor::render::GBuffer::bytes_per_pixel(TangentPath::tbn));
   return 0;
 }
 
 // Dual-quaternion vs linear-blend compute skinning vs the CPU reference, in one run.
 int run_skinning(versor::gpu::Context& context, int frames, const std::filesystem::path& assets) {
-  using versor::render::FrameKind;
+  using versor::render::TangentPath;
   struct Entry {
     std::string name;
     versor::Scene scene;

@@ -44,7 +44,7 @@ double GpuTimer::measure_ms(const char* what, const std::function<void(VkCommand
 namespace {
 
 double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
-                const Scene& scene, render::FrameKind kind, render::LightingPath path) {
+                const Scene& scene, render::TangentPath kind, render::LightingPath path) {
   render::FrameTiming t;
   renderer.render(gpu_scene, scene, &t, kind, path);
   return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
@@ -57,10 +57,10 @@ FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& con
   render::GpuScene gpu_scene(context, scene);
   std::vector<double> quat, tbn;
   for (int f = -2; f < frames; ++f) {  // two warm-up frames each
-    const double q = frame_ms(renderer, gpu_scene, scene, render::FrameKind::quat,
+    const double q = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
                               render::LightingPath::forward);
-    const double t =
-        frame_ms(renderer, gpu_scene, scene, render::FrameKind::tbn, render::LightingPath::forward);
+    const double t = frame_ms(renderer, gpu_scene, scene, render::TangentPath::tbn,
+                              render::LightingPath::forward);
     if (f < 0) continue;
     quat.push_back(q);
     tbn.push_back(t);
@@ -74,11 +74,11 @@ LightTimes measure_lights(render::OffscreenRenderer& renderer, gpu::Context& con
   render::GpuScene gpu_scene(context, scene);
   std::vector<double> fwd, def, tbn;
   for (int f = -2; f < frames; ++f) {
-    const double a = frame_ms(renderer, gpu_scene, scene, render::FrameKind::quat,
+    const double a = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
                               render::LightingPath::forward);
-    const double b = frame_ms(renderer, gpu_scene, scene, render::FrameKind::quat,
+    const double b = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
                               render::LightingPath::deferred);
-    const double c = frame_ms(renderer, gpu_scene, scene, render::FrameKind::tbn,
+    const double c = frame_ms(renderer, gpu_scene, scene, render::TangentPath::tbn,
                               render::LightingPath::deferred);
     if (f < 0) continue;
     fwd.push_back(a);
@@ -99,10 +99,10 @@ SkinTimes measure_skinning(gpu::Context& context, GpuTimer& timer, const Scene& 
   for (int f = -2; f < frames; ++f) {
     const double dq = timer.measure_ms(
         "benchmarking dual-quaternion skinning",
-        [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, render::FrameKind::quat); });
+        [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, render::TangentPath::quat); });
     const double lbs = timer.measure_ms(
         "benchmarking linear blend skinning",
-        [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, render::FrameKind::tbn); });
+        [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene, render::TangentPath::tbn); });
     double c_dq = 0.0, c_lbs = 0.0;
     for (const auto& s : gpu_scene.skinned()) {
       const Mesh& mesh = scene.meshes[s.mesh];

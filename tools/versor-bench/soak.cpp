@@ -86,9 +86,9 @@ int run_soak(gpu::Context& context, const std::filesystem::path& assets, int cyc
       renderer.load_scene(model);
       for (const VkExtent2D size : sizes) {
         for (auto path : {render::LightingPath::forward, render::LightingPath::deferred}) {
-          for (auto kind : {render::FrameKind::quat, render::FrameKind::tbn}) {
+          for (auto kind : {render::TangentPath::quat, render::TangentPath::tbn}) {
             renderer.options().lighting = path;
-            renderer.options().frame = kind;
+            renderer.options().tangents = kind;
             for (int f = 0; f < frames; ++f) {
               if (!renderer.scene().animations.empty()) renderer.pose(0, 0.1f * float(f));
               renderer.render_image(size);

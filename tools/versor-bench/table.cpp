@@ -292,8 +292,8 @@ int run_table(gpu::Context& context, bool short_run) {
       "| deferred frame, %u lights | - | - | %.2f ms (TBN G-buffer, %u B/pixel) | %.2f ms "
       "(%u B/pixel) | %.2f |\n",
       short_run ? 17u : 257u, lights.deferred_tbn,
-      render::GBuffer::bytes_per_pixel(render::FrameKind::tbn), lights.deferred,
-      render::GBuffer::bytes_per_pixel(render::FrameKind::quat),
+      render::GBuffer::bytes_per_pixel(render::TangentPath::tbn), lights.deferred,
+      render::GBuffer::bytes_per_pixel(render::TangentPath::quat),
       ratio(lights.deferred, lights.deferred_tbn));
   std::printf(
       "| deferred against forward, %u lights | - | - | forward %.2f ms | deferred %.2f ms "

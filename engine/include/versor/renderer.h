@@ -39,10 +39,10 @@
 #include "versor/gpu/context.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
-#include "versor/render/frame_kind.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
+#include "versor/render/render_paths.h"
 #include "versor/render/scene_passes.h"
 #include "versor/scene/scene.h"
 #include "versor/version.h"
@@ -59,7 +59,7 @@ struct RendererOptions {
   std::vector<std::string> instance_extensions;
   bool presentation = false;
   // How frames are drawn (both switchable at any time).
-  render::FrameKind frame = render::FrameKind::quat;              // or the TBN reference pipeline
+  render::TangentPath tangents = render::TangentPath::quat;       // or the TBN reference pipeline
   render::LightingPath lighting = render::LightingPath::forward;  // or deferred
 };
 

@@ -9,9 +9,9 @@
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/gpu/texture.h"
-#include "versor/render/frame_kind.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/render_paths.h"
 
 namespace versor::render {
 
@@ -23,7 +23,7 @@ class DeferredLightingPass {
   // Records the dispatch. Preconditions: the G-buffer targets of `kind` and `depth` are in
   // SHADER_READ_ONLY_OPTIMAL, gbuffer.lit() in GENERAL, their writes visible to compute shaders.
   void record(VkCommandBuffer cmd, const GpuScene& scene, const GBuffer& gbuffer, VkImageView depth,
-              FrameKind kind) const;
+              TangentPath kind) const;
 
  private:
   gpu::Context& context_;

@@ -11,7 +11,7 @@
 
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
-#include "versor/render/frame_kind.h"
+#include "versor/render/render_paths.h"
 
 namespace versor::render {
 
@@ -40,11 +40,11 @@ class GBuffer {
   VkExtent2D tile_count() const;
 
   // The colour targets the G-buffer pass of `kind` writes, in fragment-output order.
-  std::vector<const gpu::Image*> targets(FrameKind kind) const;
-  static std::vector<VkFormat> target_formats(FrameKind kind);
+  std::vector<const gpu::Image*> targets(TangentPath kind) const;
+  static std::vector<VkFormat> target_formats(TangentPath kind);
 
   // Bytes per pixel of the G-buffer of `kind`, depth included: what the lighting pass reads.
-  static uint32_t bytes_per_pixel(FrameKind kind);
+  static uint32_t bytes_per_pixel(TangentPath kind);
 
  private:
   VkExtent2D extent_;

@@ -6,8 +6,8 @@
 
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
-#include "versor/render/frame_kind.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/render_paths.h"
 
 namespace versor::render {
 
@@ -18,7 +18,8 @@ class GBufferPass {
 
   // Records every draw. Precondition: dynamic rendering has begun on GBuffer::targets(kind) and a
   // ForwardPass::kDepthFormat depth target cleared to 0.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent, FrameKind kind) const;
+  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
+              TangentPath kind) const;
 
  private:
   gpu::Context& context_;

@@ -33,8 +33,8 @@ class OffscreenRenderer {
   // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
   // sRGB-encoded. Fills `timing` when given.
   gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr,
-                        FrameKind kind = FrameKind::quat, LightingPath path = LightingPath::forward,
-                        const Overlay& overlay = {});
+                        TangentPath kind = TangentPath::quat,
+                        LightingPath path = LightingPath::forward, const Overlay& overlay = {});
 
  private:
   gpu::Context& context_;

@@ -10,10 +10,10 @@
 #include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
-#include "versor/render/frame_kind.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gbuffer_pass.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/render_paths.h"
 #include "versor/render/skinning_pass.h"
 
 namespace versor::render {
@@ -48,14 +48,14 @@ class ScenePasses {
   // Throws versor::Error (before recording anything) when the deferred path is asked for without
   // a G-buffer of the right size, or for a scene it cannot hold.
   void record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-              FrameKind kind, LightingPath path = LightingPath::forward,
+              TangentPath kind, LightingPath path = LightingPath::forward,
               const Overlay& overlay = {}) const;
 
  private:
   void record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                      FrameKind kind, const Overlay& overlay) const;
+                      TangentPath kind, const Overlay& overlay) const;
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                       FrameKind kind, const Overlay& overlay) const;
+                       TangentPath kind, const Overlay& overlay) const;
 
   SkinningPass skinning_;
   ForwardPass forward_;

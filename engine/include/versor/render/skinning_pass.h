@@ -9,8 +9,8 @@
 
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
-#include "versor/render/frame_kind.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/render_paths.h"
 
 namespace versor::render {
 
@@ -22,7 +22,7 @@ class SkinningPass {
   // Records the dispatches of `kind`'s variant (nothing when the scene has no skinned instance),
   // with the barriers that order them after the previous frame's vertex reads and before this
   // frame's vertex and compute reads. Precondition: scene.update_frame wrote this frame's bones.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, FrameKind kind) const;
+  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const;
 
  private:
   gpu::Context& context_;
