@@ -34,7 +34,9 @@ set(VERSOR_SCENE_SOURCES
     scene/gltf_loader.cpp
     scene/gltf_export.cpp
     scene/gltf_structure.cpp
+    scene/gltf_extensions.cpp
     scene/image_data.cpp
+    scene/material.cpp
     scene/vsr_format.cpp
     scene/framing.cpp
     scene/scene_file.cpp)
@@ -58,6 +60,9 @@ set(VERSOR_GPU_SOURCES
 set(VERSOR_RENDER_SOURCES
     render/gpu_mesh.cpp
     render/gpu_scene.cpp
+    render/material_upload.cpp
+    render/scene_textures.cpp
+    render/view_uniforms.cpp
     render/draw_bindings.cpp
     render/forward_pass.cpp
     render/gbuffer.cpp

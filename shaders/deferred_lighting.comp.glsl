@@ -8,17 +8,15 @@
 #include "gbuffer_packing.glsl"
 #include "quat.glsl"
 
-layout(set = 0, binding = VERSOR_DEFERRED_BINDING_SURFACE) uniform usampler2D orientation_map;
+layout(set = 0, binding = VERSOR_DEFERRED_BINDING_ORIENTATION) uniform usampler2D orientation_map;
 
 void main() {
   ivec2 pixel;
   float depth;
   if (!begin_pixel(pixel, depth)) return;
-  vec3 world = trans_for(camera_space_from_depth(pixel, depth), frame.camera.camera_to_world);
+  vec3 world = trans_for(camera_space_from_depth(pixel, depth), view.camera.camera_to_world);
   float handedness;
   vec4 world_to_tangent = unpack_frame_32(texelFetch(orientation_map, pixel, 0).r, handedness);
   vec3 n = qrot_inv(world_to_tangent, vec3(0.0, 0.0, 1.0));
-  uint slot;
-  vec3 base = gbuffer_base_color(pixel, slot);
-  imageStore(lit, pixel, vec4(shade_with_tile_lights(pixel, base, slot, n, world), 1.0));
+  shade_with_tile_lights(pixel, n, world);
 }

@@ -6,15 +6,13 @@
 
 #include "deferred_shading.glsl"
 
-layout(set = 0, binding = VERSOR_DEFERRED_BINDING_SURFACE) uniform sampler2D normal_target;
+layout(set = 0, binding = VERSOR_DEFERRED_BINDING_ORIENTATION) uniform sampler2D normal_target;
 
 void main() {
   ivec2 pixel;
   float depth;
   if (!begin_pixel(pixel, depth)) return;
-  vec4 world = frame.inverse_view_projection * vec4(pixel_ndc(pixel), depth, 1.0);
+  vec4 world = view.inverse_view_projection * vec4(pixel_ndc(pixel), depth, 1.0);
   vec3 n = normalize(texelFetch(normal_target, pixel, 0).xyz * 2.0 - 1.0);
-  uint slot;
-  vec3 base = gbuffer_base_color(pixel, slot);
-  imageStore(lit, pixel, vec4(shade_with_tile_lights(pixel, base, slot, n, world.xyz / world.w), 1.0));
+  shade_with_tile_lights(pixel, n, world.xyz / world.w);
 }

@@ -14,7 +14,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_LIGHT_SPHERES) readonly buffer LightSpheres { vec4 light_spheres[]; };
 layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_TILE_LIGHTS) writeonly buffer TileLights { uint tile_lights[]; };
-layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_FRAME) uniform FrameBlock { GpuDeferredFrame frame; };
+layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) uniform ViewBlock { GpuView view; };
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth_map;
 
 // Does the sphere (camera-space centre, radius) reach the plane through the eye with normal n
@@ -22,7 +22,7 @@ layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth
 bool sphere_reaches(vec4 sphere, vec3 n) { return dot(n, sphere.xyz) >= -sphere.w * length(n); }
 
 void main() {
-  uvec2 extent = frame.counts.yz;
+  uvec2 extent = view.counts.zw;
   uvec2 tiles = (extent + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE;
   uvec2 tile = gl_GlobalInvocationID.xy;
   if (any(greaterThanEqual(tile, tiles))) return;
@@ -42,7 +42,7 @@ void main() {
   }
   uint count = 0u;
   if (depth_max > 0.0) {
-    vec4 projection = frame.camera.projection;
+    vec4 projection = view.camera.projection;
     // Reverse-Z: the distance along -z is near / depth.
     float distance_min = projection.z / depth_max;
     float distance_max = projection.z / depth_min;
@@ -52,7 +52,7 @@ void main() {
     // within [ndc_min.y, ndc_max.y] (Vulkan's y points down): four planes through the eye.
     vec3 left = vec3(projection.x, 0.0, ndc_min.x), right = vec3(-projection.x, 0.0, -ndc_max.x);
     vec3 top = vec3(0.0, -projection.y, ndc_min.y), bottom = vec3(0.0, projection.y, -ndc_max.y);
-    for (uint i = 0u; i < frame.counts.x; ++i) {
+    for (uint i = 0u; i < view.counts.y; ++i) {
       vec4 sphere = light_spheres[i];
       bool reaches = sphere.w < 0.0;
       if (!reaches) {

@@ -6,6 +6,7 @@
 // are brought into tangent space by the vertex quaternion and handedness: the chapter's direct
 // Phong path (section 2.5.2), so the fragment stage needs no frame at all.
 
+#include "lighting.glsl"
 #include "quat.glsl"
 
 #include "quat_vertex_inputs.glsl"
@@ -19,18 +20,15 @@ void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
   GpuSpatial node = nodes[draw.node_index];
   vec3 world = trans_for(position_handedness.xyz, node);
-  vec3 camera_space = trans_inv(world, frame.camera.camera_to_world);
-  gl_Position = project_perspective(camera_space, frame.camera.projection);
+  vec3 camera_space = trans_inv(world, view.camera.camera_to_world);
+  gl_Position = project_perspective(camera_space, view.camera.projection);
 
   vec4 world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
   float handedness = position_handedness.w;
-  vec3 eye = frame.camera.camera_to_world.position_scale.xyz;
+  vec3 eye = view.camera.camera_to_world.position_scale.xyz;
   out_view_tangent = qtangent_from_object(world_to_tangent, handedness, eye - world);
   for (int i = 0; i < VERSOR_FORWARD_LIGHT_SLOTS; ++i) {
-    GpuLight light = frame.lights[i];
-    vec3 to_light = int(light.position_type.w) == VERSOR_LIGHT_DIRECTIONAL ? -light.direction_range.xyz
-                                                                          : light.position_type.xyz - world;
-    out_light_tangent[i] = qtangent_from_object(world_to_tangent, handedness, to_light);
+    out_light_tangent[i] = qtangent_from_object(world_to_tangent, handedness, to_light(view.lights[i], world));
   }
   out_world = world;
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);

@@ -4,6 +4,7 @@
 // Reference pipeline, vertex stage: NORMAL and TANGENT attributes, model and normal matrices, a
 // view-projection matrix. No quaternion anywhere (quat.glsl is not included).
 
+#include "draw_inputs.glsl"
 #include "shared/forward_tbn.h"
 
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
@@ -12,8 +13,6 @@ layout(std430, set = 0, binding = VERSOR_TBN_BINDING_TANGENTS) readonly buffer T
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_NODES) readonly buffer Nodes { GpuNodeMatrices nodes[]; };
-layout(std140, set = 0, binding = VERSOR_TBN_BINDING_FRAME) uniform FrameBlock { GpuTbnFrame frame; };
-layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 
 layout(location = 0) out vec4 out_uv;
 layout(location = 1) out vec3 out_world;
@@ -23,7 +22,7 @@ layout(location = 3) out vec4 out_tangent;  // world space, w = bitangent sign
 void main() {
   GpuNodeMatrices node = nodes[draw.node_index];
   vec4 world = node.model * vec4(positions[gl_VertexIndex].xyz, 1.0);
-  gl_Position = frame.view_projection * world;
+  gl_Position = view.view_projection * world;
   out_world = world.xyz;
   out_normal = mat3(node.normal) * normals[gl_VertexIndex].xyz;
   vec4 tangent = tangents[gl_VertexIndex];

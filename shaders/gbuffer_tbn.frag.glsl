@@ -5,15 +5,10 @@
 // TBN frame with the normal map applied, stored as a world normal and a world tangent with the
 // handedness, each in a 32-bit 10:10:10:2 target. No quaternion code.
 
-#include "material_sampling.glsl"
+#include "draw_inputs.glsl"
+#include "gbuffer_outputs.glsl"
+#include "material_shading.glsl"
 #include "tbn_frame.glsl"
-#include "shared/deferred.h"
-#include "shared/forward_tbn.h"
-
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
-layout(set = 0, binding = VERSOR_TBN_BINDING_BASE_COLOR) uniform sampler2D base_color_map;
-layout(set = 0, binding = VERSOR_TBN_BINDING_NORMAL_MAP) uniform sampler2D normal_map;
-layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 
 layout(location = 0) in vec4 in_uv;
 layout(location = 1) in vec3 in_world;
@@ -21,17 +16,17 @@ layout(location = 2) in vec3 in_normal;
 layout(location = 3) in vec4 in_tangent;
 
 layout(location = VERSOR_GBUFFER_TBN_NORMAL) out vec4 out_normal;
-layout(location = VERSOR_GBUFFER_TBN_MATERIAL) out vec4 out_material;
 layout(location = VERSOR_GBUFFER_TBN_TANGENT) out vec4 out_tangent;
 
 void main() {
   GpuMaterial material = materials[draw.material_index];
-  vec3 n_tangent = material_tangent_normal(material, in_uv, normal_map);
+  MaterialSample m = sample_material(material, in_uv);
+  apply_alpha_mode(material, m.opacity);
   vec3 tangent;
-  vec3 n = tbn_mapped_normal(in_normal, in_tangent, n_tangent, tangent);
+  vec3 n = tbn_mapped_normal(in_normal, in_tangent, m.normal, tangent);
   vec3 t = tangent - n * dot(n, tangent);  // the tangent kept perpendicular to the mapped normal
   t = dot(t, t) > 1e-12 ? normalize(t) : tangent;
   out_normal = vec4(n * 0.5 + 0.5, 0.0);
   out_tangent = vec4(t * 0.5 + 0.5, in_tangent.w > 0.0 ? 1.0 : 0.0);
-  out_material = vec4(material_base_color(material, in_uv, base_color_map), material.shading.w / 255.0);
+  write_material_targets(material, m);
 }

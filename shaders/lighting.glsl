@@ -1,9 +1,9 @@
-// The Phong model every Versor pass uses, and glTF's punctual-light falloff. Vectors are in
-// whatever space the caller works in, as long as they share it.
+// glTF's punctual-light falloff and the chapter's Phong model. Vectors are in whatever space the
+// caller works in, as long as they share it.
 #ifndef VERSOR_LIGHTING_GLSL
 #define VERSOR_LIGHTING_GLSL
 
-#include "shared/forward.h"
+#include "shared/view.h"
 
 // glTF KHR_lights_punctual: inverse-square falloff, windowed to zero at the range; spot cones
 // blend smoothly between the outer and inner angles. `world` is the shaded point.
@@ -23,6 +23,12 @@ float light_attenuation(GpuLight light, vec3 world) {
     attenuation *= smoothstep(light.cone.y, light.cone.x, cos_angle);
   }
   return attenuation;
+}
+
+// The world-space vector from `world` towards the light (unnormalized).
+vec3 to_light(GpuLight light, vec3 world) {
+  return int(light.position_type.w) == VERSOR_LIGHT_DIRECTIONAL ? -light.direction_range.xyz
+                                                                : light.position_type.xyz - world;
 }
 
 // Diffuse plus Phong specular for unit vectors n (surface), l (to the light), v (to the eye).

@@ -1,29 +1,96 @@
 // What a material gives a fragment, the same for every pass: the tangent-space normal (the normal
-// texture or the procedural pattern) and the base colour. uv01 holds TEXCOORD_0 in xy and
-// TEXCOORD_1 in zw.
+// texture or the procedural pattern), the base colour and opacity, metallic, roughness, occlusion
+// and emissive, each texture through its KHR_texture_transform. uv01 holds TEXCOORD_0 in xy and
+// TEXCOORD_1 in zw. 
 #ifndef VERSOR_MATERIAL_SAMPLING_GLSL
 #define VERSOR_MATERIAL_SAMPLING_GLSL
 
+#include "draw_inputs.glsl"
 #include "normal_pattern.glsl"
-#include "shared/forward.h"
+#include "shared/material.h"
 
-vec2 material_uv(vec4 uv01, float which) { return which > 0.5 ? uv01.zw : uv01.xy; }
+struct MaterialSample {
+  vec3 base_color;  // linear
+  float opacity;
+  vec3 normal;      // tangent space, unit
+  float metallic;
+  vec3 emissive;    // linear radiance
+  float roughness;  // perceptual (glTF), alpha = roughness^2
+  float occlusion;  // 1: unoccluded, strength applied
+};
 
-// glTF: texel * 2 - 1, x and y scaled by normalTexture.scale, then normalized.
-vec3 material_tangent_normal(GpuMaterial material, vec4 uv01, sampler2D normal_map) {
-  if ((int(material.textures.w) & VERSOR_MATERIAL_NORMAL_TEXTURE) != 0) {
-    vec3 texel = texture(normal_map, material_uv(uv01, material.textures.y)).xyz * 2.0 - 1.0;
-    return normalize(texel * vec3(material.textures.z, material.textures.z, 1.0));
-  }
-  return pattern_normal(material, uv01.xy);
+bool has_texture(GpuMaterial material, int slot) { return (material.flags.x & (1u << slot)) != 0u; }
+
+// Texture coordinates with their screen-space derivatives: TEXCOORD_0 in xy, TEXCOORD_1 in zw.
+struct MaterialUv {
+  vec4 uv;
+  vec4 dx;
+  vec4 dy;
+};
+
+// Taken where control flow is uniform, from the interpolated coordinates alone.
+MaterialUv material_uv(vec4 uv01) { return MaterialUv(uv01, dFdx(uv01), dFdy(uv01)); }
+
+// KHR_texture_transform's linear part: rotate(rotation) * (scale * v), counter-clockwise.
+vec2 transform_linear(GpuTextureTransform t, vec2 v) {
+  v *= t.offset_scale.zw;
+  float c = t.rotation_set.x, s = t.rotation_set.y;
+  return vec2(c * v.x + s * v.y, -s * v.x + c * v.y);
 }
 
-vec3 material_base_color(GpuMaterial material, vec4 uv01, sampler2D base_color_map) {
-  vec3 base = material.base_color.rgb * pattern_checker(material, uv01.xy);
-  if ((int(material.textures.w) & VERSOR_MATERIAL_BASE_COLOR_TEXTURE) != 0) {
-    base *= texture(base_color_map, material_uv(uv01, material.textures.x)).rgb;
+// Samples texture `slot` through its KHR_texture_transform. The derivatives are transformed
+// with the coordinates and passed explicitly: implicit ones would be taken from neighbouring
+// (helper) invocations, whose reads of the material buffer a driver may leave at zero.
+// `slot` is a constant wherever this is called, so the switch costs nothing.
+vec4 sample_material_texture(GpuMaterial material, int slot, MaterialUv uv) {
+  GpuTextureTransform t = material.textures[slot];
+  bool second = t.rotation_set.z > 0.5;
+  vec2 at = t.offset_scale.xy + transform_linear(t, second ? uv.uv.zw : uv.uv.xy);
+  vec2 dx = transform_linear(t, second ? uv.dx.zw : uv.dx.xy);
+  vec2 dy = transform_linear(t, second ? uv.dy.zw : uv.dy.xy);
+  switch (slot) {
+    case VERSOR_TEXTURE_BASE_COLOR: return textureGrad(base_color_texture, at, dx, dy);
+    case VERSOR_TEXTURE_METALLIC_ROUGHNESS: return textureGrad(metallic_roughness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_NORMAL: return textureGrad(normal_texture, at, dx, dy);
+    case VERSOR_TEXTURE_OCCLUSION: return textureGrad(occlusion_texture, at, dx, dy);
+    default: return textureGrad(emissive_texture, at, dx, dy);
   }
-  return base;
+}
+
+// glTF: texel * 2 - 1, x and y scaled by normalTexture.scale, then normalized.
+vec3 material_tangent_normal(GpuMaterial material, MaterialUv uv) {
+  if (has_texture(material, VERSOR_TEXTURE_NORMAL)) {
+    vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_NORMAL, uv).xyz * 2.0 - 1.0;
+    return normalize(texel * vec3(material.surface.w, material.surface.w, 1.0));
+  }
+  return pattern_normal(material, uv.uv.xy);
+}
+
+MaterialSample sample_material(GpuMaterial material, vec4 uv01) {
+  MaterialUv uv = material_uv(uv01);
+  MaterialSample m;
+  vec4 base = material.base_color * vec4(vec3(pattern_checker(material, uv01.xy)), 1.0);
+  if (has_texture(material, VERSOR_TEXTURE_BASE_COLOR))
+    base *= sample_material_texture(material, VERSOR_TEXTURE_BASE_COLOR, uv);
+  m.base_color = base.rgb;
+  m.opacity = base.a;
+  m.normal = material_tangent_normal(material, uv);
+  m.metallic = material.surface.x;
+  m.roughness = material.surface.y;
+  if (has_texture(material, VERSOR_TEXTURE_METALLIC_ROUGHNESS)) {
+    vec4 texel = sample_material_texture(material, VERSOR_TEXTURE_METALLIC_ROUGHNESS, uv);
+    m.roughness *= texel.g;
+    m.metallic *= texel.b;
+  }
+  m.occlusion = 1.0;
+  if (has_texture(material, VERSOR_TEXTURE_OCCLUSION)) {
+    float texel = sample_material_texture(material, VERSOR_TEXTURE_OCCLUSION, uv).r;
+    m.occlusion = 1.0 + material.surface.z * (texel - 1.0);
+  }
+  m.emissive = material.emissive.rgb;
+  if (has_texture(material, VERSOR_TEXTURE_EMISSIVE))
+    m.emissive *= sample_material_texture(material, VERSOR_TEXTURE_EMISSIVE, uv).rgb;
+  return m;
 }
 
 #endif

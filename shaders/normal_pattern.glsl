@@ -4,7 +4,7 @@
 #ifndef VERSOR_NORMAL_PATTERN_GLSL
 #define VERSOR_NORMAL_PATTERN_GLSL
 
-#include "shared/forward.h"
+#include "shared/material.h"
 
 // A grid of raised domes, `cells` per UV unit: height sqrt(r^2 - d^2) inside radius r of each
 // cell centre. Its gradient gives the normal (-dh/du, -dh/dv, 1) before `strength` scaling.
@@ -22,7 +22,7 @@ vec3 bumps_normal(vec2 uv, float cells, float strength) {
 
 vec3 pattern_normal(GpuMaterial material, vec2 uv) {
   if (int(material.pattern.x) == VERSOR_PATTERN_BUMPS) {
-    return bumps_normal(uv, material.pattern.y, material.shading.z);
+    return bumps_normal(uv, material.pattern.y, material.phong.z);
   }
   return vec3(0.0, 0.0, 1.0);
 }

@@ -1,9 +1,10 @@
 // The vertex inputs of the quaternion path's draws (shared/forward.h bindings): vertices pulled
-// from storage buffers by gl_VertexIndex, node spatials, the frame uniform and the draw's
-// constants. Included by forward.vert.glsl and surface_frame.vert.glsl.
+// from storage buffers by gl_VertexIndex and node spatials, with every draw's inputs
+// (draw_inputs.glsl). Included by forward.vert.glsl and surface_frame.vert.glsl.
 #ifndef VERSOR_QUAT_VERTEX_INPUTS_GLSL
 #define VERSOR_QUAT_VERTEX_INPUTS_GLSL
 
+#include "draw_inputs.glsl"
 #include "shared/forward.h"
 
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_POSITIONS) readonly buffer Positions {
@@ -17,7 +18,5 @@ layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS1) readonly buffer U
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes {
   GpuSpatial nodes[];
 };
-layout(std140, set = 0, binding = VERSOR_FORWARD_BINDING_FRAME) uniform FrameBlock { GpuFrame frame; };
-layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 
 #endif

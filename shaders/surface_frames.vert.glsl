@@ -11,7 +11,7 @@
 
 layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_POSITION) uniform sampler2D baked_position;
 layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION) uniform sampler2D baked_orientation;
-layout(std140, set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_FRAME) uniform FrameBlock { GpuFrame frame; };
+layout(std140, set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_VIEW) uniform ViewBlock { GpuView view; };
 layout(push_constant) uniform Constants { GpuSurfaceFramesConstants constants; };
 
 layout(location = 0) out vec3 out_color;
@@ -33,5 +33,5 @@ void main() {
   float length = constants.size.x;
   // Lifted off the surface a little so that the tangent sticks are not hidden in it.
   vec3 world = position.xyz + normal * (0.05 * length) + direction * ((gl_VertexIndex & 1) * length);
-  gl_Position = project_perspective(trans_inv(world, frame.camera.camera_to_world), frame.camera.projection);
+  gl_Position = project_perspective(trans_inv(world, view.camera.camera_to_world), view.camera.projection);
 }

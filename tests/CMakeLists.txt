@@ -105,6 +105,8 @@ versor_add_golden(surface_frames_deferred PROGRAM versor-surface-frames --size 3
 
 # Every shared model through both frames, and deferred, small; animated ones posed 0.75 s into their
 # first animation (skinned ones skinned by the compute pass). A model missing from VERSOR_ASSETS fails its test.
+# These check the tangent frames, so they use the chapter's Phong model (--shading phong); the
+# material goldens below use the files' metallic-roughness materials.
 if(DEFINED ENV{VERSOR_ASSETS})
   set(VERSOR_GOLDEN_ASSETS $ENV{VERSOR_ASSETS})
 else()
@@ -121,10 +123,10 @@ foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
   get_filename_component(stem ${model} NAME_WE)
   foreach(frame quat tbn)
     versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --frame ${frame}
-                      --time 0.75)
+                      --time 0.75 --shading phong)
   endforeach()
   versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --pipeline deferred
-                    --time 0.75)
+                    --time 0.75 --shading phong)
 endforeach()
 
 # The programs answer --help and reject bad input with a clear message and exit status.
@@ -200,7 +202,7 @@ versor_add_run(bench.skinning_short 0 "\\| spatial [^|]*\\| 32 \\| 2048 \\| \\+5
 versor_add_run(bench.table_short 0 "\\| bones in 64 KiB of uniform storage \\|[^\n]*\\| 1\\.50 \\|"
                versor-bench table --short)
 set_tests_properties(bench.table_short PROPERTIES TIMEOUT 300)
-versor_add_run(bench.lights_short 0 "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 12"
+versor_add_run(bench.lights_short 0 "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 16 .*TBN 20"
                versor-bench lights --size 160x120 --frames 1 --lights 1,8)
 # The soak, short: three cycles (the first sets the level the others must come back to).
 versor_add_run(bench.soak_short 0 "live allocations and resident memory came back to their level"

@@ -8,6 +8,11 @@ namespace versor::gpu {
 
 PipelineLayout::PipelineLayout(Context& context, std::initializer_list<DescriptorBinding> bindings,
                                uint32_t push_constant_size, VkShaderStageFlags push_constant_stages)
+    : PipelineLayout(context, std::vector<DescriptorBinding>(bindings), push_constant_size,
+                     push_constant_stages) {}
+
+PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
+                               uint32_t push_constant_size, VkShaderStageFlags push_constant_stages)
     : device_(context.device()) {
   std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
   for (const DescriptorBinding& b : bindings) {

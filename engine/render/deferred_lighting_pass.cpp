@@ -20,13 +20,14 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
       tbn_shader_(context, "deferred_lighting_tbn.comp"),
       layout_(context,
               {{VERSOR_DEFERRED_BINDING_DEPTH, kSampled, kCompute},
+               {VERSOR_DEFERRED_BINDING_ORIENTATION, kSampled, kCompute},
+               {VERSOR_DEFERRED_BINDING_BASE_COLOR, kSampled, kCompute},
                {VERSOR_DEFERRED_BINDING_SURFACE, kSampled, kCompute},
-               {VERSOR_DEFERRED_BINDING_MATERIAL, kSampled, kCompute},
                {VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
                {VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, kCompute},
                {VERSOR_DEFERRED_BINDING_SHADING, kStorage, kCompute},
-               {VERSOR_DEFERRED_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
-               {VERSOR_DEFERRED_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
+               {VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
+               {VERSOR_DEFERRED_BINDING_LIT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
                {VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, kCompute}},
               0, 0),
       cull_(context, layout_, cull_shader_, "deferred tile culling"),
@@ -38,19 +39,20 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
                                   const GBuffer& gbuffer, VkImageView depth,
                                   TangentPath kind) const {
   const VkSampler sampler = texel_sampler_.handle();
-  const VkImageView surface =
+  const VkImageView orientation =
       kind == TangentPath::quat ? gbuffer.orientation().view() : gbuffer.tbn_normal().view();
   gpu::DescriptorPush push;
   push.image(VERSOR_DEFERRED_BINDING_DEPTH, depth, sampler)
-      .image(VERSOR_DEFERRED_BINDING_SURFACE, surface, sampler)
-      .image(VERSOR_DEFERRED_BINDING_MATERIAL, gbuffer.material().view(), sampler)
+      .image(VERSOR_DEFERRED_BINDING_ORIENTATION, orientation, sampler)
+      .image(VERSOR_DEFERRED_BINDING_BASE_COLOR, gbuffer.base_color().view(), sampler)
+      .image(VERSOR_DEFERRED_BINDING_SURFACE, gbuffer.surface().view(), sampler)
       .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
               scene.lights().handle())
       .buffer(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, scene.light_spheres().handle())
       .buffer(VERSOR_DEFERRED_BINDING_SHADING, kStorage, scene.shading_slots().handle())
-      .buffer(VERSOR_DEFERRED_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-              scene.deferred_frame().handle())
-      .storage_image(VERSOR_DEFERRED_BINDING_OUTPUT, gbuffer.lit().view())
+      .buffer(VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+              scene.view().handle())
+      .storage_image(VERSOR_DEFERRED_BINDING_LIT, gbuffer.lit().view())
       .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, gbuffer.tile_lights().handle());
   const auto groups = [](uint32_t n) { return (n + 7) / 8; };  // both shaders: 8 x 8 invocations
   // The previous frame's lighting read the lists this culling overwrites.

@@ -5,8 +5,6 @@
 
 namespace versor::render {
 
-static_assert(sizeof(shader::GpuDrawConstants) == 16);
-
 namespace {
 
 constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
@@ -17,35 +15,47 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 }  // namespace
 
+namespace {
+
+// The bindings every draw has (shared/draw.h), then the tangent path's vertex buffers.
+std::vector<gpu::DescriptorBinding> draw_bindings(std::initializer_list<uint32_t> vertex_buffers) {
+  std::vector<gpu::DescriptorBinding> bindings{
+      {VERSOR_DRAW_BINDING_VIEW, kUniform, kVertex | kFragment},
+      {VERSOR_DRAW_BINDING_MATERIALS, kStorage, kFragment},
+      {VERSOR_DRAW_BINDING_LIGHTS, kUniform, kFragment}};
+  for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
+    bindings.push_back({VERSOR_DRAW_BINDING_TEXTURES + t, kSampled, kFragment});
+  for (uint32_t binding : vertex_buffers) bindings.push_back({binding, kStorage, kVertex});
+  return bindings;
+}
+
+void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
+                      const GpuMaterialTextures& textures) {
+  push.buffer(VERSOR_DRAW_BINDING_VIEW, kUniform, scene.view().handle())
+      .buffer(VERSOR_DRAW_BINDING_MATERIALS, kStorage, scene.materials().handle())
+      .buffer(VERSOR_DRAW_BINDING_LIGHTS, kUniform, scene.lights().handle());
+  for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
+    push.image(VERSOR_DRAW_BINDING_TEXTURES + t, textures[t].view, textures[t].sampler);
+}
+
+}  // namespace
+
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
-  return gpu::PipelineLayout(context,
-                             {{VERSOR_FORWARD_BINDING_POSITIONS, kStorage, kVertex},
-                              {VERSOR_FORWARD_BINDING_FRAMES, kStorage, kVertex},
-                              {VERSOR_FORWARD_BINDING_UVS, kStorage, kVertex},
-                              {VERSOR_FORWARD_BINDING_UVS1, kStorage, kVertex},
-                              {VERSOR_FORWARD_BINDING_NODES, kStorage, kVertex},
-                              {VERSOR_FORWARD_BINDING_MATERIALS, kStorage, kFragment},
-                              {VERSOR_FORWARD_BINDING_FRAME, kUniform, kVertex | kFragment},
-                              {VERSOR_FORWARD_BINDING_BASE_COLOR, kSampled, kFragment},
-                              {VERSOR_FORWARD_BINDING_NORMAL_MAP, kSampled, kFragment},
-                              {VERSOR_FORWARD_BINDING_LIGHTS, kUniform, kFragment}},
-                             push_constant_size, kVertex | kFragment);
+  return gpu::PipelineLayout(
+      context,
+      draw_bindings({VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
+                     VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1,
+                     VERSOR_FORWARD_BINDING_NODES}),
+      push_constant_size, kVertex | kFragment);
 }
 
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
-  return gpu::PipelineLayout(context,
-                             {{VERSOR_TBN_BINDING_POSITIONS, kStorage, kVertex},
-                              {VERSOR_TBN_BINDING_NORMALS, kStorage, kVertex},
-                              {VERSOR_TBN_BINDING_TANGENTS, kStorage, kVertex},
-                              {VERSOR_TBN_BINDING_UVS, kStorage, kVertex},
-                              {VERSOR_TBN_BINDING_UVS1, kStorage, kVertex},
-                              {VERSOR_TBN_BINDING_NODES, kStorage, kVertex},
-                              {VERSOR_TBN_BINDING_MATERIALS, kStorage, kFragment},
-                              {VERSOR_TBN_BINDING_FRAME, kUniform, kVertex | kFragment},
-                              {VERSOR_TBN_BINDING_BASE_COLOR, kSampled, kFragment},
-                              {VERSOR_TBN_BINDING_NORMAL_MAP, kSampled, kFragment},
-                              {VERSOR_TBN_BINDING_LIGHTS, kUniform, kFragment}},
-                             sizeof(shader::GpuDrawConstants), kVertex | kFragment);
+  return gpu::PipelineLayout(
+      context,
+      draw_bindings({VERSOR_TBN_BINDING_POSITIONS, VERSOR_TBN_BINDING_NORMALS,
+                     VERSOR_TBN_BINDING_TANGENTS, VERSOR_TBN_BINDING_UVS, VERSOR_TBN_BINDING_UVS1,
+                     VERSOR_TBN_BINDING_NODES}),
+      sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
@@ -54,18 +64,14 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
   const GpuSkinnedInstance* skinned =
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
   gpu::DescriptorPush push;
+  push_draw_inputs(push, scene, textures);
   push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage,
               (skinned ? skinned->positions : mesh.positions).handle())
       .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage,
               (skinned ? skinned->frames : mesh.frames).handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
-      .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
-      .buffer(VERSOR_FORWARD_BINDING_MATERIALS, kStorage, scene.materials().handle())
-      .buffer(VERSOR_FORWARD_BINDING_FRAME, kUniform, scene.frame().handle())
-      .image(VERSOR_FORWARD_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
-      .image(VERSOR_FORWARD_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler)
-      .buffer(VERSOR_FORWARD_BINDING_LIGHTS, kUniform, scene.lights().handle());
+      .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle());
   return push;
 }
 
@@ -75,6 +81,7 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
   const GpuSkinnedInstance* skinned =
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
   gpu::DescriptorPush push;
+  push_draw_inputs(push, scene, textures);
   push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage,
               (skinned ? skinned->lbs_positions : mesh.positions).handle())
       .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage,
@@ -83,12 +90,7 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
               (skinned ? skinned->lbs_tangents : mesh.tangents).handle())
       .buffer(VERSOR_TBN_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_TBN_BINDING_UVS1, kStorage, mesh.uvs1.handle())
-      .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())
-      .buffer(VERSOR_TBN_BINDING_MATERIALS, kStorage, scene.materials().handle())
-      .buffer(VERSOR_TBN_BINDING_FRAME, kUniform, scene.tbn_frame().handle())
-      .image(VERSOR_TBN_BINDING_BASE_COLOR, textures.base_color, textures.base_color_sampler)
-      .image(VERSOR_TBN_BINDING_NORMAL_MAP, textures.normal, textures.normal_sampler)
-      .buffer(VERSOR_TBN_BINDING_LIGHTS, kUniform, scene.lights().handle());
+      .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle());
   return push;
 }
 

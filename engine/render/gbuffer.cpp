@@ -22,11 +22,14 @@ GBuffer::GBuffer(gpu::Context& context, VkExtent2D extent)
     : extent_(extent),
       orientation_(
           target(context, extent, kOrientationFormat, kTargetUsage, "G-buffer orientation")),
-      material_(target(context, extent, kMaterialFormat, kTargetUsage, "G-buffer material")),
+      base_color_(target(context, extent, kBaseColorFormat, kTargetUsage, "G-buffer base colour")),
+      surface_(target(context, extent, kSurfaceFormat, kTargetUsage, "G-buffer surface")),
       tbn_normal_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN normal")),
       tbn_tangent_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN tangent")),
       lit_(target(context, extent, kLitFormat,
-                  VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "deferred lit")),
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                  "deferred lit")),
       tile_lights_(context,
                    VkDeviceSize(tile_count().width) * tile_count().height *
                        VERSOR_TILE_LIST_STRIDE * sizeof(uint32_t),
@@ -39,19 +42,41 @@ VkExtent2D GBuffer::tile_count() const {
 }
 
 std::vector<const gpu::Image*> GBuffer::targets(TangentPath kind) const {
-  if (kind == TangentPath::quat) return {&orientation_, &material_};
-  return {&tbn_normal_, &material_, &tbn_tangent_};
+  if (kind == TangentPath::quat) return {&orientation_, &base_color_, &surface_, &lit_};
+  return {&tbn_normal_, &base_color_, &surface_, &lit_, &tbn_tangent_};
 }
 
 std::vector<VkFormat> GBuffer::target_formats(TangentPath kind) {
-  if (kind == TangentPath::quat) return {kOrientationFormat, kMaterialFormat};
-  return {kTbnVectorFormat, kMaterialFormat, kTbnVectorFormat};
+  if (kind == TangentPath::quat)
+    return {kOrientationFormat, kBaseColorFormat, kSurfaceFormat, kLitFormat};
+  return {kTbnVectorFormat, kBaseColorFormat, kSurfaceFormat, kLitFormat, kTbnVectorFormat};
+}
+
+std::vector<GBuffer::StoredTarget> GBuffer::stored_targets(TangentPath kind) {
+  static_assert(ForwardPass::kDepthFormat == VK_FORMAT_D32_SFLOAT);
+  std::vector<StoredTarget> stored{{"depth", ForwardPass::kDepthFormat, 4}};
+  if (kind == TangentPath::quat) {
+    stored.push_back({"orientation", kOrientationFormat, 4});
+  } else {
+    stored.push_back({"normal", kTbnVectorFormat, 4});
+    stored.push_back({"tangent", kTbnVectorFormat, 4});
+  }
+  stored.push_back({"base colour", kBaseColorFormat, 4});
+  stored.push_back({"surface", kSurfaceFormat, 4});
+  return stored;
+}
+
+std::string GBuffer::describe(TangentPath kind) {
+  std::string text;
+  for (const StoredTarget& t : stored_targets(kind))
+    text += (text.empty() ? "" : ", ") + std::string(t.name) + " " + std::to_string(t.bytes);
+  return text;
 }
 
 uint32_t GBuffer::bytes_per_pixel(TangentPath kind) {
-  constexpr uint32_t depth = 4;  // ForwardPass::kDepthFormat, D32_SFLOAT
-  static_assert(ForwardPass::kDepthFormat == VK_FORMAT_D32_SFLOAT);
-  return depth + 4 * uint32_t(target_formats(kind).size());  // every target is 32 bits
+  uint32_t bytes = 0;
+  for (const StoredTarget& t : stored_targets(kind)) bytes += t.bytes;
+  return bytes;
 }
 
 }  // namespace versor::render

@@ -4,137 +4,18 @@
 #include <cmath>
 #include <cstring>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "versor/error.h"
 #include "versor/gpu/context.h"
+#include "versor/render/material_upload.h"
 
 namespace versor::render {
-
-namespace {
-
-VkSamplerAddressMode address_mode(Wrap wrap) {
-  switch (wrap) {
-    case Wrap::clamp_to_edge:
-      return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    case Wrap::mirrored_repeat:
-      return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
-    default:
-      return VK_SAMPLER_ADDRESS_MODE_REPEAT;
-  }
-}
-
-gpu::SamplerDesc sampler_desc(const Sampler& s) {
-  gpu::SamplerDesc d;
-  d.mag = s.mag == Filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-  d.min = s.min == Filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-  d.mipmaps = s.mipmaps;
-  d.wrap_u = address_mode(s.wrap_u);
-  d.wrap_v = address_mode(s.wrap_v);
-  return d;
-}
-
-// The reference pipeline's matrices, built with GLM from the spatial's parts as a conventional
-// engine would from a node's TRS (glm::mat4_cast, not the quaternion code of engine/math).
-glm::mat4 model_matrix(const Spatial& s) {
-  return glm::translate(glm::mat4(1.0f), s.position) * glm::mat4_cast(s.rotation) *
-         glm::scale(glm::mat4(1.0f), vec3(s.scale));
-}
-
-// Reverse-Z, infinite far plane, Vulkan clip space (y down): the same projection as the
-// quaternion path's project_perspective(), written as the usual matrix.
-glm::mat4 projection_matrix(float fov_y, float aspect, float near_plane) {
-  const float f = 1.0f / std::tan(0.5f * fov_y);
-  glm::mat4 m(0.0f);
-  m[0][0] = f / aspect;
-  m[1][1] = -f;
-  m[2][3] = -1.0f;
-  m[3][2] = near_plane;
-  return m;
-}
-
-}  // namespace
-
-PunctualLight default_light(const Scene& scene) {
-  PunctualLight rig;
-  rig.type = LightType::directional;
-  rig.direction = -glm::normalize(scene.light.direction_to_light);
-  rig.color = scene.light.color;
-  return rig;
-}
-
-vec4 light_sphere(const PunctualLight& light, const Spatial& camera_to_world) {
-  if (light.type == LightType::directional || !(light.range > 0.0f))
-    return vec4(0.0f, 0.0f, 0.0f, -1.0f);
-  return vec4(camera_to_world.apply_inverse_point(light.position),
-              light.range / camera_to_world.scale);
-}
-
-shader::GpuSpatial to_gpu(const Spatial& s) {
-  return shader::GpuSpatial{to_vec4(s.rotation), vec4(s.position, s.scale)};
-}
-
-shader::GpuMaterial to_gpu(const Material& m) {
-  const float pattern =
-      m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
-  int flags = 0;
-  if (m.base_color_texture.texture >= 0) flags |= VERSOR_MATERIAL_BASE_COLOR_TEXTURE;
-  if (m.normal_texture.texture >= 0) flags |= VERSOR_MATERIAL_NORMAL_TEXTURE;
-  return shader::GpuMaterial{vec4(m.base_color, m.opacity),
-                             vec4(m.specular, m.shininess, m.normal_strength, 0.0f),
-                             vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f),
-                             vec4(float(m.base_color_texture.uv_set),
-                                  float(m.normal_texture.uv_set), m.normal_scale, float(flags))};
-}
-
-shader::GpuLight to_gpu(const PunctualLight& l) {
-  const float type = l.type == LightType::directional ? float(VERSOR_LIGHT_DIRECTIONAL)
-                     : l.type == LightType::spot      ? float(VERSOR_LIGHT_SPOT)
-                                                      : float(VERSOR_LIGHT_POINT);
-  return shader::GpuLight{vec4(l.position, type), vec4(glm::normalize(l.direction), l.range),
-                          vec4(l.color * l.intensity, 0.0f),
-                          vec4(std::cos(l.inner_cone), std::cos(l.outer_cone), 0.0f, 0.0f)};
-}
 
 GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
   validate(scene);
   if (scene.instances.empty()) throw Error("scene '" + scene.name + "' has nothing to draw");
   for (const Mesh& mesh : scene.meshes) meshes_.push_back(upload_mesh(context, mesh));
 
-  // Textures: one image per (texture, colour space) that a material uses.
-  for (const Sampler& s : scene.samplers) samplers_.emplace_back(context, sampler_desc(s));
-  samplers_.emplace_back(context, sampler_desc(Sampler{}));
-  const VkSampler default_sampler = samplers_.back().handle();
-  const uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
-  images_.push_back(gpu::upload_texture(context, {1, 1, white, true, false, "default white"}));
-  images_.push_back(
-      gpu::upload_texture(context, {1, 1, flat, false, false, "default flat normal"}));
-  std::vector<ImageData> decoded(scene.images.size());
-  std::map<std::pair<int32_t, bool>, size_t> uploaded;
-  const auto view_of = [&](int32_t texture, bool srgb,
-                           size_t fallback) -> std::pair<VkImageView, VkSampler> {
-    if (texture < 0) return {images_[fallback].view(), default_sampler};
-    const Texture& t = scene.textures[size_t(texture)];
-    auto [it, inserted] = uploaded.try_emplace({texture, srgb}, 0);
-    if (inserted) {
-      ImageData& image = decoded[t.image];
-      if (image.rgba.empty()) {
-        image = scene.images[t.image];
-        if (image.rgba.empty()) decode(image);
-      }
-      images_.push_back(gpu::upload_texture(context, {image.width, image.height, image.rgba.data(),
-                                                      srgb, true, scene.name + " " + image.name}));
-      it->second = images_.size() - 1;
-    }
-    return {images_[it->second].view(),
-            t.sampler >= 0 ? samplers_[size_t(t.sampler)].handle() : default_sampler};
-  };
-  for (const Material& m : scene.materials) {
-    const auto base = view_of(m.base_color_texture.texture, true, 0);
-    const auto normal = view_of(m.normal_texture.texture, false, 1);
-    material_textures_.push_back(
-        GpuMaterialTextures{base.first, base.second, normal.first, normal.second});
-  }
+  textures_ = std::make_unique<SceneTextures>(context, scene);
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   for (uint32_t i = 0; i < scene.instances.size(); ++i) {
@@ -172,27 +53,16 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
                        gpu::MemoryUsage::upload, scene.name + " nodes");
   node_matrices_ = gpu::Buffer(context, instance_count * sizeof(shader::GpuNodeMatrices), storage,
                                gpu::MemoryUsage::upload, scene.name + " node matrices");
-  tbn_frame_ = gpu::Buffer(context, sizeof(shader::GpuTbnFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                           gpu::MemoryUsage::upload, scene.name + " reference frame");
-  // Shading slots: the G-buffer names a material's (specular, exponent) pair in 8 bits.
-  std::map<std::pair<float, float>, uint32_t> slots;
-  std::vector<vec4> slot_terms;
-  std::vector<shader::GpuMaterial> materials;
-  for (const Material& m : scene.materials) {
-    auto [it, inserted] = slots.try_emplace({m.specular, m.shininess}, uint32_t(slots.size()));
-    if (inserted) slot_terms.emplace_back(m.specular, m.shininess, 0.0f, 0.0f);
-    materials.push_back(to_gpu(m));
-    materials.back().shading.w =
-        float(std::min<uint32_t>(it->second, VERSOR_MAX_SHADING_SLOTS - 1));
-  }
-  shading_pair_count_ = slot_terms.size();
+  const MaterialTable table = material_table(scene);
+  shading_pair_count_ = table.shading_slots.size();
   name_ = scene.name;
-  materials_ = gpu::create_buffer_with_data(
-      context, std::span<const shader::GpuMaterial>(materials), storage, scene.name + " materials");
-  frame_ = gpu::Buffer(context, sizeof(shader::GpuFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                       gpu::MemoryUsage::upload, scene.name + " frame");
-  shading_slots_ = gpu::create_buffer_with_data(context, std::span<const vec4>(slot_terms), storage,
-                                                scene.name + " shading slots");
+  materials_ =
+      gpu::create_buffer_with_data(context, std::span<const shader::GpuMaterial>(table.materials),
+                                   storage, scene.name + " materials");
+  view_ = gpu::Buffer(context, sizeof(shader::GpuView), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                      gpu::MemoryUsage::upload, scene.name + " view");
+  shading_slots_ = gpu::create_buffer_with_data(context, std::span<const vec4>(table.shading_slots),
+                                                storage, scene.name + " shading slots");
   // The light list is one uniform buffer: the device must allow one that large.
   const uint32_t list_bytes = uint32_t(sizeof(shader::GpuLight)) * VERSOR_MAX_LIGHTS;
   if (context.properties().limits.maxUniformBufferRange < list_bytes) {
@@ -205,9 +75,6 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
                         scene.name + " lights");
   light_spheres_ = gpu::Buffer(context, sizeof(vec4) * VERSOR_MAX_LIGHTS, storage,
                                gpu::MemoryUsage::upload, scene.name + " light spheres");
-  deferred_frame_ =
-      gpu::Buffer(context, sizeof(shader::GpuDeferredFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                  gpu::MemoryUsage::upload, scene.name + " deferred frame");
   write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
 }
 
@@ -271,45 +138,21 @@ void GpuScene::write_pose(const Scene& scene) {
   }
 }
 
-void GpuScene::update_frame(const Scene& scene, VkExtent2D extent) {
+void GpuScene::update_frame(const Scene& scene, VkExtent2D extent,
+                            std::optional<ShadingModel> shading) {
   write_pose(scene);
-  const float aspect = float(extent.width) / float(extent.height);
-  shader::GpuFrame frame{};
-  frame.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);
-  frame.camera.projection = scene.camera.perspective(aspect).shader_parameters();
-  const std::vector<PunctualLight> rig{default_light(scene)};
-  const std::vector<PunctualLight>& all_lights = scene.lights.empty() ? rig : scene.lights;
+  const std::vector<PunctualLight> all_lights = view_lights(scene);
   light_count_ = uint32_t(std::min<size_t>(all_lights.size(), VERSOR_MAX_LIGHTS));
   lights_left_out_ = all_lights.size() - light_count_;
-  const uint32_t per_vertex = std::min<uint32_t>(light_count_, VERSOR_FORWARD_MAX_LIGHTS);
   auto* gpu_lights = static_cast<shader::GpuLight*>(lights_.mapped());
   auto* spheres = static_cast<vec4*>(light_spheres_.mapped());
   for (uint32_t i = 0; i < light_count_; ++i) {
     gpu_lights[i] = to_gpu(all_lights[i]);
     spheres[i] = light_sphere(all_lights[i], scene.camera.camera_to_world);
-    if (i < per_vertex) frame.lights[i] = gpu_lights[i];
   }
-  frame.ambient = vec4(scene.ambient, 0.0f);
-  frame.counts = glm::uvec4(per_vertex, light_count_, 0, 0);
-  std::memcpy(frame_.mapped(), &frame, sizeof(frame));
-
-  shader::GpuTbnFrame tbn{};
-  const glm::mat4 view = glm::inverse(model_matrix(scene.camera.camera_to_world));
-  tbn.view_projection =
-      projection_matrix(scene.camera.fov_y, aspect, scene.camera.near_plane) * view;
-  tbn.eye = vec4(scene.camera.camera_to_world.position, 1.0f);
-  tbn.ambient = frame.ambient;
-  tbn.counts = glm::uvec4(light_count_, 0, 0, 0);
-  std::memcpy(tbn_frame_.mapped(), &tbn, sizeof(tbn));
-
-  shader::GpuDeferredFrame deferred{};
-  deferred.camera = frame.camera;
-  deferred.inverse_view_projection = glm::inverse(tbn.view_projection);
-  deferred.eye = tbn.eye;
-  deferred.ambient = frame.ambient;
-  deferred.background = vec4(kBackground, 1.0f);
-  deferred.counts = glm::uvec4(light_count_, extent.width, extent.height, 0);
-  std::memcpy(deferred_frame_.mapped(), &deferred, sizeof(deferred));
+  const shader::GpuView view =
+      view_uniform(scene, extent, shading.value_or(scene.shading), gpu_lights, light_count_);
+  std::memcpy(view_.mapped(), &view, sizeof(view));
 }
 
 }  // namespace versor::render

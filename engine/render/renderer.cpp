@@ -184,7 +184,8 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
       offscreen_ = std::move(fresh);
     }
-    return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting);
+    return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting,
+                              {}, options_.shading);
   });
 }
 
@@ -219,7 +220,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
           "are needed");
     render::ScenePasses& passes = passes_for(target.format);
     SizedTargets& sized = targets_for(target.extent);
-    gpu_scene_->update_frame(scene_, target.extent);
+    gpu_scene_->update_frame(scene_, target.extent, options_.shading);
     passes.record(
         cmd, *gpu_scene_,
         render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),

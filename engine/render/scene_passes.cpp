@@ -126,13 +126,13 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
                                   TangentPath kind, const Overlay& overlay) const {
   const GBuffer& g = *t.gbuffer;
   const std::vector<const gpu::Image*> targets = g.targets(kind);
-  // G-buffer targets: the previous frame's lighting pass read them.
+  // G-buffer targets: the previous frame's lighting pass read them (and its blit the lit one).
   std::vector<VkRenderingAttachmentInfo> colors;
   for (const gpu::Image* target : targets) {
     gpu::transition_image(
         cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kCompute, VK_ACCESS_2_NONE, kColorOutput,
-              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kCompute | VK_PIPELINE_STAGE_2_BLIT_BIT,
+              VK_ACCESS_2_NONE, kColorOutput, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
     colors.push_back(color_attachment(target->view(), {}));
   }
   begin_depth(cmd, t.depth_image);
@@ -140,23 +140,22 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   gbuffer_.record(cmd, scene, t.extent, kind);
   vkCmdEndRendering(cmd);
 
-  // G-buffer and depth to the lighting pass; the lit image from the previous frame's blit.
+  // G-buffer and depth to the lighting pass, which reads the lit target's emissive light and
+  // writes the lit colour over it.
   for (const gpu::Image* target : targets) {
+    const bool lit = target == &g.lit();
     gpu::transition_image(
-        cmd,
-        {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorOutput,
-         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kCompute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              lit ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+              kColorOutput, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kCompute,
+              lit ? VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT
+                  : VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
   }
   gpu::transition_image(
       cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kCompute,
             VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-  gpu::transition_image(
-      cmd, {g.lit().handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-            VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE, kCompute,
-            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
   lighting_.record(cmd, scene, g, t.depth, kind);
 
   // The lit image onto the colour target: the blit converts to the target's format (sRGB).

@@ -8,6 +8,7 @@
 
 #include "gltf_accessors.h"
 #include "gltf_animation.h"
+#include "gltf_extensions.h"
 #include "gltf_loader.h"
 #include "versor/error.h"
 
@@ -186,10 +187,31 @@ Wrap wrap_of(int mode) {
   }
 }
 
-// glTF's metallic-roughness model mapped onto Phong: shininess 2 / roughness^4 - 2 (the
-// Blinn-Phong exponent with the same highlight width as a GGX lobe of that roughness), clamped
-// to [2, 256]; specular strength 0.04 for dielectrics rising to 0.5 for metals, scaled down by
-// roughness. A texture of roughness or metalness is not read.
+// A texture reference with its KHR_texture_transform (whose texCoord overrides the reference's).
+template <class Info>
+TextureRef texture_ref(const Info& info) {
+  TextureRef ref{info.index, uint32_t(std::max(0, info.texCoord)), {}};
+  const auto ext = info.extensions.find("KHR_texture_transform");
+  if (info.index < 0 || ext == info.extensions.end() || !ext->second.IsObject()) return ref;
+  const tinygltf::Value& t = ext->second;
+  const auto pair = [&](const char* key, vec2& out) {
+    if (!t.Has(key) || !t.Get(key).IsArray() || t.Get(key).ArrayLen() != 2) return;
+    out = vec2(float(t.Get(key).Get(0).GetNumberAsDouble()),
+               float(t.Get(key).Get(1).GetNumberAsDouble()));
+  };
+  pair("offset", ref.transform.offset);
+  pair("scale", ref.transform.scale);
+  if (t.Has("rotation") && t.Get("rotation").IsNumber())
+    ref.transform.rotation = float(t.Get("rotation").GetNumberAsDouble());
+  if (t.Has("texCoord") && t.Get("texCoord").IsInt())
+    ref.uv_set = uint32_t(std::max(0, t.Get("texCoord").GetNumberAsInt()));
+  return ref;
+}
+
+// glTF's metallic-roughness material as it is, plus the chapter's Phong terms for the same
+// surface (for --shading phong): shininess 2 / roughness^4 - 2 (the Blinn-Phong exponent with the
+// same highlight width as a GGX lobe of that roughness), clamped to [2, 256]; specular strength
+// 0.04 for dielectrics rising to 0.5 for metals, scaled down by roughness.
 Material material_from_gltf(const tinygltf::Material& m, size_t index) {
   Material out;
   out.name = m.name.empty() ? "material " + std::to_string(index) : m.name;
@@ -199,13 +221,30 @@ Material material_from_gltf(const tinygltf::Material& m, size_t index) {
                           float(pbr.baseColorFactor[2]));
     out.opacity = float(pbr.baseColorFactor[3]);
   }
-  out.base_color_texture =
-      TextureRef{pbr.baseColorTexture.index, uint32_t(std::max(0, pbr.baseColorTexture.texCoord))};
-  out.normal_texture =
-      TextureRef{m.normalTexture.index, uint32_t(std::max(0, m.normalTexture.texCoord))};
+  out.base_color_texture = texture_ref(pbr.baseColorTexture);
+  out.metallic = float(pbr.metallicFactor);
+  out.roughness = float(pbr.roughnessFactor);
+  out.metallic_roughness_texture = texture_ref(pbr.metallicRoughnessTexture);
+  out.normal_texture = texture_ref(m.normalTexture);
   out.normal_scale = float(m.normalTexture.scale);
-  const float roughness = glm::clamp(float(pbr.roughnessFactor), 0.05f, 1.0f);
-  const float metallic = glm::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
+  out.occlusion_texture = texture_ref(m.occlusionTexture);
+  out.occlusion_strength = float(m.occlusionTexture.strength);
+  if (m.emissiveFactor.size() == 3) {
+    out.emissive =
+        vec3(float(m.emissiveFactor[0]), float(m.emissiveFactor[1]), float(m.emissiveFactor[2]));
+  }
+  if (const auto ext = m.extensions.find("KHR_materials_emissive_strength");
+      ext != m.extensions.end() && ext->second.Has("emissiveStrength") &&
+      ext->second.Get("emissiveStrength").IsNumber()) {
+    out.emissive *= float(ext->second.Get("emissiveStrength").GetNumberAsDouble());
+  }
+  out.emissive_texture = texture_ref(m.emissiveTexture);
+  out.alpha_mode = m.alphaMode == "MASK"    ? AlphaMode::mask
+                   : m.alphaMode == "BLEND" ? AlphaMode::blend
+                                            : AlphaMode::opaque;
+  out.alpha_cutoff = float(m.alphaCutoff);
+  const float roughness = glm::clamp(out.roughness, 0.05f, 1.0f);
+  const float metallic = glm::clamp(out.metallic, 0.0f, 1.0f);
   out.shininess = glm::clamp(2.0f / std::pow(roughness, 4.0f) - 2.0f, 2.0f, 256.0f);
   out.specular =
       glm::mix(0.04f, 0.5f, metallic) * (1.0f - 0.7f * roughness) + 0.1f * (1.0f - roughness);
@@ -296,6 +335,9 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   ImportReport report;
   const std::string where_file = file.string();
   tinygltf::Model model = gltf::load_model(file, options.decode_images, report.warnings);
+  if (std::string warning = gltf::undrawn_extensions_warning(where_file, model.extensionsUsed);
+      !warning.empty())
+    report.warnings.push_back(std::move(warning));
 
   Scene scene;
   scene.name = file.stem().string();
@@ -330,6 +372,10 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
                   : Filter::linear;
     out.mipmaps = s.minFilter != TINYGLTF_TEXTURE_FILTER_NEAREST &&
                   s.minFilter != TINYGLTF_TEXTURE_FILTER_LINEAR;
+    out.mip = (s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
+               s.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST)
+                  ? Filter::nearest
+                  : Filter::linear;
     out.wrap_u = wrap_of(s.wrapS);
     out.wrap_v = wrap_of(s.wrapT);
     scene.samplers.push_back(out);
@@ -346,13 +392,17 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     scene.textures.push_back(Texture{uint32_t(t.source), t.sampler});
   }
   for (size_t i = 0; i < model.materials.size(); ++i) {
-    const tinygltf::Material& m = model.materials[i];
-    if (m.pbrMetallicRoughness.baseColorTexture.texCoord > 1 || m.normalTexture.texCoord > 1) {
-      throw Error(where_file + ": material " + std::to_string(i) +
-                  " samples TEXCOORD_2 or later; Versor reads TEXCOORD_0 and TEXCOORD_1");
+    Material material = material_from_gltf(model.materials[i], i);
+    for (const auto& [name, ref] : textures_of(material)) {
+      if (ref->texture >= 0 && ref->uv_set > 1) {
+        throw Error(where_file + ": material " + std::to_string(i) + "'s " + name +
+                    " texture samples TEXCOORD_" + std::to_string(ref->uv_set) +
+                    "; Versor reads TEXCOORD_0 and TEXCOORD_1");
+      }
     }
-    scene.materials.push_back(material_from_gltf(m, i));
+    scene.materials.push_back(std::move(material));
   }
+  scene.shading = ShadingModel::pbr;
   const auto default_material = [&]() {
     for (size_t i = 0; i < scene.materials.size(); ++i) {
       if (scene.materials[i].name == "default (glTF)") return uint32_t(i);
@@ -360,6 +410,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     Material m;
     m.name = "default (glTF)";
     m.base_color = vec3(1.0f);
+    m.metallic = 1.0f;  // glTF: the default material is metallicFactor 1, roughnessFactor 1
+    m.roughness = 1.0f;
     m.specular = 0.1f;
     m.shininess = 8.0f;
     scene.materials.push_back(m);
@@ -383,27 +435,17 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
                     ", which does not exist");
       }
       if (!p.targets.empty()) report.warnings.push_back(where + ": morph targets are ignored");
+      // Generated tangents follow the UV set the normal texture samples.
       const int uv_set =
-          p.material >= 0 ? std::max(0, model.materials[p.material].normalTexture.texCoord) : 0;
+          p.material >= 0 ? int(scene.materials[size_t(p.material)].normal_texture.uv_set) : 0;
       PrimitiveReport primitive;
       primitive.name = where.substr(where_file.size() + 2);
-      if (uv_set > 1) {
-        throw Error(where + ": its normal texture uses TEXCOORD_" + std::to_string(uv_set) +
-                    "; Versor reads TEXCOORD_0 and TEXCOORD_1");
-      }
       if (p.material >= 0) {
         // The Khronos validator's MESH_PRIMITIVE_TOO_FEW_TEXCOORDS: drawing such a texture with
         // made-up coordinates would be a wrong picture.
-        const tinygltf::Material& material = model.materials[size_t(p.material)];
-        for (const auto& [name, set] :
-             {std::pair{"base colour", material.pbrMetallicRoughness.baseColorTexture.index >= 0
-                                           ? material.pbrMetallicRoughness.baseColorTexture.texCoord
-                                           : -1},
-              std::pair{"normal", material.normalTexture.index >= 0
-                                      ? material.normalTexture.texCoord
-                                      : -1}}) {
-          const std::string attribute_name = "TEXCOORD_" + std::to_string(set);
-          if (set >= 0 && !p.attributes.count(attribute_name))
+        for (const auto& [name, ref] : textures_of(scene.materials[size_t(p.material)])) {
+          const std::string attribute_name = "TEXCOORD_" + std::to_string(ref->uv_set);
+          if (ref->texture >= 0 && !p.attributes.count(attribute_name))
             throw Error(where + ": material " + std::to_string(p.material) + "'s " + name +
                         " texture samples " + attribute_name +
                         ", which the primitive does not have");

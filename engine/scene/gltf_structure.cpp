@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf_extensions.h"
 #include "versor/error.h"
 
 namespace versor::gltf {
@@ -255,16 +256,16 @@ class Checker {
       for (size_t i = 0; i < root[name].size(); ++i)
         string(root[name][i], std::string("/") + name + "/" + std::to_string(i));
     }
-    // glTF: a client must refuse a file whose required extensions it does not implement.
-    static const char* const supported[] = {"KHR_lights_punctual",
-                                            "KHR_materials_emissive_strength"};
+    // A file whose required extensions Versor does not draw would be drawn wrong: refused.
     if (root.contains("extensionsRequired")) {
       for (const json& required : root["extensionsRequired"]) {
         const std::string extension = required;
-        if (std::find(std::begin(supported), std::end(supported), extension) ==
-            std::end(supported)) {
+        if (!gltf::drawn_extension(extension)) {
           throw Error(file_ + ": requires the extension " + extension +
-                      ", which Versor does not support");
+                      ", which Versor does not draw. glTF 2.0 (section 3.12): \"All glTF " +
+                      "extensions required to load and/or render an asset MUST be listed in the " +
+                      "top-level extensionsRequired array\", so the file cannot be drawn right " +
+                      "without it");
         }
       }
     }

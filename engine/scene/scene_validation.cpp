@@ -15,6 +15,10 @@ bool finite(const vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+bool finite(const vec2& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
+
 // Index `i` into a list of `size`, with -1 allowed where `optional`.
 bool in_range(int64_t i, size_t size, bool optional = true) {
   return (optional && i == -1) || (i >= 0 && uint64_t(i) < size);
@@ -85,17 +89,24 @@ void check_materials(const Scene& scene, const std::string& at) {
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
     const std::string where = at + quoted("material", m.name, i) + ": ";
-    for (const TextureRef& ref : {m.base_color_texture, m.normal_texture}) {
-      if (!in_range(ref.texture, scene.textures.size()))
-        throw Error(where + "texture " + std::to_string(ref.texture) + " does not exist");
-      if (ref.uv_set > 1)
-        throw Error(where + "samples TEXCOORD_" + std::to_string(ref.uv_set) +
-                    "; Versor reads TEXCOORD_0 and TEXCOORD_1");
+    for (const auto& [name, ref] : textures_of(m)) {
+      if (!in_range(ref->texture, scene.textures.size()))
+        throw Error(where + "the " + name + " texture " + std::to_string(ref->texture) +
+                    " does not exist");
+      if (ref->uv_set > 1)
+        throw Error(where + "the " + name + " texture samples TEXCOORD_" +
+                    std::to_string(ref->uv_set) + "; Versor reads TEXCOORD_0 and TEXCOORD_1");
+      const TextureTransform& t = ref->transform;
+      if (!finite(t.offset) || !finite(t.scale) || !std::isfinite(t.rotation))
+        throw Error(where + "the " + name + " texture's transform is not finite");
     }
-    const float numbers[] = {m.opacity,         m.normal_scale,  m.specular,        m.shininess,
-                             m.normal_strength, m.pattern_cells, m.checker_contrast};
-    if (!finite(m.base_color) || !std::all_of(std::begin(numbers), std::end(numbers),
-                                              [](float v) { return std::isfinite(v); }))
+    const float numbers[] = {
+        m.opacity,         m.normal_scale,       m.specular,         m.shininess,
+        m.normal_strength, m.pattern_cells,      m.checker_contrast, m.metallic,
+        m.roughness,       m.occlusion_strength, m.alpha_cutoff};
+    if (!finite(m.base_color) || !finite(m.emissive) ||
+        !std::all_of(std::begin(numbers), std::end(numbers),
+                     [](float v) { return std::isfinite(v); }))
       throw Error(where + "a factor is not finite");
   }
 }
@@ -106,10 +117,10 @@ void check_materials(const Scene& scene, const std::string& at) {
 void check_uv_sets(const Scene& scene, const Instance& instance, const std::string& where) {
   const Mesh& mesh = scene.meshes[instance.mesh];
   const Material& m = scene.materials[instance.material];
-  for (const TextureRef& ref : {m.base_color_texture, m.normal_texture}) {
-    if (ref.texture >= 0 && ref.uv_set == 1 && mesh.uvs1.empty())
-      throw Error(where + "material '" + m.name + "' samples TEXCOORD_1, which mesh '" + mesh.name +
-                  "' does not have");
+  for (const auto& [name, ref] : textures_of(m)) {
+    if (ref->texture >= 0 && ref->uv_set == 1 && mesh.uvs1.empty())
+      throw Error(where + "material '" + m.name + "' samples TEXCOORD_1 (" + name +
+                  " texture), which mesh '" + mesh.name + "' does not have");
   }
 }
 

@@ -149,6 +149,24 @@ Mesh read_mesh(Reader& r) {
   return m;
 }
 
+void write_texture_ref(Writer& w, const TextureRef& t) {
+  w.i32(t.texture);
+  w.u32(t.uv_set);
+  w.pod(t.transform.offset);
+  w.f32(t.transform.rotation);
+  w.pod(t.transform.scale);
+}
+
+TextureRef read_texture_ref(Reader& r) {
+  TextureRef t;
+  t.texture = r.i32("material texture");
+  t.uv_set = r.u32("material texture");
+  t.transform.offset = r.pod<vec2>("texture transform");
+  t.transform.rotation = r.f32("texture transform");
+  t.transform.scale = r.pod<vec2>("texture transform");
+  return t;
+}
+
 void write_camera(Writer& w, const Camera& c) {
   w.spatial(c.camera_to_world);
   w.f32(c.fov_y);
@@ -175,11 +193,18 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
   for (const Material& m : scene.materials) {
     w.str(m.name);
     w.pod(vec4(m.base_color, m.opacity));
-    w.i32(m.base_color_texture.texture);
-    w.u32(m.base_color_texture.uv_set);
-    w.i32(m.normal_texture.texture);
-    w.u32(m.normal_texture.uv_set);
+    write_texture_ref(w, m.base_color_texture);
+    write_texture_ref(w, m.normal_texture);
     w.f32(m.normal_scale);
+    w.f32(m.metallic);
+    w.f32(m.roughness);
+    write_texture_ref(w, m.metallic_roughness_texture);
+    write_texture_ref(w, m.occlusion_texture);
+    w.f32(m.occlusion_strength);
+    w.pod(m.emissive);
+    write_texture_ref(w, m.emissive_texture);
+    w.u32(uint32_t(m.alpha_mode));
+    w.f32(m.alpha_cutoff);
     w.f32(m.specular);
     w.f32(m.shininess);
     w.f32(m.normal_strength);
@@ -198,6 +223,7 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.u32(uint32_t(s.mag));
     w.u32(uint32_t(s.min));
     w.u32(s.mipmaps ? 1 : 0);
+    w.u32(uint32_t(s.mip));
     w.u32(uint32_t(s.wrap_u));
     w.u32(uint32_t(s.wrap_v));
   }
@@ -274,6 +300,7 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
   w.pod(scene.light.direction_to_light);
   w.pod(scene.light.color);
   w.pod(scene.ambient);
+  w.u32(uint32_t(scene.shading));
 
   std::vector<uint8_t> file = std::move(w.bytes);
   const std::span<const uint8_t> payload = std::span<const uint8_t>(file).subspan(kHeaderSize);
@@ -317,11 +344,21 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     const vec4 color = r.pod<vec4>("material colour");
     m.base_color = vec3(color);
     m.opacity = color.w;
-    m.base_color_texture.texture = r.i32("material");
-    m.base_color_texture.uv_set = r.u32("material");
-    m.normal_texture.texture = r.i32("material");
-    m.normal_texture.uv_set = r.u32("material");
+    m.base_color_texture = read_texture_ref(r);
+    m.normal_texture = read_texture_ref(r);
     m.normal_scale = r.f32("material");
+    m.metallic = r.f32("material");
+    m.roughness = r.f32("material");
+    m.metallic_roughness_texture = read_texture_ref(r);
+    m.occlusion_texture = read_texture_ref(r);
+    m.occlusion_strength = r.f32("material");
+    m.emissive = r.pod<vec3>("material emissive");
+    m.emissive_texture = read_texture_ref(r);
+    const uint32_t alpha_mode = r.u32("material");
+    if (alpha_mode > uint32_t(AlphaMode::blend))
+      throw Error(name + ": material '" + m.name + "' has an unknown alpha mode");
+    m.alpha_mode = AlphaMode(alpha_mode);
+    m.alpha_cutoff = r.f32("material");
     m.specular = r.f32("material");
     m.shininess = r.f32("material");
     m.normal_strength = r.f32("material");
@@ -340,14 +377,15 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     t.sampler = r.i32("texture");
     scene.textures.push_back(t);
   }
-  for (uint64_t n = r.count(20, "samplers"); n > 0; --n) {
+  for (uint64_t n = r.count(24, "samplers"); n > 0; --n) {
     Sampler s;
     const uint32_t mag = r.u32("sampler"), min = r.u32("sampler"), mipmaps = r.u32("sampler");
+    const uint32_t mip = r.u32("sampler");
     const uint32_t wrap_u = r.u32("sampler"), wrap_v = r.u32("sampler");
-    if (mag > 1 || min > 1 || wrap_u > 2 || wrap_v > 2)
+    if (mag > 1 || min > 1 || mip > 1 || wrap_u > 2 || wrap_v > 2)
       throw Error(name + ": a sampler has unknown modes");
-    s.mag = Filter(mag), s.min = Filter(min), s.mipmaps = mipmaps != 0, s.wrap_u = Wrap(wrap_u),
-    s.wrap_v = Wrap(wrap_v);
+    s.mag = Filter(mag), s.min = Filter(min), s.mipmaps = mipmaps != 0, s.mip = Filter(mip),
+    s.wrap_u = Wrap(wrap_u), s.wrap_v = Wrap(wrap_v);
     scene.samplers.push_back(s);
   }
   for (uint64_t n = r.count(16, "images"); n > 0; --n) {
@@ -441,6 +479,9 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
   scene.light.direction_to_light = r.pod<vec3>("default light");
   scene.light.color = r.pod<vec3>("default light");
   scene.ambient = r.pod<vec3>("ambient");
+  const uint32_t shading = r.u32("shading model");
+  if (shading > uint32_t(ShadingModel::pbr)) throw Error(name + ": unknown shading model");
+  scene.shading = ShadingModel(shading);
   if (!r.done()) throw Error(name + ": unexpected bytes after the scene");
   try {
     validate(scene);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "command_line.h"
@@ -33,6 +34,7 @@ Without a display, or with --headless or --out, it renders headless.
 
 In the window: left drag orbits, right or middle drag pans, the wheel zooms, T switches between
 the quaternion and the reference (TBN) frames, D between the forward and the deferred pipeline,
+M between the metallic-roughness and the Phong shading model,
 Space pauses the animation, Left/Right step it, N plays the next one, R resets the view, Esc or Q
 quits; the title bar shows the pipeline, the frame time and the animation.
 
@@ -51,6 +53,8 @@ options:
   --pipeline NAME  forward (default): lights shaded while drawing;
                    deferred: a G-buffer (one 32-bit orientation target) and tiled lighting
                    (both take up to 512 lights)
+  --shading MODEL  pbr: glTF's metallic-roughness BRDF (the default for glTF files);
+                   phong: the chapter's Phong model (the default for the built-in scenes)
   --animation N    the animation to show (default: 0, the first, when the file has any); in the
                    window it plays, looping (Space pauses, Left/Right step, N the next one)
   --time T         seconds into the animation for a headless frame, and where the window's
@@ -74,6 +78,7 @@ struct Options {
   int camera = -1;
   versor::render::TangentPath tangents = versor::render::TangentPath::quat;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
+  std::optional<versor::ShadingModel> shading;  // empty: the scene's own
   std::filesystem::path out = "versor.png";
   uint32_t width = 1280, height = 720;
   std::string device;
@@ -129,6 +134,15 @@ Options parse(int argc, char** argv) {
         options.tangents = versor::render::TangentPath::tbn;
       } else {
         usage_error("--frame wants quat or tbn, got '" + kind + "'");
+      }
+    } else if (arg == "--shading") {
+      const std::string model = value();
+      if (model == "pbr") {
+        options.shading = versor::ShadingModel::pbr;
+      } else if (model == "phong") {
+        options.shading = versor::ShadingModel::phong;
+      } else {
+        usage_error("--shading wants pbr or phong, got '" + model + "'");
       }
     } else if (arg == "--pipeline") {
       const std::string pipeline = value();
@@ -240,6 +254,7 @@ int main(int argc, char** argv) {
     } else if (!options.file.empty()) {
       versor::use_default_view(scene);
     }
+    if (options.shading) scene.shading = *options.shading;
     bool headless = options.headless || (options.out_given && !options.window);
     if (!headless && !window_available()) {
       if (options.window)
@@ -281,8 +296,9 @@ int main(int argc, char** argv) {
 
       std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
       std::printf(
-          "scene: %s, %ux%u, %s, %s frames\n", scene.name.c_str(), options.width, options.height,
-          versor::render::to_string(options.path).c_str(),
+          "scene: %s, %ux%u, %s, %s shading, %s frames\n", scene.name.c_str(), options.width,
+          options.height, versor::render::to_string(options.path).c_str(),
+          versor::render::to_string(scene.shading).c_str(),
           options.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference");
       if (gpu_scene.lights_left_out() > 0)
         std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",

@@ -50,6 +50,7 @@ struct Input {
   bool resized = false;
   bool toggle_frame = false;
   bool toggle_path = false;
+  bool toggle_shading = false;
   bool paused = false;
   int step = 0;  // frames to step the paused animation by (+ / -)
   bool next_animation = false;
@@ -92,6 +93,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
   if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (key == GLFW_KEY_T) in->toggle_frame = true;
+  if (key == GLFW_KEY_M) in->toggle_shading = true;
   if (key == GLFW_KEY_R) in->orbit = in->home;
   if (key == GLFW_KEY_D) in->toggle_path = true;
   if (key == GLFW_KEY_SPACE) in->paused = !in->paused;
@@ -292,6 +294,12 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
           std::printf("pipeline: %s\n", versor::render::to_string(path).c_str());
         }
       }
+      if (input.toggle_shading) {
+        input.toggle_shading = false;
+        scene.shading = scene.shading == versor::ShadingModel::pbr ? versor::ShadingModel::phong
+                                                                   : versor::ShadingModel::pbr;
+        std::printf("shading: %s\n", versor::render::to_string(scene.shading).c_str());
+      }
       if (input.resized) {
         input.resized = false;
         VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
@@ -373,8 +381,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
                         a.duration() > 0.0f ? std::fmod(animation_time, double(a.duration())) : 0.0,
                         double(a.duration()), input.paused ? " (paused)" : "");
         }
-        std::snprintf(title, sizeof(title), "Versor - %s - %s, %s frames - %.1f ms%s",
+        std::snprintf(title, sizeof(title), "Versor - %s - %s, %s, %s frames - %.1f ms%s",
                       scene.name.c_str(), versor::render::to_string(path).c_str(),
+                      versor::render::to_string(scene.shading).c_str(),
                       kind == versor::render::TangentPath::quat ? "quaternion" : "TBN reference",
                       frame_ms, playing);
         glfwSetWindowTitle(window, title);

@@ -5,54 +5,43 @@
 #ifndef VERSOR_SHARED_DEFERRED_H
 #define VERSOR_SHARED_DEFERRED_H
 
-#include "camera.h"
-#include "forward.h"
+#include "draw.h"
 #include "prelude.h"
+#include "view.h"
 
 // Lights are culled per square tile of this many pixels a side.
 #define VERSOR_TILE_SIZE 16
 // Each tile's light list: a count, then up to VERSOR_MAX_LIGHTS light indices (room for all of
 // them, so no light is ever dropped from a tile).
 #define VERSOR_TILE_LIST_STRIDE (VERSOR_MAX_LIGHTS + 1)
-// Distinct (specular strength, Phong exponent) pairs the G-buffer can name: its material target
+// Distinct (specular strength, Phong exponent) pairs the G-buffer can name: its surface target
 // stores the pair's slot in 8 bits.
 #define VERSOR_MAX_SHADING_SLOTS 256
 
-// G-buffer pass outputs (fragment locations).
+// G-buffer pass outputs (fragment locations). Both variants store the same information; see
+// docs/deferred.md for the bytes per pixel.
 #define VERSOR_GBUFFER_ORIENTATION 0  // quaternion variant: R32_UINT, pack_frame_32
-#define VERSOR_GBUFFER_MATERIAL 1     // R8G8B8A8_SRGB: base colour, a: shading slot / 255
-#define VERSOR_GBUFFER_TBN_NORMAL 0   // reference variant: A2B10G10R10_UNORM, world normal * 0.5 + 0.5
-#define VERSOR_GBUFFER_TBN_MATERIAL 1
-#define VERSOR_GBUFFER_TBN_TANGENT 2  // A2B10G10R10_UNORM: world tangent * 0.5 + 0.5, a: handedness > 0
+#define VERSOR_GBUFFER_TBN_NORMAL \
+  0  // reference variant: A2B10G10R10_UNORM, world normal * 0.5 + 0.5
+#define VERSOR_GBUFFER_BASE_COLOR 1  // R8G8B8A8_SRGB: base colour, a: unused
+#define VERSOR_GBUFFER_SURFACE \
+  2                           // R8G8B8A8_UNORM: metallic, roughness, occlusion, shading slot / 255
+#define VERSOR_GBUFFER_LIT 3  // R16G16B16A16_SFLOAT: emissive light, to which the lighting adds
+#define VERSOR_GBUFFER_TBN_TANGENT \
+  4  // reference variant: A2B10G10R10_UNORM: world tangent, a: handedness > 0
 
 // Tile culling and lighting pass bindings (compute; each uses the ones it needs).
 #define VERSOR_DEFERRED_BINDING_DEPTH 0        // sampler2D: the G-buffer pass's depth (reverse-Z)
-#define VERSOR_DEFERRED_BINDING_SURFACE 1      // usampler2D orientation, or sampler2D TBN normal
-#define VERSOR_DEFERRED_BINDING_MATERIAL 2     // sampler2D: base colour and shading slot
-#define VERSOR_DEFERRED_BINDING_LIGHTS 3       // uniform GpuLight[VERSOR_MAX_LIGHTS] (uniform: read fastest)
-#define VERSOR_DEFERRED_BINDING_LIGHT_SPHERES 4  // vec4[]: camera-space centre, radius (< 0: everywhere)
-#define VERSOR_DEFERRED_BINDING_SHADING 5      // vec4[]: x specular strength, y Phong exponent
-#define VERSOR_DEFERRED_BINDING_FRAME 6        // GpuDeferredFrame (uniform)
-#define VERSOR_DEFERRED_BINDING_OUTPUT 7       // image2D rgba16f: lit colour, linear
+#define VERSOR_DEFERRED_BINDING_ORIENTATION 1  // usampler2D orientation, or sampler2D TBN normal
+#define VERSOR_DEFERRED_BINDING_BASE_COLOR 2   // sampler2D
+#define VERSOR_DEFERRED_BINDING_LIGHTS \
+  3  // uniform GpuLight[VERSOR_MAX_LIGHTS] (uniform: read fastest)
+#define VERSOR_DEFERRED_BINDING_LIGHT_SPHERES \
+  4                                        // vec4[]: camera-space centre, radius (< 0: everywhere)
+#define VERSOR_DEFERRED_BINDING_SHADING 5  // vec4[]: x specular strength, y Phong exponent
+#define VERSOR_DEFERRED_BINDING_VIEW 6     // GpuView (uniform)
+#define VERSOR_DEFERRED_BINDING_LIT 7      // image2D rgba16f: emissive in, lit colour out, linear
 #define VERSOR_DEFERRED_BINDING_TILE_LIGHTS 8  // uint[]: per tile, VERSOR_TILE_LIST_STRIDE entries
-
-VERSOR_SHARED_BEGIN
-
-struct GpuDeferredFrame {
-  GpuCamera camera;              // the quaternion variant reconstructs positions with this
-  mat4 inverse_view_projection;  // the reference variant reconstructs positions with this
-  vec4 eye;                      // world position of the camera
-  vec4 ambient;                  // linear RGB
-  vec4 background;               // linear RGB written where nothing was drawn
-  uvec4 counts;                  // x: lights in use, y: target width, z: target height
-};
-
-VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuDeferredFrame, 48 + 64 + 4 * 16);
-VERSOR_CHECK_OFFSET(versor::shader::GpuDeferredFrame, inverse_view_projection, 48);
-VERSOR_CHECK_OFFSET(versor::shader::GpuDeferredFrame, counts, 160);
-#endif
+#define VERSOR_DEFERRED_BINDING_SURFACE 9      // sampler2D: metallic, roughness, occlusion, slot
 
 #endif

@@ -134,14 +134,30 @@ uint32_t texel_bytes(VkFormat format) {
 }
 
 TEST_F(DeferredTest, GBufferBytesPerPixel) {
-  // Depth + orientation + material against depth + normal + tangent + material: the claim is 12
-  // bytes against 16, and it must hold for the formats the G-buffer is made of.
+  // Depth + orientation + base colour + surface against depth + normal + tangent + base colour +
+  // surface: the claim is 16 bytes against 20 for the same information, and it must hold for the
+  // formats the targets are made of. The G-buffer pass also writes the lit target (emissive light),
+  // the lighting pass's output, which is not stored information.
   for (auto [kind, claimed] :
-       {std::pair{TangentPath::quat, 12u}, std::pair{TangentPath::tbn, 16u}}) {
+       {std::pair{TangentPath::quat, 16u}, std::pair{TangentPath::tbn, 20u}}) {
     uint32_t bytes = texel_bytes(ForwardPass::kDepthFormat);
-    for (VkFormat f : GBuffer::target_formats(kind)) bytes += texel_bytes(f);
+    uint32_t lit_targets = 0;
+    for (VkFormat f : GBuffer::target_formats(kind)) {
+      if (f == GBuffer::kLitFormat) {
+        ++lit_targets;
+        continue;
+      }
+      bytes += texel_bytes(f);
+    }
+    EXPECT_EQ(lit_targets, 1u) << to_string(kind);
     EXPECT_EQ(bytes, claimed) << to_string(kind);
     EXPECT_EQ(GBuffer::bytes_per_pixel(kind), bytes) << to_string(kind);
+    uint32_t described = 0;
+    for (const GBuffer::StoredTarget& t : GBuffer::stored_targets(kind)) {
+      EXPECT_EQ(t.bytes, texel_bytes(t.format)) << t.name;
+      described += t.bytes;
+    }
+    EXPECT_EQ(described, bytes) << to_string(kind);
   }
 }
 

@@ -106,18 +106,25 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
 TEST_F(FrameAgreementTest, IgnoringHandednessFailsOnTheMirrorTest) {
   const auto file = test::assets_dir() / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb";
   VERSOR_REQUIRE_MODEL(file);
-  const Scene scene = load(file);
-  Scene flipped = scene;
-  for (Mesh& mesh : flipped.meshes) {
-    for (TangentFrame& frame : mesh.frames) frame.handedness = 1.0f;  // the bit ignored
+  for (ShadingModel shading : {ShadingModel::phong, ShadingModel::pbr}) {
+    Scene scene = load(file);
+    scene.shading = shading;
+    Scene flipped = scene;
+    for (Mesh& mesh : flipped.meshes) {
+      for (TangentFrame& frame : mesh.frames) frame.handedness = 1.0f;  // the bit ignored
+    }
+    const auto good = compare_frames(context(), scene, scene);
+    const auto bad = compare_frames(context(), flipped, scene);
+    std::printf("%s: mirror test with the handedness bit: %s\nwithout it: %s\n",
+                to_string(shading).c_str(), good.summary(kAgreement).c_str(),
+                bad.summary(kAgreement).c_str());
+    EXPECT_TRUE(good.passed) << to_string(shading);
+    EXPECT_FALSE(bad.passed) << to_string(shading);
+    // The chapter's claim, in its own shading model: far beyond the threshold. (The
+    // metallic-roughness picture is darker where the normals go wrong, so it fails by less.)
+    if (shading == ShadingModel::phong)
+      EXPECT_GT(bad.failing_fraction, 10 * kAgreement.max_failing_fraction);
   }
-  const auto good = compare_frames(context(), scene, scene);
-  const auto bad = compare_frames(context(), flipped, scene);
-  std::printf("mirror test with the handedness bit: %s\nwithout it: %s\n",
-              good.summary(kAgreement).c_str(), bad.summary(kAgreement).c_str());
-  EXPECT_TRUE(good.passed);
-  EXPECT_FALSE(bad.passed);
-  EXPECT_GT(bad.failing_fraction, 10 * kAgreement.max_failing_fraction);
 }
 
 }  // namespace

@@ -103,11 +103,11 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
     std::printf("\nplot: %s\n", svg.string().c_str());
   }
   std::printf("\n(each scene also has one dim directional light, counted above)\n");
+  using versor::render::GBuffer;
   std::printf(
-      "\nG-buffer bytes per pixel, depth included: quaternion %u (depth 4, orientation 4, "
-      "material 4), TBN %u (depth 4, normal 4, tangent 4, material 4)\n",
-      versor::render::GBuffer::bytes_per_pixel(TangentPath::quat),
-      versor::render::GBuffer::bytes_per_pixel(TangentPath::tbn));
+      "\nG-buffer bytes per pixel, depth included: quaternion %u (%s), TBN %u (%s)\n",
+      GBuffer::bytes_per_pixel(TangentPath::quat), GBuffer::describe(TangentPath::quat).c_str(),
+      GBuffer::bytes_per_pixel(TangentPath::tbn), GBuffer::describe(TangentPath::tbn).c_str());
   return 0;
 }
 

@@ -33,6 +33,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,9 +59,12 @@ struct RendererOptions {
   // gpu::Swapchain on renderer.context() with the window's surface and record() into its images.
   std::vector<std::string> instance_extensions;
   bool presentation = false;
-  // How frames are drawn (both switchable at any time).
+  // How frames are drawn (all switchable at any time).
   render::TangentPath tangents = render::TangentPath::quat;       // or the TBN reference pipeline
   render::LightingPath lighting = render::LightingPath::forward;  // or deferred
+  // The shading model; empty: the scene's own (Scene::shading: pbr for glTF files, Phong for the
+  // built-in scenes).
+  std::optional<ShadingModel> shading;
 };
 
 // The application's image a frame is recorded into (see Renderer::record).

@@ -25,6 +25,8 @@ class PipelineLayout {
   // `push_constant_size` bytes (0: none) visible to `push_constant_stages`.
   PipelineLayout(Context& context, std::initializer_list<DescriptorBinding> bindings,
                  uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
+  PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
+                 uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
   ~PipelineLayout();
   PipelineLayout(const PipelineLayout&) = delete;
   PipelineLayout& operator=(const PipelineLayout&) = delete;

@@ -4,6 +4,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <optional>
+
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
@@ -31,10 +33,11 @@ class OffscreenRenderer {
   VkExtent2D extent() const { return extent_; }
 
   // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
-  // sRGB-encoded. Fills `timing` when given.
+  // sRGB-encoded. Fills `timing` when given. `shading`: empty, the scene's own model.
   gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr,
                         TangentPath kind = TangentPath::quat,
-                        LightingPath path = LightingPath::forward, const Overlay& overlay = {});
+                        LightingPath path = LightingPath::forward, const Overlay& overlay = {},
+                        std::optional<ShadingModel> shading = {});
 
  private:
   gpu::Context& context_;

@@ -5,11 +5,12 @@
 
 #include <string>
 
+#include "versor/scene/material.h"
+
 namespace versor::render {
 
 enum class TangentPath { quat, tbn };
 enum class LightingPath { forward, deferred };
-enum class ShadingModel { phong, pbr };
 
 inline std::string to_string(TangentPath path) {
   return path == TangentPath::quat ? "quat" : "tbn";

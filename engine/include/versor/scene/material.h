@@ -1,6 +1,8 @@
-// Surface appearance for the Phong model, and the textures it samples.
+// Surface appearance: glTF's metallic-roughness material (with alpha, emissive, occlusion and
+// KHR_texture_transform) and the terms of the chapter's Phong model, and the textures they sample.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,9 +17,24 @@ enum class NormalPattern {
   bumps,  // a grid of raised domes, `pattern_cells` per UV unit
 };
 
+// How a scene is meant to be shaded: with the chapter's Phong model (the built-in scenes) or with
+// glTF 2.0's metallic-roughness BRDF (glTF files).
+enum class ShadingModel { phong, pbr };
+
+// glTF alphaMode: opaque ignores the opacity, mask cuts out below alpha_cutoff, blend blends.
+enum class AlphaMode { opaque, mask, blend };
+
+// KHR_texture_transform: uv' = offset + rotate(rotation) * (scale * uv), counter-clockwise.
+struct TextureTransform {
+  vec2 offset{0.0f};
+  float rotation = 0.0f;  // radians
+  vec2 scale{1.0f};
+};
+
 struct TextureRef {
   int32_t texture = -1;  // index into Scene::textures, -1: none
-  uint32_t uv_set = 0;   // TEXCOORD_n
+  uint32_t uv_set = 0;   // TEXCOORD_n (KHR_texture_transform's texCoord when it gives one)
+  TextureTransform transform;
 };
 
 struct Material {
@@ -27,6 +44,18 @@ struct Material {
   TextureRef base_color_texture;  // sRGB
   TextureRef normal_texture;      // tangent-space, glTF conventions (+y up in UV space)
   float normal_scale = 1.0f;      // glTF normalTexture.scale
+  // Metallic-roughness (glTF pbrMetallicRoughness; the defaults are a rough dielectric, where
+  // glTF's are 1 and 1, which the importer sets from the file).
+  float metallic = 0.0f;
+  float roughness = 0.5f;
+  TextureRef metallic_roughness_texture;  // linear: G roughness, B metallic
+  TextureRef occlusion_texture;           // linear: R
+  float occlusion_strength = 1.0f;
+  vec3 emissive{0.0f};          // linear, emissiveFactor times KHR_materials_emissive_strength
+  TextureRef emissive_texture;  // sRGB
+  AlphaMode alpha_mode = AlphaMode::opaque;
+  float alpha_cutoff = 0.5f;
+  // The chapter's Phong model.
   float specular = 0.5f;
   float shininess = 32.0f;       // Phong exponent
   float normal_strength = 1.0f;  // scales the procedural pattern's tangential components
@@ -37,13 +66,22 @@ struct Material {
   bool double_sided = false;
 };
 
+// A material's textures with their names, in the order base colour, metallic-roughness, normal,
+// occlusion, emissive (the order of the shaders' VERSOR_TEXTURE_*).
+struct NamedTexture {
+  const char* name;
+  const TextureRef* ref;
+};
+std::array<NamedTexture, 5> textures_of(const Material& material);
+
 enum class Filter { nearest, linear };
 enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };
 
 struct Sampler {
   Filter mag = Filter::linear;
   Filter min = Filter::linear;
-  bool mipmaps = true;
+  bool mipmaps = true;          // minification reads the mip chain (glTF *_MIPMAP_* filters)
+  Filter mip = Filter::linear;  // between mip levels: *_MIPMAP_NEAREST or *_MIPMAP_LINEAR
   Wrap wrap_u = Wrap::repeat;
   Wrap wrap_v = Wrap::repeat;
 };

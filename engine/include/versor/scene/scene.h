@@ -103,6 +103,7 @@ struct Scene {
   Camera camera;           // the view camera
   DirectionalLight light;  // the default rig, used when the scene has no lights of its own
   vec3 ambient{0.06f};
+  ShadingModel shading = ShadingModel::phong;  // the model the scene is made for (glTF: pbr)
 };
 
 // The bone spatials of `skin` in the scene's current pose: joint world combined with inverse bind,

@@ -22,7 +22,9 @@
 
 namespace versor {
 
-inline constexpr uint32_t kVsrVersion = 3;  // 2: reference NORMAL/TANGENT; 3: skins, animations
+// 2: reference NORMAL/TANGENT; 3: skins, animations; 4: metallic-roughness materials, alpha,
+// texture transforms, sampler mip modes, the shading model
+inline constexpr uint32_t kVsrVersion = 4;
 
 std::vector<uint8_t> encode_vsr(const Scene& scene);
 // Throws versor::Error when the bytes are not a valid .vsr of this version: wrong magic, other

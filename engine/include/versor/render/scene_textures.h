@@ -1,0 +1,42 @@
+// The scene's textures on the device: its images decoded (when still encoded) and uploaded once
+// per colour space a material reads them in, its samplers as glTF maps them, and per material
+// the view and sampler of each texture it samples, with defaults where it has none (white; a
+// flat normal; white occlusion and metallic-roughness; white emissive, scaled by the factor).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "shared/material.h"
+#include "versor/gpu/image.h"
+#include "versor/gpu/texture.h"
+#include "versor/scene/scene.h"
+
+namespace versor::render {
+
+struct TextureBinding {
+  VkImageView view;
+  VkSampler sampler;
+};
+
+// One per VERSOR_TEXTURE_*.
+using GpuMaterialTextures = std::array<TextureBinding, VERSOR_TEXTURE_COUNT>;
+
+// A glTF sampler as Vulkan's: filters, mip mode and wrap modes.
+gpu::SamplerDesc sampler_desc(const Sampler& sampler);
+
+class SceneTextures {
+ public:
+  // Throws versor::Error naming the scene and image when an image does not decode.
+  SceneTextures(gpu::Context& context, const Scene& scene);
+
+  const std::vector<GpuMaterialTextures>& materials() const { return materials_; }
+  size_t image_count() const { return images_.size(); }
+
+ private:
+  std::vector<gpu::Image> images_;      // the defaults, then the scene's
+  std::vector<gpu::Sampler> samplers_;  // the scene's, then the default one
+  std::vector<GpuMaterialTextures> materials_;
+};
+
+}  // namespace versor::render

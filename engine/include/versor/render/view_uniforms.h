@@ -1,0 +1,42 @@
+// What a rendered frame's view uniform holds (shared/view.h), made from the scene: the camera as
+// a spatial and as the reference pipeline's matrices (made by GLM), the lights in their GPU form
+// and the shading model.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "shared/spatial.h"
+#include "shared/view.h"
+#include "versor/scene/scene.h"
+
+namespace versor::render {
+
+// Linear colour of the pixels no surface covers, in every pass.
+inline const vec3 kBackground{0.16f, 0.19f, 0.24f};
+
+// The light the scene uses when it has no punctual light: its default directional light.
+PunctualLight default_light(const Scene& scene);
+
+// The lights the passes use: the scene's punctual lights, or its default light when it has none.
+std::vector<PunctualLight> view_lights(const Scene& scene);
+
+// The sphere of influence of a light in camera space (xyz centre, w radius), for tiled culling;
+// w < 0 for lights that reach everywhere (directional lights, lights without a range).
+vec4 light_sphere(const PunctualLight& light, const Spatial& camera_to_world);
+
+shader::GpuLight to_gpu(const PunctualLight& light);
+shader::GpuSpatial to_gpu(const Spatial& spatial);
+
+// The reference pipeline's matrix for a spatial, built with GLM from its parts as a conventional
+// engine would from a node's TRS (glm::mat4_cast, not the quaternion code of engine/math).
+glm::mat4 model_matrix(const Spatial& spatial);
+
+// The view uniform for a target of `extent`, `light_count` lights in the light list (its first
+// VERSOR_FORWARD_MAX_LIGHTS copied into the uniform from `lights`).
+shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, ShadingModel shading,
+                             const shader::GpuLight* lights, uint32_t light_count);
+
+}  // namespace versor::render

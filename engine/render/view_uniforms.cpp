@@ -1,0 +1,86 @@
+#include "versor/render/view_uniforms.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "shared/spatial.h"
+
+namespace versor::render {
+
+namespace {
+
+// Reverse-Z, infinite far plane, Vulkan clip space (y down): the same projection as the
+// quaternion path's project_perspective(), written as the usual matrix.
+glm::mat4 projection_matrix(float fov_y, float aspect, float near_plane) {
+  const float f = 1.0f / std::tan(0.5f * fov_y);
+  glm::mat4 m(0.0f);
+  m[0][0] = f / aspect;
+  m[1][1] = -f;
+  m[2][3] = -1.0f;
+  m[3][2] = near_plane;
+  return m;
+}
+
+}  // namespace
+
+shader::GpuSpatial to_gpu(const Spatial& s) {
+  return shader::GpuSpatial{to_vec4(s.rotation), vec4(s.position, s.scale)};
+}
+
+PunctualLight default_light(const Scene& scene) {
+  PunctualLight rig;
+  rig.type = LightType::directional;
+  rig.direction = -glm::normalize(scene.light.direction_to_light);
+  rig.color = scene.light.color;
+  return rig;
+}
+
+std::vector<PunctualLight> view_lights(const Scene& scene) {
+  return scene.lights.empty() ? std::vector<PunctualLight>{default_light(scene)} : scene.lights;
+}
+
+vec4 light_sphere(const PunctualLight& light, const Spatial& camera_to_world) {
+  if (light.type == LightType::directional || !(light.range > 0.0f))
+    return vec4(0.0f, 0.0f, 0.0f, -1.0f);
+  return vec4(camera_to_world.apply_inverse_point(light.position),
+              light.range / camera_to_world.scale);
+}
+
+shader::GpuLight to_gpu(const PunctualLight& l) {
+  const float type = l.type == LightType::directional ? float(VERSOR_LIGHT_DIRECTIONAL)
+                     : l.type == LightType::spot      ? float(VERSOR_LIGHT_SPOT)
+                                                      : float(VERSOR_LIGHT_POINT);
+  return shader::GpuLight{vec4(l.position, type), vec4(glm::normalize(l.direction), l.range),
+                          vec4(l.color * l.intensity, 0.0f),
+                          vec4(std::cos(l.inner_cone), std::cos(l.outer_cone), 0.0f, 0.0f)};
+}
+
+glm::mat4 model_matrix(const Spatial& s) {
+  return glm::translate(glm::mat4(1.0f), s.position) * glm::mat4_cast(s.rotation) *
+         glm::scale(glm::mat4(1.0f), vec3(s.scale));
+}
+
+shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, ShadingModel shading,
+                             const shader::GpuLight* lights, uint32_t light_count) {
+  const float aspect = float(extent.width) / float(extent.height);
+  shader::GpuView view{};
+  view.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);
+  view.camera.projection = scene.camera.perspective(aspect).shader_parameters();
+  const glm::mat4 world_to_camera = glm::inverse(model_matrix(scene.camera.camera_to_world));
+  view.view_projection =
+      projection_matrix(scene.camera.fov_y, aspect, scene.camera.near_plane) * world_to_camera;
+  view.inverse_view_projection = glm::inverse(view.view_projection);
+  view.eye = vec4(scene.camera.camera_to_world.position, 1.0f);
+  view.ambient = vec4(scene.ambient, 0.0f);
+  view.background = vec4(kBackground, 1.0f);
+  const uint32_t per_vertex = std::min<uint32_t>(light_count, VERSOR_FORWARD_MAX_LIGHTS);
+  for (uint32_t i = 0; i < per_vertex; ++i) view.lights[i] = lights[i];
+  view.counts = glm::uvec4(per_vertex, light_count, extent.width, extent.height);
+  view.shading =
+      glm::uvec4(shading == ShadingModel::pbr ? VERSOR_SHADING_PBR : VERSOR_SHADING_PHONG, 0, 0, 0);
+  return view;
+}
+
+}  // namespace versor::render

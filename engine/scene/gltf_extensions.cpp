@@ -1,0 +1,29 @@
+#include "gltf_extensions.h"
+
+#include <algorithm>
+
+namespace versor::gltf {
+
+const std::vector<std::string>& drawn_extensions() {
+  static const std::vector<std::string> drawn{
+      "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"};
+  return drawn;
+}
+
+bool drawn_extension(const std::string& name) {
+  const auto& drawn = drawn_extensions();
+  return std::find(drawn.begin(), drawn.end(), name) != drawn.end();
+}
+
+std::string undrawn_extensions_warning(const std::string& file,
+                                       const std::vector<std::string>& used) {
+  std::string names;
+  for (const std::string& name : used) {
+    if (!drawn_extension(name)) names += (names.empty() ? "" : ", ") + name;
+  }
+  if (names.empty()) return "";
+  return file + ": uses " + names +
+         ", which Versor does not draw; the file is drawn as if they were absent";
+}
+
+}  // namespace versor::gltf

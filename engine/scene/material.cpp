@@ -1,0 +1,13 @@
+#include "versor/scene/material.h"
+
+namespace versor {
+
+std::array<NamedTexture, 5> textures_of(const Material& m) {
+  return {NamedTexture{"base colour", &m.base_color_texture},
+          NamedTexture{"metallic-roughness", &m.metallic_roughness_texture},
+          NamedTexture{"normal", &m.normal_texture},
+          NamedTexture{"occlusion", &m.occlusion_texture},
+          NamedTexture{"emissive", &m.emissive_texture}};
+}
+
+}  // namespace versor

@@ -1,0 +1,29 @@
+// The shading model a view uses (GpuView.shading.x): the chapter's Phong model or glTF's
+// metallic-roughness, for one light and for the ambient term. Every lit pass calls these, so the
+// forward and deferred pictures differ only in where the numbers come from.
+#ifndef VERSOR_SHADING_GLSL
+#define VERSOR_SHADING_GLSL
+
+#include "brdf.glsl"
+#include "lighting.glsl"
+
+// What shading needs to know of the surface at a point.
+struct ShadingInputs {
+  vec3 base_color;
+  float metallic;
+  float roughness;
+  float occlusion;
+  float specular;   // Phong specular strength
+  float shininess;  // Phong exponent
+};
+
+vec3 shade_light(uint model, ShadingInputs s, vec3 n, vec3 l, vec3 v, vec3 radiance) {
+  if (model == VERSOR_SHADING_PBR) return metallic_roughness(s.base_color, s.metallic, s.roughness, n, l, v, radiance);
+  return phong(s.base_color, s.specular, s.shininess, n, l, v, radiance);
+}
+
+// Light from everywhere: the flat ambient colour times the base colour, attenuated by the
+// occlusion texture.
+vec3 shade_ambient(uint model, ShadingInputs s, vec3 ambient) { return s.base_color * ambient * s.occlusion; }
+
+#endif
