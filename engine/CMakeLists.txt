@@ -37,6 +37,7 @@ set(VERSOR_SCENE_SOURCES
     scene/gltf_extensions.cpp
     scene/image_data.cpp
     scene/material.cpp
+    scene/environment_image.cpp
     scene/vsr_format.cpp
     scene/framing.cpp
     scene/scene_file.cpp)
@@ -60,6 +61,7 @@ set(VERSOR_GPU_SOURCES
 set(VERSOR_RENDER_SOURCES
     render/gpu_mesh.cpp
     render/gpu_scene.cpp
+    render/environment.cpp
     render/material_upload.cpp
     render/scene_textures.cpp
     render/view_uniforms.cpp
@@ -72,6 +74,7 @@ set(VERSOR_RENDER_SOURCES
     render/surface_bake.cpp
     render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp
+    render/background_pass.cpp
     render/scene_passes.cpp
     render/offscreen_renderer.cpp
     render/renderer.cpp)

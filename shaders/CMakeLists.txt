@@ -22,4 +22,9 @@ versor_compile_shaders(versor_shaders
   deferred_tiles.comp.glsl
   deferred_lighting.comp.glsl
   deferred_lighting_tbn.comp.glsl
+  environment_irradiance.comp.glsl
+  environment_specular.comp.glsl
+  brdf_table.comp.glsl
+  background.vert.glsl
+  background.frag.glsl
   VARIANT 1light VERSOR_FORWARD_LIGHT_SLOTS=1 forward.vert.glsl forward.frag.glsl)

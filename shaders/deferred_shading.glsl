@@ -20,22 +20,25 @@ layout(set = 0, binding = VERSOR_DEFERRED_BINDING_BASE_COLOR) uniform sampler2D 
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_SURFACE) uniform sampler2D surface_map;
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_LIT, rgba16f) uniform image2D lit;
 
+#include "background.glsl"
+
+// Normalized device coordinates of the pixel's centre.
+vec2 pixel_ndc(ivec2 pixel) { return (vec2(pixel) + 0.5) / vec2(view.counts.zw) * 2.0 - 1.0; }
+
 // Reads this invocation's pixel depth. Returns false when there is nothing to shade: outside the
-// target, or the background (then written here).
+// target, or the background (then written here: the environment along the pixel's ray, through
+// the camera spatial, in both variants, or the flat colour).
 bool begin_pixel(out ivec2 pixel, out float depth) {
   pixel = ivec2(gl_GlobalInvocationID.xy);
   depth = 0.0;
   if (any(greaterThanEqual(gl_GlobalInvocationID.xy, view.counts.zw))) return false;
   depth = texelFetch(depth_map, pixel, 0).r;
   if (depth == 0.0) {
-    imageStore(lit, pixel, vec4(view.background.rgb, 1.0));
+    imageStore(lit, pixel, vec4(background_color(camera_ray(pixel_ndc(pixel))), 1.0));
     return false;
   }
   return true;
 }
-
-// Normalized device coordinates of the pixel's centre.
-vec2 pixel_ndc(ivec2 pixel) { return (vec2(pixel) + 0.5) / vec2(view.counts.zw) * 2.0 - 1.0; }
 
 // The pixel's camera-space position from its depth (reverse-Z, infinite far plane): the inverse
 // of project_perspective().
@@ -63,7 +66,7 @@ void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 world) {
   uvec2 tile = uvec2(pixel) / VERSOR_TILE_SIZE;
   uint list = (tile.y * tiles_x + tile.x) * VERSOR_TILE_LIST_STRIDE;
   vec3 v = normalize(view.eye.xyz - world);
-  vec3 color = imageLoad(lit, pixel).rgb + shade_ambient(model, s, view.ambient.rgb);
+  vec3 color = imageLoad(lit, pixel).rgb + shade_ambient(view, s, n, v);
   // A workgroup lies within one tile, so the list is the same for every invocation: saying so
   // (subgroupBroadcastFirst) lets the lights be read once per subgroup instead of per invocation.
   uint count = subgroupBroadcastFirst(tile_lights[list]);

@@ -6,12 +6,15 @@
 
 #include "draw_inputs.glsl"
 #include "material_shading.glsl"
+#include "quat.glsl"
 #include "shared/forward.h"
 
 layout(location = 0) in vec4 in_uv;
 layout(location = 1) in vec3 in_view_tangent;
 layout(location = 2) in vec3 in_world;
 layout(location = 3) in vec3 in_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];
+layout(location = 3 + VERSOR_FORWARD_LIGHT_SLOTS) in vec4 in_world_to_tangent;
+layout(location = 4 + VERSOR_FORWARD_LIGHT_SLOTS) in float in_handedness;
 
 layout(location = 0) out vec4 out_color;  // linear; the sRGB target encodes it
 
@@ -24,7 +27,9 @@ void main() {
   ShadingInputs s = shading_inputs(material, m);
   uint model = view.shading.x;
   vec3 v = normalize(in_view_tangent);
-  vec3 color = shade_ambient(model, s, view.ambient.rgb) + m.emissive;
+  // The ambient light is looked up in world space: the mapped normal taken back through the frame.
+  vec3 n_world = qtangent_to_object(normalize(in_world_to_tangent), in_handedness >= 0.0 ? 1.0 : -1.0, n);
+  vec3 color = shade_ambient(view, s, n_world, normalize(view.eye.xyz - in_world)) + m.emissive;
   for (uint i = 0; i < min(view.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS)); ++i) {
     GpuLight light = view.lights[i];
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world);

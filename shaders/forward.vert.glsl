@@ -15,6 +15,9 @@ layout(location = 0) out vec4 out_uv;             // xy: TEXCOORD_0, zw: TEXCOOR
 layout(location = 1) out vec3 out_view_tangent;   // towards the eye, tangent space, unnormalized
 layout(location = 2) out vec3 out_world;          // for distance and cone falloff
 layout(location = 3) out vec3 out_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];  // towards each light
+// The frame itself, for what needs world space (the image-based light's lookups).
+layout(location = 3 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_world_to_tangent;
+layout(location = 4 + VERSOR_FORWARD_LIGHT_SLOTS) out float out_handedness;
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -31,5 +34,7 @@ void main() {
     out_light_tangent[i] = qtangent_from_object(world_to_tangent, handedness, to_light(view.lights[i], world));
   }
   out_world = world;
+  out_world_to_tangent = world_to_tangent;
+  out_handedness = handedness;
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
 }

@@ -27,7 +27,8 @@ void main() {
   ShadingInputs s = shading_inputs(material, m);
   uint model = view.shading.x;
   vec3 v = normalize(qtangent_from_object(q, h, view.eye.xyz - in_world));
-  vec3 color = shade_ambient(model, s, view.ambient.rgb) + m.emissive;
+  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(view.eye.xyz - in_world)) +
+               m.emissive;
   for (uint i = 0u; i < view.counts.y; ++i) {
     GpuLight light = lights[i];
     vec3 d = light.position_type.xyz - in_world;

@@ -25,7 +25,7 @@ void main() {
   ShadingInputs s = shading_inputs(material, m);
   uint model = view.shading.x;
   vec3 v = normalize(view.eye.xyz - in_world);
-  vec3 color = shade_ambient(model, s, view.ambient.rgb) + m.emissive;
+  vec3 color = shade_ambient(view, s, n, v) + m.emissive;
   for (uint i = 0; i < view.counts.y; ++i) {
     GpuLight light = lights[i];
     vec3 l = normalize(to_light(light, in_world));

@@ -5,7 +5,9 @@
 #define VERSOR_SHADING_GLSL
 
 #include "brdf.glsl"
+#include "environment_light.glsl"
 #include "lighting.glsl"
+#include "shared/view.h"
 
 // What shading needs to know of the surface at a point.
 struct ShadingInputs {
@@ -22,8 +24,13 @@ vec3 shade_light(uint model, ShadingInputs s, vec3 n, vec3 l, vec3 v, vec3 radia
   return phong(s.base_color, s.specular, s.shininess, n, l, v, radiance);
 }
 
-// Light from everywhere: the flat ambient colour times the base colour, attenuated by the
-// occlusion texture.
-vec3 shade_ambient(uint model, ShadingInputs s, vec3 ambient) { return s.base_color * ambient * s.occlusion; }
+// Light from everywhere, for unit world-space n and v: with the metallic-roughness model and an
+// environment (view.shading.y), the image-based light; otherwise the flat ambient colour times
+// the base colour. Both attenuated by the occlusion texture.
+vec3 shade_ambient(GpuView view, ShadingInputs s, vec3 n_world, vec3 v_world) {
+  if (view.shading.x == VERSOR_SHADING_PBR && view.shading.y != 0u)
+    return environment_light(s.base_color, s.metallic, s.roughness, s.occlusion, n_world, v_world);
+  return s.base_color * view.ambient.rgb * s.occlusion;
+}
 
 #endif

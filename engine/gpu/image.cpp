@@ -77,6 +77,13 @@ Image::Image(Context& context, const ImageDesc& desc) : context_(&context), desc
     view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
     VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &view_),
              "creating a view of " + what);
+    for (uint32_t level = 0; desc.level_views && level < desc.mip_levels; ++level) {
+      view_info.subresourceRange = {desc.aspect, level, 1, 0, 1};
+      VkImageView level_view = VK_NULL_HANDLE;
+      VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &level_view),
+               "creating a view of " + what + " level " + std::to_string(level));
+      level_views_.push_back(level_view);
+    }
   } catch (...) {
     release();
     throw;
@@ -97,6 +104,8 @@ Image& Image::operator=(Image&& other) noexcept {
     context_ = std::exchange(other.context_, nullptr);
     image_ = std::exchange(other.image_, VK_NULL_HANDLE);
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+    level_views_ = std::move(other.level_views_);
+    other.level_views_.clear();
     allocation_ = std::exchange(other.allocation_, Allocation{});
     desc_ = std::move(other.desc_);
   }
@@ -105,6 +114,9 @@ Image& Image::operator=(Image&& other) noexcept {
 
 void Image::release() {
   if (!context_) return;
+  for (VkImageView level_view : level_views_)
+    vkDestroyImageView(context_->device(), level_view, nullptr);
+  level_views_.clear();
   if (view_) vkDestroyImageView(context_->device(), view_, nullptr);
   if (image_) vkDestroyImage(context_->device(), image_, nullptr);
   context_->allocator().free(allocation_);

@@ -90,11 +90,21 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   VkPipelineDepthStencilStateCreateInfo depth{
       VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = desc.depth_format != VK_FORMAT_UNDEFINED;
-  depth.depthWriteEnable = depth.depthTestEnable;
+  depth.depthWriteEnable = depth.depthTestEnable && desc.depth_write;
   depth.depthCompareOp = desc.depth_compare;
   VkPipelineColorBlendAttachmentState blend_attachment{};
   blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (desc.blend) {
+    // colour = src * a + dst * (1 - a); the target's alpha stays opaque where it was.
+    blend_attachment.blendEnable = VK_TRUE;
+    blend_attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blend_attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend_attachment.colorBlendOp = VK_BLEND_OP_ADD;
+    blend_attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
   const std::vector<VkPipelineColorBlendAttachmentState> blend_attachments(
       desc.color_formats.size(), blend_attachment);
   VkPipelineColorBlendStateCreateInfo blend{

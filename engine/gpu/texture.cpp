@@ -22,10 +22,16 @@ SamplerDesc texel_sampler_desc() {
   return d;
 }
 
+// Textures are read by fragment shaders and by compute passes (the environment's prefiltering).
+constexpr VkPipelineStageFlags2 kShaderStages =
+    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+
 Image upload_texture(Context& context, const TextureUpload& upload) {
   if (upload.width == 0 || upload.height == 0 || !upload.rgba)
     throw Error("texture " + upload.name + " has no pixels");
-  const VkFormat format = upload.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+  const VkFormat format = upload.format != VK_FORMAT_UNDEFINED ? upload.format
+                          : upload.srgb                        ? VK_FORMAT_R8G8B8A8_SRGB
+                                                               : VK_FORMAT_R8G8B8A8_UNORM;
   VkFormatProperties properties;
   vkGetPhysicalDeviceFormatProperties(context.physical_device(), format, &properties);
   const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT |
@@ -45,7 +51,7 @@ Image upload_texture(Context& context, const TextureUpload& upload) {
   desc.mip_levels = levels;
   Image image(context, desc);
 
-  const VkDeviceSize bytes = VkDeviceSize(upload.width) * upload.height * 4;
+  const VkDeviceSize bytes = VkDeviceSize(upload.width) * upload.height * upload.texel_bytes;
   Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::upload,
                  upload.name + " staging");
   std::memcpy(staging.mapped(), upload.rgba, bytes);
@@ -84,14 +90,14 @@ Image upload_texture(Context& context, const TextureUpload& upload) {
       transition_image(
           cmd, {image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, levels - 1});
+                VK_ACCESS_2_TRANSFER_READ_BIT, kShaderStages, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                0, levels - 1});
     }
     transition_image(
         cmd, {image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-              VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, levels - 1, 1});
+              VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaderStages, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+              levels - 1, 1});
   });
   return image;
 }

@@ -1,7 +1,9 @@
 #include "versor/render/deferred_lighting_pass.h"
 
 #include "shared/deferred.h"
+#include "shared/environment.h"
 #include "versor/gpu/commands.h"
+#include "versor/render/draw_bindings.h"
 
 namespace versor::render {
 
@@ -28,7 +30,10 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
                {VERSOR_DEFERRED_BINDING_SHADING, kStorage, kCompute},
                {VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
                {VERSOR_DEFERRED_BINDING_LIT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
-               {VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, kCompute}},
+               {VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, kCompute},
+               {VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
+               {VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kCompute},
+               {VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kCompute}},
               0, 0),
       cull_(context, layout_, cull_shader_, "deferred tile culling"),
       quat_(context, layout_, quat_shader_, "deferred lighting"),
@@ -54,6 +59,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
               scene.view().handle())
       .storage_image(VERSOR_DEFERRED_BINDING_LIT, gbuffer.lit().view())
       .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, gbuffer.tile_lights().handle());
+  push_environment(push, scene.environment());
   const auto groups = [](uint32_t n) { return (n + 7) / 8; };  // both shaders: 8 x 8 invocations
   // The previous frame's lighting read the lists this culling overwrites.
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,

@@ -1,5 +1,6 @@
 #include "versor/render/draw_bindings.h"
 
+#include "shared/environment.h"
 #include "shared/forward.h"
 #include "shared/forward_tbn.h"
 
@@ -25,6 +26,9 @@ std::vector<gpu::DescriptorBinding> draw_bindings(std::initializer_list<uint32_t
       {VERSOR_DRAW_BINDING_LIGHTS, kUniform, kFragment}};
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
     bindings.push_back({VERSOR_DRAW_BINDING_TEXTURES + t, kSampled, kFragment});
+  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, kFragment});
+  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kFragment});
+  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kFragment});
   for (uint32_t binding : vertex_buffers) bindings.push_back({binding, kStorage, kVertex});
   return bindings;
 }
@@ -36,9 +40,18 @@ void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
       .buffer(VERSOR_DRAW_BINDING_LIGHTS, kUniform, scene.lights().handle());
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
     push.image(VERSOR_DRAW_BINDING_TEXTURES + t, textures[t].view, textures[t].sampler);
+  push_environment(push, scene.environment());
 }
 
 }  // namespace
+
+void push_environment(gpu::DescriptorPush& push, const Environment& environment) {
+  push.buffer(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, environment.irradiance().handle())
+      .image(VERSOR_ENVIRONMENT_BINDING_SPECULAR, environment.specular().view(),
+             environment.specular_sampler())
+      .image(VERSOR_ENVIRONMENT_BINDING_BRDF, environment.brdf_table().view(),
+             environment.table_sampler());
+}
 
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
   return gpu::PipelineLayout(

@@ -10,9 +10,12 @@
 
 namespace versor::render {
 
-GpuScene::GpuScene(gpu::Context& context, const Scene& scene) {
+GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
+                   std::shared_ptr<const Environment> environment)
+    : environment_(std::move(environment)) {
   validate(scene);
   if (scene.instances.empty()) throw Error("scene '" + scene.name + "' has nothing to draw");
+  if (!environment_) environment_ = Environment::sky(context);
   for (const Mesh& mesh : scene.meshes) meshes_.push_back(upload_mesh(context, mesh));
 
   textures_ = std::make_unique<SceneTextures>(context, scene);
@@ -138,8 +141,7 @@ void GpuScene::write_pose(const Scene& scene) {
   }
 }
 
-void GpuScene::update_frame(const Scene& scene, VkExtent2D extent,
-                            std::optional<ShadingModel> shading) {
+void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options) {
   write_pose(scene);
   const std::vector<PunctualLight> all_lights = view_lights(scene);
   light_count_ = uint32_t(std::min<size_t>(all_lights.size(), VERSOR_MAX_LIGHTS));
@@ -150,9 +152,9 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent,
     gpu_lights[i] = to_gpu(all_lights[i]);
     spheres[i] = light_sphere(all_lights[i], scene.camera.camera_to_world);
   }
-  const shader::GpuView view =
-      view_uniform(scene, extent, shading.value_or(scene.shading), gpu_lights, light_count_);
+  const shader::GpuView view = view_uniform(scene, extent, options, gpu_lights, light_count_);
   std::memcpy(view_.mapped(), &view, sizeof(view));
+  view_options_ = options;
 }
 
 }  // namespace versor::render

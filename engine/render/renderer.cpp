@@ -85,7 +85,13 @@ void Renderer::replace_scene(Scene scene) {
   validate(scene);
   // The new scene goes up while the old one stays: a failure leaves everything as it was. The
   // copy kept for undoing a later failed change is made before anything is swapped too.
-  auto uploaded = std::make_unique<render::GpuScene>(*context_, scene);
+  if (!environment_) {
+    environment_ = options_.environment.empty()
+                       ? render::Environment::sky(*context_)
+                       : std::make_shared<const render::Environment>(
+                             *context_, load_hdr_environment(options_.environment));
+  }
+  auto uploaded = std::make_unique<render::GpuScene>(*context_, scene, environment_);
   Scene copy = scene;
   context_->wait_idle("with the previous scene");  // frames in flight may still read it
   gpu_scene_ = std::move(uploaded);
@@ -185,7 +191,7 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       offscreen_ = std::move(fresh);
     }
     return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting,
-                              {}, options_.shading);
+                              {}, options_.view);
   });
 }
 
@@ -220,7 +226,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
           "are needed");
     render::ScenePasses& passes = passes_for(target.format);
     SizedTargets& sized = targets_for(target.extent);
-    gpu_scene_->update_frame(scene_, target.extent, options_.shading);
+    gpu_scene_->update_frame(scene_, target.extent, options_.view);
     passes.record(
         cmd, *gpu_scene_,
         render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),

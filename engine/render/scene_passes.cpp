@@ -76,6 +76,7 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
     : skinning_(context),
       forward_(context, color_format),
       reference_(context, color_format, kDepthFormat),
+      background_(context, color_format, kDepthFormat),
       gbuffer_(context),
       lighting_(context) {}
 
@@ -107,15 +108,18 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE, kColorOutput,
             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
   begin_depth(cmd, t.depth_image);
-  begin_rendering(
-      cmd, t.extent,
-      {color_attachment(t.color, {{kBackground.r, kBackground.g, kBackground.b, 1.0f}})},
-      depth_attachment(t.depth, false));
+  begin_rendering(cmd, t.extent,
+                  {color_attachment(t.color, {{scene.view_options().background.r,
+                                               scene.view_options().background.g,
+                                               scene.view_options().background.b, 1.0f}})},
+                  depth_attachment(t.depth, false));
   if (kind == TangentPath::quat) {
     forward_.record(cmd, scene, t.extent);
   } else {
     reference_.record(cmd, scene, t.extent);
   }
+  // A flat background is the clear colour; the environment needs the background pass.
+  if (scene.view_options().environment_background) background_.record(cmd, scene, t.extent);
   if (overlay) overlay(cmd, t.extent);
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,

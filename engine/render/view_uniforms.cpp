@@ -62,7 +62,7 @@ glm::mat4 model_matrix(const Spatial& s) {
          glm::scale(glm::mat4(1.0f), vec3(s.scale));
 }
 
-shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, ShadingModel shading,
+shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, const ViewOptions& options,
                              const shader::GpuLight* lights, uint32_t light_count) {
   const float aspect = float(extent.width) / float(extent.height);
   shader::GpuView view{};
@@ -74,12 +74,14 @@ shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, ShadingModel
   view.inverse_view_projection = glm::inverse(view.view_projection);
   view.eye = vec4(scene.camera.camera_to_world.position, 1.0f);
   view.ambient = vec4(scene.ambient, 0.0f);
-  view.background = vec4(kBackground, 1.0f);
+  view.background = vec4(options.background, 1.0f);
   const uint32_t per_vertex = std::min<uint32_t>(light_count, VERSOR_FORWARD_MAX_LIGHTS);
   for (uint32_t i = 0; i < per_vertex; ++i) view.lights[i] = lights[i];
   view.counts = glm::uvec4(per_vertex, light_count, extent.width, extent.height);
+  const bool pbr = options.shading.value_or(scene.shading) == ShadingModel::pbr;
   view.shading =
-      glm::uvec4(shading == ShadingModel::pbr ? VERSOR_SHADING_PBR : VERSOR_SHADING_PHONG, 0, 0, 0);
+      glm::uvec4(pbr ? VERSOR_SHADING_PBR : VERSOR_SHADING_PHONG,
+                 options.environment_light ? 1u : 0u, 0u, options.environment_background ? 1u : 0u);
   return view;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "command_line.h"
+#include "environment_choice.h"
 #include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
@@ -55,6 +56,11 @@ options:
                    (both take up to 512 lights)
   --shading MODEL  pbr: glTF's metallic-roughness BRDF (the default for glTF files);
                    phong: the chapter's Phong model (the default for the built-in scenes)
+  --environment E  the light metallic-roughness materials reflect: sky (the built-in procedural
+                   sky, the default), none (the flat ambient colour), or FILE.hdr (an
+                   equirectangular Radiance HDR image)
+  --background B   environment (the environment behind the scene), flat (the default: a flat
+                   blue-grey) or R,G,B (linear, 0 to 1)
   --animation N    the animation to show (default: 0, the first, when the file has any); in the
                    window it plays, looping (Space pauses, Left/Right step, N the next one)
   --time T         seconds into the animation for a headless frame, and where the window's
@@ -79,6 +85,8 @@ struct Options {
   versor::render::TangentPath tangents = versor::render::TangentPath::quat;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
   std::optional<versor::ShadingModel> shading;  // empty: the scene's own
+  std::string environment = "sky";              // sky, none or an .hdr file
+  versor::render::ViewOptions view;
   std::filesystem::path out = "versor.png";
   uint32_t width = 1280, height = 720;
   std::string device;
@@ -143,6 +151,23 @@ Options parse(int argc, char** argv) {
         options.shading = versor::ShadingModel::phong;
       } else {
         usage_error("--shading wants pbr or phong, got '" + model + "'");
+      }
+    } else if (arg == "--environment") {
+      options.environment = value();
+      options.view.environment_light = options.environment != "none";
+    } else if (arg == "--background") {
+      const std::string background = value();
+      float r = 0, g = 0, b = 0;
+      char end = 0;
+      if (background == "environment") {
+        options.view.environment_background = true;
+      } else if (background == "flat") {
+        options.view.environment_background = false;
+      } else if (std::sscanf(background.c_str(), "%f,%f,%f%c", &r, &g, &b, &end) == 3 &&
+                 std::isfinite(r) && std::isfinite(g) && std::isfinite(b)) {
+        options.view.background = versor::vec3(r, g, b);
+      } else {
+        usage_error("--background wants environment, flat or R,G,B, got '" + background + "'");
       }
     } else if (arg == "--pipeline") {
       const std::string pipeline = value();
@@ -273,6 +298,8 @@ int main(int argc, char** argv) {
       window.width = options.width;
       window.height = options.height;
       window.exercise = options.exercise;
+      window.environment = options.environment;
+      window.view = options.view;
       return run_window(std::move(scene), window);
     }
 
@@ -284,11 +311,12 @@ int main(int argc, char** argv) {
     {
       versor::gpu::Context context(context_options);
       validation_report.watch(context);
-      versor::render::GpuScene gpu_scene(context, scene);
+      const auto environment = load_environment(context, options.environment);
+      versor::render::GpuScene gpu_scene(context, scene, environment);
       versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
       versor::render::FrameTiming timing;
-      const versor::gpu::RgbaImage image =
-          renderer.render(gpu_scene, scene, &timing, options.tangents, options.path);
+      const versor::gpu::RgbaImage image = renderer.render(
+          gpu_scene, scene, &timing, options.tangents, options.path, {}, options.view);
       versor::gpu::write_png(options.out, image);
       const double total_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -308,6 +336,11 @@ int main(int argc, char** argv) {
                     scene.animations[size_t(animation)].name.c_str(), double(options.time),
                     double(scene.animations[size_t(animation)].duration()));
       std::printf("device: %s\n", context.device_description().c_str());
+      if (scene.shading == versor::ShadingModel::pbr && options.view.environment_light)
+        std::printf("environment: %s, uploaded in %.0f ms, prefiltered to %ux%u in %.0f ms\n",
+                    environment->name().c_str(), environment->upload_ms(),
+                    environment->specular().desc().extent.width,
+                    environment->specular().desc().extent.height, environment->prefilter_ms());
       std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
                   timing.gpu_ms, timing.cpu_ms, total_ms);
     }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "environment_choice.h"
 #include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
@@ -172,7 +173,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
              "creating the window surface");
     auto swapchain =
         std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
-    versor::render::GpuScene gpu_scene(context, scene);
+    versor::render::GpuScene gpu_scene(context, scene,
+                                       load_environment(context, options.environment));
     versor::render::ScenePasses passes(context, swapchain->format());
     versor::gpu::Image depth = make_depth(context, swapchain->extent());
     auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
@@ -338,7 +340,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       scene.camera.camera_to_world = versor::look_at(input.orbit.eye(), input.orbit.target);
       scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
       const VkExtent2D extent = swapchain->extent();
-      gpu_scene.update_frame(scene, extent);
+      gpu_scene.update_frame(scene, extent, options.view);
 
       VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
       VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

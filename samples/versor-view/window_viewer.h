@@ -21,6 +21,8 @@ struct WindowOptions {
   // For tests: render a fixed script (frames, a switch to deferred and back, a resize, a
   // minimise and restore) and quit.
   bool exercise = false;
+  std::string environment = "sky";  // as --environment
+  versor::render::ViewOptions view;
 };
 
 // True when a window can be opened (GLFW initializes and finds a display).

@@ -62,9 +62,12 @@ struct RendererOptions {
   // How frames are drawn (all switchable at any time).
   render::TangentPath tangents = render::TangentPath::quat;       // or the TBN reference pipeline
   render::LightingPath lighting = render::LightingPath::forward;  // or deferred
-  // The shading model; empty: the scene's own (Scene::shading: pbr for glTF files, Phong for the
-  // built-in scenes).
-  std::optional<ShadingModel> shading;
+  // The shading model (empty: the scene's own, Scene::shading: pbr for glTF files, Phong for the
+  // built-in scenes), whether the environment lights the scene and shows as the background.
+  render::ViewOptions view;
+  // The environment (an equirectangular Radiance .hdr file) that lights metallic-roughness
+  // materials; empty: the built-in procedural sky. Read and prefiltered with the first scene.
+  std::filesystem::path environment;
 };
 
 // The application's image a frame is recorded into (see Renderer::record).
@@ -165,6 +168,7 @@ class Renderer {
   Scene scene_;
   Scene drawn_;       // the scene the GPU data was made from, for undoing a failed scene_changed
   std::string lost_;  // the error every call throws once the device is lost
+  std::shared_ptr<const render::Environment> environment_;
   std::unique_ptr<render::GpuScene> gpu_scene_;
   std::map<VkFormat, std::unique_ptr<render::ScenePasses>> passes_;
   std::unique_ptr<SizedTargets> targets_;

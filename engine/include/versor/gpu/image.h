@@ -4,6 +4,7 @@
 #include <vulkan/vulkan.h>
 
 #include <string>
+#include <vector>
 
 #include "versor/gpu/memory.h"
 
@@ -18,7 +19,8 @@ struct ImageDesc {
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   std::string name;
-  uint32_t mip_levels = 1;  // the view covers all of them
+  uint32_t mip_levels = 1;   // the view covers all of them
+  bool level_views = false;  // also one view per mip level (for writing levels as storage images)
 };
 
 class Image {
@@ -35,6 +37,8 @@ class Image {
 
   VkImage handle() const { return image_; }
   VkImageView view() const { return view_; }
+  // The view of one mip level; only when made with desc.level_views.
+  VkImageView level_view(uint32_t level) const { return level_views_.at(level); }
   const ImageDesc& desc() const { return desc_; }
 
  private:
@@ -43,6 +47,7 @@ class Image {
   Context* context_ = nullptr;
   VkImage image_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
+  std::vector<VkImageView> level_views_;
   Allocation allocation_;
   ImageDesc desc_;
 };

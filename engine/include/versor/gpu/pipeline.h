@@ -47,6 +47,8 @@ struct GraphicsPipelineDesc {
   VkCullModeFlags cull_mode = VK_CULL_MODE_BACK_BIT;
   VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;  // reverse-Z
+  bool depth_write = true;                            // with a depth format
+  bool blend = false;  // src * alpha + dst * (1 - alpha) on colour; alpha kept
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   std::string name;

@@ -15,10 +15,14 @@ class Context;
 
 struct TextureUpload {
   uint32_t width = 0, height = 0;
-  const uint8_t* rgba = nullptr;  // width * height * 4 bytes, top row first
+  const uint8_t* rgba = nullptr;  // width * height texels, top row first
   bool srgb = true;  // colour data (sampled with sRGB decoding) or linear (normal maps)
   bool mipmaps = true;
   std::string name;
+  // Another texel format (e.g. R16G16B16A16_SFLOAT for light), `texel_bytes` each; UNDEFINED:
+  // 8-bit RGBA, sRGB or linear as above.
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  uint32_t texel_bytes = 4;
 };
 
 // Creates, fills and mip-maps the texture; it is left in SHADER_READ_ONLY_OPTIMAL. Mips are made

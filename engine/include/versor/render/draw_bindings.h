@@ -23,6 +23,9 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                          const GpuMaterialTextures& textures);
 
+// The environment's three bindings (shared/environment.h), the same in every layout that has them.
+void push_environment(gpu::DescriptorPush& push, const Environment& environment);
+
 // A graphics pipeline description for drawing scene meshes: reverse-Z depth test, counter-
 // clockwise front faces (project_perspective() flips y, which keeps them counter-clockwise on
 // screen), back faces culled unless double-sided.

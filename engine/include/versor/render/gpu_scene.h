@@ -14,6 +14,7 @@
 #include "shared/forward_tbn.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/texture.h"
+#include "versor/render/environment.h"
 #include "versor/render/gpu_mesh.h"
 #include "versor/render/scene_textures.h"
 #include "versor/render/view_uniforms.h"
@@ -50,9 +51,11 @@ struct GpuSkinBones {
 
 class GpuScene {
  public:
-  // Validates and uploads the scene, decoding images that are still encoded. Throws
-  // versor::Error naming the scene and the problem.
-  GpuScene(gpu::Context& context, const Scene& scene);
+  // Validates and uploads the scene, decoding images that are still encoded, lit by
+  // `environment` (null: the built-in procedural sky, made here). Throws versor::Error naming
+  // the scene and the problem.
+  GpuScene(gpu::Context& context, const Scene& scene,
+           std::shared_ptr<const Environment> environment = nullptr);
 
   // Writes the node spatials and matrices, the skins' bones (from the scene's current pose, see
   // pose_scene), the camera and the lighting for a target of `extent`. Throws versor::Error,
@@ -60,9 +63,8 @@ class GpuScene {
   // meshes, materials, skins or joints): upload such a scene again. The scene's punctual lights
   // are used when it has any, otherwise its default directional light; the first VERSOR_MAX_LIGHTS
   // go into the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the view uniform.
-  // `shading`: the model to shade with; empty, the scene's own (Scene::shading).
-  void update_frame(const Scene& scene, VkExtent2D extent,
-                    std::optional<ShadingModel> shading = {});
+  // `options`: the shading model, the environment's use and the background.
+  void update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options = {});
 
   const std::vector<GpuMesh>& meshes() const { return meshes_; }
   const std::vector<GpuDraw>& draws() const { return draws_; }
@@ -73,6 +75,9 @@ class GpuScene {
   }
   const gpu::Buffer& nodes() const { return nodes_; }
   const gpu::Buffer& materials() const { return materials_; }
+  const Environment& environment() const { return *environment_; }
+  // The options of the last update_frame.
+  const ViewOptions& view_options() const { return view_options_; }
   // The view uniform (shared/view.h), for every pass.
   const gpu::Buffer& view() const { return view_; }
   // The reference pipeline's node matrices (made with GLM, see forward_tbn.h).
@@ -103,6 +108,8 @@ class GpuScene {
   std::vector<GpuSkinnedInstance> skinned_;
   std::vector<GpuSkinBones> skin_bones_;
   std::unique_ptr<SceneTextures> textures_;
+  std::shared_ptr<const Environment> environment_;
+  ViewOptions view_options_;
   gpu::Buffer nodes_;
   gpu::Buffer materials_;
   gpu::Buffer view_;

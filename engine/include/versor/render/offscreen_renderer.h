@@ -33,11 +33,11 @@ class OffscreenRenderer {
   VkExtent2D extent() const { return extent_; }
 
   // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
-  // sRGB-encoded. Fills `timing` when given. `shading`: empty, the scene's own model.
+  // sRGB-encoded. Fills `timing` when given.
   gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr,
                         TangentPath kind = TangentPath::quat,
                         LightingPath path = LightingPath::forward, const Overlay& overlay = {},
-                        std::optional<ShadingModel> shading = {});
+                        const ViewOptions& view = {});
 
  private:
   gpu::Context& context_;

@@ -7,6 +7,7 @@
 
 #include <functional>
 
+#include "versor/render/background_pass.h"
 #include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
@@ -60,6 +61,7 @@ class ScenePasses {
   SkinningPass skinning_;
   ForwardPass forward_;
   ForwardTbnPass reference_;
+  BackgroundPass background_;
   GBufferPass gbuffer_;
   DeferredLightingPass lighting_;
 };

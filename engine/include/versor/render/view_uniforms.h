@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <vector>
 
 #include "shared/spatial.h"
@@ -16,6 +17,15 @@ namespace versor::render {
 
 // Linear colour of the pixels no surface covers, in every pass.
 inline const vec3 kBackground{0.16f, 0.19f, 0.24f};
+
+// How a view is lit and what its background shows, beyond the scene itself.
+struct ViewOptions {
+  std::optional<ShadingModel> shading;  // empty: the scene's own (Scene::shading)
+  bool environment_light = true;        // metallic-roughness: light from the environment (else
+                                        // the flat Scene::ambient, as the Phong model always has)
+  bool environment_background = false;  // the background shows the environment, else `background`
+  vec3 background = kBackground;        // linear RGB
+};
 
 // The light the scene uses when it has no punctual light: its default directional light.
 PunctualLight default_light(const Scene& scene);
@@ -36,7 +46,7 @@ glm::mat4 model_matrix(const Spatial& spatial);
 
 // The view uniform for a target of `extent`, `light_count` lights in the light list (its first
 // VERSOR_FORWARD_MAX_LIGHTS copied into the uniform from `lights`).
-shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, ShadingModel shading,
+shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, const ViewOptions& options,
                              const shader::GpuLight* lights, uint32_t light_count);
 
 }  // namespace versor::render

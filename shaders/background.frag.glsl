@@ -1,0 +1,16 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+
+// The background pass, fragment stage: the environment seen along the pixel's ray (the camera
+// spatial turns the camera-space ray into the world), or the flat background colour.
+
+#include "shared/draw.h"
+
+layout(std140, set = 0, binding = VERSOR_DRAW_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+
+#include "background.glsl"
+
+layout(location = 0) in vec2 in_ndc;
+layout(location = 0) out vec4 out_color;
+
+void main() { out_color = vec4(background_color(camera_ray(in_ndc)), 1.0); }

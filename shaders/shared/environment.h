@@ -1,0 +1,51 @@
+// The image-based light every PBR pass reads, and the compute passes that prefilter it when an
+// environment is loaded (engine/render/environment.cpp): an equirectangular radiance image (+y
+// up, u = 0.5 looking down -z), its diffuse irradiance as 9 spherical-harmonic coefficients, a
+// GGX-prefiltered mip chain for specular light, and the split-sum BRDF table.
+#ifndef VERSOR_SHARED_ENVIRONMENT_H
+#define VERSOR_SHARED_ENVIRONMENT_H
+
+#include "prelude.h"
+
+// The specular chain: level k holds roughness k / (levels - 1), level 0 is this wide (and half as
+// high), each next level half the size.
+#define VERSOR_ENVIRONMENT_SPECULAR_LEVELS 6
+#define VERSOR_ENVIRONMENT_SPECULAR_WIDTH 256
+// GGX samples per specular texel, and per BRDF-table texel.
+#define VERSOR_ENVIRONMENT_SPECULAR_SAMPLES 128
+#define VERSOR_BRDF_TABLE_SAMPLES 256
+// The BRDF table is this many texels a side: x n.v, y roughness, texel centres at (i + 0.5) / size.
+#define VERSOR_BRDF_TABLE_SIZE 32
+// The irradiance projection reads the radiance image's level with at most this many texels across.
+#define VERSOR_ENVIRONMENT_SH_WIDTH 64
+
+// Where the environment's three inputs sit in the draw and deferred layouts.
+#define VERSOR_ENVIRONMENT_BINDING_IRRADIANCE \
+  12  // uniform vec4[9]: SH coefficients, cosine-convolved
+#define VERSOR_ENVIRONMENT_BINDING_SPECULAR 13  // sampler2D: the prefiltered chain
+#define VERSOR_ENVIRONMENT_BINDING_BRDF 14      // sampler2D: (scale, bias) of F0
+
+// The prefiltering passes' own bindings.
+#define VERSOR_PREFILTER_BINDING_SOURCE 0  // sampler2D: radiance, mip-mapped
+#define VERSOR_PREFILTER_BINDING_OUTPUT 1  // image2D rgba16f: a specular level or the BRDF table
+#define VERSOR_PREFILTER_BINDING_SH 2      // vec4[9] written by the irradiance pass
+
+VERSOR_SHARED_BEGIN
+
+struct GpuIrradiance {
+  vec4 coefficients[9];  // rgb: A_l * L_lm for the real SH basis, band by band
+};
+
+struct GpuPrefilterConstants {
+  uvec4 size;       // x, y: output size, z: source mip levels, w: source level the SH pass reads
+  vec4 parameters;  // x: roughness, y, z: source width and height at level 0
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuIrradiance, 144);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuPrefilterConstants, 32);
+#endif
+
+#endif
