@@ -1,0 +1,179 @@
+// The metallic-roughness pictures against a CPU evaluation of glTF's Appendix B BRDF
+// (tests/support/gltf_brdf.h): a sphere lit by one directional light and a uniform environment,
+// at chosen pixels, in both tangent paths and both lighting paths, within 2/255. The pixels'
+// surface points come from intersecting their rays with the analytic sphere.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <utility>
+
+#include "gltf_brdf.h"
+#include "gpu_test.h"
+#include "shared/environment.h"
+#include "versor/geometry/procedural_mesh.h"
+#include "versor/render/environment.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/scene/camera.h"
+
+namespace versor::render {
+namespace {
+
+using PbrOracleTest = test::GpuTest;
+
+constexpr uint32_t kSize = 129;
+const vec3 kSky(0.35f, 0.45f, 0.6f);  // the uniform environment's radiance
+const vec3 kLightColor(1.6f, 1.5f, 1.4f);
+const vec3 kTowardsLight = glm::normalize(vec3(-0.4f, 0.5f, 0.8f));
+
+float srgb(float linear) {
+  const float c = glm::clamp(linear, 0.0f, 1.0f);
+  return 255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f);
+}
+
+Scene sphere_scene(const test::GltfSurface& surface) {
+  Scene scene;
+  scene.name = "PBR sphere";
+  scene.shading = ShadingModel::pbr;
+  scene.meshes.push_back(uv_sphere(1.0f, 192, 96, false));
+  Material m;
+  m.name = "metallic-roughness";
+  m.base_color = surface.base_color;
+  m.metallic = surface.metallic;
+  m.roughness = surface.roughness;
+  scene.materials.push_back(m);
+  scene.instances.push_back(Instance{"sphere", 0, 0, Spatial{}});
+  scene.camera.fov_y = glm::radians(40.0f);
+  scene.camera.camera_to_world = look_at(vec3(0.0f, 0.0f, 4.0f), vec3(0.0f));
+  scene.light.direction_to_light = kTowardsLight;
+  scene.light.color = kLightColor;
+  return scene;
+}
+
+// Where the ray through pixel (x, y) meets the unit sphere, if it does.
+bool surface_point(const Scene& scene, uint32_t x, uint32_t y, vec3& point) {
+  const float f = 1.0f / std::tan(0.5f * scene.camera.fov_y);
+  const float ndc_x = (float(x) + 0.5f) / kSize * 2.0f - 1.0f;
+  const float ndc_y = (float(y) + 0.5f) / kSize * 2.0f - 1.0f;
+  const Spatial& camera = scene.camera.camera_to_world;
+  const vec3 eye = camera.position;
+  const vec3 ray = glm::normalize(camera.rotation * vec3(ndc_x / f, -ndc_y / f, -1.0f));
+  const float b = glm::dot(eye, ray), c = glm::dot(eye, eye) - 1.0f;
+  const float disc = b * b - c;
+  if (disc <= 0.0f) return false;
+  point = eye + ray * (-b - std::sqrt(disc));
+  return true;
+}
+
+TEST_F(PbrOracleTest, SphereMatchesTheAppendixBBrdfWithImageBasedLight) {
+  const auto environment =
+      std::make_shared<const Environment>(context(), uniform_environment(kSky));
+  const std::pair<uint32_t, uint32_t> pixels[] = {{64, 64}, {40, 50},  {90, 45}, {70, 95},
+                                                  {30, 80}, {100, 80}, {55, 30}};
+  const test::GltfSurface surfaces[] = {{vec3(0.8f, 0.4f, 0.2f), 0.0f, 0.5f},
+                                        {vec3(0.9f, 0.7f, 0.3f), 1.0f, 0.4f},
+                                        {vec3(0.3f, 0.6f, 0.8f), 0.5f, 0.8f},
+                                        {vec3(0.7f, 0.7f, 0.7f), 0.0f, 1.0f}};
+  OffscreenRenderer renderer(context(), {kSize, kSize});
+  float worst = 0.0f;
+  for (const test::GltfSurface& surface : surfaces) {
+    const Scene scene = sphere_scene(surface);
+    GpuScene gpu_scene(context(), scene, environment);
+    for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
+                              std::pair{TangentPath::tbn, LightingPath::forward},
+                              std::pair{TangentPath::quat, LightingPath::deferred},
+                              std::pair{TangentPath::tbn, LightingPath::deferred}}) {
+      const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind, path);
+      for (auto [x, y] : pixels) {
+        vec3 p;
+        ASSERT_TRUE(surface_point(scene, x, y, p)) << x << "," << y;
+        const vec3 n = glm::normalize(p);
+        const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);
+        const vec3 expected = test::gltf_direct(surface, n, kTowardsLight, v, kLightColor) +
+                              test::gltf_uniform_environment(surface, n, v, kSky);
+        for (int c = 0; c < 3; ++c) {
+          const float difference = std::abs(float(image.pixel(x, y)[c]) - srgb(expected[c]));
+          worst = std::max(worst, difference);
+          EXPECT_LE(difference, 2.0f)
+              << "metallic " << surface.metallic << " roughness " << surface.roughness << " "
+              << to_string(kind) << " " << to_string(path) << " pixel " << x << "," << y
+              << " channel " << c << ": " << int(image.pixel(x, y)[c]) << " against "
+              << srgb(expected[c]);
+        }
+      }
+    }
+  }
+  std::printf("worst difference from the CPU BRDF: %.2f/255\n", double(worst));
+}
+
+// Without the environment's light the same sphere is lit by the directional light and the flat
+// ambient colour only: the image-based term is what the first test measures, not something else.
+TEST_F(PbrOracleTest, TurningTheEnvironmentOffLeavesTheDirectLight) {
+  const test::GltfSurface surface{vec3(0.9f, 0.7f, 0.3f), 1.0f, 0.4f};
+  Scene scene = sphere_scene(surface);
+  scene.ambient = vec3(0.0f);
+  GpuScene gpu_scene(context(), scene,
+                     std::make_shared<const Environment>(context(), uniform_environment(kSky)));
+  OffscreenRenderer renderer(context(), {kSize, kSize});
+  ViewOptions view;
+  view.environment_light = false;
+  const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
+                                               LightingPath::forward, {}, view);
+  vec3 p;
+  ASSERT_TRUE(surface_point(scene, 40, 50, p));
+  const vec3 n = glm::normalize(p);
+  const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);
+  const vec3 expected = test::gltf_direct(surface, n, kTowardsLight, v, kLightColor);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.pixel(40, 50)[c], srgb(expected[c]), 2.0f) << c;
+}
+
+// The irradiance the GPU projects from the procedural sky (at its 64-texel-wide mip level) against
+// the CPU's projection of the full-size sky onto the same 9 harmonics: the diffuse light of a
+// non-uniform environment, checked at the zenith, the horizon and the nadir.
+TEST_F(PbrOracleTest, SkyIrradianceMatchesACpuProjection) {
+  const EnvironmentImage sky = procedural_sky();
+  const Environment environment(context(), sky);
+  const auto* gpu = static_cast<const shader::GpuIrradiance*>(environment.irradiance().mapped());
+  const auto basis = [](vec3 d) {
+    return std::array<float, 9>{0.282095f,
+                                0.488603f * d.y,
+                                0.488603f * d.z,
+                                0.488603f * d.x,
+                                1.092548f * d.x * d.y,
+                                1.092548f * d.y * d.z,
+                                0.315392f * (3.0f * d.z * d.z - 1.0f),
+                                1.092548f * d.x * d.z,
+                                0.546274f * (d.x * d.x - d.y * d.y)};
+  };
+  // Irradiance by direct integration of radiance * max(n.l, 0) over the sky's texels, and from
+  // the GPU's coefficients.
+  for (vec3 n : {vec3(0, 1, 0), vec3(1, 0, 0), vec3(0, 0, -1), vec3(0, -1, 0)}) {
+    vec3 direct(0.0f);
+    for (uint32_t y = 0; y < sky.height; ++y) {
+      for (uint32_t x = 0; x < sky.width; ++x) {
+        const vec3 l = environment_direction(sky, float(x), float(y));
+        const float solid_angle = (2.0f * test::kPi / float(sky.width)) *
+                                  (test::kPi / float(sky.height)) *
+                                  std::sin((float(y) + 0.5f) / float(sky.height) * test::kPi);
+        direct +=
+            sky.radiance[size_t(y) * sky.width + x] * std::max(glm::dot(n, l), 0.0f) * solid_angle;
+      }
+    }
+    vec3 from_sh(0.0f);
+    const auto y = basis(n);
+    for (int i = 0; i < 9; ++i) from_sh += vec3(gpu->coefficients[i]) * y[i];
+    std::printf(
+        "n (%+.0f %+.0f %+.0f): irradiance %.3f %.3f %.3f integrated, %.3f %.3f %.3f from "
+        "the GPU's harmonics\n",
+        double(n.x), double(n.y), double(n.z), double(direct.r), double(direct.g), double(direct.b),
+        double(from_sh.r), double(from_sh.g), double(from_sh.b));
+    // Nine harmonics smooth the clamped cosine's response (within 2% on this sky when accepted,
+    // most at the nadir, below the horizon's step): that is the approximation, bounded at 4%.
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(from_sh[c], direct[c], 0.04f * direct[c] + 0.01f) << c;
+  }
+}
+
+}  // namespace
+}  // namespace versor::render
