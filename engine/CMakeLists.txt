@@ -75,6 +75,7 @@ set(VERSOR_RENDER_SOURCES
     render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp
     render/background_pass.cpp
+    render/blend_pass.cpp
     render/scene_passes.cpp
     render/offscreen_renderer.cpp
     render/renderer.cpp)

@@ -21,7 +21,7 @@ layout(location = 0) out vec4 out_color;  // linear; the sRGB target encodes it
 void main() {
   GpuMaterial material = materials[draw.material_index];
   MaterialSample m = sample_material(material, in_uv);
-  apply_alpha_mode(material, m.opacity);
+  float opacity = apply_alpha_mode(material, m.opacity);
   // The light and view vectors arrive in tangent space, so the normal-map texel is used as is.
   vec3 n = gl_FrontFacing ? m.normal : -m.normal;  // double-sided: the back face's normal reversed
   ShadingInputs s = shading_inputs(material, m);
@@ -35,5 +35,5 @@ void main() {
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world);
     color += shade_light(model, s, n, normalize(in_light_tangent[i]), v, radiance);
   }
-  out_color = vec4(color, 1.0);  // blended materials: drawn opaque until the blend pass
+  out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }

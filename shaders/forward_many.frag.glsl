@@ -20,7 +20,7 @@ layout(location = 0) out vec4 out_color;
 void main() {
   GpuMaterial material = materials[draw.material_index];
   MaterialSample m = sample_material(material, in_uv);
-  apply_alpha_mode(material, m.opacity);
+  float opacity = apply_alpha_mode(material, m.opacity);
   vec4 q = normalize(in_world_to_tangent);
   float h = in_handedness >= 0.0 ? 1.0 : -1.0;
   vec3 n = gl_FrontFacing ? m.normal : -m.normal;
@@ -37,5 +37,5 @@ void main() {
     vec3 l = normalize(qtangent_from_object(q, h, to_light(light, in_world)));
     color += shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, in_world));
   }
-  out_color = vec4(color, 1.0);  // blended materials: drawn opaque until the blend pass
+  out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }

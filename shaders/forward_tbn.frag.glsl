@@ -19,7 +19,7 @@ layout(location = 0) out vec4 out_color;
 void main() {
   GpuMaterial material = materials[draw.material_index];
   MaterialSample m = sample_material(material, in_uv);
-  apply_alpha_mode(material, m.opacity);
+  float opacity = apply_alpha_mode(material, m.opacity);
   vec3 tangent;
   vec3 n = tbn_mapped_normal(in_normal, in_tangent, m.normal, tangent);
   ShadingInputs s = shading_inputs(material, m);
@@ -31,5 +31,5 @@ void main() {
     vec3 l = normalize(to_light(light, in_world));
     color += shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, in_world));
   }
-  out_color = vec4(color, 1.0);  // blended materials: drawn opaque until the blend pass
+  out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }

@@ -16,7 +16,11 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
   validate(scene);
   if (scene.instances.empty()) throw Error("scene '" + scene.name + "' has nothing to draw");
   if (!environment_) environment_ = Environment::sky(context);
-  for (const Mesh& mesh : scene.meshes) meshes_.push_back(upload_mesh(context, mesh));
+  for (const Mesh& mesh : scene.meshes) {
+    meshes_.push_back(upload_mesh(context, mesh));
+    const Bounds b = bounds(mesh);
+    mesh_centres_.push_back(0.5f * (b.min + b.max));
+  }
 
   textures_ = std::make_unique<SceneTextures>(context, scene);
 
@@ -25,6 +29,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
     const Instance& instance = scene.instances[i];
     GpuDraw draw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0},
                  scene.materials[instance.material].double_sided};
+    draw.blended = scene.materials[instance.material].alpha_mode == AlphaMode::blend;
     if (instance.skin >= 0) {
       // Skinned vertices are in world space: the draw's node spatial is the identity.
       const uint32_t n = meshes_[instance.mesh].vertex_count;
@@ -155,6 +160,20 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOpt
   const shader::GpuView view = view_uniform(scene, extent, options, gpu_lights, light_count_);
   std::memcpy(view_.mapped(), &view, sizeof(view));
   view_options_ = options;
+
+  // Blended draws back to front. Skinned instances' vertices are in world space already, but
+  // their instance spatial still places their bind-pose bounds near where they are drawn.
+  blended_order_.clear();
+  std::vector<float> distance(draws_.size(), 0.0f);
+  const vec3 eye = scene.camera.camera_to_world.position;
+  for (uint32_t i = 0; i < draws_.size(); ++i) {
+    if (!draws_[i].blended) continue;
+    const vec3 centre = scene.instances[i].node_to_world.apply_point(mesh_centres_[draws_[i].mesh]);
+    distance[i] = glm::dot(centre - eye, centre - eye);
+    blended_order_.push_back(i);
+  }
+  std::stable_sort(blended_order_.begin(), blended_order_.end(),
+                   [&](uint32_t a, uint32_t b) { return distance[a] > distance[b]; });
 }
 
 }  // namespace versor::render

@@ -77,6 +77,7 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
       forward_(context, color_format),
       reference_(context, color_format, kDepthFormat),
       background_(context, color_format, kDepthFormat),
+      blend_(context, color_format, kDepthFormat),
       gbuffer_(context),
       lighting_(context) {}
 
@@ -120,6 +121,7 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
   }
   // A flat background is the clear colour; the environment needs the background pass.
   if (scene.view_options().environment_background) background_.record(cmd, scene, t.extent);
+  blend_.record(cmd, scene, t.extent, kind);
   if (overlay) overlay(cmd, t.extent);
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
@@ -178,12 +180,13 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   region.dstOffsets[1] = region.srcOffsets[1];
   vkCmdBlitImage(cmd, g.lit().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.color_image,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
-  if (!overlay) {
+  if (!overlay && scene.blended_order().empty()) {
     finish_color(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
     return;
   }
-  // The overlay draws onto the lit picture, depth-tested against the G-buffer pass's depth.
+  // Blended surfaces, then the overlay, draw onto the lit picture, depth-tested against the
+  // G-buffer pass's depth.
   gpu::transition_image(
       cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
@@ -199,7 +202,8 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   VkRenderingAttachmentInfo depth = depth_attachment(t.depth, false);
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
   begin_rendering(cmd, t.extent, {color}, depth);
-  overlay(cmd, t.extent);
+  blend_.record(cmd, scene, t.extent, kind);
+  if (overlay) overlay(cmd, t.extent);
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);

@@ -1,5 +1,6 @@
-// The loop both forward passes share: viewport and scissor, then per draw the pipeline (culled
-// or double-sided), the pass's descriptors, the draw constants and the indexed draw.
+// The loop the opaque passes share: viewport and scissor, then per opaque draw (blended ones are
+// the blend pass's) the pipeline (culled or double-sided), the pass's descriptors, the draw
+// constants and the indexed draw.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -21,6 +22,7 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkPipeline bound = VK_NULL_HANDLE;
   for (const GpuDraw& draw : scene.draws()) {
+    if (draw.blended) continue;
     const VkPipeline pipeline = draw.double_sided ? double_sided : culled;
     if (pipeline != bound) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);

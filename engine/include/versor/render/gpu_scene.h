@@ -27,6 +27,7 @@ struct GpuDraw {
   shader::GpuDrawConstants constants;
   bool double_sided;
   int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
+  bool blended = false;  // glTF alphaMode BLEND: drawn after the opaque scene, back to front
 };
 
 // A skinned instance's per-frame vertices, written by the skinning pass and read by the draws in
@@ -68,6 +69,9 @@ class GpuScene {
 
   const std::vector<GpuMesh>& meshes() const { return meshes_; }
   const std::vector<GpuDraw>& draws() const { return draws_; }
+  // The blended draws (indices into draws()), farthest from the camera first, as of the last
+  // update_frame: by the distance of each instance's bounds centre.
+  const std::vector<uint32_t>& blended_order() const { return blended_order_; }
   const std::vector<GpuSkinnedInstance>& skinned() const { return skinned_; }
   const std::vector<GpuSkinBones>& skin_bones() const { return skin_bones_; }
   const std::vector<GpuMaterialTextures>& material_textures() const {
@@ -105,6 +109,8 @@ class GpuScene {
 
   std::vector<GpuMesh> meshes_;
   std::vector<GpuDraw> draws_;
+  std::vector<vec3> mesh_centres_;  // bounds centres, for sorting the blended draws
+  std::vector<uint32_t> blended_order_;
   std::vector<GpuSkinnedInstance> skinned_;
   std::vector<GpuSkinBones> skin_bones_;
   std::unique_ptr<SceneTextures> textures_;

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "versor/render/background_pass.h"
+#include "versor/render/blend_pass.h"
 #include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
@@ -62,6 +63,7 @@ class ScenePasses {
   ForwardPass forward_;
   ForwardTbnPass reference_;
   BackgroundPass background_;
+  BlendPass blend_;
   GBufferPass gbuffer_;
   DeferredLightingPass lighting_;
 };
