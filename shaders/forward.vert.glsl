@@ -18,6 +18,7 @@ layout(location = 3) out vec3 out_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];  //
 // The frame itself, for what needs world space (the image-based light's lookups).
 layout(location = 3 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_world_to_tangent;
 layout(location = 4 + VERSOR_FORWARD_LIGHT_SLOTS) out float out_handedness;
+layout(location = 5 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_color;  // COLOR_0
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -36,5 +37,6 @@ void main() {
   out_world = world;
   out_world_to_tangent = world_to_tangent;
   out_handedness = handedness;
+  out_color = colors[gl_VertexIndex];
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
 }

@@ -13,11 +13,13 @@ layout(std430, set = 0, binding = VERSOR_TBN_BINDING_TANGENTS) readonly buffer T
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_NODES) readonly buffer Nodes { GpuNodeMatrices nodes[]; };
+layout(std430, set = 0, binding = VERSOR_TBN_BINDING_COLORS) readonly buffer Colors { vec4 colors[]; };
 
 layout(location = 0) out vec4 out_uv;
 layout(location = 1) out vec3 out_world;
 layout(location = 2) out vec3 out_normal;   // world space
 layout(location = 3) out vec4 out_tangent;  // world space, w = bitangent sign
+layout(location = 4) out vec4 out_color;    // COLOR_0
 
 void main() {
   GpuNodeMatrices node = nodes[draw.node_index];
@@ -28,4 +30,5 @@ void main() {
   vec4 tangent = tangents[gl_VertexIndex];
   out_tangent = vec4(mat3(node.model) * tangent.xyz, tangent.w);
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
+  out_color = colors[gl_VertexIndex];
 }

@@ -66,10 +66,11 @@ vec3 material_tangent_normal(GpuMaterial material, MaterialUv uv) {
   return pattern_normal(material, uv.uv.xy);
 }
 
-MaterialSample sample_material(GpuMaterial material, vec4 uv01) {
+// `vertex_color`: the interpolated COLOR_0 (white without one).
+MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 vertex_color) {
   MaterialUv uv = material_uv(uv01);
   MaterialSample m;
-  vec4 base = material.base_color * vec4(vec3(pattern_checker(material, uv01.xy)), 1.0);
+  vec4 base = material.base_color * vertex_color * vec4(vec3(pattern_checker(material, uv01.xy)), 1.0);
   if (has_texture(material, VERSOR_TEXTURE_BASE_COLOR))
     base *= sample_material_texture(material, VERSOR_TEXTURE_BASE_COLOR, uv);
   m.base_color = base.rgb;

@@ -15,6 +15,7 @@ layout(location = 0) out vec4 out_uv;                 // xy: TEXCOORD_0, zw: TEX
 layout(location = 1) out vec4 out_world_to_tangent;   // interpolated, normalized per fragment
 layout(location = 2) out float out_handedness;
 layout(location = 3) out vec3 out_world;
+layout(location = 4) out vec4 out_color;  // COLOR_0
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -24,5 +25,6 @@ void main() {
   out_world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
   out_handedness = position_handedness.w;
   out_world = world;
+  out_color = colors[gl_VertexIndex];
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
 }

@@ -84,6 +84,7 @@ void validate(const Mesh& mesh) {
     }
   };
   optional_count(mesh.uvs1.size(), "TEXCOORD_1 values");
+  optional_count(mesh.colors.size(), "COLOR_0 values");
   optional_count(mesh.joints.size(), "JOINTS_0 values");
   optional_count(mesh.joints1.size(), "JOINTS_1 values");
   optional_count(mesh.reference_normals.size(), "reference normals");
@@ -116,6 +117,10 @@ void validate(const Mesh& mesh) {
     }
     if (!mesh.uvs1.empty() && !(finite(mesh.uvs1[v].x) && finite(mesh.uvs1[v].y))) {
       throw Error(where + "vertex " + std::to_string(v) + " has a TEXCOORD_1 that is not finite");
+    }
+    if (!mesh.colors.empty() && !(finite(mesh.colors[v].x) && finite(mesh.colors[v].y) &&
+                                  finite(mesh.colors[v].z) && finite(mesh.colors[v].w))) {
+      throw Error(where + "vertex " + std::to_string(v) + " has a COLOR_0 that is not finite");
     }
     if (!mesh.reference_normals.empty()) {
       const vec3& normal = mesh.reference_normals[v];
@@ -163,13 +168,15 @@ Bounds bounds(const Mesh& mesh) {
 }
 
 void append(Mesh& mesh, const Mesh& part) {
-  assert(mesh.uvs1.empty() == part.uvs1.empty() && mesh.joints.empty() == part.joints.empty() &&
+  assert(mesh.uvs1.empty() == part.uvs1.empty() && mesh.colors.empty() == part.colors.empty() &&
+         mesh.joints.empty() == part.joints.empty() &&
          mesh.joints1.empty() == part.joints1.empty());
   const auto offset = static_cast<uint32_t>(mesh.positions.size());
   insert_all(mesh.positions, part.positions);
   insert_all(mesh.frames, part.frames);
   insert_all(mesh.uvs, part.uvs);
   insert_all(mesh.uvs1, part.uvs1);
+  insert_all(mesh.colors, part.colors);
   insert_all(mesh.joints, part.joints);
   insert_all(mesh.weights, part.weights);
   insert_all(mesh.joints1, part.joints1);
@@ -185,6 +192,7 @@ uint32_t append_vertex_copy(Mesh& mesh, uint32_t v) {
   copy_back(mesh.frames, v);
   copy_back(mesh.uvs, v);
   copy_back(mesh.uvs1, v);
+  copy_back(mesh.colors, v);
   copy_back(mesh.joints, v);
   copy_back(mesh.weights, v);
   copy_back(mesh.joints1, v);
@@ -205,6 +213,7 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
                                      mesh.frames[a].handedness});
   mesh.uvs.push_back((mesh.uvs[a] + mesh.uvs[b]) * 0.5f);
   if (!mesh.uvs1.empty()) mesh.uvs1.push_back((mesh.uvs1[a] + mesh.uvs1[b]) * 0.5f);
+  if (!mesh.colors.empty()) mesh.colors.push_back((mesh.colors[a] + mesh.colors[b]) * 0.5f);
   if (!mesh.joints.empty()) merge_influences(mesh, a, b);
   if (!mesh.reference_normals.empty()) {
     const vec3 n = mesh.reference_normals[a] + mesh.reference_normals[b];

@@ -24,6 +24,7 @@ void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
   remap(s.tangents, source);
   remap(s.uvs, source);
   remap(s.uvs1, source);
+  remap(s.colors, source);
   remap(s.joints, source);
   remap(s.joints1, source);
   remap(s.weights, source);
@@ -50,6 +51,7 @@ void check_sizes(const VertexStreams& s) {
   check(s.tangents.size(), "TANGENT");
   check(s.uvs.size(), "TEXCOORD_0");
   check(s.uvs1.size(), "TEXCOORD_1");
+  check(s.colors.size(), "COLOR_0");
   check(s.joints.size(), "JOINTS_0");
   check(s.weights.size(), "WEIGHTS_0");
   check(s.joints1.size(), "JOINTS_1");
@@ -173,6 +175,7 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   mesh.uvs =
       s.uvs.empty() ? std::vector<vec2>(mesh.positions.size(), vec2(0.0f)) : std::move(s.uvs);
   mesh.uvs1 = std::move(s.uvs1);
+  mesh.colors = std::move(s.colors);
   mesh.joints = std::move(s.joints);
   mesh.weights = std::move(s.weights);
   mesh.joints1 = std::move(s.joints1);

@@ -23,6 +23,11 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
   gpu_mesh.uvs1 = gpu::create_buffer_with_data(
       context, std::span<const vec2>(mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1), storage,
       mesh.name + " uvs1");
+  gpu_mesh.colors = gpu::create_buffer_with_data(
+      context,
+      std::span<const vec4>(mesh.colors.empty() ? std::vector<vec4>(mesh.vertex_count(), vec4(1.0f))
+                                                : mesh.colors),
+      storage, mesh.name + " colours");
   gpu_mesh.indices =
       gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");

@@ -226,6 +226,20 @@ std::vector<vec2> read_uv(const tinygltf::Model& model, int accessor, const std:
   return out;
 }
 
+std::vector<vec4> read_color(const tinygltf::Model& model, int accessor, const std::string& what) {
+  const bool rgb = accessor >= 0 && size_t(accessor) < model.accessors.size() &&
+                   model.accessors[size_t(accessor)].type == TINYGLTF_TYPE_VEC3;
+  const Elements e = read(model, accessor, what, rgb ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4,
+                          {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                           TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                          true);
+  require_finite(e, what);
+  std::vector<vec4> out(e.count);
+  for (size_t i = 0; i < e.count; ++i)
+    out[i] = vec4(e.at(i, 0), e.at(i, 1), e.at(i, 2), rgb ? 1.0f : e.at(i, 3));
+  return out;
+}
+
 std::vector<vec4> read_weights(const tinygltf::Model& model, int accessor,
                                const std::string& what) {
   const Elements e = read(model, accessor, what, TINYGLTF_TYPE_VEC4,

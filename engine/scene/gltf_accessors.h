@@ -17,6 +17,8 @@ namespace versor::gltf {
 std::vector<vec3> read_vec3(const tinygltf::Model& model, int accessor, const std::string& what);
 std::vector<vec4> read_vec4(const tinygltf::Model& model, int accessor, const std::string& what);
 // FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (as TEXCOORD_n allows).
+// COLOR_0: VEC3 or VEC4 of float, normalized unsigned byte or short; vec3 gets alpha 1.
+std::vector<vec4> read_color(const tinygltf::Model& model, int accessor, const std::string& what);
 std::vector<vec2> read_uv(const tinygltf::Model& model, int accessor, const std::string& what);
 // FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT (as WEIGHTS_n allows).
 std::vector<vec4> read_weights(const tinygltf::Model& model, int accessor, const std::string& what);

@@ -313,6 +313,8 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
     s.uvs = gltf::read_uv(model, a, where + " TEXCOORD_0");
   if (int a = attribute(p, "TEXCOORD_1"); a >= 0)
     s.uvs1 = gltf::read_uv(model, a, where + " TEXCOORD_1");
+  if (int a = attribute(p, "COLOR_0"); a >= 0)
+    s.colors = gltf::read_color(model, a, where + " COLOR_0");
   if (int a = attribute(p, "JOINTS_0"); a >= 0)
     s.joints = gltf::read_joints(model, a, where + " JOINTS_0");
   if (int a = attribute(p, "WEIGHTS_0"); a >= 0)

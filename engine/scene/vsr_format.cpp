@@ -117,6 +117,7 @@ void write_mesh(Writer& w, const Mesh& m) {
   w.array(frames);
   w.array(m.uvs);
   w.array(m.uvs1);
+  w.array(m.colors);
   w.array(m.joints);
   w.array(m.weights);
   w.array(m.joints1);
@@ -139,6 +140,7 @@ Mesh read_mesh(Reader& r) {
   }
   m.uvs = r.array<vec2>("mesh uvs");
   m.uvs1 = r.array<vec2>("mesh uvs1");
+  m.colors = r.array<vec4>("mesh colours");
   m.joints = r.array<u16vec4>("mesh joints");
   m.weights = r.array<vec4>("mesh weights");
   m.joints1 = r.array<u16vec4>("mesh joints1");

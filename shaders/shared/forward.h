@@ -17,6 +17,8 @@
   (VERSOR_DRAW_BINDING_VERTICES + 3)  // vec2[]: TEXCOORD_1 (or _0)
 #define VERSOR_FORWARD_BINDING_NODES \
   (VERSOR_DRAW_BINDING_VERTICES + 4)  // GpuSpatial[]: node to world
+#define VERSOR_FORWARD_BINDING_COLORS \
+  (VERSOR_DRAW_BINDING_VERTICES + 5)  // vec4[]: COLOR_0 (or white)
 
 // Tangent-space light vectors a forward shader build interpolates: all of GpuView.lights, or 1 in
 // the forward_1light variant, chosen per frame by the scene's light count (fewer interpolants).

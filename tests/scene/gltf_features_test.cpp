@@ -153,3 +153,132 @@ TEST(GltfFeatures, ExportedGltfReadsBackWithTheSameFrames) {
 
 }  // namespace
 }  // namespace versor
+
+namespace versor {
+namespace {
+
+std::string base64(const std::vector<uint8_t>& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const uint32_t n = (uint32_t(bytes[i]) << 16) |
+                       (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
+                       (i + 2 < bytes.size() ? uint32_t(bytes[i + 2]) : 0);
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? table[n & 63] : '=';
+  }
+  return out;
+}
+
+// One triangle whose COLOR_0 is stored as `type` of `component` (normalized when asked), the
+// values given as the file's integers or floats.
+Scene triangle_with_colors(const char* type, int component, bool normalized,
+                           const std::vector<double>& values) {
+  std::vector<uint8_t> bytes;
+  const auto put = [&](const void* p, size_t n) {
+    bytes.insert(bytes.end(), static_cast<const uint8_t*>(p), static_cast<const uint8_t*>(p) + n);
+  };
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  put(positions, sizeof(positions));
+  for (double v : values) {
+    if (component == 5126) {
+      const float f = float(v);
+      put(&f, 4);
+    } else if (component == 5121) {
+      const uint8_t b = uint8_t(v);
+      put(&b, 1);
+    } else {
+      const uint16_t s = uint16_t(v);
+      put(&s, 2);
+    }
+  }
+  while (bytes.size() % 4) bytes.push_back(0);
+  const size_t colour_bytes = bytes.size() - sizeof(positions);
+  nlohmann::json accessor = {
+      {"bufferView", 1}, {"componentType", component}, {"count", 3}, {"type", type}};
+  if (normalized) accessor["normalized"] = true;
+  const nlohmann::json gltf = {
+      {"asset", {{"version", "2.0"}}},
+      {"buffers",
+       {{{"byteLength", bytes.size()},
+         {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", sizeof(positions)}},
+        {{"buffer", 0}, {"byteOffset", sizeof(positions)}, {"byteLength", colour_bytes}}}},
+      {"accessors",
+       {{{"bufferView", 0},
+         {"componentType", 5126},
+         {"count", 3},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {1, 1, 0}}},
+        accessor}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}}}}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"scene", 0}};
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "versor_vertex_colour_test.gltf";
+  std::ofstream(file) << gltf.dump();
+  try {
+    Scene scene = import_gltf(file);
+    std::filesystem::remove(file);
+    return scene;
+  } catch (...) {
+    std::filesystem::remove(file);
+    throw;
+  }
+}
+
+// COLOR_0 as glTF allows it: VEC3 or VEC4 of float, normalized unsigned byte or normalized
+// unsigned short; VEC3 colours are opaque. Flat normals split the triangle's corners, so the
+// colours are compared as a set per corner position.
+TEST(GltfFeatures, VertexColoursAreReadInEveryFormatGltfAllows) {
+  struct Case {
+    const char* type;
+    int component;
+    std::vector<double> values;
+    std::vector<vec4> expected;
+  };
+  const Case cases[] = {
+      {"VEC3", 5126, {1, 0, 0, 0, 1, 0, 0, 0, 0.5}, {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 0.5f, 1}}},
+      {"VEC4",
+       5126,
+       {1, 0, 0, 0.25, 0, 1, 0, 0.5, 0, 0, 1, 1},
+       {{1, 0, 0, 0.25f}, {0, 1, 0, 0.5f}, {0, 0, 1, 1}}},
+      {"VEC4",
+       5121,
+       {255, 0, 0, 255, 0, 51, 0, 255, 0, 0, 255, 0},
+       {{1, 0, 0, 1}, {0, 0.2f, 0, 1}, {0, 0, 1, 0}}},
+      {"VEC3",
+       5123,
+       {65535, 0, 0, 0, 13107, 0, 0, 0, 65535},
+       {{1, 0, 0, 1}, {0, 0.2f, 0, 1}, {0, 0, 1, 1}}}};
+  for (const Case& c : cases) {
+    const Scene scene = triangle_with_colors(c.type, c.component, c.component != 5126, c.values);
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const Mesh& mesh = scene.meshes[0];
+    ASSERT_EQ(mesh.colors.size(), mesh.vertex_count()) << c.type << " " << c.component;
+    const vec3 corners[3] = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)};
+    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+      for (int k = 0; k < 3; ++k) {
+        if (glm::length(mesh.positions[v] - corners[k]) > 1e-6f) continue;
+        for (int i = 0; i < 4; ++i)
+          EXPECT_NEAR(mesh.colors[v][i], c.expected[k][i], 1e-4f)
+              << c.type << " " << c.component << " corner " << k << " component " << i;
+      }
+    }
+  }
+  // Integers that are not normalized are not colours: refused, naming the attribute.
+  try {
+    triangle_with_colors("VEC4", 5121, false, std::vector<double>(12, 255.0));
+    ADD_FAILURE() << "unnormalized unsigned byte colours were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("COLOR_0"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace versor

@@ -21,6 +21,7 @@ struct Mesh {
   std::vector<TangentFrame> frames;
   std::vector<vec2> uvs;         // TEXCOORD_0; zeros when the source has none
   std::vector<vec2> uvs1;        // TEXCOORD_1; empty when absent
+  std::vector<vec4> colors;      // COLOR_0, linear RGBA; empty when absent (white)
   std::vector<u16vec4> joints;   // JOINTS_0; empty when the mesh is not skinned
   std::vector<vec4> weights;     // WEIGHTS_0; as joints
   std::vector<u16vec4> joints1;  // JOINTS_1 / WEIGHTS_1: a second set of four influences
@@ -65,10 +66,10 @@ void append(Mesh& mesh, const Mesh& part);
 // Appends a copy of vertex v (every attribute) and returns its index.
 uint32_t append_vertex_copy(Mesh& mesh, uint32_t v);
 
-// Appends the vertex half-way between a and b and returns its index: position and UVs averaged,
-// frame quaternion normalize(q_a + q_b) (the plain sum, which lies in the 4D hemisphere of both
-// whenever q_a != -q_b; see hemisphere.h), handedness of a, skin influences of both ends merged
-// with half weight each, the four largest kept per set and renormalized.
+// Appends the vertex half-way between a and b and returns its index: position, UVs and colours
+// averaged, frame quaternion normalize(q_a + q_b) (the plain sum, which lies in the 4D hemisphere
+// of both whenever q_a != -q_b; see hemisphere.h), handedness of a, skin influences of both ends
+// merged with half weight each, the four largest kept per set and renormalized.
 uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b);
 
 // Reverses the winding of every triangle (for mirrored instances).

@@ -22,6 +22,7 @@ struct VertexStreams {
   std::vector<vec4> tangents;  // empty when absent; w = handedness
   std::vector<vec2> uvs;       // TEXCOORD_0, empty when absent
   std::vector<vec2> uvs1;      // TEXCOORD_1, empty when absent
+  std::vector<vec4> colors;    // COLOR_0 as linear RGBA (vec3 files: alpha 1), empty when absent
   std::vector<u16vec4> joints, joints1;
   std::vector<vec4> weights, weights1;
   std::vector<uint32_t> indices;  // triangle list

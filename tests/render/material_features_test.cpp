@@ -1,0 +1,121 @@
+// Material inputs drawn as glTF defines them, against analytic values: COLOR_0 multiplies the
+// base colour (interpolated across the triangle), and emissive light is emissiveFactor x
+// KHR_materials_emissive_strength, added to the lit colour. Every check in four pipelines.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "assets.h"
+#include "gpu_test.h"
+#include "versor/geometry/procedural_mesh.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/scene/camera.h"
+#include "versor/scene/framing.h"
+#include "versor/scene/gltf_import.h"
+
+namespace versor::render {
+namespace {
+
+using MaterialFeaturesTest = test::GpuTest;
+
+const std::pair<TangentPath, LightingPath> kPipelines[] = {
+    {TangentPath::quat, LightingPath::forward},
+    {TangentPath::tbn, LightingPath::forward},
+    {TangentPath::quat, LightingPath::deferred},
+    {TangentPath::tbn, LightingPath::deferred}};
+
+float srgb(float linear) {
+  const float c = glm::clamp(linear, 0.0f, 1.0f);
+  return 255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f);
+}
+
+// A square facing the camera and filling the middle of the image, lit by nothing but a white
+// ambient light of 1 under the Phong model: each pixel is its base colour.
+Scene flat_square(const std::vector<vec4>& colors) {
+  Scene scene;
+  scene.name = "flat square";
+  scene.shading = ShadingModel::phong;
+  Mesh mesh = ground_plane(2.0f, 1.0f);
+  mesh.colors = colors;
+  scene.meshes.push_back(mesh);
+  Material m;
+  m.name = "white";
+  m.base_color = vec3(1.0f);
+  m.specular = 0.0f;
+  scene.materials.push_back(m);
+  Spatial s;
+  s.rotation = glm::angleAxis(glm::radians(90.0f), vec3(1.0f, 0.0f, 0.0f));
+  scene.instances.push_back(Instance{"square", 0, 0, s});
+  scene.camera.fov_y = glm::radians(40.0f);
+  scene.camera.camera_to_world = look_at(vec3(0.0f, 0.0f, 4.0f), vec3(0.0f));
+  scene.light.color = vec3(0.0f);
+  scene.ambient = vec3(1.0f);
+  return scene;
+}
+
+TEST_F(MaterialFeaturesTest, VertexColoursMultiplyTheBaseColourAcrossTheTriangle) {
+  const size_t n = flat_square({}).meshes[0].vertex_count();
+  // Every vertex's colour from its position: red along +x, green along the square's other axis.
+  Mesh probe = ground_plane(2.0f, 1.0f);
+  std::vector<vec4> colors(n);
+  for (size_t v = 0; v < n; ++v) {
+    const vec3 p = probe.positions[v];
+    colors[v] = vec4(0.5f + 0.5f * p.x, 0.5f - 0.5f * p.z, 0.25f, 1.0f);
+  }
+  const Scene coloured = flat_square(colors), plain = flat_square({});
+  OffscreenRenderer renderer(context(), {129, 129});
+  GpuScene gpu_coloured(context(), coloured), gpu_plain(context(), plain);
+  for (auto [kind, path] : kPipelines) {
+    const auto image = renderer.render(gpu_coloured, coloured, nullptr, kind, path);
+    const auto white = renderer.render(gpu_plain, plain, nullptr, kind, path);
+    // The centre sees the square's centre: the colours' average there, (0.5, 0.5, 0.25).
+    const vec3 expected(0.5f, 0.5f, 0.25f);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(image.pixel(64, 64)[c], srgb(expected[c]), 2.0f)
+          << to_string(kind) << " " << to_string(path) << " channel " << c;
+      EXPECT_NEAR(white.pixel(64, 64)[c], 255.0f, 1.0f) << "without COLOR_0 the square is white";
+    }
+    // Right of the centre more red, left less; the gradient follows the vertices' colours.
+    EXPECT_GT(image.pixel(90, 64)[0], image.pixel(64, 64)[0] + 10);
+    EXPECT_LT(image.pixel(38, 64)[0] + 10, image.pixel(64, 64)[0]);
+  }
+}
+
+// Emissive light adds to the lit colour in every pipeline (the deferred one carries it in the lit
+// target from the G-buffer pass): base 0.3 under ambient 1, plus emissive (0.2, 0.1, 0.05).
+TEST_F(MaterialFeaturesTest, EmissiveLightAddsToTheLitColour) {
+  Scene scene = flat_square({});
+  scene.materials[0].base_color = vec3(0.3f);
+  scene.materials[0].emissive = vec3(0.2f, 0.1f, 0.05f);
+  OffscreenRenderer renderer(context(), {129, 129});
+  GpuScene gpu(context(), scene);
+  const vec3 expected(0.5f, 0.4f, 0.35f);
+  for (auto [kind, path] : kPipelines) {
+    const auto image = renderer.render(gpu, scene, nullptr, kind, path);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(image.pixel(64, 64)[c], srgb(expected[c]), 2.0f)
+          << to_string(kind) << " " << to_string(path) << " channel " << c;
+  }
+}
+
+// EmissiveStrengthTest: cubes EmitN whose emissiveFactor (0.1, 0.5, 0.9) the extension scales by N
+// (Emit1 has no extension): the emissive light Versor draws is the product.
+TEST(EmissiveStrength, TheExtensionScalesTheEmissiveFactor) {
+  const auto file = test::assets_dir() / "EmissiveStrengthTest" / "EmissiveStrengthTest.gltf";
+  VERSOR_REQUIRE_MODEL(file);
+  const Scene scene = import_gltf(file);
+  int checked = 0;
+  for (const Material& m : scene.materials) {
+    if (m.name.rfind("Emit", 0) != 0) continue;
+    const float strength = std::stof(m.name.substr(4));
+    const vec3 expected = vec3(0.1f, 0.5f, 0.9f) * strength;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(m.emissive[c], expected[c], 1e-5f) << m.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);
+}
+
+}  // namespace
+}  // namespace versor::render
