@@ -209,6 +209,9 @@ set_tests_properties(bench.table_short PROPERTIES TIMEOUT 300)
 versor_add_run(bench.lights_short 0 "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 16 .*TBN 20"
                versor-bench lights --size 160x120 --frames 1 --lights 1,8)
 # The soak, short: three cycles (the first sets the level the others must come back to).
+versor_add_run(bench.materials_short 0
+               "\\| WaterBottle \\|.*\\| procedural sky.*G-buffer bytes per pixel, depth included: quaternion 16"
+               versor-bench materials --size 160x120 --frames 1)
 versor_add_run(bench.soak_short 0 "live allocations and resident memory came back to their level"
                versor-bench soak --cycles 3 --frames 1)
 set_tests_properties(bench.soak_short PROPERTIES TIMEOUT 600)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command_line.h"
+#include "materials.h"
 #include "measurements.h"
 #include "plot.h"
 #include "soak.h"
@@ -31,7 +32,8 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: versor-bench frames|lights|skinning|table|soak [options]
+constexpr const char* kUsage =
+    R"(usage: versor-bench frames|lights|skinning|table|soak|materials [options]
 
 frames: renders each scene at the given size through the quaternion pipeline and through the
 reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
@@ -42,6 +44,11 @@ lights: renders the many-lights scene (the default scene with N point and spot l
 range) with 1, 64 and 256 lights through the forward pipeline, the deferred pipeline and the
 deferred reference (TBN G-buffer) pipeline, alternating frame by frame, and prints the median GPU
 frame times as ratios against forward with 1 light, and the G-buffer bytes per pixel.
+
+materials: the metallic-roughness shading against the chapter's Phong model on WaterBottle,
+FlightHelmet and MetalRoughSpheresNoTextures, forward and deferred, in one run (median GPU frame
+times and their ratios); the time to upload and prefilter an environment; the G-buffer's bytes
+per pixel.
 
 soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
 models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints
@@ -171,7 +178,7 @@ int main(int argc, char** argv) {
   }
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
-      benchmark != "table" && benchmark != "soak")
+      benchmark != "table" && benchmark != "soak" && benchmark != "materials")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -232,6 +239,8 @@ int main(int argc, char** argv) {
       return finish(run_lights(context, {width, height}, frames, light_counts, svg));
     if (benchmark == "table") return finish(versor::bench::run_table(context, short_run));
     if (benchmark == "skinning") return finish(run_skinning(context, frames, assets));
+    if (benchmark == "materials")
+      return finish(versor::bench::run_materials(context, assets, {width, height}, frames));
     if (benchmark == "soak")
       return finish(versor::bench::run_soak(context, assets, cycles, frames_given ? frames : 4));
     struct Entry {
