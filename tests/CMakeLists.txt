@@ -133,6 +133,17 @@ foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
                     --time 0.75 --shading phong)
 endforeach()
 
+# The files' metallic-roughness materials (docs/materials.md), forward and deferred.
+foreach(model AlphaBlendModeTest/AlphaBlendModeTest.gltf TextureTransformTest/TextureTransformTest.gltf
+              MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf VertexColorTest/VertexColorTest.gltf
+              EmissiveStrengthTest/EmissiveStrengthTest.gltf WaterBottle/WaterBottle.gltf)
+  get_filename_component(stem ${model} NAME_WE)
+  versor_add_golden(${stem}_pbr ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240)
+  versor_add_golden(${stem}_pbr_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --pipeline deferred)
+endforeach()
+versor_add_golden(WaterBottle_pbr_sky ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf --size 320x240
+                  --background environment)
+
 # The programs answer --help and reject bad input with a clear message and exit status.
 versor_add_run(cli.view_help 0 "usage: versor-view" versor-view --help)
 versor_add_run(cli.diff_help 0 "usage: versor-diff" versor-diff --help)
