@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -278,6 +279,69 @@ TEST(GltfFeatures, VertexColoursAreReadInEveryFormatGltfAllows) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("COLOR_0"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace versor
+
+namespace versor {
+namespace {
+
+Scene import_edited(const std::function<void(nlohmann::json&)>& edit, ImportReport* report) {
+  std::ifstream in(std::filesystem::path(VERSOR_TEST_DATA) / "transforms_cameras_lights.gltf");
+  nlohmann::json gltf = nlohmann::json::parse(in);
+  edit(gltf);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "versor_extensions_test.gltf";
+  std::ofstream(file) << gltf.dump();
+  struct Remove {
+    std::filesystem::path file;
+    ~Remove() { std::filesystem::remove(file); }
+  } remove{file};
+  return import_gltf(file, {}, report);
+}
+
+// glTF's rule for extensions: one in extensionsRequired that Versor does not draw refuses the
+// file, quoting the rule; one only in extensionsUsed is drawn without it and named in one warning;
+// one Versor draws may be required.
+TEST(GltfFeatures, ExtensionsAreRefusedOrNamedNeverIgnoredSilently) {
+  try {
+    import_edited(
+        [](nlohmann::json& g) {
+          g["extensionsUsed"] = {"KHR_materials_anisotropy"};
+          g["extensionsRequired"] = {"KHR_materials_anisotropy"};
+        },
+        nullptr);
+    ADD_FAILURE() << "a file requiring an extension Versor does not draw was accepted";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    for (const char* part :
+         {"requires the extension KHR_materials_anisotropy", "which Versor does not draw",
+          "MUST be listed in the top-level extensionsRequired array"})
+      EXPECT_NE(message.find(part), std::string::npos) << message;
+  }
+  ImportReport report;
+  const Scene scene = import_edited(
+      [](nlohmann::json& g) {
+        g["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform",
+                               "KHR_materials_sheen"};
+      },
+      &report);
+  EXPECT_FALSE(scene.instances.empty());
+  int naming = 0;
+  for (const std::string& w : report.warnings) {
+    if (w.find("KHR_materials_clearcoat") == std::string::npos) continue;
+    ++naming;
+    EXPECT_NE(w.find("KHR_materials_sheen"), std::string::npos) << w;
+    EXPECT_EQ(w.find("KHR_texture_transform"), std::string::npos) << w << " (drawn, not named)";
+  }
+  EXPECT_EQ(naming, 1) << "one warning per file names the extensions drawn without";
+  EXPECT_NO_THROW(import_edited(
+      [](nlohmann::json& g) {
+        g["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
+        g["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
+      },
+      nullptr));
 }
 
 }  // namespace
