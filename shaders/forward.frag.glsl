@@ -16,12 +16,13 @@ layout(location = 3) in vec3 in_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];
 layout(location = 3 + VERSOR_FORWARD_LIGHT_SLOTS) in vec4 in_world_to_tangent;
 layout(location = 4 + VERSOR_FORWARD_LIGHT_SLOTS) in float in_handedness;
 layout(location = 5 + VERSOR_FORWARD_LIGHT_SLOTS) in vec4 in_color;  // COLOR_0
+layout(location = 6 + VERSOR_FORWARD_LIGHT_SLOTS) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = 0) out vec4 out_color;  // linear; the sRGB target encodes it
 
 void main() {
   GpuMaterial material = materials[draw.material_index];
-  MaterialSample m = sample_material(material, in_uv, in_color);
+  MaterialSample m = sample_material(material, in_uv, in_uv23, in_color);
   float opacity = apply_alpha_mode(material, m.opacity);
   // The light and view vectors arrive in tangent space, so the normal-map texel is used as is.
   vec3 n = gl_FrontFacing ? m.normal : -m.normal;  // double-sided: the back face's normal reversed

@@ -19,6 +19,7 @@ layout(location = 3) out vec3 out_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];  //
 layout(location = 3 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_world_to_tangent;
 layout(location = 4 + VERSOR_FORWARD_LIGHT_SLOTS) out float out_handedness;
 layout(location = 5 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_color;  // COLOR_0
+layout(location = 6 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -38,5 +39,6 @@ void main() {
   out_world_to_tangent = world_to_tangent;
   out_handedness = handedness;
   out_color = colors[gl_VertexIndex];
+  out_uv23 = vec4(uvs2[gl_VertexIndex], uvs3[gl_VertexIndex]);
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
 }

@@ -15,12 +15,13 @@ layout(location = 1) in vec4 in_world_to_tangent;
 layout(location = 2) in float in_handedness;
 layout(location = 3) in vec3 in_world;
 layout(location = 4) in vec4 in_color;  // COLOR_0
+layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = 0) out vec4 out_color;
 
 void main() {
   GpuMaterial material = materials[draw.material_index];
-  MaterialSample m = sample_material(material, in_uv, in_color);
+  MaterialSample m = sample_material(material, in_uv, in_uv23, in_color);
   float opacity = apply_alpha_mode(material, m.opacity);
   vec4 q = normalize(in_world_to_tangent);
   float h = in_handedness >= 0.0 ? 1.0 : -1.0;

@@ -16,12 +16,13 @@ layout(location = 0) in vec4 in_uv;
 layout(location = 1) in vec4 in_world_to_tangent;
 layout(location = 2) in float in_handedness;
 layout(location = 4) in vec4 in_color;  // COLOR_0
+layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = VERSOR_GBUFFER_ORIENTATION) out uint out_orientation;
 
 void main() {
   GpuMaterial material = materials[draw.material_index];
-  MaterialSample m = sample_material(material, in_uv, in_color);
+  MaterialSample m = sample_material(material, in_uv, in_uv23, in_color);
   apply_alpha_mode(material, m.opacity);
   vec4 world_to_tangent = normalize(in_world_to_tangent);
   float handedness = in_handedness >= 0.0 ? 1.0 : -1.0;

@@ -15,13 +15,14 @@ layout(location = 1) in vec3 in_world;
 layout(location = 2) in vec3 in_normal;
 layout(location = 3) in vec4 in_tangent;
 layout(location = 4) in vec4 in_color;  // COLOR_0
+layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = VERSOR_GBUFFER_TBN_NORMAL) out vec4 out_normal;
 layout(location = VERSOR_GBUFFER_TBN_TANGENT) out vec4 out_tangent;
 
 void main() {
   GpuMaterial material = materials[draw.material_index];
-  MaterialSample m = sample_material(material, in_uv, in_color);
+  MaterialSample m = sample_material(material, in_uv, in_uv23, in_color);
   apply_alpha_mode(material, m.opacity);
   vec3 tangent;
   vec3 n = tbn_mapped_normal(in_normal, in_tangent, m.normal, tangent);

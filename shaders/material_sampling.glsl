@@ -1,7 +1,7 @@
 // What a material gives a fragment, the same for every pass: the tangent-space normal (the normal
 // texture or the procedural pattern), the base colour and opacity, metallic, roughness, occlusion
-// and emissive, each texture through its KHR_texture_transform. uv01 holds TEXCOORD_0 in xy and
-// TEXCOORD_1 in zw. 
+// and emissive, each texture through its KHR_texture_transform, on the UV set it names: uv01 holds
+// TEXCOORD_0 and _1, uv23 TEXCOORD_2 and _3.
 #ifndef VERSOR_MATERIAL_SAMPLING_GLSL
 #define VERSOR_MATERIAL_SAMPLING_GLSL
 
@@ -21,15 +21,20 @@ struct MaterialSample {
 
 bool has_texture(GpuMaterial material, int slot) { return (material.flags.x & (1u << slot)) != 0u; }
 
-// Texture coordinates with their screen-space derivatives: TEXCOORD_0 in xy, TEXCOORD_1 in zw.
+// Texture coordinates with their screen-space derivatives, set n at index n.
 struct MaterialUv {
-  vec4 uv;
-  vec4 dx;
-  vec4 dy;
+  vec2 uv[4];
+  vec2 dx[4];
+  vec2 dy[4];
 };
 
 // Taken where control flow is uniform, from the interpolated coordinates alone.
-MaterialUv material_uv(vec4 uv01) { return MaterialUv(uv01, dFdx(uv01), dFdy(uv01)); }
+MaterialUv material_uv(vec4 uv01, vec4 uv23) {
+  vec4 dx01 = dFdx(uv01), dy01 = dFdy(uv01), dx23 = dFdx(uv23), dy23 = dFdy(uv23);
+  return MaterialUv(vec2[4](uv01.xy, uv01.zw, uv23.xy, uv23.zw),
+                    vec2[4](dx01.xy, dx01.zw, dx23.xy, dx23.zw),
+                    vec2[4](dy01.xy, dy01.zw, dy23.xy, dy23.zw));
+}
 
 // KHR_texture_transform's linear part: rotate(rotation) * (scale * v), counter-clockwise.
 vec2 transform_linear(GpuTextureTransform t, vec2 v) {
@@ -44,10 +49,10 @@ vec2 transform_linear(GpuTextureTransform t, vec2 v) {
 // `slot` is a constant wherever this is called, so the switch costs nothing.
 vec4 sample_material_texture(GpuMaterial material, int slot, MaterialUv uv) {
   GpuTextureTransform t = material.textures[slot];
-  bool second = t.rotation_set.z > 0.5;
-  vec2 at = t.offset_scale.xy + transform_linear(t, second ? uv.uv.zw : uv.uv.xy);
-  vec2 dx = transform_linear(t, second ? uv.dx.zw : uv.dx.xy);
-  vec2 dy = transform_linear(t, second ? uv.dy.zw : uv.dy.xy);
+  int set = clamp(int(t.rotation_set.z + 0.5), 0, 3);
+  vec2 at = t.offset_scale.xy + transform_linear(t, uv.uv[set]);
+  vec2 dx = transform_linear(t, uv.dx[set]);
+  vec2 dy = transform_linear(t, uv.dy[set]);
   switch (slot) {
     case VERSOR_TEXTURE_BASE_COLOR: return textureGrad(base_color_texture, at, dx, dy);
     case VERSOR_TEXTURE_METALLIC_ROUGHNESS: return textureGrad(metallic_roughness_texture, at, dx, dy);
@@ -63,12 +68,12 @@ vec3 material_tangent_normal(GpuMaterial material, MaterialUv uv) {
     vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_NORMAL, uv).xyz * 2.0 - 1.0;
     return normalize(texel * vec3(material.surface.w, material.surface.w, 1.0));
   }
-  return pattern_normal(material, uv.uv.xy);
+  return pattern_normal(material, uv.uv[0]);
 }
 
 // `vertex_color`: the interpolated COLOR_0 (white without one).
-MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 vertex_color) {
-  MaterialUv uv = material_uv(uv01);
+MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 uv23, vec4 vertex_color) {
+  MaterialUv uv = material_uv(uv01, uv23);
   MaterialSample m;
   vec4 base = material.base_color * vertex_color * vec4(vec3(pattern_checker(material, uv01.xy)), 1.0);
   if (has_texture(material, VERSOR_TEXTURE_BASE_COLOR))

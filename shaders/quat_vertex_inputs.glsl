@@ -15,6 +15,8 @@ layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer
 };
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS2) readonly buffer Uvs2 { vec2 uvs2[]; };
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS3) readonly buffer Uvs3 { vec2 uvs3[]; };
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COLORS) readonly buffer Colors {
   vec4 colors[];  // COLOR_0, linear
 };

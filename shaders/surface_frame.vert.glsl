@@ -16,6 +16,7 @@ layout(location = 1) out vec4 out_world_to_tangent;   // interpolated, normalize
 layout(location = 2) out float out_handedness;
 layout(location = 3) out vec3 out_world;
 layout(location = 4) out vec4 out_color;  // COLOR_0
+layout(location = 5) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
@@ -26,5 +27,6 @@ void main() {
   out_handedness = position_handedness.w;
   out_world = world;
   out_color = colors[gl_VertexIndex];
+  out_uv23 = vec4(uvs2[gl_VertexIndex], uvs3[gl_VertexIndex]);
   out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
 }

@@ -84,6 +84,8 @@ void validate(const Mesh& mesh) {
     }
   };
   optional_count(mesh.uvs1.size(), "TEXCOORD_1 values");
+  optional_count(mesh.uvs2.size(), "TEXCOORD_2 values");
+  optional_count(mesh.uvs3.size(), "TEXCOORD_3 values");
   optional_count(mesh.colors.size(), "COLOR_0 values");
   optional_count(mesh.joints.size(), "JOINTS_0 values");
   optional_count(mesh.joints1.size(), "JOINTS_1 values");
@@ -117,6 +119,11 @@ void validate(const Mesh& mesh) {
     }
     if (!mesh.uvs1.empty() && !(finite(mesh.uvs1[v].x) && finite(mesh.uvs1[v].y))) {
       throw Error(where + "vertex " + std::to_string(v) + " has a TEXCOORD_1 that is not finite");
+    }
+    if ((!mesh.uvs2.empty() && !(finite(mesh.uvs2[v].x) && finite(mesh.uvs2[v].y))) ||
+        (!mesh.uvs3.empty() && !(finite(mesh.uvs3[v].x) && finite(mesh.uvs3[v].y)))) {
+      throw Error(where + "vertex " + std::to_string(v) +
+                  " has a TEXCOORD_2 or TEXCOORD_3 that is not finite");
     }
     if (!mesh.colors.empty() && !(finite(mesh.colors[v].x) && finite(mesh.colors[v].y) &&
                                   finite(mesh.colors[v].z) && finite(mesh.colors[v].w))) {
@@ -168,7 +175,8 @@ Bounds bounds(const Mesh& mesh) {
 }
 
 void append(Mesh& mesh, const Mesh& part) {
-  assert(mesh.uvs1.empty() == part.uvs1.empty() && mesh.colors.empty() == part.colors.empty() &&
+  assert(mesh.uvs1.empty() == part.uvs1.empty() && mesh.uvs2.empty() == part.uvs2.empty() &&
+         mesh.uvs3.empty() == part.uvs3.empty() && mesh.colors.empty() == part.colors.empty() &&
          mesh.joints.empty() == part.joints.empty() &&
          mesh.joints1.empty() == part.joints1.empty());
   const auto offset = static_cast<uint32_t>(mesh.positions.size());
@@ -176,6 +184,8 @@ void append(Mesh& mesh, const Mesh& part) {
   insert_all(mesh.frames, part.frames);
   insert_all(mesh.uvs, part.uvs);
   insert_all(mesh.uvs1, part.uvs1);
+  insert_all(mesh.uvs2, part.uvs2);
+  insert_all(mesh.uvs3, part.uvs3);
   insert_all(mesh.colors, part.colors);
   insert_all(mesh.joints, part.joints);
   insert_all(mesh.weights, part.weights);
@@ -192,6 +202,8 @@ uint32_t append_vertex_copy(Mesh& mesh, uint32_t v) {
   copy_back(mesh.frames, v);
   copy_back(mesh.uvs, v);
   copy_back(mesh.uvs1, v);
+  copy_back(mesh.uvs2, v);
+  copy_back(mesh.uvs3, v);
   copy_back(mesh.colors, v);
   copy_back(mesh.joints, v);
   copy_back(mesh.weights, v);
@@ -213,6 +225,8 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
                                      mesh.frames[a].handedness});
   mesh.uvs.push_back((mesh.uvs[a] + mesh.uvs[b]) * 0.5f);
   if (!mesh.uvs1.empty()) mesh.uvs1.push_back((mesh.uvs1[a] + mesh.uvs1[b]) * 0.5f);
+  if (!mesh.uvs2.empty()) mesh.uvs2.push_back((mesh.uvs2[a] + mesh.uvs2[b]) * 0.5f);
+  if (!mesh.uvs3.empty()) mesh.uvs3.push_back((mesh.uvs3[a] + mesh.uvs3[b]) * 0.5f);
   if (!mesh.colors.empty()) mesh.colors.push_back((mesh.colors[a] + mesh.colors[b]) * 0.5f);
   if (!mesh.joints.empty()) merge_influences(mesh, a, b);
   if (!mesh.reference_normals.empty()) {

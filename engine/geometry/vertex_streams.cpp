@@ -24,6 +24,8 @@ void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
   remap(s.tangents, source);
   remap(s.uvs, source);
   remap(s.uvs1, source);
+  remap(s.uvs2, source);
+  remap(s.uvs3, source);
   remap(s.colors, source);
   remap(s.joints, source);
   remap(s.joints1, source);
@@ -51,6 +53,8 @@ void check_sizes(const VertexStreams& s) {
   check(s.tangents.size(), "TANGENT");
   check(s.uvs.size(), "TEXCOORD_0");
   check(s.uvs1.size(), "TEXCOORD_1");
+  check(s.uvs2.size(), "TEXCOORD_2");
+  check(s.uvs3.size(), "TEXCOORD_3");
   check(s.colors.size(), "COLOR_0");
   check(s.joints.size(), "JOINTS_0");
   check(s.weights.size(), "WEIGHTS_0");
@@ -111,7 +115,10 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
     }
     s.normals[v] /= length;
   }
-  const std::vector<vec2>& tangent_uvs = s.tangent_uv_set == 1 ? s.uvs1 : s.uvs;
+  const std::vector<vec2>& tangent_uvs = s.tangent_uv_set == 3   ? s.uvs3
+                                         : s.tangent_uv_set == 2 ? s.uvs2
+                                         : s.tangent_uv_set == 1 ? s.uvs1
+                                                                 : s.uvs;
 
   std::vector<TangentFrame> frames;
   std::vector<vec4> reference_tangents;
@@ -175,6 +182,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   mesh.uvs =
       s.uvs.empty() ? std::vector<vec2>(mesh.positions.size(), vec2(0.0f)) : std::move(s.uvs);
   mesh.uvs1 = std::move(s.uvs1);
+  mesh.uvs2 = std::move(s.uvs2);
+  mesh.uvs3 = std::move(s.uvs3);
   mesh.colors = std::move(s.colors);
   mesh.joints = std::move(s.joints);
   mesh.weights = std::move(s.weights);

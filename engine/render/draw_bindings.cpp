@@ -58,7 +58,8 @@ gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_c
       context,
       draw_bindings({VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
                      VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1,
-                     VERSOR_FORWARD_BINDING_NODES, VERSOR_FORWARD_BINDING_COLORS}),
+                     VERSOR_FORWARD_BINDING_NODES, VERSOR_FORWARD_BINDING_COLORS,
+                     VERSOR_FORWARD_BINDING_UVS2, VERSOR_FORWARD_BINDING_UVS3}),
       push_constant_size, kVertex | kFragment);
 }
 
@@ -67,7 +68,8 @@ gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
       context,
       draw_bindings({VERSOR_TBN_BINDING_POSITIONS, VERSOR_TBN_BINDING_NORMALS,
                      VERSOR_TBN_BINDING_TANGENTS, VERSOR_TBN_BINDING_UVS, VERSOR_TBN_BINDING_UVS1,
-                     VERSOR_TBN_BINDING_NODES, VERSOR_TBN_BINDING_COLORS}),
+                     VERSOR_TBN_BINDING_NODES, VERSOR_TBN_BINDING_COLORS, VERSOR_TBN_BINDING_UVS2,
+                     VERSOR_TBN_BINDING_UVS3}),
       sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
@@ -85,7 +87,9 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
       .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
-      .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, mesh.colors.handle());
+      .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, mesh.colors.handle())
+      .buffer(VERSOR_FORWARD_BINDING_UVS2, kStorage, mesh.uvs2.handle())
+      .buffer(VERSOR_FORWARD_BINDING_UVS3, kStorage, mesh.uvs3.handle());
   return push;
 }
 
@@ -105,7 +109,9 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
       .buffer(VERSOR_TBN_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_TBN_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())
-      .buffer(VERSOR_TBN_BINDING_COLORS, kStorage, mesh.colors.handle());
+      .buffer(VERSOR_TBN_BINDING_COLORS, kStorage, mesh.colors.handle())
+      .buffer(VERSOR_TBN_BINDING_UVS2, kStorage, mesh.uvs2.handle())
+      .buffer(VERSOR_TBN_BINDING_UVS3, kStorage, mesh.uvs3.handle());
   return push;
 }
 

@@ -23,6 +23,12 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
   gpu_mesh.uvs1 = gpu::create_buffer_with_data(
       context, std::span<const vec2>(mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1), storage,
       mesh.name + " uvs1");
+  gpu_mesh.uvs2 = gpu::create_buffer_with_data(
+      context, std::span<const vec2>(mesh.uvs2.empty() ? mesh.uvs : mesh.uvs2), storage,
+      mesh.name + " uvs2");
+  gpu_mesh.uvs3 = gpu::create_buffer_with_data(
+      context, std::span<const vec2>(mesh.uvs3.empty() ? mesh.uvs : mesh.uvs3), storage,
+      mesh.name + " uvs3");
   gpu_mesh.colors = gpu::create_buffer_with_data(
       context,
       std::span<const vec4>(mesh.colors.empty() ? std::vector<vec4>(mesh.vertex_count(), vec4(1.0f))

@@ -110,6 +110,14 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
         attributes["TEXCOORD_1"] =
             writer.add(mesh.uvs1, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
                        TINYGLTF_TARGET_ARRAY_BUFFER);
+      if (had("TEXCOORD_2") && !mesh.uvs2.empty())
+        attributes["TEXCOORD_2"] =
+            writer.add(mesh.uvs2, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
+      if (had("TEXCOORD_3") && !mesh.uvs3.empty())
+        attributes["TEXCOORD_3"] =
+            writer.add(mesh.uvs3, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       TINYGLTF_TARGET_ARRAY_BUFFER);
       if (!mesh.colors.empty())
         attributes["COLOR_0"] =
             writer.add(mesh.colors, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,

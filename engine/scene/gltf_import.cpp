@@ -313,6 +313,10 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
     s.uvs = gltf::read_uv(model, a, where + " TEXCOORD_0");
   if (int a = attribute(p, "TEXCOORD_1"); a >= 0)
     s.uvs1 = gltf::read_uv(model, a, where + " TEXCOORD_1");
+  if (int a = attribute(p, "TEXCOORD_2"); a >= 0)
+    s.uvs2 = gltf::read_uv(model, a, where + " TEXCOORD_2");
+  if (int a = attribute(p, "TEXCOORD_3"); a >= 0)
+    s.uvs3 = gltf::read_uv(model, a, where + " TEXCOORD_3");
   if (int a = attribute(p, "COLOR_0"); a >= 0)
     s.colors = gltf::read_color(model, a, where + " COLOR_0");
   if (int a = attribute(p, "JOINTS_0"); a >= 0)
@@ -327,7 +331,9 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
     throw Error(where + ": JOINTS_0 and WEIGHTS_0 must come together");
   s.indices = triangle_list(model, p, s.positions.size(), where);
   s.tangent_uv_set = tangent_uv_set;
-  if (tangent_uv_set == 1 && s.uvs1.empty()) s.tangent_uv_set = 0;
+  const std::vector<vec2>* sets[4] = {&s.uvs, &s.uvs1, &s.uvs2, &s.uvs3};
+  if (tangent_uv_set > 0 && tangent_uv_set < 4 && sets[tangent_uv_set]->empty())
+    s.tangent_uv_set = 0;
   return s;
 }
 
@@ -396,10 +402,10 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   for (size_t i = 0; i < model.materials.size(); ++i) {
     Material material = material_from_gltf(model.materials[i], i);
     for (const auto& [name, ref] : textures_of(material)) {
-      if (ref->texture >= 0 && ref->uv_set > 1) {
+      if (ref->texture >= 0 && ref->uv_set > kMaxUvSet) {
         throw Error(where_file + ": material " + std::to_string(i) + "'s " + name +
                     " texture samples TEXCOORD_" + std::to_string(ref->uv_set) +
-                    "; Versor reads TEXCOORD_0 and TEXCOORD_1");
+                    "; Versor reads TEXCOORD_0 to TEXCOORD_3");
       }
     }
     scene.materials.push_back(std::move(material));

@@ -93,9 +93,9 @@ void check_materials(const Scene& scene, const std::string& at) {
       if (!in_range(ref->texture, scene.textures.size()))
         throw Error(where + "the " + name + " texture " + std::to_string(ref->texture) +
                     " does not exist");
-      if (ref->uv_set > 1)
+      if (ref->uv_set > kMaxUvSet)
         throw Error(where + "the " + name + " texture samples TEXCOORD_" +
-                    std::to_string(ref->uv_set) + "; Versor reads TEXCOORD_0 and TEXCOORD_1");
+                    std::to_string(ref->uv_set) + "; Versor reads TEXCOORD_0 to TEXCOORD_3");
       const TextureTransform& t = ref->transform;
       if (!finite(t.offset) || !finite(t.scale) || !std::isfinite(t.rotation))
         throw Error(where + "the " + name + " texture's transform is not finite");
@@ -118,9 +118,12 @@ void check_uv_sets(const Scene& scene, const Instance& instance, const std::stri
   const Mesh& mesh = scene.meshes[instance.mesh];
   const Material& m = scene.materials[instance.material];
   for (const auto& [name, ref] : textures_of(m)) {
-    if (ref->texture >= 0 && ref->uv_set == 1 && mesh.uvs1.empty())
-      throw Error(where + "material '" + m.name + "' samples TEXCOORD_1 (" + name +
-                  " texture), which mesh '" + mesh.name + "' does not have");
+    const std::vector<vec2>* sets[kMaxUvSet + 1] = {&mesh.uvs, &mesh.uvs1, &mesh.uvs2, &mesh.uvs3};
+    if (ref->texture >= 0 && ref->uv_set <= kMaxUvSet && ref->uv_set > 0 &&
+        sets[ref->uv_set]->empty())
+      throw Error(where + "material '" + m.name + "' samples TEXCOORD_" +
+                  std::to_string(ref->uv_set) + " (" + name + " texture), which mesh '" +
+                  mesh.name + "' does not have");
   }
 }
 

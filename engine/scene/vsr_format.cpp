@@ -117,6 +117,8 @@ void write_mesh(Writer& w, const Mesh& m) {
   w.array(frames);
   w.array(m.uvs);
   w.array(m.uvs1);
+  w.array(m.uvs2);
+  w.array(m.uvs3);
   w.array(m.colors);
   w.array(m.joints);
   w.array(m.weights);
@@ -140,6 +142,8 @@ Mesh read_mesh(Reader& r) {
   }
   m.uvs = r.array<vec2>("mesh uvs");
   m.uvs1 = r.array<vec2>("mesh uvs1");
+  m.uvs2 = r.array<vec2>("mesh uvs2");
+  m.uvs3 = r.array<vec2>("mesh uvs3");
   m.colors = r.array<vec4>("mesh colours");
   m.joints = r.array<u16vec4>("mesh joints");
   m.weights = r.array<vec4>("mesh weights");

@@ -19,6 +19,10 @@
   (VERSOR_DRAW_BINDING_VERTICES + 4)  // GpuSpatial[]: node to world
 #define VERSOR_FORWARD_BINDING_COLORS \
   (VERSOR_DRAW_BINDING_VERTICES + 5)  // vec4[]: COLOR_0 (or white)
+#define VERSOR_FORWARD_BINDING_UVS2 \
+  (VERSOR_DRAW_BINDING_VERTICES + 6)  // vec2[]: TEXCOORD_2 (or _0)
+#define VERSOR_FORWARD_BINDING_UVS3 \
+  (VERSOR_DRAW_BINDING_VERTICES + 7)  // vec2[]: TEXCOORD_3 (or _0)
 
 // Tangent-space light vectors a forward shader build interpolates: all of GpuView.lights, or 1 in
 // the forward_1light variant, chosen per frame by the scene's light count (fewer interpolants).

@@ -100,6 +100,39 @@ TEST_F(MaterialFeaturesTest, EmissiveLightAddsToTheLitColour) {
   }
 }
 
+// Textures sample the UV set they name, up to TEXCOORD_3: a two-texel texture (red | green),
+// TEXCOORD_0 on the red texel everywhere and TEXCOORD_2 on the green one.
+TEST_F(MaterialFeaturesTest, TexturesSampleTheUvSetTheyName) {
+  Scene scene = flat_square({});
+  Mesh& mesh = scene.meshes[0];
+  mesh.uvs.assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
+  mesh.uvs1.assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
+  mesh.uvs2.assign(mesh.vertex_count(), vec2(0.75f, 0.5f));
+  mesh.uvs3.assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
+  ImageData image;
+  image.name = "red | green";
+  image.width = 2, image.height = 1;
+  image.rgba = {255, 0, 0, 255, 0, 255, 0, 255};
+  scene.images.push_back(image);
+  Sampler nearest;
+  nearest.mag = nearest.min = Filter::nearest;
+  nearest.mipmaps = false;
+  scene.samplers.push_back(nearest);
+  scene.textures.push_back(Texture{0, 0});
+  OffscreenRenderer renderer(context(), {129, 129});
+  for (uint32_t set : {0u, 2u}) {
+    scene.materials[0].base_color_texture = TextureRef{0, set, {}};
+    GpuScene gpu(context(), scene);
+    for (auto [kind, path] : kPipelines) {
+      const uint8_t* p = renderer.render(gpu, scene, nullptr, kind, path).pixel(64, 64);
+      const bool green = set == 2;
+      EXPECT_NEAR(p[0], green ? 0 : 255, 2)
+          << "TEXCOORD_" << set << " " << to_string(kind) << " " << to_string(path);
+      EXPECT_NEAR(p[1], green ? 255 : 0, 2) << "TEXCOORD_" << set;
+    }
+  }
+}
+
 // EmissiveStrengthTest: cubes EmitN whose emissiveFactor (0.1, 0.5, 0.9) the extension scales by N
 // (Emit1 has no extension): the emissive light Versor draws is the product.
 TEST(EmissiveStrength, TheExtensionScalesTheEmissiveFactor) {

@@ -84,7 +84,7 @@ TEST(SceneValidation, EveryIndexAndNumberOfTheBuiltInSceneIsChecked) {
           {"position is not finite", [](Scene& s) { s.nodes[0].world.position.x = INFINITY; }},
           {"texture 12 does not exist",
            [](Scene& s) { s.materials[0].base_color_texture.texture = 12; }},
-          {"samples TEXCOORD_2", [](Scene& s) { s.materials[0].normal_texture.uv_set = 2; }},
+          {"samples TEXCOORD_4", [](Scene& s) { s.materials[0].normal_texture.uv_set = 4; }},
           {"a factor is not finite", [](Scene& s) { s.materials[0].shininess = NAN; }},
           {"has no triangles", [](Scene& s) { s.meshes[0].indices.clear(); }},
           {"the default light or the ambient colour", [](Scene& s) { s.ambient.y = NAN; }},

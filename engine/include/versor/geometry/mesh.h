@@ -21,6 +21,7 @@ struct Mesh {
   std::vector<TangentFrame> frames;
   std::vector<vec2> uvs;         // TEXCOORD_0; zeros when the source has none
   std::vector<vec2> uvs1;        // TEXCOORD_1; empty when absent
+  std::vector<vec2> uvs2, uvs3;  // TEXCOORD_2 and TEXCOORD_3; empty when absent
   std::vector<vec4> colors;      // COLOR_0, linear RGBA; empty when absent (white)
   std::vector<u16vec4> joints;   // JOINTS_0; empty when the mesh is not skinned
   std::vector<vec4> weights;     // WEIGHTS_0; as joints

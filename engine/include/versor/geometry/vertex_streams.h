@@ -18,11 +18,12 @@ namespace versor {
 struct VertexStreams {
   std::string name;  // for messages: "file.gltf: mesh 'Helmet' primitive 2"
   std::vector<vec3> positions;
-  std::vector<vec3> normals;   // empty when absent
-  std::vector<vec4> tangents;  // empty when absent; w = handedness
-  std::vector<vec2> uvs;       // TEXCOORD_0, empty when absent
-  std::vector<vec2> uvs1;      // TEXCOORD_1, empty when absent
-  std::vector<vec4> colors;    // COLOR_0 as linear RGBA (vec3 files: alpha 1), empty when absent
+  std::vector<vec3> normals;     // empty when absent
+  std::vector<vec4> tangents;    // empty when absent; w = handedness
+  std::vector<vec2> uvs;         // TEXCOORD_0, empty when absent
+  std::vector<vec2> uvs1;        // TEXCOORD_1, empty when absent
+  std::vector<vec2> uvs2, uvs3;  // TEXCOORD_2 and TEXCOORD_3, empty when absent
+  std::vector<vec4> colors;      // COLOR_0 as linear RGBA (vec3 files: alpha 1), empty when absent
   std::vector<u16vec4> joints, joints1;
   std::vector<vec4> weights, weights1;
   std::vector<uint32_t> indices;  // triangle list

@@ -14,6 +14,8 @@ struct GpuMesh {
   gpu::Buffer frames;     // vec4: quaternion (x, y, z, w)
   gpu::Buffer uvs;        // vec2: TEXCOORD_0
   gpu::Buffer uvs1;       // vec2: TEXCOORD_1, or TEXCOORD_0 again when the mesh has one set
+  gpu::Buffer uvs2;       // vec2: TEXCOORD_2, or TEXCOORD_0 again
+  gpu::Buffer uvs3;       // vec2: TEXCOORD_3, or TEXCOORD_0 again
   gpu::Buffer colors;     // vec4: COLOR_0, linear RGBA (white when the mesh has none)
   gpu::Buffer indices;    // uint32 triangle list
   // For the reference pipeline only: the same frames as NORMAL and TANGENT vectors.

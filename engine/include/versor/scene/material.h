@@ -31,6 +31,9 @@ struct TextureTransform {
   vec2 scale{1.0f};
 };
 
+// The highest TEXCOORD_n a texture may sample.
+inline constexpr uint32_t kMaxUvSet = 3;
+
 struct TextureRef {
   int32_t texture = -1;  // index into Scene::textures, -1: none
   uint32_t uv_set = 0;   // TEXCOORD_n (KHR_texture_transform's texCoord when it gives one)
