@@ -3,6 +3,8 @@
 // glTF export read back.
 #include <gtest/gtest.h>
 
+#include "assets.h"
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -342,6 +344,65 @@ TEST(GltfFeatures, ExtensionsAreRefusedOrNamedNeverIgnoredSilently) {
         g["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
       },
       nullptr));
+}
+
+}  // namespace
+}  // namespace versor
+
+namespace versor {
+namespace {
+
+// glTF's sampler modes as Versor keeps them: TextureSettingsTest's five samplers (NEAREST_MIPMAP_
+// LINEAR minification, wrap modes in each combination), and the mip mode of every minFilter.
+TEST(GltfFeatures, SamplerFiltersAndWrapModesAreKeptAsGltfMapsThem) {
+  const auto file = test::assets_dir() / "TextureSettingsTest" / "TextureSettingsTest.gltf";
+  VERSOR_REQUIRE_MODEL(file);
+  const Scene scene = import_gltf(file);
+  ASSERT_EQ(scene.samplers.size(), 5u);
+  const Wrap expected[5][2] = {{Wrap::repeat, Wrap::repeat},
+                               {Wrap::repeat, Wrap::clamp_to_edge},
+                               {Wrap::clamp_to_edge, Wrap::repeat},
+                               {Wrap::repeat, Wrap::mirrored_repeat},
+                               {Wrap::mirrored_repeat, Wrap::repeat}};
+  for (size_t i = 0; i < 5; ++i) {
+    const Sampler& s = scene.samplers[i];
+    EXPECT_EQ(s.mag, Filter::linear) << i;
+    EXPECT_EQ(s.min, Filter::nearest) << i;  // 9986: NEAREST_MIPMAP_LINEAR
+    EXPECT_TRUE(s.mipmaps) << i;
+    EXPECT_EQ(s.mip, Filter::linear) << i;
+    EXPECT_EQ(s.wrap_u, expected[i][0]) << i;
+    EXPECT_EQ(s.wrap_v, expected[i][1]) << i;
+  }
+  // Every minFilter: (min filter, mip-mapped, mip mode).
+  std::ifstream in(file);
+  nlohmann::json gltf = nlohmann::json::parse(in);
+  const struct {
+    int min_filter;
+    Filter min;
+    bool mipmaps;
+    Filter mip;
+  } filters[] = {
+      {9728, Filter::nearest, false, Filter::linear}, {9729, Filter::linear, false, Filter::linear},
+      {9984, Filter::nearest, true, Filter::nearest}, {9985, Filter::linear, true, Filter::nearest},
+      {9986, Filter::nearest, true, Filter::linear},  {9987, Filter::linear, true, Filter::linear}};
+  // A copy of the model's folder (its buffers and images are found beside the file).
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "versor_sampler_test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::copy(file.parent_path(), folder);
+  for (const auto& f : filters) {
+    gltf["samplers"][0]["minFilter"] = f.min_filter;
+    std::ofstream(folder / "TextureSettingsTest.gltf") << gltf.dump();
+    try {
+      const Scene s = import_gltf(folder / "TextureSettingsTest.gltf");
+      EXPECT_EQ(s.samplers[0].min, f.min) << f.min_filter;
+      EXPECT_EQ(s.samplers[0].mipmaps, f.mipmaps) << f.min_filter;
+      if (f.mipmaps) EXPECT_EQ(s.samplers[0].mip, f.mip) << f.min_filter;
+    } catch (const Error& e) {
+      ADD_FAILURE() << f.min_filter << ": " << e.what();
+    }
+  }
+  std::filesystem::remove_all(folder);
 }
 
 }  // namespace
