@@ -327,6 +327,14 @@ Context::~Context() {
   release();
 }
 
+std::shared_ptr<void> Context::shared_object(const std::string& key,
+                                             const std::function<std::shared_ptr<void>()>& make) {
+  const std::lock_guard lock(shared_objects_mutex_);
+  std::shared_ptr<void>& object = shared_objects_[key];
+  if (!object) object = make();  // on failure the slot stays empty, to be made again
+  return object;
+}
+
 void Context::release() {
   if (external_) {
     // The application's objects: wait for Versor's work, destroy nothing of theirs.
@@ -334,9 +342,12 @@ void Context::release() {
       std::lock_guard lock(*queue_mutex_);
       vkQueueWaitIdle(queue_);
     }
+    shared_objects_.clear();
     allocator_.reset();
     return;
   }
+  if (device_) vkDeviceWaitIdle(device_);
+  shared_objects_.clear();
   allocator_.reset();
   if (device_) {
     vkDeviceWaitIdle(device_);

@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <vector>
 
 #include <glm/gtc/packing.hpp>
@@ -157,17 +155,12 @@ Environment::Environment(gpu::Context& context, const EnvironmentImage& image)
 }
 
 std::shared_ptr<const Environment> Environment::sky(gpu::Context& context) {
-  // One sky per device while anything uses it: scenes made one after another share it instead of
-  // prefiltering it again. (An environment lives no longer than its device, so a device handle
-  // that is reused never finds a live entry of the old device.)
-  static std::mutex mutex;
-  static std::map<VkDevice, std::weak_ptr<const Environment>> skies;
-  const std::lock_guard lock(mutex);
-  std::weak_ptr<const Environment>& cached = skies[context.device()];
-  if (auto sky = cached.lock()) return sky;
-  auto sky = std::make_shared<const Environment>(context, procedural_sky());
-  cached = sky;
-  return sky;
+  // One sky per Context, made on first use: scenes made one after another share it instead of
+  // prefiltering it again.
+  return std::static_pointer_cast<const Environment>(
+      context.shared_object("versor.render.environment.sky", [&]() -> std::shared_ptr<void> {
+        return std::make_shared<Environment>(context, procedural_sky());
+      }));
 }
 
 }  // namespace versor::render

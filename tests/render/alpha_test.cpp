@@ -68,9 +68,9 @@ TEST_F(AlphaTest, CutoffPanelsAreCutWhereTheirLabelsSay) {
     // The same without the cut-out: alphaMode removed.
     Scene uncut = scene;
     uncut.materials[m].alpha_mode = AlphaMode::opaque;
+    GpuScene gpu_marked(context(), marked), gpu_uncut(context(), uncut), gpu(context(), scene);
     for (auto [kind, path] : kPipelines) {
       const std::string where = std::string(name) + " " + to_string(kind) + " " + to_string(path);
-      GpuScene gpu_marked(context(), marked), gpu_uncut(context(), uncut), gpu(context(), scene);
       const auto panel = renderer.render(gpu_marked, marked, nullptr, kind, path);
       const auto without = renderer.render(gpu_uncut, uncut, nullptr, kind, path);
       const auto with = renderer.render(gpu, scene, nullptr, kind, path);
@@ -123,10 +123,10 @@ TEST_F(AlphaTest, BlendedPanelShowsTheWallThroughItAsItsAlphaFalls) {
   marked.materials[m].base_color_texture.texture = -1;
   marked.materials[m].emissive = vec3(100.0f, 0.0f, 100.0f);
   OffscreenRenderer renderer(context(), kSize);
+  GpuScene g(context(), scene), g_opaque(context(), opaque), g_gone(context(), gone),
+      g_marked(context(), marked);
   for (auto [kind, path] : kPipelines) {
     const std::string where = to_string(kind) + " " + to_string(path);
-    GpuScene g(context(), scene), g_opaque(context(), opaque), g_gone(context(), gone),
-        g_marked(context(), marked);
     const auto with = renderer.render(g, scene, nullptr, kind, path);
     const auto solid = renderer.render(g_opaque, opaque, nullptr, kind, path);
     const auto wall = renderer.render(g_gone, gone, nullptr, kind, path);

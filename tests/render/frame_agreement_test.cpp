@@ -122,8 +122,9 @@ TEST_F(FrameAgreementTest, IgnoringHandednessFailsOnTheMirrorTest) {
     EXPECT_FALSE(bad.passed) << to_string(shading);
     // The chapter's claim, in its own shading model: far beyond the threshold. (The
     // metallic-roughness picture is darker where the normals go wrong, so it fails by less.)
-    if (shading == ShadingModel::phong)
+    if (shading == ShadingModel::phong) {
       EXPECT_GT(bad.failing_fraction, 10 * kAgreement.max_failing_fraction);
+    }
   }
 }
 

@@ -142,11 +142,11 @@ TEST_F(TextureTransformTest, EveryQuadShowsTheTexelsTheTransformsSelect) {
   Scene untransformed = shown;  // the feature removed
   for (Material& m : untransformed.materials) m.emissive_texture.transform = TextureTransform{};
   OffscreenRenderer renderer(context(), kSize);
+  GpuScene gpu(context(), shown), gpu_untransformed(context(), untransformed);
   for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
                             std::pair{TangentPath::tbn, LightingPath::forward},
                             std::pair{TangentPath::quat, LightingPath::deferred}}) {
     const std::string where = to_string(kind) + " " + to_string(path);
-    GpuScene gpu(context(), shown), gpu_untransformed(context(), untransformed);
     const auto image = renderer.render(gpu, shown, nullptr, kind, path);
     const auto plain = renderer.render(gpu_untransformed, untransformed, nullptr, kind, path);
     const Agreement with = compare_with_oracle(shown, image, decoded, true);

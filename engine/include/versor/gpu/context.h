@@ -14,6 +14,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -110,6 +112,12 @@ class Context {
   // Where buffers and images get their memory.
   MemoryAllocator& allocator() { return *allocator_; }
 
+  // An object shared by everything on this Context under `key`, made by `make` on first use and
+  // kept until the Context is destroyed (before its device): for what is costly to make and the
+  // same for every user, such as the built-in environment. Thread-safe.
+  std::shared_ptr<void> shared_object(const std::string& key,
+                                      const std::function<std::shared_ptr<void>()>& make);
+
   PFN_vkCmdPushDescriptorSetKHR cmd_push_descriptor_set = nullptr;
 
  private:
@@ -126,6 +134,8 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::unique_ptr<MemoryAllocator> allocator_;
   bool external_ = false;
+  std::mutex shared_objects_mutex_;
+  std::map<std::string, std::shared_ptr<void>> shared_objects_;
   std::mutex own_queue_mutex_;
   std::mutex* queue_mutex_ = &own_queue_mutex_;
 };

@@ -25,8 +25,8 @@ class Environment {
   // image when the device cannot hold it (every side at most the device's image limit).
   Environment(gpu::Context& context, const EnvironmentImage& image);
 
-  // The built-in procedural sky (procedural_sky()), shared by everything on the device that uses
-  // it at the same time (made again once the last user is gone).
+  // The built-in procedural sky (procedural_sky()), made once per Context and shared
+  // (gpu::Context::shared_object).
   static std::shared_ptr<const Environment> sky(gpu::Context& context);
 
   const std::string& name() const { return name_; }
