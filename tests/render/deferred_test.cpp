@@ -75,14 +75,28 @@ Scene load(const std::filesystem::path& file, bool hemisphere = true) {
   return scene;
 }
 
-void expect_agreement(gpu::Context& context, const std::string& name, const Scene& scene,
-                      VkExtent2D size = {320, 240}) {
-  const auto quat = compare(context, scene, kForwardQuat, scene, kDeferredQuat, size);
-  const auto tbn = compare(context, scene, kForwardTbn, scene, kDeferredTbn, size);
+// Forward against deferred, in both tangent paths, from one upload of the scene through
+// `renderer` (made once for many scenes: its pipelines are what costs most to make).
+void expect_agreement(gpu::Context& context, OffscreenRenderer& renderer, const std::string& name,
+                      const Scene& scene) {
+  GpuScene gpu(context, scene);
+  const auto render = [&](Frame f) {
+    gpu::RgbaImage image = renderer.render(gpu, scene, nullptr, f.kind, f.path);
+    EXPECT_GT(test::covered_fraction(image), test::kMinimumCoverage) << name << ": blank";
+    return image;
+  };
+  const auto quat = image_metric::compare(render(kForwardQuat), render(kDeferredQuat), kAgreement);
+  const auto tbn = image_metric::compare(render(kForwardTbn), render(kDeferredTbn), kAgreement);
   std::printf("%-28s deferred vs forward: quat %s\n%-28s                      tbn  %s\n",
               name.c_str(), quat.summary(kAgreement).c_str(), "", tbn.summary(kAgreement).c_str());
   EXPECT_TRUE(quat.passed) << name << " quat: " << quat.summary(kAgreement);
   EXPECT_TRUE(tbn.passed) << name << " tbn: " << tbn.summary(kAgreement);
+}
+
+void expect_agreement(gpu::Context& context, const std::string& name, const Scene& scene,
+                      VkExtent2D size = {320, 240}) {
+  OffscreenRenderer renderer(context, size);
+  expect_agreement(context, renderer, name, scene);
 }
 
 TEST_F(DeferredTest, AgreesWithForwardOnTheDefaultScene) {
@@ -92,7 +106,9 @@ TEST_F(DeferredTest, AgreesWithForwardOnTheDefaultScene) {
 TEST_F(DeferredTest, AgreesWithForwardOnEverySharedModel) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
-  for (const auto& file : models) expect_agreement(context(), file.filename().string(), load(file));
+  OffscreenRenderer renderer(context(), {320, 240});
+  for (const auto& file : models)
+    expect_agreement(context(), renderer, file.filename().string(), load(file));
 }
 
 // The forward pass shades every pixel with every light; the deferred one only with its tile's
