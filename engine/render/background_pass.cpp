@@ -43,10 +43,7 @@ BackgroundPass::BackgroundPass(gpu::Context& context, VkFormat color_format, VkF
 }
 
 void BackgroundPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  set_viewport(cmd, extent);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
   gpu::DescriptorPush push;
   push.buffer(VERSOR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.view().handle());

@@ -44,10 +44,7 @@ BlendPass::BlendPass(gpu::Context& context, VkFormat color_format, VkFormat dept
 void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
                        TangentPath kind) const {
   if (scene.blended_order().empty()) return;
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  set_viewport(cmd, extent);
   const bool quat = kind == TangentPath::quat;
   const gpu::PipelineLayout& layout = quat ? quat_layout_ : tbn_layout_;
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;

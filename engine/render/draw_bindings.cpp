@@ -45,6 +45,13 @@ void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
 
 }  // namespace
 
+void set_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 void push_environment(gpu::DescriptorPush& push, const Environment& environment) {
   push.buffer(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, environment.irradiance().handle())
       .image(VERSOR_ENVIRONMENT_BINDING_SPECULAR, environment.specular().view(),

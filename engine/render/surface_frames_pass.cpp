@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "shared/surface_bake.h"
+#include "versor/render/draw_bindings.h"
 #include "versor/render/forward_pass.h"
 
 namespace versor::render {
@@ -46,10 +47,7 @@ void SurfaceFramesPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   texel_step = std::max(texel_step, 1u);
   const uint32_t columns = baked.extent.width / texel_step, rows = baked.extent.height / texel_step;
   if (columns == 0 || rows == 0) return;
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  set_viewport(cmd, extent);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
   gpu::DescriptorPush push;
   push.image(VERSOR_SURFACE_FRAMES_BINDING_POSITION, baked.position.view(), texel_sampler_.handle())

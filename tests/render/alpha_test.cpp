@@ -13,6 +13,7 @@
 
 #include "assets.h"
 #include "gpu_test.h"
+#include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/gpu/image_file.h"
 #include "versor/render/offscreen_renderer.h"
@@ -206,10 +207,7 @@ TEST_F(AlphaTest, OverlappingPlanesBlendBackToFrontWhateverTheirOrder) {
   ViewOptions view;
   view.environment_light = false;
   view.background = vec3(0.0f);
-  const auto srgb = [](float linear) {
-    const float c = glm::clamp(linear, 0.0f, 1.0f);
-    return 255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f);
-  };
+  const auto srgb = test::srgb_255;
   vec3 back_to_front(0.0f), front_to_back(0.0f);
   for (int i = 2; i >= 0; --i) back_to_front = 0.5f * glow[i] + 0.5f * back_to_front;
   for (int i = 0; i < 3; ++i) front_to_back = 0.5f * glow[i] + 0.5f * front_to_back;

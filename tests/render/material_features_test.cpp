@@ -9,6 +9,7 @@
 
 #include "assets.h"
 #include "gpu_test.h"
+#include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/scene/camera.h"
@@ -27,8 +28,7 @@ const std::pair<TangentPath, LightingPath> kPipelines[] = {
     {TangentPath::tbn, LightingPath::deferred}};
 
 float srgb(float linear) {
-  const float c = glm::clamp(linear, 0.0f, 1.0f);
-  return 255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f);
+  return test::srgb_255(linear);
 }
 
 // A square facing the camera and filling the middle of the image, lit by nothing but a white

@@ -13,6 +13,7 @@
 #include "gltf_brdf.h"
 #include "gpu_test.h"
 #include "shared/environment.h"
+#include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/render/environment.h"
 #include "versor/render/offscreen_renderer.h"
@@ -29,8 +30,7 @@ const vec3 kLightColor(1.6f, 1.5f, 1.4f);
 const vec3 kTowardsLight = glm::normalize(vec3(-0.4f, 0.5f, 0.8f));
 
 float srgb(float linear) {
-  const float c = glm::clamp(linear, 0.0f, 1.0f);
-  return 255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f);
+  return test::srgb_255(linear);
 }
 
 Scene sphere_scene(const test::GltfSurface& surface) {

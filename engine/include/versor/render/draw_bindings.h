@@ -23,6 +23,9 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                          const GpuMaterialTextures& textures);
 
+// Viewport and scissor covering a target of `extent` (depth 0 to 1), as every pass draws.
+void set_viewport(VkCommandBuffer cmd, VkExtent2D extent);
+
 // The environment's three bindings (shared/environment.h), the same in every layout that has them.
 void push_environment(gpu::DescriptorPush& push, const Environment& environment);
 

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/pipeline.h"
+#include "versor/render/draw_bindings.h"
 #include "versor/render/gpu_scene.h"
 
 namespace versor::render {
@@ -15,10 +16,7 @@ template <class Describe>
 void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& scene,
                   VkExtent2D extent, const gpu::PipelineLayout& layout, VkPipeline culled,
                   VkPipeline double_sided, Describe&& describe) {
-  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  set_viewport(cmd, extent);
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkPipeline bound = VK_NULL_HANDLE;
   for (const GpuDraw& draw : scene.draws()) {
