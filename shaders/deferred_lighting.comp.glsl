@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 
 // Deferred lighting, quaternion variant: the position comes from the depth and the camera spatial,
-// the normal from the 32-bit orientation target (the frame's +z axis in world space).
+// the normal and the tangent from the 32-bit orientation target (the frame's +z and +x axes in
+// world space; the tangent is the anisotropy direction where the material has one).
 
 #include "deferred_shading.glsl"
 #include "gbuffer_packing.glsl"
@@ -18,5 +19,6 @@ void main() {
   float handedness;
   vec4 world_to_tangent = unpack_frame_32(texelFetch(orientation_map, pixel, 0).r, handedness);
   vec3 n = qrot_inv(world_to_tangent, vec3(0.0, 0.0, 1.0));
-  shade_with_tile_lights(pixel, n, world);
+  vec3 t = qrot_inv(world_to_tangent, vec3(1.0, 0.0, 0.0));
+  shade_with_tile_lights(pixel, n, t, world);
 }

@@ -1,6 +1,6 @@
 // What both deferred lighting passes share: the pixel's depth and tile light list, the position
 // from the depth, the material from the G-buffer, and the sum over the tile's lights in the
-// forward passes' shading model. They differ only in how they get the surface normal.
+// forward passes' shading model. They differ only in how they get the surface frame.
 #ifndef VERSOR_DEFERRED_SHADING_GLSL
 #define VERSOR_DEFERRED_SHADING_GLSL
 
@@ -53,20 +53,23 @@ vec3 camera_space_from_depth(ivec2 pixel, float depth) {
 ShadingInputs gbuffer_shading_inputs(ivec2 pixel) {
   vec4 surface = texelFetch(surface_map, pixel, 0);
   vec4 phong_terms = shading_slots[uint(surface.a * 255.0 + 0.5)];
-  return ShadingInputs(texelFetch(base_color_map, pixel, 0).rgb, surface.r, surface.g, surface.b,
-                       phong_terms.x, phong_terms.y);
+  vec4 base = texelFetch(base_color_map, pixel, 0);
+  return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, vec3(1.0, 0.0, 0.0));
 }
 
 // Adds the ambient light and the light of the pixel's tile's lights, in world space, to the
-// emissive light the G-buffer pass left in the lit target, and stores the sum.
-void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 world) {
+// emissive light the G-buffer pass left in the lit target, and stores the sum. n: the unit world
+// normal; t: the unit world tangent, which is the anisotropy direction where the material has
+// anisotropy.
+void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
   ShadingInputs s = gbuffer_shading_inputs(pixel);
+  s.anisotropy_tangent = t;
   uint model = view.shading.x;
   uint tiles_x = (view.counts.z + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE;
   uvec2 tile = uvec2(pixel) / VERSOR_TILE_SIZE;
   uint list = (tile.y * tiles_x + tile.x) * VERSOR_TILE_LIST_STRIDE;
   vec3 v = normalize(view.eye.xyz - world);
-  vec3 color = imageLoad(lit, pixel).rgb + shade_ambient(view, s, n, v);
+  vec3 color = imageLoad(lit, pixel).rgb + shade_ambient(view, s, n, v, t);
   // A workgroup lies within one tile, so the list is the same for every invocation: saying so
   // (subgroupBroadcastFirst) lets the lights be read once per subgroup instead of per invocation.
   uint count = subgroupBroadcastFirst(tile_lights[list]);

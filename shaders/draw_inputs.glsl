@@ -16,6 +16,7 @@ layout(set = 0, binding = VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_METALLIC
 layout(set = 0, binding = VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_NORMAL) uniform sampler2D normal_texture;
 layout(set = 0, binding = VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_OCCLUSION) uniform sampler2D occlusion_texture;
 layout(set = 0, binding = VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_EMISSIVE) uniform sampler2D emissive_texture;
+layout(set = 0, binding = VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_ANISOTROPY) uniform sampler2D anisotropy_texture;
 layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 
 #endif

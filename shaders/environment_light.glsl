@@ -27,13 +27,15 @@ vec3 environment_radiance(vec3 d, float roughness) {
 }
 
 // The light the environment reflects towards v from a metallic-roughness surface with normal n
-// (unit, world space), occlusion applied.
-vec3 environment_light(vec3 base_color, float metallic, float roughness, float occlusion, vec3 n, vec3 v) {
+// (unit, world space), occlusion applied; the specular light is reflected about `reflect_about`
+// (n, or an anisotropic lobe's bent normal).
+vec3 environment_light(vec3 base_color, float metallic, float roughness, float occlusion, vec3 n, vec3 v,
+                       vec3 reflect_about) {
   float n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
   vec3 f0 = mix(vec3(0.04), base_color, metallic);
   vec3 diffuse = mix(base_color, vec3(0.0), metallic) * environment_irradiance(n) / kPi;
   vec2 ab = texture(brdf_table, vec2(n_dot_v, roughness)).rg;
-  vec3 specular = environment_radiance(reflect(-v, n), roughness) * (f0 * ab.x + ab.y);
+  vec3 specular = environment_radiance(reflect(-v, reflect_about), roughness) * (f0 * ab.x + ab.y);
   return occlusion * (diffuse + specular);
 }
 

@@ -26,12 +26,17 @@ void main() {
   float opacity = apply_alpha_mode(material, m.opacity);
   // The light and view vectors arrive in tangent space, so the normal-map texel is used as is.
   vec3 n = gl_FrontFacing ? m.normal : -m.normal;  // double-sided: the back face's normal reversed
-  ShadingInputs s = shading_inputs(material, m);
+  vec3 t = m.anisotropy > 0.0 ? anisotropy_tangent_space(m.anisotropy_direction, m.normal) : vec3(1.0, 0.0, 0.0);
+  ShadingInputs s = shading_inputs(material, m, t);
   uint model = view.shading.x;
   vec3 v = normalize(in_view_tangent);
-  // The ambient light is looked up in world space: the mapped normal taken back through the frame.
-  vec3 n_world = qtangent_to_object(normalize(in_world_to_tangent), in_handedness >= 0.0 ? 1.0 : -1.0, n);
-  vec3 color = shade_ambient(view, s, n_world, normalize(view.eye.xyz - in_world)) + m.emissive;
+  // The ambient light is looked up in world space: the mapped normal (and the anisotropy
+  // tangent) taken back through the frame.
+  vec4 q = normalize(in_world_to_tangent);
+  float h = in_handedness >= 0.0 ? 1.0 : -1.0;
+  vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
+  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(view.eye.xyz - in_world), t_world) +
+               m.emissive;
   for (uint i = 0; i < min(view.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS)); ++i) {
     GpuLight light = view.lights[i];
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world);

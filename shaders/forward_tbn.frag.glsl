@@ -22,12 +22,13 @@ void main() {
   GpuMaterial material = materials[draw.material_index];
   MaterialSample m = sample_material(material, in_uv, in_uv23, in_color);
   float opacity = apply_alpha_mode(material, m.opacity);
-  vec3 tangent;
-  vec3 n = tbn_mapped_normal(in_normal, in_tangent, m.normal, tangent);
-  ShadingInputs s = shading_inputs(material, m);
+  mat3 tbn = tbn_matrix(in_normal, in_tangent);
+  vec3 n = tbn_mapped_normal(tbn, m.normal);
+  vec3 t = m.anisotropy > 0.0 ? normalize(tbn * anisotropy_tangent_space(m.anisotropy_direction, m.normal)) : tbn[0];
+  ShadingInputs s = shading_inputs(material, m, t);
   uint model = view.shading.x;
   vec3 v = normalize(view.eye.xyz - in_world);
-  vec3 color = shade_ambient(view, s, n, v) + m.emissive;
+  vec3 color = shade_ambient(view, s, n, v, t) + m.emissive;
   for (uint i = 0; i < view.counts.y; ++i) {
     GpuLight light = lights[i];
     vec3 l = normalize(to_light(light, in_world));

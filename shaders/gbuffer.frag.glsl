@@ -4,7 +4,9 @@
 // G-buffer pass, fragment stage (vertex stage: surface_frame.vert.glsl): the interpolated frame
 // is normalized and turned by the smallest rotation that takes its normal onto the normal-map
 // normal; that quaternion, the whole surface orientation, goes into one 32-bit target with the
-// handedness in its top bit.
+// handedness in its top bit. For an anisotropic material the frame is also turned about that
+// normal until its tangent is the anisotropy direction: the lighting reads the direction from the
+// same 32 bits, with no second target.
 
 #include "draw_inputs.glsl"
 #include "gbuffer_outputs.glsl"
@@ -27,6 +29,11 @@ void main() {
   vec4 world_to_tangent = normalize(in_world_to_tangent);
   float handedness = in_handedness >= 0.0 ? 1.0 : -1.0;
   vec3 n = gl_FrontFacing ? m.normal : -m.normal;  // double-sided: the back face's normal reversed
-  out_orientation = pack_frame_32(qtangent_with_normal(world_to_tangent, handedness, n), handedness);
+  vec4 frame = qtangent_with_normal(world_to_tangent, handedness, n);
+  if (m.anisotropy > 0.0) {
+    vec3 t = anisotropy_tangent_space(m.anisotropy_direction, m.normal);
+    frame = qframe_with_tangent(frame, qtangent_to_object(world_to_tangent, handedness, t));
+  }
+  out_orientation = pack_frame_32(frame, handedness);
   write_material_targets(material, m);
 }

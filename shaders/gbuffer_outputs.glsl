@@ -1,6 +1,6 @@
-// The G-buffer targets both variants share (shared/deferred.h): base colour, the surface numbers
-// the lighting needs (metallic, roughness, occlusion, Phong slot) and the emissive light, which
-// goes straight into the lit target the lighting pass adds to.
+// The G-buffer targets both variants share (shared/deferred.h): base colour with the anisotropy
+// strength, the surface numbers the lighting needs (metallic, roughness, occlusion, Phong slot)
+// and the emissive light, which goes straight into the lit target the lighting pass adds to.
 #ifndef VERSOR_GBUFFER_OUTPUTS_GLSL
 #define VERSOR_GBUFFER_OUTPUTS_GLSL
 
@@ -12,7 +12,7 @@ layout(location = VERSOR_GBUFFER_SURFACE) out vec4 out_surface;
 layout(location = VERSOR_GBUFFER_LIT) out vec4 out_lit;
 
 void write_material_targets(GpuMaterial material, MaterialSample m) {
-  out_base_color = vec4(m.base_color, 0.0);
+  out_base_color = vec4(m.base_color, m.anisotropy);
   out_surface = vec4(m.metallic, m.roughness, m.occlusion, material.phong.w / 255.0);
   out_lit = vec4(m.emissive, 1.0);
 }

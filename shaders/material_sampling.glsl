@@ -1,7 +1,8 @@
 // What a material gives a fragment, the same for every pass: the tangent-space normal (the normal
 // texture or the procedural pattern), the base colour and opacity, metallic, roughness, occlusion
-// and emissive, each texture through its KHR_texture_transform, on the UV set it names: uv01 holds
-// TEXCOORD_0 and _1, uv23 TEXCOORD_2 and _3.
+// and emissive, the anisotropy strength and direction, each texture through its
+// KHR_texture_transform, on the UV set it names: uv01 holds TEXCOORD_0 and _1, uv23 TEXCOORD_2
+// and _3.
 #ifndef VERSOR_MATERIAL_SAMPLING_GLSL
 #define VERSOR_MATERIAL_SAMPLING_GLSL
 
@@ -17,6 +18,8 @@ struct MaterialSample {
   vec3 emissive;    // linear radiance
   float roughness;  // perceptual (glTF), alpha = roughness^2
   float occlusion;  // 1: unoccluded, strength applied
+  vec2 anisotropy_direction;  // tangent space (x along TANGENT), unit, rotation applied
+  float anisotropy;           // strength in [0, 1], 0: isotropic
 };
 
 bool has_texture(GpuMaterial material, int slot) { return (material.flags.x & (1u << slot)) != 0u; }
@@ -58,6 +61,7 @@ vec4 sample_material_texture(GpuMaterial material, int slot, MaterialUv uv) {
     case VERSOR_TEXTURE_METALLIC_ROUGHNESS: return textureGrad(metallic_roughness_texture, at, dx, dy);
     case VERSOR_TEXTURE_NORMAL: return textureGrad(normal_texture, at, dx, dy);
     case VERSOR_TEXTURE_OCCLUSION: return textureGrad(occlusion_texture, at, dx, dy);
+    case VERSOR_TEXTURE_ANISOTROPY: return textureGrad(anisotropy_texture, at, dx, dy);
     default: return textureGrad(emissive_texture, at, dx, dy);
   }
 }
@@ -96,6 +100,17 @@ MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 uv23, vec4 
   m.emissive = material.emissive.rgb;
   if (has_texture(material, VERSOR_TEXTURE_EMISSIVE))
     m.emissive *= sample_material_texture(material, VERSOR_TEXTURE_EMISSIVE, uv).rgb;
+  // KHR_materials_anisotropy: the texture's direction (default +x) rotated counter-clockwise.
+  m.anisotropy = material.anisotropy.x;
+  vec2 direction = vec2(1.0, 0.0);
+  if (has_texture(material, VERSOR_TEXTURE_ANISOTROPY)) {
+    vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_ANISOTROPY, uv).rgb;
+    vec2 d = texel.rg * 2.0 - 1.0;
+    if (dot(d, d) > 1e-8) direction = normalize(d);
+    m.anisotropy *= texel.b;
+  }
+  float c = material.anisotropy.y, s = material.anisotropy.z;
+  m.anisotropy_direction = vec2(c * direction.x - s * direction.y, s * direction.x + c * direction.y);
   return m;
 }
 

@@ -6,8 +6,10 @@
 #include "material_sampling.glsl"
 #include "shading.glsl"
 
-ShadingInputs shading_inputs(GpuMaterial material, MaterialSample m) {
-  return ShadingInputs(m.base_color, m.metallic, m.roughness, m.occlusion, material.phong.x, material.phong.y);
+// `anisotropy_tangent`: the sample's anisotropy direction in the space the pass lights in.
+ShadingInputs shading_inputs(GpuMaterial material, MaterialSample m, vec3 anisotropy_tangent) {
+  return ShadingInputs(m.base_color, m.metallic, m.roughness, m.occlusion, material.phong.x, material.phong.y,
+                       m.anisotropy, anisotropy_tangent);
 }
 
 // The fragment's opacity after alphaMode; discards masked-out fragments.

@@ -94,6 +94,20 @@ vec4 qtangent_with_normal(vec4 q, float h, vec3 n) {
   return qmul(qconj(arc), q);
 }
 
+// The frame q (taking world vectors into frame coordinates) turned about its own +z until its +x
+// is the unit world direction t, which lies in the frame's xy plane.
+vec4 qframe_with_tangent(vec4 q, vec3 t) {
+  vec3 local = qrot(q, t);
+  float c = local.x, s = local.y;
+  float length_xy = sqrt(c * c + s * s);
+  if (length_xy < 1e-6) return q;
+  c /= length_xy;
+  s /= length_xy;
+  // The turn by the angle of (c, s) about +z, from its half angle; a half turn has none.
+  vec4 turn = c > -0.9999 ? normalize(vec4(0.0, 0.0, s, 1.0 + c)) : vec4(0.0, 0.0, 1.0, 0.0);
+  return qmul(qconj(turn), q);
+}
+
 // The vertex quaternion that takes world-space vectors straight into tangent space, for a node
 // whose spatial rotation is node_rotation: world -> object is qconj(node_rotation), then q.
 vec4 qtangent_world(vec4 q, vec4 node_rotation) { return qmul(q, qconj(node_rotation)); }

@@ -5,14 +5,18 @@
 #ifndef VERSOR_TBN_FRAME_GLSL
 #define VERSOR_TBN_FRAME_GLSL
 
-// The mapped world normal for the tangent-space normal n_tangent; `tangent` receives the
-// orthogonalized interpolated tangent. Back faces (double-sided materials) get the normal reversed.
-vec3 tbn_mapped_normal(vec3 interpolated_normal, vec4 interpolated_tangent, vec3 n_tangent,
-                       out vec3 tangent) {
+// Columns: the interpolated tangent orthogonalized against the normal, the bitangent with the
+// handedness, the normal; all unit, world space.
+mat3 tbn_matrix(vec3 interpolated_normal, vec4 interpolated_tangent) {
   vec3 normal = normalize(interpolated_normal);
-  tangent = normalize(interpolated_tangent.xyz - normal * dot(normal, interpolated_tangent.xyz));
-  vec3 bitangent = cross(normal, tangent) * interpolated_tangent.w;
-  vec3 n = normalize(mat3(tangent, bitangent, normal) * n_tangent);
+  vec3 tangent = normalize(interpolated_tangent.xyz - normal * dot(normal, interpolated_tangent.xyz));
+  return mat3(tangent, cross(normal, tangent) * interpolated_tangent.w, normal);
+}
+
+// The mapped world normal for the tangent-space normal n_tangent. Back faces (double-sided
+// materials) get the normal reversed.
+vec3 tbn_mapped_normal(mat3 tbn, vec3 n_tangent) {
+  vec3 n = normalize(tbn * n_tangent);
   return gl_FrontFacing ? n : -n;
 }
 

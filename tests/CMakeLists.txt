@@ -47,6 +47,7 @@ versor_add_gtest(versor_gpu_tests
   gpu/quat_parity_test.cpp
   render/offscreen_renderer_test.cpp
   render/pbr_oracle_test.cpp
+  render/anisotropy_test.cpp
   render/alpha_test.cpp
   render/texture_transform_test.cpp
   render/material_features_test.cpp

@@ -25,6 +25,7 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
                {VERSOR_DEFERRED_BINDING_ORIENTATION, kSampled, kCompute},
                {VERSOR_DEFERRED_BINDING_BASE_COLOR, kSampled, kCompute},
                {VERSOR_DEFERRED_BINDING_SURFACE, kSampled, kCompute},
+               {VERSOR_DEFERRED_BINDING_TBN_TANGENT, kSampled, kCompute},
                {VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
                {VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, kCompute},
                {VERSOR_DEFERRED_BINDING_SHADING, kStorage, kCompute},
@@ -59,6 +60,9 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
               scene.view().handle())
       .storage_image(VERSOR_DEFERRED_BINDING_LIT, gbuffer.lit().view())
       .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, gbuffer.tile_lights().handle());
+  // Only the reference variant has (and reads) a tangent target.
+  if (kind == TangentPath::tbn)
+    push.image(VERSOR_DEFERRED_BINDING_TBN_TANGENT, gbuffer.tbn_tangent().view(), sampler);
   push_environment(push, scene.environment());
   const auto groups = [](uint32_t n) { return (n + 7) / 8; };  // both shaders: 8 x 8 invocations
   // The previous frame's lighting read the lists this culling overwrites.

@@ -40,13 +40,15 @@ shader::GpuMaterial to_gpu(const Material& m) {
       m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
   g.pattern = vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f);
   const auto refs = textures_of(m);  // in VERSOR_TEXTURE_* order
-  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_EMISSIVE == 4);
+  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_ANISOTROPY == 5);
   uint32_t present = 0;
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t) {
     if (refs[t].ref->texture >= 0) present |= 1u << t;
     g.textures[t] = to_gpu(*refs[t].ref);
   }
   g.flags = glm::uvec4(present, alpha_mode(m.alpha_mode), 0, 0);
+  g.anisotropy = vec4(std::clamp(m.anisotropy_strength, 0.0f, 1.0f),
+                      std::cos(m.anisotropy_rotation), std::sin(m.anisotropy_rotation), 0.0f);
   return g;
 }
 

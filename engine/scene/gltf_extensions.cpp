@@ -5,8 +5,9 @@
 namespace versor::gltf {
 
 const std::vector<std::string>& drawn_extensions() {
-  static const std::vector<std::string> drawn{
-      "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"};
+  static const std::vector<std::string> drawn{"KHR_lights_punctual", "KHR_materials_anisotropy",
+                                              "KHR_materials_emissive_strength",
+                                              "KHR_texture_transform"};
   return drawn;
 }
 

@@ -208,6 +208,32 @@ TextureRef texture_ref(const Info& info) {
   return ref;
 }
 
+// A textureInfo that tinygltf leaves as a generic value (inside a material extension).
+TextureRef texture_ref(const tinygltf::Value& v) {
+  tinygltf::TextureInfo info;
+  if (!v.IsObject()) return texture_ref(info);
+  if (v.Has("index") && v.Get("index").IsInt()) info.index = v.Get("index").GetNumberAsInt();
+  if (v.Has("texCoord") && v.Get("texCoord").IsInt())
+    info.texCoord = v.Get("texCoord").GetNumberAsInt();
+  if (v.Has("extensions") && v.Get("extensions").IsObject()) {
+    const tinygltf::Value& extensions = v.Get("extensions");
+    for (const std::string& key : extensions.Keys()) info.extensions[key] = extensions.Get(key);
+  }
+  return texture_ref(info);
+}
+
+// KHR_materials_anisotropy: strength, rotation and the direction texture.
+void read_anisotropy(const tinygltf::Material& m, Material& out) {
+  const auto ext = m.extensions.find("KHR_materials_anisotropy");
+  if (ext == m.extensions.end() || !ext->second.IsObject()) return;
+  const tinygltf::Value& a = ext->second;
+  if (a.Has("anisotropyStrength") && a.Get("anisotropyStrength").IsNumber())
+    out.anisotropy_strength = float(a.Get("anisotropyStrength").GetNumberAsDouble());
+  if (a.Has("anisotropyRotation") && a.Get("anisotropyRotation").IsNumber())
+    out.anisotropy_rotation = float(a.Get("anisotropyRotation").GetNumberAsDouble());
+  if (a.Has("anisotropyTexture")) out.anisotropy_texture = texture_ref(a.Get("anisotropyTexture"));
+}
+
 // glTF's metallic-roughness material as it is, plus the chapter's Phong terms for the same
 // surface (for --shading phong): shininess 2 / roughness^4 - 2 (the Blinn-Phong exponent with the
 // same highlight width as a GGX lobe of that roughness), clamped to [2, 256]; specular strength
@@ -243,6 +269,7 @@ Material material_from_gltf(const tinygltf::Material& m, size_t index) {
                    : m.alphaMode == "BLEND" ? AlphaMode::blend
                                             : AlphaMode::opaque;
   out.alpha_cutoff = float(m.alphaCutoff);
+  read_anisotropy(m, out);
   const float roughness = glm::clamp(out.roughness, 0.05f, 1.0f);
   const float metallic = glm::clamp(out.metallic, 0.0f, 1.0f);
   out.shininess = glm::clamp(2.0f / std::pow(roughness, 4.0f) - 2.0f, 2.0f, 256.0f);

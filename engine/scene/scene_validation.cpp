@@ -100,10 +100,19 @@ void check_materials(const Scene& scene, const std::string& at) {
       if (!finite(t.offset) || !finite(t.scale) || !std::isfinite(t.rotation))
         throw Error(where + "the " + name + " texture's transform is not finite");
     }
-    const float numbers[] = {
-        m.opacity,         m.normal_scale,       m.specular,         m.shininess,
-        m.normal_strength, m.pattern_cells,      m.checker_contrast, m.metallic,
-        m.roughness,       m.occlusion_strength, m.alpha_cutoff};
+    const float numbers[] = {m.opacity,
+                             m.normal_scale,
+                             m.specular,
+                             m.shininess,
+                             m.normal_strength,
+                             m.pattern_cells,
+                             m.checker_contrast,
+                             m.metallic,
+                             m.roughness,
+                             m.occlusion_strength,
+                             m.alpha_cutoff,
+                             m.anisotropy_strength,
+                             m.anisotropy_rotation};
     if (!finite(m.base_color) || !finite(m.emissive) ||
         !std::all_of(std::begin(numbers), std::end(numbers),
                      [](float v) { return std::isfinite(v); }))

@@ -211,6 +211,9 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     write_texture_ref(w, m.emissive_texture);
     w.u32(uint32_t(m.alpha_mode));
     w.f32(m.alpha_cutoff);
+    w.f32(m.anisotropy_strength);
+    w.f32(m.anisotropy_rotation);
+    write_texture_ref(w, m.anisotropy_texture);
     w.f32(m.specular);
     w.f32(m.shininess);
     w.f32(m.normal_strength);
@@ -365,6 +368,9 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
       throw Error(name + ": material '" + m.name + "' has an unknown alpha mode");
     m.alpha_mode = AlphaMode(alpha_mode);
     m.alpha_cutoff = r.f32("material");
+    m.anisotropy_strength = r.f32("material");
+    m.anisotropy_rotation = r.f32("material");
+    m.anisotropy_texture = read_texture_ref(r);
     m.specular = r.f32("material");
     m.shininess = r.f32("material");
     m.normal_strength = r.f32("material");

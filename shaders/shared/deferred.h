@@ -23,7 +23,7 @@
 #define VERSOR_GBUFFER_ORIENTATION 0  // quaternion variant: R32_UINT, pack_frame_32
 #define VERSOR_GBUFFER_TBN_NORMAL \
   0  // reference variant: A2B10G10R10_UNORM, world normal * 0.5 + 0.5
-#define VERSOR_GBUFFER_BASE_COLOR 1  // R8G8B8A8_SRGB: base colour, a: unused
+#define VERSOR_GBUFFER_BASE_COLOR 1  // R8G8B8A8_SRGB: base colour, a: anisotropy strength
 #define VERSOR_GBUFFER_SURFACE \
   2                           // R8G8B8A8_UNORM: metallic, roughness, occlusion, shading slot / 255
 #define VERSOR_GBUFFER_LIT 3  // R16G16B16A16_SFLOAT: emissive light, to which the lighting adds
@@ -41,7 +41,8 @@
 #define VERSOR_DEFERRED_BINDING_SHADING 5  // vec4[]: x specular strength, y Phong exponent
 #define VERSOR_DEFERRED_BINDING_VIEW 6     // GpuView (uniform)
 #define VERSOR_DEFERRED_BINDING_LIT 7      // image2D rgba16f: emissive in, lit colour out, linear
-#define VERSOR_DEFERRED_BINDING_TILE_LIGHTS 8  // uint[]: per tile, VERSOR_TILE_LIST_STRIDE entries
-#define VERSOR_DEFERRED_BINDING_SURFACE 9      // sampler2D: metallic, roughness, occlusion, slot
+#define VERSOR_DEFERRED_BINDING_TILE_LIGHTS 8   // uint[]: per tile, VERSOR_TILE_LIST_STRIDE entries
+#define VERSOR_DEFERRED_BINDING_SURFACE 9       // sampler2D: metallic, roughness, occlusion, slot
+#define VERSOR_DEFERRED_BINDING_TBN_TANGENT 10  // sampler2D: reference variant's tangent target
 
 #endif

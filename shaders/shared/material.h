@@ -1,7 +1,7 @@
 // A material as every mesh pass reads it (engine/render/material_upload.cpp writes it from
 // versor::Material): glTF metallic-roughness factors and textures, the Phong terms of the
-// chapter's model, the procedural patterns of the built-in scenes, alpha, and per texture its
-// KHR_texture_transform and UV set.
+// chapter's model, the procedural patterns of the built-in scenes, alpha, KHR_materials_anisotropy,
+// and per texture its KHR_texture_transform and UV set.
 #ifndef VERSOR_SHARED_MATERIAL_H
 #define VERSOR_SHARED_MATERIAL_H
 
@@ -14,7 +14,8 @@
 #define VERSOR_TEXTURE_NORMAL 2              // linear, tangent space
 #define VERSOR_TEXTURE_OCCLUSION 3           // linear: R
 #define VERSOR_TEXTURE_EMISSIVE 4            // sRGB
-#define VERSOR_TEXTURE_COUNT 5
+#define VERSOR_TEXTURE_ANISOTROPY 5          // linear: RG direction, B strength
+#define VERSOR_TEXTURE_COUNT 6
 
 // GpuMaterial.pattern.x values.
 #define VERSOR_PATTERN_NONE 0
@@ -41,6 +42,7 @@ struct GpuMaterial {
                     // w: the deferred G-buffer's shading slot for (x, y)
   vec4 pattern;     // x: VERSOR_PATTERN_*, y: pattern cells per UV unit, z: checker contrast
   uvec4 flags;      // x: 1 << VERSOR_TEXTURE_* for each texture present, y: VERSOR_ALPHA_*
+  vec4 anisotropy;  // x: strength in [0, 1] (0: isotropic), y: cos(rotation), z: sin(rotation)
   GpuTextureTransform textures[VERSOR_TEXTURE_COUNT];
 };
 
@@ -48,8 +50,8 @@ VERSOR_SHARED_END
 
 #ifdef __cplusplus
 VERSOR_CHECK_LAYOUT(versor::shader::GpuTextureTransform, 32);
-VERSOR_CHECK_OFFSET(versor::shader::GpuMaterial, textures, 96);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuMaterial, 96 + VERSOR_TEXTURE_COUNT * 32);
+VERSOR_CHECK_OFFSET(versor::shader::GpuMaterial, textures, 112);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuMaterial, 112 + VERSOR_TEXTURE_COUNT * 32);
 #endif
 
 #endif

@@ -108,6 +108,61 @@ TEST_F(PbrOracleTest, SphereMatchesTheAppendixBBrdfWithImageBasedLight) {
   std::printf("worst difference from the CPU BRDF: %.2f/255\n", double(worst));
 }
 
+// KHR_materials_anisotropy on the same sphere: its TANGENT runs along the lines of latitude
+// (increasing longitude), the bitangent n x t down the lines of longitude; the anisotropy
+// direction is the tangent turned counter-clockwise by the rotation. The CPU evaluates the
+// extension's anisotropic GGX lobe with that direction; in a uniform environment the image-based
+// term does not depend on the direction, so it is the isotropic one.
+TEST_F(PbrOracleTest, AnisotropicSphereMatchesTheExtensionsBrdf) {
+  const auto environment =
+      std::make_shared<const Environment>(context(), uniform_environment(kSky));
+  const std::pair<uint32_t, uint32_t> pixels[] = {{64, 64}, {40, 50},  {48, 42}, {56, 46},
+                                                  {70, 95}, {100, 80}, {55, 30}, {45, 58}};
+  struct Case {
+    test::GltfSurface surface;
+    float anisotropy, rotation;
+  };
+  const Case cases[] = {{{vec3(0.9f, 0.7f, 0.3f), 1.0f, 0.4f}, 0.8f, 0.0f},
+                        {{vec3(0.8f, 0.8f, 0.8f), 1.0f, 0.3f}, 0.6f, 0.7f},
+                        {{vec3(0.8f, 0.4f, 0.2f), 0.0f, 0.5f}, 1.0f, 1.5708f}};
+  OffscreenRenderer renderer(context(), {kSize, kSize});
+  float worst = 0.0f;
+  for (const Case& k : cases) {
+    Scene scene = sphere_scene(k.surface);
+    scene.materials[0].anisotropy_strength = k.anisotropy;
+    scene.materials[0].anisotropy_rotation = k.rotation;
+    GpuScene gpu_scene(context(), scene, environment);
+    for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
+                              std::pair{TangentPath::tbn, LightingPath::forward},
+                              std::pair{TangentPath::quat, LightingPath::deferred},
+                              std::pair{TangentPath::tbn, LightingPath::deferred}}) {
+      const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind, path);
+      for (auto [x, y] : pixels) {
+        vec3 p;
+        ASSERT_TRUE(surface_point(scene, x, y, p)) << x << "," << y;
+        const vec3 n = glm::normalize(p);
+        const vec3 tangent = glm::normalize(vec3(-p.z, 0.0f, p.x));
+        const vec3 t =
+            std::cos(k.rotation) * tangent + std::sin(k.rotation) * glm::cross(n, tangent);
+        const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);
+        const vec3 expected = test::gltf_direct_anisotropic(k.surface, k.anisotropy, n, t,
+                                                            kTowardsLight, v, kLightColor) +
+                              test::gltf_uniform_environment(k.surface, n, v, kSky);
+        for (int c = 0; c < 3; ++c) {
+          const float difference = std::abs(float(image.pixel(x, y)[c]) - srgb(expected[c]));
+          worst = std::max(worst, difference);
+          EXPECT_LE(difference, 2.0f)
+              << "anisotropy " << k.anisotropy << " rotation " << k.rotation << " "
+              << to_string(kind) << " " << to_string(path) << " pixel " << x << "," << y
+              << " channel " << c << ": " << int(image.pixel(x, y)[c]) << " against "
+              << srgb(expected[c]);
+        }
+      }
+    }
+  }
+  std::printf("worst difference from the CPU anisotropic BRDF: %.2f/255\n", double(worst));
+}
+
 // Without the environment's light the same sphere is lit by the directional light and the flat
 // ambient colour only: the image-based term is what the first test measures, not something else.
 TEST_F(PbrOracleTest, TurningTheEnvironmentOffLeavesTheDirectLight) {

@@ -14,6 +14,7 @@
 #include "versor/error.h"
 #include "versor/scene/gltf_export.h"
 #include "versor/scene/gltf_import.h"
+#include "versor/scene/vsr_format.h"
 
 namespace versor {
 namespace {
@@ -310,15 +311,15 @@ TEST(GltfFeatures, ExtensionsAreRefusedOrNamedNeverIgnoredSilently) {
   try {
     import_edited(
         [](nlohmann::json& g) {
-          g["extensionsUsed"] = {"KHR_materials_anisotropy"};
-          g["extensionsRequired"] = {"KHR_materials_anisotropy"};
+          g["extensionsUsed"] = {"KHR_materials_iridescence"};
+          g["extensionsRequired"] = {"KHR_materials_iridescence"};
         },
         nullptr);
     ADD_FAILURE() << "a file requiring an extension Versor does not draw was accepted";
   } catch (const Error& e) {
     const std::string message = e.what();
     for (const char* part :
-         {"requires the extension KHR_materials_anisotropy", "which Versor does not draw",
+         {"requires the extension KHR_materials_iridescence", "which Versor does not draw",
           "MUST be listed in the top-level extensionsRequired array"})
       EXPECT_NE(message.find(part), std::string::npos) << message;
   }
@@ -340,10 +341,35 @@ TEST(GltfFeatures, ExtensionsAreRefusedOrNamedNeverIgnoredSilently) {
   EXPECT_EQ(naming, 1) << "one warning per file names the extensions drawn without";
   EXPECT_NO_THROW(import_edited(
       [](nlohmann::json& g) {
-        g["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
-        g["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
+        g["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength",
+                               "KHR_materials_anisotropy"};
+        g["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_emissive_strength",
+                                   "KHR_materials_anisotropy"};
       },
       nullptr));
+}
+
+// KHR_materials_anisotropy as AnisotropyRotationTest writes it: strength, rotation (radians) and
+// the direction texture, kept through the .vsr format.
+TEST(GltfFeatures, AnisotropyIsReadFromItsExtension) {
+  const auto file = test::assets_dir() / "AnisotropyRotationTest" / "AnisotropyRotationTest.gltf";
+  VERSOR_REQUIRE_MODEL(file);
+  ImportOptions options;
+  options.decode_images = false;  // the .vsr keeps the encoded images
+  const Scene scene = import_gltf(file, options);
+  ASSERT_EQ(scene.materials.size(), 6u);
+  const Scene copy = decode_vsr(encode_vsr(scene), "anisotropy.vsr");
+  for (const Scene* s : {&scene, &copy}) {
+    const auto& m = s->materials;
+    EXPECT_FLOAT_EQ(m[0].anisotropy_strength, 0.5f);
+    EXPECT_FLOAT_EQ(m[0].anisotropy_rotation, 0.0f);
+    EXPECT_EQ(m[0].anisotropy_texture.texture, -1);
+    EXPECT_NEAR(m[1].anisotropy_rotation, 0.523598775598f, 1e-6f);  // 30 degrees
+    EXPECT_EQ(m[2].anisotropy_texture.texture, 2);
+    EXPECT_NEAR(m[3].anisotropy_rotation, 0.349065850398866f, 1e-6f);  // 20 degrees
+    EXPECT_EQ(m[3].anisotropy_texture.texture, 3);
+    EXPECT_FLOAT_EQ(m[4].anisotropy_strength, 0.0f);  // the normal-map imitation: no extension
+  }
 }
 
 }  // namespace

@@ -52,6 +52,37 @@ inline glm::vec3 gltf_direct(const GltfSurface& s, glm::vec3 n, glm::vec3 l, glm
   return (diffuse + specular) * radiance * n_dot_l;
 }
 
+// KHR_materials_anisotropy's specular lobe, as its specification writes it: roughness along the
+// unit tangent t raised to alpha_t = mix(alpha, 1, anisotropy^2), alpha across it (b = n x t);
+// alpha is kept above 1e-3 as the renderer keeps it.
+inline glm::vec3 gltf_direct_anisotropic(const GltfSurface& s, float anisotropy, glm::vec3 n,
+                                         glm::vec3 t, glm::vec3 l, glm::vec3 v,
+                                         glm::vec3 radiance) {
+  const float n_dot_l = glm::dot(n, l);
+  if (n_dot_l <= 0.0f) return glm::vec3(0.0f);
+  const float n_dot_v = std::max(glm::dot(n, v), 1e-4f);
+  const glm::vec3 b = glm::cross(n, t);
+  const glm::vec3 h = glm::normalize(l + v);
+  const float ab = std::max(s.roughness * s.roughness, 1e-3f);
+  const float at = ab + (1.0f - ab) * anisotropy * anisotropy;
+  // D: the anisotropic GGX distribution.
+  const float a2 = at * ab;
+  const glm::vec3 f(ab * glm::dot(t, h), at * glm::dot(b, h), a2 * std::max(glm::dot(n, h), 0.0f));
+  const float w2 = a2 / glm::dot(f, f);
+  const float d = a2 * w2 * w2 / kPi;
+  // V: the anisotropic height-correlated visibility.
+  const float gv =
+      n_dot_l * glm::length(glm::vec3(at * glm::dot(t, v), ab * glm::dot(b, v), n_dot_v));
+  const float gl =
+      n_dot_v * glm::length(glm::vec3(at * glm::dot(t, l), ab * glm::dot(b, l), n_dot_l));
+  const float vis = std::clamp(0.5f / (gv + gl), 0.0f, 1.0f);
+  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), s.base_color, s.metallic);
+  const glm::vec3 fresnel =
+      f0 + (1.0f - f0) * std::pow(std::clamp(1.0f - glm::dot(v, h), 0.0f, 1.0f), 5.0f);
+  const glm::vec3 c_diff = glm::mix(s.base_color, glm::vec3(0.0f), s.metallic);
+  return ((1.0f - fresnel) * c_diff / kPi + fresnel * d * vis) * radiance * n_dot_l;
+}
+
 // The split-sum scale A and bias B: the integrals over the hemisphere of D V (n.l) with the
 // Fresnel weights (1 - Fc) and Fc, Fc = (1 - v.h)^5, for n.v and roughness; a midpoint grid in
 // (theta, phi) around the normal.

@@ -1,5 +1,6 @@
-// Surface appearance: glTF's metallic-roughness material (with alpha, emissive, occlusion and
-// KHR_texture_transform) and the terms of the chapter's Phong model, and the textures they sample.
+// Surface appearance: glTF's metallic-roughness material (with alpha, emissive, occlusion,
+// KHR_texture_transform and KHR_materials_anisotropy) and the terms of the chapter's Phong model,
+// and the textures they sample.
 #pragma once
 
 #include <array>
@@ -58,6 +59,10 @@ struct Material {
   TextureRef emissive_texture;  // sRGB
   AlphaMode alpha_mode = AlphaMode::opaque;
   float alpha_cutoff = 0.5f;
+  // KHR_materials_anisotropy: the specular lobe stretched along a direction in the tangent plane.
+  float anisotropy_strength = 0.0f;  // 0: isotropic
+  float anisotropy_rotation = 0.0f;  // radians, counter-clockwise from the tangent
+  TextureRef anisotropy_texture;     // linear: RG direction in [-1, 1], B strength
   // The chapter's Phong model.
   float specular = 0.5f;
   float shininess = 32.0f;       // Phong exponent
@@ -70,12 +75,13 @@ struct Material {
 };
 
 // A material's textures with their names, in the order base colour, metallic-roughness, normal,
-// occlusion, emissive (the order of the shaders' VERSOR_TEXTURE_*).
+// occlusion, emissive, anisotropy (the order of the shaders' VERSOR_TEXTURE_*).
 struct NamedTexture {
   const char* name;
   const TextureRef* ref;
 };
-std::array<NamedTexture, 5> textures_of(const Material& material);
+inline constexpr size_t kMaterialTextureCount = 6;
+std::array<NamedTexture, kMaterialTextureCount> textures_of(const Material& material);
 
 enum class Filter { nearest, linear };
 enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };
