@@ -48,6 +48,7 @@ versor_add_gtest(versor_gpu_tests
   render/offscreen_renderer_test.cpp
   render/pbr_oracle_test.cpp
   render/anisotropy_test.cpp
+  render/texture_sampling_test.cpp
   render/alpha_test.cpp
   render/texture_transform_test.cpp
   render/material_features_test.cpp
@@ -137,7 +138,11 @@ endforeach()
 # The files' metallic-roughness materials (docs/materials.md), forward and deferred.
 foreach(model AlphaBlendModeTest/AlphaBlendModeTest.gltf TextureTransformTest/TextureTransformTest.gltf
               MetalRoughSpheresNoTextures/MetalRoughSpheresNoTextures.gltf VertexColorTest/VertexColorTest.gltf
-              EmissiveStrengthTest/EmissiveStrengthTest.gltf WaterBottle/WaterBottle.gltf)
+              EmissiveStrengthTest/EmissiveStrengthTest.gltf WaterBottle/WaterBottle.gltf
+              AnisotropyRotationTest/AnisotropyRotationTest.gltf AnisotropyStrengthTest/AnisotropyStrengthTest.gltf
+              TextureSettingsTest/TextureSettingsTest.gltf
+              TextureLinearInterpolationTest/TextureLinearInterpolationTest.gltf
+              TextureEncodingTest/TextureEncodingTest.gltf)
   get_filename_component(stem ${model} NAME_WE)
   versor_add_golden(${stem}_pbr ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --pipeline deferred)
