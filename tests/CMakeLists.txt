@@ -49,6 +49,7 @@ versor_add_gtest(versor_gpu_tests
   render/pbr_oracle_test.cpp
   render/anisotropy_test.cpp
   render/texture_sampling_test.cpp
+  render/background_test.cpp
   render/alpha_test.cpp
   render/texture_transform_test.cpp
   render/material_features_test.cpp

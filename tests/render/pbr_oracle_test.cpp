@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <span>
+#include <string>
 #include <utility>
 
 #include "gltf_brdf.h"
@@ -67,11 +69,42 @@ bool surface_point(const Scene& scene, uint32_t x, uint32_t y, vec3& point) {
   return true;
 }
 
+using Pixel = std::pair<uint32_t, uint32_t>;
+
+// Renders the scene in both tangent paths and both lighting paths and compares each of `pixels`
+// with expected(p), p the pixel's point on the sphere, within 2/255; returns the worst difference.
+template <class Expected>
+float compare_pixels(OffscreenRenderer& renderer, GpuScene& gpu_scene, const Scene& scene,
+                     std::span<const Pixel> pixels, const std::string& what, Expected expected) {
+  float worst = 0.0f;
+  for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
+                            std::pair{TangentPath::tbn, LightingPath::forward},
+                            std::pair{TangentPath::quat, LightingPath::deferred},
+                            std::pair{TangentPath::tbn, LightingPath::deferred}}) {
+    const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind, path);
+    for (auto [x, y] : pixels) {
+      vec3 p;
+      if (!surface_point(scene, x, y, p)) {
+        ADD_FAILURE() << "pixel " << x << "," << y << " misses the sphere";
+        continue;
+      }
+      const vec3 e = expected(p);
+      for (int c = 0; c < 3; ++c) {
+        const float difference = std::abs(float(image.pixel(x, y)[c]) - srgb(e[c]));
+        worst = std::max(worst, difference);
+        EXPECT_LE(difference, 2.0f) << what << " " << to_string(kind) << " " << to_string(path)
+                                    << " pixel " << x << "," << y << " channel " << c << ": "
+                                    << int(image.pixel(x, y)[c]) << " against " << srgb(e[c]);
+      }
+    }
+  }
+  return worst;
+}
+
 TEST_F(PbrOracleTest, SphereMatchesTheAppendixBBrdfWithImageBasedLight) {
   const auto environment =
       std::make_shared<const Environment>(context(), uniform_environment(kSky));
-  const std::pair<uint32_t, uint32_t> pixels[] = {{64, 64}, {40, 50},  {90, 45}, {70, 95},
-                                                  {30, 80}, {100, 80}, {55, 30}};
+  const Pixel pixels[] = {{64, 64}, {40, 50}, {90, 45}, {70, 95}, {30, 80}, {100, 80}, {55, 30}};
   const test::GltfSurface surfaces[] = {{vec3(0.8f, 0.4f, 0.2f), 0.0f, 0.5f},
                                         {vec3(0.9f, 0.7f, 0.3f), 1.0f, 0.4f},
                                         {vec3(0.3f, 0.6f, 0.8f), 0.5f, 0.8f},
@@ -81,29 +114,14 @@ TEST_F(PbrOracleTest, SphereMatchesTheAppendixBBrdfWithImageBasedLight) {
   for (const test::GltfSurface& surface : surfaces) {
     const Scene scene = sphere_scene(surface);
     GpuScene gpu_scene(context(), scene, environment);
-    for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
-                              std::pair{TangentPath::tbn, LightingPath::forward},
-                              std::pair{TangentPath::quat, LightingPath::deferred},
-                              std::pair{TangentPath::tbn, LightingPath::deferred}}) {
-      const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind, path);
-      for (auto [x, y] : pixels) {
-        vec3 p;
-        ASSERT_TRUE(surface_point(scene, x, y, p)) << x << "," << y;
-        const vec3 n = glm::normalize(p);
-        const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);
-        const vec3 expected = test::gltf_direct(surface, n, kTowardsLight, v, kLightColor) +
+    const std::string what = "metallic " + std::to_string(surface.metallic) + " roughness " +
+                             std::to_string(surface.roughness);
+    worst = std::max(worst, compare_pixels(renderer, gpu_scene, scene, pixels, what, [&](vec3 p) {
+                       const vec3 n = glm::normalize(p);
+                       const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);
+                       return test::gltf_direct(surface, n, kTowardsLight, v, kLightColor) +
                               test::gltf_uniform_environment(surface, n, v, kSky);
-        for (int c = 0; c < 3; ++c) {
-          const float difference = std::abs(float(image.pixel(x, y)[c]) - srgb(expected[c]));
-          worst = std::max(worst, difference);
-          EXPECT_LE(difference, 2.0f)
-              << "metallic " << surface.metallic << " roughness " << surface.roughness << " "
-              << to_string(kind) << " " << to_string(path) << " pixel " << x << "," << y
-              << " channel " << c << ": " << int(image.pixel(x, y)[c]) << " against "
-              << srgb(expected[c]);
-        }
-      }
-    }
+                     }));
   }
   std::printf("worst difference from the CPU BRDF: %.2f/255\n", double(worst));
 }
@@ -116,8 +134,8 @@ TEST_F(PbrOracleTest, SphereMatchesTheAppendixBBrdfWithImageBasedLight) {
 TEST_F(PbrOracleTest, AnisotropicSphereMatchesTheExtensionsBrdf) {
   const auto environment =
       std::make_shared<const Environment>(context(), uniform_environment(kSky));
-  const std::pair<uint32_t, uint32_t> pixels[] = {{64, 64}, {40, 50},  {48, 42}, {56, 46},
-                                                  {70, 95}, {100, 80}, {55, 30}, {45, 58}};
+  const Pixel pixels[] = {{64, 64}, {40, 50},  {48, 42}, {56, 46},
+                          {70, 95}, {100, 80}, {55, 30}, {45, 58}};
   struct Case {
     test::GltfSurface surface;
     float anisotropy, rotation;
@@ -132,33 +150,18 @@ TEST_F(PbrOracleTest, AnisotropicSphereMatchesTheExtensionsBrdf) {
     scene.materials[0].anisotropy_strength = k.anisotropy;
     scene.materials[0].anisotropy_rotation = k.rotation;
     GpuScene gpu_scene(context(), scene, environment);
-    for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
-                              std::pair{TangentPath::tbn, LightingPath::forward},
-                              std::pair{TangentPath::quat, LightingPath::deferred},
-                              std::pair{TangentPath::tbn, LightingPath::deferred}}) {
-      const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind, path);
-      for (auto [x, y] : pixels) {
-        vec3 p;
-        ASSERT_TRUE(surface_point(scene, x, y, p)) << x << "," << y;
-        const vec3 n = glm::normalize(p);
-        const vec3 tangent = glm::normalize(vec3(-p.z, 0.0f, p.x));
-        const vec3 t =
-            std::cos(k.rotation) * tangent + std::sin(k.rotation) * glm::cross(n, tangent);
-        const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);
-        const vec3 expected = test::gltf_direct_anisotropic(k.surface, k.anisotropy, n, t,
+    const std::string what =
+        "anisotropy " + std::to_string(k.anisotropy) + " rotation " + std::to_string(k.rotation);
+    worst = std::max(worst, compare_pixels(renderer, gpu_scene, scene, pixels, what, [&](vec3 p) {
+                       const vec3 n = glm::normalize(p);
+                       const vec3 tangent = glm::normalize(vec3(-p.z, 0.0f, p.x));
+                       const vec3 t = std::cos(k.rotation) * tangent +
+                                      std::sin(k.rotation) * glm::cross(n, tangent);
+                       const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);
+                       return test::gltf_direct_anisotropic(k.surface, k.anisotropy, n, t,
                                                             kTowardsLight, v, kLightColor) +
                               test::gltf_uniform_environment(k.surface, n, v, kSky);
-        for (int c = 0; c < 3; ++c) {
-          const float difference = std::abs(float(image.pixel(x, y)[c]) - srgb(expected[c]));
-          worst = std::max(worst, difference);
-          EXPECT_LE(difference, 2.0f)
-              << "anisotropy " << k.anisotropy << " rotation " << k.rotation << " "
-              << to_string(kind) << " " << to_string(path) << " pixel " << x << "," << y
-              << " channel " << c << ": " << int(image.pixel(x, y)[c]) << " against "
-              << srgb(expected[c]);
-        }
-      }
-    }
+                     }));
   }
   std::printf("worst difference from the CPU anisotropic BRDF: %.2f/255\n", double(worst));
 }
