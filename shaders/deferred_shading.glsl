@@ -49,12 +49,12 @@ vec3 camera_space_from_depth(ivec2 pixel, float depth) {
   return vec3(ndc.x * distance / projection.x, -ndc.y * distance / projection.y, -distance);
 }
 
-// What the G-buffer pass stored for the pixel.
-ShadingInputs gbuffer_shading_inputs(ivec2 pixel) {
+// What the G-buffer pass stored for the pixel; t: the tangent its variant read.
+ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t) {
   vec4 surface = texelFetch(surface_map, pixel, 0);
   vec4 phong_terms = shading_slots[uint(surface.a * 255.0 + 0.5)];
   vec4 base = texelFetch(base_color_map, pixel, 0);
-  return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, vec3(1.0, 0.0, 0.0));
+  return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, t);
 }
 
 // Adds the ambient light and the light of the pixel's tile's lights, in world space, to the
@@ -62,8 +62,7 @@ ShadingInputs gbuffer_shading_inputs(ivec2 pixel) {
 // normal; t: the unit world tangent, which is the anisotropy direction where the material has
 // anisotropy.
 void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
-  ShadingInputs s = gbuffer_shading_inputs(pixel);
-  s.anisotropy_tangent = t;
+  ShadingInputs s = gbuffer_shading_inputs(pixel, t);
   uint model = view.shading.x;
   uint tiles_x = (view.counts.z + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE;
   uvec2 tile = uvec2(pixel) / VERSOR_TILE_SIZE;

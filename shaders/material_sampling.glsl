@@ -100,17 +100,21 @@ MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 uv23, vec4 
   m.emissive = material.emissive.rgb;
   if (has_texture(material, VERSOR_TEXTURE_EMISSIVE))
     m.emissive *= sample_material_texture(material, VERSOR_TEXTURE_EMISSIVE, uv).rgb;
-  // KHR_materials_anisotropy: the texture's direction (default +x) rotated counter-clockwise.
+  // KHR_materials_anisotropy: the texture's direction (default +x) rotated counter-clockwise;
+  // isotropic materials (strength 0, the most) skip it.
   m.anisotropy = material.anisotropy.x;
-  vec2 direction = vec2(1.0, 0.0);
-  if (has_texture(material, VERSOR_TEXTURE_ANISOTROPY)) {
-    vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_ANISOTROPY, uv).rgb;
-    vec2 d = texel.rg * 2.0 - 1.0;
-    if (dot(d, d) > 1e-8) direction = normalize(d);
-    m.anisotropy *= texel.b;
+  m.anisotropy_direction = vec2(1.0, 0.0);
+  if (m.anisotropy > 0.0) {
+    vec2 direction = vec2(1.0, 0.0);
+    if (has_texture(material, VERSOR_TEXTURE_ANISOTROPY)) {
+      vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_ANISOTROPY, uv).rgb;
+      vec2 d = texel.rg * 2.0 - 1.0;
+      if (dot(d, d) > 1e-8) direction = normalize(d);
+      m.anisotropy *= texel.b;
+    }
+    float c = material.anisotropy.y, s = material.anisotropy.z;
+    m.anisotropy_direction = vec2(c * direction.x - s * direction.y, s * direction.x + c * direction.y);
   }
-  float c = material.anisotropy.y, s = material.anisotropy.z;
-  m.anisotropy_direction = vec2(c * direction.x - s * direction.y, s * direction.x + c * direction.y);
   return m;
 }
 
