@@ -102,22 +102,14 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
       attributes["_QTANGENT"] =
           writer.add(quaternions, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
                      TINYGLTF_TARGET_ARRAY_BUFFER);
-      if (had("TEXCOORD_0"))
-        attributes["TEXCOORD_0"] =
-            writer.add(mesh.uvs, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
-      if (had("TEXCOORD_1") && !mesh.uvs1.empty())
-        attributes["TEXCOORD_1"] =
-            writer.add(mesh.uvs1, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
-      if (had("TEXCOORD_2") && !mesh.uvs2.empty())
-        attributes["TEXCOORD_2"] =
-            writer.add(mesh.uvs2, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
-      if (had("TEXCOORD_3") && !mesh.uvs3.empty())
-        attributes["TEXCOORD_3"] =
-            writer.add(mesh.uvs3, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
+      const auto uv_sets = mesh.uv_sets();
+      for (size_t set = 0; set < uv_sets.size(); ++set) {
+        const std::string name = "TEXCOORD_" + std::to_string(set);
+        if (had(name.c_str()) && !uv_sets[set]->empty())
+          attributes[name] =
+              writer.add(*uv_sets[set], TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                         TINYGLTF_TARGET_ARRAY_BUFFER);
+      }
       if (!mesh.colors.empty())
         attributes["COLOR_0"] =
             writer.add(mesh.colors, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,

@@ -126,8 +126,9 @@ void check_materials(const Scene& scene, const std::string& at) {
 void check_uv_sets(const Scene& scene, const Instance& instance, const std::string& where) {
   const Mesh& mesh = scene.meshes[instance.mesh];
   const Material& m = scene.materials[instance.material];
+  const auto sets = mesh.uv_sets();
+  static_assert(sets.size() == kMaxUvSet + 1);
   for (const auto& [name, ref] : textures_of(m)) {
-    const std::vector<vec2>* sets[kMaxUvSet + 1] = {&mesh.uvs, &mesh.uvs1, &mesh.uvs2, &mesh.uvs3};
     if (ref->texture >= 0 && ref->uv_set <= kMaxUvSet && ref->uv_set > 0 &&
         sets[ref->uv_set]->empty())
       throw Error(where + "material '" + m.name + "' samples TEXCOORD_" +

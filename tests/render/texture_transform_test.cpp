@@ -32,32 +32,25 @@ vec2 transformed(const TextureTransform& t, vec2 uv) {
   return t.offset + vec2(c * s.x + n * s.y, -n * s.x + c * s.y);
 }
 
-struct Agreement {
-  int compared = 0, agreeing = 0;
-};
-
 // At a grid of pixels inside every textured quad, compares the GPU's pixel with the texel the
 // oracle finds (tests/support/uv_oracle.h).
-Agreement compare_with_oracle(const Scene& scene, const gpu::RgbaImage& image,
-                              const std::vector<ImageData>& decoded, bool apply_transform) {
-  Agreement result;
+test::TexelAgreement compare_with_oracle(const Scene& scene, const gpu::RgbaImage& image,
+                                         const std::vector<ImageData>& decoded,
+                                         bool apply_transform) {
+  test::TexelAgreement result;
   for (const Instance& instance : scene.instances) {
     const Mesh& mesh = scene.meshes[instance.mesh];
     const TextureRef& ref = scene.materials[instance.material].emissive_texture;
     if (ref.texture < 0) continue;
     const ImageData& texture = decoded[scene.textures[size_t(ref.texture)].image];
-    const std::vector<vec2>& uvs = ref.uv_set == 1 && !mesh.uvs1.empty() ? mesh.uvs1 : mesh.uvs;
+    const std::vector<vec2>& uvs = *mesh.uv_sets().at(ref.uv_set);
     test::for_each_textured_pixel(
         scene, kSize.width, kSize.height, instance, uvs, 5, [&](uint32_t x, uint32_t y, vec2 uv) {
           // The file's sampler clamps.
           const test::Texel texel =
               test::texel_at(texture, apply_transform ? transformed(ref.transform, uv) : uv,
                              Wrap::clamp_to_edge, Wrap::clamp_to_edge);
-          if (!texel.uniform) return;
-          ++result.compared;
-          const uint8_t* pixel = image.pixel(x, y);
-          const glm::ivec3 d = glm::abs(glm::ivec3(pixel[0], pixel[1], pixel[2]) - texel.rgb);
-          if (std::max({d.x, d.y, d.z}) <= 6) ++result.agreeing;
+          result.count(image, x, y, texel);
         });
   }
   return result;
@@ -82,8 +75,8 @@ TEST_F(TextureTransformTest, EveryQuadShowsTheTexelsTheTransformsSelect) {
     const std::string where = to_string(kind) + " " + to_string(path);
     const auto image = renderer.render(gpu, shown, nullptr, kind, path);
     const auto plain = renderer.render(gpu_untransformed, untransformed, nullptr, kind, path);
-    const Agreement with = compare_with_oracle(shown, image, decoded, true);
-    const Agreement against_plain = compare_with_oracle(shown, plain, decoded, true);
+    const test::TexelAgreement with = compare_with_oracle(shown, image, decoded, true);
+    const test::TexelAgreement against_plain = compare_with_oracle(shown, plain, decoded, true);
     std::printf(
         "%-14s %d of %d pixels agree with the transformed texels; without the transforms "
         "%d of %d\n",

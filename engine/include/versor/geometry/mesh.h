@@ -3,6 +3,7 @@
 // tangent vectors. Skin influences are optional.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct Mesh {
   std::vector<vec3> reference_normals;
   std::vector<vec4> reference_tangents;
   std::vector<uint32_t> indices;  // triangle list, counter-clockwise seen from the normal side
+
+  // TEXCOORD_0 to TEXCOORD_3 by set number (an absent set is empty).
+  std::array<const std::vector<vec2>*, 4> uv_sets() const { return {&uvs, &uvs1, &uvs2, &uvs3}; }
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
