@@ -13,6 +13,7 @@
 
 #include "assets.h"
 #include "gpu_test.h"
+#include "pipelines.h"
 #include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/gpu/image_file.h"
@@ -27,11 +28,6 @@ namespace {
 using AlphaTest = test::GpuTest;
 
 constexpr VkExtent2D kSize{480, 270};
-const std::pair<TangentPath, LightingPath> kPipelines[] = {
-    {TangentPath::quat, LightingPath::forward},
-    {TangentPath::tbn, LightingPath::forward},
-    {TangentPath::quat, LightingPath::deferred},
-    {TangentPath::tbn, LightingPath::deferred}};
 
 uint32_t material_named(const Scene& scene, const std::string& name) {
   for (uint32_t i = 0; i < scene.materials.size(); ++i)
@@ -70,7 +66,7 @@ TEST_F(AlphaTest, CutoffPanelsAreCutWhereTheirLabelsSay) {
     Scene uncut = scene;
     uncut.materials[m].alpha_mode = AlphaMode::opaque;
     GpuScene gpu_marked(context(), marked), gpu_uncut(context(), uncut), gpu(context(), scene);
-    for (auto [kind, path] : kPipelines) {
+    for (auto [kind, path] : test::kAllPipelines) {
       const std::string where = std::string(name) + " " + to_string(kind) + " " + to_string(path);
       const auto panel = renderer.render(gpu_marked, marked, nullptr, kind, path);
       const auto without = renderer.render(gpu_uncut, uncut, nullptr, kind, path);
@@ -126,7 +122,7 @@ TEST_F(AlphaTest, BlendedPanelShowsTheWallThroughItAsItsAlphaFalls) {
   OffscreenRenderer renderer(context(), kSize);
   GpuScene g(context(), scene), g_opaque(context(), opaque), g_gone(context(), gone),
       g_marked(context(), marked);
-  for (auto [kind, path] : kPipelines) {
+  for (auto [kind, path] : test::kAllPipelines) {
     const std::string where = to_string(kind) + " " + to_string(path);
     const auto with = renderer.render(g, scene, nullptr, kind, path);
     const auto solid = renderer.render(g_opaque, opaque, nullptr, kind, path);
@@ -213,7 +209,7 @@ TEST_F(AlphaTest, OverlappingPlanesBlendBackToFrontWhateverTheirOrder) {
   for (int i = 0; i < 3; ++i) front_to_back = 0.5f * glow[i] + 0.5f * front_to_back;
   OffscreenRenderer renderer(context(), {129, 129});
   GpuScene gpu(context(), scene);
-  for (auto [kind, path] : kPipelines) {
+  for (auto [kind, path] : test::kAllPipelines) {
     const auto image = renderer.render(gpu, scene, nullptr, kind, path, {}, view);
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(image.pixel(64, 64)[c], srgb(back_to_front[c]), 2.0f)

@@ -15,9 +15,9 @@
 #include "assets.h"
 #include "gpu_test.h"
 #include "image_metric.h"
-#include "versor/geometry/procedural_mesh.h"
+#include "pipelines.h"
+#include "sphere_scene.h"
 #include "versor/render/offscreen_renderer.h"
-#include "versor/scene/camera.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"
 
@@ -29,20 +29,10 @@ using AnisotropyTest = test::GpuTest;
 constexpr float kPi = std::numbers::pi_v<float>;
 constexpr image_metric::Tolerance kAgreement{5, 0.0025};
 
-const std::pair<TangentPath, LightingPath> kPipelines[] = {
-    {TangentPath::quat, LightingPath::forward},
-    {TangentPath::tbn, LightingPath::forward},
-    {TangentPath::quat, LightingPath::deferred},
-    {TangentPath::tbn, LightingPath::deferred}};
-
 // A smooth white metal sphere seen from +z, lit from the camera: the highlight sits at the
 // sphere's front, where its TANGENT (increasing longitude) is world -x and the bitangent n x t is
 // world -y, so that the direction (cos r, sin r) appears in the image (y down) as (-cos r, sin r).
 Scene lit_sphere(float anisotropy, float rotation) {
-  Scene scene;
-  scene.name = "anisotropic sphere";
-  scene.shading = ShadingModel::pbr;
-  scene.meshes.push_back(uv_sphere(1.0f, 192, 96, false));
   Material m;
   m.name = "brushed metal";
   m.base_color = vec3(0.9f);
@@ -50,10 +40,7 @@ Scene lit_sphere(float anisotropy, float rotation) {
   m.roughness = 0.2f;
   m.anisotropy_strength = anisotropy;
   m.anisotropy_rotation = rotation;
-  scene.materials.push_back(m);
-  scene.instances.push_back(Instance{"sphere", 0, 0, Spatial{}});
-  scene.camera.fov_y = glm::radians(40.0f);
-  scene.camera.camera_to_world = look_at(vec3(0.0f, 0.0f, 4.0f), vec3(0.0f));
+  Scene scene = test::unit_sphere_scene(m, "anisotropic sphere");
   scene.light.direction_to_light = vec3(0.0f, 0.0f, 1.0f);
   scene.light.color = vec3(3.0f);
   scene.ambient = vec3(0.0f);
@@ -125,7 +112,7 @@ TEST_F(AnisotropyTest, TheHighlightStretchesAlongTheMaterialsDirection) {
     const Scene scene = lit_sphere(0.8f, rotation);
     GpuScene gpu_scene(context(), scene);
     const float expected = std::fmod(kPi - rotation, kPi);
-    for (auto [kind, path] : kPipelines) {
+    for (auto [kind, path] : test::kAllPipelines) {
       const Highlight h =
           measure_highlight(renderer.render(gpu_scene, scene, nullptr, kind, path, {}, view));
       std::printf("rotation %.2f %s %s: axis at %.1f degrees (expected %.1f), elongation %.2f\n",
@@ -174,7 +161,7 @@ TEST_F(AnisotropyTest, RotationTestBandsTurnedBackMatchTheUntiltedBand) {
   OffscreenRenderer renderer(context(), {480, 360});
   GpuScene gpu_scene(context(), scene), gpu_oracle(context(), oracle),
       gpu_unturned(context(), unturned);
-  for (auto [kind, path] : kPipelines) {
+  for (auto [kind, path] : test::kAllPipelines) {
     const auto drawn = renderer.render(gpu_scene, scene, nullptr, kind, path);
     const auto expected = renderer.render(gpu_oracle, oracle, nullptr, kind, path);
     const auto without = renderer.render(gpu_unturned, unturned, nullptr, kind, path);

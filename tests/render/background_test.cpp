@@ -9,6 +9,8 @@
 #include <memory>
 
 #include "gpu_test.h"
+#include "pipelines.h"
+#include "sphere_scene.h"
 #include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/render/environment.h"
@@ -52,25 +54,13 @@ Scene small_sphere() {
   return scene;
 }
 
-vec3 pixel_ray(const Scene& scene, uint32_t x, uint32_t y) {
-  const vec4 p =
-      scene.camera.perspective(float(kSize.width) / float(kSize.height)).shader_parameters();
-  const float ndc_x = (float(x) + 0.5f) / float(kSize.width) * 2.0f - 1.0f;
-  const float ndc_y = (float(y) + 0.5f) / float(kSize.height) * 2.0f - 1.0f;
-  return glm::normalize(scene.camera.camera_to_world.rotation *
-                        vec3(ndc_x / p.x, -ndc_y / p.y, -1.0f));
-}
-
 TEST_F(BackgroundTest, EnvironmentAndFlatBackgroundsShowWhatTheySay) {
   const Scene scene = small_sphere();
   GpuScene gpu_scene(context(), scene,
                      std::make_shared<const Environment>(context(), analytic_environment()));
   OffscreenRenderer renderer(context(), kSize);
   const uint32_t corners[][2] = {{3, 3}, {90, 4}, {5, 58}, {88, 60}, {48, 5}, {10, 32}};
-  for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
-                            std::pair{TangentPath::tbn, LightingPath::forward},
-                            std::pair{TangentPath::quat, LightingPath::deferred},
-                            std::pair{TangentPath::tbn, LightingPath::deferred}}) {
+  for (auto [kind, path] : test::kAllPipelines) {
     const std::string where = to_string(kind) + " " + to_string(path);
     ViewOptions environment;
     environment.environment_background = true;
@@ -81,7 +71,8 @@ TEST_F(BackgroundTest, EnvironmentAndFlatBackgroundsShowWhatTheySay) {
     const auto plain = renderer.render(gpu_scene, scene, nullptr, kind, path, {}, flat);
     float worst = 0.0f;
     for (auto [x, y] : corners) {
-      const vec3 expected = analytic_radiance(pixel_ray(scene, x, y));
+      const vec3 expected =
+          analytic_radiance(test::pixel_ray(scene, kSize.width, kSize.height, x, y));
       for (int c = 0; c < 3; ++c) {
         const float d = std::abs(float(sky.pixel(x, y)[c]) - test::srgb_255(expected[c]));
         worst = std::max(worst, d);

@@ -9,6 +9,7 @@
 
 #include "assets.h"
 #include "gpu_test.h"
+#include "pipelines.h"
 #include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/render/offscreen_renderer.h"
@@ -20,12 +21,6 @@ namespace versor::render {
 namespace {
 
 using MaterialFeaturesTest = test::GpuTest;
-
-const std::pair<TangentPath, LightingPath> kPipelines[] = {
-    {TangentPath::quat, LightingPath::forward},
-    {TangentPath::tbn, LightingPath::forward},
-    {TangentPath::quat, LightingPath::deferred},
-    {TangentPath::tbn, LightingPath::deferred}};
 
 float srgb(float linear) {
   return test::srgb_255(linear);
@@ -67,7 +62,7 @@ TEST_F(MaterialFeaturesTest, VertexColoursMultiplyTheBaseColourAcrossTheTriangle
   const Scene coloured = flat_square(colors), plain = flat_square({});
   OffscreenRenderer renderer(context(), {129, 129});
   GpuScene gpu_coloured(context(), coloured), gpu_plain(context(), plain);
-  for (auto [kind, path] : kPipelines) {
+  for (auto [kind, path] : test::kAllPipelines) {
     const auto image = renderer.render(gpu_coloured, coloured, nullptr, kind, path);
     const auto white = renderer.render(gpu_plain, plain, nullptr, kind, path);
     // The centre sees the square's centre: the colours' average there, (0.5, 0.5, 0.25).
@@ -92,7 +87,7 @@ TEST_F(MaterialFeaturesTest, EmissiveLightAddsToTheLitColour) {
   OffscreenRenderer renderer(context(), {129, 129});
   GpuScene gpu(context(), scene);
   const vec3 expected(0.5f, 0.4f, 0.35f);
-  for (auto [kind, path] : kPipelines) {
+  for (auto [kind, path] : test::kAllPipelines) {
     const auto image = renderer.render(gpu, scene, nullptr, kind, path);
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(image.pixel(64, 64)[c], srgb(expected[c]), 2.0f)
@@ -123,7 +118,7 @@ TEST_F(MaterialFeaturesTest, TexturesSampleTheUvSetTheyName) {
   for (uint32_t set : {0u, 2u}) {
     scene.materials[0].base_color_texture = TextureRef{0, set, {}};
     GpuScene gpu(context(), scene);
-    for (auto [kind, path] : kPipelines) {
+    for (auto [kind, path] : test::kAllPipelines) {
       const gpu::RgbaImage image = renderer.render(gpu, scene, nullptr, kind, path);
       const uint8_t* p = image.pixel(64, 64);
       const bool green = set == 2;

@@ -14,9 +14,10 @@
 
 #include "gltf_brdf.h"
 #include "gpu_test.h"
+#include "pipelines.h"
 #include "shared/environment.h"
+#include "sphere_scene.h"
 #include "srgb.h"
-#include "versor/geometry/procedural_mesh.h"
 #include "versor/render/environment.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/scene/camera.h"
@@ -36,37 +37,19 @@ float srgb(float linear) {
 }
 
 Scene sphere_scene(const test::GltfSurface& surface) {
-  Scene scene;
-  scene.name = "PBR sphere";
-  scene.shading = ShadingModel::pbr;
-  scene.meshes.push_back(uv_sphere(1.0f, 192, 96, false));
   Material m;
   m.name = "metallic-roughness";
   m.base_color = surface.base_color;
   m.metallic = surface.metallic;
   m.roughness = surface.roughness;
-  scene.materials.push_back(m);
-  scene.instances.push_back(Instance{"sphere", 0, 0, Spatial{}});
-  scene.camera.fov_y = glm::radians(40.0f);
-  scene.camera.camera_to_world = look_at(vec3(0.0f, 0.0f, 4.0f), vec3(0.0f));
+  Scene scene = test::unit_sphere_scene(m, "PBR sphere");
   scene.light.direction_to_light = kTowardsLight;
   scene.light.color = kLightColor;
   return scene;
 }
 
-// Where the ray through pixel (x, y) meets the unit sphere, if it does.
 bool surface_point(const Scene& scene, uint32_t x, uint32_t y, vec3& point) {
-  const float f = 1.0f / std::tan(0.5f * scene.camera.fov_y);
-  const float ndc_x = (float(x) + 0.5f) / kSize * 2.0f - 1.0f;
-  const float ndc_y = (float(y) + 0.5f) / kSize * 2.0f - 1.0f;
-  const Spatial& camera = scene.camera.camera_to_world;
-  const vec3 eye = camera.position;
-  const vec3 ray = glm::normalize(camera.rotation * vec3(ndc_x / f, -ndc_y / f, -1.0f));
-  const float b = glm::dot(eye, ray), c = glm::dot(eye, eye) - 1.0f;
-  const float disc = b * b - c;
-  if (disc <= 0.0f) return false;
-  point = eye + ray * (-b - std::sqrt(disc));
-  return true;
+  return test::unit_sphere_point(scene, kSize, kSize, x, y, point);
 }
 
 using Pixel = std::pair<uint32_t, uint32_t>;
@@ -77,10 +60,7 @@ template <class Expected>
 float compare_pixels(OffscreenRenderer& renderer, GpuScene& gpu_scene, const Scene& scene,
                      std::span<const Pixel> pixels, const std::string& what, Expected expected) {
   float worst = 0.0f;
-  for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
-                            std::pair{TangentPath::tbn, LightingPath::forward},
-                            std::pair{TangentPath::quat, LightingPath::deferred},
-                            std::pair{TangentPath::tbn, LightingPath::deferred}}) {
+  for (auto [kind, path] : test::kAllPipelines) {
     const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind, path);
     for (auto [x, y] : pixels) {
       vec3 p;
@@ -154,7 +134,7 @@ TEST_F(PbrOracleTest, AnisotropicSphereMatchesTheExtensionsBrdf) {
         "anisotropy " + std::to_string(k.anisotropy) + " rotation " + std::to_string(k.rotation);
     worst = std::max(worst, compare_pixels(renderer, gpu_scene, scene, pixels, what, [&](vec3 p) {
                        const vec3 n = glm::normalize(p);
-                       const vec3 tangent = glm::normalize(vec3(-p.z, 0.0f, p.x));
+                       const vec3 tangent = test::unit_sphere_tangent(p);
                        const vec3 t = std::cos(k.rotation) * tangent +
                                       std::sin(k.rotation) * glm::cross(n, tangent);
                        const vec3 v = glm::normalize(scene.camera.camera_to_world.position - p);

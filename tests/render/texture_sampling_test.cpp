@@ -45,16 +45,12 @@ std::vector<ImageData> decoded_images(const Scene& scene) {
   return decoded;
 }
 
-struct Agreement {
-  int compared = 0, agreeing = 0;
-};
-
 // The pixels of the quads whose sampler does not repeat both ways, against the texels the file's
 // samplers select.
-Agreement wrap_agreement(const Scene& file, const gpu::RgbaImage& image,
-                         const std::vector<ImageData>& decoded) {
+test::TexelAgreement wrap_agreement(const Scene& file, const gpu::RgbaImage& image,
+                                    const std::vector<ImageData>& decoded) {
   const VkExtent2D size{image.width, image.height};
-  Agreement result;
+  test::TexelAgreement result;
   for (const Instance& instance : file.instances) {
     const TextureRef& ref = file.materials[instance.material].emissive_texture;
     if (ref.texture < 0) continue;
@@ -68,11 +64,7 @@ Agreement wrap_agreement(const Scene& file, const gpu::RgbaImage& image,
           // The quads are minified about 10 times (512-texel images): the footprint is large.
           const test::Texel texel =
               test::texel_at(decoded[texture.image], uv, sampler.wrap_u, sampler.wrap_v, 16);
-          if (!texel.uniform) return;
-          ++result.compared;
-          const uint8_t* p = image.pixel(x, y);
-          const glm::ivec3 d = glm::abs(glm::ivec3(p[0], p[1], p[2]) - texel.rgb);
-          if (std::max({d.x, d.y, d.z}) <= 6) ++result.agreeing;
+          result.count(image, x, y, texel);
         });
   }
   return result;
@@ -86,14 +78,14 @@ TEST_F(TextureSamplingTest, SettingsTestQuadsWrapAsTheirSamplersSay) {
   for (Sampler& s : repeating.samplers) s.wrap_u = s.wrap_v = Wrap::repeat;
   OffscreenRenderer renderer(context(), {1024, 768});  // the quads are small in the picture
   GpuScene gpu(context(), shown), gpu_repeating(context(), repeating);
-  const Agreement without = wrap_agreement(
+  const test::TexelAgreement without = wrap_agreement(
       shown, renderer.render(gpu_repeating, repeating, nullptr, TangentPath::quat), decoded);
   std::printf("all samplers repeating: %d of %d clamped and mirrored pixels show the texel\n",
               without.agreeing, without.compared);
   EXPECT_LT(without.agreeing * 100, without.compared * 85);
   for (auto [kind, path] : kPipelines) {
     const std::string where = to_string(kind) + " " + to_string(path);
-    const Agreement with =
+    const test::TexelAgreement with =
         wrap_agreement(shown, renderer.render(gpu, shown, nullptr, kind, path), decoded);
     std::printf("%-14s %d of %d clamped and mirrored pixels show the sampled texel\n",
                 where.c_str(), with.agreeing, with.compared);
@@ -150,7 +142,7 @@ TEST_F(TextureSamplingTest, LinearInterpolationHappensInLinearSpace) {
     std::printf(
         "%-14s %d of %d gradient pixels filtered in linear space, %d as stored; "
         "reference %d of %d\n",
-        where.c_str(), linear_agrees, compared, srgb_agrees, reference_pixels, reference_agrees);
+        where.c_str(), linear_agrees, compared, srgb_agrees, reference_agrees, reference_pixels);
     ASSERT_GT(compared, 300) << where;
     EXPECT_GE(linear_agrees * 100, compared * 97) << where;
     EXPECT_LT(srgb_agrees * 100, compared * 10) << where;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "versor/gpu/image_file.h"
 #include "versor/scene/scene.h"
 
 namespace versor::test {
@@ -68,5 +69,19 @@ inline Texel texel_at(const ImageData& image, vec2 uv, Wrap wrap_u, Wrap wrap_v,
     }
   return {uniform, centre};
 }
+
+// How many of the compared pixels show the texel the oracle reads (within 6/255 a channel).
+struct TexelAgreement {
+  int compared = 0, agreeing = 0;
+
+  // Counts pixel (x, y) of `image` against `texel`, where filtering cannot change it.
+  void count(const gpu::RgbaImage& image, uint32_t x, uint32_t y, const Texel& texel) {
+    if (!texel.uniform) return;
+    ++compared;
+    const uint8_t* p = image.pixel(x, y);
+    const glm::ivec3 d = glm::abs(glm::ivec3(p[0], p[1], p[2]) - texel.rgb);
+    if (std::max({d.x, d.y, d.z}) <= 6) ++agreeing;
+  }
+};
 
 }  // namespace versor::test
