@@ -35,6 +35,8 @@ find_package(glm CONFIG REQUIRED)
 find_package(glfw3 CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)  # EXT_/KHR_meshopt_compression
+find_package(draco CONFIG REQUIRED)          # KHR_draco_mesh_compression
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)  # Debian's libstb ships the implementations
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

@@ -32,6 +32,8 @@ set(VERSOR_SCENE_SOURCES
     scene/gltf_accessors.cpp
     scene/gltf_import.cpp
     scene/gltf_loader.cpp
+    scene/gltf_meshopt.cpp
+    scene/gltf_draco.cpp
     scene/gltf_export.cpp
     scene/gltf_structure.cpp
     scene/gltf_extensions.cpp
@@ -91,7 +93,8 @@ target_include_directories(versor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>  # versor/version.h
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY})
+target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY}
+                                        meshoptimizer::meshoptimizer draco::draco)
 versor_set_warnings(versor_core)
 
 add_library(versor_engine STATIC ${VERSOR_GPU_SOURCES} ${VERSOR_RENDER_SOURCES})

@@ -28,7 +28,9 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libmeshoptimizer-dev libdraco-dev  # compressed glTF (EXT_/KHR_meshopt, KHR_draco)
   libgtest-dev libbenchmark-dev
+  gltfpack                  # quantized and compressed copies of the models in the tests
   xvfb xauth
   clang libclang-rt-14-dev  # the libFuzzer targets
   assimp-testmodels         # malformed glTF files for the bad-input tests

@@ -18,7 +18,7 @@ Interpolation interpolation_of(const std::string& name, const std::string& where
 
 std::vector<vec4> read_values(const tinygltf::Model& model, int accessor, AnimationPath path,
                               const std::string& what) {
-  if (path == AnimationPath::rotation) return read_vec4(model, accessor, what);
+  if (path == AnimationPath::rotation) return read_rotations(model, accessor, what);
   std::vector<vec4> values;
   for (const vec3& v : read_vec3(model, accessor, what)) values.emplace_back(v, 0.0f);
   return values;

@@ -5,9 +5,11 @@
 namespace versor::gltf {
 
 const std::vector<std::string>& drawn_extensions() {
-  static const std::vector<std::string> drawn{"KHR_lights_punctual", "KHR_materials_anisotropy",
-                                              "KHR_materials_emissive_strength",
-                                              "KHR_texture_transform"};
+  static const std::vector<std::string> drawn{
+      "EXT_meshopt_compression",    "KHR_draco_mesh_compression",
+      "KHR_lights_punctual",        "KHR_materials_anisotropy",
+      "KHR_materials_emissive_strength", "KHR_mesh_quantization",
+      "KHR_meshopt_compression",    "KHR_texture_transform"};
   return drawn;
 }
 

@@ -331,11 +331,11 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
   s.name = where;
   const int position = attribute(p, "POSITION");
   if (position < 0) throw Error(where + " has no POSITION");
-  s.positions = gltf::read_vec3(model, position, where + " POSITION");
+  s.positions = gltf::read_positions(model, position, where + " POSITION");
   if (int a = attribute(p, "NORMAL"); a >= 0)
-    s.normals = gltf::read_vec3(model, a, where + " NORMAL");
+    s.normals = gltf::read_directions(model, a, where + " NORMAL");
   if (int a = attribute(p, "TANGENT"); a >= 0)
-    s.tangents = gltf::read_vec4(model, a, where + " TANGENT");
+    s.tangents = gltf::read_tangents(model, a, where + " TANGENT");
   if (int a = attribute(p, "TEXCOORD_0"); a >= 0)
     s.uvs = gltf::read_uv(model, a, where + " TEXCOORD_0");
   if (int a = attribute(p, "TEXCOORD_1"); a >= 0)

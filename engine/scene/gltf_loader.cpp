@@ -4,6 +4,8 @@
 
 #include <stb_image.h>
 
+#include "gltf_draco.h"
+#include "gltf_meshopt.h"
 #include "gltf_structure.h"
 #include "versor/error.h"
 
@@ -104,7 +106,9 @@ tinygltf::Model load_model(const fs::path& file, bool decode_images,
   if (extension != ".gltf" && extension != ".glb") {
     throw Error(file.string() + ": not a glTF file (expected .gltf or .glb)");
   }
-  gltf::check_structure(file);
+  nlohmann::json root = gltf::check_structure(file);
+  // Both run: each makes its own stand-ins.
+  const bool stand_ins = gltf::stand_in_fallback_buffers(root) | gltf::stand_in_draco_index_views(root);
   Confinement confinement{fs::weakly_canonical(fs::absolute(file)).parent_path(), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file,
@@ -112,9 +116,19 @@ tinygltf::Model load_model(const fs::path& file, bool decode_images,
   loader.SetImageLoader(decode_image, &decode_images);
   tinygltf::Model model;
   std::string err, warn;
-  const bool ok = extension == ".glb"
-                      ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
-                      : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
+  bool ok = false;
+  if (!stand_ins) {
+    ok = extension == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, file.string())
+                             : loader.LoadASCIIFromFile(&model, &err, &warn, file.string());
+  } else if (extension == ".glb") {
+    const std::vector<unsigned char> bytes = gltf::glb_with_json(file, root.dump());
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
+                                     file.parent_path().string());
+  } else {
+    const std::string text = root.dump();
+    ok = loader.LoadASCIIFromString(&model, &err, &warn, text.data(), unsigned(text.size()),
+                                    file.parent_path().string());
+  }
   if (!warn.empty()) warnings.push_back(trim(warn));
   if (!confinement.refused.empty()) {
     throw Error(file.string() +
@@ -122,6 +136,8 @@ tinygltf::Model load_model(const fs::path& file, bool decode_images,
   }
   if (!ok)
     throw Error(file.string() + ": " + (err.empty() ? "cannot be parsed as glTF 2.0" : trim(err)));
+  gltf::decode_meshopt_buffer_views(model, file.string());
+  gltf::decode_draco_primitives(model, file.string());
   return model;
 }
 

@@ -298,7 +298,7 @@ uint32_t le32(const std::vector<char>& bytes, size_t at) {
 
 }  // namespace
 
-void check_structure(const std::filesystem::path& file) {
+nlohmann::json check_structure(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(name + ": cannot be read");
@@ -330,6 +330,32 @@ void check_structure(const std::filesystem::path& file) {
     throw Error(name + ": not valid JSON (" + e.what() + ")");
   }
   Checker(name).check(root);
+  return root;
+}
+
+std::vector<unsigned char> glb_with_json(const std::filesystem::path& file,
+                                         const std::string& json) {
+  std::ifstream in(file, std::ios::binary);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  // check_structure has checked the header and the JSON chunk's length.
+  const size_t rest = 20 + size_t(le32(bytes, 12));
+  std::string text = json;
+  while (text.size() % 4 != 0) text += ' ';
+  std::vector<unsigned char> out;
+  const auto put32 = [&](uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
+  };
+  const uint64_t total = 20 + text.size() + (bytes.size() - std::min(rest, bytes.size()));
+  if (total > UINT32_MAX) throw Error(file.string() + ": too large for a GLB container");
+  out.insert(out.end(), {'g', 'l', 'T', 'F'});
+  put32(2);
+  put32(uint32_t(total));
+  put32(uint32_t(text.size()));
+  out.insert(out.end(), {'J', 'S', 'O', 'N'});
+  out.insert(out.end(), text.begin(), text.end());
+  if (rest < bytes.size()) out.insert(out.end(), bytes.begin() + ptrdiff_t(rest), bytes.end());
+  return out;
 }
 
 }  // namespace versor::gltf

@@ -5,11 +5,18 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace versor::gltf {
 
 // Throws versor::Error starting with the file's path. For .glb files the JSON chunk is checked,
-// after the container header (magic, version, lengths).
-void check_structure(const std::filesystem::path& file);
+// after the container header (magic, version, lengths). Returns the parsed JSON.
+nlohmann::json check_structure(const std::filesystem::path& file);
+
+// A .glb file's bytes with its JSON chunk replaced by `json` (padded as the container requires).
+std::vector<unsigned char> glb_with_json(const std::filesystem::path& file, const std::string& json);
 
 }  // namespace versor::gltf

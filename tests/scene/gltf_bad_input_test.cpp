@@ -65,7 +65,6 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
        "mesh 'TopRightMesh' primitive 0: material 4's base colour texture samples TEXCOORD_0, "
        "which the primitive does not have"},
       {"SchemaFailures/sceneWrongType.gltf", "/scene must be a non-negative integer"},
-      {"draco/2CylinderEngine.gltf", "requires the extension KHR_draco_mesh_compression"},
       {"wrongTypes/badArray.gltf", "/meshes/0/primitives is an object, expected an array"},
       {"wrongTypes/badExtension.gltf", "KHR_texture_transform is a string, expected an object"},
       {"wrongTypes/badNumber.gltf",
@@ -97,7 +96,8 @@ TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
   for (const char* good :
        {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
         "BoxTextured-glTF-Embedded/BoxTextured.gltf",
-        "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "simple_skin/simple_skin.gltf",
+        "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "draco/2CylinderEngine.gltf",
+        "simple_skin/simple_skin.gltf",
         "cameras/Cameras.gltf",
         "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf",
         "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf",
@@ -281,7 +281,7 @@ TEST(GltfBadInput, SharedModelsWithFeaturesStillToComeAreRefusedForThatReason) {
     ++checked;
   }
   if (test::assets_required()) {
-    EXPECT_EQ(checked, 2u);
+    EXPECT_EQ(checked, 1u);
   }
 }
 

@@ -22,7 +22,6 @@ failures=0 count=0
 # list as expected_refusal() in tests/support/assets.h).
 declare -A refusal=(
   [MeshPrimitiveModes]="mode POINTS is not supported"
-  [SimpleSparseAccessor]="is sparse, which Versor does not support"
 )
 while IFS= read -r model; do
   name=$(basename "${model%.*}")

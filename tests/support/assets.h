@@ -39,13 +39,12 @@ inline std::vector<std::filesystem::path> asset_models() {
 }
 
 // The shared models Versor refuses for now, with the words the refusal must contain: features
-// still to be built (points and lines, sparse accessors). Tests over every model check that these
+// still to be built (points and lines). Tests over every model check that these
 // are refused for that reason (gltf_bad_input_test.cpp) and leave them out; any other refusal
 // fails them.
 inline const char* expected_refusal(const std::filesystem::path& model) {
   const std::string stem = model.stem().string();
   if (stem == "MeshPrimitiveModes") return "mode POINTS is not supported";
-  if (stem == "SimpleSparseAccessor") return "is sparse, which Versor does not support";
   return nullptr;
 }
 
