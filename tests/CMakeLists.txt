@@ -6,12 +6,16 @@ include(GoogleTest)
 set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync")
 
 set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
+# Writes the quantized and meshopt-compressed copies of the models that the packed-model tests
+# draw (Debian package gltfpack; tools/setup.sh installs it).
+find_program(VERSOR_GLTFPACK gltfpack REQUIRED)
 
 function(versor_add_gtest target)
   add_executable(${target} ${ARGN})
   target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}"
                              VERSOR_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
                              VERSOR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             VERSOR_GLTFPACK="${VERSOR_GLTFPACK}"
                                                VERSOR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scene/data")
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE versor::engine versor_image_metric GTest::gtest GTest::gtest_main)
@@ -54,6 +58,7 @@ versor_add_gtest(versor_gpu_tests
   render/texture_transform_test.cpp
   render/material_features_test.cpp
   render/frame_agreement_test.cpp
+  render/packed_models_test.cpp
   render/deferred_test.cpp
   render/surface_bake_test.cpp
   render/skinning_test.cpp
