@@ -39,6 +39,7 @@ versor_add_gtest(versor_cpu_tests
   scene/vsr_format_test.cpp
   scene/gltf_bad_input_test.cpp
   scene/gltf_features_test.cpp
+  scene/gltf_compression_test.cpp
   scene/mikktspace_agreement_test.cpp
   scene/animation_test.cpp
   scene/animated_mirror_test.cpp
@@ -268,7 +269,24 @@ if(VERSOR_SANITIZE)
       ${VERSOR_GOLDEN_ASSETS}/RiggedSimple/RiggedSimple.glb ${VERSOR_GOLDEN_ASSETS}/BoxAnimated/BoxAnimated.gltf
       ${VERSOR_GOLDEN_ASSETS}/SimpleSkin/SimpleSkin.gltf ${VERSOR_GOLDEN_ASSETS}/Cameras/Cameras.gltf
       ${VERSOR_GOLDEN_ASSETS}/NegativeScaleTest/NegativeScaleTest.glb
-      /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf)
+      /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf
+      # the decoders of compressed and sparse data
+      ${VERSOR_GOLDEN_ASSETS}/SimpleSparseAccessor/SimpleSparseAccessor.gltf
+      ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
+      ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb)
+  # gltfpack's forms of two seeds: meshopt-compressed (with a fallback buffer) and quantized.
+  add_custom_command(
+    OUTPUT ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
+           ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/test-output/mutation-seeds
+    COMMAND ${VERSOR_GLTFPACK} -cc -i ${VERSOR_GOLDEN_ASSETS}/BoxTextured/BoxTextured.glb
+            -o ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
+    COMMAND ${VERSOR_GLTFPACK} -i ${VERSOR_GOLDEN_ASSETS}/BoxAnimated/BoxAnimated.gltf
+            -o ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb
+    VERBATIM)
+  add_custom_target(versor_mutation_seeds ALL DEPENDS
+                    ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
+                    ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb)
   foreach(kind gltf vsr)
     add_test(NAME mutation.bounded_${kind}
              COMMAND versor-mutation-campaign --kind ${kind} --mutants 400 --seed 1

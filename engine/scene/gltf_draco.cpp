@@ -167,7 +167,10 @@ bool stand_in_draco_index_views(nlohmann::json& root) {
           !ext["bufferView"].is_number_unsigned() || indices >= accessors.size() ||
           !accessors[indices].is_object() || accessors[indices].contains("bufferView"))
         continue;
-      accessors[indices]["bufferView"] = ext["bufferView"];
+      // Any existing view will do (an invalid Draco view is reported when decoding).
+      const bool valid = root.contains("bufferViews") && root["bufferViews"].is_array() &&
+                         ext["bufferView"].get<size_t>() < root["bufferViews"].size();
+      accessors[indices]["bufferView"] = valid ? ext["bufferView"].get<size_t>() : 0;
       changed = true;
     }
   }

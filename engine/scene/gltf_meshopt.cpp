@@ -80,22 +80,17 @@ void check_stride(const Compressed& c, const std::string& where) {
     throw Error(where + ": filter " + c.filter + " applies to mode ATTRIBUTES only");
 }
 
-// The filters undo what the encoder did to the decoded bytes (octahedral normals, quaternions
-// with the largest component dropped, floats with a shared exponent), in place.
-void apply_filter(const Compressed& c, std::vector<unsigned char>& bytes, const std::string& where) {
-  if (c.filter == "NONE") return;
+// Each filter's stride rule, checked before decoding so that the message names the real problem.
+void check_filter(const Compressed& c, const std::string& where) {
+  if (c.filter == "NONE" || c.filter == "EXPONENTIAL") return;
   if (c.filter == "OCTAHEDRAL") {
     if (c.stride != 4 && c.stride != 8)
       throw Error(where + ": filter OCTAHEDRAL needs byteStride 4 or 8, not " +
                   std::to_string(c.stride));
-    meshopt_decodeFilterOct(bytes.data(), size_t(c.count), size_t(c.stride));
   } else if (c.filter == "QUATERNION") {
     if (c.stride != 8)
       throw Error(where + ": filter QUATERNION needs byteStride 8, not " +
                   std::to_string(c.stride));
-    meshopt_decodeFilterQuat(bytes.data(), size_t(c.count), size_t(c.stride));
-  } else if (c.filter == "EXPONENTIAL") {
-    meshopt_decodeFilterExp(bytes.data(), size_t(c.count), size_t(c.stride));
   } else if (c.filter == "COLOR") {
     throw Error(where + ": filter COLOR (KHR_meshopt_compression) needs meshoptimizer 0.25 or " +
                 "newer; Versor is built with meshoptimizer " +
@@ -105,6 +100,18 @@ void apply_filter(const Compressed& c, std::vector<unsigned char>& bytes, const 
     throw Error(where + ": filter '" + c.filter +
                 "' is not NONE, OCTAHEDRAL, QUATERNION or EXPONENTIAL");
   }
+}
+
+// The filters undo what the encoder did to the decoded bytes (octahedral normals, quaternions
+// with the largest component dropped, floats with a shared exponent), in place.
+// (check_filter has checked the strides.)
+void apply_filter(const Compressed& c, std::vector<unsigned char>& bytes) {
+  if (c.filter == "OCTAHEDRAL")
+    meshopt_decodeFilterOct(bytes.data(), size_t(c.count), size_t(c.stride));
+  else if (c.filter == "QUATERNION")
+    meshopt_decodeFilterQuat(bytes.data(), size_t(c.count), size_t(c.stride));
+  else if (c.filter == "EXPONENTIAL")
+    meshopt_decodeFilterExp(bytes.data(), size_t(c.count), size_t(c.stride));
 }
 
 std::vector<unsigned char> decode(const tinygltf::Model& model, const Compressed& c,
@@ -118,6 +125,7 @@ std::vector<unsigned char> decode(const tinygltf::Model& model, const Compressed
                 std::to_string(c.offset + c.length) + " lie outside buffer " +
                 std::to_string(c.buffer) + " (" + std::to_string(source.size()) + " bytes)");
   check_stride(c, where);
+  check_filter(c, where);
   if (c.count > (uint64_t(1) << 32) ||
       c.count * c.stride > c.length * kMaxExpansion + kExpansionMargin)
     throw Error(where + ": " + std::to_string(c.count) + " elements of " +
@@ -147,7 +155,7 @@ std::vector<unsigned char> decode(const tinygltf::Model& model, const Compressed
   if (result != 0)
     throw Error(where + ": the " + c.mode + " stream is damaged (meshoptimizer error " +
                 std::to_string(result) + ")");
-  apply_filter(c, out, where);
+  apply_filter(c, out);
   return out;
 }
 
