@@ -8,9 +8,12 @@
 #include "shared/view.h"
 
 // The world-space direction through normalized device coordinates ndc (Vulkan: y down): the
-// camera looks down -z; the projection's two scale numbers undo the perspective.
+// camera looks down -z; the projection's two scale numbers undo the perspective. An orthographic
+// camera's rays are all parallel to its -z axis.
 vec3 camera_ray(vec2 ndc) {
-  vec3 camera_space = vec3(ndc.x / view.camera.projection.x, -ndc.y / view.camera.projection.y, -1.0);
+  vec4 projection = view.camera.projection;
+  vec3 camera_space = orthographic(projection) ? vec3(0.0, 0.0, -1.0)
+                                               : vec3(ndc.x / projection.x, -ndc.y / projection.y, -1.0);
   return normalize(qrot(view.camera.camera_to_world.rotation, camera_space));
 }
 

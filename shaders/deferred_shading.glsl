@@ -40,13 +40,9 @@ bool begin_pixel(out ivec2 pixel, out float depth) {
   return true;
 }
 
-// The pixel's camera-space position from its depth (reverse-Z, infinite far plane): the inverse
-// of project_perspective().
+// The pixel's camera-space position from its depth: the inverse of project_view().
 vec3 camera_space_from_depth(ivec2 pixel, float depth) {
-  vec2 ndc = pixel_ndc(pixel);
-  vec4 projection = view.camera.projection;
-  float distance = projection.z / depth;
-  return vec3(ndc.x * distance / projection.x, -ndc.y * distance / projection.y, -distance);
+  return camera_space_at(pixel_ndc(pixel), depth, view.camera.projection);
 }
 
 // What the G-buffer pass stored for the pixel; t: the tangent its variant read.
@@ -67,7 +63,7 @@ void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
   uint tiles_x = (view.counts.z + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE;
   uvec2 tile = uvec2(pixel) / VERSOR_TILE_SIZE;
   uint list = (tile.y * tiles_x + tile.x) * VERSOR_TILE_LIST_STRIDE;
-  vec3 v = normalize(view.eye.xyz - world);
+  vec3 v = normalize(toward_eye(view, world));
   vec3 color = imageLoad(lit, pixel).rgb + shade_ambient(view, s, n, v, t);
   // A workgroup lies within one tile, so the list is the same for every invocation: saying so
   // (subgroupBroadcastFirst) lets the lights be read once per subgroup instead of per invocation.

@@ -8,6 +8,7 @@
 // from the projection's four numbers, so both lighting variants use it. (One invocation per tile
 // rather than a workgroup sharing the work: workgroup barriers are costly on CPU drivers.)
 
+#include "quat.glsl"
 #include "shared/deferred.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -17,9 +18,11 @@ layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_TILE_LIGHTS) writeonly
 layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) uniform ViewBlock { GpuView view; };
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth_map;
 
-// Does the sphere (camera-space centre, radius) reach the plane through the eye with normal n
-// (not normalized), on the side n points to?
-bool sphere_reaches(vec4 sphere, vec3 n) { return dot(n, sphere.xyz) >= -sphere.w * length(n); }
+// Does the sphere (camera-space centre, radius) reach the inside of the plane dot(n, p) + d = 0
+// (plane = (n, d), n not normalized, pointing inside)?
+bool sphere_reaches(vec4 sphere, vec4 plane) {
+  return dot(plane.xyz, sphere.xyz) + plane.w >= -sphere.w * length(plane.xyz);
+}
 
 void main() {
   uvec2 extent = view.counts.zw;
@@ -43,15 +46,26 @@ void main() {
   uint count = 0u;
   if (depth_max > 0.0) {
     vec4 projection = view.camera.projection;
-    // Reverse-Z: the distance along -z is near / depth.
-    float distance_min = projection.z / depth_max;
-    float distance_max = projection.z / depth_min;
+    // Reverse-Z: the nearest depth is the largest.
+    float distance_min = view_distance(depth_max, projection);
+    float distance_max = view_distance(depth_min, projection);
     vec2 ndc_min = vec2(first) / vec2(extent) * 2.0 - 1.0;
     vec2 ndc_max = vec2(first + VERSOR_TILE_SIZE) / vec2(extent) * 2.0 - 1.0;
     // Inside the tile: ndc.x = x * px / -z within [ndc_min.x, ndc_max.x] and ndc.y = y * py / z
-    // within [ndc_min.y, ndc_max.y] (Vulkan's y points down): four planes through the eye.
-    vec3 left = vec3(projection.x, 0.0, ndc_min.x), right = vec3(-projection.x, 0.0, -ndc_max.x);
-    vec3 top = vec3(0.0, -projection.y, ndc_min.y), bottom = vec3(0.0, projection.y, -ndc_max.y);
+    // within [ndc_min.y, ndc_max.y] (Vulkan's y points down): four planes through the eye. For an
+    // orthographic camera, ndc.x = x * px and ndc.y = -y * py: four planes parallel to -z.
+    vec4 left, right, top, bottom;
+    if (orthographic(projection)) {
+      left = vec4(projection.x, 0.0, 0.0, -ndc_min.x);
+      right = vec4(-projection.x, 0.0, 0.0, ndc_max.x);
+      top = vec4(0.0, -projection.y, 0.0, -ndc_min.y);
+      bottom = vec4(0.0, projection.y, 0.0, ndc_max.y);
+    } else {
+      left = vec4(projection.x, 0.0, ndc_min.x, 0.0);
+      right = vec4(-projection.x, 0.0, -ndc_max.x, 0.0);
+      top = vec4(0.0, -projection.y, ndc_min.y, 0.0);
+      bottom = vec4(0.0, projection.y, -ndc_max.y, 0.0);
+    }
     for (uint i = 0u; i < view.counts.y; ++i) {
       vec4 sphere = light_spheres[i];
       bool reaches = sphere.w < 0.0;

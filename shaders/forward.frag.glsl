@@ -35,7 +35,7 @@ void main() {
   vec4 q = normalize(in_world_to_tangent);
   float h = in_handedness >= 0.0 ? 1.0 : -1.0;
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
-  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(view.eye.xyz - in_world), t_world) +
+  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(toward_eye(view, in_world)), t_world) +
                m.emissive;
   for (uint i = 0; i < min(view.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS)); ++i) {
     GpuLight light = view.lights[i];

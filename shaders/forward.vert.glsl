@@ -26,12 +26,11 @@ void main() {
   GpuSpatial node = nodes[draw.node_index];
   vec3 world = trans_for(position_handedness.xyz, node);
   vec3 camera_space = trans_inv(world, view.camera.camera_to_world);
-  gl_Position = project_perspective(camera_space, view.camera.projection);
+  gl_Position = project_view(camera_space, view.camera.projection);
 
   vec4 world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
   float handedness = position_handedness.w;
-  vec3 eye = view.camera.camera_to_world.position_scale.xyz;
-  out_view_tangent = qtangent_from_object(world_to_tangent, handedness, eye - world);
+  out_view_tangent = qtangent_from_object(world_to_tangent, handedness, toward_eye(view, world));
   for (int i = 0; i < VERSOR_FORWARD_LIGHT_SLOTS; ++i) {
     out_light_tangent[i] = qtangent_from_object(world_to_tangent, handedness, to_light(view.lights[i], world));
   }

@@ -29,9 +29,9 @@ void main() {
   vec3 t = m.anisotropy > 0.0 ? anisotropy_tangent_space(m.anisotropy_direction, m.normal) : vec3(1.0, 0.0, 0.0);
   ShadingInputs s = shading_inputs(material, m, t);
   uint model = view.shading.x;
-  vec3 v = normalize(qtangent_from_object(q, h, view.eye.xyz - in_world));
+  vec3 v = normalize(qtangent_from_object(q, h, toward_eye(view, in_world)));
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
-  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(view.eye.xyz - in_world), t_world) +
+  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(toward_eye(view, in_world)), t_world) +
                m.emissive;
   for (uint i = 0u; i < view.counts.y; ++i) {
     GpuLight light = lights[i];

@@ -27,7 +27,7 @@ void main() {
   vec3 t = m.anisotropy > 0.0 ? normalize(tbn * anisotropy_tangent_space(m.anisotropy_direction, m.normal)) : tbn[0];
   ShadingInputs s = shading_inputs(material, m, t);
   uint model = view.shading.x;
-  vec3 v = normalize(view.eye.xyz - in_world);
+  vec3 v = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n, v, t) + m.emissive;
   for (uint i = 0; i < view.counts.y; ++i) {
     GpuLight light = lights[i];

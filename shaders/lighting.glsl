@@ -5,6 +5,10 @@
 
 #include "shared/view.h"
 
+// From a world-space point towards the eye: GpuView.eye is a point (w = 1) for a perspective
+// camera, the direction back along the view (w = 0) for an orthographic one.
+vec3 toward_eye(GpuView view, vec3 world) { return view.eye.xyz - view.eye.w * world; }
+
 // glTF KHR_lights_punctual: inverse-square falloff, windowed to zero at the range; spot cones
 // blend smoothly between the outer and inner angles. `world` is the shaded point.
 float light_attenuation(GpuLight light, vec3 world) {

@@ -112,12 +112,29 @@ vec4 qframe_with_tangent(vec4 q, vec3 t) {
 // whose spatial rotation is node_rotation: world -> object is qconj(node_rotation), then q.
 vec4 qtangent_world(vec4 q, vec4 node_rotation) { return qmul(q, qconj(node_rotation)); }
 
-// Manual perspective projection (Table 2.1: "manual only") of a camera-space point, camera
-// looking down -z with +y up. Vulkan clip space: y points down, depth in [0, 1]. Reverse-Z with
-// an infinite far plane: depth = near / -z, 1 at the near plane, tending to 0 far away, which
-// spreads float depth precision evenly. projection as GpuCamera.projection.
-vec4 project_perspective(vec3 v, vec4 projection) {
+// Manual projection (Table 2.1: "manual only") of a camera-space point, camera looking down -z
+// with +y up. Vulkan clip space: y points down, depth in [0, 1], reverse-Z. Perspective: an
+// infinite far plane, depth = near / -z, 1 at the near plane, tending to 0 far away, which
+// spreads float depth precision evenly. Orthographic: depth falls linearly from 1 at the near
+// plane to 0 at the far one. projection as GpuCamera.projection.
+bool orthographic(vec4 projection) { return projection.w > 0.0; }
+
+vec4 project_view(vec3 v, vec4 projection) {
+  if (orthographic(projection))
+    return vec4(v.x * projection.x, -v.y * projection.y, v.z * projection.z + projection.w, 1.0);
   return vec4(v.x * projection.x, -v.y * projection.y, projection.z, -v.z);
+}
+
+// The distance along -z of a point whose depth is `depth` (the inverse of project_view's depth).
+float view_distance(float depth, vec4 projection) {
+  return orthographic(projection) ? (projection.w - depth) / projection.z : projection.z / depth;
+}
+
+// The camera-space point at normalized device coordinates ndc and depth `depth`.
+vec3 camera_space_at(vec2 ndc, float depth, vec4 projection) {
+  float distance = view_distance(depth, projection);
+  float spread = orthographic(projection) ? 1.0 : distance;  // rays fan out only in perspective
+  return vec3(ndc.x * spread / projection.x, -ndc.y * spread / projection.y, -distance);
 }
 
 #endif

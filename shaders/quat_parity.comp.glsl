@@ -37,7 +37,7 @@ void main() {
   float h = c.vector.w;
   o.to_tangent = vec4(qtangent_from_object(c.quat_a, h, c.vector.xyz), 0.0);
   o.from_tangent = vec4(qtangent_to_object(c.quat_a, h, c.vector.xyz), 0.0);
-  o.projected = project_perspective(c.vector.xyz, c.projection);
+  o.projected = project_view(c.vector.xyz, c.projection);
   uint bits = pack_frame_32(c.quat_a, h);
   float unpacked_handedness;
   o.packed_frame = uvec4(bits, 0u, 0u, 0u);

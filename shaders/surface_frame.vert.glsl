@@ -22,7 +22,7 @@ void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
   GpuSpatial node = nodes[draw.node_index];
   vec3 world = trans_for(position_handedness.xyz, node);
-  gl_Position = project_perspective(trans_inv(world, view.camera.camera_to_world), view.camera.projection);
+  gl_Position = project_view(trans_inv(world, view.camera.camera_to_world), view.camera.projection);
   out_world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
   out_handedness = position_handedness.w;
   out_world = world;

@@ -33,5 +33,5 @@ void main() {
   float length = constants.size.x;
   // Lifted off the surface a little so that the tangent sticks are not hidden in it.
   vec3 world = position.xyz + normal * (0.05 * length) + direction * ((gl_VertexIndex & 1) * length);
-  gl_Position = project_perspective(trans_inv(world, view.camera.camera_to_world), view.camera.projection);
+  gl_Position = project_view(trans_inv(world, view.camera.camera_to_world), view.camera.projection);
 }

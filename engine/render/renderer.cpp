@@ -55,15 +55,19 @@ auto Renderer::guarded(Call&& call) -> decltype(call()) {
   }
 }
 
-void Renderer::load_scene(const std::filesystem::path& file) {
+void Renderer::load_scene(const std::filesystem::path& file, const SceneChoice& choice) {
   guarded([&] {
     ImportOptions options;
     options.decode_images = false;  // decoded once, on upload
+    options.gltf_scene = choice.gltf_scene;
     Scene scene = load_scene_file(file, options);
     if (scene.instances.empty()) throw Error(file.string() + ": the scene draws nothing");
     try {
       if (!scene.animations.empty()) pose_scene(scene, 0, 0.0f);
-      use_default_view(scene);
+      if (choice.camera >= 0)
+        use_scene_camera(scene, size_t(choice.camera));
+      else
+        use_default_view(scene);
       replace_scene(std::move(scene));
     } catch (const gpu::DeviceLost&) {
       throw;

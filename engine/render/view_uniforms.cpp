@@ -11,15 +11,22 @@ namespace versor::render {
 
 namespace {
 
-// Reverse-Z, infinite far plane, Vulkan clip space (y down): the same projection as the
-// quaternion path's project_perspective(), written as the usual matrix.
-glm::mat4 projection_matrix(float fov_y, float aspect, float near_plane) {
-  const float f = 1.0f / std::tan(0.5f * fov_y);
+// Reverse-Z, Vulkan clip space (y down): the same projection as the quaternion path's
+// project_view(), written as the usual matrix (perspective with an infinite far plane, or
+// orthographic).
+glm::mat4 projection_matrix(const Camera& camera, float aspect) {
+  const vec4 p = camera.projection_parameters(aspect);
   glm::mat4 m(0.0f);
-  m[0][0] = f / aspect;
-  m[1][1] = -f;
-  m[2][3] = -1.0f;
-  m[3][2] = near_plane;
+  m[0][0] = p.x;
+  m[1][1] = -p.y;
+  if (camera.orthographic) {
+    m[2][2] = p.z;
+    m[3][2] = p.w;
+    m[3][3] = 1.0f;
+  } else {
+    m[2][3] = -1.0f;
+    m[3][2] = p.z;
+  }
   return m;
 }
 
@@ -67,12 +74,15 @@ shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, const ViewOp
   const float aspect = float(extent.width) / float(extent.height);
   shader::GpuView view{};
   view.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);
-  view.camera.projection = scene.camera.perspective(aspect).shader_parameters();
+  view.camera.projection = scene.camera.projection_parameters(aspect);
   const glm::mat4 world_to_camera = glm::inverse(model_matrix(scene.camera.camera_to_world));
-  view.view_projection =
-      projection_matrix(scene.camera.fov_y, aspect, scene.camera.near_plane) * world_to_camera;
+  view.view_projection = projection_matrix(scene.camera, aspect) * world_to_camera;
   view.inverse_view_projection = glm::inverse(view.view_projection);
-  view.eye = vec4(scene.camera.camera_to_world.position, 1.0f);
+  // A point for a perspective camera; for an orthographic one the direction back along the view,
+  // which every surface sees the eye in (toward_eye() in lighting.glsl).
+  view.eye = scene.camera.orthographic
+                 ? vec4(scene.camera.camera_to_world.apply_direction(vec3(0, 0, 1)), 0.0f)
+                 : vec4(scene.camera.camera_to_world.position, 1.0f);
   view.ambient = vec4(scene.ambient, 0.0f);
   view.background = vec4(options.background, 1.0f);
   const uint32_t per_vertex = std::min<uint32_t>(light_count, VERSOR_FORWARD_MAX_LIGHTS);

@@ -536,8 +536,13 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     }
   }
   std::vector<int> roots;
+  if (options.gltf_scene > 0 && size_t(options.gltf_scene) >= std::max<size_t>(model.scenes.size(), 1))
+    throw Error(where_file + " has " + std::to_string(model.scenes.size()) +
+                " scene(s); there is no scene " + std::to_string(options.gltf_scene));
   if (!model.scenes.empty()) {
-    const int which = model.defaultScene >= 0 ? model.defaultScene : 0;
+    const int which = options.gltf_scene >= 0 ? options.gltf_scene
+                      : model.defaultScene >= 0 ? model.defaultScene
+                                                : 0;
     if (size_t(which) >= model.scenes.size())
       throw Error(where_file + ": default scene " + std::to_string(which) + " does not exist");
     for (int root : model.scenes[which].nodes) {
@@ -661,9 +666,16 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         camera.camera.near_plane = std::max(float(c.perspective.znear), 1e-4f);
         camera.aspect_ratio = float(c.perspective.aspectRatio);
       } else {
-        camera.orthographic = true;
-        report.warnings.push_back(where + ": orthographic camera '" + camera.name +
-                                  "' is drawn with a perspective projection");
+        // glTF: ymag is half the view's height; the width follows from the image's aspect,
+        // as a perspective camera's does (xmag / ymag is kept as the camera's aspect ratio).
+        camera.camera.orthographic = true;
+        camera.camera.half_height = std::abs(float(c.orthographic.ymag));
+        camera.camera.near_plane = std::max(float(c.orthographic.znear), 0.0f);
+        camera.camera.far_plane = float(c.orthographic.zfar);
+        if (c.orthographic.ymag != 0.0)
+          camera.aspect_ratio = std::abs(float(c.orthographic.xmag / c.orthographic.ymag));
+        if (!(camera.camera.far_plane > camera.camera.near_plane) || !(camera.camera.half_height > 0.0f))
+          throw Error(where + ": orthographic camera '" + camera.name + "' needs ymag != 0 and zfar > znear");
       }
       out.camera = int32_t(scene.cameras.size());
       scene.cameras.push_back(camera);

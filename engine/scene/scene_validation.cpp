@@ -38,6 +38,15 @@ void check_spatial(const Spatial& s, const std::string& where) {
 
 void check_camera(const Camera& c, const std::string& where) {
   check_spatial(c.camera_to_world, where);
+  if (c.orthographic) {
+    if (!(c.half_height > 0.0f) || !std::isfinite(c.half_height))
+      throw Error(where + "orthographic height " + std::to_string(c.half_height) +
+                  " is not positive");
+    if (!(c.near_plane >= 0.0f) || !(c.far_plane > c.near_plane) || !std::isfinite(c.far_plane))
+      throw Error(where + "orthographic near and far planes " + std::to_string(c.near_plane) +
+                  ", " + std::to_string(c.far_plane) + " are not 0 <= near < far");
+    return;
+  }
   if (!(c.fov_y > 0.0f && c.fov_y < std::numbers::pi_v<float>))
     throw Error(where + "field of view " + std::to_string(c.fov_y) + " is not in (0, pi)");
   if (!(c.near_plane > 0.0f) || !std::isfinite(c.near_plane))

@@ -177,6 +177,9 @@ void write_camera(Writer& w, const Camera& c) {
   w.spatial(c.camera_to_world);
   w.f32(c.fov_y);
   w.f32(c.near_plane);
+  w.u32(c.orthographic ? 1 : 0);
+  w.f32(c.half_height);
+  w.f32(c.far_plane);
 }
 
 Camera read_camera(Reader& r) {
@@ -184,6 +187,9 @@ Camera read_camera(Reader& r) {
   c.camera_to_world = r.spatial("camera");
   c.fov_y = r.f32("camera fov");
   c.near_plane = r.f32("camera near plane");
+  c.orthographic = r.u32("camera projection") != 0;
+  c.half_height = r.f32("camera height");
+  c.far_plane = r.f32("camera far plane");
   return c;
 }
 
@@ -269,7 +275,6 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.i32(c.node);
     write_camera(w, c.camera);
     w.f32(c.aspect_ratio);
-    w.u32(c.orthographic ? 1 : 0);
   }
   w.pod(uint64_t(scene.lights.size()));
   for (const PunctualLight& l : scene.lights) {
@@ -439,7 +444,6 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     c.node = r.i32("camera");
     c.camera = read_camera(r);
     c.aspect_ratio = r.f32("camera");
-    c.orthographic = r.u32("camera") != 0;
     scene.cameras.push_back(c);
   }
   for (uint64_t n = r.count(8, "lights"); n > 0; --n) {

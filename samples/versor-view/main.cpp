@@ -43,6 +43,8 @@ options:
   --scene NAME     built-in scene to render instead of a file: default (the default), or
                    lightsN, the default scene with N small coloured lights (N up to 511), or
                    tube, a skinned tube that twists (T: dual quaternions vs linear blending)
+  --gltf-scene N   draw the glTF file's scene N (default: the file's default scene, else its
+                   first)
   --camera N       view through the file's camera N (default: its first camera, if it has one;
                    otherwise the camera frames the whole scene)
   --headless       render one frame offscreen to --out (default without a display)
@@ -82,6 +84,7 @@ struct Options {
   std::string scene = "default";
   std::filesystem::path file;
   int camera = -1;
+  int gltf_scene = -1;
   versor::render::TangentPath tangents = versor::render::TangentPath::quat;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
   std::optional<versor::ShadingModel> shading;  // empty: the scene's own
@@ -196,6 +199,13 @@ Options parse(int argc, char** argv) {
       options.time = t;
     } else if (arg == "--no-hemisphere") {
       options.hemisphere = false;
+    } else if (arg == "--gltf-scene") {
+      const std::string text = value();
+      char* end = nullptr;
+      const long n = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || n < 0 || n > 1000000)
+        usage_error("--gltf-scene wants a scene number, got '" + text + "'");
+      options.gltf_scene = int(n);
     } else if (arg == "--camera") {
       const std::string text = value();
       char* end = nullptr;
@@ -248,6 +258,7 @@ int main(int argc, char** argv) {
       versor::ImportOptions import_options;
       import_options.decode_images = false;  // decoded below, once
       import_options.hemisphere = options.hemisphere;
+      import_options.gltf_scene = options.gltf_scene;
       versor::ImportReport report;
       scene = versor::load_scene_file(options.file, import_options, &report);
       for (const std::string& warning : report.warnings)

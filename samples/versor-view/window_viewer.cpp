@@ -228,6 +228,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
 
     Input input;
     input.orbit = input.home = Orbit::from(scene);
+    // An orthographic camera zooms by its height: it keeps the ratio of height to orbit distance.
+    const versor::Camera start_camera = scene.camera;
+    const float start_distance = input.home.distance;
     glfwSetWindowUserPointer(window, &input);
     glfwSetMouseButtonCallback(window, on_mouse_button);
     glfwSetCursorPosCallback(window, on_cursor);
@@ -338,7 +341,13 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         versor::pose_scene(scene, size_t(animation), float(animation_time));
       }
       scene.camera.camera_to_world = versor::look_at(input.orbit.eye(), input.orbit.target);
-      scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
+      if (scene.camera.orthographic) {
+        const float zoom = input.orbit.distance / start_distance;
+        scene.camera.half_height = start_camera.half_height * zoom;
+        scene.camera.far_plane = start_camera.far_plane * std::max(zoom, 1.0f);
+      } else {
+        scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
+      }
       const VkExtent2D extent = swapchain->extent();
       gpu_scene.update_frame(scene, extent, options.view);
 

@@ -1,5 +1,5 @@
 // GPU camera: where it is (a spatial, camera to world) and how it projects. There is no
-// projection matrix: project_perspective() in quat.glsl uses these four numbers.
+// projection matrix: project_view() in quat.glsl uses these four numbers, in one of two forms.
 #ifndef VERSOR_SHARED_CAMERA_H
 #define VERSOR_SHARED_CAMERA_H
 
@@ -10,7 +10,10 @@ VERSOR_SHARED_BEGIN
 
 struct GpuCamera {
   GpuSpatial camera_to_world;  // the camera looks down its -z axis with +y up
-  vec4 projection;  // x: 1 / (aspect * tan(fov_y / 2)), y: 1 / tan(fov_y / 2), z: near plane, w: 0
+  // Perspective: x: 1 / (aspect * tan(fov_y / 2)), y: 1 / tan(fov_y / 2), z: near plane, w: 0.
+  // Orthographic: x: 1 / (aspect * ymag), y: 1 / ymag, z: 1 / (far - near), w: far / (far - near)
+  // (w > 0 tells the forms apart).
+  vec4 projection;
 };
 
 VERSOR_SHARED_END

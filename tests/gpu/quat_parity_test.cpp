@@ -39,7 +39,8 @@ constexpr uint32_t kCases = 131072;
 // stays below 7e-7. A real mistake (a sign, a swapped product order) gives errors of order 1.
 constexpr float kRelativeTolerance = 4e-6f;
 
-ParityInput make_input(test::RandomMath& random, Perspective& perspective) {
+// Every other case projects orthographically.
+ParityInput make_input(test::RandomMath& random, bool orthographic) {
   ParityInput in{};
   in.quat_a = to_vec4(random.rotation());
   in.quat_b = to_vec4(random.rotation());
@@ -52,9 +53,16 @@ ParityInput make_input(test::RandomMath& random, Perspective& perspective) {
   in.spatial_b = render::to_gpu(b);
   const float w = random.uniform(0.05f, 0.95f);
   in.weights = vec4(w, 1.0f - w, 0.0f, 0.0f);
-  perspective = Perspective{random.uniform(0.3f, 2.0f), random.uniform(0.5f, 2.0f),
-                            random.uniform(0.01f, 1.0f)};
-  in.projection = perspective.shader_parameters();
+  if (orthographic) {
+    const float near_plane = random.uniform(0.0f, 1.0f);
+    in.projection = Orthographic{random.uniform(0.1f, 10.0f), random.uniform(0.5f, 2.0f),
+                                 near_plane, near_plane + random.uniform(1.0f, 100.0f)}
+                        .shader_parameters();
+  } else {
+    in.projection = Perspective{random.uniform(0.3f, 2.0f), random.uniform(0.5f, 2.0f),
+                                random.uniform(0.01f, 1.0f)}
+                        .shader_parameters();
+  }
   return in;
 }
 
@@ -65,8 +73,7 @@ Spatial from_gpu(const shader::GpuSpatial& s) {
 TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
   test::RandomMath random(2024);
   std::vector<ParityInput> inputs(kCases);
-  std::vector<Perspective> perspectives(kCases);
-  for (uint32_t i = 0; i < kCases; ++i) inputs[i] = make_input(random, perspectives[i]);
+  for (uint32_t i = 0; i < kCases; ++i) inputs[i] = make_input(random, i % 2 == 1);
 
   gpu::Context& ctx = context();
   gpu::Buffer input_buffer =
@@ -133,7 +140,7 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     const TangentFrame frame{a, in.vector.w};
     check("qtangent_from_object", i, out.to_tangent, vec4(frame.to_tangent(v), 0));
     check("qtangent_to_object", i, out.from_tangent, vec4(frame.from_tangent(v), 0));
-    check("project_perspective", i, out.projected, perspectives[i].project(v));
+    check("project_view", i, out.projected, project_view(in.projection, v));
     check("qtangent_with_normal", i, out.with_normal,
           to_vec4(with_normal(frame, glm::normalize(v)).rotation));
     const uint32_t bits = pack_frame_32(frame);

@@ -41,6 +41,8 @@ options:
                              the mesh (plain Algorithm 2.2; for comparison)
   --no-hemisphere            skip the hemisphere preprocessing (the output is then unsafe for
                              the deferred pipeline)
+  --gltf-scene N             convert the file's scene N (default: the file's own default
+                             scene, else its first)
   --refuse-unrepresentable   fail on a node with non-uniform scale or shear instead of using
                              the nearest spatial (uniform scale = geometric mean of the axes)
   --quiet                    no progress display
@@ -87,6 +89,8 @@ int main(int argc, char** argv) {
       options.choose_signs = false;
     } else if (arg == "--no-hemisphere") {
       options.hemisphere = false;
+    } else if (arg == "--gltf-scene") {
+      options.gltf_scene = versor::cli::count_value(arg, value(), "versor-convert", 1);
     } else if (arg == "--refuse-unrepresentable") {
       options.unrepresentable = versor::UnrepresentableTransform::refuse;
     } else if (arg == "--quiet") {

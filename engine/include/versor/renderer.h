@@ -70,6 +70,12 @@ struct RendererOptions {
   std::filesystem::path environment;
 };
 
+// Which part of a file load_scene shows.
+struct SceneChoice {
+  int gltf_scene = -1;  // the glTF file's scene N; -1: its default scene, else its first
+  int camera = -1;      // view through the file's camera N; -1: its first, else frame the scene
+};
+
 // The application's image a frame is recorded into (see Renderer::record).
 struct TargetImage {
   VkImage image = VK_NULL_HANDLE;
@@ -94,10 +100,11 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Replaces the scene with a glTF (.gltf, .glb) or .vsr file's, viewed through its first camera
-  // or framed from its bounds, posed at the start of its first animation if it has one. Waits for
-  // the GPU to finish with the old scene. Throws versor::Error naming the file and the problem;
+  // or framed from its bounds (or the scene and camera `choice` names), posed at the start of its
+  // first animation if it has one. Waits for the GPU to finish with the old scene. Throws
+  // versor::Error naming the file and the problem (a scene or camera it does not have, too);
   // the previous scene stays.
-  void load_scene(const std::filesystem::path& file);
+  void load_scene(const std::filesystem::path& file, const SceneChoice& choice = {});
   // Replaces the scene with `scene` (validated, see validate(const Scene&), and uploaded first: on
   // versor::Error, naming the problem, the previous scene stays).
   void set_scene(Scene scene);

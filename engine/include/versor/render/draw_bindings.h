@@ -30,7 +30,7 @@ void set_viewport(VkCommandBuffer cmd, VkExtent2D extent);
 void push_environment(gpu::DescriptorPush& push, const Environment& environment);
 
 // A graphics pipeline description for drawing scene meshes: reverse-Z depth test, counter-
-// clockwise front faces (project_perspective() flips y, which keeps them counter-clockwise on
+// clockwise front faces (project_view() flips y, which keeps them counter-clockwise on
 // screen), back faces culled unless double-sided.
 gpu::GraphicsPipelineDesc mesh_pipeline_desc(const gpu::ShaderModule& vertex,
                                              const gpu::ShaderModule& fragment,

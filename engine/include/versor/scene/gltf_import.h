@@ -37,6 +37,9 @@ struct ImportOptions {
   bool decode_images = true;  // false: images keep their names only (conversion needs no pixels)
   bool hemisphere = true;     // run make_hemisphere_consistent on every mesh
   bool choose_signs = true;   // HemisphereOptions::choose_signs
+  // Which of the file's scenes to import: -1, the file's `scene`, else its first; a file without
+  // scenes has its root nodes imported whatever this says (then only -1 and 0 are accepted).
+  int gltf_scene = -1;
   // Called after each primitive with (done, total), for progress display.
   std::function<void(size_t, size_t)> progress;
 };

@@ -84,7 +84,6 @@ struct SceneCamera {
   int32_t node = -1;
   Camera camera;              // its world placement and projection
   float aspect_ratio = 0.0f;  // 0: use the target's
-  bool orthographic = false;  // not rendered as such: recorded so the viewer can say so
 };
 
 struct Scene {
