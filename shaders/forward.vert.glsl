@@ -23,7 +23,7 @@ layout(location = 6 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_uv23;   // TEXCOO
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
-  GpuSpatial node = nodes[draw.node_index];
+  GpuSpatial node = nodes[draw.node_index + gl_InstanceIndex];
   vec3 world = trans_for(position_handedness.xyz, node);
   vec3 camera_space = trans_inv(world, view.camera.camera_to_world);
   gl_Position = project_view(camera_space, view.camera.projection);

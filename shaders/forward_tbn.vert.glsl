@@ -25,7 +25,7 @@ layout(location = 4) out vec4 out_color;    // COLOR_0
 layout(location = 5) out vec4 out_uv23;     // TEXCOORD_2, TEXCOORD_3
 
 void main() {
-  GpuNodeMatrices node = nodes[draw.node_index];
+  GpuNodeMatrices node = nodes[draw.node_index + gl_InstanceIndex];
   vec4 world = node.model * vec4(positions[gl_VertexIndex].xyz, 1.0);
   gl_Position = view.view_projection * world;
   out_world = world.xyz;

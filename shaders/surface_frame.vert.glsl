@@ -20,7 +20,7 @@ layout(location = 5) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
 
 void main() {
   vec4 position_handedness = positions[gl_VertexIndex];
-  GpuSpatial node = nodes[draw.node_index];
+  GpuSpatial node = nodes[draw.node_index + gl_InstanceIndex];
   vec3 world = trans_for(position_handedness.xyz, node);
   gl_Position = project_view(trans_inv(world, view.camera.camera_to_world), view.camera.projection);
   out_world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);

@@ -60,11 +60,11 @@ void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D ex
     if (draw.double_sided) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                         (quat ? quat_back_ : tbn_back_).handle());
-      vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
+      vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (quat ? quat_front_ : tbn_front_).handle());
-    vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
+    vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
   }
 }
 

@@ -25,10 +25,13 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
   textures_ = std::make_unique<SceneTextures>(context, scene);
 
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  uint32_t node_slots = 0;  // one per drawn copy
   for (uint32_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& instance = scene.instances[i];
-    GpuDraw draw{instance.mesh, shader::GpuDrawConstants{i, instance.material, 0, 0},
+    GpuDraw draw{instance.mesh, shader::GpuDrawConstants{node_slots, instance.material, 0, 0},
                  scene.materials[instance.material].double_sided};
+    draw.instance_count = uint32_t(instance.copy_count());
+    node_slots += draw.instance_count;
     draw.blended = scene.materials[instance.material].alpha_mode == AlphaMode::blend;
     if (instance.skin >= 0) {
       // Skinned vertices are in world space: the draw's node spatial is the identity.
@@ -56,7 +59,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
         count});
   }
   // Per-frame: the instances' spatials and matrices follow the scene's pose (update_frame).
-  const VkDeviceSize instance_count = std::max<size_t>(scene.instances.size(), 1);
+  const VkDeviceSize instance_count = std::max<size_t>(node_slots, 1);
   nodes_ = gpu::Buffer(context, instance_count * sizeof(shader::GpuSpatial), storage,
                        gpu::MemoryUsage::upload, scene.name + " nodes");
   node_matrices_ = gpu::Buffer(context, instance_count * sizeof(shader::GpuNodeMatrices), storage,
@@ -104,8 +107,9 @@ void GpuScene::check_shape(const Scene& scene) const {
     const int32_t skinned = draws_[i].skinned;
     const int32_t skin = skinned >= 0 ? int32_t(skinned_[size_t(skinned)].skin) : -1;
     if (instance.mesh != draws_[i].mesh ||
-        instance.material != draws_[i].constants.material_index || instance.skin != skin)
-      changed("instance " + std::to_string(i) + " has another mesh, material or skin");
+        instance.material != draws_[i].constants.material_index || instance.skin != skin ||
+        instance.copy_count() != draws_[i].instance_count)
+      changed("instance " + std::to_string(i) + " has another mesh, material, skin or number of copies");
     const Spatial& s = instance.node_to_world;
     if (!(s.scale > 0.0f) || !std::isfinite(s.scale))
       throw Error(where + "instance '" + instance.name + "': scale " + std::to_string(s.scale) +
@@ -129,11 +133,15 @@ void GpuScene::write_pose(const Scene& scene) {
   auto* nodes = static_cast<shader::GpuSpatial*>(nodes_.mapped());
   auto* matrices = static_cast<shader::GpuNodeMatrices*>(node_matrices_.mapped());
   for (size_t i = 0; i < draws_.size(); ++i) {
-    const Spatial& s = scene.instances[i].node_to_world;
-    nodes[i] = to_gpu(s);
-    const glm::mat4 model = model_matrix(s);
-    matrices[i] =
-        shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+    const Instance& instance = scene.instances[i];
+    for (uint32_t k = 0; k < draws_[i].instance_count; ++k) {
+      const Spatial s = instance.copy_to_world(k);
+      const size_t slot = draws_[i].constants.node_index + k;
+      nodes[slot] = to_gpu(s);
+      const glm::mat4 model = model_matrix(s);
+      matrices[slot] = shader::GpuNodeMatrices{
+          model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+    }
   }
   for (size_t k = 0; k < skin_bones_.size(); ++k) {
     const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[k]);
@@ -168,7 +176,8 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOpt
   const vec3 eye = scene.camera.camera_to_world.position;
   for (uint32_t i = 0; i < draws_.size(); ++i) {
     if (!draws_[i].blended) continue;
-    const vec3 centre = scene.instances[i].node_to_world.apply_point(mesh_centres_[draws_[i].mesh]);
+    // (Instanced copies are sorted as one, by the first copy.)
+    const vec3 centre = scene.instances[i].copy_to_world(0).apply_point(mesh_centres_[draws_[i].mesh]);
     distance[i] = glm::dot(centre - eye, centre - eye);
     blended_order_.push_back(i);
   }

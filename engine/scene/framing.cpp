@@ -23,12 +23,15 @@ Bounds world_bounds(const Scene& scene) {
       continue;
     }
     const Bounds b = bounds(scene.meshes[instance.mesh]);
-    for (int corner = 0; corner < 8; ++corner) {
-      const vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
-                   (corner & 4) ? b.max.z : b.min.z);
-      const vec3 w = instance.node_to_world.apply_point(p);
-      result.min = glm::min(result.min, w);
-      result.max = glm::max(result.max, w);
+    for (size_t k = 0; k < instance.copy_count(); ++k) {
+      const Spatial placed = instance.copy_to_world(k);
+      for (int corner = 0; corner < 8; ++corner) {
+        const vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
+                     (corner & 4) ? b.max.z : b.min.z);
+        const vec3 w = placed.apply_point(p);
+        result.min = glm::min(result.min, w);
+        result.max = glm::max(result.max, w);
+      }
     }
   }
   return result;

@@ -2,6 +2,7 @@
 
 #include <draco/compression/decode.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <vector>
@@ -190,6 +191,8 @@ void decode_draco_primitives(tinygltf::Model& model, const std::string& file) {
       primitive.extensions.erase(kExtension);
     }
   }
+  for (auto* list : {&model.extensionsUsed, &model.extensionsRequired})
+    std::erase(*list, std::string(kExtension));
 }
 
 }  // namespace versor::gltf

@@ -174,6 +174,52 @@ std::vector<Skin> import_skins(const tinygltf::Model& model, const std::vector<i
   return skins;
 }
 
+// ---- EXT_mesh_gpu_instancing ----
+
+// The node's copies as local matrices (TRANSLATION, ROTATION, SCALE), or none.
+std::vector<glm::dmat4> instancing_copies(const tinygltf::Model& model, const tinygltf::Node& node,
+                                          const std::string& where) {
+  const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+  if (ext == node.extensions.end()) return {};
+  const std::string at = where + ": EXT_mesh_gpu_instancing";
+  if (!ext->second.IsObject() || !ext->second.Has("attributes") ||
+      !ext->second.Get("attributes").IsObject())
+    throw Error(at + " has no attributes object");
+  const tinygltf::Value& attributes = ext->second.Get("attributes");
+  const auto accessor = [&](const char* name) {
+    if (!attributes.Has(name)) return -1;
+    if (!attributes.Get(name).IsInt()) throw Error(at + " " + name + " must be an accessor index");
+    return attributes.Get(name).GetNumberAsInt();
+  };
+  std::vector<vec3> translations, scales;
+  std::vector<vec4> rotations;
+  if (int a = accessor("TRANSLATION"); a >= 0)
+    translations = gltf::read_positions(model, a, at + " TRANSLATION");
+  if (int a = accessor("ROTATION"); a >= 0) rotations = gltf::read_rotations(model, a, at + " ROTATION");
+  if (int a = accessor("SCALE"); a >= 0) scales = gltf::read_positions(model, a, at + " SCALE");
+  size_t count = std::max({translations.size(), rotations.size(), scales.size()});
+  for (size_t n : {translations.size(), rotations.size(), scales.size()}) {
+    if (n != 0 && n != count)
+      throw Error(at + ": TRANSLATION, ROTATION and SCALE have different counts");
+  }
+  if (count == 0) throw Error(at + " has no TRANSLATION, ROTATION or SCALE");
+  std::vector<glm::dmat4> copies(count);
+  for (size_t k = 0; k < count; ++k) {
+    glm::dquat r(1.0, 0.0, 0.0, 0.0);
+    if (!rotations.empty()) {
+      const vec4 q = rotations[k];
+      r = glm::dquat(q.w, q.x, q.y, q.z);
+      const double length = glm::length(r);
+      if (!(length > 1e-6)) throw Error(at + ": rotation " + std::to_string(k) + " is not a unit quaternion");
+      r /= length;
+    }
+    const glm::dvec3 t = translations.empty() ? glm::dvec3(0.0) : glm::dvec3(translations[k]);
+    const glm::dvec3 s = scales.empty() ? glm::dvec3(1.0) : glm::dvec3(scales[k]);
+    copies[k] = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+  }
+  return copies;
+}
+
 // ---- materials and textures ----
 
 Wrap wrap_of(int mode) {
@@ -627,8 +673,14 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       if (node.skin >= 0 && !skin_valid)
         throw Error(where + " refers to skin " + std::to_string(node.skin) +
                     ", which does not exist");
+      const std::vector<glm::dmat4> copies = instancing_copies(model, node, where);
+      bool copies_reported = false;
       for (auto [mesh, material] : mesh_draws[node.mesh]) {
         if (skin_valid && scene.meshes[mesh].skinned()) {
+          if (!copies.empty())
+            report.warnings.push_back(where + ": a skinned mesh is drawn once; its " +
+                                      std::to_string(copies.size()) +
+                                      " EXT_mesh_gpu_instancing copies are left out");
           // glTF: a skinned mesh is placed by its joints alone; the node's transform is ignored.
           Instance skinned{out.name, mesh, material, Spatial{}, index};
           skinned.skin = node.skin;
@@ -640,16 +692,43 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
                                     scene.meshes[mesh].name +
                                     "' has no JOINTS_0/WEIGHTS_0; drawn unskinned");
         }
-        uint32_t drawn = mesh;
-        if (out.mirrored) {
-          auto [it, inserted] = mirrored_mesh.try_emplace(mesh, 0u);
+        const auto mirrored_copy_of = [&](uint32_t plain) {
+          auto [it, inserted] = mirrored_mesh.try_emplace(plain, 0u);
           if (inserted) {
-            scene.meshes.push_back(mirrored_x(scene.meshes[mesh]));
+            scene.meshes.push_back(mirrored_x(scene.meshes[plain]));
             it->second = uint32_t(scene.meshes.size() - 1);
           }
-          drawn = it->second;
+          return it->second;
+        };
+        if (copies.empty()) {
+          scene.instances.push_back(Instance{out.name, out.mirrored ? mirrored_copy_of(mesh) : mesh,
+                                             material, out.world, index});
+          continue;
         }
-        scene.instances.push_back(Instance{out.name, drawn, material, out.world, index});
+        // GPU instancing: each copy's world transform as a spatial, relative to the node's so that
+        // copies follow the node's animation; mirrored copies draw the mirrored mesh, so they go
+        // in an instance of their own.
+        Instance plain{out.name, mesh, material, out.world, index};
+        Instance mirrored{out.name + " (mirrored copies)", mirrored_copy_of(mesh), material,
+                          out.world, index};
+        const Spatial to_node = inverse(out.world);
+        for (size_t k = 0; k < copies.size(); ++k) {
+          const Decomposed c = decompose(world[n] * copies[k]);
+          if (c.singular) continue;  // a copy scaled to nothing draws nothing
+          if (c.scale_deviation > 1e-4f || c.shear > 1e-4f) {
+            if (options.unrepresentable == UnrepresentableTransform::refuse)
+              throw Error(where + ": GPU instance " + std::to_string(k) +
+                          " has non-uniform scale or shear that a spatial cannot hold");
+            if (!copies_reported)
+              report.transforms.push_back(TransformIssue{out.name + " (GPU instances)",
+                                                         c.scale_deviation, c.shear, true});
+            copies_reported = true;
+          }
+          (c.mirrored ? mirrored : plain).copies.push_back(combine(to_node, c.spatial));
+        }
+        for (Instance* i : {&plain, &mirrored}) {
+          if (!i->copies.empty()) scene.instances.push_back(std::move(*i));
+        }
       }
     }
     if (node.camera >= 0) {

@@ -2,6 +2,7 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -216,6 +217,13 @@ void decode_meshopt_buffer_views(tinygltf::Model& model, const std::string& file
                     std::to_string(b) + ", a " + name +
                     " fallback buffer that holds no data, but the view is not compressed");
     }
+  }
+  // The model now holds plain data: it no longer uses the extension (a processed copy written
+  // from it must not claim to).
+  for (const char* name : kExtensions) {
+    for (tinygltf::Buffer& buffer : model.buffers) buffer.extensions.erase(name);
+    for (auto* list : {&model.extensionsUsed, &model.extensionsRequired})
+      std::erase(*list, std::string(name));
   }
 }
 

@@ -157,6 +157,10 @@ void check_instances(const Scene& scene, const std::string& at) {
     if (!in_range(instance.node, scene.nodes.size()))
       throw Error(where + "node " + std::to_string(instance.node) + " does not exist");
     check_spatial(instance.node_to_world, where);
+    for (size_t k = 0; k < instance.copies.size(); ++k)
+      check_spatial(instance.copies[k], where + "copy " + std::to_string(k) + ": ");
+    if (instance.skin >= 0 && !instance.copies.empty())
+      throw Error(where + "is skinned and has GPU-instanced copies, which Versor does not draw");
     check_uv_sets(scene, instance, where);
     if (!in_range(instance.skin, scene.skins.size()))
       throw Error(where + "skin " + std::to_string(instance.skin) + " does not exist");

@@ -268,6 +268,8 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.spatial(i.node_to_world);
     w.i32(i.node);
     w.i32(i.skin);
+    w.pod(uint64_t(i.copies.size()));
+    for (const Spatial& copy : i.copies) w.spatial(copy);
   }
   w.pod(uint64_t(scene.cameras.size()));
   for (const SceneCamera& c : scene.cameras) {
@@ -436,6 +438,8 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     i.node_to_world = r.spatial("instance");
     i.node = r.i32("instance");
     i.skin = r.i32("instance");
+    for (uint64_t k = r.count(32, "instance copies"); k > 0; --k)
+      i.copies.push_back(r.spatial("instance copy"));
     scene.instances.push_back(i);
   }
   for (uint64_t n = r.count(8, "cameras"); n > 0; --n) {

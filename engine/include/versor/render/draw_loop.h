@@ -31,7 +31,7 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
     describe(draw, mesh, textures).push(context, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
     vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(draw.constants), &draw.constants);
     vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
+    vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
   }
 }
 

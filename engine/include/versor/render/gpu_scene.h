@@ -28,6 +28,9 @@ struct GpuDraw {
   bool double_sided;
   int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
   bool blended = false;  // glTF alphaMode BLEND: drawn after the opaque scene, back to front
+  // Copies drawn by one instanced draw (EXT_mesh_gpu_instancing): their spatials are the nodes
+  // buffer's entries constants.node_index onwards, one per gl_InstanceIndex.
+  uint32_t instance_count = 1;
 };
 
 // A skinned instance's per-frame vertices, written by the skinning pass and read by the draws in

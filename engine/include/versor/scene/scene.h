@@ -68,7 +68,7 @@ struct Skin {
   std::vector<Spatial> inverse_bind;  // one per joint: bind-pose world to joint space
 };
 
-// One mesh drawn with one material at one place.
+// One mesh drawn with one material at one place, or at several (GPU instancing).
 struct Instance {
   std::string name;
   uint32_t mesh = 0;      // index into Scene::meshes
@@ -76,6 +76,15 @@ struct Instance {
   Spatial node_to_world;  // identity for skinned instances: their joints place them (glTF)
   int32_t node = -1;      // the hierarchy node it belongs to, if any
   int32_t skin = -1;      // index into Scene::skins when the mesh is skinned and drawn skinned
+  // EXT_mesh_gpu_instancing: the copies drawn (in one instanced draw), each placed by its own
+  // spatial and then node_to_world, so that they follow the node. Empty: one copy at
+  // node_to_world. Not for skinned instances.
+  std::vector<Spatial> copies;
+
+  size_t copy_count() const { return copies.empty() ? 1 : copies.size(); }
+  Spatial copy_to_world(size_t k) const {
+    return copies.empty() ? node_to_world : combine(node_to_world, copies[k]);
+  }
 };
 
 // A camera defined by the scene file, attached to a node.
