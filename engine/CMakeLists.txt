@@ -15,6 +15,7 @@ set(VERSOR_MATH_SOURCES
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
     geometry/skinning.cpp
+    geometry/morphing.cpp
     geometry/procedural_mesh.cpp
     geometry/mesh_topology.cpp
     geometry/hemisphere.cpp
@@ -72,12 +73,14 @@ set(VERSOR_RENDER_SOURCES
     render/gbuffer.cpp
     render/gbuffer_pass.cpp
     render/deferred_lighting_pass.cpp
+    render/morph_pass.cpp
     render/skinning_pass.cpp
     render/surface_bake.cpp
     render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp
     render/background_pass.cpp
     render/blend_pass.cpp
+    render/points_lines_pass.cpp
     render/scene_passes.cpp
     render/offscreen_renderer.cpp
     render/renderer.cpp)

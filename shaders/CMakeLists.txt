@@ -12,6 +12,9 @@ versor_compile_shaders(versor_shaders
   surface_frame.vert.glsl
   forward_many.frag.glsl
   skinning_dq.comp.glsl
+  morph.comp.glsl
+  points_lines.vert.glsl
+  points_lines.frag.glsl
   skinning_lbs.comp.glsl
   surface_bake.vert.glsl
   surface_bake.frag.glsl

@@ -108,6 +108,34 @@ vec4 qframe_with_tangent(vec4 q, vec3 t) {
   return qmul(qconj(turn), q);
 }
 
+// Algorithm 2.1 on the GPU (CPU twin: tangent_frame_from_normal_tangent): the frame quaternion of
+// a normal n and a tangent t (both any length; t is orthogonalized against n) with handedness h.
+// The rows of M are (h t, n x h t, n); Q = Quaternion(M) by the largest of its four diagonal
+// combinations, so that no division is by a small number. Q's sign is whichever this gives.
+vec4 qframe_from_normal_tangent(vec3 n, vec3 t, float h) {
+  n = normalize(n);
+  vec3 r0 = h * normalize(t - n * dot(n, t));
+  vec3 r1 = cross(n, r0);
+  vec3 r2 = n;
+  // m[i][j] = row i, column j.
+  float trace = r0.x + r1.y + r2.z;
+  vec4 q;
+  if (trace > 0.0) {
+    float s = 2.0 * sqrt(trace + 1.0);
+    q = vec4(r2.y - r1.z, r0.z - r2.x, r1.x - r0.y, 0.25 * s * s) / s;
+  } else if (r0.x > r1.y && r0.x > r2.z) {
+    float s = 2.0 * sqrt(1.0 + r0.x - r1.y - r2.z);
+    q = vec4(0.25 * s * s, r0.y + r1.x, r0.z + r2.x, r2.y - r1.z) / s;
+  } else if (r1.y > r2.z) {
+    float s = 2.0 * sqrt(1.0 + r1.y - r0.x - r2.z);
+    q = vec4(r0.y + r1.x, 0.25 * s * s, r1.z + r2.y, r0.z - r2.x) / s;
+  } else {
+    float s = 2.0 * sqrt(1.0 + r2.z - r0.x - r1.y);
+    q = vec4(r0.z + r2.x, r1.z + r2.y, 0.25 * s * s, r1.x - r0.y) / s;
+  }
+  return normalize(q);
+}
+
 // The vertex quaternion that takes world-space vectors straight into tangent space, for a node
 // whose spatial rotation is node_rotation: world -> object is qconj(node_rotation), then q.
 vec4 qtangent_world(vec4 q, vec4 node_rotation) { return qmul(q, qconj(node_rotation)); }

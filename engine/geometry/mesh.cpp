@@ -96,6 +96,24 @@ void validate(const Mesh& mesh) {
   }
   if (!mesh.joints1.empty() && mesh.joints.empty())
     throw Error(where + "has JOINTS_1 without JOINTS_0");
+  if (mesh.target_weights.size() != mesh.targets.size())
+    throw Error(where + std::to_string(mesh.targets.size()) + " morph targets but " +
+                std::to_string(mesh.target_weights.size()) + " weights");
+  for (size_t k = 0; k < mesh.targets.size(); ++k) {
+    const MorphTarget& target = mesh.targets[k];
+    const std::string at = "morph target " + std::to_string(k) + " ";
+    optional_count(target.positions.size(), (at + "POSITION deltas").c_str());
+    optional_count(target.normals.size(), (at + "NORMAL deltas").c_str());
+    optional_count(target.tangents.size(), (at + "TANGENT deltas").c_str());
+    for (const auto* deltas : {&target.positions, &target.normals, &target.tangents}) {
+      for (const vec3& d : *deltas) {
+        if (!finite(d.x) || !finite(d.y) || !finite(d.z))
+          throw Error(where + at + "has a delta that is not finite");
+      }
+    }
+    if (!std::isfinite(mesh.target_weights[k]))
+      throw Error(where + at + "has a weight that is not finite");
+  }
   if (mesh.indices.empty()) throw Error(where + "has no triangles");
   if (mesh.indices.size() % 3 != 0) {
     throw Error(where + "index count " + std::to_string(mesh.indices.size()) +
@@ -193,6 +211,12 @@ void append(Mesh& mesh, const Mesh& part) {
   insert_all(mesh.weights1, part.weights1);
   insert_all(mesh.reference_normals, part.reference_normals);
   insert_all(mesh.reference_tangents, part.reference_tangents);
+  assert(mesh.targets.size() == part.targets.size());
+  for (size_t k = 0; k < mesh.targets.size(); ++k) {
+    insert_all(mesh.targets[k].positions, part.targets[k].positions);
+    insert_all(mesh.targets[k].normals, part.targets[k].normals);
+    insert_all(mesh.targets[k].tangents, part.targets[k].tangents);
+  }
   for (uint32_t index : part.indices) mesh.indices.push_back(index + offset);
 }
 
@@ -211,6 +235,11 @@ uint32_t append_vertex_copy(Mesh& mesh, uint32_t v) {
   copy_back(mesh.weights1, v);
   copy_back(mesh.reference_normals, v);
   copy_back(mesh.reference_tangents, v);
+  for (MorphTarget& target : mesh.targets) {
+    copy_back(target.positions, v);
+    copy_back(target.normals, v);
+    copy_back(target.tangents, v);
+  }
   return index;
 }
 
@@ -240,6 +269,12 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
         vec4(glm::length(t) > 0.0f ? glm::normalize(t) : vec3(mesh.reference_tangents[a]),
              mesh.reference_tangents[a].w));
   }
+  // A split edge's new vertex moves half as each end does (the deltas are linear in position).
+  for (MorphTarget& target : mesh.targets) {
+    for (std::vector<vec3>* deltas : {&target.positions, &target.normals, &target.tangents}) {
+      if (!deltas->empty()) deltas->push_back(((*deltas)[a] + (*deltas)[b]) * 0.5f);
+    }
+  }
   return index;
 }
 
@@ -267,6 +302,11 @@ Mesh mirrored_x(const Mesh& mesh) {
   // B = cross(N, T) * w, and a reflection reverses a cross product).
   for (vec3& n : result.reference_normals) n.x = -n.x;
   for (vec4& t : result.reference_tangents) t = vec4(-t.x, t.y, t.z, -t.w);
+  for (MorphTarget& target : result.targets) {
+    for (std::vector<vec3>* deltas : {&target.positions, &target.normals, &target.tangents}) {
+      for (vec3& d : *deltas) d.x = -d.x;
+    }
+  }
   flip_winding(result);
   return result;
 }

@@ -31,6 +31,11 @@ void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
   remap(s.joints1, source);
   remap(s.weights, source);
   remap(s.weights1, source);
+  for (MorphTarget& target : s.targets) {
+    remap(target.positions, source);
+    remap(target.normals, source);
+    remap(target.tangents, source);
+  }
 }
 
 bool finite(const vec3& v) {
@@ -60,6 +65,11 @@ void check_sizes(const VertexStreams& s) {
   check(s.weights.size(), "WEIGHTS_0");
   check(s.joints1.size(), "JOINTS_1");
   check(s.weights1.size(), "WEIGHTS_1");
+  for (const MorphTarget& target : s.targets) {
+    check(target.positions.size(), "a morph target's POSITION");
+    check(target.normals.size(), "a morph target's NORMAL");
+    check(target.tangents.size(), "a morph target's TANGENT");
+  }
   if (s.joints.size() != s.weights.size() || s.joints1.size() != s.weights1.size()) {
     throw Error(s.name + ": JOINTS and WEIGHTS come in pairs");
   }
@@ -192,6 +202,9 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   mesh.reference_normals = s.normals;
   mesh.reference_tangents = std::move(reference_tangents);
   mesh.indices = std::move(s.indices);
+  mesh.targets = std::move(s.targets);
+  mesh.target_weights = std::move(s.target_weights);
+  mesh.target_weights.resize(mesh.targets.size(), 0.0f);
   validate(mesh);
   if (report_out) *report_out = report;
   return mesh;

@@ -263,6 +263,10 @@ Context::Context(const ContextOptions& options) {
     features13.maintenance4 = VK_TRUE;  // SPIR-V 1.6 compute shaders declare LocalSizeId
     VkPhysicalDeviceFeatures2 device_features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
                                               &features13};
+    VkPhysicalDeviceFeatures supported{};
+    vkGetPhysicalDeviceFeatures(physical_device_, &supported);
+    large_points_ = supported.largePoints == VK_TRUE;  // optional: glTF POINTS are drawn wider
+    device_features.features.largePoints = supported.largePoints;
 
     const std::vector<const char*> device_extension_names = c_strings(device_extensions);
     VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &device_features};

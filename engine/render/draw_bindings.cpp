@@ -85,12 +85,17 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   const GpuSkinnedInstance* skinned =
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
+  const GpuMorphedInstance* morphed =
+      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures);
   push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage,
-              (skinned ? skinned->positions : mesh.positions).handle())
+              (skinned   ? skinned->positions
+               : morphed ? morphed->positions
+                         : mesh.positions)
+                  .handle())
       .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage,
-              (skinned ? skinned->frames : mesh.frames).handle())
+              (skinned ? skinned->frames : morphed ? morphed->frames : mesh.frames).handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
@@ -105,14 +110,22 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   const GpuSkinnedInstance* skinned =
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
+  const GpuMorphedInstance* morphed =
+      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures);
   push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage,
-              (skinned ? skinned->lbs_positions : mesh.positions).handle())
+              (skinned   ? skinned->lbs_positions
+               : morphed ? morphed->positions
+                         : mesh.positions)
+                  .handle())
       .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage,
-              (skinned ? skinned->lbs_normals : mesh.normals).handle())
+              (skinned ? skinned->lbs_normals : morphed ? morphed->normals : mesh.normals).handle())
       .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage,
-              (skinned ? skinned->lbs_tangents : mesh.tangents).handle())
+              (skinned   ? skinned->lbs_tangents
+               : morphed ? morphed->tangents
+                         : mesh.tangents)
+                  .handle())
       .buffer(VERSOR_TBN_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_TBN_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())

@@ -65,6 +65,22 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
     gpu_mesh.weights = gpu::create_buffer_with_data(context, std::span<const vec4>(weights),
                                                     storage, mesh.name + " weights");
   }
+  if (mesh.morphed()) {
+    const size_t n = mesh.vertex_count();
+    std::vector<vec4> deltas(3 * n * mesh.targets.size(), vec4(0.0f));
+    for (size_t k = 0; k < mesh.targets.size(); ++k) {
+      const MorphTarget& target = mesh.targets[k];
+      for (size_t v = 0; v < n; ++v) {
+        const size_t at = 3 * (k * n + v);
+        if (!target.positions.empty()) deltas[at] = vec4(target.positions[v], 0.0f);
+        if (!target.normals.empty()) deltas[at + 1] = vec4(target.normals[v], 0.0f);
+        if (!target.tangents.empty()) deltas[at + 2] = vec4(target.tangents[v], 0.0f);
+      }
+    }
+    gpu_mesh.morph_deltas = gpu::create_buffer_with_data(context, std::span<const vec4>(deltas),
+                                                         storage, mesh.name + " morph deltas");
+    gpu_mesh.target_count = uint32_t(mesh.targets.size());
+  }
   gpu_mesh.index_count = static_cast<uint32_t>(mesh.indices.size());
   gpu_mesh.vertex_count = static_cast<uint32_t>(mesh.vertex_count());
   return gpu_mesh;

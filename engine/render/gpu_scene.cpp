@@ -14,7 +14,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
                    std::shared_ptr<const Environment> environment)
     : environment_(std::move(environment)) {
   validate(scene);
-  if (scene.instances.empty()) throw Error("scene '" + scene.name + "' has nothing to draw");
+  if (scene.instances.empty() && scene.points_and_lines.empty())
+    throw Error("scene '" + scene.name + "' has nothing to draw");
   if (!environment_) environment_ = Environment::sky(context);
   for (const Mesh& mesh : scene.meshes) {
     meshes_.push_back(upload_mesh(context, mesh));
@@ -32,6 +33,22 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
                  scene.materials[instance.material].double_sided};
     draw.instance_count = uint32_t(instance.copy_count());
     node_slots += draw.instance_count;
+    if (scene.meshes[instance.mesh].morphed()) {
+      const uint32_t n = meshes_[instance.mesh].vertex_count;
+      const auto out = [&](const char* what) {
+        return gpu::Buffer(context, VkDeviceSize(n) * sizeof(vec4),
+                           storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,  // for tests and tools
+                           gpu::MemoryUsage::device_local,
+                           scene.name + " " + instance.name + " morphed " + what);
+      };
+      draw.morphed = int32_t(morphed_.size());
+      morphed_.push_back(GpuMorphedInstance{
+          instance.mesh,
+          gpu::Buffer(context, VkDeviceSize(meshes_[instance.mesh].target_count) * sizeof(float),
+                      storage, gpu::MemoryUsage::upload,
+                      scene.name + " " + instance.name + " morph weights"),
+          out("positions"), out("frames"), out("normals"), out("tangents")});
+    }
     draw.blended = scene.materials[instance.material].alpha_mode == AlphaMode::blend;
     if (instance.skin >= 0) {
       // Skinned vertices are in world space: the draw's node spatial is the identity.
@@ -45,9 +62,31 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
       draw.skinned = int32_t(skinned_.size());
       skinned_.push_back(GpuSkinnedInstance{instance.mesh, uint32_t(instance.skin),
                                             out("positions"), out("frames"), out("lbs positions"),
-                                            out("lbs normals"), out("lbs tangents")});
+                                            out("lbs normals"), out("lbs tangents"),
+                                            draw.morphed});
     }
     draws_.push_back(draw);
+  }
+  for (const PointsOrLines& p : scene.points_and_lines) {
+    std::vector<vec4> positions, colors;
+    for (size_t v = 0; v < p.positions.size(); ++v) {
+      positions.push_back(vec4(p.positions[v], 1.0f));
+      colors.push_back(p.colors.empty() ? vec4(1.0f) : p.colors[v]);
+    }
+    GpuPointsOrLines g{p.kind,
+                       gpu::create_buffer_with_data(context, std::span<const vec4>(positions),
+                                                    storage, scene.name + " " + p.name + " positions"),
+                       gpu::create_buffer_with_data(context, std::span<const vec4>(colors), storage,
+                                                    scene.name + " " + p.name + " colours"),
+                       gpu::create_buffer_with_data(context, std::span<const uint32_t>(p.indices),
+                                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                                    scene.name + " " + p.name + " indices"),
+                       uint32_t(p.indices.size()),
+                       uint32_t(p.copy_count()),
+                       shader::GpuPointsConstants{node_slots, p.material,
+                                                  context.large_points() ? kPointSize : 1.0f, 0}};
+    node_slots += g.instance_count;
+    points_and_lines_.push_back(std::move(g));
   }
   for (const Skin& skin : scene.skins) {
     const uint32_t count = uint32_t(skin.joints.size());
@@ -99,6 +138,13 @@ void GpuScene::check_shape(const Scene& scene) const {
   if (scene.instances.size() != draws_.size())
     changed(std::to_string(scene.instances.size()) + " instances, " +
             std::to_string(draws_.size()) + " uploaded");
+  if (scene.points_and_lines.size() != points_and_lines_.size())
+    changed(std::to_string(scene.points_and_lines.size()) + " points and lines, " +
+            std::to_string(points_and_lines_.size()) + " uploaded");
+  for (size_t i = 0; i < points_and_lines_.size(); ++i) {
+    if (scene.points_and_lines[i].copy_count() != points_and_lines_[i].instance_count)
+      changed("points or lines " + std::to_string(i) + " has another number of copies");
+  }
   if (scene.skins.size() != skin_bones_.size())
     changed(std::to_string(scene.skins.size()) + " skins, " + std::to_string(skin_bones_.size()) +
             " uploaded");
@@ -142,6 +188,29 @@ void GpuScene::write_pose(const Scene& scene) {
       matrices[slot] = shader::GpuNodeMatrices{
           model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
     }
+  }
+  for (size_t i = 0; i < points_and_lines_.size(); ++i) {
+    for (uint32_t k = 0; k < points_and_lines_[i].instance_count; ++k) {
+      const Spatial s = scene.points_and_lines[i].copy_to_world(k);
+      const size_t slot = points_and_lines_[i].constants.node_index + k;
+      nodes[slot] = to_gpu(s);
+      const glm::mat4 model = model_matrix(s);
+      matrices[slot] = shader::GpuNodeMatrices{
+          model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+    }
+  }
+  for (size_t i = 0; i < draws_.size(); ++i) {
+    if (draws_[i].morphed < 0) continue;
+    const Instance& instance = scene.instances[i];
+    const std::vector<float>& weights = instance.node >= 0
+                                            ? scene.nodes[size_t(instance.node)].weights
+                                            : scene.meshes[instance.mesh].target_weights;
+    const GpuMorphedInstance& m = morphed_[size_t(draws_[i].morphed)];
+    if (weights.size() != meshes_[m.mesh].target_count)
+      throw Error("scene '" + scene.name + "' instance '" + instance.name + "': " +
+                  std::to_string(weights.size()) + " morph weights for " +
+                  std::to_string(meshes_[m.mesh].target_count) + " targets");
+    std::memcpy(m.weights.mapped(), weights.data(), weights.size() * sizeof(float));
   }
   for (size_t k = 0; k < skin_bones_.size(); ++k) {
     const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[k]);

@@ -61,7 +61,8 @@ void Renderer::load_scene(const std::filesystem::path& file, const SceneChoice& 
     options.decode_images = false;  // decoded once, on upload
     options.gltf_scene = choice.gltf_scene;
     Scene scene = load_scene_file(file, options);
-    if (scene.instances.empty()) throw Error(file.string() + ": the scene draws nothing");
+    if (scene.instances.empty() && scene.points_and_lines.empty())
+      throw Error(file.string() + ": the scene draws nothing");
     try {
       if (!scene.animations.empty()) pose_scene(scene, 0, 0.0f);
       if (choice.camera >= 0)

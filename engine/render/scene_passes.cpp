@@ -73,17 +73,20 @@ std::string extent_text(VkExtent2D e) {
 }  // namespace
 
 ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
-    : skinning_(context),
+    : morph_(context),
+      skinning_(context),
       forward_(context, color_format),
       reference_(context, color_format, kDepthFormat),
       background_(context, color_format, kDepthFormat),
       blend_(context, color_format, kDepthFormat),
+      points_lines_(context, color_format, kDepthFormat),
       gbuffer_(context),
       lighting_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
                          TangentPath kind, LightingPath path, const Overlay& overlay) const {
   if (path == LightingPath::forward) {
+    morph_.record(cmd, scene);
     skinning_.record(cmd, scene, kind);
     return record_forward(cmd, scene, t, kind, overlay);
   }
@@ -98,6 +101,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
                 " distinct (specular, shininess) pairs; the deferred G-buffer names at most " +
                 std::to_string(VERSOR_MAX_SHADING_SLOTS));
   }
+  morph_.record(cmd, scene);
   skinning_.record(cmd, scene, kind);
   record_deferred(cmd, scene, t, kind, overlay);
 }
@@ -119,6 +123,7 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
   } else {
     reference_.record(cmd, scene, t.extent);
   }
+  points_lines_.record(cmd, scene, t.extent);
   // A flat background is the clear colour; the environment needs the background pass.
   if (scene.view_options().environment_background) background_.record(cmd, scene, t.extent);
   blend_.record(cmd, scene, t.extent, kind);
@@ -180,12 +185,12 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   region.dstOffsets[1] = region.srcOffsets[1];
   vkCmdBlitImage(cmd, g.lit().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.color_image,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
-  if (!overlay && scene.blended_order().empty()) {
+  if (!overlay && scene.blended_order().empty() && scene.points_and_lines().empty()) {
     finish_color(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
     return;
   }
-  // Blended surfaces, then the overlay, draw onto the lit picture, depth-tested against the
+  // Points and lines, blended surfaces, then the overlay, draw onto the lit picture, depth-tested against the
   // G-buffer pass's depth.
   gpu::transition_image(
       cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -202,6 +207,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   VkRenderingAttachmentInfo depth = depth_attachment(t.depth, false);
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
   begin_rendering(cmd, t.extent, {color}, depth);
+  points_lines_.record(cmd, scene, t.extent);  // unlit, so not in the G-buffer
   blend_.record(cmd, scene, t.extent, kind);
   if (overlay) overlay(cmd, t.extent);
   vkCmdEndRendering(cmd);

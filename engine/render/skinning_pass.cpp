@@ -42,11 +42,15 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
   for (const GpuSkinnedInstance& s : scene.skinned()) {
     const GpuMesh& mesh = scene.meshes()[s.mesh];
     const GpuSkinBones& bones = scene.skin_bones()[s.skin];
+    // glTF morphs first, then skins: a morphed instance's skinning starts from its morphed vertices.
+    const GpuMorphedInstance* m = s.morphed >= 0 ? &scene.morphed()[size_t(s.morphed)] : nullptr;
     gpu::DescriptorPush push;
-    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage, mesh.positions.handle())
+    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage,
+                (m ? m->positions : mesh.positions).handle())
         .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage,
-                (dq ? mesh.frames : mesh.normals).handle())
-        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage, mesh.tangents.handle())
+                (dq ? (m ? m->frames : mesh.frames) : (m ? m->normals : mesh.normals)).handle())
+        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage,
+                (m ? m->tangents : mesh.tangents).handle())
         .buffer(VERSOR_SKIN_BINDING_JOINTS, kStorage, mesh.joints.handle())
         .buffer(VERSOR_SKIN_BINDING_WEIGHTS, kStorage, mesh.weights.handle())
         .buffer(VERSOR_SKIN_BINDING_BONES, kStorage,

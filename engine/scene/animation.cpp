@@ -52,6 +52,39 @@ vec4 sample(const AnimationChannel& c, float time) {
   return value(k);
 }
 
+std::vector<float> sample_weights(const AnimationChannel& c, float time) {
+  const size_t keys = c.times.size(), n = c.weight_count;
+  const bool cubic = c.interpolation == Interpolation::cubic_spline;
+  // Group g of key k: the values (g = 1 for cubic splines, whose groups are in, value, out).
+  const auto group = [&](size_t k, size_t g) { return c.weights.data() + ((cubic ? 3 * k + g : k) * n); };
+  const auto copy = [&](const float* p) { return std::vector<float>(p, p + n); };
+  if (keys == 1 || time <= c.times.front()) return copy(group(0, 1));
+  if (time >= c.times.back()) return copy(group(keys - 1, 1));
+  const size_t k =
+      size_t(std::upper_bound(c.times.begin(), c.times.end(), time) - c.times.begin()) - 1;
+  const float t0 = c.times[k], t1 = c.times[k + 1], dt = t1 - t0;
+  const float u = dt > 0.0f ? (time - t0) / dt : 0.0f;
+  std::vector<float> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const float a = group(k, 1)[i], b = group(k + 1, 1)[i];
+    switch (c.interpolation) {
+      case Interpolation::step:
+        out[i] = a;
+        break;
+      case Interpolation::linear:
+        out[i] = a + (b - a) * u;
+        break;
+      case Interpolation::cubic_spline: {
+        const float u2 = u * u, u3 = u2 * u;
+        out[i] = (2 * u3 - 3 * u2 + 1) * a + dt * (u3 - 2 * u2 + u) * group(k, 2)[i] +
+                 (-2 * u3 + 3 * u2) * b + dt * (u3 - u2) * group(k + 1, 0)[i];
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 void validate_animation(const Animation& a, size_t node_count, const std::string& where) {
   if (!std::isfinite(a.start) || !std::isfinite(a.end) || a.end < a.start)
     throw Error(where + ": its time range " + std::to_string(a.start) + " to " +
@@ -69,6 +102,16 @@ void validate_animation(const Animation& a, size_t node_count, const std::string
         throw Error(at + ": key times decrease at key " + std::to_string(k));
     }
     const size_t per_key = c.interpolation == Interpolation::cubic_spline ? 3 : 1;
+    if (c.path == AnimationPath::weights) {
+      if (c.weight_count == 0 || c.weights.size() != per_key * c.times.size() * c.weight_count)
+        throw Error(at + ": " + std::to_string(c.weights.size()) + " weights for " +
+                    std::to_string(c.times.size()) + " keys of " + std::to_string(c.weight_count) +
+                    " targets");
+      for (float w : c.weights) {
+        if (!std::isfinite(w)) throw Error(at + ": a weight is not finite");
+      }
+      continue;
+    }
     if (c.values.size() != per_key * c.times.size()) {
       throw Error(at + ": " + std::to_string(c.values.size()) + " values for " +
                   std::to_string(c.times.size()) + " keys (" + std::to_string(per_key) +
@@ -111,6 +154,22 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
   std::vector<NodeTransform> poses(scene.nodes.size());
   for (const AnimationChannel& c : a.channels) {
     const size_t n = size_t(c.node);
+    if (c.path == AnimationPath::weights) {
+      // Checked against the node's mesh before anything changes.
+      if (c.weight_count != scene.nodes[n].rest_weights.size())
+        throw Error("scene '" + scene.name + "', animation '" + a.name + "': " +
+                    std::to_string(c.weight_count) + " weights for node '" + scene.nodes[n].name +
+                    "', whose mesh has " + std::to_string(scene.nodes[n].rest_weights.size()) +
+                    " morph targets");
+    }
+  }
+  for (Node& node : scene.nodes) node.weights = node.rest_weights;
+  for (const AnimationChannel& c : a.channels) {
+    const size_t n = size_t(c.node);
+    if (c.path == AnimationPath::weights) {
+      scene.nodes[n].weights = sample_weights(c, t);
+      continue;
+    }
     if (!animated[n]++) poses[n] = scene.nodes[n].rest;
     const vec4 v = sample(c, t);
     switch (c.path) {
@@ -122,6 +181,8 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
         break;
       case AnimationPath::scale:
         poses[n].scale = vec3(v);
+        break;
+      case AnimationPath::weights:
         break;
     }
   }
@@ -164,6 +225,7 @@ void check_hierarchy(const Scene& scene) {
                   "'s parent names node " + std::to_string(parent) + ", which does not exist");
   }
   for (const Instance& instance : scene.instances) check(instance.node, "instance", instance.name);
+  for (const PointsOrLines& p : scene.points_and_lines) check(p.node, "points or lines", p.name);
   for (const PunctualLight& light : scene.lights) check(light.node, "light", light.name);
   for (const SceneCamera& camera : scene.cameras) check(camera.node, "camera", camera.name);
 }
@@ -179,6 +241,9 @@ void update_world(Scene& scene) {
   for (Instance& instance : scene.instances) {
     if (instance.node >= 0 && instance.skin < 0)
       instance.node_to_world = scene.nodes[size_t(instance.node)].world;
+  }
+  for (PointsOrLines& p : scene.points_and_lines) {
+    if (p.node >= 0) p.node_to_world = scene.nodes[size_t(p.node)].world;
   }
   for (PunctualLight& light : scene.lights) {
     if (light.node < 0) continue;

@@ -9,8 +9,18 @@
 namespace versor {
 
 Bounds world_bounds(const Scene& scene) {
-  if (scene.instances.empty()) throw Error("scene '" + scene.name + "' draws nothing to frame");
+  if (scene.instances.empty() && scene.points_and_lines.empty())
+    throw Error("scene '" + scene.name + "' draws nothing to frame");
   Bounds result{vec3(INFINITY), vec3(-INFINITY)};
+  for (const PointsOrLines& drawn : scene.points_and_lines) {
+    for (size_t k = 0; k < drawn.copy_count(); ++k) {
+      const Spatial placed = drawn.copy_to_world(k);
+      for (const vec3& p : drawn.positions) {
+        result.min = glm::min(result.min, placed.apply_point(p));
+        result.max = glm::max(result.max, placed.apply_point(p));
+      }
+    }
+  }
   for (const Instance& instance : scene.instances) {
     if (instance.skin >= 0) {
       // A skinned mesh is where its joints put it, in world space: skin it on the CPU.

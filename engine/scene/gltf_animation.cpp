@@ -48,8 +48,7 @@ std::vector<Animation> import_animations(const tinygltf::Model& model,
       } else if (ch.target_path == "scale") {
         channel.path = AnimationPath::scale;
       } else if (ch.target_path == "weights") {
-        warnings.push_back(at + ": morph target weights are not animated (no morph targets)");
-        continue;
+        channel.path = AnimationPath::weights;
       } else {
         throw Error(at + ": target path '" + ch.target_path + "' is not translation, rotation, " +
                     "scale or weights");
@@ -67,8 +66,22 @@ std::vector<Animation> import_animations(const tinygltf::Model& model,
       const tinygltf::AnimationSampler& sampler = in.samplers[size_t(ch.sampler)];
       channel.interpolation = interpolation_of(sampler.interpolation, at);
       channel.times = read_scalars(model, sampler.input, at + " key times");
-      channel.values = read_values(model, sampler.output, channel.path, at + " key values");
       if (channel.times.empty()) throw Error(at + ": no keys");
+      if (channel.path == AnimationPath::weights) {
+        // As many weights per key as the node's mesh has morph targets.
+        const int mesh = model.nodes[size_t(ch.target_node)].mesh;
+        const size_t targets = mesh >= 0 && size_t(mesh) < model.meshes.size() &&
+                                       !model.meshes[size_t(mesh)].primitives.empty()
+                                   ? model.meshes[size_t(mesh)].primitives[0].targets.size()
+                                   : 0;
+        if (targets == 0)
+          throw Error(at + ": animates the morph weights of node " +
+                      std::to_string(ch.target_node) + ", whose mesh has no morph targets");
+        channel.weights = read_weight_keys(model, sampler.output, at + " key values");
+        channel.weight_count = uint32_t(targets);
+      } else {
+        channel.values = read_values(model, sampler.output, channel.path, at + " key values");
+      }
       const float lo = channel.times.front(), hi = channel.times.back();
       out.start = first ? lo : std::min(out.start, lo);
       out.end = first ? hi : std::max(out.end, hi);

@@ -74,6 +74,9 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
   for (tinygltf::Mesh& gltf_mesh : model.meshes) {
     gltf_mesh.weights.clear();
     for (tinygltf::Primitive& p : gltf_mesh.primitives) {
+      // Points and lines have no frames to process: written as the file has them.
+      const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+      if (mode < TINYGLTF_MODE_TRIANGLES || mode > TINYGLTF_MODE_TRIANGLE_FAN) continue;
       if (k >= primitive_count || k >= scene.meshes.size()) {
         throw Error(output.string() + ": the scene has fewer processed primitives than " +
                     input.string());

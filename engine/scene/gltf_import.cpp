@@ -366,9 +366,61 @@ std::vector<uint32_t> triangle_list(const tinygltf::Model& model, const tinygltf
   return list;
 }
 
+bool points_or_lines(int mode) {
+  return mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE ||
+         mode == TINYGLTF_MODE_LINE_LOOP || mode == TINYGLTF_MODE_LINE_STRIP;
+}
+
 int attribute(const tinygltf::Primitive& p, const char* name) {
   const auto it = p.attributes.find(name);
   return it == p.attributes.end() ? -1 : it->second;
+}
+
+// A POINTS or LINES / LINE_LOOP / LINE_STRIP primitive: positions, colours and a point or
+// segment list (loops closed, strips unrolled), indices checked against the positions.
+PointsOrLines read_points_or_lines(const tinygltf::Model& model, const tinygltf::Primitive& p,
+                                   const std::string& where) {
+  PointsOrLines out;
+  out.name = where;
+  const int position = attribute(p, "POSITION");
+  if (position < 0) throw Error(where + " has no POSITION");
+  out.positions = gltf::read_positions(model, position, where + " POSITION");
+  if (int a = attribute(p, "COLOR_0"); a >= 0) {
+    out.colors = gltf::read_color(model, a, where + " COLOR_0");
+    if (out.colors.size() != out.positions.size())
+      throw Error(where + ": COLOR_0 has " + std::to_string(out.colors.size()) +
+                  " values for " + std::to_string(out.positions.size()) + " positions");
+  }
+  std::vector<uint32_t> order;
+  if (p.indices >= 0) {
+    order = gltf::read_indices(model, p.indices, where + " indices");
+  } else {
+    order.resize(out.positions.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
+  }
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (order[i] >= out.positions.size())
+      throw Error(where + ": index " + std::to_string(i) + " is " + std::to_string(order[i]) +
+                  ", out of range for " + std::to_string(out.positions.size()) + " vertices");
+  }
+  switch (p.mode) {
+    case TINYGLTF_MODE_POINTS:
+      out.kind = PrimitiveKind::points;
+      out.indices = std::move(order);
+      break;
+    case TINYGLTF_MODE_LINE:
+      out.kind = PrimitiveKind::lines;
+      out.indices = std::move(order);
+      out.indices.resize(out.indices.size() / 2 * 2);  // a lone last index makes no segment
+      break;
+    default:  // LINE_STRIP, LINE_LOOP
+      out.kind = PrimitiveKind::lines;
+      for (size_t i = 1; i < order.size(); ++i) out.indices.insert(out.indices.end(), {order[i - 1], order[i]});
+      if (p.mode == TINYGLTF_MODE_LINE_LOOP && order.size() > 2)
+        out.indices.insert(out.indices.end(), {order.back(), order.front()});
+      break;
+  }
+  return out;
 }
 
 VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primitive& p,
@@ -402,6 +454,21 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
     s.weights1 = gltf::read_weights(model, a, where + " WEIGHTS_1");
   if (s.joints.empty() != s.weights.empty())
     throw Error(where + ": JOINTS_0 and WEIGHTS_0 must come together");
+  // Morph targets: POSITION, NORMAL and TANGENT deltas (others, such as TEXCOORD_n, are not
+  // morphed and are reported by the caller).
+  for (size_t k = 0; k < p.targets.size(); ++k) {
+    MorphTarget target;
+    const std::string at = where + " morph target " + std::to_string(k);
+    for (const auto& [name, accessor] : p.targets[k]) {
+      if (name == "POSITION")
+        target.positions = gltf::read_position_deltas(model, accessor, at + " POSITION");
+      else if (name == "NORMAL")
+        target.normals = gltf::read_directions(model, accessor, at + " NORMAL");
+      else if (name == "TANGENT")
+        target.tangents = gltf::read_directions(model, accessor, at + " TANGENT");
+    }
+    s.targets.push_back(std::move(target));
+  }
   s.indices = triangle_list(model, p, s.positions.size(), where);
   s.tangent_uv_set = tangent_uv_set;
   const std::vector<vec2>* sets[4] = {&s.uvs, &s.uvs1, &s.uvs2, &s.uvs3};
@@ -504,6 +571,7 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   for (const tinygltf::Mesh& m : model.meshes) total_primitives += m.primitives.size();
   std::vector<std::vector<std::pair<uint32_t, uint32_t>>> mesh_draws(
       model.meshes.size());  // (mesh, material)
+  std::vector<std::vector<PointsOrLines>> mesh_points(model.meshes.size());
   for (size_t mi = 0; mi < model.meshes.size(); ++mi) {
     const tinygltf::Mesh& m = model.meshes[mi];
     for (size_t pi = 0; pi < m.primitives.size(); ++pi) {
@@ -515,7 +583,32 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         throw Error(where + " refers to material " + std::to_string(p.material) +
                     ", which does not exist");
       }
-      if (!p.targets.empty()) report.warnings.push_back(where + ": morph targets are ignored");
+      const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+      if (points_or_lines(mode)) {
+        PointsOrLines drawn = read_points_or_lines(model, p, where);
+        drawn.name = where.substr(where_file.size() + 2);
+        drawn.material = p.material >= 0 ? uint32_t(p.material) : default_material();
+        if (!drawn.indices.empty()) mesh_points[mi].push_back(std::move(drawn));
+        if (options.progress) options.progress(++done_primitives, total_primitives);
+        continue;
+      }
+      if (mode > TINYGLTF_MODE_TRIANGLE_FAN) {
+        report.warnings.push_back(where + ": mode " + std::to_string(mode) +
+                                  " is not a glTF primitive mode; the primitive is left out");
+        if (options.progress) options.progress(++done_primitives, total_primitives);
+        continue;
+      }
+      for (size_t k = 0; k < p.targets.size(); ++k) {
+        for (const auto& [name, accessor] : p.targets[k]) {
+          if (name != "POSITION" && name != "NORMAL" && name != "TANGENT")
+            report.warnings.push_back(where + ": morph target " + std::to_string(k) + "'s " + name +
+                                      " is not morphed (Versor morphs POSITION, NORMAL, TANGENT)");
+        }
+      }
+      if (!p.targets.empty() && p.targets.size() != m.primitives[0].targets.size())
+        throw Error(where + " has " + std::to_string(p.targets.size()) +
+                    " morph targets, primitive 0 " + std::to_string(m.primitives[0].targets.size()) +
+                    " (glTF: every primitive of a mesh has the same number)");
       // Generated tangents follow the UV set the normal texture samples.
       const int uv_set =
           p.material >= 0 ? int(scene.materials[size_t(p.material)].normal_texture.uv_set) : 0;
@@ -533,6 +626,13 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         }
       }
       VertexStreams streams = read_streams(model, p, where, uv_set);
+      if (!p.targets.empty()) {
+        if (!m.weights.empty() && m.weights.size() != p.targets.size())
+          throw Error(where + ": the mesh has " + std::to_string(m.weights.size()) +
+                      " weights for " + std::to_string(p.targets.size()) + " morph targets");
+        streams.target_weights.assign(p.targets.size(), 0.0f);
+        for (size_t k = 0; k < m.weights.size(); ++k) streams.target_weights[k] = float(m.weights[k]);
+      }
       primitive.vertices_in = streams.positions.size();
       primitive.faces_in = streams.indices.size() / 3;
       Mesh mesh;
@@ -669,12 +769,49 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       if (size_t(node.mesh) >= model.meshes.size())
         throw Error(where + " refers to mesh " + std::to_string(node.mesh) +
                     ", which does not exist");
+      // Morph weights: the node's own, else the mesh's (zeros where neither has them).
+      const tinygltf::Mesh& gltf_mesh = model.meshes[size_t(node.mesh)];
+      if (!gltf_mesh.primitives.empty() && !gltf_mesh.primitives[0].targets.empty()) {
+        const size_t targets = gltf_mesh.primitives[0].targets.size();
+        const std::vector<double>& given = node.weights.empty() ? gltf_mesh.weights : node.weights;
+        if (!given.empty() && given.size() != targets)
+          throw Error(where + " has " + std::to_string(given.size()) + " morph weights for " +
+                      std::to_string(targets) + " morph targets");
+        out.rest_weights.assign(targets, 0.0f);
+        for (size_t k = 0; k < given.size(); ++k) out.rest_weights[k] = float(given[k]);
+        out.weights = out.rest_weights;
+      }
       const bool skin_valid = node.skin >= 0 && size_t(node.skin) < model.skins.size();
       if (node.skin >= 0 && !skin_valid)
         throw Error(where + " refers to skin " + std::to_string(node.skin) +
                     ", which does not exist");
       const std::vector<glm::dmat4> copies = instancing_copies(model, node, where);
       bool copies_reported = false;
+      // Points and lines: at the node, or at each copy; a mirror reflects their positions.
+      for (const PointsOrLines& drawn : mesh_points[size_t(node.mesh)]) {
+        const auto placed = [&](bool mirrored) {
+          PointsOrLines p = drawn;
+          p.node = index;
+          p.node_to_world = out.world;
+          if (mirrored) {
+            for (vec3& position : p.positions) position.x = -position.x;
+          }
+          return p;
+        };
+        if (copies.empty()) {
+          scene.points_and_lines.push_back(placed(out.mirrored));
+          continue;
+        }
+        PointsOrLines plain = placed(false), reflected = placed(true);
+        const Spatial to_node = inverse(out.world);
+        for (const glm::dmat4& copy : copies) {
+          const Decomposed c = decompose(world[n] * copy);
+          if (!c.singular) (c.mirrored ? reflected : plain).copies.push_back(combine(to_node, c.spatial));
+        }
+        for (PointsOrLines* p : {&plain, &reflected}) {
+          if (!p->copies.empty()) scene.points_and_lines.push_back(std::move(*p));
+        }
+      }
       for (auto [mesh, material] : mesh_draws[node.mesh]) {
         if (skin_valid && scene.meshes[mesh].skinned()) {
           if (!copies.empty())
@@ -793,7 +930,7 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
   }
   scene.skins = import_skins(model, scene_node, options, report, where_file);
   scene.animations = gltf::import_animations(model, scene_node, where_file, report.warnings);
-  if (scene.instances.empty())
+  if (scene.instances.empty() && scene.points_and_lines.empty())
     report.warnings.push_back(where_file + ": the scene draws no meshes");
   try {
     validate(scene);

@@ -147,6 +147,32 @@ void check_uv_sets(const Scene& scene, const Instance& instance, const std::stri
 }
 
 void check_instances(const Scene& scene, const std::string& at) {
+  for (size_t i = 0; i < scene.points_and_lines.size(); ++i) {
+    const PointsOrLines& p = scene.points_and_lines[i];
+    const std::string where = at + quoted("points or lines", p.name, i) + ": ";
+    if (p.material >= scene.materials.size())
+      throw Error(where + "material " + std::to_string(p.material) + " does not exist");
+    if (!in_range(p.node, scene.nodes.size()))
+      throw Error(where + "node " + std::to_string(p.node) + " does not exist");
+    check_spatial(p.node_to_world, where);
+    for (size_t k = 0; k < p.copies.size(); ++k)
+      check_spatial(p.copies[k], where + "copy " + std::to_string(k) + ": ");
+    if (!p.colors.empty() && p.colors.size() != p.positions.size())
+      throw Error(where + std::to_string(p.colors.size()) + " colours for " +
+                  std::to_string(p.positions.size()) + " positions");
+    if (p.indices.empty() || (p.kind == PrimitiveKind::lines && p.indices.size() % 2 != 0))
+      throw Error(where + std::to_string(p.indices.size()) + " indices make no whole " +
+                  (p.kind == PrimitiveKind::lines ? "segments" : "points"));
+    for (uint32_t index : p.indices) {
+      if (index >= p.positions.size())
+        throw Error(where + "index " + std::to_string(index) + " is out of range for " +
+                    std::to_string(p.positions.size()) + " positions");
+    }
+    for (const vec3& v : p.positions) {
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw Error(where + "a position is not finite");
+    }
+  }
   for (size_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& instance = scene.instances[i];
     const std::string where = at + quoted("instance", instance.name, i) + ": ";
@@ -159,6 +185,12 @@ void check_instances(const Scene& scene, const std::string& at) {
     check_spatial(instance.node_to_world, where);
     for (size_t k = 0; k < instance.copies.size(); ++k)
       check_spatial(instance.copies[k], where + "copy " + std::to_string(k) + ": ");
+    if (scene.meshes[instance.mesh].morphed() && instance.node >= 0 &&
+        scene.nodes[size_t(instance.node)].weights.size() != scene.meshes[instance.mesh].targets.size())
+      throw Error(where + "its node has " +
+                  std::to_string(scene.nodes[size_t(instance.node)].weights.size()) +
+                  " morph weights for the mesh's " +
+                  std::to_string(scene.meshes[instance.mesh].targets.size()) + " targets");
     if (instance.skin >= 0 && !instance.copies.empty())
       throw Error(where + "is skinned and has GPU-instanced copies, which Versor does not draw");
     check_uv_sets(scene, instance, where);

@@ -127,6 +127,13 @@ void write_mesh(Writer& w, const Mesh& m) {
   w.array(m.reference_normals);
   w.array(m.reference_tangents);
   w.array(m.indices);
+  w.pod(uint64_t(m.targets.size()));
+  for (const MorphTarget& t : m.targets) {
+    w.array(t.positions);
+    w.array(t.normals);
+    w.array(t.tangents);
+  }
+  w.array(m.target_weights);
 }
 
 Mesh read_mesh(Reader& r) {
@@ -152,6 +159,14 @@ Mesh read_mesh(Reader& r) {
   m.reference_normals = r.array<vec3>("mesh reference normals");
   m.reference_tangents = r.array<vec4>("mesh reference tangents");
   m.indices = r.array<uint32_t>("mesh indices");
+  for (uint64_t k = r.count(24, "morph targets"); k > 0; --k) {
+    MorphTarget t;
+    t.positions = r.array<vec3>("morph target positions");
+    t.normals = r.array<vec3>("morph target normals");
+    t.tangents = r.array<vec3>("morph target tangents");
+    m.targets.push_back(std::move(t));
+  }
+  m.target_weights = r.array<float>("morph target weights");
   return m;
 }
 
@@ -259,6 +274,7 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.pod(n.rest.translation);
     w.pod(to_vec4(n.rest.rotation));
     w.pod(n.rest.scale);
+    w.array(n.rest_weights);
   }
   w.pod(uint64_t(scene.instances.size()));
   for (const Instance& i : scene.instances) {
@@ -270,6 +286,19 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
     w.i32(i.skin);
     w.pod(uint64_t(i.copies.size()));
     for (const Spatial& copy : i.copies) w.spatial(copy);
+  }
+  w.pod(uint64_t(scene.points_and_lines.size()));
+  for (const PointsOrLines& p : scene.points_and_lines) {
+    w.str(p.name);
+    w.u32(uint32_t(p.kind));
+    w.array(p.positions);
+    w.array(p.colors);
+    w.array(p.indices);
+    w.u32(p.material);
+    w.i32(p.node);
+    w.spatial(p.node_to_world);
+    w.pod(uint64_t(p.copies.size()));
+    for (const Spatial& copy : p.copies) w.spatial(copy);
   }
   w.pod(uint64_t(scene.cameras.size()));
   for (const SceneCamera& c : scene.cameras) {
@@ -310,6 +339,8 @@ std::vector<uint8_t> encode_vsr(const Scene& scene) {
       w.u32(uint32_t(c.interpolation));
       w.array(c.times);
       w.array(c.values);
+      w.array(c.weights);
+      w.u32(c.weight_count);
     }
   }
   write_camera(w, scene.camera);
@@ -425,6 +456,8 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     node.rest.translation = r.pod<vec3>("node");
     node.rest.rotation = from_vec4(r.pod<vec4>("node"));
     node.rest.scale = r.pod<vec3>("node");
+    node.rest_weights = r.array<float>("node morph weights");
+    node.weights = node.rest_weights;
     node.pose = node.rest;
     if (node.parent >= int32_t(scene.nodes.size()) || node.parent < -1)
       throw Error(name + ": node '" + node.name + "' has a bad parent");
@@ -441,6 +474,23 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
     for (uint64_t k = r.count(32, "instance copies"); k > 0; --k)
       i.copies.push_back(r.spatial("instance copy"));
     scene.instances.push_back(i);
+  }
+  for (uint64_t n = r.count(8, "points and lines"); n > 0; --n) {
+    PointsOrLines p;
+    p.name = r.str("points or lines name");
+    const uint32_t kind = r.u32("points or lines");
+    if (kind > uint32_t(PrimitiveKind::lines))
+      throw Error(name + ": '" + p.name + "' is neither points nor lines");
+    p.kind = PrimitiveKind(kind);
+    p.positions = r.array<vec3>("points or lines positions");
+    p.colors = r.array<vec4>("points or lines colours");
+    p.indices = r.array<uint32_t>("points or lines indices");
+    p.material = r.u32("points or lines");
+    p.node = r.i32("points or lines");
+    p.node_to_world = r.spatial("points or lines");
+    for (uint64_t k = r.count(32, "points or lines copies"); k > 0; --k)
+      p.copies.push_back(r.spatial("points or lines copy"));
+    scene.points_and_lines.push_back(std::move(p));
   }
   for (uint64_t n = r.count(8, "cameras"); n > 0; --n) {
     SceneCamera c;
@@ -484,13 +534,15 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
       AnimationChannel channel;
       channel.node = r.i32("animation channel");
       const uint32_t path = r.u32("animation channel"), interpolation = r.u32("animation channel");
-      if (path > uint32_t(AnimationPath::scale) ||
+      if (path > uint32_t(AnimationPath::weights) ||
           interpolation > uint32_t(Interpolation::cubic_spline))
         throw Error(name + ": animation '" + a.name + "' has a channel of unknown kind");
       channel.path = AnimationPath(path);
       channel.interpolation = Interpolation(interpolation);
       channel.times = r.array<float>("animation key times");
       channel.values = r.array<vec4>("animation key values");
+      channel.weights = r.array<float>("animation key weights");
+      channel.weight_count = r.u32("animation channel");
       a.channels.push_back(std::move(channel));
     }
     scene.animations.push_back(std::move(a));

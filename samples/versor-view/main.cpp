@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
       scene = versor::load_scene_file(options.file, import_options, &report);
       for (const std::string& warning : report.warnings)
         std::fprintf(stderr, "warning: %s\n", warning.c_str());
-      if (scene.instances.empty())
+      if (scene.instances.empty() && scene.points_and_lines.empty())
         throw versor::Error(options.file.string() + ": the scene draws nothing");
       // Decoded here rather than on upload, so that an image that does not decode is reported
       // with the file it is in.

@@ -73,14 +73,6 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
        "/materials/0/pbrMetallicRoughness is an array, expected an object"},
       {"wrongTypes/badString.gltf", "/scenes/0/name is a number, expected a string"},
       {"wrongTypes/badUint.gltf", "baseColorTexture/index must be a non-negative integer"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf",
-       "mode POINTS is not supported"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf",
-       "mode LINES is not supported"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf",
-       "mode LINE_LOOP is not supported"},
-      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf",
-       "mode LINE_STRIP is not supported"},
   };
   for (const BadFile& bad : files) {
     const fs::path file = assimp_models() / bad.path;
@@ -98,6 +90,10 @@ TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
         "BoxTextured-glTF-Embedded/BoxTextured.gltf",
         "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "draco/2CylinderEngine.gltf",
         "simple_skin/simple_skin.gltf",
+        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf",
+        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf",
+        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf",
+        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf",
         "cameras/Cameras.gltf",
         "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf",
         "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_05.gltf",
@@ -267,21 +263,6 @@ TEST(GltfBadInput, ZeroFilledAccessorsAreBoundedByTheFilesSize) {
       // Within the bound: read (all zeros), then refused for what it is, a mesh with no area.
       EXPECT_EQ(message.find("without any data"), std::string::npos) << message;
     }
-  }
-}
-
-TEST(GltfBadInput, SharedModelsWithFeaturesStillToComeAreRefusedForThatReason) {
-  size_t checked = 0;
-  for (const fs::path& model : test::asset_models()) {
-    const char* reason = test::expected_refusal(model);
-    if (!reason) continue;
-    const std::string message = import_error(model);
-    EXPECT_EQ(message.rfind(model.string() + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find(reason), std::string::npos) << message;
-    ++checked;
-  }
-  if (test::assets_required()) {
-    EXPECT_EQ(checked, 1u);
   }
 }
 

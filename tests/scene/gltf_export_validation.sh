@@ -18,23 +18,8 @@ if [ ! -d "$assets" ]; then
 fi
 rm -rf "$out" && mkdir -p "$out"
 failures=0 count=0
-# Models refused for features still to come, with the reason they must be refused for (the same
-# list as expected_refusal() in tests/support/assets.h).
-declare -A refusal=(
-  [MeshPrimitiveModes]="mode POINTS is not supported"
-)
 while IFS= read -r model; do
   name=$(basename "${model%.*}")
-  if [ -n "${refusal[$name]:-}" ]; then
-    if message=$("$convert" "$model" --gltf-out "$out/$name/$name.gltf" --quiet 2>&1); then
-      echo "$model: converted, but it was expected to be refused (${refusal[$name]})"
-      failures=$((failures + 1))
-    elif [[ "$message" != *"${refusal[$name]}"* ]]; then
-      echo "$model: refused for another reason than '${refusal[$name]}': $message"
-      failures=$((failures + 1))
-    fi
-    continue
-  fi
   "$convert" "$model" --gltf-out "$out/$name/$name.gltf" --quiet > /dev/null
   if ! node "$validator" "$out/$name/$name.gltf"; then failures=$((failures + 1)); fi
   count=$((count + 1))

@@ -38,22 +38,8 @@ inline std::vector<std::filesystem::path> asset_models() {
   return models;
 }
 
-// The shared models Versor refuses for now, with the words the refusal must contain: features
-// still to be built (points and lines). Tests over every model check that these
-// are refused for that reason (gltf_bad_input_test.cpp) and leave them out; any other refusal
-// fails them.
-inline const char* expected_refusal(const std::filesystem::path& model) {
-  const std::string stem = model.stem().string();
-  if (stem == "MeshPrimitiveModes") return "mode POINTS is not supported";
-  return nullptr;
-}
-
-// asset_models() without the expected refusals.
-inline std::vector<std::filesystem::path> drawable_asset_models() {
-  std::vector<std::filesystem::path> models = asset_models();
-  std::erase_if(models, [](const auto& m) { return expected_refusal(m) != nullptr; });
-  return models;
-}
+// Every shared model: Versor draws them all (the name stays for the tests that say so).
+inline std::vector<std::filesystem::path> drawable_asset_models() { return asset_models(); }
 
 }  // namespace versor::test
 

@@ -16,6 +16,12 @@ namespace versor {
 
 using glm::u16vec4;
 
+// A glTF morph target: per-vertex displacements of the position, the normal and the tangent,
+// each empty when the target leaves that attribute alone (morphing.h applies them).
+struct MorphTarget {
+  std::vector<vec3> positions, normals, tangents;
+};
+
 struct Mesh {
   std::string name;
   std::vector<vec3> positions;
@@ -34,6 +40,9 @@ struct Mesh {
   std::vector<vec3> reference_normals;
   std::vector<vec4> reference_tangents;
   std::vector<uint32_t> indices;  // triangle list, counter-clockwise seen from the normal side
+  // Morph targets and the mesh's own weights for them (glTF mesh.weights; zeros when it has none).
+  std::vector<MorphTarget> targets;
+  std::vector<float> target_weights;
 
   // TEXCOORD_0 to TEXCOORD_3 by set number (an absent set is empty).
   std::array<const std::vector<vec2>*, 4> uv_sets() const { return {&uvs, &uvs1, &uvs2, &uvs3}; }
@@ -41,6 +50,7 @@ struct Mesh {
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
   bool skinned() const { return !joints.empty(); }
+  bool morphed() const { return !targets.empty(); }
 };
 
 // The NORMAL and TANGENT (w: handedness) of vertex v as the reference pipeline reads them: the

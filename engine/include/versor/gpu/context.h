@@ -87,6 +87,10 @@ class Context {
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const VkPhysicalDeviceMemoryProperties& memory_properties() const { return memory_properties_; }
   std::string device_name() const { return properties_.deviceName; }
+  // Points wider than one pixel (VkPhysicalDeviceFeatures::largePoints): enabled on Versor's own
+  // device where the device has it; false on an adopted device (Versor cannot ask what was
+  // enabled), whose points are then one pixel wide.
+  bool large_points() const { return large_points_; }
   // "llvmpipe (LLVM 15.0.6, 256 bits), CPU, Vulkan 1.3.230"
   std::string device_description() const;
 
@@ -134,6 +138,7 @@ class Context {
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::unique_ptr<MemoryAllocator> allocator_;
   bool external_ = false;
+  bool large_points_ = false;
   std::mutex shared_objects_mutex_;
   std::map<std::string, std::shared_ptr<void>> shared_objects_;
   std::mutex own_queue_mutex_;

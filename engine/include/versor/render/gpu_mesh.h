@@ -25,6 +25,9 @@ struct GpuMesh {
   // vertex, JOINTS_0/WEIGHTS_0 then JOINTS_1/WEIGHTS_1 (zero weights when the mesh has one set).
   gpu::Buffer joints;
   gpu::Buffer weights;
+  // Morphed meshes only: the targets' deltas as shared/morph.h lays them out.
+  gpu::Buffer morph_deltas;
+  uint32_t target_count = 0;
   uint32_t index_count = 0;
   uint32_t vertex_count = 0;
 };

@@ -12,6 +12,7 @@
 #include "shared/deferred.h"
 #include "shared/forward.h"
 #include "shared/forward_tbn.h"
+#include "shared/points_lines.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/texture.h"
 #include "versor/render/environment.h"
@@ -27,10 +28,30 @@ struct GpuDraw {
   shader::GpuDrawConstants constants;
   bool double_sided;
   int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
+  int32_t morphed = -1;  // index into GpuScene::morphed() when the instance's mesh has targets
   bool blended = false;  // glTF alphaMode BLEND: drawn after the opaque scene, back to front
   // Copies drawn by one instanced draw (EXT_mesh_gpu_instancing): their spatials are the nodes
   // buffer's entries constants.node_index onwards, one per gl_InstanceIndex.
   uint32_t instance_count = 1;
+};
+
+// A points or lines primitive on the GPU (Scene::points_and_lines, one draw each).
+struct GpuPointsOrLines {
+  PrimitiveKind kind;
+  gpu::Buffer positions;  // vec4
+  gpu::Buffer colors;     // vec4, white when the primitive has no COLOR_0
+  gpu::Buffer indices;    // uint32
+  uint32_t index_count = 0;
+  uint32_t instance_count = 1;
+  shader::GpuPointsConstants constants;  // node_index: its first slot in the nodes buffer
+};
+
+// A morphed instance's per-frame vertices, written by the morph pass: read by its draws, or by its
+// skinning in place of the mesh's buffers. Weights: the instance's node's, this frame.
+struct GpuMorphedInstance {
+  uint32_t mesh;
+  gpu::Buffer weights;  // float per target, host-visible
+  gpu::Buffer positions, frames, normals, tangents;
 };
 
 // A skinned instance's per-frame vertices, written by the skinning pass and read by the draws in
@@ -44,6 +65,7 @@ struct GpuSkinnedInstance {
   gpu::Buffer lbs_positions;  // vec4 (linear blend)
   gpu::Buffer lbs_normals;    // vec4
   gpu::Buffer lbs_tangents;   // vec4, w handedness
+  int32_t morphed = -1;       // its morphed vertices (GpuScene::morphed()) are the skinning's input
 };
 
 // One skin's bones for this frame: spatials (dual-quaternion pass) and matrices (linear blend).
@@ -76,6 +98,8 @@ class GpuScene {
   // update_frame: by the distance of each instance's bounds centre.
   const std::vector<uint32_t>& blended_order() const { return blended_order_; }
   const std::vector<GpuSkinnedInstance>& skinned() const { return skinned_; }
+  const std::vector<GpuMorphedInstance>& morphed() const { return morphed_; }
+  const std::vector<GpuPointsOrLines>& points_and_lines() const { return points_and_lines_; }
   const std::vector<GpuSkinBones>& skin_bones() const { return skin_bones_; }
   const std::vector<GpuMaterialTextures>& material_textures() const {
     return textures_->materials();
@@ -115,6 +139,8 @@ class GpuScene {
   std::vector<vec3> mesh_centres_;  // bounds centres, for sorting the blended draws
   std::vector<uint32_t> blended_order_;
   std::vector<GpuSkinnedInstance> skinned_;
+  std::vector<GpuMorphedInstance> morphed_;
+  std::vector<GpuPointsOrLines> points_and_lines_;
   std::vector<GpuSkinBones> skin_bones_;
   std::unique_ptr<SceneTextures> textures_;
   std::shared_ptr<const Environment> environment_;

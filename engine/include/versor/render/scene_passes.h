@@ -9,6 +9,7 @@
 
 #include "versor/render/background_pass.h"
 #include "versor/render/blend_pass.h"
+#include "versor/render/points_lines_pass.h"
 #include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
@@ -16,6 +17,7 @@
 #include "versor/render/gbuffer_pass.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/render_paths.h"
+#include "versor/render/morph_pass.h"
 #include "versor/render/skinning_pass.h"
 
 namespace versor::render {
@@ -59,11 +61,13 @@ class ScenePasses {
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
                        TangentPath kind, const Overlay& overlay) const;
 
+  MorphPass morph_;
   SkinningPass skinning_;
   ForwardPass forward_;
   ForwardTbnPass reference_;
   BackgroundPass background_;
   BlendPass blend_;
+  PointsLinesPass points_lines_;
   GBufferPass gbuffer_;
   DeferredLightingPass lighting_;
 };

@@ -14,7 +14,7 @@ namespace versor {
 
 struct Scene;
 
-enum class AnimationPath { translation, rotation, scale };
+enum class AnimationPath { translation, rotation, scale, weights };
 enum class Interpolation { step, linear, cubic_spline };
 
 struct AnimationChannel {
@@ -25,6 +25,10 @@ struct AnimationChannel {
   // One value per key (translation, scale: xyz; rotation: a unit quaternion as x, y, z, w); for
   // cubic_spline three per key: in-tangent, value, out-tangent (glTF's order).
   std::vector<vec4> values;
+  // Path weights: weight_count morph weights per key (three such groups per key for cubic_spline,
+  // in the same order), in `weights` instead of `values`.
+  std::vector<float> weights;
+  uint32_t weight_count = 0;
 };
 
 struct Animation {
@@ -39,6 +43,8 @@ struct Animation {
 // keys. LINEAR rotations use slerp along the shorter arc, as glTF defines; cubic-spline rotations
 // are normalized. Precondition: a valid channel (see validate_animation).
 vec4 sample(const AnimationChannel& channel, float time);
+// A weights channel's weight_count weights at `time`, interpolated as sample() does (per weight).
+std::vector<float> sample_weights(const AnimationChannel& channel, float time);
 
 // Throws versor::Error naming `where` when the channel's node is out of range for `node_count`,
 // a channel has no keys, times decrease or are not finite, the value count does not match the

@@ -58,6 +58,10 @@ struct Node {
   int32_t light = -1;     // index into Scene::lights
   NodeTransform rest;     // the file's local transform (animations start from it)
   NodeTransform pose;     // the last pose_scene's local transform, for animated nodes
+  // Morph target weights of the node's mesh: the file's (node.weights, else mesh.weights) and the
+  // current ones, which animations set. Empty when its mesh has no morph targets.
+  std::vector<float> rest_weights;
+  std::vector<float> weights;
 };
 
 // A glTF skin: the joints (nodes) whose world spatials, each combined with its inverse bind
@@ -87,6 +91,29 @@ struct Instance {
   }
 };
 
+// Points and lines (glTF modes POINTS, LINES, LINE_LOOP and LINE_STRIP, loops and strips turned
+// into line lists): no surface, so no tangent frame; drawn unlit in their material's base colour
+// times COLOR_0, points kPointSize pixels across, at their node (GPU-instanced copies included).
+enum class PrimitiveKind { points, lines };
+inline constexpr float kPointSize = 4.0f;
+
+struct PointsOrLines {
+  std::string name;
+  PrimitiveKind kind = PrimitiveKind::points;
+  std::vector<vec3> positions;
+  std::vector<vec4> colors;       // COLOR_0, linear RGBA; empty: white
+  std::vector<uint32_t> indices;  // points: one per point; lines: two per segment
+  uint32_t material = 0;          // index into Scene::materials
+  int32_t node = -1;              // placed by the node's world spatial (update_world)
+  Spatial node_to_world;
+  std::vector<Spatial> copies;    // as Instance::copies
+
+  size_t copy_count() const { return copies.empty() ? 1 : copies.size(); }
+  Spatial copy_to_world(size_t k) const {
+    return copies.empty() ? node_to_world : combine(node_to_world, copies[k]);
+  }
+};
+
 // A camera defined by the scene file, attached to a node.
 struct SceneCamera {
   std::string name;
@@ -104,6 +131,7 @@ struct Scene {
   std::vector<ImageData> images;
   std::vector<Node> nodes;
   std::vector<Instance> instances;
+  std::vector<PointsOrLines> points_and_lines;
   std::vector<SceneCamera> cameras;
   std::vector<PunctualLight> lights;
   std::vector<Skin> skins;

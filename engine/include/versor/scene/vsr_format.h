@@ -24,7 +24,7 @@ namespace versor {
 
 // 2: reference NORMAL/TANGENT; 3: skins, animations; 4: metallic-roughness materials, alpha,
 // texture transforms, sampler mip modes, the shading model; 5: anisotropy
-inline constexpr uint32_t kVsrVersion = 7;
+inline constexpr uint32_t kVsrVersion = 9;
 
 std::vector<uint8_t> encode_vsr(const Scene& scene);
 // Throws versor::Error when the bytes are not a valid .vsr of this version: wrong magic, other

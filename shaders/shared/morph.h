@@ -1,0 +1,39 @@
+// Bindings and constants of the morph pass (morph.comp.glsl; host code engine/render/morph_pass.cpp
+// and gpu_scene.cpp). One dispatch per morphed instance, before skinning (glTF's order); the
+// outputs replace the mesh's vertex buffers in that instance's draws, or in its skinning.
+#ifndef VERSOR_SHARED_MORPH_H
+#define VERSOR_SHARED_MORPH_H
+
+#include "prelude.h"
+
+#define VERSOR_MORPH_WORKGROUP_SIZE 64
+
+#define VERSOR_MORPH_BINDING_POSITIONS 0      // vec4[]: base position, w handedness
+#define VERSOR_MORPH_BINDING_FRAMES 1         // vec4[]: base frame quaternion
+#define VERSOR_MORPH_BINDING_NORMALS 2        // vec4[]: base reference NORMAL
+#define VERSOR_MORPH_BINDING_TANGENTS 3       // vec4[]: base reference TANGENT, w handedness
+// vec4[3 per target and vertex]: POSITION, NORMAL, TANGENT deltas of target k, vertex v at
+// 3 * (k * vertex_count + v) (zeros where the target leaves the attribute alone).
+#define VERSOR_MORPH_BINDING_DELTAS 4
+#define VERSOR_MORPH_BINDING_WEIGHTS 5        // float[]: this frame's weight of each target
+#define VERSOR_MORPH_BINDING_OUT_POSITIONS 6  // vec4[]: morphed position, w handedness
+#define VERSOR_MORPH_BINDING_OUT_FRAMES 7     // vec4[]: morphed frame quaternion
+#define VERSOR_MORPH_BINDING_OUT_NORMALS 8    // vec4[]: morphed reference NORMAL
+#define VERSOR_MORPH_BINDING_OUT_TANGENTS 9   // vec4[]: morphed reference TANGENT
+
+VERSOR_SHARED_BEGIN
+
+struct GpuMorphConstants {
+  uint vertex_count;
+  uint target_count;
+  uint reserved0;
+  uint reserved1;
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuMorphConstants, 16);
+#endif
+
+#endif

@@ -1,0 +1,30 @@
+// Bindings and push constants of the points-and-lines pass (points_lines.vert.glsl /
+// points_lines.frag.glsl; host code engine/render/points_lines_pass.cpp): glTF POINTS and LINES
+// primitives drawn unlit in their material's base colour times COLOR_0.
+#ifndef VERSOR_SHARED_POINTS_LINES_H
+#define VERSOR_SHARED_POINTS_LINES_H
+
+#include "prelude.h"
+
+#define VERSOR_POINTS_BINDING_VIEW 0       // GpuView (uniform)
+#define VERSOR_POINTS_BINDING_MATERIALS 1  // GpuMaterial[]
+#define VERSOR_POINTS_BINDING_POSITIONS 2  // vec4[]: position xyz
+#define VERSOR_POINTS_BINDING_COLORS 3     // vec4[]: COLOR_0, linear RGBA (white when absent)
+#define VERSOR_POINTS_BINDING_NODES 4      // GpuSpatial[]: as the mesh draws' nodes
+
+VERSOR_SHARED_BEGIN
+
+struct GpuPointsConstants {
+  uint node_index;      // the first copy's entry in the nodes buffer; gl_InstanceIndex adds
+  uint material_index;
+  float point_size;     // pixels
+  uint reserved;
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuPointsConstants, 16);
+#endif
+
+#endif
