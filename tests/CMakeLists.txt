@@ -63,6 +63,7 @@ versor_add_gtest(versor_gpu_tests
   render/cameras_scenes_test.cpp
   render/instancing_test.cpp
   render/morph_test.cpp
+  render/points_lines_test.cpp
   render/deferred_test.cpp
   render/surface_bake_test.cpp
   render/skinning_test.cpp
