@@ -158,6 +158,28 @@ foreach(model AlphaBlendModeTest/AlphaBlendModeTest.gltf TextureTransformTest/Te
   versor_add_golden(${stem}_pbr ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --pipeline deferred)
 endforeach()
+# glTF features beyond triangles and materials (docs/gltf-files.md), forward and deferred: sparse
+# accessors, points and lines, GPU instancing, morph targets (posed 1 s into their animation), an
+# orthographic camera, a scene other than the default, node animation.
+foreach(case "SimpleSparseAccessor/SimpleSparseAccessor.gltf|SimpleSparseAccessor|"
+             "MeshPrimitiveModes/MeshPrimitiveModes.gltf|MeshPrimitiveModes|"
+             "SimpleInstancing/SimpleInstancing.gltf|SimpleInstancing|"
+             "AnimatedMorphCube/AnimatedMorphCube.gltf|AnimatedMorphCube|--time;1.0"
+             "MorphStressTest/MorphStressTest.gltf|MorphStressTest|--time;1.0"
+             "SimpleMorph/SimpleMorph.gltf|SimpleMorph|--time;1.0"
+             "MorphPrimitivesTest/MorphPrimitivesTest.gltf|MorphPrimitivesTest|"
+             "Cameras/Cameras.gltf|Cameras_orthographic|--camera;1"
+             "MultipleScenes/MultipleScenes.gltf|MultipleScenes_scene0|--gltf-scene;0"
+             "BoxAnimated/BoxAnimated.gltf|BoxAnimated|--time;1.0"
+             "AnimatedTriangle/AnimatedTriangle.gltf|AnimatedTriangle|--time;0.25")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 model)
+  list(GET parts 1 stem)
+  list(SUBLIST parts 2 -1 extra)
+  versor_add_golden(${stem}_gltf ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 ${extra})
+  versor_add_golden(${stem}_gltf_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --pipeline deferred
+                    ${extra})
+endforeach()
 versor_add_golden(WaterBottle_pbr_sky ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf --size 320x240
                   --background environment)
 
