@@ -16,7 +16,8 @@ rm -f build-fuzz.log
 
 assets=${VERSOR_ASSETS:-$root/../shared/assets/gltf}
 work=build-fuzz/work
-rm -rf "$work" && mkdir -p "$work/gltf" "$work/vsr" build-fuzz/findings
+# Each run reports its own findings (an earlier run reported its own).
+rm -rf "$work" build-fuzz/findings && mkdir -p "$work/gltf" "$work/vsr" build-fuzz/findings
 # Seeds: the shared .glb models and small self-contained .gltf files; .vsr files converted from them.
 if [ -d "$assets" ]; then
   find "$assets" -name '*.glb' -size -400k -exec cp {} "$work/gltf/" \;
