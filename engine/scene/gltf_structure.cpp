@@ -290,6 +290,17 @@ class Checker {
   std::string file_;
 };
 
+// The whole file in one read (an istreambuf_iterator copy goes byte by byte: slow on big files).
+std::vector<char> read_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) throw Error(file.string() + ": cannot be read");
+  std::vector<char> bytes(size_t(in.tellg()));
+  in.seekg(0);
+  in.read(bytes.data(), std::streamsize(bytes.size()));
+  if (!in) throw Error(file.string() + ": cannot be read");
+  return bytes;
+}
+
 uint32_t le32(const std::vector<char>& bytes, size_t at) {
   uint32_t v;
   std::memcpy(&v, bytes.data() + at, 4);
@@ -300,10 +311,7 @@ uint32_t le32(const std::vector<char>& bytes, size_t at) {
 
 nlohmann::json check_structure(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(name + ": cannot be read");
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
+  const std::vector<char> bytes = read_bytes(file);
   std::string text;
   if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
     if (bytes.size() < 20) throw Error(name + ": truncated GLB header");
@@ -335,9 +343,7 @@ nlohmann::json check_structure(const std::filesystem::path& file) {
 
 std::vector<unsigned char> glb_with_json(const std::filesystem::path& file,
                                          const std::string& json) {
-  std::ifstream in(file, std::ios::binary);
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
+  const std::vector<char> bytes = read_bytes(file);
   // check_structure has checked the header and the JSON chunk's length.
   const size_t rest = 20 + size_t(le32(bytes, 12));
   std::string text = json;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command_line.h"
+#include "gltf_files.h"
 #include "materials.h"
 #include "measurements.h"
 #include "plot.h"
@@ -33,7 +34,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    R"(usage: versor-bench frames|lights|skinning|table|soak|materials [options]
+    R"(usage: versor-bench frames|lights|skinning|table|soak|materials|gltf-files [options]
 
 frames: renders each scene at the given size through the quaternion pipeline and through the
 reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
@@ -44,6 +45,11 @@ lights: renders the many-lights scene (the default scene with N point and spot l
 range) with 1, 64 and 256 lights through the forward pipeline, the deferred pipeline and the
 deferred reference (TBN G-buffer) pipeline, alternating frame by frame, and prints the median GPU
 frame times as ratios against forward with 1 light, and the G-buffer bytes per pixel.
+
+gltf-files: the load time and file size of the largest shared models as they are, as gltfpack
+writes them (quantized) and with -cc (meshopt-compressed), and of a Draco file against its
+original (ratios against the plain form); the GPU morph pass's cost per vertex against dual-
+quaternion skinning's. Needs gltfpack on the PATH.
 
 materials: the metallic-roughness shading against the chapter's Phong model on WaterBottle,
 FlightHelmet and MetalRoughSpheresNoTextures, forward and deferred, in one run (median GPU frame
@@ -178,7 +184,8 @@ int main(int argc, char** argv) {
   }
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
-      benchmark != "table" && benchmark != "soak" && benchmark != "materials")
+      benchmark != "table" && benchmark != "soak" && benchmark != "materials" &&
+      benchmark != "gltf-files")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -239,6 +246,8 @@ int main(int argc, char** argv) {
       return finish(run_lights(context, {width, height}, frames, light_counts, svg));
     if (benchmark == "table") return finish(versor::bench::run_table(context, short_run));
     if (benchmark == "skinning") return finish(run_skinning(context, frames, assets));
+    if (benchmark == "gltf-files")
+      return finish(versor::bench::run_gltf_files(context, assets, frames));
     if (benchmark == "materials")
       return finish(versor::bench::run_materials(context, assets, {width, height}, frames));
     if (benchmark == "soak")
