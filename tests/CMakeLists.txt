@@ -212,6 +212,14 @@ versor_add_run(cli.convert_missing_input 2 "/nonexistent/in.gltf: no such file"
 versor_add_run(cli.convert_refuse_unrepresentable 2 "node 'stretched': its transform has non-uniform scale"
                versor-convert ${CMAKE_CURRENT_SOURCE_DIR}/scene/data/transforms_cameras_lights.gltf
                --refuse-unrepresentable -o ${CMAKE_BINARY_DIR}/unused.vsr)
+versor_add_run(cli.convert_bad_gltf_scene 1 "--gltf-scene wants a whole number"
+               versor-convert ${VERSOR_DEFAULT_ASSETS}/Box/Box.glb --gltf-scene two -o ${CMAKE_BINARY_DIR}/unused.vsr)
+versor_add_run(cli.convert_missing_gltf_scene 2 "MultipleScenes.gltf has 2 scene\\(s\\); there is no scene 5"
+               versor-convert ${VERSOR_DEFAULT_ASSETS}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
+               -o ${CMAKE_BINARY_DIR}/unused.vsr)
+versor_add_run(cli.view_missing_gltf_scene 2 "MultipleScenes.gltf has 2 scene\\(s\\); there is no scene 5"
+               versor-view ${VERSOR_DEFAULT_ASSETS}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
+               --headless --out ${CMAKE_BINARY_DIR}/unused.png)
 
 # In the sanitizer run (tests/sanitizer/run_suite.sh) the validation layer is preloaded so that its
 # leaks can be named; GLFW then finds no Vulkan, so the windowed tests preload the driver only and
@@ -301,6 +309,9 @@ if(VERSOR_SANITIZE)
       /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf
       # the decoders of compressed and sparse data
       ${VERSOR_GOLDEN_ASSETS}/SimpleSparseAccessor/SimpleSparseAccessor.gltf
+      ${VERSOR_GOLDEN_ASSETS}/AnimatedMorphCube/AnimatedMorphCube.gltf
+      ${VERSOR_GOLDEN_ASSETS}/MeshPrimitiveModes/MeshPrimitiveModes.gltf
+      ${VERSOR_GOLDEN_ASSETS}/SimpleInstancing/SimpleInstancing.gltf
       ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
       ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb)
   # gltfpack's forms of two seeds: meshopt-compressed (with a fallback buffer) and quantized.

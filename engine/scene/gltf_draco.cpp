@@ -30,9 +30,32 @@ int components_of(int type) {
   }
 }
 
+// The decoded values' bounds, replacing the file's min / max where it has them (Draco's
+// quantization moves values slightly, and a processed copy of the file must state true bounds).
+template <class T>
+void restate_bounds(tinygltf::Accessor& a, const std::vector<unsigned char>& bytes) {
+  if (a.minValues.empty() && a.maxValues.empty()) return;
+  const size_t components = a.count > 0 ? bytes.size() / sizeof(T) / a.count : 0;
+  if (components == 0) return;
+  a.minValues.assign(components, 0.0);
+  a.maxValues.assign(components, 0.0);
+  for (size_t e = 0; e < a.count; ++e) {
+    for (size_t c = 0; c < components; ++c) {
+      T v;
+      std::memcpy(&v, bytes.data() + (e * components + c) * sizeof(T), sizeof(T));
+      if (e == 0 || double(v) < a.minValues[c]) a.minValues[c] = double(v);
+      if (e == 0 || double(v) > a.maxValues[c]) a.maxValues[c] = double(v);
+    }
+  }
+}
+
 // Appends `bytes` as a buffer with one view and points `accessor` at it.
 void point_accessor_at(tinygltf::Model& model, int accessor, std::vector<unsigned char> bytes,
                        int component_type) {
+  tinygltf::Accessor& target = model.accessors[size_t(accessor)];
+  if (component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) restate_bounds<float>(target, bytes);
+  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) restate_bounds<uint32_t>(target, bytes);
+  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) restate_bounds<uint16_t>(target, bytes);
   tinygltf::Buffer buffer;
   buffer.name = "decoded Draco data";
   buffer.data = std::move(bytes);

@@ -72,7 +72,6 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
 
   size_t k = 0;
   for (tinygltf::Mesh& gltf_mesh : model.meshes) {
-    gltf_mesh.weights.clear();
     for (tinygltf::Primitive& p : gltf_mesh.primitives) {
       // Points and lines have no frames to process: written as the file has them.
       const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
@@ -138,32 +137,27 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
           writer.add(mesh.indices, TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
       p.mode = TINYGLTF_MODE_TRIANGLES;
+      // Morph targets follow the processed vertices (splits and clones carry their deltas).
       p.targets.clear();
+      for (const MorphTarget& target : mesh.targets) {
+        std::map<std::string, int> deltas;
+        if (!target.positions.empty()) {
+          deltas["POSITION"] = writer.add(target.positions, TINYGLTF_TYPE_VEC3,
+                                          TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+          vec3 lo(target.positions[0]), hi(target.positions[0]);
+          for (const vec3& d : target.positions) lo = glm::min(lo, d), hi = glm::max(hi, d);
+          model.accessors[deltas["POSITION"]].minValues = {lo.x, lo.y, lo.z};
+          model.accessors[deltas["POSITION"]].maxValues = {hi.x, hi.y, hi.z};
+        }
+        if (!target.normals.empty())
+          deltas["NORMAL"] = writer.add(target.normals, TINYGLTF_TYPE_VEC3,
+                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+        if (!target.tangents.empty())
+          deltas["TANGENT"] = writer.add(target.tangents, TINYGLTF_TYPE_VEC3,
+                                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+        p.targets.push_back(deltas);
+      }
     }
-  }
-
-  // Morph targets are dropped above, so channels animating their weights go too (glTF forbids
-  // them on meshes without targets), with the samplers only they used.
-  for (auto animation = model.animations.begin(); animation != model.animations.end();) {
-    std::vector<tinygltf::AnimationChannel> channels;
-    std::vector<tinygltf::AnimationSampler> samplers;
-    std::map<int, int> kept;  // old sampler -> new
-    for (tinygltf::AnimationChannel c : animation->channels) {
-      if (c.target_path == "weights" || c.sampler < 0 ||
-          size_t(c.sampler) >= animation->samplers.size())
-        continue;
-      auto [it, inserted] = kept.try_emplace(c.sampler, int(samplers.size()));
-      if (inserted) samplers.push_back(animation->samplers[size_t(c.sampler)]);
-      c.sampler = it->second;
-      channels.push_back(c);
-    }
-    if (channels.empty()) {
-      animation = model.animations.erase(animation);
-      continue;
-    }
-    animation->channels = std::move(channels);
-    animation->samplers = std::move(samplers);
-    ++animation;
   }
 
   // Images that are files or data URIs are written out under new names; those inside buffer

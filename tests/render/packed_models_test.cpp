@@ -154,3 +154,35 @@ INSTANTIATE_TEST_SUITE_P(SharedAssets, PackedModel,
 
 }  // namespace
 }  // namespace versor::render
+
+namespace versor::render {
+namespace {
+
+// KHR_draco_mesh_compression: the Draco-compressed 2CylinderEngine of assimp-testmodels against
+// its uncompressed .glb beside it (Draco quantizes positions to 14 bits and normals to 10 by
+// default), same camera, forward and deferred.
+using DracoModelTest = test::GpuTest;
+
+TEST_F(DracoModelTest, DrawsAsItsUncompressedOriginal) {
+  const fs::path draco = "/usr/share/assimp/models/glTF2/draco/2CylinderEngine.gltf";
+  const fs::path plain = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  ASSERT_TRUE(fs::exists(draco) && fs::exists(plain)) << "assimp-testmodels is not installed";
+  const Scene original = load(plain);
+  Scene compressed = import_gltf(draco);
+  compressed.camera = original.camera;
+  OffscreenRenderer renderer(context(), {320, 240});
+  GpuScene original_gpu(context(), original), compressed_gpu(context(), compressed);
+  for (LightingPath lighting : {LightingPath::forward, LightingPath::deferred}) {
+    const auto expected = renderer.render(original_gpu, original, nullptr, TangentPath::quat, lighting);
+    const auto actual = renderer.render(compressed_gpu, compressed, nullptr, TangentPath::quat, lighting);
+    EXPECT_GT(test::covered_fraction(actual), 0.1);
+    const auto c = image_metric::compare(expected, actual, kPackedAgreement);
+    std::printf("2CylinderEngine Draco %-8s vs .glb: %s\n",
+                lighting == LightingPath::forward ? "forward" : "deferred",
+                c.summary(kPackedAgreement).c_str());
+    EXPECT_TRUE(c.passed) << c.summary(kPackedAgreement);
+  }
+}
+
+}  // namespace
+}  // namespace versor::render

@@ -1,11 +1,13 @@
 // glTF 2.0 import (.gltf with external or embedded buffers, .glb) into a Scene.
 //
-// What is read: triangle primitives (indexed or not; strips and fans are turned into lists;
-// points and lines are refused), POSITION, NORMAL, TANGENT, TEXCOORD_0/1, JOINTS_0/1,
-// WEIGHTS_0/1; materials (base colour factor and texture, normal texture with scale and UV set,
-// double-sidedness; metallic-roughness mapped to Phong, see material_from_gltf); textures,
-// samplers and images; the node hierarchy as spatials; perspective cameras; KHR_lights_punctual.
-// Frames follow vertex_streams.h; meshes then go through the hemisphere preprocessing.
+// What is read (docs/gltf-files.md, docs/materials.md): triangle primitives (indexed or not;
+// strips and fans turned into lists) and points and lines (Scene::points_and_lines); POSITION,
+// NORMAL, TANGENT, TEXCOORD_0 to _3, COLOR_0, JOINTS_0/1, WEIGHTS_0/1, morph targets; sparse,
+// quantized (KHR_mesh_quantization), meshopt- and Draco-compressed data; materials, textures,
+// samplers and images; the node hierarchy as spatials, GPU-instanced copies
+// (EXT_mesh_gpu_instancing); perspective and orthographic cameras; KHR_lights_punctual; one of
+// the file's scenes (ImportOptions::gltf_scene). Frames follow vertex_streams.h; meshes then go
+// through the hemisphere preprocessing.
 //
 // Transforms a spatial cannot hold: a node whose world transform has non-uniform scale or shear
 // is reported with the size of the error. With UnrepresentableTransform::approximate it gets the
