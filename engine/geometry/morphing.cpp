@@ -39,7 +39,8 @@ Morphed morph(const Mesh& mesh, std::span<const float> weights, MorphSign sign) 
                                                 base.handedness);
     } catch (const Error&) {
       // The morphed tangent lies along the morphed normal: keep the base tangent.
-      frame = tangent_frame_from_normal_tangent(base.normal() + dn, base.tangent(), base.handedness);
+      frame =
+          tangent_frame_from_normal_tangent(base.normal() + dn, base.tangent(), base.handedness);
     }
     const bool flip = sign == MorphSign::follow_base
                           ? glm::dot(frame.rotation, base.rotation) < 0.0f

@@ -11,7 +11,9 @@ vec4 Perspective::shader_parameters() const {
   return vec4(focal / aspect, focal, near_plane, 0.0f);
 }
 
-vec4 Perspective::project(const vec3& v) const { return project_view(shader_parameters(), v); }
+vec4 Perspective::project(const vec3& v) const {
+  return project_view(shader_parameters(), v);
+}
 
 vec4 Orthographic::shader_parameters() const {
   assert(half_height > 0.0f && aspect > 0.0f && near_plane >= 0.0f && far_plane > near_plane);
@@ -20,7 +22,9 @@ vec4 Orthographic::shader_parameters() const {
               far_plane * depth_scale);
 }
 
-vec4 Orthographic::project(const vec3& v) const { return project_view(shader_parameters(), v); }
+vec4 Orthographic::project(const vec3& v) const {
+  return project_view(shader_parameters(), v);
+}
 
 vec4 project_view(const vec4& p, const vec3& v) {
   if (p.w > 0.0f) return vec4(v.x * p.x, -v.y * p.y, v.z * p.z + p.w, 1.0f);

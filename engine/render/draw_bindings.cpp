@@ -95,7 +95,10 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
                          : mesh.positions)
                   .handle())
       .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage,
-              (skinned ? skinned->frames : morphed ? morphed->frames : mesh.frames).handle())
+              (skinned   ? skinned->frames
+               : morphed ? morphed->frames
+                         : mesh.frames)
+                  .handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
       .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
@@ -120,7 +123,10 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
                          : mesh.positions)
                   .handle())
       .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage,
-              (skinned ? skinned->lbs_normals : morphed ? morphed->normals : mesh.normals).handle())
+              (skinned   ? skinned->lbs_normals
+               : morphed ? morphed->normals
+                         : mesh.normals)
+                  .handle())
       .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage,
               (skinned   ? skinned->lbs_tangents
                : morphed ? morphed->tangents

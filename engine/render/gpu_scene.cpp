@@ -62,8 +62,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
       draw.skinned = int32_t(skinned_.size());
       skinned_.push_back(GpuSkinnedInstance{instance.mesh, uint32_t(instance.skin),
                                             out("positions"), out("frames"), out("lbs positions"),
-                                            out("lbs normals"), out("lbs tangents"),
-                                            draw.morphed});
+                                            out("lbs normals"), out("lbs tangents"), draw.morphed});
     }
     draws_.push_back(draw);
   }
@@ -73,18 +72,19 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
       positions.push_back(vec4(p.positions[v], 1.0f));
       colors.push_back(p.colors.empty() ? vec4(1.0f) : p.colors[v]);
     }
-    GpuPointsOrLines g{p.kind,
-                       gpu::create_buffer_with_data(context, std::span<const vec4>(positions),
-                                                    storage, scene.name + " " + p.name + " positions"),
-                       gpu::create_buffer_with_data(context, std::span<const vec4>(colors), storage,
-                                                    scene.name + " " + p.name + " colours"),
-                       gpu::create_buffer_with_data(context, std::span<const uint32_t>(p.indices),
-                                                    VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
-                                                    scene.name + " " + p.name + " indices"),
-                       uint32_t(p.indices.size()),
-                       uint32_t(p.copy_count()),
-                       shader::GpuPointsConstants{node_slots, p.material,
-                                                  context.large_points() ? kPointSize : 1.0f, 0}};
+    GpuPointsOrLines g{
+        p.kind,
+        gpu::create_buffer_with_data(context, std::span<const vec4>(positions), storage,
+                                     scene.name + " " + p.name + " positions"),
+        gpu::create_buffer_with_data(context, std::span<const vec4>(colors), storage,
+                                     scene.name + " " + p.name + " colours"),
+        gpu::create_buffer_with_data(context, std::span<const uint32_t>(p.indices),
+                                     VK_BUFFER_USAGE_INDEX_BUFFER_BIT,
+                                     scene.name + " " + p.name + " indices"),
+        uint32_t(p.indices.size()),
+        uint32_t(p.copy_count()),
+        shader::GpuPointsConstants{node_slots, p.material,
+                                   context.large_points() ? kPointSize : 1.0f, 0}};
     node_slots += g.instance_count;
     points_and_lines_.push_back(std::move(g));
   }
@@ -155,7 +155,8 @@ void GpuScene::check_shape(const Scene& scene) const {
     if (instance.mesh != draws_[i].mesh ||
         instance.material != draws_[i].constants.material_index || instance.skin != skin ||
         instance.copy_count() != draws_[i].instance_count)
-      changed("instance " + std::to_string(i) + " has another mesh, material, skin or number of copies");
+      changed("instance " + std::to_string(i) +
+              " has another mesh, material, skin or number of copies");
     const Spatial& s = instance.node_to_world;
     if (!(s.scale > 0.0f) || !std::isfinite(s.scale))
       throw Error(where + "instance '" + instance.name + "': scale " + std::to_string(s.scale) +
@@ -185,8 +186,8 @@ void GpuScene::write_pose(const Scene& scene) {
       const size_t slot = draws_[i].constants.node_index + k;
       nodes[slot] = to_gpu(s);
       const glm::mat4 model = model_matrix(s);
-      matrices[slot] = shader::GpuNodeMatrices{
-          model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+      matrices[slot] =
+          shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
     }
   }
   for (size_t i = 0; i < points_and_lines_.size(); ++i) {
@@ -195,8 +196,8 @@ void GpuScene::write_pose(const Scene& scene) {
       const size_t slot = points_and_lines_[i].constants.node_index + k;
       nodes[slot] = to_gpu(s);
       const glm::mat4 model = model_matrix(s);
-      matrices[slot] = shader::GpuNodeMatrices{
-          model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+      matrices[slot] =
+          shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
     }
   }
   for (size_t i = 0; i < draws_.size(); ++i) {
@@ -207,8 +208,8 @@ void GpuScene::write_pose(const Scene& scene) {
                                             : scene.meshes[instance.mesh].target_weights;
     const GpuMorphedInstance& m = morphed_[size_t(draws_[i].morphed)];
     if (weights.size() != meshes_[m.mesh].target_count)
-      throw Error("scene '" + scene.name + "' instance '" + instance.name + "': " +
-                  std::to_string(weights.size()) + " morph weights for " +
+      throw Error("scene '" + scene.name + "' instance '" + instance.name +
+                  "': " + std::to_string(weights.size()) + " morph weights for " +
                   std::to_string(meshes_[m.mesh].target_count) + " targets");
     std::memcpy(m.weights.mapped(), weights.data(), weights.size() * sizeof(float));
   }
@@ -246,7 +247,8 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOpt
   for (uint32_t i = 0; i < draws_.size(); ++i) {
     if (!draws_[i].blended) continue;
     // (Instanced copies are sorted as one, by the first copy.)
-    const vec3 centre = scene.instances[i].copy_to_world(0).apply_point(mesh_centres_[draws_[i].mesh]);
+    const vec3 centre =
+        scene.instances[i].copy_to_world(0).apply_point(mesh_centres_[draws_[i].mesh]);
     distance[i] = glm::dot(centre - eye, centre - eye);
     blended_order_.push_back(i);
   }

@@ -190,8 +190,8 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
     return;
   }
-  // Points and lines, blended surfaces, then the overlay, draw onto the lit picture, depth-tested against the
-  // G-buffer pass's depth.
+  // Points and lines, blended surfaces, then the overlay, draw onto the lit picture, depth-tested
+  // against the G-buffer pass's depth.
   gpu::transition_image(
       cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,

@@ -42,7 +42,8 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
   for (const GpuSkinnedInstance& s : scene.skinned()) {
     const GpuMesh& mesh = scene.meshes()[s.mesh];
     const GpuSkinBones& bones = scene.skin_bones()[s.skin];
-    // glTF morphs first, then skins: a morphed instance's skinning starts from its morphed vertices.
+    // glTF morphs first, then skins: a morphed instance's skinning starts from its morphed
+    // vertices.
     const GpuMorphedInstance* m = s.morphed >= 0 ? &scene.morphed()[size_t(s.morphed)] : nullptr;
     gpu::DescriptorPush push;
     push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage,

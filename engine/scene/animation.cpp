@@ -56,7 +56,9 @@ std::vector<float> sample_weights(const AnimationChannel& c, float time) {
   const size_t keys = c.times.size(), n = c.weight_count;
   const bool cubic = c.interpolation == Interpolation::cubic_spline;
   // Group g of key k: the values (g = 1 for cubic splines, whose groups are in, value, out).
-  const auto group = [&](size_t k, size_t g) { return c.weights.data() + ((cubic ? 3 * k + g : k) * n); };
+  const auto group = [&](size_t k, size_t g) {
+    return c.weights.data() + ((cubic ? 3 * k + g : k) * n);
+  };
   const auto copy = [&](const float* p) { return std::vector<float>(p, p + n); };
   if (keys == 1 || time <= c.times.front()) return copy(group(0, 1));
   if (time >= c.times.back()) return copy(group(keys - 1, 1));
@@ -157,10 +159,10 @@ void pose_scene(Scene& scene, size_t index, float time, bool loop) {
     if (c.path == AnimationPath::weights) {
       // Checked against the node's mesh before anything changes.
       if (c.weight_count != scene.nodes[n].rest_weights.size())
-        throw Error("scene '" + scene.name + "', animation '" + a.name + "': " +
-                    std::to_string(c.weight_count) + " weights for node '" + scene.nodes[n].name +
-                    "', whose mesh has " + std::to_string(scene.nodes[n].rest_weights.size()) +
-                    " morph targets");
+        throw Error("scene '" + scene.name + "', animation '" + a.name +
+                    "': " + std::to_string(c.weight_count) + " weights for node '" +
+                    scene.nodes[n].name + "', whose mesh has " +
+                    std::to_string(scene.nodes[n].rest_weights.size()) + " morph targets");
     }
   }
   for (Node& node : scene.nodes) node.weights = node.rest_weights;

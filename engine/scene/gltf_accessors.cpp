@@ -249,7 +249,9 @@ Elements read(const tinygltf::Model& model, int index, const std::string& what,
     // Bounded by the buffer: read_view checks the elements fit before anything is read, but
     // the allocation comes first, so the count is checked against the view's bytes here.
     if (size_t(a.bufferView) < model.bufferViews.size() &&
-        a.count > model.bufferViews[size_t(a.bufferView)].byteLength / std::max<size_t>(element_size, 1) + 1) {
+        a.count >
+            model.bufferViews[size_t(a.bufferView)].byteLength / std::max<size_t>(element_size, 1) +
+                1) {
       throw Error(where + ": " + std::to_string(a.count) +
                   " elements run past the end of buffer view " + std::to_string(a.bufferView));
     }
@@ -317,8 +319,8 @@ std::vector<vec3> read_positions(const tinygltf::Model& model, int accessor,
 
 std::vector<vec3> read_position_deltas(const tinygltf::Model& model, int accessor,
                                        const std::string& what) {
-  return as_vec3(read_finite(model, accessor, what,
-                             {TINYGLTF_TYPE_VEC3, {kFloat, kByte, kShort}, Ints::any}));
+  return as_vec3(
+      read_finite(model, accessor, what, {TINYGLTF_TYPE_VEC3, {kFloat, kByte, kShort}, Ints::any}));
 }
 
 std::vector<vec3> read_directions(const tinygltf::Model& model, int accessor,
@@ -335,20 +337,18 @@ std::vector<vec4> read_tangents(const tinygltf::Model& model, int accessor,
 
 std::vector<vec4> read_rotations(const tinygltf::Model& model, int accessor,
                                  const std::string& what) {
-  return as_vec4(read_finite(
-      model, accessor, what,
-      {TINYGLTF_TYPE_VEC4,
-       {kFloat, kByte, kUnsignedByte, kShort, kUnsignedShort},
-       Ints::normalized}));
+  return as_vec4(read_finite(model, accessor, what,
+                             {TINYGLTF_TYPE_VEC4,
+                              {kFloat, kByte, kUnsignedByte, kShort, kUnsignedShort},
+                              Ints::normalized}));
 }
 
 std::vector<float> read_weight_keys(const tinygltf::Model& model, int accessor,
                                     const std::string& what) {
-  const Elements e = read_finite(
-      model, accessor, what,
-      {TINYGLTF_TYPE_SCALAR,
-       {kFloat, kByte, kUnsignedByte, kShort, kUnsignedShort},
-       Ints::normalized});
+  const Elements e = read_finite(model, accessor, what,
+                                 {TINYGLTF_TYPE_SCALAR,
+                                  {kFloat, kByte, kUnsignedByte, kShort, kUnsignedShort},
+                                  Ints::normalized});
   return std::vector<float>(e.values.begin(), e.values.end());
 }
 
@@ -361,11 +361,10 @@ std::vector<vec2> read_uv(const tinygltf::Model& model, int accessor, const std:
 std::vector<vec4> read_color(const tinygltf::Model& model, int accessor, const std::string& what) {
   const bool rgb = accessor >= 0 && size_t(accessor) < model.accessors.size() &&
                    model.accessors[size_t(accessor)].type == TINYGLTF_TYPE_VEC3;
-  const Elements e =
-      read_finite(model, accessor, what,
-                  {rgb ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4,
-                   {kFloat, kUnsignedByte, kUnsignedShort},
-                   Ints::normalized});
+  const Elements e = read_finite(model, accessor, what,
+                                 {rgb ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4,
+                                  {kFloat, kUnsignedByte, kUnsignedShort},
+                                  Ints::normalized});
   std::vector<vec4> out(e.count);
   for (size_t i = 0; i < e.count; ++i)
     out[i] = vec4(e.at(i, 0), e.at(i, 1), e.at(i, 2), rgb ? 1.0f : e.at(i, 3));
@@ -374,15 +373,15 @@ std::vector<vec4> read_color(const tinygltf::Model& model, int accessor, const s
 
 std::vector<vec4> read_weights(const tinygltf::Model& model, int accessor,
                                const std::string& what) {
-  return as_vec4(read_finite(
-      model, accessor, what,
-      {TINYGLTF_TYPE_VEC4, {kFloat, kUnsignedByte, kUnsignedShort}, Ints::normalized}));
+  return as_vec4(
+      read_finite(model, accessor, what,
+                  {TINYGLTF_TYPE_VEC4, {kFloat, kUnsignedByte, kUnsignedShort}, Ints::normalized}));
 }
 
 std::vector<u16vec4> read_joints(const tinygltf::Model& model, int accessor,
                                  const std::string& what) {
-  const Elements e =
-      read(model, accessor, what, {TINYGLTF_TYPE_VEC4, {kUnsignedByte, kUnsignedShort}, Ints::plain});
+  const Elements e = read(model, accessor, what,
+                          {TINYGLTF_TYPE_VEC4, {kUnsignedByte, kUnsignedShort}, Ints::plain});
   std::vector<u16vec4> out(e.count);
   for (size_t i = 0; i < e.count; ++i) {
     out[i] = u16vec4(uint16_t(e.at(i, 0)), uint16_t(e.at(i, 1)), uint16_t(e.at(i, 2)),
@@ -393,9 +392,9 @@ std::vector<u16vec4> read_joints(const tinygltf::Model& model, int accessor,
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& model, int accessor,
                                    const std::string& what) {
-  const Elements e = read(model, accessor, what,
-                          {TINYGLTF_TYPE_SCALAR, {kUnsignedByte, kUnsignedShort, kUnsignedInt},
-                           Ints::plain});
+  const Elements e =
+      read(model, accessor, what,
+           {TINYGLTF_TYPE_SCALAR, {kUnsignedByte, kUnsignedShort, kUnsignedInt}, Ints::plain});
   std::vector<uint32_t> out(e.count);
   for (size_t i = 0; i < e.count; ++i) out[i] = uint32_t(e.values[i]);
   return out;

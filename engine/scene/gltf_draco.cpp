@@ -54,8 +54,10 @@ void point_accessor_at(tinygltf::Model& model, int accessor, std::vector<unsigne
                        int component_type) {
   tinygltf::Accessor& target = model.accessors[size_t(accessor)];
   if (component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) restate_bounds<float>(target, bytes);
-  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) restate_bounds<uint32_t>(target, bytes);
-  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) restate_bounds<uint16_t>(target, bytes);
+  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    restate_bounds<uint32_t>(target, bytes);
+  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+    restate_bounds<uint16_t>(target, bytes);
   tinygltf::Buffer buffer;
   buffer.name = "decoded Draco data";
   buffer.data = std::move(bytes);
@@ -74,8 +76,8 @@ void point_accessor_at(tinygltf::Model& model, int accessor, std::vector<unsigne
 
 template <class T>
 std::vector<unsigned char> attribute_values(const draco::Mesh& mesh,
-                                            const draco::PointAttribute& attribute,
-                                            int components, const std::string& where) {
+                                            const draco::PointAttribute& attribute, int components,
+                                            const std::string& where) {
   std::vector<unsigned char> bytes(size_t(mesh.num_points()) * size_t(components) * sizeof(T));
   std::vector<T> value(static_cast<size_t>(components));
   for (uint32_t p = 0; p < mesh.num_points(); ++p) {
@@ -110,8 +112,8 @@ void decode_primitive(tinygltf::Model& model, tinygltf::Primitive& primitive,
   draco::Decoder decoder;
   auto decoded = decoder.DecodeMeshFromBuffer(&stream);
   if (!decoded.ok())
-    throw Error(where + ": the Draco stream is damaged (" +
-                decoded.status().error_msg_string() + ")");
+    throw Error(where + ": the Draco stream is damaged (" + decoded.status().error_msg_string() +
+                ")");
   const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
   if (!mesh) throw Error(where + ": the Draco stream holds no mesh");
 

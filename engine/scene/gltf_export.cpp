@@ -142,19 +142,22 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
       for (const MorphTarget& target : mesh.targets) {
         std::map<std::string, int> deltas;
         if (!target.positions.empty()) {
-          deltas["POSITION"] = writer.add(target.positions, TINYGLTF_TYPE_VEC3,
-                                          TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+          deltas["POSITION"] =
+              writer.add(target.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                         TINYGLTF_TARGET_ARRAY_BUFFER);
           vec3 lo(target.positions[0]), hi(target.positions[0]);
           for (const vec3& d : target.positions) lo = glm::min(lo, d), hi = glm::max(hi, d);
           model.accessors[deltas["POSITION"]].minValues = {lo.x, lo.y, lo.z};
           model.accessors[deltas["POSITION"]].maxValues = {hi.x, hi.y, hi.z};
         }
         if (!target.normals.empty())
-          deltas["NORMAL"] = writer.add(target.normals, TINYGLTF_TYPE_VEC3,
-                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+          deltas["NORMAL"] =
+              writer.add(target.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                         TINYGLTF_TARGET_ARRAY_BUFFER);
         if (!target.tangents.empty())
-          deltas["TANGENT"] = writer.add(target.tangents, TINYGLTF_TYPE_VEC3,
-                                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+          deltas["TANGENT"] =
+              writer.add(target.tangents, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                         TINYGLTF_TARGET_ARRAY_BUFFER);
         p.targets.push_back(deltas);
       }
     }

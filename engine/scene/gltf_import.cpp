@@ -195,7 +195,8 @@ std::vector<glm::dmat4> instancing_copies(const tinygltf::Model& model, const ti
   std::vector<vec4> rotations;
   if (int a = accessor("TRANSLATION"); a >= 0)
     translations = gltf::read_positions(model, a, at + " TRANSLATION");
-  if (int a = accessor("ROTATION"); a >= 0) rotations = gltf::read_rotations(model, a, at + " ROTATION");
+  if (int a = accessor("ROTATION"); a >= 0)
+    rotations = gltf::read_rotations(model, a, at + " ROTATION");
   if (int a = accessor("SCALE"); a >= 0) scales = gltf::read_positions(model, a, at + " SCALE");
   size_t count = std::max({translations.size(), rotations.size(), scales.size()});
   for (size_t n : {translations.size(), rotations.size(), scales.size()}) {
@@ -210,12 +211,14 @@ std::vector<glm::dmat4> instancing_copies(const tinygltf::Model& model, const ti
       const vec4 q = rotations[k];
       r = glm::dquat(q.w, q.x, q.y, q.z);
       const double length = glm::length(r);
-      if (!(length > 1e-6)) throw Error(at + ": rotation " + std::to_string(k) + " is not a unit quaternion");
+      if (!(length > 1e-6))
+        throw Error(at + ": rotation " + std::to_string(k) + " is not a unit quaternion");
       r /= length;
     }
     const glm::dvec3 t = translations.empty() ? glm::dvec3(0.0) : glm::dvec3(translations[k]);
     const glm::dvec3 s = scales.empty() ? glm::dvec3(1.0) : glm::dvec3(scales[k]);
-    copies[k] = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
+    copies[k] =
+        glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r) * glm::scale(glm::dmat4(1.0), s);
   }
   return copies;
 }
@@ -388,8 +391,8 @@ PointsOrLines read_points_or_lines(const tinygltf::Model& model, const tinygltf:
   if (int a = attribute(p, "COLOR_0"); a >= 0) {
     out.colors = gltf::read_color(model, a, where + " COLOR_0");
     if (out.colors.size() != out.positions.size())
-      throw Error(where + ": COLOR_0 has " + std::to_string(out.colors.size()) +
-                  " values for " + std::to_string(out.positions.size()) + " positions");
+      throw Error(where + ": COLOR_0 has " + std::to_string(out.colors.size()) + " values for " +
+                  std::to_string(out.positions.size()) + " positions");
   }
   std::vector<uint32_t> order;
   if (p.indices >= 0) {
@@ -415,7 +418,8 @@ PointsOrLines read_points_or_lines(const tinygltf::Model& model, const tinygltf:
       break;
     default:  // LINE_STRIP, LINE_LOOP
       out.kind = PrimitiveKind::lines;
-      for (size_t i = 1; i < order.size(); ++i) out.indices.insert(out.indices.end(), {order[i - 1], order[i]});
+      for (size_t i = 1; i < order.size(); ++i)
+        out.indices.insert(out.indices.end(), {order[i - 1], order[i]});
       if (p.mode == TINYGLTF_MODE_LINE_LOOP && order.size() > 2)
         out.indices.insert(out.indices.end(), {order.back(), order.front()});
       break;
@@ -607,7 +611,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
       }
       if (!p.targets.empty() && p.targets.size() != m.primitives[0].targets.size())
         throw Error(where + " has " + std::to_string(p.targets.size()) +
-                    " morph targets, primitive 0 " + std::to_string(m.primitives[0].targets.size()) +
+                    " morph targets, primitive 0 " +
+                    std::to_string(m.primitives[0].targets.size()) +
                     " (glTF: every primitive of a mesh has the same number)");
       // Generated tangents follow the UV set the normal texture samples.
       const int uv_set =
@@ -631,7 +636,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
           throw Error(where + ": the mesh has " + std::to_string(m.weights.size()) +
                       " weights for " + std::to_string(p.targets.size()) + " morph targets");
         streams.target_weights.assign(p.targets.size(), 0.0f);
-        for (size_t k = 0; k < m.weights.size(); ++k) streams.target_weights[k] = float(m.weights[k]);
+        for (size_t k = 0; k < m.weights.size(); ++k)
+          streams.target_weights[k] = float(m.weights[k]);
       }
       primitive.vertices_in = streams.positions.size();
       primitive.faces_in = streams.indices.size() / 3;
@@ -682,11 +688,12 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     }
   }
   std::vector<int> roots;
-  if (options.gltf_scene > 0 && size_t(options.gltf_scene) >= std::max<size_t>(model.scenes.size(), 1))
+  if (options.gltf_scene > 0 &&
+      size_t(options.gltf_scene) >= std::max<size_t>(model.scenes.size(), 1))
     throw Error(where_file + " has " + std::to_string(model.scenes.size()) +
                 " scene(s); there is no scene " + std::to_string(options.gltf_scene));
   if (!model.scenes.empty()) {
-    const int which = options.gltf_scene >= 0 ? options.gltf_scene
+    const int which = options.gltf_scene >= 0   ? options.gltf_scene
                       : model.defaultScene >= 0 ? model.defaultScene
                                                 : 0;
     if (size_t(which) >= model.scenes.size())
@@ -806,7 +813,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         const Spatial to_node = inverse(out.world);
         for (const glm::dmat4& copy : copies) {
           const Decomposed c = decompose(world[n] * copy);
-          if (!c.singular) (c.mirrored ? reflected : plain).copies.push_back(combine(to_node, c.spatial));
+          if (!c.singular)
+            (c.mirrored ? reflected : plain).copies.push_back(combine(to_node, c.spatial));
         }
         for (PointsOrLines* p : {&plain, &reflected}) {
           if (!p->copies.empty()) scene.points_and_lines.push_back(std::move(*p));
@@ -857,8 +865,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
               throw Error(where + ": GPU instance " + std::to_string(k) +
                           " has non-uniform scale or shear that a spatial cannot hold");
             if (!copies_reported)
-              report.transforms.push_back(TransformIssue{out.name + " (GPU instances)",
-                                                         c.scale_deviation, c.shear, true});
+              report.transforms.push_back(
+                  TransformIssue{out.name + " (GPU instances)", c.scale_deviation, c.shear, true});
             copies_reported = true;
           }
           (c.mirrored ? mirrored : plain).copies.push_back(combine(to_node, c.spatial));
@@ -890,8 +898,10 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         camera.camera.far_plane = float(c.orthographic.zfar);
         if (c.orthographic.ymag != 0.0)
           camera.aspect_ratio = std::abs(float(c.orthographic.xmag / c.orthographic.ymag));
-        if (!(camera.camera.far_plane > camera.camera.near_plane) || !(camera.camera.half_height > 0.0f))
-          throw Error(where + ": orthographic camera '" + camera.name + "' needs ymag != 0 and zfar > znear");
+        if (!(camera.camera.far_plane > camera.camera.near_plane) ||
+            !(camera.camera.half_height > 0.0f))
+          throw Error(where + ": orthographic camera '" + camera.name +
+                      "' needs ymag != 0 and zfar > znear");
       }
       out.camera = int32_t(scene.cameras.size());
       scene.cameras.push_back(camera);

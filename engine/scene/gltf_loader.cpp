@@ -108,7 +108,8 @@ tinygltf::Model load_model(const fs::path& file, bool decode_images,
   }
   nlohmann::json root = gltf::check_structure(file);
   // Both run: each makes its own stand-ins.
-  const bool stand_ins = gltf::stand_in_fallback_buffers(root) | gltf::stand_in_draco_index_views(root);
+  const bool stand_ins =
+      gltf::stand_in_fallback_buffers(root) | gltf::stand_in_draco_index_views(root);
   Confinement confinement{fs::weakly_canonical(fs::absolute(file)).parent_path(), {}};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(tinygltf::FsCallbacks{file_exists, expand_path, read_whole_file,

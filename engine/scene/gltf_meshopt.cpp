@@ -118,8 +118,7 @@ void apply_filter(const Compressed& c, std::vector<unsigned char>& bytes) {
 std::vector<unsigned char> decode(const tinygltf::Model& model, const Compressed& c,
                                   const std::string& where) {
   if (c.buffer < 0 || size_t(c.buffer) >= model.buffers.size())
-    throw Error(where + " refers to buffer " + std::to_string(c.buffer) +
-                ", which does not exist");
+    throw Error(where + " refers to buffer " + std::to_string(c.buffer) + ", which does not exist");
   const std::vector<unsigned char>& source = model.buffers[size_t(c.buffer)].data;
   if (c.offset + c.length > source.size() || c.offset > source.size())
     throw Error(where + ": bytes " + std::to_string(c.offset) + " to " +
@@ -130,8 +129,8 @@ std::vector<unsigned char> decode(const tinygltf::Model& model, const Compressed
   if (c.count > (uint64_t(1) << 32) ||
       c.count * c.stride > c.length * kMaxExpansion + kExpansionMargin)
     throw Error(where + ": " + std::to_string(c.count) + " elements of " +
-                std::to_string(c.stride) + " bytes cannot come from a " +
-                std::to_string(c.length) + "-byte stream (the stream is damaged)");
+                std::to_string(c.stride) + " bytes cannot come from a " + std::to_string(c.length) +
+                "-byte stream (the stream is damaged)");
   const unsigned char* stream = source.data() + c.offset;
   std::vector<unsigned char> out(size_t(c.count * c.stride));
   int result = 0;

@@ -17,6 +17,7 @@ namespace versor::gltf {
 nlohmann::json check_structure(const std::filesystem::path& file);
 
 // A .glb file's bytes with its JSON chunk replaced by `json` (padded as the container requires).
-std::vector<unsigned char> glb_with_json(const std::filesystem::path& file, const std::string& json);
+std::vector<unsigned char> glb_with_json(const std::filesystem::path& file,
+                                         const std::string& json);
 
 }  // namespace versor::gltf

@@ -186,7 +186,8 @@ void check_instances(const Scene& scene, const std::string& at) {
     for (size_t k = 0; k < instance.copies.size(); ++k)
       check_spatial(instance.copies[k], where + "copy " + std::to_string(k) + ": ");
     if (scene.meshes[instance.mesh].morphed() && instance.node >= 0 &&
-        scene.nodes[size_t(instance.node)].weights.size() != scene.meshes[instance.mesh].targets.size())
+        scene.nodes[size_t(instance.node)].weights.size() !=
+            scene.meshes[instance.mesh].targets.size())
       throw Error(where + "its node has " +
                   std::to_string(scene.nodes[size_t(instance.node)].weights.size()) +
                   " morph weights for the mesh's " +

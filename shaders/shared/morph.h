@@ -8,10 +8,10 @@
 
 #define VERSOR_MORPH_WORKGROUP_SIZE 64
 
-#define VERSOR_MORPH_BINDING_POSITIONS 0      // vec4[]: base position, w handedness
-#define VERSOR_MORPH_BINDING_FRAMES 1         // vec4[]: base frame quaternion
-#define VERSOR_MORPH_BINDING_NORMALS 2        // vec4[]: base reference NORMAL
-#define VERSOR_MORPH_BINDING_TANGENTS 3       // vec4[]: base reference TANGENT, w handedness
+#define VERSOR_MORPH_BINDING_POSITIONS 0  // vec4[]: base position, w handedness
+#define VERSOR_MORPH_BINDING_FRAMES 1     // vec4[]: base frame quaternion
+#define VERSOR_MORPH_BINDING_NORMALS 2    // vec4[]: base reference NORMAL
+#define VERSOR_MORPH_BINDING_TANGENTS 3   // vec4[]: base reference TANGENT, w handedness
 // vec4[3 per target and vertex]: POSITION, NORMAL, TANGENT deltas of target k, vertex v at
 // 3 * (k * vertex_count + v) (zeros where the target leaves the attribute alone).
 #define VERSOR_MORPH_BINDING_DELTAS 4

@@ -15,9 +15,9 @@
 VERSOR_SHARED_BEGIN
 
 struct GpuPointsConstants {
-  uint node_index;      // the first copy's entry in the nodes buffer; gl_InstanceIndex adds
+  uint node_index;  // the first copy's entry in the nodes buffer; gl_InstanceIndex adds
   uint material_index;
-  float point_size;     // pixels
+  float point_size;  // pixels
   uint reserved;
 };
 

@@ -76,8 +76,8 @@ TEST_F(CamerasScenesTest, OrthographicCameraDrawsWhereAnOrthographicMatrixPutsTh
   const float aspect = float(kSize.width) / float(kSize.height);
   const glm::mat4 projection = glm::ortho(-aspect, aspect, -1.0f, 1.0f, 0.01f, 100.0f);
   float px0 = 1e9f, px1 = -1e9f, py0 = 1e9f, py1 = -1e9f;
-  for (const glm::vec3 corner : {glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0),
-                                 glm::vec3(1, 1, 0)}) {
+  for (const glm::vec3 corner :
+       {glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(1, 1, 0)}) {
     const glm::vec4 clip = projection * view * model * glm::vec4(corner, 1.0f);
     const float x = (clip.x / clip.w * 0.5f + 0.5f) * float(kSize.width);
     const float y = (0.5f - clip.y / clip.w * 0.5f) * float(kSize.height);  // image rows go down

@@ -13,6 +13,7 @@
 #include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
+#include "readback.h"
 #include "versor/geometry/morphing.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/morph_pass.h"
@@ -30,20 +31,6 @@ using MorphTest = test::GpuTest;
 constexpr const char* kMorphModels[] = {
     "AnimatedMorphCube/AnimatedMorphCube.gltf", "MorphPrimitivesTest/MorphPrimitivesTest.gltf",
     "MorphStressTest/MorphStressTest.gltf", "SimpleMorph/SimpleMorph.gltf"};
-
-std::vector<vec4> read_vec4s(gpu::Context& context, const gpu::Buffer& buffer, size_t count) {
-  gpu::Buffer readback(context, count * sizeof(vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       gpu::MemoryUsage::readback, "morph readback");
-  gpu::submit_and_wait(context, "reading back morphed vertices", [&](VkCommandBuffer cmd) {
-    const VkBufferCopy region{0, 0, count * sizeof(vec4)};
-    vkCmdCopyBuffer(cmd, buffer.handle(), readback.handle(), 1, &region);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
-  std::vector<vec4> out(count);
-  std::memcpy(out.data(), readback.mapped(), count * sizeof(vec4));
-  return out;
-}
 
 float angle_deg(const vec3& a, const vec3& b) {
   return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
@@ -81,9 +68,8 @@ TEST_F(MorphTest, GpuMorphingMatchesTheCpuTwin) {
     for (int which : {0, 1, 2}) {
       pose(scene, which);
       gpu_scene.update_frame(scene, {64, 64});
-      gpu::submit_and_wait(context(), "morphing", [&](VkCommandBuffer cmd) {
-        pass.record(cmd, gpu_scene);
-      });
+      gpu::submit_and_wait(context(), "morphing",
+                           [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene); });
       for (size_t i = 0; i < gpu_scene.draws().size(); ++i) {
         const int32_t m = gpu_scene.draws()[i].morphed;
         if (m < 0) continue;
@@ -94,25 +80,28 @@ TEST_F(MorphTest, GpuMorphingMatchesTheCpuTwin) {
         const size_t n = mesh.vertex_count();
         const Bounds b = bounds(mesh);
         const float size = std::max(glm::length(b.max - b.min), 1e-6f);
-        const auto positions = read_vec4s(context(), gm.positions, n);
-        const auto frames = read_vec4s(context(), gm.frames, n);
-        const auto normals = read_vec4s(context(), gm.normals, n);
+        const auto positions = test::read_vec4s(context(), gm.positions, n);
+        const auto frames = test::read_vec4s(context(), gm.frames, n);
+        const auto normals = test::read_vec4s(context(), gm.normals, n);
         for (size_t v = 0; v < n; ++v) {
-          worst_position =
-              test::worst_of(worst_position, {glm::length(vec3(positions[v]) - cpu.positions[v]) / size});
+          worst_position = test::worst_of(
+              worst_position, {glm::length(vec3(positions[v]) - cpu.positions[v]) / size});
           const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
-          worst_frame = test::worst_of(worst_frame, {angle_deg(gpu_frame.normal(), cpu.frames[v].normal()),
-                                                     angle_deg(gpu_frame.tangent(), cpu.frames[v].tangent())});
-          worst_normal = test::worst_of(worst_normal, {angle_deg(vec3(normals[v]), cpu.normals[v])});
+          worst_frame = test::worst_of(worst_frame,
+                                       {angle_deg(gpu_frame.normal(), cpu.frames[v].normal()),
+                                        angle_deg(gpu_frame.tangent(), cpu.frames[v].tangent())});
+          worst_normal =
+              test::worst_of(worst_normal, {angle_deg(vec3(normals[v]), cpu.normals[v])});
           sign_mismatches += glm::dot(gpu_frame.rotation, cpu.frames[v].rotation) < 0.0f;
         }
         vertices += n;
       }
     }
-    std::printf("%-44s %zu vertices: GPU vs CPU position %.2e of the size, frame %.4f deg, "
-                "reference normal %.4f deg, %zu quaternion signs differ\n",
-                model, vertices, double(worst_position), double(worst_frame), double(worst_normal),
-                sign_mismatches);
+    std::printf(
+        "%-44s %zu vertices: GPU vs CPU position %.2e of the size, frame %.4f deg, "
+        "reference normal %.4f deg, %zu quaternion signs differ\n",
+        model, vertices, double(worst_position), double(worst_frame), double(worst_normal),
+        sign_mismatches);
     EXPECT_GT(vertices, 0u);
     EXPECT_LT(worst_position, 2e-5f) << model;
     EXPECT_LT(worst_frame, 0.01f) << model;
@@ -168,10 +157,12 @@ TEST(MorphSigns, FollowingTheBaseFrameKeepsTrianglesInOneHemisphere) {
       base_negative += triangles_with_negative_pairs(mesh, mesh.frames);
       for (size_t k = 0; k <= mesh.targets.size(); ++k) {
         std::vector<float> weights(mesh.targets.size(), 0.0f);
-        if (k < mesh.targets.size()) weights[k] = 1.0f;
-        else std::fill(weights.begin(), weights.end(), 1.0f);
-        const size_t f =
-            triangles_with_negative_pairs(mesh, morph(mesh, weights, MorphSign::follow_base).frames);
+        if (k < mesh.targets.size())
+          weights[k] = 1.0f;
+        else
+          std::fill(weights.begin(), weights.end(), 1.0f);
+        const size_t f = triangles_with_negative_pairs(
+            mesh, morph(mesh, weights, MorphSign::follow_base).frames);
         const size_t p =
             triangles_with_negative_pairs(mesh, morph(mesh, weights, MorphSign::w_positive).frames);
         follow += f;
@@ -179,9 +170,10 @@ TEST(MorphSigns, FollowingTheBaseFrameKeepsTrianglesInOneHemisphere) {
         follow_worst = std::max(follow_worst, f);
       }
     }
-    std::printf("%-44s %zu morphed triangles: at rest %zu with a negative pair; at full weights "
-                "(each target, then all) following the base sign %zu (worst pose %zu), w >= 0 %zu\n",
-                model, triangles, base_negative, follow, follow_worst, positive);
+    std::printf(
+        "%-44s %zu morphed triangles: at rest %zu with a negative pair; at full weights "
+        "(each target, then all) following the base sign %zu (worst pose %zu), w >= 0 %zu\n",
+        model, triangles, base_negative, follow, follow_worst, positive);
     EXPECT_GT(triangles, 0u) << model;
     EXPECT_EQ(base_negative, 0u) << model;
     EXPECT_LE(follow, positive) << model;

@@ -19,6 +19,7 @@
 
 #include "assets.h"
 #include "coverage.h"
+#include "gltf_files.h"
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "versor/render/offscreen_renderer.h"
@@ -29,6 +30,7 @@ namespace versor::render {
 namespace {
 
 namespace fs = std::filesystem;
+using test::gltfpack;
 
 // Quantization moves vertices by up to half a step of a 14-bit (positions), 8-bit (normals and
 // tangents) or 12-bit (UVs) grid, and -cc stores normals with fewer bits still: edges and
@@ -37,19 +39,14 @@ namespace fs = std::filesystem;
 constexpr image_metric::Tolerance kPackedAgreement{5, 0.0075};
 
 // gltfpack 0.18 (Debian 12) cannot read EXT_mesh_gpu_instancing files.
-bool gltfpack_refuses(const fs::path& model) { return model.stem() == "SimpleInstancing"; }
+bool gltfpack_refuses(const fs::path& model) {
+  return model.stem() == "SimpleInstancing";
+}
 
 fs::path packed_path(const fs::path& model, const char* form) {
   const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / "packed";
   fs::create_directories(dir);
   return dir / (model.stem().string() + "." + form + ".glb");
-}
-
-// Runs gltfpack; returns its exit status.
-int gltfpack(const fs::path& in, const fs::path& out, const char* options) {
-  const std::string command = std::string(VERSOR_GLTFPACK) + " " + options + " -i '" +
-                              in.string() + "' -o '" + out.string() + "' > /dev/null 2>&1";
-  return std::system(command.c_str());
 }
 
 Scene load(const fs::path& file, ImportReport* report = nullptr) {
@@ -119,7 +116,8 @@ TEST_P(PackedModel, DrawsAsTheOriginal) {
     ASSERT_EQ(gltfpack(model, packed_file, options), 0) << "gltfpack " << options << " " << model;
     Scene packed = import_gltf(packed_file);
     packed.camera = original.camera;  // the same view, whatever gltfpack did to the bounds
-    if (const std::string why = not_comparable(model, original_report, packed_file, original, packed);
+    if (const std::string why =
+            not_comparable(model, original_report, packed_file, original, packed);
         !why.empty()) {
       std::printf("%-28s gltfpack %-3s not compared: %s\n", model.filename().string().c_str(),
                   options, why.c_str());
@@ -165,7 +163,8 @@ using DracoModelTest = test::GpuTest;
 
 TEST_F(DracoModelTest, DrawsAsItsUncompressedOriginal) {
   const fs::path draco = "/usr/share/assimp/models/glTF2/draco/2CylinderEngine.gltf";
-  const fs::path plain = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  const fs::path plain =
+      "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
   ASSERT_TRUE(fs::exists(draco) && fs::exists(plain)) << "assimp-testmodels is not installed";
   const Scene original = load(plain);
   Scene compressed = import_gltf(draco);
@@ -173,8 +172,10 @@ TEST_F(DracoModelTest, DrawsAsItsUncompressedOriginal) {
   OffscreenRenderer renderer(context(), {320, 240});
   GpuScene original_gpu(context(), original), compressed_gpu(context(), compressed);
   for (LightingPath lighting : {LightingPath::forward, LightingPath::deferred}) {
-    const auto expected = renderer.render(original_gpu, original, nullptr, TangentPath::quat, lighting);
-    const auto actual = renderer.render(compressed_gpu, compressed, nullptr, TangentPath::quat, lighting);
+    const auto expected =
+        renderer.render(original_gpu, original, nullptr, TangentPath::quat, lighting);
+    const auto actual =
+        renderer.render(compressed_gpu, compressed, nullptr, TangentPath::quat, lighting);
     EXPECT_GT(test::covered_fraction(actual), 0.1);
     const auto c = image_metric::compare(expected, actual, kPackedAgreement);
     std::printf("2CylinderEngine Draco %-8s vs .glb: %s\n",

@@ -26,7 +26,8 @@ constexpr VkExtent2D kSize{320, 240};
 bool drawn(const gpu::RgbaImage& image, int x, int y) {
   gpu::RgbaImage one;
   one.width = one.height = 1;
-  one.pixels.assign(image.pixel(uint32_t(x), uint32_t(y)), image.pixel(uint32_t(x), uint32_t(y)) + 4);
+  one.pixels.assign(image.pixel(uint32_t(x), uint32_t(y)),
+                    image.pixel(uint32_t(x), uint32_t(y)) + 4);
   return test::covered_fraction(one) > 0.5;
 }
 
@@ -37,14 +38,15 @@ TEST_F(PointsLinesTest, EveryPointAndSegmentIsDrawnWhereAMatrixProjectsIt) {
   Scene scene = import_gltf(file, {}, &report);
   use_default_view(scene);
   ASSERT_EQ(scene.points_and_lines.size(), 4u);  // POINTS, LINES, LINE_LOOP, LINE_STRIP
-  EXPECT_EQ(scene.instances.size(), 3u);          // TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN
+  EXPECT_EQ(scene.instances.size(), 3u);         // TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN
   // The oracle: the camera's and the nodes' spatials as GLM matrices, glm::perspective for the
   // projection (y flipped for Vulkan's image rows).
   const float aspect = float(kSize.width) / float(kSize.height);
   const Spatial& eye = scene.camera.camera_to_world;
-  const glm::mat4 view = glm::inverse(glm::translate(glm::mat4(1.0f), eye.position) *
-                                      glm::mat4_cast(eye.rotation));
-  const glm::mat4 projection = glm::perspective(scene.camera.fov_y, aspect, scene.camera.near_plane, 1000.0f);
+  const glm::mat4 view =
+      glm::inverse(glm::translate(glm::mat4(1.0f), eye.position) * glm::mat4_cast(eye.rotation));
+  const glm::mat4 projection =
+      glm::perspective(scene.camera.fov_y, aspect, scene.camera.near_plane, 1000.0f);
   std::vector<glm::ivec2> samples;  // pixels every pipeline must draw
   for (const PointsOrLines& p : scene.points_and_lines) {
     const glm::mat4 model = glm::translate(glm::mat4(1.0f), p.node_to_world.position) *

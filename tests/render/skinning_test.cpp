@@ -10,6 +10,7 @@
 
 #include "assets.h"
 #include "gpu_test.h"
+#include "readback.h"
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
 #include "versor/math/tangent_frame.h"
@@ -23,20 +24,6 @@ namespace versor::render {
 namespace {
 
 using SkinningTest = test::GpuTest;
-
-std::vector<vec4> read_vec4s(gpu::Context& context, const gpu::Buffer& buffer, size_t count) {
-  gpu::Buffer readback(context, count * sizeof(vec4), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       gpu::MemoryUsage::readback, "skinning readback");
-  gpu::submit_and_wait(context, "reading back skinned vertices", [&](VkCommandBuffer cmd) {
-    const VkBufferCopy region{0, 0, count * sizeof(vec4)};
-    vkCmdCopyBuffer(cmd, buffer.handle(), readback.handle(), 1, &region);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
-  std::vector<vec4> out(count);
-  std::memcpy(out.data(), readback.mapped(), count * sizeof(vec4));
-  return out;
-}
 
 float angle_deg(const vec3& a, const vec3& b) {
   return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
@@ -77,11 +64,11 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
         Bounds box{dq.positions[0], dq.positions[0]};
         for (const vec3& p : dq.positions) box = {glm::min(box.min, p), glm::max(box.max, p)};
         const float size = std::max(glm::length(box.max - box.min), 1e-6f);
-        const auto positions = read_vec4s(context, s.positions, n);
-        const auto frames = read_vec4s(context, s.frames, n);
-        const auto lbs_positions = read_vec4s(context, s.lbs_positions, n);
-        const auto lbs_normals = read_vec4s(context, s.lbs_normals, n);
-        const auto lbs_tangents = read_vec4s(context, s.lbs_tangents, n);
+        const auto positions = test::read_vec4s(context, s.positions, n);
+        const auto frames = test::read_vec4s(context, s.frames, n);
+        const auto lbs_positions = test::read_vec4s(context, s.lbs_positions, n);
+        const auto lbs_normals = test::read_vec4s(context, s.lbs_normals, n);
+        const auto lbs_tangents = test::read_vec4s(context, s.lbs_tangents, n);
         for (size_t v = 0; v < n; ++v) {
           worst.position = test::worst_of(
               worst.position, {glm::length(vec3(positions[v]) - dq.positions[v]) / size,
@@ -204,8 +191,8 @@ TEST_F(SkinningTest, DualQuaternionsKeepTheVolumeWhereLinearBlendingCollapses) {
     });
     const GpuSkinnedInstance& s = gpu_scene.skinned()[0];
     const size_t n = scene.meshes[0].vertex_count();
-    const auto dq = read_vec4s(context(), s.positions, n);
-    const auto lbs = read_vec4s(context(), s.lbs_positions, n);
+    const auto dq = test::read_vec4s(context(), s.positions, n);
+    const auto lbs = test::read_vec4s(context(), s.lbs_positions, n);
     const auto mid_ring_radius = [&](const std::vector<vec4>& p) {
       float sum = 0.0f;
       for (size_t k = 0; k < 24; ++k) {

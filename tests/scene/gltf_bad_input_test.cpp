@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "assets.h"
+#include "gltf_files.h"
 #include "hemisphere_oracle.h"
 #include "versor/error.h"
 #include "versor/geometry/hemisphere.h"
@@ -22,21 +23,11 @@ namespace versor {
 namespace {
 
 namespace fs = std::filesystem;
+using test::import_error;
 
 fs::path assimp_models() {
   if (const char* env = std::getenv("ASSIMP_GLTF_MODELS")) return env;
   return "/usr/share/assimp/models/glTF2";
-}
-
-std::string import_error(const fs::path& file) {
-  try {
-    ImportOptions options;
-    options.decode_images = false;
-    import_gltf(file, options);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "accepted";
 }
 
 struct BadFile {

@@ -11,13 +11,14 @@
 #include <functional>
 #include <iterator>
 #include <set>
-#include <tuple>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "assets.h"
+#include "gltf_files.h"
 #include "versor/error.h"
 #include "versor/scene/gltf_import.h"
 
@@ -26,6 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::gltfpack;
+using test::import_error;
 
 fs::path work_dir(const std::string& name) {
   const fs::path dir = fs::path(VERSOR_TEST_OUTPUT_DIR) / "compression" / name;
@@ -42,17 +45,6 @@ std::vector<unsigned char> read_bytes(const fs::path& file) {
 void write_bytes(const fs::path& file, const std::vector<unsigned char>& bytes) {
   std::ofstream(file, std::ios::binary)
       .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
-
-std::string import_error(const fs::path& file) {
-  try {
-    ImportOptions options;
-    options.decode_images = false;
-    import_gltf(file, options);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "accepted";
 }
 
 // A copy of a .gltf file (and its .bin) in `dir`, with its JSON and binary edited.
@@ -93,7 +85,8 @@ void expect_refusal(const std::string& message, const fs::path& file,
 std::vector<glm::vec3> sparse_positions_by_hand(const fs::path& file) {
   std::ifstream in(file);
   const json g = json::parse(in);
-  const std::vector<unsigned char> bin = read_bytes(file.parent_path() / "SimpleSparseAccessor.bin");
+  const std::vector<unsigned char> bin =
+      read_bytes(file.parent_path() / "SimpleSparseAccessor.bin");
   const json& a = g["accessors"][1];
   const auto view_start = [&](int view) { return size_t(g["bufferViews"][view]["byteOffset"]); };
   std::vector<glm::vec3> positions(a["count"].get<size_t>());
@@ -101,8 +94,8 @@ std::vector<glm::vec3> sparse_positions_by_hand(const fs::path& file) {
   for (size_t i = 0; i < a["sparse"]["count"].get<size_t>(); ++i) {
     uint16_t index;
     std::memcpy(&index, bin.data() + view_start(a["sparse"]["indices"]["bufferView"]) + 2 * i, 2);
-    std::memcpy(&positions[index], bin.data() + view_start(a["sparse"]["values"]["bufferView"]) + 12 * i,
-                12);
+    std::memcpy(&positions[index],
+                bin.data() + view_start(a["sparse"]["values"]["bufferView"]) + 12 * i, 12);
   }
   return positions;
 }
@@ -140,25 +133,18 @@ TEST(GltfSparse, DamagedSparseDataIsRefused) {
                  copy.file, {"sparse values", "buffer view 9, which does not exist"});
   // An index past the accessor's 14 elements, written into the file's bytes.
   const size_t indices_at = copy.gltf["bufferViews"][2]["byteOffset"];
-  expect_refusal(copy.import_edited([&](json&, std::vector<unsigned char>& b) {
-                   b[indices_at] = 200;
-                 }),
-                 copy.file, {"sparse index 200 is past the accessor's 14 elements"});
+  expect_refusal(
+      copy.import_edited([&](json&, std::vector<unsigned char>& b) { b[indices_at] = 200; }),
+      copy.file, {"sparse index 200 is past the accessor's 14 elements"});
   // The same index twice.
   expect_refusal(copy.import_edited([&](json&, std::vector<unsigned char>& b) {
-                   b[indices_at + 2] = b[indices_at];
-                   b[indices_at + 3] = b[indices_at + 1];
-                 }),
+    b[indices_at + 2] = b[indices_at];
+    b[indices_at + 3] = b[indices_at + 1];
+  }),
                  copy.file, {"sparse indices are not strictly increasing"});
 }
 
 // ---- EXT_meshopt_compression ----
-
-int gltfpack(const fs::path& in, const fs::path& out, const char* options) {
-  const std::string command = std::string(VERSOR_GLTFPACK) + " " + options + " -i '" +
-                              in.string() + "' -o '" + out.string() + "' > /dev/null 2>&1";
-  return std::system(command.c_str());
-}
 
 TEST(GltfMeshopt, DamagedStreamsAreRefused) {
   const fs::path model = test::assets_dir() / "BoxTextured" / "BoxTextured.glb";
@@ -203,32 +189,28 @@ TEST(GltfMeshopt, DamagedStreamsAreRefused) {
       copy.import_edited([&](json& g, auto&) { ext(g, vertex_view)["filter"] = "WAVELET"; }),
       copy.file, {"filter 'WAVELET' is not"});
   expect_refusal(copy.import_edited([&](json& g, auto&) {
-                   ext(g, vertex_view)["filter"] = "QUATERNION";
-                   ext(g, vertex_view)["byteStride"] = 12;
-                 }),
+    ext(g, vertex_view)["filter"] = "QUATERNION";
+    ext(g, vertex_view)["byteStride"] = 12;
+  }),
                  copy.file, {"filter QUATERNION needs byteStride 8"});
   // The streams' header bytes damaged.
-  expect_refusal(copy.import_edited([&](json&, std::vector<unsigned char>& b) {
-                   b[vertex_stream_at] = 0x17;
-                 }),
-                 copy.file, {vertex_where.c_str(), "the ATTRIBUTES stream is damaged"});
-  expect_refusal(copy.import_edited([&](json&, std::vector<unsigned char>& b) {
-                   b[index_stream_at] = 0x17;
-                 }),
-                 copy.file, {"the TRIANGLES stream is damaged"});
+  expect_refusal(
+      copy.import_edited([&](json&, std::vector<unsigned char>& b) { b[vertex_stream_at] = 0x17; }),
+      copy.file, {vertex_where.c_str(), "the ATTRIBUTES stream is damaged"});
+  expect_refusal(
+      copy.import_edited([&](json&, std::vector<unsigned char>& b) { b[index_stream_at] = 0x17; }),
+      copy.file, {"the TRIANGLES stream is damaged"});
   // KHR_meshopt_compression's vertex codec version 1 needs a newer meshoptimizer: said so.
   expect_refusal(copy.import_edited([&](json& g, std::vector<unsigned char>& b) {
-                   json& view = g["bufferViews"][vertex_view];
-                   view["extensions"]["KHR_meshopt_compression"] =
-                       view["extensions"]["EXT_meshopt_compression"];
-                   view["extensions"].erase("EXT_meshopt_compression");
-                   b[vertex_stream_at] = 0xa1;
-                 }),
+    json& view = g["bufferViews"][vertex_view];
+    view["extensions"]["KHR_meshopt_compression"] = view["extensions"]["EXT_meshopt_compression"];
+    view["extensions"].erase("EXT_meshopt_compression");
+    b[vertex_stream_at] = 0xa1;
+  }),
                  copy.file, {"KHR_meshopt_compression", "vertex stream version 1 needs a newer"});
   // A view of the fallback buffer that is not compressed would read bytes that are not there.
-  expect_refusal(copy.import_edited([&](json& g, auto&) {
-                   g["bufferViews"][vertex_view].erase("extensions");
-                 }),
+  expect_refusal(copy.import_edited(
+                     [&](json& g, auto&) { g["bufferViews"][vertex_view].erase("extensions"); }),
                  copy.file, {vertex_where.c_str(), "fallback buffer that holds no data"});
 }
 
@@ -243,20 +225,21 @@ TEST(GltfDraco, DamagedStreamsAreRefused) {
   };
   const int view = ext(copy.gltf)["bufferView"];
   const size_t stream_at = copy.gltf["bufferViews"][view].value("byteOffset", 0);
-  expect_refusal(copy.import_edited([&](json& g, auto&) { g["bufferViews"][view]["byteLength"] = 40; }),
-                 copy.file, {"primitive 0: the Draco stream is damaged"});
+  expect_refusal(
+      copy.import_edited([&](json& g, auto&) { g["bufferViews"][view]["byteLength"] = 40; }),
+      copy.file, {"primitive 0: the Draco stream is damaged"});
   expect_refusal(copy.import_edited([&](json&, std::vector<unsigned char>& b) {
-                   std::memcpy(b.data() + stream_at, "DRACX", 5);
-                 }),
+    std::memcpy(b.data() + stream_at, "DRACX", 5);
+  }),
                  copy.file, {"primitive 0: the Draco stream is damaged"});
   expect_refusal(copy.import_edited([&](json& g, auto&) { ext(g)["attributes"]["NORMAL"] = 99; }),
                  copy.file, {"NORMAL: the Draco stream has no attribute 99"});
   expect_refusal(copy.import_edited([&](json& g, auto&) { ext(g)["bufferView"] = 9999; }),
                  copy.file, {"Draco buffer view 9999 does not exist"});
   expect_refusal(copy.import_edited([&](json& g, auto&) {
-                   const int position = g["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
-                   g["accessors"][position]["count"] = 7;
-                 }),
+    const int position = g["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
+    g["accessors"][position]["count"] = 7;
+  }),
                  copy.file, {"POSITION: the accessor has 7 elements, the Draco stream"});
 }
 

@@ -102,9 +102,10 @@ TEST(VsrFormat, DamageIsDetectedAndNamed) {
   EXPECT_EQ(decode_error(bad_magic), "test.vsr: not a Versor scene file (.vsr)");
   std::vector<uint8_t> other_version = good;
   other_version[8] = uint8_t(kVsrVersion + 1);
-  EXPECT_EQ(decode_error(other_version), "test.vsr: .vsr version " + std::to_string(kVsrVersion + 1) + ", this build reads version " +
-                                             std::to_string(kVsrVersion) +
-                                             " (convert the source file again)");
+  EXPECT_EQ(decode_error(other_version),
+            "test.vsr: .vsr version " + std::to_string(kVsrVersion + 1) +
+                ", this build reads version " + std::to_string(kVsrVersion) +
+                " (convert the source file again)");
   std::vector<uint8_t> truncated(good.begin(), good.end() - 100);
   EXPECT_NE(decode_error(truncated).find("truncated or padded"), std::string::npos);
   // Every flipped bit in the payload is caught by the checksum.

@@ -39,7 +39,9 @@ inline std::vector<std::filesystem::path> asset_models() {
 }
 
 // Every shared model: Versor draws them all (the name stays for the tests that say so).
-inline std::vector<std::filesystem::path> drawable_asset_models() { return asset_models(); }
+inline std::vector<std::filesystem::path> drawable_asset_models() {
+  return asset_models();
+}
 
 }  // namespace versor::test
 

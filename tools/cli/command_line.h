@@ -32,9 +32,10 @@ inline int count_value(const std::string& option, const std::string& text, const
   char* end = nullptr;
   const long n = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || n < 0 || n > most)
-    usage_error(program, option + " wants a whole number from 0 to " + std::to_string(most) +
-                             ", got '" + text + "'",
-                status);
+    usage_error(
+        program,
+        option + " wants a whole number from 0 to " + std::to_string(most) + ", got '" + text + "'",
+        status);
   return int(n);
 }
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iterator>
 
-#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -74,7 +74,8 @@ fs::path pack(const fs::path& model, const fs::path& dir, const char* form, cons
   const std::string command = "gltfpack " + std::string(options) + " -i '" + model.string() +
                               "' -o '" + out.string() + "' > /dev/null 2>&1";
   if (std::system(command.c_str()) != 0)
-    throw Error("gltfpack failed on " + model.string() + " (is the Debian package gltfpack installed?)");
+    throw Error("gltfpack failed on " + model.string() +
+                " (is the Debian package gltfpack installed?)");
   return out;
 }
 
@@ -83,14 +84,17 @@ fs::path pack(const fs::path& model, const fs::path& dir, const char* form, cons
 int run_gltf_files(gpu::Context& context, const fs::path& assets, int repetitions) {
   const fs::path dir = fs::temp_directory_path() / "versor-bench-gltf-files";
   fs::create_directories(dir);
-  std::printf("glTF load time (import, images left encoded), median of %d loads each, the forms "
-              "of a model loaded in turn\n\n",
-              repetitions);
-  std::printf("| model | form | file bytes | load (ms) | bytes / plain | load / plain |\n"
-              "|---|---|---|---|---|---|\n");
+  std::printf(
+      "glTF load time (import, images left encoded), median of %d loads each, the forms "
+      "of a model loaded in turn\n\n",
+      repetitions);
+  std::printf(
+      "| model | form | file bytes | load (ms) | bytes / plain | load / plain |\n"
+      "|---|---|---|---|---|---|\n");
   // The shared models with the most geometry.
-  for (const char* model : {"FlightHelmet/FlightHelmet.gltf", "MorphStressTest/MorphStressTest.gltf",
-                            "WaterBottle/WaterBottle.gltf", "Fox/Fox.glb"}) {
+  for (const char* model :
+       {"FlightHelmet/FlightHelmet.gltf", "MorphStressTest/MorphStressTest.gltf",
+        "WaterBottle/WaterBottle.gltf", "Fox/Fox.glb"}) {
     const fs::path file = assets / model;
     if (!fs::exists(file)) throw Error(file.string() + ": no such file (see --assets)");
     const fs::path packed = pack(file, dir, "q", ""), compressed = pack(file, dir, "cc", "-cc");
@@ -114,13 +118,14 @@ int run_gltf_files(gpu::Context& context, const fs::path& assets, int repetition
     const std::vector<double> ms_of = load_ms({draco_plain, draco}, repetitions);
     const double plain_ms = ms_of[0], ms = ms_of[1];
     const uintmax_t plain_bytes = file_bytes(draco_plain), bytes = file_bytes(draco);
-    std::printf("| 2CylinderEngine (assimp-testmodels) | .glb | %ju | %.1f | 1 | 1 |\n", plain_bytes,
-                plain_ms);
-    std::printf("| 2CylinderEngine (assimp-testmodels) | Draco | %ju | %.1f | %.3f | %.3f |\n", bytes,
-                ms, double(bytes) / double(plain_bytes), ms / plain_ms);
+    std::printf("| 2CylinderEngine (assimp-testmodels) | .glb | %ju | %.1f | 1 | 1 |\n",
+                plain_bytes, plain_ms);
+    std::printf("| 2CylinderEngine (assimp-testmodels) | Draco | %ju | %.1f | %.3f | %.3f |\n",
+                bytes, ms, double(bytes) / double(plain_bytes), ms / plain_ms);
   }
-  std::printf("(file bytes: JSON and buffers, images left out: gltfpack's .glb files embed them, "
-              "the shared .gltf files keep them beside)\n\n");
+  std::printf(
+      "(file bytes: JSON and buffers, images left out: gltfpack's .glb files embed them, "
+      "the shared .gltf files keep them beside)\n\n");
 
   // The morph pass against the skinning pass, per vertex, on the same device in one run.
   const fs::path stress = assets / "MorphStressTest/MorphStressTest.gltf";
@@ -149,12 +154,15 @@ int run_gltf_files(gpu::Context& context, const fs::path& assets, int repetition
   const SkinTimes skin = measure_skinning(context, timer, skin_scene, repetitions);
   const double morph_ns = median(morph_ms) * 1e6 / double(vertices);
   const double skin_ns = skin.gpu_dq * 1e6 / double(skin.vertices);
-  std::printf("compute passes on %s, median of %d dispatches\n\n", context.device_description().c_str(),
-              repetitions);
-  std::printf("| pass | model | vertices | GPU (ms) | ns per vertex | / dual-quaternion skinning |\n"
-              "|---|---|---|---|---|---|\n");
-  std::printf("| morph (%zu targets, frames by Algorithm 2.1) | MorphStressTest | %zu | %.3f | %.1f | %.2f |\n",
-              targets, vertices, median(morph_ms), morph_ns, morph_ns / skin_ns);
+  std::printf("compute passes on %s, median of %d dispatches\n\n",
+              context.device_description().c_str(), repetitions);
+  std::printf(
+      "| pass | model | vertices | GPU (ms) | ns per vertex | / dual-quaternion skinning |\n"
+      "|---|---|---|---|---|---|\n");
+  std::printf(
+      "| morph (%zu targets, frames by Algorithm 2.1) | MorphStressTest | %zu | %.3f | %.1f | %.2f "
+      "|\n",
+      targets, vertices, median(morph_ms), morph_ns, morph_ns / skin_ns);
   std::printf("| dual-quaternion skinning | CesiumMan | %zu | %.3f | %.1f | 1 |\n", skin.vertices,
               skin.gpu_dq, skin_ns);
   return 0;

@@ -26,10 +26,10 @@ struct VertexStreams {
   std::vector<vec4> colors;      // COLOR_0 as linear RGBA (vec3 files: alpha 1), empty when absent
   std::vector<u16vec4> joints, joints1;
   std::vector<vec4> weights, weights1;
-  std::vector<uint32_t> indices;  // triangle list
+  std::vector<uint32_t> indices;      // triangle list
   std::vector<MorphTarget> targets;   // morph target deltas (each stream empty or one per vertex)
   std::vector<float> target_weights;  // one per target
-  int tangent_uv_set = 0;         // the UV set the normal map uses, which generated tangents follow
+  int tangent_uv_set = 0;  // the UV set the normal map uses, which generated tangents follow
 };
 
 enum class FrameSource { supplied_tangents, generated_tangents, normal_only };

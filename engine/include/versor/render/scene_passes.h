@@ -9,15 +9,15 @@
 
 #include "versor/render/background_pass.h"
 #include "versor/render/blend_pass.h"
-#include "versor/render/points_lines_pass.h"
 #include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gbuffer_pass.h"
 #include "versor/render/gpu_scene.h"
-#include "versor/render/render_paths.h"
 #include "versor/render/morph_pass.h"
+#include "versor/render/points_lines_pass.h"
+#include "versor/render/render_paths.h"
 #include "versor/render/skinning_pass.h"
 
 namespace versor::render {

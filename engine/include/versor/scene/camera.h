@@ -20,8 +20,9 @@ struct Camera {
   Perspective perspective(float aspect) const { return Perspective{fov_y, aspect, near_plane}; }
   // The projection's four numbers (GpuCamera.projection) in the camera's form.
   vec4 projection_parameters(float aspect) const {
-    return orthographic ? Orthographic{half_height, aspect, near_plane, far_plane}.shader_parameters()
-                        : perspective(aspect).shader_parameters();
+    return orthographic
+               ? Orthographic{half_height, aspect, near_plane, far_plane}.shader_parameters()
+               : perspective(aspect).shader_parameters();
   }
 };
 

@@ -106,7 +106,7 @@ struct PointsOrLines {
   uint32_t material = 0;          // index into Scene::materials
   int32_t node = -1;              // placed by the node's world spatial (update_world)
   Spatial node_to_world;
-  std::vector<Spatial> copies;    // as Instance::copies
+  std::vector<Spatial> copies;  // as Instance::copies
 
   size_t copy_count() const { return copies.empty() ? 1 : copies.size(); }
   Spatial copy_to_world(size_t k) const {
