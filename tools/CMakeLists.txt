@@ -17,7 +17,7 @@ versor_set_warnings(versor-convert)
 
 find_package(benchmark CONFIG REQUIRED)
 add_executable(versor-bench versor-bench/main.cpp versor-bench/measurements.cpp
-                            versor-bench/table.cpp versor-bench/plot.cpp
+                            versor-bench/table.cpp versor-bench/cpu_math.cpp versor-bench/plot.cpp
                             versor-bench/soak.cpp versor-bench/materials.cpp
                             versor-bench/gltf_files.cpp)
 target_link_libraries(versor-bench PRIVATE versor::engine versor_cli benchmark::benchmark)

@@ -74,9 +74,8 @@ DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> 
     const DualQuat blended = blend(std::span<const DualQuat>(dqs.data(), size_t(in.count)),
                                    std::span<const float>(weights.data(), size_t(in.count)));
     out.positions[v] = apply(blended, mesh.positions[v] * scale);
-    out.frames[v] =
-        TangentFrame{glm::normalize(mesh.frames[v].rotation * glm::conjugate(blended.real)),
-                     mesh.frames[v].handedness};
+    out.frames[v] = TangentFrame{multiply(mesh.frames[v].rotation, glm::conjugate(blended.real)),
+                                 mesh.frames[v].handedness};
   }
   return out;
 }

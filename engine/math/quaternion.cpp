@@ -7,12 +7,6 @@
 
 namespace versor {
 
-vec3 rotate(const quat& q, const vec3& v) {
-  // The chapter's qrot (section 2.4.4): two cross products instead of a matrix.
-  const vec3 u(q.x, q.y, q.z);
-  return v + 2.0f * glm::cross(u, glm::cross(u, v) + q.w * v);
-}
-
 float angle_4d(const quat& a, const quat& b) {
   // acos(dot) is ill-conditioned near +-1; for unit a, b the chords |a - b| = 2 sin(theta / 2)
   // and |a + b| = 2 cos(theta / 2) keep full precision at every angle.

@@ -1,47 +1,20 @@
 #include "versor/math/spatial.h"
 
-#include <cassert>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace versor {
 
-vec3 Spatial::apply_point(const vec3& p) const {
-  return rotate(rotation, p * scale) + position;
+Spatial renormalized(const Spatial& s) {
+  return Spatial{glm::normalize(s.rotation), s.position, s.scale};
 }
 
-vec3 Spatial::apply_vector(const vec3& v) const {
-  return rotate(rotation, v * scale);
-}
-
-vec3 Spatial::apply_direction(const vec3& d) const {
-  return rotate(rotation, d);
-}
-
-vec3 Spatial::apply_inverse_point(const vec3& p) const {
-  return rotate(glm::conjugate(rotation), p - position) / scale;
-}
-
-vec3 Spatial::apply_inverse_direction(const vec3& d) const {
-  return rotate(glm::conjugate(rotation), d);
-}
-
-Spatial combine(const Spatial& outer, const Spatial& inner) {
-  Spatial result;
-  // Renormalize so that long chains of combinations do not drift off the unit sphere.
-  result.rotation = glm::normalize(outer.rotation * inner.rotation);
-  result.position = outer.apply_point(inner.position);
-  result.scale = outer.scale * inner.scale;
-  return result;
-}
-
-Spatial inverse(const Spatial& s) {
-  assert(s.scale > 0.0f && "a spatial with non-positive scale has no inverse");
-  Spatial result;
-  result.rotation = glm::conjugate(s.rotation);
-  result.scale = 1.0f / s.scale;
-  result.position = -rotate(result.rotation, s.position) * result.scale;
-  return result;
+void combine_each(std::span<const Spatial> outer, std::span<const Spatial> inner,
+                  std::span<Spatial> out) {
+  assert(outer.size() == inner.size() && inner.size() == out.size());
+  // Independent combinations: throughput counts, so the rotation is applied directly (qrot).
+  for (size_t i = 0; i < out.size(); ++i) {
+    simd::store(out[i], simd::combine_direct(simd::load(outer[i]), simd::load(inner[i])));
+  }
 }
 
 Spatial interpolate(const Spatial& a, const Spatial& b, float t) {

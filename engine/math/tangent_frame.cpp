@@ -40,14 +40,6 @@ vec3 orthogonal_tangent(const vec3& tangent, const vec3& n) {
 
 }  // namespace
 
-vec3 TangentFrame::to_tangent(const vec3& v) const {
-  return rotate(rotation, v) * vec3(handedness, 1.0f, 1.0f);  // step 6 of Algorithm 2.1
-}
-
-vec3 TangentFrame::from_tangent(const vec3& c) const {
-  return rotate(glm::conjugate(rotation), c * vec3(handedness, 1.0f, 1.0f));
-}
-
 vec3 TangentFrame::tangent() const {
   return from_tangent(vec3(1, 0, 0));
 }

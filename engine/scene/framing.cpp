@@ -13,11 +13,12 @@ Bounds world_bounds(const Scene& scene) {
     throw Error("scene '" + scene.name + "' draws nothing to frame");
   Bounds result{vec3(INFINITY), vec3(-INFINITY)};
   for (const PointsOrLines& drawn : scene.points_and_lines) {
+    std::vector<vec3> placed(drawn.positions.size());
     for (size_t k = 0; k < drawn.copy_count(); ++k) {
-      const Spatial placed = drawn.copy_to_world(k);
-      for (const vec3& p : drawn.positions) {
-        result.min = glm::min(result.min, placed.apply_point(p));
-        result.max = glm::max(result.max, placed.apply_point(p));
+      apply_points(drawn.copy_to_world(k), drawn.positions, placed);
+      for (const vec3& p : placed) {
+        result.min = glm::min(result.min, p);
+        result.max = glm::max(result.max, p);
       }
     }
   }

@@ -35,11 +35,10 @@ Spatial reflected_x(const Spatial& s) {
 }
 
 std::vector<Spatial> bone_spatials(const Scene& scene, const Skin& skin) {
-  std::vector<Spatial> bones;
-  bones.reserve(skin.joints.size());
-  for (size_t j = 0; j < skin.joints.size(); ++j) {
-    bones.push_back(combine(scene.nodes[size_t(skin.joints[j])].world, skin.inverse_bind[j]));
-  }
+  std::vector<Spatial> bones(skin.joints.size());
+  for (size_t j = 0; j < skin.joints.size(); ++j)
+    bones[j] = scene.nodes[size_t(skin.joints[j])].world;
+  combine_each(bones, skin.inverse_bind, bones);
   return bones;
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <vector>
+
 #include "random_math.h"
 
 namespace versor {
@@ -87,6 +90,76 @@ TEST(Spatial, InterpolateHitsEndpointsAndMidpoint) {
   EXPECT_LT(glm::length(mid.position - vec3(1, 2, 3)), 1e-6f);
   EXPECT_FLOAT_EQ(mid.scale, 2.0f);
   EXPECT_LT(rotation_angle_between(interpolate(a, b, 1.0f).rotation, b.rotation), 1e-5f);
+}
+
+TEST(Spatial, DirectionsAndInversePointsMatchMatrix) {
+  test::RandomMath random(14);
+  for (int i = 0; i < 1000; ++i) {
+    const Spatial s = random.spatial();
+    const vec3 d = random.vector(3.0f);
+    EXPECT_LT(glm::length(s.apply_direction(d) - glm::mat3_cast(s.rotation) * d), 1e-5f);
+    const glm::mat4 inverse_matrix = glm::inverse(reference_matrix(s));
+    EXPECT_LT(glm::length(s.apply_inverse_point(d) - transform_point(inverse_matrix, d)),
+              1e-4f * (1.0f + glm::length(d)));
+    EXPECT_LT(
+        glm::length(s.apply_inverse_direction(d) - glm::transpose(glm::mat3_cast(s.rotation)) * d),
+        1e-5f);
+  }
+}
+
+TEST(Spatial, BatchFormsMatchSingleOperations) {
+  test::RandomMath random(15);
+  std::vector<Spatial> outer, inner;
+  std::vector<vec3> points;
+  for (int i = 0; i < 257; ++i) {  // not a multiple of any vector width
+    outer.push_back(random.spatial());
+    inner.push_back(random.spatial());
+    points.push_back(random.vector(10.0f));
+  }
+  const Spatial s = random.spatial();
+  std::vector<vec3> moved(points.size());
+  apply_points(s, points, moved);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const vec3 expected = transform_point(reference_matrix(s), points[i]);
+    EXPECT_LT(glm::length(moved[i] - expected), 1e-4f * (1.0f + glm::length(expected)));
+  }
+  std::vector<vec3> in_place = points;
+  apply_points(s, in_place, in_place);
+  EXPECT_EQ(in_place, moved);
+
+  std::vector<Spatial> combined(outer.size());
+  combine_each(outer, inner, combined);
+  for (size_t i = 0; i < outer.size(); ++i) {
+    const Spatial single = combine(outer[i], inner[i]);
+    EXPECT_LT(glm::length(
+                  vec4(combined[i].rotation.x, combined[i].rotation.y, combined[i].rotation.z,
+                       combined[i].rotation.w) -
+                  vec4(single.rotation.x, single.rotation.y, single.rotation.z, single.rotation.w)),
+              1e-6f);
+    EXPECT_LT(glm::length(combined[i].position - single.position),
+              1e-5f * (1.0f + glm::length(single.position)));
+    EXPECT_EQ(combined[i].scale, single.scale);
+  }
+  combine_each(outer, inner, inner);  // in place
+  for (size_t i = 0; i < outer.size(); ++i) EXPECT_EQ(inner[i].position, combined[i].position);
+}
+
+// combine() takes the exact product (no renormalization): a chain as deep as any hierarchy stays
+// unit to float precision, a very long accumulation drifts slowly and renormalized() repairs it.
+TEST(Spatial, LongChainsStayNearUnitAndRenormalize) {
+  test::RandomMath random(16);
+  Spatial deep;
+  for (int i = 0; i < 64; ++i)
+    deep = combine(Spatial{random.spatial().rotation, vec3(0), 1.0f}, deep);
+  EXPECT_NEAR(glm::length(deep.rotation), 1.0f, 1e-5f);
+  Spatial accumulated;
+  for (int i = 0; i < 100000; ++i)
+    accumulated = combine(Spatial{random.spatial().rotation, vec3(0), 1.0f}, accumulated);
+  const float drift = std::abs(glm::length(accumulated.rotation) - 1.0f);
+  EXPECT_LT(drift, 1e-4f);
+  EXPECT_NEAR(glm::length(renormalized(accumulated).rotation), 1.0f, 1e-6f);
+  std::printf("unit-length drift: 64 combinations %.2g, 100000 combinations %.2g\n",
+              double(std::abs(glm::length(deep.rotation) - 1.0f)), double(drift));
 }
 
 }  // namespace

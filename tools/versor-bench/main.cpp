@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command_line.h"
+#include "cpu_math.h"
 #include "gltf_files.h"
 #include "materials.h"
 #include "measurements.h"
@@ -34,7 +35,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    R"(usage: versor-bench frames|lights|skinning|table|soak|materials|gltf-files [options]
+    R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|gltf-files [options]
 
 frames: renders each scene at the given size through the quaternion pipeline and through the
 reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
@@ -45,6 +46,10 @@ lights: renders the many-lights scene (the default scene with N point and spot l
 range) with 1, 64 and 256 lights through the forward pipeline, the deferred pipeline and the
 deferred reference (TBN G-buffer) pipeline, alternating frame by frame, and prints the median GPU
 frame times as ratios against forward with 1 light, and the G-buffer bytes per pixel.
+
+math: the CPU rows of `table` alone (no Vulkan): spatial, tangent-frame and dual-quaternion
+operations against the GLM matrix operations doing the same job, as chains of dependent operations
+and as batches, by Google Benchmark on one thread; prints the machine's hardware threads.
 
 gltf-files: the load time and file size of the largest shared models as they are, as gltfpack
 writes them (quantized) and with -cc (meshopt-compressed), and of a Draco file against its
@@ -68,7 +73,7 @@ options:
                     pipeline and frame kind, default 4)
   --lights LIST     light counts for `lights`, comma-separated (default 1,64,256)
   --svg FILE        `lights`: also plot frame time against light count as an SVG
-  --short           `table`: small targets and few repetitions (for CI)
+  --short           `table`, `math`: small targets and few repetitions (for CI)
   --assets DIR      where the glTF models are (default $VERSOR_ASSETS, else ../shared/assets/gltf
                     beside the source tree)
   --device NAME     as for versor-view
@@ -185,7 +190,7 @@ int main(int argc, char** argv) {
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
       benchmark != "table" && benchmark != "soak" && benchmark != "materials" &&
-      benchmark != "gltf-files")
+      benchmark != "gltf-files" && benchmark != "math")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -233,6 +238,7 @@ int main(int argc, char** argv) {
       usage_error("unknown option '" + arg + "'");
     }
   }
+  if (benchmark == "math") return versor::bench::run_cpu_math(short_run);
   return versor::cli::run_reporting_errors("versor-bench", [&]() -> int {
     versor::gpu::ContextOptions context_options;
     context_options.device = device;

@@ -7,10 +7,13 @@
 #include <map>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "cpu_math.h"
 #include "measurements.h"
 #include "shared/bench_transforms.h"
+#include "versor/error.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
@@ -26,116 +29,16 @@ namespace versor::bench {
 
 namespace {
 
-// ---- CPU: Google Benchmark, chains of dependent operations over 1024 random inputs ----
-
-struct Inputs {
+// Random unit spatials for the GPU chains (scale 1: the shader's chains do not reset it).
+std::vector<Spatial> random_spatials(size_t count) {
+  std::mt19937 random(5);
+  std::normal_distribution<float> n(0.0f, 1.0f);
   std::vector<Spatial> spatials;
-  std::vector<glm::mat4> matrices;
-  std::vector<vec3> points;
-  std::vector<TangentFrame> frames;
-  std::vector<glm::mat3> tbn;
-  Inputs() {
-    std::mt19937 random(5);
-    std::normal_distribution<float> n(0.0f, 1.0f);
-    for (int i = 0; i < 1024; ++i) {
-      const quat q = glm::normalize(quat(n(random), n(random), n(random), n(random)));
-      const Spatial s{q, vec3(n(random), n(random), n(random)), 1.0f + 0.01f * std::abs(n(random))};
-      spatials.push_back(s);
-      matrices.push_back(to_mat4(s));
-      points.emplace_back(n(random), n(random), n(random));
-      frames.push_back(TangentFrame{q, i % 2 ? 1.0f : -1.0f});
-      const TangentBasis b = basis_from_tangent_frame(frames.back());
-      tbn.push_back(glm::transpose(glm::mat3(b.tangent, b.bitangent, b.normal)));
-    }
+  for (size_t i = 0; i < count; ++i) {
+    const quat q = glm::normalize(quat(n(random), n(random), n(random), n(random)));
+    spatials.push_back(Spatial{q, vec3(n(random), n(random), n(random)), 1.0f});
   }
-};
-
-const Inputs& inputs() {
-  static const Inputs in;
-  return in;
-}
-
-void combine_spatials(benchmark::State& state) {
-  const Inputs& in = inputs();
-  Spatial x = in.spatials[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    x = combine(in.spatials[i++ & 1023], x);
-    x.scale = 1.0f;  // keeps the chain finite
-    benchmark::DoNotOptimize(x);
-  }
-}
-void combine_matrices(benchmark::State& state) {
-  const Inputs& in = inputs();
-  glm::mat4 x = in.matrices[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    x = in.matrices[i++ & 1023] * x;
-    benchmark::DoNotOptimize(x);
-  }
-}
-void apply_spatial(benchmark::State& state) {
-  const Inputs& in = inputs();
-  vec3 p = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    p = in.spatials[i++ & 1023].apply_point(p) * 0.5f;
-    benchmark::DoNotOptimize(p);
-  }
-}
-void apply_matrix(benchmark::State& state) {
-  const Inputs& in = inputs();
-  vec3 p = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    p = vec3(in.matrices[i++ & 1023] * vec4(p, 1.0f)) * 0.5f;
-    benchmark::DoNotOptimize(p);
-  }
-}
-void to_tangent_quaternion(benchmark::State& state) {
-  const Inputs& in = inputs();
-  vec3 v = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    v = in.frames[i++ & 1023].to_tangent(v);
-    benchmark::DoNotOptimize(v);
-  }
-}
-void to_tangent_tbn(benchmark::State& state) {
-  const Inputs& in = inputs();
-  vec3 v = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    v = in.tbn[i++ & 1023] * v;
-    benchmark::DoNotOptimize(v);
-  }
-}
-
-// Collects each benchmark's time per iteration instead of printing.
-class Collector : public benchmark::BenchmarkReporter {
- public:
-  bool ReportContext(const Context&) override { return true; }
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) ns[r.benchmark_name()] = r.GetAdjustedRealTime();
-  }
-  std::map<std::string, double> ns;
-};
-
-std::map<std::string, double> run_cpu(bool short_run) {
-  benchmark::RegisterBenchmark("combine spatials", combine_spatials);
-  benchmark::RegisterBenchmark("combine matrices", combine_matrices);
-  benchmark::RegisterBenchmark("apply spatial", apply_spatial);
-  benchmark::RegisterBenchmark("apply matrix", apply_matrix);
-  benchmark::RegisterBenchmark("tangent quaternion", to_tangent_quaternion);
-  benchmark::RegisterBenchmark("tangent TBN", to_tangent_tbn);
-  std::string min_time = short_run ? "--benchmark_min_time=0.01" : "--benchmark_min_time=0.3";
-  char arg0[] = "versor-bench";
-  char* argv[] = {arg0, min_time.data()};
-  int argc = 2;
-  benchmark::Initialize(&argc, argv);
-  Collector collector;
-  benchmark::RunSpecifiedBenchmarks(&collector);
-  return collector.ns;
+  return spatials;
 }
 
 // ---- GPU: chains of dependent operations in a compute shader, timed by timestamps ----
@@ -144,10 +47,9 @@ std::map<int, double> run_gpu(gpu::Context& context, bool short_run) {
   const uint32_t count = short_run ? 4096 : 65536, iterations = 64;
   std::vector<shader::GpuSpatial> spatials;
   std::vector<glm::mat4> matrices;
-  const Inputs& in = inputs();
+  const std::vector<Spatial> random = random_spatials(1024);
   for (uint32_t i = 0; i < 2 * count; ++i) {
-    Spatial s = in.spatials[i & 1023];
-    s.scale = 1.0f;
+    const Spatial& s = random[i & 1023];
     spatials.push_back(render::to_gpu(s));
     matrices.push_back(to_mat4(s));
   }
@@ -216,7 +118,15 @@ double matrix_lerp_axis_length() {
 }  // namespace
 
 int run_table(gpu::Context& context, bool short_run) {
-  const std::map<std::string, double> cpu = run_cpu(short_run);
+  const std::vector<CpuRow> cpu_rows = measure_cpu_math(short_run);
+  const auto cpu = [&](const char* operation) -> const CpuRow& {
+    for (const CpuRow& r : cpu_rows)
+      if (r.operation == operation) return r;
+    throw Error(std::string("no CPU row named ") + operation);
+  };
+  const CpuRow& combine_row = cpu("combine two transforms (chain)");
+  const CpuRow& apply_row = cpu("apply to a point (chain)");
+  const CpuRow& tangent_row = cpu("vector into tangent space (chain)");
   const std::map<int, double> gpu_ns = run_gpu(context, short_run);
   const int frames = short_run ? 1 : 9;
   const VkExtent2D size = short_run ? VkExtent2D{320, 180} : VkExtent2D{1280, 720};
@@ -231,9 +141,10 @@ int run_table(gpu::Context& context, bool short_run) {
   const auto ratio = [](double q, double m) { return q / m; };
   std::printf("## Table 2.1, measured%s\n\n", short_run ? " (short run: noisy)" : "");
   std::printf(
-      "on %s; CPU rows by Google Benchmark (one thread), GPU rows by timestamps around a\n"
-      "compute dispatch of dependent chains; frame rows at %ux%u.\n\n",
-      context.device_description().c_str(), size.width, size.height);
+      "on %s, %u hardware threads; CPU rows by Google Benchmark (one thread), GPU rows by\n"
+      "timestamps around a compute dispatch of dependent chains; frame rows at %ux%u.\n\n",
+      context.device_description().c_str(), std::thread::hardware_concurrency(), size.width,
+      size.height);
   std::printf(
       "| row | matrix (chapter) | quaternion (chapter) | measured: matrix | measured: "
       "quaternion | quaternion / matrix |\n|---|---|---|---|---|---|\n");
@@ -255,21 +166,30 @@ int run_table(gpu::Context& context, bool short_run) {
   std::printf(
       "| combining transforms cost | high | medium | CPU %.2f ns, GPU %.2f ns (mat4 * "
       "mat4) | CPU %.2f ns, GPU %.2f ns (combine) | CPU %.2f, GPU %.2f |\n",
-      cpu.at("combine matrices"), gpu_ns.at(VERSOR_BENCH_COMBINE_MATRICES),
-      cpu.at("combine spatials"), gpu_ns.at(VERSOR_BENCH_COMBINE_SPATIALS),
-      ratio(cpu.at("combine spatials"), cpu.at("combine matrices")),
+      combine_row.matrix_ns, gpu_ns.at(VERSOR_BENCH_COMBINE_MATRICES), combine_row.quaternion_ns,
+      gpu_ns.at(VERSOR_BENCH_COMBINE_SPATIALS),
+      ratio(combine_row.quaternion_ns, combine_row.matrix_ns),
       ratio(gpu_ns.at(VERSOR_BENCH_COMBINE_SPATIALS), gpu_ns.at(VERSOR_BENCH_COMBINE_MATRICES)));
   std::printf(
       "| applying transforms cost | low | medium | CPU %.2f ns, GPU %.2f ns (mat4 * "
       "vec4) | CPU %.2f ns, GPU %.2f ns (trans_for) | CPU %.2f, GPU %.2f |\n",
-      cpu.at("apply matrix"), gpu_ns.at(VERSOR_BENCH_APPLY_MATRIX), cpu.at("apply spatial"),
-      gpu_ns.at(VERSOR_BENCH_APPLY_SPATIAL), ratio(cpu.at("apply spatial"), cpu.at("apply matrix")),
+      apply_row.matrix_ns, gpu_ns.at(VERSOR_BENCH_APPLY_MATRIX), apply_row.quaternion_ns,
+      gpu_ns.at(VERSOR_BENCH_APPLY_SPATIAL), ratio(apply_row.quaternion_ns, apply_row.matrix_ns),
       ratio(gpu_ns.at(VERSOR_BENCH_APPLY_SPATIAL), gpu_ns.at(VERSOR_BENCH_APPLY_MATRIX)));
   std::printf(
       "| vector into tangent space (CPU) | - | - | %.2f ns (mat3 * vec3) | %.2f ns "
       "(rotate, then x * H) | %.2f |\n",
-      cpu.at("tangent TBN"), cpu.at("tangent quaternion"),
-      ratio(cpu.at("tangent quaternion"), cpu.at("tangent TBN")));
+      tangent_row.matrix_ns, tangent_row.quaternion_ns,
+      ratio(tangent_row.quaternion_ns, tangent_row.matrix_ns));
+  for (const char* batch :
+       {"1024 points by one transform (bounds)", "1024 transforms by 1024 parents (posing)",
+        "skin 1024 vertices, 4 bones (CPU skinning)",
+        "skin 1024 vertices, 4 bones, normals kept perpendicular"}) {
+    const CpuRow& r = cpu(batch);
+    std::printf("| %s, per item (CPU) | - | - | %.2f ns (%s) | %.2f ns (%s) | %.2f |\n",
+                r.operation.c_str(), r.matrix_ns, r.matrix.c_str(), r.quaternion_ns,
+                r.quaternion.c_str(), ratio(r.quaternion_ns, r.matrix_ns));
+  }
   std::printf(
       "| hardware support | high | medium | built-in mat * vec | quat.glsl from cross "
       "and dot | - |\n");

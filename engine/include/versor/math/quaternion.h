@@ -13,6 +13,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "versor/math/spatial_kernels.h"
+
 namespace versor {
 
 using quat = glm::quat;
@@ -29,7 +31,18 @@ inline quat from_vec4(const vec4& v) {
 }
 
 // Rotates v by the unit quaternion q. Same formula as qrot() in shaders/quat.glsl.
-vec3 rotate(const quat& q, const vec3& v);
+inline vec3 rotate(const quat& q, const vec3& v) {
+  vec3 out;
+  simd::store3(&out.x, simd::rotate_direct(simd::load(&q.x), simd::load3(&v.x)));
+  return out;
+}
+
+// The Hamilton product a * b (as glm's operator*, in SIMD registers).
+inline quat multiply(const quat& a, const quat& b) {
+  quat out;
+  simd::store(&out.x, simd::quat_product(simd::load(&a.x), simd::load(&b.x)));
+  return out;
+}
 
 // 4D angle between two unit quaternions as vectors, in radians, in [0, pi]. The rotation angle
 // between the orientations they represent is twice the 4D angle of the shorter of q and -q.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "versor/math/quaternion.h"
+#include "versor/math/spatial_kernels.h"
 
 namespace versor {
 
@@ -64,5 +65,24 @@ TangentFrame with_normal(const TangentFrame& frame, const vec3& tangent_normal);
 // The orthonormal basis (T, B, N) a frame represents; inverse of tangent_frame_from_basis on
 // orthonormal input.
 TangentBasis basis_from_tangent_frame(const TangentFrame& frame);
+
+// ---- inline definitions (hot paths; see spatial.h) ----
+
+inline vec3 TangentFrame::to_tangent(const vec3& v) const {
+  // Step 6 of Algorithm 2.1: rotate, then x * H; H goes into the expanded matrix's first row.
+  const simd::Float4 row_signs = simd::set(handedness, 1.0f, 1.0f, 0.0f);
+  const simd::Columns c = simd::scaled(simd::rotation_columns(simd::load(&rotation.x)), row_signs);
+  vec3 out;
+  simd::store3(&out.x, simd::apply_columns(c, &v.x, simd::splat(0.0f)));
+  return out;
+}
+
+inline vec3 TangentFrame::from_tangent(const vec3& c) const {
+  simd::Columns m = simd::rotation_columns(simd::conjugate(simd::load(&rotation.x)));
+  m.x = simd::mul(m.x, simd::splat(handedness));
+  vec3 out;
+  simd::store3(&out.x, simd::apply_columns(m, &c.x, simd::splat(0.0f)));
+  return out;
+}
 
 }  // namespace versor
