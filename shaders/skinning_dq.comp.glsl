@@ -21,6 +21,18 @@ layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_POSITIONS) writeonly b
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_FRAMES) writeonly buffer OutFrames { vec4 out_frames[]; };
 layout(push_constant) uniform Constants { GpuSkinConstants constants; };
 
+// A bone as a dual quaternion. A bone moves from the bind pose, so its rotation is taken on the
+// identity's side (w >= 0): then neighbouring vertices blend to quaternions of one sign and their
+// skinned frames stay in one 4D hemisphere, as the G-buffer's interpolation needs.
+GpuDualQuat bone_dual_quat(GpuSpatial bone) {
+  GpuDualQuat dq = dq_from_spatial(bone);
+  if (dq.real.w < 0.0) {
+    dq.real = -dq.real;
+    dq.dual = -dq.dual;
+  }
+  return dq;
+}
+
 void main() {
   uint v = gl_GlobalInvocationID.x;
   if (v >= constants.vertex_count) return;
@@ -32,24 +44,18 @@ void main() {
   vec4 pivot = vec4(0.0);
   float scale = 0.0, total = 0.0;
   bool first = true;
-  for (uint set = 0u; set < 2u; ++set) {
+  for (uint set = 0u; set < constants.influence_sets; ++set) {
     uvec4 j = joints[2u * v + set];
     vec4 w = weights[2u * v + set];
     for (int k = 0; k < 4; ++k) {
       if (!(w[k] > 0.0)) continue;
       GpuSpatial bone = bones[j[k]];
-      GpuDualQuat dq = dq_from_spatial(bone);
-      // A bone moves from the bind pose, so its rotation is taken on the identity's side (w >= 0):
-      // then neighbouring vertices blend to quaternions of one sign and their skinned frames stay
-      // in one 4D hemisphere, as the G-buffer's interpolation needs.
-      if (dq.real.w < 0.0) {
-        dq.real = -dq.real;
-        dq.dual = -dq.dual;
-      }
+      GpuDualQuat dq = bone_dual_quat(bone);
+      float bone_scale = bone.position_scale.w;
       if (first) pivot = dq.real;
       first = false;
       dq_accumulate(sum, pivot, dq, w[k]);
-      scale += w[k] * bone.position_scale.w;
+      scale += w[k] * bone_scale;
       total += w[k];
     }
   }

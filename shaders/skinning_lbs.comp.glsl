@@ -25,7 +25,7 @@ void main() {
   if (v >= constants.vertex_count) return;
   mat4 m = mat4(0.0);
   float total = 0.0;
-  for (uint set = 0u; set < 2u; ++set) {
+  for (uint set = 0u; set < constants.influence_sets; ++set) {
     uvec4 j = joints[2u * v + set];
     vec4 w = weights[2u * v + set];
     for (int k = 0; k < 4; ++k) {

@@ -60,6 +60,7 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
         weights[2 * v + 1] = mesh.weights1[v];
       }
     }
+    gpu_mesh.influence_sets = mesh.joints1.empty() ? 1u : 2u;
     gpu_mesh.joints = gpu::create_buffer_with_data(context, std::span<const glm::uvec4>(joints),
                                                    storage, mesh.name + " joints");
     gpu_mesh.weights = gpu::create_buffer_with_data(context, std::span<const vec4>(weights),

@@ -61,7 +61,9 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
         .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, (dq ? s.frames : s.lbs_normals).handle())
         .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, s.lbs_tangents.handle());
     push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
-    const shader::GpuSkinConstants constants{mesh.vertex_count, 0, 0, 0};
+    // A mesh without JOINTS_1 has zero weights there: not reading them saves a third of the
+    // pass's memory reads on lavapipe.
+    const shader::GpuSkinConstants constants{mesh.vertex_count, mesh.influence_sets, 0, 0};
     vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
     vkCmdDispatch(cmd,
                   (mesh.vertex_count + VERSOR_SKIN_WORKGROUP_SIZE - 1) / VERSOR_SKIN_WORKGROUP_SIZE,

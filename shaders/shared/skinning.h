@@ -23,9 +23,9 @@ VERSOR_SHARED_BEGIN
 
 struct GpuSkinConstants {
   uint vertex_count;
+  uint influence_sets;  // 1 (JOINTS_0 only) or 2 (JOINTS_1 too): the second uvec4/vec4 is read only then
   uint reserved0;
   uint reserved1;
-  uint reserved2;
 };
 
 VERSOR_SHARED_END

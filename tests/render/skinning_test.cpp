@@ -17,6 +17,7 @@
 #include "versor/render/gpu_scene.h"
 #include "versor/render/skinning_pass.h"
 #include "versor/scene/animation.h"
+#include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
 #include "worst.h"
 
@@ -127,6 +128,33 @@ TEST_F(SkinningTest, GpuMatchesCpuOnAssimpsSimpleSkin) {
   ASSERT_TRUE(std::filesystem::exists(file))
       << "no " << file << " (assimp-testmodels; tools/setup.sh installs it)";
   expect_agreement(context(), load(file), "simple_skin.gltf");
+}
+
+// JOINTS_1/WEIGHTS_1: the tube with each vertex's first influence kept in set 0 and the others
+// moved to set 1, so the second set carries most of the skinning. The passes must read it (the CPU
+// twin without the second set skins differently) and agree with the CPU twin that has it.
+TEST_F(SkinningTest, SecondInfluenceSetIsReadAndMatchesCpu) {
+  Scene scene = make_skinned_tube_scene(31, 16, 8);
+  Mesh& mesh = scene.meshes[0];
+  mesh.joints1 = mesh.joints;
+  mesh.weights1.resize(mesh.weights.size());
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const vec4 w = mesh.weights[v];
+    mesh.weights[v] = vec4(w.x, 0.0f, 0.0f, 0.0f);
+    mesh.weights1[v] = vec4(0.0f, w.y, w.z, w.w);
+  }
+  pose_scene(scene, 0, 1.5f);
+  const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[0]);
+  Mesh first_set_only = mesh;
+  first_set_only.joints1.clear();
+  first_set_only.weights1.clear();
+  const DualQuatSkinned with = skin_dual_quaternion(mesh, bones);
+  const DualQuatSkinned without = skin_dual_quaternion(first_set_only, bones);
+  float moved = 0.0f;
+  for (size_t v = 0; v < mesh.vertex_count(); ++v)
+    moved = std::max(moved, glm::length(with.positions[v] - without.positions[v]));
+  EXPECT_GT(moved, 0.01f) << "the second set should change the skinning of the twisted tube";
+  expect_agreement(context(), std::move(scene), "tube, two influence sets");
 }
 
 // The candy-wrapper test: a tube along x bound to two bones, the far bone twisted about the tube's

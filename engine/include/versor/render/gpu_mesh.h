@@ -25,6 +25,7 @@ struct GpuMesh {
   // vertex, JOINTS_0/WEIGHTS_0 then JOINTS_1/WEIGHTS_1 (zero weights when the mesh has one set).
   gpu::Buffer joints;
   gpu::Buffer weights;
+  uint32_t influence_sets = 0;  // 1 or 2: whether the second uvec4/vec4 holds anything
   // Morphed meshes only: the targets' deltas as shared/morph.h lays them out.
   gpu::Buffer morph_deltas;
   uint32_t target_count = 0;
