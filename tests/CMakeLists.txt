@@ -266,6 +266,8 @@ versor_add_run(bench.skinning_short 0 "\\| spatial [^|]*\\| 32 \\| 2048 \\| \\+5
 versor_add_run(bench.table_short 0 "\\| bones in 64 KiB of uniform storage \\|[^\n]*\\| 1\\.50 \\|"
                versor-bench table --short)
 set_tests_properties(bench.table_short PROPERTIES TIMEOUT 300)
+versor_add_run(bench.math_short 0 "hardware threads.*\\| skin 1024 vertices, 4 bones, normals kept perpendicular \\| [^|]+ \\| [0-9.]+ \\| [^|]+ \\| [0-9.]+ \\| [0-9.]+ \\|"
+               versor-bench math --short)
 versor_add_run(bench.lights_short 0 "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 16 .*TBN 20"
                versor-bench lights --size 160x120 --frames 1 --lights 1,8)
 # The soak, short: three cycles (the first sets the level the others must come back to).
