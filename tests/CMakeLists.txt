@@ -259,7 +259,7 @@ set_tests_properties(view.window_animation_under_xvfb PROPERTIES
 versor_add_run(cli.bench_help 0 "usage: versor-bench" versor-bench --help)
 # Short runs of the benchmarks, so that they keep working: exit status 0, no validation message,
 # the last row of their table printed (the numbers are not checked).
-versor_add_run(bench.frames_short 0 "\\| NormalTangentMirrorTest \\| [0-9]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|"
+versor_add_run(bench.frames_short 0 "\\| NormalTangentMirrorTest, 16 lights \\| [0-9]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|"
                versor-bench frames --size 160x120 --frames 2)
 versor_add_run(bench.skinning_short 0 "\\| spatial [^|]*\\| 32 \\| 2048 \\| \\+50% \\|"
                versor-bench skinning --frames 1)

@@ -37,7 +37,8 @@ namespace {
 constexpr const char* kUsage =
     R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|gltf-files [options]
 
-frames: renders each scene at the given size through the quaternion pipeline and through the
+frames: renders each scene (the default scene, FlightHelmet, NormalTangentMirrorTest, each lit by
+1, 4 and 16 lights) at the given size through the quaternion pipeline and through the
 reference (NORMAL/TANGENT + matrices) pipeline, alternating frame by frame after warm-up frames,
 and prints a markdown table of the median GPU frame time of each, their ratio, and the vertex
 bytes each layout reads.
@@ -79,6 +80,25 @@ options:
   --device NAME     as for versor-view
   --help            show this text
 )";
+
+// The scene lit by `count` point lights instead of its rig light: on a ring above the centre of its
+// bounds, as bright at the centre as the rig's sun, each reaching across the whole scene.
+versor::Scene lit_by_ring(versor::Scene scene, uint32_t count) {
+  const versor::Bounds b = versor::world_bounds(scene);
+  const versor::vec3 centre = 0.5f * (b.min + b.max);
+  const float size = std::max(glm::length(b.max - b.min), 1e-3f);
+  for (uint32_t i = 0; i < count; ++i) {
+    const float angle = 6.2831853f * float(i) / float(count);
+    versor::PunctualLight light;
+    light.name = "ring " + std::to_string(i);
+    light.type = versor::LightType::point;
+    light.position = centre + 0.6f * size * versor::vec3(std::cos(angle), 0.5f, std::sin(angle));
+    light.intensity = 1.5f * size * size / float(count);
+    light.range = 2.0f * size;
+    scene.lights.push_back(light);
+  }
+  return scene;
+}
 
 [[noreturn]] void usage_error(const std::string& message) {
   versor::cli::usage_error("versor-bench", message, 1);
@@ -263,35 +283,30 @@ int main(int argc, char** argv) {
       versor::Scene scene;
     };
     std::vector<Entry> entries;
-    entries.push_back({"default (procedural), 1 light", versor::make_default_scene()});
-    {
-      // The same scene lit by four lights: the forward pass then interpolates four tangent-space
-      // light vectors per fragment instead of one.
-      versor::Scene lit = versor::make_default_scene();
-      const versor::vec3 places[4] = {{-3, 4, 3}, {3, 4, 3}, {0, 3, -3}, {0, 6, 0}};
-      for (const versor::vec3& p : places) {
-        versor::PunctualLight light;
-        light.type = versor::LightType::point;
-        light.position = p;
-        light.intensity = 12.0f;
-        lit.lights.push_back(light);
-      }
-      entries.push_back({"default (procedural), 4 lights", std::move(lit)});
-    }
+    std::vector<Entry> bases;
+    bases.push_back({"default (procedural)", versor::make_default_scene()});
     for (const char* model : {"FlightHelmet/FlightHelmet.gltf",
                               "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
       versor::ImportOptions options;
       options.decode_images = false;
       versor::Scene scene = versor::load_scene_file(assets / model, options);
       versor::use_default_view(scene);
-      entries.push_back({std::filesystem::path(model).stem().string(), std::move(scene)});
+      bases.push_back({std::filesystem::path(model).stem().string(), std::move(scene)});
+    }
+    // Each scene by its one rig light, by 4 lights (the forward pass's tangent-space light slots,
+    // all used) and by 16 (its many-lights variant).
+    for (Entry& base : bases) {
+      for (uint32_t count : {1u, 4u, 16u}) {
+        entries.push_back(
+            {base.name + ", " + std::to_string(count) + (count == 1 ? " light" : " lights"),
+             count == 1 ? base.scene : lit_by_ring(base.scene, count)});
+      }
     }
     std::printf("frame time at %ux%u on %s, median of %d frames each, pipelines alternating\n\n",
                 width, height, context.device_description().c_str(), frames);
     std::printf(
         "| scene | vertices | quaternion (ms) | reference TBN (ms) | quaternion / TBN "
         "|\n|---|---|---|---|---|\n");
-    // FlightHelmet and the mirror test are lit by the default rig (1 light).
     versor::render::OffscreenRenderer renderer(context, {width, height});
     for (Entry& e : entries) {
       size_t vertices = 0;
