@@ -10,6 +10,8 @@
 
 #if defined(__SSE2__) && !defined(VERSOR_FLOAT4_PORTABLE)
 #include <emmintrin.h>
+
+#include <cstring>
 #define VERSOR_FLOAT4_SSE2 1
 #define VERSOR_FLOAT4_NAMESPACE sse2
 #else
@@ -30,14 +32,17 @@ inline Float4 load(const float* p) {
 inline void store(float* p, Float4 v) {
   _mm_storeu_ps(p, v);
 }
-// x, y, z from memory, lane 3 zero; reads exactly three floats.
+// x, y, z from memory, lane 3 zero; reads exactly three floats. The pair goes through memcpy, not
+// a double* cast, because the floats need only a float's alignment.
 inline Float4 load3(const float* p) {
-  const __m128 xy = _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p)));
-  return _mm_movelh_ps(xy, _mm_load_ss(p + 2));
+  double xy;
+  std::memcpy(&xy, p, sizeof(xy));
+  return _mm_movelh_ps(_mm_castpd_ps(_mm_set_sd(xy)), _mm_load_ss(p + 2));
 }
 // Writes lanes 0..2 only.
 inline void store3(float* p, Float4 v) {
-  _mm_store_sd(reinterpret_cast<double*>(p), _mm_castps_pd(v));
+  const double xy = _mm_cvtsd_f64(_mm_castps_pd(v));
+  std::memcpy(p, &xy, sizeof(xy));
   _mm_store_ss(p + 2, _mm_movehl_ps(v, v));
 }
 inline Float4 set(float x, float y, float z, float w) {
