@@ -77,6 +77,15 @@ template <int L0, int L1, int L2, int L3>
 inline Float4 shuffle(Float4 a) {
   return _mm_shuffle_ps(a, a, _MM_SHUFFLE(L3, L2, L1, L0));
 }
+// Lanes a[L0], a[L1], b[L2], b[L3] (SSE's two-register shuffle).
+template <int L0, int L1, int L2, int L3>
+inline Float4 shuffle2(Float4 a, Float4 b) {
+  return _mm_shuffle_ps(a, b, _MM_SHUFFLE(L3, L2, L1, L0));
+}
+// a[0], b[0], a[1], b[1].
+inline Float4 interleave_low(Float4 a, Float4 b) {
+  return _mm_unpacklo_ps(a, b);
+}
 template <int L>
 inline Float4 splat_lane(Float4 a) {
   return shuffle<L, L, L, L>(a);
@@ -160,6 +169,13 @@ inline Float4 sqrt(Float4 a) {
 template <int L0, int L1, int L2, int L3>
 inline Float4 shuffle(Float4 a) {
   return {{a.f[L0], a.f[L1], a.f[L2], a.f[L3]}};
+}
+template <int L0, int L1, int L2, int L3>
+inline Float4 shuffle2(Float4 a, Float4 b) {
+  return {{a.f[L0], a.f[L1], b.f[L2], b.f[L3]}};
+}
+inline Float4 interleave_low(Float4 a, Float4 b) {
+  return {{a.f[0], b.f[0], a.f[1], b.f[1]}};
 }
 template <int L>
 inline Float4 splat_lane(Float4 a) {

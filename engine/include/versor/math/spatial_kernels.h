@@ -5,7 +5,7 @@
 //   * rotate_direct: the chapter's qrot, two cross products, 18 operations. Fewest operations, so
 //     it is what batch loops use, where throughput counts.
 //   * rotation_columns + apply_columns: the quaternion expanded to the three columns of its
-//     rotation matrix (34 operations that depend only on the quaternion), then 3 multiplies and 3
+//     rotation matrix (20 operations that depend only on the quaternion), then 3 multiplies and 3
 //     adds per vector. In a chain of dependent operations the expansion runs beside the chain, so
 //     the vector waits only for the multiply-adds, as long as with a matrix; and one spatial
 //     applied to many points pays the expansion once.
@@ -58,21 +58,21 @@ struct Columns {
 // The columns of the rotation matrix of unit quaternion q; lane 3 of each is left as it falls
 // (callers that use it set it: combine_expanded).
 inline Columns rotation_columns(Float4 q) {
-  // Column x = (1 - 2yy - 2zz, 2xy + 2wz, 2xz - 2wy); y and z likewise. Each column is a constant
-  // plus two lane-wise products of permutations of q and 2q.
+  // The nine entries come from three vectors of products (with q2 = 2q):
+  //   D = (2xx, 2yy, 2zz), P = (2xy, 2yz, 2zx), W' = (2wz, 2wx, 2wy);
+  // the off-diagonal entries are A = P + W' = (x.y, y.z, z.x) and B = P - W' = (y.x, z.y, x.z)
+  // (column.row), the diagonal G = 1 - (D.yxx + D.zzy); six shuffles put them in columns.
   const Float4 q2 = add(q, q);
-  const Float4 x =
-      add(add(set(1.0f, 0.0f, 0.0f, 0.0f),
-              mul(shuffle<1, 0, 0, 3>(q), negate_lanes<1, 0, 0, 0>(shuffle<1, 1, 2, 3>(q2)))),
-          mul(shuffle<2, 3, 3, 3>(q), negate_lanes<1, 0, 1, 0>(shuffle<2, 2, 1, 3>(q2))));
-  const Float4 y =
-      add(add(set(0.0f, 1.0f, 0.0f, 0.0f),
-              mul(shuffle<1, 0, 1, 3>(q), negate_lanes<0, 1, 0, 0>(shuffle<0, 0, 2, 3>(q2)))),
-          mul(shuffle<3, 2, 3, 3>(q), negate_lanes<1, 1, 0, 0>(shuffle<2, 2, 0, 3>(q2))));
-  const Float4 z =
-      add(add(set(0.0f, 0.0f, 1.0f, 0.0f),
-              mul(shuffle<2, 2, 0, 3>(q), negate_lanes<0, 0, 1, 0>(shuffle<0, 1, 0, 3>(q2)))),
-          mul(shuffle<3, 3, 1, 3>(q), negate_lanes<0, 1, 1, 0>(shuffle<1, 0, 1, 3>(q2))));
+  const Float4 d = mul(q, q2);
+  const Float4 p = mul(q, shuffle<1, 2, 0, 3>(q2));
+  const Float4 w = shuffle<2, 0, 1, 3>(mul(splat_lane<3>(q), q2));
+  const Float4 a = add(p, w), b = sub(p, w);
+  const Float4 g =
+      sub(set(1.0f, 1.0f, 1.0f, 0.0f), add(shuffle<1, 0, 0, 3>(d), shuffle<2, 2, 1, 3>(d)));
+  const Float4 ga = interleave_low(g, a);                                // G.x A.x G.y A.y
+  const Float4 x = shuffle2<0, 1, 2, 3>(ga, b);                          // G.x A.x B.z
+  const Float4 y = shuffle2<0, 2, 1, 3>(shuffle2<0, 0, 1, 1>(b, g), a);  // B.x G.y A.y
+  const Float4 z = shuffle2<0, 2, 2, 3>(shuffle2<2, 2, 1, 1>(a, b), g);  // A.z B.y G.z
   return {x, y, z};
 }
 
