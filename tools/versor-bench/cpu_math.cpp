@@ -78,93 +78,61 @@ const Inputs& inputs() {
 
 // ---- chains: each operation takes the previous result ----
 
-void chain_combine_spatials(benchmark::State& state) {
-  const Inputs& in = inputs();
-  Spatial x = in.spatials[0];
+// x = step(x, i) for i cycling through the inputs; the result is kept observable each time.
+template <typename T, typename Step>
+void run_chain(benchmark::State& state, T x, Step step) {
   size_t i = 0;
   for (auto _ : state) {
-    x = combine(in.spatials[i++ % kCount], x);
+    x = step(x, i++ % kCount);
     benchmark::DoNotOptimize(x);
   }
+}
+
+void chain_combine_spatials(benchmark::State& state) {
+  const Inputs& in = inputs();
+  run_chain(state, in.spatials[0],
+            [&](const Spatial& x, size_t i) { return combine(in.spatials[i], x); });
 }
 void chain_combine_matrices(benchmark::State& state) {
   const Inputs& in = inputs();
-  glm::mat4 x = in.matrices[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    x = in.matrices[i++ % kCount] * x;
-    benchmark::DoNotOptimize(x);
-  }
+  run_chain(state, in.matrices[0],
+            [&](const glm::mat4& x, size_t i) { return in.matrices[i] * x; });
 }
 void chain_inverse_spatials(benchmark::State& state) {
-  const Inputs& in = inputs();
-  Spatial x = in.spatials[0];
-  for (auto _ : state) {
-    x = inverse(x);
-    benchmark::DoNotOptimize(x);
-  }
+  run_chain(state, inputs().spatials[0], [](const Spatial& x, size_t) { return inverse(x); });
 }
 void chain_inverse_matrices(benchmark::State& state) {
-  const Inputs& in = inputs();
-  glm::mat4 x = in.matrices[0];
-  for (auto _ : state) {
-    x = glm::affineInverse(x);
-    benchmark::DoNotOptimize(x);
-  }
+  run_chain(state, inputs().matrices[0],
+            [](const glm::mat4& x, size_t) { return glm::affineInverse(x); });
 }
 void chain_apply_spatial(benchmark::State& state) {
   const Inputs& in = inputs();
-  vec3 p = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    p = in.spatials[i++ % kCount].apply_point(p) * 0.5f;
-    benchmark::DoNotOptimize(p);
-  }
+  run_chain(state, in.points[0],
+            [&](const vec3& p, size_t i) { return in.spatials[i].apply_point(p) * 0.5f; });
 }
 void chain_apply_matrix(benchmark::State& state) {
   const Inputs& in = inputs();
-  vec3 p = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    p = vec3(in.matrices[i++ % kCount] * vec4(p, 1.0f)) * 0.5f;
-    benchmark::DoNotOptimize(p);
-  }
+  run_chain(state, in.points[0],
+            [&](const vec3& p, size_t i) { return vec3(in.matrices[i] * vec4(p, 1.0f)) * 0.5f; });
 }
 void chain_vector_spatial(benchmark::State& state) {
   const Inputs& in = inputs();
-  vec3 v = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    v = in.spatials[i++ % kCount].apply_vector(v);
-    benchmark::DoNotOptimize(v);
-  }
+  run_chain(state, in.points[0],
+            [&](const vec3& v, size_t i) { return in.spatials[i].apply_vector(v); });
 }
 void chain_vector_matrix(benchmark::State& state) {
   const Inputs& in = inputs();
-  vec3 v = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    v = vec3(in.matrices[i++ % kCount] * vec4(v, 0.0f));
-    benchmark::DoNotOptimize(v);
-  }
+  run_chain(state, in.points[0],
+            [&](const vec3& v, size_t i) { return vec3(in.matrices[i] * vec4(v, 0.0f)); });
 }
 void chain_tangent_quaternion(benchmark::State& state) {
   const Inputs& in = inputs();
-  vec3 v = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    v = in.frames[i++ % kCount].to_tangent(v);
-    benchmark::DoNotOptimize(v);
-  }
+  run_chain(state, in.points[0],
+            [&](const vec3& v, size_t i) { return in.frames[i].to_tangent(v); });
 }
 void chain_tangent_tbn(benchmark::State& state) {
   const Inputs& in = inputs();
-  vec3 v = in.points[0];
-  size_t i = 0;
-  for (auto _ : state) {
-    v = in.tbn[i++ % kCount] * v;
-    benchmark::DoNotOptimize(v);
-  }
+  run_chain(state, in.points[0], [&](const vec3& v, size_t i) { return in.tbn[i] * v; });
 }
 
 // ---- batches of kCount independent operations ----
