@@ -200,6 +200,10 @@ void batch_skin_dual_quaternion(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
 }
+// exact_normals: the normal by the inverse transpose of the blended 3x3, which a blend of
+// rotations needs to keep normals perpendicular (skin_linear, the matrix reference, does this);
+// otherwise by the 3x3 itself.
+template <bool exact_normals>
 void batch_skin_linear(benchmark::State& state) {
   const Inputs& in = inputs();
   std::vector<vec3> positions(kCount), normals(kCount);
@@ -210,32 +214,10 @@ void batch_skin_linear(benchmark::State& state) {
       const vec4& w = in.weights[v];
       const glm::mat4 m = w.x * in.bone_matrices[j[0]] + w.y * in.bone_matrices[j[1]] +
                           w.z * in.bone_matrices[j[2]] + w.w * in.bone_matrices[j[3]];
+      const glm::mat3 linear(m);
       positions[v] = vec3(m * vec4(in.points[v], 1.0f));
-      normals[v] = glm::mat3(m) * in.normals[v];
-      tangents[v] = vec4(glm::mat3(m) * vec3(in.tangents[v]), in.tangents[v].w);
-    }
-    benchmark::DoNotOptimize(positions.data());
-    benchmark::DoNotOptimize(normals.data());
-    benchmark::DoNotOptimize(tangents.data());
-    benchmark::ClobberMemory();
-  }
-}
-
-// The same with the normal by the inverse transpose of the blended 3x3, which a blend of
-// rotations needs to keep normals perpendicular (skin_linear, the matrix reference, does this).
-void batch_skin_linear_exact_normals(benchmark::State& state) {
-  const Inputs& in = inputs();
-  std::vector<vec3> positions(kCount), normals(kCount);
-  std::vector<vec4> tangents(kCount);
-  for (auto _ : state) {
-    for (size_t v = 0; v < kCount; ++v) {
-      const std::array<uint32_t, 4>& j = in.joints[v];
-      const vec4& w = in.weights[v];
-      const glm::mat4 m = w.x * in.bone_matrices[j[0]] + w.y * in.bone_matrices[j[1]] +
-                          w.z * in.bone_matrices[j[2]] + w.w * in.bone_matrices[j[3]];
-      positions[v] = vec3(m * vec4(in.points[v], 1.0f));
-      normals[v] = glm::inverseTranspose(glm::mat3(m)) * in.normals[v];
-      tangents[v] = vec4(glm::mat3(m) * vec3(in.tangents[v]), in.tangents[v].w);
+      normals[v] = (exact_normals ? glm::inverseTranspose(linear) : linear) * in.normals[v];
+      tangents[v] = vec4(linear * vec3(in.tangents[v]), in.tangents[v].w);
     }
     benchmark::DoNotOptimize(positions.data());
     benchmark::DoNotOptimize(normals.data());
@@ -269,10 +251,11 @@ const Pair kPairs[] = {
     {"1024 transforms by 1024 parents (posing)", "mat4 * mat4 each", "combine_each",
      batch_combine_matrices, batch_combine_spatials, true},
     {"skin 1024 vertices, 4 bones (CPU skinning)", "linear blend: position, normal, tangent",
-     "dual quaternion: position, frame", batch_skin_linear, batch_skin_dual_quaternion, true},
+     "dual quaternion: position, frame", batch_skin_linear<false>, batch_skin_dual_quaternion,
+     true},
     {"skin 1024 vertices, 4 bones, normals kept perpendicular",
      "linear blend, normal by inverse transpose", "dual quaternion: position, frame",
-     batch_skin_linear_exact_normals, batch_skin_dual_quaternion, true},
+     batch_skin_linear<true>, batch_skin_dual_quaternion, true},
 };
 
 // Collects each benchmark's time per iteration instead of printing.

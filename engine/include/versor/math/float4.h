@@ -63,15 +63,6 @@ inline Float4 mul(Float4 a, Float4 b) {
 inline Float4 div(Float4 a, Float4 b) {
   return _mm_div_ps(a, b);
 }
-inline Float4 sqrt(Float4 a) {
-  return _mm_sqrt_ps(a);
-}
-inline Float4 min(Float4 a, Float4 b) {
-  return _mm_min_ps(a, b);
-}
-inline Float4 max(Float4 a, Float4 b) {
-  return _mm_max_ps(a, b);
-}
 // Result lane k is a's lane Lk.
 template <int L0, int L1, int L2, int L3>
 inline Float4 shuffle(Float4 a) {
@@ -159,13 +150,8 @@ VERSOR_FLOAT4_LANEWISE(add, a.f[i] + b.f[i])
 VERSOR_FLOAT4_LANEWISE(sub, a.f[i] - b.f[i])
 VERSOR_FLOAT4_LANEWISE(mul, a.f[i] * b.f[i])
 VERSOR_FLOAT4_LANEWISE(div, a.f[i] / b.f[i])
-VERSOR_FLOAT4_LANEWISE(min, b.f[i] < a.f[i] ? b.f[i] : a.f[i])
-VERSOR_FLOAT4_LANEWISE(max, a.f[i] < b.f[i] ? b.f[i] : a.f[i])
 VERSOR_FLOAT4_LANEWISE(copy_sign_of, std::signbit(b.f[i]) ? -a.f[i] : a.f[i])
 #undef VERSOR_FLOAT4_LANEWISE
-inline Float4 sqrt(Float4 a) {
-  return {{std::sqrt(a.f[0]), std::sqrt(a.f[1]), std::sqrt(a.f[2]), std::sqrt(a.f[3])}};
-}
 template <int L0, int L1, int L2, int L3>
 inline Float4 shuffle(Float4 a) {
   return {{a.f[L0], a.f[L1], a.f[L2], a.f[L3]}};

@@ -85,8 +85,7 @@ inline void store(Spatial& s, const SpatialRegisters& r) {
 
 inline vec3 Spatial::apply_point(const vec3& p) const {
   const simd::SpatialRegisters s = simd::load(*this);
-  const simd::Columns c =
-      simd::scaled(simd::rotation_columns(s.rotation), simd::splat_lane<3>(s.position_scale));
+  const simd::Columns c = simd::scaled_rotation_columns(s);
   vec3 out;
   simd::store3(&out.x, simd::apply_columns(c, &p.x, s.position_scale));
   return out;
@@ -94,8 +93,7 @@ inline vec3 Spatial::apply_point(const vec3& p) const {
 
 inline vec3 Spatial::apply_vector(const vec3& v) const {
   const simd::SpatialRegisters s = simd::load(*this);
-  const simd::Columns c =
-      simd::scaled(simd::rotation_columns(s.rotation), simd::splat_lane<3>(s.position_scale));
+  const simd::Columns c = simd::scaled_rotation_columns(s);
   vec3 out;
   simd::store3(&out.x, simd::apply_columns(c, &v.x, simd::splat(0.0f)));
   return out;

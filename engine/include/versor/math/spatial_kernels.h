@@ -100,13 +100,18 @@ struct SpatialRegisters {
   Float4 position_scale;
 };
 
+// The columns of the spatial's rotation times its scale: its linear part.
+inline Columns scaled_rotation_columns(const SpatialRegisters& s) {
+  return scaled(rotation_columns(s.rotation), splat_lane<3>(s.position_scale));
+}
+
 // combine(outer, inner) with the rotation expanded: rotation = outer.q * inner.q,
 // position = outer.q applied to inner.position * outer.scale, plus outer.position,
 // scale = outer.scale * inner.scale.
 inline SpatialRegisters combine_expanded(const SpatialRegisters& outer,
                                          const SpatialRegisters& inner) {
   const Float4 scale = splat_lane<3>(outer.position_scale);
-  Columns c = scaled(rotation_columns(outer.rotation), scale);
+  Columns c = scaled_rotation_columns(outer);
   // Column x's lane 3 carries outer.scale and the offset's lane 3 is zero, so lane 3 of the
   // result is outer.scale * inner.scale: scale combined in the same multiply-adds.
   c.x = with_w(c.x, scale);
