@@ -82,7 +82,8 @@ options:
 )";
 
 // The scene lit by `count` point lights instead of its rig light: on a ring above the centre of its
-// bounds, as bright at the centre as the rig's sun, each reaching across the whole scene.
+// bounds, their intensities sharing one total that grows with the scene's size squared, each
+// reaching across the whole scene.
 versor::Scene lit_by_ring(versor::Scene scene, uint32_t count) {
   const versor::Bounds b = versor::world_bounds(scene);
   const versor::vec3 centre = 0.5f * (b.min + b.max);
