@@ -10,7 +10,8 @@ set(VERSOR_MATH_SOURCES
     math/dual_quaternion.cpp
     math/tangent_frame.cpp
     math/perspective.cpp
-    math/quaternion_packing.cpp)
+    math/quaternion_packing.cpp
+    math/compact_frame.cpp)
 
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
@@ -95,7 +96,10 @@ target_include_directories(versor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>  # versor/version.h
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR})
+# The compact frame's decoder must give the GLSL twin's bits: no fused multiply-adds.
+set_source_files_properties(math/compact_frame.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# shared/compact_frame.h: the compact vertex encoding's constants, which the GLSL decoder shares.
+target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
 target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY}
                                         meshoptimizer::meshoptimizer draco::draco)
 versor_set_warnings(versor_core)

@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
+#include "compact_frame.glsl"
 #include "gbuffer_packing.glsl"
 #include "quat.glsl"
 #include "shared/quat_parity.h"
@@ -43,5 +44,6 @@ void main() {
   o.packed_frame = uvec4(bits, 0u, 0u, 0u);
   o.unpacked_frame = unpack_frame_32(bits, unpacked_handedness);
   o.with_normal = qtangent_with_normal(c.quat_a, h, normalize(c.vector.xyz));
+  o.compact_frame = decode_compact_frame(c.compact_frame.x, c.compact_frame.y != 0u);
   outputs[i] = o;
 }

@@ -19,34 +19,38 @@ struct ParityInput {
   vec4 vector;  // xyz: a vector / point, w: handedness (+1 / -1)
   GpuSpatial spatial_a;
   GpuSpatial spatial_b;
-  vec4 weights;     // x, y: blend weights of spatial_a and spatial_b
-  vec4 projection;  // as GpuCamera.projection
+  vec4 weights;         // x, y: blend weights of spatial_a and spatial_b
+  vec4 projection;      // as GpuCamera.projection
+  uvec4 compact_frame;  // x: CompactFrame.bits, y: CompactFrame.negated (encode_compact_frame)
 };
 
 struct ParityOutput {
   vec4 qmul_ab;
   vec4 qinv_a;
-  vec4 qrot_a;         // xyz: qrot(quat_a, vector)
-  vec4 trans_for_a;    // xyz
-  vec4 trans_inv_a;    // xyz
+  vec4 qrot_a;       // xyz: qrot(quat_a, vector)
+  vec4 trans_for_a;  // xyz
+  vec4 trans_inv_a;  // xyz
   GpuSpatial combine_ab;
-  vec4 dq_apply_a;     // xyz: dual_quat(spatial_a) applied to vector * scale_a
-  vec4 dq_blend_ab;    // xyz: blend of dual_quat(a), dual_quat(b) applied to vector
-  vec4 to_tangent;     // xyz: vector in the tangent space (quat_a, handedness)
-  vec4 from_tangent;   // xyz: vector from that tangent space back to object space
-  vec4 projected;      // clip-space position of vector seen as a camera-space point
-  uvec4 packed_frame;  // x: pack_frame_32(quat_a, handedness)
-  vec4 unpacked_frame; // unpack_frame_32 of x: the quaternion (handedness checked through x)
-  vec4 with_normal;    // qtangent_with_normal(quat_a, handedness, normalize(vector))
+  vec4 dq_apply_a;      // xyz: dual_quat(spatial_a) applied to vector * scale_a
+  vec4 dq_blend_ab;     // xyz: blend of dual_quat(a), dual_quat(b) applied to vector
+  vec4 to_tangent;      // xyz: vector in the tangent space (quat_a, handedness)
+  vec4 from_tangent;    // xyz: vector from that tangent space back to object space
+  vec4 projected;       // clip-space position of vector seen as a camera-space point
+  uvec4 packed_frame;   // x: pack_frame_32(quat_a, handedness)
+  vec4 unpacked_frame;  // unpack_frame_32 of x: the quaternion (handedness checked through x)
+  vec4 with_normal;     // qtangent_with_normal(quat_a, handedness, normalize(vector))
+  vec4 compact_frame;   // decode_compact_frame of the input's compact_frame
 };
 
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 144);
+VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 160);
+VERSOR_CHECK_OFFSET(versor::shader::ParityInput, compact_frame, 144);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, spatial_a, 48);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, weights, 112);
-VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 240);
+VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 256);
+VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, compact_frame, 240);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, packed_frame, 192);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, combine_ab, 80);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, projected, 176);

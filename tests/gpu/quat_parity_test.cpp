@@ -16,6 +16,7 @@
 #include "versor/gpu/context.h"
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
+#include "versor/math/compact_frame.h"
 #include "versor/math/dual_quaternion.h"
 #include "versor/math/perspective.h"
 #include "versor/math/quaternion_packing.h"
@@ -45,6 +46,8 @@ ParityInput make_input(test::RandomMath& random, bool orthographic) {
   in.quat_a = to_vec4(random.rotation());
   in.quat_b = to_vec4(random.rotation());
   in.vector = vec4(random.vector(10.0f), random.sign());
+  const CompactFrame compact = encode_compact_frame(random.rotation());
+  in.compact_frame = glm::uvec4(compact.bits, compact.negated ? 1u : 0u, 0u, 0u);
   const Spatial a = random.spatial();
   Spatial b = random.spatial();
   // The blend's hemisphere test must not sit on a knife edge where float noise picks the side.
@@ -107,7 +110,7 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
   });
   const auto* outputs = static_cast<const ParityOutput*>(output_buffer.mapped());
 
-  size_t packed_mismatches = 0;
+  size_t packed_mismatches = 0, compact_mismatches = 0;
   std::map<std::string, float> worst;
   std::map<std::string, uint32_t> worst_case;
   const auto check = [&](const char* name, uint32_t i, const vec4& gpu, const vec4& cpu) {
@@ -143,6 +146,10 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     check("project_view", i, out.projected, project_view(in.projection, v));
     check("qtangent_with_normal", i, out.with_normal,
           to_vec4(with_normal(frame, glm::normalize(v)).rotation));
+    const quat compact =
+        decode_compact_frame(CompactFrame{in.compact_frame.x, in.compact_frame.y != 0});
+    compact_mismatches += std::memcmp(&out.compact_frame, &to_vec4(compact)[0], sizeof(vec4)) != 0;
+    check("decode_compact_frame", i, out.compact_frame, to_vec4(compact));
     const uint32_t bits = pack_frame_32(frame);
     packed_mismatches += out.packed_frame.x != bits;
     check("unpack_frame_32", i, out.unpacked_frame,
@@ -153,6 +160,11 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
   std::printf("pack_frame_32: %zu of %u cases differ in some bit from the C++ packing\n",
               packed_mismatches, kCases);
   EXPECT_LT(packed_mismatches, kCases / 1000);
+  // The compact vertex frame's decoder is one multiply and one subtract per component, a sum of
+  // squares and a square root, marked precise in GLSL: on this driver it gives the same bits.
+  std::printf("decode_compact_frame: %zu of %u cases differ in some bit from the C++ decoder\n",
+              compact_mismatches, kCases);
+  EXPECT_EQ(compact_mismatches, 0u);
   std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n",
               kCases);
   for (const auto& [name, error] : worst) {

@@ -1,0 +1,111 @@
+#include "versor/math/compact_frame.h"
+
+#include <bit>
+#include <cmath>
+
+#include "shared/compact_frame.h"
+
+namespace versor {
+
+namespace {
+
+constexpr int kBits = VERSOR_COMPACT_FRAME_COMPONENT_BITS;
+constexpr uint32_t kMaxCode = (1u << kBits) - 1u;
+constexpr float kRange = std::bit_cast<float>(VERSOR_COMPACT_FRAME_RANGE_BITS);
+constexpr float kStep = std::bit_cast<float>(VERSOR_COMPACT_FRAME_STEP_BITS);
+
+// The quaternion as x y z w made positive in its largest component, that component's index, and
+// whether it had to be negated.
+struct Prepared {
+  vec4 q;
+  int largest = 0;
+  bool negated = false;
+};
+
+Prepared prepare(const quat& rotation) {
+  Prepared p{to_vec4(rotation)};
+  for (int i = 1; i < 4; ++i)
+    if (std::abs(p.q[i]) > std::abs(p.q[p.largest])) p.largest = i;
+  p.negated = p.q[p.largest] < 0.0f;
+  if (p.negated) p.q = -p.q;
+  return p;
+}
+
+uint32_t nearest_code(float v) {
+  const float unit = glm::clamp((v + kRange) / (2.0f * kRange), 0.0f, 1.0f);
+  return uint32_t(std::floor(unit * float(kMaxCode) + 0.5f));
+}
+
+uint32_t pack(const uint32_t codes[3], int largest) {
+  return codes[0] | codes[1] << kBits | codes[2] << (2 * kBits) |
+         uint32_t(largest) << VERSOR_COMPACT_FRAME_INDEX_SHIFT;
+}
+
+glm::dvec3 rotate_double(const quat& q, const glm::dvec3& v) {
+  const glm::dquat d(q.w, q.x, q.y, q.z);
+  return d * v;
+}
+
+}  // namespace
+
+CompactFrame encode_compact_frame_rounded(const quat& q) {
+  const Prepared p = prepare(q);
+  uint32_t codes[3];
+  for (int i = 0, k = 0; i < 4; ++i)
+    if (i != p.largest) codes[k++] = nearest_code(p.q[i]);
+  return {pack(codes, p.largest), p.negated};
+}
+
+CompactFrame encode_compact_frame(const quat& q) {
+  const Prepared p = prepare(q);
+  uint32_t nearest[3];
+  for (int i = 0, k = 0; i < 4; ++i)
+    if (i != p.largest) nearest[k++] = nearest_code(p.q[i]);
+  CompactFrame best{pack(nearest, p.largest), p.negated};
+  double best_error = 1e30;
+  for (int step = 0; step < 27; ++step) {
+    const int offset[3] = {step % 3 - 1, step / 3 % 3 - 1, step / 9 - 1};
+    uint32_t codes[3];
+    bool valid = true;
+    for (int k = 0; k < 3; ++k) {
+      const int code = int(nearest[k]) + offset[k];
+      valid = valid && code >= 0 && code <= int(kMaxCode);
+      codes[k] = uint32_t(code);
+    }
+    if (!valid) continue;
+    const CompactFrame candidate{pack(codes, p.largest), p.negated};
+    const FrameAngleError e = frame_angle_error(q, decode_compact_frame(candidate));
+    const double error = std::max(e.normal_degrees, e.tangent_degrees);
+    if (error < best_error) {
+      best_error = error;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+quat decode_compact_frame(CompactFrame frame) {
+  const int largest = int(frame.bits >> VERSOR_COMPACT_FRAME_INDEX_SHIFT);
+  vec4 q(0.0f);
+  float sum = 0.0f;
+  for (int i = 0, k = 0; i < 4; ++i) {
+    if (i == largest) continue;
+    const uint32_t code = (frame.bits >> (k * kBits)) & kMaxCode;
+    q[i] = float(code) * kStep - kRange;
+    sum += q[i] * q[i];
+    ++k;
+  }
+  q[largest] = std::sqrt(std::max(0.0f, 1.0f - sum));
+  return from_vec4(frame.negated ? -q : q);
+}
+
+FrameAngleError frame_angle_error(const quat& a, const quat& b) {
+  const auto angle = [](const glm::dvec3& u, const glm::dvec3& v) {
+    return glm::degrees(std::atan2(glm::length(glm::cross(u, v)), glm::dot(u, v)));
+  };
+  const glm::dvec3 z(0, 0, 1), x(1, 0, 0);
+  return {angle(rotate_double(a, z), rotate_double(b, z)),
+          angle(rotate_double(a, x), rotate_double(b, x))};
+}
+
+}  // namespace versor
