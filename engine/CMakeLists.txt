@@ -22,7 +22,8 @@ set(VERSOR_GEOMETRY_SOURCES
     geometry/hemisphere.cpp
     geometry/tangent_generation.cpp
     geometry/vertex_streams.cpp
-    geometry/vertex_encoding.cpp)
+    geometry/vertex_encoding.cpp
+    geometry/compact_vertices.cpp)
 
 set(VERSOR_SCENE_SOURCES
     scene/camera.cpp
@@ -98,8 +99,11 @@ target_include_directories(versor_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The compact frame's decoder must give the GLSL twin's bits: no fused multiply-adds.
 set_source_files_properties(math/compact_frame.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# shared/compact_frame.h: the compact vertex encoding's constants, which the GLSL decoder shares.
-target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/shaders)
+target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR})
+# shared/compact_*.h: the compact vertex layout and constants, which the GLSL decoders share.
+target_include_directories(versor_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/shaders>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/versor-shaders>)
 target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY}
                                         meshoptimizer::meshoptimizer draco::draco)
 versor_set_warnings(versor_core)

@@ -36,9 +36,11 @@ versor_add_gtest(versor_cpu_tests
   geometry/procedural_mesh_test.cpp
   geometry/mesh_test.cpp
   geometry/hemisphere_test.cpp
+  geometry/compact_vertices_test.cpp
   geometry/tangent_generation_test.cpp
   tools/image_metric_test.cpp
   scene/gltf_import_test.cpp
+  scene/compact_vertices_models_test.cpp
   scene/vsr_format_test.cpp
   scene/gltf_bad_input_test.cpp
   scene/gltf_features_test.cpp

@@ -10,7 +10,8 @@ namespace versor {
 namespace {
 
 constexpr int kBits = VERSOR_COMPACT_FRAME_COMPONENT_BITS;
-constexpr uint32_t kMaxCode = (1u << kBits) - 1u;
+constexpr uint32_t kMaxCode = VERSOR_COMPACT_FRAME_MAX_CODE;
+constexpr uint32_t kCodeMask = (1u << kBits) - 1u;
 constexpr float kRange = std::bit_cast<float>(VERSOR_COMPACT_FRAME_RANGE_BITS);
 constexpr float kStep = std::bit_cast<float>(VERSOR_COMPACT_FRAME_STEP_BITS);
 
@@ -32,8 +33,7 @@ Prepared prepare(const quat& rotation) {
 }
 
 uint32_t nearest_code(float v) {
-  const float unit = glm::clamp((v + kRange) / (2.0f * kRange), 0.0f, 1.0f);
-  return uint32_t(std::floor(unit * float(kMaxCode) + 0.5f));
+  return uint32_t(glm::clamp(std::floor((v + kRange) / kStep + 0.5f), 0.0f, float(kMaxCode)));
 }
 
 uint32_t pack(const uint32_t codes[3], int largest) {
@@ -63,6 +63,8 @@ CompactFrame encode_compact_frame(const quat& q) {
     if (i != p.largest) nearest[k++] = nearest_code(p.q[i]);
   CompactFrame best{pack(nearest, p.largest), p.negated};
   double best_error = 1e30;
+  // A wider search (two codes either way) and dropping another component where all four are
+  // near 1/2 in magnitude were measured too: neither lowered the worst error.
   for (int step = 0; step < 27; ++step) {
     const int offset[3] = {step % 3 - 1, step / 3 % 3 - 1, step / 9 - 1};
     uint32_t codes[3];
@@ -90,7 +92,7 @@ quat decode_compact_frame(CompactFrame frame) {
   float sum = 0.0f;
   for (int i = 0, k = 0; i < 4; ++i) {
     if (i == largest) continue;
-    const uint32_t code = (frame.bits >> (k * kBits)) & kMaxCode;
+    const uint32_t code = (frame.bits >> (k * kBits)) & kCodeMask;
     q[i] = float(code) * kStep - kRange;
     sum += q[i] * q[i];
     ++k;

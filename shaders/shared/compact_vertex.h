@@ -1,0 +1,37 @@
+// The compact vertex stream of the quaternion pipeline (engine/geometry/compact_vertices.cpp
+// writes it; the vertex and compute passes decode it). One vertex with one UV set is 16 bytes,
+// read as a uvec4:
+//   x  bits 0-15 position x, bits 16-31 position y      (unorm16 within the mesh's bounds)
+//   y  bits 0-15 position z, bits 16-31 the flags below
+//   z  the tangent frame: CompactFrame.bits (shared/compact_frame.h)
+//   w  bits 0-15 TEXCOORD_0 u, bits 16-31 v              (unorm16 within the set's range)
+// Each further UV set is one more uint per vertex (u, v as above) in a stream of its own.
+// A coordinate decodes as origin + code * step, with the mesh's GpuCompactRanges.
+#ifndef VERSOR_SHARED_COMPACT_VERTEX_H
+#define VERSOR_SHARED_COMPACT_VERTEX_H
+
+#include "prelude.h"
+
+#define VERSOR_COMPACT_VERTEX_BYTES 16
+#define VERSOR_COMPACT_UV_BYTES 4
+// Flags (the position's fourth 16 bits).
+#define VERSOR_COMPACT_FLAG_MIRRORED 1u  // handedness -1
+#define VERSOR_COMPACT_FLAG_NEGATED 2u   // the frame quaternion is minus the one the bits decode to
+
+VERSOR_SHARED_BEGIN
+
+// How a mesh's codes map back to coordinates: value = origin + code * step, per component.
+struct GpuCompactRanges {
+  vec4 position_origin;  // xyz; w unused
+  vec4 position_step;    // xyz; w unused
+  vec4 uv_ranges[4];     // TEXCOORD_n: xy origin, zw step
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCompactRanges, 96);
+VERSOR_CHECK_OFFSET(versor::shader::GpuCompactRanges, uv_ranges, 32);
+#endif
+
+#endif
