@@ -148,7 +148,8 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
           to_vec4(with_normal(frame, glm::normalize(v)).rotation));
     const quat compact =
         decode_compact_frame(CompactFrame{in.compact_frame.x, in.compact_frame.y != 0});
-    compact_mismatches += std::memcmp(&out.compact_frame, &to_vec4(compact)[0], sizeof(vec4)) != 0;
+    // The same floats: equal values (a zero may come back as -0 on one side and +0 on the other).
+    compact_mismatches += out.compact_frame != to_vec4(compact);
     check("decode_compact_frame", i, out.compact_frame, to_vec4(compact));
     const uint32_t bits = pack_frame_32(frame);
     packed_mismatches += out.packed_frame.x != bits;
@@ -161,8 +162,8 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
               packed_mismatches, kCases);
   EXPECT_LT(packed_mismatches, kCases / 1000);
   // The compact vertex frame's decoder is one multiply and one subtract per component, a sum of
-  // squares and a square root, marked precise in GLSL: on this driver it gives the same bits.
-  std::printf("decode_compact_frame: %zu of %u cases differ in some bit from the C++ decoder\n",
+  // squares and a square root, marked precise in GLSL: on this driver it gives the same floats.
+  std::printf("decode_compact_frame: %zu of %u cases differ in some value from the C++ decoder\n",
               compact_mismatches, kCases);
   EXPECT_EQ(compact_mismatches, 0u);
   std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n",
