@@ -222,6 +222,11 @@ versor_add_run(cli.convert_bad_gltf_scene 1 "--gltf-scene wants a whole number"
 versor_add_run(cli.convert_missing_gltf_scene 2 "MultipleScenes.gltf has 2 scene\\(s\\); there is no scene 5"
                versor-convert ${VERSOR_DEFAULT_ASSETS}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
                -o ${CMAKE_BINARY_DIR}/unused.vsr)
+# The compact vertex stream's bytes and errors: CesiumMan is skinned (16 + 4 joints + 4 weights).
+versor_add_run(cli.convert_compact_stats 0
+               "compact vertex stream: 24.0 bytes per vertex \\(float: 72.0\\); max error normal 0.1[0-4][0-9], tangent 0.1[0-4][0-9] degrees, position 0.50 and UV 0.50 quantization steps.*; 0 quaternion signs lost"
+               versor-convert ${VERSOR_DEFAULT_ASSETS}/CesiumMan/CesiumMan.glb
+               --stats-json ${CMAKE_BINARY_DIR}/CesiumMan-stats.json)
 versor_add_run(cli.view_missing_gltf_scene 2 "MultipleScenes.gltf has 2 scene\\(s\\); there is no scene 5"
                versor-view ${VERSOR_DEFAULT_ASSETS}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
                --headless --out ${CMAKE_BINARY_DIR}/unused.png)

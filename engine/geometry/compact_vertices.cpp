@@ -111,6 +111,13 @@ size_t CompactVertices::bytes_per_vertex() const {
   return bytes;
 }
 
+size_t float_vertex_bytes(const Mesh& mesh) {
+  size_t bytes = 16 + 16;
+  for (const std::vector<vec2>* set : mesh.uv_sets())
+    bytes += set == &mesh.uvs || !set->empty() ? 8 : 0;
+  return bytes + (mesh.joints.empty() ? 0 : 32) + (mesh.joints1.empty() ? 0 : 32);
+}
+
 CompactVertices compact_vertices(const Mesh& mesh) {
   assert(!mesh.positions.empty());
   CompactVertices out;

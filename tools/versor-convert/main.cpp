@@ -13,6 +13,7 @@
 
 #include "command_line.h"
 #include "versor/error.h"
+#include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/vertex_encoding.h"
 #include "versor/scene/gltf_export.h"
 #include "versor/scene/gltf_import.h"
@@ -36,7 +37,8 @@ options:
                              buffers and images as files beside it
   --stats-json FILE.json     write per-primitive statistics: vertices and faces before and after,
                              triangles by number of negative quaternion pairs, odd triangles,
-                             clones and edge splits, frame source and errors, encoding errors
+                             clones and edge splits, frame source and errors, encoding errors,
+                             and the compact vertex stream's bytes per vertex and errors
   --no-sign-choice           take every quaternion with w >= 0 instead of choosing signs over
                              the mesh (plain Algorithm 2.2; for comparison)
   --no-hemisphere            skip the hemisphere preprocessing (the output is then unsafe for
@@ -128,12 +130,27 @@ int main(int argc, char** argv) {
       versor::export_processed_gltf(input, scene, report.primitives.size(), gltf_output);
 
     size_t vertices_in = 0, vertices_out = 0, faces_in = 0, faces_out = 0, odd = 0;
+    size_t compact_bytes = 0, float_bytes = 0;
+    versor::CompactEncodingError compact_worst;
     nlohmann::json primitives = nlohmann::json::array();
     for (size_t i = 0; i < report.primitives.size(); ++i) {
       const versor::PrimitiveReport& p = report.primitives[i];
       const versor::Mesh& mesh = scene.meshes[i];
       const auto encoding =
           versor::measure_encoding_error(mesh.frames, versor::FrameEncoding::snorm16);
+      const versor::CompactVertices compact = versor::compact_vertices(mesh);
+      const versor::CompactEncodingError c = versor::measure_compact_error(mesh, compact);
+      compact_bytes += compact.bytes_per_vertex() * mesh.vertex_count();
+      float_bytes += versor::float_vertex_bytes(mesh) * mesh.vertex_count();
+      compact_worst.max_normal_degrees =
+          std::max(compact_worst.max_normal_degrees, c.max_normal_degrees);
+      compact_worst.max_tangent_degrees =
+          std::max(compact_worst.max_tangent_degrees, c.max_tangent_degrees);
+      compact_worst.max_position_steps =
+          std::max(compact_worst.max_position_steps, c.max_position_steps);
+      compact_worst.max_uv_steps = std::max(compact_worst.max_uv_steps, c.max_uv_steps);
+      compact_worst.max_weight = std::max(compact_worst.max_weight, c.max_weight);
+      compact_worst.quaternion_sign_changes += c.quaternion_sign_changes;
       const auto& h = p.hemisphere;
       vertices_in += p.vertices_in, faces_in += p.faces_in, odd += h.odd_triangles;
       vertices_out += mesh.vertex_count(), faces_out += mesh.triangle_count();
@@ -155,7 +172,19 @@ int main(int argc, char** argv) {
                             {"max_normal_error_degrees", p.frames.max_normal_error_degrees},
                             {"max_tangent_error_degrees", p.frames.max_tangent_error_degrees},
                             {"snorm16_max_normal_error_degrees", encoding.max_normal_degrees},
-                            {"snorm16_max_tangent_error_degrees", encoding.max_tangent_degrees}});
+                            {"snorm16_max_tangent_error_degrees", encoding.max_tangent_degrees},
+                            {"compact",
+                             {{"bytes_per_vertex", compact.bytes_per_vertex()},
+                              {"float_bytes_per_vertex", versor::float_vertex_bytes(mesh)},
+                              {"max_normal_error_degrees", c.max_normal_degrees},
+                              {"max_tangent_error_degrees", c.max_tangent_degrees},
+                              {"max_position_error", c.max_position},
+                              {"max_position_error_steps", c.max_position_steps},
+                              {"max_uv_error", c.max_uv},
+                              {"max_uv_error_steps", c.max_uv_steps},
+                              {"max_weight_error", c.max_weight},
+                              {"quaternion_sign_changes", c.quaternion_sign_changes},
+                              {"wide_joints", compact.influences.wide_joints}}}});
     }
     std::printf(
         "%s: %zu primitives, %zu -> %zu vertices (%+.2f%%), %zu -> %zu faces (%+.3f%%), %zu odd "
@@ -163,6 +192,18 @@ int main(int argc, char** argv) {
         input.c_str(), report.primitives.size(), vertices_in, vertices_out,
         100.0 * (double(vertices_out) / double(vertices_in) - 1.0), faces_in, faces_out,
         100.0 * (double(faces_out) / double(faces_in) - 1.0), odd, double(faces_in) / seconds);
+    const double compact_average =
+        vertices_out ? double(compact_bytes) / double(vertices_out) : 0.0;
+    const double float_average = vertices_out ? double(float_bytes) / double(vertices_out) : 0.0;
+    std::printf(
+        "compact vertex stream: %.1f bytes per vertex (float: %.1f); max error normal %.3f, "
+        "tangent "
+        "%.3f degrees, position %.2f and UV %.2f quantization steps, skin weight %.4f; %zu "
+        "quaternion signs lost\n",
+        compact_average, float_average, compact_worst.max_normal_degrees,
+        compact_worst.max_tangent_degrees, compact_worst.max_position_steps,
+        compact_worst.max_uv_steps, compact_worst.max_weight,
+        compact_worst.quaternion_sign_changes);
     if (!output.empty()) std::printf("wrote %s\n", output.c_str());
     if (!gltf_output.empty()) std::printf("wrote %s\n", gltf_output.c_str());
     if (!stats_path.empty()) {
@@ -174,6 +215,8 @@ int main(int argc, char** argv) {
           {"frame_bytes_per_vertex",
            {{"float32", versor::frame_bytes_per_vertex(versor::FrameEncoding::float32)},
             {"snorm16", versor::frame_bytes_per_vertex(versor::FrameEncoding::snorm16)}}},
+          {"compact_bytes_per_vertex", compact_average},
+          {"float_bytes_per_vertex", float_average},
           {"mirrored_nodes", report.mirrored_nodes},
           {"primitives", primitives}};
       std::ofstream out(stats_path);

@@ -44,6 +44,10 @@ struct CompactVertices {
   size_t bytes_per_vertex() const;
 };
 
+// Bytes per vertex of the same streams in float (the chapter's layout, section 2.7.2): position
+// + handedness 16, quaternion 16, 8 per UV set, 32 per set of four skin influences.
+size_t float_vertex_bytes(const Mesh& mesh);
+
 // Encodes `mesh`'s vertices. Precondition: validate(mesh) passes (unit quaternions, finite values).
 CompactVertices compact_vertices(const Mesh& mesh);
 
