@@ -22,14 +22,14 @@ layout(location = 5 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_color;  // COLOR_
 layout(location = 6 + VERSOR_FORWARD_LIGHT_SLOTS) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
 
 void main() {
-  vec4 position_handedness = positions[gl_VertexIndex];
+  QuatVertex vertex = pull_vertex(gl_VertexIndex, draw.float_streams);
   GpuSpatial node = nodes[draw.node_index + gl_InstanceIndex];
-  vec3 world = trans_for(position_handedness.xyz, node);
+  vec3 world = trans_for(vertex.position, node);
   vec3 camera_space = trans_inv(world, view.camera.camera_to_world);
   gl_Position = project_view(camera_space, view.camera.projection);
 
-  vec4 world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
-  float handedness = position_handedness.w;
+  vec4 world_to_tangent = qtangent_world(vertex.frame, node.rotation);
+  float handedness = vertex.handedness;
   out_view_tangent = qtangent_from_object(world_to_tangent, handedness, toward_eye(view, world));
   for (int i = 0; i < VERSOR_FORWARD_LIGHT_SLOTS; ++i) {
     out_light_tangent[i] = qtangent_from_object(world_to_tangent, handedness, to_light(view.lights[i], world));
@@ -37,7 +37,7 @@ void main() {
   out_world = world;
   out_world_to_tangent = world_to_tangent;
   out_handedness = handedness;
-  out_color = colors[gl_VertexIndex];
-  out_uv23 = vec4(uvs2[gl_VertexIndex], uvs3[gl_VertexIndex]);
-  out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
+  out_color = vertex.color;
+  out_uv23 = vertex.uv23;
+  out_uv = vertex.uv01;
 }

@@ -7,12 +7,9 @@
 // surface basis into UV textures").
 
 #include "quat.glsl"
-#include "shared/forward.h"
+#include "quat_vertex_streams.glsl"
 #include "shared/surface_bake.h"
 
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer Frames { vec4 frames[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes { GpuSpatial nodes[]; };
 layout(push_constant) uniform BakeBlock { GpuBakeConstants bake; };
 
@@ -21,11 +18,11 @@ layout(location = 1) out vec4 out_world_to_tangent;
 layout(location = 2) out float out_handedness;
 
 void main() {
-  vec4 position_handedness = positions[gl_VertexIndex];
+  QuatVertex vertex = pull_vertex(gl_VertexIndex, bake.draw.float_streams);
   GpuSpatial node = nodes[bake.draw.node_index];
-  out_world = trans_for(position_handedness.xyz, node);
-  out_world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
-  out_handedness = position_handedness.w;
-  vec2 uv = (uvs[gl_VertexIndex] - bake.uv_rect.xy) / (bake.uv_rect.zw - bake.uv_rect.xy);
+  out_world = trans_for(vertex.position, node);
+  out_world_to_tangent = qtangent_world(vertex.frame, node.rotation);
+  out_handedness = vertex.handedness;
+  vec2 uv = (vertex.uv01.xy - bake.uv_rect.xy) / (bake.uv_rect.zw - bake.uv_rect.xy);
   gl_Position = vec4(uv * 2.0 - 1.0, 0.5, 1.0);
 }

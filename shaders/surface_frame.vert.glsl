@@ -19,14 +19,14 @@ layout(location = 4) out vec4 out_color;  // COLOR_0
 layout(location = 5) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
 
 void main() {
-  vec4 position_handedness = positions[gl_VertexIndex];
+  QuatVertex vertex = pull_vertex(gl_VertexIndex, draw.float_streams);
   GpuSpatial node = nodes[draw.node_index + gl_InstanceIndex];
-  vec3 world = trans_for(position_handedness.xyz, node);
+  vec3 world = trans_for(vertex.position, node);
   gl_Position = project_view(trans_inv(world, view.camera.camera_to_world), view.camera.projection);
-  out_world_to_tangent = qtangent_world(frames[gl_VertexIndex], node.rotation);
-  out_handedness = position_handedness.w;
+  out_world_to_tangent = qtangent_world(vertex.frame, node.rotation);
+  out_handedness = vertex.handedness;
   out_world = world;
-  out_color = colors[gl_VertexIndex];
-  out_uv23 = vec4(uvs2[gl_VertexIndex], uvs3[gl_VertexIndex]);
-  out_uv = vec4(uvs[gl_VertexIndex], uvs1[gl_VertexIndex]);
+  out_color = vertex.color;
+  out_uv23 = vertex.uv23;
+  out_uv = vertex.uv01;
 }

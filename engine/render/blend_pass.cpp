@@ -56,7 +56,7 @@ void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D ex
           : tbn_draw_descriptors(scene, draw, textures))
         .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
     vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(draw.constants), &draw.constants);
-    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
     if (draw.double_sided) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                         (quat ? quat_back_ : tbn_back_).handle());

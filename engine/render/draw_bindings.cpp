@@ -1,8 +1,10 @@
 #include "versor/render/draw_bindings.h"
 
+#include "shared/compact_vertex.h"
 #include "shared/environment.h"
 #include "shared/forward.h"
 #include "shared/forward_tbn.h"
+#include "versor/error.h"
 
 namespace versor::render {
 
@@ -19,7 +21,9 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 namespace {
 
 // The bindings every draw has (shared/draw.h), then the tangent path's vertex buffers.
-std::vector<gpu::DescriptorBinding> draw_bindings(std::initializer_list<uint32_t> vertex_buffers) {
+std::vector<gpu::DescriptorBinding> draw_bindings(
+    std::initializer_list<uint32_t> vertex_buffers,
+    std::initializer_list<uint32_t> vertex_uniforms = {}) {
   std::vector<gpu::DescriptorBinding> bindings{
       {VERSOR_DRAW_BINDING_VIEW, kUniform, kVertex | kFragment},
       {VERSOR_DRAW_BINDING_MATERIALS, kStorage, kFragment},
@@ -30,6 +34,7 @@ std::vector<gpu::DescriptorBinding> draw_bindings(std::initializer_list<uint32_t
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kFragment});
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kFragment});
   for (uint32_t binding : vertex_buffers) bindings.push_back({binding, kStorage, kVertex});
+  for (uint32_t binding : vertex_uniforms) bindings.push_back({binding, kUniform, kVertex});
   return bindings;
 }
 
@@ -63,10 +68,13 @@ void push_environment(gpu::DescriptorPush& push, const Environment& environment)
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
   return gpu::PipelineLayout(
       context,
-      draw_bindings({VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
-                     VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1,
-                     VERSOR_FORWARD_BINDING_NODES, VERSOR_FORWARD_BINDING_COLORS,
-                     VERSOR_FORWARD_BINDING_UVS2, VERSOR_FORWARD_BINDING_UVS3}),
+      draw_bindings(
+          {VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
+           VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1, VERSOR_FORWARD_BINDING_NODES,
+           VERSOR_FORWARD_BINDING_COLORS, VERSOR_FORWARD_BINDING_UVS2, VERSOR_FORWARD_BINDING_UVS3,
+           VERSOR_FORWARD_BINDING_COMPACT, VERSOR_FORWARD_BINDING_COMPACT_UVS1,
+           VERSOR_FORWARD_BINDING_COMPACT_UVS2, VERSOR_FORWARD_BINDING_COMPACT_UVS3},
+          {VERSOR_FORWARD_BINDING_COMPACT_RANGES}),
       push_constant_size, kVertex | kFragment);
 }
 
@@ -87,30 +95,41 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
   const GpuMorphedInstance* morphed =
       draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
+  // Every binding needs a buffer; those the draw's streams leave unread get the compact stream.
+  const auto or_compact = [&](const gpu::Buffer& b) {
+    return (b.handle() != VK_NULL_HANDLE ? b : mesh.compact).handle();
+  };
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures);
   push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage,
-              (skinned   ? skinned->positions
-               : morphed ? morphed->positions
-                         : mesh.positions)
-                  .handle())
+              or_compact(skinned   ? skinned->positions
+                         : morphed ? morphed->positions
+                                   : mesh.positions))
       .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage,
-              (skinned   ? skinned->frames
-               : morphed ? morphed->frames
-                         : mesh.frames)
-                  .handle())
-      .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, mesh.uvs.handle())
-      .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, mesh.uvs1.handle())
+              or_compact(skinned   ? skinned->frames
+                         : morphed ? morphed->frames
+                                   : mesh.frames))
+      .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, or_compact(mesh.uvs))
+      .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, or_compact(mesh.uvs1))
       .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
-      .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, mesh.colors.handle())
-      .buffer(VERSOR_FORWARD_BINDING_UVS2, kStorage, mesh.uvs2.handle())
-      .buffer(VERSOR_FORWARD_BINDING_UVS3, kStorage, mesh.uvs3.handle());
+      .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, or_compact(mesh.colors))
+      .buffer(VERSOR_FORWARD_BINDING_UVS2, kStorage, or_compact(mesh.uvs2))
+      .buffer(VERSOR_FORWARD_BINDING_UVS3, kStorage, or_compact(mesh.uvs3))
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, mesh.compact.handle())
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kUniform, mesh.compact_ranges.handle())
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS1, kStorage, or_compact(mesh.compact_uvs[0]))
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS2, kStorage, or_compact(mesh.compact_uvs[1]))
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS3, kStorage, or_compact(mesh.compact_uvs[2]));
   return push;
 }
 
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                          const GpuMaterialTextures& textures) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
+  if (!mesh.streams.covers({true, true}))
+    throw Error("scene '" + scene.name() +
+                "': the reference pipeline draws before its streams are uploaded "
+                "(GpuScene::prepare(TangentPath::tbn) first)");
   const GpuSkinnedInstance* skinned =
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
   const GpuMorphedInstance* morphed =

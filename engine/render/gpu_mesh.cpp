@@ -1,54 +1,117 @@
 #include "versor/render/gpu_mesh.h"
 
+#include <limits>
 #include <vector>
+
+#include "versor/geometry/compact_vertices.h"
 
 namespace versor::render {
 
-GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
-  validate(mesh);
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+template <class T>
+gpu::Buffer storage(gpu::Context& context, const std::vector<T>& items, const std::string& name) {
+  return gpu::create_buffer_with_data(context, std::span<const T>(items), kStorage, name);
+}
+
+void upload_float_vertices(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   std::vector<vec4> positions(mesh.vertex_count());
   std::vector<vec4> frames(mesh.vertex_count());
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     positions[v] = vec4(mesh.positions[v], mesh.frames[v].handedness);
     frames[v] = to_vec4(mesh.frames[v].rotation);
   }
-  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  GpuMesh gpu_mesh;
-  gpu_mesh.positions = gpu::create_buffer_with_data(context, std::span<const vec4>(positions),
-                                                    storage, mesh.name + " positions");
-  gpu_mesh.frames = gpu::create_buffer_with_data(context, std::span<const vec4>(frames), storage,
-                                                 mesh.name + " frames");
-  gpu_mesh.uvs = gpu::create_buffer_with_data(context, std::span<const vec2>(mesh.uvs), storage,
-                                              mesh.name + " uvs");
-  gpu_mesh.uvs1 = gpu::create_buffer_with_data(
-      context, std::span<const vec2>(mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1), storage,
-      mesh.name + " uvs1");
-  gpu_mesh.uvs2 = gpu::create_buffer_with_data(
-      context, std::span<const vec2>(mesh.uvs2.empty() ? mesh.uvs : mesh.uvs2), storage,
-      mesh.name + " uvs2");
-  gpu_mesh.uvs3 = gpu::create_buffer_with_data(
-      context, std::span<const vec2>(mesh.uvs3.empty() ? mesh.uvs : mesh.uvs3), storage,
-      mesh.name + " uvs3");
-  gpu_mesh.colors = gpu::create_buffer_with_data(
-      context,
-      std::span<const vec4>(mesh.colors.empty() ? std::vector<vec4>(mesh.vertex_count(), vec4(1.0f))
-                                                : mesh.colors),
-      storage, mesh.name + " colours");
-  gpu_mesh.indices =
-      gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices),
-                                   VK_BUFFER_USAGE_INDEX_BUFFER_BIT, mesh.name + " indices");
-  // The reference pipeline reads the source's own NORMAL and TANGENT when the mesh kept them, so
-  // that it shares nothing with the quaternion path; otherwise (older .vsr files) the frames'.
+  out.positions = storage(context, positions, mesh.name + " positions");
+  out.frames = storage(context, frames, mesh.name + " frames");
+  out.uvs = storage(context, mesh.uvs, mesh.name + " uvs");
+  out.uvs1 = storage(context, mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1, mesh.name + " uvs1");
+  out.uvs2 = storage(context, mesh.uvs2.empty() ? mesh.uvs : mesh.uvs2, mesh.name + " uvs2");
+  out.uvs3 = storage(context, mesh.uvs3.empty() ? mesh.uvs : mesh.uvs3, mesh.name + " uvs3");
+  // The float readers (the float format, the reference pipeline) take COLOR_0 as it is.
+  if (mesh.colors.empty() && out.colors.handle() == VK_NULL_HANDLE)
+    out.colors = storage(context, std::vector<vec4>(mesh.vertex_count(), vec4(1.0f)),
+                         mesh.name + " colours (white)");
+  out.streams.float_vertices = true;
+}
+
+// The reference pipeline reads the source's own NORMAL and TANGENT when the mesh kept them, so
+// that it shares nothing with the quaternion path; otherwise (older .vsr files) the frames'.
+void upload_reference(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   std::vector<vec4> normals(mesh.vertex_count()), tangents(mesh.vertex_count());
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     const ReferenceVectors r = reference_vectors(mesh, v);
     normals[v] = vec4(r.normal, 0.0f);
     tangents[v] = r.tangent;
   }
-  gpu_mesh.normals = gpu::create_buffer_with_data(context, std::span<const vec4>(normals), storage,
-                                                  mesh.name + " normals");
-  gpu_mesh.tangents = gpu::create_buffer_with_data(context, std::span<const vec4>(tangents),
-                                                   storage, mesh.name + " tangents");
+  out.normals = storage(context, normals, mesh.name + " normals");
+  out.tangents = storage(context, tangents, mesh.name + " tangents");
+  out.streams.reference = true;
+}
+
+void upload_compact(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
+  const CompactVertices compact = compact_vertices(mesh);
+  shader::GpuCompactRanges ranges = compact.ranges;
+  const auto sets = mesh.uv_sets();
+  for (size_t s = 1, stream = 0; s < sets.size(); ++s) {
+    if (sets[s]->empty()) continue;
+    ranges.streams.x |= 1u << (s - 1);
+    out.compact_uvs[s - 1] = storage(context, compact.extra_uvs[stream++],
+                                     mesh.name + " compact uvs" + std::to_string(s));
+  }
+  ranges.streams.y = mesh.colors.empty() ? 0u : 1u;
+  out.compact = storage(context, compact.vertices, mesh.name + " compact vertices");
+  out.compact_ranges = gpu::create_buffer_with_data(
+      context, std::span<const shader::GpuCompactRanges>(&ranges, 1),
+      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, mesh.name + " compact ranges");
+}
+
+void upload_indices(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
+  const std::string name = mesh.name + " indices";
+  constexpr VkBufferUsageFlags usage = VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
+  if (mesh.vertex_count() <= size_t(std::numeric_limits<uint16_t>::max()) + 1) {
+    const std::vector<uint16_t> narrow(mesh.indices.begin(), mesh.indices.end());
+    out.indices =
+        gpu::create_buffer_with_data(context, std::span<const uint16_t>(narrow), usage, name);
+    out.index_type = VK_INDEX_TYPE_UINT16;
+  } else {
+    out.indices =
+        gpu::create_buffer_with_data(context, std::span<const uint32_t>(mesh.indices), usage, name);
+    out.index_type = VK_INDEX_TYPE_UINT32;
+  }
+}
+
+}  // namespace
+
+const char* to_string(VertexFormat format) {
+  return format == VertexFormat::compact ? "compact" : "float";
+}
+
+VkDeviceSize GpuMesh::vertex_bytes() const {
+  VkDeviceSize bytes = 0;
+  for (const gpu::Buffer* b :
+       {&compact, &compact_uvs[0], &compact_uvs[1], &compact_uvs[2], &colors, &positions, &frames,
+        &uvs, &uvs1, &uvs2, &uvs3, &normals, &tangents, &joints, &weights, &morph_deltas})
+    bytes += b->handle() != VK_NULL_HANDLE ? b->size() : 0;
+  return bytes;
+}
+
+void add_streams(gpu::Context& context, GpuMesh& gpu_mesh, const Mesh& mesh, MeshStreams streams) {
+  if (streams.float_vertices && !gpu_mesh.streams.float_vertices)
+    upload_float_vertices(context, gpu_mesh, mesh);
+  if (streams.reference && !gpu_mesh.streams.reference) upload_reference(context, gpu_mesh, mesh);
+}
+
+GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams) {
+  validate(mesh);
+  GpuMesh gpu_mesh;
+  upload_compact(context, gpu_mesh, mesh);
+  upload_indices(context, gpu_mesh, mesh);
+  if (!mesh.colors.empty()) gpu_mesh.colors = storage(context, mesh.colors, mesh.name + " colours");
+  streams.float_vertices = streams.float_vertices || mesh.skinned() || mesh.morphed();
+  streams.reference = streams.reference || mesh.morphed();
+  add_streams(context, gpu_mesh, mesh, streams);
   if (mesh.skinned()) {
     std::vector<glm::uvec4> joints(2 * mesh.vertex_count(), glm::uvec4(0));
     std::vector<vec4> weights(2 * mesh.vertex_count(), vec4(0.0f));
@@ -61,10 +124,8 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
       }
     }
     gpu_mesh.influence_sets = mesh.joints1.empty() ? 1u : 2u;
-    gpu_mesh.joints = gpu::create_buffer_with_data(context, std::span<const glm::uvec4>(joints),
-                                                   storage, mesh.name + " joints");
-    gpu_mesh.weights = gpu::create_buffer_with_data(context, std::span<const vec4>(weights),
-                                                    storage, mesh.name + " weights");
+    gpu_mesh.joints = storage(context, joints, mesh.name + " joints");
+    gpu_mesh.weights = storage(context, weights, mesh.name + " weights");
   }
   if (mesh.morphed()) {
     const size_t n = mesh.vertex_count();
@@ -78,8 +139,7 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh) {
         if (!target.tangents.empty()) deltas[at + 2] = vec4(target.tangents[v], 0.0f);
       }
     }
-    gpu_mesh.morph_deltas = gpu::create_buffer_with_data(context, std::span<const vec4>(deltas),
-                                                         storage, mesh.name + " morph deltas");
+    gpu_mesh.morph_deltas = storage(context, deltas, mesh.name + " morph deltas");
     gpu_mesh.target_count = uint32_t(mesh.targets.size());
   }
   gpu_mesh.index_count = static_cast<uint32_t>(mesh.indices.size());

@@ -11,14 +11,17 @@
 namespace versor::render {
 
 GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
-                   std::shared_ptr<const Environment> environment)
-    : environment_(std::move(environment)) {
+                   std::shared_ptr<const Environment> environment, const GpuSceneOptions& options)
+    : vertex_format_(options.vertex_format), environment_(std::move(environment)) {
   validate(scene);
   if (scene.instances.empty() && scene.points_and_lines.empty())
     throw Error("scene '" + scene.name + "' has nothing to draw");
   if (!environment_) environment_ = Environment::sky(context);
+  const MeshStreams streams{
+      options.vertex_format == VertexFormat::float32 || options.reference_streams,
+      options.reference_streams};
   for (const Mesh& mesh : scene.meshes) {
-    meshes_.push_back(upload_mesh(context, mesh));
+    meshes_.push_back(upload_mesh(context, mesh, streams));
     const Bounds b = bounds(mesh);
     mesh_centres_.push_back(0.5f * (b.min + b.max));
   }
@@ -32,6 +35,11 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
     GpuDraw draw{instance.mesh, shader::GpuDrawConstants{node_slots, instance.material, 0, 0},
                  scene.materials[instance.material].double_sided};
     draw.instance_count = uint32_t(instance.copy_count());
+    if (options.vertex_format == VertexFormat::float32)
+      draw.constants.float_streams = VERSOR_FLOAT_FRAMES | VERSOR_FLOAT_ATTRIBUTES;
+    // The skinning and morph passes write float positions and frames.
+    if (instance.skin >= 0 || scene.meshes[instance.mesh].morphed())
+      draw.constants.float_streams |= VERSOR_FLOAT_FRAMES;
     node_slots += draw.instance_count;
     if (scene.meshes[instance.mesh].morphed()) {
       const uint32_t n = meshes_[instance.mesh].vertex_count;
@@ -126,6 +134,49 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
   light_spheres_ = gpu::Buffer(context, sizeof(vec4) * VERSOR_MAX_LIGHTS, storage,
                                gpu::MemoryUsage::upload, scene.name + " light spheres");
   write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
+}
+
+void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath kind) {
+  if (kind != TangentPath::tbn) return;
+  check_shape(scene);
+  const MeshStreams reference{true, true};
+  // Upload into copies so that a failure leaves the meshes as they were.
+  std::vector<std::pair<size_t, GpuMesh>> added;
+  for (size_t i = 0; i < meshes_.size(); ++i) {
+    if (meshes_[i].streams.covers(reference)) continue;
+    GpuMesh& mesh = added.emplace_back(i, GpuMesh{}).second;
+    mesh.streams = meshes_[i].streams;
+    add_streams(context, mesh, scene.meshes[i], reference);
+  }
+  for (auto& [i, streams] : added) {
+    GpuMesh& mesh = meshes_[i];
+    if (streams.positions.handle() != VK_NULL_HANDLE) {
+      mesh.positions = std::move(streams.positions);
+      mesh.frames = std::move(streams.frames);
+      mesh.uvs = std::move(streams.uvs);
+      mesh.uvs1 = std::move(streams.uvs1);
+      mesh.uvs2 = std::move(streams.uvs2);
+      mesh.uvs3 = std::move(streams.uvs3);
+      if (mesh.colors.handle() == VK_NULL_HANDLE) mesh.colors = std::move(streams.colors);
+    }
+    if (streams.normals.handle() != VK_NULL_HANDLE) {
+      mesh.normals = std::move(streams.normals);
+      mesh.tangents = std::move(streams.tangents);
+    }
+    mesh.streams = reference;
+  }
+}
+
+VkDeviceSize GpuScene::vertex_bytes() const {
+  VkDeviceSize bytes = 0;
+  for (const GpuMesh& mesh : meshes_) bytes += mesh.vertex_bytes();
+  return bytes;
+}
+
+VkDeviceSize GpuScene::index_bytes() const {
+  VkDeviceSize bytes = 0;
+  for (const GpuMesh& mesh : meshes_) bytes += mesh.index_bytes();
+  return bytes;
 }
 
 void GpuScene::check_shape(const Scene& scene) const {

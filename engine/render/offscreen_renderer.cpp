@@ -61,6 +61,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
                                          FrameTiming* timing, TangentPath kind, LightingPath path,
                                          const Overlay& overlay, const ViewOptions& view) {
+  gpu_scene.prepare(context_, scene, kind);
   gpu_scene.update_frame(scene, extent_, view);
   const auto start = std::chrono::steady_clock::now();
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {

@@ -96,7 +96,10 @@ void Renderer::replace_scene(Scene scene) {
                        : std::make_shared<const render::Environment>(
                              *context_, load_hdr_environment(options_.environment));
   }
-  auto uploaded = std::make_unique<render::GpuScene>(*context_, scene, environment_);
+  auto uploaded = std::make_unique<render::GpuScene>(
+      *context_, scene, environment_,
+      render::GpuSceneOptions{options_.vertex_format,
+                              options_.tangents == render::TangentPath::tbn});
   Scene copy = scene;
   context_->wait_idle("with the previous scene");  // frames in flight may still read it
   gpu_scene_ = std::move(uploaded);
@@ -231,6 +234,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
           "are needed");
     render::ScenePasses& passes = passes_for(target.format);
     SizedTargets& sized = targets_for(target.extent);
+    gpu_scene_->prepare(*context_, scene_, options_.tangents);
     gpu_scene_->update_frame(scene_, target.extent, options_.view);
     passes.record(
         cmd, *gpu_scene_,

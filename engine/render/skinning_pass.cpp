@@ -1,6 +1,7 @@
 #include "versor/render/skinning_pass.h"
 
 #include "shared/skinning.h"
+#include "versor/error.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
@@ -41,6 +42,10 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (dq ? dq_ : lbs_).handle());
   for (const GpuSkinnedInstance& s : scene.skinned()) {
     const GpuMesh& mesh = scene.meshes()[s.mesh];
+    if (!dq && !mesh.streams.reference)
+      throw Error("scene '" + scene.name() +
+                  "': linear-blend skinning before the reference streams are uploaded "
+                  "(GpuScene::prepare(TangentPath::tbn) first)");
     const GpuSkinBones& bones = scene.skin_bones()[s.skin];
     // glTF morphs first, then skins: a morphed instance's skinning starts from its morphed
     // vertices.
@@ -50,8 +55,13 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
                 (m ? m->positions : mesh.positions).handle())
         .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage,
                 (dq ? (m ? m->frames : mesh.frames) : (m ? m->normals : mesh.normals)).handle())
+        // The dual-quaternion pass reads no tangents: any buffer stands in (the mesh may have
+        // none uploaded while the reference pipeline has not drawn).
         .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage,
-                (m ? m->tangents : mesh.tangents).handle())
+                (m    ? m->tangents
+                 : dq ? mesh.frames
+                      : mesh.tangents)
+                    .handle())
         .buffer(VERSOR_SKIN_BINDING_JOINTS, kStorage, mesh.joints.handle())
         .buffer(VERSOR_SKIN_BINDING_WEIGHTS, kStorage, mesh.weights.handle())
         .buffer(VERSOR_SKIN_BINDING_BONES, kStorage,

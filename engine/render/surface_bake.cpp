@@ -98,7 +98,7 @@ BakedSurface SurfaceBaker::bake(const GpuScene& scene, uint32_t instance, VkExte
         vkCmdPushConstants(cmd, layout_.handle(),
                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(constants), &constants);
-        vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
         vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
         vkCmdEndRendering(cmd);
         for (const gpu::Image* target : {&baked.position, &baked.orientation}) {

@@ -20,17 +20,26 @@
 
 VERSOR_SHARED_BEGIN
 
+// GpuCompactRanges.streams.x bits: which further UV sets the mesh has (its own uint stream
+// each); a set it lacks reads as TEXCOORD_0, as glTF texture references to it do elsewhere.
+#define VERSOR_COMPACT_HAS_UV1 1u
+#define VERSOR_COMPACT_HAS_UV2 2u
+#define VERSOR_COMPACT_HAS_UV3 4u
+// GpuCompactRanges.streams.y: 1 when the mesh has COLOR_0 (a float stream), else it is white.
+
 // How a mesh's codes map back to coordinates: value = origin + code * step, per component.
 struct GpuCompactRanges {
   vec4 position_origin;  // xyz; w unused
   vec4 position_step;    // xyz; w unused
   vec4 uv_ranges[4];     // TEXCOORD_n: xy origin, zw step
+  uvec4 streams;         // x: VERSOR_COMPACT_HAS_UV* bits, y: has COLOR_0; zw unused
 };
 
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCompactRanges, 96);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCompactRanges, 112);
+VERSOR_CHECK_OFFSET(versor::shader::GpuCompactRanges, streams, 96);
 VERSOR_CHECK_OFFSET(versor::shader::GpuCompactRanges, uv_ranges, 32);
 #endif
 

@@ -20,10 +20,17 @@
 
 VERSOR_SHARED_BEGIN
 
+// GpuDrawConstants.float_streams bits: what the quaternion path's vertex stage reads from float
+// buffers rather than from the compact stream (shared/compact_vertex.h). 0: all compact.
+#define VERSOR_FLOAT_FRAMES \
+  1u                                // positions and frames: the float vertex format, and the
+                                    // skinning and morph passes' outputs
+#define VERSOR_FLOAT_ATTRIBUTES 2u  // UVs and colours: the float vertex format
+
 struct GpuDrawConstants {
   uint node_index;
   uint material_index;
-  uint reserved0;
+  uint float_streams;  // VERSOR_FLOAT_* bits
   uint reserved1;
 };
 

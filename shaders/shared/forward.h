@@ -23,6 +23,15 @@
   (VERSOR_DRAW_BINDING_VERTICES + 6)  // vec2[]: TEXCOORD_2 (or _0)
 #define VERSOR_FORWARD_BINDING_UVS3 \
   (VERSOR_DRAW_BINDING_VERTICES + 7)  // vec2[]: TEXCOORD_3 (or _0)
+// The compact vertex format (shared/compact_vertex.h); the float bindings above then hold only
+// what the format does not (COLOR_0), or stand in as any valid buffer.
+#define VERSOR_FORWARD_BINDING_COMPACT (VERSOR_DRAW_BINDING_VERTICES + 8)  // uvec4[]
+#define VERSOR_FORWARD_BINDING_COMPACT_RANGES \
+  (VERSOR_DRAW_BINDING_VERTICES + 9)  // uniform GpuCompactRanges
+#define VERSOR_FORWARD_BINDING_COMPACT_UVS1 \
+  (VERSOR_DRAW_BINDING_VERTICES + 10)  // uint[]: TEXCOORD_1 where the mesh has it
+#define VERSOR_FORWARD_BINDING_COMPACT_UVS2 (VERSOR_DRAW_BINDING_VERTICES + 11)  // uint[]
+#define VERSOR_FORWARD_BINDING_COMPACT_UVS3 (VERSOR_DRAW_BINDING_VERTICES + 12)  // uint[]
 
 // Tangent-space light vectors a forward shader build interpolates: all of GpuView.lights, or 1 in
 // the forward_1light variant, chosen per frame by the scene's light count (fewer interpolants).

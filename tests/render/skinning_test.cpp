@@ -44,7 +44,7 @@ constexpr float kAngleTolerance = 0.01f;
 
 Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) {
   Worst worst;
-  GpuScene gpu_scene(context, scene);
+  GpuScene gpu_scene(context, scene, nullptr, GpuSceneOptions{VertexFormat::compact, true});
   SkinningPass pass(context);
   for (size_t a = 0; a < std::max<size_t>(scene.animations.size(), 1); ++a) {
     for (float t : {0.0f, 0.3f, 0.75f, 1.6f}) {
@@ -211,7 +211,7 @@ TEST_F(SkinningTest, DualQuaternionsKeepTheVolumeWhereLinearBlendingCollapses) {
   std::printf("twist | mid-tube radius, dual quaternion | linear blend | (rest radius 0.25)\n");
   for (float twist : {0.0f, 90.0f, 150.0f, 179.0f}) {
     const Scene scene = twisted_tube(twist);
-    GpuScene gpu_scene(context(), scene);
+    GpuScene gpu_scene(context(), scene, nullptr, GpuSceneOptions{VertexFormat::compact, true});
     SkinningPass pass(context());
     gpu::submit_and_wait(context(), "skinning the tube", [&](VkCommandBuffer cmd) {
       pass.record(cmd, gpu_scene, TangentPath::quat);

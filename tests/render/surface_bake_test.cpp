@@ -10,6 +10,7 @@
 #include "assets.h"
 #include "gpu_test.h"
 #include "versor/error.h"
+#include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/mesh.h"
 #include "versor/render/surface_bake.h"
 #include "versor/scene/default_scene.h"
@@ -95,26 +96,34 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
   return check;
 }
 
+// In both vertex formats; the compact one against the mesh as the CPU decodes the compact stream
+// (what the GPU must see), the float one against the mesh itself.
 void bake_and_check(gpu::Context& context, const Scene& scene, uint32_t instance,
-                    const std::string& name) {
-  GpuScene gpu_scene(context, scene);
-  SurfaceBaker baker(context);
-  const Instance& inst = scene.instances[instance];
-  const Mesh& mesh = scene.meshes[inst.mesh];
-  const UvRect uv = uv_bounds(mesh);
-  const BakedSurface baked = baker.bake(gpu_scene, instance, {192, 160}, uv);
-  const BakeCheck c = check_bake(mesh, inst.node_to_world, baker.read_back(baked), uv);
-  std::printf(
-      "%s: %zu texels checked, %zu uncovered, max position error %.2e, max rotation "
-      "error %.4f deg, %zu wrong handedness\n",
-      name.c_str(), c.checked, c.uncovered, double(c.max_position_error), double(c.max_angle_deg),
-      c.wrong_handedness);
-  EXPECT_GT(c.checked, 192u * 160u / 10) << name;
-  EXPECT_EQ(c.uncovered, 0u) << name;
-  // float32 interpolation on both sides; positions are a few units from the origin.
-  EXPECT_LT(c.max_position_error, 1e-4f) << name;
-  EXPECT_LT(c.max_angle_deg, 0.01f) << name;
-  EXPECT_EQ(c.wrong_handedness, 0u) << name;
+                    const std::string& scene_name) {
+  for (const VertexFormat format : {VertexFormat::compact, VertexFormat::float32}) {
+    const std::string name = scene_name + " (" + to_string(format) + ")";
+    GpuScene gpu_scene(context, scene, nullptr, GpuSceneOptions{format});
+    SurfaceBaker baker(context);
+    const Instance& inst = scene.instances[instance];
+    const Mesh& mesh = scene.meshes[inst.mesh];
+    const Mesh decoded = format == VertexFormat::compact
+                             ? decode_compact_vertices(mesh, compact_vertices(mesh))
+                             : mesh;
+    const UvRect uv = uv_bounds(mesh);
+    const BakedSurface baked = baker.bake(gpu_scene, instance, {192, 160}, uv);
+    const BakeCheck c = check_bake(decoded, inst.node_to_world, baker.read_back(baked), uv);
+    std::printf(
+        "%s: %zu texels checked, %zu uncovered, max position error %.2e, max rotation "
+        "error %.4f deg, %zu wrong handedness\n",
+        name.c_str(), c.checked, c.uncovered, double(c.max_position_error), double(c.max_angle_deg),
+        c.wrong_handedness);
+    EXPECT_GT(c.checked, 192u * 160u / 10) << name;
+    EXPECT_EQ(c.uncovered, 0u) << name;
+    // float32 interpolation on both sides; positions are a few units from the origin.
+    EXPECT_LT(c.max_position_error, 1e-4f) << name;
+    EXPECT_LT(c.max_angle_deg, 0.01f) << name;
+    EXPECT_EQ(c.wrong_handedness, 0u) << name;
+  }
 }
 
 TEST_F(SurfaceBakeTest, TorusTexelsMatchTheCpuMesh) {

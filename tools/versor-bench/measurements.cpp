@@ -90,7 +90,9 @@ LightTimes measure_lights(render::OffscreenRenderer& renderer, gpu::Context& con
 
 SkinTimes measure_skinning(gpu::Context& context, GpuTimer& timer, const Scene& scene, int frames) {
   render::SkinningPass pass(context);
-  render::GpuScene gpu_scene(context, scene);
+  // Both skinning passes run: the reference streams are needed from the start.
+  render::GpuScene gpu_scene(context, scene, nullptr,
+                             render::GpuSceneOptions{render::VertexFormat::compact, true});
   gpu_scene.update_frame(scene, {64, 64});
   SkinTimes out;
   for (const auto& s : gpu_scene.skinned()) out.vertices += scene.meshes[s.mesh].vertex_count();

@@ -62,6 +62,10 @@ struct RendererOptions {
   // How frames are drawn (all switchable at any time).
   render::TangentPath tangents = render::TangentPath::quat;       // or the TBN reference pipeline
   render::LightingPath lighting = render::LightingPath::forward;  // or deferred
+  // What the quaternion pipeline draws meshes from: the compact vertex stream (16 bytes per
+  // vertex with one UV set) or float streams (48), for comparison. Read when a scene is loaded
+  // or set (changing it takes effect with the next load_scene, set_scene or scene_changed).
+  render::VertexFormat vertex_format = render::VertexFormat::compact;
   // The shading model (empty: the scene's own, Scene::shading: pbr for glTF files, Phong for the
   // built-in scenes), whether the environment lights the scene and shows as the background.
   render::ViewOptions view;

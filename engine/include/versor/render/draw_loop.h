@@ -30,7 +30,7 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
     const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
     describe(draw, mesh, textures).push(context, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
     vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(draw.constants), &draw.constants);
-    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
     vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
   }
 }

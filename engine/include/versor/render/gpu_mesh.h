@@ -1,5 +1,9 @@
-// A Mesh in device storage buffers, in the chapter's layout (section 2.7.2): position.xyz with the
-// handedness in w (16 bytes) and the frame quaternion (16 bytes), plus the UV (8 bytes).
+// A Mesh in device storage buffers. The quaternion pipeline reads the compact vertex stream
+// (geometry/compact_vertices.h: 16 bytes per vertex with one UV set), which every GpuMesh has,
+// with its index buffer (16-bit where the vertex count allows). Float streams, in the chapter's
+// layout (section 2.7.2: position.xyz with the handedness in w, 16 bytes, and the frame
+// quaternion, 16 bytes, plus 8 per UV set), and the reference pipeline's NORMAL and TANGENT are
+// uploaded only for what draws or computes with them (MeshStreams).
 #pragma once
 
 #include <cstdint>
@@ -9,16 +13,38 @@
 
 namespace versor::render {
 
+// The vertex format the quaternion pipeline draws static meshes from.
+enum class VertexFormat { compact, float32 };
+const char* to_string(VertexFormat format);
+
+// Streams a GpuMesh holds beside the compact stream and the indices.
+struct MeshStreams {
+  bool float_vertices = false;  // positions, frames, UVs, colours in float: the float vertex
+                                // format, the skinning and morph passes' inputs, the reference
+                                // pipeline
+  bool reference = false;       // NORMAL and TANGENT: the reference pipeline, its skinning, morphs
+  bool covers(const MeshStreams& other) const {
+    return (float_vertices || !other.float_vertices) && (reference || !other.reference);
+  }
+};
+
 struct GpuMesh {
+  // Always there.
+  gpu::Buffer compact;         // uvec4 per vertex (shared/compact_vertex.h)
+  gpu::Buffer compact_uvs[3];  // uint per vertex: TEXCOORD_1..3, empty where the mesh has none
+  gpu::Buffer compact_ranges;  // uniform GpuCompactRanges
+  gpu::Buffer colors;          // vec4: COLOR_0, linear RGBA; where the mesh has none, white with
+                               // the float vertices, else empty
+  gpu::Buffer indices;         // triangle list, index_type
+  VkIndexType index_type = VK_INDEX_TYPE_UINT32;
+  // MeshStreams::float_vertices.
   gpu::Buffer positions;  // vec4: position xyz, handedness w
   gpu::Buffer frames;     // vec4: quaternion (x, y, z, w)
   gpu::Buffer uvs;        // vec2: TEXCOORD_0
   gpu::Buffer uvs1;       // vec2: TEXCOORD_1, or TEXCOORD_0 again when the mesh has one set
   gpu::Buffer uvs2;       // vec2: TEXCOORD_2, or TEXCOORD_0 again
   gpu::Buffer uvs3;       // vec2: TEXCOORD_3, or TEXCOORD_0 again
-  gpu::Buffer colors;     // vec4: COLOR_0, linear RGBA (white when the mesh has none)
-  gpu::Buffer indices;    // uint32 triangle list
-  // For the reference pipeline only: the same frames as NORMAL and TANGENT vectors.
+  // MeshStreams::reference: the same frames as NORMAL and TANGENT vectors.
   gpu::Buffer normals;   // vec4: normal xyz
   gpu::Buffer tangents;  // vec4: tangent xyz, w = handedness
   // Skinned meshes only (empty otherwise): two uvec4 of joints and two vec4 of weights per
@@ -31,9 +57,20 @@ struct GpuMesh {
   uint32_t target_count = 0;
   uint32_t index_count = 0;
   uint32_t vertex_count = 0;
+  MeshStreams streams;  // which of the optional streams are there
+  // Bytes of vertex data on the device (every vertex buffer above, not the indices).
+  VkDeviceSize vertex_bytes() const;
+  VkDeviceSize index_bytes() const { return indices.size(); }
 };
 
-// Uploads a mesh; validates it first (throws versor::Error naming the mesh when invalid).
-GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh);
+// Uploads a mesh with the compact stream and `streams`; validates it first (throws
+// versor::Error naming the mesh when invalid). Skinned and morphed meshes always get their float
+// vertices (the passes that move them read float), morphed ones also NORMAL and TANGENT (the
+// morph pass writes both pipelines' outputs).
+GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams = {});
+
+// Uploads the streams of `streams` that `gpu_mesh` lacks. Precondition: `gpu_mesh` was uploaded
+// from `mesh`.
+void add_streams(gpu::Context& context, GpuMesh& gpu_mesh, const Mesh& mesh, MeshStreams streams);
 
 }  // namespace versor::render

@@ -17,6 +17,7 @@
 #include "versor/gpu/texture.h"
 #include "versor/render/environment.h"
 #include "versor/render/gpu_mesh.h"
+#include "versor/render/render_paths.h"
 #include "versor/render/scene_textures.h"
 #include "versor/render/view_uniforms.h"
 #include "versor/scene/scene.h"
@@ -75,13 +76,33 @@ struct GpuSkinBones {
   uint32_t count = 0;
 };
 
+struct GpuSceneOptions {
+  // What the quaternion pipeline draws static meshes from: the compact stream (16 bytes per
+  // vertex with one UV set), or float streams (the chapter's layout, 48 bytes), for comparison.
+  VertexFormat vertex_format = VertexFormat::compact;
+  // Upload the reference pipeline's streams now rather than when it first draws (prepare).
+  bool reference_streams = false;
+};
+
 class GpuScene {
  public:
   // Validates and uploads the scene, decoding images that are still encoded, lit by
   // `environment` (null: the built-in procedural sky, made here). Throws versor::Error naming
   // the scene and the problem.
   GpuScene(gpu::Context& context, const Scene& scene,
-           std::shared_ptr<const Environment> environment = nullptr);
+           std::shared_ptr<const Environment> environment = nullptr,
+           const GpuSceneOptions& options = {});
+
+  // Uploads what drawing with `kind` needs and is not on the device yet: for the reference
+  // pipeline, the first time, every mesh's NORMAL/TANGENT and float streams. Call before
+  // recording the frame (OffscreenRenderer and Renderer do). Throws versor::Error naming the
+  // scene when the upload fails (the GpuScene then draws as before). Precondition: `scene` is
+  // the one uploaded (same meshes).
+  void prepare(gpu::Context& context, const Scene& scene, TangentPath kind);
+  VertexFormat vertex_format() const { return vertex_format_; }
+  // Bytes on the device of every mesh's vertex buffers and of their index buffers.
+  VkDeviceSize vertex_bytes() const;
+  VkDeviceSize index_bytes() const;
 
   // Writes the node spatials and matrices, the skins' bones (from the scene's current pose, see
   // pose_scene), the camera and the lighting for a target of `extent`. Throws versor::Error,
@@ -135,6 +156,7 @@ class GpuScene {
   void check_shape(const Scene& scene) const;
 
   std::vector<GpuMesh> meshes_;
+  VertexFormat vertex_format_ = VertexFormat::compact;
   std::vector<GpuDraw> draws_;
   std::vector<vec3> mesh_centres_;  // bounds centres, for sorting the blended draws
   std::vector<uint32_t> blended_order_;
