@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
-#include "compact_frame.glsl"
+#include "compact_vertex.glsl"
 #include "gbuffer_packing.glsl"
 #include "quat.glsl"
 #include "shared/quat_parity.h"
@@ -45,5 +45,13 @@ void main() {
   o.unpacked_frame = unpack_frame_32(bits, unpacked_handedness);
   o.with_normal = qtangent_with_normal(c.quat_a, h, normalize(c.vector.xyz));
   o.compact_frame = decode_compact_frame(c.compact_frame.x, c.compact_frame.y != 0u);
+  GpuCompactRanges ranges;
+  ranges.position_origin = c.compact_origin;
+  ranges.position_step = c.compact_step;
+  ranges.uv_ranges[0] = c.compact_uv_range;
+  o.compact_position = vec4(decode_compact_position(c.compact_vertex, ranges),
+                            decode_compact_handedness(c.compact_vertex));
+  o.compact_quaternion = decode_compact_quaternion(c.compact_vertex);
+  o.compact_uv = vec4(decode_compact_uv(c.compact_vertex.w, c.compact_uv_range), 0.0, 0.0);
   outputs[i] = o;
 }

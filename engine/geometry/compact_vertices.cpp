@@ -155,6 +155,18 @@ CompactVertices compact_vertices(const Mesh& mesh) {
   return out;
 }
 
+vec3 decode_compact_position(const CompactVertex& vertex, const shader::GpuCompactRanges& ranges) {
+  vec3 p;
+  for (int axis = 0; axis < 3; ++axis)
+    p[axis] =
+        value_of(vertex.position[axis], ranges.position_origin[axis], ranges.position_step[axis]);
+  return p;
+}
+
+vec2 decode_compact_uv(uint32_t packed, const vec4& range) {
+  return unpack_uv(packed, range);
+}
+
 Mesh decode_compact_vertices(const Mesh& mesh, const CompactVertices& compact) {
   assert(compact.vertex_count() == mesh.vertex_count());
   Mesh out = mesh;
@@ -162,8 +174,7 @@ Mesh decode_compact_vertices(const Mesh& mesh, const CompactVertices& compact) {
   const vec4& step = compact.ranges.position_step;
   for (size_t v = 0; v < out.vertex_count(); ++v) {
     const CompactVertex& c = compact.vertices[v];
-    for (int axis = 0; axis < 3; ++axis)
-      out.positions[v][axis] = value_of(c.position[axis], origin[axis], step[axis]);
+    out.positions[v] = decode_compact_position(c, compact.ranges);
     out.frames[v].rotation =
         decode_compact_frame({c.frame, (c.flags & VERSOR_COMPACT_FLAG_NEGATED) != 0});
     out.frames[v].handedness = (c.flags & VERSOR_COMPACT_FLAG_MIRRORED) != 0 ? -1.0f : 1.0f;

@@ -22,6 +22,10 @@ struct ParityInput {
   vec4 weights;         // x, y: blend weights of spatial_a and spatial_b
   vec4 projection;      // as GpuCamera.projection
   uvec4 compact_frame;  // x: CompactFrame.bits, y: CompactFrame.negated (encode_compact_frame)
+  uvec4 compact_vertex;  // a CompactVertex (shared/compact_vertex.h)
+  vec4 compact_origin;   // its GpuCompactRanges.position_origin
+  vec4 compact_step;     // its GpuCompactRanges.position_step
+  vec4 compact_uv_range; // its GpuCompactRanges.uv_ranges[0]
 };
 
 struct ParityOutput {
@@ -39,17 +43,20 @@ struct ParityOutput {
   uvec4 packed_frame;   // x: pack_frame_32(quat_a, handedness)
   vec4 unpacked_frame;  // unpack_frame_32 of x: the quaternion (handedness checked through x)
   vec4 with_normal;     // qtangent_with_normal(quat_a, handedness, normalize(vector))
-  vec4 compact_frame;   // decode_compact_frame of the input's compact_frame
+  vec4 compact_frame;       // decode_compact_frame of the input's compact_frame
+  vec4 compact_position;    // xyz: the compact vertex's position, w: its handedness
+  vec4 compact_quaternion;  // the compact vertex's frame quaternion
+  vec4 compact_uv;          // xy: its TEXCOORD_0
 };
 
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 160);
+VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 224);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, compact_frame, 144);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, spatial_a, 48);
 VERSOR_CHECK_OFFSET(versor::shader::ParityInput, weights, 112);
-VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 256);
+VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 304);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, compact_frame, 240);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, packed_frame, 192);
 VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, combine_ab, 80);

@@ -11,6 +11,7 @@
 #include "gpu_test.h"
 #include "random_math.h"
 #include "shared/quat_parity.h"
+#include "versor/geometry/compact_vertices.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/context.h"
@@ -48,6 +49,19 @@ ParityInput make_input(test::RandomMath& random, bool orthographic) {
   in.vector = vec4(random.vector(10.0f), random.sign());
   const CompactFrame compact = encode_compact_frame(random.rotation());
   in.compact_frame = glm::uvec4(compact.bits, compact.negated ? 1u : 0u, 0u, 0u);
+  // A random compact vertex of a random mesh box and UV range.
+  CompactVertex v;
+  for (uint16_t& code : v.position) code = uint16_t(random.uniform(0.0f, 65535.9f));
+  v.flags = uint16_t(random.uniform(0.0f, 3.99f));
+  v.frame = compact.bits;
+  v.uv[0] = uint16_t(random.uniform(0.0f, 65535.9f));
+  v.uv[1] = uint16_t(random.uniform(0.0f, 65535.9f));
+  std::memcpy(&in.compact_vertex, &v, sizeof(v));
+  in.compact_origin = vec4(random.vector(50.0f), 0.0f);
+  in.compact_step = vec4(random.uniform(1e-6f, 1e-3f), random.uniform(1e-6f, 1e-3f),
+                         random.uniform(1e-6f, 1e-3f), 0.0f);
+  in.compact_uv_range = vec4(random.uniform(-3.0f, 1.0f), random.uniform(-3.0f, 1.0f),
+                             random.uniform(1e-6f, 1e-4f), random.uniform(1e-6f, 1e-4f));
   const Spatial a = random.spatial();
   Spatial b = random.spatial();
   // The blend's hemisphere test must not sit on a knife edge where float noise picks the side.
@@ -151,6 +165,23 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
     // The same floats: equal values (a zero may come back as -0 on one side and +0 on the other).
     compact_mismatches += out.compact_frame != to_vec4(compact);
     check("decode_compact_frame", i, out.compact_frame, to_vec4(compact));
+    CompactVertex vertex;
+    std::memcpy(&vertex, &in.compact_vertex, sizeof(vertex));
+    shader::GpuCompactRanges ranges{};
+    ranges.position_origin = in.compact_origin;
+    ranges.position_step = in.compact_step;
+    const vec4 position(decode_compact_position(vertex, ranges),
+                        (vertex.flags & VERSOR_COMPACT_FLAG_MIRRORED) != 0 ? -1.0f : 1.0f);
+    const vec4 quaternion = to_vec4(decode_compact_frame(
+        CompactFrame{vertex.frame, (vertex.flags & VERSOR_COMPACT_FLAG_NEGATED) != 0}));
+    const vec4 uv(decode_compact_uv(uint32_t(vertex.uv[0]) | uint32_t(vertex.uv[1]) << 16,
+                                    in.compact_uv_range),
+                  0.0f, 0.0f);
+    compact_mismatches += out.compact_position != position;
+    compact_mismatches += out.compact_quaternion != quaternion;
+    compact_mismatches += out.compact_uv != uv;
+    check("decode_compact_position", i, out.compact_position, position);
+    check("decode_compact_uv", i, out.compact_uv, uv);
     const uint32_t bits = pack_frame_32(frame);
     packed_mismatches += out.packed_frame.x != bits;
     check("unpack_frame_32", i, out.unpacked_frame,
@@ -163,8 +194,10 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
   EXPECT_LT(packed_mismatches, kCases / 1000);
   // The compact vertex frame's decoder is one multiply and one subtract per component, a sum of
   // squares and a square root, marked precise in GLSL: on this driver it gives the same floats.
-  std::printf("decode_compact_frame: %zu of %u cases differ in some value from the C++ decoder\n",
-              compact_mismatches, kCases);
+  std::printf(
+      "compact decoding (frame, vertex position, handedness, quaternion and UV): %zu of %u "
+      "cases differ in some value from the C++ decoder\n",
+      compact_mismatches, kCases);
   EXPECT_EQ(compact_mismatches, 0u);
   std::printf("quat.glsl vs engine/math on %u random cases, error relative to (1 + |expected|):\n",
               kCases);

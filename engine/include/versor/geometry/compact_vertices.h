@@ -51,6 +51,11 @@ size_t float_vertex_bytes(const Mesh& mesh);
 // Encodes `mesh`'s vertices. Precondition: validate(mesh) passes (unit quaternions, finite values).
 CompactVertices compact_vertices(const Mesh& mesh);
 
+// One vertex's position and one packed UV pair (u low 16 bits; range: xy origin, zw step), decoded
+// as the GPU does (shaders/compact_vertex.glsl).
+vec3 decode_compact_position(const CompactVertex& vertex, const shader::GpuCompactRanges& ranges);
+vec2 decode_compact_uv(uint32_t packed, const vec4& range);
+
 // What the GPU decodes, on the CPU: the mesh with positions, frames, UVs and weights replaced by
 // their decoded values (everything else, such as indices, as in `mesh`). Precondition: `compact`
 // was made from `mesh`.
