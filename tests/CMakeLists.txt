@@ -64,6 +64,7 @@ versor_add_gtest(versor_gpu_tests
   render/texture_transform_test.cpp
   render/material_features_test.cpp
   render/frame_agreement_test.cpp
+  render/vertex_format_test.cpp
   render/packed_models_test.cpp
   render/cameras_scenes_test.cpp
   render/instancing_test.cpp
