@@ -193,6 +193,10 @@ versor_add_golden(WaterBottle_pbr_sky ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterB
 versor_add_run(cli.view_help 0 "usage: versor-view" versor-view --help)
 versor_add_run(cli.diff_help 0 "usage: versor-diff" versor-diff --help)
 versor_add_run(cli.view_bad_size_message 1 "--size wants WxH" versor-view --size 0x10)
+versor_add_run(cli.view_bad_vertex_format 1 "--vertex-format wants compact or float, got 'half'"
+               versor-view --vertex-format half)
+versor_add_run(cli.view_vertex_format_float 0 "vertices: 9559, float format"
+               versor-view --vertex-format float --size 64x48 --validation --out ${CMAKE_BINARY_DIR}/vertex-format-float.png)
 versor_add_run(cli.view_unknown_device 2 "no usable Vulkan device matches 'no-such-device'.*llvmpipe"
                versor-view --device no-such-device --out unused.png)
 versor_add_run(cli.view_unwritable_output 2 "cannot write PNG /proc/versor-test.png"

@@ -53,6 +53,9 @@ options:
   --size WxH       image size in pixels (default: 1280x720)
   --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
                    NORMAL/TANGENT attributes and matrices, for comparison
+  --vertex-format F  compact (default): the quaternion pipeline reads 16 bytes per vertex (unorm16
+                   position, 32-bit frame quaternion with its sign, unorm16 UVs); float: the
+                   chapter's float layout (48 bytes), for comparison
   --pipeline NAME  forward (default): lights shaded while drawing;
                    deferred: a G-buffer (one 32-bit orientation target) and tiled lighting
                    (both take up to 512 lights)
@@ -82,6 +85,7 @@ exit status: 0 ok, 1 bad arguments, 2 rendering failed, 3 validation reported pr
 
 struct Options {
   std::string scene = "default";
+  versor::render::VertexFormat vertex_format = versor::render::VertexFormat::compact;
   std::filesystem::path file;
   int camera = -1;
   int gltf_scene = -1;
@@ -172,6 +176,14 @@ Options parse(int argc, char** argv) {
       } else {
         usage_error("--background wants environment, flat or R,G,B, got '" + background + "'");
       }
+    } else if (arg == "--vertex-format") {
+      const std::string format = value();
+      if (format == "compact")
+        options.vertex_format = versor::render::VertexFormat::compact;
+      else if (format == "float")
+        options.vertex_format = versor::render::VertexFormat::float32;
+      else
+        usage_error("--vertex-format wants compact or float, got '" + format + "'");
     } else if (arg == "--pipeline") {
       const std::string pipeline = value();
       if (pipeline == "forward") {
@@ -303,6 +315,7 @@ int main(int argc, char** argv) {
       window.device = options.device;
       window.validation = options.validation;
       window.tangents = options.tangents;
+      window.vertex_format = options.vertex_format;
       window.path = options.path;
       window.animation = animation;
       window.time = options.time;
@@ -323,7 +336,10 @@ int main(int argc, char** argv) {
       versor::gpu::Context context(context_options);
       validation_report.watch(context);
       const auto environment = load_environment(context, options.environment);
-      versor::render::GpuScene gpu_scene(context, scene, environment);
+      versor::render::GpuScene gpu_scene(
+          context, scene, environment,
+          versor::render::GpuSceneOptions{options.vertex_format,
+                                          options.tangents == versor::render::TangentPath::tbn});
       versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
       versor::render::FrameTiming timing;
       const versor::gpu::RgbaImage image = renderer.render(
@@ -339,6 +355,14 @@ int main(int argc, char** argv) {
           options.height, versor::render::to_string(options.path).c_str(),
           versor::render::to_string(scene.shading).c_str(),
           options.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference");
+      size_t vertices = 0;
+      for (const versor::Mesh& mesh : scene.meshes) vertices += mesh.vertex_count();
+      std::printf(
+          "vertices: %zu, %s format, %.1f vertex bytes each on the device, %.1f KiB of "
+          "indices\n",
+          vertices, versor::render::to_string(options.vertex_format),
+          vertices ? double(gpu_scene.vertex_bytes()) / double(vertices) : 0.0,
+          double(gpu_scene.index_bytes()) / 1024.0);
       if (gpu_scene.lights_left_out() > 0)
         std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
                      gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);

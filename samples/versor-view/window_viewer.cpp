@@ -174,7 +174,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     auto swapchain =
         std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
     versor::render::GpuScene gpu_scene(context, scene,
-                                       load_environment(context, options.environment));
+                                       load_environment(context, options.environment),
+                                       versor::render::GpuSceneOptions{options.vertex_format});
     versor::render::ScenePasses passes(context, swapchain->format());
     versor::gpu::Image depth = make_depth(context, swapchain->extent());
     auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
@@ -349,6 +350,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
       }
       const VkExtent2D extent = swapchain->extent();
+      gpu_scene.prepare(context, scene,
+                        kind);  // the reference streams, the first time T shows them
       gpu_scene.update_frame(scene, extent, options.view);
 
       VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
