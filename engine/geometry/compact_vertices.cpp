@@ -10,9 +10,19 @@ namespace {
 
 constexpr float kMaxCode = 65535.0f;
 
-// Origin and step that put [lo, hi] onto the codes 0..65535. A flat range gets step 0.
+// Origin and step that put [lo, hi] onto the codes 0..65535. A flat range gets step 0. The step
+// is nudged (by float rounding only) to one that the decoded range gives back: code 65535 decodes
+// to hi2 = lo + 65535 * step, and (hi2 - lo) / 65535 is the step again, so that encoding a
+// decoded mesh (a compact .vsr read back) gives the same codes.
 vec2 quantization(float lo, float hi) {
-  return {lo, hi > lo ? (hi - lo) / kMaxCode : 0.0f};
+  if (!(hi > lo)) return {lo, 0.0f};
+  float step = (hi - lo) / kMaxCode;
+  for (int i = 0; i < 8; ++i) {
+    const float again = (lo + kMaxCode * step - lo) / kMaxCode;
+    if (again == step) break;
+    step = again;
+  }
+  return {lo, step};
 }
 
 float value_of(uint16_t code, float origin, float step) {
@@ -109,6 +119,10 @@ size_t CompactVertices::bytes_per_vertex() const {
   for (const CompactInfluences* set : {&influences, &influences1})
     if (!set->weights.empty()) bytes += (set->wide_joints ? 8 : 4) + 4;
   return bytes;
+}
+
+const char* to_string(VertexFormat format) {
+  return format == VertexFormat::compact ? "compact" : "float";
 }
 
 size_t float_vertex_bytes(const Mesh& mesh) {

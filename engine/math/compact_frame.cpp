@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <optional>
 
 #include "shared/compact_frame.h"
 
@@ -56,15 +57,34 @@ CompactFrame encode_compact_frame_rounded(const quat& q) {
   return {pack(codes, p.largest), p.negated};
 }
 
+// A code that decodes to exactly `q`, if there is one: a decoded quaternion (a compact .vsr read
+// back) finds its own code, so that encoding it again changes nothing. Any component may have
+// been the dropped one (where two are almost equally large, the reconstructed one can come back
+// a little smaller than a kept one).
+std::optional<CompactFrame> exact_code(const quat& q) {
+  const vec4 v = to_vec4(q);
+  for (int dropped = 0; dropped < 4; ++dropped) {
+    const bool negated = v[dropped] < 0.0f;
+    const vec4 p = negated ? -v : v;
+    uint32_t codes[3];
+    for (int i = 0, k = 0; i < 4; ++i)
+      if (i != dropped) codes[k++] = nearest_code(p[i]);
+    const CompactFrame candidate{pack(codes, dropped), negated};
+    if (to_vec4(decode_compact_frame(candidate)) == v) return candidate;
+  }
+  return std::nullopt;
+}
+
 CompactFrame encode_compact_frame(const quat& q) {
+  if (const std::optional<CompactFrame> exact = exact_code(q)) return *exact;
   const Prepared p = prepare(q);
   uint32_t nearest[3];
   for (int i = 0, k = 0; i < 4; ++i)
     if (i != p.largest) nearest[k++] = nearest_code(p.q[i]);
   CompactFrame best{pack(nearest, p.largest), p.negated};
   double best_error = 1e30;
-  // A wider search (two codes either way) and dropping another component where all four are
-  // near 1/2 in magnitude were measured too: neither lowered the worst error.
+  // A wider search (two codes either way) and dropping another component where two are almost
+  // equally large were measured too: neither lowered the worst error.
   for (int step = 0; step < 27; ++step) {
     const int offset[3] = {step % 3 - 1, step / 3 % 3 - 1, step / 9 - 1};
     uint32_t codes[3];

@@ -84,10 +84,6 @@ void upload_indices(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
 
 }  // namespace
 
-const char* to_string(VertexFormat format) {
-  return format == VertexFormat::compact ? "compact" : "float";
-}
-
 VkDeviceSize GpuMesh::vertex_bytes() const {
   VkDeviceSize bytes = 0;
   for (const gpu::Buffer* b :

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "versor/error.h"
+#include "versor/geometry/compact_vertices.h"
 
 namespace versor {
 
@@ -12,6 +13,9 @@ namespace {
 
 constexpr char kMagic[8] = {'V', 'E', 'R', 'S', 'O', 'R', '\r', '\n'};
 constexpr size_t kHeaderSize = 32;
+// Each mesh's vertex format tag.
+constexpr uint32_t kFloatMesh = 0;
+constexpr uint32_t kCompactMesh = 1;
 
 uint64_t fnv1a(std::span<const uint8_t> bytes) {
   uint64_t h = 14695981039346656037ull;
@@ -106,24 +110,44 @@ class Reader {
   const std::string& name_;
 };
 
-void write_mesh(Writer& w, const Mesh& m) {
+void write_influences(Writer& w, const CompactInfluences& set) {
+  w.u32(set.wide_joints ? 1u : 0u);
+  w.array(set.joints);
+  w.array(set.joints_wide);
+  w.array(set.weights);
+}
+
+void write_mesh(Writer& w, const Mesh& m, VertexFormat format) {
   w.str(m.name);
-  std::vector<vec4> positions(m.vertex_count()), frames(m.vertex_count());
-  for (size_t v = 0; v < m.vertex_count(); ++v) {
-    positions[v] = vec4(m.positions[v], m.frames[v].handedness);
-    frames[v] = to_vec4(m.frames[v].rotation);
+  w.u32(format == VertexFormat::compact ? kCompactMesh : kFloatMesh);
+  if (format == VertexFormat::compact) {
+    const CompactVertices compact = compact_vertices(m);
+    w.pod(compact.ranges);
+    w.array(compact.vertices);
+    const auto sets = m.uv_sets();
+    for (size_t s = 1, stream = 0; s < sets.size(); ++s)
+      w.array(sets[s]->empty() ? std::vector<uint32_t>{} : compact.extra_uvs[stream++]);
+    w.array(m.colors);
+    write_influences(w, compact.influences);
+    write_influences(w, compact.influences1);
+  } else {
+    std::vector<vec4> positions(m.vertex_count()), frames(m.vertex_count());
+    for (size_t v = 0; v < m.vertex_count(); ++v) {
+      positions[v] = vec4(m.positions[v], m.frames[v].handedness);
+      frames[v] = to_vec4(m.frames[v].rotation);
+    }
+    w.array(positions);
+    w.array(frames);
+    w.array(m.uvs);
+    w.array(m.uvs1);
+    w.array(m.uvs2);
+    w.array(m.uvs3);
+    w.array(m.colors);
+    w.array(m.joints);
+    w.array(m.weights);
+    w.array(m.joints1);
+    w.array(m.weights1);
   }
-  w.array(positions);
-  w.array(frames);
-  w.array(m.uvs);
-  w.array(m.uvs1);
-  w.array(m.uvs2);
-  w.array(m.uvs3);
-  w.array(m.colors);
-  w.array(m.joints);
-  w.array(m.weights);
-  w.array(m.joints1);
-  w.array(m.weights1);
   w.array(m.reference_normals);
   w.array(m.reference_tangents);
   w.array(m.indices);
@@ -136,26 +160,87 @@ void write_mesh(Writer& w, const Mesh& m) {
   w.array(m.target_weights);
 }
 
+CompactInfluences read_influences(Reader& r, const std::string& mesh, size_t vertices) {
+  CompactInfluences set;
+  set.wide_joints = r.u32("mesh influence joint width") != 0;
+  set.joints = r.array<uint8_t>("mesh joints");
+  set.joints_wide = r.array<uint16_t>("mesh wide joints");
+  set.weights = r.array<uint8_t>("mesh weights");
+  const size_t n = set.weights.empty() ? 0 : 4 * vertices;
+  const size_t joints = set.wide_joints ? set.joints_wide.size() : set.joints.size();
+  const size_t other = set.wide_joints ? set.joints.size() : set.joints_wide.size();
+  if (set.weights.size() != n || joints != n || other != 0)
+    throw Error(r.name() + ": mesh '" + mesh + "': skin influences do not match the vertices");
+  return set;
+}
+
+// A compact mesh's vertices, decoded into `m` as the GPU decodes them.
+void read_compact_vertices(Reader& r, Mesh& m) {
+  CompactVertices compact;
+  compact.ranges = r.pod<shader::GpuCompactRanges>("mesh compact ranges");
+  compact.vertices = r.array<CompactVertex>("mesh compact vertices");
+  const size_t n = compact.vertices.size();
+  std::array<bool, 4> has_set{true, false, false, false};
+  for (size_t s = 1; s < 4; ++s) {
+    std::vector<uint32_t> stream = r.array<uint32_t>("mesh compact uvs");
+    if (stream.empty()) continue;
+    if (stream.size() != n)
+      throw Error(r.name() + ": mesh '" + m.name + "': TEXCOORD_" + std::to_string(s) +
+                  " does not match the vertices");
+    has_set[s] = true;
+    compact.extra_uvs.push_back(std::move(stream));
+  }
+  m.colors = r.array<vec4>("mesh colours");
+  compact.influences = read_influences(r, m.name, n);
+  compact.influences1 = read_influences(r, m.name, n);
+  if (compact.influences.weights.empty() && !compact.influences1.weights.empty())
+    throw Error(r.name() + ": mesh '" + m.name +
+                "': a second set of skin influences without a first");
+  m.positions.resize(n);
+  m.frames.resize(n);
+  m.uvs.resize(n);
+  std::array<std::vector<vec2>*, 4> sets{&m.uvs, &m.uvs1, &m.uvs2, &m.uvs3};
+  for (size_t s = 1; s < 4; ++s)
+    if (has_set[s]) sets[s]->resize(n);
+  if (!compact.influences.weights.empty()) {
+    m.joints.resize(n);
+    m.weights.resize(n);
+  }
+  if (!compact.influences1.weights.empty()) {
+    m.joints1.resize(n);
+    m.weights1.resize(n);
+  }
+  m = decode_compact_vertices(m, compact);
+}
+
 Mesh read_mesh(Reader& r) {
   Mesh m;
   m.name = r.str("mesh name");
-  const auto positions = r.array<vec4>("mesh positions");
-  const auto frames = r.array<vec4>("mesh frames");
-  if (frames.size() != positions.size())
-    throw Error(r.name() + ": mesh '" + m.name + "': frame and position counts differ");
-  for (size_t v = 0; v < positions.size(); ++v) {
-    m.positions.push_back(vec3(positions[v]));
-    m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
+  const uint32_t format = r.u32("mesh vertex format");
+  if (format == kCompactMesh) {
+    read_compact_vertices(r, m);
+  } else if (format == kFloatMesh) {
+    const auto positions = r.array<vec4>("mesh positions");
+    const auto frames = r.array<vec4>("mesh frames");
+    if (frames.size() != positions.size())
+      throw Error(r.name() + ": mesh '" + m.name + "': frame and position counts differ");
+    for (size_t v = 0; v < positions.size(); ++v) {
+      m.positions.push_back(vec3(positions[v]));
+      m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
+    }
+    m.uvs = r.array<vec2>("mesh uvs");
+    m.uvs1 = r.array<vec2>("mesh uvs1");
+    m.uvs2 = r.array<vec2>("mesh uvs2");
+    m.uvs3 = r.array<vec2>("mesh uvs3");
+    m.colors = r.array<vec4>("mesh colours");
+    m.joints = r.array<u16vec4>("mesh joints");
+    m.weights = r.array<vec4>("mesh weights");
+    m.joints1 = r.array<u16vec4>("mesh joints1");
+    m.weights1 = r.array<vec4>("mesh weights1");
+  } else {
+    throw Error(r.name() + ": mesh '" + m.name + "': unknown vertex format " +
+                std::to_string(format));
   }
-  m.uvs = r.array<vec2>("mesh uvs");
-  m.uvs1 = r.array<vec2>("mesh uvs1");
-  m.uvs2 = r.array<vec2>("mesh uvs2");
-  m.uvs3 = r.array<vec2>("mesh uvs3");
-  m.colors = r.array<vec4>("mesh colours");
-  m.joints = r.array<u16vec4>("mesh joints");
-  m.weights = r.array<vec4>("mesh weights");
-  m.joints1 = r.array<u16vec4>("mesh joints1");
-  m.weights1 = r.array<vec4>("mesh weights1");
   m.reference_normals = r.array<vec3>("mesh reference normals");
   m.reference_tangents = r.array<vec4>("mesh reference tangents");
   m.indices = r.array<uint32_t>("mesh indices");
@@ -210,12 +295,12 @@ Camera read_camera(Reader& r) {
 
 }  // namespace
 
-std::vector<uint8_t> encode_vsr(const Scene& scene) {
+std::vector<uint8_t> encode_vsr(const Scene& scene, VertexFormat format) {
   Writer w;
   w.bytes.resize(kHeaderSize);  // filled in at the end, once the payload's size and hash are known
   w.str(scene.name);
   w.pod(uint64_t(scene.meshes.size()));
-  for (const Mesh& m : scene.meshes) write_mesh(w, m);
+  for (const Mesh& m : scene.meshes) write_mesh(w, m, format);
   w.pod(uint64_t(scene.materials.size()));
   for (const Material& m : scene.materials) {
     w.str(m.name);
@@ -563,8 +648,8 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
   return scene;
 }
 
-void save_vsr(const std::filesystem::path& file, const Scene& scene) {
-  const std::vector<uint8_t> bytes = encode_vsr(scene);
+void save_vsr(const std::filesystem::path& file, const Scene& scene, VertexFormat format) {
+  const std::vector<uint8_t> bytes = encode_vsr(scene, format);
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw Error("cannot write " + file.string());
   out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));

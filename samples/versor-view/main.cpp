@@ -360,7 +360,7 @@ int main(int argc, char** argv) {
       std::printf(
           "vertices: %zu, %s format, %.1f vertex bytes each on the device, %.1f KiB of "
           "indices\n",
-          vertices, versor::render::to_string(options.vertex_format),
+          vertices, versor::to_string(options.vertex_format),
           vertices ? double(gpu_scene.vertex_bytes()) / double(vertices) : 0.0,
           double(gpu_scene.index_bytes()) / 1024.0);
       if (gpu_scene.lights_left_out() > 0)

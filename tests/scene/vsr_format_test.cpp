@@ -7,6 +7,7 @@
 
 #include "assets.h"
 #include "versor/error.h"
+#include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/hemisphere.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
@@ -36,6 +37,13 @@ void expect_same_meshes(const Scene& a, const Scene& b) {
   }
 }
 
+// The scene as a .vsr of `format` holds it: compact meshes as the GPU decodes them.
+Scene as_stored(Scene scene, VertexFormat format) {
+  if (format == VertexFormat::compact)
+    for (Mesh& mesh : scene.meshes) mesh = decode_compact_vertices(mesh, compact_vertices(mesh));
+  return scene;
+}
+
 std::string decode_error(std::vector<uint8_t> bytes) {
   try {
     decode_vsr(bytes, "test.vsr");
@@ -47,13 +55,22 @@ std::string decode_error(std::vector<uint8_t> bytes) {
 
 TEST(VsrFormat, DefaultSceneRoundTrips) {
   const Scene scene = make_default_scene();
-  const Scene back = decode_vsr(encode_vsr(scene), "default.vsr");
-  expect_same_meshes(scene, back);
-  ASSERT_EQ(back.instances.size(), scene.instances.size());
-  EXPECT_EQ(back.instances[1].node_to_world.rotation, scene.instances[1].node_to_world.rotation);
-  EXPECT_EQ(back.materials[2].checker_contrast, scene.materials[2].checker_contrast);
-  EXPECT_EQ(back.camera.camera_to_world.position, scene.camera.camera_to_world.position);
-  EXPECT_EQ(encode_vsr(back), encode_vsr(scene));  // and the encoding is deterministic
+  for (const VertexFormat format : {VertexFormat::compact, VertexFormat::float32}) {
+    SCOPED_TRACE(to_string(format));
+    const Scene back = decode_vsr(encode_vsr(scene, format), "default.vsr");
+    expect_same_meshes(as_stored(scene, format), back);
+    ASSERT_EQ(back.instances.size(), scene.instances.size());
+    EXPECT_EQ(back.instances[1].node_to_world.rotation, scene.instances[1].node_to_world.rotation);
+    EXPECT_EQ(back.materials[2].checker_contrast, scene.materials[2].checker_contrast);
+    EXPECT_EQ(back.camera.camera_to_world.position, scene.camera.camera_to_world.position);
+    // The encoding is deterministic, and a file read back and written again holds the same
+    // values (a compact quaternion whose two largest components are equal has two codes that
+    // decode to the same bits; either may come back).
+    EXPECT_EQ(encode_vsr(scene, format), encode_vsr(scene, format));
+    expect_same_meshes(back, decode_vsr(encode_vsr(back, format), "again.vsr"));
+  }
+  // The compact file is the smaller: 16 bytes per vertex instead of 32 + 8.
+  EXPECT_LT(encode_vsr(scene).size(), encode_vsr(scene, VertexFormat::float32).size());
 }
 
 TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
@@ -63,8 +80,10 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
     ImportOptions options;
     options.decode_images = false;
     const Scene scene = import_gltf(file, options);
-    const Scene back = decode_vsr(encode_vsr(scene), file.string());
-    expect_same_meshes(scene, back);
+    const std::vector<uint8_t> bytes = encode_vsr(scene);
+    const Scene back = decode_vsr(bytes, file.string());
+    expect_same_meshes(as_stored(scene, VertexFormat::compact), back);
+    expect_same_meshes(back, decode_vsr(encode_vsr(back), file.string()));  // nothing drifts
     for (const Mesh& mesh : back.meshes)
       EXPECT_EQ(test::triangles_with_negative_corner_pairs(mesh), 0u) << file << " " << mesh.name;
     EXPECT_EQ(back.instances.size(), scene.instances.size()) << file;

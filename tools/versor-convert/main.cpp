@@ -41,6 +41,9 @@ options:
                              and the compact vertex stream's bytes per vertex and errors
   --no-sign-choice           take every quaternion with w >= 0 instead of choosing signs over
                              the mesh (plain Algorithm 2.2; for comparison)
+  --vertex-format F          how -o stores vertices: compact (default: 16 bytes per vertex with one
+                             UV set, 4 per further set, 8-bit joints and weights) or float (the
+                             chapter's float4 layout), for comparison
   --no-hemisphere            skip the hemisphere preprocessing (the output is then unsafe for
                              the deferred pipeline)
   --gltf-scene N             convert the file's scene N (default: the file's own default
@@ -73,6 +76,7 @@ int main(int argc, char** argv) {
   versor::ImportOptions options;
   options.decode_images = false;
   bool quiet = false;
+  versor::VertexFormat vertex_format = versor::VertexFormat::compact;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&] {
@@ -89,6 +93,14 @@ int main(int argc, char** argv) {
       stats_path = value();
     } else if (arg == "--no-sign-choice") {
       options.choose_signs = false;
+    } else if (arg == "--vertex-format") {
+      const std::string format = value();
+      if (format == "compact")
+        vertex_format = versor::VertexFormat::compact;
+      else if (format == "float")
+        vertex_format = versor::VertexFormat::float32;
+      else
+        usage_error("--vertex-format wants compact or float, got '" + format + "'");
     } else if (arg == "--no-hemisphere") {
       options.hemisphere = false;
     } else if (arg == "--gltf-scene") {
@@ -125,7 +137,7 @@ int main(int argc, char** argv) {
                    "%.2f%%, shear %.4f); using the nearest spatial\n",
                    t.node.c_str(), 100.0 * double(t.scale_deviation), double(t.shear));
     }
-    if (!output.empty()) versor::save_vsr(output, scene);
+    if (!output.empty()) versor::save_vsr(output, scene, vertex_format);
     if (!gltf_output.empty())
       versor::export_processed_gltf(input, scene, report.primitives.size(), gltf_output);
 

@@ -17,6 +17,11 @@
 
 namespace versor {
 
+// How vertices are stored on the device and in .vsr files: the compact stream, or the chapter's
+// float layout (section 2.7.2), kept for comparison.
+enum class VertexFormat { compact, float32 };
+const char* to_string(VertexFormat format);  // "compact", "float"
+
 struct CompactVertex {
   uint16_t position[3];  // unorm16 codes within CompactVertices::ranges
   uint16_t flags;        // VERSOR_COMPACT_FLAG_*

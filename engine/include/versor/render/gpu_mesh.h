@@ -8,14 +8,14 @@
 
 #include <cstdint>
 
+#include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/mesh.h"
 #include "versor/gpu/buffer.h"
 
 namespace versor::render {
 
-// The vertex format the quaternion pipeline draws static meshes from.
-enum class VertexFormat { compact, float32 };
-const char* to_string(VertexFormat format);
+// The vertex format the quaternion pipeline draws static meshes from (compact_vertices.h).
+using versor::VertexFormat;
 
 // Streams a GpuMesh holds beside the compact stream and the indices.
 struct MeshStreams {
