@@ -16,6 +16,7 @@
 #include "versor/error.h"
 #include "versor/geometry/hemisphere.h"
 #include "versor/geometry/mesh_topology.h"
+#include "versor/math/compact_frame.h"
 #include "versor/scene/gltf_import.h"
 #include "versor/scene/vsr_format.h"
 
@@ -108,14 +109,24 @@ TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
     ImportOptions processed_options;
     processed_options.decode_images = false;
     const Scene scene = import_gltf(file, processed_options);
-    const Scene back = decode_vsr(encode_vsr(scene), file.string());
+    // A float .vsr gives the frames back bit for bit; a compact one within its encoding's bound
+    // and with the sign the preprocessing chose.
+    const Scene back = decode_vsr(encode_vsr(scene, VertexFormat::float32), file.string());
+    const Scene compact = decode_vsr(encode_vsr(scene), file.string());
     ASSERT_EQ(back.meshes.size(), scene.meshes.size()) << good;
+    ASSERT_EQ(compact.meshes.size(), scene.meshes.size()) << good;
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
       ASSERT_EQ(back.meshes[m].frames.size(), scene.meshes[m].frames.size());
+      ASSERT_EQ(compact.meshes[m].frames.size(), scene.meshes[m].frames.size());
       for (size_t v = 0; v < scene.meshes[m].frames.size(); ++v) {
-        EXPECT_EQ(back.meshes[m].frames[v].rotation, scene.meshes[m].frames[v].rotation);
+        const quat q = scene.meshes[m].frames[v].rotation;
+        EXPECT_EQ(back.meshes[m].frames[v].rotation, q);
+        const FrameAngleError e = frame_angle_error(q, compact.meshes[m].frames[v].rotation);
+        EXPECT_LE(std::max(e.normal_degrees, e.tangent_degrees), 0.15) << good;
+        EXPECT_GT(glm::dot(compact.meshes[m].frames[v].rotation, q), 0.0f) << good;
       }
       EXPECT_EQ(back.meshes[m].indices, scene.meshes[m].indices);
+      EXPECT_EQ(compact.meshes[m].indices, scene.meshes[m].indices);
     }
   }
 }

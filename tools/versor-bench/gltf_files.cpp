@@ -44,6 +44,8 @@ std::vector<double> load_ms(const std::vector<fs::path>& files, int repetitions)
   return out;
 }
 
+}  // namespace
+
 // The bytes of everything but the images (which these forms do not change): the file, its
 // external buffers, less the buffer views that hold embedded images.
 uintmax_t file_bytes(const fs::path& file) {
@@ -78,8 +80,6 @@ fs::path pack(const fs::path& model, const fs::path& dir, const char* form, cons
                 " (is the Debian package gltfpack installed?)");
   return out;
 }
-
-}  // namespace
 
 int run_gltf_files(gpu::Context& context, const fs::path& assets, int repetitions) {
   const fs::path dir = fs::temp_directory_path() / "versor-bench-gltf-files";

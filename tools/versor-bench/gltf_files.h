@@ -6,11 +6,21 @@
 // same run.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 
 #include "versor/gpu/context.h"
 
 namespace versor::bench {
+
+// The bytes of a glTF file without its images (which the optimizers' forms do not change): the
+// file, its external buffers, less the buffer views that hold embedded images.
+uintmax_t file_bytes(const std::filesystem::path& file);
+
+// Runs gltfpack with `options` on `model`, writing dir/STEM.FORM.glb; returns that path. Throws
+// versor::Error when gltfpack fails or is missing.
+std::filesystem::path pack(const std::filesystem::path& model, const std::filesystem::path& dir,
+                           const char* form, const char* options);
 
 // Prints the tables; returns 0. Throws versor::Error when a model or gltfpack is missing.
 int run_gltf_files(gpu::Context& context, const std::filesystem::path& assets, int repetitions);

@@ -31,11 +31,12 @@
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/scene_file.h"
+#include "vertex_formats.h"
 
 namespace {
 
 constexpr const char* kUsage =
-    R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|gltf-files [options]
+    R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|gltf-files|vertices [options]
 
 frames: renders each scene (the default scene, FlightHelmet, NormalTangentMirrorTest, each lit by
 1, 4 and 16 lights) at the given size through the quaternion pipeline and through the
@@ -56,6 +57,10 @@ gltf-files: the load time and file size of the largest shared models as they are
 writes them (quantized) and with -cc (meshopt-compressed), and of a Draco file against its
 original (ratios against the plain form); the GPU morph pass's cost per vertex against dual-
 quaternion skinning's. Needs gltfpack on the PATH.
+
+vertices: the compact vertex stream against the float one on FlightHelmet and a scene of over a
+million vertices: frame time (forward and deferred), vertex and index bytes on the device, upload
+time, .vsr size, and the .vsr against the glTF file and gltfpack's output. Needs gltfpack.
 
 materials: the metallic-roughness shading against the chapter's Phong model on WaterBottle,
 FlightHelmet and MetalRoughSpheresNoTextures, forward and deferred, in one run (median GPU frame
@@ -211,7 +216,7 @@ int main(int argc, char** argv) {
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
       benchmark != "table" && benchmark != "soak" && benchmark != "materials" &&
-      benchmark != "gltf-files" && benchmark != "math")
+      benchmark != "gltf-files" && benchmark != "math" && benchmark != "vertices")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -273,6 +278,8 @@ int main(int argc, char** argv) {
       return finish(run_lights(context, {width, height}, frames, light_counts, svg));
     if (benchmark == "table") return finish(versor::bench::run_table(context, short_run));
     if (benchmark == "skinning") return finish(run_skinning(context, frames, assets));
+    if (benchmark == "vertices")
+      return finish(versor::bench::run_vertex_formats(context, assets, frames, {width, height}));
     if (benchmark == "gltf-files")
       return finish(versor::bench::run_gltf_files(context, assets, frames));
     if (benchmark == "materials")
@@ -319,11 +326,13 @@ int main(int argc, char** argv) {
                   t.quat / t.tbn);
     }
     std::printf(
-        "\nvertex bytes read per vertex by the vertex stage (both also read UVs, 2 x 8 bytes):\n"
-        "| layout | position | frame | total |\n|---|---|---|---|\n"
-        "| quaternion | 16 (xyz + handedness) | 16 (quaternion) | 32 |\n"
-        "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 48 |\n"
-        "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 40 |\n");
+        "\nvertex bytes read per vertex by the vertex stage (with TEXCOORD_0):\n"
+        "| layout | position | frame | UV | total |\n|---|---|---|---|---|\n"
+        "| quaternion, compact (the default) | 8 (unorm16 xyz + handedness and sign bits) | 4 "
+        "(smallest three, 10:10:10 + index) | 4 (unorm16) | 16 |\n"
+        "| quaternion, float | 16 (xyz + handedness) | 16 (quaternion) | 8 | 40 |\n"
+        "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 8 | 56 |\n"
+        "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 8 | 48 |\n");
     return finish(0);
   });
 }

@@ -14,6 +14,7 @@
 #include "measurements.h"
 #include "shared/bench_transforms.h"
 #include "versor/error.h"
+#include "versor/geometry/compact_vertices.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
@@ -156,7 +157,13 @@ int run_table(gpu::Context& context, bool short_run) {
   std::printf("| vectors to store (four-component) | three | two | 3 | 2 | 0.67 |\n");
   std::printf(
       "| per-vertex tangent frame | - | - | 32 bytes (NORMAL vec4 + TANGENT vec4; 28 "
-      "packed) | 16 bytes (quaternion; handedness in position.w) | 0.50 |\n");
+      "packed) | %d bytes (compact: smallest three with its sign, handedness and sign bits in "
+      "the position's spare 16 bits; 16 as a float quaternion) | %.3f |\n",
+      int(sizeof(CompactVertex::frame)), double(sizeof(CompactVertex::frame)) / 32.0);
+  std::printf(
+      "| per vertex, with TEXCOORD_0 | - | - | 56 bytes (position vec4, NORMAL vec4, TANGENT "
+      "vec4, UV vec2) | %d bytes (the compact vertex; 40 in float) | %.3f |\n",
+      VERSOR_COMPACT_VERTEX_BYTES, double(VERSOR_COMPACT_VERTEX_BYTES) / 56.0);
   std::printf("| understanding difficulty | easy | medium | - | - | - |\n");
   std::printf(
       "| interpolation flexibility | low | high | lerp of two rotations 90 degrees apart "
