@@ -44,7 +44,10 @@ struct QuatVertex {
 // Vertex `i`, read from the streams that `float_streams` (VERSOR_FLOAT_* bits) names.
 QuatVertex pull_vertex(uint i, uint float_streams) {
   QuatVertex v;
-  uvec4 packed = compact_vertices[i];
+  uvec4 packed = (float_streams & (VERSOR_FLOAT_FRAMES | VERSOR_FLOAT_ATTRIBUTES)) !=
+                         (VERSOR_FLOAT_FRAMES | VERSOR_FLOAT_ATTRIBUTES)
+                     ? compact_vertices[i]
+                     : uvec4(0u);
   if ((float_streams & VERSOR_FLOAT_FRAMES) != 0u) {
     vec4 position_handedness = positions[i];
     v.position = position_handedness.xyz;

@@ -95,9 +95,10 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
   const GpuMorphedInstance* morphed =
       draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
-  // Every binding needs a buffer; those the draw's streams leave unread get the compact stream.
+  // Every binding needs a buffer; those the draw's streams leave unread get a stand-in.
+  const gpu::Buffer& stand_in = mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
   const auto or_compact = [&](const gpu::Buffer& b) {
-    return (b.handle() != VK_NULL_HANDLE ? b : mesh.compact).handle();
+    return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
   };
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures);
@@ -115,7 +116,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
       .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, or_compact(mesh.colors))
       .buffer(VERSOR_FORWARD_BINDING_UVS2, kStorage, or_compact(mesh.uvs2))
       .buffer(VERSOR_FORWARD_BINDING_UVS3, kStorage, or_compact(mesh.uvs3))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, mesh.compact.handle())
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, or_compact(mesh.compact))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kUniform, mesh.compact_ranges.handle())
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS1, kStorage, or_compact(mesh.compact_uvs[0]))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS2, kStorage, or_compact(mesh.compact_uvs[1]))
@@ -126,7 +127,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                          const GpuMaterialTextures& textures) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
-  if (!mesh.streams.covers({true, true}))
+  if (!mesh.streams.float_vertices || !mesh.streams.reference)
     throw Error("scene '" + scene.name() +
                 "': the reference pipeline draws before its streams are uploaded "
                 "(GpuScene::prepare(TangentPath::tbn) first)");

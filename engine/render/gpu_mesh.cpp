@@ -102,10 +102,19 @@ void add_streams(gpu::Context& context, GpuMesh& gpu_mesh, const Mesh& mesh, Mes
 GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams) {
   validate(mesh);
   GpuMesh gpu_mesh;
-  upload_compact(context, gpu_mesh, mesh);
+  gpu_mesh.streams.compact = streams.compact;
+  if (streams.compact) {
+    upload_compact(context, gpu_mesh, mesh);
+  } else {  // a valid uniform for the layout; nothing reads it
+    const shader::GpuCompactRanges none{};
+    gpu_mesh.compact_ranges = gpu::create_buffer_with_data(
+        context, std::span<const shader::GpuCompactRanges>(&none, 1),
+        VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, mesh.name + " compact ranges (unused)");
+  }
   upload_indices(context, gpu_mesh, mesh);
   if (!mesh.colors.empty()) gpu_mesh.colors = storage(context, mesh.colors, mesh.name + " colours");
-  streams.float_vertices = streams.float_vertices || mesh.skinned() || mesh.morphed();
+  streams.float_vertices =
+      streams.float_vertices || !streams.compact || mesh.skinned() || mesh.morphed();
   streams.reference = streams.reference || mesh.morphed();
   add_streams(context, gpu_mesh, mesh, streams);
   if (mesh.skinned()) {

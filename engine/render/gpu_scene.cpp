@@ -17,9 +17,9 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
   if (scene.instances.empty() && scene.points_and_lines.empty())
     throw Error("scene '" + scene.name + "' has nothing to draw");
   if (!environment_) environment_ = Environment::sky(context);
-  const MeshStreams streams{
-      options.vertex_format == VertexFormat::float32 || options.reference_streams,
-      options.reference_streams};
+  const bool compact = options.vertex_format == VertexFormat::compact;
+  const MeshStreams streams{compact, !compact || options.reference_streams,
+                            options.reference_streams};
   for (const Mesh& mesh : scene.meshes) {
     meshes_.push_back(upload_mesh(context, mesh, streams));
     const Bounds b = bounds(mesh);
@@ -139,7 +139,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
 void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath kind) {
   if (kind != TangentPath::tbn) return;
   check_shape(scene);
-  const MeshStreams reference{true, true};
+  const MeshStreams reference{false, true, true};
   // Upload into copies so that a failure leaves the meshes as they were.
   std::vector<std::pair<size_t, GpuMesh>> added;
   for (size_t i = 0; i < meshes_.size(); ++i) {
@@ -163,7 +163,7 @@ void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath ki
       mesh.normals = std::move(streams.normals);
       mesh.tangents = std::move(streams.tangents);
     }
-    mesh.streams = reference;
+    mesh.streams.float_vertices = mesh.streams.reference = true;
   }
 }
 

@@ -17,14 +17,17 @@ namespace versor::render {
 // The vertex format the quaternion pipeline draws static meshes from (compact_vertices.h).
 using versor::VertexFormat;
 
-// Streams a GpuMesh holds beside the compact stream and the indices.
+// Streams a GpuMesh holds beside the indices.
 struct MeshStreams {
+  bool compact = true;          // the compact stream and its ranges (absent only in the float
+                                // format, which reads none of it)
   bool float_vertices = false;  // positions, frames, UVs, colours in float: the float vertex
                                 // format, the skinning and morph passes' inputs, the reference
                                 // pipeline
   bool reference = false;       // NORMAL and TANGENT: the reference pipeline, its skinning, morphs
   bool covers(const MeshStreams& other) const {
-    return (float_vertices || !other.float_vertices) && (reference || !other.reference);
+    return (float_vertices || !other.float_vertices) && (reference || !other.reference) &&
+           (compact || !other.compact);
   }
 };
 
