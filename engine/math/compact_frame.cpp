@@ -42,6 +42,29 @@ uint32_t pack(const uint32_t codes[3], int largest) {
          uint32_t(largest) << VERSOR_COMPACT_FRAME_INDEX_SHIFT;
 }
 
+// The frame's tangent (+x) and normal (+z) axes, the first and third columns of the rotation
+// matrix of q, in double; for a q that is not quite unit they come out scaled by |q|^2, which
+// the cosines below divide out.
+struct Axes {
+  glm::dvec3 tangent, normal;
+};
+Axes axes_of(const quat& q) {
+  const double x = q.x, y = q.y, z = q.z, w = q.w;
+  const double n = x * x + y * y + z * z + w * w;
+  return {{n - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)},
+          {2.0 * (x * z + w * y), 2.0 * (y * z - w * x), n - 2.0 * (x * x + y * y)}};
+}
+
+// 1 - cos of the larger of the two axis angles between unit `target` axes and `q`'s: the
+// search's cost, ordered as the larger angle itself (1 - cos rises with the angle) but with no
+// trigonometry.
+double larger_angle_cost(const Axes& target, const quat& q) {
+  const Axes a = axes_of(q);
+  const double cos_t = glm::dot(target.tangent, a.tangent) / glm::length(a.tangent);
+  const double cos_n = glm::dot(target.normal, a.normal) / glm::length(a.normal);
+  return 1.0 - std::min(cos_t, cos_n);
+}
+
 glm::dvec3 rotate_double(const quat& q, const glm::dvec3& v) {
   const glm::dquat d(q.w, q.x, q.y, q.z);
   return d * v;
@@ -83,6 +106,7 @@ CompactFrame encode_compact_frame(const quat& q) {
     if (i != p.largest) nearest[k++] = nearest_code(p.q[i]);
   CompactFrame best{pack(nearest, p.largest), p.negated};
   double best_error = 1e30;
+  const Axes target = axes_of(q);
   // A wider search (two codes either way) and dropping another component where two are almost
   // equally large were measured too: neither lowered the worst error.
   for (int step = 0; step < 27; ++step) {
@@ -96,8 +120,7 @@ CompactFrame encode_compact_frame(const quat& q) {
     }
     if (!valid) continue;
     const CompactFrame candidate{pack(codes, p.largest), p.negated};
-    const FrameAngleError e = frame_angle_error(q, decode_compact_frame(candidate));
-    const double error = std::max(e.normal_degrees, e.tangent_degrees);
+    const double error = larger_angle_cost(target, decode_compact_frame(candidate));
     if (error < best_error) {
       best_error = error;
       best = candidate;
