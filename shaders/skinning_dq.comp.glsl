@@ -7,6 +7,7 @@
 // position first. The frame quaternion turns with the blended rotation; the handedness stays.
 // CPU twin: versor::skin_dual_quaternion (engine/geometry/skinning.cpp).
 
+#include "compact_vertex.glsl"
 #include "quat.glsl"
 #include "shared/skinning.h"
 
@@ -19,7 +20,29 @@ layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_WEIGHTS) readonly buffer W
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BONES) readonly buffer Bones { GpuSpatial bones[]; };
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_POSITIONS) writeonly buffer OutPositions { vec4 out_positions[]; };
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_FRAMES) writeonly buffer OutFrames { vec4 out_frames[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT) readonly buffer Compact { uvec4 compact_vertices[]; };
+layout(std140, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_RANGES) uniform CompactRanges { GpuCompactRanges compact_ranges; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_JOINTS) readonly buffer CompactJoints { uint compact_joints[]; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_WEIGHTS) readonly buffer CompactWeights { uint compact_weights[]; };
 layout(push_constant) uniform Constants { GpuSkinConstants constants; };
+
+// Influence set `set` of vertex v, from whichever form the mesh has.
+void influences(uint v, uint set, out uvec4 j, out vec4 w) {
+  if ((constants.compact_inputs & VERSOR_SKIN_COMPACT_INFLUENCES) == 0u) {
+    j = joints[2u * v + set];
+    w = weights[2u * v + set];
+    return;
+  }
+  uint at = v * constants.influence_sets + set;
+  w = unpackUnorm4x8(compact_weights[at]);
+  if ((constants.compact_inputs & VERSOR_SKIN_WIDE_JOINTS) != 0u) {
+    uint lo = compact_joints[2u * at], hi = compact_joints[2u * at + 1u];
+    j = uvec4(lo & 0xffffu, lo >> 16, hi & 0xffffu, hi >> 16);
+  } else {
+    uint packed = compact_joints[at];
+    j = uvec4(packed & 0xffu, (packed >> 8) & 0xffu, (packed >> 16) & 0xffu, packed >> 24);
+  }
+}
 
 // A bone as a dual quaternion. A bone moves from the bind pose, so its rotation is taken on the
 // identity's side (w >= 0): then neighbouring vertices blend to quaternions of one sign and their
@@ -36,8 +59,15 @@ GpuDualQuat bone_dual_quat(GpuSpatial bone) {
 void main() {
   uint v = gl_GlobalInvocationID.x;
   if (v >= constants.vertex_count) return;
-  vec4 position = bind_positions[v];
-  vec4 frame = bind_frames[v];
+  vec4 position, frame;
+  if ((constants.compact_inputs & VERSOR_SKIN_COMPACT_VERTICES) != 0u) {
+    uvec4 packed = compact_vertices[v];
+    position = vec4(decode_compact_position(packed, compact_ranges), decode_compact_handedness(packed));
+    frame = decode_compact_quaternion(packed);
+  } else {
+    position = bind_positions[v];
+    frame = bind_frames[v];
+  }
   GpuDualQuat sum;
   sum.real = vec4(0.0);
   sum.dual = vec4(0.0);
@@ -45,8 +75,9 @@ void main() {
   float scale = 0.0, total = 0.0;
   bool first = true;
   for (uint set = 0u; set < constants.influence_sets; ++set) {
-    uvec4 j = joints[2u * v + set];
-    vec4 w = weights[2u * v + set];
+    uvec4 j;
+    vec4 w;
+    influences(v, set, j, w);
     for (int k = 0; k < 4; ++k) {
       if (!(w[k] > 0.0)) continue;
       GpuSpatial bone = bones[j[k]];

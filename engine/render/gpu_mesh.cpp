@@ -16,6 +16,21 @@ gpu::Buffer storage(gpu::Context& context, const std::vector<T>& items, const st
   return gpu::create_buffer_with_data(context, std::span<const T>(items), kStorage, name);
 }
 
+void upload_float_influences(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
+  std::vector<glm::uvec4> joints(2 * mesh.vertex_count(), glm::uvec4(0));
+  std::vector<vec4> weights(2 * mesh.vertex_count(), vec4(0.0f));
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    joints[2 * v] = glm::uvec4(mesh.joints[v]);
+    weights[2 * v] = mesh.weights[v];
+    if (!mesh.joints1.empty()) {
+      joints[2 * v + 1] = glm::uvec4(mesh.joints1[v]);
+      weights[2 * v + 1] = mesh.weights1[v];
+    }
+  }
+  out.joints = storage(context, joints, mesh.name + " joints");
+  out.weights = storage(context, weights, mesh.name + " weights");
+}
+
 void upload_float_vertices(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   std::vector<vec4> positions(mesh.vertex_count());
   std::vector<vec4> frames(mesh.vertex_count());
@@ -33,6 +48,7 @@ void upload_float_vertices(gpu::Context& context, GpuMesh& out, const Mesh& mesh
   if (mesh.colors.empty() && out.colors.handle() == VK_NULL_HANDLE)
     out.colors = storage(context, std::vector<vec4>(mesh.vertex_count(), vec4(1.0f)),
                          mesh.name + " colours (white)");
+  if (mesh.skinned()) upload_float_influences(context, out, mesh);
   out.streams.float_vertices = true;
 }
 
@@ -50,6 +66,32 @@ void upload_reference(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   out.streams.reference = true;
 }
 
+// The compact influences, interleaved per vertex: set 0, then set 1 where the mesh has it.
+void upload_compact_influences(gpu::Context& context, GpuMesh& out, const Mesh& mesh,
+                               const CompactVertices& compact) {
+  const bool wide = compact.influences.wide_joints || compact.influences1.wide_joints;
+  const size_t sets = mesh.joints1.empty() ? 1 : 2;
+  std::vector<uint32_t> joints, weights;
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    for (size_t s = 0; s < sets; ++s) {
+      const u16vec4 j = s == 0 ? mesh.joints[v] : mesh.joints1[v];
+      if (wide) {
+        joints.push_back(uint32_t(j.x) | uint32_t(j.y) << 16);
+        joints.push_back(uint32_t(j.z) | uint32_t(j.w) << 16);
+      } else {
+        joints.push_back(uint32_t(j.x) | uint32_t(j.y) << 8 | uint32_t(j.z) << 16 |
+                         uint32_t(j.w) << 24);
+      }
+      const uint8_t* w = &(s == 0 ? compact.influences : compact.influences1).weights[4 * v];
+      weights.push_back(uint32_t(w[0]) | uint32_t(w[1]) << 8 | uint32_t(w[2]) << 16 |
+                        uint32_t(w[3]) << 24);
+    }
+  }
+  out.compact_joints = storage(context, joints, mesh.name + " compact joints");
+  out.compact_weights = storage(context, weights, mesh.name + " compact weights");
+  out.wide_joints = wide;
+}
+
 void upload_compact(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   const CompactVertices compact = compact_vertices(mesh);
   shader::GpuCompactRanges ranges = compact.ranges;
@@ -62,6 +104,7 @@ void upload_compact(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   }
   ranges.streams.y = mesh.colors.empty() ? 0u : 1u;
   out.compact = storage(context, compact.vertices, mesh.name + " compact vertices");
+  if (mesh.skinned()) upload_compact_influences(context, out, mesh, compact);
   out.compact_ranges = gpu::create_buffer_with_data(
       context, std::span<const shader::GpuCompactRanges>(&ranges, 1),
       VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, mesh.name + " compact ranges");
@@ -87,8 +130,9 @@ void upload_indices(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
 VkDeviceSize GpuMesh::vertex_bytes() const {
   VkDeviceSize bytes = 0;
   for (const gpu::Buffer* b :
-       {&compact, &compact_uvs[0], &compact_uvs[1], &compact_uvs[2], &colors, &positions, &frames,
-        &uvs, &uvs1, &uvs2, &uvs3, &normals, &tangents, &joints, &weights, &morph_deltas})
+       {&compact, &compact_uvs[0], &compact_uvs[1], &compact_uvs[2], &compact_joints,
+        &compact_weights, &colors, &positions, &frames, &uvs, &uvs1, &uvs2, &uvs3, &normals,
+        &tangents, &joints, &weights, &morph_deltas})
     bytes += b->handle() != VK_NULL_HANDLE ? b->size() : 0;
   return bytes;
 }
@@ -113,25 +157,10 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams
   }
   upload_indices(context, gpu_mesh, mesh);
   if (!mesh.colors.empty()) gpu_mesh.colors = storage(context, mesh.colors, mesh.name + " colours");
-  streams.float_vertices =
-      streams.float_vertices || !streams.compact || mesh.skinned() || mesh.morphed();
+  streams.float_vertices = streams.float_vertices || !streams.compact || mesh.morphed();
   streams.reference = streams.reference || mesh.morphed();
   add_streams(context, gpu_mesh, mesh, streams);
-  if (mesh.skinned()) {
-    std::vector<glm::uvec4> joints(2 * mesh.vertex_count(), glm::uvec4(0));
-    std::vector<vec4> weights(2 * mesh.vertex_count(), vec4(0.0f));
-    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-      joints[2 * v] = glm::uvec4(mesh.joints[v]);
-      weights[2 * v] = mesh.weights[v];
-      if (!mesh.joints1.empty()) {
-        joints[2 * v + 1] = glm::uvec4(mesh.joints1[v]);
-        weights[2 * v + 1] = mesh.weights1[v];
-      }
-    }
-    gpu_mesh.influence_sets = mesh.joints1.empty() ? 1u : 2u;
-    gpu_mesh.joints = storage(context, joints, mesh.name + " joints");
-    gpu_mesh.weights = storage(context, weights, mesh.name + " weights");
-  }
+  if (mesh.skinned()) gpu_mesh.influence_sets = mesh.joints1.empty() ? 1u : 2u;
   if (mesh.morphed()) {
     const size_t n = mesh.vertex_count();
     std::vector<vec4> deltas(3 * n * mesh.targets.size(), vec4(0.0f));

@@ -158,6 +158,10 @@ void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath ki
       mesh.uvs2 = std::move(streams.uvs2);
       mesh.uvs3 = std::move(streams.uvs3);
       if (mesh.colors.handle() == VK_NULL_HANDLE) mesh.colors = std::move(streams.colors);
+      if (streams.joints.handle() != VK_NULL_HANDLE) {
+        mesh.joints = std::move(streams.joints);
+        mesh.weights = std::move(streams.weights);
+      }
     }
     if (streams.normals.handle() != VK_NULL_HANDLE) {
       mesh.normals = std::move(streams.normals);

@@ -28,7 +28,11 @@ SkinningPass::SkinningPass(gpu::Context& context)
                {VERSOR_SKIN_BINDING_BONES, kStorage, kCompute},
                {VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage, kCompute},
                {VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, kCompute}},
+               {VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, kCompute}},
               sizeof(shader::GpuSkinConstants), kCompute),
       dq_(context, layout_, dq_shader_, "dual-quaternion skinning"),
       lbs_(context, layout_, lbs_shader_, "linear blend skinning") {}
@@ -50,30 +54,47 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
     // glTF morphs first, then skins: a morphed instance's skinning starts from its morphed
     // vertices.
     const GpuMorphedInstance* m = s.morphed >= 0 ? &scene.morphed()[size_t(s.morphed)] : nullptr;
+    // The dual-quaternion pass reads the compact stream and influences where the mesh has them
+    // (a morphed instance's bind pose is the morph pass's float output); linear blending reads
+    // float. Bindings a pass leaves unread get any valid buffer.
+    const bool compact_vertices = dq && !m && mesh.compact.handle() != VK_NULL_HANDLE;
+    const bool compact_influences = dq && mesh.compact_weights.handle() != VK_NULL_HANDLE;
+    const gpu::Buffer& stand_in =
+        mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
+    const auto either = [&](const gpu::Buffer& b) {
+      return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
+    };
     gpu::DescriptorPush push;
     push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage,
-                (m ? m->positions : mesh.positions).handle())
+                either(m ? m->positions : mesh.positions))
         .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage,
-                (dq ? (m ? m->frames : mesh.frames) : (m ? m->normals : mesh.normals)).handle())
-        // The dual-quaternion pass reads no tangents: any buffer stands in (the mesh may have
-        // none uploaded while the reference pipeline has not drawn).
+                either(dq ? (m ? m->frames : mesh.frames) : (m ? m->normals : mesh.normals)))
         .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage,
-                (m    ? m->tangents
-                 : dq ? mesh.frames
-                      : mesh.tangents)
-                    .handle())
-        .buffer(VERSOR_SKIN_BINDING_JOINTS, kStorage, mesh.joints.handle())
-        .buffer(VERSOR_SKIN_BINDING_WEIGHTS, kStorage, mesh.weights.handle())
+                either(m    ? m->tangents
+                       : dq ? mesh.frames
+                            : mesh.tangents))
+        .buffer(VERSOR_SKIN_BINDING_JOINTS, kStorage, either(mesh.joints))
+        .buffer(VERSOR_SKIN_BINDING_WEIGHTS, kStorage, either(mesh.weights))
         .buffer(VERSOR_SKIN_BINDING_BONES, kStorage,
                 (dq ? bones.spatials : bones.matrices).handle())
         .buffer(VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage,
                 (dq ? s.positions : s.lbs_positions).handle())
         .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, (dq ? s.frames : s.lbs_normals).handle())
-        .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, s.lbs_tangents.handle());
+        .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, s.lbs_tangents.handle())
+        .buffer(VERSOR_SKIN_BINDING_COMPACT, kStorage, either(mesh.compact))
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                mesh.compact_ranges.handle())
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, either(mesh.compact_joints))
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, either(mesh.compact_weights));
     push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
     // A mesh without JOINTS_1 has zero weights there: not reading them saves a third of the
     // pass's memory reads on lavapipe.
-    const shader::GpuSkinConstants constants{mesh.vertex_count, mesh.influence_sets, 0, 0};
+    const uint32_t compact_inputs =
+        (compact_vertices ? VERSOR_SKIN_COMPACT_VERTICES : 0u) |
+        (compact_influences ? VERSOR_SKIN_COMPACT_INFLUENCES : 0u) |
+        (compact_influences && mesh.wide_joints ? VERSOR_SKIN_WIDE_JOINTS : 0u);
+    const shader::GpuSkinConstants constants{mesh.vertex_count, mesh.influence_sets, compact_inputs,
+                                             0};
     vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
     vkCmdDispatch(cmd,
                   (mesh.vertex_count + VERSOR_SKIN_WORKGROUP_SIZE - 1) / VERSOR_SKIN_WORKGROUP_SIZE,

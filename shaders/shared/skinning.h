@@ -12,19 +12,34 @@
 #define VERSOR_SKIN_BINDING_BIND_POSITIONS 0  // vec4[]: bind-pose position, w handedness
 #define VERSOR_SKIN_BINDING_BIND_FRAMES 1     // vec4[]: bind-pose quaternion (DQ) / NORMAL (LBS)
 #define VERSOR_SKIN_BINDING_BIND_TANGENTS 2   // vec4[]: bind-pose TANGENT (LBS only)
-#define VERSOR_SKIN_BINDING_JOINTS 3          // uvec4[2 per vertex]: JOINTS_0, JOINTS_1 (0 when absent)
-#define VERSOR_SKIN_BINDING_WEIGHTS 4         // vec4[2 per vertex]: WEIGHTS_0, WEIGHTS_1 (0 when absent)
-#define VERSOR_SKIN_BINDING_BONES 5           // GpuSpatial[] (DQ) / mat4[] (LBS): bind-pose world to posed world
-#define VERSOR_SKIN_BINDING_OUT_POSITIONS 6   // vec4[]: skinned world position, w handedness
-#define VERSOR_SKIN_BINDING_OUT_FRAMES 7      // vec4[]: world-to-tangent quaternion (DQ) / NORMAL (LBS)
-#define VERSOR_SKIN_BINDING_OUT_TANGENTS 8    // vec4[]: TANGENT, w handedness (LBS only)
+#define VERSOR_SKIN_BINDING_JOINTS 3   // uvec4[2 per vertex]: JOINTS_0, JOINTS_1 (0 when absent)
+#define VERSOR_SKIN_BINDING_WEIGHTS 4  // vec4[2 per vertex]: WEIGHTS_0, WEIGHTS_1 (0 when absent)
+#define VERSOR_SKIN_BINDING_BONES \
+  5  // GpuSpatial[] (DQ) / mat4[] (LBS): bind-pose world to posed world
+#define VERSOR_SKIN_BINDING_OUT_POSITIONS 6  // vec4[]: skinned world position, w handedness
+#define VERSOR_SKIN_BINDING_OUT_FRAMES 7  // vec4[]: world-to-tangent quaternion (DQ) / NORMAL (LBS)
+#define VERSOR_SKIN_BINDING_OUT_TANGENTS 8  // vec4[]: TANGENT, w handedness (LBS only)
+// The dual-quaternion pass's compact inputs (shared/compact_vertex.h), used as
+// GpuSkinConstants.compact_inputs says: the bind pose from the compact stream, the influences as
+// 8-bit joints (16-bit where the skin needs them) and unorm8 weights summing to 255.
+#define VERSOR_SKIN_BINDING_COMPACT 9          // uvec4[]: compact vertices
+#define VERSOR_SKIN_BINDING_COMPACT_RANGES 10  // uniform GpuCompactRanges
+#define VERSOR_SKIN_BINDING_COMPACT_JOINTS \
+  11  // uint[sets per vertex]: 4 x 8 bits (wide: uint[2 x sets], 4 x 16 bits)
+#define VERSOR_SKIN_BINDING_COMPACT_WEIGHTS 12  // uint[sets per vertex]: 4 x unorm8
+
+// GpuSkinConstants.compact_inputs bits.
+#define VERSOR_SKIN_COMPACT_VERTICES 1u    // bind pose from the compact stream
+#define VERSOR_SKIN_COMPACT_INFLUENCES 2u  // joints and weights compact
+#define VERSOR_SKIN_WIDE_JOINTS 4u         // the compact joints are 16-bit
 
 VERSOR_SHARED_BEGIN
 
 struct GpuSkinConstants {
   uint vertex_count;
-  uint influence_sets;  // 1 (JOINTS_0 only) or 2 (JOINTS_1 too): the second uvec4/vec4 is read only then
-  uint reserved0;
+  uint influence_sets;  // 1 (JOINTS_0 only) or 2 (JOINTS_1 too): the second uvec4/vec4 is read only
+                        // then
+  uint compact_inputs;  // VERSOR_SKIN_COMPACT_* bits (dual-quaternion pass)
   uint reserved1;
 };
 

@@ -11,6 +11,7 @@
 #include "assets.h"
 #include "gpu_test.h"
 #include "readback.h"
+#include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
 #include "versor/math/tangent_frame.h"
@@ -60,7 +61,11 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
         const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[s.skin]);
         std::vector<glm::mat4> matrices;
         for (const Spatial& b : bones) matrices.push_back(to_mat4(b));
-        const DualQuatSkinned dq = skin_dual_quaternion(mesh, bones);
+        // The dual-quaternion pass reads the compact stream (unless the instance is morphed):
+        // its CPU twin skins what the compact stream decodes to.
+        const Mesh decoded =
+            s.morphed >= 0 ? mesh : decode_compact_vertices(mesh, compact_vertices(mesh));
+        const DualQuatSkinned dq = skin_dual_quaternion(decoded, bones);
         const LinearSkinned lbs = skin_linear(mesh, matrices);
         Bounds box{dq.positions[0], dq.positions[0]};
         for (const vec3& p : dq.positions) box = {glm::min(box.min, p), glm::max(box.max, p)};

@@ -50,11 +50,17 @@ struct GpuMesh {
   // MeshStreams::reference: the same frames as NORMAL and TANGENT vectors.
   gpu::Buffer normals;   // vec4: normal xyz
   gpu::Buffer tangents;  // vec4: tangent xyz, w = handedness
-  // Skinned meshes only (empty otherwise): two uvec4 of joints and two vec4 of weights per
-  // vertex, JOINTS_0/WEIGHTS_0 then JOINTS_1/WEIGHTS_1 (zero weights when the mesh has one set).
+  // Skinned meshes only (empty otherwise). With the compact stream: per vertex and influence
+  // set one uint of four 8-bit joints (two of 16-bit joints when wide_joints) and one of four
+  // unorm8 weights (shared/skinning.h), what the dual-quaternion pass reads. With the float
+  // vertices: two uvec4 of joints and two vec4 of weights per vertex, JOINTS_0/WEIGHTS_0 then
+  // JOINTS_1/WEIGHTS_1 (zero weights when the mesh has one set), what linear blending reads.
+  gpu::Buffer compact_joints;
+  gpu::Buffer compact_weights;
+  bool wide_joints = false;
   gpu::Buffer joints;
   gpu::Buffer weights;
-  uint32_t influence_sets = 0;  // 1 or 2: whether the second uvec4/vec4 holds anything
+  uint32_t influence_sets = 0;  // 1 or 2: whether the second set holds anything
   // Morphed meshes only: the targets' deltas as shared/morph.h lays them out.
   gpu::Buffer morph_deltas;
   uint32_t target_count = 0;
@@ -66,10 +72,10 @@ struct GpuMesh {
   VkDeviceSize index_bytes() const { return indices.size(); }
 };
 
-// Uploads a mesh with the compact stream and `streams`; validates it first (throws
-// versor::Error naming the mesh when invalid). Skinned and morphed meshes always get their float
-// vertices (the passes that move them read float), morphed ones also NORMAL and TANGENT (the
-// morph pass writes both pipelines' outputs).
+// Uploads a mesh with `streams`; validates it first (throws versor::Error naming the mesh when
+// invalid). Morphed meshes always get their float vertices and NORMAL and TANGENT (the morph pass
+// reads float and writes both pipelines' outputs); skinned ones read the compact stream where
+// there is one.
 GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams = {});
 
 // Uploads the streams of `streams` that `gpu_mesh` lacks. Precondition: `gpu_mesh` was uploaded
