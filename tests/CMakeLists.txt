@@ -214,6 +214,12 @@ add_test(NAME gltf_export.khronos_validator
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/gltf_export_validation.sh $<TARGET_FILE:versor-convert>
                  ${CMAKE_BINARY_DIR}/test-output/gltf-export)
 
+# --gltf-out writes what the compact stream decodes to.
+add_test(NAME gltf_export.compact_vertices
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/gltf_out_compact.sh $<TARGET_FILE:versor-convert>
+                 ${VERSOR_DEFAULT_ASSETS}/WaterBottle/WaterBottle.gltf
+                 ${CMAKE_BINARY_DIR}/test-output/gltf-out-compact)
+
 # versor-convert's command line.
 versor_add_run(cli.convert_help 0 "usage: versor-convert.*--stats-json" versor-convert --help)
 versor_add_run(cli.convert_no_output 1 "needs an output" versor-convert ${VERSOR_DEFAULT_ASSETS}/Box/Box.glb)

@@ -34,7 +34,9 @@ options:
   --gltf-out FILE.gltf       also write the processed meshes as standard glTF 2.0: NORMAL,
                              TANGENT (w = handedness) regenerated from the quaternions, the
                              quaternion itself as the attribute _QTANGENT (VEC4 FLOAT, x y z w),
-                             buffers and images as files beside it
+                             buffers and images as files beside it; with the compact vertex
+                             format (the default), every attribute as the compact stream
+                             decodes it: what the GPU draws
   --stats-json FILE.json     write per-primitive statistics: vertices and faces before and after,
                              triangles by number of negative quaternion pairs, odd triangles,
                              clones and edge splits, frame source and errors, encoding errors,
@@ -138,8 +140,15 @@ int main(int argc, char** argv) {
                    t.node.c_str(), 100.0 * double(t.scale_deviation), double(t.shear));
     }
     if (!output.empty()) versor::save_vsr(output, scene, vertex_format);
-    if (!gltf_output.empty())
-      versor::export_processed_gltf(input, scene, report.primitives.size(), gltf_output);
+    if (!gltf_output.empty()) {
+      // What the GPU sees: in the compact format, the meshes as the compact stream decodes them.
+      versor::Scene exported = scene;
+      if (vertex_format == versor::VertexFormat::compact) {
+        for (versor::Mesh& mesh : exported.meshes)
+          mesh = versor::decode_compact_vertices(mesh, versor::compact_vertices(mesh));
+      }
+      versor::export_processed_gltf(input, exported, report.primitives.size(), gltf_output);
+    }
 
     size_t vertices_in = 0, vertices_out = 0, faces_in = 0, faces_out = 0, odd = 0;
     size_t compact_bytes = 0, float_bytes = 0;
