@@ -300,8 +300,8 @@ versor_add_run(bench.gltf_files_short 0
                "\\| Fox \\| gltfpack -cc \\(meshopt\\) \\|.*\\| morph \\(8 targets"
                versor-bench gltf-files --frames 1)
 versor_add_run(bench.vertices_short 0
-               "\\| 1M-vertex torus \\| \\| compact / float \\| 0\\.200 \\|"
-               versor-bench vertices --size 160x120 --frames 1)
+               "\\| 256x256 torus \\| \\| compact / float \\| 0\\.200 \\|"
+               versor-bench vertices --size 160x120 --frames 1 --short)
 set_tests_properties(bench.vertices_short PROPERTIES TIMEOUT 300)
 # The surface-baking sample answers --help and refuses an instance that does not exist.
 versor_add_run(cli.surface_frames_help 0 "usage: versor-surface-frames" versor-surface-frames --help)

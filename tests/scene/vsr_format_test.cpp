@@ -83,7 +83,10 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
     const std::vector<uint8_t> bytes = encode_vsr(scene);
     const Scene back = decode_vsr(bytes, file.string());
     expect_same_meshes(as_stored(scene, VertexFormat::compact), back);
-    expect_same_meshes(back, decode_vsr(encode_vsr(back), file.string()));  // nothing drifts
+    // Nothing drifts: encoding a mesh read back gives the values it was read with.
+    Scene again = back;
+    for (Mesh& mesh : again.meshes) mesh = decode_compact_vertices(mesh, compact_vertices(mesh));
+    expect_same_meshes(back, again);
     for (const Mesh& mesh : back.meshes)
       EXPECT_EQ(test::triangles_with_negative_corner_pairs(mesh), 0u) << file << " " << mesh.name;
     EXPECT_EQ(back.instances.size(), scene.instances.size()) << file;

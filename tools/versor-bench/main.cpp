@@ -79,7 +79,7 @@ options:
                     pipeline and frame kind, default 4)
   --lights LIST     light counts for `lights`, comma-separated (default 1,64,256)
   --svg FILE        `lights`: also plot frame time against light count as an SVG
-  --short           `table`, `math`: small targets and few repetitions (for CI)
+  --short           `table`, `math`, `vertices`: small targets and few repetitions (for CI)
   --assets DIR      where the glTF models are (default $VERSOR_ASSETS, else ../shared/assets/gltf
                     beside the source tree)
   --device NAME     as for versor-view
@@ -279,7 +279,8 @@ int main(int argc, char** argv) {
     if (benchmark == "table") return finish(versor::bench::run_table(context, short_run));
     if (benchmark == "skinning") return finish(run_skinning(context, frames, assets));
     if (benchmark == "vertices")
-      return finish(versor::bench::run_vertex_formats(context, assets, frames, {width, height}));
+      return finish(
+          versor::bench::run_vertex_formats(context, assets, frames, {width, height}, short_run));
     if (benchmark == "gltf-files")
       return finish(versor::bench::run_gltf_files(context, assets, frames));
     if (benchmark == "materials")

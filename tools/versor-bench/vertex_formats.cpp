@@ -29,12 +29,12 @@ namespace {
 
 constexpr VertexFormat kFormats[2] = {VertexFormat::compact, VertexFormat::float32};
 
-// The default scene with its torus tessellated 1,024 x 1,024: just over a million vertices.
-Scene million_vertex_scene() {
+// The default scene with its torus tessellated `n` x `n` (1,024: just over a million vertices).
+Scene fine_torus_scene(uint32_t n) {
   Scene scene = make_default_scene();
-  scene.name = "default, 1M-vertex torus";
-  Mesh fine = torus(0.9f, 0.32f, 1024, 1024);
-  fine.name = "torus 1024x1024";
+  scene.name = "default, fine torus";
+  Mesh fine = torus(0.9f, 0.32f, n, n);
+  fine.name = "torus " + std::to_string(n) + "x" + std::to_string(n);
   make_hemisphere_consistent(fine);
   scene.meshes[1] = std::move(fine);
   return scene;
@@ -55,7 +55,8 @@ double frame_ms(render::OffscreenRenderer& renderer, GpuScene& gpu_scene, const 
 
 }  // namespace
 
-int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames, VkExtent2D size) {
+int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames, VkExtent2D size,
+                       bool short_run) {
   const fs::path helmet = assets / "FlightHelmet/FlightHelmet.gltf";
   if (!fs::exists(helmet)) throw Error(helmet.string() + ": no such file (see --assets)");
   ImportOptions import;
@@ -68,7 +69,10 @@ int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames
   std::vector<Entry> entries;
   entries.push_back({"FlightHelmet", load_scene_file(helmet, import), helmet});
   use_default_view(entries.back().scene);
-  entries.push_back({"1M-vertex torus", million_vertex_scene(), {}});
+  if (short_run)
+    entries.push_back({"256x256 torus", fine_torus_scene(256), {}});
+  else
+    entries.push_back({"1M-vertex torus", fine_torus_scene(1024), {}});
 
   std::printf(
       "compact against float vertices at %ux%u on %s, median of %d frames each, the "
@@ -86,7 +90,7 @@ int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames
     // for both.
     std::vector<double> upload[2];
     std::unique_ptr<GpuScene> gpu[2];
-    for (int r = 0; r < 3; ++r) {
+    for (int r = 0; r < (short_run ? 1 : 3); ++r) {
       for (int f = 0; f < 2; ++f) {
         gpu[f].reset();
         const auto t0 = std::chrono::steady_clock::now();
