@@ -6,6 +6,8 @@
 // interpolated quaternions are right only after the hemisphere preprocessing.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <utility>
 
 #include <cstdio>
@@ -44,8 +46,16 @@ image_metric::Comparison compare(gpu::Context& context, const Scene& scene_a, Fr
                                  const Scene& scene_b, Frame b, VkExtent2D size = {320, 240},
                                  const char* save_as = nullptr) {
   OffscreenRenderer renderer(context, size);
-  GpuScene gpu_a(context, scene_a);
-  GpuScene gpu_b(context, scene_b);
+  // The reference pipeline reads float streams only; one upload serves both frames of a scene.
+  const auto options = [](Frame f) {
+    return f.kind == TangentPath::tbn ? GpuSceneOptions{VertexFormat::float32, true}
+                                      : GpuSceneOptions{};
+  };
+  GpuScene gpu_a(context, scene_a, nullptr, options(a));
+  std::optional<GpuScene> own_b;
+  if (&scene_a != &scene_b || a.kind != b.kind)
+    own_b.emplace(context, scene_b, nullptr, options(b));
+  GpuScene& gpu_b = own_b ? *own_b : gpu_a;
   const gpu::RgbaImage image_a = renderer.render(gpu_a, scene_a, nullptr, a.kind, a.path);
   const gpu::RgbaImage image_b = renderer.render(gpu_b, scene_b, nullptr, b.kind, b.path);
   EXPECT_GT(test::covered_fraction(image_a), test::kMinimumCoverage) << scene_a.name << ": blank";

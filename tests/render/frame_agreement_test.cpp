@@ -38,7 +38,8 @@ image_metric::Comparison compare_frames(gpu::Context& context, const Scene& quat
                                         const Scene& tbn_scene) {
   OffscreenRenderer renderer(context, {320, 240});
   GpuScene quat_gpu(context, quat_scene);
-  GpuScene tbn_gpu(context, tbn_scene);
+  // The reference pipeline reads only float streams: no compact stream to encode.
+  GpuScene tbn_gpu(context, tbn_scene, nullptr, GpuSceneOptions{VertexFormat::float32, true});
   const gpu::RgbaImage quat = renderer.render(quat_gpu, quat_scene, nullptr, TangentPath::quat);
   const gpu::RgbaImage tbn = renderer.render(tbn_gpu, tbn_scene, nullptr, TangentPath::tbn);
   EXPECT_GT(test::covered_fraction(quat), test::kMinimumCoverage) << quat_scene.name << ": blank";
