@@ -41,16 +41,12 @@ double GpuTimer::measure_ms(const char* what, const std::function<void(VkCommand
   return double(ticks[1] - ticks[0]) * context_.properties().limits.timestampPeriod * 1e-6;
 }
 
-namespace {
-
 double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
                 const Scene& scene, render::TangentPath kind, render::LightingPath path) {
   render::FrameTiming t;
   renderer.render(gpu_scene, scene, &t, kind, path);
   return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
 }
-
-}  // namespace
 
 FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
                           const Scene& scene, int frames) {

@@ -16,6 +16,11 @@ namespace versor::bench {
 
 double median(std::vector<double> values);
 
+// One frame's GPU time in milliseconds (the CPU's submit-to-finish time where the device has no
+// timestamps).
+double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
+                const Scene& scene, render::TangentPath kind, render::LightingPath path);
+
 // GPU time of one recording, by timestamps (0 when the queue has none).
 class GpuTimer {
  public:

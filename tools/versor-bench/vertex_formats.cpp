@@ -46,13 +46,6 @@ size_t vertex_count(const Scene& scene) {
   return n;
 }
 
-double frame_ms(render::OffscreenRenderer& renderer, GpuScene& gpu_scene, const Scene& scene,
-                LightingPath path) {
-  render::FrameTiming t;
-  renderer.render(gpu_scene, scene, &t, TangentPath::quat, path);
-  return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
-}
-
 }  // namespace
 
 int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames, VkExtent2D size,
@@ -104,8 +97,10 @@ int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames
     std::vector<double> forward[2], deferred[2];
     for (int k = -2; k < frames; ++k) {
       for (int f = 0; f < 2; ++f) {
-        const double a = frame_ms(renderer, *gpu[f], e.scene, LightingPath::forward);
-        const double b = frame_ms(renderer, *gpu[f], e.scene, LightingPath::deferred);
+        const double a =
+            frame_ms(renderer, *gpu[f], e.scene, TangentPath::quat, LightingPath::forward);
+        const double b =
+            frame_ms(renderer, *gpu[f], e.scene, TangentPath::quat, LightingPath::deferred);
         if (k < 0) continue;
         forward[f].push_back(a);
         deferred[f].push_back(b);
