@@ -8,6 +8,7 @@
 // base frames agree in sign, and following them keeps the morphed ones agreeing while the morph
 // turns a frame by less than a right angle. CPU twin: versor::morph (engine/geometry/morphing.cpp).
 
+#include "compact_vertex.glsl"
 #include "quat.glsl"
 #include "shared/morph.h"
 
@@ -23,6 +24,8 @@ layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_POSITIONS) writeonly 
 layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_FRAMES) writeonly buffer OutFrames { vec4 out_frames[]; };
 layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_NORMALS) writeonly buffer OutNormals { vec4 out_normals[]; };
 layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_TANGENTS) writeonly buffer OutTangents { vec4 out_tangents[]; };
+layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_COMPACT) readonly buffer Compact { uvec4 compact_vertices[]; };
+layout(std140, set = 0, binding = VERSOR_MORPH_BINDING_COMPACT_RANGES) uniform CompactRanges { GpuCompactRanges compact_ranges; };
 layout(push_constant) uniform Constants { GpuMorphConstants constants; };
 
 void main() {
@@ -37,10 +40,17 @@ void main() {
     dn += w * deltas[at + 1u].xyz;
     dt += w * deltas[at + 2u].xyz;
   }
-  vec4 position = positions[v];
+  vec4 position, q;
+  if ((constants.inputs & VERSOR_MORPH_COMPACT_BASE) != 0u) {
+    uvec4 packed = compact_vertices[v];
+    position = vec4(decode_compact_position(packed, compact_ranges), decode_compact_handedness(packed));
+    q = decode_compact_quaternion(packed);
+  } else {
+    position = positions[v];
+    q = frames[v];
+  }
   float h = position.w;
   out_positions[v] = vec4(position.xyz + dp, h);
-  vec4 q = frames[v];
   vec3 n = qtangent_to_object(q, h, vec3(0.0, 0.0, 1.0));
   vec3 t = qtangent_to_object(q, h, vec3(1.0, 0.0, 0.0));
   vec3 morphed_n = n + dn, morphed_t = t + dt;
@@ -49,6 +59,8 @@ void main() {
   if (!(length(t_perp) > 1e-6 * length(morphed_t))) morphed_t = t;
   vec4 morphed_q = qframe_from_normal_tangent(morphed_n, morphed_t, h);
   out_frames[v] = dot(morphed_q, q) < 0.0 ? -morphed_q : morphed_q;
-  out_normals[v] = vec4(normalize(normals[v].xyz + dn), 0.0);
-  out_tangents[v] = vec4(tangents[v].xyz + dt, tangents[v].w);
+  if ((constants.inputs & VERSOR_MORPH_REFERENCE) != 0u) {
+    out_normals[v] = vec4(normalize(normals[v].xyz + dn), 0.0);
+    out_tangents[v] = vec4(tangents[v].xyz + dt, tangents[v].w);
+  }
 }

@@ -96,7 +96,8 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
   const GpuMorphedInstance* morphed =
       draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
   // Every binding needs a buffer; those the draw's streams leave unread get a stand-in.
-  const gpu::Buffer& stand_in = mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
+  const gpu::Buffer& stand_in =
+      mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
   const auto or_compact = [&](const gpu::Buffer& b) {
     return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
   };

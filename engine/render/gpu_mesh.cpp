@@ -157,8 +157,7 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams
   }
   upload_indices(context, gpu_mesh, mesh);
   if (!mesh.colors.empty()) gpu_mesh.colors = storage(context, mesh.colors, mesh.name + " colours");
-  streams.float_vertices = streams.float_vertices || !streams.compact || mesh.morphed();
-  streams.reference = streams.reference || mesh.morphed();
+  streams.float_vertices = streams.float_vertices || !streams.compact;
   add_streams(context, gpu_mesh, mesh, streams);
   if (mesh.skinned()) gpu_mesh.influence_sets = mesh.joints1.empty() ? 1u : 2u;
   if (mesh.morphed()) {

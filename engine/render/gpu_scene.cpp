@@ -10,6 +10,17 @@
 
 namespace versor::render {
 
+namespace {
+
+// A pass's per-frame vec4 per vertex, read back by tests and tools.
+gpu::Buffer vertex_output(gpu::Context& context, uint32_t vertex_count, const std::string& name) {
+  return gpu::Buffer(context, VkDeviceSize(vertex_count) * sizeof(vec4),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                     gpu::MemoryUsage::device_local, name);
+}
+
+}  // namespace
+
 GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
                    std::shared_ptr<const Environment> environment, const GpuSceneOptions& options)
     : vertex_format_(options.vertex_format), environment_(std::move(environment)) {
@@ -44,28 +55,27 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
     if (scene.meshes[instance.mesh].morphed()) {
       const uint32_t n = meshes_[instance.mesh].vertex_count;
       const auto out = [&](const char* what) {
-        return gpu::Buffer(context, VkDeviceSize(n) * sizeof(vec4),
-                           storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,  // for tests and tools
-                           gpu::MemoryUsage::device_local,
-                           scene.name + " " + instance.name + " morphed " + what);
+        return vertex_output(context, n, scene.name + " " + instance.name + " morphed " + what);
       };
       draw.morphed = int32_t(morphed_.size());
-      morphed_.push_back(GpuMorphedInstance{
+      GpuMorphedInstance& m = morphed_.emplace_back(GpuMorphedInstance{
           instance.mesh,
           gpu::Buffer(context, VkDeviceSize(meshes_[instance.mesh].target_count) * sizeof(float),
                       storage, gpu::MemoryUsage::upload,
                       scene.name + " " + instance.name + " morph weights"),
-          out("positions"), out("frames"), out("normals"), out("tangents")});
+          out("positions"), out("frames")});
+      // The morphed reference streams wait, like the mesh's own, for the reference pipeline.
+      if (meshes_[instance.mesh].streams.reference) {
+        m.normals = out("normals");
+        m.tangents = out("tangents");
+      }
     }
     draw.blended = scene.materials[instance.material].alpha_mode == AlphaMode::blend;
     if (instance.skin >= 0) {
       // Skinned vertices are in world space: the draw's node spatial is the identity.
       const uint32_t n = meshes_[instance.mesh].vertex_count;
       const auto out = [&](const char* what) {
-        return gpu::Buffer(context, VkDeviceSize(n) * sizeof(vec4),
-                           storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,  // for tests and tools
-                           gpu::MemoryUsage::device_local,
-                           scene.name + " " + instance.name + " skinned " + what);
+        return vertex_output(context, n, scene.name + " " + instance.name + " skinned " + what);
       };
       draw.skinned = int32_t(skinned_.size());
       skinned_.push_back(GpuSkinnedInstance{instance.mesh, uint32_t(instance.skin),
@@ -168,6 +178,12 @@ void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath ki
       mesh.tangents = std::move(streams.tangents);
     }
     mesh.streams.float_vertices = mesh.streams.reference = true;
+  }
+  for (GpuMorphedInstance& m : morphed_) {
+    if (m.normals.handle() != VK_NULL_HANDLE) continue;
+    const uint32_t n = meshes_[m.mesh].vertex_count;
+    m.normals = vertex_output(context, n, name_ + " morphed normals");
+    m.tangents = vertex_output(context, n, name_ + " morphed tangents");
   }
 }
 

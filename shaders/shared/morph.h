@@ -20,14 +20,22 @@
 #define VERSOR_MORPH_BINDING_OUT_FRAMES 7     // vec4[]: morphed frame quaternion
 #define VERSOR_MORPH_BINDING_OUT_NORMALS 8    // vec4[]: morphed reference NORMAL
 #define VERSOR_MORPH_BINDING_OUT_TANGENTS 9   // vec4[]: morphed reference TANGENT
+#define VERSOR_MORPH_BINDING_COMPACT 10       // uvec4[]: compact base vertices
+#define VERSOR_MORPH_BINDING_COMPACT_RANGES 11  // uniform GpuCompactRanges
+
+// GpuMorphConstants.inputs bits. The base position and frame come from the compact stream where
+// the mesh has one (else from the float streams); the reference NORMAL/TANGENT are morphed only
+// once the reference pipeline has uploaded them (GpuScene::prepare).
+#define VERSOR_MORPH_COMPACT_BASE 1u
+#define VERSOR_MORPH_REFERENCE 2u
 
 VERSOR_SHARED_BEGIN
 
 struct GpuMorphConstants {
   uint vertex_count;
   uint target_count;
-  uint reserved0;
-  uint reserved1;
+  uint inputs;  // VERSOR_MORPH_* bits
+  uint reserved;
 };
 
 VERSOR_SHARED_END

@@ -1,8 +1,10 @@
 // Morph targets: the GPU morph pass against its CPU twin (versor::morph) on every shared morph
-// model at two animation times; the quaternion pipeline (frames derived again by Algorithm 2.1)
-// against the reference pipeline (normalized NORMAL + deltas), and deferred against forward, on
-// the pictures; the picture changes when the weights are put back to rest; and the measurement of
-// what morphing does to the base mesh's hemisphere property (the sign choice the pass makes).
+// model at two animation times, from the compact and the float vertex format; the quaternion
+// pipeline (frames derived again by Algorithm 2.1)
+// against the reference pipeline (normalized NORMAL + deltas), deferred against forward and compact
+// against float vertices, on the pictures; the picture changes when the weights are put back to
+// rest; and the measurement of what morphing does to the base mesh's hemisphere property (the sign
+// choice the pass makes).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +16,7 @@
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "readback.h"
+#include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/morphing.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/morph_pass.h"
@@ -56,57 +59,76 @@ std::vector<std::string> pose(Scene& scene, int which) {
   return {"full weights"};
 }
 
+// The morph pass's outputs at rest and two animation times against versor::morph.
+void check_morph_twin(gpu::Context& context, const MorphPass& pass, Scene& scene,
+                      GpuScene& gpu_scene, VertexFormat format) {
+  const char* model = scene.name.c_str();
+  const bool compact = format == VertexFormat::compact;
+  // The morphed reference streams wait for the reference pipeline, as the mesh's own do.
+  for (const GpuMorphedInstance& m : gpu_scene.morphed())
+    EXPECT_EQ(m.normals.handle(), VkBuffer(VK_NULL_HANDLE)) << model;
+  gpu_scene.prepare(context, scene, TangentPath::tbn);
+  std::vector<Mesh> base;
+  for (const Mesh& mesh : scene.meshes)
+    base.push_back(compact ? decode_compact_vertices(mesh, compact_vertices(mesh)) : mesh);
+
+  float worst_position = 0.0f, worst_frame = 0.0f, worst_normal = 0.0f;
+  size_t sign_mismatches = 0, vertices = 0;
+  for (int which : {0, 1, 2}) {
+    pose(scene, which);
+    gpu_scene.update_frame(scene, {64, 64});
+    gpu::submit_and_wait(context, "morphing",
+                         [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene); });
+    for (size_t i = 0; i < gpu_scene.draws().size(); ++i) {
+      const int32_t m = gpu_scene.draws()[i].morphed;
+      if (m < 0) continue;
+      const GpuMorphedInstance& gm = gpu_scene.morphed()[size_t(m)];
+      const Mesh& mesh = base[gm.mesh];
+      const Instance& instance = scene.instances[i];
+      const Morphed cpu = morph(mesh, scene.nodes[size_t(instance.node)].weights);
+      const size_t n = mesh.vertex_count();
+      const Bounds b = bounds(mesh);
+      const float size = std::max(glm::length(b.max - b.min), 1e-6f);
+      const auto positions = test::read_vec4s(context, gm.positions, n);
+      const auto frames = test::read_vec4s(context, gm.frames, n);
+      const auto normals = test::read_vec4s(context, gm.normals, n);
+      for (size_t v = 0; v < n; ++v) {
+        worst_position = test::worst_of(
+            worst_position, {glm::length(vec3(positions[v]) - cpu.positions[v]) / size});
+        const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
+        worst_frame =
+            test::worst_of(worst_frame, {angle_deg(gpu_frame.normal(), cpu.frames[v].normal()),
+                                         angle_deg(gpu_frame.tangent(), cpu.frames[v].tangent())});
+        worst_normal = test::worst_of(worst_normal, {angle_deg(vec3(normals[v]), cpu.normals[v])});
+        sign_mismatches += glm::dot(gpu_frame.rotation, cpu.frames[v].rotation) < 0.0f;
+      }
+      vertices += n;
+    }
+  }
+  std::printf(
+      "%-28s %-7s %zu vertices: GPU vs CPU position %.2e of the size, frame %.4f deg, "
+      "reference normal %.4f deg, %zu quaternion signs differ\n",
+      model, to_string(format), vertices, double(worst_position), double(worst_frame),
+      double(worst_normal), sign_mismatches);
+  EXPECT_GT(vertices, 0u);
+  EXPECT_LT(worst_position, 2e-5f) << model;
+  EXPECT_LT(worst_frame, 0.01f) << model;
+  EXPECT_LT(worst_normal, 0.01f) << model;
+  EXPECT_EQ(sign_mismatches, 0u) << model;
+}
+
+// In both vertex formats: the compact one morphs the base vertices the compact stream decodes to
+// (so the twin starts from those), the float one the mesh's own.
 TEST_F(MorphTest, GpuMorphingMatchesTheCpuTwin) {
   MorphPass pass(context());
   for (const char* model : kMorphModels) {
-    VERSOR_REQUIRE_MODEL(test::assets_dir() / model);
-    Scene scene = load(model);
-    GpuScene gpu_scene(context(), scene);
-    ASSERT_FALSE(gpu_scene.morphed().empty()) << model << ": nothing is morphed";
-    float worst_position = 0.0f, worst_frame = 0.0f, worst_normal = 0.0f;
-    size_t sign_mismatches = 0, vertices = 0;
-    for (int which : {0, 1, 2}) {
-      pose(scene, which);
-      gpu_scene.update_frame(scene, {64, 64});
-      gpu::submit_and_wait(context(), "morphing",
-                           [&](VkCommandBuffer cmd) { pass.record(cmd, gpu_scene); });
-      for (size_t i = 0; i < gpu_scene.draws().size(); ++i) {
-        const int32_t m = gpu_scene.draws()[i].morphed;
-        if (m < 0) continue;
-        const GpuMorphedInstance& gm = gpu_scene.morphed()[size_t(m)];
-        const Mesh& mesh = scene.meshes[gm.mesh];
-        const Instance& instance = scene.instances[i];
-        const Morphed cpu = morph(mesh, scene.nodes[size_t(instance.node)].weights);
-        const size_t n = mesh.vertex_count();
-        const Bounds b = bounds(mesh);
-        const float size = std::max(glm::length(b.max - b.min), 1e-6f);
-        const auto positions = test::read_vec4s(context(), gm.positions, n);
-        const auto frames = test::read_vec4s(context(), gm.frames, n);
-        const auto normals = test::read_vec4s(context(), gm.normals, n);
-        for (size_t v = 0; v < n; ++v) {
-          worst_position = test::worst_of(
-              worst_position, {glm::length(vec3(positions[v]) - cpu.positions[v]) / size});
-          const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
-          worst_frame = test::worst_of(worst_frame,
-                                       {angle_deg(gpu_frame.normal(), cpu.frames[v].normal()),
-                                        angle_deg(gpu_frame.tangent(), cpu.frames[v].tangent())});
-          worst_normal =
-              test::worst_of(worst_normal, {angle_deg(vec3(normals[v]), cpu.normals[v])});
-          sign_mismatches += glm::dot(gpu_frame.rotation, cpu.frames[v].rotation) < 0.0f;
-        }
-        vertices += n;
-      }
+    for (const VertexFormat format : {VertexFormat::compact, VertexFormat::float32}) {
+      VERSOR_REQUIRE_MODEL(test::assets_dir() / model);
+      Scene scene = load(model);
+      GpuScene gpu_scene(context(), scene, nullptr, GpuSceneOptions{format});
+      ASSERT_FALSE(gpu_scene.morphed().empty()) << model << ": nothing is morphed";
+      check_morph_twin(context(), pass, scene, gpu_scene, format);
     }
-    std::printf(
-        "%-44s %zu vertices: GPU vs CPU position %.2e of the size, frame %.4f deg, "
-        "reference normal %.4f deg, %zu quaternion signs differ\n",
-        model, vertices, double(worst_position), double(worst_frame), double(worst_normal),
-        sign_mismatches);
-    EXPECT_GT(vertices, 0u);
-    EXPECT_LT(worst_position, 2e-5f) << model;
-    EXPECT_LT(worst_frame, 0.01f) << model;
-    EXPECT_LT(worst_normal, 0.01f) << model;
-    EXPECT_EQ(sign_mismatches, 0u) << model;
   }
 }
 
@@ -119,23 +141,30 @@ TEST_F(MorphTest, MorphedPicturesAgreeAcrossPipelinesAndDifferFromRest) {
     VERSOR_REQUIRE_MODEL(test::assets_dir() / model);
     Scene scene = load(model);
     OffscreenRenderer renderer(context(), {320, 240});
-    GpuScene gpu(context(), scene);
+    GpuScene gpu(context(), scene);  // the compact vertex format, the default
+    GpuScene float32(context(), scene, nullptr, GpuSceneOptions{VertexFormat::float32});
     const auto rest = renderer.render(gpu, scene, nullptr, TangentPath::quat);
     for (int which : {1, 2}) {
       const std::string when = pose(scene, which)[0];
       const auto quat = renderer.render(gpu, scene, nullptr, TangentPath::quat);
+      const auto from_float = renderer.render(float32, scene, nullptr, TangentPath::quat);
       const auto tbn = renderer.render(gpu, scene, nullptr, TangentPath::tbn);
       const auto deferred =
           renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::deferred);
       const auto frames = image_metric::compare(tbn, quat, kAgreement);
       const auto paths = image_metric::compare(quat, deferred, kAgreement);
       const auto moved = image_metric::compare(rest, quat, kAgreement);
-      std::printf("%-44s %-12s quat vs tbn %s\n%57s deferred vs forward %s\n%57s vs rest %s\n",
-                  model, when.c_str(), frames.summary(kAgreement).c_str(), "",
-                  paths.summary(kAgreement).c_str(), "", moved.summary(kAgreement).c_str());
+      const auto formats = image_metric::compare(from_float, quat, kAgreement);
+      std::printf(
+          "%-44s %-12s quat vs tbn %s\n%57s deferred vs forward %s\n%57s compact vs float %s\n"
+          "%57s vs rest %s\n",
+          model, when.c_str(), frames.summary(kAgreement).c_str(), "",
+          paths.summary(kAgreement).c_str(), "", formats.summary(kAgreement).c_str(), "",
+          moved.summary(kAgreement).c_str());
       EXPECT_GT(test::covered_fraction(quat), test::kMinimumCoverage) << model;
       EXPECT_TRUE(frames.passed) << model << " " << when;
       EXPECT_TRUE(paths.passed) << model << " " << when;
+      EXPECT_TRUE(formats.passed) << model << " " << when << ": compact against float vertices";
       EXPECT_FALSE(moved.passed) << model << " " << when << ": the morph is not drawn";
     }
   }

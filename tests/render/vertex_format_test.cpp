@@ -39,11 +39,8 @@ FormatComparison compare_formats(gpu::Context& context, const Scene& scene) {
   OffscreenRenderer renderer(context, {320, 240});
   GpuScene compact(context, scene, nullptr, GpuSceneOptions{VertexFormat::compact});
   GpuScene float32(context, scene, nullptr, GpuSceneOptions{VertexFormat::float32});
-  // Skinned and morphed meshes keep their float vertices as the passes' inputs (beside the
-  // compact stream): the saving is the static meshes'.
-  bool all_static = true;
-  for (const Mesh& mesh : scene.meshes) all_static &= !mesh.skinned() && !mesh.morphed();
-  if (all_static) EXPECT_LT(compact.vertex_bytes(), float32.vertex_bytes()) << scene.name;
+  // Skinning and morphing read the compact stream too: every scene saves.
+  EXPECT_LT(compact.vertex_bytes(), float32.vertex_bytes()) << scene.name;
   FormatComparison out;
   for (const LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
     const gpu::RgbaImage a = renderer.render(compact, scene, nullptr, TangentPath::quat, path);

@@ -135,24 +135,32 @@ int run_gltf_files(gpu::Context& context, const fs::path& assets, int repetition
   GpuTimer timer(context);
   Scene morph_scene = import_gltf(stress);
   if (!morph_scene.animations.empty()) pose_scene(morph_scene, 0, 1.0f);
-  render::GpuScene morph_gpu(context, morph_scene);
-  morph_gpu.update_frame(morph_scene, {64, 64});
   render::MorphPass morph(context);
   size_t vertices = 0, targets = 0;
-  for (const auto& m : morph_gpu.morphed()) {
-    vertices += morph_scene.meshes[m.mesh].vertex_count();
-    targets = std::max(targets, morph_scene.meshes[m.mesh].targets.size());
-  }
-  std::vector<double> morph_ms;
-  for (int f = -2; f < repetitions; ++f) {
-    const double ms = timer.measure_ms("benchmarking morphing",
-                                       [&](VkCommandBuffer cmd) { morph.record(cmd, morph_gpu); });
-    if (f >= 0) morph_ms.push_back(ms);
-  }
+  // The morph pass reading the compact base vertices (the default) and the float ones.
+  const auto measure_morph = [&](VertexFormat format) {
+    render::GpuScene morph_gpu(context, morph_scene, nullptr, render::GpuSceneOptions{format});
+    morph_gpu.update_frame(morph_scene, {64, 64});
+    vertices = targets = 0;
+    for (const auto& m : morph_gpu.morphed()) {
+      vertices += morph_scene.meshes[m.mesh].vertex_count();
+      targets = std::max(targets, morph_scene.meshes[m.mesh].targets.size());
+    }
+    std::vector<double> morph_ms;
+    for (int f = -2; f < repetitions; ++f) {
+      const double ms = timer.measure_ms(
+          "benchmarking morphing", [&](VkCommandBuffer cmd) { morph.record(cmd, morph_gpu); });
+      if (f >= 0) morph_ms.push_back(ms);
+    }
+    return median(morph_ms);
+  };
+  const double morph_ms = measure_morph(VertexFormat::compact);
+  const double morph_float_ms = measure_morph(VertexFormat::float32);
   Scene skin_scene = import_gltf(skinned);
   pose_scene(skin_scene, 0, 0.5f);
   const SkinTimes skin = measure_skinning(context, timer, skin_scene, repetitions);
-  const double morph_ns = median(morph_ms) * 1e6 / double(vertices);
+  const double morph_ns = morph_ms * 1e6 / double(vertices);
+  const double morph_float_ns = morph_float_ms * 1e6 / double(vertices);
   const double skin_ns = skin.gpu_dq * 1e6 / double(skin.vertices);
   std::printf("compute passes on %s, median of %d dispatches\n\n",
               context.device_description().c_str(), repetitions);
@@ -160,9 +168,15 @@ int run_gltf_files(gpu::Context& context, const fs::path& assets, int repetition
       "| pass | model | vertices | GPU (ms) | ns per vertex | / dual-quaternion skinning |\n"
       "|---|---|---|---|---|---|\n");
   std::printf(
-      "| morph (%zu targets, frames by Algorithm 2.1) | MorphStressTest | %zu | %.3f | %.1f | %.2f "
+      "| morph (%zu targets, frames by Algorithm 2.1), compact base | MorphStressTest | %zu | %.3f "
+      "| %.1f | %.2f "
       "|\n",
-      targets, vertices, median(morph_ms), morph_ns, morph_ns / skin_ns);
+      targets, vertices, morph_ms, morph_ns, morph_ns / skin_ns);
+  std::printf(
+      "| morph from float vertices (%.3f of compact) | MorphStressTest | %zu | %.3f | %.1f | %.2f "
+      "|\n",
+      morph_float_ms / morph_ms, vertices, morph_float_ms, morph_float_ns,
+      morph_float_ns / skin_ns);
   std::printf("| dual-quaternion skinning | CesiumMan | %zu | %.3f | %.1f | 1 |\n", skin.vertices,
               skin.gpu_dq, skin_ns);
   return 0;

@@ -52,7 +52,8 @@ struct GpuPointsOrLines {
 struct GpuMorphedInstance {
   uint32_t mesh;
   gpu::Buffer weights;  // float per target, host-visible
-  gpu::Buffer positions, frames, normals, tangents;
+  gpu::Buffer positions, frames;
+  gpu::Buffer normals, tangents;  // the reference pipeline's; empty until it draws (prepare)
 };
 
 // A skinned instance's per-frame vertices, written by the skinning pass and read by the draws in
