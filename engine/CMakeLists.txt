@@ -11,7 +11,8 @@ set(VERSOR_MATH_SOURCES
     math/tangent_frame.cpp
     math/perspective.cpp
     math/quaternion_packing.cpp
-    math/compact_frame.cpp)
+    math/compact_frame.cpp
+    math/octahedral.cpp)
 
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp

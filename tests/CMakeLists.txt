@@ -31,6 +31,7 @@ versor_add_gtest(versor_cpu_tests
   math/perspective_test.cpp
   math/quaternion_packing_test.cpp
   math/compact_frame_test.cpp
+  math/octahedral_test.cpp
   math/simd_kernels_test.cpp
   math/simd_kernels_portable_test.cpp
   geometry/procedural_mesh_test.cpp

@@ -1,11 +1,14 @@
 #include "versor/scene/vsr_format.h"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <type_traits>
 
 #include "versor/error.h"
 #include "versor/geometry/compact_vertices.h"
+#include "versor/math/octahedral.h"
 
 namespace versor {
 
@@ -16,6 +19,9 @@ constexpr size_t kHeaderSize = 32;
 // Each mesh's vertex format tag.
 constexpr uint32_t kFloatMesh = 0;
 constexpr uint32_t kCompactMesh = 1;
+// Each mesh's reference frame encoding tag.
+constexpr uint32_t kFloatReference = 0;
+constexpr uint32_t kOctahedralReference = 1;
 
 uint64_t fnv1a(std::span<const uint8_t> bytes) {
   uint64_t h = 14695981039346656037ull;
@@ -117,6 +123,47 @@ void write_influences(Writer& w, const CompactInfluences& set) {
   w.array(set.weights);
 }
 
+// Whether a compact file can hold `m`'s reference NORMAL/TANGENT as octahedral directions: unit
+// vectors (the direction is all that is kept) whose tangent handedness is the frame's (kept once).
+bool octahedral_reference(const Mesh& m) {
+  const auto unit = [](const vec3& v) { return std::abs(glm::length(v) - 1.0f) < 1e-3f; };
+  for (size_t v = 0; v < m.reference_normals.size(); ++v)
+    if (!unit(m.reference_normals[v])) return false;
+  for (size_t v = 0; v < m.reference_tangents.size(); ++v) {
+    const vec4& t = m.reference_tangents[v];
+    if (!unit(vec3(t)) || t.w != m.frames[v].handedness) return false;
+  }
+  return true;
+}
+
+// The reference pipeline's streams: float in a float file; octahedral (4 bytes each instead of 12
+// and 16) in a compact one where octahedral_reference allows.
+void write_reference_frames(Writer& w, const Mesh& m, VertexFormat format) {
+  const bool octahedral = format == VertexFormat::compact && octahedral_reference(m);
+  w.u32(octahedral ? kOctahedralReference : kFloatReference);
+  if (!octahedral) {
+    w.array(m.reference_normals);
+    w.array(m.reference_tangents);
+    return;
+  }
+  std::vector<uint32_t> normals, tangents;
+  for (const vec3& n : m.reference_normals) normals.push_back(encode_octahedral(n));
+  for (const vec4& t : m.reference_tangents) tangents.push_back(encode_octahedral(vec3(t)));
+  w.array(normals);
+  w.array(tangents);
+}
+
+// 16-bit where the vertex count allows.
+void write_indices(Writer& w, const Mesh& m) {
+  if (m.vertex_count() <= size_t(std::numeric_limits<uint16_t>::max()) + 1) {
+    w.u32(2);
+    w.array(std::vector<uint16_t>(m.indices.begin(), m.indices.end()));
+  } else {
+    w.u32(4);
+    w.array(m.indices);
+  }
+}
+
 void write_mesh(Writer& w, const Mesh& m, VertexFormat format) {
   w.str(m.name);
   w.u32(format == VertexFormat::compact ? kCompactMesh : kFloatMesh);
@@ -148,9 +195,8 @@ void write_mesh(Writer& w, const Mesh& m, VertexFormat format) {
     w.array(m.joints1);
     w.array(m.weights1);
   }
-  w.array(m.reference_normals);
-  w.array(m.reference_tangents);
-  w.array(m.indices);
+  write_reference_frames(w, m, format);
+  write_indices(w, m);
   w.pod(uint64_t(m.targets.size()));
   for (const MorphTarget& t : m.targets) {
     w.array(t.positions);
@@ -213,6 +259,39 @@ void read_compact_vertices(Reader& r, Mesh& m) {
   m = decode_compact_vertices(m, compact);
 }
 
+void read_reference_frames(Reader& r, Mesh& m) {
+  const uint32_t encoding = r.u32("mesh reference frame encoding");
+  if (encoding == kFloatReference) {
+    m.reference_normals = r.array<vec3>("mesh reference normals");
+    m.reference_tangents = r.array<vec4>("mesh reference tangents");
+    return;
+  }
+  if (encoding != kOctahedralReference)
+    throw Error(r.name() + ": mesh '" + m.name + "': unknown reference frame encoding " +
+                std::to_string(encoding));
+  const auto normals = r.array<uint32_t>("mesh reference normals");
+  const auto tangents = r.array<uint32_t>("mesh reference tangents");
+  const size_t n = m.vertex_count();
+  if ((!normals.empty() && normals.size() != n) || (!tangents.empty() && tangents.size() != n))
+    throw Error(r.name() + ": mesh '" + m.name + "': reference frames do not match the vertices");
+  for (const uint32_t code : normals) m.reference_normals.push_back(decode_octahedral(code));
+  for (size_t v = 0; v < tangents.size(); ++v)
+    m.reference_tangents.push_back(vec4(decode_octahedral(tangents[v]), m.frames[v].handedness));
+}
+
+void read_indices(Reader& r, Mesh& m) {
+  const uint32_t width = r.u32("mesh index width");
+  if (width == 2) {
+    const auto narrow = r.array<uint16_t>("mesh indices");
+    m.indices.assign(narrow.begin(), narrow.end());
+  } else if (width == 4) {
+    m.indices = r.array<uint32_t>("mesh indices");
+  } else {
+    throw Error(r.name() + ": mesh '" + m.name + "': index width " + std::to_string(width) +
+                " (2 or 4 bytes)");
+  }
+}
+
 Mesh read_mesh(Reader& r) {
   Mesh m;
   m.name = r.str("mesh name");
@@ -241,9 +320,8 @@ Mesh read_mesh(Reader& r) {
     throw Error(r.name() + ": mesh '" + m.name + "': unknown vertex format " +
                 std::to_string(format));
   }
-  m.reference_normals = r.array<vec3>("mesh reference normals");
-  m.reference_tangents = r.array<vec4>("mesh reference tangents");
-  m.indices = r.array<uint32_t>("mesh indices");
+  read_reference_frames(r, m);
+  read_indices(r, m);
   for (uint64_t k = r.count(24, "morph targets"); k > 0; --k) {
     MorphTarget t;
     t.positions = r.array<vec3>("morph target positions");

@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "assets.h"
 #include "versor/error.h"
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/hemisphere.h"
+#include "versor/geometry/procedural_mesh.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
@@ -16,7 +19,31 @@
 namespace versor {
 namespace {
 
-void expect_same_meshes(const Scene& a, const Scene& b) {
+double angle_degrees(const vec3& a, const vec3& b) {
+  const glm::dvec3 x(a), y(b);
+  return glm::degrees(std::atan2(glm::length(glm::cross(x, y)), glm::dot(x, y)));
+}
+
+// The reference NORMAL/TANGENT directions a compact file stores octahedrally: within 0.01 degrees
+// (math/octahedral_test.cpp), the handedness exact. Returns the worst angle.
+double expect_near_reference_frames(const Mesh& x, const Mesh& y) {
+  double worst = 0.0;
+  EXPECT_EQ(x.reference_normals.size(), y.reference_normals.size()) << x.name;
+  EXPECT_EQ(x.reference_tangents.size(), y.reference_tangents.size()) << x.name;
+  for (size_t v = 0; v < std::min(x.reference_normals.size(), y.reference_normals.size()); ++v)
+    worst = std::max(worst, angle_degrees(x.reference_normals[v], y.reference_normals[v]));
+  for (size_t v = 0; v < std::min(x.reference_tangents.size(), y.reference_tangents.size()); ++v) {
+    worst = std::max(worst,
+                     angle_degrees(vec3(x.reference_tangents[v]), vec3(y.reference_tangents[v])));
+    EXPECT_EQ(x.reference_tangents[v].w, y.reference_tangents[v].w) << x.name << " vertex " << v;
+  }
+  EXPECT_LE(worst, 0.01) << x.name;
+  return worst;
+}
+
+enum class Reference { exact, octahedral };
+
+void expect_same_meshes(const Scene& a, const Scene& b, Reference reference = Reference::exact) {
   ASSERT_EQ(a.meshes.size(), b.meshes.size());
   for (size_t m = 0; m < a.meshes.size(); ++m) {
     const Mesh &x = a.meshes[m], &y = b.meshes[m];
@@ -27,8 +54,12 @@ void expect_same_meshes(const Scene& a, const Scene& b) {
     EXPECT_EQ(x.joints, y.joints);
     EXPECT_EQ(x.weights, y.weights);
     EXPECT_EQ(x.indices, y.indices);
-    EXPECT_EQ(x.reference_normals, y.reference_normals);
-    EXPECT_EQ(x.reference_tangents, y.reference_tangents);
+    if (reference == Reference::exact) {
+      EXPECT_EQ(x.reference_normals, y.reference_normals);
+      EXPECT_EQ(x.reference_tangents, y.reference_tangents);
+    } else {
+      expect_near_reference_frames(x, y);
+    }
     ASSERT_EQ(x.frames.size(), y.frames.size());
     for (size_t v = 0; v < x.frames.size(); ++v) {
       EXPECT_EQ(x.frames[v].rotation, y.frames[v].rotation);  // bit for bit: signs matter
@@ -37,11 +68,16 @@ void expect_same_meshes(const Scene& a, const Scene& b) {
   }
 }
 
-// The scene as a .vsr of `format` holds it: compact meshes as the GPU decodes them.
+// The scene as a .vsr of `format` holds it: compact meshes as the GPU decodes them (the
+// reference frames, octahedral there, are compared within their bound).
 Scene as_stored(Scene scene, VertexFormat format) {
   if (format == VertexFormat::compact)
     for (Mesh& mesh : scene.meshes) mesh = decode_compact_vertices(mesh, compact_vertices(mesh));
   return scene;
+}
+
+Reference reference_of(VertexFormat format) {
+  return format == VertexFormat::compact ? Reference::octahedral : Reference::exact;
 }
 
 std::string decode_error(std::vector<uint8_t> bytes) {
@@ -58,7 +94,7 @@ TEST(VsrFormat, DefaultSceneRoundTrips) {
   for (const VertexFormat format : {VertexFormat::compact, VertexFormat::float32}) {
     SCOPED_TRACE(to_string(format));
     const Scene back = decode_vsr(encode_vsr(scene, format), "default.vsr");
-    expect_same_meshes(as_stored(scene, format), back);
+    expect_same_meshes(as_stored(scene, format), back, reference_of(format));
     ASSERT_EQ(back.instances.size(), scene.instances.size());
     EXPECT_EQ(back.instances[1].node_to_world.rotation, scene.instances[1].node_to_world.rotation);
     EXPECT_EQ(back.materials[2].checker_contrast, scene.materials[2].checker_contrast);
@@ -82,11 +118,12 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
     const Scene scene = import_gltf(file, options);
     const std::vector<uint8_t> bytes = encode_vsr(scene);
     const Scene back = decode_vsr(bytes, file.string());
-    expect_same_meshes(as_stored(scene, VertexFormat::compact), back);
+    expect_same_meshes(as_stored(scene, VertexFormat::compact), back, Reference::octahedral);
     // Nothing drifts: encoding a mesh read back gives the values it was read with.
     Scene again = back;
     for (Mesh& mesh : again.meshes) mesh = decode_compact_vertices(mesh, compact_vertices(mesh));
     expect_same_meshes(back, again);
+    expect_same_meshes(back, decode_vsr(encode_vsr(back), "again.vsr"));
     for (const Mesh& mesh : back.meshes)
       EXPECT_EQ(test::triangles_with_negative_corner_pairs(mesh), 0u) << file << " " << mesh.name;
     EXPECT_EQ(back.instances.size(), scene.instances.size()) << file;
@@ -114,6 +151,29 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
         EXPECT_EQ(posed.nodes[n].world.position, posed_back.nodes[n].world.position) << file;
     }
   }
+}
+
+// What a compact file does with the reference frames and indices: octahedral directions and
+// 16-bit indices where they hold the mesh, float and 32-bit where they do not.
+TEST(VsrFormat, CompactFilesNarrowReferenceFramesAndIndicesOnlyWhereLossless) {
+  Scene scene = make_default_scene();
+  const size_t bytes = encode_vsr(scene).size();
+  // A reference normal that is not unit length keeps its length: that mesh stays float.
+  Mesh& odd = scene.meshes[0];
+  ASSERT_FALSE(odd.reference_normals.empty());
+  odd.reference_normals[0] *= 2.0f;
+  const Scene back = decode_vsr(encode_vsr(scene), "odd.vsr");
+  EXPECT_EQ(back.meshes[0].reference_normals, odd.reference_normals);
+  EXPECT_EQ(back.meshes[0].reference_tangents, odd.reference_tangents);
+  EXPECT_GT(encode_vsr(scene).size(), bytes);
+  // Past 65,536 vertices the indices are 32-bit, and come back as they were.
+  Scene big = make_default_scene();
+  Mesh torus_mesh = torus(1.0f, 0.25f, 512, 128);
+  ASSERT_GT(torus_mesh.vertex_count(), 65536u);
+  big.meshes[0] = torus_mesh;
+  const Scene big_back = decode_vsr(encode_vsr(big), "big.vsr");
+  EXPECT_EQ(big_back.meshes[0].indices, torus_mesh.indices);
+  EXPECT_GT(*std::max_element(torus_mesh.indices.begin(), torus_mesh.indices.end()), 65535u);
 }
 
 TEST(VsrFormat, DamageIsDetectedAndNamed) {

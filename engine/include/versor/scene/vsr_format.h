@@ -13,7 +13,11 @@
 //                its ranges, 16-byte vertices, a 4-byte stream per further UV set, 8-bit joints
 //                and weights, geometry/compact_vertices.h), or float (position.xyz + handedness
 //                and quaternion x, y, z, w as float4s). A compact mesh is read back as the GPU
-//                decodes it; uploading it again encodes it to the same codes.
+//                decodes it; uploading it again encodes it to the same codes. The reference
+//                pipeline's NORMAL/TANGENT are float in a float file; in a compact one they are
+//                octahedral directions (4 bytes each, math/octahedral.h) where they are unit
+//                vectors whose handedness is the frame's, float otherwise. Indices are 16-bit
+//                where the vertex count allows.
 // Images are kept as their encoded PNG/JPEG bytes.
 #pragma once
 
@@ -28,8 +32,9 @@
 namespace versor {
 
 // 2: reference NORMAL/TANGENT; 3: skins, animations; 4: metallic-roughness materials, alpha,
-// texture transforms, sampler mip modes, the shading model; 5: anisotropy; 10: compact vertices
-inline constexpr uint32_t kVsrVersion = 10;
+// texture transforms, sampler mip modes, the shading model; 5: anisotropy; 10: compact vertices;
+// 11: octahedral reference frames, 16-bit indices
+inline constexpr uint32_t kVsrVersion = 11;
 
 std::vector<uint8_t> encode_vsr(const Scene& scene, VertexFormat format = VertexFormat::compact);
 // Throws versor::Error when the bytes are not a valid .vsr of this version: wrong magic, other
