@@ -105,7 +105,8 @@ target_include_directories(versor_core PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(versor_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/shaders>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/versor-shaders>)
-target_link_libraries(versor_core PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY}
+find_package(Threads REQUIRED)
+target_link_libraries(versor_core PUBLIC glm::glm PRIVATE Threads::Threads TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY}
                                         meshoptimizer::meshoptimizer draco::draco)
 versor_set_warnings(versor_core)
 

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "parallel_for.h"
+
 namespace versor {
 
 namespace {
@@ -146,18 +148,21 @@ CompactVertices compact_vertices(const Mesh& mesh) {
   const vec4& origin = out.ranges.position_origin;
   const vec4& step = out.ranges.position_step;
   out.vertices.resize(mesh.vertex_count());
-  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    CompactVertex& c = out.vertices[v];
-    for (int axis = 0; axis < 3; ++axis)
-      c.position[axis] = code_of(mesh.positions[v][axis], origin[axis], step[axis]);
-    const CompactFrame frame = encode_compact_frame(mesh.frames[v].rotation);
-    c.frame = frame.bits;
-    c.flags = uint16_t((mesh.frames[v].handedness < 0.0f ? VERSOR_COMPACT_FLAG_MIRRORED : 0u) |
-                       (frame.negated ? VERSOR_COMPACT_FLAG_NEGATED : 0u));
-    const uint32_t uv = pack_uv(mesh.uvs[v], out.ranges.uv_ranges[0]);
-    c.uv[0] = uint16_t(uv & 0xffffu);
-    c.uv[1] = uint16_t(uv >> 16);
-  }
+  // The frame search is most of the encoder's time, and each vertex is its own.
+  parallel_for(mesh.vertex_count(), 16384, [&](size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v) {
+      CompactVertex& c = out.vertices[v];
+      for (int axis = 0; axis < 3; ++axis)
+        c.position[axis] = code_of(mesh.positions[v][axis], origin[axis], step[axis]);
+      const CompactFrame frame = encode_compact_frame(mesh.frames[v].rotation);
+      c.frame = frame.bits;
+      c.flags = uint16_t((mesh.frames[v].handedness < 0.0f ? VERSOR_COMPACT_FLAG_MIRRORED : 0u) |
+                         (frame.negated ? VERSOR_COMPACT_FLAG_NEGATED : 0u));
+      const uint32_t uv = pack_uv(mesh.uvs[v], out.ranges.uv_ranges[0]);
+      c.uv[0] = uint16_t(uv & 0xffffu);
+      c.uv[1] = uint16_t(uv >> 16);
+    }
+  });
   for (size_t s = 1; s < sets.size(); ++s) {
     if (sets[s]->empty()) continue;
     std::vector<uint32_t>& stream = out.extra_uvs.emplace_back();
@@ -184,8 +189,6 @@ vec2 decode_compact_uv(uint32_t packed, const vec4& range) {
 Mesh decode_compact_vertices(const Mesh& mesh, const CompactVertices& compact) {
   assert(compact.vertex_count() == mesh.vertex_count());
   Mesh out = mesh;
-  const vec4& origin = compact.ranges.position_origin;
-  const vec4& step = compact.ranges.position_step;
   for (size_t v = 0; v < out.vertex_count(); ++v) {
     const CompactVertex& c = compact.vertices[v];
     out.positions[v] = decode_compact_position(c, compact.ranges);

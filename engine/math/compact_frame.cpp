@@ -90,8 +90,14 @@ std::optional<CompactFrame> exact_code(const quat& q) {
     const bool negated = v[dropped] < 0.0f;
     const vec4 p = negated ? -v : v;
     uint32_t codes[3];
-    for (int i = 0, k = 0; i < 4; ++i)
-      if (i != dropped) codes[k++] = nearest_code(p[i]);
+    bool on_grid = true;  // the cheap test first: every kept component exactly on its code
+    for (int i = 0, k = 0; i < 4; ++i) {
+      if (i == dropped) continue;
+      codes[k] = nearest_code(p[i]);
+      on_grid = on_grid && float(codes[k]) * kStep - kRange == p[i];
+      ++k;
+    }
+    if (!on_grid) continue;
     const CompactFrame candidate{pack(codes, dropped), negated};
     if (to_vec4(decode_compact_frame(candidate)) == v) return candidate;
   }
@@ -101,24 +107,22 @@ std::optional<CompactFrame> exact_code(const quat& q) {
 CompactFrame encode_compact_frame(const quat& q) {
   if (const std::optional<CompactFrame> exact = exact_code(q)) return *exact;
   const Prepared p = prepare(q);
-  uint32_t nearest[3];
-  for (int i = 0, k = 0; i < 4; ++i)
-    if (i != p.largest) nearest[k++] = nearest_code(p.q[i]);
-  CompactFrame best{pack(nearest, p.largest), p.negated};
+  // The codes on either side of each kept component: 8 candidates.
+  uint32_t below[3];
+  for (int i = 0, k = 0; i < 4; ++i) {
+    if (i == p.largest) continue;
+    const float at = (p.q[i] + kRange) / kStep;
+    below[k++] = uint32_t(glm::clamp(std::floor(at), 0.0f, float(kMaxCode - 1)));
+  }
+  CompactFrame best{pack(below, p.largest), p.negated};
   double best_error = 1e30;
   const Axes target = axes_of(q);
-  // A wider search (two codes either way) and dropping another component where two are almost
-  // equally large were measured too: neither lowered the worst error.
-  for (int step = 0; step < 27; ++step) {
-    const int offset[3] = {step % 3 - 1, step / 3 % 3 - 1, step / 9 - 1};
-    uint32_t codes[3];
-    bool valid = true;
-    for (int k = 0; k < 3; ++k) {
-      const int code = int(nearest[k]) + offset[k];
-      valid = valid && code >= 0 && code <= int(kMaxCode);
-      codes[k] = uint32_t(code);
-    }
-    if (!valid) continue;
+  // Searching one code further either way (27 candidates around the nearest, or 64 around the
+  // pair) and dropping another component where two are almost equally large were measured too:
+  // neither lowered the worst error.
+  for (int corner = 0; corner < 8; ++corner) {
+    const uint32_t codes[3] = {below[0] + (corner & 1u), below[1] + (corner >> 1 & 1u),
+                               below[2] + (corner >> 2 & 1u)};
     const CompactFrame candidate{pack(codes, p.largest), p.negated};
     const double error = larger_angle_cost(target, decode_compact_frame(candidate));
     if (error < best_error) {

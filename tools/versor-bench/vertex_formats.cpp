@@ -135,9 +135,8 @@ int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames
       const size_t vsr = vsr_bytes[0] - image_bytes;
       std::printf(
           "\n%s without images: glTF %ju bytes, gltfpack (quantized) %ju, compact .vsr %zu "
-          "(%.3f of the glTF, %.3f of gltfpack's; float .vsr %zu); the .vsr also holds the "
-          "reference pipeline's NORMAL and TANGENT in float (28 bytes per vertex) and 32-bit "
-          "indices\n\n",
+          "(%.3f of the glTF, %.3f of gltfpack's; float .vsr %zu); the compact .vsr also holds "
+          "the reference pipeline's NORMAL and TANGENT (octahedral, 8 bytes per vertex)\n\n",
           e.name.c_str(), gltf, packed, vsr, double(vsr) / double(gltf),
           double(vsr) / double(packed), vsr_bytes[1] - image_bytes);
     }

@@ -19,9 +19,10 @@ struct CompactFrame {
   bool negated = false;  // the stored quaternion is the negation of the encoded one
 };
 
-// Encodes unit quaternion q. Rounds each kept component to its nearest code, then tries the
-// neighbouring codes (one step either way, 27 candidates) and keeps the one whose decoded frame
-// has the smallest larger-of-the-two angle error on the normal (+z) and the tangent (+x).
+// Encodes unit quaternion q. Tries the codes on either side of each kept component (8
+// candidates) and keeps the one whose decoded frame has the smallest larger-of-the-two angle
+// error on the normal (+z) and the tangent (+x). A quaternion that decode_compact_frame made
+// gets its own code back.
 // Precondition: q is unit length (within float rounding).
 CompactFrame encode_compact_frame(const quat& q);
 
