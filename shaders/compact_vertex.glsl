@@ -17,6 +17,11 @@ float decode_compact_handedness(uvec4 v) {
   return ((v.y >> 16) & VERSOR_COMPACT_FLAG_MIRRORED) != 0u ? -1.0 : 1.0;
 }
 
+// Position and handedness as the float streams hold them (xyz, w = handedness).
+vec4 decode_compact_position_handedness(uvec4 v, GpuCompactRanges ranges) {
+  return vec4(decode_compact_position(v, ranges), decode_compact_handedness(v));
+}
+
 // The frame quaternion, with the sign Algorithm 2.2 chose.
 vec4 decode_compact_quaternion(uvec4 v) {
   return decode_compact_frame(v.z, ((v.y >> 16) & VERSOR_COMPACT_FLAG_NEGATED) != 0u);

@@ -42,9 +42,8 @@ void main() {
   }
   vec4 position, q;
   if ((constants.inputs & VERSOR_MORPH_COMPACT_BASE) != 0u) {
-    uvec4 packed = compact_vertices[v];
-    position = vec4(decode_compact_position(packed, compact_ranges), decode_compact_handedness(packed));
-    q = decode_compact_quaternion(packed);
+    position = decode_compact_position_handedness(compact_vertices[v], compact_ranges);
+    q = decode_compact_quaternion(compact_vertices[v]);
   } else {
     position = positions[v];
     q = frames[v];

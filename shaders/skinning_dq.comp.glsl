@@ -61,9 +61,8 @@ void main() {
   if (v >= constants.vertex_count) return;
   vec4 position, frame;
   if ((constants.compact_inputs & VERSOR_SKIN_COMPACT_VERTICES) != 0u) {
-    uvec4 packed = compact_vertices[v];
-    position = vec4(decode_compact_position(packed, compact_ranges), decode_compact_handedness(packed));
-    frame = decode_compact_quaternion(packed);
+    position = decode_compact_position_handedness(compact_vertices[v], compact_ranges);
+    frame = decode_compact_quaternion(compact_vertices[v]);
   } else {
     position = bind_positions[v];
     frame = bind_frames[v];
