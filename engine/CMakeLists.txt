@@ -78,6 +78,8 @@ set(VERSOR_RENDER_SOURCES
     render/gbuffer_pass.cpp
     render/deferred_lighting_pass.cpp
     render/morph_pass.cpp
+    render/shadow_maps.cpp
+    render/shadow_pass.cpp
     render/skinning_pass.cpp
     render/surface_bake.cpp
     render/surface_frames_pass.cpp

@@ -30,4 +30,7 @@ versor_compile_shaders(versor_shaders
   brdf_table.comp.glsl
   background.vert.glsl
   background.frag.glsl
+  shadow.vert.glsl
+  shadow.frag.glsl
+  shadow_tbn.vert.glsl
   VARIANT 1light VERSOR_FORWARD_LIGHT_SLOTS=1 forward.vert.glsl forward.frag.glsl)

@@ -5,6 +5,7 @@
 // view-projection matrix, the normal and the tangent from the 10:10:10 normal and tangent targets
 // (the tangent is the anisotropy direction where the material has one). No quaternion code.
 
+#define VERSOR_SHADOW_MATRICES
 #include "deferred_shading.glsl"
 
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_ORIENTATION) uniform sampler2D normal_target;

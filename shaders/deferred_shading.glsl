@@ -7,6 +7,7 @@
 #extension GL_KHR_shader_subgroup_ballot : require
 
 #include "shading.glsl"
+#include "shadows.glsl"
 #include "shared/deferred.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -65,6 +66,7 @@ void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
   uint list = (tile.y * tiles_x + tile.x) * VERSOR_TILE_LIST_STRIDE;
   vec3 v = normalize(toward_eye(view, world));
   vec3 color = imageLoad(lit, pixel).rgb + shade_ambient(view, s, n, v, t);
+  float view_distance = shadow_view_distance(view, world);
   // A workgroup lies within one tile, so the list is the same for every invocation: saying so
   // (subgroupBroadcastFirst) lets the lights be read once per subgroup instead of per invocation.
   uint count = subgroupBroadcastFirst(tile_lights[list]);
@@ -75,7 +77,9 @@ void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
     float range = light.direction_range.w;
     if (range > 0.0 && dot(d, d) >= range * range) continue;
     vec3 l = normalize(to_light(light, world));
-    color += shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, world));
+    vec3 radiance = light.color.rgb * light_attenuation(light, world) *
+                    light_shadow(light, world, n, view_distance);
+    color += shade_light(model, s, n, l, v, radiance);
   }
   imageStore(lit, pixel, vec4(color, 1.0));
 }

@@ -7,6 +7,7 @@
 #include "draw_inputs.glsl"
 #include "material_shading.glsl"
 #include "quat.glsl"
+#include "shadows.glsl"
 #include "shared/forward.h"
 
 layout(location = 0) in vec4 in_uv;
@@ -35,11 +36,13 @@ void main() {
   vec4 q = normalize(in_world_to_tangent);
   float h = in_handedness >= 0.0 ? 1.0 : -1.0;
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
-  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(toward_eye(view, in_world)), t_world) +
-               m.emissive;
+  vec3 n_world = qtangent_to_object(q, h, n);
+  vec3 color = shade_ambient(view, s, n_world, normalize(toward_eye(view, in_world)), t_world) + m.emissive;
+  float view_distance = shadow_view_distance(view, in_world);
   for (uint i = 0; i < min(view.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS)); ++i) {
     GpuLight light = view.lights[i];
-    vec3 radiance = light.color.rgb * light_attenuation(light, in_world);
+    vec3 radiance = light.color.rgb * light_attenuation(light, in_world) *
+                    light_shadow(light, in_world, n_world, view_distance);
     color += shade_light(model, s, n, normalize(in_light_tangent[i]), v, radiance);
   }
   out_color = vec4(color, opacity);  // opacity 1 unless the material blends

@@ -9,6 +9,7 @@
 #include "draw_inputs.glsl"
 #include "material_shading.glsl"
 #include "quat.glsl"
+#include "shadows.glsl"
 
 layout(location = 0) in vec4 in_uv;
 layout(location = 1) in vec4 in_world_to_tangent;
@@ -31,15 +32,18 @@ void main() {
   uint model = view.shading.x;
   vec3 v = normalize(qtangent_from_object(q, h, toward_eye(view, in_world)));
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
-  vec3 color = shade_ambient(view, s, qtangent_to_object(q, h, n), normalize(toward_eye(view, in_world)), t_world) +
-               m.emissive;
+  vec3 n_world = qtangent_to_object(q, h, n);
+  vec3 color = shade_ambient(view, s, n_world, normalize(toward_eye(view, in_world)), t_world) + m.emissive;
+  float view_distance = shadow_view_distance(view, in_world);
   for (uint i = 0u; i < view.counts.y; ++i) {
     GpuLight light = lights[i];
     vec3 d = light.position_type.xyz - in_world;
     float range = light.direction_range.w;
     if (range > 0.0 && dot(d, d) >= range * range) continue;  // beyond its range: no light
     vec3 l = normalize(qtangent_from_object(q, h, to_light(light, in_world)));
-    color += shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, in_world));
+    vec3 radiance = light.color.rgb * light_attenuation(light, in_world) *
+                    light_shadow(light, in_world, n_world, view_distance);
+    color += shade_light(model, s, n, l, v, radiance);
   }
   out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }

@@ -8,6 +8,8 @@
 #include "draw_inputs.glsl"
 #include "material_shading.glsl"
 #include "tbn_frame.glsl"
+#define VERSOR_SHADOW_MATRICES
+#include "shadows.glsl"
 
 layout(location = 0) in vec4 in_uv;
 layout(location = 1) in vec3 in_world;
@@ -29,10 +31,13 @@ void main() {
   uint model = view.shading.x;
   vec3 v = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n, v, t) + m.emissive;
+  float view_distance = shadow_view_distance(view, in_world);
   for (uint i = 0; i < view.counts.y; ++i) {
     GpuLight light = lights[i];
     vec3 l = normalize(to_light(light, in_world));
-    color += shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, in_world));
+    vec3 radiance = light.color.rgb * light_attenuation(light, in_world) *
+                    light_shadow(light, in_world, n, view_distance);
+    color += shade_light(model, s, n, l, v, radiance);
   }
   out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }

@@ -3,7 +3,10 @@ include(GoogleTest)
 
 # Every test that touches Vulkan runs on this device with validation on (tests/support/gpu_test.h
 # enables the layer itself; VERSOR_VALIDATION covers the programs the tests start).
-set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync")
+# Shadows are off unless a test asks for them: they would double the cost of every picture of the
+# tests about something else (the shadow tests and the built-in scenes' goldens turn them on; the
+# GPU test programs default to off themselves, tests/support/test_environment.cpp).
+set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync;VERSOR_SHADOWS=off")
 
 set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 # Writes the quantized and meshopt-compressed copies of the models that the packed-model tests
@@ -11,7 +14,7 @@ set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 find_program(VERSOR_GLTFPACK gltfpack REQUIRED)
 
 function(versor_add_gtest target)
-  add_executable(${target} ${ARGN})
+  add_executable(${target} ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_environment.cpp)
   target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}"
                              VERSOR_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
                              VERSOR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -71,6 +74,7 @@ versor_add_gtest(versor_gpu_tests
   render/cameras_scenes_test.cpp
   render/instancing_test.cpp
   render/morph_test.cpp
+  render/shadow_test.cpp
   render/points_lines_test.cpp
   render/deferred_test.cpp
   render/surface_bake_test.cpp
@@ -110,17 +114,17 @@ function(versor_add_run name status regex)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
 endfunction()
 
-versor_add_golden(default_scene --scene default --size 320x240)
-versor_add_golden(default_scene_tbn --scene default --size 320x240 --frame tbn)
-versor_add_golden(default_scene_deferred --scene default --size 320x240 --pipeline deferred)
-versor_add_golden(default_scene_deferred_tbn --scene default --size 320x240 --pipeline deferred --frame tbn)
-versor_add_golden(lights64_deferred --scene lights64 --size 320x240 --pipeline deferred)
-versor_add_golden(lights64_forward --scene lights64 --size 320x240)
+versor_add_golden(default_scene --shadows on --scene default --size 320x240)
+versor_add_golden(default_scene_tbn --shadows on --scene default --size 320x240 --frame tbn)
+versor_add_golden(default_scene_deferred --shadows on --scene default --size 320x240 --pipeline deferred)
+versor_add_golden(default_scene_deferred_tbn --shadows on --scene default --size 320x240 --pipeline deferred --frame tbn)
+versor_add_golden(lights64_deferred --shadows on --scene lights64 --size 320x240 --pipeline deferred)
+versor_add_golden(lights64_forward --shadows on --scene lights64 --size 320x240)
 # The twisting tube at the height of its twist: dual quaternions keep its girth, linear blending
 # (the reference pipeline) pinches it.
-versor_add_golden(tube_quat --scene tube --size 320x240 --time 2.0)
-versor_add_golden(tube_tbn --scene tube --size 320x240 --time 2.0 --frame tbn)
-versor_add_golden(tube_deferred --scene tube --size 320x240 --time 2.0 --pipeline deferred)
+versor_add_golden(tube_quat --shadows on --scene tube --size 320x240 --time 2.0)
+versor_add_golden(tube_tbn --shadows on --scene tube --size 320x240 --time 2.0 --frame tbn)
+versor_add_golden(tube_deferred --shadows on --scene tube --size 320x240 --time 2.0 --pipeline deferred)
 # The compositing embedding sample: the application's backdrop and panels with Versor's pictures.
 versor_add_golden(embed_composite PROGRAM versor-embed-composite)
 # The surface-baking sample: frames drawn from the torus' bake, forward and deferred.
@@ -131,7 +135,8 @@ versor_add_golden(surface_frames_deferred PROGRAM versor-surface-frames --size 3
 # Every shared model through both frames, and deferred, small; animated ones posed 0.75 s into their
 # first animation (skinned ones skinned by the compute pass). A model missing from VERSOR_ASSETS fails its test.
 # These check the tangent frames, so they use the chapter's Phong model (--shading phong); the
-# material goldens below use the files' metallic-roughness materials.
+# material goldens below use the files' metallic-roughness materials. Every model golden is drawn
+# without shadows so that it shows its own feature; the built-in scenes' goldens show shadows.
 if(DEFINED ENV{VERSOR_ASSETS})
   set(VERSOR_GOLDEN_ASSETS $ENV{VERSOR_ASSETS})
 else()
@@ -147,10 +152,10 @@ set(VERSOR_GOLDEN_MODELS
 foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
   get_filename_component(stem ${model} NAME_WE)
   foreach(frame quat tbn)
-    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --frame ${frame}
+    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --shadows off --frame ${frame}
                       --time 0.75 --shading phong)
   endforeach()
-  versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --pipeline deferred
+  versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --shadows off --pipeline deferred
                     --time 0.75 --shading phong)
 endforeach()
 
@@ -163,8 +168,8 @@ foreach(model AlphaBlendModeTest/AlphaBlendModeTest.gltf TextureTransformTest/Te
               TextureLinearInterpolationTest/TextureLinearInterpolationTest.gltf
               TextureEncodingTest/TextureEncodingTest.gltf)
   get_filename_component(stem ${model} NAME_WE)
-  versor_add_golden(${stem}_pbr ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240)
-  versor_add_golden(${stem}_pbr_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --pipeline deferred)
+  versor_add_golden(${stem}_pbr ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off)
+  versor_add_golden(${stem}_pbr_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off --pipeline deferred)
 endforeach()
 # glTF features beyond triangles and materials (docs/gltf-files.md), forward and deferred: sparse
 # accessors, points and lines, GPU instancing, morph targets (posed 1 s into their animation), an
@@ -184,11 +189,11 @@ foreach(case "SimpleSparseAccessor/SimpleSparseAccessor.gltf|SimpleSparseAccesso
   list(GET parts 0 model)
   list(GET parts 1 stem)
   list(SUBLIST parts 2 -1 extra)
-  versor_add_golden(${stem}_gltf ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 ${extra})
-  versor_add_golden(${stem}_gltf_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --pipeline deferred
+  versor_add_golden(${stem}_gltf ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off ${extra})
+  versor_add_golden(${stem}_gltf_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off --pipeline deferred
                     ${extra})
 endforeach()
-versor_add_golden(WaterBottle_pbr_sky ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf --size 320x240
+versor_add_golden(WaterBottle_pbr_sky ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf --size 320x240 --shadows off
                   --background environment)
 
 # The programs answer --help and reject bad input with a clear message and exit status.
@@ -317,7 +322,9 @@ add_test(NAME install.out_of_tree_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR} $<TARGET_FILE:versor-diff>)
 set_tests_properties(install.out_of_tree_consumer PROPERTIES
-  ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" TIMEOUT 600 PASS_REGULAR_EXPRESSION "installed package OK")
+  # The consumer renders the built-in scene as a user would: with its shadows.
+  ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT};VERSOR_SHADOWS=on" TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "installed package OK")
 # The embedding samples answer --help too.
 versor_add_run(cli.embed_window_help 0 "usage: versor-embed-window" versor-embed-window --help)
 versor_add_run(cli.embed_composite_help 0 "usage: versor-embed-composite" versor-embed-composite --help)

@@ -65,9 +65,11 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = desc.vertex->handle();
   stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = desc.fragment->handle();
-  stages[1].pName = "main";
+  if (desc.fragment) {
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = desc.fragment->handle();
+    stages[1].pName = "main";
+  }
 
   // Vertices are pulled from storage buffers in the vertex shader: no vertex input state.
   VkPipelineVertexInputStateCreateInfo vertex_input{
@@ -84,6 +86,9 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   raster.cullMode = desc.cull_mode;
   raster.frontFace = desc.front_face;
   raster.lineWidth = 1.0f;
+  raster.depthBiasEnable = desc.depth_bias_constant != 0.0f || desc.depth_bias_slope != 0.0f;
+  raster.depthBiasConstantFactor = desc.depth_bias_constant;
+  raster.depthBiasSlopeFactor = desc.depth_bias_slope;
   VkPipelineMultisampleStateCreateInfo multisample{
       VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = desc.samples;
@@ -122,7 +127,7 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   rendering.depthAttachmentFormat = desc.depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = 2;
+  info.stageCount = desc.fragment ? 2 : 1;  // depth-only passes may have no fragment stage
   info.pStages = stages;
   info.pVertexInputState = &vertex_input;
   info.pInputAssemblyState = &assembly;

@@ -111,6 +111,8 @@ Sampler::Sampler(Context& context, const SamplerDesc& desc) : device_(context.de
   info.addressModeV = desc.wrap_v;
   info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   info.maxLod = desc.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
+  info.compareEnable = desc.compare != VK_COMPARE_OP_NEVER;
+  info.compareOp = desc.compare;
   VK_CHECK(vkCreateSampler(device_, &info, nullptr, &sampler_), "creating a texture sampler");
 }
 

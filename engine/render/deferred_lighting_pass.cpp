@@ -2,6 +2,7 @@
 
 #include "shared/deferred.h"
 #include "shared/environment.h"
+#include "shared/shadow.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/draw_bindings.h"
 
@@ -34,7 +35,9 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
                {VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, kCompute},
                {VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
                {VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kCompute},
-               {VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kCompute}},
+               {VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kCompute},
+               {VERSOR_SHADOW_BINDING_ATLAS, kSampled, kCompute},
+               {VERSOR_SHADOW_BINDING_VIEWS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute}},
               0, 0),
       cull_(context, layout_, cull_shader_, "deferred tile culling"),
       quat_(context, layout_, quat_shader_, "deferred lighting"),
@@ -64,6 +67,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   if (kind == TangentPath::tbn)
     push.image(VERSOR_DEFERRED_BINDING_TBN_TANGENT, gbuffer.tbn_tangent().view(), sampler);
   push_environment(push, scene.environment());
+  push_shadows(push, scene.shadows());
   const auto groups = [](uint32_t n) { return (n + 7) / 8; };  // both shaders: 8 x 8 invocations
   // The previous frame's lighting read the lists this culling overwrites.
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,

@@ -4,6 +4,7 @@
 #include "shared/environment.h"
 #include "shared/forward.h"
 #include "shared/forward_tbn.h"
+#include "shared/shadow.h"
 #include "versor/error.h"
 
 namespace versor::render {
@@ -33,19 +34,22 @@ std::vector<gpu::DescriptorBinding> draw_bindings(
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, kFragment});
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kFragment});
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kFragment});
+  bindings.push_back({VERSOR_SHADOW_BINDING_ATLAS, kSampled, kFragment});
+  bindings.push_back({VERSOR_SHADOW_BINDING_VIEWS, kUniform, kVertex | kFragment});
   for (uint32_t binding : vertex_buffers) bindings.push_back({binding, kStorage, kVertex});
   for (uint32_t binding : vertex_uniforms) bindings.push_back({binding, kUniform, kVertex});
   return bindings;
 }
 
 void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
-                      const GpuMaterialTextures& textures) {
+                      const GpuMaterialTextures& textures, bool shadow_pass) {
   push.buffer(VERSOR_DRAW_BINDING_VIEW, kUniform, scene.view().handle())
       .buffer(VERSOR_DRAW_BINDING_MATERIALS, kStorage, scene.materials().handle())
       .buffer(VERSOR_DRAW_BINDING_LIGHTS, kUniform, scene.lights().handle());
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
     push.image(VERSOR_DRAW_BINDING_TEXTURES + t, textures[t].view, textures[t].sampler);
   push_environment(push, scene.environment());
+  push_shadows(push, scene.shadows(), shadow_pass);
 }
 
 }  // namespace
@@ -55,6 +59,12 @@ void set_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void push_shadows(gpu::DescriptorPush& push, const ShadowMaps& shadows, bool stand_in) {
+  push.image(VERSOR_SHADOW_BINDING_ATLAS,
+             stand_in ? shadows.stand_in().view() : shadows.lookup_view(), shadows.sampler())
+      .buffer(VERSOR_SHADOW_BINDING_VIEWS, kUniform, shadows.views().handle());
 }
 
 void push_environment(gpu::DescriptorPush& push, const Environment& environment) {
@@ -89,7 +99,7 @@ gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
 }
 
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                          const GpuMaterialTextures& textures) {
+                                          const GpuMaterialTextures& textures, bool shadow_pass) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   const GpuSkinnedInstance* skinned =
       draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
@@ -102,7 +112,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
     return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
   };
   gpu::DescriptorPush push;
-  push_draw_inputs(push, scene, textures);
+  push_draw_inputs(push, scene, textures, shadow_pass);
   push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage,
               or_compact(skinned   ? skinned->positions
                          : morphed ? morphed->positions
@@ -126,7 +136,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
 }
 
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                         const GpuMaterialTextures& textures) {
+                                         const GpuMaterialTextures& textures, bool shadow_pass) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   if (!mesh.streams.float_vertices || !mesh.streams.reference)
     throw Error("scene '" + scene.name() +
@@ -137,7 +147,7 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
   const GpuMorphedInstance* morphed =
       draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
   gpu::DescriptorPush push;
-  push_draw_inputs(push, scene, textures);
+  push_draw_inputs(push, scene, textures, shadow_pass);
   push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage,
               (skinned   ? skinned->lbs_positions
                : morphed ? morphed->positions

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "versor/error.h"
 #include "versor/gpu/context.h"
@@ -35,6 +36,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
     meshes_.push_back(upload_mesh(context, mesh, streams));
     const Bounds b = bounds(mesh);
     mesh_centres_.push_back(0.5f * (b.min + b.max));
+    mesh_bounds_.push_back(b);
   }
 
   textures_ = std::make_unique<SceneTextures>(context, scene);
@@ -71,6 +73,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
       }
     }
     draw.blended = scene.materials[instance.material].alpha_mode == AlphaMode::blend;
+    draw.masked = scene.materials[instance.material].alpha_mode == AlphaMode::mask;
     if (instance.skin >= 0) {
       // Skinned vertices are in world space: the draw's node spatial is the identity.
       const uint32_t n = meshes_[instance.mesh].vertex_count;
@@ -143,6 +146,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
                         scene.name + " lights");
   light_spheres_ = gpu::Buffer(context, sizeof(vec4) * VERSOR_MAX_LIGHTS, storage,
                                gpu::MemoryUsage::upload, scene.name + " light spheres");
+  shadows_ = std::make_unique<ShadowMaps>(context, options.shadows, scene.name);
   write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
 }
 
@@ -295,6 +299,27 @@ void GpuScene::write_pose(const Scene& scene) {
   }
 }
 
+Bounds GpuScene::caster_bounds(const Scene& scene) const {
+  Bounds out{vec3(std::numeric_limits<float>::max()), vec3(-std::numeric_limits<float>::max())};
+  bool any = false;
+  for (uint32_t i = 0; i < draws_.size(); ++i) {
+    if (draws_[i].blended) continue;  // blended surfaces cast no shadow
+    const Bounds& b = mesh_bounds_[draws_[i].mesh];
+    const Instance& instance = scene.instances[i];
+    for (size_t c = 0; c < instance.copy_count(); ++c) {
+      const Spatial s = instance.copy_to_world(c);
+      for (int k = 0; k < 8; ++k) {
+        const vec3 p = s.apply_point(
+            vec3(k & 1 ? b.max.x : b.min.x, k & 2 ? b.max.y : b.min.y, k & 4 ? b.max.z : b.min.z));
+        out.min = glm::min(out.min, p);
+        out.max = glm::max(out.max, p);
+        any = true;
+      }
+    }
+  }
+  return any ? out : Bounds{};
+}
+
 void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options) {
   write_pose(scene);
   const std::vector<PunctualLight> all_lights = view_lights(scene);
@@ -306,6 +331,9 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOpt
     gpu_lights[i] = to_gpu(all_lights[i]);
     spheres[i] = light_sphere(all_lights[i], scene.camera.camera_to_world);
   }
+  shadows_->update(std::span<const PunctualLight>(all_lights.data(), light_count_), gpu_lights,
+                   scene.camera, float(extent.width) / float(extent.height), caster_bounds(scene),
+                   options.shadows);
   const shader::GpuView view = view_uniform(scene, extent, options, gpu_lights, light_count_);
   std::memcpy(view_.mapped(), &view, sizeof(view));
   view_options_ = options;

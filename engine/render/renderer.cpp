@@ -98,8 +98,8 @@ void Renderer::replace_scene(Scene scene) {
   }
   auto uploaded = std::make_unique<render::GpuScene>(
       *context_, scene, environment_,
-      render::GpuSceneOptions{options_.vertex_format,
-                              options_.tangents == render::TangentPath::tbn});
+      render::GpuSceneOptions{options_.vertex_format, options_.tangents == render::TangentPath::tbn,
+                              options_.shadows});
   Scene copy = scene;
   context_->wait_idle("with the previous scene");  // frames in flight may still read it
   gpu_scene_ = std::move(uploaded);

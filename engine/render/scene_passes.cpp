@@ -75,6 +75,7 @@ std::string extent_text(VkExtent2D e) {
 ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
     : morph_(context),
       skinning_(context),
+      shadow_(context),
       forward_(context, color_format),
       reference_(context, color_format, kDepthFormat),
       background_(context, color_format, kDepthFormat),
@@ -88,6 +89,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   if (path == LightingPath::forward) {
     morph_.record(cmd, scene);
     skinning_.record(cmd, scene, kind);
+    shadow_.record(cmd, scene, kind);
     return record_forward(cmd, scene, t, kind, overlay);
   }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
@@ -103,6 +105,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   }
   morph_.record(cmd, scene);
   skinning_.record(cmd, scene, kind);
+  shadow_.record(cmd, scene, kind);
   record_deferred(cmd, scene, t, kind, overlay);
 }
 

@@ -41,6 +41,7 @@ PunctualLight default_light(const Scene& scene) {
   rig.type = LightType::directional;
   rig.direction = -glm::normalize(scene.light.direction_to_light);
   rig.color = scene.light.color;
+  rig.casts_shadows = scene.light.casts_shadows;
   return rig;
 }
 

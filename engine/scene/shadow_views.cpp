@@ -100,7 +100,7 @@ ShadowPlan plan_shadows(std::span<const PunctualLight> lights, std::span<const b
   const float near_plane = 0.002f * diagonal;  // reverse-Z keeps precision with a small near
 
   for (size_t i = 0; i < lights.size(); ++i) {
-    if (!settings.enabled || i >= casts.size() || !casts[i]) continue;
+    if (!settings.enabled.value_or(true) || i >= casts.size() || !casts[i]) continue;
     const PunctualLight& light = lights[i];
     const uint32_t needed = light.type == LightType::directional ? settings.cascades
                             : light.type == LightType::point     ? 6u

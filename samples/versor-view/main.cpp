@@ -35,7 +35,7 @@ Without a display, or with --headless or --out, it renders headless.
 
 In the window: left drag orbits, right or middle drag pans, the wheel zooms, T switches between
 the quaternion and the reference (TBN) frames, D between the forward and the deferred pipeline,
-M between the metallic-roughness and the Phong shading model,
+M between the metallic-roughness and the Phong shading model, S turns shadows on and off,
 Space pauses the animation, Left/Right step it, N plays the next one, R resets the view, Esc or Q
 quits; the title bar shows the pipeline, the frame time and the animation.
 
@@ -56,6 +56,9 @@ options:
   --vertex-format F  compact (default): the quaternion pipeline reads 16 bytes per vertex (unorm16
                    position, 32-bit frame quaternion with its sign, unorm16 UVs); float: the
                    chapter's float layout (48 bytes), for comparison
+  --shadows S      on (the default, unless VERSOR_SHADOWS=off): lights cast shadows (shadow
+                   maps: cascades for directional lights, a cube for point lights, one view for
+                   spot lights); off
   --pipeline NAME  forward (default): lights shaded while drawing;
                    deferred: a G-buffer (one 32-bit orientation target) and tiled lighting
                    (both take up to 512 lights)
@@ -86,6 +89,7 @@ exit status: 0 ok, 1 bad arguments, 2 rendering failed, 3 validation reported pr
 struct Options {
   std::string scene = "default";
   versor::render::VertexFormat vertex_format = versor::render::VertexFormat::compact;
+  versor::ShadowSettings shadows;  // enabled empty: VERSOR_SHADOWS decides
   std::filesystem::path file;
   int camera = -1;
   int gltf_scene = -1;
@@ -176,6 +180,12 @@ Options parse(int argc, char** argv) {
       } else {
         usage_error("--background wants environment, flat or R,G,B, got '" + background + "'");
       }
+    } else if (arg == "--shadows") {
+      const std::string shadows = value();
+      if (shadows == "on" || shadows == "off")
+        options.shadows.enabled = shadows == "on";
+      else
+        usage_error("--shadows wants on or off, got '" + shadows + "'");
     } else if (arg == "--vertex-format") {
       const std::string format = value();
       if (format == "compact")
@@ -316,6 +326,7 @@ int main(int argc, char** argv) {
       window.validation = options.validation;
       window.tangents = options.tangents;
       window.vertex_format = options.vertex_format;
+      window.shadows = options.shadows;
       window.path = options.path;
       window.animation = animation;
       window.time = options.time;
@@ -339,7 +350,8 @@ int main(int argc, char** argv) {
       versor::render::GpuScene gpu_scene(
           context, scene, environment,
           versor::render::GpuSceneOptions{options.vertex_format,
-                                          options.tangents == versor::render::TangentPath::tbn});
+                                          options.tangents == versor::render::TangentPath::tbn,
+                                          options.shadows});
       versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
       versor::render::FrameTiming timing;
       const versor::gpu::RgbaImage image = renderer.render(
@@ -363,6 +375,17 @@ int main(int argc, char** argv) {
           vertices, versor::to_string(options.vertex_format),
           vertices ? double(gpu_scene.vertex_bytes()) / double(vertices) : 0.0,
           double(gpu_scene.index_bytes()) / 1024.0);
+      const versor::ShadowPlan& shadows = gpu_scene.shadows().plan();
+      size_t shadowed = 0;
+      for (const uint32_t count : shadows.view_count) shadowed += count > 0;
+      std::printf("shadows: %s, %zu light(s) shadowed, %zu view(s) in a %u x %u atlas (%.1f MiB)",
+                  *gpu_scene.shadows().settings().enabled ? "on" : "off", shadowed,
+                  shadows.views.size(), gpu_scene.shadows().settings().atlas_size,
+                  gpu_scene.shadows().settings().atlas_size,
+                  double(gpu_scene.shadows().atlas_bytes()) / (1024.0 * 1024.0));
+      if (shadows.lights_over_budget > 0)
+        std::printf(", %u light(s) over the budget lit unshadowed", shadows.lights_over_budget);
+      std::printf("\n");
       if (gpu_scene.lights_left_out() > 0)
         std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
                      gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);

@@ -52,6 +52,7 @@ struct Input {
   bool toggle_frame = false;
   bool toggle_path = false;
   bool toggle_shading = false;
+  bool toggle_shadows = false;
   bool paused = false;
   int step = 0;  // frames to step the paused animation by (+ / -)
   bool next_animation = false;
@@ -95,6 +96,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (key == GLFW_KEY_T) in->toggle_frame = true;
   if (key == GLFW_KEY_M) in->toggle_shading = true;
+  if (key == GLFW_KEY_S) in->toggle_shadows = true;
   if (key == GLFW_KEY_R) in->orbit = in->home;
   if (key == GLFW_KEY_D) in->toggle_path = true;
   if (key == GLFW_KEY_SPACE) in->paused = !in->paused;
@@ -173,9 +175,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
              "creating the window surface");
     auto swapchain =
         std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
-    versor::render::GpuScene gpu_scene(context, scene,
-                                       load_environment(context, options.environment),
-                                       versor::render::GpuSceneOptions{options.vertex_format});
+    versor::render::GpuScene gpu_scene(
+        context, scene, load_environment(context, options.environment),
+        versor::render::GpuSceneOptions{options.vertex_format, false, options.shadows});
     versor::render::ScenePasses passes(context, swapchain->format());
     versor::gpu::Image depth = make_depth(context, swapchain->extent());
     auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
@@ -240,6 +242,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
 
     versor::render::TangentPath kind = options.tangents;
+    versor::render::ViewOptions view = options.view;  // S switches its shadows
     versor::render::LightingPath path = options.path;
     if (path == versor::render::LightingPath::deferred && !swapchain->transfer_dst())
       throw versor::Error(
@@ -306,6 +309,11 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
                                                                    : versor::ShadingModel::pbr;
         std::printf("shading: %s\n", versor::render::to_string(scene.shading).c_str());
       }
+      if (input.toggle_shadows) {
+        input.toggle_shadows = false;
+        view.shadows = !view.shadows;
+        std::printf("shadows: %s\n", view.shadows ? "on" : "off");
+      }
       if (input.resized) {
         input.resized = false;
         VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
@@ -352,7 +360,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       const VkExtent2D extent = swapchain->extent();
       gpu_scene.prepare(context, scene,
                         kind);  // the reference streams, the first time T shows them
-      gpu_scene.update_frame(scene, extent, options.view);
+      gpu_scene.update_frame(scene, extent, view);
 
       VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
       VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

@@ -15,6 +15,7 @@ struct WindowOptions {
   bool validation = false;
   versor::render::TangentPath tangents = versor::render::TangentPath::quat;
   versor::render::VertexFormat vertex_format = versor::render::VertexFormat::compact;
+  versor::ShadowSettings shadows;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
   int animation = -1;  // the animation to play (looping), -1: none
   float time = 0.0f;   // where playback starts, seconds

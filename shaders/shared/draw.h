@@ -31,7 +31,7 @@ struct GpuDrawConstants {
   uint node_index;
   uint material_index;
   uint float_streams;  // VERSOR_FLOAT_* bits
-  uint reserved1;
+  uint shadow_view;    // the shadow pass: the view it renders (shared/shadow.h); else 0
 };
 
 VERSOR_SHARED_END

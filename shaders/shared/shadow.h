@@ -36,21 +36,23 @@ struct GpuShadowView {
   // camera (cascades); z: the width of the band before it where the next cascade blends in;
   // w: VERSOR_SHADOW_* kind.
   vec4 texel_range;
+  mat4 world_to_clip;  // reference passes: the same view and projection as one matrix (GLM)
 };
 
 struct GpuShadowViews {
   uvec4 counts;  // x: views, y: atlas size in texels, z: tile size in texels
   // x: normal offset in texels, y: PCF taps per side (1 or 3), z: depth bias of the lookup
-  vec4 filter;
+  vec4 filtering;
   GpuShadowView views[VERSOR_MAX_SHADOW_VIEWS];
 };
 
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuShadowView, 80);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuShadowView, 144);
+VERSOR_CHECK_OFFSET(versor::shader::GpuShadowView, world_to_clip, 80);
 VERSOR_CHECK_OFFSET(versor::shader::GpuShadowViews, views, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuShadowViews, 32 + VERSOR_MAX_SHADOW_VIEWS * 80);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuShadowViews, 32 + VERSOR_MAX_SHADOW_VIEWS * 144);
 #endif
 
 #endif

@@ -24,7 +24,9 @@ using RendererTest = test::GpuTest;
 constexpr image_metric::Tolerance kSame{0, 0.0};
 
 TEST_F(RendererTest, RendersTheBuiltInSceneAsTheGoldenShowsIt) {
-  Renderer renderer(adopted_device());
+  RendererOptions options;
+  options.shadows.enabled = true;  // the golden shows the rig's shadows
+  Renderer renderer(adopted_device(), options);
   const gpu::RgbaImage image = renderer.render_image({320, 240});
   const gpu::RgbaImage golden =
       gpu::read_png(std::filesystem::path(VERSOR_SOURCE_DIR) / "tests/golden/default_scene.png");

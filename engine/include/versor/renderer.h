@@ -66,6 +66,10 @@ struct RendererOptions {
   // vertex with one UV set) or float streams (48), for comparison. Read when a scene is loaded
   // or set (changing it takes effect with the next load_scene, set_scene or scene_changed).
   render::VertexFormat vertex_format = render::VertexFormat::compact;
+  // Shadows: the atlas, its budget and filtering, read when a scene is loaded or set (enabled
+  // empty: on unless VERSOR_SHADOWS=off). Per frame, view.shadows switches them; per light,
+  // PunctualLight::casts_shadows (DirectionalLight::casts_shadows for the default rig).
+  ShadowSettings shadows;
   // The shading model (empty: the scene's own, Scene::shading: pbr for glTF files, Phong for the
   // built-in scenes), whether the environment lights the scene and shows as the background.
   render::ViewOptions view;

@@ -41,7 +41,7 @@ class PipelineLayout {
 
 struct GraphicsPipelineDesc {
   const ShaderModule* vertex = nullptr;
-  const ShaderModule* fragment = nullptr;
+  const ShaderModule* fragment = nullptr;  // null: no fragment stage (depth only)
   std::vector<VkFormat> color_formats;  // one per colour attachment, in location order
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCullModeFlags cull_mode = VK_CULL_MODE_BACK_BIT;
@@ -51,6 +51,9 @@ struct GraphicsPipelineDesc {
   bool blend = false;  // src * alpha + dst * (1 - alpha) on colour; alpha kept
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  // Depth bias (both 0: off), in the rasterizer's units: constant and per unit of depth slope.
+  float depth_bias_constant = 0.0f;
+  float depth_bias_slope = 0.0f;
   std::string name;
 };
 

@@ -37,6 +37,8 @@ struct SamplerDesc {
   bool mipmaps = true;
   VkSamplerAddressMode wrap_u = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   VkSamplerAddressMode wrap_v = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  // A depth-comparison sampler (sampler2DShadow) with this operator; NEVER: none.
+  VkCompareOp compare = VK_COMPARE_OP_NEVER;
 };
 
 // Nearest filtering, no mipmaps, clamped: for reading render targets texel by texel (texelFetch).

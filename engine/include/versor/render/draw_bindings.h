@@ -18,16 +18,22 @@ gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context);
 // The descriptors of one draw with its material's textures: the mesh's bind-pose vertices, or a
 // skinned instance's skinning-pass outputs (dual quaternion for the quaternion path, linear blend
 // for the reference path).
+// shadow_pass: the draw renders the shadow atlas, so the atlas's own binding gets the stand-in.
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                          const GpuMaterialTextures& textures);
+                                          const GpuMaterialTextures& textures,
+                                          bool shadow_pass = false);
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                         const GpuMaterialTextures& textures);
+                                         const GpuMaterialTextures& textures,
+                                         bool shadow_pass = false);
 
 // Viewport and scissor covering a target of `extent` (depth 0 to 1), as every pass draws.
 void set_viewport(VkCommandBuffer cmd, VkExtent2D extent);
 
 // The environment's three bindings (shared/environment.h), the same in every layout that has them.
 void push_environment(gpu::DescriptorPush& push, const Environment& environment);
+// The shadow atlas (the scene's lookup view, or its stand-in) and views (shared/shadow.h), the
+// same in every lit layout.
+void push_shadows(gpu::DescriptorPush& push, const ShadowMaps& shadows, bool stand_in = false);
 
 // A graphics pipeline description for drawing scene meshes: reverse-Z depth test, counter-
 // clockwise front faces (project_view() flips y, which keeps them counter-clockwise on

@@ -19,6 +19,7 @@
 #include "versor/render/gpu_mesh.h"
 #include "versor/render/render_paths.h"
 #include "versor/render/scene_textures.h"
+#include "versor/render/shadow_maps.h"
 #include "versor/render/view_uniforms.h"
 #include "versor/scene/scene.h"
 
@@ -31,6 +32,7 @@ struct GpuDraw {
   int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
   int32_t morphed = -1;  // index into GpuScene::morphed() when the instance's mesh has targets
   bool blended = false;  // glTF alphaMode BLEND: drawn after the opaque scene, back to front
+  bool masked = false;  // alpha mask: the shadow pass cuts its shadow too
   // Copies drawn by one instanced draw (EXT_mesh_gpu_instancing): their spatials are the nodes
   // buffer's entries constants.node_index onwards, one per gl_InstanceIndex.
   uint32_t instance_count = 1;
@@ -83,6 +85,8 @@ struct GpuSceneOptions {
   VertexFormat vertex_format = VertexFormat::compact;
   // Upload the reference pipeline's streams now rather than when it first draws (prepare).
   bool reference_streams = false;
+  // The shadow atlas and its budget (ViewOptions::shadows switches them per frame).
+  ShadowSettings shadows;
 };
 
 class GpuScene {
@@ -143,6 +147,8 @@ class GpuScene {
   // The light list (uniform GpuLight[VERSOR_MAX_LIGHTS]); for the deferred passes also the lights'
   // camera-space spheres of influence (vec4[]) and the shading slots the G-buffer names (vec4[]).
   const gpu::Buffer& lights() const { return lights_; }
+  // The shadow atlas and this frame's shadow views (planned by update_frame).
+  const ShadowMaps& shadows() const { return *shadows_; }
   const gpu::Buffer& light_spheres() const { return light_spheres_; }
   const gpu::Buffer& shading_slots() const { return shading_slots_; }
   // Distinct (specular strength, Phong exponent) pairs of the scene's materials; the deferred
@@ -163,6 +169,11 @@ class GpuScene {
   std::vector<uint32_t> blended_order_;
   std::vector<GpuSkinnedInstance> skinned_;
   std::vector<GpuMorphedInstance> morphed_;
+  // World bounds of what casts shadows this frame: each opaque instance's mesh bounds through
+  // its spatial (a skinned mesh's bind pose; its bones keep it near).
+  Bounds caster_bounds(const Scene& scene) const;
+  std::unique_ptr<ShadowMaps> shadows_;
+  std::vector<Bounds> mesh_bounds_;  // for fitting the shadow views to the casters
   std::vector<GpuPointsOrLines> points_and_lines_;
   std::vector<GpuSkinBones> skin_bones_;
   std::unique_ptr<SceneTextures> textures_;

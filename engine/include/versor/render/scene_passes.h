@@ -18,6 +18,7 @@
 #include "versor/render/morph_pass.h"
 #include "versor/render/points_lines_pass.h"
 #include "versor/render/render_paths.h"
+#include "versor/render/shadow_pass.h"
 #include "versor/render/skinning_pass.h"
 
 namespace versor::render {
@@ -63,6 +64,7 @@ class ScenePasses {
 
   MorphPass morph_;
   SkinningPass skinning_;
+  ShadowPass shadow_;
   ForwardPass forward_;
   ForwardTbnPass reference_;
   BackgroundPass background_;

@@ -25,6 +25,7 @@ struct ViewOptions {
                                         // the flat Scene::ambient, as the Phong model always has)
   bool environment_background = false;  // the background shows the environment, else `background`
   vec3 background = kBackground;        // linear RGB
+  bool shadows = true;                  // lights that cast shadows do (GpuSceneOptions::shadows)
 };
 
 // The light the scene uses when it has no punctual light: its default directional light.

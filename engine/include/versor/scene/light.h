@@ -10,6 +10,7 @@ namespace versor {
 struct DirectionalLight {
   vec3 direction_to_light = glm::normalize(vec3(0.5f, 1.0f, 0.3f));  // world space, unit
   vec3 color{1.0f};                                                  // linear RGB
+  bool casts_shadows = true;
 };
 
 enum class LightType { directional, point, spot };
@@ -26,6 +27,7 @@ struct PunctualLight {
   int32_t node = -1;
   vec3 position{0.0f};                // world
   vec3 direction{0.0f, 0.0f, -1.0f};  // world, unit, the way the light shines
+  bool casts_shadows = true;          // KHR_lights_punctual lights cast by default
 };
 
 }  // namespace versor

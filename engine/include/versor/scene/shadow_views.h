@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -15,14 +16,16 @@
 namespace versor {
 
 struct ShadowSettings {
-  bool enabled = true;
+  // Whether lights cast shadows at all. Empty: as the VERSOR_SHADOWS environment variable says
+  // (on unless it is "off"), so that a run checking other things can leave them out.
+  std::optional<bool> enabled;
   uint32_t atlas_size = 2048;  // texels per side of the one depth atlas
   uint32_t tile_size = 512;    // texels per side of one view's tile: (atlas / tile)^2 views fit
   uint32_t cascades = 3;       // per directional light, 1 to 4
   // How far from the camera directional shadows reach (cascades split this by the practical
   // scheme); 0: as far as the scene's bounds.
   float max_distance = 0.0f;
-  float normal_offset_texels = 1.5f;  // receivers move this many texels along their normal
+  float normal_offset_texels = 1.0f;  // receivers move this many texels along their normal
   uint32_t pcf_taps = 3;              // per side, 1 or 3 (each tap a bilinear 2x2 comparison)
 };
 
@@ -58,6 +61,7 @@ uint32_t shadow_cube_face(const vec3& d);
 // until the atlas is full. aspect: the camera's image width / height. scene_bounds: the world
 // bounds of every caster.
 // Precondition: settings.tile_size divides settings.atlas_size; 1 <= cascades <= 4.
+// settings.enabled empty counts as on.
 ShadowPlan plan_shadows(std::span<const PunctualLight> lights, std::span<const bool> casts,
                         const Camera& camera, float aspect, const Bounds& scene_bounds,
                         const ShadowSettings& settings);

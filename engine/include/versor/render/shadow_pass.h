@@ -1,0 +1,34 @@
+// The shadow pass (shaders/shadow.*.glsl): every opaque caster into every shadow view of the
+// frame, each view into its tile of the scene's atlas (ShadowMaps), with slope-scaled depth bias.
+// Blended materials cast no shadow; alpha-masked ones cut theirs; every face casts (culling
+// none), so double-sided and open meshes shadow as they are drawn. The quaternion frame kind
+// casts through spatials (shadow.vert), the reference kind through matrices (shadow_tbn.vert),
+// each from its own skinning pass's outputs.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "versor/gpu/pipeline.h"
+#include "versor/gpu/shader.h"
+#include "versor/render/gpu_scene.h"
+#include "versor/render/render_paths.h"
+
+namespace versor::render {
+
+class ShadowPass {
+ public:
+  ShadowPass(gpu::Context& context);
+
+  // Renders the atlas and leaves it ready for the lit passes' fragment and compute stages; does
+  // nothing when the frame has no shadow views. Run after the morph and skinning passes.
+  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const;
+
+ private:
+  gpu::Context& context_;
+  gpu::ShaderModule vertex_, tbn_vertex_, fragment_;
+  gpu::PipelineLayout layout_, tbn_layout_;
+  // Opaque casters need no fragment stage; alpha-masked ones test their alpha in one.
+  gpu::Pipeline opaque_, masked_, tbn_opaque_, tbn_masked_;
+};
+
+}  // namespace versor::render
