@@ -80,6 +80,7 @@ set(VERSOR_RENDER_SOURCES
     render/morph_pass.cpp
     render/shadow_maps.cpp
     render/shadow_pass.cpp
+    render/shadowed_pipeline.cpp
     render/skinning_pass.cpp
     render/surface_bake.cpp
     render/surface_frames_pass.cpp

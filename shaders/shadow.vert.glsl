@@ -10,7 +10,7 @@
 #include "quat_vertex_inputs.glsl"
 #include "shared/shadow.h"
 
-layout(std140, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) uniform ShadowBlock { GpuShadowViews shadows; };
+layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
 
 layout(location = 0) out vec4 out_uv;
 layout(location = 1) out vec4 out_uv23;

@@ -16,7 +16,7 @@ layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS2) readonly buffer Uvs2 
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS3) readonly buffer Uvs3 { vec2 uvs3[]; };
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_NODES) readonly buffer Nodes { GpuNodeMatrices nodes[]; };
 layout(std430, set = 0, binding = VERSOR_TBN_BINDING_COLORS) readonly buffer Colors { vec4 colors[]; };
-layout(std140, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) uniform ShadowBlock { GpuShadowViews shadows; };
+layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
 
 layout(location = 0) out vec4 out_uv;
 layout(location = 1) out vec4 out_uv23;

@@ -12,8 +12,9 @@
 #include "shared/shadow.h"
 #include "shared/view.h"
 
+layout(constant_id = VERSOR_SHADOW_LOOKUPS_CONSTANT) const bool kShadowLookups = true;
 layout(set = 0, binding = VERSOR_SHADOW_BINDING_ATLAS) uniform sampler2DShadow shadow_atlas;
-layout(std140, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) uniform ShadowBlock { GpuShadowViews shadows; };
+layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
 
 vec4 shadow_clip(GpuShadowView s, vec3 world) {
 #ifdef VERSOR_SHADOW_MATRICES
@@ -28,8 +29,14 @@ vec4 shadow_clip(GpuShadowView s, vec3 world) {
 float bilinear_comparison(vec2 p, vec2 lo, vec2 hi, float size, float reference) {
   vec2 q = clamp(p, lo, hi);
   vec2 b = floor(q), f = q - b;
-  vec4 g = textureGather(shadow_atlas, (b + 1.0) / size, reference);  // (0,1) (1,1) (1,0) (0,0)
-  return mix(mix(g.w, g.z, f.x), mix(g.x, g.y, f.x), f.y);
+  // Four single comparisons at the texel centres (lavapipe's gather of depth comparisons leaks
+  // memory on every invocation).
+  vec2 c = (b + 0.5) / size, d = vec2(1.0 / size);
+  float t00 = texture(shadow_atlas, vec3(c, reference));
+  float t10 = texture(shadow_atlas, vec3(c + vec2(d.x, 0.0), reference));
+  float t01 = texture(shadow_atlas, vec3(c + vec2(0.0, d.y), reference));
+  float t11 = texture(shadow_atlas, vec3(c + d, reference));
+  return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
 }
 
 // How lit `world` is in view `s` (1: fully): moved off the surface along unit normal n by
@@ -48,17 +55,19 @@ float shadow_in_view(GpuShadowView s, vec3 world, vec3 n, float offset) {
   vec2 p = (s.atlas_rect.xy + (ndc.xy * 0.5 + 0.5) * s.atlas_rect.zw) * size - 0.5;
   vec2 lo = s.atlas_rect.xy * size + 0.5, hi = (s.atlas_rect.xy + s.atlas_rect.zw) * size - 1.5;
   float reference = ndc.z + shadows.filtering.z;
-  if (shadows.filtering.y < 1.5) return bilinear_comparison(p, lo, hi, size, reference);
-  // 3 x 3 texels: four bilinear comparisons half a texel either way, a tent filter over them.
-  return 0.25 * (bilinear_comparison(p + vec2(-0.5, -0.5), lo, hi, size, reference) +
-                 bilinear_comparison(p + vec2(0.5, -0.5), lo, hi, size, reference) +
-                 bilinear_comparison(p + vec2(-0.5, 0.5), lo, hi, size, reference) +
-                 bilinear_comparison(p + vec2(0.5, 0.5), lo, hi, size, reference));
+  // 3 x 3 texels: four bilinear comparisons half a texel either way, a tent filter over them;
+  // 2 x 2 (one bilinear comparison) with a spread of 0.
+  float spread = shadows.filtering.y > 1.5 ? 0.5 : 0.0;
+  return 0.25 * (bilinear_comparison(p + vec2(-spread, -spread), lo, hi, size, reference) +
+                 bilinear_comparison(p + vec2(spread, -spread), lo, hi, size, reference) +
+                 bilinear_comparison(p + vec2(-spread, spread), lo, hi, size, reference) +
+                 bilinear_comparison(p + vec2(spread, spread), lo, hi, size, reference));
 }
 
 // How lit `world` is by `light` (1: fully, or the light casts no shadow). n: the unit world normal
 // the receiver is offset along; view_distance: its distance along the camera's view axis.
 float light_shadow(GpuLight light, vec3 world, vec3 n, float view_distance) {
+  if (!kShadowLookups) return 1.0;  // the build for frames without shadows
   uint count = uint(light.cone.w);
   if (light.cone.z < 0.5 || count == 0u) return 1.0;
   uint first = uint(light.cone.z + 0.5) - 1u;
@@ -67,32 +76,30 @@ float light_shadow(GpuLight light, vec3 world, vec3 n, float view_distance) {
   vec3 l = int(light.position_type.w) == VERSOR_LIGHT_DIRECTIONAL ? -light.direction_range.xyz
                                                                   : normalize(light.position_type.xyz - world);
   float offset = 0.5 + 0.5 * clamp(1.0 - dot(n, l), 0.0, 1.0);
-  uint kind = uint(shadows.views[first].texel_range.w);
-  if (kind == VERSOR_SHADOW_CASCADE) {
-    for (uint c = 0u; c < count; ++c) {
-      GpuShadowView s = shadows.views[first + c];
-      float end = s.texel_range.y;
-      if (view_distance >= end) continue;
-      float lit = shadow_in_view(s, world, n, offset);
-      float band = s.texel_range.z;
-      // Near the cascade's end the next one blends in, so that no seam shows at the border.
-      if (c + 1u < count && view_distance > end - band) {
-        float t = (view_distance - (end - band)) / band;
-        lit = mix(lit, shadow_in_view(shadows.views[first + c + 1u], world, n, offset), t);
-      }
-      return lit;
+  // Which view the receiver falls in (and, near a cascade's end, the next one, blended in so that
+  // no seam shows at the border); then at most two lookups, so that the shader stays small.
+  uint view = first, next = first;
+  float blend = 0.0;
+  if (uint(shadows.views[first].texel_range.w) == VERSOR_SHADOW_CASCADE) {
+    uint c = 0u;
+    while (c < count && view_distance >= shadows.views[first + c].texel_range.y) ++c;
+    if (c == count) return 1.0;  // beyond the last cascade
+    view = first + c;
+    float end = shadows.views[view].texel_range.y, band = shadows.views[view].texel_range.z;
+    if (c + 1u < count && view_distance > end - band) {
+      next = view + 1u;
+      blend = (view_distance - (end - band)) / band;
     }
-    return 1.0;  // beyond the last cascade
-  }
-  if (count == 6u) {  // a point light's cube: the face the direction from the light falls in
+  } else if (count == 6u) {  // a point light's cube: the face the direction from the light falls in
     vec3 d = world - light.position_type.xyz;
     vec3 a = abs(d);
-    uint face = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0u : 1u)
-              : a.y >= a.z               ? (d.y >= 0.0 ? 2u : 3u)
-                                         : (d.z >= 0.0 ? 4u : 5u);
-    return shadow_in_view(shadows.views[first + face], world, n, offset);
+    view += a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0u : 1u)
+          : a.y >= a.z               ? (d.y >= 0.0 ? 2u : 3u)
+                                     : (d.z >= 0.0 ? 4u : 5u);
   }
-  return shadow_in_view(shadows.views[first], world, n, offset);
+  float lit = shadow_in_view(shadows.views[view], world, n, offset);
+  if (blend > 0.0) lit = mix(lit, shadow_in_view(shadows.views[next], world, n, offset), blend);
+  return lit;
 }
 
 // The distance along the camera's view axis of a world point, for the cascade choice.

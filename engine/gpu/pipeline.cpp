@@ -44,14 +44,39 @@ PipelineLayout::~PipelineLayout() {
   vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
 }
 
+namespace {
+
+// Specialization constants 0, 1, ... as 32-bit values (null info when there are none).
+class Specialization {
+ public:
+  explicit Specialization(const std::vector<uint32_t>& constants) : values_(constants) {
+    for (uint32_t i = 0; i < values_.size(); ++i)
+      entries_.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
+    info_.mapEntryCount = uint32_t(entries_.size());
+    info_.pMapEntries = entries_.data();
+    info_.dataSize = values_.size() * sizeof(uint32_t);
+    info_.pData = values_.data();
+  }
+  const VkSpecializationInfo* info() const { return values_.empty() ? nullptr : &info_; }
+
+ private:
+  std::vector<uint32_t> values_;
+  std::vector<VkSpecializationMapEntry> entries_;
+  VkSpecializationInfo info_{};
+};
+
+}  // namespace
+
 Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const ShaderModule& compute,
-                   const std::string& name)
+                   const std::string& name, const std::vector<uint32_t>& constants)
     : device_(context.device()) {
+  const Specialization specialization(constants);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = compute.handle();
   info.stage.pName = "main";
+  info.stage.pSpecializationInfo = specialization.info();
   info.layout = layout.handle();
   VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
            "creating the compute pipeline " + name);
@@ -59,16 +84,19 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const ShaderM
 
 Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc)
     : device_(context.device()) {
+  const Specialization specialization(desc.constants);
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = desc.vertex->handle();
   stages[0].pName = "main";
+  stages[0].pSpecializationInfo = specialization.info();
   if (desc.fragment) {
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = desc.fragment->handle();
     stages[1].pName = "main";
+    stages[1].pSpecializationInfo = specialization.info();
   }
 
   // Vertices are pulled from storage buffers in the vertex shader: no vertex input state.

@@ -59,11 +59,11 @@ void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D ex
     vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
     if (draw.double_sided) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                        (quat ? quat_back_ : tbn_back_).handle());
+                        (quat ? quat_back_ : tbn_back_).handle(scene));
       vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      (quat ? quat_front_ : tbn_front_).handle());
+                      (quat ? quat_front_ : tbn_front_).handle(scene));
     vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
   }
 }

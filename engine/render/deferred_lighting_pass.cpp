@@ -37,7 +37,7 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
                {VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kCompute},
                {VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kCompute},
                {VERSOR_SHADOW_BINDING_ATLAS, kSampled, kCompute},
-               {VERSOR_SHADOW_BINDING_VIEWS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute}},
+               {VERSOR_SHADOW_BINDING_VIEWS, kStorage, kCompute}},
               0, 0),
       cull_(context, layout_, cull_shader_, "deferred tile culling"),
       quat_(context, layout_, quat_shader_, "deferred lighting"),
@@ -80,7 +80,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                    (kind == TangentPath::quat ? quat_ : tbn_).handle());
+                    (kind == TangentPath::quat ? quat_ : tbn_).handle(scene));
   const VkExtent2D extent = gbuffer.extent();
   vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
 }

@@ -35,7 +35,7 @@ std::vector<gpu::DescriptorBinding> draw_bindings(
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kFragment});
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kFragment});
   bindings.push_back({VERSOR_SHADOW_BINDING_ATLAS, kSampled, kFragment});
-  bindings.push_back({VERSOR_SHADOW_BINDING_VIEWS, kUniform, kVertex | kFragment});
+  bindings.push_back({VERSOR_SHADOW_BINDING_VIEWS, kStorage, kVertex | kFragment});
   for (uint32_t binding : vertex_buffers) bindings.push_back({binding, kStorage, kVertex});
   for (uint32_t binding : vertex_uniforms) bindings.push_back({binding, kUniform, kVertex});
   return bindings;
@@ -64,7 +64,7 @@ void set_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
 void push_shadows(gpu::DescriptorPush& push, const ShadowMaps& shadows, bool stand_in) {
   push.image(VERSOR_SHADOW_BINDING_ATLAS,
              stand_in ? shadows.stand_in().view() : shadows.lookup_view(), shadows.sampler())
-      .buffer(VERSOR_SHADOW_BINDING_VIEWS, kUniform, shadows.views().handle());
+      .buffer(VERSOR_SHADOW_BINDING_VIEWS, kStorage, shadows.views().handle());
 }
 
 void push_environment(gpu::DescriptorPush& push, const Environment& environment) {

@@ -37,11 +37,12 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
   const uint32_t lights = scene.light_count();
   const bool one = lights <= 1, many = lights > VERSOR_FORWARD_MAX_LIGHTS;
-  const gpu::Pipeline& culled = one ? culled_1light_ : many ? culled_many_ : culled_;
-  const gpu::Pipeline& double_sided = one    ? double_sided_1light_
-                                      : many ? double_sided_many_
-                                             : double_sided_;
-  record_draws(context_, cmd, scene, extent, layout_, culled.handle(), double_sided.handle(),
+  const ShadowedPipeline& culled = one ? culled_1light_ : many ? culled_many_ : culled_;
+  const ShadowedPipeline& double_sided = one    ? double_sided_1light_
+                                         : many ? double_sided_many_
+                                                : double_sided_;
+  record_draws(context_, cmd, scene, extent, layout_, culled.handle(scene),
+               double_sided.handle(scene),
                [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                  return quat_draw_descriptors(scene, draw, textures);
                });

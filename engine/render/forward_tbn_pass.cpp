@@ -19,7 +19,8 @@ ForwardTbnPass::ForwardTbnPass(gpu::Context& context, VkFormat color_format, VkF
                                        "forward reference")) {}
 
 void ForwardTbnPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
-  record_draws(context_, cmd, scene, extent, layout_, culled_.handle(), double_sided_.handle(),
+  record_draws(context_, cmd, scene, extent, layout_, culled_.handle(scene),
+               double_sided_.handle(scene),
                [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                  return tbn_draw_descriptors(scene, draw, textures);
                });

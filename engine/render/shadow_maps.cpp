@@ -102,10 +102,10 @@ ShadowMaps::ShadowMaps(gpu::Context& context, const ShadowSettings& settings,
     : settings_(resolved(settings)),
       sampler_((check_settings(context, settings, name), context), comparison_sampler()) {
   // Without shadows the atlas is never drawn: a texel stands in for it.
-  atlas_ = depth_image(context, *settings_.enabled ? settings.atlas_size : 1u,
-                       name + " shadow atlas");
+  atlas_ =
+      depth_image(context, *settings_.enabled ? settings.atlas_size : 1u, name + " shadow atlas");
   stand_in_ = depth_image(context, 1, name + " shadow stand-in");
-  views_ = gpu::Buffer(context, sizeof(shader::GpuShadowViews), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+  views_ = gpu::Buffer(context, sizeof(shader::GpuShadowViews), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                        gpu::MemoryUsage::upload, name + " shadow views");
   std::memset(views_.mapped(), 0, sizeof(shader::GpuShadowViews));
   // The stand-in holds "far" (reverse-Z: 0), so every lookup in it is lit.

@@ -12,7 +12,11 @@
 // Bindings every lit pass has (the draw layouts, shared/draw.h, and the deferred lighting
 // layouts, shared/deferred.h, leave these two free).
 #define VERSOR_SHADOW_BINDING_ATLAS 11  // sampler2DShadow: the atlas, reverse-Z depth
-#define VERSOR_SHADOW_BINDING_VIEWS 15  // uniform GpuShadowViews
+#define VERSOR_SHADOW_BINDING_VIEWS 15  // GpuShadowViews (storage buffer)
+
+// The lit passes' specialization constant: 0 compiles the shadow lookups out (frames without
+// shadow views use that build, engine/render/shadowed_pipeline.h).
+#define VERSOR_SHADOW_LOOKUPS_CONSTANT 0
 
 // Views one frame can cast from: a directional light takes one per cascade, a spot light one,
 // a point light six. Lights past the budget are lit unshadowed (and counted).

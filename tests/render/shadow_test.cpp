@@ -208,6 +208,53 @@ TEST_F(ShadowTest, AThinGapStillCastsAtTheContact) {
   EXPECT_NEAR(measured, expected, 2.0f);
 }
 
+// A point light in the middle of a closed room (six walls 3 units away, facing it) with a small
+// card 1 unit from it towards each wall: every wall shows its card's shadow in its middle and is
+// lit around it, so each of the cube's six views casts, each through its own rotation.
+TEST_F(ShadowTest, EveryFaceOfAPointLightsCubeCasts) {
+  Scene scene;
+  scene.name = "point light in a room";
+  scene.meshes = {ground_plane(6.0f, 1.0f), ground_plane(0.5f, 1.0f)};
+  for (Mesh& mesh : scene.meshes) make_hemisphere_consistent(mesh);
+  scene.materials = {plain("wall", vec3(0.8f)), plain("card", vec3(0.8f, 0.3f, 0.3f))};
+  const vec3 light(0.0f, 1.0f, 0.0f);
+  const vec3 axes[6] = {vec3(1, 0, 0),  vec3(-1, 0, 0), vec3(0, 1, 0),
+                        vec3(0, -1, 0), vec3(0, 0, 1),  vec3(0, 0, -1)};
+  for (const vec3& axis : axes) {
+    // The plane's +y turned to face the light from `distance` along the axis.
+    const auto facing = [&](float distance) {
+      const vec3 from(0.0f, 1.0f, 0.0f), to = -axis;
+      const float c = glm::dot(from, to);
+      const quat q = c < -0.999f ? quat(0.0f, 1.0f, 0.0f, 0.0f)
+                                 : glm::normalize(quat(1.0f + c, glm::cross(from, to)));
+      return Spatial{q, light + distance * axis, 1.0f};
+    };
+    scene.instances.push_back({"wall", 0, 0, facing(3.0f)});
+    scene.instances.push_back({"card", 1, 1, facing(1.0f)});
+  }
+  PunctualLight bulb;
+  bulb.type = LightType::point;
+  bulb.position = light;
+  bulb.intensity = 20.0f;
+  scene.lights = {bulb};
+  scene.ambient = vec3(0.05f);
+  scene.camera.fov_y = glm::radians(90.0f);
+  scene.camera.near_plane = 0.05f;
+  OffscreenRenderer renderer(context(), {64, 64});
+  GpuScene gpu(context(), scene, nullptr, shadowed());
+  for (size_t f = 0; f < 6; ++f) {
+    // From between the card and the wall, looking at the wall's middle.
+    const vec3 up = std::abs(axes[f].y) > 0.5f ? vec3(0, 0, 1) : vec3(0, 1, 0);
+    scene.camera.camera_to_world = look_at(light + 2.0f * axes[f], light + 3.0f * axes[f], up);
+    const gpu::RgbaImage image = renderer.render(gpu, scene);
+    const float middle = luminance(image, 32, 32), rim = luminance(image, 2, 32);
+    std::printf("cube face %zu: wall %.0f in the card's shadow, %.0f beside it\n", f,
+                double(middle), double(rim));
+    EXPECT_LT(middle + 40.0f, rim) << "face " << f << ": no shadow in the middle of its wall";
+  }
+  ASSERT_EQ(gpu.shadows().plan().views.size(), 6u);
+}
+
 // The shadowed default scene: forward against deferred, and the quaternion pipeline (spatials)
 // against the reference one (matrices), within the agreement threshold of every other picture.
 TEST_F(ShadowTest, PipelinesAgreeOnTheShadowedDefaultScene) {

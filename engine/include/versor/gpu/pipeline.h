@@ -54,13 +54,15 @@ struct GraphicsPipelineDesc {
   // Depth bias (both 0: off), in the rasterizer's units: constant and per unit of depth slope.
   float depth_bias_constant = 0.0f;
   float depth_bias_slope = 0.0f;
+  // Specialization constants of both stages: constant_id i takes constants[i].
+  std::vector<uint32_t> constants;
   std::string name;
 };
 
 class Pipeline {
  public:
   Pipeline(Context& context, const PipelineLayout& layout, const ShaderModule& compute,
-           const std::string& name);
+           const std::string& name, const std::vector<uint32_t>& constants = {});
   Pipeline(Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc);
   ~Pipeline();
   Pipeline(const Pipeline&) = delete;

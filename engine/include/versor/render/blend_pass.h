@@ -10,6 +10,7 @@
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/shadowed_pipeline.h"
 #include "versor/render/render_paths.h"
 
 namespace versor::render {
@@ -27,8 +28,8 @@ class BlendPass {
   gpu::ShaderModule quat_vertex_, quat_fragment_;
   gpu::ShaderModule tbn_vertex_, tbn_fragment_;
   gpu::PipelineLayout quat_layout_, tbn_layout_;
-  gpu::Pipeline quat_front_, quat_back_;  // front faces (back culled), back faces (front culled)
-  gpu::Pipeline tbn_front_, tbn_back_;
+  ShadowedPipeline quat_front_, quat_back_;  // front faces (back culled), back faces (front culled)
+  ShadowedPipeline tbn_front_, tbn_back_;
 };
 
 }  // namespace versor::render

@@ -11,6 +11,7 @@
 #include "versor/gpu/texture.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/shadowed_pipeline.h"
 #include "versor/render/render_paths.h"
 
 namespace versor::render {
@@ -29,7 +30,8 @@ class DeferredLightingPass {
   gpu::Context& context_;
   gpu::ShaderModule cull_shader_, quat_shader_, tbn_shader_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline cull_, quat_, tbn_;
+  gpu::Pipeline cull_;
+  ShadowedPipeline quat_, tbn_;
   gpu::Sampler texel_sampler_;  // nearest, for texelFetch
 };
 

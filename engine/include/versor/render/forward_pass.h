@@ -8,6 +8,7 @@
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/shadowed_pipeline.h"
 
 namespace versor::render {
 
@@ -28,12 +29,12 @@ class ForwardPass {
   gpu::ShaderModule vertex_1light_, fragment_1light_;  // one light slot
   gpu::ShaderModule vertex_many_, fragment_many_;      // the light list, per fragment
   gpu::PipelineLayout layout_;
-  gpu::Pipeline culled_;        // back faces culled
-  gpu::Pipeline double_sided_;  // glTF doubleSided materials
-  gpu::Pipeline culled_1light_;
-  gpu::Pipeline double_sided_1light_;
-  gpu::Pipeline culled_many_;
-  gpu::Pipeline double_sided_many_;
+  ShadowedPipeline culled_;        // back faces culled
+  ShadowedPipeline double_sided_;  // glTF doubleSided materials
+  ShadowedPipeline culled_1light_;
+  ShadowedPipeline double_sided_1light_;
+  ShadowedPipeline culled_many_;
+  ShadowedPipeline double_sided_many_;
 };
 
 }  // namespace versor::render

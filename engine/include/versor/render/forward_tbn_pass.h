@@ -8,6 +8,7 @@
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/shadowed_pipeline.h"
 
 namespace versor::render {
 
@@ -23,8 +24,8 @@ class ForwardTbnPass {
   gpu::ShaderModule vertex_;
   gpu::ShaderModule fragment_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline culled_;
-  gpu::Pipeline double_sided_;
+  ShadowedPipeline culled_;
+  ShadowedPipeline double_sided_;
 };
 
 }  // namespace versor::render

@@ -1,0 +1,26 @@
+// A lit pass's pipeline in two builds: with shadow lookups, and with them compiled out
+// (specialization constant VERSOR_SHADOW_LOOKUPS_CONSTANT, shaders/shadows.glsl), which the pass
+// binds for frames that have no shadow views. Lavapipe's memory grows frame after frame while the
+// lookups' code is in a pipeline in use, so frames without shadows do without it.
+#pragma once
+
+#include "versor/gpu/pipeline.h"
+#include "versor/render/gpu_scene.h"
+
+namespace versor::render {
+
+class ShadowedPipeline {
+ public:
+  ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
+                   gpu::GraphicsPipelineDesc desc);
+  ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
+                   const gpu::ShaderModule& compute, const std::string& name);
+
+  // The build for `scene`'s current frame.
+  VkPipeline handle(const GpuScene& scene) const;
+
+ private:
+  gpu::Pipeline with_, without_;
+};
+
+}  // namespace versor::render
