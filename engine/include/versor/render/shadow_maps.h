@@ -1,5 +1,5 @@
 // The shadow atlas of a GpuScene and the views that fill it this frame: one depth image shared by
-// every shadowed light (shared/shadow.h), its comparison sampler, the uniform block of views the
+// every shadowed light (shared/shadow.h), its comparison sampler, the storage buffer of views the
 // lit passes read, and the plan behind it (scene/shadow_views.h). update() plans and writes the
 // views and marks each shadowed light in the light list; the shadow pass renders the atlas.
 #pragma once
