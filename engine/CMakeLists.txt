@@ -60,6 +60,7 @@ set(VERSOR_GPU_SOURCES
     gpu/commands.cpp
     gpu/shader.cpp
     gpu/image_file.cpp
+    gpu/lazy_pipeline.cpp
     gpu/pipeline.cpp
     gpu/readback.cpp
     gpu/texture.cpp

@@ -15,7 +15,7 @@ gpu::GraphicsPipelineDesc with_lookups(gpu::GraphicsPipelineDesc desc, bool look
 }  // namespace
 
 ShadowedPipeline::ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
-                                   gpu::GraphicsPipelineDesc desc)
+                                   const gpu::GraphicsPipelineDesc& desc)
     : with_(context, layout, with_lookups(desc, true)),
       without_(context, layout, with_lookups(desc, false)) {}
 

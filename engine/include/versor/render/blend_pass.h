@@ -10,8 +10,8 @@
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
-#include "versor/render/shadowed_pipeline.h"
 #include "versor/render/render_paths.h"
+#include "versor/render/shadowed_pipeline.h"
 
 namespace versor::render {
 

@@ -6,13 +6,13 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/gpu/texture.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
-#include "versor/render/shadowed_pipeline.h"
 #include "versor/render/render_paths.h"
+#include "versor/render/shadowed_pipeline.h"
 
 namespace versor::render {
 
@@ -30,7 +30,7 @@ class DeferredLightingPass {
   gpu::Context& context_;
   gpu::ShaderModule cull_shader_, quat_shader_, tbn_shader_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline cull_;
+  gpu::LazyPipeline cull_;
   ShadowedPipeline quat_, tbn_;
   gpu::Sampler texel_sampler_;  // nearest, for texelFetch
 };

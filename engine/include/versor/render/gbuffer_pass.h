@@ -4,7 +4,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/render_paths.h"
@@ -26,8 +26,8 @@ class GBufferPass {
   gpu::ShaderModule quat_vertex_, quat_fragment_;
   gpu::ShaderModule tbn_vertex_, tbn_fragment_;
   gpu::PipelineLayout quat_layout_, tbn_layout_;
-  gpu::Pipeline quat_culled_, quat_double_sided_;
-  gpu::Pipeline tbn_culled_, tbn_double_sided_;
+  gpu::LazyPipeline quat_culled_, quat_double_sided_;
+  gpu::LazyPipeline tbn_culled_, tbn_double_sided_;
 };
 
 }  // namespace versor::render

@@ -6,7 +6,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
 
@@ -26,7 +26,7 @@ class MorphPass {
   gpu::Context& context_;
   gpu::ShaderModule shader_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  gpu::LazyPipeline pipeline_;
 };
 
 }  // namespace versor::render

@@ -6,7 +6,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
 
@@ -25,7 +25,7 @@ class PointsLinesPass {
   gpu::Context& context_;
   gpu::ShaderModule vertex_, fragment_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline points_, lines_;
+  gpu::LazyPipeline points_, lines_;
 };
 
 }  // namespace versor::render

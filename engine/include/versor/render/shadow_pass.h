@@ -8,7 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/render_paths.h"
@@ -28,7 +28,7 @@ class ShadowPass {
   gpu::ShaderModule vertex_, tbn_vertex_, fragment_;
   gpu::PipelineLayout layout_, tbn_layout_;
   // Opaque casters need no fragment stage; alpha-masked ones test their alpha in one.
-  gpu::Pipeline opaque_, masked_, tbn_opaque_, tbn_masked_;
+  gpu::LazyPipeline opaque_, masked_, tbn_opaque_, tbn_masked_;
 };
 
 }  // namespace versor::render

@@ -1,10 +1,11 @@
 // A lit pass's pipeline in two builds: with shadow lookups, and with them compiled out
 // (specialization constant VERSOR_SHADOW_LOOKUPS_CONSTANT, shaders/shadows.glsl), which the pass
 // binds for frames that have no shadow views. Lavapipe's memory grows frame after frame while the
-// lookups' code is in a pipeline in use, so frames without shadows do without it.
+// lookups' code is in a pipeline in use, so frames without shadows do without it. Each build is
+// made when a frame first needs it.
 #pragma once
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/render/gpu_scene.h"
 
 namespace versor::render {
@@ -12,7 +13,7 @@ namespace versor::render {
 class ShadowedPipeline {
  public:
   ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
-                   gpu::GraphicsPipelineDesc desc);
+                   const gpu::GraphicsPipelineDesc& desc);
   ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
                    const gpu::ShaderModule& compute, const std::string& name);
 
@@ -20,7 +21,7 @@ class ShadowedPipeline {
   VkPipeline handle(const GpuScene& scene) const;
 
  private:
-  gpu::Pipeline with_, without_;
+  gpu::LazyPipeline with_, without_;
 };
 
 }  // namespace versor::render

@@ -7,7 +7,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/render_paths.h"
@@ -28,7 +28,7 @@ class SkinningPass {
   gpu::Context& context_;
   gpu::ShaderModule dq_shader_, lbs_shader_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline dq_, lbs_;
+  gpu::LazyPipeline dq_, lbs_;
 };
 
 }  // namespace versor::render

@@ -6,7 +6,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/gpu/texture.h"
 #include "versor/render/gpu_scene.h"
@@ -28,7 +28,7 @@ class SurfaceFramesPass {
   gpu::Context& context_;
   gpu::ShaderModule vertex_, fragment_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  gpu::LazyPipeline pipeline_;
   gpu::Sampler texel_sampler_;
 };
 
