@@ -46,6 +46,7 @@ set(VERSOR_SCENE_SOURCES
     scene/environment_image.cpp
     scene/vsr_format.cpp
     scene/framing.cpp
+    scene/posed_bounds.cpp
     scene/shadow_views.cpp
     scene/scene_file.cpp)
 

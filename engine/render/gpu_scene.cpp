@@ -34,9 +34,9 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
                             options.reference_streams};
   for (const Mesh& mesh : scene.meshes) {
     meshes_.push_back(upload_mesh(context, mesh, streams));
-    const Bounds b = bounds(mesh);
+    mesh_bounds_.push_back(pose_bounds_basis(mesh));
+    const Bounds& b = mesh_bounds_.back().rest;
     mesh_centres_.push_back(0.5f * (b.min + b.max));
-    mesh_bounds_.push_back(b);
   }
 
   textures_ = std::make_unique<SceneTextures>(context, scene);
@@ -304,18 +304,10 @@ Bounds GpuScene::caster_bounds(const Scene& scene) const {
   bool any = false;
   for (uint32_t i = 0; i < draws_.size(); ++i) {
     if (draws_[i].blended) continue;  // blended surfaces cast no shadow
-    const Bounds& b = mesh_bounds_[draws_[i].mesh];
-    const Instance& instance = scene.instances[i];
-    for (size_t c = 0; c < instance.copy_count(); ++c) {
-      const Spatial s = instance.copy_to_world(c);
-      for (int k = 0; k < 8; ++k) {
-        const vec3 p = s.apply_point(
-            vec3(k & 1 ? b.max.x : b.min.x, k & 2 ? b.max.y : b.min.y, k & 4 ? b.max.z : b.min.z));
-        out.min = glm::min(out.min, p);
-        out.max = glm::max(out.max, p);
-        any = true;
-      }
-    }
+    const Bounds b = posed_bounds(mesh_bounds_[draws_[i].mesh], scene, scene.instances[i]);
+    out.min = glm::min(out.min, b.min);
+    out.max = glm::max(out.max, b.max);
+    any = true;
   }
   return any ? out : Bounds{};
 }

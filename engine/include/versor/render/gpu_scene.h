@@ -21,6 +21,7 @@
 #include "versor/render/scene_textures.h"
 #include "versor/render/shadow_maps.h"
 #include "versor/render/view_uniforms.h"
+#include "versor/scene/posed_bounds.h"
 #include "versor/scene/scene.h"
 
 namespace versor::render {
@@ -32,7 +33,7 @@ struct GpuDraw {
   int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
   int32_t morphed = -1;  // index into GpuScene::morphed() when the instance's mesh has targets
   bool blended = false;  // glTF alphaMode BLEND: drawn after the opaque scene, back to front
-  bool masked = false;  // alpha mask: the shadow pass cuts its shadow too
+  bool masked = false;   // alpha mask: the shadow pass cuts its shadow too
   // Copies drawn by one instanced draw (EXT_mesh_gpu_instancing): their spatials are the nodes
   // buffer's entries constants.node_index onwards, one per gl_InstanceIndex.
   uint32_t instance_count = 1;
@@ -169,11 +170,10 @@ class GpuScene {
   std::vector<uint32_t> blended_order_;
   std::vector<GpuSkinnedInstance> skinned_;
   std::vector<GpuMorphedInstance> morphed_;
-  // World bounds of what casts shadows this frame: each opaque instance's mesh bounds through
-  // its spatial (a skinned mesh's bind pose; its bones keep it near).
+  // World bounds of what casts shadows this frame: every opaque instance's posed bounds.
   Bounds caster_bounds(const Scene& scene) const;
   std::unique_ptr<ShadowMaps> shadows_;
-  std::vector<Bounds> mesh_bounds_;  // for fitting the shadow views to the casters
+  std::vector<PoseBoundsBasis> mesh_bounds_;  // for fitting the shadow views to the casters
   std::vector<GpuPointsOrLines> points_and_lines_;
   std::vector<GpuSkinBones> skin_bones_;
   std::unique_ptr<SceneTextures> textures_;
