@@ -54,6 +54,19 @@ ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t) {
   return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, t);
 }
 
+// One light's share of the light at `world`; `shadowed` a constant at each call, so that the
+// second loop of shade_with_tile_lights has no lookups.
+vec3 light_share(GpuLight light, bool shadowed, ShadingInputs s, uint model, vec3 n, vec3 v,
+                 vec3 world, float view_distance) {
+  // The tile's list is conservative: skip lights whose range ends before this pixel.
+  vec3 d = light.position_type.xyz - world;
+  float range = light.direction_range.w;
+  if (range > 0.0 && dot(d, d) >= range * range) return vec3(0.0);
+  vec3 l = normalize(to_light(light, world));
+  float shadow = shadowed ? light_shadow(light, world, n, view_distance) : 1.0;
+  return shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, world) * shadow);
+}
+
 // Adds the ambient light and the light of the pixel's tile's lights, in world space, to the
 // emissive light the G-buffer pass left in the lit target, and stores the sum. n: the unit world
 // normal; t: the unit world tangent, which is the anisotropy direction where the material has
@@ -70,17 +83,17 @@ void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
   // A workgroup lies within one tile, so the list is the same for every invocation: saying so
   // (subgroupBroadcastFirst) lets the lights be read once per subgroup instead of per invocation.
   uint count = subgroupBroadcastFirst(tile_lights[list]);
-  for (uint k = 0u; k < count; ++k) {
-    GpuLight light = lights[subgroupBroadcastFirst(tile_lights[list + 1u + k])];
-    // The tile's list is conservative: skip lights whose range ends before this pixel.
-    vec3 d = light.position_type.xyz - world;
-    float range = light.direction_range.w;
-    if (range > 0.0 && dot(d, d) >= range * range) continue;
-    vec3 l = normalize(to_light(light, world));
-    vec3 radiance = light.color.rgb * light_attenuation(light, world) *
-                    light_shadow(light, world, n, view_distance);
-    color += shade_light(model, s, n, l, v, radiance);
+  // The list is in light order: the lights with shadow views first (shadowed_light_end), then
+  // the others, without lookups.
+  uint shadowed = shadowed_light_end(), k = 0u;
+  for (; k < count; ++k) {
+    uint i = subgroupBroadcastFirst(tile_lights[list + 1u + k]);
+    if (i >= shadowed) break;
+    color += light_share(lights[i], true, s, model, n, v, world, view_distance);
   }
+  for (; k < count; ++k)
+    color += light_share(lights[subgroupBroadcastFirst(tile_lights[list + 1u + k])], false, s,
+                         model, n, v, world, view_distance);
   imageStore(lit, pixel, vec4(color, 1.0));
 }
 

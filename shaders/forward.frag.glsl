@@ -39,10 +39,18 @@ void main() {
   vec3 n_world = qtangent_to_object(q, h, n);
   vec3 color = shade_ambient(view, s, n_world, normalize(toward_eye(view, in_world)), t_world) + m.emissive;
   float view_distance = shadow_view_distance(view, in_world);
-  for (uint i = 0; i < min(view.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS)); ++i) {
+  // The lights with shadow views first, then the others without lookups (shadowed_light_end).
+  uint count = min(view.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS));
+  uint shadowed = min(shadowed_light_end(), count);
+  for (uint i = 0; i < shadowed; ++i) {
     GpuLight light = view.lights[i];
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world) *
                     light_shadow(light, in_world, n_world, view_distance);
+    color += shade_light(model, s, n, normalize(in_light_tangent[i]), v, radiance);
+  }
+  for (uint i = shadowed; i < count; ++i) {
+    GpuLight light = view.lights[i];
+    vec3 radiance = light.color.rgb * light_attenuation(light, in_world);
     color += shade_light(model, s, n, normalize(in_light_tangent[i]), v, radiance);
   }
   out_color = vec4(color, opacity);  // opacity 1 unless the material blends

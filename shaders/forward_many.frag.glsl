@@ -20,6 +20,18 @@ layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = 0) out vec4 out_color;
 
+// One light's share; `shadowed` a constant at each call, so that the second loop has no lookups.
+vec3 light_share(uint i, bool shadowed, ShadingInputs s, uint model, vec4 q, float h, vec3 n,
+                 vec3 v, vec3 n_world, float view_distance) {
+  GpuLight light = lights[i];
+  vec3 d = light.position_type.xyz - in_world;
+  float range = light.direction_range.w;
+  if (range > 0.0 && dot(d, d) >= range * range) return vec3(0.0);  // beyond its range: no light
+  vec3 l = normalize(qtangent_from_object(q, h, to_light(light, in_world)));
+  float shadow = shadowed ? light_shadow(light, in_world, n_world, view_distance) : 1.0;
+  return shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, in_world) * shadow);
+}
+
 void main() {
   GpuMaterial material = materials[draw.material_index];
   MaterialSample m = sample_material(material, in_uv, in_uv23, in_color);
@@ -35,15 +47,10 @@ void main() {
   vec3 n_world = qtangent_to_object(q, h, n);
   vec3 color = shade_ambient(view, s, n_world, normalize(toward_eye(view, in_world)), t_world) + m.emissive;
   float view_distance = shadow_view_distance(view, in_world);
-  for (uint i = 0u; i < view.counts.y; ++i) {
-    GpuLight light = lights[i];
-    vec3 d = light.position_type.xyz - in_world;
-    float range = light.direction_range.w;
-    if (range > 0.0 && dot(d, d) >= range * range) continue;  // beyond its range: no light
-    vec3 l = normalize(qtangent_from_object(q, h, to_light(light, in_world)));
-    vec3 radiance = light.color.rgb * light_attenuation(light, in_world) *
-                    light_shadow(light, in_world, n_world, view_distance);
-    color += shade_light(model, s, n, l, v, radiance);
-  }
+  uint shadowed = min(shadowed_light_end(), view.counts.y);
+  for (uint i = 0u; i < shadowed; ++i)
+    color += light_share(i, true, s, model, q, h, n, v, n_world, view_distance);
+  for (uint i = shadowed; i < view.counts.y; ++i)
+    color += light_share(i, false, s, model, q, h, n, v, n_world, view_distance);
   out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }

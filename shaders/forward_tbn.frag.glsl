@@ -32,12 +32,19 @@ void main() {
   vec3 v = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n, v, t) + m.emissive;
   float view_distance = shadow_view_distance(view, in_world);
-  for (uint i = 0; i < view.counts.y; ++i) {
+  // The lights with shadow views first, then the others without lookups (shadowed_light_end).
+  uint shadowed = min(shadowed_light_end(), view.counts.y);
+  for (uint i = 0; i < shadowed; ++i) {
     GpuLight light = lights[i];
     vec3 l = normalize(to_light(light, in_world));
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world) *
                     light_shadow(light, in_world, n, view_distance);
     color += shade_light(model, s, n, l, v, radiance);
+  }
+  for (uint i = shadowed; i < view.counts.y; ++i) {
+    GpuLight light = lights[i];
+    vec3 l = normalize(to_light(light, in_world));
+    color += shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, in_world));
   }
   out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }

@@ -64,6 +64,11 @@ float shadow_in_view(GpuShadowView s, vec3 world, vec3 n, float offset) {
                  bilinear_comparison(p + vec2(spread, spread), lo, hi, size, reference));
 }
 
+// Lights from this index on have no shadow view. Lit passes loop over the lights before it and
+// those after it in two loops, the second without lookups: a device that runs both sides of a
+// branch under a mask (lavapipe) would otherwise run the lookups' code for every light.
+uint shadowed_light_end() { return kShadowLookups ? shadows.counts.w : 0u; }
+
 // How lit `world` is by `light` (1: fully, or the light casts no shadow). n: the unit world normal
 // the receiver is offset along; view_distance: its distance along the camera's view axis.
 float light_shadow(GpuLight light, vec3 world, vec3 n, float view_distance) {

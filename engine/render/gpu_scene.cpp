@@ -314,7 +314,11 @@ Bounds GpuScene::caster_bounds(const Scene& scene) const {
 
 void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options) {
   write_pose(scene);
-  const std::vector<PunctualLight> all_lights = view_lights(scene);
+  // Lights that cast shadows first: the lit passes run the shadow lookups only for the lights
+  // before the last one with views (shadowed_light_end in shaders/shadows.glsl).
+  std::vector<PunctualLight> all_lights = view_lights(scene);
+  std::stable_partition(all_lights.begin(), all_lights.end(),
+                        [](const PunctualLight& light) { return light.casts_shadows; });
   light_count_ = uint32_t(std::min<size_t>(all_lights.size(), VERSOR_MAX_LIGHTS));
   lights_left_out_ = all_lights.size() - light_count_;
   auto* gpu_lights = static_cast<shader::GpuLight*>(lights_.mapped());

@@ -138,8 +138,11 @@ void ShadowMaps::update(std::span<const PunctualLight> lights, shader::GpuLight*
   auto* out = static_cast<shader::GpuShadowViews*>(views_.mapped());
   const uint32_t per_side = settings_.atlas_size / settings_.tile_size;
   const float tile_uv = 1.0f / float(per_side);
-  out->counts =
-      glm::uvec4(uint32_t(plan_.views.size()), settings_.atlas_size, settings_.tile_size, 0);
+  uint32_t shadowed_end = 0;
+  for (size_t i = 0; i < lights.size(); ++i)
+    if (plan_.view_count[i] > 0) shadowed_end = uint32_t(i + 1);
+  out->counts = glm::uvec4(uint32_t(plan_.views.size()), settings_.atlas_size, settings_.tile_size,
+                           shadowed_end);
   out->filtering = vec4(settings_.normal_offset_texels, float(settings_.pcf_taps), 0.0f, 0.0f);
   for (size_t v = 0; v < plan_.views.size(); ++v) {
     const ShadowView& view = plan_.views[v];

@@ -44,7 +44,9 @@ struct GpuShadowView {
 };
 
 struct GpuShadowViews {
-  uvec4 counts;  // x: views, y: atlas size in texels, z: tile size in texels
+  // x: views, y: atlas size in texels, z: tile size in texels, w: the end of the lights that have
+  // views (every light from w on has none: shadowed_light_end() in shadows.glsl)
+  uvec4 counts;
   // x: normal offset in texels, y: PCF taps per side (1 or 3), z: depth bias of the lookup
   vec4 filtering;
   GpuShadowView views[VERSOR_MAX_SHADOW_VIEWS];

@@ -15,6 +15,7 @@
 #include "materials.h"
 #include "measurements.h"
 #include "plot.h"
+#include "shadows.h"
 #include "soak.h"
 #include "table.h"
 #include "validation_status.h"
@@ -36,7 +37,8 @@
 namespace {
 
 constexpr const char* kUsage =
-    R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|gltf-files|vertices [options]
+    R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|shadows|gltf-files|vertices
+                    [options]
 
 frames: renders each scene (the default scene, FlightHelmet, NormalTangentMirrorTest, each lit by
 1, 4 and 16 lights) at the given size through the quaternion pipeline and through the
@@ -66,6 +68,11 @@ materials: the metallic-roughness shading against the chapter's Phong model on W
 FlightHelmet and MetalRoughSpheresNoTextures, forward and deferred, in one run (median GPU frame
 times and their ratios); the time to upload and prefilter an environment; the G-buffer's bytes
 per pixel.
+
+shadows: frame time with shadows against without for a directional light (cascades), a spot
+light and a point light (cube) on the default scene, forward and deferred, in one run; the shadow
+atlas's memory; the cost per shadowed light in the many-lights scene (64 lights) as more of its
+lights cast.
 
 soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
 models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints
@@ -216,7 +223,8 @@ int main(int argc, char** argv) {
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
       benchmark != "table" && benchmark != "soak" && benchmark != "materials" &&
-      benchmark != "gltf-files" && benchmark != "math" && benchmark != "vertices")
+      benchmark != "shadows" && benchmark != "gltf-files" && benchmark != "math" &&
+      benchmark != "vertices")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -285,6 +293,8 @@ int main(int argc, char** argv) {
       return finish(versor::bench::run_gltf_files(context, assets, frames));
     if (benchmark == "materials")
       return finish(versor::bench::run_materials(context, assets, {width, height}, frames));
+    if (benchmark == "shadows")
+      return finish(versor::bench::run_shadows(context, {width, height}, frames));
     if (benchmark == "soak")
       return finish(versor::bench::run_soak(context, assets, cycles, frames_given ? frames : 4));
     struct Entry {

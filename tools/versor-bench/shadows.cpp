@@ -1,0 +1,143 @@
+#include "shadows.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "measurements.h"
+#include "shared/shadow.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/scene/default_scene.h"
+
+namespace versor::bench {
+
+namespace {
+
+using render::LightingPath;
+
+double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
+                const Scene& scene, LightingPath path, bool shadows) {
+  render::ViewOptions view;
+  view.shadows = shadows;
+  render::FrameTiming t;
+  renderer.render(gpu_scene, scene, &t, render::TangentPath::quat, path, {}, view);
+  return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
+}
+
+// Median frame times of the four variants, frames alternating, after two warm-up rounds.
+struct OnOff {
+  double forward_off = 0, forward_on = 0, deferred_off = 0, deferred_on = 0;
+  size_t views = 0;
+  uint32_t over_budget = 0;
+};
+
+OnOff measure(gpu::Context& context, render::OffscreenRenderer& renderer, const Scene& scene,
+              int frames) {
+  render::GpuSceneOptions options;
+  options.shadows.enabled = true;
+  render::GpuScene gpu(context, scene, nullptr, options);
+  std::vector<double> a, b, c, d;
+  for (int f = -2; f < frames; ++f) {
+    const double fo = frame_ms(renderer, gpu, scene, LightingPath::forward, false);
+    const double fn = frame_ms(renderer, gpu, scene, LightingPath::forward, true);
+    const double df = frame_ms(renderer, gpu, scene, LightingPath::deferred, false);
+    const double dn = frame_ms(renderer, gpu, scene, LightingPath::deferred, true);
+    if (f < 0) continue;
+    a.push_back(fo), b.push_back(fn), c.push_back(df), d.push_back(dn);
+  }
+  // The last frame rendered had shadows: its plan is the shadowed one.
+  return {median(a),
+          median(b),
+          median(c),
+          median(d),
+          gpu.shadows().plan().views.size(),
+          gpu.shadows().plan().lights_over_budget};
+}
+
+// The default scene lit by one light of `type` instead of its rig, aimed at the middle.
+Scene lit_by(LightType type) {
+  Scene scene = make_default_scene();
+  if (type == LightType::directional) return scene;  // the rig's light: cascades
+  PunctualLight light;
+  light.name = type == LightType::spot ? "spot" : "point";
+  light.type = type;
+  light.position = vec3(1.5f, 3.5f, 2.0f);
+  light.direction = glm::normalize(vec3(0.0f) - light.position);
+  light.outer_cone = 0.8f;
+  light.inner_cone = 0.6f;
+  light.intensity = 18.0f;
+  scene.lights = {light};
+  return scene;
+}
+
+}  // namespace
+
+int run_shadows(gpu::Context& context, VkExtent2D size, int frames) {
+  render::OffscreenRenderer renderer(context, size);
+  const ShadowSettings settings;
+  std::printf(
+      "shadows on against off, default scene at %ux%u on %s, quaternion frames, median GPU time "
+      "of %d frames each (the four alternating); atlas %u texels, %u-texel tiles, %u cascades, "
+      "%ux%u PCF taps\n\n",
+      size.width, size.height, context.device_description().c_str(), frames, settings.atlas_size,
+      settings.tile_size, settings.cascades, settings.pcf_taps, settings.pcf_taps);
+  std::printf(
+      "| light | views | forward off (ms) | forward on (ms) | on / off | deferred off (ms) | "
+      "deferred on (ms) | on / off |\n|---|---|---|---|---|---|---|---|\n");
+  const std::pair<const char*, LightType> kinds[] = {
+      {"directional (cascades)", LightType::directional},
+      {"spot", LightType::spot},
+      {"point (cube)", LightType::point}};
+  for (const auto& [name, type] : kinds) {
+    const OnOff t = measure(context, renderer, lit_by(type), frames);
+    std::printf("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %.2f | %.3f |\n", name, t.views,
+                t.forward_off, t.forward_on, t.forward_on / t.forward_off, t.deferred_off,
+                t.deferred_on, t.deferred_on / t.deferred_off);
+  }
+
+  {
+    render::GpuSceneOptions options;
+    options.shadows.enabled = true;
+    const Scene scene = make_default_scene();
+    render::GpuScene gpu(context, scene, nullptr, options);
+    const uint32_t tiles =
+        (settings.atlas_size / settings.tile_size) * (settings.atlas_size / settings.tile_size);
+    std::printf(
+        "\nshadow memory: atlas %.1f MiB (%ux%u, 32-bit depth, %u tiles of %u), views %zu bytes "
+        "(at most %d views); with shadows off, a 1x1 stand-in\n",
+        double(gpu.shadows().atlas_bytes()) / (1024.0 * 1024.0), settings.atlas_size,
+        settings.atlas_size, tiles, settings.tile_size, sizeof(shader::GpuShadowViews),
+        VERSOR_MAX_SHADOW_VIEWS);
+  }
+
+  // The many-lights scene: shadows from its sun alone, then from more and more of its lights.
+  std::printf(
+      "\nmany-lights scene (64 lights), shadows cast by the first N of its lights (its sun first, "
+      "3 cascades; a point light takes 6 views, a spot light 1; a light whose views do not fit is "
+      "lit unshadowed), median GPU time of %d frames\n\n"
+      "| casting lights | views | over budget | forward (ms) | per shadowed light | against none "
+      "| deferred (ms) | per shadowed light | against none "
+      "|\n|---|---|---|---|---|---|---|---|---|\n",
+      frames);
+  const Scene grid = make_light_grid_scene(64);
+  double forward_none = 0, deferred_none = 0;
+  for (const uint32_t casting : {0u, 1u, 2u, 4u, 8u}) {
+    Scene scene = grid;
+    for (size_t i = 0; i < scene.lights.size(); ++i) scene.lights[i].casts_shadows = i < casting;
+    const OnOff t = measure(context, renderer, scene, frames);
+    if (casting == 0) {
+      forward_none = t.forward_on, deferred_none = t.deferred_on;
+      std::printf("| 0 | 0 | 0 | %.2f | - | 1 | %.2f | - | 1 |\n", t.forward_on, t.deferred_on);
+      continue;
+    }
+    // Lights over the budget are lit unshadowed: the cost is shared by those that got views.
+    const double shadowed = double(casting - t.over_budget);
+    std::printf("| %u | %zu | %u | %.2f | %+.2f ms | %.3f | %.2f | %+.2f ms | %.3f |\n", casting,
+                t.views, t.over_budget, t.forward_on, (t.forward_on - forward_none) / shadowed,
+                t.forward_on / forward_none, t.deferred_on,
+                (t.deferred_on - deferred_none) / shadowed, t.deferred_on / deferred_none);
+  }
+  return 0;
+}
+
+}  // namespace versor::bench
