@@ -16,6 +16,7 @@ set(VERSOR_MATH_SOURCES
 
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
+    geometry/area_distribution.cpp
     geometry/skinning.cpp
     geometry/morphing.cpp
     geometry/procedural_mesh.cpp
@@ -48,6 +49,7 @@ set(VERSOR_SCENE_SOURCES
     scene/framing.cpp
     scene/posed_bounds.cpp
     scene/shadow_views.cpp
+    scene/particle_simulation.cpp
     scene/scene_file.cpp)
 
 set(VERSOR_GPU_SOURCES
@@ -85,6 +87,8 @@ set(VERSOR_RENDER_SOURCES
     render/shadowed_pipeline.cpp
     render/skinning_pass.cpp
     render/surface_bake.cpp
+    render/surface_sampler.cpp
+    render/surface_particles.cpp
     render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp
     render/background_pass.cpp

@@ -20,6 +20,9 @@ versor_compile_shaders(versor_shaders
   surface_bake.frag.glsl
   surface_frames.vert.glsl
   surface_frames.frag.glsl
+  surface_samples.comp.glsl
+  particles_emit.comp.glsl
+  particles_step.comp.glsl
   gbuffer.frag.glsl
   gbuffer_tbn.frag.glsl
   deferred_tiles.comp.glsl

@@ -12,8 +12,14 @@ layout(location = 2) in float in_handedness;
 
 layout(location = VERSOR_BAKE_POSITION) out vec4 out_position;
 layout(location = VERSOR_BAKE_ORIENTATION) out vec4 out_orientation;
+layout(location = VERSOR_BAKE_AREA) out float out_area;
 
 void main() {
   out_position = vec4(in_world, in_handedness >= 0.0 ? 1.0 : -1.0);
   out_orientation = normalize(in_world_to_tangent);
+  // The world position is linear over a triangle in UV space, so its change to the next texel
+  // across and down spans the world parallelogram this texel covers: a texel's share of the
+  // surface, what sampling by area weights it by (texels of one UV size cover different areas on
+  // different triangles).
+  out_area = length(cross(dFdx(in_world), dFdy(in_world)));
 }

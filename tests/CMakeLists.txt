@@ -41,6 +41,7 @@ versor_add_gtest(versor_cpu_tests
   geometry/mesh_test.cpp
   geometry/hemisphere_test.cpp
   geometry/compact_vertices_test.cpp
+  geometry/area_distribution_test.cpp
   geometry/tangent_generation_test.cpp
   tools/image_metric_test.cpp
   scene/gltf_import_test.cpp
@@ -79,6 +80,8 @@ versor_add_gtest(versor_gpu_tests
   render/points_lines_test.cpp
   render/deferred_test.cpp
   render/surface_bake_test.cpp
+  render/surface_sampling_test.cpp
+  render/particles_test.cpp
   render/skinning_test.cpp
   render/embedding_test.cpp
   render/renderer_test.cpp

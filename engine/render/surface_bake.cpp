@@ -1,5 +1,6 @@
 #include "versor/render/surface_bake.h"
 
+#include <cstring>
 #include <string>
 
 #include "shared/surface_bake.h"
@@ -12,9 +13,10 @@ namespace versor::render {
 
 namespace {
 
-gpu::Image bake_target(gpu::Context& context, VkExtent2D extent, const char* name) {
+gpu::Image bake_target(gpu::Context& context, VkExtent2D extent, const char* name,
+                       VkFormat format = SurfaceBaker::kFormat) {
   return gpu::Image(
-      context, gpu::ImageDesc{extent, SurfaceBaker::kFormat,
+      context, gpu::ImageDesc{extent, format,
                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                               VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT, name});
@@ -25,7 +27,8 @@ gpu::GraphicsPipelineDesc bake_desc(const gpu::ShaderModule& vertex,
   // Every triangle, whichever way it winds in UV space (mirrored islands wind the other way);
   // no depth: UV space has none.
   gpu::GraphicsPipelineDesc desc = mesh_pipeline_desc(
-      vertex, fragment, {SurfaceBaker::kFormat, SurfaceBaker::kFormat}, VK_FORMAT_UNDEFINED,
+      vertex, fragment, {SurfaceBaker::kFormat, SurfaceBaker::kFormat, SurfaceBaker::kAreaFormat},
+      VK_FORMAT_UNDEFINED,
       /*double_sided=*/true, "surface bake");
   return desc;
 }
@@ -61,14 +64,15 @@ BakedSurface SurfaceBaker::bake(const GpuScene& scene, uint32_t instance, VkExte
                 " instances; there is no instance " + std::to_string(instance) + " to bake");
   }
   BakedSurface baked{bake_target(context_, extent, "baked position"),
-                     bake_target(context_, extent, "baked orientation"), extent, uv};
+                     bake_target(context_, extent, "baked orientation"),
+                     bake_target(context_, extent, "baked texel area", kAreaFormat), extent, uv};
   const GpuDraw& draw = scene.draws()[instance];
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   gpu::submit_and_wait(
       context_, "baking instance " + std::to_string(instance) + " of scene '" + scene.name() + "'",
       [&](VkCommandBuffer cmd) {
         std::vector<VkRenderingAttachmentInfo> colors;
-        for (const gpu::Image* target : {&baked.position, &baked.orientation}) {
+        for (const gpu::Image* target : {&baked.position, &baked.orientation, &baked.area}) {
           gpu::transition_image(
               cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE,
@@ -101,7 +105,7 @@ BakedSurface SurfaceBaker::bake(const GpuScene& scene, uint32_t instance, VkExte
         vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
         vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
         vkCmdEndRendering(cmd);
-        for (const gpu::Image* target : {&baked.position, &baked.orientation}) {
+        for (const gpu::Image* target : {&baked.position, &baked.orientation, &baked.area}) {
           gpu::transition_image(
               cmd,
               {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
@@ -117,8 +121,9 @@ BakedSurface SurfaceBaker::bake(const GpuScene& scene, uint32_t instance, VkExte
 BakedTexels SurfaceBaker::read_back(const BakedSurface& baked) const {
   const gpu::Buffer position = gpu::create_readback_buffer(context_, baked.position, 16);
   const gpu::Buffer orientation = gpu::create_readback_buffer(context_, baked.orientation, 16);
+  const gpu::Buffer area = gpu::create_readback_buffer(context_, baked.area, 4);
   gpu::submit_and_wait(context_, "reading back a surface bake", [&](VkCommandBuffer cmd) {
-    for (const gpu::Image* image : {&baked.position, &baked.orientation}) {
+    for (const gpu::Image* image : {&baked.position, &baked.orientation, &baked.area}) {
       gpu::transition_image(
           cmd, {image->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
@@ -127,7 +132,8 @@ BakedTexels SurfaceBaker::read_back(const BakedSurface& baked) const {
     }
     gpu::record_readback(cmd, baked.position, position);
     gpu::record_readback(cmd, baked.orientation, orientation);
-    for (const gpu::Image* image : {&baked.position, &baked.orientation}) {
+    gpu::record_readback(cmd, baked.area, area);
+    for (const gpu::Image* image : {&baked.position, &baked.orientation, &baked.area}) {
       gpu::transition_image(
           cmd,
           {image->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
@@ -138,8 +144,11 @@ BakedTexels SurfaceBaker::read_back(const BakedSurface& baked) const {
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
   });
+  std::vector<float> areas(size_t(baked.extent.width) * baked.extent.height);
+  std::memcpy(areas.data(), area.mapped(), areas.size() * sizeof(float));
   return BakedTexels{gpu::vec4_pixels_from_readback(position, baked.extent),
-                     gpu::vec4_pixels_from_readback(orientation, baked.extent), baked.extent};
+                     gpu::vec4_pixels_from_readback(orientation, baked.extent), std::move(areas),
+                     baked.extent};
 }
 
 }  // namespace versor::render

@@ -1,5 +1,8 @@
 // Lets the headers in shaders/shared/ be read both as GLSL and as C++.
 //
+// Shared functions (VERSOR_SHARED_FUNCTION) use only what both languages read alike: uint and
+// float scalars, unsigned arithmetic (which wraps in both), shifts and casts written float(x).
+//
 // Rules for shared structs: members are vec4, uvec4 or groups of four 32-bit scalars, so that the
 // std430/std140 layout equals the C++ layout without padding surprises; every struct is followed
 // by static_asserts on its size and offsets (C++ side only).
@@ -20,12 +23,15 @@
   using mat4 = glm::mat4;      \
   using uint = std::uint32_t;
 #define VERSOR_SHARED_END }
+// A function both sides compile: `inline` for C++, nothing for GLSL.
+#define VERSOR_SHARED_FUNCTION inline
 #define VERSOR_CHECK_LAYOUT(type, size) static_assert(sizeof(type) == (size), #type " size")
 #define VERSOR_CHECK_OFFSET(type, member, offset) \
   static_assert(offsetof(type, member) == (offset), #type "." #member " offset")
 #else
 #define VERSOR_SHARED_BEGIN
 #define VERSOR_SHARED_END
+#define VERSOR_SHARED_FUNCTION
 #endif
 
 #endif

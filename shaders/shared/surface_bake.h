@@ -8,14 +8,23 @@
 #include "forward.h"
 #include "prelude.h"
 
-// Bake outputs (fragment locations), both R32G32B32A32_SFLOAT.
+// Bake outputs (fragment locations): position and orientation R32G32B32A32_SFLOAT, area R32_SFLOAT.
 #define VERSOR_BAKE_POSITION 0  // world position xyz, w: handedness (+1 / -1; 0 where no surface)
 #define VERSOR_BAKE_ORIENTATION 1  // world-to-tangent quaternion, unit
+#define VERSOR_BAKE_AREA 2         // the world area the texel covers on its triangle (0: none)
 
 // Surface frames pass bindings.
 #define VERSOR_SURFACE_FRAMES_BINDING_POSITION 0     // sampler2D: the baked position
 #define VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION 1  // sampler2D: the baked orientation
 #define VERSOR_SURFACE_FRAMES_BINDING_VIEW 2         // GpuView (uniform): the camera
+
+// Surface sampling pass bindings (surface_samples.comp.glsl, surface_sampling.glsl).
+#define VERSOR_SURFACE_SAMPLING_BINDING_TEXELS 0       // uint[]: AreaDistribution::texels
+#define VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE 1   // uint[]: AreaDistribution::cumulative
+#define VERSOR_SURFACE_SAMPLING_BINDING_POSITION 2     // sampler2D: the baked position
+#define VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION 3  // sampler2D: the baked orientation
+#define VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES 4      // GpuSurfaceSample[]: the output
+#define VERSOR_SURFACE_SAMPLING_GROUP 64
 
 VERSOR_SHARED_BEGIN
 
@@ -30,9 +39,22 @@ struct GpuSurfaceFramesConstants {
   vec4 size;   // x: length of each axis stick, in world units
 };
 
+struct GpuSurfaceSamplingConstants {
+  uvec4 counts;  // x: samples, y: covered texels, z: seed, w: the bake's width in texels
+};
+
+// One point drawn on the surface: its baked texel's values.
+struct GpuSurfaceSample {
+  vec4 position;     // world xyz, w: handedness
+  vec4 orientation;  // world-to-tangent quaternion
+  uvec4 texel;       // x: the texel (row by row), y: its index among the covered texels
+};
+
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuSurfaceSamplingConstants, 16);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuSurfaceSample, 48);
 VERSOR_CHECK_LAYOUT(versor::shader::GpuBakeConstants, 32);
 VERSOR_CHECK_LAYOUT(versor::shader::GpuSurfaceFramesConstants, 32);
 #endif

@@ -1,6 +1,7 @@
 // The surface bake against the CPU mesh: every texel whose centre lies inside exactly one triangle
 // of the mesh in UV space (and not on an edge) must hold the barycentric interpolation of that
-// triangle's world positions and world-to-tangent quaternions, and its handedness.
+// triangle's world positions and world-to-tangent quaternions, and its handedness, and the world
+// area the texel covers: the triangle's world area over the texels its UV triangle spans.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -27,6 +28,7 @@ struct BakeCheck {
   size_t uncovered = 0;  // inside a triangle but not written
   float max_position_error = 0.0f;
   float max_angle_deg = 0.0f;
+  float max_area_error = 0.0f;  // relative, against the triangle's world area per texel
   size_t wrong_handedness = 0;
 };
 
@@ -92,6 +94,17 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
     const double angle = 2.0 * std::atan2(glm::length(vector), std::abs(scalar));
     check.max_angle_deg = test::worst_of(check.max_angle_deg, {float(glm::degrees(angle))});
     if (baked_position.w != mesh.frames[c[0]].handedness) ++check.wrong_handedness;
+    // The texel's area: the triangle's world area over the texels its UV triangle covers.
+    const vec3 pa = node.apply_point(mesh.positions[c[0]]),
+               pb = node.apply_point(mesh.positions[c[1]]),
+               pc = node.apply_point(mesh.positions[c[2]]);
+    const vec2 ta = to_texel(mesh.uvs[c[0]]), tb = to_texel(mesh.uvs[c[1]]),
+               tc = to_texel(mesh.uvs[c[2]]);
+    const float texel_area =
+        0.5f * std::abs((tb.x - ta.x) * (tc.y - ta.y) - (tc.x - ta.x) * (tb.y - ta.y));
+    const float expected = 0.5f * glm::length(glm::cross(pb - pa, pc - pa)) / texel_area;
+    check.max_area_error = test::worst_of(
+        check.max_area_error, {std::abs(texels.area[i] - expected) / std::max(expected, 1e-20f)});
   }
   return check;
 }
@@ -114,14 +127,15 @@ void bake_and_check(gpu::Context& context, const Scene& scene, uint32_t instance
     const BakeCheck c = check_bake(decoded, inst.node_to_world, baker.read_back(baked), uv);
     std::printf(
         "%s: %zu texels checked, %zu uncovered, max position error %.2e, max rotation "
-        "error %.4f deg, %zu wrong handedness\n",
+        "error %.4f deg, max texel area error %.2e (relative), %zu wrong handedness\n",
         name.c_str(), c.checked, c.uncovered, double(c.max_position_error), double(c.max_angle_deg),
-        c.wrong_handedness);
+        double(c.max_area_error), c.wrong_handedness);
     EXPECT_GT(c.checked, 192u * 160u / 10) << name;
     EXPECT_EQ(c.uncovered, 0u) << name;
     // float32 interpolation on both sides; positions are a few units from the origin.
     EXPECT_LT(c.max_position_error, 1e-4f) << name;
     EXPECT_LT(c.max_angle_deg, 0.01f) << name;
+    EXPECT_LT(c.max_area_error, 1e-3f) << name;
     EXPECT_EQ(c.wrong_handedness, 0u) << name;
   }
 }

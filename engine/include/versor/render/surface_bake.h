@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "versor/gpu/image.h"
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
 
@@ -25,11 +25,13 @@ struct UvRect {
 UvRect uv_bounds(const Mesh& mesh);
 
 struct BakedSurface {
-  // Both R32G32B32A32_SFLOAT, in SHADER_READ_ONLY_OPTIMAL once baked. position: world xyz and the
-  // handedness in w (+1 / -1; 0 where no triangle covers the texel); orientation: the unit
-  // world-to-tangent quaternion (x, y, z, w).
+  // In SHADER_READ_ONLY_OPTIMAL once baked. position (R32G32B32A32_SFLOAT): world xyz and the
+  // handedness in w (+1 / -1; 0 where no triangle covers the texel); orientation (the same
+  // format): the unit world-to-tangent quaternion (x, y, z, w); area (R32_SFLOAT): the world
+  // area the texel covers on its triangle (0 where none does).
   gpu::Image position;
   gpu::Image orientation;
+  gpu::Image area;
   VkExtent2D extent{0, 0};
   UvRect uv;  // the UV rectangle the textures cover
 };
@@ -38,12 +40,14 @@ struct BakedSurface {
 struct BakedTexels {
   std::vector<vec4> position;
   std::vector<vec4> orientation;
+  std::vector<float> area;
   VkExtent2D extent{0, 0};
 };
 
 class SurfaceBaker {
  public:
   static constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  static constexpr VkFormat kAreaFormat = VK_FORMAT_R32_SFLOAT;
 
   // Throws versor::Error when a shader is missing or the pipeline cannot be created.
   explicit SurfaceBaker(gpu::Context& context);
@@ -63,7 +67,7 @@ class SurfaceBaker {
   gpu::Context& context_;
   gpu::ShaderModule vertex_, fragment_;
   gpu::PipelineLayout layout_;
-  gpu::Pipeline pipeline_;
+  gpu::LazyPipeline pipeline_;
 };
 
 }  // namespace versor::render
