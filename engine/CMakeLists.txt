@@ -89,6 +89,7 @@ set(VERSOR_RENDER_SOURCES
     render/surface_bake.cpp
     render/surface_sampler.cpp
     render/surface_particles.cpp
+    render/particle_pass.cpp
     render/surface_frames_pass.cpp
     render/forward_tbn_pass.cpp
     render/background_pass.cpp

@@ -23,6 +23,8 @@ versor_compile_shaders(versor_shaders
   surface_samples.comp.glsl
   particles_emit.comp.glsl
   particles_step.comp.glsl
+  particles.vert.glsl
+  particles.frag.glsl
   gbuffer.frag.glsl
   gbuffer_tbn.frag.glsl
   deferred_tiles.comp.glsl

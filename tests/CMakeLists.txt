@@ -128,6 +128,9 @@ versor_add_golden(lights64_forward --shadows on --scene lights64 --size 320x240)
 # (the reference pipeline) pinches it.
 versor_add_golden(tube_quat --shadows on --scene tube --size 320x240 --time 2.0)
 versor_add_golden(tube_tbn --shadows on --scene tube --size 320x240 --time 2.0 --frame tbn)
+# Particles streaming off the torus, 1.5 s after they started (docs/particles-and-fur.md).
+versor_add_golden(particles_torus --shadows on --scene default --size 320x240 --particles --time 1.5)
+versor_add_golden(particles_torus_deferred --shadows on --scene default --size 320x240 --particles --time 1.5 --pipeline deferred)
 versor_add_golden(tube_deferred --shadows on --scene tube --size 320x240 --time 2.0 --pipeline deferred)
 # The compositing embedding sample: the application's backdrop and panels with Versor's pictures.
 versor_add_golden(embed_composite PROGRAM versor-embed-composite)

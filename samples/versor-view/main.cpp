@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -13,10 +14,13 @@
 #include "environment_choice.h"
 #include "validation_status.h"
 #include "versor/error.h"
+#include "versor/gpu/commands.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/image_file.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
+#include "versor/render/particle_pass.h"
+#include "versor/render/surface_particles.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
@@ -74,6 +78,11 @@ options:
   --time T         seconds into the animation for a headless frame, and where the window's
                    playback starts (default: 0)
   --no-animation   the rest pose, no animation
+  --particles      particles streaming off a surface (docs/particles-and-fur.md): emitted from
+                   --emitter's baked surface, uniformly by area, and simulated in fixed steps
+                   from a fixed seed up to --time, so that the picture is the same every run
+  --emitter N      the instance they come from (default: the default scene's torus, else the
+                   first instance whose mesh has TEXCOORD_0)
   --no-hemisphere  skip the hemisphere preprocessing of a glTF file's meshes, to see what it is
                    for: interpolated quaternions (deferred, and forward with more than 4
                    lights) then go wrong across triangles whose frames are in opposite 4D
@@ -109,10 +118,23 @@ struct Options {
   bool hemisphere = true;  // run the hemisphere preprocessing on a glTF file's meshes
   int animation = 0;       // the animation to pose or play; -1: none (the rest pose)
   float time = 0.0f;       // seconds into it
+  bool particles = false;  // particles streaming off --emitter's surface
+  int emitter = -1;        // -1: the default scene's torus, else the first instance with UVs
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
   versor::cli::usage_error("versor-view", message, 1);
+}
+
+// The instance particles come from: `requested` when given (checked by SurfaceParticles), else
+// the built-in default scene's torus, else the first instance whose mesh has TEXCOORD_0.
+uint32_t emitter_instance(const versor::Scene& scene, int requested, bool built_in) {
+  if (requested >= 0) return uint32_t(requested);
+  if (built_in && scene.instances.size() > 1 && scene.instances[1].name == "torus") return 1;
+  for (uint32_t i = 0; i < scene.instances.size(); ++i)
+    if (!scene.meshes[scene.instances[i].mesh].uvs.empty()) return i;
+  throw versor::Error("scene '" + scene.name +
+                      "': no instance has TEXCOORD_0, so there is no surface to emit from");
 }
 
 // N for the built-in scene name "lightsN" (1 to VERSOR_MAX_LIGHTS - 1), else 0.
@@ -210,6 +232,16 @@ Options parse(int argc, char** argv) {
       if (end == text.c_str() || *end != '\0' || n < 0 || n > 100000)
         usage_error("--animation wants an animation number, got '" + text + "'");
       options.animation = int(n);
+    } else if (arg == "--particles") {
+      options.particles = true;
+    } else if (arg == "--emitter") {
+      const std::string text = value();
+      char* end = nullptr;
+      const long n = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || n < 0 || n > 100000000)
+        usage_error("--emitter wants an instance number, got '" + text + "'");
+      options.emitter = int(n);
+      options.particles = true;
     } else if (arg == "--no-animation") {
       options.animation = -1;
     } else if (arg == "--time") {
@@ -354,8 +386,28 @@ int main(int argc, char** argv) {
                                           options.shadows});
       versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
       versor::render::FrameTiming timing;
+      // Particles: stepped to --time before the frame, drawn over it.
+      std::unique_ptr<versor::render::SurfaceParticles> particles;
+      std::unique_ptr<versor::render::ParticlePass> particle_pass;
+      versor::render::Overlay overlay;
+      if (options.particles) {
+        const uint32_t emitter = emitter_instance(scene, options.emitter, options.file.empty());
+        particles = std::make_unique<versor::render::SurfaceParticles>(
+            context, gpu_scene, scene, emitter, versor::ParticleSettings{});
+        versor::gpu::submit_and_wait(context, "stepping the particles", [&](VkCommandBuffer cmd) {
+          particles->record_until(cmd, options.time);
+        });
+        particle_pass = std::make_unique<versor::render::ParticlePass>(
+            context, versor::render::OffscreenRenderer::kColorFormat);
+        overlay = [&](VkCommandBuffer cmd, VkExtent2D extent) {
+          particle_pass->record(cmd, gpu_scene, *particles, versor::vec3(1.0f, 0.55f, 0.2f), 1.0f,
+                                extent);
+        };
+        std::printf("particles: %llu steps to %.3f s from instance %u's surface\n",
+                    (unsigned long long)particles->steps(), double(options.time), emitter);
+      }
       const versor::gpu::RgbaImage image = renderer.render(
-          gpu_scene, scene, &timing, options.tangents, options.path, {}, options.view);
+          gpu_scene, scene, &timing, options.tangents, options.path, overlay, options.view);
       versor::gpu::write_png(options.out, image);
       const double total_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

@@ -10,6 +10,9 @@
 // Bindings 0-3 are the surface sampling tables and bake (VERSOR_SURFACE_SAMPLING_BINDING_*).
 #define VERSOR_PARTICLES_BINDING_PARTICLES 5  // GpuParticle[capacity]
 #define VERSOR_PARTICLES_GROUP 64
+// Drawing (particles.vert/frag.glsl): the particles and the frame's view.
+#define VERSOR_PARTICLES_DRAW_BINDING_PARTICLES 0
+#define VERSOR_PARTICLES_DRAW_BINDING_VIEW 1
 
 // Launch directions: a cone around the emitting texel's normal or around its tangent.
 #define VERSOR_LAUNCH_NORMAL 0u
@@ -41,9 +44,15 @@ struct GpuParticleStep {
   vec4 step;      // x: time step (seconds), y: restitution (0-1), z: size, w: spin (rad / s)
 };
 
+struct GpuParticleDraw {
+  vec4 color;    // linear RGB; a: opacity (1: opaque, drawn with depth writes)
+  uvec4 counts;  // x: capacity (instances drawn), yzw: unused
+};
+
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuParticleDraw, 32);
 VERSOR_CHECK_LAYOUT(versor::shader::GpuParticle, 64);
 VERSOR_CHECK_LAYOUT(versor::shader::GpuParticleStep, 96);
 #endif

@@ -1,7 +1,8 @@
 // GPU particles against their CPU twin and against the equations of motion: particles streaming
 // off the default scene's torus for one second (60 steps) match the CPU twin slot by slot; with
 // no drag, ground or jitter each particle is where semi-implicit Euler puts it; a seed gives the
-// same particles every run and another seed others; nothing alive is below the ground.
+// same particles every run and another seed others; nothing alive is below the ground; drawn,
+// they change the picture and forward and deferred frames agree on them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,10 +10,13 @@
 #include <cstring>
 
 #include "gpu_test.h"
+#include "image_metric.h"
 #include "readback.h"
 #include "shared/particles.h"
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/render/particle_pass.h"
 #include "versor/render/surface_particles.h"
 #include "versor/scene/default_scene.h"
 
@@ -141,6 +145,32 @@ TEST_F(ParticlesTest, ASeedEmitsTheSameParticlesEveryRun) {
   size_t same = 0;
   for (size_t i = 0; i < a.size(); i += 4) same += a[i] == c[i] && a[i].w < a[i + 1].w;
   EXPECT_LT(same, 10u) << "another seed should emit other particles";
+}
+
+// Drawn: the particles change the picture, and the forward and deferred frames agree on them.
+TEST_F(ParticlesTest, ForwardAndDeferredDrawTheSameParticles) {
+  const Scene scene = make_default_scene();
+  GpuScene gpu_scene(context(), scene);
+  SurfaceParticles particles(context(), gpu_scene, scene, kTorus, settings());
+  gpu::submit_and_wait(context(), "stepping particles",
+                       [&](VkCommandBuffer cmd) { particles.record_until(cmd, 1.0f); });
+  OffscreenRenderer renderer(context(), {320, 240});
+  const ParticlePass pass(context(), OffscreenRenderer::kColorFormat);
+  const Overlay overlay = [&](VkCommandBuffer cmd, VkExtent2D extent) {
+    pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
+  };
+  const auto forward =
+      renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, LightingPath::forward, overlay);
+  const auto deferred = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
+                                        LightingPath::deferred, overlay);
+  const auto without = renderer.render(gpu_scene, scene);
+  constexpr image_metric::Tolerance kAgreement{5, 0.0025};
+  const auto paths = image_metric::compare(forward, deferred, kAgreement);
+  const auto drawn = image_metric::compare(without, forward, kAgreement);
+  std::printf("particles, deferred against forward: %s\n without particles: %s\n",
+              paths.summary(kAgreement).c_str(), drawn.summary(kAgreement).c_str());
+  EXPECT_TRUE(paths.passed);
+  EXPECT_FALSE(drawn.passed) << "the particles are not drawn";
 }
 
 TEST_F(ParticlesTest, BadEmittersAreRefusedWithAMessage) {
