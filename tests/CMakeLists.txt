@@ -285,6 +285,11 @@ set_tests_properties(samples.embed_window_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "rendered 20 frames of .* in an application's window"
   FAIL_REGULAR_EXPRESSION "Validation [A-Za-z ]*(Error|Warning)|VUID-|SYNC-HAZARD|versor-embed-window:" TIMEOUT 300)
+# With particles streaming off the torus, stepped and drawn every frame of the script.
+add_test(NAME view.window_particles_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
+         $<TARGET_FILE:versor-view> "" --particles)
+set_tests_properties(view.window_particles_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 add_test(NAME view.window_animation_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
          $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb)
 set_tests_properties(view.window_animation_under_xvfb PROPERTIES

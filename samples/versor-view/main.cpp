@@ -367,6 +367,9 @@ int main(int argc, char** argv) {
       window.exercise = options.exercise;
       window.environment = options.environment;
       window.view = options.view;
+      if (options.particles)
+        window.particles_emitter =
+            int(emitter_instance(scene, options.emitter, options.file.empty()));
       return run_window(std::move(scene), window);
     }
 

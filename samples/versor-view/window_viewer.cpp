@@ -3,6 +3,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,9 @@
 #include "versor/gpu/swapchain.h"
 #include "versor/gpu/vk_check.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/particle_pass.h"
+#include "versor/render/scene_passes.h"
+#include "versor/render/surface_particles.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/framing.h"
 
@@ -179,6 +183,16 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         context, scene, load_environment(context, options.environment),
         versor::render::GpuSceneOptions{options.vertex_format, false, options.shadows});
     versor::render::ScenePasses passes(context, swapchain->format());
+    // Particles (--particles): stepped to the viewer's particle clock each frame, drawn over it.
+    std::unique_ptr<versor::render::SurfaceParticles> particles;
+    std::unique_ptr<versor::render::ParticlePass> particle_pass;
+    double particle_time = 0.0;
+    if (options.particles_emitter >= 0) {
+      particles = std::make_unique<versor::render::SurfaceParticles>(
+          context, gpu_scene, scene, uint32_t(options.particles_emitter),
+          versor::ParticleSettings{});
+      particle_pass = std::make_unique<versor::render::ParticlePass>(context, swapchain->format());
+    }
     versor::gpu::Image depth = make_depth(context, swapchain->extent());
     auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
 
@@ -366,11 +380,21 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
       begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
       VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "beginning a frame");
+      versor::render::Overlay overlay;
+      if (particles) {
+        // A stalled frame (a drag, a resize) moves the clock by a quarter second at most, so
+        // that one frame never runs a long stretch of steps.
+        if (!input.paused) particle_time += options.exercise ? 1.0 / 30.0 : std::min(elapsed, 0.25);
+        particles->record_until(cmd, float(particle_time));
+        overlay = [&](VkCommandBuffer c, VkExtent2D e) {
+          particle_pass->record(c, gpu_scene, *particles, versor::vec3(1.0f, 0.55f, 0.2f), 1.0f, e);
+        };
+      }
       passes.record(cmd, gpu_scene,
                     versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
                                                  VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
                                                  depth.view(), extent, gbuffer.get()},
-                    kind, path);
+                    kind, path, overlay);
       VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
       VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
       wait.semaphore = acquired;
@@ -416,6 +440,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     if (animation >= 0)
       std::printf("played animation '%s' to %.2f s\n",
                   scene.animations[size_t(animation)].name.c_str(), animation_time);
+    if (particles)
+      std::printf("particles: %llu steps to %.2f s\n",
+                  static_cast<unsigned long long>(particles->steps()), particle_time);
     std::printf("rendered %llu frames in a window on %s\n",
                 static_cast<unsigned long long>(frame_count), context.device_description().c_str());
   }

@@ -25,6 +25,7 @@ struct WindowOptions {
   bool exercise = false;
   std::string environment = "sky";  // as --environment
   versor::render::ViewOptions view;
+  int particles_emitter = -1;  // the instance particles stream off (--particles); -1: none
 };
 
 // True when a window can be opened (GLFW initializes and finds a display).
