@@ -14,6 +14,7 @@
 #include "gltf_files.h"
 #include "materials.h"
 #include "measurements.h"
+#include "particles.h"
 #include "plot.h"
 #include "shadows.h"
 #include "soak.h"
@@ -37,8 +38,8 @@
 namespace {
 
 constexpr const char* kUsage =
-    R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|shadows|gltf-files|vertices
-                    [options]
+    R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|shadows|particles|
+                    gltf-files|vertices [options]
 
 frames: renders each scene (the default scene, FlightHelmet, NormalTangentMirrorTest, each lit by
 1, 4 and 16 lights) at the given size through the quaternion pipeline and through the
@@ -74,6 +75,10 @@ light and a point light (cube) on the default scene, forward and deferred, in on
 atlas's memory; the cost per shadowed light in the many-lights scene (64 lights) as more of its
 lights cast.
 
+particles: GPU particles streaming off the default scene's torus at 65,536, 262,144 and
+1,048,576 live particles: one simulation step and drawing them over a frame, as particles per
+millisecond (--short: 4,096).
+
 soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
 models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints
 resident memory and Versor's live Vulkan allocations after each cycle; exit status 1 when they do
@@ -86,7 +91,7 @@ options:
                     pipeline and frame kind, default 4)
   --lights LIST     light counts for `lights`, comma-separated (default 1,64,256)
   --svg FILE        `lights`: also plot frame time against light count as an SVG
-  --short           `table`, `math`, `vertices`: small targets and few repetitions (for CI)
+  --short           `table`, `math`, `vertices`, `particles`: small targets and few repetitions (for CI)
   --assets DIR      where the glTF models are (default $VERSOR_ASSETS, else ../shared/assets/gltf
                     beside the source tree)
   --device NAME     as for versor-view
@@ -223,8 +228,8 @@ int main(int argc, char** argv) {
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
       benchmark != "table" && benchmark != "soak" && benchmark != "materials" &&
-      benchmark != "shadows" && benchmark != "gltf-files" && benchmark != "math" &&
-      benchmark != "vertices")
+      benchmark != "shadows" && benchmark != "particles" && benchmark != "gltf-files" &&
+      benchmark != "math" && benchmark != "vertices")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -293,6 +298,8 @@ int main(int argc, char** argv) {
       return finish(versor::bench::run_gltf_files(context, assets, frames));
     if (benchmark == "materials")
       return finish(versor::bench::run_materials(context, assets, {width, height}, frames));
+    if (benchmark == "particles")
+      return finish(versor::bench::run_particles(context, {width, height}, frames, short_run));
     if (benchmark == "shadows")
       return finish(versor::bench::run_shadows(context, {width, height}, frames));
     if (benchmark == "soak")

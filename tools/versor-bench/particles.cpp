@@ -1,0 +1,87 @@
+#include "particles.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "measurements.h"
+#include "versor/gpu/commands.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/render/particle_pass.h"
+#include "versor/render/surface_particles.h"
+#include "versor/scene/default_scene.h"
+
+namespace versor::bench {
+
+namespace {
+
+// How many of the slots hold a live particle (read back from the device).
+uint32_t live_particles(gpu::Context& context, const render::SurfaceParticles& particles) {
+  const gpu::Buffer& buffer = particles.particles();
+  const gpu::Buffer readback(context, buffer.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             gpu::MemoryUsage::readback, "particles read back");
+  gpu::submit_and_wait(context, "reading the particles back", [&](VkCommandBuffer cmd) {
+    const VkBufferCopy region{0, 0, buffer.size()};
+    vkCmdCopyBuffer(cmd, buffer.handle(), readback.handle(), 1, &region);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  const auto* p = static_cast<const vec4*>(readback.mapped());
+  uint32_t live = 0;
+  for (uint32_t i = 0; i < particles.settings().capacity; ++i) live += p[4 * i].w < p[4 * i + 1].w;
+  return live;
+}
+
+}  // namespace
+
+int run_particles(gpu::Context& context, VkExtent2D size, int frames, bool short_run) {
+  const Scene scene = make_default_scene();
+  render::GpuScene gpu_scene(context, scene);
+  render::OffscreenRenderer renderer(context, size);
+  const render::ParticlePass pass(context, render::OffscreenRenderer::kColorFormat);
+  GpuTimer timer(context);
+  std::printf(
+      "particles on the default scene's torus, %ux%u on %s, median GPU time of %d steps and "
+      "frames each, two seconds in (the rate refills the capacity every lifetime)\n\n"
+      "| capacity | live | step (ms) | particles stepped per ms | frame without (ms) | frame "
+      "with (ms) | particles drawn per ms |\n|---|---|---|---|---|---|---|\n",
+      size.width, size.height, context.device_description().c_str(), frames);
+  const std::vector<uint32_t> capacities =
+      short_run ? std::vector<uint32_t>{4096} : std::vector<uint32_t>{65536, 262144, 1048576};
+  for (const uint32_t capacity : capacities) {
+    ParticleSettings s;
+    s.capacity = capacity;
+    s.lifetime = 2.0f;
+    s.lifetime_jitter = 0.0f;
+    s.rate = float(capacity) / s.lifetime;  // as many emitted per lifetime as there are slots
+    render::SurfaceParticles particles(context, gpu_scene, scene, 1, s);
+    // Two seconds in: every slot alive.
+    gpu::submit_and_wait(context, "filling the particles",
+                         [&](VkCommandBuffer cmd) { particles.record_until(cmd, 2.0f); });
+    const render::Overlay overlay = [&](VkCommandBuffer cmd, VkExtent2D extent) {
+      pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
+    };
+    std::vector<double> step, with, without;
+    float time = 2.0f;
+    for (int f = -1; f < frames; ++f) {
+      time += s.time_step;
+      const double st = timer.measure_ms(
+          "a particle step", [&](VkCommandBuffer cmd) { particles.record_until(cmd, time); });
+      render::FrameTiming a, b;
+      renderer.render(gpu_scene, scene, &a);
+      renderer.render(gpu_scene, scene, &b, render::TangentPath::quat,
+                      render::LightingPath::forward, overlay);
+      if (f < 0) continue;
+      step.push_back(st);
+      without.push_back(a.gpu_ms > 0 ? a.gpu_ms : a.cpu_ms);
+      with.push_back(b.gpu_ms > 0 ? b.gpu_ms : b.cpu_ms);
+    }
+    const double st = median(step), w = median(with), wo = median(without);
+    const uint32_t live = live_particles(context, particles);
+    std::printf("| %u | %u | %.2f | %.0f | %.2f | %.2f | %.0f |\n", capacity, live, st,
+                double(live) / st, wo, w, double(live) / std::max(w - wo, 1e-3));
+  }
+  return 0;
+}
+
+}  // namespace versor::bench
