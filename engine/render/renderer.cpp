@@ -1,8 +1,10 @@
 #include "versor/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "versor/error.h"
+#include "versor/gpu/commands.h"
 #include "versor/gpu/vk_check.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
@@ -70,6 +72,7 @@ void Renderer::load_scene(const std::filesystem::path& file, const SceneChoice& 
       else
         use_default_view(scene);
       replace_scene(std::move(scene));
+      emitters_.clear();  // they were on the old scene's instances
     } catch (const gpu::DeviceLost&) {
       throw;
     } catch (const Error& e) {
@@ -83,7 +86,50 @@ void Renderer::load_scene(const std::filesystem::path& file, const SceneChoice& 
 }
 
 void Renderer::set_scene(Scene scene) {
-  guarded([&] { replace_scene(std::move(scene)); });
+  guarded([&] {
+    replace_scene(std::move(scene));
+    emitters_.clear();  // they were on the old scene's instances
+  });
+}
+
+size_t Renderer::add_particles(uint32_t instance, const ParticleSettings& settings,
+                               const vec3& color, float opacity) {
+  return guarded([&] {
+    if (!std::isfinite(color.r + color.g + color.b + opacity))
+      throw Error("Renderer::add_particles: the colour and opacity must be finite numbers");
+    emitters_.push_back(Emitter{std::make_unique<render::SurfaceParticles>(
+                                    *context_, *gpu_scene_, scene_, instance, settings),
+                                color, opacity});
+    return emitters_.size() - 1;
+  });
+}
+
+void Renderer::advance_particles(float time) {
+  guarded([&] {
+    if (!std::isfinite(time))
+      throw Error("Renderer::advance_particles: the time must be a finite number of seconds");
+    for (Emitter& e : emitters_) e.time = std::max(e.time, time);
+  });
+}
+
+const render::ParticlePass& Renderer::particle_pass_for(VkFormat format) {
+  auto found = particle_passes_.find(format);
+  if (found != particle_passes_.end()) return *found->second;
+  auto pass = std::make_unique<render::ParticlePass>(*context_, format);
+  return *particle_passes_.emplace(format, std::move(pass)).first->second;
+}
+
+void Renderer::record_particle_steps(VkCommandBuffer cmd) {
+  for (Emitter& e : emitters_) e.particles->record_until(cmd, e.time);
+}
+
+render::Overlay Renderer::particle_overlay(VkFormat format) {
+  if (emitters_.empty()) return {};
+  const render::ParticlePass& pass = particle_pass_for(format);
+  return [this, &pass](VkCommandBuffer cmd, VkExtent2D extent) {
+    for (const Emitter& e : emitters_)
+      pass.record(cmd, *gpu_scene_, *e.particles, e.color, e.opacity, extent);
+  };
 }
 
 void Renderer::replace_scene(Scene scene) {
@@ -198,8 +244,12 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
       offscreen_ = std::move(fresh);
     }
+    if (!emitters_.empty())
+      gpu::submit_and_wait(*context_, "stepping the particles",
+                           [&](VkCommandBuffer cmd) { record_particle_steps(cmd); });
     return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting,
-                              {}, options_.view);
+                              particle_overlay(render::OffscreenRenderer::kColorFormat),
+                              options_.view);
   });
 }
 
@@ -236,11 +286,12 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
     SizedTargets& sized = targets_for(target.extent);
     gpu_scene_->prepare(*context_, scene_, options_.tangents);
     gpu_scene_->update_frame(scene_, target.extent, options_.view);
+    record_particle_steps(cmd);
     passes.record(
         cmd, *gpu_scene_,
         render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),
                              sized.depth.view(), target.extent, sized.gbuffer.get()},
-        options_.tangents, options_.lighting);
+        options_.tangents, options_.lighting, particle_overlay(target.format));
   });
 }
 

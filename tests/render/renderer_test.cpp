@@ -1,6 +1,6 @@
 // The embedding API (versor/renderer.h): standalone and on an application's device, headless
 // pixels and recording into the application's own image, loading files, adding lights and nodes,
-// posing animations, and its errors.
+// posing animations, particles, and its errors.
 #include <gtest/gtest.h>
 
 #include "assets.h"
@@ -9,6 +9,8 @@
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/readback.h"
+#include "versor/render/particle_pass.h"
+#include "versor/render/surface_particles.h"
 #include "versor/renderer.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
@@ -102,6 +104,47 @@ TEST_F(RendererTest, LightsAndNodesAddedAtRunTimeShowAndMove) {
   EXPECT_FALSE(moved.pixels == lit.pixels);
   EXPECT_THROW(renderer.add_node("orphan", Spatial{}, 99), Error);
   EXPECT_THROW(renderer.add_light(light, 99), Error);
+}
+
+// Particles through the API: the same pixels as the passes drawing the same emitter by hand,
+// a picture that differs from the one without them, errors that name the instance, and emitters
+// that go with a replaced scene.
+TEST_F(RendererTest, ParticlesAddedThroughTheApiAreDrawnAsThePassesDrawThem) {
+  Renderer renderer(adopted_device());
+  const gpu::RgbaImage without = renderer.render_image({160, 120});
+  ParticleSettings settings;
+  settings.capacity = 4096;
+  settings.rate = 3000.0f;
+  EXPECT_EQ(renderer.add_particles(1, settings), 0u);
+  renderer.advance_particles(1.0f);
+  const gpu::RgbaImage with = renderer.render_image({160, 120});
+  EXPECT_FALSE(with.pixels == without.pixels) << "the particles are not drawn";
+
+  const Scene scene = make_default_scene();
+  render::GpuScene gpu_scene(context(), scene);
+  render::SurfaceParticles particles(context(), gpu_scene, scene, 1, settings);
+  gpu::submit_and_wait(context(), "stepping particles",
+                       [&](VkCommandBuffer cmd) { particles.record_until(cmd, 1.0f); });
+  const render::ParticlePass pass(context(), render::OffscreenRenderer::kColorFormat);
+  render::OffscreenRenderer offscreen(context(), {160, 120});
+  const gpu::RgbaImage by_hand = offscreen.render(
+      gpu_scene, scene, nullptr, render::TangentPath::quat, render::LightingPath::forward,
+      [&](VkCommandBuffer cmd, VkExtent2D extent) {
+        pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
+      });
+  EXPECT_TRUE(with.pixels == by_hand.pixels);
+
+  try {
+    renderer.add_particles(99, settings);
+    FAIL() << "instance 99 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("instance 99"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(renderer.advance_particles(std::nanf("")), Error);
+  EXPECT_EQ(renderer.particle_emitters(), 1u);
+  renderer.set_scene(make_default_scene());
+  EXPECT_EQ(renderer.particle_emitters(), 0u);
+  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == without.pixels);
 }
 
 TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {

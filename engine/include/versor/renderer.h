@@ -43,8 +43,10 @@
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
+#include "versor/render/particle_pass.h"
 #include "versor/render/render_paths.h"
 #include "versor/render/scene_passes.h"
+#include "versor/render/surface_particles.h"
 #include "versor/scene/scene.h"
 #include "versor/version.h"
 
@@ -144,6 +146,23 @@ class Renderer {
   // versor::Error, changing nothing, when there is no such animation or `time` is not finite.
   void pose(size_t animation, float time);
 
+  // Particles streaming off instance `instance`'s surface (its TEXCOORD_0 bake, uniformly by
+  // area; docs/particles-and-fur.md), drawn over every frame in `color` (linear RGB) and `opacity`
+  // (under 1: blended, without depth writes) from now on. Returns the emitter's index. The
+  // surface is baked where the instance is now. Emitters go with the scene when load_scene or
+  // set_scene replaces it, and stay through scene_changed. Throws versor::Error naming the
+  // instance when there is no such instance, its mesh has no TEXCOORD_0 or no texel of its bake
+  // is covered, or the settings are not usable (capacity 0, time step not positive); nothing is
+  // added then.
+  size_t add_particles(uint32_t instance, const ParticleSettings& settings,
+                       const vec3& color = vec3(1.0f, 0.55f, 0.2f), float opacity = 1.0f);
+  // Runs every emitter's simulation to `time` seconds after it was added, in its fixed steps
+  // (so that a time gives the same particles every run), at the next render_image or record. A
+  // time before an emitter's current one leaves it where it is. Throws versor::Error for a time
+  // that is not finite.
+  void advance_particles(float time);
+  size_t particle_emitters() const { return emitters_.size(); }
+
   RendererOptions& options() { return options_; }
 
   // Renders a frame into Versor's own offscreen target of `size` and returns its pixels (sRGB).
@@ -171,7 +190,16 @@ class Renderer {
     gpu::Image depth;
     std::unique_ptr<render::GBuffer> gbuffer;
   };
+  struct Emitter {
+    std::unique_ptr<render::SurfaceParticles> particles;
+    vec3 color;
+    float opacity;
+    float time = 0.0f;  // where advance_particles asked it to be
+  };
   render::ScenePasses& passes_for(VkFormat format);
+  const render::ParticlePass& particle_pass_for(VkFormat format);
+  void record_particle_steps(VkCommandBuffer cmd);
+  render::Overlay particle_overlay(VkFormat format);
   SizedTargets& targets_for(VkExtent2D extent);
   void replace_scene(Scene scene);
   // Runs a public call: refuses every call once the device is lost, and notes the loss.
@@ -189,6 +217,8 @@ class Renderer {
   std::unique_ptr<SizedTargets> targets_;
   VkExtent2D targets_extent_{0, 0};
   std::unique_ptr<render::OffscreenRenderer> offscreen_;
+  std::vector<Emitter> emitters_;
+  std::map<VkFormat, std::unique_ptr<render::ParticlePass>> particle_passes_;
 };
 
 }  // namespace versor
