@@ -97,6 +97,10 @@ size_t Renderer::add_particles(uint32_t instance, const ParticleSettings& settin
   return guarded([&] {
     if (!std::isfinite(color.r + color.g + color.b + opacity))
       throw Error("Renderer::add_particles: the colour and opacity must be finite numbers");
+    // The current pose, which a skinned or morphed instance is baked from; no frame may still
+    // read the per-frame data this rewrites.
+    context_->wait_idle("before adding particles");
+    gpu_scene_->update_frame(scene_, {64, 64}, options_.view);
     emitters_.push_back(Emitter{std::make_unique<render::SurfaceParticles>(
                                     *context_, *gpu_scene_, scene_, instance, settings),
                                 color, opacity});

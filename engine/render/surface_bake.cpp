@@ -34,6 +34,9 @@ gpu::GraphicsPipelineDesc bake_desc(const gpu::ShaderModule& vertex,
 }
 
 constexpr VkPipelineStageFlags2 kColorOutput = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT |
+                                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                                           VK_PIPELINE_STAGE_2_COPY_BIT;
 
 }  // namespace
 
@@ -66,56 +69,60 @@ BakedSurface SurfaceBaker::bake(const GpuScene& scene, uint32_t instance, VkExte
   BakedSurface baked{bake_target(context_, extent, "baked position"),
                      bake_target(context_, extent, "baked orientation"),
                      bake_target(context_, extent, "baked texel area", kAreaFormat), extent, uv};
-  const GpuDraw& draw = scene.draws()[instance];
-  const GpuMesh& mesh = scene.meshes()[draw.mesh];
   gpu::submit_and_wait(
       context_, "baking instance " + std::to_string(instance) + " of scene '" + scene.name() + "'",
-      [&](VkCommandBuffer cmd) {
-        std::vector<VkRenderingAttachmentInfo> colors;
-        for (const gpu::Image* target : {&baked.position, &baked.orientation, &baked.area}) {
-          gpu::transition_image(
-              cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE,
-                    kColorOutput, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-          VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-          color.imageView = target->view();
-          color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-          color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;  // zero: no surface
-          color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-          colors.push_back(color);
-        }
-        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        rendering.renderArea = {{0, 0}, extent};
-        rendering.layerCount = 1;
-        rendering.colorAttachmentCount = uint32_t(colors.size());
-        rendering.pColorAttachments = colors.data();
-        vkCmdBeginRendering(cmd, &rendering);
-        const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
-                                  0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, extent};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-        quat_draw_descriptors(scene, draw, scene.material_textures()[draw.constants.material_index])
-            .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
-        const shader::GpuBakeConstants constants{draw.constants, vec4(uv.min, uv.max)};
-        vkCmdPushConstants(cmd, layout_.handle(),
-                           VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(constants), &constants);
-        vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
-        vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
-        vkCmdEndRendering(cmd);
-        for (const gpu::Image* target : {&baked.position, &baked.orientation, &baked.area}) {
-          gpu::transition_image(
-              cmd,
-              {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-               kColorOutput, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-               VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-        }
-      });
+      [&](VkCommandBuffer cmd) { record(cmd, scene, instance, baked); });
   return baked;
+}
+
+void SurfaceBaker::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t instance,
+                          const BakedSurface& baked) const {
+  const VkExtent2D extent = baked.extent;
+  const UvRect uv = baked.uv;
+  const GpuDraw& draw = scene.draws()[instance];
+  const GpuMesh& mesh = scene.meshes()[draw.mesh];
+  std::vector<VkRenderingAttachmentInfo> colors;
+  for (const gpu::Image* image : {&baked.position, &baked.orientation, &baked.area}) {
+    // The contents are not kept; earlier reads (fragment, compute, copy) come first.
+    gpu::transition_image(
+        cmd, {image->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kReaders, VK_ACCESS_2_NONE, kColorOutput,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = image->view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;  // zero: no surface
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    colors.push_back(color);
+  }
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = uint32_t(colors.size());
+  rendering.pColorAttachments = colors.data();
+  vkCmdBeginRendering(cmd, &rendering);
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  quat_draw_descriptors(scene, draw, scene.material_textures()[draw.constants.material_index])
+      .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+  const shader::GpuBakeConstants constants{draw.constants, vec4(uv.min, uv.max)};
+  vkCmdPushConstants(cmd, layout_.handle(),
+                     VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                     sizeof(constants), &constants);
+  vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
+  vkCmdDrawIndexed(cmd, mesh.index_count, 1, 0, 0, 0);
+  vkCmdEndRendering(cmd);
+  for (const gpu::Image* target : {&baked.position, &baked.orientation, &baked.area}) {
+    gpu::transition_image(
+        cmd, {target->handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorOutput,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+  }
 }
 
 BakedTexels SurfaceBaker::read_back(const BakedSurface& baked) const {

@@ -19,27 +19,42 @@ std::string describe(const Scene& scene, uint32_t instance) {
   return "particles on instance " + std::to_string(instance) + " of scene '" + scene.name + "'";
 }
 
-BakedSurface bake_emitter(gpu::Context& context, const GpuScene& scene, const Scene& source,
-                          uint32_t instance, VkExtent2D extent) {
-  if (instance >= source.instances.size())
-    throw Error(describe(source, instance) + ": the scene has " +
-                std::to_string(source.instances.size()) + " instances");
-  const Mesh& mesh = source.meshes[source.instances[instance].mesh];
-  if (mesh.uvs.empty())
-    throw Error(describe(source, instance) + ": mesh '" + mesh.name +
-                "' has no TEXCOORD_0, so it has no surface bake to emit from");
-  return SurfaceBaker(context).bake(scene, instance, extent, uv_bounds(mesh));
-}
-
 }  // namespace
+
+BakedSurface SurfaceParticles::first_bake(const Scene& source, VkExtent2D extent) const {
+  if (instance_ >= source.instances.size() || instance_ >= scene_.draws().size())
+    throw Error(describe(source, instance_) + ": the scene has " +
+                std::to_string(source.instances.size()) + " instances");
+  const Mesh& mesh = source.meshes[source.instances[instance_].mesh];
+  if (mesh.uvs.empty())
+    throw Error(describe(source, instance_) + ": mesh '" + mesh.name +
+                "' has no TEXCOORD_0, so it has no surface bake to emit from");
+  BakedSurface baked = baker_.bake(scene_, instance_, extent, uv_bounds(mesh));
+  if (deforming_) {
+    gpu::submit_and_wait(context_, "baking the pose of " + describe(source, instance_),
+                         [&](VkCommandBuffer cmd) {
+                           morph_.record(cmd, scene_);
+                           skinning_.record(cmd, scene_, TangentPath::quat);
+                           baker_.record(cmd, scene_, instance_, baked);
+                         });
+  }
+  return baked;
+}
 
 SurfaceParticles::SurfaceParticles(gpu::Context& context, const GpuScene& scene,
                                    const Scene& source, uint32_t instance,
                                    const ParticleSettings& settings, VkExtent2D bake_extent)
     : context_(context),
+      scene_(scene),
+      instance_(instance),
+      deforming_(instance < scene.draws().size() &&
+                 (scene.draws()[instance].skinned >= 0 || scene.draws()[instance].morphed >= 0)),
       settings_(settings),
-      baked_(bake_emitter(context, scene, source, instance, bake_extent)),
-      distribution_(area_distribution(SurfaceBaker(context).read_back(baked_).area)),
+      baker_(context),
+      morph_(context),
+      skinning_(context),
+      baked_(first_bake(source, bake_extent)),
+      distribution_(area_distribution(baker_.read_back(baked_).area)),
       tables_(SurfaceSampler(context).upload(distribution_, describe(source, instance))),
       particles_(context,
                  VkDeviceSize(std::max(settings.capacity, 1u)) * sizeof(shader::GpuParticle),
@@ -74,6 +89,12 @@ void SurfaceParticles::record_until(VkCommandBuffer cmd, float time) {
   // (A time a hair under a whole number of steps, as 0.5 / float(1 / 60.0) is, counts that step.)
   const uint64_t target = uint64_t(std::floor(double(time) / double(settings_.time_step) + 1e-3));
   if (target <= steps_) return;
+  if (deforming_) {
+    // The pose of this frame: its morph and skinning outputs, then the surface baked from them.
+    morph_.record(cmd, scene_);
+    skinning_.record(cmd, scene_, TangentPath::quat);
+    baker_.record(cmd, scene_, instance_, baked_);
+  }
   gpu::DescriptorPush push;
   push.buffer(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, tables_.texels.handle())
       .buffer(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, tables_.cumulative.handle())

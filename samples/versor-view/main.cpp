@@ -395,6 +395,8 @@ int main(int argc, char** argv) {
       versor::render::Overlay overlay;
       if (options.particles) {
         const uint32_t emitter = emitter_instance(scene, options.emitter, options.file.empty());
+        // The frame's pose, which a skinned or morphed emitter is baked from.
+        gpu_scene.update_frame(scene, {options.width, options.height}, options.view);
         particles = std::make_unique<versor::render::SurfaceParticles>(
             context, gpu_scene, scene, emitter, versor::ParticleSettings{});
         versor::gpu::submit_and_wait(context, "stepping the particles", [&](VkCommandBuffer cmd) {

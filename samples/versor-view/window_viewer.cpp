@@ -188,6 +188,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     std::unique_ptr<versor::render::ParticlePass> particle_pass;
     double particle_time = 0.0;
     if (options.particles_emitter >= 0) {
+      // The first pose, which a skinned or morphed emitter is baked from.
+      gpu_scene.update_frame(scene, swapchain->extent(), options.view);
       particles = std::make_unique<versor::render::SurfaceParticles>(
           context, gpu_scene, scene, uint32_t(options.particles_emitter),
           versor::ParticleSettings{});

@@ -14,10 +14,13 @@
 #include "readback.h"
 #include "shared/particles.h"
 #include "versor/error.h"
+#include "versor/geometry/compact_vertices.h"
+#include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/render/particle_pass.h"
 #include "versor/render/surface_particles.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 
 namespace versor::render {
@@ -171,6 +174,74 @@ TEST_F(ParticlesTest, ForwardAndDeferredDrawTheSameParticles) {
               paths.summary(kAgreement).c_str(), drawn.summary(kAgreement).c_str());
   EXPECT_TRUE(paths.passed);
   EXPECT_FALSE(drawn.passed) << "the particles are not drawn";
+}
+
+// The distance from p to the nearest triangle face of a mesh given by its world positions, or to
+// its nearest vertex when that is nearer.
+float distance_to_mesh(const vec3& p, const std::vector<vec3>& positions,
+                       const std::vector<uint32_t>& indices) {
+  float best = 1e30f;
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const vec3 a = positions[indices[t]], b = positions[indices[t + 1]],
+               c = positions[indices[t + 2]];
+    const vec3 n = glm::cross(b - a, c - a);
+    const float n2 = glm::dot(n, n);
+    if (n2 == 0.0f) continue;
+    const vec3 q = p - glm::dot(p - a, n) / n2 * n;
+    const float w1 = glm::dot(glm::cross(q - a, c - a), n) / n2;
+    const float w2 = glm::dot(glm::cross(b - a, q - a), n) / n2;
+    if (w1 < -1e-3f || w2 < -1e-3f || w1 + w2 > 1.001f) continue;
+    best = std::min(best, std::abs(glm::dot(p - a, n)) / std::sqrt(n2));
+  }
+  // Over no triangle's face: as far as the nearest vertex (a bound from above, enough here).
+  for (const vec3& v : positions) best = std::min(best, glm::length(p - v));
+  return best;
+}
+
+// On a skinned mesh the particles leave the surface where the current pose puts it: the skinned
+// tube at 1 s of its animation and at 2 s, particles that do not move (no speed, no gravity), and
+// each step's new particles against the CPU's dual-quaternion skinning of the same pose.
+TEST_F(ParticlesTest, ParticlesLeaveASkinnedSurfaceWhereThePosePutsIt) {
+  Scene scene = make_skinned_tube_scene(31, 16, 8);
+  GpuScene gpu_scene(context(), scene);
+  ParticleSettings s = settings();
+  s.speed = 0.0f;
+  s.gravity = vec3(0.0f);
+  s.ground = vec4(0.0f);
+  s.rate = 600.0f;  // 10 a step
+  pose_scene(scene, 0, 1.0f);
+  gpu_scene.update_frame(scene, {64, 64});
+  SurfaceParticles particles(context(), gpu_scene, scene, 0, s);
+  ASSERT_TRUE(particles.follows_pose());
+  const Mesh& mesh = scene.meshes[0];
+  const Mesh decoded = decode_compact_vertices(mesh, compact_vertices(mesh));
+  const auto check_step = [&](float time, uint32_t first_slot, const char* label) {
+    const std::vector<Particle> now = run_on_gpu(context(), particles, time);
+    const std::vector<vec3> posed =
+        skin_dual_quaternion(decoded, bone_spatials(scene, scene.skins[0])).positions;
+    Bounds box{posed[0], posed[0]};
+    for (const vec3& p : posed) box = {glm::min(box.min, p), glm::max(box.max, p)};
+    const float size = glm::length(box.max - box.min);
+    float worst = 0.0f;
+    for (uint32_t i = first_slot; i < first_slot + 10; ++i)
+      worst = std::max(worst, distance_to_mesh(now[i].position, posed, mesh.indices));
+    // And from the rest pose's surface, which a bake that did not follow the pose would give.
+    float from_rest = 0.0f;
+    for (uint32_t i = first_slot; i < first_slot + 10; ++i)
+      from_rest =
+          std::max(from_rest, distance_to_mesh(now[i].position, decoded.positions, mesh.indices));
+    std::printf(
+        "%s: new particles at most %.2e of the tube's size from its CPU-skinned surface "
+        "(%.2e from the rest pose's)\n",
+        label, double(worst / size), double(from_rest / size));
+    EXPECT_GT(from_rest / size, 1e-2f) << label << ": the pose does not move the surface enough";
+    return worst / size;
+  };
+  EXPECT_LT(check_step(1.0f / 60.0f, 0, "pose at 1 s"), 1e-4f);
+  // The next pose: the new step's particles are on it, the first step's stay where they were.
+  pose_scene(scene, 0, 2.0f);
+  gpu_scene.update_frame(scene, {64, 64});
+  EXPECT_LT(check_step(2.0f / 60.0f, 10, "pose at 2 s"), 1e-4f);
 }
 
 TEST_F(ParticlesTest, BadEmittersAreRefusedWithAMessage) {

@@ -149,7 +149,8 @@ class Renderer {
   // Particles streaming off instance `instance`'s surface (its TEXCOORD_0 bake, uniformly by
   // area; docs/particles-and-fur.md), drawn over every frame in `color` (linear RGB) and `opacity`
   // (under 1: blended, without depth writes) from now on. Returns the emitter's index. The
-  // surface is baked where the instance is now. Emitters go with the scene when load_scene or
+  // surface is baked where the instance is now, a skinned or morphed one again from each frame's
+  // pose. Waits for the GPU. Emitters go with the scene when load_scene or
   // set_scene replaces it, and stay through scene_changed. Throws versor::Error naming the
   // instance when there is no such instance, its mesh has no TEXCOORD_0 or no texel of its bake
   // is covered, or the settings are not usable (capacity 0, time step not positive); nothing is

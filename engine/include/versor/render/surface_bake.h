@@ -60,6 +60,15 @@ class SurfaceBaker {
   BakedSurface bake(const GpuScene& scene, uint32_t instance, VkExtent2D extent,
                     UvRect uv = {}) const;
 
+  // Records a bake of instance `instance` into `target`'s images again (of the size and UV
+  // rectangle it was made with), from what the instance's draws read now: for a skinned or
+  // morphed instance, the skinning and morph passes' outputs, so that after those passes the
+  // bake is of the current pose. The images end in SHADER_READ_ONLY_OPTIMAL, their writes
+  // visible to fragment and compute reads. Precondition: `target` came from bake() on this
+  // scene's instance; no earlier work still reads it without a barrier this recording makes.
+  void record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t instance,
+              const BakedSurface& target) const;
+
   // Copies a bake back to the CPU (waits for the GPU).
   BakedTexels read_back(const BakedSurface& baked) const;
 

@@ -2,7 +2,9 @@
 // distribution uploaded (SurfaceSampler), and the particles of ParticleSettings stepped in
 // compute at the settings' fixed time step (shaders/particles_emit and particles_step.comp.glsl;
 // the CPU twin is engine/scene/particle_simulation.h). Stepping to a time runs every step up to
-// it, so a picture at time T is the same every run.
+// it, so a picture at time T is the same every run. A skinned or morphed instance is baked again
+// before each run of steps, from its current pose (its own morph and skinning dispatches, then the
+// bake), so that particles leave the surface where it is; its area table stays the first bake's.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -12,6 +14,8 @@
 #include "versor/gpu/shader.h"
 #include "versor/gpu/texture.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/morph_pass.h"
+#include "versor/render/skinning_pass.h"
 #include "versor/render/surface_bake.h"
 #include "versor/render/surface_sampler.h"
 #include "versor/scene/particle_simulation.h"
@@ -21,6 +25,8 @@ namespace versor::render {
 class SurfaceParticles {
  public:
   // Bakes instance `instance` of `scene` at `bake_extent` over its mesh's UV range and waits.
+  // `scene` must outlive this object (a deforming instance is baked again from it); for a
+  // skinned or morphed instance its update_frame must have written a pose first.
   // Throws versor::Error naming the scene and the instance when the instance does not exist, its
   // mesh has no TEXCOORD_0 (nothing to bake), its bake covers no texel, or the capacity is 0.
   SurfaceParticles(gpu::Context& context, const GpuScene& scene, const Scene& source,
@@ -29,7 +35,8 @@ class SurfaceParticles {
 
   // Records the steps that bring the simulation to `time` seconds after it started (none when it
   // is there or past it; a simulation never runs backwards). The particle buffer is then ready
-  // for compute and vertex stages.
+  // for compute and vertex stages. For a skinned or morphed instance, precondition: the scene's
+  // update_frame wrote this frame's pose (bones, weights).
   void record_until(VkCommandBuffer cmd, float time);
 
   const gpu::Buffer& particles() const { return particles_; }
@@ -37,10 +44,20 @@ class SurfaceParticles {
   const BakedSurface& baked() const { return baked_; }
   const AreaDistribution& distribution() const { return distribution_; }
   uint64_t steps() const { return steps_; }
+  bool follows_pose() const { return deforming_; }
 
  private:
+  // The first bake (for a deforming instance, of the pose update_frame last wrote).
+  BakedSurface first_bake(const Scene& source, VkExtent2D extent) const;
+
   gpu::Context& context_;
+  const GpuScene& scene_;
+  uint32_t instance_;
+  bool deforming_;  // skinned or morphed: baked again from each pose
   ParticleSettings settings_;
+  SurfaceBaker baker_;
+  MorphPass morph_;
+  SkinningPass skinning_;
   BakedSurface baked_;
   AreaDistribution distribution_;
   SurfaceDistribution tables_;
