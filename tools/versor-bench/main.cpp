@@ -77,7 +77,8 @@ lights cast.
 
 particles: GPU particles streaming off the default scene's torus at 65,536, 262,144 and
 1,048,576 live particles: one simulation step and drawing them over a frame, as particles per
-millisecond (--short: 4,096).
+millisecond (--short: 4,096); what re-baking a skinned emitter every frame costs (the built-in
+tube and CesiumMan).
 
 soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
 models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints
@@ -299,7 +300,8 @@ int main(int argc, char** argv) {
     if (benchmark == "materials")
       return finish(versor::bench::run_materials(context, assets, {width, height}, frames));
     if (benchmark == "particles")
-      return finish(versor::bench::run_particles(context, {width, height}, frames, short_run));
+      return finish(
+          versor::bench::run_particles(context, assets, {width, height}, frames, short_run));
     if (benchmark == "shadows")
       return finish(versor::bench::run_shadows(context, {width, height}, frames));
     if (benchmark == "soak")

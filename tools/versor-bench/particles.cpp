@@ -2,14 +2,19 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 #include "measurements.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/render/particle_pass.h"
+#include "versor/render/skinning_pass.h"
+#include "versor/render/surface_bake.h"
 #include "versor/render/surface_particles.h"
+#include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
+#include "versor/scene/gltf_import.h"
 
 namespace versor::bench {
 
@@ -34,7 +39,8 @@ uint32_t live_particles(gpu::Context& context, const render::SurfaceParticles& p
 
 }  // namespace
 
-int run_particles(gpu::Context& context, VkExtent2D size, int frames, bool short_run) {
+int run_particles(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
+                  int frames, bool short_run) {
   const Scene scene = make_default_scene();
   render::GpuScene gpu_scene(context, scene);
   render::OffscreenRenderer renderer(context, size);
@@ -80,6 +86,54 @@ int run_particles(gpu::Context& context, VkExtent2D size, int frames, bool short
     const uint32_t live = live_particles(context, particles);
     std::printf("| %u | %u | %.2f | %.0f | %.2f | %.2f | %.0f |\n", capacity, live, st,
                 double(live) / st, wo, w, double(live) / std::max(w - wo, 1e-3));
+  }
+  // The bake a skinned emitter repeats every frame: its morph and skinning dispatches and the
+  // bake itself, on CesiumMan (walking) and the built-in tube, against the skinning alone.
+  std::printf(
+      "\nre-baking a skinned emitter every frame (skinning, then the bake, 512x512), median GPU "
+      "time of %d frames\n\n| mesh | vertices | skinning (ms) | skinning + bake (ms) | bake "
+      "(ms) |\n|---|---|---|---|---|\n",
+      frames);
+  struct Skinned {
+    const char* name;
+    Scene scene;
+  };
+  std::vector<Skinned> skinned;
+  skinned.push_back({"skinned tube (built in)", make_skinned_tube_scene(63, 32, 8)});
+  if (!short_run && std::filesystem::exists(assets / "CesiumMan/CesiumMan.glb")) {
+    ImportOptions options;
+    options.decode_images = false;
+    skinned.push_back({"CesiumMan", import_gltf(assets / "CesiumMan/CesiumMan.glb", options)});
+  }
+  for (Skinned& model : skinned) {
+    Scene& sc = model.scene;
+    if (!sc.animations.empty()) pose_scene(sc, 0, 0.5f);
+    render::GpuScene gpu(context, sc);
+    gpu.update_frame(sc, size);
+    uint32_t instance = 0;
+    while (instance < gpu.draws().size() && gpu.draws()[instance].skinned < 0) ++instance;
+    if (instance == gpu.draws().size()) continue;
+    ParticleSettings s;
+    s.capacity = 1024;
+    render::SurfaceParticles emitter(context, gpu, sc, instance, s);
+    const render::SkinningPass skinning(context);
+    const render::SurfaceBaker baker(context);
+    std::vector<double> skin_only, rebake;
+    for (int f = -1; f < frames; ++f) {
+      const double a = timer.measure_ms("skinning", [&](VkCommandBuffer cmd) {
+        skinning.record(cmd, gpu, render::TangentPath::quat);
+      });
+      const double b = timer.measure_ms("skinning and the bake", [&](VkCommandBuffer cmd) {
+        skinning.record(cmd, gpu, render::TangentPath::quat);
+        baker.record(cmd, gpu, instance, emitter.baked());
+      });
+      if (f < 0) continue;
+      skin_only.push_back(a);
+      rebake.push_back(b);
+    }
+    const double a = median(skin_only), b = median(rebake);
+    std::printf("| %s | %zu | %.2f | %.2f | %.2f |\n", model.name,
+                sc.meshes[sc.instances[instance].mesh].vertex_count(), a, b, b - a);
   }
   return 0;
 }
