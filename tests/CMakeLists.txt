@@ -149,6 +149,8 @@ if(DEFINED ENV{VERSOR_ASSETS})
 else()
   set(VERSOR_GOLDEN_ASSETS ${VERSOR_DEFAULT_ASSETS})
 endif()
+# The particles sample: CesiumMan walking, particles streaming off his skinned surface.
+versor_add_golden(particles_cesium_man PROGRAM versor-particles ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --time 1.0)
 set(VERSOR_GOLDEN_MODELS
   Avocado/Avocado.gltf Box/Box.glb BoxTextured/BoxTextured.glb CesiumMan/CesiumMan.glb Duck/Duck.glb
   FlightHelmet/FlightHelmet.gltf Fox/Fox.glb MultiUVTest/MultiUVTest.glb NegativeScaleTest/NegativeScaleTest.glb
@@ -345,6 +347,8 @@ set_tests_properties(install.out_of_tree_consumer PROPERTIES
 # The embedding samples answer --help too.
 versor_add_run(cli.embed_window_help 0 "usage: versor-embed-window" versor-embed-window --help)
 versor_add_run(cli.embed_composite_help 0 "usage: versor-embed-composite" versor-embed-composite --help)
+versor_add_run(cli.particles_help 0 "usage: versor-particles" versor-particles --help)
+versor_add_run(cli.particles_bad_model 2 "versor-particles: .*no-such-model.glb" versor-particles no-such-model.glb)
 
 # The full-path mutation campaign (tests/mutation): mutants of real glTF and .vsr files through
 # load, validation, upload, posing and a frame in both pipelines. It runs in the sanitizer build

@@ -1,0 +1,119 @@
+// Particles through the embedding API: streaming off the built-in default scene's torus, or off a
+// model's first skinned instance (else its first with TEXCOORD_0) while its first animation plays,
+// as off CesiumMan walking. Headless: one PNG at --time T, or --frames N of them 1/30 s apart
+// into --out-dir. The simulation runs in fixed steps from a fixed seed, so every run writes the
+// same pictures.
+//   versor-particles [MODEL.gltf|.glb] [--time T | --frames N --out-dir DIR] [--out F.png]
+//                    [--validation]
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "versor/error.h"
+#include "versor/renderer.h"
+
+namespace {
+
+constexpr VkExtent2D kSize{640, 360};
+
+// The instance the particles come from.
+uint32_t emitter_of(const versor::Scene& scene, bool built_in) {
+  if (built_in) return 1;  // the default scene's torus
+  for (uint32_t i = 0; i < scene.instances.size(); ++i)
+    if (scene.instances[i].skin >= 0) return i;
+  for (uint32_t i = 0; i < scene.instances.size(); ++i)
+    if (!scene.meshes[scene.instances[i].mesh].uvs.empty()) return i;
+  throw versor::Error("scene '" + scene.name + "' has no instance with TEXCOORD_0 to emit from");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model, out = "particles.png", out_dir;
+  float time = 1.5f;
+  int frames = 0;
+  versor::RendererOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--help") {
+      std::printf(
+          "usage: versor-particles [MODEL.gltf|.glb] [--time T | --frames N --out-dir DIR] "
+          "[--out F.png] [--validation]\n\n"
+          "Particles streaming off the default scene's torus (or off the model's first skinned\n"
+          "instance, its first animation playing), through versor::Renderer::add_particles.\n"
+          "--time T: one picture T seconds in (default 1.5) to --out (default particles.png);\n"
+          "--frames N: N pictures 1/30 s apart into --out-dir as frame_0000.png, ...\n");
+      return 0;
+    } else if (arg == "--out" && has_value) {
+      out = argv[++i];
+    } else if (arg == "--out-dir" && has_value) {
+      out_dir = argv[++i];
+    } else if (arg == "--time" && has_value) {
+      char* end = nullptr;
+      time = std::strtof(argv[++i], &end);
+      if (*end != '\0' || !(time >= 0.0f)) {
+        std::fprintf(stderr, "versor-particles: --time wants seconds, got '%s'\n", argv[i]);
+        return 1;
+      }
+    } else if (arg == "--frames" && has_value) {
+      frames = std::atoi(argv[++i]);
+      if (frames < 1) {
+        std::fprintf(stderr, "versor-particles: --frames wants a positive count\n");
+        return 1;
+      }
+    } else if (arg == "--validation") {
+      options.validation = true;
+    } else if (arg == "--headless") {  // always headless; accepted as versor-view accepts it
+    } else if (!arg.empty() && arg[0] != '-') {
+      model = arg;
+    } else {
+      std::fprintf(stderr, "versor-particles: unknown option '%s' (see --help)\n", arg.c_str());
+      return 1;
+    }
+  }
+  if (frames > 0 && out_dir.empty()) {
+    std::fprintf(stderr, "versor-particles: --frames needs --out-dir\n");
+    return 1;
+  }
+  try {
+    versor::Renderer renderer(options);
+    if (!model.empty()) renderer.load_scene(model);
+    const uint32_t emitter = emitter_of(renderer.scene(), model.empty());
+    versor::ParticleSettings settings;
+    settings.capacity = 32768;
+    settings.rate = 8000.0f;
+    settings.size = model.empty() ? 0.03f : 0.01f;
+    renderer.add_particles(emitter, settings);
+    const bool animated = !renderer.scene().animations.empty();
+    const auto picture_at = [&](float t) {
+      if (animated) renderer.pose(0, t);
+      renderer.advance_particles(t);
+      return renderer.render_image(kSize);
+    };
+    if (frames > 0) {
+      std::filesystem::create_directories(out_dir);
+      for (int f = 0; f < frames; ++f) {
+        char name[32];
+        std::snprintf(name, sizeof(name), "frame_%04d.png", f);
+        versor::gpu::write_png(std::filesystem::path(out_dir) / name, picture_at(float(f) / 30.0f));
+      }
+      std::printf("wrote %d frames to %s: particles off instance %u\n", frames, out_dir.c_str(),
+                  emitter);
+    } else {
+      versor::gpu::write_png(out, picture_at(time));
+      std::printf("wrote %s: particles off instance %u, %.2f s in\n", out.c_str(), emitter,
+                  double(time));
+    }
+    versor::gpu::Context& context = renderer.context();
+    if (context.validation_enabled()) {
+      std::printf("validation: %zu message(s)\n", context.validation_log().count());
+      if (context.validation_log().count() > 0) return 3;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "versor-particles: %s\n", e.what());
+    return 2;
+  }
+}
