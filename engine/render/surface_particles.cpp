@@ -13,7 +13,6 @@ namespace {
 
 constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 std::string describe(const Scene& scene, uint32_t instance) {
   return "particles on instance " + std::to_string(instance) + " of scene '" + scene.name + "'";
@@ -63,12 +62,7 @@ SurfaceParticles::SurfaceParticles(gpu::Context& context, const GpuScene& scene,
                  gpu::MemoryUsage::device_local, describe(source, instance)),
       emit_shader_(context, "particles_emit.comp"),
       step_shader_(context, "particles_step.comp"),
-      layout_(context,
-              {{VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, kCompute},
-               {VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, kCompute},
-               {VERSOR_SURFACE_SAMPLING_BINDING_POSITION, kSampled, kCompute},
-               {VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, kSampled, kCompute},
-               {VERSOR_PARTICLES_BINDING_PARTICLES, kStorage, kCompute}},
+      layout_(context, surface_sampling_bindings(VERSOR_PARTICLES_BINDING_PARTICLES),
               sizeof(shader::GpuParticleStep), kCompute),
       emit_(context, layout_, emit_shader_, "particle emission"),
       step_(context, layout_, step_shader_, "particle motion"),
@@ -96,12 +90,7 @@ void SurfaceParticles::record_until(VkCommandBuffer cmd, float time) {
     baker_.record(cmd, scene_, instance_, baked_);
   }
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, tables_.texels.handle())
-      .buffer(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, tables_.cumulative.handle())
-      .image(VERSOR_SURFACE_SAMPLING_BINDING_POSITION, baked_.position.view(),
-             texel_sampler_.handle())
-      .image(VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, baked_.orientation.view(),
-             texel_sampler_.handle())
+  push_surface_sampling(push, baked_, tables_, texel_sampler_.handle())
       .buffer(VERSOR_PARTICLES_BINDING_PARTICLES, kStorage, particles_.handle());
   const auto barrier = [&] {
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,

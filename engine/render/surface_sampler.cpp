@@ -14,15 +14,26 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 }  // namespace
 
+std::vector<gpu::DescriptorBinding> surface_sampling_bindings(uint32_t output_binding) {
+  return {{VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, kCompute},
+          {VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, kCompute},
+          {VERSOR_SURFACE_SAMPLING_BINDING_POSITION, kSampled, kCompute},
+          {VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, kSampled, kCompute},
+          {output_binding, kStorage, kCompute}};
+}
+
+gpu::DescriptorPush& push_surface_sampling(gpu::DescriptorPush& push, const BakedSurface& baked,
+                                           const SurfaceDistribution& tables, VkSampler sampler) {
+  return push.buffer(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, tables.texels.handle())
+      .buffer(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, tables.cumulative.handle())
+      .image(VERSOR_SURFACE_SAMPLING_BINDING_POSITION, baked.position.view(), sampler)
+      .image(VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, baked.orientation.view(), sampler);
+}
+
 SurfaceSampler::SurfaceSampler(gpu::Context& context)
     : context_(context),
       shader_(context, "surface_samples.comp"),
-      layout_(context,
-              {{VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, kCompute},
-               {VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, kCompute},
-               {VERSOR_SURFACE_SAMPLING_BINDING_POSITION, kSampled, kCompute},
-               {VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, kSampled, kCompute},
-               {VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES, kStorage, kCompute}},
+      layout_(context, surface_sampling_bindings(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES),
               sizeof(shader::GpuSurfaceSamplingConstants), kCompute),
       pipeline_(context, layout_, shader_, "surface samples"),
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
@@ -47,12 +58,7 @@ void SurfaceSampler::record(VkCommandBuffer cmd, const BakedSurface& baked,
   if (count == 0) return;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, tables.texels.handle())
-      .buffer(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, tables.cumulative.handle())
-      .image(VERSOR_SURFACE_SAMPLING_BINDING_POSITION, baked.position.view(),
-             texel_sampler_.handle())
-      .image(VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, baked.orientation.view(),
-             texel_sampler_.handle())
+  push_surface_sampling(push, baked, tables, texel_sampler_.handle())
       .buffer(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES, kStorage, samples.handle());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
   const shader::GpuSurfaceSamplingConstants constants{

@@ -23,6 +23,13 @@ struct SurfaceDistribution {
   double total_area = 0.0;  // world units squared
 };
 
+// The bindings every pass that picks surface texels declares (the tables and the bake, at
+// VERSOR_SURFACE_SAMPLING_BINDING_*), plus its own storage buffer at `output_binding`.
+std::vector<gpu::DescriptorBinding> surface_sampling_bindings(uint32_t output_binding);
+// Adds the tables and the bake to `push`; the bake read through `sampler` (nearest texels).
+gpu::DescriptorPush& push_surface_sampling(gpu::DescriptorPush& push, const BakedSurface& baked,
+                                           const SurfaceDistribution& tables, VkSampler sampler);
+
 class SurfaceSampler {
  public:
   // Throws versor::Error when the shader is missing or the pipeline cannot be made.
