@@ -80,19 +80,7 @@ gpu::SamplerDesc comparison_sampler() {
 
 // The reference passes' matrix of a view: GLM's from the spatial and the same projection.
 glm::mat4 world_to_clip(const ShadowView& view) {
-  const vec4 p = view.projection;
-  glm::mat4 m(0.0f);
-  m[0][0] = p.x;
-  m[1][1] = -p.y;
-  if (p.w > 0.0f) {
-    m[2][2] = p.z;
-    m[3][2] = p.w;
-    m[3][3] = 1.0f;
-  } else {
-    m[2][3] = -1.0f;
-    m[3][2] = p.z;
-  }
-  return m * glm::inverse(model_matrix(view.light_to_world));
+  return projection_matrix(view.projection) * glm::inverse(model_matrix(view.light_to_world));
 }
 
 }  // namespace

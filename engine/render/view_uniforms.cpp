@@ -9,17 +9,11 @@
 
 namespace versor::render {
 
-namespace {
-
-// Reverse-Z, Vulkan clip space (y down): the same projection as the quaternion path's
-// project_view(), written as the usual matrix (perspective with an infinite far plane, or
-// orthographic).
-glm::mat4 projection_matrix(const Camera& camera, float aspect) {
-  const vec4 p = camera.projection_parameters(aspect);
+glm::mat4 projection_matrix(const vec4& p) {
   glm::mat4 m(0.0f);
   m[0][0] = p.x;
   m[1][1] = -p.y;
-  if (camera.orthographic) {
+  if (p.w > 0.0f) {
     m[2][2] = p.z;
     m[3][2] = p.w;
     m[3][3] = 1.0f;
@@ -29,8 +23,6 @@ glm::mat4 projection_matrix(const Camera& camera, float aspect) {
   }
   return m;
 }
-
-}  // namespace
 
 shader::GpuSpatial to_gpu(const Spatial& s) {
   return shader::GpuSpatial{to_vec4(s.rotation), vec4(s.position, s.scale)};
@@ -77,7 +69,8 @@ shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, const ViewOp
   view.camera.camera_to_world = to_gpu(scene.camera.camera_to_world);
   view.camera.projection = scene.camera.projection_parameters(aspect);
   const glm::mat4 world_to_camera = glm::inverse(model_matrix(scene.camera.camera_to_world));
-  view.view_projection = projection_matrix(scene.camera, aspect) * world_to_camera;
+  view.view_projection =
+      projection_matrix(scene.camera.projection_parameters(aspect)) * world_to_camera;
   view.inverse_view_projection = glm::inverse(view.view_projection);
   // A point for a perspective camera; for an orthographic one the direction back along the view,
   // which every surface sees the eye in (toward_eye() in lighting.glsl).

@@ -45,6 +45,11 @@ shader::GpuSpatial to_gpu(const Spatial& spatial);
 // engine would from a node's TRS (glm::mat4_cast, not the quaternion code of engine/math).
 glm::mat4 model_matrix(const Spatial& spatial);
 
+// project_view()'s four numbers as the usual matrix, for the reference passes: reverse-Z, Vulkan
+// clip space (y down); orthographic where projection.w > 0, else perspective with an infinite
+// far plane (as orthographic() in shaders/quat.glsl decides).
+glm::mat4 projection_matrix(const vec4& projection);
+
 // The view uniform for a target of `extent`, `light_count` lights in the light list (its first
 // VERSOR_FORWARD_MAX_LIGHTS copied into the uniform from `lights`).
 shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, const ViewOptions& options,
