@@ -278,9 +278,7 @@ void GpuScene::write_pose(const Scene& scene) {
   for (size_t i = 0; i < draws_.size(); ++i) {
     if (draws_[i].morphed < 0) continue;
     const Instance& instance = scene.instances[i];
-    const std::vector<float>& weights = instance.node >= 0
-                                            ? scene.nodes[size_t(instance.node)].weights
-                                            : scene.meshes[instance.mesh].target_weights;
+    const std::vector<float>& weights = morph_weights(scene, instance);
     const GpuMorphedInstance& m = morphed_[size_t(draws_[i].morphed)];
     if (weights.size() != meshes_[m.mesh].target_count)
       throw Error("scene '" + scene.name + "' instance '" + instance.name +

@@ -54,7 +54,7 @@ SurfaceParticles::SurfaceParticles(gpu::Context& context, const GpuScene& scene,
       skinning_(context),
       baked_(first_bake(source, bake_extent)),
       distribution_(area_distribution(baker_.read_back(baked_).area)),
-      tables_(SurfaceSampler(context).upload(distribution_, describe(source, instance))),
+      tables_(upload_surface_distribution(context, distribution_, describe(source, instance))),
       particles_(context,
                  VkDeviceSize(std::max(settings.capacity, 1u)) * sizeof(shader::GpuParticle),
                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |

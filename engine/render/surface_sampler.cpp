@@ -38,16 +38,17 @@ SurfaceSampler::SurfaceSampler(gpu::Context& context)
       pipeline_(context, layout_, shader_, "surface samples"),
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
 
-SurfaceDistribution SurfaceSampler::upload(const AreaDistribution& distribution,
-                                           const std::string& name) const {
+SurfaceDistribution upload_surface_distribution(gpu::Context& context,
+                                                const AreaDistribution& distribution,
+                                                const std::string& name) {
   if (distribution.texels.empty())
     throw Error(name +
                 ": no texel of the bake is covered by the surface, so nothing can be "
                 "sampled on it (does the mesh have TEXCOORD_0 inside the baked rectangle?)");
   const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  return {gpu::create_buffer_with_data(context_, std::span<const uint32_t>(distribution.texels),
+  return {gpu::create_buffer_with_data(context, std::span<const uint32_t>(distribution.texels),
                                        usage, name + " covered texels"),
-          gpu::create_buffer_with_data(context_, std::span<const uint32_t>(distribution.cumulative),
+          gpu::create_buffer_with_data(context, std::span<const uint32_t>(distribution.cumulative),
                                        usage, name + " cumulative areas"),
           uint32_t(distribution.texels.size()), distribution.total_area};
 }

@@ -35,12 +35,8 @@ void add_influences(PoseBoundsBasis& basis, const Mesh& mesh, const std::vector<
     for (int k = 0; k < 4; ++k) {
       if (!(weights[v][k] > 0.0f)) continue;
       const size_t j = joints[v][k];
-      if (j >= basis.joints.size()) {
-        basis.joints.resize(j + 1, kEmpty);
-        basis.joint_used.resize(j + 1, false);
-      }
+      if (j >= basis.joints.size()) basis.joints.resize(j + 1, kEmpty);
       grow(basis.joints[j], mesh.positions[v]);
-      basis.joint_used[j] = true;
     }
   }
 }
@@ -62,9 +58,7 @@ PoseBoundsBasis pose_bounds_basis(const Mesh& mesh) {
 
 Bounds posed_bounds(const PoseBoundsBasis& basis, const Scene& scene, const Instance& instance) {
   // Morph offsets first, in mesh space: each target adds weight x its offsets.
-  const std::vector<float>& weights = instance.node >= 0
-                                          ? scene.nodes[size_t(instance.node)].weights
-                                          : scene.meshes[instance.mesh].target_weights;
+  const std::vector<float>& weights = morph_weights(scene, instance);
   vec3 grow_min(0.0f), grow_max(0.0f);
   for (size_t t = 0; t < basis.target_offsets.size() && t < weights.size(); ++t) {
     const vec3 a = weights[t] * basis.target_offsets[t].min;
@@ -79,7 +73,7 @@ Bounds posed_bounds(const PoseBoundsBasis& basis, const Scene& scene, const Inst
     const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[size_t(instance.skin)]);
     float largest = 0.0f;
     for (size_t j = 0; j < basis.joints.size() && j < bones.size(); ++j) {
-      if (!basis.joint_used[j]) continue;
+      if (basis.joints[j].min.x > basis.joints[j].max.x) continue;  // moves no vertex
       const Bounds box = moved(morphed(basis.joints[j]), bones[j]);
       largest = std::max(largest, glm::length(box.max - box.min));
       grow(out, box);

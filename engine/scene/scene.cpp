@@ -34,6 +34,11 @@ Spatial reflected_x(const Spatial& s) {
                  vec3(-s.position.x, s.position.y, s.position.z), s.scale};
 }
 
+const std::vector<float>& morph_weights(const Scene& scene, const Instance& instance) {
+  return instance.node >= 0 ? scene.nodes[size_t(instance.node)].weights
+                            : scene.meshes[instance.mesh].target_weights;
+}
+
 std::vector<Spatial> bone_spatials(const Scene& scene, const Skin& skin) {
   std::vector<Spatial> bones(skin.joints.size());
   for (size_t j = 0; j < skin.joints.size(); ++j)

@@ -98,8 +98,7 @@ TEST_F(SurfaceSamplingTest, SamplesAreUniformByAreaOnTheMeshAndReproducible) {
   const BakedSurface baked = baker.bake(gpu_scene, 0, {1024, 512}, uv_bounds(mesh));
   const BakedTexels texels = baker.read_back(baked);
   const AreaDistribution distribution = area_distribution(texels.area);
-  const SurfaceSampler sampler(context());
-  const SurfaceDistribution tables = sampler.upload(distribution, "sphere");
+  const SurfaceDistribution tables = upload_surface_distribution(context(), distribution, "sphere");
 
   // The bake's areas add up to the mesh's world area.
   double mesh_area = 0.0;
@@ -198,8 +197,9 @@ TEST_F(SurfaceSamplingTest, SamplesAreUniformByAreaOnTheMeshAndReproducible) {
   for (size_t t = 0; t < flat.size(); ++t) flat[t] = texels.area[t] > 0.0f ? 1.0f : 0.0f;
   const AreaDistribution by_texel = area_distribution(flat);
   const ChiSquare unweighted = chi_square(
-      region_counts(sample_on_gpu(context(), baked, sampler.upload(by_texel, "sphere, by texel"),
-                                  kSeed, kCount)),
+      region_counts(sample_on_gpu(
+          context(), baked, upload_surface_distribution(context(), by_texel, "sphere, by texel"),
+          kSeed, kCount)),
       shares);
   std::printf(
       "chi-square over %zu regions: by area %.1f, by texel alone %.1f (0.1%% critical "
@@ -221,9 +221,8 @@ TEST_F(SurfaceSamplingTest, SamplesAreUniformByAreaOnTheMeshAndReproducible) {
 }
 
 TEST_F(SurfaceSamplingTest, ABakeWithNoSurfaceIsRefusedWithAMessage) {
-  const SurfaceSampler sampler(context());
   try {
-    sampler.upload(AreaDistribution{}, "empty bake");
+    upload_surface_distribution(context(), AreaDistribution{}, "empty bake");
     FAIL() << "an empty distribution was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("empty bake: no texel"), std::string::npos) << e.what();

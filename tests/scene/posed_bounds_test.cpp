@@ -27,9 +27,7 @@ void check_instance(const Scene& scene, const Instance& instance, Check& check) 
   const Bounds box = posed_bounds(pose_bounds_basis(mesh), scene, instance);
   Mesh posed = mesh;
   if (mesh.morphed()) {
-    const std::vector<float>& weights =
-        instance.node >= 0 ? scene.nodes[size_t(instance.node)].weights : mesh.target_weights;
-    Morphed m = morph(mesh, weights);
+    Morphed m = morph(mesh, morph_weights(scene, instance));
     posed.positions = m.positions;
     posed.frames = m.frames;
   }

@@ -21,9 +21,7 @@ double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene
                 const Scene& scene, render::LightingPath path, ShadingModel shading) {
   render::ViewOptions view;
   view.shading = shading;
-  render::FrameTiming t;
-  renderer.render(gpu_scene, scene, &t, render::TangentPath::quat, path, {}, view);
-  return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
+  return bench::frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat, path, {}, view);
 }
 
 }  // namespace

@@ -42,9 +42,10 @@ double GpuTimer::measure_ms(const char* what, const std::function<void(VkCommand
 }
 
 double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
-                const Scene& scene, render::TangentPath kind, render::LightingPath path) {
+                const Scene& scene, render::TangentPath kind, render::LightingPath path,
+                const render::Overlay& overlay, const render::ViewOptions& view) {
   render::FrameTiming t;
-  renderer.render(gpu_scene, scene, &t, kind, path);
+  renderer.render(gpu_scene, scene, &t, kind, path, overlay, view);
   return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
 }
 

@@ -17,9 +17,10 @@ namespace versor::bench {
 double median(std::vector<double> values);
 
 // One frame's GPU time in milliseconds (the CPU's submit-to-finish time where the device has no
-// timestamps).
+// timestamps), with `overlay` and `view` as OffscreenRenderer::render takes them.
 double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
-                const Scene& scene, render::TangentPath kind, render::LightingPath path);
+                const Scene& scene, render::TangentPath kind, render::LightingPath path,
+                const render::Overlay& overlay = {}, const render::ViewOptions& view = {});
 
 // GPU time of one recording, by timestamps (0 when the queue has none).
 class GpuTimer {

@@ -73,14 +73,14 @@ int run_particles(gpu::Context& context, const std::filesystem::path& assets, Vk
       time += s.time_step;
       const double st = timer.measure_ms(
           "a particle step", [&](VkCommandBuffer cmd) { particles.record_until(cmd, time); });
-      render::FrameTiming a, b;
-      renderer.render(gpu_scene, scene, &a);
-      renderer.render(gpu_scene, scene, &b, render::TangentPath::quat,
-                      render::LightingPath::forward, overlay);
+      const double a = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
+                                render::LightingPath::forward);
+      const double b = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
+                                render::LightingPath::forward, overlay);
       if (f < 0) continue;
       step.push_back(st);
-      without.push_back(a.gpu_ms > 0 ? a.gpu_ms : a.cpu_ms);
-      with.push_back(b.gpu_ms > 0 ? b.gpu_ms : b.cpu_ms);
+      without.push_back(a);
+      with.push_back(b);
     }
     const double st = median(step), w = median(with), wo = median(without);
     const uint32_t live = live_particles(context, particles);

@@ -19,9 +19,7 @@ double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene
                 const Scene& scene, LightingPath path, bool shadows) {
   render::ViewOptions view;
   view.shadows = shadows;
-  render::FrameTiming t;
-  renderer.render(gpu_scene, scene, &t, render::TangentPath::quat, path, {}, view);
-  return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
+  return bench::frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat, path, {}, view);
 }
 
 // Median frame times of the four variants, frames alternating, after two warm-up rounds.

@@ -23,6 +23,12 @@ struct SurfaceDistribution {
   double total_area = 0.0;  // world units squared
 };
 
+// Uploads `distribution` (area_distribution of a bake's texel areas). Throws versor::Error
+// naming `name` when no texel of the bake is covered: there is no surface to sample.
+SurfaceDistribution upload_surface_distribution(gpu::Context& context,
+                                                const AreaDistribution& distribution,
+                                                const std::string& name);
+
 // The bindings every pass that picks surface texels declares (the tables and the bake, at
 // VERSOR_SURFACE_SAMPLING_BINDING_*), plus its own storage buffer at `output_binding`.
 std::vector<gpu::DescriptorBinding> surface_sampling_bindings(uint32_t output_binding);
@@ -34,10 +40,6 @@ class SurfaceSampler {
  public:
   // Throws versor::Error when the shader is missing or the pipeline cannot be made.
   explicit SurfaceSampler(gpu::Context& context);
-
-  // Uploads `distribution` (area_distribution of the bake's texel areas). Throws versor::Error
-  // naming `name` when no texel of the bake is covered: there is no surface to sample.
-  SurfaceDistribution upload(const AreaDistribution& distribution, const std::string& name) const;
 
   // Records the computation of `count` samples for `seed` into `samples` (GpuSurfaceSample each,
   // a storage buffer of at least count * 48 bytes), readable by compute and vertex stages after.

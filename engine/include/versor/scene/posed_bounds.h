@@ -13,9 +13,10 @@ namespace versor {
 
 // What a mesh's posed bounds are made from, computed once per mesh.
 struct PoseBoundsBasis {
-  Bounds rest;                 // every vertex, in mesh space
-  std::vector<Bounds> joints;  // skinned: per joint slot, the vertices it moves (weight > 0)
-  std::vector<bool> joint_used;
+  Bounds rest;  // every vertex, in mesh space
+  // Skinned: per joint slot, the vertices it moves (weight > 0); empty (min > max) for a joint
+  // that moves none.
+  std::vector<Bounds> joints;
   std::vector<Bounds> target_offsets;  // per morph target, its position offsets
 };
 

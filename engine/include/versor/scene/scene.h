@@ -146,6 +146,10 @@ struct Scene {
 // bind-pose world to posed world. Precondition: a validated scene.
 std::vector<Spatial> bone_spatials(const Scene& scene, const Skin& skin);
 
+// The morph target weights `instance` is drawn with now: its node's (which animations set), or
+// its mesh's own when it has no node. Precondition: a validated scene.
+const std::vector<float>& morph_weights(const Scene& scene, const Instance& instance);
+
 // The one check of a scene (loaders, set_scene and the GPU upload call it before using the data).
 // Throws versor::Error naming the scene, the object and the problem when any index is out of
 // range (a node's parent, camera or light; an instance's mesh, material, node or skin; a skin's
