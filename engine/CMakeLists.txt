@@ -49,6 +49,7 @@ set(VERSOR_SCENE_SOURCES
     scene/framing.cpp
     scene/posed_bounds.cpp
     scene/shadow_views.cpp
+    scene/fur_simulation.cpp
     scene/particle_simulation.cpp
     scene/scene_file.cpp)
 
@@ -88,6 +89,9 @@ set(VERSOR_RENDER_SOURCES
     render/skinning_pass.cpp
     render/surface_bake.cpp
     render/surface_sampler.cpp
+    render/fur_pass.cpp
+    render/live_surface.cpp
+    render/surface_fur.cpp
     render/surface_particles.cpp
     render/particle_pass.cpp
     render/surface_frames_pass.cpp

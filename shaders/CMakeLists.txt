@@ -23,6 +23,10 @@ versor_compile_shaders(versor_shaders
   surface_samples.comp.glsl
   particles_emit.comp.glsl
   particles_step.comp.glsl
+  fur_step.comp.glsl
+  fur.vert.glsl
+  fur.frag.glsl
+  fur_shadow.vert.glsl
   particles.vert.glsl
   particles.frag.glsl
   gbuffer.frag.glsl

@@ -130,10 +130,10 @@ void Renderer::record_particle_steps(VkCommandBuffer cmd) {
 render::Overlay Renderer::particle_overlay(VkFormat format) {
   if (emitters_.empty()) return {};
   const render::ParticlePass& pass = particle_pass_for(format);
-  return [this, &pass](VkCommandBuffer cmd, VkExtent2D extent) {
+  return {[this, &pass](VkCommandBuffer cmd, VkExtent2D extent) {
     for (const Emitter& e : emitters_)
       pass.record(cmd, *gpu_scene_, *e.particles, e.color, e.opacity, extent);
-  };
+  }};
 }
 
 void Renderer::replace_scene(Scene scene) {

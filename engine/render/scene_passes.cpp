@@ -89,7 +89,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   if (path == LightingPath::forward) {
     morph_.record(cmd, scene);
     skinning_.record(cmd, scene, kind);
-    shadow_.record(cmd, scene, kind);
+    shadow_.record(cmd, scene, kind, overlay.cast);
     return record_forward(cmd, scene, t, kind, overlay);
   }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
@@ -105,7 +105,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   }
   morph_.record(cmd, scene);
   skinning_.record(cmd, scene, kind);
-  shadow_.record(cmd, scene, kind);
+  shadow_.record(cmd, scene, kind, overlay.cast);
   record_deferred(cmd, scene, t, kind, overlay);
 }
 
@@ -130,7 +130,7 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
   // A flat background is the clear colour; the environment needs the background pass.
   if (scene.view_options().environment_background) background_.record(cmd, scene, t.extent);
   blend_.record(cmd, scene, t.extent, kind);
-  if (overlay) overlay(cmd, t.extent);
+  if (overlay) overlay.draw(cmd, t.extent);
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
@@ -212,7 +212,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   begin_rendering(cmd, t.extent, {color}, depth);
   points_lines_.record(cmd, scene, t.extent);  // unlit, so not in the G-buffer
   blend_.record(cmd, scene, t.extent, kind);
-  if (overlay) overlay(cmd, t.extent);
+  if (overlay) overlay.draw(cmd, t.extent);
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);

@@ -40,7 +40,8 @@ ShadowPass::ShadowPass(gpu::Context& context)
       tbn_masked_(context, tbn_layout_,
                   shadow_desc(tbn_vertex_, &fragment_, "masked shadow casters (reference)")) {}
 
-void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const {
+void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind,
+                        const Casters& casters) const {
   const ShadowMaps& shadows = scene.shadows();
   const ShadowPlan& plan = shadows.plan();
   if (plan.views.empty()) return;
@@ -97,6 +98,10 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
       vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
       vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
       vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
+    }
+    if (casters) {
+      casters(cmd, v);
+      bound = VK_NULL_HANDLE;  // the casters bound their own pipeline
     }
   }
   vkCmdEndRendering(cmd);

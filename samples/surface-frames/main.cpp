@@ -158,9 +158,9 @@ int main(int argc, char** argv) {
           context, versor::render::OffscreenRenderer::kColorFormat);
       const versor::gpu::RgbaImage image =
           renderer.render(gpu_scene, scene, nullptr, versor::render::TangentPath::quat, path,
-                          [&](VkCommandBuffer cmd, VkExtent2D extent) {
+                          {[&](VkCommandBuffer cmd, VkExtent2D extent) {
                             frames.record(cmd, gpu_scene, baked, step, length, extent);
-                          });
+                          }});
       versor::gpu::write_png(out, image);
       std::printf("baked instance %u of %s into %ux%u texels in %.0f ms (with set-up)\n", instance,
                   scene.name.c_str(), bake_size, bake_size, bake_ms);

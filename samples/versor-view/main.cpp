@@ -404,7 +404,7 @@ int main(int argc, char** argv) {
         });
         particle_pass = std::make_unique<versor::render::ParticlePass>(
             context, versor::render::OffscreenRenderer::kColorFormat);
-        overlay = [&](VkCommandBuffer cmd, VkExtent2D extent) {
+        overlay.draw = [&](VkCommandBuffer cmd, VkExtent2D extent) {
           particle_pass->record(cmd, gpu_scene, *particles, versor::vec3(1.0f, 0.55f, 0.2f), 1.0f,
                                 extent);
         };

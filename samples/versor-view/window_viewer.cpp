@@ -388,7 +388,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         // that one frame never runs a long stretch of steps.
         if (!input.paused) particle_time += options.exercise ? 1.0 / 30.0 : std::min(elapsed, 0.25);
         particles->record_until(cmd, float(particle_time));
-        overlay = [&](VkCommandBuffer c, VkExtent2D e) {
+        overlay.draw = [&](VkCommandBuffer c, VkExtent2D e) {
           particle_pass->record(c, gpu_scene, *particles, versor::vec3(1.0f, 0.55f, 0.2f), 1.0f, e);
         };
       }

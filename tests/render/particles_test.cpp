@@ -159,9 +159,9 @@ TEST_F(ParticlesTest, ForwardAndDeferredDrawTheSameParticles) {
                        [&](VkCommandBuffer cmd) { particles.record_until(cmd, 1.0f); });
   OffscreenRenderer renderer(context(), {320, 240});
   const ParticlePass pass(context(), OffscreenRenderer::kColorFormat);
-  const Overlay overlay = [&](VkCommandBuffer cmd, VkExtent2D extent) {
+  const Overlay overlay{[&](VkCommandBuffer cmd, VkExtent2D extent) {
     pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
-  };
+  }};
   const auto forward =
       renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, LightingPath::forward, overlay);
   const auto deferred = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,

@@ -129,9 +129,9 @@ TEST_F(RendererTest, ParticlesAddedThroughTheApiAreDrawnAsThePassesDrawThem) {
   render::OffscreenRenderer offscreen(context(), {160, 120});
   const gpu::RgbaImage by_hand = offscreen.render(
       gpu_scene, scene, nullptr, render::TangentPath::quat, render::LightingPath::forward,
-      [&](VkCommandBuffer cmd, VkExtent2D extent) {
+      {[&](VkCommandBuffer cmd, VkExtent2D extent) {
         pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
-      });
+      }});
   EXPECT_TRUE(with.pixels == by_hand.pixels);
 
   try {

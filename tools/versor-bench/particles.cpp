@@ -64,9 +64,9 @@ int run_particles(gpu::Context& context, const std::filesystem::path& assets, Vk
     // Two seconds in: every slot alive.
     gpu::submit_and_wait(context, "filling the particles",
                          [&](VkCommandBuffer cmd) { particles.record_until(cmd, 2.0f); });
-    const render::Overlay overlay = [&](VkCommandBuffer cmd, VkExtent2D extent) {
+    const render::Overlay overlay{[&](VkCommandBuffer cmd, VkExtent2D extent) {
       pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
-    };
+    }};
     std::vector<double> step, with, without;
     float time = 2.0f;
     for (int f = -1; f < frames; ++f) {

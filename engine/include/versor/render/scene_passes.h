@@ -35,10 +35,17 @@ struct FrameTargets {
   const GBuffer* gbuffer = nullptr;
 };
 
-// Extra draws recorded into the frame after the scene, depth-tested against it (for example
-// SurfaceFramesPass, or an application's own geometry): called inside dynamic rendering on the
-// colour target and the scene's depth target (ScenePasses::kDepthFormat, reverse-Z).
-using Overlay = std::function<void(VkCommandBuffer cmd, VkExtent2D extent)>;
+// Extra draws of a frame (for example SurfaceFramesPass, particles, fur, or an application's own
+// geometry). `draw` is recorded after the scene, depth-tested against it, inside dynamic
+// rendering on the colour target and the scene's depth target (ScenePasses::kDepthFormat,
+// reverse-Z). `cast`, when set, is recorded inside the shadow pass once for each shadow view of
+// the frame, with that view's tile as viewport and scissor, to add shadow casters
+// (ShadowPass::Casters).
+struct Overlay {
+  std::function<void(VkCommandBuffer cmd, VkExtent2D extent)> draw;
+  ShadowPass::Casters cast;
+  explicit operator bool() const { return bool(draw); }
+};
 
 class ScenePasses {
  public:

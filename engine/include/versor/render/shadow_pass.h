@@ -8,6 +8,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include <functional>
+
 #include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
 #include "versor/render/gpu_scene.h"
@@ -17,11 +19,17 @@ namespace versor::render {
 
 class ShadowPass {
  public:
+  // Casters other than the scene's meshes (fur): recorded once for each shadow view `view` of
+  // the frame's plan, inside the pass's rendering with the view's tile as viewport and scissor;
+  // they bind their own pipeline (of ShadowMaps::kFormat, no colour).
+  using Casters = std::function<void(VkCommandBuffer cmd, uint32_t view)>;
+
   ShadowPass(gpu::Context& context);
 
   // Renders the atlas and leaves it ready for the lit passes' fragment and compute stages; does
   // nothing when the frame has no shadow views. Run after the morph and skinning passes.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const;
+  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind,
+              const Casters& casters = {}) const;
 
  private:
   gpu::Context& context_;

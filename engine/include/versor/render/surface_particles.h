@@ -1,10 +1,9 @@
-// One particle emitter on the GPU: an instance's surface baked once (SurfaceBaker), its area
-// distribution uploaded (SurfaceSampler), and the particles of ParticleSettings stepped in
-// compute at the settings' fixed time step (shaders/particles_emit and particles_step.comp.glsl;
-// the CPU twin is engine/scene/particle_simulation.h). Stepping to a time runs every step up to
-// it, so a picture at time T is the same every run. A skinned or morphed instance is baked again
-// before each run of steps, from its current pose (its own morph and skinning dispatches, then the
-// bake), so that particles leave the surface where it is; its area table stays the first bake's.
+// One particle emitter on the GPU: an instance's surface baked (LiveSurface) and the particles of
+// ParticleSettings stepped in compute at the settings' fixed time step (shaders/particles_emit and
+// particles_step.comp.glsl; the CPU twin is engine/scene/particle_simulation.h). Stepping to a time
+// runs every step up to it, so a picture at time T is the same every run. A skinned or morphed
+// instance is baked again before each run of steps, from its current pose, so that particles leave
+// the surface where it is.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -12,12 +11,8 @@
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
-#include "versor/gpu/texture.h"
 #include "versor/render/gpu_scene.h"
-#include "versor/render/morph_pass.h"
-#include "versor/render/skinning_pass.h"
-#include "versor/render/surface_bake.h"
-#include "versor/render/surface_sampler.h"
+#include "versor/render/live_surface.h"
 #include "versor/scene/particle_simulation.h"
 
 namespace versor::render {
@@ -41,31 +36,19 @@ class SurfaceParticles {
 
   const gpu::Buffer& particles() const { return particles_; }
   const ParticleSettings& settings() const { return settings_; }
-  const BakedSurface& baked() const { return baked_; }
-  const AreaDistribution& distribution() const { return distribution_; }
+  const BakedSurface& baked() const { return surface_.baked(); }
+  const AreaDistribution& distribution() const { return surface_.distribution(); }
   uint64_t steps() const { return steps_; }
-  bool follows_pose() const { return deforming_; }
+  bool follows_pose() const { return surface_.follows_pose(); }
 
  private:
-  // The first bake (for a deforming instance, of the pose update_frame last wrote).
-  BakedSurface first_bake(const Scene& source, VkExtent2D extent) const;
-
   gpu::Context& context_;
-  const GpuScene& scene_;
-  uint32_t instance_;
-  bool deforming_;  // skinned or morphed: baked again from each pose
   ParticleSettings settings_;
-  SurfaceBaker baker_;
-  MorphPass morph_;
-  SkinningPass skinning_;
-  BakedSurface baked_;
-  AreaDistribution distribution_;
-  SurfaceDistribution tables_;
+  LiveSurface surface_;
   gpu::Buffer particles_;
   gpu::ShaderModule emit_shader_, step_shader_;
   gpu::PipelineLayout layout_;
   gpu::LazyPipeline emit_, step_;
-  gpu::Sampler texel_sampler_;
   uint64_t steps_ = 0;
 };
 

@@ -9,8 +9,8 @@
 #include <span>
 #include <vector>
 
-#include "versor/geometry/area_distribution.h"
 #include "versor/math/quaternion.h"
+#include "versor/scene/baked_surface_view.h"
 
 namespace versor {
 
@@ -52,15 +52,6 @@ struct Particle {
   vec3 spin{0.0f};                        // angular velocity, radians per second, world
   float size = 0.0f;
   bool alive() const { return age < lifetime; }
-};
-
-// The baked surface the particles start from: per texel, row by row, the position with the
-// handedness in w and the world-to-tangent quaternion (x, y, z, w), as SurfaceBaker bakes them.
-struct BakedSurfaceView {
-  std::span<const vec4> position;
-  std::span<const vec4> orientation;
-  uint32_t width = 0;
-  const AreaDistribution* distribution = nullptr;
 };
 
 // The CPU twin: one emitter's particles, stepped as the GPU steps them.
