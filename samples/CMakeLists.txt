@@ -1,4 +1,5 @@
-add_executable(versor-view versor-view/main.cpp versor-view/window_viewer.cpp)
+add_executable(versor-view versor-view/main.cpp versor-view/surface_effects.cpp
+                           versor-view/window_viewer.cpp)
 target_link_libraries(versor-view PRIVATE versor::engine versor_cli glfw)
 versor_set_warnings(versor-view)
 

@@ -25,6 +25,13 @@ vec3 rest_local(const FurSettings& s, float length, float phase, float u) {
 
 }  // namespace
 
+FurSettings fur_for_size(float size) {
+  FurSettings s;
+  s.strands = 40000;
+  s.length = size / 25.0f;
+  return s;
+}
+
 std::vector<Strand> grow_strands(const FurSettings& settings, const BakedSurfaceView& surface) {
   assert(surface.distribution && !surface.distribution->texels.empty() && settings.segments >= 1);
   const AreaDistribution& d = *surface.distribution;

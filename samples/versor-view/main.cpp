@@ -12,6 +12,7 @@
 
 #include "command_line.h"
 #include "environment_choice.h"
+#include "surface_effects.h"
 #include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
@@ -20,7 +21,6 @@
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/render/particle_pass.h"
-#include "versor/render/surface_particles.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
@@ -81,8 +81,11 @@ options:
   --particles      particles streaming off a surface (docs/particles-and-fur.md): emitted from
                    --emitter's baked surface, uniformly by area, and simulated in fixed steps
                    from a fixed seed up to --time, so that the picture is the same every run
-  --emitter N      the instance they come from (default: the default scene's torus, else the
-                   first instance whose mesh has TEXCOORD_0)
+  --fur            fur on the same surface: strands grown uniformly by area along its baked
+                   frames, simulated in fixed steps up to --time (gravity, stiffness, damping),
+                   shaded by a strand model and casting shadows; it follows a skinned mesh
+  --emitter N      the instance they grow from (default: the default scene's torus, else the
+                   first instance whose mesh has TEXCOORD_0); alone it means --particles
   --no-hemisphere  skip the hemisphere preprocessing of a glTF file's meshes, to see what it is
                    for: interpolated quaternions (deferred, and forward with more than 4
                    lights) then go wrong across triangles whose frames are in opposite 4D
@@ -119,6 +122,7 @@ struct Options {
   int animation = 0;       // the animation to pose or play; -1: none (the rest pose)
   float time = 0.0f;       // seconds into it
   bool particles = false;  // particles streaming off --emitter's surface
+  bool fur = false;        // fur grown on --emitter's surface
   int emitter = -1;        // -1: the default scene's torus, else the first instance with UVs
 };
 
@@ -234,6 +238,8 @@ Options parse(int argc, char** argv) {
       options.animation = int(n);
     } else if (arg == "--particles") {
       options.particles = true;
+    } else if (arg == "--fur") {
+      options.fur = true;
     } else if (arg == "--emitter") {
       const std::string text = value();
       char* end = nullptr;
@@ -241,7 +247,7 @@ Options parse(int argc, char** argv) {
       if (text.empty() || *end != '\0' || n < 0 || n > 100000000)
         usage_error("--emitter wants an instance number, got '" + text + "'");
       options.emitter = int(n);
-      options.particles = true;
+      if (!options.fur) options.particles = true;
     } else if (arg == "--no-animation") {
       options.animation = -1;
     } else if (arg == "--time") {
@@ -367,9 +373,11 @@ int main(int argc, char** argv) {
       window.exercise = options.exercise;
       window.environment = options.environment;
       window.view = options.view;
-      if (options.particles)
-        window.particles_emitter =
-            int(emitter_instance(scene, options.emitter, options.file.empty()));
+      if (options.particles || options.fur) {
+        const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));
+        window.particles_on = options.particles ? on : -1;
+        window.fur_on = options.fur ? on : -1;
+      }
       return run_window(std::move(scene), window);
     }
 
@@ -389,27 +397,21 @@ int main(int argc, char** argv) {
                                           options.shadows});
       versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
       versor::render::FrameTiming timing;
-      // Particles: stepped to --time before the frame, drawn over it.
-      std::unique_ptr<versor::render::SurfaceParticles> particles;
-      std::unique_ptr<versor::render::ParticlePass> particle_pass;
+      // Particles and fur: stepped to --time before the frame, drawn over it.
+      std::unique_ptr<SurfaceEffects> effects;
       versor::render::Overlay overlay;
-      if (options.particles) {
-        const uint32_t emitter = emitter_instance(scene, options.emitter, options.file.empty());
-        // The frame's pose, which a skinned or morphed emitter is baked from.
+      if (options.particles || options.fur) {
+        const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));
+        // The frame's pose, which a skinned or morphed surface is baked from.
         gpu_scene.update_frame(scene, {options.width, options.height}, options.view);
-        particles = std::make_unique<versor::render::SurfaceParticles>(
-            context, gpu_scene, scene, emitter, versor::ParticleSettings{});
-        versor::gpu::submit_and_wait(context, "stepping the particles", [&](VkCommandBuffer cmd) {
-          particles->record_until(cmd, options.time);
-        });
-        particle_pass = std::make_unique<versor::render::ParticlePass>(
-            context, versor::render::OffscreenRenderer::kColorFormat);
-        overlay.draw = [&](VkCommandBuffer cmd, VkExtent2D extent) {
-          particle_pass->record(cmd, gpu_scene, *particles, versor::vec3(1.0f, 0.55f, 0.2f), 1.0f,
-                                extent);
-        };
-        std::printf("particles: %llu steps to %.3f s from instance %u's surface\n",
-                    (unsigned long long)particles->steps(), double(options.time), emitter);
+        effects = std::make_unique<SurfaceEffects>(
+            context, gpu_scene, scene, options.particles ? on : -1, options.fur ? on : -1,
+            versor::render::OffscreenRenderer::kColorFormat);
+        versor::gpu::submit_and_wait(
+            context, "stepping the particles and fur",
+            [&](VkCommandBuffer cmd) { effects->record_until(cmd, options.time); });
+        overlay = effects->overlay();
+        std::printf("%s, on instance %d's surface\n", effects->summary(options.time).c_str(), on);
       }
       const versor::gpu::RgbaImage image = renderer.render(
           gpu_scene, scene, &timing, options.tangents, options.path, overlay, options.view);

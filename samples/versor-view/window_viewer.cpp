@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "environment_choice.h"
+#include "surface_effects.h"
 #include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/context.h"
@@ -17,9 +18,7 @@
 #include "versor/gpu/swapchain.h"
 #include "versor/gpu/vk_check.h"
 #include "versor/render/gpu_scene.h"
-#include "versor/render/particle_pass.h"
 #include "versor/render/scene_passes.h"
-#include "versor/render/surface_particles.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/framing.h"
 
@@ -183,17 +182,15 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         context, scene, load_environment(context, options.environment),
         versor::render::GpuSceneOptions{options.vertex_format, false, options.shadows});
     versor::render::ScenePasses passes(context, swapchain->format());
-    // Particles (--particles): stepped to the viewer's particle clock each frame, drawn over it.
-    std::unique_ptr<versor::render::SurfaceParticles> particles;
-    std::unique_ptr<versor::render::ParticlePass> particle_pass;
+    // Particles and fur (--particles, --fur): stepped to the viewer's own clock each frame,
+    // drawn over it.
+    std::unique_ptr<SurfaceEffects> effects;
     double particle_time = 0.0;
-    if (options.particles_emitter >= 0) {
-      // The first pose, which a skinned or morphed emitter is baked from.
+    if (options.particles_on >= 0 || options.fur_on >= 0) {
+      // The first pose, which a skinned or morphed surface is baked from.
       gpu_scene.update_frame(scene, swapchain->extent(), options.view);
-      particles = std::make_unique<versor::render::SurfaceParticles>(
-          context, gpu_scene, scene, uint32_t(options.particles_emitter),
-          versor::ParticleSettings{});
-      particle_pass = std::make_unique<versor::render::ParticlePass>(context, swapchain->format());
+      effects = std::make_unique<SurfaceEffects>(context, gpu_scene, scene, options.particles_on,
+                                                 options.fur_on, swapchain->format());
     }
     versor::gpu::Image depth = make_depth(context, swapchain->extent());
     auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
@@ -383,14 +380,12 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
       VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "beginning a frame");
       versor::render::Overlay overlay;
-      if (particles) {
+      if (effects) {
         // A stalled frame (a drag, a resize) moves the clock by a quarter second at most, so
         // that one frame never runs a long stretch of steps.
         if (!input.paused) particle_time += options.exercise ? 1.0 / 30.0 : std::min(elapsed, 0.25);
-        particles->record_until(cmd, float(particle_time));
-        overlay.draw = [&](VkCommandBuffer c, VkExtent2D e) {
-          particle_pass->record(c, gpu_scene, *particles, versor::vec3(1.0f, 0.55f, 0.2f), 1.0f, e);
-        };
+        effects->record_until(cmd, float(particle_time));
+        overlay = effects->overlay();
       }
       passes.record(cmd, gpu_scene,
                     versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
@@ -442,9 +437,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     if (animation >= 0)
       std::printf("played animation '%s' to %.2f s\n",
                   scene.animations[size_t(animation)].name.c_str(), animation_time);
-    if (particles)
-      std::printf("particles: %llu steps to %.2f s\n",
-                  static_cast<unsigned long long>(particles->steps()), particle_time);
+    if (effects) std::printf("%s\n", effects->summary(float(particle_time)).c_str());
     std::printf("rendered %llu frames in a window on %s\n",
                 static_cast<unsigned long long>(frame_count), context.device_description().c_str());
   }

@@ -25,7 +25,8 @@ struct WindowOptions {
   bool exercise = false;
   std::string environment = "sky";  // as --environment
   versor::render::ViewOptions view;
-  int particles_emitter = -1;  // the instance particles stream off (--particles); -1: none
+  int particles_on = -1;  // the instance particles stream off (--particles); -1: none
+  int fur_on = -1;        // the instance fur grows on (--fur); -1: none
 };
 
 // True when a window can be opened (GLFW initializes and finds a display).

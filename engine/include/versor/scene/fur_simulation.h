@@ -31,11 +31,15 @@ struct FurSettings {
   float clumping = 0.0f;        // 0-1: the share of the way a tip is drawn to its leader's tip
   uint32_t clumps = 200;        // leaders (the first strands); the others join the nearest
   vec3 gravity{0.0f, -9.81f, 0.0f};
-  float damping = 6.0f;     // velocity falls by exp(-damping) per second
-  float stiffness = 0.15f;  // 0-1: share of the way to the rest point each step
+  float damping = 6.0f;    // velocity falls by exp(-damping) per second
+  float stiffness = 0.3f;  // 0-1: share of the way to the rest point each step
   uint32_t seed = 1;
   float time_step = 1.0f / 60.0f;  // seconds; the simulation runs in steps of this
 };
+
+// Settings for a surface of `size` (the diagonal of its box, world units): 40,000 strands a 25th
+// of the size long, the rest FurSettings' defaults. Precondition: size > 0.
+FurSettings fur_for_size(float size);
 
 // What a strand keeps from its growth.
 struct Strand {
