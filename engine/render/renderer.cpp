@@ -73,6 +73,7 @@ void Renderer::load_scene(const std::filesystem::path& file, const SceneChoice& 
         use_default_view(scene);
       replace_scene(std::move(scene));
       emitters_.clear();  // they were on the old scene's instances
+      furs_.clear();
     } catch (const gpu::DeviceLost&) {
       throw;
     } catch (const Error& e) {
@@ -89,6 +90,7 @@ void Renderer::set_scene(Scene scene) {
   guarded([&] {
     replace_scene(std::move(scene));
     emitters_.clear();  // they were on the old scene's instances
+    furs_.clear();
   });
 }
 
@@ -123,17 +125,61 @@ const render::ParticlePass& Renderer::particle_pass_for(VkFormat format) {
   return *particle_passes_.emplace(format, std::move(pass)).first->second;
 }
 
-void Renderer::record_particle_steps(VkCommandBuffer cmd) {
-  for (Emitter& e : emitters_) e.particles->record_until(cmd, e.time);
+size_t Renderer::add_fur(uint32_t instance, const FurSettings& settings,
+                         const render::FurLook& look) {
+  return guarded([&] {
+    const float sum = look.root_color.r + look.root_color.g + look.root_color.b + look.tip_color.r +
+                      look.tip_color.g + look.tip_color.b + look.specular + look.shininess;
+    if (!std::isfinite(sum) || !(look.width > 0.0f) || !std::isfinite(look.width) ||
+        !(look.tip_width >= 0.0f && look.tip_width <= 1.0f))
+      throw Error(
+          "Renderer::add_fur: the look needs finite colours, a positive width and a tip width "
+          "of 0 to 1");
+    // As add_particles: the current pose, with no frame still reading the per-frame data.
+    context_->wait_idle("before adding fur");
+    gpu_scene_->update_frame(scene_, {64, 64}, options_.view);
+    furs_.push_back(Fur{
+        std::make_unique<render::SurfaceFur>(*context_, *gpu_scene_, scene_, instance, settings),
+        look});
+    return furs_.size() - 1;
+  });
 }
 
-render::Overlay Renderer::particle_overlay(VkFormat format) {
-  if (emitters_.empty()) return {};
-  const render::ParticlePass& pass = particle_pass_for(format);
-  return {[this, &pass](VkCommandBuffer cmd, VkExtent2D extent) {
+void Renderer::advance_fur(float time) {
+  guarded([&] {
+    if (!std::isfinite(time))
+      throw Error("Renderer::advance_fur: the time must be a finite number of seconds");
+    for (Fur& f : furs_) f.time = std::max(f.time, time);
+  });
+}
+
+const render::FurPass& Renderer::fur_pass_for(VkFormat format) {
+  auto found = fur_passes_.find(format);
+  if (found != fur_passes_.end()) return *found->second;
+  auto pass = std::make_unique<render::FurPass>(*context_, format);
+  return *fur_passes_.emplace(format, std::move(pass)).first->second;
+}
+
+void Renderer::record_surface_steps(VkCommandBuffer cmd) {
+  for (Emitter& e : emitters_) e.particles->record_until(cmd, e.time);
+  for (Fur& f : furs_) f.fur->record_until(cmd, f.time);
+}
+
+render::Overlay Renderer::surface_overlay(VkFormat format) {
+  render::Overlay overlay;
+  if (emitters_.empty() && furs_.empty()) return overlay;
+  const render::ParticlePass* particles = emitters_.empty() ? nullptr : &particle_pass_for(format);
+  const render::FurPass* fur = furs_.empty() ? nullptr : &fur_pass_for(format);
+  overlay.draw = [this, particles, fur](VkCommandBuffer cmd, VkExtent2D extent) {
+    for (const Fur& f : furs_) fur->record(cmd, *gpu_scene_, *f.fur, f.look, extent);
     for (const Emitter& e : emitters_)
-      pass.record(cmd, *gpu_scene_, *e.particles, e.color, e.opacity, extent);
-  }};
+      particles->record(cmd, *gpu_scene_, *e.particles, e.color, e.opacity, extent);
+  };
+  if (fur)
+    overlay.cast = [this, fur](VkCommandBuffer cmd, uint32_t view) {
+      for (const Fur& f : furs_) fur->record_shadow(cmd, *gpu_scene_, *f.fur, f.look, view);
+    };
+  return overlay;
 }
 
 void Renderer::replace_scene(Scene scene) {
@@ -248,11 +294,11 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
       offscreen_ = std::move(fresh);
     }
-    if (!emitters_.empty())
-      gpu::submit_and_wait(*context_, "stepping the particles",
-                           [&](VkCommandBuffer cmd) { record_particle_steps(cmd); });
+    if (!emitters_.empty() || !furs_.empty())
+      gpu::submit_and_wait(*context_, "stepping the particles and fur",
+                           [&](VkCommandBuffer cmd) { record_surface_steps(cmd); });
     return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting,
-                              particle_overlay(render::OffscreenRenderer::kColorFormat),
+                              surface_overlay(render::OffscreenRenderer::kColorFormat),
                               options_.view);
   });
 }
@@ -290,12 +336,12 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
     SizedTargets& sized = targets_for(target.extent);
     gpu_scene_->prepare(*context_, scene_, options_.tangents);
     gpu_scene_->update_frame(scene_, target.extent, options_.view);
-    record_particle_steps(cmd);
+    record_surface_steps(cmd);
     passes.record(
         cmd, *gpu_scene_,
         render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),
                              sized.depth.view(), target.extent, sized.gbuffer.get()},
-        options_.tangents, options_.lighting, particle_overlay(target.format));
+        options_.tangents, options_.lighting, surface_overlay(target.format));
   });
 }
 

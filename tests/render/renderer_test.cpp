@@ -147,6 +147,54 @@ TEST_F(RendererTest, ParticlesAddedThroughTheApiAreDrawnAsThePassesDrawThem) {
   EXPECT_TRUE(renderer.render_image({160, 120}).pixels == without.pixels);
 }
 
+// Fur through the API: the same pixels as the passes drawing (and casting) the same fur by hand,
+// a picture that differs from the one without it, errors that name the instance or the setting,
+// and fur that goes with a replaced scene.
+TEST_F(RendererTest, FurAddedThroughTheApiIsDrawnAsThePassesDrawIt) {
+  Renderer renderer(adopted_device());
+  const gpu::RgbaImage without = renderer.render_image({160, 120});
+  FurSettings settings;
+  settings.strands = 4000;
+  render::FurLook look;
+  look.width = 0.01f;
+  EXPECT_EQ(renderer.add_fur(1, settings, look), 0u);
+  renderer.advance_fur(0.5f);
+  const gpu::RgbaImage with = renderer.render_image({160, 120});
+  EXPECT_FALSE(with.pixels == without.pixels) << "the fur is not drawn";
+
+  const Scene scene = make_default_scene();
+  render::GpuScene gpu_scene(context(), scene);
+  render::SurfaceFur fur(context(), gpu_scene, scene, 1, settings);
+  gpu::submit_and_wait(context(), "stepping fur",
+                       [&](VkCommandBuffer cmd) { fur.record_until(cmd, 0.5f); });
+  const render::FurPass pass(context(), render::OffscreenRenderer::kColorFormat);
+  render::OffscreenRenderer offscreen(context(), {160, 120});
+  const gpu::RgbaImage by_hand = offscreen.render(
+      gpu_scene, scene, nullptr, render::TangentPath::quat, render::LightingPath::forward,
+      {[&](VkCommandBuffer cmd, VkExtent2D extent) {
+         pass.record(cmd, gpu_scene, fur, look, extent);
+       },
+       [&](VkCommandBuffer cmd, uint32_t view) {
+         pass.record_shadow(cmd, gpu_scene, fur, look, view);
+       }});
+  EXPECT_TRUE(with.pixels == by_hand.pixels);
+
+  try {
+    renderer.add_fur(99, settings);
+    FAIL() << "instance 99 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("instance 99"), std::string::npos) << e.what();
+  }
+  render::FurLook bad = look;
+  bad.width = -1.0f;
+  EXPECT_THROW(renderer.add_fur(1, settings, bad), Error);
+  EXPECT_THROW(renderer.advance_fur(std::nanf("")), Error);
+  EXPECT_EQ(renderer.furs(), 1u);
+  renderer.set_scene(make_default_scene());
+  EXPECT_EQ(renderer.furs(), 0u);
+  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == without.pixels);
+}
+
 TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {
   RendererOptions options;
   options.validation = true;

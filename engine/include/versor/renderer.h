@@ -40,12 +40,14 @@
 #include "versor/gpu/context.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
+#include "versor/render/fur_pass.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/render/particle_pass.h"
 #include "versor/render/render_paths.h"
 #include "versor/render/scene_passes.h"
+#include "versor/render/surface_fur.h"
 #include "versor/render/surface_particles.h"
 #include "versor/scene/scene.h"
 #include "versor/version.h"
@@ -164,6 +166,20 @@ class Renderer {
   void advance_particles(float time);
   size_t particle_emitters() const { return emitters_.size(); }
 
+  // Fur on instance `instance`'s surface (strands grown uniformly by area along its baked frames
+  // and simulated on the GPU; docs/particles-and-fur.md), drawn over every frame as `look` says
+  // and cast into the shadow maps, from now on. Returns the fur's index. It follows a skinned or
+  // morphed instance (baked again from each frame's pose). Waits for the GPU. Fur goes with the
+  // scene when load_scene or set_scene replaces it. Throws versor::Error naming the instance when
+  // there is no such instance, its mesh has no TEXCOORD_0 or no texel of its bake is covered, or
+  // the settings or the look are out of range; nothing is added then.
+  size_t add_fur(uint32_t instance, const FurSettings& settings, const render::FurLook& look = {});
+  // Runs every fur's simulation to `time` seconds after it was added, in its fixed steps, at the
+  // next render_image or record; as advance_particles. Throws versor::Error for a time that is
+  // not finite.
+  void advance_fur(float time);
+  size_t furs() const { return furs_.size(); }
+
   RendererOptions& options() { return options_; }
 
   // Renders a frame into Versor's own offscreen target of `size` and returns its pixels (sRGB).
@@ -197,10 +213,17 @@ class Renderer {
     float opacity;
     float time = 0.0f;  // where advance_particles asked it to be
   };
+  struct Fur {
+    std::unique_ptr<render::SurfaceFur> fur;
+    render::FurLook look;
+    float time = 0.0f;  // where advance_fur asked it to be
+  };
   render::ScenePasses& passes_for(VkFormat format);
   const render::ParticlePass& particle_pass_for(VkFormat format);
-  void record_particle_steps(VkCommandBuffer cmd);
-  render::Overlay particle_overlay(VkFormat format);
+  const render::FurPass& fur_pass_for(VkFormat format);
+  // The particles' and the fur's steps, and their draws and shadow casters over a frame.
+  void record_surface_steps(VkCommandBuffer cmd);
+  render::Overlay surface_overlay(VkFormat format);
   SizedTargets& targets_for(VkExtent2D extent);
   void replace_scene(Scene scene);
   // Runs a public call: refuses every call once the device is lost, and notes the loss.
@@ -220,6 +243,8 @@ class Renderer {
   std::unique_ptr<render::OffscreenRenderer> offscreen_;
   std::vector<Emitter> emitters_;
   std::map<VkFormat, std::unique_ptr<render::ParticlePass>> particle_passes_;
+  std::vector<Fur> furs_;
+  std::map<VkFormat, std::unique_ptr<render::FurPass>> fur_passes_;
 };
 
 }  // namespace versor
