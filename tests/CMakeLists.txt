@@ -132,6 +132,9 @@ versor_add_golden(tube_tbn --shadows on --scene tube --size 320x240 --time 2.0 -
 # Particles streaming off the torus, 1.5 s after they started (docs/particles-and-fur.md).
 versor_add_golden(particles_torus --shadows on --scene default --size 320x240 --particles --time 1.5)
 versor_add_golden(particles_torus_deferred --shadows on --scene default --size 320x240 --particles --time 1.5 --pipeline deferred)
+# Fur on the torus one second after it grew: leaning, drooping strands with their shadow.
+versor_add_golden(fur_torus --shadows on --scene default --size 320x240 --fur --time 1.0)
+versor_add_golden(fur_torus_deferred --shadows on --scene default --size 320x240 --fur --time 1.0 --pipeline deferred)
 versor_add_golden(tube_deferred --shadows on --scene tube --size 320x240 --time 2.0 --pipeline deferred)
 # The compositing embedding sample: the application's backdrop and panels with Versor's pictures.
 versor_add_golden(embed_composite PROGRAM versor-embed-composite)
@@ -152,6 +155,8 @@ else()
 endif()
 # The particles sample: CesiumMan walking, particles streaming off his skinned surface.
 versor_add_golden(particles_cesium_man PROGRAM versor-particles ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --time 1.0)
+# And fur on him, following his skin.
+versor_add_golden(fur_cesium_man PROGRAM versor-particles ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --fur --no-particles --time 1.0)
 set(VERSOR_GOLDEN_MODELS
   Avocado/Avocado.gltf Box/Box.glb BoxTextured/BoxTextured.glb CesiumMan/CesiumMan.glb Duck/Duck.glb
   FlightHelmet/FlightHelmet.gltf Fox/Fox.glb MultiUVTest/MultiUVTest.glb NegativeScaleTest/NegativeScaleTest.glb

@@ -294,9 +294,13 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
       offscreen_ = std::move(fresh);
     }
-    if (!emitters_.empty() || !furs_.empty())
+    if (!emitters_.empty() || !furs_.empty()) {
+      // This frame's pose first: a skinned or morphed surface is baked from it before the steps.
+      gpu_scene_->prepare(*context_, scene_, options_.tangents);
+      gpu_scene_->update_frame(scene_, size, options_.view);
       gpu::submit_and_wait(*context_, "stepping the particles and fur",
                            [&](VkCommandBuffer cmd) { record_surface_steps(cmd); });
+    }
     return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting,
                               surface_overlay(render::OffscreenRenderer::kColorFormat),
                               options_.view);

@@ -1,10 +1,11 @@
-// Particles through the embedding API: streaming off the built-in default scene's torus, or off a
-// model's first skinned instance (else its first with TEXCOORD_0) while its first animation plays,
-// as off CesiumMan walking. Headless: one PNG at --time T, or --frames N of them 1/30 s apart
-// into --out-dir. The simulation runs in fixed steps from a fixed seed, so every run writes the
-// same pictures.
-//   versor-particles [MODEL.gltf|.glb] [--time T | --frames N --out-dir DIR] [--out F.png]
-//                    [--validation]
+// Particles and fur through the embedding API: particles streaming off the built-in default
+// scene's torus, or off a model's first skinned instance (else its first with TEXCOORD_0) while
+// its first animation plays, as off CesiumMan walking; with --fur, fur grown on that surface too
+// (--no-particles: the fur alone). Headless: one PNG at --time T, or --frames N of them 1/30 s
+// apart into --out-dir. The simulations run in fixed steps from a fixed seed, so every run writes
+// the same pictures.
+//   versor-particles [MODEL.gltf|.glb] [--fur] [--no-particles]
+//                    [--time T | --frames N --out-dir DIR] [--out F.png] [--validation]
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,22 +28,33 @@ uint32_t emitter_of(const versor::Scene& scene, bool built_in) {
   throw versor::Error("scene '" + scene.name + "' has no instance with TEXCOORD_0 to emit from");
 }
 
+// The instance's size: the diagonal of its mesh's box, scaled by its node.
+float instance_size(const versor::Scene& scene, uint32_t instance) {
+  const versor::Instance& i = scene.instances[instance];
+  const versor::Bounds box = versor::bounds(scene.meshes[i.mesh]);
+  return glm::length(box.max - box.min) * i.node_to_world.scale;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string model, out = "particles.png", out_dir;
   float time = 1.5f;
   int frames = 0;
+  bool fur = false, particles = true;
   versor::RendererOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
     if (arg == "--help") {
       std::printf(
-          "usage: versor-particles [MODEL.gltf|.glb] [--time T | --frames N --out-dir DIR] "
-          "[--out F.png] [--validation]\n\n"
+          "usage: versor-particles [MODEL.gltf|.glb] [--fur] [--no-particles]\n"
+          "                        [--time T | --frames N --out-dir DIR] [--out F.png] "
+          "[--validation]\n\n"
           "Particles streaming off the default scene's torus (or off the model's first skinned\n"
-          "instance, its first animation playing), through versor::Renderer::add_particles.\n"
+          "instance, its first animation playing), through versor::Renderer::add_particles;\n"
+          "--fur: fur grown on the same surface (Renderer::add_fur), following the skin;\n"
+          "--no-particles: without the particles.\n"
           "--time T: one picture T seconds in (default 1.5) to --out (default particles.png);\n"
           "--frames N: N pictures 1/30 s apart into --out-dir as frame_0000.png, ...\n");
       return 0;
@@ -63,6 +75,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "versor-particles: --frames wants a positive count\n");
         return 1;
       }
+    } else if (arg == "--fur") {
+      fur = true;
+    } else if (arg == "--no-particles") {
+      particles = false;
     } else if (arg == "--validation") {
       options.validation = true;
     } else if (arg == "--headless") {  // always headless; accepted as versor-view accepts it
@@ -85,13 +101,23 @@ int main(int argc, char** argv) {
     settings.capacity = 32768;
     settings.rate = 8000.0f;
     settings.size = model.empty() ? 0.03f : 0.01f;
-    renderer.add_particles(emitter, settings);
+    if (particles) renderer.add_particles(emitter, settings);
+    if (fur) {
+      const versor::FurSettings coat =
+          versor::fur_for_size(instance_size(renderer.scene(), emitter));
+      versor::render::FurLook look;
+      look.width = coat.length / 16.0f;
+      renderer.add_fur(emitter, coat, look);
+    }
     const bool animated = !renderer.scene().animations.empty();
     const auto picture_at = [&](float t) {
       if (animated) renderer.pose(0, t);
       renderer.advance_particles(t);
+      renderer.advance_fur(t);
       return renderer.render_image(kSize);
     };
+    const std::string what = std::string(particles ? "particles" : "") +
+                             (particles && fur ? " and " : "") + (fur ? "fur" : "") + " on";
     if (frames > 0) {
       std::filesystem::create_directories(out_dir);
       for (int f = 0; f < frames; ++f) {
@@ -99,11 +125,11 @@ int main(int argc, char** argv) {
         std::snprintf(name, sizeof(name), "frame_%04d.png", f);
         versor::gpu::write_png(std::filesystem::path(out_dir) / name, picture_at(float(f) / 30.0f));
       }
-      std::printf("wrote %d frames to %s: particles off instance %u\n", frames, out_dir.c_str(),
-                  emitter);
+      std::printf("wrote %d frames to %s: %s instance %u\n", frames, out_dir.c_str(),
+                  what.c_str(), emitter);
     } else {
       versor::gpu::write_png(out, picture_at(time));
-      std::printf("wrote %s: particles off instance %u, %.2f s in\n", out.c_str(), emitter,
+      std::printf("wrote %s: %s instance %u, %.2f s in\n", out.c_str(), what.c_str(), emitter,
                   double(time));
     }
     versor::gpu::Context& context = renderer.context();
