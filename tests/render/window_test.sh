@@ -4,7 +4,7 @@
 # back to forward, quits, and the validation layer (with synchronization checks)
 # stays silent. With a MODEL (an animated skinned glTF file), it also plays the model's first
 # animation with compute skinning every frame. Further arguments go to the viewer (for example
-# --particles, which then must be stepped and drawn every frame).
+# --particles or --fur, which then must be stepped and drawn every frame).
 #   window_test.sh VERSOR_VIEW [MODEL|""] [VIEWER ARGUMENTS...]
 set -uo pipefail
 view=$1
@@ -33,6 +33,9 @@ grep -q "validation: 0 message(s)" <<< "$out" || { echo "validation reported pro
 if [[ " ${extra[*]-} " == *" --particles "* ]]; then
   # The script's frames at a fixed 1/30 s: about 36 of them, 60 steps a second.
   grep -Eq "particles: [0-9]+ steps to 1\.[0-9]+ s" <<< "$out" || { echo "the particles were not stepped"; exit 1; }
+fi
+if [[ " ${extra[*]-} " == *" --fur "* ]]; then
+  grep -Eq "fur: [0-9]+ strands x [0-9]+ segments, [0-9]+ steps to 1\.[0-9]+ s" <<< "$out" || { echo "the fur was not stepped"; exit 1; }
 fi
 if [ -n "$model" ]; then
   grep -q "played animation .* to 1\.0[0-9] s" <<< "$out" || { echo "the animation did not play"; exit 1; }
