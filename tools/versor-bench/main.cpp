@@ -11,6 +11,7 @@
 
 #include "command_line.h"
 #include "cpu_math.h"
+#include "fur.h"
 #include "gltf_files.h"
 #include "materials.h"
 #include "measurements.h"
@@ -39,7 +40,7 @@ namespace {
 
 constexpr const char* kUsage =
     R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|shadows|particles|
-                    gltf-files|vertices [options]
+                    fur|gltf-files|vertices [options]
 
 frames: renders each scene (the default scene, FlightHelmet, NormalTangentMirrorTest, each lit by
 1, 4 and 16 lights) at the given size through the quaternion pipeline and through the
@@ -80,6 +81,11 @@ particles: GPU particles streaming off the default scene's torus at 65,536, 262,
 millisecond (--short: 4,096); what re-baking a skinned emitter every frame costs (the built-in
 tube and CesiumMan).
 
+fur: fur on the default scene's torus at 10,000 to 160,000 strands of 6 and 12 segments: one
+simulation step as strands x segments per millisecond, and drawing it over a shadowed frame with
+and without casting into the shadow maps (--short: 1,000 x 4); a frame of fur following
+CesiumMan's skin (re-bake and steps) against the skinning alone.
+
 soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
 models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints
 resident memory and Versor's live Vulkan allocations after each cycle; exit status 1 when they do
@@ -92,7 +98,7 @@ options:
                     pipeline and frame kind, default 4)
   --lights LIST     light counts for `lights`, comma-separated (default 1,64,256)
   --svg FILE        `lights`: also plot frame time against light count as an SVG
-  --short           `table`, `math`, `vertices`, `particles`: small targets and few repetitions (for CI)
+  --short           `table`, `math`, `vertices`, `particles`, `fur`: small targets and few repetitions (for CI)
   --assets DIR      where the glTF models are (default $VERSOR_ASSETS, else ../shared/assets/gltf
                     beside the source tree)
   --device NAME     as for versor-view
@@ -229,8 +235,8 @@ int main(int argc, char** argv) {
   const std::string benchmark = argv[1];
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
       benchmark != "table" && benchmark != "soak" && benchmark != "materials" &&
-      benchmark != "shadows" && benchmark != "particles" && benchmark != "gltf-files" &&
-      benchmark != "math" && benchmark != "vertices")
+      benchmark != "shadows" && benchmark != "particles" && benchmark != "fur" &&
+      benchmark != "gltf-files" && benchmark != "math" && benchmark != "vertices")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -302,6 +308,8 @@ int main(int argc, char** argv) {
     if (benchmark == "particles")
       return finish(
           versor::bench::run_particles(context, assets, {width, height}, frames, short_run));
+    if (benchmark == "fur")
+      return finish(versor::bench::run_fur(context, assets, {width, height}, frames, short_run));
     if (benchmark == "shadows")
       return finish(versor::bench::run_shadows(context, {width, height}, frames));
     if (benchmark == "soak")
