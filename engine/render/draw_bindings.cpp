@@ -6,6 +6,7 @@
 #include "shared/forward_tbn.h"
 #include "shared/shadow.h"
 #include "versor/error.h"
+#include "versor/render/forward_pass.h"
 
 namespace versor::render {
 
@@ -187,6 +188,20 @@ gpu::GraphicsPipelineDesc mesh_pipeline_desc(const gpu::ShaderModule& vertex,
   desc.depth_compare = VK_COMPARE_OP_GREATER;  // reverse-Z
   desc.name = double_sided ? name + " (double-sided)" : name;
   return desc;
+}
+
+gpu::GraphicsPipelineDesc overlay_pipeline_desc(const gpu::ShaderModule& vertex,
+                                                const gpu::ShaderModule& fragment,
+                                                VkFormat color_format, const std::string& name) {
+  gpu::GraphicsPipelineDesc d;
+  d.vertex = &vertex;
+  d.fragment = &fragment;
+  d.color_formats = {color_format};
+  d.depth_format = ForwardPass::kDepthFormat;
+  d.cull_mode = VK_CULL_MODE_NONE;
+  d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
+  d.name = name;
+  return d;
 }
 
 }  // namespace versor::render

@@ -11,19 +11,6 @@ namespace {
 
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
-gpu::GraphicsPipelineDesc fur_desc(const gpu::ShaderModule& vertex,
-                                   const gpu::ShaderModule& fragment, VkFormat color_format) {
-  gpu::GraphicsPipelineDesc d;
-  d.vertex = &vertex;
-  d.fragment = &fragment;
-  d.color_formats = {color_format};
-  d.depth_format = ForwardPass::kDepthFormat;
-  d.cull_mode = VK_CULL_MODE_NONE;                   // ribbons, seen from both sides
-  d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
-  d.name = "fur";
-  return d;
-}
-
 gpu::GraphicsPipelineDesc fur_shadow_desc(const gpu::ShaderModule& vertex) {
   gpu::GraphicsPipelineDesc d;
   d.vertex = &vertex;
@@ -51,7 +38,7 @@ FurPass::FurPass(gpu::Context& context, VkFormat color_format)
                 VK_SHADER_STAGE_FRAGMENT_BIT},
                {VERSOR_SHADOW_BINDING_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages}},
               sizeof(shader::GpuFurDraw), kStages),
-      pipeline_(context, layout_, fur_desc(vertex_, fragment_, color_format)),
+      pipeline_(context, layout_, overlay_pipeline_desc(vertex_, fragment_, color_format, "fur")),
       shadow_(context, layout_, fur_shadow_desc(shadow_vertex_)) {}
 
 void FurPass::push(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,

@@ -12,16 +12,11 @@ constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_ST
 
 gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
                                VkFormat color_format, bool translucent) {
-  gpu::GraphicsPipelineDesc d;
-  d.vertex = &vertex;
-  d.fragment = &fragment;
-  d.color_formats = {color_format};
-  d.depth_format = ForwardPass::kDepthFormat;
-  d.cull_mode = VK_CULL_MODE_NONE;                   // cards, seen from both sides
-  d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
+  // Cards, seen from both sides.
+  gpu::GraphicsPipelineDesc d = overlay_pipeline_desc(
+      vertex, fragment, color_format, translucent ? "translucent particles" : "particles");
   d.depth_write = !translucent;
   d.blend = translucent;
-  d.name = translucent ? "translucent particles" : "particles";
   return d;
 }
 

@@ -15,15 +15,9 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
                                VkFormat color_format) {
-  gpu::GraphicsPipelineDesc d;
-  d.vertex = &vertex;
-  d.fragment = &fragment;
-  d.color_formats = {color_format};
-  d.depth_format = ForwardPass::kDepthFormat;
-  d.cull_mode = VK_CULL_MODE_NONE;
-  d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
+  gpu::GraphicsPipelineDesc d =
+      overlay_pipeline_desc(vertex, fragment, color_format, "surface frames");
   d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
-  d.name = "surface frames";
   return d;
 }
 

@@ -44,4 +44,11 @@ gpu::GraphicsPipelineDesc mesh_pipeline_desc(const gpu::ShaderModule& vertex,
                                              VkFormat depth_format, bool double_sided,
                                              const std::string& name);
 
+// A graphics pipeline description for an overlay of the frame (Overlay::draw: particles, fur,
+// surface frames): one colour target of `color_format`, the scene's depth target
+// (ForwardPass::kDepthFormat) tested reverse-Z with GREATER_OR_EQUAL and written, both faces drawn.
+gpu::GraphicsPipelineDesc overlay_pipeline_desc(const gpu::ShaderModule& vertex,
+                                                const gpu::ShaderModule& fragment,
+                                                VkFormat color_format, const std::string& name);
+
 }  // namespace versor::render
