@@ -1,6 +1,7 @@
 #include "versor/render/gpu_scene.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -303,11 +304,18 @@ Bounds GpuScene::caster_bounds(const Scene& scene) const {
   for (uint32_t i = 0; i < draws_.size(); ++i) {
     if (draws_[i].blended) continue;  // blended surfaces cast no shadow
     const Bounds b = posed_bounds(mesh_bounds_[draws_[i].mesh], scene, scene.instances[i]);
-    out.min = glm::min(out.min, b.min);
-    out.max = glm::max(out.max, b.max);
+    const float reach = i < caster_reach_.size() ? caster_reach_[i] : 0.0f;
+    out.min = glm::min(out.min, b.min - vec3(reach));
+    out.max = glm::max(out.max, b.max + vec3(reach));
     any = true;
   }
   return any ? out : Bounds{};
+}
+
+void GpuScene::reach_casters(uint32_t instance, float distance) {
+  assert(instance < draws_.size() && std::isfinite(distance));
+  if (caster_reach_.size() < draws_.size()) caster_reach_.resize(draws_.size(), 0.0f);
+  caster_reach_[instance] = std::max(caster_reach_[instance], distance);
 }
 
 void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options) {

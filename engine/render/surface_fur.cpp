@@ -42,7 +42,7 @@ std::vector<shader::GpuStrand> gpu_strands(const std::vector<Strand>& strands) {
 
 }  // namespace
 
-SurfaceFur::SurfaceFur(gpu::Context& context, const GpuScene& scene, const Scene& source,
+SurfaceFur::SurfaceFur(gpu::Context& context, GpuScene& scene, const Scene& source,
                        uint32_t instance, const FurSettings& settings, VkExtent2D bake_extent)
     : context_(context),
       settings_(settings),
@@ -74,6 +74,7 @@ SurfaceFur::SurfaceFur(gpu::Context& context, const GpuScene& scene, const Scene
           }(),
           sizeof(shader::GpuFurStep), kCompute),
       pipeline_(context, layout_, shader_, "fur simulation") {
+  scene.reach_casters(instance, settings.length * (1.0f + settings.length_jitter));
   gpu::submit_and_wait(context, "growing " + surface_.name(), [&](VkCommandBuffer cmd) {
     record_step(cmd, VERSOR_FUR_GROW);
     gpu::memory_barrier(

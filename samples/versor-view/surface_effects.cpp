@@ -17,8 +17,7 @@ float instance_size(const versor::Scene& scene, uint32_t instance) {
 
 }  // namespace
 
-SurfaceEffects::SurfaceEffects(versor::gpu::Context& context,
-                               const versor::render::GpuScene& gpu_scene,
+SurfaceEffects::SurfaceEffects(versor::gpu::Context& context, versor::render::GpuScene& gpu_scene,
                                const versor::Scene& scene, int particles_on, int fur_on,
                                VkFormat color_format)
     : gpu_scene_(gpu_scene) {

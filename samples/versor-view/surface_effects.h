@@ -20,7 +20,7 @@ class SurfaceEffects {
   // `particles_on` / `fur_on`: the instance each grows from, or -1 for none. Precondition: the
   // scene's update_frame wrote the pose (a skinned or morphed instance is baked from it).
   // Throws versor::Error for an instance without TEXCOORD_0 or out of range.
-  SurfaceEffects(versor::gpu::Context& context, const versor::render::GpuScene& gpu_scene,
+  SurfaceEffects(versor::gpu::Context& context, versor::render::GpuScene& gpu_scene,
                  const versor::Scene& scene, int particles_on, int fur_on, VkFormat color_format);
 
   // Records the steps up to `time` seconds (none when there already).

@@ -236,8 +236,15 @@ TEST_F(FurTest, FurIsDrawnAlikeForwardAndDeferredAndCastsShadows) {
   GpuScene gpu_scene(context(), scene, nullptr, shadowed);
   FurSettings s = settings();
   s.strands = 20000;
+  gpu_scene.update_frame(scene, {320, 240});
+  const vec4 bare = gpu_scene.shadows().plan().views.at(0).projection;
   SurfaceFur fur(context(), gpu_scene, scene, kTorus, s);
   run_on_gpu(context(), fur, 0.5f);
+  // The shadow views now hold the fur: the first cascade's depth range (1 / (far - near) in its
+  // orthographic numbers) is deeper than for the bare torus.
+  gpu_scene.update_frame(scene, {320, 240});
+  const vec4 furred = gpu_scene.shadows().plan().views.at(0).projection;
+  EXPECT_LT(furred.z, bare.z) << "the shadow views were not widened for the fur";
   OffscreenRenderer renderer(context(), {320, 240});
   const FurPass pass(context(), OffscreenRenderer::kColorFormat);
   const FurLook look;

@@ -119,6 +119,12 @@ class GpuScene {
   // `options`: the shading model, the environment's use and the background.
   void update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options = {});
 
+  // Says that casters drawn beside the instance's mesh (Overlay::cast: fur) reach up to
+  // `distance` world units beyond its posed bounds, so that the shadow views, fitted to the
+  // casters' bounds, hold them too. The largest distance given for an instance is kept.
+  // Precondition: instance < draws().size(), distance finite.
+  void reach_casters(uint32_t instance, float distance);
+
   const std::vector<GpuMesh>& meshes() const { return meshes_; }
   const std::vector<GpuDraw>& draws() const { return draws_; }
   // The blended draws (indices into draws()), farthest from the camera first, as of the last
@@ -174,6 +180,7 @@ class GpuScene {
   Bounds caster_bounds(const Scene& scene) const;
   std::unique_ptr<ShadowMaps> shadows_;
   std::vector<PoseBoundsBasis> mesh_bounds_;  // for fitting the shadow views to the casters
+  std::vector<float> caster_reach_;           // per instance, reach_casters' distance
   std::vector<GpuPointsOrLines> points_and_lines_;
   std::vector<GpuSkinBones> skin_bones_;
   std::unique_ptr<SceneTextures> textures_;

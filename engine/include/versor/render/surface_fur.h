@@ -20,12 +20,14 @@ namespace versor::render {
 class SurfaceFur {
  public:
   // Bakes instance `instance` of `scene` at `bake_extent`, grows the strands into their rest
-  // shapes and waits. `scene` must outlive this object; for a skinned or morphed instance its
-  // update_frame must have written a pose first. Throws versor::Error naming the scene and the
+  // shapes and waits; tells `scene` that the instance's casters reach a strand's length beyond
+  // its bounds (GpuScene::reach_casters), so that the shadow views hold the fur. `scene` must
+  // outlive this object; for a skinned or morphed instance its update_frame must have written a
+  // pose first. Throws versor::Error naming the scene and the
   // instance for what LiveSurface refuses, and for settings out of range (no strands, 0 or more
   // than 64 segments, a length that is not positive, a jitter of 1 or more, a stiffness outside
   // 0-1, a time step that is not positive).
-  SurfaceFur(gpu::Context& context, const GpuScene& scene, const Scene& source, uint32_t instance,
+  SurfaceFur(gpu::Context& context, GpuScene& scene, const Scene& source, uint32_t instance,
              const FurSettings& settings, VkExtent2D bake_extent = {512, 512});
 
   // Records the steps that bring the simulation to `time` seconds after it started (none when it
