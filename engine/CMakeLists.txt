@@ -17,6 +17,7 @@ set(VERSOR_MATH_SOURCES
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
     geometry/area_distribution.cpp
+    geometry/bounding_sphere.cpp
     geometry/skinning.cpp
     geometry/morphing.cpp
     geometry/procedural_mesh.cpp
@@ -49,6 +50,8 @@ set(VERSOR_SCENE_SOURCES
     scene/framing.cpp
     scene/posed_bounds.cpp
     scene/shadow_views.cpp
+    scene/view_culling.cpp
+    scene/grid_scene.cpp
     scene/fur_simulation.cpp
     scene/particle_simulation.cpp
     scene/scene_file.cpp)

@@ -48,6 +48,7 @@ versor_add_gtest(versor_cpu_tests
   scene/compact_vertices_models_test.cpp
   scene/shadow_views_test.cpp
   scene/posed_bounds_test.cpp
+  scene/view_culling_test.cpp
   scene/vsr_format_test.cpp
   scene/gltf_bad_input_test.cpp
   scene/gltf_features_test.cpp
