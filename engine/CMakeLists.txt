@@ -80,6 +80,8 @@ set(VERSOR_RENDER_SOURCES
     render/material_upload.cpp
     render/scene_textures.cpp
     render/view_uniforms.cpp
+    render/culling_pass.cpp
+    render/draw_batches.cpp
     render/draw_bindings.cpp
     render/forward_pass.cpp
     render/gbuffer.cpp

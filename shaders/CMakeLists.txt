@@ -23,6 +23,7 @@ versor_compile_shaders(versor_shaders
   surface_samples.comp.glsl
   particles_emit.comp.glsl
   particles_step.comp.glsl
+  cull.comp.glsl
   fur_step.comp.glsl
   fur.vert.glsl
   fur.frag.glsl

@@ -256,8 +256,15 @@ Context::Context(const ContextOptions& options) {
     queue_info.queueCount = 1;
     queue_info.pQueuePriorities = &priority;
 
+    VkPhysicalDeviceVulkan12Features supported12{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceFeatures2 supported2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
+                                         &supported12};
+    vkGetPhysicalDeviceFeatures2(physical_device_, &supported2);
+    VkPhysicalDeviceVulkan12Features features12{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     VkPhysicalDeviceVulkan13Features features13{
-        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES, &features12};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
     features13.maintenance4 = VK_TRUE;  // SPIR-V 1.6 compute shaders declare LocalSizeId
@@ -267,6 +274,11 @@ Context::Context(const ContextOptions& options) {
     vkGetPhysicalDeviceFeatures(physical_device_, &supported);
     large_points_ = supported.largePoints == VK_TRUE;  // optional: glTF POINTS are drawn wider
     device_features.features.largePoints = supported.largePoints;
+    // Optional: culling on the GPU draws what it keeps through indirect commands.
+    indirect_draws_ =
+        supported.drawIndirectFirstInstance == VK_TRUE && supported12.drawIndirectCount == VK_TRUE;
+    device_features.features.drawIndirectFirstInstance = indirect_draws_ ? VK_TRUE : VK_FALSE;
+    features12.drawIndirectCount = indirect_draws_ ? VK_TRUE : VK_FALSE;
 
     const std::vector<const char*> device_extension_names = c_strings(device_extensions);
     VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &device_features};
@@ -313,6 +325,7 @@ Context::Context(const ExternalDevice& external) : external_(true) {
   queue_ = external.queue;
   queue_family_ = external.queue_family;
   if (external.queue_mutex) queue_mutex_ = external.queue_mutex;
+  indirect_draws_ = external.indirect_draws;
   properties_ = c.properties;
   vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
   allocator_ = std::make_unique<MemoryAllocator>(device_, memory_properties_,

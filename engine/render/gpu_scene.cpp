@@ -88,6 +88,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
     }
     draws_.push_back(draw);
   }
+  batches_ = std::make_unique<DrawBatches>(context, scene, draws_, meshes_, scene.name);
+  indirect_draws_ = context.indirect_draws();
   for (const PointsOrLines& p : scene.points_and_lines) {
     std::vector<vec4> positions, colors;
     for (size_t v = 0; v < p.positions.size(); ++v) {
@@ -339,6 +341,10 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOpt
   const shader::GpuView view = view_uniform(scene, extent, options, gpu_lights, light_count_);
   std::memcpy(view_.mapped(), &view, sizeof(view));
   view_options_ = options;
+  culling_ = options.culling && indirect_draws_ && batches_->candidates() > 0;
+  camera_to_world_ = scene.camera.camera_to_world;
+  camera_projection_ =
+      scene.camera.projection_parameters(float(extent.width) / float(extent.height));
 
   // Blended draws back to front. Skinned instances' vertices are in world space already, but
   // their instance spatial still places their bind-pose bounds near where they are drawn.

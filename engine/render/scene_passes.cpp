@@ -82,7 +82,8 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
       blend_(context, color_format, kDepthFormat),
       points_lines_(context, color_format, kDepthFormat),
       gbuffer_(context),
-      lighting_(context) {}
+      lighting_(context),
+      culling_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
                          TangentPath kind, LightingPath path, const Overlay& overlay) const {
@@ -90,6 +91,9 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
     morph_.record(cmd, scene);
     skinning_.record(cmd, scene, kind);
     shadow_.record(cmd, scene, kind, overlay.cast);
+    if (scene.culling())
+      culling_.record(cmd, scene, DrawBatches::kCameraView, scene.camera_to_world(),
+                      scene.camera_projection());
     return record_forward(cmd, scene, t, kind, overlay);
   }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
@@ -106,6 +110,9 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   morph_.record(cmd, scene);
   skinning_.record(cmd, scene, kind);
   shadow_.record(cmd, scene, kind, overlay.cast);
+  if (scene.culling())
+    culling_.record(cmd, scene, DrawBatches::kCameraView, scene.camera_to_world(),
+                    scene.camera_projection());
   record_deferred(cmd, scene, t, kind, overlay);
 }
 

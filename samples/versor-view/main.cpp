@@ -24,6 +24,7 @@
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
+#include "versor/scene/grid_scene.h"
 #include "versor/scene/scene_file.h"
 #include "window_viewer.h"
 
@@ -60,6 +61,12 @@ options:
   --vertex-format F  compact (default): the quaternion pipeline reads 16 bytes per vertex (unorm16
                    position, 32-bit frame quaternion with its sign, unorm16 UVs); float: the
                    chapter's float layout (48 bytes), for comparison
+  --culling C      on (the default): opaque instances outside the view are culled on the GPU
+                   and the rest drawn indirectly (docs/culling.md); off: every one drawn
+  --grid N         N x N copies of the scene's rigid instances on the ground, each turned its
+                   own way (docs/culling.md), to see what many instances cost
+  --grid-view V    outside (default): every copy in view; inside: from the grid's centre,
+                   a part of it in view
   --shadows S      on (the default, unless VERSOR_SHADOWS=off): lights cast shadows (shadow
                    maps: cascades for directional lights, a cube for point lights, one view for
                    spot lights); off
@@ -124,6 +131,8 @@ struct Options {
   bool particles = false;  // particles streaming off --emitter's surface
   bool fur = false;        // fur grown on --emitter's surface
   int emitter = -1;        // -1: the default scene's torus, else the first instance with UVs
+  uint32_t grid = 0;       // N x N copies of the scene (--grid); 0: the scene as it is
+  bool grid_inside = false;
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -206,6 +215,24 @@ Options parse(int argc, char** argv) {
       } else {
         usage_error("--background wants environment, flat or R,G,B, got '" + background + "'");
       }
+    } else if (arg == "--culling") {
+      const std::string culling = value();
+      if (culling == "on" || culling == "off")
+        options.view.culling = culling == "on";
+      else
+        usage_error("--culling wants on or off, got '" + culling + "'");
+    } else if (arg == "--grid") {
+      const std::string text = value();
+      char* end = nullptr;
+      const unsigned long n = std::strtoul(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || n < 1 || n > 1000)
+        usage_error("--grid wants a count of 1 to 1000 per side, got '" + text + "'");
+      options.grid = uint32_t(n);
+    } else if (arg == "--grid-view") {
+      const std::string view = value();
+      if (view != "inside" && view != "outside")
+        usage_error("--grid-view wants inside or outside, got '" + view + "'");
+      options.grid_inside = view == "inside";
     } else if (arg == "--shadows") {
       const std::string shadows = value();
       if (shadows == "on" || shadows == "off")
@@ -349,6 +376,10 @@ int main(int argc, char** argv) {
       versor::use_scene_camera(scene, size_t(options.camera));
     } else if (!options.file.empty()) {
       versor::use_default_view(scene);
+    }
+    if (options.grid > 0) {
+      scene = versor::make_grid_scene(scene, options.grid);
+      if (options.grid_inside) versor::view_grid_from_inside(scene);
     }
     if (options.shading) scene.shading = *options.shading;
     bool headless = options.headless || (options.out_given && !options.window);

@@ -52,6 +52,9 @@ struct ExternalDevice {
   // its queue calls (never while waiting for a fence). Null: the application does not use the
   // queue while a Versor call runs.
   std::mutex* queue_mutex = nullptr;
+  // The device was created with drawIndirectFirstInstance and drawIndirectCount enabled, so that
+  // Versor may cull on the GPU (Context::indirect_draws); false: it draws every instance.
+  bool indirect_draws = false;
 };
 
 // Resolved from ContextOptions and the environment (VERSOR_VALIDATION).
@@ -91,6 +94,11 @@ class Context {
   // device where the device has it; false on an adopted device (Versor cannot ask what was
   // enabled), whose points are then one pixel wide.
   bool large_points() const { return large_points_; }
+  // Indirect draws that culling on the GPU writes: vkCmdDrawIndexedIndirectCount
+  // (VkPhysicalDeviceVulkan12Features::drawIndirectCount) with a first instance other than 0
+  // (VkPhysicalDeviceFeatures::drawIndirectFirstInstance). Enabled on Versor's own device where
+  // the device has both; on an adopted device as ExternalDevice::indirect_draws says.
+  bool indirect_draws() const { return indirect_draws_; }
   // "llvmpipe (LLVM 15.0.6, 256 bits), CPU, Vulkan 1.3.230"
   std::string device_description() const;
 
@@ -139,6 +147,7 @@ class Context {
   std::unique_ptr<MemoryAllocator> allocator_;
   bool external_ = false;
   bool large_points_ = false;
+  bool indirect_draws_ = false;
   std::mutex shared_objects_mutex_;
   std::map<std::string, std::shared_ptr<void>> shared_objects_;
   std::mutex own_queue_mutex_;

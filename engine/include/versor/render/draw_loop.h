@@ -1,17 +1,34 @@
 // The loop the opaque passes share: viewport and scissor, then per opaque draw (blended ones are
 // the blend pass's) the pipeline (culled or double-sided), the pass's descriptors, the draw
-// constants and the indexed draw.
+// constants and the indexed draw; or, when the frame culls on the GPU, the same per batch with
+// an indirect draw of what the culling pass kept.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
+#include "shared/culling.h"
 #include "versor/gpu/pipeline.h"
 #include "versor/render/draw_bindings.h"
 #include "versor/render/gpu_scene.h"
 
 namespace versor::render {
 
-// `describe(draw, mesh, textures)` returns the gpu::DescriptorPush of one draw.
+// Records batch `b`'s indirect draw for view `view`: the commands the culling pass kept, each
+// one copy whose first instance is its node slot (so the constants name node 0).
+inline void record_batch(VkCommandBuffer cmd, const DrawBatches& batches, uint32_t b,
+                         uint32_t view) {
+  const DrawBatch& batch = batches.batches()[b];
+  constexpr VkDeviceSize kCommand = VERSOR_CULL_COMMAND_WORDS * 4;
+  vkCmdDrawIndexedIndirectCount(
+      cmd, batches.commands().handle(),
+      VkDeviceSize(batches.first_command(view) + batch.first_command) * kCommand,
+      batches.counts().handle(), VkDeviceSize(batches.first_count(view) + b) * 4, batch.candidates,
+      uint32_t(kCommand));
+}
+
+// `describe(draw, mesh, textures)` returns the gpu::DescriptorPush of one draw. When the scene
+// culls this frame, each batch is one indirect draw of what the culling pass kept for the camera
+// (its first draw's descriptors serve the batch: the same mesh and material).
 template <class Describe>
 void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& scene,
                   VkExtent2D extent, const gpu::PipelineLayout& layout, VkPipeline culled,
@@ -19,6 +36,27 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
   set_viewport(cmd, extent);
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkPipeline bound = VK_NULL_HANDLE;
+  if (scene.culling()) {
+    const DrawBatches& batches = scene.batches();
+    for (uint32_t b = 0; b < batches.batches().size(); ++b) {
+      const GpuDraw& draw = scene.draws()[batches.batches()[b].draw];
+      const VkPipeline pipeline = draw.double_sided ? double_sided : culled;
+      if (pipeline != bound) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        bound = pipeline;
+      }
+      const GpuMesh& mesh = scene.meshes()[draw.mesh];
+      const GpuMaterialTextures& textures =
+          scene.material_textures()[draw.constants.material_index];
+      describe(draw, mesh, textures).push(context, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
+      shader::GpuDrawConstants constants = draw.constants;
+      constants.node_index = 0;
+      vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
+      vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
+      record_batch(cmd, batches, b, DrawBatches::kCameraView);
+    }
+    return;
+  }
   for (const GpuDraw& draw : scene.draws()) {
     if (draw.blended) continue;
     const VkPipeline pipeline = draw.double_sided ? double_sided : culled;

@@ -15,6 +15,7 @@
 #include "shared/points_lines.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/texture.h"
+#include "versor/render/draw_batches.h"
 #include "versor/render/environment.h"
 #include "versor/render/gpu_mesh.h"
 #include "versor/render/render_paths.h"
@@ -138,6 +139,13 @@ class GpuScene {
     return textures_->materials();
   }
   const gpu::Buffer& nodes() const { return nodes_; }
+  // The opaque draws grouped for culling on the GPU, and whether this frame culls (the last
+  // update_frame's ViewOptions::culling, on a device with indirect draws).
+  const DrawBatches& batches() const { return *batches_; }
+  bool culling() const { return culling_; }
+  // The camera of the last update_frame: its spatial and projection numbers.
+  const Spatial& camera_to_world() const { return camera_to_world_; }
+  const vec4& camera_projection() const { return camera_projection_; }
   const gpu::Buffer& materials() const { return materials_; }
   const Environment& environment() const { return *environment_; }
   // The options of the last update_frame.
@@ -180,7 +188,12 @@ class GpuScene {
   Bounds caster_bounds(const Scene& scene) const;
   std::unique_ptr<ShadowMaps> shadows_;
   std::vector<PoseBoundsBasis> mesh_bounds_;  // for fitting the shadow views to the casters
-  std::vector<float> caster_reach_;           // per instance, reach_casters' distance
+  std::vector<float> caster_reach_;
+  std::unique_ptr<DrawBatches> batches_;
+  bool indirect_draws_ = false;  // the device can draw what culling keeps
+  bool culling_ = false;
+  Spatial camera_to_world_;
+  vec4 camera_projection_{0.0f};  // per instance, reach_casters' distance
   std::vector<GpuPointsOrLines> points_and_lines_;
   std::vector<GpuSkinBones> skin_bones_;
   std::unique_ptr<SceneTextures> textures_;

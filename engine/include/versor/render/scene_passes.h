@@ -9,6 +9,7 @@
 
 #include "versor/render/background_pass.h"
 #include "versor/render/blend_pass.h"
+#include "versor/render/culling_pass.h"
 #include "versor/render/deferred_lighting_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
@@ -79,6 +80,7 @@ class ScenePasses {
   PointsLinesPass points_lines_;
   GBufferPass gbuffer_;
   DeferredLightingPass lighting_;
+  CullingPass culling_;
 };
 
 }  // namespace versor::render

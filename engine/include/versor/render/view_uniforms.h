@@ -26,6 +26,10 @@ struct ViewOptions {
   bool environment_background = false;  // the background shows the environment, else `background`
   vec3 background = kBackground;        // linear RGB
   bool shadows = true;                  // lights that cast shadows do (GpuSceneOptions::shadows)
+  // Opaque instances outside the view are culled on the GPU and the rest drawn indirectly
+  // (docs/culling.md), where the device can (gpu::Context::indirect_draws); else every instance
+  // is drawn.
+  bool culling = true;
 };
 
 // The light the scene uses when it has no punctual light: its default directional light.

@@ -1,0 +1,54 @@
+// The scene's opaque draws grouped for culling on the GPU (shared/culling.h): draws of one mesh
+// with one material and one pipeline form a batch, every drawn copy of them a candidate with the
+// mesh's bounding sphere. Skinned and morphed draws are batches of their own whose candidate is
+// always kept (their vertices leave the mesh's sphere). Each view (the camera, then the shadow
+// views) has its own region of indirect commands and counts, written by CullingPass and drawn
+// with vkCmdDrawIndexedIndirectCount. Made once per GpuScene; what changes per frame (the node
+// spatials) is read from the scene's nodes buffer.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "shared/shadow.h"
+#include "versor/gpu/buffer.h"
+#include "versor/scene/scene.h"
+
+namespace versor::render {
+
+struct GpuDraw;
+struct GpuMesh;
+
+struct DrawBatch {
+  uint32_t draw = 0;           // the draw whose mesh, material, pipeline and descriptors it uses
+  uint32_t first_command = 0;  // its commands' start within a view's region
+  uint32_t candidates = 0;     // its copies: the most commands it can keep
+};
+
+class DrawBatches {
+ public:
+  // The views with regions: the camera (0), then each shadow view v at 1 + v.
+  static constexpr uint32_t kViews = 1 + VERSOR_MAX_SHADOW_VIEWS;
+  static constexpr uint32_t kCameraView = 0;
+
+  // Throws versor::Error (naming `name`) when the buffers cannot be made.
+  DrawBatches(gpu::Context& context, const Scene& scene, const std::vector<GpuDraw>& draws,
+              const std::vector<GpuMesh>& meshes, const std::string& name);
+
+  const std::vector<DrawBatch>& batches() const { return batches_; }
+  uint32_t candidates() const { return candidate_count_; }
+  const gpu::Buffer& candidate_buffer() const { return candidates_; }
+  const gpu::Buffer& batch_buffer() const { return batch_table_; }
+  const gpu::Buffer& commands() const { return commands_; }
+  const gpu::Buffer& counts() const { return counts_; }
+  // Where view `view`'s commands and counts start, in commands and in counts (not bytes).
+  uint32_t first_command(uint32_t view) const { return view * candidate_count_; }
+  uint32_t first_count(uint32_t view) const { return view * uint32_t(batches_.size()); }
+
+ private:
+  std::vector<DrawBatch> batches_;
+  uint32_t candidate_count_ = 0;
+  gpu::Buffer candidates_, batch_table_, commands_, counts_;
+};
+
+}  // namespace versor::render

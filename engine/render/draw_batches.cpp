@@ -1,0 +1,71 @@
+#include "versor/render/draw_batches.h"
+
+#include <map>
+#include <tuple>
+
+#include "shared/culling.h"
+#include "versor/geometry/bounding_sphere.h"
+#include "versor/render/gpu_scene.h"
+
+namespace versor::render {
+
+DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
+                         const std::vector<GpuDraw>& draws, const std::vector<GpuMesh>& meshes,
+                         const std::string& name) {
+  // Batches in the order their first draw comes, so that drawing keeps the scene's order.
+  std::map<std::tuple<uint32_t, uint32_t, bool>, uint32_t> batch_of;
+  std::vector<std::vector<uint32_t>> members;
+  for (uint32_t d = 0; d < draws.size(); ++d) {
+    const GpuDraw& draw = draws[d];
+    if (draw.blended) continue;  // the blend pass draws them, back to front
+    const bool deforming = draw.skinned >= 0 || draw.morphed >= 0;
+    const auto key = std::make_tuple(draw.mesh, draw.constants.material_index, draw.double_sided);
+    auto found = deforming ? batch_of.end() : batch_of.find(key);
+    if (found == batch_of.end()) {
+      const uint32_t b = uint32_t(batches_.size());
+      batches_.push_back({d, 0, 0});
+      members.emplace_back();
+      if (!deforming) found = batch_of.emplace(key, b).first;
+      members[b].push_back(d);
+    } else {
+      members[found->second].push_back(d);
+    }
+  }
+  std::vector<Sphere> spheres;
+  for (const Mesh& mesh : scene.meshes) spheres.push_back(bounding_sphere(mesh));
+  std::vector<shader::GpuCullCandidate> candidates;
+  std::vector<shader::GpuCullBatch> table;
+  for (uint32_t b = 0; b < batches_.size(); ++b) {
+    DrawBatch& batch = batches_[b];
+    batch.first_command = uint32_t(candidates.size());
+    for (const uint32_t d : members[b]) {
+      const GpuDraw& draw = draws[d];
+      const bool deforming = draw.skinned >= 0 || draw.morphed >= 0;
+      const Sphere& s = spheres[draw.mesh];
+      for (uint32_t k = 0; k < draw.instance_count; ++k)
+        candidates.push_back({vec4(s.centre, deforming ? -1.0f : s.radius),
+                              glm::uvec4(draw.constants.node_index + k, b, 0u, 0u)});
+    }
+    batch.candidates = uint32_t(candidates.size()) - batch.first_command;
+    table.push_back({glm::uvec4(meshes[draws[batch.draw].mesh].index_count, batch.first_command,
+                                batch.candidates, 0u)});
+  }
+  candidate_count_ = uint32_t(candidates.size());
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  if (candidates.empty()) return;
+  candidates_ =
+      gpu::create_buffer_with_data(context, std::span<const shader::GpuCullCandidate>(candidates),
+                                   storage, name + " culling candidates");
+  batch_table_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuCullBatch>(table),
+                                              storage, name + " culling batches");
+  commands_ =
+      gpu::Buffer(context, VkDeviceSize(kViews) * candidate_count_ * VERSOR_CULL_COMMAND_WORDS * 4,
+                  storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, gpu::MemoryUsage::device_local,
+                  name + " indirect draws");
+  counts_ = gpu::Buffer(context, VkDeviceSize(kViews) * batches_.size() * 4,
+                        storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                            VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                        gpu::MemoryUsage::device_local, name + " indirect draw counts");
+}
+
+}  // namespace versor::render

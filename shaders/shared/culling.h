@@ -1,0 +1,50 @@
+// Culling on the GPU (cull.comp.glsl): every drawn copy of an opaque instance is a candidate with
+// its mesh's bounding sphere; candidates are grouped in batches that share a mesh, a material and
+// a pipeline, so that one indirect draw (vkCmdDrawIndexedIndirectCount) draws a batch's copies
+// that a view keeps. A kept candidate's command draws one instance whose first instance is its
+// node slot (the draws' push constants then name node 0), so that the vertex stage finds its
+// spatial at nodes[draw.node_index + gl_InstanceIndex] as in a direct draw. Host code:
+// engine/render/draw_batches.cpp, engine/render/culling_pass.cpp; the CPU form of the frustum test
+// is engine/scene/view_culling.cpp.
+#ifndef VERSOR_SHARED_CULLING_H
+#define VERSOR_SHARED_CULLING_H
+
+#include "prelude.h"
+#include "spatial.h"
+
+#define VERSOR_CULL_BINDING_NODES 0       // GpuSpatial[] (the scene's nodes, this frame)
+#define VERSOR_CULL_BINDING_CANDIDATES 1  // GpuCullCandidate[]
+#define VERSOR_CULL_BINDING_BATCHES 2     // GpuCullBatch[]
+#define VERSOR_CULL_BINDING_COMMANDS 3    // uint[]: VkDrawIndexedIndirectCommand, 5 words each
+#define VERSOR_CULL_BINDING_COUNTS 4      // uint[]: kept commands per batch
+#define VERSOR_CULL_GROUP 64
+#define VERSOR_CULL_COMMAND_WORDS 5  // indexCount, instanceCount, firstIndex, vertexOffset, firstInstance
+
+VERSOR_SHARED_BEGIN
+
+struct GpuCullCandidate {
+  vec4 sphere;  // the mesh's bounding sphere in its own space: centre, radius (< 0: always kept)
+  uvec4 ids;    // x: node slot, y: batch, zw: 0
+};
+
+struct GpuCullBatch {
+  uvec4 draw;  // x: index count, y: its first command (in a view's region), z: candidates, w: 0
+};
+
+struct GpuCullView {
+  GpuSpatial view_to_world;  // looks down its -z axis
+  vec4 projection;           // project_view()'s numbers
+  // x: candidates, y: the view's first command (commands before it are other views'),
+  // z: the view's first count, w: 0
+  uvec4 counts;
+};
+
+VERSOR_SHARED_END
+
+#ifdef __cplusplus
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCullCandidate, 32);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCullBatch, 16);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCullView, 64);
+#endif
+
+#endif
