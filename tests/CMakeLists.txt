@@ -84,6 +84,7 @@ versor_add_gtest(versor_gpu_tests
   render/surface_sampling_test.cpp
   render/particles_test.cpp
   render/fur_test.cpp
+  render/culling_test.cpp
   render/skinning_test.cpp
   render/embedding_test.cpp
   render/renderer_test.cpp

@@ -37,7 +37,8 @@ class GpuTest : public ::testing::Test {
   // The suite's device as an application would hand it to Versor (gpu::ExternalDevice).
   static gpu::ExternalDevice adopted_device() {
     return gpu::ExternalDevice{context_->instance(), context_->physical_device(),
-                               context_->device(), context_->queue(), context_->queue_family()};
+                               context_->device(), context_->queue(), context_->queue_family(),
+                               nullptr, context_->indirect_draws()};
   }
 
  private:
