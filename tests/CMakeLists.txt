@@ -329,6 +329,8 @@ versor_add_run(bench.particles_short 0 "\\| 4096 \\| 4096 \\| [0-9.]+ \\| [0-9]+
                versor-bench particles --short --size 160x120 --frames 1)
 versor_add_run(bench.fur_short 0 "\\| 1000 \\| 4 \\| [0-9.]+ \\| [0-9]+ \\|"
                versor-bench fur --short --size 160x120 --frames 1)
+versor_add_run(bench.culling_short 0 "\\| 16 \\| inside \\| [0-9]+ \\| [0-9.]+ \\|"
+               versor-bench culling --short --size 160x120 --frames 1)
 versor_add_run(bench.soak_short 0 "live allocations and resident memory came back to their level"
                versor-bench soak --cycles 3 --frames 1)
 set_tests_properties(bench.soak_short PROPERTIES TIMEOUT 600)

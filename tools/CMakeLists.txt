@@ -20,7 +20,7 @@ add_executable(versor-bench versor-bench/main.cpp versor-bench/measurements.cpp
                             versor-bench/table.cpp versor-bench/cpu_math.cpp versor-bench/plot.cpp
                             versor-bench/soak.cpp versor-bench/materials.cpp
                             versor-bench/shadows.cpp versor-bench/particles.cpp
-                            versor-bench/fur.cpp
+                            versor-bench/fur.cpp versor-bench/culling.cpp
                             versor-bench/gltf_files.cpp versor-bench/vertex_formats.cpp)
 target_link_libraries(versor-bench PRIVATE versor::engine versor_cli benchmark::benchmark)
 target_compile_definitions(versor-bench PRIVATE VERSOR_DEFAULT_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets/gltf")

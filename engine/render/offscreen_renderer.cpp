@@ -64,16 +64,21 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
   gpu_scene.prepare(context_, scene, kind);
   gpu_scene.update_frame(scene, extent_, view);
   const auto start = std::chrono::steady_clock::now();
+  double record_ms = 0.0;
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
     if (timestamps_) {
       vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
       vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
     }
+    const auto recording = std::chrono::steady_clock::now();
     passes_.record(
         cmd, gpu_scene,
         FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      depth_.handle(), depth_.view(), extent_, &gbuffer_},
         kind, path, overlay);
+    record_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)
+            .count();
     gpu::record_readback(cmd, color_, readback_);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
@@ -83,6 +88,7 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
   const auto end = std::chrono::steady_clock::now();
   if (timing) {
     timing->cpu_ms = std::chrono::duration<double, std::milli>(end - start).count();
+    timing->record_ms = record_ms;
     uint64_t ticks[2] = {0, 0};
     const VkResult result =
         timestamps_ ? vkGetQueryPoolResults(context_.device(), timestamps_, 0, 2, sizeof(ticks),

@@ -2,6 +2,7 @@
 
 #include "versor/gpu/commands.h"
 #include "versor/render/draw_bindings.h"
+#include "versor/render/draw_loop.h"
 
 namespace versor::render {
 
@@ -38,7 +39,8 @@ ShadowPass::ShadowPass(gpu::Context& context)
       tbn_opaque_(context, tbn_layout_,
                   shadow_desc(tbn_vertex_, nullptr, "shadow casters (reference)")),
       tbn_masked_(context, tbn_layout_,
-                  shadow_desc(tbn_vertex_, &fragment_, "masked shadow casters (reference)")) {}
+                  shadow_desc(tbn_vertex_, &fragment_, "masked shadow casters (reference)")),
+      culling_(context) {}
 
 void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind,
                         const Casters& casters) const {
@@ -46,6 +48,10 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
   const ShadowPlan& plan = shadows.plan();
   if (plan.views.empty()) return;
   const gpu::Image& atlas = shadows.atlas();
+  // Each view's casters, culled before the rendering begins (compute cannot run inside it).
+  if (scene.culling())
+    for (uint32_t v = 0; v < plan.views.size(); ++v)
+      culling_.record(cmd, scene, 1 + v, plan.views[v].light_to_world, plan.views[v].projection);
   // The previous frame's lit passes read the atlas; its contents are not kept.
   gpu::transition_image(cmd, {atlas.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders | kDepthStages,
@@ -80,8 +86,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
         float(rect.offset.x), float(rect.offset.y), float(tile), float(tile), 0.0f, 1.0f};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &rect);
-    for (const GpuDraw& draw : scene.draws()) {
-      if (draw.blended) continue;  // blended surfaces cast no shadow
+    const auto record_caster = [&](const GpuDraw& draw, bool indirect, uint32_t batch) {
       const VkPipeline pipeline = draw.masked ? masked : opaque;
       if (pipeline != bound) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -95,9 +100,21 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
           .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
       shader::GpuDrawConstants constants = draw.constants;
       constants.shadow_view = v;
+      if (indirect) constants.node_index = 0;  // the commands' first instance is the node slot
       vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
       vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
-      vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
+      if (indirect)
+        record_batch(cmd, scene.batches(), batch, 1 + v);
+      else
+        vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
+    };
+    if (scene.culling()) {
+      const DrawBatches& batches = scene.batches();
+      for (uint32_t b = 0; b < batches.batches().size(); ++b)
+        record_caster(scene.draws()[batches.batches()[b].draw], true, b);
+    } else {
+      for (const GpuDraw& draw : scene.draws())
+        if (!draw.blended) record_caster(draw, false, 0);  // blended surfaces cast no shadow
     }
     if (casters) {
       casters(cmd, v);

@@ -105,6 +105,36 @@ TEST_F(CullingTest, TheCulledPictureIsTheUnculledOneAlongCameraPaths) {
   EXPECT_LT(fewest, grid.instances.size() / 3) << "the paths never cull much";
 }
 
+// Shadowed, each shadow view culls its own casters: the picture is the unculled one, from inside
+// the grid and from outside, forward and deferred.
+TEST_F(CullingTest, ShadowViewsCullTheirOwnCasters) {
+  Scene grid = make_grid_scene(make_default_scene(), 4);
+  GpuSceneOptions shadowed;
+  shadowed.shadows.enabled = true;
+  GpuScene gpu_scene(context(), grid, nullptr, shadowed);
+  OffscreenRenderer renderer(context(), kSize);
+  ViewOptions unculled;
+  unculled.culling = false;
+  size_t worst = 0;
+  for (const bool inside : {true, false}) {
+    if (inside)
+      view_grid_from_inside(grid, 0.5f);
+    else
+      view_grid_from_outside(grid);
+    for (const LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
+      const auto a = renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path);
+      ASSERT_FALSE(gpu_scene.shadows().plan().views.empty());
+      const auto b =
+          renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, unculled);
+      size_t differing = 0;
+      EXPECT_TRUE(same_pixels(a, b, &differing))
+          << (inside ? "inside" : "outside") << ": " << differing << " pixels";
+      worst = std::max(worst, differing);
+    }
+  }
+  std::printf("a shadowed 4 x 4 grid, culled against unculled: %zu pixels differ at most\n", worst);
+}
+
 TEST_F(CullingTest, WhatTheIndirectDrawsDrawIsThePicture) {
   Scene scene = make_default_scene();
   GpuScene gpu_scene(context(), scene);

@@ -11,6 +11,7 @@
 
 #include "command_line.h"
 #include "cpu_math.h"
+#include "culling.h"
 #include "fur.h"
 #include "gltf_files.h"
 #include "materials.h"
@@ -40,7 +41,7 @@ namespace {
 
 constexpr const char* kUsage =
     R"(usage: versor-bench frames|lights|skinning|table|math|soak|materials|shadows|particles|
-                    fur|gltf-files|vertices [options]
+                    fur|culling|gltf-files|vertices [options]
 
 frames: renders each scene (the default scene, FlightHelmet, NormalTangentMirrorTest, each lit by
 1, 4 and 16 lights) at the given size through the quaternion pipeline and through the
@@ -86,6 +87,11 @@ simulation step as strands x segments per millisecond, and drawing it over a sha
 and without casting into the shadow maps (--short: 1,000 x 4); a frame of fur following
 CesiumMan's skin (re-bake and steps) against the skinning alone.
 
+culling: grids of Avocado (else the default scene's sphere and torus) of 100, 1,024, 10,000
+and 100,489 instances, seen from inside (a part in view) and from outside (all in view), with
+culling on the GPU on and off: GPU frame time, CPU recording time, and the inside frame against
+one that draws only the instances in view (--short: 16 instances).
+
 soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
 models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints
 resident memory and Versor's live Vulkan allocations after each cycle; exit status 1 when they do
@@ -98,7 +104,7 @@ options:
                     pipeline and frame kind, default 4)
   --lights LIST     light counts for `lights`, comma-separated (default 1,64,256)
   --svg FILE        `lights`: also plot frame time against light count as an SVG
-  --short           `table`, `math`, `vertices`, `particles`, `fur`: small targets and few repetitions (for CI)
+  --short           `table`, `math`, `vertices`, `particles`, `fur`, `culling`: small targets and few repetitions (for CI)
   --assets DIR      where the glTF models are (default $VERSOR_ASSETS, else ../shared/assets/gltf
                     beside the source tree)
   --device NAME     as for versor-view
@@ -236,7 +242,8 @@ int main(int argc, char** argv) {
   if (benchmark != "frames" && benchmark != "lights" && benchmark != "skinning" &&
       benchmark != "table" && benchmark != "soak" && benchmark != "materials" &&
       benchmark != "shadows" && benchmark != "particles" && benchmark != "fur" &&
-      benchmark != "gltf-files" && benchmark != "math" && benchmark != "vertices")
+      benchmark != "culling" && benchmark != "gltf-files" && benchmark != "math" &&
+      benchmark != "vertices")
     usage_error("unknown benchmark '" + benchmark + "'");
   std::vector<uint32_t> light_counts{1, 64, 256};
   std::filesystem::path svg;
@@ -308,6 +315,9 @@ int main(int argc, char** argv) {
     if (benchmark == "particles")
       return finish(
           versor::bench::run_particles(context, assets, {width, height}, frames, short_run));
+    if (benchmark == "culling")
+      return finish(
+          versor::bench::run_culling(context, assets, {width, height}, frames, short_run));
     if (benchmark == "fur")
       return finish(versor::bench::run_fur(context, assets, {width, height}, frames, short_run));
     if (benchmark == "shadows")

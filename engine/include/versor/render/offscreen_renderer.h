@@ -18,6 +18,7 @@ namespace versor::render {
 struct FrameTiming {
   double cpu_ms = 0.0;  // record, submit and wait, as seen by the CPU
   double gpu_ms = 0.0;  // between timestamps around the pass (0 when the queue has no timestamps)
+  double record_ms = 0.0;  // recording the frame's commands alone, on the CPU
 };
 
 class OffscreenRenderer {

@@ -1,5 +1,7 @@
 // The shadow pass (shaders/shadow.*.glsl): every opaque caster into every shadow view of the
 // frame, each view into its tile of the scene's atlas (ShadowMaps), with slope-scaled depth bias.
+// When the frame culls, each view draws only the casters its own frustum keeps (CullingPass into
+// the view's region of the DrawBatches), one indirect draw per batch.
 // Blended materials cast no shadow; alpha-masked ones cut theirs; every face casts (culling
 // none), so double-sided and open meshes shadow as they are drawn. The quaternion frame kind
 // casts through spatials (shadow.vert), the reference kind through matrices (shadow_tbn.vert),
@@ -12,6 +14,7 @@
 
 #include "versor/gpu/lazy_pipeline.h"
 #include "versor/gpu/shader.h"
+#include "versor/render/culling_pass.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/render_paths.h"
 
@@ -37,6 +40,7 @@ class ShadowPass {
   gpu::PipelineLayout layout_, tbn_layout_;
   // Opaque casters need no fragment stage; alpha-masked ones test their alpha in one.
   gpu::LazyPipeline opaque_, masked_, tbn_opaque_, tbn_masked_;
+  CullingPass culling_;  // the casters each view can see, when the frame culls
 };
 
 }  // namespace versor::render

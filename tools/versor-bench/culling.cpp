@@ -1,0 +1,119 @@
+#include "culling.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "measurements.h"
+#include "versor/geometry/bounding_sphere.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/scene/default_scene.h"
+#include "versor/scene/gltf_import.h"
+#include "versor/scene/grid_scene.h"
+#include "versor/scene/view_culling.h"
+
+namespace versor::bench {
+
+namespace {
+
+struct Times {
+  double gpu = 0.0, record = 0.0;
+};
+
+// The median of `frames` frames after one to warm up (none when `warm_up` is false).
+Times frame_times(render::OffscreenRenderer& renderer, render::GpuScene& gpu, const Scene& scene,
+                  const render::ViewOptions& view, int frames, bool warm_up = true) {
+  std::vector<double> g, r;
+  for (int f = warm_up ? -1 : 0; f < frames; ++f) {
+    render::FrameTiming t;
+    renderer.render(gpu, scene, &t, render::TangentPath::quat, render::LightingPath::forward, {},
+                    view);
+    if (f < 0) continue;
+    g.push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
+    r.push_back(t.record_ms);
+  }
+  return {median(g), median(r)};
+}
+
+// The grid with only the copies in its camera's view: what drawing the visible ones alone costs.
+Scene visible_only(const Scene& grid, float aspect) {
+  Scene out = grid;
+  out.instances.clear();
+  const vec4 projection = grid.camera.projection_parameters(aspect);
+  std::vector<Sphere> spheres;
+  for (const Mesh& mesh : grid.meshes) spheres.push_back(bounding_sphere(mesh));
+  for (const Instance& instance : grid.instances)
+    if (sphere_in_view(grid.camera.camera_to_world, projection,
+                       moved(instance.node_to_world, spheres[instance.mesh])))
+      out.instances.push_back(instance);
+  return out;
+}
+
+}  // namespace
+
+int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
+                int frames, bool short_run) {
+  const std::filesystem::path avocado = assets / "Avocado/Avocado.gltf";
+  Scene model;
+  if (std::filesystem::exists(avocado)) {
+    model = import_gltf(avocado);
+  } else {
+    model = make_default_scene();
+    model.instances.resize(2);  // the sphere and the torus, without the ground
+  }
+  const float aspect = float(size.width) / float(size.height);
+  std::printf(
+      "grids of %s, %ux%u on %s, forward, no shadows, median of %d frames; culling on the GPU "
+      "on and off; visible only: a scene of just the copies in view; a culled copy's cost: the "
+      "inside frame over the visible-only one, per culled copy, against the visible-only frame "
+      "per drawn copy\n\n"
+      "| instances | view | in view | GPU on (ms) | GPU off (ms) | GPU visible only (ms) | on / "
+      "visible only | a culled copy's cost | recording on (ms) | recording off (ms) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n",
+      model.name.c_str(), size.width, size.height, context.device_description().c_str(), frames);
+  const std::vector<uint32_t> sides =
+      short_run ? std::vector<uint32_t>{4} : std::vector<uint32_t>{10, 32, 100, 317};
+  render::OffscreenRenderer renderer(context, size);
+  render::ViewOptions on, off;
+  on.shadows = off.shadows = false;
+  off.culling = false;
+  for (const uint32_t n : sides) {
+    Scene grid = make_grid_scene(model, n);
+    render::GpuScene gpu(context, grid);
+    for (const bool inside : {true, false}) {
+      if (inside)
+        view_grid_from_inside(grid);
+      else
+        view_grid_from_outside(grid);
+      const size_t seen = count_in_view(grid, aspect);
+      const Times a = frame_times(renderer, gpu, grid, on, frames);
+      // Drawing every instance one by one gets slow: the largest grids once, without warm-up.
+      const bool large = grid.instances.size() > 20000;
+      const Times b = frame_times(renderer, gpu, grid, off, large ? 1 : frames, !large);
+      Times c;
+      if (inside) {
+        const Scene visible = visible_only(grid, aspect);
+        render::GpuScene gv(context, visible);
+        c = frame_times(renderer, gv, visible, on, frames);
+      }
+      // A culled copy's cost (what the inside frame costs over drawing the visible ones, per
+      // culled copy) against a drawn one's (the visible-only frame per copy in it).
+      const double culled_share =
+          inside && seen > 0 && grid.instances.size() > seen
+              ? ((a.gpu - c.gpu) / double(grid.instances.size() - seen)) / (c.gpu / double(seen))
+              : 0.0;
+      char visible_ms[32] = "-", ratio[32] = "-", share[32] = "-";
+      if (inside) {
+        std::snprintf(visible_ms, sizeof visible_ms, "%.2f", c.gpu);
+        std::snprintf(ratio, sizeof ratio, "%.2f", a.gpu / c.gpu);
+        std::snprintf(share, sizeof share, "%.2f%%", 100.0 * culled_share);
+      }
+      std::printf("| %zu | %s | %zu | %.2f | %.2f | %s | %s | %s | %.3f | %.3f |\n",
+                  grid.instances.size(), inside ? "inside" : "outside", seen, a.gpu, b.gpu,
+                  visible_ms, ratio, share, a.record, b.record);
+    }
+  }
+  return 0;
+}
+
+}  // namespace versor::bench
