@@ -69,6 +69,7 @@ set(VERSOR_GPU_SOURCES
     gpu/image_file.cpp
     gpu/lazy_pipeline.cpp
     gpu/pipeline.cpp
+    gpu/pipeline_cache.cpp
     gpu/readback.cpp
     gpu/texture.cpp
     gpu/swapchain.cpp)

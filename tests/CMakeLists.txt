@@ -6,7 +6,8 @@ include(GoogleTest)
 # Shadows are off unless a test asks for them: they would double the cost of every picture of the
 # tests about something else (the shadow tests and the built-in scenes' goldens turn them on; the
 # GPU test programs default to off themselves, tests/support/test_environment.cpp).
-set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync;VERSOR_SHADOWS=off")
+# The pipeline cache in the build tree: runs of the suite share it, and nothing is written to $HOME.
+set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync;VERSOR_SHADOWS=off;VERSOR_PIPELINE_CACHE=${CMAKE_BINARY_DIR}/pipeline-cache")
 
 set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 # Writes the quantized and meshopt-compressed copies of the models that the packed-model tests
@@ -62,6 +63,7 @@ versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp
   gpu/validation_test.cpp
   gpu/shader_test.cpp
+  gpu/pipeline_cache_test.cpp
   gpu/quat_parity_test.cpp
   render/offscreen_renderer_test.cpp
   render/pbr_oracle_test.cpp

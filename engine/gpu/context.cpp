@@ -295,6 +295,9 @@ Context::Context(const ContextOptions& options) {
         vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
     if (!cmd_push_descriptor_set)
       throw Error("vkCmdPushDescriptorSetKHR is missing on " + device_name());
+    pipeline_cache_ = std::make_unique<PipelineCache>(
+        device_, properties_,
+        options.pipeline_cache_directory.value_or(default_pipeline_cache_directory()));
   } catch (...) {
     release();  // the destructor does not run for a constructor that throws
     throw;
@@ -338,6 +341,9 @@ Context::Context(const ExternalDevice& external) : external_(true) {
         "vkCmdPushDescriptorSetKHR is missing: the application's device was created "
         "without VK_KHR_push_descriptor");
   }
+  pipeline_cache_ = std::make_unique<PipelineCache>(
+      device_, properties_,
+      external.pipeline_cache_directory.value_or(default_pipeline_cache_directory()));
 }
 
 Context::~Context() {
@@ -360,11 +366,13 @@ void Context::release() {
       vkQueueWaitIdle(queue_);
     }
     shared_objects_.clear();
+    pipeline_cache_.reset();
     allocator_.reset();
     return;
   }
   if (device_) vkDeviceWaitIdle(device_);
   shared_objects_.clear();
+  pipeline_cache_.reset();  // written to disk while the device is still there
   allocator_.reset();
   if (device_) {
     vkDeviceWaitIdle(device_);

@@ -78,7 +78,7 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const ShaderM
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = specialization.info();
   info.layout = layout.handle();
-  VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
+  VK_CHECK(vkCreateComputePipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
            "creating the compute pipeline " + name);
 }
 
@@ -166,7 +166,7 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
   info.layout = layout.handle();
-  VK_CHECK(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
+  VK_CHECK(vkCreateGraphicsPipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
            "creating the graphics pipeline " + desc.name);
 }
 

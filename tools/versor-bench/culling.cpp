@@ -87,9 +87,10 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
         view_grid_from_outside(grid);
       const size_t seen = count_in_view(grid, aspect);
       const Times a = frame_times(renderer, gpu, grid, on, frames);
-      // Drawing every instance one by one gets slow: the largest grids once, without warm-up.
-      const bool large = grid.instances.size() > 20000;
-      const Times b = frame_times(renderer, gpu, grid, off, large ? 1 : frames, !large);
+      // Drawing every instance one by one: lavapipe's command buffer for 10,000 direct draws
+      // takes 3 GB, so the largest grid is not drawn that way (it would need over 20 GB).
+      const bool too_large = grid.instances.size() > 20000;
+      const Times b = too_large ? Times{} : frame_times(renderer, gpu, grid, off, frames);
       Times c;
       if (inside) {
         const Scene visible = visible_only(grid, aspect);
@@ -108,9 +109,15 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
         std::snprintf(ratio, sizeof ratio, "%.2f", a.gpu / c.gpu);
         std::snprintf(share, sizeof share, "%.2f%%", 100.0 * culled_share);
       }
-      std::printf("| %zu | %s | %zu | %.2f | %.2f | %s | %s | %s | %.3f | %.3f |\n",
-                  grid.instances.size(), inside ? "inside" : "outside", seen, a.gpu, b.gpu,
-                  visible_ms, ratio, share, a.record, b.record);
+      char off_ms[32] = "not run", off_record[32] = "not run";
+      if (!too_large) {
+        std::snprintf(off_ms, sizeof off_ms, "%.2f", b.gpu);
+        std::snprintf(off_record, sizeof off_record, "%.3f", b.record);
+      }
+      std::printf("| %zu | %s | %zu | %.2f | %s | %s | %s | %s | %.3f | %s |\n",
+                  grid.instances.size(), inside ? "inside" : "outside", seen, a.gpu, off_ms,
+                  visible_ms, ratio, share, a.record, off_record);
+      std::fflush(stdout);  // a long run shows each row as it comes
     }
   }
   return 0;

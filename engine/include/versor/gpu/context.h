@@ -14,14 +14,17 @@
 
 #include <vulkan/vulkan.h>
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "versor/gpu/memory.h"
+#include "versor/gpu/pipeline_cache.h"
 #include "versor/gpu/validation.h"
 
 namespace versor::gpu {
@@ -35,6 +38,10 @@ struct ContextOptions {
   bool synchronization_validation = false;
   std::vector<std::string> instance_extensions;  // e.g. what GLFW needs for a window surface
   std::vector<std::string> device_extensions;    // e.g. VK_KHR_swapchain
+  // Where compiled pipelines are kept between runs (PipelineCache); unset: the default
+  // (default_pipeline_cache_directory(): $VERSOR_PIPELINE_CACHE, $XDG_CACHE_HOME/versor or
+  // ~/.cache/versor); an empty path: in memory only.
+  std::optional<std::filesystem::path> pipeline_cache_directory;
 };
 
 // An application's own Vulkan objects, for embedding Versor in a program that already has them.
@@ -55,6 +62,8 @@ struct ExternalDevice {
   // The device was created with drawIndirectFirstInstance and drawIndirectCount enabled, so that
   // Versor may cull on the GPU (Context::indirect_draws); false: it draws every instance.
   bool indirect_draws = false;
+  // As ContextOptions::pipeline_cache_directory.
+  std::optional<std::filesystem::path> pipeline_cache_directory;
 };
 
 // Resolved from ContextOptions and the environment (VERSOR_VALIDATION).
@@ -132,6 +141,10 @@ class Context {
 
   PFN_vkCmdPushDescriptorSetKHR cmd_push_descriptor_set = nullptr;
 
+  // The pipeline cache every pipeline is made with, kept on disk between runs.
+  VkPipelineCache pipeline_cache() const { return pipeline_cache_->handle(); }
+  const PipelineCache& pipeline_cache_object() const { return *pipeline_cache_; }
+
  private:
   void release();
 
@@ -145,6 +158,7 @@ class Context {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::unique_ptr<MemoryAllocator> allocator_;
+  std::unique_ptr<PipelineCache> pipeline_cache_;
   bool external_ = false;
   bool large_points_ = false;
   bool indirect_draws_ = false;
