@@ -18,6 +18,7 @@ set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp
     geometry/area_distribution.cpp
     geometry/bounding_sphere.cpp
+    geometry/lod_chain.cpp
     geometry/skinning.cpp
     geometry/morphing.cpp
     geometry/procedural_mesh.cpp

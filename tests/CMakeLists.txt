@@ -43,6 +43,7 @@ versor_add_gtest(versor_cpu_tests
   geometry/hemisphere_test.cpp
   geometry/compact_vertices_test.cpp
   geometry/area_distribution_test.cpp
+  geometry/lod_chain_test.cpp
   geometry/tangent_generation_test.cpp
   tools/image_metric_test.cpp
   scene/gltf_import_test.cpp

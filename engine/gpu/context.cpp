@@ -1,4 +1,5 @@
 #include "versor/gpu/context.h"
+#include "versor/gpu/pipeline_cache.h"
 
 #include "versor/gpu/fault_injection.h"
 
@@ -297,7 +298,8 @@ Context::Context(const ContextOptions& options) {
       throw Error("vkCmdPushDescriptorSetKHR is missing on " + device_name());
     pipeline_cache_ = std::make_unique<PipelineCache>(
         device_, properties_,
-        options.pipeline_cache_directory.value_or(default_pipeline_cache_directory()));
+        options.pipeline_cache_directory ? std::filesystem::path(*options.pipeline_cache_directory)
+                                         : default_pipeline_cache_directory());
   } catch (...) {
     release();  // the destructor does not run for a constructor that throws
     throw;
@@ -343,7 +345,12 @@ Context::Context(const ExternalDevice& external) : external_(true) {
   }
   pipeline_cache_ = std::make_unique<PipelineCache>(
       device_, properties_,
-      external.pipeline_cache_directory.value_or(default_pipeline_cache_directory()));
+      external.pipeline_cache_directory ? std::filesystem::path(*external.pipeline_cache_directory)
+                                        : default_pipeline_cache_directory());
+}
+
+VkPipelineCache Context::pipeline_cache() const {
+  return pipeline_cache_->handle();
 }
 
 Context::~Context() {

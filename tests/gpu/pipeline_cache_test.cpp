@@ -8,6 +8,7 @@
 
 #include "versor/gpu/context.h"
 #include "versor/gpu/pipeline.h"
+#include "versor/gpu/pipeline_cache.h"
 #include "versor/gpu/shader.h"
 
 namespace versor::gpu {
@@ -36,7 +37,7 @@ void make_a_pipeline(Context& context) {
 ContextOptions options_with(const std::filesystem::path& dir) {
   ContextOptions options;
   options.validation = true;
-  options.pipeline_cache_directory = dir;
+  options.pipeline_cache_directory = dir.string();
   return options;
 }
 
@@ -91,12 +92,11 @@ TEST(PipelineCacheTest, ADamagedOrForeignFileIsNotRead) {
 }
 
 TEST(PipelineCacheTest, AnEmptyPathKeepsNothingOnDisk) {
-  ContextOptions options;
-  options.pipeline_cache_directory = std::filesystem::path();
-  Context context(options);
+  Context context(options_with(std::filesystem::path("")));
   make_a_pipeline(context);
   EXPECT_TRUE(context.pipeline_cache_object().file().empty());
   EXPECT_FALSE(context.pipeline_cache_object().save());
+  EXPECT_EQ(context.validation_log().count(), 0u);
 }
 
 }  // namespace

@@ -14,7 +14,6 @@
 
 #include <vulkan/vulkan.h>
 
-#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -24,10 +23,11 @@
 #include <vector>
 
 #include "versor/gpu/memory.h"
-#include "versor/gpu/pipeline_cache.h"
 #include "versor/gpu/validation.h"
 
 namespace versor::gpu {
+
+class PipelineCache;
 
 struct ContextOptions {
   std::string device;  // empty: VERSOR_DEVICE, then the best device
@@ -41,7 +41,7 @@ struct ContextOptions {
   // Where compiled pipelines are kept between runs (PipelineCache); unset: the default
   // (default_pipeline_cache_directory(): $VERSOR_PIPELINE_CACHE, $XDG_CACHE_HOME/versor or
   // ~/.cache/versor); an empty path: in memory only.
-  std::optional<std::filesystem::path> pipeline_cache_directory;
+  std::optional<std::string> pipeline_cache_directory;
 };
 
 // An application's own Vulkan objects, for embedding Versor in a program that already has them.
@@ -63,7 +63,7 @@ struct ExternalDevice {
   // Versor may cull on the GPU (Context::indirect_draws); false: it draws every instance.
   bool indirect_draws = false;
   // As ContextOptions::pipeline_cache_directory.
-  std::optional<std::filesystem::path> pipeline_cache_directory;
+  std::optional<std::string> pipeline_cache_directory;
 };
 
 // Resolved from ContextOptions and the environment (VERSOR_VALIDATION).
@@ -142,7 +142,7 @@ class Context {
   PFN_vkCmdPushDescriptorSetKHR cmd_push_descriptor_set = nullptr;
 
   // The pipeline cache every pipeline is made with, kept on disk between runs.
-  VkPipelineCache pipeline_cache() const { return pipeline_cache_->handle(); }
+  VkPipelineCache pipeline_cache() const;
   const PipelineCache& pipeline_cache_object() const { return *pipeline_cache_; }
 
  private:
