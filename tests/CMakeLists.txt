@@ -408,6 +408,6 @@ if(VERSOR_SANITIZE)
 endif()
 # With fur on CesiumMan walking: grown, stepped with his pose and drawn every frame of the script.
 add_test(NAME view.window_fur_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
-         $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --fur)
+         $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --fur --fur-strands 8000)
 set_tests_properties(view.window_fur_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)

@@ -91,6 +91,7 @@ options:
   --fur            fur on the same surface: strands grown uniformly by area along its baked
                    frames, simulated in fixed steps up to --time (gravity, stiffness, damping),
                    shaded by a strand model and casting shadows; it follows a skinned mesh
+  --fur-strands N  how many strands the fur has (default 40000; implies --fur)
   --emitter N      the instance they grow from (default: the default scene's torus, else the
                    first instance whose mesh has TEXCOORD_0); alone it means --particles
   --no-hemisphere  skip the hemisphere preprocessing of a glTF file's meshes, to see what it is
@@ -130,8 +131,9 @@ struct Options {
   float time = 0.0f;       // seconds into it
   bool particles = false;  // particles streaming off --emitter's surface
   bool fur = false;        // fur grown on --emitter's surface
-  int emitter = -1;        // -1: the default scene's torus, else the first instance with UVs
-  uint32_t grid = 0;       // N x N copies of the scene (--grid); 0: the scene as it is
+  uint32_t fur_strands = 40000;
+  int emitter = -1;   // -1: the default scene's torus, else the first instance with UVs
+  uint32_t grid = 0;  // N x N copies of the scene (--grid); 0: the scene as it is
   bool grid_inside = false;
 };
 
@@ -266,6 +268,14 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--particles") {
       options.particles = true;
     } else if (arg == "--fur") {
+      options.fur = true;
+    } else if (arg == "--fur-strands") {
+      const std::string text = value();
+      char* end = nullptr;
+      const long n = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || n < 1 || n > 1000000)
+        usage_error("--fur-strands wants a count of 1 to 1000000, got '" + text + "'");
+      options.fur_strands = uint32_t(n);
       options.fur = true;
     } else if (arg == "--emitter") {
       const std::string text = value();
@@ -408,6 +418,7 @@ int main(int argc, char** argv) {
         const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));
         window.particles_on = options.particles ? on : -1;
         window.fur_on = options.fur ? on : -1;
+        window.fur_strands = options.fur_strands;
       }
       return run_window(std::move(scene), window);
     }
@@ -437,7 +448,7 @@ int main(int argc, char** argv) {
         gpu_scene.update_frame(scene, {options.width, options.height}, options.view);
         effects = std::make_unique<SurfaceEffects>(
             context, gpu_scene, scene, options.particles ? on : -1, options.fur ? on : -1,
-            versor::render::OffscreenRenderer::kColorFormat);
+            options.fur_strands, versor::render::OffscreenRenderer::kColorFormat);
         versor::gpu::submit_and_wait(
             context, "stepping the particles and fur",
             [&](VkCommandBuffer cmd) { effects->record_until(cmd, options.time); });

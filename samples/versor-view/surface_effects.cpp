@@ -19,7 +19,7 @@ float instance_size(const versor::Scene& scene, uint32_t instance) {
 
 SurfaceEffects::SurfaceEffects(versor::gpu::Context& context, versor::render::GpuScene& gpu_scene,
                                const versor::Scene& scene, int particles_on, int fur_on,
-                               VkFormat color_format)
+                               uint32_t fur_strands, VkFormat color_format)
     : gpu_scene_(gpu_scene) {
   if (particles_on >= 0) {
     particles_ = std::make_unique<versor::render::SurfaceParticles>(
@@ -29,8 +29,9 @@ SurfaceEffects::SurfaceEffects(versor::gpu::Context& context, versor::render::Gp
   if (fur_on >= 0) {
     // (An instance out of range is SurfaceFur's to report.)
     const bool exists = uint32_t(fur_on) < scene.instances.size();
-    const versor::FurSettings settings =
+    versor::FurSettings settings =
         versor::fur_for_size(exists ? instance_size(scene, uint32_t(fur_on)) : 1.0f);
+    settings.strands = fur_strands;
     look_.width = settings.length / 16.0f;
     fur_ = std::make_unique<versor::render::SurfaceFur>(context, gpu_scene, scene, uint32_t(fur_on),
                                                         settings);

@@ -17,11 +17,13 @@
 // every run. The fur's length and width follow the instance's size.
 class SurfaceEffects {
  public:
-  // `particles_on` / `fur_on`: the instance each grows from, or -1 for none. Precondition: the
+  // `particles_on` / `fur_on`: the instance each grows from, or -1 for none; the fur with
+  // `fur_strands` strands. Precondition: the
   // scene's update_frame wrote the pose (a skinned or morphed instance is baked from it).
   // Throws versor::Error for an instance without TEXCOORD_0 or out of range.
   SurfaceEffects(versor::gpu::Context& context, versor::render::GpuScene& gpu_scene,
-                 const versor::Scene& scene, int particles_on, int fur_on, VkFormat color_format);
+                 const versor::Scene& scene, int particles_on, int fur_on, uint32_t fur_strands,
+                 VkFormat color_format);
 
   // Records the steps up to `time` seconds (none when there already).
   void record_until(VkCommandBuffer cmd, float time);

@@ -190,7 +190,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       // The first pose, which a skinned or morphed surface is baked from.
       gpu_scene.update_frame(scene, swapchain->extent(), options.view);
       effects = std::make_unique<SurfaceEffects>(context, gpu_scene, scene, options.particles_on,
-                                                 options.fur_on, swapchain->format());
+                                                 options.fur_on, options.fur_strands,
+                                                 swapchain->format());
     }
     versor::gpu::Image depth = make_depth(context, swapchain->extent());
     auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());

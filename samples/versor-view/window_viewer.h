@@ -27,6 +27,7 @@ struct WindowOptions {
   versor::render::ViewOptions view;
   int particles_on = -1;  // the instance particles stream off (--particles); -1: none
   int fur_on = -1;        // the instance fur grows on (--fur); -1: none
+  uint32_t fur_strands = 40000;
 };
 
 // True when a window can be opened (GLFW initializes and finds a display).

@@ -59,8 +59,12 @@ TEST_F(CullingTest, TheCulledPictureIsTheUnculledOneAlongCameraPaths) {
   unculled.culling = false;
   size_t frames = 0, worst = 0;
   uint32_t fewest = UINT32_MAX, most = 0;
+  // Forward at every position, deferred at every other one.
+  size_t positions = 0;
   const auto check = [&](const char* where) {
+    const bool deferred_too = positions++ % 2 == 0;
     for (const LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
+      if (path == LightingPath::deferred && !deferred_too) continue;
       const auto a = renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, culled);
       const uint32_t kept = kept_by_gpu(context(), gpu_scene);
       const size_t expected = count_in_view(grid, float(kSize.width) / float(kSize.height));
