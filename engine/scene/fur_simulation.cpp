@@ -32,6 +32,12 @@ FurSettings fur_for_size(float size) {
   return s;
 }
 
+FurSettings fur_for_instance(const Scene& scene, uint32_t instance) {
+  const Instance& i = scene.instances[instance];
+  const Bounds box = bounds(scene.meshes[i.mesh]);
+  return fur_for_size(glm::length(box.max - box.min) * i.node_to_world.scale);
+}
+
 std::vector<Strand> grow_strands(const FurSettings& settings, const BakedSurfaceView& surface) {
   assert(surface.distribution && !surface.distribution->texels.empty() && settings.segments >= 1);
   const AreaDistribution& d = *surface.distribution;

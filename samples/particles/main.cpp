@@ -28,13 +28,6 @@ uint32_t emitter_of(const versor::Scene& scene, bool built_in) {
   throw versor::Error("scene '" + scene.name + "' has no instance with TEXCOORD_0 to emit from");
 }
 
-// The instance's size: the diagonal of its mesh's box, scaled by its node.
-float instance_size(const versor::Scene& scene, uint32_t instance) {
-  const versor::Instance& i = scene.instances[instance];
-  const versor::Bounds box = versor::bounds(scene.meshes[i.mesh]);
-  return glm::length(box.max - box.min) * i.node_to_world.scale;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,8 +96,7 @@ int main(int argc, char** argv) {
     settings.size = model.empty() ? 0.03f : 0.01f;
     if (particles) renderer.add_particles(emitter, settings);
     if (fur) {
-      const versor::FurSettings coat =
-          versor::fur_for_size(instance_size(renderer.scene(), emitter));
+      const versor::FurSettings coat = versor::fur_for_instance(renderer.scene(), emitter);
       versor::render::FurLook look;
       look.width = coat.length / 16.0f;
       renderer.add_fur(emitter, coat, look);
@@ -125,8 +117,8 @@ int main(int argc, char** argv) {
         std::snprintf(name, sizeof(name), "frame_%04d.png", f);
         versor::gpu::write_png(std::filesystem::path(out_dir) / name, picture_at(float(f) / 30.0f));
       }
-      std::printf("wrote %d frames to %s: %s instance %u\n", frames, out_dir.c_str(),
-                  what.c_str(), emitter);
+      std::printf("wrote %d frames to %s: %s instance %u\n", frames, out_dir.c_str(), what.c_str(),
+                  emitter);
     } else {
       versor::gpu::write_png(out, picture_at(time));
       std::printf("wrote %s: %s instance %u, %.2f s in\n", out.c_str(), what.c_str(), emitter,

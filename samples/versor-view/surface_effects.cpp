@@ -8,13 +8,6 @@ namespace {
 
 constexpr versor::vec3 kParticleColor{1.0f, 0.55f, 0.2f};
 
-// The instance's size: the diagonal of its mesh's box, scaled by its node.
-float instance_size(const versor::Scene& scene, uint32_t instance) {
-  const versor::Instance& i = scene.instances.at(instance);
-  const versor::Bounds box = versor::bounds(scene.meshes.at(i.mesh));
-  return glm::length(box.max - box.min) * i.node_to_world.scale;
-}
-
 }  // namespace
 
 SurfaceEffects::SurfaceEffects(versor::gpu::Context& context, versor::render::GpuScene& gpu_scene,
@@ -30,7 +23,7 @@ SurfaceEffects::SurfaceEffects(versor::gpu::Context& context, versor::render::Gp
     // (An instance out of range is SurfaceFur's to report.)
     const bool exists = uint32_t(fur_on) < scene.instances.size();
     versor::FurSettings settings =
-        versor::fur_for_size(exists ? instance_size(scene, uint32_t(fur_on)) : 1.0f);
+        exists ? versor::fur_for_instance(scene, uint32_t(fur_on)) : versor::fur_for_size(1.0f);
     settings.strands = fur_strands;
     look_.width = settings.length / 16.0f;
     fur_ = std::make_unique<versor::render::SurfaceFur>(context, gpu_scene, scene, uint32_t(fur_on),

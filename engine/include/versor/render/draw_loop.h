@@ -36,29 +36,8 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
   set_viewport(cmd, extent);
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkPipeline bound = VK_NULL_HANDLE;
-  if (scene.culling()) {
-    const DrawBatches& batches = scene.batches();
-    for (uint32_t b = 0; b < batches.batches().size(); ++b) {
-      const GpuDraw& draw = scene.draws()[batches.batches()[b].draw];
-      const VkPipeline pipeline = draw.double_sided ? double_sided : culled;
-      if (pipeline != bound) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        bound = pipeline;
-      }
-      const GpuMesh& mesh = scene.meshes()[draw.mesh];
-      const GpuMaterialTextures& textures =
-          scene.material_textures()[draw.constants.material_index];
-      describe(draw, mesh, textures).push(context, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
-      shader::GpuDrawConstants constants = draw.constants;
-      constants.node_index = 0;
-      vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
-      vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
-      record_batch(cmd, batches, b, DrawBatches::kCameraView);
-    }
-    return;
-  }
-  for (const GpuDraw& draw : scene.draws()) {
-    if (draw.blended) continue;
+  // One draw, or (indirect) batch `batch`'s kept copies, whose first instance is the node slot.
+  const auto record = [&](const GpuDraw& draw, bool indirect, uint32_t batch) {
     const VkPipeline pipeline = draw.double_sided ? double_sided : culled;
     if (pipeline != bound) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -67,10 +46,23 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
     const GpuMesh& mesh = scene.meshes()[draw.mesh];
     const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
     describe(draw, mesh, textures).push(context, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
-    vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(draw.constants), &draw.constants);
+    shader::GpuDrawConstants constants = draw.constants;
+    if (indirect) constants.node_index = 0;
+    vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
     vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
-    vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
+    if (indirect)
+      record_batch(cmd, scene.batches(), batch, DrawBatches::kCameraView);
+    else
+      vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
+  };
+  if (scene.culling()) {
+    const DrawBatches& batches = scene.batches();
+    for (uint32_t b = 0; b < batches.batches().size(); ++b)
+      record(scene.draws()[batches.batches()[b].draw], true, b);
+    return;
   }
+  for (const GpuDraw& draw : scene.draws())
+    if (!draw.blended) record(draw, false, 0);
 }
 
 }  // namespace versor::render

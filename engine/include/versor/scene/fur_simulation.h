@@ -17,6 +17,7 @@
 
 #include "versor/math/quaternion.h"
 #include "versor/scene/baked_surface_view.h"
+#include "versor/scene/scene.h"
 
 namespace versor {
 
@@ -40,6 +41,9 @@ struct FurSettings {
 // Settings for a surface of `size` (the diagonal of its box, world units): 40,000 strands a 25th
 // of the size long, the rest FurSettings' defaults. Precondition: size > 0.
 FurSettings fur_for_size(float size);
+// fur_for_size for instance `instance` of `scene`: its mesh's box diagonal times its node's scale.
+// Precondition: instance < scene.instances.size().
+FurSettings fur_for_instance(const Scene& scene, uint32_t instance);
 
 // What a strand keeps from its growth.
 struct Strand {
