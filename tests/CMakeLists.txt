@@ -91,6 +91,7 @@ versor_add_gtest(versor_gpu_tests
   render/skinning_test.cpp
   render/embedding_test.cpp
   render/renderer_test.cpp
+  render/frames_in_flight_test.cpp
   render/renderer_guarantee_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.

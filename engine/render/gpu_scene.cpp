@@ -61,12 +61,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
         return vertex_output(context, n, scene.name + " " + instance.name + " morphed " + what);
       };
       draw.morphed = int32_t(morphed_.size());
-      GpuMorphedInstance& m = morphed_.emplace_back(GpuMorphedInstance{
-          instance.mesh,
-          gpu::Buffer(context, VkDeviceSize(meshes_[instance.mesh].target_count) * sizeof(float),
-                      storage, gpu::MemoryUsage::upload,
-                      scene.name + " " + instance.name + " morph weights"),
-          out("positions"), out("frames")});
+      GpuMorphedInstance& m =
+          morphed_.emplace_back(GpuMorphedInstance{instance.mesh, out("positions"), out("frames")});
       // The morphed reference streams wait, like the mesh's own, for the reference pipeline.
       if (meshes_[instance.mesh].streams.reference) {
         m.normals = out("normals");
@@ -112,31 +108,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
     node_slots += g.instance_count;
     points_and_lines_.push_back(std::move(g));
   }
-  for (const Skin& skin : scene.skins) {
-    const uint32_t count = uint32_t(skin.joints.size());
-    skin_bones_.push_back(GpuSkinBones{
-        gpu::Buffer(context, VkDeviceSize(count) * sizeof(shader::GpuSpatial), storage,
-                    gpu::MemoryUsage::upload, scene.name + " " + skin.name + " bone spatials"),
-        gpu::Buffer(context, VkDeviceSize(count) * sizeof(glm::mat4), storage,
-                    gpu::MemoryUsage::upload, scene.name + " " + skin.name + " bone matrices"),
-        count});
-  }
-  // Per-frame: the instances' spatials and matrices follow the scene's pose (update_frame).
-  const VkDeviceSize instance_count = std::max<size_t>(node_slots, 1);
-  nodes_ = gpu::Buffer(context, instance_count * sizeof(shader::GpuSpatial), storage,
-                       gpu::MemoryUsage::upload, scene.name + " nodes");
-  node_matrices_ = gpu::Buffer(context, instance_count * sizeof(shader::GpuNodeMatrices), storage,
-                               gpu::MemoryUsage::upload, scene.name + " node matrices");
-  const MaterialTable table = material_table(scene);
-  shading_pair_count_ = table.shading_slots.size();
-  name_ = scene.name;
-  materials_ =
-      gpu::create_buffer_with_data(context, std::span<const shader::GpuMaterial>(table.materials),
-                                   storage, scene.name + " materials");
-  view_ = gpu::Buffer(context, sizeof(shader::GpuView), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                      gpu::MemoryUsage::upload, scene.name + " view");
-  shading_slots_ = gpu::create_buffer_with_data(context, std::span<const vec4>(table.shading_slots),
-                                                storage, scene.name + " shading slots");
+  for (const Skin& skin : scene.skins) skin_joint_counts_.push_back(uint32_t(skin.joints.size()));
   // The light list is one uniform buffer: the device must allow one that large.
   const uint32_t list_bytes = uint32_t(sizeof(shader::GpuLight)) * VERSOR_MAX_LIGHTS;
   if (context.properties().limits.maxUniformBufferRange < list_bytes) {
@@ -144,12 +116,49 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
                 " bytes, but " + context.device_name() + " allows " +
                 std::to_string(context.properties().limits.maxUniformBufferRange));
   }
-  lights_ = gpu::Buffer(context, sizeof(shader::GpuLight) * VERSOR_MAX_LIGHTS,
-                        storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUsage::upload,
-                        scene.name + " lights");
-  light_spheres_ = gpu::Buffer(context, sizeof(vec4) * VERSOR_MAX_LIGHTS, storage,
-                               gpu::MemoryUsage::upload, scene.name + " light spheres");
-  shadows_ = std::make_unique<ShadowMaps>(context, options.shadows, scene.name);
+  if (options.frames_in_flight < 1 || options.frames_in_flight > kMaxFramesInFlight)
+    throw Error("scene '" + scene.name + "': " + std::to_string(options.frames_in_flight) +
+                " frames in flight asked for; 1 to " + std::to_string(kMaxFramesInFlight) +
+                " can be");
+  // Per frame: what follows the scene's pose, camera and lights (update_frame).
+  const VkDeviceSize instance_count = std::max<size_t>(node_slots, 1);
+  for (uint32_t f = 0; f < options.frames_in_flight; ++f) {
+    const std::string prefix =
+        scene.name + (options.frames_in_flight > 1 ? " frame " + std::to_string(f) : "") + " ";
+    const auto upload = [&](VkDeviceSize bytes, VkBufferUsageFlags usage, const std::string& what) {
+      return gpu::Buffer(context, bytes, usage, gpu::MemoryUsage::upload, prefix + what);
+    };
+    GpuFrameData& frame = frames_.emplace_back();
+    frame.nodes = upload(instance_count * sizeof(shader::GpuSpatial), storage, "nodes");
+    frame.node_matrices =
+        upload(instance_count * sizeof(shader::GpuNodeMatrices), storage, "node matrices");
+    for (size_t k = 0; k < scene.skins.size(); ++k) {
+      const uint32_t count = skin_joint_counts_[k];
+      const std::string& skin = scene.skins[k].name;
+      frame.skin_bones.push_back(GpuSkinBones{
+          upload(VkDeviceSize(count) * sizeof(shader::GpuSpatial), storage,
+                 skin + " bone spatials"),
+          upload(VkDeviceSize(count) * sizeof(glm::mat4), storage, skin + " bone matrices"),
+          count});
+    }
+    for (const GpuMorphedInstance& m : morphed_)
+      frame.morph_weights.push_back(
+          upload(VkDeviceSize(std::max(meshes_[m.mesh].target_count, 1u)) * sizeof(float), storage,
+                 scene.meshes[m.mesh].name + " morph weights"));
+    frame.view = upload(sizeof(shader::GpuView), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "view");
+    frame.lights = upload(list_bytes, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "lights");
+    frame.light_spheres = upload(sizeof(vec4) * VERSOR_MAX_LIGHTS, storage, "light spheres");
+  }
+  const MaterialTable table = material_table(scene);
+  shading_pair_count_ = table.shading_slots.size();
+  name_ = scene.name;
+  materials_ =
+      gpu::create_buffer_with_data(context, std::span<const shader::GpuMaterial>(table.materials),
+                                   storage, scene.name + " materials");
+  shading_slots_ = gpu::create_buffer_with_data(context, std::span<const vec4>(table.shading_slots),
+                                                storage, scene.name + " shading slots");
+  shadows_ =
+      std::make_unique<ShadowMaps>(context, options.shadows, scene.name, options.frames_in_flight);
   write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
 }
 
@@ -165,6 +174,8 @@ void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath ki
     mesh.streams = meshes_[i].streams;
     add_streams(context, mesh, scene.meshes[i], reference);
   }
+  // Frames in flight may still read the buffers replaced below.
+  if (!added.empty()) context.wait_idle("before adding the reference streams");
   for (auto& [i, streams] : added) {
     GpuMesh& mesh = meshes_[i];
     if (streams.positions.handle() != VK_NULL_HANDLE) {
@@ -223,9 +234,9 @@ void GpuScene::check_shape(const Scene& scene) const {
     if (scene.points_and_lines[i].copy_count() != points_and_lines_[i].instance_count)
       changed("points or lines " + std::to_string(i) + " has another number of copies");
   }
-  if (scene.skins.size() != skin_bones_.size())
-    changed(std::to_string(scene.skins.size()) + " skins, " + std::to_string(skin_bones_.size()) +
-            " uploaded");
+  if (scene.skins.size() != skin_joint_counts_.size())
+    changed(std::to_string(scene.skins.size()) + " skins, " +
+            std::to_string(skin_joint_counts_.size()) + " uploaded");
   for (size_t i = 0; i < draws_.size(); ++i) {
     const Instance& instance = scene.instances[i];
     const int32_t skinned = draws_[i].skinned;
@@ -240,9 +251,9 @@ void GpuScene::check_shape(const Scene& scene) const {
       throw Error(where + "instance '" + instance.name + "': scale " + std::to_string(s.scale) +
                   " is not positive and finite");
   }
-  for (size_t k = 0; k < skin_bones_.size(); ++k) {
+  for (size_t k = 0; k < skin_joint_counts_.size(); ++k) {
     const Skin& skin = scene.skins[k];
-    if (skin.joints.size() != skin_bones_[k].count ||
+    if (skin.joints.size() != skin_joint_counts_[k] ||
         skin.inverse_bind.size() != skin.joints.size())
       changed("skin " + std::to_string(k) + " has another number of joints");
     for (int32_t joint : skin.joints) {
@@ -255,8 +266,9 @@ void GpuScene::check_shape(const Scene& scene) const {
 
 void GpuScene::write_pose(const Scene& scene) {
   check_shape(scene);
-  auto* nodes = static_cast<shader::GpuSpatial*>(nodes_.mapped());
-  auto* matrices = static_cast<shader::GpuNodeMatrices*>(node_matrices_.mapped());
+  GpuFrameData& frame = frames_[slot_];
+  auto* nodes = static_cast<shader::GpuSpatial*>(frame.nodes.mapped());
+  auto* matrices = static_cast<shader::GpuNodeMatrices*>(frame.node_matrices.mapped());
   for (size_t i = 0; i < draws_.size(); ++i) {
     const Instance& instance = scene.instances[i];
     for (uint32_t k = 0; k < draws_[i].instance_count; ++k) {
@@ -281,18 +293,19 @@ void GpuScene::write_pose(const Scene& scene) {
   for (size_t i = 0; i < draws_.size(); ++i) {
     if (draws_[i].morphed < 0) continue;
     const Instance& instance = scene.instances[i];
-    const std::vector<float>& weights = morph_weights(scene, instance);
+    const std::vector<float>& weights = versor::morph_weights(scene, instance);
     const GpuMorphedInstance& m = morphed_[size_t(draws_[i].morphed)];
     if (weights.size() != meshes_[m.mesh].target_count)
       throw Error("scene '" + scene.name + "' instance '" + instance.name +
                   "': " + std::to_string(weights.size()) + " morph weights for " +
                   std::to_string(meshes_[m.mesh].target_count) + " targets");
-    std::memcpy(m.weights.mapped(), weights.data(), weights.size() * sizeof(float));
+    std::memcpy(frame.morph_weights[size_t(draws_[i].morphed)].mapped(), weights.data(),
+                weights.size() * sizeof(float));
   }
-  for (size_t k = 0; k < skin_bones_.size(); ++k) {
+  for (size_t k = 0; k < frame.skin_bones.size(); ++k) {
     const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[k]);
-    auto* spatials = static_cast<shader::GpuSpatial*>(skin_bones_[k].spatials.mapped());
-    auto* bone_matrices = static_cast<glm::mat4*>(skin_bones_[k].matrices.mapped());
+    auto* spatials = static_cast<shader::GpuSpatial*>(frame.skin_bones[k].spatials.mapped());
+    auto* bone_matrices = static_cast<glm::mat4*>(frame.skin_bones[k].matrices.mapped());
     for (size_t j = 0; j < bones.size(); ++j) {
       spatials[j] = to_gpu(bones[j]);
       bone_matrices[j] = model_matrix(bones[j]);  // the reference pipeline's matrices, made by GLM
@@ -320,6 +333,10 @@ void GpuScene::reach_casters(uint32_t instance, float distance) {
   caster_reach_[instance] = std::max(caster_reach_[instance], distance);
 }
 
+void GpuScene::begin_frame() {
+  slot_ = (slot_ + 1) % uint32_t(frames_.size());
+}
+
 void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options) {
   write_pose(scene);
   // Lights that cast shadows first: the lit passes run the shadow lookups only for the lights
@@ -329,17 +346,18 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOpt
                         [](const PunctualLight& light) { return light.casts_shadows; });
   light_count_ = uint32_t(std::min<size_t>(all_lights.size(), VERSOR_MAX_LIGHTS));
   lights_left_out_ = all_lights.size() - light_count_;
-  auto* gpu_lights = static_cast<shader::GpuLight*>(lights_.mapped());
-  auto* spheres = static_cast<vec4*>(light_spheres_.mapped());
+  GpuFrameData& frame = frames_[slot_];
+  auto* gpu_lights = static_cast<shader::GpuLight*>(frame.lights.mapped());
+  auto* spheres = static_cast<vec4*>(frame.light_spheres.mapped());
   for (uint32_t i = 0; i < light_count_; ++i) {
     gpu_lights[i] = to_gpu(all_lights[i]);
     spheres[i] = light_sphere(all_lights[i], scene.camera.camera_to_world);
   }
-  shadows_->update(std::span<const PunctualLight>(all_lights.data(), light_count_), gpu_lights,
-                   scene.camera, float(extent.width) / float(extent.height), caster_bounds(scene),
-                   options.shadows);
+  shadows_->update(slot_, std::span<const PunctualLight>(all_lights.data(), light_count_),
+                   gpu_lights, scene.camera, float(extent.width) / float(extent.height),
+                   caster_bounds(scene), options.shadows);
   const shader::GpuView view = view_uniform(scene, extent, options, gpu_lights, light_count_);
-  std::memcpy(view_.mapped(), &view, sizeof(view));
+  std::memcpy(frame.view.mapped(), &view, sizeof(view));
   view_options_ = options;
   culling_ = options.culling && indirect_draws_ && batches_->candidates() > 0;
   camera_to_world_ = scene.camera.camera_to_world;

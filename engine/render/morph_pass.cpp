@@ -41,7 +41,8 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
   gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_NONE);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
-  for (const GpuMorphedInstance& m : scene.morphed()) {
+  for (size_t k = 0; k < scene.morphed().size(); ++k) {
+    const GpuMorphedInstance& m = scene.morphed()[k];
     const GpuMesh& mesh = scene.meshes()[m.mesh];
     const bool compact = mesh.compact.handle() != VK_NULL_HANDLE;
     const bool reference = mesh.normals.handle() != VK_NULL_HANDLE;
@@ -62,7 +63,7 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
         .buffer(VERSOR_MORPH_BINDING_NORMALS, kStorage, either(mesh.normals))
         .buffer(VERSOR_MORPH_BINDING_TANGENTS, kStorage, either(mesh.tangents))
         .buffer(VERSOR_MORPH_BINDING_DELTAS, kStorage, mesh.morph_deltas.handle())
-        .buffer(VERSOR_MORPH_BINDING_WEIGHTS, kStorage, m.weights.handle())
+        .buffer(VERSOR_MORPH_BINDING_WEIGHTS, kStorage, scene.morph_weights(k).handle())
         .buffer(VERSOR_MORPH_BINDING_OUT_POSITIONS, kStorage, m.positions.handle())
         .buffer(VERSOR_MORPH_BINDING_OUT_FRAMES, kStorage, m.frames.handle())
         .buffer(VERSOR_MORPH_BINDING_OUT_NORMALS, kStorage, or_output(m.normals))

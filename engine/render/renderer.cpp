@@ -195,7 +195,7 @@ void Renderer::replace_scene(Scene scene) {
   auto uploaded = std::make_unique<render::GpuScene>(
       *context_, scene, environment_,
       render::GpuSceneOptions{options_.vertex_format, options_.tangents == render::TangentPath::tbn,
-                              options_.shadows});
+                              options_.shadows, options_.frames_in_flight});
   Scene copy = scene;
   context_->wait_idle("with the previous scene");  // frames in flight may still read it
   gpu_scene_ = std::move(uploaded);
@@ -294,6 +294,9 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
       offscreen_ = std::move(fresh);
     }
+    // Frames record() put in flight may still read the per-frame buffers written next.
+    context_->wait_idle("before rendering an image");
+    gpu_scene_->begin_frame();
     if (!emitters_.empty() || !furs_.empty()) {
       // This frame's pose first: a skinned or morphed surface is baked from it before the steps.
       gpu_scene_->prepare(*context_, scene_, options_.tangents);
@@ -339,6 +342,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
     render::ScenePasses& passes = passes_for(target.format);
     SizedTargets& sized = targets_for(target.extent);
     gpu_scene_->prepare(*context_, scene_, options_.tangents);
+    gpu_scene_->begin_frame();  // the set of per-frame buffers the oldest frame in flight used
     gpu_scene_->update_frame(scene_, target.extent, options_.view);
     record_surface_steps(cmd);
     passes.record(

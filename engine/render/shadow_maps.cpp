@@ -1,5 +1,6 @@
 #include "versor/render/shadow_maps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -86,16 +87,18 @@ glm::mat4 world_to_clip(const ShadowView& view) {
 }  // namespace
 
 ShadowMaps::ShadowMaps(gpu::Context& context, const ShadowSettings& settings,
-                       const std::string& name)
+                       const std::string& name, uint32_t frames)
     : settings_(resolved(settings)),
       sampler_((check_settings(context, settings, name), context), comparison_sampler()) {
   // Without shadows the atlas is never drawn: a texel stands in for it.
   atlas_ =
       depth_image(context, *settings_.enabled ? settings.atlas_size : 1u, name + " shadow atlas");
   stand_in_ = depth_image(context, 1, name + " shadow stand-in");
-  views_ = gpu::Buffer(context, sizeof(shader::GpuShadowViews), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                       gpu::MemoryUsage::upload, name + " shadow views");
-  std::memset(views_.mapped(), 0, sizeof(shader::GpuShadowViews));
+  for (uint32_t f = 0; f < std::max(frames, 1u); ++f) {
+    views_.emplace_back(context, sizeof(shader::GpuShadowViews), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                        gpu::MemoryUsage::upload, name + " shadow views " + std::to_string(f));
+    std::memset(views_.back().mapped(), 0, sizeof(shader::GpuShadowViews));
+  }
   // The stand-in holds "far" (reverse-Z: 0), so every lookup in it is lit.
   const VkImage image = stand_in_.handle();
   gpu::submit_and_wait(context, "clearing the shadow stand-in", [&](VkCommandBuffer cmd) {
@@ -115,15 +118,17 @@ ShadowMaps::ShadowMaps(gpu::Context& context, const ShadowSettings& settings,
   });
 }
 
-void ShadowMaps::update(std::span<const PunctualLight> lights, shader::GpuLight* gpu_lights,
-                        const Camera& camera, float aspect, const Bounds& casters, bool enabled) {
+void ShadowMaps::update(uint32_t frame, std::span<const PunctualLight> lights,
+                        shader::GpuLight* gpu_lights, const Camera& camera, float aspect,
+                        const Bounds& casters, bool enabled) {
   const std::unique_ptr<bool[]> casts(new bool[lights.size()]);
   for (size_t i = 0; i < lights.size(); ++i) casts[i] = lights[i].casts_shadows;
   ShadowSettings settings = settings_;
   settings.enabled = *settings_.enabled && enabled;
   plan_ = plan_shadows(lights, std::span<const bool>(casts.get(), lights.size()), camera, aspect,
                        casters, settings);
-  auto* out = static_cast<shader::GpuShadowViews*>(views_.mapped());
+  frame_ = frame % uint32_t(views_.size());
+  auto* out = static_cast<shader::GpuShadowViews*>(views_[frame_].mapped());
   const uint32_t per_side = settings_.atlas_size / settings_.tile_size;
   const float tile_uv = 1.0f / float(per_side);
   uint32_t shadowed_end = 0;

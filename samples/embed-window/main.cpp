@@ -80,6 +80,9 @@ int main(int argc, char** argv) {
       versor::gpu::Swapchain swapchain(renderer.context(), surface, {uint32_t(w), uint32_t(h)},
                                        /*owns_surface=*/false);
 
+      // Two frames in flight, Versor's default (RendererOptions::frames_in_flight): each has its
+      // command buffer, acquire semaphore and fence; present waits on one semaphore per image.
+      constexpr int kFrames = 2;
       VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
       pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
       pool_info.queueFamilyIndex = family;
@@ -87,20 +90,33 @@ int main(int argc, char** argv) {
       VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool), "creating a command pool");
       VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
       alloc.commandPool = pool;
-      alloc.commandBufferCount = 1;
-      VkCommandBuffer cmd;
-      VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd), "allocating a command buffer");
+      alloc.commandBufferCount = kFrames;
+      VkCommandBuffer cmds[kFrames];
+      VK_CHECK(vkAllocateCommandBuffers(device, &alloc, cmds), "allocating command buffers");
       VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-      VkSemaphore acquired, rendered;
-      vkCreateSemaphore(device, &semaphore_info, nullptr, &acquired);
-      vkCreateSemaphore(device, &semaphore_info, nullptr, &rendered);
+      VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+      fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+      VkSemaphore acquired[kFrames];
+      VkFence done[kFrames];
+      for (int f = 0; f < kFrames; ++f) {
+        vkCreateSemaphore(device, &semaphore_info, nullptr, &acquired[f]);
+        vkCreateFence(device, &fence_info, nullptr, &done[f]);
+      }
+      std::vector<VkSemaphore> rendered(swapchain.image_count());
+      for (VkSemaphore& r : rendered) vkCreateSemaphore(device, &semaphore_info, nullptr, &r);
       const double start = glfwGetTime();
       long frame = 0;
       for (; !glfwWindowShouldClose(window) && frame != frames; ++frame) {
         glfwPollEvents();
+        const int f = int(frame % kFrames);
+        // What record() asks: frame k waits for frame k - 2 to finish.
+        vkWaitForFences(device, 1, &done[f], VK_TRUE, UINT64_MAX);
         uint32_t image = 0;
-        if (!swapchain.acquire(acquired, image)) break;  // a real application would recreate
+        if (!swapchain.acquire(acquired[f], image)) break;  // a real application would recreate
+        vkResetFences(device, 1, &done[f]);
         if (!renderer.scene().animations.empty()) renderer.pose(0, float(glfwGetTime() - start));
+        VkCommandBuffer cmd = cmds[f];
+        vkResetCommandBuffer(cmd, 0);
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         vkBeginCommandBuffer(cmd, &begin);
         renderer.record(cmd, versor::TargetImage{swapchain.image(image), swapchain.view(image),
@@ -110,19 +126,22 @@ int main(int argc, char** argv) {
         const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
         VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
         submit.waitSemaphoreCount = 1;
-        submit.pWaitSemaphores = &acquired;
+        submit.pWaitSemaphores = &acquired[f];
         submit.pWaitDstStageMask = &wait_stage;  // what Renderer::record asks for
         submit.commandBufferCount = 1;
         submit.pCommandBuffers = &cmd;
         submit.signalSemaphoreCount = 1;
-        submit.pSignalSemaphores = &rendered;
-        VK_CHECK(vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE), "submitting a frame");
-        swapchain.present(rendered, image);
-        vkQueueWaitIdle(queue);  // one frame in flight: simple, and what record() requires
+        submit.pSignalSemaphores = &rendered[image];
+        VK_CHECK(vkQueueSubmit(queue, 1, &submit, done[f]), "submitting a frame");
+        swapchain.present(rendered[image], image);
       }
+      vkDeviceWaitIdle(device);
       std::printf("rendered %ld frames of %s in an application's window\n", frame, argv[1]);
-      vkDestroySemaphore(device, acquired, nullptr);
-      vkDestroySemaphore(device, rendered, nullptr);
+      for (int f = 0; f < kFrames; ++f) {
+        vkDestroySemaphore(device, acquired[f], nullptr);
+        vkDestroyFence(device, done[f], nullptr);
+      }
+      for (VkSemaphore r : rendered) vkDestroySemaphore(device, r, nullptr);
       vkDestroyCommandPool(device, pool, nullptr);
     }
   } catch (const std::exception& e) {

@@ -54,6 +54,9 @@ options:
                    otherwise the camera frames the whole scene)
   --headless       render one frame offscreen to --out (default without a display)
   --window         open a window (fails without a display)
+  --frames-in-flight N  frames the window lets the GPU work on at once (1 to 4, default 2): the
+                   CPU records the next frame while the GPU draws the previous one
+  --frames N       in the window: quit after N frames and print the frames per second
   --out FILE.png   where to write the image (default: versor.png)
   --size WxH       image size in pixels (default: 1280x720)
   --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
@@ -135,6 +138,8 @@ struct Options {
   int emitter = -1;   // -1: the default scene's torus, else the first instance with UVs
   uint32_t grid = 0;  // N x N copies of the scene (--grid); 0: the scene as it is
   bool grid_inside = false;
+  uint32_t frames_in_flight = 2;
+  uint64_t frames = 0;  // in the window: quit after this many; 0: when closed
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -314,6 +319,12 @@ Options parse(int argc, char** argv) {
       options.headless = true;
     } else if (arg == "--window") {
       options.window = true;
+    } else if (arg == "--frames-in-flight") {
+      options.frames_in_flight = uint32_t(versor::cli::count_value(
+          arg, value(), "versor-view", 1, versor::render::kMaxFramesInFlight, 1));
+    } else if (arg == "--frames") {
+      options.frames =
+          uint64_t(versor::cli::count_value(arg, value(), "versor-view", 1, 1000000, 1));
     } else if (arg == "--exercise-window") {
       options.window = options.exercise = true;
     } else if (arg == "--out") {
@@ -414,6 +425,8 @@ int main(int argc, char** argv) {
       window.exercise = options.exercise;
       window.environment = options.environment;
       window.view = options.view;
+      window.frames_in_flight = options.frames_in_flight;
+      window.frames = options.frames;
       if (options.particles || options.fur) {
         const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));
         window.particles_on = options.particles ? on : -1;

@@ -180,7 +180,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
     versor::render::GpuScene gpu_scene(
         context, scene, load_environment(context, options.environment),
-        versor::render::GpuSceneOptions{options.vertex_format, false, options.shadows});
+        versor::render::GpuSceneOptions{options.vertex_format, false, options.shadows,
+                                        options.frames_in_flight});
     versor::render::ScenePasses passes(context, swapchain->format());
     // Particles and fur (--particles, --fur): stepped to the viewer's own clock each frame,
     // drawn over it.
@@ -198,36 +199,47 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
 
     VkDevice device = context.device();
     // The per-frame objects, destroyed (after waiting for the GPU) before the scene, passes and
-    // targets they refer to, on every way out of this function including exceptions.
+    // targets they refer to, on every way out of this function including exceptions. Each frame
+    // in flight has its command buffer, acquire semaphore and fence.
     struct FrameObjects {
       VkDevice device;
       VkCommandPool pool = VK_NULL_HANDLE;
-      VkSemaphore acquired = VK_NULL_HANDLE;
+      std::vector<VkCommandBuffer> commands;
+      std::vector<VkSemaphore> acquired;
+      std::vector<VkFence> done;
       std::vector<VkSemaphore> rendered;  // one per swapchain image: present may still wait on one
-      VkFence frame_done = VK_NULL_HANDLE;
       ~FrameObjects() {
         vkDeviceWaitIdle(device);
-        if (frame_done) vkDestroyFence(device, frame_done, nullptr);
+        for (VkFence f : done) vkDestroyFence(device, f, nullptr);
         for (VkSemaphore s : rendered) vkDestroySemaphore(device, s, nullptr);
-        if (acquired) vkDestroySemaphore(device, acquired, nullptr);
+        for (VkSemaphore s : acquired) vkDestroySemaphore(device, s, nullptr);
         if (pool) vkDestroyCommandPool(device, pool, nullptr);
       }
     } objects{device};
+    const uint32_t in_flight = gpu_scene.frames_in_flight();
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pool_info.queueFamilyIndex = context.queue_family();
     VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &objects.pool),
              "creating the window's command pool");
-    VkCommandBuffer cmd;
+    objects.commands.resize(in_flight);
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     alloc.commandPool = objects.pool;
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd),
-             "allocating the window's command buffer");
+    alloc.commandBufferCount = in_flight;
+    VK_CHECK(vkAllocateCommandBuffers(device, &alloc, objects.commands.data()),
+             "allocating the window's command buffers");
     VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &objects.acquired),
-             "creating a semaphore");
+    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+    for (uint32_t f = 0; f < in_flight; ++f) {
+      VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr,
+                                 &objects.acquired.emplace_back(VK_NULL_HANDLE)),
+               "creating a semaphore");
+      VK_CHECK(
+          vkCreateFence(device, &fence_info, nullptr, &objects.done.emplace_back(VK_NULL_HANDLE)),
+          "creating a fence");
+    }
     const auto make_rendered_semaphores = [&]() {
       for (VkSemaphore s : objects.rendered) vkDestroySemaphore(device, s, nullptr);
       objects.rendered.assign(swapchain->image_count(), VK_NULL_HANDLE);
@@ -236,12 +248,11 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       }
     };
     make_rendered_semaphores();
-    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-    VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &objects.frame_done), "creating a fence");
-    VkSemaphore acquired = objects.acquired;
-    VkFence frame_done = objects.frame_done;
     std::vector<VkSemaphore>& rendered = objects.rendered;
+    const auto wait_for_all_frames = [&] {
+      VK_CHECK(vkWaitForFences(device, in_flight, objects.done.data(), VK_TRUE, UINT64_MAX),
+               "waiting for the frames in flight");
+    };
 
     Input input;
     input.orbit = input.home = Orbit::from(scene);
@@ -283,6 +294,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     auto last_frame = std::chrono::steady_clock::now();
 
     uint64_t frame_count = 0;
+    auto first_frame = std::chrono::steady_clock::now();  // after the first frame's submission
     double frame_ms = 0.0;
     auto title_time = std::chrono::steady_clock::now();
     while (!glfwWindowShouldClose(window)) {
@@ -330,16 +342,21 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       }
       if (input.resized) {
         input.resized = false;
-        VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
-                 "waiting for the last frame");
+        wait_for_all_frames();
         recreate();
         if (glfwWindowShouldClose(window)) break;
       }
       const auto start = std::chrono::steady_clock::now();
+      // This frame's objects and per-frame buffers were last used in_flight frames ago.
+      const uint32_t slot = uint32_t(frame_count % in_flight);
+      VkFence frame_done = objects.done[slot];
+      VkSemaphore acquired = objects.acquired[slot];
+      VkCommandBuffer cmd = objects.commands[slot];
       VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
-               "waiting for the last frame");
+               "waiting for a frame in flight");
       uint32_t image = 0;
       if (!swapchain->acquire(acquired, image)) {
+        wait_for_all_frames();
         recreate();
         continue;
       }
@@ -374,6 +391,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       const VkExtent2D extent = swapchain->extent();
       gpu_scene.prepare(context, scene,
                         kind);  // the reference streams, the first time T shows them
+      gpu_scene.begin_frame();
       gpu_scene.update_frame(scene, extent, view);
 
       VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
@@ -412,6 +430,9 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       context.submit(submit, frame_done, "a frame");
       if (!swapchain->present(rendered[image], image)) input.resized = true;
       ++frame_count;
+      if (frame_count == 1) first_frame = std::chrono::steady_clock::now();
+      if (options.frames != 0 && frame_count == options.frames)
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
 
       frame_ms = 0.9 * frame_ms + 0.1 * std::chrono::duration<double, std::milli>(
                                             std::chrono::steady_clock::now() - start)
@@ -435,12 +456,18 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       }
     }
     vkDeviceWaitIdle(device);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - first_frame).count();
     if (animation >= 0)
       std::printf("played animation '%s' to %.2f s\n",
                   scene.animations[size_t(animation)].name.c_str(), animation_time);
     if (effects) std::printf("%s\n", effects->summary(float(particle_time)).c_str());
     std::printf("rendered %llu frames in a window on %s\n",
                 static_cast<unsigned long long>(frame_count), context.device_description().c_str());
+    // Frames after the first (which includes start-up work) over the time they took to finish.
+    if (frame_count > 1)
+      std::printf("%.2f frames per second with %u frames in flight\n",
+                  double(frame_count - 1) / seconds, in_flight);
   }
   return validation_report.exit_status();
 }

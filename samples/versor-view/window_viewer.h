@@ -28,6 +28,8 @@ struct WindowOptions {
   int particles_on = -1;  // the instance particles stream off (--particles); -1: none
   int fur_on = -1;        // the instance fur grows on (--fur); -1: none
   uint32_t fur_strands = 40000;
+  uint32_t frames_in_flight = 2;  // frames the GPU may work on while the CPU records the next
+  uint64_t frames = 0;            // quit after this many frames; 0: when the window closes
 };
 
 // True when a window can be opened (GLFW initializes and finds a display).

@@ -25,17 +25,17 @@ inline std::string option_value(int argc, char** argv, int& i, const char* progr
   return argv[++i];
 }
 
-// A count or index option's value: a whole number from 0 to `most`; a usage error naming the
-// option otherwise.
+// A count or index option's value: a whole number from `least` to `most`; a usage error naming
+// the option otherwise.
 inline int count_value(const std::string& option, const std::string& text, const char* program,
-                       int status, long most = 1000000) {
+                       int status, long most = 1000000, long least = 0) {
   char* end = nullptr;
   const long n = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || n < 0 || n > most)
-    usage_error(
-        program,
-        option + " wants a whole number from 0 to " + std::to_string(most) + ", got '" + text + "'",
-        status);
+  if (text.empty() || *end != '\0' || n < least || n > most)
+    usage_error(program,
+                option + " wants a whole number from " + std::to_string(least) + " to " +
+                    std::to_string(most) + ", got '" + text + "'",
+                status);
   return int(n);
 }
 

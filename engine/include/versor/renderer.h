@@ -70,6 +70,10 @@ struct RendererOptions {
   // vertex with one UV set) or float streams (48), for comparison. Read when a scene is loaded
   // or set (changing it takes effect with the next load_scene, set_scene or scene_changed).
   render::VertexFormat vertex_format = render::VertexFormat::compact;
+  // How many frames record() may have on the GPU at once (1 to render::kMaxFramesInFlight): the
+  // per-frame data (nodes, bones, camera, lights, shadow views) is kept in that many sets, used
+  // in turn. Read when a scene is loaded or set.
+  uint32_t frames_in_flight = 2;
   // Shadows: the atlas, its budget and filtering, read when a scene is loaded or set (enabled
   // empty: on unless VERSOR_SHADOWS=off). Per frame, view.shadows switches them; per light,
   // PunctualLight::casts_shadows (DirectionalLight::casts_shadows for the default rig).
@@ -183,8 +187,9 @@ class Renderer {
   RendererOptions& options() { return options_; }
 
   // Renders a frame into Versor's own offscreen target of `size` and returns its pixels (sRGB).
-  // Waits for the GPU. Throws versor::Error when the device cannot make targets of that size
-  // (0 x 0 included), or the scene was changed without scene_changed().
+  // Waits for the GPU (for frames record() put in flight, too). Throws versor::Error when the
+  // device cannot make targets of that size (0 x 0 included), or the scene was changed without
+  // scene_changed().
   gpu::RgbaImage render_image(VkExtent2D size);
 
   // Records a frame into the application's image, with Versor's own depth and G-buffer targets
@@ -196,8 +201,12 @@ class Renderer {
   // swapchain acquire semaphore (or order your own earlier use of the image) at that stage; the
   // image's writes are made available to COPY (TRANSFER_SRC_OPTIMAL) or presentation
   // (PRESENT_SRC_KHR) by the final barrier; for other final layouts add your own barrier after.
-  // Per-frame data (camera, lights, bones) is written by the CPU when this is called: do not
-  // record a second frame while the GPU may still run the first (wait for its fence).
+  // Frames in flight: the per-frame data (camera, lights, bones, nodes) is written by the CPU
+  // when this is called, into the next of RendererOptions::frames_in_flight sets of buffers. With
+  // n frames in flight, record frame k only after the GPU has finished frame k - n (wait for its
+  // fence); frames submitted on one queue in the order recorded need nothing more from the
+  // application (each frame's passes wait for the earlier frame's use of the targets and
+  // buffers they share). The depth and G-buffer targets are shared by the frames in flight.
   void record(VkCommandBuffer cmd, const TargetImage& target);
 
   gpu::Context& context() { return *context_; }

@@ -52,10 +52,10 @@ struct GpuPointsOrLines {
 };
 
 // A morphed instance's per-frame vertices, written by the morph pass: read by its draws, or by its
-// skinning in place of the mesh's buffers. Weights: the instance's node's, this frame.
+// skinning in place of the mesh's buffers. Weights (GpuScene::morph_weights): its node's, per
+// frame.
 struct GpuMorphedInstance {
   uint32_t mesh;
-  gpu::Buffer weights;  // float per target, host-visible
   gpu::Buffer positions, frames;
   gpu::Buffer normals, tangents;  // the reference pipeline's; empty until it draws (prepare)
 };
@@ -74,12 +74,15 @@ struct GpuSkinnedInstance {
   int32_t morphed = -1;       // its morphed vertices (GpuScene::morphed()) are the skinning's input
 };
 
-// One skin's bones for this frame: spatials (dual-quaternion pass) and matrices (linear blend).
+// One skin's bones for a frame: spatials (dual-quaternion pass) and matrices (linear blend).
 struct GpuSkinBones {
   gpu::Buffer spatials;  // GpuSpatial[joints]
   gpu::Buffer matrices;  // mat4[joints], made with GLM from the same spatials
   uint32_t count = 0;
 };
+
+// The most sets of per-frame buffers a GpuScene keeps (GpuSceneOptions::frames_in_flight).
+inline constexpr uint32_t kMaxFramesInFlight = 4;
 
 struct GpuSceneOptions {
   // What the quaternion pipeline draws static meshes from: the compact stream (16 bytes per
@@ -89,6 +92,20 @@ struct GpuSceneOptions {
   bool reference_streams = false;
   // The shadow atlas and its budget (ViewOptions::shadows switches them per frame).
   ShadowSettings shadows;
+  // Sets of the data the CPU writes each frame (nodes, bones, morph weights, view, lights,
+  // shadow views), so that the CPU can write frame N + 1 while the GPU still draws frame N.
+  uint32_t frames_in_flight = 2;
+};
+
+// The buffers the CPU writes for one frame (GpuScene::update_frame), one set per frame in flight.
+struct GpuFrameData {
+  gpu::Buffer nodes;          // GpuSpatial per drawn copy
+  gpu::Buffer node_matrices;  // GpuNodeMatrices per drawn copy (the reference pipeline's)
+  std::vector<GpuSkinBones> skin_bones;
+  std::vector<gpu::Buffer> morph_weights;  // float per target, per morphed instance
+  gpu::Buffer view;
+  gpu::Buffer lights;
+  gpu::Buffer light_spheres;
 };
 
 class GpuScene {
@@ -110,6 +127,15 @@ class GpuScene {
   // Bytes on the device of every mesh's vertex buffers and of their index buffers.
   VkDeviceSize vertex_bytes() const;
   VkDeviceSize index_bytes() const;
+
+  // Moves on to the next set of per-frame buffers (GpuSceneOptions::frames_in_flight), which
+  // update_frame then writes and the passes recorded after it read. Call once per frame before
+  // update_frame, and only when the GPU has finished the frame that last used that set: with
+  // n frames in flight, frame k - n (wait for its fence). A program that waits for each frame
+  // before the next need not call it.
+  void begin_frame();
+  uint32_t frames_in_flight() const { return uint32_t(frames_.size()); }
+  uint32_t frame_slot() const { return slot_; }
 
   // Writes the node spatials and matrices, the skins' bones (from the scene's current pose, see
   // pose_scene), the camera and the lighting for a target of `extent`. Throws versor::Error,
@@ -134,11 +160,13 @@ class GpuScene {
   const std::vector<GpuSkinnedInstance>& skinned() const { return skinned_; }
   const std::vector<GpuMorphedInstance>& morphed() const { return morphed_; }
   const std::vector<GpuPointsOrLines>& points_and_lines() const { return points_and_lines_; }
-  const std::vector<GpuSkinBones>& skin_bones() const { return skin_bones_; }
+  // This frame's bones per skin and weights per morphed instance.
+  const std::vector<GpuSkinBones>& skin_bones() const { return frame().skin_bones; }
+  const gpu::Buffer& morph_weights(size_t morphed) const { return frame().morph_weights[morphed]; }
   const std::vector<GpuMaterialTextures>& material_textures() const {
     return textures_->materials();
   }
-  const gpu::Buffer& nodes() const { return nodes_; }
+  const gpu::Buffer& nodes() const { return frame().nodes; }
   // The opaque draws grouped for culling on the GPU, and whether this frame culls (the last
   // update_frame's ViewOptions::culling, on a device with indirect draws).
   const DrawBatches& batches() const { return *batches_; }
@@ -151,9 +179,9 @@ class GpuScene {
   // The options of the last update_frame.
   const ViewOptions& view_options() const { return view_options_; }
   // The view uniform (shared/view.h), for every pass.
-  const gpu::Buffer& view() const { return view_; }
+  const gpu::Buffer& view() const { return frame().view; }
   // The reference pipeline's node matrices (made with GLM, see forward_tbn.h).
-  const gpu::Buffer& node_matrices() const { return node_matrices_; }
+  const gpu::Buffer& node_matrices() const { return frame().node_matrices; }
   // Lights in the light list after the last update_frame (1 to VERSOR_MAX_LIGHTS), and the
   // scene's lights beyond VERSOR_MAX_LIGHTS, left out.
   uint32_t light_count() const { return light_count_; }
@@ -161,10 +189,10 @@ class GpuScene {
 
   // The light list (uniform GpuLight[VERSOR_MAX_LIGHTS]); for the deferred passes also the lights'
   // camera-space spheres of influence (vec4[]) and the shading slots the G-buffer names (vec4[]).
-  const gpu::Buffer& lights() const { return lights_; }
+  const gpu::Buffer& lights() const { return frame().lights; }
   // The shadow atlas and this frame's shadow views (planned by update_frame).
   const ShadowMaps& shadows() const { return *shadows_; }
-  const gpu::Buffer& light_spheres() const { return light_spheres_; }
+  const gpu::Buffer& light_spheres() const { return frame().light_spheres; }
   const gpu::Buffer& shading_slots() const { return shading_slots_; }
   // Distinct (specular strength, Phong exponent) pairs of the scene's materials; the deferred
   // passes refuse scenes with more than VERSOR_MAX_SHADING_SLOTS.
@@ -176,6 +204,7 @@ class GpuScene {
   void write_pose(const Scene& scene);
   // Throws unless `scene` has the instances, skins and joints this GpuScene was made from.
   void check_shape(const Scene& scene) const;
+  const GpuFrameData& frame() const { return frames_[slot_]; }
 
   std::vector<GpuMesh> meshes_;
   VertexFormat vertex_format_ = VertexFormat::compact;
@@ -195,18 +224,15 @@ class GpuScene {
   Spatial camera_to_world_;
   vec4 camera_projection_{0.0f};  // per instance, reach_casters' distance
   std::vector<GpuPointsOrLines> points_and_lines_;
-  std::vector<GpuSkinBones> skin_bones_;
+  std::vector<uint32_t> skin_joint_counts_;
   std::unique_ptr<SceneTextures> textures_;
   std::shared_ptr<const Environment> environment_;
   ViewOptions view_options_;
-  gpu::Buffer nodes_;
+  std::vector<GpuFrameData> frames_;
+  uint32_t slot_ = 0;
   gpu::Buffer materials_;
-  gpu::Buffer view_;
-  gpu::Buffer node_matrices_;
   size_t lights_left_out_ = 0;
   uint32_t light_count_ = 0;
-  gpu::Buffer lights_;
-  gpu::Buffer light_spheres_;
   gpu::Buffer shading_slots_;
   size_t shading_pair_count_ = 0;
   std::string name_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "shared/shadow.h"
 #include "shared/view.h"
@@ -20,12 +21,15 @@ class ShadowMaps {
   static constexpr VkFormat kFormat = VK_FORMAT_D32_SFLOAT;
 
   // Throws versor::Error when the device cannot render and filter-compare a depth image of
-  // kFormat at settings.atlas_size, or the settings are out of range.
-  ShadowMaps(gpu::Context& context, const ShadowSettings& settings, const std::string& name);
+  // kFormat at settings.atlas_size, or the settings are out of range. `frames`: sets of views,
+  // one per frame in flight.
+  ShadowMaps(gpu::Context& context, const ShadowSettings& settings, const std::string& name,
+             uint32_t frames = 1);
 
-  // Plans this frame's views for `lights` (the light list, as uploaded) and writes them; sets
-  // each shadowed light's cone.z and cone.w in `gpu_lights`. enabled: the frame's switch.
-  void update(std::span<const PunctualLight> lights, shader::GpuLight* gpu_lights,
+  // Plans this frame's views for `lights` (the light list, as uploaded) and writes them into set
+  // `frame` (then the one views() gives); sets each shadowed light's cone.z and cone.w in
+  // `gpu_lights`. enabled: the frame's switch.
+  void update(uint32_t frame, std::span<const PunctualLight> lights, shader::GpuLight* gpu_lights,
               const Camera& camera, float aspect, const Bounds& casters, bool enabled);
 
   // The settings, `enabled` decided (ShadowSettings::enabled).
@@ -36,7 +40,7 @@ class ShadowMaps {
   // first), else a stand-in cleared to "far"; with the comparison sampler, and the views.
   VkImageView lookup_view() const;
   VkSampler sampler() const { return sampler_.handle(); }
-  const gpu::Buffer& views() const { return views_; }
+  const gpu::Buffer& views() const { return views_[frame_]; }
   // A 1x1 depth image cleared to "far", for passes that must bind something at the atlas's
   // binding while the atlas is being rendered.
   const gpu::Image& stand_in() const { return stand_in_; }
@@ -46,7 +50,8 @@ class ShadowMaps {
   ShadowSettings settings_;
   gpu::Image atlas_, stand_in_;
   gpu::Sampler sampler_;
-  gpu::Buffer views_;
+  std::vector<gpu::Buffer> views_;  // one per frame in flight
+  uint32_t frame_ = 0;
   ShadowPlan plan_;
 };
 
