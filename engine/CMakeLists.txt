@@ -83,6 +83,8 @@ set(VERSOR_RENDER_SOURCES
     render/scene_textures.cpp
     render/view_uniforms.cpp
     render/culling_pass.cpp
+    render/depth_pyramid.cpp
+    render/depth_pyramid_pass.cpp
     render/draw_batches.cpp
     render/draw_bindings.cpp
     render/forward_pass.cpp

@@ -24,6 +24,7 @@ versor_compile_shaders(versor_shaders
   particles_emit.comp.glsl
   particles_step.comp.glsl
   cull.comp.glsl
+  depth_pyramid.comp.glsl
   fur_step.comp.glsl
   fur.vert.glsl
   fur.frag.glsl

@@ -4,10 +4,13 @@
 // Frustum culling, one invocation per candidate: its mesh's bounding sphere moved by its node's
 // spatial (rotation, uniform scale, translation: a sphere stays a sphere), tested against the
 // view's side and near planes (and far, for an orthographic view) as sphere_in_view
-// (engine/scene/view_culling.cpp) tests it; a kept candidate appends its batch's command.
+// (engine/scene/view_culling.cpp) tests it; a kept candidate appends its batch's command. The
+// camera's two occlusion phases (shared/culling.h) also read and write each candidate's
+// visibility and test the sphere against the depth pyramid (shared/depth_pyramid.h).
 
 #include "quat.glsl"
 #include "shared/culling.h"
+#include "shared/depth_pyramid.h"
 
 layout(local_size_x = VERSOR_CULL_GROUP) in;
 
@@ -16,6 +19,8 @@ layout(std430, set = 0, binding = VERSOR_CULL_BINDING_CANDIDATES) readonly buffe
 layout(std430, set = 0, binding = VERSOR_CULL_BINDING_BATCHES) readonly buffer Batches { GpuCullBatch batches[]; };
 layout(std430, set = 0, binding = VERSOR_CULL_BINDING_COMMANDS) writeonly buffer Commands { uint commands[]; };
 layout(std430, set = 0, binding = VERSOR_CULL_BINDING_COUNTS) buffer Counts { uint counts[]; };
+layout(std430, set = 0, binding = VERSOR_CULL_BINDING_VISIBILITY) buffer Visibility { uint visible[]; };
+layout(set = 0, binding = VERSOR_CULL_BINDING_PYRAMID) uniform sampler2D pyramid;
 layout(push_constant) uniform ViewBlock { GpuCullView view; };
 
 bool sphere_in_view(vec3 world, float r) {
@@ -30,14 +35,81 @@ bool sphere_in_view(vec3 world, float r) {
          d >= p.z - r;
 }
 
+// The pixel range [lo, hi] (inclusive, clamped to the target) that the view-space sphere (c, r)
+// may cover along one axis whose projection number is p (NDC = p x / d, d the distance along -z,
+// or p x for an orthographic view), and `flip` for y (Vulkan's NDC y points down).
+uvec2 pixel_span(float x, float d, float r, float p, float size, bool flip, bool ortho) {
+  float lo, hi;
+  if (ortho) {
+    lo = (x - r) * p;
+    hi = (x + r) * p;
+  } else {
+    // The two tangents from the eye to the circle of radius r at (x, d), with d > r.
+    float centre = atan(x, d), half_angle = asin(min(r / length(vec2(x, d)), 1.0));
+    lo = tan(centre - half_angle) * p;
+    hi = tan(centre + half_angle) * p;
+  }
+  if (flip) {
+    float t = lo;
+    lo = -hi;
+    hi = -t;
+  }
+  float a = clamp((lo * 0.5 + 0.5) * size, 0.0, size - 1.0);
+  float b = clamp((hi * 0.5 + 0.5) * size, 0.0, size - 1.0);
+  return uvec2(uint(a), uint(b));
+}
+
+// True when the sphere lies wholly behind what the pyramid holds (every pixel it may cover has
+// depth nearer than the sphere's nearest point). A sphere that reaches the near plane is never
+// hidden.
+bool hidden(vec3 world, float r) {
+  vec3 c = trans_inv(world, view.view_to_world);
+  float d = -c.z;
+  vec4 p = view.projection;
+  bool ortho = orthographic(p);
+  r *= 1.0001;  // rounding in moving the sphere
+  float nearest;  // the sphere's nearest point's depth (reverse-Z: larger is nearer)
+  if (ortho) {
+    nearest = p.w - (d - r) * p.z;
+  } else {
+    if (d - r <= p.z) return false;
+    nearest = p.z / (d - r);
+  }
+  vec2 size = vec2(view.occlusion.xy);
+  uvec2 xs = pixel_span(c.x, d, r, p.x, size.x, false, ortho);
+  uvec2 ys = pixel_span(c.y, d, r, p.y, size.y, true, ortho);
+  // The lowest level where the span covers at most two texels each way: those hold every pixel.
+  uint level = 0u;
+  while (level + 1u < view.occlusion.z &&
+         ((xs.y >> level) - (xs.x >> level) > 1u || (ys.y >> level) - (ys.x >> level) > 1u))
+    ++level;
+  uvec2 lo = uvec2(xs.x, ys.x) >> level, hi = uvec2(xs.y, ys.y) >> level;
+  if (hi.x - lo.x > 1u || hi.y - lo.y > 1u) return false;  // the pyramid is too short for it
+  int l = int(level);
+  float farthest = min(min(texelFetch(pyramid, ivec2(lo), l).r, texelFetch(pyramid, ivec2(hi.x, lo.y), l).r),
+                       min(texelFetch(pyramid, ivec2(lo.x, hi.y), l).r, texelFetch(pyramid, ivec2(hi), l).r));
+  return nearest < farthest;
+}
+
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= view.counts.x) return;
   GpuCullCandidate c = candidates[i];
-  bool keep = c.sphere.w < 0.0;
+  uint mode = view.occlusion.w;
+  bool always = c.sphere.w < 0.0;
+  bool keep = always;
+  if (mode == VERSOR_CULL_LATE && always) return;  // drawn early
   if (!keep) {
+    if (mode == VERSOR_CULL_EARLY && visible[i] == 0u) return;
     GpuSpatial node = nodes[c.ids.x];
-    keep = sphere_in_view(trans_for(c.sphere.xyz, node), c.sphere.w * node.position_scale.w);
+    vec3 centre = trans_for(c.sphere.xyz, node);
+    float radius = c.sphere.w * node.position_scale.w;
+    keep = sphere_in_view(centre, radius);
+    if (mode == VERSOR_CULL_LATE) {
+      bool shows = keep && !hidden(centre, radius);
+      keep = shows && visible[i] == 0u;  // what the early phase drew is drawn
+      visible[i] = shows ? 1u : 0u;
+    }
   }
   if (!keep) return;
   GpuCullBatch b = batches[c.ids.y];

@@ -78,8 +78,9 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const ShaderM
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = specialization.info();
   info.layout = layout.handle();
-  VK_CHECK(vkCreateComputePipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
-           "creating the compute pipeline " + name);
+  VK_CHECK(
+      vkCreateComputePipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
+      "creating the compute pipeline " + name);
 }
 
 Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc)
@@ -166,8 +167,9 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
   info.layout = layout.handle();
-  VK_CHECK(vkCreateGraphicsPipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
-           "creating the graphics pipeline " + desc.name);
+  VK_CHECK(
+      vkCreateGraphicsPipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
+      "creating the graphics pipeline " + desc.name);
 }
 
 Pipeline::~Pipeline() {
@@ -186,8 +188,9 @@ DescriptorPush& DescriptorPush::buffer(uint32_t binding, VkDescriptorType type, 
   return *this;
 }
 
-DescriptorPush& DescriptorPush::image(uint32_t binding, VkImageView view, VkSampler sampler) {
-  images_.push_back({sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+DescriptorPush& DescriptorPush::image(uint32_t binding, VkImageView view, VkSampler sampler,
+                                      VkImageLayout layout) {
+  images_.push_back({sampler, view, layout});
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   write.dstBinding = binding;
   write.descriptorCount = 1;

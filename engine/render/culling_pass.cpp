@@ -21,12 +21,23 @@ CullingPass::CullingPass(gpu::Context& context)
                {VERSOR_CULL_BINDING_CANDIDATES, kStorage, kCompute},
                {VERSOR_CULL_BINDING_BATCHES, kStorage, kCompute},
                {VERSOR_CULL_BINDING_COMMANDS, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_COUNTS, kStorage, kCompute}},
+               {VERSOR_CULL_BINDING_COUNTS, kStorage, kCompute},
+               {VERSOR_CULL_BINDING_VISIBILITY, kStorage, kCompute},
+               {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kCompute}},
               sizeof(shader::GpuCullView), kCompute),
-      pipeline_(context, layout_, shader_, "culling") {}
+      pipeline_(context, layout_, shader_, "culling"),
+      stand_in_(context, {1, 1}) {
+  gpu::submit_and_wait(context, "preparing the culling pass", [&](VkCommandBuffer cmd) {
+    gpu::transition_image(
+        cmd, {stand_in_.image().handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+              VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE});
+  });
+}
 
 void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t view,
-                         const Spatial& view_to_world, const vec4& projection) const {
+                         const Spatial& view_to_world, const vec4& projection, uint32_t mode,
+                         const DepthPyramid* pyramid) const {
   const DrawBatches& b = scene.batches();
   if (b.candidates() == 0) return;
   const uint32_t batches = uint32_t(b.batches().size());
@@ -36,9 +47,12 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
                       VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdFillBuffer(cmd, b.counts().handle(), VkDeviceSize(b.first_count(view)) * 4,
                   VkDeviceSize(batches) * 4, 0u);
+  // And the visibility an earlier phase (or frame) wrote is read.
   gpu::memory_barrier(cmd,
-                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
-                      VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT |
+                          VK_ACCESS_2_SHADER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
@@ -47,11 +61,17 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
       .buffer(VERSOR_CULL_BINDING_CANDIDATES, kStorage, b.candidate_buffer().handle())
       .buffer(VERSOR_CULL_BINDING_BATCHES, kStorage, b.batch_buffer().handle())
       .buffer(VERSOR_CULL_BINDING_COMMANDS, kStorage, b.commands().handle())
-      .buffer(VERSOR_CULL_BINDING_COUNTS, kStorage, b.counts().handle());
+      .buffer(VERSOR_CULL_BINDING_COUNTS, kStorage, b.counts().handle())
+      .buffer(VERSOR_CULL_BINDING_VISIBILITY, kStorage, b.visibility().handle())
+      .image(VERSOR_CULL_BINDING_PYRAMID, (pyramid ? *pyramid : stand_in_).image().view(),
+             stand_in_.sampler(), VK_IMAGE_LAYOUT_GENERAL);
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+  const DepthPyramid& p = pyramid ? *pyramid : stand_in_;
   const shader::GpuCullView constants{
       to_gpu(view_to_world), projection,
-      glm::uvec4(b.candidates(), b.first_command(view), b.first_count(view), 0u)};
+      glm::uvec4(b.candidates(), b.first_command(view), b.first_count(view), 0u),
+      glm::uvec4(p.extent().width, p.extent().height, p.levels(),
+                 pyramid ? mode : VERSOR_CULL_FRUSTUM)};
   vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
   vkCmdDispatch(cmd, (b.candidates() + VERSOR_CULL_GROUP - 1) / VERSOR_CULL_GROUP, 1, 1);
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,

@@ -66,6 +66,10 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
                         storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                             VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                         gpu::MemoryUsage::device_local, name + " indirect draw counts");
+  // Nothing seen before the first frame: its late phase tests every candidate.
+  visibility_ = gpu::create_buffer_with_data(
+      context, std::span<const uint32_t>(std::vector<uint32_t>(candidate_count_, 0u)),
+      storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, name + " culling visibility");
 }
 
 }  // namespace versor::render

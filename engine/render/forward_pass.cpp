@@ -34,14 +34,15 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
                          mesh_pipeline_desc(vertex_many_, fragment_many_, {color_format},
                                             kDepthFormat, true, "forward, many lights")) {}
 
-void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
+void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
+                         uint32_t view) const {
   const uint32_t lights = scene.light_count();
   const bool one = lights <= 1, many = lights > VERSOR_FORWARD_MAX_LIGHTS;
   const ShadowedPipeline& culled = one ? culled_1light_ : many ? culled_many_ : culled_;
   const ShadowedPipeline& double_sided = one    ? double_sided_1light_
                                          : many ? double_sided_many_
                                                 : double_sided_;
-  record_draws(context_, cmd, scene, extent, layout_, culled.handle(scene),
+  record_draws(context_, cmd, scene, extent, view, layout_, culled.handle(scene),
                double_sided.handle(scene),
                [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                  return quat_draw_descriptors(scene, draw, textures);

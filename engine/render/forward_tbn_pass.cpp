@@ -18,8 +18,9 @@ ForwardTbnPass::ForwardTbnPass(gpu::Context& context, VkFormat color_format, VkF
                     mesh_pipeline_desc(vertex_, fragment_, {color_format}, depth_format, true,
                                        "forward reference")) {}
 
-void ForwardTbnPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
-  record_draws(context_, cmd, scene, extent, layout_, culled_.handle(scene),
+void ForwardTbnPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
+                            uint32_t view) const {
+  record_draws(context_, cmd, scene, extent, view, layout_, culled_.handle(scene),
                double_sided_.handle(scene),
                [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                  return tbn_draw_descriptors(scene, draw, textures);

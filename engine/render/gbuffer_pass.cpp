@@ -35,15 +35,15 @@ GBufferPass::GBufferPass(gpu::Context& context)
                         desc(tbn_vertex_, tbn_fragment_, TangentPath::tbn, true)) {}
 
 void GBufferPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-                         TangentPath kind) const {
+                         TangentPath kind, uint32_t view) const {
   if (kind == TangentPath::quat) {
-    record_draws(context_, cmd, scene, extent, quat_layout_, quat_culled_.handle(),
+    record_draws(context_, cmd, scene, extent, view, quat_layout_, quat_culled_.handle(),
                  quat_double_sided_.handle(),
                  [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                    return quat_draw_descriptors(scene, draw, textures);
                  });
   } else {
-    record_draws(context_, cmd, scene, extent, tbn_layout_, tbn_culled_.handle(),
+    record_draws(context_, cmd, scene, extent, view, tbn_layout_, tbn_culled_.handle(),
                  tbn_double_sided_.handle(),
                  [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                    return tbn_draw_descriptors(scene, draw, textures);

@@ -39,6 +39,7 @@ OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
       color_(context, color_desc(extent)),
       depth_(context, depth_desc(extent)),
       gbuffer_(context, extent),
+      pyramid_(context, extent),
       readback_(gpu::create_readback_buffer(context, color_)),
       passes_(context, kColorFormat) {
   uint32_t family_count = 0;
@@ -74,7 +75,7 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     passes_.record(
         cmd, gpu_scene,
         FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                     depth_.handle(), depth_.view(), extent_, &gbuffer_},
+                     depth_.handle(), depth_.view(), extent_, &gbuffer_, &pyramid_},
         kind, path, overlay);
     record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)

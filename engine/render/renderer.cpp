@@ -326,6 +326,7 @@ Renderer::SizedTargets& Renderer::targets_for(VkExtent2D extent) {
         gpu::ImageDesc{extent, render::ScenePasses::kDepthFormat, render::GBuffer::kDepthUsage,
                        VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT, "renderer depth"});
     t->gbuffer = std::make_unique<render::GBuffer>(*context_, extent);
+    t->pyramid = std::make_unique<render::DepthPyramid>(*context_, extent);
     targets_ = std::move(t);
     targets_extent_ = extent;
   }
@@ -345,11 +346,11 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
     gpu_scene_->begin_frame();  // the set of per-frame buffers the oldest frame in flight used
     gpu_scene_->update_frame(scene_, target.extent, options_.view);
     record_surface_steps(cmd);
-    passes.record(
-        cmd, *gpu_scene_,
-        render::FrameTargets{target.image, target.view, target.final_layout, sized.depth.handle(),
-                             sized.depth.view(), target.extent, sized.gbuffer.get()},
-        options_.tangents, options_.lighting, surface_overlay(target.format));
+    passes.record(cmd, *gpu_scene_,
+                  render::FrameTargets{target.image, target.view, target.final_layout,
+                                       sized.depth.handle(), sized.depth.view(), target.extent,
+                                       sized.gbuffer.get(), sized.pyramid.get()},
+                  options_.tangents, options_.lighting, surface_overlay(target.format));
   });
 }
 

@@ -83,7 +83,8 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
       points_lines_(context, color_format, kDepthFormat),
       gbuffer_(context),
       lighting_(context),
-      culling_(context) {}
+      culling_(context),
+      pyramid_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
                          TangentPath kind, LightingPath path, const Overlay& overlay) const {
@@ -91,9 +92,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
     morph_.record(cmd, scene);
     skinning_.record(cmd, scene, kind);
     shadow_.record(cmd, scene, kind, overlay.cast);
-    if (scene.culling())
-      culling_.record(cmd, scene, DrawBatches::kCameraView, scene.camera_to_world(),
-                      scene.camera_projection());
+    record_camera_culling(cmd, scene, t);
     return record_forward(cmd, scene, t, kind, overlay);
   }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
@@ -110,10 +109,44 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   morph_.record(cmd, scene);
   skinning_.record(cmd, scene, kind);
   shadow_.record(cmd, scene, kind, overlay.cast);
-  if (scene.culling())
-    culling_.record(cmd, scene, DrawBatches::kCameraView, scene.camera_to_world(),
-                    scene.camera_projection());
+  record_camera_culling(cmd, scene, t);
   record_deferred(cmd, scene, t, kind, overlay);
+}
+
+bool ScenePasses::occludes(const GpuScene& scene, const FrameTargets& t) {
+  return scene.culling() && scene.view_options().occlusion && t.pyramid &&
+         t.pyramid->extent().width == t.extent.width &&
+         t.pyramid->extent().height == t.extent.height;
+}
+
+void ScenePasses::record_camera_culling(VkCommandBuffer cmd, const GpuScene& scene,
+                                        const FrameTargets& t) const {
+  if (!scene.culling()) return;
+  const bool occlusion = occludes(scene, t);
+  culling_.record(cmd, scene, DrawBatches::kCameraView, scene.camera_to_world(),
+                  scene.camera_projection(), occlusion ? VERSOR_CULL_EARLY : VERSOR_CULL_FRUSTUM,
+                  occlusion ? t.pyramid : nullptr);
+}
+
+void ScenePasses::record_late_culling(VkCommandBuffer cmd, const GpuScene& scene,
+                                      const FrameTargets& t) const {
+  gpu::transition_image(
+      cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kCompute,
+            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+  pyramid_.record(cmd, t.depth, *t.pyramid);
+  culling_.record(cmd, scene, DrawBatches::kCameraLateView, scene.camera_to_world(),
+                  scene.camera_projection(), VERSOR_CULL_LATE, t.pyramid);
+  gpu::transition_image(
+      cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+            VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kCompute, VK_ACCESS_2_NONE, kDepthStages,
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+  // The late draws load what the early ones wrote into the colour targets.
+  gpu::memory_barrier(
+      cmd, kColorOutput, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kColorOutput,
+      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
 void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
@@ -123,15 +156,27 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE, kColorOutput,
             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
   begin_depth(cmd, t.depth_image);
-  begin_rendering(cmd, t.extent,
-                  {color_attachment(t.color, {{scene.view_options().background.r,
-                                               scene.view_options().background.g,
-                                               scene.view_options().background.b, 1.0f}})},
-                  depth_attachment(t.depth, false));
-  if (kind == TangentPath::quat) {
-    forward_.record(cmd, scene, t.extent);
-  } else {
-    reference_.record(cmd, scene, t.extent);
+  const bool occlusion = occludes(scene, t);
+  VkRenderingAttachmentInfo color = color_attachment(
+      t.color, {{scene.view_options().background.r, scene.view_options().background.g,
+                 scene.view_options().background.b, 1.0f}});
+  begin_rendering(cmd, t.extent, {color}, depth_attachment(t.depth, occlusion));
+  const auto opaque = [&](uint32_t view) {
+    if (kind == TangentPath::quat)
+      forward_.record(cmd, scene, t.extent, view);
+    else
+      reference_.record(cmd, scene, t.extent, view);
+  };
+  opaque(DrawBatches::kCameraView);
+  if (occlusion) {
+    // What the camera saw last frame is drawn; the rest is tested against its depth.
+    vkCmdEndRendering(cmd);
+    record_late_culling(cmd, scene, t);
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    VkRenderingAttachmentInfo depth = depth_attachment(t.depth, false);
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    begin_rendering(cmd, t.extent, {color}, depth);
+    opaque(DrawBatches::kCameraLateView);
   }
   points_lines_.record(cmd, scene, t.extent);
   // A flat background is the clear colour; the environment needs the background pass.
@@ -158,8 +203,18 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   }
   begin_depth(cmd, t.depth_image);
   begin_rendering(cmd, t.extent, colors, depth_attachment(t.depth, true));
-  gbuffer_.record(cmd, scene, t.extent, kind);
+  gbuffer_.record(cmd, scene, t.extent, kind, DrawBatches::kCameraView);
   vkCmdEndRendering(cmd);
+  if (occludes(scene, t)) {
+    // What the camera saw last frame is in the G-buffer; the rest is tested against its depth.
+    record_late_culling(cmd, scene, t);
+    for (VkRenderingAttachmentInfo& c : colors) c.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    VkRenderingAttachmentInfo depth = depth_attachment(t.depth, true);
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    begin_rendering(cmd, t.extent, colors, depth);
+    gbuffer_.record(cmd, scene, t.extent, kind, DrawBatches::kCameraLateView);
+    vkCmdEndRendering(cmd);
+  }
 
   // G-buffer and depth to the lighting pass, which reads the lit target's emissive light and
   // writes the lit colour over it.

@@ -51,7 +51,8 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
   // Each view's casters, culled before the rendering begins (compute cannot run inside it).
   if (scene.culling())
     for (uint32_t v = 0; v < plan.views.size(); ++v)
-      culling_.record(cmd, scene, 1 + v, plan.views[v].light_to_world, plan.views[v].projection);
+      culling_.record(cmd, scene, DrawBatches::shadow_view(v), plan.views[v].light_to_world,
+                      plan.views[v].projection);
   // The previous frame's lit passes read the atlas; its contents are not kept.
   gpu::transition_image(cmd, {atlas.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders | kDepthStages,
@@ -104,7 +105,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
       vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
       vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
       if (indirect)
-        record_batch(cmd, scene.batches(), batch, 1 + v);
+        record_batch(cmd, scene.batches(), batch, DrawBatches::shadow_view(v));
       else
         vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
     };

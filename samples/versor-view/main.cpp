@@ -66,6 +66,8 @@ options:
                    chapter's float layout (48 bytes), for comparison
   --culling C      on (the default): opaque instances outside the view are culled on the GPU
                    and the rest drawn indirectly (docs/culling.md); off: every one drawn
+  --occlusion O    on (the default, with culling): the camera also culls what is hidden behind
+                   what it saw the frame before (two phases against a depth pyramid); off
   --grid N         N x N copies of the scene's rigid instances on the ground, each turned its
                    own way (docs/culling.md), to see what many instances cost
   --grid-view V    outside (default): every copy in view; inside: from the grid's centre,
@@ -228,6 +230,12 @@ Options parse(int argc, char** argv) {
         options.view.culling = culling == "on";
       else
         usage_error("--culling wants on or off, got '" + culling + "'");
+    } else if (arg == "--occlusion") {
+      const std::string occlusion = value();
+      if (occlusion == "on" || occlusion == "off")
+        options.view.occlusion = occlusion == "on";
+      else
+        usage_error("--occlusion wants on or off, got '" + occlusion + "'");
     } else if (arg == "--grid") {
       const std::string text = value();
       char* end = nullptr;

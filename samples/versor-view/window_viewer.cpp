@@ -196,6 +196,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     }
     versor::gpu::Image depth = make_depth(context, swapchain->extent());
     auto gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
+    auto pyramid = std::make_unique<versor::render::DepthPyramid>(context, swapchain->extent());
 
     VkDevice device = context.device();
     // The per-frame objects, destroyed (after waiting for the GPU) before the scene, passes and
@@ -283,6 +284,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       depth = make_depth(context, swapchain->extent());
       gbuffer.reset();  // the old one's memory first
       gbuffer = std::make_unique<versor::render::GBuffer>(context, swapchain->extent());
+      pyramid.reset();
+      pyramid = std::make_unique<versor::render::DepthPyramid>(context, swapchain->extent());
       // New semaphores with the new swapchain: an old present may still be waiting on the old ones.
       make_rendered_semaphores();
       std::printf("swapchain %ux%u\n", swapchain->extent().width, swapchain->extent().height);
@@ -406,11 +409,12 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         effects->record_until(cmd, float(particle_time));
         overlay = effects->overlay();
       }
-      passes.record(cmd, gpu_scene,
-                    versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
-                                                 VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
-                                                 depth.view(), extent, gbuffer.get()},
-                    kind, path, overlay);
+      passes.record(
+          cmd, gpu_scene,
+          versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
+                                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
+                                       depth.view(), extent, gbuffer.get(), pyramid.get()},
+          kind, path, overlay);
       VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
       VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
       wait.semaphore = acquired;

@@ -5,7 +5,9 @@
 // node slot (the draws' push constants then name node 0), so that the vertex stage finds its
 // spatial at nodes[draw.node_index + gl_InstanceIndex] as in a direct draw. Host code:
 // engine/render/draw_batches.cpp, engine/render/culling_pass.cpp; the CPU form of the frustum test
-// is engine/scene/view_culling.cpp.
+// is engine/scene/view_culling.cpp. The camera culls in two phases against occlusion too: what it
+// saw last frame is drawn first (early), the depth pyramid is built from that depth, and the rest
+// in view is tested against it (late) and drawn when it may show.
 #ifndef VERSOR_SHARED_CULLING_H
 #define VERSOR_SHARED_CULLING_H
 
@@ -17,8 +19,19 @@
 #define VERSOR_CULL_BINDING_BATCHES 2     // GpuCullBatch[]
 #define VERSOR_CULL_BINDING_COMMANDS 3    // uint[]: VkDrawIndexedIndirectCommand, 5 words each
 #define VERSOR_CULL_BINDING_COUNTS 4      // uint[]: kept commands per batch
+#define VERSOR_CULL_BINDING_VISIBILITY \
+  5                                    // uint[]: per candidate, 1 when the camera saw it last frame
+#define VERSOR_CULL_BINDING_PYRAMID 6  // sampler2D: the depth pyramid (depth_pyramid.h)
+
+// What a run of the culling pass does (GpuCullView::occlusion.w).
+#define VERSOR_CULL_FRUSTUM 0u  // keep what is in the view
+#define VERSOR_CULL_EARLY 1u    // keep what is in the view and was visible last frame
+#define VERSOR_CULL_LATE \
+  2u  // test what is in the view against the pyramid; note what is
+      // visible; keep what is visible and was not kept early
 #define VERSOR_CULL_GROUP 64
-#define VERSOR_CULL_COMMAND_WORDS 5  // indexCount, instanceCount, firstIndex, vertexOffset, firstInstance
+#define VERSOR_CULL_COMMAND_WORDS \
+  5  // indexCount, instanceCount, firstIndex, vertexOffset, firstInstance
 
 VERSOR_SHARED_BEGIN
 
@@ -37,6 +50,9 @@ struct GpuCullView {
   // x: candidates, y: the view's first command (commands before it are other views'),
   // z: the view's first count, w: 0
   uvec4 counts;
+  // x, y: the depth target's size in pixels, z: the pyramid's levels, w: VERSOR_CULL_FRUSTUM,
+  // _EARLY or _LATE
+  uvec4 occlusion;
 };
 
 VERSOR_SHARED_END
@@ -44,7 +60,7 @@ VERSOR_SHARED_END
 #ifdef __cplusplus
 VERSOR_CHECK_LAYOUT(versor::shader::GpuCullCandidate, 32);
 VERSOR_CHECK_LAYOUT(versor::shader::GpuCullBatch, 16);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCullView, 64);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCullView, 80);
 #endif
 
 #endif

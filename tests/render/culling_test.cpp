@@ -3,7 +3,9 @@
 // of the view, and moving past copies close to the near plane) the culled picture is the
 // unculled one pixel for pixel, forward and deferred, perspective and orthographic; the number of
 // copies the GPU keeps is the CPU's count (sphere_in_view); the picture changes when culling keeps
-// nothing (so the indirect draws are what is drawn).
+// nothing (so the indirect draws are what is drawn). Occlusion: copies behind a wall, along a
+// camera path that moves them in and out of its shadow, are culled and the picture stays the
+// unculled one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <numeric>
 
 #include "gpu_test.h"
+#include "versor/geometry/procedural_mesh.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
@@ -25,15 +28,16 @@ using CullingTest = test::GpuTest;
 
 constexpr VkExtent2D kSize{256, 160};
 
-// The copies the culling pass kept for the camera in the last frame (its counts, summed).
-uint32_t kept_by_gpu(gpu::Context& context, const GpuScene& scene) {
+// The copies the culling pass kept in view `view`'s region in the last frame (its counts,
+// summed).
+uint32_t kept_by_gpu(gpu::Context& context, const GpuScene& scene,
+                     uint32_t view = DrawBatches::kCameraView) {
   const DrawBatches& b = scene.batches();
   const uint32_t n = uint32_t(b.batches().size());
   gpu::Buffer readback(context, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                        gpu::MemoryUsage::readback, "culling counts read back");
   gpu::submit_and_wait(context, "reading the culling counts", [&](VkCommandBuffer cmd) {
-    const VkBufferCopy region{VkDeviceSize(b.first_count(DrawBatches::kCameraView)) * 4, 0,
-                              VkDeviceSize(n) * 4};
+    const VkBufferCopy region{VkDeviceSize(b.first_count(view)) * 4, 0, VkDeviceSize(n) * 4};
     vkCmdCopyBuffer(cmd, b.counts().handle(), readback.handle(), 1, &region);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
@@ -41,6 +45,12 @@ uint32_t kept_by_gpu(gpu::Context& context, const GpuScene& scene) {
   std::vector<uint32_t> counts(n);
   std::memcpy(counts.data(), readback.mapped(), counts.size() * 4);
   return std::accumulate(counts.begin(), counts.end(), 0u);
+}
+
+// What the camera drew in both occlusion phases.
+uint32_t drawn_by_camera(gpu::Context& context, const GpuScene& scene) {
+  return kept_by_gpu(context, scene, DrawBatches::kCameraView) +
+         kept_by_gpu(context, scene, DrawBatches::kCameraLateView);
 }
 
 bool same_pixels(const gpu::RgbaImage& a, const gpu::RgbaImage& b, size_t* differing) {
@@ -56,6 +66,7 @@ TEST_F(CullingTest, TheCulledPictureIsTheUnculledOneAlongCameraPaths) {
   GpuScene gpu_scene(context(), grid);
   OffscreenRenderer renderer(context(), kSize);
   ViewOptions culled, unculled;
+  culled.occlusion = false;  // the frustum alone, whose count the CPU knows
   unculled.culling = false;
   size_t frames = 0, worst = 0;
   uint32_t fewest = UINT32_MAX, most = 0;
@@ -144,15 +155,92 @@ TEST_F(CullingTest, WhatTheIndirectDrawsDrawIsThePicture) {
   GpuScene gpu_scene(context(), scene);
   OffscreenRenderer renderer(context(), kSize);
   const auto seen = renderer.render(gpu_scene, scene);
-  EXPECT_EQ(kept_by_gpu(context(), gpu_scene), 3u);
+  EXPECT_EQ(drawn_by_camera(context(), gpu_scene), 3u);
   // Looking away: the culling pass keeps nothing, and nothing is drawn.
   scene.camera.camera_to_world = look_at(vec3(0, 1, 60), vec3(0, 1, 100));
   const auto away = renderer.render(gpu_scene, scene);
-  EXPECT_EQ(kept_by_gpu(context(), gpu_scene), 0u);
+  EXPECT_EQ(drawn_by_camera(context(), gpu_scene), 0u);
   size_t differing = 0;
   EXPECT_FALSE(same_pixels(seen, away, &differing));
   for (size_t i = 0; i < away.pixels.size(); i += 4)
     ASSERT_EQ(std::memcmp(&away.pixels[i], &away.pixels[0], 4), 0) << "something was drawn";
+}
+
+// The grid with a wall standing between it and the camera: a double-sided square as wide as half
+// the grid and as tall as its copies, just in front of the grid's near edge.
+Scene walled_grid() {
+  Scene grid = make_grid_scene(make_default_scene(), 6);
+  const Bounds box = world_bounds(grid);
+  const float width = 0.5f * (box.max.x - box.min.x), height = box.max.y - box.min.y;
+  Material wall_material = grid.materials.front();
+  wall_material.double_sided = true;
+  grid.materials.push_back(wall_material);
+  grid.meshes.push_back(ground_plane(1.0f, 1.0f));
+  Instance wall;
+  wall.name = "wall";
+  wall.mesh = uint32_t(grid.meshes.size() - 1);
+  wall.material = uint32_t(grid.materials.size() - 1);
+  // The plane faces +y: stood up to face +z, scaled to `width`, its foot on the ground.
+  wall.node_to_world.rotation = glm::angleAxis(1.5707963f, vec3(1.0f, 0.0f, 0.0f));
+  wall.node_to_world.scale = std::max(width, height * 1.2f);
+  wall.node_to_world.position =
+      vec3(0.5f * (box.min.x + box.max.x), box.min.y + 0.5f * wall.node_to_world.scale,
+           box.max.z + 0.05f * (box.max.z - box.min.z));
+  grid.instances.push_back(wall);
+  return grid;
+}
+
+TEST_F(CullingTest, CopiesBehindAWallAreCulledAndThePictureStaysTheUnculledOne) {
+  Scene grid = walled_grid();
+  const Bounds box = world_bounds(grid);
+  const Instance& wall = grid.instances.back();
+  GpuScene gpu_scene(context(), grid);
+  OffscreenRenderer renderer(context(), kSize);
+  ViewOptions frustum_only, unculled;
+  frustum_only.occlusion = false;
+  unculled.culling = false;
+  size_t frames = 0, worst = 0, hidden_total = 0, hidden_most = 0;
+  // The camera walks sideways in front of the wall, so that copies pass into and out of its
+  // shadow from frame to frame (what was visible last frame is hidden now and the other way
+  // round), then looks through it with an orthographic camera.
+  const auto check = [&](const char* where, LightingPath path) {
+    const auto with_occlusion =
+        renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {});
+    const uint32_t drawn = drawn_by_camera(context(), gpu_scene);
+    renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, frustum_only);
+    const uint32_t in_view = kept_by_gpu(context(), gpu_scene);
+    const auto all =
+        renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, unculled);
+    size_t differing = 0;
+    EXPECT_TRUE(same_pixels(with_occlusion, all, &differing))
+        << where << " (" << to_string(path) << "): " << differing << " pixels";
+    EXPECT_LE(drawn, in_view) << where;
+    worst = std::max(worst, differing);
+    hidden_total += in_view - drawn;
+    hidden_most = std::max<size_t>(hidden_most, in_view - drawn);
+    ++frames;
+  };
+  const float depth = box.max.z - box.min.z;
+  for (int k = 0; k < 8; ++k) {
+    const float x = box.min.x + (box.max.x - box.min.x) * (0.15f + 0.1f * float(k));
+    const vec3 eye(x, wall.node_to_world.position.y * 0.6f, box.max.z + 0.35f * depth);
+    grid.camera.camera_to_world = look_at(eye, vec3(x * 0.5f, eye.y * 0.5f, box.min.z));
+    grid.camera.near_plane = 0.01f * depth;
+    check("walking past the wall", k % 2 == 0 ? LightingPath::forward : LightingPath::deferred);
+  }
+  grid.camera.orthographic = true;
+  grid.camera.half_height = wall.node_to_world.scale;
+  grid.camera.near_plane = 0.1f;
+  grid.camera.far_plane = 4.0f * depth;
+  const vec3 eye(wall.node_to_world.position.x, wall.node_to_world.position.y,
+                 box.max.z + 0.5f * depth);
+  grid.camera.camera_to_world = look_at(eye, eye - vec3(0.0f, 0.0f, 1.0f));
+  for (int k = 0; k < 2; ++k) check("orthographic, through the wall", LightingPath::forward);
+  std::printf(
+      "%zu frames in front of a wall: occlusion culled %zu copies in view (%zu at most in a "
+      "frame); against drawing everything, %zu pixels differ at most\n",
+      frames, hidden_total, hidden_most, worst);
+  EXPECT_GT(hidden_most, grid.instances.size() / 4) << "the wall hides little";
 }
 
 }  // namespace

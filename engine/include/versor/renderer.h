@@ -215,6 +215,7 @@ class Renderer {
   struct SizedTargets {
     gpu::Image depth;
     std::unique_ptr<render::GBuffer> gbuffer;
+    std::unique_ptr<render::DepthPyramid> pyramid;
   };
   struct Emitter {
     std::unique_ptr<render::SurfaceParticles> particles;

@@ -42,7 +42,7 @@ class PipelineLayout {
 struct GraphicsPipelineDesc {
   const ShaderModule* vertex = nullptr;
   const ShaderModule* fragment = nullptr;  // null: no fragment stage (depth only)
-  std::vector<VkFormat> color_formats;  // one per colour attachment, in location order
+  std::vector<VkFormat> color_formats;     // one per colour attachment, in location order
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCullModeFlags cull_mode = VK_CULL_MODE_BACK_BIT;
   VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
@@ -80,8 +80,9 @@ class DescriptorPush {
  public:
   DescriptorPush& buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
                          VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
-  // A combined image sampler in SHADER_READ_ONLY_OPTIMAL layout.
-  DescriptorPush& image(uint32_t binding, VkImageView view, VkSampler sampler);
+  // A combined image sampler, in SHADER_READ_ONLY_OPTIMAL layout unless `layout` says otherwise.
+  DescriptorPush& image(uint32_t binding, VkImageView view, VkSampler sampler,
+                        VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   // A storage image in GENERAL layout.
   DescriptorPush& storage_image(uint32_t binding, VkImageView view);
   void push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,

@@ -4,7 +4,8 @@
 // always kept (their vertices leave the mesh's sphere). Each view (the camera, then the shadow
 // views) has its own region of indirect commands and counts, written by CullingPass and drawn
 // with vkCmdDrawIndexedIndirectCount. Made once per GpuScene; what changes per frame (the node
-// spatials) is read from the scene's nodes buffer.
+// spatials) is read from the scene's nodes buffer, and what the camera saw last frame is kept in
+// the visibility buffer.
 #pragma once
 
 #include <string>
@@ -27,9 +28,12 @@ struct DrawBatch {
 
 class DrawBatches {
  public:
-  // The views with regions: the camera (0), then each shadow view v at 1 + v.
-  static constexpr uint32_t kViews = 1 + VERSOR_MAX_SHADOW_VIEWS;
+  // The views with regions: the camera (its early phase, or all of it without occlusion), the
+  // camera's late phase (what occlusion culling found newly visible), then each shadow view.
   static constexpr uint32_t kCameraView = 0;
+  static constexpr uint32_t kCameraLateView = 1;
+  static constexpr uint32_t shadow_view(uint32_t v) { return 2 + v; }
+  static constexpr uint32_t kViews = 2 + VERSOR_MAX_SHADOW_VIEWS;
 
   // Throws versor::Error (naming `name`) when the buffers cannot be made.
   DrawBatches(gpu::Context& context, const Scene& scene, const std::vector<GpuDraw>& draws,
@@ -41,6 +45,8 @@ class DrawBatches {
   const gpu::Buffer& batch_buffer() const { return batch_table_; }
   const gpu::Buffer& commands() const { return commands_; }
   const gpu::Buffer& counts() const { return counts_; }
+  // Per candidate, 1 when the camera's late phase found it visible (kept from frame to frame).
+  const gpu::Buffer& visibility() const { return visibility_; }
   // Where view `view`'s commands and counts start, in commands and in counts (not bytes).
   uint32_t first_command(uint32_t view) const { return view * candidate_count_; }
   uint32_t first_count(uint32_t view) const { return view * uint32_t(batches_.size()); }
@@ -48,7 +54,7 @@ class DrawBatches {
  private:
   std::vector<DrawBatch> batches_;
   uint32_t candidate_count_ = 0;
-  gpu::Buffer candidates_, batch_table_, commands_, counts_;
+  gpu::Buffer candidates_, batch_table_, commands_, counts_, visibility_;
 };
 
 }  // namespace versor::render

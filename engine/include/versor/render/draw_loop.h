@@ -28,11 +28,14 @@ inline void record_batch(VkCommandBuffer cmd, const DrawBatches& batches, uint32
 
 // `describe(draw, mesh, textures)` returns the gpu::DescriptorPush of one draw. When the scene
 // culls this frame, each batch is one indirect draw of what the culling pass kept for the camera
-// (its first draw's descriptors serve the batch: the same mesh and material).
+// in `view` (DrawBatches::kCameraView, or kCameraLateView for the late occlusion phase); its first
+// draw's descriptors serve the batch (the same mesh and material). Without culling every draw is
+// in kCameraView and the late phase draws nothing.
 template <class Describe>
 void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& scene,
-                  VkExtent2D extent, const gpu::PipelineLayout& layout, VkPipeline culled,
-                  VkPipeline double_sided, Describe&& describe) {
+                  VkExtent2D extent, uint32_t view, const gpu::PipelineLayout& layout,
+                  VkPipeline culled, VkPipeline double_sided, Describe&& describe) {
+  if (!scene.culling() && view != DrawBatches::kCameraView) return;
   set_viewport(cmd, extent);
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkPipeline bound = VK_NULL_HANDLE;
@@ -51,7 +54,7 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
     vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
     vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
     if (indirect)
-      record_batch(cmd, scene.batches(), batch, DrawBatches::kCameraView);
+      record_batch(cmd, scene.batches(), batch, view);
     else
       vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
   };

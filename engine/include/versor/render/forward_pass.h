@@ -19,9 +19,11 @@ class ForwardPass {
   // Throws versor::Error when a shader is missing or the pipeline cannot be created.
   ForwardPass(gpu::Context& context, VkFormat color_format);
 
-  // Records every draw of `scene`. Precondition: dynamic rendering has begun on a colour target of
-  // the pass's format and a kDepthFormat depth target cleared to 0 (reverse-Z).
-  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const;
+  // Records every opaque draw of `scene` in `view` (see record_draws: the camera's early or late
+  // occlusion phase). Precondition: dynamic rendering has begun on a colour target of the pass's
+  // format and a kDepthFormat depth target cleared to 0 (reverse-Z).
+  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
+              uint32_t view = DrawBatches::kCameraView) const;
 
  private:
   gpu::Context& context_;

@@ -17,7 +17,8 @@ class ForwardTbnPass {
   ForwardTbnPass(gpu::Context& context, VkFormat color_format, VkFormat depth_format);
 
   // Same preconditions as ForwardPass::record.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const;
+  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
+              uint32_t view = DrawBatches::kCameraView) const;
 
  private:
   gpu::Context& context_;

@@ -16,10 +16,10 @@ class GBufferPass {
   // Throws versor::Error when a shader is missing or a pipeline cannot be created.
   explicit GBufferPass(gpu::Context& context);
 
-  // Records every draw. Precondition: dynamic rendering has begun on GBuffer::targets(kind) and a
-  // ForwardPass::kDepthFormat depth target cleared to 0.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-              TangentPath kind) const;
+  // Records every opaque draw in `view` (as ForwardPass::record). Precondition: dynamic rendering
+  // has begun on GBuffer::targets(kind) and a ForwardPass::kDepthFormat depth target cleared to 0.
+  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent, TangentPath kind,
+              uint32_t view = DrawBatches::kCameraView) const;
 
  private:
   gpu::Context& context_;

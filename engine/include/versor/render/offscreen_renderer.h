@@ -9,6 +9,7 @@
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
+#include "versor/render/depth_pyramid.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/scene_passes.h"
@@ -46,6 +47,7 @@ class OffscreenRenderer {
   gpu::Image color_;
   gpu::Image depth_;
   GBuffer gbuffer_;
+  DepthPyramid pyramid_;
   gpu::Buffer readback_;
   ScenePasses passes_;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;

@@ -11,6 +11,7 @@
 #include "versor/render/blend_pass.h"
 #include "versor/render/culling_pass.h"
 #include "versor/render/deferred_lighting_pass.h"
+#include "versor/render/depth_pyramid_pass.h"
 #include "versor/render/forward_pass.h"
 #include "versor/render/forward_tbn_pass.h"
 #include "versor/render/gbuffer.h"
@@ -34,6 +35,9 @@ struct FrameTargets {
   // The deferred path's targets, of the same extent; the colour target then needs
   // GBuffer::kColorUsage and the depth target GBuffer::kDepthUsage. Null: forward only.
   const GBuffer* gbuffer = nullptr;
+  // The depth pyramid for occlusion culling, of the same extent (the depth target then needs
+  // GBuffer::kDepthUsage). Null: the camera culls against its frustum only.
+  const DepthPyramid* pyramid = nullptr;
 };
 
 // Extra draws of a frame (for example SurfaceFramesPass, particles, fur, or an application's own
@@ -69,6 +73,15 @@ class ScenePasses {
                       TangentPath kind, const Overlay& overlay) const;
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
                        TangentPath kind, const Overlay& overlay) const;
+  // Whether this frame culls the camera's view in two occlusion phases.
+  static bool occludes(const GpuScene& scene, const FrameTargets& targets);
+  // The camera's culling before its draws: against the frustum, or the early occlusion phase.
+  void record_camera_culling(VkCommandBuffer cmd, const GpuScene& scene,
+                             const FrameTargets& targets) const;
+  // Between the phases, outside rendering: the depth the early draws wrote into the pyramid, and
+  // the late culling against it; the depth target is then an attachment again.
+  void record_late_culling(VkCommandBuffer cmd, const GpuScene& scene,
+                           const FrameTargets& targets) const;
 
   MorphPass morph_;
   SkinningPass skinning_;
@@ -81,6 +94,7 @@ class ScenePasses {
   GBufferPass gbuffer_;
   DeferredLightingPass lighting_;
   CullingPass culling_;
+  DepthPyramidPass pyramid_;
 };
 
 }  // namespace versor::render

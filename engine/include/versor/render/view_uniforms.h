@@ -30,6 +30,9 @@ struct ViewOptions {
   // (docs/culling.md), where the device can (gpu::Context::indirect_draws); else every instance
   // is drawn.
   bool culling = true;
+  // With culling, the camera also culls what is hidden behind what it drew first (two phases
+  // against a depth pyramid, docs/culling.md) when the frame's targets have a DepthPyramid.
+  bool occlusion = true;
 };
 
 // The light the scene uses when it has no punctual light: its default directional light.
