@@ -53,6 +53,7 @@ set(VERSOR_SCENE_SOURCES
     scene/shadow_views.cpp
     scene/view_culling.cpp
     scene/grid_scene.cpp
+    scene/levels_of_detail.cpp
     scene/fur_simulation.cpp
     scene/particle_simulation.cpp
     scene/scene_file.cpp)

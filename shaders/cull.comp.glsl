@@ -6,7 +6,8 @@
 // view's side and near planes (and far, for an orthographic view) as sphere_in_view
 // (engine/scene/view_culling.cpp) tests it; a kept candidate appends its batch's command. The
 // camera's two occlusion phases (shared/culling.h) also read and write each candidate's
-// visibility and test the sphere against the depth pyramid (shared/depth_pyramid.h).
+// visibility and test the sphere against the depth pyramid (shared/depth_pyramid.h). A kept copy
+// of a mesh with levels of detail is drawn at the coarsest level that looks the same.
 
 #include "quat.glsl"
 #include "shared/culling.h"
@@ -91,6 +92,21 @@ bool hidden(vec3 world, float r) {
   return nearest < farthest;
 }
 
+// The coarsest level of candidate c's batch whose error, seen from the view at the distance of
+// the sphere's nearest point, covers at most view.lod.y pixels.
+uint level_of_detail(GpuCullCandidate c, uint batch) {
+  GpuSpatial node = nodes[c.ids.x];
+  float r = c.sphere.w * node.position_scale.w;
+  vec3 centre = trans_inv(trans_for(c.sphere.xyz, node), view.view_to_world);
+  float per_unit = view.lod.x * node.position_scale.w;  // pixels per mesh unit at distance 1
+  if (!orthographic(view.projection)) per_unit /= max(-centre.z - r, view.projection.z);
+  for (uint next = batches[batch].draw.w; next != VERSOR_CULL_NO_LEVEL; next = batches[batch].draw.w) {
+    if (batches[next].lod.x * per_unit > view.lod.y) break;
+    batch = next;
+  }
+  return batch;
+}
+
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= view.counts.x) return;
@@ -112,8 +128,10 @@ void main() {
     }
   }
   if (!keep) return;
-  GpuCullBatch b = batches[c.ids.y];
-  uint slot = atomicAdd(counts[view.counts.z + c.ids.y], 1u);
+  uint batch = c.ids.y;
+  if (!always && view.lod.y > 0.0) batch = level_of_detail(c, batch);
+  GpuCullBatch b = batches[batch];
+  uint slot = atomicAdd(counts[view.counts.z + batch], 1u);
   uint at = (view.counts.y + b.draw.y + slot) * VERSOR_CULL_COMMAND_WORDS;
   commands[at + 0u] = b.draw.x;  // indexCount
   commands[at + 1u] = 1u;        // instanceCount

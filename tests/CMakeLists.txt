@@ -58,7 +58,8 @@ versor_add_gtest(versor_cpu_tests
   scene/mikktspace_agreement_test.cpp
   scene/animation_test.cpp
   scene/animated_mirror_test.cpp
-  scene/scene_validation_test.cpp)
+  scene/scene_validation_test.cpp
+  scene/levels_of_detail_test.cpp)
 
 versor_add_gtest(versor_gpu_tests
   gpu/context_test.cpp
@@ -92,6 +93,7 @@ versor_add_gtest(versor_gpu_tests
   render/embedding_test.cpp
   render/renderer_test.cpp
   render/frames_in_flight_test.cpp
+  render/levels_of_detail_test.cpp
   render/renderer_guarantee_test.cpp)
 
 # Golden images: render with the programs users run, compare with versor-diff.
@@ -266,6 +268,19 @@ versor_add_run(cli.convert_compact_stats 0
                "compact vertex stream: 24.0 bytes per vertex \\(float: 72.0\\); max error normal 0.1[0-4][0-9], tangent 0.1[0-4][0-9] degrees, position 0.50 and UV 0.50 quantization steps.*; 0 quaternion signs lost"
                versor-convert ${VERSOR_DEFAULT_ASSETS}/CesiumMan/CesiumMan.glb
                --stats-json ${CMAKE_BINARY_DIR}/CesiumMan-stats.json)
+# Levels of detail stored at conversion and made at load; the new options' bad values.
+versor_add_run(cli.convert_lods 0 "levels of detail: 1 meshes, [1-3] levels.*wrote .*avocado-lods.vsr"
+               versor-convert ${VERSOR_DEFAULT_ASSETS}/Avocado/Avocado.gltf --lods
+               -o ${CMAKE_BINARY_DIR}/avocado-lods.vsr)
+versor_add_run(cli.view_lods 0 "levels of detail: [1-9][0-9]* meshes, [1-9][0-9]* levels.*validation: 0 message"
+               versor-view --lods --grid 3 --validation --headless --size 160x120
+               --out ${CMAKE_BINARY_DIR}/unused.png)
+versor_add_run(cli.view_bad_lod_error 1 "--lod-error wants pixels from 0 to 1000, got '-1'"
+               versor-view --lod-error -1)
+versor_add_run(cli.view_bad_frames_in_flight 1 "--frames-in-flight wants a whole number from 1 to 4, got '9'"
+               versor-view --frames-in-flight 9)
+versor_add_run(cli.view_bad_occlusion 1 "--occlusion wants on or off, got 'maybe'"
+               versor-view --occlusion maybe)
 versor_add_run(cli.view_missing_gltf_scene 2 "MultipleScenes.gltf has 2 scene\\(s\\); there is no scene 5"
                versor-view ${VERSOR_DEFAULT_ASSETS}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
                --headless --out ${CMAKE_BINARY_DIR}/unused.png)

@@ -36,8 +36,8 @@ CullingPass::CullingPass(gpu::Context& context)
 }
 
 void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t view,
-                         const Spatial& view_to_world, const vec4& projection, uint32_t mode,
-                         const DepthPyramid* pyramid) const {
+                         const Spatial& view_to_world, const vec4& projection,
+                         uint32_t target_height, uint32_t mode, const DepthPyramid* pyramid) const {
   const DrawBatches& b = scene.batches();
   if (b.candidates() == 0) return;
   const uint32_t batches = uint32_t(b.batches().size());
@@ -71,7 +71,9 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
       to_gpu(view_to_world), projection,
       glm::uvec4(b.candidates(), b.first_command(view), b.first_count(view), 0u),
       glm::uvec4(p.extent().width, p.extent().height, p.levels(),
-                 pyramid ? mode : VERSOR_CULL_FRUSTUM)};
+                 pyramid ? mode : VERSOR_CULL_FRUSTUM),
+      vec4(projection.y * 0.5f * float(target_height), scene.view_options().lod_error_pixels, 0.0f,
+           0.0f)};
   vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
   vkCmdDispatch(cmd, (b.candidates() + VERSOR_CULL_GROUP - 1) / VERSOR_CULL_GROUP, 1, 1);
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,

@@ -43,10 +43,10 @@ DepthPyramid::DepthPyramid(gpu::Context& context, VkExtent2D extent)
       sampler_(context, gpu::texel_sampler_desc()) {
   // Bound (unread) by the culling pass before its first build: in its layout from the start.
   gpu::submit_and_wait(context, "preparing the depth pyramid", [&](VkCommandBuffer cmd) {
-    gpu::transition_image(cmd, {image_.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                                VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                                VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE});
+    gpu::transition_image(cmd,
+                          {image_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                           VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE});
   });
 }
 

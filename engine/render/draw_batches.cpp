@@ -35,10 +35,13 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
   for (const Mesh& mesh : scene.meshes) spheres.push_back(bounding_sphere(mesh));
   std::vector<shader::GpuCullCandidate> candidates;
   std::vector<shader::GpuCullBatch> table;
-  for (uint32_t b = 0; b < batches_.size(); ++b) {
-    DrawBatch& batch = batches_[b];
-    batch.first_command = uint32_t(candidates.size());
-    for (const uint32_t d : members[b]) {
+  std::vector<DrawBatch> grouped;  // each batch followed by its levels' batches
+  for (uint32_t g = 0; g < batches_.size(); ++g) {
+    const uint32_t b = uint32_t(grouped.size());
+    DrawBatch batch = batches_[g];
+    batch.mesh = draws[batch.draw].mesh;
+    const uint32_t first_candidate = uint32_t(candidates.size());
+    for (const uint32_t d : members[g]) {
       const GpuDraw& draw = draws[d];
       const bool deforming = draw.skinned >= 0 || draw.morphed >= 0;
       const Sphere& s = spheres[draw.mesh];
@@ -46,10 +49,26 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
         candidates.push_back({vec4(s.centre, deforming ? -1.0f : s.radius),
                               glm::uvec4(draw.constants.node_index + k, b, 0u, 0u)});
     }
-    batch.candidates = uint32_t(candidates.size()) - batch.first_command;
-    table.push_back({glm::uvec4(meshes[draws[batch.draw].mesh].index_count, batch.first_command,
-                                batch.candidates, 0u)});
+    batch.candidates = uint32_t(candidates.size()) - first_candidate;
+    const bool deforming = draws[batch.draw].skinned >= 0 || draws[batch.draw].morphed >= 0;
+    static const std::vector<MeshLevel> kNone;
+    const std::vector<MeshLevel>& levels = !deforming && batch.mesh < scene.levels_of_detail.size()
+                                               ? scene.levels_of_detail[batch.mesh]
+                                               : kNone;
+    // The batch, then one per coarser level, each able to hold every copy.
+    for (size_t k = 0; k <= levels.size(); ++k) {
+      DrawBatch level = batch;
+      if (k > 0) level.mesh = levels[k - 1].mesh;
+      level.first_command = command_capacity_;
+      command_capacity_ += level.candidates;
+      const uint32_t next = k < levels.size() ? b + uint32_t(k) + 1 : VERSOR_CULL_NO_LEVEL;
+      table.push_back(
+          {glm::uvec4(meshes[level.mesh].index_count, level.first_command, level.candidates, next),
+           vec4(k > 0 ? levels[k - 1].error : 0.0f, 0.0f, 0.0f, 0.0f)});
+      grouped.push_back(level);
+    }
   }
+  batches_ = std::move(grouped);
   candidate_count_ = uint32_t(candidates.size());
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   if (candidates.empty()) return;
@@ -59,7 +78,7 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
   batch_table_ = gpu::create_buffer_with_data(context, std::span<const shader::GpuCullBatch>(table),
                                               storage, name + " culling batches");
   commands_ =
-      gpu::Buffer(context, VkDeviceSize(kViews) * candidate_count_ * VERSOR_CULL_COMMAND_WORDS * 4,
+      gpu::Buffer(context, VkDeviceSize(kViews) * command_capacity_ * VERSOR_CULL_COMMAND_WORDS * 4,
                   storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, gpu::MemoryUsage::device_local,
                   name + " indirect draws");
   counts_ = gpu::Buffer(context, VkDeviceSize(kViews) * batches_.size() * 4,
@@ -70,6 +89,12 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
   visibility_ = gpu::create_buffer_with_data(
       context, std::span<const uint32_t>(std::vector<uint32_t>(candidate_count_, 0u)),
       storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, name + " culling visibility");
+}
+
+GpuDraw DrawBatches::draw_of(const std::vector<GpuDraw>& draws, uint32_t b) const {
+  GpuDraw draw = draws[batches_[b].draw];
+  draw.mesh = batches_[b].mesh;
+  return draw;
 }
 
 }  // namespace versor::render

@@ -295,7 +295,8 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       offscreen_ = std::move(fresh);
     }
     // Frames record() put in flight may still read the per-frame buffers written next.
-    context_->wait_idle("before rendering an image");
+    if (recorded_) context_->wait_idle("before rendering an image");
+    recorded_ = false;
     gpu_scene_->begin_frame();
     if (!emitters_.empty() || !furs_.empty()) {
       // This frame's pose first: a skinned or morphed surface is baked from it before the steps.
@@ -344,6 +345,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
     SizedTargets& sized = targets_for(target.extent);
     gpu_scene_->prepare(*context_, scene_, options_.tangents);
     gpu_scene_->begin_frame();  // the set of per-frame buffers the oldest frame in flight used
+    recorded_ = true;
     gpu_scene_->update_frame(scene_, target.extent, options_.view);
     record_surface_steps(cmd);
     passes.record(cmd, *gpu_scene_,

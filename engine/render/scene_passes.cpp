@@ -124,7 +124,8 @@ void ScenePasses::record_camera_culling(VkCommandBuffer cmd, const GpuScene& sce
   if (!scene.culling()) return;
   const bool occlusion = occludes(scene, t);
   culling_.record(cmd, scene, DrawBatches::kCameraView, scene.camera_to_world(),
-                  scene.camera_projection(), occlusion ? VERSOR_CULL_EARLY : VERSOR_CULL_FRUSTUM,
+                  scene.camera_projection(), t.extent.height,
+                  occlusion ? VERSOR_CULL_EARLY : VERSOR_CULL_FRUSTUM,
                   occlusion ? t.pyramid : nullptr);
 }
 
@@ -137,7 +138,7 @@ void ScenePasses::record_late_culling(VkCommandBuffer cmd, const GpuScene& scene
             VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
   pyramid_.record(cmd, t.depth, *t.pyramid);
   culling_.record(cmd, scene, DrawBatches::kCameraLateView, scene.camera_to_world(),
-                  scene.camera_projection(), VERSOR_CULL_LATE, t.pyramid);
+                  scene.camera_projection(), t.extent.height, VERSOR_CULL_LATE, t.pyramid);
   gpu::transition_image(
       cmd, {t.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
             VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kCompute, VK_ACCESS_2_NONE, kDepthStages,

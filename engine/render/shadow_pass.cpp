@@ -52,7 +52,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
   if (scene.culling())
     for (uint32_t v = 0; v < plan.views.size(); ++v)
       culling_.record(cmd, scene, DrawBatches::shadow_view(v), plan.views[v].light_to_world,
-                      plan.views[v].projection);
+                      plan.views[v].projection, shadows.settings().tile_size);
   // The previous frame's lit passes read the atlas; its contents are not kept.
   gpu::transition_image(cmd, {atlas.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders | kDepthStages,
@@ -112,7 +112,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
     if (scene.culling()) {
       const DrawBatches& batches = scene.batches();
       for (uint32_t b = 0; b < batches.batches().size(); ++b)
-        record_caster(scene.draws()[batches.batches()[b].draw], true, b);
+        record_caster(batches.draw_of(scene.draws(), b), true, b);
     } else {
       for (const GpuDraw& draw : scene.draws())
         if (!draw.blended) record_caster(draw, false, 0);  // blended surfaces cast no shadow

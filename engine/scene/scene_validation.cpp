@@ -280,6 +280,32 @@ void check_animated_mirrors(const Scene& scene, const Animation& a, const std::s
   }
 }
 
+void check_levels_of_detail(const Scene& scene, const std::string& at) {
+  if (scene.levels_of_detail.size() > scene.meshes.size())
+    throw Error(at + std::to_string(scene.levels_of_detail.size()) +
+                " lists of levels of detail for " + std::to_string(scene.meshes.size()) +
+                " meshes");
+  for (size_t m = 0; m < scene.levels_of_detail.size(); ++m) {
+    const std::string where = at + quoted("mesh", scene.meshes[m].name, m) + ": level of detail ";
+    float before = 0.0f;
+    for (size_t k = 0; k < scene.levels_of_detail[m].size(); ++k) {
+      const MeshLevel& level = scene.levels_of_detail[m][k];
+      const std::string which = where + std::to_string(k + 1);
+      if (level.mesh >= scene.meshes.size() || level.mesh == m)
+        throw Error(which + " names mesh " + std::to_string(level.mesh) + ", which is " +
+                    (level.mesh == m ? "the mesh itself" : "out of range"));
+      const Mesh& mesh = scene.meshes[level.mesh];
+      if (mesh.skinned() || mesh.morphed() || scene.meshes[m].skinned() ||
+          scene.meshes[m].morphed())
+        throw Error(which + ": skinned and morphed meshes have no levels of detail");
+      if (!std::isfinite(level.error) || level.error < before)
+        throw Error(which + ": error " + std::to_string(level.error) +
+                    " is not finite or smaller than the level before's");
+      before = level.error;
+    }
+  }
+}
+
 }  // namespace
 
 void validate(const Scene& scene) {
@@ -291,6 +317,7 @@ void validate(const Scene& scene) {
       throw Error(at + e.what());
     }
   }
+  check_levels_of_detail(scene, at);
   check_nodes(scene, at);
   check_materials(scene, at);
   check_skins(scene, at);

@@ -379,6 +379,16 @@ std::vector<uint8_t> encode_vsr(const Scene& scene, VertexFormat format) {
   w.str(scene.name);
   w.pod(uint64_t(scene.meshes.size()));
   for (const Mesh& m : scene.meshes) write_mesh(w, m, format);
+  // Levels of detail: per mesh, its coarser levels (mesh index, error).
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    const std::vector<MeshLevel> none;
+    const auto& levels = m < scene.levels_of_detail.size() ? scene.levels_of_detail[m] : none;
+    w.pod(uint64_t(levels.size()));
+    for (const MeshLevel& level : levels) {
+      w.u32(level.mesh);
+      w.f32(level.error);
+    }
+  }
   w.pod(uint64_t(scene.materials.size()));
   for (const Material& m : scene.materials) {
     w.str(m.name);
@@ -548,6 +558,15 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
   Scene scene;
   scene.name = r.str("scene name");
   for (uint64_t n = r.count(8, "meshes"); n > 0; --n) scene.meshes.push_back(read_mesh(r));
+  scene.levels_of_detail.resize(scene.meshes.size());
+  for (std::vector<MeshLevel>& levels : scene.levels_of_detail) {
+    for (uint64_t n = r.count(8, "levels of detail"); n > 0; --n) {
+      MeshLevel level;
+      level.mesh = r.u32("level of detail mesh");
+      level.error = r.f32("level of detail error");
+      levels.push_back(level);
+    }
+  }
   for (uint64_t n = r.count(8, "materials"); n > 0; --n) {
     Material m;
     m.name = r.str("material name");

@@ -25,6 +25,7 @@
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/grid_scene.h"
+#include "versor/scene/levels_of_detail.h"
 #include "versor/scene/scene_file.h"
 #include "window_viewer.h"
 
@@ -68,6 +69,10 @@ options:
                    and the rest drawn indirectly (docs/culling.md); off: every one drawn
   --occlusion O    on (the default, with culling): the camera also culls what is hidden behind
                    what it saw the frame before (two phases against a depth pyramid); off
+  --lods           make levels of detail of the scene's rigid meshes at load (as versor-convert
+                   --lods stores them); with culling, each copy is drawn at the coarsest level
+                   whose error covers at most --lod-error pixels
+  --lod-error P    that limit in pixels (default 1; 0: always the finest level)
   --grid N         N x N copies of the scene's rigid instances on the ground, each turned its
                    own way (docs/culling.md), to see what many instances cost
   --grid-view V    outside (default): every copy in view; inside: from the grid's centre,
@@ -140,6 +145,7 @@ struct Options {
   int emitter = -1;   // -1: the default scene's torus, else the first instance with UVs
   uint32_t grid = 0;  // N x N copies of the scene (--grid); 0: the scene as it is
   bool grid_inside = false;
+  bool lods = false;  // levels of detail made at load
   uint32_t frames_in_flight = 2;
   uint64_t frames = 0;  // in the window: quit after this many; 0: when closed
 };
@@ -236,6 +242,15 @@ Options parse(int argc, char** argv) {
         options.view.occlusion = occlusion == "on";
       else
         usage_error("--occlusion wants on or off, got '" + occlusion + "'");
+    } else if (arg == "--lods") {
+      options.lods = true;
+    } else if (arg == "--lod-error") {
+      const std::string text = value();
+      char* end = nullptr;
+      const float pixels = std::strtof(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(pixels >= 0.0f) || pixels > 1000.0f)
+        usage_error("--lod-error wants pixels from 0 to 1000, got '" + text + "'");
+      options.view.lod_error_pixels = pixels;
     } else if (arg == "--grid") {
       const std::string text = value();
       char* end = nullptr;
@@ -405,6 +420,13 @@ int main(int argc, char** argv) {
       versor::use_scene_camera(scene, size_t(options.camera));
     } else if (!options.file.empty()) {
       versor::use_default_view(scene);
+    }
+    if (options.lods) {
+      const versor::LevelsOfDetailReport l = versor::add_levels_of_detail(scene);
+      std::printf(
+          "levels of detail: %zu meshes, %zu levels (%zu triangles at level 0, %zu in the "
+          "levels)\n",
+          l.meshes, l.levels, l.triangles, l.level_triangles);
     }
     if (options.grid > 0) {
       scene = versor::make_grid_scene(scene, options.grid);

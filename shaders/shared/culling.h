@@ -7,7 +7,9 @@
 // engine/render/draw_batches.cpp, engine/render/culling_pass.cpp; the CPU form of the frustum test
 // is engine/scene/view_culling.cpp. The camera culls in two phases against occlusion too: what it
 // saw last frame is drawn first (early), the depth pyramid is built from that depth, and the rest
-// in view is tested against it (late) and drawn when it may show.
+// in view is tested against it (late) and drawn when it may show. A batch of a mesh with levels of
+// detail is followed by one batch per coarser level; each kept copy goes to the coarsest level
+// whose error, projected to the view, stays under the view's limit.
 #ifndef VERSOR_SHARED_CULLING_H
 #define VERSOR_SHARED_CULLING_H
 
@@ -40,8 +42,13 @@ struct GpuCullCandidate {
   uvec4 ids;    // x: node slot, y: batch, zw: 0
 };
 
+#define VERSOR_CULL_NO_LEVEL 0xffffffffu
+
 struct GpuCullBatch {
-  uvec4 draw;  // x: index count, y: its first command (in a view's region), z: candidates, w: 0
+  // x: index count, y: its first command (in a view's region), z: the most commands it can keep,
+  // w: the batch of the next coarser level of detail, or VERSOR_CULL_NO_LEVEL
+  uvec4 draw;
+  vec4 lod;  // x: this level's error in its mesh's units (0 for the finest), yzw: 0
 };
 
 struct GpuCullView {
@@ -53,14 +60,17 @@ struct GpuCullView {
   // x, y: the depth target's size in pixels, z: the pyramid's levels, w: VERSOR_CULL_FRUSTUM,
   // _EARLY or _LATE
   uvec4 occlusion;
+  // x: pixels per unit at distance 1 (the projection's y number times half the target's height),
+  // y: the largest error in pixels a coarser level may show (0: always the finest), zw: 0
+  vec4 lod;
 };
 
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
 VERSOR_CHECK_LAYOUT(versor::shader::GpuCullCandidate, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCullBatch, 16);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCullView, 80);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCullBatch, 32);
+VERSOR_CHECK_LAYOUT(versor::shader::GpuCullView, 96);
 #endif
 
 #endif

@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "shared/culling.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/pipeline_cache.h"
@@ -24,13 +25,18 @@ std::filesystem::path fresh_directory(const char* name) {
 // One compute pipeline made on the context, so that its cache has something to keep.
 void make_a_pipeline(Context& context) {
   const ShaderModule shader(context, "cull.comp");
-  const PipelineLayout layout(context,
-                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
-                               {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}},
-                              64, VK_SHADER_STAGE_COMPUTE_BIT);
+  constexpr VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
+  constexpr VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  const PipelineLayout layout(
+      context,
+      {{VERSOR_CULL_BINDING_NODES, storage, compute},
+       {VERSOR_CULL_BINDING_CANDIDATES, storage, compute},
+       {VERSOR_CULL_BINDING_BATCHES, storage, compute},
+       {VERSOR_CULL_BINDING_COMMANDS, storage, compute},
+       {VERSOR_CULL_BINDING_COUNTS, storage, compute},
+       {VERSOR_CULL_BINDING_VISIBILITY, storage, compute},
+       {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute}},
+      sizeof(shader::GpuCullView), compute);
   const Pipeline pipeline(context, layout, shader, "a cached pipeline");
 }
 

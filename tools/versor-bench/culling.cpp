@@ -6,6 +6,7 @@
 
 #include "measurements.h"
 #include "versor/geometry/bounding_sphere.h"
+#include "versor/gpu/commands.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
@@ -33,6 +34,27 @@ Times frame_times(render::OffscreenRenderer& renderer, render::GpuScene& gpu, co
     r.push_back(t.record_ms);
   }
   return {median(g), median(r)};
+}
+
+// The copies the camera drew in the last frame, in both occlusion phases (the culling counts).
+uint32_t drawn_by_camera(gpu::Context& context, const render::GpuScene& scene) {
+  const render::DrawBatches& b = scene.batches();
+  const uint32_t n = uint32_t(b.batches().size());
+  gpu::Buffer readback(context, VkDeviceSize(n) * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       gpu::MemoryUsage::readback, "culling counts read back");
+  gpu::submit_and_wait(context, "reading the culling counts", [&](VkCommandBuffer cmd) {
+    const VkBufferCopy regions[2] = {
+        {VkDeviceSize(b.first_count(render::DrawBatches::kCameraView)) * 4, 0, VkDeviceSize(n) * 4},
+        {VkDeviceSize(b.first_count(render::DrawBatches::kCameraLateView)) * 4, VkDeviceSize(n) * 4,
+         VkDeviceSize(n) * 4}};
+    vkCmdCopyBuffer(cmd, b.counts().handle(), readback.handle(), 2, regions);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  const auto* counts = static_cast<const uint32_t*>(readback.mapped());
+  uint32_t total = 0;
+  for (uint32_t i = 0; i < 2 * n; ++i) total += counts[i];
+  return total;
 }
 
 // The grid with only the copies in its camera's view: what drawing the visible ones alone costs.
@@ -64,18 +86,20 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
   const float aspect = float(size.width) / float(size.height);
   std::printf(
       "grids of %s, %ux%u on %s, forward, no shadows, median of %d frames; culling on the GPU "
-      "on and off; visible only: a scene of just the copies in view; a culled copy's cost: the "
-      "inside frame over the visible-only one, per culled copy, against the visible-only frame "
-      "per drawn copy\n\n"
-      "| instances | view | in view | GPU on (ms) | GPU off (ms) | GPU visible only (ms) | on / "
-      "visible only | a culled copy's cost | recording on (ms) | recording off (ms) |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n",
+      "on (frustum and occlusion), frustum only and off; visible only: a scene of just the copies "
+      "in view, each drawn; a culled copy's cost: the inside frame over the visible-only one, per "
+      "culled copy, against the visible-only frame per drawn copy\n\n"
+      "| instances | view | in view | drawn with occlusion | GPU on (ms) | GPU frustum only (ms) | "
+      "GPU off (ms) | GPU visible only (ms) | on / visible only | frustum only / visible only | a "
+      "culled copy's cost | recording on (ms) | recording off (ms) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
       model.name.c_str(), size.width, size.height, context.device_description().c_str(), frames);
   const std::vector<uint32_t> sides =
       short_run ? std::vector<uint32_t>{4} : std::vector<uint32_t>{10, 32, 100, 317};
   render::OffscreenRenderer renderer(context, size);
-  render::ViewOptions on, off;
-  on.shadows = off.shadows = false;
+  render::ViewOptions on, frustum, off;
+  on.shadows = frustum.shadows = off.shadows = false;
+  frustum.occlusion = false;
   off.culling = false;
   for (const uint32_t n : sides) {
     Scene grid = make_grid_scene(model, n);
@@ -87,6 +111,8 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
         view_grid_from_outside(grid);
       const size_t seen = count_in_view(grid, aspect);
       const Times a = frame_times(renderer, gpu, grid, on, frames);
+      const uint32_t drawn = drawn_by_camera(context, gpu);
+      const Times f = frame_times(renderer, gpu, grid, frustum, frames);
       // Drawing every instance one by one: lavapipe's command buffer for 10,000 direct draws
       // takes 3 GB, so the largest grid is not drawn that way (it would need over 20 GB).
       const bool too_large = grid.instances.size() > 20000;
@@ -95,7 +121,7 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
       if (inside) {
         const Scene visible = visible_only(grid, aspect);
         render::GpuScene gv(context, visible);
-        c = frame_times(renderer, gv, visible, on, frames);
+        c = frame_times(renderer, gv, visible, frustum, frames);
       }
       // A culled copy's cost (what the inside frame costs over drawing the visible ones, per
       // culled copy) against a drawn one's (the visible-only frame per copy in it).
@@ -103,10 +129,11 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
           inside && seen > 0 && grid.instances.size() > seen
               ? ((a.gpu - c.gpu) / double(grid.instances.size() - seen)) / (c.gpu / double(seen))
               : 0.0;
-      char visible_ms[32] = "-", ratio[32] = "-", share[32] = "-";
+      char visible_ms[32] = "-", ratio[32] = "-", frustum_ratio[32] = "-", share[32] = "-";
       if (inside) {
         std::snprintf(visible_ms, sizeof visible_ms, "%.2f", c.gpu);
         std::snprintf(ratio, sizeof ratio, "%.2f", a.gpu / c.gpu);
+        std::snprintf(frustum_ratio, sizeof frustum_ratio, "%.2f", f.gpu / c.gpu);
         std::snprintf(share, sizeof share, "%.2f%%", 100.0 * culled_share);
       }
       char off_ms[32] = "not run", off_record[32] = "not run";
@@ -114,9 +141,9 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
         std::snprintf(off_ms, sizeof off_ms, "%.2f", b.gpu);
         std::snprintf(off_record, sizeof off_record, "%.3f", b.record);
       }
-      std::printf("| %zu | %s | %zu | %.2f | %s | %s | %s | %s | %.3f | %s |\n",
-                  grid.instances.size(), inside ? "inside" : "outside", seen, a.gpu, off_ms,
-                  visible_ms, ratio, share, a.record, off_record);
+      std::printf("| %zu | %s | %zu | %u | %.2f | %.2f | %s | %s | %s | %s | %s | %.3f | %s |\n",
+                  grid.instances.size(), inside ? "inside" : "outside", seen, drawn, a.gpu, f.gpu,
+                  off_ms, visible_ms, ratio, frustum_ratio, share, a.record, off_record);
       std::fflush(stdout);  // a long run shows each row as it comes
     }
   }

@@ -17,6 +17,7 @@
 #include "versor/geometry/vertex_encoding.h"
 #include "versor/scene/gltf_export.h"
 #include "versor/scene/gltf_import.h"
+#include "versor/scene/levels_of_detail.h"
 #include "versor/scene/vsr_format.h"
 
 namespace {
@@ -50,6 +51,10 @@ options:
                              the deferred pipeline)
   --gltf-scene N             convert the file's scene N (default: the file's own default
                              scene, else its first)
+  --lods                     also store levels of detail in OUT.vsr: each rigid mesh simplified
+                             to about half its triangles per level (up to 3 levels, meshoptimizer),
+                             every level hemisphere-preprocessed again; drawn by the culling pass
+                             at the coarsest level whose error covers at most a pixel
   --refuse-unrepresentable   fail on a node with non-uniform scale or shear instead of using
                              the nearest spatial (uniform scale = geometric mean of the axes)
   --quiet                    no progress display
@@ -78,6 +83,7 @@ int main(int argc, char** argv) {
   versor::ImportOptions options;
   options.decode_images = false;
   bool quiet = false;
+  bool lods = false;  // store levels of detail in the .vsr
   versor::VertexFormat vertex_format = versor::VertexFormat::compact;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -107,6 +113,8 @@ int main(int argc, char** argv) {
       options.hemisphere = false;
     } else if (arg == "--gltf-scene") {
       options.gltf_scene = versor::cli::count_value(arg, value(), "versor-convert", 1);
+    } else if (arg == "--lods") {
+      lods = true;
     } else if (arg == "--refuse-unrepresentable") {
       options.unrepresentable = versor::UnrepresentableTransform::refuse;
     } else if (arg == "--quiet") {
@@ -139,7 +147,19 @@ int main(int argc, char** argv) {
                    "%.2f%%, shear %.4f); using the nearest spatial\n",
                    t.node.c_str(), 100.0 * double(t.scale_deviation), double(t.shear));
     }
-    if (!output.empty()) versor::save_vsr(output, scene, vertex_format);
+    if (!output.empty() && lods) {
+      versor::Scene with_levels = scene;
+      const versor::LevelsOfDetailReport l = versor::add_levels_of_detail(with_levels);
+      std::printf(
+          "levels of detail: %zu meshes, %zu levels, %zu triangles at level 0 -> %zu in the "
+          "levels; hemisphere preprocessing of the levels: %zu odd triangles, %zu clones, %zu "
+          "edge splits\n",
+          l.meshes, l.levels, l.triangles, l.level_triangles, l.hemisphere.odd_triangles,
+          l.hemisphere.cloned_vertices, l.hemisphere.edge_splits);
+      versor::save_vsr(output, with_levels, vertex_format);
+    } else if (!output.empty()) {
+      versor::save_vsr(output, scene, vertex_format);
+    }
     if (!gltf_output.empty()) {
       // What the GPU sees: in the compact format, the meshes as the compact stream decodes them.
       versor::Scene exported = scene;

@@ -245,6 +245,7 @@ class Renderer {
   Scene scene_;
   Scene drawn_;       // the scene the GPU data was made from, for undoing a failed scene_changed
   std::string lost_;  // the error every call throws once the device is lost
+  bool recorded_ = false;  // record() was called since render_image last waited for the queue
   std::shared_ptr<const render::Environment> environment_;
   std::unique_ptr<render::GpuScene> gpu_scene_;
   std::map<VkFormat, std::unique_ptr<render::ScenePasses>> passes_;

@@ -22,9 +22,11 @@ class CullingPass {
   // indirect draws. `mode`: VERSOR_CULL_FRUSTUM, or for the camera's two occlusion phases
   // VERSOR_CULL_EARLY (into kCameraView) and VERSOR_CULL_LATE (into kCameraLateView, testing
   // against `pyramid`, built from the early phase's depth). Outside rendering; after
-  // update_frame wrote the nodes. Does nothing when the scene has no candidates.
+  // update_frame wrote the nodes. `target_height`: the view's height in pixels (or texels), for
+  // choosing levels of detail by their projected error (ViewOptions::lod_error_pixels). Does
+  // nothing when the scene has no candidates.
   void record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t view,
-              const Spatial& view_to_world, const vec4& projection,
+              const Spatial& view_to_world, const vec4& projection, uint32_t target_height,
               uint32_t mode = VERSOR_CULL_FRUSTUM, const DepthPyramid* pyramid = nullptr) const;
 
  private:

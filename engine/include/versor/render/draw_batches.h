@@ -1,7 +1,9 @@
 // The scene's opaque draws grouped for culling on the GPU (shared/culling.h): draws of one mesh
 // with one material and one pipeline form a batch, every drawn copy of them a candidate with the
 // mesh's bounding sphere. Skinned and morphed draws are batches of their own whose candidate is
-// always kept (their vertices leave the mesh's sphere). Each view (the camera, then the shadow
+// always kept (their vertices leave the mesh's sphere). A mesh with levels of detail
+// (Scene::levels_of_detail) has, after its batch, one batch per coarser level, which the culling
+// pass chooses per copy. Each view (the camera, then the shadow
 // views) has its own region of indirect commands and counts, written by CullingPass and drawn
 // with vkCmdDrawIndexedIndirectCount. Made once per GpuScene; what changes per frame (the node
 // spatials) is read from the scene's nodes buffer, and what the camera saw last frame is kept in
@@ -21,9 +23,10 @@ struct GpuDraw;
 struct GpuMesh;
 
 struct DrawBatch {
-  uint32_t draw = 0;           // the draw whose mesh, material, pipeline and descriptors it uses
+  uint32_t draw = 0;           // the draw whose material, pipeline and descriptors it uses
+  uint32_t mesh = 0;           // the mesh it draws: the draw's, or one of its levels of detail
   uint32_t first_command = 0;  // its commands' start within a view's region
-  uint32_t candidates = 0;     // its copies: the most commands it can keep
+  uint32_t candidates = 0;     // the most commands it can keep (its level 0's copies)
 };
 
 class DrawBatches {
@@ -40,6 +43,8 @@ class DrawBatches {
               const std::vector<GpuMesh>& meshes, const std::string& name);
 
   const std::vector<DrawBatch>& batches() const { return batches_; }
+  // The draw batch `b` records: its draw, drawing the batch's mesh.
+  GpuDraw draw_of(const std::vector<GpuDraw>& draws, uint32_t b) const;
   uint32_t candidates() const { return candidate_count_; }
   const gpu::Buffer& candidate_buffer() const { return candidates_; }
   const gpu::Buffer& batch_buffer() const { return batch_table_; }
@@ -48,12 +53,13 @@ class DrawBatches {
   // Per candidate, 1 when the camera's late phase found it visible (kept from frame to frame).
   const gpu::Buffer& visibility() const { return visibility_; }
   // Where view `view`'s commands and counts start, in commands and in counts (not bytes).
-  uint32_t first_command(uint32_t view) const { return view * candidate_count_; }
+  uint32_t first_command(uint32_t view) const { return view * command_capacity_; }
   uint32_t first_count(uint32_t view) const { return view * uint32_t(batches_.size()); }
 
  private:
   std::vector<DrawBatch> batches_;
   uint32_t candidate_count_ = 0;
+  uint32_t command_capacity_ = 0;  // commands per view: every batch's candidates
   gpu::Buffer candidates_, batch_table_, commands_, counts_, visibility_;
 };
 

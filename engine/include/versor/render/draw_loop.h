@@ -61,7 +61,7 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
   if (scene.culling()) {
     const DrawBatches& batches = scene.batches();
     for (uint32_t b = 0; b < batches.batches().size(); ++b)
-      record(scene.draws()[batches.batches()[b].draw], true, b);
+      record(batches.draw_of(scene.draws(), b), true, b);
     return;
   }
   for (const GpuDraw& draw : scene.draws())

@@ -33,6 +33,10 @@ struct ViewOptions {
   // With culling, the camera also culls what is hidden behind what it drew first (two phases
   // against a depth pyramid, docs/culling.md) when the frame's targets have a DepthPyramid.
   bool occlusion = true;
+  // With culling, a copy of a mesh with levels of detail (Scene::levels_of_detail) is drawn at
+  // the coarsest level whose error, projected to the view, covers at most this many pixels; 0:
+  // always the finest.
+  float lod_error_pixels = 0.5f;
 };
 
 // The light the scene uses when it has no punctual light: its default directional light.

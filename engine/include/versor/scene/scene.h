@@ -122,9 +122,19 @@ struct SceneCamera {
   float aspect_ratio = 0.0f;  // 0: use the target's
 };
 
+// A coarser level of detail of a mesh (engine/scene/levels_of_detail.h): another mesh of the
+// scene, simplified from it, and how far its surface may lie from the mesh's, in the mesh's units.
+struct MeshLevel {
+  uint32_t mesh = 0;
+  float error = 0.0f;
+};
+
 struct Scene {
   std::string name;
   std::vector<Mesh> meshes;
+  // Per mesh, its coarser levels of detail, finest first (errors increasing); empty, or shorter
+  // than meshes: none. The culling pass chooses a level per copy by its projected error.
+  std::vector<std::vector<MeshLevel>> levels_of_detail;
   std::vector<Material> materials;
   std::vector<Texture> textures;
   std::vector<Sampler> samplers;
@@ -159,7 +169,9 @@ const std::vector<float>& morph_weights(const Scene& scene, const Instance& inst
 // a joint its skin lacks, when a material samples a TEXCOORD_n its mesh does not have, when a
 // spatial has a non-positive or non-finite scale, a non-finite position or a non-unit rotation,
 // when a camera, light, material or image holds a number that is not finite or out of range, when
-// an animation does not validate (validate_animation) or a mesh does not (validate(const Mesh&)).
+// an animation does not validate (validate_animation) or a mesh does not (validate(const Mesh&)),
+// or when a level of detail names a mesh out of range, itself, a skinned or morphed mesh, or has
+// an error that is not finite or smaller than the level before.
 void validate(const Scene& scene);
 
 }  // namespace versor
