@@ -1,6 +1,13 @@
+# Dear ImGui for the viewer's panel (Debian's libimgui-dev: headers and a static library with
+# the GLFW backend; third_party_notes.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
 add_executable(versor-view versor-view/main.cpp versor-view/surface_effects.cpp
-                           versor-view/window_viewer.cpp)
-target_link_libraries(versor-view PRIVATE versor::engine versor_cli glfw)
+                           versor-view/window_viewer.cpp versor-view/panel_pass.cpp
+                           versor-view/viewer_panel.cpp versor-view/viewer_script.cpp
+                           versor-view/window_screenshot.cpp)
+target_link_libraries(versor-view PRIVATE versor::engine versor_cli glfw PkgConfig::IMGUI)
 versor_set_warnings(versor-view)
 
 add_executable(versor-surface-frames surface-frames/main.cpp)

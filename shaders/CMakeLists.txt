@@ -25,6 +25,8 @@ versor_compile_shaders(versor_shaders
   particles_step.comp.glsl
   cull.comp.glsl
   depth_pyramid.comp.glsl
+  panel.vert.glsl
+  panel.frag.glsl
   fur_step.comp.glsl
   fur.vert.glsl
   fur.frag.glsl

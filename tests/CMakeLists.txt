@@ -422,6 +422,19 @@ if(VERSOR_SANITIZE)
     set_tests_properties(mutation.bounded_${kind} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" TIMEOUT 900)
   endforeach()
 endif()
+# The panel and scripted screenshots: the window without the panel is the headless picture, with
+# it it is not (tests/render/panel_test.sh); on the default scene and on a glTF model.
+add_test(NAME view.panel_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panel_test.sh
+         $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/panel)
+set_tests_properties(view.panel_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
+add_test(NAME view.panel_model_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panel_test.sh
+         $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/panel-model
+         ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf)
+set_tests_properties(view.panel_model_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
+versor_add_run(cli.view_bad_script 2 "bad_script.txt:1: unknown action 'jump'"
+               versor-view --script ${CMAKE_CURRENT_SOURCE_DIR}/render/data/bad_script.txt)
 # With fur on CesiumMan walking: grown, stepped with his pose and drawn every frame of the script.
 add_test(NAME view.window_fur_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
          $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --fur --fur-strands 8000)

@@ -28,6 +28,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libimgui-dev              # the viewer's panel
   libmeshoptimizer-dev libdraco-dev  # compressed glTF (EXT_/KHR_meshopt, KHR_draco)
   libgtest-dev libbenchmark-dev
   gltfpack                  # quantized and compressed copies of the models in the tests

@@ -77,8 +77,11 @@ bool Swapchain::create(VkExtent2D framebuffer) {
   info.imageArrayLayers = 1;
   // Transfer writes where the surface allows them: the deferred path blits its lit image in.
   transfer_dst_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
-  info.imageUsage =
-      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (transfer_dst_ ? VK_IMAGE_USAGE_TRANSFER_DST_BIT : 0);
+  // And reads, for screenshots of the window.
+  transfer_src_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+  info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                    (transfer_dst_ ? VK_IMAGE_USAGE_TRANSFER_DST_BIT : 0) |
+                    (transfer_src_ ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
   info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.preTransform = caps.currentTransform;
   info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;

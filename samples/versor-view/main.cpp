@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "command_line.h"
@@ -58,6 +59,10 @@ options:
   --frames-in-flight N  frames the window lets the GPU work on at once (1 to 4, default 2): the
                    CPU records the next frame while the GPU draws the previous one
   --frames N       in the window: quit after N frames and print the frames per second
+  --panel          in the window: show the panel from the start (F1 switches it)
+  --script FILE    in the window: run a test script, each line SECONDS ACTION [ARGUMENT] with
+                   the actions key NAME, panel on|off, screenshot PATH (the window as shown),
+                   quit
   --out FILE.png   where to write the image (default: versor.png)
   --size WxH       image size in pixels (default: 1280x720)
   --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
@@ -146,6 +151,9 @@ struct Options {
   uint32_t grid = 0;  // N x N copies of the scene (--grid); 0: the scene as it is
   bool grid_inside = false;
   bool lods = false;  // levels of detail made at load
+  bool panel = false;
+  std::filesystem::path script;
+  ModelFacts facts;
   uint32_t frames_in_flight = 2;
   uint64_t frames = 0;  // in the window: quit after this many; 0: when closed
 };
@@ -345,6 +353,11 @@ Options parse(int argc, char** argv) {
     } else if (arg == "--frames-in-flight") {
       options.frames_in_flight = uint32_t(versor::cli::count_value(
           arg, value(), "versor-view", 1, versor::render::kMaxFramesInFlight, 1));
+    } else if (arg == "--panel") {
+      options.panel = true;
+    } else if (arg == "--script") {
+      options.script = value();
+      options.window = true;
     } else if (arg == "--frames") {
       options.frames =
           uint64_t(versor::cli::count_value(arg, value(), "versor-view", 1, 1000000, 1));
@@ -376,9 +389,12 @@ Options parse(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options options = parse(argc, argv);
+  Options options = parse(argc, argv);
   return versor::cli::run_reporting_errors("versor-view", [&]() -> int {
     const auto start = std::chrono::steady_clock::now();
+    // A script is checked whole before anything opens.
+    const std::vector<ScriptStep> script =
+        options.script.empty() ? std::vector<ScriptStep>{} : read_script(options.script);
     versor::Scene scene;
     if (options.file.empty()) {
       const uint32_t lights = light_grid_count(options.scene);
@@ -392,6 +408,12 @@ int main(int argc, char** argv) {
       import_options.gltf_scene = options.gltf_scene;
       versor::ImportReport report;
       scene = versor::load_scene_file(options.file, import_options, &report);
+      for (const versor::PrimitiveReport& p : report.primitives) {
+        options.facts.hemisphere_known = true;
+        options.facts.cloned_vertices += p.hemisphere.cloned_vertices;
+        options.facts.edge_splits += p.hemisphere.edge_splits;
+        options.facts.odd_triangles += p.hemisphere.odd_triangles;
+      }
       for (const std::string& warning : report.warnings)
         std::fprintf(stderr, "warning: %s\n", warning.c_str());
       if (scene.instances.empty() && scene.points_and_lines.empty())
@@ -456,6 +478,20 @@ int main(int argc, char** argv) {
       window.environment = options.environment;
       window.view = options.view;
       window.frames_in_flight = options.frames_in_flight;
+      window.panel = options.panel;
+      window.script = script;
+      window.facts = options.facts;
+      window.facts.source =
+          options.file.empty() ? "built-in scene '" + options.scene + "'" : options.file.string();
+      window.facts.vertex_format =
+          options.vertex_format == versor::render::VertexFormat::compact ? "compact" : "float";
+      // The meshes the scene draws, each once however many copies it has.
+      std::set<uint32_t> drawn;
+      for (const versor::Instance& instance : scene.instances) drawn.insert(instance.mesh);
+      for (const uint32_t m : drawn) {
+        window.facts.vertices += scene.meshes[m].vertex_count();
+        window.facts.triangles += scene.meshes[m].triangle_count();
+      }
       window.frames = options.frames;
       if (options.particles || options.fur) {
         const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));

@@ -2,14 +2,19 @@
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "environment_choice.h"
+#include "panel_pass.h"
 #include "surface_effects.h"
 #include "validation_status.h"
 #include "versor/error.h"
@@ -21,6 +26,9 @@
 #include "versor/render/scene_passes.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/framing.h"
+#include "viewer_panel.h"
+#include "viewer_script.h"
+#include "window_screenshot.h"
 
 namespace {
 
@@ -31,11 +39,16 @@ struct Orbit {
   vec3 target{0.0f};
   float distance = 5.0f, yaw = 0.0f, pitch = 0.3f;
 
+  // Around the point ahead of the scene's camera as far away as the scene's centre, so that the
+  // first frame shows what the camera shows (the headless picture).
   static Orbit from(const versor::Scene& scene) {
     Orbit o;
     const versor::Bounds b = versor::world_bounds(scene);
-    o.target = 0.5f * (b.min + b.max);
-    const vec3 offset = scene.camera.camera_to_world.position - o.target;
+    const versor::Spatial& camera = scene.camera.camera_to_world;
+    const vec3 forward = camera.apply_direction(vec3(0.0f, 0.0f, -1.0f));
+    const float ahead = glm::dot(0.5f * (b.min + b.max) - camera.position, forward);
+    o.target = camera.position + forward * std::max(ahead, 1e-3f);
+    const vec3 offset = camera.position - o.target;
     o.distance = std::max(glm::length(offset), 1e-3f);
     o.yaw = std::atan2(offset.x, offset.z);
     o.pitch = std::asin(glm::clamp(offset.y / o.distance, -1.0f, 1.0f));
@@ -59,11 +72,22 @@ struct Input {
   bool paused = false;
   int step = 0;  // frames to step the paused animation by (+ / -)
   bool next_animation = false;
+  bool toggle_panel = false;
+  bool screenshot = false;  // F12: the frame without the panel
 };
+
+// True while the panel is shown and wants the mouse or the keyboard for itself.
+bool panel_wants_mouse() {
+  return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse;
+}
+bool panel_wants_keyboard() {
+  return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard;
+}
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
   auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
   const bool down = action == GLFW_PRESS;
+  if (down && panel_wants_mouse()) return;  // a click on the panel
   if (button == GLFW_MOUSE_BUTTON_LEFT) in->dragging_orbit = down;
   if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE)
     in->dragging_pan = down;
@@ -87,6 +111,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
 }
 
 void on_scroll(GLFWwindow* window, double, double y) {
+  if (panel_wants_mouse()) return;
   auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
   // Clamped: an eye on the target has no view direction.
   in->orbit.distance = glm::clamp(in->orbit.distance * std::pow(0.9f, float(y)), 1e-3f, 1e6f);
@@ -96,6 +121,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   const bool stepping = key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT;
   if (action != GLFW_PRESS && !(action == GLFW_REPEAT && stepping)) return;
   auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
+  if (key == GLFW_KEY_F1) in->toggle_panel = true;
+  if (key == GLFW_KEY_F12) in->screenshot = true;
+  if (panel_wants_keyboard()) return;  // typing into the panel
   if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (key == GLFW_KEY_T) in->toggle_frame = true;
   if (key == GLFW_KEY_M) in->toggle_shading = true;
@@ -111,6 +139,22 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
 void on_framebuffer_size(GLFWwindow* window, int, int) {
   static_cast<Input*>(glfwGetWindowUserPointer(window))->resized = true;
 }
+
+// Dear ImGui for the panel, with its GLFW backend for input (it calls the viewer's callbacks,
+// installed before it, too); drawn by PanelPass.
+struct ImGuiSession {
+  explicit ImGuiSession(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForVulkan(window, true);
+  }
+  ~ImGuiSession() {
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+};
 
 struct GlfwSession {
   GlfwSession() {
@@ -266,6 +310,17 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     glfwSetScrollCallback(window, on_scroll);
     glfwSetKeyCallback(window, on_key);
     glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
+    const ImGuiSession imgui(window);
+    ModelFacts facts = options.facts;
+    facts.device = context.device_description();
+    if (facts.vertices > 0)
+      facts.bytes_per_vertex = double(gpu_scene.vertex_bytes()) / double(facts.vertices);
+    PanelPass panel_pass(context, swapchain->format(), in_flight);
+    bool panel_shown = options.panel;
+    const std::vector<ScriptStep>& script = options.script;
+    size_t script_next = 0;
+    const auto script_start = std::chrono::steady_clock::now();
+    uint32_t screenshot_count = 0;
 
     versor::render::TangentPath kind = options.tangents;
     versor::render::ViewOptions view = options.view;  // S switches its shadows
@@ -302,6 +357,25 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     auto title_time = std::chrono::steady_clock::now();
     while (!glfwWindowShouldClose(window)) {
       glfwPollEvents();
+      // The script's steps that are due; a screenshot waits for the frame it shows.
+      std::string script_screenshot;
+      const double since_start =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - script_start).count();
+      while (script_next < script.size() && script[script_next].seconds <= since_start &&
+             script_screenshot.empty()) {
+        const ScriptStep& step = script[script_next++];
+        std::printf("script line %d: %s %s\n", step.line, step.action.c_str(),
+                    step.argument.c_str());
+        if (step.action == "key") on_key(window, step.key, 0, GLFW_PRESS, 0);
+        if (step.action == "panel") panel_shown = step.argument == "on";
+        if (step.action == "screenshot") script_screenshot = step.argument;
+        if (step.action == "quit") glfwSetWindowShouldClose(window, GLFW_TRUE);
+      }
+      if (glfwWindowShouldClose(window)) break;
+      if (input.toggle_panel) {
+        input.toggle_panel = false;
+        panel_shown = !panel_shown;
+      }
       if (options.exercise) {
         // The test script: deferred from frame 5, resize after 10, minimise and restore after 20,
         // forward again after 25, quit after 30.
@@ -389,11 +463,40 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         scene.camera.half_height = start_camera.half_height * zoom;
         scene.camera.far_plane = start_camera.far_plane * std::max(zoom, 1.0f);
       } else {
-        scene.camera.near_plane = std::max(input.orbit.distance * 0.01f, 1e-4f);
+        // The scene's own near plane at the start, moving with the orbit's distance.
+        scene.camera.near_plane =
+            std::max(start_camera.near_plane * input.orbit.distance / start_distance, 1e-6f);
       }
       const VkExtent2D extent = swapchain->extent();
       gpu_scene.prepare(context, scene,
                         kind);  // the reference streams, the first time T shows them
+      // The panel, built before the frame's data is written so that its changes show in it.
+      const bool screenshot_without_panel = input.screenshot;
+      input.screenshot = false;
+      const bool draw_the_panel = panel_shown && !screenshot_without_panel;
+      if (draw_the_panel) {
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        PanelState state;
+        state.scene = &scene;
+        state.frames = &kind;
+        state.path = &path;
+        state.view = &view;
+        state.animation = &animation;
+        state.animation_time = &animation_time;
+        state.paused = &input.paused;
+        state.deferred_available = swapchain->transfer_dst();
+        state.frame_ms = frame_ms;
+        state.facts = &facts;
+        draw_panel(state);
+        ImGui::Render();
+        if (state.reset_camera) input.orbit = input.home;
+        if (state.view_camera >= 0) {
+          scene.camera = scene.cameras[size_t(state.view_camera)].camera;
+          input.orbit = input.home = Orbit::from(scene);
+        }
+        if (state.screenshot) input.screenshot = true;  // the next frame, without the panel
+      }
       gpu_scene.begin_frame();
       gpu_scene.update_frame(scene, extent, view);
 
@@ -409,12 +512,33 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         effects->record_until(cmd, float(particle_time));
         overlay = effects->overlay();
       }
+      if (draw_the_panel) {
+        // Over the scene and its effects.
+        auto effects_draw = overlay.draw;
+        overlay.draw = [&, effects_draw, slot](VkCommandBuffer c, VkExtent2D e) {
+          if (effects_draw) effects_draw(c, e);
+          panel_pass.record(c, *ImGui::GetDrawData(), e, slot);
+        };
+      }
+      std::filesystem::path screenshot_file;
+      if (screenshot_without_panel)
+        screenshot_file = "versor-screenshot-" + std::to_string(++screenshot_count) + ".png";
+      if (!script_screenshot.empty()) screenshot_file = script_screenshot;
+      const bool screenshot = !screenshot_file.empty() && swapchain->transfer_src();
+      if (!screenshot_file.empty() && !screenshot)
+        std::fprintf(stderr, "versor-view: this window surface cannot be read back for %s\n",
+                     screenshot_file.string().c_str());
       passes.record(
           cmd, gpu_scene,
-          versor::render::FrameTargets{swapchain->image(image), swapchain->view(image),
-                                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, depth.handle(),
-                                       depth.view(), extent, gbuffer.get(), pyramid.get()},
+          versor::render::FrameTargets{
+              swapchain->image(image), swapchain->view(image),
+              screenshot ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+              depth.handle(), depth.view(), extent, gbuffer.get(), pyramid.get()},
           kind, path, overlay);
+      std::optional<WindowScreenshot> shot;
+      if (screenshot)
+        shot.emplace(context, cmd, swapchain->image(image), swapchain->format(), extent,
+                     screenshot_file);
       VK_CHECK(vkEndCommandBuffer(cmd), "recording a frame");
       VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
       wait.semaphore = acquired;
@@ -433,6 +557,13 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       submit.pSignalSemaphoreInfos = &signal;
       context.submit(submit, frame_done, "a frame");
       if (!swapchain->present(rendered[image], image)) input.resized = true;
+      if (shot) {
+        VK_CHECK(vkWaitForFences(device, 1, &frame_done, VK_TRUE, UINT64_MAX),
+                 "waiting for a screenshot's frame");
+        shot->write();
+        std::printf("screenshot: %s (%ux%u%s)\n", shot->file().string().c_str(), extent.width,
+                    extent.height, draw_the_panel ? ", with the panel" : "");
+      }
       ++frame_count;
       if (frame_count == 1) first_frame = std::chrono::steady_clock::now();
       if (options.frames != 0 && frame_count == options.frames)

@@ -2,13 +2,18 @@
 // drag pans, the wheel zooms), T to switch quaternion / reference frames, D to switch forward /
 // deferred lighting, Space to pause the animation, Left/Right to step it, N for the next one, R to
 // reset the view,
-// Esc or Q to quit, and the frame time in the title bar. Resizing and minimising are handled.
+// Esc or Q to quit, F1 for the panel (viewer_panel.h), F12 for a screenshot without it, and the
+// frame time in the title bar. Resizing and minimising are handled; --script runs a test script.
 #pragma once
 
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "versor/render/scene_passes.h"
 #include "versor/scene/scene.h"
+#include "viewer_panel.h"
+#include "viewer_script.h"
 
 struct WindowOptions {
   std::string device;
@@ -28,8 +33,11 @@ struct WindowOptions {
   int particles_on = -1;  // the instance particles stream off (--particles); -1: none
   int fur_on = -1;        // the instance fur grows on (--fur); -1: none
   uint32_t fur_strands = 40000;
-  uint32_t frames_in_flight = 2;  // frames the GPU may work on while the CPU records the next
-  uint64_t frames = 0;            // quit after this many frames; 0: when the window closes
+  uint32_t frames_in_flight = 2;   // frames the GPU may work on while the CPU records the next
+  uint64_t frames = 0;             // quit after this many frames; 0: when the window closes
+  bool panel = false;              // the panel shown from the start (F1 switches it)
+  std::vector<ScriptStep> script;  // a test script's steps (viewer_script.h)
+  ModelFacts facts;                // what the panel says about the model
 };
 
 // True when a window can be opened (GLFW initializes and finds a display).

@@ -38,6 +38,8 @@ class Swapchain {
   VkExtent2D extent() const { return extent_; }
   // Whether the images take transfer writes (VK_IMAGE_USAGE_TRANSFER_DST_BIT).
   bool transfer_dst() const { return transfer_dst_; }
+  // Whether its images can be copied from (screenshots).
+  bool transfer_src() const { return transfer_src_; }
   VkImage image(uint32_t i) const { return images_[i]; }
   VkImageView view(uint32_t i) const { return views_[i]; }
   uint32_t image_count() const { return uint32_t(images_.size()); }
@@ -53,6 +55,7 @@ class Swapchain {
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkColorSpaceKHR color_space_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
   bool transfer_dst_ = false;
+  bool transfer_src_ = false;
   VkExtent2D extent_{0, 0};
   std::vector<VkImage> images_;
   std::vector<VkImageView> views_;

@@ -1,0 +1,164 @@
+#include "viewer_panel.h"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+const char* light_type(versor::LightType type) {
+  switch (type) {
+    case versor::LightType::directional:
+      return "directional";
+    case versor::LightType::point:
+      return "point";
+    case versor::LightType::spot:
+      return "spot";
+  }
+  return "?";
+}
+
+void model_section(const ModelFacts& f) {
+  if (!ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextWrapped("%s", f.source.c_str());
+  ImGui::Text("%zu vertices, %zu triangles", f.vertices, f.triangles);
+  ImGui::Text("%.1f bytes per vertex (%s)", f.bytes_per_vertex, f.vertex_format.c_str());
+  if (f.hemisphere_known)
+    ImGui::Text("hemispheres: %zu clones, %zu splits, %zu odd triangles", f.cloned_vertices,
+                f.edge_splits, f.odd_triangles);
+  ImGui::TextDisabled("%s", f.device.c_str());
+}
+
+void rendering_section(PanelState& s) {
+  if (!ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  int path = *s.path == versor::render::LightingPath::forward ? 0 : 1;
+  ImGui::TextUnformatted("pipeline");
+  ImGui::SameLine();
+  ImGui::RadioButton("forward", &path, 0);
+  ImGui::SameLine();
+  if (!s.deferred_available) ImGui::BeginDisabled();
+  ImGui::RadioButton("deferred", &path, 1);
+  if (!s.deferred_available) ImGui::EndDisabled();
+  *s.path =
+      path == 0 ? versor::render::LightingPath::forward : versor::render::LightingPath::deferred;
+  int frames = *s.frames == versor::render::TangentPath::quat ? 0 : 1;
+  ImGui::TextUnformatted("frames");
+  ImGui::SameLine();
+  ImGui::RadioButton("quaternion", &frames, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("TBN reference", &frames, 1);
+  *s.frames = frames == 0 ? versor::render::TangentPath::quat : versor::render::TangentPath::tbn;
+  int shading = s.scene->shading == versor::ShadingModel::pbr ? 0 : 1;
+  ImGui::TextUnformatted("shading");
+  ImGui::SameLine();
+  ImGui::RadioButton("metallic-roughness", &shading, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Phong", &shading, 1);
+  s.scene->shading = shading == 0 ? versor::ShadingModel::pbr : versor::ShadingModel::phong;
+  ImGui::Checkbox("shadows", &s.view->shadows);
+  ImGui::Checkbox("environment light", &s.view->environment_light);
+  ImGui::SameLine();
+  ImGui::Checkbox("environment background", &s.view->environment_background);
+  ImGui::Checkbox("culling", &s.view->culling);
+  ImGui::SameLine();
+  if (!s.view->culling) ImGui::BeginDisabled();
+  ImGui::Checkbox("occlusion", &s.view->occlusion);
+  ImGui::SliderFloat("LOD error (px)", &s.view->lod_error_pixels, 0.0f, 8.0f, "%.2f");
+  if (!s.view->culling) ImGui::EndDisabled();
+}
+
+void camera_section(PanelState& s) {
+  if (!ImGui::CollapsingHeader("Camera")) return;
+  if (ImGui::Button("reset the orbit camera")) s.reset_camera = true;
+  for (size_t i = 0; i < s.scene->cameras.size(); ++i) {
+    const std::string label =
+        "look through '" + s.scene->cameras[i].name + "'##" + std::to_string(i);
+    if (ImGui::Button(label.c_str())) s.view_camera = int(i);
+  }
+  versor::Camera& c = s.scene->camera;
+  if (!c.orthographic) ImGui::SliderFloat("field of view", &c.fov_y, 0.1f, 2.5f, "%.2f rad");
+}
+
+void lights_section(PanelState& s) {
+  if (!ImGui::CollapsingHeader("Lights")) return;
+  std::vector<versor::PunctualLight>& lights = s.scene->lights;
+  if (lights.empty()) ImGui::TextDisabled("the default rig (the scene has no lights)");
+  for (size_t i = 0; i < lights.size(); ++i) {
+    versor::PunctualLight& l = lights[i];
+    ImGui::PushID(int(i));
+    const std::string title = l.name.empty() ? "light " + std::to_string(i) : l.name;
+    if (ImGui::TreeNode("light", "%s (%s)", title.c_str(), light_type(l.type))) {
+      ImGui::ColorEdit3("colour", &l.color.x);
+      ImGui::DragFloat("intensity", &l.intensity, 0.05f * std::max(l.intensity, 0.1f), 0.0f, 1e6f);
+      if (l.type != versor::LightType::directional)
+        ImGui::DragFloat("range (0: infinite)", &l.range, 0.05f, 0.0f, 1e6f);
+      if (l.type == versor::LightType::spot) {
+        ImGui::SliderFloat("inner cone", &l.inner_cone, 0.0f, l.outer_cone, "%.2f rad");
+        ImGui::SliderFloat("outer cone", &l.outer_cone, l.inner_cone, 1.5707f, "%.2f rad");
+      }
+      ImGui::Checkbox("casts shadows", &l.casts_shadows);
+      if (ImGui::Button("remove")) {
+        lights.erase(lights.begin() + std::ptrdiff_t(i));
+        ImGui::TreePop();
+        ImGui::PopID();
+        break;
+      }
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (ImGui::Button("add a point light at the camera")) {
+    versor::PunctualLight l;
+    l.name = "added " + std::to_string(lights.size());
+    l.position = s.scene->camera.camera_to_world.position;
+    l.intensity = 5.0f;
+    lights.push_back(l);
+  }
+}
+
+void animation_section(PanelState& s) {
+  if (!ImGui::CollapsingHeader("Animation")) return;
+  const std::vector<versor::Animation>& animations = s.scene->animations;
+  if (animations.empty()) {
+    ImGui::TextDisabled("no animations");
+  } else {
+    const int current = *s.animation;
+    const char* name = current >= 0 ? animations[size_t(current)].name.c_str() : "(rest pose)";
+    if (ImGui::BeginCombo("animation", name)) {
+      for (size_t i = 0; i < animations.size(); ++i)
+        if (ImGui::Selectable(animations[i].name.c_str(), int(i) == current)) {
+          *s.animation = int(i);
+          *s.animation_time = 0.0;
+        }
+      ImGui::EndCombo();
+    }
+    if (*s.animation >= 0) {
+      ImGui::Checkbox("paused", s.paused);
+      const float duration = animations[size_t(*s.animation)].duration();
+      float t = duration > 0.0f ? float(std::fmod(*s.animation_time, double(duration))) : 0.0f;
+      if (ImGui::SliderFloat("time", &t, 0.0f, duration, "%.2f s")) {
+        *s.animation_time = t;
+        *s.paused = true;
+      }
+    }
+  }
+  for (const versor::Skin& skin : s.scene->skins)
+    ImGui::BulletText("skin '%s': %zu joints", skin.name.c_str(), skin.joints.size());
+}
+
+}  // namespace
+
+void draw_panel(PanelState& s) {
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Versor (F1 hides)");
+  ImGui::Text("%.1f ms a frame (%.1f fps)", s.frame_ms, s.frame_ms > 0 ? 1000.0 / s.frame_ms : 0.0);
+  if (ImGui::Button("screenshot (F12)")) s.screenshot = true;
+  if (s.facts) model_section(*s.facts);
+  rendering_section(s);
+  camera_section(s);
+  lights_section(s);
+  animation_section(s);
+  ImGui::End();
+}
