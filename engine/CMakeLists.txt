@@ -59,6 +59,7 @@ set(VERSOR_SCENE_SOURCES
     scene/scene_file.cpp)
 
 set(VERSOR_GPU_SOURCES
+    gpu/timestamps.cpp
     gpu/vk_check.cpp
     gpu/fault_injection.cpp
     gpu/context.cpp

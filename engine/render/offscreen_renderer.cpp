@@ -41,23 +41,10 @@ OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
       gbuffer_(context, extent),
       pyramid_(context, extent),
       readback_(gpu::create_readback_buffer(context, color_)),
-      passes_(context, kColorFormat) {
-  uint32_t family_count = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count, nullptr);
-  std::vector<VkQueueFamilyProperties> families(family_count);
-  vkGetPhysicalDeviceQueueFamilyProperties(context.physical_device(), &family_count,
-                                           families.data());
-  if (families[context.queue_family()].timestampValidBits == 0) return;  // no GPU timing here
-  VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-  info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-  info.queryCount = 2;
-  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &timestamps_),
-           "creating a timestamp query pool");
-}
+      passes_(context, kColorFormat),
+      timestamps_(context, 1) {}
 
-OffscreenRenderer::~OffscreenRenderer() {
-  if (timestamps_) vkDestroyQueryPool(context_.device(), timestamps_, nullptr);
-}
+OffscreenRenderer::~OffscreenRenderer() = default;
 
 gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
                                          FrameTiming* timing, TangentPath kind, LightingPath path,
@@ -67,37 +54,27 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
   const auto start = std::chrono::steady_clock::now();
   double record_ms = 0.0;
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
-    if (timestamps_) {
-      vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
-      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
-    }
+    timestamps_.begin(cmd, 0);
     const auto recording = std::chrono::steady_clock::now();
     passes_.record(
         cmd, gpu_scene,
         FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      depth_.handle(), depth_.view(), extent_, &gbuffer_, &pyramid_},
-        kind, path, overlay);
+        kind, path, overlay, &timestamps_);
     record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)
             .count();
     gpu::record_readback(cmd, color_, readback_);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    if (timestamps_)
-      vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 1);
   });
+  timestamps_.read(0);
   const auto end = std::chrono::steady_clock::now();
   if (timing) {
     timing->cpu_ms = std::chrono::duration<double, std::milli>(end - start).count();
     timing->record_ms = record_ms;
-    uint64_t ticks[2] = {0, 0};
-    const VkResult result =
-        timestamps_ ? vkGetQueryPoolResults(context_.device(), timestamps_, 0, 2, sizeof(ticks),
-                                            ticks, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT)
-                    : VK_NOT_READY;
-    timing->gpu_ms = result == VK_SUCCESS ? double(ticks[1] - ticks[0]) *
-                                                context_.properties().limits.timestampPeriod * 1e-6
-                                          : 0.0;
+    timing->gpu_ms = timestamps_.last_total_ms();
+    timing->passes = timestamps_.last();
   }
   return gpu::rgba_image_from_readback(readback_, extent_);
 }

@@ -1,6 +1,7 @@
 #include "versor/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "versor/error.h"
@@ -305,9 +306,12 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
       gpu::submit_and_wait(*context_, "stepping the particles and fur",
                            [&](VkCommandBuffer cmd) { record_surface_steps(cmd); });
     }
-    return offscreen_->render(*gpu_scene_, scene_, nullptr, options_.tangents, options_.lighting,
-                              surface_overlay(render::OffscreenRenderer::kColorFormat),
-                              options_.view);
+    render::FrameTiming timing;
+    gpu::RgbaImage image =
+        offscreen_->render(*gpu_scene_, scene_, &timing, options_.tangents, options_.lighting,
+                           surface_overlay(render::OffscreenRenderer::kColorFormat), options_.view);
+    timing_ = std::move(timing);
+    return image;
   });
 }
 
@@ -347,12 +351,22 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
     gpu_scene_->begin_frame();  // the set of per-frame buffers the oldest frame in flight used
     recorded_ = true;
     gpu_scene_->update_frame(scene_, target.extent, options_.view);
+    const auto start = std::chrono::steady_clock::now();
+    if (!timestamps_)
+      timestamps_ = std::make_unique<gpu::Timestamps>(*context_, render::kMaxFramesInFlight);
+    timestamps_->begin(cmd, gpu_scene_->frame_slot());  // reads that slot's last frame
     record_surface_steps(cmd);
     passes.record(cmd, *gpu_scene_,
                   render::FrameTargets{target.image, target.view, target.final_layout,
                                        sized.depth.handle(), sized.depth.view(), target.extent,
                                        sized.gbuffer.get(), sized.pyramid.get()},
-                  options_.tangents, options_.lighting, surface_overlay(target.format));
+                  options_.tangents, options_.lighting, surface_overlay(target.format),
+                  timestamps_.get());
+    timing_.passes = timestamps_->last();
+    timing_.gpu_ms = timestamps_->last_total_ms();
+    timing_.cpu_ms = 0.0;  // the application submits and waits
+    timing_.record_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   });
 }
 

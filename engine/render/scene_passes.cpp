@@ -87,13 +87,24 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
       pyramid_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                         TangentPath kind, LightingPath path, const Overlay& overlay) const {
-  if (path == LightingPath::forward) {
+                         TangentPath kind, LightingPath path, const Overlay& overlay,
+                         gpu::Timestamps* timestamps) const {
+  const auto mark = [&](const char* name) {
+    if (timestamps) timestamps->mark(cmd, name);
+  };
+  const auto prepare = [&] {
     morph_.record(cmd, scene);
+    if (!scene.morphed().empty()) mark("morph targets");
     skinning_.record(cmd, scene, kind);
+    if (!scene.skinned().empty()) mark("skinning");
     shadow_.record(cmd, scene, kind, overlay.cast);
+    if (!scene.shadows().plan().views.empty()) mark("shadows");
     record_camera_culling(cmd, scene, t);
-    return record_forward(cmd, scene, t, kind, overlay);
+    if (scene.culling()) mark("culling");
+  };
+  if (path == LightingPath::forward) {
+    prepare();
+    return record_forward(cmd, scene, t, kind, overlay, timestamps);
   }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
   if (t.gbuffer->extent().width != t.extent.width ||
@@ -106,15 +117,13 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
                 " distinct (specular, shininess) pairs; the deferred G-buffer names at most " +
                 std::to_string(VERSOR_MAX_SHADING_SLOTS));
   }
-  morph_.record(cmd, scene);
-  skinning_.record(cmd, scene, kind);
-  shadow_.record(cmd, scene, kind, overlay.cast);
-  record_camera_culling(cmd, scene, t);
-  record_deferred(cmd, scene, t, kind, overlay);
+  prepare();
+  record_deferred(cmd, scene, t, kind, overlay, timestamps);
 }
 
 bool ScenePasses::occludes(const GpuScene& scene, const FrameTargets& t) {
-  return scene.culling() && scene.view_options().occlusion && t.pyramid &&
+  return scene.culling() && scene.view_options().occlusion &&
+         scene.batches().candidates() >= scene.view_options().occlusion_min_copies && t.pyramid &&
          t.pyramid->extent().width == t.extent.width &&
          t.pyramid->extent().height == t.extent.height;
 }
@@ -151,7 +160,11 @@ void ScenePasses::record_late_culling(VkCommandBuffer cmd, const GpuScene& scene
 }
 
 void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                                 TangentPath kind, const Overlay& overlay) const {
+                                 TangentPath kind, const Overlay& overlay,
+                                 gpu::Timestamps* timestamps) const {
+  const auto mark = [&](const char* name) {
+    if (timestamps) timestamps->mark(cmd, name);
+  };
   gpu::transition_image(
       cmd, {t.color_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput, VK_ACCESS_2_NONE, kColorOutput,
@@ -169,28 +182,38 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
       reference_.record(cmd, scene, t.extent, view);
   };
   opaque(DrawBatches::kCameraView);
+  mark("forward");
   if (occlusion) {
     // What the camera saw last frame is drawn; the rest is tested against its depth.
     vkCmdEndRendering(cmd);
     record_late_culling(cmd, scene, t);
+    mark("occlusion culling");
     color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     VkRenderingAttachmentInfo depth = depth_attachment(t.depth, false);
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     begin_rendering(cmd, t.extent, {color}, depth);
     opaque(DrawBatches::kCameraLateView);
+    mark("forward, late");
   }
   points_lines_.record(cmd, scene, t.extent);
   // A flat background is the clear colour; the environment needs the background pass.
   if (scene.view_options().environment_background) background_.record(cmd, scene, t.extent);
+  mark("points, lines, background");
   blend_.record(cmd, scene, t.extent, kind);
+  mark("transparent");
   if (overlay) overlay.draw(cmd, t.extent);
+  if (overlay) mark("overlay");
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
 }
 
 void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                                  TangentPath kind, const Overlay& overlay) const {
+                                  TangentPath kind, const Overlay& overlay,
+                                  gpu::Timestamps* timestamps) const {
+  const auto mark = [&](const char* name) {
+    if (timestamps) timestamps->mark(cmd, name);
+  };
   const GBuffer& g = *t.gbuffer;
   const std::vector<const gpu::Image*> targets = g.targets(kind);
   // G-buffer targets: the previous frame's lighting pass read them (and its blit the lit one).
@@ -206,15 +229,18 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   begin_rendering(cmd, t.extent, colors, depth_attachment(t.depth, true));
   gbuffer_.record(cmd, scene, t.extent, kind, DrawBatches::kCameraView);
   vkCmdEndRendering(cmd);
+  mark("G-buffer");
   if (occludes(scene, t)) {
     // What the camera saw last frame is in the G-buffer; the rest is tested against its depth.
     record_late_culling(cmd, scene, t);
+    mark("occlusion culling");
     for (VkRenderingAttachmentInfo& c : colors) c.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     VkRenderingAttachmentInfo depth = depth_attachment(t.depth, true);
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     begin_rendering(cmd, t.extent, colors, depth);
     gbuffer_.record(cmd, scene, t.extent, kind, DrawBatches::kCameraLateView);
     vkCmdEndRendering(cmd);
+    mark("G-buffer, late");
   }
 
   // G-buffer and depth to the lighting pass, which reads the lit target's emissive light and
@@ -234,6 +260,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kCompute,
             VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
   lighting_.record(cmd, scene, g, t.depth, kind);
+  mark("lighting");
 
   // The lit image onto the colour target: the blit converts to the target's format (sRGB).
   gpu::transition_image(
@@ -251,6 +278,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   region.dstOffsets[1] = region.srcOffsets[1];
   vkCmdBlitImage(cmd, g.lit().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, t.color_image,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+  mark("lit picture to the target");
   if (!overlay && scene.blended_order().empty() && scene.points_and_lines().empty()) {
     finish_color(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
@@ -274,8 +302,11 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
   begin_rendering(cmd, t.extent, {color}, depth);
   points_lines_.record(cmd, scene, t.extent);  // unlit, so not in the G-buffer
+  mark("points, lines");
   blend_.record(cmd, scene, t.extent, kind);
+  mark("transparent");
   if (overlay) overlay.draw(cmd, t.extent);
+  if (overlay) mark("overlay");
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);

@@ -72,8 +72,9 @@ options:
                    chapter's float layout (48 bytes), for comparison
   --culling C      on (the default): opaque instances outside the view are culled on the GPU
                    and the rest drawn indirectly (docs/culling.md); off: every one drawn
-  --occlusion O    on (the default, with culling): the camera also culls what is hidden behind
-                   what it saw the frame before (two phases against a depth pyramid); off
+  --occlusion O    on: the camera also culls what is hidden behind what it saw the frame
+                   before (two phases against a depth pyramid); off; by default on for scenes
+                   of at least 256 opaque copies
   --lods           make levels of detail of the scene's rigid meshes at load (as versor-convert
                    --lods stores them); with culling, each copy is drawn at the coarsest level
                    whose error covers at most --lod-error pixels
@@ -246,9 +247,10 @@ Options parse(int argc, char** argv) {
         usage_error("--culling wants on or off, got '" + culling + "'");
     } else if (arg == "--occlusion") {
       const std::string occlusion = value();
-      if (occlusion == "on" || occlusion == "off")
+      if (occlusion == "on" || occlusion == "off") {
         options.view.occlusion = occlusion == "on";
-      else
+        options.view.occlusion_min_copies = 0;  // asked for: whatever the number of copies
+      } else
         usage_error("--occlusion wants on or off, got '" + occlusion + "'");
     } else if (arg == "--lods") {
       options.lods = true;

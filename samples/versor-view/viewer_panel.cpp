@@ -2,8 +2,10 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace {
 
@@ -21,7 +23,8 @@ const char* light_type(versor::LightType type) {
 
 void model_section(const ModelFacts& f) {
   if (!ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::TextWrapped("%s", f.source.c_str());
+  ImGui::TextUnformatted(std::filesystem::path(f.source).filename().string().c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.source.c_str());
   ImGui::Text("%zu vertices, %zu triangles", f.vertices, f.triangles);
   ImGui::Text("%.1f bytes per vertex (%s)", f.bytes_per_vertex, f.vertex_format.c_str());
   if (f.hemisphere_known)
@@ -147,6 +150,40 @@ void animation_section(PanelState& s) {
     ImGui::BulletText("skin '%s': %zu joints", skin.name.c_str(), skin.joints.size());
 }
 
+void timings_section(const PanelState& s) {
+  if (!ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (s.history && !s.history->empty()) {
+    float most = 1.0f;
+    for (const float ms : *s.history) most = std::max(most, ms);
+    char label[64];
+    std::snprintf(label, sizeof label, "%.1f ms", s.frame_ms);
+    ImGui::PlotLines("frame", s.history->data(), int(s.history->size()), 0, label, 0.0f,
+                     most * 1.1f, ImVec2(0, 60));
+  }
+  ImGui::Text("CPU recording: %.3f ms", s.record_ms);
+  if (!s.passes || s.passes->empty()) {
+    ImGui::TextDisabled("no GPU timestamps on this queue");
+    return;
+  }
+  double total = 0.0;
+  if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_SizingStretchProp)) {
+    for (const versor::gpu::TimedSpan& span : *s.passes) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(span.name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%8.2f ms", span.ms);
+      total += span.ms;
+    }
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted("GPU, all passes");
+    ImGui::TableNextColumn();
+    ImGui::Text("%8.2f ms", total);
+    ImGui::EndTable();
+  }
+}
+
 }  // namespace
 
 void draw_panel(PanelState& s) {
@@ -155,6 +192,7 @@ void draw_panel(PanelState& s) {
   ImGui::Begin("Versor (F1 hides)");
   ImGui::Text("%.1f ms a frame (%.1f fps)", s.frame_ms, s.frame_ms > 0 ? 1000.0 / s.frame_ms : 0.0);
   if (ImGui::Button("screenshot (F12)")) s.screenshot = true;
+  timings_section(s);
   if (s.facts) model_section(*s.facts);
   rendering_section(s);
   camera_section(s);

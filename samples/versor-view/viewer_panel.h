@@ -5,7 +5,9 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
+#include "versor/gpu/timestamps.h"
 #include "versor/render/render_paths.h"
 #include "versor/render/view_uniforms.h"
 #include "versor/scene/scene.h"
@@ -34,6 +36,11 @@ struct PanelState {
   bool deferred_available = true;  // the window surface takes the transfer writes it needs
   double frame_ms = 0.0;
   const ModelFacts* facts = nullptr;
+  // Timings: the GPU's per pass for the last frame measured, the CPU's recording, and the
+  // frame times of the last few seconds, oldest first.
+  const std::vector<versor::gpu::TimedSpan>* passes = nullptr;
+  double record_ms = 0.0;
+  const std::vector<float>* history = nullptr;
   // Set by the panel for the viewer to act on.
   bool reset_camera = false;
   int view_camera = -1;  // the file's camera to look through; -1: stay

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "versor/gpu/context.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/swapchain.h"
+#include "versor/gpu/timestamps.h"
 #include "versor/gpu/vk_check.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/scene_passes.h"
@@ -316,7 +318,12 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     if (facts.vertices > 0)
       facts.bytes_per_vertex = double(gpu_scene.vertex_bytes()) / double(facts.vertices);
     PanelPass panel_pass(context, swapchain->format(), in_flight);
+    versor::gpu::Timestamps timestamps(context, in_flight);
+    std::deque<float> frame_history;  // the last frames' times, for the panel's graph
+    std::vector<float> plotted;
+    double record_ms = 0.0;
     bool panel_shown = options.panel;
+    uint32_t panel_frames = 0;  // frames drawn with the panel since it was last shown
     const std::vector<ScriptStep>& script = options.script;
     size_t script_next = 0;
     const auto script_start = std::chrono::steady_clock::now();
@@ -363,11 +370,16 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - script_start).count();
       while (script_next < script.size() && script[script_next].seconds <= since_start &&
              script_screenshot.empty()) {
+        // ImGui lays a new window out in its first frame and shows it from the second.
+        if (script[script_next].action == "screenshot" && panel_shown && panel_frames < 2) break;
         const ScriptStep& step = script[script_next++];
         std::printf("script line %d: %s %s\n", step.line, step.action.c_str(),
                     step.argument.c_str());
         if (step.action == "key") on_key(window, step.key, 0, GLFW_PRESS, 0);
-        if (step.action == "panel") panel_shown = step.argument == "on";
+        if (step.action == "panel") {
+          panel_shown = step.argument == "on";
+          panel_frames = 0;
+        }
         if (step.action == "screenshot") script_screenshot = step.argument;
         if (step.action == "quit") glfwSetWindowShouldClose(window, GLFW_TRUE);
       }
@@ -375,6 +387,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       if (input.toggle_panel) {
         input.toggle_panel = false;
         panel_shown = !panel_shown;
+        panel_frames = 0;
       }
       if (options.exercise) {
         // The test script: deferred from frame 5, resize after 10, minimise and restore after 20,
@@ -488,8 +501,13 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         state.deferred_available = swapchain->transfer_dst();
         state.frame_ms = frame_ms;
         state.facts = &facts;
+        state.passes = &timestamps.last();
+        state.record_ms = record_ms;
+        plotted.assign(frame_history.begin(), frame_history.end());
+        state.history = &plotted;
         draw_panel(state);
         ImGui::Render();
+        ++panel_frames;
         if (state.reset_camera) input.orbit = input.home;
         if (state.view_camera >= 0) {
           scene.camera = scene.cameras[size_t(state.view_camera)].camera;
@@ -504,6 +522,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
       begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
       VK_CHECK(vkBeginCommandBuffer(cmd, &begin), "beginning a frame");
+      const auto recording = std::chrono::steady_clock::now();
+      timestamps.begin(cmd, slot);  // reads what this slot's previous frame measured
       versor::render::Overlay overlay;
       if (effects) {
         // A stalled frame (a drag, a resize) moves the clock by a quarter second at most, so
@@ -516,8 +536,12 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         // Over the scene and its effects.
         auto effects_draw = overlay.draw;
         overlay.draw = [&, effects_draw, slot](VkCommandBuffer c, VkExtent2D e) {
-          if (effects_draw) effects_draw(c, e);
+          if (effects_draw) {
+            effects_draw(c, e);
+            timestamps.mark(c, "particles and fur");
+          }
           panel_pass.record(c, *ImGui::GetDrawData(), e, slot);
+          timestamps.mark(c, "panel");
         };
       }
       std::filesystem::path screenshot_file;
@@ -534,7 +558,10 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
               swapchain->image(image), swapchain->view(image),
               screenshot ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
               depth.handle(), depth.view(), extent, gbuffer.get(), pyramid.get()},
-          kind, path, overlay);
+          kind, path, overlay, &timestamps);
+      record_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)
+              .count();
       std::optional<WindowScreenshot> shot;
       if (screenshot)
         shot.emplace(context, cmd, swapchain->image(image), swapchain->format(), extent,
@@ -569,9 +596,14 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
       if (options.frames != 0 && frame_count == options.frames)
         glfwSetWindowShouldClose(window, GLFW_TRUE);
 
-      frame_ms = 0.9 * frame_ms + 0.1 * std::chrono::duration<double, std::milli>(
-                                            std::chrono::steady_clock::now() - start)
-                                            .count();
+      const double this_frame_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      frame_ms = 0.9 * frame_ms + 0.1 * this_frame_ms;
+      // About the last five seconds of frames for the panel's graph (at least 60 frames).
+      const size_t history_length = std::max<size_t>(60, size_t(5000.0 / std::max(frame_ms, 1.0)));
+      frame_history.push_back(float(this_frame_ms));
+      while (frame_history.size() > history_length) frame_history.pop_front();
       if (std::chrono::steady_clock::now() - title_time > std::chrono::milliseconds(500)) {
         char title[256];
         char playing[128] = "";

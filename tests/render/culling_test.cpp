@@ -196,7 +196,8 @@ TEST_F(CullingTest, CopiesBehindAWallAreCulledAndThePictureStaysTheUnculledOne) 
   const Instance& wall = grid.instances.back();
   GpuScene gpu_scene(context(), grid);
   OffscreenRenderer renderer(context(), kSize);
-  ViewOptions frustum_only, unculled;
+  ViewOptions occluding, frustum_only, unculled;
+  occluding.occlusion_min_copies = 0;  // this grid has fewer copies than occlusion waits for
   frustum_only.occlusion = false;
   unculled.culling = false;
   size_t frames = 0, worst = 0, hidden_total = 0, hidden_most = 0;
@@ -205,7 +206,7 @@ TEST_F(CullingTest, CopiesBehindAWallAreCulledAndThePictureStaysTheUnculledOne) 
   // round), then looks through it with an orthographic camera.
   const auto check = [&](const char* where, LightingPath path) {
     const auto with_occlusion =
-        renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {});
+        renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, occluding);
     const uint32_t drawn = drawn_by_camera(context(), gpu_scene);
     renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, frustum_only);
     const uint32_t in_view = kept_by_gpu(context(), gpu_scene);

@@ -99,6 +99,7 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
   render::OffscreenRenderer renderer(context, size);
   render::ViewOptions on, frustum, off;
   on.shadows = frustum.shadows = off.shadows = false;
+  on.occlusion_min_copies = 0;  // occlusion at every size, to see what it costs and saves
   frustum.occlusion = false;
   off.culling = false;
   for (const uint32_t n : sides) {
@@ -114,8 +115,10 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
       const uint32_t drawn = drawn_by_camera(context, gpu);
       const Times f = frame_times(renderer, gpu, grid, frustum, frames);
       // Drawing every instance one by one: lavapipe's command buffer for 10,000 direct draws
-      // takes 3 GB, so the largest grid is not drawn that way (it would need over 20 GB).
-      const bool too_large = grid.instances.size() > 20000;
+      // takes 3 GB, and its queue thread crashed (SIGSEGV) after such frames in two of three
+      // runs, so grids beyond 1,024 copies are not drawn that way (docs/culling.md has the
+      // 10,000-copy figures of the runs that got through).
+      const bool too_large = grid.instances.size() > 2000;
       const Times b = too_large ? Times{} : frame_times(renderer, gpu, grid, off, frames);
       Times c;
       if (inside) {

@@ -209,6 +209,13 @@ class Renderer {
   // buffers they share). The depth and G-buffer targets are shared by the frames in flight.
   void record(VkCommandBuffer cmd, const TargetImage& target);
 
+  // What the GPU spent on each pass of the last frame whose times are known, and the CPU's
+  // recording time (see render::FrameTiming): after render_image, that frame's; after record,
+  // the frame that last used the same set of per-frame buffers (frames_in_flight frames before,
+  // which the application waited for), with this frame's recording time. Empty passes where the
+  // queue has no timestamps.
+  const render::FrameTiming& last_frame_timing() const { return timing_; }
+
   gpu::Context& context() { return *context_; }
 
  private:
@@ -246,6 +253,8 @@ class Renderer {
   Scene drawn_;       // the scene the GPU data was made from, for undoing a failed scene_changed
   std::string lost_;  // the error every call throws once the device is lost
   bool recorded_ = false;  // record() was called since render_image last waited for the queue
+  std::unique_ptr<gpu::Timestamps> timestamps_;  // record()'s, one slot per frame in flight
+  render::FrameTiming timing_;
   std::shared_ptr<const render::Environment> environment_;
   std::unique_ptr<render::GpuScene> gpu_scene_;
   std::map<VkFormat, std::unique_ptr<render::ScenePasses>> passes_;

@@ -9,6 +9,7 @@
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
+#include "versor/gpu/timestamps.h"
 #include "versor/render/depth_pyramid.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
@@ -17,9 +18,10 @@
 namespace versor::render {
 
 struct FrameTiming {
-  double cpu_ms = 0.0;  // record, submit and wait, as seen by the CPU
-  double gpu_ms = 0.0;  // between timestamps around the pass (0 when the queue has no timestamps)
+  double cpu_ms = 0.0;     // record, submit and wait, as seen by the CPU
+  double gpu_ms = 0.0;     // the passes' GPU time, summed (0 when the queue has no timestamps)
   double record_ms = 0.0;  // recording the frame's commands alone, on the CPU
+  std::vector<gpu::TimedSpan> passes;  // each pass's GPU time (ScenePasses::record's marks)
 };
 
 class OffscreenRenderer {
@@ -50,7 +52,7 @@ class OffscreenRenderer {
   DepthPyramid pyramid_;
   gpu::Buffer readback_;
   ScenePasses passes_;
-  VkQueryPool timestamps_ = VK_NULL_HANDLE;
+  gpu::Timestamps timestamps_;
 };
 
 }  // namespace versor::render

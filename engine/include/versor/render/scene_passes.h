@@ -7,6 +7,8 @@
 
 #include <functional>
 
+#include "versor/gpu/timestamps.h"
+
 #include "versor/render/background_pass.h"
 #include "versor/render/blend_pass.h"
 #include "versor/render/culling_pass.h"
@@ -63,16 +65,18 @@ class ScenePasses {
   // targets.color_final_layout, its writes made available to the transfer and present stages.
   // A semaphore that guards the colour target must be waited on at COLOR_ATTACHMENT_OUTPUT.
   // Throws versor::Error (before recording anything) when the deferred path is asked for without
-  // a G-buffer of the right size, or for a scene it cannot hold.
+  // a G-buffer of the right size, or for a scene it cannot hold. `timestamps` (begun for this
+  // frame): each pass's span is marked with its name (morph targets, skinning, shadows, culling,
+  // forward or G-buffer, occlusion culling, lighting, transparent, overlay, ...).
   void record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
               TangentPath kind, LightingPath path = LightingPath::forward,
-              const Overlay& overlay = {}) const;
+              const Overlay& overlay = {}, gpu::Timestamps* timestamps = nullptr) const;
 
  private:
   void record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                      TangentPath kind, const Overlay& overlay) const;
+                      TangentPath kind, const Overlay& overlay, gpu::Timestamps* timestamps) const;
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                       TangentPath kind, const Overlay& overlay) const;
+                       TangentPath kind, const Overlay& overlay, gpu::Timestamps* timestamps) const;
   // Whether this frame culls the camera's view in two occlusion phases.
   static bool occludes(const GpuScene& scene, const FrameTargets& targets);
   // The camera's culling before its draws: against the frustum, or the early occlusion phase.

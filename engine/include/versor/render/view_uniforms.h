@@ -31,8 +31,11 @@ struct ViewOptions {
   // is drawn.
   bool culling = true;
   // With culling, the camera also culls what is hidden behind what it drew first (two phases
-  // against a depth pyramid, docs/culling.md) when the frame's targets have a DepthPyramid.
+  // against a depth pyramid, docs/culling.md) when the frame's targets have a DepthPyramid and
+  // the scene has at least occlusion_min_copies opaque copies to cull: building the pyramid
+  // costs about as much as drawing a few hundred copies, so fewer are drawn as they come.
   bool occlusion = true;
+  uint32_t occlusion_min_copies = 256;
   // With culling, a copy of a mesh with levels of detail (Scene::levels_of_detail) is drawn at
   // the coarsest level whose error, projected to the view, covers at most this many pixels; 0:
   // always the finest.
