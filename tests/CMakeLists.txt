@@ -433,6 +433,13 @@ add_test(NAME view.panel_model_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/re
          ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf)
 set_tests_properties(view.panel_model_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
+# Files opened in the window: a damaged one keeps the scene, a good one replaces it, a changed
+# one is read again (tests/render/open_files_test.sh).
+add_test(NAME view.open_files_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/open_files_test.sh
+         $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/open-files
+         ${VERSOR_GOLDEN_ASSETS}/Box/Box.glb ${VERSOR_GOLDEN_ASSETS}/Duck/Duck.glb)
+set_tests_properties(view.open_files_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 versor_add_run(cli.view_bad_script 2 "bad_script.txt:1: unknown action 'jump'"
                versor-view --script ${CMAKE_CURRENT_SOURCE_DIR}/render/data/bad_script.txt)
 # With fur on CesiumMan walking: grown, stepped with his pose and drawn every frame of the script.

@@ -28,6 +28,7 @@
 #include "versor/scene/grid_scene.h"
 #include "versor/scene/levels_of_detail.h"
 #include "versor/scene/scene_file.h"
+#include "viewed_file.h"
 #include "window_viewer.h"
 
 namespace {
@@ -61,8 +62,8 @@ options:
   --frames N       in the window: quit after N frames and print the frames per second
   --panel          in the window: show the panel from the start (F1 switches it)
   --script FILE    in the window: run a test script, each line SECONDS ACTION [ARGUMENT] with
-                   the actions key NAME, panel on|off, screenshot PATH (the window as shown),
-                   quit
+                   the actions key NAME, panel on|off, open PATH, screenshot PATH (the window
+                   as shown, once what was opened has loaded), quit
   --out FILE.png   where to write the image (default: versor.png)
   --size WxH       image size in pixels (default: 1280x720)
   --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
@@ -398,52 +399,36 @@ int main(int argc, char** argv) {
     const std::vector<ScriptStep> script =
         options.script.empty() ? std::vector<ScriptStep>{} : read_script(options.script);
     versor::Scene scene;
+    int animation = -1;
     if (options.file.empty()) {
       const uint32_t lights = light_grid_count(options.scene);
       scene = lights > 0                ? versor::make_light_grid_scene(lights)
               : options.scene == "tube" ? versor::make_skinned_tube_scene(64, 32, 3)
                                         : versor::make_default_scene();
     } else {
-      versor::ImportOptions import_options;
-      import_options.decode_images = false;  // decoded below, once
-      import_options.hemisphere = options.hemisphere;
-      import_options.gltf_scene = options.gltf_scene;
-      versor::ImportReport report;
-      scene = versor::load_scene_file(options.file, import_options, &report);
-      for (const versor::PrimitiveReport& p : report.primitives) {
-        options.facts.hemisphere_known = true;
-        options.facts.cloned_vertices += p.hemisphere.cloned_vertices;
-        options.facts.edge_splits += p.hemisphere.edge_splits;
-        options.facts.odd_triangles += p.hemisphere.odd_triangles;
-      }
-      for (const std::string& warning : report.warnings)
+      ViewingChoices choices;
+      choices.hemisphere = options.hemisphere;
+      choices.gltf_scene = options.gltf_scene;
+      choices.camera = options.camera;
+      choices.animation = options.animation;
+      choices.time = options.time;
+      ViewedFile viewed = open_for_viewing(options.file, choices);
+      for (const std::string& warning : viewed.warnings)
         std::fprintf(stderr, "warning: %s\n", warning.c_str());
-      if (scene.instances.empty() && scene.points_and_lines.empty())
-        throw versor::Error(options.file.string() + ": the scene draws nothing");
-      // Decoded here rather than on upload, so that an image that does not decode is reported
-      // with the file it is in.
-      for (versor::ImageData& image : scene.images) {
-        try {
-          if (image.rgba.empty()) versor::decode(image);
-        } catch (const versor::Error& e) {
-          throw versor::Error(options.file.string() + ": " + e.what());
-        }
-      }
+      scene = std::move(viewed.scene);
+      animation = viewed.animation;
+      options.facts = viewed.facts;
     }
-    int animation = -1;
-    if (options.animation >= 0 && !scene.animations.empty()) {
-      if (size_t(options.animation) >= scene.animations.size()) {
-        throw versor::Error(
-            options.file.string() + " has " + std::to_string(scene.animations.size()) +
-            " animation(s); there is no animation " + std::to_string(options.animation));
+    if (options.file.empty()) {
+      if (options.animation >= 0 && !scene.animations.empty()) {
+        if (size_t(options.animation) >= scene.animations.size())
+          throw versor::Error(
+              "scene '" + scene.name + "' has " + std::to_string(scene.animations.size()) +
+              " animation(s); there is no animation " + std::to_string(options.animation));
+        animation = options.animation;
+        versor::pose_scene(scene, size_t(animation), options.time);
       }
-      animation = options.animation;
-      versor::pose_scene(scene, size_t(animation), options.time);
-    }
-    if (options.camera >= 0) {
-      versor::use_scene_camera(scene, size_t(options.camera));
-    } else if (!options.file.empty()) {
-      versor::use_default_view(scene);
+      if (options.camera >= 0) versor::use_scene_camera(scene, size_t(options.camera));
     }
     if (options.lods) {
       const versor::LevelsOfDetailReport l = versor::add_levels_of_detail(scene);
@@ -483,17 +468,12 @@ int main(int argc, char** argv) {
       window.panel = options.panel;
       window.script = script;
       window.facts = options.facts;
-      window.facts.source =
-          options.file.empty() ? "built-in scene '" + options.scene + "'" : options.file.string();
+      if (options.file.empty()) window.facts.source = "built-in scene '" + options.scene + "'";
       window.facts.vertex_format =
           options.vertex_format == versor::render::VertexFormat::compact ? "compact" : "float";
-      // The meshes the scene draws, each once however many copies it has.
-      std::set<uint32_t> drawn;
-      for (const versor::Instance& instance : scene.instances) drawn.insert(instance.mesh);
-      for (const uint32_t m : drawn) {
-        window.facts.vertices += scene.meshes[m].vertex_count();
-        window.facts.triangles += scene.meshes[m].triangle_count();
-      }
+      count_model(scene, window.facts);
+      window.file = options.file;
+      window.hemisphere = options.hemisphere;
       window.frames = options.frames;
       if (options.particles || options.fur) {
         const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));

@@ -150,6 +150,25 @@ void animation_section(PanelState& s) {
     ImGui::BulletText("skin '%s': %zu joints", skin.name.c_str(), skin.joints.size());
 }
 
+void files_section(PanelState& s) {
+  if (!s.loading.empty()) {
+    ImGui::Text("loading %s", std::filesystem::path(s.loading).filename().string().c_str());
+    ImGui::ProgressBar(s.loading_progress, ImVec2(-1, 0));
+  }
+  if (s.open_error && !s.open_error->empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", s.open_error->c_str());
+    ImGui::PopStyleColor();
+  }
+  if (!ImGui::CollapsingHeader("Files")) return;
+  ImGui::TextDisabled("drop a .gltf, .glb, .vsr or .hdr file on the window to open it");
+  if (!s.recent) return;
+  for (const std::string& file : *s.recent) {
+    if (ImGui::Selectable(std::filesystem::path(file).filename().string().c_str())) s.open = file;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", file.c_str());
+  }
+}
+
 void timings_section(const PanelState& s) {
   if (!ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (s.history && !s.history->empty()) {
@@ -192,6 +211,7 @@ void draw_panel(PanelState& s) {
   ImGui::Begin("Versor (F1 hides)");
   ImGui::Text("%.1f ms a frame (%.1f fps)", s.frame_ms, s.frame_ms > 0 ? 1000.0 / s.frame_ms : 0.0);
   if (ImGui::Button("screenshot (F12)")) s.screenshot = true;
+  files_section(s);
   timings_section(s);
   if (s.facts) model_section(*s.facts);
   rendering_section(s);

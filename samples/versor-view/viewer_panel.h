@@ -41,10 +41,16 @@ struct PanelState {
   const std::vector<versor::gpu::TimedSpan>* passes = nullptr;
   double record_ms = 0.0;
   const std::vector<float>* history = nullptr;
+  // Files: the recent ones, the last failure to open one, the one loading and how far.
+  const std::vector<std::string>* recent = nullptr;
+  const std::string* open_error = nullptr;
+  std::string loading;
+  float loading_progress = 0.0f;
   // Set by the panel for the viewer to act on.
   bool reset_camera = false;
   int view_camera = -1;  // the file's camera to look through; -1: stay
   bool screenshot = false;
+  std::string open;  // a recent file picked to open
 };
 
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render).

@@ -56,9 +56,9 @@ std::vector<ScriptStep> read_script(const std::filesystem::path& file) {
     } else if (step.action == "panel") {
       if (step.argument != "on" && step.argument != "off")
         throw versor::Error(where + "panel wants on or off, got '" + step.argument + "'");
-    } else if (step.action != "screenshot" && step.action != "quit") {
+    } else if (step.action != "screenshot" && step.action != "quit" && step.action != "open") {
       throw versor::Error(where + "unknown action '" + step.action +
-                          "' (key, panel, screenshot, quit)");
+                          "' (key, panel, open, screenshot, quit)");
     }
     if (wants_argument && step.argument.empty())
       throw versor::Error(where + step.action + " needs an argument");

@@ -15,7 +15,9 @@
 #include <optional>
 
 #include "environment_choice.h"
+#include "file_loader.h"
 #include "panel_pass.h"
+#include "recent_files.h"
 #include "surface_effects.h"
 #include "validation_status.h"
 #include "versor/error.h"
@@ -28,6 +30,7 @@
 #include "versor/render/scene_passes.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/framing.h"
+#include "viewed_file.h"
 #include "viewer_panel.h"
 #include "viewer_script.h"
 #include "window_screenshot.h"
@@ -75,7 +78,8 @@ struct Input {
   int step = 0;  // frames to step the paused animation by (+ / -)
   bool next_animation = false;
   bool toggle_panel = false;
-  bool screenshot = false;  // F12: the frame without the panel
+  bool screenshot = false;                     // F12: the frame without the panel
+  std::vector<std::filesystem::path> dropped;  // files dropped on the window, to open
 };
 
 // True while the panel is shown and wants the mouse or the keyboard for itself.
@@ -136,6 +140,11 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   if (key == GLFW_KEY_RIGHT) ++in->step;
   if (key == GLFW_KEY_LEFT) --in->step;
   if (key == GLFW_KEY_N) in->next_animation = true;
+}
+
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+  auto* in = static_cast<Input*>(glfwGetWindowUserPointer(window));
+  for (int i = 0; i < count; ++i) in->dropped.emplace_back(paths[i]);
 }
 
 void on_framebuffer_size(GLFWwindow* window, int, int) {
@@ -224,10 +233,13 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
              "creating the window surface");
     auto swapchain =
         std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
-    versor::render::GpuScene gpu_scene(
-        context, scene, load_environment(context, options.environment),
-        versor::render::GpuSceneOptions{options.vertex_format, false, options.shadows,
-                                        options.frames_in_flight});
+    std::shared_ptr<const versor::render::Environment> environment =
+        load_environment(context, options.environment);
+    const versor::render::GpuSceneOptions gpu_options{options.vertex_format, false, options.shadows,
+                                                      options.frames_in_flight};
+    // A unique_ptr: a file opened in the window replaces it.
+    auto gpu_scene =
+        std::make_unique<versor::render::GpuScene>(context, scene, environment, gpu_options);
     versor::render::ScenePasses passes(context, swapchain->format());
     // Particles and fur (--particles, --fur): stepped to the viewer's own clock each frame,
     // drawn over it.
@@ -235,8 +247,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     double particle_time = 0.0;
     if (options.particles_on >= 0 || options.fur_on >= 0) {
       // The first pose, which a skinned or morphed surface is baked from.
-      gpu_scene.update_frame(scene, swapchain->extent(), options.view);
-      effects = std::make_unique<SurfaceEffects>(context, gpu_scene, scene, options.particles_on,
+      gpu_scene->update_frame(scene, swapchain->extent(), options.view);
+      effects = std::make_unique<SurfaceEffects>(context, *gpu_scene, scene, options.particles_on,
                                                  options.fur_on, options.fur_strands,
                                                  swapchain->format());
     }
@@ -263,7 +275,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         if (pool) vkDestroyCommandPool(device, pool, nullptr);
       }
     } objects{device};
-    const uint32_t in_flight = gpu_scene.frames_in_flight();
+    const uint32_t in_flight = gpu_scene->frames_in_flight();
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pool_info.queueFamilyIndex = context.queue_family();
@@ -304,19 +316,20 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     Input input;
     input.orbit = input.home = Orbit::from(scene);
     // An orthographic camera zooms by its height: it keeps the ratio of height to orbit distance.
-    const versor::Camera start_camera = scene.camera;
-    const float start_distance = input.home.distance;
+    versor::Camera start_camera = scene.camera;
+    float start_distance = input.home.distance;
     glfwSetWindowUserPointer(window, &input);
     glfwSetMouseButtonCallback(window, on_mouse_button);
     glfwSetCursorPosCallback(window, on_cursor);
     glfwSetScrollCallback(window, on_scroll);
     glfwSetKeyCallback(window, on_key);
     glfwSetFramebufferSizeCallback(window, on_framebuffer_size);
+    glfwSetDropCallback(window, on_drop);
     const ImGuiSession imgui(window);
     ModelFacts facts = options.facts;
     facts.device = context.device_description();
     if (facts.vertices > 0)
-      facts.bytes_per_vertex = double(gpu_scene.vertex_bytes()) / double(facts.vertices);
+      facts.bytes_per_vertex = double(gpu_scene->vertex_bytes()) / double(facts.vertices);
     PanelPass panel_pass(context, swapchain->format(), in_flight);
     versor::gpu::Timestamps timestamps(context, in_flight);
     std::deque<float> frame_history;  // the last frames' times, for the panel's graph
@@ -362,6 +375,86 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     auto first_frame = std::chrono::steady_clock::now();  // after the first frame's submission
     double frame_ms = 0.0;
     auto title_time = std::chrono::steady_clock::now();
+    // Files opened in the window (dropped, picked from the recent list, by a script, or the file
+    // shown changed on disk): read on a worker thread while the scene keeps drawing, then swapped
+    // in; a file that fails leaves the scene as it was and its error in the panel.
+    FileLoader loader;
+    bool reloading = false;
+    std::filesystem::path shown_file = options.file;
+    std::filesystem::file_time_type shown_time{};
+    std::error_code time_error;
+    if (!shown_file.empty()) shown_time = std::filesystem::last_write_time(shown_file, time_error);
+    auto last_check = std::chrono::steady_clock::now();
+    std::string open_error;
+    std::vector<std::string> recent = read_recent_files();
+    if (!shown_file.empty()) remember_recent_file(recent, shown_file);
+    const auto fail_to_open = [&](const std::string& message) {
+      open_error = message;
+      std::printf("could not open: %s (the previous scene stays)\n", message.c_str());
+    };
+    const auto open_file = [&](const std::filesystem::path& file, bool reload) {
+      if (file.extension() == ".hdr" || file.extension() == ".HDR") {
+        // A new environment lights the scene that is shown.
+        try {
+          auto lit = load_environment(context, file.string());
+          wait_for_all_frames();
+          auto fresh = std::make_unique<versor::render::GpuScene>(context, scene, lit, gpu_options);
+          effects.reset();
+          gpu_scene = std::move(fresh);
+          environment = std::move(lit);
+          open_error.clear();
+          remember_recent_file(recent, file);
+          std::printf("environment: %s\n", file.string().c_str());
+        } catch (const versor::Error& e) {
+          fail_to_open(e.what());
+        }
+        return;
+      }
+      if (loader.busy()) {
+        fail_to_open(file.string() + ": another file is still loading");
+        return;
+      }
+      ViewingChoices choices;
+      choices.hemisphere = options.hemisphere;
+      loader.start(file, choices);
+      reloading = reload;
+      std::printf("loading %s\n", file.string().c_str());
+    };
+    const auto take_loaded = [&] {
+      const std::filesystem::path file = loader.file();
+      ViewedFile viewed;
+      try {
+        viewed = loader.take();
+        wait_for_all_frames();  // the old scene's frames may still read it
+        auto fresh = std::make_unique<versor::render::GpuScene>(context, viewed.scene, environment,
+                                                                gpu_options);
+        if (effects) std::printf("particles and fur stay with the scene they were made for\n");
+        effects.reset();
+        gpu_scene = std::move(fresh);
+      } catch (const versor::Error& e) {
+        fail_to_open(e.what());
+        return;
+      }
+      scene = std::move(viewed.scene);
+      animation = viewed.animation;
+      animation_time = 0.0;
+      facts = viewed.facts;
+      facts.device = context.device_description();
+      facts.vertex_format = options.facts.vertex_format;
+      count_model(scene, facts);
+      if (facts.vertices > 0)
+        facts.bytes_per_vertex = double(gpu_scene->vertex_bytes()) / double(facts.vertices);
+      input.home = Orbit::from(scene);
+      if (!reloading) input.orbit = input.home;  // a reload keeps the view
+      start_camera = scene.camera;
+      start_distance = input.home.distance;
+      shown_file = file;
+      shown_time = std::filesystem::last_write_time(file, time_error);
+      open_error.clear();
+      remember_recent_file(recent, file);
+      std::printf("opened %s\n", file.string().c_str());
+    };
+
     while (!glfwWindowShouldClose(window)) {
       glfwPollEvents();
       // The script's steps that are due; a screenshot waits for the frame it shows.
@@ -372,6 +465,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
              script_screenshot.empty()) {
         // ImGui lays a new window out in its first frame and shows it from the second.
         if (script[script_next].action == "screenshot" && panel_shown && panel_frames < 2) break;
+        if (script[script_next].action == "screenshot" && loader.busy()) break;  // what it opens
         const ScriptStep& step = script[script_next++];
         std::printf("script line %d: %s %s\n", step.line, step.action.c_str(),
                     step.argument.c_str());
@@ -382,12 +476,26 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         }
         if (step.action == "screenshot") script_screenshot = step.argument;
         if (step.action == "quit") glfwSetWindowShouldClose(window, GLFW_TRUE);
+        if (step.action == "open") open_file(step.argument, false);
       }
       if (glfwWindowShouldClose(window)) break;
       if (input.toggle_panel) {
         input.toggle_panel = false;
         panel_shown = !panel_shown;
         panel_frames = 0;
+      }
+      for (const std::filesystem::path& file : input.dropped) open_file(file, false);
+      input.dropped.clear();
+      if (loader.finished()) take_loaded();
+      // The file shown changed on disk: read it again, keeping the view.
+      if (!shown_file.empty() && !loader.busy() &&
+          std::chrono::steady_clock::now() - last_check > std::chrono::milliseconds(500)) {
+        last_check = std::chrono::steady_clock::now();
+        const auto now = std::filesystem::last_write_time(shown_file, time_error);
+        if (!time_error && now != shown_time) {
+          shown_time = now;
+          open_file(shown_file, true);
+        }
       }
       if (options.exercise) {
         // The test script: deferred from frame 5, resize after 10, minimise and restore after 20,
@@ -481,8 +589,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
             std::max(start_camera.near_plane * input.orbit.distance / start_distance, 1e-6f);
       }
       const VkExtent2D extent = swapchain->extent();
-      gpu_scene.prepare(context, scene,
-                        kind);  // the reference streams, the first time T shows them
+      gpu_scene->prepare(context, scene,
+                         kind);  // the reference streams, the first time T shows them
       // The panel, built before the frame's data is written so that its changes show in it.
       const bool screenshot_without_panel = input.screenshot;
       input.screenshot = false;
@@ -505,6 +613,10 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         state.record_ms = record_ms;
         plotted.assign(frame_history.begin(), frame_history.end());
         state.history = &plotted;
+        state.recent = &recent;
+        state.open_error = &open_error;
+        state.loading = loader.busy() ? loader.file().string() : std::string();
+        state.loading_progress = loader.progress();
         draw_panel(state);
         ImGui::Render();
         ++panel_frames;
@@ -514,9 +626,10 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
           input.orbit = input.home = Orbit::from(scene);
         }
         if (state.screenshot) input.screenshot = true;  // the next frame, without the panel
+        if (!state.open.empty()) input.dropped.emplace_back(state.open);
       }
-      gpu_scene.begin_frame();
-      gpu_scene.update_frame(scene, extent, view);
+      gpu_scene->begin_frame();
+      gpu_scene->update_frame(scene, extent, view);
 
       VK_CHECK(vkResetCommandBuffer(cmd, 0), "resetting the command buffer");
       VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -553,7 +666,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         std::fprintf(stderr, "versor-view: this window surface cannot be read back for %s\n",
                      screenshot_file.string().c_str());
       passes.record(
-          cmd, gpu_scene,
+          cmd, *gpu_scene,
           versor::render::FrameTargets{
               swapchain->image(image), swapchain->view(image),
               screenshot ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,

@@ -38,6 +38,8 @@ struct WindowOptions {
   bool panel = false;              // the panel shown from the start (F1 switches it)
   std::vector<ScriptStep> script;  // a test script's steps (viewer_script.h)
   ModelFacts facts;                // what the panel says about the model
+  std::filesystem::path file;      // the file shown (reloaded when it changes); empty: built in
+  bool hemisphere = true;          // for files opened in the window, as --no-hemisphere says
 };
 
 // True when a window can be opened (GLFW initializes and finds a display).
