@@ -356,6 +356,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
       timestamps_ = std::make_unique<gpu::Timestamps>(*context_, render::kMaxFramesInFlight);
     timestamps_->begin(cmd, gpu_scene_->frame_slot());  // reads that slot's last frame
     record_surface_steps(cmd);
+    if (!emitters_.empty() || !furs_.empty()) timestamps_->mark(cmd, "particle and fur steps");
     passes.record(cmd, *gpu_scene_,
                   render::FrameTargets{target.image, target.view, target.final_layout,
                                        sized.depth.handle(), sized.depth.view(), target.extent,

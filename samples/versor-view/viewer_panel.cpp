@@ -60,6 +60,8 @@ void rendering_section(PanelState& s) {
   ImGui::RadioButton("Phong", &shading, 1);
   s.scene->shading = shading == 0 ? versor::ShadingModel::pbr : versor::ShadingModel::phong;
   ImGui::Checkbox("shadows", &s.view->shadows);
+  ImGui::Text("environment: %s", std::filesystem::path(s.environment).filename().string().c_str());
+  if (!s.effects.empty()) ImGui::TextWrapped("%s", s.effects.c_str());
   ImGui::Checkbox("environment light", &s.view->environment_light);
   ImGui::SameLine();
   ImGui::Checkbox("environment background", &s.view->environment_background);

@@ -46,6 +46,8 @@ struct PanelState {
   const std::string* open_error = nullptr;
   std::string loading;
   float loading_progress = 0.0f;
+  std::string environment;  // sky, none or the .hdr file lighting the scene
+  std::string effects;      // the particles and fur drawn, or empty
   // Set by the panel for the viewer to act on.
   bool reset_camera = false;
   int view_camera = -1;  // the file's camera to look through; -1: stay

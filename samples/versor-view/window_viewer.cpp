@@ -235,6 +235,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         std::make_unique<versor::gpu::Swapchain>(context, surface, framebuffer_size(window));
     std::shared_ptr<const versor::render::Environment> environment =
         load_environment(context, options.environment);
+    std::string environment_name = options.environment;  // sky, none or an .hdr file
     const versor::render::GpuSceneOptions gpu_options{options.vertex_format, false, options.shadows,
                                                       options.frames_in_flight};
     // A unique_ptr: a file opened in the window replaces it.
@@ -402,6 +403,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
           effects.reset();
           gpu_scene = std::move(fresh);
           environment = std::move(lit);
+          environment_name = file.string();
           open_error.clear();
           remember_recent_file(recent, file);
           std::printf("environment: %s\n", file.string().c_str());
@@ -476,7 +478,10 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         }
         if (step.action == "screenshot") script_screenshot = step.argument;
         if (step.action == "quit") glfwSetWindowShouldClose(window, GLFW_TRUE);
-        if (step.action == "open") open_file(step.argument, false);
+        if (step.action == "open") {
+          input.dropped.emplace_back(step.argument);  // as if dropped
+          break;                                      // the load starts before the next step runs
+        }
       }
       if (glfwWindowShouldClose(window)) break;
       if (input.toggle_panel) {
@@ -617,6 +622,8 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         state.open_error = &open_error;
         state.loading = loader.busy() ? loader.file().string() : std::string();
         state.loading_progress = loader.progress();
+        state.environment = environment_name;
+        if (effects) state.effects = effects->summary(float(particle_time));
         draw_panel(state);
         ImGui::Render();
         ++panel_frames;
@@ -643,6 +650,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         // that one frame never runs a long stretch of steps.
         if (!input.paused) particle_time += options.exercise ? 1.0 / 30.0 : std::min(elapsed, 0.25);
         effects->record_until(cmd, float(particle_time));
+        timestamps.mark(cmd, "particle and fur steps");
         overlay = effects->overlay();
       }
       if (draw_the_panel) {

@@ -215,6 +215,49 @@ TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {
   for (const std::string& m : log->messages()) ADD_FAILURE() << m;
 }
 
+// The GPU time of each pass, for embedders as for the viewer's panel: after render_image, that
+// frame's passes by name; after record, those of the frame that last used the same slot.
+TEST_F(RendererTest, ReportsTheGpuTimeOfEachPass) {
+  RendererOptions options;
+  options.shadows.enabled = true;
+  Renderer renderer(adopted_device(), options);
+  renderer.render_image({160, 120});
+  const render::FrameTiming& t = renderer.last_frame_timing();
+  ASSERT_FALSE(t.passes.empty()) << "lavapipe has timestamps";
+  std::string names;
+  double sum = 0.0;
+  for (const gpu::TimedSpan& span : t.passes) {
+    names += span.name + ";";
+    EXPECT_GE(span.ms, 0.0) << span.name;
+    sum += span.ms;
+  }
+  EXPECT_NE(names.find("shadows;"), std::string::npos) << names;
+  EXPECT_NE(names.find("forward;"), std::string::npos) << names;
+  EXPECT_NEAR(sum, t.gpu_ms, 1e-9);
+  EXPECT_GT(t.gpu_ms, 0.0);
+  // Recorded frames: the first has no earlier frame in its slot; with two in flight, the third
+  // reads the first's.
+  gpu::Image image(context(), gpu::ImageDesc{{160, 120},
+                                             VK_FORMAT_R8G8B8A8_SRGB,
+                                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                             VK_IMAGE_ASPECT_COLOR_BIT,
+                                             VK_SAMPLE_COUNT_1_BIT,
+                                             "application image"});
+  for (int frame = 0; frame < 3; ++frame) {
+    gpu::submit_and_wait(context(), "a recorded frame", [&](VkCommandBuffer cmd) {
+      renderer.record(cmd, TargetImage{image.handle(),
+                                       image.view(),
+                                       VK_FORMAT_R8G8B8A8_SRGB,
+                                       {160, 120},
+                                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+    });
+  }
+  EXPECT_FALSE(renderer.last_frame_timing().passes.empty());
+  EXPECT_GT(renderer.last_frame_timing().record_ms, 0.0);
+}
+
 TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
   const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
   VERSOR_REQUIRE_MODEL(file);
