@@ -1,10 +1,12 @@
 #include "versor/render/draw_batches.h"
 
+#include <cstring>
 #include <map>
 #include <tuple>
 
 #include "shared/culling.h"
 #include "versor/geometry/bounding_sphere.h"
+#include "versor/gpu/commands.h"
 #include "versor/render/gpu_scene.h"
 
 namespace versor::render {
@@ -89,6 +91,22 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
   visibility_ = gpu::create_buffer_with_data(
       context, std::span<const uint32_t>(std::vector<uint32_t>(candidate_count_, 0u)),
       storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, name + " culling visibility");
+}
+
+std::vector<uint32_t> DrawBatches::read_counts(gpu::Context& context, uint32_t view) const {
+  const uint32_t n = uint32_t(batches_.size());
+  std::vector<uint32_t> counts(n, 0u);
+  if (n == 0 || candidate_count_ == 0) return counts;
+  gpu::Buffer readback(context, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       gpu::MemoryUsage::readback, "culling counts read back");
+  gpu::submit_and_wait(context, "reading the culling counts", [&](VkCommandBuffer cmd) {
+    const VkBufferCopy region{VkDeviceSize(first_count(view)) * 4, 0, VkDeviceSize(n) * 4};
+    vkCmdCopyBuffer(cmd, counts_.handle(), readback.handle(), 1, &region);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  std::memcpy(counts.data(), readback.mapped(), size_t(n) * 4);
+  return counts;
 }
 
 GpuDraw DrawBatches::draw_of(const std::vector<GpuDraw>& draws, uint32_t b) const {

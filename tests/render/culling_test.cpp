@@ -28,22 +28,10 @@ using CullingTest = test::GpuTest;
 
 constexpr VkExtent2D kSize{256, 160};
 
-// The copies the culling pass kept in view `view`'s region in the last frame (its counts,
-// summed).
+// The copies the culling pass kept in view `view`'s region in the last frame.
 uint32_t kept_by_gpu(gpu::Context& context, const GpuScene& scene,
                      uint32_t view = DrawBatches::kCameraView) {
-  const DrawBatches& b = scene.batches();
-  const uint32_t n = uint32_t(b.batches().size());
-  gpu::Buffer readback(context, VkDeviceSize(n) * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       gpu::MemoryUsage::readback, "culling counts read back");
-  gpu::submit_and_wait(context, "reading the culling counts", [&](VkCommandBuffer cmd) {
-    const VkBufferCopy region{VkDeviceSize(b.first_count(view)) * 4, 0, VkDeviceSize(n) * 4};
-    vkCmdCopyBuffer(cmd, b.counts().handle(), readback.handle(), 1, &region);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
-  std::vector<uint32_t> counts(n);
-  std::memcpy(counts.data(), readback.mapped(), counts.size() * 4);
+  const std::vector<uint32_t> counts = scene.batches().read_counts(context, view);
   return std::accumulate(counts.begin(), counts.end(), 0u);
 }
 

@@ -27,23 +27,10 @@ constexpr image_metric::Tolerance kAgreement{5, 0.0025};
 
 // Per batch, the copies the camera drew in the last frame (both occlusion phases).
 std::vector<uint32_t> drawn_per_batch(gpu::Context& context, const GpuScene& scene) {
-  const DrawBatches& b = scene.batches();
-  const uint32_t n = uint32_t(b.batches().size());
-  gpu::Buffer readback(context, VkDeviceSize(n) * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       gpu::MemoryUsage::readback, "culling counts read back");
-  gpu::submit_and_wait(context, "reading the culling counts", [&](VkCommandBuffer cmd) {
-    const VkBufferCopy regions[2] = {
-        {VkDeviceSize(b.first_count(DrawBatches::kCameraView)) * 4, 0, VkDeviceSize(n) * 4},
-        {VkDeviceSize(b.first_count(DrawBatches::kCameraLateView)) * 4, VkDeviceSize(n) * 4,
-         VkDeviceSize(n) * 4}};
-    vkCmdCopyBuffer(cmd, b.counts().handle(), readback.handle(), 2, regions);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
-  std::vector<uint32_t> counts(2 * n);
-  std::memcpy(counts.data(), readback.mapped(), counts.size() * 4);
-  for (uint32_t i = 0; i < n; ++i) counts[i] += counts[n + i];
-  counts.resize(n);
+  std::vector<uint32_t> counts = scene.batches().read_counts(context, DrawBatches::kCameraView);
+  const std::vector<uint32_t> late =
+      scene.batches().read_counts(context, DrawBatches::kCameraLateView);
+  for (size_t b = 0; b < counts.size(); ++b) counts[b] += late[b];
   return counts;
 }
 

@@ -38,22 +38,10 @@ Times frame_times(render::OffscreenRenderer& renderer, render::GpuScene& gpu, co
 
 // The copies the camera drew in the last frame, in both occlusion phases (the culling counts).
 uint32_t drawn_by_camera(gpu::Context& context, const render::GpuScene& scene) {
-  const render::DrawBatches& b = scene.batches();
-  const uint32_t n = uint32_t(b.batches().size());
-  gpu::Buffer readback(context, VkDeviceSize(n) * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       gpu::MemoryUsage::readback, "culling counts read back");
-  gpu::submit_and_wait(context, "reading the culling counts", [&](VkCommandBuffer cmd) {
-    const VkBufferCopy regions[2] = {
-        {VkDeviceSize(b.first_count(render::DrawBatches::kCameraView)) * 4, 0, VkDeviceSize(n) * 4},
-        {VkDeviceSize(b.first_count(render::DrawBatches::kCameraLateView)) * 4, VkDeviceSize(n) * 4,
-         VkDeviceSize(n) * 4}};
-    vkCmdCopyBuffer(cmd, b.counts().handle(), readback.handle(), 2, regions);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  });
-  const auto* counts = static_cast<const uint32_t*>(readback.mapped());
   uint32_t total = 0;
-  for (uint32_t i = 0; i < 2 * n; ++i) total += counts[i];
+  for (const uint32_t view :
+       {render::DrawBatches::kCameraView, render::DrawBatches::kCameraLateView})
+    for (const uint32_t n : scene.batches().read_counts(context, view)) total += n;
   return total;
 }
 

@@ -50,6 +50,9 @@ class DrawBatches {
   const gpu::Buffer& batch_buffer() const { return batch_table_; }
   const gpu::Buffer& commands() const { return commands_; }
   const gpu::Buffer& counts() const { return counts_; }
+  // Per batch, the commands the culling pass kept in view `view`'s region in the last frame,
+  // read back (waits for the queue to be idle). For tests and tools; 0s before any culling.
+  std::vector<uint32_t> read_counts(gpu::Context& context, uint32_t view) const;
   // Per candidate, 1 when the camera's late phase found it visible (kept from frame to frame).
   const gpu::Buffer& visibility() const { return visibility_; }
   // Where view `view`'s commands and counts start, in commands and in counts (not bytes).
