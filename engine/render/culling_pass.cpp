@@ -35,6 +35,21 @@ CullingPass::CullingPass(gpu::Context& context)
   });
 }
 
+void CullingPass::clear(VkCommandBuffer cmd, const GpuScene& scene, uint32_t view) const {
+  const DrawBatches& b = scene.batches();
+  if (b.candidates() == 0) return;
+  gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vkCmdFillBuffer(cmd, b.counts().handle(), VkDeviceSize(b.first_count(view)) * 4,
+                  VkDeviceSize(b.batches().size()) * 4, 0u);
+  gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT |
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT |
+                          VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT);
+}
+
 void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t view,
                          const Spatial& view_to_world, const vec4& projection,
                          uint32_t target_height, uint32_t mode, const DepthPyramid* pyramid) const {

@@ -83,10 +83,12 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
       gpu::Buffer(context, VkDeviceSize(kViews) * command_capacity_ * VERSOR_CULL_COMMAND_WORDS * 4,
                   storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, gpu::MemoryUsage::device_local,
                   name + " indirect draws");
-  counts_ = gpu::Buffer(context, VkDeviceSize(kViews) * batches_.size() * 4,
-                        storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
-                            VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                        gpu::MemoryUsage::device_local, name + " indirect draw counts");
+  // Zero to start with: a view not culled yet keeps nothing.
+  counts_ = gpu::create_buffer_with_data(
+      context, std::span<const uint32_t>(std::vector<uint32_t>(kViews * batches_.size(), 0u)),
+      storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+          VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+      name + " indirect draw counts");
   // Nothing seen before the first frame: its late phase tests every candidate.
   visibility_ = gpu::create_buffer_with_data(
       context, std::span<const uint32_t>(std::vector<uint32_t>(candidate_count_, 0u)),

@@ -136,6 +136,7 @@ void ScenePasses::record_camera_culling(VkCommandBuffer cmd, const GpuScene& sce
                   scene.camera_projection(), t.extent.height,
                   occlusion ? VERSOR_CULL_EARLY : VERSOR_CULL_FRUSTUM,
                   occlusion ? t.pyramid : nullptr);
+  if (!occlusion) culling_.clear(cmd, scene, DrawBatches::kCameraLateView);
 }
 
 void ScenePasses::record_late_culling(VkCommandBuffer cmd, const GpuScene& scene,

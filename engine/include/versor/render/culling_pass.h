@@ -25,6 +25,10 @@ class CullingPass {
   // update_frame wrote the nodes. `target_height`: the view's height in pixels (or texels), for
   // choosing levels of detail by their projected error (ViewOptions::lod_error_pixels). Does
   // nothing when the scene has no candidates.
+  // Records keeping nothing in view `view` this frame (its counts set to 0): the camera's late
+  // region on a frame without occlusion, so that what it holds is this frame's. Outside
+  // rendering.
+  void clear(VkCommandBuffer cmd, const GpuScene& scene, uint32_t view) const;
   void record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t view,
               const Spatial& view_to_world, const vec4& projection, uint32_t target_height,
               uint32_t mode = VERSOR_CULL_FRUSTUM, const DepthPyramid* pyramid = nullptr) const;
