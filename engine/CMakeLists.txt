@@ -60,6 +60,7 @@ set(VERSOR_SCENE_SOURCES
 
 set(VERSOR_GPU_SOURCES
     gpu/timestamps.cpp
+    gpu/driver_compiles.cpp
     gpu/vk_check.cpp
     gpu/fault_injection.cpp
     gpu/context.cpp
@@ -145,7 +146,7 @@ target_include_directories(versor_engine
          $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/shaders>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/versor-shaders>
   PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(versor_engine PUBLIC versor_core Vulkan::Vulkan PRIVATE ${STB_LIBRARY})
+target_link_libraries(versor_engine PUBLIC versor_core Vulkan::Vulkan PRIVATE ${STB_LIBRARY} ${CMAKE_DL_LIBS})
 # Where the build put the SPIR-V; the engine also looks beside the executable and in
 # VERSOR_SHADER_DIR (gpu/shader.cpp), so nothing depends on the current directory.
 target_compile_definitions(versor_engine PRIVATE

@@ -6,7 +6,7 @@
 
 #include "shared/draw.h"
 
-layout(std140, set = 0, binding = VERSOR_DRAW_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 
 #include "background.glsl"
 

@@ -15,7 +15,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_LIGHTS) uniform Lights { GpuLight lights[VERSOR_MAX_LIGHTS]; };
 layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_SHADING) readonly buffer Shading { vec4 shading_slots[]; };
 layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_TILE_LIGHTS) readonly buffer TileLights { uint tile_lights[]; };
-layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth_map;
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_BASE_COLOR) uniform sampler2D base_color_map;
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_SURFACE) uniform sampler2D surface_map;

@@ -15,7 +15,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_LIGHT_SPHERES) readonly buffer LightSpheres { vec4 light_spheres[]; };
 layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_TILE_LIGHTS) writeonly buffer TileLights { uint tile_lights[]; };
-layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth_map;
 
 // Does the sphere (camera-space centre, radius) reach the inside of the plane dot(n, p) + d = 0

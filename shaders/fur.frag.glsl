@@ -11,7 +11,7 @@
 #include "shadows.glsl"
 #include "shared/fur.h"
 
-layout(std140, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
 layout(location = 0) in vec3 in_world;

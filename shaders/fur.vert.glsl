@@ -10,7 +10,7 @@
 #include "shared/fur.h"
 
 layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_POINTS) readonly buffer Points { GpuStrandPoint points[]; };
-layout(std140, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
 vec3 toward_viewer(vec3 world) { return toward_eye(view, world); }

@@ -25,7 +25,7 @@ layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_FRAMES) writeonly buf
 layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_NORMALS) writeonly buffer OutNormals { vec4 out_normals[]; };
 layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_TANGENTS) writeonly buffer OutTangents { vec4 out_tangents[]; };
 layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_COMPACT) readonly buffer Compact { uvec4 compact_vertices[]; };
-layout(std140, set = 0, binding = VERSOR_MORPH_BINDING_COMPACT_RANGES) uniform CompactRanges { GpuCompactRanges compact_ranges; };
+layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_COMPACT_RANGES) readonly buffer CompactRanges { GpuCompactRanges compact_ranges; };
 layout(push_constant) uniform Constants { GpuMorphConstants constants; };
 
 void main() {

@@ -7,7 +7,7 @@
 #include "lighting.glsl"
 #include "shared/particles.h"
 
-layout(std140, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
 layout(location = 0) in vec3 in_world;

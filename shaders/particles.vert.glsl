@@ -11,7 +11,7 @@
 #include "shared/view.h"
 
 layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_PARTICLES) readonly buffer Particles { GpuParticle particles[]; };
-layout(std140, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
 layout(location = 0) out vec3 out_world;

@@ -9,7 +9,7 @@
 #include "shared/points_lines.h"
 #include "shared/view.h"
 
-layout(std140, set = 0, binding = VERSOR_POINTS_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
 layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_COLORS) readonly buffer Colors { vec4 colors[]; };

@@ -25,7 +25,7 @@ layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COLORS) readonly buffer
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT) readonly buffer Compact {
   uvec4 compact_vertices[];
 };
-layout(std140, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT_RANGES) uniform CompactRanges {
+layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT_RANGES) readonly buffer CompactRanges {
   GpuCompactRanges compact_ranges;
 };
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT_UVS1) readonly buffer CompactUvs1 { uint compact_uvs1[]; };

@@ -21,7 +21,7 @@ layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BONES) readonly buffer Bon
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_POSITIONS) writeonly buffer OutPositions { vec4 out_positions[]; };
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_FRAMES) writeonly buffer OutFrames { vec4 out_frames[]; };
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT) readonly buffer Compact { uvec4 compact_vertices[]; };
-layout(std140, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_RANGES) uniform CompactRanges { GpuCompactRanges compact_ranges; };
+layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_RANGES) readonly buffer CompactRanges { GpuCompactRanges compact_ranges; };
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_JOINTS) readonly buffer CompactJoints { uint compact_joints[]; };
 layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_WEIGHTS) readonly buffer CompactWeights { uint compact_weights[]; };
 layout(push_constant) uniform Constants { GpuSkinConstants constants; };

@@ -11,7 +11,7 @@
 
 layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_POSITION) uniform sampler2D baked_position;
 layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION) uniform sampler2D baked_orientation;
-layout(std140, set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_VIEW) uniform ViewBlock { GpuView view; };
+layout(std430, set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform Constants { GpuSurfaceFramesConstants constants; };
 
 layout(location = 0) out vec3 out_color;

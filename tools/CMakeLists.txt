@@ -25,3 +25,8 @@ add_executable(versor-bench versor-bench/main.cpp versor-bench/measurements.cpp
 target_link_libraries(versor-bench PRIVATE versor::engine versor_cli benchmark::benchmark)
 target_compile_definitions(versor-bench PRIVATE VERSOR_DEFAULT_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 versor_set_warnings(versor-bench)
+
+# Preloaded under lavapipe, counts the shaders the driver compiles (tools/compile-counter).
+add_library(versor_compile_counter MODULE compile-counter/compile_counter.cpp)
+target_link_libraries(versor_compile_counter PRIVATE ${CMAKE_DL_LIBS})
+versor_set_warnings(versor_compile_counter)

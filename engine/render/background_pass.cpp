@@ -33,7 +33,7 @@ BackgroundPass::BackgroundPass(gpu::Context& context, VkFormat color_format, VkF
       fragment_(context, "background.frag"),
       layout_(
           context,
-          {{VERSOR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+          {{VERSOR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kFragment},
            {VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
            {VERSOR_ENVIRONMENT_BINDING_SPECULAR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
             kFragment},
@@ -46,7 +46,7 @@ void BackgroundPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent
   set_viewport(cmd, extent);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.view().handle());
+  push.buffer(VERSOR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scene.view().handle());
   push_environment(push, scene.environment());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   vkCmdDraw(cmd, 6, 1, 0, 0);

@@ -30,7 +30,7 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
                {VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
                {VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, kCompute},
                {VERSOR_DEFERRED_BINDING_SHADING, kStorage, kCompute},
-               {VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
+               {VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCompute},
                {VERSOR_DEFERRED_BINDING_LIT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
                {VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, kCompute},
                {VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
@@ -59,7 +59,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
               scene.lights().handle())
       .buffer(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, scene.light_spheres().handle())
       .buffer(VERSOR_DEFERRED_BINDING_SHADING, kStorage, scene.shading_slots().handle())
-      .buffer(VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+      .buffer(VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
               scene.view().handle())
       .storage_image(VERSOR_DEFERRED_BINDING_LIT, gbuffer.lit().view())
       .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, gbuffer.tile_lights().handle());

@@ -23,11 +23,9 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 namespace {
 
 // The bindings every draw has (shared/draw.h), then the tangent path's vertex buffers.
-std::vector<gpu::DescriptorBinding> draw_bindings(
-    std::initializer_list<uint32_t> vertex_buffers,
-    std::initializer_list<uint32_t> vertex_uniforms = {}) {
+std::vector<gpu::DescriptorBinding> draw_bindings(std::initializer_list<uint32_t> vertex_buffers) {
   std::vector<gpu::DescriptorBinding> bindings{
-      {VERSOR_DRAW_BINDING_VIEW, kUniform, kVertex | kFragment},
+      {VERSOR_DRAW_BINDING_VIEW, kStorage, kVertex | kFragment},
       {VERSOR_DRAW_BINDING_MATERIALS, kStorage, kFragment},
       {VERSOR_DRAW_BINDING_LIGHTS, kUniform, kFragment}};
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
@@ -38,13 +36,12 @@ std::vector<gpu::DescriptorBinding> draw_bindings(
   bindings.push_back({VERSOR_SHADOW_BINDING_ATLAS, kSampled, kFragment});
   bindings.push_back({VERSOR_SHADOW_BINDING_VIEWS, kStorage, kVertex | kFragment});
   for (uint32_t binding : vertex_buffers) bindings.push_back({binding, kStorage, kVertex});
-  for (uint32_t binding : vertex_uniforms) bindings.push_back({binding, kUniform, kVertex});
   return bindings;
 }
 
 void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
                       const GpuMaterialTextures& textures, bool shadow_pass) {
-  push.buffer(VERSOR_DRAW_BINDING_VIEW, kUniform, scene.view().handle())
+  push.buffer(VERSOR_DRAW_BINDING_VIEW, kStorage, scene.view().handle())
       .buffer(VERSOR_DRAW_BINDING_MATERIALS, kStorage, scene.materials().handle())
       .buffer(VERSOR_DRAW_BINDING_LIGHTS, kUniform, scene.lights().handle());
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
@@ -84,8 +81,8 @@ gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_c
            VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1, VERSOR_FORWARD_BINDING_NODES,
            VERSOR_FORWARD_BINDING_COLORS, VERSOR_FORWARD_BINDING_UVS2, VERSOR_FORWARD_BINDING_UVS3,
            VERSOR_FORWARD_BINDING_COMPACT, VERSOR_FORWARD_BINDING_COMPACT_UVS1,
-           VERSOR_FORWARD_BINDING_COMPACT_UVS2, VERSOR_FORWARD_BINDING_COMPACT_UVS3},
-          {VERSOR_FORWARD_BINDING_COMPACT_RANGES}),
+           VERSOR_FORWARD_BINDING_COMPACT_UVS2, VERSOR_FORWARD_BINDING_COMPACT_UVS3,
+           VERSOR_FORWARD_BINDING_COMPACT_RANGES}),
       push_constant_size, kVertex | kFragment);
 }
 
@@ -129,7 +126,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
       .buffer(VERSOR_FORWARD_BINDING_UVS2, kStorage, or_compact(mesh.uvs2))
       .buffer(VERSOR_FORWARD_BINDING_UVS3, kStorage, or_compact(mesh.uvs3))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, or_compact(mesh.compact))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kUniform, mesh.compact_ranges.handle())
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, mesh.compact_ranges.handle())
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS1, kStorage, or_compact(mesh.compact_uvs[0]))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS2, kStorage, or_compact(mesh.compact_uvs[1]))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS3, kStorage, or_compact(mesh.compact_uvs[2]));

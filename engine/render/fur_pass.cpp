@@ -33,7 +33,7 @@ FurPass::FurPass(gpu::Context& context, VkFormat color_format)
       layout_(context,
               {{VERSOR_FUR_DRAW_BINDING_POINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 VK_SHADER_STAGE_VERTEX_BIT},
-               {VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kStages},
+               {VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages},
                {VERSOR_SHADOW_BINDING_ATLAS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                 VK_SHADER_STAGE_FRAGMENT_BIT},
                {VERSOR_SHADOW_BINDING_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages}},
@@ -46,7 +46,7 @@ void FurPass::push(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur&
   gpu::DescriptorPush push;
   push.buffer(VERSOR_FUR_DRAW_BINDING_POINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
               fur.points().handle())
-      .buffer(VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+      .buffer(VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
               scene.view().handle());
   // While the shadow pass renders the atlas, a stand-in sits at its binding.
   push_shadows(push, scene.shadows(), shadow_pass);

@@ -107,7 +107,7 @@ void upload_compact(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   if (mesh.skinned()) upload_compact_influences(context, out, mesh, compact);
   out.compact_ranges = gpu::create_buffer_with_data(
       context, std::span<const shader::GpuCompactRanges>(&ranges, 1),
-      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, mesh.name + " compact ranges");
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, mesh.name + " compact ranges");
 }
 
 void upload_indices(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
@@ -153,7 +153,7 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams
     const shader::GpuCompactRanges none{};
     gpu_mesh.compact_ranges = gpu::create_buffer_with_data(
         context, std::span<const shader::GpuCompactRanges>(&none, 1),
-        VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, mesh.name + " compact ranges (unused)");
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, mesh.name + " compact ranges (unused)");
   }
   upload_indices(context, gpu_mesh, mesh);
   if (!mesh.colors.empty()) gpu_mesh.colors = storage(context, mesh.colors, mesh.name + " colours");

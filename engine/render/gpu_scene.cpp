@@ -145,7 +145,7 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
       frame.morph_weights.push_back(
           upload(VkDeviceSize(std::max(meshes_[m.mesh].target_count, 1u)) * sizeof(float), storage,
                  scene.meshes[m.mesh].name + " morph weights"));
-    frame.view = upload(sizeof(shader::GpuView), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "view");
+    frame.view = upload(sizeof(shader::GpuView), storage, "view");
     frame.lights = upload(list_bytes, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "lights");
     frame.light_spheres = upload(sizeof(vec4) * VERSOR_MAX_LIGHTS, storage, "light spheres");
   }

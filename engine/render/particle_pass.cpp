@@ -29,7 +29,7 @@ ParticlePass::ParticlePass(gpu::Context& context, VkFormat color_format)
       layout_(context,
               {{VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 VK_SHADER_STAGE_VERTEX_BIT},
-               {VERSOR_PARTICLES_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kStages}},
+               {VERSOR_PARTICLES_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages}},
               sizeof(shader::GpuParticleDraw), kStages),
       opaque_(context, layout_, desc(vertex_, fragment_, color_format, false)),
       translucent_(context, layout_, desc(vertex_, fragment_, color_format, true)) {}
@@ -46,7 +46,7 @@ void ParticlePass::record(VkCommandBuffer cmd, const GpuScene& scene,
   gpu::DescriptorPush push;
   push.buffer(VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
               particles.particles().handle())
-      .buffer(VERSOR_PARTICLES_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+      .buffer(VERSOR_PARTICLES_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
               scene.view().handle());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   const shader::GpuParticleDraw constants{vec4(color, glm::clamp(opacity, 0.0f, 1.0f)),

@@ -27,7 +27,7 @@ PointsLinesPass::PointsLinesPass(gpu::Context& context, VkFormat color_format,
       vertex_(context, "points_lines.vert"),
       fragment_(context, "points_lines.frag"),
       layout_(context,
-              {{VERSOR_POINTS_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kStages},
+              {{VERSOR_POINTS_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages},
                {VERSOR_POINTS_BINDING_MATERIALS, kStorage, kStages},
                {VERSOR_POINTS_BINDING_POSITIONS, kStorage, kStages},
                {VERSOR_POINTS_BINDING_COLORS, kStorage, kStages},
@@ -47,7 +47,7 @@ void PointsLinesPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExten
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (p.kind == PrimitiveKind::points ? points_ : lines_).handle());
     gpu::DescriptorPush push;
-    push.buffer(VERSOR_POINTS_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+    push.buffer(VERSOR_POINTS_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                 scene.view().handle())
         .buffer(VERSOR_POINTS_BINDING_MATERIALS, kStorage, scene.materials().handle())
         .buffer(VERSOR_POINTS_BINDING_POSITIONS, kStorage, p.positions.handle())

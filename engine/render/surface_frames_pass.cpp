@@ -30,7 +30,7 @@ SurfaceFramesPass::SurfaceFramesPass(gpu::Context& context, VkFormat color_forma
       layout_(context,
               {{VERSOR_SURFACE_FRAMES_BINDING_POSITION, kSampled, kVertex},
                {VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, kSampled, kVertex},
-               {VERSOR_SURFACE_FRAMES_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVertex}},
+               {VERSOR_SURFACE_FRAMES_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kVertex}},
               sizeof(shader::GpuSurfaceFramesConstants), kVertex),
       pipeline_(context, layout_, desc(vertex_, fragment_, color_format)),
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
@@ -47,7 +47,7 @@ void SurfaceFramesPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   push.image(VERSOR_SURFACE_FRAMES_BINDING_POSITION, baked.position.view(), texel_sampler_.handle())
       .image(VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, baked.orientation.view(),
              texel_sampler_.handle())
-      .buffer(VERSOR_SURFACE_FRAMES_BINDING_VIEW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+      .buffer(VERSOR_SURFACE_FRAMES_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
               scene.view().handle());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   const shader::GpuSurfaceFramesConstants constants{glm::uvec4(texel_step, columns, rows, 0),

@@ -39,7 +39,7 @@
 #define VERSOR_DEFERRED_BINDING_LIGHT_SPHERES \
   4                                        // vec4[]: camera-space centre, radius (< 0: everywhere)
 #define VERSOR_DEFERRED_BINDING_SHADING 5  // vec4[]: x specular strength, y Phong exponent
-#define VERSOR_DEFERRED_BINDING_VIEW 6     // GpuView (uniform)
+#define VERSOR_DEFERRED_BINDING_VIEW 6     // GpuView (storage: never folded into shaders, docs/robustness.md)
 #define VERSOR_DEFERRED_BINDING_LIT 7      // image2D rgba16f: emissive in, lit colour out, linear
 #define VERSOR_DEFERRED_BINDING_TILE_LIGHTS 8   // uint[]: per tile, VERSOR_TILE_LIST_STRIDE entries
 #define VERSOR_DEFERRED_BINDING_SURFACE 9       // sampler2D: metallic, roughness, occlusion, slot

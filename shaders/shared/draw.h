@@ -9,7 +9,7 @@
 #include "prelude.h"
 #include "view.h"
 
-#define VERSOR_DRAW_BINDING_VIEW 0       // GpuView (uniform)
+#define VERSOR_DRAW_BINDING_VIEW 0       // GpuView (storage: never folded into shaders, docs/robustness.md)
 #define VERSOR_DRAW_BINDING_MATERIALS 1  // GpuMaterial[]
 #define VERSOR_DRAW_BINDING_LIGHTS 2     // uniform GpuLight[VERSOR_MAX_LIGHTS]
 // The material's textures, one combined image sampler each: binding

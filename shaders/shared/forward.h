@@ -27,7 +27,7 @@
 // what the format does not (COLOR_0), or stand in as any valid buffer.
 #define VERSOR_FORWARD_BINDING_COMPACT (VERSOR_DRAW_BINDING_VERTICES + 8)  // uvec4[]
 #define VERSOR_FORWARD_BINDING_COMPACT_RANGES \
-  (VERSOR_DRAW_BINDING_VERTICES + 9)  // uniform GpuCompactRanges
+  (VERSOR_DRAW_BINDING_VERTICES + 9)  // GpuCompactRanges (storage)
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS1 \
   (VERSOR_DRAW_BINDING_VERTICES + 10)  // uint[]: TEXCOORD_1 where the mesh has it
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS2 (VERSOR_DRAW_BINDING_VERTICES + 11)  // uint[]

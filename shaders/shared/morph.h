@@ -21,7 +21,7 @@
 #define VERSOR_MORPH_BINDING_OUT_NORMALS 8    // vec4[]: morphed reference NORMAL
 #define VERSOR_MORPH_BINDING_OUT_TANGENTS 9   // vec4[]: morphed reference TANGENT
 #define VERSOR_MORPH_BINDING_COMPACT 10       // uvec4[]: compact base vertices
-#define VERSOR_MORPH_BINDING_COMPACT_RANGES 11  // uniform GpuCompactRanges
+#define VERSOR_MORPH_BINDING_COMPACT_RANGES 11  // GpuCompactRanges (storage)
 
 // GpuMorphConstants.inputs bits. The base position and frame come from the compact stream where
 // the mesh has one (else from the float streams); the reference NORMAL/TANGENT are morphed only

@@ -23,7 +23,7 @@
 // GpuSkinConstants.compact_inputs says: the bind pose from the compact stream, the influences as
 // 8-bit joints (16-bit where the skin needs them) and unorm8 weights summing to 255.
 #define VERSOR_SKIN_BINDING_COMPACT 9          // uvec4[]: compact vertices
-#define VERSOR_SKIN_BINDING_COMPACT_RANGES 10  // uniform GpuCompactRanges
+#define VERSOR_SKIN_BINDING_COMPACT_RANGES 10  // GpuCompactRanges (storage)
 #define VERSOR_SKIN_BINDING_COMPACT_JOINTS \
   11  // uint[sets per vertex]: 4 x 8 bits (wide: uint[2 x sets], 4 x 16 bits)
 #define VERSOR_SKIN_BINDING_COMPACT_WEIGHTS 12  // uint[sets per vertex]: 4 x unorm8
