@@ -3,19 +3,21 @@ include(GoogleTest)
 
 # Every test that touches Vulkan runs on this device with validation on (tests/support/gpu_test.h
 # enables the layer itself; VERSOR_VALIDATION covers the programs the tests start).
-# Shadows are off unless a test asks for them: they would double the cost of every picture of the
-# tests about something else (the shadow tests and the built-in scenes' goldens turn them on; the
-# GPU test programs default to off themselves, tests/support/test_environment.cpp).
+# Every option is as users get it (shadows on among them); a test about something else that
+# needs other options names them.
 # The pipeline cache in the build tree: runs of the suite share it, and nothing is written to $HOME.
-set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync;VERSOR_SHADOWS=off;VERSOR_PIPELINE_CACHE=${CMAKE_BINARY_DIR}/pipeline-cache")
+set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync;VERSOR_PIPELINE_CACHE=${CMAKE_BINARY_DIR}/pipeline-cache")
 
 set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
 # Writes the quantized and meshopt-compressed copies of the models that the packed-model tests
 # draw (Debian package gltfpack; tools/setup.sh installs it).
 find_program(VERSOR_GLTFPACK gltfpack REQUIRED)
 
+# versor_add_gtest(TARGET SOURCES... [ENVIRONMENT VAR=VALUE...]): a GoogleTest program whose
+# tests run in the suite's environment, plus the variables given.
 function(versor_add_gtest target)
-  add_executable(${target} ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_environment.cpp)
+  cmake_parse_arguments(PARSE_ARGV 1 GTEST "" "" "ENVIRONMENT")
+  add_executable(${target} ${GTEST_UNPARSED_ARGUMENTS})
   target_compile_definitions(${target} PRIVATE VERSOR_DEFAULT_ASSETS="${VERSOR_DEFAULT_ASSETS}"
                              VERSOR_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
                              VERSOR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -24,7 +26,16 @@ function(versor_add_gtest target)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE versor::engine versor_image_metric GTest::gtest GTest::gtest_main)
   versor_set_warnings(${target})
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST)
+  # The environment is set on the discovered tests by a script of its own: gtest_discover_tests
+  # (CMake 3.25) keeps only the first variable of a list given as a property.
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}_environment.cmake)
+  file(WRITE ${script}
+       "foreach(test IN LISTS ${target}_TESTS)\n"
+       "  set_tests_properties(\"\${test}\" PROPERTIES ENVIRONMENT\n"
+       "                       \"${VERSOR_TEST_ENVIRONMENT};${GTEST_ENVIRONMENT}\")\n"
+       "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
 endfunction()
 
 versor_add_gtest(versor_cpu_tests
@@ -447,3 +458,20 @@ add_test(NAME view.window_fur_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ren
          $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --fur --fur-strands 8000)
 set_tests_properties(view.window_fur_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
+
+# Steady frames as embedding programs and the viewer draw them for hours, with default options:
+# no shader compiled after the first frames (the compile counter preloaded counts the driver's
+# compiles) and resident memory flat (docs/robustness.md, "Shader compiles per draw"). A program
+# of their own, so that the counter and the memory they measure are theirs alone.
+set(VERSOR_COMPILE_COUNTER ${CMAKE_BINARY_DIR}/lib/libversor_compile_counter.so)
+versor_add_gtest(versor_steady_tests render/steady_frames_test.cpp
+                 ENVIRONMENT "LD_PRELOAD=${VERSOR_COMPILE_COUNTER}")
+target_include_directories(versor_steady_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/cli)
+add_dependencies(versor_steady_tests versor_compile_counter)
+# The viewer left open with default options: 240 window frames under Xvfb, no compile after frame
+# 40 and resident memory within 32 MiB of frame 40's.
+add_test(NAME view.window_steady_under_xvfb
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_steady_test.sh $<TARGET_FILE:versor-view>
+                 ${VERSOR_COMPILE_COUNTER} 240 32 --size 640x360)
+set_tests_properties(view.window_steady_under_xvfb PROPERTIES
+  ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 600)

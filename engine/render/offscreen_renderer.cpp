@@ -33,16 +33,25 @@ gpu::ImageDesc depth_desc(VkExtent2D extent) {
 
 }  // namespace
 
+OffscreenRenderer::Targets::Targets(gpu::Context& context, VkExtent2D size)
+    : extent(size),
+      color(context, color_desc(size)),
+      depth(context, depth_desc(size)),
+      gbuffer(context, size),
+      pyramid(context, size),
+      readback(gpu::create_readback_buffer(context, color)) {}
+
 OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
     : context_(context),
-      extent_(extent),
-      color_(context, color_desc(extent)),
-      depth_(context, depth_desc(extent)),
-      gbuffer_(context, extent),
-      pyramid_(context, extent),
-      readback_(gpu::create_readback_buffer(context, color_)),
+      targets_(std::make_unique<Targets>(context, extent)),
       passes_(context, kColorFormat),
       timestamps_(context, 1) {}
+
+void OffscreenRenderer::resize(VkExtent2D extent) {
+  if (extent.width == targets_->extent.width && extent.height == targets_->extent.height) return;
+  auto fresh = std::make_unique<Targets>(context_, extent);  // before the old ones go
+  targets_ = std::move(fresh);
+}
 
 OffscreenRenderer::~OffscreenRenderer() = default;
 
@@ -50,7 +59,8 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
                                          FrameTiming* timing, TangentPath kind, LightingPath path,
                                          const Overlay& overlay, const ViewOptions& view) {
   gpu_scene.prepare(context_, scene, kind);
-  gpu_scene.update_frame(scene, extent_, view);
+  Targets& t = *targets_;
+  gpu_scene.update_frame(scene, t.extent, view);
   const auto start = std::chrono::steady_clock::now();
   double record_ms = 0.0;
   gpu::submit_and_wait(context_, "rendering scene '" + scene.name + "'", [&](VkCommandBuffer cmd) {
@@ -58,13 +68,13 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     const auto recording = std::chrono::steady_clock::now();
     passes_.record(
         cmd, gpu_scene,
-        FrameTargets{color_.handle(), color_.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                     depth_.handle(), depth_.view(), extent_, &gbuffer_, &pyramid_},
+        FrameTargets{t.color.handle(), t.color.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     t.depth.handle(), t.depth.view(), t.extent, &t.gbuffer, &t.pyramid},
         kind, path, overlay, &timestamps_);
     record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)
             .count();
-    gpu::record_readback(cmd, color_, readback_);
+    gpu::record_readback(cmd, t.color, t.readback);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
   });
@@ -76,7 +86,7 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     timing->gpu_ms = timestamps_.last_total_ms();
     timing->passes = timestamps_.last();
   }
-  return gpu::rgba_image_from_readback(readback_, extent_);
+  return gpu::rgba_image_from_readback(t.readback, t.extent);
 }
 
 }  // namespace versor::render

@@ -289,12 +289,11 @@ void Renderer::pose(size_t animation, float time) {
 
 gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
   return guarded([&] {
-    if (!offscreen_ || offscreen_->extent().width != size.width ||
-        offscreen_->extent().height != size.height) {
-      // Made before the old one goes, so that a size the device refuses changes nothing.
-      auto fresh = std::make_unique<render::OffscreenRenderer>(*context_, size);
-      offscreen_ = std::move(fresh);
-    }
+    // A size the device refuses changes nothing (the new targets are made before the old go).
+    if (!offscreen_)
+      offscreen_ = std::make_unique<render::OffscreenRenderer>(*context_, size);
+    else
+      offscreen_->resize(size);
     // Frames record() put in flight may still read the per-frame buffers written next.
     if (recorded_) context_->wait_idle("before rendering an image");
     recorded_ = false;

@@ -688,6 +688,12 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     }
   }
   std::vector<int> roots;
+  // The glTF validator calls this UNRESOLVED_REFERENCE: "scene" must name one of "scenes".
+  if (model.defaultScene >= 0 && size_t(model.defaultScene) >= model.scenes.size())
+    throw Error(where_file + ": \"scene\" is " + std::to_string(model.defaultScene) +
+                ", but the file has " +
+                (model.scenes.empty() ? std::string("no scenes")
+                                      : std::to_string(model.scenes.size()) + " scene(s)"));
   if (options.gltf_scene > 0 &&
       size_t(options.gltf_scene) >= std::max<size_t>(model.scenes.size(), 1))
     throw Error(where_file + " has " + std::to_string(model.scenes.size()) +

@@ -59,7 +59,9 @@ options:
   --window         open a window (fails without a display)
   --frames-in-flight N  frames the window lets the GPU work on at once (1 to 4, default 2): the
                    CPU records the next frame while the GPU draws the previous one
-  --frames N       in the window: quit after N frames and print the frames per second
+  --frames N       in the window: quit after N frames and print the frames per second and the
+                   resident memory after frame N/6 and frame N (with the driver's shader
+                   compiles when tools/compile-counter is preloaded, docs/robustness.md)
   --panel          in the window: show the panel from the start (F1 switches it)
   --script FILE    in the window: run a test script, each line SECONDS ACTION [ARGUMENT] with
                    the actions key NAME, panel on|off, open PATH, screenshot PATH (the window

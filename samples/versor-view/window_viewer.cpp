@@ -18,6 +18,7 @@
 #include "file_loader.h"
 #include "panel_pass.h"
 #include "recent_files.h"
+#include "steady_report.h"
 #include "surface_effects.h"
 #include "validation_status.h"
 #include "versor/error.h"
@@ -373,6 +374,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     auto last_frame = std::chrono::steady_clock::now();
 
     uint64_t frame_count = 0;
+    versor::view::SteadyReport steady_report(options.frames);
     auto first_frame = std::chrono::steady_clock::now();  // after the first frame's submission
     double frame_ms = 0.0;
     auto title_time = std::chrono::steady_clock::now();
@@ -713,6 +715,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
                     extent.height, draw_the_panel ? ", with the panel" : "");
       }
       ++frame_count;
+      steady_report.frame_done(frame_count);
       if (frame_count == 1) first_frame = std::chrono::steady_clock::now();
       if (options.frames != 0 && frame_count == options.frames)
         glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -756,6 +759,7 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
     if (frame_count > 1)
       std::printf("%.2f frames per second with %u frames in flight\n",
                   double(frame_count - 1) / seconds, in_flight);
+    steady_report.print();
   }
   return validation_report.exit_status();
 }

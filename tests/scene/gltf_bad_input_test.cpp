@@ -57,6 +57,7 @@ TEST(GltfBadInput, AssimpMalformedModelsAreRefusedWithTheReason) {
        "mesh 'TopRightMesh' primitive 0: material 4's base colour texture samples TEXCOORD_0, "
        "which the primitive does not have"},
       {"SchemaFailures/sceneWrongType.gltf", "/scene must be a non-negative integer"},
+      {"TestNoRootNode/NoScene.gltf", "\"scene\" is 0, but the file has no scenes"},
       {"wrongTypes/badArray.gltf", "/meshes/0/primitives is an object, expected an array"},
       {"wrongTypes/badExtension.gltf", "KHR_texture_transform is a string, expected an object"},
       {"wrongTypes/badNumber.gltf",

@@ -1,14 +1,11 @@
 #include "soak.h"
 
-#include <malloc.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "process_memory.h"
 #include "versor/error.h"
 #include "versor/renderer.h"
 #include "versor/scene/default_scene.h"
@@ -17,15 +14,7 @@ namespace versor::bench {
 
 namespace {
 
-// Resident set size in bytes, from /proc/self/statm, after handing freed heap back to the system
-// (what is still resident then is what is still in use).
-size_t resident_bytes() {
-  ::malloc_trim(0);
-  std::ifstream statm("/proc/self/statm");
-  size_t pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * size_t(::sysconf(_SC_PAGESIZE));
-}
+using cli::resident_bytes;
 
 // How far resident memory may stray from its level: driver caches and allocator arenas move it
 // by a few MiB from cycle to cycle; a leak of one model's data per cycle is tens of MiB.

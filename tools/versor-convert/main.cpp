@@ -231,8 +231,9 @@ int main(int argc, char** argv) {
         "%s: %zu primitives, %zu -> %zu vertices (%+.2f%%), %zu -> %zu faces (%+.3f%%), %zu odd "
         "triangles, %.0f triangles/s\n",
         input.c_str(), report.primitives.size(), vertices_in, vertices_out,
-        100.0 * (double(vertices_out) / double(vertices_in) - 1.0), faces_in, faces_out,
-        100.0 * (double(faces_out) / double(faces_in) - 1.0), odd, double(faces_in) / seconds);
+        vertices_in ? 100.0 * (double(vertices_out) / double(vertices_in) - 1.0) : 0.0, faces_in,
+        faces_out, faces_in ? 100.0 * (double(faces_out) / double(faces_in) - 1.0) : 0.0, odd,
+        double(faces_in) / seconds);
     const double compact_average =
         vertices_out ? double(compact_bytes) / double(vertices_out) : 0.0;
     const double float_average = vertices_out ? double(float_bytes) / double(vertices_out) : 0.0;

@@ -4,6 +4,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <memory>
 #include <optional>
 
 #include "versor/gpu/buffer.h"
@@ -34,7 +35,12 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  VkExtent2D extent() const { return extent_; }
+  VkExtent2D extent() const { return targets_->extent; }
+
+  // Makes the targets `extent` large, keeping the passes and their pipelines (a new
+  // OffscreenRenderer would build them, and the driver compile their shaders, again). Throws
+  // versor::Error when the device cannot make targets of that size; the old ones then stay.
+  void resize(VkExtent2D extent);
 
   // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
   // sRGB-encoded. Fills `timing` when given.
@@ -44,13 +50,19 @@ class OffscreenRenderer {
                         const ViewOptions& view = {});
 
  private:
+  // What depends on the size.
+  struct Targets {
+    Targets(gpu::Context& context, VkExtent2D extent);
+    VkExtent2D extent;
+    gpu::Image color;
+    gpu::Image depth;
+    GBuffer gbuffer;
+    DepthPyramid pyramid;
+    gpu::Buffer readback;
+  };
+
   gpu::Context& context_;
-  VkExtent2D extent_;
-  gpu::Image color_;
-  gpu::Image depth_;
-  GBuffer gbuffer_;
-  DepthPyramid pyramid_;
-  gpu::Buffer readback_;
+  std::unique_ptr<Targets> targets_;
   ScenePasses passes_;
   gpu::Timestamps timestamps_;
 };
