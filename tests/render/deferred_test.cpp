@@ -249,7 +249,11 @@ Scene keep_triangles(Scene scene, bool marked) {
 }
 
 TEST_F(DeferredTest, InterpolatedQuaternionsNeedTheHemispherePreprocessing) {
-  const Scene scene = make_default_scene();
+  // Without the rig's shadow: the forward pass's shadow lookups offset along the normal of the
+  // interpolated frame, so that with shadows forward needs the preprocessing too, and could
+  // not be the sign-blind oracle below.
+  Scene scene = make_default_scene();
+  scene.light.casts_shadows = false;
   ASSERT_EQ(marked_triangles(scene), 0u);  // the procedural meshes come consistent
   const Scene scrambled = with_random_signs(scene);
   Scene fixed = scrambled;

@@ -142,6 +142,9 @@ SymmetryResult render_symmetry(gpu::Context& context, bool force_right_handed) {
   }
   scene.camera.camera_to_world = look_at(vec3(4, 0, 0), vec3(0));
   scene.light.direction_to_light = glm::normalize(vec3(0.5f, 0.8f, 0.0f));
+  // No shadow: the shadow map's texel grid is not symmetric about the mirror plane, so the
+  // sphere's self-shadow edge aliases differently on its two halves (0.33% of the pixels).
+  scene.light.casts_shadows = false;
   GpuScene gpu_scene(context, scene);
   OffscreenRenderer renderer(context, {256, 256});
   gpu::RgbaImage image = renderer.render(gpu_scene, scene);

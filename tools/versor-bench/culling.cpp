@@ -30,6 +30,7 @@ Times frame_times(render::OffscreenRenderer& renderer, render::GpuScene& gpu, co
     renderer.render(gpu, scene, &t, render::TangentPath::quat, render::LightingPath::forward, {},
                     view);
     if (f < 0) continue;
+    note_frame(t);
     g.push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
     r.push_back(t.record_ms);
   }

@@ -299,6 +299,7 @@ int main(int argc, char** argv) {
     versor::gpu::Context context(context_options);
     // A benchmark's status, or the validation layer's when it reported anything.
     const auto finish = [&](int status) {
+      versor::bench::print_wall_against_gpu();
       const int validation = versor::cli::validation_exit_status(context);
       return status != 0 ? status : validation;
     };
@@ -349,11 +350,14 @@ int main(int argc, char** argv) {
              count == 1 ? base.scene : lit_by_ring(base.scene, count)});
       }
     }
-    std::printf("frame time at %ux%u on %s, median of %d frames each, pipelines alternating\n\n",
+    std::printf(
+        "frame time at %ux%u on %s, median of %d frames each, pipelines alternating; wall: "
+        "submit to finish\n\n",
                 width, height, context.device_description().c_str(), frames);
     std::printf(
-        "| scene | vertices | quaternion (ms) | reference TBN (ms) | quaternion / TBN "
-        "|\n|---|---|---|---|---|\n");
+        "| scene | vertices | quaternion GPU (ms) | reference TBN GPU (ms) | quaternion / TBN "
+        "| quaternion wall (ms) | TBN wall (ms) | wall / GPU |\n"
+        "|---|---|---|---|---|---|---|---|\n");
     versor::render::OffscreenRenderer renderer(context, {width, height});
     for (Entry& e : entries) {
       size_t vertices = 0;
@@ -361,8 +365,9 @@ int main(int argc, char** argv) {
         vertices += e.scene.meshes[instance.mesh].vertex_count();
       const versor::bench::FrameTimes t =
           versor::bench::measure_frames(renderer, context, e.scene, frames);
-      std::printf("| %s | %zu | %.2f | %.2f | %.3f |\n", e.name.c_str(), vertices, t.quat, t.tbn,
-                  t.quat / t.tbn);
+      std::printf("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %.2f | %.2f |\n", e.name.c_str(),
+                  vertices, t.quat, t.tbn, t.quat / t.tbn, t.quat_wall, t.tbn_wall,
+                  (t.quat_wall + t.tbn_wall) / (t.quat + t.tbn));
     }
     std::printf(
         "\nvertex bytes read per vertex by the vertex stage (with TEXCOORD_0):\n"

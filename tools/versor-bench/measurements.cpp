@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
@@ -46,23 +47,50 @@ double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene
                 const render::Overlay& overlay, const render::ViewOptions& view) {
   render::FrameTiming t;
   renderer.render(gpu_scene, scene, &t, kind, path, overlay, view);
+  note_frame(t);
   return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
+}
+
+MeasuredFrames& measured_frames() {
+  static MeasuredFrames frames;
+  return frames;
+}
+
+void note_frame(const render::FrameTiming& timing) {
+  if (timing.gpu_ms <= 0.0) return;  // no timestamps: nothing to set the wall time against
+  measured_frames().gpu_ms.push_back(timing.gpu_ms);
+  measured_frames().wall_ms.push_back(timing.cpu_ms);
+}
+
+void print_wall_against_gpu() {
+  const MeasuredFrames& f = measured_frames();
+  if (f.gpu_ms.empty()) return;
+  std::vector<double> ratios;
+  for (size_t i = 0; i < f.gpu_ms.size(); ++i) ratios.push_back(f.wall_ms[i] / f.gpu_ms[i]);
+  const double worst = *std::max_element(ratios.begin(), ratios.end());
+  std::printf(
+      "\nwall time (submit to finish) against GPU time over the %zu frames measured: median "
+      "%.2f ms against %.2f ms, wall / GPU median %.3f, largest %.3f\n",
+      f.gpu_ms.size(), median(f.wall_ms), median(f.gpu_ms), median(ratios), worst);
 }
 
 FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
                           const Scene& scene, int frames) {
   render::GpuScene gpu_scene(context, scene);
-  std::vector<double> quat, tbn;
+  std::vector<double> quat, tbn, quat_wall, tbn_wall;
   for (int f = -2; f < frames; ++f) {  // two warm-up frames each
-    const double q = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
-                              render::LightingPath::forward);
-    const double t = frame_ms(renderer, gpu_scene, scene, render::TangentPath::tbn,
-                              render::LightingPath::forward);
+    render::FrameTiming q, t;
+    renderer.render(gpu_scene, scene, &q, render::TangentPath::quat, render::LightingPath::forward);
+    renderer.render(gpu_scene, scene, &t, render::TangentPath::tbn, render::LightingPath::forward);
     if (f < 0) continue;
-    quat.push_back(q);
-    tbn.push_back(t);
+    note_frame(q);
+    note_frame(t);
+    quat.push_back(q.gpu_ms > 0 ? q.gpu_ms : q.cpu_ms);
+    tbn.push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
+    quat_wall.push_back(q.cpu_ms);
+    tbn_wall.push_back(t.cpu_ms);
   }
-  return {median(quat), median(tbn)};
+  return {median(quat), median(tbn), median(quat_wall), median(tbn_wall)};
 }
 
 LightTimes measure_lights(render::OffscreenRenderer& renderer, gpu::Context& context,

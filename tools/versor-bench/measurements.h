@@ -22,6 +22,17 @@ double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene
                 const Scene& scene, render::TangentPath kind, render::LightingPath path,
                 const render::Overlay& overlay = {}, const render::ViewOptions& view = {});
 
+// Every frame frame_ms and measure_frames measured in this run, as GPU time and wall time from
+// submit to finish: each frame benchmark ends with print_wall_against_gpu(), so that work the
+// timestamps do not see (driver compiles, submission, waiting) shows beside the GPU time.
+struct MeasuredFrames {
+  std::vector<double> gpu_ms, wall_ms;
+};
+MeasuredFrames& measured_frames();
+void note_frame(const render::FrameTiming& timing);
+// Prints the medians of both and of their ratio over the frames noted (nothing if none).
+void print_wall_against_gpu();
+
 // GPU time of one recording, by timestamps (0 when the queue has none).
 class GpuTimer {
  public:
@@ -38,8 +49,11 @@ class GpuTimer {
 
 // Median GPU frame time (CPU time where the queue has no timestamps) of `scene` through the
 // quaternion and the reference forward pipelines, frames alternating, after two warm-up frames.
+// With each the median wall time from submit to finish (what the CPU waits for), beside the GPU
+// time the timestamps give: a gap between them is work the timestamps do not see.
 struct FrameTimes {
   double quat = 0.0, tbn = 0.0;
+  double quat_wall = 0.0, tbn_wall = 0.0;
 };
 FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
                           const Scene& scene, int frames);
