@@ -125,6 +125,8 @@ void main() {
       bool shows = keep && !hidden(centre, radius);
       keep = shows && visible[i] == 0u;  // what the early phase drew is drawn
       visible[i] = shows ? 1u : 0u;
+    } else if (mode == VERSOR_CULL_FIRST) {
+      visible[i] = keep ? 1u : 0u;
     }
   }
   if (!keep) return;

@@ -86,7 +86,7 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
       to_gpu(view_to_world), projection,
       glm::uvec4(b.candidates(), b.first_command(view), b.first_count(view), 0u),
       glm::uvec4(p.extent().width, p.extent().height, p.levels(),
-                 pyramid ? mode : VERSOR_CULL_FRUSTUM),
+                 pyramid || mode == VERSOR_CULL_FIRST ? mode : VERSOR_CULL_FRUSTUM),
       vec4(projection.y * 0.5f * float(target_height), scene.view_options().lod_error_pixels, 0.0f,
            0.0f)};
   vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);

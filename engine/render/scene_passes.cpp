@@ -102,9 +102,14 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
     record_camera_culling(cmd, scene, t);
     if (scene.culling()) mark("culling");
   };
+  // The camera's visibility is written in this frame for the next (VERSOR_CULL_FIRST or _LATE).
+  const auto note_visibility = [&] {
+    if (occlusion_wanted(scene, t)) scene.batches().note_camera_visibility();
+  };
   if (path == LightingPath::forward) {
     prepare();
-    return record_forward(cmd, scene, t, kind, overlay, timestamps);
+    record_forward(cmd, scene, t, kind, overlay, timestamps);
+    return note_visibility();
   }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
   if (t.gbuffer->extent().width != t.extent.width ||
@@ -119,9 +124,14 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   }
   prepare();
   record_deferred(cmd, scene, t, kind, overlay, timestamps);
+  note_visibility();
 }
 
 bool ScenePasses::occludes(const GpuScene& scene, const FrameTargets& t) {
+  return occlusion_wanted(scene, t) && scene.batches().camera_visibility_known();
+}
+
+bool ScenePasses::occlusion_wanted(const GpuScene& scene, const FrameTargets& t) {
   return scene.culling() && scene.view_options().occlusion &&
          scene.batches().candidates() >= scene.view_options().occlusion_min_copies && t.pyramid &&
          t.pyramid->extent().width == t.extent.width &&
@@ -132,9 +142,14 @@ void ScenePasses::record_camera_culling(VkCommandBuffer cmd, const GpuScene& sce
                                         const FrameTargets& t) const {
   if (!scene.culling()) return;
   const bool occlusion = occludes(scene, t);
+  // A first frame has no earlier depth to test against: it costs what frustum culling costs,
+  // and what it keeps is what the next frame's early phase draws.
+  const bool first = !occlusion && occlusion_wanted(scene, t);
   culling_.record(cmd, scene, DrawBatches::kCameraView, scene.camera_to_world(),
                   scene.camera_projection(), t.extent.height,
-                  occlusion ? VERSOR_CULL_EARLY : VERSOR_CULL_FRUSTUM,
+                  occlusion ? VERSOR_CULL_EARLY
+                  : first   ? VERSOR_CULL_FIRST
+                            : VERSOR_CULL_FRUSTUM,
                   occlusion ? t.pyramid : nullptr);
   if (!occlusion) culling_.clear(cmd, scene, DrawBatches::kCameraLateView);
 }

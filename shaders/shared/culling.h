@@ -31,6 +31,9 @@
 #define VERSOR_CULL_LATE \
   2u  // test what is in the view against the pyramid; note what is
       // visible; keep what is visible and was not kept early
+#define VERSOR_CULL_FIRST \
+  3u  // the camera's first frame (nothing seen before it to occlude with): keep
+      // what is in the view and note it as visible, for the next frame's early phase
 #define VERSOR_CULL_GROUP 64
 #define VERSOR_CULL_COMMAND_WORDS \
   5  // indexCount, instanceCount, firstIndex, vertexOffset, firstInstance
@@ -58,7 +61,7 @@ struct GpuCullView {
   // z: the view's first count, w: 0
   uvec4 counts;
   // x, y: the depth target's size in pixels, z: the pyramid's levels, w: VERSOR_CULL_FRUSTUM,
-  // _EARLY or _LATE
+  // _EARLY, _LATE or _FIRST
   uvec4 occlusion;
   // x: pixels per unit at distance 1 (the projection's y number times half the target's height),
   // y: the largest error in pixels a coarser level may show (0: always the finest), zw: 0

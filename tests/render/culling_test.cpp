@@ -232,5 +232,59 @@ TEST_F(CullingTest, CopiesBehindAWallAreCulledAndThePictureStaysTheUnculledOne) 
   EXPECT_GT(hidden_most, grid.instances.size() / 4) << "the wall hides little";
 }
 
+bool has_pass(const FrameTiming& timing, const char* name) {
+  for (const gpu::TimedSpan& span : timing.passes)
+    if (span.name == name) return true;
+  return false;
+}
+
+// A scene's first frame has no earlier depth to test against: it culls against the frustum alone
+// (no pyramid, no late phase: what frustum culling costs), and notes what it kept as seen. The
+// second frame's early phase draws that, builds the pyramid and notes what it really sees; from
+// the third frame on, hidden copies are left out.
+TEST_F(CullingTest, TheFirstFrameCullsAgainstTheFrustumAloneAndOcclusionStartsWithTheSecond) {
+  Scene grid = walled_grid();
+  const Bounds box = world_bounds(grid);
+  const float depth = box.max.z - box.min.z;
+  const float x = box.min.x + (box.max.x - box.min.x) * 0.45f;
+  const vec3 eye(x, grid.instances.back().node_to_world.position.y * 0.6f, box.max.z + 0.35f * depth);
+  grid.camera.camera_to_world = look_at(eye, vec3(x * 0.5f, eye.y * 0.5f, box.min.z));
+  grid.camera.near_plane = 0.01f * depth;
+  for (LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
+    SCOPED_TRACE(to_string(path));
+    GpuScene gpu_scene(context(), grid);
+    OffscreenRenderer renderer(context(), kSize);
+    ViewOptions occluding, frustum_only, unculled;
+    occluding.occlusion_min_copies = 0;
+    frustum_only.occlusion = false;
+    unculled.culling = false;
+    // Neither of these writes the camera's visibility: the next frame is still the first.
+    const auto all = renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, unculled);
+    renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, frustum_only);
+    const uint32_t in_view = kept_by_gpu(context(), gpu_scene);
+    FrameTiming first, second;
+    const auto first_image =
+        renderer.render(gpu_scene, grid, &first, TangentPath::quat, path, {}, occluding);
+    const uint32_t first_drawn = drawn_by_camera(context(), gpu_scene);
+    const auto second_image =
+        renderer.render(gpu_scene, grid, &second, TangentPath::quat, path, {}, occluding);
+    const uint32_t second_drawn = drawn_by_camera(context(), gpu_scene);
+    const auto third_image =
+        renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, occluding);
+    const uint32_t third_drawn = drawn_by_camera(context(), gpu_scene);
+    std::printf("%s: %u in view; the first frame drew %u, the second %u, the third %u\n",
+                to_string(path).c_str(), in_view, first_drawn, second_drawn, third_drawn);
+    EXPECT_FALSE(has_pass(first, "occlusion culling")) << "the first frame built a pyramid";
+    EXPECT_EQ(first_drawn, in_view) << "the first frame is frustum culling";
+    EXPECT_TRUE(has_pass(second, "occlusion culling")) << "the second frame did not occlude";
+    EXPECT_EQ(second_drawn, in_view) << "the second frame draws what the first saw";
+    EXPECT_LT(third_drawn, in_view) << "the wall hid nothing in the third frame";
+    size_t differing = 0;
+    EXPECT_TRUE(same_pixels(first_image, all, &differing)) << differing << " pixels, first frame";
+    EXPECT_TRUE(same_pixels(second_image, all, &differing)) << differing << " pixels, second frame";
+    EXPECT_TRUE(same_pixels(third_image, all, &differing)) << differing << " pixels, third frame";
+  }
+}
+
 }  // namespace
 }  // namespace versor::render

@@ -55,6 +55,12 @@ class DrawBatches {
   std::vector<uint32_t> read_counts(gpu::Context& context, uint32_t view) const;
   // Per candidate, 1 when the camera's late phase found it visible (kept from frame to frame).
   const gpu::Buffer& visibility() const { return visibility_; }
+  // Whether a frame recorded before has written the camera's visibility (VERSOR_CULL_FIRST or
+  // _LATE), so that occlusion culling has something to start from. Noted when the frame is
+  // recorded: a recorded frame that never runs leaves the bits zero, which costs that frame's
+  // early phase its draws but not the picture (the late phase draws what shows).
+  bool camera_visibility_known() const { return camera_visibility_known_; }
+  void note_camera_visibility() const { camera_visibility_known_ = true; }
   // Where view `view`'s commands and counts start, in commands and in counts (not bytes).
   uint32_t first_command(uint32_t view) const { return view * command_capacity_; }
   uint32_t first_count(uint32_t view) const { return view * uint32_t(batches_.size()); }
@@ -64,6 +70,7 @@ class DrawBatches {
   uint32_t candidate_count_ = 0;
   uint32_t command_capacity_ = 0;  // commands per view: every batch's candidates
   gpu::Buffer candidates_, batch_table_, commands_, counts_, visibility_;
+  mutable bool camera_visibility_known_ = false;  // state of the recording, not of the scene
 };
 
 }  // namespace versor::render

@@ -78,6 +78,10 @@ class ScenePasses {
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
                        TangentPath kind, const Overlay& overlay, gpu::Timestamps* timestamps) const;
   // Whether this frame culls the camera's view in two occlusion phases.
+  // Whether the scene and target are ones to cull by occlusion (culling on, occlusion asked for,
+  // enough copies, a pyramid of the target's size), and whether this frame does: from the
+  // second frame on, when there is an earlier frame's view to start from.
+  static bool occlusion_wanted(const GpuScene& scene, const FrameTargets& targets);
   static bool occludes(const GpuScene& scene, const FrameTargets& targets);
   // The camera's culling before its draws: against the frustum, or the early occlusion phase.
   void record_camera_culling(VkCommandBuffer cmd, const GpuScene& scene,
