@@ -1,7 +1,7 @@
 # Every shader of the engine and the tests; each is compiled to build/shaders/<name>.spv and
-# validated with spirv-val (cmake/VersorShaders.cmake). The forward pass also exists with one
-# light slot (forward_1light.*.spv): fewer interpolated vectors when the scene has one light; and
-# as forward_many.frag for more lights than VERSOR_FORWARD_MAX_LIGHTS.
+# validated with spirv-val (cmake/VersorShaders.cmake). The forward pass is forward.*.glsl for one
+# light (its vectors brought into tangent space per vertex) and surface_frame.vert with
+# forward_many.frag for more (the frame interpolated, the lights shaded in world space).
 versor_compile_shaders(versor_shaders
   forward.vert.glsl
   forward.frag.glsl
@@ -45,5 +45,4 @@ versor_compile_shaders(versor_shaders
   background.frag.glsl
   shadow.vert.glsl
   shadow.frag.glsl
-  shadow_tbn.vert.glsl
-  VARIANT 1light VERSOR_FORWARD_LIGHT_SLOTS=1 forward.vert.glsl forward.frag.glsl)
+  shadow_tbn.vert.glsl)

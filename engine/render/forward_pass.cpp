@@ -8,19 +8,11 @@ namespace versor::render {
 
 ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
     : context_(context),
-      vertex_(context, "forward.vert"),
-      fragment_(context, "forward.frag"),
-      vertex_1light_(context, "forward_1light.vert"),
-      fragment_1light_(context, "forward_1light.frag"),
+      vertex_1light_(context, "forward.vert"),
+      fragment_1light_(context, "forward.frag"),
       vertex_many_(context, "surface_frame.vert"),
       fragment_many_(context, "forward_many.frag"),
       layout_(make_quat_draw_layout(context)),
-      culled_(
-          context, layout_,
-          mesh_pipeline_desc(vertex_, fragment_, {color_format}, kDepthFormat, false, "forward")),
-      double_sided_(
-          context, layout_,
-          mesh_pipeline_desc(vertex_, fragment_, {color_format}, kDepthFormat, true, "forward")),
       culled_1light_(context, layout_,
                      mesh_pipeline_desc(vertex_1light_, fragment_1light_, {color_format},
                                         kDepthFormat, false, "forward, one light")),
@@ -37,11 +29,9 @@ ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
                          uint32_t view) const {
   const uint32_t lights = scene.light_count();
-  const bool one = lights <= 1, many = lights > VERSOR_FORWARD_MAX_LIGHTS;
-  const ShadowedPipeline& culled = one ? culled_1light_ : many ? culled_many_ : culled_;
-  const ShadowedPipeline& double_sided = one    ? double_sided_1light_
-                                         : many ? double_sided_many_
-                                                : double_sided_;
+  const bool one = lights <= 1;
+  const ShadowedPipeline& culled = one ? culled_1light_ : culled_many_;
+  const ShadowedPipeline& double_sided = one ? double_sided_1light_ : double_sided_many_;
   record_draws(context_, cmd, scene, extent, view, layout_, culled.handle(scene),
                double_sided.handle(scene),
                [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {

@@ -33,10 +33,8 @@
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS2 (VERSOR_DRAW_BINDING_VERTICES + 11)  // uint[]
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS3 (VERSOR_DRAW_BINDING_VERTICES + 12)  // uint[]
 
-// Tangent-space light vectors a forward shader build interpolates: all of GpuView.lights, or 1 in
-// the forward_1light variant, chosen per frame by the scene's light count (fewer interpolants).
-#ifndef VERSOR_FORWARD_LIGHT_SLOTS
-#define VERSOR_FORWARD_LIGHT_SLOTS VERSOR_FORWARD_MAX_LIGHTS
-#endif
+// Tangent-space light vectors forward.*.glsl interpolates: the one light of a one-light scene
+// (scenes with more take forward_many.frag, which shades the light list in world space).
+#define VERSOR_FORWARD_LIGHT_SLOTS 1
 
 #endif

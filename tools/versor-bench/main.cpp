@@ -356,6 +356,7 @@ int main(int argc, char** argv) {
                 width, height, context.device_description().c_str(), frames);
     std::printf(
         "| scene | vertices | quaternion GPU (ms) | reference TBN GPU (ms) | quaternion / TBN "
+        "(median of frame pairs) "
         "| quaternion wall (ms) | TBN wall (ms) | wall / GPU |\n"
         "|---|---|---|---|---|---|---|---|\n");
     versor::render::OffscreenRenderer renderer(context, {width, height});
@@ -366,7 +367,7 @@ int main(int argc, char** argv) {
       const versor::bench::FrameTimes t =
           versor::bench::measure_frames(renderer, context, e.scene, frames);
       std::printf("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %.2f | %.2f |\n", e.name.c_str(),
-                  vertices, t.quat, t.tbn, t.quat / t.tbn, t.quat_wall, t.tbn_wall,
+                  vertices, t.quat, t.tbn, t.ratio, t.quat_wall, t.tbn_wall,
                   (t.quat_wall + t.tbn_wall) / (t.quat + t.tbn));
     }
     std::printf(

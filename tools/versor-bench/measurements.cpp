@@ -77,7 +77,7 @@ void print_wall_against_gpu() {
 FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
                           const Scene& scene, int frames) {
   render::GpuScene gpu_scene(context, scene);
-  std::vector<double> quat, tbn, quat_wall, tbn_wall;
+  std::vector<double> quat, tbn, quat_wall, tbn_wall, ratios;
   for (int f = -2; f < frames; ++f) {  // two warm-up frames each
     render::FrameTiming q, t;
     renderer.render(gpu_scene, scene, &q, render::TangentPath::quat, render::LightingPath::forward);
@@ -89,8 +89,9 @@ FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& con
     tbn.push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
     quat_wall.push_back(q.cpu_ms);
     tbn_wall.push_back(t.cpu_ms);
+    ratios.push_back(quat.back() / tbn.back());
   }
-  return {median(quat), median(tbn), median(quat_wall), median(tbn_wall)};
+  return {median(quat), median(tbn), median(quat_wall), median(tbn_wall), median(ratios)};
 }
 
 LightTimes measure_lights(render::OffscreenRenderer& renderer, gpu::Context& context,

@@ -51,9 +51,12 @@ class GpuTimer {
 // quaternion and the reference forward pipelines, frames alternating, after two warm-up frames.
 // With each the median wall time from submit to finish (what the CPU waits for), beside the GPU
 // time the timestamps give: a gap between them is work the timestamps do not see.
+// `ratio` is the median over the frame pairs of quat / tbn: each pair is drawn back to back, so
+// that a machine that speeds up or slows down during the run moves both alike.
 struct FrameTimes {
   double quat = 0.0, tbn = 0.0;
   double quat_wall = 0.0, tbn_wall = 0.0;
+  double ratio = 0.0;
 };
 FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
                           const Scene& scene, int frames);

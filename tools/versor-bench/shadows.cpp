@@ -1,6 +1,8 @@
 #include "shadows.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,54 @@ OnOff measure(gpu::Context& context, render::OffscreenRenderer& renderer, const 
           gpu.shadows().plan().lights_over_budget};
 }
 
+// Each pass's median GPU time over `frames` frames of `scene` with shadows off and on, forward
+// and deferred (the timestamps ScenePasses marks): where a shadowed frame's time goes.
+void print_passes(render::OffscreenRenderer& renderer, gpu::Context& context, const Scene& scene,
+                  int frames) {
+  render::GpuSceneOptions options;
+  options.shadows.enabled = true;
+  render::GpuScene gpu(context, scene, nullptr, options);
+  std::printf(
+      "\nwhere the time goes: the default scene, median GPU time per pass of %d frames\n\n"
+      "| pass | forward, off (ms) | forward, on (ms) | deferred, off (ms) | deferred, on (ms) "
+      "|\n|---|---|---|---|---|\n",
+      frames);
+  std::vector<std::string> names;  // in the order of the passes
+  std::map<std::string, std::vector<double>> times[4];
+  for (int f = -1; f < frames; ++f) {
+    int column = 0;
+    for (LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
+      for (bool shadows : {false, true}) {
+        render::ViewOptions view;
+        view.shadows = shadows;
+        render::FrameTiming t;
+        renderer.render(gpu, scene, &t, render::TangentPath::quat, path, {}, view);
+        if (f >= 0) {
+          for (const gpu::TimedSpan& span : t.passes) {
+            if (std::find(names.begin(), names.end(), span.name) == names.end())
+              names.push_back(span.name);
+            times[column][span.name].push_back(span.ms);
+          }
+          times[column]["frame"].push_back(t.gpu_ms);
+        }
+        ++column;
+      }
+    }
+  }
+  names.push_back("frame");
+  for (const std::string& name : names) {
+    std::printf("| %s |", name.c_str());
+    for (auto& column : times) {
+      const auto found = column.find(name);
+      if (found == column.end())
+        std::printf(" - |");
+      else
+        std::printf(" %.2f |", median(found->second));
+    }
+    std::printf("\n");
+  }
+}
+
 // The default scene lit by one light of `type` instead of its rig, aimed at the middle.
 Scene lit_by(LightType type) {
   Scene scene = make_default_scene();
@@ -92,6 +142,8 @@ int run_shadows(gpu::Context& context, VkExtent2D size, int frames) {
                 t.forward_off, t.forward_on, t.forward_on / t.forward_off, t.deferred_off,
                 t.deferred_on, t.deferred_on / t.deferred_off);
   }
+
+  print_passes(renderer, context, make_default_scene(), frames);
 
   {
     render::GpuSceneOptions options;

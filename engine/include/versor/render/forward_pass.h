@@ -1,6 +1,9 @@
-// The forward Phong pass over a GpuScene (shaders/forward.*.glsl): light vectors brought into
-// tangent space per vertex for up to VERSOR_FORWARD_MAX_LIGHTS lights (a one-light build for one),
-// the interpolated frame and the whole light list per fragment for more (forward_many.frag.glsl).
+// The forward pass over a GpuScene: with one light, the light and view vectors brought into
+// tangent space per vertex (the chapter's direct Phong path, forward.*.glsl: nothing to rebuild
+// per fragment); with more, the interpolated frame brings the normal-map texel into world space
+// once per fragment and the whole light list is shaded there (forward_many.frag.glsl), which
+// costs less than one interpolated tangent-space vector per light from two lights on
+// (docs/PERFORMANCE.md).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -27,14 +30,11 @@ class ForwardPass {
 
  private:
   gpu::Context& context_;
-  gpu::ShaderModule vertex_, fragment_;                // all light slots
   gpu::ShaderModule vertex_1light_, fragment_1light_;  // one light slot
   gpu::ShaderModule vertex_many_, fragment_many_;      // the light list, per fragment
   gpu::PipelineLayout layout_;
-  ShadowedPipeline culled_;        // back faces culled
-  ShadowedPipeline double_sided_;  // glTF doubleSided materials
-  ShadowedPipeline culled_1light_;
-  ShadowedPipeline double_sided_1light_;
+  ShadowedPipeline culled_1light_;        // back faces culled
+  ShadowedPipeline double_sided_1light_;  // glTF doubleSided materials
   ShadowedPipeline culled_many_;
   ShadowedPipeline double_sided_many_;
 };
