@@ -24,19 +24,11 @@ vec4 shadow_clip(GpuShadowView s, vec3 world) {
 #endif
 }
 
-// The four atlas texels around p (in texels, from texel centres, kept within [lo, hi]) compared
-// with `reference`, weighted by where p lies among them.
-float bilinear_comparison(vec2 p, vec2 lo, vec2 hi, float size, float reference) {
-  vec2 q = clamp(p, lo, hi);
-  vec2 b = floor(q), f = q - b;
-  // Four single comparisons at the texel centres (lavapipe's gather of depth comparisons leaks
-  // memory on every invocation).
-  vec2 c = (b + 0.5) / size, d = vec2(1.0 / size);
-  float t00 = texture(shadow_atlas, vec3(c, reference));
-  float t10 = texture(shadow_atlas, vec3(c + vec2(d.x, 0.0), reference));
-  float t01 = texture(shadow_atlas, vec3(c + vec2(0.0, d.y), reference));
-  float t11 = texture(shadow_atlas, vec3(c + d, reference));
-  return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
+// The weights of one axis's three texels b0, b0 + 1, b0 + 2 in a bilinear comparison at q (in
+// texels, from texel centres), whose lower texel floor(q) is b0 + 0 or b0 + 1.
+vec3 bilinear_weights(float q, float b0) {
+  float b = floor(q), f = q - b;
+  return b == b0 ? vec3(1.0 - f, f, 0.0) : vec3(0.0, 1.0 - f, f);
 }
 
 // How lit `world` is in view `s` (1: fully): moved off the surface along unit normal n by
@@ -55,13 +47,26 @@ float shadow_in_view(GpuShadowView s, vec3 world, vec3 n, float offset) {
   vec2 p = (s.atlas_rect.xy + (ndc.xy * 0.5 + 0.5) * s.atlas_rect.zw) * size - 0.5;
   vec2 lo = s.atlas_rect.xy * size + 0.5, hi = (s.atlas_rect.xy + s.atlas_rect.zw) * size - 1.5;
   float reference = ndc.z + shadows.filtering.z;
-  // 3 x 3 texels: four bilinear comparisons half a texel either way, a tent filter over them;
-  // 2 x 2 (one bilinear comparison) with a spread of 0.
+  // 3 x 3 texels: four bilinear comparisons half a texel either way (each kept within [lo, hi]),
+  // a tent filter over them; 2 x 2 (one bilinear comparison) with a spread of 0. The four share
+  // the 3 x 3 texels from floor of the lower one, so each texel is compared once (9 comparisons,
+  // not 16) and weighted by the sum of its bilinear weights, which factor by axis. Single
+  // comparisons at texel centres: lavapipe has no linear filtering of depth, and its gather of
+  // depth comparisons leaks memory on every invocation.
   float spread = shadows.filtering.y > 1.5 ? 0.5 : 0.0;
-  return 0.25 * (bilinear_comparison(p + vec2(-spread, -spread), lo, hi, size, reference) +
-                 bilinear_comparison(p + vec2(spread, -spread), lo, hi, size, reference) +
-                 bilinear_comparison(p + vec2(-spread, spread), lo, hi, size, reference) +
-                 bilinear_comparison(p + vec2(spread, spread), lo, hi, size, reference));
+  vec2 q0 = clamp(p - spread, lo, hi), q1 = clamp(p + spread, lo, hi);
+  vec2 b0 = floor(q0);
+  vec3 wx = bilinear_weights(q0.x, b0.x) + bilinear_weights(q1.x, b0.x);
+  vec3 wy = bilinear_weights(q0.y, b0.y) + bilinear_weights(q1.y, b0.y);
+  vec2 c = (b0 + 0.5) / size, d = vec2(1.0 / size);
+  float lit = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    vec3 row = vec3(texture(shadow_atlas, vec3(c + vec2(0.0, d.y * float(j)), reference)),
+                    texture(shadow_atlas, vec3(c + vec2(d.x, d.y * float(j)), reference)),
+                    texture(shadow_atlas, vec3(c + vec2(2.0 * d.x, d.y * float(j)), reference)));
+    lit += wy[j] * dot(wx, row);
+  }
+  return 0.25 * lit;
 }
 
 // Lights from this index on have no shadow view. Lit passes loop over the lights before it and
