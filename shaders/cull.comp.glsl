@@ -10,6 +10,7 @@
 // of a mesh with levels of detail is drawn at the coarsest level that looks the same.
 
 #include "quat.glsl"
+#include "shared/camera.h"
 #include "shared/culling.h"
 #include "shared/depth_pyramid.h"
 
@@ -23,6 +24,8 @@ layout(std430, set = 0, binding = VERSOR_CULL_BINDING_COUNTS) buffer Counts { ui
 layout(std430, set = 0, binding = VERSOR_CULL_BINDING_VISIBILITY) buffer Visibility { uint visible[]; };
 layout(set = 0, binding = VERSOR_CULL_BINDING_PYRAMID) uniform sampler2D pyramid;
 layout(push_constant) uniform ViewBlock { GpuCullView view; };
+// The frame's view buffer starts with its camera (shared/view.h).
+layout(std430, set = 0, binding = VERSOR_CULL_BINDING_CAMERA) readonly buffer CameraBlock { GpuCamera camera; };
 
 bool sphere_in_view(vec3 world, float r) {
   vec3 c = trans_inv(world, view.view_to_world);
@@ -34,6 +37,47 @@ bool sphere_in_view(vec3 world, float r) {
   }
   return abs(c.x) * p.x - d <= r * sqrt(p.x * p.x + 1.0) && abs(c.y) * p.y - d <= r * sqrt(p.y * p.y + 1.0) &&
          d >= p.z - r;
+}
+
+// Whether a caster can shadow anything the camera sees: the sphere swept away from the light
+// (along the shadow view's axis for an orthographic view, a directional light's; away from its
+// position for a perspective one) is not wholly outside one of the camera's planes, and does not
+// move towards its inside. C++ twin: versor::shadow_reaches_view (view_culling.h).
+bool shadow_reaches_camera(vec3 world, float r) {
+  vec3 away;
+  if (orthographic(view.projection)) {
+    away = qrot(view.view_to_world.rotation, vec3(0.0, 0.0, -1.0));
+  } else {
+    vec3 a = world - view.view_to_world.position_scale.xyz;
+    float l = length(a);
+    if (l <= r) return true;  // around the light: it shadows every way
+    away = a / l;
+  }
+  vec3 c = trans_inv(world, camera.camera_to_world);
+  vec3 dir = qrot_inv(camera.camera_to_world.rotation, away);
+  vec4 p = camera.projection;
+  vec4 planes[6];  // inward unit normal, offset: signed distance dot(n, c) + offset
+  int count;
+  if (orthographic(p)) {
+    planes[0] = vec4(-1.0, 0.0, 0.0, 1.0 / p.x);
+    planes[1] = vec4(1.0, 0.0, 0.0, 1.0 / p.x);
+    planes[2] = vec4(0.0, -1.0, 0.0, 1.0 / p.y);
+    planes[3] = vec4(0.0, 1.0, 0.0, 1.0 / p.y);
+    planes[4] = vec4(0.0, 0.0, -1.0, -(p.w - 1.0) / p.z);
+    planes[5] = vec4(0.0, 0.0, 1.0, p.w / p.z);
+    count = 6;
+  } else {
+    float kx = inversesqrt(p.x * p.x + 1.0), ky = inversesqrt(p.y * p.y + 1.0);
+    planes[0] = vec4(-p.x * kx, 0.0, -kx, 0.0);
+    planes[1] = vec4(p.x * kx, 0.0, -kx, 0.0);
+    planes[2] = vec4(0.0, -p.y * ky, -ky, 0.0);
+    planes[3] = vec4(0.0, p.y * ky, -ky, 0.0);
+    planes[4] = vec4(0.0, 0.0, -1.0, -p.z);
+    count = 5;
+  }
+  for (int k = 0; k < count; ++k)
+    if (dot(planes[k].xyz, c) + planes[k].w < -r && dot(planes[k].xyz, dir) <= 0.0) return false;
+  return true;
 }
 
 // The pixel range [lo, hi] (inclusive, clamped to the target) that the view-space sphere (c, r)
@@ -121,6 +165,7 @@ void main() {
     vec3 centre = trans_for(c.sphere.xyz, node);
     float radius = c.sphere.w * node.position_scale.w;
     keep = sphere_in_view(centre, radius);
+    if (mode == VERSOR_CULL_CASTERS) keep = keep && shadow_reaches_camera(centre, radius);
     if (mode == VERSOR_CULL_LATE) {
       bool shows = keep && !hidden(centre, radius);
       keep = shows && visible[i] == 0u;  // what the early phase drew is drawn

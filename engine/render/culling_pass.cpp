@@ -23,7 +23,8 @@ CullingPass::CullingPass(gpu::Context& context)
                {VERSOR_CULL_BINDING_COMMANDS, kStorage, kCompute},
                {VERSOR_CULL_BINDING_COUNTS, kStorage, kCompute},
                {VERSOR_CULL_BINDING_VISIBILITY, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kCompute}},
+               {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kCompute},
+               {VERSOR_CULL_BINDING_CAMERA, kStorage, kCompute}},
               sizeof(shader::GpuCullView), kCompute),
       pipeline_(context, layout_, shader_, "culling"),
       stand_in_(context, {1, 1}) {
@@ -78,6 +79,7 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
       .buffer(VERSOR_CULL_BINDING_COMMANDS, kStorage, b.commands().handle())
       .buffer(VERSOR_CULL_BINDING_COUNTS, kStorage, b.counts().handle())
       .buffer(VERSOR_CULL_BINDING_VISIBILITY, kStorage, b.visibility().handle())
+      .buffer(VERSOR_CULL_BINDING_CAMERA, kStorage, scene.view().handle())
       .image(VERSOR_CULL_BINDING_PYRAMID, (pyramid ? *pyramid : stand_in_).image().view(),
              stand_in_.sampler(), VK_IMAGE_LAYOUT_GENERAL);
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
@@ -86,7 +88,9 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
       to_gpu(view_to_world), projection,
       glm::uvec4(b.candidates(), b.first_command(view), b.first_count(view), 0u),
       glm::uvec4(p.extent().width, p.extent().height, p.levels(),
-                 pyramid || mode == VERSOR_CULL_FIRST ? mode : VERSOR_CULL_FRUSTUM),
+                 pyramid || mode == VERSOR_CULL_FIRST || mode == VERSOR_CULL_CASTERS
+                     ? mode
+                     : VERSOR_CULL_FRUSTUM),
       vec4(projection.y * 0.5f * float(target_height), scene.view_options().lod_error_pixels, 0.0f,
            0.0f)};
   vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);

@@ -48,11 +48,13 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
   const ShadowPlan& plan = shadows.plan();
   if (plan.views.empty()) return;
   const gpu::Image& atlas = shadows.atlas();
-  // Each view's casters, culled before the rendering begins (compute cannot run inside it).
+  // Each view's casters, culled before the rendering begins (compute cannot run inside it): those
+  // in the view whose shadow can fall in the camera's view.
   if (scene.culling())
     for (uint32_t v = 0; v < plan.views.size(); ++v)
       culling_.record(cmd, scene, DrawBatches::shadow_view(v), plan.views[v].light_to_world,
-                      plan.views[v].projection, shadows.settings().tile_size);
+                      plan.views[v].projection, shadows.settings().tile_size,
+                      VERSOR_CULL_CASTERS);
   // The previous frame's lit passes read the atlas; its contents are not kept.
   gpu::transition_image(cmd, {atlas.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders | kDepthStages,

@@ -20,6 +20,47 @@ bool sphere_in_view(const Spatial& view_to_world, const vec4& projection, const 
          std::abs(c.y) * p.y - d <= r * std::sqrt(p.y * p.y + 1.0f) && d >= p.z - r;
 }
 
+bool shadow_reaches_view(const Spatial& view_to_world, const vec4& projection,
+                         const Spatial& camera_to_world, const vec4& camera_projection,
+                         const Sphere& caster) {
+  vec3 away;
+  if (projection.w > 0.0f) {
+    away = rotate(view_to_world.rotation, vec3(0.0f, 0.0f, -1.0f));
+  } else {
+    const vec3 a = caster.centre - view_to_world.position;
+    const float l = glm::length(a);
+    if (l <= caster.radius) return true;  // around the light: it shadows every way
+    away = a / l;
+  }
+  const vec3 c = camera_to_world.apply_inverse_point(caster.centre);
+  const vec3 dir = rotate(glm::conjugate(camera_to_world.rotation), away);
+  const vec4& p = camera_projection;
+  vec4 planes[6];  // inward unit normal, offset: signed distance dot(n, c) + offset
+  int count = 0;
+  if (p.w > 0.0f) {
+    planes[0] = vec4(-1.0f, 0.0f, 0.0f, 1.0f / p.x);
+    planes[1] = vec4(1.0f, 0.0f, 0.0f, 1.0f / p.x);
+    planes[2] = vec4(0.0f, -1.0f, 0.0f, 1.0f / p.y);
+    planes[3] = vec4(0.0f, 1.0f, 0.0f, 1.0f / p.y);
+    planes[4] = vec4(0.0f, 0.0f, -1.0f, -(p.w - 1.0f) / p.z);
+    planes[5] = vec4(0.0f, 0.0f, 1.0f, p.w / p.z);
+    count = 6;
+  } else {
+    const float kx = 1.0f / std::sqrt(p.x * p.x + 1.0f), ky = 1.0f / std::sqrt(p.y * p.y + 1.0f);
+    planes[0] = vec4(-p.x * kx, 0.0f, -kx, 0.0f);
+    planes[1] = vec4(p.x * kx, 0.0f, -kx, 0.0f);
+    planes[2] = vec4(0.0f, -p.y * ky, -ky, 0.0f);
+    planes[3] = vec4(0.0f, p.y * ky, -ky, 0.0f);
+    planes[4] = vec4(0.0f, 0.0f, -1.0f, -p.z);
+    count = 5;
+  }
+  for (int k = 0; k < count; ++k) {
+    const vec3 n(planes[k]);
+    if (glm::dot(n, c) + planes[k].w < -caster.radius && glm::dot(n, dir) <= 0.0f) return false;
+  }
+  return true;
+}
+
 size_t count_in_view(const Scene& scene, float aspect) {
   const vec4 projection = scene.camera.projection_parameters(aspect);
   size_t seen = 0;

@@ -473,7 +473,10 @@ int run_window(versor::Scene scene, const WindowOptions& options) {
         const ScriptStep& step = script[script_next++];
         std::printf("script line %d: %s %s\n", step.line, step.action.c_str(),
                     step.argument.c_str());
-        if (step.action == "key") on_key(window, step.key, 0, GLFW_PRESS, 0);
+        if (step.action == "key") {
+          on_key(window, step.key, 0, GLFW_PRESS, 0);
+          break;  // a frame sees the key (F12's screenshot, say) before the next step runs
+        }
         if (step.action == "panel") {
           panel_shown = step.argument == "on";
           panel_frames = 0;

@@ -24,6 +24,7 @@
 #define VERSOR_CULL_BINDING_VISIBILITY \
   5                                    // uint[]: per candidate, 1 when the camera saw it last frame
 #define VERSOR_CULL_BINDING_PYRAMID 6  // sampler2D: the depth pyramid (depth_pyramid.h)
+#define VERSOR_CULL_BINDING_CAMERA 7   // the frame's GpuView (its camera, for VERSOR_CULL_CASTERS)
 
 // What a run of the culling pass does (GpuCullView::occlusion.w).
 #define VERSOR_CULL_FRUSTUM 0u  // keep what is in the view
@@ -31,6 +32,8 @@
 #define VERSOR_CULL_LATE \
   2u  // test what is in the view against the pyramid; note what is
       // visible; keep what is visible and was not kept early
+#define VERSOR_CULL_CASTERS \
+  4u  // a shadow view: keep what is in the view and whose shadow can fall in the camera's view
 #define VERSOR_CULL_FIRST \
   3u  // the camera's first frame (nothing seen before it to occlude with): keep
       // what is in the view and note it as visible, for the next frame's early phase
@@ -61,7 +64,7 @@ struct GpuCullView {
   // z: the view's first count, w: 0
   uvec4 counts;
   // x, y: the depth target's size in pixels, z: the pyramid's levels, w: VERSOR_CULL_FRUSTUM,
-  // _EARLY, _LATE or _FIRST
+  // _EARLY, _LATE, _FIRST or _CASTERS
   uvec4 occlusion;
   // x: pixels per unit at distance 1 (the projection's y number times half the target's height),
   // y: the largest error in pixels a coarser level may show (0: always the finest), zw: 0

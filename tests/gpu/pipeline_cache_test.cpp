@@ -35,7 +35,8 @@ void make_a_pipeline(Context& context) {
        {VERSOR_CULL_BINDING_COMMANDS, storage, compute},
        {VERSOR_CULL_BINDING_COUNTS, storage, compute},
        {VERSOR_CULL_BINDING_VISIBILITY, storage, compute},
-       {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute}},
+       {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
+       {VERSOR_CULL_BINDING_CAMERA, storage, compute}},
       sizeof(shader::GpuCullView), compute);
   const Pipeline pipeline(context, layout, shader, "a cached pipeline");
 }

@@ -13,6 +13,7 @@
 #include <numeric>
 
 #include "gpu_test.h"
+#include "versor/geometry/bounding_sphere.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/offscreen_renderer.h"
@@ -127,6 +128,32 @@ TEST_F(CullingTest, ShadowViewsCullTheirOwnCasters) {
     for (const LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
       const auto a = renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path);
       ASSERT_FALSE(gpu_scene.shadows().plan().views.empty());
+      // Each view keeps the casters in it whose shadow can fall in the camera's view: the CPU's
+      // count (sphere_in_view, shadow_reaches_view), fewer than in the view from inside.
+      const vec4 camera = grid.camera.projection_parameters(float(kSize.width) / float(kSize.height));
+      const auto& views = gpu_scene.shadows().plan().views;
+      size_t in_views = 0, reaching = 0;
+      for (uint32_t v = 0; v < views.size(); ++v) {
+        size_t expected = 0;
+        for (const Instance& instance : grid.instances) {
+          const Sphere mesh_sphere = bounding_sphere(grid.meshes[instance.mesh]);
+          for (size_t k = 0; k < instance.copy_count(); ++k) {
+            const Sphere s = moved(instance.copy_to_world(k), mesh_sphere);
+            if (!sphere_in_view(views[v].light_to_world, views[v].projection, s)) continue;
+            ++in_views;
+            if (!shadow_reaches_view(views[v].light_to_world, views[v].projection,
+                                     grid.camera.camera_to_world, camera, s))
+              continue;
+            ++expected;
+          }
+        }
+        reaching += expected;
+        EXPECT_EQ(kept_by_gpu(context(), gpu_scene, DrawBatches::shadow_view(v)), expected)
+            << (inside ? "inside" : "outside") << ", shadow view " << v;
+      }
+      if (inside) EXPECT_LT(reaching, in_views) << "no caster was too far from the camera's view";
+      std::printf("%s, %s: %zu casters in the shadow views, %zu of them reaching the view\n",
+                  inside ? "inside" : "outside", to_string(path).c_str(), in_views, reaching);
       const auto b =
           renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, unculled);
       size_t differing = 0;

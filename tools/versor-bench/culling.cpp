@@ -62,6 +62,41 @@ Scene visible_only(const Scene& grid, float aspect) {
 
 }  // namespace
 
+// A single frame, as a golden test or a screenshot draws it: the first of a new GpuScene, with
+// the default options (occlusion from 256 copies, shadows as asked), of the n x n grid seen from
+// inside and of a scene of just the copies in that view; the median of `runs` GPU times each.
+void print_first_frames(gpu::Context& context, render::OffscreenRenderer& renderer,
+                        const Scene& model, uint32_t n, float aspect, int runs) {
+  Scene grid = make_grid_scene(model, n);
+  view_grid_from_inside(grid);
+  const Scene visible = visible_only(grid, aspect);
+  std::printf(
+      "\nthe first frame of a %ux%u grid seen from inside (%zu copies, %zu in view) against the "
+      "first frame of the copies in view alone, default options, median GPU time of %d runs\n\n"
+      "| shadows | grid (ms) | in view only (ms) | grid / in view only |\n|---|---|---|---|\n",
+      n, n, grid.instances.size(), visible.instances.size(), runs);
+  for (const bool shadows : {false, true}) {
+    render::GpuSceneOptions options;
+    options.shadows.enabled = shadows;
+    render::ViewOptions view;
+    view.shadows = shadows;
+    std::vector<double> whole, part;
+    for (int r = -1; r < runs; ++r) {  // one run first, to make the pipelines
+      const Scene* scenes[] = {&grid, &visible};
+      for (const Scene* scene : scenes) {
+        render::GpuScene gpu(context, *scene, nullptr, options);
+        render::FrameTiming t;
+        renderer.render(gpu, *scene, &t, render::TangentPath::quat,
+                        render::LightingPath::forward, {}, view);
+        note_frame(t);
+        if (r >= 0) (scene == &grid ? whole : part).push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
+      }
+    }
+    std::printf("| %s | %.2f | %.2f | %.2f |\n", shadows ? "on" : "off", median(whole),
+                median(part), median(whole) / median(part));
+  }
+}
+
 int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
                 int frames, bool short_run) {
   const std::filesystem::path avocado = assets / "Avocado/Avocado.gltf";
@@ -139,6 +174,7 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
       std::fflush(stdout);  // a long run shows each row as it comes
     }
   }
+  print_first_frames(context, renderer, model, short_run ? 4 : 100, aspect, short_run ? 1 : 3);
   return 0;
 }
 

@@ -90,8 +90,9 @@ CesiumMan's skin (re-bake and steps) against the skinning alone.
 culling: grids of Avocado (else the default scene's sphere and torus) of 100, 1,024, 10,000
 and 100,489 instances, seen from inside (a part in view) and from outside (all in view), with
 culling on the GPU on (frustum and occlusion), frustum only and off: GPU frame time, the copies
-drawn, CPU recording time, and the inside frame against one that draws only the instances in view
-(--short: 16 instances).
+drawn, CPU recording time, and the inside frame against one that draws only the instances in view;
+then the first frame of a 100 x 100 grid from inside against that of its copies in view alone,
+shadows off and on (--short: 16 instances).
 
 soak: renders thousands of frames through the embedding API (versor::Renderer) while cycling
 models, sizes, pipelines and frame kinds, with failing loads and edits between models, and prints

@@ -17,6 +17,15 @@ namespace versor {
 // a sphere that touches the view volume is in it.
 bool sphere_in_view(const Spatial& view_to_world, const vec4& projection, const Sphere& world);
 
+// Whether a shadow caster (a sphere) in the shadow view (view_to_world, projection) can shadow
+// anything the camera sees: the sphere swept away from the light (along the view's axis for an
+// orthographic view, a directional light's; away from the view's position for a perspective
+// one) is not wholly outside one of the camera's planes while moving no closer to its inside.
+// Conservative, as sphere_in_view is.
+bool shadow_reaches_view(const Spatial& view_to_world, const vec4& projection,
+                         const Spatial& camera_to_world, const vec4& camera_projection,
+                         const Sphere& caster);
+
 // The drawn copies of the scene's opaque instances whose bounding spheres the scene's camera can
 // see at `aspect` (skinned and morphed instances count as seen: their vertices move away from the
 // mesh's sphere). What the culling pass keeps.
