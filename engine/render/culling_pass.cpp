@@ -88,9 +88,10 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
       to_gpu(view_to_world), projection,
       glm::uvec4(b.candidates(), b.first_command(view), b.first_count(view), 0u),
       glm::uvec4(p.extent().width, p.extent().height, p.levels(),
-                 pyramid || mode == VERSOR_CULL_FIRST || mode == VERSOR_CULL_CASTERS
-                     ? mode
-                     : VERSOR_CULL_FRUSTUM),
+                 // Without a pyramid the occlusion phases are frustum culling.
+                 !pyramid && (mode == VERSOR_CULL_EARLY || mode == VERSOR_CULL_LATE)
+                     ? VERSOR_CULL_FRUSTUM
+                     : mode),
       vec4(projection.y * 0.5f * float(target_height), scene.view_options().lod_error_pixels, 0.0f,
            0.0f)};
   vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);

@@ -126,7 +126,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
       .buffer(VERSOR_FORWARD_BINDING_UVS2, kStorage, or_compact(mesh.uvs2))
       .buffer(VERSOR_FORWARD_BINDING_UVS3, kStorage, or_compact(mesh.uvs3))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, or_compact(mesh.compact))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, mesh.compact_ranges.handle())
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle())
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS1, kStorage, or_compact(mesh.compact_uvs[0]))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS2, kStorage, or_compact(mesh.compact_uvs[1]))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS3, kStorage, or_compact(mesh.compact_uvs[2]));

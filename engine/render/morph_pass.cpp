@@ -30,7 +30,7 @@ MorphPass::MorphPass(gpu::Context& context)
                {VERSOR_MORPH_BINDING_OUT_NORMALS, kStorage, kCompute},
                {VERSOR_MORPH_BINDING_OUT_TANGENTS, kStorage, kCompute},
                {VERSOR_MORPH_BINDING_COMPACT, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCompute}},
+               {VERSOR_MORPH_BINDING_COMPACT_RANGES, kStorage, kCompute}},
               sizeof(shader::GpuMorphConstants), kCompute),
       pipeline_(context, layout_, shader_, "morph targets") {}
 
@@ -68,7 +68,7 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
         .buffer(VERSOR_MORPH_BINDING_OUT_NORMALS, kStorage, or_output(m.normals))
         .buffer(VERSOR_MORPH_BINDING_OUT_TANGENTS, kStorage, or_output(m.tangents))
         .buffer(VERSOR_MORPH_BINDING_COMPACT, kStorage, either(mesh.compact))
-        .buffer(VERSOR_MORPH_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, mesh.compact_ranges.handle());
+        .buffer(VERSOR_MORPH_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle());
     push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
     const uint32_t inputs =
         (compact ? VERSOR_MORPH_COMPACT_BASE : 0u) | (reference ? VERSOR_MORPH_REFERENCE : 0u);

@@ -30,7 +30,7 @@ SkinningPass::SkinningPass(gpu::Context& context)
                {VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, kCompute},
                {VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, kCompute},
                {VERSOR_SKIN_BINDING_COMPACT, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT_RANGES, kStorage, kCompute},
                {VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, kCompute},
                {VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, kCompute}},
               sizeof(shader::GpuSkinConstants), kCompute),
@@ -82,7 +82,7 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
         .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, (dq ? s.frames : s.lbs_normals).handle())
         .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, s.lbs_tangents.handle())
         .buffer(VERSOR_SKIN_BINDING_COMPACT, kStorage, either(mesh.compact))
-        .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, kStorage,
                 mesh.compact_ranges.handle())
         .buffer(VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, either(mesh.compact_joints))
         .buffer(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, either(mesh.compact_weights));
