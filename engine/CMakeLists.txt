@@ -76,6 +76,7 @@ set(VERSOR_GPU_SOURCES
     gpu/pipeline_cache.cpp
     gpu/readback.cpp
     gpu/texture.cpp
+    gpu/presenter.cpp
     gpu/swapchain.cpp)
 
 set(VERSOR_RENDER_SOURCES
@@ -112,6 +113,7 @@ set(VERSOR_RENDER_SOURCES
     render/blend_pass.cpp
     render/points_lines_pass.cpp
     render/scene_passes.cpp
+    render/render_targets.cpp
     render/offscreen_renderer.cpp
     render/renderer.cpp)
 

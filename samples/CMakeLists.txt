@@ -8,7 +8,7 @@ add_executable(versor-view versor-view/main.cpp versor-view/surface_effects.cpp
                            versor-view/viewer_panel.cpp versor-view/viewer_script.cpp
                            versor-view/window_screenshot.cpp versor-view/viewed_file.cpp
                            versor-view/file_loader.cpp versor-view/recent_files.cpp
-                           versor-view/steady_report.cpp)
+                           versor-view/steady_report.cpp versor-view/window_input.cpp)
 target_link_libraries(versor-view PRIVATE versor::engine versor_cli glfw PkgConfig::IMGUI)
 versor_set_warnings(versor-view)
 

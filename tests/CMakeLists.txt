@@ -139,15 +139,15 @@ function(versor_add_run name status regex)
 endfunction()
 
 versor_add_golden(default_scene --shadows on --scene default --size 320x240)
-versor_add_golden(default_scene_tbn --shadows on --scene default --size 320x240 --frame tbn)
+versor_add_golden(default_scene_tbn --shadows on --scene default --size 320x240 --tangents tbn)
 versor_add_golden(default_scene_deferred --shadows on --scene default --size 320x240 --pipeline deferred)
-versor_add_golden(default_scene_deferred_tbn --shadows on --scene default --size 320x240 --pipeline deferred --frame tbn)
+versor_add_golden(default_scene_deferred_tbn --shadows on --scene default --size 320x240 --pipeline deferred --tangents tbn)
 versor_add_golden(lights64_deferred --shadows on --scene lights64 --size 320x240 --pipeline deferred)
 versor_add_golden(lights64_forward --shadows on --scene lights64 --size 320x240)
 # The twisting tube at the height of its twist: dual quaternions keep its girth, linear blending
 # (the reference pipeline) pinches it.
 versor_add_golden(tube_quat --shadows on --scene tube --size 320x240 --time 2.0)
-versor_add_golden(tube_tbn --shadows on --scene tube --size 320x240 --time 2.0 --frame tbn)
+versor_add_golden(tube_tbn --shadows on --scene tube --size 320x240 --time 2.0 --tangents tbn)
 # Particles streaming off the torus, 1.5 s after they started (docs/particles-and-fur.md).
 versor_add_golden(particles_torus --shadows on --scene default --size 320x240 --particles --time 1.5)
 versor_add_golden(particles_torus_deferred --shadows on --scene default --size 320x240 --particles --time 1.5 --pipeline deferred)
@@ -186,7 +186,7 @@ set(VERSOR_GOLDEN_MODELS
 foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
   get_filename_component(stem ${model} NAME_WE)
   foreach(frame quat tbn)
-    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --shadows off --frame ${frame}
+    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --shadows off --tangents ${frame}
                       --time 0.75 --shading phong)
   endforeach()
   versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --shadows off --pipeline deferred

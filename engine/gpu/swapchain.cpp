@@ -125,8 +125,7 @@ void Swapchain::destroy_swapchain() {
 }
 
 bool Swapchain::recreate(VkExtent2D framebuffer) {
-  context_.wait_idle("with the old swapchain");
-  destroy_swapchain();
+  destroy_swapchain();  // the caller waited for the frames that drew into its images
   return create(framebuffer);
 }
 

@@ -22,23 +22,12 @@ gpu::ImageDesc color_desc(VkExtent2D extent) {
       "offscreen colour"};
 }
 
-gpu::ImageDesc depth_desc(VkExtent2D extent) {
-  return gpu::ImageDesc{extent,
-                        ForwardPass::kDepthFormat,
-                        GBuffer::kDepthUsage,
-                        VK_IMAGE_ASPECT_DEPTH_BIT,
-                        VK_SAMPLE_COUNT_1_BIT,
-                        "offscreen depth"};
-}
-
 }  // namespace
 
 OffscreenRenderer::Targets::Targets(gpu::Context& context, VkExtent2D size)
     : extent(size),
       color(context, color_desc(size)),
-      depth(context, depth_desc(size)),
-      gbuffer(context, size),
-      pyramid(context, size),
+      frame(context, size),
       readback(gpu::create_readback_buffer(context, color)) {}
 
 OffscreenRenderer::OffscreenRenderer(gpu::Context& context, VkExtent2D extent)
@@ -68,9 +57,8 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     const auto recording = std::chrono::steady_clock::now();
     passes_.record(
         cmd, gpu_scene,
-        FrameTargets{t.color.handle(), t.color.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                     t.depth.handle(), t.depth.view(), t.extent, &t.gbuffer, &t.pyramid},
-        kind, path, overlay, &timestamps_);
+        t.frame.frame(t.color.handle(), t.color.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL), kind,
+        path, overlay, &timestamps_);
     record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)
             .count();

@@ -37,13 +37,22 @@ Renderer::Renderer(const gpu::ExternalDevice& device, const RendererOptions& opt
   set_scene(make_default_scene());
 }
 
+Renderer::Renderer(const RendererOptions& options, Scene scene)
+    : options_(options), context_(std::make_unique<gpu::Context>(context_options(options))) {
+  set_scene(std::move(scene));
+}
+
 Renderer::~Renderer() {
-  if (!context_ || !context_->device() || !lost_.empty()) return;
+  if (!context_ || !context_->device() || !lost_.empty()) {
+    retired_.release_all();
+    return;
+  }
   try {
     context_->wait_idle("before the Renderer goes");
   } catch (const Error&) {
     // A device lost now: nothing of Versor's will run again, so nothing needs waiting for.
   }
+  retired_.release_all();
 }
 
 template <class Call>
@@ -73,8 +82,7 @@ void Renderer::load_scene(const std::filesystem::path& file, const SceneChoice& 
       else
         use_default_view(scene);
       replace_scene(std::move(scene));
-      emitters_.clear();  // they were on the old scene's instances
-      furs_.clear();
+      retire_surface_effects();  // they were on the old scene's instances
     } catch (const gpu::DeviceLost&) {
       throw;
     } catch (const Error& e) {
@@ -90,8 +98,54 @@ void Renderer::load_scene(const std::filesystem::path& file, const SceneChoice& 
 void Renderer::set_scene(Scene scene) {
   guarded([&] {
     replace_scene(std::move(scene));
-    emitters_.clear();  // they were on the old scene's instances
-    furs_.clear();
+    retire_surface_effects();  // they were on the old scene's instances
+  });
+}
+
+void Renderer::retire_surface_effects() {
+  for (Emitter& e : emitters_) retire(std::move(e.particles));
+  for (Fur& f : furs_) retire(std::move(f.fur));
+  for (Frames& f : surface_frames_) retire(std::move(f.baked));
+  emitters_.clear();
+  furs_.clear();
+  surface_frames_.clear();
+}
+
+size_t Renderer::add_surface_frames(uint32_t instance, const SurfaceFramesLook& look) {
+  return guarded([&] {
+    if (instance >= scene_.instances.size())
+      throw Error("Renderer::add_surface_frames: the scene has " +
+                  std::to_string(scene_.instances.size()) + " instances; there is no instance " +
+                  std::to_string(instance));
+    const Mesh& mesh = scene_.meshes[scene_.instances[instance].mesh];
+    if (mesh.uvs.empty() || look.bake_size == 0 || look.texel_step == 0 || !(look.length > 0.0f) ||
+        !std::isfinite(look.length))
+      throw Error("Renderer::add_surface_frames: instance " + std::to_string(instance) +
+                  " needs TEXCOORD_0, and the look a bake size, a step and a positive length");
+    if (!baker_) baker_ = std::make_unique<render::SurfaceBaker>(*context_);
+    auto baked = std::make_unique<render::BakedSurface>(baker_->bake(
+        *gpu_scene_, instance, {look.bake_size, look.bake_size}, render::uv_bounds(mesh)));
+    surface_frames_.push_back(Frames{std::move(baked), look});
+    return surface_frames_.size() - 1;
+  });
+}
+
+const render::SurfaceFramesPass& Renderer::frames_pass_for(VkFormat format) {
+  auto found = frames_passes_.find(format);
+  if (found != frames_passes_.end()) return *found->second;
+  auto pass = std::make_unique<render::SurfaceFramesPass>(*context_, format);
+  return *frames_passes_.emplace(format, std::move(pass)).first->second;
+}
+
+void Renderer::set_environment(const std::filesystem::path& file) {
+  guarded([&] {
+    std::shared_ptr<const render::Environment> lit =
+        file.empty()
+            ? render::Environment::sky(*context_)
+            : std::make_shared<const render::Environment>(*context_, load_hdr_environment(file));
+    options_.environment = file;
+    environment_ = lit;
+    retire(gpu_scene_->set_environment(std::move(lit)));
   });
 }
 
@@ -103,7 +157,7 @@ size_t Renderer::add_particles(uint32_t instance, const ParticleSettings& settin
     // The current pose, which a skinned or morphed instance is baked from; no frame may still
     // read the per-frame data this rewrites.
     context_->wait_idle("before adding particles");
-    gpu_scene_->update_frame(scene_, {64, 64}, options_.view);
+    gpu_scene_->write_pose(scene_);
     emitters_.push_back(Emitter{std::make_unique<render::SurfaceParticles>(
                                     *context_, *gpu_scene_, scene_, instance, settings),
                                 color, opacity});
@@ -138,7 +192,7 @@ size_t Renderer::add_fur(uint32_t instance, const FurSettings& settings,
           "of 0 to 1");
     // As add_particles: the current pose, with no frame still reading the per-frame data.
     context_->wait_idle("before adding fur");
-    gpu_scene_->update_frame(scene_, {64, 64}, options_.view);
+    gpu_scene_->write_pose(scene_);
     furs_.push_back(Fur{
         std::make_unique<render::SurfaceFur>(*context_, *gpu_scene_, scene_, instance, settings),
         look});
@@ -166,20 +220,38 @@ void Renderer::record_surface_steps(VkCommandBuffer cmd) {
   for (Fur& f : furs_) f.fur->record_until(cmd, f.time);
 }
 
-render::Overlay Renderer::surface_overlay(VkFormat format) {
+render::Overlay Renderer::overlay_for(VkFormat format, const render::Overlay& application) {
   render::Overlay overlay;
-  if (emitters_.empty() && furs_.empty()) return overlay;
-  const render::ParticlePass* particles = emitters_.empty() ? nullptr : &particle_pass_for(format);
-  const render::FurPass* fur = furs_.empty() ? nullptr : &fur_pass_for(format);
-  overlay.draw = [this, particles, fur](VkCommandBuffer cmd, VkExtent2D extent) {
-    for (const Fur& f : furs_) fur->record(cmd, *gpu_scene_, *f.fur, f.look, extent);
-    for (const Emitter& e : emitters_)
-      particles->record(cmd, *gpu_scene_, *e.particles, e.color, e.opacity, extent);
-  };
-  if (fur)
-    overlay.cast = [this, fur](VkCommandBuffer cmd, uint32_t view) {
-      for (const Fur& f : furs_) fur->record_shadow(cmd, *gpu_scene_, *f.fur, f.look, view);
+  if (!surface_frames_.empty()) {
+    const render::SurfaceFramesPass* pass = &frames_pass_for(format);
+    overlay.add("surface frames", [this, pass](VkCommandBuffer cmd, VkExtent2D extent) {
+      for (const Frames& f : surface_frames_)
+        pass->record(cmd, *gpu_scene_, *f.baked, f.look.texel_step, f.look.length, extent);
+    });
+  }
+  if (has_surface_effects()) {
+    const render::ParticlePass* particles =
+        emitters_.empty() ? nullptr : &particle_pass_for(format);
+    const render::FurPass* fur = furs_.empty() ? nullptr : &fur_pass_for(format);
+    overlay.add("particles and fur",
+                [this, particles, fur](VkCommandBuffer cmd, VkExtent2D extent) {
+                  for (const Fur& f : furs_) fur->record(cmd, *gpu_scene_, *f.fur, f.look, extent);
+                  for (const Emitter& e : emitters_)
+                    particles->record(cmd, *gpu_scene_, *e.particles, e.color, e.opacity, extent);
+                });
+    if (fur)
+      overlay.cast = [this, fur](VkCommandBuffer cmd, uint32_t view) {
+        for (const Fur& f : furs_) fur->record_shadow(cmd, *gpu_scene_, *f.fur, f.look, view);
+      };
+  }
+  for (const render::OverlayLayer& layer : application.layers) overlay.layers.push_back(layer);
+  if (application.cast) {
+    auto own = overlay.cast;
+    overlay.cast = [own, theirs = application.cast](VkCommandBuffer cmd, uint32_t view) {
+      if (own) own(cmd, view);
+      theirs(cmd, view);
     };
+  }
   return overlay;
 }
 
@@ -198,7 +270,7 @@ void Renderer::replace_scene(Scene scene) {
       render::GpuSceneOptions{options_.vertex_format, options_.tangents == render::TangentPath::tbn,
                               options_.shadows, options_.frames_in_flight});
   Scene copy = scene;
-  context_->wait_idle("with the previous scene");  // frames in flight may still read it
+  retire(std::move(gpu_scene_));  // frames in flight may still read it
   gpu_scene_ = std::move(uploaded);
   drawn_ = std::move(copy);
   scene_ = std::move(scene);
@@ -297,18 +369,19 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
     // Frames record() put in flight may still read the per-frame buffers written next.
     if (recorded_) context_->wait_idle("before rendering an image");
     recorded_ = false;
+    retired_.release_all();  // no frame is in flight now
     gpu_scene_->begin_frame();
-    if (!emitters_.empty() || !furs_.empty()) {
+    if (has_surface_effects()) {
       // This frame's pose first: a skinned or morphed surface is baked from it before the steps.
       gpu_scene_->prepare(*context_, scene_, options_.tangents);
-      gpu_scene_->update_frame(scene_, size, options_.view);
+      gpu_scene_->write_pose(scene_);
       gpu::submit_and_wait(*context_, "stepping the particles and fur",
                            [&](VkCommandBuffer cmd) { record_surface_steps(cmd); });
     }
     render::FrameTiming timing;
     gpu::RgbaImage image =
         offscreen_->render(*gpu_scene_, scene_, &timing, options_.tangents, options_.lighting,
-                           surface_overlay(render::OffscreenRenderer::kColorFormat), options_.view);
+                           overlay_for(render::OffscreenRenderer::kColorFormat, {}), options_.view);
     timing_ = std::move(timing);
     return image;
   });
@@ -321,31 +394,29 @@ render::ScenePasses& Renderer::passes_for(VkFormat format) {
   return *passes_.emplace(format, std::move(passes)).first->second;
 }
 
-Renderer::SizedTargets& Renderer::targets_for(VkExtent2D extent) {
-  if (!targets_ || targets_extent_.width != extent.width ||
-      targets_extent_.height != extent.height) {
-    auto t = std::make_unique<SizedTargets>();
-    t->depth = gpu::Image(
-        *context_,
-        gpu::ImageDesc{extent, render::ScenePasses::kDepthFormat, render::GBuffer::kDepthUsage,
-                       VK_IMAGE_ASPECT_DEPTH_BIT, VK_SAMPLE_COUNT_1_BIT, "renderer depth"});
-    t->gbuffer = std::make_unique<render::GBuffer>(*context_, extent);
-    t->pyramid = std::make_unique<render::DepthPyramid>(*context_, extent);
-    targets_ = std::move(t);
-    targets_extent_ = extent;
+render::RenderTargets& Renderer::targets_for(VkExtent2D extent) {
+  if (!targets_ || targets_->extent().width != extent.width ||
+      targets_->extent().height != extent.height) {
+    auto fresh = std::make_unique<render::RenderTargets>(*context_, extent);  // before the old go
+    retire(std::move(targets_));  // earlier frames in flight may still draw into them
+    targets_ = std::move(fresh);
   }
   return *targets_;
 }
 
-void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
+void Renderer::record(VkCommandBuffer cmd, const TargetImage& target,
+                      const render::Overlay& application) {
   guarded([&] {
     if (!cmd || !target.image || !target.view || target.extent.width == 0 ||
         target.extent.height == 0)
       throw Error(
           "Renderer::record: a command buffer, the target image, its view and a non-zero size "
           "are needed");
+    // The application waited for frame k - frames_in_flight before recording frame k.
+    const uint64_t in_flight = gpu_scene_->frames_in_flight();
+    if (frames_recorded_ >= in_flight) retired_.release_finished(frames_recorded_ - in_flight);
     render::ScenePasses& passes = passes_for(target.format);
-    SizedTargets& sized = targets_for(target.extent);
+    render::RenderTargets& sized = targets_for(target.extent);
     gpu_scene_->prepare(*context_, scene_, options_.tangents);
     gpu_scene_->begin_frame();  // the set of per-frame buffers the oldest frame in flight used
     recorded_ = true;
@@ -355,13 +426,11 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target) {
       timestamps_ = std::make_unique<gpu::Timestamps>(*context_, render::kMaxFramesInFlight);
     timestamps_->begin(cmd, gpu_scene_->frame_slot());  // reads that slot's last frame
     record_surface_steps(cmd);
-    if (!emitters_.empty() || !furs_.empty()) timestamps_->mark(cmd, "particle and fur steps");
-    passes.record(cmd, *gpu_scene_,
-                  render::FrameTargets{target.image, target.view, target.final_layout,
-                                       sized.depth.handle(), sized.depth.view(), target.extent,
-                                       sized.gbuffer.get(), sized.pyramid.get()},
-                  options_.tangents, options_.lighting, surface_overlay(target.format),
+    if (has_surface_effects()) timestamps_->mark(cmd, "particle and fur steps");
+    passes.record(cmd, *gpu_scene_, sized.frame(target.image, target.view, target.final_layout),
+                  options_.tangents, options_.lighting, overlay_for(target.format, application),
                   timestamps_.get());
+    ++frames_recorded_;
     timing_.passes = timestamps_->last();
     timing_.gpu_ms = timestamps_->last_total_ms();
     timing_.cpu_ms = 0.0;  // the application submits and waits

@@ -217,8 +217,10 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
   mark("points, lines, background");
   blend_.record(cmd, scene, t.extent, kind);
   mark("transparent");
-  if (overlay) overlay.draw(cmd, t.extent);
-  if (overlay) mark("overlay");
+  for (const OverlayLayer& layer : overlay.layers) {
+    layer.draw(cmd, t.extent);
+    mark(layer.name.c_str());
+  }
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
@@ -321,8 +323,10 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   mark("points, lines");
   blend_.record(cmd, scene, t.extent, kind);
   mark("transparent");
-  if (overlay) overlay.draw(cmd, t.extent);
-  if (overlay) mark("overlay");
+  for (const OverlayLayer& layer : overlay.layers) {
+    layer.draw(cmd, t.extent);
+    mark(layer.name.c_str());
+  }
   vkCmdEndRendering(cmd);
   finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);

@@ -6,22 +6,20 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 
 #include "command_line.h"
-#include "environment_choice.h"
 #include "surface_effects.h"
 #include "validation_status.h"
 #include "versor/error.h"
-#include "versor/gpu/commands.h"
-#include "versor/gpu/context.h"
 #include "versor/gpu/image_file.h"
-#include "versor/render/gpu_scene.h"
-#include "versor/render/offscreen_renderer.h"
-#include "versor/render/particle_pass.h"
+#include "versor/renderer.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
@@ -68,8 +66,8 @@ options:
                    as shown, once what was opened has loaded), quit
   --out FILE.png   where to write the image (default: versor.png)
   --size WxH       image size in pixels (default: 1280x720)
-  --frame KIND     quat: the quaternion pipeline (default); tbn: the reference pipeline with
-                   NORMAL/TANGENT attributes and matrices, for comparison
+  --tangents T     quat: the quaternion tangent pipeline (default); tbn: the reference
+                   pipeline with NORMAL/TANGENT attributes and matrices, for comparison
   --vertex-format F  compact (default): the quaternion pipeline reads 16 bytes per vertex (unorm16
                    position, 32-bit frame quaternion with its sign, unorm16 UVs); float: the
                    chapter's float layout (48 bytes), for comparison
@@ -197,189 +195,195 @@ bool parse_size(const std::string& text, uint32_t& width, uint32_t& height) {
   return true;
 }
 
+void set_background(Options& options, const std::string& option, const std::string& value) {
+  float r = 0, g = 0, b = 0;
+  char end = 0;
+  if (value == "environment") {
+    options.view.environment_background = true;
+  } else if (value == "flat") {
+    options.view.environment_background = false;
+  } else if (std::sscanf(value.c_str(), "%f,%f,%f%c", &r, &g, &b, &end) == 3 && std::isfinite(r) &&
+             std::isfinite(g) && std::isfinite(b)) {
+    options.view.background = versor::vec3(r, g, b);
+  } else {
+    usage_error(option + " wants environment, flat or R,G,B, got '" + value + "'");
+  }
+}
+
+// One of `names` (the choice's index), or a usage error listing them.
+size_t choice(const std::string& option, const std::string& value,
+              std::initializer_list<const char*> names) {
+  size_t index = 0;
+  std::string listed;
+  for (const char* name : names) {
+    if (value == name) return index;
+    listed += (index == 0 ? "" : index + 1 == names.size() ? " or " : ", ") + std::string(name);
+    ++index;
+  }
+  usage_error(option + " wants " + listed + ", got '" + value + "'");
+}
+
+bool on_off(const std::string& option, const std::string& value) {
+  return choice(option, value, {"on", "off"}) == 0;
+}
+
+// A whole number from `least` to `most`, or a usage error saying what it counts.
+long whole(const std::string& option, const std::string& text, const char* what, long least,
+           long most) {
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < least || n > most)
+    usage_error(option + " wants " + what + ", got '" + text + "'");
+  return n;
+}
+
+float real(const std::string& option, const std::string& text, const char* what, float least,
+           float most) {
+  char* end = nullptr;
+  const float x = std::strtof(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(x) || !(x >= least) || !(x <= most))
+    usage_error(option + " wants " + what + ", got '" + text + "'");
+  return x;
+}
+
+using Setter = std::function<void(Options&, const std::string& option, const std::string& value)>;
+
+// The options that take a value, each with what it sets.
+const std::map<std::string, Setter>& valued_options() {
+  using versor::render::LightingPath;
+  using versor::render::TangentPath;
+  using versor::render::VertexFormat;
+  static const std::map<std::string, Setter> table = {
+      {"--scene", [](Options& o, auto&, auto& v) { o.scene = v; }},
+      {"--tangents",
+       [](Options& o, auto& n, auto& v) {
+         o.tangents = choice(n, v, {"quat", "tbn"}) == 0 ? TangentPath::quat : TangentPath::tbn;
+       }},
+      {"--shading",
+       [](Options& o, auto& n, auto& v) {
+         o.shading = choice(n, v, {"pbr", "phong"}) == 0 ? versor::ShadingModel::pbr
+                                                         : versor::ShadingModel::phong;
+       }},
+      {"--environment",
+       [](Options& o, auto&, auto& v) {
+         o.environment = v;
+         o.view.environment_light = v != "none";
+       }},
+      {"--background", [](Options& o, auto& n, auto& v) { set_background(o, n, v); }},
+      {"--culling", [](Options& o, auto& n, auto& v) { o.view.culling = on_off(n, v); }},
+      {"--occlusion",
+       [](Options& o, auto& n, auto& v) {
+         o.view.occlusion = on_off(n, v);
+         o.view.occlusion_min_copies = 0;  // asked for: whatever the number of copies
+       }},
+      {"--lod-error",
+       [](Options& o, auto& n, auto& v) {
+         o.view.lod_error_pixels = real(n, v, "pixels from 0 to 1000", 0.0f, 1000.0f);
+       }},
+      {"--grid",
+       [](Options& o, auto& n, auto& v) {
+         o.grid = uint32_t(whole(n, v, "a count of 1 to 1000 per side", 1, 1000));
+       }},
+      {"--grid-view",
+       [](Options& o, auto& n, auto& v) {
+         o.grid_inside = choice(n, v, {"inside", "outside"}) == 0;
+       }},
+      {"--shadows", [](Options& o, auto& n, auto& v) { o.shadows.enabled = on_off(n, v); }},
+      {"--vertex-format",
+       [](Options& o, auto& n, auto& v) {
+         o.vertex_format = choice(n, v, {"compact", "float"}) == 0 ? VertexFormat::compact
+                                                                   : VertexFormat::float32;
+       }},
+      {"--pipeline",
+       [](Options& o, auto& n, auto& v) {
+         o.path = choice(n, v, {"forward", "deferred"}) == 0 ? LightingPath::forward
+                                                             : LightingPath::deferred;
+       }},
+      {"--animation",
+       [](Options& o, auto& n, auto& v) {
+         o.animation = int(whole(n, v, "an animation number", 0, 100000));
+       }},
+      {"--fur-strands",
+       [](Options& o, auto& n, auto& v) {
+         o.fur_strands = uint32_t(whole(n, v, "a count of 1 to 1000000", 1, 1000000));
+         o.fur = true;
+       }},
+      {"--emitter",
+       [](Options& o, auto& n, auto& v) {
+         o.emitter = int(whole(n, v, "an instance number", 0, 100000000));
+         if (!o.fur) o.particles = true;
+       }},
+      {"--time",
+       [](Options& o, auto& n, auto& v) {
+         o.time = real(n, v, "seconds", -std::numeric_limits<float>::max(),
+                       std::numeric_limits<float>::max());
+       }},
+      {"--gltf-scene",
+       [](Options& o, auto& n, auto& v) {
+         o.gltf_scene = int(whole(n, v, "a scene number", 0, 1000000));
+       }},
+      {"--camera", [](Options& o, auto& n,
+                      auto& v) { o.camera = int(whole(n, v, "a camera number", 0, 1000000)); }},
+      {"--frames-in-flight",
+       [](Options& o, auto& n, auto& v) {
+         o.frames_in_flight = uint32_t(versor::cli::count_value(
+             n, v, "versor-view", 1, versor::render::kMaxFramesInFlight, 1));
+       }},
+      {"--script",
+       [](Options& o, auto&, auto& v) {
+         o.script = v;
+         o.window = true;
+       }},
+      {"--frames",
+       [](Options& o, auto& n, auto& v) {
+         o.frames = uint64_t(versor::cli::count_value(n, v, "versor-view", 1, 1000000, 1));
+       }},
+      {"--out",
+       [](Options& o, auto&, auto& v) {
+         o.out = v;
+         o.out_given = true;
+       }},
+      {"--size",
+       [](Options& o, auto& n, auto& v) {
+         if (!parse_size(v, o.width, o.height))
+           usage_error(n + " wants WxH with both between 1 and 16384, got '" + v + "'");
+       }},
+      {"--device", [](Options& o, auto&, auto& v) { o.device = v; }},
+  };
+  return table;
+}
+
+// The options that take no value.
+const std::map<std::string, std::function<void(Options&)>>& flags() {
+  static const std::map<std::string, std::function<void(Options&)>> table = {
+      {"--lods", [](Options& o) { o.lods = true; }},
+      {"--particles", [](Options& o) { o.particles = true; }},
+      {"--fur", [](Options& o) { o.fur = true; }},
+      {"--no-animation", [](Options& o) { o.animation = -1; }},
+      {"--no-hemisphere", [](Options& o) { o.hemisphere = false; }},
+      {"--headless", [](Options& o) { o.headless = true; }},
+      {"--window", [](Options& o) { o.window = true; }},
+      {"--panel", [](Options& o) { o.panel = true; }},
+      {"--exercise-window", [](Options& o) { o.window = o.exercise = true; }},
+      {"--validation", [](Options& o) { o.validation = true; }},
+  };
+  return table;
+}
+
 Options parse(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    const auto value = [&] { return versor::cli::option_value(argc, argv, i, "versor-view", 1); };
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       std::exit(0);
-    } else if (arg == "--scene") {
-      options.scene = value();
-    } else if (arg == "--frame") {
-      const std::string kind = value();
-      if (kind == "quat") {
-        options.tangents = versor::render::TangentPath::quat;
-      } else if (kind == "tbn") {
-        options.tangents = versor::render::TangentPath::tbn;
-      } else {
-        usage_error("--frame wants quat or tbn, got '" + kind + "'");
-      }
-    } else if (arg == "--shading") {
-      const std::string model = value();
-      if (model == "pbr") {
-        options.shading = versor::ShadingModel::pbr;
-      } else if (model == "phong") {
-        options.shading = versor::ShadingModel::phong;
-      } else {
-        usage_error("--shading wants pbr or phong, got '" + model + "'");
-      }
-    } else if (arg == "--environment") {
-      options.environment = value();
-      options.view.environment_light = options.environment != "none";
-    } else if (arg == "--background") {
-      const std::string background = value();
-      float r = 0, g = 0, b = 0;
-      char end = 0;
-      if (background == "environment") {
-        options.view.environment_background = true;
-      } else if (background == "flat") {
-        options.view.environment_background = false;
-      } else if (std::sscanf(background.c_str(), "%f,%f,%f%c", &r, &g, &b, &end) == 3 &&
-                 std::isfinite(r) && std::isfinite(g) && std::isfinite(b)) {
-        options.view.background = versor::vec3(r, g, b);
-      } else {
-        usage_error("--background wants environment, flat or R,G,B, got '" + background + "'");
-      }
-    } else if (arg == "--culling") {
-      const std::string culling = value();
-      if (culling == "on" || culling == "off")
-        options.view.culling = culling == "on";
-      else
-        usage_error("--culling wants on or off, got '" + culling + "'");
-    } else if (arg == "--occlusion") {
-      const std::string occlusion = value();
-      if (occlusion == "on" || occlusion == "off") {
-        options.view.occlusion = occlusion == "on";
-        options.view.occlusion_min_copies = 0;  // asked for: whatever the number of copies
-      } else
-        usage_error("--occlusion wants on or off, got '" + occlusion + "'");
-    } else if (arg == "--lods") {
-      options.lods = true;
-    } else if (arg == "--lod-error") {
-      const std::string text = value();
-      char* end = nullptr;
-      const float pixels = std::strtof(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !(pixels >= 0.0f) || pixels > 1000.0f)
-        usage_error("--lod-error wants pixels from 0 to 1000, got '" + text + "'");
-      options.view.lod_error_pixels = pixels;
-    } else if (arg == "--grid") {
-      const std::string text = value();
-      char* end = nullptr;
-      const unsigned long n = std::strtoul(text.c_str(), &end, 10);
-      if (text.empty() || *end != '\0' || n < 1 || n > 1000)
-        usage_error("--grid wants a count of 1 to 1000 per side, got '" + text + "'");
-      options.grid = uint32_t(n);
-    } else if (arg == "--grid-view") {
-      const std::string view = value();
-      if (view != "inside" && view != "outside")
-        usage_error("--grid-view wants inside or outside, got '" + view + "'");
-      options.grid_inside = view == "inside";
-    } else if (arg == "--shadows") {
-      const std::string shadows = value();
-      if (shadows == "on" || shadows == "off")
-        options.shadows.enabled = shadows == "on";
-      else
-        usage_error("--shadows wants on or off, got '" + shadows + "'");
-    } else if (arg == "--vertex-format") {
-      const std::string format = value();
-      if (format == "compact")
-        options.vertex_format = versor::render::VertexFormat::compact;
-      else if (format == "float")
-        options.vertex_format = versor::render::VertexFormat::float32;
-      else
-        usage_error("--vertex-format wants compact or float, got '" + format + "'");
-    } else if (arg == "--pipeline") {
-      const std::string pipeline = value();
-      if (pipeline == "forward") {
-        options.path = versor::render::LightingPath::forward;
-      } else if (pipeline == "deferred") {
-        options.path = versor::render::LightingPath::deferred;
-      } else {
-        usage_error("--pipeline wants forward or deferred, got '" + pipeline + "'");
-      }
-    } else if (arg == "--animation") {
-      const std::string text = value();
-      char* end = nullptr;
-      const long n = std::strtol(text.c_str(), &end, 10);
-      if (end == text.c_str() || *end != '\0' || n < 0 || n > 100000)
-        usage_error("--animation wants an animation number, got '" + text + "'");
-      options.animation = int(n);
-    } else if (arg == "--particles") {
-      options.particles = true;
-    } else if (arg == "--fur") {
-      options.fur = true;
-    } else if (arg == "--fur-strands") {
-      const std::string text = value();
-      char* end = nullptr;
-      const long n = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end != '\0' || n < 1 || n > 1000000)
-        usage_error("--fur-strands wants a count of 1 to 1000000, got '" + text + "'");
-      options.fur_strands = uint32_t(n);
-      options.fur = true;
-    } else if (arg == "--emitter") {
-      const std::string text = value();
-      char* end = nullptr;
-      const long n = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end != '\0' || n < 0 || n > 100000000)
-        usage_error("--emitter wants an instance number, got '" + text + "'");
-      options.emitter = int(n);
-      if (!options.fur) options.particles = true;
-    } else if (arg == "--no-animation") {
-      options.animation = -1;
-    } else if (arg == "--time") {
-      const std::string text = value();
-      char* end = nullptr;
-      const float t = std::strtof(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !std::isfinite(t))
-        usage_error("--time wants seconds, got '" + text + "'");
-      options.time = t;
-    } else if (arg == "--no-hemisphere") {
-      options.hemisphere = false;
-    } else if (arg == "--gltf-scene") {
-      const std::string text = value();
-      char* end = nullptr;
-      const long n = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end != '\0' || n < 0 || n > 1000000)
-        usage_error("--gltf-scene wants a scene number, got '" + text + "'");
-      options.gltf_scene = int(n);
-    } else if (arg == "--camera") {
-      const std::string text = value();
-      char* end = nullptr;
-      const long n = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end != '\0' || n < 0 || n > 1000000)
-        usage_error("--camera wants a camera number, got '" + text + "'");
-      options.camera = int(n);
-    } else if (arg == "--headless") {
-      options.headless = true;
-    } else if (arg == "--window") {
-      options.window = true;
-    } else if (arg == "--frames-in-flight") {
-      options.frames_in_flight = uint32_t(versor::cli::count_value(
-          arg, value(), "versor-view", 1, versor::render::kMaxFramesInFlight, 1));
-    } else if (arg == "--panel") {
-      options.panel = true;
-    } else if (arg == "--script") {
-      options.script = value();
-      options.window = true;
-    } else if (arg == "--frames") {
-      options.frames =
-          uint64_t(versor::cli::count_value(arg, value(), "versor-view", 1, 1000000, 1));
-    } else if (arg == "--exercise-window") {
-      options.window = options.exercise = true;
-    } else if (arg == "--out") {
-      options.out = value();
-      options.out_given = true;
-    } else if (arg == "--size") {
-      const std::string size = value();
-      if (!parse_size(size, options.width, options.height)) {
-        usage_error("--size wants WxH with both between 1 and 16384, got '" + size + "'");
-      }
-    } else if (arg == "--device") {
-      options.device = value();
-    } else if (arg == "--validation") {
-      options.validation = true;
+    }
+    if (arg == "--frame")
+      usage_error("unknown argument '--frame' (the tangent pipeline is --tangents quat|tbn)");
+    if (const auto flag = flags().find(arg); flag != flags().end()) {
+      flag->second(options);
+    } else if (const auto valued = valued_options().find(arg); valued != valued_options().end()) {
+      valued->second(options, arg, versor::cli::option_value(argc, argv, i, "versor-view", 1));
     } else if (!arg.empty() && arg[0] != '-' && options.file.empty()) {
       options.file = arg;
     } else {
@@ -391,6 +395,181 @@ Options parse(int argc, char** argv) {
   return options;
 }
 
+// The scene to view: a built-in one or the file's, posed, with levels of detail or a grid when
+// asked. `animation`: the one shown, or -1.
+versor::Scene scene_to_view(Options& options, int& animation) {
+  versor::Scene scene;
+  animation = -1;
+  if (!options.file.empty()) {
+    ViewingChoices choices;
+    choices.hemisphere = options.hemisphere;
+    choices.gltf_scene = options.gltf_scene;
+    choices.camera = options.camera;
+    choices.animation = options.animation;
+    choices.time = options.time;
+    ViewedFile viewed = open_for_viewing(options.file, choices);
+    for (const std::string& warning : viewed.warnings)
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    scene = std::move(viewed.scene);
+    animation = viewed.animation;
+    options.facts = viewed.facts;
+  } else {
+    const uint32_t lights = light_grid_count(options.scene);
+    scene = lights > 0                ? versor::make_light_grid_scene(lights)
+            : options.scene == "tube" ? versor::make_skinned_tube_scene(64, 32, 3)
+                                      : versor::make_default_scene();
+    if (options.animation >= 0 && !scene.animations.empty()) {
+      if (size_t(options.animation) >= scene.animations.size())
+        throw versor::Error(
+            "scene '" + scene.name + "' has " + std::to_string(scene.animations.size()) +
+            " animation(s); there is no animation " + std::to_string(options.animation));
+      animation = options.animation;
+      versor::pose_scene(scene, size_t(animation), options.time);
+    }
+    if (options.camera >= 0) versor::use_scene_camera(scene, size_t(options.camera));
+  }
+  if (options.lods) {
+    const versor::LevelsOfDetailReport l = versor::add_levels_of_detail(scene);
+    std::printf(
+        "levels of detail: %zu meshes, %zu levels (%zu triangles at level 0, %zu in the "
+        "levels)\n",
+        l.meshes, l.levels, l.triangles, l.level_triangles);
+  }
+  if (options.grid > 0) {
+    scene = versor::make_grid_scene(scene, options.grid);
+    if (options.grid_inside) versor::view_grid_from_inside(scene);
+  }
+  if (options.shading) scene.shading = *options.shading;
+  return scene;
+}
+
+WindowOptions window_options(const Options& options, const versor::Scene& scene, int animation) {
+  WindowOptions window;
+  window.device = options.device;
+  window.validation = options.validation;
+  window.tangents = options.tangents;
+  window.vertex_format = options.vertex_format;
+  window.shadows = options.shadows;
+  window.path = options.path;
+  window.animation = animation;
+  window.time = options.time;
+  window.width = options.width;
+  window.height = options.height;
+  window.exercise = options.exercise;
+  window.environment = options.environment;
+  window.view = options.view;
+  window.frames_in_flight = options.frames_in_flight;
+  window.panel = options.panel;
+  window.facts = options.facts;
+  if (options.file.empty()) window.facts.source = "built-in scene '" + options.scene + "'";
+  window.facts.vertex_format =
+      options.vertex_format == versor::render::VertexFormat::compact ? "compact" : "float";
+  count_model(scene, window.facts);
+  window.file = options.file;
+  window.hemisphere = options.hemisphere;
+  window.frames = options.frames;
+  if (options.particles || options.fur) {
+    const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));
+    window.particles_on = options.particles ? on : -1;
+    window.fur_on = options.fur ? on : -1;
+    window.fur_strands = options.fur_strands;
+  }
+  return window;
+}
+
+versor::RendererOptions headless_renderer_options(const Options& options) {
+  versor::RendererOptions r;
+  r.device = options.device;
+  r.validation = options.validation;
+  r.tangents = options.tangents;
+  r.lighting = options.path;
+  r.vertex_format = options.vertex_format;
+  r.shadows = options.shadows;
+  r.view = options.view;
+  if (options.environment != "sky" && options.environment != "none")
+    r.environment = options.environment;
+  return r;
+}
+
+// What the headless frame drew: the scene, its vertices, shadows, lights, environment and times.
+void print_headless_report(const Options& options, const versor::Renderer& renderer, int animation,
+                           double total_ms) {
+  const versor::Scene& scene = renderer.scene();
+  const versor::render::GpuScene& gpu_scene = renderer.gpu_scene();
+  std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
+  std::printf(
+      "scene: %s, %ux%u, %s, %s shading, %s frames\n", scene.name.c_str(), options.width,
+      options.height, versor::render::to_string(options.path).c_str(),
+      versor::render::to_string(scene.shading).c_str(),
+      options.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference");
+  size_t vertices = 0;
+  for (const versor::Mesh& mesh : scene.meshes) vertices += mesh.vertex_count();
+  std::printf(
+      "vertices: %zu, %s format, %.1f vertex bytes each on the device, %.1f KiB of indices\n",
+      vertices, versor::to_string(options.vertex_format),
+      vertices ? double(gpu_scene.vertex_bytes()) / double(vertices) : 0.0,
+      double(gpu_scene.index_bytes()) / 1024.0);
+  const versor::render::ShadowMaps& shadow_maps = gpu_scene.shadows();
+  const versor::ShadowPlan& shadows = shadow_maps.plan();
+  size_t shadowed = 0;
+  for (const uint32_t count : shadows.view_count) shadowed += count > 0;
+  std::printf("shadows: %s, %zu light(s) shadowed, %zu view(s) in a %u x %u atlas (%.1f MiB)",
+              *shadow_maps.settings().enabled ? "on" : "off", shadowed, shadows.views.size(),
+              shadow_maps.settings().atlas_size, shadow_maps.settings().atlas_size,
+              double(shadow_maps.atlas_bytes()) / (1024.0 * 1024.0));
+  if (shadows.lights_over_budget > 0)
+    std::printf(", %u light(s) over the budget lit unshadowed", shadows.lights_over_budget);
+  std::printf("\n");
+  if (gpu_scene.lights_left_out() > 0)
+    std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
+                 gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);
+  if (animation >= 0)
+    std::printf("animation: '%s' at %.3f s of %.3f s\n",
+                scene.animations[size_t(animation)].name.c_str(), double(options.time),
+                double(scene.animations[size_t(animation)].duration()));
+  std::printf("device: %s\n", renderer.context().device_description().c_str());
+  const versor::render::Environment& environment = renderer.environment();
+  if (scene.shading == versor::ShadingModel::pbr && options.view.environment_light)
+    std::printf("environment: %s, uploaded in %.0f ms, prefiltered to %ux%u in %.0f ms\n",
+                environment.name().c_str(), environment.upload_ms(),
+                environment.specular().desc().extent.width,
+                environment.specular().desc().extent.height, environment.prefilter_ms());
+  const versor::render::FrameTiming& timing = renderer.last_frame_timing();
+  std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
+              timing.gpu_ms, timing.cpu_ms, total_ms);
+}
+
+// One frame offscreen through the Renderer, written to --out.
+int render_headless(const Options& options, versor::Scene scene, int animation,
+                    std::chrono::steady_clock::time_point start) {
+  // Read after everything is destroyed, so that what destruction reports counts too.
+  versor::cli::ValidationReport validation_report;
+  {
+    const bool built_in = options.file.empty();
+    const int on = options.particles || options.fur
+                       ? int(emitter_instance(scene, options.emitter, built_in))
+                       : -1;
+    versor::Renderer renderer(headless_renderer_options(options), std::move(scene));
+    validation_report.watch(renderer.context());
+    if (on >= 0) {
+      // Particles and fur: stepped to --time before the frame, drawn over it.
+      add_surface_effects(renderer, options.particles ? on : -1, options.fur ? on : -1,
+                          options.fur_strands);
+      renderer.advance_particles(options.time);
+      renderer.advance_fur(options.time);
+    }
+    const versor::gpu::RgbaImage image = renderer.render_image({options.width, options.height});
+    if (on >= 0)
+      std::printf("%s, on instance %d's surface\n",
+                  surface_effects_summary(renderer, options.time).c_str(), on);
+    versor::gpu::write_png(options.out, image);
+    const double total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    print_headless_report(options, renderer, animation, total_ms);
+  }
+  return validation_report.exit_status();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -400,50 +579,8 @@ int main(int argc, char** argv) {
     // A script is checked whole before anything opens.
     const std::vector<ScriptStep> script =
         options.script.empty() ? std::vector<ScriptStep>{} : read_script(options.script);
-    versor::Scene scene;
     int animation = -1;
-    if (options.file.empty()) {
-      const uint32_t lights = light_grid_count(options.scene);
-      scene = lights > 0                ? versor::make_light_grid_scene(lights)
-              : options.scene == "tube" ? versor::make_skinned_tube_scene(64, 32, 3)
-                                        : versor::make_default_scene();
-    } else {
-      ViewingChoices choices;
-      choices.hemisphere = options.hemisphere;
-      choices.gltf_scene = options.gltf_scene;
-      choices.camera = options.camera;
-      choices.animation = options.animation;
-      choices.time = options.time;
-      ViewedFile viewed = open_for_viewing(options.file, choices);
-      for (const std::string& warning : viewed.warnings)
-        std::fprintf(stderr, "warning: %s\n", warning.c_str());
-      scene = std::move(viewed.scene);
-      animation = viewed.animation;
-      options.facts = viewed.facts;
-    }
-    if (options.file.empty()) {
-      if (options.animation >= 0 && !scene.animations.empty()) {
-        if (size_t(options.animation) >= scene.animations.size())
-          throw versor::Error(
-              "scene '" + scene.name + "' has " + std::to_string(scene.animations.size()) +
-              " animation(s); there is no animation " + std::to_string(options.animation));
-        animation = options.animation;
-        versor::pose_scene(scene, size_t(animation), options.time);
-      }
-      if (options.camera >= 0) versor::use_scene_camera(scene, size_t(options.camera));
-    }
-    if (options.lods) {
-      const versor::LevelsOfDetailReport l = versor::add_levels_of_detail(scene);
-      std::printf(
-          "levels of detail: %zu meshes, %zu levels (%zu triangles at level 0, %zu in the "
-          "levels)\n",
-          l.meshes, l.levels, l.triangles, l.level_triangles);
-    }
-    if (options.grid > 0) {
-      scene = versor::make_grid_scene(scene, options.grid);
-      if (options.grid_inside) versor::view_grid_from_inside(scene);
-    }
-    if (options.shading) scene.shading = *options.shading;
+    versor::Scene scene = scene_to_view(options, animation);
     bool headless = options.headless || (options.out_given && !options.window);
     if (!headless && !window_available()) {
       if (options.window)
@@ -451,121 +588,9 @@ int main(int argc, char** argv) {
       std::printf("no display: rendering headless to %s\n", options.out.string().c_str());
       headless = true;
     }
-    if (!headless) {
-      WindowOptions window;
-      window.device = options.device;
-      window.validation = options.validation;
-      window.tangents = options.tangents;
-      window.vertex_format = options.vertex_format;
-      window.shadows = options.shadows;
-      window.path = options.path;
-      window.animation = animation;
-      window.time = options.time;
-      window.width = options.width;
-      window.height = options.height;
-      window.exercise = options.exercise;
-      window.environment = options.environment;
-      window.view = options.view;
-      window.frames_in_flight = options.frames_in_flight;
-      window.panel = options.panel;
-      window.script = script;
-      window.facts = options.facts;
-      if (options.file.empty()) window.facts.source = "built-in scene '" + options.scene + "'";
-      window.facts.vertex_format =
-          options.vertex_format == versor::render::VertexFormat::compact ? "compact" : "float";
-      count_model(scene, window.facts);
-      window.file = options.file;
-      window.hemisphere = options.hemisphere;
-      window.frames = options.frames;
-      if (options.particles || options.fur) {
-        const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));
-        window.particles_on = options.particles ? on : -1;
-        window.fur_on = options.fur ? on : -1;
-        window.fur_strands = options.fur_strands;
-      }
-      return run_window(std::move(scene), window);
-    }
-
-    versor::gpu::ContextOptions context_options;
-    context_options.device = options.device;
-    context_options.validation = options.validation;
-    // Read after everything is destroyed, so that what destruction reports counts too.
-    versor::cli::ValidationReport validation_report;
-    {
-      versor::gpu::Context context(context_options);
-      validation_report.watch(context);
-      const auto environment = load_environment(context, options.environment);
-      versor::render::GpuScene gpu_scene(
-          context, scene, environment,
-          versor::render::GpuSceneOptions{options.vertex_format,
-                                          options.tangents == versor::render::TangentPath::tbn,
-                                          options.shadows});
-      versor::render::OffscreenRenderer renderer(context, {options.width, options.height});
-      versor::render::FrameTiming timing;
-      // Particles and fur: stepped to --time before the frame, drawn over it.
-      std::unique_ptr<SurfaceEffects> effects;
-      versor::render::Overlay overlay;
-      if (options.particles || options.fur) {
-        const int on = int(emitter_instance(scene, options.emitter, options.file.empty()));
-        // The frame's pose, which a skinned or morphed surface is baked from.
-        gpu_scene.update_frame(scene, {options.width, options.height}, options.view);
-        effects = std::make_unique<SurfaceEffects>(
-            context, gpu_scene, scene, options.particles ? on : -1, options.fur ? on : -1,
-            options.fur_strands, versor::render::OffscreenRenderer::kColorFormat);
-        versor::gpu::submit_and_wait(
-            context, "stepping the particles and fur",
-            [&](VkCommandBuffer cmd) { effects->record_until(cmd, options.time); });
-        overlay = effects->overlay();
-        std::printf("%s, on instance %d's surface\n", effects->summary(options.time).c_str(), on);
-      }
-      const versor::gpu::RgbaImage image = renderer.render(
-          gpu_scene, scene, &timing, options.tangents, options.path, overlay, options.view);
-      versor::gpu::write_png(options.out, image);
-      const double total_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
-
-      std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
-      std::printf(
-          "scene: %s, %ux%u, %s, %s shading, %s frames\n", scene.name.c_str(), options.width,
-          options.height, versor::render::to_string(options.path).c_str(),
-          versor::render::to_string(scene.shading).c_str(),
-          options.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference");
-      size_t vertices = 0;
-      for (const versor::Mesh& mesh : scene.meshes) vertices += mesh.vertex_count();
-      std::printf(
-          "vertices: %zu, %s format, %.1f vertex bytes each on the device, %.1f KiB of "
-          "indices\n",
-          vertices, versor::to_string(options.vertex_format),
-          vertices ? double(gpu_scene.vertex_bytes()) / double(vertices) : 0.0,
-          double(gpu_scene.index_bytes()) / 1024.0);
-      const versor::ShadowPlan& shadows = gpu_scene.shadows().plan();
-      size_t shadowed = 0;
-      for (const uint32_t count : shadows.view_count) shadowed += count > 0;
-      std::printf("shadows: %s, %zu light(s) shadowed, %zu view(s) in a %u x %u atlas (%.1f MiB)",
-                  *gpu_scene.shadows().settings().enabled ? "on" : "off", shadowed,
-                  shadows.views.size(), gpu_scene.shadows().settings().atlas_size,
-                  gpu_scene.shadows().settings().atlas_size,
-                  double(gpu_scene.shadows().atlas_bytes()) / (1024.0 * 1024.0));
-      if (shadows.lights_over_budget > 0)
-        std::printf(", %u light(s) over the budget lit unshadowed", shadows.lights_over_budget);
-      std::printf("\n");
-      if (gpu_scene.lights_left_out() > 0)
-        std::fprintf(stderr, "warning: %zu light(s) left out: Versor takes %d\n",
-                     gpu_scene.lights_left_out(), VERSOR_MAX_LIGHTS);
-      if (animation >= 0)
-        std::printf("animation: '%s' at %.3f s of %.3f s\n",
-                    scene.animations[size_t(animation)].name.c_str(), double(options.time),
-                    double(scene.animations[size_t(animation)].duration()));
-      std::printf("device: %s\n", context.device_description().c_str());
-      if (scene.shading == versor::ShadingModel::pbr && options.view.environment_light)
-        std::printf("environment: %s, uploaded in %.0f ms, prefiltered to %ux%u in %.0f ms\n",
-                    environment->name().c_str(), environment->upload_ms(),
-                    environment->specular().desc().extent.width,
-                    environment->specular().desc().extent.height, environment->prefilter_ms());
-      std::printf("frame: %.2f ms GPU, %.2f ms submit-to-finish; total with set-up %.0f ms\n",
-                  timing.gpu_ms, timing.cpu_ms, total_ms);
-    }
-    return validation_report.exit_status();
+    if (headless) return render_headless(options, std::move(scene), animation, start);
+    WindowOptions window = window_options(options, scene, animation);
+    window.script = script;
+    return run_window(std::move(scene), window);
   });
 }

@@ -40,13 +40,17 @@
 #include "versor/gpu/context.h"
 #include "versor/gpu/image.h"
 #include "versor/gpu/image_file.h"
+#include "versor/gpu/retire_queue.h"
 #include "versor/render/fur_pass.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
 #include "versor/render/offscreen_renderer.h"
 #include "versor/render/particle_pass.h"
 #include "versor/render/render_paths.h"
+#include "versor/render/render_targets.h"
 #include "versor/render/scene_passes.h"
+#include "versor/render/surface_bake.h"
+#include "versor/render/surface_frames_pass.h"
 #include "versor/render/surface_fur.h"
 #include "versor/render/surface_particles.h"
 #include "versor/scene/scene.h"
@@ -86,6 +90,13 @@ struct RendererOptions {
   std::filesystem::path environment;
 };
 
+// How add_surface_frames draws an instance's tangent frames.
+struct SurfaceFramesLook {
+  uint32_t bake_size = 256;  // the bake's texels on a side
+  uint32_t texel_step = 16;  // a frame every N texels
+  float length = 0.12f;      // each stick's length in world units
+};
+
 // Which part of a file load_scene shows.
 struct SceneChoice {
   int gltf_scene = -1;  // the glTF file's scene N; -1: its default scene, else its first
@@ -111,6 +122,9 @@ class Renderer {
   // On the application's device (see gpu::ExternalDevice for what it must have enabled). Versor
   // records and submits on the given queue and destroys none of the application's objects.
   explicit Renderer(const gpu::ExternalDevice& device, const RendererOptions& options = {});
+  // On its own device, showing `scene` from the start (as set_scene, without the default scene
+  // being uploaded first).
+  Renderer(const RendererOptions& options, Scene scene);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -184,6 +198,18 @@ class Renderer {
   void advance_fur(float time);
   size_t furs() const { return furs_.size(); }
 
+  // The tangent frames of instance `instance`'s surface, baked (from its TEXCOORD_0) where the
+  // instance is now and drawn over every frame as sticks: tangent red, bitangent green, normal
+  // blue (samples/surface-frames). Returns their index. Throws versor::Error naming the instance
+  // when there is no such instance or its mesh has no TEXCOORD_0; nothing is added then. They go
+  // with the scene when load_scene or set_scene replaces it.
+  size_t add_surface_frames(uint32_t instance, const SurfaceFramesLook& look = {});
+
+  // Lights metallic-roughness materials with the equirectangular Radiance .hdr `file` (empty:
+  // the built-in procedural sky) from the next frame on; frames in flight finish with the old
+  // one. Throws versor::Error naming the file when it does not load; the environment stays.
+  void set_environment(const std::filesystem::path& file);
+
   RendererOptions& options() { return options_; }
 
   // Renders a frame into Versor's own offscreen target of `size` and returns its pixels (sRGB).
@@ -207,7 +233,12 @@ class Renderer {
   // fence); frames submitted on one queue in the order recorded need nothing more from the
   // application (each frame's passes wait for the earlier frame's use of the targets and
   // buffers they share). The depth and G-buffer targets are shared by the frames in flight.
-  void record(VkCommandBuffer cmd, const TargetImage& target);
+  // `application`: the application's own layers (a panel, say), drawn after Versor's overlays
+  // (particles, fur, surface frames), each timed under its name in last_frame_timing().
+  // Destruction: what a replaced scene, environment or target size used is kept until the frames
+  // that may use it have finished (by the frames-in-flight rule above), not waited for.
+  void record(VkCommandBuffer cmd, const TargetImage& target,
+              const render::Overlay& application = {});
 
   // What the GPU spent on each pass of the last frame whose times are known, and the CPU's
   // recording time (see render::FrameTiming): after render_image, that frame's; after record,
@@ -217,13 +248,18 @@ class Renderer {
   const render::FrameTiming& last_frame_timing() const { return timing_; }
 
   gpu::Context& context() { return *context_; }
+  const gpu::Context& context() const { return *context_; }
+
+  // The scene on the device (its byte counts, shadow plan, lights left out), the environment,
+  // and particles and fur by index: for reports. Valid until the scene is replaced.
+  const render::GpuScene& gpu_scene() const { return *gpu_scene_; }
+  const render::Environment& environment() const { return *environment_; }
+  const render::SurfaceParticles& particles(size_t emitter) const {
+    return *emitters_.at(emitter).particles;
+  }
+  const render::SurfaceFur& fur(size_t index) const { return *furs_.at(index).fur; }
 
  private:
-  struct SizedTargets {
-    gpu::Image depth;
-    std::unique_ptr<render::GBuffer> gbuffer;
-    std::unique_ptr<render::DepthPyramid> pyramid;
-  };
   struct Emitter {
     std::unique_ptr<render::SurfaceParticles> particles;
     vec3 color;
@@ -235,14 +271,28 @@ class Renderer {
     render::FurLook look;
     float time = 0.0f;  // where advance_fur asked it to be
   };
+  struct Frames {
+    std::unique_ptr<render::BakedSurface> baked;
+    SurfaceFramesLook look;
+  };
   render::ScenePasses& passes_for(VkFormat format);
   const render::ParticlePass& particle_pass_for(VkFormat format);
   const render::FurPass& fur_pass_for(VkFormat format);
-  // The particles' and the fur's steps, and their draws and shadow casters over a frame.
+  const render::SurfaceFramesPass& frames_pass_for(VkFormat format);
+  // The particles' and the fur's steps, and their draws and shadow casters over a frame, then
+  // the application's layers.
   void record_surface_steps(VkCommandBuffer cmd);
-  render::Overlay surface_overlay(VkFormat format);
-  SizedTargets& targets_for(VkExtent2D extent);
+  render::Overlay overlay_for(VkFormat format, const render::Overlay& application);
+  bool has_surface_effects() const { return !emitters_.empty() || !furs_.empty(); }
+  render::RenderTargets& targets_for(VkExtent2D extent);
   void replace_scene(Scene scene);
+  // Keeps `object` until the frames recorded so far have finished.
+  template <class T>
+  void retire(T object) {
+    retired_.retire(std::move(object), frames_recorded_ == 0 ? 0 : frames_recorded_ - 1);
+  }
+  // Retires the particles, fur and surface frames of the scene being replaced.
+  void retire_surface_effects();
   // Runs a public call: refuses every call once the device is lost, and notes the loss.
   template <class Call>
   auto guarded(Call&& call) -> decltype(call());
@@ -258,13 +308,19 @@ class Renderer {
   std::shared_ptr<const render::Environment> environment_;
   std::unique_ptr<render::GpuScene> gpu_scene_;
   std::map<VkFormat, std::unique_ptr<render::ScenePasses>> passes_;
-  std::unique_ptr<SizedTargets> targets_;
-  VkExtent2D targets_extent_{0, 0};
+  std::unique_ptr<render::RenderTargets> targets_;  // record()'s
   std::unique_ptr<render::OffscreenRenderer> offscreen_;
   std::vector<Emitter> emitters_;
   std::map<VkFormat, std::unique_ptr<render::ParticlePass>> particle_passes_;
   std::vector<Fur> furs_;
   std::map<VkFormat, std::unique_ptr<render::FurPass>> fur_passes_;
+  std::vector<Frames> surface_frames_;
+  std::unique_ptr<render::SurfaceBaker> baker_;
+  std::map<VkFormat, std::unique_ptr<render::SurfaceFramesPass>> frames_passes_;
+  // What frames in flight may still use; record() k releases what only frames up to
+  // k - frames_in_flight used (the application waited for those).
+  gpu::RetireQueue retired_;
+  uint64_t frames_recorded_ = 0;
 };
 
 }  // namespace versor

@@ -26,7 +26,8 @@ class Swapchain {
   Swapchain& operator=(const Swapchain&) = delete;
 
   // False when the surface has no size now (a minimised window): there is no swapchain until a
-  // later recreate() succeeds.
+  // later recreate() succeeds. Precondition: the frames that drew into its images have finished
+  // (Presenter waits for their fences).
   bool recreate(VkExtent2D framebuffer);
 
   // Acquires the next image, signalling `acquired`. False: out of date, recreate and try again.

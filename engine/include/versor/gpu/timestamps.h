@@ -44,7 +44,7 @@ class Timestamps {
 
  private:
   struct Slot {
-    std::vector<const char*> names;  // one per mark after the start
+    std::vector<std::string> names;  // one per mark after the start (copied: names may be built)
   };
   Context& context_;
   VkQueryPool pool_ = VK_NULL_HANDLE;

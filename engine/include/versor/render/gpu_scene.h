@@ -137,13 +137,18 @@ class GpuScene {
   uint32_t frames_in_flight() const { return uint32_t(frames_.size()); }
   uint32_t frame_slot() const { return slot_; }
 
-  // Writes the node spatials and matrices, the skins' bones (from the scene's current pose, see
-  // pose_scene), the camera and the lighting for a target of `extent`. Throws versor::Error,
-  // writing nothing, when `scene` no longer has the shape that was uploaded (other instances,
-  // meshes, materials, skins or joints): upload such a scene again. The scene's punctual lights
-  // are used when it has any, otherwise its default directional light; the first VERSOR_MAX_LIGHTS
-  // go into the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the view uniform.
-  // `options`: the shading model, the environment's use and the background.
+  // Writes the scene's current pose (see pose_scene) into this frame's set of per-frame buffers:
+  // the node spatials and matrices, the skins' bones and the morph weights. What a surface bake
+  // of a skinned or morphed instance reads; update_frame does it too. Throws versor::Error, as
+  // update_frame, for a scene of another shape.
+  void write_pose(const Scene& scene);
+
+  // Writes the pose (write_pose), the camera and the lighting for a target of `extent`. Throws
+  // versor::Error, writing nothing, when `scene` no longer has the shape that was uploaded (other
+  // instances, meshes, materials, skins or joints): upload such a scene again. The scene's punctual
+  // lights are used when it has any, otherwise its default directional light; the first
+  // VERSOR_MAX_LIGHTS go into the light list, the first VERSOR_FORWARD_MAX_LIGHTS also into the
+  // view uniform. `options`: the shading model, the environment's use and the background.
   void update_frame(const Scene& scene, VkExtent2D extent, const ViewOptions& options = {});
 
   // Says that casters drawn beside the instance's mesh (Overlay::cast: fur) reach up to
@@ -176,6 +181,14 @@ class GpuScene {
   const vec4& camera_projection() const { return camera_projection_; }
   const gpu::Buffer& materials() const { return materials_; }
   const Environment& environment() const { return *environment_; }
+  // Lights the scene with `environment` from the next recorded frame on (the passes read it while
+  // recording). Returns the previous one, which frames recorded before may still read.
+  // Precondition: environment is not null.
+  std::shared_ptr<const Environment> set_environment(
+      std::shared_ptr<const Environment> environment) {
+    environment.swap(environment_);
+    return environment;
+  }
   // The options of the last update_frame.
   const ViewOptions& view_options() const { return view_options_; }
   // The view uniform (shared/view.h), for every pass.
@@ -200,8 +213,6 @@ class GpuScene {
   const std::string& name() const { return name_; }
 
  private:
-  // The instances' spatials and matrices and the skins' bones from the scene's current pose.
-  void write_pose(const Scene& scene);
   // Throws unless `scene` has the instances, skins and joints this GpuScene was made from.
   void check_shape(const Scene& scene) const;
   const GpuFrameData& frame() const { return frames_[slot_]; }

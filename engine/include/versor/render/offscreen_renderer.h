@@ -14,6 +14,7 @@
 #include "versor/render/depth_pyramid.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/render_targets.h"
 #include "versor/render/scene_passes.h"
 
 namespace versor::render {
@@ -55,9 +56,7 @@ class OffscreenRenderer {
     Targets(gpu::Context& context, VkExtent2D extent);
     VkExtent2D extent;
     gpu::Image color;
-    gpu::Image depth;
-    GBuffer gbuffer;
-    DepthPyramid pyramid;
+    RenderTargets frame;
     gpu::Buffer readback;
   };
 

@@ -6,6 +6,8 @@
 #include <vulkan/vulkan.h>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "versor/gpu/timestamps.h"
 
@@ -43,15 +45,30 @@ struct FrameTargets {
 };
 
 // Extra draws of a frame (for example SurfaceFramesPass, particles, fur, or an application's own
-// geometry). `draw` is recorded after the scene, depth-tested against it, inside dynamic
-// rendering on the colour target and the scene's depth target (ScenePasses::kDepthFormat,
-// reverse-Z). `cast`, when set, is recorded inside the shadow pass once for each shadow view of
-// the frame, with that view's tile as viewport and scissor, to add shadow casters
-// (ShadowPass::Casters).
-struct Overlay {
+// geometry or panel). Each layer's `draw` is recorded after the scene, in order, depth-tested
+// against it, inside dynamic rendering on the colour target and the scene's depth target
+// (ScenePasses::kDepthFormat, reverse-Z), and timed under its name. `cast`, when set, is
+// recorded inside the shadow pass once for each shadow view of the frame, with that view's tile
+// as viewport and scissor, to add shadow casters (ShadowPass::Casters).
+struct OverlayLayer {
+  std::string name;  // the timestamp's name (FrameTiming::passes)
   std::function<void(VkCommandBuffer cmd, VkExtent2D extent)> draw;
+};
+struct Overlay {
+  Overlay() = default;
+  // One layer, timed as "overlay", with the casters given.
+  Overlay(std::function<void(VkCommandBuffer, VkExtent2D)> draw, ShadowPass::Casters casters = {})
+      : cast(std::move(casters)) {
+    add("overlay", std::move(draw));
+  }
+  std::vector<OverlayLayer> layers;
   ShadowPass::Casters cast;
-  explicit operator bool() const { return bool(draw); }
+  explicit operator bool() const { return !layers.empty(); }
+  // Adds a layer drawn after the ones before.
+  Overlay& add(std::string name, std::function<void(VkCommandBuffer, VkExtent2D)> draw) {
+    layers.push_back(OverlayLayer{std::move(name), std::move(draw)});
+    return *this;
+  }
 };
 
 class ScenePasses {
