@@ -8,11 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "versor/error.h"
-#include "versor/gpu/swapchain.h"
+#include "versor/gpu/presenter.h"
 #include "versor/gpu/vk_check.h"
 #include "versor/renderer.h"
 
@@ -75,74 +76,42 @@ int main(int argc, char** argv) {
       // --- Versor on the application's device. ---
       versor::Renderer renderer(versor::gpu::ExternalDevice{instance, gpu, device, queue, family});
       renderer.load_scene(argv[1]);
-      int w = 0, h = 0;
-      glfwGetFramebufferSize(window, &w, &h);
-      versor::gpu::Swapchain swapchain(renderer.context(), surface, {uint32_t(w), uint32_t(h)},
-                                       /*owns_surface=*/false);
-
-      // Two frames in flight, Versor's default (RendererOptions::frames_in_flight): each has its
-      // command buffer, acquire semaphore and fence; present waits on one semaphore per image.
-      constexpr int kFrames = 2;
-      VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-      pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-      pool_info.queueFamilyIndex = family;
-      VkCommandPool pool;
-      VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &pool), "creating a command pool");
-      VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-      alloc.commandPool = pool;
-      alloc.commandBufferCount = kFrames;
-      VkCommandBuffer cmds[kFrames];
-      VK_CHECK(vkAllocateCommandBuffers(device, &alloc, cmds), "allocating command buffers");
-      VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-      VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-      fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-      VkSemaphore acquired[kFrames];
-      VkFence done[kFrames];
-      for (int f = 0; f < kFrames; ++f) {
-        vkCreateSemaphore(device, &semaphore_info, nullptr, &acquired[f]);
-        vkCreateFence(device, &fence_info, nullptr, &done[f]);
-      }
-      std::vector<VkSemaphore> rendered(swapchain.image_count());
-      for (VkSemaphore& r : rendered) vkCreateSemaphore(device, &semaphore_info, nullptr, &r);
+      // Versor's presenter on the application's surface (which stays the application's): the
+      // swapchain, two frames in flight (Versor's default, RendererOptions::frames_in_flight)
+      // with their command buffers, semaphores and fences, recreated when the window's size
+      // changes.
+      versor::gpu::Presenter presenter(
+          renderer.context(), surface,
+          [window] {
+            int w = 0, h = 0;
+            glfwGetFramebufferSize(window, &w, &h);
+            return VkExtent2D{uint32_t(w > 0 ? w : 0), uint32_t(h > 0 ? h : 0)};
+          },
+          renderer.options().frames_in_flight, /*owns_surface=*/false);
+      glfwSetWindowUserPointer(window, &presenter);
+      glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) {
+        static_cast<versor::gpu::Presenter*>(glfwGetWindowUserPointer(w))->resized();
+      });
       const double start = glfwGetTime();
       long frame = 0;
-      for (; !glfwWindowShouldClose(window) && frame != frames; ++frame) {
+      while (!glfwWindowShouldClose(window) && frame != frames) {
         glfwPollEvents();
-        const int f = int(frame % kFrames);
-        // What record() asks: frame k waits for frame k - 2 to finish.
-        vkWaitForFences(device, 1, &done[f], VK_TRUE, UINT64_MAX);
-        uint32_t image = 0;
-        if (!swapchain.acquire(acquired[f], image)) break;  // a real application would recreate
-        vkResetFences(device, 1, &done[f]);
+        // What record() asks: frame k begins after frame k - 2 has finished (the presenter
+        // waits for its fence).
+        const std::optional<versor::gpu::PresentedFrame> presented = presenter.begin_frame();
+        if (!presented) {
+          if (presenter.minimised()) glfwWaitEvents();
+          continue;
+        }
         if (!renderer.scene().animations.empty()) renderer.pose(0, float(glfwGetTime() - start));
-        VkCommandBuffer cmd = cmds[f];
-        vkResetCommandBuffer(cmd, 0);
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        vkBeginCommandBuffer(cmd, &begin);
-        renderer.record(cmd, versor::TargetImage{swapchain.image(image), swapchain.view(image),
-                                                 swapchain.format(), swapchain.extent(),
-                                                 VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
-        vkEndCommandBuffer(cmd);
-        const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-        submit.waitSemaphoreCount = 1;
-        submit.pWaitSemaphores = &acquired[f];
-        submit.pWaitDstStageMask = &wait_stage;  // what Renderer::record asks for
-        submit.commandBufferCount = 1;
-        submit.pCommandBuffers = &cmd;
-        submit.signalSemaphoreCount = 1;
-        submit.pSignalSemaphores = &rendered[image];
-        VK_CHECK(vkQueueSubmit(queue, 1, &submit, done[f]), "submitting a frame");
-        swapchain.present(rendered[image], image);
+        renderer.record(presented->cmd,
+                        versor::TargetImage{presented->image, presented->view, presented->format,
+                                            presented->extent, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
+        presenter.end_frame(*presented);
+        ++frame;
       }
-      vkDeviceWaitIdle(device);
+      presenter.wait_for_frames();
       std::printf("rendered %ld frames of %s in an application's window\n", frame, argv[1]);
-      for (int f = 0; f < kFrames; ++f) {
-        vkDestroySemaphore(device, acquired[f], nullptr);
-        vkDestroyFence(device, done[f], nullptr);
-      }
-      for (VkSemaphore r : rendered) vkDestroySemaphore(device, r, nullptr);
-      vkDestroyCommandPool(device, pool, nullptr);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "versor-embed-window: %s\n", e.what());

@@ -13,11 +13,8 @@
 #include "command_line.h"
 #include "validation_status.h"
 #include "versor/error.h"
-#include "versor/gpu/context.h"
 #include "versor/gpu/image_file.h"
-#include "versor/render/offscreen_renderer.h"
-#include "versor/render/surface_bake.h"
-#include "versor/render/surface_frames_pass.h"
+#include "versor/renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/scene_file.h"
@@ -133,37 +130,24 @@ int main(int argc, char** argv) {
       }
     }
     if (instance == UINT32_MAX) instance = 0;
-    versor::gpu::ContextOptions context_options;
-    context_options.device = device;
-    context_options.validation = validation;
+    versor::RendererOptions options;
+    options.device = device;
+    options.validation = validation;
+    options.lighting = path;
     // Read after everything is destroyed, so that what destruction reports counts too.
     versor::cli::ValidationReport validation_report;
     {
-      versor::gpu::Context context(context_options);
-      validation_report.watch(context);
-      versor::render::GpuScene gpu_scene(context, scene);
-      if (instance >= scene.instances.size())
-        throw versor::Error("the scene has " + std::to_string(scene.instances.size()) +
-                            " instances; there is no instance " + std::to_string(instance));
+      versor::Renderer renderer(options, std::move(scene));
+      validation_report.watch(renderer.context());
       const auto start = std::chrono::steady_clock::now();
-      const versor::render::SurfaceBaker baker(context);
-      const versor::Mesh& mesh = scene.meshes[scene.instances[instance].mesh];
-      const versor::render::BakedSurface baked =
-          baker.bake(gpu_scene, instance, {bake_size, bake_size}, versor::render::uv_bounds(mesh));
+      renderer.add_surface_frames(instance, versor::SurfaceFramesLook{bake_size, step, length});
       const double bake_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count();
-      versor::render::OffscreenRenderer renderer(context, {width, height});
-      const versor::render::SurfaceFramesPass frames(
-          context, versor::render::OffscreenRenderer::kColorFormat);
-      const versor::gpu::RgbaImage image =
-          renderer.render(gpu_scene, scene, nullptr, versor::render::TangentPath::quat, path,
-                          {[&](VkCommandBuffer cmd, VkExtent2D extent) {
-                            frames.record(cmd, gpu_scene, baked, step, length, extent);
-                          }});
+      const versor::gpu::RgbaImage image = renderer.render_image({width, height});
       versor::gpu::write_png(out, image);
       std::printf("baked instance %u of %s into %ux%u texels in %.0f ms (with set-up)\n", instance,
-                  scene.name.c_str(), bake_size, bake_size, bake_ms);
+                  renderer.scene().name.c_str(), bake_size, bake_size, bake_ms);
       std::printf("wrote %s: a frame every %u texels, %.3g units long\n",
                   std::filesystem::absolute(out).string().c_str(), step, double(length));
     }
