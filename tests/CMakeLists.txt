@@ -103,6 +103,7 @@ versor_add_gtest(versor_gpu_tests
   render/skinning_test.cpp
   render/embedding_test.cpp
   render/renderer_test.cpp
+  render/frame_path_test.cpp
   render/frames_in_flight_test.cpp
   render/levels_of_detail_test.cpp
   render/renderer_guarantee_test.cpp)

@@ -1,0 +1,298 @@
+// The one frame path: what a replaced scene or target size used is kept until the frames that
+// used it have run (no wait for an idle queue, validation silent), the application's layers are
+// drawn over Versor's and timed by name, an environment file relights the scene, and surface
+// frames drawn through the Renderer are what the lower-level passes draw.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "gpu_test.h"
+#include "versor/error.h"
+#include "versor/gpu/commands.h"
+#include "versor/gpu/readback.h"
+#include "versor/gpu/retire_queue.h"
+#include "versor/gpu/vk_check.h"
+#include "versor/render/offscreen_renderer.h"
+#include "versor/render/surface_bake.h"
+#include "versor/render/surface_frames_pass.h"
+#include "versor/renderer.h"
+#include "versor/scene/default_scene.h"
+
+namespace versor {
+namespace {
+
+using FramePathTest = test::GpuTest;
+
+// An object that says when it goes.
+struct Noted {
+  std::vector<int>* gone;
+  int id;
+  ~Noted() { gone->push_back(id); }
+};
+
+TEST(RetireQueueTest, KeepsEachObjectUntilItsLastFrameHasFinished) {
+  std::vector<int> gone;
+  {
+    gpu::RetireQueue queue;
+    queue.retire(std::make_unique<Noted>(&gone, 1), 3);
+    queue.retire(std::make_unique<Noted>(&gone, 2), 3);
+    queue.retire(std::make_shared<const Noted>(&gone, 3), 5);
+    queue.release_finished(2);
+    EXPECT_TRUE(gone.empty());
+    queue.release_finished(3);
+    EXPECT_EQ(gone, (std::vector<int>{1, 2}));
+    EXPECT_EQ(queue.size(), 1u);
+    queue.release_finished(4);
+    EXPECT_EQ(gone.size(), 2u);
+    queue.retire(std::make_unique<Noted>(&gone, 4), 9);
+  }
+  // The queue's destruction releases what is left, oldest first.
+  EXPECT_EQ(gone, (std::vector<int>{1, 2, 3, 4}));
+}
+
+// An image of the application's, with a buffer to read it back.
+struct AppImage {
+  gpu::Image image;
+  gpu::Buffer readback;
+  AppImage(gpu::Context& context, VkExtent2D size)
+      : image(
+            context,
+            gpu::ImageDesc{size, VK_FORMAT_R8G8B8A8_SRGB,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT, "application image"}),
+        readback(gpu::create_readback_buffer(context, image)) {}
+  TargetImage target() const {
+    return TargetImage{image.handle(), image.view(), VK_FORMAT_R8G8B8A8_SRGB, image.desc().extent,
+                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+  }
+  void record_readback(VkCommandBuffer cmd) const {
+    gpu::record_readback(cmd, image, readback);
+    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  }
+  gpu::RgbaImage pixels() const {
+    return gpu::rgba_image_from_readback(readback, image.desc().extent);
+  }
+};
+
+// Command buffers of the test's own, recorded now and submitted later (as an application's).
+struct AppFrames {
+  gpu::Context& context;
+  VkCommandPool pool = VK_NULL_HANDLE;
+  std::vector<VkCommandBuffer> commands;
+  std::vector<VkFence> fences;
+  AppFrames(gpu::Context& c, uint32_t count) : context(c), commands(count), fences(count) {
+    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;  // begun again per frame
+    pool_info.queueFamilyIndex = context.queue_family();
+    VK_CHECK(vkCreateCommandPool(context.device(), &pool_info, nullptr, &pool), "a test pool");
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = pool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = count;
+    VK_CHECK(vkAllocateCommandBuffers(context.device(), &alloc, commands.data()), "test commands");
+    const VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    for (VkFence& f : fences)
+      VK_CHECK(vkCreateFence(context.device(), &fence_info, nullptr, &f), "a test fence");
+  }
+  ~AppFrames() {
+    for (VkFence f : fences) vkDestroyFence(context.device(), f, nullptr);
+    vkDestroyCommandPool(context.device(), pool, nullptr);
+  }
+  VkCommandBuffer begin(uint32_t i) {
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    VK_CHECK(vkBeginCommandBuffer(commands[i], &begin), "beginning a test frame");
+    return commands[i];
+  }
+  void submit(uint32_t i) {
+    VK_CHECK(vkEndCommandBuffer(commands[i]), "ending a test frame");
+    VkCommandBufferSubmitInfo cmd{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmd.commandBuffer = commands[i];
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmd;
+    context.submit(submit, fences[i], "a test frame");
+  }
+  void wait(uint32_t i) {
+    VK_CHECK(vkWaitForFences(context.device(), 1, &fences[i], VK_TRUE, UINT64_MAX),
+             "waiting for a test frame");
+  }
+};
+
+Scene small_scene() {
+  Scene scene = make_default_scene();
+  scene.instances.resize(1);  // the ground alone: another picture than the default scene's
+  scene.name = "ground alone";
+  return scene;
+}
+
+TEST_F(FramePathTest, ASceneReplacedAfterAFrameWasRecordedStaysUntilThatFrameHasRun) {
+  Renderer renderer(adopted_device());
+  const gpu::RgbaImage default_scene = renderer.render_image({160, 120});
+  AppImage image(context(), {160, 120});
+  AppFrames frames(context(), 1);
+  VkCommandBuffer cmd = frames.begin(0);
+  renderer.record(cmd, image.target());
+  image.record_readback(cmd);
+  // The frame is recorded but not submitted: its scene must outlive the replacement.
+  renderer.set_scene(small_scene());
+  frames.submit(0);
+  frames.wait(0);
+  EXPECT_TRUE(image.pixels().pixels == default_scene.pixels)
+      << "the recorded frame no longer drew the scene it was recorded with";
+  const gpu::RgbaImage replaced = renderer.render_image({160, 120});
+  EXPECT_FALSE(replaced.pixels == default_scene.pixels) << "set_scene drew the old scene";
+  // (The fixture fails the test on any validation message: a destroyed buffer in use, say.)
+}
+
+TEST_F(FramePathTest, TargetsOfAnotherSizeReplaceTheOldOnesWithoutWaitingForThem) {
+  RendererOptions options;
+  options.lighting = render::LightingPath::deferred;  // the G-buffer is in the targets too
+  Renderer renderer(adopted_device(), options);
+  const gpu::RgbaImage large = renderer.render_image({160, 120});
+  const gpu::RgbaImage small = renderer.render_image({80, 60});
+  AppImage first(context(), {160, 120}), second(context(), {80, 60});
+  AppFrames frames(context(), 2);
+  VkCommandBuffer a = frames.begin(0);
+  renderer.record(a, first.target());
+  first.record_readback(a);
+  frames.submit(0);  // in flight while the next frame, of another size, is recorded
+  VkCommandBuffer b = frames.begin(1);
+  renderer.record(b, second.target());
+  second.record_readback(b);
+  frames.submit(1);
+  frames.wait(0);
+  frames.wait(1);
+  EXPECT_TRUE(first.pixels().pixels == large.pixels);
+  EXPECT_TRUE(second.pixels().pixels == small.pixels);
+}
+
+// A layer that clears a square to pure green: the application's own drawing.
+render::Overlay green_square_layer() {
+  render::Overlay layer;
+  layer.add("green square", [](VkCommandBuffer cmd, VkExtent2D) {
+    VkClearAttachment clear{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+    clear.clearValue.color = {{0.0f, 1.0f, 0.0f, 1.0f}};
+    const VkClearRect rect{{{10, 10}, {20, 20}}, 0, 1};
+    vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
+  });
+  return layer;
+}
+
+TEST_F(FramePathTest, TheApplicationsLayersAreDrawnOverTheFrameAndTimedByName) {
+  Renderer renderer(adopted_device());
+  const gpu::RgbaImage plain = renderer.render_image({160, 120});
+  AppImage image(context(), {160, 120});
+  AppFrames frames(context(), 1);
+  const render::Overlay layer = green_square_layer();
+  // Timings are read when the frame's set of buffers comes round again: a few frames.
+  for (uint32_t frame = 0; frame < 3; ++frame) {
+    VkCommandBuffer cmd = frames.begin(0);
+    renderer.record(cmd, image.target(), layer);
+    image.record_readback(cmd);
+    frames.submit(0);
+    frames.wait(0);
+    VK_CHECK(vkResetFences(context().device(), 1, &frames.fences[0]), "resetting a fence");
+  }
+  const gpu::RgbaImage drawn = image.pixels();
+  for (uint32_t y = 0; y < 120; ++y) {
+    for (uint32_t x = 0; x < 160; ++x) {
+      const size_t i = (size_t(y) * 160 + x) * 4;
+      const bool inside = x >= 10 && x < 30 && y >= 10 && y < 30;
+      if (inside) {
+        ASSERT_EQ(drawn.pixels[i + 0], 0) << x << ", " << y;
+        ASSERT_EQ(drawn.pixels[i + 1], 255) << x << ", " << y;
+        ASSERT_EQ(drawn.pixels[i + 2], 0) << x << ", " << y;
+      } else {
+        for (int c = 0; c < 4; ++c)
+          ASSERT_EQ(drawn.pixels[i + size_t(c)], plain.pixels[i + size_t(c)]) << x << ", " << y;
+      }
+    }
+  }
+  bool timed = false;
+  for (const gpu::TimedSpan& span : renderer.last_frame_timing().passes)
+    timed = timed || span.name == "green square";
+  EXPECT_TRUE(timed) << "the layer's time is not among the passes'";
+}
+
+// A 4 x 2 Radiance HDR image of one colour (flat RGBE scanlines).
+std::filesystem::path write_flat_hdr(const std::string& name, const uint8_t rgbe[4]) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  std::ofstream out(file, std::ios::binary);
+  out << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 4\n";
+  for (int i = 0; i < 8; ++i) out.write(reinterpret_cast<const char*>(rgbe), 4);
+  return file;
+}
+
+TEST_F(FramePathTest, AnEnvironmentFileRelightsTheSceneAndABadOneChangesNothing) {
+  const uint8_t warm[4] = {0xc0, 0x60, 0x20, 0x81};
+  const std::filesystem::path file = write_flat_hdr("versor-frame-path-warm.hdr", warm);
+  Scene scene = make_default_scene();
+  scene.shading = ShadingModel::pbr;  // the environment lights metallic-roughness materials
+  Renderer renderer(adopted_device());
+  renderer.set_scene(scene);
+  const gpu::RgbaImage sky = renderer.render_image({160, 120});
+  renderer.set_environment(file);
+  const gpu::RgbaImage relit = renderer.render_image({160, 120});
+  EXPECT_FALSE(relit.pixels == sky.pixels) << "the environment file changed nothing";
+  // The same as a Renderer lit by the file from the start.
+  RendererOptions options;
+  options.environment = file;
+  Renderer from_start(adopted_device(), options);
+  from_start.set_scene(scene);
+  EXPECT_TRUE(from_start.render_image({160, 120}).pixels == relit.pixels);
+  const std::filesystem::path missing = "/nonexistent/versor-no-such-sky.hdr";
+  try {
+    renderer.set_environment(missing);
+    ADD_FAILURE() << "a missing environment file was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == relit.pixels);
+  renderer.set_environment({});  // the built-in sky again
+  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == sky.pixels);
+  std::filesystem::remove(file);
+}
+
+TEST_F(FramePathTest, SurfaceFramesDrawnThroughTheRendererAreWhatThePassesDraw) {
+  const Scene scene = make_default_scene();
+  const uint32_t torus = 1;
+  const SurfaceFramesLook look{128, 16, 0.12f};
+  // By hand, with the lower-level pieces.
+  gpu::RgbaImage by_hand;
+  {
+    render::GpuScene gpu_scene(context(), scene);
+    const render::SurfaceBaker baker(context());
+    const render::BakedSurface baked =
+        baker.bake(gpu_scene, torus, {look.bake_size, look.bake_size},
+                   render::uv_bounds(scene.meshes[scene.instances[torus].mesh]));
+    render::OffscreenRenderer offscreen(context(), {200, 150});
+    const render::SurfaceFramesPass pass(context(), render::OffscreenRenderer::kColorFormat);
+    by_hand = offscreen.render(
+        gpu_scene, scene, nullptr, render::TangentPath::quat, render::LightingPath::forward,
+        render::Overlay([&](VkCommandBuffer cmd, VkExtent2D extent) {
+          pass.record(cmd, gpu_scene, baked, look.texel_step, look.length, extent);
+        }));
+  }
+  Renderer renderer(adopted_device());
+  const gpu::RgbaImage without = renderer.render_image({200, 150});
+  EXPECT_EQ(renderer.add_surface_frames(torus, look), 0u);
+  const gpu::RgbaImage with = renderer.render_image({200, 150});
+  EXPECT_FALSE(with.pixels == without.pixels) << "the surface frames are not drawn";
+  EXPECT_TRUE(with.pixels == by_hand.pixels);
+  try {
+    renderer.add_surface_frames(99, look);
+    ADD_FAILURE() << "an instance out of range was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("there is no instance 99"), std::string::npos) << e.what();
+  }
+  // They go with the scene.
+  renderer.set_scene(make_default_scene());
+  EXPECT_TRUE(renderer.render_image({200, 150}).pixels == without.pixels);
+}
+
+}  // namespace
+}  // namespace versor
