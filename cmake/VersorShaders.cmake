@@ -57,4 +57,6 @@ function(versor_compile_shaders target)
     endif()
   endwhile()
   add_custom_target(${target} ALL DEPENDS ${outputs})
+  # Every module the build produces, for the test that loads each one (tests/gpu/shader_test.cpp).
+  set_property(GLOBAL APPEND PROPERTY VERSOR_SHADER_MODULES ${outputs})
 endfunction()

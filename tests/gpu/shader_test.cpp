@@ -2,8 +2,18 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <sys/wait.h>
 
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "built_shader_modules.h"
 #include "gpu_test.h"
 #include "versor/error.h"
 
@@ -31,10 +41,45 @@ TEST_F(ShaderTest, MissingShaderNamesTheFileAndWhereItLooked) {
   }
 }
 
+// spirv-val's verdict on `file` for Vulkan 1.3: empty when it is valid, else its exit status and
+// output.
+std::string spirv_val_errors(const std::filesystem::path& file) {
+  const std::string command =
+      std::string(VERSOR_SPIRV_VAL) + " --target-env vulkan1.3 '" + file.string() + "' 2>&1";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return "cannot run " + command;
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  const int status = pclose(pipe);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  return "spirv-val exit status " + std::to_string(WEXITSTATUS(status)) + ": " + output;
+}
+
+// Every module the build produces (the list CMake wrote, so that a module that was not built
+// fails here): the file is SPIR-V, spirv-val accepts it, and the engine finds that same file and
+// makes a VkShaderModule of it without a validation message.
 TEST_F(ShaderTest, EveryBuiltShaderIsSpirV) {
-  // The build validated each module with spirv-val; here the engine loads each one.
-  for (const char* name : {"forward.vert", "forward.frag", "quat_parity.comp"}) {
-    EXPECT_NO_THROW({ ShaderModule module(context(), name); }) << name;
+  // The build compiles 43 modules; fewer than 40 in its list means the list lost them.
+  ASSERT_GE(std::size(test::kBuiltShaderModules), 40u) << "the build's list of shader modules";
+  for (const char* module : test::kBuiltShaderModules) {
+    const std::filesystem::path file = module;
+    SCOPED_TRACE(file.string());
+    std::ifstream in(file, std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+    if (bytes.size() < 20) {  // the header alone is five words
+      ADD_FAILURE() << (in ? "shorter than a SPIR-V header" : "cannot be read");
+      continue;
+    }
+    uint32_t magic = 0;
+    std::memcpy(&magic, bytes.data(), sizeof magic);
+    EXPECT_EQ(magic, 0x07230203u) << "not SPIR-V";
+    EXPECT_EQ(spirv_val_errors(file), "");
+    const std::string name = file.stem().string();  // forward.vert.spv -> forward.vert
+    EXPECT_TRUE(std::filesystem::equivalent(find_shader(name), file)) << find_shader(name);
+    EXPECT_NO_THROW({ ShaderModule shader_module(context(), name); });
+    expect_validation_silent();
   }
 }
 
