@@ -82,17 +82,11 @@ TEST(LodChainTest, ProceduralMeshesGetConsistentLevels) {
 }
 
 TEST(LodChainTest, SharedModelsGetConsistentLevels) {
-  if (!test::assets_required()) GTEST_SKIP() << "no shared models here";
   for (const char* name : {"Avocado/Avocado.gltf", "WaterBottle/WaterBottle.gltf",
                            "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
-    const std::filesystem::path file = test::assets_dir() / name;
-    if (!std::filesystem::exists(file)) {
-      ADD_FAILURE() << file << " is missing";
-      continue;
-    }
-    ImportOptions options;
-    options.decode_images = false;
-    const Scene scene = import_gltf(file, options);
+    const std::filesystem::path file = test::asset_model(name);
+    VERSOR_REQUIRE_MODEL(file);
+    const Scene scene = import_gltf(file, test::images_left_encoded());
     for (const Mesh& mesh : scene.meshes) check_chain(mesh, name, mesh.vertex_count() < 5000);
   }
 }

@@ -48,10 +48,9 @@ struct Box {
 };
 
 TEST_F(AlphaTest, CutoffPanelsAreCutWhereTheirLabelsSay) {
-  const auto file = test::assets_dir() / "AlphaBlendModeTest" / "AlphaBlendModeTest.gltf";
+  const auto file = test::asset_model("AlphaBlendModeTest/AlphaBlendModeTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
-  Scene scene = import_gltf(file);
-  use_default_view(scene);
+  Scene scene = test::load_framed(file);
   OffscreenRenderer renderer(context(), kSize);
   for (auto [name, cutoff] : {std::pair{"MatCutoff25", 0.25f}, std::pair{"MatCutoffDefault", 0.5f},
                               std::pair{"MatCutoff75", 0.75f}}) {
@@ -107,10 +106,9 @@ TEST_F(AlphaTest, CutoffPanelsAreCutWhereTheirLabelsSay) {
 }
 
 TEST_F(AlphaTest, BlendedPanelShowsTheWallThroughItAsItsAlphaFalls) {
-  const auto file = test::assets_dir() / "AlphaBlendModeTest" / "AlphaBlendModeTest.gltf";
+  const auto file = test::asset_model("AlphaBlendModeTest/AlphaBlendModeTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
-  Scene scene = import_gltf(file);
-  use_default_view(scene);
+  Scene scene = test::load_framed(file);
   const uint32_t m = material_named(scene, "MatBlend");
   Scene opaque = scene, gone = scene;
   opaque.materials[m].alpha_mode = AlphaMode::opaque;  // the feature removed

@@ -12,6 +12,7 @@
 #include <numbers>
 #include <string>
 
+#include "agreement.h"
 #include "assets.h"
 #include "gpu_test.h"
 #include "image_metric.h"
@@ -27,7 +28,6 @@ namespace {
 using AnisotropyTest = test::GpuTest;
 
 constexpr float kPi = std::numbers::pi_v<float>;
-constexpr image_metric::Tolerance kAgreement{5, 0.0025};
 
 // A smooth white metal sphere seen from +z, lit from the camera: the highlight sits at the
 // sphere's front, where its TANGENT (increasing longitude) is world -x and the bitangent n x t is
@@ -135,15 +135,14 @@ size_t instance_named(const Scene& scene, const std::string& name) {
 
 // The file's bands without their grid textures, so that only the light differs between them.
 Scene rotation_test_scene(const std::filesystem::path& file) {
-  Scene scene = import_gltf(file);
-  use_default_view(scene);
+  Scene scene = test::load_framed(file);
   for (Material& m : scene.materials)
     if (m.anisotropy_strength > 0.0f) m.base_color_texture.texture = -1;
   return scene;
 }
 
 TEST_F(AnisotropyTest, RotationTestBandsTurnedBackMatchTheUntiltedBand) {
-  const auto file = test::assets_dir() / "AnisotropyRotationTest" / "AnisotropyRotationTest.gltf";
+  const auto file = test::asset_model("AnisotropyRotationTest/AnisotropyRotationTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
   const Scene scene = rotation_test_scene(file);
   // The oracle: the untilted band's mesh and material where the turned-back bands are.
@@ -165,21 +164,20 @@ TEST_F(AnisotropyTest, RotationTestBandsTurnedBackMatchTheUntiltedBand) {
     const auto drawn = renderer.render(gpu_scene, scene, nullptr, kind, path);
     const auto expected = renderer.render(gpu_oracle, oracle, nullptr, kind, path);
     const auto without = renderer.render(gpu_unturned, unturned, nullptr, kind, path);
-    const auto c = image_metric::compare(expected, drawn, kAgreement);
-    const auto r = image_metric::compare(expected, without, kAgreement);
+    const auto c = image_metric::compare(expected, drawn, test::kAgreement);
+    const auto r = image_metric::compare(expected, without, test::kAgreement);
     std::printf("%s %s: turned back vs untilted %s\n%14s without rotation and texture %s\n",
-                to_string(kind).c_str(), to_string(path).c_str(), c.summary(kAgreement).c_str(), "",
-                r.summary(kAgreement).c_str());
+                to_string(kind).c_str(), to_string(path).c_str(),
+                c.summary(test::kAgreement).c_str(), "", r.summary(test::kAgreement).c_str());
     EXPECT_TRUE(c.passed) << to_string(kind) << " " << to_string(path);
     EXPECT_FALSE(r.passed) << to_string(kind) << " " << to_string(path);
   }
 }
 
 TEST_F(AnisotropyTest, StrengthTestChangesWithoutItsStrengths) {
-  const auto file = test::assets_dir() / "AnisotropyStrengthTest" / "AnisotropyStrengthTest.gltf";
+  const auto file = test::asset_model("AnisotropyStrengthTest/AnisotropyStrengthTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
-  Scene scene = import_gltf(file);
-  use_default_view(scene);
+  Scene scene = test::load_framed(file);
   Scene isotropic = scene;
   for (Material& m : isotropic.materials) m.anisotropy_strength = 0.0f;
   OffscreenRenderer renderer(context(), {320, 240});
@@ -188,9 +186,9 @@ TEST_F(AnisotropyTest, StrengthTestChangesWithoutItsStrengths) {
     const auto drawn = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, path);
     const auto without =
         renderer.render(gpu_isotropic, isotropic, nullptr, TangentPath::quat, path);
-    const auto c = image_metric::compare(without, drawn, kAgreement);
+    const auto c = image_metric::compare(without, drawn, test::kAgreement);
     std::printf("%s: with the file's strengths against none: %s\n", to_string(path).c_str(),
-                c.summary(kAgreement).c_str());
+                c.summary(test::kAgreement).c_str());
     EXPECT_GT(c.failing_fraction, 0.02) << to_string(path);
   }
 }

@@ -62,7 +62,7 @@ Box covered_box(const std::vector<RowSpan>& rows) {
 }
 
 TEST_F(CamerasScenesTest, OrthographicCameraDrawsWhereAnOrthographicMatrixPutsTheSquare) {
-  const auto file = test::assets_dir() / "Cameras" / "Cameras.gltf";
+  const auto file = test::asset_model("Cameras/Cameras.gltf");
   VERSOR_REQUIRE_MODEL(file);
   Scene scene = import_gltf(file);
   ASSERT_EQ(scene.cameras.size(), 2u);
@@ -113,7 +113,7 @@ TEST_F(CamerasScenesTest, OrthographicCameraDrawsWhereAnOrthographicMatrixPutsTh
 }
 
 TEST_F(CamerasScenesTest, EveryScenesOfAFileCanBeChosen) {
-  const auto file = test::assets_dir() / "MultipleScenes" / "MultipleScenes.gltf";
+  const auto file = test::asset_model("MultipleScenes/MultipleScenes.gltf");
   VERSOR_REQUIRE_MODEL(file);
   // Scene 0 holds node 0 (a triangle), scene 1, the file's default, node 1 (a square).
   ImportOptions options;

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <random>
 
+#include "agreement.h"
 #include "assets.h"
 #include "coverage.h"
 #include "gpu_test.h"
@@ -30,12 +31,6 @@ namespace versor::render {
 namespace {
 
 using DeferredTest = test::GpuTest;
-
-// The same threshold as the quaternion / reference agreement (frame_agreement_test.cpp): at most
-// 0.25% of the pixels may differ by more than 5/255. The deferred picture rounds the normal to the
-// 32-bit orientation target (up to 0.29 degrees) and the base colour to 8 bits, and computes the
-// light vectors per pixel where the forward pass interpolates them.
-constexpr image_metric::Tolerance kAgreement{5, 0.0025};
 
 struct Frame {
   TangentPath kind;
@@ -66,9 +61,9 @@ image_metric::Comparison compare(gpu::Context& context, const Scene& scene_a, Fr
     std::filesystem::create_directories(dir);
     gpu::write_png(dir / (std::string(save_as) + ".png"), image_b);
     gpu::write_png(dir / (std::string(save_as) + "_diff.png"),
-                   image_metric::difference_image(image_a, image_b, kAgreement));
+                   image_metric::difference_image(image_a, image_b, test::kAgreement));
   }
-  return image_metric::compare(image_a, image_b, kAgreement);
+  return image_metric::compare(image_a, image_b, test::kAgreement);
 }
 
 constexpr Frame kForwardQuat{TangentPath::quat, LightingPath::forward};
@@ -76,13 +71,11 @@ constexpr Frame kForwardTbn{TangentPath::tbn, LightingPath::forward};
 constexpr Frame kDeferredQuat{TangentPath::quat, LightingPath::deferred};
 constexpr Frame kDeferredTbn{TangentPath::tbn, LightingPath::deferred};
 
+// `file` as the agreement tests draw it, with or without the hemisphere preprocessing.
 Scene load(const std::filesystem::path& file, bool hemisphere = true) {
-  ImportOptions options;
-  options.decode_images = false;
+  ImportOptions options = test::images_left_encoded();
   options.hemisphere = hemisphere;
-  Scene scene = import_gltf(file, options);
-  use_default_view(scene);
-  return scene;
+  return test::load_framed(file, options);
 }
 
 // Forward against deferred, in both tangent paths, from one upload of the scene through
@@ -95,12 +88,15 @@ void expect_agreement(gpu::Context& context, OffscreenRenderer& renderer, const 
     EXPECT_GT(test::covered_fraction(image), test::kMinimumCoverage) << name << ": blank";
     return image;
   };
-  const auto quat = image_metric::compare(render(kForwardQuat), render(kDeferredQuat), kAgreement);
-  const auto tbn = image_metric::compare(render(kForwardTbn), render(kDeferredTbn), kAgreement);
+  const auto quat =
+      image_metric::compare(render(kForwardQuat), render(kDeferredQuat), test::kAgreement);
+  const auto tbn =
+      image_metric::compare(render(kForwardTbn), render(kDeferredTbn), test::kAgreement);
   std::printf("%-28s deferred vs forward: quat %s\n%-28s                      tbn  %s\n",
-              name.c_str(), quat.summary(kAgreement).c_str(), "", tbn.summary(kAgreement).c_str());
-  EXPECT_TRUE(quat.passed) << name << " quat: " << quat.summary(kAgreement);
-  EXPECT_TRUE(tbn.passed) << name << " tbn: " << tbn.summary(kAgreement);
+              name.c_str(), quat.summary(test::kAgreement).c_str(), "",
+              tbn.summary(test::kAgreement).c_str());
+  EXPECT_TRUE(quat.passed) << name << " quat: " << quat.summary(test::kAgreement);
+  EXPECT_TRUE(tbn.passed) << name << " tbn: " << tbn.summary(test::kAgreement);
 }
 
 void expect_agreement(gpu::Context& context, const std::string& name, const Scene& scene,
@@ -134,7 +130,8 @@ TEST_F(DeferredTest, AgreesAtSizesThatAreNotWholeTiles) {
   const Scene scene = make_light_grid_scene(64);
   for (VkExtent2D size : {VkExtent2D{37, 23}, VkExtent2D{101, 257}, VkExtent2D{1, 1}}) {
     const auto c = compare(context(), scene, kForwardQuat, scene, kDeferredQuat, size);
-    EXPECT_TRUE(c.passed) << size.width << "x" << size.height << ": " << c.summary(kAgreement);
+    EXPECT_TRUE(c.passed) << size.width << "x" << size.height << ": "
+                          << c.summary(test::kAgreement);
   }
 }
 
@@ -265,17 +262,17 @@ TEST_F(DeferredTest, InterpolatedQuaternionsNeedTheHemispherePreprocessing) {
 
   // The forward picture does not change with the signs: the oracle.
   const auto forward = compare(context(), scene, kForwardQuat, scrambled, kForwardQuat);
-  EXPECT_EQ(forward.max_difference, 0u) << forward.summary(kAgreement);
+  EXPECT_EQ(forward.max_difference, 0u) << forward.summary(test::kAgreement);
 
   const auto without = compare(context(), scene, kForwardQuat, scrambled, kDeferredQuat, {320, 240},
                                "hemisphere_without");
   const auto with =
       compare(context(), scene, kForwardQuat, fixed, kDeferredQuat, {320, 240}, "hemisphere_with");
   std::printf("deferred without the preprocessing: %s\ndeferred with it: %s\n",
-              without.summary(kAgreement).c_str(), with.summary(kAgreement).c_str());
+              without.summary(test::kAgreement).c_str(), with.summary(test::kAgreement).c_str());
   EXPECT_FALSE(without.passed);
-  EXPECT_GT(without.failing_fraction, 10 * kAgreement.max_failing_fraction);
-  EXPECT_TRUE(with.passed) << with.summary(kAgreement);
+  EXPECT_GT(without.failing_fraction, 10 * test::kAgreement.max_failing_fraction);
+  EXPECT_TRUE(with.passed) << with.summary(test::kAgreement);
 }
 
 // The wrong pixels are those of the marked triangles: drawn alone, the unmarked triangles agree
@@ -286,15 +283,15 @@ TEST_F(DeferredTest, TheErrorLiesOnTheMarkedTriangles) {
   const auto u = compare(context(), unmarked, kForwardQuat, unmarked, kDeferredQuat);
   const auto m = compare(context(), marked, kForwardQuat, marked, kDeferredQuat);
   std::printf("unmarked triangles only: %s\nmarked triangles only: %s\n",
-              u.summary(kAgreement).c_str(), m.summary(kAgreement).c_str());
-  EXPECT_TRUE(u.passed) << u.summary(kAgreement);
+              u.summary(test::kAgreement).c_str(), m.summary(test::kAgreement).c_str());
+  EXPECT_TRUE(u.passed) << u.summary(test::kAgreement);
   EXPECT_FALSE(m.passed);
 }
 
 // The same on a real model, as the importer gives it: without the preprocessing some of
 // CesiumMan's triangles have corners in opposite hemispheres and the deferred picture fails.
 TEST_F(DeferredTest, ARealModelNeedsThePreprocessingToo) {
-  const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
+  const auto file = test::asset_model("CesiumMan/CesiumMan.glb");
   VERSOR_REQUIRE_MODEL(file);
   const Scene raw = load(file, false), processed = load(file, true);
   std::printf("CesiumMan marked triangles: %zu as imported, %zu preprocessed\n",
@@ -303,9 +300,9 @@ TEST_F(DeferredTest, ARealModelNeedsThePreprocessingToo) {
   const auto with =
       compare(context(), processed, kForwardQuat, processed, kDeferredQuat, {400, 300});
   std::printf("CesiumMan deferred without: %s\n          with: %s\n",
-              without.summary(kAgreement).c_str(), with.summary(kAgreement).c_str());
+              without.summary(test::kAgreement).c_str(), with.summary(test::kAgreement).c_str());
   EXPECT_FALSE(without.passed);
-  EXPECT_TRUE(with.passed) << with.summary(kAgreement);
+  EXPECT_TRUE(with.passed) << with.summary(test::kAgreement);
 }
 
 }  // namespace

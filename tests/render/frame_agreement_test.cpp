@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "agreement.h"
 #include "assets.h"
 #include "coverage.h"
 #include "gpu_test.h"
@@ -20,20 +21,6 @@ namespace {
 
 using FrameAgreementTest = test::GpuTest;
 
-// Per-vertex tangent-space light and view vectors (quaternion path) and per-fragment world-space
-// ones (reference) round differently at highlights and silhouettes: at most 0.25% of the pixels
-// may differ by more than 5/255 (the golden metric's channel tolerance). Measured worst over the
-// shared models at 320x240: 0.099% (WaterBottle).
-constexpr image_metric::Tolerance kAgreement{5, 0.0025};
-
-Scene load(const std::filesystem::path& file) {
-  ImportOptions options;
-  options.decode_images = false;
-  Scene scene = import_gltf(file, options);
-  use_default_view(scene);
-  return scene;
-}
-
 image_metric::Comparison compare_frames(gpu::Context& context, const Scene& quat_scene,
                                         const Scene& tbn_scene) {
   OffscreenRenderer renderer(context, {320, 240});
@@ -44,25 +31,25 @@ image_metric::Comparison compare_frames(gpu::Context& context, const Scene& quat
   const gpu::RgbaImage tbn = renderer.render(tbn_gpu, tbn_scene, nullptr, TangentPath::tbn);
   EXPECT_GT(test::covered_fraction(quat), test::kMinimumCoverage) << quat_scene.name << ": blank";
   EXPECT_GT(test::covered_fraction(tbn), test::kMinimumCoverage) << tbn_scene.name << ": blank";
-  return image_metric::compare(tbn, quat, kAgreement);
+  return image_metric::compare(tbn, quat, test::kAgreement);
 }
 
 TEST_F(FrameAgreementTest, DefaultSceneAgrees) {
   const Scene scene = make_default_scene();
   const auto c = compare_frames(context(), scene, scene);
-  std::printf("default scene quat vs tbn: %s\n", c.summary(kAgreement).c_str());
-  EXPECT_TRUE(c.passed) << c.summary(kAgreement);
+  std::printf("default scene quat vs tbn: %s\n", c.summary(test::kAgreement).c_str());
+  EXPECT_TRUE(c.passed) << c.summary(test::kAgreement);
 }
 
 TEST_F(FrameAgreementTest, EverySharedModelAgrees) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
   for (const auto& file : models) {
-    const Scene scene = load(file);
+    const Scene scene = test::load_framed(file, test::images_left_encoded());
     const auto c = compare_frames(context(), scene, scene);
     std::printf("%-28s quat vs tbn: %s\n", file.filename().string().c_str(),
-                c.summary(kAgreement).c_str());
-    EXPECT_TRUE(c.passed) << file << ": " << c.summary(kAgreement);
+                c.summary(test::kAgreement).c_str());
+    EXPECT_TRUE(c.passed) << file << ": " << c.summary(test::kAgreement);
   }
 }
 
@@ -77,9 +64,9 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
   for (const char* model :
        {"Fox/Fox.glb", "RiggedFigure/RiggedFigure.glb", "RiggedSimple/RiggedSimple.glb",
         "CesiumMan/CesiumMan.glb", "SimpleSkin/SimpleSkin.gltf"}) {
-    const auto file = test::assets_dir() / model;
-    ASSERT_TRUE(std::filesystem::exists(file)) << file;
-    Scene scene = load(file);
+    const auto file = test::asset_model(model);
+    VERSOR_REQUIRE_MODEL(file);
+    Scene scene = test::load_framed(file, test::images_left_encoded());
     const bool blends_close = std::string(model).find("CesiumMan") == std::string::npos &&
                               std::string(model).find("SimpleSkin") == std::string::npos;
     for (size_t a = 0; a < scene.animations.size(); ++a) {
@@ -92,11 +79,12 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
         const auto reference = renderer.render(gpu, scene, nullptr, TangentPath::tbn);
         const auto deferred =
             renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::deferred);
-        const auto tbn = image_metric::compare(reference, forward, kAgreement);
-        const auto def = image_metric::compare(forward, deferred, kAgreement);
+        const auto tbn = image_metric::compare(reference, forward, test::kAgreement);
+        const auto def = image_metric::compare(forward, deferred, test::kAgreement);
         std::printf("%-14s animation %zu at %.1f s: quat vs tbn %s\n%42s deferred vs forward %s\n",
-                    file.stem().string().c_str(), a, double(t), tbn.summary(kAgreement).c_str(), "",
-                    def.summary(kAgreement).c_str());
+                    file.stem().string().c_str(), a, double(t),
+                    tbn.summary(test::kAgreement).c_str(), "",
+                    def.summary(test::kAgreement).c_str());
         if (blends_close) EXPECT_TRUE(tbn.passed) << model << " " << a << " " << t;
         EXPECT_TRUE(def.passed) << model << " " << a << " " << t;
       }
@@ -105,10 +93,10 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
 }
 
 TEST_F(FrameAgreementTest, IgnoringHandednessFailsOnTheMirrorTest) {
-  const auto file = test::assets_dir() / "NormalTangentMirrorTest" / "NormalTangentMirrorTest.glb";
+  const auto file = test::asset_model("NormalTangentMirrorTest/NormalTangentMirrorTest.glb");
   VERSOR_REQUIRE_MODEL(file);
   for (ShadingModel shading : {ShadingModel::phong, ShadingModel::pbr}) {
-    Scene scene = load(file);
+    Scene scene = test::load_framed(file, test::images_left_encoded());
     scene.shading = shading;
     Scene flipped = scene;
     for (Mesh& mesh : flipped.meshes) {
@@ -117,14 +105,14 @@ TEST_F(FrameAgreementTest, IgnoringHandednessFailsOnTheMirrorTest) {
     const auto good = compare_frames(context(), scene, scene);
     const auto bad = compare_frames(context(), flipped, scene);
     std::printf("%s: mirror test with the handedness bit: %s\nwithout it: %s\n",
-                to_string(shading).c_str(), good.summary(kAgreement).c_str(),
-                bad.summary(kAgreement).c_str());
+                to_string(shading).c_str(), good.summary(test::kAgreement).c_str(),
+                bad.summary(test::kAgreement).c_str());
     EXPECT_TRUE(good.passed) << to_string(shading);
     EXPECT_FALSE(bad.passed) << to_string(shading);
     // The chapter's claim, in its own shading model: far beyond the threshold. (The
     // metallic-roughness picture is darker where the normals go wrong, so it fails by less.)
     if (shading == ShadingModel::phong) {
-      EXPECT_GT(bad.failing_fraction, 10 * kAgreement.max_failing_fraction);
+      EXPECT_GT(bad.failing_fraction, 10 * test::kAgreement.max_failing_fraction);
     }
   }
 }

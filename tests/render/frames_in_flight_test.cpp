@@ -94,7 +94,7 @@ TwoFrames render_two_frames(gpu::Context& context, const gpu::ExternalDevice& de
 
 // The built-in scene (its default light casts shadows) and CesiumMan walking (bones per frame).
 TEST_F(FramesInFlightTest, EachOfTwoFramesInFlightDrawsItsOwnState) {
-  const std::filesystem::path walking = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
+  const std::filesystem::path walking = test::asset_model("CesiumMan/CesiumMan.glb");
   VERSOR_REQUIRE_MODEL(walking);
   for (const std::filesystem::path& file : {std::filesystem::path(), walking}) {
     for (render::LightingPath path :

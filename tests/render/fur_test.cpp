@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "agreement.h"
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "readback.h"
@@ -263,10 +264,9 @@ TEST_F(FurTest, FurIsDrawnAlikeForwardAndDeferredAndCastsShadows) {
   no_shadow.cast = {};
   const auto unshadowed = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
                                           LightingPath::forward, no_shadow);
-  constexpr image_metric::Tolerance kAgreement{5, 0.0025};
-  const auto paths = image_metric::compare(forward, deferred, kAgreement);
-  const auto drawn = image_metric::compare(without, forward, kAgreement);
-  const auto cast = image_metric::compare(unshadowed, forward, kAgreement);
+  const auto paths = image_metric::compare(forward, deferred, test::kAgreement);
+  const auto drawn = image_metric::compare(without, forward, test::kAgreement);
+  const auto cast = image_metric::compare(unshadowed, forward, test::kAgreement);
   size_t darker = 0, lighter = 0;
   for (size_t i = 0; i < forward.pixels.size(); i += 4) {
     int sum_with = 0, sum_without = 0;
@@ -278,8 +278,8 @@ TEST_F(FurTest, FurIsDrawnAlikeForwardAndDeferredAndCastsShadows) {
   std::printf(
       "fur, deferred against forward: %s\n without fur: %s\n without its shadow: %s\n pixels its "
       "shadow darkens: %zu, lightens: %zu\n",
-      paths.summary(kAgreement).c_str(), drawn.summary(kAgreement).c_str(),
-      cast.summary(kAgreement).c_str(), darker, lighter);
+      paths.summary(test::kAgreement).c_str(), drawn.summary(test::kAgreement).c_str(),
+      cast.summary(test::kAgreement).c_str(), darker, lighter);
   EXPECT_TRUE(paths.passed);
   EXPECT_FALSE(drawn.passed) << "the fur is not drawn";
   EXPECT_GT(darker, 200u) << "the fur casts no shadow";

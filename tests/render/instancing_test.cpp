@@ -20,11 +20,10 @@ namespace {
 using InstancingTest = test::GpuTest;
 
 TEST_F(InstancingTest, OneInstancedDrawMatchesSeparateInstances) {
-  const auto file = test::assets_dir() / "SimpleInstancing" / "SimpleInstancing.gltf";
+  const auto file = test::asset_model("SimpleInstancing/SimpleInstancing.gltf");
   VERSOR_REQUIRE_MODEL(file);
   ImportReport report;
-  Scene instanced = import_gltf(file, {}, &report);
-  use_default_view(instanced);
+  Scene instanced = test::load_framed(file, {}, &report);
   ASSERT_EQ(instanced.instances.size(), 1u);
   const Instance& cubes = instanced.instances[0];
   // The file's TRANSLATION accessor: 125 copies with min (0, 0, 0) and max (10, 10, 10); the

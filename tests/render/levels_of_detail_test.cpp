@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "agreement.h"
 #include "assets.h"
 #include "gpu_test.h"
 #include "image_metric.h"
@@ -23,7 +24,6 @@ namespace {
 using LevelsOfDetailTest = test::GpuTest;
 
 constexpr VkExtent2D kSize{320, 240};
-constexpr image_metric::Tolerance kAgreement{5, 0.0025};
 
 // Per batch, the copies the camera drew in the last frame (both occlusion phases).
 std::vector<uint32_t> drawn_per_batch(gpu::Context& context, const GpuScene& scene) {
@@ -46,7 +46,7 @@ double differing_share_of_model(const gpu::RgbaImage& a, const gpu::RgbaImage& b
     ++covered;
     for (size_t c = 0; c < 3; ++c)
       if (std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) >
-          int(kAgreement.channel_tolerance)) {
+          int(test::kAgreement.channel_tolerance)) {
         ++differing;
         break;
       }
@@ -55,7 +55,7 @@ double differing_share_of_model(const gpu::RgbaImage& a, const gpu::RgbaImage& b
 }
 
 TEST_F(LevelsOfDetailTest, EachSwitchPicksTheExpectedLevelAndLooksLikeTheFinest) {
-  const auto file = test::assets_dir() / "Avocado" / "Avocado.gltf";
+  const auto file = test::asset_model("Avocado/Avocado.gltf");
   VERSOR_REQUIRE_MODEL(file);
   Scene scene = import_gltf(file);
   ASSERT_GT(add_levels_of_detail(scene).levels, 0u);
@@ -105,14 +105,14 @@ TEST_F(LevelsOfDetailTest, EachSwitchPicksTheExpectedLevelAndLooksLikeTheFinest)
       const auto reference = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
                                              LightingPath::forward, {}, finest);
       EXPECT_EQ(drawn_per_batch(context(), gpu_scene)[base], 1u) << "the finest level";
-      const auto c = image_metric::compare(reference, picture, kAgreement);
+      const auto c = image_metric::compare(reference, picture, test::kAgreement);
       const double model_share = differing_share_of_model(reference, picture, background);
       std::printf(
           "switch to level %zu at %.3f (error %.5f): against the finest level %s; %.2f%% "
           "of the model's pixels over %u/255\n",
-          k + 1, double(switching), double(levels[k].error), c.summary(kAgreement).c_str(),
-          100.0 * model_share, kAgreement.channel_tolerance);
-      EXPECT_TRUE(c.passed) << "level " << k + 1 << ": " << c.summary(kAgreement);
+          k + 1, double(switching), double(levels[k].error), c.summary(test::kAgreement).c_str(),
+          100.0 * model_share, test::kAgreement.channel_tolerance);
+      EXPECT_TRUE(c.passed) << "level " << k + 1 << ": " << c.summary(test::kAgreement);
       EXPECT_GT(c.failing_pixels, 0u) << "level " << k + 1 << " looks exactly like the finest";
     }
   }

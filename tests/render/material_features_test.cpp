@@ -132,7 +132,7 @@ TEST_F(MaterialFeaturesTest, TexturesSampleTheUvSetTheyName) {
 // EmissiveStrengthTest: cubes EmitN whose emissiveFactor (0.1, 0.5, 0.9) the extension scales by N
 // (Emit1 has no extension): the emissive light Versor draws is the product.
 TEST(EmissiveStrength, TheExtensionScalesTheEmissiveFactor) {
-  const auto file = test::assets_dir() / "EmissiveStrengthTest" / "EmissiveStrengthTest.gltf";
+  const auto file = test::asset_model("EmissiveStrengthTest/EmissiveStrengthTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
   const Scene scene = import_gltf(file);
   int checked = 0;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "agreement.h"
 #include "assets.h"
 #include "coverage.h"
 #include "gpu_test.h"
@@ -37,12 +38,6 @@ constexpr const char* kMorphModels[] = {
 
 float angle_deg(const vec3& a, const vec3& b) {
   return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
-}
-
-Scene load(const char* model) {
-  Scene scene = import_gltf(test::assets_dir() / model);
-  use_default_view(scene);
-  return scene;
 }
 
 // The poses the tests look at: rest, and two times of the first animation (or, without one,
@@ -123,8 +118,8 @@ TEST_F(MorphTest, GpuMorphingMatchesTheCpuTwin) {
   MorphPass pass(context());
   for (const char* model : kMorphModels) {
     for (const VertexFormat format : {VertexFormat::compact, VertexFormat::float32}) {
-      VERSOR_REQUIRE_MODEL(test::assets_dir() / model);
-      Scene scene = load(model);
+      VERSOR_REQUIRE_MODEL(test::asset_model(model));
+      Scene scene = test::load_framed(test::asset_model(model));
       GpuScene gpu_scene(context(), scene, nullptr, GpuSceneOptions{format});
       ASSERT_FALSE(gpu_scene.morphed().empty()) << model << ": nothing is morphed";
       check_morph_twin(context(), pass, scene, gpu_scene, format);
@@ -132,14 +127,10 @@ TEST_F(MorphTest, GpuMorphingMatchesTheCpuTwin) {
   }
 }
 
-// Per-vertex lighting vectors (quaternion) and per-fragment vectors (reference) round differently
-// at highlights and silhouettes, as for every model (frame_agreement_test.cpp).
-constexpr image_metric::Tolerance kAgreement{5, 0.0025};
-
 TEST_F(MorphTest, MorphedPicturesAgreeAcrossPipelinesAndDifferFromRest) {
   for (const char* model : kMorphModels) {
-    VERSOR_REQUIRE_MODEL(test::assets_dir() / model);
-    Scene scene = load(model);
+    VERSOR_REQUIRE_MODEL(test::asset_model(model));
+    Scene scene = test::load_framed(test::asset_model(model));
     OffscreenRenderer renderer(context(), {320, 240});
     GpuScene gpu(context(), scene);  // the compact vertex format, the default
     GpuScene float32(context(), scene, nullptr, GpuSceneOptions{VertexFormat::float32});
@@ -151,16 +142,16 @@ TEST_F(MorphTest, MorphedPicturesAgreeAcrossPipelinesAndDifferFromRest) {
       const auto tbn = renderer.render(gpu, scene, nullptr, TangentPath::tbn);
       const auto deferred =
           renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::deferred);
-      const auto frames = image_metric::compare(tbn, quat, kAgreement);
-      const auto paths = image_metric::compare(quat, deferred, kAgreement);
-      const auto moved = image_metric::compare(rest, quat, kAgreement);
-      const auto formats = image_metric::compare(from_float, quat, kAgreement);
+      const auto frames = image_metric::compare(tbn, quat, test::kAgreement);
+      const auto paths = image_metric::compare(quat, deferred, test::kAgreement);
+      const auto moved = image_metric::compare(rest, quat, test::kAgreement);
+      const auto formats = image_metric::compare(from_float, quat, test::kAgreement);
       std::printf(
           "%-44s %-12s quat vs tbn %s\n%57s deferred vs forward %s\n%57s compact vs float %s\n"
           "%57s vs rest %s\n",
-          model, when.c_str(), frames.summary(kAgreement).c_str(), "",
-          paths.summary(kAgreement).c_str(), "", formats.summary(kAgreement).c_str(), "",
-          moved.summary(kAgreement).c_str());
+          model, when.c_str(), frames.summary(test::kAgreement).c_str(), "",
+          paths.summary(test::kAgreement).c_str(), "", formats.summary(test::kAgreement).c_str(),
+          "", moved.summary(test::kAgreement).c_str());
       EXPECT_GT(test::covered_fraction(quat), test::kMinimumCoverage) << model;
       EXPECT_TRUE(frames.passed) << model << " " << when;
       EXPECT_TRUE(paths.passed) << model << " " << when;
@@ -177,8 +168,8 @@ TEST_F(MorphTest, MorphedPicturesAgreeAcrossPipelinesAndDifferFromRest) {
 // to that.
 TEST(MorphSigns, FollowingTheBaseFrameKeepsTrianglesInOneHemisphere) {
   for (const char* model : kMorphModels) {
-    VERSOR_REQUIRE_MODEL(test::assets_dir() / model);
-    const Scene scene = import_gltf(test::assets_dir() / model);
+    VERSOR_REQUIRE_MODEL(test::asset_model(model));
+    const Scene scene = import_gltf(test::asset_model(model));
     size_t triangles = 0, base_negative = 0, follow = 0, positive = 0, follow_worst = 0;
     for (const Mesh& mesh : scene.meshes) {
       if (!mesh.morphed()) continue;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <utility>
 
+#include "agreement.h"
 #include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
@@ -184,9 +185,9 @@ TEST_F(OffscreenRendererTest, DefaultSceneRendersAtSeveralSizes) {
     EXPECT_GT(test::covered_fraction(image), test::kMinimumCoverage);
     const gpu::RgbaImage deferred =
         renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, LightingPath::deferred);
-    const image_metric::Tolerance agreement{5, 0.0025};
-    const auto c = image_metric::compare(image, deferred, agreement);
-    EXPECT_TRUE(c.passed) << size.width << "x" << size.height << ": " << c.summary(agreement);
+    const auto c = image_metric::compare(image, deferred, test::kAgreement);
+    EXPECT_TRUE(c.passed) << size.width << "x" << size.height << ": "
+                          << c.summary(test::kAgreement);
   }
 }
 

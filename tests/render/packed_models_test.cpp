@@ -49,12 +49,6 @@ fs::path packed_path(const fs::path& model, const char* form) {
   return dir / (model.stem().string() + "." + form + ".glb");
 }
 
-Scene load(const fs::path& file, ImportReport* report = nullptr) {
-  Scene scene = import_gltf(file, {}, report);
-  use_default_view(scene);
-  return scene;
-}
-
 // The JSON of a .gltf file or of a .glb file's JSON chunk.
 nlohmann::json gltf_json(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -108,7 +102,7 @@ TEST_P(PackedModel, DrawsAsTheOriginal) {
     return;
   }
   ImportReport original_report;
-  const Scene original = load(model, &original_report);
+  const Scene original = test::load_framed(model, {}, &original_report);
   OffscreenRenderer renderer(context(), {320, 240});
   GpuScene original_gpu(context(), original);
   for (const auto& [form, options] : {std::pair{"q", ""}, std::pair{"cc", "-cc"}}) {
@@ -147,8 +141,11 @@ std::string model_name(const ::testing::TestParamInfo<fs::path>& info) {
   return name;
 }
 
+// Without the models this suite instantiates nothing; GltfImport.AssetsArePresent then fails or
+// skips by the rule of assets.h.
 INSTANTIATE_TEST_SUITE_P(SharedAssets, PackedModel,
                          ::testing::ValuesIn(test::drawable_asset_models()), model_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PackedModel);
 
 }  // namespace
 }  // namespace versor::render
@@ -166,7 +163,7 @@ TEST_F(DracoModelTest, DrawsAsItsUncompressedOriginal) {
   const fs::path plain =
       "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
   ASSERT_TRUE(fs::exists(draco) && fs::exists(plain)) << "assimp-testmodels is not installed";
-  const Scene original = load(plain);
+  const Scene original = test::load_framed(plain);
   Scene compressed = import_gltf(draco);
   compressed.camera = original.camera;
   OffscreenRenderer renderer(context(), {320, 240});

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "agreement.h"
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "readback.h"
@@ -167,11 +168,10 @@ TEST_F(ParticlesTest, ForwardAndDeferredDrawTheSameParticles) {
   const auto deferred = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
                                         LightingPath::deferred, overlay);
   const auto without = renderer.render(gpu_scene, scene);
-  constexpr image_metric::Tolerance kAgreement{5, 0.0025};
-  const auto paths = image_metric::compare(forward, deferred, kAgreement);
-  const auto drawn = image_metric::compare(without, forward, kAgreement);
+  const auto paths = image_metric::compare(forward, deferred, test::kAgreement);
+  const auto drawn = image_metric::compare(without, forward, test::kAgreement);
   std::printf("particles, deferred against forward: %s\n without particles: %s\n",
-              paths.summary(kAgreement).c_str(), drawn.summary(kAgreement).c_str());
+              paths.summary(test::kAgreement).c_str(), drawn.summary(test::kAgreement).c_str());
   EXPECT_TRUE(paths.passed);
   EXPECT_FALSE(drawn.passed) << "the particles are not drawn";
 }

@@ -32,11 +32,10 @@ bool drawn(const gpu::RgbaImage& image, int x, int y) {
 }
 
 TEST_F(PointsLinesTest, EveryPointAndSegmentIsDrawnWhereAMatrixProjectsIt) {
-  const auto file = test::assets_dir() / "MeshPrimitiveModes" / "MeshPrimitiveModes.gltf";
+  const auto file = test::asset_model("MeshPrimitiveModes/MeshPrimitiveModes.gltf");
   VERSOR_REQUIRE_MODEL(file);
   ImportReport report;
-  Scene scene = import_gltf(file, {}, &report);
-  use_default_view(scene);
+  Scene scene = test::load_framed(file, {}, &report);
   ASSERT_EQ(scene.points_and_lines.size(), 4u);  // POINTS, LINES, LINE_LOOP, LINE_STRIP
   EXPECT_EQ(scene.instances.size(), 3u);         // TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN
   // The oracle: the camera's and the nodes' spatials as GLM matrices, glm::perspective for the

@@ -61,7 +61,7 @@ void expect_unchanged_after(Renderer& renderer, const std::string& expected, Fai
 
 TEST_F(RendererGuaranteeTest, FailedLoadsKeepThePreviousScene) {
   Renderer renderer(adopted_device());
-  const fs::path model = test::assets_dir() / "Box" / "Box.glb";
+  const fs::path model = test::asset_model("Box/Box.glb");
   VERSOR_REQUIRE_MODEL(model);
   renderer.load_scene(model);  // not the built-in scene: a loaded one must survive too
   expect_unchanged_after(renderer, "/no/such/model.glb: no such file",
@@ -159,7 +159,7 @@ TEST_F(RendererGuaranteeTest, BadCallsChangeNothing) {
 
 TEST_F(RendererGuaranteeTest, OutOfMemoryKeepsThePreviousScene) {
   Renderer renderer(adopted_device());
-  const fs::path model = test::assets_dir() / "BoxTextured" / "BoxTextured.glb";
+  const fs::path model = test::asset_model("BoxTextured/BoxTextured.glb");
   VERSOR_REQUIRE_MODEL(model);
   for (uint64_t nth : {1u, 3u, 8u}) {
     expect_unchanged_after(renderer, "VK_ERROR_OUT_OF_DEVICE_MEMORY while allocating", [&] {
@@ -212,7 +212,7 @@ TEST_F(RendererGuaranteeTest, ALostDeviceRefusesEveryCallAtOnce) {
 }
 
 TEST_F(RendererGuaranteeTest, TwoRenderersOnTwoThreadsDrawWhatEachDrawsAlone) {
-  const fs::path model = test::assets_dir() / "Duck" / "Duck.glb";
+  const fs::path model = test::asset_model("Duck/Duck.glb");
   VERSOR_REQUIRE_MODEL(model);
   // Both on the suite's device, sharing its queue: the application's lock guards it.
   std::mutex queue_lock;

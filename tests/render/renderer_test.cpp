@@ -259,7 +259,7 @@ TEST_F(RendererTest, ReportsTheGpuTimeOfEachPass) {
 }
 
 TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
-  const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
+  const auto file = test::asset_model("CesiumMan/CesiumMan.glb");
   VERSOR_REQUIRE_MODEL(file);
   Renderer renderer(adopted_device());
   renderer.load_scene(file);

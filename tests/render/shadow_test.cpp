@@ -14,6 +14,7 @@
 #include <optional>
 #include <span>
 
+#include "agreement.h"
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "versor/geometry/hemisphere.h"
@@ -268,7 +269,6 @@ TEST_F(ShadowTest, EveryFaceOfAPointLightsCubeCasts) {
 // against the reference one (matrices), within the agreement threshold of every other picture.
 TEST_F(ShadowTest, PipelinesAgreeOnTheShadowedDefaultScene) {
   const Scene scene = make_default_scene();
-  constexpr image_metric::Tolerance kAgreement{5, 0.0025};
   OffscreenRenderer renderer(context(), kSize);
   GpuScene gpu(context(), scene, nullptr, shadowed());
   const auto quat = renderer.render(gpu, scene);
@@ -282,15 +282,15 @@ TEST_F(ShadowTest, PipelinesAgreeOnTheShadowedDefaultScene) {
   off.shadows = false;
   const auto unshadowed =
       renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::forward, {}, off);
-  const auto paths = image_metric::compare(quat, deferred, kAgreement);
-  const auto frames = image_metric::compare(quat, tbn, kAgreement);
-  const auto tbn_paths = image_metric::compare(tbn, tbn_deferred, kAgreement);
-  const auto shown = image_metric::compare(unshadowed, quat, kAgreement);
+  const auto paths = image_metric::compare(quat, deferred, test::kAgreement);
+  const auto frames = image_metric::compare(quat, tbn, test::kAgreement);
+  const auto tbn_paths = image_metric::compare(tbn, tbn_deferred, test::kAgreement);
+  const auto shown = image_metric::compare(unshadowed, quat, test::kAgreement);
   std::printf(
       "shadowed default scene: deferred vs forward %s\n quat vs tbn %s\n tbn deferred vs "
       "forward %s\n vs shadows off %s\n",
-      paths.summary(kAgreement).c_str(), frames.summary(kAgreement).c_str(),
-      tbn_paths.summary(kAgreement).c_str(), shown.summary(kAgreement).c_str());
+      paths.summary(test::kAgreement).c_str(), frames.summary(test::kAgreement).c_str(),
+      tbn_paths.summary(test::kAgreement).c_str(), shown.summary(test::kAgreement).c_str());
   EXPECT_TRUE(paths.passed);
   EXPECT_TRUE(frames.passed);
   EXPECT_TRUE(tbn_paths.passed);
@@ -467,7 +467,6 @@ Scene swinging_tube(float time, std::optional<TangentPath> cpu_posed_for = {}) {
 }
 
 TEST_F(ShadowTest, SkinnedCastersMoveTheirShadowsWithTheAnimation) {
-  constexpr image_metric::Tolerance kAgreement{5, 0.0025};
   OffscreenRenderer renderer(context(), kSize);
   const auto picture = [&](const Scene& scene, TangentPath kind, LightingPath path) {
     GpuScene gpu(context(), scene, nullptr, shadowed(true));
@@ -476,17 +475,19 @@ TEST_F(ShadowTest, SkinnedCastersMoveTheirShadowsWithTheAnimation) {
   const Scene rest = swinging_tube(0.0f), swung = swinging_tube(1.0f);
   const auto at_rest = picture(rest, TangentPath::quat, LightingPath::forward);
   const auto moved = picture(swung, TangentPath::quat, LightingPath::forward);
-  const auto motion = image_metric::compare(at_rest, moved, kAgreement);
-  std::printf("swinging tube's shadow, 0 s against 1 s: %s\n", motion.summary(kAgreement).c_str());
+  const auto motion = image_metric::compare(at_rest, moved, test::kAgreement);
+  std::printf("swinging tube's shadow, 0 s against 1 s: %s\n",
+              motion.summary(test::kAgreement).c_str());
   EXPECT_FALSE(motion.passed) << "the shadow did not move with the animation";
   for (const TangentPath kind : {TangentPath::quat, TangentPath::tbn}) {
     const Scene cpu = swinging_tube(1.0f, kind);
     for (const LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
       const auto gpu_skinned = picture(swung, kind, path);
       const auto cpu_posed = picture(cpu, kind, path);
-      const auto c = image_metric::compare(cpu_posed, gpu_skinned, kAgreement);
+      const auto c = image_metric::compare(cpu_posed, gpu_skinned, test::kAgreement);
       std::printf("%s %s: GPU-skinned caster against the CPU-posed mesh: %s\n",
-                  to_string(kind).c_str(), to_string(path).c_str(), c.summary(kAgreement).c_str());
+                  to_string(kind).c_str(), to_string(path).c_str(),
+                  c.summary(test::kAgreement).c_str());
       EXPECT_TRUE(c.passed) << to_string(kind) << " " << to_string(path);
     }
   }

@@ -109,18 +109,12 @@ void expect_agreement(gpu::Context& context, Scene scene, const std::string& nam
   EXPECT_LT(w.normal_deg, kAngleTolerance) << name;
 }
 
-Scene load(const std::filesystem::path& file) {
-  ImportOptions options;
-  options.decode_images = false;
-  return import_gltf(file, options);
-}
-
 TEST_F(SkinningTest, GpuMatchesCpuOnEverySkinnedSharedModel) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
   size_t skinned = 0;
   for (const auto& file : models) {
-    Scene scene = load(file);
+    Scene scene = import_gltf(file, test::images_left_encoded());
     if (scene.skins.empty()) continue;
     ++skinned;
     expect_agreement(context(), std::move(scene), file.filename().string());
@@ -132,7 +126,7 @@ TEST_F(SkinningTest, GpuMatchesCpuOnAssimpsSimpleSkin) {
   const std::filesystem::path file = "/usr/share/assimp/models/glTF2/simple_skin/simple_skin.gltf";
   ASSERT_TRUE(std::filesystem::exists(file))
       << "no " << file << " (assimp-testmodels; tools/setup.sh installs it)";
-  expect_agreement(context(), load(file), "simple_skin.gltf");
+  expect_agreement(context(), import_gltf(file, test::images_left_encoded()), "simple_skin.gltf");
 }
 
 // JOINTS_1/WEIGHTS_1: the tube with each vertex's first influence kept in set 0 and the others

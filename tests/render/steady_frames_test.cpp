@@ -45,14 +45,10 @@ uint64_t compiles() {
 // One way of drawing that users have: its options, its scene and what changes every frame.
 struct Configuration {
   std::string name;
-  std::function<void(RendererOptions&)> options;  // empty: the defaults
-  std::function<void(Renderer&)> load;            // empty: the built-in scene
+  std::function<void(RendererOptions&)> options;   // empty: the defaults
+  std::function<void(Renderer&)> load;             // empty: the built-in scene
   std::function<void(Renderer&, int frame)> step;  // empty: nothing moves
 };
-
-std::filesystem::path model(const char* folder, const char* file) {
-  return test::assets_dir() / folder / file;
-}
 
 // Draws `warm_up` frames, then `steady` more, and returns the compiles during the steady ones.
 uint64_t steady_compiles(Renderer& renderer, const Configuration& c, int warm_up, int steady) {
@@ -81,10 +77,10 @@ TEST_F(SteadyFramesTest, TheCounterSeesTheDriverCompile) {
 
 TEST_F(SteadyFramesTest, NoShaderIsCompiledAfterTheFirstFrames) {
   VERSOR_REQUIRE_COUNTER();
-  const auto cesium = model("CesiumMan", "CesiumMan.glb");
-  const auto morph = model("AnimatedMorphCube", "AnimatedMorphCube.gltf");
-  const auto helmet = model("FlightHelmet", "FlightHelmet.gltf");
-  const auto modes = model("MeshPrimitiveModes", "MeshPrimitiveModes.gltf");
+  const auto cesium = test::asset_model("CesiumMan/CesiumMan.glb");
+  const auto morph = test::asset_model("AnimatedMorphCube/AnimatedMorphCube.gltf");
+  const auto helmet = test::asset_model("FlightHelmet/FlightHelmet.gltf");
+  const auto modes = test::asset_model("MeshPrimitiveModes/MeshPrimitiveModes.gltf");
   for (const auto& file : {cesium, morph, helmet, modes}) VERSOR_REQUIRE_MODEL(file);
   const auto animate = [](Renderer& r, int frame) { r.pose(0, 0.05f * float(frame)); };
   const Configuration configurations[] = {
@@ -96,9 +92,11 @@ TEST_F(SteadyFramesTest, NoShaderIsCompiledAfterTheFirstFrames) {
          o.lighting = render::LightingPath::deferred;
          o.tangents = render::TangentPath::tbn;
        }},
-      {"float vertices", [](RendererOptions& o) { o.vertex_format = render::VertexFormat::float32; }},
+      {"float vertices",
+       [](RendererOptions& o) { o.vertex_format = render::VertexFormat::float32; }},
       {"64 lights, forward", {}, [](Renderer& r) { r.set_scene(make_light_grid_scene(64)); }},
-      {"256 lights, deferred", [](RendererOptions& o) { o.lighting = render::LightingPath::deferred; },
+      {"256 lights, deferred",
+       [](RendererOptions& o) { o.lighting = render::LightingPath::deferred; },
        [](Renderer& r) { r.set_scene(make_light_grid_scene(256)); }},
       {"CesiumMan walking (skinning)", {}, [&](Renderer& r) { r.load_scene(cesium); }, animate},
       {"CesiumMan walking, deferred",
@@ -107,7 +105,8 @@ TEST_F(SteadyFramesTest, NoShaderIsCompiledAfterTheFirstFrames) {
       {"AnimatedMorphCube (morph targets)", {}, [&](Renderer& r) { r.load_scene(morph); }, animate},
       {"FlightHelmet", {}, [&](Renderer& r) { r.load_scene(helmet); }},
       {"points and lines", {}, [&](Renderer& r) { r.load_scene(modes); }},
-      {"particles and fur on the torus", {},
+      {"particles and fur on the torus",
+       {},
        [](Renderer& r) {
          r.add_particles(1, ParticleSettings{});
          FurSettings fur;
@@ -118,7 +117,8 @@ TEST_F(SteadyFramesTest, NoShaderIsCompiledAfterTheFirstFrames) {
          r.advance_particles(0.05f * float(frame));
          r.advance_fur(0.05f * float(frame));
        }},
-      {"a 24 x 24 grid from inside (culling and occlusion)", {},
+      {"a 24 x 24 grid from inside (culling and occlusion)",
+       {},
        [&](Renderer& r) {
          Scene grid = make_grid_scene(load_scene_file(helmet), 24);
          view_grid_from_inside(grid);
@@ -156,7 +156,7 @@ constexpr bool kJudgeResident = true;
 
 TEST_F(SteadyFramesTest, MemoryStaysFlatOverFramesReloadsAndSizeChanges) {
   VERSOR_REQUIRE_COUNTER();
-  const auto cesium = model("CesiumMan", "CesiumMan.glb");
+  const auto cesium = test::asset_model("CesiumMan/CesiumMan.glb");
   VERSOR_REQUIRE_MODEL(cesium);
   // Default options, as an embedding program gets them, on a device of its own with the
   // validation layer (synchronization validation, which the suite's device has, keeps records

@@ -153,7 +153,7 @@ TEST_F(SurfaceBakeTest, MirroredTorusKeepsItsHandedness) {
 }
 
 TEST_F(SurfaceBakeTest, RealModelTexelsMatchTheCpuMesh) {
-  const auto file = test::assets_dir() / "Avocado" / "Avocado.gltf";
+  const auto file = test::asset_model("Avocado/Avocado.gltf");
   VERSOR_REQUIRE_MODEL(file);
   ImportOptions options;
   options.decode_images = false;

@@ -31,13 +31,6 @@ const std::pair<TangentPath, LightingPath> kPipelines[] = {
     {TangentPath::tbn, LightingPath::forward},
     {TangentPath::quat, LightingPath::deferred}};
 
-Scene load_framed(const std::string& model) {
-  const auto file = test::assets_dir() / model / (model + ".gltf");
-  Scene scene = import_gltf(file);
-  use_default_view(scene);
-  return scene;
-}
-
 std::vector<ImageData> decoded_images(const Scene& scene) {
   std::vector<ImageData> decoded = scene.images;
   for (ImageData& image : decoded)
@@ -71,8 +64,9 @@ test::TexelAgreement wrap_agreement(const Scene& file, const gpu::RgbaImage& ima
 }
 
 TEST_F(TextureSamplingTest, SettingsTestQuadsWrapAsTheirSamplersSay) {
-  VERSOR_REQUIRE_MODEL(test::assets_dir() / "TextureSettingsTest" / "TextureSettingsTest.gltf");
-  const Scene shown = test::unlit(load_framed("TextureSettingsTest"));
+  const auto file = test::asset_model("TextureSettingsTest/TextureSettingsTest.gltf");
+  VERSOR_REQUIRE_MODEL(file);
+  const Scene shown = test::unlit(test::load_framed(file));
   const std::vector<ImageData> decoded = decoded_images(shown);
   Scene repeating = shown;  // the feature removed
   for (Sampler& s : repeating.samplers) s.wrap_u = s.wrap_v = Wrap::repeat;
@@ -103,9 +97,10 @@ float interpolated_green(float u) {
 }
 
 TEST_F(TextureSamplingTest, LinearInterpolationHappensInLinearSpace) {
-  VERSOR_REQUIRE_MODEL(test::assets_dir() / "TextureLinearInterpolationTest" /
-                       "TextureLinearInterpolationTest.gltf");
-  const Scene scene = load_framed("TextureLinearInterpolationTest");
+  const auto file =
+      test::asset_model("TextureLinearInterpolationTest/TextureLinearInterpolationTest.gltf");
+  VERSOR_REQUIRE_MODEL(file);
+  const Scene scene = test::load_framed(file);
   OffscreenRenderer renderer(context(), kSize);
   GpuScene gpu(context(), scene);
   // Instance 1: the sphere whose emissive texture is the gradient; its material is unlit (black
@@ -156,8 +151,9 @@ TEST_F(TextureSamplingTest, LinearInterpolationHappensInLinearSpace) {
 // materials by their row's factor material must not change the picture; the emissive row is also
 // checked against its analytic value, sRGB 136 (linear 0.2462).
 TEST_F(TextureSamplingTest, EncodingTestTexturesEqualTheirFactors) {
-  VERSOR_REQUIRE_MODEL(test::assets_dir() / "TextureEncodingTest" / "TextureEncodingTest.gltf");
-  const Scene scene = load_framed("TextureEncodingTest");
+  const auto file = test::asset_model("TextureEncodingTest/TextureEncodingTest.gltf");
+  VERSOR_REQUIRE_MODEL(file);
+  const Scene scene = test::load_framed(file);
   ASSERT_GE(scene.materials.size(), 12u);
   Scene factors = scene;
   for (Instance& instance : factors.instances) {

@@ -57,10 +57,9 @@ test::TexelAgreement compare_with_oracle(const Scene& scene, const gpu::RgbaImag
 }
 
 TEST_F(TextureTransformTest, EveryQuadShowsTheTexelsTheTransformsSelect) {
-  const auto file = test::assets_dir() / "TextureTransformTest" / "TextureTransformTest.gltf";
+  const auto file = test::asset_model("TextureTransformTest/TextureTransformTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
-  Scene scene = import_gltf(file);
-  use_default_view(scene);
+  Scene scene = test::load_framed(file);
   std::vector<ImageData> decoded = scene.images;
   for (ImageData& image : decoded)
     if (image.rgba.empty()) decode(image);

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include "agreement.h"
 #include "assets.h"
 #include "coverage.h"
 #include "gpu_test.h"
@@ -20,16 +21,6 @@ namespace versor::render {
 namespace {
 
 using VertexFormatTest = test::GpuTest;
-
-constexpr image_metric::Tolerance kAgreement{5, 0.0025};
-
-Scene load(const std::filesystem::path& file) {
-  ImportOptions options;
-  options.decode_images = false;
-  Scene scene = import_gltf(file, options);
-  use_default_view(scene);
-  return scene;
-}
 
 struct FormatComparison {
   image_metric::Comparison forward, deferred;
@@ -47,7 +38,7 @@ FormatComparison compare_formats(gpu::Context& context, const Scene& scene) {
     const gpu::RgbaImage b = renderer.render(float32, scene, nullptr, TangentPath::quat, path);
     EXPECT_GT(test::covered_fraction(a), test::kMinimumCoverage) << scene.name << ": blank";
     (path == LightingPath::forward ? out.forward : out.deferred) =
-        image_metric::compare(b, a, kAgreement);
+        image_metric::compare(b, a, test::kAgreement);
   }
   return out;
 }
@@ -55,22 +46,23 @@ FormatComparison compare_formats(gpu::Context& context, const Scene& scene) {
 TEST_F(VertexFormatTest, CompactAndFloatAgreeOnTheDefaultScene) {
   const auto c = compare_formats(context(), make_default_scene());
   std::printf("default scene compact vs float: forward %s; deferred %s\n",
-              c.forward.summary(kAgreement).c_str(), c.deferred.summary(kAgreement).c_str());
-  EXPECT_TRUE(c.forward.passed) << c.forward.summary(kAgreement);
-  EXPECT_TRUE(c.deferred.passed) << c.deferred.summary(kAgreement);
+              c.forward.summary(test::kAgreement).c_str(),
+              c.deferred.summary(test::kAgreement).c_str());
+  EXPECT_TRUE(c.forward.passed) << c.forward.summary(test::kAgreement);
+  EXPECT_TRUE(c.deferred.passed) << c.deferred.summary(test::kAgreement);
 }
 
 TEST_F(VertexFormatTest, CompactAndFloatAgreeOnEverySharedModel) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
   for (const auto& file : models) {
-    const Scene scene = load(file);
+    const Scene scene = test::load_framed(file, test::images_left_encoded());
     const auto c = compare_formats(context(), scene);
     std::printf("%-28s compact vs float: forward %s; deferred %s\n",
-                file.filename().string().c_str(), c.forward.summary(kAgreement).c_str(),
-                c.deferred.summary(kAgreement).c_str());
-    EXPECT_TRUE(c.forward.passed) << file << ": " << c.forward.summary(kAgreement);
-    EXPECT_TRUE(c.deferred.passed) << file << ": " << c.deferred.summary(kAgreement);
+                file.filename().string().c_str(), c.forward.summary(test::kAgreement).c_str(),
+                c.deferred.summary(test::kAgreement).c_str());
+    EXPECT_TRUE(c.forward.passed) << file << ": " << c.forward.summary(test::kAgreement);
+    EXPECT_TRUE(c.deferred.passed) << file << ": " << c.deferred.summary(test::kAgreement);
   }
 }
 

@@ -183,9 +183,7 @@ TEST(SkinnedAssets, ImportWithSkinsAndAnimationsThatPose) {
   VERSOR_REQUIRE_MODELS(models);
   size_t skinned_models = 0;
   for (const auto& file : models) {
-    ImportOptions options;
-    options.decode_images = false;
-    Scene scene = import_gltf(file, options);
+    Scene scene = import_gltf(file, test::images_left_encoded());
     if (scene.skins.empty()) continue;
     ++skinned_models;
     EXPECT_FALSE(scene.animations.empty()) << file;

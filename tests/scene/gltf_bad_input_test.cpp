@@ -107,9 +107,7 @@ TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
       EXPECT_TRUE(same_boundary(mesh, processed)) << good << " " << mesh.name;
       EXPECT_LE(stats.added_faces(), 2 * stats.odd_triangles) << good << " " << mesh.name;
     }
-    ImportOptions processed_options;
-    processed_options.decode_images = false;
-    const Scene scene = import_gltf(file, processed_options);
+    const Scene scene = import_gltf(file, test::images_left_encoded());
     // A float .vsr gives the frames back bit for bit; a compact one within its encoding's bound
     // and with the sign the preprocessing chose.
     const Scene back = decode_vsr(encode_vsr(scene, VertexFormat::float32), file.string());

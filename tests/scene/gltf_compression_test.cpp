@@ -101,7 +101,7 @@ std::vector<glm::vec3> sparse_positions_by_hand(const fs::path& file) {
 }
 
 TEST(GltfSparse, SimpleSparseAccessorHasTheReplacedPositions) {
-  const fs::path file = test::assets_dir() / "SimpleSparseAccessor" / "SimpleSparseAccessor.gltf";
+  const fs::path file = test::asset_model("SimpleSparseAccessor/SimpleSparseAccessor.gltf");
   VERSOR_REQUIRE_MODEL(file);
   const std::vector<glm::vec3> expected = sparse_positions_by_hand(file);
   const Scene scene = import_gltf(file);
@@ -120,7 +120,7 @@ TEST(GltfSparse, SimpleSparseAccessorHasTheReplacedPositions) {
 }
 
 TEST(GltfSparse, DamagedSparseDataIsRefused) {
-  const fs::path source = test::assets_dir() / "SimpleSparseAccessor" / "SimpleSparseAccessor.gltf";
+  const fs::path source = test::asset_model("SimpleSparseAccessor/SimpleSparseAccessor.gltf");
   VERSOR_REQUIRE_MODEL(source);
   EditableGltf copy(source, work_dir("sparse"));
   const auto sparse = [](json& g) -> json& { return g["accessors"][1]["sparse"]; };
@@ -147,7 +147,7 @@ TEST(GltfSparse, DamagedSparseDataIsRefused) {
 // ---- EXT_meshopt_compression ----
 
 TEST(GltfMeshopt, DamagedStreamsAreRefused) {
-  const fs::path model = test::assets_dir() / "BoxTextured" / "BoxTextured.glb";
+  const fs::path model = test::asset_model("BoxTextured/BoxTextured.glb");
   VERSOR_REQUIRE_MODEL(model);
   const fs::path packed_dir = work_dir("meshopt-source");
   ASSERT_EQ(gltfpack(model, packed_dir / "Box.gltf", "-cc"), 0);

@@ -352,7 +352,7 @@ TEST(GltfFeatures, ExtensionsAreRefusedOrNamedNeverIgnoredSilently) {
 // KHR_materials_anisotropy as AnisotropyRotationTest writes it: strength, rotation (radians) and
 // the direction texture, kept through the .vsr format.
 TEST(GltfFeatures, AnisotropyIsReadFromItsExtension) {
-  const auto file = test::assets_dir() / "AnisotropyRotationTest" / "AnisotropyRotationTest.gltf";
+  const auto file = test::asset_model("AnisotropyRotationTest/AnisotropyRotationTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
   ImportOptions options;
   options.decode_images = false;  // the .vsr keeps the encoded images
@@ -381,7 +381,7 @@ namespace {
 // glTF's sampler modes as Versor keeps them: TextureSettingsTest's five samplers (NEAREST_MIPMAP_
 // LINEAR minification, wrap modes in each combination), and the mip mode of every minFilter.
 TEST(GltfFeatures, SamplerFiltersAndWrapModesAreKeptAsGltfMapsThem) {
-  const auto file = test::assets_dir() / "TextureSettingsTest" / "TextureSettingsTest.gltf";
+  const auto file = test::asset_model("TextureSettingsTest/TextureSettingsTest.gltf");
   VERSOR_REQUIRE_MODEL(file);
   const Scene scene = import_gltf(file);
   ASSERT_EQ(scene.samplers.size(), 5u);

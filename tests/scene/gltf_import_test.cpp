@@ -74,10 +74,11 @@ std::string model_name(const ::testing::TestParamInfo<std::filesystem::path>& in
   return name;
 }
 
-// Without the models (a machine with no ../shared) this suite instantiates nothing, which
-// GoogleTest reports as a failure: the suite is meant to run.
+// Without the models this suite instantiates nothing; AssetsArePresent then fails or skips by the
+// rule of assets.h (fails where the assets folder exists).
 INSTANTIATE_TEST_SUITE_P(SharedAssets, AssetModel,
                          ::testing::ValuesIn(test::drawable_asset_models()), model_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(AssetModel);
 
 TEST(GltfImport, AssetsArePresent) {
   const auto models = test::asset_models();

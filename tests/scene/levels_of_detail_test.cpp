@@ -29,7 +29,7 @@ std::string refusal(const Scene& scene) {
 }
 
 TEST(LevelsOfDetail, EveryDrawnRigidMeshGetsConsistentLevelsThatTheVsrFileKeeps) {
-  const auto file = test::assets_dir() / "Avocado" / "Avocado.gltf";
+  const auto file = test::asset_model("Avocado/Avocado.gltf");
   VERSOR_REQUIRE_MODEL(file);
   ImportOptions options;
   options.decode_images = false;  // as versor-convert reads files

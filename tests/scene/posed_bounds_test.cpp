@@ -61,9 +61,7 @@ TEST(PosedBounds, HoldEveryPosedVertexOfEverySharedModel) {
   VERSOR_REQUIRE_MODELS(models);
   size_t animated = 0;
   for (const auto& file : models) {
-    ImportOptions options;
-    options.decode_images = false;
-    Scene scene = import_gltf(file, options);
+    Scene scene = import_gltf(file, test::images_left_encoded());
     if (scene.animations.empty()) continue;
     ++animated;
     Check check;

@@ -92,9 +92,9 @@ TEST(SceneValidation, EveryIndexAndNumberOfTheBuiltInSceneIsChecked) {
 }
 
 TEST(SceneValidation, SkinsTexturesAndAnimationsOfARealModelAreChecked) {
-  const auto file = test::assets_dir() / "BoxAnimated" / "BoxAnimated.gltf";
-  const auto skinned = test::assets_dir() / "RiggedSimple" / "RiggedSimple.glb";
-  const auto textured = test::assets_dir() / "BoxTextured" / "BoxTextured.glb";
+  const auto file = test::asset_model("BoxAnimated/BoxAnimated.gltf");
+  const auto skinned = test::asset_model("RiggedSimple/RiggedSimple.glb");
+  const auto textured = test::asset_model("BoxTextured/BoxTextured.glb");
   VERSOR_REQUIRE_MODEL(file);
   VERSOR_REQUIRE_MODEL(skinned);
   VERSOR_REQUIRE_MODEL(textured);

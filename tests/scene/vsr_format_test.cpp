@@ -113,9 +113,7 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
   for (const auto& file : models) {
-    ImportOptions options;
-    options.decode_images = false;
-    const Scene scene = import_gltf(file, options);
+    const Scene scene = import_gltf(file, test::images_left_encoded());
     const std::vector<uint8_t> bytes = encode_vsr(scene);
     const Scene back = decode_vsr(bytes, file.string());
     expect_same_meshes(as_stored(scene, VertexFormat::compact), back, Reference::octahedral);
