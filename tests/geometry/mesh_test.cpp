@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/geometry/procedural_mesh.h"
 
@@ -11,12 +12,7 @@ namespace versor {
 namespace {
 
 std::string validation_error(const Mesh& mesh) {
-  try {
-    validate(mesh);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "valid";
+  return test::error_message([&] { validate(mesh); }, "valid");
 }
 
 TEST(Mesh, ValidateNamesTheMeshAndTheProblem) {

@@ -6,6 +6,7 @@
 #include "assets.h"
 #include "gpu_test.h"
 #include "image_metric.h"
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/readback.h"
@@ -134,12 +135,8 @@ TEST_F(RendererTest, ParticlesAddedThroughTheApiAreDrawnAsThePassesDrawThem) {
       }});
   EXPECT_TRUE(with.pixels == by_hand.pixels);
 
-  try {
-    renderer.add_particles(99, settings);
-    FAIL() << "instance 99 was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("instance 99"), std::string::npos) << e.what();
-  }
+  const std::string refused = test::error_message([&] { renderer.add_particles(99, settings); });
+  EXPECT_NE(refused.find("instance 99"), std::string::npos) << refused;
   EXPECT_THROW(renderer.advance_particles(std::nanf("")), Error);
   EXPECT_EQ(renderer.particle_emitters(), 1u);
   renderer.set_scene(make_default_scene());
@@ -179,12 +176,8 @@ TEST_F(RendererTest, FurAddedThroughTheApiIsDrawnAsThePassesDrawIt) {
        }});
   EXPECT_TRUE(with.pixels == by_hand.pixels);
 
-  try {
-    renderer.add_fur(99, settings);
-    FAIL() << "instance 99 was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("instance 99"), std::string::npos) << e.what();
-  }
+  const std::string refused = test::error_message([&] { renderer.add_fur(99, settings); });
+  EXPECT_NE(refused.find("instance 99"), std::string::npos) << refused;
   render::FurLook bad = look;
   bad.width = -1.0f;
   EXPECT_THROW(renderer.add_fur(1, settings, bad), Error);

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "assets.h"
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/geometry/hemisphere.h"
 #include "versor/scene/default_scene.h"
@@ -18,15 +19,6 @@
 
 namespace versor {
 namespace {
-
-std::string refusal(const Scene& scene) {
-  try {
-    validate(scene);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "accepted";
-}
 
 TEST(LevelsOfDetail, EveryDrawnRigidMeshGetsConsistentLevelsThatTheVsrFileKeeps) {
   const auto file = test::asset_model("Avocado/Avocado.gltf");
@@ -39,7 +31,7 @@ TEST(LevelsOfDetail, EveryDrawnRigidMeshGetsConsistentLevelsThatTheVsrFileKeeps)
     EXPECT_GT(report.levels, 0u) << scene.name;
     EXPECT_LT(report.level_triangles, report.triangles) << scene.name;
     EXPECT_EQ(scene.meshes.size(), meshes + report.levels);
-    EXPECT_EQ(refusal(scene), "accepted");
+    EXPECT_EQ(test::refusal(scene), "accepted");
     for (size_t m = 0; m < meshes; ++m) {
       float before = 0.0f;
       size_t triangles = scene.meshes[m].triangle_count();
@@ -100,7 +92,7 @@ TEST(LevelsOfDetail, LevelsThatCannotBeDrawnAreRefused) {
   for (const auto& d : damages) {
     Scene bad = good;
     d.apply(bad, with);
-    const std::string message = refusal(bad);
+    const std::string message = test::refusal(bad);
     EXPECT_NE(message.find(d.expected), std::string::npos) << d.expected << " <- " << message;
     // A .vsr file holds one list per mesh, so the last damage cannot be written.
     if (bad.levels_of_detail.size() == bad.meshes.size())

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "assets.h"
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
@@ -16,26 +17,17 @@
 namespace versor {
 namespace {
 
-std::string refusal(const Scene& scene) {
-  try {
-    validate(scene);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "accepted";
-}
-
 struct Damage {
   const char* expected;  // words the refusal must contain
   std::function<void(Scene&)> apply;
 };
 
 void expect_refused(const Scene& good, const std::vector<Damage>& damages) {
-  ASSERT_EQ(refusal(good), "accepted");
+  ASSERT_EQ(test::refusal(good), "accepted");
   for (const Damage& d : damages) {
     Scene bad = good;
     d.apply(bad);
-    const std::string message = refusal(bad);
+    const std::string message = test::refusal(bad);
     EXPECT_NE(message.find(d.expected), std::string::npos) << d.expected << " <- " << message;
     // The same scene in a .vsr file whose checksum is right is refused by the reader too.
     try {

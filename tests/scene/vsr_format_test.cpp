@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "assets.h"
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/hemisphere.h"
@@ -81,12 +82,7 @@ Reference reference_of(VertexFormat format) {
 }
 
 std::string decode_error(std::vector<uint8_t> bytes) {
-  try {
-    decode_vsr(bytes, "test.vsr");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "accepted";
+  return test::error_message([&] { decode_vsr(bytes, "test.vsr"); });
 }
 
 TEST(VsrFormat, DefaultSceneRoundTrips) {

@@ -6,28 +6,23 @@
 #include <filesystem>
 #include <string>
 
-#include "versor/error.h"
+#include "refusal.h"
 #include "versor/scene/gltf_import.h"
 
 namespace versor::test {
 
 // The message import_gltf throws for `file` (images left encoded), or "accepted".
 inline std::string import_error(const std::filesystem::path& file) {
-  try {
-    ImportOptions options;
-    options.decode_images = false;
-    import_gltf(file, options);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "accepted";
+  ImportOptions options;
+  options.decode_images = false;
+  return error_message([&] { import_gltf(file, options); });
 }
 
 // Runs gltfpack with `options` (e.g. "" or "-cc") from `in` to `out`; returns its exit status.
 inline int gltfpack(const std::filesystem::path& in, const std::filesystem::path& out,
                     const char* options) {
-  const std::string command = std::string(VERSOR_GLTFPACK) + " " + options + " -i '" +
-                              in.string() + "' -o '" + out.string() + "' > /dev/null 2>&1";
+  const std::string command = std::string(VERSOR_GLTFPACK) + " " + options + " -i '" + in.string() +
+                              "' -o '" + out.string() + "' > /dev/null 2>&1";
   return std::system(command.c_str());
 }
 
