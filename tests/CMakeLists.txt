@@ -9,6 +9,38 @@ include(GoogleTest)
 set(VERSOR_TEST_ENVIRONMENT "VERSOR_DEVICE=lavapipe;VERSOR_VALIDATION=sync;VERSOR_PIPELINE_CACHE=${CMAKE_BINARY_DIR}/pipeline-cache")
 
 set(VERSOR_DEFAULT_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets/gltf")
+# The shared models the registered tests name on their command lines: $VERSOR_ASSETS at configure
+# time, else the default folder (the GoogleTest programs read VERSOR_ASSETS when they run).
+if(DEFINED ENV{VERSOR_ASSETS})
+  set(VERSOR_ASSETS_DIR $ENV{VERSOR_ASSETS})
+else()
+  set(VERSOR_ASSETS_DIR ${VERSOR_DEFAULT_ASSETS})
+endif()
+# versor_models_prefix(VAR args...): in VAR, what goes in front of a test's command whose
+# arguments name shared models (paths under VERSOR_ASSETS_DIR), empty when none does:
+# tests/support/with_models.sh, which fails the test naming a missing model where the assets
+# folder exists and skips it (status 77, the tests' SKIP_RETURN_CODE) where there is none, as
+# the GoogleTest programs do (tests/support/assets.h).
+function(versor_models_prefix var)
+  set(models)
+  foreach(arg IN LISTS ARGN)
+    string(FIND "${arg}" "${VERSOR_ASSETS_DIR}/" at)
+    if(at EQUAL 0)
+      list(APPEND models ${arg})
+    endif()
+  endforeach()
+  set(prefix)
+  if(models)
+    set(prefix ${CMAKE_CURRENT_SOURCE_DIR}/support/with_models.sh ${VERSOR_ASSETS_DIR} ${models} --)
+  endif()
+  set(${var} ${prefix} PARENT_SCOPE)
+endfunction()
+# versor_add_model_test(NAME command...): add_test for a command that names shared models.
+function(versor_add_model_test name)
+  versor_models_prefix(with_models ${ARGN})
+  add_test(NAME ${name} COMMAND ${with_models} ${ARGN})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
 # Writes the quantized and meshopt-compressed copies of the models that the packed-model tests
 # draw (Debian package gltfpack; tools/setup.sh installs it).
 find_program(VERSOR_GLTFPACK gltfpack REQUIRED)
@@ -131,13 +163,15 @@ function(versor_add_golden name)
     set(program ${ARGV2})
     list(REMOVE_AT args 0 1)
   endif()
+  versor_models_prefix(with_models ${args})
   add_test(NAME golden.${name}
-           COMMAND ${CMAKE_COMMAND}
+           COMMAND ${with_models} ${CMAKE_COMMAND}
                    -DVIEW=$<TARGET_FILE:${program}> -DDIFF=$<TARGET_FILE:versor-diff>
                    -DNAME=${name} -DGOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden
                    -DOUTPUT_DIR=${VERSOR_GOLDEN_OUTPUT} "-DVIEW_ARGS=${args}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_test.cmake)
-  set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
+  set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+                       SKIP_RETURN_CODE 77)
 endfunction()
 # versor_add_run(NAME STATUS REGEX program args...): the program's exit status must be STATUS, its
 # output must match REGEX and hold no validation message (tests/expect_run.cmake).
@@ -147,9 +181,12 @@ function(versor_add_run name status regex)
   list(POP_FRONT command)
   list(PREPEND command $<TARGET_FILE:${program}>)
   string(REPLACE ";" "|" command_arg "${command}")  # expect_run.cmake splits it again
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command_arg}" -DSTATUS=${status}
-                                "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}")
+  versor_models_prefix(with_models ${command})
+  add_test(NAME ${name} COMMAND ${with_models} ${CMAKE_COMMAND} "-DCOMMAND=${command_arg}"
+                                -DSTATUS=${status} "-DREGEX=${regex}"
+                                -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}"
+                       SKIP_RETURN_CODE 77)
 endfunction()
 
 versor_add_golden(default_scene --shadows on --scene default --size 320x240)
@@ -177,19 +214,15 @@ versor_add_golden(surface_frames_deferred PROGRAM versor-surface-frames --size 3
                   --bake-size 128 --pipeline deferred)
 
 # Every shared model through both frames, and deferred, small; animated ones posed 0.75 s into their
-# first animation (skinned ones skinned by the compute pass). A model missing from VERSOR_ASSETS fails its test.
+# first animation (skinned ones skinned by the compute pass). A missing model fails its test where the
+# assets folder exists (versor_models_prefix).
 # These check the tangent frames, so they use the chapter's Phong model (--shading phong); the
 # material goldens below use the files' metallic-roughness materials. Every model golden is drawn
 # without shadows so that it shows its own feature; the built-in scenes' goldens show shadows.
-if(DEFINED ENV{VERSOR_ASSETS})
-  set(VERSOR_GOLDEN_ASSETS $ENV{VERSOR_ASSETS})
-else()
-  set(VERSOR_GOLDEN_ASSETS ${VERSOR_DEFAULT_ASSETS})
-endif()
 # The particles sample: CesiumMan walking, particles streaming off his skinned surface.
-versor_add_golden(particles_cesium_man PROGRAM versor-particles ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --time 1.0)
+versor_add_golden(particles_cesium_man PROGRAM versor-particles ${VERSOR_ASSETS_DIR}/CesiumMan/CesiumMan.glb --time 1.0)
 # And fur on him, following his skin.
-versor_add_golden(fur_cesium_man PROGRAM versor-particles ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --fur --no-particles --time 1.0)
+versor_add_golden(fur_cesium_man PROGRAM versor-particles ${VERSOR_ASSETS_DIR}/CesiumMan/CesiumMan.glb --fur --no-particles --time 1.0)
 set(VERSOR_GOLDEN_MODELS
   Avocado/Avocado.gltf Box/Box.glb BoxTextured/BoxTextured.glb CesiumMan/CesiumMan.glb Duck/Duck.glb
   FlightHelmet/FlightHelmet.gltf Fox/Fox.glb MultiUVTest/MultiUVTest.glb NegativeScaleTest/NegativeScaleTest.glb
@@ -200,10 +233,10 @@ set(VERSOR_GOLDEN_MODELS
 foreach(model IN LISTS VERSOR_GOLDEN_MODELS)
   get_filename_component(stem ${model} NAME_WE)
   foreach(frame quat tbn)
-    versor_add_golden(${stem}_${frame} ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --shadows off --frame ${frame}
+    versor_add_golden(${stem}_${frame} ${VERSOR_ASSETS_DIR}/${model} --size 200x150 --shadows off --frame ${frame}
                       --time 0.75 --shading phong)
   endforeach()
-  versor_add_golden(${stem}_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 200x150 --shadows off --pipeline deferred
+  versor_add_golden(${stem}_deferred ${VERSOR_ASSETS_DIR}/${model} --size 200x150 --shadows off --pipeline deferred
                     --time 0.75 --shading phong)
 endforeach()
 
@@ -216,8 +249,8 @@ foreach(model AlphaBlendModeTest/AlphaBlendModeTest.gltf TextureTransformTest/Te
               TextureLinearInterpolationTest/TextureLinearInterpolationTest.gltf
               TextureEncodingTest/TextureEncodingTest.gltf)
   get_filename_component(stem ${model} NAME_WE)
-  versor_add_golden(${stem}_pbr ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off)
-  versor_add_golden(${stem}_pbr_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off --pipeline deferred)
+  versor_add_golden(${stem}_pbr ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off)
+  versor_add_golden(${stem}_pbr_deferred ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)
 endforeach()
 # glTF features beyond triangles and materials (docs/gltf-files.md), forward and deferred: sparse
 # accessors, points and lines, GPU instancing, morph targets (posed 1 s into their animation), an
@@ -237,11 +270,11 @@ foreach(case "SimpleSparseAccessor/SimpleSparseAccessor.gltf|SimpleSparseAccesso
   list(GET parts 0 model)
   list(GET parts 1 stem)
   list(SUBLIST parts 2 -1 extra)
-  versor_add_golden(${stem}_gltf ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off ${extra})
-  versor_add_golden(${stem}_gltf_deferred ${VERSOR_GOLDEN_ASSETS}/${model} --size 320x240 --shadows off --pipeline deferred
+  versor_add_golden(${stem}_gltf ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off ${extra})
+  versor_add_golden(${stem}_gltf_deferred ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred
                     ${extra})
 endforeach()
-versor_add_golden(WaterBottle_pbr_sky ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf --size 320x240 --shadows off
+versor_add_golden(WaterBottle_pbr_sky ${VERSOR_ASSETS_DIR}/WaterBottle/WaterBottle.gltf --size 320x240 --shadows off
                   --background environment)
 
 # The programs answer --help and reject bad input with a clear message and exit status.
@@ -262,40 +295,41 @@ versor_add_run(cli.diff_missing_file 2 "cannot read image /nonexistent/a.png: no
 # The importer and .vsr fuzzers, built with clang in build-fuzz/ and run for a bounded time.
 add_test(NAME fuzz.bounded COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzzers.sh 30
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(fuzz.bounded PROPERTIES TIMEOUT 900 RUN_SERIAL FALSE)
+set_tests_properties(fuzz.bounded PROPERTIES TIMEOUT 900 RUN_SERIAL FALSE SKIP_RETURN_CODE 77)
 
 # The processed glTF that versor-convert writes passes the Khronos glTF validator.
 add_test(NAME gltf_export.khronos_validator
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/gltf_export_validation.sh $<TARGET_FILE:versor-convert>
                  ${CMAKE_BINARY_DIR}/test-output/gltf-export)
+set_tests_properties(gltf_export.khronos_validator PROPERTIES SKIP_RETURN_CODE 77)
 
 # --gltf-out writes what the compact stream decodes to.
-add_test(NAME gltf_export.compact_vertices
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/gltf_out_compact.sh $<TARGET_FILE:versor-convert>
-                 ${VERSOR_DEFAULT_ASSETS}/WaterBottle/WaterBottle.gltf
-                 ${CMAKE_BINARY_DIR}/test-output/gltf-out-compact)
+versor_add_model_test(gltf_export.compact_vertices
+                      ${CMAKE_CURRENT_SOURCE_DIR}/scene/gltf_out_compact.sh $<TARGET_FILE:versor-convert>
+                      ${VERSOR_ASSETS_DIR}/WaterBottle/WaterBottle.gltf
+                      ${CMAKE_BINARY_DIR}/test-output/gltf-out-compact)
 
 # versor-convert's command line.
 versor_add_run(cli.convert_help 0 "usage: versor-convert.*--stats-json" versor-convert --help)
-versor_add_run(cli.convert_no_output 1 "needs an output" versor-convert ${VERSOR_DEFAULT_ASSETS}/Box/Box.glb)
+versor_add_run(cli.convert_no_output 1 "needs an output" versor-convert ${VERSOR_ASSETS_DIR}/Box/Box.glb)
 versor_add_run(cli.convert_missing_input 2 "/nonexistent/in.gltf: no such file"
                versor-convert /nonexistent/in.gltf -o ${CMAKE_BINARY_DIR}/unused.vsr)
 versor_add_run(cli.convert_refuse_unrepresentable 2 "node 'stretched': its transform has non-uniform scale"
                versor-convert ${CMAKE_CURRENT_SOURCE_DIR}/scene/data/transforms_cameras_lights.gltf
                --refuse-unrepresentable -o ${CMAKE_BINARY_DIR}/unused.vsr)
 versor_add_run(cli.convert_bad_gltf_scene 1 "--gltf-scene wants a whole number"
-               versor-convert ${VERSOR_DEFAULT_ASSETS}/Box/Box.glb --gltf-scene two -o ${CMAKE_BINARY_DIR}/unused.vsr)
+               versor-convert ${VERSOR_ASSETS_DIR}/Box/Box.glb --gltf-scene two -o ${CMAKE_BINARY_DIR}/unused.vsr)
 versor_add_run(cli.convert_missing_gltf_scene 2 "MultipleScenes.gltf has 2 scene\\(s\\); there is no scene 5"
-               versor-convert ${VERSOR_DEFAULT_ASSETS}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
+               versor-convert ${VERSOR_ASSETS_DIR}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
                -o ${CMAKE_BINARY_DIR}/unused.vsr)
 # The compact vertex stream's bytes and errors: CesiumMan is skinned (16 + 4 joints + 4 weights).
 versor_add_run(cli.convert_compact_stats 0
                "compact vertex stream: 24.0 bytes per vertex \\(float: 72.0\\); max error normal 0.1[0-4][0-9], tangent 0.1[0-4][0-9] degrees, position 0.50 and UV 0.50 quantization steps.*; 0 quaternion signs lost"
-               versor-convert ${VERSOR_DEFAULT_ASSETS}/CesiumMan/CesiumMan.glb
+               versor-convert ${VERSOR_ASSETS_DIR}/CesiumMan/CesiumMan.glb
                --stats-json ${CMAKE_BINARY_DIR}/CesiumMan-stats.json)
 # Levels of detail stored at conversion and made at load; the new options' bad values.
 versor_add_run(cli.convert_lods 0 "levels of detail: 1 meshes, [1-3] levels.*wrote .*avocado-lods.vsr"
-               versor-convert ${VERSOR_DEFAULT_ASSETS}/Avocado/Avocado.gltf --lods
+               versor-convert ${VERSOR_ASSETS_DIR}/Avocado/Avocado.gltf --lods
                -o ${CMAKE_BINARY_DIR}/avocado-lods.vsr)
 versor_add_run(cli.view_lods 0 "levels of detail: [1-9][0-9]* meshes, [1-9][0-9]* levels.*validation: 0 message"
                versor-view --lods --grid 3 --validation --headless --size 160x120
@@ -307,7 +341,7 @@ versor_add_run(cli.view_bad_frames_in_flight 1 "--frames-in-flight wants a whole
 versor_add_run(cli.view_bad_occlusion 1 "--occlusion wants on or off, got 'maybe'"
                versor-view --occlusion maybe)
 versor_add_run(cli.view_missing_gltf_scene 2 "MultipleScenes.gltf has 2 scene\\(s\\); there is no scene 5"
-               versor-view ${VERSOR_DEFAULT_ASSETS}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
+               versor-view ${VERSOR_ASSETS_DIR}/MultipleScenes/MultipleScenes.gltf --gltf-scene 5
                --headless --out ${CMAKE_BINARY_DIR}/unused.png)
 
 # In the sanitizer run (tests/sanitizer/run_suite.sh) the validation layer is preloaded so that its
@@ -332,9 +366,9 @@ set_tests_properties(view.window_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 # The minimal embedding sample: the application's own instance, device and window, Versor drawing
 # an animated model into its swapchain; the validation layer through the loader's environment.
-add_test(NAME samples.embed_window_under_xvfb
-         COMMAND xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp"
-                 $<TARGET_FILE:versor-embed-window> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --frames 20)
+versor_add_model_test(samples.embed_window_under_xvfb
+                      xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp"
+                      $<TARGET_FILE:versor-embed-window> ${VERSOR_ASSETS_DIR}/CesiumMan/CesiumMan.glb --frames 20)
 set_tests_properties(samples.embed_window_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}"
   PASS_REGULAR_EXPRESSION "rendered 20 frames of .* in an application's window"
@@ -344,8 +378,8 @@ add_test(NAME view.window_particles_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DI
          $<TARGET_FILE:versor-view> "" --particles)
 set_tests_properties(view.window_particles_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
-add_test(NAME view.window_animation_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
-         $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb)
+versor_add_model_test(view.window_animation_under_xvfb ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
+                      $<TARGET_FILE:versor-view> ${VERSOR_ASSETS_DIR}/CesiumMan/CesiumMan.glb)
 set_tests_properties(view.window_animation_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 versor_add_run(cli.bench_help 0 "usage: versor-bench" versor-bench --help)
@@ -415,16 +449,16 @@ target_link_libraries(versor-mutation-campaign PRIVATE versor::engine versor_cli
 versor_set_warnings(versor-mutation-campaign)
 if(VERSOR_SANITIZE)
   set(VERSOR_MUTATION_SEEDS
-      ${VERSOR_GOLDEN_ASSETS}/Box/Box.glb ${VERSOR_GOLDEN_ASSETS}/BoxTextured/BoxTextured.glb
-      ${VERSOR_GOLDEN_ASSETS}/RiggedSimple/RiggedSimple.glb ${VERSOR_GOLDEN_ASSETS}/BoxAnimated/BoxAnimated.gltf
-      ${VERSOR_GOLDEN_ASSETS}/SimpleSkin/SimpleSkin.gltf ${VERSOR_GOLDEN_ASSETS}/Cameras/Cameras.gltf
-      ${VERSOR_GOLDEN_ASSETS}/NegativeScaleTest/NegativeScaleTest.glb
+      ${VERSOR_ASSETS_DIR}/Box/Box.glb ${VERSOR_ASSETS_DIR}/BoxTextured/BoxTextured.glb
+      ${VERSOR_ASSETS_DIR}/RiggedSimple/RiggedSimple.glb ${VERSOR_ASSETS_DIR}/BoxAnimated/BoxAnimated.gltf
+      ${VERSOR_ASSETS_DIR}/SimpleSkin/SimpleSkin.gltf ${VERSOR_ASSETS_DIR}/Cameras/Cameras.gltf
+      ${VERSOR_ASSETS_DIR}/NegativeScaleTest/NegativeScaleTest.glb
       /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf
       # the decoders of compressed and sparse data
-      ${VERSOR_GOLDEN_ASSETS}/SimpleSparseAccessor/SimpleSparseAccessor.gltf
-      ${VERSOR_GOLDEN_ASSETS}/AnimatedMorphCube/AnimatedMorphCube.gltf
-      ${VERSOR_GOLDEN_ASSETS}/MeshPrimitiveModes/MeshPrimitiveModes.gltf
-      ${VERSOR_GOLDEN_ASSETS}/SimpleInstancing/SimpleInstancing.gltf
+      ${VERSOR_ASSETS_DIR}/SimpleSparseAccessor/SimpleSparseAccessor.gltf
+      ${VERSOR_ASSETS_DIR}/AnimatedMorphCube/AnimatedMorphCube.gltf
+      ${VERSOR_ASSETS_DIR}/MeshPrimitiveModes/MeshPrimitiveModes.gltf
+      ${VERSOR_ASSETS_DIR}/SimpleInstancing/SimpleInstancing.gltf
       ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
       ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb)
   # gltfpack's forms of two seeds: meshopt-compressed (with a fallback buffer) and quantized.
@@ -432,18 +466,18 @@ if(VERSOR_SANITIZE)
     OUTPUT ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
            ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/test-output/mutation-seeds
-    COMMAND ${VERSOR_GLTFPACK} -cc -i ${VERSOR_GOLDEN_ASSETS}/BoxTextured/BoxTextured.glb
+    COMMAND ${VERSOR_GLTFPACK} -cc -i ${VERSOR_ASSETS_DIR}/BoxTextured/BoxTextured.glb
             -o ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
-    COMMAND ${VERSOR_GLTFPACK} -i ${VERSOR_GOLDEN_ASSETS}/BoxAnimated/BoxAnimated.gltf
+    COMMAND ${VERSOR_GLTFPACK} -i ${VERSOR_ASSETS_DIR}/BoxAnimated/BoxAnimated.gltf
             -o ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb
     VERBATIM)
   add_custom_target(versor_mutation_seeds ALL DEPENDS
                     ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxTextured.cc.glb
                     ${CMAKE_BINARY_DIR}/test-output/mutation-seeds/BoxAnimated.q.glb)
   foreach(kind gltf vsr)
-    add_test(NAME mutation.bounded_${kind}
-             COMMAND versor-mutation-campaign --kind ${kind} --mutants 400 --seed 1
-                     --work ${CMAKE_BINARY_DIR}/test-output/mutants-${kind} ${VERSOR_MUTATION_SEEDS})
+    versor_add_model_test(mutation.bounded_${kind}
+                          $<TARGET_FILE:versor-mutation-campaign> --kind ${kind} --mutants 400 --seed 1
+                          --work ${CMAKE_BINARY_DIR}/test-output/mutants-${kind} ${VERSOR_MUTATION_SEEDS})
     set_tests_properties(mutation.bounded_${kind} PROPERTIES ENVIRONMENT "${VERSOR_TEST_ENVIRONMENT}" TIMEOUT 900)
   endforeach()
 endif()
@@ -453,23 +487,23 @@ add_test(NAME view.panel_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/p
          $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/panel)
 set_tests_properties(view.panel_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
-add_test(NAME view.panel_model_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/panel_test.sh
-         $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/panel-model
-         ${VERSOR_GOLDEN_ASSETS}/WaterBottle/WaterBottle.gltf)
+versor_add_model_test(view.panel_model_under_xvfb ${CMAKE_CURRENT_SOURCE_DIR}/render/panel_test.sh
+                      $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/panel-model
+                      ${VERSOR_ASSETS_DIR}/WaterBottle/WaterBottle.gltf)
 set_tests_properties(view.panel_model_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 # Files opened in the window: a damaged one keeps the scene, a good one replaces it, a changed
 # one is read again (tests/render/open_files_test.sh).
-add_test(NAME view.open_files_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/open_files_test.sh
-         $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/open-files
-         ${VERSOR_GOLDEN_ASSETS}/Box/Box.glb ${VERSOR_GOLDEN_ASSETS}/Duck/Duck.glb)
+versor_add_model_test(view.open_files_under_xvfb ${CMAKE_CURRENT_SOURCE_DIR}/render/open_files_test.sh
+                      $<TARGET_FILE:versor-view> $<TARGET_FILE:versor-diff> ${CMAKE_BINARY_DIR}/test-output/open-files
+                      ${VERSOR_ASSETS_DIR}/Box/Box.glb ${VERSOR_ASSETS_DIR}/Duck/Duck.glb)
 set_tests_properties(view.open_files_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 versor_add_run(cli.view_bad_script 2 "bad_script.txt:1: unknown action 'jump'"
                versor-view --script ${CMAKE_CURRENT_SOURCE_DIR}/render/data/bad_script.txt)
 # With fur on CesiumMan walking: grown, stepped with his pose and drawn every frame of the script.
-add_test(NAME view.window_fur_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
-         $<TARGET_FILE:versor-view> ${VERSOR_GOLDEN_ASSETS}/CesiumMan/CesiumMan.glb --fur --fur-strands 8000)
+versor_add_model_test(view.window_fur_under_xvfb ${CMAKE_CURRENT_SOURCE_DIR}/render/window_test.sh
+                      $<TARGET_FILE:versor-view> ${VERSOR_ASSETS_DIR}/CesiumMan/CesiumMan.glb --fur --fur-strands 8000)
 set_tests_properties(view.window_fur_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 300)
 

@@ -10,19 +10,19 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 seconds=${1:-30}
 seed=${VERSOR_FUZZ_SEED:-1}
 cd "$root"
+# The shared models are the seeds: without their folder the run skips (tests/support/assets.sh).
+source "$root/tests/support/assets.sh"
+versor_require_assets_folder
 cmake --preset fuzz > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
 cmake --build --preset fuzz --target fuzz_gltf_import fuzz_vsr_load >> build-fuzz.log 2>&1 || { tail -50 build-fuzz.log; exit 1; }
 rm -f build-fuzz.log
 
-assets=${VERSOR_ASSETS:-$root/../shared/assets/gltf}
 work=build-fuzz/work
 # Each run reports its own findings (an earlier run reported its own).
 rm -rf "$work" build-fuzz/findings && mkdir -p "$work/gltf" "$work/vsr" build-fuzz/findings
 # Seeds: the shared .glb models and small self-contained .gltf files; .vsr files converted from them.
-if [ -d "$assets" ]; then
-  find "$assets" -name '*.glb' -size -400k -exec cp {} "$work/gltf/" \;
-  [ -n "$(ls "$work/gltf")" ] || { echo "no seed models copied from $assets" >&2; exit 1; }
-fi
+find "$versor_assets" -name '*.glb' -size -400k -exec cp {} "$work/gltf/" \;
+[ -n "$(ls "$work/gltf")" ] || { echo "no seed models copied from $versor_assets" >&2; exit 1; }
 for f in /usr/share/assimp/models/glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf; do
   [ -f "$f" ] && cp "$f" "$work/gltf/embedded.gltf"
 done

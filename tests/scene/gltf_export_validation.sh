@@ -6,16 +6,13 @@ set -euo pipefail
 convert=$1
 out=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
-assets=${VERSOR_ASSETS:-$root/../shared/assets/gltf}
+source "$root/tests/support/assets.sh"
 validator=$root/tools/gltf-validator/validate.mjs
 if [ ! -d "$root/tools/gltf-validator/node_modules/gltf-validator" ]; then
   echo "the glTF validator is not installed: run tools/setup.sh (npm ci in tools/gltf-validator)" >&2
   exit 1
 fi
-if [ ! -d "$assets" ]; then
-  echo "no models in $assets (set VERSOR_ASSETS)" >&2
-  exit 1
-fi
+versor_require_assets_folder
 rm -rf "$out" && mkdir -p "$out"
 failures=0 count=0
 while IFS= read -r model; do
@@ -23,6 +20,6 @@ while IFS= read -r model; do
   "$convert" "$model" --gltf-out "$out/$name/$name.gltf" --quiet > /dev/null
   if ! node "$validator" "$out/$name/$name.gltf"; then failures=$((failures + 1)); fi
   count=$((count + 1))
-done < <(find "$assets" \( -name '*.gltf' -o -name '*.glb' \) | sort)
+done < <(find "$versor_assets" \( -name '*.gltf' -o -name '*.glb' \) | sort)
 echo "$count models converted and validated, $failures with errors"
 [ "$failures" -eq 0 ] && [ "$count" -gt 0 ]
