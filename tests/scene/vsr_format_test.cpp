@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "assets.h"
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/hemisphere.h"
@@ -81,12 +82,7 @@ Reference reference_of(VertexFormat format) {
 }
 
 std::string decode_error(std::vector<uint8_t> bytes) {
-  try {
-    decode_vsr(bytes, "test.vsr");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "accepted";
+  return test::error_message([&] { decode_vsr(bytes, "test.vsr"); });
 }
 
 TEST(VsrFormat, DefaultSceneRoundTrips) {
@@ -113,9 +109,7 @@ TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
   for (const auto& file : models) {
-    ImportOptions options;
-    options.decode_images = false;
-    const Scene scene = import_gltf(file, options);
+    const Scene scene = import_gltf(file, test::images_left_encoded());
     const std::vector<uint8_t> bytes = encode_vsr(scene);
     const Scene back = decode_vsr(bytes, file.string());
     expect_same_meshes(as_stored(scene, VertexFormat::compact), back, Reference::octahedral);
