@@ -524,3 +524,7 @@ add_test(NAME view.window_steady_under_xvfb
                  ${VERSOR_COMPILE_COUNTER} 240 32 --size 640x360)
 set_tests_properties(view.window_steady_under_xvfb PROPERTIES
   ENVIRONMENT "VERSOR_DEVICE=lavapipe;${VERSOR_WINDOW_SANITIZER_ENVIRONMENT}" TIMEOUT 600)
+
+# The documentation's diagrams are what their committed Graphviz sources draw.
+add_test(NAME docs.data_flow_picture_is_current
+         COMMAND ${CMAKE_SOURCE_DIR}/tools/draw-diagrams.sh --check)

@@ -35,6 +35,7 @@ packages=(
   xvfb xauth
   clang libclang-rt-14-dev  # the libFuzzer targets
   assimp-testmodels         # malformed glTF files for the bad-input tests
+  graphviz                  # docs/architecture.md's data-flow picture, drawn from its source
 )
 # Node.js runs the Khronos glTF validator in the tests; a machine may have it from elsewhere.
 command -v node > /dev/null || packages+=(nodejs)
