@@ -129,8 +129,8 @@ const char* to_string(VertexFormat format) {
 
 size_t float_vertex_bytes(const Mesh& mesh) {
   size_t bytes = 16 + 16;
-  for (const std::vector<vec2>* set : mesh.uv_sets())
-    bytes += set == &mesh.uvs || !set->empty() ? 8 : 0;
+  for (size_t set = 0; set < kUvSetCount; ++set)
+    bytes += set == 0 || !mesh.uv_sets[set].empty() ? 8 : 0;
   return bytes + (mesh.joints.empty() ? 0 : 32) + (mesh.joints1.empty() ? 0 : 32);
 }
 
@@ -143,8 +143,8 @@ CompactVertices compact_vertices(const Mesh& mesh) {
     out.ranges.position_origin[axis] = q.x;
     out.ranges.position_step[axis] = q.y;
   }
-  const auto sets = mesh.uv_sets();
-  for (size_t s = 0; s < sets.size(); ++s) out.ranges.uv_ranges[s] = uv_range(*sets[s]);
+  const auto& sets = mesh.uv_sets;
+  for (size_t s = 0; s < kUvSetCount; ++s) out.ranges.uv_ranges[s] = uv_range(sets[s]);
   const vec4& origin = out.ranges.position_origin;
   const vec4& step = out.ranges.position_step;
   out.vertices.resize(mesh.vertex_count());
@@ -158,16 +158,16 @@ CompactVertices compact_vertices(const Mesh& mesh) {
       c.frame = frame.bits;
       c.flags = uint16_t((mesh.frames[v].handedness < 0.0f ? VERSOR_COMPACT_FLAG_MIRRORED : 0u) |
                          (frame.negated ? VERSOR_COMPACT_FLAG_NEGATED : 0u));
-      const uint32_t uv = pack_uv(mesh.uvs[v], out.ranges.uv_ranges[0]);
+      const uint32_t uv = pack_uv(sets[0][v], out.ranges.uv_ranges[0]);
       c.uv[0] = uint16_t(uv & 0xffffu);
       c.uv[1] = uint16_t(uv >> 16);
     }
   });
-  for (size_t s = 1; s < sets.size(); ++s) {
-    if (sets[s]->empty()) continue;
+  for (size_t s = 1; s < kUvSetCount; ++s) {
+    if (sets[s].empty()) continue;
     std::vector<uint32_t>& stream = out.extra_uvs.emplace_back();
     stream.reserve(mesh.vertex_count());
-    for (const vec2& uv : *sets[s]) stream.push_back(pack_uv(uv, out.ranges.uv_ranges[s]));
+    for (const vec2& uv : sets[s]) stream.push_back(pack_uv(uv, out.ranges.uv_ranges[s]));
   }
   out.influences = compact_influences(mesh.joints, mesh.weights);
   out.influences1 = compact_influences(mesh.joints1, mesh.weights1);
@@ -195,14 +195,13 @@ Mesh decode_compact_vertices(const Mesh& mesh, const CompactVertices& compact) {
     out.frames[v].rotation =
         decode_compact_frame({c.frame, (c.flags & VERSOR_COMPACT_FLAG_NEGATED) != 0});
     out.frames[v].handedness = (c.flags & VERSOR_COMPACT_FLAG_MIRRORED) != 0 ? -1.0f : 1.0f;
-    out.uvs[v] =
+    out.uv_sets[0][v] =
         unpack_uv(uint32_t(c.uv[0]) | uint32_t(c.uv[1]) << 16, compact.ranges.uv_ranges[0]);
   }
-  auto sets = std::array<std::vector<vec2>*, 4>{&out.uvs, &out.uvs1, &out.uvs2, &out.uvs3};
-  for (size_t s = 1, stream = 0; s < sets.size(); ++s) {
-    if (sets[s]->empty()) continue;
+  for (size_t s = 1, stream = 0; s < kUvSetCount; ++s) {
+    if (out.uv_sets[s].empty()) continue;
     for (size_t v = 0; v < out.vertex_count(); ++v)
-      (*sets[s])[v] = unpack_uv(compact.extra_uvs[stream][v], compact.ranges.uv_ranges[s]);
+      out.uv_sets[s][v] = unpack_uv(compact.extra_uvs[stream][v], compact.ranges.uv_ranges[s]);
     ++stream;
   }
   decode_influences(compact.influences, out.joints, out.weights);
@@ -238,16 +237,15 @@ CompactEncodingError measure_compact_error(const Mesh& mesh, const CompactVertic
                            compact.ranges.position_step[axis]);
     }
   }
-  const auto sets = mesh.uv_sets();
-  const auto decoded_sets = decoded.uv_sets();
-  for (size_t s = 0; s < sets.size(); ++s) {
+  for (size_t s = 0; s < kUvSetCount; ++s) {
     const vec4& range = compact.ranges.uv_ranges[s];
-    for (size_t v = 0; v < sets[s]->size(); ++v) {
+    const std::vector<vec2>& before = mesh.uv_sets[s];
+    for (size_t v = 0; v < before.size(); ++v) {
       for (int c = 0; c < 2; ++c) {
-        const double d = std::abs(double((*decoded_sets[s])[v][c]) - double((*sets[s])[v][c]));
+        const double d = std::abs(double(decoded.uv_sets[s][v][c]) - double(before[v][c]));
         e.max_uv = std::max(e.max_uv, d);
         e.max_uv_steps = std::max(e.max_uv_steps, steps(d, range[2 + c]));
-        e.uvs_beyond_half_step += beyond_half_step(d, (*sets[s])[v][c], range[c], range[2 + c]);
+        e.uvs_beyond_half_step += beyond_half_step(d, before[v][c], range[c], range[2 + c]);
       }
     }
   }

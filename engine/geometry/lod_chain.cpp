@@ -31,15 +31,7 @@ Mesh with_triangles(const Mesh& mesh, const std::vector<uint32_t>& indices) {
     }
     out.indices.push_back(remap[v]);
   }
-  select(out.positions, kept);
-  select(out.frames, kept);
-  select(out.uvs, kept);
-  select(out.uvs1, kept);
-  select(out.uvs2, kept);
-  select(out.uvs3, kept);
-  select(out.colors, kept);
-  select(out.reference_normals, kept);
-  select(out.reference_tangents, kept);
+  for_each_vertex_stream([&](auto& values) { select(values, kept); }, out);
   return out;
 }
 

@@ -72,9 +72,10 @@ void merge_influences(Mesh& mesh, uint32_t a, uint32_t b) {
 void validate(const Mesh& mesh) {
   const std::string where = "mesh '" + mesh.name + "': ";
   const size_t n = mesh.positions.size();
-  if (mesh.frames.size() != n || mesh.uvs.size() != n) {
+  const std::vector<vec2>& uvs = mesh.uv_sets[0];
+  if (mesh.frames.size() != n || uvs.size() != n) {
     throw Error(where + "attribute counts differ (" + std::to_string(n) + " positions, " +
-                std::to_string(mesh.frames.size()) + " frames, " + std::to_string(mesh.uvs.size()) +
+                std::to_string(mesh.frames.size()) + " frames, " + std::to_string(uvs.size()) +
                 " UVs)");
   }
   const auto optional_count = [&](size_t count, const char* what) {
@@ -83,9 +84,8 @@ void validate(const Mesh& mesh) {
                   std::to_string(n) + " vertices");
     }
   };
-  optional_count(mesh.uvs1.size(), "TEXCOORD_1 values");
-  optional_count(mesh.uvs2.size(), "TEXCOORD_2 values");
-  optional_count(mesh.uvs3.size(), "TEXCOORD_3 values");
+  for (size_t set = 1; set < kUvSetCount; ++set)
+    optional_count(mesh.uv_sets[set].size(), (uv_set_name(set) + " values").c_str());
   optional_count(mesh.colors.size(), "COLOR_0 values");
   optional_count(mesh.joints.size(), "JOINTS_0 values");
   optional_count(mesh.joints1.size(), "JOINTS_1 values");
@@ -127,7 +127,7 @@ void validate(const Mesh& mesh) {
   }
   for (size_t v = 0; v < n; ++v) {
     const vec3& p = mesh.positions[v];
-    const vec2& uv = mesh.uvs[v];
+    const vec2& uv = uvs[v];
     const TangentFrame& f = mesh.frames[v];
     if (!finite(p.x) || !finite(p.y) || !finite(p.z)) {
       throw Error(where + "vertex " + std::to_string(v) + " has a position that is not finite");
@@ -135,13 +135,12 @@ void validate(const Mesh& mesh) {
     if (!finite(uv.x) || !finite(uv.y)) {
       throw Error(where + "vertex " + std::to_string(v) + " has a UV that is not finite");
     }
-    if (!mesh.uvs1.empty() && !(finite(mesh.uvs1[v].x) && finite(mesh.uvs1[v].y))) {
-      throw Error(where + "vertex " + std::to_string(v) + " has a TEXCOORD_1 that is not finite");
-    }
-    if ((!mesh.uvs2.empty() && !(finite(mesh.uvs2[v].x) && finite(mesh.uvs2[v].y))) ||
-        (!mesh.uvs3.empty() && !(finite(mesh.uvs3[v].x) && finite(mesh.uvs3[v].y)))) {
-      throw Error(where + "vertex " + std::to_string(v) +
-                  " has a TEXCOORD_2 or TEXCOORD_3 that is not finite");
+    for (size_t set = 1; set < kUvSetCount; ++set) {
+      const std::vector<vec2>& values = mesh.uv_sets[set];
+      if (!values.empty() && !(finite(values[v].x) && finite(values[v].y))) {
+        throw Error(where + "vertex " + std::to_string(v) + " has a " + uv_set_name(set) +
+                    " that is not finite");
+      }
     }
     if (!mesh.colors.empty() && !(finite(mesh.colors[v].x) && finite(mesh.colors[v].y) &&
                                   finite(mesh.colors[v].z) && finite(mesh.colors[v].w))) {
@@ -193,24 +192,12 @@ Bounds bounds(const Mesh& mesh) {
 }
 
 void append(Mesh& mesh, const Mesh& part) {
-  assert(mesh.uvs1.empty() == part.uvs1.empty() && mesh.uvs2.empty() == part.uvs2.empty() &&
-         mesh.uvs3.empty() == part.uvs3.empty() && mesh.colors.empty() == part.colors.empty() &&
-         mesh.joints.empty() == part.joints.empty() &&
+  for (size_t set = 1; set < kUvSetCount; ++set)
+    assert(mesh.uv_sets[set].empty() == part.uv_sets[set].empty());
+  assert(mesh.colors.empty() == part.colors.empty() && mesh.joints.empty() == part.joints.empty() &&
          mesh.joints1.empty() == part.joints1.empty());
   const auto offset = static_cast<uint32_t>(mesh.positions.size());
-  insert_all(mesh.positions, part.positions);
-  insert_all(mesh.frames, part.frames);
-  insert_all(mesh.uvs, part.uvs);
-  insert_all(mesh.uvs1, part.uvs1);
-  insert_all(mesh.uvs2, part.uvs2);
-  insert_all(mesh.uvs3, part.uvs3);
-  insert_all(mesh.colors, part.colors);
-  insert_all(mesh.joints, part.joints);
-  insert_all(mesh.weights, part.weights);
-  insert_all(mesh.joints1, part.joints1);
-  insert_all(mesh.weights1, part.weights1);
-  insert_all(mesh.reference_normals, part.reference_normals);
-  insert_all(mesh.reference_tangents, part.reference_tangents);
+  for_each_vertex_stream([](auto& to, const auto& from) { insert_all(to, from); }, mesh, part);
   assert(mesh.targets.size() == part.targets.size());
   for (size_t k = 0; k < mesh.targets.size(); ++k) {
     insert_all(mesh.targets[k].positions, part.targets[k].positions);
@@ -222,19 +209,7 @@ void append(Mesh& mesh, const Mesh& part) {
 
 uint32_t append_vertex_copy(Mesh& mesh, uint32_t v) {
   const auto index = static_cast<uint32_t>(mesh.positions.size());
-  copy_back(mesh.positions, v);
-  copy_back(mesh.frames, v);
-  copy_back(mesh.uvs, v);
-  copy_back(mesh.uvs1, v);
-  copy_back(mesh.uvs2, v);
-  copy_back(mesh.uvs3, v);
-  copy_back(mesh.colors, v);
-  copy_back(mesh.joints, v);
-  copy_back(mesh.weights, v);
-  copy_back(mesh.joints1, v);
-  copy_back(mesh.weights1, v);
-  copy_back(mesh.reference_normals, v);
-  copy_back(mesh.reference_tangents, v);
+  for_each_vertex_stream([v](auto& values) { copy_back(values, v); }, mesh);
   for (MorphTarget& target : mesh.targets) {
     copy_back(target.positions, v);
     copy_back(target.normals, v);
@@ -252,10 +227,8 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
   const float length = glm::length(sum);
   mesh.frames.push_back(TangentFrame{length > 1e-6f ? sum / length : mesh.frames[a].rotation,
                                      mesh.frames[a].handedness});
-  mesh.uvs.push_back((mesh.uvs[a] + mesh.uvs[b]) * 0.5f);
-  if (!mesh.uvs1.empty()) mesh.uvs1.push_back((mesh.uvs1[a] + mesh.uvs1[b]) * 0.5f);
-  if (!mesh.uvs2.empty()) mesh.uvs2.push_back((mesh.uvs2[a] + mesh.uvs2[b]) * 0.5f);
-  if (!mesh.uvs3.empty()) mesh.uvs3.push_back((mesh.uvs3[a] + mesh.uvs3[b]) * 0.5f);
+  for (std::vector<vec2>& uvs : mesh.uv_sets)
+    if (!uvs.empty()) uvs.push_back((uvs[a] + uvs[b]) * 0.5f);
   if (!mesh.colors.empty()) mesh.colors.push_back((mesh.colors[a] + mesh.colors[b]) * 0.5f);
   if (!mesh.joints.empty()) merge_influences(mesh, a, b);
   if (!mesh.reference_normals.empty()) {

@@ -57,7 +57,7 @@ Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t row
       mesh.reference_normals.push_back(n);
       mesh.reference_tangents.push_back(
           vec4(t, glm::dot(glm::cross(n, t), dp_dv) >= 0.0f ? 1.0f : -1.0f));
-      mesh.uvs.push_back(surface.uv(st));
+      mesh.uv_sets[0].push_back(surface.uv(st));
     }
   }
   const auto vertex = [&](uint32_t i, uint32_t j) { return j * (columns + 1) + i; };
@@ -100,7 +100,8 @@ Mesh uv_sphere(float radius, uint32_t segments, uint32_t rings, bool mirrored_uv
   append(mesh, half(kPi, mirrored_uv));
   if (!mirrored_uv) {
     // Without mirroring the second half continues u from 1 to 2.
-    for (size_t v = mesh.uvs.size() / 2; v < mesh.uvs.size(); ++v) mesh.uvs[v].x += 1.0f;
+    std::vector<vec2>& uvs = mesh.uv_sets[0];
+    for (size_t v = uvs.size() / 2; v < uvs.size(); ++v) uvs[v].x += 1.0f;
   }
   mesh.name = mirrored_uv ? "sphere (mirrored UVs)" : "sphere";
   return mesh;

@@ -22,10 +22,7 @@ void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
   remap(s.positions, source);
   remap(s.normals, source);
   remap(s.tangents, source);
-  remap(s.uvs, source);
-  remap(s.uvs1, source);
-  remap(s.uvs2, source);
-  remap(s.uvs3, source);
+  for (std::vector<vec2>& uvs : s.uv_sets) remap(uvs, source);
   remap(s.colors, source);
   remap(s.joints, source);
   remap(s.joints1, source);
@@ -56,10 +53,8 @@ void check_sizes(const VertexStreams& s) {
   };
   check(s.normals.size(), "NORMAL");
   check(s.tangents.size(), "TANGENT");
-  check(s.uvs.size(), "TEXCOORD_0");
-  check(s.uvs1.size(), "TEXCOORD_1");
-  check(s.uvs2.size(), "TEXCOORD_2");
-  check(s.uvs3.size(), "TEXCOORD_3");
+  for (size_t set = 0; set < kUvSetCount; ++set)
+    check(s.uv_sets[set].size(), uv_set_name(set).c_str());
   check(s.colors.size(), "COLOR_0");
   check(s.joints.size(), "JOINTS_0");
   check(s.weights.size(), "WEIGHTS_0");
@@ -125,10 +120,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
     }
     s.normals[v] /= length;
   }
-  const std::vector<vec2>& tangent_uvs = s.tangent_uv_set == 3   ? s.uvs3
-                                         : s.tangent_uv_set == 2 ? s.uvs2
-                                         : s.tangent_uv_set == 1 ? s.uvs1
-                                                                 : s.uvs;
+  const bool known_set = s.tangent_uv_set > 0 && size_t(s.tangent_uv_set) < kUvSetCount;
+  const std::vector<vec2>& tangent_uvs = s.uv_sets[known_set ? size_t(s.tangent_uv_set) : 0];
 
   std::vector<TangentFrame> frames;
   std::vector<vec4> reference_tangents;
@@ -189,11 +182,8 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   mesh.name = s.name;
   mesh.positions = std::move(s.positions);
   mesh.frames = std::move(frames);
-  mesh.uvs =
-      s.uvs.empty() ? std::vector<vec2>(mesh.positions.size(), vec2(0.0f)) : std::move(s.uvs);
-  mesh.uvs1 = std::move(s.uvs1);
-  mesh.uvs2 = std::move(s.uvs2);
-  mesh.uvs3 = std::move(s.uvs3);
+  mesh.uv_sets = std::move(s.uv_sets);
+  if (mesh.uv_sets[0].empty()) mesh.uv_sets[0].assign(mesh.positions.size(), vec2(0.0f));
   mesh.colors = std::move(s.colors);
   mesh.joints = std::move(s.joints);
   mesh.weights = std::move(s.weights);

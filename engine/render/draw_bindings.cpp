@@ -1,5 +1,8 @@
 #include "versor/render/draw_bindings.h"
 
+#include <array>
+#include <span>
+
 #include "shared/compact_vertex.h"
 #include "shared/environment.h"
 #include "shared/forward.h"
@@ -18,12 +21,28 @@ constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
+// TEXCOORD_n's binding by set number n: the quaternion path's float stream (shared/forward.h),
+// its compact stream (TEXCOORD_1 onwards, TEXCOORD_0 being in the compact vertex) and the
+// reference pipeline's (shared/forward_tbn.h).
+constexpr std::array<uint32_t, kUvSetCount> kQuatUvBindings{
+    VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1, VERSOR_FORWARD_BINDING_UVS2,
+    VERSOR_FORWARD_BINDING_UVS3};
+constexpr std::array<uint32_t, kUvSetCount - 1> kCompactUvBindings{
+    VERSOR_FORWARD_BINDING_COMPACT_UVS1, VERSOR_FORWARD_BINDING_COMPACT_UVS2,
+    VERSOR_FORWARD_BINDING_COMPACT_UVS3};
+constexpr std::array<uint32_t, kUvSetCount> kTbnUvBindings{
+    VERSOR_TBN_BINDING_UVS, VERSOR_TBN_BINDING_UVS1, VERSOR_TBN_BINDING_UVS2,
+    VERSOR_TBN_BINDING_UVS3};
+
 }  // namespace
 
 namespace {
 
-// The bindings every draw has (shared/draw.h), then the tangent path's vertex buffers.
-std::vector<gpu::DescriptorBinding> draw_bindings(std::initializer_list<uint32_t> vertex_buffers) {
+// The bindings every draw has (shared/draw.h), then the tangent path's vertex buffers: `fixed`
+// and those of each UV set.
+std::vector<gpu::DescriptorBinding> draw_bindings(
+    std::initializer_list<uint32_t> fixed,
+    std::initializer_list<std::span<const uint32_t>> uv_bindings) {
   std::vector<gpu::DescriptorBinding> bindings{
       {VERSOR_DRAW_BINDING_VIEW, kStorage, kVertex | kFragment},
       {VERSOR_DRAW_BINDING_MATERIALS, kStorage, kFragment},
@@ -35,7 +54,9 @@ std::vector<gpu::DescriptorBinding> draw_bindings(std::initializer_list<uint32_t
   bindings.push_back({VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kFragment});
   bindings.push_back({VERSOR_SHADOW_BINDING_ATLAS, kSampled, kFragment});
   bindings.push_back({VERSOR_SHADOW_BINDING_VIEWS, kStorage, kVertex | kFragment});
-  for (uint32_t binding : vertex_buffers) bindings.push_back({binding, kStorage, kVertex});
+  for (uint32_t binding : fixed) bindings.push_back({binding, kStorage, kVertex});
+  for (std::span<const uint32_t> sets : uv_bindings)
+    for (uint32_t binding : sets) bindings.push_back({binding, kStorage, kVertex});
   return bindings;
 }
 
@@ -76,24 +97,20 @@ void push_environment(gpu::DescriptorPush& push, const Environment& environment)
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
   return gpu::PipelineLayout(
       context,
-      draw_bindings(
-          {VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
-           VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1, VERSOR_FORWARD_BINDING_NODES,
-           VERSOR_FORWARD_BINDING_COLORS, VERSOR_FORWARD_BINDING_UVS2, VERSOR_FORWARD_BINDING_UVS3,
-           VERSOR_FORWARD_BINDING_COMPACT, VERSOR_FORWARD_BINDING_COMPACT_UVS1,
-           VERSOR_FORWARD_BINDING_COMPACT_UVS2, VERSOR_FORWARD_BINDING_COMPACT_UVS3,
-           VERSOR_FORWARD_BINDING_COMPACT_RANGES}),
+      draw_bindings({VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
+                     VERSOR_FORWARD_BINDING_NODES, VERSOR_FORWARD_BINDING_COLORS,
+                     VERSOR_FORWARD_BINDING_COMPACT, VERSOR_FORWARD_BINDING_COMPACT_RANGES},
+                    {kQuatUvBindings, kCompactUvBindings}),
       push_constant_size, kVertex | kFragment);
 }
 
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
-  return gpu::PipelineLayout(
-      context,
-      draw_bindings({VERSOR_TBN_BINDING_POSITIONS, VERSOR_TBN_BINDING_NORMALS,
-                     VERSOR_TBN_BINDING_TANGENTS, VERSOR_TBN_BINDING_UVS, VERSOR_TBN_BINDING_UVS1,
-                     VERSOR_TBN_BINDING_NODES, VERSOR_TBN_BINDING_COLORS, VERSOR_TBN_BINDING_UVS2,
-                     VERSOR_TBN_BINDING_UVS3}),
-      sizeof(shader::GpuDrawConstants), kVertex | kFragment);
+  return gpu::PipelineLayout(context,
+                             draw_bindings({VERSOR_TBN_BINDING_POSITIONS,
+                                            VERSOR_TBN_BINDING_NORMALS, VERSOR_TBN_BINDING_TANGENTS,
+                                            VERSOR_TBN_BINDING_NODES, VERSOR_TBN_BINDING_COLORS},
+                                           {kTbnUvBindings}),
+                             sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
@@ -119,17 +136,14 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
               or_compact(skinned   ? skinned->frames
                          : morphed ? morphed->frames
                                    : mesh.frames))
-      .buffer(VERSOR_FORWARD_BINDING_UVS, kStorage, or_compact(mesh.uvs))
-      .buffer(VERSOR_FORWARD_BINDING_UVS1, kStorage, or_compact(mesh.uvs1))
       .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
       .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, or_compact(mesh.colors))
-      .buffer(VERSOR_FORWARD_BINDING_UVS2, kStorage, or_compact(mesh.uvs2))
-      .buffer(VERSOR_FORWARD_BINDING_UVS3, kStorage, or_compact(mesh.uvs3))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, or_compact(mesh.compact))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle())
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS1, kStorage, or_compact(mesh.compact_uvs[0]))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS2, kStorage, or_compact(mesh.compact_uvs[1]))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT_UVS3, kStorage, or_compact(mesh.compact_uvs[2]));
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle());
+  for (size_t set = 0; set < kUvSetCount; ++set)
+    push.buffer(kQuatUvBindings[set], kStorage, or_compact(mesh.uv_sets[set]));
+  for (size_t set = 1; set < kUvSetCount; ++set)
+    push.buffer(kCompactUvBindings[set - 1], kStorage, or_compact(mesh.compact_uvs[set - 1]));
   return push;
 }
 
@@ -161,12 +175,10 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
                : morphed ? morphed->tangents
                          : mesh.tangents)
                   .handle())
-      .buffer(VERSOR_TBN_BINDING_UVS, kStorage, mesh.uvs.handle())
-      .buffer(VERSOR_TBN_BINDING_UVS1, kStorage, mesh.uvs1.handle())
       .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())
-      .buffer(VERSOR_TBN_BINDING_COLORS, kStorage, mesh.colors.handle())
-      .buffer(VERSOR_TBN_BINDING_UVS2, kStorage, mesh.uvs2.handle())
-      .buffer(VERSOR_TBN_BINDING_UVS3, kStorage, mesh.uvs3.handle());
+      .buffer(VERSOR_TBN_BINDING_COLORS, kStorage, mesh.colors.handle());
+  for (size_t set = 0; set < kUvSetCount; ++set)
+    push.buffer(kTbnUvBindings[set], kStorage, mesh.uv_sets[set].handle());
   return push;
 }
 

@@ -40,10 +40,11 @@ void upload_float_vertices(gpu::Context& context, GpuMesh& out, const Mesh& mesh
   }
   out.positions = storage(context, positions, mesh.name + " positions");
   out.frames = storage(context, frames, mesh.name + " frames");
-  out.uvs = storage(context, mesh.uvs, mesh.name + " uvs");
-  out.uvs1 = storage(context, mesh.uvs1.empty() ? mesh.uvs : mesh.uvs1, mesh.name + " uvs1");
-  out.uvs2 = storage(context, mesh.uvs2.empty() ? mesh.uvs : mesh.uvs2, mesh.name + " uvs2");
-  out.uvs3 = storage(context, mesh.uvs3.empty() ? mesh.uvs : mesh.uvs3, mesh.name + " uvs3");
+  for (size_t set = 0; set < kUvSetCount; ++set) {
+    const std::vector<vec2>& uvs = mesh.uv_sets[set].empty() ? mesh.uv_sets[0] : mesh.uv_sets[set];
+    out.uv_sets[set] =
+        storage(context, uvs, mesh.name + " uvs" + (set == 0 ? "" : std::to_string(set)));
+  }
   // The float readers (the float format, the reference pipeline) take COLOR_0 as it is.
   if (mesh.colors.empty() && out.colors.handle() == VK_NULL_HANDLE)
     out.colors = storage(context, std::vector<vec4>(mesh.vertex_count(), vec4(1.0f)),
@@ -95,9 +96,8 @@ void upload_compact_influences(gpu::Context& context, GpuMesh& out, const Mesh& 
 void upload_compact(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
   const CompactVertices compact = compact_vertices(mesh);
   shader::GpuCompactRanges ranges = compact.ranges;
-  const auto sets = mesh.uv_sets();
-  for (size_t s = 1, stream = 0; s < sets.size(); ++s) {
-    if (sets[s]->empty()) continue;
+  for (size_t s = 1, stream = 0; s < kUvSetCount; ++s) {
+    if (mesh.uv_sets[s].empty()) continue;
     ranges.streams.x |= 1u << (s - 1);
     out.compact_uvs[s - 1] = storage(context, compact.extra_uvs[stream++],
                                      mesh.name + " compact uvs" + std::to_string(s));
@@ -129,11 +129,14 @@ void upload_indices(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
 
 VkDeviceSize GpuMesh::vertex_bytes() const {
   VkDeviceSize bytes = 0;
-  for (const gpu::Buffer* b :
-       {&compact, &compact_uvs[0], &compact_uvs[1], &compact_uvs[2], &compact_joints,
-        &compact_weights, &colors, &positions, &frames, &uvs, &uvs1, &uvs2, &uvs3, &normals,
-        &tangents, &joints, &weights, &morph_deltas})
-    bytes += b->handle() != VK_NULL_HANDLE ? b->size() : 0;
+  const auto add = [&](const gpu::Buffer& b) {
+    bytes += b.handle() != VK_NULL_HANDLE ? b.size() : 0;
+  };
+  for (const gpu::Buffer& b : compact_uvs) add(b);
+  for (const gpu::Buffer& b : uv_sets) add(b);
+  for (const gpu::Buffer* b : {&compact, &compact_joints, &compact_weights, &colors, &positions,
+                               &frames, &normals, &tangents, &joints, &weights, &morph_deltas})
+    add(*b);
   return bytes;
 }
 

@@ -181,10 +181,7 @@ void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath ki
     if (streams.positions.handle() != VK_NULL_HANDLE) {
       mesh.positions = std::move(streams.positions);
       mesh.frames = std::move(streams.frames);
-      mesh.uvs = std::move(streams.uvs);
-      mesh.uvs1 = std::move(streams.uvs1);
-      mesh.uvs2 = std::move(streams.uvs2);
-      mesh.uvs3 = std::move(streams.uvs3);
+      mesh.uv_sets = std::move(streams.uv_sets);
       if (mesh.colors.handle() == VK_NULL_HANDLE) mesh.colors = std::move(streams.colors);
       if (streams.joints.handle() != VK_NULL_HANDLE) {
         mesh.joints = std::move(streams.joints);

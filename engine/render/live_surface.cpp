@@ -23,7 +23,7 @@ BakedSurface LiveSurface::first_bake(const Scene& source, VkExtent2D extent) con
     throw Error(name_ + ": the scene has " + std::to_string(source.instances.size()) +
                 " instances");
   const Mesh& mesh = source.meshes[source.instances[instance_].mesh];
-  if (mesh.uvs.empty())
+  if (mesh.uv_sets[0].empty())
     throw Error(name_ + ": mesh '" + mesh.name +
                 "' has no TEXCOORD_0, so it has no surface bake to grow from");
   BakedSurface baked = baker_.bake(scene_, instance_, extent, uv_bounds(mesh));

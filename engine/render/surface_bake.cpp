@@ -48,9 +48,10 @@ SurfaceBaker::SurfaceBaker(gpu::Context& context)
       pipeline_(context, layout_, bake_desc(vertex_, fragment_)) {}
 
 UvRect uv_bounds(const Mesh& mesh) {
-  if (mesh.uvs.empty()) return {};
-  UvRect r{mesh.uvs[0], mesh.uvs[0]};
-  for (const vec2& uv : mesh.uvs) {
+  const std::vector<vec2>& uvs = mesh.uv_sets[0];
+  if (uvs.empty()) return {};
+  UvRect r{uvs[0], uvs[0]};
+  for (const vec2& uv : uvs) {
     r.min = glm::min(r.min, uv);
     r.max = glm::max(r.max, uv);
   }

@@ -104,12 +104,11 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
       attributes["_QTANGENT"] =
           writer.add(quaternions, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
                      TINYGLTF_TARGET_ARRAY_BUFFER);
-      const auto uv_sets = mesh.uv_sets();
-      for (size_t set = 0; set < uv_sets.size(); ++set) {
-        const std::string name = "TEXCOORD_" + std::to_string(set);
-        if (had(name.c_str()) && !uv_sets[set]->empty())
+      for (size_t set = 0; set < kUvSetCount; ++set) {
+        const std::string name = uv_set_name(set);
+        if (had(name.c_str()) && !mesh.uv_sets[set].empty())
           attributes[name] =
-              writer.add(*uv_sets[set], TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
+              writer.add(mesh.uv_sets[set], TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
                          TINYGLTF_TARGET_ARRAY_BUFFER);
       }
       if (!mesh.colors.empty())

@@ -438,14 +438,11 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
     s.normals = gltf::read_directions(model, a, where + " NORMAL");
   if (int a = attribute(p, "TANGENT"); a >= 0)
     s.tangents = gltf::read_tangents(model, a, where + " TANGENT");
-  if (int a = attribute(p, "TEXCOORD_0"); a >= 0)
-    s.uvs = gltf::read_uv(model, a, where + " TEXCOORD_0");
-  if (int a = attribute(p, "TEXCOORD_1"); a >= 0)
-    s.uvs1 = gltf::read_uv(model, a, where + " TEXCOORD_1");
-  if (int a = attribute(p, "TEXCOORD_2"); a >= 0)
-    s.uvs2 = gltf::read_uv(model, a, where + " TEXCOORD_2");
-  if (int a = attribute(p, "TEXCOORD_3"); a >= 0)
-    s.uvs3 = gltf::read_uv(model, a, where + " TEXCOORD_3");
+  for (size_t set = 0; set < kUvSetCount; ++set) {
+    const std::string name = uv_set_name(set);
+    if (int a = attribute(p, name.c_str()); a >= 0)
+      s.uv_sets[set] = gltf::read_uv(model, a, where + " " + name);
+  }
   if (int a = attribute(p, "COLOR_0"); a >= 0)
     s.colors = gltf::read_color(model, a, where + " COLOR_0");
   if (int a = attribute(p, "JOINTS_0"); a >= 0)
@@ -475,8 +472,8 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
   }
   s.indices = triangle_list(model, p, s.positions.size(), where);
   s.tangent_uv_set = tangent_uv_set;
-  const std::vector<vec2>* sets[4] = {&s.uvs, &s.uvs1, &s.uvs2, &s.uvs3};
-  if (tangent_uv_set > 0 && tangent_uv_set < 4 && sets[tangent_uv_set]->empty())
+  if (tangent_uv_set > 0 && size_t(tangent_uv_set) < kUvSetCount &&
+      s.uv_sets[size_t(tangent_uv_set)].empty())
     s.tangent_uv_set = 0;
   return s;
 }
@@ -548,8 +545,8 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
     for (const auto& [name, ref] : textures_of(material)) {
       if (ref->texture >= 0 && ref->uv_set > kMaxUvSet) {
         throw Error(where_file + ": material " + std::to_string(i) + "'s " + name +
-                    " texture samples TEXCOORD_" + std::to_string(ref->uv_set) +
-                    "; Versor reads TEXCOORD_0 to TEXCOORD_3");
+                    " texture samples " + uv_set_name(ref->uv_set) +
+                    "; Versor reads TEXCOORD_0 to " + uv_set_name(kMaxUvSet));
       }
     }
     scene.materials.push_back(std::move(material));
@@ -623,7 +620,7 @@ Scene import_gltf(const fs::path& file, const ImportOptions& options, ImportRepo
         // The Khronos validator's MESH_PRIMITIVE_TOO_FEW_TEXCOORDS: drawing such a texture with
         // made-up coordinates would be a wrong picture.
         for (const auto& [name, ref] : textures_of(scene.materials[size_t(p.material)])) {
-          const std::string attribute_name = "TEXCOORD_" + std::to_string(ref->uv_set);
+          const std::string attribute_name = uv_set_name(ref->uv_set);
           if (ref->texture >= 0 && !p.attributes.count(attribute_name))
             throw Error(where + ": material " + std::to_string(p.material) + "'s " + name +
                         " texture samples " + attribute_name +

@@ -103,8 +103,8 @@ void check_materials(const Scene& scene, const std::string& at) {
         throw Error(where + "the " + name + " texture " + std::to_string(ref->texture) +
                     " does not exist");
       if (ref->uv_set > kMaxUvSet)
-        throw Error(where + "the " + name + " texture samples TEXCOORD_" +
-                    std::to_string(ref->uv_set) + "; Versor reads TEXCOORD_0 to TEXCOORD_3");
+        throw Error(where + "the " + name + " texture samples " + uv_set_name(ref->uv_set) +
+                    "; Versor reads TEXCOORD_0 to " + uv_set_name(kMaxUvSet));
       const TextureTransform& t = ref->transform;
       if (!finite(t.offset) || !finite(t.scale) || !std::isfinite(t.rotation))
         throw Error(where + "the " + name + " texture's transform is not finite");
@@ -131,15 +131,13 @@ void check_materials(const Scene& scene, const std::string& at) {
 
 // The TEXCOORD_n a material samples must exist on the meshes drawn with it (the Khronos
 // validator's MESH_PRIMITIVE_TOO_FEW_TEXCOORDS); TEXCOORD_0 always exists (zeros when the source
-// had none, see Mesh::uvs).
+// had none, see Mesh::uv_sets).
 void check_uv_sets(const Scene& scene, const Instance& instance, const std::string& where) {
   const Mesh& mesh = scene.meshes[instance.mesh];
   const Material& m = scene.materials[instance.material];
-  const auto sets = mesh.uv_sets();
-  static_assert(sets.size() == kMaxUvSet + 1);
   for (const auto& [name, ref] : textures_of(m)) {
     if (ref->texture >= 0 && ref->uv_set <= kMaxUvSet && ref->uv_set > 0 &&
-        sets[ref->uv_set]->empty())
+        mesh.uv_sets[ref->uv_set].empty())
       throw Error(where + "material '" + m.name + "' samples TEXCOORD_" +
                   std::to_string(ref->uv_set) + " (" + name + " texture), which mesh '" +
                   mesh.name + "' does not have");

@@ -171,9 +171,8 @@ void write_mesh(Writer& w, const Mesh& m, VertexFormat format) {
     const CompactVertices compact = compact_vertices(m);
     w.pod(compact.ranges);
     w.array(compact.vertices);
-    const auto sets = m.uv_sets();
-    for (size_t s = 1, stream = 0; s < sets.size(); ++s)
-      w.array(sets[s]->empty() ? std::vector<uint32_t>{} : compact.extra_uvs[stream++]);
+    for (size_t s = 1, stream = 0; s < kUvSetCount; ++s)
+      w.array(m.uv_sets[s].empty() ? std::vector<uint32_t>{} : compact.extra_uvs[stream++]);
     w.array(m.colors);
     write_influences(w, compact.influences);
     write_influences(w, compact.influences1);
@@ -185,10 +184,7 @@ void write_mesh(Writer& w, const Mesh& m, VertexFormat format) {
     }
     w.array(positions);
     w.array(frames);
-    w.array(m.uvs);
-    w.array(m.uvs1);
-    w.array(m.uvs2);
-    w.array(m.uvs3);
+    for (const std::vector<vec2>& uvs : m.uv_sets) w.array(uvs);
     w.array(m.colors);
     w.array(m.joints);
     w.array(m.weights);
@@ -226,12 +222,12 @@ void read_compact_vertices(Reader& r, Mesh& m) {
   compact.ranges = r.pod<shader::GpuCompactRanges>("mesh compact ranges");
   compact.vertices = r.array<CompactVertex>("mesh compact vertices");
   const size_t n = compact.vertices.size();
-  std::array<bool, 4> has_set{true, false, false, false};
-  for (size_t s = 1; s < 4; ++s) {
+  std::array<bool, kUvSetCount> has_set{true};
+  for (size_t s = 1; s < kUvSetCount; ++s) {
     std::vector<uint32_t> stream = r.array<uint32_t>("mesh compact uvs");
     if (stream.empty()) continue;
     if (stream.size() != n)
-      throw Error(r.name() + ": mesh '" + m.name + "': TEXCOORD_" + std::to_string(s) +
+      throw Error(r.name() + ": mesh '" + m.name + "': " + uv_set_name(s) +
                   " does not match the vertices");
     has_set[s] = true;
     compact.extra_uvs.push_back(std::move(stream));
@@ -244,10 +240,8 @@ void read_compact_vertices(Reader& r, Mesh& m) {
                 "': a second set of skin influences without a first");
   m.positions.resize(n);
   m.frames.resize(n);
-  m.uvs.resize(n);
-  std::array<std::vector<vec2>*, 4> sets{&m.uvs, &m.uvs1, &m.uvs2, &m.uvs3};
-  for (size_t s = 1; s < 4; ++s)
-    if (has_set[s]) sets[s]->resize(n);
+  for (size_t s = 0; s < kUvSetCount; ++s)
+    if (has_set[s]) m.uv_sets[s].resize(n);
   if (!compact.influences.weights.empty()) {
     m.joints.resize(n);
     m.weights.resize(n);
@@ -307,10 +301,10 @@ Mesh read_mesh(Reader& r) {
       m.positions.push_back(vec3(positions[v]));
       m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
     }
-    m.uvs = r.array<vec2>("mesh uvs");
-    m.uvs1 = r.array<vec2>("mesh uvs1");
-    m.uvs2 = r.array<vec2>("mesh uvs2");
-    m.uvs3 = r.array<vec2>("mesh uvs3");
+    for (size_t s = 0; s < kUvSetCount; ++s) {
+      const std::string what = "mesh uvs" + (s == 0 ? std::string() : std::to_string(s));
+      m.uv_sets[s] = r.array<vec2>(what.c_str());
+    }
     m.colors = r.array<vec4>("mesh colours");
     m.joints = r.array<u16vec4>("mesh joints");
     m.weights = r.array<vec4>("mesh weights");

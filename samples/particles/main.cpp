@@ -24,7 +24,7 @@ uint32_t emitter_of(const versor::Scene& scene, bool built_in) {
   for (uint32_t i = 0; i < scene.instances.size(); ++i)
     if (scene.instances[i].skin >= 0) return i;
   for (uint32_t i = 0; i < scene.instances.size(); ++i)
-    if (!scene.meshes[scene.instances[i].mesh].uvs.empty()) return i;
+    if (!scene.meshes[scene.instances[i].mesh].uv_sets[0].empty()) return i;
   throw versor::Error("scene '" + scene.name + "' has no instance with TEXCOORD_0 to emit from");
 }
 

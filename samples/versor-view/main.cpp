@@ -172,7 +172,7 @@ uint32_t emitter_instance(const versor::Scene& scene, int requested, bool built_
   if (requested >= 0) return uint32_t(requested);
   if (built_in && scene.instances.size() > 1 && scene.instances[1].name == "torus") return 1;
   for (uint32_t i = 0; i < scene.instances.size(); ++i)
-    if (!scene.meshes[scene.instances[i].mesh].uvs.empty()) return i;
+    if (!scene.meshes[scene.instances[i].mesh].uv_sets[0].empty()) return i;
   throw versor::Error("scene '" + scene.name +
                       "': no instance has TEXCOORD_0, so there is no surface to emit from");
 }

@@ -15,7 +15,7 @@ namespace {
 Mesh prepared_sphere() {
   Mesh mesh = uv_sphere(1.5f, 48, 24, true);
   make_hemisphere_consistent(mesh);
-  for (vec2& uv : mesh.uvs) uv = uv * 3.0f - vec2(2.0f, 0.5f);
+  for (vec2& uv : mesh.uv_sets[0]) uv = uv * 3.0f - vec2(2.0f, 0.5f);
   return mesh;
 }
 
@@ -42,8 +42,9 @@ TEST(CompactVertices, OneUvSetIsSixteenBytesAndEveryAttributeStaysWithinItsBound
   EXPECT_EQ(e.quaternion_sign_changes, 0u);
   // The UVs outside [0, 1] came back: the range is the set's own.
   const Mesh decoded = decode_compact_vertices(mesh, compact);
-  EXPECT_LT(std::abs(decoded.uvs.front().x - mesh.uvs.front().x), 1e-4f);
-  EXPECT_LT(*std::min_element(&decoded.uvs[0].x, &decoded.uvs[0].x + 2 * decoded.uvs.size()),
+  EXPECT_LT(std::abs(decoded.uv_sets[0].front().x - mesh.uv_sets[0].front().x), 1e-4f);
+  EXPECT_LT(*std::min_element(&decoded.uv_sets[0][0].x,
+                              &decoded.uv_sets[0][0].x + 2 * decoded.uv_sets[0].size()),
             -1.9f);
 }
 
@@ -61,17 +62,17 @@ TEST(CompactVertices, DecodedFramesStayHemisphereConsistentAndWouldNotWithoutThe
 
 TEST(CompactVertices, FurtherUvSetsAreFourBytesEach) {
   Mesh mesh = prepared_sphere();
-  mesh.uvs1 = mesh.uvs;
-  for (vec2& uv : mesh.uvs1) uv = vec2(uv.y, -uv.x * 10.0f);
-  mesh.uvs2 = mesh.uvs;
+  mesh.uv_sets[1] = mesh.uv_sets[0];
+  for (vec2& uv : mesh.uv_sets[1]) uv = vec2(uv.y, -uv.x * 10.0f);
+  mesh.uv_sets[2] = mesh.uv_sets[0];
   const CompactVertices compact = compact_vertices(mesh);
   EXPECT_EQ(compact.bytes_per_vertex(), 24u);
   ASSERT_EQ(compact.extra_uvs.size(), 2u);
   const CompactEncodingError e = measure_compact_error(mesh, compact);
   EXPECT_LE(e.max_uv_steps, 0.5 + 1e-2);
   const Mesh decoded = decode_compact_vertices(mesh, compact);
-  EXPECT_NEAR(decoded.uvs1[7].y, mesh.uvs1[7].y, 1e-3f);
-  EXPECT_TRUE(decoded.uvs3.empty());
+  EXPECT_NEAR(decoded.uv_sets[1][7].y, mesh.uv_sets[1][7].y, 1e-3f);
+  EXPECT_TRUE(decoded.uv_sets[3].empty());
 }
 
 TEST(CompactVertices, SkinWeightsSumToExactlyOneAndJointsWidenOnlyWhenNeeded) {
@@ -102,13 +103,13 @@ TEST(CompactVertices, SkinWeightsSumToExactlyOneAndJointsWidenOnlyWhenNeeded) {
 }
 
 TEST(CompactVertices, FlatAxesAndSingleUvsDecodeExactly) {
-  Mesh plane = ground_plane(4.0f, 1.0f);              // y is flat
-  for (vec2& uv : plane.uvs) uv = vec2(0.25f, uv.y);  // u is constant
+  Mesh plane = ground_plane(4.0f, 1.0f);                     // y is flat
+  for (vec2& uv : plane.uv_sets[0]) uv = vec2(0.25f, uv.y);  // u is constant
   const CompactVertices compact = compact_vertices(plane);
   const Mesh decoded = decode_compact_vertices(plane, compact);
   for (size_t v = 0; v < plane.vertex_count(); ++v) {
     EXPECT_EQ(decoded.positions[v].y, plane.positions[v].y);
-    EXPECT_EQ(decoded.uvs[v].x, 0.25f);
+    EXPECT_EQ(decoded.uv_sets[0][v].x, 0.25f);
   }
 }
 

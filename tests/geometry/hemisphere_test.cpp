@@ -21,7 +21,7 @@ Mesh grid(uint32_t n, FrameAt frame_at) {
     for (uint32_t i = 0; i <= n; ++i) {
       const vec2 st(float(i) / float(n), float(j) / float(n));
       mesh.positions.push_back(vec3(st, 0.0f));
-      mesh.uvs.push_back(st);
+      mesh.uv_sets[0].push_back(st);
       mesh.frames.push_back(frame_at(st));
     }
   }
@@ -62,7 +62,7 @@ TEST(Hemisphere, NewVerticesAreEdgeMidpointsWithInterpolatedUvs) {
   ASSERT_GT(mesh.vertex_count(), original);
   for (size_t v = original; v < mesh.vertex_count(); ++v) {
     // The grid maps position to UV one to one, so a vertex interpolated correctly keeps uv == xy.
-    EXPECT_LT(glm::length(vec2(mesh.positions[v]) - mesh.uvs[v]), 1e-6f) << "vertex " << v;
+    EXPECT_LT(glm::length(vec2(mesh.positions[v]) - mesh.uv_sets[0][v]), 1e-6f) << "vertex " << v;
   }
 }
 
@@ -73,12 +73,12 @@ TEST(Hemisphere, VortexNeedsASplitAndGetsOne) {
   mesh.name = "vortex";
   const int ring = 12;
   mesh.positions.push_back(vec3(0.0f));
-  mesh.uvs.push_back(vec2(0.0f));
+  mesh.uv_sets[0].push_back(vec2(0.0f));
   mesh.frames.push_back(TangentFrame{quat(1, 0, 0, 0), 1.0f});
   for (int k = 0; k < ring; ++k) {
     const float a = 2.0f * glm::pi<float>() * float(k) / ring;
     mesh.positions.push_back(vec3(std::cos(a), std::sin(a), 0.0f));
-    mesh.uvs.push_back(vec2(std::cos(a), std::sin(a)));
+    mesh.uv_sets[0].push_back(vec2(std::cos(a), std::sin(a)));
     mesh.frames.push_back(TangentFrame{glm::angleAxis(a, vec3(0, 0, 1)), 1.0f});
   }
   for (uint32_t k = 0; k < ring; ++k)
@@ -126,7 +126,7 @@ TEST(Hemisphere, SplitsReachAcrossUvSeams) {
   const quat frames[6] = {turn(0), turn(105), turn(210), turn(105), turn(105), turn(210)};
   for (int v = 0; v < 6; ++v) {
     mesh.positions.push_back(positions[v]);
-    mesh.uvs.push_back(vec2(positions[v]) + vec2(v >= 3 ? 5.0f : 0.0f, 0.0f));
+    mesh.uv_sets[0].push_back(vec2(positions[v]) + vec2(v >= 3 ? 5.0f : 0.0f, 0.0f));
     mesh.frames.push_back(TangentFrame{frames[v], 1.0f});
   }
   mesh.indices = {0, 1, 2, 3, 4, 5};
@@ -173,7 +173,7 @@ TEST(Hemisphere, NeighbourWithItsOwnNegativePairIsFixedWhenSplitToo) {
   Mesh mesh;
   mesh.name = "review case";
   mesh.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, -1, 0)};
-  mesh.uvs = std::vector<vec2>(4, vec2(0.0f));
+  mesh.uv_sets[0] = std::vector<vec2>(4, vec2(0.0f));
   mesh.frames = {TangentFrame{glm::normalize(quat(.9171f, .1484f, .0322f, .3686f)), 1.0f},
                  TangentFrame{glm::normalize(quat(.0944f, -.2728f, -.9546f, -.0731f)), 1.0f},
                  TangentFrame{glm::normalize(quat(.0909f, -.2503f, .9179f, -.2941f)), 1.0f},

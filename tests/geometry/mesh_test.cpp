@@ -34,7 +34,7 @@ TEST(Mesh, ValidateNamesTheMeshAndTheProblem) {
             "mesh 'ground': vertex 2 has a position that is not finite");
 
   Mesh short_uvs = good;
-  short_uvs.uvs.pop_back();
+  short_uvs.uv_sets[0].pop_back();
   EXPECT_NE(validation_error(short_uvs).find("attribute counts differ"), std::string::npos);
 
   Mesh partial = good;

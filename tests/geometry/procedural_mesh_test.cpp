@@ -42,9 +42,9 @@ TEST(ProceduralMesh, TangentPointsWhereUGrowsAndBitangentWhereVGrows) {
   const uint32_t half = row * (rings + 1);
   for (uint32_t v : {10 * row + 5, 20 * row + 30, half + 10 * row + 5, half + 20 * row + 30}) {
     const vec3 du_step = sphere.positions[v + 1] - sphere.positions[v];
-    const float du = sphere.uvs[v + 1].x - sphere.uvs[v].x;
+    const float du = sphere.uv_sets[0][v + 1].x - sphere.uv_sets[0][v].x;
     const vec3 dv_step = sphere.positions[v + row] - sphere.positions[v];
-    const float dv = sphere.uvs[v + row].y - sphere.uvs[v].y;
+    const float dv = sphere.uv_sets[0][v + row].y - sphere.uv_sets[0][v].y;
     EXPECT_GT(glm::dot(sphere.frames[v].tangent(), du_step) * du, 0.0f) << "vertex " << v;
     EXPECT_GT(glm::dot(sphere.frames[v].bitangent(), dv_step) * dv, 0.0f) << "vertex " << v;
   }

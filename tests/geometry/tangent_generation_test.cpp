@@ -22,7 +22,7 @@ VertexStreams streams_of(const Mesh& mesh, bool with_tangents) {
   VertexStreams s;
   s.name = mesh.name;
   s.positions = mesh.positions;
-  s.uvs = mesh.uvs;
+  s.uv_sets[0] = mesh.uv_sets[0];
   s.indices = mesh.indices;
   for (const TangentFrame& f : mesh.frames) {
     s.normals.push_back(f.normal());
@@ -43,7 +43,7 @@ TEST(TangentGeneration, MatchesAnalyticTangentsAndHandednessOnAMirroredSphere) {
     if (std::abs(p.y) > 0.95f || std::abs(p.z) < 1e-3f) continue;  // poles and the mirror seam
     // The analytic frame at this point: find the source vertex with the same position and UV.
     for (size_t s = 0; s < sphere.vertex_count(); ++s) {
-      if (sphere.positions[s] == p && sphere.uvs[s] == generated.uvs[v]) {
+      if (sphere.positions[s] == p && sphere.uv_sets[0][s] == generated.uv_sets[0][v]) {
         worst = std::max(worst,
                          angle_degrees(generated.frames[v].tangent(), sphere.frames[s].tangent()));
         // The procedural frame has B = +dP/dv; glTF's has B = -dP/dv (v runs down the image).
@@ -112,7 +112,7 @@ TEST(VertexStreams, WithoutNormalsFlatNormalsAreUsedAndTangentsIgnored) {
 TEST(VertexStreams, NormalOnlyFramesKeepTheNormal) {
   const Mesh sphere = uv_sphere(1.0f, 16, 8, false);
   VertexStreams s = streams_of(sphere, false);
-  s.uvs.clear();
+  s.uv_sets[0].clear();
   FrameReport report;
   const Mesh mesh = build_mesh(s, &report);
   EXPECT_EQ(report.source, FrameSource::normal_only);
@@ -142,7 +142,7 @@ TEST(VertexStreams, BadDataIsReportedWithTheNameAndTheProblem) {
             "file.gltf: mesh 'm' primitive 0: TANGENT 0 has handedness w = 0.000000, not +1 or -1");
   EXPECT_EQ(message([](VertexStreams& s) { s.indices[3] = 17; }),
             "file.gltf: mesh 'm' primitive 0: index 3 is 17, out of range for 4 vertices");
-  EXPECT_EQ(message([](VertexStreams& s) { s.uvs.pop_back(); }),
+  EXPECT_EQ(message([](VertexStreams& s) { s.uv_sets[0].pop_back(); }),
             "file.gltf: mesh 'm' primitive 0: TEXCOORD_0 has 3 values for 4 positions");
   EXPECT_EQ(message([](VertexStreams& s) { s.indices.pop_back(); }),
             "file.gltf: mesh 'm' primitive 0: 5 indices do not make whole triangles");
@@ -182,14 +182,14 @@ TEST(TangentGeneration, VerticesSharingPositionNormalAndUvKeepTheirOtherAttribut
   s.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0),
                  vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 1, 0)};
   s.normals = std::vector<vec3>(6, vec3(0, 0, 1));
-  s.uvs = {vec2(0, 0), vec2(1, 0), vec2(0, 1), vec2(1, 0), vec2(0, 1), vec2(1, 1)};
-  s.uvs1 = {vec2(0.2f, 0.1f), vec2(0.3f, 0.1f), vec2(0.2f, 0.2f),
-            vec2(0.7f, 0.7f), vec2(0.8f, 0.7f), vec2(0.8f, 0.8f)};
+  s.uv_sets[0] = {vec2(0, 0), vec2(1, 0), vec2(0, 1), vec2(1, 0), vec2(0, 1), vec2(1, 1)};
+  s.uv_sets[1] = {vec2(0.2f, 0.1f), vec2(0.3f, 0.1f), vec2(0.2f, 0.2f),
+                  vec2(0.7f, 0.7f), vec2(0.8f, 0.7f), vec2(0.8f, 0.8f)};
   s.indices = {0, 1, 2, 3, 5, 4};
   const Mesh mesh = build_mesh(s);
   ASSERT_EQ(mesh.vertex_count(), 6u);
-  EXPECT_EQ(mesh.uvs1[mesh.indices[3]], vec2(0.7f, 0.7f));
-  EXPECT_EQ(mesh.uvs1[mesh.indices[5]], vec2(0.8f, 0.7f));
+  EXPECT_EQ(mesh.uv_sets[1][mesh.indices[3]], vec2(0.7f, 0.7f));
+  EXPECT_EQ(mesh.uv_sets[1][mesh.indices[5]], vec2(0.8f, 0.7f));
   // Their tangents are still pooled: the shared corners get one tangent.
   EXPECT_EQ(mesh.frames[mesh.indices[1]].tangent(), mesh.frames[mesh.indices[3]].tangent());
 }

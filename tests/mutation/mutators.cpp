@@ -43,8 +43,10 @@ std::string mutate_json(json& root, std::mt19937& random) {
   const std::string where = at.to_string();
   if (!at.empty() && below(random, 12) == 0) {
     json& parent = root[at.parent_pointer()];
-    if (parent.is_object()) parent.erase(key);
-    else if (parent.is_array() && !parent.empty()) parent.erase(parent.begin() + long(std::stol(key)));
+    if (parent.is_object())
+      parent.erase(key);
+    else if (parent.is_array() && !parent.empty())
+      parent.erase(parent.begin() + long(std::stol(key)));
     return "removed " + where;
   }
   if (value.is_number_integer() || value.is_number_unsigned()) {
@@ -67,23 +69,29 @@ std::string mutate_json(json& root, std::mt19937& random) {
   if (value.is_string()) {
     const std::string s = value.get<std::string>();
     if (key == "type")
-      value = pick<std::string>(random, {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4", "?"});
+      value = pick<std::string>(random,
+                                {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4", "?"});
     else if (key == "uri" && s.rfind("data:", 0) == 0)
-      value = pick<std::string>(random, {s.substr(0, s.size() / 2), "data:application/octet-stream;base64,AAAA",
-                                          "data:image/png;base64,iVBORw0KGgo=", "missing.bin"});
+      value = pick<std::string>(
+          random, {s.substr(0, s.size() / 2), "data:application/octet-stream;base64,AAAA",
+                   "data:image/png;base64,iVBORw0KGgo=", "missing.bin"});
     else if (key == "uri")
-      value = pick<std::string>(random, {"", "missing.bin", "../outside.bin", "/etc/passwd", s + "x", "%00"});
+      value = pick<std::string>(
+          random, {"", "missing.bin", "../outside.bin", "/etc/passwd", s + "x", "%00"});
     else if (key == "interpolation")
       value = pick<std::string>(random, {"STEP", "LINEAR", "CUBICSPLINE", "SPLINE"});
     else if (key == "path")
       value = pick<std::string>(random, {"translation", "rotation", "scale", "weights", "pointer"});
     else
-      value = pick<std::string>(random, {"", "BLEND", "MASK", "image/ktx2", "perspective", "orthographic"});
+      value = pick<std::string>(random,
+                                {"", "BLEND", "MASK", "image/ktx2", "perspective", "orthographic"});
     return where + " = " + value.dump().substr(0, 60);
   }
   if (value.is_array() && !value.empty()) {
-    if (below(random, 2) == 0) value.push_back(value[below(random, value.size())]);
-    else value.erase(value.begin() + long(below(random, value.size())));
+    if (below(random, 2) == 0)
+      value.push_back(value[below(random, value.size())]);
+    else
+      value.erase(value.begin() + long(below(random, value.size())));
     return "resized " + where;
   }
   if (value.is_boolean()) {
@@ -97,7 +105,8 @@ void flip_bytes(Bytes& bytes, size_t from, std::mt19937& random) {
   if (bytes.size() <= from) return;
   for (size_t n = 1 + below(random, 8); n > 0; --n) {
     const size_t i = from + below(random, bytes.size() - from);
-    bytes[i] = pick<uint8_t>(random, {0x00, 0xff, 0x7f, 0x80, uint8_t(bytes[i] ^ (1u << below(random, 8)))});
+    bytes[i] = pick<uint8_t>(
+        random, {0x00, 0xff, 0x7f, 0x80, uint8_t(bytes[i] ^ (1u << below(random, 8)))});
   }
 }
 
@@ -137,8 +146,10 @@ Mutant mutate_gltf(const Bytes& file, bool binary, std::vector<Bytes>& sidecars,
       m.description += "bytes of the BIN chunk; ";
     } else if (!sidecars.empty()) {
       const size_t s = below(random, sidecars.size());
-      if (below(random, 3) == 0) sidecars[s].resize(below(random, sidecars[s].size() + 1));
-      else flip_bytes(sidecars[s], 0, random);
+      if (below(random, 3) == 0)
+        sidecars[s].resize(below(random, sidecars[s].size() + 1));
+      else
+        flip_bytes(sidecars[s], 0, random);
       m.description += "bytes of sidecar " + std::to_string(s) + "; ";
     } else {
       m.description += mutate_json(root, random) + "; ";
@@ -170,7 +181,8 @@ namespace {
 
 // One change to a decoded scene: an index, a count or a number.
 std::string mutate_scene(Scene& s, std::mt19937& random) {
-  const int32_t bad = pick<int32_t>(random, {-2, -1, 0, 1, 2, 9999, std::numeric_limits<int32_t>::max()});
+  const int32_t bad =
+      pick<int32_t>(random, {-2, -1, 0, 1, 2, 9999, std::numeric_limits<int32_t>::max()});
   const float number = pick<float>(random, {NAN, INFINITY, -INFINITY, 0.0f, -1.0f, 1e30f, 1e-30f});
   switch (below(random, 14)) {
     case 0:
@@ -213,7 +225,8 @@ std::string mutate_scene(Scene& s, std::mt19937& random) {
     case 7:
       if (s.animations.empty() || s.animations[0].channels.empty()) break;
       {
-        AnimationChannel& c = s.animations[0].channels[below(random, s.animations[0].channels.size())];
+        AnimationChannel& c =
+            s.animations[0].channels[below(random, s.animations[0].channels.size())];
         if (below(random, 2) == 0) {
           c.node = bad;
           return "a channel's node = " + std::to_string(bad);
@@ -235,7 +248,8 @@ std::string mutate_scene(Scene& s, std::mt19937& random) {
         }
         m.normal_texture.uv_set = uint32_t(below(random, 3));
         m.normal_texture.texture = 0;
-        return "a material's normal texture uses TEXCOORD_" + std::to_string(m.normal_texture.uv_set);
+        return "a material's normal texture uses TEXCOORD_" +
+               std::to_string(m.normal_texture.uv_set);
       }
     case 10:
       if (s.meshes.empty()) break;
@@ -249,8 +263,8 @@ std::string mutate_scene(Scene& s, std::mt19937& random) {
           m.joints[below(random, m.joints.size())].x = uint16_t(bad);
           return "a vertex joint = " + std::to_string(uint16_t(bad));
         }
-        m.uvs.resize(below(random, m.uvs.size() + 1));
-        return "a mesh's UV count = " + std::to_string(m.uvs.size());
+        m.uv_sets[0].resize(below(random, m.uv_sets[0].size() + 1));
+        return "a mesh's UV count = " + std::to_string(m.uv_sets[0].size());
       }
     case 11:
       if (s.nodes.empty()) break;
@@ -259,7 +273,8 @@ std::string mutate_scene(Scene& s, std::mt19937& random) {
                             &s.nodes[below(random, s.nodes.size())].rest.scale.x})[0] = number;
       return "a node's number = " + std::to_string(number);
     case 12:
-      pick<float*>(random, {&s.camera.fov_y, &s.camera.near_plane, &s.camera.camera_to_world.scale})[0] = number;
+      pick<float*>(random, {&s.camera.fov_y, &s.camera.near_plane,
+                            &s.camera.camera_to_world.scale})[0] = number;
       return "the camera's number = " + std::to_string(number);
     case 13:
       if (s.meshes.empty()) break;

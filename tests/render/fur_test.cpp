@@ -113,8 +113,8 @@ SurfacePoint surface_point(const Mesh& mesh, const BakedSurface& baked, uint32_t
   const vec2 uv = baked.uv.min + (vec2(float(texel % w), float(texel / w)) + 0.5f) /
                                      vec2(float(w), float(h)) * (baked.uv.max - baked.uv.min);
   for (uint32_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const vec2 a = mesh.uvs[mesh.indices[t]], b = mesh.uvs[mesh.indices[t + 1]],
-               c = mesh.uvs[mesh.indices[t + 2]];
+    const vec2 a = mesh.uv_sets[0][mesh.indices[t]], b = mesh.uv_sets[0][mesh.indices[t + 1]],
+               c = mesh.uv_sets[0][mesh.indices[t + 2]];
     const float d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if (d == 0.0f) continue;
     const float wb = ((uv.x - a.x) * (c.y - a.y) - (c.x - a.x) * (uv.y - a.y)) / d;

@@ -100,10 +100,10 @@ TEST_F(MaterialFeaturesTest, EmissiveLightAddsToTheLitColour) {
 TEST_F(MaterialFeaturesTest, TexturesSampleTheUvSetTheyName) {
   Scene scene = flat_square({});
   Mesh& mesh = scene.meshes[0];
-  mesh.uvs.assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
-  mesh.uvs1.assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
-  mesh.uvs2.assign(mesh.vertex_count(), vec2(0.75f, 0.5f));
-  mesh.uvs3.assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
+  mesh.uv_sets[0].assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
+  mesh.uv_sets[1].assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
+  mesh.uv_sets[2].assign(mesh.vertex_count(), vec2(0.75f, 0.5f));
+  mesh.uv_sets[3].assign(mesh.vertex_count(), vec2(0.25f, 0.5f));
   ImageData image;
   image.name = "red | green";
   image.width = 2, image.height = 1;

@@ -182,7 +182,7 @@ Scene twisted_tube(float twist_degrees) {
       const vec3 normal(0.0f, std::cos(a), std::sin(a));
       tube.positions.push_back(vec3(x, 0.0f, 0.0f) + radius * normal);
       tube.frames.push_back(tangent_frame_from_normal(normal));
-      tube.uvs.push_back(vec2(x / length, float(k) / float(sides)));
+      tube.uv_sets[0].push_back(vec2(x / length, float(k) / float(sides)));
       tube.joints.push_back(u16vec4(0, 1, 0, 0));
       tube.weights.push_back(vec4(1.0f - w1, w1, 0.0f, 0.0f));
     }

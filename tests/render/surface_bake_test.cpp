@@ -44,8 +44,8 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
   constexpr float margin = 1e-3f;
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const uint32_t* c = &mesh.indices[3 * t];
-    const vec2 a = to_texel(mesh.uvs[c[0]]), b = to_texel(mesh.uvs[c[1]]),
-               d = to_texel(mesh.uvs[c[2]]);
+    const vec2 a = to_texel(mesh.uv_sets[0][c[0]]), b = to_texel(mesh.uv_sets[0][c[1]]),
+               d = to_texel(mesh.uv_sets[0][c[2]]);
     const float area = (b.x - a.x) * (d.y - a.y) - (d.x - a.x) * (b.y - a.y);
     if (std::abs(area) < 1e-9f) continue;
     const vec2 lo = glm::max(glm::floor(glm::min(a, glm::min(b, d))), vec2(0.0f));
@@ -98,8 +98,8 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
     const vec3 pa = node.apply_point(mesh.positions[c[0]]),
                pb = node.apply_point(mesh.positions[c[1]]),
                pc = node.apply_point(mesh.positions[c[2]]);
-    const vec2 ta = to_texel(mesh.uvs[c[0]]), tb = to_texel(mesh.uvs[c[1]]),
-               tc = to_texel(mesh.uvs[c[2]]);
+    const vec2 ta = to_texel(mesh.uv_sets[0][c[0]]), tb = to_texel(mesh.uv_sets[0][c[1]]),
+               tc = to_texel(mesh.uv_sets[0][c[2]]);
     const float texel_area =
         0.5f * std::abs((tb.x - ta.x) * (tc.y - ta.y) - (tc.x - ta.x) * (tb.y - ta.y));
     const float expected = 0.5f * glm::length(glm::cross(pb - pa, pc - pa)) / texel_area;

@@ -147,7 +147,7 @@ TEST_F(SurfaceSamplingTest, SamplesAreUniformByAreaOnTheMeshAndReproducible) {
     bool found = false;
     for (size_t t = 0; t < mesh.triangle_count() && !found; ++t) {
       const uint32_t* c = &mesh.indices[3 * t];
-      const vec2 a = mesh.uvs[c[0]], b = mesh.uvs[c[1]], d = mesh.uvs[c[2]];
+      const vec2 a = mesh.uv_sets[0][c[0]], b = mesh.uv_sets[0][c[1]], d = mesh.uv_sets[0][c[2]];
       const float area = (b.x - a.x) * (d.y - a.y) - (d.x - a.x) * (b.y - a.y);
       if (area == 0.0f) continue;
       const float w0 = ((b.x - at.x) * (d.y - at.y) - (d.x - at.x) * (b.y - at.y)) / area;

@@ -59,7 +59,7 @@ test::TexelAgreement wrap_agreement(const Scene& file, const gpu::RgbaImage& ima
         texture.sampler >= 0 ? file.samplers[size_t(texture.sampler)] : Sampler{};
     if (sampler.wrap_u == Wrap::repeat && sampler.wrap_v == Wrap::repeat) continue;
     test::for_each_textured_pixel(
-        file, size.width, size.height, instance, file.meshes[instance.mesh].uvs, 2,
+        file, size.width, size.height, instance, file.meshes[instance.mesh].uv_sets[0], 2,
         [&](uint32_t x, uint32_t y, vec2 uv) {
           // The quads are minified about 10 times (512-texel images): the footprint is large.
           const test::Texel texel =
@@ -117,7 +117,7 @@ TEST_F(TextureSamplingTest, LinearInterpolationHappensInLinearSpace) {
     const gpu::RgbaImage image = renderer.render(gpu, scene, nullptr, kind, path);
     int compared = 0, linear_agrees = 0, srgb_agrees = 0;
     test::for_each_textured_pixel(
-        scene, kSize.width, kSize.height, sphere, scene.meshes[sphere.mesh].uvs, 2,
+        scene, kSize.width, kSize.height, sphere, scene.meshes[sphere.mesh].uv_sets[0], 2,
         [&](uint32_t x, uint32_t y, vec2 uv) {
           const float mix = interpolated_green(uv.x);
           const float in_linear = test::srgb_255(mix);        // decoded, then filtered
@@ -132,7 +132,7 @@ TEST_F(TextureSamplingTest, LinearInterpolationHappensInLinearSpace) {
     const Instance& reference = scene.instances.at(0);
     int reference_pixels = 0, reference_agrees = 0;
     test::for_each_textured_pixel(scene, kSize.width, kSize.height, reference,
-                                  scene.meshes[reference.mesh].uvs, 4,
+                                  scene.meshes[reference.mesh].uv_sets[0], 4,
                                   [&](uint32_t x, uint32_t y, vec2) {
                                     ++reference_pixels;
                                     const float green = float(image.pixel(x, y)[1]);

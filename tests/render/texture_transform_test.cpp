@@ -43,7 +43,7 @@ test::TexelAgreement compare_with_oracle(const Scene& scene, const gpu::RgbaImag
     const TextureRef& ref = scene.materials[instance.material].emissive_texture;
     if (ref.texture < 0) continue;
     const ImageData& texture = decoded[scene.textures[size_t(ref.texture)].image];
-    const std::vector<vec2>& uvs = *mesh.uv_sets().at(ref.uv_set);
+    const std::vector<vec2>& uvs = mesh.uv_sets.at(ref.uv_set);
     test::for_each_textured_pixel(
         scene, kSize.width, kSize.height, instance, uvs, 5, [&](uint32_t x, uint32_t y, vec2 uv) {
           // The file's sampler clamps.

@@ -160,7 +160,7 @@ TEST(SkinValidation, AJointIndexBeyondTheSkinIsRefused) {
   mesh.name = "strip";
   mesh.positions = {vec3(0), vec3(1, 0, 0), vec3(0, 1, 0)};
   mesh.frames.assign(3, TangentFrame{});
-  mesh.uvs.assign(3, vec2(0));
+  mesh.uv_sets[0].assign(3, vec2(0));
   mesh.indices = {0, 1, 2};
   mesh.joints = {u16vec4(0), u16vec4(1, 0, 0, 0), u16vec4(5, 0, 0, 0)};
   mesh.weights.assign(3, vec4(1, 0, 0, 0));

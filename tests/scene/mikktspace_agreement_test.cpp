@@ -38,7 +38,8 @@ TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
         if (instance.mesh == p && scene.materials[instance.material].normal_texture.uv_set == 1)
           second_set = true;
       }
-      const std::vector<vec2>& uvs = second_set && !mesh.uvs1.empty() ? mesh.uvs1 : mesh.uvs;
+      const std::vector<vec2>& uvs =
+          second_set && !mesh.uv_sets[1].empty() ? mesh.uv_sets[1] : mesh.uv_sets[0];
       const GeneratedTangents generated =
           generate_tangents(mesh.positions, normals, uvs, mesh.indices);
       for (size_t v = 0; v < generated.tangents.size(); ++v) {

@@ -49,8 +49,7 @@ void expect_same_meshes(const Scene& a, const Scene& b, Reference reference = Re
     const Mesh &x = a.meshes[m], &y = b.meshes[m];
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.positions, y.positions);
-    EXPECT_EQ(x.uvs, y.uvs);
-    EXPECT_EQ(x.uvs1, y.uvs1);
+    EXPECT_EQ(x.uv_sets, y.uv_sets);
     EXPECT_EQ(x.joints, y.joints);
     EXPECT_EQ(x.weights, y.weights);
     EXPECT_EQ(x.indices, y.indices);

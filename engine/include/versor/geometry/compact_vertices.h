@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "shared/compact_vertex.h"
@@ -29,6 +30,7 @@ struct CompactVertex {
   uint16_t uv[2];        // TEXCOORD_0 codes
 };
 static_assert(sizeof(CompactVertex) == VERSOR_COMPACT_VERTEX_BYTES);
+static_assert(std::extent_v<decltype(shader::GpuCompactRanges::uv_ranges)> == kUvSetCount);
 
 struct CompactInfluences {
   bool wide_joints = false;           // joints are 16-bit (an index above 255)

@@ -22,13 +22,22 @@ struct MorphTarget {
   std::vector<vec3> positions, normals, tangents;
 };
 
+// The texture coordinate sets a mesh carries, TEXCOORD_0 to TEXCOORD_(kUvSetCount - 1). The GPU
+// side follows it in shaders/shared (the UV bindings and GpuCompactRanges::uv_ranges).
+inline constexpr size_t kUvSetCount = 4;
+
+// "TEXCOORD_n", the glTF name of UV set n, as messages name it.
+inline std::string uv_set_name(size_t set) {
+  return "TEXCOORD_" + std::to_string(set);
+}
+
 struct Mesh {
   std::string name;
   std::vector<vec3> positions;
   std::vector<TangentFrame> frames;
-  std::vector<vec2> uvs;         // TEXCOORD_0; zeros when the source has none
-  std::vector<vec2> uvs1;        // TEXCOORD_1; empty when absent
-  std::vector<vec2> uvs2, uvs3;  // TEXCOORD_2 and TEXCOORD_3; empty when absent
+  // TEXCOORD_n by set number n. Set 0 has one per vertex (zeros when the source has none); the
+  // others are empty when absent.
+  std::array<std::vector<vec2>, kUvSetCount> uv_sets;
   std::vector<vec4> colors;      // COLOR_0, linear RGBA; empty when absent (white)
   std::vector<u16vec4> joints;   // JOINTS_0; empty when the mesh is not skinned
   std::vector<vec4> weights;     // WEIGHTS_0; as joints
@@ -44,14 +53,30 @@ struct Mesh {
   std::vector<MorphTarget> targets;
   std::vector<float> target_weights;
 
-  // TEXCOORD_0 to TEXCOORD_3 by set number (an absent set is empty).
-  std::array<const std::vector<vec2>*, 4> uv_sets() const { return {&uvs, &uvs1, &uvs2, &uvs3}; }
-
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
   bool skinned() const { return !joints.empty(); }
   bool morphed() const { return !targets.empty(); }
 };
+
+// Calls f(stream...) once for each per-vertex stream of the meshes, the same stream of each mesh
+// side by side: positions, frames, every UV set, colours, both sets of skin influences and the
+// reference vectors (morph target deltas are per target; see MorphTarget). An absent stream is
+// passed empty. Copying, appending and selecting vertices go through it, so that a new stream is
+// handled wherever vertices are.
+template <class F, class... Meshes>
+void for_each_vertex_stream(F&& f, Meshes&... meshes) {
+  f(meshes.positions...);
+  f(meshes.frames...);
+  for (size_t set = 0; set < kUvSetCount; ++set) f(meshes.uv_sets[set]...);
+  f(meshes.colors...);
+  f(meshes.joints...);
+  f(meshes.weights...);
+  f(meshes.joints1...);
+  f(meshes.weights1...);
+  f(meshes.reference_normals...);
+  f(meshes.reference_tangents...);
+}
 
 // The NORMAL and TANGENT (w: handedness) of vertex v as the reference pipeline reads them: the
 // source's own when the mesh kept them, otherwise those of the vertex's frame.

@@ -7,6 +7,7 @@
 //   no NORMAL               flat normals (one vertex per corner), then as above.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,12 +19,10 @@ namespace versor {
 struct VertexStreams {
   std::string name;  // for messages: "file.gltf: mesh 'Helmet' primitive 2"
   std::vector<vec3> positions;
-  std::vector<vec3> normals;     // empty when absent
-  std::vector<vec4> tangents;    // empty when absent; w = handedness
-  std::vector<vec2> uvs;         // TEXCOORD_0, empty when absent
-  std::vector<vec2> uvs1;        // TEXCOORD_1, empty when absent
-  std::vector<vec2> uvs2, uvs3;  // TEXCOORD_2 and TEXCOORD_3, empty when absent
-  std::vector<vec4> colors;      // COLOR_0 as linear RGBA (vec3 files: alpha 1), empty when absent
+  std::vector<vec3> normals;                           // empty when absent
+  std::vector<vec4> tangents;                          // empty when absent; w = handedness
+  std::array<std::vector<vec2>, kUvSetCount> uv_sets;  // TEXCOORD_n by n, each empty when absent
+  std::vector<vec4> colors;  // COLOR_0 as linear RGBA (vec3 files: alpha 1), empty when absent
   std::vector<u16vec4> joints, joints1;
   std::vector<vec4> weights, weights1;
   std::vector<uint32_t> indices;      // triangle list

@@ -6,6 +6,7 @@
 // uploaded only for what draws or computes with them (MeshStreams).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "versor/geometry/compact_vertices.h"
@@ -33,8 +34,10 @@ struct MeshStreams {
 
 struct GpuMesh {
   // Always there.
-  gpu::Buffer compact;         // uvec4 per vertex (shared/compact_vertex.h)
-  gpu::Buffer compact_uvs[3];  // uint per vertex: TEXCOORD_1..3, empty where the mesh has none
+  gpu::Buffer compact;  // uvec4 per vertex (shared/compact_vertex.h)
+  // uint per vertex: TEXCOORD_1 onwards (compact_uvs[n - 1] is TEXCOORD_n), empty where the mesh
+  // has none.
+  std::array<gpu::Buffer, kUvSetCount - 1> compact_uvs;
   gpu::Buffer compact_ranges;  // uniform GpuCompactRanges
   gpu::Buffer colors;          // vec4: COLOR_0, linear RGBA; where the mesh has none, white with
                                // the float vertices, else empty
@@ -43,10 +46,8 @@ struct GpuMesh {
   // MeshStreams::float_vertices.
   gpu::Buffer positions;  // vec4: position xyz, handedness w
   gpu::Buffer frames;     // vec4: quaternion (x, y, z, w)
-  gpu::Buffer uvs;        // vec2: TEXCOORD_0
-  gpu::Buffer uvs1;       // vec2: TEXCOORD_1, or TEXCOORD_0 again when the mesh has one set
-  gpu::Buffer uvs2;       // vec2: TEXCOORD_2, or TEXCOORD_0 again
-  gpu::Buffer uvs3;       // vec2: TEXCOORD_3, or TEXCOORD_0 again
+  // vec2: TEXCOORD_n by n, or TEXCOORD_0 again where the mesh lacks set n.
+  std::array<gpu::Buffer, kUvSetCount> uv_sets;
   // MeshStreams::reference: the same frames as NORMAL and TANGENT vectors.
   gpu::Buffer normals;   // vec4: normal xyz
   gpu::Buffer tangents;  // vec4: tangent xyz, w = handedness

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "versor/geometry/mesh.h"
 #include "versor/math/quaternion.h"
 
 namespace versor {
@@ -33,7 +34,7 @@ struct TextureTransform {
 };
 
 // The highest TEXCOORD_n a texture may sample.
-inline constexpr uint32_t kMaxUvSet = 3;
+inline constexpr uint32_t kMaxUvSet = uint32_t(kUvSetCount) - 1;
 
 struct TextureRef {
   int32_t texture = -1;  // index into Scene::textures, -1: none
