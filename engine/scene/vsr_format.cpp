@@ -1,5 +1,6 @@
 #include "versor/scene/vsr_format.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -29,38 +30,65 @@ uint64_t fnv1a(std::span<const uint8_t> bytes) {
   return h;
 }
 
+// ---- archives ----
+// Each record's fields are described once, by a function template `*_fields(ar, record)` that
+// calls ar.field(value, what) for each field in file order; the Writer appends the fields, the
+// Reader reads them back (`what` names the field in the reader's messages). Lists are a 64-bit
+// count followed by the items; enumerations are uint32_t values, bools uint32_t 0 or 1.
+
 class Writer {
  public:
+  static constexpr bool kReading = false;
+  explicit Writer(VertexFormat vertex_format) : format(vertex_format) {}
+
+  const VertexFormat format;  // of every mesh
   std::vector<uint8_t> bytes;
 
   template <class T>
-  void pod(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
+  void field(const T& value, const char* = nullptr) {
+    static_assert(std::is_trivially_copyable_v<T> && !std::is_enum_v<T>);
     const auto* p = reinterpret_cast<const uint8_t*>(&value);
     bytes.insert(bytes.end(), p, p + sizeof(T));
   }
-  void u32(uint32_t v) { pod(v); }
-  void i32(int32_t v) { pod(v); }
-  void f32(float v) { pod(v); }
-  void str(const std::string& s) {
-    pod(uint64_t(s.size()));
+  void field(const bool& flag, const char* = nullptr) { field(uint32_t(flag ? 1 : 0)); }
+  void field(const std::string& s, const char* = nullptr) {
+    field(uint64_t(s.size()));
     bytes.insert(bytes.end(), s.begin(), s.end());
   }
   template <class T>
-  void array(const std::vector<T>& values) {
+  void field(const std::vector<T>& values, const char* = nullptr) {
     static_assert(std::is_trivially_copyable_v<T>);
-    pod(uint64_t(values.size()));
+    field(uint64_t(values.size()));
     const auto* p = reinterpret_cast<const uint8_t*>(values.data());
     bytes.insert(bytes.end(), p, p + values.size() * sizeof(T));
   }
-  void spatial(const Spatial& s) {
-    pod(to_vec4(s.rotation));
-    pod(vec4(s.position, s.scale));
+  void field(const quat& q, const char* = nullptr) { field(to_vec4(q)); }
+  void field(const Spatial& s, const char* = nullptr) {
+    field(s.rotation);
+    field(vec4(s.position, s.scale));
   }
+  // A vec3 and a float as one vec4 (a colour and its opacity).
+  void field_xyz_w(const vec3& xyz, const float& w, const char* = nullptr) { field(vec4(xyz, w)); }
+  // An enumeration up to `last`; returns whether the value is one (always, when writing).
+  template <class E>
+  bool enumeration(const E& value, E /*last*/, const char* = nullptr) {
+    field(uint32_t(value));
+    return true;
+  }
+  // The count, then fields(item, index) for each item.
+  template <class T, class Fields>
+  void list(const std::vector<T>& items, size_t /*item_bytes*/, const char*, Fields&& fields) {
+    field(uint64_t(items.size()));
+    for (size_t i = 0; i < items.size(); ++i) fields(items[i], i);
+  }
+  // The reader's checks of what it has read; what is written has nothing to refuse.
+  template <class Message>
+  void refuse_unless(bool, Message&&) const {}
 };
 
 class Reader {
  public:
+  static constexpr bool kReading = true;
   Reader(std::span<const uint8_t> bytes, const std::string& name) : bytes_(bytes), name_(name) {}
 
   template <class T>
@@ -71,15 +99,6 @@ class Reader {
     at_ += sizeof(T);
     return value;
   }
-  uint32_t u32(const char* what) { return pod<uint32_t>(what); }
-  int32_t i32(const char* what) { return pod<int32_t>(what); }
-  float f32(const char* what) { return pod<float>(what); }
-  std::string str(const char* what) {
-    const uint64_t n = count(1, what);
-    std::string s(reinterpret_cast<const char*>(bytes_.data() + at_), n);
-    at_ += n;
-    return s;
-  }
   template <class T>
   std::vector<T> array(const char* what) {
     const uint64_t n = count(sizeof(T), what);
@@ -88,10 +107,54 @@ class Reader {
     at_ += n * sizeof(T);
     return values;
   }
-  Spatial spatial(const char* what) {
-    const vec4 r = pod<vec4>(what), p = pod<vec4>(what);
-    return Spatial{from_vec4(r), vec3(p), p.w};
+
+  template <class T>
+  void field(T& value, const char* what) {
+    static_assert(std::is_trivially_copyable_v<T> && !std::is_enum_v<T>);
+    value = pod<T>(what);
   }
+  void field(bool& flag, const char* what) { flag = pod<uint32_t>(what) != 0; }
+  void field(std::string& s, const char* what) {
+    const uint64_t n = count(1, what);
+    s.assign(reinterpret_cast<const char*>(bytes_.data() + at_), n);
+    at_ += n;
+  }
+  template <class T>
+  void field(std::vector<T>& values, const char* what) {
+    values = array<T>(what);
+  }
+  void field(quat& q, const char* what) { q = from_vec4(pod<vec4>(what)); }
+  void field(Spatial& s, const char* what) {
+    const vec4 r = pod<vec4>(what), p = pod<vec4>(what);
+    s = Spatial{from_vec4(r), vec3(p), p.w};
+  }
+  void field_xyz_w(vec3& xyz, float& w, const char* what) {
+    const vec4 v = pod<vec4>(what);
+    xyz = vec3(v);
+    w = v.w;
+  }
+  template <class E>
+  bool enumeration(E& value, E last, const char* what) {
+    const uint32_t v = pod<uint32_t>(what);
+    if (v > uint32_t(last)) return false;
+    value = E(v);
+    return true;
+  }
+  // At least `item_bytes` per item must be left for the count to be believed.
+  template <class T, class Fields>
+  void list(std::vector<T>& items, size_t item_bytes, const char* what, Fields&& fields) {
+    for (uint64_t n = count(item_bytes, what); n > 0; --n) {
+      T item;
+      fields(item, items.size());
+      items.push_back(std::move(item));
+    }
+  }
+  // Throws versor::Error naming the file and message() unless `ok`.
+  template <class Message>
+  void refuse_unless(bool ok, Message&& message) const {
+    if (!ok) throw Error(name_ + ": " + message());
+  }
+
   // A count of elements of `size` bytes that must fit in what is left.
   uint64_t count(size_t size, const char* what) {
     const uint64_t n = pod<uint64_t>(what);
@@ -102,7 +165,6 @@ class Reader {
     return n;
   }
   bool done() const { return at_ == bytes_.size(); }
-  const std::string& name() const { return name_; }
 
  private:
   void need(size_t n, const char* what) {
@@ -116,11 +178,38 @@ class Reader {
   const std::string& name_;
 };
 
-void write_influences(Writer& w, const CompactInfluences& set) {
-  w.u32(set.wide_joints ? 1u : 0u);
-  w.array(set.joints);
-  w.array(set.joints_wide);
-  w.array(set.weights);
+// ---- meshes ----
+
+template <class Archive, class Influences>
+void influence_fields(Archive& ar, Influences& set) {
+  ar.field(set.wide_joints, "mesh influence joint width");
+  ar.field(set.joints, "mesh joints");
+  ar.field(set.joints_wide, "mesh wide joints");
+  ar.field(set.weights, "mesh weights");
+}
+
+// A float mesh's streams after its positions and frames.
+template <class Archive, class M>
+void float_stream_fields(Archive& ar, M& m) {
+  for (size_t s = 0; s < kUvSetCount; ++s) {
+    const std::string what = "mesh uvs" + (s == 0 ? std::string() : std::to_string(s));
+    ar.field(m.uv_sets[s], what.c_str());
+  }
+  ar.field(m.colors, "mesh colours");
+  ar.field(m.joints, "mesh joints");
+  ar.field(m.weights, "mesh weights");
+  ar.field(m.joints1, "mesh joints1");
+  ar.field(m.weights1, "mesh weights1");
+}
+
+template <class Archive, class M>
+void morph_fields(Archive& ar, M& m) {
+  ar.list(m.targets, 24, "morph targets", [&](auto& target, size_t) {
+    ar.field(target.positions, "morph target positions");
+    ar.field(target.normals, "morph target normals");
+    ar.field(target.tangents, "morph target tangents");
+  });
+  ar.field(m.target_weights, "morph target weights");
 }
 
 // Whether a compact file can hold `m`'s reference NORMAL/TANGENT as octahedral directions: unit
@@ -138,81 +227,67 @@ bool octahedral_reference(const Mesh& m) {
 
 // The reference pipeline's streams: float in a float file; octahedral (4 bytes each instead of 12
 // and 16) in a compact one where octahedral_reference allows.
-void write_reference_frames(Writer& w, const Mesh& m, VertexFormat format) {
-  const bool octahedral = format == VertexFormat::compact && octahedral_reference(m);
-  w.u32(octahedral ? kOctahedralReference : kFloatReference);
+void write_reference_frames(Writer& w, const Mesh& m) {
+  const bool octahedral = w.format == VertexFormat::compact && octahedral_reference(m);
+  w.field(octahedral ? kOctahedralReference : kFloatReference);
   if (!octahedral) {
-    w.array(m.reference_normals);
-    w.array(m.reference_tangents);
+    w.field(m.reference_normals);
+    w.field(m.reference_tangents);
     return;
   }
   std::vector<uint32_t> normals, tangents;
   for (const vec3& n : m.reference_normals) normals.push_back(encode_octahedral(n));
   for (const vec4& t : m.reference_tangents) tangents.push_back(encode_octahedral(vec3(t)));
-  w.array(normals);
-  w.array(tangents);
+  w.field(normals);
+  w.field(tangents);
 }
 
 // 16-bit where the vertex count allows.
 void write_indices(Writer& w, const Mesh& m) {
   if (m.vertex_count() <= size_t(std::numeric_limits<uint16_t>::max()) + 1) {
-    w.u32(2);
-    w.array(std::vector<uint16_t>(m.indices.begin(), m.indices.end()));
+    w.field(uint32_t(2));
+    w.field(std::vector<uint16_t>(m.indices.begin(), m.indices.end()));
   } else {
-    w.u32(4);
-    w.array(m.indices);
+    w.field(uint32_t(4));
+    w.field(m.indices);
   }
 }
 
-void write_mesh(Writer& w, const Mesh& m, VertexFormat format) {
-  w.str(m.name);
-  w.u32(format == VertexFormat::compact ? kCompactMesh : kFloatMesh);
-  if (format == VertexFormat::compact) {
+void mesh_fields(Writer& w, const Mesh& m) {
+  w.field(m.name);
+  w.field(w.format == VertexFormat::compact ? kCompactMesh : kFloatMesh);
+  if (w.format == VertexFormat::compact) {
     const CompactVertices compact = compact_vertices(m);
-    w.pod(compact.ranges);
-    w.array(compact.vertices);
+    w.field(compact.ranges);
+    w.field(compact.vertices);
     for (size_t s = 1, stream = 0; s < kUvSetCount; ++s)
-      w.array(m.uv_sets[s].empty() ? std::vector<uint32_t>{} : compact.extra_uvs[stream++]);
-    w.array(m.colors);
-    write_influences(w, compact.influences);
-    write_influences(w, compact.influences1);
+      w.field(m.uv_sets[s].empty() ? std::vector<uint32_t>{} : compact.extra_uvs[stream++]);
+    w.field(m.colors);
+    influence_fields(w, compact.influences);
+    influence_fields(w, compact.influences1);
   } else {
     std::vector<vec4> positions(m.vertex_count()), frames(m.vertex_count());
     for (size_t v = 0; v < m.vertex_count(); ++v) {
       positions[v] = vec4(m.positions[v], m.frames[v].handedness);
       frames[v] = to_vec4(m.frames[v].rotation);
     }
-    w.array(positions);
-    w.array(frames);
-    for (const std::vector<vec2>& uvs : m.uv_sets) w.array(uvs);
-    w.array(m.colors);
-    w.array(m.joints);
-    w.array(m.weights);
-    w.array(m.joints1);
-    w.array(m.weights1);
+    w.field(positions);
+    w.field(frames);
+    float_stream_fields(w, m);
   }
-  write_reference_frames(w, m, format);
+  write_reference_frames(w, m);
   write_indices(w, m);
-  w.pod(uint64_t(m.targets.size()));
-  for (const MorphTarget& t : m.targets) {
-    w.array(t.positions);
-    w.array(t.normals);
-    w.array(t.tangents);
-  }
-  w.array(m.target_weights);
+  morph_fields(w, m);
 }
 
 CompactInfluences read_influences(Reader& r, const std::string& mesh, size_t vertices) {
   CompactInfluences set;
-  set.wide_joints = r.u32("mesh influence joint width") != 0;
-  set.joints = r.array<uint8_t>("mesh joints");
-  set.joints_wide = r.array<uint16_t>("mesh wide joints");
-  set.weights = r.array<uint8_t>("mesh weights");
+  influence_fields(r, set);
   const size_t n = set.weights.empty() ? 0 : 4 * vertices;
   const size_t joints = set.wide_joints ? set.joints_wide.size() : set.joints.size();
   const size_t other = set.wide_joints ? set.joints.size() : set.joints_wide.size();
-  if (set.weights.size() != n || joints != n || other != 0)
-    throw Error(r.name() + ": mesh '" + mesh + "': skin influences do not match the vertices");
+  r.refuse_unless(set.weights.size() == n && joints == n && other == 0,
+                  [&] { return "mesh '" + mesh + "': skin influences do not match the vertices"; });
   return set;
 }
 
@@ -226,18 +301,18 @@ void read_compact_vertices(Reader& r, Mesh& m) {
   for (size_t s = 1; s < kUvSetCount; ++s) {
     std::vector<uint32_t> stream = r.array<uint32_t>("mesh compact uvs");
     if (stream.empty()) continue;
-    if (stream.size() != n)
-      throw Error(r.name() + ": mesh '" + m.name + "': " + uv_set_name(s) +
-                  " does not match the vertices");
+    r.refuse_unless(stream.size() == n, [&] {
+      return "mesh '" + m.name + "': " + uv_set_name(s) + " does not match the vertices";
+    });
     has_set[s] = true;
     compact.extra_uvs.push_back(std::move(stream));
   }
   m.colors = r.array<vec4>("mesh colours");
   compact.influences = read_influences(r, m.name, n);
   compact.influences1 = read_influences(r, m.name, n);
-  if (compact.influences.weights.empty() && !compact.influences1.weights.empty())
-    throw Error(r.name() + ": mesh '" + m.name +
-                "': a second set of skin influences without a first");
+  r.refuse_unless(!compact.influences.weights.empty() || compact.influences1.weights.empty(), [&] {
+    return "mesh '" + m.name + "': a second set of skin influences without a first";
+  });
   m.positions.resize(n);
   m.frames.resize(n);
   for (size_t s = 0; s < kUvSetCount; ++s)
@@ -253,268 +328,271 @@ void read_compact_vertices(Reader& r, Mesh& m) {
   m = decode_compact_vertices(m, compact);
 }
 
+void read_float_vertices(Reader& r, Mesh& m) {
+  const auto positions = r.array<vec4>("mesh positions");
+  const auto frames = r.array<vec4>("mesh frames");
+  r.refuse_unless(frames.size() == positions.size(),
+                  [&] { return "mesh '" + m.name + "': frame and position counts differ"; });
+  for (size_t v = 0; v < positions.size(); ++v) {
+    m.positions.push_back(vec3(positions[v]));
+    m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
+  }
+  float_stream_fields(r, m);
+}
+
 void read_reference_frames(Reader& r, Mesh& m) {
-  const uint32_t encoding = r.u32("mesh reference frame encoding");
+  const uint32_t encoding = r.pod<uint32_t>("mesh reference frame encoding");
   if (encoding == kFloatReference) {
     m.reference_normals = r.array<vec3>("mesh reference normals");
     m.reference_tangents = r.array<vec4>("mesh reference tangents");
     return;
   }
-  if (encoding != kOctahedralReference)
-    throw Error(r.name() + ": mesh '" + m.name + "': unknown reference frame encoding " +
-                std::to_string(encoding));
+  r.refuse_unless(encoding == kOctahedralReference, [&] {
+    return "mesh '" + m.name + "': unknown reference frame encoding " + std::to_string(encoding);
+  });
   const auto normals = r.array<uint32_t>("mesh reference normals");
   const auto tangents = r.array<uint32_t>("mesh reference tangents");
   const size_t n = m.vertex_count();
-  if ((!normals.empty() && normals.size() != n) || (!tangents.empty() && tangents.size() != n))
-    throw Error(r.name() + ": mesh '" + m.name + "': reference frames do not match the vertices");
+  r.refuse_unless(
+      (normals.empty() || normals.size() == n) && (tangents.empty() || tangents.size() == n),
+      [&] { return "mesh '" + m.name + "': reference frames do not match the vertices"; });
   for (const uint32_t code : normals) m.reference_normals.push_back(decode_octahedral(code));
   for (size_t v = 0; v < tangents.size(); ++v)
     m.reference_tangents.push_back(vec4(decode_octahedral(tangents[v]), m.frames[v].handedness));
 }
 
 void read_indices(Reader& r, Mesh& m) {
-  const uint32_t width = r.u32("mesh index width");
+  const uint32_t width = r.pod<uint32_t>("mesh index width");
   if (width == 2) {
     const auto narrow = r.array<uint16_t>("mesh indices");
     m.indices.assign(narrow.begin(), narrow.end());
-  } else if (width == 4) {
-    m.indices = r.array<uint32_t>("mesh indices");
   } else {
-    throw Error(r.name() + ": mesh '" + m.name + "': index width " + std::to_string(width) +
-                " (2 or 4 bytes)");
+    r.refuse_unless(width == 4, [&] {
+      return "mesh '" + m.name + "': index width " + std::to_string(width) + " (2 or 4 bytes)";
+    });
+    m.indices = r.array<uint32_t>("mesh indices");
   }
 }
 
-Mesh read_mesh(Reader& r) {
-  Mesh m;
-  m.name = r.str("mesh name");
-  const uint32_t format = r.u32("mesh vertex format");
-  if (format == kCompactMesh) {
+void mesh_fields(Reader& r, Mesh& m) {
+  r.field(m.name, "mesh name");
+  const uint32_t format = r.pod<uint32_t>("mesh vertex format");
+  r.refuse_unless(format == kCompactMesh || format == kFloatMesh, [&] {
+    return "mesh '" + m.name + "': unknown vertex format " + std::to_string(format);
+  });
+  if (format == kCompactMesh)
     read_compact_vertices(r, m);
-  } else if (format == kFloatMesh) {
-    const auto positions = r.array<vec4>("mesh positions");
-    const auto frames = r.array<vec4>("mesh frames");
-    if (frames.size() != positions.size())
-      throw Error(r.name() + ": mesh '" + m.name + "': frame and position counts differ");
-    for (size_t v = 0; v < positions.size(); ++v) {
-      m.positions.push_back(vec3(positions[v]));
-      m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
-    }
-    for (size_t s = 0; s < kUvSetCount; ++s) {
-      const std::string what = "mesh uvs" + (s == 0 ? std::string() : std::to_string(s));
-      m.uv_sets[s] = r.array<vec2>(what.c_str());
-    }
-    m.colors = r.array<vec4>("mesh colours");
-    m.joints = r.array<u16vec4>("mesh joints");
-    m.weights = r.array<vec4>("mesh weights");
-    m.joints1 = r.array<u16vec4>("mesh joints1");
-    m.weights1 = r.array<vec4>("mesh weights1");
-  } else {
-    throw Error(r.name() + ": mesh '" + m.name + "': unknown vertex format " +
-                std::to_string(format));
-  }
+  else
+    read_float_vertices(r, m);
   read_reference_frames(r, m);
   read_indices(r, m);
-  for (uint64_t k = r.count(24, "morph targets"); k > 0; --k) {
-    MorphTarget t;
-    t.positions = r.array<vec3>("morph target positions");
-    t.normals = r.array<vec3>("morph target normals");
-    t.tangents = r.array<vec3>("morph target tangents");
-    m.targets.push_back(std::move(t));
+  morph_fields(r, m);
+}
+
+// ---- the other records ----
+
+template <class Archive, class Ref>
+void texture_ref_fields(Archive& ar, Ref& t) {
+  ar.field(t.texture, "material texture");
+  ar.field(t.uv_set, "material texture");
+  ar.field(t.transform.offset, "texture transform");
+  ar.field(t.transform.rotation, "texture transform");
+  ar.field(t.transform.scale, "texture transform");
+}
+
+template <class Archive, class M>
+void material_fields(Archive& ar, M& m) {
+  ar.field(m.name, "material name");
+  ar.field_xyz_w(m.base_color, m.opacity, "material colour");
+  texture_ref_fields(ar, m.base_color_texture);
+  texture_ref_fields(ar, m.normal_texture);
+  ar.field(m.normal_scale, "material");
+  ar.field(m.metallic, "material");
+  ar.field(m.roughness, "material");
+  texture_ref_fields(ar, m.metallic_roughness_texture);
+  texture_ref_fields(ar, m.occlusion_texture);
+  ar.field(m.occlusion_strength, "material");
+  ar.field(m.emissive, "material emissive");
+  texture_ref_fields(ar, m.emissive_texture);
+  ar.refuse_unless(ar.enumeration(m.alpha_mode, AlphaMode::blend, "material"),
+                   [&] { return "material '" + m.name + "' has an unknown alpha mode"; });
+  ar.field(m.alpha_cutoff, "material");
+  ar.field(m.anisotropy_strength, "material");
+  ar.field(m.anisotropy_rotation, "material");
+  texture_ref_fields(ar, m.anisotropy_texture);
+  ar.field(m.specular, "material");
+  ar.field(m.shininess, "material");
+  ar.field(m.normal_strength, "material");
+  ar.refuse_unless(ar.enumeration(m.pattern, NormalPattern::bumps, "material"),
+                   [&] { return "material '" + m.name + "' has an unknown pattern"; });
+  ar.field(m.pattern_cells, "material");
+  ar.field(m.checker_contrast, "material");
+  ar.field(m.double_sided, "material");
+}
+
+template <class Archive, class S>
+void sampler_fields(Archive& ar, S& s) {
+  // Every mode is read before any is refused.
+  bool known = ar.enumeration(s.mag, Filter::linear, "sampler");
+  known = ar.enumeration(s.min, Filter::linear, "sampler") && known;
+  ar.field(s.mipmaps, "sampler");
+  known = ar.enumeration(s.mip, Filter::linear, "sampler") && known;
+  known = ar.enumeration(s.wrap_u, Wrap::mirrored_repeat, "sampler") && known;
+  known = ar.enumeration(s.wrap_v, Wrap::mirrored_repeat, "sampler") && known;
+  ar.refuse_unless(known, [] { return std::string("a sampler has unknown modes"); });
+}
+
+// `index`: the node's own, which its parent's must come before.
+template <class Archive, class N>
+void node_fields(Archive& ar, N& node, size_t index) {
+  ar.field(node.name, "node name");
+  ar.field(node.parent, "node");
+  ar.field(node.local, "node");
+  ar.field(node.world, "node");
+  ar.field(node.mirrored, "node");
+  ar.field(node.camera, "node");
+  ar.field(node.light, "node");
+  ar.field(node.rest.translation, "node");
+  ar.field(node.rest.rotation, "node");
+  ar.field(node.rest.scale, "node");
+  ar.field(node.rest_weights, "node morph weights");
+  if constexpr (Archive::kReading) {
+    node.weights = node.rest_weights;  // a node read is at rest
+    node.pose = node.rest;
+    ar.refuse_unless(node.parent >= -1 && node.parent < int32_t(index),
+                     [&] { return "node '" + node.name + "' has a bad parent"; });
   }
-  m.target_weights = r.array<float>("morph target weights");
-  return m;
 }
 
-void write_texture_ref(Writer& w, const TextureRef& t) {
-  w.i32(t.texture);
-  w.u32(t.uv_set);
-  w.pod(t.transform.offset);
-  w.f32(t.transform.rotation);
-  w.pod(t.transform.scale);
+template <class Archive, class I>
+void instance_fields(Archive& ar, I& i) {
+  ar.field(i.name, "instance name");
+  ar.field(i.mesh, "instance");
+  ar.field(i.material, "instance");
+  ar.field(i.node_to_world, "instance");
+  ar.field(i.node, "instance");
+  ar.field(i.skin, "instance");
+  ar.list(i.copies, 32, "instance copies",
+          [&](auto& copy, size_t) { ar.field(copy, "instance copy"); });
 }
 
-TextureRef read_texture_ref(Reader& r) {
-  TextureRef t;
-  t.texture = r.i32("material texture");
-  t.uv_set = r.u32("material texture");
-  t.transform.offset = r.pod<vec2>("texture transform");
-  t.transform.rotation = r.f32("texture transform");
-  t.transform.scale = r.pod<vec2>("texture transform");
-  return t;
+template <class Archive, class P>
+void points_or_lines_fields(Archive& ar, P& p) {
+  ar.field(p.name, "points or lines name");
+  ar.refuse_unless(ar.enumeration(p.kind, PrimitiveKind::lines, "points or lines"),
+                   [&] { return "'" + p.name + "' is neither points nor lines"; });
+  ar.field(p.positions, "points or lines positions");
+  ar.field(p.colors, "points or lines colours");
+  ar.field(p.indices, "points or lines indices");
+  ar.field(p.material, "points or lines");
+  ar.field(p.node, "points or lines");
+  ar.field(p.node_to_world, "points or lines");
+  ar.list(p.copies, 32, "points or lines copies",
+          [&](auto& copy, size_t) { ar.field(copy, "points or lines copy"); });
 }
 
-void write_camera(Writer& w, const Camera& c) {
-  w.spatial(c.camera_to_world);
-  w.f32(c.fov_y);
-  w.f32(c.near_plane);
-  w.u32(c.orthographic ? 1 : 0);
-  w.f32(c.half_height);
-  w.f32(c.far_plane);
+template <class Archive, class C>
+void camera_fields(Archive& ar, C& c) {
+  ar.field(c.camera_to_world, "camera");
+  ar.field(c.fov_y, "camera fov");
+  ar.field(c.near_plane, "camera near plane");
+  ar.field(c.orthographic, "camera projection");
+  ar.field(c.half_height, "camera height");
+  ar.field(c.far_plane, "camera far plane");
 }
 
-Camera read_camera(Reader& r) {
-  Camera c;
-  c.camera_to_world = r.spatial("camera");
-  c.fov_y = r.f32("camera fov");
-  c.near_plane = r.f32("camera near plane");
-  c.orthographic = r.u32("camera projection") != 0;
-  c.half_height = r.f32("camera height");
-  c.far_plane = r.f32("camera far plane");
-  return c;
+template <class Archive, class L>
+void light_fields(Archive& ar, L& l) {
+  ar.field(l.name, "light name");
+  ar.refuse_unless(ar.enumeration(l.type, LightType::spot, "light"),
+                   [&] { return "light '" + l.name + "' has an unknown type"; });
+  ar.field(l.color, "light");
+  ar.field(l.intensity, "light");
+  ar.field(l.range, "light");
+  ar.field(l.inner_cone, "light");
+  ar.field(l.outer_cone, "light");
+  ar.field(l.node, "light");
+  ar.field(l.position, "light");
+  ar.field(l.direction, "light");
+}
+
+template <class Archive, class A>
+void animation_fields(Archive& ar, A& a) {
+  ar.field(a.name, "animation name");
+  ar.field(a.start, "animation");
+  ar.field(a.end, "animation");
+  ar.list(a.channels, 8, "animation channels", [&](auto& channel, size_t) {
+    ar.field(channel.node, "animation channel");
+    bool known = ar.enumeration(channel.path, AnimationPath::weights, "animation channel");
+    known =
+        ar.enumeration(channel.interpolation, Interpolation::cubic_spline, "animation channel") &&
+        known;
+    ar.refuse_unless(known,
+                     [&] { return "animation '" + a.name + "' has a channel of unknown kind"; });
+    ar.field(channel.times, "animation key times");
+    ar.field(channel.values, "animation key values");
+    ar.field(channel.weights, "animation key weights");
+    ar.field(channel.weight_count, "animation channel");
+  });
+}
+
+// The payload: the whole scene, record by record.
+template <class Archive, class S>
+void scene_fields(Archive& ar, S& scene) {
+  ar.field(scene.name, "scene name");
+  ar.list(scene.meshes, 8, "meshes", [&](auto& mesh, size_t) { mesh_fields(ar, mesh); });
+  // Levels of detail: per mesh, its coarser levels (a scene may list them for fewer meshes).
+  if constexpr (Archive::kReading) scene.levels_of_detail.resize(scene.meshes.size());
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    std::remove_reference_t<decltype(scene.levels_of_detail[m])> none;
+    auto& levels = m < scene.levels_of_detail.size() ? scene.levels_of_detail[m] : none;
+    ar.list(levels, 8, "levels of detail", [&](auto& level, size_t) {
+      ar.field(level.mesh, "level of detail mesh");
+      ar.field(level.error, "level of detail error");
+    });
+  }
+  ar.list(scene.materials, 8, "materials", [&](auto& m, size_t) { material_fields(ar, m); });
+  ar.list(scene.textures, 8, "textures", [&](auto& t, size_t) {
+    ar.field(t.image, "texture");
+    ar.field(t.sampler, "texture");
+  });
+  ar.list(scene.samplers, 24, "samplers", [&](auto& s, size_t) { sampler_fields(ar, s); });
+  ar.list(scene.images, 16, "images", [&](auto& image, size_t) {
+    ar.field(image.name, "image name");
+    ar.field(image.encoded, "image data");
+  });
+  ar.list(scene.nodes, 8, "nodes", [&](auto& node, size_t n) { node_fields(ar, node, n); });
+  ar.list(scene.instances, 8, "instances", [&](auto& i, size_t) { instance_fields(ar, i); });
+  ar.list(scene.points_and_lines, 8, "points and lines",
+          [&](auto& p, size_t) { points_or_lines_fields(ar, p); });
+  ar.list(scene.cameras, 8, "cameras", [&](auto& c, size_t) {
+    ar.field(c.name, "camera name");
+    ar.field(c.node, "camera");
+    camera_fields(ar, c.camera);
+    ar.field(c.aspect_ratio, "camera");
+  });
+  ar.list(scene.lights, 8, "lights", [&](auto& l, size_t) { light_fields(ar, l); });
+  ar.list(scene.skins, 8, "skins", [&](auto& skin, size_t) {
+    ar.field(skin.name, "skin name");
+    ar.field(skin.joints, "skin joints");
+    ar.list(skin.inverse_bind, 32, "inverse bind spatials",
+            [&](auto& s, size_t) { ar.field(s, "skin"); });
+  });
+  ar.list(scene.animations, 8, "animations", [&](auto& a, size_t) { animation_fields(ar, a); });
+  camera_fields(ar, scene.camera);
+  ar.field(scene.light.direction_to_light, "default light");
+  ar.field(scene.light.color, "default light");
+  ar.field(scene.ambient, "ambient");
+  ar.refuse_unless(ar.enumeration(scene.shading, ShadingModel::pbr, "shading model"),
+                   [] { return std::string("unknown shading model"); });
 }
 
 }  // namespace
 
 std::vector<uint8_t> encode_vsr(const Scene& scene, VertexFormat format) {
-  Writer w;
+  Writer w(format);
   w.bytes.resize(kHeaderSize);  // filled in at the end, once the payload's size and hash are known
-  w.str(scene.name);
-  w.pod(uint64_t(scene.meshes.size()));
-  for (const Mesh& m : scene.meshes) write_mesh(w, m, format);
-  // Levels of detail: per mesh, its coarser levels (mesh index, error).
-  for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const std::vector<MeshLevel> none;
-    const auto& levels = m < scene.levels_of_detail.size() ? scene.levels_of_detail[m] : none;
-    w.pod(uint64_t(levels.size()));
-    for (const MeshLevel& level : levels) {
-      w.u32(level.mesh);
-      w.f32(level.error);
-    }
-  }
-  w.pod(uint64_t(scene.materials.size()));
-  for (const Material& m : scene.materials) {
-    w.str(m.name);
-    w.pod(vec4(m.base_color, m.opacity));
-    write_texture_ref(w, m.base_color_texture);
-    write_texture_ref(w, m.normal_texture);
-    w.f32(m.normal_scale);
-    w.f32(m.metallic);
-    w.f32(m.roughness);
-    write_texture_ref(w, m.metallic_roughness_texture);
-    write_texture_ref(w, m.occlusion_texture);
-    w.f32(m.occlusion_strength);
-    w.pod(m.emissive);
-    write_texture_ref(w, m.emissive_texture);
-    w.u32(uint32_t(m.alpha_mode));
-    w.f32(m.alpha_cutoff);
-    w.f32(m.anisotropy_strength);
-    w.f32(m.anisotropy_rotation);
-    write_texture_ref(w, m.anisotropy_texture);
-    w.f32(m.specular);
-    w.f32(m.shininess);
-    w.f32(m.normal_strength);
-    w.u32(uint32_t(m.pattern));
-    w.f32(m.pattern_cells);
-    w.f32(m.checker_contrast);
-    w.u32(m.double_sided ? 1 : 0);
-  }
-  w.pod(uint64_t(scene.textures.size()));
-  for (const Texture& t : scene.textures) {
-    w.u32(t.image);
-    w.i32(t.sampler);
-  }
-  w.pod(uint64_t(scene.samplers.size()));
-  for (const Sampler& s : scene.samplers) {
-    w.u32(uint32_t(s.mag));
-    w.u32(uint32_t(s.min));
-    w.u32(s.mipmaps ? 1 : 0);
-    w.u32(uint32_t(s.mip));
-    w.u32(uint32_t(s.wrap_u));
-    w.u32(uint32_t(s.wrap_v));
-  }
-  w.pod(uint64_t(scene.images.size()));
-  for (const ImageData& i : scene.images) {
-    w.str(i.name);
-    w.array(i.encoded);
-  }
-  w.pod(uint64_t(scene.nodes.size()));
-  for (const Node& n : scene.nodes) {
-    w.str(n.name);
-    w.i32(n.parent);
-    w.spatial(n.local);
-    w.spatial(n.world);
-    w.u32(n.mirrored ? 1 : 0);
-    w.i32(n.camera);
-    w.i32(n.light);
-    w.pod(n.rest.translation);
-    w.pod(to_vec4(n.rest.rotation));
-    w.pod(n.rest.scale);
-    w.array(n.rest_weights);
-  }
-  w.pod(uint64_t(scene.instances.size()));
-  for (const Instance& i : scene.instances) {
-    w.str(i.name);
-    w.u32(i.mesh);
-    w.u32(i.material);
-    w.spatial(i.node_to_world);
-    w.i32(i.node);
-    w.i32(i.skin);
-    w.pod(uint64_t(i.copies.size()));
-    for (const Spatial& copy : i.copies) w.spatial(copy);
-  }
-  w.pod(uint64_t(scene.points_and_lines.size()));
-  for (const PointsOrLines& p : scene.points_and_lines) {
-    w.str(p.name);
-    w.u32(uint32_t(p.kind));
-    w.array(p.positions);
-    w.array(p.colors);
-    w.array(p.indices);
-    w.u32(p.material);
-    w.i32(p.node);
-    w.spatial(p.node_to_world);
-    w.pod(uint64_t(p.copies.size()));
-    for (const Spatial& copy : p.copies) w.spatial(copy);
-  }
-  w.pod(uint64_t(scene.cameras.size()));
-  for (const SceneCamera& c : scene.cameras) {
-    w.str(c.name);
-    w.i32(c.node);
-    write_camera(w, c.camera);
-    w.f32(c.aspect_ratio);
-  }
-  w.pod(uint64_t(scene.lights.size()));
-  for (const PunctualLight& l : scene.lights) {
-    w.str(l.name);
-    w.u32(uint32_t(l.type));
-    w.pod(l.color);
-    w.f32(l.intensity);
-    w.f32(l.range);
-    w.f32(l.inner_cone);
-    w.f32(l.outer_cone);
-    w.i32(l.node);
-    w.pod(l.position);
-    w.pod(l.direction);
-  }
-  w.pod(uint64_t(scene.skins.size()));
-  for (const Skin& skin : scene.skins) {
-    w.str(skin.name);
-    w.array(skin.joints);
-    w.pod(uint64_t(skin.inverse_bind.size()));
-    for (const Spatial& s : skin.inverse_bind) w.spatial(s);
-  }
-  w.pod(uint64_t(scene.animations.size()));
-  for (const Animation& a : scene.animations) {
-    w.str(a.name);
-    w.f32(a.start);
-    w.f32(a.end);
-    w.pod(uint64_t(a.channels.size()));
-    for (const AnimationChannel& c : a.channels) {
-      w.i32(c.node);
-      w.u32(uint32_t(c.path));
-      w.u32(uint32_t(c.interpolation));
-      w.array(c.times);
-      w.array(c.values);
-      w.array(c.weights);
-      w.u32(c.weight_count);
-    }
-  }
-  write_camera(w, scene.camera);
-  w.pod(scene.light.direction_to_light);
-  w.pod(scene.light.color);
-  w.pod(scene.ambient);
-  w.u32(uint32_t(scene.shading));
+  scene_fields(w, scene);
 
   std::vector<uint8_t> file = std::move(w.bytes);
   const std::span<const uint8_t> payload = std::span<const uint8_t>(file).subspan(kHeaderSize);
@@ -550,186 +628,7 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
 
   Reader r(payload, name);
   Scene scene;
-  scene.name = r.str("scene name");
-  for (uint64_t n = r.count(8, "meshes"); n > 0; --n) scene.meshes.push_back(read_mesh(r));
-  scene.levels_of_detail.resize(scene.meshes.size());
-  for (std::vector<MeshLevel>& levels : scene.levels_of_detail) {
-    for (uint64_t n = r.count(8, "levels of detail"); n > 0; --n) {
-      MeshLevel level;
-      level.mesh = r.u32("level of detail mesh");
-      level.error = r.f32("level of detail error");
-      levels.push_back(level);
-    }
-  }
-  for (uint64_t n = r.count(8, "materials"); n > 0; --n) {
-    Material m;
-    m.name = r.str("material name");
-    const vec4 color = r.pod<vec4>("material colour");
-    m.base_color = vec3(color);
-    m.opacity = color.w;
-    m.base_color_texture = read_texture_ref(r);
-    m.normal_texture = read_texture_ref(r);
-    m.normal_scale = r.f32("material");
-    m.metallic = r.f32("material");
-    m.roughness = r.f32("material");
-    m.metallic_roughness_texture = read_texture_ref(r);
-    m.occlusion_texture = read_texture_ref(r);
-    m.occlusion_strength = r.f32("material");
-    m.emissive = r.pod<vec3>("material emissive");
-    m.emissive_texture = read_texture_ref(r);
-    const uint32_t alpha_mode = r.u32("material");
-    if (alpha_mode > uint32_t(AlphaMode::blend))
-      throw Error(name + ": material '" + m.name + "' has an unknown alpha mode");
-    m.alpha_mode = AlphaMode(alpha_mode);
-    m.alpha_cutoff = r.f32("material");
-    m.anisotropy_strength = r.f32("material");
-    m.anisotropy_rotation = r.f32("material");
-    m.anisotropy_texture = read_texture_ref(r);
-    m.specular = r.f32("material");
-    m.shininess = r.f32("material");
-    m.normal_strength = r.f32("material");
-    const uint32_t pattern = r.u32("material");
-    if (pattern > uint32_t(NormalPattern::bumps))
-      throw Error(name + ": material '" + m.name + "' has an unknown pattern");
-    m.pattern = NormalPattern(pattern);
-    m.pattern_cells = r.f32("material");
-    m.checker_contrast = r.f32("material");
-    m.double_sided = r.u32("material") != 0;
-    scene.materials.push_back(m);
-  }
-  for (uint64_t n = r.count(8, "textures"); n > 0; --n) {
-    Texture t;
-    t.image = r.u32("texture");
-    t.sampler = r.i32("texture");
-    scene.textures.push_back(t);
-  }
-  for (uint64_t n = r.count(24, "samplers"); n > 0; --n) {
-    Sampler s;
-    const uint32_t mag = r.u32("sampler"), min = r.u32("sampler"), mipmaps = r.u32("sampler");
-    const uint32_t mip = r.u32("sampler");
-    const uint32_t wrap_u = r.u32("sampler"), wrap_v = r.u32("sampler");
-    if (mag > 1 || min > 1 || mip > 1 || wrap_u > 2 || wrap_v > 2)
-      throw Error(name + ": a sampler has unknown modes");
-    s.mag = Filter(mag), s.min = Filter(min), s.mipmaps = mipmaps != 0, s.mip = Filter(mip),
-    s.wrap_u = Wrap(wrap_u), s.wrap_v = Wrap(wrap_v);
-    scene.samplers.push_back(s);
-  }
-  for (uint64_t n = r.count(16, "images"); n > 0; --n) {
-    ImageData image;
-    image.name = r.str("image name");
-    image.encoded = r.array<uint8_t>("image data");
-    scene.images.push_back(std::move(image));
-  }
-  for (uint64_t n = r.count(8, "nodes"); n > 0; --n) {
-    Node node;
-    node.name = r.str("node name");
-    node.parent = r.i32("node");
-    node.local = r.spatial("node");
-    node.world = r.spatial("node");
-    node.mirrored = r.u32("node") != 0;
-    node.camera = r.i32("node");
-    node.light = r.i32("node");
-    node.rest.translation = r.pod<vec3>("node");
-    node.rest.rotation = from_vec4(r.pod<vec4>("node"));
-    node.rest.scale = r.pod<vec3>("node");
-    node.rest_weights = r.array<float>("node morph weights");
-    node.weights = node.rest_weights;
-    node.pose = node.rest;
-    if (node.parent >= int32_t(scene.nodes.size()) || node.parent < -1)
-      throw Error(name + ": node '" + node.name + "' has a bad parent");
-    scene.nodes.push_back(node);
-  }
-  for (uint64_t n = r.count(8, "instances"); n > 0; --n) {
-    Instance i;
-    i.name = r.str("instance name");
-    i.mesh = r.u32("instance");
-    i.material = r.u32("instance");
-    i.node_to_world = r.spatial("instance");
-    i.node = r.i32("instance");
-    i.skin = r.i32("instance");
-    for (uint64_t k = r.count(32, "instance copies"); k > 0; --k)
-      i.copies.push_back(r.spatial("instance copy"));
-    scene.instances.push_back(i);
-  }
-  for (uint64_t n = r.count(8, "points and lines"); n > 0; --n) {
-    PointsOrLines p;
-    p.name = r.str("points or lines name");
-    const uint32_t kind = r.u32("points or lines");
-    if (kind > uint32_t(PrimitiveKind::lines))
-      throw Error(name + ": '" + p.name + "' is neither points nor lines");
-    p.kind = PrimitiveKind(kind);
-    p.positions = r.array<vec3>("points or lines positions");
-    p.colors = r.array<vec4>("points or lines colours");
-    p.indices = r.array<uint32_t>("points or lines indices");
-    p.material = r.u32("points or lines");
-    p.node = r.i32("points or lines");
-    p.node_to_world = r.spatial("points or lines");
-    for (uint64_t k = r.count(32, "points or lines copies"); k > 0; --k)
-      p.copies.push_back(r.spatial("points or lines copy"));
-    scene.points_and_lines.push_back(std::move(p));
-  }
-  for (uint64_t n = r.count(8, "cameras"); n > 0; --n) {
-    SceneCamera c;
-    c.name = r.str("camera name");
-    c.node = r.i32("camera");
-    c.camera = read_camera(r);
-    c.aspect_ratio = r.f32("camera");
-    scene.cameras.push_back(c);
-  }
-  for (uint64_t n = r.count(8, "lights"); n > 0; --n) {
-    PunctualLight l;
-    l.name = r.str("light name");
-    const uint32_t type = r.u32("light");
-    if (type > uint32_t(LightType::spot))
-      throw Error(name + ": light '" + l.name + "' has an unknown type");
-    l.type = LightType(type);
-    l.color = r.pod<vec3>("light");
-    l.intensity = r.f32("light");
-    l.range = r.f32("light");
-    l.inner_cone = r.f32("light");
-    l.outer_cone = r.f32("light");
-    l.node = r.i32("light");
-    l.position = r.pod<vec3>("light");
-    l.direction = r.pod<vec3>("light");
-    scene.lights.push_back(l);
-  }
-  for (uint64_t n = r.count(8, "skins"); n > 0; --n) {
-    Skin skin;
-    skin.name = r.str("skin name");
-    skin.joints = r.array<int32_t>("skin joints");
-    for (uint64_t j = r.count(32, "inverse bind spatials"); j > 0; --j)
-      skin.inverse_bind.push_back(r.spatial("skin"));
-    scene.skins.push_back(std::move(skin));
-  }
-  for (uint64_t n = r.count(8, "animations"); n > 0; --n) {
-    Animation a;
-    a.name = r.str("animation name");
-    a.start = r.f32("animation");
-    a.end = r.f32("animation");
-    for (uint64_t c = r.count(8, "animation channels"); c > 0; --c) {
-      AnimationChannel channel;
-      channel.node = r.i32("animation channel");
-      const uint32_t path = r.u32("animation channel"), interpolation = r.u32("animation channel");
-      if (path > uint32_t(AnimationPath::weights) ||
-          interpolation > uint32_t(Interpolation::cubic_spline))
-        throw Error(name + ": animation '" + a.name + "' has a channel of unknown kind");
-      channel.path = AnimationPath(path);
-      channel.interpolation = Interpolation(interpolation);
-      channel.times = r.array<float>("animation key times");
-      channel.values = r.array<vec4>("animation key values");
-      channel.weights = r.array<float>("animation key weights");
-      channel.weight_count = r.u32("animation channel");
-      a.channels.push_back(std::move(channel));
-    }
-    scene.animations.push_back(std::move(a));
-  }
-  scene.camera = read_camera(r);
-  scene.light.direction_to_light = r.pod<vec3>("default light");
-  scene.light.color = r.pod<vec3>("default light");
-  scene.ambient = r.pod<vec3>("ambient");
-  const uint32_t shading = r.u32("shading model");
-  if (shading > uint32_t(ShadingModel::pbr)) throw Error(name + ": unknown shading model");
-  scene.shading = ShadingModel(shading);
+  scene_fields(r, scene);
   if (!r.done()) throw Error(name + ": unexpected bytes after the scene");
   try {
     validate(scene);
@@ -738,7 +637,6 @@ Scene decode_vsr(std::span<const uint8_t> bytes, const std::string& name) {
   }
   return scene;
 }
-
 void save_vsr(const std::filesystem::path& file, const Scene& scene, VertexFormat format) {
   const std::vector<uint8_t> bytes = encode_vsr(scene, format);
   std::ofstream out(file, std::ios::binary | std::ios::trunc);

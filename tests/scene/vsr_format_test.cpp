@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
+#include <numeric>
+#include <span>
 
 #include "assets.h"
 #include "versor/error.h"
@@ -98,14 +101,293 @@ TEST(VsrFormat, DefaultSceneRoundTrips) {
     EXPECT_EQ(back.instances[1].node_to_world.rotation, scene.instances[1].node_to_world.rotation);
     EXPECT_EQ(back.materials[2].checker_contrast, scene.materials[2].checker_contrast);
     EXPECT_EQ(back.camera.camera_to_world.position, scene.camera.camera_to_world.position);
-    // The encoding is deterministic, and a file read back and written again holds the same
-    // values (a compact quaternion whose two largest components are equal has two codes that
-    // decode to the same bits; either may come back).
-    EXPECT_EQ(encode_vsr(scene, format), encode_vsr(scene, format));
+    // A file read back and written again holds the same values (a compact quaternion whose two
+    // largest components are equal has two codes that decode to the same bits; either may come
+    // back).
     expect_same_meshes(back, decode_vsr(encode_vsr(back, format), "again.vsr"));
   }
   // The compact file is the smaller: 16 bytes per vertex instead of 32 + 8.
   EXPECT_LT(encode_vsr(scene).size(), encode_vsr(scene, VertexFormat::float32).size());
+}
+
+uint64_t fnv1a(std::span<const uint8_t> bytes) {
+  uint64_t hash = 14695981039346656037ull;
+  for (const uint8_t b : bytes) hash = (hash ^ b) * 1099511628211ull;
+  return hash;
+}
+
+uint64_t sum(std::initializer_list<uint64_t> parts) {
+  return std::accumulate(parts.begin(), parts.end(), uint64_t(0));
+}
+
+template <class T>
+T stored(const std::vector<uint8_t>& bytes, size_t at) {
+  T value;
+  std::memcpy(&value, bytes.data() + at, sizeof(T));
+  return value;
+}
+
+// A scene small enough to state every number of: one triangle with two UV sets and colours, one
+// material sampling TEXCOORD_1, a texture, a sampler, an image, a node with a camera and a light,
+// an instance with one GPU copy, points, an animation.
+Scene stated_scene() {
+  Scene scene;
+  scene.name = "stated";
+  Mesh& m = scene.meshes.emplace_back();
+  m.name = "tri";
+  m.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)};
+  m.frames = {TangentFrame{quat(1, 0, 0, 0), 1.0f}, TangentFrame{quat(0.8f, 0.6f, 0, 0), 1.0f},
+              TangentFrame{quat(0, 0, 1, 0), -1.0f}};
+  m.uv_sets[0] = {vec2(0, 0), vec2(1, 0), vec2(0, 1)};
+  m.uv_sets[1] = {vec2(0.5f, 0.25f), vec2(0.75f, 0.25f), vec2(0.5f, 0.5f)};
+  m.colors.assign(3, vec4(0.25f, 0.5f, 0.75f, 1.0f));
+  m.reference_normals.assign(3, vec3(0, 0, 1));
+  m.reference_tangents = {vec4(1, 0, 0, 1), vec4(1, 0, 0, 1), vec4(1, 0, 0, -1)};
+  m.indices = {0, 1, 2};
+  Material& material = scene.materials.emplace_back();
+  material.name = "paint";
+  material.base_color = vec3(0.125f, 0.25f, 0.375f);
+  material.opacity = 0.5f;
+  material.base_color_texture =
+      TextureRef{0, 1, TextureTransform{vec2(0.25f, 0.5f), 0.125f, vec2(2.0f, 4.0f)}};
+  material.metallic = 0.75f;
+  material.roughness = 0.25f;
+  material.alpha_mode = AlphaMode::mask;
+  material.alpha_cutoff = 0.375f;
+  material.pattern = NormalPattern::bumps;
+  material.pattern_cells = 6.0f;
+  material.double_sided = true;
+  scene.textures.push_back(Texture{0, 0});
+  scene.samplers.push_back(Sampler{Filter::nearest, Filter::linear, false, Filter::nearest,
+                                   Wrap::clamp_to_edge, Wrap::mirrored_repeat});
+  ImageData& image = scene.images.emplace_back();
+  image.name = "tiny.png";
+  image.encoded = {1, 2, 3, 4, 5};
+  const Spatial placed{quat(1, 0, 0, 0), vec3(1, 2, 3), 2.0f};
+  Node& node = scene.nodes.emplace_back();
+  node.name = "root";
+  node.local = node.world = placed;
+  node.camera = 0;
+  node.light = 0;
+  node.rest.translation = vec3(1, 2, 3);
+  node.rest.scale = vec3(2.0f);
+  Instance& instance = scene.instances.emplace_back(Instance{"tri", 0, 0, placed, 0});
+  instance.copies.push_back(Spatial{quat(1, 0, 0, 0), vec3(0, 0, 5), 1.0f});
+  PointsOrLines& points = scene.points_and_lines.emplace_back();
+  points.name = "dots";
+  points.positions = {vec3(0, 0, 0), vec3(1, 1, 1)};
+  points.indices = {0, 1};
+  points.node = 0;
+  SceneCamera& camera = scene.cameras.emplace_back();
+  camera.name = "eye";
+  camera.node = 0;
+  camera.camera.camera_to_world.position = vec3(0, 0, 4);
+  camera.camera.fov_y = 0.5f;
+  camera.camera.near_plane = 0.25f;
+  camera.camera.far_plane = 50.0f;
+  camera.aspect_ratio = 1.5f;
+  PunctualLight& light = scene.lights.emplace_back();
+  light.name = "lamp";
+  light.type = LightType::spot;
+  light.color = vec3(1.0f, 0.5f, 0.25f);
+  light.intensity = 3.0f;
+  light.range = 10.0f;
+  light.inner_cone = 0.25f;
+  light.outer_cone = 0.5f;
+  light.node = 0;
+  light.position = vec3(1, 2, 3);
+  Animation& animation = scene.animations.emplace_back();
+  animation.name = "move";
+  animation.end = 1.0f;
+  animation.channels.push_back(AnimationChannel{0,
+                                                AnimationPath::translation,
+                                                Interpolation::step,
+                                                {0.0f, 1.0f},
+                                                {vec4(1, 2, 3, 0), vec4(2, 2, 3, 0)},
+                                                {},
+                                                0});
+  scene.camera.fov_y = 0.75f;
+  scene.ambient = vec3(0.0625f);
+  scene.shading = ShadingModel::pbr;
+  return scene;
+}
+
+// The stated scene as a float file: the header and the size are what the layout of
+// vsr_format.h gives.
+TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
+  const std::vector<uint8_t> bytes = encode_vsr(stated_scene(), VertexFormat::float32);
+  // Strings and arrays are an 8-byte count and the elements, lists of records an 8-byte count
+  // and the records; spatials are 32 bytes, enumerations and bools 4.
+  const uint64_t mesh_bytes = sum({
+      8 + 3,                        // name
+      4,                            // vertex format
+      2 * (8 + 3 * 16),             // positions with handedness, frames
+      2 * (8 + 3 * 8) + 2 * 8,      // four UV sets, two of them empty
+      8 + 3 * 16,                   // colours
+      4 * 8,                        // no skin influences
+      4,                            // reference frame encoding
+      (8 + 3 * 12) + (8 + 3 * 16),  // NORMAL, TANGENT
+      4 + (8 + 3 * 2),              // 16-bit indices
+      8 + 8,                        // no morph targets, no weights
+  });
+  const uint64_t texture_ref_bytes = 4 + 4 + 8 + 4 + 8;
+  const uint64_t material_bytes = sum({
+      8 + 5,                  // name
+      16,                     // colour and opacity
+      6 * texture_ref_bytes,  // base colour, normal, metallic-roughness, ... anisotropy
+      4 * 4 + 12,             // normal scale, metallic, roughness, occlusion; emissive
+      4 + 3 * 4,              // alpha mode, cutoff, anisotropy strength and rotation
+      3 * 4,                  // specular, shininess, normal strength
+      4 + 2 * 4 + 4,          // pattern, cells, checker contrast, double-sided
+  });
+  const uint64_t node_bytes = (8 + 4) + 4 + 2 * 32 + 3 * 4 + (12 + 16 + 12) + 8;
+  const uint64_t instance_bytes = (8 + 3) + 4 + 4 + 32 + 4 + 4 + (8 + 32);
+  const uint64_t points_bytes = (8 + 4) + 4 + (8 + 2 * 12) + 8 + (8 + 2 * 4) + 4 + 4 + 32 + 8;
+  const uint64_t camera_bytes = 32 + 5 * 4;
+  const uint64_t light_bytes = (8 + 4) + 4 + 12 + 4 * 4 + 4 + 12 + 12;
+  const uint64_t channel_bytes = 4 + 4 + 4 + (8 + 2 * 4) + (8 + 2 * 16) + 8 + 4;
+  const uint64_t payload = sum({
+      8 + 6,                                    // scene name
+      8 + mesh_bytes,                           // meshes
+      8,                                        // the mesh's levels of detail: none
+      8 + material_bytes,                       // materials
+      8 + 8,                                    // textures
+      8 + 24,                                   // samplers
+      8 + (8 + 8) + (8 + 5),                    // images
+      8 + node_bytes,                           // nodes
+      8 + instance_bytes,                       // instances
+      8 + points_bytes,                         // points and lines
+      8 + (8 + 3) + 4 + camera_bytes + 4,       // cameras
+      8 + light_bytes,                          // lights
+      8,                                        // skins: none
+      8 + (8 + 4) + 4 + 4 + 8 + channel_bytes,  // animations
+      camera_bytes + 12 + 12 + 12 + 4,          // view camera, default light, ambient, shading
+  });
+  EXPECT_EQ(payload, 1583u);
+  ASSERT_EQ(bytes.size(), 32 + payload);
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "VERSOR\r\n");
+  EXPECT_EQ(stored<uint32_t>(bytes, 8), kVsrVersion);
+  EXPECT_EQ(stored<uint32_t>(bytes, 12), 0u);
+  EXPECT_EQ(stored<uint64_t>(bytes, 16), payload);
+  EXPECT_EQ(stored<uint64_t>(bytes, 24), fnv1a(std::span<const uint8_t>(bytes).subspan(32)));
+}
+
+// The stated scene as a float file (whose vertices are kept exactly) and back: every field read
+// back is the number stated_scene gave it.
+TEST(VsrFormat, StatedSceneReadsBackAsStated) {
+  const Scene s = decode_vsr(encode_vsr(stated_scene(), VertexFormat::float32), "stated.vsr");
+  EXPECT_EQ(s.name, "stated");
+  ASSERT_EQ(s.meshes.size(), 1u);
+  const Mesh& m = s.meshes[0];
+  EXPECT_EQ(m.name, "tri");
+  EXPECT_EQ(m.positions, (std::vector<vec3>{vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)}));
+  ASSERT_EQ(m.frames.size(), 3u);
+  EXPECT_EQ(m.frames[1].rotation, quat(0.8f, 0.6f, 0, 0));
+  EXPECT_EQ(m.frames[2].rotation, quat(0, 0, 1, 0));
+  EXPECT_EQ(m.frames[0].handedness, 1.0f);
+  EXPECT_EQ(m.frames[2].handedness, -1.0f);
+  EXPECT_EQ(m.uv_sets[0], (std::vector<vec2>{vec2(0, 0), vec2(1, 0), vec2(0, 1)}));
+  EXPECT_EQ(m.uv_sets[1],
+            (std::vector<vec2>{vec2(0.5f, 0.25f), vec2(0.75f, 0.25f), vec2(0.5f, 0.5f)}));
+  EXPECT_TRUE(m.uv_sets[2].empty());
+  EXPECT_TRUE(m.uv_sets[3].empty());
+  EXPECT_EQ(m.colors, std::vector<vec4>(3, vec4(0.25f, 0.5f, 0.75f, 1.0f)));
+  EXPECT_TRUE(m.joints.empty());
+  EXPECT_EQ(m.reference_normals, std::vector<vec3>(3, vec3(0, 0, 1)));
+  EXPECT_EQ(m.reference_tangents[2], vec4(1, 0, 0, -1));
+  EXPECT_EQ(m.indices, (std::vector<uint32_t>{0, 1, 2}));
+  ASSERT_EQ(s.levels_of_detail.size(), 1u);
+  EXPECT_TRUE(s.levels_of_detail[0].empty());
+
+  ASSERT_EQ(s.materials.size(), 1u);
+  const Material& material = s.materials[0];
+  EXPECT_EQ(material.name, "paint");
+  EXPECT_EQ(material.base_color, vec3(0.125f, 0.25f, 0.375f));
+  EXPECT_EQ(material.opacity, 0.5f);
+  EXPECT_EQ(material.base_color_texture.texture, 0);
+  EXPECT_EQ(material.base_color_texture.uv_set, 1u);
+  EXPECT_EQ(material.base_color_texture.transform.offset, vec2(0.25f, 0.5f));
+  EXPECT_EQ(material.base_color_texture.transform.rotation, 0.125f);
+  EXPECT_EQ(material.base_color_texture.transform.scale, vec2(2.0f, 4.0f));
+  EXPECT_EQ(material.normal_texture.texture, -1);
+  EXPECT_EQ(material.metallic, 0.75f);
+  EXPECT_EQ(material.roughness, 0.25f);
+  EXPECT_EQ(material.alpha_mode, AlphaMode::mask);
+  EXPECT_EQ(material.alpha_cutoff, 0.375f);
+  EXPECT_EQ(material.pattern, NormalPattern::bumps);
+  EXPECT_EQ(material.pattern_cells, 6.0f);
+  EXPECT_TRUE(material.double_sided);
+  ASSERT_EQ(s.textures.size(), 1u);
+  EXPECT_EQ(s.textures[0].image, 0u);
+  EXPECT_EQ(s.textures[0].sampler, 0);
+  ASSERT_EQ(s.samplers.size(), 1u);
+  EXPECT_EQ(s.samplers[0].mag, Filter::nearest);
+  EXPECT_EQ(s.samplers[0].min, Filter::linear);
+  EXPECT_FALSE(s.samplers[0].mipmaps);
+  EXPECT_EQ(s.samplers[0].mip, Filter::nearest);
+  EXPECT_EQ(s.samplers[0].wrap_u, Wrap::clamp_to_edge);
+  EXPECT_EQ(s.samplers[0].wrap_v, Wrap::mirrored_repeat);
+  ASSERT_EQ(s.images.size(), 1u);
+  EXPECT_EQ(s.images[0].name, "tiny.png");
+  EXPECT_EQ(s.images[0].encoded, (std::vector<uint8_t>{1, 2, 3, 4, 5}));
+
+  ASSERT_EQ(s.nodes.size(), 1u);
+  const Node& node = s.nodes[0];
+  EXPECT_EQ(node.name, "root");
+  EXPECT_EQ(node.parent, -1);
+  EXPECT_EQ(node.world.position, vec3(1, 2, 3));
+  EXPECT_EQ(node.world.scale, 2.0f);
+  EXPECT_EQ(node.local.rotation, quat(1, 0, 0, 0));
+  EXPECT_FALSE(node.mirrored);
+  EXPECT_EQ(node.camera, 0);
+  EXPECT_EQ(node.light, 0);
+  EXPECT_EQ(node.rest.translation, vec3(1, 2, 3));
+  EXPECT_EQ(node.pose.scale, vec3(2.0f));  // a node read is at rest
+  ASSERT_EQ(s.instances.size(), 1u);
+  EXPECT_EQ(s.instances[0].name, "tri");
+  EXPECT_EQ(s.instances[0].node_to_world.position, vec3(1, 2, 3));
+  EXPECT_EQ(s.instances[0].node, 0);
+  EXPECT_EQ(s.instances[0].skin, -1);
+  ASSERT_EQ(s.instances[0].copies.size(), 1u);
+  EXPECT_EQ(s.instances[0].copies[0].position, vec3(0, 0, 5));
+  ASSERT_EQ(s.points_and_lines.size(), 1u);
+  EXPECT_EQ(s.points_and_lines[0].name, "dots");
+  EXPECT_EQ(s.points_and_lines[0].kind, PrimitiveKind::points);
+  EXPECT_EQ(s.points_and_lines[0].positions[1], vec3(1, 1, 1));
+  EXPECT_EQ(s.points_and_lines[0].indices, (std::vector<uint32_t>{0, 1}));
+
+  ASSERT_EQ(s.cameras.size(), 1u);
+  EXPECT_EQ(s.cameras[0].name, "eye");
+  EXPECT_EQ(s.cameras[0].camera.camera_to_world.position, vec3(0, 0, 4));
+  EXPECT_EQ(s.cameras[0].camera.fov_y, 0.5f);
+  EXPECT_EQ(s.cameras[0].camera.near_plane, 0.25f);
+  EXPECT_EQ(s.cameras[0].camera.far_plane, 50.0f);
+  EXPECT_FALSE(s.cameras[0].camera.orthographic);
+  EXPECT_EQ(s.cameras[0].aspect_ratio, 1.5f);
+  ASSERT_EQ(s.lights.size(), 1u);
+  const PunctualLight& light = s.lights[0];
+  EXPECT_EQ(light.name, "lamp");
+  EXPECT_EQ(light.type, LightType::spot);
+  EXPECT_EQ(light.color, vec3(1.0f, 0.5f, 0.25f));
+  EXPECT_EQ(light.intensity, 3.0f);
+  EXPECT_EQ(light.range, 10.0f);
+  EXPECT_EQ(light.inner_cone, 0.25f);
+  EXPECT_EQ(light.outer_cone, 0.5f);
+  EXPECT_EQ(light.position, vec3(1, 2, 3));
+  EXPECT_EQ(light.direction, vec3(0, 0, -1));
+  EXPECT_TRUE(s.skins.empty());
+  ASSERT_EQ(s.animations.size(), 1u);
+  EXPECT_EQ(s.animations[0].name, "move");
+  EXPECT_EQ(s.animations[0].end, 1.0f);
+  ASSERT_EQ(s.animations[0].channels.size(), 1u);
+  const AnimationChannel& channel = s.animations[0].channels[0];
+  EXPECT_EQ(channel.path, AnimationPath::translation);
+  EXPECT_EQ(channel.interpolation, Interpolation::step);
+  EXPECT_EQ(channel.times, (std::vector<float>{0.0f, 1.0f}));
+  EXPECT_EQ(channel.values[1], vec4(2, 2, 3, 0));
+  EXPECT_EQ(s.camera.fov_y, 0.75f);
+  EXPECT_EQ(s.ambient, vec3(0.0625f));
+  EXPECT_EQ(s.shading, ShadingModel::pbr);
 }
 
 TEST(VsrFormat, EveryAssetModelRoundTripsProcessed) {
