@@ -118,7 +118,7 @@ size_t Renderer::add_surface_frames(uint32_t instance, const SurfaceFramesLook& 
                   std::to_string(scene_.instances.size()) + " instances; there is no instance " +
                   std::to_string(instance));
     const Mesh& mesh = scene_.meshes[scene_.instances[instance].mesh];
-    if (mesh.uvs.empty() || look.bake_size == 0 || look.texel_step == 0 || !(look.length > 0.0f) ||
+    if (mesh.uv_sets[0].empty() || look.bake_size == 0 || look.texel_step == 0 || !(look.length > 0.0f) ||
         !std::isfinite(look.length))
       throw Error("Renderer::add_surface_frames: instance " + std::to_string(instance) +
                   " needs TEXCOORD_0, and the look a bake size, a step and a positive length");
