@@ -222,14 +222,14 @@ void Renderer::record_surface_steps(VkCommandBuffer cmd) {
 
 render::Overlay Renderer::overlay_for(VkFormat format, const render::Overlay& application) {
   render::Overlay overlay;
-  if (!surface_frames_.empty()) {
+  if (options_.surface_effects && !surface_frames_.empty()) {
     const render::SurfaceFramesPass* pass = &frames_pass_for(format);
     overlay.add("surface frames", [this, pass](VkCommandBuffer cmd, VkExtent2D extent) {
       for (const Frames& f : surface_frames_)
         pass->record(cmd, *gpu_scene_, *f.baked, f.look.texel_step, f.look.length, extent);
     });
   }
-  if (has_surface_effects()) {
+  if (options_.surface_effects && has_surface_effects()) {
     const render::ParticlePass* particles =
         emitters_.empty() ? nullptr : &particle_pass_for(format);
     const render::FurPass* fur = furs_.empty() ? nullptr : &fur_pass_for(format);
@@ -371,17 +371,32 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
     recorded_ = false;
     retired_.release_all();  // no frame is in flight now
     gpu_scene_->begin_frame();
+    render::FrameTiming steps;  // timed as record() times them in its frame
     if (has_surface_effects()) {
       // This frame's pose first: a skinned or morphed surface is baked from it before the steps.
       gpu_scene_->prepare(*context_, scene_, options_.tangents);
       gpu_scene_->write_pose(scene_);
-      gpu::submit_and_wait(*context_, "stepping the particles and fur",
-                           [&](VkCommandBuffer cmd) { record_surface_steps(cmd); });
+      if (!step_timestamps_) step_timestamps_ = std::make_unique<gpu::Timestamps>(*context_, 1);
+      const auto start = std::chrono::steady_clock::now();
+      gpu::submit_and_wait(*context_, "stepping the particles and fur", [&](VkCommandBuffer cmd) {
+        step_timestamps_->begin(cmd, 0);
+        record_surface_steps(cmd);
+        step_timestamps_->mark(cmd, kSurfaceStepsSpan);
+      });
+      step_timestamps_->read(0);
+      steps.cpu_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      steps.gpu_ms = step_timestamps_->last_total_ms();
+      steps.passes = step_timestamps_->last();
     }
     render::FrameTiming timing;
     gpu::RgbaImage image =
         offscreen_->render(*gpu_scene_, scene_, &timing, options_.tangents, options_.lighting,
                            overlay_for(render::OffscreenRenderer::kColorFormat, {}), options_.view);
+    timing.cpu_ms += steps.cpu_ms;
+    timing.gpu_ms += steps.gpu_ms;
+    timing.passes.insert(timing.passes.begin(), steps.passes.begin(), steps.passes.end());
     timing_ = std::move(timing);
     return image;
   });
@@ -426,7 +441,7 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target,
       timestamps_ = std::make_unique<gpu::Timestamps>(*context_, render::kMaxFramesInFlight);
     timestamps_->begin(cmd, gpu_scene_->frame_slot());  // reads that slot's last frame
     record_surface_steps(cmd);
-    if (has_surface_effects()) timestamps_->mark(cmd, "particle and fur steps");
+    if (has_surface_effects()) timestamps_->mark(cmd, kSurfaceStepsSpan);
     passes.record(cmd, *gpu_scene_, sized.frame(target.image, target.view, target.final_layout),
                   options_.tangents, options_.lighting, overlay_for(target.format, application),
                   timestamps_.get());

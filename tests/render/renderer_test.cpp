@@ -258,6 +258,36 @@ TEST_F(RendererTest, ReportsTheGpuTimeOfEachPass) {
   EXPECT_GT(renderer.last_frame_timing().record_ms, 0.0);
 }
 
+// Particles' steps timed as a span of the frame that ran them; with surface_effects off the
+// frame is the scene's alone while the simulation still runs.
+TEST_F(RendererTest, TimesTheParticleStepsAndLeavesThemOutOfFramesOnRequest) {
+  Renderer renderer(adopted_device());
+  const gpu::RgbaImage without = renderer.render_image({160, 120});
+  for (const gpu::TimedSpan& span : renderer.last_frame_timing().passes)
+    EXPECT_NE(span.name, Renderer::kSurfaceStepsSpan);
+  ParticleSettings settings;
+  settings.capacity = 4096;
+  settings.rate = 3000.0f;
+  renderer.add_particles(1, settings);
+  renderer.advance_particles(0.5f);
+  const gpu::RgbaImage with = renderer.render_image({160, 120});
+  const render::FrameTiming& t = renderer.last_frame_timing();
+  ASSERT_FALSE(t.passes.empty()) << "lavapipe has timestamps";
+  EXPECT_EQ(t.passes.front().name, Renderer::kSurfaceStepsSpan);
+  EXPECT_GT(t.passes.front().ms, 0.0);
+  double sum = 0.0;
+  for (const gpu::TimedSpan& span : t.passes) sum += span.ms;
+  EXPECT_NEAR(sum, t.gpu_ms, 1e-9);
+
+  renderer.options().surface_effects = false;
+  renderer.advance_particles(1.0f);
+  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == without.pixels);
+  EXPECT_EQ(renderer.particles(0).steps(), 60u);  // stepped all the same
+  renderer.options().surface_effects = true;
+  EXPECT_FALSE(renderer.render_image({160, 120}).pixels == without.pixels);
+  EXPECT_FALSE(with.pixels == without.pixels);
+}
+
 TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
   const auto file = test::assets_dir() / "CesiumMan" / "CesiumMan.glb";
   VERSOR_REQUIRE_MODEL(file);

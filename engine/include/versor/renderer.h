@@ -70,6 +70,11 @@ struct RendererOptions {
   // How frames are drawn (all switchable at any time).
   render::TangentPath tangents = render::TangentPath::quat;       // or the TBN reference pipeline
   render::LightingPath lighting = render::LightingPath::forward;  // or deferred
+  // Whether the particles, fur and surface frames added (add_particles, add_fur,
+  // add_surface_frames) are drawn over the frames, the fur cast into the shadow maps too; false:
+  // frames of the scene alone, e.g. to compare against. Their simulations still run to the times
+  // advance_particles and advance_fur ask for.
+  bool surface_effects = true;
   // What the quaternion pipeline draws meshes from: the compact vertex stream (16 bytes per
   // vertex with one UV set) or float streams (48), for comparison. Read when a scene is loaded
   // or set (changing it takes effect with the next load_scene, set_scene or scene_changed).
@@ -244,8 +249,12 @@ class Renderer {
   // recording time (see render::FrameTiming): after render_image, that frame's; after record,
   // the frame that last used the same set of per-frame buffers (frames_in_flight frames before,
   // which the application waited for), with this frame's recording time. Empty passes where the
-  // queue has no timestamps.
+  // queue has no timestamps. With particles or fur, the passes begin with a span named
+  // kSurfaceStepsSpan: their simulation steps (and a deforming surface's re-bake), counted in
+  // gpu_ms too; render_image submits them before the frame and adds their submit-to-finish time
+  // to cpu_ms.
   const render::FrameTiming& last_frame_timing() const { return timing_; }
+  static constexpr const char* kSurfaceStepsSpan = "particle and fur steps";
 
   gpu::Context& context() { return *context_; }
   const gpu::Context& context() const { return *context_; }
@@ -303,7 +312,8 @@ class Renderer {
   Scene drawn_;       // the scene the GPU data was made from, for undoing a failed scene_changed
   std::string lost_;  // the error every call throws once the device is lost
   bool recorded_ = false;  // record() was called since render_image last waited for the queue
-  std::unique_ptr<gpu::Timestamps> timestamps_;  // record()'s, one slot per frame in flight
+  std::unique_ptr<gpu::Timestamps> timestamps_;       // record()'s, one slot per frame in flight
+  std::unique_ptr<gpu::Timestamps> step_timestamps_;  // render_image's particle and fur steps
   render::FrameTiming timing_;
   std::shared_ptr<const render::Environment> environment_;
   std::unique_ptr<render::GpuScene> gpu_scene_;
