@@ -6,8 +6,6 @@
 
 #include "measurements.h"
 #include "versor/geometry/bounding_sphere.h"
-#include "versor/gpu/commands.h"
-#include "versor/render/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
 #include "versor/scene/grid_scene.h"
@@ -21,28 +19,29 @@ struct Times {
   double gpu = 0.0, record = 0.0;
 };
 
-// The median of `frames` frames after one to warm up (none when `warm_up` is false).
-Times frame_times(render::OffscreenRenderer& renderer, render::GpuScene& gpu, const Scene& scene,
-                  const render::ViewOptions& view, int frames, bool warm_up = true) {
+// The median of `frames` frames of the renderer's scene with `view`, after one to warm up.
+Times frame_times(Renderer& renderer, VkExtent2D size, const render::ViewOptions& view,
+                  int frames) {
+  choose(renderer, render::TangentPath::quat, render::LightingPath::forward, view);
   std::vector<double> g, r;
-  for (int f = warm_up ? -1 : 0; f < frames; ++f) {
-    render::FrameTiming t;
-    renderer.render(gpu, scene, &t, render::TangentPath::quat, render::LightingPath::forward, {},
-                    view);
+  for (int f = -1; f < frames; ++f) {
+    renderer.render_image(size);
+    const render::FrameTiming& t = renderer.last_frame_timing();
     if (f < 0) continue;
     note_frame(t);
-    g.push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
+    g.push_back(frame_time_ms(t));
     r.push_back(t.record_ms);
   }
   return {median(g), median(r)};
 }
 
 // The copies the camera drew in the last frame, in both occlusion phases (the culling counts).
-uint32_t drawn_by_camera(gpu::Context& context, const render::GpuScene& scene) {
+uint32_t drawn_by_camera(Renderer& renderer) {
   uint32_t total = 0;
   for (const uint32_t view :
        {render::DrawBatches::kCameraView, render::DrawBatches::kCameraLateView})
-    for (const uint32_t n : scene.batches().read_counts(context, view)) total += n;
+    for (const uint32_t n : renderer.gpu_scene().batches().read_counts(renderer.context(), view))
+      total += n;
   return total;
 }
 
@@ -60,36 +59,32 @@ Scene visible_only(const Scene& grid, float aspect) {
   return out;
 }
 
-}  // namespace
-
-// A single frame, as a golden test or a screenshot draws it: the first of a new GpuScene, with
-// the default options (occlusion from 256 copies, shadows as asked), of the n x n grid seen from
-// inside and of a scene of just the copies in that view; the median of `runs` GPU times each.
-void print_first_frames(gpu::Context& context, render::OffscreenRenderer& renderer,
-                        const Scene& model, uint32_t n, float aspect, int runs) {
+// A single frame, as a golden test or a screenshot draws it: the first of a scene just set,
+// with the default options (occlusion from 256 copies, shadows as asked), of the n x n grid seen
+// from inside and of a scene of just the copies in that view; the median of `runs` GPU times each.
+void print_first_frames(Renderer& renderer, VkExtent2D size, const Scene& model, uint32_t n,
+                        int runs) {
   Scene grid = make_grid_scene(model, n);
   view_grid_from_inside(grid);
-  const Scene visible = visible_only(grid, aspect);
+  const Scene visible = visible_only(grid, float(size.width) / float(size.height));
   std::printf(
       "\nthe first frame of a %ux%u grid seen from inside (%zu copies, %zu in view) against the "
       "first frame of the copies in view alone, default options, median GPU time of %d runs\n\n"
       "| shadows | grid (ms) | in view only (ms) | grid / in view only |\n|---|---|---|---|\n",
       n, n, grid.instances.size(), visible.instances.size(), runs);
   for (const bool shadows : {false, true}) {
-    render::GpuSceneOptions options;
-    options.shadows.enabled = shadows;
+    renderer.options().shadows = ShadowSettings{};
+    renderer.options().shadows.enabled = shadows;
     render::ViewOptions view;
     view.shadows = shadows;
+    choose(renderer, render::TangentPath::quat, render::LightingPath::forward, view);
     std::vector<double> whole, part;
     for (int r = -1; r < runs; ++r) {  // one run first, to make the pipelines
       const Scene* scenes[] = {&grid, &visible};
       for (const Scene* scene : scenes) {
-        render::GpuScene gpu(context, *scene, nullptr, options);
-        render::FrameTiming t;
-        renderer.render(gpu, *scene, &t, render::TangentPath::quat,
-                        render::LightingPath::forward, {}, view);
-        note_frame(t);
-        if (r >= 0) (scene == &grid ? whole : part).push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
+        renderer.set_scene(*scene);
+        const double ms = frame_ms(renderer, size);
+        if (r >= 0) (scene == &grid ? whole : part).push_back(ms);
       }
     }
     std::printf("| %s | %.2f | %.2f | %.2f |\n", shadows ? "on" : "off", median(whole),
@@ -97,7 +92,83 @@ void print_first_frames(gpu::Context& context, render::OffscreenRenderer& render
   }
 }
 
-int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
+// One row of the table: the grid from inside or outside.
+struct Row {
+  bool inside = false;
+  size_t seen = 0;     // copies in view
+  uint32_t drawn = 0;  // drawn with occlusion
+  Times on, frustum, off, visible;
+};
+
+// The grid's rows from inside and outside (the visible-only frames for the inside view, of a
+// scene of just the copies in it, last: setting that scene replaces the grid).
+std::vector<Row> measure_grid(Renderer& renderer, VkExtent2D size, Scene grid, int frames) {
+  const float aspect = float(size.width) / float(size.height);
+  render::ViewOptions on, frustum, off;
+  on.shadows = frustum.shadows = off.shadows = false;
+  on.occlusion_min_copies = 0;  // occlusion at every size, to see what it costs and saves
+  frustum.occlusion = false;
+  off.culling = false;
+  // Drawing every instance one by one: lavapipe's command buffer for 10,000 direct draws
+  // takes 3 GB, and its queue thread crashed (SIGSEGV) after such frames in two of three
+  // runs, so grids beyond 1,024 copies are not drawn that way (docs/culling.md has the
+  // 10,000-copy figures of the runs that got through).
+  const bool too_large = grid.instances.size() > 2000;
+  renderer.options().shadows = ShadowSettings{};
+  renderer.set_scene(std::move(grid));
+  std::vector<Row> rows;
+  Scene visible;
+  for (const bool inside : {true, false}) {
+    Scene& scene = renderer.scene();  // moving the camera needs no upload
+    if (inside)
+      view_grid_from_inside(scene);
+    else
+      view_grid_from_outside(scene);
+    Row row;
+    row.inside = inside;
+    row.seen = count_in_view(scene, aspect);
+    if (inside) visible = visible_only(scene, aspect);
+    row.on = frame_times(renderer, size, on, frames);
+    row.drawn = drawn_by_camera(renderer);
+    row.frustum = frame_times(renderer, size, frustum, frames);
+    if (!too_large) row.off = frame_times(renderer, size, off, frames);
+    rows.push_back(row);
+  }
+  renderer.set_scene(std::move(visible));
+  rows.front().visible = frame_times(renderer, size, frustum, frames);
+  return rows;
+}
+
+void print_row(const Row& row, size_t instances) {
+  const Times &a = row.on, &f = row.frustum, &b = row.off, &c = row.visible;
+  const bool too_large = instances > 2000;
+  // A culled copy's cost (what the inside frame costs over drawing the visible ones, per
+  // culled copy) against a drawn one's (the visible-only frame per copy in it).
+  const double culled_share =
+      row.inside && row.seen > 0 && instances > row.seen
+          ? ((a.gpu - c.gpu) / double(instances - row.seen)) / (c.gpu / double(row.seen))
+          : 0.0;
+  char visible_ms[32] = "-", ratio[32] = "-", frustum_ratio[32] = "-", share[32] = "-";
+  if (row.inside) {
+    std::snprintf(visible_ms, sizeof visible_ms, "%.2f", c.gpu);
+    std::snprintf(ratio, sizeof ratio, "%.2f", a.gpu / c.gpu);
+    std::snprintf(frustum_ratio, sizeof frustum_ratio, "%.2f", f.gpu / c.gpu);
+    std::snprintf(share, sizeof share, "%.2f%%", 100.0 * culled_share);
+  }
+  char off_ms[32] = "not run", off_record[32] = "not run";
+  if (!too_large) {
+    std::snprintf(off_ms, sizeof off_ms, "%.2f", b.gpu);
+    std::snprintf(off_record, sizeof off_record, "%.3f", b.record);
+  }
+  std::printf("| %zu | %s | %zu | %u | %.2f | %.2f | %s | %s | %s | %s | %s | %.3f | %s |\n",
+              instances, row.inside ? "inside" : "outside", row.seen, row.drawn, a.gpu, f.gpu,
+              off_ms, visible_ms, ratio, frustum_ratio, share, a.record, off_record);
+  std::fflush(stdout);  // a long run shows each row as it comes
+}
+
+}  // namespace
+
+int run_culling(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D size,
                 int frames, bool short_run) {
   const std::filesystem::path avocado = assets / "Avocado/Avocado.gltf";
   Scene model;
@@ -107,7 +178,6 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
     model = make_default_scene();
     model.instances.resize(2);  // the sphere and the torus, without the ground
   }
-  const float aspect = float(size.width) / float(size.height);
   std::printf(
       "grids of %s, %ux%u on %s, forward, no shadows, median of %d frames; culling on the GPU "
       "on (frustum and occlusion), frustum only and off; visible only: a scene of just the copies "
@@ -117,64 +187,17 @@ int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkEx
       "GPU off (ms) | GPU visible only (ms) | on / visible only | frustum only / visible only | a "
       "culled copy's cost | recording on (ms) | recording off (ms) |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-      model.name.c_str(), size.width, size.height, context.device_description().c_str(), frames);
+      model.name.c_str(), size.width, size.height, renderer.context().device_description().c_str(),
+      frames);
   const std::vector<uint32_t> sides =
       short_run ? std::vector<uint32_t>{4} : std::vector<uint32_t>{10, 32, 100, 317};
-  render::OffscreenRenderer renderer(context, size);
-  render::ViewOptions on, frustum, off;
-  on.shadows = frustum.shadows = off.shadows = false;
-  on.occlusion_min_copies = 0;  // occlusion at every size, to see what it costs and saves
-  frustum.occlusion = false;
-  off.culling = false;
   for (const uint32_t n : sides) {
     Scene grid = make_grid_scene(model, n);
-    render::GpuScene gpu(context, grid);
-    for (const bool inside : {true, false}) {
-      if (inside)
-        view_grid_from_inside(grid);
-      else
-        view_grid_from_outside(grid);
-      const size_t seen = count_in_view(grid, aspect);
-      const Times a = frame_times(renderer, gpu, grid, on, frames);
-      const uint32_t drawn = drawn_by_camera(context, gpu);
-      const Times f = frame_times(renderer, gpu, grid, frustum, frames);
-      // Drawing every instance one by one: lavapipe's command buffer for 10,000 direct draws
-      // takes 3 GB, and its queue thread crashed (SIGSEGV) after such frames in two of three
-      // runs, so grids beyond 1,024 copies are not drawn that way (docs/culling.md has the
-      // 10,000-copy figures of the runs that got through).
-      const bool too_large = grid.instances.size() > 2000;
-      const Times b = too_large ? Times{} : frame_times(renderer, gpu, grid, off, frames);
-      Times c;
-      if (inside) {
-        const Scene visible = visible_only(grid, aspect);
-        render::GpuScene gv(context, visible);
-        c = frame_times(renderer, gv, visible, frustum, frames);
-      }
-      // A culled copy's cost (what the inside frame costs over drawing the visible ones, per
-      // culled copy) against a drawn one's (the visible-only frame per copy in it).
-      const double culled_share =
-          inside && seen > 0 && grid.instances.size() > seen
-              ? ((a.gpu - c.gpu) / double(grid.instances.size() - seen)) / (c.gpu / double(seen))
-              : 0.0;
-      char visible_ms[32] = "-", ratio[32] = "-", frustum_ratio[32] = "-", share[32] = "-";
-      if (inside) {
-        std::snprintf(visible_ms, sizeof visible_ms, "%.2f", c.gpu);
-        std::snprintf(ratio, sizeof ratio, "%.2f", a.gpu / c.gpu);
-        std::snprintf(frustum_ratio, sizeof frustum_ratio, "%.2f", f.gpu / c.gpu);
-        std::snprintf(share, sizeof share, "%.2f%%", 100.0 * culled_share);
-      }
-      char off_ms[32] = "not run", off_record[32] = "not run";
-      if (!too_large) {
-        std::snprintf(off_ms, sizeof off_ms, "%.2f", b.gpu);
-        std::snprintf(off_record, sizeof off_record, "%.3f", b.record);
-      }
-      std::printf("| %zu | %s | %zu | %u | %.2f | %.2f | %s | %s | %s | %s | %s | %.3f | %s |\n",
-                  grid.instances.size(), inside ? "inside" : "outside", seen, drawn, a.gpu, f.gpu,
-                  off_ms, visible_ms, ratio, frustum_ratio, share, a.record, off_record);
-      std::fflush(stdout);  // a long run shows each row as it comes
-    }
+    const size_t instances = grid.instances.size();
+    for (const Row& row : measure_grid(renderer, size, std::move(grid), frames))
+      print_row(row, instances);
   }
-  print_first_frames(context, renderer, model, short_run ? 4 : 100, aspect, short_run ? 1 : 3);
+  print_first_frames(renderer, size, model, short_run ? 4 : 100, short_run ? 1 : 3);
   return 0;
 }
 

@@ -8,12 +8,12 @@
 
 #include <filesystem>
 
-#include "versor/gpu/context.h"
+#include "versor/renderer.h"
 
 namespace versor::bench {
 
 // Prints the table; returns 0.
-int run_culling(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
+int run_culling(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D size,
                 int frames, bool short_run);
 
 }  // namespace versor::bench

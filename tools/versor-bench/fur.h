@@ -8,12 +8,12 @@
 
 #include <filesystem>
 
-#include "versor/gpu/context.h"
+#include "versor/renderer.h"
 
 namespace versor::bench {
 
 // Prints the tables; returns 0.
-int run_fur(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size, int frames,
+int run_fur(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D size, int frames,
             bool short_run);
 
 }  // namespace versor::bench

@@ -1,5 +1,7 @@
 // versor-bench: measurements that compare Versor's quaternion pipeline with its own reference
-// (TBN) pipeline in the same run, reported as ratios.
+// (TBN) pipeline in the same run, reported as ratios. Its frames are drawn through
+// versor::Renderer, as an application draws them; only the compute kernels' benchmarks
+// (skinning, morphing, the transform chains) record their dispatches themselves.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -29,8 +31,8 @@
 #include "versor/gpu/vk_check.h"
 #include "versor/render/gbuffer.h"
 #include "versor/render/gpu_scene.h"
-#include "versor/render/offscreen_renderer.h"
 #include "versor/render/skinning_pass.h"
+#include "versor/renderer.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
@@ -138,11 +140,10 @@ versor::Scene lit_by_ring(versor::Scene scene, uint32_t count) {
 }
 
 // Forward vs deferred vs deferred-TBN over light counts, frames alternating between the three.
-int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
+int run_lights(versor::Renderer& renderer, VkExtent2D size, int frames,
                const std::vector<uint32_t>& light_counts, const std::filesystem::path& svg) {
-  using versor::render::LightingPath;
   using versor::render::TangentPath;
-  versor::render::OffscreenRenderer renderer(context, size);
+  const versor::gpu::Context& context = renderer.context();
   std::printf("many-lights scene at %ux%u on %s, median GPU time of %d frames each\n\n", size.width,
               size.height, context.device_description().c_str(), frames);
   std::printf(
@@ -155,7 +156,7 @@ int run_lights(versor::gpu::Context& context, VkExtent2D size, int frames,
       {"forward", "#d95f02", {}}, {"deferred", "#1b9e77", {}}, {"deferred TBN", "#7570b3", {}}};
   for (uint32_t count : light_counts) {
     const versor::bench::LightTimes t =
-        versor::bench::measure_lights(renderer, context, count, frames);
+        versor::bench::measure_lights(renderer, size, count, frames);
     if (baseline == 0.0) baseline = t.forward;
     std::printf("| %u | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %.2f |\n", count + 1, t.forward,
                 t.deferred, t.deferred_tbn, t.deferred / t.forward, t.deferred / t.deferred_tbn,
@@ -233,6 +234,63 @@ int run_skinning(versor::gpu::Context& context, int frames, const std::filesyste
   return 0;
 }
 
+// Each scene through the quaternion and the reference forward pipelines, frames alternating.
+int run_frames(versor::Renderer& renderer, const std::filesystem::path& assets, VkExtent2D size,
+               int frames) {
+  struct Entry {
+    std::string name;
+    versor::Scene scene;
+  };
+  std::vector<Entry> entries;
+  std::vector<Entry> bases;
+  bases.push_back({"default (procedural)", versor::make_default_scene()});
+  for (const char* model :
+       {"FlightHelmet/FlightHelmet.gltf", "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
+    versor::ImportOptions options;
+    options.decode_images = false;
+    versor::Scene scene = versor::load_scene_file(assets / model, options);
+    versor::use_default_view(scene);
+    bases.push_back({std::filesystem::path(model).stem().string(), std::move(scene)});
+  }
+  // Each scene by its one rig light, by 4 lights (the forward pass's tangent-space light slots,
+  // all used) and by 16 (its many-lights variant).
+  for (Entry& base : bases) {
+    for (uint32_t count : {1u, 4u, 16u}) {
+      entries.push_back(
+          {base.name + ", " + std::to_string(count) + (count == 1 ? " light" : " lights"),
+           count == 1 ? base.scene : lit_by_ring(base.scene, count)});
+    }
+  }
+  std::printf(
+      "frame time at %ux%u on %s, median of %d frames each, pipelines alternating; wall: "
+      "submit to finish\n\n",
+      size.width, size.height, renderer.context().device_description().c_str(), frames);
+  std::printf(
+      "| scene | vertices | quaternion GPU (ms) | reference TBN GPU (ms) | quaternion / TBN "
+      "(median of frame pairs) "
+      "| quaternion wall (ms) | TBN wall (ms) | wall / GPU |\n"
+      "|---|---|---|---|---|---|---|---|\n");
+  for (Entry& e : entries) {
+    size_t vertices = 0;
+    for (const versor::Instance& instance : e.scene.instances)
+      vertices += e.scene.meshes[instance.mesh].vertex_count();
+    const versor::bench::FrameTimes t =
+        versor::bench::measure_frames(renderer, size, std::move(e.scene), frames);
+    std::printf("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %.2f | %.2f |\n", e.name.c_str(),
+                vertices, t.quat, t.tbn, t.ratio, t.quat_wall, t.tbn_wall,
+                (t.quat_wall + t.tbn_wall) / (t.quat + t.tbn));
+  }
+  std::printf(
+      "\nvertex bytes read per vertex by the vertex stage (with TEXCOORD_0):\n"
+      "| layout | position | frame | UV | total |\n|---|---|---|---|---|\n"
+      "| quaternion, compact (the default) | 8 (unorm16 xyz + handedness and sign bits) | 4 "
+      "(smallest three, 10:10:10 + index) | 4 (unorm16) | 16 |\n"
+      "| quaternion, float | 16 (xyz + handedness) | 16 (quaternion) | 8 | 40 |\n"
+      "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 8 | 56 |\n"
+      "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 8 | 48 |\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -295,90 +353,36 @@ int main(int argc, char** argv) {
   }
   if (benchmark == "math") return versor::bench::run_cpu_math(short_run);
   return versor::cli::run_reporting_errors("versor-bench", [&]() -> int {
-    versor::gpu::ContextOptions context_options;
-    context_options.device = device;
-    versor::gpu::Context context(context_options);
+    // One Renderer draws every frame of the run; each benchmark sets its scenes and options.
+    versor::RendererOptions options;
+    options.device = device;
+    versor::Renderer renderer(options, versor::make_default_scene());
+    versor::gpu::Context& context = renderer.context();
     // A benchmark's status, or the validation layer's when it reported anything.
     const auto finish = [&](int status) {
       versor::bench::print_wall_against_gpu();
       const int validation = versor::cli::validation_exit_status(context);
       return status != 0 ? status : validation;
     };
-    if (benchmark == "lights")
-      return finish(run_lights(context, {width, height}, frames, light_counts, svg));
-    if (benchmark == "table") return finish(versor::bench::run_table(context, short_run));
+    const VkExtent2D size{width, height};
+    if (benchmark == "lights") return finish(run_lights(renderer, size, frames, light_counts, svg));
+    if (benchmark == "table") return finish(versor::bench::run_table(renderer, short_run));
     if (benchmark == "skinning") return finish(run_skinning(context, frames, assets));
     if (benchmark == "vertices")
-      return finish(
-          versor::bench::run_vertex_formats(context, assets, frames, {width, height}, short_run));
+      return finish(versor::bench::run_vertex_formats(renderer, assets, frames, size, short_run));
     if (benchmark == "gltf-files")
       return finish(versor::bench::run_gltf_files(context, assets, frames));
     if (benchmark == "materials")
-      return finish(versor::bench::run_materials(context, assets, {width, height}, frames));
+      return finish(versor::bench::run_materials(renderer, assets, size, frames));
     if (benchmark == "particles")
-      return finish(
-          versor::bench::run_particles(context, assets, {width, height}, frames, short_run));
+      return finish(versor::bench::run_particles(renderer, assets, size, frames, short_run));
     if (benchmark == "culling")
-      return finish(
-          versor::bench::run_culling(context, assets, {width, height}, frames, short_run));
+      return finish(versor::bench::run_culling(renderer, assets, size, frames, short_run));
     if (benchmark == "fur")
-      return finish(versor::bench::run_fur(context, assets, {width, height}, frames, short_run));
-    if (benchmark == "shadows")
-      return finish(versor::bench::run_shadows(context, {width, height}, frames));
+      return finish(versor::bench::run_fur(renderer, assets, size, frames, short_run));
+    if (benchmark == "shadows") return finish(versor::bench::run_shadows(renderer, size, frames));
     if (benchmark == "soak")
-      return finish(versor::bench::run_soak(context, assets, cycles, frames_given ? frames : 4));
-    struct Entry {
-      std::string name;
-      versor::Scene scene;
-    };
-    std::vector<Entry> entries;
-    std::vector<Entry> bases;
-    bases.push_back({"default (procedural)", versor::make_default_scene()});
-    for (const char* model : {"FlightHelmet/FlightHelmet.gltf",
-                              "NormalTangentMirrorTest/NormalTangentMirrorTest.glb"}) {
-      versor::ImportOptions options;
-      options.decode_images = false;
-      versor::Scene scene = versor::load_scene_file(assets / model, options);
-      versor::use_default_view(scene);
-      bases.push_back({std::filesystem::path(model).stem().string(), std::move(scene)});
-    }
-    // Each scene by its one rig light, by 4 lights (the forward pass's tangent-space light slots,
-    // all used) and by 16 (its many-lights variant).
-    for (Entry& base : bases) {
-      for (uint32_t count : {1u, 4u, 16u}) {
-        entries.push_back(
-            {base.name + ", " + std::to_string(count) + (count == 1 ? " light" : " lights"),
-             count == 1 ? base.scene : lit_by_ring(base.scene, count)});
-      }
-    }
-    std::printf(
-        "frame time at %ux%u on %s, median of %d frames each, pipelines alternating; wall: "
-        "submit to finish\n\n",
-                width, height, context.device_description().c_str(), frames);
-    std::printf(
-        "| scene | vertices | quaternion GPU (ms) | reference TBN GPU (ms) | quaternion / TBN "
-        "(median of frame pairs) "
-        "| quaternion wall (ms) | TBN wall (ms) | wall / GPU |\n"
-        "|---|---|---|---|---|---|---|---|\n");
-    versor::render::OffscreenRenderer renderer(context, {width, height});
-    for (Entry& e : entries) {
-      size_t vertices = 0;
-      for (const versor::Instance& instance : e.scene.instances)
-        vertices += e.scene.meshes[instance.mesh].vertex_count();
-      const versor::bench::FrameTimes t =
-          versor::bench::measure_frames(renderer, context, e.scene, frames);
-      std::printf("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %.2f | %.2f |\n", e.name.c_str(),
-                  vertices, t.quat, t.tbn, t.ratio, t.quat_wall, t.tbn_wall,
-                  (t.quat_wall + t.tbn_wall) / (t.quat + t.tbn));
-    }
-    std::printf(
-        "\nvertex bytes read per vertex by the vertex stage (with TEXCOORD_0):\n"
-        "| layout | position | frame | UV | total |\n|---|---|---|---|---|\n"
-        "| quaternion, compact (the default) | 8 (unorm16 xyz + handedness and sign bits) | 4 "
-        "(smallest three, 10:10:10 + index) | 4 (unorm16) | 16 |\n"
-        "| quaternion, float | 16 (xyz + handedness) | 16 (quaternion) | 8 | 40 |\n"
-        "| reference TBN | 16 (xyz, padded) | 32 (normal vec4 + tangent vec4) | 8 | 56 |\n"
-        "| reference TBN, tightly packed | 12 | 28 (normal vec3 + tangent vec4) | 8 | 48 |\n");
-    return finish(0);
+      return finish(versor::bench::run_soak(renderer, assets, cycles, frames_given ? frames : 4));
+    return finish(run_frames(renderer, assets, size, frames));
   });
 }

@@ -9,24 +9,21 @@
 #include "versor/error.h"
 #include "versor/render/environment.h"
 #include "versor/render/gbuffer.h"
-#include "versor/render/offscreen_renderer.h"
-#include "versor/scene/framing.h"
-#include "versor/scene/scene_file.h"
 
 namespace versor::bench {
 
 namespace {
 
-double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
-                const Scene& scene, render::LightingPath path, ShadingModel shading) {
+double frame_ms(Renderer& renderer, VkExtent2D size, render::LightingPath path,
+                ShadingModel shading) {
   render::ViewOptions view;
   view.shading = shading;
-  return bench::frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat, path, {}, view);
+  return bench::frame_ms(renderer, size, render::TangentPath::quat, path, view);
 }
 
 }  // namespace
 
-int run_materials(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
+int run_materials(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D size,
                   int frames) {
   using render::LightingPath;
   const std::vector<std::filesystem::path> models = {
@@ -37,25 +34,18 @@ int run_materials(gpu::Context& context, const std::filesystem::path& assets, Vk
   std::printf(
       "metallic-roughness against Phong, %ux%u on %s, quaternion frames, median GPU time "
       "of %d frames each (the four alternating)\n\n",
-      size.width, size.height, context.device_description().c_str(), frames);
+      size.width, size.height, renderer.context().device_description().c_str(), frames);
   std::printf(
       "| model | forward Phong (ms) | forward PBR (ms) | deferred Phong (ms) | deferred PBR (ms) "
       "| forward PBR / Phong | deferred PBR / Phong |\n|---|---|---|---|---|---|---|\n");
-  render::OffscreenRenderer renderer(context, size);
   for (const auto& file : models) {
-    Scene scene = load_scene_file(file);
-    use_default_view(scene);
-    render::GpuScene gpu_scene(context, scene);
+    renderer.load_scene(file);
     std::vector<double> fp, fq, dp, dq;
     for (int f = -2; f < frames; ++f) {
-      const double a =
-          frame_ms(renderer, gpu_scene, scene, LightingPath::forward, ShadingModel::phong);
-      const double b =
-          frame_ms(renderer, gpu_scene, scene, LightingPath::forward, ShadingModel::pbr);
-      const double c =
-          frame_ms(renderer, gpu_scene, scene, LightingPath::deferred, ShadingModel::phong);
-      const double d =
-          frame_ms(renderer, gpu_scene, scene, LightingPath::deferred, ShadingModel::pbr);
+      const double a = frame_ms(renderer, size, LightingPath::forward, ShadingModel::phong);
+      const double b = frame_ms(renderer, size, LightingPath::forward, ShadingModel::pbr);
+      const double c = frame_ms(renderer, size, LightingPath::deferred, ShadingModel::phong);
+      const double d = frame_ms(renderer, size, LightingPath::deferred, ShadingModel::pbr);
       if (f < 0) continue;
       fp.push_back(a), fq.push_back(b), dp.push_back(c), dq.push_back(d);
     }
@@ -71,7 +61,7 @@ int run_materials(gpu::Context& context, const std::filesystem::path& assets, Vk
   std::vector<double> upload, prefilter;
   std::string chain;
   for (int i = 0; i < 3; ++i) {
-    const render::Environment sky(context, procedural_sky());
+    const render::Environment sky(renderer.context(), procedural_sky());
     upload.push_back(sky.upload_ms());
     prefilter.push_back(sky.prefilter_ms());
     const VkExtent2D e = sky.specular().desc().extent;

@@ -7,12 +7,12 @@
 
 #include <filesystem>
 
-#include "versor/gpu/context.h"
+#include "versor/renderer.h"
 
 namespace versor::bench {
 
 // Prints the tables; returns 0, or throws versor::Error when a model is missing.
-int run_materials(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
+int run_materials(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D size,
                   int frames);
 
 }  // namespace versor::bench

@@ -8,6 +8,7 @@
 #include "versor/gpu/commands.h"
 #include "versor/gpu/vk_check.h"
 #include "versor/render/gpu_scene.h"
+#include "versor/render/skinning_pass.h"
 #include "versor/scene/default_scene.h"
 
 namespace versor::bench {
@@ -42,13 +43,34 @@ double GpuTimer::measure_ms(const char* what, const std::function<void(VkCommand
   return double(ticks[1] - ticks[0]) * context_.properties().limits.timestampPeriod * 1e-6;
 }
 
-double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
-                const Scene& scene, render::TangentPath kind, render::LightingPath path,
-                const render::Overlay& overlay, const render::ViewOptions& view) {
-  render::FrameTiming t;
-  renderer.render(gpu_scene, scene, &t, kind, path, overlay, view);
-  note_frame(t);
-  return t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms;
+double span_ms(const render::FrameTiming& timing, const std::string& name) {
+  double ms = 0.0;
+  for (const gpu::TimedSpan& span : timing.passes)
+    if (span.name == name) ms += span.ms;
+  return ms;
+}
+
+void choose(Renderer& renderer, render::TangentPath tangents, render::LightingPath lighting,
+            const render::ViewOptions& view) {
+  renderer.options().tangents = tangents;
+  renderer.options().lighting = lighting;
+  renderer.options().view = view;
+}
+
+double frame_time_ms(const render::FrameTiming& t) {
+  return t.gpu_ms > 0 ? t.gpu_ms - span_ms(t, Renderer::kSurfaceStepsSpan) : t.cpu_ms;
+}
+
+double frame_ms(Renderer& renderer, VkExtent2D size) {
+  renderer.render_image(size);
+  note_frame(renderer.last_frame_timing());
+  return frame_time_ms(renderer.last_frame_timing());
+}
+
+double frame_ms(Renderer& renderer, VkExtent2D size, render::TangentPath tangents,
+                render::LightingPath lighting, const render::ViewOptions& view) {
+  choose(renderer, tangents, lighting, view);
+  return frame_ms(renderer, size);
 }
 
 MeasuredFrames& measured_frames() {
@@ -74,19 +96,23 @@ void print_wall_against_gpu() {
       f.gpu_ms.size(), median(f.wall_ms), median(f.gpu_ms), median(ratios), worst);
 }
 
-FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& context,
-                          const Scene& scene, int frames) {
-  render::GpuScene gpu_scene(context, scene);
+FrameTimes measure_frames(Renderer& renderer, VkExtent2D size, Scene scene, int frames) {
+  using render::LightingPath;
+  using render::TangentPath;
+  renderer.set_scene(std::move(scene));
   std::vector<double> quat, tbn, quat_wall, tbn_wall, ratios;
   for (int f = -2; f < frames; ++f) {  // two warm-up frames each
-    render::FrameTiming q, t;
-    renderer.render(gpu_scene, scene, &q, render::TangentPath::quat, render::LightingPath::forward);
-    renderer.render(gpu_scene, scene, &t, render::TangentPath::tbn, render::LightingPath::forward);
+    choose(renderer, TangentPath::quat, LightingPath::forward);
+    renderer.render_image(size);
+    const render::FrameTiming q = renderer.last_frame_timing();
+    choose(renderer, TangentPath::tbn, LightingPath::forward);
+    renderer.render_image(size);
+    const render::FrameTiming t = renderer.last_frame_timing();
     if (f < 0) continue;
     note_frame(q);
     note_frame(t);
-    quat.push_back(q.gpu_ms > 0 ? q.gpu_ms : q.cpu_ms);
-    tbn.push_back(t.gpu_ms > 0 ? t.gpu_ms : t.cpu_ms);
+    quat.push_back(frame_time_ms(q));
+    tbn.push_back(frame_time_ms(t));
     quat_wall.push_back(q.cpu_ms);
     tbn_wall.push_back(t.cpu_ms);
     ratios.push_back(quat.back() / tbn.back());
@@ -94,18 +120,15 @@ FrameTimes measure_frames(render::OffscreenRenderer& renderer, gpu::Context& con
   return {median(quat), median(tbn), median(quat_wall), median(tbn_wall), median(ratios)};
 }
 
-LightTimes measure_lights(render::OffscreenRenderer& renderer, gpu::Context& context,
-                          uint32_t lights, int frames) {
-  const Scene scene = make_light_grid_scene(lights);
-  render::GpuScene gpu_scene(context, scene);
+LightTimes measure_lights(Renderer& renderer, VkExtent2D size, uint32_t lights, int frames) {
+  using render::LightingPath;
+  using render::TangentPath;
+  renderer.set_scene(make_light_grid_scene(lights));
   std::vector<double> fwd, def, tbn;
   for (int f = -2; f < frames; ++f) {
-    const double a = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
-                              render::LightingPath::forward);
-    const double b = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
-                              render::LightingPath::deferred);
-    const double c = frame_ms(renderer, gpu_scene, scene, render::TangentPath::tbn,
-                              render::LightingPath::deferred);
+    const double a = frame_ms(renderer, size, TangentPath::quat, LightingPath::forward);
+    const double b = frame_ms(renderer, size, TangentPath::quat, LightingPath::deferred);
+    const double c = frame_ms(renderer, size, TangentPath::tbn, LightingPath::deferred);
     if (f < 0) continue;
     fwd.push_back(a);
     def.push_back(b);

@@ -7,8 +7,6 @@
 
 #include "measurements.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/offscreen_renderer.h"
-#include "versor/render/particle_pass.h"
 #include "versor/render/skinning_pass.h"
 #include "versor/render/surface_bake.h"
 #include "versor/render/surface_particles.h"
@@ -39,12 +37,9 @@ uint32_t live_particles(gpu::Context& context, const render::SurfaceParticles& p
 
 }  // namespace
 
-int run_particles(gpu::Context& context, const std::filesystem::path& assets, VkExtent2D size,
+int run_particles(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D size,
                   int frames, bool short_run) {
-  const Scene scene = make_default_scene();
-  render::GpuScene gpu_scene(context, scene);
-  render::OffscreenRenderer renderer(context, size);
-  const render::ParticlePass pass(context, render::OffscreenRenderer::kColorFormat);
+  gpu::Context& context = renderer.context();
   GpuTimer timer(context);
   std::printf(
       "particles on the default scene's torus, %ux%u on %s, median GPU time of %d steps and "
@@ -54,41 +49,43 @@ int run_particles(gpu::Context& context, const std::filesystem::path& assets, Vk
       size.width, size.height, context.device_description().c_str(), frames);
   const std::vector<uint32_t> capacities =
       short_run ? std::vector<uint32_t>{4096} : std::vector<uint32_t>{65536, 262144, 1048576};
+  choose(renderer, render::TangentPath::quat, render::LightingPath::forward);
   for (const uint32_t capacity : capacities) {
     ParticleSettings s;
     s.capacity = capacity;
     s.lifetime = 2.0f;
     s.lifetime_jitter = 0.0f;
-    s.rate = float(capacity) / s.lifetime;  // as many emitted per lifetime as there are slots
-    render::SurfaceParticles particles(context, gpu_scene, scene, 1, s);
+    s.rate = float(capacity) / s.lifetime;     // as many emitted per lifetime as there are slots
+    renderer.set_scene(make_default_scene());  // without the last capacity's emitter
+    renderer.add_particles(1, s);
     // Two seconds in: every slot alive.
-    gpu::submit_and_wait(context, "filling the particles",
-                         [&](VkCommandBuffer cmd) { particles.record_until(cmd, 2.0f); });
-    const render::Overlay overlay{[&](VkCommandBuffer cmd, VkExtent2D extent) {
-      pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
-    }};
+    renderer.advance_particles(2.0f);
+    renderer.render_image(size);
+    // Frames without the particles, then a step and a frame with them, in turn: the step is
+    // timed on its own before the frame it is drawn in (Renderer::kSurfaceStepsSpan).
     std::vector<double> step, with, without;
     float time = 2.0f;
     for (int f = -1; f < frames; ++f) {
+      renderer.options().surface_effects = false;
+      const double a = frame_ms(renderer, size);
       time += s.time_step;
-      const double st = timer.measure_ms(
-          "a particle step", [&](VkCommandBuffer cmd) { particles.record_until(cmd, time); });
-      const double a = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
-                                render::LightingPath::forward);
-      const double b = frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat,
-                                render::LightingPath::forward, overlay);
+      renderer.advance_particles(time);
+      renderer.options().surface_effects = true;
+      const double b = frame_ms(renderer, size);
+      const double st = span_ms(renderer.last_frame_timing(), Renderer::kSurfaceStepsSpan);
       if (f < 0) continue;
       step.push_back(st);
       without.push_back(a);
       with.push_back(b);
     }
     const double st = median(step), w = median(with), wo = median(without);
-    const uint32_t live = live_particles(context, particles);
+    const uint32_t live = live_particles(context, renderer.particles(0));
     std::printf("| %u | %u | %.2f | %.0f | %.2f | %.2f | %.0f |\n", capacity, live, st,
                 double(live) / st, wo, w, double(live) / std::max(w - wo, 1e-3));
   }
   // The bake a skinned emitter repeats every frame: its morph and skinning dispatches and the
-  // bake itself, on CesiumMan (walking) and the built-in tube, against the skinning alone.
+  // bake itself, on CesiumMan (walking) and the built-in tube, against the skinning alone (the
+  // compute dispatches timed alone, outside a frame).
   std::printf(
       "\nre-baking a skinned emitter every frame (skinning, then the bake, 512x512), median GPU "
       "time of %d frames\n\n| mesh | vertices | skinning (ms) | skinning + bake (ms) | bake "

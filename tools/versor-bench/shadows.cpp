@@ -8,7 +8,6 @@
 
 #include "measurements.h"
 #include "shared/shadow.h"
-#include "versor/render/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 
 namespace versor::bench {
@@ -17,11 +16,18 @@ namespace {
 
 using render::LightingPath;
 
-double frame_ms(render::OffscreenRenderer& renderer, render::GpuScene& gpu_scene,
-                const Scene& scene, LightingPath path, bool shadows) {
+double frame_ms(Renderer& renderer, VkExtent2D size, LightingPath path, bool shadows) {
   render::ViewOptions view;
   view.shadows = shadows;
-  return bench::frame_ms(renderer, gpu_scene, scene, render::TangentPath::quat, path, {}, view);
+  return bench::frame_ms(renderer, size, render::TangentPath::quat, path, view);
+}
+
+// Sets `scene` in `renderer` with shadows on in its GPU data (the atlas and the plan), so that
+// each frame can switch them (ViewOptions::shadows).
+void set_shadowed_scene(Renderer& renderer, Scene scene) {
+  renderer.options().shadows = ShadowSettings{};
+  renderer.options().shadows.enabled = true;
+  renderer.set_scene(std::move(scene));
 }
 
 // Median frame times of the four variants, frames alternating, after two warm-up rounds.
@@ -31,36 +37,26 @@ struct OnOff {
   uint32_t over_budget = 0;
 };
 
-OnOff measure(gpu::Context& context, render::OffscreenRenderer& renderer, const Scene& scene,
-              int frames) {
-  render::GpuSceneOptions options;
-  options.shadows.enabled = true;
-  render::GpuScene gpu(context, scene, nullptr, options);
+OnOff measure(Renderer& renderer, VkExtent2D size, Scene scene, int frames) {
+  set_shadowed_scene(renderer, std::move(scene));
   std::vector<double> a, b, c, d;
   for (int f = -2; f < frames; ++f) {
-    const double fo = frame_ms(renderer, gpu, scene, LightingPath::forward, false);
-    const double fn = frame_ms(renderer, gpu, scene, LightingPath::forward, true);
-    const double df = frame_ms(renderer, gpu, scene, LightingPath::deferred, false);
-    const double dn = frame_ms(renderer, gpu, scene, LightingPath::deferred, true);
+    const double fo = frame_ms(renderer, size, LightingPath::forward, false);
+    const double fn = frame_ms(renderer, size, LightingPath::forward, true);
+    const double df = frame_ms(renderer, size, LightingPath::deferred, false);
+    const double dn = frame_ms(renderer, size, LightingPath::deferred, true);
     if (f < 0) continue;
     a.push_back(fo), b.push_back(fn), c.push_back(df), d.push_back(dn);
   }
   // The last frame rendered had shadows: its plan is the shadowed one.
-  return {median(a),
-          median(b),
-          median(c),
-          median(d),
-          gpu.shadows().plan().views.size(),
-          gpu.shadows().plan().lights_over_budget};
+  const ShadowPlan& plan = renderer.gpu_scene().shadows().plan();
+  return {median(a), median(b), median(c), median(d), plan.views.size(), plan.lights_over_budget};
 }
 
 // Each pass's median GPU time over `frames` frames of `scene` with shadows off and on, forward
 // and deferred (the timestamps ScenePasses marks): where a shadowed frame's time goes.
-void print_passes(render::OffscreenRenderer& renderer, gpu::Context& context, const Scene& scene,
-                  int frames) {
-  render::GpuSceneOptions options;
-  options.shadows.enabled = true;
-  render::GpuScene gpu(context, scene, nullptr, options);
+void print_passes(Renderer& renderer, VkExtent2D size, Scene scene, int frames) {
+  set_shadowed_scene(renderer, std::move(scene));
   std::printf(
       "\nwhere the time goes: the default scene, median GPU time per pass of %d frames\n\n"
       "| pass | forward, off (ms) | forward, on (ms) | deferred, off (ms) | deferred, on (ms) "
@@ -74,8 +70,9 @@ void print_passes(render::OffscreenRenderer& renderer, gpu::Context& context, co
       for (bool shadows : {false, true}) {
         render::ViewOptions view;
         view.shadows = shadows;
-        render::FrameTiming t;
-        renderer.render(gpu, scene, &t, render::TangentPath::quat, path, {}, view);
+        choose(renderer, render::TangentPath::quat, path, view);
+        renderer.render_image(size);
+        const render::FrameTiming& t = renderer.last_frame_timing();
         if (f >= 0) {
           for (const gpu::TimedSpan& span : t.passes) {
             if (std::find(names.begin(), names.end(), span.name) == names.end())
@@ -120,15 +117,15 @@ Scene lit_by(LightType type) {
 
 }  // namespace
 
-int run_shadows(gpu::Context& context, VkExtent2D size, int frames) {
-  render::OffscreenRenderer renderer(context, size);
+int run_shadows(Renderer& renderer, VkExtent2D size, int frames) {
   const ShadowSettings settings;
   std::printf(
       "shadows on against off, default scene at %ux%u on %s, quaternion frames, median GPU time "
       "of %d frames each (the four alternating); atlas %u texels, %u-texel tiles, %u cascades, "
       "%ux%u PCF taps\n\n",
-      size.width, size.height, context.device_description().c_str(), frames, settings.atlas_size,
-      settings.tile_size, settings.cascades, settings.pcf_taps, settings.pcf_taps);
+      size.width, size.height, renderer.context().device_description().c_str(), frames,
+      settings.atlas_size, settings.tile_size, settings.cascades, settings.pcf_taps,
+      settings.pcf_taps);
   std::printf(
       "| light | views | forward off (ms) | forward on (ms) | on / off | deferred off (ms) | "
       "deferred on (ms) | on / off |\n|---|---|---|---|---|---|---|---|\n");
@@ -137,19 +134,17 @@ int run_shadows(gpu::Context& context, VkExtent2D size, int frames) {
       {"spot", LightType::spot},
       {"point (cube)", LightType::point}};
   for (const auto& [name, type] : kinds) {
-    const OnOff t = measure(context, renderer, lit_by(type), frames);
+    const OnOff t = measure(renderer, size, lit_by(type), frames);
     std::printf("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %.2f | %.3f |\n", name, t.views,
                 t.forward_off, t.forward_on, t.forward_on / t.forward_off, t.deferred_off,
                 t.deferred_on, t.deferred_on / t.deferred_off);
   }
 
-  print_passes(renderer, context, make_default_scene(), frames);
+  print_passes(renderer, size, make_default_scene(), frames);
 
   {
-    render::GpuSceneOptions options;
-    options.shadows.enabled = true;
-    const Scene scene = make_default_scene();
-    render::GpuScene gpu(context, scene, nullptr, options);
+    // The default scene, shadowed, is the one print_passes left in the renderer.
+    const render::GpuScene& gpu = renderer.gpu_scene();
     const uint32_t tiles =
         (settings.atlas_size / settings.tile_size) * (settings.atlas_size / settings.tile_size);
     std::printf(
@@ -174,7 +169,7 @@ int run_shadows(gpu::Context& context, VkExtent2D size, int frames) {
   for (const uint32_t casting : {0u, 1u, 2u, 4u, 8u}) {
     Scene scene = grid;
     for (size_t i = 0; i < scene.lights.size(); ++i) scene.lights[i].casts_shadows = i < casting;
-    const OnOff t = measure(context, renderer, scene, frames);
+    const OnOff t = measure(renderer, size, std::move(scene), frames);
     if (casting == 0) {
       forward_none = t.forward_on, deferred_none = t.deferred_on;
       std::printf("| 0 | 0 | 0 | %.2f | - | 1 | %.2f | - | 1 |\n", t.forward_on, t.deferred_on);

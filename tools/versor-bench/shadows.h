@@ -6,11 +6,11 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/context.h"
+#include "versor/renderer.h"
 
 namespace versor::bench {
 
 // Prints the tables; returns 0.
-int run_shadows(gpu::Context& context, VkExtent2D size, int frames);
+int run_shadows(Renderer& renderer, VkExtent2D size, int frames);
 
 }  // namespace versor::bench

@@ -30,9 +30,7 @@ constexpr bool kJudgeResident = true;
 
 }  // namespace
 
-int run_soak(gpu::Context& context, const std::filesystem::path& assets, int cycles, int frames) {
-  Renderer renderer(gpu::ExternalDevice{context.instance(), context.physical_device(),
-                                        context.device(), context.queue(), context.queue_family()});
+int run_soak(Renderer& renderer, const std::filesystem::path& assets, int cycles, int frames) {
   const std::vector<std::filesystem::path> models = {
       assets / "Box/Box.glb", assets / "BoxTextured/BoxTextured.glb",
       assets / "CesiumMan/CesiumMan.glb", assets / "Duck/Duck.glb",
@@ -52,7 +50,7 @@ int run_soak(gpu::Context& context, const std::filesystem::path& assets, int cyc
   std::printf(
       "soak on %s: %d cycles of %zu models x 3 sizes x 2 pipelines x 2 frame kinds x %d "
       "frames, with failing loads and edits between models\n\n",
-      context.device_description().c_str(), cycles, models.size(), frames);
+      renderer.context().device_description().c_str(), cycles, models.size(), frames);
   std::printf(
       "| cycle | frames | refused | resident MiB | live allocations | live MiB | s |\n"
       "|---|---|---|---|---|---|---|\n");

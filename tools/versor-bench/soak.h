@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "versor/gpu/context.h"
+#include "versor/renderer.h"
 
 namespace versor::bench {
 
@@ -13,6 +13,6 @@ namespace versor::bench {
 // cycle, the frames drawn, the loads refused, resident memory and live allocations. Returns 0
 // when after every cycle past the first the live allocations equal the first cycle's and resident
 // memory stays within 16 MiB of it, 1 otherwise.
-int run_soak(gpu::Context& context, const std::filesystem::path& assets, int cycles, int frames);
+int run_soak(Renderer& renderer, const std::filesystem::path& assets, int cycles, int frames);
 
 }  // namespace versor::bench

@@ -118,7 +118,8 @@ double matrix_lerp_axis_length() {
 
 }  // namespace
 
-int run_table(gpu::Context& context, bool short_run) {
+int run_table(Renderer& renderer, bool short_run) {
+  gpu::Context& context = renderer.context();
   const std::vector<CpuRow> cpu_rows = measure_cpu_math(short_run);
   const auto cpu = [&](const char* operation) -> const CpuRow& {
     for (const CpuRow& r : cpu_rows)
@@ -131,9 +132,8 @@ int run_table(gpu::Context& context, bool short_run) {
   const std::map<int, double> gpu_ns = run_gpu(context, short_run);
   const int frames = short_run ? 1 : 9;
   const VkExtent2D size = short_run ? VkExtent2D{320, 180} : VkExtent2D{1280, 720};
-  render::OffscreenRenderer renderer(context, size);
-  const FrameTimes frame = measure_frames(renderer, context, make_default_scene(), frames);
-  const LightTimes lights = measure_lights(renderer, context, short_run ? 16u : 256u, frames);
+  const FrameTimes frame = measure_frames(renderer, size, make_default_scene(), frames);
+  const LightTimes lights = measure_lights(renderer, size, short_run ? 16u : 256u, frames);
   GpuTimer timer(context);
   Scene tube = make_skinned_tube_scene(short_run ? 63 : 1023, 64, 32);
   pose_scene(tube, 0, 1.5f);

@@ -4,11 +4,11 @@
 
 #include <filesystem>
 
-#include "versor/gpu/context.h"
+#include "versor/renderer.h"
 
 namespace versor::bench {
 
 // short_run: fewer frames and smaller targets (for CI); the numbers are then noisier.
-int run_table(gpu::Context& context, bool short_run);
+int run_table(Renderer& renderer, bool short_run);
 
 }  // namespace versor::bench

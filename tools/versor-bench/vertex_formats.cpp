@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,7 +10,6 @@
 #include "versor/error.h"
 #include "versor/geometry/hemisphere.h"
 #include "versor/geometry/procedural_mesh.h"
-#include "versor/render/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/scene_file.h"
@@ -20,8 +18,6 @@
 namespace versor::bench {
 
 namespace fs = std::filesystem;
-using render::GpuScene;
-using render::GpuSceneOptions;
 using render::LightingPath;
 using render::TangentPath;
 
@@ -48,7 +44,7 @@ size_t vertex_count(const Scene& scene) {
 
 }  // namespace
 
-int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames, VkExtent2D size,
+int run_vertex_formats(Renderer& renderer, const fs::path& assets, int frames, VkExtent2D size,
                        bool short_run) {
   const fs::path helmet = assets / "FlightHelmet/FlightHelmet.gltf";
   if (!fs::exists(helmet)) throw Error(helmet.string() + ": no such file (see --assets)");
@@ -70,37 +66,33 @@ int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames
   std::printf(
       "compact against float vertices at %ux%u on %s, median of %d frames each, the "
       "formats alternating frame by frame\n\n",
-      size.width, size.height, context.device_description().c_str(), frames);
+      size.width, size.height, renderer.context().device_description().c_str(), frames);
   std::printf(
       "| scene | vertices | format | vertex bytes on the device (per vertex) | index bytes | "
       "upload (ms) | forward (ms) | deferred (ms) | .vsr bytes |\n"
       "|---|---|---|---|---|---|---|---|---|\n");
-  render::OffscreenRenderer renderer(context, size);
-  const auto environment = render::Environment::sky(context);
+  choose(renderer, TangentPath::quat, LightingPath::forward);
   for (Entry& e : entries) {
     const size_t vertices = vertex_count(e.scene);
-    // Upload: the GpuScene made three times per format, in turn; the textures are the same work
-    // for both.
-    std::vector<double> upload[2];
-    std::unique_ptr<GpuScene> gpu[2];
-    for (int r = 0; r < (short_run ? 1 : 3); ++r) {
+    // Rounds of the scene set in each format in turn (the upload timed: set_scene validates it
+    // and makes its GpuScene; the textures are the same work for both), each drawn once to warm
+    // up, then forward and deferred; the first round warms up the frames.
+    std::vector<double> upload[2], forward[2], deferred[2];
+    uint64_t vertex_bytes[2] = {0, 0}, index_bytes[2] = {0, 0};
+    for (int k = -1; k < frames; ++k) {
       for (int f = 0; f < 2; ++f) {
-        gpu[f].reset();
+        renderer.options().vertex_format = kFormats[f];  // read when a scene is set
+        Scene scene = e.scene;
         const auto t0 = std::chrono::steady_clock::now();
-        gpu[f] =
-            std::make_unique<GpuScene>(context, e.scene, environment, GpuSceneOptions{kFormats[f]});
+        renderer.set_scene(std::move(scene));
         upload[f].push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count());
-      }
-    }
-    std::vector<double> forward[2], deferred[2];
-    for (int k = -2; k < frames; ++k) {
-      for (int f = 0; f < 2; ++f) {
-        const double a =
-            frame_ms(renderer, *gpu[f], e.scene, TangentPath::quat, LightingPath::forward);
-        const double b =
-            frame_ms(renderer, *gpu[f], e.scene, TangentPath::quat, LightingPath::deferred);
+        vertex_bytes[f] = renderer.gpu_scene().vertex_bytes();
+        index_bytes[f] = renderer.gpu_scene().index_bytes();
+        renderer.render_image(size);
+        const double a = frame_ms(renderer, size, TangentPath::quat, LightingPath::forward);
+        const double b = frame_ms(renderer, size, TangentPath::quat, LightingPath::deferred);
         if (k < 0) continue;
         forward[f].push_back(a);
         deferred[f].push_back(b);
@@ -114,13 +106,12 @@ int run_vertex_formats(gpu::Context& context, const fs::path& assets, int frames
       vsr_bytes[f] = encode_vsr(e.scene, kFormats[f]).size();
       std::printf("| %s | %zu | %s | %llu (%.1f) | %llu | %.1f | %.2f | %.2f | %zu |\n",
                   e.name.c_str(), vertices, to_string(kFormats[f]),
-                  (unsigned long long)gpu[f]->vertex_bytes(),
-                  double(gpu[f]->vertex_bytes()) / double(vertices),
-                  (unsigned long long)gpu[f]->index_bytes(), median(upload[f]), forward_ms[f],
+                  (unsigned long long)vertex_bytes[f], double(vertex_bytes[f]) / double(vertices),
+                  (unsigned long long)index_bytes[f], median(upload[f]), forward_ms[f],
                   deferred_ms[f], vsr_bytes[f]);
     }
     std::printf("| %s | | compact / float | %.3f | | %.3f | %.3f | %.3f | %.3f |\n", e.name.c_str(),
-                double(gpu[0]->vertex_bytes()) / double(gpu[1]->vertex_bytes()),
+                double(vertex_bytes[0]) / double(vertex_bytes[1]),
                 median(upload[0]) / median(upload[1]), forward_ms[0] / forward_ms[1],
                 deferred_ms[0] / deferred_ms[1], double(vsr_bytes[0]) / double(vsr_bytes[1]));
     if (!e.gltf.empty()) {

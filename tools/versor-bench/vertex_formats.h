@@ -6,13 +6,13 @@
 
 #include <filesystem>
 
-#include "versor/gpu/context.h"
+#include "versor/renderer.h"
 
 namespace versor::bench {
 
 // Prints the tables; returns 0. Throws versor::Error when a model or gltfpack is missing.
 // `short_run`: one upload each and a 256 x 256 torus instead of the million-vertex one (for CI).
-int run_vertex_formats(gpu::Context& context, const std::filesystem::path& assets, int frames,
+int run_vertex_formats(Renderer& renderer, const std::filesystem::path& assets, int frames,
                        VkExtent2D size, bool short_run = false);
 
 }  // namespace versor::bench
