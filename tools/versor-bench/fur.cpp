@@ -71,7 +71,7 @@ int run_fur(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D 
     // A frame without the fur, then ten steps and a frame with it drawn and cast, in turn: the
     // steps are timed on their own before the frame (Renderer::kSurfaceStepsSpan), the cast as
     // what it adds to the shadow pass.
-    std::vector<double> step, without, with_cast, cast;
+    std::vector<double> step, without, with_cast, cast, drawn;
     float time = 1.0f;
     for (int f = -1; f < frames; ++f) {
       renderer.options().surface_effects = false;
@@ -91,12 +91,15 @@ int run_fur(Renderer& renderer, const std::filesystem::path& assets, VkExtent2D 
       without.push_back(a);
       with_cast.push_back(c);
       cast.push_back(span_ms(t, "shadows") - shadows_alone);
+      // Drawing it: the frame with it over the frame before without it, less the cast. (The
+      // timestamp after its layer, inside the rendering, gave on lavapipe a small share of that.)
+      drawn.push_back(c - a - cast.back());
     }
     const double st = median(step), wo = median(without), wc = median(with_cast),
-                 wcast = median(cast);
+                 wcast = median(cast), wd = median(drawn);
     const double work = double(n.strands) * n.segments;
     std::printf("| %u | %u | %.2f | %.0f | %.2f | %.2f | %.2f | %.0f |\n", n.strands, n.segments,
-                st, work / st, wo, wc, wcast, work / std::max(wc - wcast - wo, 1e-3));
+                st, work / st, wo, wc, wcast, work / std::max(wd, 1e-3));
   }
   const std::filesystem::path man = assets / "CesiumMan/CesiumMan.glb";
   if (!short_run && std::filesystem::exists(man)) print_fur_on_skin(renderer, man, size, frames);
