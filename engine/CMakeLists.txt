@@ -114,6 +114,8 @@ set(VERSOR_RENDER_SOURCES
     render/points_lines_pass.cpp
     render/scene_passes.cpp
     render/render_targets.cpp
+    render/scene_geometry.cpp
+    render/frame_data_ring.cpp
     render/offscreen_renderer.cpp
     render/renderer.cpp)
 

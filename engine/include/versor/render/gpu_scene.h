@@ -1,6 +1,8 @@
-// A Scene on the device: meshes, textures and samplers (scene_textures.h), the node spatials and
-// materials (material_upload.h) as storage buffers, and the per-frame data (the view uniform,
-// view_uniforms.h, and the light list) in host-visible buffers.
+// A Scene on the device, made of parts with one job each: its geometry (scene_geometry.h),
+// textures and samplers (scene_textures.h), materials (material_upload.h), the environment, the
+// per-frame data ring (frame_data_ring.h: nodes, bones, the view, the lights), the shadow maps
+// (shadow_maps.h) and the draw batches culling reads (draw_batches.h). It writes each frame's
+// data from the scene (update_frame); the passes read it.
 #pragma once
 
 #include <map>
@@ -17,8 +19,10 @@
 #include "versor/gpu/texture.h"
 #include "versor/render/draw_batches.h"
 #include "versor/render/environment.h"
+#include "versor/render/frame_data_ring.h"
 #include "versor/render/gpu_mesh.h"
 #include "versor/render/render_paths.h"
+#include "versor/render/scene_geometry.h"
 #include "versor/render/scene_textures.h"
 #include "versor/render/shadow_maps.h"
 #include "versor/render/view_uniforms.h"
@@ -26,63 +30,6 @@
 #include "versor/scene/scene.h"
 
 namespace versor::render {
-
-struct GpuDraw {
-  uint32_t mesh;
-  shader::GpuDrawConstants constants;
-  bool double_sided;
-  int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
-  int32_t morphed = -1;  // index into GpuScene::morphed() when the instance's mesh has targets
-  bool blended = false;  // glTF alphaMode BLEND: drawn after the opaque scene, back to front
-  bool masked = false;   // alpha mask: the shadow pass cuts its shadow too
-  // Copies drawn by one instanced draw (EXT_mesh_gpu_instancing): their spatials are the nodes
-  // buffer's entries constants.node_index onwards, one per gl_InstanceIndex.
-  uint32_t instance_count = 1;
-};
-
-// A points or lines primitive on the GPU (Scene::points_and_lines, one draw each).
-struct GpuPointsOrLines {
-  PrimitiveKind kind;
-  gpu::Buffer positions;  // vec4
-  gpu::Buffer colors;     // vec4, white when the primitive has no COLOR_0
-  gpu::Buffer indices;    // uint32
-  uint32_t index_count = 0;
-  uint32_t instance_count = 1;
-  shader::GpuPointsConstants constants;  // node_index: its first slot in the nodes buffer
-};
-
-// A morphed instance's per-frame vertices, written by the morph pass: read by its draws, or by its
-// skinning in place of the mesh's buffers. Weights (GpuScene::morph_weights): its node's, per
-// frame.
-struct GpuMorphedInstance {
-  uint32_t mesh;
-  gpu::Buffer positions, frames;
-  gpu::Buffer normals, tangents;  // the reference pipeline's; empty until it draws (prepare)
-};
-
-// A skinned instance's per-frame vertices, written by the skinning pass and read by the draws in
-// place of the mesh's bind-pose buffers: the dual-quaternion outputs for the quaternion pipeline,
-// the linear-blend ones for the reference pipeline. Bones: the skin's, this frame.
-struct GpuSkinnedInstance {
-  uint32_t mesh;
-  uint32_t skin;
-  gpu::Buffer positions;      // vec4: world position, w handedness (dual quaternion)
-  gpu::Buffer frames;         // vec4: world-to-tangent quaternion (dual quaternion)
-  gpu::Buffer lbs_positions;  // vec4 (linear blend)
-  gpu::Buffer lbs_normals;    // vec4
-  gpu::Buffer lbs_tangents;   // vec4, w handedness
-  int32_t morphed = -1;       // its morphed vertices (GpuScene::morphed()) are the skinning's input
-};
-
-// One skin's bones for a frame: spatials (dual-quaternion pass) and matrices (linear blend).
-struct GpuSkinBones {
-  gpu::Buffer spatials;  // GpuSpatial[joints]
-  gpu::Buffer matrices;  // mat4[joints], made with GLM from the same spatials
-  uint32_t count = 0;
-};
-
-// The most sets of per-frame buffers a GpuScene keeps (GpuSceneOptions::frames_in_flight).
-inline constexpr uint32_t kMaxFramesInFlight = 4;
 
 struct GpuSceneOptions {
   // What the quaternion pipeline draws static meshes from: the compact stream (16 bytes per
@@ -95,17 +42,6 @@ struct GpuSceneOptions {
   // Sets of the data the CPU writes each frame (nodes, bones, morph weights, view, lights,
   // shadow views), so that the CPU can write frame N + 1 while the GPU still draws frame N.
   uint32_t frames_in_flight = 2;
-};
-
-// The buffers the CPU writes for one frame (GpuScene::update_frame), one set per frame in flight.
-struct GpuFrameData {
-  gpu::Buffer nodes;          // GpuSpatial per drawn copy
-  gpu::Buffer node_matrices;  // GpuNodeMatrices per drawn copy (the reference pipeline's)
-  std::vector<GpuSkinBones> skin_bones;
-  std::vector<gpu::Buffer> morph_weights;  // float per target, per morphed instance
-  gpu::Buffer view;
-  gpu::Buffer lights;
-  gpu::Buffer light_spheres;
 };
 
 class GpuScene {
@@ -134,8 +70,8 @@ class GpuScene {
   // n frames in flight, frame k - n (wait for its fence). A program that waits for each frame
   // before the next need not call it.
   void begin_frame();
-  uint32_t frames_in_flight() const { return uint32_t(frames_.size()); }
-  uint32_t frame_slot() const { return slot_; }
+  uint32_t frames_in_flight() const { return ring_->size(); }
+  uint32_t frame_slot() const { return ring_->slot(); }
 
   // Writes the scene's current pose (see pose_scene) into this frame's set of per-frame buffers:
   // the node spatials and matrices, the skins' bones and the morph weights. What a surface bake
@@ -157,14 +93,16 @@ class GpuScene {
   // Precondition: instance < draws().size(), distance finite.
   void reach_casters(uint32_t instance, float distance);
 
-  const std::vector<GpuMesh>& meshes() const { return meshes_; }
-  const std::vector<GpuDraw>& draws() const { return draws_; }
+  const std::vector<GpuMesh>& meshes() const { return geometry_.meshes; }
+  const std::vector<GpuDraw>& draws() const { return geometry_.draws; }
   // The blended draws (indices into draws()), farthest from the camera first, as of the last
   // update_frame: by the distance of each instance's bounds centre.
   const std::vector<uint32_t>& blended_order() const { return blended_order_; }
-  const std::vector<GpuSkinnedInstance>& skinned() const { return skinned_; }
-  const std::vector<GpuMorphedInstance>& morphed() const { return morphed_; }
-  const std::vector<GpuPointsOrLines>& points_and_lines() const { return points_and_lines_; }
+  const std::vector<GpuSkinnedInstance>& skinned() const { return geometry_.skinned; }
+  const std::vector<GpuMorphedInstance>& morphed() const { return geometry_.morphed; }
+  const std::vector<GpuPointsOrLines>& points_and_lines() const {
+    return geometry_.points_and_lines;
+  }
   // This frame's bones per skin and weights per morphed instance.
   const std::vector<GpuSkinBones>& skin_bones() const { return frame().skin_bones; }
   const gpu::Buffer& morph_weights(size_t morphed) const { return frame().morph_weights[morphed]; }
@@ -210,43 +148,34 @@ class GpuScene {
   // Distinct (specular strength, Phong exponent) pairs of the scene's materials; the deferred
   // passes refuse scenes with more than VERSOR_MAX_SHADING_SLOTS.
   size_t shading_pair_count() const { return shading_pair_count_; }
-  const std::string& name() const { return name_; }
+  const std::string& name() const { return geometry_.name; }
 
  private:
-  // Throws unless `scene` has the instances, skins and joints this GpuScene was made from.
-  void check_shape(const Scene& scene) const;
-  const GpuFrameData& frame() const { return frames_[slot_]; }
-
-  std::vector<GpuMesh> meshes_;
-  VertexFormat vertex_format_ = VertexFormat::compact;
-  std::vector<GpuDraw> draws_;
-  std::vector<vec3> mesh_centres_;  // bounds centres, for sorting the blended draws
-  std::vector<uint32_t> blended_order_;
-  std::vector<GpuSkinnedInstance> skinned_;
-  std::vector<GpuMorphedInstance> morphed_;
+  const GpuFrameData& frame() const { return ring_->current(); }
   // World bounds of what casts shadows this frame: every opaque instance's posed bounds.
   Bounds caster_bounds(const Scene& scene) const;
-  std::unique_ptr<ShadowMaps> shadows_;
-  std::vector<PoseBoundsBasis> mesh_bounds_;  // for fitting the shadow views to the casters
-  std::vector<float> caster_reach_;
-  std::unique_ptr<DrawBatches> batches_;
-  bool indirect_draws_ = false;  // the device can draw what culling keeps
-  bool culling_ = false;
-  Spatial camera_to_world_;
-  vec4 camera_projection_{0.0f};  // per instance, reach_casters' distance
-  std::vector<GpuPointsOrLines> points_and_lines_;
-  std::vector<uint32_t> skin_joint_counts_;
+
+  // The parts, each with one job.
+  SceneGeometry geometry_;  // meshes, draws, skinned and morphed outputs
   std::unique_ptr<SceneTextures> textures_;
-  std::shared_ptr<const Environment> environment_;
-  ViewOptions view_options_;
-  std::vector<GpuFrameData> frames_;
-  uint32_t slot_ = 0;
   gpu::Buffer materials_;
-  size_t lights_left_out_ = 0;
-  uint32_t light_count_ = 0;
   gpu::Buffer shading_slots_;
   size_t shading_pair_count_ = 0;
-  std::string name_;
+  std::shared_ptr<const Environment> environment_;
+  std::unique_ptr<FrameDataRing> ring_;   // what the CPU writes per frame
+  std::unique_ptr<ShadowMaps> shadows_;   // the atlas and this frame's shadow views
+  std::unique_ptr<DrawBatches> batches_;  // the opaque draws, grouped for culling
+  // What the last update_frame worked out.
+  VertexFormat vertex_format_ = VertexFormat::compact;
+  std::vector<uint32_t> blended_order_;
+  std::vector<float> caster_reach_;  // per instance, reach_casters' distance
+  bool indirect_draws_ = false;      // the device can draw what culling keeps
+  bool culling_ = false;
+  Spatial camera_to_world_;
+  vec4 camera_projection_{0.0f};
+  ViewOptions view_options_;
+  size_t lights_left_out_ = 0;
+  uint32_t light_count_ = 0;
 };
 
 }  // namespace versor::render
