@@ -38,6 +38,9 @@ set(VERSOR_SCENE_SOURCES
     scene/default_scene.cpp
     scene/gltf_accessors.cpp
     scene/gltf_import.cpp
+    scene/gltf_materials.cpp
+    scene/gltf_meshes.cpp
+    scene/gltf_nodes.cpp
     scene/gltf_loader.cpp
     scene/gltf_meshopt.cpp
     scene/gltf_draco.cpp
