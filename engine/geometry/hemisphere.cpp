@@ -122,44 +122,27 @@ std::vector<float> choose_signs(const Mesh& mesh) {
   return sign;
 }
 
-}  // namespace
-
-int negative_pairs(const Mesh& mesh, size_t t) {
-  const uint32_t* i = &mesh.indices[3 * t];
-  return int(negative(pair_dot(mesh, i[0], i[1]))) + int(negative(pair_dot(mesh, i[1], i[2]))) +
-         int(negative(pair_dot(mesh, i[2], i[0])));
-}
-
-size_t count_inconsistent_triangles(const Mesh& mesh) {
-  size_t count = 0;
-  for (size_t t = 0; t < mesh.triangle_count(); ++t) count += negative_pairs(mesh, t) > 0;
-  return count;
-}
-
-HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& options) {
-  HemisphereStats stats;
-  stats.vertices_before = mesh.vertex_count();
-  stats.faces_before = mesh.triangle_count();
-
-  // Triangles with two corners at one point cover no pixels; they would also list one geometric
-  // edge twice, which the edge splitting below must not see.
-  {
-    const std::vector<uint32_t> weld = weld_by_position(mesh);
-    std::vector<uint32_t> kept;
-    kept.reserve(mesh.indices.size());
-    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-      const uint32_t* i = &mesh.indices[3 * t];
-      if (weld[i[0]] == weld[i[1]] || weld[i[1]] == weld[i[2]] || weld[i[2]] == weld[i[0]]) {
-        ++stats.removed_degenerate_triangles;
-      } else {
-        kept.insert(kept.end(), i, i + 3);
-      }
+// Before step 1 (hemisphere.h): triangles with two corners at one point cover no pixels; they
+// would also list one geometric edge twice, which the edge splitting of step 3 must not see.
+void remove_degenerate_triangles(Mesh& mesh, HemisphereStats& stats) {
+  const std::vector<uint32_t> weld = weld_by_position(mesh);
+  std::vector<uint32_t> kept;
+  kept.reserve(mesh.indices.size());
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const uint32_t* i = &mesh.indices[3 * t];
+    if (weld[i[0]] == weld[i[1]] || weld[i[1]] == weld[i[2]] || weld[i[2]] == weld[i[0]]) {
+      ++stats.removed_degenerate_triangles;
+    } else {
+      kept.insert(kept.end(), i, i + 3);
     }
-    mesh.indices = std::move(kept);
-    if (mesh.indices.empty()) throw Error("mesh '" + mesh.name + "': every triangle is degenerate");
   }
+  mesh.indices = std::move(kept);
+  if (mesh.indices.empty()) throw Error("mesh '" + mesh.name + "': every triangle is degenerate");
+}
 
-  // Step 1: signs.
+// Step 1: the signs (chosen, or w >= 0), then the count of each triangle's negative pairs N that
+// Algorithm 2.2 starts from.
+void apply_signs(Mesh& mesh, const HemisphereOptions& options, HemisphereStats& stats) {
   const std::vector<float> sign =
       options.choose_signs ? choose_signs(mesh) : std::vector<float>(mesh.vertex_count(), 0.0f);
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
@@ -175,11 +158,17 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
     stats.mixed_handedness_triangles +=
         mesh.frames[i[1]].handedness != h || mesh.frames[i[2]].handedness != h;
   }
+}
 
-  // Step 2: clone the common vertex of two negative pairs (N == 2), or any vertex (N == 3).
+// Step 2, Algorithm 2.2's clones: N == 2: clone the common vertex of the two negative pairs,
+// N == 3: clone any vertex, each clone's quaternion negated. One clone per vertex, shared by every
+// triangle that needs it.
+struct NegatedClones {
+  Mesh& mesh;
   std::unordered_map<uint32_t, uint32_t> clone_of;
   std::unordered_map<uint32_t, uint32_t> original_of;  // clone -> the vertex it copies
-  const auto negated_clone = [&](uint32_t v) {
+
+  uint32_t negated_clone(uint32_t v) {
     auto [it, inserted] = clone_of.try_emplace(v, 0u);
     if (inserted) {
       it->second = append_vertex_copy(mesh, v);
@@ -187,9 +176,10 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
       mesh.frames[it->second].rotation = -mesh.frames[it->second].rotation;
     }
     return it->second;
-  };
+  }
+
   // Leaves triangle t with at most one negative pair (N == 2 -> 0, N == 3 -> 1).
-  const auto clone_away = [&](size_t t) {
+  void clone_away(size_t t) {
     uint32_t* i = &mesh.indices[3 * t];
     const int n = negative_pairs(mesh, t);
     if (n == 3) {
@@ -204,102 +194,151 @@ HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& 
         }
       }
     }
-  };
-  for (size_t t = 0; t < mesh.triangle_count(); ++t) clone_away(t);
+  }
+};
 
-  // Step 3: split the negative edge of each odd triangle, and the same edge in every triangle
-  // sharing it. Edges are keyed by welded position so that seams are split on both sides.
-  std::vector<uint32_t> weld = weld_by_position(mesh);
-  std::unordered_map<uint64_t, std::vector<uint32_t>> triangles_on_edge;
-  const auto edge_of = [&](uint32_t a, uint32_t b) { return pair_key(weld[a], weld[b]); };
-  const auto attach = [&](uint32_t t) {
-    const uint32_t* i = &mesh.indices[3 * t];
-    for (int k = 0; k < 3; ++k) triangles_on_edge[edge_of(i[k], i[(k + 1) % 3])].push_back(t);
-  };
-  const auto detach = [&](uint32_t t) {
-    const uint32_t* i = &mesh.indices[3 * t];
+// Step 3, Algorithm 2.2's N == 1: the negative edge of each odd triangle is split at its midpoint,
+// and so is the same edge in every triangle sharing it. Edges are keyed by welded position so
+// that seams are split on both sides.
+class EdgeSplits {
+ public:
+  EdgeSplits(Mesh& mesh, NegatedClones& clones)
+      : mesh_(mesh), clones_(clones), weld_(weld_by_position(mesh)) {
+    for (uint32_t t = 0; t < mesh_.triangle_count(); ++t) attach(t);
+  }
+
+  // Splits until no triangle has a negative pair left (stats.edge_splits counts the edges).
+  void split_odd_triangles(HemisphereStats& stats) {
+    std::vector<uint32_t> work;
+    for (uint32_t t = 0; t < mesh_.triangle_count(); ++t) {
+      if (negative_pairs(mesh_, t) == 1) work.push_back(t);
+    }
+    // Each split fixes at least one odd triangle, so more splits than odd triangles means the
+    // arithmetic went wrong; stop with an error instead of subdividing forever.
+    const size_t split_limit = 2 * stats.odd_triangles + 16;
+    while (!work.empty()) {
+      const uint32_t t = work.back();
+      work.pop_back();
+      if (negative_pairs(mesh_, t) != 1) continue;  // already fixed as a neighbour
+      if (stats.edge_splits++ > split_limit) {
+        throw Error("mesh '" + mesh_.name + "': hemisphere preprocessing did not converge");
+      }
+      const uint32_t* i = &mesh_.indices[3 * t];
+      int k = 0;
+      while (!negative(pair_dot(mesh_, i[k], i[(k + 1) % 3]))) ++k;
+      const uint64_t edge = edge_of(i[k], i[(k + 1) % 3]);
+      const std::vector<uint32_t> sharing = triangles_on_edge_[edge];
+      for (const uint32_t s : sharing) split(s, edge, work);
+    }
+  }
+
+ private:
+  uint64_t edge_of(uint32_t a, uint32_t b) const { return pair_key(weld_[a], weld_[b]); }
+  void attach(uint32_t t) {
+    const uint32_t* i = &mesh_.indices[3 * t];
+    for (int k = 0; k < 3; ++k) triangles_on_edge_[edge_of(i[k], i[(k + 1) % 3])].push_back(t);
+  }
+  void detach(uint32_t t) {
+    const uint32_t* i = &mesh_.indices[3 * t];
     for (int k = 0; k < 3; ++k) {
-      auto& list = triangles_on_edge[edge_of(i[k], i[(k + 1) % 3])];
+      auto& list = triangles_on_edge_[edge_of(i[k], i[(k + 1) % 3])];
       list.erase(std::find(list.begin(), list.end(), t));
     }
-  };
-  for (uint32_t t = 0; t < mesh.triangle_count(); ++t) attach(t);
+  }
 
-  std::unordered_map<uint64_t, uint32_t> midpoint_of;      // by vertex pair
-  std::unordered_map<uint64_t, uint32_t> welded_midpoint;  // by welded edge
-  std::vector<uint32_t> work;
-  for (uint32_t t = 0; t < mesh.triangle_count(); ++t) {
-    if (negative_pairs(mesh, t) == 1) work.push_back(t);
-  }
-  // Each split fixes at least one odd triangle, so more splits than odd triangles means the
-  // arithmetic went wrong; stop with an error instead of subdividing forever.
-  const size_t split_limit = 2 * stats.odd_triangles + 16;
-  while (!work.empty()) {
-    const uint32_t t = work.back();
-    work.pop_back();
-    if (negative_pairs(mesh, t) != 1) continue;  // already fixed as a neighbour
-    if (stats.edge_splits++ > split_limit) {
-      throw Error("mesh '" + mesh.name + "': hemisphere preprocessing did not converge");
+  // The midpoint of x and y (the ends of `edge` in a triangle whose third vertex is z), made once
+  // per vertex pair.
+  uint32_t midpoint(uint32_t x, uint32_t y, uint32_t z, uint64_t edge) {
+    auto [it, inserted] = midpoint_of_.try_emplace(pair_key(x, y), 0u);
+    if (!inserted) return it->second;
+    it->second = append_midpoint(mesh_, x, y);
+    const quat sum = mesh_.frames[x].rotation + mesh_.frames[y].rotation;
+    if (glm::length(sum) <= 1e-6f) {
+      // q_x == -q_y: take the direction of the third vertex made orthogonal to q_x.
+      const quat qx = mesh_.frames[x].rotation;
+      const quat qz = mesh_.frames[z].rotation;
+      const quat orthogonal = qz - glm::dot(qz, qx) * qx;
+      if (glm::length(orthogonal) <= 1e-6f) {
+        throw Error("mesh '" + mesh_.name +
+                    "': opposite quaternions on an edge with no way around");
+      }
+      mesh_.frames[it->second].rotation = glm::normalize(orthogonal);
     }
-    const uint32_t* i = &mesh.indices[3 * t];
-    int k = 0;
-    while (!negative(pair_dot(mesh, i[k], i[(k + 1) % 3]))) ++k;
-    const uint64_t edge = edge_of(i[k], i[(k + 1) % 3]);
-    const std::vector<uint32_t> sharing = triangles_on_edge[edge];
-    for (const uint32_t s : sharing) {
-      detach(s);
-      uint32_t* j = &mesh.indices[3 * s];
-      int e = 0;
-      while (edge_of(j[e], j[(e + 1) % 3]) != edge) ++e;
-      const uint32_t x = j[e], y = j[(e + 1) % 3], z = j[(e + 2) % 3];
-      auto [it, inserted] = midpoint_of.try_emplace(pair_key(x, y), 0u);
-      if (inserted) {
-        it->second = append_midpoint(mesh, x, y);
-        const quat sum = mesh.frames[x].rotation + mesh.frames[y].rotation;
-        if (glm::length(sum) <= 1e-6f) {
-          // q_x == -q_y: take the direction of the third vertex made orthogonal to q_x.
-          const quat qx = mesh.frames[x].rotation;
-          const quat qz = mesh.frames[z].rotation;
-          const quat orthogonal = qz - glm::dot(qz, qx) * qx;
-          if (glm::length(orthogonal) <= 1e-6f) {
-            throw Error("mesh '" + mesh.name +
-                        "': opposite quaternions on an edge with no way around");
-          }
-          mesh.frames[it->second].rotation = glm::normalize(orthogonal);
+    const auto w =
+        welded_midpoint_.try_emplace(edge, static_cast<uint32_t>(weld_.size())).first->second;
+    weld_.push_back(w);
+    return it->second;
+  }
+
+  // Splits triangle s at its `edge` into two; the halves still odd go on `work`.
+  void split(uint32_t s, uint64_t edge, std::vector<uint32_t>& work) {
+    detach(s);
+    uint32_t* j = &mesh_.indices[3 * s];
+    int e = 0;
+    while (edge_of(j[e], j[(e + 1) % 3]) != edge) ++e;
+    const uint32_t x = j[e], y = j[(e + 1) % 3], z = j[(e + 2) % 3];
+    const uint32_t m = midpoint(x, y, z, edge);
+    j = &mesh_.indices[3 * s];
+    j[0] = x, j[1] = m, j[2] = z;
+    mesh_.indices.insert(mesh_.indices.end(), {m, y, z});
+    const auto child = static_cast<uint32_t>(mesh_.triangle_count() - 1);
+    attach(s);
+    attach(child);
+    for (uint32_t c : {s, child}) {
+      // A neighbour whose own negative pair lies elsewhere can leave a child with two negative
+      // pairs (its midpoint differs from ours across a seam or a clone): clone those away too.
+      if (negative_pairs(mesh_, c) >= 2) {
+        detach(c);
+        clones_.clone_away(c);
+        while (weld_.size() < mesh_.vertex_count()) {
+          weld_.push_back(weld_[clones_.original_of.at(
+              static_cast<uint32_t>(weld_.size()))]);  // a clone sits where its original does
         }
-        const auto w =
-            welded_midpoint.try_emplace(edge, static_cast<uint32_t>(weld.size())).first->second;
-        weld.push_back(w);
+        attach(c);
       }
-      const uint32_t m = it->second;
-      j[0] = x, j[1] = m, j[2] = z;
-      mesh.indices.insert(mesh.indices.end(), {m, y, z});
-      const auto child = static_cast<uint32_t>(mesh.triangle_count() - 1);
-      attach(s);
-      attach(child);
-      for (uint32_t c : {s, child}) {
-        // A neighbour whose own negative pair lies elsewhere can leave a child with two negative
-        // pairs (its midpoint differs from ours across a seam or a clone): clone those away too.
-        if (negative_pairs(mesh, c) >= 2) {
-          detach(c);
-          clone_away(c);
-          while (weld.size() < mesh.vertex_count()) {
-            weld.push_back(weld[original_of.at(
-                static_cast<uint32_t>(weld.size()))]);  // a clone sits where its original does
-          }
-          attach(c);
-        }
-        if (negative_pairs(mesh, c) == 1) work.push_back(c);
-      }
+      if (negative_pairs(mesh_, c) == 1) work.push_back(c);
     }
   }
+
+  Mesh& mesh_;
+  NegatedClones& clones_;
+  std::vector<uint32_t> weld_;
+  std::unordered_map<uint64_t, std::vector<uint32_t>> triangles_on_edge_;
+  std::unordered_map<uint64_t, uint32_t> midpoint_of_;      // by vertex pair
+  std::unordered_map<uint64_t, uint32_t> welded_midpoint_;  // by welded edge
+};
+
+}  // namespace
+
+int negative_pairs(const Mesh& mesh, size_t t) {
+  const uint32_t* i = &mesh.indices[3 * t];
+  return int(negative(pair_dot(mesh, i[0], i[1]))) + int(negative(pair_dot(mesh, i[1], i[2]))) +
+         int(negative(pair_dot(mesh, i[2], i[0])));
+}
+
+size_t count_inconsistent_triangles(const Mesh& mesh) {
+  size_t count = 0;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) count += negative_pairs(mesh, t) > 0;
+  return count;
+}
+
+// Algorithm 2.2 with the steps of hemisphere.h.
+HemisphereStats make_hemisphere_consistent(Mesh& mesh, const HemisphereOptions& options) {
+  HemisphereStats stats;
+  stats.vertices_before = mesh.vertex_count();
+  stats.faces_before = mesh.triangle_count();
+  remove_degenerate_triangles(mesh, stats);
+  apply_signs(mesh, options, stats);
+  NegatedClones clones{mesh, {}, {}};
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) clones.clone_away(t);
+  EdgeSplits(mesh, clones).split_odd_triangles(stats);
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     if (negative_pairs(mesh, t) != 0) {
       throw Error("mesh '" + mesh.name + "': triangle " + std::to_string(t) +
                   " still has a negative pair after hemisphere preprocessing");
     }
   }
-  stats.cloned_vertices = clone_of.size();
+  stats.cloned_vertices = clones.clone_of.size();
   stats.vertices_after = mesh.vertex_count();
   stats.faces_after = mesh.triangle_count();
   return stats;
