@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "shared/panel.h"
-#include "versor/render/forward_pass.h"
+#include "versor/render/passes/forward_pass.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "versor/gpu/timestamps.h"
-#include "versor/render/render_paths.h"
-#include "versor/render/view_uniforms.h"
+#include "versor/render/frame/render_paths.h"
+#include "versor/render/resources/view_uniforms.h"
 #include "versor/scene/scene.h"
 
 // What the panel reports about the loaded model, gathered when it was loaded.

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "versor/render/scene_passes.h"
+#include "versor/render/frame/scene_passes.h"
 #include "versor/scene/scene.h"
 #include "viewer_panel.h"
 #include "viewer_script.h"

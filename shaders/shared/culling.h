@@ -4,7 +4,7 @@
 // that a view keeps. A kept candidate's command draws one instance whose first instance is its
 // node slot (the draws' push constants then name node 0), so that the vertex stage finds its
 // spatial at nodes[draw.node_index + gl_InstanceIndex] as in a direct draw. Host code:
-// engine/render/draw_batches.cpp, engine/render/culling_pass.cpp; the CPU form of the frustum test
+// engine/render/resources/draw_batches.cpp, engine/render/passes/culling_pass.cpp; the CPU form of the frustum test
 // is engine/scene/view_culling.cpp. The camera culls in two phases against occlusion too: what it
 // saw last frame is drawn first (early), the depth pyramid is built from that depth, and the rest
 // in view is tested against it (late) and drawn when it may show. A batch of a mesh with levels of

@@ -1,7 +1,7 @@
 // The bindings every mesh draw has, whichever tangent path draws it (the quaternion passes,
 // shared/forward.h, and the reference ones, shared/forward_tbn.h add their vertex buffers): the
 // view, the materials and their textures, the light list; and the draw's push constants. One
-// push-descriptor set, set 0; engine/render/draw_bindings.cpp fills it.
+// push-descriptor set, set 0; engine/render/passes/draw_bindings.cpp fills it.
 #ifndef VERSOR_SHARED_DRAW_H
 #define VERSOR_SHARED_DRAW_H
 

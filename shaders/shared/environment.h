@@ -1,5 +1,5 @@
 // The image-based light every PBR pass reads, and the compute passes that prefilter it when an
-// environment is loaded (engine/render/environment.cpp): an equirectangular radiance image (+y
+// environment is loaded (engine/render/resources/environment.cpp): an equirectangular radiance image (+y
 // up, u = 0.5 looking down -z), its diffuse irradiance as 9 spherical-harmonic coefficients, a
 // GGX-prefiltered mip chain for specular light, and the split-sum BRDF table.
 #ifndef VERSOR_SHARED_ENVIRONMENT_H

@@ -1,6 +1,6 @@
 // Fur grown from a baked surface (fur_step.comp.glsl, fur.vert/frag.glsl, fur_shadow.vert.glsl):
 // the strand and point layouts, the per-step and per-draw constants and the bindings. Host code:
-// engine/render/surface_fur.cpp, engine/render/fur_pass.cpp; the CPU twin:
+// engine/render/effects/surface_fur.cpp, engine/render/effects/fur_pass.cpp; the CPU twin:
 // engine/scene/fur_simulation.cpp.
 #ifndef VERSOR_SHARED_FUR_H
 #define VERSOR_SHARED_FUR_H

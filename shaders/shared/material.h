@@ -1,4 +1,4 @@
-// A material as every mesh pass reads it (engine/render/material_upload.cpp writes it from
+// A material as every mesh pass reads it (engine/render/resources/material_upload.cpp writes it from
 // versor::Material): glTF metallic-roughness factors and textures, the Phong terms of the
 // chapter's model, the procedural patterns of the built-in scenes, alpha, KHR_materials_anisotropy,
 // and per texture its KHR_texture_transform and UV set.

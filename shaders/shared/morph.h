@@ -1,4 +1,4 @@
-// Bindings and constants of the morph pass (morph.comp.glsl; host code engine/render/morph_pass.cpp
+// Bindings and constants of the morph pass (morph.comp.glsl; host code engine/render/passes/morph_pass.cpp
 // and gpu_scene.cpp). One dispatch per morphed instance, before skinning (glTF's order); the
 // outputs replace the mesh's vertex buffers in that instance's draws, or in its skinning.
 #ifndef VERSOR_SHARED_MORPH_H

@@ -1,6 +1,6 @@
 // GPU particles emitted from a baked surface (particles_emit.comp.glsl, particles_step.comp.glsl):
 // the particle layout, the emitter's per-step constants and the bindings. Host code:
-// engine/render/particle_pass.cpp; the CPU twin: engine/scene/particle_simulation.cpp.
+// engine/render/effects/particle_pass.cpp; the CPU twin: engine/scene/particle_simulation.cpp.
 #ifndef VERSOR_SHARED_PARTICLES_H
 #define VERSOR_SHARED_PARTICLES_H
 

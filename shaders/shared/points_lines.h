@@ -1,5 +1,5 @@
 // Bindings and push constants of the points-and-lines pass (points_lines.vert.glsl /
-// points_lines.frag.glsl; host code engine/render/points_lines_pass.cpp): glTF POINTS and LINES
+// points_lines.frag.glsl; host code engine/render/passes/points_lines_pass.cpp): glTF POINTS and LINES
 // primitives drawn unlit in their material's base colour times COLOR_0.
 #ifndef VERSOR_SHARED_POINTS_LINES_H
 #define VERSOR_SHARED_POINTS_LINES_H

@@ -2,7 +2,7 @@
 // to world) and the four projection numbers of project_view() (quat.glsl), no matrix. The views
 // of all shadowed lights share one depth atlas; each view owns a square tile of it. Planned on
 // the CPU each frame (engine/scene/shadow_views.cpp), rendered by the shadow pass
-// (engine/render/shadow_pass.cpp), looked up by shadows.glsl in every lit pass.
+// (engine/render/passes/shadow_pass.cpp), looked up by shadows.glsl in every lit pass.
 #ifndef VERSOR_SHARED_SHADOW_H
 #define VERSOR_SHARED_SHADOW_H
 

@@ -1,6 +1,6 @@
 // Bindings and constants of the compute skinning passes (skinning_dq.comp.glsl for the quaternion
 // pipeline, skinning_lbs.comp.glsl for the reference one) and their host code
-// (engine/render/skinning_pass.cpp, gpu_scene.cpp). One dispatch per skinned instance; the outputs
+// (engine/render/passes/skinning_pass.cpp, gpu_scene.cpp). One dispatch per skinned instance; the outputs
 // replace the bind-pose vertex buffers in that instance's draws.
 #ifndef VERSOR_SHARED_SKINNING_H
 #define VERSOR_SHARED_SKINNING_H

@@ -1,6 +1,6 @@
 // The surface bake (surface_bake.*.glsl: a mesh rasterized in UV space into textures of its
 // world-space position and orientation) and the pass that places oriented instances on a baked
-// surface (surface_frames.*.glsl). Host code: engine/render/surface_bake.cpp,
+// surface (surface_frames.*.glsl). Host code: engine/render/effects/surface_bake.cpp,
 // surface_frames_pass.cpp.
 #ifndef VERSOR_SHARED_SURFACE_BAKE_H
 #define VERSOR_SHARED_SURFACE_BAKE_H

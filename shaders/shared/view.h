@@ -2,7 +2,7 @@
 // numbers for the quaternion passes, matrices made by GLM for the reference ones), the lights,
 // the ambient and background colours, the target size and the shading model. One storage buffer
 // (a uniform block would make lavapipe compile a shader per draw for the branches that read it,
-// docs/robustness.md), written once per rendered frame by engine/render/view_uniforms.cpp.
+// docs/robustness.md), written once per rendered frame by engine/render/resources/view_uniforms.cpp.
 #ifndef VERSOR_SHARED_VIEW_H
 #define VERSOR_SHARED_VIEW_H
 

@@ -22,7 +22,7 @@
 #include "versor/math/perspective.h"
 #include "versor/math/quaternion_packing.h"
 #include "versor/math/tangent_frame.h"
-#include "versor/render/gpu_scene.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor {
 namespace {

@@ -18,7 +18,7 @@
 #include "image_metric.h"
 #include "pipelines.h"
 #include "sphere_scene.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"
 

@@ -13,8 +13,8 @@
 #include "sphere_scene.h"
 #include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
-#include "versor/render/environment.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/resources/environment.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/camera.h"
 
 namespace versor::render {

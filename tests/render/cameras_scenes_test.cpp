@@ -14,7 +14,7 @@
 #include "gpu_test.h"
 #include "pipelines.h"
 #include "versor/error.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/renderer.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"

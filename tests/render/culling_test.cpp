@@ -16,7 +16,7 @@
 #include "versor/geometry/bounding_sphere.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/grid_scene.h"

@@ -22,7 +22,7 @@
 #include "versor/error.h"
 #include "versor/geometry/hemisphere.h"
 #include "versor/gpu/image_file.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"

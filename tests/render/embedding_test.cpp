@@ -6,7 +6,7 @@
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "versor/error.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 
 namespace versor::render {

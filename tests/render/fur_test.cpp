@@ -19,9 +19,9 @@
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/fur_pass.h"
-#include "versor/render/offscreen_renderer.h"
-#include "versor/render/surface_fur.h"
+#include "versor/render/effects/fur_pass.h"
+#include "versor/render/frame/offscreen_renderer.h"
+#include "versor/render/effects/surface_fur.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 

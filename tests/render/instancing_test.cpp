@@ -10,7 +10,7 @@
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "pipelines.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"
 

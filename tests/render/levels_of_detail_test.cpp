@@ -14,7 +14,7 @@
 #include "image_metric.h"
 #include "versor/geometry/bounding_sphere.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/gltf_import.h"
 #include "versor/scene/levels_of_detail.h"
 

@@ -12,7 +12,7 @@
 #include "pipelines.h"
 #include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/camera.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"

@@ -1,7 +1,7 @@
 // The forward pass checked against oracles that need no golden image: an analytic Phong value,
 // and the mirror symmetry of a mirrored-UV sphere (which only holds when the handedness bit is
 // applied).
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 
 #include <gtest/gtest.h>
 

@@ -22,7 +22,7 @@
 #include "gltf_files.h"
 #include "gpu_test.h"
 #include "image_metric.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"
 

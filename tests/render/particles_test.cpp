@@ -18,9 +18,9 @@
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/offscreen_renderer.h"
-#include "versor/render/particle_pass.h"
-#include "versor/render/surface_particles.h"
+#include "versor/render/frame/offscreen_renderer.h"
+#include "versor/render/effects/particle_pass.h"
+#include "versor/render/effects/surface_particles.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 

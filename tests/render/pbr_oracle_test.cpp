@@ -18,8 +18,8 @@
 #include "shared/environment.h"
 #include "sphere_scene.h"
 #include "srgb.h"
-#include "versor/render/environment.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/resources/environment.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/camera.h"
 
 namespace versor::render {

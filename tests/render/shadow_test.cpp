@@ -20,7 +20,7 @@
 #include "versor/geometry/hemisphere.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/geometry/skinning.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 

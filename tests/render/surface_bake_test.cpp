@@ -13,7 +13,7 @@
 #include "versor/error.h"
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/mesh.h"
-#include "versor/render/surface_bake.h"
+#include "versor/render/effects/surface_bake.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
 #include "worst.h"

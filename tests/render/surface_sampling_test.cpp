@@ -19,9 +19,9 @@
 #include "versor/geometry/hemisphere.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/gpu_scene.h"
-#include "versor/render/surface_bake.h"
-#include "versor/render/surface_sampler.h"
+#include "versor/render/resources/gpu_scene.h"
+#include "versor/render/effects/surface_bake.h"
+#include "versor/render/effects/surface_sampler.h"
 
 namespace versor::render {
 namespace {

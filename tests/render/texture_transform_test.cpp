@@ -13,7 +13,7 @@
 #include "gpu_test.h"
 #include "texel_oracle.h"
 #include "uv_oracle.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"
 

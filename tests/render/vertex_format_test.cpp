@@ -12,7 +12,7 @@
 #include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"

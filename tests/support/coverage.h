@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "versor/gpu/image_file.h"
-#include "versor/render/gpu_scene.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::test {
 

@@ -4,7 +4,7 @@
 
 #include <utility>
 
-#include "versor/render/render_paths.h"
+#include "versor/render/frame/render_paths.h"
 
 namespace versor::test {
 

@@ -14,8 +14,8 @@
 #include "measurements.h"
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/gpu_scene.h"
-#include "versor/render/morph_pass.h"
+#include "versor/render/resources/gpu_scene.h"
+#include "versor/render/passes/morph_pass.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/gltf_import.h"
 

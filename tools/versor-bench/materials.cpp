@@ -7,8 +7,8 @@
 
 #include "measurements.h"
 #include "versor/error.h"
-#include "versor/render/environment.h"
-#include "versor/render/gbuffer.h"
+#include "versor/render/resources/environment.h"
+#include "versor/render/resources/gbuffer.h"
 
 namespace versor::bench {
 

@@ -7,9 +7,9 @@
 
 #include "measurements.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/skinning_pass.h"
-#include "versor/render/surface_bake.h"
-#include "versor/render/surface_particles.h"
+#include "versor/render/passes/skinning_pass.h"
+#include "versor/render/effects/surface_bake.h"
+#include "versor/render/effects/surface_particles.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"

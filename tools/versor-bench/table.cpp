@@ -21,8 +21,8 @@
 #include "versor/math/quaternion.h"
 #include "versor/math/spatial.h"
 #include "versor/math/tangent_frame.h"
-#include "versor/render/gbuffer.h"
-#include "versor/render/gpu_scene.h"
+#include "versor/render/resources/gbuffer.h"
+#include "versor/render/resources/gpu_scene.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 

@@ -5,7 +5,7 @@
 #include "versor/error.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/image_file.h"
-#include "versor/render/offscreen_renderer.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/default_scene.h"
 #include "versor/version.h"
 

@@ -1,0 +1,35 @@
+// glTF alphaMode BLEND: the blended draws, after the opaque scene (and, on the deferred path,
+// after its lighting), drawn back to front (GpuScene::blended_order) with the depth test against
+// the opaque depth and without depth writes, each blended over what is behind it. A double-sided
+// blended surface is drawn twice, its back faces first, so that its near side covers its far
+// side. Lit per fragment over the whole light list (the many-lights forward shaders).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "versor/gpu/pipeline.h"
+#include "versor/gpu/shader.h"
+#include "versor/render/resources/gpu_scene.h"
+#include "versor/render/frame/render_paths.h"
+#include "versor/render/passes/shadowed_pipeline.h"
+
+namespace versor::render {
+
+class BlendPass {
+ public:
+  BlendPass(gpu::Context& context, VkFormat color_format, VkFormat depth_format);
+
+  // Inside dynamic rendering on the colour target and the opaque scene's depth target.
+  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
+              TangentPath kind) const;
+
+ private:
+  gpu::Context& context_;
+  gpu::ShaderModule quat_vertex_, quat_fragment_;
+  gpu::ShaderModule tbn_vertex_, tbn_fragment_;
+  gpu::PipelineLayout quat_layout_, tbn_layout_;
+  ShadowedPipeline quat_front_, quat_back_;  // front faces (back culled), back faces (front culled)
+  ShadowedPipeline tbn_front_, tbn_back_;
+};
+
+}  // namespace versor::render

@@ -1,0 +1,76 @@
+#include "versor/render/effects/fur_pass.h"
+
+#include "shared/fur.h"
+#include "shared/shadow.h"
+#include "versor/render/passes/draw_bindings.h"
+#include "versor/render/passes/forward_pass.h"
+
+namespace versor::render {
+
+namespace {
+
+constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+gpu::GraphicsPipelineDesc fur_shadow_desc(const gpu::ShaderModule& vertex) {
+  gpu::GraphicsPipelineDesc d;
+  d.vertex = &vertex;
+  d.depth_format = ShadowMaps::kFormat;
+  d.cull_mode = VK_CULL_MODE_NONE;
+  // As the shadow pass biases its casters (reverse-Z: away from the light is negative).
+  d.depth_bias_constant = -1.0f;
+  d.depth_bias_slope = -1.0f;
+  d.name = "fur shadow casters";
+  return d;
+}
+
+}  // namespace
+
+FurPass::FurPass(gpu::Context& context, VkFormat color_format)
+    : context_(context),
+      vertex_(context, "fur.vert"),
+      fragment_(context, "fur.frag"),
+      shadow_vertex_(context, "fur_shadow.vert"),
+      layout_(context,
+              {{VERSOR_FUR_DRAW_BINDING_POINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                VK_SHADER_STAGE_VERTEX_BIT},
+               {VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages},
+               {VERSOR_SHADOW_BINDING_ATLAS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                VK_SHADER_STAGE_FRAGMENT_BIT},
+               {VERSOR_SHADOW_BINDING_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages}},
+              sizeof(shader::GpuFurDraw), kStages),
+      pipeline_(context, layout_, overlay_pipeline_desc(vertex_, fragment_, color_format, "fur")),
+      shadow_(context, layout_, fur_shadow_desc(shadow_vertex_)) {}
+
+void FurPass::push(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,
+                   const FurLook& look, uint32_t view, bool shadow_pass) const {
+  gpu::DescriptorPush push;
+  push.buffer(VERSOR_FUR_DRAW_BINDING_POINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+              fur.points().handle())
+      .buffer(VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+              scene.view().handle());
+  // While the shadow pass renders the atlas, a stand-in sits at its binding.
+  push_shadows(push, scene.shadows(), shadow_pass);
+  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+  const FurSettings& s = fur.settings();
+  const shader::GpuFurDraw constants{
+      vec4(look.root_color, look.width), vec4(look.tip_color, look.shininess),
+      glm::uvec4(s.strands, s.segments, view, 0u), vec4(look.specular, look.tip_width, 0.0f, 0.0f)};
+  vkCmdPushConstants(cmd, layout_.handle(), kStages, 0, sizeof(constants), &constants);
+}
+
+void FurPass::record(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,
+                     const FurLook& look, VkExtent2D extent) const {
+  set_viewport(cmd, extent);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  push(cmd, scene, fur, look, 0, false);
+  vkCmdDraw(cmd, 6 * fur.settings().segments, fur.settings().strands, 0, 0);
+}
+
+void FurPass::record_shadow(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,
+                            const FurLook& look, uint32_t view) const {
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadow_.handle());
+  push(cmd, scene, fur, look, view, true);
+  vkCmdDraw(cmd, 6 * fur.settings().segments, fur.settings().strands, 0, 0);
+}
+
+}  // namespace versor::render

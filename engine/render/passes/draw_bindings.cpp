@@ -1,0 +1,216 @@
+#include "versor/render/passes/draw_bindings.h"
+
+#include <array>
+#include <span>
+
+#include "shared/compact_vertex.h"
+#include "shared/environment.h"
+#include "shared/forward.h"
+#include "shared/forward_tbn.h"
+#include "shared/shadow.h"
+#include "versor/error.h"
+#include "versor/render/passes/forward_pass.h"
+
+namespace versor::render {
+
+namespace {
+
+constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
+constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+
+// TEXCOORD_n's binding by set number n: the quaternion path's float stream (shared/forward.h),
+// its compact stream (TEXCOORD_1 onwards, TEXCOORD_0 being in the compact vertex) and the
+// reference pipeline's (shared/forward_tbn.h).
+constexpr std::array<uint32_t, kUvSetCount> kQuatUvBindings{
+    VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1, VERSOR_FORWARD_BINDING_UVS2,
+    VERSOR_FORWARD_BINDING_UVS3};
+constexpr std::array<uint32_t, kUvSetCount - 1> kCompactUvBindings{
+    VERSOR_FORWARD_BINDING_COMPACT_UVS1, VERSOR_FORWARD_BINDING_COMPACT_UVS2,
+    VERSOR_FORWARD_BINDING_COMPACT_UVS3};
+constexpr std::array<uint32_t, kUvSetCount> kTbnUvBindings{
+    VERSOR_TBN_BINDING_UVS, VERSOR_TBN_BINDING_UVS1, VERSOR_TBN_BINDING_UVS2,
+    VERSOR_TBN_BINDING_UVS3};
+
+}  // namespace
+
+namespace {
+
+// The bindings every draw has (shared/draw.h), then the tangent path's vertex buffers: `fixed`
+// and those of each UV set.
+std::vector<gpu::DescriptorBinding> draw_bindings(
+    std::initializer_list<uint32_t> fixed,
+    std::initializer_list<std::span<const uint32_t>> uv_bindings) {
+  std::vector<gpu::DescriptorBinding> bindings{
+      {VERSOR_DRAW_BINDING_VIEW, kStorage, kVertex | kFragment},
+      {VERSOR_DRAW_BINDING_MATERIALS, kStorage, kFragment},
+      {VERSOR_DRAW_BINDING_LIGHTS, kUniform, kFragment}};
+  for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
+    bindings.push_back({VERSOR_DRAW_BINDING_TEXTURES + t, kSampled, kFragment});
+  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, kFragment});
+  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kFragment});
+  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kFragment});
+  bindings.push_back({VERSOR_SHADOW_BINDING_ATLAS, kSampled, kFragment});
+  bindings.push_back({VERSOR_SHADOW_BINDING_VIEWS, kStorage, kVertex | kFragment});
+  for (uint32_t binding : fixed) bindings.push_back({binding, kStorage, kVertex});
+  for (std::span<const uint32_t> sets : uv_bindings)
+    for (uint32_t binding : sets) bindings.push_back({binding, kStorage, kVertex});
+  return bindings;
+}
+
+void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
+                      const GpuMaterialTextures& textures, bool shadow_pass) {
+  push.buffer(VERSOR_DRAW_BINDING_VIEW, kStorage, scene.view().handle())
+      .buffer(VERSOR_DRAW_BINDING_MATERIALS, kStorage, scene.materials().handle())
+      .buffer(VERSOR_DRAW_BINDING_LIGHTS, kUniform, scene.lights().handle());
+  for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
+    push.image(VERSOR_DRAW_BINDING_TEXTURES + t, textures[t].view, textures[t].sampler);
+  push_environment(push, scene.environment());
+  push_shadows(push, scene.shadows(), shadow_pass);
+}
+
+}  // namespace
+
+void set_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
+  const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void push_shadows(gpu::DescriptorPush& push, const ShadowMaps& shadows, bool stand_in) {
+  push.image(VERSOR_SHADOW_BINDING_ATLAS,
+             stand_in ? shadows.stand_in().view() : shadows.lookup_view(), shadows.sampler())
+      .buffer(VERSOR_SHADOW_BINDING_VIEWS, kStorage, shadows.views().handle());
+}
+
+void push_environment(gpu::DescriptorPush& push, const Environment& environment) {
+  push.buffer(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, environment.irradiance().handle())
+      .image(VERSOR_ENVIRONMENT_BINDING_SPECULAR, environment.specular().view(),
+             environment.specular_sampler())
+      .image(VERSOR_ENVIRONMENT_BINDING_BRDF, environment.brdf_table().view(),
+             environment.table_sampler());
+}
+
+gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
+  return gpu::PipelineLayout(
+      context,
+      draw_bindings({VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
+                     VERSOR_FORWARD_BINDING_NODES, VERSOR_FORWARD_BINDING_COLORS,
+                     VERSOR_FORWARD_BINDING_COMPACT, VERSOR_FORWARD_BINDING_COMPACT_RANGES},
+                    {kQuatUvBindings, kCompactUvBindings}),
+      push_constant_size, kVertex | kFragment);
+}
+
+gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
+  return gpu::PipelineLayout(context,
+                             draw_bindings({VERSOR_TBN_BINDING_POSITIONS,
+                                            VERSOR_TBN_BINDING_NORMALS, VERSOR_TBN_BINDING_TANGENTS,
+                                            VERSOR_TBN_BINDING_NODES, VERSOR_TBN_BINDING_COLORS},
+                                           {kTbnUvBindings}),
+                             sizeof(shader::GpuDrawConstants), kVertex | kFragment);
+}
+
+gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
+                                          const GpuMaterialTextures& textures, bool shadow_pass) {
+  const GpuMesh& mesh = scene.meshes()[draw.mesh];
+  const GpuSkinnedInstance* skinned =
+      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
+  const GpuMorphedInstance* morphed =
+      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
+  // Every binding needs a buffer; those the draw's streams leave unread get a stand-in.
+  const gpu::Buffer& stand_in =
+      mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
+  const auto or_compact = [&](const gpu::Buffer& b) {
+    return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
+  };
+  gpu::DescriptorPush push;
+  push_draw_inputs(push, scene, textures, shadow_pass);
+  push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage,
+              or_compact(skinned   ? skinned->positions
+                         : morphed ? morphed->positions
+                                   : mesh.positions))
+      .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage,
+              or_compact(skinned   ? skinned->frames
+                         : morphed ? morphed->frames
+                                   : mesh.frames))
+      .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
+      .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, or_compact(mesh.colors))
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, or_compact(mesh.compact))
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle());
+  for (size_t set = 0; set < kUvSetCount; ++set)
+    push.buffer(kQuatUvBindings[set], kStorage, or_compact(mesh.uv_sets[set]));
+  for (size_t set = 1; set < kUvSetCount; ++set)
+    push.buffer(kCompactUvBindings[set - 1], kStorage, or_compact(mesh.compact_uvs[set - 1]));
+  return push;
+}
+
+gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
+                                         const GpuMaterialTextures& textures, bool shadow_pass) {
+  const GpuMesh& mesh = scene.meshes()[draw.mesh];
+  if (!mesh.streams.float_vertices || !mesh.streams.reference)
+    throw Error("scene '" + scene.name() +
+                "': the reference pipeline draws before its streams are uploaded "
+                "(GpuScene::prepare(TangentPath::tbn) first)");
+  const GpuSkinnedInstance* skinned =
+      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
+  const GpuMorphedInstance* morphed =
+      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
+  gpu::DescriptorPush push;
+  push_draw_inputs(push, scene, textures, shadow_pass);
+  push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage,
+              (skinned   ? skinned->lbs_positions
+               : morphed ? morphed->positions
+                         : mesh.positions)
+                  .handle())
+      .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage,
+              (skinned   ? skinned->lbs_normals
+               : morphed ? morphed->normals
+                         : mesh.normals)
+                  .handle())
+      .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage,
+              (skinned   ? skinned->lbs_tangents
+               : morphed ? morphed->tangents
+                         : mesh.tangents)
+                  .handle())
+      .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())
+      .buffer(VERSOR_TBN_BINDING_COLORS, kStorage, mesh.colors.handle());
+  for (size_t set = 0; set < kUvSetCount; ++set)
+    push.buffer(kTbnUvBindings[set], kStorage, mesh.uv_sets[set].handle());
+  return push;
+}
+
+gpu::GraphicsPipelineDesc mesh_pipeline_desc(const gpu::ShaderModule& vertex,
+                                             const gpu::ShaderModule& fragment,
+                                             std::vector<VkFormat> color_formats,
+                                             VkFormat depth_format, bool double_sided,
+                                             const std::string& name) {
+  gpu::GraphicsPipelineDesc desc;
+  desc.vertex = &vertex;
+  desc.fragment = &fragment;
+  desc.color_formats = std::move(color_formats);
+  desc.depth_format = depth_format;
+  desc.cull_mode = double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+  desc.front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  desc.depth_compare = VK_COMPARE_OP_GREATER;  // reverse-Z
+  desc.name = double_sided ? name + " (double-sided)" : name;
+  return desc;
+}
+
+gpu::GraphicsPipelineDesc overlay_pipeline_desc(const gpu::ShaderModule& vertex,
+                                                const gpu::ShaderModule& fragment,
+                                                VkFormat color_format, const std::string& name) {
+  gpu::GraphicsPipelineDesc d;
+  d.vertex = &vertex;
+  d.fragment = &fragment;
+  d.color_formats = {color_format};
+  d.depth_format = ForwardPass::kDepthFormat;
+  d.cull_mode = VK_CULL_MODE_NONE;
+  d.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
+  d.name = name;
+  return d;
+}
+
+}  // namespace versor::render

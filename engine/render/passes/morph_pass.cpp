@@ -1,0 +1,86 @@
+#include "versor/render/passes/morph_pass.h"
+
+#include "shared/morph.h"
+#include "versor/error.h"
+#include "versor/gpu/commands.h"
+
+namespace versor::render {
+
+namespace {
+
+constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkPipelineStageFlags2 kReaders =
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+
+}  // namespace
+
+MorphPass::MorphPass(gpu::Context& context)
+    : context_(context),
+      shader_(context, "morph.comp"),
+      layout_(context,
+              {{VERSOR_MORPH_BINDING_POSITIONS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_FRAMES, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_NORMALS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_TANGENTS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_DELTAS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_WEIGHTS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_OUT_POSITIONS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_OUT_FRAMES, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_OUT_NORMALS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_OUT_TANGENTS, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_COMPACT, kStorage, kCompute},
+               {VERSOR_MORPH_BINDING_COMPACT_RANGES, kStorage, kCompute}},
+              sizeof(shader::GpuMorphConstants), kCompute),
+      pipeline_(context, layout_, shader_, "morph targets") {}
+
+void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
+  if (scene.morphed().empty()) return;
+  // The previous frame's draws and skinning read the buffers this pass overwrites.
+  gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_NONE);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
+  for (size_t k = 0; k < scene.morphed().size(); ++k) {
+    const GpuMorphedInstance& m = scene.morphed()[k];
+    const GpuMesh& mesh = scene.meshes()[m.mesh];
+    const bool compact = mesh.compact.handle() != VK_NULL_HANDLE;
+    const bool reference = mesh.normals.handle() != VK_NULL_HANDLE;
+    if (reference && m.normals.handle() == VK_NULL_HANDLE)
+      throw Error("scene '" + scene.name() + "': a morphed mesh has reference streams but its " +
+                  "instance has no morphed ones (GpuScene::prepare makes both)");
+    // Bindings the shader leaves alone this time get a buffer that is there: an input the deltas
+    // (read anyway), an output this dispatch's own positions (written anyway).
+    const auto either = [&](const gpu::Buffer& b) {
+      return b.handle() != VK_NULL_HANDLE ? b.handle() : mesh.morph_deltas.handle();
+    };
+    const auto or_output = [&](const gpu::Buffer& b) {
+      return b.handle() != VK_NULL_HANDLE ? b.handle() : m.positions.handle();
+    };
+    gpu::DescriptorPush push;
+    push.buffer(VERSOR_MORPH_BINDING_POSITIONS, kStorage, either(mesh.positions))
+        .buffer(VERSOR_MORPH_BINDING_FRAMES, kStorage, either(mesh.frames))
+        .buffer(VERSOR_MORPH_BINDING_NORMALS, kStorage, either(mesh.normals))
+        .buffer(VERSOR_MORPH_BINDING_TANGENTS, kStorage, either(mesh.tangents))
+        .buffer(VERSOR_MORPH_BINDING_DELTAS, kStorage, mesh.morph_deltas.handle())
+        .buffer(VERSOR_MORPH_BINDING_WEIGHTS, kStorage, scene.morph_weights(k).handle())
+        .buffer(VERSOR_MORPH_BINDING_OUT_POSITIONS, kStorage, m.positions.handle())
+        .buffer(VERSOR_MORPH_BINDING_OUT_FRAMES, kStorage, m.frames.handle())
+        .buffer(VERSOR_MORPH_BINDING_OUT_NORMALS, kStorage, or_output(m.normals))
+        .buffer(VERSOR_MORPH_BINDING_OUT_TANGENTS, kStorage, or_output(m.tangents))
+        .buffer(VERSOR_MORPH_BINDING_COMPACT, kStorage, either(mesh.compact))
+        .buffer(VERSOR_MORPH_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle());
+    push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+    const uint32_t inputs =
+        (compact ? VERSOR_MORPH_COMPACT_BASE : 0u) | (reference ? VERSOR_MORPH_REFERENCE : 0u);
+    const shader::GpuMorphConstants constants{mesh.vertex_count, mesh.target_count, inputs, 0};
+    vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
+    vkCmdDispatch(
+        cmd, (mesh.vertex_count + VERSOR_MORPH_WORKGROUP_SIZE - 1) / VERSOR_MORPH_WORKGROUP_SIZE, 1,
+        1);
+  }
+  gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
+}  // namespace versor::render

@@ -1,0 +1,108 @@
+#include "versor/render/passes/skinning_pass.h"
+
+#include "shared/skinning.h"
+#include "versor/error.h"
+#include "versor/gpu/commands.h"
+
+namespace versor::render {
+
+namespace {
+
+constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkPipelineStageFlags2 kReaders =
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+
+}  // namespace
+
+SkinningPass::SkinningPass(gpu::Context& context)
+    : context_(context),
+      dq_shader_(context, "skinning_dq.comp"),
+      lbs_shader_(context, "skinning_lbs.comp"),
+      layout_(context,
+              {{VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_JOINTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_WEIGHTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_BONES, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT_RANGES, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, kCompute},
+               {VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, kCompute}},
+              sizeof(shader::GpuSkinConstants), kCompute),
+      dq_(context, layout_, dq_shader_, "dual-quaternion skinning"),
+      lbs_(context, layout_, lbs_shader_, "linear blend skinning") {}
+
+void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const {
+  if (scene.skinned().empty()) return;
+  // The previous frame's draws (and bakes) read the buffers this pass overwrites.
+  gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_NONE);
+  const bool dq = kind == TangentPath::quat;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (dq ? dq_ : lbs_).handle());
+  for (const GpuSkinnedInstance& s : scene.skinned()) {
+    const GpuMesh& mesh = scene.meshes()[s.mesh];
+    if (!dq && !mesh.streams.reference)
+      throw Error("scene '" + scene.name() +
+                  "': linear-blend skinning before the reference streams are uploaded "
+                  "(GpuScene::prepare(TangentPath::tbn) first)");
+    const GpuSkinBones& bones = scene.skin_bones()[s.skin];
+    // glTF morphs first, then skins: a morphed instance's skinning starts from its morphed
+    // vertices.
+    const GpuMorphedInstance* m = s.morphed >= 0 ? &scene.morphed()[size_t(s.morphed)] : nullptr;
+    // The dual-quaternion pass reads the compact stream and influences where the mesh has them
+    // (a morphed instance's bind pose is the morph pass's float output); linear blending reads
+    // float. Bindings a pass leaves unread get any valid buffer.
+    const bool compact_vertices = dq && !m && mesh.compact.handle() != VK_NULL_HANDLE;
+    const bool compact_influences = dq && mesh.compact_weights.handle() != VK_NULL_HANDLE;
+    const gpu::Buffer& stand_in =
+        mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
+    const auto either = [&](const gpu::Buffer& b) {
+      return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
+    };
+    gpu::DescriptorPush push;
+    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage,
+                either(m ? m->positions : mesh.positions))
+        .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage,
+                either(dq ? (m ? m->frames : mesh.frames) : (m ? m->normals : mesh.normals)))
+        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage,
+                either(m    ? m->tangents
+                       : dq ? mesh.frames
+                            : mesh.tangents))
+        .buffer(VERSOR_SKIN_BINDING_JOINTS, kStorage, either(mesh.joints))
+        .buffer(VERSOR_SKIN_BINDING_WEIGHTS, kStorage, either(mesh.weights))
+        .buffer(VERSOR_SKIN_BINDING_BONES, kStorage,
+                (dq ? bones.spatials : bones.matrices).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage,
+                (dq ? s.positions : s.lbs_positions).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, (dq ? s.frames : s.lbs_normals).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, s.lbs_tangents.handle())
+        .buffer(VERSOR_SKIN_BINDING_COMPACT, kStorage, either(mesh.compact))
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, kStorage,
+                mesh.compact_ranges.handle())
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, either(mesh.compact_joints))
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, either(mesh.compact_weights));
+    push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+    // A mesh without JOINTS_1 has zero weights there: not reading them saves a third of the
+    // pass's memory reads on lavapipe.
+    const uint32_t compact_inputs =
+        (compact_vertices ? VERSOR_SKIN_COMPACT_VERTICES : 0u) |
+        (compact_influences ? VERSOR_SKIN_COMPACT_INFLUENCES : 0u) |
+        (compact_influences && mesh.wide_joints ? VERSOR_SKIN_WIDE_JOINTS : 0u);
+    const shader::GpuSkinConstants constants{mesh.vertex_count, mesh.influence_sets, compact_inputs,
+                                             0};
+    vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
+    vkCmdDispatch(cmd,
+                  (mesh.vertex_count + VERSOR_SKIN_WORKGROUP_SIZE - 1) / VERSOR_SKIN_WORKGROUP_SIZE,
+                  1, 1);
+  }
+  gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
+}  // namespace versor::render

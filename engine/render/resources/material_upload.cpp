@@ -1,0 +1,68 @@
+#include "versor/render/resources/material_upload.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "shared/deferred.h"
+
+namespace versor::render {
+
+namespace {
+
+shader::GpuTextureTransform to_gpu(const TextureRef& ref) {
+  const TextureTransform& t = ref.transform;
+  return shader::GpuTextureTransform{
+      vec4(t.offset, t.scale),
+      vec4(std::cos(t.rotation), std::sin(t.rotation), float(ref.uv_set), 0.0f)};
+}
+
+uint32_t alpha_mode(AlphaMode mode) {
+  switch (mode) {
+    case AlphaMode::mask:
+      return VERSOR_ALPHA_MASK;
+    case AlphaMode::blend:
+      return VERSOR_ALPHA_BLEND;
+    default:
+      return VERSOR_ALPHA_OPAQUE;
+  }
+}
+
+}  // namespace
+
+shader::GpuMaterial to_gpu(const Material& m) {
+  shader::GpuMaterial g{};
+  g.base_color = vec4(m.base_color, m.opacity);
+  g.emissive = vec4(m.emissive, m.alpha_cutoff);
+  g.surface = vec4(m.metallic, m.roughness, m.occlusion_strength, m.normal_scale);
+  g.phong = vec4(m.specular, m.shininess, m.normal_strength, 0.0f);
+  const float pattern =
+      m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
+  g.pattern = vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f);
+  const auto refs = textures_of(m);  // in VERSOR_TEXTURE_* order
+  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_ANISOTROPY == 5);
+  uint32_t present = 0;
+  for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t) {
+    if (refs[t].ref->texture >= 0) present |= 1u << t;
+    g.textures[t] = to_gpu(*refs[t].ref);
+  }
+  g.flags = glm::uvec4(present, alpha_mode(m.alpha_mode), 0, 0);
+  g.anisotropy = vec4(std::clamp(m.anisotropy_strength, 0.0f, 1.0f),
+                      std::cos(m.anisotropy_rotation), std::sin(m.anisotropy_rotation), 0.0f);
+  return g;
+}
+
+MaterialTable material_table(const Scene& scene) {
+  MaterialTable table;
+  std::map<std::pair<float, float>, uint32_t> slots;
+  for (const Material& m : scene.materials) {
+    auto [it, inserted] = slots.try_emplace({m.specular, m.shininess}, uint32_t(slots.size()));
+    if (inserted) table.shading_slots.emplace_back(m.specular, m.shininess, 0.0f, 0.0f);
+    table.materials.push_back(to_gpu(m));
+    table.materials.back().phong.w =
+        float(std::min<uint32_t>(it->second, VERSOR_MAX_SHADING_SLOTS - 1));
+  }
+  return table;
+}
+
+}  // namespace versor::render

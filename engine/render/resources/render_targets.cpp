@@ -1,0 +1,35 @@
+#include "versor/render/resources/render_targets.h"
+
+#include "versor/error.h"
+
+namespace versor::render {
+
+namespace {
+
+gpu::ImageDesc depth_desc(VkExtent2D extent) {
+  if (extent.width == 0 || extent.height == 0)
+    throw Error("a frame of " + std::to_string(extent.width) + " x " +
+                std::to_string(extent.height) + " pixels has nothing to draw into");
+  return gpu::ImageDesc{extent,
+                        ScenePasses::kDepthFormat,
+                        GBuffer::kDepthUsage,
+                        VK_IMAGE_ASPECT_DEPTH_BIT,
+                        VK_SAMPLE_COUNT_1_BIT,
+                        "frame depth"};
+}
+
+}  // namespace
+
+RenderTargets::RenderTargets(gpu::Context& context, VkExtent2D extent)
+    : extent_(extent),
+      depth_(context, depth_desc(extent)),
+      gbuffer_(context, extent),
+      pyramid_(context, extent) {}
+
+FrameTargets RenderTargets::frame(VkImage color_image, VkImageView color,
+                                  VkImageLayout final_layout) const {
+  return FrameTargets{color_image,   color,   final_layout, depth_.handle(),
+                      depth_.view(), extent_, &gbuffer_,    &pyramid_};
+}
+
+}  // namespace versor::render
