@@ -87,13 +87,13 @@ void check_sizes(const VertexStreams& s) {
 
 }  // namespace
 
-const char* frame_source_name(FrameSource source) {
+const char* tangent_source_name(TangentSource source) {
   switch (source) {
-    case FrameSource::supplied_tangents:
+    case TangentSource::supplied_tangents:
       return "supplied tangents";
-    case FrameSource::generated_tangents:
+    case TangentSource::generated_tangents:
       return "generated tangents";
-    case FrameSource::normal_only:
+    case TangentSource::normal_only:
       return "normal only";
   }
   return "?";
@@ -127,7 +127,7 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   std::vector<vec4> reference_tangents;
   if (!s.tangents.empty()) {
     reference_tangents = s.tangents;
-    report.source = FrameSource::supplied_tangents;
+    report.source = TangentSource::supplied_tangents;
     for (size_t v = 0; v < s.positions.size(); ++v) {
       const vec4 t = s.tangents[v];
       if (!std::isfinite(t.w) || t.w == 0.0f) {
@@ -153,7 +153,7 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
       frames.push_back(frame);
     }
   } else if (!tangent_uvs.empty()) {
-    report.source = FrameSource::generated_tangents;
+    report.source = TangentSource::generated_tangents;
     const std::vector<vec2> uvs = tangent_uvs;
     const GeneratedTangents generated = generate_tangents(s.positions, s.normals, uvs, s.indices);
     std::vector<uint8_t> seen(s.positions.size(), 0);
@@ -169,7 +169,7 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
           report.max_normal_error_degrees, angle_degrees(frames.back().normal(), s.normals[v]));
     }
   } else {
-    report.source = FrameSource::normal_only;
+    report.source = TangentSource::normal_only;
     for (const vec3& n : s.normals) {
       frames.push_back(tangent_frame_from_normal(n));
       // Any tangent will do without a normal map; this one is perpendicular to the normal.

@@ -48,7 +48,7 @@ Bounds world_bounds(const Scene& scene) {
   return result;
 }
 
-void frame_scene(Scene& scene) {
+void fit_camera_to_scene(Scene& scene) {
   const Bounds b = world_bounds(scene);
   const vec3 centre = 0.5f * (b.min + b.max);
   const float radius = std::max(0.5f * glm::length(b.max - b.min), 1e-4f);
@@ -62,7 +62,7 @@ void use_default_view(Scene& scene) {
   if (!scene.cameras.empty()) {
     use_scene_camera(scene, 0);
   } else {
-    frame_scene(scene);
+    fit_camera_to_scene(scene);
   }
 }
 

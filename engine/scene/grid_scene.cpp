@@ -75,7 +75,7 @@ void view_grid_from_inside(Scene& grid, float turn) {
 }
 
 void view_grid_from_outside(Scene& grid) {
-  frame_scene(grid);
+  fit_camera_to_scene(grid);
 }
 
 }  // namespace versor

@@ -498,7 +498,7 @@ void print_headless_report(const Options& options, const versor::Renderer& rende
   const versor::render::GpuScene& gpu_scene = renderer.gpu_scene();
   std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
   std::printf(
-      "scene: %s, %ux%u, %s, %s shading, %s frames\n", scene.name.c_str(), options.width,
+      "scene: %s, %ux%u, %s, %s shading, %s tangents\n", scene.name.c_str(), options.width,
       options.height, versor::render::to_string(options.path).c_str(),
       versor::render::to_string(scene.shading).c_str(),
       options.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference");

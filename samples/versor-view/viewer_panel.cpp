@@ -45,13 +45,13 @@ void rendering_section(PanelState& s) {
   if (!s.deferred_available) ImGui::EndDisabled();
   *s.path =
       path == 0 ? versor::render::LightingPath::forward : versor::render::LightingPath::deferred;
-  int frames = *s.frames == versor::render::TangentPath::quat ? 0 : 1;
-  ImGui::TextUnformatted("frames");
+  int tangents = *s.tangents == versor::render::TangentPath::quat ? 0 : 1;
+  ImGui::TextUnformatted("tangents");
   ImGui::SameLine();
-  ImGui::RadioButton("quaternion", &frames, 0);
+  ImGui::RadioButton("quaternion", &tangents, 0);
   ImGui::SameLine();
-  ImGui::RadioButton("TBN reference", &frames, 1);
-  *s.frames = frames == 0 ? versor::render::TangentPath::quat : versor::render::TangentPath::tbn;
+  ImGui::RadioButton("TBN reference", &tangents, 1);
+  *s.tangents = tangents == 0 ? versor::render::TangentPath::quat : versor::render::TangentPath::tbn;
   int shading = s.scene->shading == versor::ShadingModel::pbr ? 0 : 1;
   ImGui::TextUnformatted("shading");
   ImGui::SameLine();

@@ -27,7 +27,7 @@ struct ModelFacts {
 // The viewer's state the panel shows and changes.
 struct PanelState {
   versor::Scene* scene = nullptr;
-  versor::render::TangentPath* frames = nullptr;
+  versor::render::TangentPath* tangents = nullptr;
   versor::render::LightingPath* path = nullptr;
   versor::render::ViewOptions* view = nullptr;
   int* animation = nullptr;  // -1: none

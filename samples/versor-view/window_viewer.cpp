@@ -403,7 +403,7 @@ class WindowViewer {
     ImGui::NewFrame();
     PanelState state;
     state.scene = &scene();
-    state.frames = &renderer_.options().tangents;
+    state.tangents = &renderer_.options().tangents;
     state.path = &renderer_.options().lighting;
     state.view = &renderer_.options().view;
     state.animation = &animation_;
@@ -496,7 +496,7 @@ class WindowViewer {
                     double(a.duration()), input_.paused ? " (paused)" : "");
     }
     const versor::RendererOptions& o = renderer_.options();
-    std::snprintf(title, sizeof(title), "Versor - %s - %s, %s, %s frames - %.1f ms%s",
+    std::snprintf(title, sizeof(title), "Versor - %s - %s, %s, %s tangents - %.1f ms%s",
                   scene().name.c_str(), versor::render::to_string(o.lighting).c_str(),
                   versor::render::to_string(scene().shading).c_str(),
                   o.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference",

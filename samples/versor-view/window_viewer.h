@@ -1,5 +1,5 @@
 // The interactive viewer: a GLFW window with an orbit camera (left drag orbits, right or middle
-// drag pans, the wheel zooms), T to switch quaternion / reference frames, D to switch forward /
+// drag pans, the wheel zooms), T to switch quaternion / TBN reference tangents, D to switch forward /
 // deferred lighting, Space to pause the animation, Left/Right to step it, N for the next one, R to
 // reset the view,
 // Esc or Q to quit, F1 for the panel (viewer_panel.h), F12 for a screenshot without it, and the

@@ -35,7 +35,7 @@ TEST(TangentGeneration, MatchesAnalyticTangentsAndHandednessOnAMirroredSphere) {
   const Mesh sphere = uv_sphere(1.0f, 96, 48, /*mirrored_uv=*/true);
   FrameReport report;
   const Mesh generated = build_mesh(streams_of(sphere, false), &report);
-  EXPECT_EQ(report.source, FrameSource::generated_tangents);
+  EXPECT_EQ(report.source, TangentSource::generated_tangents);
   float worst = 0.0f;
   size_t compared = 0;
   for (size_t v = 0; v < generated.vertex_count(); ++v) {
@@ -85,7 +85,7 @@ TEST(VertexStreams, SuppliedTangentsAreReproduced) {
   const Mesh torus_mesh = torus(1.0f, 0.3f, 32, 16);
   FrameReport report;
   const Mesh built = build_mesh(streams_of(torus_mesh, true), &report);
-  EXPECT_EQ(report.source, FrameSource::supplied_tangents);
+  EXPECT_EQ(report.source, TangentSource::supplied_tangents);
   EXPECT_LT(report.max_normal_error_degrees, 1e-3f);
   EXPECT_LT(report.max_tangent_error_degrees, 1e-3f);
   ASSERT_EQ(built.vertex_count(), torus_mesh.vertex_count());
@@ -103,7 +103,7 @@ TEST(VertexStreams, WithoutNormalsFlatNormalsAreUsedAndTangentsIgnored) {
   FrameReport report;
   const Mesh mesh = build_mesh(s, &report);
   EXPECT_TRUE(report.flat_normals);
-  EXPECT_EQ(report.source, FrameSource::normal_only);  // no UVs either
+  EXPECT_EQ(report.source, TangentSource::normal_only);  // no UVs either
   EXPECT_EQ(mesh.vertex_count(), 6u);
   EXPECT_LT(glm::length(mesh.frames[0].normal() - vec3(0, 0, 1)), 1e-6f);
   EXPECT_LT(glm::length(mesh.frames[3].normal() - vec3(-1, 0, 0)), 1e-6f);
@@ -115,7 +115,7 @@ TEST(VertexStreams, NormalOnlyFramesKeepTheNormal) {
   s.uv_sets[0].clear();
   FrameReport report;
   const Mesh mesh = build_mesh(s, &report);
-  EXPECT_EQ(report.source, FrameSource::normal_only);
+  EXPECT_EQ(report.source, TangentSource::normal_only);
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     EXPECT_LT(angle_degrees(mesh.frames[v].normal(), s.normals[v]), 1e-3f);
   }

@@ -170,6 +170,30 @@ TEST_F(FramePathTest, TargetsOfAnotherSizeReplaceTheOldOnesWithoutWaitingForThem
   EXPECT_TRUE(second.pixels().pixels == small.pixels);
 }
 
+TEST_F(FramePathTest, TheReferenceStreamsAddedWhileAFrameIsInFlightReplaceNothingItReads) {
+  Renderer renderer(adopted_device());
+  const gpu::RgbaImage quat = renderer.render_image({160, 120});
+  renderer.options().tangents = render::TangentPath::tbn;
+  const gpu::RgbaImage tbn_alone = renderer.render_image({160, 120});
+  // Again, on a Renderer whose meshes have no reference streams yet.
+  Renderer fresh(adopted_device());
+  AppImage first(context(), {160, 120}), second(context(), {160, 120});
+  AppFrames frames(context(), 2);
+  VkCommandBuffer a = frames.begin(0);
+  fresh.record(a, first.target());
+  first.record_readback(a);
+  frames.submit(0);  // in flight, reading the compact streams the next frame's upload replaces
+  fresh.options().tangents = render::TangentPath::tbn;
+  VkCommandBuffer b = frames.begin(1);
+  fresh.record(b, second.target());
+  second.record_readback(b);
+  frames.submit(1);
+  frames.wait(0);
+  frames.wait(1);
+  EXPECT_TRUE(first.pixels().pixels == quat.pixels);
+  EXPECT_TRUE(second.pixels().pixels == tbn_alone.pixels);
+}
+
 // A layer that clears a square to pure green: the application's own drawing.
 render::Overlay green_square_layer() {
   render::Overlay layer;

@@ -62,7 +62,7 @@ void check_morph_twin(gpu::Context& context, const MorphPass& pass, Scene& scene
   // The morphed reference streams wait for the reference pipeline, as the mesh's own do.
   for (const GpuMorphedInstance& m : gpu_scene.morphed())
     EXPECT_EQ(m.normals.handle(), VkBuffer(VK_NULL_HANDLE)) << model;
-  gpu_scene.prepare(context, scene, TangentPath::tbn);
+  (void)gpu_scene.prepare(context, scene, TangentPath::tbn);  // nothing in flight
   std::vector<Mesh> base;
   for (const Mesh& mesh : scene.meshes)
     base.push_back(compact ? decode_compact_vertices(mesh, compact_vertices(mesh)) : mesh);

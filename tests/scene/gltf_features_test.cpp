@@ -142,7 +142,7 @@ TEST(GltfFeatures, ExportedGltfReadsBackWithTheSameFrames) {
   plain.hemisphere = false;
   ImportReport back_report;
   const Scene back = import_gltf(out, plain, &back_report);
-  EXPECT_EQ(back_report.primitives[0].frames.source, FrameSource::supplied_tangents);
+  EXPECT_EQ(back_report.primitives[0].frames.source, TangentSource::supplied_tangents);
   const Mesh& a = scene.meshes[0];
   const Mesh& b = back.meshes[0];
   ASSERT_EQ(a.vertex_count(), b.vertex_count());

@@ -26,7 +26,7 @@ TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
     std::vector<float> angles;
     size_t same_handedness = 0;
     for (size_t p = 0; p < report.primitives.size(); ++p) {
-      if (report.primitives[p].frames.source != FrameSource::supplied_tangents) continue;
+      if (report.primitives[p].frames.source != TangentSource::supplied_tangents) continue;
       const Mesh& mesh = scene.meshes[p];
       std::vector<vec3> normals;
       for (const TangentFrame& f : mesh.frames) normals.push_back(f.normal());

@@ -32,7 +32,7 @@ int run_materials(Renderer& renderer, const std::filesystem::path& assets, VkExt
   for (const auto& m : models)
     if (!std::filesystem::exists(m)) throw Error(m.string() + ": no such file (see --assets)");
   std::printf(
-      "metallic-roughness against Phong, %ux%u on %s, quaternion frames, median GPU time "
+      "metallic-roughness against Phong, %ux%u on %s, quaternion tangents, median GPU time "
       "of %d frames each (the four alternating)\n\n",
       size.width, size.height, renderer.context().device_description().c_str(), frames);
   std::printf(

@@ -120,7 +120,7 @@ Scene lit_by(LightType type) {
 int run_shadows(Renderer& renderer, VkExtent2D size, int frames) {
   const ShadowSettings settings;
   std::printf(
-      "shadows on against off, default scene at %ux%u on %s, quaternion frames, median GPU time "
+      "shadows on against off, default scene at %ux%u on %s, quaternion tangents, median GPU time "
       "of %d frames each (the four alternating); atlas %u texels, %u-texel tiles, %u cascades, "
       "%ux%u PCF taps\n\n",
       size.width, size.height, renderer.context().device_description().c_str(), frames,

@@ -192,7 +192,7 @@ nlohmann::json primitive_json(const versor::PrimitiveReport& p, const versor::Me
           {"cloned_vertices", h.cloned_vertices},
           {"edge_splits", h.edge_splits},
           {"mixed_handedness_triangles", h.mixed_handedness_triangles},
-          {"frame_source", versor::frame_source_name(p.frames.source)},
+          {"tangent_source", versor::tangent_source_name(p.frames.source)},
           {"flat_normals", p.frames.flat_normals},
           {"degenerate_tangents", p.frames.degenerate_tangents},
           {"handedness_splits", p.frames.handedness_splits},

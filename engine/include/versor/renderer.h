@@ -21,7 +21,7 @@
 // Threads: a Renderer is used from one thread at a time (it is not internally synchronized);
 // different Renderers may be used from different threads at once, each with its own Context or
 // sharing an application's device. Versor submits its uploads and headless frames on the queue
-// of its Context and waits for that queue to be idle when it replaces a scene; Vulkan lets one
+// of its Context (a replaced scene is kept until the frames using it finish); Vulkan lets one
 // thread at a time use a queue, so an application that uses the same queue on other threads
 // while a Versor call runs must give Versor its queue lock (gpu::ExternalDevice::queue_mutex),
 // which Versor holds for each of its queue calls. record() only records: submitting the command
@@ -136,7 +136,8 @@ class Renderer {
 
   // Replaces the scene with a glTF (.gltf, .glb) or .vsr file's, viewed through its first camera
   // or framed from its bounds (or the scene and camera `choice` names), posed at the start of its
-  // first animation if it has one. Waits for the GPU to finish with the old scene. Throws
+  // first animation if it has one. The old scene is kept until the frames that use it have
+  // finished (see record), not waited for. Throws
   // versor::Error naming the file and the problem (a scene or camera it does not have, too);
   // the previous scene stays.
   void load_scene(const std::filesystem::path& file, const SceneChoice& choice = {});
@@ -148,7 +149,7 @@ class Renderer {
   // (Scene::nodes[i].local, then update_world(scene())), an instance's node_to_world, the camera
   // (scene().camera.camera_to_world) or a light (scene().lights), and the next frame shows it.
   // Adding or removing meshes, materials, textures or instances changes GPU data: call
-  // scene_changed() afterwards (it validates and re-uploads, after waiting for the GPU); until
+  // scene_changed() afterwards (it validates and re-uploads; the old upload is retired); until
   // then render_image and record refuse a scene whose instances, skins or joints no longer match
   // what was uploaded. When the changed scene does not validate or upload, scene_changed throws
   // and scene() is back to the scene last drawn: the uploaded data as it was (Versor keeps a copy

@@ -47,7 +47,8 @@ OffscreenRenderer::~OffscreenRenderer() = default;
 gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
                                          FrameTiming* timing, TangentPath kind, LightingPath path,
                                          const Overlay& overlay, const ViewOptions& view) {
-  gpu_scene.prepare(context_, scene, kind);
+  // Synchronous frames: no frame of this renderer is in flight to read the replaced streams.
+  (void)gpu_scene.prepare(context_, scene, kind);
   Targets& t = *targets_;
   gpu_scene.update_frame(scene, t.extent, view);
   const auto start = std::chrono::steady_clock::now();

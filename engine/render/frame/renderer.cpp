@@ -118,8 +118,8 @@ size_t Renderer::add_surface_frames(uint32_t instance, const SurfaceFramesLook& 
                   std::to_string(scene_.instances.size()) + " instances; there is no instance " +
                   std::to_string(instance));
     const Mesh& mesh = scene_.meshes[scene_.instances[instance].mesh];
-    if (mesh.uv_sets[0].empty() || look.bake_size == 0 || look.texel_step == 0 || !(look.length > 0.0f) ||
-        !std::isfinite(look.length))
+    if (mesh.uv_sets[0].empty() || look.bake_size == 0 || look.texel_step == 0 ||
+        !(look.length > 0.0f) || !std::isfinite(look.length))
       throw Error("Renderer::add_surface_frames: instance " + std::to_string(instance) +
                   " needs TEXCOORD_0, and the look a bake size, a step and a positive length");
     if (!baker_) baker_ = std::make_unique<render::SurfaceBaker>(*context_);
@@ -374,7 +374,7 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
     render::FrameTiming steps;  // timed as record() times them in its frame
     if (has_surface_effects()) {
       // This frame's pose first: a skinned or morphed surface is baked from it before the steps.
-      gpu_scene_->prepare(*context_, scene_, options_.tangents);
+      (void)gpu_scene_->prepare(*context_, scene_, options_.tangents);  // no frame in flight
       gpu_scene_->write_pose(scene_);
       if (!step_timestamps_) step_timestamps_ = std::make_unique<gpu::Timestamps>(*context_, 1);
       const auto start = std::chrono::steady_clock::now();
@@ -432,7 +432,12 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target,
     if (frames_recorded_ >= in_flight) retired_.release_finished(frames_recorded_ - in_flight);
     render::ScenePasses& passes = passes_for(target.format);
     render::RenderTargets& sized = targets_for(target.extent);
-    gpu_scene_->prepare(*context_, scene_, options_.tangents);
+    // The reference streams, the first time the TBN pipeline draws: what they replace may still
+    // be read by frames in flight.
+    std::vector<render::GpuMesh> replaced =
+        gpu_scene_->prepare(*context_, scene_, options_.tangents);
+    if (!replaced.empty())
+      retire(std::make_unique<std::vector<render::GpuMesh>>(std::move(replaced)));
     gpu_scene_->begin_frame();  // the set of per-frame buffers the oldest frame in flight used
     recorded_ = true;
     gpu_scene_->update_frame(scene_, target.extent, options_.view);

@@ -40,10 +40,11 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
   write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
 }
 
-void GpuScene::prepare(gpu::Context& context, const Scene& scene, TangentPath kind) {
-  if (kind != TangentPath::tbn) return;
+std::vector<GpuMesh> GpuScene::prepare(gpu::Context& context, const Scene& scene,
+                                       TangentPath tangents) {
+  if (tangents != TangentPath::tbn) return {};
   geometry_.check_shape(scene);
-  geometry_.add_reference_streams(context, scene);
+  return geometry_.add_reference_streams(context, scene);
 }
 
 VkDeviceSize GpuScene::vertex_bytes() const {

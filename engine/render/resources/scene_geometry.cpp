@@ -1,6 +1,7 @@
 #include "versor/render/resources/scene_geometry.h"
 
 #include <cmath>
+#include <utility>
 
 #include "versor/error.h"
 #include "versor/gpu/context.h"
@@ -96,7 +97,8 @@ SceneGeometry::SceneGeometry(gpu::Context& context, const Scene& scene, VertexFo
   for (const Skin& skin : scene.skins) skin_joint_counts.push_back(uint32_t(skin.joints.size()));
 }
 
-void SceneGeometry::add_reference_streams(gpu::Context& context, const Scene& scene) {
+std::vector<GpuMesh> SceneGeometry::add_reference_streams(gpu::Context& context,
+                                                          const Scene& scene) {
   const MeshStreams reference{false, true, true};
   // Upload into copies so that a failure leaves the meshes as they were.
   std::vector<std::pair<size_t, GpuMesh>> added;
@@ -106,25 +108,26 @@ void SceneGeometry::add_reference_streams(gpu::Context& context, const Scene& sc
     mesh.streams = meshes[i].streams;
     add_streams(context, mesh, scene.meshes[i], reference);
   }
-  // Frames in flight may still read the buffers replaced below.
-  if (!added.empty()) context.wait_idle("before adding the reference streams");
+  // Swapped in: `replaced` ends up holding the buffers frames in flight may still read.
+  std::vector<GpuMesh> replaced;
   for (auto& [i, streams] : added) {
     GpuMesh& mesh = meshes[i];
     if (streams.positions.handle() != VK_NULL_HANDLE) {
-      mesh.positions = std::move(streams.positions);
-      mesh.frames = std::move(streams.frames);
-      mesh.uv_sets = std::move(streams.uv_sets);
-      if (mesh.colors.handle() == VK_NULL_HANDLE) mesh.colors = std::move(streams.colors);
+      std::swap(mesh.positions, streams.positions);
+      std::swap(mesh.frames, streams.frames);
+      std::swap(mesh.uv_sets, streams.uv_sets);
+      if (mesh.colors.handle() == VK_NULL_HANDLE) std::swap(mesh.colors, streams.colors);
       if (streams.joints.handle() != VK_NULL_HANDLE) {
-        mesh.joints = std::move(streams.joints);
-        mesh.weights = std::move(streams.weights);
+        std::swap(mesh.joints, streams.joints);
+        std::swap(mesh.weights, streams.weights);
       }
     }
     if (streams.normals.handle() != VK_NULL_HANDLE) {
-      mesh.normals = std::move(streams.normals);
-      mesh.tangents = std::move(streams.tangents);
+      std::swap(mesh.normals, streams.normals);
+      std::swap(mesh.tangents, streams.tangents);
     }
     mesh.streams.float_vertices = mesh.streams.reference = true;
+    replaced.push_back(std::move(streams));
   }
   for (GpuMorphedInstance& m : morphed) {
     if (m.normals.handle() != VK_NULL_HANDLE) continue;
@@ -132,6 +135,7 @@ void SceneGeometry::add_reference_streams(gpu::Context& context, const Scene& sc
     m.normals = vertex_output(context, n, name + " morphed normals");
     m.tangents = vertex_output(context, n, name + " morphed tangents");
   }
+  return replaced;
 }
 
 VkDeviceSize SceneGeometry::vertex_bytes() const {

@@ -31,10 +31,10 @@ struct VertexStreams {
   int tangent_uv_set = 0;  // the UV set the normal map uses, which generated tangents follow
 };
 
-enum class FrameSource { supplied_tangents, generated_tangents, normal_only };
+enum class TangentSource { supplied_tangents, generated_tangents, normal_only };
 
 struct FrameReport {
-  FrameSource source = FrameSource::supplied_tangents;
+  TangentSource source = TangentSource::supplied_tangents;
   bool flat_normals = false;
   size_t degenerate_tangents = 0;      // supplied or generated tangents unusable: normal-only frame
   size_t handedness_splits = 0;        // vertices added because corners disagree on orientation
@@ -47,6 +47,6 @@ struct FrameReport {
 // a NORMAL of zero length, a TANGENT.w that is not +-1.
 Mesh build_mesh(const VertexStreams& streams, FrameReport* report = nullptr);
 
-const char* frame_source_name(FrameSource source);
+const char* tangent_source_name(TangentSource source);
 
 }  // namespace versor

@@ -15,9 +15,9 @@ Bounds world_bounds(const Scene& scene);
 // Points scene.camera at the centre of world_bounds from the front and a little above (+z, +y),
 // far enough that the bounding sphere fits the vertical field of view, with a near plane scaled
 // to the scene's size.
-void frame_scene(Scene& scene);
+void fit_camera_to_scene(Scene& scene);
 
-// The default view of a loaded scene: its first camera when it has one, otherwise frame_scene.
+// The default view of a loaded scene: its first camera when it has one, otherwise fit_camera_to_scene.
 void use_default_view(Scene& scene);
 
 // Makes scene.cameras[index] the view camera. Throws versor::Error naming the scene and the

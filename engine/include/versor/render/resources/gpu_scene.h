@@ -17,11 +17,11 @@
 #include "shared/points_lines.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/texture.h"
+#include "versor/render/frame/render_paths.h"
 #include "versor/render/resources/draw_batches.h"
 #include "versor/render/resources/environment.h"
 #include "versor/render/resources/frame_data_ring.h"
 #include "versor/render/resources/gpu_mesh.h"
-#include "versor/render/frame/render_paths.h"
 #include "versor/render/resources/scene_geometry.h"
 #include "versor/render/resources/scene_textures.h"
 #include "versor/render/resources/shadow_maps.h"
@@ -56,9 +56,12 @@ class GpuScene {
   // Uploads what drawing with `kind` needs and is not on the device yet: for the reference
   // pipeline, the first time, every mesh's NORMAL/TANGENT and float streams. Call before
   // recording the frame (OffscreenRenderer and Renderer do). Throws versor::Error naming the
-  // scene when the upload fails (the GpuScene then draws as before). Precondition: `scene` is
-  // the one uploaded (same meshes).
-  void prepare(gpu::Context& context, const Scene& scene, TangentPath kind);
+  // scene when the upload fails (the GpuScene then draws as before). Returns the buffers the new
+  // streams replaced: frames in flight may still read them, so keep them until those frames have
+  // finished (Renderer retires them; a caller with no frame in flight may drop them). Precondition:
+  // `scene` is the one uploaded (same meshes).
+  [[nodiscard]] std::vector<GpuMesh> prepare(gpu::Context& context, const Scene& scene,
+                                             TangentPath tangents);
   VertexFormat vertex_format() const { return vertex_format_; }
   // Bytes on the device of every mesh's vertex buffers and of their index buffers.
   VkDeviceSize vertex_bytes() const;

@@ -6,9 +6,9 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/image.h"
+#include "versor/render/frame/scene_passes.h"
 #include "versor/render/resources/depth_pyramid.h"
 #include "versor/render/resources/gbuffer.h"
-#include "versor/render/frame/scene_passes.h"
 
 namespace versor::render {
 

@@ -8,8 +8,8 @@
 #include "shared/forward.h"
 #include "shared/points_lines.h"
 #include "versor/gpu/buffer.h"
-#include "versor/render/resources/gpu_mesh.h"
 #include "versor/render/frame/render_paths.h"
+#include "versor/render/resources/gpu_mesh.h"
 #include "versor/scene/posed_bounds.h"
 #include "versor/scene/scene.h"
 
@@ -70,9 +70,11 @@ struct SceneGeometry {
                 bool reference_streams);
 
   // Adds what the reference pipeline draws from and is not on the device yet (every mesh's
-  // NORMAL/TANGENT and float streams, the morphed instances' reference outputs). Waits for the
-  // queue before replacing buffers frames in flight may read. Precondition: check_shape(scene).
-  void add_reference_streams(gpu::Context& context, const Scene& scene);
+  // NORMAL/TANGENT and float streams, the morphed instances' reference outputs). Returns the
+  // buffers it replaced, which frames in flight may still read: the caller keeps them until
+  // those frames have finished. Precondition: check_shape(scene).
+  [[nodiscard]] std::vector<GpuMesh> add_reference_streams(gpu::Context& context,
+                                                           const Scene& scene);
   // Throws versor::Error unless `scene` has the instances, skins and joints uploaded.
   void check_shape(const Scene& scene) const;
   // The node slots the instances' and points' copies take (GpuDrawConstants::node_index on).
