@@ -443,22 +443,31 @@ versor::Scene scene_to_view(Options& options, int& animation) {
   return scene;
 }
 
+// How the Renderer draws, for the window and the headless frame alike.
+versor::RendererOptions renderer_options(const Options& options) {
+  versor::RendererOptions r;
+  r.device = options.device;
+  r.validation = options.validation;
+  r.tangents = options.tangents;
+  r.lighting = options.path;
+  r.vertex_format = options.vertex_format;
+  r.shadows = options.shadows;
+  r.view = options.view;
+  r.frames_in_flight = options.frames_in_flight;
+  if (options.environment != "sky" && options.environment != "none")
+    r.environment = options.environment;
+  return r;
+}
+
 WindowOptions window_options(const Options& options, const versor::Scene& scene, int animation) {
   WindowOptions window;
-  window.device = options.device;
-  window.validation = options.validation;
-  window.tangents = options.tangents;
-  window.vertex_format = options.vertex_format;
-  window.shadows = options.shadows;
-  window.path = options.path;
+  window.renderer = renderer_options(options);
   window.animation = animation;
   window.time = options.time;
   window.width = options.width;
   window.height = options.height;
   window.exercise = options.exercise;
   window.environment = options.environment;
-  window.view = options.view;
-  window.frames_in_flight = options.frames_in_flight;
   window.panel = options.panel;
   window.facts = options.facts;
   if (options.file.empty()) window.facts.source = "built-in scene '" + options.scene + "'";
@@ -475,20 +484,6 @@ WindowOptions window_options(const Options& options, const versor::Scene& scene,
     window.fur_strands = options.fur_strands;
   }
   return window;
-}
-
-versor::RendererOptions headless_renderer_options(const Options& options) {
-  versor::RendererOptions r;
-  r.device = options.device;
-  r.validation = options.validation;
-  r.tangents = options.tangents;
-  r.lighting = options.path;
-  r.vertex_format = options.vertex_format;
-  r.shadows = options.shadows;
-  r.view = options.view;
-  if (options.environment != "sky" && options.environment != "none")
-    r.environment = options.environment;
-  return r;
 }
 
 // What the headless frame drew: the scene, its vertices, shadows, lights, environment and times.
@@ -549,7 +544,7 @@ int render_headless(const Options& options, versor::Scene scene, int animation,
     const int on = options.particles || options.fur
                        ? int(emitter_instance(scene, options.emitter, built_in))
                        : -1;
-    versor::Renderer renderer(headless_renderer_options(options), std::move(scene));
+    versor::Renderer renderer(renderer_options(options), std::move(scene));
     validation_report.watch(renderer.context());
     if (on >= 0) {
       // Particles and fur: stepped to --time before the frame, drawn over it.

@@ -51,7 +51,8 @@ void rendering_section(PanelState& s) {
   ImGui::RadioButton("quaternion", &tangents, 0);
   ImGui::SameLine();
   ImGui::RadioButton("TBN reference", &tangents, 1);
-  *s.tangents = tangents == 0 ? versor::render::TangentPath::quat : versor::render::TangentPath::tbn;
+  *s.tangents =
+      tangents == 0 ? versor::render::TangentPath::quat : versor::render::TangentPath::tbn;
   int shading = s.scene->shading == versor::ShadingModel::pbr ? 0 : 1;
   ImGui::TextUnformatted("shading");
   ImGui::SameLine();

@@ -80,21 +80,11 @@ VkExtent2D framebuffer_size(GLFWwindow* window) {
 }
 
 versor::RendererOptions renderer_options(const WindowOptions& options) {
-  versor::RendererOptions r;
-  r.device = options.device;
-  r.validation = options.validation;
+  versor::RendererOptions r = options.renderer;
   uint32_t count = 0;
   const char** extensions = glfwGetRequiredInstanceExtensions(&count);
   for (uint32_t i = 0; i < count; ++i) r.instance_extensions.push_back(extensions[i]);
   r.presentation = true;
-  r.tangents = options.tangents;
-  r.lighting = options.path;
-  r.vertex_format = options.vertex_format;
-  r.frames_in_flight = options.frames_in_flight;
-  r.shadows = options.shadows;
-  r.view = options.view;
-  if (options.environment != "sky" && options.environment != "none")
-    r.environment = options.environment;
   return r;
 }
 
@@ -115,7 +105,7 @@ class WindowViewer {
         renderer_(renderer_options(options), std::move(scene)),
         presenter_(
             renderer_.context(), create_surface(renderer_.context(), window),
-            [window] { return framebuffer_size(window); }, options.frames_in_flight),
+            [window] { return framebuffer_size(window); }, options.renderer.frames_in_flight),
         steady_report_(options.frames) {
     validation_report_.watch(renderer_.context());
     if (renderer_.options().lighting == versor::render::LightingPath::deferred &&
@@ -127,7 +117,7 @@ class WindowViewer {
     install_input(window_, input_);  // before the panel's backend, which chains to it
     imgui_.emplace(window_);
     panel_pass_.emplace(renderer_.context(), presenter_.swapchain().format(),
-                        options.frames_in_flight);
+                        options.renderer.frames_in_flight);
     animation_ = options.animation;
     animation_time_ = options.time;
     environment_name_ = options.environment;

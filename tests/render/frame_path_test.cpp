@@ -14,9 +14,9 @@
 #include "versor/gpu/readback.h"
 #include "versor/gpu/retire_queue.h"
 #include "versor/gpu/vk_check.h"
-#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/render/effects/surface_bake.h"
 #include "versor/render/effects/surface_frames_pass.h"
+#include "versor/render/frame/offscreen_renderer.h"
 #include "versor/renderer.h"
 #include "versor/scene/default_scene.h"
 
