@@ -1,5 +1,7 @@
 #include "versor/gpu/pipeline.h"
 
+#include <cassert>
+
 #include "versor/gpu/context.h"
 #include "versor/gpu/shader.h"
 #include "versor/gpu/vk_check.h"
@@ -13,7 +15,7 @@ PipelineLayout::PipelineLayout(Context& context, std::initializer_list<Descripto
 
 PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
                                uint32_t push_constant_size, VkShaderStageFlags push_constant_stages)
-    : device_(context.device()) {
+    : device_(context.device()), bindings_(bindings) {
   std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
   for (const DescriptorBinding& b : bindings) {
     vk_bindings.push_back({b.binding, b.type, 1, b.stages, nullptr});
@@ -42,6 +44,13 @@ PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBin
 PipelineLayout::~PipelineLayout() {
   vkDestroyPipelineLayout(device_, layout_, nullptr);
   vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+}
+
+VkDescriptorType PipelineLayout::descriptor_type(uint32_t binding) const {
+  for (const DescriptorBinding& b : bindings_)
+    if (b.binding == binding) return b.type;
+  assert(!"a descriptor pushed to a binding its layout does not have");
+  return VK_DESCRIPTOR_TYPE_MAX_ENUM;
 }
 
 namespace {
@@ -176,13 +185,13 @@ Pipeline::~Pipeline() {
   vkDestroyPipeline(device_, pipeline_, nullptr);
 }
 
-DescriptorPush& DescriptorPush::buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
-                                       VkDeviceSize offset, VkDeviceSize range) {
+DescriptorPush& DescriptorPush::buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                       VkDeviceSize range) {
   buffers_.push_back({buffer, offset, range});
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   write.dstBinding = binding;
   write.descriptorCount = 1;
-  write.descriptorType = type;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_MAX_ENUM;  // the layout's, at push()
   writes_.push_back(write);
   info_index_.push_back(int(buffers_.size() - 1));
   return *this;
@@ -215,9 +224,15 @@ void DescriptorPush::push(Context& context, VkCommandBuffer cmd, VkPipelineBindP
                           const PipelineLayout& layout) {
   // The infos are pointed at only now, when the vectors have stopped growing.
   for (size_t i = 0; i < writes_.size(); ++i) {
+    const VkDescriptorType type = layout.descriptor_type(writes_[i].dstBinding);
     if (info_index_[i] >= 0) {
+      assert((type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER ||
+              type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER) &&
+             "a buffer pushed to an image binding");
+      writes_[i].descriptorType = type;
       writes_[i].pBufferInfo = &buffers_[size_t(info_index_[i])];
     } else {
+      assert(writes_[i].descriptorType == type && "an image pushed to another kind of binding");
       writes_[i].pImageInfo = &images_[size_t(-1 - info_index_[i])];
     }
   }

@@ -2,13 +2,12 @@
 
 #include "shared/draw.h"
 #include "shared/environment.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/render/draw_bindings.h"
 
 namespace versor::render {
 
 namespace {
-
-constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 
 gpu::GraphicsPipelineDesc background_desc(const gpu::ShaderModule& vertex,
                                           const gpu::ShaderModule& fragment, VkFormat color_format,
@@ -31,14 +30,7 @@ BackgroundPass::BackgroundPass(gpu::Context& context, VkFormat color_format, VkF
     : context_(context),
       vertex_(context, "background.vert"),
       fragment_(context, "background.frag"),
-      layout_(
-          context,
-          {{VERSOR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kFragment},
-           {VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-           {VERSOR_ENVIRONMENT_BINDING_SPECULAR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-            kFragment},
-           {VERSOR_ENVIRONMENT_BINDING_BRDF, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
-          0, 0),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_BACKGROUND_BINDINGS), 0, 0),
       pipeline_(context, layout_, background_desc(vertex_, fragment_, color_format, depth_format)) {
 }
 
@@ -46,7 +38,7 @@ void BackgroundPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent
   set_viewport(cmd, extent);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scene.view().handle());
+  push.buffer(VERSOR_DRAW_BINDING_VIEW, scene.view().handle());
   push_environment(push, scene.environment());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   vkCmdDraw(cmd, 6, 1, 0, 0);

@@ -1,6 +1,7 @@
 #include "versor/render/culling_pass.h"
 
 #include "shared/culling.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/view_uniforms.h"
 
@@ -9,23 +10,14 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 }  // namespace
 
 CullingPass::CullingPass(gpu::Context& context)
     : context_(context),
       shader_(context, "cull.comp"),
-      layout_(context,
-              {{VERSOR_CULL_BINDING_NODES, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_CANDIDATES, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_BATCHES, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_COMMANDS, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_COUNTS, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_VISIBILITY, kStorage, kCompute},
-               {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kCompute},
-               {VERSOR_CULL_BINDING_CAMERA, kStorage, kCompute}},
-              sizeof(shader::GpuCullView), kCompute),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_CULL_BINDINGS), sizeof(shader::GpuCullView),
+              kCompute),
       pipeline_(context, layout_, shader_, "culling"),
       stand_in_(context, {1, 1}) {
   gpu::submit_and_wait(context, "preparing the culling pass", [&](VkCommandBuffer cmd) {
@@ -73,13 +65,13 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
                       VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_CULL_BINDING_NODES, kStorage, scene.nodes().handle())
-      .buffer(VERSOR_CULL_BINDING_CANDIDATES, kStorage, b.candidate_buffer().handle())
-      .buffer(VERSOR_CULL_BINDING_BATCHES, kStorage, b.batch_buffer().handle())
-      .buffer(VERSOR_CULL_BINDING_COMMANDS, kStorage, b.commands().handle())
-      .buffer(VERSOR_CULL_BINDING_COUNTS, kStorage, b.counts().handle())
-      .buffer(VERSOR_CULL_BINDING_VISIBILITY, kStorage, b.visibility().handle())
-      .buffer(VERSOR_CULL_BINDING_CAMERA, kStorage, scene.view().handle())
+  push.buffer(VERSOR_CULL_BINDING_NODES, scene.nodes().handle())
+      .buffer(VERSOR_CULL_BINDING_CANDIDATES, b.candidate_buffer().handle())
+      .buffer(VERSOR_CULL_BINDING_BATCHES, b.batch_buffer().handle())
+      .buffer(VERSOR_CULL_BINDING_COMMANDS, b.commands().handle())
+      .buffer(VERSOR_CULL_BINDING_COUNTS, b.counts().handle())
+      .buffer(VERSOR_CULL_BINDING_VISIBILITY, b.visibility().handle())
+      .buffer(VERSOR_CULL_BINDING_CAMERA, scene.view().handle())
       .image(VERSOR_CULL_BINDING_PYRAMID, (pyramid ? *pyramid : stand_in_).image().view(),
              stand_in_.sampler(), VK_IMAGE_LAYOUT_GENERAL);
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);

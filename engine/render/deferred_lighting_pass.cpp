@@ -3,42 +3,20 @@
 #include "shared/deferred.h"
 #include "shared/environment.h"
 #include "shared/shadow.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 #include "versor/render/draw_bindings.h"
 
 namespace versor::render {
 
-namespace {
-
-constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-
-}  // namespace
+namespace {}  // namespace
 
 DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
     : context_(context),
       cull_shader_(context, "deferred_tiles.comp"),
       quat_shader_(context, "deferred_lighting.comp"),
       tbn_shader_(context, "deferred_lighting_tbn.comp"),
-      layout_(context,
-              {{VERSOR_DEFERRED_BINDING_DEPTH, kSampled, kCompute},
-               {VERSOR_DEFERRED_BINDING_ORIENTATION, kSampled, kCompute},
-               {VERSOR_DEFERRED_BINDING_BASE_COLOR, kSampled, kCompute},
-               {VERSOR_DEFERRED_BINDING_SURFACE, kSampled, kCompute},
-               {VERSOR_DEFERRED_BINDING_TBN_TANGENT, kSampled, kCompute},
-               {VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
-               {VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, kCompute},
-               {VERSOR_DEFERRED_BINDING_SHADING, kStorage, kCompute},
-               {VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCompute},
-               {VERSOR_DEFERRED_BINDING_LIT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
-               {VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, kCompute},
-               {VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kCompute},
-               {VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kCompute},
-               {VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kCompute},
-               {VERSOR_SHADOW_BINDING_ATLAS, kSampled, kCompute},
-               {VERSOR_SHADOW_BINDING_VIEWS, kStorage, kCompute}},
-              0, 0),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_DEFERRED_BINDINGS), 0, 0),
       cull_(context, layout_, cull_shader_, "deferred tile culling"),
       quat_(context, layout_, quat_shader_, "deferred lighting"),
       tbn_(context, layout_, tbn_shader_, "deferred lighting reference"),
@@ -55,14 +33,12 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
       .image(VERSOR_DEFERRED_BINDING_ORIENTATION, orientation, sampler)
       .image(VERSOR_DEFERRED_BINDING_BASE_COLOR, gbuffer.base_color().view(), sampler)
       .image(VERSOR_DEFERRED_BINDING_SURFACE, gbuffer.surface().view(), sampler)
-      .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-              scene.lights().handle())
-      .buffer(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, kStorage, scene.light_spheres().handle())
-      .buffer(VERSOR_DEFERRED_BINDING_SHADING, kStorage, scene.shading_slots().handle())
-      .buffer(VERSOR_DEFERRED_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-              scene.view().handle())
+      .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, scene.lights().handle())
+      .buffer(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, scene.light_spheres().handle())
+      .buffer(VERSOR_DEFERRED_BINDING_SHADING, scene.shading_slots().handle())
+      .buffer(VERSOR_DEFERRED_BINDING_VIEW, scene.view().handle())
       .storage_image(VERSOR_DEFERRED_BINDING_LIT, gbuffer.lit().view())
-      .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, kStorage, gbuffer.tile_lights().handle());
+      .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, gbuffer.tile_lights().handle());
   // Only the reference variant has (and reads) a tangent target.
   if (kind == TangentPath::tbn)
     push.image(VERSOR_DEFERRED_BINDING_TBN_TANGENT, gbuffer.tbn_tangent().view(), sampler);

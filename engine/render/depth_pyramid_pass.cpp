@@ -1,6 +1,7 @@
 #include "versor/render/depth_pyramid_pass.h"
 
 #include "shared/depth_pyramid.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
@@ -15,9 +16,7 @@ constexpr VkPipelineStageFlags2 kComputeStage = VK_PIPELINE_STAGE_2_COMPUTE_SHAD
 DepthPyramidPass::DepthPyramidPass(gpu::Context& context)
     : context_(context),
       shader_(context, "depth_pyramid.comp"),
-      layout_(context,
-              {{VERSOR_PYRAMID_BINDING_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kCompute},
-               {VERSOR_PYRAMID_BINDING_LEVEL, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute}},
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_PYRAMID_BINDINGS),
               sizeof(shader::GpuPyramidLevel), kCompute),
       pipeline_(context, layout_, shader_, "depth pyramid") {}
 

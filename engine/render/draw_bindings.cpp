@@ -9,6 +9,7 @@
 #include "shared/forward_tbn.h"
 #include "shared/shadow.h"
 #include "versor/error.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/render/forward_pass.h"
 
 namespace versor::render {
@@ -17,9 +18,6 @@ namespace {
 
 constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
 constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 // TEXCOORD_n's binding by set number n: the quaternion path's float stream (shared/forward.h),
 // its compact stream (TEXCOORD_1 onwards, TEXCOORD_0 being in the compact vertex) and the
@@ -38,33 +36,11 @@ constexpr std::array<uint32_t, kUvSetCount> kTbnUvBindings{
 
 namespace {
 
-// The bindings every draw has (shared/draw.h), then the tangent path's vertex buffers: `fixed`
-// and those of each UV set.
-std::vector<gpu::DescriptorBinding> draw_bindings(
-    std::initializer_list<uint32_t> fixed,
-    std::initializer_list<std::span<const uint32_t>> uv_bindings) {
-  std::vector<gpu::DescriptorBinding> bindings{
-      {VERSOR_DRAW_BINDING_VIEW, kStorage, kVertex | kFragment},
-      {VERSOR_DRAW_BINDING_MATERIALS, kStorage, kFragment},
-      {VERSOR_DRAW_BINDING_LIGHTS, kUniform, kFragment}};
-  for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
-    bindings.push_back({VERSOR_DRAW_BINDING_TEXTURES + t, kSampled, kFragment});
-  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, kFragment});
-  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_SPECULAR, kSampled, kFragment});
-  bindings.push_back({VERSOR_ENVIRONMENT_BINDING_BRDF, kSampled, kFragment});
-  bindings.push_back({VERSOR_SHADOW_BINDING_ATLAS, kSampled, kFragment});
-  bindings.push_back({VERSOR_SHADOW_BINDING_VIEWS, kStorage, kVertex | kFragment});
-  for (uint32_t binding : fixed) bindings.push_back({binding, kStorage, kVertex});
-  for (std::span<const uint32_t> sets : uv_bindings)
-    for (uint32_t binding : sets) bindings.push_back({binding, kStorage, kVertex});
-  return bindings;
-}
-
 void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
                       const GpuMaterialTextures& textures, bool shadow_pass) {
-  push.buffer(VERSOR_DRAW_BINDING_VIEW, kStorage, scene.view().handle())
-      .buffer(VERSOR_DRAW_BINDING_MATERIALS, kStorage, scene.materials().handle())
-      .buffer(VERSOR_DRAW_BINDING_LIGHTS, kUniform, scene.lights().handle());
+  push.buffer(VERSOR_DRAW_BINDING_VIEW, scene.view().handle())
+      .buffer(VERSOR_DRAW_BINDING_MATERIALS, scene.materials().handle())
+      .buffer(VERSOR_DRAW_BINDING_LIGHTS, scene.lights().handle());
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
     push.image(VERSOR_DRAW_BINDING_TEXTURES + t, textures[t].view, textures[t].sampler);
   push_environment(push, scene.environment());
@@ -83,11 +59,11 @@ void set_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
 void push_shadows(gpu::DescriptorPush& push, const ShadowMaps& shadows, bool stand_in) {
   push.image(VERSOR_SHADOW_BINDING_ATLAS,
              stand_in ? shadows.stand_in().view() : shadows.lookup_view(), shadows.sampler())
-      .buffer(VERSOR_SHADOW_BINDING_VIEWS, kStorage, shadows.views().handle());
+      .buffer(VERSOR_SHADOW_BINDING_VIEWS, shadows.views().handle());
 }
 
 void push_environment(gpu::DescriptorPush& push, const Environment& environment) {
-  push.buffer(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, kUniform, environment.irradiance().handle())
+  push.buffer(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, environment.irradiance().handle())
       .image(VERSOR_ENVIRONMENT_BINDING_SPECULAR, environment.specular().view(),
              environment.specular_sampler())
       .image(VERSOR_ENVIRONMENT_BINDING_BRDF, environment.brdf_table().view(),
@@ -95,21 +71,12 @@ void push_environment(gpu::DescriptorPush& push, const Environment& environment)
 }
 
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
-  return gpu::PipelineLayout(
-      context,
-      draw_bindings({VERSOR_FORWARD_BINDING_POSITIONS, VERSOR_FORWARD_BINDING_FRAMES,
-                     VERSOR_FORWARD_BINDING_NODES, VERSOR_FORWARD_BINDING_COLORS,
-                     VERSOR_FORWARD_BINDING_COMPACT, VERSOR_FORWARD_BINDING_COMPACT_RANGES},
-                    {kQuatUvBindings, kCompactUvBindings}),
-      push_constant_size, kVertex | kFragment);
+  return gpu::PipelineLayout(context, VERSOR_GPU_BINDINGS(VERSOR_FORWARD_BINDINGS),
+                             push_constant_size, kVertex | kFragment);
 }
 
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
-  return gpu::PipelineLayout(context,
-                             draw_bindings({VERSOR_TBN_BINDING_POSITIONS,
-                                            VERSOR_TBN_BINDING_NORMALS, VERSOR_TBN_BINDING_TANGENTS,
-                                            VERSOR_TBN_BINDING_NODES, VERSOR_TBN_BINDING_COLORS},
-                                           {kTbnUvBindings}),
+  return gpu::PipelineLayout(context, VERSOR_GPU_BINDINGS(VERSOR_TBN_BINDINGS),
                              sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
@@ -128,22 +95,20 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
   };
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures, shadow_pass);
-  push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, kStorage,
-              or_compact(skinned   ? skinned->positions
-                         : morphed ? morphed->positions
-                                   : mesh.positions))
-      .buffer(VERSOR_FORWARD_BINDING_FRAMES, kStorage,
-              or_compact(skinned   ? skinned->frames
-                         : morphed ? morphed->frames
-                                   : mesh.frames))
-      .buffer(VERSOR_FORWARD_BINDING_NODES, kStorage, scene.nodes().handle())
-      .buffer(VERSOR_FORWARD_BINDING_COLORS, kStorage, or_compact(mesh.colors))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT, kStorage, or_compact(mesh.compact))
-      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle());
+  push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, or_compact(skinned   ? skinned->positions
+                                                           : morphed ? morphed->positions
+                                                                     : mesh.positions))
+      .buffer(VERSOR_FORWARD_BINDING_FRAMES, or_compact(skinned   ? skinned->frames
+                                                        : morphed ? morphed->frames
+                                                                  : mesh.frames))
+      .buffer(VERSOR_FORWARD_BINDING_NODES, scene.nodes().handle())
+      .buffer(VERSOR_FORWARD_BINDING_COLORS, or_compact(mesh.colors))
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT, or_compact(mesh.compact))
+      .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle());
   for (size_t set = 0; set < kUvSetCount; ++set)
-    push.buffer(kQuatUvBindings[set], kStorage, or_compact(mesh.uv_sets[set]));
+    push.buffer(kQuatUvBindings[set], or_compact(mesh.uv_sets[set]));
   for (size_t set = 1; set < kUvSetCount; ++set)
-    push.buffer(kCompactUvBindings[set - 1], kStorage, or_compact(mesh.compact_uvs[set - 1]));
+    push.buffer(kCompactUvBindings[set - 1], or_compact(mesh.compact_uvs[set - 1]));
   return push;
 }
 
@@ -160,25 +125,22 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
       draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures, shadow_pass);
-  push.buffer(VERSOR_TBN_BINDING_POSITIONS, kStorage,
-              (skinned   ? skinned->lbs_positions
-               : morphed ? morphed->positions
-                         : mesh.positions)
-                  .handle())
-      .buffer(VERSOR_TBN_BINDING_NORMALS, kStorage,
-              (skinned   ? skinned->lbs_normals
-               : morphed ? morphed->normals
-                         : mesh.normals)
-                  .handle())
-      .buffer(VERSOR_TBN_BINDING_TANGENTS, kStorage,
-              (skinned   ? skinned->lbs_tangents
-               : morphed ? morphed->tangents
-                         : mesh.tangents)
-                  .handle())
-      .buffer(VERSOR_TBN_BINDING_NODES, kStorage, scene.node_matrices().handle())
-      .buffer(VERSOR_TBN_BINDING_COLORS, kStorage, mesh.colors.handle());
+  push.buffer(VERSOR_TBN_BINDING_POSITIONS, (skinned   ? skinned->lbs_positions
+                                             : morphed ? morphed->positions
+                                                       : mesh.positions)
+                                                .handle())
+      .buffer(VERSOR_TBN_BINDING_NORMALS, (skinned   ? skinned->lbs_normals
+                                           : morphed ? morphed->normals
+                                                     : mesh.normals)
+                                              .handle())
+      .buffer(VERSOR_TBN_BINDING_TANGENTS, (skinned   ? skinned->lbs_tangents
+                                            : morphed ? morphed->tangents
+                                                      : mesh.tangents)
+                                               .handle())
+      .buffer(VERSOR_TBN_BINDING_NODES, scene.node_matrices().handle())
+      .buffer(VERSOR_TBN_BINDING_COLORS, mesh.colors.handle());
   for (size_t set = 0; set < kUvSetCount; ++set)
-    push.buffer(kTbnUvBindings[set], kStorage, mesh.uv_sets[set].handle());
+    push.buffer(kTbnUvBindings[set], mesh.uv_sets[set].handle());
   return push;
 }
 

@@ -8,6 +8,7 @@
 
 #include "shared/environment.h"
 #include "versor/error.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/pipeline.h"
@@ -90,12 +91,8 @@ Environment::Environment(gpu::Context& context, const EnvironmentImage& image)
                             "split-sum BRDF table");
 
   constexpr VkShaderStageFlags stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  gpu::PipelineLayout layout(
-      context,
-      {{VERSOR_PREFILTER_BINDING_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage},
-       {VERSOR_PREFILTER_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, stage},
-       {VERSOR_PREFILTER_BINDING_SH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stage}},
-      sizeof(shader::GpuPrefilterConstants), stage);
+  gpu::PipelineLayout layout(context, VERSOR_GPU_BINDINGS(VERSOR_PREFILTER_BINDINGS),
+                             sizeof(shader::GpuPrefilterConstants), stage);
   gpu::ShaderModule irradiance_shader(context, "environment_irradiance.comp");
   gpu::ShaderModule specular_shader(context, "environment_specular.comp");
   gpu::ShaderModule table_shader(context, "brdf_table.comp");
@@ -120,8 +117,7 @@ Environment::Environment(gpu::Context& context, const EnvironmentImage& image)
       gpu::DescriptorPush push;
       push.image(VERSOR_PREFILTER_BINDING_SOURCE, radiance_.view(), source_sampler.handle())
           .storage_image(VERSOR_PREFILTER_BINDING_OUTPUT, output)
-          .buffer(VERSOR_PREFILTER_BINDING_SH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                  irradiance_.handle());
+          .buffer(VERSOR_PREFILTER_BINDING_SH, irradiance_.handle());
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.handle());
       push.push(context, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout);
       vkCmdPushConstants(cmd, layout.handle(), stage, 0, sizeof(constants), &constants);

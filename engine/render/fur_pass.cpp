@@ -2,6 +2,7 @@
 
 #include "shared/fur.h"
 #include "shared/shadow.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/render/draw_bindings.h"
 #include "versor/render/forward_pass.h"
 
@@ -30,24 +31,16 @@ FurPass::FurPass(gpu::Context& context, VkFormat color_format)
       vertex_(context, "fur.vert"),
       fragment_(context, "fur.frag"),
       shadow_vertex_(context, "fur_shadow.vert"),
-      layout_(context,
-              {{VERSOR_FUR_DRAW_BINDING_POINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_SHADER_STAGE_VERTEX_BIT},
-               {VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages},
-               {VERSOR_SHADOW_BINDING_ATLAS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                VK_SHADER_STAGE_FRAGMENT_BIT},
-               {VERSOR_SHADOW_BINDING_VIEWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages}},
-              sizeof(shader::GpuFurDraw), kStages),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_FUR_DRAW_BINDINGS), sizeof(shader::GpuFurDraw),
+              kStages),
       pipeline_(context, layout_, overlay_pipeline_desc(vertex_, fragment_, color_format, "fur")),
       shadow_(context, layout_, fur_shadow_desc(shadow_vertex_)) {}
 
 void FurPass::push(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,
                    const FurLook& look, uint32_t view, bool shadow_pass) const {
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_FUR_DRAW_BINDING_POINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-              fur.points().handle())
-      .buffer(VERSOR_FUR_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-              scene.view().handle());
+  push.buffer(VERSOR_FUR_DRAW_BINDING_POINTS, fur.points().handle())
+      .buffer(VERSOR_FUR_DRAW_BINDING_VIEW, scene.view().handle());
   // While the shadow pass renders the atlas, a stand-in sits at its binding.
   push_shadows(push, scene.shadows(), shadow_pass);
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);

@@ -2,6 +2,7 @@
 
 #include "shared/morph.h"
 #include "versor/error.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
@@ -9,7 +10,6 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkPipelineStageFlags2 kReaders =
     VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
@@ -18,19 +18,7 @@ constexpr VkPipelineStageFlags2 kReaders =
 MorphPass::MorphPass(gpu::Context& context)
     : context_(context),
       shader_(context, "morph.comp"),
-      layout_(context,
-              {{VERSOR_MORPH_BINDING_POSITIONS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_FRAMES, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_NORMALS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_TANGENTS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_DELTAS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_WEIGHTS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_OUT_POSITIONS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_OUT_FRAMES, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_OUT_NORMALS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_OUT_TANGENTS, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_COMPACT, kStorage, kCompute},
-               {VERSOR_MORPH_BINDING_COMPACT_RANGES, kStorage, kCompute}},
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_MORPH_BINDINGS),
               sizeof(shader::GpuMorphConstants), kCompute),
       pipeline_(context, layout_, shader_, "morph targets") {}
 
@@ -57,18 +45,18 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
       return b.handle() != VK_NULL_HANDLE ? b.handle() : m.positions.handle();
     };
     gpu::DescriptorPush push;
-    push.buffer(VERSOR_MORPH_BINDING_POSITIONS, kStorage, either(mesh.positions))
-        .buffer(VERSOR_MORPH_BINDING_FRAMES, kStorage, either(mesh.frames))
-        .buffer(VERSOR_MORPH_BINDING_NORMALS, kStorage, either(mesh.normals))
-        .buffer(VERSOR_MORPH_BINDING_TANGENTS, kStorage, either(mesh.tangents))
-        .buffer(VERSOR_MORPH_BINDING_DELTAS, kStorage, mesh.morph_deltas.handle())
-        .buffer(VERSOR_MORPH_BINDING_WEIGHTS, kStorage, scene.morph_weights(k).handle())
-        .buffer(VERSOR_MORPH_BINDING_OUT_POSITIONS, kStorage, m.positions.handle())
-        .buffer(VERSOR_MORPH_BINDING_OUT_FRAMES, kStorage, m.frames.handle())
-        .buffer(VERSOR_MORPH_BINDING_OUT_NORMALS, kStorage, or_output(m.normals))
-        .buffer(VERSOR_MORPH_BINDING_OUT_TANGENTS, kStorage, or_output(m.tangents))
-        .buffer(VERSOR_MORPH_BINDING_COMPACT, kStorage, either(mesh.compact))
-        .buffer(VERSOR_MORPH_BINDING_COMPACT_RANGES, kStorage, mesh.compact_ranges.handle());
+    push.buffer(VERSOR_MORPH_BINDING_POSITIONS, either(mesh.positions))
+        .buffer(VERSOR_MORPH_BINDING_FRAMES, either(mesh.frames))
+        .buffer(VERSOR_MORPH_BINDING_NORMALS, either(mesh.normals))
+        .buffer(VERSOR_MORPH_BINDING_TANGENTS, either(mesh.tangents))
+        .buffer(VERSOR_MORPH_BINDING_DELTAS, mesh.morph_deltas.handle())
+        .buffer(VERSOR_MORPH_BINDING_WEIGHTS, scene.morph_weights(k).handle())
+        .buffer(VERSOR_MORPH_BINDING_OUT_POSITIONS, m.positions.handle())
+        .buffer(VERSOR_MORPH_BINDING_OUT_FRAMES, m.frames.handle())
+        .buffer(VERSOR_MORPH_BINDING_OUT_NORMALS, or_output(m.normals))
+        .buffer(VERSOR_MORPH_BINDING_OUT_TANGENTS, or_output(m.tangents))
+        .buffer(VERSOR_MORPH_BINDING_COMPACT, either(mesh.compact))
+        .buffer(VERSOR_MORPH_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle());
     push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
     const uint32_t inputs =
         (compact ? VERSOR_MORPH_COMPACT_BASE : 0u) | (reference ? VERSOR_MORPH_REFERENCE : 0u);

@@ -1,6 +1,7 @@
 #include "versor/render/particle_pass.h"
 
 #include "shared/particles.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/render/draw_bindings.h"
 #include "versor/render/forward_pass.h"
 
@@ -26,10 +27,7 @@ ParticlePass::ParticlePass(gpu::Context& context, VkFormat color_format)
     : context_(context),
       vertex_(context, "particles.vert"),
       fragment_(context, "particles.frag"),
-      layout_(context,
-              {{VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_SHADER_STAGE_VERTEX_BIT},
-               {VERSOR_PARTICLES_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages}},
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_PARTICLES_DRAW_BINDINGS),
               sizeof(shader::GpuParticleDraw), kStages),
       opaque_(context, layout_, desc(vertex_, fragment_, color_format, false)),
       translucent_(context, layout_, desc(vertex_, fragment_, color_format, true)) {}
@@ -44,10 +42,8 @@ void ParticlePass::record(VkCommandBuffer cmd, const GpuScene& scene,
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                     (translucent ? translucent_ : opaque_).handle());
   gpu::DescriptorPush push;
-  push.buffer(VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-              particles.particles().handle())
-      .buffer(VERSOR_PARTICLES_DRAW_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-              scene.view().handle());
+  push.buffer(VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, particles.particles().handle())
+      .buffer(VERSOR_PARTICLES_DRAW_BINDING_VIEW, scene.view().handle());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   const shader::GpuParticleDraw constants{vec4(color, glm::clamp(opacity, 0.0f, 1.0f)),
                                           glm::uvec4(capacity, 0u, 0u, 0u)};

@@ -1,6 +1,7 @@
 #include "versor/render/points_lines_pass.h"
 
 #include "shared/points_lines.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/render/draw_bindings.h"
 
 namespace versor::render {
@@ -8,7 +9,6 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
                                VkFormat color_format, VkFormat depth_format,
@@ -26,12 +26,7 @@ PointsLinesPass::PointsLinesPass(gpu::Context& context, VkFormat color_format,
     : context_(context),
       vertex_(context, "points_lines.vert"),
       fragment_(context, "points_lines.frag"),
-      layout_(context,
-              {{VERSOR_POINTS_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kStages},
-               {VERSOR_POINTS_BINDING_MATERIALS, kStorage, kStages},
-               {VERSOR_POINTS_BINDING_POSITIONS, kStorage, kStages},
-               {VERSOR_POINTS_BINDING_COLORS, kStorage, kStages},
-               {VERSOR_POINTS_BINDING_NODES, kStorage, kStages}},
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_POINTS_BINDINGS),
               sizeof(shader::GpuPointsConstants), kStages),
       points_(context, layout_,
               desc(vertex_, fragment_, color_format, depth_format, VK_PRIMITIVE_TOPOLOGY_POINT_LIST,
@@ -47,12 +42,11 @@ void PointsLinesPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExten
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       (p.kind == PrimitiveKind::points ? points_ : lines_).handle());
     gpu::DescriptorPush push;
-    push.buffer(VERSOR_POINTS_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                scene.view().handle())
-        .buffer(VERSOR_POINTS_BINDING_MATERIALS, kStorage, scene.materials().handle())
-        .buffer(VERSOR_POINTS_BINDING_POSITIONS, kStorage, p.positions.handle())
-        .buffer(VERSOR_POINTS_BINDING_COLORS, kStorage, p.colors.handle())
-        .buffer(VERSOR_POINTS_BINDING_NODES, kStorage, scene.nodes().handle());
+    push.buffer(VERSOR_POINTS_BINDING_VIEW, scene.view().handle())
+        .buffer(VERSOR_POINTS_BINDING_MATERIALS, scene.materials().handle())
+        .buffer(VERSOR_POINTS_BINDING_POSITIONS, p.positions.handle())
+        .buffer(VERSOR_POINTS_BINDING_COLORS, p.colors.handle())
+        .buffer(VERSOR_POINTS_BINDING_NODES, scene.nodes().handle());
     push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
     vkCmdPushConstants(cmd, layout_.handle(), kStages, 0, sizeof(p.constants), &p.constants);
     vkCmdBindIndexBuffer(cmd, p.indices.handle(), 0, VK_INDEX_TYPE_UINT32);

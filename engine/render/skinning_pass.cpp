@@ -2,6 +2,7 @@
 
 #include "shared/skinning.h"
 #include "versor/error.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
@@ -9,7 +10,6 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkPipelineStageFlags2 kReaders =
     VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
@@ -19,21 +19,8 @@ SkinningPass::SkinningPass(gpu::Context& context)
     : context_(context),
       dq_shader_(context, "skinning_dq.comp"),
       lbs_shader_(context, "skinning_lbs.comp"),
-      layout_(context,
-              {{VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_JOINTS, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_WEIGHTS, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_BONES, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_COMPACT, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_COMPACT_RANGES, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, kCompute},
-               {VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, kCompute}},
-              sizeof(shader::GpuSkinConstants), kCompute),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_SKIN_BINDINGS), sizeof(shader::GpuSkinConstants),
+              kCompute),
       dq_(context, layout_, dq_shader_, "dual-quaternion skinning"),
       lbs_(context, layout_, lbs_shader_, "linear blend skinning") {}
 
@@ -65,27 +52,22 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
       return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
     };
     gpu::DescriptorPush push;
-    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, kStorage,
-                either(m ? m->positions : mesh.positions))
-        .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES, kStorage,
+    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, either(m ? m->positions : mesh.positions))
+        .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES,
                 either(dq ? (m ? m->frames : mesh.frames) : (m ? m->normals : mesh.normals)))
-        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, kStorage,
-                either(m    ? m->tangents
-                       : dq ? mesh.frames
-                            : mesh.tangents))
-        .buffer(VERSOR_SKIN_BINDING_JOINTS, kStorage, either(mesh.joints))
-        .buffer(VERSOR_SKIN_BINDING_WEIGHTS, kStorage, either(mesh.weights))
-        .buffer(VERSOR_SKIN_BINDING_BONES, kStorage,
-                (dq ? bones.spatials : bones.matrices).handle())
-        .buffer(VERSOR_SKIN_BINDING_OUT_POSITIONS, kStorage,
-                (dq ? s.positions : s.lbs_positions).handle())
-        .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, kStorage, (dq ? s.frames : s.lbs_normals).handle())
-        .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, kStorage, s.lbs_tangents.handle())
-        .buffer(VERSOR_SKIN_BINDING_COMPACT, kStorage, either(mesh.compact))
-        .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, kStorage,
-                mesh.compact_ranges.handle())
-        .buffer(VERSOR_SKIN_BINDING_COMPACT_JOINTS, kStorage, either(mesh.compact_joints))
-        .buffer(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, kStorage, either(mesh.compact_weights));
+        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, either(m    ? m->tangents
+                                                          : dq ? mesh.frames
+                                                               : mesh.tangents))
+        .buffer(VERSOR_SKIN_BINDING_JOINTS, either(mesh.joints))
+        .buffer(VERSOR_SKIN_BINDING_WEIGHTS, either(mesh.weights))
+        .buffer(VERSOR_SKIN_BINDING_BONES, (dq ? bones.spatials : bones.matrices).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_POSITIONS, (dq ? s.positions : s.lbs_positions).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, (dq ? s.frames : s.lbs_normals).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, s.lbs_tangents.handle())
+        .buffer(VERSOR_SKIN_BINDING_COMPACT, either(mesh.compact))
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle())
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_JOINTS, either(mesh.compact_joints))
+        .buffer(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, either(mesh.compact_weights));
     push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
     // A mesh without JOINTS_1 has zero weights there: not reading them saves a third of the
     // pass's memory reads on lavapipe.

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "shared/surface_bake.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/render/draw_bindings.h"
 #include "versor/render/forward_pass.h"
 
@@ -11,7 +12,6 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
-constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
                                VkFormat color_format) {
@@ -27,10 +27,7 @@ SurfaceFramesPass::SurfaceFramesPass(gpu::Context& context, VkFormat color_forma
     : context_(context),
       vertex_(context, "surface_frames.vert"),
       fragment_(context, "surface_frames.frag"),
-      layout_(context,
-              {{VERSOR_SURFACE_FRAMES_BINDING_POSITION, kSampled, kVertex},
-               {VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, kSampled, kVertex},
-               {VERSOR_SURFACE_FRAMES_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kVertex}},
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_SURFACE_FRAMES_BINDINGS),
               sizeof(shader::GpuSurfaceFramesConstants), kVertex),
       pipeline_(context, layout_, desc(vertex_, fragment_, color_format)),
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
@@ -47,8 +44,7 @@ void SurfaceFramesPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   push.image(VERSOR_SURFACE_FRAMES_BINDING_POSITION, baked.position.view(), texel_sampler_.handle())
       .image(VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, baked.orientation.view(),
              texel_sampler_.handle())
-      .buffer(VERSOR_SURFACE_FRAMES_BINDING_VIEW, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-              scene.view().handle());
+      .buffer(VERSOR_SURFACE_FRAMES_BINDING_VIEW, scene.view().handle());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   const shader::GpuSurfaceFramesConstants constants{glm::uvec4(texel_step, columns, rows, 0),
                                                     vec4(length, 0.0f, 0.0f, 0.0f)};

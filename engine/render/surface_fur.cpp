@@ -5,6 +5,7 @@
 
 #include "shared/fur.h"
 #include "versor/error.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
@@ -12,7 +13,6 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 // The settings' problem, or empty when they can be grown and stepped.
 std::string settings_problem(const FurSettings& s) {
@@ -64,15 +64,8 @@ SurfaceFur::SurfaceFur(gpu::Context& context, GpuScene& scene, const Scene& sour
           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
           gpu::MemoryUsage::device_local, surface_.name() + " points"),
       shader_(context, "fur_step.comp"),
-      layout_(
-          context,
-          [] {
-            std::vector<gpu::DescriptorBinding> b =
-                surface_sampling_bindings(VERSOR_FUR_BINDING_STRANDS);
-            b.push_back({VERSOR_FUR_BINDING_POINTS, kStorage, kCompute});
-            return b;
-          }(),
-          sizeof(shader::GpuFurStep), kCompute),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_FUR_STEP_BINDINGS), sizeof(shader::GpuFurStep),
+              kCompute),
       pipeline_(context, layout_, shader_, "fur simulation") {
   scene.reach_casters(instance, settings.length * (1.0f + settings.length_jitter));
   gpu::submit_and_wait(context, "growing " + surface_.name(), [&](VkCommandBuffer cmd) {
@@ -88,8 +81,8 @@ void SurfaceFur::record_step(VkCommandBuffer cmd, uint32_t mode) const {
   const FurSettings& s = settings_;
   gpu::DescriptorPush push;
   surface_.push_sampling(push)
-      .buffer(VERSOR_FUR_BINDING_STRANDS, kStorage, strand_buffer_.handle())
-      .buffer(VERSOR_FUR_BINDING_POINTS, kStorage, points_.handle());
+      .buffer(VERSOR_FUR_BINDING_STRANDS, strand_buffer_.handle())
+      .buffer(VERSOR_FUR_BINDING_POINTS, points_.handle());
   const shader::GpuFurStep constants{glm::uvec4(s.strands, s.segments, mode, baked().extent.width),
                                      vec4(s.curl, s.curl_turns, s.lean, s.clumping),
                                      vec4(s.gravity, s.damping),

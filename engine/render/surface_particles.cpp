@@ -5,6 +5,7 @@
 
 #include "shared/particles.h"
 #include "versor/error.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
@@ -12,7 +13,6 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
 }  // namespace
 
@@ -29,7 +29,7 @@ SurfaceParticles::SurfaceParticles(gpu::Context& context, const GpuScene& scene,
                  gpu::MemoryUsage::device_local, surface_.name()),
       emit_shader_(context, "particles_emit.comp"),
       step_shader_(context, "particles_step.comp"),
-      layout_(context, surface_sampling_bindings(VERSOR_PARTICLES_BINDING_PARTICLES),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_PARTICLES_STEP_BINDINGS),
               sizeof(shader::GpuParticleStep), kCompute),
       emit_(context, layout_, emit_shader_, "particle emission"),
       step_(context, layout_, step_shader_, "particle motion") {
@@ -51,8 +51,7 @@ void SurfaceParticles::record_until(VkCommandBuffer cmd, float time) {
   if (target <= steps_) return;
   surface_.record_pose(cmd);  // a deforming instance: the surface of this frame's pose
   gpu::DescriptorPush push;
-  surface_.push_sampling(push).buffer(VERSOR_PARTICLES_BINDING_PARTICLES, kStorage,
-                                      particles_.handle());
+  surface_.push_sampling(push).buffer(VERSOR_PARTICLES_BINDING_PARTICLES, particles_.handle());
   const auto barrier = [&] {
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

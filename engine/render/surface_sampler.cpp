@@ -2,6 +2,7 @@
 
 #include "shared/surface_bake.h"
 #include "versor/error.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/commands.h"
 
 namespace versor::render {
@@ -9,23 +10,13 @@ namespace versor::render {
 namespace {
 
 constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
 }  // namespace
 
-std::vector<gpu::DescriptorBinding> surface_sampling_bindings(uint32_t output_binding) {
-  return {{VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, kCompute},
-          {VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, kCompute},
-          {VERSOR_SURFACE_SAMPLING_BINDING_POSITION, kSampled, kCompute},
-          {VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, kSampled, kCompute},
-          {output_binding, kStorage, kCompute}};
-}
-
 gpu::DescriptorPush& push_surface_sampling(gpu::DescriptorPush& push, const BakedSurface& baked,
                                            const SurfaceDistribution& tables, VkSampler sampler) {
-  return push.buffer(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, kStorage, tables.texels.handle())
-      .buffer(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, kStorage, tables.cumulative.handle())
+  return push.buffer(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, tables.texels.handle())
+      .buffer(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, tables.cumulative.handle())
       .image(VERSOR_SURFACE_SAMPLING_BINDING_POSITION, baked.position.view(), sampler)
       .image(VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, baked.orientation.view(), sampler);
 }
@@ -33,7 +24,7 @@ gpu::DescriptorPush& push_surface_sampling(gpu::DescriptorPush& push, const Bake
 SurfaceSampler::SurfaceSampler(gpu::Context& context)
     : context_(context),
       shader_(context, "surface_samples.comp"),
-      layout_(context, surface_sampling_bindings(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES),
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_SURFACE_SAMPLES_BINDINGS),
               sizeof(shader::GpuSurfaceSamplingConstants), kCompute),
       pipeline_(context, layout_, shader_, "surface samples"),
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
@@ -60,7 +51,7 @@ void SurfaceSampler::record(VkCommandBuffer cmd, const BakedSurface& baked,
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
   gpu::DescriptorPush push;
   push_surface_sampling(push, baked, tables, texel_sampler_.handle())
-      .buffer(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES, kStorage, samples.handle());
+      .buffer(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES, samples.handle());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
   const shader::GpuSurfaceSamplingConstants constants{
       glm::uvec4(count, tables.covered, seed, baked.extent.width)};

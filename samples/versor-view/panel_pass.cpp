@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "shared/panel.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/render/forward_pass.h"
 
 namespace {
@@ -57,11 +58,7 @@ PanelPass::PanelPass(versor::gpu::Context& context, VkFormat color_format,
     : context_(context),
       vertex_(context, "panel.vert"),
       fragment_(context, "panel.frag"),
-      layout_(context,
-              {{VERSOR_PANEL_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                VK_SHADER_STAGE_VERTEX_BIT},
-               {VERSOR_PANEL_BINDING_FONT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                VK_SHADER_STAGE_FRAGMENT_BIT}},
+      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_PANEL_BINDINGS),
               sizeof(versor::shader::GpuPanelDraw), kStages),
       pipeline_(context, layout_, panel_desc(vertex_, fragment_, color_format)),
       font_(font_atlas(context)),
@@ -95,8 +92,7 @@ void PanelPass::record(VkCommandBuffer cmd, const ImDrawData& data, VkExtent2D e
 
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
   versor::gpu::DescriptorPush push;
-  push.buffer(VERSOR_PANEL_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-              frame.vertices.handle())
+  push.buffer(VERSOR_PANEL_BINDING_VERTICES, frame.vertices.handle())
       .image(VERSOR_PANEL_BINDING_FONT, font_.view(), sampler_.handle());
   push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   vkCmdBindIndexBuffer(cmd, frame.indices.handle(), 0, VK_INDEX_TYPE_UINT16);

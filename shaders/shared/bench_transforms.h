@@ -9,6 +9,12 @@
 #define VERSOR_BENCH_BINDING_SPATIALS 0  // GpuSpatial[2 per invocation]
 #define VERSOR_BENCH_BINDING_MATRICES 1  // mat4[2 per invocation]
 #define VERSOR_BENCH_BINDING_OUTPUT 2    // vec4[1 per invocation]: keeps the work observable
+
+// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+#define VERSOR_BENCH_BINDINGS(X) \
+  X(VERSOR_BENCH_BINDING_SPATIALS, storage_buffer, compute) \
+  X(VERSOR_BENCH_BINDING_MATRICES, storage_buffer, compute) \
+  X(VERSOR_BENCH_BINDING_OUTPUT, storage_buffer, compute)
 #define VERSOR_BENCH_WORKGROUP_SIZE 64
 
 // GpuBenchConstants.mode values.

@@ -26,6 +26,17 @@
 #define VERSOR_CULL_BINDING_PYRAMID 6  // sampler2D: the depth pyramid (depth_pyramid.h)
 #define VERSOR_CULL_BINDING_CAMERA 7   // the frame's GpuView (its camera, for VERSOR_CULL_CASTERS)
 
+// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+#define VERSOR_CULL_BINDINGS(X) \
+  X(VERSOR_CULL_BINDING_NODES, storage_buffer, compute) \
+  X(VERSOR_CULL_BINDING_CANDIDATES, storage_buffer, compute) \
+  X(VERSOR_CULL_BINDING_BATCHES, storage_buffer, compute) \
+  X(VERSOR_CULL_BINDING_COMMANDS, storage_buffer, compute) \
+  X(VERSOR_CULL_BINDING_COUNTS, storage_buffer, compute) \
+  X(VERSOR_CULL_BINDING_VISIBILITY, storage_buffer, compute) \
+  X(VERSOR_CULL_BINDING_PYRAMID, sampled_image, compute) \
+  X(VERSOR_CULL_BINDING_CAMERA, storage_buffer, compute)
+
 // What a run of the culling pass does (GpuCullView::occlusion.w).
 #define VERSOR_CULL_FRUSTUM 0u  // keep what is in the view
 #define VERSOR_CULL_EARLY 1u    // keep what is in the view and was visible last frame

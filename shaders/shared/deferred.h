@@ -45,4 +45,21 @@
 #define VERSOR_DEFERRED_BINDING_SURFACE 9       // sampler2D: metallic, roughness, occlusion, slot
 #define VERSOR_DEFERRED_BINDING_TBN_TANGENT 10  // sampler2D: reference variant's tangent target
 
+// The binding list of the tile culling and lighting passes' set 0 (versor/gpu/binding_list.h); the
+// environment's and the shadows' bindings from environment.h and shadow.h.
+#define VERSOR_DEFERRED_BINDINGS(X) \
+  X(VERSOR_DEFERRED_BINDING_DEPTH, sampled_image, compute) \
+  X(VERSOR_DEFERRED_BINDING_ORIENTATION, sampled_image, compute) \
+  X(VERSOR_DEFERRED_BINDING_BASE_COLOR, sampled_image, compute) \
+  X(VERSOR_DEFERRED_BINDING_SURFACE, sampled_image, compute) \
+  X(VERSOR_DEFERRED_BINDING_TBN_TANGENT, sampled_image, compute) \
+  X(VERSOR_DEFERRED_BINDING_LIGHTS, uniform_buffer, compute) \
+  X(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, storage_buffer, compute) \
+  X(VERSOR_DEFERRED_BINDING_SHADING, storage_buffer, compute) \
+  X(VERSOR_DEFERRED_BINDING_VIEW, storage_buffer, compute) \
+  X(VERSOR_DEFERRED_BINDING_LIT, storage_image, compute) \
+  X(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, storage_buffer, compute) \
+  VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, compute) \
+  VERSOR_SHADOW_LOOKUP_BINDINGS(X, compute, compute)
+
 #endif

@@ -5,8 +5,10 @@
 #ifndef VERSOR_SHARED_DRAW_H
 #define VERSOR_SHARED_DRAW_H
 
+#include "environment.h"
 #include "material.h"
 #include "prelude.h"
+#include "shadow.h"
 #include "view.h"
 
 #define VERSOR_DRAW_BINDING_VIEW 0       // GpuView (storage: never folded into shaders, docs/robustness.md)
@@ -17,6 +19,27 @@
 #define VERSOR_DRAW_BINDING_TEXTURES 3
 // The vertex buffers of each tangent path start here.
 #define VERSOR_DRAW_BINDING_VERTICES 16
+
+// The binding list every draw layout starts with (versor/gpu/binding_list.h): the view, the
+// materials, the lights, one texture per VERSOR_TEXTURE_*, the environment and the shadows. A
+// tangent path's list adds its vertex buffers (VERSOR_FORWARD_BINDINGS, VERSOR_TBN_BINDINGS).
+#define VERSOR_DRAW_BINDINGS(X) \
+  X(VERSOR_DRAW_BINDING_VIEW, storage_buffer, vertex_fragment) \
+  X(VERSOR_DRAW_BINDING_MATERIALS, storage_buffer, fragment) \
+  X(VERSOR_DRAW_BINDING_LIGHTS, uniform_buffer, fragment) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_BASE_COLOR, sampled_image, fragment) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_METALLIC_ROUGHNESS, sampled_image, fragment) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_NORMAL, sampled_image, fragment) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_OCCLUSION, sampled_image, fragment) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_EMISSIVE, sampled_image, fragment) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_ANISOTROPY, sampled_image, fragment) \
+  VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, fragment) \
+  VERSOR_SHADOW_LOOKUP_BINDINGS(X, fragment, vertex_fragment)
+
+// The background pass's binding list (background.frag.glsl): the view and the environment.
+#define VERSOR_BACKGROUND_BINDINGS(X)                             \
+  X(VERSOR_DRAW_BINDING_VIEW, storage_buffer, fragment) \
+  VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, fragment)
 
 VERSOR_SHARED_BEGIN
 
@@ -38,6 +61,7 @@ VERSOR_SHARED_END
 
 #ifdef __cplusplus
 VERSOR_CHECK_LAYOUT(versor::shader::GpuDrawConstants, 16);
+static_assert(VERSOR_TEXTURE_COUNT == 6, "VERSOR_DRAW_BINDINGS lists one binding per texture");
 #endif
 
 #endif

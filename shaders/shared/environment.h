@@ -25,10 +25,22 @@
 #define VERSOR_ENVIRONMENT_BINDING_SPECULAR 13  // sampler2D: the prefiltered chain
 #define VERSOR_ENVIRONMENT_BINDING_BRDF 14      // sampler2D: (scale, bias) of F0
 
+// The environment's bindings in a lit pass's list, read by `stages`.
+#define VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, stages) \
+  X(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, uniform_buffer, stages) \
+  X(VERSOR_ENVIRONMENT_BINDING_SPECULAR, sampled_image, stages) \
+  X(VERSOR_ENVIRONMENT_BINDING_BRDF, sampled_image, stages)
+
 // The prefiltering passes' own bindings.
 #define VERSOR_PREFILTER_BINDING_SOURCE 0  // sampler2D: radiance, mip-mapped
 #define VERSOR_PREFILTER_BINDING_OUTPUT 1  // image2D rgba16f: a specular level or the BRDF table
 #define VERSOR_PREFILTER_BINDING_SH 2      // vec4[9] written by the irradiance pass
+
+// The prefiltering passes' binding list (versor/gpu/binding_list.h).
+#define VERSOR_PREFILTER_BINDINGS(X) \
+  X(VERSOR_PREFILTER_BINDING_SOURCE, sampled_image, compute) \
+  X(VERSOR_PREFILTER_BINDING_OUTPUT, storage_image, compute) \
+  X(VERSOR_PREFILTER_BINDING_SH, storage_buffer, compute)
 
 VERSOR_SHARED_BEGIN
 

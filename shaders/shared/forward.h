@@ -33,6 +33,23 @@
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS2 (VERSOR_DRAW_BINDING_VERTICES + 11)  // uint[]
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS3 (VERSOR_DRAW_BINDING_VERTICES + 12)  // uint[]
 
+// The quaternion path's draw layout: the draw bindings and these vertex buffers (versor/gpu/binding_list.h).
+#define VERSOR_FORWARD_BINDINGS(X) \
+  VERSOR_DRAW_BINDINGS(X) \
+  X(VERSOR_FORWARD_BINDING_POSITIONS, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_FRAMES, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_NODES, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_COLORS, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_COMPACT, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_COMPACT_RANGES, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_UVS, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_UVS1, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_UVS2, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_UVS3, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_COMPACT_UVS1, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_COMPACT_UVS2, storage_buffer, vertex) \
+  X(VERSOR_FORWARD_BINDING_COMPACT_UVS3, storage_buffer, vertex)
+
 // Tangent-space light vectors forward.*.glsl interpolates: the one light of a one-light scene
 // (scenes with more take forward_many.frag, which shades the light list in world space).
 #define VERSOR_FORWARD_LIGHT_SLOTS 1

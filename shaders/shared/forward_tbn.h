@@ -19,6 +19,19 @@
 #define VERSOR_TBN_BINDING_UVS2 (VERSOR_DRAW_BINDING_VERTICES + 7)    // vec2[]: TEXCOORD_2 (or _0)
 #define VERSOR_TBN_BINDING_UVS3 (VERSOR_DRAW_BINDING_VERTICES + 8)    // vec2[]: TEXCOORD_3 (or _0)
 
+// The reference path's draw layout: the draw bindings and these vertex buffers (versor/gpu/binding_list.h).
+#define VERSOR_TBN_BINDINGS(X) \
+  VERSOR_DRAW_BINDINGS(X) \
+  X(VERSOR_TBN_BINDING_POSITIONS, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_NORMALS, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_TANGENTS, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_NODES, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_COLORS, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_UVS, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_UVS1, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_UVS2, storage_buffer, vertex) \
+  X(VERSOR_TBN_BINDING_UVS3, storage_buffer, vertex)
+
 VERSOR_SHARED_BEGIN
 
 struct GpuNodeMatrices {

@@ -11,11 +11,23 @@
 // Bindings 0-3 are the surface sampling tables and bake (VERSOR_SURFACE_SAMPLING_BINDING_*).
 #define VERSOR_FUR_BINDING_STRANDS 5  // GpuStrand[strands]
 #define VERSOR_FUR_BINDING_POINTS 6   // GpuStrandPoint[strands * (segments + 1)], root first
+
+// The simulation step's binding list (versor/gpu/binding_list.h).
+#define VERSOR_FUR_STEP_BINDINGS(X) \
+  VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
+  X(VERSOR_FUR_BINDING_STRANDS, storage_buffer, compute) \
+  X(VERSOR_FUR_BINDING_POINTS, storage_buffer, compute)
 #define VERSOR_FUR_GROUP 64
 // Drawing: the strands' points and the frame's view; the shadow atlas and views at
 // VERSOR_SHADOW_BINDING_* (fur.frag looks its shadows up, fur_shadow.vert casts into the views).
 #define VERSOR_FUR_DRAW_BINDING_POINTS 0
 #define VERSOR_FUR_DRAW_BINDING_VIEW 1
+
+// The draws' binding list (versor/gpu/binding_list.h).
+#define VERSOR_FUR_DRAW_BINDINGS(X) \
+  X(VERSOR_FUR_DRAW_BINDING_POINTS, storage_buffer, vertex) \
+  X(VERSOR_FUR_DRAW_BINDING_VIEW, storage_buffer, vertex_fragment) \
+  VERSOR_SHADOW_LOOKUP_BINDINGS(X, fragment, vertex_fragment)
 
 // A step either grows every strand into its rest shape (the first) or moves it.
 #define VERSOR_FUR_GROW 0u

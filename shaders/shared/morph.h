@@ -23,6 +23,21 @@
 #define VERSOR_MORPH_BINDING_COMPACT 10       // uvec4[]: compact base vertices
 #define VERSOR_MORPH_BINDING_COMPACT_RANGES 11  // GpuCompactRanges (storage)
 
+// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+#define VERSOR_MORPH_BINDINGS(X) \
+  X(VERSOR_MORPH_BINDING_POSITIONS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_FRAMES, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_NORMALS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_TANGENTS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_DELTAS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_WEIGHTS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_OUT_POSITIONS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_OUT_FRAMES, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_OUT_NORMALS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_OUT_TANGENTS, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_COMPACT, storage_buffer, compute) \
+  X(VERSOR_MORPH_BINDING_COMPACT_RANGES, storage_buffer, compute)
+
 // GpuMorphConstants.inputs bits. The base position and frame come from the compact stream where
 // the mesh has one (else from the float streams); the reference NORMAL/TANGENT are morphed only
 // once the reference pipeline has uploaded them (GpuScene::prepare).

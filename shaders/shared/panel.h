@@ -9,6 +9,11 @@
 
 #define VERSOR_PANEL_BINDING_VERTICES 0  // uint[]: VERSOR_PANEL_VERTEX_WORDS per vertex
 #define VERSOR_PANEL_BINDING_FONT 1      // sampler2D: the font atlas (alpha in .a)
+
+// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+#define VERSOR_PANEL_BINDINGS(X) \
+  X(VERSOR_PANEL_BINDING_VERTICES, storage_buffer, vertex) \
+  X(VERSOR_PANEL_BINDING_FONT, sampled_image, fragment)
 #define VERSOR_PANEL_VERTEX_WORDS 5
 
 VERSOR_SHARED_BEGIN

@@ -9,10 +9,20 @@
 
 // Bindings 0-3 are the surface sampling tables and bake (VERSOR_SURFACE_SAMPLING_BINDING_*).
 #define VERSOR_PARTICLES_BINDING_PARTICLES 5  // GpuParticle[capacity]
+
+// The emission and motion passes' binding list (versor/gpu/binding_list.h).
+#define VERSOR_PARTICLES_STEP_BINDINGS(X) \
+  VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
+  X(VERSOR_PARTICLES_BINDING_PARTICLES, storage_buffer, compute)
 #define VERSOR_PARTICLES_GROUP 64
 // Drawing (particles.vert/frag.glsl): the particles and the frame's view.
 #define VERSOR_PARTICLES_DRAW_BINDING_PARTICLES 0
 #define VERSOR_PARTICLES_DRAW_BINDING_VIEW 1
+
+// The draws' binding list (versor/gpu/binding_list.h).
+#define VERSOR_PARTICLES_DRAW_BINDINGS(X) \
+  X(VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, storage_buffer, vertex) \
+  X(VERSOR_PARTICLES_DRAW_BINDING_VIEW, storage_buffer, vertex_fragment)
 
 // Launch directions: a cone around the emitting texel's normal or around its tangent.
 #define VERSOR_LAUNCH_NORMAL 0u

@@ -12,6 +12,14 @@
 #define VERSOR_POINTS_BINDING_COLORS 3     // vec4[]: COLOR_0, linear RGBA (white when absent)
 #define VERSOR_POINTS_BINDING_NODES 4      // GpuSpatial[]: as the mesh draws' nodes
 
+// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+#define VERSOR_POINTS_BINDINGS(X) \
+  X(VERSOR_POINTS_BINDING_VIEW, storage_buffer, vertex_fragment) \
+  X(VERSOR_POINTS_BINDING_MATERIALS, storage_buffer, vertex_fragment) \
+  X(VERSOR_POINTS_BINDING_POSITIONS, storage_buffer, vertex_fragment) \
+  X(VERSOR_POINTS_BINDING_COLORS, storage_buffer, vertex_fragment) \
+  X(VERSOR_POINTS_BINDING_NODES, storage_buffer, vertex_fragment)
+
 VERSOR_SHARED_BEGIN
 
 struct GpuPointsConstants {

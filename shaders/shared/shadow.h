@@ -14,6 +14,11 @@
 #define VERSOR_SHADOW_BINDING_ATLAS 11  // sampler2DShadow: the atlas, reverse-Z depth
 #define VERSOR_SHADOW_BINDING_VIEWS 15  // GpuShadowViews (storage buffer)
 
+// The two in a lit pass's binding list: the atlas read by `atlas_stages`, the views by `views_stages`.
+#define VERSOR_SHADOW_LOOKUP_BINDINGS(X, atlas_stages, views_stages) \
+  X(VERSOR_SHADOW_BINDING_ATLAS, sampled_image, atlas_stages) \
+  X(VERSOR_SHADOW_BINDING_VIEWS, storage_buffer, views_stages)
+
 // The lit passes' specialization constant: 0 compiles the shadow lookups out (frames without
 // shadow views use that build, engine/render/shadowed_pipeline.h).
 #define VERSOR_SHADOW_LOOKUPS_CONSTANT 0

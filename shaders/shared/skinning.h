@@ -28,6 +28,22 @@
   11  // uint[sets per vertex]: 4 x 8 bits (wide: uint[2 x sets], 4 x 16 bits)
 #define VERSOR_SKIN_BINDING_COMPACT_WEIGHTS 12  // uint[sets per vertex]: 4 x unorm8
 
+// Both skinning passes' binding list (versor/gpu/binding_list.h).
+#define VERSOR_SKIN_BINDINGS(X) \
+  X(VERSOR_SKIN_BINDING_BIND_POSITIONS, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_BIND_FRAMES, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_BIND_TANGENTS, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_JOINTS, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_WEIGHTS, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_BONES, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_OUT_POSITIONS, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_OUT_FRAMES, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_OUT_TANGENTS, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_COMPACT, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_COMPACT_RANGES, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_COMPACT_JOINTS, storage_buffer, compute) \
+  X(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, storage_buffer, compute)
+
 // GpuSkinConstants.compact_inputs bits.
 #define VERSOR_SKIN_COMPACT_VERTICES 1u    // bind pose from the compact stream
 #define VERSOR_SKIN_COMPACT_INFLUENCES 2u  // joints and weights compact

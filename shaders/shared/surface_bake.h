@@ -18,12 +18,31 @@
 #define VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION 1  // sampler2D: the baked orientation
 #define VERSOR_SURFACE_FRAMES_BINDING_VIEW 2         // GpuView (uniform): the camera
 
+// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+#define VERSOR_SURFACE_FRAMES_BINDINGS(X) \
+  X(VERSOR_SURFACE_FRAMES_BINDING_POSITION, sampled_image, vertex) \
+  X(VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, sampled_image, vertex) \
+  X(VERSOR_SURFACE_FRAMES_BINDING_VIEW, storage_buffer, vertex)
+
 // Surface sampling pass bindings (surface_samples.comp.glsl, surface_sampling.glsl).
 #define VERSOR_SURFACE_SAMPLING_BINDING_TEXELS 0       // uint[]: AreaDistribution::texels
 #define VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE 1   // uint[]: AreaDistribution::cumulative
 #define VERSOR_SURFACE_SAMPLING_BINDING_POSITION 2     // sampler2D: the baked position
 #define VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION 3  // sampler2D: the baked orientation
 #define VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES 4      // GpuSurfaceSample[]: the output
+
+// The inputs every pass that samples a baked surface has (surface_sampling.glsl), in its binding
+// list (versor/gpu/binding_list.h); the surface samples pass adds its output.
+#define VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, storage_buffer, compute) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, storage_buffer, compute) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_POSITION, sampled_image, compute) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, sampled_image, compute)
+
+// The surface samples pass's list.
+#define VERSOR_SURFACE_SAMPLES_BINDINGS(X) \
+  VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES, storage_buffer, compute)
 #define VERSOR_SURFACE_SAMPLING_GROUP 64
 
 VERSOR_SHARED_BEGIN

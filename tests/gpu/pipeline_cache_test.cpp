@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "shared/culling.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/context.h"
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/pipeline_cache.h"
@@ -26,18 +27,8 @@ std::filesystem::path fresh_directory(const char* name) {
 void make_a_pipeline(Context& context) {
   const ShaderModule shader(context, "cull.comp");
   constexpr VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
-  constexpr VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  const PipelineLayout layout(
-      context,
-      {{VERSOR_CULL_BINDING_NODES, storage, compute},
-       {VERSOR_CULL_BINDING_CANDIDATES, storage, compute},
-       {VERSOR_CULL_BINDING_BATCHES, storage, compute},
-       {VERSOR_CULL_BINDING_COMMANDS, storage, compute},
-       {VERSOR_CULL_BINDING_COUNTS, storage, compute},
-       {VERSOR_CULL_BINDING_VISIBILITY, storage, compute},
-       {VERSOR_CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
-       {VERSOR_CULL_BINDING_CAMERA, storage, compute}},
-      sizeof(shader::GpuCullView), compute);
+  const PipelineLayout layout(context, VERSOR_GPU_BINDINGS(VERSOR_CULL_BINDINGS),
+                              sizeof(shader::GpuCullView), compute);
   const Pipeline pipeline(context, layout, shader, "a cached pipeline");
 }
 

@@ -12,6 +12,7 @@
 #include "random_math.h"
 #include "shared/quat_parity.h"
 #include "versor/geometry/compact_vertices.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/context.h"
@@ -102,20 +103,13 @@ TEST_F(QuatParityTest, EveryQuatGlslFunctionMatchesTheCppCore) {
   ASSERT_NE(output_buffer.mapped(), nullptr);
   std::memset(output_buffer.mapped(), 0xff, sizeof(ParityOutput) * kCases);
   gpu::ShaderModule shader(ctx, "quat_parity.comp");
-  gpu::PipelineLayout layout(ctx,
-                             {{VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                               VK_SHADER_STAGE_COMPUTE_BIT},
-                              {VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                               VK_SHADER_STAGE_COMPUTE_BIT}},
-                             0, 0);
+  gpu::PipelineLayout layout(ctx, VERSOR_GPU_BINDINGS(VERSOR_PARITY_BINDINGS), 0, 0);
   gpu::Pipeline pipeline(ctx, layout, shader, "quat parity");
   gpu::submit_and_wait(ctx, "the quat.glsl parity dispatch", [&](VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
     gpu::DescriptorPush()
-        .buffer(VERSOR_PARITY_BINDING_INPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                input_buffer.handle())
-        .buffer(VERSOR_PARITY_BINDING_OUTPUTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                output_buffer.handle())
+        .buffer(VERSOR_PARITY_BINDING_INPUTS, input_buffer.handle())
+        .buffer(VERSOR_PARITY_BINDING_OUTPUTS, output_buffer.handle())
         .push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout);
     vkCmdDispatch(cmd, kCases / VERSOR_PARITY_WORKGROUP_SIZE, 1, 1);
     gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

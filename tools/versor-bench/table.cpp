@@ -15,6 +15,7 @@
 #include "shared/bench_transforms.h"
 #include "versor/error.h"
 #include "versor/geometry/compact_vertices.h"
+#include "versor/gpu/binding_list.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/shader.h"
@@ -63,12 +64,8 @@ std::map<int, double> run_gpu(gpu::Context& context, bool short_run) {
                            gpu::MemoryUsage::device_local, "bench output");
   const gpu::ShaderModule shader(context, "bench_transforms.comp");
   constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-  const gpu::PipelineLayout layout(
-      context,
-      {{VERSOR_BENCH_BINDING_SPATIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCompute},
-       {VERSOR_BENCH_BINDING_MATRICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCompute},
-       {VERSOR_BENCH_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCompute}},
-      sizeof(shader::GpuBenchConstants), kCompute);
+  const gpu::PipelineLayout layout(context, VERSOR_GPU_BINDINGS(VERSOR_BENCH_BINDINGS),
+                                   sizeof(shader::GpuBenchConstants), kCompute);
   const gpu::Pipeline pipeline(context, layout, shader, "bench transforms");
   GpuTimer timer(context);
   std::map<int, std::vector<double>> samples;
@@ -77,12 +74,9 @@ std::map<int, double> run_gpu(gpu::Context& context, bool short_run) {
       const double ms = timer.measure_ms("benchmarking transforms", [&](VkCommandBuffer cmd) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
         gpu::DescriptorPush push;
-        push.buffer(VERSOR_BENCH_BINDING_SPATIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                    spatial_buffer.handle())
-            .buffer(VERSOR_BENCH_BINDING_MATRICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                    matrix_buffer.handle())
-            .buffer(VERSOR_BENCH_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                    output.handle());
+        push.buffer(VERSOR_BENCH_BINDING_SPATIALS, spatial_buffer.handle())
+            .buffer(VERSOR_BENCH_BINDING_MATRICES, matrix_buffer.handle())
+            .buffer(VERSOR_BENCH_BINDING_OUTPUT, output.handle());
         push.push(context, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout);
         const shader::GpuBenchConstants constants{uint32_t(mode), iterations, count, 0};
         vkCmdPushConstants(cmd, layout.handle(), kCompute, 0, sizeof(constants), &constants);

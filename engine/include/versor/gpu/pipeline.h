@@ -32,9 +32,12 @@ class PipelineLayout {
   PipelineLayout& operator=(const PipelineLayout&) = delete;
 
   VkPipelineLayout handle() const { return layout_; }
+  // The descriptor type of `binding`, which the layout must have.
+  VkDescriptorType descriptor_type(uint32_t binding) const;
 
  private:
   VkDevice device_;
+  std::vector<DescriptorBinding> bindings_;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
 };
@@ -75,11 +78,13 @@ class Pipeline {
   VkPipeline pipeline_ = VK_NULL_HANDLE;
 };
 
-// Collects descriptor writes and pushes them with vkCmdPushDescriptorSetKHR.
+// Collects descriptor writes and pushes them with vkCmdPushDescriptorSetKHR. Every write's binding
+// must be in the layout it is pushed with, whose binding list (versor/gpu/binding_list.h) gives a
+// buffer its descriptor type (storage or uniform).
 class DescriptorPush {
  public:
-  DescriptorPush& buffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer,
-                         VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
+  DescriptorPush& buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset = 0,
+                         VkDeviceSize range = VK_WHOLE_SIZE);
   // A combined image sampler, in SHADER_READ_ONLY_OPTIMAL layout unless `layout` says otherwise.
   DescriptorPush& image(uint32_t binding, VkImageView view, VkSampler sampler,
                         VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);

@@ -29,10 +29,8 @@ SurfaceDistribution upload_surface_distribution(gpu::Context& context,
                                                 const AreaDistribution& distribution,
                                                 const std::string& name);
 
-// The bindings every pass that picks surface texels declares (the tables and the bake, at
-// VERSOR_SURFACE_SAMPLING_BINDING_*), plus its own storage buffer at `output_binding`.
-std::vector<gpu::DescriptorBinding> surface_sampling_bindings(uint32_t output_binding);
-// Adds the tables and the bake to `push`; the bake read through `sampler` (nearest texels).
+// Adds the tables and the bake (VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS) to `push`; the bake read
+// through `sampler` (nearest texels).
 gpu::DescriptorPush& push_surface_sampling(gpu::DescriptorPush& push, const BakedSurface& baked,
                                            const SurfaceDistribution& tables, VkSampler sampler);
 
