@@ -5,12 +5,13 @@
 // spatial turns the camera-space ray into the world), or the flat background colour.
 
 #include "shared/draw.h"
+#include "shared/varyings.h"
 
 layout(std430, set = 0, binding = VERSOR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 
 #include "background.glsl"
 
-layout(location = 0) in vec2 in_ndc;
+layout(location = VERSOR_VARYING_BACKGROUND_NDC) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;
 
 void main() { out_color = vec4(background_color(camera_ray(in_ndc)), 1.0); }

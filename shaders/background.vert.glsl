@@ -1,10 +1,13 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+
+#include "shared/varyings.h"
 
 // The background pass, vertex stage: two triangles covering the target exactly (no clipping) at
 // the far plane (depth 0, reverse-Z), so that the depth test (EQUAL) keeps only the pixels no
 // surface covered.
 
-layout(location = 0) out vec2 out_ndc;
+layout(location = VERSOR_VARYING_BACKGROUND_NDC) out vec2 out_ndc;
 
 void main() {
   const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),

@@ -9,15 +9,17 @@
 #include "quat.glsl"
 #include "shadows.glsl"
 #include "shared/forward.h"
+#include "shared/varyings.h"
 
-layout(location = 0) in vec4 in_uv;
-layout(location = 1) in vec3 in_view_tangent;
-layout(location = 2) in vec3 in_world;
-layout(location = 3) in vec3 in_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];
-layout(location = 3 + VERSOR_FORWARD_LIGHT_SLOTS) in vec4 in_world_to_tangent;
-layout(location = 4 + VERSOR_FORWARD_LIGHT_SLOTS) in float in_handedness;
-layout(location = 5 + VERSOR_FORWARD_LIGHT_SLOTS) in vec4 in_color;  // COLOR_0
-layout(location = 6 + VERSOR_FORWARD_LIGHT_SLOTS) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
+layout(location = VERSOR_VARYING_FORWARD_UV) in vec4 in_uv;
+layout(location = VERSOR_VARYING_FORWARD_VIEW_TANGENT) in vec3 in_view_tangent;
+layout(location = VERSOR_VARYING_FORWARD_WORLD) in vec3 in_world;
+layout(location = VERSOR_VARYING_FORWARD_LIGHT_TANGENT) in vec3
+    in_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];
+layout(location = VERSOR_VARYING_FORWARD_WORLD_TO_TANGENT) in vec4 in_world_to_tangent;
+layout(location = VERSOR_VARYING_FORWARD_HANDEDNESS) in float in_handedness;
+layout(location = VERSOR_VARYING_FORWARD_COLOR) in vec4 in_color;  // COLOR_0
+layout(location = VERSOR_VARYING_FORWARD_UV23) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = 0) out vec4 out_color;  // linear; the sRGB target encodes it
 

@@ -10,13 +10,14 @@
 #include "lighting.glsl"
 #include "shadows.glsl"
 #include "shared/fur.h"
+#include "shared/varyings.h"
 
 layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
-layout(location = 0) in vec3 in_world;
-layout(location = 1) in vec3 in_tangent;
-layout(location = 2) in float in_u;
+layout(location = VERSOR_VARYING_FUR_WORLD) in vec3 in_world;
+layout(location = VERSOR_VARYING_FUR_TANGENT) in vec3 in_tangent;
+layout(location = VERSOR_VARYING_FUR_U) in float in_u;
 
 layout(location = 0) out vec4 out_color;
 

@@ -8,6 +8,7 @@
 #include "lighting.glsl"
 #include "quat.glsl"
 #include "shared/fur.h"
+#include "shared/varyings.h"
 
 layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_POINTS) readonly buffer Points { GpuStrandPoint points[]; };
 layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
@@ -17,9 +18,9 @@ vec3 toward_viewer(vec3 world) { return toward_eye(view, world); }
 
 #include "fur_ribbon.glsl"
 
-layout(location = 0) out vec3 out_world;
-layout(location = 1) out vec3 out_tangent;
-layout(location = 2) out float out_u;
+layout(location = VERSOR_VARYING_FUR_WORLD) out vec3 out_world;
+layout(location = VERSOR_VARYING_FUR_TANGENT) out vec3 out_tangent;
+layout(location = VERSOR_VARYING_FUR_U) out float out_u;
 
 void main() {
   RibbonVertex v = ribbon_vertex(gl_InstanceIndex, gl_VertexIndex);

@@ -5,12 +5,13 @@
 // sRGB, made linear here because the target is an sRGB image that encodes them again.
 
 #include "shared/panel.h"
+#include "shared/varyings.h"
 
 layout(std430, set = 0, binding = VERSOR_PANEL_BINDING_VERTICES) readonly buffer Vertices { uint words[]; };
 layout(push_constant) uniform DrawBlock { GpuPanelDraw draw; };
 
-layout(location = 0) out vec2 out_uv;
-layout(location = 1) out vec4 out_color;
+layout(location = VERSOR_VARYING_PANEL_UV) out vec2 out_uv;
+layout(location = VERSOR_VARYING_PANEL_COLOR) out vec4 out_color;
 
 void main() {
   uint at = (draw.first.x + uint(gl_VertexIndex)) * VERSOR_PANEL_VERTEX_WORDS;

@@ -6,12 +6,13 @@
 
 #include "lighting.glsl"
 #include "shared/particles.h"
+#include "shared/varyings.h"
 
 layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
-layout(location = 0) in vec3 in_world;
-layout(location = 1) in vec3 in_normal;
+layout(location = VERSOR_VARYING_PARTICLE_WORLD) in vec3 in_world;
+layout(location = VERSOR_VARYING_PARTICLE_NORMAL) in vec3 in_normal;
 
 layout(location = 0) out vec4 out_color;
 

@@ -8,14 +8,15 @@
 
 #include "quat.glsl"
 #include "shared/particles.h"
+#include "shared/varyings.h"
 #include "shared/view.h"
 
 layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_PARTICLES) readonly buffer Particles { GpuParticle particles[]; };
 layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
-layout(location = 0) out vec3 out_world;
-layout(location = 1) out vec3 out_normal;
+layout(location = VERSOR_VARYING_PARTICLE_WORLD) out vec3 out_world;
+layout(location = VERSOR_VARYING_PARTICLE_NORMAL) out vec3 out_normal;
 
 const vec2 kCorners[6] = vec2[](vec2(-1, -1), vec2(1, -1), vec2(1, 1), vec2(-1, -1), vec2(1, 1), vec2(-1, 1));
 

@@ -1,8 +1,11 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+
+#include "shared/varyings.h"
 
 // Points and lines: their colour as it is (linear; the sRGB target encodes it).
 
-layout(location = 0) in vec4 in_color;
+layout(location = VERSOR_VARYING_POINTS_COLOR) in vec4 in_color;
 layout(location = 0) out vec4 out_color;
 
 void main() { out_color = vec4(in_color.rgb, 1.0); }

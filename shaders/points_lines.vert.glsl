@@ -7,6 +7,7 @@
 #include "quat.glsl"
 #include "shared/material.h"
 #include "shared/points_lines.h"
+#include "shared/varyings.h"
 #include "shared/view.h"
 
 layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
@@ -16,7 +17,7 @@ layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_COLORS) readonly buffer 
 layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_NODES) readonly buffer Nodes { GpuSpatial nodes[]; };
 layout(push_constant) uniform Constants { GpuPointsConstants draw; };
 
-layout(location = 0) out vec4 out_color;
+layout(location = VERSOR_VARYING_POINTS_COLOR) out vec4 out_color;
 
 void main() {
   GpuSpatial node = nodes[draw.node_index + gl_InstanceIndex];

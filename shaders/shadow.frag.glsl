@@ -6,10 +6,11 @@
 
 #include "draw_inputs.glsl"
 #include "material_sampling.glsl"
+#include "shared/varyings.h"
 
-layout(location = 0) in vec4 in_uv;
-layout(location = 1) in vec4 in_uv23;
-layout(location = 2) in vec4 in_color;
+layout(location = VERSOR_VARYING_SHADOW_UV) in vec4 in_uv;
+layout(location = VERSOR_VARYING_SHADOW_UV23) in vec4 in_uv23;
+layout(location = VERSOR_VARYING_SHADOW_COLOR) in vec4 in_color;
 
 void main() {
   GpuMaterial material = materials[draw.material_index];

@@ -9,12 +9,13 @@
 #include "quat.glsl"
 #include "quat_vertex_inputs.glsl"
 #include "shared/shadow.h"
+#include "shared/varyings.h"
 
 layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
 
-layout(location = 0) out vec4 out_uv;
-layout(location = 1) out vec4 out_uv23;
-layout(location = 2) out vec4 out_color;
+layout(location = VERSOR_VARYING_SHADOW_UV) out vec4 out_uv;
+layout(location = VERSOR_VARYING_SHADOW_UV23) out vec4 out_uv23;
+layout(location = VERSOR_VARYING_SHADOW_COLOR) out vec4 out_color;
 
 void main() {
   QuatVertex vertex = pull_vertex(gl_VertexIndex, draw.float_streams);

@@ -5,10 +5,11 @@
 // mesh went through the hemisphere preprocessing.
 
 #include "shared/surface_bake.h"
+#include "shared/varyings.h"
 
-layout(location = 0) in vec3 in_world;
-layout(location = 1) in vec4 in_world_to_tangent;
-layout(location = 2) in float in_handedness;
+layout(location = VERSOR_VARYING_BAKE_WORLD) in vec3 in_world;
+layout(location = VERSOR_VARYING_BAKE_WORLD_TO_TANGENT) in vec4 in_world_to_tangent;
+layout(location = VERSOR_VARYING_BAKE_HANDEDNESS) in float in_handedness;
 
 layout(location = VERSOR_BAKE_POSITION) out vec4 out_position;
 layout(location = VERSOR_BAKE_ORIENTATION) out vec4 out_orientation;

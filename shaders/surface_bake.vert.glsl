@@ -9,13 +9,14 @@
 #include "quat.glsl"
 #include "quat_vertex_streams.glsl"
 #include "shared/surface_bake.h"
+#include "shared/varyings.h"
 
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes { GpuSpatial nodes[]; };
 layout(push_constant) uniform BakeBlock { GpuBakeConstants bake; };
 
-layout(location = 0) out vec3 out_world;
-layout(location = 1) out vec4 out_world_to_tangent;
-layout(location = 2) out float out_handedness;
+layout(location = VERSOR_VARYING_BAKE_WORLD) out vec3 out_world;
+layout(location = VERSOR_VARYING_BAKE_WORLD_TO_TANGENT) out vec4 out_world_to_tangent;
+layout(location = VERSOR_VARYING_BAKE_HANDEDNESS) out float out_handedness;
 
 void main() {
   QuatVertex vertex = pull_vertex(gl_VertexIndex, bake.draw.float_streams);

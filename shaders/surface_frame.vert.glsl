@@ -8,15 +8,16 @@
 // which the hemisphere preprocessing (Algorithm 2.2) guarantees.
 
 #include "quat.glsl"
+#include "shared/varyings.h"
 
 #include "quat_vertex_inputs.glsl"
 
-layout(location = 0) out vec4 out_uv;                 // xy: TEXCOORD_0, zw: TEXCOORD_1
-layout(location = 1) out vec4 out_world_to_tangent;   // interpolated, normalized per fragment
-layout(location = 2) out float out_handedness;
-layout(location = 3) out vec3 out_world;
-layout(location = 4) out vec4 out_color;  // COLOR_0
-layout(location = 5) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
+layout(location = VERSOR_VARYING_FRAME_UV) out vec4 out_uv;                 // xy: TEXCOORD_0, zw: TEXCOORD_1
+layout(location = VERSOR_VARYING_FRAME_WORLD_TO_TANGENT) out vec4 out_world_to_tangent;   // interpolated, normalized per fragment
+layout(location = VERSOR_VARYING_FRAME_HANDEDNESS) out float out_handedness;
+layout(location = VERSOR_VARYING_FRAME_WORLD) out vec3 out_world;
+layout(location = VERSOR_VARYING_FRAME_COLOR) out vec4 out_color;  // COLOR_0
+layout(location = VERSOR_VARYING_FRAME_UV23) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
 
 void main() {
   QuatVertex vertex = pull_vertex(gl_VertexIndex, draw.float_streams);

@@ -8,13 +8,14 @@
 #include "quat.glsl"
 #include "shared/forward.h"
 #include "shared/surface_bake.h"
+#include "shared/varyings.h"
 
 layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_POSITION) uniform sampler2D baked_position;
 layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION) uniform sampler2D baked_orientation;
 layout(std430, set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform Constants { GpuSurfaceFramesConstants constants; };
 
-layout(location = 0) out vec3 out_color;
+layout(location = VERSOR_VARYING_SURFACE_FRAMES_COLOR) out vec3 out_color;
 
 void main() {
   uint sample_index = uint(gl_InstanceIndex);
