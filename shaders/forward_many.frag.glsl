@@ -8,16 +8,10 @@
 // into tangent space instead cost a rotation per light per fragment: 8% of a 16-light frame.)
 
 #include "draw_inputs.glsl"
+#include "frame_fragment_inputs.glsl"
 #include "material_shading.glsl"
 #include "quat.glsl"
 #include "shadows.glsl"
-
-layout(location = 0) in vec4 in_uv;
-layout(location = 1) in vec4 in_world_to_tangent;
-layout(location = 2) in float in_handedness;
-layout(location = 3) in vec3 in_world;
-layout(location = 4) in vec4 in_color;  // COLOR_0
-layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = 0) out vec4 out_color;
 

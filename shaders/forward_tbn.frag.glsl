@@ -7,16 +7,10 @@
 
 #include "draw_inputs.glsl"
 #include "material_shading.glsl"
+#include "tbn_fragment_inputs.glsl"
 #include "tbn_frame.glsl"
 #define VERSOR_SHADOW_MATRICES
 #include "shadows.glsl"
-
-layout(location = 0) in vec4 in_uv;
-layout(location = 1) in vec3 in_world;
-layout(location = 2) in vec3 in_normal;
-layout(location = 3) in vec4 in_tangent;
-layout(location = 4) in vec4 in_color;  // COLOR_0
-layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = 0) out vec4 out_color;
 

@@ -9,16 +9,11 @@
 // same 32 bits, with no second target.
 
 #include "draw_inputs.glsl"
+#include "frame_fragment_inputs.glsl"
 #include "gbuffer_outputs.glsl"
 #include "gbuffer_packing.glsl"
 #include "material_shading.glsl"
 #include "quat.glsl"
-
-layout(location = 0) in vec4 in_uv;
-layout(location = 1) in vec4 in_world_to_tangent;
-layout(location = 2) in float in_handedness;
-layout(location = 4) in vec4 in_color;  // COLOR_0
-layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = VERSOR_GBUFFER_ORIENTATION) out uint out_orientation;
 

@@ -9,14 +9,8 @@
 #include "draw_inputs.glsl"
 #include "gbuffer_outputs.glsl"
 #include "material_shading.glsl"
+#include "tbn_fragment_inputs.glsl"
 #include "tbn_frame.glsl"
-
-layout(location = 0) in vec4 in_uv;
-layout(location = 1) in vec3 in_world;
-layout(location = 2) in vec3 in_normal;
-layout(location = 3) in vec4 in_tangent;
-layout(location = 4) in vec4 in_color;  // COLOR_0
-layout(location = 5) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
 
 layout(location = VERSOR_GBUFFER_TBN_NORMAL) out vec4 out_normal;
 layout(location = VERSOR_GBUFFER_TBN_TANGENT) out vec4 out_tangent;
