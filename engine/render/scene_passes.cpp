@@ -154,6 +154,24 @@ void ScenePasses::record_camera_culling(VkCommandBuffer cmd, const GpuScene& sce
   if (!occlusion) culling_.clear(cmd, scene, DrawBatches::kCameraLateView);
 }
 
+void ScenePasses::record_transparent_and_overlay(VkCommandBuffer cmd, const GpuScene& scene,
+                                                 const FrameTargets& t, TangentPath kind,
+                                                 const Overlay& overlay,
+                                                 gpu::Timestamps* timestamps) const {
+  const auto mark = [&](const char* name) {
+    if (timestamps) timestamps->mark(cmd, name);
+  };
+  blend_.record(cmd, scene, t.extent, kind);
+  mark("transparent");
+  for (const OverlayLayer& layer : overlay.layers) {
+    layer.draw(cmd, t.extent);
+    mark(layer.name.c_str());
+  }
+  vkCmdEndRendering(cmd);
+  finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+}
+
 void ScenePasses::record_late_culling(VkCommandBuffer cmd, const GpuScene& scene,
                                       const FrameTargets& t) const {
   gpu::transition_image(
@@ -215,15 +233,7 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
   // A flat background is the clear colour; the environment needs the background pass.
   if (scene.view_options().environment_background) background_.record(cmd, scene, t.extent);
   mark("points, lines, background");
-  blend_.record(cmd, scene, t.extent, kind);
-  mark("transparent");
-  for (const OverlayLayer& layer : overlay.layers) {
-    layer.draw(cmd, t.extent);
-    mark(layer.name.c_str());
-  }
-  vkCmdEndRendering(cmd);
-  finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
-               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  record_transparent_and_overlay(cmd, scene, t, kind, overlay, timestamps);
 }
 
 void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
@@ -321,15 +331,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   begin_rendering(cmd, t.extent, {color}, depth);
   points_lines_.record(cmd, scene, t.extent);  // unlit, so not in the G-buffer
   mark("points, lines");
-  blend_.record(cmd, scene, t.extent, kind);
-  mark("transparent");
-  for (const OverlayLayer& layer : overlay.layers) {
-    layer.draw(cmd, t.extent);
-    mark(layer.name.c_str());
-  }
-  vkCmdEndRendering(cmd);
-  finish_color(cmd, t, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorOutput,
-               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  record_transparent_and_overlay(cmd, scene, t, kind, overlay, timestamps);
 }
 
 }  // namespace versor::render

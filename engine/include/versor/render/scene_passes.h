@@ -105,6 +105,11 @@ class ScenePasses {
                              const FrameTargets& targets) const;
   // Between the phases, outside rendering: the depth the early draws wrote into the pyramid, and
   // the late culling against it; the depth target is then an attachment again.
+  // The end of both frames' colour pass: the blended draws, the overlay's layers, then the
+  // colour target made ready for what reads it next.
+  void record_transparent_and_overlay(VkCommandBuffer cmd, const GpuScene& scene,
+                                      const FrameTargets& t, TangentPath kind,
+                                      const Overlay& overlay, gpu::Timestamps* timestamps) const;
   void record_late_culling(VkCommandBuffer cmd, const GpuScene& scene,
                            const FrameTargets& targets) const;
 
