@@ -94,7 +94,6 @@ SceneGeometry::SceneGeometry(gpu::Context& context, const Scene& scene, VertexFo
     points_and_lines.push_back(std::move(g));
   }
   for (const Skin& skin : scene.skins) skin_joint_counts.push_back(uint32_t(skin.joints.size()));
-  for (const Skin& skin : scene.skins) skin_joint_counts.push_back(uint32_t(skin.joints.size()));
 }
 
 void SceneGeometry::add_reference_streams(gpu::Context& context, const Scene& scene) {
