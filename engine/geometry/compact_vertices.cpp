@@ -154,9 +154,9 @@ CompactVertices compact_vertices(const Mesh& mesh) {
       CompactVertex& c = out.vertices[v];
       for (int axis = 0; axis < 3; ++axis)
         c.position[axis] = code_of(mesh.positions[v][axis], origin[axis], step[axis]);
-      const CompactFrame frame = encode_compact_frame(mesh.frames[v].rotation);
+      const CompactFrame frame = encode_compact_frame(mesh.tangent_frames[v].rotation);
       c.frame = frame.bits;
-      c.flags = uint16_t((mesh.frames[v].handedness < 0.0f ? VERSOR_COMPACT_FLAG_MIRRORED : 0u) |
+      c.flags = uint16_t((mesh.tangent_frames[v].handedness < 0.0f ? VERSOR_COMPACT_FLAG_MIRRORED : 0u) |
                          (frame.negated ? VERSOR_COMPACT_FLAG_NEGATED : 0u));
       const uint32_t uv = pack_uv(sets[0][v], out.ranges.uv_ranges[0]);
       c.uv[0] = uint16_t(uv & 0xffffu);
@@ -192,9 +192,9 @@ Mesh decode_compact_vertices(const Mesh& mesh, const CompactVertices& compact) {
   for (size_t v = 0; v < out.vertex_count(); ++v) {
     const CompactVertex& c = compact.vertices[v];
     out.positions[v] = decode_compact_position(c, compact.ranges);
-    out.frames[v].rotation =
+    out.tangent_frames[v].rotation =
         decode_compact_frame({c.frame, (c.flags & VERSOR_COMPACT_FLAG_NEGATED) != 0});
-    out.frames[v].handedness = (c.flags & VERSOR_COMPACT_FLAG_MIRRORED) != 0 ? -1.0f : 1.0f;
+    out.tangent_frames[v].handedness = (c.flags & VERSOR_COMPACT_FLAG_MIRRORED) != 0 ? -1.0f : 1.0f;
     out.uv_sets[0][v] =
         unpack_uv(uint32_t(c.uv[0]) | uint32_t(c.uv[1]) << 16, compact.ranges.uv_ranges[0]);
   }
@@ -220,12 +220,12 @@ CompactEncodingError measure_compact_error(const Mesh& mesh, const CompactVertic
   };
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     const FrameAngleError angle =
-        frame_angle_error(mesh.frames[v].rotation, decoded.frames[v].rotation);
+        frame_angle_error(mesh.tangent_frames[v].rotation, decoded.tangent_frames[v].rotation);
     e.max_normal_degrees = std::max(e.max_normal_degrees, angle.normal_degrees);
     e.max_tangent_degrees = std::max(e.max_tangent_degrees, angle.tangent_degrees);
-    e.handedness_changes += mesh.frames[v].handedness != decoded.frames[v].handedness;
+    e.handedness_changes += mesh.tangent_frames[v].handedness != decoded.tangent_frames[v].handedness;
     e.quaternion_sign_changes +=
-        glm::dot(mesh.frames[v].rotation, decoded.frames[v].rotation) < 0.0f;
+        glm::dot(mesh.tangent_frames[v].rotation, decoded.tangent_frames[v].rotation) < 0.0f;
     for (int axis = 0; axis < 3; ++axis) {
       const double d =
           std::abs(double(decoded.positions[v][axis]) - double(mesh.positions[v][axis]));

@@ -13,7 +13,7 @@ namespace versor {
 namespace {
 
 float pair_dot(const Mesh& mesh, uint32_t a, uint32_t b) {
-  return glm::dot(mesh.frames[a].rotation, mesh.frames[b].rotation);
+  return glm::dot(mesh.tangent_frames[a].rotation, mesh.tangent_frames[b].rotation);
 }
 
 bool negative(float dot) {
@@ -75,7 +75,7 @@ std::vector<float> choose_signs(const Mesh& mesh) {
   std::vector<uint32_t> stack;
   for (uint32_t root = 0; root < n; ++root) {
     if (sign[root] != 0.0f) continue;
-    sign[root] = mesh.frames[root].rotation.w < 0.0f ? -1.0f : 1.0f;
+    sign[root] = mesh.tangent_frames[root].rotation.w < 0.0f ? -1.0f : 1.0f;
     stack.push_back(root);
     while (!stack.empty()) {
       const uint32_t v = stack.back();
@@ -146,17 +146,17 @@ void apply_signs(Mesh& mesh, const HemisphereOptions& options, HemisphereStats& 
   const std::vector<float> sign =
       options.choose_signs ? choose_signs(mesh) : std::vector<float>(mesh.vertex_count(), 0.0f);
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const float s = sign[v] != 0.0f ? sign[v] : (mesh.frames[v].rotation.w < 0.0f ? -1.0f : 1.0f);
-    mesh.frames[v].rotation *= s;
+    const float s = sign[v] != 0.0f ? sign[v] : (mesh.tangent_frames[v].rotation.w < 0.0f ? -1.0f : 1.0f);
+    mesh.tangent_frames[v].rotation *= s;
   }
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
     const int n = negative_pairs(mesh, t);
     ++stats.triangles_by_negative_pairs[n];
     stats.odd_triangles += n % 2;
     const uint32_t* i = &mesh.indices[3 * t];
-    const float h = mesh.frames[i[0]].handedness;
+    const float h = mesh.tangent_frames[i[0]].handedness;
     stats.mixed_handedness_triangles +=
-        mesh.frames[i[1]].handedness != h || mesh.frames[i[2]].handedness != h;
+        mesh.tangent_frames[i[1]].handedness != h || mesh.tangent_frames[i[2]].handedness != h;
   }
 }
 
@@ -173,7 +173,7 @@ struct NegatedClones {
     if (inserted) {
       it->second = append_vertex_copy(mesh, v);
       original_of[it->second] = v;
-      mesh.frames[it->second].rotation = -mesh.frames[it->second].rotation;
+      mesh.tangent_frames[it->second].rotation = -mesh.tangent_frames[it->second].rotation;
     }
     return it->second;
   }
@@ -252,17 +252,17 @@ class EdgeSplits {
     auto [it, inserted] = midpoint_of_.try_emplace(pair_key(x, y), 0u);
     if (!inserted) return it->second;
     it->second = append_midpoint(mesh_, x, y);
-    const quat sum = mesh_.frames[x].rotation + mesh_.frames[y].rotation;
+    const quat sum = mesh_.tangent_frames[x].rotation + mesh_.tangent_frames[y].rotation;
     if (glm::length(sum) <= 1e-6f) {
       // q_x == -q_y: take the direction of the third vertex made orthogonal to q_x.
-      const quat qx = mesh_.frames[x].rotation;
-      const quat qz = mesh_.frames[z].rotation;
+      const quat qx = mesh_.tangent_frames[x].rotation;
+      const quat qz = mesh_.tangent_frames[z].rotation;
       const quat orthogonal = qz - glm::dot(qz, qx) * qx;
       if (glm::length(orthogonal) <= 1e-6f) {
         throw Error("mesh '" + mesh_.name +
                     "': opposite quaternions on an edge with no way around");
       }
-      mesh_.frames[it->second].rotation = glm::normalize(orthogonal);
+      mesh_.tangent_frames[it->second].rotation = glm::normalize(orthogonal);
     }
     const auto w =
         welded_midpoint_.try_emplace(edge, static_cast<uint32_t>(weld_.size())).first->second;

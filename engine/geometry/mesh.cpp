@@ -73,9 +73,9 @@ void validate(const Mesh& mesh) {
   const std::string where = "mesh '" + mesh.name + "': ";
   const size_t n = mesh.positions.size();
   const std::vector<vec2>& uvs = mesh.uv_sets[0];
-  if (mesh.frames.size() != n || uvs.size() != n) {
+  if (mesh.tangent_frames.size() != n || uvs.size() != n) {
     throw Error(where + "attribute counts differ (" + std::to_string(n) + " positions, " +
-                std::to_string(mesh.frames.size()) + " frames, " + std::to_string(uvs.size()) +
+                std::to_string(mesh.tangent_frames.size()) + " frames, " + std::to_string(uvs.size()) +
                 " UVs)");
   }
   const auto optional_count = [&](size_t count, const char* what) {
@@ -128,7 +128,7 @@ void validate(const Mesh& mesh) {
   for (size_t v = 0; v < n; ++v) {
     const vec3& p = mesh.positions[v];
     const vec2& uv = uvs[v];
-    const TangentFrame& f = mesh.frames[v];
+    const TangentFrame& f = mesh.tangent_frames[v];
     if (!finite(p.x) || !finite(p.y) || !finite(p.z)) {
       throw Error(where + "vertex " + std::to_string(v) + " has a position that is not finite");
     }
@@ -223,10 +223,10 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
   // (p_a + p_b) is exactly commutative in IEEE arithmetic: every triangle sharing the edge gets
   // bit-identical midpoints, whichever end it lists first.
   mesh.positions.push_back((mesh.positions[a] + mesh.positions[b]) * 0.5f);
-  const quat sum = mesh.frames[a].rotation + mesh.frames[b].rotation;
+  const quat sum = mesh.tangent_frames[a].rotation + mesh.tangent_frames[b].rotation;
   const float length = glm::length(sum);
-  mesh.frames.push_back(TangentFrame{length > 1e-6f ? sum / length : mesh.frames[a].rotation,
-                                     mesh.frames[a].handedness});
+  mesh.tangent_frames.push_back(TangentFrame{length > 1e-6f ? sum / length : mesh.tangent_frames[a].rotation,
+                                     mesh.tangent_frames[a].handedness});
   for (std::vector<vec2>& uvs : mesh.uv_sets)
     if (!uvs.empty()) uvs.push_back((uvs[a] + uvs[b]) * 0.5f);
   if (!mesh.colors.empty()) mesh.colors.push_back((mesh.colors[a] + mesh.colors[b]) * 0.5f);
@@ -264,7 +264,7 @@ Mesh mirrored_x(const Mesh& mesh) {
   Mesh result = mesh;
   result.name = mesh.name + " (mirrored)";
   for (vec3& p : result.positions) p.x = -p.x;
-  for (TangentFrame& f : result.frames) {
+  for (TangentFrame& f : result.tangent_frames) {
     // With F = diag(-1, 1, 1) the mirrored frame's matrix is F M F = Rx M Rx (Rx: half turn about
     // x), so its quaternion is q conjugated by that half turn: (w, x, -y, -z). It is a 4D
     // isometry: dot products between frames, hence the hemisphere property, are unchanged.
@@ -287,8 +287,8 @@ Mesh mirrored_x(const Mesh& mesh) {
 ReferenceVectors reference_vectors(const Mesh& mesh, size_t v) {
   if (!mesh.reference_normals.empty() && !mesh.reference_tangents.empty())
     return ReferenceVectors{mesh.reference_normals[v], mesh.reference_tangents[v]};
-  const TangentBasis basis = basis_from_tangent_frame(mesh.frames[v]);
-  return ReferenceVectors{basis.normal, vec4(basis.tangent, mesh.frames[v].handedness)};
+  const TangentBasis basis = basis_from_tangent_frame(mesh.tangent_frames[v]);
+  return ReferenceVectors{basis.normal, vec4(basis.tangent, mesh.tangent_frames[v].handedness)};
 }
 
 }  // namespace versor

@@ -25,14 +25,14 @@ Morphed morph(const Mesh& mesh, std::span<const float> weights, MorphSign sign) 
   Morphed out;
   const size_t n = mesh.vertex_count();
   out.positions.resize(n);
-  out.frames.resize(n);
+  out.tangent_frames.resize(n);
   out.normals.resize(n);
   out.tangents.resize(n);
   for (size_t v = 0; v < n; ++v) {
     out.positions[v] = mesh.positions[v] + delta_sum(mesh, weights, v, &MorphTarget::positions);
     const vec3 dn = delta_sum(mesh, weights, v, &MorphTarget::normals);
     const vec3 dt = delta_sum(mesh, weights, v, &MorphTarget::tangents);
-    const TangentFrame& base = mesh.frames[v];
+    const TangentFrame& base = mesh.tangent_frames[v];
     TangentFrame frame = base;
     try {
       frame = tangent_frame_from_normal_tangent(base.normal() + dn, base.tangent() + dt,
@@ -46,7 +46,7 @@ Morphed morph(const Mesh& mesh, std::span<const float> weights, MorphSign sign) 
                           ? glm::dot(frame.rotation, base.rotation) < 0.0f
                           : frame.rotation.w < 0.0f;
     if (flip) frame.rotation = -frame.rotation;
-    out.frames[v] = frame;
+    out.tangent_frames[v] = frame;
     const ReferenceVectors r = reference_vectors(mesh, v);
     out.normals[v] = glm::normalize(r.normal + dn);
     out.tangents[v] = vec4(vec3(r.tangent) + dt, r.tangent.w);

@@ -49,7 +49,7 @@ Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t row
       const vec3 dp_du = (d.dp_ds * d.duv_dt.y - d.dp_dt * d.duv_ds.y) / det;
       const vec3 dp_dv = (d.dp_dt * d.duv_ds.x - d.dp_ds * d.duv_dt.x) / det;
       mesh.positions.push_back(surface.position(st));
-      mesh.frames.push_back(tangent_frame_from_basis(dp_du, dp_dv, surface.normal(st)));
+      mesh.tangent_frames.push_back(tangent_frame_from_basis(dp_du, dp_dv, surface.normal(st)));
       // The reference frame, analytic and free of quaternions: N, T = dP/du made perpendicular,
       // and the sign that makes cross(N, T) * w point along dP/dv.
       const vec3 n = glm::normalize(surface.normal(st));
@@ -65,7 +65,7 @@ Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t row
     const vec3 pa = mesh.positions[a], pb = mesh.positions[b], pc = mesh.positions[c];
     const vec3 area = glm::cross(pb - pa, pc - pa);
     if (glm::length(area) < 1e-10f) return;  // collapsed at a pole
-    const vec3 n = mesh.frames[a].normal() + mesh.frames[b].normal() + mesh.frames[c].normal();
+    const vec3 n = mesh.tangent_frames[a].normal() + mesh.tangent_frames[b].normal() + mesh.tangent_frames[c].normal();
     if (glm::dot(area, n) >= 0.0f) {
       mesh.indices.insert(mesh.indices.end(), {a, b, c});
     } else {

@@ -53,12 +53,12 @@ DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> 
   }
   DualQuatSkinned out;
   out.positions.resize(mesh.vertex_count());
-  out.frames.resize(mesh.vertex_count());
+  out.tangent_frames.resize(mesh.vertex_count());
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     const Influences in = influences(mesh, v);
     if (in.count == 0 || !(in.sum > 0.0f)) {
       out.positions[v] = mesh.positions[v];
-      out.frames[v] = mesh.frames[v];
+      out.tangent_frames[v] = mesh.tangent_frames[v];
       continue;
     }
     std::array<DualQuat, 8> dqs;
@@ -74,8 +74,8 @@ DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> 
     const DualQuat blended = blend(std::span<const DualQuat>(dqs.data(), size_t(in.count)),
                                    std::span<const float>(weights.data(), size_t(in.count)));
     out.positions[v] = apply(blended, mesh.positions[v] * scale);
-    out.frames[v] = TangentFrame{multiply(mesh.frames[v].rotation, glm::conjugate(blended.real)),
-                                 mesh.frames[v].handedness};
+    out.tangent_frames[v] = TangentFrame{multiply(mesh.tangent_frames[v].rotation, glm::conjugate(blended.real)),
+                                 mesh.tangent_frames[v].handedness};
   }
   return out;
 }

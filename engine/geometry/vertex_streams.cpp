@@ -99,10 +99,10 @@ const char* tangent_source_name(TangentSource source) {
   return "?";
 }
 
-Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
+Mesh build_mesh(const VertexStreams& input, TangentFrameReport* report_out) {
   check_sizes(input);
   VertexStreams s = input;
-  FrameReport report;
+  TangentFrameReport report;
   if (s.normals.empty()) {
     // glTF: without NORMAL, flat normals, and any TANGENT is ignored.
     const FlatNormals flat = flat_normals(s.positions, s.indices);
@@ -181,7 +181,7 @@ Mesh build_mesh(const VertexStreams& input, FrameReport* report_out) {
   Mesh mesh;
   mesh.name = s.name;
   mesh.positions = std::move(s.positions);
-  mesh.frames = std::move(frames);
+  mesh.tangent_frames = std::move(frames);
   mesh.uv_sets = std::move(s.uv_sets);
   if (mesh.uv_sets[0].empty()) mesh.uv_sets[0].assign(mesh.positions.size(), vec2(0.0f));
   mesh.colors = std::move(s.colors);

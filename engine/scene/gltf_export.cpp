@@ -84,7 +84,7 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
       const auto had = [&](const char* name) { return p.attributes.count(name) > 0; };
       std::vector<vec3> normals, positions = mesh.positions;
       std::vector<vec4> tangents, quaternions;
-      for (const TangentFrame& f : mesh.frames) {
+      for (const TangentFrame& f : mesh.tangent_frames) {
         normals.push_back(f.normal());
         tangents.push_back(vec4(f.tangent(), f.handedness));
         quaternions.push_back(to_vec4(f.rotation));

@@ -200,7 +200,7 @@ Mesh import_triangles(const tinygltf::Model& model, const tinygltf::Mesh& m,
   primitive.faces_in = streams.indices.size() / 3;
   Mesh mesh;
   try {
-    mesh = build_mesh(streams, &primitive.frames);
+    mesh = build_mesh(streams, &primitive.tangent_frames);
     if (options.hemisphere)
       primitive.hemisphere = make_hemisphere_consistent(mesh, {options.choose_signs});
   } catch (const Error& e) {

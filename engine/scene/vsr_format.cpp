@@ -220,7 +220,7 @@ bool octahedral_reference(const Mesh& m) {
     if (!unit(m.reference_normals[v])) return false;
   for (size_t v = 0; v < m.reference_tangents.size(); ++v) {
     const vec4& t = m.reference_tangents[v];
-    if (!unit(vec3(t)) || t.w != m.frames[v].handedness) return false;
+    if (!unit(vec3(t)) || t.w != m.tangent_frames[v].handedness) return false;
   }
   return true;
 }
@@ -268,8 +268,8 @@ void mesh_fields(Writer& w, const Mesh& m) {
   } else {
     std::vector<vec4> positions(m.vertex_count()), frames(m.vertex_count());
     for (size_t v = 0; v < m.vertex_count(); ++v) {
-      positions[v] = vec4(m.positions[v], m.frames[v].handedness);
-      frames[v] = to_vec4(m.frames[v].rotation);
+      positions[v] = vec4(m.positions[v], m.tangent_frames[v].handedness);
+      frames[v] = to_vec4(m.tangent_frames[v].rotation);
     }
     w.field(positions);
     w.field(frames);
@@ -314,7 +314,7 @@ void read_compact_vertices(Reader& r, Mesh& m) {
     return "mesh '" + m.name + "': a second set of skin influences without a first";
   });
   m.positions.resize(n);
-  m.frames.resize(n);
+  m.tangent_frames.resize(n);
   for (size_t s = 0; s < kUvSetCount; ++s)
     if (has_set[s]) m.uv_sets[s].resize(n);
   if (!compact.influences.weights.empty()) {
@@ -335,7 +335,7 @@ void read_float_vertices(Reader& r, Mesh& m) {
                   [&] { return "mesh '" + m.name + "': frame and position counts differ"; });
   for (size_t v = 0; v < positions.size(); ++v) {
     m.positions.push_back(vec3(positions[v]));
-    m.frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
+    m.tangent_frames.push_back(TangentFrame{from_vec4(frames[v]), positions[v].w});
   }
   float_stream_fields(r, m);
 }
@@ -358,7 +358,7 @@ void read_reference_frames(Reader& r, Mesh& m) {
       [&] { return "mesh '" + m.name + "': reference frames do not match the vertices"; });
   for (const uint32_t code : normals) m.reference_normals.push_back(decode_octahedral(code));
   for (size_t v = 0; v < tangents.size(); ++v)
-    m.reference_tangents.push_back(vec4(decode_octahedral(tangents[v]), m.frames[v].handedness));
+    m.reference_tangents.push_back(vec4(decode_octahedral(tangents[v]), m.tangent_frames[v].handedness));
 }
 
 void read_indices(Reader& r, Mesh& m) {

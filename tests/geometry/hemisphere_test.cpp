@@ -22,7 +22,7 @@ Mesh grid(uint32_t n, FrameAt frame_at) {
       const vec2 st(float(i) / float(n), float(j) / float(n));
       mesh.positions.push_back(vec3(st, 0.0f));
       mesh.uv_sets[0].push_back(st);
-      mesh.frames.push_back(frame_at(st));
+      mesh.tangent_frames.push_back(frame_at(st));
     }
   }
   for (uint32_t j = 0; j < n; ++j) {
@@ -74,12 +74,12 @@ TEST(Hemisphere, VortexNeedsASplitAndGetsOne) {
   const int ring = 12;
   mesh.positions.push_back(vec3(0.0f));
   mesh.uv_sets[0].push_back(vec2(0.0f));
-  mesh.frames.push_back(TangentFrame{quat(1, 0, 0, 0), 1.0f});
+  mesh.tangent_frames.push_back(TangentFrame{quat(1, 0, 0, 0), 1.0f});
   for (int k = 0; k < ring; ++k) {
     const float a = 2.0f * glm::pi<float>() * float(k) / ring;
     mesh.positions.push_back(vec3(std::cos(a), std::sin(a), 0.0f));
     mesh.uv_sets[0].push_back(vec2(std::cos(a), std::sin(a)));
-    mesh.frames.push_back(TangentFrame{glm::angleAxis(a, vec3(0, 0, 1)), 1.0f});
+    mesh.tangent_frames.push_back(TangentFrame{glm::angleAxis(a, vec3(0, 0, 1)), 1.0f});
   }
   for (uint32_t k = 0; k < ring; ++k)
     mesh.indices.insert(mesh.indices.end(), {0u, 1 + k, 1 + (k + 1) % ring});
@@ -127,7 +127,7 @@ TEST(Hemisphere, SplitsReachAcrossUvSeams) {
   for (int v = 0; v < 6; ++v) {
     mesh.positions.push_back(positions[v]);
     mesh.uv_sets[0].push_back(vec2(positions[v]) + vec2(v >= 3 ? 5.0f : 0.0f, 0.0f));
-    mesh.frames.push_back(TangentFrame{frames[v], 1.0f});
+    mesh.tangent_frames.push_back(TangentFrame{frames[v], 1.0f});
   }
   mesh.indices = {0, 1, 2, 3, 4, 5};
   const Mesh before = mesh;
@@ -174,7 +174,7 @@ TEST(Hemisphere, NeighbourWithItsOwnNegativePairIsFixedWhenSplitToo) {
   mesh.name = "review case";
   mesh.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, -1, 0)};
   mesh.uv_sets[0] = std::vector<vec2>(4, vec2(0.0f));
-  mesh.frames = {TangentFrame{glm::normalize(quat(.9171f, .1484f, .0322f, .3686f)), 1.0f},
+  mesh.tangent_frames = {TangentFrame{glm::normalize(quat(.9171f, .1484f, .0322f, .3686f)), 1.0f},
                  TangentFrame{glm::normalize(quat(.0944f, -.2728f, -.9546f, -.0731f)), 1.0f},
                  TangentFrame{glm::normalize(quat(.0909f, -.2503f, .9179f, -.2941f)), 1.0f},
                  TangentFrame{glm::normalize(quat(.4271f, -.8885f, -.1226f, -.1146f)), 1.0f}};

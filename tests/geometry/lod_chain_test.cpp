@@ -62,7 +62,7 @@ void check_chain(const Mesh& mesh, const char* label, bool measure_distance) {
     // between vertices of one handedness or report mixed triangles).
     size_t flipped = 0;
     for (size_t v = 0; v < level.vertex_count(); ++v)
-      flipped += level.frames[v].handedness != 1.0f && level.frames[v].handedness != -1.0f;
+      flipped += level.tangent_frames[v].handedness != 1.0f && level.tangent_frames[v].handedness != -1.0f;
     EXPECT_EQ(flipped, 0u) << label << " level " << k << ": handedness not +-1";
     const float distance = measure_distance ? farthest_original_vertex(mesh, level) : -1.0f;
     std::printf(

@@ -38,11 +38,11 @@ TEST(Mesh, ValidateNamesTheMeshAndTheProblem) {
   EXPECT_NE(validation_error(partial).find("not a multiple of 3"), std::string::npos);
 
   Mesh bad_frame = good;
-  bad_frame.frames[1].rotation = quat(0, 0, 0, 0);
+  bad_frame.tangent_frames[1].rotation = quat(0, 0, 0, 0);
   EXPECT_NE(validation_error(bad_frame).find("frame quaternion of length 0"), std::string::npos);
 
   Mesh bad_handedness = good;
-  bad_handedness.frames[3].handedness = 0.5f;
+  bad_handedness.tangent_frames[3].handedness = 0.5f;
   EXPECT_NE(validation_error(bad_handedness).find("handedness 0.5"), std::string::npos);
 }
 
@@ -69,8 +69,8 @@ TEST(Mesh, MirroredFramesAreTheReflectedBases) {
   const Mesh mirrored = mirrored_x(sphere);
   const vec3 f(-1.0f, 1.0f, 1.0f);
   for (size_t v = 0; v < sphere.vertex_count(); ++v) {
-    const TangentFrame& a = sphere.frames[v];
-    const TangentFrame& b = mirrored.frames[v];
+    const TangentFrame& a = sphere.tangent_frames[v];
+    const TangentFrame& b = mirrored.tangent_frames[v];
     EXPECT_EQ(b.handedness, -a.handedness);
     EXPECT_LT(glm::length(b.normal() - f * a.normal()), 1e-5f);
     EXPECT_LT(glm::length(b.tangent() - f * a.tangent()), 1e-5f);
@@ -81,7 +81,7 @@ TEST(Mesh, MirroredFramesAreTheReflectedBases) {
     const uint32_t* i = &mirrored.indices[3 * t];
     const vec3 face = glm::cross(mirrored.positions[i[1]] - mirrored.positions[i[0]],
                                  mirrored.positions[i[2]] - mirrored.positions[i[0]]);
-    EXPECT_GT(glm::dot(face, mirrored.frames[i[0]].normal()), 0.0f) << "triangle " << t;
+    EXPECT_GT(glm::dot(face, mirrored.tangent_frames[i[0]].normal()), 0.0f) << "triangle " << t;
   }
 }
 

@@ -13,8 +13,8 @@ TEST(ProceduralMesh, SphereFramesAreOutwardAndFollowTheUvs) {
   for (size_t v = 0; v < sphere.vertex_count(); ++v) {
     const vec3 p = sphere.positions[v];
     EXPECT_NEAR(glm::length(p), 2.0f, 1e-5f);
-    EXPECT_LT(glm::length(sphere.frames[v].normal() - p / 2.0f), 1e-4f);
-    EXPECT_EQ(sphere.frames[v].handedness, 1.0f);
+    EXPECT_LT(glm::length(sphere.tangent_frames[v].normal() - p / 2.0f), 1e-4f);
+    EXPECT_EQ(sphere.tangent_frames[v].handedness, 1.0f);
   }
 }
 
@@ -23,7 +23,7 @@ TEST(ProceduralMesh, MirroredSphereIsLeftHandedExactlyOnItsMinusZHalf) {
   validate(sphere);
   size_t left = 0;
   for (size_t v = 0; v < sphere.vertex_count(); ++v) {
-    const float h = sphere.frames[v].handedness;
+    const float h = sphere.tangent_frames[v].handedness;
     const float z = sphere.positions[v].z;
     if (std::abs(z) > 1e-4f) {
       EXPECT_EQ(h, z > 0 ? 1.0f : -1.0f) << "vertex " << v;
@@ -45,8 +45,8 @@ TEST(ProceduralMesh, TangentPointsWhereUGrowsAndBitangentWhereVGrows) {
     const float du = sphere.uv_sets[0][v + 1].x - sphere.uv_sets[0][v].x;
     const vec3 dv_step = sphere.positions[v + row] - sphere.positions[v];
     const float dv = sphere.uv_sets[0][v + row].y - sphere.uv_sets[0][v].y;
-    EXPECT_GT(glm::dot(sphere.frames[v].tangent(), du_step) * du, 0.0f) << "vertex " << v;
-    EXPECT_GT(glm::dot(sphere.frames[v].bitangent(), dv_step) * dv, 0.0f) << "vertex " << v;
+    EXPECT_GT(glm::dot(sphere.tangent_frames[v].tangent(), du_step) * du, 0.0f) << "vertex " << v;
+    EXPECT_GT(glm::dot(sphere.tangent_frames[v].bitangent(), dv_step) * dv, 0.0f) << "vertex " << v;
   }
 }
 
@@ -58,7 +58,7 @@ TEST(ProceduralMesh, TrianglesWindCounterClockwiseAroundTheNormal) {
                      c = mesh.indices[3 * t + 2];
       const vec3 face =
           glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
-      EXPECT_GT(glm::dot(face, mesh.frames[a].normal()), 0.0f) << mesh.name << " triangle " << t;
+      EXPECT_GT(glm::dot(face, mesh.tangent_frames[a].normal()), 0.0f) << mesh.name << " triangle " << t;
     }
   }
 }
@@ -69,7 +69,7 @@ TEST(ProceduralMesh, TorusNormalsPointAwayFromTheTubeCentre) {
   for (size_t v = 0; v < ring.vertex_count(); ++v) {
     const vec3 p = ring.positions[v];
     const vec3 centre = glm::normalize(vec3(p.x, 0, p.z)) * 1.0f;
-    EXPECT_LT(glm::length(ring.frames[v].normal() - (p - centre) / 0.25f), 1e-3f);
+    EXPECT_LT(glm::length(ring.tangent_frames[v].normal() - (p - centre) / 0.25f), 1e-3f);
   }
 }
 

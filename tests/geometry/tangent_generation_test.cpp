@@ -24,7 +24,7 @@ VertexStreams streams_of(const Mesh& mesh, bool with_tangents) {
   s.positions = mesh.positions;
   s.uv_sets[0] = mesh.uv_sets[0];
   s.indices = mesh.indices;
-  for (const TangentFrame& f : mesh.frames) {
+  for (const TangentFrame& f : mesh.tangent_frames) {
     s.normals.push_back(f.normal());
     if (with_tangents) s.tangents.push_back(vec4(f.tangent(), f.handedness));
   }
@@ -33,7 +33,7 @@ VertexStreams streams_of(const Mesh& mesh, bool with_tangents) {
 
 TEST(TangentGeneration, MatchesAnalyticTangentsAndHandednessOnAMirroredSphere) {
   const Mesh sphere = uv_sphere(1.0f, 96, 48, /*mirrored_uv=*/true);
-  FrameReport report;
+  TangentFrameReport report;
   const Mesh generated = build_mesh(streams_of(sphere, false), &report);
   EXPECT_EQ(report.source, TangentSource::generated_tangents);
   float worst = 0.0f;
@@ -45,9 +45,9 @@ TEST(TangentGeneration, MatchesAnalyticTangentsAndHandednessOnAMirroredSphere) {
     for (size_t s = 0; s < sphere.vertex_count(); ++s) {
       if (sphere.positions[s] == p && sphere.uv_sets[0][s] == generated.uv_sets[0][v]) {
         worst = std::max(worst,
-                         angle_degrees(generated.frames[v].tangent(), sphere.frames[s].tangent()));
+                         angle_degrees(generated.tangent_frames[v].tangent(), sphere.tangent_frames[s].tangent()));
         // The procedural frame has B = +dP/dv; glTF's has B = -dP/dv (v runs down the image).
-        EXPECT_EQ(generated.frames[v].handedness, -sphere.frames[s].handedness) << "vertex " << v;
+        EXPECT_EQ(generated.tangent_frames[v].handedness, -sphere.tangent_frames[s].handedness) << "vertex " << v;
         ++compared;
         break;
       }
@@ -83,14 +83,14 @@ TEST(FlatNormals, OneVertexPerCornerWithTheFaceNormal) {
 
 TEST(VertexStreams, SuppliedTangentsAreReproduced) {
   const Mesh torus_mesh = torus(1.0f, 0.3f, 32, 16);
-  FrameReport report;
+  TangentFrameReport report;
   const Mesh built = build_mesh(streams_of(torus_mesh, true), &report);
   EXPECT_EQ(report.source, TangentSource::supplied_tangents);
   EXPECT_LT(report.max_normal_error_degrees, 1e-3f);
   EXPECT_LT(report.max_tangent_error_degrees, 1e-3f);
   ASSERT_EQ(built.vertex_count(), torus_mesh.vertex_count());
   for (size_t v = 0; v < built.vertex_count(); ++v) {
-    EXPECT_LT(angle_degrees(built.frames[v].bitangent(), torus_mesh.frames[v].bitangent()), 1e-3f);
+    EXPECT_LT(angle_degrees(built.tangent_frames[v].bitangent(), torus_mesh.tangent_frames[v].bitangent()), 1e-3f);
   }
 }
 
@@ -100,24 +100,24 @@ TEST(VertexStreams, WithoutNormalsFlatNormalsAreUsedAndTangentsIgnored) {
   s.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, -1)};
   s.indices = {0, 1, 2, 0, 2, 3};
   s.tangents = std::vector<vec4>(4, vec4(1, 0, 0, 1));
-  FrameReport report;
+  TangentFrameReport report;
   const Mesh mesh = build_mesh(s, &report);
   EXPECT_TRUE(report.flat_normals);
   EXPECT_EQ(report.source, TangentSource::normal_only);  // no UVs either
   EXPECT_EQ(mesh.vertex_count(), 6u);
-  EXPECT_LT(glm::length(mesh.frames[0].normal() - vec3(0, 0, 1)), 1e-6f);
-  EXPECT_LT(glm::length(mesh.frames[3].normal() - vec3(-1, 0, 0)), 1e-6f);
+  EXPECT_LT(glm::length(mesh.tangent_frames[0].normal() - vec3(0, 0, 1)), 1e-6f);
+  EXPECT_LT(glm::length(mesh.tangent_frames[3].normal() - vec3(-1, 0, 0)), 1e-6f);
 }
 
 TEST(VertexStreams, NormalOnlyFramesKeepTheNormal) {
   const Mesh sphere = uv_sphere(1.0f, 16, 8, false);
   VertexStreams s = streams_of(sphere, false);
   s.uv_sets[0].clear();
-  FrameReport report;
+  TangentFrameReport report;
   const Mesh mesh = build_mesh(s, &report);
   EXPECT_EQ(report.source, TangentSource::normal_only);
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    EXPECT_LT(angle_degrees(mesh.frames[v].normal(), s.normals[v]), 1e-3f);
+    EXPECT_LT(angle_degrees(mesh.tangent_frames[v].normal(), s.normals[v]), 1e-3f);
   }
 }
 
@@ -191,7 +191,7 @@ TEST(TangentGeneration, VerticesSharingPositionNormalAndUvKeepTheirOtherAttribut
   EXPECT_EQ(mesh.uv_sets[1][mesh.indices[3]], vec2(0.7f, 0.7f));
   EXPECT_EQ(mesh.uv_sets[1][mesh.indices[5]], vec2(0.8f, 0.7f));
   // Their tangents are still pooled: the shared corners get one tangent.
-  EXPECT_EQ(mesh.frames[mesh.indices[1]].tangent(), mesh.frames[mesh.indices[3]].tangent());
+  EXPECT_EQ(mesh.tangent_frames[mesh.indices[1]].tangent(), mesh.tangent_frames[mesh.indices[3]].tangent());
 }
 
 }  // namespace

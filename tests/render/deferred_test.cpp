@@ -33,7 +33,7 @@ namespace {
 using DeferredTest = test::GpuTest;
 
 struct Frame {
-  TangentPath kind;
+  TangentPath tangents;
   LightingPath path;
 };
 
@@ -43,16 +43,16 @@ image_metric::Comparison compare(gpu::Context& context, const Scene& scene_a, Fr
   OffscreenRenderer renderer(context, size);
   // The reference pipeline reads float streams only; one upload serves both frames of a scene.
   const auto options = [](Frame f) {
-    return f.kind == TangentPath::tbn ? GpuSceneOptions{VertexFormat::float32, true}
+    return f.tangents == TangentPath::tbn ? GpuSceneOptions{VertexFormat::float32, true}
                                       : GpuSceneOptions{};
   };
   GpuScene gpu_a(context, scene_a, nullptr, options(a));
   std::optional<GpuScene> own_b;
-  if (&scene_a != &scene_b || a.kind != b.kind)
+  if (&scene_a != &scene_b || a.tangents != b.tangents)
     own_b.emplace(context, scene_b, nullptr, options(b));
   GpuScene& gpu_b = own_b ? *own_b : gpu_a;
-  const gpu::RgbaImage image_a = renderer.render(gpu_a, scene_a, nullptr, a.kind, a.path);
-  const gpu::RgbaImage image_b = renderer.render(gpu_b, scene_b, nullptr, b.kind, b.path);
+  const gpu::RgbaImage image_a = renderer.render(gpu_a, scene_a, nullptr, a.tangents, a.path);
+  const gpu::RgbaImage image_b = renderer.render(gpu_b, scene_b, nullptr, b.tangents, b.path);
   EXPECT_GT(test::covered_fraction(image_a), test::kMinimumCoverage) << scene_a.name << ": blank";
   EXPECT_GT(test::covered_fraction(image_b), test::kMinimumCoverage) << scene_b.name << ": blank";
   if (save_as) {
@@ -84,7 +84,7 @@ void expect_agreement(gpu::Context& context, OffscreenRenderer& renderer, const 
                       const Scene& scene) {
   GpuScene gpu(context, scene);
   const auto render = [&](Frame f) {
-    gpu::RgbaImage image = renderer.render(gpu, scene, nullptr, f.kind, f.path);
+    gpu::RgbaImage image = renderer.render(gpu, scene, nullptr, f.tangents, f.path);
     EXPECT_GT(test::covered_fraction(image), test::kMinimumCoverage) << name << ": blank";
     return image;
   };
@@ -161,26 +161,26 @@ TEST_F(DeferredTest, GBufferBytesPerPixel) {
   // surface: the claim is 16 bytes against 20 for the same information, and it must hold for the
   // formats the targets are made of. The G-buffer pass also writes the lit target (emissive light),
   // the lighting pass's output, which is not stored information.
-  for (auto [kind, claimed] :
+  for (auto [tangents, claimed] :
        {std::pair{TangentPath::quat, 16u}, std::pair{TangentPath::tbn, 20u}}) {
     uint32_t bytes = texel_bytes(ForwardPass::kDepthFormat);
     uint32_t lit_targets = 0;
-    for (VkFormat f : GBuffer::target_formats(kind)) {
+    for (VkFormat f : GBuffer::target_formats(tangents)) {
       if (f == GBuffer::kLitFormat) {
         ++lit_targets;
         continue;
       }
       bytes += texel_bytes(f);
     }
-    EXPECT_EQ(lit_targets, 1u) << to_string(kind);
-    EXPECT_EQ(bytes, claimed) << to_string(kind);
-    EXPECT_EQ(GBuffer::bytes_per_pixel(kind), bytes) << to_string(kind);
+    EXPECT_EQ(lit_targets, 1u) << to_string(tangents);
+    EXPECT_EQ(bytes, claimed) << to_string(tangents);
+    EXPECT_EQ(GBuffer::bytes_per_pixel(tangents), bytes) << to_string(tangents);
     uint32_t described = 0;
-    for (const GBuffer::StoredTarget& t : GBuffer::stored_targets(kind)) {
+    for (const GBuffer::StoredTarget& t : GBuffer::stored_targets(tangents)) {
       EXPECT_EQ(t.bytes, texel_bytes(t.format)) << t.name;
       described += t.bytes;
     }
-    EXPECT_EQ(described, bytes) << to_string(kind);
+    EXPECT_EQ(described, bytes) << to_string(tangents);
   }
 }
 
@@ -205,7 +205,7 @@ TEST_F(DeferredTest, ATargetWithoutGBufferIsRefusedWithAMessage) {
 Scene with_random_signs(Scene scene) {
   std::mt19937 random(7);
   for (Mesh& mesh : scene.meshes) {
-    for (TangentFrame& frame : mesh.frames) {
+    for (TangentFrame& frame : mesh.tangent_frames) {
       if (random() & 1u) frame.rotation = -frame.rotation;
     }
   }

@@ -100,7 +100,7 @@ TEST_F(FrameAgreementTest, IgnoringHandednessFailsOnTheMirrorTest) {
     scene.shading = shading;
     Scene flipped = scene;
     for (Mesh& mesh : flipped.meshes) {
-      for (TangentFrame& frame : mesh.frames) frame.handedness = 1.0f;  // the bit ignored
+      for (TangentFrame& frame : mesh.tangent_frames) frame.handedness = 1.0f;  // the bit ignored
     }
     const auto good = compare_frames(context(), scene, scene);
     const auto bad = compare_frames(context(), flipped, scene);

@@ -85,17 +85,17 @@ void check_morph_twin(gpu::Context& context, const MorphPass& pass, Scene& scene
       const Bounds b = bounds(mesh);
       const float size = std::max(glm::length(b.max - b.min), 1e-6f);
       const auto positions = test::read_vec4s(context, gm.positions, n);
-      const auto frames = test::read_vec4s(context, gm.frames, n);
+      const auto frames = test::read_vec4s(context, gm.tangent_frames, n);
       const auto normals = test::read_vec4s(context, gm.normals, n);
       for (size_t v = 0; v < n; ++v) {
         worst_position = test::worst_of(
             worst_position, {glm::length(vec3(positions[v]) - cpu.positions[v]) / size});
         const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
         worst_frame =
-            test::worst_of(worst_frame, {angle_deg(gpu_frame.normal(), cpu.frames[v].normal()),
-                                         angle_deg(gpu_frame.tangent(), cpu.frames[v].tangent())});
+            test::worst_of(worst_frame, {angle_deg(gpu_frame.normal(), cpu.tangent_frames[v].normal()),
+                                         angle_deg(gpu_frame.tangent(), cpu.tangent_frames[v].tangent())});
         worst_normal = test::worst_of(worst_normal, {angle_deg(vec3(normals[v]), cpu.normals[v])});
-        sign_mismatches += glm::dot(gpu_frame.rotation, cpu.frames[v].rotation) < 0.0f;
+        sign_mismatches += glm::dot(gpu_frame.rotation, cpu.tangent_frames[v].rotation) < 0.0f;
       }
       vertices += n;
     }
@@ -174,7 +174,7 @@ TEST(MorphSigns, FollowingTheBaseFrameKeepsTrianglesInOneHemisphere) {
     for (const Mesh& mesh : scene.meshes) {
       if (!mesh.morphed()) continue;
       triangles += mesh.triangle_count();
-      base_negative += triangles_with_negative_pairs(mesh, mesh.frames);
+      base_negative += triangles_with_negative_pairs(mesh, mesh.tangent_frames);
       for (size_t k = 0; k <= mesh.targets.size(); ++k) {
         std::vector<float> weights(mesh.targets.size(), 0.0f);
         if (k < mesh.targets.size())
@@ -182,9 +182,9 @@ TEST(MorphSigns, FollowingTheBaseFrameKeepsTrianglesInOneHemisphere) {
         else
           std::fill(weights.begin(), weights.end(), 1.0f);
         const size_t f = triangles_with_negative_pairs(
-            mesh, morph(mesh, weights, MorphSign::follow_base).frames);
+            mesh, morph(mesh, weights, MorphSign::follow_base).tangent_frames);
         const size_t p =
-            triangles_with_negative_pairs(mesh, morph(mesh, weights, MorphSign::w_positive).frames);
+            triangles_with_negative_pairs(mesh, morph(mesh, weights, MorphSign::w_positive).tangent_frames);
         follow += f;
         positive += p;
         follow_worst = std::max(follow_worst, f);

@@ -94,8 +94,8 @@ TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines
   const vec3 expected = m.base_color * (scene.ambient + radiance) + m.specular * radiance;
   GpuScene gpu_scene(context(), scene);
   OffscreenRenderer renderer(context(), {129, 129});
-  for (TangentPath kind : {TangentPath::quat, TangentPath::tbn}) {
-    const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, kind);
+  for (TangentPath tangents : {TangentPath::quat, TangentPath::tbn}) {
+    const gpu::RgbaImage image = renderer.render(gpu_scene, scene, nullptr, tangents);
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(expected[c]), 2) << "channel " << c;
   }
@@ -116,14 +116,14 @@ TEST_F(OffscreenRendererTest, PointAndSpotLightsFollowGltfFalloffInBothPipelines
     const vec3 spot_expected =
         m.base_color * (scene.ambient + spot_radiance) + m.specular * spot_radiance;
     GpuScene spot_scene(context(), scene);
-    for (auto [kind, path] : {std::pair{TangentPath::quat, LightingPath::forward},
+    for (auto [tangents, path] : {std::pair{TangentPath::quat, LightingPath::forward},
                               std::pair{TangentPath::tbn, LightingPath::forward},
                               std::pair{TangentPath::quat, LightingPath::deferred}}) {
-      const gpu::RgbaImage image = renderer.render(spot_scene, scene, nullptr, kind, path);
+      const gpu::RgbaImage image = renderer.render(spot_scene, scene, nullptr, tangents, path);
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(image.pixel(64, 64)[c], srgb_byte(spot_expected[c]), 2)
             << "theta " << theta << " cone factor " << cone << " channel " << c << " "
-            << to_string(kind) << " " << to_string(path);
+            << to_string(tangents) << " " << to_string(path);
     }
   }
 }
@@ -139,7 +139,7 @@ struct SymmetryResult {
 SymmetryResult render_symmetry(gpu::Context& context, bool force_right_handed) {
   Scene scene = single_sphere(true, NormalPattern::bumps);
   if (force_right_handed) {
-    for (TangentFrame& f : scene.meshes[0].frames) f.handedness = 1.0f;
+    for (TangentFrame& f : scene.meshes[0].tangent_frames) f.handedness = 1.0f;
   }
   scene.camera.camera_to_world = look_at(vec3(4, 0, 0), vec3(0));
   scene.light.direction_to_light = glm::normalize(vec3(0.5f, 0.8f, 0.0f));

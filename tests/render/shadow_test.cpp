@@ -143,13 +143,13 @@ void expect_edges(const gpu::RgbaImage& image, const Scene& scene, std::span<con
 }
 
 gpu::RgbaImage render(gpu::Context& context, const Scene& scene,
-                      TangentPath kind = TangentPath::quat,
+                      TangentPath tangents = TangentPath::quat,
                       LightingPath path = LightingPath::forward, bool shadows = true) {
   OffscreenRenderer renderer(context, kSize);
   GpuScene gpu(context, scene, nullptr, shadowed(true));
   ViewOptions view;
   view.shadows = shadows;
-  return renderer.render(gpu, scene, nullptr, kind, path, {}, view);
+  return renderer.render(gpu, scene, nullptr, tangents, path, {}, view);
 }
 
 // A directional light shining along (2, -1, 0): the card at height 1 shadows x in [1.5, 2.5],
@@ -409,7 +409,7 @@ TEST_F(ShadowTest, CascadeBordersShowNoSeam) {
 // the tube out of the picture: only its shadow is seen. The shadow moves with the animation (the
 // pictures at 0 and 1 second differ) and is the one the same pose casts when the CPU skins it
 // into a plain mesh (forward and deferred, quaternion and reference).
-// cpu_posed_for: the tube posed on the CPU into a plain mesh as that frame kind's skinning pass
+// cpu_posed_for: the tube posed on the CPU into a plain mesh as that frame tangents's skinning pass
 // poses it (dual quaternions; linear blending for the reference), instead of skinned.
 Scene swinging_tube(float time, std::optional<TangentPath> cpu_posed_for = {}) {
   Scene scene = card_scene(-1.0f, 0.0f);
@@ -443,7 +443,7 @@ Scene swinging_tube(float time, std::optional<TangentPath> cpu_posed_for = {}) {
     for (const Spatial& b : bones) matrices.push_back(to_mat4(b));
     const DualQuatSkinned dq = skin_dual_quaternion(tube, bones);
     const LinearSkinned lbs = skin_linear(tube, matrices);
-    tube.frames = dq.frames;
+    tube.tangent_frames = dq.tangent_frames;
     if (*cpu_posed_for == TangentPath::quat) {
       tube.positions = dq.positions;
     } else {
@@ -468,9 +468,9 @@ Scene swinging_tube(float time, std::optional<TangentPath> cpu_posed_for = {}) {
 
 TEST_F(ShadowTest, SkinnedCastersMoveTheirShadowsWithTheAnimation) {
   OffscreenRenderer renderer(context(), kSize);
-  const auto picture = [&](const Scene& scene, TangentPath kind, LightingPath path) {
+  const auto picture = [&](const Scene& scene, TangentPath tangents, LightingPath path) {
     GpuScene gpu(context(), scene, nullptr, shadowed(true));
-    return renderer.render(gpu, scene, nullptr, kind, path);
+    return renderer.render(gpu, scene, nullptr, tangents, path);
   };
   const Scene rest = swinging_tube(0.0f), swung = swinging_tube(1.0f);
   const auto at_rest = picture(rest, TangentPath::quat, LightingPath::forward);
@@ -479,16 +479,16 @@ TEST_F(ShadowTest, SkinnedCastersMoveTheirShadowsWithTheAnimation) {
   std::printf("swinging tube's shadow, 0 s against 1 s: %s\n",
               motion.summary(test::kAgreement).c_str());
   EXPECT_FALSE(motion.passed) << "the shadow did not move with the animation";
-  for (const TangentPath kind : {TangentPath::quat, TangentPath::tbn}) {
-    const Scene cpu = swinging_tube(1.0f, kind);
+  for (const TangentPath tangents : {TangentPath::quat, TangentPath::tbn}) {
+    const Scene cpu = swinging_tube(1.0f, tangents);
     for (const LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
-      const auto gpu_skinned = picture(swung, kind, path);
-      const auto cpu_posed = picture(cpu, kind, path);
+      const auto gpu_skinned = picture(swung, tangents, path);
+      const auto cpu_posed = picture(cpu, tangents, path);
       const auto c = image_metric::compare(cpu_posed, gpu_skinned, test::kAgreement);
       std::printf("%s %s: GPU-skinned caster against the CPU-posed mesh: %s\n",
-                  to_string(kind).c_str(), to_string(path).c_str(),
+                  to_string(tangents).c_str(), to_string(path).c_str(),
                   c.summary(test::kAgreement).c_str());
-      EXPECT_TRUE(c.passed) << to_string(kind) << " " << to_string(path);
+      EXPECT_TRUE(c.passed) << to_string(tangents) << " " << to_string(path);
     }
   }
 }

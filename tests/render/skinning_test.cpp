@@ -71,7 +71,7 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
         for (const vec3& p : dq.positions) box = {glm::min(box.min, p), glm::max(box.max, p)};
         const float size = std::max(glm::length(box.max - box.min), 1e-6f);
         const auto positions = test::read_vec4s(context, s.positions, n);
-        const auto frames = test::read_vec4s(context, s.frames, n);
+        const auto frames = test::read_vec4s(context, s.tangent_frames, n);
         const auto lbs_positions = test::read_vec4s(context, s.lbs_positions, n);
         const auto lbs_normals = test::read_vec4s(context, s.lbs_normals, n);
         const auto lbs_tangents = test::read_vec4s(context, s.lbs_tangents, n);
@@ -79,11 +79,11 @@ Worst check_scene(gpu::Context& context, Scene& scene, const std::string& name) 
           worst.position = test::worst_of(
               worst.position, {glm::length(vec3(positions[v]) - dq.positions[v]) / size,
                                glm::length(vec3(lbs_positions[v]) - lbs.positions[v]) / size});
-          EXPECT_EQ(positions[v].w, mesh.frames[v].handedness) << name << " vertex " << v;
+          EXPECT_EQ(positions[v].w, mesh.tangent_frames[v].handedness) << name << " vertex " << v;
           const TangentFrame gpu_frame{from_vec4(frames[v]), positions[v].w};
           worst.frame_deg = test::worst_of(
-              worst.frame_deg, {angle_deg(gpu_frame.normal(), dq.frames[v].normal()),
-                                angle_deg(gpu_frame.tangent(), dq.frames[v].tangent())});
+              worst.frame_deg, {angle_deg(gpu_frame.normal(), dq.tangent_frames[v].normal()),
+                                angle_deg(gpu_frame.tangent(), dq.tangent_frames[v].tangent())});
           worst.normal_deg = test::worst_of(
               worst.normal_deg, {angle_deg(vec3(lbs_normals[v]), lbs.normals[v]),
                                  angle_deg(vec3(lbs_tangents[v]), vec3(lbs.tangents[v]))});
@@ -175,7 +175,7 @@ Scene twisted_tube(float twist_degrees) {
       const float a = 6.2831853f * float(k) / float(sides);
       const vec3 normal(0.0f, std::cos(a), std::sin(a));
       tube.positions.push_back(vec3(x, 0.0f, 0.0f) + radius * normal);
-      tube.frames.push_back(tangent_frame_from_normal(normal));
+      tube.tangent_frames.push_back(tangent_frame_from_normal(normal));
       tube.uv_sets[0].push_back(vec2(x / length, float(k) / float(sides)));
       tube.joints.push_back(u16vec4(0, 1, 0, 0));
       tube.weights.push_back(vec4(1.0f - w1, w1, 0.0f, 0.0f));

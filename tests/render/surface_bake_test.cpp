@@ -74,7 +74,7 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
     vec4 q(0.0f);
     for (int k = 0; k < 3; ++k) {
       position += weights[i][size_t(k)] * node.apply_point(mesh.positions[c[k]]);
-      q += weights[i][size_t(k)] * to_vec4(mesh.frames[c[k]].rotation * to_object);
+      q += weights[i][size_t(k)] * to_vec4(mesh.tangent_frames[c[k]].rotation * to_object);
     }
     q = glm::normalize(q);
     const vec4 baked_position = texels.position[i];
@@ -93,7 +93,7 @@ BakeCheck check_bake(const Mesh& mesh, const Spatial& node, const BakedTexels& t
     const double scalar = b.w * e.w + glm::dot(bv, ev);
     const double angle = 2.0 * std::atan2(glm::length(vector), std::abs(scalar));
     check.max_angle_deg = test::worst_of(check.max_angle_deg, {float(glm::degrees(angle))});
-    if (baked_position.w != mesh.frames[c[0]].handedness) ++check.wrong_handedness;
+    if (baked_position.w != mesh.tangent_frames[c[0]].handedness) ++check.wrong_handedness;
     // The texel's area: the triangle's world area over the texels its UV triangle covers.
     const vec3 pa = node.apply_point(mesh.positions[c[0]]),
                pb = node.apply_point(mesh.positions[c[1]]),
@@ -148,7 +148,7 @@ TEST_F(SurfaceBakeTest, MirroredTorusKeepsItsHandedness) {
   // The torus mirrored in x: every frame left-handed (H = -1), which the bake must carry.
   Scene scene = make_default_scene();
   scene.meshes[1] = mirrored_x(scene.meshes[1]);
-  ASSERT_EQ(scene.meshes[1].frames[0].handedness, -1.0f);
+  ASSERT_EQ(scene.meshes[1].tangent_frames[0].handedness, -1.0f);
   bake_and_check(context(), scene, 1, "mirrored torus");
 }
 

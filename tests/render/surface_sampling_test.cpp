@@ -160,9 +160,9 @@ TEST_F(SurfaceSamplingTest, SamplesAreUniformByAreaOnTheMeshAndReproducible) {
       worst_distance =
           std::max(worst_distance,
                    glm::length(node.apply_inverse_point(vec3(samples[i].position)) - on_mesh));
-      const vec4 q = glm::normalize(w0 * to_vec4(decoded.frames[c[0]].rotation * to_object) +
-                                    w1 * to_vec4(decoded.frames[c[1]].rotation * to_object) +
-                                    w2 * to_vec4(decoded.frames[c[2]].rotation * to_object));
+      const vec4 q = glm::normalize(w0 * to_vec4(decoded.tangent_frames[c[0]].rotation * to_object) +
+                                    w1 * to_vec4(decoded.tangent_frames[c[1]].rotation * to_object) +
+                                    w2 * to_vec4(decoded.tangent_frames[c[2]].rotation * to_object));
       // The rotation between the two, 2 atan2(|vector part|, |scalar part|) of sample * conj(q)
       // in double: acos of a float dot product cannot resolve angles this small.
       const glm::dvec4 g = glm::normalize(glm::dvec4(samples[i].orientation)), e = glm::dvec4(q);

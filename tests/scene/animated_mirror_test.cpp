@@ -235,11 +235,11 @@ TEST(AnimatedMirrors, MirroredNodesKeepTheirMirrorWhenAnimated) {
         // The drawn mesh of a mirrored node is the file's reflected in x (mirrored_x).
         const vec3 reflect = node.mirrored ? vec3(-1, 1, 1) : vec3(1);
         const glm::dvec3 file_position = glm::dvec3(mesh.positions[v] * reflect);
-        const glm::dvec3 file_normal = glm::dvec3(mesh.frames[v].normal() * reflect);
+        const glm::dvec3 file_normal = glm::dvec3(mesh.tangent_frames[v].normal() * reflect);
         const vec3 expected = vec3(world * glm::dvec4(file_position, 1.0));
         const vec3 expected_normal = vec3(glm::normalize(normal_matrix * file_normal));
         const vec3 actual = instance.node_to_world.apply_point(mesh.positions[v]);
-        const vec3 actual_normal = instance.node_to_world.apply_direction(mesh.frames[v].normal());
+        const vec3 actual_normal = instance.node_to_world.apply_direction(mesh.tangent_frames[v].normal());
         const float error = glm::length(actual - expected);
         worst_position = std::isnan(error) ? INFINITY : std::max(worst_position, error);
         const float angle =

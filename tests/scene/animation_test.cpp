@@ -159,7 +159,7 @@ TEST(SkinValidation, AJointIndexBeyondTheSkinIsRefused) {
   Mesh mesh;
   mesh.name = "strip";
   mesh.positions = {vec3(0), vec3(1, 0, 0), vec3(0, 1, 0)};
-  mesh.frames.assign(3, TangentFrame{});
+  mesh.tangent_frames.assign(3, TangentFrame{});
   mesh.uv_sets[0].assign(3, vec2(0));
   mesh.indices = {0, 1, 2};
   mesh.joints = {u16vec4(0), u16vec4(1, 0, 0, 0), u16vec4(5, 0, 0, 0)};

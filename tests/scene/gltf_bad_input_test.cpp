@@ -115,14 +115,14 @@ TEST(GltfBadInput, AssimpGoodModelsImportAndPassThePipelineChecks) {
     ASSERT_EQ(back.meshes.size(), scene.meshes.size()) << good;
     ASSERT_EQ(compact.meshes.size(), scene.meshes.size()) << good;
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
-      ASSERT_EQ(back.meshes[m].frames.size(), scene.meshes[m].frames.size());
-      ASSERT_EQ(compact.meshes[m].frames.size(), scene.meshes[m].frames.size());
-      for (size_t v = 0; v < scene.meshes[m].frames.size(); ++v) {
-        const quat q = scene.meshes[m].frames[v].rotation;
-        EXPECT_EQ(back.meshes[m].frames[v].rotation, q);
-        const FrameAngleError e = frame_angle_error(q, compact.meshes[m].frames[v].rotation);
+      ASSERT_EQ(back.meshes[m].tangent_frames.size(), scene.meshes[m].tangent_frames.size());
+      ASSERT_EQ(compact.meshes[m].tangent_frames.size(), scene.meshes[m].tangent_frames.size());
+      for (size_t v = 0; v < scene.meshes[m].tangent_frames.size(); ++v) {
+        const quat q = scene.meshes[m].tangent_frames[v].rotation;
+        EXPECT_EQ(back.meshes[m].tangent_frames[v].rotation, q);
+        const FrameAngleError e = frame_angle_error(q, compact.meshes[m].tangent_frames[v].rotation);
         EXPECT_LE(std::max(e.normal_degrees, e.tangent_degrees), 0.15) << good;
-        EXPECT_GT(glm::dot(compact.meshes[m].frames[v].rotation, q), 0.0f) << good;
+        EXPECT_GT(glm::dot(compact.meshes[m].tangent_frames[v].rotation, q), 0.0f) << good;
       }
       EXPECT_EQ(back.meshes[m].indices, scene.meshes[m].indices);
       EXPECT_EQ(compact.meshes[m].indices, scene.meshes[m].indices);

@@ -96,13 +96,13 @@ TEST(GltfFeatures, MirroredNodeDrawsAMirroredCopyWithFlippedHandednessAndWinding
   const Mesh& b = scene.meshes[mirrored.mesh];
   EXPECT_EQ(mirrored.node_to_world.scale, 1.0f);
   for (size_t v = 0; v < a.vertex_count(); ++v) {
-    EXPECT_EQ(b.frames[v].handedness, -a.frames[v].handedness);
+    EXPECT_EQ(b.tangent_frames[v].handedness, -a.tangent_frames[v].handedness);
     // World position of a mirrored vertex: the file's matrix scale(-1, 1, 1) then translate.
     const vec3 expected = vec3(-a.positions[v].x - 2.0f, a.positions[v].y, a.positions[v].z - 5.0f);
     EXPECT_LT(glm::length(mirrored.node_to_world.apply_point(b.positions[v]) - expected), 1e-5f);
     // The normal still faces +z in the world (a reflection in x leaves it).
     EXPECT_LT(
-        glm::length(mirrored.node_to_world.apply_direction(b.frames[v].normal()) - vec3(0, 0, 1)),
+        glm::length(mirrored.node_to_world.apply_direction(b.tangent_frames[v].normal()) - vec3(0, 0, 1)),
         1e-5f);
   }
   EXPECT_EQ(b.indices[1], a.indices[2]);  // winding reversed
@@ -142,15 +142,15 @@ TEST(GltfFeatures, ExportedGltfReadsBackWithTheSameFrames) {
   plain.hemisphere = false;
   ImportReport back_report;
   const Scene back = import_gltf(out, plain, &back_report);
-  EXPECT_EQ(back_report.primitives[0].frames.source, TangentSource::supplied_tangents);
+  EXPECT_EQ(back_report.primitives[0].tangent_frames.source, TangentSource::supplied_tangents);
   const Mesh& a = scene.meshes[0];
   const Mesh& b = back.meshes[0];
   ASSERT_EQ(a.vertex_count(), b.vertex_count());
   for (size_t v = 0; v < a.vertex_count(); ++v) {
     EXPECT_EQ(a.positions[v], b.positions[v]);
-    EXPECT_EQ(a.frames[v].handedness, b.frames[v].handedness);
-    EXPECT_LT(glm::length(a.frames[v].normal() - b.frames[v].normal()), 1e-6f);
-    EXPECT_LT(glm::length(a.frames[v].tangent() - b.frames[v].tangent()), 1e-6f);
+    EXPECT_EQ(a.tangent_frames[v].handedness, b.tangent_frames[v].handedness);
+    EXPECT_LT(glm::length(a.tangent_frames[v].normal() - b.tangent_frames[v].normal()), 1e-6f);
+    EXPECT_LT(glm::length(a.tangent_frames[v].tangent() - b.tangent_frames[v].tangent()), 1e-6f);
   }
   std::filesystem::remove_all(out.parent_path());
 }

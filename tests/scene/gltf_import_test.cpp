@@ -46,8 +46,8 @@ TEST_P(AssetModel, ImportsWithConsistentFramesAndNoCracks) {
         f_after_plain += without.faces_after;
     odd += with.odd_triangles;
     negative_plain += without.faces_before - without.triangles_by_negative_pairs[0];
-    normal_error = std::max(normal_error, report.primitives[i].frames.max_normal_error_degrees);
-    tangent_error = std::max(tangent_error, report.primitives[i].frames.max_tangent_error_degrees);
+    normal_error = std::max(normal_error, report.primitives[i].tangent_frames.max_normal_error_degrees);
+    tangent_error = std::max(tangent_error, report.primitives[i].tangent_frames.max_tangent_error_degrees);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

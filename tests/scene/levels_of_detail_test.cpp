@@ -40,7 +40,7 @@ TEST(LevelsOfDetail, EveryDrawnRigidMeshGetsConsistentLevelsThatTheVsrFileKeeps)
         EXPECT_EQ(count_inconsistent_triangles(mesh), 0u) << mesh.name;
         EXPECT_LT(mesh.triangle_count(), triangles) << mesh.name;
         EXPECT_GE(level.error, before) << mesh.name;
-        for (const TangentFrame& f : mesh.frames)
+        for (const TangentFrame& f : mesh.tangent_frames)
           ASSERT_TRUE(f.handedness == 1.0f || f.handedness == -1.0f) << mesh.name;
         triangles = mesh.triangle_count();
         before = level.error;

@@ -26,10 +26,10 @@ TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
     std::vector<float> angles;
     size_t same_handedness = 0;
     for (size_t p = 0; p < report.primitives.size(); ++p) {
-      if (report.primitives[p].frames.source != TangentSource::supplied_tangents) continue;
+      if (report.primitives[p].tangent_frames.source != TangentSource::supplied_tangents) continue;
       const Mesh& mesh = scene.meshes[p];
       std::vector<vec3> normals;
-      for (const TangentFrame& f : mesh.frames) normals.push_back(f.normal());
+      for (const TangentFrame& f : mesh.tangent_frames) normals.push_back(f.normal());
       // Tangents follow the UV set of the normal map. MultiUVTest has no normal map and its
       // exporter made the tangents from TEXCOORD_1 (checked by hand: dP/du of TEXCOORD_0 differs
       // on four of six faces, of TEXCOORD_1 on none), so it is compared on that set.
@@ -43,7 +43,7 @@ TEST(MikkTSpaceAgreement, GeneratedTangentsMatchSuppliedOnes) {
       const GeneratedTangents generated =
           generate_tangents(mesh.positions, normals, uvs, mesh.indices);
       for (size_t v = 0; v < generated.tangents.size(); ++v) {
-        const TangentFrame& supplied = mesh.frames[generated.source_vertex[v]];
+        const TangentFrame& supplied = mesh.tangent_frames[generated.source_vertex[v]];
         const vec3 t = vec3(generated.tangents[v]);
         angles.push_back(
             glm::degrees(std::acos(glm::clamp(glm::dot(t, supplied.tangent()), -1.0f, 1.0f))));

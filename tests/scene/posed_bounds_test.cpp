@@ -29,7 +29,7 @@ void check_instance(const Scene& scene, const Instance& instance, Check& check) 
   if (mesh.morphed()) {
     Morphed m = morph(mesh, morph_weights(scene, instance));
     posed.positions = m.positions;
-    posed.frames = m.frames;
+    posed.tangent_frames = m.tangent_frames;
   }
   std::vector<vec3> world;
   if (instance.skin >= 0) {

@@ -63,10 +63,10 @@ void expect_same_meshes(const Scene& a, const Scene& b, Reference reference = Re
     } else {
       expect_near_reference_frames(x, y);
     }
-    ASSERT_EQ(x.frames.size(), y.frames.size());
-    for (size_t v = 0; v < x.frames.size(); ++v) {
-      EXPECT_EQ(x.frames[v].rotation, y.frames[v].rotation);  // bit for bit: signs matter
-      EXPECT_EQ(x.frames[v].handedness, y.frames[v].handedness);
+    ASSERT_EQ(x.tangent_frames.size(), y.tangent_frames.size());
+    for (size_t v = 0; v < x.tangent_frames.size(); ++v) {
+      EXPECT_EQ(x.tangent_frames[v].rotation, y.tangent_frames[v].rotation);  // bit for bit: signs matter
+      EXPECT_EQ(x.tangent_frames[v].handedness, y.tangent_frames[v].handedness);
     }
   }
 }
@@ -132,7 +132,7 @@ Scene stated_scene() {
   Mesh& m = scene.meshes.emplace_back();
   m.name = "tri";
   m.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)};
-  m.frames = {TangentFrame{quat(1, 0, 0, 0), 1.0f}, TangentFrame{quat(0.8f, 0.6f, 0, 0), 1.0f},
+  m.tangent_frames = {TangentFrame{quat(1, 0, 0, 0), 1.0f}, TangentFrame{quat(0.8f, 0.6f, 0, 0), 1.0f},
               TangentFrame{quat(0, 0, 1, 0), -1.0f}};
   m.uv_sets[0] = {vec2(0, 0), vec2(1, 0), vec2(0, 1)};
   m.uv_sets[1] = {vec2(0.5f, 0.25f), vec2(0.75f, 0.25f), vec2(0.5f, 0.5f)};
@@ -277,11 +277,11 @@ TEST(VsrFormat, StatedSceneReadsBackAsStated) {
   const Mesh& m = s.meshes[0];
   EXPECT_EQ(m.name, "tri");
   EXPECT_EQ(m.positions, (std::vector<vec3>{vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)}));
-  ASSERT_EQ(m.frames.size(), 3u);
-  EXPECT_EQ(m.frames[1].rotation, quat(0.8f, 0.6f, 0, 0));
-  EXPECT_EQ(m.frames[2].rotation, quat(0, 0, 1, 0));
-  EXPECT_EQ(m.frames[0].handedness, 1.0f);
-  EXPECT_EQ(m.frames[2].handedness, -1.0f);
+  ASSERT_EQ(m.tangent_frames.size(), 3u);
+  EXPECT_EQ(m.tangent_frames[1].rotation, quat(0.8f, 0.6f, 0, 0));
+  EXPECT_EQ(m.tangent_frames[2].rotation, quat(0, 0, 1, 0));
+  EXPECT_EQ(m.tangent_frames[0].handedness, 1.0f);
+  EXPECT_EQ(m.tangent_frames[2].handedness, -1.0f);
   EXPECT_EQ(m.uv_sets[0], (std::vector<vec2>{vec2(0, 0), vec2(1, 0), vec2(0, 1)}));
   EXPECT_EQ(m.uv_sets[1],
             (std::vector<vec2>{vec2(0.5f, 0.25f), vec2(0.75f, 0.25f), vec2(0.5f, 0.5f)}));

@@ -18,8 +18,8 @@ inline size_t triangles_with_negative_corner_pairs(const Mesh& mesh) {
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     bool negative = false;
     for (int a = 0; a < 3; ++a) {
-      const quat& p = mesh.frames[mesh.indices[t + size_t(a)]].rotation;
-      const quat& q = mesh.frames[mesh.indices[t + size_t((a + 1) % 3)]].rotation;
+      const quat& p = mesh.tangent_frames[mesh.indices[t + size_t(a)]].rotation;
+      const quat& q = mesh.tangent_frames[mesh.indices[t + size_t((a + 1) % 3)]].rotation;
       negative |= p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z < -kHemisphereTolerance;
     }
     count += negative;

@@ -25,7 +25,7 @@ struct Inputs {
   std::vector<Spatial> spatials;
   std::vector<glm::mat4> matrices;
   std::vector<vec3> points;
-  std::vector<TangentFrame> frames;
+  std::vector<TangentFrame> tangent_frames;
   std::vector<glm::mat3> tbn;  // rows T, B, N: object space into tangent space
   std::vector<DualQuat> bone_dqs;
   std::vector<glm::mat4> bone_matrices;
@@ -47,11 +47,11 @@ struct Inputs {
       spatials.push_back(spatial);
       matrices.push_back(to_mat4(spatial));
       points.emplace_back(n(random), n(random), n(random));
-      frames.push_back(TangentFrame{q, i % 2 ? 1.0f : -1.0f});
-      const TangentBasis b = basis_from_tangent_frame(frames.back());
+      tangent_frames.push_back(TangentFrame{q, i % 2 ? 1.0f : -1.0f});
+      const TangentBasis b = basis_from_tangent_frame(tangent_frames.back());
       tbn.push_back(glm::transpose(glm::mat3(b.tangent, b.bitangent, b.normal)));
       normals.push_back(b.normal);
-      tangents.emplace_back(b.tangent, frames.back().handedness);
+      tangents.emplace_back(b.tangent, tangent_frames.back().handedness);
       const Spatial bone{q, spatial.position, 1.0f};
       DualQuat dq = dual_quat_from_spatial(bone);
       if (dq.real.w < 0.0f) dq = DualQuat{-dq.real, -dq.dual};
@@ -128,7 +128,7 @@ void chain_vector_matrix(benchmark::State& state) {
 void chain_tangent_quaternion(benchmark::State& state) {
   const Inputs& in = inputs();
   run_chain(state, in.points[0],
-            [&](const vec3& v, size_t i) { return in.frames[i].to_tangent(v); });
+            [&](const vec3& v, size_t i) { return in.tangent_frames[i].to_tangent(v); });
 }
 void chain_tangent_tbn(benchmark::State& state) {
   const Inputs& in = inputs();
@@ -192,8 +192,8 @@ void batch_skin_dual_quaternion(benchmark::State& state) {
       const std::array<float, 4> weights{w.x, w.y, w.z, w.w};
       const DualQuat blended = blend(dqs, weights);
       positions[v] = apply(blended, in.points[v]);
-      frames[v] = TangentFrame{multiply(in.frames[v].rotation, glm::conjugate(blended.real)),
-                               in.frames[v].handedness};
+      frames[v] = TangentFrame{multiply(in.tangent_frames[v].rotation, glm::conjugate(blended.real)),
+                               in.tangent_frames[v].handedness};
     }
     benchmark::DoNotOptimize(positions.data());
     benchmark::DoNotOptimize(frames.data());

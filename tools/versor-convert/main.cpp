@@ -179,7 +179,7 @@ struct ConversionStats {
 nlohmann::json primitive_json(const versor::PrimitiveReport& p, const versor::Mesh& mesh,
                               const versor::CompactVertices& compact,
                               const versor::CompactEncodingError& c) {
-  const auto encoding = versor::measure_encoding_error(mesh.frames, versor::FrameEncoding::snorm16);
+  const auto encoding = versor::measure_encoding_error(mesh.tangent_frames, versor::FrameEncoding::snorm16);
   const auto& h = p.hemisphere;
   return {{"name", p.name},
           {"vertices_in", p.vertices_in},
@@ -192,12 +192,12 @@ nlohmann::json primitive_json(const versor::PrimitiveReport& p, const versor::Me
           {"cloned_vertices", h.cloned_vertices},
           {"edge_splits", h.edge_splits},
           {"mixed_handedness_triangles", h.mixed_handedness_triangles},
-          {"tangent_source", versor::tangent_source_name(p.frames.source)},
-          {"flat_normals", p.frames.flat_normals},
-          {"degenerate_tangents", p.frames.degenerate_tangents},
-          {"handedness_splits", p.frames.handedness_splits},
-          {"max_normal_error_degrees", p.frames.max_normal_error_degrees},
-          {"max_tangent_error_degrees", p.frames.max_tangent_error_degrees},
+          {"tangent_source", versor::tangent_source_name(p.tangent_frames.source)},
+          {"flat_normals", p.tangent_frames.flat_normals},
+          {"degenerate_tangents", p.tangent_frames.degenerate_tangents},
+          {"handedness_splits", p.tangent_frames.handedness_splits},
+          {"max_normal_error_degrees", p.tangent_frames.max_normal_error_degrees},
+          {"max_tangent_error_degrees", p.tangent_frames.max_tangent_error_degrees},
           {"snorm16_max_normal_error_degrees", encoding.max_normal_degrees},
           {"snorm16_max_tangent_error_degrees", encoding.max_tangent_degrees},
           {"compact",

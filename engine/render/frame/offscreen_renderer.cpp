@@ -45,10 +45,10 @@ void OffscreenRenderer::resize(VkExtent2D extent) {
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene,
-                                         FrameTiming* timing, TangentPath kind, LightingPath path,
+                                         FrameTiming* timing, TangentPath tangents, LightingPath path,
                                          const Overlay& overlay, const ViewOptions& view) {
   // Synchronous frames: no frame of this renderer is in flight to read the replaced streams.
-  (void)gpu_scene.prepare(context_, scene, kind);
+  (void)gpu_scene.prepare(context_, scene, tangents);
   Targets& t = *targets_;
   gpu_scene.update_frame(scene, t.extent, view);
   const auto start = std::chrono::steady_clock::now();
@@ -58,7 +58,7 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     const auto recording = std::chrono::steady_clock::now();
     passes_.record(
         cmd, gpu_scene,
-        t.frame.frame(t.color.handle(), t.color.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL), kind,
+        t.frame.frame(t.color.handle(), t.color.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL), tangents,
         path, overlay, &timestamps_);
     record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)

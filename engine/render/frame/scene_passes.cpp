@@ -87,7 +87,7 @@ ScenePasses::ScenePasses(gpu::Context& context, VkFormat color_format)
       pyramid_(context) {}
 
 void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                         TangentPath kind, LightingPath path, const Overlay& overlay,
+                         TangentPath tangents, LightingPath path, const Overlay& overlay,
                          gpu::Timestamps* timestamps) const {
   const auto mark = [&](const char* name) {
     if (timestamps) timestamps->mark(cmd, name);
@@ -95,9 +95,9 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   const auto prepare = [&] {
     morph_.record(cmd, scene);
     if (!scene.morphed().empty()) mark("morph targets");
-    skinning_.record(cmd, scene, kind);
+    skinning_.record(cmd, scene, tangents);
     if (!scene.skinned().empty()) mark("skinning");
-    shadow_.record(cmd, scene, kind, overlay.cast);
+    shadow_.record(cmd, scene, tangents, overlay.cast);
     if (!scene.shadows().plan().views.empty()) mark("shadows");
     record_camera_culling(cmd, scene, t);
     if (scene.culling()) mark("culling");
@@ -108,7 +108,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   };
   if (path == LightingPath::forward) {
     prepare();
-    record_forward(cmd, scene, t, kind, overlay, timestamps);
+    record_forward(cmd, scene, t, tangents, overlay, timestamps);
     return note_visibility();
   }
   if (!t.gbuffer) throw Error("the deferred path needs a G-buffer, and this target has none");
@@ -123,7 +123,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
                 std::to_string(VERSOR_MAX_SHADING_SLOTS));
   }
   prepare();
-  record_deferred(cmd, scene, t, kind, overlay, timestamps);
+  record_deferred(cmd, scene, t, tangents, overlay, timestamps);
   note_visibility();
 }
 
@@ -155,13 +155,13 @@ void ScenePasses::record_camera_culling(VkCommandBuffer cmd, const GpuScene& sce
 }
 
 void ScenePasses::record_transparent_and_overlay(VkCommandBuffer cmd, const GpuScene& scene,
-                                                 const FrameTargets& t, TangentPath kind,
+                                                 const FrameTargets& t, TangentPath tangents,
                                                  const Overlay& overlay,
                                                  gpu::Timestamps* timestamps) const {
   const auto mark = [&](const char* name) {
     if (timestamps) timestamps->mark(cmd, name);
   };
-  blend_.record(cmd, scene, t.extent, kind);
+  blend_.record(cmd, scene, t.extent, tangents);
   mark("transparent");
   for (const OverlayLayer& layer : overlay.layers) {
     layer.draw(cmd, t.extent);
@@ -194,7 +194,7 @@ void ScenePasses::record_late_culling(VkCommandBuffer cmd, const GpuScene& scene
 }
 
 void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                                 TangentPath kind, const Overlay& overlay,
+                                 TangentPath tangents, const Overlay& overlay,
                                  gpu::Timestamps* timestamps) const {
   const auto mark = [&](const char* name) {
     if (timestamps) timestamps->mark(cmd, name);
@@ -210,7 +210,7 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
                  scene.view_options().background.b, 1.0f}});
   begin_rendering(cmd, t.extent, {color}, depth_attachment(t.depth, occlusion));
   const auto opaque = [&](uint32_t view) {
-    if (kind == TangentPath::quat)
+    if (tangents == TangentPath::quat)
       forward_.record(cmd, scene, t.extent, view);
     else
       reference_.record(cmd, scene, t.extent, view);
@@ -233,17 +233,17 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
   // A flat background is the clear colour; the environment needs the background pass.
   if (scene.view_options().environment_background) background_.record(cmd, scene, t.extent);
   mark("points, lines, background");
-  record_transparent_and_overlay(cmd, scene, t, kind, overlay, timestamps);
+  record_transparent_and_overlay(cmd, scene, t, tangents, overlay, timestamps);
 }
 
 void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& t,
-                                  TangentPath kind, const Overlay& overlay,
+                                  TangentPath tangents, const Overlay& overlay,
                                   gpu::Timestamps* timestamps) const {
   const auto mark = [&](const char* name) {
     if (timestamps) timestamps->mark(cmd, name);
   };
   const GBuffer& g = *t.gbuffer;
-  const std::vector<const gpu::Image*> targets = g.targets(kind);
+  const std::vector<const gpu::Image*> targets = g.targets(tangents);
   // G-buffer targets: the previous frame's lighting pass read them (and its blit the lit one).
   std::vector<VkRenderingAttachmentInfo> colors;
   for (const gpu::Image* target : targets) {
@@ -255,7 +255,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   }
   begin_depth(cmd, t.depth_image);
   begin_rendering(cmd, t.extent, colors, depth_attachment(t.depth, true));
-  gbuffer_.record(cmd, scene, t.extent, kind, DrawBatches::kCameraView);
+  gbuffer_.record(cmd, scene, t.extent, tangents, DrawBatches::kCameraView);
   vkCmdEndRendering(cmd);
   mark("G-buffer");
   if (occludes(scene, t)) {
@@ -266,7 +266,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
     VkRenderingAttachmentInfo depth = depth_attachment(t.depth, true);
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     begin_rendering(cmd, t.extent, colors, depth);
-    gbuffer_.record(cmd, scene, t.extent, kind, DrawBatches::kCameraLateView);
+    gbuffer_.record(cmd, scene, t.extent, tangents, DrawBatches::kCameraLateView);
     vkCmdEndRendering(cmd);
     mark("G-buffer, late");
   }
@@ -287,7 +287,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kCompute,
             VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-  lighting_.record(cmd, scene, g, t.depth, kind);
+  lighting_.record(cmd, scene, g, t.depth, tangents);
   mark("lighting");
 
   // The lit image onto the colour target: the blit converts to the target's format (sRGB).
@@ -331,7 +331,7 @@ void ScenePasses::record_deferred(VkCommandBuffer cmd, const GpuScene& scene, co
   begin_rendering(cmd, t.extent, {color}, depth);
   points_lines_.record(cmd, scene, t.extent);  // unlit, so not in the G-buffer
   mark("points, lines");
-  record_transparent_and_overlay(cmd, scene, t, kind, overlay, timestamps);
+  record_transparent_and_overlay(cmd, scene, t, tangents, overlay, timestamps);
 }
 
 }  // namespace versor::render

@@ -42,10 +42,10 @@ BlendPass::BlendPass(gpu::Context& context, VkFormat color_format, VkFormat dept
                            VK_CULL_MODE_FRONT_BIT, "blended reference, back faces")) {}
 
 void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-                       TangentPath kind) const {
+                       TangentPath tangents) const {
   if (scene.blended_order().empty()) return;
   set_viewport(cmd, extent);
-  const bool quat = kind == TangentPath::quat;
+  const bool quat = tangents == TangentPath::quat;
   const gpu::PipelineLayout& layout = quat ? quat_layout_ : tbn_layout_;
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   for (uint32_t index : scene.blended_order()) {

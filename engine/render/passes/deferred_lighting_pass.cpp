@@ -24,10 +24,10 @@ DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
 
 void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
                                   const GBuffer& gbuffer, VkImageView depth,
-                                  TangentPath kind) const {
+                                  TangentPath tangents) const {
   const VkSampler sampler = texel_sampler_.handle();
   const VkImageView orientation =
-      kind == TangentPath::quat ? gbuffer.orientation().view() : gbuffer.tbn_normal().view();
+      tangents == TangentPath::quat ? gbuffer.orientation().view() : gbuffer.tbn_normal().view();
   gpu::DescriptorPush push;
   push.image(VERSOR_DEFERRED_BINDING_DEPTH, depth, sampler)
       .image(VERSOR_DEFERRED_BINDING_ORIENTATION, orientation, sampler)
@@ -40,7 +40,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
       .storage_image(VERSOR_DEFERRED_BINDING_LIT, gbuffer.lit().view())
       .buffer(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, gbuffer.tile_lights().handle());
   // Only the reference variant has (and reads) a tangent target.
-  if (kind == TangentPath::tbn)
+  if (tangents == TangentPath::tbn)
     push.image(VERSOR_DEFERRED_BINDING_TBN_TANGENT, gbuffer.tbn_tangent().view(), sampler);
   push_environment(push, scene.environment());
   push_shadows(push, scene.shadows());
@@ -56,7 +56,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                    (kind == TangentPath::quat ? quat_ : tbn_).handle(scene));
+                    (tangents == TangentPath::quat ? quat_ : tbn_).handle(scene));
   const VkExtent2D extent = gbuffer.extent();
   vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
 }

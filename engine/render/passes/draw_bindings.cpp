@@ -98,9 +98,9 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
   push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, or_compact(skinned   ? skinned->positions
                                                            : morphed ? morphed->positions
                                                                      : mesh.positions))
-      .buffer(VERSOR_FORWARD_BINDING_FRAMES, or_compact(skinned   ? skinned->frames
-                                                        : morphed ? morphed->frames
-                                                                  : mesh.frames))
+      .buffer(VERSOR_FORWARD_BINDING_FRAMES, or_compact(skinned   ? skinned->tangent_frames
+                                                        : morphed ? morphed->tangent_frames
+                                                                  : mesh.tangent_frames))
       .buffer(VERSOR_FORWARD_BINDING_NODES, scene.nodes().handle())
       .buffer(VERSOR_FORWARD_BINDING_COLORS, or_compact(mesh.colors))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT, or_compact(mesh.compact))

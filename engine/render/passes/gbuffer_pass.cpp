@@ -10,10 +10,10 @@ namespace versor::render {
 namespace {
 
 gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
-                               TangentPath kind, bool double_sided) {
-  return mesh_pipeline_desc(vertex, fragment, GBuffer::target_formats(kind),
+                               TangentPath tangents, bool double_sided) {
+  return mesh_pipeline_desc(vertex, fragment, GBuffer::target_formats(tangents),
                             ForwardPass::kDepthFormat, double_sided,
-                            kind == TangentPath::quat ? "G-buffer" : "G-buffer reference");
+                            tangents == TangentPath::quat ? "G-buffer" : "G-buffer reference");
 }
 
 }  // namespace
@@ -35,8 +35,8 @@ GBufferPass::GBufferPass(gpu::Context& context)
                         desc(tbn_vertex_, tbn_fragment_, TangentPath::tbn, true)) {}
 
 void GBufferPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-                         TangentPath kind, uint32_t view) const {
-  if (kind == TangentPath::quat) {
+                         TangentPath tangents, uint32_t view) const {
+  if (tangents == TangentPath::quat) {
     record_draws(context_, cmd, scene, extent, view, quat_layout_, quat_culled_.handle(),
                  quat_double_sided_.handle(),
                  [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {

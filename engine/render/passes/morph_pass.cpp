@@ -46,13 +46,13 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
     };
     gpu::DescriptorPush push;
     push.buffer(VERSOR_MORPH_BINDING_POSITIONS, either(mesh.positions))
-        .buffer(VERSOR_MORPH_BINDING_FRAMES, either(mesh.frames))
+        .buffer(VERSOR_MORPH_BINDING_FRAMES, either(mesh.tangent_frames))
         .buffer(VERSOR_MORPH_BINDING_NORMALS, either(mesh.normals))
         .buffer(VERSOR_MORPH_BINDING_TANGENTS, either(mesh.tangents))
         .buffer(VERSOR_MORPH_BINDING_DELTAS, mesh.morph_deltas.handle())
         .buffer(VERSOR_MORPH_BINDING_WEIGHTS, scene.morph_weights(k).handle())
         .buffer(VERSOR_MORPH_BINDING_OUT_POSITIONS, m.positions.handle())
-        .buffer(VERSOR_MORPH_BINDING_OUT_FRAMES, m.frames.handle())
+        .buffer(VERSOR_MORPH_BINDING_OUT_FRAMES, m.tangent_frames.handle())
         .buffer(VERSOR_MORPH_BINDING_OUT_NORMALS, or_output(m.normals))
         .buffer(VERSOR_MORPH_BINDING_OUT_TANGENTS, or_output(m.tangents))
         .buffer(VERSOR_MORPH_BINDING_COMPACT, either(mesh.compact))

@@ -42,7 +42,7 @@ ShadowPass::ShadowPass(gpu::Context& context)
                   shadow_desc(tbn_vertex_, &fragment_, "masked shadow casters (reference)")),
       culling_(context) {}
 
-void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind,
+void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath tangents,
                         const Casters& casters) const {
   const ShadowMaps& shadows = scene.shadows();
   const ShadowPlan& plan = shadows.plan();
@@ -76,7 +76,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
   rendering.layerCount = 1;
   rendering.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &rendering);
-  const bool quat = kind == TangentPath::quat;
+  const bool quat = tangents == TangentPath::quat;
   const gpu::PipelineLayout& layout = quat ? layout_ : tbn_layout_;
   const VkPipeline opaque = (quat ? opaque_ : tbn_opaque_).handle();
   const VkPipeline masked = (quat ? masked_ : tbn_masked_).handle();

@@ -24,12 +24,12 @@ SkinningPass::SkinningPass(gpu::Context& context)
       dq_(context, layout_, dq_shader_, "dual-quaternion skinning"),
       lbs_(context, layout_, lbs_shader_, "linear blend skinning") {}
 
-void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const {
+void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath tangents) const {
   if (scene.skinned().empty()) return;
   // The previous frame's draws (and bakes) read the buffers this pass overwrites.
   gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_NONE);
-  const bool dq = kind == TangentPath::quat;
+  const bool dq = tangents == TangentPath::quat;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (dq ? dq_ : lbs_).handle());
   for (const GpuSkinnedInstance& s : scene.skinned()) {
     const GpuMesh& mesh = scene.meshes()[s.mesh];
@@ -54,15 +54,15 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
     gpu::DescriptorPush push;
     push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, either(m ? m->positions : mesh.positions))
         .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES,
-                either(dq ? (m ? m->frames : mesh.frames) : (m ? m->normals : mesh.normals)))
+                either(dq ? (m ? m->tangent_frames : mesh.tangent_frames) : (m ? m->normals : mesh.normals)))
         .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, either(m    ? m->tangents
-                                                          : dq ? mesh.frames
+                                                          : dq ? mesh.tangent_frames
                                                                : mesh.tangents))
         .buffer(VERSOR_SKIN_BINDING_JOINTS, either(mesh.joints))
         .buffer(VERSOR_SKIN_BINDING_WEIGHTS, either(mesh.weights))
         .buffer(VERSOR_SKIN_BINDING_BONES, (dq ? bones.spatials : bones.matrices).handle())
         .buffer(VERSOR_SKIN_BINDING_OUT_POSITIONS, (dq ? s.positions : s.lbs_positions).handle())
-        .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, (dq ? s.frames : s.lbs_normals).handle())
+        .buffer(VERSOR_SKIN_BINDING_OUT_FRAMES, (dq ? s.tangent_frames : s.lbs_normals).handle())
         .buffer(VERSOR_SKIN_BINDING_OUT_TANGENTS, s.lbs_tangents.handle())
         .buffer(VERSOR_SKIN_BINDING_COMPACT, either(mesh.compact))
         .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle())

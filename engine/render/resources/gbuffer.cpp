@@ -41,21 +41,21 @@ VkExtent2D GBuffer::tile_count() const {
           (extent_.height + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE};
 }
 
-std::vector<const gpu::Image*> GBuffer::targets(TangentPath kind) const {
-  if (kind == TangentPath::quat) return {&orientation_, &base_color_, &surface_, &lit_};
+std::vector<const gpu::Image*> GBuffer::targets(TangentPath tangents) const {
+  if (tangents == TangentPath::quat) return {&orientation_, &base_color_, &surface_, &lit_};
   return {&tbn_normal_, &base_color_, &surface_, &lit_, &tbn_tangent_};
 }
 
-std::vector<VkFormat> GBuffer::target_formats(TangentPath kind) {
-  if (kind == TangentPath::quat)
+std::vector<VkFormat> GBuffer::target_formats(TangentPath tangents) {
+  if (tangents == TangentPath::quat)
     return {kOrientationFormat, kBaseColorFormat, kSurfaceFormat, kLitFormat};
   return {kTbnVectorFormat, kBaseColorFormat, kSurfaceFormat, kLitFormat, kTbnVectorFormat};
 }
 
-std::vector<GBuffer::StoredTarget> GBuffer::stored_targets(TangentPath kind) {
+std::vector<GBuffer::StoredTarget> GBuffer::stored_targets(TangentPath tangents) {
   static_assert(ForwardPass::kDepthFormat == VK_FORMAT_D32_SFLOAT);
   std::vector<StoredTarget> stored{{"depth", ForwardPass::kDepthFormat, 4}};
-  if (kind == TangentPath::quat) {
+  if (tangents == TangentPath::quat) {
     stored.push_back({"orientation", kOrientationFormat, 4});
   } else {
     stored.push_back({"normal", kTbnVectorFormat, 4});
@@ -66,16 +66,16 @@ std::vector<GBuffer::StoredTarget> GBuffer::stored_targets(TangentPath kind) {
   return stored;
 }
 
-std::string GBuffer::describe(TangentPath kind) {
+std::string GBuffer::describe(TangentPath tangents) {
   std::string text;
-  for (const StoredTarget& t : stored_targets(kind))
+  for (const StoredTarget& t : stored_targets(tangents))
     text += (text.empty() ? "" : ", ") + std::string(t.name) + " " + std::to_string(t.bytes);
   return text;
 }
 
-uint32_t GBuffer::bytes_per_pixel(TangentPath kind) {
+uint32_t GBuffer::bytes_per_pixel(TangentPath tangents) {
   uint32_t bytes = 0;
-  for (const StoredTarget& t : stored_targets(kind)) bytes += t.bytes;
+  for (const StoredTarget& t : stored_targets(tangents)) bytes += t.bytes;
   return bytes;
 }
 

@@ -35,11 +35,11 @@ void upload_float_vertices(gpu::Context& context, GpuMesh& out, const Mesh& mesh
   std::vector<vec4> positions(mesh.vertex_count());
   std::vector<vec4> frames(mesh.vertex_count());
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    positions[v] = vec4(mesh.positions[v], mesh.frames[v].handedness);
-    frames[v] = to_vec4(mesh.frames[v].rotation);
+    positions[v] = vec4(mesh.positions[v], mesh.tangent_frames[v].handedness);
+    frames[v] = to_vec4(mesh.tangent_frames[v].rotation);
   }
   out.positions = storage(context, positions, mesh.name + " positions");
-  out.frames = storage(context, frames, mesh.name + " frames");
+  out.tangent_frames = storage(context, frames, mesh.name + " frames");
   for (size_t set = 0; set < kUvSetCount; ++set) {
     const std::vector<vec2>& uvs = mesh.uv_sets[set].empty() ? mesh.uv_sets[0] : mesh.uv_sets[set];
     out.uv_sets[set] =
@@ -135,7 +135,7 @@ VkDeviceSize GpuMesh::vertex_bytes() const {
   for (const gpu::Buffer& b : compact_uvs) add(b);
   for (const gpu::Buffer& b : uv_sets) add(b);
   for (const gpu::Buffer* b : {&compact, &compact_joints, &compact_weights, &colors, &positions,
-                               &frames, &normals, &tangents, &joints, &weights, &morph_deltas})
+                               &tangent_frames, &normals, &tangents, &joints, &weights, &morph_deltas})
     add(*b);
   return bytes;
 }

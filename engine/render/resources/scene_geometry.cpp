@@ -114,7 +114,7 @@ std::vector<GpuMesh> SceneGeometry::add_reference_streams(gpu::Context& context,
     GpuMesh& mesh = meshes[i];
     if (streams.positions.handle() != VK_NULL_HANDLE) {
       std::swap(mesh.positions, streams.positions);
-      std::swap(mesh.frames, streams.frames);
+      std::swap(mesh.tangent_frames, streams.tangent_frames);
       std::swap(mesh.uv_sets, streams.uv_sets);
       if (mesh.colors.handle() == VK_NULL_HANDLE) std::swap(mesh.colors, streams.colors);
       if (streams.joints.handle() != VK_NULL_HANDLE) {

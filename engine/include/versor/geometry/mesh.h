@@ -34,7 +34,7 @@ inline std::string uv_set_name(size_t set) {
 struct Mesh {
   std::string name;
   std::vector<vec3> positions;
-  std::vector<TangentFrame> frames;
+  std::vector<TangentFrame> tangent_frames;
   // TEXCOORD_n by set number n. Set 0 has one per vertex (zeros when the source has none); the
   // others are empty when absent.
   std::array<std::vector<vec2>, kUvSetCount> uv_sets;
@@ -67,7 +67,7 @@ struct Mesh {
 template <class F, class... Meshes>
 void for_each_vertex_stream(F&& f, Meshes&... meshes) {
   f(meshes.positions...);
-  f(meshes.frames...);
+  f(meshes.tangent_frames...);
   for (size_t set = 0; set < kUvSetCount; ++set) f(meshes.uv_sets[set]...);
   f(meshes.colors...);
   f(meshes.joints...);

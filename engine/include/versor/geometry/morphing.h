@@ -18,12 +18,12 @@ enum class MorphSign {
 
 struct Morphed {
   std::vector<vec3> positions;       // base + sum of weight * POSITION delta
-  std::vector<TangentFrame> frames;  // Algorithm 2.1 on the morphed normal and tangent
+  std::vector<TangentFrame> tangent_frames;  // Algorithm 2.1 on the morphed normal and tangent
   std::vector<vec3> normals;         // the reference pipeline's: normalize(NORMAL + deltas)
   std::vector<vec4> tangents;        // TANGENT + deltas, w the base handedness
 };
 
-// The quaternion path morphs the frame's own normal and tangent (those of mesh.frames); the
+// The quaternion path morphs the frame's own normal and tangent (those of mesh.tangent_frames); the
 // reference path the mesh's reference vectors (reference_vectors()). A morphed tangent that
 // becomes parallel to its normal keeps the base tangent, orthogonalized.
 // Precondition: weights.size() == mesh.targets.size().

@@ -22,7 +22,7 @@ namespace versor {
 // bind pose's.
 struct DualQuatSkinned {
   std::vector<vec3> positions;
-  std::vector<TangentFrame> frames;
+  std::vector<TangentFrame> tangent_frames;
 };
 // Precondition: mesh.skinned() and every joint index < bones.size().
 DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> bones);

@@ -33,7 +33,7 @@ struct VertexStreams {
 
 enum class TangentSource { supplied_tangents, generated_tangents, normal_only };
 
-struct FrameReport {
+struct TangentFrameReport {
   TangentSource source = TangentSource::supplied_tangents;
   bool flat_normals = false;
   size_t degenerate_tangents = 0;      // supplied or generated tangents unusable: normal-only frame
@@ -45,7 +45,7 @@ struct FrameReport {
 // Builds the mesh. Throws versor::Error naming streams.name and the problem for bad data: sizes
 // that do not match the positions, indices out of range or not a multiple of 3, non-finite values,
 // a NORMAL of zero length, a TANGENT.w that is not +-1.
-Mesh build_mesh(const VertexStreams& streams, FrameReport* report = nullptr);
+Mesh build_mesh(const VertexStreams& streams, TangentFrameReport* report = nullptr);
 
 const char* tangent_source_name(TangentSource source);
 

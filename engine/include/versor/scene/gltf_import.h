@@ -56,7 +56,7 @@ struct TransformIssue {
 struct PrimitiveReport {
   std::string name;                      // "mesh 'Helmet' primitive 2"
   size_t vertices_in = 0, faces_in = 0;  // as the file has them
-  FrameReport frames;
+  TangentFrameReport tangent_frames;
   HemisphereStats hemisphere;  // zero when the preprocessing was off
 };
 

@@ -46,7 +46,7 @@ class OffscreenRenderer {
   // Renders one frame of `scene` (already uploaded as `gpu_scene`) and returns its pixels,
   // sRGB-encoded. Fills `timing` when given.
   gpu::RgbaImage render(GpuScene& gpu_scene, const Scene& scene, FrameTiming* timing = nullptr,
-                        TangentPath kind = TangentPath::quat,
+                        TangentPath tangents = TangentPath::quat,
                         LightingPath path = LightingPath::forward, const Overlay& overlay = {},
                         const ViewOptions& view = {});
 

@@ -86,14 +86,14 @@ class ScenePasses {
   // frame): each pass's span is marked with its name (morph targets, skinning, shadows, culling,
   // forward or G-buffer, occlusion culling, lighting, transparent, overlay, ...).
   void record(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-              TangentPath kind, LightingPath path = LightingPath::forward,
+              TangentPath tangents, LightingPath path = LightingPath::forward,
               const Overlay& overlay = {}, gpu::Timestamps* timestamps = nullptr) const;
 
  private:
   void record_forward(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                      TangentPath kind, const Overlay& overlay, gpu::Timestamps* timestamps) const;
+                      TangentPath tangents, const Overlay& overlay, gpu::Timestamps* timestamps) const;
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
-                       TangentPath kind, const Overlay& overlay, gpu::Timestamps* timestamps) const;
+                       TangentPath tangents, const Overlay& overlay, gpu::Timestamps* timestamps) const;
   // Whether this frame culls the camera's view in two occlusion phases.
   // Whether the scene and target are ones to cull by occlusion (culling on, occlusion asked for,
   // enough copies, a pyramid of the target's size), and whether this frame does: from the
@@ -108,7 +108,7 @@ class ScenePasses {
   // The end of both frames' colour pass: the blended draws, the overlay's layers, then the
   // colour target made ready for what reads it next.
   void record_transparent_and_overlay(VkCommandBuffer cmd, const GpuScene& scene,
-                                      const FrameTargets& t, TangentPath kind,
+                                      const FrameTargets& t, TangentPath tangents,
                                       const Overlay& overlay, gpu::Timestamps* timestamps) const;
   void record_late_culling(VkCommandBuffer cmd, const GpuScene& scene,
                            const FrameTargets& targets) const;

@@ -21,7 +21,7 @@ class BlendPass {
 
   // Inside dynamic rendering on the colour target and the opaque scene's depth target.
   void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-              TangentPath kind) const;
+              TangentPath tangents) const;
 
  private:
   gpu::Context& context_;

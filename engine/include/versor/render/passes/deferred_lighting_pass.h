@@ -21,10 +21,10 @@ class DeferredLightingPass {
   // Throws versor::Error when a shader is missing or a pipeline cannot be created.
   explicit DeferredLightingPass(gpu::Context& context);
 
-  // Records the dispatch. Preconditions: the G-buffer targets of `kind` and `depth` are in
+  // Records the dispatch. Preconditions: the G-buffer targets of `tangents` and `depth` are in
   // SHADER_READ_ONLY_OPTIMAL, gbuffer.lit() in GENERAL, their writes visible to compute shaders.
   void record(VkCommandBuffer cmd, const GpuScene& scene, const GBuffer& gbuffer, VkImageView depth,
-              TangentPath kind) const;
+              TangentPath tangents) const;
 
  private:
   gpu::Context& context_;

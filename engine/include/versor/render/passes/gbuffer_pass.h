@@ -17,8 +17,8 @@ class GBufferPass {
   explicit GBufferPass(gpu::Context& context);
 
   // Records every opaque draw in `view` (as ForwardPass::record). Precondition: dynamic rendering
-  // has begun on GBuffer::targets(kind) and a ForwardPass::kDepthFormat depth target cleared to 0.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent, TangentPath kind,
+  // has begun on GBuffer::targets(tangents) and a ForwardPass::kDepthFormat depth target cleared to 0.
+  void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent, TangentPath tangents,
               uint32_t view = DrawBatches::kCameraView) const;
 
  private:

@@ -3,8 +3,8 @@
 // When the frame culls, each view draws only the casters its own frustum keeps (CullingPass into
 // the view's region of the DrawBatches), one indirect draw per batch.
 // Blended materials cast no shadow; alpha-masked ones cut theirs; every face casts (culling
-// none), so double-sided and open meshes shadow as they are drawn. The quaternion frame kind
-// casts through spatials (shadow.vert), the reference kind through matrices (shadow_tbn.vert),
+// none), so double-sided and open meshes shadow as they are drawn. The quaternion frame tangents
+// casts through spatials (shadow.vert), the reference tangents through matrices (shadow_tbn.vert),
 // each from its own skinning pass's outputs.
 #pragma once
 
@@ -31,7 +31,7 @@ class ShadowPass {
 
   // Renders the atlas and leaves it ready for the lit passes' fragment and compute stages; does
   // nothing when the frame has no shadow views. Run after the morph and skinning passes.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind,
+  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath tangents,
               const Casters& casters = {}) const;
 
  private:

@@ -19,10 +19,10 @@ class SkinningPass {
   // Throws versor::Error when a shader is missing or a pipeline cannot be created.
   explicit SkinningPass(gpu::Context& context);
 
-  // Records the dispatches of `kind`'s variant (nothing when the scene has no skinned instance),
+  // Records the dispatches of `tangents`'s variant (nothing when the scene has no skinned instance),
   // with the barriers that order them after the previous frame's vertex reads and before this
   // frame's vertex and compute reads. Precondition: scene.update_frame wrote this frame's bones.
-  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath kind) const;
+  void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath tangents) const;
 
  private:
   gpu::Context& context_;

@@ -43,25 +43,25 @@ class GBuffer {
   const gpu::Buffer& tile_lights() const { return tile_lights_; }
   VkExtent2D tile_count() const;
 
-  // The colour targets the G-buffer pass of `kind` writes, in fragment-output order (the lit
+  // The colour targets the G-buffer pass of `tangents` writes, in fragment-output order (the lit
   // target among them, see shared/deferred.h).
-  std::vector<const gpu::Image*> targets(TangentPath kind) const;
-  static std::vector<VkFormat> target_formats(TangentPath kind);
+  std::vector<const gpu::Image*> targets(TangentPath tangents) const;
+  static std::vector<VkFormat> target_formats(TangentPath tangents);
 
-  // What the G-buffer of `kind` stores per pixel for the lighting pass, depth first: a name and
+  // What the G-buffer of `tangents` stores per pixel for the lighting pass, depth first: a name and
   // a format per target (the lit target, the lighting's output, is not among them).
   struct StoredTarget {
     const char* name;
     VkFormat format;
     uint32_t bytes;
   };
-  static std::vector<StoredTarget> stored_targets(TangentPath kind);
+  static std::vector<StoredTarget> stored_targets(TangentPath tangents);
   // "depth 4, orientation 4, ...": stored_targets as text.
-  static std::string describe(TangentPath kind);
+  static std::string describe(TangentPath tangents);
 
-  // Bytes per pixel of the G-buffer of `kind`, depth included: what the lighting pass reads
+  // Bytes per pixel of the G-buffer of `tangents`, depth included: what the lighting pass reads
   // (the lit target, which holds the emissive light before it, is its output and not counted).
-  static uint32_t bytes_per_pixel(TangentPath kind);
+  static uint32_t bytes_per_pixel(TangentPath tangents);
 
  private:
   VkExtent2D extent_;

@@ -45,7 +45,7 @@ struct GpuMesh {
   VkIndexType index_type = VK_INDEX_TYPE_UINT32;
   // MeshStreams::float_vertices.
   gpu::Buffer positions;  // vec4: position xyz, handedness w
-  gpu::Buffer frames;     // vec4: quaternion (x, y, z, w)
+  gpu::Buffer tangent_frames;     // vec4: quaternion (x, y, z, w)
   // vec2: TEXCOORD_n by n, or TEXCOORD_0 again where the mesh lacks set n.
   std::array<gpu::Buffer, kUvSetCount> uv_sets;
   // MeshStreams::reference: the same frames as NORMAL and TANGENT vectors.

@@ -44,7 +44,7 @@ struct GpuPointsOrLines {
 // frame.
 struct GpuMorphedInstance {
   uint32_t mesh;
-  gpu::Buffer positions, frames;
+  gpu::Buffer positions, tangent_frames;
   gpu::Buffer normals, tangents;  // the reference pipeline's; empty until it draws (prepare)
 };
 
@@ -55,7 +55,7 @@ struct GpuSkinnedInstance {
   uint32_t mesh;
   uint32_t skin;
   gpu::Buffer positions;      // vec4: world position, w handedness (dual quaternion)
-  gpu::Buffer frames;         // vec4: world-to-tangent quaternion (dual quaternion)
+  gpu::Buffer tangent_frames;         // vec4: world-to-tangent quaternion (dual quaternion)
   gpu::Buffer lbs_positions;  // vec4 (linear blend)
   gpu::Buffer lbs_normals;    // vec4
   gpu::Buffer lbs_tangents;   // vec4, w handedness
