@@ -57,7 +57,8 @@ Presenter::Presenter(Context& context, VkSurfaceKHR surface,
 
 Presenter::~Presenter() {
   try {
-    wait_for_frames();
+    // The queue, not only the frames' fences: the last presents still wait on their semaphores.
+    context_.wait_idle("with the presenter");
   } catch (const Error&) {
     // A lost device: nothing will run again.
   }
@@ -81,8 +82,10 @@ void Presenter::make_rendered_semaphores() {
              "creating a frame's rendered semaphore");
     fresh->semaphores.push_back(s);
   }
-  // An old present may still wait on the old ones: they go once the frames so far are done.
-  retire(std::move(rendered_));
+  // An old present may still wait on the old ones, and presents have no fence: they go once the
+  // frames submitted after the next frames_in_flight ones have finished too, by when the queue
+  // (in order) has carried out those presents.
+  if (rendered_) retired_.retire(std::move(rendered_), frames_ + slots_.size());
   rendered_ = std::move(fresh);
 }
 
@@ -166,7 +169,7 @@ void Presenter::wait_for_frames() {
   VK_CHECK(vkWaitForFences(context_.device(), uint32_t(fences.size()), fences.data(), VK_TRUE,
                            UINT64_MAX),
            "waiting for the frames in flight");
-  retired_.release_all();
+  if (frames_ > 0) retired_.release_finished(frames_ - 1);  // what only those frames used
 }
 
 }  // namespace versor::gpu

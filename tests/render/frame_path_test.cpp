@@ -107,6 +107,13 @@ struct AppFrames {
     VK_CHECK(vkBeginCommandBuffer(commands[i], &begin), "beginning a test frame");
     return commands[i];
   }
+  // Begins command buffer i and records `renderer`'s frame into `image`, with its read-back.
+  void record(uint32_t i, Renderer& renderer, const AppImage& image,
+              const render::Overlay& layers = {}) {
+    VkCommandBuffer cmd = begin(i);
+    renderer.record(cmd, image.target(), layers);
+    image.record_readback(cmd);
+  }
   void submit(uint32_t i) {
     VK_CHECK(vkEndCommandBuffer(commands[i]), "ending a test frame");
     VkCommandBufferSubmitInfo cmd{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -134,9 +141,7 @@ TEST_F(FramePathTest, ASceneReplacedAfterAFrameWasRecordedStaysUntilThatFrameHas
   const gpu::RgbaImage default_scene = renderer.render_image({160, 120});
   AppImage image(context(), {160, 120});
   AppFrames frames(context(), 1);
-  VkCommandBuffer cmd = frames.begin(0);
-  renderer.record(cmd, image.target());
-  image.record_readback(cmd);
+  frames.record(0, renderer, image);
   // The frame is recorded but not submitted: its scene must outlive the replacement.
   renderer.set_scene(small_scene());
   frames.submit(0);
@@ -156,13 +161,9 @@ TEST_F(FramePathTest, TargetsOfAnotherSizeReplaceTheOldOnesWithoutWaitingForThem
   const gpu::RgbaImage small = renderer.render_image({80, 60});
   AppImage first(context(), {160, 120}), second(context(), {80, 60});
   AppFrames frames(context(), 2);
-  VkCommandBuffer a = frames.begin(0);
-  renderer.record(a, first.target());
-  first.record_readback(a);
+  frames.record(0, renderer, first);
   frames.submit(0);  // in flight while the next frame, of another size, is recorded
-  VkCommandBuffer b = frames.begin(1);
-  renderer.record(b, second.target());
-  second.record_readback(b);
+  frames.record(1, renderer, second);
   frames.submit(1);
   frames.wait(0);
   frames.wait(1);
@@ -179,14 +180,10 @@ TEST_F(FramePathTest, TheReferenceStreamsAddedWhileAFrameIsInFlightReplaceNothin
   Renderer fresh(adopted_device());
   AppImage first(context(), {160, 120}), second(context(), {160, 120});
   AppFrames frames(context(), 2);
-  VkCommandBuffer a = frames.begin(0);
-  fresh.record(a, first.target());
-  first.record_readback(a);
+  frames.record(0, fresh, first);
   frames.submit(0);  // in flight, reading the compact streams the next frame's upload replaces
   fresh.options().tangents = render::TangentPath::tbn;
-  VkCommandBuffer b = frames.begin(1);
-  fresh.record(b, second.target());
-  second.record_readback(b);
+  frames.record(1, fresh, second);
   frames.submit(1);
   frames.wait(0);
   frames.wait(1);
@@ -214,9 +211,7 @@ TEST_F(FramePathTest, TheApplicationsLayersAreDrawnOverTheFrameAndTimedByName) {
   const render::Overlay layer = green_square_layer();
   // Timings are read when the frame's set of buffers comes round again: a few frames.
   for (uint32_t frame = 0; frame < 3; ++frame) {
-    VkCommandBuffer cmd = frames.begin(0);
-    renderer.record(cmd, image.target(), layer);
-    image.record_readback(cmd);
+    frames.record(0, renderer, image, layer);
     frames.submit(0);
     frames.wait(0);
     VK_CHECK(vkResetFences(context().device(), 1, &frames.fences[0]), "resetting a fence");

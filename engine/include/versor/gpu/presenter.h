@@ -47,7 +47,8 @@ class Presenter {
   // (0 x 0 while minimised). Throws versor::Error when the device cannot present to the surface.
   Presenter(Context& context, VkSurfaceKHR surface, std::function<VkExtent2D()> framebuffer_size,
             uint32_t frames_in_flight, bool owns_surface = true);
-  // Waits for the frames in flight (their fences) before destroying what they use.
+  // Waits for the queue to go idle (the frames in flight and their presents) before destroying
+  // what they use.
   ~Presenter();
   Presenter(const Presenter&) = delete;
   Presenter& operator=(const Presenter&) = delete;
@@ -70,7 +71,8 @@ class Presenter {
   // Waits until every frame submitted so far has finished.
   void wait_for_frames();
 
-  // Keeps `object` until the frames submitted so far have finished.
+  // Keeps `object` until the frames submitted so far have finished (what a present may still
+  // use needs longer: see make_rendered_semaphores).
   template <class T>
   void retire(std::unique_ptr<T> object) {
     retired_.retire(std::move(object), frames_ == 0 ? 0 : frames_ - 1);

@@ -6,7 +6,6 @@
 // used, once the owner knows the GPU finished them (a fence, or the frames-in-flight rule).
 #pragma once
 
-#include <cassert>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -22,8 +21,8 @@ class RetireQueue {
   // Precondition: what is still held is safe to destroy (the owner waited for its frames).
   ~RetireQueue() = default;
 
-  // Keeps `object` until release_finished(n) with n >= last_frame. Frames are retired in
-  // non-decreasing order (asserted in debug builds). A null object is ignored.
+  // Keeps `object` until release_finished(n) with n >= last_frame, and until everything retired
+  // before it has gone (objects go in the order they came). A null object is ignored.
   template <class T>
   void retire(std::unique_ptr<T> object, uint64_t last_frame) {
     if (object) retire(std::shared_ptr<const void>(std::move(object)), last_frame);
@@ -31,7 +30,6 @@ class RetireQueue {
   // A shared object: this queue's reference goes then (the object with it if it was the last).
   void retire(std::shared_ptr<const void> object, uint64_t last_frame) {
     if (!object) return;
-    assert(held_.empty() || held_.back().last_frame <= last_frame);
     held_.push_back({last_frame, std::move(object)});
   }
   // Destroys, oldest first, everything whose last frame is at most `finished_frame`.
