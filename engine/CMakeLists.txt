@@ -59,7 +59,8 @@ set(VERSOR_SCENE_SOURCES
     scene/levels_of_detail.cpp
     scene/fur_simulation.cpp
     scene/particle_simulation.cpp
-    scene/scene_file.cpp)
+    scene/scene_file.cpp
+    scene/light.cpp)
 
 set(VERSOR_GPU_SOURCES
     gpu/timestamps.cpp

@@ -22,10 +22,10 @@ add_executable(versor-embed-window embed-window/main.cpp)
 target_link_libraries(versor-embed-window PRIVATE versor::engine glfw)
 versor_set_warnings(versor-embed-window)
 add_executable(versor-embed-composite embed-composite/main.cpp)
-target_link_libraries(versor-embed-composite PRIVATE versor::engine)
+target_link_libraries(versor-embed-composite PRIVATE versor::engine versor_cli)
 versor_set_warnings(versor-embed-composite)
 
 # Particles through the embedding API: off the default scene's torus, or a skinned model walking.
 add_executable(versor-particles particles/main.cpp)
-target_link_libraries(versor-particles PRIVATE versor::engine)
+target_link_libraries(versor-particles PRIVATE versor::engine versor_cli)
 versor_set_warnings(versor-particles)

@@ -9,16 +9,6 @@ namespace versor {
 
 namespace {
 
-// Keeps the entries of `values` at `kept` (in that order); an empty attribute stays empty.
-template <class T>
-void select(std::vector<T>& values, const std::vector<uint32_t>& kept) {
-  if (values.empty()) return;
-  std::vector<T> out;
-  out.reserve(kept.size());
-  for (const uint32_t v : kept) out.push_back(values[v]);
-  values = std::move(out);
-}
-
 // `mesh` with `indices` as its triangles and only the vertices they use, renumbered.
 Mesh with_triangles(const Mesh& mesh, const std::vector<uint32_t>& indices) {
   std::vector<uint32_t> remap(mesh.vertex_count(), UINT32_MAX), kept;
@@ -31,7 +21,7 @@ Mesh with_triangles(const Mesh& mesh, const std::vector<uint32_t>& indices) {
     }
     out.indices.push_back(remap[v]);
   }
-  for_each_vertex_stream([&](auto& values) { select(values, kept); }, out);
+  for_each_vertex_stream([&](auto& values) { pick_vertices(values, kept); }, out);
   return out;
 }
 

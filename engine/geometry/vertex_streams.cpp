@@ -9,29 +9,20 @@ namespace versor {
 
 namespace {
 
-template <class T>
-void remap(std::vector<T>& values, const std::vector<uint32_t>& source) {
-  if (values.empty()) return;
-  std::vector<T> out;
-  out.reserve(source.size());
-  for (uint32_t s : source) out.push_back(values[s]);
-  values = std::move(out);
-}
-
 void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
-  remap(s.positions, source);
-  remap(s.normals, source);
-  remap(s.tangents, source);
-  for (std::vector<vec2>& uvs : s.uv_sets) remap(uvs, source);
-  remap(s.colors, source);
-  remap(s.joints, source);
-  remap(s.joints1, source);
-  remap(s.weights, source);
-  remap(s.weights1, source);
+  pick_vertices(s.positions, source);
+  pick_vertices(s.normals, source);
+  pick_vertices(s.tangents, source);
+  for (std::vector<vec2>& uvs : s.uv_sets) pick_vertices(uvs, source);
+  pick_vertices(s.colors, source);
+  pick_vertices(s.joints, source);
+  pick_vertices(s.joints1, source);
+  pick_vertices(s.weights, source);
+  pick_vertices(s.weights1, source);
   for (MorphTarget& target : s.targets) {
-    remap(target.positions, source);
-    remap(target.normals, source);
-    remap(target.tangents, source);
+    pick_vertices(target.positions, source);
+    pick_vertices(target.normals, source);
+    pick_vertices(target.tangents, source);
   }
 }
 

@@ -26,44 +26,6 @@ int component_size(int component_type) {
   }
 }
 
-int component_count(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    case TINYGLTF_TYPE_MAT4:
-      return 16;
-    default:
-      return 0;
-  }
-}
-
-const char* type_name(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return "SCALAR";
-    case TINYGLTF_TYPE_VEC2:
-      return "VEC2";
-    case TINYGLTF_TYPE_VEC3:
-      return "VEC3";
-    case TINYGLTF_TYPE_VEC4:
-      return "VEC4";
-    case TINYGLTF_TYPE_MAT2:
-      return "MAT2";
-    case TINYGLTF_TYPE_MAT3:
-      return "MAT3";
-    case TINYGLTF_TYPE_MAT4:
-      return "MAT4";
-    default:
-      return "an unknown type";
-  }
-}
-
 // Which integer encodings an accessor may use besides FLOAT: glTF core, widened by
 // KHR_mesh_quantization for POSITION, NORMAL, TANGENT, TEXCOORD_n and morph target deltas.
 enum class Ints { plain, normalized, any };  // plain: never normalized
@@ -211,7 +173,8 @@ Elements read(const tinygltf::Model& model, int index, const std::string& what,
   const tinygltf::Accessor& a = model.accessors[index];
   const std::string where = what + " (accessor " + std::to_string(index) + ")";
   if (a.type != format.type) {
-    throw Error(where + " is " + type_name(a.type) + ", expected " + type_name(format.type));
+    throw Error(where + " is " + accessor_type(a.type).name + ", expected " +
+                accessor_type(format.type).name);
   }
   bool allowed = false;
   for (int c : format.component_types) allowed = allowed || c == a.componentType;
@@ -226,7 +189,7 @@ Elements read(const tinygltf::Model& model, int index, const std::string& what,
   }
   Elements out;
   out.count = a.count;
-  out.components = component_count(a.type);
+  out.components = accessor_type(a.type).components;
   const size_t element_size = size_t(component_size(a.componentType)) * out.components;
   if (a.bufferView < 0) {
     // glTF: an accessor without a buffer view is all zeros (before any sparse replacement).
@@ -273,6 +236,17 @@ void require_finite(const Elements& e, const std::string& what) {
 }
 
 }  // namespace
+
+AccessorType accessor_type(int type) {
+  static constexpr AccessorType kTypes[] = {
+      {TINYGLTF_TYPE_SCALAR, 1, "SCALAR"}, {TINYGLTF_TYPE_VEC2, 2, "VEC2"},
+      {TINYGLTF_TYPE_VEC3, 3, "VEC3"},     {TINYGLTF_TYPE_VEC4, 4, "VEC4"},
+      {TINYGLTF_TYPE_MAT2, 4, "MAT2"},     {TINYGLTF_TYPE_MAT3, 9, "MAT3"},
+      {TINYGLTF_TYPE_MAT4, 16, "MAT4"}};
+  for (const AccessorType& t : kTypes)
+    if (t.type == type) return t;
+  return {type, 0, "an unknown type"};
+}
 
 namespace {
 

@@ -13,6 +13,15 @@
 
 namespace versor::gltf {
 
+// An accessor type (SCALAR, VEC2 ... MAT4): its component count and its name for messages; an
+// unknown type has 0 components.
+struct AccessorType {
+  int type;
+  int components;
+  const char* name;
+};
+AccessorType accessor_type(int type);
+
 // Every reader takes sparse accessors (glTF 2.0 section 3.6.2.3) and accessors without a buffer
 // view (zeros). `what` names the data in messages, e.g. "mesh 'Box' primitive 0 POSITION".
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gltf_accessors.h"
+#include "gltf_names.h"
 #include "versor/error.h"
 
 namespace versor::gltf {
@@ -34,7 +35,7 @@ std::vector<Animation> import_animations(const tinygltf::Model& model,
   for (size_t a = 0; a < model.animations.size(); ++a) {
     const tinygltf::Animation& in = model.animations[a];
     Animation out;
-    out.name = in.name.empty() ? "animation " + std::to_string(a) : in.name;
+    out.name = object_name(in.name, "animation", a);
     const std::string where = where_file + ": animation '" + out.name + "'";
     bool first = true;
     for (size_t c = 0; c < in.channels.size(); ++c) {

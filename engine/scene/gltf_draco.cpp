@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "gltf_accessors.h"
 #include "versor/error.h"
 
 namespace versor::gltf {
@@ -14,21 +15,6 @@ namespace versor::gltf {
 namespace {
 
 constexpr const char* kExtension = "KHR_draco_mesh_compression";
-
-int components_of(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    default:
-      return 0;
-  }
-}
 
 // The decoded values' bounds, replacing the file's min / max where it has them (Draco's
 // quantization moves values slightly, and a processed copy of the file must state true bounds).
@@ -155,8 +141,9 @@ void decode_primitive(tinygltf::Model& model, tinygltf::Primitive& primitive,
       throw Error(at + ": the Draco stream has no attribute " +
                   std::to_string(attributes.Get(name).GetNumberAsInt()));
     const tinygltf::Accessor& a = model.accessors[size_t(accessor)];
-    const int components = components_of(a.type);
-    if (components == 0) throw Error(at + ": the accessor's type cannot hold a Draco attribute");
+    const int components = accessor_type(a.type).components;
+    if (components == 0 || components > 4)
+      throw Error(at + ": the accessor's type cannot hold a Draco attribute");
     if (a.count != mesh->num_points())
       throw Error(at + ": the accessor has " + std::to_string(a.count) +
                   " elements, the Draco stream " + std::to_string(mesh->num_points()) + " points");

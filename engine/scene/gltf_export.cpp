@@ -90,46 +90,31 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
         quaternions.push_back(to_vec4(f.rotation));
       }
       std::map<std::string, int> attributes;
-      attributes["POSITION"] =
-          writer.add(positions, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                     TINYGLTF_TARGET_ARRAY_BUFFER);
+      auto attribute = [&](const std::string& name, const auto& values, int type,
+                           int component_type = TINYGLTF_COMPONENT_TYPE_FLOAT) {
+        attributes[name] = writer.add(values, type, component_type, TINYGLTF_TARGET_ARRAY_BUFFER);
+      };
+      attribute("POSITION", positions, TINYGLTF_TYPE_VEC3);
       const Bounds b = bounds(mesh);
       model.accessors[attributes["POSITION"]].minValues = {b.min.x, b.min.y, b.min.z};
       model.accessors[attributes["POSITION"]].maxValues = {b.max.x, b.max.y, b.max.z};
-      attributes["NORMAL"] = writer.add(normals, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                        TINYGLTF_TARGET_ARRAY_BUFFER);
-      attributes["TANGENT"] =
-          writer.add(tangents, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                     TINYGLTF_TARGET_ARRAY_BUFFER);
-      attributes["_QTANGENT"] =
-          writer.add(quaternions, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                     TINYGLTF_TARGET_ARRAY_BUFFER);
+      attribute("NORMAL", normals, TINYGLTF_TYPE_VEC3);
+      attribute("TANGENT", tangents, TINYGLTF_TYPE_VEC4);
+      attribute("_QTANGENT", quaternions, TINYGLTF_TYPE_VEC4);
       for (size_t set = 0; set < kUvSetCount; ++set) {
         const std::string name = uv_set_name(set);
         if (had(name.c_str()) && !mesh.uv_sets[set].empty())
-          attributes[name] =
-              writer.add(mesh.uv_sets[set], TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                         TINYGLTF_TARGET_ARRAY_BUFFER);
+          attribute(name, mesh.uv_sets[set], TINYGLTF_TYPE_VEC2);
       }
-      if (!mesh.colors.empty())
-        attributes["COLOR_0"] =
-            writer.add(mesh.colors, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
+      if (!mesh.colors.empty()) attribute("COLOR_0", mesh.colors, TINYGLTF_TYPE_VEC4);
+      constexpr int kJoint = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
       if (!mesh.joints.empty()) {
-        attributes["JOINTS_0"] =
-            writer.add(mesh.joints, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
-        attributes["WEIGHTS_0"] =
-            writer.add(mesh.weights, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
+        attribute("JOINTS_0", mesh.joints, TINYGLTF_TYPE_VEC4, kJoint);
+        attribute("WEIGHTS_0", mesh.weights, TINYGLTF_TYPE_VEC4);
       }
       if (!mesh.joints1.empty()) {
-        attributes["JOINTS_1"] =
-            writer.add(mesh.joints1, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
-        attributes["WEIGHTS_1"] =
-            writer.add(mesh.weights1, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TARGET_ARRAY_BUFFER);
+        attribute("JOINTS_1", mesh.joints1, TINYGLTF_TYPE_VEC4, kJoint);
+        attribute("WEIGHTS_1", mesh.weights1, TINYGLTF_TYPE_VEC4);
       }
       p.attributes = attributes;
       p.indices =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gltf_names.h"
 #include "versor/error.h"
 
 namespace versor::gltf {
@@ -76,7 +77,7 @@ void read_anisotropy(const tinygltf::Material& m, Material& out) {
 // rising to 0.5 for metals, scaled down by roughness.
 Material material_from_gltf(const tinygltf::Material& m, size_t index) {
   Material out;
-  out.name = m.name.empty() ? "material " + std::to_string(index) : m.name;
+  out.name = object_name(m.name, "material", index);
   const auto& pbr = m.pbrMetallicRoughness;
   if (pbr.baseColorFactor.size() == 4) {
     out.base_color = vec3(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]),

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "gltf_accessors.h"
+#include "gltf_names.h"
 #include "versor/error.h"
 
 namespace versor::gltf {
@@ -286,7 +287,7 @@ void NodeImport::import_node(int n) {
 Node NodeImport::placed_node(int n, const tinygltf::Node& node, const std::string& where,
                              const Decomposed& d) {
   Node out;
-  out.name = node.name.empty() ? "node " + std::to_string(n) : node.name;
+  out.name = object_name(node.name, "node", size_t(n));
   out.parent = parent[n] >= 0 ? scene_node[parent[n]] : -1;
   out.rest = rest_transform(node, where);
   out.pose = out.rest;
@@ -454,7 +455,7 @@ void NodeImport::add_camera(const tinygltf::Node& node, const std::string& where
                 ", which does not exist");
   const tinygltf::Camera& c = model.cameras[node.camera];
   SceneCamera camera;
-  camera.name = c.name.empty() ? "camera " + std::to_string(node.camera) : c.name;
+  camera.name = object_name(c.name, "camera", size_t(node.camera));
   camera.node = index;
   camera.camera.camera_to_world = Spatial{out.world.rotation, out.world.position, 1.0f};
   if (c.type == "perspective") {
@@ -489,13 +490,11 @@ void NodeImport::add_light(const tinygltf::Value& extension, const std::string& 
     throw Error(where + " refers to light " + std::to_string(light) + ", which does not exist");
   const tinygltf::Light& l = model.lights[light];
   PunctualLight out_light;
-  out_light.name = l.name.empty() ? "light " + std::to_string(light) : l.name;
-  out_light.type = l.type == "directional" ? LightType::directional
-                   : l.type == "spot"      ? LightType::spot
-                                           : LightType::point;
-  if (l.type != "directional" && l.type != "spot" && l.type != "point") {
+  out_light.name = object_name(l.name, "light", size_t(light));
+  const std::optional<LightType> type = light_type_from_name(l.type);
+  if (!type)
     throw Error(where + ": light type '" + l.type + "' is not one of directional, point, spot");
-  }
+  out_light.type = *type;
   if (l.color.size() == 3)
     out_light.color = vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
   out_light.intensity = float(l.intensity);
@@ -544,7 +543,7 @@ std::vector<Skin> import_skins(const tinygltf::Model& model, const std::vector<i
   for (size_t i = 0; i < model.skins.size(); ++i) {
     const tinygltf::Skin& s = model.skins[i];
     Skin skin;
-    skin.name = s.name.empty() ? "skin " + std::to_string(i) : s.name;
+    skin.name = object_name(s.name, "skin", i);
     const std::string where = where_file + ": skin '" + skin.name + "'";
     if (s.joints.empty()) throw Error(where + " has no joints");
     for (int joint : s.joints) {

@@ -144,17 +144,24 @@ void check_uv_sets(const Scene& scene, const Instance& instance, const std::stri
   }
 }
 
+// What an instance and a points-or-lines primitive share: a material, a node and where they
+// stand in the world (their own spatial and their copies').
+template <class Placed>
+void check_placement(const Placed& p, const Scene& scene, const std::string& where) {
+  if (p.material >= scene.materials.size())
+    throw Error(where + "material " + std::to_string(p.material) + " does not exist");
+  if (!in_range(p.node, scene.nodes.size()))
+    throw Error(where + "node " + std::to_string(p.node) + " does not exist");
+  check_spatial(p.node_to_world, where);
+  for (size_t k = 0; k < p.copies.size(); ++k)
+    check_spatial(p.copies[k], where + "copy " + std::to_string(k) + ": ");
+}
+
 void check_instances(const Scene& scene, const std::string& at) {
   for (size_t i = 0; i < scene.points_and_lines.size(); ++i) {
     const PointsOrLines& p = scene.points_and_lines[i];
     const std::string where = at + quoted("points or lines", p.name, i) + ": ";
-    if (p.material >= scene.materials.size())
-      throw Error(where + "material " + std::to_string(p.material) + " does not exist");
-    if (!in_range(p.node, scene.nodes.size()))
-      throw Error(where + "node " + std::to_string(p.node) + " does not exist");
-    check_spatial(p.node_to_world, where);
-    for (size_t k = 0; k < p.copies.size(); ++k)
-      check_spatial(p.copies[k], where + "copy " + std::to_string(k) + ": ");
+    check_placement(p, scene, where);
     if (!p.colors.empty() && p.colors.size() != p.positions.size())
       throw Error(where + std::to_string(p.colors.size()) + " colours for " +
                   std::to_string(p.positions.size()) + " positions");
@@ -176,13 +183,7 @@ void check_instances(const Scene& scene, const std::string& at) {
     const std::string where = at + quoted("instance", instance.name, i) + ": ";
     if (instance.mesh >= scene.meshes.size())
       throw Error(where + "mesh " + std::to_string(instance.mesh) + " does not exist");
-    if (instance.material >= scene.materials.size())
-      throw Error(where + "material " + std::to_string(instance.material) + " does not exist");
-    if (!in_range(instance.node, scene.nodes.size()))
-      throw Error(where + "node " + std::to_string(instance.node) + " does not exist");
-    check_spatial(instance.node_to_world, where);
-    for (size_t k = 0; k < instance.copies.size(); ++k)
-      check_spatial(instance.copies[k], where + "copy " + std::to_string(k) + ": ");
+    check_placement(instance, scene, where);
     if (scene.meshes[instance.mesh].morphed() && instance.node >= 0 &&
         scene.nodes[size_t(instance.node)].weights.size() !=
             scene.meshes[instance.mesh].targets.size())

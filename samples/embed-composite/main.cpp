@@ -6,6 +6,8 @@
 #include <cstring>
 #include <string>
 
+#include "command_line.h"
+#include "validation_status.h"
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/readback.h"
@@ -73,22 +75,23 @@ void place(VkCommandBuffer cmd, const versor::gpu::Image& view, const versor::gp
 int main(int argc, char** argv) {
   std::string model, out = "composite.png";
   versor::RendererOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help") {
-      std::printf(
-          "usage: versor-embed-composite [MODEL.gltf|.glb|.vsr] [--out F.png] [--validation]\n");
-      return 0;
-    } else if (arg == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else if (arg == "--validation") {
-      options.validation = true;
-    } else if (arg == "--headless") {  // always headless; accepted as versor-view accepts it
-    } else {
-      model = arg;
-    }
-  }
-  try {
+  constexpr const char* kProgram = "versor-embed-composite";
+  versor::cli::for_each_argument(
+      argc, argv, kProgram,
+      "usage: versor-embed-composite [MODEL.gltf|.glb|.vsr] [--out F.png] [--validation]\n", 1,
+      [&](const std::string& arg, auto value) {
+        if (arg == "--out") {
+          out = value();
+        } else if (arg == "--validation") {
+          options.validation = true;
+        } else if (arg == "--headless") {  // always headless; accepted as versor-view accepts it
+        } else if (!arg.empty() && arg[0] != '-' && model.empty()) {
+          model = arg;
+        } else {
+          versor::cli::usage_error(kProgram, "unknown argument '" + arg + "'", 1);
+        }
+      });
+  return versor::cli::run_reporting_errors(kProgram, [&] {
     versor::Renderer renderer(options);
     if (!model.empty()) renderer.load_scene(model);
     versor::gpu::Context& context = renderer.context();
@@ -120,13 +123,6 @@ int main(int argc, char** argv) {
     versor::gpu::write_png(out, versor::gpu::rgba_image_from_readback(pixels, kFrame));
     std::printf("wrote %s: Versor %s, quaternion (left) and reference (right) pipelines\n",
                 out.c_str(), versor::version());
-    if (context.validation_enabled()) {
-      std::printf("validation: %zu message(s)\n", context.validation_log().count());
-      if (context.validation_log().count() > 0) return 3;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "versor-embed-composite: %s\n", e.what());
-    return 2;
-  }
+    return versor::cli::validation_exit_status(renderer.context());
+  });
 }

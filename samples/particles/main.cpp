@@ -6,17 +6,31 @@
 // the same pictures.
 //   versor-particles [MODEL.gltf|.glb] [--fur] [--no-particles]
 //                    [--time T | --frames N --out-dir DIR] [--out F.png] [--validation]
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "command_line.h"
+#include "validation_status.h"
 #include "versor/error.h"
 #include "versor/renderer.h"
 
 namespace {
 
 constexpr VkExtent2D kSize{640, 360};
+constexpr const char* kProgram = "versor-particles";
+constexpr const char* kUsage =
+    "usage: versor-particles [MODEL.gltf|.glb] [--fur] [--no-particles]\n"
+    "                        [--time T | --frames N --out-dir DIR] [--out F.png] "
+    "[--validation]\n\n"
+    "Particles streaming off the default scene's torus (or off the model's first skinned\n"
+    "instance, its first animation playing), through versor::Renderer::add_particles;\n"
+    "--fur: fur grown on the same surface (Renderer::add_fur), following the skin;\n"
+    "--no-particles: without the particles.\n"
+    "--time T: one picture T seconds in (default 1.5) to --out (default particles.png);\n"
+    "--frames N: N pictures 1/30 s apart into --out-dir as frame_0000.png, ...\n";
 
 // The instance the particles come from.
 uint32_t emitter_of(const versor::Scene& scene, bool built_in) {
@@ -36,57 +50,36 @@ int main(int argc, char** argv) {
   int frames = 0;
   bool fur = false, particles = true;
   versor::RendererOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--help") {
-      std::printf(
-          "usage: versor-particles [MODEL.gltf|.glb] [--fur] [--no-particles]\n"
-          "                        [--time T | --frames N --out-dir DIR] [--out F.png] "
-          "[--validation]\n\n"
-          "Particles streaming off the default scene's torus (or off the model's first skinned\n"
-          "instance, its first animation playing), through versor::Renderer::add_particles;\n"
-          "--fur: fur grown on the same surface (Renderer::add_fur), following the skin;\n"
-          "--no-particles: without the particles.\n"
-          "--time T: one picture T seconds in (default 1.5) to --out (default particles.png);\n"
-          "--frames N: N pictures 1/30 s apart into --out-dir as frame_0000.png, ...\n");
-      return 0;
-    } else if (arg == "--out" && has_value) {
-      out = argv[++i];
-    } else if (arg == "--out-dir" && has_value) {
-      out_dir = argv[++i];
-    } else if (arg == "--time" && has_value) {
-      char* end = nullptr;
-      time = std::strtof(argv[++i], &end);
-      if (*end != '\0' || !(time >= 0.0f)) {
-        std::fprintf(stderr, "versor-particles: --time wants seconds, got '%s'\n", argv[i]);
-        return 1;
-      }
-    } else if (arg == "--frames" && has_value) {
-      frames = std::atoi(argv[++i]);
-      if (frames < 1) {
-        std::fprintf(stderr, "versor-particles: --frames wants a positive count\n");
-        return 1;
-      }
-    } else if (arg == "--fur") {
-      fur = true;
-    } else if (arg == "--no-particles") {
-      particles = false;
-    } else if (arg == "--validation") {
-      options.validation = true;
-    } else if (arg == "--headless") {  // always headless; accepted as versor-view accepts it
-    } else if (!arg.empty() && arg[0] != '-') {
-      model = arg;
-    } else {
-      std::fprintf(stderr, "versor-particles: unknown option '%s' (see --help)\n", arg.c_str());
-      return 1;
-    }
-  }
-  if (frames > 0 && out_dir.empty()) {
-    std::fprintf(stderr, "versor-particles: --frames needs --out-dir\n");
-    return 1;
-  }
-  try {
+  versor::cli::for_each_argument(
+      argc, argv, kProgram, kUsage, 1, [&](const std::string& arg, auto value) {
+        if (arg == "--out") {
+          out = value();
+        } else if (arg == "--out-dir") {
+          out_dir = value();
+        } else if (arg == "--time") {
+          const std::string text = value();
+          char* end = nullptr;
+          time = std::strtof(text.c_str(), &end);
+          if (text.empty() || *end != '\0' || !(time >= 0.0f) || !std::isfinite(time))
+            versor::cli::usage_error(kProgram, "--time wants seconds, got '" + text + "'", 1);
+        } else if (arg == "--frames") {
+          frames = versor::cli::count_value(arg, value(), kProgram, 1, 100000, 1);
+        } else if (arg == "--fur") {
+          fur = true;
+        } else if (arg == "--no-particles") {
+          particles = false;
+        } else if (arg == "--validation") {
+          options.validation = true;
+        } else if (arg == "--headless") {  // always headless; accepted as versor-view accepts it
+        } else if (!arg.empty() && arg[0] != '-') {
+          model = arg;
+        } else {
+          versor::cli::usage_error(kProgram, "unknown option '" + arg + "'", 1);
+        }
+      });
+  if (frames > 0 && out_dir.empty())
+    versor::cli::usage_error(kProgram, "--frames needs --out-dir", 1);
+  return versor::cli::run_reporting_errors(kProgram, [&] {
     versor::Renderer renderer(options);
     if (!model.empty()) renderer.load_scene(model);
     const uint32_t emitter = emitter_of(renderer.scene(), model.empty());
@@ -124,14 +117,6 @@ int main(int argc, char** argv) {
       std::printf("wrote %s: %s instance %u, %.2f s in\n", out.c_str(), what.c_str(), emitter,
                   double(time));
     }
-    versor::gpu::Context& context = renderer.context();
-    if (context.validation_enabled()) {
-      std::printf("validation: %zu message(s)\n", context.validation_log().count());
-      if (context.validation_log().count() > 0) return 3;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "versor-particles: %s\n", e.what());
-    return 2;
-  }
+    return versor::cli::validation_exit_status(renderer.context());
+  });
 }

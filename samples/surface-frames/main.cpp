@@ -67,52 +67,43 @@ int main(int argc, char** argv) {
   std::string device;
   bool validation = false;
   versor::render::LightingPath path = versor::render::LightingPath::forward;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&] {
-      return versor::cli::option_value(argc, argv, i, "versor-surface-frames", 1);
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (arg == "--instance") {
-      const std::string text = value();
-      instance = text == "0" ? 0 : positive(text, "--instance");
-    } else if (arg == "--bake-size") {
-      bake_size = positive(value(), "--bake-size");
-    } else if (arg == "--step") {
-      step = positive(value(), "--step");
-    } else if (arg == "--length") {
-      length = std::strtof(value().c_str(), nullptr);
-      if (!(length > 0.0f)) usage_error("--length wants a positive number");
-    } else if (arg == "--out") {
-      out = value();
-    } else if (arg == "--size") {
-      const std::string size = value();
-      if (std::sscanf(size.c_str(), "%ux%u", &width, &height) != 2 || width == 0 || height == 0 ||
-          width > 16384 || height > 16384)
-        usage_error("--size wants WxH with both between 1 and 16384, got '" + size + "'");
-    } else if (arg == "--pipeline") {
-      const std::string name = value();
-      if (name == "forward") {
-        path = versor::render::LightingPath::forward;
-      } else if (name == "deferred") {
-        path = versor::render::LightingPath::deferred;
-      } else {
-        usage_error("--pipeline wants forward or deferred, got '" + name + "'");
-      }
-    } else if (arg == "--device") {
-      device = value();
-    } else if (arg == "--validation") {
-      validation = true;
-    } else if (arg == "--headless") {
-      // Always headless; accepted so that scripts can call it as they call versor-view.
-    } else if (!arg.empty() && arg[0] != '-' && file.empty()) {
-      file = arg;
-    } else {
-      usage_error("unknown argument '" + arg + "'");
-    }
-  }
+  versor::cli::for_each_argument(
+      argc, argv, "versor-surface-frames", kUsage, 1, [&](const std::string& arg, auto value) {
+        if (arg == "--instance") {
+          const std::string text = value();
+          instance = text == "0" ? 0 : positive(text, "--instance");
+        } else if (arg == "--bake-size") {
+          bake_size = positive(value(), "--bake-size");
+        } else if (arg == "--step") {
+          step = positive(value(), "--step");
+        } else if (arg == "--length") {
+          length = std::strtof(value().c_str(), nullptr);
+          if (!(length > 0.0f)) usage_error("--length wants a positive number");
+        } else if (arg == "--out") {
+          out = value();
+        } else if (arg == "--size") {
+          const std::string size = value();
+          if (std::sscanf(size.c_str(), "%ux%u", &width, &height) != 2 || width == 0 ||
+              height == 0 || width > 16384 || height > 16384)
+            usage_error("--size wants WxH with both between 1 and 16384, got '" + size + "'");
+        } else if (arg == "--pipeline") {
+          path = versor::cli::choice_value<versor::render::LightingPath>(
+              arg, value(),
+              {{"forward", versor::render::LightingPath::forward},
+               {"deferred", versor::render::LightingPath::deferred}},
+              "versor-surface-frames", 1);
+        } else if (arg == "--device") {
+          device = value();
+        } else if (arg == "--validation") {
+          validation = true;
+        } else if (arg == "--headless") {
+          // Always headless; accepted so that scripts can call it as they call versor-view.
+        } else if (!arg.empty() && arg[0] != '-' && file.empty()) {
+          file = arg;
+        } else {
+          usage_error("unknown argument '" + arg + "'");
+        }
+      });
   return versor::cli::run_reporting_errors("versor-surface-frames", [&]() -> int {
     versor::Scene scene;
     if (file.empty()) {

@@ -13,6 +13,9 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "command_line.h"
 #include "surface_effects.h"
@@ -124,21 +127,17 @@ exit status: 0 ok, 1 bad arguments, 2 rendering failed, 3 validation reported pr
 )";
 
 struct Options {
+  // How the frames are drawn (the window's and the headless one's); its environment comes from
+  // `environment` below (renderer_options).
+  versor::RendererOptions renderer;
   std::string scene = "default";
-  versor::render::VertexFormat vertex_format = versor::render::VertexFormat::compact;
-  versor::ShadowSettings shadows;  // enabled empty: VERSOR_SHADOWS decides
   std::filesystem::path file;
   int camera = -1;
   int gltf_scene = -1;
-  versor::render::TangentPath tangents = versor::render::TangentPath::quat;
-  versor::render::LightingPath path = versor::render::LightingPath::forward;
   std::optional<versor::ShadingModel> shading;  // empty: the scene's own
   std::string environment = "sky";              // sky, none or an .hdr file
-  versor::render::ViewOptions view;
   std::filesystem::path out = "versor.png";
   uint32_t width = 1280, height = 720;
-  std::string device;
-  bool validation = false;
   bool headless = false;
   bool window = false;
   bool out_given = false;
@@ -156,7 +155,6 @@ struct Options {
   bool panel = false;
   std::filesystem::path script;
   ModelFacts facts;
-  uint32_t frames_in_flight = 2;
   uint64_t frames = 0;  // in the window: quit after this many; 0: when closed
 };
 
@@ -199,32 +197,20 @@ void set_background(Options& options, const std::string& option, const std::stri
   float r = 0, g = 0, b = 0;
   char end = 0;
   if (value == "environment") {
-    options.view.environment_background = true;
+    options.renderer.view.environment_background = true;
   } else if (value == "flat") {
-    options.view.environment_background = false;
+    options.renderer.view.environment_background = false;
   } else if (std::sscanf(value.c_str(), "%f,%f,%f%c", &r, &g, &b, &end) == 3 && std::isfinite(r) &&
              std::isfinite(g) && std::isfinite(b)) {
-    options.view.background = versor::vec3(r, g, b);
+    options.renderer.view.background = versor::vec3(r, g, b);
   } else {
     usage_error(option + " wants environment, flat or R,G,B, got '" + value + "'");
   }
 }
 
-// One of `names` (the choice's index), or a usage error listing them.
-size_t choice(const std::string& option, const std::string& value,
-              std::initializer_list<const char*> names) {
-  size_t index = 0;
-  std::string listed;
-  for (const char* name : names) {
-    if (value == name) return index;
-    listed += (index == 0 ? "" : index + 1 == names.size() ? " or " : ", ") + std::string(name);
-    ++index;
-  }
-  usage_error(option + " wants " + listed + ", got '" + value + "'");
-}
-
 bool on_off(const std::string& option, const std::string& value) {
-  return choice(option, value, {"on", "off"}) == 0;
+  return versor::cli::choice_value<bool>(option, value, {{"on", true}, {"off", false}},
+                                         "versor-view", 1);
 }
 
 // A whole number from `least` to `most`, or a usage error saying what it counts.
@@ -248,61 +234,82 @@ float real(const std::string& option, const std::string& text, const char* what,
 
 using Setter = std::function<void(Options&, const std::string& option, const std::string& value)>;
 
+// The part of the options a setter writes: Options itself or its RendererOptions.
+template <class Part>
+Part& part(Options& o) {
+  if constexpr (std::is_same_v<Part, Options>)
+    return o;
+  else
+    return o.renderer;
+}
+
+// Setters for the usual kinds of value: the text as given, one of named choices, a whole number.
+template <class Part, class T>
+Setter text(T Part::*member) {
+  return
+      [member](Options& o, const std::string&, const std::string& v) { part<Part>(o).*member = v; };
+}
+template <class Part, class T>
+Setter one_of(T Part::*member, std::vector<std::pair<const char*, T>> choices) {
+  return [member, choices](Options& o, const std::string& n, const std::string& v) {
+    part<Part>(o).*member = versor::cli::choice_value(n, v, choices, "versor-view", 1);
+  };
+}
+template <class Part, class T>
+Setter whole_number(T Part::*member, std::string what, long least, long most) {
+  return [=](Options& o, const std::string& n, const std::string& v) {
+    part<Part>(o).*member = T(whole(n, v, what.c_str(), least, most));
+  };
+}
+std::string whole_from(long least, long most) {
+  return "a whole number from " + std::to_string(least) + " to " + std::to_string(most);
+}
+
 // The options that take a value, each with what it sets.
 const std::map<std::string, Setter>& valued_options() {
+  using versor::ShadingModel;
   using versor::render::LightingPath;
   using versor::render::TangentPath;
   using versor::render::VertexFormat;
+  constexpr long kFramesInFlight = versor::render::kMaxFramesInFlight;
   static const std::map<std::string, Setter> table = {
-      {"--scene", [](Options& o, auto&, auto& v) { o.scene = v; }},
-      {"--tangents",
-       [](Options& o, auto& n, auto& v) {
-         o.tangents = choice(n, v, {"quat", "tbn"}) == 0 ? TangentPath::quat : TangentPath::tbn;
-       }},
+      {"--scene", text(&Options::scene)},
+      {"--tangents", one_of(&versor::RendererOptions::tangents,
+                            {{"quat", TangentPath::quat}, {"tbn", TangentPath::tbn}})},
       {"--shading",
-       [](Options& o, auto& n, auto& v) {
-         o.shading = choice(n, v, {"pbr", "phong"}) == 0 ? versor::ShadingModel::pbr
-                                                         : versor::ShadingModel::phong;
-       }},
+       one_of(&Options::shading, {{"pbr", ShadingModel::pbr}, {"phong", ShadingModel::phong}})},
+      {"--vertex-format",
+       one_of(&versor::RendererOptions::vertex_format,
+              {{"compact", VertexFormat::compact}, {"float", VertexFormat::float32}})},
+      {"--pipeline",
+       one_of(&versor::RendererOptions::lighting,
+              {{"forward", LightingPath::forward}, {"deferred", LightingPath::deferred}})},
+      {"--grid-view", one_of(&Options::grid_inside, {{"inside", true}, {"outside", false}})},
       {"--environment",
        [](Options& o, auto&, auto& v) {
          o.environment = v;
-         o.view.environment_light = v != "none";
+         o.renderer.view.environment_light = v != "none";
        }},
       {"--background", [](Options& o, auto& n, auto& v) { set_background(o, n, v); }},
-      {"--culling", [](Options& o, auto& n, auto& v) { o.view.culling = on_off(n, v); }},
+      {"--culling", [](Options& o, auto& n, auto& v) { o.renderer.view.culling = on_off(n, v); }},
       {"--occlusion",
        [](Options& o, auto& n, auto& v) {
-         o.view.occlusion = on_off(n, v);
-         o.view.occlusion_min_copies = 0;  // asked for: whatever the number of copies
+         o.renderer.view.occlusion = on_off(n, v);
+         o.renderer.view.occlusion_min_copies = 0;  // asked for: whatever the number of copies
        }},
       {"--lod-error",
        [](Options& o, auto& n, auto& v) {
-         o.view.lod_error_pixels = real(n, v, "pixels from 0 to 1000", 0.0f, 1000.0f);
+         o.renderer.view.lod_error_pixels = real(n, v, "pixels from 0 to 1000", 0.0f, 1000.0f);
        }},
-      {"--grid",
-       [](Options& o, auto& n, auto& v) {
-         o.grid = uint32_t(whole(n, v, "a count of 1 to 1000 per side", 1, 1000));
-       }},
-      {"--grid-view",
-       [](Options& o, auto& n, auto& v) {
-         o.grid_inside = choice(n, v, {"inside", "outside"}) == 0;
-       }},
-      {"--shadows", [](Options& o, auto& n, auto& v) { o.shadows.enabled = on_off(n, v); }},
-      {"--vertex-format",
-       [](Options& o, auto& n, auto& v) {
-         o.vertex_format = choice(n, v, {"compact", "float"}) == 0 ? VertexFormat::compact
-                                                                   : VertexFormat::float32;
-       }},
-      {"--pipeline",
-       [](Options& o, auto& n, auto& v) {
-         o.path = choice(n, v, {"forward", "deferred"}) == 0 ? LightingPath::forward
-                                                             : LightingPath::deferred;
-       }},
-      {"--animation",
-       [](Options& o, auto& n, auto& v) {
-         o.animation = int(whole(n, v, "an animation number", 0, 100000));
-       }},
+      {"--shadows",
+       [](Options& o, auto& n, auto& v) { o.renderer.shadows.enabled = on_off(n, v); }},
+      {"--grid", whole_number(&Options::grid, "a count of 1 to 1000 per side", 1, 1000)},
+      {"--animation", whole_number(&Options::animation, "an animation number", 0, 100000)},
+      {"--gltf-scene", whole_number(&Options::gltf_scene, "a scene number", 0, 1000000)},
+      {"--camera", whole_number(&Options::camera, "a camera number", 0, 1000000)},
+      {"--frames-in-flight", whole_number(&versor::RendererOptions::frames_in_flight,
+                                          whole_from(1, kFramesInFlight), 1, kFramesInFlight)},
+      {"--frames", whole_number(&Options::frames, whole_from(1, 1000000), 1, 1000000)},
       {"--fur-strands",
        [](Options& o, auto& n, auto& v) {
          o.fur_strands = uint32_t(whole(n, v, "a count of 1 to 1000000", 1, 1000000));
@@ -318,37 +325,14 @@ const std::map<std::string, Setter>& valued_options() {
          o.time = real(n, v, "seconds", -std::numeric_limits<float>::max(),
                        std::numeric_limits<float>::max());
        }},
-      {"--gltf-scene",
-       [](Options& o, auto& n, auto& v) {
-         o.gltf_scene = int(whole(n, v, "a scene number", 0, 1000000));
-       }},
-      {"--camera", [](Options& o, auto& n,
-                      auto& v) { o.camera = int(whole(n, v, "a camera number", 0, 1000000)); }},
-      {"--frames-in-flight",
-       [](Options& o, auto& n, auto& v) {
-         o.frames_in_flight = uint32_t(versor::cli::count_value(
-             n, v, "versor-view", 1, versor::render::kMaxFramesInFlight, 1));
-       }},
-      {"--script",
-       [](Options& o, auto&, auto& v) {
-         o.script = v;
-         o.window = true;
-       }},
-      {"--frames",
-       [](Options& o, auto& n, auto& v) {
-         o.frames = uint64_t(versor::cli::count_value(n, v, "versor-view", 1, 1000000, 1));
-       }},
-      {"--out",
-       [](Options& o, auto&, auto& v) {
-         o.out = v;
-         o.out_given = true;
-       }},
+      {"--script", text(&Options::script)},  // implies the window (parse)
+      {"--out", text(&Options::out)},
       {"--size",
        [](Options& o, auto& n, auto& v) {
          if (!parse_size(v, o.width, o.height))
            usage_error(n + " wants WxH with both between 1 and 16384, got '" + v + "'");
        }},
-      {"--device", [](Options& o, auto&, auto& v) { o.device = v; }},
+      {"--device", text(&versor::RendererOptions::device)},
   };
   return table;
 }
@@ -365,7 +349,7 @@ const std::map<std::string, std::function<void(Options&)>>& flags() {
       {"--window", [](Options& o) { o.window = true; }},
       {"--panel", [](Options& o) { o.panel = true; }},
       {"--exercise-window", [](Options& o) { o.window = o.exercise = true; }},
-      {"--validation", [](Options& o) { o.validation = true; }},
+      {"--validation", [](Options& o) { o.renderer.validation = true; }},
   };
   return table;
 }
@@ -384,12 +368,14 @@ Options parse(int argc, char** argv) {
       flag->second(options);
     } else if (const auto valued = valued_options().find(arg); valued != valued_options().end()) {
       valued->second(options, arg, versor::cli::option_value(argc, argv, i, "versor-view", 1));
+      options.out_given |= arg == "--out";
     } else if (!arg.empty() && arg[0] != '-' && options.file.empty()) {
       options.file = arg;
     } else {
       usage_error("unknown argument '" + arg + "'");
     }
   }
+  if (!options.script.empty()) options.window = true;  // a script drives the window
   if (options.scene != "default" && options.scene != "tube" && light_grid_count(options.scene) == 0)
     usage_error("unknown scene '" + options.scene + "' (built-in scenes: default, lightsN, tube)");
   return options;
@@ -445,15 +431,7 @@ versor::Scene scene_to_view(Options& options, int& animation) {
 
 // How the Renderer draws, for the window and the headless frame alike.
 versor::RendererOptions renderer_options(const Options& options) {
-  versor::RendererOptions r;
-  r.device = options.device;
-  r.validation = options.validation;
-  r.tangents = options.tangents;
-  r.lighting = options.path;
-  r.vertex_format = options.vertex_format;
-  r.shadows = options.shadows;
-  r.view = options.view;
-  r.frames_in_flight = options.frames_in_flight;
+  versor::RendererOptions r = options.renderer;
   if (options.environment != "sky" && options.environment != "none")
     r.environment = options.environment;
   return r;
@@ -472,7 +450,7 @@ WindowOptions window_options(const Options& options, const versor::Scene& scene,
   window.facts = options.facts;
   if (options.file.empty()) window.facts.source = "built-in scene '" + options.scene + "'";
   window.facts.vertex_format =
-      options.vertex_format == versor::render::VertexFormat::compact ? "compact" : "float";
+      options.renderer.vertex_format == versor::render::VertexFormat::compact ? "compact" : "float";
   count_model(scene, window.facts);
   window.file = options.file;
   window.hemisphere = options.hemisphere;
@@ -492,16 +470,16 @@ void print_headless_report(const Options& options, const versor::Renderer& rende
   const versor::Scene& scene = renderer.scene();
   const versor::render::GpuScene& gpu_scene = renderer.gpu_scene();
   std::printf("wrote %s\n", std::filesystem::absolute(options.out).string().c_str());
-  std::printf(
-      "scene: %s, %ux%u, %s, %s shading, %s tangents\n", scene.name.c_str(), options.width,
-      options.height, versor::render::to_string(options.path).c_str(),
-      versor::render::to_string(scene.shading).c_str(),
-      options.tangents == versor::render::TangentPath::quat ? "quaternion" : "TBN reference");
+  std::printf("scene: %s, %ux%u, %s, %s shading, %s tangents\n", scene.name.c_str(), options.width,
+              options.height, versor::render::to_string(options.renderer.lighting).c_str(),
+              versor::render::to_string(scene.shading).c_str(),
+              options.renderer.tangents == versor::render::TangentPath::quat ? "quaternion"
+                                                                             : "TBN reference");
   size_t vertices = 0;
   for (const versor::Mesh& mesh : scene.meshes) vertices += mesh.vertex_count();
   std::printf(
       "vertices: %zu, %s format, %.1f vertex bytes each on the device, %.1f KiB of indices\n",
-      vertices, versor::to_string(options.vertex_format),
+      vertices, versor::to_string(options.renderer.vertex_format),
       vertices ? double(gpu_scene.vertex_bytes()) / double(vertices) : 0.0,
       double(gpu_scene.index_bytes()) / 1024.0);
   const versor::render::ShadowMaps& shadow_maps = gpu_scene.shadows();
@@ -524,7 +502,7 @@ void print_headless_report(const Options& options, const versor::Renderer& rende
                 double(scene.animations[size_t(animation)].duration()));
   std::printf("device: %s\n", renderer.context().device_description().c_str());
   const versor::render::Environment& environment = renderer.environment();
-  if (scene.shading == versor::ShadingModel::pbr && options.view.environment_light)
+  if (scene.shading == versor::ShadingModel::pbr && options.renderer.view.environment_light)
     std::printf("environment: %s, uploaded in %.0f ms, prefiltered to %ux%u in %.0f ms\n",
                 environment.name().c_str(), environment.upload_ms(),
                 environment.specular().desc().extent.width,

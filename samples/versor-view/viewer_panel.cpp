@@ -9,18 +9,6 @@
 
 namespace {
 
-const char* light_type(versor::LightType type) {
-  switch (type) {
-    case versor::LightType::directional:
-      return "directional";
-    case versor::LightType::point:
-      return "point";
-    case versor::LightType::spot:
-      return "spot";
-  }
-  return "?";
-}
-
 void model_section(const ModelFacts& f) {
   if (!ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextUnformatted(std::filesystem::path(f.source).filename().string().c_str());
@@ -94,7 +82,7 @@ void lights_section(PanelState& s) {
     versor::PunctualLight& l = lights[i];
     ImGui::PushID(int(i));
     const std::string title = l.name.empty() ? "light " + std::to_string(i) : l.name;
-    if (ImGui::TreeNode("light", "%s (%s)", title.c_str(), light_type(l.type))) {
+    if (ImGui::TreeNode("light", "%s (%s)", title.c_str(), versor::light_type_name(l.type))) {
       ImGui::ColorEdit3("colour", &l.color.x);
       ImGui::DragFloat("intensity", &l.intensity, 0.05f * std::max(l.intensity, 0.1f), 0.0f, 1e6f);
       if (l.type != versor::LightType::directional)

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "versor/error.h"
 
@@ -23,6 +25,39 @@ namespace versor::cli {
 inline std::string option_value(int argc, char** argv, int& i, const char* program, int status) {
   if (i + 1 >= argc) usage_error(program, std::string(argv[i]) + " needs a value", status);
   return argv[++i];
+}
+
+// Calls on_argument(arg, value) for each argument after the program's name, where value() is the
+// option's value (the next argument; a usage error with `status` when there is none). --help and
+// -h print `usage` to stdout and exit with status 0.
+template <class OnArgument>
+void for_each_argument(int argc, char** argv, const char* program, const char* usage, int status,
+                       OnArgument&& on_argument) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(usage, stdout);
+      std::exit(0);
+    }
+    on_argument(arg, [&] { return option_value(argc, argv, i, program, status); });
+  }
+}
+
+// One of the named values of an option, or a usage error listing the names ("--pipeline wants
+// forward or deferred, got 'x'").
+template <class T>
+T choice_value(const std::string& option, const std::string& text,
+               const std::vector<std::pair<const char*, T>>& choices, const char* program,
+               int status) {
+  std::string listed;
+  for (size_t i = 0; i < choices.size(); ++i) {
+    if (text == choices[i].first) return choices[i].second;
+    listed += (i == 0                    ? ""
+               : i + 1 == choices.size() ? " or "
+                                         : ", ") +
+              std::string(choices[i].first);
+  }
+  usage_error(program, option + " wants " + listed + ", got '" + text + "'", status);
 }
 
 // A count or index option's value: a whole number from `least` to `most`; a usage error naming

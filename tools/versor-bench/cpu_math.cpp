@@ -78,61 +78,63 @@ const Inputs& inputs() {
 
 // ---- chains: each operation takes the previous result ----
 
-// x = step(x, i) for i cycling through the inputs; the result is kept observable each time.
+// x = step(inputs, x, i) for i cycling through the inputs; the result is kept observable each
+// time.
 template <typename T, typename Step>
 void run_chain(benchmark::State& state, T x, Step step) {
+  const Inputs& in = inputs();
   size_t i = 0;
   for (auto _ : state) {
-    x = step(x, i++ % kCount);
+    x = step(in, x, i++ % kCount);
     benchmark::DoNotOptimize(x);
   }
 }
 
 void chain_combine_spatials(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.spatials[0],
-            [&](const Spatial& x, size_t i) { return combine(in.spatials[i], x); });
+  run_chain(state, inputs().spatials[0], [](const Inputs& in, const Spatial& x, size_t i) {
+    return combine(in.spatials[i], x);
+  });
 }
 void chain_combine_matrices(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.matrices[0],
-            [&](const glm::mat4& x, size_t i) { return in.matrices[i] * x; });
+  run_chain(state, inputs().matrices[0],
+            [](const Inputs& in, const glm::mat4& x, size_t i) { return in.matrices[i] * x; });
 }
 void chain_inverse_spatials(benchmark::State& state) {
-  run_chain(state, inputs().spatials[0], [](const Spatial& x, size_t) { return inverse(x); });
+  run_chain(state, inputs().spatials[0],
+            [](const Inputs&, const Spatial& x, size_t) { return inverse(x); });
 }
 void chain_inverse_matrices(benchmark::State& state) {
   run_chain(state, inputs().matrices[0],
-            [](const glm::mat4& x, size_t) { return glm::affineInverse(x); });
+            [](const Inputs&, const glm::mat4& x, size_t) { return glm::affineInverse(x); });
 }
 void chain_apply_spatial(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.points[0],
-            [&](const vec3& p, size_t i) { return in.spatials[i].apply_point(p) * 0.5f; });
+  run_chain(state, inputs().points[0], [](const Inputs& in, const vec3& p, size_t i) {
+    return in.spatials[i].apply_point(p) * 0.5f;
+  });
 }
 void chain_apply_matrix(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.points[0],
-            [&](const vec3& p, size_t i) { return vec3(in.matrices[i] * vec4(p, 1.0f)) * 0.5f; });
+  run_chain(state, inputs().points[0], [](const Inputs& in, const vec3& p, size_t i) {
+    return vec3(in.matrices[i] * vec4(p, 1.0f)) * 0.5f;
+  });
 }
 void chain_vector_spatial(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.points[0],
-            [&](const vec3& v, size_t i) { return in.spatials[i].apply_vector(v); });
+  run_chain(state, inputs().points[0], [](const Inputs& in, const vec3& v, size_t i) {
+    return in.spatials[i].apply_vector(v);
+  });
 }
 void chain_vector_matrix(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.points[0],
-            [&](const vec3& v, size_t i) { return vec3(in.matrices[i] * vec4(v, 0.0f)); });
+  run_chain(state, inputs().points[0], [](const Inputs& in, const vec3& v, size_t i) {
+    return vec3(in.matrices[i] * vec4(v, 0.0f));
+  });
 }
 void chain_tangent_quaternion(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.points[0],
-            [&](const vec3& v, size_t i) { return in.tangent_frames[i].to_tangent(v); });
+  run_chain(state, inputs().points[0], [](const Inputs& in, const vec3& v, size_t i) {
+    return in.tangent_frames[i].to_tangent(v);
+  });
 }
 void chain_tangent_tbn(benchmark::State& state) {
-  const Inputs& in = inputs();
-  run_chain(state, in.points[0], [&](const vec3& v, size_t i) { return in.tbn[i] * v; });
+  run_chain(state, inputs().points[0],
+            [](const Inputs& in, const vec3& v, size_t i) { return in.tbn[i] * v; });
 }
 
 // ---- batches of kCount independent operations ----
@@ -192,8 +194,9 @@ void batch_skin_dual_quaternion(benchmark::State& state) {
       const std::array<float, 4> weights{w.x, w.y, w.z, w.w};
       const DualQuat blended = blend(dqs, weights);
       positions[v] = apply(blended, in.points[v]);
-      frames[v] = TangentFrame{multiply(in.tangent_frames[v].rotation, glm::conjugate(blended.real)),
-                               in.tangent_frames[v].handedness};
+      frames[v] =
+          TangentFrame{multiply(in.tangent_frames[v].rotation, glm::conjugate(blended.real)),
+                       in.tangent_frames[v].handedness};
     }
     benchmark::DoNotOptimize(positions.data());
     benchmark::DoNotOptimize(frames.data());

@@ -91,48 +91,40 @@ struct ConvertOptions {
 ConvertOptions parse(int argc, char** argv) {
   ConvertOptions o;
   o.import.decode_images = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&] {
-      return versor::cli::option_value(argc, argv, i, "versor-convert", 1);
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (arg == "-o" || arg == "--output") {
-      o.output = value();
-    } else if (arg == "--gltf-out") {
-      o.gltf_output = value();
-    } else if (arg == "--stats-json") {
-      o.stats_path = value();
-    } else if (arg == "--no-sign-choice") {
-      o.import.choose_signs = false;
-    } else if (arg == "--vertex-format") {
-      const std::string format = value();
-      if (format == "compact")
-        o.vertex_format = versor::VertexFormat::compact;
-      else if (format == "float")
-        o.vertex_format = versor::VertexFormat::float32;
-      else
-        usage_error("--vertex-format wants compact or float, got '" + format + "'");
-    } else if (arg == "--no-hemisphere") {
-      o.import.hemisphere = false;
-    } else if (arg == "--gltf-scene") {
-      o.import.gltf_scene = versor::cli::count_value(arg, value(), "versor-convert", 1);
-    } else if (arg == "--lods") {
-      o.lods = true;
-    } else if (arg == "--refuse-unrepresentable") {
-      o.import.unrepresentable = versor::UnrepresentableTransform::refuse;
-    } else if (arg == "--quiet") {
-      o.quiet = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      usage_error("unknown option '" + arg + "'");
-    } else if (o.input.empty()) {
-      o.input = arg;
-    } else {
-      usage_error("more than one input: '" + arg + "'");
-    }
-  }
+  versor::cli::for_each_argument(
+      argc, argv, "versor-convert", kUsage, 1, [&](const std::string& arg, auto value) {
+        if (arg == "-o" || arg == "--output") {
+          o.output = value();
+        } else if (arg == "--gltf-out") {
+          o.gltf_output = value();
+        } else if (arg == "--stats-json") {
+          o.stats_path = value();
+        } else if (arg == "--no-sign-choice") {
+          o.import.choose_signs = false;
+        } else if (arg == "--vertex-format") {
+          o.vertex_format = versor::cli::choice_value<versor::VertexFormat>(
+              arg, value(),
+              {{"compact", versor::VertexFormat::compact},
+               {"float", versor::VertexFormat::float32}},
+              "versor-convert", 1);
+        } else if (arg == "--no-hemisphere") {
+          o.import.hemisphere = false;
+        } else if (arg == "--gltf-scene") {
+          o.import.gltf_scene = versor::cli::count_value(arg, value(), "versor-convert", 1);
+        } else if (arg == "--lods") {
+          o.lods = true;
+        } else if (arg == "--refuse-unrepresentable") {
+          o.import.unrepresentable = versor::UnrepresentableTransform::refuse;
+        } else if (arg == "--quiet") {
+          o.quiet = true;
+        } else if (!arg.empty() && arg[0] == '-') {
+          usage_error("unknown option '" + arg + "'");
+        } else if (o.input.empty()) {
+          o.input = arg;
+        } else {
+          usage_error("more than one input: '" + arg + "'");
+        }
+      });
   if (o.input.empty()) usage_error("needs an input .gltf or .glb file");
   if (o.output.empty() && o.stats_path.empty() && o.gltf_output.empty()) {
     usage_error("needs an output: -o OUT.vsr, --gltf-out OUT.gltf or --stats-json FILE.json");
@@ -179,7 +171,8 @@ struct ConversionStats {
 nlohmann::json primitive_json(const versor::PrimitiveReport& p, const versor::Mesh& mesh,
                               const versor::CompactVertices& compact,
                               const versor::CompactEncodingError& c) {
-  const auto encoding = versor::measure_encoding_error(mesh.tangent_frames, versor::FrameEncoding::snorm16);
+  const auto encoding =
+      versor::measure_encoding_error(mesh.tangent_frames, versor::FrameEncoding::snorm16);
   const auto& h = p.hemisphere;
   return {{"name", p.name},
           {"vertices_in", p.vertices_in},

@@ -47,28 +47,24 @@ double parse_number(const std::string& option, const std::string& text, double l
 int main(int argc, char** argv) {
   std::string expected_path, actual_path, diff_path;
   versor::image_metric::Tolerance tolerance;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&] { return versor::cli::option_value(argc, argv, i, "versor-diff", 3); };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (arg == "--diff") {
-      diff_path = value();
-    } else if (arg == "--tolerance") {
-      tolerance.channel_tolerance = static_cast<uint32_t>(parse_number(arg, value(), 0, 255));
-    } else if (arg == "--max-failing") {
-      tolerance.max_failing_fraction = parse_number(arg, value(), 0, 100) / 100.0;
-    } else if (!arg.empty() && arg[0] == '-') {
-      usage_error("unknown option '" + arg + "'");
-    } else if (expected_path.empty()) {
-      expected_path = arg;
-    } else if (actual_path.empty()) {
-      actual_path = arg;
-    } else {
-      usage_error("too many images: '" + arg + "'");
-    }
-  }
+  versor::cli::for_each_argument(
+      argc, argv, "versor-diff", kUsage, 3, [&](const std::string& arg, auto value) {
+        if (arg == "--diff") {
+          diff_path = value();
+        } else if (arg == "--tolerance") {
+          tolerance.channel_tolerance = static_cast<uint32_t>(parse_number(arg, value(), 0, 255));
+        } else if (arg == "--max-failing") {
+          tolerance.max_failing_fraction = parse_number(arg, value(), 0, 100) / 100.0;
+        } else if (!arg.empty() && arg[0] == '-') {
+          usage_error("unknown option '" + arg + "'");
+        } else if (expected_path.empty()) {
+          expected_path = arg;
+        } else if (actual_path.empty()) {
+          actual_path = arg;
+        } else {
+          usage_error("too many images: '" + arg + "'");
+        }
+      });
   if (actual_path.empty()) usage_error("needs two images");
   return versor::cli::run_reporting_errors("versor-diff", [&]() -> int {
     const versor::gpu::RgbaImage expected = versor::gpu::read_png(expected_path);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/type_precision.hpp>
@@ -76,6 +77,18 @@ void for_each_vertex_stream(F&& f, Meshes&... meshes) {
   f(meshes.weights1...);
   f(meshes.reference_normals...);
   f(meshes.reference_tangents...);
+}
+
+// Keeps the entries of one vertex stream at `picked`, in that order (entry i becomes
+// values[picked[i]]); an absent (empty) stream stays empty. Precondition: every picked index is
+// below values.size() when values is not empty.
+template <class T>
+void pick_vertices(std::vector<T>& values, const std::vector<uint32_t>& picked) {
+  if (values.empty()) return;
+  std::vector<T> out;
+  out.reserve(picked.size());
+  for (const uint32_t v : picked) out.push_back(values[v]);
+  values = std::move(out);
 }
 
 // The NORMAL and TANGENT (w: handedness) of vertex v as the reference pipeline reads them: the

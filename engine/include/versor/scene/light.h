@@ -1,7 +1,9 @@
 // Lights: the default directional rig and the punctual lights of KHR_lights_punctual.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "versor/math/quaternion.h"
 
@@ -14,6 +16,11 @@ struct DirectionalLight {
 };
 
 enum class LightType { directional, point, spot };
+
+// The type's name as KHR_lights_punctual spells it ("directional", "point", "spot"), and back
+// (nullopt for any other name).
+const char* light_type_name(LightType type);
+std::optional<LightType> light_type_from_name(std::string_view name);
 
 // A light as KHR_lights_punctual defines it, placed in the world by its node: it shines down the
 // node's -z axis.
