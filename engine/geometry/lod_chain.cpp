@@ -21,7 +21,7 @@ Mesh with_triangles(const Mesh& mesh, const std::vector<uint32_t>& indices) {
     }
     out.indices.push_back(remap[v]);
   }
-  for_each_vertex_stream([&](auto& values) { pick_vertices(values, kept); }, out);
+  for_each_vertex_stream([&](VertexStream, auto& values) { pick_vertices(values, kept); }, out);
   return out;
 }
 

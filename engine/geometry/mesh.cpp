@@ -69,28 +69,26 @@ void merge_influences(Mesh& mesh, uint32_t a, uint32_t b) {
 
 }  // namespace
 
+std::string vertex_stream_name(VertexStream s) {
+  static constexpr const char* kNames[] = {
+      "POSITION",   "tangent frame",    "TEXCOORD_0",       "TEXCOORD_1", "TEXCOORD_2",
+      "TEXCOORD_3", "COLOR_0",          "JOINTS_0",         "WEIGHTS_0",  "JOINTS_1",
+      "WEIGHTS_1",  "reference NORMAL", "reference TANGENT"};
+  static_assert(std::size(kNames) == size_t(VertexStream::reference_tangent) + 1,
+                "one name per stream (kUvSetCount TEXCOORD_n)");
+  return kNames[size_t(s)];
+}
+
 void validate(const Mesh& mesh) {
   const std::string where = "mesh '" + mesh.name + "': ";
   const size_t n = mesh.positions.size();
-  const std::vector<vec2>& uvs = mesh.uv_sets[0];
-  if (mesh.tangent_frames.size() != n || uvs.size() != n) {
-    throw Error(where + "attribute counts differ (" + std::to_string(n) + " positions, " +
-                std::to_string(mesh.tangent_frames.size()) + " frames, " + std::to_string(uvs.size()) +
-                " UVs)");
-  }
-  const auto optional_count = [&](size_t count, const char* what) {
-    if (count != 0 && count != n) {
-      throw Error(where + "has " + std::to_string(count) + " " + what + " for " +
-                  std::to_string(n) + " vertices");
-    }
-  };
-  for (size_t set = 1; set < kUvSetCount; ++set)
-    optional_count(mesh.uv_sets[set].size(), (uv_set_name(set) + " values").c_str());
-  optional_count(mesh.colors.size(), "COLOR_0 values");
-  optional_count(mesh.joints.size(), "JOINTS_0 values");
-  optional_count(mesh.joints1.size(), "JOINTS_1 values");
-  optional_count(mesh.reference_normals.size(), "reference normals");
-  optional_count(mesh.reference_tangents.size(), "reference tangents");
+  for_each_vertex_stream(
+      [&](VertexStream stream, const auto& values) {
+        if (values.size() == n || (values.empty() && !stream_always_present(stream))) return;
+        throw Error(where + "attribute counts differ: " + std::to_string(values.size()) + " " +
+                    vertex_stream_name(stream) + " values for " + std::to_string(n) + " positions");
+      },
+      mesh);
   if (mesh.weights.size() != mesh.joints.size() || mesh.weights1.size() != mesh.joints1.size()) {
     throw Error(where + "joint and weight counts differ");
   }
@@ -102,15 +100,17 @@ void validate(const Mesh& mesh) {
   for (size_t k = 0; k < mesh.targets.size(); ++k) {
     const MorphTarget& target = mesh.targets[k];
     const std::string at = "morph target " + std::to_string(k) + " ";
-    optional_count(target.positions.size(), (at + "POSITION deltas").c_str());
-    optional_count(target.normals.size(), (at + "NORMAL deltas").c_str());
-    optional_count(target.tangents.size(), (at + "TANGENT deltas").c_str());
-    for (const auto* deltas : {&target.positions, &target.normals, &target.tangents}) {
-      for (const vec3& d : *deltas) {
-        if (!finite(d.x) || !finite(d.y) || !finite(d.z))
-          throw Error(where + at + "has a delta that is not finite");
-      }
-    }
+    for_each_target_stream(
+        [&](const char* name, const std::vector<vec3>& deltas) {
+          if (!deltas.empty() && deltas.size() != n)
+            throw Error(where + "has " + std::to_string(deltas.size()) + " " + at + name +
+                        " deltas for " + std::to_string(n) + " vertices");
+          for (const vec3& d : deltas) {
+            if (!finite(d.x) || !finite(d.y) || !finite(d.z))
+              throw Error(where + at + "has a delta that is not finite");
+          }
+        },
+        target);
     if (!std::isfinite(mesh.target_weights[k]))
       throw Error(where + at + "has a weight that is not finite");
   }
@@ -127,7 +127,7 @@ void validate(const Mesh& mesh) {
   }
   for (size_t v = 0; v < n; ++v) {
     const vec3& p = mesh.positions[v];
-    const vec2& uv = uvs[v];
+    const vec2& uv = mesh.uv_sets[0][v];
     const TangentFrame& f = mesh.tangent_frames[v];
     if (!finite(p.x) || !finite(p.y) || !finite(p.z)) {
       throw Error(where + "vertex " + std::to_string(v) + " has a position that is not finite");
@@ -192,29 +192,25 @@ Bounds bounds(const Mesh& mesh) {
 }
 
 void append(Mesh& mesh, const Mesh& part) {
-  for (size_t set = 1; set < kUvSetCount; ++set)
-    assert(mesh.uv_sets[set].empty() == part.uv_sets[set].empty());
-  assert(mesh.colors.empty() == part.colors.empty() && mesh.joints.empty() == part.joints.empty() &&
-         mesh.joints1.empty() == part.joints1.empty());
   const auto offset = static_cast<uint32_t>(mesh.positions.size());
-  for_each_vertex_stream([](auto& to, const auto& from) { insert_all(to, from); }, mesh, part);
+  for_each_vertex_stream(
+      [](VertexStream, auto& to, const auto& from) {
+        assert(to.empty() == from.empty());
+        insert_all(to, from);
+      },
+      mesh, part);
   assert(mesh.targets.size() == part.targets.size());
-  for (size_t k = 0; k < mesh.targets.size(); ++k) {
-    insert_all(mesh.targets[k].positions, part.targets[k].positions);
-    insert_all(mesh.targets[k].normals, part.targets[k].normals);
-    insert_all(mesh.targets[k].tangents, part.targets[k].tangents);
-  }
+  for (size_t k = 0; k < mesh.targets.size(); ++k)
+    for_each_target_stream([](const char*, auto& to, const auto& from) { insert_all(to, from); },
+                           mesh.targets[k], part.targets[k]);
   for (uint32_t index : part.indices) mesh.indices.push_back(index + offset);
 }
 
 uint32_t append_vertex_copy(Mesh& mesh, uint32_t v) {
   const auto index = static_cast<uint32_t>(mesh.positions.size());
-  for_each_vertex_stream([v](auto& values) { copy_back(values, v); }, mesh);
-  for (MorphTarget& target : mesh.targets) {
-    copy_back(target.positions, v);
-    copy_back(target.normals, v);
-    copy_back(target.tangents, v);
-  }
+  for_each_vertex_stream([v](VertexStream, auto& values) { copy_back(values, v); }, mesh);
+  for (MorphTarget& target : mesh.targets)
+    for_each_target_stream([v](const char*, auto& deltas) { copy_back(deltas, v); }, target);
   return index;
 }
 
@@ -225,8 +221,9 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
   mesh.positions.push_back((mesh.positions[a] + mesh.positions[b]) * 0.5f);
   const quat sum = mesh.tangent_frames[a].rotation + mesh.tangent_frames[b].rotation;
   const float length = glm::length(sum);
-  mesh.tangent_frames.push_back(TangentFrame{length > 1e-6f ? sum / length : mesh.tangent_frames[a].rotation,
-                                     mesh.tangent_frames[a].handedness});
+  mesh.tangent_frames.push_back(
+      TangentFrame{length > 1e-6f ? sum / length : mesh.tangent_frames[a].rotation,
+                   mesh.tangent_frames[a].handedness});
   for (std::vector<vec2>& uvs : mesh.uv_sets)
     if (!uvs.empty()) uvs.push_back((uvs[a] + uvs[b]) * 0.5f);
   if (!mesh.colors.empty()) mesh.colors.push_back((mesh.colors[a] + mesh.colors[b]) * 0.5f);

@@ -19,11 +19,9 @@ void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
   pick_vertices(s.joints1, source);
   pick_vertices(s.weights, source);
   pick_vertices(s.weights1, source);
-  for (MorphTarget& target : s.targets) {
-    pick_vertices(target.positions, source);
-    pick_vertices(target.normals, source);
-    pick_vertices(target.tangents, source);
-  }
+  for (MorphTarget& target : s.targets)
+    for_each_target_stream([&](const char*, auto& deltas) { pick_vertices(deltas, source); },
+                           target);
 }
 
 bool finite(const vec3& v) {

@@ -188,18 +188,17 @@ void influence_fields(Archive& ar, Influences& set) {
   ar.field(set.weights, "mesh weights");
 }
 
-// A float mesh's streams after its positions and frames.
+// A float mesh's streams after its positions and frames: the UV sets, colours and skin
+// influences, in VertexStream order.
 template <class Archive, class M>
 void float_stream_fields(Archive& ar, M& m) {
-  for (size_t s = 0; s < kUvSetCount; ++s) {
-    const std::string what = "mesh uvs" + (s == 0 ? std::string() : std::to_string(s));
-    ar.field(m.uv_sets[s], what.c_str());
-  }
-  ar.field(m.colors, "mesh colours");
-  ar.field(m.joints, "mesh joints");
-  ar.field(m.weights, "mesh weights");
-  ar.field(m.joints1, "mesh joints1");
-  ar.field(m.weights1, "mesh weights1");
+  for_each_vertex_stream(
+      [&](VertexStream stream, auto& values) {
+        if (stream < VertexStream::uv0 || stream > VertexStream::weights1) return;
+        const std::string what = "mesh " + vertex_stream_name(stream);
+        ar.field(values, what.c_str());
+      },
+      m);
 }
 
 template <class Archive, class M>
@@ -358,7 +357,8 @@ void read_reference_frames(Reader& r, Mesh& m) {
       [&] { return "mesh '" + m.name + "': reference frames do not match the vertices"; });
   for (const uint32_t code : normals) m.reference_normals.push_back(decode_octahedral(code));
   for (size_t v = 0; v < tangents.size(); ++v)
-    m.reference_tangents.push_back(vec4(decode_octahedral(tangents[v]), m.tangent_frames[v].handedness));
+    m.reference_tangents.push_back(
+        vec4(decode_octahedral(tangents[v]), m.tangent_frames[v].handedness));
 }
 
 void read_indices(Reader& r, Mesh& m) {

@@ -60,23 +60,59 @@ struct Mesh {
   bool morphed() const { return !targets.empty(); }
 };
 
-// Calls f(stream...) once for each per-vertex stream of the meshes, the same stream of each mesh
-// side by side: positions, frames, every UV set, colours, both sets of skin influences and the
-// reference vectors (morph target deltas are per target; see MorphTarget). An absent stream is
-// passed empty. Copying, appending and selecting vertices go through it, so that a new stream is
-// handled wherever vertices are.
+// The per-vertex streams of a mesh, in the order for_each_vertex_stream visits them. POSITION,
+// the tangent frame and TEXCOORD_0 have one value per vertex; the others are empty when absent.
+enum class VertexStream : uint8_t {
+  position,
+  tangent_frame,
+  uv0,  // uv0 + n: TEXCOORD_n, for n below kUvSetCount
+  color = uv0 + kUvSetCount,
+  joints0,
+  weights0,
+  joints1,
+  weights1,
+  reference_normal,
+  reference_tangent,
+};
+
+// The stream of TEXCOORD_n.
+constexpr VertexStream uv_stream(size_t set) {
+  return VertexStream(size_t(VertexStream::uv0) + set);
+}
+// Whether every vertex has a value in the stream (else it may be empty).
+constexpr bool stream_always_present(VertexStream s) {
+  return s == VertexStream::position || s == VertexStream::tangent_frame || s == VertexStream::uv0;
+}
+// The stream's name in messages: glTF's attribute name where it has one ("TEXCOORD_1",
+// "JOINTS_0"), else what it is ("tangent frame", "reference NORMAL").
+std::string vertex_stream_name(VertexStream s);
+
+// Calls f(stream, values...) once for each per-vertex stream of the meshes, the same stream of
+// each mesh side by side, in VertexStream order: positions, frames, every UV set, colours, both
+// sets of skin influences and the reference vectors (morph target deltas are per target; see
+// for_each_target_stream). An absent stream is passed empty. Validating, copying, appending and
+// selecting vertices go through it, so that a new stream is handled wherever vertices are.
 template <class F, class... Meshes>
 void for_each_vertex_stream(F&& f, Meshes&... meshes) {
-  f(meshes.positions...);
-  f(meshes.tangent_frames...);
-  for (size_t set = 0; set < kUvSetCount; ++set) f(meshes.uv_sets[set]...);
-  f(meshes.colors...);
-  f(meshes.joints...);
-  f(meshes.weights...);
-  f(meshes.joints1...);
-  f(meshes.weights1...);
-  f(meshes.reference_normals...);
-  f(meshes.reference_tangents...);
+  f(VertexStream::position, meshes.positions...);
+  f(VertexStream::tangent_frame, meshes.tangent_frames...);
+  for (size_t set = 0; set < kUvSetCount; ++set) f(uv_stream(set), meshes.uv_sets[set]...);
+  f(VertexStream::color, meshes.colors...);
+  f(VertexStream::joints0, meshes.joints...);
+  f(VertexStream::weights0, meshes.weights...);
+  f(VertexStream::joints1, meshes.joints1...);
+  f(VertexStream::weights1, meshes.weights1...);
+  f(VertexStream::reference_normal, meshes.reference_normals...);
+  f(VertexStream::reference_tangent, meshes.reference_tangents...);
+}
+
+// Calls f(name, deltas...) for each stream of the morph targets (POSITION, NORMAL and TANGENT
+// deltas), the same stream of each target side by side.
+template <class F, class... Targets>
+void for_each_target_stream(F&& f, Targets&... targets) {
+  f("POSITION", targets.positions...);
+  f("NORMAL", targets.normals...);
+  f("TANGENT", targets.tangents...);
 }
 
 // Keeps the entries of one vertex stream at `picked`, in that order (entry i becomes
