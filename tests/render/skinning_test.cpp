@@ -10,13 +10,14 @@
 
 #include "assets.h"
 #include "gpu_test.h"
+#include "posed_models.h"
 #include "readback.h"
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
 #include "versor/math/tangent_frame.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/passes/skinning_pass.h"
+#include "versor/render/resources/gpu_scene.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/gltf_import.h"
@@ -112,13 +113,10 @@ void expect_agreement(gpu::Context& context, Scene scene, const std::string& nam
 TEST_F(SkinningTest, GpuMatchesCpuOnEverySkinnedSharedModel) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
-  size_t skinned = 0;
-  for (const auto& file : models) {
-    Scene scene = import_gltf(file, test::images_left_encoded());
-    if (scene.skins.empty()) continue;
-    ++skinned;
-    expect_agreement(context(), std::move(scene), file.filename().string());
-  }
+  const size_t skinned = test::for_each_imported(
+      models, test::has_skins, [&](const std::filesystem::path& file, Scene& scene) {
+        expect_agreement(context(), std::move(scene), file.filename().string());
+      });
   EXPECT_GE(skinned, 5u);
 }
 

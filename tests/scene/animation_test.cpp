@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "assets.h"
+#include "posed_models.h"
 #include "versor/error.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/gltf_import.h"
@@ -181,27 +182,23 @@ TEST(SkinValidation, AJointIndexBeyondTheSkinIsRefused) {
 TEST(SkinnedAssets, ImportWithSkinsAndAnimationsThatPose) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
-  size_t skinned_models = 0;
-  for (const auto& file : models) {
-    Scene scene = import_gltf(file, test::images_left_encoded());
-    if (scene.skins.empty()) continue;
-    ++skinned_models;
-    EXPECT_FALSE(scene.animations.empty()) << file;
-    for (size_t a = 0; a < scene.animations.size(); ++a) {
-      for (float t : {0.0f, 0.37f, 1.0f, 2.5f}) {
-        pose_scene(scene, a, t);
-        for (const Skin& skin : scene.skins) {
-          for (const Spatial& bone : bone_spatials(scene, skin)) {
-            ASSERT_TRUE(std::isfinite(bone.position.x) && bone.scale > 0.0f) << file;
-            ASSERT_NEAR(glm::length(bone.rotation), 1.0f, 1e-3f) << file;
+  const size_t skinned_models = test::for_each_imported(
+      models, test::has_skins, [](const std::filesystem::path& file, Scene& scene) {
+        EXPECT_FALSE(scene.animations.empty()) << file;
+        test::for_each_pose(scene, {0.0f, 0.37f, 1.0f, 2.5f}, [&](size_t, float) {
+          for (const Skin& skin : scene.skins) {
+            for (const Spatial& bone : bone_spatials(scene, skin)) {
+              ASSERT_TRUE(std::isfinite(bone.position.x) && bone.scale > 0.0f) << file;
+              ASSERT_NEAR(glm::length(bone.rotation), 1.0f, 1e-3f) << file;
+            }
           }
-        }
-      }
-    }
-    std::printf("%-24s %zu skin(s), %zu joints, %zu animation(s), first %.2f s\n",
-                file.filename().string().c_str(), scene.skins.size(), scene.skins[0].joints.size(),
-                scene.animations.size(), double(scene.animations[0].duration()));
-  }
+        });
+        if (::testing::Test::HasFatalFailure()) return;
+        std::printf("%-24s %zu skin(s), %zu joints, %zu animation(s), first %.2f s\n",
+                    file.filename().string().c_str(), scene.skins.size(),
+                    scene.skins[0].joints.size(), scene.animations.size(),
+                    double(scene.animations[0].duration()));
+      });
   EXPECT_GE(skinned_models, 5u);  // CesiumMan, Fox, RiggedFigure, RiggedSimple, SimpleSkin
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "assets.h"
+#include "posed_models.h"
 #include "versor/geometry/morphing.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/geometry/skinning.h"
@@ -59,24 +60,18 @@ void check_instance(const Scene& scene, const Instance& instance, Check& check) 
 TEST(PosedBounds, HoldEveryPosedVertexOfEverySharedModel) {
   const auto models = test::drawable_asset_models();
   VERSOR_REQUIRE_MODELS(models);
-  size_t animated = 0;
-  for (const auto& file : models) {
-    Scene scene = import_gltf(file, test::images_left_encoded());
-    if (scene.animations.empty()) continue;
-    ++animated;
-    Check check;
-    for (size_t a = 0; a < scene.animations.size(); ++a) {
-      for (const float t : {0.0f, 0.37f, 0.9f, 1.7f, 3.1f}) {
-        pose_scene(scene, a, t);
-        for (const Instance& instance : scene.instances) check_instance(scene, instance, check);
-      }
-    }
-    std::printf("%-32s %8zu posed vertices, %zu outside, box up to %.2fx the vertices' own\n",
-                file.filename().string().c_str(), check.vertices, check.outside,
-                double(check.worst_growth));
-    EXPECT_EQ(check.outside, 0u) << file;
-    EXPECT_LT(check.worst_growth, 3.0f) << file;
-  }
+  const size_t animated = test::for_each_imported(
+      models, test::has_animations, [](const std::filesystem::path& file, Scene& scene) {
+        Check check;
+        test::for_each_pose(scene, {0.0f, 0.37f, 0.9f, 1.7f, 3.1f}, [&](size_t, float) {
+          for (const Instance& instance : scene.instances) check_instance(scene, instance, check);
+        });
+        std::printf("%-32s %8zu posed vertices, %zu outside, box up to %.2fx the vertices' own\n",
+                    file.filename().string().c_str(), check.vertices, check.outside,
+                    double(check.worst_growth));
+        EXPECT_EQ(check.outside, 0u) << file;
+        EXPECT_LT(check.worst_growth, 3.0f) << file;
+      });
   EXPECT_GE(animated, 5u);
 }
 
