@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "gpu_test.h"
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/gpu/buffer.h"
 #include "versor/gpu/commands.h"
@@ -27,15 +28,11 @@ TEST_F(ContextTest, RunsOnLavapipeWithValidation) {
 TEST_F(ContextTest, UnknownDeviceRequestListsTheDevices) {
   ContextOptions options;
   options.device = "no-such-gpu";
-  try {
-    Context unused(options);
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("no usable Vulkan device matches 'no-such-gpu'"), std::string::npos)
-        << message;
-    EXPECT_NE(message.find("llvmpipe"), std::string::npos) << message;
-  }
+  const std::string message =
+      test::error_message([&] { Context unused(options); }, "expected an error");
+  EXPECT_NE(message.find("no usable Vulkan device matches 'no-such-gpu'"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("llvmpipe"), std::string::npos) << message;
 }
 
 TEST_F(ContextTest, DeviceIndexSelectsThatDevice) {

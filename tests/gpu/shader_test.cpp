@@ -15,6 +15,7 @@
 
 #include "built_shader_modules.h"
 #include "gpu_test.h"
+#include "refusal.h"
 #include "versor/error.h"
 
 namespace versor::gpu {
@@ -30,15 +31,10 @@ TEST_F(ShaderTest, FoundIndependentlyOfTheWorkingDirectory) {
 }
 
 TEST_F(ShaderTest, MissingShaderNamesTheFileAndWhereItLooked) {
-  try {
-    ShaderModule module(context(), "no_such_shader.frag");
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("shader no_such_shader.frag.spv not found"), std::string::npos)
-        << message;
-    EXPECT_NE(message.find("VERSOR_SHADER_DIR"), std::string::npos) << message;
-  }
+  const std::string message = test::error_message(
+      [&] { ShaderModule module(context(), "no_such_shader.frag"); }, "expected an error");
+  EXPECT_NE(message.find("shader no_such_shader.frag.spv not found"), std::string::npos) << message;
+  EXPECT_NE(message.find("VERSOR_SHADER_DIR"), std::string::npos) << message;
 }
 
 // spirv-val's verdict on `file` for Vulkan 1.3: empty when it is valid, else its exit status and

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "assets.h"
+#include "refusal.h"
 #include "versor/error.h"
 #include "versor/geometry/mesh_topology.h"
 
@@ -46,8 +47,10 @@ TEST_P(AssetModel, ImportsWithConsistentFramesAndNoCracks) {
         f_after_plain += without.faces_after;
     odd += with.odd_triangles;
     negative_plain += without.faces_before - without.triangles_by_negative_pairs[0];
-    normal_error = std::max(normal_error, report.primitives[i].tangent_frames.max_normal_error_degrees);
-    tangent_error = std::max(tangent_error, report.primitives[i].tangent_frames.max_tangent_error_degrees);
+    normal_error =
+        std::max(normal_error, report.primitives[i].tangent_frames.max_normal_error_degrees);
+    tangent_error =
+        std::max(tangent_error, report.primitives[i].tangent_frames.max_tangent_error_degrees);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -87,12 +90,8 @@ TEST(GltfImport, AssetsArePresent) {
 }
 
 TEST(GltfImport, MissingFileIsNamed) {
-  try {
-    import_gltf("/nonexistent/model.gltf");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/model.gltf: no such file");
-  }
+  EXPECT_EQ(test::error_message([] { import_gltf("/nonexistent/model.gltf"); }),
+            "/nonexistent/model.gltf: no such file");
 }
 
 }  // namespace

@@ -65,7 +65,8 @@ void expect_same_meshes(const Scene& a, const Scene& b, Reference reference = Re
     }
     ASSERT_EQ(x.tangent_frames.size(), y.tangent_frames.size());
     for (size_t v = 0; v < x.tangent_frames.size(); ++v) {
-      EXPECT_EQ(x.tangent_frames[v].rotation, y.tangent_frames[v].rotation);  // bit for bit: signs matter
+      EXPECT_EQ(x.tangent_frames[v].rotation,
+                y.tangent_frames[v].rotation);  // bit for bit: signs matter
       EXPECT_EQ(x.tangent_frames[v].handedness, y.tangent_frames[v].handedness);
     }
   }
@@ -132,8 +133,9 @@ Scene stated_scene() {
   Mesh& m = scene.meshes.emplace_back();
   m.name = "tri";
   m.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)};
-  m.tangent_frames = {TangentFrame{quat(1, 0, 0, 0), 1.0f}, TangentFrame{quat(0.8f, 0.6f, 0, 0), 1.0f},
-              TangentFrame{quat(0, 0, 1, 0), -1.0f}};
+  m.tangent_frames = {TangentFrame{quat(1, 0, 0, 0), 1.0f},
+                      TangentFrame{quat(0.8f, 0.6f, 0, 0), 1.0f},
+                      TangentFrame{quat(0, 0, 1, 0), -1.0f}};
   m.uv_sets[0] = {vec2(0, 0), vec2(1, 0), vec2(0, 1)};
   m.uv_sets[1] = {vec2(0.5f, 0.25f), vec2(0.75f, 0.25f), vec2(0.5f, 0.5f)};
   m.colors.assign(3, vec4(0.25f, 0.5f, 0.75f, 1.0f));
@@ -502,12 +504,8 @@ TEST(VsrFormat, ConsistentButTruncatedPayloadsAreRefusedCleanly) {
 }
 
 TEST(VsrFormat, LoadNamesAMissingFile) {
-  try {
-    load_vsr("/nonexistent/scene.vsr");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/scene.vsr: no such file");
-  }
+  EXPECT_EQ(test::error_message([] { load_vsr("/nonexistent/scene.vsr"); }),
+            "/nonexistent/scene.vsr: no such file");
 }
 
 }  // namespace
