@@ -4,10 +4,14 @@
 // frames drawn through the Renderer are what the lower-level passes draw.
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <fstream>
+#include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
+#include "app_image.h"
 #include "gpu_test.h"
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
@@ -52,39 +56,19 @@ TEST(RetireQueueTest, KeepsEachObjectUntilItsLastFrameHasFinished) {
   EXPECT_EQ(gone, (std::vector<int>{1, 2, 3, 4}));
 }
 
-// An image of the application's, with a buffer to read it back.
-struct AppImage {
-  gpu::Image image;
-  gpu::Buffer readback;
-  AppImage(gpu::Context& context, VkExtent2D size)
-      : image(
-            context,
-            gpu::ImageDesc{size, VK_FORMAT_R8G8B8A8_SRGB,
-                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                           VK_IMAGE_ASPECT_COLOR_BIT, VK_SAMPLE_COUNT_1_BIT, "application image"}),
-        readback(gpu::create_readback_buffer(context, image)) {}
-  TargetImage target() const {
-    return TargetImage{image.handle(), image.view(), VK_FORMAT_R8G8B8A8_SRGB, image.desc().extent,
-                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
-  }
-  void record_readback(VkCommandBuffer cmd) const {
-    gpu::record_readback(cmd, image, readback);
-    gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  }
-  gpu::RgbaImage pixels() const {
-    return gpu::rgba_image_from_readback(readback, image.desc().extent);
-  }
-};
-
-// Command buffers of the test's own, recorded now and submitted later (as an application's).
+// Command buffers of the test's own, recorded now and submitted later (as an application's),
+// each drawing into an application image of its own.
 struct AppFrames {
   gpu::Context& context;
   VkCommandPool pool = VK_NULL_HANDLE;
   std::vector<VkCommandBuffer> commands;
   std::vector<VkFence> fences;
-  AppFrames(gpu::Context& c, uint32_t count) : context(c), commands(count), fences(count) {
+  std::deque<test::AppImage> images;  // frame i's
+  // One frame for each of `sizes`, drawing into an image of that size.
+  AppFrames(gpu::Context& c, std::initializer_list<VkExtent2D> sizes)
+      : context(c), commands(sizes.size()), fences(sizes.size()) {
+    const uint32_t count = uint32_t(sizes.size());
+    for (const VkExtent2D size : sizes) images.emplace_back(context, size);
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;  // begun again per frame
     pool_info.queueFamilyIndex = context.queue_family();
@@ -107,12 +91,12 @@ struct AppFrames {
     VK_CHECK(vkBeginCommandBuffer(commands[i], &begin), "beginning a test frame");
     return commands[i];
   }
-  // Begins command buffer i and records `renderer`'s frame into `image`, with its read-back.
-  void record(uint32_t i, Renderer& renderer, const AppImage& image,
-              const render::Overlay& layers = {}) {
+  // Begins command buffer i and records `renderer`'s frame into frame i's image, with its
+  // read-back.
+  void record(uint32_t i, Renderer& renderer, const render::Overlay& layers = {}) {
     VkCommandBuffer cmd = begin(i);
-    renderer.record(cmd, image.target(), layers);
-    image.record_readback(cmd);
+    renderer.record(cmd, images[i].target(), layers);
+    images[i].record_readback(cmd);
   }
   void submit(uint32_t i) {
     VK_CHECK(vkEndCommandBuffer(commands[i]), "ending a test frame");
@@ -127,6 +111,20 @@ struct AppFrames {
     VK_CHECK(vkWaitForFences(context.device(), 1, &fences[i], VK_TRUE, UINT64_MAX),
              "waiting for a test frame");
   }
+  // Frames 0 and 1 in flight together: records and submits frame 0, then, while it may still
+  // run, calls `meanwhile` and records and submits frame 1; waits for both.
+  void two_in_flight(
+      Renderer& renderer, const std::function<void()>& meanwhile = [] {}) {
+    record(0, renderer);
+    submit(0);
+    meanwhile();
+    record(1, renderer);
+    submit(1);
+    wait(0);
+    wait(1);
+  }
+  // What frame i drew, once it has run.
+  gpu::RgbaImage pixels(uint32_t i) const { return images[i].pixels(); }
 };
 
 Scene small_scene() {
@@ -139,14 +137,13 @@ Scene small_scene() {
 TEST_F(FramePathTest, ASceneReplacedAfterAFrameWasRecordedStaysUntilThatFrameHasRun) {
   Renderer renderer(adopted_device());
   const gpu::RgbaImage default_scene = renderer.render_image({160, 120});
-  AppImage image(context(), {160, 120});
-  AppFrames frames(context(), 1);
-  frames.record(0, renderer, image);
+  AppFrames frames(context(), {{160, 120}});
+  frames.record(0, renderer);
   // The frame is recorded but not submitted: its scene must outlive the replacement.
   renderer.set_scene(small_scene());
   frames.submit(0);
   frames.wait(0);
-  EXPECT_TRUE(image.pixels().pixels == default_scene.pixels)
+  EXPECT_TRUE(frames.pixels(0).pixels == default_scene.pixels)
       << "the recorded frame no longer drew the scene it was recorded with";
   const gpu::RgbaImage replaced = renderer.render_image({160, 120});
   EXPECT_FALSE(replaced.pixels == default_scene.pixels) << "set_scene drew the old scene";
@@ -159,16 +156,11 @@ TEST_F(FramePathTest, TargetsOfAnotherSizeReplaceTheOldOnesWithoutWaitingForThem
   Renderer renderer(adopted_device(), options);
   const gpu::RgbaImage large = renderer.render_image({160, 120});
   const gpu::RgbaImage small = renderer.render_image({80, 60});
-  AppImage first(context(), {160, 120}), second(context(), {80, 60});
-  AppFrames frames(context(), 2);
-  frames.record(0, renderer, first);
-  frames.submit(0);  // in flight while the next frame, of another size, is recorded
-  frames.record(1, renderer, second);
-  frames.submit(1);
-  frames.wait(0);
-  frames.wait(1);
-  EXPECT_TRUE(first.pixels().pixels == large.pixels);
-  EXPECT_TRUE(second.pixels().pixels == small.pixels);
+  AppFrames frames(context(), {{160, 120}, {80, 60}});
+  frames.two_in_flight(
+      renderer);  // the first in flight while the next, of another size, is recorded
+  EXPECT_TRUE(frames.pixels(0).pixels == large.pixels);
+  EXPECT_TRUE(frames.pixels(1).pixels == small.pixels);
 }
 
 TEST_F(FramePathTest, TheReferenceStreamsAddedWhileAFrameIsInFlightReplaceNothingItReads) {
@@ -178,17 +170,11 @@ TEST_F(FramePathTest, TheReferenceStreamsAddedWhileAFrameIsInFlightReplaceNothin
   const gpu::RgbaImage tbn_alone = renderer.render_image({160, 120});
   // Again, on a Renderer whose meshes have no reference streams yet.
   Renderer fresh(adopted_device());
-  AppImage first(context(), {160, 120}), second(context(), {160, 120});
-  AppFrames frames(context(), 2);
-  frames.record(0, fresh, first);
-  frames.submit(0);  // in flight, reading the compact streams the next frame's upload replaces
-  fresh.options().tangents = render::TangentPath::tbn;
-  frames.record(1, fresh, second);
-  frames.submit(1);
-  frames.wait(0);
-  frames.wait(1);
-  EXPECT_TRUE(first.pixels().pixels == quat.pixels);
-  EXPECT_TRUE(second.pixels().pixels == tbn_alone.pixels);
+  AppFrames frames(context(), {{160, 120}, {160, 120}});
+  // The first in flight, reading the compact streams the next frame's upload replaces.
+  frames.two_in_flight(fresh, [&] { fresh.options().tangents = render::TangentPath::tbn; });
+  EXPECT_TRUE(frames.pixels(0).pixels == quat.pixels);
+  EXPECT_TRUE(frames.pixels(1).pixels == tbn_alone.pixels);
 }
 
 // A layer that clears a square to pure green: the application's own drawing.
@@ -206,17 +192,16 @@ render::Overlay green_square_layer() {
 TEST_F(FramePathTest, TheApplicationsLayersAreDrawnOverTheFrameAndTimedByName) {
   Renderer renderer(adopted_device());
   const gpu::RgbaImage plain = renderer.render_image({160, 120});
-  AppImage image(context(), {160, 120});
-  AppFrames frames(context(), 1);
+  AppFrames frames(context(), {{160, 120}});
   const render::Overlay layer = green_square_layer();
   // Timings are read when the frame's set of buffers comes round again: a few frames.
   for (uint32_t frame = 0; frame < 3; ++frame) {
-    frames.record(0, renderer, image, layer);
+    frames.record(0, renderer, layer);
     frames.submit(0);
     frames.wait(0);
     VK_CHECK(vkResetFences(context().device(), 1, &frames.fences[0]), "resetting a fence");
   }
-  const gpu::RgbaImage drawn = image.pixels();
+  const gpu::RgbaImage drawn = frames.pixels(0);
   for (uint32_t y = 0; y < 120; ++y) {
     for (uint32_t x = 0; x < 160; ++x) {
       const size_t i = (size_t(y) * 160 + x) * 4;

@@ -3,6 +3,7 @@
 // posing animations, particles, and its errors.
 #include <gtest/gtest.h>
 
+#include "app_image.h"
 #include "assets.h"
 #include "gpu_test.h"
 #include "image_metric.h"
@@ -44,29 +45,13 @@ TEST_F(RendererTest, RecordsIntoTheApplicationsImageWhatItRendersHeadless) {
     options.lighting = path;
     Renderer renderer(adopted_device(), options);
     const gpu::RgbaImage headless = renderer.render_image({200, 150});
-    // The application's image, its own format and usage.
-    gpu::Image image(context(), gpu::ImageDesc{{200, 150},
-                                               VK_FORMAT_R8G8B8A8_SRGB,
-                                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                                   VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                               VK_IMAGE_ASPECT_COLOR_BIT,
-                                               VK_SAMPLE_COUNT_1_BIT,
-                                               "application image"});
-    const gpu::Buffer readback = gpu::create_readback_buffer(context(), image);
-    gpu::submit_and_wait(
-        context(), "recording into the application's image", [&](VkCommandBuffer cmd) {
-          renderer.record(cmd, TargetImage{image.handle(),
-                                           image.view(),
-                                           VK_FORMAT_R8G8B8A8_SRGB,
-                                           {200, 150},
-                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
-          gpu::record_readback(cmd, image, readback);
-          gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                              VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-        });
-    const auto c =
-        image_metric::compare(headless, gpu::rgba_image_from_readback(readback, {200, 150}), kSame);
+    const test::AppImage image(context(), {200, 150});
+    gpu::submit_and_wait(context(), "recording into the application's image",
+                         [&](VkCommandBuffer cmd) {
+                           renderer.record(cmd, image.target());
+                           image.record_readback(cmd);
+                         });
+    const auto c = image_metric::compare(headless, image.pixels(), kSame);
     EXPECT_TRUE(c.passed) << to_string(path) << ": " << c.summary(kSame);
   }
 }
@@ -230,22 +215,10 @@ TEST_F(RendererTest, ReportsTheGpuTimeOfEachPass) {
   EXPECT_GT(t.gpu_ms, 0.0);
   // Recorded frames: the first has no earlier frame in its slot; with two in flight, the third
   // reads the first's.
-  gpu::Image image(context(), gpu::ImageDesc{{160, 120},
-                                             VK_FORMAT_R8G8B8A8_SRGB,
-                                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                             VK_IMAGE_ASPECT_COLOR_BIT,
-                                             VK_SAMPLE_COUNT_1_BIT,
-                                             "application image"});
+  const test::AppImage image(context(), {160, 120});
   for (int frame = 0; frame < 3; ++frame) {
-    gpu::submit_and_wait(context(), "a recorded frame", [&](VkCommandBuffer cmd) {
-      renderer.record(cmd, TargetImage{image.handle(),
-                                       image.view(),
-                                       VK_FORMAT_R8G8B8A8_SRGB,
-                                       {160, 120},
-                                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
-    });
+    gpu::submit_and_wait(context(), "a recorded frame",
+                         [&](VkCommandBuffer cmd) { renderer.record(cmd, image.target()); });
   }
   EXPECT_FALSE(renderer.last_frame_timing().passes.empty());
   EXPECT_GT(renderer.last_frame_timing().record_ms, 0.0);
