@@ -11,26 +11,16 @@
 #include <cstdio>
 #include <cstring>
 
-#include "agreement.h"
 #include "gpu_test.h"
-#include "image_metric.h"
 #include "readback.h"
+#include "surface_effects.h"
 #include "versor/error.h"
-#include "versor/geometry/compact_vertices.h"
-#include "versor/geometry/skinning.h"
-#include "versor/gpu/commands.h"
-#include "versor/render/effects/fur_pass.h"
-#include "versor/render/frame/offscreen_renderer.h"
-#include "versor/render/effects/surface_fur.h"
-#include "versor/scene/animation.h"
-#include "versor/scene/default_scene.h"
 
 namespace versor::render {
 namespace {
 
-using FurTest = test::GpuTest;
-
-constexpr uint32_t kTorus = 1;  // the default scene's torus
+using FurTest = test::SurfaceEffectTest;
+using test::kTorus;
 
 FurSettings settings() {
   FurSettings s;
@@ -45,8 +35,7 @@ FurSettings settings() {
 }
 
 std::vector<vec3> run_on_gpu(gpu::Context& context, SurfaceFur& fur, float time) {
-  gpu::submit_and_wait(context, "stepping fur",
-                       [&](VkCommandBuffer cmd) { fur.record_until(cmd, time); });
+  test::step_until(context, fur, time, "stepping fur");
   const size_t n = size_t(fur.settings().strands) * (fur.settings().segments + 1);
   const std::vector<vec4> raw = test::read_vec4s(context, fur.points(), n * 2);
   std::vector<vec3> out(n);
@@ -59,10 +48,8 @@ BakedSurfaceView view_of(const BakedTexels& texels, const SurfaceFur& fur) {
 }
 
 TEST_F(FurTest, GpuFurMatchesItsCpuTwin) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
   const FurSettings s = settings();
-  SurfaceFur gpu(context(), gpu_scene, scene, kTorus, s);
+  SurfaceFur gpu(context(), gpu_scene(), scene(), kTorus, s);
   const std::vector<vec3> on_gpu = run_on_gpu(context(), gpu, 1.0f);
   EXPECT_EQ(gpu.steps(), 60u);
   const BakedTexels texels = SurfaceBaker(context()).read_back(gpu.baked());
@@ -87,12 +74,10 @@ TEST_F(FurTest, GpuFurMatchesItsCpuTwin) {
 }
 
 TEST_F(FurTest, ASeedGrowsTheSameFurEveryRun) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
   const auto points_of = [&](uint32_t seed) {
     FurSettings s = settings();
     s.seed = seed;
-    SurfaceFur fur(context(), gpu_scene, scene, kTorus, s);
+    SurfaceFur fur(context(), gpu_scene(), scene(), kTorus, s);
     return run_on_gpu(context(), fur, 0.5f);
   };
   const auto a = points_of(5), b = points_of(5), c = points_of(6);
@@ -126,41 +111,35 @@ SurfacePoint surface_point(const Mesh& mesh, const BakedSurface& baked, uint32_t
   return {};
 }
 
-float size_of(const std::vector<vec3>& positions) {
-  Bounds box{positions[0], positions[0]};
-  for (const vec3& p : positions) box = {glm::min(box.min, p), glm::max(box.max, p)};
-  return glm::length(box.max - box.min);
+// Fur on the skinned tube: the tube's size asks for longer strands than the torus's.
+FurSettings tube_settings(uint32_t strands, vec3 gravity) {
+  FurSettings s = settings();
+  s.strands = strands;
+  s.length = 0.3f;
+  s.gravity = gravity;
+  return s;
 }
 
 // The skinned tube swings through its animation under five times Earth's gravity: every segment
 // keeps its length within 1%, and every root is the CPU's dual-quaternion skinning of the same
 // surface point.
 TEST_F(FurTest, OnASkinnedTubeRootsTrackTheSkinAndSegmentsKeepTheirLengths) {
-  Scene scene = make_skinned_tube_scene(31, 16, 8);
-  GpuScene gpu_scene(context(), scene);
-  FurSettings s = settings();
-  s.strands = 800;
+  test::SkinnedTube tube(context(), 0.0f);
+  FurSettings s = tube_settings(800, vec3(0.0f, -49.0f, 0.0f));
   s.segments = 8;
-  s.length = 0.3f;
-  s.gravity = vec3(0.0f, -49.0f, 0.0f);
   s.damping = 1.0f;
-  pose_scene(scene, 0, 0.0f);
-  gpu_scene.update_frame(scene, {64, 64});
-  SurfaceFur fur(context(), gpu_scene, scene, 0, s);
+  SurfaceFur fur(context(), tube.gpu_scene, tube.scene, 0, s);
   ASSERT_TRUE(fur.follows_pose());
-  const Mesh& mesh = scene.meshes[0];
-  const Mesh decoded = decode_compact_vertices(mesh, compact_vertices(mesh));
+  const Mesh& mesh = tube.mesh();
   const uint32_t n = s.segments + 1;
   float worst_stretch = 0.0f, worst_root = 0.0f, root_moved = 0.0f;
   std::vector<vec3> first_roots;
   for (int frame = 1; frame <= 12; ++frame) {
     const float time = float(frame) * 0.25f;
-    pose_scene(scene, 0, time);
-    gpu_scene.update_frame(scene, {64, 64});
+    tube.pose(time);
     const std::vector<vec3> points = run_on_gpu(context(), fur, time);
-    const std::vector<vec3> posed =
-        skin_dual_quaternion(decoded, bone_spatials(scene, scene.skins[0])).positions;
-    const float size = size_of(posed);
+    const std::vector<vec3> posed = tube.skinned_positions();
+    const float size = test::box_size(posed);
     for (uint32_t k = 0; k < s.strands; ++k) {
       const Strand& strand = fur.strands()[k];
       for (uint32_t j = 1; j < n; ++j) {
@@ -193,19 +172,12 @@ TEST_F(FurTest, OnASkinnedTubeRootsTrackTheSkinAndSegmentsKeepTheirLengths) {
 // surface frame of the current pose: after the tube bends, the points are at the rest points of
 // the new bake, not of the one they grew on.
 TEST_F(FurTest, StrandsSettleIntoTheRestShapeOfTheCurrentPose) {
-  Scene scene = make_skinned_tube_scene(31, 16, 8);
-  GpuScene gpu_scene(context(), scene);
-  FurSettings s = settings();
-  s.strands = 500;
+  test::SkinnedTube tube(context(), 0.0f);
+  FurSettings s = tube_settings(500, vec3(0.0f));
   s.clumping = 0.0f;
-  s.length = 0.3f;
-  s.gravity = vec3(0.0f);
-  pose_scene(scene, 0, 0.0f);
-  gpu_scene.update_frame(scene, {64, 64});
-  SurfaceFur fur(context(), gpu_scene, scene, 0, s);
+  SurfaceFur fur(context(), tube.gpu_scene, tube.scene, 0, s);
   const BakedTexels grown = SurfaceBaker(context()).read_back(fur.baked());
-  pose_scene(scene, 0, 1.0f);
-  gpu_scene.update_frame(scene, {64, 64});
+  tube.pose(1.0f);
   const std::vector<vec3> points = run_on_gpu(context(), fur, 4.0f);  // 240 steps in one pose
   const BakedTexels now = SurfaceBaker(context()).read_back(fur.baked());
   const uint32_t n = s.segments + 1;
@@ -248,24 +220,13 @@ TEST_F(FurTest, FurIsDrawnAlikeForwardAndDeferredAndCastsShadows) {
   EXPECT_LT(furred.z, bare.z) << "the shadow views were not widened for the fur";
   OffscreenRenderer renderer(context(), {320, 240});
   const FurPass pass(context(), OffscreenRenderer::kColorFormat);
-  const FurLook look;
-  Overlay overlay{[&](VkCommandBuffer cmd, VkExtent2D extent) {
-                    pass.record(cmd, gpu_scene, fur, look, extent);
-                  },
-                  [&](VkCommandBuffer cmd, uint32_t view) {
-                    pass.record_shadow(cmd, gpu_scene, fur, look, view);
-                  }};
-  const auto forward =
-      renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, LightingPath::forward, overlay);
-  const auto deferred = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
-                                        LightingPath::deferred, overlay);
-  const auto without = renderer.render(gpu_scene, scene);
+  const Overlay overlay = test::fur_layer(pass, gpu_scene, fur, FurLook{});
+  const test::EffectPictures drawn = test::draw_effect(renderer, gpu_scene, scene, overlay);
+  const gpu::RgbaImage& forward = drawn.forward;
   Overlay no_shadow = overlay;
   no_shadow.cast = {};
   const auto unshadowed = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
                                           LightingPath::forward, no_shadow);
-  const auto paths = image_metric::compare(forward, deferred, test::kAgreement);
-  const auto drawn = image_metric::compare(without, forward, test::kAgreement);
   const auto cast = image_metric::compare(unshadowed, forward, test::kAgreement);
   size_t darker = 0, lighter = 0;
   for (size_t i = 0; i < forward.pixels.size(); i += 4) {
@@ -278,20 +239,18 @@ TEST_F(FurTest, FurIsDrawnAlikeForwardAndDeferredAndCastsShadows) {
   std::printf(
       "fur, deferred against forward: %s\n without fur: %s\n without its shadow: %s\n pixels its "
       "shadow darkens: %zu, lightens: %zu\n",
-      paths.summary(test::kAgreement).c_str(), drawn.summary(test::kAgreement).c_str(),
+      drawn.paths.summary(test::kAgreement).c_str(), drawn.shown.summary(test::kAgreement).c_str(),
       cast.summary(test::kAgreement).c_str(), darker, lighter);
-  EXPECT_TRUE(paths.passed);
-  EXPECT_FALSE(drawn.passed) << "the fur is not drawn";
+  EXPECT_TRUE(drawn.paths.passed);
+  EXPECT_FALSE(drawn.shown.passed) << "the fur is not drawn";
   EXPECT_GT(darker, 200u) << "the fur casts no shadow";
   EXPECT_EQ(lighter, 0u) << "a shadow lightened the picture";
 }
 
 TEST_F(FurTest, BadFurIsRefusedWithAMessage) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
   const auto message = [&](uint32_t instance, const FurSettings& s) -> std::string {
     try {
-      SurfaceFur(context(), gpu_scene, scene, instance, s);
+      SurfaceFur(context(), gpu_scene(), scene(), instance, s);
     } catch (const Error& e) {
       return e.what();
     }

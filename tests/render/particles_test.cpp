@@ -9,39 +9,26 @@
 #include <cstdio>
 #include <cstring>
 
-#include "agreement.h"
 #include "gpu_test.h"
-#include "image_metric.h"
 #include "readback.h"
 #include "shared/particles.h"
+#include "surface_effects.h"
 #include "versor/error.h"
-#include "versor/geometry/compact_vertices.h"
-#include "versor/geometry/skinning.h"
-#include "versor/gpu/commands.h"
-#include "versor/render/frame/offscreen_renderer.h"
-#include "versor/render/effects/particle_pass.h"
-#include "versor/render/effects/surface_particles.h"
-#include "versor/scene/animation.h"
-#include "versor/scene/default_scene.h"
 
 namespace versor::render {
 namespace {
 
-using ParticlesTest = test::GpuTest;
-
-constexpr uint32_t kTorus = 1;  // the default scene's torus
+using ParticlesTest = test::SurfaceEffectTest;
+using test::kTorus;
 
 ParticleSettings settings() {
-  ParticleSettings s;
-  s.capacity = 4096;
-  s.rate = 3000.0f;
+  ParticleSettings s = test::torus_particles();
   s.seed = 11;
   return s;
 }
 
 std::vector<Particle> run_on_gpu(gpu::Context& context, SurfaceParticles& particles, float time) {
-  gpu::submit_and_wait(context, "stepping particles",
-                       [&](VkCommandBuffer cmd) { particles.record_until(cmd, time); });
+  test::step_until(context, particles, time, "stepping particles");
   const uint32_t n = particles.settings().capacity;
   const std::vector<vec4> raw = test::read_vec4s(context, particles.particles(), size_t(n) * 4);
   std::vector<Particle> out(n);
@@ -65,10 +52,8 @@ ParticleSimulation cpu_twin(gpu::Context& context, const SurfaceParticles& gpu,
 }
 
 TEST_F(ParticlesTest, GpuParticlesMatchTheirCpuTwin) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
   const ParticleSettings s = settings();
-  SurfaceParticles gpu(context(), gpu_scene, scene, kTorus, s);
+  SurfaceParticles gpu(context(), gpu_scene(), scene(), kTorus, s);
   const std::vector<Particle> on_gpu = run_on_gpu(context(), gpu, 1.0f);
   EXPECT_EQ(gpu.steps(), 60u);
   BakedTexels texels;
@@ -104,15 +89,13 @@ TEST_F(ParticlesTest, GpuParticlesMatchTheirCpuTwin) {
 // No drag, no ground, no jitter, no spin: after n steps of dt a particle launched at x0 with v0
 // is at x0 + n dt v0 + g dt^2 n (n + 1) / 2 (velocity first, then position: semi-implicit Euler).
 TEST_F(ParticlesTest, MotionFollowsSemiImplicitEuler) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
   ParticleSettings s = settings();
   s.drag = 0.0f;
   s.ground = vec4(0.0f);
   s.lifetime_jitter = 0.0f;
   s.spin = 0.0f;
   s.rate = 600.0f;  // 10 per step
-  SurfaceParticles gpu(context(), gpu_scene, scene, kTorus, s);
+  SurfaceParticles gpu(context(), gpu_scene(), scene(), kTorus, s);
   const std::vector<Particle> on_gpu = run_on_gpu(context(), gpu, 0.5f);  // 30 steps
   BakedTexels texels;
   ParticleSimulation cpu = cpu_twin(context(), gpu, s, texels);
@@ -134,14 +117,11 @@ TEST_F(ParticlesTest, MotionFollowsSemiImplicitEuler) {
 }
 
 TEST_F(ParticlesTest, ASeedEmitsTheSameParticlesEveryRun) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
   const auto bytes_of = [&](uint32_t seed) {
     ParticleSettings s = settings();
     s.seed = seed;
-    SurfaceParticles gpu(context(), gpu_scene, scene, kTorus, s);
-    gpu::submit_and_wait(context(), "stepping particles",
-                         [&](VkCommandBuffer cmd) { gpu.record_until(cmd, 0.5f); });
+    SurfaceParticles gpu(context(), gpu_scene(), scene(), kTorus, s);
+    test::step_until(context(), gpu, 0.5f, "stepping particles");
     return test::read_vec4s(context(), gpu.particles(), size_t(s.capacity) * 4);
   };
   const auto a = bytes_of(11), b = bytes_of(11), c = bytes_of(12);
@@ -153,27 +133,17 @@ TEST_F(ParticlesTest, ASeedEmitsTheSameParticlesEveryRun) {
 
 // Drawn: the particles change the picture, and the forward and deferred frames agree on them.
 TEST_F(ParticlesTest, ForwardAndDeferredDrawTheSameParticles) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
-  SurfaceParticles particles(context(), gpu_scene, scene, kTorus, settings());
-  gpu::submit_and_wait(context(), "stepping particles",
-                       [&](VkCommandBuffer cmd) { particles.record_until(cmd, 1.0f); });
+  SurfaceParticles particles(context(), gpu_scene(), scene(), kTorus, settings());
+  test::step_until(context(), particles, 1.0f, "stepping particles");
   OffscreenRenderer renderer(context(), {320, 240});
   const ParticlePass pass(context(), OffscreenRenderer::kColorFormat);
-  const Overlay overlay{[&](VkCommandBuffer cmd, VkExtent2D extent) {
-    pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
-  }};
-  const auto forward =
-      renderer.render(gpu_scene, scene, nullptr, TangentPath::quat, LightingPath::forward, overlay);
-  const auto deferred = renderer.render(gpu_scene, scene, nullptr, TangentPath::quat,
-                                        LightingPath::deferred, overlay);
-  const auto without = renderer.render(gpu_scene, scene);
-  const auto paths = image_metric::compare(forward, deferred, test::kAgreement);
-  const auto drawn = image_metric::compare(without, forward, test::kAgreement);
+  const test::EffectPictures drawn = test::draw_effect(
+      renderer, gpu_scene(), scene(), test::particles_layer(pass, gpu_scene(), particles));
   std::printf("particles, deferred against forward: %s\n without particles: %s\n",
-              paths.summary(test::kAgreement).c_str(), drawn.summary(test::kAgreement).c_str());
-  EXPECT_TRUE(paths.passed);
-  EXPECT_FALSE(drawn.passed) << "the particles are not drawn";
+              drawn.paths.summary(test::kAgreement).c_str(),
+              drawn.shown.summary(test::kAgreement).c_str());
+  EXPECT_TRUE(drawn.paths.passed);
+  EXPECT_FALSE(drawn.shown.passed) << "the particles are not drawn";
 }
 
 // The distance from p to the nearest triangle face of a mesh given by its world positions, or to
@@ -202,34 +172,27 @@ float distance_to_mesh(const vec3& p, const std::vector<vec3>& positions,
 // tube at 1 s of its animation and at 2 s, particles that do not move (no speed, no gravity), and
 // each step's new particles against the CPU's dual-quaternion skinning of the same pose.
 TEST_F(ParticlesTest, ParticlesLeaveASkinnedSurfaceWhereThePosePutsIt) {
-  Scene scene = make_skinned_tube_scene(31, 16, 8);
-  GpuScene gpu_scene(context(), scene);
+  test::SkinnedTube tube(context(), 1.0f);
   ParticleSettings s = settings();
   s.speed = 0.0f;
   s.gravity = vec3(0.0f);
   s.ground = vec4(0.0f);
   s.rate = 600.0f;  // 10 a step
-  pose_scene(scene, 0, 1.0f);
-  gpu_scene.update_frame(scene, {64, 64});
-  SurfaceParticles particles(context(), gpu_scene, scene, 0, s);
+  SurfaceParticles particles(context(), tube.gpu_scene, tube.scene, 0, s);
   ASSERT_TRUE(particles.follows_pose());
-  const Mesh& mesh = scene.meshes[0];
-  const Mesh decoded = decode_compact_vertices(mesh, compact_vertices(mesh));
+  const Mesh& mesh = tube.mesh();
   const auto check_step = [&](float time, uint32_t first_slot, const char* label) {
     const std::vector<Particle> now = run_on_gpu(context(), particles, time);
-    const std::vector<vec3> posed =
-        skin_dual_quaternion(decoded, bone_spatials(scene, scene.skins[0])).positions;
-    Bounds box{posed[0], posed[0]};
-    for (const vec3& p : posed) box = {glm::min(box.min, p), glm::max(box.max, p)};
-    const float size = glm::length(box.max - box.min);
+    const std::vector<vec3> posed = tube.skinned_positions();
+    const float size = test::box_size(posed);
     float worst = 0.0f;
     for (uint32_t i = first_slot; i < first_slot + 10; ++i)
       worst = std::max(worst, distance_to_mesh(now[i].position, posed, mesh.indices));
     // And from the rest pose's surface, which a bake that did not follow the pose would give.
     float from_rest = 0.0f;
     for (uint32_t i = first_slot; i < first_slot + 10; ++i)
-      from_rest =
-          std::max(from_rest, distance_to_mesh(now[i].position, decoded.positions, mesh.indices));
+      from_rest = std::max(from_rest,
+                           distance_to_mesh(now[i].position, tube.decoded.positions, mesh.indices));
     std::printf(
         "%s: new particles at most %.2e of the tube's size from its CPU-skinned surface "
         "(%.2e from the rest pose's)\n",
@@ -239,23 +202,20 @@ TEST_F(ParticlesTest, ParticlesLeaveASkinnedSurfaceWhereThePosePutsIt) {
   };
   EXPECT_LT(check_step(1.0f / 60.0f, 0, "pose at 1 s"), 1e-4f);
   // The next pose: the new step's particles are on it, the first step's stay where they were.
-  pose_scene(scene, 0, 2.0f);
-  gpu_scene.update_frame(scene, {64, 64});
+  tube.pose(2.0f);
   EXPECT_LT(check_step(2.0f / 60.0f, 10, "pose at 2 s"), 1e-4f);
 }
 
 TEST_F(ParticlesTest, BadEmittersAreRefusedWithAMessage) {
-  const Scene scene = make_default_scene();
-  GpuScene gpu_scene(context(), scene);
   try {
-    SurfaceParticles(context(), gpu_scene, scene, 99, settings());
+    SurfaceParticles(context(), gpu_scene(), scene(), 99, settings());
     FAIL() << "instance 99 was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("instance 99"), std::string::npos) << e.what();
   }
   ParticleSettings none = settings();
   none.capacity = 0;
-  EXPECT_THROW(SurfaceParticles(context(), gpu_scene, scene, kTorus, none), Error);
+  EXPECT_THROW(SurfaceParticles(context(), gpu_scene(), scene(), kTorus, none), Error);
 }
 
 }  // namespace

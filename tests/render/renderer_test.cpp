@@ -8,11 +8,10 @@
 #include "gpu_test.h"
 #include "image_metric.h"
 #include "refusal.h"
+#include "surface_effects.h"
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/readback.h"
-#include "versor/render/effects/particle_pass.h"
-#include "versor/render/effects/surface_particles.h"
 #include "versor/renderer.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
@@ -92,41 +91,54 @@ TEST_F(RendererTest, LightsAndNodesAddedAtRunTimeShowAndMove) {
   EXPECT_THROW(renderer.add_light(light, 99), Error);
 }
 
+// The default scene with an effect on its torus, drawn at 160 x 120 (forward frame, quaternion
+// path) by the lower-level passes rather than the Renderer: an `Effect` (SurfaceParticles,
+// SurfaceFur) grown with `settings` and stepped to `time`, drawn by a `Pass` through
+// layer(pass, gpu_scene, effect).
+template <class Effect, class Pass, class Settings, class Layer>
+gpu::RgbaImage drawn_by_the_passes(gpu::Context& context, const Settings& settings, float time,
+                                   const char* stepping, const Layer& layer) {
+  const Scene scene = make_default_scene();
+  render::GpuScene gpu_scene(context, scene);
+  Effect effect(context, gpu_scene, scene, test::kTorus, settings);
+  test::step_until(context, effect, time, stepping);
+  const Pass pass(context, render::OffscreenRenderer::kColorFormat);
+  render::OffscreenRenderer offscreen(context, {160, 120});
+  return offscreen.render(gpu_scene, scene, nullptr, render::TangentPath::quat,
+                          render::LightingPath::forward, layer(pass, gpu_scene, effect));
+}
+
+// What the Renderer adds to a scene goes with it: once `count` (how many of the effect it holds)
+// was 1, after set_scene it is 0 and the picture is the one `without` the effect again.
+void expect_gone_with_the_scene(Renderer& renderer, size_t (Renderer::*count)() const,
+                                const gpu::RgbaImage& without) {
+  EXPECT_EQ((renderer.*count)(), 1u);
+  renderer.set_scene(make_default_scene());
+  EXPECT_EQ((renderer.*count)(), 0u);
+  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == without.pixels);
+}
+
 // Particles through the API: the same pixels as the passes drawing the same emitter by hand,
 // a picture that differs from the one without them, errors that name the instance, and emitters
 // that go with a replaced scene.
 TEST_F(RendererTest, ParticlesAddedThroughTheApiAreDrawnAsThePassesDrawThem) {
   Renderer renderer(adopted_device());
   const gpu::RgbaImage without = renderer.render_image({160, 120});
-  ParticleSettings settings;
-  settings.capacity = 4096;
-  settings.rate = 3000.0f;
-  EXPECT_EQ(renderer.add_particles(1, settings), 0u);
+  const ParticleSettings settings = test::torus_particles();
+  EXPECT_EQ(renderer.add_particles(test::kTorus, settings), 0u);
   renderer.advance_particles(1.0f);
   const gpu::RgbaImage with = renderer.render_image({160, 120});
   EXPECT_FALSE(with.pixels == without.pixels) << "the particles are not drawn";
 
-  const Scene scene = make_default_scene();
-  render::GpuScene gpu_scene(context(), scene);
-  render::SurfaceParticles particles(context(), gpu_scene, scene, 1, settings);
-  gpu::submit_and_wait(context(), "stepping particles",
-                       [&](VkCommandBuffer cmd) { particles.record_until(cmd, 1.0f); });
-  const render::ParticlePass pass(context(), render::OffscreenRenderer::kColorFormat);
-  render::OffscreenRenderer offscreen(context(), {160, 120});
-  const gpu::RgbaImage by_hand = offscreen.render(
-      gpu_scene, scene, nullptr, render::TangentPath::quat, render::LightingPath::forward,
-      {[&](VkCommandBuffer cmd, VkExtent2D extent) {
-        pass.record(cmd, gpu_scene, particles, vec3(1.0f, 0.55f, 0.2f), 1.0f, extent);
-      }});
+  const gpu::RgbaImage by_hand =
+      drawn_by_the_passes<render::SurfaceParticles, render::ParticlePass>(
+          context(), settings, 1.0f, "stepping particles", test::particles_layer);
   EXPECT_TRUE(with.pixels == by_hand.pixels);
 
   const std::string refused = test::error_message([&] { renderer.add_particles(99, settings); });
   EXPECT_NE(refused.find("instance 99"), std::string::npos) << refused;
   EXPECT_THROW(renderer.advance_particles(std::nanf("")), Error);
-  EXPECT_EQ(renderer.particle_emitters(), 1u);
-  renderer.set_scene(make_default_scene());
-  EXPECT_EQ(renderer.particle_emitters(), 0u);
-  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == without.pixels);
+  expect_gone_with_the_scene(renderer, &Renderer::particle_emitters, without);
 }
 
 // Fur through the API: the same pixels as the passes drawing (and casting) the same fur by hand,
@@ -139,26 +151,15 @@ TEST_F(RendererTest, FurAddedThroughTheApiIsDrawnAsThePassesDrawIt) {
   settings.strands = 4000;
   render::FurLook look;
   look.width = 0.01f;
-  EXPECT_EQ(renderer.add_fur(1, settings, look), 0u);
+  EXPECT_EQ(renderer.add_fur(test::kTorus, settings, look), 0u);
   renderer.advance_fur(0.5f);
   const gpu::RgbaImage with = renderer.render_image({160, 120});
   EXPECT_FALSE(with.pixels == without.pixels) << "the fur is not drawn";
 
-  const Scene scene = make_default_scene();
-  render::GpuScene gpu_scene(context(), scene);
-  render::SurfaceFur fur(context(), gpu_scene, scene, 1, settings);
-  gpu::submit_and_wait(context(), "stepping fur",
-                       [&](VkCommandBuffer cmd) { fur.record_until(cmd, 0.5f); });
-  const render::FurPass pass(context(), render::OffscreenRenderer::kColorFormat);
-  render::OffscreenRenderer offscreen(context(), {160, 120});
-  const gpu::RgbaImage by_hand = offscreen.render(
-      gpu_scene, scene, nullptr, render::TangentPath::quat, render::LightingPath::forward,
-      {[&](VkCommandBuffer cmd, VkExtent2D extent) {
-         pass.record(cmd, gpu_scene, fur, look, extent);
-       },
-       [&](VkCommandBuffer cmd, uint32_t view) {
-         pass.record_shadow(cmd, gpu_scene, fur, look, view);
-       }});
+  const gpu::RgbaImage by_hand = drawn_by_the_passes<render::SurfaceFur, render::FurPass>(
+      context(), settings, 0.5f, "stepping fur",
+      [&](const render::FurPass& pass, const render::GpuScene& gpu_scene,
+          const render::SurfaceFur& fur) { return test::fur_layer(pass, gpu_scene, fur, look); });
   EXPECT_TRUE(with.pixels == by_hand.pixels);
 
   const std::string refused = test::error_message([&] { renderer.add_fur(99, settings); });
@@ -167,10 +168,7 @@ TEST_F(RendererTest, FurAddedThroughTheApiIsDrawnAsThePassesDrawIt) {
   bad.width = -1.0f;
   EXPECT_THROW(renderer.add_fur(1, settings, bad), Error);
   EXPECT_THROW(renderer.advance_fur(std::nanf("")), Error);
-  EXPECT_EQ(renderer.furs(), 1u);
-  renderer.set_scene(make_default_scene());
-  EXPECT_EQ(renderer.furs(), 0u);
-  EXPECT_TRUE(renderer.render_image({160, 120}).pixels == without.pixels);
+  expect_gone_with_the_scene(renderer, &Renderer::furs, without);
 }
 
 TEST_F(RendererTest, AStandaloneRendererCanBeReadyToPresent) {
@@ -231,9 +229,7 @@ TEST_F(RendererTest, TimesTheParticleStepsAndLeavesThemOutOfFramesOnRequest) {
   const gpu::RgbaImage without = renderer.render_image({160, 120});
   for (const gpu::TimedSpan& span : renderer.last_frame_timing().passes)
     EXPECT_NE(span.name, Renderer::kSurfaceStepsSpan);
-  ParticleSettings settings;
-  settings.capacity = 4096;
-  settings.rate = 3000.0f;
+  const ParticleSettings settings = test::torus_particles();
   renderer.add_particles(1, settings);
   renderer.advance_particles(0.5f);
   const gpu::RgbaImage with = renderer.render_image({160, 120});
