@@ -10,6 +10,7 @@
 #include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
+#include "path_pictures.h"
 #include "versor/render/frame/offscreen_renderer.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
@@ -75,18 +76,13 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
         use_default_view(scene);
         OffscreenRenderer renderer(context(), {320, 240});
         GpuScene gpu(context(), scene);
-        const auto forward = renderer.render(gpu, scene, nullptr, TangentPath::quat);
-        const auto reference = renderer.render(gpu, scene, nullptr, TangentPath::tbn);
-        const auto deferred =
-            renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::deferred);
-        const auto tbn = image_metric::compare(reference, forward, test::kAgreement);
-        const auto def = image_metric::compare(forward, deferred, test::kAgreement);
+        const test::PathPictures drawn = test::draw_paths(renderer, gpu, scene);
         std::printf("%-14s animation %zu at %.1f s: quat vs tbn %s\n%42s deferred vs forward %s\n",
                     file.stem().string().c_str(), a, double(t),
-                    tbn.summary(test::kAgreement).c_str(), "",
-                    def.summary(test::kAgreement).c_str());
-        if (blends_close) EXPECT_TRUE(tbn.passed) << model << " " << a << " " << t;
-        EXPECT_TRUE(def.passed) << model << " " << a << " " << t;
+                    drawn.tangents.summary(test::kAgreement).c_str(), "",
+                    drawn.lighting.summary(test::kAgreement).c_str());
+        if (blends_close) EXPECT_TRUE(drawn.tangents.passed) << model << " " << a << " " << t;
+        EXPECT_TRUE(drawn.lighting.passed) << model << " " << a << " " << t;
       }
     }
   }

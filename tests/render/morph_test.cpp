@@ -16,12 +16,13 @@
 #include "coverage.h"
 #include "gpu_test.h"
 #include "image_metric.h"
+#include "path_pictures.h"
 #include "readback.h"
 #include "versor/geometry/compact_vertices.h"
 #include "versor/geometry/morphing.h"
 #include "versor/gpu/commands.h"
-#include "versor/render/passes/morph_pass.h"
 #include "versor/render/frame/offscreen_renderer.h"
+#include "versor/render/passes/morph_pass.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/framing.h"
 #include "versor/scene/gltf_import.h"
@@ -137,24 +138,20 @@ TEST_F(MorphTest, MorphedPicturesAgreeAcrossPipelinesAndDifferFromRest) {
     const auto rest = renderer.render(gpu, scene, nullptr, TangentPath::quat);
     for (int which : {1, 2}) {
       const std::string when = pose(scene, which)[0];
-      const auto quat = renderer.render(gpu, scene, nullptr, TangentPath::quat);
+      const test::PathPictures drawn = test::draw_paths(renderer, gpu, scene);
+      const gpu::RgbaImage& quat = drawn.quat;
       const auto from_float = renderer.render(float32, scene, nullptr, TangentPath::quat);
-      const auto tbn = renderer.render(gpu, scene, nullptr, TangentPath::tbn);
-      const auto deferred =
-          renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::deferred);
-      const auto frames = image_metric::compare(tbn, quat, test::kAgreement);
-      const auto paths = image_metric::compare(quat, deferred, test::kAgreement);
       const auto moved = image_metric::compare(rest, quat, test::kAgreement);
       const auto formats = image_metric::compare(from_float, quat, test::kAgreement);
       std::printf(
           "%-44s %-12s quat vs tbn %s\n%57s deferred vs forward %s\n%57s compact vs float %s\n"
           "%57s vs rest %s\n",
-          model, when.c_str(), frames.summary(test::kAgreement).c_str(), "",
-          paths.summary(test::kAgreement).c_str(), "", formats.summary(test::kAgreement).c_str(),
-          "", moved.summary(test::kAgreement).c_str());
+          model, when.c_str(), drawn.tangents.summary(test::kAgreement).c_str(), "",
+          drawn.lighting.summary(test::kAgreement).c_str(), "",
+          formats.summary(test::kAgreement).c_str(), "", moved.summary(test::kAgreement).c_str());
       EXPECT_GT(test::covered_fraction(quat), test::kMinimumCoverage) << model;
-      EXPECT_TRUE(frames.passed) << model << " " << when;
-      EXPECT_TRUE(paths.passed) << model << " " << when;
+      EXPECT_TRUE(drawn.tangents.passed) << model << " " << when;
+      EXPECT_TRUE(drawn.lighting.passed) << model << " " << when;
       EXPECT_TRUE(formats.passed) << model << " " << when << ": compact against float vertices";
       EXPECT_FALSE(moved.passed) << model << " " << when << ": the morph is not drawn";
     }

@@ -17,6 +17,7 @@
 #include "agreement.h"
 #include "gpu_test.h"
 #include "image_metric.h"
+#include "path_pictures.h"
 #include "versor/geometry/hemisphere.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/geometry/skinning.h"
@@ -271,10 +272,7 @@ TEST_F(ShadowTest, PipelinesAgreeOnTheShadowedDefaultScene) {
   const Scene scene = make_default_scene();
   OffscreenRenderer renderer(context(), kSize);
   GpuScene gpu(context(), scene, nullptr, shadowed());
-  const auto quat = renderer.render(gpu, scene);
-  const auto deferred =
-      renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::deferred);
-  const auto tbn = renderer.render(gpu, scene, nullptr, TangentPath::tbn);
+  const test::PathPictures drawn = test::draw_paths(renderer, gpu, scene);
   const auto tbn_deferred =
       renderer.render(gpu, scene, nullptr, TangentPath::tbn, LightingPath::deferred);
   EXPECT_EQ(gpu.shadows().plan().views.size(), 3u);  // the rig's three cascades
@@ -282,17 +280,16 @@ TEST_F(ShadowTest, PipelinesAgreeOnTheShadowedDefaultScene) {
   off.shadows = false;
   const auto unshadowed =
       renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::forward, {}, off);
-  const auto paths = image_metric::compare(quat, deferred, test::kAgreement);
-  const auto frames = image_metric::compare(quat, tbn, test::kAgreement);
-  const auto tbn_paths = image_metric::compare(tbn, tbn_deferred, test::kAgreement);
-  const auto shown = image_metric::compare(unshadowed, quat, test::kAgreement);
+  const auto tbn_paths = image_metric::compare(drawn.tbn, tbn_deferred, test::kAgreement);
+  const auto shown = image_metric::compare(unshadowed, drawn.quat, test::kAgreement);
   std::printf(
       "shadowed default scene: deferred vs forward %s\n quat vs tbn %s\n tbn deferred vs "
       "forward %s\n vs shadows off %s\n",
-      paths.summary(test::kAgreement).c_str(), frames.summary(test::kAgreement).c_str(),
-      tbn_paths.summary(test::kAgreement).c_str(), shown.summary(test::kAgreement).c_str());
-  EXPECT_TRUE(paths.passed);
-  EXPECT_TRUE(frames.passed);
+      drawn.lighting.summary(test::kAgreement).c_str(),
+      drawn.tangents.summary(test::kAgreement).c_str(), tbn_paths.summary(test::kAgreement).c_str(),
+      shown.summary(test::kAgreement).c_str());
+  EXPECT_TRUE(drawn.lighting.passed);
+  EXPECT_TRUE(drawn.tangents.passed);
   EXPECT_TRUE(tbn_paths.passed);
   EXPECT_FALSE(shown.passed) << "the shadows are not drawn";
 }
