@@ -13,20 +13,26 @@ gpu::RgbaImage flat(uint32_t w, uint32_t h, uint8_t value) {
   return image;
 }
 
+// compare(a, b) under the default tolerance, expected to pass or not (`passes`) with a largest
+// channel difference of `max_difference`; the comparison, for what else a test checks of it.
+Comparison expect_compared(const gpu::RgbaImage& a, const gpu::RgbaImage& b, bool passes,
+                           uint32_t max_difference) {
+  const Comparison c = compare(a, b, Tolerance{});
+  EXPECT_EQ(c.passed, passes);
+  EXPECT_EQ(c.max_difference, max_difference);
+  return c;
+}
+
 TEST(ImageMetric, IdenticalImagesPass) {
   const auto a = flat(100, 100, 128);
-  const Comparison c = compare(a, a, Tolerance{});
-  EXPECT_TRUE(c.passed);
-  EXPECT_EQ(c.max_difference, 0u);
+  const Comparison c = expect_compared(a, a, true, 0u);
   EXPECT_EQ(c.failing_pixels, 0u);
 }
 
 TEST(ImageMetric, SmallDifferencesEverywhereStayWithinTolerance) {
   const auto a = flat(100, 100, 128);
   const auto b = flat(100, 100, 133);  // 5/255 on every channel
-  const Comparison c = compare(a, b, Tolerance{});
-  EXPECT_TRUE(c.passed);
-  EXPECT_EQ(c.max_difference, 5u);
+  const Comparison c = expect_compared(a, b, true, 5u);
   EXPECT_DOUBLE_EQ(c.mean_difference, 5.0);
 }
 
@@ -36,10 +42,8 @@ TEST(ImageMetric, FailsOnceMoreThanTheAllowedShareOfPixelsIsOff) {
   for (uint32_t x = 0; x < 10; ++x) b.pixel(x, 0)[1] = 200;
   EXPECT_TRUE(compare(a, b, Tolerance{}).passed);
   b.pixel(10, 0)[2] = 0;  // the eleventh
-  const Comparison c = compare(a, b, Tolerance{});
-  EXPECT_FALSE(c.passed);
+  const Comparison c = expect_compared(a, b, false, 128u);
   EXPECT_EQ(c.failing_pixels, 11u);
-  EXPECT_EQ(c.max_difference, 128u);
 }
 
 TEST(ImageMetric, DifferentSizesFailAndTheDiffImageShowsIt) {
