@@ -15,7 +15,9 @@ PipelineLayout::PipelineLayout(Context& context, std::initializer_list<Descripto
 
 PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
                                uint32_t push_constant_size, VkShaderStageFlags push_constant_stages)
-    : device_(context.device()), bindings_(bindings) {
+    : bindings_(bindings),
+      push_constant_size_(push_constant_size),
+      push_constant_stages_(push_constant_stages) {
   std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
   for (const DescriptorBinding& b : bindings) {
     vk_bindings.push_back({b.binding, b.type, 1, b.stages, nullptr});
@@ -24,26 +26,22 @@ PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBin
   set_info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
   set_info.bindingCount = static_cast<uint32_t>(vk_bindings.size());
   set_info.pBindings = vk_bindings.data();
-  VK_CHECK(vkCreateDescriptorSetLayout(device_, &set_info, nullptr, &set_layout_),
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &set_info, nullptr, &set_layout),
            "creating a descriptor set layout");
+  set_layout_ = {context.device(), set_layout};
 
   const VkPushConstantRange range{push_constant_stages, 0, push_constant_size};
   VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   info.setLayoutCount = 1;
-  info.pSetLayouts = &set_layout_;
+  info.pSetLayouts = &set_layout;
   info.pushConstantRangeCount = push_constant_size > 0 ? 1 : 0;
   info.pPushConstantRanges = &range;
-  const VkResult result = vkCreatePipelineLayout(device_, &info, nullptr, &layout_);
-  if (result != VK_SUCCESS) {
-    vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
-    throw_vk_error(result, "vkCreatePipelineLayout", "creating a pipeline layout", __FILE__,
-                   __LINE__);
-  }
-}
-
-PipelineLayout::~PipelineLayout() {
-  vkDestroyPipelineLayout(device_, layout_, nullptr);
-  vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  // On failure the set layout is destroyed with its member.
+  VK_CHECK(vkCreatePipelineLayout(context.device(), &info, nullptr, &layout),
+           "creating a pipeline layout");
+  layout_ = {context.device(), layout};
 }
 
 VkDescriptorType PipelineLayout::descriptor_type(uint32_t binding) const {
@@ -51,6 +49,11 @@ VkDescriptorType PipelineLayout::descriptor_type(uint32_t binding) const {
     if (b.binding == binding) return b.type;
   assert(!"a descriptor pushed to a binding its layout does not have");
   return VK_DESCRIPTOR_TYPE_MAX_ENUM;
+}
+
+void PipelineLayout::push_constants(VkCommandBuffer cmd, const void* data, uint32_t size) const {
+  assert(size > 0 && size <= push_constant_size_ && "push constants the layout has no room for");
+  vkCmdPushConstants(cmd, layout_.get(), push_constant_stages_, 0, size, data);
 }
 
 namespace {
@@ -77,8 +80,7 @@ class Specialization {
 }  // namespace
 
 Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const ShaderModule& compute,
-                   const std::string& name, const std::vector<uint32_t>& constants)
-    : device_(context.device()) {
+                   const std::string& name, const std::vector<uint32_t>& constants) {
   const Specialization specialization(constants);
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -87,13 +89,15 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const ShaderM
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = specialization.info();
   info.layout = layout.handle();
-  VK_CHECK(
-      vkCreateComputePipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
-      "creating the compute pipeline " + name);
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateComputePipelines(context.device(), context.pipeline_cache(), 1, &info, nullptr,
+                                    &pipeline),
+           "creating the compute pipeline " + name);
+  pipeline_ = {context.device(), pipeline};
 }
 
-Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc)
-    : device_(context.device()) {
+Pipeline::Pipeline(Context& context, const PipelineLayout& layout,
+                   const GraphicsPipelineDesc& desc) {
   const Specialization specialization(desc.constants);
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
@@ -176,47 +180,39 @@ Pipeline::Pipeline(Context& context, const PipelineLayout& layout, const Graphic
   info.pColorBlendState = &blend;
   info.pDynamicState = &dynamic;
   info.layout = layout.handle();
-  VK_CHECK(
-      vkCreateGraphicsPipelines(device_, context.pipeline_cache(), 1, &info, nullptr, &pipeline_),
-      "creating the graphics pipeline " + desc.name);
-}
-
-Pipeline::~Pipeline() {
-  vkDestroyPipeline(device_, pipeline_, nullptr);
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateGraphicsPipelines(context.device(), context.pipeline_cache(), 1, &info, nullptr,
+                                     &pipeline),
+           "creating the graphics pipeline " + desc.name);
+  pipeline_ = {context.device(), pipeline};
 }
 
 DescriptorPush& DescriptorPush::buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
                                        VkDeviceSize range) {
   buffers_.push_back({buffer, offset, range});
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_MAX_ENUM;  // the layout's, at push()
-  writes_.push_back(write);
-  info_index_.push_back(int(buffers_.size() - 1));
-  return *this;
+  // The layout's storage or uniform type, at push().
+  return add_write(binding, VK_DESCRIPTOR_TYPE_MAX_ENUM, int(buffers_.size() - 1));
 }
 
 DescriptorPush& DescriptorPush::image(uint32_t binding, VkImageView view, VkSampler sampler,
                                       VkImageLayout layout) {
   images_.push_back({sampler, view, layout});
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  writes_.push_back(write);
-  info_index_.push_back(-1 - int(images_.size() - 1));
-  return *this;
+  return add_write(binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                   -1 - int(images_.size() - 1));
 }
 
 DescriptorPush& DescriptorPush::storage_image(uint32_t binding, VkImageView view) {
   images_.push_back({VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL});
+  return add_write(binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, -1 - int(images_.size() - 1));
+}
+
+DescriptorPush& DescriptorPush::add_write(uint32_t binding, VkDescriptorType type, int info_index) {
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   write.dstBinding = binding;
   write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  write.descriptorType = type;
   writes_.push_back(write);
-  info_index_.push_back(-1 - int(images_.size() - 1));
+  info_index_.push_back(info_index);
   return *this;
 }
 

@@ -51,7 +51,7 @@ fs::path find_shader(const std::string& name) {
               "\n(set VERSOR_SHADER_DIR to the directory holding the compiled shaders)");
 }
 
-ShaderModule::ShaderModule(Context& context, const std::string& name) : device_(context.device()) {
+ShaderModule::ShaderModule(Context& context, const std::string& name) {
   const fs::path file = find_shader(name);
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw Error("cannot open shader " + file.string());
@@ -67,12 +67,10 @@ ShaderModule::ShaderModule(Context& context, const std::string& name) : device_(
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   info.codeSize = size;
   info.pCode = code.data();
-  VK_CHECK(vkCreateShaderModule(device_, &info, nullptr, &module_),
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(context.device(), &info, nullptr, &module),
            "loading shader " + file.string());
-}
-
-ShaderModule::~ShaderModule() {
-  if (module_) vkDestroyShaderModule(device_, module_, nullptr);
+  module_ = {context.device(), module};
 }
 
 }  // namespace versor::gpu

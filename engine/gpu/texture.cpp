@@ -102,7 +102,7 @@ Image upload_texture(Context& context, const TextureUpload& upload) {
   return image;
 }
 
-Sampler::Sampler(Context& context, const SamplerDesc& desc) : device_(context.device()) {
+Sampler::Sampler(Context& context, const SamplerDesc& desc) {
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = desc.mag;
   info.minFilter = desc.min;
@@ -113,14 +113,10 @@ Sampler::Sampler(Context& context, const SamplerDesc& desc) : device_(context.de
   info.maxLod = desc.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
   info.compareEnable = desc.compare != VK_COMPARE_OP_NEVER;
   info.compareOp = desc.compare;
-  VK_CHECK(vkCreateSampler(device_, &info, nullptr, &sampler_), "creating a texture sampler");
+  VkSampler sampler = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler),
+           "creating a texture sampler");
+  sampler_ = {context.device(), sampler};
 }
-
-Sampler::~Sampler() {
-  if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
-}
-
-Sampler::Sampler(Sampler&& other) noexcept
-    : device_(other.device_), sampler_(std::exchange(other.sampler_, VK_NULL_HANDLE)) {}
 
 }  // namespace versor::gpu

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "versor/gpu/unique_handle.h"
+
 namespace versor::gpu {
 
 class Context;
@@ -19,6 +21,7 @@ struct DescriptorBinding {
   VkShaderStageFlags stages;
 };
 
+// Move-only.
 class PipelineLayout {
  public:
   // Set 0 is a push-descriptor set with `bindings`; one push-constant range of
@@ -27,19 +30,22 @@ class PipelineLayout {
                  uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
   PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
                  uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
-  ~PipelineLayout();
-  PipelineLayout(const PipelineLayout&) = delete;
-  PipelineLayout& operator=(const PipelineLayout&) = delete;
 
-  VkPipelineLayout handle() const { return layout_; }
+  VkPipelineLayout handle() const { return layout_.get(); }
   // The descriptor type of `binding`, which the layout must have.
   VkDescriptorType descriptor_type(uint32_t binding) const;
 
+  // Records `size` bytes of push constants from offset 0, for the stages the range was made
+  // visible to. Precondition: 0 < size <= the layout's push_constant_size.
+  void push_constants(VkCommandBuffer cmd, const void* data, uint32_t size) const;
+
  private:
-  VkDevice device_;
   std::vector<DescriptorBinding> bindings_;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  uint32_t push_constant_size_;
+  VkShaderStageFlags push_constant_stages_;
+  // Declared in this order so that the pipeline layout goes before the set layout it uses.
+  UniqueHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout> set_layout_;
+  UniqueHandle<VkPipelineLayout, vkDestroyPipelineLayout> layout_;
 };
 
 struct GraphicsPipelineDesc {
@@ -62,20 +68,17 @@ struct GraphicsPipelineDesc {
   std::string name;
 };
 
+// Move-only.
 class Pipeline {
  public:
   Pipeline(Context& context, const PipelineLayout& layout, const ShaderModule& compute,
            const std::string& name, const std::vector<uint32_t>& constants = {});
   Pipeline(Context& context, const PipelineLayout& layout, const GraphicsPipelineDesc& desc);
-  ~Pipeline();
-  Pipeline(const Pipeline&) = delete;
-  Pipeline& operator=(const Pipeline&) = delete;
 
-  VkPipeline handle() const { return pipeline_; }
+  VkPipeline handle() const { return pipeline_.get(); }
 
  private:
-  VkDevice device_;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  UniqueHandle<VkPipeline, vkDestroyPipeline> pipeline_;
 };
 
 // Collects descriptor writes and pushes them with vkCmdPushDescriptorSetKHR. Every write's binding
@@ -94,6 +97,9 @@ class DescriptorPush {
             const PipelineLayout& layout);
 
  private:
+  // One descriptor's write, its info at `info_index` (as info_index_ holds them).
+  DescriptorPush& add_write(uint32_t binding, VkDescriptorType type, int info_index);
+
   std::vector<VkDescriptorBufferInfo> buffers_;
   std::vector<VkDescriptorImageInfo> images_;
   std::vector<VkWriteDescriptorSet> writes_;

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "versor/gpu/unique_handle.h"
+
 namespace versor::gpu {
 
 class Context;
@@ -39,20 +41,17 @@ inline const bool versor_package_shader_dir_added =
 // directories searched when it is in none of them.
 std::filesystem::path find_shader(const std::string& name);
 
+// Move-only.
 class ShaderModule {
  public:
   // Loads name.spv (see find_shader). Throws versor::Error naming the file when it is missing,
   // unreadable or not SPIR-V, or when the device rejects it.
   ShaderModule(Context& context, const std::string& name);
-  ~ShaderModule();
-  ShaderModule(const ShaderModule&) = delete;
-  ShaderModule& operator=(const ShaderModule&) = delete;
 
-  VkShaderModule handle() const { return module_; }
+  VkShaderModule handle() const { return module_.get(); }
 
  private:
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkShaderModule module_ = VK_NULL_HANDLE;
+  UniqueHandle<VkShaderModule, vkDestroyShaderModule> module_;
 };
 
 }  // namespace versor::gpu

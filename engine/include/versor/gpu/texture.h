@@ -8,6 +8,7 @@
 #include <string>
 
 #include "versor/gpu/image.h"
+#include "versor/gpu/unique_handle.h"
 
 namespace versor::gpu {
 
@@ -44,20 +45,15 @@ struct SamplerDesc {
 // Nearest filtering, no mipmaps, clamped: for reading render targets texel by texel (texelFetch).
 SamplerDesc texel_sampler_desc();
 
+// Move-only.
 class Sampler {
  public:
   Sampler(Context& context, const SamplerDesc& desc);
-  ~Sampler();
-  Sampler(Sampler&& other) noexcept;
-  Sampler(const Sampler&) = delete;
-  Sampler& operator=(const Sampler&) = delete;
-  Sampler& operator=(Sampler&&) = delete;
 
-  VkSampler handle() const { return sampler_; }
+  VkSampler handle() const { return sampler_.get(); }
 
  private:
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkSampler sampler_ = VK_NULL_HANDLE;
+  UniqueHandle<VkSampler, vkDestroySampler> sampler_;
 };
 
 }  // namespace versor::gpu
