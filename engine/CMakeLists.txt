@@ -76,6 +76,7 @@ set(VERSOR_GPU_SOURCES
     gpu/image_file.cpp
     gpu/lazy_pipeline.cpp
     gpu/pipeline.cpp
+    gpu/program.cpp
     gpu/pipeline_cache.cpp
     gpu/readback.cpp
     gpu/texture.cpp

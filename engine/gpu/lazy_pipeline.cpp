@@ -15,6 +15,14 @@ LazyPipeline::LazyPipeline(Context& context, const PipelineLayout& layout,
       name_(std::move(name)),
       constants_(std::move(constants)) {}
 
+LazyPipeline::LazyPipeline(const Program& program, GraphicsPipelineDesc desc)
+    : LazyPipeline(program.context(), program.layout(), std::move(desc)) {}
+
+LazyPipeline::LazyPipeline(const Program& program, std::string_view compute, std::string name,
+                           std::vector<uint32_t> constants)
+    : LazyPipeline(program.context(), program.layout(), program.shader(compute), std::move(name),
+                   std::move(constants)) {}
+
 VkPipeline LazyPipeline::handle() const {
   if (!pipeline_) {
     if (graphics_)

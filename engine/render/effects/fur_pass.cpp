@@ -10,8 +10,6 @@ namespace versor::render {
 
 namespace {
 
-constexpr VkShaderStageFlags kStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-
 gpu::GraphicsPipelineDesc fur_shadow_desc(const gpu::ShaderModule& vertex) {
   gpu::GraphicsPipelineDesc d;
   d.vertex = &vertex;
@@ -27,14 +25,12 @@ gpu::GraphicsPipelineDesc fur_shadow_desc(const gpu::ShaderModule& vertex) {
 }  // namespace
 
 FurPass::FurPass(gpu::Context& context, VkFormat color_format)
-    : context_(context),
-      vertex_(context, "fur.vert"),
-      fragment_(context, "fur.frag"),
-      shadow_vertex_(context, "fur_shadow.vert"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_FUR_DRAW_BINDINGS), sizeof(shader::GpuFurDraw),
-              kStages),
-      pipeline_(context, layout_, overlay_pipeline_desc(vertex_, fragment_, color_format, "fur")),
-      shadow_(context, layout_, fur_shadow_desc(shadow_vertex_)) {}
+    : program_(gpu::Program::graphics(context, VERSOR_GPU_BINDINGS(VERSOR_FUR_DRAW_BINDINGS),
+                                      sizeof(shader::GpuFurDraw),
+                                      {"fur.vert", "fur.frag", "fur_shadow.vert"})),
+      pipeline_(program_,
+                overlay_pipeline_desc(program_, "fur.vert", "fur.frag", color_format, "fur")),
+      shadow_(program_, fur_shadow_desc(program_.shader("fur_shadow.vert"))) {}
 
 void FurPass::push(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,
                    const FurLook& look, uint32_t view, bool shadow_pass) const {
@@ -43,25 +39,25 @@ void FurPass::push(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur&
       .buffer(VERSOR_FUR_DRAW_BINDING_VIEW, scene.view().handle());
   // While the shadow pass renders the atlas, a stand-in sits at its binding.
   push_shadows(push, scene.shadows(), shadow_pass);
-  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+  program_.push(cmd, push);
   const FurSettings& s = fur.settings();
   const shader::GpuFurDraw constants{
       vec4(look.root_color, look.width), vec4(look.tip_color, look.shininess),
       glm::uvec4(s.strands, s.segments, view, 0u), vec4(look.specular, look.tip_width, 0.0f, 0.0f)};
-  vkCmdPushConstants(cmd, layout_.handle(), kStages, 0, sizeof(constants), &constants);
+  program_.push_constants(cmd, constants);
 }
 
 void FurPass::record(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,
                      const FurLook& look, VkExtent2D extent) const {
   set_viewport(cmd, extent);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  program_.bind(cmd, pipeline_.handle());
   push(cmd, scene, fur, look, 0, false);
   vkCmdDraw(cmd, 6 * fur.settings().segments, fur.settings().strands, 0, 0);
 }
 
 void FurPass::record_shadow(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur,
                             const FurLook& look, uint32_t view) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shadow_.handle());
+  program_.bind(cmd, shadow_.handle());
   push(cmd, scene, fur, look, view, true);
   vkCmdDraw(cmd, 6 * fur.settings().segments, fur.settings().strands, 0, 0);
 }

@@ -11,12 +11,9 @@ namespace versor::render {
 
 namespace {
 
-constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
-
-gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
-                               VkFormat color_format) {
-  gpu::GraphicsPipelineDesc d =
-      overlay_pipeline_desc(vertex, fragment, color_format, "surface frames");
+gpu::GraphicsPipelineDesc desc(const gpu::Program& program, VkFormat color_format) {
+  gpu::GraphicsPipelineDesc d = overlay_pipeline_desc(
+      program, "surface_frames.vert", "surface_frames.frag", color_format, "surface frames");
   d.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
   return d;
 }
@@ -24,12 +21,11 @@ gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::Shade
 }  // namespace
 
 SurfaceFramesPass::SurfaceFramesPass(gpu::Context& context, VkFormat color_format)
-    : context_(context),
-      vertex_(context, "surface_frames.vert"),
-      fragment_(context, "surface_frames.frag"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_SURFACE_FRAMES_BINDINGS),
-              sizeof(shader::GpuSurfaceFramesConstants), kVertex),
-      pipeline_(context, layout_, desc(vertex_, fragment_, color_format)),
+    : program_(gpu::Program::graphics(context, VERSOR_GPU_BINDINGS(VERSOR_SURFACE_FRAMES_BINDINGS),
+                                      sizeof(shader::GpuSurfaceFramesConstants),
+                                      {"surface_frames.vert", "surface_frames.frag"},
+                                      VK_SHADER_STAGE_VERTEX_BIT)),
+      pipeline_(program_, desc(program_, color_format)),
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
 
 void SurfaceFramesPass::record(VkCommandBuffer cmd, const GpuScene& scene,
@@ -39,16 +35,16 @@ void SurfaceFramesPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   const uint32_t columns = baked.extent.width / texel_step, rows = baked.extent.height / texel_step;
   if (columns == 0 || rows == 0) return;
   set_viewport(cmd, extent);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  program_.bind(cmd, pipeline_.handle());
   gpu::DescriptorPush push;
   push.image(VERSOR_SURFACE_FRAMES_BINDING_POSITION, baked.position.view(), texel_sampler_.handle())
       .image(VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, baked.orientation.view(),
              texel_sampler_.handle())
       .buffer(VERSOR_SURFACE_FRAMES_BINDING_VIEW, scene.view().handle());
-  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+  program_.push(cmd, push);
   const shader::GpuSurfaceFramesConstants constants{glm::uvec4(texel_step, columns, rows, 0),
                                                     vec4(length, 0.0f, 0.0f, 0.0f)};
-  vkCmdPushConstants(cmd, layout_.handle(), kVertex, 0, sizeof(constants), &constants);
+  program_.push_constants(cmd, constants);
   vkCmdDraw(cmd, 6, columns * rows, 0, 0);
 }
 

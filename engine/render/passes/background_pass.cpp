@@ -9,12 +9,11 @@ namespace versor::render {
 
 namespace {
 
-gpu::GraphicsPipelineDesc background_desc(const gpu::ShaderModule& vertex,
-                                          const gpu::ShaderModule& fragment, VkFormat color_format,
+gpu::GraphicsPipelineDesc background_desc(const gpu::Program& program, VkFormat color_format,
                                           VkFormat depth_format) {
   gpu::GraphicsPipelineDesc desc;
-  desc.vertex = &vertex;
-  desc.fragment = &fragment;
+  desc.vertex = &program.shader("background.vert");
+  desc.fragment = &program.shader("background.frag");
   desc.color_formats = {color_format};
   desc.depth_format = depth_format;
   desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // at depth 0: only where nothing is
@@ -27,20 +26,18 @@ gpu::GraphicsPipelineDesc background_desc(const gpu::ShaderModule& vertex,
 }  // namespace
 
 BackgroundPass::BackgroundPass(gpu::Context& context, VkFormat color_format, VkFormat depth_format)
-    : context_(context),
-      vertex_(context, "background.vert"),
-      fragment_(context, "background.frag"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_BACKGROUND_BINDINGS), 0, 0),
-      pipeline_(context, layout_, background_desc(vertex_, fragment_, color_format, depth_format)) {
+    : program_(gpu::Program::graphics(context, VERSOR_GPU_BINDINGS(VERSOR_BACKGROUND_BINDINGS), 0,
+                                      {"background.vert", "background.frag"})),
+      pipeline_(context, program_.layout(), background_desc(program_, color_format, depth_format)) {
 }
 
 void BackgroundPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const {
   set_viewport(cmd, extent);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  program_.bind(cmd, pipeline_.handle());
   gpu::DescriptorPush push;
   push.buffer(VERSOR_DRAW_BINDING_VIEW, scene.view().handle());
   push_environment(push, scene.environment());
-  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
+  program_.push(cmd, push);
   vkCmdDraw(cmd, 6, 1, 0, 0);
 }
 

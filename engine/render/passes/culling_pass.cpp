@@ -7,18 +7,10 @@
 
 namespace versor::render {
 
-namespace {
-
-constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-
-}  // namespace
-
 CullingPass::CullingPass(gpu::Context& context)
-    : context_(context),
-      shader_(context, "cull.comp"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_CULL_BINDINGS), sizeof(shader::GpuCullView),
-              kCompute),
-      pipeline_(context, layout_, shader_, "culling"),
+    : program_(gpu::Program::compute(context, VERSOR_GPU_BINDINGS(VERSOR_CULL_BINDINGS),
+                                     sizeof(shader::GpuCullView), {"cull.comp"})),
+      pipeline_(program_, "cull.comp", "culling"),
       stand_in_(context, {1, 1}) {
   gpu::submit_and_wait(context, "preparing the culling pass", [&](VkCommandBuffer cmd) {
     gpu::transition_image(
@@ -63,7 +55,7 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
                           VK_ACCESS_2_SHADER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
+  program_.bind(cmd, pipeline_.handle());
   gpu::DescriptorPush push;
   push.buffer(VERSOR_CULL_BINDING_NODES, scene.nodes().handle())
       .buffer(VERSOR_CULL_BINDING_CANDIDATES, b.candidate_buffer().handle())
@@ -74,7 +66,7 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
       .buffer(VERSOR_CULL_BINDING_CAMERA, scene.view().handle())
       .image(VERSOR_CULL_BINDING_PYRAMID, (pyramid ? *pyramid : stand_in_).image().view(),
              stand_in_.sampler(), VK_IMAGE_LAYOUT_GENERAL);
-  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+  program_.push(cmd, push);
   const DepthPyramid& p = pyramid ? *pyramid : stand_in_;
   const shader::GpuCullView constants{
       to_gpu(view_to_world), projection,
@@ -86,7 +78,7 @@ void CullingPass::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t vi
                      : mode),
       vec4(projection.y * 0.5f * float(target_height), scene.view_options().lod_error_pixels, 0.0f,
            0.0f)};
-  vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
+  program_.push_constants(cmd, constants);
   vkCmdDispatch(cmd, (b.candidates() + VERSOR_CULL_GROUP - 1) / VERSOR_CULL_GROUP, 1, 1);
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,

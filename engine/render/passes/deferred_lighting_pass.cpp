@@ -9,17 +9,13 @@
 
 namespace versor::render {
 
-namespace {}  // namespace
-
 DeferredLightingPass::DeferredLightingPass(gpu::Context& context)
-    : context_(context),
-      cull_shader_(context, "deferred_tiles.comp"),
-      quat_shader_(context, "deferred_lighting.comp"),
-      tbn_shader_(context, "deferred_lighting_tbn.comp"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_DEFERRED_BINDINGS), 0, 0),
-      cull_(context, layout_, cull_shader_, "deferred tile culling"),
-      quat_(context, layout_, quat_shader_, "deferred lighting"),
-      tbn_(context, layout_, tbn_shader_, "deferred lighting reference"),
+    : program_(gpu::Program::compute(
+          context, VERSOR_GPU_BINDINGS(VERSOR_DEFERRED_BINDINGS), 0,
+          {"deferred_tiles.comp", "deferred_lighting.comp", "deferred_lighting_tbn.comp"})),
+      cull_(program_, "deferred_tiles.comp", "deferred tile culling"),
+      quat_(program_, "deferred_lighting.comp", "deferred lighting"),
+      tbn_(program_, "deferred_lighting_tbn.comp", "deferred lighting reference"),
       texel_sampler_(context, gpu::texel_sampler_desc()) {}
 
 void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
@@ -48,15 +44,14 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
   // The previous frame's lighting read the lists this culling overwrites.
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.handle());
-  push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+  program_.bind(cmd, cull_.handle());
+  program_.push(cmd, push);
   const VkExtent2D tiles = gbuffer.tile_count();
   vkCmdDispatch(cmd, groups(tiles.width), groups(tiles.height), 1);
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                    (tangents == TangentPath::quat ? quat_ : tbn_).handle(scene));
+  program_.bind(cmd, (tangents == TangentPath::quat ? quat_ : tbn_).handle(scene));
   const VkExtent2D extent = gbuffer.extent();
   vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
 }

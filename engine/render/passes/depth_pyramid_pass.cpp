@@ -8,17 +8,14 @@ namespace versor::render {
 
 namespace {
 
-constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkPipelineStageFlags2 kComputeStage = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
 }  // namespace
 
 DepthPyramidPass::DepthPyramidPass(gpu::Context& context)
-    : context_(context),
-      shader_(context, "depth_pyramid.comp"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_PYRAMID_BINDINGS),
-              sizeof(shader::GpuPyramidLevel), kCompute),
-      pipeline_(context, layout_, shader_, "depth pyramid") {}
+    : program_(gpu::Program::compute(context, VERSOR_GPU_BINDINGS(VERSOR_PYRAMID_BINDINGS),
+                                     sizeof(shader::GpuPyramidLevel), {"depth_pyramid.comp"})),
+      pipeline_(program_, "depth_pyramid.comp", "depth pyramid") {}
 
 void DepthPyramidPass::record(VkCommandBuffer cmd, VkImageView depth,
                               const DepthPyramid& pyramid) const {
@@ -27,7 +24,7 @@ void DepthPyramidPass::record(VkCommandBuffer cmd, VkImageView depth,
       cmd, {pyramid.image().handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
             VK_IMAGE_LAYOUT_GENERAL, kComputeStage, VK_ACCESS_2_NONE, kComputeStage,
             VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
+  program_.bind(cmd, pipeline_.handle());
   VkExtent2D below = pyramid.extent();
   for (uint32_t level = 0; level < pyramid.levels(); ++level) {
     const VkExtent2D size = pyramid.level_extent(level);
@@ -38,10 +35,10 @@ void DepthPyramidPass::record(VkCommandBuffer cmd, VkImageView depth,
       push.image(VERSOR_PYRAMID_BINDING_SOURCE, pyramid.image().level_view(level - 1),
                  pyramid.sampler(), VK_IMAGE_LAYOUT_GENERAL);
     push.storage_image(VERSOR_PYRAMID_BINDING_LEVEL, pyramid.image().level_view(level));
-    push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+    program_.push(cmd, push);
     const shader::GpuPyramidLevel constants{
         glm::uvec4(below.width, below.height, size.width, size.height)};
-    vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
+    program_.push_constants(cmd, constants);
     vkCmdDispatch(cmd, (size.width + VERSOR_PYRAMID_GROUP - 1) / VERSOR_PYRAMID_GROUP,
                   (size.height + VERSOR_PYRAMID_GROUP - 1) / VERSOR_PYRAMID_GROUP, 1);
     // The next level (and the culling pass) reads what this one wrote.

@@ -80,6 +80,16 @@ gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
                              sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
+gpu::Program quat_draw_program(gpu::Context& context, std::initializer_list<std::string> shaders) {
+  return gpu::Program(context, VK_PIPELINE_BIND_POINT_GRAPHICS, make_quat_draw_layout(context),
+                      shaders);
+}
+
+gpu::Program tbn_draw_program(gpu::Context& context, std::initializer_list<std::string> shaders) {
+  return gpu::Program(context, VK_PIPELINE_BIND_POINT_GRAPHICS, make_tbn_draw_layout(context),
+                      shaders);
+}
+
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                           const GpuMaterialTextures& textures, bool shadow_pass) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
@@ -161,12 +171,12 @@ gpu::GraphicsPipelineDesc mesh_pipeline_desc(const gpu::ShaderModule& vertex,
   return desc;
 }
 
-gpu::GraphicsPipelineDesc overlay_pipeline_desc(const gpu::ShaderModule& vertex,
-                                                const gpu::ShaderModule& fragment,
+gpu::GraphicsPipelineDesc overlay_pipeline_desc(const gpu::Program& program,
+                                                std::string_view vertex, std::string_view fragment,
                                                 VkFormat color_format, const std::string& name) {
   gpu::GraphicsPipelineDesc d;
-  d.vertex = &vertex;
-  d.fragment = &fragment;
+  d.vertex = &program.shader(vertex);
+  d.fragment = &program.shader(fragment);
   d.color_formats = {color_format};
   d.depth_format = ForwardPass::kDepthFormat;
   d.cull_mode = VK_CULL_MODE_NONE;

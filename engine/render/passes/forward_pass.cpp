@@ -6,25 +6,25 @@
 
 namespace versor::render {
 
+namespace {
+
+gpu::GraphicsPipelineDesc desc(const gpu::Program& program, bool one_light, VkFormat color_format,
+                               bool double_sided) {
+  return mesh_pipeline_desc(program.shader(one_light ? "forward.vert" : "surface_frame.vert"),
+                            program.shader(one_light ? "forward.frag" : "forward_many.frag"),
+                            {color_format}, ForwardPass::kDepthFormat, double_sided,
+                            one_light ? "forward, one light" : "forward, many lights");
+}
+
+}  // namespace
+
 ForwardPass::ForwardPass(gpu::Context& context, VkFormat color_format)
-    : context_(context),
-      vertex_1light_(context, "forward.vert"),
-      fragment_1light_(context, "forward.frag"),
-      vertex_many_(context, "surface_frame.vert"),
-      fragment_many_(context, "forward_many.frag"),
-      layout_(make_quat_draw_layout(context)),
-      culled_1light_(context, layout_,
-                     mesh_pipeline_desc(vertex_1light_, fragment_1light_, {color_format},
-                                        kDepthFormat, false, "forward, one light")),
-      double_sided_1light_(context, layout_,
-                           mesh_pipeline_desc(vertex_1light_, fragment_1light_, {color_format},
-                                              kDepthFormat, true, "forward, one light")),
-      culled_many_(context, layout_,
-                   mesh_pipeline_desc(vertex_many_, fragment_many_, {color_format}, kDepthFormat,
-                                      false, "forward, many lights")),
-      double_sided_many_(context, layout_,
-                         mesh_pipeline_desc(vertex_many_, fragment_many_, {color_format},
-                                            kDepthFormat, true, "forward, many lights")) {}
+    : program_(quat_draw_program(
+          context, {"forward.vert", "forward.frag", "surface_frame.vert", "forward_many.frag"})),
+      culled_1light_(program_, desc(program_, true, color_format, false)),
+      double_sided_1light_(program_, desc(program_, true, color_format, true)),
+      culled_many_(program_, desc(program_, false, color_format, false)),
+      double_sided_many_(program_, desc(program_, false, color_format, true)) {}
 
 void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
                          uint32_t view) const {
@@ -32,8 +32,7 @@ void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
   const bool one = lights <= 1;
   const ShadowedPipeline& culled = one ? culled_1light_ : culled_many_;
   const ShadowedPipeline& double_sided = one ? double_sided_1light_ : double_sided_many_;
-  record_draws(context_, cmd, scene, extent, view, layout_, culled.handle(scene),
-               double_sided.handle(scene),
+  record_draws(cmd, program_, scene, extent, view, culled.handle(scene), double_sided.handle(scene),
                [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                  return quat_draw_descriptors(scene, draw, textures);
                });

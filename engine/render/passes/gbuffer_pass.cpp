@@ -9,42 +9,35 @@ namespace versor::render {
 
 namespace {
 
-gpu::GraphicsPipelineDesc desc(const gpu::ShaderModule& vertex, const gpu::ShaderModule& fragment,
-                               TangentPath tangents, bool double_sided) {
-  return mesh_pipeline_desc(vertex, fragment, GBuffer::target_formats(tangents),
-                            ForwardPass::kDepthFormat, double_sided,
-                            tangents == TangentPath::quat ? "G-buffer" : "G-buffer reference");
+gpu::GraphicsPipelineDesc desc(const gpu::Program& program, TangentPath tangents,
+                               bool double_sided) {
+  const bool quat = tangents == TangentPath::quat;
+  return mesh_pipeline_desc(program.shader(quat ? "surface_frame.vert" : "forward_tbn.vert"),
+                            program.shader(quat ? "gbuffer.frag" : "gbuffer_tbn.frag"),
+                            GBuffer::target_formats(tangents), ForwardPass::kDepthFormat,
+                            double_sided, quat ? "G-buffer" : "G-buffer reference");
 }
 
 }  // namespace
 
 GBufferPass::GBufferPass(gpu::Context& context)
-    : context_(context),
-      quat_vertex_(context, "surface_frame.vert"),
-      quat_fragment_(context, "gbuffer.frag"),
-      tbn_vertex_(context, "forward_tbn.vert"),
-      tbn_fragment_(context, "gbuffer_tbn.frag"),
-      quat_layout_(make_quat_draw_layout(context)),
-      tbn_layout_(make_tbn_draw_layout(context)),
-      quat_culled_(context, quat_layout_,
-                   desc(quat_vertex_, quat_fragment_, TangentPath::quat, false)),
-      quat_double_sided_(context, quat_layout_,
-                         desc(quat_vertex_, quat_fragment_, TangentPath::quat, true)),
-      tbn_culled_(context, tbn_layout_, desc(tbn_vertex_, tbn_fragment_, TangentPath::tbn, false)),
-      tbn_double_sided_(context, tbn_layout_,
-                        desc(tbn_vertex_, tbn_fragment_, TangentPath::tbn, true)) {}
+    : quat_(quat_draw_program(context, {"surface_frame.vert", "gbuffer.frag"})),
+      tbn_(tbn_draw_program(context, {"forward_tbn.vert", "gbuffer_tbn.frag"})),
+      quat_culled_(quat_, desc(quat_, TangentPath::quat, false)),
+      quat_double_sided_(quat_, desc(quat_, TangentPath::quat, true)),
+      tbn_culled_(tbn_, desc(tbn_, TangentPath::tbn, false)),
+      tbn_double_sided_(tbn_, desc(tbn_, TangentPath::tbn, true)) {}
 
 void GBufferPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
                          TangentPath tangents, uint32_t view) const {
   if (tangents == TangentPath::quat) {
-    record_draws(context_, cmd, scene, extent, view, quat_layout_, quat_culled_.handle(),
+    record_draws(cmd, quat_, scene, extent, view, quat_culled_.handle(),
                  quat_double_sided_.handle(),
                  [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                    return quat_draw_descriptors(scene, draw, textures);
                  });
   } else {
-    record_draws(context_, cmd, scene, extent, view, tbn_layout_, tbn_culled_.handle(),
-                 tbn_double_sided_.handle(),
+    record_draws(cmd, tbn_, scene, extent, view, tbn_culled_.handle(), tbn_double_sided_.handle(),
                  [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
                    return tbn_draw_descriptors(scene, draw, textures);
                  });

@@ -7,27 +7,17 @@
 
 namespace versor::render {
 
-namespace {
-
-constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkPipelineStageFlags2 kReaders =
-    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-
-}  // namespace
-
 MorphPass::MorphPass(gpu::Context& context)
-    : context_(context),
-      shader_(context, "morph.comp"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_MORPH_BINDINGS),
-              sizeof(shader::GpuMorphConstants), kCompute),
-      pipeline_(context, layout_, shader_, "morph targets") {}
+    : program_(gpu::Program::compute(context, VERSOR_GPU_BINDINGS(VERSOR_MORPH_BINDINGS),
+                                     sizeof(shader::GpuMorphConstants), {"morph.comp"})),
+      pipeline_(program_, "morph.comp", "morph targets") {}
 
 void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
   if (scene.morphed().empty()) return;
   // The previous frame's draws and skinning read the buffers this pass overwrites.
-  gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_NONE);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.handle());
+  gpu::memory_barrier(cmd, kInstanceVertexReaders, VK_ACCESS_2_NONE,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE);
+  program_.bind(cmd, pipeline_.handle());
   for (size_t k = 0; k < scene.morphed().size(); ++k) {
     const GpuMorphedInstance& m = scene.morphed()[k];
     const GpuMesh& mesh = scene.meshes()[m.mesh];
@@ -57,17 +47,17 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
         .buffer(VERSOR_MORPH_BINDING_OUT_TANGENTS, or_output(m.tangents))
         .buffer(VERSOR_MORPH_BINDING_COMPACT, either(mesh.compact))
         .buffer(VERSOR_MORPH_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle());
-    push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+    program_.push(cmd, push);
     const uint32_t inputs =
         (compact ? VERSOR_MORPH_COMPACT_BASE : 0u) | (reference ? VERSOR_MORPH_REFERENCE : 0u);
     const shader::GpuMorphConstants constants{mesh.vertex_count, mesh.target_count, inputs, 0};
-    vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
+    program_.push_constants(cmd, constants);
     vkCmdDispatch(
         cmd, (mesh.vertex_count + VERSOR_MORPH_WORKGROUP_SIZE - 1) / VERSOR_MORPH_WORKGROUP_SIZE, 1,
         1);
   }
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kInstanceVertexReaders,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 

@@ -13,11 +13,13 @@ constexpr VkPipelineStageFlags2 kDepthStages =
 constexpr VkPipelineStageFlags2 kReaders =
     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
-gpu::GraphicsPipelineDesc shadow_desc(const gpu::ShaderModule& vertex,
-                                      const gpu::ShaderModule* fragment, const char* name) {
+// `masked`: with shadow.frag, which tests the material's alpha.
+gpu::GraphicsPipelineDesc shadow_desc(const gpu::Program& program, const char* vertex, bool masked,
+                                      const char* name) {
+  const gpu::ShaderModule& vertex_shader = program.shader(vertex);
   gpu::GraphicsPipelineDesc desc =
-      mesh_pipeline_desc(vertex, vertex, {}, ShadowMaps::kFormat, true, name);
-  desc.fragment = fragment;
+      mesh_pipeline_desc(vertex_shader, vertex_shader, {}, ShadowMaps::kFormat, true, name);
+  desc.fragment = masked ? &program.shader("shadow.frag") : nullptr;
   // Reverse-Z: pushing a caster's depth away from the light is a negative bias, most where the
   // surface is steep to the light (the slope term).
   desc.depth_bias_constant = -1.0f;
@@ -28,18 +30,13 @@ gpu::GraphicsPipelineDesc shadow_desc(const gpu::ShaderModule& vertex,
 }  // namespace
 
 ShadowPass::ShadowPass(gpu::Context& context)
-    : context_(context),
-      vertex_(context, "shadow.vert"),
-      tbn_vertex_(context, "shadow_tbn.vert"),
-      fragment_(context, "shadow.frag"),
-      layout_(make_quat_draw_layout(context)),
-      tbn_layout_(make_tbn_draw_layout(context)),
-      opaque_(context, layout_, shadow_desc(vertex_, nullptr, "shadow casters")),
-      masked_(context, layout_, shadow_desc(vertex_, &fragment_, "masked shadow casters")),
-      tbn_opaque_(context, tbn_layout_,
-                  shadow_desc(tbn_vertex_, nullptr, "shadow casters (reference)")),
-      tbn_masked_(context, tbn_layout_,
-                  shadow_desc(tbn_vertex_, &fragment_, "masked shadow casters (reference)")),
+    : quat_(quat_draw_program(context, {"shadow.vert", "shadow.frag"})),
+      tbn_(tbn_draw_program(context, {"shadow_tbn.vert", "shadow.frag"})),
+      opaque_(quat_, shadow_desc(quat_, "shadow.vert", false, "shadow casters")),
+      masked_(quat_, shadow_desc(quat_, "shadow.vert", true, "masked shadow casters")),
+      tbn_opaque_(tbn_, shadow_desc(tbn_, "shadow_tbn.vert", false, "shadow casters (reference)")),
+      tbn_masked_(tbn_,
+                  shadow_desc(tbn_, "shadow_tbn.vert", true, "masked shadow casters (reference)")),
       culling_(context) {}
 
 void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath tangents,
@@ -53,8 +50,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
   if (scene.culling())
     for (uint32_t v = 0; v < plan.views.size(); ++v)
       culling_.record(cmd, scene, DrawBatches::shadow_view(v), plan.views[v].light_to_world,
-                      plan.views[v].projection, shadows.settings().tile_size,
-                      VERSOR_CULL_CASTERS);
+                      plan.views[v].projection, shadows.settings().tile_size, VERSOR_CULL_CASTERS);
   // The previous frame's lit passes read the atlas; its contents are not kept.
   gpu::transition_image(cmd, {atlas.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kReaders | kDepthStages,
@@ -77,11 +73,10 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
   rendering.pDepthAttachment = &depth;
   vkCmdBeginRendering(cmd, &rendering);
   const bool quat = tangents == TangentPath::quat;
-  const gpu::PipelineLayout& layout = quat ? layout_ : tbn_layout_;
+  const gpu::Program& program = quat ? quat_ : tbn_;
   const VkPipeline opaque = (quat ? opaque_ : tbn_opaque_).handle();
   const VkPipeline masked = (quat ? masked_ : tbn_masked_).handle();
   VkPipeline bound = VK_NULL_HANDLE;
-  constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   for (uint32_t v = 0; v < plan.views.size(); ++v) {
     const uint32_t t = plan.views[v].tile;
     const VkRect2D rect{{int32_t(t % per_side * tile), int32_t(t / per_side * tile)}, {tile, tile}};
@@ -89,36 +84,22 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
         float(rect.offset.x), float(rect.offset.y), float(tile), float(tile), 0.0f, 1.0f};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &rect);
-    const auto record_caster = [&](const GpuDraw& draw, bool indirect, uint32_t batch) {
+    // Blended surfaces cast no shadow: the casters are the opaque draws.
+    for_each_opaque_draw(scene, [&](const GpuDraw& draw, bool indirect, uint32_t batch) {
       const VkPipeline pipeline = draw.masked ? masked : opaque;
       if (pipeline != bound) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        program.bind(cmd, pipeline);
         bound = pipeline;
       }
-      const GpuMesh& mesh = scene.meshes()[draw.mesh];
       const GpuMaterialTextures& textures =
           scene.material_textures()[draw.constants.material_index];
-      (quat ? quat_draw_descriptors(scene, draw, textures, true)
-            : tbn_draw_descriptors(scene, draw, textures, true))
-          .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
       shader::GpuDrawConstants constants = draw.constants;
       constants.shadow_view = v;
-      if (indirect) constants.node_index = 0;  // the commands' first instance is the node slot
-      vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
-      vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
-      if (indirect)
-        record_batch(cmd, scene.batches(), batch, DrawBatches::shadow_view(v));
-      else
-        vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
-    };
-    if (scene.culling()) {
-      const DrawBatches& batches = scene.batches();
-      for (uint32_t b = 0; b < batches.batches().size(); ++b)
-        record_caster(batches.draw_of(scene.draws(), b), true, b);
-    } else {
-      for (const GpuDraw& draw : scene.draws())
-        if (!draw.blended) record_caster(draw, false, 0);  // blended surfaces cast no shadow
-    }
+      record_draw(cmd, program, scene, draw,
+                  quat ? quat_draw_descriptors(scene, draw, textures, true)
+                       : tbn_draw_descriptors(scene, draw, textures, true),
+                  constants, indirect, batch, DrawBatches::shadow_view(v));
+    });
     if (casters) {
       casters(cmd, v);
       bound = VK_NULL_HANDLE;  // the casters bound their own pipeline

@@ -14,15 +14,14 @@ gpu::GraphicsPipelineDesc with_lookups(gpu::GraphicsPipelineDesc desc, bool look
 
 }  // namespace
 
-ShadowedPipeline::ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
+ShadowedPipeline::ShadowedPipeline(const gpu::Program& program,
                                    const gpu::GraphicsPipelineDesc& desc)
-    : with_(context, layout, with_lookups(desc, true)),
-      without_(context, layout, with_lookups(desc, false)) {}
+    : with_(program, with_lookups(desc, true)), without_(program, with_lookups(desc, false)) {}
 
-ShadowedPipeline::ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
-                                   const gpu::ShaderModule& compute, const std::string& name)
-    : with_(context, layout, compute, name, {1u}),
-      without_(context, layout, compute, name + " (no shadows)", {0u}) {}
+ShadowedPipeline::ShadowedPipeline(const gpu::Program& program, std::string_view compute,
+                                   const std::string& name)
+    : with_(program, compute, name, {1u}),
+      without_(program, compute, name + " (no shadows)", {0u}) {}
 
 VkPipeline ShadowedPipeline::handle(const GpuScene& scene) const {
   return (scene.shadows().plan().views.empty() ? without_ : with_).handle();

@@ -7,30 +7,20 @@
 
 namespace versor::render {
 
-namespace {
-
-constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
-constexpr VkPipelineStageFlags2 kReaders =
-    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-
-}  // namespace
-
 SkinningPass::SkinningPass(gpu::Context& context)
-    : context_(context),
-      dq_shader_(context, "skinning_dq.comp"),
-      lbs_shader_(context, "skinning_lbs.comp"),
-      layout_(context, VERSOR_GPU_BINDINGS(VERSOR_SKIN_BINDINGS), sizeof(shader::GpuSkinConstants),
-              kCompute),
-      dq_(context, layout_, dq_shader_, "dual-quaternion skinning"),
-      lbs_(context, layout_, lbs_shader_, "linear blend skinning") {}
+    : program_(gpu::Program::compute(context, VERSOR_GPU_BINDINGS(VERSOR_SKIN_BINDINGS),
+                                     sizeof(shader::GpuSkinConstants),
+                                     {"skinning_dq.comp", "skinning_lbs.comp"})),
+      dq_(program_, "skinning_dq.comp", "dual-quaternion skinning"),
+      lbs_(program_, "skinning_lbs.comp", "linear blend skinning") {}
 
 void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath tangents) const {
   if (scene.skinned().empty()) return;
   // The previous frame's draws (and bakes) read the buffers this pass overwrites.
-  gpu::memory_barrier(cmd, kReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_NONE);
+  gpu::memory_barrier(cmd, kInstanceVertexReaders, VK_ACCESS_2_NONE,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE);
   const bool dq = tangents == TangentPath::quat;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, (dq ? dq_ : lbs_).handle());
+  program_.bind(cmd, (dq ? dq_ : lbs_).handle());
   for (const GpuSkinnedInstance& s : scene.skinned()) {
     const GpuMesh& mesh = scene.meshes()[s.mesh];
     if (!dq && !mesh.streams.reference)
@@ -54,7 +44,8 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
     gpu::DescriptorPush push;
     push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, either(m ? m->positions : mesh.positions))
         .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES,
-                either(dq ? (m ? m->tangent_frames : mesh.tangent_frames) : (m ? m->normals : mesh.normals)))
+                either(dq ? (m ? m->tangent_frames : mesh.tangent_frames)
+                          : (m ? m->normals : mesh.normals)))
         .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, either(m    ? m->tangents
                                                           : dq ? mesh.tangent_frames
                                                                : mesh.tangents))
@@ -68,7 +59,7 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
         .buffer(VERSOR_SKIN_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle())
         .buffer(VERSOR_SKIN_BINDING_COMPACT_JOINTS, either(mesh.compact_joints))
         .buffer(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, either(mesh.compact_weights));
-    push.push(context_, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_);
+    program_.push(cmd, push);
     // A mesh without JOINTS_1 has zero weights there: not reading them saves a third of the
     // pass's memory reads on lavapipe.
     const uint32_t compact_inputs =
@@ -77,13 +68,13 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
         (compact_influences && mesh.wide_joints ? VERSOR_SKIN_WIDE_JOINTS : 0u);
     const shader::GpuSkinConstants constants{mesh.vertex_count, mesh.influence_sets, compact_inputs,
                                              0};
-    vkCmdPushConstants(cmd, layout_.handle(), kCompute, 0, sizeof(constants), &constants);
+    program_.push_constants(cmd, constants);
     vkCmdDispatch(cmd,
                   (mesh.vertex_count + VERSOR_SKIN_WORKGROUP_SIZE - 1) / VERSOR_SKIN_WORKGROUP_SIZE,
                   1, 1);
   }
   gpu::memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kReaders,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kInstanceVertexReaders,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 

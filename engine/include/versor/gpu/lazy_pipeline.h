@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "versor/gpu/pipeline.h"
+#include "versor/gpu/program.h"
 
 namespace versor::gpu {
 
@@ -16,6 +17,11 @@ class LazyPipeline {
   LazyPipeline(Context& context, const PipelineLayout& layout, GraphicsPipelineDesc desc);
   LazyPipeline(Context& context, const PipelineLayout& layout, const ShaderModule& compute,
                std::string name, std::vector<uint32_t> constants = {});
+  // With `program`'s layout (and for compute, its shader `compute`); the program must outlive
+  // this object.
+  LazyPipeline(const Program& program, GraphicsPipelineDesc desc);
+  LazyPipeline(const Program& program, std::string_view compute, std::string name,
+               std::vector<uint32_t> constants = {});
 
   // Builds the pipeline on the first call; the shader modules must outlive this object.
   VkPipeline handle() const;

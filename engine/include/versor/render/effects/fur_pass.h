@@ -9,9 +9,8 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/effects/surface_fur.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -45,9 +44,7 @@ class FurPass {
   void push(VkCommandBuffer cmd, const GpuScene& scene, const SurfaceFur& fur, const FurLook& look,
             uint32_t view, bool shadow_pass) const;
 
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_, fragment_, shadow_vertex_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;  // the strands' shaders and their shadow casters' vertex shader
   gpu::LazyPipeline pipeline_, shadow_;
 };
 

@@ -8,9 +8,8 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/effects/surface_particles.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -26,9 +25,7 @@ class ParticlePass {
               const vec3& color, float opacity, VkExtent2D extent) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_, fragment_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   gpu::LazyPipeline opaque_, translucent_;
 };
 

@@ -7,10 +7,9 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
 #include "versor/gpu/texture.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/effects/surface_bake.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -25,9 +24,7 @@ class SurfaceFramesPass {
               uint32_t texel_step, float length, VkExtent2D extent) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_, fragment_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   gpu::LazyPipeline pipeline_;
   gpu::Sampler texel_sampler_;
 };

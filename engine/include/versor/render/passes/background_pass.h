@@ -6,7 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/pipeline.h"
-#include "versor/gpu/shader.h"
+#include "versor/gpu/program.h"
 #include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
@@ -19,10 +19,7 @@ class BackgroundPass {
   void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_;
-  gpu::ShaderModule fragment_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   gpu::Pipeline pipeline_;
 };
 

@@ -7,11 +7,10 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
-#include "versor/gpu/shader.h"
-#include "versor/render/resources/gpu_scene.h"
+#include "versor/gpu/program.h"
 #include "versor/render/frame/render_paths.h"
 #include "versor/render/passes/shadowed_pipeline.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -24,10 +23,7 @@ class BlendPass {
               TangentPath tangents) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule quat_vertex_, quat_fragment_;
-  gpu::ShaderModule tbn_vertex_, tbn_fragment_;
-  gpu::PipelineLayout quat_layout_, tbn_layout_;
+  gpu::Program quat_, tbn_;                  // the many-lights forward shaders of each vertex path
   ShadowedPipeline quat_front_, quat_back_;  // front faces (back culled), back faces (front culled)
   ShadowedPipeline tbn_front_, tbn_back_;
 };

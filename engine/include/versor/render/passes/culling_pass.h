@@ -7,7 +7,6 @@
 
 #include "shared/culling.h"
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
 #include "versor/render/resources/depth_pyramid.h"
 #include "versor/render/resources/gpu_scene.h"
 
@@ -34,9 +33,7 @@ class CullingPass {
               uint32_t mode = VERSOR_CULL_FRUSTUM, const DepthPyramid* pyramid = nullptr) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule shader_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   gpu::LazyPipeline pipeline_;
   DepthPyramid stand_in_;  // bound where no pyramid is read (1 x 1, GENERAL)
 };

@@ -7,12 +7,11 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
 #include "versor/gpu/texture.h"
-#include "versor/render/resources/gbuffer.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/frame/render_paths.h"
 #include "versor/render/passes/shadowed_pipeline.h"
+#include "versor/render/resources/gbuffer.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -27,9 +26,7 @@ class DeferredLightingPass {
               TangentPath tangents) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule cull_shader_, quat_shader_, tbn_shader_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;  // the tile culling and both lighting variants
   gpu::LazyPipeline cull_;
   ShadowedPipeline quat_, tbn_;
   gpu::Sampler texel_sampler_;  // nearest, for texelFetch

@@ -5,7 +5,6 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
 #include "versor/render/resources/depth_pyramid.h"
 
 namespace versor::render {
@@ -20,9 +19,7 @@ class DepthPyramidPass {
   void record(VkCommandBuffer cmd, VkImageView depth, const DepthPyramid& pyramid) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule shader_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   gpu::LazyPipeline pipeline_;
 };
 

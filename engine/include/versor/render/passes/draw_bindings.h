@@ -5,7 +5,12 @@
 
 #include <vulkan/vulkan.h>
 
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
 #include "versor/gpu/pipeline.h"
+#include "versor/gpu/program.h"
 #include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
@@ -14,6 +19,10 @@ namespace versor::render {
 // GpuDrawConstants first).
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size = 16);
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context);
+// A graphics program of `shaders` with the quaternion path's layout (make_quat_draw_layout's
+// GpuDrawConstants), or with the reference path's.
+gpu::Program quat_draw_program(gpu::Context& context, std::initializer_list<std::string> shaders);
+gpu::Program tbn_draw_program(gpu::Context& context, std::initializer_list<std::string> shaders);
 
 // The descriptors of one draw with its material's textures: the mesh's bind-pose vertices, or a
 // skinned instance's skinning-pass outputs (dual quaternion for the quaternion path, linear blend
@@ -45,10 +54,11 @@ gpu::GraphicsPipelineDesc mesh_pipeline_desc(const gpu::ShaderModule& vertex,
                                              const std::string& name);
 
 // A graphics pipeline description for an overlay of the frame (Overlay::draw: particles, fur,
-// surface frames): one colour target of `color_format`, the scene's depth target
-// (ForwardPass::kDepthFormat) tested reverse-Z with GREATER_OR_EQUAL and written, both faces drawn.
-gpu::GraphicsPipelineDesc overlay_pipeline_desc(const gpu::ShaderModule& vertex,
-                                                const gpu::ShaderModule& fragment,
+// surface frames) drawn with `program`'s shaders `vertex` and `fragment`: one colour target of
+// `color_format`, the scene's depth target (ForwardPass::kDepthFormat) tested reverse-Z with
+// GREATER_OR_EQUAL and written, both faces drawn.
+gpu::GraphicsPipelineDesc overlay_pipeline_desc(const gpu::Program& program,
+                                                std::string_view vertex, std::string_view fragment,
                                                 VkFormat color_format, const std::string& name);
 
 }  // namespace versor::render

@@ -7,7 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include "shared/culling.h"
-#include "versor/gpu/pipeline.h"
+#include "versor/gpu/program.h"
 #include "versor/render/passes/draw_bindings.h"
 #include "versor/render/resources/gpu_scene.h"
 
@@ -26,38 +26,12 @@ inline void record_batch(VkCommandBuffer cmd, const DrawBatches& batches, uint32
       uint32_t(kCommand));
 }
 
-// `describe(draw, mesh, textures)` returns the gpu::DescriptorPush of one draw. When the scene
-// culls this frame, each batch is one indirect draw of what the culling pass kept for the camera
-// in `view` (DrawBatches::kCameraView, or kCameraLateView for the late occlusion phase); its first
-// draw's descriptors serve the batch (the same mesh and material). Without culling every draw is
-// in kCameraView and the late phase draws nothing.
-template <class Describe>
-void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& scene,
-                  VkExtent2D extent, uint32_t view, const gpu::PipelineLayout& layout,
-                  VkPipeline culled, VkPipeline double_sided, Describe&& describe) {
-  if (!scene.culling() && view != DrawBatches::kCameraView) return;
-  set_viewport(cmd, extent);
-  constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  VkPipeline bound = VK_NULL_HANDLE;
-  // One draw, or (indirect) batch `batch`'s kept copies, whose first instance is the node slot.
-  const auto record = [&](const GpuDraw& draw, bool indirect, uint32_t batch) {
-    const VkPipeline pipeline = draw.double_sided ? double_sided : culled;
-    if (pipeline != bound) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      bound = pipeline;
-    }
-    const GpuMesh& mesh = scene.meshes()[draw.mesh];
-    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
-    describe(draw, mesh, textures).push(context, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout);
-    shader::GpuDrawConstants constants = draw.constants;
-    if (indirect) constants.node_index = 0;
-    vkCmdPushConstants(cmd, layout.handle(), stages, 0, sizeof(constants), &constants);
-    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
-    if (indirect)
-      record_batch(cmd, scene.batches(), batch, view);
-    else
-      vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
-  };
+// Calls `record(draw, indirect, batch)` for each opaque draw of the frame: when the scene culls,
+// once per batch with the batch's first draw (whose descriptors serve the batch: the same mesh
+// and material), for an indirect draw of what the culling pass kept; otherwise once per draw that
+// is not blended (blended ones are the blend pass's).
+template <class Record>
+void for_each_opaque_draw(const GpuScene& scene, Record&& record) {
   if (scene.culling()) {
     const DrawBatches& batches = scene.batches();
     for (uint32_t b = 0; b < batches.batches().size(); ++b)
@@ -65,7 +39,50 @@ void record_draws(gpu::Context& context, VkCommandBuffer cmd, const GpuScene& sc
     return;
   }
   for (const GpuDraw& draw : scene.draws())
-    if (!draw.blended) record(draw, false, 0);
+    if (!draw.blended) record(draw, false, 0u);
+}
+
+// Records one draw of `program` (whose pipeline is bound) with `descriptors` and `constants`:
+// indexed, or for `indirect` batch `batch`'s kept copies in view `view`, each of whose first
+// instance is its node slot (so the constants name node 0).
+inline void record_draw(VkCommandBuffer cmd, const gpu::Program& program, const GpuScene& scene,
+                        const GpuDraw& draw, gpu::DescriptorPush&& descriptors,
+                        shader::GpuDrawConstants constants, bool indirect, uint32_t batch,
+                        uint32_t view) {
+  const GpuMesh& mesh = scene.meshes()[draw.mesh];
+  program.push(cmd, descriptors);
+  if (indirect) constants.node_index = 0;
+  program.push_constants(cmd, constants);
+  vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
+  if (indirect)
+    record_batch(cmd, scene.batches(), batch, view);
+  else
+    vkCmdDrawIndexed(cmd, mesh.index_count, draw.instance_count, 0, 0, 0);
+}
+
+// The opaque passes' loop: `describe(draw, mesh, textures)` returns the gpu::DescriptorPush of
+// one draw, drawn with `culled` or, for a double-sided material, `double_sided`. When the scene
+// culls this frame, each batch is one indirect draw of what the culling pass kept for the camera
+// in `view` (DrawBatches::kCameraView, or kCameraLateView for the late occlusion phase). Without
+// culling every draw is in kCameraView and the late phase draws nothing.
+template <class Describe>
+void record_draws(VkCommandBuffer cmd, const gpu::Program& program, const GpuScene& scene,
+                  VkExtent2D extent, uint32_t view, VkPipeline culled, VkPipeline double_sided,
+                  Describe&& describe) {
+  if (!scene.culling() && view != DrawBatches::kCameraView) return;
+  set_viewport(cmd, extent);
+  VkPipeline bound = VK_NULL_HANDLE;
+  for_each_opaque_draw(scene, [&](const GpuDraw& draw, bool indirect, uint32_t batch) {
+    const VkPipeline pipeline = draw.double_sided ? double_sided : culled;
+    if (pipeline != bound) {
+      program.bind(cmd, pipeline);
+      bound = pipeline;
+    }
+    const GpuMesh& mesh = scene.meshes()[draw.mesh];
+    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
+    record_draw(cmd, program, scene, draw, describe(draw, mesh, textures), draw.constants, indirect,
+                batch, view);
+  });
 }
 
 }  // namespace versor::render

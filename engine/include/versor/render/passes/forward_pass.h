@@ -8,10 +8,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
-#include "versor/gpu/shader.h"
-#include "versor/render/resources/gpu_scene.h"
+#include "versor/gpu/program.h"
 #include "versor/render/passes/shadowed_pipeline.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -29,10 +28,8 @@ class ForwardPass {
               uint32_t view = DrawBatches::kCameraView) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_1light_, fragment_1light_;  // one light slot
-  gpu::ShaderModule vertex_many_, fragment_many_;      // the light list, per fragment
-  gpu::PipelineLayout layout_;
+  // The shaders of one light slot (forward.*) and of the light list, per fragment.
+  gpu::Program program_;
   ShadowedPipeline culled_1light_;        // back faces culled
   ShadowedPipeline double_sided_1light_;  // glTF doubleSided materials
   ShadowedPipeline culled_many_;

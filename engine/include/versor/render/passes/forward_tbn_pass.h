@@ -5,10 +5,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "versor/gpu/pipeline.h"
-#include "versor/gpu/shader.h"
-#include "versor/render/resources/gpu_scene.h"
+#include "versor/gpu/program.h"
 #include "versor/render/passes/shadowed_pipeline.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -21,10 +20,7 @@ class ForwardTbnPass {
               uint32_t view = DrawBatches::kCameraView) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_;
-  gpu::ShaderModule fragment_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   ShadowedPipeline culled_;
   ShadowedPipeline double_sided_;
 };

@@ -5,9 +5,8 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/frame/render_paths.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -17,15 +16,13 @@ class GBufferPass {
   explicit GBufferPass(gpu::Context& context);
 
   // Records every opaque draw in `view` (as ForwardPass::record). Precondition: dynamic rendering
-  // has begun on GBuffer::targets(tangents) and a ForwardPass::kDepthFormat depth target cleared to 0.
+  // has begun on GBuffer::targets(tangents) and a ForwardPass::kDepthFormat depth target cleared to
+  // 0.
   void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent, TangentPath tangents,
               uint32_t view = DrawBatches::kCameraView) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule quat_vertex_, quat_fragment_;
-  gpu::ShaderModule tbn_vertex_, tbn_fragment_;
-  gpu::PipelineLayout quat_layout_, tbn_layout_;
+  gpu::Program quat_, tbn_;  // each vertex path's G-buffer shaders
   gpu::LazyPipeline quat_culled_, quat_double_sided_;
   gpu::LazyPipeline tbn_culled_, tbn_double_sided_;
 };

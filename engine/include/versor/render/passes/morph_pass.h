@@ -7,7 +7,6 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
 #include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
@@ -23,9 +22,7 @@ class MorphPass {
   void record(VkCommandBuffer cmd, const GpuScene& scene) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule shader_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   gpu::LazyPipeline pipeline_;
 };
 

@@ -7,7 +7,6 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
 #include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
@@ -22,9 +21,7 @@ class PointsLinesPass {
   void record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_, fragment_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;
   gpu::LazyPipeline points_, lines_;
 };
 

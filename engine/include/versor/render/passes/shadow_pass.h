@@ -13,10 +13,9 @@
 #include <functional>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
+#include "versor/render/frame/render_paths.h"
 #include "versor/render/passes/culling_pass.h"
 #include "versor/render/resources/gpu_scene.h"
-#include "versor/render/frame/render_paths.h"
 
 namespace versor::render {
 
@@ -35,9 +34,7 @@ class ShadowPass {
               const Casters& casters = {}) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule vertex_, tbn_vertex_, fragment_;
-  gpu::PipelineLayout layout_, tbn_layout_;
+  gpu::Program quat_, tbn_;  // each vertex path's caster shaders, with shadow.frag
   // Opaque casters need no fragment stage; alpha-masked ones test their alpha in one.
   gpu::LazyPipeline opaque_, masked_, tbn_opaque_, tbn_masked_;
   CullingPass culling_;  // the casters each view can see, when the frame culls

@@ -12,10 +12,10 @@ namespace versor::render {
 
 class ShadowedPipeline {
  public:
-  ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
-                   const gpu::GraphicsPipelineDesc& desc);
-  ShadowedPipeline(gpu::Context& context, const gpu::PipelineLayout& layout,
-                   const gpu::ShaderModule& compute, const std::string& name);
+  // With `program`'s layout (and for compute, its shader `compute`); the program must outlive
+  // this object.
+  ShadowedPipeline(const gpu::Program& program, const gpu::GraphicsPipelineDesc& desc);
+  ShadowedPipeline(const gpu::Program& program, std::string_view compute, const std::string& name);
 
   // The build for `scene`'s current frame.
   VkPipeline handle(const GpuScene& scene) const;

@@ -8,9 +8,8 @@
 #include <vulkan/vulkan.h>
 
 #include "versor/gpu/lazy_pipeline.h"
-#include "versor/gpu/shader.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/frame/render_paths.h"
+#include "versor/render/resources/gpu_scene.h"
 
 namespace versor::render {
 
@@ -19,15 +18,14 @@ class SkinningPass {
   // Throws versor::Error when a shader is missing or a pipeline cannot be created.
   explicit SkinningPass(gpu::Context& context);
 
-  // Records the dispatches of `tangents`'s variant (nothing when the scene has no skinned instance),
-  // with the barriers that order them after the previous frame's vertex reads and before this
-  // frame's vertex and compute reads. Precondition: scene.update_frame wrote this frame's bones.
+  // Records the dispatches of `tangents`'s variant (nothing when the scene has no skinned
+  // instance), with the barriers that order them after the previous frame's vertex reads and before
+  // this frame's vertex and compute reads. Precondition: scene.update_frame wrote this frame's
+  // bones.
   void record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath tangents) const;
 
  private:
-  gpu::Context& context_;
-  gpu::ShaderModule dq_shader_, lbs_shader_;
-  gpu::PipelineLayout layout_;
+  gpu::Program program_;  // both variants' shaders
   gpu::LazyPipeline dq_, lbs_;
 };
 

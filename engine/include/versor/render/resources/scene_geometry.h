@@ -54,13 +54,18 @@ struct GpuMorphedInstance {
 struct GpuSkinnedInstance {
   uint32_t mesh;
   uint32_t skin;
-  gpu::Buffer positions;      // vec4: world position, w handedness (dual quaternion)
-  gpu::Buffer tangent_frames;         // vec4: world-to-tangent quaternion (dual quaternion)
-  gpu::Buffer lbs_positions;  // vec4 (linear blend)
-  gpu::Buffer lbs_normals;    // vec4
-  gpu::Buffer lbs_tangents;   // vec4, w handedness
-  int32_t morphed = -1;       // its morphed vertices (GpuScene::morphed()) are the skinning's input
+  gpu::Buffer positions;       // vec4: world position, w handedness (dual quaternion)
+  gpu::Buffer tangent_frames;  // vec4: world-to-tangent quaternion (dual quaternion)
+  gpu::Buffer lbs_positions;   // vec4 (linear blend)
+  gpu::Buffer lbs_normals;     // vec4
+  gpu::Buffer lbs_tangents;    // vec4, w handedness
+  int32_t morphed = -1;  // its morphed vertices (GpuScene::morphed()) are the skinning's input
 };
+
+// The stages that read the morphed and skinned instances' vertices: the draws' vertex shaders,
+// and compute (skinning reads the morphed ones; the surface bakes read both).
+inline constexpr VkPipelineStageFlags2 kInstanceVertexReaders =
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
 struct SceneGeometry {
   // Uploads the meshes in `format` (and the reference pipeline's streams now when
