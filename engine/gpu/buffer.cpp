@@ -13,52 +13,19 @@ namespace versor::gpu {
 
 Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory,
                std::string name)
-    : context_(&context), size_(size), name_(std::move(name)) {
+    : size_(size), name_(std::move(name)) {
   if (size == 0)
     throw Error("buffer " + name_ + " would have no bytes (Vulkan needs at least one)");
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vkCreateBuffer(context.device(), &info, nullptr, &buffer_), "creating buffer " + name_);
-  try {
-    VkMemoryRequirements requirements;
-    vkGetBufferMemoryRequirements(context.device(), buffer_, &requirements);
-    allocation_ = context.allocator().allocate(requirements, memory, "buffer " + name_);
-    VK_CHECK(vkBindBufferMemory(context.device(), buffer_, allocation_.memory, 0),
-             "binding memory to buffer " + name_);
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-Buffer::~Buffer() {
-  release();
-}
-
-Buffer::Buffer(Buffer&& other) noexcept {
-  *this = std::move(other);
-}
-
-Buffer& Buffer::operator=(Buffer&& other) noexcept {
-  if (this != &other) {
-    release();
-    context_ = std::exchange(other.context_, nullptr);
-    buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
-    size_ = std::exchange(other.size_, 0);
-    allocation_ = std::exchange(other.allocation_, Allocation{});
-    name_ = std::move(other.name_);
-  }
-  return *this;
-}
-
-void Buffer::release() {
-  if (!context_) return;
-  if (buffer_) vkDestroyBuffer(context_->device(), buffer_, nullptr);
-  context_->allocator().free(allocation_);
-  buffer_ = VK_NULL_HANDLE;
-  context_ = nullptr;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBuffer(context.device(), &info, nullptr, &buffer), "creating buffer " + name_);
+  buffer_ = {context.device(), buffer};
+  // A throw from here on leaves the members to destroy what was made.
+  memory_ = DeviceMemory::bound_to(context.allocator(), context.device(), buffer, memory,
+                                   "buffer " + name_);
 }
 
 Buffer create_buffer_with_data(Context& context, std::span<const std::byte> bytes,

@@ -33,7 +33,7 @@ std::string format_name(VkFormat format) {
   }
 }
 
-Image::Image(Context& context, const ImageDesc& desc) : context_(&context), desc_(desc) {
+Image::Image(Context& context, const ImageDesc& desc) : desc_(desc) {
   const std::string what = "image " + desc.name + " (" + std::to_string(desc.extent.width) + "x" +
                            std::to_string(desc.extent.height) + " " + format_name(desc.format) +
                            ")";
@@ -63,66 +63,28 @@ Image::Image(Context& context, const ImageDesc& desc) : context_(&context), desc
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(context.device(), &info, nullptr, &image_), "creating " + what);
-  try {
-    VkMemoryRequirements requirements;
-    vkGetImageMemoryRequirements(context.device(), image_, &requirements);
-    allocation_ = context.allocator().allocate(requirements, MemoryUsage::device_local, what);
-    VK_CHECK(vkBindImageMemory(context.device(), image_, allocation_.memory, 0),
-             "binding memory to " + what);
-    VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view_info.image = image_;
-    view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view_info.format = desc.format;
-    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
-    VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &view_),
-             "creating a view of " + what);
-    for (uint32_t level = 0; desc.level_views && level < desc.mip_levels; ++level) {
-      view_info.subresourceRange = {desc.aspect, level, 1, 0, 1};
-      VkImageView level_view = VK_NULL_HANDLE;
-      VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &level_view),
-               "creating a view of " + what + " level " + std::to_string(level));
-      level_views_.push_back(level_view);
-    }
-  } catch (...) {
-    release();
-    throw;
+  VkImage image = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImage(context.device(), &info, nullptr, &image), "creating " + what);
+  image_ = {context.device(), image};
+  // A throw from here on leaves the members to destroy what was made.
+  memory_ = DeviceMemory::bound_to(context.allocator(), context.device(), image,
+                                   MemoryUsage::device_local, what);
+  VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view_info.image = image;
+  view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view_info.format = desc.format;
+  view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
+  VkImageView view = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &view),
+           "creating a view of " + what);
+  view_ = {context.device(), view};
+  for (uint32_t level = 0; desc.level_views && level < desc.mip_levels; ++level) {
+    view_info.subresourceRange = {desc.aspect, level, 1, 0, 1};
+    VkImageView level_view = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(context.device(), &view_info, nullptr, &level_view),
+             "creating a view of " + what + " level " + std::to_string(level));
+    level_views_.emplace_back(context.device(), level_view);
   }
-}
-
-Image::~Image() {
-  release();
-}
-
-Image::Image(Image&& other) noexcept {
-  *this = std::move(other);
-}
-
-Image& Image::operator=(Image&& other) noexcept {
-  if (this != &other) {
-    release();
-    context_ = std::exchange(other.context_, nullptr);
-    image_ = std::exchange(other.image_, VK_NULL_HANDLE);
-    view_ = std::exchange(other.view_, VK_NULL_HANDLE);
-    level_views_ = std::move(other.level_views_);
-    other.level_views_.clear();
-    allocation_ = std::exchange(other.allocation_, Allocation{});
-    desc_ = std::move(other.desc_);
-  }
-  return *this;
-}
-
-void Image::release() {
-  if (!context_) return;
-  for (VkImageView level_view : level_views_)
-    vkDestroyImageView(context_->device(), level_view, nullptr);
-  level_views_.clear();
-  if (view_) vkDestroyImageView(context_->device(), view_, nullptr);
-  if (image_) vkDestroyImage(context_->device(), image_, nullptr);
-  context_->allocator().free(allocation_);
-  view_ = VK_NULL_HANDLE;
-  image_ = VK_NULL_HANDLE;
-  context_ = nullptr;
 }
 
 }  // namespace versor::gpu

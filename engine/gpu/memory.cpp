@@ -1,6 +1,7 @@
 #include "versor/gpu/memory.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "versor/error.h"
 #include "versor/gpu/fault_injection.h"
@@ -90,6 +91,72 @@ void MemoryAllocator::free(Allocation& allocation) {
   --stats_.live_allocations;
   stats_.live_bytes -= allocation.size;
   allocation = Allocation{};
+}
+
+DeviceMemory::DeviceMemory(MemoryAllocator& allocator, const VkMemoryRequirements& requirements,
+                           MemoryUsage usage, const std::string& what)
+    : allocator_(&allocator), allocation_(allocator.allocate(requirements, usage, what)) {}
+
+namespace {
+
+// The calls that differ between buffers and images.
+VkMemoryRequirements requirements_of(VkDevice device, VkBuffer buffer) {
+  VkMemoryRequirements requirements;
+  vkGetBufferMemoryRequirements(device, buffer, &requirements);
+  return requirements;
+}
+VkMemoryRequirements requirements_of(VkDevice device, VkImage image) {
+  VkMemoryRequirements requirements;
+  vkGetImageMemoryRequirements(device, image, &requirements);
+  return requirements;
+}
+VkResult bind(VkDevice device, VkBuffer buffer, VkDeviceMemory memory) {
+  return vkBindBufferMemory(device, buffer, memory, 0);
+}
+VkResult bind(VkDevice device, VkImage image, VkDeviceMemory memory) {
+  return vkBindImageMemory(device, image, memory, 0);
+}
+
+template <class Resource>
+DeviceMemory allocate_and_bind(MemoryAllocator& allocator, VkDevice device, Resource resource,
+                               MemoryUsage usage, const std::string& what) {
+  DeviceMemory memory(allocator, requirements_of(device, resource), usage, what);
+  VK_CHECK(bind(device, resource, memory.handle()), "binding memory to " + what);
+  return memory;
+}
+
+}  // namespace
+
+DeviceMemory DeviceMemory::bound_to(MemoryAllocator& allocator, VkDevice device, VkBuffer buffer,
+                                    MemoryUsage usage, const std::string& what) {
+  return allocate_and_bind(allocator, device, buffer, usage, what);
+}
+
+DeviceMemory DeviceMemory::bound_to(MemoryAllocator& allocator, VkDevice device, VkImage image,
+                                    MemoryUsage usage, const std::string& what) {
+  return allocate_and_bind(allocator, device, image, usage, what);
+}
+
+DeviceMemory::~DeviceMemory() {
+  release();
+}
+
+DeviceMemory::DeviceMemory(DeviceMemory&& other) noexcept
+    : allocator_(std::exchange(other.allocator_, nullptr)),
+      allocation_(std::exchange(other.allocation_, Allocation{})) {}
+
+DeviceMemory& DeviceMemory::operator=(DeviceMemory&& other) noexcept {
+  if (this != &other) {
+    release();
+    allocator_ = std::exchange(other.allocator_, nullptr);
+    allocation_ = std::exchange(other.allocation_, Allocation{});
+  }
+  return *this;
+}
+
+void DeviceMemory::release() {
+  if (allocator_) allocator_->free(allocation_);
+  allocator_ = nullptr;
 }
 
 }  // namespace versor::gpu

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "versor/gpu/memory.h"
+#include "versor/gpu/unique_handle.h"
 
 namespace versor::gpu {
 
@@ -20,25 +21,17 @@ class Buffer {
   // Throws versor::Error naming `name` when creation or allocation fails. Precondition: size > 0.
   Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory,
          std::string name);
-  ~Buffer();
-  Buffer(Buffer&& other) noexcept;
-  Buffer& operator=(Buffer&& other) noexcept;
-  Buffer(const Buffer&) = delete;
-  Buffer& operator=(const Buffer&) = delete;
 
-  VkBuffer handle() const { return buffer_; }
+  VkBuffer handle() const { return buffer_.get(); }
   VkDeviceSize size() const { return size_; }
   const std::string& name() const { return name_; }
   // Non-null when the memory is host-visible (always for upload and readback buffers).
-  void* mapped() const { return allocation_.mapped; }
+  void* mapped() const { return memory_.mapped(); }
 
  private:
-  void release();
-
-  Context* context_ = nullptr;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
+  DeviceMemory memory_;  // before the buffer, which is destroyed first
+  UniqueHandle<VkBuffer, vkDestroyBuffer> buffer_;
   VkDeviceSize size_ = 0;
-  Allocation allocation_;
   std::string name_;
 };
 

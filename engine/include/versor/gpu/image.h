@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "versor/gpu/memory.h"
+#include "versor/gpu/unique_handle.h"
 
 namespace versor::gpu {
 
@@ -29,26 +30,21 @@ class Image {
   // Throws versor::Error naming desc.name when the device cannot create such an image (format,
   // usage, sample count or size not supported) or allocation fails.
   Image(Context& context, const ImageDesc& desc);
-  ~Image();
-  Image(Image&& other) noexcept;
-  Image& operator=(Image&& other) noexcept;
-  Image(const Image&) = delete;
-  Image& operator=(const Image&) = delete;
 
-  VkImage handle() const { return image_; }
-  VkImageView view() const { return view_; }
+  VkImage handle() const { return image_.get(); }
+  VkImageView view() const { return view_.get(); }
   // The view of one mip level; only when made with desc.level_views.
-  VkImageView level_view(uint32_t level) const { return level_views_.at(level); }
+  VkImageView level_view(uint32_t level) const { return level_views_.at(level).get(); }
   const ImageDesc& desc() const { return desc_; }
 
  private:
-  void release();
+  using View = UniqueHandle<VkImageView, vkDestroyImageView>;
 
-  Context* context_ = nullptr;
-  VkImage image_ = VK_NULL_HANDLE;
-  VkImageView view_ = VK_NULL_HANDLE;
-  std::vector<VkImageView> level_views_;
-  Allocation allocation_;
+  // In the order of making: destroyed the other way round, the views first.
+  DeviceMemory memory_;
+  UniqueHandle<VkImage, vkDestroyImage> image_;
+  View view_;
+  std::vector<View> level_views_;
   ImageDesc desc_;
 };
 

@@ -55,4 +55,36 @@ class MemoryAllocator {
   MemoryStats stats_;
 };
 
+// The memory of one buffer or image: an allocation owned, freed by its allocator when the owner
+// goes or is moved over. Move-only; moving leaves the source empty.
+class DeviceMemory {
+ public:
+  DeviceMemory() = default;
+  // Allocates for `requirements` (MemoryAllocator::allocate: throws versor::Error naming `what`).
+  // `allocator` must outlive this object.
+  DeviceMemory(MemoryAllocator& allocator, const VkMemoryRequirements& requirements,
+               MemoryUsage usage, const std::string& what);
+  // The memory of `buffer` (or `image`), made on `device`: allocated for its requirements and
+  // bound to it. Throws versor::Error naming `what` when allocation or binding fails.
+  static DeviceMemory bound_to(MemoryAllocator& allocator, VkDevice device, VkBuffer buffer,
+                               MemoryUsage usage, const std::string& what);
+  static DeviceMemory bound_to(MemoryAllocator& allocator, VkDevice device, VkImage image,
+                               MemoryUsage usage, const std::string& what);
+  ~DeviceMemory();
+  DeviceMemory(DeviceMemory&& other) noexcept;
+  DeviceMemory& operator=(DeviceMemory&& other) noexcept;
+  DeviceMemory(const DeviceMemory&) = delete;
+  DeviceMemory& operator=(const DeviceMemory&) = delete;
+
+  VkDeviceMemory handle() const { return allocation_.memory; }
+  // Non-null when the memory is host-visible.
+  void* mapped() const { return allocation_.mapped; }
+
+ private:
+  void release();
+
+  MemoryAllocator* allocator_ = nullptr;
+  Allocation allocation_;
+};
+
 }  // namespace versor::gpu
