@@ -16,6 +16,24 @@ namespace versor {
 
 namespace {
 
+// What `passes` holds for colour format `format`, made on first use.
+template <class Passes>
+Passes& made_for_format(std::map<VkFormat, std::unique_ptr<Passes>>& passes, gpu::Context& context,
+                        VkFormat format) {
+  auto found = passes.find(format);
+  if (found == passes.end())
+    found = passes.emplace(format, std::make_unique<Passes>(context, format)).first;
+  return *found->second;
+}
+
+// Moves each of `effects` (emitters, furs) on to `time` (never back); `call` names the call.
+template <class Effect>
+void advance_to(float time, std::vector<Effect>& effects, const char* call) {
+  if (!std::isfinite(time))
+    throw Error(std::string(call) + ": the time must be a finite number of seconds");
+  for (Effect& e : effects) e.time = std::max(e.time, time);
+}
+
 gpu::ContextOptions context_options(const RendererOptions& o) {
   gpu::ContextOptions c;
   c.device = o.device;
@@ -131,10 +149,7 @@ size_t Renderer::add_surface_frames(uint32_t instance, const SurfaceFramesLook& 
 }
 
 const render::SurfaceFramesPass& Renderer::frames_pass_for(VkFormat format) {
-  auto found = frames_passes_.find(format);
-  if (found != frames_passes_.end()) return *found->second;
-  auto pass = std::make_unique<render::SurfaceFramesPass>(*context_, format);
-  return *frames_passes_.emplace(format, std::move(pass)).first->second;
+  return made_for_format(frames_passes_, *context_, format);
 }
 
 void Renderer::set_environment(const std::filesystem::path& file) {
@@ -166,18 +181,11 @@ size_t Renderer::add_particles(uint32_t instance, const ParticleSettings& settin
 }
 
 void Renderer::advance_particles(float time) {
-  guarded([&] {
-    if (!std::isfinite(time))
-      throw Error("Renderer::advance_particles: the time must be a finite number of seconds");
-    for (Emitter& e : emitters_) e.time = std::max(e.time, time);
-  });
+  guarded([&] { advance_to(time, emitters_, "Renderer::advance_particles"); });
 }
 
 const render::ParticlePass& Renderer::particle_pass_for(VkFormat format) {
-  auto found = particle_passes_.find(format);
-  if (found != particle_passes_.end()) return *found->second;
-  auto pass = std::make_unique<render::ParticlePass>(*context_, format);
-  return *particle_passes_.emplace(format, std::move(pass)).first->second;
+  return made_for_format(particle_passes_, *context_, format);
 }
 
 size_t Renderer::add_fur(uint32_t instance, const FurSettings& settings,
@@ -201,18 +209,11 @@ size_t Renderer::add_fur(uint32_t instance, const FurSettings& settings,
 }
 
 void Renderer::advance_fur(float time) {
-  guarded([&] {
-    if (!std::isfinite(time))
-      throw Error("Renderer::advance_fur: the time must be a finite number of seconds");
-    for (Fur& f : furs_) f.time = std::max(f.time, time);
-  });
+  guarded([&] { advance_to(time, furs_, "Renderer::advance_fur"); });
 }
 
 const render::FurPass& Renderer::fur_pass_for(VkFormat format) {
-  auto found = fur_passes_.find(format);
-  if (found != fur_passes_.end()) return *found->second;
-  auto pass = std::make_unique<render::FurPass>(*context_, format);
-  return *fur_passes_.emplace(format, std::move(pass)).first->second;
+  return made_for_format(fur_passes_, *context_, format);
 }
 
 void Renderer::record_surface_steps(VkCommandBuffer cmd) {
@@ -403,10 +404,7 @@ gpu::RgbaImage Renderer::render_image(VkExtent2D size) {
 }
 
 render::ScenePasses& Renderer::passes_for(VkFormat format) {
-  auto found = passes_.find(format);
-  if (found != passes_.end()) return *found->second;
-  auto passes = std::make_unique<render::ScenePasses>(*context_, format);
-  return *passes_.emplace(format, std::move(passes)).first->second;
+  return made_for_format(passes_, *context_, format);
 }
 
 render::RenderTargets& Renderer::targets_for(VkExtent2D extent) {

@@ -59,27 +59,21 @@ void GpuScene::write_pose(const Scene& scene) {
   GpuFrameData& frame = ring_->current();
   auto* nodes = static_cast<shader::GpuSpatial*>(frame.nodes.mapped());
   auto* matrices = static_cast<shader::GpuNodeMatrices*>(frame.node_matrices.mapped());
-  for (size_t i = 0; i < geometry_.draws.size(); ++i) {
-    const Instance& instance = scene.instances[i];
-    for (uint32_t k = 0; k < geometry_.draws[i].instance_count; ++k) {
-      const Spatial s = instance.copy_to_world(k);
-      const size_t slot = geometry_.draws[i].constants.node_index + k;
-      nodes[slot] = to_gpu(s);
-      const glm::mat4 model = model_matrix(s);
-      matrices[slot] =
-          shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
-    }
-  }
-  for (size_t i = 0; i < geometry_.points_and_lines.size(); ++i) {
-    for (uint32_t k = 0; k < geometry_.points_and_lines[i].instance_count; ++k) {
-      const Spatial s = scene.points_and_lines[i].copy_to_world(k);
-      const size_t slot = geometry_.points_and_lines[i].constants.node_index + k;
-      nodes[slot] = to_gpu(s);
-      const glm::mat4 model = model_matrix(s);
-      matrices[slot] =
-          shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
-    }
-  }
+  // Copy k of something placed `first_slot` onwards: its spatial, and the reference pipeline's
+  // model and normal matrices.
+  const auto write_copy = [&](size_t first_slot, uint32_t k, const Spatial& s) {
+    nodes[first_slot + k] = to_gpu(s);
+    const glm::mat4 model = model_matrix(s);
+    matrices[first_slot + k] =
+        shader::GpuNodeMatrices{model, glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))))};
+  };
+  for (size_t i = 0; i < geometry_.draws.size(); ++i)
+    for (uint32_t k = 0; k < geometry_.draws[i].instance_count; ++k)
+      write_copy(geometry_.draws[i].constants.node_index, k, scene.instances[i].copy_to_world(k));
+  for (size_t i = 0; i < geometry_.points_and_lines.size(); ++i)
+    for (uint32_t k = 0; k < geometry_.points_and_lines[i].instance_count; ++k)
+      write_copy(geometry_.points_and_lines[i].constants.node_index, k,
+                 scene.points_and_lines[i].copy_to_world(k));
   for (size_t i = 0; i < geometry_.draws.size(); ++i) {
     if (geometry_.draws[i].morphed < 0) continue;
     const Instance& instance = scene.instances[i];
