@@ -5,14 +5,13 @@
 // the arithmetic: combining (spatial_combine against mat4 * mat4) and applying to a point
 // (trans_for against mat4 * vec4).
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/bench_transforms.h"
 
 layout(local_size_x = VERSOR_BENCH_WORKGROUP_SIZE) in;
 
-layout(std430, set = 0, binding = VERSOR_BENCH_BINDING_SPATIALS) readonly buffer Spatials { GpuSpatial spatials[]; };
-layout(std430, set = 0, binding = VERSOR_BENCH_BINDING_MATRICES) readonly buffer Matrices { mat4 matrices[]; };
-layout(std430, set = 0, binding = VERSOR_BENCH_BINDING_OUTPUT) writeonly buffer Output { vec4 outputs[]; };
+VERSOR_BENCH_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform Constants { GpuBenchConstants constants; };
 
 void main() {

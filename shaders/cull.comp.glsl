@@ -9,23 +9,15 @@
 // visibility and test the sphere against the depth pyramid (shared/depth_pyramid.h). A kept copy
 // of a mesh with levels of detail is drawn at the coarsest level that looks the same.
 
+#include "bindings.glsl"
 #include "quat.glsl"
-#include "shared/camera.h"
 #include "shared/culling.h"
 #include "shared/depth_pyramid.h"
 
 layout(local_size_x = VERSOR_CULL_GROUP) in;
 
-layout(std430, set = 0, binding = VERSOR_CULL_BINDING_NODES) readonly buffer Nodes { GpuSpatial nodes[]; };
-layout(std430, set = 0, binding = VERSOR_CULL_BINDING_CANDIDATES) readonly buffer Candidates { GpuCullCandidate candidates[]; };
-layout(std430, set = 0, binding = VERSOR_CULL_BINDING_BATCHES) readonly buffer Batches { GpuCullBatch batches[]; };
-layout(std430, set = 0, binding = VERSOR_CULL_BINDING_COMMANDS) writeonly buffer Commands { uint commands[]; };
-layout(std430, set = 0, binding = VERSOR_CULL_BINDING_COUNTS) buffer Counts { uint counts[]; };
-layout(std430, set = 0, binding = VERSOR_CULL_BINDING_VISIBILITY) buffer Visibility { uint visible[]; };
-layout(set = 0, binding = VERSOR_CULL_BINDING_PYRAMID) uniform sampler2D pyramid;
+VERSOR_CULL_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform ViewBlock { GpuCullView view; };
-// The frame's view buffer starts with its camera (shared/view.h).
-layout(std430, set = 0, binding = VERSOR_CULL_BINDING_CAMERA) readonly buffer CameraBlock { GpuCamera camera; };
 
 bool sphere_in_view(vec3 world, float r) {
   vec3 c = trans_inv(world, view.view_to_world);

@@ -7,15 +7,13 @@
 // put at its segment's length from the point before (follow the leader). The first step grows the
 // strands into their rest shapes instead. The CPU twin is engine/scene/fur_simulation.cpp.
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/fur.h"
 
 layout(local_size_x = VERSOR_FUR_GROUP) in;
 
-layout(set = 0, binding = VERSOR_SURFACE_SAMPLING_BINDING_POSITION) uniform sampler2D baked_position;
-layout(set = 0, binding = VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION) uniform sampler2D baked_orientation;
-layout(std430, set = 0, binding = VERSOR_FUR_BINDING_STRANDS) readonly buffer Strands { GpuStrand strands[]; };
-layout(std430, set = 0, binding = VERSOR_FUR_BINDING_POINTS) buffer Points { GpuStrandPoint points[]; };
+VERSOR_FUR_STEP_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform StepBlock { GpuFurStep step; };
 
 const float kTurn = 6.28318531;

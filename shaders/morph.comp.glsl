@@ -8,24 +8,14 @@
 // base frames agree in sign, and following them keeps the morphed ones agreeing while the morph
 // turns a frame by less than a right angle. CPU twin: versor::morph (engine/geometry/morphing.cpp).
 
+#include "bindings.glsl"
 #include "compact_vertex.glsl"
 #include "quat.glsl"
 #include "shared/morph.h"
 
 layout(local_size_x = VERSOR_MORPH_WORKGROUP_SIZE) in;
 
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_FRAMES) readonly buffer Frames { vec4 frames[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_NORMALS) readonly buffer Normals { vec4 normals[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_TANGENTS) readonly buffer Tangents { vec4 tangents[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_DELTAS) readonly buffer Deltas { vec4 deltas[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_WEIGHTS) readonly buffer Weights { float weights[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_POSITIONS) writeonly buffer OutPositions { vec4 out_positions[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_FRAMES) writeonly buffer OutFrames { vec4 out_frames[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_NORMALS) writeonly buffer OutNormals { vec4 out_normals[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_OUT_TANGENTS) writeonly buffer OutTangents { vec4 out_tangents[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_COMPACT) readonly buffer Compact { uvec4 compact_vertices[]; };
-layout(std430, set = 0, binding = VERSOR_MORPH_BINDING_COMPACT_RANGES) readonly buffer CompactRanges { GpuCompactRanges compact_ranges; };
+VERSOR_MORPH_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform Constants { GpuMorphConstants constants; };
 
 void main() {

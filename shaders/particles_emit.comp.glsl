@@ -7,16 +7,16 @@
 // baked one. Every draw is random_bits(seed, e, VERSOR_DRAW_*): the same seed emits the same
 // particles; the CPU twin is engine/scene/particle_simulation.cpp.
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/particles.h"
-#include "surface_sampling.glsl"
 
 layout(local_size_x = VERSOR_PARTICLES_GROUP) in;
 
-layout(set = 0, binding = VERSOR_SURFACE_SAMPLING_BINDING_POSITION) uniform sampler2D baked_position;
-layout(set = 0, binding = VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION) uniform sampler2D baked_orientation;
-layout(std430, set = 0, binding = VERSOR_PARTICLES_BINDING_PARTICLES) buffer Particles { GpuParticle particles[]; };
+VERSOR_PARTICLES_STEP_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform StepBlock { GpuParticleStep step; };
+
+#include "surface_sampling.glsl"
 
 float draw(uint e, uint k) { return random_unit(random_bits(step.counts.w, e, k)); }
 

@@ -7,12 +7,13 @@
 // product). Dead particles (age >= lifetime) and slots never used are left alone. The CPU twin
 // is engine/scene/particle_simulation.cpp.
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/particles.h"
 
 layout(local_size_x = VERSOR_PARTICLES_GROUP) in;
 
-layout(std430, set = 0, binding = VERSOR_PARTICLES_BINDING_PARTICLES) buffer Particles { GpuParticle particles[]; };
+VERSOR_PARTICLES_STEP_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform StepBlock { GpuParticleStep step; };
 
 void main() {

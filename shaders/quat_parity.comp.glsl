@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
+#include "bindings.glsl"
 #include "compact_vertex.glsl"
 #include "gbuffer_packing.glsl"
 #include "quat.glsl"
@@ -8,12 +9,7 @@
 
 layout(local_size_x = VERSOR_PARITY_WORKGROUP_SIZE) in;
 
-layout(std430, set = 0, binding = VERSOR_PARITY_BINDING_INPUTS) readonly buffer Inputs {
-  ParityInput inputs[];
-};
-layout(std430, set = 0, binding = VERSOR_PARITY_BINDING_OUTPUTS) writeonly buffer Outputs {
-  ParityOutput outputs[];
-};
+VERSOR_PARITY_BINDINGS(VERSOR_DECLARE_BINDING)
 
 void main() {
   uint i = gl_GlobalInvocationID.x;

@@ -9,40 +9,9 @@
 
 #include "compact_vertex.glsl"
 #include "quat.glsl"
-#include "shared/skinning.h"
 
-layout(local_size_x = VERSOR_SKIN_WORKGROUP_SIZE) in;
-
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BIND_POSITIONS) readonly buffer BindPositions { vec4 bind_positions[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BIND_FRAMES) readonly buffer BindFrames { vec4 bind_frames[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_JOINTS) readonly buffer Joints { uvec4 joints[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_WEIGHTS) readonly buffer Weights { vec4 weights[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_BONES) readonly buffer Bones { GpuSpatial bones[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_POSITIONS) writeonly buffer OutPositions { vec4 out_positions[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_OUT_FRAMES) writeonly buffer OutFrames { vec4 out_frames[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT) readonly buffer Compact { uvec4 compact_vertices[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_RANGES) readonly buffer CompactRanges { GpuCompactRanges compact_ranges; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_JOINTS) readonly buffer CompactJoints { uint compact_joints[]; };
-layout(std430, set = 0, binding = VERSOR_SKIN_BINDING_COMPACT_WEIGHTS) readonly buffer CompactWeights { uint compact_weights[]; };
-layout(push_constant) uniform Constants { GpuSkinConstants constants; };
-
-// Influence set `set` of vertex v, from whichever form the mesh has.
-void influences(uint v, uint set, out uvec4 j, out vec4 w) {
-  if ((constants.compact_inputs & VERSOR_SKIN_COMPACT_INFLUENCES) == 0u) {
-    j = joints[2u * v + set];
-    w = weights[2u * v + set];
-    return;
-  }
-  uint at = v * constants.influence_sets + set;
-  w = unpackUnorm4x8(compact_weights[at]);
-  if ((constants.compact_inputs & VERSOR_SKIN_WIDE_JOINTS) != 0u) {
-    uint lo = compact_joints[2u * at], hi = compact_joints[2u * at + 1u];
-    j = uvec4(lo & 0xffffu, lo >> 16, hi & 0xffffu, hi >> 16);
-  } else {
-    uint packed = compact_joints[at];
-    j = uvec4(packed & 0xffu, (packed >> 8) & 0xffu, (packed >> 16) & 0xffu, packed >> 24);
-  }
-}
+#define VERSOR_SKIN_BONE GpuSpatial
+#include "skinning_pass.glsl"
 
 // A bone as a dual quaternion. A bone moves from the bind pose, so its rotation is taken on the
 // identity's side (w >= 0): then neighbouring vertices blend to quaternions of one sign and their
@@ -72,21 +41,18 @@ void main() {
   sum.dual = vec4(0.0);
   vec4 pivot = vec4(0.0);
   float scale = 0.0, total = 0.0;
-  bool first = true;
   for (uint set = 0u; set < constants.influence_sets; ++set) {
-    uvec4 j;
-    vec4 w;
-    influences(v, set, j, w);
+    InfluenceSet s = influences(v, set);
     for (int k = 0; k < 4; ++k) {
-      if (!(w[k] > 0.0)) continue;
-      GpuSpatial bone = bones[j[k]];
+      float w = s.weights[k];
+      if (!(w > 0.0)) continue;
+      GpuSpatial bone = bones[s.joints[k]];
       GpuDualQuat dq = bone_dual_quat(bone);
       float bone_scale = bone.position_scale.w;
-      if (first) pivot = dq.real;
-      first = false;
-      dq_accumulate(sum, pivot, dq, w[k]);
-      scale += w[k] * bone_scale;
-      total += w[k];
+      if (total == 0.0) pivot = dq.real;  // the first influence
+      dq_accumulate(sum, pivot, dq, w);
+      scale += w * bone_scale;
+      total += w;
     }
   }
   if (!(total > 0.0)) {  // no influence: the bind pose

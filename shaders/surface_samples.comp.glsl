@@ -4,14 +4,15 @@
 // Surface sampling: sample i of a seed is the texel its first random draw picks by area, with the
 // position, handedness and quaternion baked there (the points emitters and fur start from).
 
-#include "surface_sampling.glsl"
+#include "bindings.glsl"
+#include "shared/surface_bake.h"
 
 layout(local_size_x = VERSOR_SURFACE_SAMPLING_GROUP) in;
 
-layout(set = 0, binding = VERSOR_SURFACE_SAMPLING_BINDING_POSITION) uniform sampler2D baked_position;
-layout(set = 0, binding = VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION) uniform sampler2D baked_orientation;
-layout(std430, set = 0, binding = VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES) writeonly buffer Samples { GpuSurfaceSample samples[]; };
+VERSOR_SURFACE_SAMPLES_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform SamplingBlock { GpuSurfaceSamplingConstants sampling; };
+
+#include "surface_sampling.glsl"
 
 void main() {
   uint i = gl_GlobalInvocationID.x;

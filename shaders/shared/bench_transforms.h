@@ -10,11 +10,11 @@
 #define VERSOR_BENCH_BINDING_MATRICES 1  // mat4[2 per invocation]
 #define VERSOR_BENCH_BINDING_OUTPUT 2    // vec4[1 per invocation]: keeps the work observable
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_BENCH_BINDINGS(X) \
-  X(VERSOR_BENCH_BINDING_SPATIALS, storage_buffer, compute) \
-  X(VERSOR_BENCH_BINDING_MATRICES, storage_buffer, compute) \
-  X(VERSOR_BENCH_BINDING_OUTPUT, storage_buffer, compute)
+  X(VERSOR_BENCH_BINDING_SPATIALS, storage_buffer, compute, readonly, Spatials, GpuSpatial spatials[]) \
+  X(VERSOR_BENCH_BINDING_MATRICES, storage_buffer, compute, readonly, Matrices, mat4 matrices[]) \
+  X(VERSOR_BENCH_BINDING_OUTPUT, storage_buffer, compute, writeonly, Output, vec4 outputs[])
 #define VERSOR_BENCH_WORKGROUP_SIZE 64
 
 // GpuBenchConstants.mode values.

@@ -27,6 +27,12 @@ VERSOR_SHARED_BEGIN
 #define VERSOR_COMPACT_HAS_UV3 4u
 // GpuCompactRanges.streams.y: 1 when the mesh has COLOR_0 (a float stream), else it is white.
 
+// The stream and its ranges in a pass's binding list (versor/gpu/binding_list.h,
+// shaders/bindings.glsl), at the bindings `vertices` and `ranges`, read by `stages`.
+#define VERSOR_COMPACT_VERTEX_BINDINGS(X, vertices, ranges, stages) \
+  X(vertices, storage_buffer, stages, readonly, Compact, uvec4 compact_vertices[]) \
+  X(ranges, storage_buffer, stages, readonly, CompactRanges, GpuCompactRanges compact_ranges)
+
 // How a mesh's codes map back to coordinates: value = origin + code * step, per component.
 struct GpuCompactRanges {
   vec4 position_origin;  // xyz; w unused

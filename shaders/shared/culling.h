@@ -13,6 +13,7 @@
 #ifndef VERSOR_SHARED_CULLING_H
 #define VERSOR_SHARED_CULLING_H
 
+#include "camera.h"
 #include "prelude.h"
 #include "spatial.h"
 
@@ -26,16 +27,17 @@
 #define VERSOR_CULL_BINDING_PYRAMID 6  // sampler2D: the depth pyramid (depth_pyramid.h)
 #define VERSOR_CULL_BINDING_CAMERA 7   // the frame's GpuView (its camera, for VERSOR_CULL_CASTERS)
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl). The
+// frame's view buffer starts with its camera (shared/view.h).
 #define VERSOR_CULL_BINDINGS(X) \
-  X(VERSOR_CULL_BINDING_NODES, storage_buffer, compute) \
-  X(VERSOR_CULL_BINDING_CANDIDATES, storage_buffer, compute) \
-  X(VERSOR_CULL_BINDING_BATCHES, storage_buffer, compute) \
-  X(VERSOR_CULL_BINDING_COMMANDS, storage_buffer, compute) \
-  X(VERSOR_CULL_BINDING_COUNTS, storage_buffer, compute) \
-  X(VERSOR_CULL_BINDING_VISIBILITY, storage_buffer, compute) \
-  X(VERSOR_CULL_BINDING_PYRAMID, sampled_image, compute) \
-  X(VERSOR_CULL_BINDING_CAMERA, storage_buffer, compute)
+  X(VERSOR_CULL_BINDING_NODES, storage_buffer, compute, readonly, Nodes, GpuSpatial nodes[]) \
+  X(VERSOR_CULL_BINDING_CANDIDATES, storage_buffer, compute, readonly, Candidates, GpuCullCandidate candidates[]) \
+  X(VERSOR_CULL_BINDING_BATCHES, storage_buffer, compute, readonly, Batches, GpuCullBatch batches[]) \
+  X(VERSOR_CULL_BINDING_COMMANDS, storage_buffer, compute, writeonly, Commands, uint commands[]) \
+  X(VERSOR_CULL_BINDING_COUNTS, storage_buffer, compute, , Counts, uint counts[]) \
+  X(VERSOR_CULL_BINDING_VISIBILITY, storage_buffer, compute, , Visibility, uint visible[]) \
+  X(VERSOR_CULL_BINDING_PYRAMID, sampled_image, compute, , sampler2D, pyramid) \
+  X(VERSOR_CULL_BINDING_CAMERA, storage_buffer, compute, readonly, CameraBlock, GpuCamera camera)
 
 // What a run of the culling pass does (GpuCullView::occlusion.w).
 #define VERSOR_CULL_FRUSTUM 0u  // keep what is in the view

@@ -12,11 +12,11 @@
 #define VERSOR_FUR_BINDING_STRANDS 5  // GpuStrand[strands]
 #define VERSOR_FUR_BINDING_POINTS 6   // GpuStrandPoint[strands * (segments + 1)], root first
 
-// The simulation step's binding list (versor/gpu/binding_list.h).
+// The simulation step's binding list (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_FUR_STEP_BINDINGS(X) \
   VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
-  X(VERSOR_FUR_BINDING_STRANDS, storage_buffer, compute) \
-  X(VERSOR_FUR_BINDING_POINTS, storage_buffer, compute)
+  X(VERSOR_FUR_BINDING_STRANDS, storage_buffer, compute, readonly, Strands, GpuStrand strands[]) \
+  X(VERSOR_FUR_BINDING_POINTS, storage_buffer, compute, , Points, GpuStrandPoint points[])
 #define VERSOR_FUR_GROUP 64
 // Drawing: the strands' points and the frame's view; the shadow atlas and views at
 // VERSOR_SHADOW_BINDING_* (fur.frag looks its shadows up, fur_shadow.vert casts into the views).

@@ -4,6 +4,7 @@
 #ifndef VERSOR_SHARED_MORPH_H
 #define VERSOR_SHARED_MORPH_H
 
+#include "compact_vertex.h"
 #include "prelude.h"
 
 #define VERSOR_MORPH_WORKGROUP_SIZE 64
@@ -23,20 +24,19 @@
 #define VERSOR_MORPH_BINDING_COMPACT 10       // uvec4[]: compact base vertices
 #define VERSOR_MORPH_BINDING_COMPACT_RANGES 11  // GpuCompactRanges (storage)
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_MORPH_BINDINGS(X) \
-  X(VERSOR_MORPH_BINDING_POSITIONS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_FRAMES, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_NORMALS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_TANGENTS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_DELTAS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_WEIGHTS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_OUT_POSITIONS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_OUT_FRAMES, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_OUT_NORMALS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_OUT_TANGENTS, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_COMPACT, storage_buffer, compute) \
-  X(VERSOR_MORPH_BINDING_COMPACT_RANGES, storage_buffer, compute)
+  X(VERSOR_MORPH_BINDING_POSITIONS, storage_buffer, compute, readonly, Positions, vec4 positions[]) \
+  X(VERSOR_MORPH_BINDING_FRAMES, storage_buffer, compute, readonly, Frames, vec4 frames[]) \
+  X(VERSOR_MORPH_BINDING_NORMALS, storage_buffer, compute, readonly, Normals, vec4 normals[]) \
+  X(VERSOR_MORPH_BINDING_TANGENTS, storage_buffer, compute, readonly, Tangents, vec4 tangents[]) \
+  X(VERSOR_MORPH_BINDING_DELTAS, storage_buffer, compute, readonly, Deltas, vec4 deltas[]) \
+  X(VERSOR_MORPH_BINDING_WEIGHTS, storage_buffer, compute, readonly, Weights, float weights[]) \
+  X(VERSOR_MORPH_BINDING_OUT_POSITIONS, storage_buffer, compute, writeonly, OutPositions, vec4 out_positions[]) \
+  X(VERSOR_MORPH_BINDING_OUT_FRAMES, storage_buffer, compute, writeonly, OutFrames, vec4 out_frames[]) \
+  X(VERSOR_MORPH_BINDING_OUT_NORMALS, storage_buffer, compute, writeonly, OutNormals, vec4 out_normals[]) \
+  X(VERSOR_MORPH_BINDING_OUT_TANGENTS, storage_buffer, compute, writeonly, OutTangents, vec4 out_tangents[]) \
+  VERSOR_COMPACT_VERTEX_BINDINGS(X, VERSOR_MORPH_BINDING_COMPACT, VERSOR_MORPH_BINDING_COMPACT_RANGES, compute)
 
 // GpuMorphConstants.inputs bits. The base position and frame come from the compact stream where
 // the mesh has one (else from the float streams); the reference NORMAL/TANGENT are morphed only

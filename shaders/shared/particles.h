@@ -10,10 +10,10 @@
 // Bindings 0-3 are the surface sampling tables and bake (VERSOR_SURFACE_SAMPLING_BINDING_*).
 #define VERSOR_PARTICLES_BINDING_PARTICLES 5  // GpuParticle[capacity]
 
-// The emission and motion passes' binding list (versor/gpu/binding_list.h).
+// The emission and motion passes' binding list (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_PARTICLES_STEP_BINDINGS(X) \
   VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
-  X(VERSOR_PARTICLES_BINDING_PARTICLES, storage_buffer, compute)
+  X(VERSOR_PARTICLES_BINDING_PARTICLES, storage_buffer, compute, , Particles, GpuParticle particles[])
 #define VERSOR_PARTICLES_GROUP 64
 // Drawing (particles.vert/frag.glsl): the particles and the frame's view.
 #define VERSOR_PARTICLES_DRAW_BINDING_PARTICLES 0

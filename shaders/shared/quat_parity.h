@@ -10,10 +10,10 @@
 #define VERSOR_PARITY_BINDING_INPUTS 0
 #define VERSOR_PARITY_BINDING_OUTPUTS 1
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_PARITY_BINDINGS(X) \
-  X(VERSOR_PARITY_BINDING_INPUTS, storage_buffer, compute) \
-  X(VERSOR_PARITY_BINDING_OUTPUTS, storage_buffer, compute)
+  X(VERSOR_PARITY_BINDING_INPUTS, storage_buffer, compute, readonly, Inputs, ParityInput inputs[]) \
+  X(VERSOR_PARITY_BINDING_OUTPUTS, storage_buffer, compute, writeonly, Outputs, ParityOutput outputs[])
 #define VERSOR_PARITY_WORKGROUP_SIZE 64
 
 VERSOR_SHARED_BEGIN

@@ -5,6 +5,7 @@
 #ifndef VERSOR_SHARED_SKINNING_H
 #define VERSOR_SHARED_SKINNING_H
 
+#include "compact_vertex.h"
 #include "prelude.h"
 
 #define VERSOR_SKIN_WORKGROUP_SIZE 64
@@ -28,21 +29,22 @@
   11  // uint[sets per vertex]: 4 x 8 bits (wide: uint[2 x sets], 4 x 16 bits)
 #define VERSOR_SKIN_BINDING_COMPACT_WEIGHTS 12  // uint[sets per vertex]: 4 x unorm8
 
-// Both skinning passes' binding list (versor/gpu/binding_list.h).
+// Both skinning passes' binding list (versor/gpu/binding_list.h, shaders/bindings.glsl). The frame
+// streams hold the frame quaternion (DQ) or the NORMAL (LBS); a bone is the VERSOR_SKIN_BONE that
+// the shader defines before it declares the list: GpuSpatial (DQ) or mat4 (LBS).
 #define VERSOR_SKIN_BINDINGS(X) \
-  X(VERSOR_SKIN_BINDING_BIND_POSITIONS, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_BIND_FRAMES, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_BIND_TANGENTS, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_JOINTS, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_WEIGHTS, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_BONES, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_OUT_POSITIONS, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_OUT_FRAMES, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_OUT_TANGENTS, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_COMPACT, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_COMPACT_RANGES, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_COMPACT_JOINTS, storage_buffer, compute) \
-  X(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, storage_buffer, compute)
+  X(VERSOR_SKIN_BINDING_BIND_POSITIONS, storage_buffer, compute, readonly, BindPositions, vec4 bind_positions[]) \
+  X(VERSOR_SKIN_BINDING_BIND_FRAMES, storage_buffer, compute, readonly, BindFrames, vec4 bind_frames[]) \
+  X(VERSOR_SKIN_BINDING_BIND_TANGENTS, storage_buffer, compute, readonly, BindTangents, vec4 bind_tangents[]) \
+  X(VERSOR_SKIN_BINDING_JOINTS, storage_buffer, compute, readonly, Joints, uvec4 joints[]) \
+  X(VERSOR_SKIN_BINDING_WEIGHTS, storage_buffer, compute, readonly, Weights, vec4 weights[]) \
+  X(VERSOR_SKIN_BINDING_BONES, storage_buffer, compute, readonly, Bones, VERSOR_SKIN_BONE bones[]) \
+  X(VERSOR_SKIN_BINDING_OUT_POSITIONS, storage_buffer, compute, writeonly, OutPositions, vec4 out_positions[]) \
+  X(VERSOR_SKIN_BINDING_OUT_FRAMES, storage_buffer, compute, writeonly, OutFrames, vec4 out_frames[]) \
+  X(VERSOR_SKIN_BINDING_OUT_TANGENTS, storage_buffer, compute, writeonly, OutTangents, vec4 out_tangents[]) \
+  VERSOR_COMPACT_VERTEX_BINDINGS(X, VERSOR_SKIN_BINDING_COMPACT, VERSOR_SKIN_BINDING_COMPACT_RANGES, compute) \
+  X(VERSOR_SKIN_BINDING_COMPACT_JOINTS, storage_buffer, compute, readonly, CompactJoints, uint compact_joints[]) \
+  X(VERSOR_SKIN_BINDING_COMPACT_WEIGHTS, storage_buffer, compute, readonly, CompactWeights, uint compact_weights[])
 
 // GpuSkinConstants.compact_inputs bits.
 #define VERSOR_SKIN_COMPACT_VERTICES 1u    // bind pose from the compact stream

@@ -32,17 +32,17 @@
 #define VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES 4      // GpuSurfaceSample[]: the output
 
 // The inputs every pass that samples a baked surface has (surface_sampling.glsl), in its binding
-// list (versor/gpu/binding_list.h); the surface samples pass adds its output.
+// list (versor/gpu/binding_list.h, shaders/bindings.glsl); the surface samples pass adds its output.
 #define VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
-  X(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, storage_buffer, compute) \
-  X(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, storage_buffer, compute) \
-  X(VERSOR_SURFACE_SAMPLING_BINDING_POSITION, sampled_image, compute) \
-  X(VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, sampled_image, compute)
+  X(VERSOR_SURFACE_SAMPLING_BINDING_TEXELS, storage_buffer, compute, readonly, SurfaceTexels, uint surface_texels[]) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_CUMULATIVE, storage_buffer, compute, readonly, SurfaceCumulative, uint surface_cumulative[]) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_POSITION, sampled_image, compute, , sampler2D, baked_position) \
+  X(VERSOR_SURFACE_SAMPLING_BINDING_ORIENTATION, sampled_image, compute, , sampler2D, baked_orientation)
 
 // The surface samples pass's list.
 #define VERSOR_SURFACE_SAMPLES_BINDINGS(X) \
   VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
-  X(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES, storage_buffer, compute)
+  X(VERSOR_SURFACE_SAMPLING_BINDING_SAMPLES, storage_buffer, compute, writeonly, Samples, GpuSurfaceSample samples[])
 #define VERSOR_SURFACE_SAMPLING_GROUP 64
 
 VERSOR_SHARED_BEGIN

@@ -1,17 +1,18 @@
 // A pass's descriptor-set layout from the binding list its shaders/shared header declares.
 //
-// Each pass's header in shaders/shared/ names its bindings once, next to the binding indices its
-// GLSL declares them with, as a list macro that calls X(binding, type, stages) once per binding:
+// Each pass's header in shaders/shared/ names its bindings once, next to the binding indices, as a
+// list macro that calls X(binding, type, stages, ...) once per binding:
 //
-//   #define VERSOR_CULL_BINDINGS(X)                          \
-//     X(VERSOR_CULL_BINDING_NODES, storage_buffer, compute)  \
-//     X(VERSOR_CULL_BINDING_PYRAMID, sampled_image, compute)
+//   #define VERSOR_CULL_BINDINGS(X)                                                              \
+//     X(VERSOR_CULL_BINDING_NODES, storage_buffer, compute, readonly, Nodes, GpuSpatial nodes[]) \
+//     X(VERSOR_CULL_BINDING_PYRAMID, sampled_image, compute, , sampler2D, pyramid)
 //
 // `type` is one of the names in versor::gpu::binding_type, `stages` one of those in
-// versor::gpu::binding_stages. GLSL reads the header for the indices only; C++ expands the list
-// with VERSOR_GPU_BINDINGS into the bindings of a PipelineLayout, which then also gives each
-// pushed buffer its descriptor type (DescriptorPush::buffer), so that a binding's type and stages
-// are written in one place.
+// versor::gpu::binding_stages. What follows them is the binding's GLSL declaration, which the
+// shaders expand from the same list (shaders/bindings.glsl) and C++ ignores. C++ expands the list
+// with VERSOR_GPU_BINDINGS into the bindings of a PipelineLayout, which then also gives each pushed
+// buffer its descriptor type (DescriptorPush::buffer), so that a binding's type and stages are
+// written in one place.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -40,7 +41,7 @@ inline constexpr VkShaderStageFlags vertex_fragment =
 }  // namespace versor::gpu
 
 // One entry of a binding list as a DescriptorBinding (with a trailing comma, for a braced list).
-#define VERSOR_GPU_DESCRIPTOR_BINDING(binding, type, stages)                             \
+#define VERSOR_GPU_DESCRIPTOR_BINDING(binding, type, stages, ...)                        \
   ::versor::gpu::DescriptorBinding{uint32_t(binding), ::versor::gpu::binding_type::type, \
                                    ::versor::gpu::binding_stages::stages},
 
