@@ -11,7 +11,7 @@ layout(std430, set = 0, binding = VERSOR_DRAW_BINDING_VIEW) readonly buffer View
 
 #include "background.glsl"
 
-layout(location = VERSOR_VARYING_BACKGROUND_NDC) in vec2 in_ndc;
+VERSOR_BACKGROUND_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
 
 void main() { out_color = vec4(background_color(camera_ray(in_ndc)), 1.0); }

@@ -7,7 +7,7 @@
 // the far plane (depth 0, reverse-Z), so that the depth test (EQUAL) keeps only the pixels no
 // surface covered.
 
-layout(location = VERSOR_VARYING_BACKGROUND_NDC) out vec2 out_ndc;
+VERSOR_BACKGROUND_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   const vec2 corners[6] = vec2[6](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),

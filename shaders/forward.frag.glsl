@@ -11,15 +11,7 @@
 #include "shared/forward.h"
 #include "shared/varyings.h"
 
-layout(location = VERSOR_VARYING_FORWARD_UV) in vec4 in_uv;
-layout(location = VERSOR_VARYING_FORWARD_VIEW_TANGENT) in vec3 in_view_tangent;
-layout(location = VERSOR_VARYING_FORWARD_WORLD) in vec3 in_world;
-layout(location = VERSOR_VARYING_FORWARD_LIGHT_TANGENT) in vec3
-    in_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];
-layout(location = VERSOR_VARYING_FORWARD_WORLD_TO_TANGENT) in vec4 in_world_to_tangent;
-layout(location = VERSOR_VARYING_FORWARD_HANDEDNESS) in float in_handedness;
-layout(location = VERSOR_VARYING_FORWARD_COLOR) in vec4 in_color;  // COLOR_0
-layout(location = VERSOR_VARYING_FORWARD_UV23) in vec4 in_uv23;  // TEXCOORD_2, TEXCOORD_3
+VERSOR_FORWARD_VARYINGS(VERSOR_VARYING_IN)
 
 layout(location = 0) out vec4 out_color;  // linear; the sRGB target encodes it
 

@@ -12,15 +12,7 @@
 
 #include "quat_vertex_inputs.glsl"
 
-layout(location = VERSOR_VARYING_FORWARD_UV) out vec4 out_uv;             // xy: TEXCOORD_0, zw: TEXCOORD_1
-layout(location = VERSOR_VARYING_FORWARD_VIEW_TANGENT) out vec3 out_view_tangent;   // towards the eye, tangent space, unnormalized
-layout(location = VERSOR_VARYING_FORWARD_WORLD) out vec3 out_world;          // for distance and cone falloff
-layout(location = VERSOR_VARYING_FORWARD_LIGHT_TANGENT) out vec3 out_light_tangent[VERSOR_FORWARD_LIGHT_SLOTS];  // towards each light
-// The frame itself, for what needs world space (the image-based light's lookups).
-layout(location = VERSOR_VARYING_FORWARD_WORLD_TO_TANGENT) out vec4 out_world_to_tangent;
-layout(location = VERSOR_VARYING_FORWARD_HANDEDNESS) out float out_handedness;
-layout(location = VERSOR_VARYING_FORWARD_COLOR) out vec4 out_color;  // COLOR_0
-layout(location = VERSOR_VARYING_FORWARD_UV23) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
+VERSOR_FORWARD_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   QuatVertex vertex = pull_vertex(gl_VertexIndex, draw.float_streams);

@@ -8,11 +8,12 @@
 // into tangent space instead cost a rotation per light per fragment: 8% of a 16-light frame.)
 
 #include "draw_inputs.glsl"
-#include "frame_fragment_inputs.glsl"
 #include "material_shading.glsl"
 #include "quat.glsl"
 #include "shadows.glsl"
+#include "shared/varyings.h"
 
+VERSOR_FRAME_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
 
 // One light's share; `shadowed` a constant at each call, so that the second loop has no lookups.

@@ -7,11 +7,12 @@
 
 #include "draw_inputs.glsl"
 #include "material_shading.glsl"
-#include "tbn_fragment_inputs.glsl"
 #include "tbn_frame.glsl"
 #define VERSOR_SHADOW_MATRICES
 #include "shadows.glsl"
+#include "shared/varyings.h"
 
+VERSOR_TBN_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
 
 void main() {

@@ -8,12 +8,7 @@
 #include "tbn_vertex_inputs.glsl"
 
 
-layout(location = VERSOR_VARYING_TBN_UV) out vec4 out_uv;
-layout(location = VERSOR_VARYING_TBN_WORLD) out vec3 out_world;
-layout(location = VERSOR_VARYING_TBN_NORMAL) out vec3 out_normal;   // world space
-layout(location = VERSOR_VARYING_TBN_TANGENT) out vec4 out_tangent;  // world space, w = bitangent sign
-layout(location = VERSOR_VARYING_TBN_COLOR) out vec4 out_color;    // COLOR_0
-layout(location = VERSOR_VARYING_TBN_UV23) out vec4 out_uv23;     // TEXCOORD_2, TEXCOORD_3
+VERSOR_TBN_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   GpuNodeMatrices node = tbn_node();

@@ -15,9 +15,7 @@
 layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
-layout(location = VERSOR_VARYING_FUR_WORLD) in vec3 in_world;
-layout(location = VERSOR_VARYING_FUR_TANGENT) in vec3 in_tangent;
-layout(location = VERSOR_VARYING_FUR_U) in float in_u;
+VERSOR_FUR_VARYINGS(VERSOR_VARYING_IN)
 
 layout(location = 0) out vec4 out_color;
 

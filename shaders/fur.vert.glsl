@@ -18,9 +18,7 @@ vec3 toward_viewer(vec3 world) { return toward_eye(view, world); }
 
 #include "fur_ribbon.glsl"
 
-layout(location = VERSOR_VARYING_FUR_WORLD) out vec3 out_world;
-layout(location = VERSOR_VARYING_FUR_TANGENT) out vec3 out_tangent;
-layout(location = VERSOR_VARYING_FUR_U) out float out_u;
+VERSOR_FUR_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   RibbonVertex v = ribbon_vertex(gl_InstanceIndex, gl_VertexIndex);

@@ -9,12 +9,13 @@
 // same 32 bits, with no second target.
 
 #include "draw_inputs.glsl"
-#include "frame_fragment_inputs.glsl"
 #include "gbuffer_outputs.glsl"
 #include "gbuffer_packing.glsl"
 #include "material_shading.glsl"
 #include "quat.glsl"
+#include "shared/varyings.h"
 
+VERSOR_FRAME_VARYINGS(VERSOR_VARYING_IN)
 layout(location = VERSOR_GBUFFER_ORIENTATION) out uint out_orientation;
 
 void main() {

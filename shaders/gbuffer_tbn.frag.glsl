@@ -9,9 +9,10 @@
 #include "draw_inputs.glsl"
 #include "gbuffer_outputs.glsl"
 #include "material_shading.glsl"
-#include "tbn_fragment_inputs.glsl"
+#include "shared/varyings.h"
 #include "tbn_frame.glsl"
 
+VERSOR_TBN_VARYINGS(VERSOR_VARYING_IN)
 layout(location = VERSOR_GBUFFER_TBN_NORMAL) out vec4 out_normal;
 layout(location = VERSOR_GBUFFER_TBN_TANGENT) out vec4 out_tangent;
 

@@ -6,10 +6,9 @@
 
 layout(set = 0, binding = VERSOR_PANEL_BINDING_FONT) uniform sampler2D font;
 
-layout(location = VERSOR_VARYING_PANEL_UV) in vec2 uv;
-layout(location = VERSOR_VARYING_PANEL_COLOR) in vec4 color;
+VERSOR_PANEL_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
 
 void main() {
-  out_color = color * texture(font, uv);
+  out_color = in_color * texture(font, in_uv);
 }

@@ -10,8 +10,7 @@
 layout(std430, set = 0, binding = VERSOR_PANEL_BINDING_VERTICES) readonly buffer Vertices { uint words[]; };
 layout(push_constant) uniform DrawBlock { GpuPanelDraw draw; };
 
-layout(location = VERSOR_VARYING_PANEL_UV) out vec2 out_uv;
-layout(location = VERSOR_VARYING_PANEL_COLOR) out vec4 out_color;
+VERSOR_PANEL_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   uint at = (draw.first.x + uint(gl_VertexIndex)) * VERSOR_PANEL_VERTEX_WORDS;

@@ -11,8 +11,7 @@
 layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
-layout(location = VERSOR_VARYING_PARTICLE_WORLD) in vec3 in_world;
-layout(location = VERSOR_VARYING_PARTICLE_NORMAL) in vec3 in_normal;
+VERSOR_PARTICLE_VARYINGS(VERSOR_VARYING_IN)
 
 layout(location = 0) out vec4 out_color;
 

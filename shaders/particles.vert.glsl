@@ -15,8 +15,7 @@ layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_PARTICLES) reado
 layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
-layout(location = VERSOR_VARYING_PARTICLE_WORLD) out vec3 out_world;
-layout(location = VERSOR_VARYING_PARTICLE_NORMAL) out vec3 out_normal;
+VERSOR_PARTICLE_VARYINGS(VERSOR_VARYING_OUT)
 
 const vec2 kCorners[6] = vec2[](vec2(-1, -1), vec2(1, -1), vec2(1, 1), vec2(-1, -1), vec2(1, 1), vec2(-1, 1));
 

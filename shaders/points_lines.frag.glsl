@@ -5,7 +5,7 @@
 
 // Points and lines: their colour as it is (linear; the sRGB target encodes it).
 
-layout(location = VERSOR_VARYING_POINTS_COLOR) in vec4 in_color;
+VERSOR_POINTS_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
 
 void main() { out_color = vec4(in_color.rgb, 1.0); }

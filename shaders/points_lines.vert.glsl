@@ -17,7 +17,7 @@ layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_COLORS) readonly buffer 
 layout(std430, set = 0, binding = VERSOR_POINTS_BINDING_NODES) readonly buffer Nodes { GpuSpatial nodes[]; };
 layout(push_constant) uniform Constants { GpuPointsConstants draw; };
 
-layout(location = VERSOR_VARYING_POINTS_COLOR) out vec4 out_color;
+VERSOR_POINTS_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   GpuSpatial node = nodes[draw.node_index + gl_InstanceIndex];

@@ -8,9 +8,7 @@
 #include "material_sampling.glsl"
 #include "shared/varyings.h"
 
-layout(location = VERSOR_VARYING_SHADOW_UV) in vec4 in_uv;
-layout(location = VERSOR_VARYING_SHADOW_UV23) in vec4 in_uv23;
-layout(location = VERSOR_VARYING_SHADOW_COLOR) in vec4 in_color;
+VERSOR_SHADOW_VARYINGS(VERSOR_VARYING_IN)
 
 void main() {
   GpuMaterial material = materials[draw.material_index];

@@ -11,9 +11,7 @@
 
 layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
 
-layout(location = VERSOR_VARYING_SHADOW_UV) out vec4 out_uv;
-layout(location = VERSOR_VARYING_SHADOW_UV23) out vec4 out_uv23;
-layout(location = VERSOR_VARYING_SHADOW_COLOR) out vec4 out_color;
+VERSOR_SHADOW_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   GpuNodeMatrices node = tbn_node();

@@ -7,9 +7,7 @@
 #include "shared/surface_bake.h"
 #include "shared/varyings.h"
 
-layout(location = VERSOR_VARYING_BAKE_WORLD) in vec3 in_world;
-layout(location = VERSOR_VARYING_BAKE_WORLD_TO_TANGENT) in vec4 in_world_to_tangent;
-layout(location = VERSOR_VARYING_BAKE_HANDEDNESS) in float in_handedness;
+VERSOR_BAKE_VARYINGS(VERSOR_VARYING_IN)
 
 layout(location = VERSOR_BAKE_POSITION) out vec4 out_position;
 layout(location = VERSOR_BAKE_ORIENTATION) out vec4 out_orientation;

@@ -14,9 +14,7 @@
 layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes { GpuSpatial nodes[]; };
 layout(push_constant) uniform BakeBlock { GpuBakeConstants bake; };
 
-layout(location = VERSOR_VARYING_BAKE_WORLD) out vec3 out_world;
-layout(location = VERSOR_VARYING_BAKE_WORLD_TO_TANGENT) out vec4 out_world_to_tangent;
-layout(location = VERSOR_VARYING_BAKE_HANDEDNESS) out float out_handedness;
+VERSOR_BAKE_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   QuatVertex vertex = pull_vertex(gl_VertexIndex, bake.draw.float_streams);

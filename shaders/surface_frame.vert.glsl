@@ -12,12 +12,7 @@
 
 #include "quat_vertex_inputs.glsl"
 
-layout(location = VERSOR_VARYING_FRAME_UV) out vec4 out_uv;                 // xy: TEXCOORD_0, zw: TEXCOORD_1
-layout(location = VERSOR_VARYING_FRAME_WORLD_TO_TANGENT) out vec4 out_world_to_tangent;   // interpolated, normalized per fragment
-layout(location = VERSOR_VARYING_FRAME_HANDEDNESS) out float out_handedness;
-layout(location = VERSOR_VARYING_FRAME_WORLD) out vec3 out_world;
-layout(location = VERSOR_VARYING_FRAME_COLOR) out vec4 out_color;  // COLOR_0
-layout(location = VERSOR_VARYING_FRAME_UV23) out vec4 out_uv23;   // TEXCOORD_2, TEXCOORD_3
+VERSOR_FRAME_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   QuatVertex vertex = pull_vertex(gl_VertexIndex, draw.float_streams);

@@ -5,7 +5,7 @@
 
 // Oriented instances on a baked surface: each stick in its axis colour, unlit.
 
-layout(location = VERSOR_VARYING_SURFACE_FRAMES_COLOR) in vec3 in_color;
+VERSOR_SURFACE_FRAMES_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
 
 void main() { out_color = vec4(in_color, 1.0); }

@@ -15,7 +15,7 @@ layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION) uniform sam
 layout(std430, set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform Constants { GpuSurfaceFramesConstants constants; };
 
-layout(location = VERSOR_VARYING_SURFACE_FRAMES_COLOR) out vec3 out_color;
+VERSOR_SURFACE_FRAMES_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {
   uint sample_index = uint(gl_InstanceIndex);
