@@ -22,6 +22,7 @@ layout(set = 0, binding = VERSOR_DEFERRED_BINDING_SURFACE) uniform sampler2D sur
 layout(set = 0, binding = VERSOR_DEFERRED_BINDING_LIT, rgba16f) uniform image2D lit;
 
 #include "background.glsl"
+#include "light_list.glsl"
 
 // Normalized device coordinates of the pixel's centre.
 vec2 pixel_ndc(ivec2 pixel) { return (vec2(pixel) + 0.5) / vec2(view.counts.zw) * 2.0 - 1.0; }
@@ -52,19 +53,6 @@ ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t) {
   vec4 phong_terms = shading_slots[uint(surface.a * 255.0 + 0.5)];
   vec4 base = texelFetch(base_color_map, pixel, 0);
   return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, t);
-}
-
-// One light's share of the light at `world`; `shadowed` a constant at each call, so that the
-// second loop of shade_with_tile_lights has no lookups.
-vec3 light_share(GpuLight light, bool shadowed, ShadingInputs s, uint model, vec3 n, vec3 v,
-                 vec3 world, float view_distance) {
-  // The tile's list is conservative: skip lights whose range ends before this pixel.
-  vec3 d = light.position_type.xyz - world;
-  float range = light.direction_range.w;
-  if (range > 0.0 && dot(d, d) >= range * range) return vec3(0.0);
-  vec3 l = normalize(to_light(light, world));
-  float shadow = shadowed ? light_shadow(light, world, n, view_distance) : 1.0;
-  return shade_light(model, s, n, l, v, light.color.rgb * light_attenuation(light, world) * shadow);
 }
 
 // Adds the ambient light and the light of the pixel's tile's lights, in world space, to the

@@ -8,26 +8,13 @@
 // into tangent space instead cost a rotation per light per fragment: 8% of a 16-light frame.)
 
 #include "draw_inputs.glsl"
+#include "light_list.glsl"
 #include "material_shading.glsl"
 #include "quat.glsl"
-#include "shadows.glsl"
 #include "shared/varyings.h"
 
 VERSOR_FRAME_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
-
-// One light's share; `shadowed` a constant at each call, so that the second loop has no lookups.
-vec3 light_share(uint i, bool shadowed, ShadingInputs s, uint model, vec3 n_world, vec3 v_world,
-                 float view_distance) {
-  GpuLight light = lights[i];
-  vec3 d = light.position_type.xyz - in_world;
-  float range = light.direction_range.w;
-  if (range > 0.0 && dot(d, d) >= range * range) return vec3(0.0);  // beyond its range: no light
-  vec3 l = normalize(to_light(light, in_world));
-  float shadow = shadowed ? light_shadow(light, in_world, n_world, view_distance) : 1.0;
-  return shade_light(model, s, n_world, l, v_world,
-                     light.color.rgb * light_attenuation(light, in_world) * shadow);
-}
 
 void main() {
   GpuMaterial material = materials[draw.material_index];
@@ -40,14 +27,8 @@ void main() {
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
   vec3 n_world = qtangent_to_object(q, h, n);
   ShadingInputs s = shading_inputs(material, m, t_world);
-  uint model = view.shading.x;
   vec3 v_world = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n_world, v_world, t_world) + m.emissive;
-  float view_distance = shadow_view_distance(view, in_world);
-  uint shadowed = min(shadowed_light_end(), view.counts.y);
-  for (uint i = 0u; i < shadowed; ++i)
-    color += light_share(i, true, s, model, n_world, v_world, view_distance);
-  for (uint i = shadowed; i < view.counts.y; ++i)
-    color += light_share(i, false, s, model, n_world, v_world, view_distance);
+  color = add_light_list(color, s, n_world, v_world, in_world);
   out_color = vec4(color, opacity);  // opacity 1 unless the material blends
 }
