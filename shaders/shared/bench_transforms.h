@@ -31,11 +31,8 @@ struct GpuBenchConstants {
   uint count;       // invocations
   uint reserved;
 };
+VERSOR_CHECK_LAYOUT(GpuBenchConstants, 16);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuBenchConstants, 16);
-#endif
 
 #endif

@@ -15,12 +15,9 @@ struct GpuCamera {
   // (w > 0 tells the forms apart).
   vec4 projection;
 };
+VERSOR_CHECK_LAYOUT(GpuCamera, 48);
+VERSOR_CHECK_OFFSET(GpuCamera, projection, 32);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCamera, 48);
-VERSOR_CHECK_OFFSET(versor::shader::GpuCamera, projection, 32);
-#endif
 
 #endif

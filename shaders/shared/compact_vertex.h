@@ -40,13 +40,10 @@ struct GpuCompactRanges {
   vec4 uv_ranges[4];     // TEXCOORD_n: xy origin, zw step
   uvec4 streams;         // x: VERSOR_COMPACT_HAS_UV* bits, y: has COLOR_0; zw unused
 };
+VERSOR_CHECK_LAYOUT(GpuCompactRanges, 112);
+VERSOR_CHECK_OFFSET(GpuCompactRanges, streams, 96);
+VERSOR_CHECK_OFFSET(GpuCompactRanges, uv_ranges, 32);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCompactRanges, 112);
-VERSOR_CHECK_OFFSET(versor::shader::GpuCompactRanges, streams, 96);
-VERSOR_CHECK_OFFSET(versor::shader::GpuCompactRanges, uv_ranges, 32);
-#endif
 
 #endif

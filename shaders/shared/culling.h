@@ -60,6 +60,7 @@ struct GpuCullCandidate {
   vec4 sphere;  // the mesh's bounding sphere in its own space: centre, radius (< 0: always kept)
   uvec4 ids;    // x: node slot, y: batch, zw: 0
 };
+VERSOR_CHECK_LAYOUT(GpuCullCandidate, 32);
 
 #define VERSOR_CULL_NO_LEVEL 0xffffffffu
 
@@ -69,6 +70,7 @@ struct GpuCullBatch {
   uvec4 draw;
   vec4 lod;  // x: this level's error in its mesh's units (0 for the finest), yzw: 0
 };
+VERSOR_CHECK_LAYOUT(GpuCullBatch, 32);
 
 struct GpuCullView {
   GpuSpatial view_to_world;  // looks down its -z axis
@@ -83,13 +85,8 @@ struct GpuCullView {
   // y: the largest error in pixels a coarser level may show (0: always the finest), zw: 0
   vec4 lod;
 };
+VERSOR_CHECK_LAYOUT(GpuCullView, 96);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCullCandidate, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCullBatch, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuCullView, 96);
-#endif
 
 #endif

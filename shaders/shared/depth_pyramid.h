@@ -37,11 +37,8 @@ VERSOR_SHARED_FUNCTION uint pyramid_span(uint x, uint size_below) {
 struct GpuPyramidLevel {
   uvec4 sizes;  // x, y: the level below's size; z, w: this level's
 };
+VERSOR_CHECK_LAYOUT(GpuPyramidLevel, 16);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuPyramidLevel, 16);
-#endif
 
 #endif

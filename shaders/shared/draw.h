@@ -56,11 +56,11 @@ struct GpuDrawConstants {
   uint float_streams;  // VERSOR_FLOAT_* bits
   uint shadow_view;    // the shadow pass: the view it renders (shared/shadow.h); else 0
 };
+VERSOR_CHECK_LAYOUT(GpuDrawConstants, 16);
 
 VERSOR_SHARED_END
 
 #ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuDrawConstants, 16);
 static_assert(VERSOR_TEXTURE_COUNT == 6, "VERSOR_DRAW_BINDINGS lists one binding per texture");
 #endif
 

@@ -47,17 +47,14 @@ VERSOR_SHARED_BEGIN
 struct GpuIrradiance {
   vec4 coefficients[9];  // rgb: A_l * L_lm for the real SH basis, band by band
 };
+VERSOR_CHECK_LAYOUT(GpuIrradiance, 144);
 
 struct GpuPrefilterConstants {
   uvec4 size;       // x, y: output size, z: source mip levels, w: source level the SH pass reads
   vec4 parameters;  // x: roughness, y, z: source width and height at level 0
 };
+VERSOR_CHECK_LAYOUT(GpuPrefilterConstants, 32);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuIrradiance, 144);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuPrefilterConstants, 32);
-#endif
 
 #endif

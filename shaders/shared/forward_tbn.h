@@ -38,11 +38,8 @@ struct GpuNodeMatrices {
   mat4 model;   // node to world
   mat4 normal;  // inverse transpose of the model matrix's 3x3 part (in a mat4 for the layout)
 };
+VERSOR_CHECK_LAYOUT(GpuNodeMatrices, 128);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuNodeMatrices, 128);
-#endif
 
 #endif

@@ -45,11 +45,13 @@ struct GpuStrand {
   uvec4 root;  // x: the baked texel (row-major index), y: the strand whose tip it clumps to, zw: 0
   vec4 shape;  // x: length, y: curl phase (radians), z: one segment's length, w: unused
 };
+VERSOR_CHECK_LAYOUT(GpuStrand, 32);
 
 struct GpuStrandPoint {
   vec4 position;  // world xyz; w: 0
   vec4 previous;  // the position one step before (Verlet); w: 0
 };
+VERSOR_CHECK_LAYOUT(GpuStrandPoint, 32);
 
 struct GpuFurStep {
   uvec4 counts;  // x: strands, y: segments per strand, z: VERSOR_FUR_GROW or _MOVE, w: the bake's
@@ -60,6 +62,7 @@ struct GpuFurStep {
   vec4 step;  // x: time step (seconds), y: stiffness (share of the way to the rest shape per step),
               // zw: 0
 };
+VERSOR_CHECK_LAYOUT(GpuFurStep, 64);
 
 struct GpuFurDraw {
   vec4 root_color;  // linear RGB at the root; a: the ribbon's width at the root (world units)
@@ -67,14 +70,8 @@ struct GpuFurDraw {
   uvec4 counts;     // x: strands, y: segments per strand, z: shadow view (fur_shadow.vert), w: 0
   vec4 shading;     // x: specular strength, y: the tip's width as a share of the root's, zw: 0
 };
+VERSOR_CHECK_LAYOUT(GpuFurDraw, 64);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuStrand, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuStrandPoint, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuFurStep, 64);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuFurDraw, 64);
-#endif
 
 #endif

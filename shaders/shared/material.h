@@ -33,6 +33,7 @@ struct GpuTextureTransform {
   vec4 offset_scale;  // xy: offset, zw: scale
   vec4 rotation_set;  // x: cos(rotation), y: sin(rotation), z: UV set, w: unused
 };
+VERSOR_CHECK_LAYOUT(GpuTextureTransform, 32);
 
 struct GpuMaterial {
   vec4 base_color;  // linear RGB, a: opacity (glTF baseColorFactor)
@@ -45,13 +46,9 @@ struct GpuMaterial {
   vec4 anisotropy;  // x: strength in [0, 1] (0: isotropic), y: cos(rotation), z: sin(rotation)
   GpuTextureTransform textures[VERSOR_TEXTURE_COUNT];
 };
+VERSOR_CHECK_OFFSET(GpuMaterial, textures, 112);
+VERSOR_CHECK_LAYOUT(GpuMaterial, 112 + VERSOR_TEXTURE_COUNT * 32);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuTextureTransform, 32);
-VERSOR_CHECK_OFFSET(versor::shader::GpuMaterial, textures, 112);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuMaterial, 112 + VERSOR_TEXTURE_COUNT * 32);
-#endif
 
 #endif

@@ -52,11 +52,8 @@ struct GpuMorphConstants {
   uint inputs;  // VERSOR_MORPH_* bits
   uint reserved;
 };
+VERSOR_CHECK_LAYOUT(GpuMorphConstants, 16);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuMorphConstants, 16);
-#endif
 
 #endif

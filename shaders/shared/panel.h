@@ -22,11 +22,8 @@ struct GpuPanelDraw {
   vec4 transform;  // xy: scale, zw: offset, from ImGui's pixels to clip space
   uvec4 first;     // x: the draw list's first vertex in the buffer, yzw: 0
 };
+VERSOR_CHECK_LAYOUT(GpuPanelDraw, 32);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuPanelDraw, 32);
-#endif
 
 #endif

@@ -44,6 +44,7 @@ struct GpuParticle {
   vec4 rotation;       // unit quaternion (x, y, z, w): the particle's frame to world
   vec4 spin_size;      // xyz: angular velocity (radians per second, world); w: size (world units)
 };
+VERSOR_CHECK_LAYOUT(GpuParticle, 64);
 
 struct GpuParticleStep {
   uvec4 counts;   // x: capacity, y: first emission number of this step, z: emissions, w: seed
@@ -53,18 +54,14 @@ struct GpuParticleStep {
   vec4 ground;    // plane n . p = w that particles bounce off (n = xyz, unit); n = 0: none
   vec4 step;      // x: time step (seconds), y: restitution (0-1), z: size, w: spin (rad / s)
 };
+VERSOR_CHECK_LAYOUT(GpuParticleStep, 96);
 
 struct GpuParticleDraw {
   vec4 color;    // linear RGB; a: opacity (1: opaque, drawn with depth writes)
   uvec4 counts;  // x: capacity (instances drawn), yzw: unused
 };
+VERSOR_CHECK_LAYOUT(GpuParticleDraw, 32);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuParticleDraw, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuParticle, 64);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuParticleStep, 96);
-#endif
 
 #endif

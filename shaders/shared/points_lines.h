@@ -28,11 +28,8 @@ struct GpuPointsConstants {
   float point_size;  // pixels
   uint reserved;
 };
+VERSOR_CHECK_LAYOUT(GpuPointsConstants, 16);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuPointsConstants, 16);
-#endif
 
 #endif

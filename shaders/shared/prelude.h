@@ -5,7 +5,8 @@
 //
 // Rules for shared structs: members are vec4, uvec4 or groups of four 32-bit scalars, so that the
 // std430/std140 layout equals the C++ layout without padding surprises; every struct is followed
-// by static_asserts on its size and offsets (C++ side only).
+// by the checks of its size and offsets, VERSOR_CHECK_LAYOUT and VERSOR_CHECK_OFFSET (static_asserts
+// in C++, nothing in GLSL).
 #ifndef VERSOR_SHARED_PRELUDE_H
 #define VERSOR_SHARED_PRELUDE_H
 
@@ -32,6 +33,8 @@
 #define VERSOR_SHARED_BEGIN
 #define VERSOR_SHARED_END
 #define VERSOR_SHARED_FUNCTION
+#define VERSOR_CHECK_LAYOUT(type, size)
+#define VERSOR_CHECK_OFFSET(type, member, offset)
 #endif
 
 #endif

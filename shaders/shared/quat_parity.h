@@ -32,6 +32,10 @@ struct ParityInput {
   vec4 compact_step;     // its GpuCompactRanges.position_step
   vec4 compact_uv_range; // its GpuCompactRanges.uv_ranges[0]
 };
+VERSOR_CHECK_LAYOUT(ParityInput, 224);
+VERSOR_CHECK_OFFSET(ParityInput, compact_frame, 144);
+VERSOR_CHECK_OFFSET(ParityInput, spatial_a, 48);
+VERSOR_CHECK_OFFSET(ParityInput, weights, 112);
 
 struct ParityOutput {
   vec4 qmul_ab;
@@ -53,19 +57,12 @@ struct ParityOutput {
   vec4 compact_quaternion;  // the compact vertex's frame quaternion
   vec4 compact_uv;          // xy: its TEXCOORD_0
 };
+VERSOR_CHECK_LAYOUT(ParityOutput, 304);
+VERSOR_CHECK_OFFSET(ParityOutput, compact_frame, 240);
+VERSOR_CHECK_OFFSET(ParityOutput, packed_frame, 192);
+VERSOR_CHECK_OFFSET(ParityOutput, combine_ab, 80);
+VERSOR_CHECK_OFFSET(ParityOutput, projected, 176);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 224);
-VERSOR_CHECK_OFFSET(versor::shader::ParityInput, compact_frame, 144);
-VERSOR_CHECK_OFFSET(versor::shader::ParityInput, spatial_a, 48);
-VERSOR_CHECK_OFFSET(versor::shader::ParityInput, weights, 112);
-VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 304);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, compact_frame, 240);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, packed_frame, 192);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, combine_ab, 80);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, projected, 176);
-#endif
 
 #endif

@@ -47,6 +47,8 @@ struct GpuShadowView {
   vec4 texel_range;
   mat4 world_to_clip;  // reference passes: the same view and projection as one matrix (GLM)
 };
+VERSOR_CHECK_LAYOUT(GpuShadowView, 144);
+VERSOR_CHECK_OFFSET(GpuShadowView, world_to_clip, 80);
 
 struct GpuShadowViews {
   // x: views, y: atlas size in texels, z: tile size in texels, w: the end of the lights that have
@@ -56,14 +58,9 @@ struct GpuShadowViews {
   vec4 filtering;
   GpuShadowView views[VERSOR_MAX_SHADOW_VIEWS];
 };
+VERSOR_CHECK_OFFSET(GpuShadowViews, views, 32);
+VERSOR_CHECK_LAYOUT(GpuShadowViews, 32 + VERSOR_MAX_SHADOW_VIEWS * 144);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuShadowView, 144);
-VERSOR_CHECK_OFFSET(versor::shader::GpuShadowView, world_to_clip, 80);
-VERSOR_CHECK_OFFSET(versor::shader::GpuShadowViews, views, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuShadowViews, 32 + VERSOR_MAX_SHADOW_VIEWS * 144);
-#endif
 
 #endif

@@ -60,11 +60,8 @@ struct GpuSkinConstants {
   uint compact_inputs;  // VERSOR_SKIN_COMPACT_* bits (dual-quaternion pass)
   uint reserved1;
 };
+VERSOR_CHECK_LAYOUT(GpuSkinConstants, 16);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuSkinConstants, 16);
-#endif
 
 #endif

@@ -11,19 +11,16 @@ struct GpuSpatial {
   vec4 rotation;        // unit quaternion, (x, y, z, w) with w the scalar part
   vec4 position_scale;  // xyz position, w uniform scale
 };
+VERSOR_CHECK_LAYOUT(GpuSpatial, 32);
+VERSOR_CHECK_OFFSET(GpuSpatial, position_scale, 16);
 
 struct GpuDualQuat {
   vec4 real;  // rotation r
   vec4 dual;  // 0.5 * t * r
 };
+VERSOR_CHECK_LAYOUT(GpuDualQuat, 32);
+VERSOR_CHECK_OFFSET(GpuDualQuat, dual, 16);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuSpatial, 32);
-VERSOR_CHECK_OFFSET(versor::shader::GpuSpatial, position_scale, 16);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuDualQuat, 32);
-VERSOR_CHECK_OFFSET(versor::shader::GpuDualQuat, dual, 16);
-#endif
 
 #endif

@@ -52,15 +52,18 @@ struct GpuBakeConstants {
   vec4 uv_rect;  // xy: the UV that maps to the first texel's corner, zw: to the last texel's far
                  // corner
 };
+VERSOR_CHECK_LAYOUT(GpuBakeConstants, 32);
 
 struct GpuSurfaceFramesConstants {
   uvec4 grid;  // x: texels between samples, y: samples per row, z: samples per column, w: unused
   vec4 size;   // x: length of each axis stick, in world units
 };
+VERSOR_CHECK_LAYOUT(GpuSurfaceFramesConstants, 32);
 
 struct GpuSurfaceSamplingConstants {
   uvec4 counts;  // x: samples, y: covered texels, z: seed, w: the bake's width in texels
 };
+VERSOR_CHECK_LAYOUT(GpuSurfaceSamplingConstants, 16);
 
 // One point drawn on the surface: its baked texel's values.
 struct GpuSurfaceSample {
@@ -68,14 +71,8 @@ struct GpuSurfaceSample {
   vec4 orientation;  // world-to-tangent quaternion
   uvec4 texel;       // x: the texel (row by row), y: its index among the covered texels
 };
+VERSOR_CHECK_LAYOUT(GpuSurfaceSample, 48);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuSurfaceSamplingConstants, 16);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuSurfaceSample, 48);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuBakeConstants, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuSurfaceFramesConstants, 32);
-#endif
 
 #endif

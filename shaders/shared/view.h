@@ -37,6 +37,7 @@ struct GpuLight {
   vec4 color;            // rgb: colour times intensity
   vec4 cone;             // x: cos(inner angle), y: cos(outer angle) (spot)
 };
+VERSOR_CHECK_LAYOUT(GpuLight, 64);
 
 struct GpuView {
   GpuCamera camera;              // quaternion passes: the camera spatial and projection numbers
@@ -51,16 +52,12 @@ struct GpuView {
                   // specular mip levels, w: 1 when the background shows the environment
   GpuLight lights[VERSOR_FORWARD_MAX_LIGHTS];
 };
+VERSOR_CHECK_OFFSET(GpuView, view_projection, 48);
+VERSOR_CHECK_OFFSET(GpuView, inverse_view_projection, 112);
+VERSOR_CHECK_OFFSET(GpuView, counts, 224);
+VERSOR_CHECK_OFFSET(GpuView, lights, 256);
+VERSOR_CHECK_LAYOUT(GpuView, 256 + VERSOR_FORWARD_MAX_LIGHTS * 64);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuLight, 64);
-VERSOR_CHECK_OFFSET(versor::shader::GpuView, view_projection, 48);
-VERSOR_CHECK_OFFSET(versor::shader::GpuView, inverse_view_projection, 112);
-VERSOR_CHECK_OFFSET(versor::shader::GpuView, counts, 224);
-VERSOR_CHECK_OFFSET(versor::shader::GpuView, lights, 256);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuView, 256 + VERSOR_FORWARD_MAX_LIGHTS * 64);
-#endif
 
 #endif
