@@ -10,10 +10,10 @@
 // Bindings 0-3 are the surface sampling tables and bake (VERSOR_SURFACE_SAMPLING_BINDING_*).
 #define VERSOR_PARTICLES_BINDING_PARTICLES 5  // GpuParticle[capacity]
 
-// The emission and motion passes' binding list (versor/gpu/binding_list.h).
+// The emission and motion passes' binding list (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_PARTICLES_STEP_BINDINGS(X) \
   VERSOR_SURFACE_SAMPLING_INPUT_BINDINGS(X) \
-  X(VERSOR_PARTICLES_BINDING_PARTICLES, storage_buffer, compute)
+  X(VERSOR_PARTICLES_BINDING_PARTICLES, storage_buffer, compute, , Particles, GpuParticle particles[])
 #define VERSOR_PARTICLES_GROUP 64
 // Drawing (particles.vert/frag.glsl): the particles and the frame's view.
 #define VERSOR_PARTICLES_DRAW_BINDING_PARTICLES 0
@@ -44,6 +44,7 @@ struct GpuParticle {
   vec4 rotation;       // unit quaternion (x, y, z, w): the particle's frame to world
   vec4 spin_size;      // xyz: angular velocity (radians per second, world); w: size (world units)
 };
+VERSOR_CHECK_LAYOUT(GpuParticle, 64);
 
 struct GpuParticleStep {
   uvec4 counts;   // x: capacity, y: first emission number of this step, z: emissions, w: seed
@@ -53,18 +54,14 @@ struct GpuParticleStep {
   vec4 ground;    // plane n . p = w that particles bounce off (n = xyz, unit); n = 0: none
   vec4 step;      // x: time step (seconds), y: restitution (0-1), z: size, w: spin (rad / s)
 };
+VERSOR_CHECK_LAYOUT(GpuParticleStep, 96);
 
 struct GpuParticleDraw {
   vec4 color;    // linear RGB; a: opacity (1: opaque, drawn with depth writes)
   uvec4 counts;  // x: capacity (instances drawn), yzw: unused
 };
+VERSOR_CHECK_LAYOUT(GpuParticleDraw, 32);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::GpuParticleDraw, 32);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuParticle, 64);
-VERSOR_CHECK_LAYOUT(versor::shader::GpuParticleStep, 96);
-#endif
 
 #endif

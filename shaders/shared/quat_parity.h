@@ -10,10 +10,10 @@
 #define VERSOR_PARITY_BINDING_INPUTS 0
 #define VERSOR_PARITY_BINDING_OUTPUTS 1
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_PARITY_BINDINGS(X) \
-  X(VERSOR_PARITY_BINDING_INPUTS, storage_buffer, compute) \
-  X(VERSOR_PARITY_BINDING_OUTPUTS, storage_buffer, compute)
+  X(VERSOR_PARITY_BINDING_INPUTS, storage_buffer, compute, readonly, Inputs, ParityInput inputs[]) \
+  X(VERSOR_PARITY_BINDING_OUTPUTS, storage_buffer, compute, writeonly, Outputs, ParityOutput outputs[])
 #define VERSOR_PARITY_WORKGROUP_SIZE 64
 
 VERSOR_SHARED_BEGIN
@@ -32,6 +32,10 @@ struct ParityInput {
   vec4 compact_step;     // its GpuCompactRanges.position_step
   vec4 compact_uv_range; // its GpuCompactRanges.uv_ranges[0]
 };
+VERSOR_CHECK_LAYOUT(ParityInput, 224);
+VERSOR_CHECK_OFFSET(ParityInput, compact_frame, 144);
+VERSOR_CHECK_OFFSET(ParityInput, spatial_a, 48);
+VERSOR_CHECK_OFFSET(ParityInput, weights, 112);
 
 struct ParityOutput {
   vec4 qmul_ab;
@@ -53,19 +57,12 @@ struct ParityOutput {
   vec4 compact_quaternion;  // the compact vertex's frame quaternion
   vec4 compact_uv;          // xy: its TEXCOORD_0
 };
+VERSOR_CHECK_LAYOUT(ParityOutput, 304);
+VERSOR_CHECK_OFFSET(ParityOutput, compact_frame, 240);
+VERSOR_CHECK_OFFSET(ParityOutput, packed_frame, 192);
+VERSOR_CHECK_OFFSET(ParityOutput, combine_ab, 80);
+VERSOR_CHECK_OFFSET(ParityOutput, projected, 176);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-VERSOR_CHECK_LAYOUT(versor::shader::ParityInput, 224);
-VERSOR_CHECK_OFFSET(versor::shader::ParityInput, compact_frame, 144);
-VERSOR_CHECK_OFFSET(versor::shader::ParityInput, spatial_a, 48);
-VERSOR_CHECK_OFFSET(versor::shader::ParityInput, weights, 112);
-VERSOR_CHECK_LAYOUT(versor::shader::ParityOutput, 304);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, compact_frame, 240);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, packed_frame, 192);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, combine_ab, 80);
-VERSOR_CHECK_OFFSET(versor::shader::ParityOutput, projected, 176);
-#endif
 
 #endif
