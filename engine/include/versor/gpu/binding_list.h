@@ -3,8 +3,8 @@
 // Each pass's header in shaders/shared/ names its bindings once, next to the binding indices, as a
 // list macro that calls X(binding, type, stages, ...) once per binding:
 //
-//   #define VERSOR_CULL_BINDINGS(X)                                                              \
-//     X(VERSOR_CULL_BINDING_NODES, storage_buffer, compute, readonly, Nodes, GpuSpatial nodes[]) \
+//   #define VERSOR_CULL_BINDINGS(X) (backslash-continued)
+//     X(VERSOR_CULL_BINDING_NODES, storage_buffer, compute, readonly, Nodes, GpuSpatial nodes[])
 //     X(VERSOR_CULL_BINDING_PYRAMID, sampled_image, compute, , sampler2D, pyramid)
 //
 // `type` is one of the names in versor::gpu::binding_type, `stages` one of those in
