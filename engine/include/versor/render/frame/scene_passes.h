@@ -94,7 +94,6 @@ class ScenePasses {
                       TangentPath tangents, const Overlay& overlay, gpu::Timestamps* timestamps) const;
   void record_deferred(VkCommandBuffer cmd, const GpuScene& scene, const FrameTargets& targets,
                        TangentPath tangents, const Overlay& overlay, gpu::Timestamps* timestamps) const;
-  // Whether this frame culls the camera's view in two occlusion phases.
   // Whether the scene and target are ones to cull by occlusion (culling on, occlusion asked for,
   // enough copies, a pyramid of the target's size), and whether this frame does: from the
   // second frame on, when there is an earlier frame's view to start from.
@@ -103,13 +102,13 @@ class ScenePasses {
   // The camera's culling before its draws: against the frustum, or the early occlusion phase.
   void record_camera_culling(VkCommandBuffer cmd, const GpuScene& scene,
                              const FrameTargets& targets) const;
-  // Between the phases, outside rendering: the depth the early draws wrote into the pyramid, and
-  // the late culling against it; the depth target is then an attachment again.
   // The end of both frames' colour pass: the blended draws, the overlay's layers, then the
   // colour target made ready for what reads it next.
   void record_transparent_and_overlay(VkCommandBuffer cmd, const GpuScene& scene,
                                       const FrameTargets& t, TangentPath tangents,
                                       const Overlay& overlay, gpu::Timestamps* timestamps) const;
+  // Between the phases, outside rendering: the depth the early draws wrote into the pyramid, and
+  // the late culling against it; the depth target is then an attachment again.
   void record_late_culling(VkCommandBuffer cmd, const GpuScene& scene,
                            const FrameTargets& targets) const;
 
