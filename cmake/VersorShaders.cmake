@@ -1,7 +1,8 @@
 # Shaders are named name.stage.glsl (stage: vert, frag, comp). Each compiles to
 # ${VERSOR_SHADER_OUTPUT_DIR}/name.stage.spv with glslangValidator; the depfile makes a change to
 # an included file (quat.glsl, shared/*.h) rebuild exactly the shaders that include it, and
-# spirv-val checks every module right after it is produced.
+# spirv-val checks every module right after it is produced. VERSOR_STAGE_<stage> tells a shader its
+# stage (shaders/bindings.glsl declares a binding only in the stages its list gives it).
 set(VERSOR_SHADER_OUTPUT_DIR ${CMAKE_BINARY_DIR}/shaders)
 
 # One glslangValidator + spirv-val command: `source` to `spv_name` with the given -D definitions.
@@ -20,7 +21,8 @@ function(versor_shader_command source spv_name outputs_var)
   endforeach()
   add_custom_command(
     OUTPUT ${output}
-    COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -S ${stage} --quiet ${defines}
+    COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.3 -S ${stage} --quiet
+            -DVERSOR_STAGE_${stage} ${defines}
             -I${CMAKE_SOURCE_DIR}/shaders --depfile ${depfile} -o ${output}
             ${CMAKE_CURRENT_SOURCE_DIR}/${source}
     COMMAND ${SPIRV_VAL} --target-env vulkan1.3 ${output}

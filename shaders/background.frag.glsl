@@ -4,10 +4,11 @@
 // The background pass, fragment stage: the environment seen along the pixel's ray (the camera
 // spatial turns the camera-space ray into the world), or the flat background colour.
 
+#include "bindings.glsl"
 #include "shared/draw.h"
 #include "shared/varyings.h"
 
-layout(std430, set = 0, binding = VERSOR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
+VERSOR_BACKGROUND_BINDINGS(VERSOR_DECLARE_BINDING)
 
 #include "background.glsl"
 

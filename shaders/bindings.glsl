@@ -6,18 +6,43 @@
 //   VERSOR_CULL_BINDINGS(VERSOR_DECLARE_BINDING)
 //
 // The last three arguments by type:
-//   storage_buffer  qualifiers (readonly, writeonly or none), the block's name, its members
+//   storage_buffer  qualifiers (readonly, writeonly or none), the block's name, its members (std430)
+//   uniform_buffer  none, the block's name, its members (std140)
 //   sampled_image   none, the sampler type, the sampler's name
-// A shader declares the whole list: what a stage leaves unread it does not use, and the host
-// pushes every binding of the layout.
+// A stage declares the entries whose `stages` include it (the build defines VERSOR_STAGE_vert,
+// _frag or _comp from the shader's name), so that it names no binding its layout does not give
+// it; what a stage declares and leaves unread it does not use, and the host pushes every binding
+// of the layout.
 #ifndef VERSOR_BINDINGS_GLSL
 #define VERSOR_BINDINGS_GLSL
 
 #define VERSOR_DECLARE_BINDING(binding, type, stages, qualifiers, name, contents) \
-  VERSOR_DECLARE_##type(binding, qualifiers, name, contents)
+  VERSOR_IN_STAGE_##stages(VERSOR_DECLARE_##type(binding, qualifiers, name, contents))
+
+#if defined(VERSOR_STAGE_vert)
+#define VERSOR_IN_STAGE_vertex(declaration) declaration
+#define VERSOR_IN_STAGE_fragment(declaration)
+#define VERSOR_IN_STAGE_vertex_fragment(declaration) declaration
+#define VERSOR_IN_STAGE_compute(declaration)
+#elif defined(VERSOR_STAGE_frag)
+#define VERSOR_IN_STAGE_vertex(declaration)
+#define VERSOR_IN_STAGE_fragment(declaration) declaration
+#define VERSOR_IN_STAGE_vertex_fragment(declaration) declaration
+#define VERSOR_IN_STAGE_compute(declaration)
+#elif defined(VERSOR_STAGE_comp)
+#define VERSOR_IN_STAGE_vertex(declaration)
+#define VERSOR_IN_STAGE_fragment(declaration)
+#define VERSOR_IN_STAGE_vertex_fragment(declaration)
+#define VERSOR_IN_STAGE_compute(declaration) declaration
+#else
+#error "bindings.glsl: compile with -DVERSOR_STAGE_vert, _frag or _comp (cmake/VersorShaders.cmake)"
+#endif
 
 #define VERSOR_DECLARE_storage_buffer(binding_index, qualifiers, block, members) \
   layout(std430, set = 0, binding = binding_index) qualifiers buffer block { members; };
+
+#define VERSOR_DECLARE_uniform_buffer(binding_index, qualifiers, block, members) \
+  layout(std140, set = 0, binding = binding_index) uniform block { members; };
 
 #define VERSOR_DECLARE_sampled_image(binding_index, qualifiers, sampler_type, sampler_name) \
   layout(set = 0, binding = binding_index) uniform sampler_type sampler_name;

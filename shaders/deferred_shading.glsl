@@ -6,9 +6,13 @@
 
 #extension GL_KHR_shader_subgroup_ballot : require
 
+#include "bindings.glsl"
+#include "shared/deferred.h"
+
+VERSOR_DEFERRED_SHARED_LIGHT_BINDINGS(VERSOR_DECLARE_BINDING)
+
 #include "shading.glsl"
 #include "shadows.glsl"
-#include "shared/deferred.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 

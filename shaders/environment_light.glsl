@@ -1,16 +1,13 @@
 // The image-based light at a shaded point (split sum): diffuse irradiance from the spherical
 // harmonics, specular from the prefiltered chain at the roughness's level, scaled and biased by
-// the BRDF table. Binds the environment's inputs (shared/environment.h), the same in the draw and
-// the deferred layouts. tests/support/gltf_brdf.h is its CPU twin for a uniform environment.
+// the BRDF table. Reads the environment's inputs (VERSOR_ENVIRONMENT_LIGHT_BINDINGS,
+// shared/environment.h), the same in the draw and the deferred layouts, which the includer declares
+// with its pass's binding list. tests/support/gltf_brdf.h is its CPU twin for a uniform environment.
 #ifndef VERSOR_ENVIRONMENT_LIGHT_GLSL
 #define VERSOR_ENVIRONMENT_LIGHT_GLSL
 
 #include "environment.glsl"
 #include "shared/environment.h"
-
-layout(std140, set = 0, binding = VERSOR_ENVIRONMENT_BINDING_IRRADIANCE) uniform IrradianceBlock { GpuIrradiance irradiance; };
-layout(set = 0, binding = VERSOR_ENVIRONMENT_BINDING_SPECULAR) uniform sampler2D environment_specular;
-layout(set = 0, binding = VERSOR_ENVIRONMENT_BINDING_BRDF) uniform sampler2D brdf_table;
 
 vec3 environment_irradiance(vec3 n) {
   float y[9];

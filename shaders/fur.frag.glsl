@@ -7,12 +7,14 @@
 // raised to an exponent. The root is darker than the tip (the coat shades its own roots); every
 // shadowed light is looked up in the shadow atlas, so fur receives the scene's shadows and its own.
 
+#include "bindings.glsl"
+#include "shared/fur.h"
+
+VERSOR_FUR_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
+
 #include "lighting.glsl"
 #include "shadows.glsl"
-#include "shared/fur.h"
 #include "shared/varyings.h"
-
-layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
 VERSOR_FUR_VARYINGS(VERSOR_VARYING_IN)

@@ -5,13 +5,13 @@
 // view as every vertex of Versor goes: trans_inv by the camera's spatial, then the four
 // projection numbers.
 
+#include "bindings.glsl"
 #include "lighting.glsl"
 #include "quat.glsl"
 #include "shared/fur.h"
 #include "shared/varyings.h"
 
-layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_POINTS) readonly buffer Points { GpuStrandPoint points[]; };
-layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
+VERSOR_FUR_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
 vec3 toward_viewer(vec3 world) { return toward_eye(view, world); }

@@ -4,12 +4,12 @@
 // Fur into a shadow view: the same ribbons (fur_ribbon.glsl), facing the light, through the
 // view's spatial and projection numbers as shadow.vert puts every caster.
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/fur.h"
 #include "shared/shadow.h"
 
-layout(std430, set = 0, binding = VERSOR_FUR_DRAW_BINDING_POINTS) readonly buffer Points { GpuStrandPoint points[]; };
-layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
+VERSOR_FUR_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
 // Towards the light: its position for a perspective view, back along the view for a cascade.

@@ -4,10 +4,11 @@
 // The panel's vertices, pulled from ImGui's own vertex layout (shared/panel.h); its colours are
 // sRGB, made linear here because the target is an sRGB image that encodes them again.
 
+#include "bindings.glsl"
 #include "shared/panel.h"
 #include "shared/varyings.h"
 
-layout(std430, set = 0, binding = VERSOR_PANEL_BINDING_VERTICES) readonly buffer Vertices { uint words[]; };
+VERSOR_PANEL_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform DrawBlock { GpuPanelDraw draw; };
 
 VERSOR_PANEL_VARYINGS(VERSOR_VARYING_OUT)

@@ -4,11 +4,12 @@
 // Particles, lit like a thin two-sided card: the scene's ambient plus each of the frame's
 // forward light slots, diffuse only (no shadows on particles).
 
+#include "bindings.glsl"
 #include "lighting.glsl"
 #include "shared/particles.h"
 #include "shared/varyings.h"
 
-layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
+VERSOR_PARTICLES_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
 VERSOR_PARTICLE_VARYINGS(VERSOR_VARYING_IN)

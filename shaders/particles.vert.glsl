@@ -6,13 +6,13 @@
 // shrinks to nothing over the last quarter of its life; dead ones and unused slots are put
 // outside the clip volume.
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/particles.h"
 #include "shared/varyings.h"
 #include "shared/view.h"
 
-layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_PARTICLES) readonly buffer Particles { GpuParticle particles[]; };
-layout(std430, set = 0, binding = VERSOR_PARTICLES_DRAW_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
+VERSOR_PARTICLES_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
 
 VERSOR_PARTICLE_VARYINGS(VERSOR_VARYING_OUT)

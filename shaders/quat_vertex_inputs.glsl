@@ -7,8 +7,4 @@
 #include "draw_inputs.glsl"
 #include "quat_vertex_streams.glsl"
 
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes {
-  GpuSpatial nodes[];
-};
-
 #endif

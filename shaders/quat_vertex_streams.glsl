@@ -1,36 +1,17 @@
-// The quaternion path's vertex streams (shared/forward.h bindings) and pull_vertex, which reads
-// one vertex from them in either vertex format: the compact stream (decoded here) or float
-// buffers (the float format, and the skinning and morph passes' outputs, which keep float for
-// their per-frame positions and frames). Included by the vertex stages that draw meshes.
+// The quaternion path's vertex streams and node spatials (VERSOR_FORWARD_VERTEX_BINDINGS,
+// shared/forward.h) and pull_vertex, which reads one vertex from them in either vertex format: the
+// compact stream (decoded here) or float buffers (the float format, and the skinning and morph
+// passes' outputs, which keep float for their per-frame positions and frames). Included by the
+// vertex stages that draw meshes.
 #ifndef VERSOR_QUAT_VERTEX_STREAMS_GLSL
 #define VERSOR_QUAT_VERTEX_STREAMS_GLSL
 
+#include "bindings.glsl"
 #include "compact_vertex.glsl"
 #include "shared/draw.h"
 #include "shared/forward.h"
 
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_POSITIONS) readonly buffer Positions {
-  vec4 positions[];  // xyz position, w handedness
-};
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_FRAMES) readonly buffer Frames {
-  vec4 frames[];  // tangent-frame quaternion
-};
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS2) readonly buffer Uvs2 { vec2 uvs2[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_UVS3) readonly buffer Uvs3 { vec2 uvs3[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COLORS) readonly buffer Colors {
-  vec4 colors[];  // COLOR_0, linear
-};
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT) readonly buffer Compact {
-  uvec4 compact_vertices[];
-};
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT_RANGES) readonly buffer CompactRanges {
-  GpuCompactRanges compact_ranges;
-};
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT_UVS1) readonly buffer CompactUvs1 { uint compact_uvs1[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT_UVS2) readonly buffer CompactUvs2 { uint compact_uvs2[]; };
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_COMPACT_UVS3) readonly buffer CompactUvs3 { uint compact_uvs3[]; };
+VERSOR_FORWARD_VERTEX_BINDINGS(VERSOR_DECLARE_BINDING)
 
 struct QuatVertex {
   vec3 position;    // object space (world space for skinned vertices)

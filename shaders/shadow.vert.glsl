@@ -11,8 +11,6 @@
 #include "shared/shadow.h"
 #include "shared/varyings.h"
 
-layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
-
 VERSOR_SHADOW_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {

@@ -9,8 +9,6 @@
 #include "shared/varyings.h"
 #include "tbn_vertex_inputs.glsl"
 
-layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
-
 VERSOR_SHADOW_VARYINGS(VERSOR_VARYING_OUT)
 
 void main() {

@@ -2,7 +2,8 @@
 // view distance, its cube face by direction, or the spot view), the normal offset, and a PCF
 // filter of hardware depth comparisons in that view's tile of the atlas (shared/shadow.h). The
 // quaternion passes bring the point into the view through its spatial; the reference passes
-// define VERSOR_SHADOW_MATRICES and use the view's matrix instead.
+// define VERSOR_SHADOW_MATRICES and use the view's matrix instead. The includer declares the atlas
+// and the views with its pass's binding list (VERSOR_SHADOW_LOOKUP_BINDINGS).
 #ifndef VERSOR_SHADOWS_GLSL
 #define VERSOR_SHADOWS_GLSL
 
@@ -13,8 +14,6 @@
 #include "shared/view.h"
 
 layout(constant_id = VERSOR_SHADOW_LOOKUPS_CONSTANT) const bool kShadowLookups = true;
-layout(set = 0, binding = VERSOR_SHADOW_BINDING_ATLAS) uniform sampler2DShadow shadow_atlas;
-layout(std430, set = 0, binding = VERSOR_SHADOW_BINDING_VIEWS) readonly buffer ShadowBlock { GpuShadowViews shadows; };
 
 vec4 shadow_clip(GpuShadowView s, vec3 world) {
 #ifdef VERSOR_SHADOW_MATRICES

@@ -11,7 +11,6 @@
 #include "shared/surface_bake.h"
 #include "shared/varyings.h"
 
-layout(std430, set = 0, binding = VERSOR_FORWARD_BINDING_NODES) readonly buffer Nodes { GpuSpatial nodes[]; };
 layout(push_constant) uniform BakeBlock { GpuBakeConstants bake; };
 
 VERSOR_BAKE_VARYINGS(VERSOR_VARYING_OUT)

@@ -5,14 +5,13 @@
 // drawn as three short sticks (tangent red, bitangent green, normal blue), placed and turned by
 // the baked position and quaternion alone. Instance = sample, vertex = stick end (6 per sample).
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/forward.h"
 #include "shared/surface_bake.h"
 #include "shared/varyings.h"
 
-layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_POSITION) uniform sampler2D baked_position;
-layout(set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION) uniform sampler2D baked_orientation;
-layout(std430, set = 0, binding = VERSOR_SURFACE_FRAMES_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
+VERSOR_SURFACE_FRAMES_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform Constants { GpuSurfaceFramesConstants constants; };
 
 VERSOR_SURFACE_FRAMES_VARYINGS(VERSOR_VARYING_OUT)

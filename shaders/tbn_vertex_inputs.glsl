@@ -7,15 +7,7 @@
 #include "draw_inputs.glsl"
 #include "shared/forward_tbn.h"
 
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_NORMALS) readonly buffer Normals { vec4 normals[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_TANGENTS) readonly buffer Tangents { vec4 tangents[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS) readonly buffer Uvs { vec2 uvs[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS1) readonly buffer Uvs1 { vec2 uvs1[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS2) readonly buffer Uvs2 { vec2 uvs2[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_UVS3) readonly buffer Uvs3 { vec2 uvs3[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_NODES) readonly buffer Nodes { GpuNodeMatrices nodes[]; };
-layout(std430, set = 0, binding = VERSOR_TBN_BINDING_COLORS) readonly buffer Colors { vec4 colors[]; };
+VERSOR_TBN_VERTEX_BINDINGS(VERSOR_DECLARE_BINDING)
 
 // The draw's node for this instance, and the vertex's world position through its model matrix.
 GpuNodeMatrices tbn_node() { return nodes[draw.node_index + gl_InstanceIndex]; }

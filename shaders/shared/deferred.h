@@ -59,6 +59,11 @@
   X(VERSOR_DEFERRED_BINDING_VIEW, storage_buffer, compute) \
   X(VERSOR_DEFERRED_BINDING_LIT, storage_image, compute) \
   X(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, storage_buffer, compute) \
+  VERSOR_DEFERRED_SHARED_LIGHT_BINDINGS(X)
+
+// What the lighting passes read as the draws do (declared by deferred_shading.glsl): the
+// environment and the shadows.
+#define VERSOR_DEFERRED_SHARED_LIGHT_BINDINGS(X) \
   VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, compute) \
   VERSOR_SHADOW_LOOKUP_BINDINGS(X, compute, compute)
 

@@ -20,25 +20,34 @@
 // The vertex buffers of each tangent path start here.
 #define VERSOR_DRAW_BINDING_VERTICES 16
 
-// The binding list every draw layout starts with (versor/gpu/binding_list.h): the view, the
-// materials, the lights, one texture per VERSOR_TEXTURE_*, the environment and the shadows. A
-// tangent path's list adds its vertex buffers (VERSOR_FORWARD_BINDINGS, VERSOR_TBN_BINDINGS).
+// The float TEXCOORD_0..3 streams (kUvSetCount, geometry/mesh.h) in a tangent path's list, at the
+// bindings uv0..uv3 that path gives them.
+#define VERSOR_UV_STREAM_BINDINGS(X, uv0, uv1, uv2, uv3) \
+  X(uv0, storage_buffer, vertex, readonly, Uvs, vec2 uvs[]) \
+  X(uv1, storage_buffer, vertex, readonly, Uvs1, vec2 uvs1[]) \
+  X(uv2, storage_buffer, vertex, readonly, Uvs2, vec2 uvs2[]) \
+  X(uv3, storage_buffer, vertex, readonly, Uvs3, vec2 uvs3[])
+
+// The binding list every draw layout starts with (versor/gpu/binding_list.h, declared by
+// draw_inputs.glsl): the view, the materials, the lights, one texture per VERSOR_TEXTURE_*, the
+// environment and the shadows. A tangent path's list adds its vertex buffers
+// (VERSOR_FORWARD_BINDINGS, VERSOR_TBN_BINDINGS).
 #define VERSOR_DRAW_BINDINGS(X) \
-  X(VERSOR_DRAW_BINDING_VIEW, storage_buffer, vertex_fragment) \
-  X(VERSOR_DRAW_BINDING_MATERIALS, storage_buffer, fragment) \
-  X(VERSOR_DRAW_BINDING_LIGHTS, uniform_buffer, fragment) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_BASE_COLOR, sampled_image, fragment) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_METALLIC_ROUGHNESS, sampled_image, fragment) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_NORMAL, sampled_image, fragment) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_OCCLUSION, sampled_image, fragment) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_EMISSIVE, sampled_image, fragment) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_ANISOTROPY, sampled_image, fragment) \
+  VERSOR_VIEW_BINDING(X, VERSOR_DRAW_BINDING_VIEW, vertex_fragment) \
+  X(VERSOR_DRAW_BINDING_MATERIALS, storage_buffer, fragment, readonly, Materials, GpuMaterial materials[]) \
+  X(VERSOR_DRAW_BINDING_LIGHTS, uniform_buffer, fragment, , Lights, GpuLight lights[VERSOR_MAX_LIGHTS]) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_BASE_COLOR, sampled_image, fragment, , sampler2D, base_color_texture) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_METALLIC_ROUGHNESS, sampled_image, fragment, , sampler2D, metallic_roughness_texture) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_NORMAL, sampled_image, fragment, , sampler2D, normal_texture) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_OCCLUSION, sampled_image, fragment, , sampler2D, occlusion_texture) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_EMISSIVE, sampled_image, fragment, , sampler2D, emissive_texture) \
+  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_ANISOTROPY, sampled_image, fragment, , sampler2D, anisotropy_texture) \
   VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, fragment) \
   VERSOR_SHADOW_LOOKUP_BINDINGS(X, fragment, vertex_fragment)
 
 // The background pass's binding list (background.frag.glsl): the view and the environment.
-#define VERSOR_BACKGROUND_BINDINGS(X)                             \
-  X(VERSOR_DRAW_BINDING_VIEW, storage_buffer, fragment) \
+#define VERSOR_BACKGROUND_BINDINGS(X) \
+  VERSOR_VIEW_BINDING(X, VERSOR_DRAW_BINDING_VIEW, fragment) \
   VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, fragment)
 
 VERSOR_SHARED_BEGIN

@@ -25,11 +25,12 @@
 #define VERSOR_ENVIRONMENT_BINDING_SPECULAR 13  // sampler2D: the prefiltered chain
 #define VERSOR_ENVIRONMENT_BINDING_BRDF 14      // sampler2D: (scale, bias) of F0
 
-// The environment's bindings in a lit pass's list, read by `stages`.
+// The environment's bindings in a lit pass's list, read by `stages` (environment_light.glsl reads
+// them; its includer declares them with its pass's list).
 #define VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, stages) \
-  X(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, uniform_buffer, stages) \
-  X(VERSOR_ENVIRONMENT_BINDING_SPECULAR, sampled_image, stages) \
-  X(VERSOR_ENVIRONMENT_BINDING_BRDF, sampled_image, stages)
+  X(VERSOR_ENVIRONMENT_BINDING_IRRADIANCE, uniform_buffer, stages, , IrradianceBlock, GpuIrradiance irradiance) \
+  X(VERSOR_ENVIRONMENT_BINDING_SPECULAR, sampled_image, stages, , sampler2D, environment_specular) \
+  X(VERSOR_ENVIRONMENT_BINDING_BRDF, sampled_image, stages, , sampler2D, brdf_table)
 
 // The prefiltering passes' own bindings.
 #define VERSOR_PREFILTER_BINDING_SOURCE 0  // sampler2D: radiance, mip-mapped

@@ -4,6 +4,7 @@
 #ifndef VERSOR_SHARED_FORWARD_H
 #define VERSOR_SHARED_FORWARD_H
 
+#include "compact_vertex.h"
 #include "draw.h"
 #include "prelude.h"
 #include "spatial.h"
@@ -33,22 +34,23 @@
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS2 (VERSOR_DRAW_BINDING_VERTICES + 11)  // uint[]
 #define VERSOR_FORWARD_BINDING_COMPACT_UVS3 (VERSOR_DRAW_BINDING_VERTICES + 12)  // uint[]
 
+// The quaternion path's vertex buffers (declared by quat_vertex_streams.glsl).
+#define VERSOR_FORWARD_VERTEX_BINDINGS(X) \
+  X(VERSOR_FORWARD_BINDING_POSITIONS, storage_buffer, vertex, readonly, Positions, vec4 positions[]) \
+  X(VERSOR_FORWARD_BINDING_FRAMES, storage_buffer, vertex, readonly, Frames, vec4 frames[]) \
+  X(VERSOR_FORWARD_BINDING_NODES, storage_buffer, vertex, readonly, Nodes, GpuSpatial nodes[]) \
+  X(VERSOR_FORWARD_BINDING_COLORS, storage_buffer, vertex, readonly, Colors, vec4 colors[]) \
+  VERSOR_COMPACT_VERTEX_BINDINGS(X, VERSOR_FORWARD_BINDING_COMPACT, VERSOR_FORWARD_BINDING_COMPACT_RANGES, vertex) \
+  VERSOR_UV_STREAM_BINDINGS(X, VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1, \
+                            VERSOR_FORWARD_BINDING_UVS2, VERSOR_FORWARD_BINDING_UVS3) \
+  X(VERSOR_FORWARD_BINDING_COMPACT_UVS1, storage_buffer, vertex, readonly, CompactUvs1, uint compact_uvs1[]) \
+  X(VERSOR_FORWARD_BINDING_COMPACT_UVS2, storage_buffer, vertex, readonly, CompactUvs2, uint compact_uvs2[]) \
+  X(VERSOR_FORWARD_BINDING_COMPACT_UVS3, storage_buffer, vertex, readonly, CompactUvs3, uint compact_uvs3[])
+
 // The quaternion path's draw layout: the draw bindings and these vertex buffers (versor/gpu/binding_list.h).
 #define VERSOR_FORWARD_BINDINGS(X) \
   VERSOR_DRAW_BINDINGS(X) \
-  X(VERSOR_FORWARD_BINDING_POSITIONS, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_FRAMES, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_NODES, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_COLORS, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_COMPACT, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_COMPACT_RANGES, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_UVS, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_UVS1, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_UVS2, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_UVS3, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_COMPACT_UVS1, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_COMPACT_UVS2, storage_buffer, vertex) \
-  X(VERSOR_FORWARD_BINDING_COMPACT_UVS3, storage_buffer, vertex)
+  VERSOR_FORWARD_VERTEX_BINDINGS(X)
 
 // Tangent-space light vectors forward.*.glsl interpolates: the one light of a one-light scene
 // (scenes with more take forward_many.frag, which shades the light list in world space).

@@ -19,18 +19,20 @@
 #define VERSOR_TBN_BINDING_UVS2 (VERSOR_DRAW_BINDING_VERTICES + 7)    // vec2[]: TEXCOORD_2 (or _0)
 #define VERSOR_TBN_BINDING_UVS3 (VERSOR_DRAW_BINDING_VERTICES + 8)    // vec2[]: TEXCOORD_3 (or _0)
 
+// The reference path's vertex buffers (declared by tbn_vertex_inputs.glsl).
+#define VERSOR_TBN_VERTEX_BINDINGS(X) \
+  X(VERSOR_TBN_BINDING_POSITIONS, storage_buffer, vertex, readonly, Positions, vec4 positions[]) \
+  X(VERSOR_TBN_BINDING_NORMALS, storage_buffer, vertex, readonly, Normals, vec4 normals[]) \
+  X(VERSOR_TBN_BINDING_TANGENTS, storage_buffer, vertex, readonly, Tangents, vec4 tangents[]) \
+  VERSOR_UV_STREAM_BINDINGS(X, VERSOR_TBN_BINDING_UVS, VERSOR_TBN_BINDING_UVS1, VERSOR_TBN_BINDING_UVS2, \
+                            VERSOR_TBN_BINDING_UVS3) \
+  X(VERSOR_TBN_BINDING_NODES, storage_buffer, vertex, readonly, Nodes, GpuNodeMatrices nodes[]) \
+  X(VERSOR_TBN_BINDING_COLORS, storage_buffer, vertex, readonly, Colors, vec4 colors[])
+
 // The reference path's draw layout: the draw bindings and these vertex buffers (versor/gpu/binding_list.h).
 #define VERSOR_TBN_BINDINGS(X) \
   VERSOR_DRAW_BINDINGS(X) \
-  X(VERSOR_TBN_BINDING_POSITIONS, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_NORMALS, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_TANGENTS, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_NODES, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_COLORS, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_UVS, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_UVS1, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_UVS2, storage_buffer, vertex) \
-  X(VERSOR_TBN_BINDING_UVS3, storage_buffer, vertex)
+  VERSOR_TBN_VERTEX_BINDINGS(X)
 
 VERSOR_SHARED_BEGIN
 

@@ -25,8 +25,8 @@
 
 // The draws' binding list (versor/gpu/binding_list.h).
 #define VERSOR_FUR_DRAW_BINDINGS(X) \
-  X(VERSOR_FUR_DRAW_BINDING_POINTS, storage_buffer, vertex) \
-  X(VERSOR_FUR_DRAW_BINDING_VIEW, storage_buffer, vertex_fragment) \
+  X(VERSOR_FUR_DRAW_BINDING_POINTS, storage_buffer, vertex, readonly, Points, GpuStrandPoint points[]) \
+  VERSOR_VIEW_BINDING(X, VERSOR_FUR_DRAW_BINDING_VIEW, vertex_fragment) \
   VERSOR_SHADOW_LOOKUP_BINDINGS(X, fragment, vertex_fragment)
 
 // A step either grows every strand into its rest shape (the first) or moves it.

@@ -10,10 +10,10 @@
 #define VERSOR_PANEL_BINDING_VERTICES 0  // uint[]: VERSOR_PANEL_VERTEX_WORDS per vertex
 #define VERSOR_PANEL_BINDING_FONT 1      // sampler2D: the font atlas (alpha in .a)
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_PANEL_BINDINGS(X) \
-  X(VERSOR_PANEL_BINDING_VERTICES, storage_buffer, vertex) \
-  X(VERSOR_PANEL_BINDING_FONT, sampled_image, fragment)
+  X(VERSOR_PANEL_BINDING_VERTICES, storage_buffer, vertex, readonly, Vertices, uint words[]) \
+  X(VERSOR_PANEL_BINDING_FONT, sampled_image, fragment, , sampler2D, font)
 #define VERSOR_PANEL_VERTEX_WORDS 5
 
 VERSOR_SHARED_BEGIN

@@ -21,8 +21,8 @@
 
 // The draws' binding list (versor/gpu/binding_list.h).
 #define VERSOR_PARTICLES_DRAW_BINDINGS(X) \
-  X(VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, storage_buffer, vertex) \
-  X(VERSOR_PARTICLES_DRAW_BINDING_VIEW, storage_buffer, vertex_fragment)
+  X(VERSOR_PARTICLES_DRAW_BINDING_PARTICLES, storage_buffer, vertex, readonly, Particles, GpuParticle particles[]) \
+  VERSOR_VIEW_BINDING(X, VERSOR_PARTICLES_DRAW_BINDING_VIEW, vertex_fragment)
 
 // Launch directions: a cone around the emitting texel's normal or around its tangent.
 #define VERSOR_LAUNCH_NORMAL 0u

@@ -5,6 +5,7 @@
 #define VERSOR_SHARED_POINTS_LINES_H
 
 #include "prelude.h"
+#include "view.h"
 
 #define VERSOR_POINTS_BINDING_VIEW 0       // GpuView (uniform)
 #define VERSOR_POINTS_BINDING_MATERIALS 1  // GpuMaterial[]
@@ -12,13 +13,13 @@
 #define VERSOR_POINTS_BINDING_COLORS 3     // vec4[]: COLOR_0, linear RGBA (white when absent)
 #define VERSOR_POINTS_BINDING_NODES 4      // GpuSpatial[]: as the mesh draws' nodes
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_POINTS_BINDINGS(X) \
-  X(VERSOR_POINTS_BINDING_VIEW, storage_buffer, vertex_fragment) \
-  X(VERSOR_POINTS_BINDING_MATERIALS, storage_buffer, vertex_fragment) \
-  X(VERSOR_POINTS_BINDING_POSITIONS, storage_buffer, vertex_fragment) \
-  X(VERSOR_POINTS_BINDING_COLORS, storage_buffer, vertex_fragment) \
-  X(VERSOR_POINTS_BINDING_NODES, storage_buffer, vertex_fragment)
+  VERSOR_VIEW_BINDING(X, VERSOR_POINTS_BINDING_VIEW, vertex_fragment) \
+  X(VERSOR_POINTS_BINDING_MATERIALS, storage_buffer, vertex_fragment, readonly, Materials, GpuMaterial materials[]) \
+  X(VERSOR_POINTS_BINDING_POSITIONS, storage_buffer, vertex_fragment, readonly, Positions, vec4 positions[]) \
+  X(VERSOR_POINTS_BINDING_COLORS, storage_buffer, vertex_fragment, readonly, Colors, vec4 colors[]) \
+  X(VERSOR_POINTS_BINDING_NODES, storage_buffer, vertex_fragment, readonly, Nodes, GpuSpatial nodes[])
 
 VERSOR_SHARED_BEGIN
 

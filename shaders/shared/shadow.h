@@ -14,10 +14,11 @@
 #define VERSOR_SHADOW_BINDING_ATLAS 11  // sampler2DShadow: the atlas, reverse-Z depth
 #define VERSOR_SHADOW_BINDING_VIEWS 15  // GpuShadowViews (storage buffer)
 
-// The two in a lit pass's binding list: the atlas read by `atlas_stages`, the views by `views_stages`.
+// The two in a lit pass's binding list: the atlas read by `atlas_stages`, the views by
+// `views_stages` (shadows.glsl reads them; its includer declares them with its pass's list).
 #define VERSOR_SHADOW_LOOKUP_BINDINGS(X, atlas_stages, views_stages) \
-  X(VERSOR_SHADOW_BINDING_ATLAS, sampled_image, atlas_stages) \
-  X(VERSOR_SHADOW_BINDING_VIEWS, storage_buffer, views_stages)
+  X(VERSOR_SHADOW_BINDING_ATLAS, sampled_image, atlas_stages, , sampler2DShadow, shadow_atlas) \
+  X(VERSOR_SHADOW_BINDING_VIEWS, storage_buffer, views_stages, readonly, ShadowBlock, GpuShadowViews shadows)
 
 // The lit passes' specialization constant: 0 compiles the shadow lookups out (frames without
 // shadow views use that build, engine/render/shadowed_pipeline.h).

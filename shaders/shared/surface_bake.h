@@ -18,11 +18,11 @@
 #define VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION 1  // sampler2D: the baked orientation
 #define VERSOR_SURFACE_FRAMES_BINDING_VIEW 2         // GpuView (uniform): the camera
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (versor/gpu/binding_list.h, shaders/bindings.glsl).
 #define VERSOR_SURFACE_FRAMES_BINDINGS(X) \
-  X(VERSOR_SURFACE_FRAMES_BINDING_POSITION, sampled_image, vertex) \
-  X(VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, sampled_image, vertex) \
-  X(VERSOR_SURFACE_FRAMES_BINDING_VIEW, storage_buffer, vertex)
+  X(VERSOR_SURFACE_FRAMES_BINDING_POSITION, sampled_image, vertex, , sampler2D, baked_position) \
+  X(VERSOR_SURFACE_FRAMES_BINDING_ORIENTATION, sampled_image, vertex, , sampler2D, baked_orientation) \
+  VERSOR_VIEW_BINDING(X, VERSOR_SURFACE_FRAMES_BINDING_VIEW, vertex)
 
 // Surface sampling pass bindings (surface_samples.comp.glsl, surface_sampling.glsl).
 #define VERSOR_SURFACE_SAMPLING_BINDING_TEXELS 0       // uint[]: AreaDistribution::texels

@@ -19,6 +19,11 @@
 // interpolates the frame quaternion instead and loops over the light list per fragment.
 #define VERSOR_FORWARD_MAX_LIGHTS 4
 
+// The view in a pass's binding list (versor/gpu/binding_list.h, shaders/bindings.glsl), at
+// `binding`, read by `stages`.
+#define VERSOR_VIEW_BINDING(X, binding, stages) \
+  X(binding, storage_buffer, stages, readonly, ViewBlock, GpuView view)
+
 // GpuLight.position_type.w values.
 #define VERSOR_LIGHT_DIRECTIONAL 0
 #define VERSOR_LIGHT_POINT 1
