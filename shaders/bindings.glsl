@@ -9,6 +9,8 @@
 //   storage_buffer  qualifiers (readonly, writeonly or none), the block's name, its members (std430)
 //   uniform_buffer  none, the block's name, its members (std140)
 //   sampled_image   none, the sampler type, the sampler's name
+//   storage_image   qualifiers (readonly, writeonly or none), the texel format, the image type
+//                   and name
 // A stage declares the entries whose `stages` include it (the build defines VERSOR_STAGE_vert,
 // _frag or _comp from the shader's name), so that it names no binding its layout does not give
 // it; what a stage declares and leaves unread it does not use, and the host pushes every binding
@@ -46,5 +48,8 @@
 
 #define VERSOR_DECLARE_sampled_image(binding_index, qualifiers, sampler_type, sampler_name) \
   layout(set = 0, binding = binding_index) uniform sampler_type sampler_name;
+
+#define VERSOR_DECLARE_storage_image(binding_index, qualifiers, format, image) \
+  layout(set = 0, binding = binding_index, format) uniform qualifiers image;
 
 #endif

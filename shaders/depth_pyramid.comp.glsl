@@ -6,12 +6,12 @@
 // below has an odd size and this is its last texel. Level 0 is written from the depth target
 // with the same rule at a span of 1.
 
+#include "bindings.glsl"
 #include "shared/depth_pyramid.h"
 
 layout(local_size_x = VERSOR_PYRAMID_GROUP, local_size_y = VERSOR_PYRAMID_GROUP) in;
 
-layout(set = 0, binding = VERSOR_PYRAMID_BINDING_SOURCE) uniform sampler2D below;
-layout(set = 0, binding = VERSOR_PYRAMID_BINDING_LEVEL, r32f) uniform writeonly image2D level;
+VERSOR_PYRAMID_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform LevelBlock { GpuPyramidLevel sizes; };
 
 void main() {

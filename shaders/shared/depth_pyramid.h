@@ -12,10 +12,10 @@
 #define VERSOR_PYRAMID_BINDING_SOURCE 0  // sampler2D: the level below (or the depth target)
 #define VERSOR_PYRAMID_BINDING_LEVEL 1   // image2D r32f: the level written
 
-// The binding list of descriptor set 0 (X(binding, type, stages), versor/gpu/binding_list.h).
+// The binding list of descriptor set 0 (X(binding, type, stages, GLSL declaration), versor/gpu/binding_list.h and bindings.glsl).
 #define VERSOR_PYRAMID_BINDINGS(X) \
-  X(VERSOR_PYRAMID_BINDING_SOURCE, sampled_image, compute) \
-  X(VERSOR_PYRAMID_BINDING_LEVEL, storage_image, compute)
+  X(VERSOR_PYRAMID_BINDING_SOURCE, sampled_image, compute, , sampler2D, below) \
+  X(VERSOR_PYRAMID_BINDING_LEVEL, storage_image, compute, writeonly, r32f, image2D level)
 #define VERSOR_PYRAMID_GROUP 8
 #define VERSOR_PYRAMID_MAX_LEVELS 16
 
