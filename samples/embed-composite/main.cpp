@@ -123,6 +123,6 @@ int main(int argc, char** argv) {
     versor::gpu::write_png(out, versor::gpu::rgba_image_from_readback(pixels, kFrame));
     std::printf("wrote %s: Versor %s, quaternion (left) and reference (right) pipelines\n",
                 out.c_str(), versor::version());
-    return versor::cli::validation_exit_status(renderer.context());
+    return versor::cli::validation_exit_status(context);
   });
 }

@@ -6,10 +6,10 @@
 // the same pictures.
 //   versor-particles [MODEL.gltf|.glb] [--fur] [--no-particles]
 //                    [--time T | --frames N --out-dir DIR] [--out F.png] [--validation]
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "command_line.h"
@@ -57,11 +57,8 @@ int main(int argc, char** argv) {
         } else if (arg == "--out-dir") {
           out_dir = value();
         } else if (arg == "--time") {
-          const std::string text = value();
-          char* end = nullptr;
-          time = std::strtof(text.c_str(), &end);
-          if (text.empty() || *end != '\0' || !(time >= 0.0f) || !std::isfinite(time))
-            versor::cli::usage_error(kProgram, "--time wants seconds, got '" + text + "'", 1);
+          time = versor::cli::real_value(arg, value(), "seconds", 0.0f,
+                                         std::numeric_limits<float>::max(), kProgram, 1);
         } else if (arg == "--frames") {
           frames = versor::cli::count_value(arg, value(), kProgram, 1, 100000, 1);
         } else if (arg == "--fur") {

@@ -213,23 +213,14 @@ bool on_off(const std::string& option, const std::string& value) {
                                          "versor-view", 1);
 }
 
-// A whole number from `least` to `most`, or a usage error saying what it counts.
+// A whole or real number from `least` to `most`, or a usage error saying what it counts.
 long whole(const std::string& option, const std::string& text, const char* what, long least,
            long most) {
-  char* end = nullptr;
-  const long n = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || n < least || n > most)
-    usage_error(option + " wants " + what + ", got '" + text + "'");
-  return n;
+  return versor::cli::whole_value(option, text, what, least, most, "versor-view", 1);
 }
-
 float real(const std::string& option, const std::string& text, const char* what, float least,
            float most) {
-  char* end = nullptr;
-  const float x = std::strtof(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(x) || !(x >= least) || !(x <= most))
-    usage_error(option + " wants " + what + ", got '" + text + "'");
-  return x;
+  return versor::cli::real_value(option, text, what, least, most, "versor-view", 1);
 }
 
 using Setter = std::function<void(Options&, const std::string& option, const std::string& value)>;
@@ -260,9 +251,6 @@ Setter whole_number(T Part::*member, std::string what, long least, long most) {
   return [=](Options& o, const std::string& n, const std::string& v) {
     part<Part>(o).*member = T(whole(n, v, what.c_str(), least, most));
   };
-}
-std::string whole_from(long least, long most) {
-  return "a whole number from " + std::to_string(least) + " to " + std::to_string(most);
 }
 
 // The options that take a value, each with what it sets.
@@ -307,9 +295,11 @@ const std::map<std::string, Setter>& valued_options() {
       {"--animation", whole_number(&Options::animation, "an animation number", 0, 100000)},
       {"--gltf-scene", whole_number(&Options::gltf_scene, "a scene number", 0, 1000000)},
       {"--camera", whole_number(&Options::camera, "a camera number", 0, 1000000)},
-      {"--frames-in-flight", whole_number(&versor::RendererOptions::frames_in_flight,
-                                          whole_from(1, kFramesInFlight), 1, kFramesInFlight)},
-      {"--frames", whole_number(&Options::frames, whole_from(1, 1000000), 1, 1000000)},
+      {"--frames-in-flight",
+       whole_number(&versor::RendererOptions::frames_in_flight,
+                    versor::cli::whole_number_from(1, kFramesInFlight), 1, kFramesInFlight)},
+      {"--frames",
+       whole_number(&Options::frames, versor::cli::whole_number_from(1, 1000000), 1, 1000000)},
       {"--fur-strands",
        [](Options& o, auto& n, auto& v) {
          o.fur_strands = uint32_t(whole(n, v, "a count of 1 to 1000000", 1, 1000000));

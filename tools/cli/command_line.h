@@ -3,6 +3,7 @@
 // exit status 2, never an abort.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -60,18 +61,36 @@ T choice_value(const std::string& option, const std::string& text,
   usage_error(program, option + " wants " + listed + ", got '" + text + "'", status);
 }
 
+// An option's value as a whole number from `least` to `most`, or as a real number (finite) from
+// `least` to `most`; otherwise a usage error "OPTION wants WHAT, got 'TEXT'".
+inline long whole_value(const std::string& option, const std::string& text, const std::string& what,
+                        long least, long most, const char* program, int status) {
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < least || n > most)
+    usage_error(program, option + " wants " + what + ", got '" + text + "'", status);
+  return n;
+}
+inline float real_value(const std::string& option, const std::string& text, const std::string& what,
+                        float least, float most, const char* program, int status) {
+  char* end = nullptr;
+  const float x = std::strtof(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(x) || !(x >= least) || !(x <= most))
+    usage_error(program, option + " wants " + what + ", got '" + text + "'", status);
+  return x;
+}
+
+// "a whole number from LEAST to MOST", as count_value's messages say it.
+inline std::string whole_number_from(long least, long most) {
+  return "a whole number from " + std::to_string(least) + " to " + std::to_string(most);
+}
+
 // A count or index option's value: a whole number from `least` to `most`; a usage error naming
 // the option otherwise.
 inline int count_value(const std::string& option, const std::string& text, const char* program,
                        int status, long most = 1000000, long least = 0) {
-  char* end = nullptr;
-  const long n = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || n < least || n > most)
-    usage_error(program,
-                option + " wants a whole number from " + std::to_string(least) + " to " +
-                    std::to_string(most) + ", got '" + text + "'",
-                status);
-  return int(n);
+  return int(
+      whole_value(option, text, whole_number_from(least, most), least, most, program, status));
 }
 
 // Runs the program's work and returns its exit status; a versor::Error or any other exception
