@@ -511,10 +511,13 @@ set_tests_properties(view.window_fur_under_xvfb PROPERTIES
 # Steady frames as embedding programs and the viewer draw them for hours, with default options:
 # no shader compiled after the first frames (the compile counter preloaded counts the driver's
 # compiles) and resident memory flat (docs/robustness.md, "Shader compiles per draw"). A program
-# of their own, so that the counter and the memory they measure are theirs alone.
+# of their own, so that the counter and the memory they measure are theirs alone. The memory
+# test's device has the validation layer's standard checks (VERSOR_VALIDATION=on replaces the
+# suite's "sync"): synchronization validation keeps a record of every frame drawn (the suite's
+# device, which the compile tests use, has it still).
 set(VERSOR_COMPILE_COUNTER ${CMAKE_BINARY_DIR}/lib/libversor_compile_counter.so)
 versor_add_gtest(versor_steady_tests render/steady_frames_test.cpp
-                 ENVIRONMENT "LD_PRELOAD=${VERSOR_COMPILE_COUNTER}")
+                 ENVIRONMENT "LD_PRELOAD=${VERSOR_COMPILE_COUNTER}" "VERSOR_VALIDATION=on")
 target_include_directories(versor_steady_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/cli)
 add_dependencies(versor_steady_tests versor_compile_counter)
 # The viewer left open with default options: 240 window frames under Xvfb, no compile after frame

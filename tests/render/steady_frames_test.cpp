@@ -159,14 +159,20 @@ TEST_F(SteadyFramesTest, MemoryStaysFlatOverFramesReloadsAndSizeChanges) {
   const auto cesium = test::asset_model("CesiumMan/CesiumMan.glb");
   VERSOR_REQUIRE_MODEL(cesium);
   // Default options, as an embedding program gets them, on a device of its own with the
-  // validation layer (synchronization validation, which the suite's device has, keeps records
-  // that grow with the frames drawn: 16.6 MiB over 1,500 frames here, none without it).
+  // validation layer's standard checks: its CTest entry sets VERSOR_VALIDATION=on, since
+  // synchronization validation (which the suite's device has) keeps a record of every frame's
+  // command buffer after its pool is gone: about 10 KiB a frame, 16 MiB over 1,500 frames
+  // (docs/robustness.md, "Resident memory over long runs").
   RendererOptions options;
   options.validation = true;
   Renderer renderer(options);
   const VkExtent2D sizes[] = {{1, 1}, {64, 36}, {97, 61}, {160, 90}, {256, 144}};
   const int frames = steady_frame_count();
-  const int warm_up = frames / 4;
+  // Memory is compared between two frames that draw the same scene at the same size and the
+  // same number of frames after its load (scenes change every 20 frames, sizes every 3, so the
+  // pattern repeats every 120): the warm frame is the last such frame before a quarter of the run.
+  constexpr int kPattern = 120;
+  const int warm_up = frames - 1 - kPattern * ((frames - 1 - frames / 4) / kPattern);
   size_t warm_resident = 0;
   uint64_t steady_frame_compiles = 0;  // in frames other than the first two after a reload
   for (int frame = 0; frame < frames; ++frame) {
@@ -181,12 +187,12 @@ TEST_F(SteadyFramesTest, MemoryStaysFlatOverFramesReloadsAndSizeChanges) {
     const uint64_t before = compiles();
     renderer.render_image(sizes[(frame / 3) % std::size(sizes)]);
     if (frame % 20 >= 2) steady_frame_compiles += compiles() - before;
-    if (frame + 1 == warm_up) warm_resident = cli::resident_bytes();
+    if (frame == warm_up) warm_resident = cli::resident_bytes();
   }
   const size_t resident = cli::resident_bytes();
   const double growth = cli::mebibytes(resident) - cli::mebibytes(warm_resident);
   std::printf("resident memory: %.1f MiB after frame %d, %.1f MiB after frame %d (%+.1f MiB)\n",
-              cli::mebibytes(warm_resident), warm_up, cli::mebibytes(resident), frames, growth);
+              cli::mebibytes(warm_resident), warm_up + 1, cli::mebibytes(resident), frames, growth);
   if (kJudgeResident) {
     EXPECT_LT(growth, 16.0) << "resident memory grew over steady frames";
   }
