@@ -5,12 +5,13 @@
 // bias B with which the prefiltered light times (F0 * A + B) is the GGX specular integral, using
 // the same Smith height-correlated visibility as brdf.glsl.
 
+#include "bindings.glsl"
 #include "environment.glsl"
 #include "shared/environment.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(set = 0, binding = VERSOR_PREFILTER_BINDING_OUTPUT, rgba16f) uniform writeonly image2D table;
+VERSOR_PREFILTER_BINDINGS(VERSOR_DECLARE_BINDING)
 
 void main() {
   uvec2 texel = gl_GlobalInvocationID.xy;
@@ -32,5 +33,5 @@ void main() {
     float fc = pow(1.0 - v_dot_h, 5.0);
     ab += vec2((1.0 - fc) * g, fc * g);
   }
-  imageStore(table, ivec2(texel), vec4(ab / float(samples), 0.0, 1.0));
+  imageStore(prefiltered, ivec2(texel), vec4(ab / float(samples), 0.0, 1.0));
 }

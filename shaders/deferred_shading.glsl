@@ -9,21 +9,13 @@
 #include "bindings.glsl"
 #include "shared/deferred.h"
 
-VERSOR_DEFERRED_SHARED_LIGHT_BINDINGS(VERSOR_DECLARE_BINDING)
+// The variant names its orientation target's sampler (VERSOR_DEFERRED_ORIENTATION_SAMPLER).
+VERSOR_DEFERRED_BINDING_LIST(VERSOR_DECLARE_BINDING, readonly, VERSOR_DEFERRED_ORIENTATION_SAMPLER)
 
 #include "shading.glsl"
 #include "shadows.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-
-layout(std140, set = 0, binding = VERSOR_DEFERRED_BINDING_LIGHTS) uniform Lights { GpuLight lights[VERSOR_MAX_LIGHTS]; };
-layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_SHADING) readonly buffer Shading { vec4 shading_slots[]; };
-layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_TILE_LIGHTS) readonly buffer TileLights { uint tile_lights[]; };
-layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
-layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth_map;
-layout(set = 0, binding = VERSOR_DEFERRED_BINDING_BASE_COLOR) uniform sampler2D base_color_map;
-layout(set = 0, binding = VERSOR_DEFERRED_BINDING_SURFACE) uniform sampler2D surface_map;
-layout(set = 0, binding = VERSOR_DEFERRED_BINDING_LIT, rgba16f) uniform image2D lit;
 
 #include "background.glsl"
 #include "light_list.glsl"

@@ -8,15 +8,14 @@
 // from the projection's four numbers, so both lighting variants use it. (One invocation per tile
 // rather than a workgroup sharing the work: workgroup barriers are costly on CPU drivers.)
 
+#include "bindings.glsl"
 #include "quat.glsl"
 #include "shared/deferred.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_LIGHT_SPHERES) readonly buffer LightSpheres { vec4 light_spheres[]; };
-layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_TILE_LIGHTS) writeonly buffer TileLights { uint tile_lights[]; };
-layout(std430, set = 0, binding = VERSOR_DEFERRED_BINDING_VIEW) readonly buffer ViewBlock { GpuView view; };
-layout(set = 0, binding = VERSOR_DEFERRED_BINDING_DEPTH) uniform sampler2D depth_map;
+// Declares the whole layout; this pass reads the view, the depth and the light spheres.
+VERSOR_DEFERRED_BINDING_LIST(VERSOR_DECLARE_BINDING, writeonly, usampler2D)
 
 // Does the sphere (camera-space centre, radius) reach the inside of the plane dot(n, p) + d = 0
 // (plane = (n, d), n not normalized, pointing inside)?

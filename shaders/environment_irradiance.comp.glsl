@@ -5,13 +5,13 @@
 // solid angle) and convolves them with the clamped cosine (Ramamoorthi and Hanrahan's A_l), so
 // that irradiance(n) = sum of coefficient_i * Y_i(n). One workgroup; runs once per environment.
 
+#include "bindings.glsl"
 #include "environment.glsl"
 #include "shared/environment.h"
 
 layout(local_size_x = 64) in;
 
-layout(set = 0, binding = VERSOR_PREFILTER_BINDING_SOURCE) uniform sampler2D source;
-layout(std430, set = 0, binding = VERSOR_PREFILTER_BINDING_SH) writeonly buffer Irradiance { GpuIrradiance irradiance; };
+VERSOR_PREFILTER_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform Constants { GpuPrefilterConstants constants; };
 
 shared vec3 partial[64][9];

@@ -6,13 +6,13 @@
 // importance-sampled, each sample read from the radiance mip whose texels match the sample's
 // solid angle so that few samples do not alias.
 
+#include "bindings.glsl"
 #include "environment.glsl"
 #include "shared/environment.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(set = 0, binding = VERSOR_PREFILTER_BINDING_SOURCE) uniform sampler2D source;
-layout(set = 0, binding = VERSOR_PREFILTER_BINDING_OUTPUT, rgba16f) uniform writeonly image2D level_out;
+VERSOR_PREFILTER_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform Constants { GpuPrefilterConstants constants; };
 
 void main() {
@@ -46,5 +46,5 @@ void main() {
     }
     color = sum / max(weight, 1e-6);
   }
-  imageStore(level_out, ivec2(texel), vec4(color, 1.0));
+  imageStore(prefiltered, ivec2(texel), vec4(color, 1.0));
 }

@@ -1,7 +1,7 @@
 // Bindings and structs of the deferred pipeline: the G-buffer passes (gbuffer.*.glsl, which reuse
 // the forward passes' vertex bindings), the tile culling pass (deferred_tiles.comp.glsl) and the
 // lighting passes (deferred_lighting*.comp.glsl),
-// with the host code in engine/render/gbuffer*.cpp and deferred_lighting_pass.cpp.
+// with the host code in engine/render/passes/gbuffer*.cpp and deferred_lighting_pass.cpp.
 #ifndef VERSOR_SHARED_DEFERRED_H
 #define VERSOR_SHARED_DEFERRED_H
 
@@ -45,21 +45,28 @@
 #define VERSOR_DEFERRED_BINDING_SURFACE 9       // sampler2D: metallic, roughness, occlusion, slot
 #define VERSOR_DEFERRED_BINDING_TBN_TANGENT 10  // sampler2D: reference variant's tangent target
 
-// The binding list of the tile culling and lighting passes' set 0 (versor/gpu/binding_list.h); the
-// environment's and the shadows' bindings from environment.h and shadow.h.
-#define VERSOR_DEFERRED_BINDINGS(X) \
-  X(VERSOR_DEFERRED_BINDING_DEPTH, sampled_image, compute) \
-  X(VERSOR_DEFERRED_BINDING_ORIENTATION, sampled_image, compute) \
-  X(VERSOR_DEFERRED_BINDING_BASE_COLOR, sampled_image, compute) \
-  X(VERSOR_DEFERRED_BINDING_SURFACE, sampled_image, compute) \
-  X(VERSOR_DEFERRED_BINDING_TBN_TANGENT, sampled_image, compute) \
-  X(VERSOR_DEFERRED_BINDING_LIGHTS, uniform_buffer, compute) \
-  X(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, storage_buffer, compute) \
-  X(VERSOR_DEFERRED_BINDING_SHADING, storage_buffer, compute) \
-  X(VERSOR_DEFERRED_BINDING_VIEW, storage_buffer, compute) \
-  X(VERSOR_DEFERRED_BINDING_LIT, storage_image, compute) \
-  X(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, storage_buffer, compute) \
+// The binding list of the tile culling and lighting passes' set 0 (versor/gpu/binding_list.h;
+// the environment's and the shadows' bindings from environment.h and shadow.h). One layout serves
+// the three passes; two declarations differ between them, and the shaders say how:
+// `tile_access` is writeonly in the tile pass, which writes the tile lights, and readonly in the
+// lighting passes, which read them; `orientation_sampler` is usampler2D in the quaternion variant
+// (its 32-bit orientation) and sampler2D in the reference variant (its TBN normal).
+#define VERSOR_DEFERRED_BINDING_LIST(X, tile_access, orientation_sampler) \
+  X(VERSOR_DEFERRED_BINDING_DEPTH, sampled_image, compute, , sampler2D, depth_map) \
+  X(VERSOR_DEFERRED_BINDING_ORIENTATION, sampled_image, compute, , orientation_sampler, orientation_target) \
+  X(VERSOR_DEFERRED_BINDING_BASE_COLOR, sampled_image, compute, , sampler2D, base_color_map) \
+  X(VERSOR_DEFERRED_BINDING_SURFACE, sampled_image, compute, , sampler2D, surface_map) \
+  X(VERSOR_DEFERRED_BINDING_TBN_TANGENT, sampled_image, compute, , sampler2D, tangent_target) \
+  X(VERSOR_DEFERRED_BINDING_LIGHTS, uniform_buffer, compute, , Lights, GpuLight lights[VERSOR_MAX_LIGHTS]) \
+  X(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, storage_buffer, compute, readonly, LightSpheres, vec4 light_spheres[]) \
+  X(VERSOR_DEFERRED_BINDING_SHADING, storage_buffer, compute, readonly, Shading, vec4 shading_slots[]) \
+  X(VERSOR_DEFERRED_BINDING_VIEW, storage_buffer, compute, readonly, ViewBlock, GpuView view) \
+  X(VERSOR_DEFERRED_BINDING_LIT, storage_image, compute, , rgba16f, image2D lit) \
+  X(VERSOR_DEFERRED_BINDING_TILE_LIGHTS, storage_buffer, compute, tile_access, TileLights, uint tile_lights[]) \
   VERSOR_DEFERRED_SHARED_LIGHT_BINDINGS(X)
+
+// The list as the host's layout reads it (the declarations' variants leave it the same).
+#define VERSOR_DEFERRED_BINDINGS(X) VERSOR_DEFERRED_BINDING_LIST(X, readonly, usampler2D)
 
 // What the lighting passes read as the draws do (declared by deferred_shading.glsl): the
 // environment and the shadows.

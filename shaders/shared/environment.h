@@ -37,11 +37,13 @@
 #define VERSOR_PREFILTER_BINDING_OUTPUT 1  // image2D rgba16f: a specular level or the BRDF table
 #define VERSOR_PREFILTER_BINDING_SH 2      // vec4[9] written by the irradiance pass
 
-// The prefiltering passes' binding list (versor/gpu/binding_list.h).
+// The prefiltering passes' binding list (versor/gpu/binding_list.h), one layout for the three
+// passes: the specular pass writes a level of the chain to `prefiltered`, the BRDF-table pass the
+// table, and the irradiance pass its coefficients.
 #define VERSOR_PREFILTER_BINDINGS(X) \
-  X(VERSOR_PREFILTER_BINDING_SOURCE, sampled_image, compute) \
-  X(VERSOR_PREFILTER_BINDING_OUTPUT, storage_image, compute) \
-  X(VERSOR_PREFILTER_BINDING_SH, storage_buffer, compute)
+  X(VERSOR_PREFILTER_BINDING_SOURCE, sampled_image, compute, , sampler2D, source) \
+  X(VERSOR_PREFILTER_BINDING_OUTPUT, storage_image, compute, writeonly, rgba16f, image2D prefiltered) \
+  X(VERSOR_PREFILTER_BINDING_SH, storage_buffer, compute, writeonly, Irradiance, GpuIrradiance irradiance)
 
 VERSOR_SHARED_BEGIN
 
