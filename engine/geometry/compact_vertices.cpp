@@ -86,8 +86,9 @@ std::array<uint8_t, 4> weight_codes(const vec4& weights) {
   return codes;
 }
 
-CompactInfluences compact_influences(const std::vector<u16vec4>& joints,
-                                     const std::vector<vec4>& weights) {
+CompactInfluences compact_influences(const InfluenceSet& set) {
+  const std::vector<u16vec4>& joints = set.joints;
+  const std::vector<vec4>& weights = set.weights;
   CompactInfluences out;
   if (joints.empty()) return out;
   for (const u16vec4& j : joints)
@@ -104,22 +105,27 @@ CompactInfluences compact_influences(const std::vector<u16vec4>& joints,
   return out;
 }
 
-void decode_influences(const CompactInfluences& in, std::vector<u16vec4>& joints,
-                       std::vector<vec4>& weights) {
-  for (size_t v = 0; v < joints.size(); ++v) {
+void decode_influences(const CompactInfluences& in, InfluenceSet& out) {
+  for (size_t v = 0; v < out.joints.size(); ++v) {
     for (int i = 0; i < 4; ++i) {
-      joints[v][i] = in.wide_joints ? in.joints_wide[v * 4 + i] : in.joints[v * 4 + i];
-      weights[v][i] = float(in.weights[v * 4 + i]) / 255.0f;
+      out.joints[v][i] = in.wide_joints ? in.joints_wide[v * 4 + i] : in.joints[v * 4 + i];
+      out.weights[v][i] = float(in.weights[v * 4 + i]) / 255.0f;
     }
   }
 }
 
 }  // namespace
 
+bool CompactVertices::wide_joints() const {
+  for (const CompactInfluences& set : influences)
+    if (set.wide_joints) return true;
+  return false;
+}
+
 size_t CompactVertices::bytes_per_vertex() const {
   size_t bytes = VERSOR_COMPACT_VERTEX_BYTES + VERSOR_COMPACT_UV_BYTES * extra_uvs.size();
-  for (const CompactInfluences* set : {&influences, &influences1})
-    if (!set->weights.empty()) bytes += (set->wide_joints ? 8 : 4) + 4;
+  for (const CompactInfluences& set : influences)
+    if (!set.weights.empty()) bytes += (set.wide_joints ? 8 : 4) + 4;
   return bytes;
 }
 
@@ -131,7 +137,7 @@ size_t float_vertex_bytes(const Mesh& mesh) {
   size_t bytes = 16 + 16;
   for (size_t set = 0; set < kUvSetCount; ++set)
     bytes += set == 0 || !mesh.uv_sets[set].empty() ? 8 : 0;
-  return bytes + (mesh.joints.empty() ? 0 : 32) + (mesh.joints1.empty() ? 0 : 32);
+  return bytes + 32 * mesh.influence_set_count();
 }
 
 CompactVertices compact_vertices(const Mesh& mesh) {
@@ -169,8 +175,8 @@ CompactVertices compact_vertices(const Mesh& mesh) {
     stream.reserve(mesh.vertex_count());
     for (const vec2& uv : sets[s]) stream.push_back(pack_uv(uv, out.ranges.uv_ranges[s]));
   }
-  out.influences = compact_influences(mesh.joints, mesh.weights);
-  out.influences1 = compact_influences(mesh.joints1, mesh.weights1);
+  for (size_t set = 0; set < kInfluenceSetCount; ++set)
+    out.influences[set] = compact_influences(mesh.influences[set]);
   return out;
 }
 
@@ -204,8 +210,8 @@ Mesh decode_compact_vertices(const Mesh& mesh, const CompactVertices& compact) {
       out.uv_sets[s][v] = unpack_uv(compact.extra_uvs[stream][v], compact.ranges.uv_ranges[s]);
     ++stream;
   }
-  decode_influences(compact.influences, out.joints, out.weights);
-  decode_influences(compact.influences1, out.joints1, out.weights1);
+  for (size_t set = 0; set < kInfluenceSetCount; ++set)
+    decode_influences(compact.influences[set], out.influences[set]);
   return out;
 }
 
@@ -249,14 +255,15 @@ CompactEncodingError measure_compact_error(const Mesh& mesh, const CompactVertic
       }
     }
   }
-  for (const auto& [before, after] :
-       {std::pair{&mesh.weights, &decoded.weights}, std::pair{&mesh.weights1, &decoded.weights1}}) {
-    for (size_t v = 0; v < before->size(); ++v) {
-      const vec4 w = (*before)[v];
+  for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+    const std::vector<vec4>& before = mesh.influences[set].weights;
+    const std::vector<vec4>& after = decoded.influences[set].weights;
+    for (size_t v = 0; v < before.size(); ++v) {
+      const vec4 w = before[v];
       const float sum = w.x + w.y + w.z + w.w;
       for (int i = 0; i < 4; ++i)
         e.max_weight = std::max(
-            e.max_weight, double(std::abs((*after)[v][i] - (sum > 0.0f ? w[i] / sum : 0.0f))));
+            e.max_weight, double(std::abs(after[v][i] - (sum > 0.0f ? w[i] / sum : 0.0f))));
     }
   }
   return e;

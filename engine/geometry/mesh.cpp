@@ -42,28 +42,25 @@ void merge_influences(Mesh& mesh, uint32_t a, uint32_t b) {
       }
     }
   };
-  const bool two_sets = !mesh.joints1.empty();
+  const size_t sets = mesh.influence_set_count();
   for (uint32_t v : {a, b}) {
-    add(mesh.joints[v], mesh.weights[v]);
-    if (two_sets) add(mesh.joints1[v], mesh.weights1[v]);
+    for (size_t set = 0; set < sets; ++set)
+      add(mesh.influences[set].joints[v], mesh.influences[set].weights[v]);
   }
   std::stable_sort(merged.begin(), merged.end(),
                    [](auto& x, auto& y) { return x.second > y.second; });
-  const size_t keep = two_sets ? 8 : 4;
-  if (merged.size() > keep) merged.resize(keep);
+  if (merged.size() > 4 * sets) merged.resize(4 * sets);
   float total = 0.0f;
   for (auto& p : merged) total += p.second;
-  u16vec4 joints[2] = {u16vec4(0), u16vec4(0)};
-  vec4 weights[2] = {vec4(0.0f), vec4(0.0f)};
-  for (size_t i = 0; i < merged.size(); ++i) {
-    joints[i / 4][int(i % 4)] = merged[i].first;
-    weights[i / 4][int(i % 4)] = total > 0.0f ? merged[i].second / total : 0.0f;
-  }
-  mesh.joints.push_back(joints[0]);
-  mesh.weights.push_back(weights[0]);
-  if (two_sets) {
-    mesh.joints1.push_back(joints[1]);
-    mesh.weights1.push_back(weights[1]);
+  for (size_t set = 0; set < sets; ++set) {
+    u16vec4 joints(0);
+    vec4 weights(0.0f);
+    for (size_t i = 4 * set; i < std::min(merged.size(), 4 * set + 4); ++i) {
+      joints[int(i % 4)] = merged[i].first;
+      weights[int(i % 4)] = total > 0.0f ? merged[i].second / total : 0.0f;
+    }
+    mesh.influences[set].joints.push_back(joints);
+    mesh.influences[set].weights.push_back(weights);
   }
 }
 
@@ -75,8 +72,15 @@ std::string vertex_stream_name(VertexStream s) {
       "TEXCOORD_3", "COLOR_0",          "JOINTS_0",         "WEIGHTS_0",  "JOINTS_1",
       "WEIGHTS_1",  "reference NORMAL", "reference TANGENT"};
   static_assert(std::size(kNames) == size_t(VertexStream::reference_tangent) + 1,
-                "one name per stream (kUvSetCount TEXCOORD_n)");
+                "one name per stream (kUvSetCount TEXCOORD_n, kInfluenceSetCount JOINTS_n and "
+                "WEIGHTS_n)");
   return kNames[size_t(s)];
+}
+
+size_t Mesh::influence_set_count() const {
+  size_t sets = 0;
+  while (sets < kInfluenceSetCount && !influences[sets].joints.empty()) ++sets;
+  return sets;
 }
 
 void validate(const Mesh& mesh) {
@@ -89,11 +93,14 @@ void validate(const Mesh& mesh) {
                     vertex_stream_name(stream) + " values for " + std::to_string(n) + " positions");
       },
       mesh);
-  if (mesh.weights.size() != mesh.joints.size() || mesh.weights1.size() != mesh.joints1.size()) {
-    throw Error(where + "joint and weight counts differ");
+  for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+    const InfluenceSet& influences = mesh.influences[set];
+    if (influences.weights.size() != influences.joints.size())
+      throw Error(where + "joint and weight counts differ");
+    if (set > 0 && !influences.joints.empty() && mesh.influences[set - 1].joints.empty())
+      throw Error(where + "has JOINTS_" + std::to_string(set) + " without JOINTS_" +
+                  std::to_string(set - 1));
   }
-  if (!mesh.joints1.empty() && mesh.joints.empty())
-    throw Error(where + "has JOINTS_1 without JOINTS_0");
   if (mesh.target_weights.size() != mesh.targets.size())
     throw Error(where + std::to_string(mesh.targets.size()) + " morph targets but " +
                 std::to_string(mesh.target_weights.size()) + " weights");
@@ -161,9 +168,9 @@ void validate(const Mesh& mesh) {
                     " has a reference tangent that is not finite");
       }
     }
-    for (const auto* weights : {&mesh.weights, &mesh.weights1}) {
-      if (weights->empty()) continue;
-      const vec4& w = (*weights)[v];
+    for (const InfluenceSet& set : mesh.influences) {
+      if (set.weights.empty()) continue;
+      const vec4& w = set.weights[v];
       if (!(finite(w.x) && finite(w.y) && finite(w.z) && finite(w.w))) {
         throw Error(where + "vertex " + std::to_string(v) +
                     " has a skin weight that is not finite");
@@ -227,7 +234,7 @@ uint32_t append_midpoint(Mesh& mesh, uint32_t a, uint32_t b) {
   for (std::vector<vec2>& uvs : mesh.uv_sets)
     if (!uvs.empty()) uvs.push_back((uvs[a] + uvs[b]) * 0.5f);
   if (!mesh.colors.empty()) mesh.colors.push_back((mesh.colors[a] + mesh.colors[b]) * 0.5f);
-  if (!mesh.joints.empty()) merge_influences(mesh, a, b);
+  if (mesh.skinned()) merge_influences(mesh, a, b);
   if (!mesh.reference_normals.empty()) {
     const vec3 n = mesh.reference_normals[a] + mesh.reference_normals[b];
     mesh.reference_normals.push_back(glm::length(n) > 1e-6f ? glm::normalize(n)

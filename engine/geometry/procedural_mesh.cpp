@@ -143,8 +143,9 @@ Mesh skinned_tube(float length, float radius, uint32_t rings, uint32_t sides, ui
   s.uv = [](vec2 st) { return st; };
   Mesh mesh = tessellate(s, rings, sides, "skinned tube");
   const float spacing = length / float(bones);
-  mesh.joints.resize(mesh.vertex_count());
-  mesh.weights.resize(mesh.vertex_count());
+  InfluenceSet& influences = mesh.influences[0];
+  influences.joints.resize(mesh.vertex_count());
+  influences.weights.resize(mesh.vertex_count());
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     const float x = mesh.positions[v].x;
     const int nearest = int(std::clamp(x / spacing - 0.5f, 0.0f, float(bones - 1)));
@@ -160,8 +161,8 @@ Mesh skinned_tube(float length, float radius, uint32_t rings, uint32_t sides, ui
       ++k;
     }
     const float sum = weights.x + weights.y + weights.z + weights.w;
-    mesh.joints[v] = joints;
-    mesh.weights[v] = sum > 0.0f ? weights / sum : vec4(1, 0, 0, 0);
+    influences.joints[v] = joints;
+    influences.weights[v] = sum > 0.0f ? weights / sum : vec4(1, 0, 0, 0);
   }
   return mesh;
 }

@@ -11,8 +11,8 @@ namespace versor {
 namespace {
 
 struct Influences {
-  std::array<uint32_t, 8> joints{};
-  std::array<float, 8> weights{};
+  std::array<uint32_t, 4 * kInfluenceSetCount> joints{};
+  std::array<float, 4 * kInfluenceSetCount> weights{};
   int count = 0;
   float sum = 0.0f;
 };
@@ -28,8 +28,8 @@ Influences influences(const Mesh& mesh, size_t v) {
       ++in.count;
     }
   };
-  add(mesh.joints[v], mesh.weights[v]);
-  if (!mesh.joints1.empty()) add(mesh.joints1[v], mesh.weights1[v]);
+  for (const InfluenceSet& set : mesh.influences)
+    if (!set.joints.empty()) add(set.joints[v], set.weights[v]);
   return in;
 }
 

@@ -15,10 +15,10 @@ void remap_all(VertexStreams& s, const std::vector<uint32_t>& source) {
   pick_vertices(s.tangents, source);
   for (std::vector<vec2>& uvs : s.uv_sets) pick_vertices(uvs, source);
   pick_vertices(s.colors, source);
-  pick_vertices(s.joints, source);
-  pick_vertices(s.joints1, source);
-  pick_vertices(s.weights, source);
-  pick_vertices(s.weights1, source);
+  for (InfluenceSet& set : s.influences) {
+    pick_vertices(set.joints, source);
+    pick_vertices(set.weights, source);
+  }
   for (MorphTarget& target : s.targets)
     for_each_target_stream([&](const char*, auto& deltas) { pick_vertices(deltas, source); },
                            target);
@@ -45,17 +45,18 @@ void check_sizes(const VertexStreams& s) {
   for (size_t set = 0; set < kUvSetCount; ++set)
     check(s.uv_sets[set].size(), uv_set_name(set).c_str());
   check(s.colors.size(), "COLOR_0");
-  check(s.joints.size(), "JOINTS_0");
-  check(s.weights.size(), "WEIGHTS_0");
-  check(s.joints1.size(), "JOINTS_1");
-  check(s.weights1.size(), "WEIGHTS_1");
+  for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+    check(s.influences[set].joints.size(), vertex_stream_name(joints_stream(set)).c_str());
+    check(s.influences[set].weights.size(), vertex_stream_name(weights_stream(set)).c_str());
+  }
   for (const MorphTarget& target : s.targets) {
     check(target.positions.size(), "a morph target's POSITION");
     check(target.normals.size(), "a morph target's NORMAL");
     check(target.tangents.size(), "a morph target's TANGENT");
   }
-  if (s.joints.size() != s.weights.size() || s.joints1.size() != s.weights1.size()) {
-    throw Error(s.name + ": JOINTS and WEIGHTS come in pairs");
+  for (const InfluenceSet& set : s.influences) {
+    if (set.joints.size() != set.weights.size())
+      throw Error(s.name + ": JOINTS and WEIGHTS come in pairs");
   }
   if (n == 0) throw Error(s.name + ": no vertices");
   if (s.indices.empty() || s.indices.size() % 3 != 0) {
@@ -174,10 +175,7 @@ Mesh build_mesh(const VertexStreams& input, TangentFrameReport* report_out) {
   mesh.uv_sets = std::move(s.uv_sets);
   if (mesh.uv_sets[0].empty()) mesh.uv_sets[0].assign(mesh.positions.size(), vec2(0.0f));
   mesh.colors = std::move(s.colors);
-  mesh.joints = std::move(s.joints);
-  mesh.weights = std::move(s.weights);
-  mesh.joints1 = std::move(s.joints1);
-  mesh.weights1 = std::move(s.weights1);
+  mesh.influences = std::move(s.influences);
   mesh.reference_normals = s.normals;
   mesh.reference_tangents = std::move(reference_tangents);
   mesh.indices = std::move(s.indices);

@@ -108,13 +108,11 @@ void export_processed_gltf(const fs::path& input, const Scene& scene, size_t pri
       }
       if (!mesh.colors.empty()) attribute("COLOR_0", mesh.colors, TINYGLTF_TYPE_VEC4);
       constexpr int kJoint = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-      if (!mesh.joints.empty()) {
-        attribute("JOINTS_0", mesh.joints, TINYGLTF_TYPE_VEC4, kJoint);
-        attribute("WEIGHTS_0", mesh.weights, TINYGLTF_TYPE_VEC4);
-      }
-      if (!mesh.joints1.empty()) {
-        attribute("JOINTS_1", mesh.joints1, TINYGLTF_TYPE_VEC4, kJoint);
-        attribute("WEIGHTS_1", mesh.weights1, TINYGLTF_TYPE_VEC4);
+      for (size_t set = 0; set < mesh.influence_set_count(); ++set) {
+        attribute(vertex_stream_name(joints_stream(set)), mesh.influences[set].joints,
+                  TINYGLTF_TYPE_VEC4, kJoint);
+        attribute(vertex_stream_name(weights_stream(set)), mesh.influences[set].weights,
+                  TINYGLTF_TYPE_VEC4);
       }
       p.attributes = attributes;
       p.indices =

@@ -123,16 +123,16 @@ VertexStreams read_streams(const tinygltf::Model& model, const tinygltf::Primiti
   }
   if (int a = attribute(p, "COLOR_0"); a >= 0)
     s.colors = gltf::read_color(model, a, where + " COLOR_0");
-  if (int a = attribute(p, "JOINTS_0"); a >= 0)
-    s.joints = gltf::read_joints(model, a, where + " JOINTS_0");
-  if (int a = attribute(p, "WEIGHTS_0"); a >= 0)
-    s.weights = gltf::read_weights(model, a, where + " WEIGHTS_0");
-  if (int a = attribute(p, "JOINTS_1"); a >= 0)
-    s.joints1 = gltf::read_joints(model, a, where + " JOINTS_1");
-  if (int a = attribute(p, "WEIGHTS_1"); a >= 0)
-    s.weights1 = gltf::read_weights(model, a, where + " WEIGHTS_1");
-  if (s.joints.empty() != s.weights.empty())
-    throw Error(where + ": JOINTS_0 and WEIGHTS_0 must come together");
+  for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+    const std::string joints = vertex_stream_name(joints_stream(set));
+    const std::string weights = vertex_stream_name(weights_stream(set));
+    if (int a = attribute(p, joints.c_str()); a >= 0)
+      s.influences[set].joints = gltf::read_joints(model, a, where + " " + joints);
+    if (int a = attribute(p, weights.c_str()); a >= 0)
+      s.influences[set].weights = gltf::read_weights(model, a, where + " " + weights);
+    if (s.influences[set].joints.empty() != s.influences[set].weights.empty())
+      throw Error(where + ": " + joints + " and " + weights + " must come together");
+  }
   // Morph targets: POSITION, NORMAL and TANGENT deltas (others, such as TEXCOORD_n, are not
   // morphed and are reported by the caller).
   for (size_t k = 0; k < p.targets.size(); ++k) {

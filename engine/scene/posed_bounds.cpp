@@ -29,12 +29,11 @@ Bounds moved(const Bounds& b, const Spatial& s) {
   return out;
 }
 
-void add_influences(PoseBoundsBasis& basis, const Mesh& mesh, const std::vector<u16vec4>& joints,
-                    const std::vector<vec4>& weights) {
-  for (size_t v = 0; v < joints.size(); ++v) {
+void add_influences(PoseBoundsBasis& basis, const Mesh& mesh, const InfluenceSet& set) {
+  for (size_t v = 0; v < set.joints.size(); ++v) {
     for (int k = 0; k < 4; ++k) {
-      if (!(weights[v][k] > 0.0f)) continue;
-      const size_t j = joints[v][k];
+      if (!(set.weights[v][k] > 0.0f)) continue;
+      const size_t j = set.joints[v][k];
       if (j >= basis.joints.size()) basis.joints.resize(j + 1, kEmpty);
       grow(basis.joints[j], mesh.positions[v]);
     }
@@ -46,8 +45,7 @@ void add_influences(PoseBoundsBasis& basis, const Mesh& mesh, const std::vector<
 PoseBoundsBasis pose_bounds_basis(const Mesh& mesh) {
   PoseBoundsBasis basis;
   basis.rest = bounds(mesh);
-  add_influences(basis, mesh, mesh.joints, mesh.weights);
-  add_influences(basis, mesh, mesh.joints1, mesh.weights1);
+  for (const InfluenceSet& set : mesh.influences) add_influences(basis, mesh, set);
   for (const MorphTarget& target : mesh.targets) {
     Bounds offsets{vec3(0.0f), vec3(0.0f)};
     for (const vec3& d : target.positions) grow(offsets, d);

@@ -200,9 +200,9 @@ void check_instances(const Scene& scene, const std::string& at) {
     const Mesh& mesh = scene.meshes[instance.mesh];
     if (!mesh.skinned()) throw Error(where + "has a skin but its mesh has no JOINTS_0/WEIGHTS_0");
     const Skin& skin = scene.skins[size_t(instance.skin)];
-    for (const auto* set : {&mesh.joints, &mesh.joints1}) {
-      for (size_t v = 0; v < set->size(); ++v) {
-        const u16vec4 j = (*set)[v];
+    for (const InfluenceSet& set : mesh.influences) {
+      for (size_t v = 0; v < set.joints.size(); ++v) {
+        const u16vec4 j = set.joints[v];
         const uint16_t largest = std::max({j.x, j.y, j.z, j.w});
         if (largest >= skin.joints.size()) {
           throw Error(where + "vertex " + std::to_string(v) + " names joint " +

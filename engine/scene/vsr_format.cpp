@@ -194,7 +194,7 @@ template <class Archive, class M>
 void float_stream_fields(Archive& ar, M& m) {
   for_each_vertex_stream(
       [&](VertexStream stream, auto& values) {
-        if (stream < VertexStream::uv0 || stream > VertexStream::weights1) return;
+        if (stream < VertexStream::uv0 || stream >= VertexStream::reference_normal) return;
         const std::string what = "mesh " + vertex_stream_name(stream);
         ar.field(values, what.c_str());
       },
@@ -262,8 +262,7 @@ void mesh_fields(Writer& w, const Mesh& m) {
     for (size_t s = 1, stream = 0; s < kUvSetCount; ++s)
       w.field(m.uv_sets[s].empty() ? std::vector<uint32_t>{} : compact.extra_uvs[stream++]);
     w.field(m.colors);
-    influence_fields(w, compact.influences);
-    influence_fields(w, compact.influences1);
+    for (const CompactInfluences& set : compact.influences) influence_fields(w, set);
   } else {
     std::vector<vec4> positions(m.vertex_count()), frames(m.vertex_count());
     for (size_t v = 0; v < m.vertex_count(); ++v) {
@@ -307,22 +306,20 @@ void read_compact_vertices(Reader& r, Mesh& m) {
     compact.extra_uvs.push_back(std::move(stream));
   }
   m.colors = r.array<vec4>("mesh colours");
-  compact.influences = read_influences(r, m.name, n);
-  compact.influences1 = read_influences(r, m.name, n);
-  r.refuse_unless(!compact.influences.weights.empty() || compact.influences1.weights.empty(), [&] {
-    return "mesh '" + m.name + "': a second set of skin influences without a first";
-  });
+  for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+    compact.influences[set] = read_influences(r, m.name, n);
+    r.refuse_unless(set == 0 || !compact.influences[set - 1].weights.empty() ||
+                        compact.influences[set].weights.empty(),
+                    [&] { return "mesh '" + m.name + "': a second set of skin influences without a first"; });
+  }
   m.positions.resize(n);
   m.tangent_frames.resize(n);
   for (size_t s = 0; s < kUvSetCount; ++s)
     if (has_set[s]) m.uv_sets[s].resize(n);
-  if (!compact.influences.weights.empty()) {
-    m.joints.resize(n);
-    m.weights.resize(n);
-  }
-  if (!compact.influences1.weights.empty()) {
-    m.joints1.resize(n);
-    m.weights1.resize(n);
+  for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+    if (compact.influences[set].weights.empty()) continue;
+    m.influences[set].joints.resize(n);
+    m.influences[set].weights.resize(n);
   }
   m = decode_compact_vertices(m, compact);
 }

@@ -79,13 +79,13 @@ TEST(CompactVertices, SkinWeightsSumToExactlyOneAndJointsWidenOnlyWhenNeeded) {
   Mesh tube = skinned_tube(2.0f, 0.25f, 24, 12, 6);
   make_hemisphere_consistent(tube);
   // Weights that do not sum to 1 as given (glTF allows small drift) and awkward thirds.
-  for (vec4& w : tube.weights)
+  for (vec4& w : tube.influences[0].weights)
     w = w.x > 0.5f ? vec4(1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f, 0.0f) : w * 1.01f;
   CompactVertices compact = compact_vertices(tube);
-  EXPECT_FALSE(compact.influences.wide_joints);
+  EXPECT_FALSE(compact.influences[0].wide_joints);
   EXPECT_EQ(compact.bytes_per_vertex(), 16u + 4u + 4u);
   for (size_t v = 0; v < tube.vertex_count(); ++v) {
-    const uint8_t* w = &compact.influences.weights[v * 4];
+    const uint8_t* w = &compact.influences[0].weights[v * 4];
     ASSERT_EQ(int(w[0]) + w[1] + w[2] + w[3], 255) << "vertex " << v;
   }
   const CompactEncodingError e = measure_compact_error(tube, compact);
@@ -93,13 +93,13 @@ TEST(CompactVertices, SkinWeightsSumToExactlyOneAndJointsWidenOnlyWhenNeeded) {
   // Largest-remainder rounding moves a weight by less than one step.
   EXPECT_LT(e.max_weight, 1.0 / 255.0);
   const Mesh decoded = decode_compact_vertices(tube, compact);
-  EXPECT_EQ(decoded.joints, tube.joints);
+  EXPECT_EQ(decoded.influences[0].joints, tube.influences[0].joints);
 
-  tube.joints[3].y = 300;  // a skin with more than 256 joints
+  tube.influences[0].joints[3].y = 300;  // a skin with more than 256 joints
   compact = compact_vertices(tube);
-  EXPECT_TRUE(compact.influences.wide_joints);
+  EXPECT_TRUE(compact.influences[0].wide_joints);
   EXPECT_EQ(compact.bytes_per_vertex(), 16u + 8u + 4u);
-  EXPECT_EQ(decode_compact_vertices(tube, compact).joints[3].y, 300);
+  EXPECT_EQ(decode_compact_vertices(tube, compact).influences[0].joints[3].y, 300);
 }
 
 TEST(CompactVertices, FlatAxesAndSingleUvsDecodeExactly) {

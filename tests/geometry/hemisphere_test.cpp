@@ -140,16 +140,16 @@ TEST(Hemisphere, SplitsReachAcrossUvSeams) {
 
 TEST(Hemisphere, MidpointMergesSkinInfluencesFromBothEnds) {
   Mesh mesh = grid(1, [](vec2) { return TangentFrame{}; });
-  mesh.joints = {u16vec4(1, 2, 0, 0), u16vec4(2, 3, 4, 5), u16vec4(0), u16vec4(0)};
-  mesh.weights = {vec4(0.5f, 0.5f, 0, 0), vec4(0.4f, 0.3f, 0.2f, 0.1f), vec4(1, 0, 0, 0),
+  mesh.influences[0].joints = {u16vec4(1, 2, 0, 0), u16vec4(2, 3, 4, 5), u16vec4(0), u16vec4(0)};
+  mesh.influences[0].weights = {vec4(0.5f, 0.5f, 0, 0), vec4(0.4f, 0.3f, 0.2f, 0.1f), vec4(1, 0, 0, 0),
                   vec4(1, 0, 0, 0)};
   const uint32_t m = append_midpoint(mesh, 0, 1);
   // Merged: joint 2 -> 0.25 + 0.2, joint 1 -> 0.25, joint 3 -> 0.15, joint 4 -> 0.1, joint 5 ->
   // 0.05; the four largest kept and renormalized by their sum 0.95.
-  EXPECT_EQ(mesh.joints[m], u16vec4(2, 1, 3, 4));
+  EXPECT_EQ(mesh.influences[0].joints[m], u16vec4(2, 1, 3, 4));
   const vec4 expected = vec4(0.45f, 0.25f, 0.15f, 0.10f) / 0.95f;
-  EXPECT_LT(glm::length(mesh.weights[m] - expected), 1e-6f);
-  EXPECT_NEAR(mesh.weights[m].x + mesh.weights[m].y + mesh.weights[m].z + mesh.weights[m].w, 1.0f,
+  EXPECT_LT(glm::length(mesh.influences[0].weights[m] - expected), 1e-6f);
+  EXPECT_NEAR(mesh.influences[0].weights[m].x + mesh.influences[0].weights[m].y + mesh.influences[0].weights[m].z + mesh.influences[0].weights[m].w, 1.0f,
               1e-6f);
   EXPECT_EQ(mesh.positions[m], vec3(0.5f, 0.0f, 0.0f));
 }

@@ -259,8 +259,8 @@ std::string mutate_scene(Scene& s, std::mt19937& random) {
           m.indices[below(random, m.indices.size())] = uint32_t(bad);
           return "an index = " + std::to_string(uint32_t(bad));
         }
-        if (!m.joints.empty()) {
-          m.joints[below(random, m.joints.size())].x = uint16_t(bad);
+        if (!m.influences[0].joints.empty()) {
+          m.influences[0].joints[below(random, m.influences[0].joints.size())].x = uint16_t(bad);
           return "a vertex joint = " + std::to_string(uint16_t(bad));
         }
         m.uv_sets[0].resize(below(random, m.uv_sets[0].size() + 1));

@@ -448,8 +448,7 @@ Scene swinging_tube(float time, std::optional<TangentPath> cpu_posed_for = {}) {
       tube.reference_normals = lbs.normals;
       tube.reference_tangents = lbs.tangents;
     }
-    tube.joints.clear();
-    tube.weights.clear();
+    tube.influences = {};
     scene.skins.clear();
     scene.animations.clear();
   }

@@ -133,18 +133,17 @@ TEST_F(SkinningTest, GpuMatchesCpuOnAssimpsSimpleSkin) {
 TEST_F(SkinningTest, SecondInfluenceSetIsReadAndMatchesCpu) {
   Scene scene = make_skinned_tube_scene(31, 16, 8);
   Mesh& mesh = scene.meshes[0];
-  mesh.joints1 = mesh.joints;
-  mesh.weights1.resize(mesh.weights.size());
+  mesh.influences[1].joints = mesh.influences[0].joints;
+  mesh.influences[1].weights.resize(mesh.influences[0].weights.size());
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const vec4 w = mesh.weights[v];
-    mesh.weights[v] = vec4(w.x, 0.0f, 0.0f, 0.0f);
-    mesh.weights1[v] = vec4(0.0f, w.y, w.z, w.w);
+    const vec4 w = mesh.influences[0].weights[v];
+    mesh.influences[0].weights[v] = vec4(w.x, 0.0f, 0.0f, 0.0f);
+    mesh.influences[1].weights[v] = vec4(0.0f, w.y, w.z, w.w);
   }
   pose_scene(scene, 0, 1.5f);
   const std::vector<Spatial> bones = bone_spatials(scene, scene.skins[0]);
   Mesh first_set_only = mesh;
-  first_set_only.joints1.clear();
-  first_set_only.weights1.clear();
+  first_set_only.influences[1] = {};
   const DualQuatSkinned with = skin_dual_quaternion(mesh, bones);
   const DualQuatSkinned without = skin_dual_quaternion(first_set_only, bones);
   float moved = 0.0f;
@@ -175,8 +174,8 @@ Scene twisted_tube(float twist_degrees) {
       tube.positions.push_back(vec3(x, 0.0f, 0.0f) + radius * normal);
       tube.tangent_frames.push_back(tangent_frame_from_normal(normal));
       tube.uv_sets[0].push_back(vec2(x / length, float(k) / float(sides)));
-      tube.joints.push_back(u16vec4(0, 1, 0, 0));
-      tube.weights.push_back(vec4(1.0f - w1, w1, 0.0f, 0.0f));
+      tube.influences[0].joints.push_back(u16vec4(0, 1, 0, 0));
+      tube.influences[0].weights.push_back(vec4(1.0f - w1, w1, 0.0f, 0.0f));
     }
   }
   for (int r = 0; r + 1 < rings; ++r) {

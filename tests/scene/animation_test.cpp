@@ -163,8 +163,8 @@ TEST(SkinValidation, AJointIndexBeyondTheSkinIsRefused) {
   mesh.tangent_frames.assign(3, TangentFrame{});
   mesh.uv_sets[0].assign(3, vec2(0));
   mesh.indices = {0, 1, 2};
-  mesh.joints = {u16vec4(0), u16vec4(1, 0, 0, 0), u16vec4(5, 0, 0, 0)};
-  mesh.weights.assign(3, vec4(1, 0, 0, 0));
+  mesh.influences[0].joints = {u16vec4(0), u16vec4(1, 0, 0, 0), u16vec4(5, 0, 0, 0)};
+  mesh.influences[0].weights.assign(3, vec4(1, 0, 0, 0));
   scene.meshes.push_back(mesh);
   scene.materials.push_back(Material{});
   Instance instance{"strip", 0, 0, Spatial{}, 0};

@@ -114,7 +114,7 @@ TEST(SceneValidation, SkinsTexturesAndAnimationsOfARealModelAreChecked) {
           {"names joint",
            [](Scene& s) {
              for (Mesh& m : s.meshes)
-               if (m.skinned()) m.joints[0].x = 999;
+               if (m.skinned()) m.influences[0].joints[0].x = 999;
            }},
       });
   expect_refused(

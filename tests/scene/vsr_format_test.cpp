@@ -54,8 +54,10 @@ void expect_same_meshes(const Scene& a, const Scene& b, Reference reference = Re
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.positions, y.positions);
     EXPECT_EQ(x.uv_sets, y.uv_sets);
-    EXPECT_EQ(x.joints, y.joints);
-    EXPECT_EQ(x.weights, y.weights);
+    for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+      EXPECT_EQ(x.influences[set].joints, y.influences[set].joints);
+      EXPECT_EQ(x.influences[set].weights, y.influences[set].weights);
+    }
     EXPECT_EQ(x.indices, y.indices);
     if (reference == Reference::exact) {
       EXPECT_EQ(x.reference_normals, y.reference_normals);
@@ -290,7 +292,7 @@ TEST(VsrFormat, StatedSceneReadsBackAsStated) {
   EXPECT_TRUE(m.uv_sets[2].empty());
   EXPECT_TRUE(m.uv_sets[3].empty());
   EXPECT_EQ(m.colors, std::vector<vec4>(3, vec4(0.25f, 0.5f, 0.75f, 1.0f)));
-  EXPECT_TRUE(m.joints.empty());
+  EXPECT_FALSE(m.skinned());
   EXPECT_EQ(m.reference_normals, std::vector<vec3>(3, vec3(0, 0, 1)));
   EXPECT_EQ(m.reference_tangents[2], vec4(1, 0, 0, -1));
   EXPECT_EQ(m.indices, (std::vector<uint32_t>{0, 1, 2}));

@@ -204,7 +204,7 @@ nlohmann::json primitive_json(const versor::PrimitiveReport& p, const versor::Me
             {"max_uv_error_steps", c.max_uv_steps},
             {"max_weight_error", c.max_weight},
             {"quaternion_sign_changes", c.quaternion_sign_changes},
-            {"wide_joints", compact.influences.wide_joints}}}};
+            {"wide_joints", compact.wide_joints()}}}};
 }
 
 ConversionStats measure(const versor::Scene& scene, const versor::ImportReport& report) {

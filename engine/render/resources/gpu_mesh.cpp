@@ -10,6 +10,8 @@ namespace versor::render {
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+// The skinning shaders read every set of a vertex's influences (shared/skinning.h).
+static_assert(kInfluenceSetCount == 2, "the skinning passes read two influence sets per vertex");
 
 template <class T>
 gpu::Buffer storage(gpu::Context& context, const std::vector<T>& items, const std::string& name) {
@@ -17,14 +19,13 @@ gpu::Buffer storage(gpu::Context& context, const std::vector<T>& items, const st
 }
 
 void upload_float_influences(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
-  std::vector<glm::uvec4> joints(2 * mesh.vertex_count(), glm::uvec4(0));
-  std::vector<vec4> weights(2 * mesh.vertex_count(), vec4(0.0f));
-  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-    joints[2 * v] = glm::uvec4(mesh.joints[v]);
-    weights[2 * v] = mesh.weights[v];
-    if (!mesh.joints1.empty()) {
-      joints[2 * v + 1] = glm::uvec4(mesh.joints1[v]);
-      weights[2 * v + 1] = mesh.weights1[v];
+  constexpr size_t kSets = kInfluenceSetCount;
+  std::vector<glm::uvec4> joints(kSets * mesh.vertex_count(), glm::uvec4(0));
+  std::vector<vec4> weights(kSets * mesh.vertex_count(), vec4(0.0f));
+  for (size_t set = 0; set < mesh.influence_set_count(); ++set) {
+    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+      joints[kSets * v + set] = glm::uvec4(mesh.influences[set].joints[v]);
+      weights[kSets * v + set] = mesh.influences[set].weights[v];
     }
   }
   out.joints = storage(context, joints, mesh.name + " joints");
@@ -70,12 +71,12 @@ void upload_reference(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
 // The compact influences, interleaved per vertex: set 0, then set 1 where the mesh has it.
 void upload_compact_influences(gpu::Context& context, GpuMesh& out, const Mesh& mesh,
                                const CompactVertices& compact) {
-  const bool wide = compact.influences.wide_joints || compact.influences1.wide_joints;
-  const size_t sets = mesh.joints1.empty() ? 1 : 2;
+  const bool wide = compact.wide_joints();
+  const size_t sets = mesh.influence_set_count();
   std::vector<uint32_t> joints, weights;
   for (size_t v = 0; v < mesh.vertex_count(); ++v) {
     for (size_t s = 0; s < sets; ++s) {
-      const u16vec4 j = s == 0 ? mesh.joints[v] : mesh.joints1[v];
+      const u16vec4 j = mesh.influences[s].joints[v];
       if (wide) {
         joints.push_back(uint32_t(j.x) | uint32_t(j.y) << 16);
         joints.push_back(uint32_t(j.z) | uint32_t(j.w) << 16);
@@ -83,7 +84,7 @@ void upload_compact_influences(gpu::Context& context, GpuMesh& out, const Mesh& 
         joints.push_back(uint32_t(j.x) | uint32_t(j.y) << 8 | uint32_t(j.z) << 16 |
                          uint32_t(j.w) << 24);
       }
-      const uint8_t* w = &(s == 0 ? compact.influences : compact.influences1).weights[4 * v];
+      const uint8_t* w = &compact.influences[s].weights[4 * v];
       weights.push_back(uint32_t(w[0]) | uint32_t(w[1]) << 8 | uint32_t(w[2]) << 16 |
                         uint32_t(w[3]) << 24);
     }
@@ -162,7 +163,7 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams
   if (!mesh.colors.empty()) gpu_mesh.colors = storage(context, mesh.colors, mesh.name + " colours");
   streams.float_vertices = streams.float_vertices || !streams.compact;
   add_streams(context, gpu_mesh, mesh, streams);
-  if (mesh.skinned()) gpu_mesh.influence_sets = mesh.joints1.empty() ? 1u : 2u;
+  gpu_mesh.influence_sets = uint32_t(mesh.influence_set_count());
   if (mesh.morphed()) {
     const size_t n = mesh.vertex_count();
     std::vector<vec4> deltas(3 * n * mesh.targets.size(), vec4(0.0f));

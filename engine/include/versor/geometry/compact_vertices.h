@@ -43,10 +43,12 @@ struct CompactVertices {
   shader::GpuCompactRanges ranges{};
   std::vector<CompactVertex> vertices;
   std::vector<std::vector<uint32_t>> extra_uvs;  // TEXCOORD_1.. present in the mesh, in set order
-  CompactInfluences influences, influences1;     // JOINTS_0/WEIGHTS_0 and the second set; empty
-                                                 // when the mesh has none
+  // JOINTS_n / WEIGHTS_n by set n, each empty when the mesh has no such set.
+  std::array<CompactInfluences, kInfluenceSetCount> influences;
 
   size_t vertex_count() const { return vertices.size(); }
+  // Whether any set's joints are 16-bit (the GPU then reads every set's joints as 16-bit).
+  bool wide_joints() const;
   // Bytes per vertex of the streams the quaternion pipeline reads: vertex, further UVs, skin.
   size_t bytes_per_vertex() const;
 };

@@ -32,6 +32,16 @@ inline std::string uv_set_name(size_t set) {
   return "TEXCOORD_" + std::to_string(set);
 }
 
+// The sets of four skin influences a mesh carries, JOINTS_n / WEIGHTS_n for n below this (the
+// skinning pass reads two per vertex, shared/skinning.h).
+inline constexpr size_t kInfluenceSetCount = 2;
+
+// One set of four skin influences per vertex: JOINTS_n and WEIGHTS_n, both empty when absent.
+struct InfluenceSet {
+  std::vector<u16vec4> joints;
+  std::vector<vec4> weights;
+};
+
 struct Mesh {
   std::string name;
   std::vector<vec3> positions;
@@ -39,11 +49,9 @@ struct Mesh {
   // TEXCOORD_n by set number n. Set 0 has one per vertex (zeros when the source has none); the
   // others are empty when absent.
   std::array<std::vector<vec2>, kUvSetCount> uv_sets;
-  std::vector<vec4> colors;      // COLOR_0, linear RGBA; empty when absent (white)
-  std::vector<u16vec4> joints;   // JOINTS_0; empty when the mesh is not skinned
-  std::vector<vec4> weights;     // WEIGHTS_0; as joints
-  std::vector<u16vec4> joints1;  // JOINTS_1 / WEIGHTS_1: a second set of four influences
-  std::vector<vec4> weights1;
+  std::vector<vec4> colors;  // COLOR_0, linear RGBA; empty when absent (white)
+  // Skin influences by set number n: set 0 when the mesh is skinned, set 1 only with set 0.
+  std::array<InfluenceSet, kInfluenceSetCount> influences;
   // The frame as the source gave it, for the reference (TBN) pipeline only, which must not depend
   // on the quaternions: NORMAL and TANGENT (w = handedness) as read, generated or made flat.
   // Empty when unknown (the reference pipeline then derives them from the frames).
@@ -56,7 +64,9 @@ struct Mesh {
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
-  bool skinned() const { return !joints.empty(); }
+  bool skinned() const { return !influences[0].joints.empty(); }
+  // Influence sets with values: 0 (not skinned), 1 or 2.
+  size_t influence_set_count() const;
   bool morphed() const { return !targets.empty(); }
 };
 
@@ -67,17 +77,21 @@ enum class VertexStream : uint8_t {
   tangent_frame,
   uv0,  // uv0 + n: TEXCOORD_n, for n below kUvSetCount
   color = uv0 + kUvSetCount,
-  joints0,
-  weights0,
-  joints1,
-  weights1,
-  reference_normal,
+  joints0,  // joints0 + 2n: JOINTS_n, joints0 + 2n + 1: WEIGHTS_n, for n below kInfluenceSetCount
+  reference_normal = joints0 + 2 * kInfluenceSetCount,
   reference_tangent,
 };
 
 // The stream of TEXCOORD_n.
 constexpr VertexStream uv_stream(size_t set) {
   return VertexStream(size_t(VertexStream::uv0) + set);
+}
+// The streams of JOINTS_n and WEIGHTS_n.
+constexpr VertexStream joints_stream(size_t set) {
+  return VertexStream(size_t(VertexStream::joints0) + 2 * set);
+}
+constexpr VertexStream weights_stream(size_t set) {
+  return VertexStream(size_t(joints_stream(set)) + 1);
 }
 // Whether every vertex has a value in the stream (else it may be empty).
 constexpr bool stream_always_present(VertexStream s) {
@@ -98,10 +112,10 @@ void for_each_vertex_stream(F&& f, Meshes&... meshes) {
   f(VertexStream::tangent_frame, meshes.tangent_frames...);
   for (size_t set = 0; set < kUvSetCount; ++set) f(uv_stream(set), meshes.uv_sets[set]...);
   f(VertexStream::color, meshes.colors...);
-  f(VertexStream::joints0, meshes.joints...);
-  f(VertexStream::weights0, meshes.weights...);
-  f(VertexStream::joints1, meshes.joints1...);
-  f(VertexStream::weights1, meshes.weights1...);
+  for (size_t set = 0; set < kInfluenceSetCount; ++set) {
+    f(joints_stream(set), meshes.influences[set].joints...);
+    f(weights_stream(set), meshes.influences[set].weights...);
+  }
   f(VertexStream::reference_normal, meshes.reference_normals...);
   f(VertexStream::reference_tangent, meshes.reference_tangents...);
 }
