@@ -74,8 +74,8 @@ TEST_F(VertexFormatTest, ReferenceStreamsAreUploadedOnlyWhenTheReferencePipeline
   const Scene scene = make_default_scene();
   GpuScene gpu_scene(context(), scene);
   for (const GpuMesh& mesh : gpu_scene.meshes()) {
-    EXPECT_EQ(mesh.normals.handle(), VkBuffer(VK_NULL_HANDLE));
-    EXPECT_EQ(mesh.positions.handle(), VkBuffer(VK_NULL_HANDLE));
+    EXPECT_EQ(mesh.buffer(VertexStream::reference_normal).handle(), VkBuffer(VK_NULL_HANDLE));
+    EXPECT_EQ(mesh.buffer(VertexStream::position).handle(), VkBuffer(VK_NULL_HANDLE));
     EXPECT_EQ(mesh.index_type, VK_INDEX_TYPE_UINT16);
   }
   const VkDeviceSize compact_bytes = gpu_scene.vertex_bytes();
@@ -89,7 +89,7 @@ TEST_F(VertexFormatTest, ReferenceStreamsAreUploadedOnlyWhenTheReferencePipeline
   EXPECT_EQ(gpu_scene.vertex_bytes(), compact_bytes);
   renderer.render(gpu_scene, scene, nullptr, TangentPath::tbn);
   for (const GpuMesh& mesh : gpu_scene.meshes())
-    EXPECT_NE(mesh.normals.handle(), VkBuffer(VK_NULL_HANDLE));
+    EXPECT_NE(mesh.buffer(VertexStream::reference_normal).handle(), VkBuffer(VK_NULL_HANDLE));
   EXPECT_GT(gpu_scene.vertex_bytes(), compact_bytes);
 }
 

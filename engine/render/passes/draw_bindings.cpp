@@ -19,18 +19,75 @@ namespace {
 constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
 constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 
-// TEXCOORD_n's binding by set number n: the quaternion path's float stream (shared/forward.h),
-// its compact stream (TEXCOORD_1 onwards, TEXCOORD_0 being in the compact vertex) and the
-// reference pipeline's (shared/forward_tbn.h).
-constexpr std::array<uint32_t, kUvSetCount> kQuatUvBindings{
-    VERSOR_FORWARD_BINDING_UVS, VERSOR_FORWARD_BINDING_UVS1, VERSOR_FORWARD_BINDING_UVS2,
-    VERSOR_FORWARD_BINDING_UVS3};
+// Where each path's vertex shader reads a vertex stream: the quaternion path's float streams
+// (shared/forward.h; the compact stream and its further UV sets are bound beside them) and the
+// reference path's (shared/forward_tbn.h). A draw binds the mesh's buffer of each stream, or its
+// instance's posed one (posed_buffer).
+struct StreamBinding {
+  VertexStream stream;
+  uint32_t binding;
+};
+constexpr StreamBinding kQuatStreamBindings[] = {
+    {VertexStream::position, VERSOR_FORWARD_BINDING_POSITIONS},
+    {VertexStream::tangent_frame, VERSOR_FORWARD_BINDING_FRAMES},
+    {uv_stream(0), VERSOR_FORWARD_BINDING_UVS},
+    {uv_stream(1), VERSOR_FORWARD_BINDING_UVS1},
+    {uv_stream(2), VERSOR_FORWARD_BINDING_UVS2},
+    {uv_stream(3), VERSOR_FORWARD_BINDING_UVS3},
+    {VertexStream::color, VERSOR_FORWARD_BINDING_COLORS}};
+constexpr StreamBinding kTbnStreamBindings[] = {
+    {VertexStream::position, VERSOR_TBN_BINDING_POSITIONS},
+    {VertexStream::reference_normal, VERSOR_TBN_BINDING_NORMALS},
+    {VertexStream::reference_tangent, VERSOR_TBN_BINDING_TANGENTS},
+    {uv_stream(0), VERSOR_TBN_BINDING_UVS},
+    {uv_stream(1), VERSOR_TBN_BINDING_UVS1},
+    {uv_stream(2), VERSOR_TBN_BINDING_UVS2},
+    {uv_stream(3), VERSOR_TBN_BINDING_UVS3},
+    {VertexStream::color, VERSOR_TBN_BINDING_COLORS}};
+static_assert(kUvSetCount == 4, "a binding per UV set in each path's table");
+// TEXCOORD_1 onwards in the compact stream (TEXCOORD_0 is in the compact vertex).
 constexpr std::array<uint32_t, kUvSetCount - 1> kCompactUvBindings{
     VERSOR_FORWARD_BINDING_COMPACT_UVS1, VERSOR_FORWARD_BINDING_COMPACT_UVS2,
     VERSOR_FORWARD_BINDING_COMPACT_UVS3};
-constexpr std::array<uint32_t, kUvSetCount> kTbnUvBindings{
-    VERSOR_TBN_BINDING_UVS, VERSOR_TBN_BINDING_UVS1, VERSOR_TBN_BINDING_UVS2,
-    VERSOR_TBN_BINDING_UVS3};
+
+// The buffer a posed instance's draw reads for `stream` in place of the mesh's, or null where
+// the pose leaves the stream as the mesh has it: the skinning pass's outputs (dual quaternion for
+// the quaternion path, linear blend for the reference path), else the morph pass's.
+const gpu::Buffer* posed_buffer(const GpuSkinnedInstance* skinned,
+                                const GpuMorphedInstance* morphed, bool quaternion_path,
+                                VertexStream stream) {
+  if (skinned) {
+    switch (stream) {
+      case VertexStream::position:
+        return quaternion_path ? &skinned->positions : &skinned->lbs_positions;
+      case VertexStream::tangent_frame: return &skinned->tangent_frames;
+      case VertexStream::reference_normal: return &skinned->lbs_normals;
+      case VertexStream::reference_tangent: return &skinned->lbs_tangents;
+      default: return nullptr;
+    }
+  }
+  if (morphed) {
+    switch (stream) {
+      case VertexStream::position: return &morphed->positions;
+      case VertexStream::tangent_frame: return &morphed->tangent_frames;
+      case VertexStream::reference_normal: return &morphed->normals;
+      case VertexStream::reference_tangent: return &morphed->tangents;
+      default: return nullptr;
+    }
+  }
+  return nullptr;
+}
+
+// The buffer of `stream` that `draw` reads on the quaternion path, or on the reference path.
+const gpu::Buffer& draw_stream(const GpuScene& scene, const GpuDraw& draw, bool quaternion_path,
+                               VertexStream stream) {
+  const GpuSkinnedInstance* skinned =
+      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
+  const GpuMorphedInstance* morphed =
+      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
+  const gpu::Buffer* posed = posed_buffer(skinned, morphed, quaternion_path, stream);
+  return posed ? *posed : scene.meshes()[draw.mesh].buffer(stream);
+}
 
 }  // namespace
 
@@ -93,30 +150,20 @@ gpu::Program tbn_draw_program(gpu::Context& context, std::initializer_list<std::
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
                                           const GpuMaterialTextures& textures, bool shadow_pass) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
-  const GpuSkinnedInstance* skinned =
-      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
-  const GpuMorphedInstance* morphed =
-      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
   // Every binding needs a buffer; those the draw's streams leave unread get a stand-in.
-  const gpu::Buffer& stand_in =
-      mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
+  const gpu::Buffer& stand_in = mesh.compact.handle() != VK_NULL_HANDLE
+                                    ? mesh.compact
+                                    : mesh.buffer(VertexStream::position);
   const auto or_compact = [&](const gpu::Buffer& b) {
     return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
   };
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures, shadow_pass);
-  push.buffer(VERSOR_FORWARD_BINDING_POSITIONS, or_compact(skinned   ? skinned->positions
-                                                           : morphed ? morphed->positions
-                                                                     : mesh.positions))
-      .buffer(VERSOR_FORWARD_BINDING_FRAMES, or_compact(skinned   ? skinned->tangent_frames
-                                                        : morphed ? morphed->tangent_frames
-                                                                  : mesh.tangent_frames))
-      .buffer(VERSOR_FORWARD_BINDING_NODES, scene.nodes().handle())
-      .buffer(VERSOR_FORWARD_BINDING_COLORS, or_compact(mesh.colors))
+  for (const StreamBinding& b : kQuatStreamBindings)
+    push.buffer(b.binding, or_compact(draw_stream(scene, draw, true, b.stream)));
+  push.buffer(VERSOR_FORWARD_BINDING_NODES, scene.nodes().handle())
       .buffer(VERSOR_FORWARD_BINDING_COMPACT, or_compact(mesh.compact))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle());
-  for (size_t set = 0; set < kUvSetCount; ++set)
-    push.buffer(kQuatUvBindings[set], or_compact(mesh.uv_sets[set]));
   for (size_t set = 1; set < kUvSetCount; ++set)
     push.buffer(kCompactUvBindings[set - 1], or_compact(mesh.compact_uvs[set - 1]));
   return push;
@@ -129,28 +176,11 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
     throw Error("scene '" + scene.name() +
                 "': the reference pipeline draws before its streams are uploaded "
                 "(GpuScene::prepare(TangentPath::tbn) first)");
-  const GpuSkinnedInstance* skinned =
-      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
-  const GpuMorphedInstance* morphed =
-      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures, shadow_pass);
-  push.buffer(VERSOR_TBN_BINDING_POSITIONS, (skinned   ? skinned->lbs_positions
-                                             : morphed ? morphed->positions
-                                                       : mesh.positions)
-                                                .handle())
-      .buffer(VERSOR_TBN_BINDING_NORMALS, (skinned   ? skinned->lbs_normals
-                                           : morphed ? morphed->normals
-                                                     : mesh.normals)
-                                              .handle())
-      .buffer(VERSOR_TBN_BINDING_TANGENTS, (skinned   ? skinned->lbs_tangents
-                                            : morphed ? morphed->tangents
-                                                      : mesh.tangents)
-                                               .handle())
-      .buffer(VERSOR_TBN_BINDING_NODES, scene.node_matrices().handle())
-      .buffer(VERSOR_TBN_BINDING_COLORS, mesh.colors.handle());
-  for (size_t set = 0; set < kUvSetCount; ++set)
-    push.buffer(kTbnUvBindings[set], mesh.uv_sets[set].handle());
+  for (const StreamBinding& b : kTbnStreamBindings)
+    push.buffer(b.binding, draw_stream(scene, draw, false, b.stream).handle());
+  push.buffer(VERSOR_TBN_BINDING_NODES, scene.node_matrices().handle());
   return push;
 }
 

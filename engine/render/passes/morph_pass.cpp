@@ -22,7 +22,7 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
     const GpuMorphedInstance& m = scene.morphed()[k];
     const GpuMesh& mesh = scene.meshes()[m.mesh];
     const bool compact = mesh.compact.handle() != VK_NULL_HANDLE;
-    const bool reference = mesh.normals.handle() != VK_NULL_HANDLE;
+    const bool reference = mesh.buffer(VertexStream::reference_normal).handle() != VK_NULL_HANDLE;
     if (reference && m.normals.handle() == VK_NULL_HANDLE)
       throw Error("scene '" + scene.name() + "': a morphed mesh has reference streams but its " +
                   "instance has no morphed ones (GpuScene::prepare makes both)");
@@ -35,10 +35,10 @@ void MorphPass::record(VkCommandBuffer cmd, const GpuScene& scene) const {
       return b.handle() != VK_NULL_HANDLE ? b.handle() : m.positions.handle();
     };
     gpu::DescriptorPush push;
-    push.buffer(VERSOR_MORPH_BINDING_POSITIONS, either(mesh.positions))
-        .buffer(VERSOR_MORPH_BINDING_FRAMES, either(mesh.tangent_frames))
-        .buffer(VERSOR_MORPH_BINDING_NORMALS, either(mesh.normals))
-        .buffer(VERSOR_MORPH_BINDING_TANGENTS, either(mesh.tangents))
+    push.buffer(VERSOR_MORPH_BINDING_POSITIONS, either(mesh.buffer(VertexStream::position)))
+        .buffer(VERSOR_MORPH_BINDING_FRAMES, either(mesh.buffer(VertexStream::tangent_frame)))
+        .buffer(VERSOR_MORPH_BINDING_NORMALS, either(mesh.buffer(VertexStream::reference_normal)))
+        .buffer(VERSOR_MORPH_BINDING_TANGENTS, either(mesh.buffer(VertexStream::reference_tangent)))
         .buffer(VERSOR_MORPH_BINDING_DELTAS, mesh.morph_deltas.handle())
         .buffer(VERSOR_MORPH_BINDING_WEIGHTS, scene.morph_weights(k).handle())
         .buffer(VERSOR_MORPH_BINDING_OUT_POSITIONS, m.positions.handle())

@@ -36,19 +36,23 @@ void SkinningPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPat
     // float. Bindings a pass leaves unread get any valid buffer.
     const bool compact_vertices = dq && !m && mesh.compact.handle() != VK_NULL_HANDLE;
     const bool compact_influences = dq && mesh.compact_weights.handle() != VK_NULL_HANDLE;
-    const gpu::Buffer& stand_in =
-        mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.positions;
+    const gpu::Buffer& stand_in = mesh.compact.handle() != VK_NULL_HANDLE
+                                      ? mesh.compact
+                                      : mesh.buffer(VertexStream::position);
+    // The bind pose: the morphed vertices, else the mesh's.
+    const gpu::Buffer& bind_positions = m ? m->positions : mesh.buffer(VertexStream::position);
+    const gpu::Buffer& bind_frames =
+        m ? m->tangent_frames : mesh.buffer(VertexStream::tangent_frame);
+    const gpu::Buffer& bind_normals = m ? m->normals : mesh.buffer(VertexStream::reference_normal);
+    const gpu::Buffer& bind_tangents =
+        m ? m->tangents : mesh.buffer(VertexStream::reference_tangent);
     const auto either = [&](const gpu::Buffer& b) {
       return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
     };
     gpu::DescriptorPush push;
-    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, either(m ? m->positions : mesh.positions))
-        .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES,
-                either(dq ? (m ? m->tangent_frames : mesh.tangent_frames)
-                          : (m ? m->normals : mesh.normals)))
-        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, either(m    ? m->tangents
-                                                          : dq ? mesh.tangent_frames
-                                                               : mesh.tangents))
+    push.buffer(VERSOR_SKIN_BINDING_BIND_POSITIONS, either(bind_positions))
+        .buffer(VERSOR_SKIN_BINDING_BIND_FRAMES, either(dq ? bind_frames : bind_normals))
+        .buffer(VERSOR_SKIN_BINDING_BIND_TANGENTS, either(dq && !m ? bind_frames : bind_tangents))
         .buffer(VERSOR_SKIN_BINDING_JOINTS, either(mesh.joints))
         .buffer(VERSOR_SKIN_BINDING_WEIGHTS, either(mesh.weights))
         .buffer(VERSOR_SKIN_BINDING_BONES, (dq ? bones.spatials : bones.matrices).handle())

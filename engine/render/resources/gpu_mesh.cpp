@@ -39,17 +39,18 @@ void upload_float_vertices(gpu::Context& context, GpuMesh& out, const Mesh& mesh
     positions[v] = vec4(mesh.positions[v], mesh.tangent_frames[v].handedness);
     frames[v] = to_vec4(mesh.tangent_frames[v].rotation);
   }
-  out.positions = storage(context, positions, mesh.name + " positions");
-  out.tangent_frames = storage(context, frames, mesh.name + " frames");
+  out.buffer(VertexStream::position) = storage(context, positions, mesh.name + " positions");
+  out.buffer(VertexStream::tangent_frame) = storage(context, frames, mesh.name + " frames");
   for (size_t set = 0; set < kUvSetCount; ++set) {
     const std::vector<vec2>& uvs = mesh.uv_sets[set].empty() ? mesh.uv_sets[0] : mesh.uv_sets[set];
-    out.uv_sets[set] =
+    out.buffer(uv_stream(set)) =
         storage(context, uvs, mesh.name + " uvs" + (set == 0 ? "" : std::to_string(set)));
   }
   // The float readers (the float format, the reference pipeline) take COLOR_0 as it is.
-  if (mesh.colors.empty() && out.colors.handle() == VK_NULL_HANDLE)
-    out.colors = storage(context, std::vector<vec4>(mesh.vertex_count(), vec4(1.0f)),
-                         mesh.name + " colours (white)");
+  gpu::Buffer& colors = out.buffer(VertexStream::color);
+  if (mesh.colors.empty() && colors.handle() == VK_NULL_HANDLE)
+    colors = storage(context, std::vector<vec4>(mesh.vertex_count(), vec4(1.0f)),
+                     mesh.name + " colours (white)");
   if (mesh.skinned()) upload_float_influences(context, out, mesh);
   out.streams.float_vertices = true;
 }
@@ -63,8 +64,9 @@ void upload_reference(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
     normals[v] = vec4(r.normal, 0.0f);
     tangents[v] = r.tangent;
   }
-  out.normals = storage(context, normals, mesh.name + " normals");
-  out.tangents = storage(context, tangents, mesh.name + " tangents");
+  out.buffer(VertexStream::reference_normal) = storage(context, normals, mesh.name + " normals");
+  out.buffer(VertexStream::reference_tangent) =
+      storage(context, tangents, mesh.name + " tangents");
   out.streams.reference = true;
 }
 
@@ -134,9 +136,9 @@ VkDeviceSize GpuMesh::vertex_bytes() const {
     bytes += b.handle() != VK_NULL_HANDLE ? b.size() : 0;
   };
   for (const gpu::Buffer& b : compact_uvs) add(b);
-  for (const gpu::Buffer& b : uv_sets) add(b);
-  for (const gpu::Buffer* b : {&compact, &compact_joints, &compact_weights, &colors, &positions,
-                               &tangent_frames, &normals, &tangents, &joints, &weights, &morph_deltas})
+  for (const gpu::Buffer& b : stream_buffers) add(b);
+  for (const gpu::Buffer* b : {&compact, &compact_joints, &compact_weights, &joints, &weights,
+                               &morph_deltas})
     add(*b);
   return bytes;
 }
@@ -160,7 +162,8 @@ GpuMesh upload_mesh(gpu::Context& context, const Mesh& mesh, MeshStreams streams
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, mesh.name + " compact ranges (unused)");
   }
   upload_indices(context, gpu_mesh, mesh);
-  if (!mesh.colors.empty()) gpu_mesh.colors = storage(context, mesh.colors, mesh.name + " colours");
+  if (!mesh.colors.empty())
+    gpu_mesh.buffer(VertexStream::color) = storage(context, mesh.colors, mesh.name + " colours");
   streams.float_vertices = streams.float_vertices || !streams.compact;
   add_streams(context, gpu_mesh, mesh, streams);
   gpu_mesh.influence_sets = uint32_t(mesh.influence_set_count());

@@ -112,19 +112,14 @@ std::vector<GpuMesh> SceneGeometry::add_reference_streams(gpu::Context& context,
   std::vector<GpuMesh> replaced;
   for (auto& [i, streams] : added) {
     GpuMesh& mesh = meshes[i];
-    if (streams.positions.handle() != VK_NULL_HANDLE) {
-      std::swap(mesh.positions, streams.positions);
-      std::swap(mesh.tangent_frames, streams.tangent_frames);
-      std::swap(mesh.uv_sets, streams.uv_sets);
-      if (mesh.colors.handle() == VK_NULL_HANDLE) std::swap(mesh.colors, streams.colors);
-      if (streams.joints.handle() != VK_NULL_HANDLE) {
-        std::swap(mesh.joints, streams.joints);
-        std::swap(mesh.weights, streams.weights);
-      }
+    // Each stream the copy uploaded that the mesh lacks (a mesh with COLOR_0 keeps its own).
+    for (size_t k = 0; k < kVertexStreamCount; ++k) {
+      gpu::Buffer& own = mesh.stream_buffers[k];
+      if (own.handle() == VK_NULL_HANDLE) std::swap(own, streams.stream_buffers[k]);
     }
-    if (streams.normals.handle() != VK_NULL_HANDLE) {
-      std::swap(mesh.normals, streams.normals);
-      std::swap(mesh.tangents, streams.tangents);
+    if (streams.joints.handle() != VK_NULL_HANDLE) {
+      std::swap(mesh.joints, streams.joints);
+      std::swap(mesh.weights, streams.weights);
     }
     mesh.streams.float_vertices = mesh.streams.reference = true;
     replaced.push_back(std::move(streams));

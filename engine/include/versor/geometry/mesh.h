@@ -82,6 +82,8 @@ enum class VertexStream : uint8_t {
   reference_tangent,
 };
 
+inline constexpr size_t kVertexStreamCount = size_t(VertexStream::reference_tangent) + 1;
+
 // The stream of TEXCOORD_n.
 constexpr VertexStream uv_stream(size_t set) {
   return VertexStream(size_t(VertexStream::uv0) + set);

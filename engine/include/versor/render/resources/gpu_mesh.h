@@ -39,18 +39,22 @@ struct GpuMesh {
   // has none.
   std::array<gpu::Buffer, kUvSetCount - 1> compact_uvs;
   gpu::Buffer compact_ranges;  // uniform GpuCompactRanges
-  gpu::Buffer colors;          // vec4: COLOR_0, linear RGBA; where the mesh has none, white with
-                               // the float vertices, else empty
   gpu::Buffer indices;         // triangle list, index_type
   VkIndexType index_type = VK_INDEX_TYPE_UINT32;
-  // MeshStreams::float_vertices.
-  gpu::Buffer positions;  // vec4: position xyz, handedness w
-  gpu::Buffer tangent_frames;     // vec4: quaternion (x, y, z, w)
-  // vec2: TEXCOORD_n by n, or TEXCOORD_0 again where the mesh lacks set n.
-  std::array<gpu::Buffer, kUvSetCount> uv_sets;
-  // MeshStreams::reference: the same frames as NORMAL and TANGENT vectors.
-  gpu::Buffer normals;   // vec4: normal xyz
-  gpu::Buffer tangents;  // vec4: tangent xyz, w = handedness
+  // The vertex streams in float, by VertexStream (buffer()), each empty until uploaded:
+  //   COLOR_0            vec4, linear RGBA, where the mesh has it; white where it has none, with
+  //                      the float vertices
+  // MeshStreams::float_vertices:
+  //   POSITION           vec4: xyz, handedness w
+  //   tangent frame      vec4: quaternion (x, y, z, w)
+  //   TEXCOORD_n         vec2, or TEXCOORD_0 again where the mesh lacks set n
+  // MeshStreams::reference, the same frames as vectors:
+  //   reference NORMAL   vec4: normal xyz
+  //   reference TANGENT  vec4: tangent xyz, w = handedness
+  // The skin influence streams stay empty: the influences are interleaved per vertex below.
+  std::array<gpu::Buffer, kVertexStreamCount> stream_buffers;
+  gpu::Buffer& buffer(VertexStream s) { return stream_buffers[size_t(s)]; }
+  const gpu::Buffer& buffer(VertexStream s) const { return stream_buffers[size_t(s)]; }
   // Skinned meshes only (empty otherwise). With the compact stream: per vertex and influence
   // set one uint of four 8-bit joints (two of 16-bit joints when wide_joints) and one of four
   // unorm8 weights (shared/skinning.h), what the dual-quaternion pass reads. With the float
