@@ -151,7 +151,9 @@ TEST_F(CullingTest, ShadowViewsCullTheirOwnCasters) {
         EXPECT_EQ(kept_by_gpu(context(), gpu_scene, DrawBatches::shadow_view(v)), expected)
             << (inside ? "inside" : "outside") << ", shadow view " << v;
       }
-      if (inside) EXPECT_LT(reaching, in_views) << "no caster was too far from the camera's view";
+      if (inside) {
+        EXPECT_LT(reaching, in_views) << "no caster was too far from the camera's view";
+      }
       std::printf("%s, %s: %zu casters in the shadow views, %zu of them reaching the view\n",
                   inside ? "inside" : "outside", to_string(path).c_str(), in_views, reaching);
       const auto b =

@@ -81,7 +81,9 @@ TEST_F(FrameAgreementTest, AnimatedSkinnedModelsAgree) {
                     file.stem().string().c_str(), a, double(t),
                     drawn.tangents.summary(test::kAgreement).c_str(), "",
                     drawn.lighting.summary(test::kAgreement).c_str());
-        if (blends_close) EXPECT_TRUE(drawn.tangents.passed) << model << " " << a << " " << t;
+        if (blends_close) {
+          EXPECT_TRUE(drawn.tangents.passed) << model << " " << a << " " << t;
+        }
         EXPECT_TRUE(drawn.lighting.passed) << model << " " << a << " " << t;
       }
     }

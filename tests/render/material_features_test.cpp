@@ -119,8 +119,8 @@ TEST_F(MaterialFeaturesTest, TexturesSampleTheUvSetTheyName) {
     scene.materials[0].base_color_texture = TextureRef{0, set, {}};
     GpuScene gpu(context(), scene);
     for (auto [kind, path] : test::kAllPipelines) {
-      const gpu::RgbaImage image = renderer.render(gpu, scene, nullptr, kind, path);
-      const uint8_t* p = image.pixel(64, 64);
+      const gpu::RgbaImage picture = renderer.render(gpu, scene, nullptr, kind, path);
+      const uint8_t* p = picture.pixel(64, 64);
       const bool green = set == 2;
       EXPECT_NEAR(p[0], green ? 0 : 255, 2)
           << "TEXCOORD_" << set << " " << to_string(kind) << " " << to_string(path);

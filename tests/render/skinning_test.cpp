@@ -231,7 +231,9 @@ TEST_F(SkinningTest, DualQuaternionsKeepTheVolumeWhereLinearBlendingCollapses) {
     // Linear blending: the halfway average of two rotations by +-t/2 shrinks the radius by
     // cos(t/2).
     EXPECT_NEAR(r_lbs, 0.25f * std::cos(glm::radians(twist) / 2.0f), 1e-3f) << twist;
-    if (twist >= 150.0f) EXPECT_LT(r_lbs, 0.3f * r_dq) << twist;
+    if (twist >= 150.0f) {
+      EXPECT_LT(r_lbs, 0.3f * r_dq) << twist;
+    }
   }
 }
 

@@ -176,10 +176,10 @@ TEST_F(TextureSamplingTest, EncodingTestTexturesEqualTheirFactors) {
     int emissive_agree = 0;
     for (const Instance& instance : scene.instances) {
       if (instance.material < 4 || instance.material >= 8) continue;
-      const vec3 c = scene.camera.camera_to_world.apply_inverse_point(
+      const vec3 centre = scene.camera.camera_to_world.apply_inverse_point(
           instance.node_to_world.apply_point(vec3(0.0f)));
-      const int x = int((projection.x * c.x / -c.z * 0.5f + 0.5f) * float(kSize.width));
-      const int y = int((-projection.y * c.y / -c.z * 0.5f + 0.5f) * float(kSize.height));
+      const int x = int((projection.x * centre.x / -centre.z * 0.5f + 0.5f) * float(kSize.width));
+      const int y = int((-projection.y * centre.y / -centre.z * 0.5f + 0.5f) * float(kSize.height));
       bool agrees = true;
       for (int dy = -2; dy <= 2; ++dy)
         for (int dx = -2; dx <= 2; ++dx) {

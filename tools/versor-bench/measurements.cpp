@@ -180,6 +180,7 @@ SkinTimes measure_skinning(gpu::Context& context, GpuTimer& timer, const Scene& 
   out.cpu_lbs = median(cpu_lbs);
   static volatile size_t sink;
   sink = keep;
+  (void)sink;
   return out;
 }
 
