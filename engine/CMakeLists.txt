@@ -12,7 +12,8 @@ set(VERSOR_MATH_SOURCES
     math/perspective.cpp
     math/quaternion_packing.cpp
     math/compact_frame.cpp
-    math/octahedral.cpp)
+    math/octahedral.cpp
+    math/tone_mapping.cpp)
 
 set(VERSOR_GEOMETRY_SOURCES
     geometry/mesh.cpp

@@ -11,8 +11,11 @@
 VERSOR_BACKGROUND_BINDINGS(VERSOR_DECLARE_BINDING)
 
 #include "background.glsl"
+#include "tone_mapping.glsl"
 
 VERSOR_BACKGROUND_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
 
-void main() { out_color = vec4(background_color(camera_ray(in_ndc)), 1.0); }
+void main() {
+  out_color = vec4(tone_map(background_color(camera_ray(in_ndc)), view.exposure.x, view.tone_mapping.x), 1.0);
+}

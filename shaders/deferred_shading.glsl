@@ -18,6 +18,7 @@ VERSOR_DEFERRED_BINDING_LIST(VERSOR_DECLARE_BINDING, readonly, VERSOR_DEFERRED_O
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "background.glsl"
+#include "tone_mapping.glsl"
 #include "light_list.glsl"
 
 // Normalized device coordinates of the pixel's centre.
@@ -32,7 +33,8 @@ bool begin_pixel(out ivec2 pixel, out float depth) {
   if (any(greaterThanEqual(gl_GlobalInvocationID.xy, view.counts.zw))) return false;
   depth = texelFetch(depth_map, pixel, 0).r;
   if (depth == 0.0) {
-    imageStore(lit, pixel, vec4(background_color(camera_ray(pixel_ndc(pixel))), 1.0));
+    vec3 background = background_color(camera_ray(pixel_ndc(pixel)));
+    imageStore(lit, pixel, vec4(tone_map(background, view.exposure.x, view.tone_mapping.x), 1.0));
     return false;
   }
   return true;
@@ -78,7 +80,8 @@ void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
   for (; k < count; ++k)
     color += light_share(lights[subgroupBroadcastFirst(tile_lights[list + 1u + k])], false, s,
                          model, n, v, world, view_distance);
-  imageStore(lit, pixel, vec4(color, 1.0));
+  // The lit picture holds the target's colours: tone mapped here, copied to the target next.
+  imageStore(lit, pixel, vec4(tone_map(color, view.exposure.x, view.tone_mapping.x), 1.0));
 }
 
 #endif

@@ -10,6 +10,7 @@
 #include "shadows.glsl"
 #include "shared/forward.h"
 #include "shared/varyings.h"
+#include "tone_mapping.glsl"
 
 VERSOR_FORWARD_VARYINGS(VERSOR_VARYING_IN)
 
@@ -47,5 +48,6 @@ void main() {
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world);
     color += shade_light(model, s, n, normalize(in_light_tangent[i]), v, radiance);
   }
-  out_color = vec4(color, opacity);  // opacity 1 unless the material blends
+  // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.
+  out_color = vec4(tone_map(color, view.exposure.x, view.tone_mapping.x), opacity);
 }

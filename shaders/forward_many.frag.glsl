@@ -12,6 +12,7 @@
 #include "material_shading.glsl"
 #include "quat.glsl"
 #include "shared/varyings.h"
+#include "tone_mapping.glsl"
 
 VERSOR_FRAME_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
@@ -30,5 +31,6 @@ void main() {
   vec3 v_world = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n_world, v_world, t_world) + m.emissive;
   color = add_light_list(color, s, n_world, v_world, in_world);
-  out_color = vec4(color, opacity);  // opacity 1 unless the material blends
+  // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.
+  out_color = vec4(tone_map(color, view.exposure.x, view.tone_mapping.x), opacity);
 }

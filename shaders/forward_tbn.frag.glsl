@@ -12,6 +12,7 @@
 #include "shadows.glsl"
 #include "light_list.glsl"
 #include "shared/varyings.h"
+#include "tone_mapping.glsl"
 
 VERSOR_TBN_VARYINGS(VERSOR_VARYING_IN)
 layout(location = 0) out vec4 out_color;
@@ -27,5 +28,6 @@ void main() {
   vec3 v = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n, v, t) + m.emissive;
   color = add_light_list(color, s, n, v, in_world);
-  out_color = vec4(color, opacity);  // opacity 1 unless the material blends
+  // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.
+  out_color = vec4(tone_map(color, view.exposure.x, view.tone_mapping.x), opacity);
 }

@@ -15,6 +15,7 @@ VERSOR_FUR_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
 #include "lighting.glsl"
 #include "shadows.glsl"
 #include "shared/varyings.h"
+#include "tone_mapping.glsl"
 layout(push_constant) uniform DrawBlock { GpuFurDraw draw; };
 
 VERSOR_FUR_VARYINGS(VERSOR_VARYING_IN)
@@ -45,5 +46,5 @@ void main() {
     float lit = i < shadowed ? light_shadow(l, in_world, d, distance) : 1.0;
     light += l.color.rgb * (light_attenuation(l, in_world) * lit) * kajiya_kay(base, t, d, v, occlusion);
   }
-  out_color = vec4(light, 1.0);
+  out_color = vec4(tone_map(light, view.exposure.x, view.tone_mapping.x), 1.0);
 }

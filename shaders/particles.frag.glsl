@@ -8,6 +8,7 @@
 #include "lighting.glsl"
 #include "shared/particles.h"
 #include "shared/varyings.h"
+#include "tone_mapping.glsl"
 
 VERSOR_PARTICLES_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
 layout(push_constant) uniform DrawBlock { GpuParticleDraw draw; };
@@ -24,5 +25,5 @@ void main() {
     vec3 d = normalize(to_light(l, in_world));
     light += l.color.rgb * light_attenuation(l, in_world) * abs(dot(n, d));
   }
-  out_color = vec4(draw.color.rgb * light, draw.color.a);
+  out_color = vec4(tone_map(draw.color.rgb * light, view.exposure.x, view.tone_mapping.x), draw.color.a);
 }

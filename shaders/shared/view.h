@@ -29,6 +29,11 @@
 #define VERSOR_LIGHT_POINT 1
 #define VERSOR_LIGHT_SPOT 2
 
+// GpuView.tone_mapping.x values (versor::ToneMapping).
+#define VERSOR_TONE_MAPPING_LINEAR 0
+#define VERSOR_TONE_MAPPING_NEUTRAL 1
+#define VERSOR_TONE_MAPPING_ACES 2
+
 // GpuView.shading.x values.
 #define VERSOR_SHADING_PHONG 0  // the chapter's model: Lambert diffuse plus a Phong lobe
 #define VERSOR_SHADING_PBR 1    // glTF 2.0 metallic-roughness (its Appendix B BRDF)
@@ -55,13 +60,16 @@ struct GpuView {
                   // z: target width, w: target height
   uvec4 shading;  // x: VERSOR_SHADING_*, y: 1 when an environment lights the scene, z: its
                   // specular mip levels, w: 1 when the background shows the environment
+  vec4 exposure;        // x: the linear colour's scale before tone mapping, 2^EV
+  uvec4 tone_mapping;   // x: VERSOR_TONE_MAPPING_* (shaders/tone_mapping.glsl)
   GpuLight lights[VERSOR_FORWARD_MAX_LIGHTS];
 };
 VERSOR_CHECK_OFFSET(GpuView, view_projection, 48);
 VERSOR_CHECK_OFFSET(GpuView, inverse_view_projection, 112);
 VERSOR_CHECK_OFFSET(GpuView, counts, 224);
-VERSOR_CHECK_OFFSET(GpuView, lights, 256);
-VERSOR_CHECK_LAYOUT(GpuView, 256 + VERSOR_FORWARD_MAX_LIGHTS * 64);
+VERSOR_CHECK_OFFSET(GpuView, exposure, 256);
+VERSOR_CHECK_OFFSET(GpuView, lights, 288);
+VERSOR_CHECK_LAYOUT(GpuView, 288 + VERSOR_FORWARD_MAX_LIGHTS * 64);
 
 VERSOR_SHARED_END
 

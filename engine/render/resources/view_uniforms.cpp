@@ -9,6 +9,11 @@
 
 namespace versor::render {
 
+static_assert(uint32_t(ToneMapping::linear) == VERSOR_TONE_MAPPING_LINEAR &&
+                  uint32_t(ToneMapping::neutral) == VERSOR_TONE_MAPPING_NEUTRAL &&
+                  uint32_t(ToneMapping::aces) == VERSOR_TONE_MAPPING_ACES,
+              "ToneMapping names the shaders' curves");
+
 glm::mat4 projection_matrix(const vec4& p) {
   glm::mat4 m(0.0f);
   m[0][0] = p.x;
@@ -86,6 +91,8 @@ shader::GpuView view_uniform(const Scene& scene, VkExtent2D extent, const ViewOp
   view.shading =
       glm::uvec4(pbr ? VERSOR_SHADING_PBR : VERSOR_SHADING_PHONG,
                  options.environment_light ? 1u : 0u, 0u, options.environment_background ? 1u : 0u);
+  view.exposure = vec4(std::exp2(options.exposure_ev), 0.0f, 0.0f, 0.0f);
+  view.tone_mapping = glm::uvec4(uint32_t(options.tone_mapping), 0u, 0u, 0u);
   return view;
 }
 

@@ -11,6 +11,7 @@
 
 #include "shared/spatial.h"
 #include "shared/view.h"
+#include "versor/math/tone_mapping.h"
 #include "versor/scene/scene.h"
 
 namespace versor::render {
@@ -40,6 +41,11 @@ struct ViewOptions {
   // the coarsest level whose error, projected to the view, covers at most this many pixels; 0:
   // always the finest.
   float lod_error_pixels = 0.5f;
+  // How the linear colour becomes the target's: scaled by 2^exposure_ev, then the curve
+  // (versor/math/tone_mapping.h; docs/materials.md, "Tone mapping", argues the default). The
+  // panel and the overlays' sticks are drawn as they are.
+  ToneMapping tone_mapping = ToneMapping::linear;
+  float exposure_ev = 0.0f;
 };
 
 // The light the scene uses when it has no punctual light: its default directional light.
