@@ -72,6 +72,7 @@ endfunction()
 
 versor_add_gtest(versor_cpu_tests
   math/quaternion_test.cpp
+  math/tone_mapping_test.cpp
   math/spatial_test.cpp
   math/dual_quaternion_test.cpp
   math/tangent_frame_test.cpp
@@ -118,6 +119,7 @@ versor_add_gtest(versor_gpu_tests
   render/alpha_test.cpp
   render/texture_transform_test.cpp
   render/material_features_test.cpp
+  render/tone_mapping_test.cpp
   render/frame_agreement_test.cpp
   render/vertex_format_test.cpp
   render/packed_models_test.cpp

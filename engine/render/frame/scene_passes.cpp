@@ -4,6 +4,7 @@
 
 #include "versor/error.h"
 #include "versor/gpu/commands.h"
+#include "versor/math/tone_mapping.h"
 
 namespace versor::render {
 
@@ -205,9 +206,10 @@ void ScenePasses::record_forward(VkCommandBuffer cmd, const GpuScene& scene, con
             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
   begin_depth(cmd, t.depth_image);
   const bool occlusion = occludes(scene, t);
-  VkRenderingAttachmentInfo color = color_attachment(
-      t.color, {{scene.view_options().background.r, scene.view_options().background.g,
-                 scene.view_options().background.b, 1.0f}});
+  // The flat background is the clear colour, tone mapped here as the shaders map what they draw.
+  const ViewOptions& options = scene.view_options();
+  const vec3 clear = tone_map(options.background, options.exposure_ev, options.tone_mapping);
+  VkRenderingAttachmentInfo color = color_attachment(t.color, {{clear.r, clear.g, clear.b, 1.0f}});
   begin_rendering(cmd, t.extent, {color}, depth_attachment(t.depth, occlusion));
   const auto opaque = [&](uint32_t view) {
     if (tangents == TangentPath::quat)
