@@ -255,6 +255,14 @@ foreach(model AlphaBlendModeTest/AlphaBlendModeTest.gltf TextureTransformTest/Te
   versor_add_golden(${stem}_pbr ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)
 endforeach()
+# Tone mapping (docs/materials.md, "Tone mapping"): a lamp whose shade its own lights make brighter
+# than 1, in each curve, and the neutral curve deferred.
+foreach(curve linear neutral aces)
+  versor_add_golden(LightsPunctualLamp_${curve} ${VERSOR_ASSETS_DIR}/LightsPunctualLamp/LightsPunctualLamp.gltf
+                    --size 320x240 --shadows off --tone-mapping ${curve})
+endforeach()
+versor_add_golden(LightsPunctualLamp_neutral_deferred ${VERSOR_ASSETS_DIR}/LightsPunctualLamp/LightsPunctualLamp.gltf
+                  --size 320x240 --shadows off --tone-mapping neutral --pipeline deferred)
 # glTF features beyond triangles and materials (docs/gltf-files.md), forward and deferred: sparse
 # accessors, points and lines, GPU instancing, morph targets (posed 1 s into their animation), an
 # orthographic camera, a scene other than the default, node animation.

@@ -28,6 +28,7 @@
 #include "versor/scene/framing.h"
 #include "versor/scene/grid_scene.h"
 #include "versor/scene/levels_of_detail.h"
+#include "versor/math/tone_mapping.h"
 #include "versor/scene/scene_file.h"
 #include "viewed_file.h"
 #include "window_viewer.h"
@@ -98,6 +99,10 @@ options:
   --environment E  the light metallic-roughness materials reflect: sky (the built-in procedural
                    sky, the default), none (the flat ambient colour), or FILE.hdr (an
                    equirectangular Radiance HDR image)
+  --tone-mapping T  how the linear colour becomes the picture's: linear (the default: clamped,
+                   bright highlights clip), neutral (Khronos PBR Neutral: base colours kept,
+                   highlights rolled off to white) or aces (ACES filmic, Narkowicz's fit)
+  --exposure EV    scales the linear colour by 2^EV before the tone mapping (default 0)
   --background B   environment (the environment behind the scene), flat (the default: a flat
                    blue-grey) or R,G,B (linear, 0 to 1)
   --animation N    the animation to show (default: 0, the first, when the file has any); in the
@@ -291,6 +296,16 @@ const std::map<std::string, Setter>& valued_options() {
        }},
       {"--shadows",
        [](Options& o, auto& n, auto& v) { o.renderer.shadows.enabled = on_off(n, v); }},
+      {"--tone-mapping",
+       [](Options& o, auto& n, auto& v) {
+         std::vector<std::pair<const char*, versor::ToneMapping>> curves;
+         for (versor::ToneMapping c : versor::kToneMappings) curves.push_back({to_string(c), c});
+         o.renderer.view.tone_mapping = versor::cli::choice_value(n, v, curves, "versor-view", 1);
+       }},
+      {"--exposure",
+       [](Options& o, auto& n, auto& v) {
+         o.renderer.view.exposure_ev = real(n, v, "an exposure from -20 to 20 EV", -20.0f, 20.0f);
+       }},
       {"--grid", whole_number(&Options::grid, "a count of 1 to 1000 per side", 1, 1000)},
       {"--animation", whole_number(&Options::animation, "an animation number", 0, 100000)},
       {"--gltf-scene", whole_number(&Options::gltf_scene, "a scene number", 0, 1000000)},

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "versor/math/tone_mapping.h"
+
 namespace {
 
 void model_section(const ModelFacts& f) {
@@ -48,6 +50,14 @@ void rendering_section(PanelState& s) {
   ImGui::SameLine();
   ImGui::RadioButton("Phong", &shading, 1);
   s.scene->shading = shading == 0 ? versor::ShadingModel::pbr : versor::ShadingModel::phong;
+  int curve = int(s.view->tone_mapping);
+  ImGui::TextUnformatted("tone mapping");
+  for (versor::ToneMapping c : versor::kToneMappings) {
+    ImGui::SameLine();
+    ImGui::RadioButton(versor::to_string(c), &curve, int(c));
+  }
+  s.view->tone_mapping = versor::ToneMapping(curve);
+  ImGui::SliderFloat("exposure (EV)", &s.view->exposure_ev, -6.0f, 6.0f, "%+.1f");
   ImGui::Checkbox("shadows", &s.view->shadows);
   ImGui::Text("environment: %s", std::filesystem::path(s.environment).filename().string().c_str());
   if (!s.effects.empty()) ImGui::TextWrapped("%s", s.effects.c_str());
