@@ -292,6 +292,10 @@ versor_add_golden(WaterBottle_pbr_sky ${VERSOR_ASSETS_DIR}/WaterBottle/WaterBott
 versor_add_run(cli.view_help 0 "usage: versor-view" versor-view --help)
 versor_add_run(cli.diff_help 0 "usage: versor-diff" versor-diff --help)
 versor_add_run(cli.view_bad_size_message 1 "--size wants WxH" versor-view --size 0x10)
+versor_add_run(cli.view_bad_tone_mapping 1 "--tone-mapping wants linear, neutral or aces, got 'filmic'"
+               versor-view --headless --tone-mapping filmic)
+versor_add_run(cli.view_bad_exposure 1 "--exposure wants an exposure from -20 to 20 EV, got 'bright'"
+               versor-view --headless --exposure bright)
 versor_add_run(cli.view_bad_vertex_format 1 "--vertex-format wants compact or float, got 'half'"
                versor-view --vertex-format half)
 versor_add_run(cli.view_vertex_format_float 0 "vertices: 9559, float format"
