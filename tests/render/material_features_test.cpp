@@ -10,6 +10,7 @@
 #include "assets.h"
 #include "gpu_test.h"
 #include "pipelines.h"
+#include "flat_square.h"
 #include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/render/frame/offscreen_renderer.h"
@@ -26,29 +27,7 @@ float srgb(float linear) {
   return test::srgb_255(linear);
 }
 
-// A square facing the camera and filling the middle of the image, lit by nothing but a white
-// ambient light of 1 under the Phong model: each pixel is its base colour.
-Scene flat_square(const std::vector<vec4>& colors) {
-  Scene scene;
-  scene.name = "flat square";
-  scene.shading = ShadingModel::phong;
-  Mesh mesh = ground_plane(2.0f, 1.0f);
-  mesh.colors = colors;
-  scene.meshes.push_back(mesh);
-  Material m;
-  m.name = "white";
-  m.base_color = vec3(1.0f);
-  m.specular = 0.0f;
-  scene.materials.push_back(m);
-  Spatial s;
-  s.rotation = glm::angleAxis(glm::radians(90.0f), vec3(1.0f, 0.0f, 0.0f));
-  scene.instances.push_back(Instance{"square", 0, 0, s});
-  scene.camera.fov_y = glm::radians(40.0f);
-  scene.camera.camera_to_world = look_at(vec3(0.0f, 0.0f, 4.0f), vec3(0.0f));
-  scene.light.color = vec3(0.0f);
-  scene.ambient = vec3(1.0f);
-  return scene;
-}
+using test::flat_square;
 
 TEST_F(MaterialFeaturesTest, VertexColoursMultiplyTheBaseColourAcrossTheTriangle) {
   const size_t n = flat_square({}).meshes[0].vertex_count();

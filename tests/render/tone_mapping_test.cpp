@@ -7,13 +7,12 @@
 
 #include <string>
 
+#include "flat_square.h"
 #include "gpu_test.h"
 #include "pipelines.h"
 #include "srgb.h"
-#include "versor/geometry/procedural_mesh.h"
 #include "versor/math/tone_mapping.h"
 #include "versor/render/frame/offscreen_renderer.h"
-#include "versor/scene/camera.h"
 
 namespace versor::render {
 namespace {
@@ -26,23 +25,7 @@ constexpr float kAmbient = 2.5f;
 const vec3 kBackgroundColour(1.6f, 0.7f, 0.05f);
 
 Scene bright_square() {
-  Scene scene;
-  scene.name = "bright square";
-  scene.shading = ShadingModel::phong;
-  scene.meshes.push_back(ground_plane(2.0f, 1.0f));
-  Material m;
-  m.name = "orange";
-  m.base_color = kBase;
-  m.specular = 0.0f;
-  scene.materials.push_back(m);
-  Spatial s;
-  s.rotation = glm::angleAxis(glm::radians(90.0f), vec3(1.0f, 0.0f, 0.0f));
-  scene.instances.push_back(Instance{"square", 0, 0, s});
-  scene.camera.fov_y = glm::radians(40.0f);
-  scene.camera.camera_to_world = look_at(vec3(0.0f, 0.0f, 4.0f), vec3(0.0f));
-  scene.light.color = vec3(0.0f);
-  scene.ambient = vec3(kAmbient);
-  return scene;
+  return test::flat_square({}, kBase, kAmbient);
 }
 
 void expect_pixel(const gpu::RgbaImage& image, uint32_t x, uint32_t y, vec3 linear,
