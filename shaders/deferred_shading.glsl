@@ -58,6 +58,11 @@ ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t) {
 // normal; t: the unit world tangent, which is the anisotropy direction where the material has
 // anisotropy.
 void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
+  if (uint(texelFetch(surface_map, pixel, 0).a * 255.0 + 0.5) == VERSOR_UNLIT_SLOT) {
+    // Unlit (KHR_materials_unlit): the base colour the G-buffer pass left in the lit target.
+    imageStore(lit, pixel, vec4(tone_map(imageLoad(lit, pixel).rgb, view.exposure.x, view.tone_mapping.x), 1.0));
+    return;
+  }
   ShadingInputs s = gbuffer_shading_inputs(pixel, t);
   uint model = view.shading.x;
   uint tiles_x = (view.counts.z + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE;

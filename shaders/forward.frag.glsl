@@ -48,6 +48,7 @@ void main() {
     vec3 radiance = light.color.rgb * light_attenuation(light, in_world);
     color += shade_light(model, s, n, normalize(in_light_tangent[i]), v, radiance);
   }
+  if (material_unlit(material)) color = m.base_color;  // no light: the base colour as it is
   // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.
   out_color = vec4(tone_map(color, view.exposure.x, view.tone_mapping.x), opacity);
 }

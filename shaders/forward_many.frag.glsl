@@ -31,6 +31,7 @@ void main() {
   vec3 v_world = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n_world, v_world, t_world) + m.emissive;
   color = add_light_list(color, s, n_world, v_world, in_world);
+  if (material_unlit(material)) color = m.base_color;  // no light: the base colour as it is
   // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.
   out_color = vec4(tone_map(color, view.exposure.x, view.tone_mapping.x), opacity);
 }

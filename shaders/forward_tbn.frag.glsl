@@ -28,6 +28,7 @@ void main() {
   vec3 v = normalize(toward_eye(view, in_world));
   vec3 color = shade_ambient(view, s, n, v, t) + m.emissive;
   color = add_light_list(color, s, n, v, in_world);
+  if (material_unlit(material)) color = m.base_color;  // no light: the base colour as it is
   // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.
   out_color = vec4(tone_map(color, view.exposure.x, view.tone_mapping.x), opacity);
 }

@@ -11,10 +11,12 @@ layout(location = VERSOR_GBUFFER_BASE_COLOR) out vec4 out_base_color;
 layout(location = VERSOR_GBUFFER_SURFACE) out vec4 out_surface;
 layout(location = VERSOR_GBUFFER_LIT) out vec4 out_lit;
 
+// An unlit material's pixel (its slot VERSOR_UNLIT_SLOT) leaves its base colour in the lit
+// target, which the lighting keeps as it is.
 void write_material_targets(GpuMaterial material, MaterialSample m) {
   out_base_color = vec4(m.base_color, m.anisotropy);
   out_surface = vec4(m.metallic, m.roughness, m.occlusion, material.phong.w / 255.0);
-  out_lit = vec4(m.emissive, 1.0);
+  out_lit = vec4(material_unlit(material) ? m.base_color : m.emissive, 1.0);
 }
 
 #endif

@@ -10,6 +10,9 @@
 #include "normal_pattern.glsl"
 #include "shared/material.h"
 
+// KHR_materials_unlit: the material is drawn in its base colour, unlit.
+bool material_unlit(GpuMaterial material) { return material.flags.z != 0u; }
+
 struct MaterialSample {
   vec3 base_color;  // linear
   float opacity;

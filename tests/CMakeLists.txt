@@ -120,6 +120,7 @@ versor_add_gtest(versor_gpu_tests
   render/texture_transform_test.cpp
   render/material_features_test.cpp
   render/tone_mapping_test.cpp
+  render/unlit_test.cpp
   render/frame_agreement_test.cpp
   render/vertex_format_test.cpp
   render/packed_models_test.cpp
@@ -254,6 +255,14 @@ foreach(model AlphaBlendModeTest/AlphaBlendModeTest.gltf TextureTransformTest/Te
   get_filename_component(stem ${model} NAME_WE)
   versor_add_golden(${stem}_pbr ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_ASSETS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)
+endforeach()
+# The material extensions' models (../shared/assets/gltf-materials, beside the assets folder),
+# forward and deferred.
+set(VERSOR_MATERIAL_MODELS_DIR ${VERSOR_ASSETS_DIR}/../gltf-materials)
+foreach(model UnlitTest/UnlitTest.gltf)
+  get_filename_component(stem ${model} NAME_WE)
+  versor_add_golden(${stem}_pbr ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off)
+  versor_add_golden(${stem}_pbr_deferred ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)
 endforeach()
 # Tone mapping (docs/materials.md, "Tone mapping"): a lamp whose shade its own lights make brighter
 # than 1, in each curve, and the neutral curve deferred.

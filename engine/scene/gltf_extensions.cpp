@@ -8,7 +8,8 @@ const std::vector<std::string>& drawn_extensions() {
   static const std::vector<std::string> drawn{
       "EXT_mesh_gpu_instancing", "EXT_meshopt_compression",  "KHR_draco_mesh_compression",
       "KHR_lights_punctual",     "KHR_materials_anisotropy", "KHR_materials_emissive_strength",
-      "KHR_mesh_quantization",   "KHR_meshopt_compression",  "KHR_texture_transform"};
+      "KHR_materials_unlit",     "KHR_mesh_quantization",    "KHR_meshopt_compression",
+      "KHR_texture_transform"};
   return drawn;
 }
 

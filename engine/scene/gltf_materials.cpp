@@ -107,6 +107,7 @@ Material material_from_gltf(const tinygltf::Material& m, size_t index) {
                                             : AlphaMode::opaque;
   out.alpha_cutoff = float(m.alphaCutoff);
   read_anisotropy(m, out);
+  out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
   const float roughness = glm::clamp(out.roughness, 0.05f, 1.0f);
   const float metallic = glm::clamp(out.metallic, 0.0f, 1.0f);
   out.shininess = glm::clamp(2.0f / std::pow(roughness, 4.0f) - 2.0f, 2.0f, 256.0f);

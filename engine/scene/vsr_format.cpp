@@ -425,6 +425,7 @@ void material_fields(Archive& ar, M& m) {
   ar.field(m.pattern_cells, "material");
   ar.field(m.checker_contrast, "material");
   ar.field(m.double_sided, "material");
+  ar.field(m.unlit, "material");
 }
 
 template <class Archive, class S>

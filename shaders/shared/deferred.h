@@ -17,6 +17,9 @@
 // Distinct (specular strength, Phong exponent) pairs the G-buffer can name: its surface target
 // stores the pair's slot in 8 bits.
 #define VERSOR_MAX_SHADING_SLOTS 256
+// The slot an unlit material's pixels name: the lit target then holds their colour, which the
+// lighting passes keep as it is (255 distinct pairs remain for the lit materials).
+#define VERSOR_UNLIT_SLOT (VERSOR_MAX_SHADING_SLOTS - 1)
 
 // G-buffer pass outputs (fragment locations). Both variants store the same information; see
 // docs/deferred.md for the bytes per pixel.

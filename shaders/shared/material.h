@@ -42,7 +42,8 @@ struct GpuMaterial {
   vec4 phong;       // x: specular strength, y: Phong exponent, z: pattern strength,
                     // w: the deferred G-buffer's shading slot for (x, y)
   vec4 pattern;     // x: VERSOR_PATTERN_*, y: pattern cells per UV unit, z: checker contrast
-  uvec4 flags;      // x: 1 << VERSOR_TEXTURE_* for each texture present, y: VERSOR_ALPHA_*
+  uvec4 flags;      // x: 1 << VERSOR_TEXTURE_* for each texture present, y: VERSOR_ALPHA_*,
+                    // z: 1 when unlit (KHR_materials_unlit)
   vec4 anisotropy;  // x: strength in [0, 1] (0: isotropic), y: cos(rotation), z: sin(rotation)
   GpuTextureTransform textures[VERSOR_TEXTURE_COUNT];
 };

@@ -423,7 +423,9 @@ TEST(GltfFeatures, SamplerFiltersAndWrapModesAreKeptAsGltfMapsThem) {
       const Scene s = import_gltf(folder / "TextureSettingsTest.gltf");
       EXPECT_EQ(s.samplers[0].min, f.min) << f.min_filter;
       EXPECT_EQ(s.samplers[0].mipmaps, f.mipmaps) << f.min_filter;
-      if (f.mipmaps) EXPECT_EQ(s.samplers[0].mip, f.mip) << f.min_filter;
+      if (f.mipmaps) {
+        EXPECT_EQ(s.samplers[0].mip, f.mip) << f.min_filter;
+      }
     } catch (const Error& e) {
       ADD_FAILURE() << f.min_filter << ": " << e.what();
     }

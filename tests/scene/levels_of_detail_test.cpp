@@ -95,8 +95,9 @@ TEST(LevelsOfDetail, LevelsThatCannotBeDrawnAreRefused) {
     const std::string message = test::refusal(bad);
     EXPECT_NE(message.find(d.expected), std::string::npos) << d.expected << " <- " << message;
     // A .vsr file holds one list per mesh, so the last damage cannot be written.
-    if (bad.levels_of_detail.size() == bad.meshes.size())
+    if (bad.levels_of_detail.size() == bad.meshes.size()) {
       EXPECT_THROW(decode_vsr(encode_vsr(bad), "damaged.vsr"), Error) << d.expected;
+    }
   }
 }
 

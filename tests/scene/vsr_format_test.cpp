@@ -157,6 +157,7 @@ Scene stated_scene() {
   material.pattern = NormalPattern::bumps;
   material.pattern_cells = 6.0f;
   material.double_sided = true;
+  material.unlit = true;
   scene.textures.push_back(Texture{0, 0});
   scene.samplers.push_back(Sampler{Filter::nearest, Filter::linear, false, Filter::nearest,
                                    Wrap::clamp_to_edge, Wrap::mirrored_repeat});
@@ -238,7 +239,7 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       4 * 4 + 12,             // normal scale, metallic, roughness, occlusion; emissive
       4 + 3 * 4,              // alpha mode, cutoff, anisotropy strength and rotation
       3 * 4,                  // specular, shininess, normal strength
-      4 + 2 * 4 + 4,          // pattern, cells, checker contrast, double-sided
+      4 + 2 * 4 + 4 + 4,      // pattern, cells, checker contrast, double-sided, unlit
   });
   const uint64_t node_bytes = (8 + 4) + 4 + 2 * 32 + 3 * 4 + (12 + 16 + 12) + 8;
   const uint64_t instance_bytes = (8 + 3) + 4 + 4 + 32 + 4 + 4 + (8 + 32);
@@ -263,7 +264,7 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       8 + (8 + 4) + 4 + 4 + 8 + channel_bytes,  // animations
       camera_bytes + 12 + 12 + 12 + 4,          // view camera, default light, ambient, shading
   });
-  EXPECT_EQ(payload, 1583u);
+  EXPECT_EQ(payload, 1587u);  // 1583 before materials stored their unlit flag (4 bytes)
   ASSERT_EQ(bytes.size(), 32 + payload);
   EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "VERSOR\r\n");
   EXPECT_EQ(stored<uint32_t>(bytes, 8), kVsrVersion);
@@ -317,6 +318,7 @@ TEST(VsrFormat, StatedSceneReadsBackAsStated) {
   EXPECT_EQ(material.pattern, NormalPattern::bumps);
   EXPECT_EQ(material.pattern_cells, 6.0f);
   EXPECT_TRUE(material.double_sided);
+  EXPECT_TRUE(material.unlit);
   ASSERT_EQ(s.textures.size(), 1u);
   EXPECT_EQ(s.textures[0].image, 0u);
   EXPECT_EQ(s.textures[0].sampler, 0);

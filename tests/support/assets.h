@@ -31,6 +31,12 @@ inline std::filesystem::path asset_model(const std::string& relative) {
   return assets_dir() / relative;
 }
 
+// A material-extension model beside the assets folder, e.g. material_model("UnlitTest/UnlitTest.gltf")
+// in ../shared/assets/gltf-materials (a folder of its own: some require their extension).
+inline std::filesystem::path material_model(const std::string& relative) {
+  return assets_dir().parent_path() / "gltf-materials" / relative;
+}
+
 // Every .gltf and .glb under the assets folder, sorted.
 inline std::vector<std::filesystem::path> asset_models() {
   std::vector<std::filesystem::path> models;

@@ -46,7 +46,7 @@ shader::GpuMaterial to_gpu(const Material& m) {
     if (refs[t].ref->texture >= 0) present |= 1u << t;
     g.textures[t] = to_gpu(*refs[t].ref);
   }
-  g.flags = glm::uvec4(present, alpha_mode(m.alpha_mode), 0, 0);
+  g.flags = glm::uvec4(present, alpha_mode(m.alpha_mode), m.unlit ? 1u : 0u, 0);
   g.anisotropy = vec4(std::clamp(m.anisotropy_strength, 0.0f, 1.0f),
                       std::cos(m.anisotropy_rotation), std::sin(m.anisotropy_rotation), 0.0f);
   return g;
@@ -60,7 +60,7 @@ MaterialTable material_table(const Scene& scene) {
     if (inserted) table.shading_slots.emplace_back(m.specular, m.shininess, 0.0f, 0.0f);
     table.materials.push_back(to_gpu(m));
     table.materials.back().phong.w =
-        float(std::min<uint32_t>(it->second, VERSOR_MAX_SHADING_SLOTS - 1));
+        float(m.unlit ? VERSOR_UNLIT_SLOT : std::min<uint32_t>(it->second, VERSOR_UNLIT_SLOT - 1));
   }
   return table;
 }

@@ -73,6 +73,9 @@ struct Material {
   float checker_contrast =
       0.0f;  // 0: plain colour; up to 1: a UV checkerboard darkens alternate cells
   bool double_sided = false;
+  // KHR_materials_unlit: drawn in its base colour (factor x texture x COLOR_0) as it is, with no
+  // light, shadow or environment (emissive and occlusion unused too).
+  bool unlit = false;
 };
 
 // A material's textures with their names, in the order base colour, metallic-roughness, normal,
