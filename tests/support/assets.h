@@ -50,9 +50,19 @@ inline std::vector<std::filesystem::path> asset_models() {
   return models;
 }
 
-// Every shared model: Versor draws them all (the name stays for the tests that say so).
+// The material-extension models whose extensions Versor draws, which the suites over every
+// model take too.
+inline const std::vector<std::string>& drawn_material_models() {
+  static const std::vector<std::string> models{"UnlitTest/UnlitTest.gltf"};
+  return models;
+}
+
+// Every shared model (Versor draws them all) and the drawn material-extension models.
 inline std::vector<std::filesystem::path> drawable_asset_models() {
-  return asset_models();
+  std::vector<std::filesystem::path> models = asset_models();
+  if (models.empty()) return models;  // no assets folder: the suites skip, as they say
+  for (const std::string& m : drawn_material_models()) models.push_back(material_model(m));
+  return models;
 }
 
 // What a test does about a model it cannot have: skip (no assets folder here) or fail.
