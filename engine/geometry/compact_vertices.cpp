@@ -162,8 +162,9 @@ CompactVertices compact_vertices(const Mesh& mesh) {
         c.position[axis] = code_of(mesh.positions[v][axis], origin[axis], step[axis]);
       const CompactFrame frame = encode_compact_frame(mesh.tangent_frames[v].rotation);
       c.frame = frame.bits;
-      c.flags = uint16_t((mesh.tangent_frames[v].handedness < 0.0f ? VERSOR_COMPACT_FLAG_MIRRORED : 0u) |
-                         (frame.negated ? VERSOR_COMPACT_FLAG_NEGATED : 0u));
+      c.flags =
+          uint16_t((mesh.tangent_frames[v].handedness < 0.0f ? VERSOR_COMPACT_FLAG_MIRRORED : 0u) |
+                   (frame.negated ? VERSOR_COMPACT_FLAG_NEGATED : 0u));
       const uint32_t uv = pack_uv(sets[0][v], out.ranges.uv_ranges[0]);
       c.uv[0] = uint16_t(uv & 0xffffu);
       c.uv[1] = uint16_t(uv >> 16);
@@ -229,7 +230,8 @@ CompactEncodingError measure_compact_error(const Mesh& mesh, const CompactVertic
         frame_angle_error(mesh.tangent_frames[v].rotation, decoded.tangent_frames[v].rotation);
     e.max_normal_degrees = std::max(e.max_normal_degrees, angle.normal_degrees);
     e.max_tangent_degrees = std::max(e.max_tangent_degrees, angle.tangent_degrees);
-    e.handedness_changes += mesh.tangent_frames[v].handedness != decoded.tangent_frames[v].handedness;
+    e.handedness_changes +=
+        mesh.tangent_frames[v].handedness != decoded.tangent_frames[v].handedness;
     e.quaternion_sign_changes +=
         glm::dot(mesh.tangent_frames[v].rotation, decoded.tangent_frames[v].rotation) < 0.0f;
     for (int axis = 0; axis < 3; ++axis) {
@@ -262,8 +264,8 @@ CompactEncodingError measure_compact_error(const Mesh& mesh, const CompactVertic
       const vec4 w = before[v];
       const float sum = w.x + w.y + w.z + w.w;
       for (int i = 0; i < 4; ++i)
-        e.max_weight = std::max(
-            e.max_weight, double(std::abs(after[v][i] - (sum > 0.0f ? w[i] / sum : 0.0f))));
+        e.max_weight = std::max(e.max_weight,
+                                double(std::abs(after[v][i] - (sum > 0.0f ? w[i] / sum : 0.0f))));
     }
   }
   return e;

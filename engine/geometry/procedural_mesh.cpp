@@ -65,7 +65,8 @@ Mesh tessellate(const ParametricSurface& surface, uint32_t columns, uint32_t row
     const vec3 pa = mesh.positions[a], pb = mesh.positions[b], pc = mesh.positions[c];
     const vec3 area = glm::cross(pb - pa, pc - pa);
     if (glm::length(area) < 1e-10f) return;  // collapsed at a pole
-    const vec3 n = mesh.tangent_frames[a].normal() + mesh.tangent_frames[b].normal() + mesh.tangent_frames[c].normal();
+    const vec3 n = mesh.tangent_frames[a].normal() + mesh.tangent_frames[b].normal() +
+                   mesh.tangent_frames[c].normal();
     if (glm::dot(area, n) >= 0.0f) {
       mesh.indices.insert(mesh.indices.end(), {a, b, c});
     } else {

@@ -61,8 +61,8 @@ DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> 
       out.tangent_frames[v] = mesh.tangent_frames[v];
       continue;
     }
-    std::array<DualQuat, 8> dqs;
-    std::array<float, 8> weights;
+    std::array<DualQuat, 4 * kInfluenceSetCount> dqs;
+    std::array<float, 4 * kInfluenceSetCount> weights{};
     float scale = 0.0f;
     for (int k = 0; k < in.count; ++k) {
       if (in.joints[size_t(k)] >= bones.size())
@@ -74,8 +74,9 @@ DualQuatSkinned skin_dual_quaternion(const Mesh& mesh, std::span<const Spatial> 
     const DualQuat blended = blend(std::span<const DualQuat>(dqs.data(), size_t(in.count)),
                                    std::span<const float>(weights.data(), size_t(in.count)));
     out.positions[v] = apply(blended, mesh.positions[v] * scale);
-    out.tangent_frames[v] = TangentFrame{multiply(mesh.tangent_frames[v].rotation, glm::conjugate(blended.real)),
-                                 mesh.tangent_frames[v].handedness};
+    out.tangent_frames[v] =
+        TangentFrame{multiply(mesh.tangent_frames[v].rotation, glm::conjugate(blended.real)),
+                     mesh.tangent_frames[v].handedness};
   }
   return out;
 }

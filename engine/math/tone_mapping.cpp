@@ -10,9 +10,12 @@ namespace versor {
 
 const char* to_string(ToneMapping curve) {
   switch (curve) {
-    case ToneMapping::linear: return "linear";
-    case ToneMapping::neutral: return "neutral";
-    case ToneMapping::aces: return "aces";
+    case ToneMapping::linear:
+      return "linear";
+    case ToneMapping::neutral:
+      return "neutral";
+    case ToneMapping::aces:
+      return "aces";
   }
   return "linear";
 }
@@ -47,9 +50,12 @@ glm::vec3 aces_fitted(glm::vec3 color) {
 glm::vec3 tone_map(glm::vec3 color, float exposure_ev, ToneMapping curve) {
   color *= std::exp2(exposure_ev);
   switch (curve) {
-    case ToneMapping::neutral: return pbr_neutral(color);
-    case ToneMapping::aces: return aces_fitted(color);
-    case ToneMapping::linear: break;
+    case ToneMapping::neutral:
+      return pbr_neutral(color);
+    case ToneMapping::aces:
+      return aces_fitted(color);
+    case ToneMapping::linear:
+      break;
   }
   return glm::clamp(color, 0.0f, 1.0f);
 }

@@ -308,9 +308,10 @@ void read_compact_vertices(Reader& r, Mesh& m) {
   m.colors = r.array<vec4>("mesh colours");
   for (size_t set = 0; set < kInfluenceSetCount; ++set) {
     compact.influences[set] = read_influences(r, m.name, n);
-    r.refuse_unless(set == 0 || !compact.influences[set - 1].weights.empty() ||
-                        compact.influences[set].weights.empty(),
-                    [&] { return "mesh '" + m.name + "': a second set of skin influences without a first"; });
+    r.refuse_unless(
+        set == 0 || !compact.influences[set - 1].weights.empty() ||
+            compact.influences[set].weights.empty(),
+        [&] { return "mesh '" + m.name + "': a second set of skin influences without a first"; });
   }
   m.positions.resize(n);
   m.tangent_frames.resize(n);

@@ -141,16 +141,17 @@ TEST(Hemisphere, SplitsReachAcrossUvSeams) {
 TEST(Hemisphere, MidpointMergesSkinInfluencesFromBothEnds) {
   Mesh mesh = grid(1, [](vec2) { return TangentFrame{}; });
   mesh.influences[0].joints = {u16vec4(1, 2, 0, 0), u16vec4(2, 3, 4, 5), u16vec4(0), u16vec4(0)};
-  mesh.influences[0].weights = {vec4(0.5f, 0.5f, 0, 0), vec4(0.4f, 0.3f, 0.2f, 0.1f), vec4(1, 0, 0, 0),
-                  vec4(1, 0, 0, 0)};
+  mesh.influences[0].weights = {vec4(0.5f, 0.5f, 0, 0), vec4(0.4f, 0.3f, 0.2f, 0.1f),
+                                vec4(1, 0, 0, 0), vec4(1, 0, 0, 0)};
   const uint32_t m = append_midpoint(mesh, 0, 1);
   // Merged: joint 2 -> 0.25 + 0.2, joint 1 -> 0.25, joint 3 -> 0.15, joint 4 -> 0.1, joint 5 ->
   // 0.05; the four largest kept and renormalized by their sum 0.95.
   EXPECT_EQ(mesh.influences[0].joints[m], u16vec4(2, 1, 3, 4));
   const vec4 expected = vec4(0.45f, 0.25f, 0.15f, 0.10f) / 0.95f;
   EXPECT_LT(glm::length(mesh.influences[0].weights[m] - expected), 1e-6f);
-  EXPECT_NEAR(mesh.influences[0].weights[m].x + mesh.influences[0].weights[m].y + mesh.influences[0].weights[m].z + mesh.influences[0].weights[m].w, 1.0f,
-              1e-6f);
+  EXPECT_NEAR(mesh.influences[0].weights[m].x + mesh.influences[0].weights[m].y +
+                  mesh.influences[0].weights[m].z + mesh.influences[0].weights[m].w,
+              1.0f, 1e-6f);
   EXPECT_EQ(mesh.positions[m], vec3(0.5f, 0.0f, 0.0f));
 }
 
@@ -174,10 +175,11 @@ TEST(Hemisphere, NeighbourWithItsOwnNegativePairIsFixedWhenSplitToo) {
   mesh.name = "review case";
   mesh.positions = {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, -1, 0)};
   mesh.uv_sets[0] = std::vector<vec2>(4, vec2(0.0f));
-  mesh.tangent_frames = {TangentFrame{glm::normalize(quat(.9171f, .1484f, .0322f, .3686f)), 1.0f},
-                 TangentFrame{glm::normalize(quat(.0944f, -.2728f, -.9546f, -.0731f)), 1.0f},
-                 TangentFrame{glm::normalize(quat(.0909f, -.2503f, .9179f, -.2941f)), 1.0f},
-                 TangentFrame{glm::normalize(quat(.4271f, -.8885f, -.1226f, -.1146f)), 1.0f}};
+  mesh.tangent_frames = {
+      TangentFrame{glm::normalize(quat(.9171f, .1484f, .0322f, .3686f)), 1.0f},
+      TangentFrame{glm::normalize(quat(.0944f, -.2728f, -.9546f, -.0731f)), 1.0f},
+      TangentFrame{glm::normalize(quat(.0909f, -.2503f, .9179f, -.2941f)), 1.0f},
+      TangentFrame{glm::normalize(quat(.4271f, -.8885f, -.1226f, -.1146f)), 1.0f}};
   mesh.indices = {0, 1, 2, 1, 0, 3};
   for (bool choose : {false, true}) {
     Mesh m = mesh;

@@ -17,7 +17,8 @@ TEST(ToneMapping, NeutralKeepsBaseColoursLessItsOffsetBelowTheCompression) {
   // The darkest channel is at least 0.08: every channel less 0.04, nothing compressed (peak 0.46).
   expect_near(pbr_neutral(glm::vec3(0.5f, 0.3f, 0.2f)), glm::vec3(0.46f, 0.26f, 0.16f));
   // Darkest 0.05: the offset is 0.05 - 6.25 * 0.05^2 = 0.034375.
-  expect_near(pbr_neutral(glm::vec3(0.05f, 0.5f, 0.5f)), glm::vec3(0.015625f, 0.465625f, 0.465625f));
+  expect_near(pbr_neutral(glm::vec3(0.05f, 0.5f, 0.5f)),
+              glm::vec3(0.015625f, 0.465625f, 0.465625f));
   expect_near(pbr_neutral(glm::vec3(0.0f)), glm::vec3(0.0f));
 }
 
@@ -45,7 +46,8 @@ TEST(ToneMapping, AcesFitMatchesItsRationalCurve) {
   // x = 1: (2.51 + 0.03) / (2.43 + 0.59 + 0.14) = 2.54 / 3.16.
   expect_near(aces_fitted(glm::vec3(1.0f)), glm::vec3(2.54f / 3.16f));
   // x = 0.18 (mid grey): 0.18 * 0.4818 / (0.18 * 1.0274 + 0.14).
-  expect_near(aces_fitted(glm::vec3(0.18f)), glm::vec3(0.18f * 0.4818f / (0.18f * 1.0274f + 0.14f)));
+  expect_near(aces_fitted(glm::vec3(0.18f)),
+              glm::vec3(0.18f * 0.4818f / (0.18f * 1.0274f + 0.14f)));
   expect_near(aces_fitted(glm::vec3(1000.0f)), glm::vec3(1.0f));
 }
 

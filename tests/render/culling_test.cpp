@@ -130,7 +130,8 @@ TEST_F(CullingTest, ShadowViewsCullTheirOwnCasters) {
       ASSERT_FALSE(gpu_scene.shadows().plan().views.empty());
       // Each view keeps the casters in it whose shadow can fall in the camera's view: the CPU's
       // count (sphere_in_view, shadow_reaches_view), fewer than in the view from inside.
-      const vec4 camera = grid.camera.projection_parameters(float(kSize.width) / float(kSize.height));
+      const vec4 camera =
+          grid.camera.projection_parameters(float(kSize.width) / float(kSize.height));
       const auto& views = gpu_scene.shadows().plan().views;
       size_t in_views = 0, reaching = 0;
       for (uint32_t v = 0; v < views.size(); ++v) {
@@ -276,7 +277,8 @@ TEST_F(CullingTest, TheFirstFrameCullsAgainstTheFrustumAloneAndOcclusionStartsWi
   const Bounds box = world_bounds(grid);
   const float depth = box.max.z - box.min.z;
   const float x = box.min.x + (box.max.x - box.min.x) * 0.45f;
-  const vec3 eye(x, grid.instances.back().node_to_world.position.y * 0.6f, box.max.z + 0.35f * depth);
+  const vec3 eye(x, grid.instances.back().node_to_world.position.y * 0.6f,
+                 box.max.z + 0.35f * depth);
   grid.camera.camera_to_world = look_at(eye, vec3(x * 0.5f, eye.y * 0.5f, box.min.z));
   grid.camera.near_plane = 0.01f * depth;
   for (LightingPath path : {LightingPath::forward, LightingPath::deferred}) {
@@ -288,7 +290,8 @@ TEST_F(CullingTest, TheFirstFrameCullsAgainstTheFrustumAloneAndOcclusionStartsWi
     frustum_only.occlusion = false;
     unculled.culling = false;
     // Neither of these writes the camera's visibility: the next frame is still the first.
-    const auto all = renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, unculled);
+    const auto all =
+        renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, unculled);
     renderer.render(gpu_scene, grid, nullptr, TangentPath::quat, path, {}, frustum_only);
     const uint32_t in_view = kept_by_gpu(context(), gpu_scene);
     FrameTiming first, second;

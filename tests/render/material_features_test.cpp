@@ -8,9 +8,9 @@
 #include <utility>
 
 #include "assets.h"
+#include "flat_square.h"
 #include "gpu_test.h"
 #include "pipelines.h"
-#include "flat_square.h"
 #include "srgb.h"
 #include "versor/geometry/procedural_mesh.h"
 #include "versor/render/frame/offscreen_renderer.h"

@@ -46,8 +46,8 @@ TEST_F(ToneMappingTest, PixelsAreTheCurveOfTheLinearColour) {
         view.tone_mapping = curve;
         view.exposure_ev = ev;
         const gpu::RgbaImage image = renderer.render(gpu, scene, nullptr, kind, path, {}, view);
-        const std::string what = to_string(kind) + " " + to_string(path) + " " +
-                                 to_string(curve) + " EV " + std::to_string(ev);
+        const std::string what = to_string(kind) + " " + to_string(path) + " " + to_string(curve) +
+                                 " EV " + std::to_string(ev);
         expect_pixel(image, 32, 32, tone_map(kBase * kAmbient, ev, curve), what + ", square");
         expect_pixel(image, 1, 1, tone_map(kBackgroundColour, ev, curve), what + ", background");
       }
@@ -61,16 +61,16 @@ TEST_F(ToneMappingTest, LinearClipsWhatTheCurvesKeep) {
   GpuScene gpu(context(), scene);
   ViewOptions view;
   const uint8_t* clipped = nullptr;
-  const gpu::RgbaImage linear = renderer.render(gpu, scene, nullptr, TangentPath::quat,
-                                                LightingPath::forward, {}, view);
+  const gpu::RgbaImage linear =
+      renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::forward, {}, view);
   clipped = linear.pixel(32, 32);
   // 0.9 x 2.5 and 0.45 x 2.5 both clip to 255: the square's red and green are lost.
   EXPECT_EQ(clipped[0], 255);
   EXPECT_EQ(clipped[1], 255);
   for (ToneMapping curve : {ToneMapping::neutral, ToneMapping::aces}) {
     view.tone_mapping = curve;
-    const gpu::RgbaImage mapped = renderer.render(gpu, scene, nullptr, TangentPath::quat,
-                                                  LightingPath::forward, {}, view);
+    const gpu::RgbaImage mapped =
+        renderer.render(gpu, scene, nullptr, TangentPath::quat, LightingPath::forward, {}, view);
     EXPECT_GT(mapped.pixel(32, 32)[0], mapped.pixel(32, 32)[1] + 10)
         << to_string(curve) << " keeps the square orange";
   }

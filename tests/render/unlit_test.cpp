@@ -76,12 +76,15 @@ TEST_F(UnlitTest, UnlitTestIsFlatInItsFactorsAndShadedWithoutTheExtension) {
   GpuScene gpu(context(), scene), gpu_without(context(), without);
   for (auto [kind, path] : test::kAllPipelines) {
     const std::string what = to_string(kind) + " " + to_string(path);
-    const double with_share = flat_share(renderer.render(gpu, scene, nullptr, kind, path), orange, blue);
+    const double with_share =
+        flat_share(renderer.render(gpu, scene, nullptr, kind, path), orange, blue);
     const double without_share =
         flat_share(renderer.render(gpu_without, without, nullptr, kind, path), orange, blue);
-    std::printf("%s: %.1f%% of drawn pixels flat in a factor's colour, %.1f%% without the "
-                "extension\n", what.c_str(), 100.0 * with_share, 100.0 * without_share);
-    EXPECT_GT(with_share, 0.99) << what;  // measured: every drawn pixel (no edge is blended)
+    std::printf(
+        "%s: %.1f%% of drawn pixels flat in a factor's colour, %.1f%% without the "
+        "extension\n",
+        what.c_str(), 100.0 * with_share, 100.0 * without_share);
+    EXPECT_GT(with_share, 0.99) << what;     // measured: every drawn pixel (no edge is blended)
     EXPECT_LT(without_share, 0.05) << what;  // measured: none
   }
 }

@@ -101,9 +101,9 @@ TEST(GltfFeatures, MirroredNodeDrawsAMirroredCopyWithFlippedHandednessAndWinding
     const vec3 expected = vec3(-a.positions[v].x - 2.0f, a.positions[v].y, a.positions[v].z - 5.0f);
     EXPECT_LT(glm::length(mirrored.node_to_world.apply_point(b.positions[v]) - expected), 1e-5f);
     // The normal still faces +z in the world (a reflection in x leaves it).
-    EXPECT_LT(
-        glm::length(mirrored.node_to_world.apply_direction(b.tangent_frames[v].normal()) - vec3(0, 0, 1)),
-        1e-5f);
+    EXPECT_LT(glm::length(mirrored.node_to_world.apply_direction(b.tangent_frames[v].normal()) -
+                          vec3(0, 0, 1)),
+              1e-5f);
   }
   EXPECT_EQ(b.indices[1], a.indices[2]);  // winding reversed
 }

@@ -31,8 +31,9 @@ inline std::filesystem::path asset_model(const std::string& relative) {
   return assets_dir() / relative;
 }
 
-// A material-extension model beside the assets folder, e.g. material_model("UnlitTest/UnlitTest.gltf")
-// in ../shared/assets/gltf-materials (a folder of its own: some require their extension).
+// A material-extension model beside the assets folder, e.g.
+// material_model("UnlitTest/UnlitTest.gltf") in ../shared/assets/gltf-materials (a folder of its
+// own: some require their extension).
 inline std::filesystem::path material_model(const std::string& relative) {
   return assets_dir().parent_path() / "gltf-materials" / relative;
 }

@@ -7,8 +7,8 @@
 #include "versor/geometry/skinning.h"
 #include "versor/gpu/commands.h"
 #include "versor/gpu/vk_check.h"
-#include "versor/render/resources/gpu_scene.h"
 #include "versor/render/passes/skinning_pass.h"
+#include "versor/render/resources/gpu_scene.h"
 #include "versor/scene/default_scene.h"
 
 namespace versor::bench {

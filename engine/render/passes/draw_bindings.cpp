@@ -60,19 +60,28 @@ const gpu::Buffer* posed_buffer(const GpuSkinnedInstance* skinned,
     switch (stream) {
       case VertexStream::position:
         return quaternion_path ? &skinned->positions : &skinned->lbs_positions;
-      case VertexStream::tangent_frame: return &skinned->tangent_frames;
-      case VertexStream::reference_normal: return &skinned->lbs_normals;
-      case VertexStream::reference_tangent: return &skinned->lbs_tangents;
-      default: return nullptr;
+      case VertexStream::tangent_frame:
+        return &skinned->tangent_frames;
+      case VertexStream::reference_normal:
+        return &skinned->lbs_normals;
+      case VertexStream::reference_tangent:
+        return &skinned->lbs_tangents;
+      default:
+        return nullptr;
     }
   }
   if (morphed) {
     switch (stream) {
-      case VertexStream::position: return &morphed->positions;
-      case VertexStream::tangent_frame: return &morphed->tangent_frames;
-      case VertexStream::reference_normal: return &morphed->normals;
-      case VertexStream::reference_tangent: return &morphed->tangents;
-      default: return nullptr;
+      case VertexStream::position:
+        return &morphed->positions;
+      case VertexStream::tangent_frame:
+        return &morphed->tangent_frames;
+      case VertexStream::reference_normal:
+        return &morphed->normals;
+      case VertexStream::reference_tangent:
+        return &morphed->tangents;
+      default:
+        return nullptr;
     }
   }
   return nullptr;
@@ -151,9 +160,8 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
                                           const GpuMaterialTextures& textures, bool shadow_pass) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   // Every binding needs a buffer; those the draw's streams leave unread get a stand-in.
-  const gpu::Buffer& stand_in = mesh.compact.handle() != VK_NULL_HANDLE
-                                    ? mesh.compact
-                                    : mesh.buffer(VertexStream::position);
+  const gpu::Buffer& stand_in =
+      mesh.compact.handle() != VK_NULL_HANDLE ? mesh.compact : mesh.buffer(VertexStream::position);
   const auto or_compact = [&](const gpu::Buffer& b) {
     return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
   };

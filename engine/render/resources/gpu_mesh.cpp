@@ -65,8 +65,7 @@ void upload_reference(gpu::Context& context, GpuMesh& out, const Mesh& mesh) {
     tangents[v] = r.tangent;
   }
   out.buffer(VertexStream::reference_normal) = storage(context, normals, mesh.name + " normals");
-  out.buffer(VertexStream::reference_tangent) =
-      storage(context, tangents, mesh.name + " tangents");
+  out.buffer(VertexStream::reference_tangent) = storage(context, tangents, mesh.name + " tangents");
   out.streams.reference = true;
 }
 
@@ -137,8 +136,8 @@ VkDeviceSize GpuMesh::vertex_bytes() const {
   };
   for (const gpu::Buffer& b : compact_uvs) add(b);
   for (const gpu::Buffer& b : stream_buffers) add(b);
-  for (const gpu::Buffer* b : {&compact, &compact_joints, &compact_weights, &joints, &weights,
-                               &morph_deltas})
+  for (const gpu::Buffer* b :
+       {&compact, &compact_joints, &compact_weights, &joints, &weights, &morph_deltas})
     add(*b);
   return bytes;
 }

@@ -24,7 +24,7 @@ struct VertexStreams {
   std::array<std::vector<vec2>, kUvSetCount> uv_sets;  // TEXCOORD_n by n, each empty when absent
   std::vector<vec4> colors;  // COLOR_0 as linear RGBA (vec3 files: alpha 1), empty when absent
   std::array<InfluenceSet, kInfluenceSetCount> influences;  // JOINTS_n / WEIGHTS_n by n
-  std::vector<uint32_t> indices;      // triangle list
+  std::vector<uint32_t> indices;                            // triangle list
   std::vector<MorphTarget> targets;   // morph target deltas (each stream empty or one per vertex)
   std::vector<float> target_weights;  // one per target
   int tangent_uv_set = 0;  // the UV set the normal map uses, which generated tangents follow
