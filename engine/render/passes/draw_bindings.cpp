@@ -87,15 +87,23 @@ const gpu::Buffer* posed_buffer(const GpuSkinnedInstance* skinned,
   return nullptr;
 }
 
-// The buffer of `stream` that `draw` reads on the quaternion path, or on the reference path.
-const gpu::Buffer& draw_stream(const GpuScene& scene, const GpuDraw& draw, bool quaternion_path,
-                               VertexStream stream) {
-  const GpuSkinnedInstance* skinned =
-      draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr;
-  const GpuMorphedInstance* morphed =
-      draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr;
-  const gpu::Buffer* posed = posed_buffer(skinned, morphed, quaternion_path, stream);
-  return posed ? *posed : scene.meshes()[draw.mesh].buffer(stream);
+// What a draw reads its streams from: the mesh, and its instance's posed outputs where it has
+// them; looked up once per draw.
+struct DrawSources {
+  const GpuMesh& mesh;
+  const GpuSkinnedInstance* skinned;
+  const GpuMorphedInstance* morphed;
+  // The buffer of `stream` on the quaternion path, or on the reference path.
+  const gpu::Buffer& stream(bool quaternion_path, VertexStream s) const {
+    const gpu::Buffer* posed = posed_buffer(skinned, morphed, quaternion_path, s);
+    return posed ? *posed : mesh.buffer(s);
+  }
+};
+
+DrawSources draw_sources(const GpuScene& scene, const GpuDraw& draw) {
+  return DrawSources{scene.meshes()[draw.mesh],
+                     draw.skinned >= 0 ? &scene.skinned()[size_t(draw.skinned)] : nullptr,
+                     draw.morphed >= 0 ? &scene.morphed()[size_t(draw.morphed)] : nullptr};
 }
 
 }  // namespace
@@ -167,8 +175,9 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
   };
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures, shadow_pass);
+  const DrawSources sources = draw_sources(scene, draw);
   for (const StreamBinding& b : kQuatStreamBindings)
-    push.buffer(b.binding, or_compact(draw_stream(scene, draw, true, b.stream)));
+    push.buffer(b.binding, or_compact(sources.stream(true, b.stream)));
   push.buffer(VERSOR_FORWARD_BINDING_NODES, scene.nodes().handle())
       .buffer(VERSOR_FORWARD_BINDING_COMPACT, or_compact(mesh.compact))
       .buffer(VERSOR_FORWARD_BINDING_COMPACT_RANGES, mesh.compact_ranges.handle());
@@ -186,8 +195,9 @@ gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& d
                 "(GpuScene::prepare(TangentPath::tbn) first)");
   gpu::DescriptorPush push;
   push_draw_inputs(push, scene, textures, shadow_pass);
+  const DrawSources sources = draw_sources(scene, draw);
   for (const StreamBinding& b : kTbnStreamBindings)
-    push.buffer(b.binding, draw_stream(scene, draw, false, b.stream).handle());
+    push.buffer(b.binding, sources.stream(false, b.stream).handle());
   push.buffer(VERSOR_TBN_BINDING_NODES, scene.node_matrices().handle());
   return push;
 }
