@@ -69,6 +69,7 @@ set(VERSOR_GPU_SOURCES
     gpu/vk_check.cpp
     gpu/fault_injection.cpp
     gpu/context.cpp
+    gpu/descriptor_sets.cpp
     gpu/validation.cpp
     gpu/memory.cpp
     gpu/buffer.cpp

@@ -9,6 +9,7 @@
 #include "shared/draw.h"
 
 VERSOR_DRAW_BINDINGS(VERSOR_DECLARE_BINDING)
+VERSOR_MATERIAL_TEXTURE_BINDINGS(VERSOR_DECLARE_MATERIAL_BINDING)
 layout(push_constant) uniform DrawBlock { GpuDrawConstants draw; };
 
 #endif

@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "versor/gpu/context.h"
+#include "versor/gpu/descriptor_sets.h"
 #include "versor/gpu/shader.h"
 #include "versor/gpu/vk_check.h"
 
@@ -15,30 +16,30 @@ PipelineLayout::PipelineLayout(Context& context, std::initializer_list<Descripto
 
 PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
                                uint32_t push_constant_size, VkShaderStageFlags push_constant_stages)
+    : PipelineLayout(context, bindings, {}, push_constant_size, push_constant_stages) {}
+
+PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
+                               const std::vector<std::vector<DescriptorBinding>>& further_sets,
+                               uint32_t push_constant_size, VkShaderStageFlags push_constant_stages)
     : bindings_(bindings),
       push_constant_size_(push_constant_size),
       push_constant_stages_(push_constant_stages) {
-  std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
-  for (const DescriptorBinding& b : bindings) {
-    vk_bindings.push_back({b.binding, b.type, 1, b.stages, nullptr});
-  }
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-  set_info.bindingCount = static_cast<uint32_t>(vk_bindings.size());
-  set_info.pBindings = vk_bindings.data();
-  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &set_info, nullptr, &set_layout),
-           "creating a descriptor set layout");
-  set_layout_ = {context.device(), set_layout};
+  std::vector<VkDescriptorSetLayout> handles;
+  const auto add = [&](const std::vector<DescriptorBinding>& set, VkDescriptorSetLayoutCreateFlags flags) {
+    handles.push_back(create_set_layout(context, set, flags));
+    set_layouts_.emplace_back(context.device(), handles.back());
+  };
+  add(bindings, VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR);
+  for (const auto& set : further_sets) add(set, 0);
 
   const VkPushConstantRange range{push_constant_stages, 0, push_constant_size};
   VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  info.setLayoutCount = 1;
-  info.pSetLayouts = &set_layout;
+  info.setLayoutCount = uint32_t(handles.size());
+  info.pSetLayouts = handles.data();
   info.pushConstantRangeCount = push_constant_size > 0 ? 1 : 0;
   info.pPushConstantRanges = &range;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  // On failure the set layout is destroyed with its member.
+  // On failure the set layouts are destroyed with their member.
   VK_CHECK(vkCreatePipelineLayout(context.device(), &info, nullptr, &layout),
            "creating a pipeline layout");
   layout_ = {context.device(), layout};
@@ -206,6 +207,12 @@ DescriptorPush& DescriptorPush::storage_image(uint32_t binding, VkImageView view
   return add_write(binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, -1 - int(images_.size() - 1));
 }
 
+DescriptorPush& DescriptorPush::bound_set(uint32_t index, VkDescriptorSet set) {
+  assert(index > 0 && "set 0 is the pushed one");
+  bound_sets_.emplace_back(index, set);
+  return *this;
+}
+
 DescriptorPush& DescriptorPush::add_write(uint32_t binding, VkDescriptorType type, int info_index) {
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   write.dstBinding = binding;
@@ -234,6 +241,8 @@ void DescriptorPush::push(Context& context, VkCommandBuffer cmd, VkPipelineBindP
   }
   context.cmd_push_descriptor_set(cmd, bind_point, layout.handle(), 0,
                                   static_cast<uint32_t>(writes_.size()), writes_.data());
+  for (const auto& [index, set] : bound_sets_)
+    vkCmdBindDescriptorSets(cmd, bind_point, layout.handle(), index, 1, &set, 0, nullptr);
 }
 
 }  // namespace versor::gpu

@@ -1,7 +1,8 @@
 // The bindings every mesh draw has, whichever tangent path draws it (the quaternion passes,
 // shared/forward.h, and the reference ones, shared/forward_tbn.h add their vertex buffers): the
 // view, the materials and their textures, the light list; and the draw's push constants. One
-// push-descriptor set, set 0; engine/render/passes/draw_bindings.cpp fills it.
+// push-descriptor set, set 0; engine/render/passes/draw_bindings.cpp fills it and binds the
+// material's set 1.
 #ifndef VERSOR_SHARED_DRAW_H
 #define VERSOR_SHARED_DRAW_H
 
@@ -14,9 +15,8 @@
 #define VERSOR_DRAW_BINDING_VIEW 0       // GpuView (storage: never folded into shaders, docs/robustness.md)
 #define VERSOR_DRAW_BINDING_MATERIALS 1  // GpuMaterial[]
 #define VERSOR_DRAW_BINDING_LIGHTS 2     // uniform GpuLight[VERSOR_MAX_LIGHTS]
-// The material's textures, one combined image sampler each: binding
-// VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_* (defaults where the material has none).
-#define VERSOR_DRAW_BINDING_TEXTURES 3
+// Bindings 3 to 10 are free (the material's textures are set 1: VERSOR_MATERIAL_TEXTURE_BINDINGS
+// in shared/material.h).
 // The vertex buffers of each tangent path start here.
 #define VERSOR_DRAW_BINDING_VERTICES 16
 
@@ -29,19 +29,13 @@
   X(uv3, storage_buffer, vertex, readonly, Uvs3, vec2 uvs3[])
 
 // The binding list every draw layout starts with (versor/gpu/binding_list.h, declared by
-// draw_inputs.glsl): the view, the materials, the lights, one texture per VERSOR_TEXTURE_*, the
-// environment and the shadows. A tangent path's list adds its vertex buffers
+// draw_inputs.glsl): the view, the materials, the lights, the environment and the shadows; the
+// material's textures are set 1 beside it. A tangent path's list adds its vertex buffers
 // (VERSOR_FORWARD_BINDINGS, VERSOR_TBN_BINDINGS).
 #define VERSOR_DRAW_BINDINGS(X) \
   VERSOR_VIEW_BINDING(X, VERSOR_DRAW_BINDING_VIEW, vertex_fragment) \
   X(VERSOR_DRAW_BINDING_MATERIALS, storage_buffer, fragment, readonly, Materials, GpuMaterial materials[]) \
   X(VERSOR_DRAW_BINDING_LIGHTS, uniform_buffer, fragment, , Lights, GpuLight lights[VERSOR_MAX_LIGHTS]) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_BASE_COLOR, sampled_image, fragment, , sampler2D, base_color_texture) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_METALLIC_ROUGHNESS, sampled_image, fragment, , sampler2D, metallic_roughness_texture) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_NORMAL, sampled_image, fragment, , sampler2D, normal_texture) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_OCCLUSION, sampled_image, fragment, , sampler2D, occlusion_texture) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_EMISSIVE, sampled_image, fragment, , sampler2D, emissive_texture) \
-  X(VERSOR_DRAW_BINDING_TEXTURES + VERSOR_TEXTURE_ANISOTROPY, sampled_image, fragment, , sampler2D, anisotropy_texture) \
   VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, fragment) \
   VERSOR_SHADOW_LOOKUP_BINDINGS(X, fragment, vertex_fragment)
 
@@ -68,9 +62,5 @@ struct GpuDrawConstants {
 VERSOR_CHECK_LAYOUT(GpuDrawConstants, 16);
 
 VERSOR_SHARED_END
-
-#ifdef __cplusplus
-static_assert(VERSOR_TEXTURE_COUNT == 6, "VERSOR_DRAW_BINDINGS lists one binding per texture");
-#endif
 
 #endif

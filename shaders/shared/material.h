@@ -17,6 +17,18 @@
 #define VERSOR_TEXTURE_ANISOTROPY 5          // linear: RG direction, B strength
 #define VERSOR_TEXTURE_COUNT 6
 
+// A draw's material textures are set 1 of its layout, written once per material
+// (engine/render/resources/scene_textures.cpp), each texture at binding VERSOR_TEXTURE_*; the
+// pushed set 0 holds what changes between frames and draws (shared/draw.h).
+#define VERSOR_MATERIAL_SET 1
+#define VERSOR_MATERIAL_TEXTURE_BINDINGS(X) \
+  X(VERSOR_TEXTURE_BASE_COLOR, sampled_image, fragment, , sampler2D, base_color_texture) \
+  X(VERSOR_TEXTURE_METALLIC_ROUGHNESS, sampled_image, fragment, , sampler2D, metallic_roughness_texture) \
+  X(VERSOR_TEXTURE_NORMAL, sampled_image, fragment, , sampler2D, normal_texture) \
+  X(VERSOR_TEXTURE_OCCLUSION, sampled_image, fragment, , sampler2D, occlusion_texture) \
+  X(VERSOR_TEXTURE_EMISSIVE, sampled_image, fragment, , sampler2D, emissive_texture) \
+  X(VERSOR_TEXTURE_ANISOTROPY, sampled_image, fragment, , sampler2D, anisotropy_texture)
+
 // GpuMaterial.pattern.x values.
 #define VERSOR_PATTERN_NONE 0
 #define VERSOR_PATTERN_BUMPS 1  // procedural tangent-space normal map: a grid of raised domes

@@ -107,7 +107,7 @@ void SurfaceBaker::record(VkCommandBuffer cmd, const GpuScene& scene, uint32_t i
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-  quat_draw_descriptors(scene, draw, scene.material_textures()[draw.constants.material_index])
+  quat_draw_descriptors(scene, draw, scene.material_textures(draw.constants.material_index))
       .push(context_, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_);
   const shader::GpuBakeConstants constants{draw.constants, vec4(uv.min, uv.max)};
   vkCmdPushConstants(cmd, layout_.handle(),

@@ -44,7 +44,7 @@ void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D ex
   for (uint32_t index : scene.blended_order()) {
     const GpuDraw& draw = scene.draws()[index];
     const GpuMesh& mesh = scene.meshes()[draw.mesh];
-    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
+    const VkDescriptorSet textures = scene.material_textures(draw.constants.material_index);
     program.push(cmd, quat ? quat_draw_descriptors(scene, draw, textures)
                            : tbn_draw_descriptors(scene, draw, textures));
     program.push_constants(cmd, draw.constants);

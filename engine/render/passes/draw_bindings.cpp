@@ -111,12 +111,11 @@ DrawSources draw_sources(const GpuScene& scene, const GpuDraw& draw) {
 namespace {
 
 void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
-                      const GpuMaterialTextures& textures, bool shadow_pass) {
+                      VkDescriptorSet textures, bool shadow_pass) {
   push.buffer(VERSOR_DRAW_BINDING_VIEW, scene.view().handle())
       .buffer(VERSOR_DRAW_BINDING_MATERIALS, scene.materials().handle())
       .buffer(VERSOR_DRAW_BINDING_LIGHTS, scene.lights().handle());
-  for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t)
-    push.image(VERSOR_DRAW_BINDING_TEXTURES + t, textures[t].view, textures[t].sampler);
+  push.bound_set(VERSOR_MATERIAL_SET, textures);
   push_environment(push, scene.environment());
   push_shadows(push, scene.shadows(), shadow_pass);
 }
@@ -146,11 +145,13 @@ void push_environment(gpu::DescriptorPush& push, const Environment& environment)
 
 gpu::PipelineLayout make_quat_draw_layout(gpu::Context& context, uint32_t push_constant_size) {
   return gpu::PipelineLayout(context, VERSOR_GPU_BINDINGS(VERSOR_FORWARD_BINDINGS),
+                             {VERSOR_GPU_BINDINGS(VERSOR_MATERIAL_TEXTURE_BINDINGS)},
                              push_constant_size, kVertex | kFragment);
 }
 
 gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context) {
   return gpu::PipelineLayout(context, VERSOR_GPU_BINDINGS(VERSOR_TBN_BINDINGS),
+                             {VERSOR_GPU_BINDINGS(VERSOR_MATERIAL_TEXTURE_BINDINGS)},
                              sizeof(shader::GpuDrawConstants), kVertex | kFragment);
 }
 
@@ -165,7 +166,7 @@ gpu::Program tbn_draw_program(gpu::Context& context, std::initializer_list<std::
 }
 
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                          const GpuMaterialTextures& textures, bool shadow_pass) {
+                                          VkDescriptorSet textures, bool shadow_pass) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   // Every binding needs a buffer; those the draw's streams leave unread get a stand-in.
   const gpu::Buffer& stand_in =
@@ -187,7 +188,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
 }
 
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                         const GpuMaterialTextures& textures, bool shadow_pass) {
+                                         VkDescriptorSet textures, bool shadow_pass) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   if (!mesh.streams.float_vertices || !mesh.streams.reference)
     throw Error("scene '" + scene.name() +

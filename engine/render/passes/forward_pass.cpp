@@ -33,7 +33,7 @@ void ForwardPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
   const ShadowedPipeline& culled = one ? culled_1light_ : culled_many_;
   const ShadowedPipeline& double_sided = one ? double_sided_1light_ : double_sided_many_;
   record_draws(cmd, program_, scene, extent, view, culled.handle(scene), double_sided.handle(scene),
-               [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+               [&](const GpuDraw& draw, const GpuMesh&, VkDescriptorSet textures) {
                  return quat_draw_descriptors(scene, draw, textures);
                });
 }

@@ -20,7 +20,7 @@ void ForwardTbnPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent
                             uint32_t view) const {
   record_draws(cmd, program_, scene, extent, view, culled_.handle(scene),
                double_sided_.handle(scene),
-               [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+               [&](const GpuDraw& draw, const GpuMesh&, VkDescriptorSet textures) {
                  return tbn_draw_descriptors(scene, draw, textures);
                });
 }

@@ -33,12 +33,12 @@ void GBufferPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D 
   if (tangents == TangentPath::quat) {
     record_draws(cmd, quat_, scene, extent, view, quat_culled_.handle(),
                  quat_double_sided_.handle(),
-                 [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+                 [&](const GpuDraw& draw, const GpuMesh&, VkDescriptorSet textures) {
                    return quat_draw_descriptors(scene, draw, textures);
                  });
   } else {
     record_draws(cmd, tbn_, scene, extent, view, tbn_culled_.handle(), tbn_double_sided_.handle(),
-                 [&](const GpuDraw& draw, const GpuMesh&, const GpuMaterialTextures& textures) {
+                 [&](const GpuDraw& draw, const GpuMesh&, VkDescriptorSet textures) {
                    return tbn_draw_descriptors(scene, draw, textures);
                  });
   }

@@ -91,8 +91,7 @@ void ShadowPass::record(VkCommandBuffer cmd, const GpuScene& scene, TangentPath 
         program.bind(cmd, pipeline);
         bound = pipeline;
       }
-      const GpuMaterialTextures& textures =
-          scene.material_textures()[draw.constants.material_index];
+      const VkDescriptorSet textures = scene.material_textures(draw.constants.material_index);
       shader::GpuDrawConstants constants = draw.constants;
       constants.shadow_view = v;
       record_draw(cmd, program, scene, draw,

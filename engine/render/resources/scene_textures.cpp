@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "versor/gpu/binding_list.h"
+
 namespace versor::render {
 
 namespace {
@@ -33,7 +35,9 @@ gpu::SamplerDesc sampler_desc(const Sampler& s) {
   return d;
 }
 
-SceneTextures::SceneTextures(gpu::Context& context, const Scene& scene) {
+SceneTextures::SceneTextures(gpu::Context& context, const Scene& scene)
+    : material_sets_(context, VERSOR_GPU_BINDINGS(VERSOR_MATERIAL_TEXTURE_BINDINGS),
+                     uint32_t(scene.materials.size()), "the material textures") {
   for (const Sampler& s : scene.samplers) samplers_.emplace_back(context, sampler_desc(s));
   samplers_.emplace_back(context, sampler_desc(Sampler{}));
   const VkSampler default_sampler = samplers_.back().handle();
@@ -47,6 +51,10 @@ SceneTextures::SceneTextures(gpu::Context& context, const Scene& scene) {
 
   std::vector<ImageData> decoded(scene.images.size());
   std::map<std::pair<int32_t, bool>, size_t> uploaded;  // (texture, sRGB) -> image
+  struct TextureBinding {
+    VkImageView view;
+    VkSampler sampler;
+  };
   const auto binding = [&](const TextureRef& ref, uint32_t slot) -> TextureBinding {
     if (ref.texture < 0) return {images_[fallback[slot]].view(), default_sampler};
     const Texture& t = scene.textures[size_t(ref.texture)];
@@ -65,11 +73,12 @@ SceneTextures::SceneTextures(gpu::Context& context, const Scene& scene) {
     return {images_[it->second].view(),
             t.sampler >= 0 ? samplers_[size_t(t.sampler)].handle() : default_sampler};
   };
-  for (const Material& m : scene.materials) {
-    GpuMaterialTextures textures;
-    const auto refs = textures_of(m);  // in VERSOR_TEXTURE_* order
-    for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t) textures[t] = binding(*refs[t].ref, t);
-    materials_.push_back(textures);
+  for (uint32_t i = 0; i < scene.materials.size(); ++i) {
+    const auto refs = textures_of(scene.materials[i]);  // in VERSOR_TEXTURE_* order
+    for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t) {
+      const TextureBinding b = binding(*refs[t].ref, t);
+      material_sets_.write_image(i, t, b.view, b.sampler);
+    }
   }
 }
 

@@ -1,4 +1,4 @@
-// Pipeline layouts with one push-descriptor set, and compute and graphics pipelines
+// Pipeline layouts with a push-descriptor set (and sets written ahead after it), and compute and graphics pipelines
 // (dynamic rendering: no render pass objects).
 #pragma once
 
@@ -30,6 +30,11 @@ class PipelineLayout {
                  uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
   PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
                  uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
+  // The same with sets 1, 2, ... of `further_sets`' bindings, bound from sets written ahead
+  // (versor/gpu/descriptor_sets.h).
+  PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
+                 const std::vector<std::vector<DescriptorBinding>>& further_sets,
+                 uint32_t push_constant_size, VkShaderStageFlags push_constant_stages);
 
   VkPipelineLayout handle() const { return layout_.get(); }
   // The descriptor type of `binding`, which the layout must have.
@@ -43,8 +48,8 @@ class PipelineLayout {
   std::vector<DescriptorBinding> bindings_;
   uint32_t push_constant_size_;
   VkShaderStageFlags push_constant_stages_;
-  // Declared in this order so that the pipeline layout goes before the set layout it uses.
-  UniqueHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout> set_layout_;
+  // Declared in this order so that the pipeline layout goes before the set layouts it uses.
+  std::vector<UniqueHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>> set_layouts_;
   UniqueHandle<VkPipelineLayout, vkDestroyPipelineLayout> layout_;
 };
 
@@ -93,6 +98,8 @@ class DescriptorPush {
                         VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   // A storage image in GENERAL layout.
   DescriptorPush& storage_image(uint32_t binding, VkImageView view);
+  // A set written ahead, bound as set `index` (> 0) with the push.
+  DescriptorPush& bound_set(uint32_t index, VkDescriptorSet set);
   void push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
             const PipelineLayout& layout);
 
@@ -104,6 +111,7 @@ class DescriptorPush {
   std::vector<VkDescriptorImageInfo> images_;
   std::vector<VkWriteDescriptorSet> writes_;
   std::vector<int> info_index_;  // per write: index into buffers_ (>= 0) or -1 - index into images_
+  std::vector<std::pair<uint32_t, VkDescriptorSet>> bound_sets_;
 };
 
 }  // namespace versor::gpu

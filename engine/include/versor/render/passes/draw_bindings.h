@@ -24,15 +24,15 @@ gpu::PipelineLayout make_tbn_draw_layout(gpu::Context& context);
 gpu::Program quat_draw_program(gpu::Context& context, std::initializer_list<std::string> shaders);
 gpu::Program tbn_draw_program(gpu::Context& context, std::initializer_list<std::string> shaders);
 
-// The descriptors of one draw with its material's textures: the mesh's bind-pose vertices, or a
+// The descriptors of one draw with its material's textures (their set, SceneTextures): the mesh's bind-pose vertices, or a
 // skinned instance's skinning-pass outputs (dual quaternion for the quaternion path, linear blend
 // for the reference path).
 // shadow_pass: the draw renders the shadow atlas, so the atlas's own binding gets the stand-in.
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                          const GpuMaterialTextures& textures,
+                                          VkDescriptorSet textures,
                                           bool shadow_pass = false);
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                         const GpuMaterialTextures& textures,
+                                         VkDescriptorSet textures,
                                          bool shadow_pass = false);
 
 // Viewport and scissor covering a target of `extent` (depth 0 to 1), as every pass draws.

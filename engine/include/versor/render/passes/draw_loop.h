@@ -79,7 +79,7 @@ void record_draws(VkCommandBuffer cmd, const gpu::Program& program, const GpuSce
       bound = pipeline;
     }
     const GpuMesh& mesh = scene.meshes()[draw.mesh];
-    const GpuMaterialTextures& textures = scene.material_textures()[draw.constants.material_index];
+    const VkDescriptorSet textures = scene.material_textures(draw.constants.material_index);
     record_draw(cmd, program, scene, draw, describe(draw, mesh, textures), draw.constants, indirect,
                 batch, view);
   });

@@ -109,9 +109,8 @@ class GpuScene {
   // This frame's bones per skin and weights per morphed instance.
   const std::vector<GpuSkinBones>& skin_bones() const { return frame().skin_bones; }
   const gpu::Buffer& morph_weights(size_t morphed) const { return frame().morph_weights[morphed]; }
-  const std::vector<GpuMaterialTextures>& material_textures() const {
-    return textures_->materials();
-  }
+  // Material `index`'s textures, bound as set VERSOR_MATERIAL_SET of a draw layout.
+  VkDescriptorSet material_textures(uint32_t index) const { return textures_->material_set(index); }
   const gpu::Buffer& nodes() const { return frame().nodes; }
   // The opaque draws grouped for culling on the GPU, and whether this frame culls (the last
   // update_frame's ViewOptions::culling, on a device with indirect draws).
