@@ -3,7 +3,9 @@
 
 // The split-sum BRDF table (Karis 2013): for n.v along x and roughness along y, the scale A and
 // bias B with which the prefiltered light times (F0 * A + B) is the GGX specular integral, using
-// the same Smith height-correlated visibility as brdf.glsl.
+// the same Smith height-correlated visibility as brdf.glsl; and in the third channel the
+// directional albedo E of KHR_materials_sheen's lobe (white): its integral of D V (n.l) over the
+// hemisphere, which scales the layers under the sheen.
 
 #include "bindings.glsl"
 #include "environment.glsl"
@@ -33,5 +35,17 @@ void main() {
     float fc = pow(1.0 - v_dot_h, 5.0);
     ab += vec2((1.0 - fc) * g, fc * g);
   }
-  imageStore(prefiltered, ivec2(texel), vec4(ab / float(samples), 0.0, 1.0));
+  // The sheen lobe is wide: a midpoint grid over the hemisphere, uniform in cos(theta) and phi
+  // (solid angle 2 pi / cells each).
+  const uint steps = VERSOR_SHEEN_TABLE_STEPS;
+  float sheen = 0.0;
+  for (uint i = 0u; i < steps; ++i) {
+    float cos_theta = (float(i) + 0.5) / float(steps), sin_theta = sqrt(1.0 - cos_theta * cos_theta);
+    for (uint j = 0u; j < steps; ++j) {
+      float phi = 2.0 * kPi * (float(j) + 0.5) / float(steps);
+      sheen += sheen_lobe(roughness, n, vec3(sin_theta * cos(phi), sin_theta * sin(phi), cos_theta), v);
+    }
+  }
+  sheen *= 2.0 * kPi / float(steps * steps);
+  imageStore(prefiltered, ivec2(texel), vec4(ab / float(samples), sheen, 1.0));
 }

@@ -18,6 +18,7 @@ VERSOR_DEFERRED_BINDING_LIST(VERSOR_DECLARE_BINDING, readonly, VERSOR_DEFERRED_O
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "background.glsl"
+#include "gbuffer_layers.glsl"
 #include "tone_mapping.glsl"
 #include "light_list.glsl"
 
@@ -45,31 +46,39 @@ vec3 camera_space_from_depth(ivec2 pixel, float depth) {
   return camera_space_at(pixel_ndc(pixel), depth, view.camera.projection);
 }
 
-// What the G-buffer pass stored for the pixel; t: the tangent its variant read.
-ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t) {
+// The material extensions' layers the G-buffer pass stored for the pixel; their clearcoat normal
+// is in the pixel's stored frame, which the variant turns to world space.
+GBufferLayers gbuffer_layers(ivec2 pixel) { return unpack_layers(texelFetch(layers_map, pixel, 0)); }
+
+// What the G-buffer pass stored for the pixel; t: the tangent its variant read; nc: the unit world
+// clearcoat normal.
+ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t, GBufferLayers layers, vec3 nc) {
   vec4 surface = texelFetch(surface_map, pixel, 0);
   vec4 phong_terms = shading_slots[uint(surface.a * 255.0 + 0.5)];
   vec4 base = texelFetch(base_color_map, pixel, 0);
-  return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, t);
+  return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, t,
+                       layers.dielectric_f0, layers.specular_weight, nc, layers.clearcoat, layers.sheen_color,
+                       layers.clearcoat_roughness, layers.sheen_roughness);
 }
 
 // Adds the ambient light and the light of the pixel's tile's lights, in world space, to the
-// emissive light the G-buffer pass left in the lit target, and stores the sum. n: the unit world
-// normal; t: the unit world tangent, which is the anisotropy direction where the material has
-// anisotropy.
-void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world) {
+// emissive light the G-buffer pass left in the lit target (under the clearcoat), and stores the
+// sum. n: the unit world normal; t: the unit world tangent, which is the anisotropy direction
+// where the material has anisotropy; layers and nc: the pixel's layers and their clearcoat normal
+// in world space.
+void shade_with_tile_lights(ivec2 pixel, vec3 n, vec3 t, vec3 world, GBufferLayers layers, vec3 nc) {
   if (uint(texelFetch(surface_map, pixel, 0).a * 255.0 + 0.5) == VERSOR_UNLIT_SLOT) {
     // Unlit (KHR_materials_unlit): the base colour the G-buffer pass left in the lit target.
     imageStore(lit, pixel, vec4(tone_map(imageLoad(lit, pixel).rgb, view.exposure.x, view.tone_mapping.x), 1.0));
     return;
   }
-  ShadingInputs s = gbuffer_shading_inputs(pixel, t);
+  ShadingInputs s = gbuffer_shading_inputs(pixel, t, layers, nc);
   uint model = view.shading.x;
   uint tiles_x = (view.counts.z + VERSOR_TILE_SIZE - 1) / VERSOR_TILE_SIZE;
   uvec2 tile = uvec2(pixel) / VERSOR_TILE_SIZE;
   uint list = (tile.y * tiles_x + tile.x) * VERSOR_TILE_LIST_STRIDE;
   vec3 v = normalize(toward_eye(view, world));
-  vec3 color = imageLoad(lit, pixel).rgb + shade_ambient(view, s, n, v, t);
+  vec3 color = imageLoad(lit, pixel).rgb * coat_transmission(s, v) + shade_ambient(view, s, n, v, t);
   float view_distance = shadow_view_distance(view, world);
   // A workgroup lies within one tile, so the list is the same for every invocation: saying so
   // (subgroupBroadcastFirst) lets the lights be read once per subgroup instead of per invocation.

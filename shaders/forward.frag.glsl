@@ -23,7 +23,8 @@ void main() {
   // The light and view vectors arrive in tangent space, so the normal-map texel is used as is.
   vec3 n = gl_FrontFacing ? m.normal : -m.normal;  // double-sided: the back face's normal reversed
   vec3 t = m.anisotropy > 0.0 ? anisotropy_tangent_space(m.anisotropy_direction, m.normal) : vec3(1.0, 0.0, 0.0);
-  ShadingInputs s = shading_inputs(material, m, t);
+  vec3 nc = gl_FrontFacing ? m.clearcoat_normal : -m.clearcoat_normal;
+  ShadingInputs s = shading_inputs(material, m, t, nc);
   uint model = view.shading.x;
   vec3 v = normalize(in_view_tangent);
   // The ambient light is looked up in world space: the mapped normal (and the anisotropy
@@ -32,7 +33,9 @@ void main() {
   float h = in_handedness >= 0.0 ? 1.0 : -1.0;
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
   vec3 n_world = qtangent_to_object(q, h, n);
-  vec3 color = shade_ambient(view, s, n_world, normalize(toward_eye(view, in_world)), t_world) + m.emissive;
+  vec3 color = shade_ambient(view, with_clearcoat_normal(s, qtangent_to_object(q, h, nc)), n_world,
+                             normalize(toward_eye(view, in_world)), t_world) +
+               m.emissive * coat_transmission(s, v);
   float view_distance = shadow_view_distance(view, in_world);
   // The lights with shadow views first, then the others without lookups (shadowed_light_end).
   uint count = min(view.counts.x, uint(VERSOR_FORWARD_LIGHT_SLOTS));

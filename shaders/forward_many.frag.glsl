@@ -27,9 +27,10 @@ void main() {
   vec3 t = m.anisotropy > 0.0 ? anisotropy_tangent_space(m.anisotropy_direction, m.normal) : vec3(1.0, 0.0, 0.0);
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
   vec3 n_world = qtangent_to_object(q, h, n);
-  ShadingInputs s = shading_inputs(material, m, t_world);
+  vec3 nc_world = qtangent_to_object(q, h, gl_FrontFacing ? m.clearcoat_normal : -m.clearcoat_normal);
+  ShadingInputs s = shading_inputs(material, m, t_world, nc_world);
   vec3 v_world = normalize(toward_eye(view, in_world));
-  vec3 color = shade_ambient(view, s, n_world, v_world, t_world) + m.emissive;
+  vec3 color = shade_ambient(view, s, n_world, v_world, t_world) + m.emissive * coat_transmission(s, v_world);
   color = add_light_list(color, s, n_world, v_world, in_world);
   if (material_unlit(material)) color = m.base_color;  // no light: the base colour as it is
   // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.

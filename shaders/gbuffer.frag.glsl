@@ -6,7 +6,7 @@
 // normal; that quaternion, the whole surface orientation, goes into one 32-bit target with the
 // handedness in its top bit. For an anisotropic material the frame is also turned about that
 // normal until its tangent is the anisotropy direction: the lighting reads the direction from the
-// same 32 bits, with no second target.
+// same 32 bits, with no second target. The clearcoat normal is stored in that frame.
 
 #include "draw_inputs.glsl"
 #include "gbuffer_outputs.glsl"
@@ -31,5 +31,8 @@ void main() {
     frame = qframe_with_tangent(frame, qtangent_to_object(world_to_tangent, handedness, t));
   }
   out_orientation = pack_frame_32(frame, handedness);
-  write_material_targets(material, m);
+  // The clearcoat normal in the stored frame: the lighting turns it back to world space with the
+  // frame it unpacks.
+  vec3 nc = gl_FrontFacing ? m.clearcoat_normal : -m.clearcoat_normal;
+  write_material_targets(material, m, qrot(frame, qtangent_to_object(world_to_tangent, handedness, nc)));
 }

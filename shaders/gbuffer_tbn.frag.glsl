@@ -31,5 +31,7 @@ void main() {
   }
   out_normal = vec4(n * 0.5 + 0.5, 0.0);
   out_tangent = vec4(t * 0.5 + 0.5, in_tangent.w > 0.0 ? 1.0 : 0.0);
-  write_material_targets(material, m);
+  // The clearcoat normal in the stored frame (t, n x t, n), as the lighting rebuilds it.
+  vec3 nc = tbn_mapped_normal(tbn, m.clearcoat_normal);
+  write_material_targets(material, m, vec3(dot(nc, t), dot(nc, cross(n, t)), dot(nc, n)));
 }

@@ -1,6 +1,7 @@
 // What a material gives a fragment, the same for every pass: the tangent-space normal (the normal
 // texture or the procedural pattern), the base colour and opacity, metallic, roughness, occlusion
-// and emissive, the anisotropy strength and direction, each texture through its
+// and emissive, the anisotropy strength and direction, the layers (dielectric reflectance,
+// clearcoat, sheen), each texture through its
 // KHR_texture_transform, on the UV set it names: uv01 holds TEXCOORD_0 and _1, uv23 TEXCOORD_2
 // and _3.
 #ifndef VERSOR_MATERIAL_SAMPLING_GLSL
@@ -23,6 +24,13 @@ struct MaterialSample {
   float occlusion;  // 1: unoccluded, strength applied
   vec2 anisotropy_direction;  // tangent space (x along TANGENT), unit, rotation applied
   float anisotropy;           // strength in [0, 1], 0: isotropic
+  vec3 dielectric_f0;         // KHR_materials_ior and _specular: reflectance at normal incidence
+  float specular_weight;      // KHR_materials_specular's factor
+  vec3 clearcoat_normal;      // tangent space, unit (the unmapped (0, 0, 1) without a texture)
+  float clearcoat;            // KHR_materials_clearcoat's factor, 0: no coat
+  vec3 sheen_color;           // KHR_materials_sheen, linear, black: no sheen
+  float clearcoat_roughness;  // perceptual
+  float sheen_roughness;      // perceptual
 };
 
 bool has_texture(GpuMaterial material, int slot) { return (material.flags.x & (1u << slot)) != 0u; }
@@ -65,6 +73,13 @@ vec4 sample_material_texture(GpuMaterial material, int slot, MaterialUv uv) {
     case VERSOR_TEXTURE_NORMAL: return textureGrad(normal_texture, at, dx, dy);
     case VERSOR_TEXTURE_OCCLUSION: return textureGrad(occlusion_texture, at, dx, dy);
     case VERSOR_TEXTURE_ANISOTROPY: return textureGrad(anisotropy_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SPECULAR: return textureGrad(specular_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SPECULAR_COLOR: return textureGrad(specular_color_texture, at, dx, dy);
+    case VERSOR_TEXTURE_CLEARCOAT: return textureGrad(clearcoat_texture, at, dx, dy);
+    case VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS: return textureGrad(clearcoat_roughness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_CLEARCOAT_NORMAL: return textureGrad(clearcoat_normal_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SHEEN_COLOR: return textureGrad(sheen_color_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SHEEN_ROUGHNESS: return textureGrad(sheen_roughness_texture, at, dx, dy);
     default: return textureGrad(emissive_texture, at, dx, dy);
   }
 }
@@ -76,6 +91,39 @@ vec3 material_tangent_normal(GpuMaterial material, MaterialUv uv) {
     return normalize(texel * vec3(material.surface.w, material.surface.w, 1.0));
   }
   return pattern_normal(material, uv.uv[0]);
+}
+
+// The layers' numbers (factors times textures): KHR_materials_ior and _specular, clearcoat,
+// sheen. Layers a material does not have cost no texture reads.
+void sample_layers(GpuMaterial material, MaterialUv uv, inout MaterialSample m) {
+  m.dielectric_f0 = material.specular.rgb;
+  m.specular_weight = material.specular.a;
+  if (has_texture(material, VERSOR_TEXTURE_SPECULAR))
+    m.specular_weight *= sample_material_texture(material, VERSOR_TEXTURE_SPECULAR, uv).a;
+  if (has_texture(material, VERSOR_TEXTURE_SPECULAR_COLOR))
+    m.dielectric_f0 *= sample_material_texture(material, VERSOR_TEXTURE_SPECULAR_COLOR, uv).rgb;
+  m.dielectric_f0 = min(m.dielectric_f0, vec3(1.0));
+  m.clearcoat = material.clearcoat.x;
+  m.clearcoat_roughness = material.clearcoat.y;
+  m.clearcoat_normal = vec3(0.0, 0.0, 1.0);
+  if (m.clearcoat > 0.0) {
+    if (has_texture(material, VERSOR_TEXTURE_CLEARCOAT))
+      m.clearcoat *= sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT, uv).r;
+    if (has_texture(material, VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS))
+      m.clearcoat_roughness *= sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS, uv).g;
+    if (has_texture(material, VERSOR_TEXTURE_CLEARCOAT_NORMAL)) {
+      vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT_NORMAL, uv).xyz * 2.0 - 1.0;
+      m.clearcoat_normal = normalize(texel * vec3(material.clearcoat.z, material.clearcoat.z, 1.0));
+    }
+  }
+  m.sheen_color = material.sheen.rgb;
+  m.sheen_roughness = material.sheen.a;
+  if (any(greaterThan(m.sheen_color, vec3(0.0)))) {
+    if (has_texture(material, VERSOR_TEXTURE_SHEEN_COLOR))
+      m.sheen_color *= sample_material_texture(material, VERSOR_TEXTURE_SHEEN_COLOR, uv).rgb;
+    if (has_texture(material, VERSOR_TEXTURE_SHEEN_ROUGHNESS))
+      m.sheen_roughness *= sample_material_texture(material, VERSOR_TEXTURE_SHEEN_ROUGHNESS, uv).a;
+  }
 }
 
 // `vertex_color`: the interpolated COLOR_0 (white without one).
@@ -118,6 +166,7 @@ MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 uv23, vec4 
     float c = material.anisotropy.y, s = material.anisotropy.z;
     m.anisotropy_direction = vec2(c * direction.x - s * direction.y, s * direction.x + c * direction.y);
   }
+  sample_layers(material, uv, m);
   return m;
 }
 

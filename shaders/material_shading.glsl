@@ -6,10 +6,19 @@
 #include "material_sampling.glsl"
 #include "shading.glsl"
 
-// `anisotropy_tangent`: the sample's anisotropy direction in the space the pass lights in.
-ShadingInputs shading_inputs(GpuMaterial material, MaterialSample m, vec3 anisotropy_tangent) {
+// `anisotropy_tangent`, `clearcoat_normal`: the sample's anisotropy direction and clearcoat normal
+// in the space the pass lights in.
+ShadingInputs shading_inputs(GpuMaterial material, MaterialSample m, vec3 anisotropy_tangent, vec3 clearcoat_normal) {
   return ShadingInputs(m.base_color, m.metallic, m.roughness, m.occlusion, material.phong.x, material.phong.y,
-                       m.anisotropy, anisotropy_tangent);
+                       m.anisotropy, anisotropy_tangent, m.dielectric_f0, m.specular_weight, clearcoat_normal,
+                       m.clearcoat, m.sheen_color, m.clearcoat_roughness, m.sheen_roughness);
+}
+
+// The same inputs with the clearcoat normal in another space (the ambient light's world space,
+// where a pass lights in tangent space).
+ShadingInputs with_clearcoat_normal(ShadingInputs s, vec3 clearcoat_normal) {
+  s.clearcoat_normal = clearcoat_normal;
+  return s;
 }
 
 // The fragment's opacity after alphaMode; discards masked-out fragments.

@@ -113,6 +113,7 @@ versor_add_gtest(versor_gpu_tests
   gpu/quat_parity_test.cpp
   render/offscreen_renderer_test.cpp
   render/pbr_oracle_test.cpp
+  render/layered_materials_test.cpp
   render/anisotropy_test.cpp
   render/texture_sampling_test.cpp
   render/background_test.cpp
@@ -259,7 +260,8 @@ endforeach()
 # The material extensions' models (../shared/assets/gltf-materials, beside the assets folder),
 # forward and deferred.
 set(VERSOR_MATERIAL_MODELS_DIR ${VERSOR_ASSETS_DIR}/../gltf-materials)
-foreach(model UnlitTest/UnlitTest.gltf)
+foreach(model UnlitTest/UnlitTest.gltf ClearCoatTest/ClearCoatTest.gltf ClearCoatCarPaint/ClearCoatCarPaint.gltf
+              SheenCloth/SheenCloth.gltf SpecularTest/SpecularTest.gltf)
   get_filename_component(stem ${model} NAME_WE)
   versor_add_golden(${stem}_pbr ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)

@@ -6,9 +6,19 @@ namespace versor::gltf {
 
 const std::vector<std::string>& drawn_extensions() {
   static const std::vector<std::string> drawn{
-      "EXT_mesh_gpu_instancing", "EXT_meshopt_compression",  "KHR_draco_mesh_compression",
-      "KHR_lights_punctual",     "KHR_materials_anisotropy", "KHR_materials_emissive_strength",
-      "KHR_materials_unlit",     "KHR_mesh_quantization",    "KHR_meshopt_compression",
+      "EXT_mesh_gpu_instancing",
+      "EXT_meshopt_compression",
+      "KHR_draco_mesh_compression",
+      "KHR_lights_punctual",
+      "KHR_materials_anisotropy",
+      "KHR_materials_clearcoat",
+      "KHR_materials_emissive_strength",
+      "KHR_materials_ior",
+      "KHR_materials_sheen",
+      "KHR_materials_specular",
+      "KHR_materials_unlit",
+      "KHR_mesh_quantization",
+      "KHR_meshopt_compression",
       "KHR_texture_transform"};
   return drawn;
 }

@@ -70,6 +70,60 @@ void read_anisotropy(const tinygltf::Material& m, Material& out) {
   if (a.Has("anisotropyTexture")) out.anisotropy_texture = texture_ref(a.Get("anisotropyTexture"));
 }
 
+// A number of a material extension's object, or `fallback` where the file gives none.
+float number(const tinygltf::Value& object, const char* key, float fallback) {
+  return object.Has(key) && object.Get(key).IsNumber() ? float(object.Get(key).GetNumberAsDouble())
+                                                       : fallback;
+}
+
+vec3 color(const tinygltf::Value& object, const char* key, vec3 fallback) {
+  if (!object.Has(key) || !object.Get(key).IsArray() || object.Get(key).ArrayLen() != 3)
+    return fallback;
+  const tinygltf::Value& c = object.Get(key);
+  return vec3(float(c.Get(0).GetNumberAsDouble()), float(c.Get(1).GetNumberAsDouble()),
+              float(c.Get(2).GetNumberAsDouble()));
+}
+
+// The object of material extension `name`, or null where the material does not use it.
+const tinygltf::Value* extension(const tinygltf::Material& m, const char* name) {
+  const auto ext = m.extensions.find(name);
+  return ext != m.extensions.end() && ext->second.IsObject() ? &ext->second : nullptr;
+}
+
+// KHR_materials_ior, KHR_materials_specular, KHR_materials_clearcoat and KHR_materials_sheen,
+// with the specifications' defaults where a value is absent.
+void read_layers(const tinygltf::Material& m, Material& out) {
+  if (const tinygltf::Value* ior = extension(m, "KHR_materials_ior"))
+    out.dielectric.ior = number(*ior, "ior", 1.5f);
+  if (const tinygltf::Value* s = extension(m, "KHR_materials_specular")) {
+    out.dielectric.factor = number(*s, "specularFactor", 1.0f);
+    if (s->Has("specularTexture")) out.dielectric.texture = texture_ref(s->Get("specularTexture"));
+    out.dielectric.color = color(*s, "specularColorFactor", vec3(1.0f));
+    if (s->Has("specularColorTexture"))
+      out.dielectric.color_texture = texture_ref(s->Get("specularColorTexture"));
+  }
+  if (const tinygltf::Value* c = extension(m, "KHR_materials_clearcoat")) {
+    out.clearcoat.factor = number(*c, "clearcoatFactor", 0.0f);
+    if (c->Has("clearcoatTexture")) out.clearcoat.texture = texture_ref(c->Get("clearcoatTexture"));
+    out.clearcoat.roughness = number(*c, "clearcoatRoughnessFactor", 0.0f);
+    if (c->Has("clearcoatRoughnessTexture"))
+      out.clearcoat.roughness_texture = texture_ref(c->Get("clearcoatRoughnessTexture"));
+    if (c->Has("clearcoatNormalTexture")) {
+      const tinygltf::Value& normal = c->Get("clearcoatNormalTexture");
+      out.clearcoat.normal_texture = texture_ref(normal);
+      out.clearcoat.normal_scale = number(normal, "scale", 1.0f);
+    }
+  }
+  if (const tinygltf::Value* sh = extension(m, "KHR_materials_sheen")) {
+    out.sheen.color = color(*sh, "sheenColorFactor", vec3(0.0f));
+    if (sh->Has("sheenColorTexture"))
+      out.sheen.color_texture = texture_ref(sh->Get("sheenColorTexture"));
+    out.sheen.roughness = number(*sh, "sheenRoughnessFactor", 0.0f);
+    if (sh->Has("sheenRoughnessTexture"))
+      out.sheen.roughness_texture = texture_ref(sh->Get("sheenRoughnessTexture"));
+  }
+}
+
 // glTF's metallic-roughness material as it is, plus the chapter's Phong terms
 // for the same surface (for --shading phong): shininess 2 / roughness^4 - 2
 // (the Blinn-Phong exponent with the same highlight width as a GGX lobe of that
@@ -107,6 +161,7 @@ Material material_from_gltf(const tinygltf::Material& m, size_t index) {
                                             : AlphaMode::opaque;
   out.alpha_cutoff = float(m.alphaCutoff);
   read_anisotropy(m, out);
+  read_layers(m, out);
   out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
   const float roughness = glm::clamp(out.roughness, 0.05f, 1.0f);
   const float metallic = glm::clamp(out.metallic, 0.0f, 1.0f);

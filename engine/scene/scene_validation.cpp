@@ -121,8 +121,15 @@ void check_materials(const Scene& scene, const std::string& at) {
                              m.occlusion_strength,
                              m.alpha_cutoff,
                              m.anisotropy_strength,
-                             m.anisotropy_rotation};
-    if (!finite(m.base_color) || !finite(m.emissive) ||
+                             m.anisotropy_rotation,
+                             m.dielectric.ior,
+                             m.dielectric.factor,
+                             m.clearcoat.factor,
+                             m.clearcoat.roughness,
+                             m.clearcoat.normal_scale,
+                             m.sheen.roughness};
+    if (!finite(m.base_color) || !finite(m.emissive) || !finite(m.dielectric.color) ||
+        !finite(m.sheen.color) ||
         !std::all_of(std::begin(numbers), std::end(numbers),
                      [](float v) { return std::isfinite(v); }))
       throw Error(where + "a factor is not finite");

@@ -427,6 +427,21 @@ void material_fields(Archive& ar, M& m) {
   ar.field(m.checker_contrast, "material");
   ar.field(m.double_sided, "material");
   ar.field(m.unlit, "material");
+  ar.field(m.dielectric.ior, "material ior");
+  ar.field(m.dielectric.factor, "material specular");
+  texture_ref_fields(ar, m.dielectric.texture);
+  ar.field(m.dielectric.color, "material specular colour");
+  texture_ref_fields(ar, m.dielectric.color_texture);
+  ar.field(m.clearcoat.factor, "material clearcoat");
+  texture_ref_fields(ar, m.clearcoat.texture);
+  ar.field(m.clearcoat.roughness, "material clearcoat");
+  texture_ref_fields(ar, m.clearcoat.roughness_texture);
+  texture_ref_fields(ar, m.clearcoat.normal_texture);
+  ar.field(m.clearcoat.normal_scale, "material clearcoat");
+  ar.field(m.sheen.color, "material sheen");
+  texture_ref_fields(ar, m.sheen.color_texture);
+  ar.field(m.sheen.roughness, "material sheen");
+  texture_ref_fields(ar, m.sheen.roughness_texture);
 }
 
 template <class Archive, class S>

@@ -30,8 +30,10 @@
 #define VERSOR_GBUFFER_SURFACE \
   2                           // R8G8B8A8_UNORM: metallic, roughness, occlusion, shading slot / 255
 #define VERSOR_GBUFFER_LIT 3  // R16G16B16A16_SFLOAT: emissive light, to which the lighting adds
+#define VERSOR_GBUFFER_LAYERS \
+  4  // R32G32B32A32_UINT: the material extensions' layers (gbuffer_layers.glsl)
 #define VERSOR_GBUFFER_TBN_TANGENT \
-  4  // reference variant: A2B10G10R10_UNORM: world tangent, a: handedness > 0
+  5  // reference variant: A2B10G10R10_UNORM: world tangent, a: handedness > 0
 
 // Tile culling and lighting pass bindings (compute; each uses the ones it needs).
 #define VERSOR_DEFERRED_BINDING_DEPTH 0        // sampler2D: the G-buffer pass's depth (reverse-Z)
@@ -47,6 +49,7 @@
 #define VERSOR_DEFERRED_BINDING_TILE_LIGHTS 8   // uint[]: per tile, VERSOR_TILE_LIST_STRIDE entries
 #define VERSOR_DEFERRED_BINDING_SURFACE 9       // sampler2D: metallic, roughness, occlusion, slot
 #define VERSOR_DEFERRED_BINDING_TBN_TANGENT 10  // sampler2D: reference variant's tangent target
+#define VERSOR_DEFERRED_BINDING_LAYERS 16       // usampler2D: the layers target
 
 // The binding list of the tile culling and lighting passes' set 0 (versor/gpu/binding_list.h;
 // the environment's and the shadows' bindings from environment.h and shadow.h). One layout serves
@@ -60,6 +63,7 @@
   X(VERSOR_DEFERRED_BINDING_BASE_COLOR, sampled_image, compute, , sampler2D, base_color_map) \
   X(VERSOR_DEFERRED_BINDING_SURFACE, sampled_image, compute, , sampler2D, surface_map) \
   X(VERSOR_DEFERRED_BINDING_TBN_TANGENT, sampled_image, compute, , sampler2D, tangent_target) \
+  X(VERSOR_DEFERRED_BINDING_LAYERS, sampled_image, compute, , usampler2D, layers_map) \
   X(VERSOR_DEFERRED_BINDING_LIGHTS, uniform_buffer, compute, , Lights, GpuLight lights[VERSOR_MAX_LIGHTS]) \
   X(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, storage_buffer, compute, readonly, LightSpheres, vec4 light_spheres[]) \
   X(VERSOR_DEFERRED_BINDING_SHADING, storage_buffer, compute, readonly, Shading, vec4 shading_slots[]) \

@@ -14,6 +14,8 @@
 // GGX samples per specular texel, and per BRDF-table texel.
 #define VERSOR_ENVIRONMENT_SPECULAR_SAMPLES 128
 #define VERSOR_BRDF_TABLE_SAMPLES 256
+// The sheen albedo (the table's third channel) is integrated on a grid of this many steps squared.
+#define VERSOR_SHEEN_TABLE_STEPS 64
 // The BRDF table is this many texels a side: x n.v, y roughness, texel centres at (i + 0.5) / size.
 #define VERSOR_BRDF_TABLE_SIZE 32
 // The irradiance projection reads the radiance image's level with at most this many texels across.

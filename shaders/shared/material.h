@@ -1,7 +1,8 @@
 // A material as every mesh pass reads it (engine/render/resources/material_upload.cpp writes it from
 // versor::Material): glTF metallic-roughness factors and textures, the Phong terms of the
-// chapter's model, the procedural patterns of the built-in scenes, alpha, KHR_materials_anisotropy,
-// and per texture its KHR_texture_transform and UV set.
+// chapter's model, the procedural patterns of the built-in scenes, alpha, the material extensions
+// (anisotropy, ior and specular, clearcoat, sheen, unlit), and per texture its
+// KHR_texture_transform and UV set.
 #ifndef VERSOR_SHARED_MATERIAL_H
 #define VERSOR_SHARED_MATERIAL_H
 
@@ -15,7 +16,14 @@
 #define VERSOR_TEXTURE_OCCLUSION 3           // linear: R
 #define VERSOR_TEXTURE_EMISSIVE 4            // sRGB
 #define VERSOR_TEXTURE_ANISOTROPY 5          // linear: RG direction, B strength
-#define VERSOR_TEXTURE_COUNT 6
+#define VERSOR_TEXTURE_SPECULAR 6            // linear: A specular factor (KHR_materials_specular)
+#define VERSOR_TEXTURE_SPECULAR_COLOR 7      // sRGB: RGB specular colour
+#define VERSOR_TEXTURE_CLEARCOAT 8           // linear: R clearcoat factor (KHR_materials_clearcoat)
+#define VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS 9  // linear: G clearcoat roughness
+#define VERSOR_TEXTURE_CLEARCOAT_NORMAL 10   // linear, tangent space
+#define VERSOR_TEXTURE_SHEEN_COLOR 11        // sRGB: RGB (KHR_materials_sheen)
+#define VERSOR_TEXTURE_SHEEN_ROUGHNESS 12    // linear: A
+#define VERSOR_TEXTURE_COUNT 13
 
 // A draw's material textures are set 1 of its layout, written once per material
 // (engine/render/resources/scene_textures.cpp), each texture at binding VERSOR_TEXTURE_*; the
@@ -27,7 +35,14 @@
   X(VERSOR_TEXTURE_NORMAL, sampled_image, fragment, , sampler2D, normal_texture) \
   X(VERSOR_TEXTURE_OCCLUSION, sampled_image, fragment, , sampler2D, occlusion_texture) \
   X(VERSOR_TEXTURE_EMISSIVE, sampled_image, fragment, , sampler2D, emissive_texture) \
-  X(VERSOR_TEXTURE_ANISOTROPY, sampled_image, fragment, , sampler2D, anisotropy_texture)
+  X(VERSOR_TEXTURE_ANISOTROPY, sampled_image, fragment, , sampler2D, anisotropy_texture) \
+  X(VERSOR_TEXTURE_SPECULAR, sampled_image, fragment, , sampler2D, specular_texture) \
+  X(VERSOR_TEXTURE_SPECULAR_COLOR, sampled_image, fragment, , sampler2D, specular_color_texture) \
+  X(VERSOR_TEXTURE_CLEARCOAT, sampled_image, fragment, , sampler2D, clearcoat_texture) \
+  X(VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS, sampled_image, fragment, , sampler2D, clearcoat_roughness_texture) \
+  X(VERSOR_TEXTURE_CLEARCOAT_NORMAL, sampled_image, fragment, , sampler2D, clearcoat_normal_texture) \
+  X(VERSOR_TEXTURE_SHEEN_COLOR, sampled_image, fragment, , sampler2D, sheen_color_texture) \
+  X(VERSOR_TEXTURE_SHEEN_ROUGHNESS, sampled_image, fragment, , sampler2D, sheen_roughness_texture)
 
 // GpuMaterial.pattern.x values.
 #define VERSOR_PATTERN_NONE 0
@@ -57,10 +72,13 @@ struct GpuMaterial {
   uvec4 flags;      // x: 1 << VERSOR_TEXTURE_* for each texture present, y: VERSOR_ALPHA_*,
                     // z: 1 when unlit (KHR_materials_unlit)
   vec4 anisotropy;  // x: strength in [0, 1] (0: isotropic), y: cos(rotation), z: sin(rotation)
+  vec4 specular;    // rgb: specularColorFactor times ((ior - 1) / (ior + 1))^2, a: specularFactor
+  vec4 clearcoat;   // x: factor (0: none), y: roughness, z: normal scale
+  vec4 sheen;       // rgb: colour (black: none), a: roughness
   GpuTextureTransform textures[VERSOR_TEXTURE_COUNT];
 };
-VERSOR_CHECK_OFFSET(GpuMaterial, textures, 112);
-VERSOR_CHECK_LAYOUT(GpuMaterial, 112 + VERSOR_TEXTURE_COUNT * 32);
+VERSOR_CHECK_OFFSET(GpuMaterial, textures, 160);
+VERSOR_CHECK_LAYOUT(GpuMaterial, 160 + VERSOR_TEXTURE_COUNT * 32);
 
 VERSOR_SHARED_END
 

@@ -240,6 +240,9 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       4 + 3 * 4,              // alpha mode, cutoff, anisotropy strength and rotation
       3 * 4,                  // specular, shininess, normal strength
       4 + 2 * 4 + 4 + 4,      // pattern, cells, checker contrast, double-sided, unlit
+      2 * 4 + 12 + 2 * texture_ref_bytes,      // ior, specular factor and colour, their textures
+      3 * 4 + 3 * texture_ref_bytes,           // clearcoat factor, roughness, normal scale, textures
+      12 + 4 + 2 * texture_ref_bytes,          // sheen colour, roughness, their textures
   });
   const uint64_t node_bytes = (8 + 4) + 4 + 2 * 32 + 3 * 4 + (12 + 16 + 12) + 8;
   const uint64_t instance_bytes = (8 + 3) + 4 + 4 + 32 + 4 + 4 + (8 + 32);
@@ -264,7 +267,8 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       8 + (8 + 4) + 4 + 4 + 8 + channel_bytes,  // animations
       camera_bytes + 12 + 12 + 12 + 4,          // view camera, default light, ambient, shading
   });
-  EXPECT_EQ(payload, 1587u);  // 1583 before materials stored their unlit flag (4 bytes)
+  // 1583 before materials stored their unlit flag (4 bytes), 1587 before the layers (244 bytes)
+  EXPECT_EQ(payload, 1831u);
   ASSERT_EQ(bytes.size(), 32 + payload);
   EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "VERSOR\r\n");
   EXPECT_EQ(stored<uint32_t>(bytes, 8), kVsrVersion);

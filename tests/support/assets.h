@@ -54,7 +54,10 @@ inline std::vector<std::filesystem::path> asset_models() {
 // The material-extension models whose extensions Versor draws, which the suites over every
 // model take too.
 inline const std::vector<std::string>& drawn_material_models() {
-  static const std::vector<std::string> models{"UnlitTest/UnlitTest.gltf"};
+  static const std::vector<std::string> models{
+      "UnlitTest/UnlitTest.gltf", "ClearCoatTest/ClearCoatTest.gltf",
+      "ClearCoatCarPaint/ClearCoatCarPaint.gltf", "SheenCloth/SheenCloth.gltf",
+      "SpecularTest/SpecularTest.gltf"};
   return models;
 }
 

@@ -120,4 +120,149 @@ inline glm::vec3 gltf_uniform_environment(const GltfSurface& s, glm::vec3 n, glm
   return occlusion * (c_diff * radiance + radiance * (f0 * ab.x + ab.y));
 }
 
+// The layers of KHR_materials_ior and _specular, _clearcoat and _sheen, with the specifications'
+// defaults (none of them present).
+struct GltfLayers {
+  float ior = 1.5f;
+  float specular = 1.0f;           // specularFactor
+  glm::vec3 specular_color{1.0f};  // specularColorFactor
+  float clearcoat = 0.0f;
+  float clearcoat_roughness = 0.0f;
+  glm::vec3 sheen_color{0.0f};
+  float sheen_roughness = 0.0f;
+};
+
+inline float max3(glm::vec3 c) { return std::max(c.x, std::max(c.y, c.z)); }
+
+// KHR_materials_sheen: the Charlie distribution and the visibility with the specification's
+// fitted Lambda.
+inline float charlie_d(float n_dot_h, float roughness) {
+  const float alpha = std::max(roughness * roughness, 1e-6f);
+  const float sin2 = std::max(1.0f - n_dot_h * n_dot_h, 0.0f);
+  return (2.0f + 1.0f / alpha) * std::pow(sin2, 0.5f / alpha) / (2.0f * kPi);
+}
+
+inline float sheen_lambda(float cos_theta, float alpha) {
+  const auto fit = [alpha](float x) {
+    const float t = (1.0f - alpha) * (1.0f - alpha);
+    const auto lerp = [t](float a, float b) { return a + (b - a) * t; };
+    return lerp(21.5473f, 25.3245f) / (1.0f + lerp(3.82987f, 3.32435f) * std::pow(x, lerp(0.19823f, 0.16801f))) +
+           lerp(-1.97760f, -1.27393f) * x + lerp(-4.32054f, -4.85967f);
+  };
+  return std::abs(cos_theta) < 0.5f ? std::exp(fit(cos_theta))
+                                    : std::exp(2.0f * fit(0.5f) - fit(1.0f - cos_theta));
+}
+
+inline float sheen_v(float n_dot_l, float n_dot_v, float roughness) {
+  const float alpha = std::max(roughness * roughness, 1e-6f);
+  return std::clamp(1.0f / ((1.0f + sheen_lambda(n_dot_v, alpha) + sheen_lambda(n_dot_l, alpha)) *
+                            (4.0f * n_dot_v * n_dot_l)),
+                    0.0f, 1.0f);
+}
+
+// The sheen lobe's directional albedo E(cos, roughness): its D V (n.l) integrated over the
+// hemisphere (a midpoint grid in theta and phi).
+inline float sheen_albedo(float n_dot_v, float roughness, int theta_steps = 384, int phi_steps = 192) {
+  n_dot_v = std::clamp(n_dot_v, 1e-4f, 1.0f);
+  const glm::vec3 v(std::sqrt(1.0f - n_dot_v * n_dot_v), 0.0f, n_dot_v);
+  double e = 0.0;
+  const double d_theta = 0.5 * kPi / theta_steps, d_phi = 2.0 * kPi / phi_steps;
+  for (int i = 0; i < theta_steps; ++i) {
+    const double theta = (i + 0.5) * d_theta;
+    const float st = float(std::sin(theta)), ct = float(std::cos(theta));
+    for (int j = 0; j < phi_steps; ++j) {
+      const double phi = (j + 0.5) * d_phi;
+      const glm::vec3 l(st * float(std::cos(phi)), st * float(std::sin(phi)), ct);
+      const glm::vec3 h = glm::normalize(l + v);
+      e += double(charlie_d(h.z, roughness) * sheen_v(ct, n_dot_v, roughness) * ct) *
+           std::sin(theta) * d_theta * d_phi;
+    }
+  }
+  return float(e);
+}
+
+// The dielectric's F0: ((ior - 1) / (ior + 1))^2 times the specular colour, at most 1.
+inline glm::vec3 dielectric_f0(const GltfLayers& layers) {
+  const float r = (layers.ior - 1.0f) / (layers.ior + 1.0f);
+  return glm::min(glm::vec3(r * r) * layers.specular_color, glm::vec3(1.0f));
+}
+
+// The clearcoat's Fresnel towards v about its normal nc (F0 0.04).
+inline float coat_fresnel(glm::vec3 nc, glm::vec3 v) {
+  return 0.04f + 0.96f * std::pow(std::clamp(1.0f - glm::dot(nc, v), 0.0f, 1.0f), 5.0f);
+}
+
+// The layered material's light from a punctual light: the base (metallic-roughness with the
+// dielectric's F0 and specular weight), under the sheen (the base scaled by
+// 1 - max(sheen colour) E at the eye and the light, whichever is less), under the clearcoat
+// (everything below scaled by 1 - clearcoat Fc(nc.v), plus the coat's own GGX lobe with its
+// Fresnel at v.h). nc: the clearcoat's unit normal.
+inline glm::vec3 gltf_direct_layered(const GltfSurface& s, const GltfLayers& layers, glm::vec3 n,
+                                     glm::vec3 nc, glm::vec3 l, glm::vec3 v, glm::vec3 radiance) {
+  glm::vec3 light(0.0f);
+  const float n_dot_l = glm::dot(n, l);
+  const float n_dot_v = std::max(glm::dot(n, v), 1e-4f);
+  if (n_dot_l > 0.0f) {
+    const glm::vec3 h = glm::normalize(l + v);
+    const float alpha = s.roughness * s.roughness;
+    const float w = layers.specular;
+    const glm::vec3 f0 = glm::mix(w * dielectric_f0(layers), s.base_color, s.metallic);
+    const glm::vec3 f90 = glm::vec3(w + (1.0f - w) * s.metallic);
+    const glm::vec3 f =
+        f0 + (f90 - f0) * std::pow(std::clamp(1.0f - glm::dot(v, h), 0.0f, 1.0f), 5.0f);
+    const glm::vec3 c_diff = glm::mix(s.base_color, glm::vec3(0.0f), s.metallic);
+    light = ((1.0f - f) * c_diff / kPi +
+             f * ggx_d(std::max(glm::dot(n, h), 0.0f), alpha) * smith_v(n_dot_l, n_dot_v, alpha)) *
+            n_dot_l;
+    if (max3(layers.sheen_color) > 0.0f) {
+      const float strongest = max3(layers.sheen_color);
+      const float scaling =
+          std::min(1.0f - strongest * sheen_albedo(n_dot_v, layers.sheen_roughness),
+                   1.0f - strongest * sheen_albedo(n_dot_l, layers.sheen_roughness));
+      light = light * scaling + layers.sheen_color *
+                                    charlie_d(std::max(glm::dot(n, h), 0.0f), layers.sheen_roughness) *
+                                    sheen_v(n_dot_l, n_dot_v, layers.sheen_roughness) * n_dot_l;
+    }
+  }
+  if (layers.clearcoat > 0.0f) {
+    light *= 1.0f - layers.clearcoat * coat_fresnel(nc, v);
+    const float c_dot_l = glm::dot(nc, l);
+    if (c_dot_l > 0.0f) {
+      const glm::vec3 h = glm::normalize(l + v);
+      const float alpha =
+          std::max(layers.clearcoat_roughness * layers.clearcoat_roughness, 2e-3f);
+      const float f =
+          0.04f + 0.96f * std::pow(std::clamp(1.0f - glm::dot(v, h), 0.0f, 1.0f), 5.0f);
+      light += glm::vec3(layers.clearcoat * f * ggx_d(std::max(glm::dot(nc, h), 0.0f), alpha) *
+                         smith_v(c_dot_l, std::max(glm::dot(nc, v), 1e-4f), alpha) * c_dot_l);
+    }
+  }
+  return light * radiance;
+}
+
+// The same layers lit by an environment of uniform `radiance`: the base as
+// gltf_uniform_environment has it (with the dielectric's F0 and weight), the sheen's albedo
+// E(n.v) taken from it and given back in the sheen colour, the coat's split sum about nc.
+inline glm::vec3 gltf_uniform_environment_layered(const GltfSurface& s, const GltfLayers& layers,
+                                                  glm::vec3 n, glm::vec3 nc, glm::vec3 v,
+                                                  glm::vec3 radiance) {
+  const float n_dot_v = std::clamp(glm::dot(n, v), 1e-4f, 1.0f);
+  const float w = layers.specular;
+  const glm::vec3 f0 = glm::mix(w * dielectric_f0(layers), s.base_color, s.metallic);
+  const glm::vec3 f90 = glm::vec3(w + (1.0f - w) * s.metallic);
+  const glm::vec3 c_diff = glm::mix(s.base_color, glm::vec3(0.0f), s.metallic);
+  const glm::vec2 ab = split_sum(n_dot_v, s.roughness);
+  glm::vec3 light = c_diff * radiance + radiance * (f0 * ab.x + f90 * ab.y);
+  if (max3(layers.sheen_color) > 0.0f) {
+    const float e = sheen_albedo(n_dot_v, layers.sheen_roughness);
+    light = light * (1.0f - max3(layers.sheen_color) * e) + layers.sheen_color * radiance * e;
+  }
+  if (layers.clearcoat > 0.0f) {
+    const glm::vec2 c = split_sum(std::clamp(glm::dot(nc, v), 1e-4f, 1.0f), layers.clearcoat_roughness);
+    light = light * (1.0f - layers.clearcoat * coat_fresnel(nc, v)) +
+            layers.clearcoat * radiance * (0.04f * c.x + c.y);
+  }
+  return light;
+}
+
 }  // namespace versor::test

@@ -29,6 +29,7 @@ void DeferredLightingPass::record(VkCommandBuffer cmd, const GpuScene& scene,
       .image(VERSOR_DEFERRED_BINDING_ORIENTATION, orientation, sampler)
       .image(VERSOR_DEFERRED_BINDING_BASE_COLOR, gbuffer.base_color().view(), sampler)
       .image(VERSOR_DEFERRED_BINDING_SURFACE, gbuffer.surface().view(), sampler)
+      .image(VERSOR_DEFERRED_BINDING_LAYERS, gbuffer.layers().view(), sampler)
       .buffer(VERSOR_DEFERRED_BINDING_LIGHTS, scene.lights().handle())
       .buffer(VERSOR_DEFERRED_BINDING_LIGHT_SPHERES, scene.light_spheres().handle())
       .buffer(VERSOR_DEFERRED_BINDING_SHADING, scene.shading_slots().handle())

@@ -24,6 +24,7 @@ GBuffer::GBuffer(gpu::Context& context, VkExtent2D extent)
           target(context, extent, kOrientationFormat, kTargetUsage, "G-buffer orientation")),
       base_color_(target(context, extent, kBaseColorFormat, kTargetUsage, "G-buffer base colour")),
       surface_(target(context, extent, kSurfaceFormat, kTargetUsage, "G-buffer surface")),
+      layers_(target(context, extent, kLayersFormat, kTargetUsage, "G-buffer layers")),
       tbn_normal_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN normal")),
       tbn_tangent_(target(context, extent, kTbnVectorFormat, kTargetUsage, "G-buffer TBN tangent")),
       lit_(target(context, extent, kLitFormat,
@@ -42,14 +43,17 @@ VkExtent2D GBuffer::tile_count() const {
 }
 
 std::vector<const gpu::Image*> GBuffer::targets(TangentPath tangents) const {
-  if (tangents == TangentPath::quat) return {&orientation_, &base_color_, &surface_, &lit_};
-  return {&tbn_normal_, &base_color_, &surface_, &lit_, &tbn_tangent_};
+  static_assert(VERSOR_GBUFFER_LAYERS == 4 && VERSOR_GBUFFER_TBN_TANGENT == 5);
+  if (tangents == TangentPath::quat)
+    return {&orientation_, &base_color_, &surface_, &lit_, &layers_};
+  return {&tbn_normal_, &base_color_, &surface_, &lit_, &layers_, &tbn_tangent_};
 }
 
 std::vector<VkFormat> GBuffer::target_formats(TangentPath tangents) {
   if (tangents == TangentPath::quat)
-    return {kOrientationFormat, kBaseColorFormat, kSurfaceFormat, kLitFormat};
-  return {kTbnVectorFormat, kBaseColorFormat, kSurfaceFormat, kLitFormat, kTbnVectorFormat};
+    return {kOrientationFormat, kBaseColorFormat, kSurfaceFormat, kLitFormat, kLayersFormat};
+  return {kTbnVectorFormat, kBaseColorFormat, kSurfaceFormat,
+          kLitFormat,       kLayersFormat,    kTbnVectorFormat};
 }
 
 std::vector<GBuffer::StoredTarget> GBuffer::stored_targets(TangentPath tangents) {
@@ -63,6 +67,7 @@ std::vector<GBuffer::StoredTarget> GBuffer::stored_targets(TangentPath tangents)
   }
   stored.push_back({"base colour", kBaseColorFormat, 4});
   stored.push_back({"surface", kSurfaceFormat, 4});
+  stored.push_back({"layers", kLayersFormat, 16});
   return stored;
 }
 

@@ -40,7 +40,7 @@ shader::GpuMaterial to_gpu(const Material& m) {
       m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
   g.pattern = vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f);
   const auto refs = textures_of(m);  // in VERSOR_TEXTURE_* order
-  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_ANISOTROPY == 5);
+  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_SHEEN_ROUGHNESS == 12);
   uint32_t present = 0;
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t) {
     if (refs[t].ref->texture >= 0) present |= 1u << t;
@@ -49,6 +49,12 @@ shader::GpuMaterial to_gpu(const Material& m) {
   g.flags = glm::uvec4(present, alpha_mode(m.alpha_mode), m.unlit ? 1u : 0u, 0);
   g.anisotropy = vec4(std::clamp(m.anisotropy_strength, 0.0f, 1.0f),
                       std::cos(m.anisotropy_rotation), std::sin(m.anisotropy_rotation), 0.0f);
+  // KHR_materials_ior: the dielectric's reflectance at normal incidence; ior 1.5 gives 0.04.
+  const float r = (m.dielectric.ior - 1.0f) / (m.dielectric.ior + 1.0f);
+  g.specular = vec4(m.dielectric.color * (r * r), m.dielectric.factor);
+  g.clearcoat = vec4(std::clamp(m.clearcoat.factor, 0.0f, 1.0f),
+                     std::clamp(m.clearcoat.roughness, 0.0f, 1.0f), m.clearcoat.normal_scale, 0.0f);
+  g.sheen = vec4(glm::max(m.sheen.color, vec3(0.0f)), std::clamp(m.sheen.roughness, 0.0f, 1.0f));
   return g;
 }
 

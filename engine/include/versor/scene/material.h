@@ -1,6 +1,6 @@
 // Surface appearance: glTF's metallic-roughness material (with alpha, emissive, occlusion,
-// KHR_texture_transform and KHR_materials_anisotropy) and the terms of the chapter's Phong model,
-// and the textures they sample.
+// KHR_texture_transform and the material extensions: anisotropy, ior and specular, clearcoat,
+// sheen, unlit) and the terms of the chapter's Phong model, and the textures they sample.
 #pragma once
 
 #include <array>
@@ -42,6 +42,37 @@ struct TextureRef {
   TextureTransform transform;
 };
 
+// KHR_materials_ior and KHR_materials_specular: a dielectric's reflectance at normal incidence,
+// ((ior - 1) / (ior + 1))^2 tinted by the specular colour (at most 1), and the weight of its
+// specular lobe (metals keep their base colour's reflectance: these change dielectrics only).
+struct DielectricSpecular {
+  float ior = 1.5f;           // KHR_materials_ior (0.04 at normal incidence)
+  float factor = 1.0f;        // specularFactor
+  TextureRef texture;         // linear: A
+  vec3 color{1.0f};           // specularColorFactor, linear, may exceed 1
+  TextureRef color_texture;   // sRGB: RGB
+};
+
+// KHR_materials_clearcoat: a smooth dielectric layer (IOR 1.5) over the material, with a normal
+// of its own in the same tangent frame as the base normal.
+struct Clearcoat {
+  float factor = 0.0f;            // 0: no coat
+  TextureRef texture;             // linear: R
+  float roughness = 0.0f;         // perceptual
+  TextureRef roughness_texture;   // linear: G
+  TextureRef normal_texture;      // tangent space; none: the surface's own (unmapped) normal
+  float normal_scale = 1.0f;
+};
+
+// KHR_materials_sheen: the retro-reflective layer of cloth (the Charlie distribution), which
+// takes its albedo from the layers below it.
+struct Sheen {
+  vec3 color{0.0f};               // linear; black: no sheen
+  TextureRef color_texture;       // sRGB: RGB
+  float roughness = 0.0f;         // perceptual
+  TextureRef roughness_texture;   // linear: A
+};
+
 struct Material {
   std::string name;
   vec3 base_color{0.8f};          // linear RGB (glTF baseColorFactor.rgb)
@@ -64,6 +95,9 @@ struct Material {
   float anisotropy_strength = 0.0f;  // 0: isotropic
   float anisotropy_rotation = 0.0f;  // radians, counter-clockwise from the tangent
   TextureRef anisotropy_texture;     // linear: RG direction in [-1, 1], B strength
+  DielectricSpecular dielectric;     // KHR_materials_ior, KHR_materials_specular
+  Clearcoat clearcoat;               // KHR_materials_clearcoat
+  Sheen sheen;                       // KHR_materials_sheen
   // The chapter's Phong model.
   float specular = 0.5f;
   float shininess = 32.0f;       // Phong exponent
@@ -78,13 +112,15 @@ struct Material {
   bool unlit = false;
 };
 
-// A material's textures with their names, in the order base colour, metallic-roughness, normal,
-// occlusion, emissive, anisotropy (the order of the shaders' VERSOR_TEXTURE_*).
+// A material's textures with their names, in the order of the shaders' VERSOR_TEXTURE_*
+// (shaders/shared/material.h): base colour, metallic-roughness, normal, occlusion, emissive,
+// anisotropy, specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen
+// colour, sheen roughness.
 struct NamedTexture {
   const char* name;
   const TextureRef* ref;
 };
-inline constexpr size_t kMaterialTextureCount = 6;
+inline constexpr size_t kMaterialTextureCount = 13;
 std::array<NamedTexture, kMaterialTextureCount> textures_of(const Material& material);
 
 enum class Filter { nearest, linear };

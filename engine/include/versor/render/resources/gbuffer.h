@@ -1,6 +1,6 @@
 // The deferred pipeline's targets for one frame size: the G-buffer both variants write (the
 // quaternion one: one 32-bit orientation target; the reference one: a normal and a tangent target)
-// with the shared base-colour and surface targets, and the lit image, into which the G-buffer
+// with the shared base-colour, surface and layers targets, and the lit image, into which the G-buffer
 // pass writes emissive light and the lighting pass adds the rest. Depth comes from
 // the frame's depth target, which must have been made with kDepthUsage. Also the per-tile light
 // lists the culling pass writes for this size.
@@ -24,6 +24,8 @@ class GBuffer {
   static constexpr VkFormat kSurfaceFormat = VK_FORMAT_R8G8B8A8_UNORM;
   static constexpr VkFormat kTbnVectorFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;
   static constexpr VkFormat kLitFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  // The material extensions' layers (shaders/gbuffer_layers.glsl).
+  static constexpr VkFormat kLayersFormat = VK_FORMAT_R32G32B32A32_UINT;
   // What a frame's depth target needs for the deferred path (the lighting pass samples it).
   static constexpr VkImageUsageFlags kDepthUsage =
       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
@@ -37,6 +39,7 @@ class GBuffer {
   const gpu::Image& orientation() const { return orientation_; }
   const gpu::Image& base_color() const { return base_color_; }
   const gpu::Image& surface() const { return surface_; }
+  const gpu::Image& layers() const { return layers_; }
   const gpu::Image& tbn_normal() const { return tbn_normal_; }
   const gpu::Image& tbn_tangent() const { return tbn_tangent_; }
   const gpu::Image& lit() const { return lit_; }
@@ -68,6 +71,7 @@ class GBuffer {
   gpu::Image orientation_;
   gpu::Image base_color_;
   gpu::Image surface_;
+  gpu::Image layers_;
   gpu::Image tbn_normal_;
   gpu::Image tbn_tangent_;
   gpu::Image lit_;
