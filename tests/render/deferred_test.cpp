@@ -149,6 +149,7 @@ uint32_t texel_bytes(VkFormat format) {
     case VK_FORMAT_R32G32_UINT:
       return 8;
     case VK_FORMAT_R32G32B32A32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_UINT:
       return 16;
     default:
       ADD_FAILURE() << "a G-buffer format this test does not know: " << format;
@@ -157,12 +158,13 @@ uint32_t texel_bytes(VkFormat format) {
 }
 
 TEST_F(DeferredTest, GBufferBytesPerPixel) {
-  // Depth + orientation + base colour + surface against depth + normal + tangent + base colour +
-  // surface: the claim is 16 bytes against 20 for the same information, and it must hold for the
-  // formats the targets are made of. The G-buffer pass also writes the lit target (emissive light),
-  // the lighting pass's output, which is not stored information.
+  // Depth + orientation + base colour + surface + layers against depth + normal + tangent + base
+  // colour + surface + layers: the claim is 32 bytes against 36 for the same information (16 of
+  // them the material extensions' layers, docs/materials.md), and it must hold for the formats the
+  // targets are made of. The G-buffer pass also writes the lit target (emissive light), the
+  // lighting pass's output, which is not stored information.
   for (auto [tangents, claimed] :
-       {std::pair{TangentPath::quat, 16u}, std::pair{TangentPath::tbn, 20u}}) {
+       {std::pair{TangentPath::quat, 32u}, std::pair{TangentPath::tbn, 36u}}) {
     uint32_t bytes = texel_bytes(ForwardPass::kDepthFormat);
     uint32_t lit_targets = 0;
     for (VkFormat f : GBuffer::target_formats(tangents)) {
