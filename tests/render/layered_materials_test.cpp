@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "assets.h"
 #include "gltf_brdf.h"
 #include "gpu_test.h"
 #include "pipelines.h"
@@ -187,6 +188,54 @@ TEST_F(LayeredMaterialsTest, ClearcoatNormalMapTurnsTheCoatInTheSurfaceFrame) {
   EXPECT_GT(moved, 6.0f) << "the tilt must change the picture to be tested";
   std::printf("coat normal map: worst %.2f/255; the tilt changes pixels by up to %.1f/255\n",
               double(worst), double(moved));
+}
+
+// The share of pixels whose colour differs by more than 5/255 in any channel.
+double changed_share(const gpu::RgbaImage& a, const gpu::RgbaImage& b) {
+  size_t changed = 0;
+  for (uint32_t y = 0; y < a.height; ++y)
+    for (uint32_t x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])) > 5) {
+          ++changed;
+          break;
+        }
+  return double(changed) / double(a.width * a.height);
+}
+
+// Each extension's test model is drawn differently from the same file with the extension's
+// numbers removed (the material as if the file had not used it), in all four pipelines.
+TEST_F(LayeredMaterialsTest, EachModelChangesWithoutItsExtension) {
+  struct ModelCase {
+    const char* file;
+    void (*remove)(Material&);
+    double at_least;  // about half the share measured in every pipeline (the comments)
+  };
+  const ModelCase models[] = {
+      // 4.1%: the test panel fills a part of the picture
+      {"ClearCoatTest/ClearCoatTest.gltf", [](Material& m) { m.clearcoat = Clearcoat{}; }, 0.02},
+      {"ClearCoatCarPaint/ClearCoatCarPaint.gltf", [](Material& m) { m.clearcoat = Clearcoat{}; },
+       0.08},  // 15.7%
+      {"SheenCloth/SheenCloth.gltf", [](Material& m) { m.sheen = Sheen{}; }, 0.01},  // 2.2%
+      {"SpecularTest/SpecularTest.gltf", [](Material& m) { m.dielectric = DielectricSpecular{}; },
+       0.035},  // 7.0%
+  };
+  OffscreenRenderer renderer(context(), {320, 240});
+  for (const ModelCase& k : models) {
+    const auto file = test::material_model(k.file);
+    VERSOR_REQUIRE_MODEL(file);
+    const Scene scene = test::load_framed(file);
+    Scene without = scene;
+    for (Material& m : without.materials) k.remove(m);
+    GpuScene gpu(context(), scene), gpu_without(context(), without);
+    for (auto [kind, path] : test::kAllPipelines) {
+      const double share = changed_share(renderer.render(gpu, scene, nullptr, kind, path),
+                                         renderer.render(gpu_without, without, nullptr, kind, path));
+      std::printf("%s %s %s: %.1f%% of pixels change without the extension\n", k.file,
+                  to_string(kind).c_str(), to_string(path).c_str(), 100.0 * share);
+      EXPECT_GT(share, k.at_least) << k.file << " " << to_string(kind) << " " << to_string(path);
+    }
+  }
 }
 
 }  // namespace
