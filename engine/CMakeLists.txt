@@ -50,6 +50,7 @@ set(VERSOR_SCENE_SOURCES
     scene/gltf_extensions.cpp
     scene/image_data.cpp
     scene/material.cpp
+    scene/material_variants.cpp
     scene/environment_image.cpp
     scene/vsr_format.cpp
     scene/framing.cpp

@@ -96,6 +96,7 @@ versor_add_gtest(versor_cpu_tests
   scene/posed_bounds_test.cpp
   scene/view_culling_test.cpp
   scene/vsr_format_test.cpp
+  scene/material_variants_test.cpp
   scene/gltf_bad_input_test.cpp
   scene/gltf_features_test.cpp
   scene/gltf_compression_test.cpp
@@ -261,11 +262,18 @@ endforeach()
 # forward and deferred.
 set(VERSOR_MATERIAL_MODELS_DIR ${VERSOR_ASSETS_DIR}/../gltf-materials)
 foreach(model UnlitTest/UnlitTest.gltf ClearCoatTest/ClearCoatTest.gltf ClearCoatCarPaint/ClearCoatCarPaint.gltf
-              SheenCloth/SheenCloth.gltf SpecularTest/SpecularTest.gltf)
+              SheenCloth/SheenCloth.gltf SpecularTest/SpecularTest.gltf
+              MaterialsVariantsShoe/MaterialsVariantsShoe.gltf)
   get_filename_component(stem ${model} NAME_WE)
   versor_add_golden(${stem}_pbr ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)
 endforeach()
+# KHR_materials_variants: the shoe in its "street" variant (the loop above draws the file's own
+# materials).
+versor_add_golden(MaterialsVariantsShoe_street ${VERSOR_MATERIAL_MODELS_DIR}/MaterialsVariantsShoe/MaterialsVariantsShoe.gltf
+                  --size 320x240 --shadows off --variant street)
+versor_add_golden(MaterialsVariantsShoe_street_deferred ${VERSOR_MATERIAL_MODELS_DIR}/MaterialsVariantsShoe/MaterialsVariantsShoe.gltf
+                  --size 320x240 --shadows off --variant street --pipeline deferred)
 # Tone mapping (docs/materials.md, "Tone mapping"): a lamp whose shade its own lights make brighter
 # than 1, in each curve, and the neutral curve deferred.
 foreach(curve linear neutral aces)
@@ -305,6 +313,12 @@ versor_add_run(cli.diff_help 0 "usage: versor-diff" versor-diff --help)
 versor_add_run(cli.view_bad_size_message 1 "--size wants WxH" versor-view --size 0x10)
 versor_add_run(cli.view_bad_tone_mapping 1 "--tone-mapping wants linear, neutral or aces, got 'filmic'"
                versor-view --headless --tone-mapping filmic)
+versor_add_run(cli.view_unknown_variant 2
+               "MaterialsVariantsShoe.gltf: scene 'MaterialsVariantsShoe': no material variant 'desert'; it has 0 'midnight', 1 'beach', 2 'street'"
+               versor-view --headless --variant desert
+               ${VERSOR_ASSETS_DIR}/../gltf-materials/MaterialsVariantsShoe/MaterialsVariantsShoe.gltf)
+versor_add_run(cli.view_variant_without_variants 2 "scene 'default': no material variant '0'; it has none"
+               versor-view --headless --variant 0)
 versor_add_run(cli.view_bad_exposure 1 "--exposure wants an exposure from -20 to 20 EV, got 'bright'"
                versor-view --headless --exposure bright)
 versor_add_run(cli.view_bad_vertex_format 1 "--vertex-format wants compact or float, got 'half'"

@@ -17,6 +17,7 @@ const std::vector<std::string>& drawn_extensions() {
       "KHR_materials_sheen",
       "KHR_materials_specular",
       "KHR_materials_unlit",
+      "KHR_materials_variants",
       "KHR_mesh_quantization",
       "KHR_meshopt_compression",
       "KHR_texture_transform"};

@@ -235,6 +235,17 @@ void import_materials(const tinygltf::Model& model, const ImportOptions& options
     }
     scene.materials.push_back(std::move(material));
   }
+  // KHR_materials_variants: the variants' names (the primitives map them to materials).
+  if (const auto ext = model.extensions.find("KHR_materials_variants");
+      ext != model.extensions.end() && ext->second.Has("variants")) {
+    const tinygltf::Value& variants = ext->second.Get("variants");
+    for (size_t i = 0; variants.IsArray() && i < variants.ArrayLen(); ++i) {
+      const tinygltf::Value& v = variants.Get(int(i));
+      scene.variants.push_back(v.Has("name") && v.Get("name").IsString()
+                                   ? v.Get("name").Get<std::string>()
+                                   : "variant " + std::to_string(i));
+    }
+  }
 }
 
 uint32_t default_material(Scene& scene) {

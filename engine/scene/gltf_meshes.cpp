@@ -213,10 +213,43 @@ Mesh import_triangles(const tinygltf::Model& model, const tinygltf::Mesh& m,
   return mesh;
 }
 
+// KHR_materials_variants: the primitive's material under each of the file's `variant_count`
+// variants, `material` where its mappings name none (empty when the file has no variants).
+std::vector<uint32_t> variant_materials(const tinygltf::Primitive& p, uint32_t material,
+                                        size_t variant_count, const tinygltf::Model& model,
+                                        const std::string& where) {
+  if (variant_count == 0) return {};
+  std::vector<uint32_t> out(variant_count, material);
+  const auto ext = p.extensions.find("KHR_materials_variants");
+  if (ext == p.extensions.end() || !ext->second.IsObject() || !ext->second.Has("mappings"))
+    return out;
+  const tinygltf::Value& mappings = ext->second.Get("mappings");
+  for (size_t i = 0; mappings.IsArray() && i < mappings.ArrayLen(); ++i) {
+    const tinygltf::Value& mapping = mappings.Get(int(i));
+    const int m = mapping.Has("material") && mapping.Get("material").IsInt()
+                      ? mapping.Get("material").GetNumberAsInt()
+                      : -1;
+    if (m < 0 || size_t(m) >= model.materials.size())
+      throw Error(where + ": KHR_materials_variants mapping " + std::to_string(i) +
+                  " names material " + std::to_string(m) + ", which does not exist");
+    const tinygltf::Value& variants = mapping.Get("variants");
+    for (size_t k = 0; variants.IsArray() && k < variants.ArrayLen(); ++k) {
+      const int v = variants.Get(int(k)).IsInt() ? variants.Get(int(k)).GetNumberAsInt() : -1;
+      if (v < 0 || size_t(v) >= variant_count)
+        throw Error(where + ": KHR_materials_variants mapping " + std::to_string(i) +
+                    " names variant " + std::to_string(v) + "; the file has " +
+                    std::to_string(variant_count));
+      out[size_t(v)] = uint32_t(m);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ImportedMeshes import_meshes(const tinygltf::Model& model, const ImportOptions& options,
                              const std::string& where_file, Scene& scene, ImportReport& report) {
+  const size_t variant_count = scene.variants.size();
   size_t total_primitives = 0, done_primitives = 0;
   for (const tinygltf::Mesh& m : model.meshes) total_primitives += m.primitives.size();
   ImportedMeshes out;
@@ -251,7 +284,8 @@ ImportedMeshes import_meshes(const tinygltf::Model& model, const ImportOptions& 
       scene.meshes.push_back(
           import_triangles(model, m, p, where, where_file, scene, options, report));
       const uint32_t material = p.material >= 0 ? uint32_t(p.material) : default_material(scene);
-      out.draws[mi].push_back({uint32_t(scene.meshes.size() - 1), material});
+      out.draws[mi].push_back({uint32_t(scene.meshes.size() - 1), material,
+                               variant_materials(p, material, variant_count, model, where)});
       if (options.progress) options.progress(++done_primitives, total_primitives);
     }
   }

@@ -16,8 +16,16 @@
 namespace versor::gltf {
 
 // What each mesh of the file became, by the file's mesh index, for the nodes that draw it.
+// A triangle primitive as the scene draws it: its mesh, its material, and its material under each
+// KHR_materials_variants variant (empty: the file has none).
+struct PrimitiveDraw {
+  uint32_t mesh;
+  uint32_t material;
+  std::vector<uint32_t> variant_materials;
+};
+
 struct ImportedMeshes {
-  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> draws;  // (scene mesh, material)
+  std::vector<std::vector<PrimitiveDraw>> draws;
   std::vector<std::vector<PointsOrLines>> points_and_lines;       // not yet placed at a node
 };
 

@@ -390,14 +390,22 @@ void NodeImport::place_instances(int n, const tinygltf::Node& node,
                                  const std::vector<glm::dmat4>& copies, bool skin_valid,
                                  const std::string& where, int index, const Node& out) {
   bool copies_reported = false;
-  for (auto [mesh, material] : meshes.draws[size_t(node.mesh)]) {
+  for (const PrimitiveDraw& draw : meshes.draws[size_t(node.mesh)]) {
+    const uint32_t mesh = draw.mesh, material = draw.material;
+    // An instance of this primitive with its material variants.
+    const auto instance = [&](std::string name, uint32_t drawn_mesh, const Spatial& placed) {
+      Instance i{std::move(name), drawn_mesh, material, placed, index};
+      i.variant_materials = draw.variant_materials;
+      i.default_material = material;
+      return i;
+    };
     if (skin_valid && scene.meshes[mesh].skinned()) {
       if (!copies.empty())
         report.warnings.push_back(where + ": a skinned mesh is drawn once; its " +
                                   std::to_string(copies.size()) +
                                   " EXT_mesh_gpu_instancing copies are left out");
       // glTF: a skinned mesh is placed by its joints alone; the node's transform is ignored.
-      Instance skinned{out.name, mesh, material, Spatial{}, index};
+      Instance skinned = instance(out.name, mesh, Spatial{});
       skinned.skin = node.skin;
       scene.instances.push_back(skinned);
       continue;
@@ -408,16 +416,15 @@ void NodeImport::place_instances(int n, const tinygltf::Node& node,
                                 "' has no JOINTS_0/WEIGHTS_0; drawn unskinned");
     }
     if (copies.empty()) {
-      scene.instances.push_back(Instance{out.name, out.mirrored ? mirrored_copy_of(mesh) : mesh,
-                                         material, out.world, index});
+      scene.instances.push_back(
+          instance(out.name, out.mirrored ? mirrored_copy_of(mesh) : mesh, out.world));
       continue;
     }
     // GPU instancing: each copy's world transform as a spatial, relative to the node's so that
     // copies follow the node's animation; mirrored copies draw the mirrored mesh, so they go
     // in an instance of their own.
-    Instance plain{out.name, mesh, material, out.world, index};
-    Instance mirrored{out.name + " (mirrored copies)", mirrored_copy_of(mesh), material, out.world,
-                      index};
+    Instance plain = instance(out.name, mesh, out.world);
+    Instance mirrored = instance(out.name + " (mirrored copies)", mirrored_copy_of(mesh), out.world);
     const Spatial to_node = inverse(out.world);
     for (size_t k = 0; k < copies.size(); ++k) {
       const Decomposed c = decompose(world[n] * copies[k]);

@@ -141,13 +141,18 @@ void check_materials(const Scene& scene, const std::string& at) {
 // had none, see Mesh::uv_sets).
 void check_uv_sets(const Scene& scene, const Instance& instance, const std::string& where) {
   const Mesh& mesh = scene.meshes[instance.mesh];
-  const Material& m = scene.materials[instance.material];
-  for (const auto& [name, ref] : textures_of(m)) {
-    if (ref->texture >= 0 && ref->uv_set <= kMaxUvSet && ref->uv_set > 0 &&
-        mesh.uv_sets[ref->uv_set].empty())
-      throw Error(where + "material '" + m.name + "' samples TEXCOORD_" +
-                  std::to_string(ref->uv_set) + " (" + name + " texture), which mesh '" +
-                  mesh.name + "' does not have");
+  // The material it has now and those its variants give it.
+  std::vector<uint32_t> materials = instance.variant_materials;
+  materials.push_back(instance.material);
+  for (uint32_t material : materials) {
+    const Material& m = scene.materials[material];
+    for (const auto& [name, ref] : textures_of(m)) {
+      if (ref->texture >= 0 && ref->uv_set <= kMaxUvSet && ref->uv_set > 0 &&
+          mesh.uv_sets[ref->uv_set].empty())
+        throw Error(where + "material '" + m.name + "' samples TEXCOORD_" +
+                    std::to_string(ref->uv_set) + " (" + name + " texture), which mesh '" +
+                    mesh.name + "' does not have");
+    }
   }
 }
 
@@ -191,6 +196,18 @@ void check_instances(const Scene& scene, const std::string& at) {
     if (instance.mesh >= scene.meshes.size())
       throw Error(where + "mesh " + std::to_string(instance.mesh) + " does not exist");
     check_placement(instance, scene, where);
+    if (!instance.variant_materials.empty()) {
+      if (instance.variant_materials.size() != scene.variants.size())
+        throw Error(where + std::to_string(instance.variant_materials.size()) +
+                    " variant materials for the scene's " + std::to_string(scene.variants.size()) +
+                    " material variants");
+      for (uint32_t m : instance.variant_materials)
+        if (m >= scene.materials.size())
+          throw Error(where + "variant material " + std::to_string(m) + " does not exist");
+      if (instance.default_material >= scene.materials.size())
+        throw Error(where + "default material " + std::to_string(instance.default_material) +
+                    " does not exist");
+    }
     if (scene.meshes[instance.mesh].morphed() && instance.node >= 0 &&
         scene.nodes[size_t(instance.node)].weights.size() !=
             scene.meshes[instance.mesh].targets.size())

@@ -486,6 +486,8 @@ void instance_fields(Archive& ar, I& i) {
   ar.field(i.node_to_world, "instance");
   ar.field(i.node, "instance");
   ar.field(i.skin, "instance");
+  ar.field(i.variant_materials, "instance material variants");
+  ar.field(i.default_material, "instance");
   ar.list(i.copies, 32, "instance copies",
           [&](auto& copy, size_t) { ar.field(copy, "instance copy"); });
 }
@@ -593,6 +595,7 @@ void scene_fields(Archive& ar, S& scene) {
             [&](auto& s, size_t) { ar.field(s, "skin"); });
   });
   ar.list(scene.animations, 8, "animations", [&](auto& a, size_t) { animation_fields(ar, a); });
+  ar.list(scene.variants, 8, "material variants", [&](auto& v, size_t) { ar.field(v, "variant name"); });
   camera_fields(ar, scene.camera);
   ar.field(scene.light.direction_to_light, "default light");
   ar.field(scene.light.color, "default light");

@@ -57,6 +57,8 @@ options:
                    first)
   --camera N       view through the file's camera N (default: its first camera, if it has one;
                    otherwise the camera frames the whole scene)
+  --variant V      show the file's KHR_materials_variants variant V, by name or number (default:
+                   the materials the file gives outside any variant; the panel switches them)
   --headless       render one frame offscreen to --out (default without a display)
   --window         open a window (fails without a display)
   --frames-in-flight N  frames the window lets the GPU work on at once (1 to 4, default 2): the
@@ -139,6 +141,7 @@ struct Options {
   std::filesystem::path file;
   int camera = -1;
   int gltf_scene = -1;
+  std::string variant;  // KHR_materials_variants: a name or index; empty: the file's own
   std::optional<versor::ShadingModel> shading;  // empty: the scene's own
   std::string environment = "sky";              // sky, none or an .hdr file
   std::filesystem::path out = "versor.png";
@@ -310,6 +313,7 @@ const std::map<std::string, Setter>& valued_options() {
       {"--animation", whole_number(&Options::animation, "an animation number", 0, 100000)},
       {"--gltf-scene", whole_number(&Options::gltf_scene, "a scene number", 0, 1000000)},
       {"--camera", whole_number(&Options::camera, "a camera number", 0, 1000000)},
+      {"--variant", [](Options& o, auto&, auto& v) { o.variant = v; }},
       {"--frames-in-flight",
        whole_number(&versor::RendererOptions::frames_in_flight,
                     versor::cli::whole_number_from(1, kFramesInFlight), 1, kFramesInFlight)},
@@ -396,6 +400,7 @@ versor::Scene scene_to_view(Options& options, int& animation) {
     choices.hemisphere = options.hemisphere;
     choices.gltf_scene = options.gltf_scene;
     choices.camera = options.camera;
+    choices.variant = options.variant;
     choices.animation = options.animation;
     choices.time = options.time;
     ViewedFile viewed = open_for_viewing(options.file, choices);
@@ -418,6 +423,8 @@ versor::Scene scene_to_view(Options& options, int& animation) {
       versor::pose_scene(scene, size_t(animation), options.time);
     }
     if (options.camera >= 0) versor::use_scene_camera(scene, size_t(options.camera));
+    if (!options.variant.empty())
+      versor::select_variant(scene, versor::find_variant(scene, options.variant));
   }
   if (options.lods) {
     const versor::LevelsOfDetailReport l = versor::add_levels_of_detail(scene);

@@ -5,6 +5,7 @@
 #include "versor/error.h"
 #include "versor/scene/animation.h"
 #include "versor/scene/framing.h"
+#include "versor/scene/material_variants.h"
 #include "versor/scene/scene_file.h"
 
 ViewedFile open_for_viewing(const std::filesystem::path& file, const ViewingChoices& choices,
@@ -28,6 +29,13 @@ ViewedFile open_for_viewing(const std::filesystem::path& file, const ViewingChoi
   versor::Scene& scene = out.scene;
   if (scene.instances.empty() && scene.points_and_lines.empty())
     throw versor::Error(file.string() + ": the scene draws nothing");
+  if (!choices.variant.empty()) {
+    try {
+      versor::select_variant(scene, versor::find_variant(scene, choices.variant));
+    } catch (const versor::Error& e) {
+      throw versor::Error(file.string() + ": " + e.what());
+    }
+  }
   // Decoded here rather than on upload, so that an image that does not decode is reported with
   // the file it is in.
   for (versor::ImageData& image : scene.images) {

@@ -19,6 +19,7 @@ struct ViewingChoices {
   int camera = -1;         // the file's camera N; -1: the default view
   int animation = 0;       // the animation to pose at `time`; -1: the rest pose
   float time = 0.0f;
+  std::string variant;     // KHR_materials_variants: the variant's name or index; empty: none
 };
 
 struct ViewedFile {

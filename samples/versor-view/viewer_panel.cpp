@@ -72,6 +72,23 @@ void rendering_section(PanelState& s) {
   if (!s.view->culling) ImGui::EndDisabled();
 }
 
+// KHR_materials_variants: the file's variants, the one drawn marked; picking one switches to it.
+void variants_section(PanelState& s) {
+  const std::vector<std::string>& variants = s.scene->variants;
+  if (variants.empty() || !ImGui::CollapsingHeader("Material variants", ImGuiTreeNodeFlags_DefaultOpen))
+    return;
+  int picked = s.variant;
+  ImGui::RadioButton("the file's own materials", &picked, -1);
+  for (size_t i = 0; i < variants.size(); ++i) {
+    const std::string label = variants[i] + "##variant" + std::to_string(i);
+    ImGui::RadioButton(label.c_str(), &picked, int(i));
+  }
+  if (picked != s.variant) {
+    s.variant = picked;
+    s.select_variant = true;
+  }
+}
+
 void camera_section(PanelState& s) {
   if (!ImGui::CollapsingHeader("Camera")) return;
   if (ImGui::Button("reset the orbit camera")) s.reset_camera = true;
@@ -216,6 +233,7 @@ void draw_panel(PanelState& s) {
   timings_section(s);
   if (s.facts) model_section(*s.facts);
   rendering_section(s);
+  variants_section(s);
   camera_section(s);
   lights_section(s);
   animation_section(s);

@@ -51,6 +51,8 @@ struct PanelState {
   // Set by the panel for the viewer to act on.
   bool reset_camera = false;
   int view_camera = -1;  // the file's camera to look through; -1: stay
+  int variant = -1;      // KHR_materials_variants: the variant drawn now (-1: the file's own)
+  bool select_variant = false;  // set when the panel picked another `variant`
   bool screenshot = false;
   std::string open;  // a recent file picked to open
 };

@@ -228,6 +228,19 @@ class WindowViewer {
     }
   }
 
+  // The panel's pick of a material variant; the upload it needs happens here, between frames.
+  void select_variant(int variant) {
+    try {
+      renderer_.select_variant(variant);
+      const std::string name =
+          variant < 0 ? "the file's own materials" : scene().variants[size_t(variant)];
+      std::printf("material variant: %s\n", name.c_str());
+    } catch (const versor::Error& e) {
+      open_error_ = e.what();
+      std::printf("could not switch the material variant: %s\n", e.what());
+    }
+  }
+
   void fail_to_open(const std::string& message) {
     open_error_ = message;
     std::printf("could not open: %s (the previous scene stays)\n", message.c_str());
@@ -412,6 +425,7 @@ class WindowViewer {
     state.loading_progress = loader_.progress();
     state.environment = environment_name_;
     state.effects = surface_effects_summary(renderer_, float(particle_time_));
+    state.variant = renderer_.variant();
     draw_panel(state);
     ImGui::Render();
     ++panel_frames_;
@@ -420,6 +434,7 @@ class WindowViewer {
       scene().camera = scene().cameras[size_t(state.view_camera)].camera;
       input_.orbit = input_.home = Orbit::from(scene());
     }
+    if (state.select_variant) select_variant(state.variant);
     if (state.screenshot) input_.screenshot = true;  // the next frame, without the panel
     if (!state.open.empty()) input_.dropped.emplace_back(state.open);
   }

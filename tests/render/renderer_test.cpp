@@ -16,6 +16,7 @@
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
+#include "versor/scene/material_variants.h"
 #include "versor/scene/scene_file.h"
 
 namespace versor {
@@ -277,6 +278,46 @@ TEST_F(RendererTest, LoadsAndPosesAFileAndNamesAMissingOne) {
   // The failed load left the previous scene in place.
   EXPECT_TRUE(renderer.render_image({160, 120}).pixels ==
               drawn_by_hand(context(), expected, {160, 120}).pixels);
+}
+
+// KHR_materials_variants through the Renderer: selecting a variant by name or index draws what
+// the same scene with each instance's material set to the variant's mapping draws (the scene
+// uploaded as it is), the variants differ from each other, and a variant the file does not have
+// is refused with the list, leaving the picture as it was.
+TEST_F(RendererTest, SelectsMaterialVariantsByNameAndIndex) {
+  const auto file = test::material_model("MaterialsVariantsShoe/MaterialsVariantsShoe.gltf");
+  VERSOR_REQUIRE_MODEL(file);
+  Renderer renderer(adopted_device());
+  renderer.load_scene(file);
+  ASSERT_EQ(renderer.variants().size(), 3u);
+  EXPECT_EQ(renderer.variant(), kNoVariant);
+  const VkExtent2D size{160, 120};
+  const gpu::RgbaImage own = renderer.render_image(size);
+  renderer.select_variant("street");
+  EXPECT_EQ(renderer.variant(), 2);
+  const gpu::RgbaImage street = renderer.render_image(size);
+  renderer.select_variant(1);
+  const gpu::RgbaImage beach = renderer.render_image(size);
+  // The oracle: the scene with the mapped materials set by hand, uploaded afresh.
+  for (auto [variant, picture] : {std::pair{2, &street}, std::pair{1, &beach}}) {
+    Scene by_hand = renderer.scene();
+    for (Instance& i : by_hand.instances) i.material = i.variant_materials[size_t(variant)];
+    Renderer other(adopted_device());
+    other.set_scene(by_hand);
+    const auto c = image_metric::compare(other.render_image(size), *picture, kSame);
+    EXPECT_TRUE(c.passed) << "variant " << variant << ": " << c.summary(kSame);
+  }
+  const image_metric::Tolerance tolerance;
+  EXPECT_FALSE(image_metric::compare(street, beach, tolerance).passed) << "the variants look alike";
+  EXPECT_FALSE(image_metric::compare(own, street, tolerance).passed);
+  const std::string refused = test::error_message([&] { renderer.select_variant("desert"); });
+  EXPECT_NE(refused.find("no material variant 'desert'; it has 0 'midnight', 1 'beach', 2 'street'"),
+            std::string::npos)
+      << refused;
+  EXPECT_EQ(renderer.variant(), 1);
+  EXPECT_TRUE(image_metric::compare(beach, renderer.render_image(size), kSame).passed);
+  renderer.select_variant(kNoVariant);
+  EXPECT_TRUE(image_metric::compare(own, renderer.render_image(size), kSame).passed);
 }
 
 }  // namespace

@@ -245,7 +245,8 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       12 + 4 + 2 * texture_ref_bytes,          // sheen colour, roughness, their textures
   });
   const uint64_t node_bytes = (8 + 4) + 4 + 2 * 32 + 3 * 4 + (12 + 16 + 12) + 8;
-  const uint64_t instance_bytes = (8 + 3) + 4 + 4 + 32 + 4 + 4 + (8 + 32);
+  // name, mesh, material, spatial, node, skin, variant materials (none), default material, copies
+  const uint64_t instance_bytes = (8 + 3) + 4 + 4 + 32 + 4 + 4 + 8 + 4 + (8 + 32);
   const uint64_t points_bytes = (8 + 4) + 4 + (8 + 2 * 12) + 8 + (8 + 2 * 4) + 4 + 4 + 32 + 8;
   const uint64_t camera_bytes = 32 + 5 * 4;
   const uint64_t light_bytes = (8 + 4) + 4 + 12 + 4 * 4 + 4 + 12 + 12;
@@ -265,10 +266,12 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       8 + light_bytes,                          // lights
       8,                                        // skins: none
       8 + (8 + 4) + 4 + 4 + 8 + channel_bytes,  // animations
+      8,                                        // material variants: none
       camera_bytes + 12 + 12 + 12 + 4,          // view camera, default light, ambient, shading
   });
-  // 1583 before materials stored their unlit flag (4 bytes), 1587 before the layers (244 bytes)
-  EXPECT_EQ(payload, 1831u);
+  // 1583 before materials stored their unlit flag (4 bytes), 1587 before the layers (244 bytes),
+  // 1831 before the material variants (20 bytes)
+  EXPECT_EQ(payload, 1851u);
   ASSERT_EQ(bytes.size(), 32 + payload);
   EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "VERSOR\r\n");
   EXPECT_EQ(stored<uint32_t>(bytes, 8), kVsrVersion);

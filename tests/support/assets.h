@@ -57,7 +57,7 @@ inline const std::vector<std::string>& drawn_material_models() {
   static const std::vector<std::string> models{
       "UnlitTest/UnlitTest.gltf", "ClearCoatTest/ClearCoatTest.gltf",
       "ClearCoatCarPaint/ClearCoatCarPaint.gltf", "SheenCloth/SheenCloth.gltf",
-      "SpecularTest/SpecularTest.gltf"};
+      "SpecularTest/SpecularTest.gltf", "MaterialsVariantsShoe/MaterialsVariantsShoe.gltf"};
   return models;
 }
 

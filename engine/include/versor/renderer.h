@@ -53,6 +53,7 @@
 #include "versor/render/effects/surface_frames_pass.h"
 #include "versor/render/effects/surface_fur.h"
 #include "versor/render/effects/surface_particles.h"
+#include "versor/scene/material_variants.h"
 #include "versor/scene/scene.h"
 #include "versor/version.h"
 
@@ -158,6 +159,16 @@ class Renderer {
   Scene& scene() { return scene_; }
   const Scene& scene() const { return scene_; }
   void scene_changed();
+
+  // KHR_materials_variants: the scene's variant names, and the one drawn (kNoVariant, -1: the
+  // file's own materials). select_variant shows variant `index` (kNoVariant: the file's own) or
+  // the variant `choice` names (its name, or its index as text) from the next frame on, through
+  // scene_changed(). Throws versor::Error naming the scene and the variants it has when there is
+  // no such variant; the scene stays as it was.
+  const std::vector<std::string>& variants() const { return scene_.variants; }
+  int32_t variant() const;
+  void select_variant(int32_t index);
+  void select_variant(const std::string& choice);
 
   // Adds a node (for a light, a camera or instances to hang on it) and returns its index, with its
   // world spatial. Throws versor::Error for a parent out of range or a spatial that is not one

@@ -10,6 +10,7 @@
 #include "versor/scene/animation.h"
 #include "versor/scene/default_scene.h"
 #include "versor/scene/framing.h"
+#include "versor/scene/material_variants.h"
 #include "versor/scene/scene_file.h"
 
 namespace versor {
@@ -276,6 +277,17 @@ void Renderer::replace_scene(Scene scene) {
   drawn_ = std::move(copy);
   scene_ = std::move(scene);
 }
+
+int32_t Renderer::variant() const { return current_variant(scene_); }
+
+void Renderer::select_variant(int32_t index) {
+  Scene selected = scene_;
+  versor::select_variant(selected, index);  // throws before anything changes
+  scene_ = std::move(selected);
+  scene_changed();
+}
+
+void Renderer::select_variant(const std::string& choice) { select_variant(find_variant(scene_, choice)); }
 
 void Renderer::scene_changed() {
   guarded([&] {

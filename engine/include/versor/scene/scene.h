@@ -80,6 +80,11 @@ struct Instance {
   Spatial node_to_world;  // identity for skinned instances: their joints place them (glTF)
   int32_t node = -1;      // the hierarchy node it belongs to, if any
   int32_t skin = -1;      // index into Scene::skins when the mesh is skinned and drawn skinned
+  // KHR_materials_variants: the material under each of Scene::variants (the file's own material
+  // where it maps none), and the one with no variant selected. Empty: the same under every
+  // variant.
+  std::vector<uint32_t> variant_materials;
+  uint32_t default_material = 0;  // meaningful with variant_materials
   // EXT_mesh_gpu_instancing: the copies drawn (in one instanced draw), each placed by its own
   // spatial and then node_to_world, so that they follow the node. Empty: one copy at
   // node_to_world. Not for skinned instances.
@@ -146,6 +151,9 @@ struct Scene {
   std::vector<PunctualLight> lights;
   std::vector<Skin> skins;
   std::vector<Animation> animations;
+  // KHR_materials_variants: the names of the file's material variants (material_variants.h
+  // selects one).
+  std::vector<std::string> variants;
   Camera camera;           // the view camera
   DirectionalLight light;  // the default rig, used when the scene has no lights of its own
   vec3 ambient{0.06f};
