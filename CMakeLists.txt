@@ -37,6 +37,8 @@ find_package(TinyGLTF CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)  # EXT_/KHR_meshopt_compression
 find_package(draco CONFIG REQUIRED)          # KHR_draco_mesh_compression
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # EXT_texture_webp
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)  # Debian's libstb ships the implementations
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

@@ -146,7 +146,7 @@ target_include_directories(versor_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/versor-shaders>)
 find_package(Threads REQUIRED)
 target_link_libraries(versor_core PUBLIC glm::glm PRIVATE Threads::Threads TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${STB_LIBRARY}
-                                        meshoptimizer::meshoptimizer draco::draco)
+                                        meshoptimizer::meshoptimizer draco::draco PkgConfig::WEBP)
 versor_set_warnings(versor_core)
 
 add_library(versor_engine STATIC ${VERSOR_GPU_SOURCES} ${VERSOR_RENDER_SOURCES})

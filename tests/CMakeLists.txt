@@ -115,6 +115,7 @@ versor_add_gtest(versor_gpu_tests
   render/offscreen_renderer_test.cpp
   render/pbr_oracle_test.cpp
   render/layered_materials_test.cpp
+  render/texture_formats_test.cpp
   render/anisotropy_test.cpp
   render/texture_sampling_test.cpp
   render/background_test.cpp
@@ -144,6 +145,8 @@ versor_add_gtest(versor_gpu_tests
   render/frames_in_flight_test.cpp
   render/levels_of_detail_test.cpp
   render/renderer_guarantee_test.cpp)
+# EXT_texture_webp: the tests encode their own WebP textures.
+target_link_libraries(versor_gpu_tests PRIVATE PkgConfig::WEBP)
 # The list of every shader module the build produces (cmake/VersorShaders.cmake), for the test
 # that loads and validates each one; spirv-val is the one the build runs.
 get_property(VERSOR_SHADER_MODULES GLOBAL PROPERTY VERSOR_SHADER_MODULES)

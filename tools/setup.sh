@@ -30,6 +30,7 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libimgui-dev              # the viewer's panel
   libmeshoptimizer-dev libdraco-dev  # compressed glTF (EXT_/KHR_meshopt, KHR_draco)
+  libwebp-dev               # EXT_texture_webp
   libgtest-dev libbenchmark-dev
   gltfpack                  # quantized and compressed copies of the models in the tests
   xvfb xauth

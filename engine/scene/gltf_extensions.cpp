@@ -7,6 +7,7 @@ namespace versor::gltf {
 const std::vector<std::string>& drawn_extensions() {
   static const std::vector<std::string> drawn{
       "EXT_mesh_gpu_instancing",
+      "EXT_texture_webp",
       "EXT_meshopt_compression",
       "KHR_draco_mesh_compression",
       "KHR_lights_punctual",

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 
-#include <stb_image.h>
-
 #include "gltf_draco.h"
 #include "gltf_meshopt.h"
 #include "gltf_structure.h"
+#include "image_decoding.h"
 #include "versor/error.h"
 
 namespace versor::gltf {
@@ -63,29 +62,28 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
   return false;
 }
 
+// A KTX2 image (KHR_texture_basisu) is kept encoded whatever `user` says: a texture that has a
+// fallback image draws that one, and one that has not is refused by the importer, naming the
+// extension.
 bool decode_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                   const unsigned char* bytes, int size, void* user) {
-  if (!*static_cast<bool*>(user)) {
+  if (!*static_cast<bool*>(user) || is_ktx2(bytes, size_t(size))) {
     image->image.assign(bytes, bytes + size);  // kept encoded; width 0 marks it
     image->width = 0;
     return true;
   }
-  int width = 0, height = 0, channels = 0;
-  stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
-  if (!pixels) {
-    if (err) {
-      *err += "cannot decode image " + std::to_string(index) + " ('" + image->uri +
-              "'): " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown format") + "\n";
-    }
+  uint32_t width = 0, height = 0;
+  std::string why;
+  if (!decode_rgba(bytes, size_t(size), width, height, image->image, why)) {
+    if (err)
+      *err += "cannot decode image " + std::to_string(index) + " ('" + image->uri + "'): " + why + "\n";
     return false;
   }
-  image->width = width;
-  image->height = height;
+  image->width = int(width);
+  image->height = int(height);
   image->component = 4;
   image->bits = 8;
   image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-  image->image.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
-  stbi_image_free(pixels);
   return true;
 }
 

@@ -172,6 +172,29 @@ Material material_from_gltf(const tinygltf::Material& m, size_t index) {
   return out;
 }
 
+// The image a texture draws: EXT_texture_webp's where it names one (the fallback `source` is for
+// viewers without WebP), else the texture's own source. KHR_texture_basisu's KTX2 image cannot be
+// transcoded here: its fallback source is drawn, and a texture without one is refused, naming the
+// extension.
+int texture_source(const tinygltf::Texture& t, size_t index, const tinygltf::Model& model,
+                   const std::string& where_file) {
+  const auto source_of = [&](const char* extension) {
+    const auto ext = t.extensions.find(extension);
+    if (ext == t.extensions.end() || !ext->second.Has("source") || !ext->second.Get("source").IsInt())
+      return -1;
+    return ext->second.Get("source").GetNumberAsInt();
+  };
+  if (const int webp = source_of("EXT_texture_webp"); webp >= 0) return webp;
+  const bool ktx2_source = t.source >= 0 && size_t(t.source) < model.images.size() &&
+                           model.images[size_t(t.source)].mimeType == "image/ktx2";
+  if (source_of("KHR_texture_basisu") >= 0 && (t.source < 0 || ktx2_source))
+    throw Error(where_file + ": texture " + std::to_string(index) +
+                " has only a KHR_texture_basisu (KTX2) image, which Versor cannot transcode (no "
+                "Basis Universal transcoder among its packages); give it a PNG, JPEG or WebP "
+                "fallback source");
+  return t.source;
+}
+
 }  // namespace
 
 void import_materials(const tinygltf::Model& model, const ImportOptions& options,
@@ -186,7 +209,9 @@ void import_materials(const tinygltf::Model& model, const ImportOptions& options
       throw Error(where_file + ": image " + std::to_string(i) + " ('" + data.name +
                   "') has no data");
     }
-    if (options.decode_images) {
+    // A KTX2 image stays encoded (width 0) even when the rest are decoded: only a texture's
+    // fallback draws in its place.
+    if (options.decode_images && image.width > 0) {
       data.width = uint32_t(image.width);
       data.height = uint32_t(image.height);
       data.rgba = image.image;
@@ -215,14 +240,15 @@ void import_materials(const tinygltf::Model& model, const ImportOptions& options
   }
   for (size_t i = 0; i < model.textures.size(); ++i) {
     const tinygltf::Texture& t = model.textures[i];
-    if (t.source < 0 || size_t(t.source) >= scene.images.size()) {
+    const int source = texture_source(t, i, model, where_file);
+    if (source < 0 || size_t(source) >= scene.images.size()) {
       throw Error(where_file + ": texture " + std::to_string(i) + " has no usable image source");
     }
     if (t.sampler >= 0 && size_t(t.sampler) >= scene.samplers.size()) {
       throw Error(where_file + ": texture " + std::to_string(i) + " refers to missing sampler " +
                   std::to_string(t.sampler));
     }
-    scene.textures.push_back(Texture{uint32_t(t.source), t.sampler});
+    scene.textures.push_back(Texture{uint32_t(source), t.sampler});
   }
   for (size_t i = 0; i < model.materials.size(); ++i) {
     Material material = material_from_gltf(model.materials[i], i);
