@@ -105,6 +105,7 @@ set(VERSOR_RENDER_SOURCES
     render/passes/deferred_lighting_pass.cpp
     render/passes/morph_pass.cpp
     render/resources/shadow_maps.cpp
+    render/resources/transmission_source.cpp
     render/passes/shadow_pass.cpp
     render/passes/shadowed_pipeline.cpp
     render/passes/skinning_pass.cpp

@@ -144,4 +144,20 @@ float clearcoat_lobe(float roughness, vec3 n, vec3 l, vec3 v) {
   return f * ggx_distribution(max(dot(n, h), 0.0), alpha) * smith_visibility(n_dot_l, n_dot_v, alpha) * n_dot_l;
 }
 
+// Blur of the transmitted picture: the roughness, weakened as the ior nears 1 (no bending).
+float transmission_roughness(float roughness, float ior) { return roughness * clamp(ior * 2.0 - 2.0, 0.0, 1.0); }
+
+// A punctual light of `radiance` shining through the surface from behind (l towards the light,
+// the volume's ray already taken off): the GGX lobe about the light mirrored to the eye's side.
+vec3 transmission_lobe(vec3 base_color, float roughness, vec3 f0, vec3 f90, float ior, vec3 n, vec3 l, vec3 v,
+                       vec3 radiance) {
+  float alpha = max(transmission_roughness(roughness * roughness, ior), 1e-3);
+  vec3 l_mirror = normalize(l + 2.0 * n * dot(-l, n));
+  vec3 h = normalize(l_mirror + v);
+  float d = ggx_distribution(clamp(dot(n, h), 0.0, 1.0), alpha);
+  vec3 f = schlick_fresnel(f0, f90, clamp(dot(v, h), 0.0, 1.0));
+  float vis = smith_visibility(clamp(dot(n, l_mirror), 0.0, 1.0), clamp(dot(n, v), 1e-4, 1.0), alpha);
+  return (1.0 - f) * base_color * d * vis * radiance;
+}
+
 #endif

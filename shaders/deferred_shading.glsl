@@ -58,7 +58,9 @@ ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t, GBufferLayers layers, 
   vec4 base = texelFetch(base_color_map, pixel, 0);
   return ShadingInputs(base.rgb, surface.r, surface.g, surface.b, phong_terms.x, phong_terms.y, base.a, t,
                        layers.dielectric_f0, layers.specular_weight, nc, layers.clearcoat, layers.sheen_color,
-                       layers.clearcoat_roughness, layers.sheen_roughness);
+                       layers.clearcoat_roughness, layers.sheen_roughness,
+                       // transmissive surfaces are drawn after the lighting, not in the G-buffer
+                       0.0, 0.0, vec3(1.0), 0.0, 1.5, 0.0);
 }
 
 // Adds the ambient light and the light of the pixel's tile's lights, in world space, to the

@@ -24,7 +24,7 @@ void main() {
   vec3 n = gl_FrontFacing ? m.normal : -m.normal;  // double-sided: the back face's normal reversed
   vec3 t = m.anisotropy > 0.0 ? anisotropy_tangent_space(m.anisotropy_direction, m.normal) : vec3(1.0, 0.0, 0.0);
   vec3 nc = gl_FrontFacing ? m.clearcoat_normal : -m.clearcoat_normal;
-  ShadingInputs s = shading_inputs(material, m, t, nc);
+  ShadingInputs s = shading_inputs(material, m, t, nc, 1.0);  // opaque: no volume
   uint model = view.shading.x;
   vec3 v = normalize(in_view_tangent);
   // The ambient light is looked up in world space: the mapped normal (and the anisotropy

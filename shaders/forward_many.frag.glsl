@@ -10,6 +10,7 @@
 #include "draw_inputs.glsl"
 #include "light_list.glsl"
 #include "material_shading.glsl"
+#include "transmission.glsl"
 #include "quat.glsl"
 #include "shared/varyings.h"
 #include "tone_mapping.glsl"
@@ -28,9 +29,10 @@ void main() {
   vec3 t_world = m.anisotropy > 0.0 ? qtangent_to_object(q, h, t) : t;
   vec3 n_world = qtangent_to_object(q, h, n);
   vec3 nc_world = qtangent_to_object(q, h, gl_FrontFacing ? m.clearcoat_normal : -m.clearcoat_normal);
-  ShadingInputs s = shading_inputs(material, m, t_world, nc_world);
+  ShadingInputs s = shading_inputs(material, m, t_world, nc_world, in_world_scale);
   vec3 v_world = normalize(toward_eye(view, in_world));
-  vec3 color = shade_ambient(view, s, n_world, v_world, t_world) + m.emissive * coat_transmission(s, v_world);
+  vec3 color = shade_ambient(view, s, n_world, v_world, t_world) + ambient_transmission(view, s, n_world, v_world, in_world) +
+               m.emissive * coat_transmission(s, v_world);
   color = add_light_list(color, s, n_world, v_world, in_world);
   if (material_unlit(material)) color = m.base_color;  // no light: the base colour as it is
   // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.

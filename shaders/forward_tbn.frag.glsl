@@ -7,8 +7,10 @@
 
 #include "draw_inputs.glsl"
 #include "material_shading.glsl"
+#include "transmission.glsl"
 #include "tbn_frame.glsl"
 #define VERSOR_SHADOW_MATRICES
+#define VERSOR_MATRIX_PROJECTION  // transmission.glsl: no quaternion code
 #include "shadows.glsl"
 #include "light_list.glsl"
 #include "shared/varyings.h"
@@ -24,9 +26,10 @@ void main() {
   mat3 tbn = tbn_matrix(in_normal, in_tangent);
   vec3 n = tbn_mapped_normal(tbn, m.normal);
   vec3 t = m.anisotropy > 0.0 ? normalize(tbn * anisotropy_tangent_space(m.anisotropy_direction, m.normal)) : tbn[0];
-  ShadingInputs s = shading_inputs(material, m, t, tbn_mapped_normal(tbn, m.clearcoat_normal));
+  ShadingInputs s = shading_inputs(material, m, t, tbn_mapped_normal(tbn, m.clearcoat_normal), in_world_scale);
   vec3 v = normalize(toward_eye(view, in_world));
-  vec3 color = shade_ambient(view, s, n, v, t) + m.emissive * coat_transmission(s, v);
+  vec3 color =
+      shade_ambient(view, s, n, v, t) + ambient_transmission(view, s, n, v, in_world) + m.emissive * coat_transmission(s, v);
   color = add_light_list(color, s, n, v, in_world);
   if (material_unlit(material)) color = m.base_color;  // no light: the base colour as it is
   // Blended surfaces are mapped before the blend, as the glTF Sample Viewer draws them.

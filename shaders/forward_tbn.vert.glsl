@@ -15,6 +15,7 @@ void main() {
   vec4 world = tbn_world_position(node);
   gl_Position = view.view_projection * world;
   out_world = world.xyz;
+  out_world_scale = length(node.model[0].xyz);
   out_normal = mat3(node.normal) * normals[gl_VertexIndex].xyz;
   vec4 tangent = tangents[gl_VertexIndex];
   out_tangent = vec4(mat3(node.model) * tangent.xyz, tangent.w);

@@ -1,7 +1,7 @@
 // What a material gives a fragment, the same for every pass: the tangent-space normal (the normal
 // texture or the procedural pattern), the base colour and opacity, metallic, roughness, occlusion
 // and emissive, the anisotropy strength and direction, the layers (dielectric reflectance,
-// clearcoat, sheen), each texture through its
+// clearcoat, sheen, transmission and volume), each texture through its
 // KHR_texture_transform, on the UV set it names: uv01 holds TEXCOORD_0 and _1, uv23 TEXCOORD_2
 // and _3.
 #ifndef VERSOR_MATERIAL_SAMPLING_GLSL
@@ -31,6 +31,8 @@ struct MaterialSample {
   vec3 sheen_color;           // KHR_materials_sheen, linear, black: no sheen
   float clearcoat_roughness;  // perceptual
   float sheen_roughness;      // perceptual
+  float transmission;         // KHR_materials_transmission's factor, 0: opaque
+  float thickness;            // KHR_materials_volume, in the mesh's units
 };
 
 bool has_texture(GpuMaterial material, int slot) { return (material.flags.x & (1u << slot)) != 0u; }
@@ -80,6 +82,8 @@ vec4 sample_material_texture(GpuMaterial material, int slot, MaterialUv uv) {
     case VERSOR_TEXTURE_CLEARCOAT_NORMAL: return textureGrad(clearcoat_normal_texture, at, dx, dy);
     case VERSOR_TEXTURE_SHEEN_COLOR: return textureGrad(sheen_color_texture, at, dx, dy);
     case VERSOR_TEXTURE_SHEEN_ROUGHNESS: return textureGrad(sheen_roughness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_TRANSMISSION: return textureGrad(transmission_texture, at, dx, dy);
+    case VERSOR_TEXTURE_THICKNESS: return textureGrad(thickness_texture, at, dx, dy);
     default: return textureGrad(emissive_texture, at, dx, dy);
   }
 }
@@ -115,6 +119,14 @@ void sample_layers(GpuMaterial material, MaterialUv uv, inout MaterialSample m) 
       vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT_NORMAL, uv).xyz * 2.0 - 1.0;
       m.clearcoat_normal = normalize(texel * vec3(material.clearcoat.z, material.clearcoat.z, 1.0));
     }
+  }
+  m.transmission = material.transmission.x;
+  m.thickness = material.transmission.y;
+  if (m.transmission > 0.0) {
+    if (has_texture(material, VERSOR_TEXTURE_TRANSMISSION))
+      m.transmission *= sample_material_texture(material, VERSOR_TEXTURE_TRANSMISSION, uv).r;
+    if (has_texture(material, VERSOR_TEXTURE_THICKNESS))
+      m.thickness *= sample_material_texture(material, VERSOR_TEXTURE_THICKNESS, uv).g;
   }
   m.sheen_color = material.sheen.rgb;
   m.sheen_roughness = material.sheen.a;

@@ -7,11 +7,15 @@
 #include "shading.glsl"
 
 // `anisotropy_tangent`, `clearcoat_normal`: the sample's anisotropy direction and clearcoat normal
-// in the space the pass lights in.
-ShadingInputs shading_inputs(GpuMaterial material, MaterialSample m, vec3 anisotropy_tangent, vec3 clearcoat_normal) {
+// in the space the pass lights in; `world_scale`: the instance's, which scales the volume's
+// thickness.
+ShadingInputs shading_inputs(GpuMaterial material, MaterialSample m, vec3 anisotropy_tangent, vec3 clearcoat_normal,
+                             float world_scale) {
   return ShadingInputs(m.base_color, m.metallic, m.roughness, m.occlusion, material.phong.x, material.phong.y,
                        m.anisotropy, anisotropy_tangent, m.dielectric_f0, m.specular_weight, clearcoat_normal,
-                       m.clearcoat, m.sheen_color, m.clearcoat_roughness, m.sheen_roughness);
+                       m.clearcoat, m.sheen_color, m.clearcoat_roughness, m.sheen_roughness, m.transmission,
+                       m.thickness * world_scale, material.volume.rgb, material.transmission.z, material.volume.a,
+                       material.transmission.w);
 }
 
 // The same inputs with the clearcoat normal in another space (the ambient light's world space,

@@ -32,6 +32,12 @@ struct ShadingInputs {
   vec3 sheen_color;       // black: no sheen
   float clearcoat_roughness;
   float sheen_roughness;
+  float transmission;  // KHR_materials_transmission, 0: opaque (only the blend pass draws others)
+  float thickness;     // KHR_materials_volume, world units, 0: a thin wall
+  vec3 attenuation_color;
+  float attenuation_distance;  // 0: no absorption
+  float ior;
+  float dispersion;
 };
 
 bool has_sheen(ShadingInputs s) { return max(s.sheen_color.r, max(s.sheen_color.g, s.sheen_color.b)) > 0.0; }
@@ -50,6 +56,16 @@ float coat_transmission(ShadingInputs s, vec3 v) {
   return 1.0 - s.clearcoat * fc;
 }
 
+// The base's diffuse lobe alone (what transmission takes the place of).
+vec3 diffuse_lobe(ShadingInputs s, vec3 n, vec3 l, vec3 v, vec3 radiance) {
+  float n_dot_l = dot(n, l);
+  if (n_dot_l <= 0.0) return vec3(0.0);
+  vec3 f0, f90;
+  base_reflectance(s.base_color, s.metallic, s.dielectric_f0, s.specular_weight, f0, f90);
+  vec3 f = schlick_fresnel(f0, f90, max(dot(v, normalize(l + v)), 0.0));
+  return (1.0 - f) * mix(s.base_color, vec3(0.0), s.metallic) / kPi * radiance * n_dot_l;
+}
+
 // The metallic-roughness layers' light from one punctual light of `radiance`.
 vec3 layered_light(ShadingInputs s, vec3 n, vec3 l, vec3 v, vec3 radiance) {
   vec3 light = s.anisotropy > 0.0
@@ -58,6 +74,15 @@ vec3 layered_light(ShadingInputs s, vec3 n, vec3 l, vec3 v, vec3 radiance) {
                                                     radiance)
                    : metallic_roughness(s.base_color, s.metallic, s.roughness, s.dielectric_f0, s.specular_weight, n, l,
                                         v, radiance);
+  if (s.transmission > 0.0) {
+    // KHR_materials_transmission: the share of the dielectric's diffuse lobe that passes through
+    // instead, lit from behind along the mirrored light direction.
+    vec3 f0, f90;
+    base_reflectance(s.base_color, s.metallic, s.dielectric_f0, s.specular_weight, f0, f90);
+    light += s.transmission * ((1.0 - s.metallic) * transmission_lobe(s.base_color, s.roughness, f0, f90, s.ior, n, l,
+                                                                      v, radiance) -
+                               diffuse_lobe(s, n, l, v, radiance));
+  }
   if (has_sheen(s))
     light = light * sheen_scaling(s, max(dot(n, v), 0.0), max(dot(n, l), 0.0)) +
             s.sheen_color * sheen_lobe(s.sheen_roughness, n, l, v) * radiance;

@@ -25,4 +25,5 @@ void main() {
   out_color = vertex.color;
   out_uv23 = vertex.uv23;
   out_uv = vertex.uv01;
+  out_world_scale = node.position_scale.w;
 }

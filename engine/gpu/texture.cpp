@@ -26,6 +26,38 @@ SamplerDesc texel_sampler_desc() {
 constexpr VkPipelineStageFlags2 kShaderStages =
     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
+void record_mip_chain(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, uint32_t levels,
+                      VkPipelineStageFlags2 readers) {
+  // Each level from the one above: that level becomes a transfer source, the next is written.
+  int32_t w = int32_t(extent.width), h = int32_t(extent.height);
+  for (uint32_t level = 1; level < levels; ++level) {
+    transition_image(cmd, {image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                           VK_ACCESS_2_TRANSFER_READ_BIT, level - 1, 1});
+    const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+    VkImageBlit region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
+    region.srcOffsets[1] = {w, h, 1};
+    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.dstOffsets[1] = {nw, nh, 1};
+    vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_LINEAR);
+    w = nw, h = nh;
+  }
+  // All levels to shader reads: those above the last were blit sources, the last was written.
+  if (levels > 1) {
+    transition_image(cmd, {image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                           VK_ACCESS_2_TRANSFER_READ_BIT, readers, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0,
+                           levels - 1});
+  }
+  transition_image(cmd, {image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, readers, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                         levels - 1, 1});
+}
+
 Image upload_texture(Context& context, const TextureUpload& upload) {
   if (upload.width == 0 || upload.height == 0 || !upload.rgba)
     throw Error("texture " + upload.name + " has no pixels");
@@ -67,37 +99,7 @@ Image upload_texture(Context& context, const TextureUpload& upload) {
     vkCmdCopyBufferToImage(cmd, staging.handle(), image.handle(),
                            VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 
-    // Each level from the one above: that level becomes a transfer source, the next is written.
-    int32_t w = int32_t(upload.width), h = int32_t(upload.height);
-    for (uint32_t level = 1; level < levels; ++level) {
-      transition_image(
-          cmd, {image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                VK_ACCESS_2_TRANSFER_READ_BIT, level - 1, 1});
-      const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
-      VkImageBlit blit_region{};
-      blit_region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
-      blit_region.srcOffsets[1] = {w, h, 1};
-      blit_region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-      blit_region.dstOffsets[1] = {nw, nh, 1};
-      vkCmdBlitImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.handle(),
-                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit_region, VK_FILTER_LINEAR);
-      w = nw, h = nh;
-    }
-    // All levels to shader reads: those above the last were blit sources, the last was written.
-    if (levels > 1) {
-      transition_image(
-          cmd, {image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                VK_ACCESS_2_TRANSFER_READ_BIT, kShaderStages, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                0, levels - 1});
-    }
-    transition_image(
-        cmd, {image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-              VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaderStages, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-              levels - 1, 1});
+    record_mip_chain(cmd, image.handle(), {upload.width, upload.height}, levels, kShaderStages);
   });
   return image;
 }

@@ -60,4 +60,49 @@ glm::vec3 tone_map(glm::vec3 color, float exposure_ev, ToneMapping curve) {
   return glm::clamp(color, 0.0f, 1.0f);
 }
 
+glm::vec3 inverse_pbr_neutral(glm::vec3 c) {
+  constexpr float start_compression = 0.8f - 0.04f, desaturation = 0.15f;
+  constexpr float d = 1.0f - start_compression;
+  glm::vec3 color = c;
+  float new_peak = std::max(c.r, std::max(c.g, c.b));
+  if (new_peak >= start_compression) {
+    // The peak before compression, then the desaturation undone, then the compression.
+    new_peak = std::min(new_peak, 1.0f - 1e-4f);
+    const float peak = d * d / (1.0f - new_peak) - d + start_compression;
+    const float g = 1.0f - 1.0f / (desaturation * (peak - new_peak) + 1.0f);
+    color = (c - g * new_peak) / (1.0f - g) * (peak / new_peak);
+  }
+  // The offset: 0.04 where the darkest channel was at least 0.08 (and so is at least 0.04 now),
+  // else x - 6.25 x^2 of that channel's x, which left it at 6.25 x^2.
+  const float m = std::min(color.r, std::min(color.g, color.b));
+  const float x = std::sqrt(std::max(m, 0.0f)) / 2.5f;
+  return color + (m >= 0.04f ? 0.04f : x - std::max(m, 0.0f));
+}
+
+glm::vec3 inverse_aces_fitted(glm::vec3 mapped) {
+  glm::vec3 x;
+  for (int i = 0; i < 3; ++i) {
+    // c (2.43 x^2 + 0.59 x + 0.14) = 2.51 x^2 + 0.03 x, solved for its root x >= 0.
+    const float c = std::clamp(mapped[i], 0.0f, 1.0f);
+    const float a = 2.43f * c - 2.51f, b = 0.59f * c - 0.03f, k = 0.14f * c;
+    x[i] = (-b - std::sqrt(b * b - 4.0f * a * k)) / (2.0f * a);
+  }
+  return x;
+}
+
+glm::vec3 inverse_tone_map(glm::vec3 mapped, float exposure_ev, ToneMapping curve) {
+  glm::vec3 color = glm::clamp(mapped, 0.0f, 1.0f);
+  switch (curve) {
+    case ToneMapping::neutral:
+      color = inverse_pbr_neutral(color);
+      break;
+    case ToneMapping::aces:
+      color = inverse_aces_fitted(color);
+      break;
+    case ToneMapping::linear:
+      break;
+  }
+  return color / std::exp2(exposure_ev);
+}
+
 }  // namespace versor

@@ -124,6 +124,23 @@ void read_layers(const tinygltf::Material& m, Material& out) {
   }
 }
 
+// KHR_materials_transmission, _volume and _dispersion.
+void read_transmission(const tinygltf::Material& m, Material& out) {
+  if (const tinygltf::Value* t = extension(m, "KHR_materials_transmission")) {
+    out.transmission.factor = number(*t, "transmissionFactor", 0.0f);
+    if (t->Has("transmissionTexture"))
+      out.transmission.texture = texture_ref(t->Get("transmissionTexture"));
+  }
+  if (const tinygltf::Value* v = extension(m, "KHR_materials_volume")) {
+    out.volume.thickness = number(*v, "thicknessFactor", 0.0f);
+    if (v->Has("thicknessTexture")) out.volume.thickness_texture = texture_ref(v->Get("thicknessTexture"));
+    out.volume.attenuation_distance = number(*v, "attenuationDistance", 0.0f);  // absent: infinite
+    out.volume.attenuation_color = color(*v, "attenuationColor", vec3(1.0f));
+  }
+  if (const tinygltf::Value* d = extension(m, "KHR_materials_dispersion"))
+    out.volume.dispersion = number(*d, "dispersion", 0.0f);
+}
+
 // glTF's metallic-roughness material as it is, plus the chapter's Phong terms
 // for the same surface (for --shading phong): shininess 2 / roughness^4 - 2
 // (the Blinn-Phong exponent with the same highlight width as a GGX lobe of that
@@ -162,6 +179,7 @@ Material material_from_gltf(const tinygltf::Material& m, size_t index) {
   out.alpha_cutoff = float(m.alphaCutoff);
   read_anisotropy(m, out);
   read_layers(m, out);
+  read_transmission(m, out);
   out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
   const float roughness = glm::clamp(out.roughness, 0.05f, 1.0f);
   const float metallic = glm::clamp(out.metallic, 0.0f, 1.0f);

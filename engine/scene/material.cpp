@@ -15,7 +15,9 @@ std::array<NamedTexture, kMaterialTextureCount> textures_of(const Material& m) {
           NamedTexture{"clearcoat roughness", &m.clearcoat.roughness_texture},
           NamedTexture{"clearcoat normal", &m.clearcoat.normal_texture},
           NamedTexture{"sheen colour", &m.sheen.color_texture},
-          NamedTexture{"sheen roughness", &m.sheen.roughness_texture}};
+          NamedTexture{"sheen roughness", &m.sheen.roughness_texture},
+          NamedTexture{"transmission", &m.transmission.texture},
+          NamedTexture{"thickness", &m.volume.thickness_texture}};
 }
 
 }  // namespace versor

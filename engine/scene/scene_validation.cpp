@@ -127,9 +127,13 @@ void check_materials(const Scene& scene, const std::string& at) {
                              m.clearcoat.factor,
                              m.clearcoat.roughness,
                              m.clearcoat.normal_scale,
-                             m.sheen.roughness};
+                             m.sheen.roughness,
+                             m.transmission.factor,
+                             m.volume.thickness,
+                             m.volume.attenuation_distance,
+                             m.volume.dispersion};
     if (!finite(m.base_color) || !finite(m.emissive) || !finite(m.dielectric.color) ||
-        !finite(m.sheen.color) ||
+        !finite(m.sheen.color) || !finite(m.volume.attenuation_color) ||
         !std::all_of(std::begin(numbers), std::end(numbers),
                      [](float v) { return std::isfinite(v); }))
       throw Error(where + "a factor is not finite");

@@ -442,6 +442,13 @@ void material_fields(Archive& ar, M& m) {
   texture_ref_fields(ar, m.sheen.color_texture);
   ar.field(m.sheen.roughness, "material sheen");
   texture_ref_fields(ar, m.sheen.roughness_texture);
+  ar.field(m.transmission.factor, "material transmission");
+  texture_ref_fields(ar, m.transmission.texture);
+  ar.field(m.volume.thickness, "material volume");
+  texture_ref_fields(ar, m.volume.thickness_texture);
+  ar.field(m.volume.attenuation_distance, "material volume");
+  ar.field(m.volume.attenuation_color, "material volume");
+  ar.field(m.volume.dispersion, "material dispersion");
 }
 
 template <class Archive, class S>

@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
                                         std::pair{&tbn, versor::render::TangentPath::tbn}}) {
         renderer.options().tangents = kind;
         renderer.record(cmd, versor::TargetImage{image->handle(), image->view(), kFormat, kView,
-                                                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+                                                 VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, true});
         // record() writes per-frame data when called: submit before recording the next frame
         // of a scene whose camera or lights change. Both views here share them.
       }

@@ -106,7 +106,8 @@ int main(int argc, char** argv) {
         if (!renderer.scene().animations.empty()) renderer.pose(0, float(glfwGetTime() - start));
         renderer.record(presented->cmd,
                         versor::TargetImage{presented->image, presented->view, presented->format,
-                                            presented->extent, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
+                                            presented->extent, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                                            presenter.swapchain().transfer_src()});
         presenter.end_frame(*presented);
         ++frame;
       }

@@ -465,7 +465,8 @@ class WindowViewer {
     renderer_.record(frame.cmd,
                      versor::TargetImage{frame.image, frame.view, frame.format, frame.extent,
                                          screenshot ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL
-                                                    : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR},
+                                                    : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                                         presenter_.swapchain().transfer_src()},
                      over);
     std::optional<WindowScreenshot> shot;
     if (screenshot)

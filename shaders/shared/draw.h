@@ -15,8 +15,10 @@
 #define VERSOR_DRAW_BINDING_VIEW 0       // GpuView (storage: never folded into shaders, docs/robustness.md)
 #define VERSOR_DRAW_BINDING_MATERIALS 1  // GpuMaterial[]
 #define VERSOR_DRAW_BINDING_LIGHTS 2     // uniform GpuLight[VERSOR_MAX_LIGHTS]
-// Bindings 3 to 10 are free (the material's textures are set 1: VERSOR_MATERIAL_TEXTURE_BINDINGS
-// in shared/material.h).
+// KHR_materials_transmission: the opaque scene's picture, mip-mapped (TransmissionSource; a
+// stand-in outside the blend pass). Bindings 4 to 10 are free (the material's textures are set 1:
+// VERSOR_MATERIAL_TEXTURE_BINDINGS in shared/material.h).
+#define VERSOR_DRAW_BINDING_TRANSMISSION 3
 // The vertex buffers of each tangent path start here.
 #define VERSOR_DRAW_BINDING_VERTICES 16
 
@@ -36,6 +38,7 @@
   VERSOR_VIEW_BINDING(X, VERSOR_DRAW_BINDING_VIEW, vertex_fragment) \
   X(VERSOR_DRAW_BINDING_MATERIALS, storage_buffer, fragment, readonly, Materials, GpuMaterial materials[]) \
   X(VERSOR_DRAW_BINDING_LIGHTS, uniform_buffer, fragment, , Lights, GpuLight lights[VERSOR_MAX_LIGHTS]) \
+  X(VERSOR_DRAW_BINDING_TRANSMISSION, sampled_image, fragment, , sampler2D, transmission_source) \
   VERSOR_ENVIRONMENT_LIGHT_BINDINGS(X, fragment) \
   VERSOR_SHADOW_LOOKUP_BINDINGS(X, fragment, vertex_fragment)
 

@@ -1,7 +1,7 @@
 // A material as every mesh pass reads it (engine/render/resources/material_upload.cpp writes it from
 // versor::Material): glTF metallic-roughness factors and textures, the Phong terms of the
 // chapter's model, the procedural patterns of the built-in scenes, alpha, the material extensions
-// (anisotropy, ior and specular, clearcoat, sheen, unlit), and per texture its
+// (anisotropy, ior and specular, clearcoat, sheen, transmission and volume, unlit), and per texture its
 // KHR_texture_transform and UV set.
 #ifndef VERSOR_SHARED_MATERIAL_H
 #define VERSOR_SHARED_MATERIAL_H
@@ -23,7 +23,9 @@
 #define VERSOR_TEXTURE_CLEARCOAT_NORMAL 10   // linear, tangent space
 #define VERSOR_TEXTURE_SHEEN_COLOR 11        // sRGB: RGB (KHR_materials_sheen)
 #define VERSOR_TEXTURE_SHEEN_ROUGHNESS 12    // linear: A
-#define VERSOR_TEXTURE_COUNT 13
+#define VERSOR_TEXTURE_TRANSMISSION 13       // linear: R (KHR_materials_transmission)
+#define VERSOR_TEXTURE_THICKNESS 14          // linear: G (KHR_materials_volume)
+#define VERSOR_TEXTURE_COUNT 15
 
 // A draw's material textures are set 1 of its layout, written once per material
 // (engine/render/resources/scene_textures.cpp), each texture at binding VERSOR_TEXTURE_*; the
@@ -42,7 +44,9 @@
   X(VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS, sampled_image, fragment, , sampler2D, clearcoat_roughness_texture) \
   X(VERSOR_TEXTURE_CLEARCOAT_NORMAL, sampled_image, fragment, , sampler2D, clearcoat_normal_texture) \
   X(VERSOR_TEXTURE_SHEEN_COLOR, sampled_image, fragment, , sampler2D, sheen_color_texture) \
-  X(VERSOR_TEXTURE_SHEEN_ROUGHNESS, sampled_image, fragment, , sampler2D, sheen_roughness_texture)
+  X(VERSOR_TEXTURE_SHEEN_ROUGHNESS, sampled_image, fragment, , sampler2D, sheen_roughness_texture) \
+  X(VERSOR_TEXTURE_TRANSMISSION, sampled_image, fragment, , sampler2D, transmission_texture) \
+  X(VERSOR_TEXTURE_THICKNESS, sampled_image, fragment, , sampler2D, thickness_texture)
 
 // GpuMaterial.pattern.x values.
 #define VERSOR_PATTERN_NONE 0
@@ -75,10 +79,13 @@ struct GpuMaterial {
   vec4 specular;    // rgb: specularColorFactor times ((ior - 1) / (ior + 1))^2, a: specularFactor
   vec4 clearcoat;   // x: factor (0: none), y: roughness, z: normal scale
   vec4 sheen;       // rgb: colour (black: none), a: roughness
+  vec4 transmission;  // x: factor (0: opaque), y: thickness (mesh units), z: attenuation distance
+                      // (0: none), w: dispersion
+  vec4 volume;        // rgb: attenuation colour, a: ior
   GpuTextureTransform textures[VERSOR_TEXTURE_COUNT];
 };
-VERSOR_CHECK_OFFSET(GpuMaterial, textures, 160);
-VERSOR_CHECK_LAYOUT(GpuMaterial, 160 + VERSOR_TEXTURE_COUNT * 32);
+VERSOR_CHECK_OFFSET(GpuMaterial, textures, 192);
+VERSOR_CHECK_LAYOUT(GpuMaterial, 192 + VERSOR_TEXTURE_COUNT * 32);
 
 VERSOR_SHARED_END
 

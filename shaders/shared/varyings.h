@@ -32,7 +32,8 @@
   X(2, float, handedness) \
   X(3, vec3, world) \
   X(4, vec4, color) /* COLOR_0 */ \
-  X(5, vec4, uv23) /* TEXCOORD_2, TEXCOORD_3 */
+  X(5, vec4, uv23) /* TEXCOORD_2, TEXCOORD_3 */ \
+  X(6, float, world_scale) /* the instance's uniform scale (a volume's thickness scales with it) */
 
 // forward_tbn.vert -> forward_tbn.frag, gbuffer_tbn.frag: the reference pipeline's TBN.
 #define VERSOR_TBN_VARYINGS(X) \
@@ -41,7 +42,8 @@
   X(2, vec3, normal) /* world space */ \
   X(3, vec4, tangent) /* world space, w bitangent sign */ \
   X(4, vec4, color) /* COLOR_0 */ \
-  X(5, vec4, uv23) /* TEXCOORD_2, TEXCOORD_3 */
+  X(5, vec4, uv23) /* TEXCOORD_2, TEXCOORD_3 */ \
+  X(6, float, world_scale) /* the model matrix's (uniform) scale */
 
 // shadow.vert, shadow_tbn.vert -> shadow.frag: what the alpha test reads.
 #define VERSOR_SHADOW_VARYINGS(X) \

@@ -60,6 +60,28 @@ TEST(ToneMapping, ExposureScalesBeforeTheCurveAndLinearClamps) {
   expect_near(tone_map(glm::vec3(0.5f), 2.0f, ToneMapping::aces), aces_fitted(glm::vec3(2.0f)));
 }
 
+// The inverses undo the curves: colours spread over the range each curve maps below its clip
+// (dark, mid, saturated, bright enough to be compressed and desaturated) come back within 1e-4
+// relative, at three exposures.
+TEST(ToneMapping, InversesUndoTheCurves) {
+  const glm::vec3 colors[] = {{0.01f, 0.02f, 0.005f}, {0.07f, 0.3f, 0.5f}, {0.9f, 0.2f, 0.05f},
+                              {1.5f, 1.2f, 0.4f},     {3.0f, 2.9f, 2.7f},  {0.5f, 0.5f, 0.5f}};
+  for (ToneMapping curve : {ToneMapping::neutral, ToneMapping::aces, ToneMapping::linear}) {
+    for (float ev : {-1.0f, 0.0f, 1.5f}) {
+      for (glm::vec3 c : colors) {
+        const glm::vec3 mapped = tone_map(c, ev, curve);
+        if (glm::any(glm::greaterThanEqual(mapped, glm::vec3(1.0f))))
+          continue;  // clipped (linear above 1, ACES above about 7.2): nothing to undo
+        const glm::vec3 back = inverse_tone_map(mapped, ev, curve);
+        for (int i = 0; i < 3; ++i)
+          EXPECT_NEAR(back[i], c[i], 1e-4f * std::max(1.0f, c[i]) + 2e-5f)
+              << to_string(curve) << " ev " << ev << " channel " << i << " of " << c.x << ","
+              << c.y << "," << c.z;
+      }
+    }
+  }
+}
+
 TEST(ToneMapping, NamesRoundTrip) {
   for (ToneMapping curve : kToneMappings)
     EXPECT_EQ(tone_mapping_from_name(to_string(curve)), curve);

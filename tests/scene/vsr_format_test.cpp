@@ -243,6 +243,8 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       2 * 4 + 12 + 2 * texture_ref_bytes,      // ior, specular factor and colour, their textures
       3 * 4 + 3 * texture_ref_bytes,           // clearcoat factor, roughness, normal scale, textures
       12 + 4 + 2 * texture_ref_bytes,          // sheen colour, roughness, their textures
+      4 + texture_ref_bytes,                   // transmission and its texture
+      3 * 4 + 12 + texture_ref_bytes,          // volume, dispersion, the thickness texture
   });
   const uint64_t node_bytes = (8 + 4) + 4 + 2 * 32 + 3 * 4 + (12 + 16 + 12) + 8;
   // name, mesh, material, spatial, node, skin, variant materials (none), default material, copies
@@ -270,8 +272,8 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       camera_bytes + 12 + 12 + 12 + 4,          // view camera, default light, ambient, shading
   });
   // 1583 before materials stored their unlit flag (4 bytes), 1587 before the layers (244 bytes),
-  // 1831 before the material variants (20 bytes)
-  EXPECT_EQ(payload, 1851u);
+  // 1831 before the material variants (20 bytes), 1851 before transmission and volume (84 bytes)
+  EXPECT_EQ(payload, 1935u);
   ASSERT_EQ(bytes.size(), 32 + payload);
   EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "VERSOR\r\n");
   EXPECT_EQ(stored<uint32_t>(bytes, 8), kVsrVersion);

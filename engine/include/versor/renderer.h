@@ -118,6 +118,10 @@ struct TargetImage {
   // The layout the image is left in, e.g. PRESENT_SRC_KHR for a swapchain image or
   // SHADER_READ_ONLY_OPTIMAL / TRANSFER_SRC_OPTIMAL for an image the application uses next.
   VkImageLayout final_layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  // The image has TRANSFER_SRC usage. Transmissive materials (KHR_materials_transmission) read
+  // the opaque scene back from it before they are drawn; record() refuses a scene that has them
+  // when the image cannot be read.
+  bool readable = false;
 };
 
 class Renderer {

@@ -58,7 +58,9 @@ gpu::RgbaImage OffscreenRenderer::render(GpuScene& gpu_scene, const Scene& scene
     const auto recording = std::chrono::steady_clock::now();
     passes_.record(
         cmd, gpu_scene,
-        t.frame.frame(t.color.handle(), t.color.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL), tangents,
+        t.frame.frame(t.color.handle(), t.color.view(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      gpu_scene.has_transmission()),
+        tangents,
         path, overlay, &timestamps_);
     record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - recording)

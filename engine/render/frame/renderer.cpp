@@ -457,7 +457,9 @@ void Renderer::record(VkCommandBuffer cmd, const TargetImage& target,
     timestamps_->begin(cmd, gpu_scene_->frame_slot());  // reads that slot's last frame
     record_surface_steps(cmd);
     if (has_surface_effects()) timestamps_->mark(cmd, kSurfaceStepsSpan);
-    passes.record(cmd, *gpu_scene_, sized.frame(target.image, target.view, target.final_layout),
+    passes.record(cmd, *gpu_scene_,
+                  sized.frame(target.image, target.view, target.final_layout,
+                              target.readable && gpu_scene_->has_transmission()),
                   options_.tangents, options_.lighting, overlay_for(target.format, application),
                   timestamps_.get());
     ++frames_recorded_;

@@ -1,5 +1,7 @@
 #include "versor/render/frame/scene_passes.h"
 
+#include "versor/render/resources/transmission_source.h"
+
 #include <string>
 
 #include "versor/error.h"
@@ -103,6 +105,11 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
     record_camera_culling(cmd, scene, t);
     if (scene.culling()) mark("culling");
   };
+  if (scene.has_transmission() && !t.transmission)
+    throw Error("scene '" + scene.name() +
+                "' has transmissive materials (KHR_materials_transmission), which read the opaque "
+                "scene back from the target, and this target cannot be read (it needs "
+                "TRANSFER_SRC usage: TargetImage::readable)");
   // The camera's visibility is written in this frame for the next (VERSOR_CULL_FIRST or _LATE).
   const auto note_visibility = [&] {
     if (occlusion_wanted(scene, t)) scene.batches().note_camera_visibility();
@@ -162,7 +169,18 @@ void ScenePasses::record_transparent_and_overlay(VkCommandBuffer cmd, const GpuS
   const auto mark = [&](const char* name) {
     if (timestamps) timestamps->mark(cmd, name);
   };
-  blend_.record(cmd, scene, t.extent, tangents);
+  if (scene.has_transmission() && !scene.blended_order().empty()) {
+    // The opaque scene's picture as the transmissive surfaces see through them.
+    vkCmdEndRendering(cmd);
+    t.transmission->record_copy(cmd, t.color_image);
+    mark("transmission copy");
+    VkRenderingAttachmentInfo color = color_attachment(t.color, {});
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    VkRenderingAttachmentInfo depth = depth_attachment(t.depth, false);
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    begin_rendering(cmd, t.extent, {color}, depth);
+  }
+  blend_.record(cmd, scene, t.extent, tangents, t.transmission);
   mark("transparent");
   for (const OverlayLayer& layer : overlay.layers) {
     layer.draw(cmd, t.extent);

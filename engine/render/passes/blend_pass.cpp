@@ -36,7 +36,7 @@ BlendPass::BlendPass(gpu::Context& context, VkFormat color_format, VkFormat dept
                                  VK_CULL_MODE_FRONT_BIT, "blended reference, back faces")) {}
 
 void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D extent,
-                       TangentPath tangents) const {
+                       TangentPath tangents, const TransmissionSource* transmission) const {
   if (scene.blended_order().empty()) return;
   set_viewport(cmd, extent);
   const bool quat = tangents == TangentPath::quat;
@@ -45,8 +45,8 @@ void BlendPass::record(VkCommandBuffer cmd, const GpuScene& scene, VkExtent2D ex
     const GpuDraw& draw = scene.draws()[index];
     const GpuMesh& mesh = scene.meshes()[draw.mesh];
     const VkDescriptorSet textures = scene.material_textures(draw.constants.material_index);
-    program.push(cmd, quat ? quat_draw_descriptors(scene, draw, textures)
-                           : tbn_draw_descriptors(scene, draw, textures));
+    program.push(cmd, quat ? quat_draw_descriptors(scene, draw, textures, false, transmission)
+                           : tbn_draw_descriptors(scene, draw, textures, false, transmission));
     program.push_constants(cmd, draw.constants);
     vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, mesh.index_type);
     if (draw.double_sided) {

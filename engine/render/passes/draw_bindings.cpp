@@ -111,10 +111,14 @@ DrawSources draw_sources(const GpuScene& scene, const GpuDraw& draw) {
 namespace {
 
 void push_draw_inputs(gpu::DescriptorPush& push, const GpuScene& scene,
-                      VkDescriptorSet textures, bool shadow_pass) {
+                      VkDescriptorSet textures, bool shadow_pass,
+                      const TransmissionSource* transmission) {
   push.buffer(VERSOR_DRAW_BINDING_VIEW, scene.view().handle())
       .buffer(VERSOR_DRAW_BINDING_MATERIALS, scene.materials().handle())
       .buffer(VERSOR_DRAW_BINDING_LIGHTS, scene.lights().handle());
+  const TextureStandIn stand_in = scene.texture_stand_in();
+  push.image(VERSOR_DRAW_BINDING_TRANSMISSION, transmission ? transmission->view() : stand_in.view,
+             transmission ? transmission->sampler() : stand_in.sampler);
   push.bound_set(VERSOR_MATERIAL_SET, textures);
   push_environment(push, scene.environment());
   push_shadows(push, scene.shadows(), shadow_pass);
@@ -166,7 +170,8 @@ gpu::Program tbn_draw_program(gpu::Context& context, std::initializer_list<std::
 }
 
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                          VkDescriptorSet textures, bool shadow_pass) {
+                                          VkDescriptorSet textures, bool shadow_pass,
+                                          const TransmissionSource* transmission) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   // Every binding needs a buffer; those the draw's streams leave unread get a stand-in.
   const gpu::Buffer& stand_in =
@@ -175,7 +180,7 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
     return (b.handle() != VK_NULL_HANDLE ? b : stand_in).handle();
   };
   gpu::DescriptorPush push;
-  push_draw_inputs(push, scene, textures, shadow_pass);
+  push_draw_inputs(push, scene, textures, shadow_pass, transmission);
   const DrawSources sources = draw_sources(scene, draw);
   for (const StreamBinding& b : kQuatStreamBindings)
     push.buffer(b.binding, or_compact(sources.stream(true, b.stream)));
@@ -188,14 +193,15 @@ gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& 
 }
 
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                         VkDescriptorSet textures, bool shadow_pass) {
+                                         VkDescriptorSet textures, bool shadow_pass,
+                                         const TransmissionSource* transmission) {
   const GpuMesh& mesh = scene.meshes()[draw.mesh];
   if (!mesh.streams.float_vertices || !mesh.streams.reference)
     throw Error("scene '" + scene.name() +
                 "': the reference pipeline draws before its streams are uploaded "
                 "(GpuScene::prepare(TangentPath::tbn) first)");
   gpu::DescriptorPush push;
-  push_draw_inputs(push, scene, textures, shadow_pass);
+  push_draw_inputs(push, scene, textures, shadow_pass, transmission);
   const DrawSources sources = draw_sources(scene, draw);
   for (const StreamBinding& b : kTbnStreamBindings)
     push.buffer(b.binding, sources.stream(false, b.stream).handle());

@@ -19,7 +19,7 @@ DrawBatches::DrawBatches(gpu::Context& context, const Scene& scene,
   std::vector<std::vector<uint32_t>> members;
   for (uint32_t d = 0; d < draws.size(); ++d) {
     const GpuDraw& draw = draws[d];
-    if (draw.blended) continue;  // the blend pass draws them, back to front
+    if (draw.after_opaque) continue;  // the blend pass draws them, back to front
     const bool deforming = draw.skinned >= 0 || draw.morphed >= 0;
     const auto key = std::make_tuple(draw.mesh, draw.constants.material_index, draw.double_sided);
     auto found = deforming ? batch_of.end() : batch_of.find(key);

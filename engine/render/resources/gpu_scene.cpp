@@ -37,6 +37,8 @@ GpuScene::GpuScene(gpu::Context& context, const Scene& scene,
                                                 storage, scene.name + " shading slots");
   shadows_ =
       std::make_unique<ShadowMaps>(context, options.shadows, scene.name, options.frames_in_flight);
+  for (const Instance& instance : scene.instances)
+    transmission_ = transmission_ || scene.materials[instance.material].transmission.factor > 0.0f;
   write_pose(scene);  // so that passes run before the first update_frame (a bake) see the nodes
 }
 
@@ -101,7 +103,7 @@ Bounds GpuScene::caster_bounds(const Scene& scene) const {
   Bounds out{vec3(std::numeric_limits<float>::max()), vec3(-std::numeric_limits<float>::max())};
   bool any = false;
   for (uint32_t i = 0; i < geometry_.draws.size(); ++i) {
-    if (geometry_.draws[i].blended) continue;  // blended surfaces cast no shadow
+    if (geometry_.draws[i].after_opaque) continue;  // blended surfaces cast no shadow
     const Bounds b =
         posed_bounds(geometry_.mesh_bounds[geometry_.draws[i].mesh], scene, scene.instances[i]);
     const float reach = i < caster_reach_.size() ? caster_reach_[i] : 0.0f;
@@ -156,7 +158,7 @@ void GpuScene::update_frame(const Scene& scene, VkExtent2D extent, const ViewOpt
   std::vector<float> distance(geometry_.draws.size(), 0.0f);
   const vec3 eye = scene.camera.camera_to_world.position;
   for (uint32_t i = 0; i < geometry_.draws.size(); ++i) {
-    if (!geometry_.draws[i].blended) continue;
+    if (!geometry_.draws[i].after_opaque) continue;
     // (Instanced copies are sorted as one, by the first copy.)
     const vec3 centre = scene.instances[i].copy_to_world(0).apply_point(
         geometry_.mesh_centres[geometry_.draws[i].mesh]);

@@ -40,7 +40,7 @@ shader::GpuMaterial to_gpu(const Material& m) {
       m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
   g.pattern = vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f);
   const auto refs = textures_of(m);  // in VERSOR_TEXTURE_* order
-  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_SHEEN_ROUGHNESS == 12);
+  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_THICKNESS == 14);
   uint32_t present = 0;
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t) {
     if (refs[t].ref->texture >= 0) present |= 1u << t;
@@ -55,6 +55,9 @@ shader::GpuMaterial to_gpu(const Material& m) {
   g.clearcoat = vec4(std::clamp(m.clearcoat.factor, 0.0f, 1.0f),
                      std::clamp(m.clearcoat.roughness, 0.0f, 1.0f), m.clearcoat.normal_scale, 0.0f);
   g.sheen = vec4(glm::max(m.sheen.color, vec3(0.0f)), std::clamp(m.sheen.roughness, 0.0f, 1.0f));
+  g.transmission = vec4(std::clamp(m.transmission.factor, 0.0f, 1.0f), std::max(m.volume.thickness, 0.0f),
+                        std::max(m.volume.attenuation_distance, 0.0f), std::max(m.volume.dispersion, 0.0f));
+  g.volume = vec4(glm::clamp(m.volume.attenuation_color, vec3(0.0f), vec3(1.0f)), m.dielectric.ior);
   return g;
 }
 

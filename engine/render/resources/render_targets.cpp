@@ -24,12 +24,16 @@ RenderTargets::RenderTargets(gpu::Context& context, VkExtent2D extent)
     : extent_(extent),
       depth_(context, depth_desc(extent)),
       gbuffer_(context, extent),
-      pyramid_(context, extent) {}
+      pyramid_(context, extent),
+      context_(&context) {}
 
 FrameTargets RenderTargets::frame(VkImage color_image, VkImageView color,
-                                  VkImageLayout final_layout) const {
-  return FrameTargets{color_image,   color,   final_layout, depth_.handle(),
-                      depth_.view(), extent_, &gbuffer_,    &pyramid_};
+                                  VkImageLayout final_layout, bool transmission) {
+  if (transmission && !transmission_)
+    transmission_ = std::make_unique<TransmissionSource>(*context_, extent_);
+  return FrameTargets{color_image,   color,     final_layout,
+                      depth_.handle(), depth_.view(), extent_,
+                      &gbuffer_,       &pyramid_,     transmission ? transmission_.get() : nullptr};
 }
 
 }  // namespace versor::render

@@ -57,7 +57,10 @@ SceneGeometry::SceneGeometry(gpu::Context& context, const Scene& scene, VertexFo
         m.tangents = out("tangents");
       }
     }
-    draw.blended = scene.materials[instance.material].alpha_mode == AlphaMode::blend;
+    // Transmissive surfaces read the opaque scene's picture (KHR_materials_transmission), so they
+    // are drawn after it, with the blended ones.
+    const Material& material = scene.materials[instance.material];
+    draw.after_opaque = material.alpha_mode == AlphaMode::blend || material.transmission.factor > 0.0f;
     draw.masked = scene.materials[instance.material].alpha_mode == AlphaMode::mask;
     if (instance.skin >= 0) {
       // Skinned vertices are in world space: the draw's node spatial is the identity.

@@ -31,6 +31,13 @@ struct TextureUpload {
 // versor::Error naming the texture when the device cannot create it.
 Image upload_texture(Context& context, const TextureUpload& upload);
 
+// Records the mip levels 1 to levels - 1 of `image` (extent its level 0's) from level 0 by linear
+// blits, and leaves every level in SHADER_READ_ONLY_OPTIMAL for `readers`. Precondition: every
+// level is in TRANSFER_DST_OPTIMAL, level 0 written, and the format can be blitted with linear
+// filtering; the image has TRANSFER_SRC and TRANSFER_DST usage.
+void record_mip_chain(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, uint32_t levels,
+                      VkPipelineStageFlags2 readers);
+
 struct SamplerDesc {
   VkFilter mag = VK_FILTER_LINEAR;
   VkFilter min = VK_FILTER_LINEAR;

@@ -34,4 +34,13 @@ glm::vec3 aces_fitted(glm::vec3 color);
 // The colour times 2^exposure_ev, then `curve`.
 glm::vec3 tone_map(glm::vec3 color, float exposure_ev, ToneMapping curve);
 
+// The inverses, for a colour in [0, 1] (a picture's, read back): the linear colour the curve maps
+// to it (clipped values come back at the clip: 1 for linear, about 7.2 for ACES, a large finite
+// peak for neutral, whose peak is kept below 1 by 1e-4), divided by 2^exposure_ev.
+// KHR_materials_transmission reads the opaque scene's picture through them (shaders/
+// tone_mapping.glsl is the twin).
+glm::vec3 inverse_pbr_neutral(glm::vec3 mapped);
+glm::vec3 inverse_aces_fitted(glm::vec3 mapped);
+glm::vec3 inverse_tone_map(glm::vec3 mapped, float exposure_ev, ToneMapping curve);
+
 }  // namespace versor

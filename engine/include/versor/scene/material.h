@@ -1,6 +1,7 @@
 // Surface appearance: glTF's metallic-roughness material (with alpha, emissive, occlusion,
 // KHR_texture_transform and the material extensions: anisotropy, ior and specular, clearcoat,
-// sheen, unlit) and the terms of the chapter's Phong model, and the textures they sample.
+// sheen, transmission and volume, unlit) and the terms of the chapter's Phong model, and the
+// textures they sample.
 #pragma once
 
 #include <array>
@@ -73,6 +74,24 @@ struct Sheen {
   TextureRef roughness_texture;   // linear: A
 };
 
+// KHR_materials_transmission: the share of light passing through the surface (a thin dielectric
+// without volume), drawn from the opaque scene behind it; the rest is the base's diffuse lobe.
+struct Transmission {
+  float factor = 0.0f;  // 0: opaque
+  TextureRef texture;   // linear: R
+};
+
+// KHR_materials_volume (and KHR_materials_dispersion): the transmitted light travels through a
+// medium of `thickness` (in the mesh's units, so scaled with it), absorbed towards
+// `attenuation_color` once per `attenuation_distance`, and refracted by the material's ior.
+struct Volume {
+  float thickness = 0.0f;             // 0: a thin wall
+  TextureRef thickness_texture;       // linear: G
+  float attenuation_distance = 0.0f;  // world units; 0: no absorption (glTF: +infinity)
+  vec3 attenuation_color{1.0f};       // linear
+  float dispersion = 0.0f;            // KHR_materials_dispersion: 20 / Abbe number, 0: none
+};
+
 struct Material {
   std::string name;
   vec3 base_color{0.8f};          // linear RGB (glTF baseColorFactor.rgb)
@@ -98,6 +117,8 @@ struct Material {
   DielectricSpecular dielectric;     // KHR_materials_ior, KHR_materials_specular
   Clearcoat clearcoat;               // KHR_materials_clearcoat
   Sheen sheen;                       // KHR_materials_sheen
+  Transmission transmission;         // KHR_materials_transmission
+  Volume volume;                     // KHR_materials_volume, KHR_materials_dispersion
   // The chapter's Phong model.
   float specular = 0.5f;
   float shininess = 32.0f;       // Phong exponent
@@ -115,12 +136,12 @@ struct Material {
 // A material's textures with their names, in the order of the shaders' VERSOR_TEXTURE_*
 // (shaders/shared/material.h): base colour, metallic-roughness, normal, occlusion, emissive,
 // anisotropy, specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen
-// colour, sheen roughness.
+// colour, sheen roughness, transmission, thickness.
 struct NamedTexture {
   const char* name;
   const TextureRef* ref;
 };
-inline constexpr size_t kMaterialTextureCount = 13;
+inline constexpr size_t kMaterialTextureCount = 15;
 std::array<NamedTexture, kMaterialTextureCount> textures_of(const Material& material);
 
 enum class Filter { nearest, linear };

@@ -29,6 +29,8 @@
 
 namespace versor::render {
 
+class TransmissionSource;
+
 struct FrameTargets {
   VkImage color_image;
   VkImageView color;
@@ -42,6 +44,10 @@ struct FrameTargets {
   // The depth pyramid for occlusion culling, of the same extent (the depth target then needs
   // GBuffer::kDepthUsage). Null: the camera culls against its frustum only.
   const DepthPyramid* pyramid = nullptr;
+  // The copy of the opaque scene transmissive materials read, of the same extent (the colour
+  // target then needs TransmissionSource::kColorUsage). Null: the scene draws none, and record()
+  // refuses one that has them.
+  const TransmissionSource* transmission = nullptr;
 };
 
 // Extra draws of a frame (for example SurfaceFramesPass, particles, fur, or an application's own

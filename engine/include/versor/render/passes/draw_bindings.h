@@ -12,6 +12,7 @@
 #include "versor/gpu/pipeline.h"
 #include "versor/gpu/program.h"
 #include "versor/render/resources/gpu_scene.h"
+#include "versor/render/resources/transmission_source.h"
 
 namespace versor::render {
 
@@ -28,12 +29,14 @@ gpu::Program tbn_draw_program(gpu::Context& context, std::initializer_list<std::
 // skinned instance's skinning-pass outputs (dual quaternion for the quaternion path, linear blend
 // for the reference path).
 // shadow_pass: the draw renders the shadow atlas, so the atlas's own binding gets the stand-in.
+// transmission: the opaque scene's copy transmissive materials read (null: a stand-in; only the
+// blend pass draws transmissive materials).
 gpu::DescriptorPush quat_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                          VkDescriptorSet textures,
-                                          bool shadow_pass = false);
+                                          VkDescriptorSet textures, bool shadow_pass = false,
+                                          const TransmissionSource* transmission = nullptr);
 gpu::DescriptorPush tbn_draw_descriptors(const GpuScene& scene, const GpuDraw& draw,
-                                         VkDescriptorSet textures,
-                                         bool shadow_pass = false);
+                                         VkDescriptorSet textures, bool shadow_pass = false,
+                                         const TransmissionSource* transmission = nullptr);
 
 // Viewport and scissor covering a target of `extent` (depth 0 to 1), as every pass draws.
 void set_viewport(VkCommandBuffer cmd, VkExtent2D extent);

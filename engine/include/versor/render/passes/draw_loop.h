@@ -39,7 +39,7 @@ void for_each_opaque_draw(const GpuScene& scene, Record&& record) {
     return;
   }
   for (const GpuDraw& draw : scene.draws())
-    if (!draw.blended) record(draw, false, 0u);
+    if (!draw.after_opaque) record(draw, false, 0u);
 }
 
 // Records one draw of `program` (whose pipeline is bound) with `descriptors` and `constants`:

@@ -98,9 +98,13 @@ class GpuScene {
 
   const std::vector<GpuMesh>& meshes() const { return geometry_.meshes; }
   const std::vector<GpuDraw>& draws() const { return geometry_.draws; }
-  // The blended draws (indices into draws()), farthest from the camera first, as of the last
-  // update_frame: by the distance of each instance's bounds centre.
+  // The draws after the opaque scene, blended or transmissive (indices into draws()), farthest
+  // from the camera first, as of the last update_frame: by the distance of each instance's
+  // bounds centre.
   const std::vector<uint32_t>& blended_order() const { return blended_order_; }
+  // Some instance has a transmissive material (KHR_materials_transmission): the frame copies the
+  // opaque scene's picture for it (TransmissionSource).
+  bool has_transmission() const { return transmission_; }
   const std::vector<GpuSkinnedInstance>& skinned() const { return geometry_.skinned; }
   const std::vector<GpuMorphedInstance>& morphed() const { return geometry_.morphed; }
   const std::vector<GpuPointsOrLines>& points_and_lines() const {
@@ -109,6 +113,9 @@ class GpuScene {
   // This frame's bones per skin and weights per morphed instance.
   const std::vector<GpuSkinBones>& skin_bones() const { return frame().skin_bones; }
   const gpu::Buffer& morph_weights(size_t morphed) const { return frame().morph_weights[morphed]; }
+  // A white texture for bindings whose reads do not matter (the transmission source where no
+  // transmissive surface is drawn).
+  TextureStandIn texture_stand_in() const { return textures_->stand_in(); }
   // Material `index`'s textures, bound as set VERSOR_MATERIAL_SET of a draw layout.
   VkDescriptorSet material_textures(uint32_t index) const { return textures_->material_set(index); }
   const gpu::Buffer& nodes() const { return frame().nodes; }
@@ -170,6 +177,7 @@ class GpuScene {
   // What the last update_frame worked out.
   VertexFormat vertex_format_ = VertexFormat::compact;
   std::vector<uint32_t> blended_order_;
+  bool transmission_ = false;
   std::vector<float> caster_reach_;  // per instance, reach_casters' distance
   bool indirect_draws_ = false;      // the device can draw what culling keeps
   bool culling_ = false;

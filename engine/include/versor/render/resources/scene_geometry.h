@@ -21,7 +21,7 @@ struct GpuDraw {
   bool double_sided;
   int32_t skinned = -1;  // index into GpuScene::skinned() when the instance is skinned
   int32_t morphed = -1;  // index into GpuScene::morphed() when the instance's mesh has targets
-  bool blended = false;  // glTF alphaMode BLEND: drawn after the opaque scene, back to front
+  bool after_opaque = false;  // alphaMode BLEND or transmissive: drawn after the opaque scene, back to front
   bool masked = false;   // alpha mask: the shadow pass cuts its shadow too
   // Copies drawn by one instanced draw (EXT_mesh_gpu_instancing): their spatials are the nodes
   // buffer's entries constants.node_index onwards, one per gl_InstanceIndex.

@@ -18,6 +18,12 @@ namespace versor::render {
 // A glTF sampler as Vulkan's: filters, mip mode and wrap modes.
 gpu::SamplerDesc sampler_desc(const Sampler& sampler);
 
+// A texture for a binding that reads nothing of use (white, 1 x 1), with its sampler.
+struct TextureStandIn {
+  VkImageView view;
+  VkSampler sampler;
+};
+
 class SceneTextures {
  public:
   // Throws versor::Error naming the scene and image when an image does not decode.
@@ -27,6 +33,7 @@ class SceneTextures {
   // material of the scene.
   VkDescriptorSet material_set(uint32_t index) const { return material_sets_[index]; }
   size_t image_count() const { return images_.size(); }
+  TextureStandIn stand_in() const { return {images_[0].view(), samplers_.back().handle()}; }
 
  private:
   std::vector<gpu::Image> images_;      // the defaults, then the scene's
