@@ -151,6 +151,7 @@ float transmission_roughness(float roughness, float ior) { return roughness * cl
 // the volume's ray already taken off): the GGX lobe about the light mirrored to the eye's side.
 vec3 transmission_lobe(vec3 base_color, float roughness, vec3 f0, vec3 f90, float ior, vec3 n, vec3 l, vec3 v,
                        vec3 radiance) {
+  if (dot(n, l) >= 0.0) return vec3(0.0);  // a light in front reaches the eye by reflection only
   float alpha = max(transmission_roughness(roughness * roughness, ior), 1e-3);
   vec3 l_mirror = normalize(l + 2.0 * n * dot(-l, n));
   vec3 h = normalize(l_mirror + v);

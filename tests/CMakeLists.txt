@@ -116,6 +116,7 @@ versor_add_gtest(versor_gpu_tests
   render/pbr_oracle_test.cpp
   render/layered_materials_test.cpp
   render/texture_formats_test.cpp
+  render/transmission_test.cpp
   render/anisotropy_test.cpp
   render/texture_sampling_test.cpp
   render/background_test.cpp
@@ -266,7 +267,8 @@ endforeach()
 set(VERSOR_MATERIAL_MODELS_DIR ${VERSOR_ASSETS_DIR}/../gltf-materials)
 foreach(model UnlitTest/UnlitTest.gltf ClearCoatTest/ClearCoatTest.gltf ClearCoatCarPaint/ClearCoatCarPaint.gltf
               SheenCloth/SheenCloth.gltf SpecularTest/SpecularTest.gltf
-              MaterialsVariantsShoe/MaterialsVariantsShoe.gltf)
+              MaterialsVariantsShoe/MaterialsVariantsShoe.gltf TransmissionTest/TransmissionTest.gltf
+              TransmissionRoughnessTest/TransmissionRoughnessTest.gltf AttenuationTest/AttenuationTest.gltf)
   get_filename_component(stem ${model} NAME_WE)
   versor_add_golden(${stem}_pbr ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)

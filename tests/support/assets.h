@@ -57,7 +57,10 @@ inline const std::vector<std::string>& drawn_material_models() {
   static const std::vector<std::string> models{
       "UnlitTest/UnlitTest.gltf", "ClearCoatTest/ClearCoatTest.gltf",
       "ClearCoatCarPaint/ClearCoatCarPaint.gltf", "SheenCloth/SheenCloth.gltf",
-      "SpecularTest/SpecularTest.gltf", "MaterialsVariantsShoe/MaterialsVariantsShoe.gltf"};
+      "SpecularTest/SpecularTest.gltf", "MaterialsVariantsShoe/MaterialsVariantsShoe.gltf",
+      "TransmissionTest/TransmissionTest.gltf",
+      "TransmissionRoughnessTest/TransmissionRoughnessTest.gltf",
+      "AttenuationTest/AttenuationTest.gltf"};
   return models;
 }
 

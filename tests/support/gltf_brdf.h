@@ -88,6 +88,12 @@ inline glm::vec3 gltf_direct_anisotropic(const GltfSurface& s, float anisotropy,
 // (theta, phi) around the normal.
 inline glm::vec2 split_sum(float n_dot_v, float roughness, int theta_steps = 768,
                            int phi_steps = 384) {
+  // A mirror's lobe is narrower than the grid: its limit, the Fresnel weights at v.h = n.v
+  // (the GPU's table is sampled at its first row's centre, roughness 1/64, there).
+  if (roughness < 0.02f) {
+    const float fc = std::pow(1.0f - std::clamp(n_dot_v, 0.0f, 1.0f), 5.0f);
+    return glm::vec2(1.0f - fc, fc);
+  }
   const float alpha = roughness * roughness;
   const glm::vec3 v(std::sqrt(1.0f - n_dot_v * n_dot_v), 0.0f, n_dot_v);
   double a = 0.0, b = 0.0;
