@@ -219,8 +219,12 @@ TEST_F(LayeredMaterialsTest, EachModelChangesWithoutItsExtension) {
       {"SheenCloth/SheenCloth.gltf", [](Material& m) { m.sheen = Sheen{}; }, 0.01},  // 2.2%
       {"SpecularTest/SpecularTest.gltf", [](Material& m) { m.dielectric = DielectricSpecular{}; },
        0.035},  // 7.0%
+      {"TransmissionTest/TransmissionTest.gltf", [](Material& m) { m.transmission = Transmission{}; },
+       0.09},  // 19.4% at 320 x 240
+      {"AttenuationTest/AttenuationTest.gltf", [](Material& m) { m.volume = Volume{}; },
+       0.012},  // 2.7% at 320 x 240
   };
-  OffscreenRenderer renderer(context(), {320, 240});
+  OffscreenRenderer renderer(context(), {160, 120});  // the models are slow to draw on lavapipe
   for (const ModelCase& k : models) {
     const auto file = test::material_model(k.file);
     VERSOR_REQUIRE_MODEL(file);
