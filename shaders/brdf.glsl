@@ -42,8 +42,16 @@ void base_reflectance(vec3 base_color, float metallic, vec3 dielectric_f0, float
 
 // The light a punctual light of `radiance` reflects towards v, for unit n, l, v:
 // (f_diffuse + f_specular) * radiance * n.l.
+// `iridescence`: KHR_materials_iridescence's film reflectance (rgb) and factor (a; 0: none),
+// which the specular Fresnel mixes towards (the diffuse lobe keeps what the film's strongest
+// channel does not reflect).
+vec3 iridescent_fresnel(vec3 f, vec4 iridescence) { return mix(f, iridescence.rgb, iridescence.a); }
+vec3 iridescent_diffuse_fresnel(vec3 f, vec4 iridescence) {
+  return mix(f, vec3(max(iridescence.r, max(iridescence.g, iridescence.b))), iridescence.a);
+}
+
 vec3 metallic_roughness(vec3 base_color, float metallic, float roughness, vec3 dielectric_f0, float specular_weight,
-                        vec3 n, vec3 l, vec3 v, vec3 radiance) {
+                        vec4 iridescence, vec3 n, vec3 l, vec3 v, vec3 radiance) {
   float n_dot_l = dot(n, l);
   if (n_dot_l <= 0.0) return vec3(0.0);
   float n_dot_v = max(dot(n, v), 1e-4);
@@ -52,8 +60,9 @@ vec3 metallic_roughness(vec3 base_color, float metallic, float roughness, vec3 d
   vec3 f0, f90;
   base_reflectance(base_color, metallic, dielectric_f0, specular_weight, f0, f90);
   vec3 f = schlick_fresnel(f0, f90, max(dot(v, h), 0.0));
-  vec3 diffuse = (1.0 - f) * mix(base_color, vec3(0.0), metallic) / kPi;
-  vec3 specular = f * ggx_distribution(max(dot(n, h), 0.0), alpha) * smith_visibility(n_dot_l, n_dot_v, alpha);
+  vec3 diffuse = (1.0 - iridescent_diffuse_fresnel(f, iridescence)) * mix(base_color, vec3(0.0), metallic) / kPi;
+  vec3 specular = iridescent_fresnel(f, iridescence) * ggx_distribution(max(dot(n, h), 0.0), alpha) *
+                  smith_visibility(n_dot_l, n_dot_v, alpha);
   return (diffuse + specular) * radiance * n_dot_l;
 }
 
@@ -76,8 +85,8 @@ float smith_visibility_anisotropic(float n_dot_l, float n_dot_v, float t_dot_v, 
 // `anisotropy` in [0, 1]: alpha_t = mix(alpha, 1, anisotropy^2), alpha_b = alpha. Alpha is kept
 // above 1e-3 so that a perfectly smooth lobe stays finite.
 vec3 metallic_roughness_anisotropic(vec3 base_color, float metallic, float roughness, vec3 dielectric_f0,
-                                    float specular_weight, float anisotropy, vec3 n, vec3 t, vec3 l, vec3 v,
-                                    vec3 radiance) {
+                                    float specular_weight, vec4 iridescence, float anisotropy, vec3 n, vec3 t, vec3 l,
+                                    vec3 v, vec3 radiance) {
   float n_dot_l = dot(n, l);
   if (n_dot_l <= 0.0) return vec3(0.0);
   float n_dot_v = max(dot(n, v), 1e-4);
@@ -88,7 +97,8 @@ vec3 metallic_roughness_anisotropic(vec3 base_color, float metallic, float rough
   vec3 f0, f90;
   base_reflectance(base_color, metallic, dielectric_f0, specular_weight, f0, f90);
   vec3 f = schlick_fresnel(f0, f90, max(dot(v, h), 0.0));
-  vec3 diffuse = (1.0 - f) * mix(base_color, vec3(0.0), metallic) / kPi;
+  vec3 diffuse = (1.0 - iridescent_diffuse_fresnel(f, iridescence)) * mix(base_color, vec3(0.0), metallic) / kPi;
+  f = iridescent_fresnel(f, iridescence);
   float d = ggx_distribution_anisotropic(max(dot(n, h), 0.0), dot(t, h), dot(b, h), alpha_t, alpha_b);
   float vis = smith_visibility_anisotropic(n_dot_l, n_dot_v, dot(t, v), dot(b, v), dot(t, l), dot(b, l), alpha_t,
                                            alpha_b);

@@ -60,7 +60,8 @@ ShadingInputs gbuffer_shading_inputs(ivec2 pixel, vec3 t, GBufferLayers layers, 
                        layers.dielectric_f0, layers.specular_weight, nc, layers.clearcoat, layers.sheen_color,
                        layers.clearcoat_roughness, layers.sheen_roughness,
                        // transmissive surfaces are drawn after the lighting, not in the G-buffer
-                       0.0, 0.0, vec3(1.0), 0.0, 1.5, 0.0);
+                       0.0, 0.0, vec3(1.0), 0.0, 1.5, 0.0, layers.iridescence, layers.iridescence_thickness,
+                       phong_terms.z);
 }
 
 // Adds the ambient light and the light of the pixel's tile's lights, in world space, to the

@@ -27,14 +27,16 @@ vec3 environment_radiance(vec3 d, float roughness) {
 // The light the environment reflects towards v from a metallic-roughness surface with normal n
 // (unit, world space), occlusion applied; the specular light is reflected about `reflect_about`
 // (n, or an anisotropic lobe's bent normal). `dielectric_f0` and `specular_weight`:
-// KHR_materials_ior and _specular (0.04 and 1 without them).
+// KHR_materials_ior and _specular (0.04 and 1 without them); `iridescence` as brdf.glsl takes it.
 vec3 environment_light(vec3 base_color, float metallic, float roughness, vec3 dielectric_f0, float specular_weight,
-                       float occlusion, vec3 n, vec3 v, vec3 reflect_about) {
+                       vec4 iridescence, float occlusion, vec3 n, vec3 v, vec3 reflect_about) {
   float n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
   vec3 f0, f90;
   base_reflectance(base_color, metallic, dielectric_f0, specular_weight, f0, f90);
   vec3 diffuse = mix(base_color, vec3(0.0), metallic) * environment_irradiance(n) / kPi;
   vec2 ab = texture(brdf_table, vec2(n_dot_v, roughness)).rg;
+  // KHR_materials_iridescence: the film's reflectance in place of F0 (the Sample Viewer's form).
+  f0 = mix(f0, iridescence.rgb, iridescence.a);
   vec3 specular = environment_radiance(reflect(-v, reflect_about), roughness) * (f0 * ab.x + f90 * ab.y);
   return occlusion * (diffuse + specular);
 }

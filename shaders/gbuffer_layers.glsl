@@ -4,8 +4,11 @@
 //      +z): the lighting reads it back through that frame, as it reads the base normal
 //   y  clearcoat factor, clearcoat roughness, sheen roughness, specular weight: 8 bits each
 //   z  the dielectric's F0 (KHR_materials_ior and _specular), RGB, square-root encoded, 8 bits
-//      each; 8 bits unused
-//   w  the sheen colour, RGB, square-root encoded, 8 bits each; 8 bits unused
+//      each; the high 8 bits of the iridescence film
+//   w  the sheen colour, RGB, square-root encoded, 8 bits each; the film's low 8 bits
+// The film's 16 bits: its factor in 5 (steps of 1/31) over its thickness in 11 (steps of
+// VERSOR_MAX_FILM_THICKNESS / 2047, 0.59 nm; interference colours change over a few nanometres).
+// The film's ior is its material's shading slot's.
 #ifndef VERSOR_GBUFFER_LAYERS_GLSL
 #define VERSOR_GBUFFER_LAYERS_GLSL
 
@@ -25,6 +28,15 @@ vec3 octahedral_decode(vec2 e) {
   return normalize(v);
 }
 
+// Iridescence films thicker than this (nanometres) are stored at it.
+const float VERSOR_MAX_FILM_THICKNESS = 1200.0;
+
+uint pack_film(float factor, float thickness) {
+  uint f = uint(clamp(factor, 0.0, 1.0) * 31.0 + 0.5);
+  uint t = uint(clamp(thickness / VERSOR_MAX_FILM_THICKNESS, 0.0, 1.0) * 2047.0 + 0.5);
+  return (f << 11) | t;
+}
+
 struct GBufferLayers {
   vec3 clearcoat_normal;  // in the stored frame
   float clearcoat;
@@ -33,13 +45,17 @@ struct GBufferLayers {
   vec3 sheen_color;
   float sheen_roughness;
   float specular_weight;
+  float iridescence;
+  float iridescence_thickness;  // nanometres
 };
 
 uvec4 pack_layers(GBufferLayers l) {
   return uvec4(packSnorm2x16(octahedral_encode(l.clearcoat_normal)),
                packUnorm4x8(vec4(l.clearcoat, l.clearcoat_roughness, l.sheen_roughness, l.specular_weight)),
-               packUnorm4x8(vec4(sqrt(clamp(l.dielectric_f0, 0.0, 1.0)), 0.0)),
-               packUnorm4x8(vec4(sqrt(clamp(l.sheen_color, 0.0, 1.0)), 0.0)));
+               (packUnorm4x8(vec4(sqrt(clamp(l.dielectric_f0, 0.0, 1.0)), 0.0)) & 0x00FFFFFFu) |
+                   ((pack_film(l.iridescence, l.iridescence_thickness) >> 8) << 24),
+               (packUnorm4x8(vec4(sqrt(clamp(l.sheen_color, 0.0, 1.0)), 0.0)) & 0x00FFFFFFu) |
+                   ((pack_film(l.iridescence, l.iridescence_thickness) & 0xFFu) << 24));
 }
 
 GBufferLayers unpack_layers(uvec4 bits) {
@@ -54,6 +70,9 @@ GBufferLayers unpack_layers(uvec4 bits) {
   l.dielectric_f0 = f0 * f0;
   vec3 sheen = unpackUnorm4x8(bits.w).rgb;
   l.sheen_color = sheen * sheen;
+  uint film = ((bits.z >> 24) << 8) | (bits.w >> 24);
+  l.iridescence = float(film >> 11) / 31.0;
+  l.iridescence_thickness = float(film & 2047u) / 2047.0 * VERSOR_MAX_FILM_THICKNESS;
   return l;
 }
 

@@ -19,7 +19,8 @@ layout(location = VERSOR_GBUFFER_LAYERS) out uvec4 out_layers;
 // the variant stores (its normal +z).
 void write_material_targets(GpuMaterial material, MaterialSample m, vec3 clearcoat_normal) {
   out_layers = pack_layers(GBufferLayers(clearcoat_normal, m.clearcoat, m.dielectric_f0, m.clearcoat_roughness,
-                                         m.sheen_color, m.sheen_roughness, m.specular_weight));
+                                         m.sheen_color, m.sheen_roughness, m.specular_weight, m.iridescence,
+                                         m.iridescence_thickness));
   out_base_color = vec4(m.base_color, m.anisotropy);
   out_surface = vec4(m.metallic, m.roughness, m.occlusion, material.phong.w / 255.0);
   out_lit = vec4(material_unlit(material) ? m.base_color : m.emissive, 1.0);

@@ -1,7 +1,7 @@
 // What a material gives a fragment, the same for every pass: the tangent-space normal (the normal
 // texture or the procedural pattern), the base colour and opacity, metallic, roughness, occlusion
 // and emissive, the anisotropy strength and direction, the layers (dielectric reflectance,
-// clearcoat, sheen, transmission and volume), each texture through its
+// clearcoat, sheen, transmission and volume, iridescence), each texture through its
 // KHR_texture_transform, on the UV set it names: uv01 holds TEXCOORD_0 and _1, uv23 TEXCOORD_2
 // and _3.
 #ifndef VERSOR_MATERIAL_SAMPLING_GLSL
@@ -33,6 +33,8 @@ struct MaterialSample {
   float sheen_roughness;      // perceptual
   float transmission;         // KHR_materials_transmission's factor, 0: opaque
   float thickness;            // KHR_materials_volume, in the mesh's units
+  float iridescence;          // KHR_materials_iridescence's factor, 0: none
+  float iridescence_thickness;  // the film's, nanometres
 };
 
 bool has_texture(GpuMaterial material, int slot) { return (material.flags.x & (1u << slot)) != 0u; }
@@ -84,6 +86,8 @@ vec4 sample_material_texture(GpuMaterial material, int slot, MaterialUv uv) {
     case VERSOR_TEXTURE_SHEEN_ROUGHNESS: return textureGrad(sheen_roughness_texture, at, dx, dy);
     case VERSOR_TEXTURE_TRANSMISSION: return textureGrad(transmission_texture, at, dx, dy);
     case VERSOR_TEXTURE_THICKNESS: return textureGrad(thickness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_IRIDESCENCE: return textureGrad(iridescence_texture, at, dx, dy);
+    case VERSOR_TEXTURE_IRIDESCENCE_THICKNESS: return textureGrad(iridescence_thickness_texture, at, dx, dy);
     default: return textureGrad(emissive_texture, at, dx, dy);
   }
 }
@@ -127,6 +131,15 @@ void sample_layers(GpuMaterial material, MaterialUv uv, inout MaterialSample m) 
       m.transmission *= sample_material_texture(material, VERSOR_TEXTURE_TRANSMISSION, uv).r;
     if (has_texture(material, VERSOR_TEXTURE_THICKNESS))
       m.thickness *= sample_material_texture(material, VERSOR_TEXTURE_THICKNESS, uv).g;
+  }
+  m.iridescence = material.iridescence.x;
+  m.iridescence_thickness = material.iridescence.w;
+  if (m.iridescence > 0.0) {
+    if (has_texture(material, VERSOR_TEXTURE_IRIDESCENCE))
+      m.iridescence *= sample_material_texture(material, VERSOR_TEXTURE_IRIDESCENCE, uv).r;
+    if (has_texture(material, VERSOR_TEXTURE_IRIDESCENCE_THICKNESS))
+      m.iridescence_thickness = mix(material.iridescence.z, material.iridescence.w,
+                                    sample_material_texture(material, VERSOR_TEXTURE_IRIDESCENCE_THICKNESS, uv).g);
   }
   m.sheen_color = material.sheen.rgb;
   m.sheen_roughness = material.sheen.a;

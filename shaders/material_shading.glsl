@@ -15,7 +15,7 @@ ShadingInputs shading_inputs(GpuMaterial material, MaterialSample m, vec3 anisot
                        m.anisotropy, anisotropy_tangent, m.dielectric_f0, m.specular_weight, clearcoat_normal,
                        m.clearcoat, m.sheen_color, m.clearcoat_roughness, m.sheen_roughness, m.transmission,
                        m.thickness * world_scale, material.volume.rgb, material.transmission.z, material.volume.a,
-                       material.transmission.w);
+                       material.transmission.w, m.iridescence, m.iridescence_thickness, material.iridescence.y);
 }
 
 // The same inputs with the clearcoat normal in another space (the ambient light's world space,

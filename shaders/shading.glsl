@@ -2,7 +2,8 @@
 // metallic-roughness with its layers, for one light and for the ambient term. Every lit pass
 // calls these, so the forward and deferred pictures differ only in where the numbers come from.
 //
-// The layers stack as KHR_materials_sheen and _clearcoat specify: the sheen lies on the base and
+// KHR_materials_iridescence's film colours the base's specular Fresnel (iridescence.glsl). The
+// layers stack as KHR_materials_sheen and _clearcoat specify: the sheen lies on the base and
 // takes the albedo it reflects from it (the base scaled by 1 - max(sheen colour) E, E the sheen's
 // directional albedo towards the eye and the light); the clearcoat lies on both, which it passes
 // what its Fresnel at the eye does not reflect (1 - clearcoat Fc(nc.v)), and adds its own lobe.
@@ -12,6 +13,7 @@
 #include "anisotropy.glsl"
 #include "brdf.glsl"
 #include "environment_light.glsl"
+#include "iridescence.glsl"
 #include "lighting.glsl"
 #include "shared/view.h"
 
@@ -38,7 +40,20 @@ struct ShadingInputs {
   float attenuation_distance;  // 0: no absorption
   float ior;
   float dispersion;
+  float iridescence;  // KHR_materials_iridescence's factor, 0: none
+  float iridescence_thickness;  // nanometres
+  float iridescence_ior;
 };
+
+// The film's reflectance towards v (rgb) and its factor (a), for brdf.glsl's lobes; zero without
+// a film.
+vec4 iridescence_at(ShadingInputs s, float n_dot_v) {
+  if (s.iridescence <= 0.0) return vec4(0.0);
+  vec3 f0, f90;
+  base_reflectance(s.base_color, s.metallic, s.dielectric_f0, s.specular_weight, f0, f90);
+  return vec4(iridescence_fresnel(s.iridescence_ior, clamp(n_dot_v, 0.0, 1.0), s.iridescence_thickness, f0),
+              s.iridescence);
+}
 
 bool has_sheen(ShadingInputs s) { return max(s.sheen_color.r, max(s.sheen_color.g, s.sheen_color.b)) > 0.0; }
 
@@ -62,18 +77,20 @@ vec3 diffuse_lobe(ShadingInputs s, vec3 n, vec3 l, vec3 v, vec3 radiance) {
   if (n_dot_l <= 0.0) return vec3(0.0);
   vec3 f0, f90;
   base_reflectance(s.base_color, s.metallic, s.dielectric_f0, s.specular_weight, f0, f90);
-  vec3 f = schlick_fresnel(f0, f90, max(dot(v, normalize(l + v)), 0.0));
+  vec3 f = iridescent_diffuse_fresnel(schlick_fresnel(f0, f90, max(dot(v, normalize(l + v)), 0.0)),
+                                      iridescence_at(s, dot(n, v)));
   return (1.0 - f) * mix(s.base_color, vec3(0.0), s.metallic) / kPi * radiance * n_dot_l;
 }
 
 // The metallic-roughness layers' light from one punctual light of `radiance`.
 vec3 layered_light(ShadingInputs s, vec3 n, vec3 l, vec3 v, vec3 radiance) {
+  vec4 film = iridescence_at(s, dot(n, v));
   vec3 light = s.anisotropy > 0.0
                    ? metallic_roughness_anisotropic(s.base_color, s.metallic, s.roughness, s.dielectric_f0,
-                                                    s.specular_weight, s.anisotropy, n, s.anisotropy_tangent, l, v,
-                                                    radiance)
-                   : metallic_roughness(s.base_color, s.metallic, s.roughness, s.dielectric_f0, s.specular_weight, n, l,
-                                        v, radiance);
+                                                    s.specular_weight, film, s.anisotropy, n, s.anisotropy_tangent, l,
+                                                    v, radiance)
+                   : metallic_roughness(s.base_color, s.metallic, s.roughness, s.dielectric_f0, s.specular_weight, film,
+                                        n, l, v, radiance);
   if (s.transmission > 0.0) {
     // KHR_materials_transmission: the share of the dielectric's diffuse lobe that passes through
     // instead, lit from behind along the mirrored light direction.
@@ -106,7 +123,8 @@ vec3 shade_ambient(GpuView view, ShadingInputs s, vec3 n_world, vec3 v_world, ve
     vec3 reflect_about =
         s.anisotropy > 0.0 ? anisotropic_reflection_normal(n_world, v_world, t_world, s.anisotropy, s.roughness) : n_world;
     vec3 light = environment_light(s.base_color, s.metallic, s.roughness, s.dielectric_f0, s.specular_weight,
-                                   s.occlusion, n_world, v_world, reflect_about);
+                                   iridescence_at(s, dot(n_world, v_world)), s.occlusion, n_world, v_world,
+                                   reflect_about);
     if (has_sheen(s)) {
       float strongest = max(s.sheen_color.r, max(s.sheen_color.g, s.sheen_color.b));
       light = light * (1.0 - strongest * sheen_albedo(dot(n_world, v_world), s.sheen_roughness)) +

@@ -268,7 +268,8 @@ set(VERSOR_MATERIAL_MODELS_DIR ${VERSOR_ASSETS_DIR}/../gltf-materials)
 foreach(model UnlitTest/UnlitTest.gltf ClearCoatTest/ClearCoatTest.gltf ClearCoatCarPaint/ClearCoatCarPaint.gltf
               SheenCloth/SheenCloth.gltf SpecularTest/SpecularTest.gltf
               MaterialsVariantsShoe/MaterialsVariantsShoe.gltf TransmissionTest/TransmissionTest.gltf
-              TransmissionRoughnessTest/TransmissionRoughnessTest.gltf AttenuationTest/AttenuationTest.gltf)
+              TransmissionRoughnessTest/TransmissionRoughnessTest.gltf AttenuationTest/AttenuationTest.gltf
+              IridescenceSuzanne/IridescenceSuzanne.gltf)
   get_filename_component(stem ${model} NAME_WE)
   versor_add_golden(${stem}_pbr ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off)
   versor_add_golden(${stem}_pbr_deferred ${VERSOR_MATERIAL_MODELS_DIR}/${model} --size 320x240 --shadows off --pipeline deferred)

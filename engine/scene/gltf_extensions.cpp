@@ -16,6 +16,7 @@ const std::vector<std::string>& drawn_extensions() {
       "KHR_materials_dispersion",
       "KHR_materials_emissive_strength",
       "KHR_materials_ior",
+      "KHR_materials_iridescence",
       "KHR_materials_sheen",
       "KHR_materials_specular",
       "KHR_materials_transmission",

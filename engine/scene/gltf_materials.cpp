@@ -124,7 +124,7 @@ void read_layers(const tinygltf::Material& m, Material& out) {
   }
 }
 
-// KHR_materials_transmission, _volume and _dispersion.
+// KHR_materials_transmission, _volume, _dispersion and _iridescence.
 void read_transmission(const tinygltf::Material& m, Material& out) {
   if (const tinygltf::Value* t = extension(m, "KHR_materials_transmission")) {
     out.transmission.factor = number(*t, "transmissionFactor", 0.0f);
@@ -139,6 +139,15 @@ void read_transmission(const tinygltf::Material& m, Material& out) {
   }
   if (const tinygltf::Value* d = extension(m, "KHR_materials_dispersion"))
     out.volume.dispersion = number(*d, "dispersion", 0.0f);
+  if (const tinygltf::Value* i = extension(m, "KHR_materials_iridescence")) {
+    out.iridescence.factor = number(*i, "iridescenceFactor", 0.0f);
+    if (i->Has("iridescenceTexture")) out.iridescence.texture = texture_ref(i->Get("iridescenceTexture"));
+    out.iridescence.ior = number(*i, "iridescenceIor", 1.3f);
+    out.iridescence.thickness_min = number(*i, "iridescenceThicknessMinimum", 100.0f);
+    out.iridescence.thickness_max = number(*i, "iridescenceThicknessMaximum", 400.0f);
+    if (i->Has("iridescenceThicknessTexture"))
+      out.iridescence.thickness_texture = texture_ref(i->Get("iridescenceThicknessTexture"));
+  }
 }
 
 // glTF's metallic-roughness material as it is, plus the chapter's Phong terms

@@ -17,7 +17,9 @@ std::array<NamedTexture, kMaterialTextureCount> textures_of(const Material& m) {
           NamedTexture{"sheen colour", &m.sheen.color_texture},
           NamedTexture{"sheen roughness", &m.sheen.roughness_texture},
           NamedTexture{"transmission", &m.transmission.texture},
-          NamedTexture{"thickness", &m.volume.thickness_texture}};
+          NamedTexture{"thickness", &m.volume.thickness_texture},
+          NamedTexture{"iridescence", &m.iridescence.texture},
+          NamedTexture{"iridescence thickness", &m.iridescence.thickness_texture}};
 }
 
 }  // namespace versor

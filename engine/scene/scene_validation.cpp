@@ -131,7 +131,11 @@ void check_materials(const Scene& scene, const std::string& at) {
                              m.transmission.factor,
                              m.volume.thickness,
                              m.volume.attenuation_distance,
-                             m.volume.dispersion};
+                             m.volume.dispersion,
+                             m.iridescence.factor,
+                             m.iridescence.ior,
+                             m.iridescence.thickness_min,
+                             m.iridescence.thickness_max};
     if (!finite(m.base_color) || !finite(m.emissive) || !finite(m.dielectric.color) ||
         !finite(m.sheen.color) || !finite(m.volume.attenuation_color) ||
         !std::all_of(std::begin(numbers), std::end(numbers),

@@ -449,6 +449,12 @@ void material_fields(Archive& ar, M& m) {
   ar.field(m.volume.attenuation_distance, "material volume");
   ar.field(m.volume.attenuation_color, "material volume");
   ar.field(m.volume.dispersion, "material dispersion");
+  ar.field(m.iridescence.factor, "material iridescence");
+  texture_ref_fields(ar, m.iridescence.texture);
+  ar.field(m.iridescence.ior, "material iridescence");
+  ar.field(m.iridescence.thickness_min, "material iridescence");
+  ar.field(m.iridescence.thickness_max, "material iridescence");
+  texture_ref_fields(ar, m.iridescence.thickness_texture);
 }
 
 template <class Archive, class S>

@@ -14,8 +14,8 @@
 // Each tile's light list: a count, then up to VERSOR_MAX_LIGHTS light indices (room for all of
 // them, so no light is ever dropped from a tile).
 #define VERSOR_TILE_LIST_STRIDE (VERSOR_MAX_LIGHTS + 1)
-// Distinct (specular strength, Phong exponent) pairs the G-buffer can name: its surface target
-// stores the pair's slot in 8 bits.
+// Distinct (specular strength, Phong exponent, iridescence film ior) triples the G-buffer can
+// name: its surface target stores the triple's slot in 8 bits.
 #define VERSOR_MAX_SHADING_SLOTS 256
 // The slot an unlit material's pixels name: the lit target then holds their colour, which the
 // lighting passes keep as it is (255 distinct pairs remain for the lit materials).
@@ -43,7 +43,7 @@
   3  // uniform GpuLight[VERSOR_MAX_LIGHTS] (uniform: read fastest)
 #define VERSOR_DEFERRED_BINDING_LIGHT_SPHERES \
   4                                        // vec4[]: camera-space centre, radius (< 0: everywhere)
-#define VERSOR_DEFERRED_BINDING_SHADING 5  // vec4[]: x specular strength, y Phong exponent
+#define VERSOR_DEFERRED_BINDING_SHADING 5  // vec4[]: x specular strength, y Phong exponent, z film ior
 #define VERSOR_DEFERRED_BINDING_VIEW 6     // GpuView (storage: never folded into shaders, docs/robustness.md)
 #define VERSOR_DEFERRED_BINDING_LIT 7      // image2D rgba16f: emissive in, lit colour out, linear
 #define VERSOR_DEFERRED_BINDING_TILE_LIGHTS 8   // uint[]: per tile, VERSOR_TILE_LIST_STRIDE entries

@@ -1,7 +1,7 @@
 // A material as every mesh pass reads it (engine/render/resources/material_upload.cpp writes it from
 // versor::Material): glTF metallic-roughness factors and textures, the Phong terms of the
 // chapter's model, the procedural patterns of the built-in scenes, alpha, the material extensions
-// (anisotropy, ior and specular, clearcoat, sheen, transmission and volume, unlit), and per texture its
+// (anisotropy, ior and specular, clearcoat, sheen, transmission and volume, iridescence, unlit), and per texture its
 // KHR_texture_transform and UV set.
 #ifndef VERSOR_SHARED_MATERIAL_H
 #define VERSOR_SHARED_MATERIAL_H
@@ -25,7 +25,9 @@
 #define VERSOR_TEXTURE_SHEEN_ROUGHNESS 12    // linear: A
 #define VERSOR_TEXTURE_TRANSMISSION 13       // linear: R (KHR_materials_transmission)
 #define VERSOR_TEXTURE_THICKNESS 14          // linear: G (KHR_materials_volume)
-#define VERSOR_TEXTURE_COUNT 15
+#define VERSOR_TEXTURE_IRIDESCENCE 15        // linear: R (KHR_materials_iridescence)
+#define VERSOR_TEXTURE_IRIDESCENCE_THICKNESS 16  // linear: G
+#define VERSOR_TEXTURE_COUNT 17
 
 // A draw's material textures are set 1 of its layout, written once per material
 // (engine/render/resources/scene_textures.cpp), each texture at binding VERSOR_TEXTURE_*; the
@@ -46,7 +48,9 @@
   X(VERSOR_TEXTURE_SHEEN_COLOR, sampled_image, fragment, , sampler2D, sheen_color_texture) \
   X(VERSOR_TEXTURE_SHEEN_ROUGHNESS, sampled_image, fragment, , sampler2D, sheen_roughness_texture) \
   X(VERSOR_TEXTURE_TRANSMISSION, sampled_image, fragment, , sampler2D, transmission_texture) \
-  X(VERSOR_TEXTURE_THICKNESS, sampled_image, fragment, , sampler2D, thickness_texture)
+  X(VERSOR_TEXTURE_THICKNESS, sampled_image, fragment, , sampler2D, thickness_texture) \
+  X(VERSOR_TEXTURE_IRIDESCENCE, sampled_image, fragment, , sampler2D, iridescence_texture) \
+  X(VERSOR_TEXTURE_IRIDESCENCE_THICKNESS, sampled_image, fragment, , sampler2D, iridescence_thickness_texture)
 
 // GpuMaterial.pattern.x values.
 #define VERSOR_PATTERN_NONE 0
@@ -82,10 +86,11 @@ struct GpuMaterial {
   vec4 transmission;  // x: factor (0: opaque), y: thickness (mesh units), z: attenuation distance
                       // (0: none), w: dispersion
   vec4 volume;        // rgb: attenuation colour, a: ior
+  vec4 iridescence;   // x: factor (0: none), y: film ior, z, w: thickness minimum and maximum (nm)
   GpuTextureTransform textures[VERSOR_TEXTURE_COUNT];
 };
-VERSOR_CHECK_OFFSET(GpuMaterial, textures, 192);
-VERSOR_CHECK_LAYOUT(GpuMaterial, 192 + VERSOR_TEXTURE_COUNT * 32);
+VERSOR_CHECK_OFFSET(GpuMaterial, textures, 208);
+VERSOR_CHECK_LAYOUT(GpuMaterial, 208 + VERSOR_TEXTURE_COUNT * 32);
 
 VERSOR_SHARED_END
 

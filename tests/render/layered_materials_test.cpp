@@ -1,5 +1,6 @@
-// KHR_materials_ior, _specular, _clearcoat and _sheen on the analytic sphere against a CPU
-// evaluation written from the extensions' specifications (tests/support/gltf_brdf.h): one
+// KHR_materials_ior, _specular, _clearcoat, _sheen and _iridescence on the analytic sphere against
+// a CPU evaluation written from the extensions' specifications (the film's reflectance from its
+// reference, Belcour and Barla's evaluation) (tests/support/gltf_brdf.h): one
 // directional light and a uniform environment, at chosen pixels, in both tangent paths and both
 // lighting paths, within 2/255. Each case is also shown to be visible: the layered expectation
 // differs from the material without its layers by more than 6/255 at some pixel, so that a
@@ -51,6 +52,9 @@ Material layered_material(const Case& k) {
   m.clearcoat.roughness = k.layers.clearcoat_roughness;
   m.sheen.color = k.layers.sheen_color;
   m.sheen.roughness = k.layers.sheen_roughness;
+  m.iridescence.factor = k.layers.iridescence;
+  m.iridescence.ior = k.layers.iridescence_ior;
+  m.iridescence.thickness_max = k.layers.iridescence_thickness;
   return m;
 }
 
@@ -83,6 +87,13 @@ TEST_F(LayeredMaterialsTest, SphereMatchesTheExtensionsBrdfs) {
   test::GltfLayers sheen;
   sheen.sheen_color = vec3(0.9f, 0.6f, 0.3f);
   sheen.sheen_roughness = 0.5f;
+  test::GltfLayers film;
+  film.iridescence = 1.0f;
+  film.iridescence_ior = 1.8f;
+  film.iridescence_thickness = 550.0f;
+  test::GltfLayers thin_film_on_metal;
+  thin_film_on_metal.iridescence = 1.0f;
+  thin_film_on_metal.iridescence_thickness = 450.0f;
   test::GltfLayers all;
   all.ior = 1.4f;
   all.specular_color = vec3(0.9f, 1.0f, 0.7f);
@@ -96,6 +107,8 @@ TEST_F(LayeredMaterialsTest, SphereMatchesTheExtensionsBrdfs) {
       {"clearcoat", {vec3(0.7f, 0.1f, 0.1f), 0.0f, 0.7f}, coat},
       {"half a clearcoat on rough metal", {vec3(0.9f, 0.7f, 0.3f), 1.0f, 0.8f}, half_coat},
       {"sheen", {vec3(0.2f, 0.2f, 0.6f), 0.0f, 0.8f}, sheen},
+      {"iridescence", {vec3(0.1f, 0.1f, 0.1f), 0.0f, 0.35f}, film},
+      {"iridescence on metal", {vec3(0.6f, 0.6f, 0.6f), 1.0f, 0.3f}, thin_film_on_metal},
       {"every layer", {vec3(0.5f, 0.3f, 0.2f), 0.3f, 0.6f}, all},
   };
   OffscreenRenderer renderer(context(), {kSize, kSize});
@@ -223,6 +236,8 @@ TEST_F(LayeredMaterialsTest, EachModelChangesWithoutItsExtension) {
        0.09},  // 19.4% at 320 x 240
       {"AttenuationTest/AttenuationTest.gltf", [](Material& m) { m.volume = Volume{}; },
        0.012},  // 2.7% at 320 x 240
+      {"IridescenceSuzanne/IridescenceSuzanne.gltf",
+       [](Material& m) { m.iridescence = Iridescence{}; }, 0.02},
   };
   OffscreenRenderer renderer(context(), {160, 120});  // the models are slow to draw on lavapipe
   for (const ModelCase& k : models) {

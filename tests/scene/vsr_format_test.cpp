@@ -245,6 +245,7 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       12 + 4 + 2 * texture_ref_bytes,          // sheen colour, roughness, their textures
       4 + texture_ref_bytes,                   // transmission and its texture
       3 * 4 + 12 + texture_ref_bytes,          // volume, dispersion, the thickness texture
+      4 * 4 + 2 * texture_ref_bytes,           // iridescence and its textures
   });
   const uint64_t node_bytes = (8 + 4) + 4 + 2 * 32 + 3 * 4 + (12 + 16 + 12) + 8;
   // name, mesh, material, spatial, node, skin, variant materials (none), default material, copies
@@ -272,8 +273,9 @@ TEST(VsrFormat, StatedSceneHasTheLayoutsSize) {
       camera_bytes + 12 + 12 + 12 + 4,          // view camera, default light, ambient, shading
   });
   // 1583 before materials stored their unlit flag (4 bytes), 1587 before the layers (244 bytes),
-  // 1831 before the material variants (20 bytes), 1851 before transmission and volume (84 bytes)
-  EXPECT_EQ(payload, 1935u);
+  // 1831 before the material variants (20 bytes), 1851 before transmission and volume (84 bytes),
+  // 1935 before iridescence (72 bytes)
+  EXPECT_EQ(payload, 2007u);
   ASSERT_EQ(bytes.size(), 32 + payload);
   EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "VERSOR\r\n");
   EXPECT_EQ(stored<uint32_t>(bytes, 8), kVsrVersion);

@@ -60,7 +60,7 @@ inline const std::vector<std::string>& drawn_material_models() {
       "SpecularTest/SpecularTest.gltf", "MaterialsVariantsShoe/MaterialsVariantsShoe.gltf",
       "TransmissionTest/TransmissionTest.gltf",
       "TransmissionRoughnessTest/TransmissionRoughnessTest.gltf",
-      "AttenuationTest/AttenuationTest.gltf"};
+      "AttenuationTest/AttenuationTest.gltf", "IridescenceSuzanne/IridescenceSuzanne.gltf"};
   return models;
 }
 

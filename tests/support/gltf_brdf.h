@@ -136,7 +136,74 @@ struct GltfLayers {
   float clearcoat_roughness = 0.0f;
   glm::vec3 sheen_color{0.0f};
   float sheen_roughness = 0.0f;
+  float iridescence = 0.0f;             // KHR_materials_iridescence's factor
+  float iridescence_ior = 1.3f;
+  float iridescence_thickness = 400.0f;  // nanometres
 };
+
+// KHR_materials_iridescence's film reflectance (Belcour and Barla 2017, the specification's
+// reference evaluation): two interfaces, the optical path difference's phase, the first two
+// interference orders against the CIE sensitivities in Fourier space, to linear sRGB.
+inline glm::vec3 thin_film_reflectance(float film_ior, float cos_theta, float thickness,
+                                       glm::vec3 base_f0) {
+  const auto f0_of = [](float t, float i) { return ((t - i) / (t + i)) * ((t - i) / (t + i)); };
+  const auto schlick = [](float f0, float c) {
+    return f0 + (1.0f - f0) * std::pow(std::clamp(1.0f - c, 0.0f, 1.0f), 5.0f);
+  };
+  const float t = std::clamp(thickness / 0.03f, 0.0f, 1.0f);
+  const float ior = 1.0f + (film_ior - 1.0f) * t * t * (3.0f - 2.0f * t);
+  const float cos2_sq = 1.0f - (1.0f - cos_theta * cos_theta) / (ior * ior);
+  if (cos2_sq < 0.0f) return glm::vec3(1.0f);
+  const float cos2 = std::sqrt(cos2_sq);
+  const float r12 = schlick(f0_of(ior, 1.0f), cos_theta);
+  const float t121 = 1.0f - r12;
+  const float phi21 = ior < 1.0f ? 0.0f : kPi;
+  const float opd = 2.0f * ior * thickness * cos2;
+  glm::vec3 out;
+  for (int c = 0; c < 3; ++c) {  // the m = 0 term
+    const float s = std::sqrt(std::clamp(base_f0[c], 0.0f, 0.9999f));
+    const float r23 = schlick(f0_of((1.0f + s) / (1.0f - s), ior), cos2);
+    const float r123 = std::clamp(r12 * r23, 1e-5f, 0.9999f);
+    out[c] = r12 + t121 * t121 * r23 / (1.0f - r123);
+  }
+  // The interference orders, per channel of the XYZ sensitivities (computed for all three and
+  // taken to sRGB together, as the colour space conversion mixes them).
+  glm::vec3 terms[2];
+  for (int m = 1; m <= 2; ++m) {
+    const float phase = 2.0f * kPi * float(m) * opd * 1.0e-9f;
+    glm::vec3 xyz;
+    const float val[3] = {5.4856e-13f, 4.4201e-13f, 5.2481e-13f};
+    const float pos[3] = {1.6810e+06f, 1.7953e+06f, 2.2084e+06f};
+    const float var[3] = {4.3278e+09f, 9.3046e+09f, 6.6121e+09f};
+    glm::vec3 shift;
+    for (int c = 0; c < 3; ++c) {
+      const float s = std::sqrt(std::clamp(base_f0[c], 0.0f, 0.9999f));
+      shift[c] = float(m) * (phi21 + ((1.0f + s) / (1.0f - s) < ior ? kPi : 0.0f));
+    }
+    for (int c = 0; c < 3; ++c)
+      xyz[c] = val[c] * std::sqrt(2.0f * kPi * var[c]) * std::cos(pos[c] * phase + shift[c]) *
+               std::exp(-phase * phase * var[c]);
+    xyz.x += 9.7470e-14f * std::sqrt(2.0f * kPi * 4.5282e+09f) * std::cos(2.2399e+06f * phase + shift.x) *
+             std::exp(-4.5282e+09f * phase * phase);
+    xyz /= 1.0685e-7f;
+    terms[m - 1] = glm::vec3(3.2404542f * xyz.x - 1.5371385f * xyz.y - 0.4985314f * xyz.z,
+                             -0.9692660f * xyz.x + 1.8760108f * xyz.y + 0.0415560f * xyz.z,
+                             0.0556434f * xyz.x - 0.2040259f * xyz.y + 1.0572252f * xyz.z);
+  }
+  for (int c = 0; c < 3; ++c) {
+    const float s = std::sqrt(std::clamp(base_f0[c], 0.0f, 0.9999f));
+    const float base_ior = (1.0f + s) / (1.0f - s);
+    const float r23 = schlick(f0_of(base_ior, ior), cos2);
+    const float r123 = std::clamp(r12 * r23, 1e-5f, 0.9999f);
+    const float rs = t121 * t121 * r23 / (1.0f - r123);
+    float cm = rs - t121;
+    for (int m = 1; m <= 2; ++m) {
+      cm *= std::sqrt(r123);
+      out[c] += cm * 2.0f * terms[m - 1][c];
+    }
+  }
+  return glm::max(out, glm::vec3(0.0f));
+}
 
 inline float max3(glm::vec3 c) { return std::max(c.x, std::max(c.y, c.z)); }
 
@@ -217,8 +284,17 @@ inline glm::vec3 gltf_direct_layered(const GltfSurface& s, const GltfLayers& lay
     const glm::vec3 f =
         f0 + (f90 - f0) * std::pow(std::clamp(1.0f - glm::dot(v, h), 0.0f, 1.0f), 5.0f);
     const glm::vec3 c_diff = glm::mix(s.base_color, glm::vec3(0.0f), s.metallic);
-    light = ((1.0f - f) * c_diff / kPi +
-             f * ggx_d(std::max(glm::dot(n, h), 0.0f), alpha) * smith_v(n_dot_l, n_dot_v, alpha)) *
+    // KHR_materials_iridescence: the specular Fresnel mixed towards the film's reflectance at the
+    // eye, the diffuse lobe's towards its strongest channel.
+    glm::vec3 f_specular = f, f_diffuse = f;
+    if (layers.iridescence > 0.0f) {
+      const glm::vec3 film = thin_film_reflectance(layers.iridescence_ior, n_dot_v,
+                                                   layers.iridescence_thickness, f0);
+      f_specular = glm::mix(f, film, layers.iridescence);
+      f_diffuse = glm::mix(f, glm::vec3(max3(film)), layers.iridescence);
+    }
+    light = ((1.0f - f_diffuse) * c_diff / kPi +
+             f_specular * ggx_d(std::max(glm::dot(n, h), 0.0f), alpha) * smith_v(n_dot_l, n_dot_v, alpha)) *
             n_dot_l;
     if (max3(layers.sheen_color) > 0.0f) {
       const float strongest = max3(layers.sheen_color);
@@ -258,7 +334,12 @@ inline glm::vec3 gltf_uniform_environment_layered(const GltfSurface& s, const Gl
   const glm::vec3 f90 = glm::vec3(w + (1.0f - w) * s.metallic);
   const glm::vec3 c_diff = glm::mix(s.base_color, glm::vec3(0.0f), s.metallic);
   const glm::vec2 ab = split_sum(n_dot_v, s.roughness);
-  glm::vec3 light = c_diff * radiance + radiance * (f0 * ab.x + f90 * ab.y);
+  const glm::vec3 f0_lit =
+      layers.iridescence > 0.0f
+          ? glm::mix(f0, thin_film_reflectance(layers.iridescence_ior, n_dot_v, layers.iridescence_thickness, f0),
+                     layers.iridescence)
+          : f0;
+  glm::vec3 light = c_diff * radiance + radiance * (f0_lit * ab.x + f90 * ab.y);
   if (max3(layers.sheen_color) > 0.0f) {
     const float e = sheen_albedo(n_dot_v, layers.sheen_roughness);
     light = light * (1.0f - max3(layers.sheen_color) * e) + layers.sheen_color * radiance * e;

@@ -127,7 +127,7 @@ void ScenePasses::record(VkCommandBuffer cmd, const GpuScene& scene, const Frame
   }
   if (scene.shading_pair_count() > VERSOR_MAX_SHADING_SLOTS) {
     throw Error("scene '" + scene.name() + "' has " + std::to_string(scene.shading_pair_count()) +
-                " distinct (specular, shininess) pairs; the deferred G-buffer names at most " +
+                " distinct (specular, shininess, iridescence ior) triples; the deferred G-buffer names at most " +
                 std::to_string(VERSOR_MAX_SHADING_SLOTS));
   }
   prepare();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "shared/deferred.h"
 
@@ -40,7 +41,7 @@ shader::GpuMaterial to_gpu(const Material& m) {
       m.pattern == NormalPattern::bumps ? float(VERSOR_PATTERN_BUMPS) : float(VERSOR_PATTERN_NONE);
   g.pattern = vec4(pattern, m.pattern_cells, m.checker_contrast, 0.0f);
   const auto refs = textures_of(m);  // in VERSOR_TEXTURE_* order
-  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_THICKNESS == 14);
+  static_assert(refs.size() == VERSOR_TEXTURE_COUNT && VERSOR_TEXTURE_IRIDESCENCE_THICKNESS == 16);
   uint32_t present = 0;
   for (uint32_t t = 0; t < VERSOR_TEXTURE_COUNT; ++t) {
     if (refs[t].ref->texture >= 0) present |= 1u << t;
@@ -58,15 +59,20 @@ shader::GpuMaterial to_gpu(const Material& m) {
   g.transmission = vec4(std::clamp(m.transmission.factor, 0.0f, 1.0f), std::max(m.volume.thickness, 0.0f),
                         std::max(m.volume.attenuation_distance, 0.0f), std::max(m.volume.dispersion, 0.0f));
   g.volume = vec4(glm::clamp(m.volume.attenuation_color, vec3(0.0f), vec3(1.0f)), m.dielectric.ior);
+  g.iridescence = vec4(std::clamp(m.iridescence.factor, 0.0f, 1.0f), m.iridescence.ior,
+                       std::max(m.iridescence.thickness_min, 0.0f), std::max(m.iridescence.thickness_max, 0.0f));
   return g;
 }
 
 MaterialTable material_table(const Scene& scene) {
   MaterialTable table;
-  std::map<std::pair<float, float>, uint32_t> slots;
+  // What the deferred lighting reads per material rather than per pixel: the Phong pair and the
+  // iridescence film's ior.
+  std::map<std::tuple<float, float, float>, uint32_t> slots;
   for (const Material& m : scene.materials) {
-    auto [it, inserted] = slots.try_emplace({m.specular, m.shininess}, uint32_t(slots.size()));
-    if (inserted) table.shading_slots.emplace_back(m.specular, m.shininess, 0.0f, 0.0f);
+    auto [it, inserted] =
+        slots.try_emplace({m.specular, m.shininess, m.iridescence.ior}, uint32_t(slots.size()));
+    if (inserted) table.shading_slots.emplace_back(m.specular, m.shininess, m.iridescence.ior, 0.0f);
     table.materials.push_back(to_gpu(m));
     table.materials.back().phong.w =
         float(m.unlit ? VERSOR_UNLIT_SLOT : std::min<uint32_t>(it->second, VERSOR_UNLIT_SLOT - 1));

@@ -21,7 +21,8 @@ VkSamplerAddressMode address_mode(Wrap wrap) {
 
 // The colour space each texture slot is read in (glTF: colours sRGB, data linear).
 constexpr bool kSrgb[VERSOR_TEXTURE_COUNT] = {true,  false, false, false, true,  false, false, true,
-                                              false, false, false, true,  false, false, false};
+                                              false, false, false, true,  false, false, false,
+                                              false, false};
 
 }  // namespace
 
@@ -48,7 +49,7 @@ SceneTextures::SceneTextures(gpu::Context& context, const Scene& scene)
   images_.push_back(gpu::upload_texture(context, {1, 1, white, false, false, "default linear"}));
   images_.push_back(
       gpu::upload_texture(context, {1, 1, flat, false, false, "default flat normal"}));
-  const size_t fallback[VERSOR_TEXTURE_COUNT] = {0, 1, 2, 1, 0, 1, 1, 0, 1, 1, 2, 0, 1, 1, 1};
+  const size_t fallback[VERSOR_TEXTURE_COUNT] = {0, 1, 2, 1, 0, 1, 1, 0, 1, 1, 2, 0, 1, 1, 1, 1, 1};
 
   std::vector<ImageData> decoded(scene.images.size());
   std::map<std::pair<int32_t, bool>, size_t> uploaded;  // (texture, sRGB) -> image

@@ -1,6 +1,6 @@
 // Surface appearance: glTF's metallic-roughness material (with alpha, emissive, occlusion,
 // KHR_texture_transform and the material extensions: anisotropy, ior and specular, clearcoat,
-// sheen, transmission and volume, unlit) and the terms of the chapter's Phong model, and the
+// sheen, transmission and volume, iridescence, unlit) and the terms of the chapter's Phong model, and the
 // textures they sample.
 #pragma once
 
@@ -92,6 +92,17 @@ struct Volume {
   float dispersion = 0.0f;            // KHR_materials_dispersion: 20 / Abbe number, 0: none
 };
 
+// KHR_materials_iridescence: a thin film over the base whose interference colours its specular
+// reflection by the angle of view.
+struct Iridescence {
+  float factor = 0.0f;             // 0: none
+  TextureRef texture;              // linear: R
+  float ior = 1.3f;                // the film's
+  float thickness_min = 100.0f;    // nanometres, where the thickness texture's G is 0
+  float thickness_max = 400.0f;    // nanometres, where it is 1 (and without a texture)
+  TextureRef thickness_texture;    // linear: G
+};
+
 struct Material {
   std::string name;
   vec3 base_color{0.8f};          // linear RGB (glTF baseColorFactor.rgb)
@@ -119,6 +130,7 @@ struct Material {
   Sheen sheen;                       // KHR_materials_sheen
   Transmission transmission;         // KHR_materials_transmission
   Volume volume;                     // KHR_materials_volume, KHR_materials_dispersion
+  Iridescence iridescence;           // KHR_materials_iridescence
   // The chapter's Phong model.
   float specular = 0.5f;
   float shininess = 32.0f;       // Phong exponent
@@ -136,12 +148,12 @@ struct Material {
 // A material's textures with their names, in the order of the shaders' VERSOR_TEXTURE_*
 // (shaders/shared/material.h): base colour, metallic-roughness, normal, occlusion, emissive,
 // anisotropy, specular, specular colour, clearcoat, clearcoat roughness, clearcoat normal, sheen
-// colour, sheen roughness, transmission, thickness.
+// colour, sheen roughness, transmission, thickness, iridescence, iridescence thickness.
 struct NamedTexture {
   const char* name;
   const TextureRef* ref;
 };
-inline constexpr size_t kMaterialTextureCount = 15;
+inline constexpr size_t kMaterialTextureCount = 17;
 std::array<NamedTexture, kMaterialTextureCount> textures_of(const Material& material);
 
 enum class Filter { nearest, linear };

@@ -34,7 +34,8 @@ namespace versor {
 // 2: reference NORMAL/TANGENT; 3: skins, animations; 4: metallic-roughness materials, alpha,
 // texture transforms, sampler mip modes, the shading model; 5: anisotropy; 10: compact vertices;
 // 11: octahedral reference frames, 16-bit indices; 12: levels of detail; 13: unlit;
-// 14: ior, specular, clearcoat, sheen, transmission, volume, dispersion, material variants
+// 14: ior, specular, clearcoat, sheen, transmission, volume, dispersion, iridescence, material
+// variants
 inline constexpr uint32_t kVsrVersion = 14;
 
 std::vector<uint8_t> encode_vsr(const Scene& scene, VertexFormat format = VertexFormat::compact);
