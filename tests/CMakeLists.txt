@@ -440,11 +440,11 @@ versor_add_run(bench.table_short 0 "\\| bones in 64 KiB of uniform storage \\|[^
 set_tests_properties(bench.table_short PROPERTIES TIMEOUT 300)
 versor_add_run(bench.math_short 0 "hardware threads.*\\| skin 1024 vertices, 4 bones, normals kept perpendicular \\| [^|]+ \\| [0-9.]+ \\| [^|]+ \\| [0-9.]+ \\| [0-9.]+ \\|"
                versor-bench math --short)
-versor_add_run(bench.lights_short 0 "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 16 .*TBN 20"
+versor_add_run(bench.lights_short 0 "\\| 9 \\|.*G-buffer bytes per pixel, depth included: quaternion 32 .*TBN 36"
                versor-bench lights --size 160x120 --frames 1 --lights 1,8)
 # The soak, short: three cycles (the first sets the level the others must come back to).
 versor_add_run(bench.materials_short 0
-               "\\| WaterBottle \\|.*\\| procedural sky.*G-buffer bytes per pixel, depth included: quaternion 16"
+               "\\| WaterBottle \\|.*\\| procedural sky.*G-buffer bytes per pixel, depth included: quaternion 32"
                versor-bench materials --size 160x120 --frames 1)
 versor_add_run(bench.shadows_short 0
                "\\| point \\(cube\\) \\| 6 \\|.*shadow memory: atlas 16\\.0 MiB.*\\| 8 \\| 16 \\| 4 \\|"

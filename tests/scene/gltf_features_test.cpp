@@ -311,31 +311,31 @@ TEST(GltfFeatures, ExtensionsAreRefusedOrNamedNeverIgnoredSilently) {
   try {
     import_edited(
         [](nlohmann::json& g) {
-          g["extensionsUsed"] = {"KHR_materials_iridescence"};
-          g["extensionsRequired"] = {"KHR_materials_iridescence"};
+          g["extensionsUsed"] = {"KHR_materials_diffuse_transmission"};
+          g["extensionsRequired"] = {"KHR_materials_diffuse_transmission"};
         },
         nullptr);
     ADD_FAILURE() << "a file requiring an extension Versor does not draw was accepted";
   } catch (const Error& e) {
     const std::string message = e.what();
     for (const char* part :
-         {"requires the extension KHR_materials_iridescence", "which Versor does not draw",
+         {"requires the extension KHR_materials_diffuse_transmission", "which Versor does not draw",
           "MUST be listed in the top-level extensionsRequired array"})
       EXPECT_NE(message.find(part), std::string::npos) << message;
   }
   ImportReport report;
   const Scene scene = import_edited(
       [](nlohmann::json& g) {
-        g["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform",
-                               "KHR_materials_sheen"};
+        g["extensionsUsed"] = {"KHR_materials_diffuse_transmission", "KHR_texture_transform",
+                               "EXT_lights_image_based"};
       },
       &report);
   EXPECT_FALSE(scene.instances.empty());
   int naming = 0;
   for (const std::string& w : report.warnings) {
-    if (w.find("KHR_materials_clearcoat") == std::string::npos) continue;
+    if (w.find("KHR_materials_diffuse_transmission") == std::string::npos) continue;
     ++naming;
-    EXPECT_NE(w.find("KHR_materials_sheen"), std::string::npos) << w;
+    EXPECT_NE(w.find("EXT_lights_image_based"), std::string::npos) << w;
     EXPECT_EQ(w.find("KHR_texture_transform"), std::string::npos) << w << " (drawn, not named)";
   }
   EXPECT_EQ(naming, 1) << "one warning per file names the extensions drawn without";
