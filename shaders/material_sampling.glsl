@@ -61,21 +61,41 @@ vec2 transform_linear(GpuTextureTransform t, vec2 v) {
   return vec2(c * v.x + s * v.y, -s * v.x + c * v.y);
 }
 
-// Samples texture `slot` (bound as `tex`) through its KHR_texture_transform. The derivatives are
-// transformed with the coordinates and passed explicitly: implicit ones would be taken from
-// neighbouring (helper) invocations, whose reads of the material buffer a driver may leave at
-// zero. Each caller names its own sampler, so no call expands into a choice among all of them.
-vec4 sample_material_texture(GpuMaterial material, int slot, sampler2D tex, MaterialUv uv) {
+// Samples texture `slot` through its KHR_texture_transform. The derivatives are transformed
+// with the coordinates and passed explicitly: implicit ones would be taken from neighbouring
+// (helper) invocations, whose reads of the material buffer a driver may leave at zero.
+// `slot` is a constant wherever this is called, so the switch costs nothing.
+vec4 sample_material_texture(GpuMaterial material, int slot, MaterialUv uv) {
   GpuTextureTransform t = material.textures[slot];
   int set = clamp(int(t.rotation_set.z + 0.5), 0, 3);
   vec2 at = t.offset_scale.xy + transform_linear(t, uv.uv[set]);
-  return textureGrad(tex, at, transform_linear(t, uv.dx[set]), transform_linear(t, uv.dy[set]));
+  vec2 dx = transform_linear(t, uv.dx[set]);
+  vec2 dy = transform_linear(t, uv.dy[set]);
+  switch (slot) {
+    case VERSOR_TEXTURE_BASE_COLOR: return textureGrad(base_color_texture, at, dx, dy);
+    case VERSOR_TEXTURE_METALLIC_ROUGHNESS: return textureGrad(metallic_roughness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_NORMAL: return textureGrad(normal_texture, at, dx, dy);
+    case VERSOR_TEXTURE_OCCLUSION: return textureGrad(occlusion_texture, at, dx, dy);
+    case VERSOR_TEXTURE_ANISOTROPY: return textureGrad(anisotropy_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SPECULAR: return textureGrad(specular_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SPECULAR_COLOR: return textureGrad(specular_color_texture, at, dx, dy);
+    case VERSOR_TEXTURE_CLEARCOAT: return textureGrad(clearcoat_texture, at, dx, dy);
+    case VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS: return textureGrad(clearcoat_roughness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_CLEARCOAT_NORMAL: return textureGrad(clearcoat_normal_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SHEEN_COLOR: return textureGrad(sheen_color_texture, at, dx, dy);
+    case VERSOR_TEXTURE_SHEEN_ROUGHNESS: return textureGrad(sheen_roughness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_TRANSMISSION: return textureGrad(transmission_texture, at, dx, dy);
+    case VERSOR_TEXTURE_THICKNESS: return textureGrad(thickness_texture, at, dx, dy);
+    case VERSOR_TEXTURE_IRIDESCENCE: return textureGrad(iridescence_texture, at, dx, dy);
+    case VERSOR_TEXTURE_IRIDESCENCE_THICKNESS: return textureGrad(iridescence_thickness_texture, at, dx, dy);
+    default: return textureGrad(emissive_texture, at, dx, dy);
+  }
 }
 
 // glTF: texel * 2 - 1, x and y scaled by normalTexture.scale, then normalized.
 vec3 material_tangent_normal(GpuMaterial material, MaterialUv uv) {
   if (has_texture(material, VERSOR_TEXTURE_NORMAL)) {
-    vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_NORMAL, normal_texture, uv).xyz * 2.0 - 1.0;
+    vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_NORMAL, uv).xyz * 2.0 - 1.0;
     return normalize(texel * vec3(material.surface.w, material.surface.w, 1.0));
   }
   return pattern_normal(material, uv.uv[0]);
@@ -87,20 +107,20 @@ void sample_layers(GpuMaterial material, MaterialUv uv, inout MaterialSample m) 
   m.dielectric_f0 = material.specular.rgb;
   m.specular_weight = material.specular.a;
   if (has_texture(material, VERSOR_TEXTURE_SPECULAR))
-    m.specular_weight *= sample_material_texture(material, VERSOR_TEXTURE_SPECULAR, specular_texture, uv).a;
+    m.specular_weight *= sample_material_texture(material, VERSOR_TEXTURE_SPECULAR, uv).a;
   if (has_texture(material, VERSOR_TEXTURE_SPECULAR_COLOR))
-    m.dielectric_f0 *= sample_material_texture(material, VERSOR_TEXTURE_SPECULAR_COLOR, specular_color_texture, uv).rgb;
+    m.dielectric_f0 *= sample_material_texture(material, VERSOR_TEXTURE_SPECULAR_COLOR, uv).rgb;
   m.dielectric_f0 = min(m.dielectric_f0, vec3(1.0));
   m.clearcoat = material.clearcoat.x;
   m.clearcoat_roughness = material.clearcoat.y;
   m.clearcoat_normal = vec3(0.0, 0.0, 1.0);
   if (m.clearcoat > 0.0) {
     if (has_texture(material, VERSOR_TEXTURE_CLEARCOAT))
-      m.clearcoat *= sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT, clearcoat_texture, uv).r;
+      m.clearcoat *= sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT, uv).r;
     if (has_texture(material, VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS))
-      m.clearcoat_roughness *= sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS, clearcoat_roughness_texture, uv).g;
+      m.clearcoat_roughness *= sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT_ROUGHNESS, uv).g;
     if (has_texture(material, VERSOR_TEXTURE_CLEARCOAT_NORMAL)) {
-      vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT_NORMAL, clearcoat_normal_texture, uv).xyz * 2.0 - 1.0;
+      vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_CLEARCOAT_NORMAL, uv).xyz * 2.0 - 1.0;
       m.clearcoat_normal = normalize(texel * vec3(material.clearcoat.z, material.clearcoat.z, 1.0));
     }
   }
@@ -108,26 +128,26 @@ void sample_layers(GpuMaterial material, MaterialUv uv, inout MaterialSample m) 
   m.thickness = material.transmission.y;
   if (m.transmission > 0.0) {
     if (has_texture(material, VERSOR_TEXTURE_TRANSMISSION))
-      m.transmission *= sample_material_texture(material, VERSOR_TEXTURE_TRANSMISSION, transmission_texture, uv).r;
+      m.transmission *= sample_material_texture(material, VERSOR_TEXTURE_TRANSMISSION, uv).r;
     if (has_texture(material, VERSOR_TEXTURE_THICKNESS))
-      m.thickness *= sample_material_texture(material, VERSOR_TEXTURE_THICKNESS, thickness_texture, uv).g;
+      m.thickness *= sample_material_texture(material, VERSOR_TEXTURE_THICKNESS, uv).g;
   }
   m.iridescence = material.iridescence.x;
   m.iridescence_thickness = material.iridescence.w;
   if (m.iridescence > 0.0) {
     if (has_texture(material, VERSOR_TEXTURE_IRIDESCENCE))
-      m.iridescence *= sample_material_texture(material, VERSOR_TEXTURE_IRIDESCENCE, iridescence_texture, uv).r;
+      m.iridescence *= sample_material_texture(material, VERSOR_TEXTURE_IRIDESCENCE, uv).r;
     if (has_texture(material, VERSOR_TEXTURE_IRIDESCENCE_THICKNESS))
       m.iridescence_thickness = mix(material.iridescence.z, material.iridescence.w,
-                                    sample_material_texture(material, VERSOR_TEXTURE_IRIDESCENCE_THICKNESS, iridescence_thickness_texture, uv).g);
+                                    sample_material_texture(material, VERSOR_TEXTURE_IRIDESCENCE_THICKNESS, uv).g);
   }
   m.sheen_color = material.sheen.rgb;
   m.sheen_roughness = material.sheen.a;
   if (any(greaterThan(m.sheen_color, vec3(0.0)))) {
     if (has_texture(material, VERSOR_TEXTURE_SHEEN_COLOR))
-      m.sheen_color *= sample_material_texture(material, VERSOR_TEXTURE_SHEEN_COLOR, sheen_color_texture, uv).rgb;
+      m.sheen_color *= sample_material_texture(material, VERSOR_TEXTURE_SHEEN_COLOR, uv).rgb;
     if (has_texture(material, VERSOR_TEXTURE_SHEEN_ROUGHNESS))
-      m.sheen_roughness *= sample_material_texture(material, VERSOR_TEXTURE_SHEEN_ROUGHNESS, sheen_roughness_texture, uv).a;
+      m.sheen_roughness *= sample_material_texture(material, VERSOR_TEXTURE_SHEEN_ROUGHNESS, uv).a;
   }
 }
 
@@ -137,25 +157,25 @@ MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 uv23, vec4 
   MaterialSample m;
   vec4 base = material.base_color * vertex_color * vec4(vec3(pattern_checker(material, uv01.xy)), 1.0);
   if (has_texture(material, VERSOR_TEXTURE_BASE_COLOR))
-    base *= sample_material_texture(material, VERSOR_TEXTURE_BASE_COLOR, base_color_texture, uv);
+    base *= sample_material_texture(material, VERSOR_TEXTURE_BASE_COLOR, uv);
   m.base_color = base.rgb;
   m.opacity = base.a;
   m.normal = material_tangent_normal(material, uv);
   m.metallic = material.surface.x;
   m.roughness = material.surface.y;
   if (has_texture(material, VERSOR_TEXTURE_METALLIC_ROUGHNESS)) {
-    vec4 texel = sample_material_texture(material, VERSOR_TEXTURE_METALLIC_ROUGHNESS, metallic_roughness_texture, uv);
+    vec4 texel = sample_material_texture(material, VERSOR_TEXTURE_METALLIC_ROUGHNESS, uv);
     m.roughness *= texel.g;
     m.metallic *= texel.b;
   }
   m.occlusion = 1.0;
   if (has_texture(material, VERSOR_TEXTURE_OCCLUSION)) {
-    float texel = sample_material_texture(material, VERSOR_TEXTURE_OCCLUSION, occlusion_texture, uv).r;
+    float texel = sample_material_texture(material, VERSOR_TEXTURE_OCCLUSION, uv).r;
     m.occlusion = 1.0 + material.surface.z * (texel - 1.0);
   }
   m.emissive = material.emissive.rgb;
   if (has_texture(material, VERSOR_TEXTURE_EMISSIVE))
-    m.emissive *= sample_material_texture(material, VERSOR_TEXTURE_EMISSIVE, emissive_texture, uv).rgb;
+    m.emissive *= sample_material_texture(material, VERSOR_TEXTURE_EMISSIVE, uv).rgb;
   // KHR_materials_anisotropy: the texture's direction (default +x) rotated counter-clockwise;
   // isotropic materials (strength 0, the most) skip it.
   m.anisotropy = material.anisotropy.x;
@@ -163,7 +183,7 @@ MaterialSample sample_material(GpuMaterial material, vec4 uv01, vec4 uv23, vec4 
   if (m.anisotropy > 0.0) {
     vec2 direction = vec2(1.0, 0.0);
     if (has_texture(material, VERSOR_TEXTURE_ANISOTROPY)) {
-      vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_ANISOTROPY, anisotropy_texture, uv).rgb;
+      vec3 texel = sample_material_texture(material, VERSOR_TEXTURE_ANISOTROPY, uv).rgb;
       vec2 d = texel.rg * 2.0 - 1.0;
       if (dot(d, d) > 1e-8) direction = normalize(d);
       m.anisotropy *= texel.b;

@@ -14,6 +14,6 @@ void main() {
   GpuMaterial material = materials[draw.material_index];
   float alpha = material.base_color.a * in_color.a;
   if (has_texture(material, VERSOR_TEXTURE_BASE_COLOR))
-    alpha *= sample_material_texture(material, VERSOR_TEXTURE_BASE_COLOR, base_color_texture, material_uv(in_uv, in_uv23)).a;
+    alpha *= sample_material_texture(material, VERSOR_TEXTURE_BASE_COLOR, material_uv(in_uv, in_uv23)).a;
   if (alpha < material.emissive.a) discard;
 }
