@@ -83,6 +83,24 @@ inline glm::vec3 gltf_direct_anisotropic(const GltfSurface& s, float anisotropy,
   return ((1.0f - fresnel) * c_diff / kPi + fresnel * d * vis) * radiance * n_dot_l;
 }
 
+// Calls f(l, h, n.l, solid angle) for the cells of a midpoint grid in (theta, phi) over the
+// hemisphere around the normal +z, seen from v at n_dot_v (in the xz plane): the grid both
+// integrals below take.
+template <class Cell>
+void for_each_hemisphere_cell(float n_dot_v, int theta_steps, int phi_steps, Cell&& f) {
+  const glm::vec3 v(std::sqrt(1.0f - n_dot_v * n_dot_v), 0.0f, n_dot_v);
+  const double d_theta = 0.5 * kPi / theta_steps, d_phi = 2.0 * kPi / phi_steps;
+  for (int i = 0; i < theta_steps; ++i) {
+    const double theta = (i + 0.5) * d_theta;
+    const float st = float(std::sin(theta)), ct = float(std::cos(theta));
+    for (int j = 0; j < phi_steps; ++j) {
+      const double phi = (j + 0.5) * d_phi;
+      const glm::vec3 l(st * float(std::cos(phi)), st * float(std::sin(phi)), ct);
+      f(l, glm::normalize(l + v), ct, std::sin(theta) * d_theta * d_phi);
+    }
+  }
+}
+
 // The split-sum scale A and bias B: the integrals over the hemisphere of D V (n.l) with the
 // Fresnel weights (1 - Fc) and Fc, Fc = (1 - v.h)^5, for n.v and roughness; a midpoint grid in
 // (theta, phi) around the normal.
@@ -97,21 +115,16 @@ inline glm::vec2 split_sum(float n_dot_v, float roughness, int theta_steps = 768
   const float alpha = roughness * roughness;
   const glm::vec3 v(std::sqrt(1.0f - n_dot_v * n_dot_v), 0.0f, n_dot_v);
   double a = 0.0, b = 0.0;
-  const double d_theta = 0.5 * kPi / theta_steps, d_phi = 2.0 * kPi / phi_steps;
-  for (int i = 0; i < theta_steps; ++i) {
-    const double theta = (i + 0.5) * d_theta;
-    const float st = float(std::sin(theta)), ct = float(std::cos(theta));
-    for (int j = 0; j < phi_steps; ++j) {
-      const double phi = (j + 0.5) * d_phi;
-      const glm::vec3 l(st * float(std::cos(phi)), st * float(std::sin(phi)), ct);
-      const glm::vec3 h = glm::normalize(l + v);
-      const float fc = std::pow(std::clamp(1.0f - glm::dot(v, h), 0.0f, 1.0f), 5.0f);
-      const double w = double(ggx_d(h.z, alpha) * smith_v(ct, n_dot_v, alpha) * ct) *
-                       std::sin(theta) * d_theta * d_phi;
-      a += (1.0 - fc) * w;
-      b += fc * w;
-    }
-  }
+  for_each_hemisphere_cell(n_dot_v, theta_steps, phi_steps,
+                           [&](glm::vec3, glm::vec3 h, float n_dot_l, double solid_angle) {
+                             const float fc =
+                                 std::pow(std::clamp(1.0f - glm::dot(v, h), 0.0f, 1.0f), 5.0f);
+                             const double w =
+                                 double(ggx_d(h.z, alpha) * smith_v(n_dot_l, n_dot_v, alpha) * n_dot_l) *
+                                 solid_angle;
+                             a += (1.0 - fc) * w;
+                             b += fc * w;
+                           });
   return glm::vec2(float(a), float(b));
 }
 
@@ -237,20 +250,13 @@ inline float sheen_v(float n_dot_l, float n_dot_v, float roughness) {
 // hemisphere (a midpoint grid in theta and phi).
 inline float sheen_albedo(float n_dot_v, float roughness, int theta_steps = 384, int phi_steps = 192) {
   n_dot_v = std::clamp(n_dot_v, 1e-4f, 1.0f);
-  const glm::vec3 v(std::sqrt(1.0f - n_dot_v * n_dot_v), 0.0f, n_dot_v);
   double e = 0.0;
-  const double d_theta = 0.5 * kPi / theta_steps, d_phi = 2.0 * kPi / phi_steps;
-  for (int i = 0; i < theta_steps; ++i) {
-    const double theta = (i + 0.5) * d_theta;
-    const float st = float(std::sin(theta)), ct = float(std::cos(theta));
-    for (int j = 0; j < phi_steps; ++j) {
-      const double phi = (j + 0.5) * d_phi;
-      const glm::vec3 l(st * float(std::cos(phi)), st * float(std::sin(phi)), ct);
-      const glm::vec3 h = glm::normalize(l + v);
-      e += double(charlie_d(h.z, roughness) * sheen_v(ct, n_dot_v, roughness) * ct) *
-           std::sin(theta) * d_theta * d_phi;
-    }
-  }
+  for_each_hemisphere_cell(n_dot_v, theta_steps, phi_steps,
+                           [&](glm::vec3, glm::vec3 h, float n_dot_l, double solid_angle) {
+                             e += double(charlie_d(h.z, roughness) *
+                                         sheen_v(n_dot_l, n_dot_v, roughness) * n_dot_l) *
+                                  solid_angle;
+                           });
   return float(e);
 }
 
